@@ -1,0 +1,46 @@
+# spacearm: a checked reproduction of Kharabian (2014), fuzzy sliding-mode-PID control of a
+# free-floating space manipulator through its dynamically equivalent manipulator (DEM).
+cmake_minimum_required(VERSION 3.25)
+project(spacearm VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# C++17: Simbody 3.7 headers have comparison operators that are ambiguous under C++20 rules.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Debian builds Simbody without NDEBUG, and some of its inline State code lays objects out
+# differently under NDEBUG: defining it in our code corrupts memory. Keep asserts' NDEBUG off;
+# Eigen's own asserts are turned off on their own.
+foreach(config RELEASE RELWITHDEBINFO MINSIZEREL)
+  string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_${config} "${CMAKE_CXX_FLAGS_${config}}")
+endforeach()
+add_compile_definitions($<$<NOT:$<CONFIG:Debug>>:EIGEN_NO_DEBUG>)
+
+# Every dependency is found once, here; the layers link the imported targets.
+find_package(Simbody CONFIG REQUIRED)
+find_package(Eigen3 3.4 CONFIG REQUIRED)
+find_package(tomlplusplus CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(GTest CONFIG REQUIRED)
+find_package(benchmark CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo cairo-ft freetype2)
+pkg_check_modules(WebP REQUIRED IMPORTED_TARGET libwebp libwebpmux)
+pkg_check_modules(fuzzylite REQUIRED IMPORTED_TARGET fuzzylite)
+
+# Warnings on for our code only (imported targets' headers are system headers).
+add_library(spacearm_warnings INTERFACE)
+target_compile_options(spacearm_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+set(SPACEARM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+add_subdirectory(src)
+
+enable_testing()
+include(GoogleTest)
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,8 @@
+# One folder a layer; a layer links only the layers above it in this list.
+add_subdirectory(model)     # Table 4 parameters, Eq. (11), the DEM's M', C', M*, C* (Eigen)
+add_subdirectory(plant)     # Simbody builders of the free-floating system and the DEM
+add_subdirectory(control)   # fuzzy gain scheduler, sliding-mode-PID law, baselines
+add_subdirectory(scenario)  # TOML scenario files, located errors, embedded cases
+add_subdirectory(sim)       # a run: plant + controller + integrator, the trace, the metrics
+add_subdirectory(report)    # plot/ (Cairo figures), render/ (OSMesa frames), pages
+add_subdirectory(cli)       # the spacearm executable

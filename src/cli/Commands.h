@@ -1,0 +1,15 @@
+// The spacearm subcommands, each registered on the CLI11 app by its own file.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace spacearm::cli {
+
+// Each returns the action to run when its subcommand was chosen; the action returns the exit
+// status: 0 success, 1 a run that failed numerically, 2 bad input.
+using Action = std::function<int()>;
+Action addDemCommand(CLI::App& app);
+Action addRunCommand(CLI::App& app);
+
+}  // namespace spacearm::cli

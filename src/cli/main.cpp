@@ -1,0 +1,34 @@
+// spacearm: the command line.
+#include <iostream>
+
+#include "cli/Commands.h"
+#include "scenario/ScenarioError.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"spacearm: free-floating space manipulator, its DEM, and the controllers of "
+               "Kharabian (2014)"};
+  app.require_subcommand(1);
+  spacearm::cli::Action dem = spacearm::cli::addDemCommand(app);
+  spacearm::cli::Action run = spacearm::cli::addRunCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  try {
+    if (app.got_subcommand("dem")) return dem();
+    if (app.got_subcommand("run")) return run();
+  } catch (const spacearm::scenario::ScenarioError& e) {
+    std::cerr << "spacearm: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "spacearm: " << e.what() << "\n";
+    return 2;
+  }
+  return 2;
+}

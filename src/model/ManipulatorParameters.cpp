@@ -1,0 +1,76 @@
+// Table 4 and the checks that keep a parameter set physical.
+#include "model/ManipulatorParameters.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <sstream>
+
+namespace spacearm::model {
+
+double ManipulatorParameters::totalMass() const {
+  double M = 0;
+  for (const auto& b : bodies) M += b.mass;
+  return M;
+}
+
+Eigen::Matrix3d isotropicInertia(double I) { return I * Eigen::Matrix3d::Identity(); }
+
+ManipulatorParameters table4() { return planarChain(2); }
+
+ManipulatorParameters planarChain(int arm_links) {
+  ManipulatorParameters p;
+  BodyParameters base;
+  base.mass = 4.0;
+  base.inertia = isotropicInertia(0.4);
+  base.R = Eigen::Vector3d(0.5, 0, 0);
+  p.bodies.push_back(base);
+  for (int k = 0; k < arm_links; ++k) {
+    BodyParameters link;
+    link.mass = 1.0;
+    link.inertia = isotropicInertia(0.1);
+    link.L = Eigen::Vector3d(0.5, 0, 0);
+    link.R = Eigen::Vector3d(0.5, 0, 0);
+    p.bodies.push_back(link);
+    p.joint_axes.push_back(Eigen::Vector3d::UnitZ());
+  }
+  return p;
+}
+
+namespace {
+std::string bodyName(std::size_t i) {
+  return i == 0 ? std::string("base") : "link " + std::to_string(i + 1);
+}
+}  // namespace
+
+std::vector<std::string> validate(const ManipulatorParameters& p) {
+  std::vector<std::string> problems;
+  if (p.bodies.size() < 2) problems.push_back("the system needs a base and at least one arm link");
+  if (p.joint_axes.size() + 1 != p.bodies.size())
+    problems.push_back("one joint axis per arm link is needed");
+  for (std::size_t i = 0; i < p.bodies.size(); ++i) {
+    const auto& b = p.bodies[i];
+    if (!(b.mass > 0) || !std::isfinite(b.mass))
+      problems.push_back(bodyName(i) + ": mass must be positive");
+    const Eigen::Matrix3d& I = b.inertia;
+    if (!I.allFinite() || (I - I.transpose()).norm() > 1e-12 * (1 + I.norm())) {
+      problems.push_back(bodyName(i) + ": inertia must be a finite symmetric tensor");
+      continue;
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
+    const Eigen::Vector3d d = eig.eigenvalues();  // ascending
+    if (!(d(0) > 0)) problems.push_back(bodyName(i) + ": inertia must be positive definite");
+    else if (d(0) + d(1) < d(2) * (1 - 1e-12))
+      problems.push_back(bodyName(i) +
+                         ": inertia violates the triangle inequality (no rigid body has it)");
+    if (!b.L.allFinite() || !b.R.allFinite())
+      problems.push_back(bodyName(i) + ": L and R must be finite");
+  }
+  for (std::size_t k = 0; k < p.joint_axes.size(); ++k) {
+    const double n = p.joint_axes[k].norm();
+    if (!std::isfinite(n) || std::abs(n - 1) > 1e-9)
+      problems.push_back("joint " + std::to_string(k + 2) + ": axis must be a unit vector");
+  }
+  return problems;
+}
+
+}  // namespace spacearm::model

@@ -1,0 +1,42 @@
+// The constant description of a free-floating manipulator: base, arm links and joints (Table 4).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace spacearm::model {
+
+// One rigid body of the free-floating system. Its frame sits at its centre of mass; at zero joint
+// angles every body frame is parallel to the base frame. Vectors are in the body's own frame.
+struct BodyParameters {
+  double mass = 1.0;                                    // m_i, kg
+  Eigen::Matrix3d inertia = 0.1 * Eigen::Matrix3d::Identity();  // I_i about C_i, kg m^2
+  Eigen::Vector3d L = Eigen::Vector3d::Zero();          // J_i -> C_i (unused for the base), m
+  Eigen::Vector3d R = Eigen::Vector3d::Zero();          // C_i -> J_{i+1}, or -> end effector, m
+};
+
+// bodies[0] is the base (the paper's link 1), bodies[k] the arm link k+1. joint_axes[k] is the
+// axis of joint J_{k+2}, which connects bodies[k] to bodies[k+1], as a unit vector in the frame
+// of bodies[k] (equally of bodies[k+1]: a revolute joint leaves its axis fixed in both).
+struct ManipulatorParameters {
+  std::vector<BodyParameters> bodies;
+  std::vector<Eigen::Vector3d> joint_axes;
+
+  int armLinkCount() const { return static_cast<int>(bodies.size()) - 1; }
+  double totalMass() const;
+};
+
+// Table 4 of the paper: a 2-link planar arm along +x on a base, joint axes along z.
+ManipulatorParameters table4();
+
+// A planar arm of n equal links (0.5 m, 1 kg, 0.1 kg m^2) on the Table 4 base.
+ManipulatorParameters planarChain(int arm_links);
+
+// Isotropic inertia diag(I, I, I), the reading of Table 4's scalar I_i.
+Eigen::Matrix3d isotropicInertia(double I);
+
+// Problems that make the parameters impossible, each naming the field (empty when valid).
+std::vector<std::string> validate(const ManipulatorParameters& p);
+
+}  // namespace spacearm::model

@@ -1,0 +1,4 @@
+# plant/: the only place that builds Simbody systems.
+add_library(spacearm_plant Plant.cpp)
+target_link_libraries(spacearm_plant PUBLIC spacearm_model SimTKsimbody SimTKmath SimTKcommon
+                      PRIVATE spacearm_warnings)

@@ -1,0 +1,33 @@
+// What drives the active joints of a plant: torques (and any integrated state) from t, q, dq.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace spacearm::plant {
+
+// Evaluated at every integrator stage. Piecewise-defined inputs (steps, pulses) must not switch
+// inside a step: the simulation stops at each breakpoint and passes the last one passed as
+// `epoch`; such inputs take the value they have at `epoch` (sinusoids use t itself).
+struct DriveInput {
+  double t = 0;
+  double epoch = 0;
+  Eigen::VectorXd q, dq;  // active joint angles and rates, as measured
+  Eigen::VectorXd z;      // the drive's own integrated state (size auxiliaryStateSize())
+};
+
+class JointDrive {
+ public:
+  virtual ~JointDrive() = default;
+
+  // Size of z, integrated by the simulation together with the plant (e.g. a PID's integral).
+  virtual int auxiliaryStateSize() const { return 0; }
+
+  // Times where the drive's inputs jump, in increasing order.
+  virtual std::vector<double> breakpoints() const { return {}; }
+
+  // tau: torque on each active joint; dz: dz/dt (size auxiliaryStateSize()).
+  virtual void evaluate(const DriveInput& in, Eigen::VectorXd& tau, Eigen::VectorXd& dz) const = 0;
+};
+
+}  // namespace spacearm::plant

@@ -1,0 +1,90 @@
+// The Simbody system of a plant: the free-floating manipulator or its DEM, from one parameter set.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <Simbody.h>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "model/DemParameters.h"
+#include "model/ManipulatorParameters.h"
+#include "plant/JointDrive.h"
+
+namespace spacearm::plant {
+
+enum class PlantKind { FreeFloating, Dem };
+std::string toString(PlantKind kind);
+
+// The free choices of an initial state. The base's position and linear velocity are not among
+// them: they are set so that C0 is at the origin and the total linear momentum is zero.
+struct InitialConditions {
+  Eigen::VectorXd q;   // active joint angles, rad (empty: zeros)
+  Eigen::VectorXd dq;  // active joint rates, rad/s (empty: zeros)
+  Eigen::Quaterniond base_attitude = Eigen::Quaterniond::Identity();  // base (or 1') in G
+  Eigen::Vector3d base_angular_velocity = Eigen::Vector3d::Zero();    // in G, rad/s
+};
+
+// Everything the trace records of one state, in the inertial frame G (origin at C0).
+struct PlantReadout {
+  Eigen::VectorXd q, dq;
+  Eigen::Quaterniond base_attitude;  // w >= 0
+  Eigen::Vector3d p_GE;              // end effector
+  Eigen::Vector3d p_GC0;             // system centre of mass (DEM: the pivot)
+  Eigen::Vector3d L;                 // angular momentum about C0 (DEM: about the pivot)
+  double kinetic_energy = 0;
+};
+
+class Plant {
+ public:
+  // The drive is fixed at construction: its integrated state is part of the system's topology.
+  Plant(PlantKind kind, const model::ManipulatorParameters& params,
+        std::shared_ptr<const JointDrive> drive);
+  Plant(const Plant&) = delete;
+  Plant& operator=(const Plant&) = delete;
+
+  PlantKind kind() const { return kind_; }
+  int activeJointCount() const { return static_cast<int>(joints_.size()); }
+  const SimTK::MultibodySystem& system() const { return system_; }
+  SimTK::MultibodySystem& updSystem() { return system_; }
+  const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
+  const JointDrive& drive() const { return *drive_; }
+
+  // A state realized to Velocity with C0 at the origin and zero linear momentum.
+  SimTK::State makeInitialState(const InitialConditions& ic) const;
+
+  // Inputs to the drive at this state (t, q, dq, z, epoch).
+  DriveInput driveInput(const SimTK::State& s) const;
+  double epoch(const SimTK::State& s) const;
+  void setEpoch(SimTK::State& s, double epoch) const;
+  Eigen::VectorXd auxiliaryState(const SimTK::State& s) const;
+  // The joint torques the drive applies at this state.
+  Eigen::VectorXd jointTorques(const SimTK::State& s) const;
+
+  PlantReadout readout(const SimTK::State& s) const;  // needs Stage::Velocity
+
+  // Poses the system from joint angles and base attitude alone (for drawing a recorded row).
+  void setPose(SimTK::State& s, const Eigen::VectorXd& q,
+               const Eigen::Quaterniond& base_attitude) const;
+
+ private:
+  class DriveForce;
+
+  void buildFreeFloating(const model::ManipulatorParameters& p);
+  void buildDem(const model::DemParameters& dem);
+  void decorate(SimTK::MobilizedBody& body, const SimTK::Vec3& p_B_inboard,
+                const SimTK::Vec3& p_B_outboard, int index, bool last);
+
+  PlantKind kind_;
+  SimTK::MultibodySystem system_;
+  SimTK::SimbodyMatterSubsystem matter_;
+  SimTK::GeneralForceSubsystem forces_;
+  std::shared_ptr<const JointDrive> drive_;
+  SimTK::MobilizedBody base_;                 // Free (free-floating) or Ball (DEM)
+  std::vector<SimTK::MobilizedBody::Pin> joints_;
+  SimTK::Vec3 p_last_E_;                      // end effector in the last body's frame
+  DriveForce* drive_force_ = nullptr;         // owned by forces_
+};
+
+}  // namespace spacearm::plant

@@ -1,0 +1,13 @@
+# scenario/: the TOML scenario files, their located errors, and the embedded cases.
+file(GLOB scenario_files CONFIGURE_DEPENDS ${SPACEARM_SOURCE_DIR}/assets/scenarios/*.toml)
+set(embedded ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedScenarioText.cpp)
+add_custom_command(
+  OUTPUT ${embedded}
+  COMMAND ${CMAKE_COMMAND} -DSCENARIO_DIR=${SPACEARM_SOURCE_DIR}/assets/scenarios
+          -DOUTPUT=${embedded} -P ${CMAKE_CURRENT_SOURCE_DIR}/EmbedScenarios.cmake
+  DEPENDS ${scenario_files} ${CMAKE_CURRENT_SOURCE_DIR}/EmbedScenarios.cmake
+  COMMENT "Embedding assets/scenarios/*.toml")
+
+add_library(spacearm_scenario ScenarioLoader.cpp EmbeddedScenarios.cpp ScenarioRun.cpp ${embedded})
+target_link_libraries(spacearm_scenario PUBLIC spacearm_sim tomlplusplus::tomlplusplus
+                      PRIVATE spacearm_warnings)

@@ -1,0 +1,27 @@
+// A bad scenario input, located: file, line, column and the key that is wrong.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace spacearm::scenario {
+
+class ScenarioError : public std::runtime_error {
+ public:
+  ScenarioError(std::string file, int line, int column, std::string key, const std::string& what)
+      : std::runtime_error(file + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                           ": " + (key.empty() ? std::string() : key + ": ") + what),
+        file_(std::move(file)), line_(line), column_(column), key_(std::move(key)) {}
+
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  int column() const { return column_; }
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string file_;
+  int line_, column_;
+  std::string key_;
+};
+
+}  // namespace spacearm::scenario

@@ -1,0 +1,3 @@
+# sim/: a run of a plant under a drive, its trace and its metrics.
+add_library(spacearm_sim TorqueProfile.cpp Trace.cpp Simulation.cpp)
+target_link_libraries(spacearm_sim PUBLIC spacearm_plant PRIVATE spacearm_warnings)

@@ -1,0 +1,48 @@
+// A run: integrate a plant from its initial state and record the trace at the output interval.
+#pragma once
+
+#include <string>
+
+#include "plant/Plant.h"
+#include "sim/Trace.h"
+
+namespace spacearm::sim {
+
+enum class IntegratorMethod { RungeKuttaMerson, RungeKuttaFeldberg, RungeKutta3, CPodes, Verlet };
+
+struct IntegratorSettings {
+  // RK-Merson (4th order, error-controlled) at 1e-12: the free-floating and DEM plants then agree
+  // to better than 1e-9 rad over 20 s in every verification case, inside the 1e-8 equivalence
+  // bound; 1e-10 leaves ~1e-7 rad in a fast-spinning case (see README).
+  IntegratorMethod method = IntegratorMethod::RungeKuttaMerson;
+  double accuracy = 1e-12;
+  double constraint_tolerance = 1e-12;  // the Free and Ball mobilizers' quaternion norm
+  double max_step = 0;                  // s; 0: no limit
+};
+
+struct RunSettings {
+  double duration = 20;         // s
+  double output_interval = 0.01;  // s
+  IntegratorSettings integrator;
+};
+
+struct RunResult {
+  Trace trace;
+  bool ok = true;
+  std::string failure;  // why the run stopped early, when !ok
+  int steps = 0;        // integrator steps taken
+};
+
+// The trace columns for n active joints (joints are numbered from 2, as in the paper).
+std::vector<std::string> traceColumns(int active_joints);
+
+// Integrates to settings.duration. Stops at every output instant and at every breakpoint of the
+// plant's drive (where it advances the drive's epoch), so no input jumps inside a step. A run
+// whose state turns non-finite or whose integrator fails ends with ok = false and the trace so far.
+RunResult simulate(const plant::Plant& plant, const plant::InitialConditions& ic,
+                   const RunSettings& settings);
+
+std::string toString(IntegratorMethod m);
+bool parseIntegratorMethod(const std::string& name, IntegratorMethod& out);
+
+}  // namespace spacearm::sim

@@ -1,0 +1,58 @@
+// Trace storage and CSV output.
+#include "sim/Trace.h"
+
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+
+namespace spacearm::sim {
+
+Trace::Trace(std::vector<std::string> columns)
+    : columns_(std::move(columns)), data_(columns_.size()) {}
+
+int Trace::indexOf(const std::string& column) const {
+  for (std::size_t i = 0; i < columns_.size(); ++i)
+    if (columns_[i] == column) return static_cast<int>(i);
+  return -1;
+}
+
+void Trace::appendRow(const std::vector<double>& row) {
+  if (row.size() != columns_.size())
+    throw std::invalid_argument("Trace::appendRow: row has " + std::to_string(row.size()) +
+                                " values for " + std::to_string(columns_.size()) + " columns");
+  for (std::size_t i = 0; i < row.size(); ++i) data_[i].push_back(row[i]);
+}
+
+const std::vector<double>& Trace::column(const std::string& name) const {
+  const int i = indexOf(name);
+  if (i < 0) throw std::out_of_range("trace has no column '" + name + "'");
+  return data_[i];
+}
+
+std::string formatNumber(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  if (x == 0) return "0";  // also for -0
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+std::string Trace::toCsv() const {
+  std::string out;
+  for (std::size_t i = 0; i < columns_.size(); ++i) {
+    if (i) out += ',';
+    out += columns_[i];
+  }
+  out += '\n';
+  for (std::size_t r = 0; r < rowCount(); ++r) {
+    for (std::size_t i = 0; i < columns_.size(); ++i) {
+      if (i) out += ',';
+      out += formatNumber(data_[i][r]);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace spacearm::sim

@@ -1,0 +1,33 @@
+// A run's record: named columns sampled at the output instants, and its CSV form.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace spacearm::sim {
+
+class Trace {
+ public:
+  Trace() = default;
+  explicit Trace(std::vector<std::string> columns);
+
+  const std::vector<std::string>& columns() const { return columns_; }
+  std::size_t rowCount() const { return columns_.empty() ? 0 : data_.front().size(); }
+  int indexOf(const std::string& column) const;  // -1 when absent
+
+  void appendRow(const std::vector<double>& row);
+  // One column over time. Throws std::out_of_range naming the column when absent.
+  const std::vector<double>& column(const std::string& name) const;
+
+  // Header line, then one row per instant; numbers in the shortest form that reads back exactly.
+  std::string toCsv() const;
+
+ private:
+  std::vector<std::string> columns_;
+  std::vector<std::vector<double>> data_;  // column-major
+};
+
+// The shortest decimal text that reads back as exactly x ("nan", "inf", "-inf" otherwise).
+std::string formatNumber(double x);
+
+}  // namespace spacearm::sim

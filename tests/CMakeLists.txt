@@ -1,0 +1,18 @@
+# Tests mirror src/: one executable a layer, discovered by ctest.
+function(spacearm_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main spacearm_warnings)
+  target_compile_definitions(${name} PRIVATE
+    SPACEARM_SOURCE_DIR="${SPACEARM_SOURCE_DIR}"
+    SPACEARM_EXE="$<TARGET_FILE:spacearm>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_subdirectory(model)
+add_subdirectory(plant)
+add_subdirectory(control)
+add_subdirectory(scenario)
+add_subdirectory(sim)
+add_subdirectory(report)
+add_subdirectory(cli)
