@@ -3,6 +3,7 @@ function(spacearm_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main spacearm_warnings)
+  target_include_directories(${name} PRIVATE ${SPACEARM_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     SPACEARM_SOURCE_DIR="${SPACEARM_SOURCE_DIR}"
     SPACEARM_EXE="$<TARGET_FILE:spacearm>")

@@ -1,0 +1,3 @@
+spacearm_add_test(model_test
+  SOURCES DemParametersTest.cpp ReducedDynamicsTest.cpp ManipulatorParametersTest.cpp
+  LIBS spacearm_model)

@@ -1,0 +1,97 @@
+// The initial state and the geometry of both plants: C0, momentum, and the DEM's kinematic match.
+#include "plant/Plant.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "plant/TestSystems.h"
+
+namespace spacearm::plant {
+namespace {
+
+using testing::NoTorque;
+using testing::testSystem;
+
+// Spec geometry at zero angles with C0 at the origin: C1 = -0.5, J2 = 0, ..., end effector = 2.0.
+TEST(Plant, Table4StretchedPoseHasTheSpecPositions) {
+  const Plant ff(PlantKind::FreeFloating, model::table4(), std::make_shared<NoTorque>());
+  const SimTK::State s = ff.makeInitialState({});
+  const PlantReadout r = ff.readout(s);
+  EXPECT_NEAR(r.p_GE.x(), 2.0, 1e-15);
+  EXPECT_NEAR(r.p_GE.tail<2>().norm(), 0.0, 1e-15);
+  EXPECT_LT(r.p_GC0.norm(), 1e-15);
+  const SimTK::Vec3 base = ff.matter().getMobilizedBody(SimTK::MobilizedBodyIndex(1))
+                               .getBodyOriginLocation(s);
+  EXPECT_NEAR(base[0], -0.5, 1e-15);
+}
+
+// Any initial state: C0 at the origin, zero linear momentum; the angular momentum is what the
+// given rates make it.
+TEST(Plant, InitialStateCentresTheMassAndCancelsLinearMomentum) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int which = 0; which < 3; ++which) {
+    const auto params = testSystem(which);
+    const Plant ff(PlantKind::FreeFloating, params, std::make_shared<NoTorque>());
+    const int n = ff.activeJointCount();
+    InitialConditions ic;
+    ic.q = Eigen::VectorXd::NullaryExpr(n, [&] { return 2 * u(rng); });
+    ic.dq = Eigen::VectorXd::NullaryExpr(n, [&] { return u(rng); });
+    ic.base_attitude = Eigen::Quaterniond(1, u(rng), u(rng), u(rng)).normalized();
+    ic.base_angular_velocity = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const SimTK::State s = ff.makeInitialState(ic);
+    EXPECT_LT(ff.readout(s).p_GC0.norm(), 1e-14);
+    const SimTK::Vec3 p = ff.matter().calcSystemMomentumAboutGroundOrigin(s)[1];
+    EXPECT_LT(p.norm(), 1e-14);
+    EXPECT_LT((ff.readout(s).q - ic.q).norm(), 1e-15);
+  }
+}
+
+// The DEM's end effector coincides with the free-floating one (relative to C0) at every pose,
+// and the pivot is C0: the construction of Eq. (11), checked on Simbody's own kinematics.
+TEST(Plant, DemEndEffectorCoincidesWithFreeFloatingEndEffector) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int which = 0; which < 3; ++which) {
+    const auto params = testSystem(which);
+    const Plant ff(PlantKind::FreeFloating, params, std::make_shared<NoTorque>());
+    const Plant dem(PlantKind::Dem, params, std::make_shared<NoTorque>());
+    for (int trial = 0; trial < 20; ++trial) {
+      InitialConditions ic;
+      ic.q = Eigen::VectorXd::NullaryExpr(ff.activeJointCount(), [&] { return 3 * u(rng); });
+      ic.base_attitude = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized();
+      const PlantReadout a = ff.readout(ff.makeInitialState(ic));
+      const PlantReadout b = dem.readout(dem.makeInitialState(ic));
+      EXPECT_LT((a.p_GE - b.p_GE).norm(), 1e-14) << "system " << which;
+      EXPECT_LT(b.p_GC0.norm(), 1e-15);
+      EXPECT_LT(a.base_attitude.angularDistance(b.base_attitude), 1e-14);
+    }
+  }
+}
+
+// Same rates, same kinetic energy and angular momentum: T' = T is the DEM's defining property.
+TEST(Plant, DemHasTheSameKineticEnergyAndMomentum) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int which = 0; which < 3; ++which) {
+    const auto params = testSystem(which);
+    const Plant ff(PlantKind::FreeFloating, params, std::make_shared<NoTorque>());
+    const Plant dem(PlantKind::Dem, params, std::make_shared<NoTorque>());
+    for (int trial = 0; trial < 20; ++trial) {
+      const int n = ff.activeJointCount();
+      InitialConditions ic;
+      ic.q = Eigen::VectorXd::NullaryExpr(n, [&] { return 3 * u(rng); });
+      ic.dq = Eigen::VectorXd::NullaryExpr(n, [&] { return u(rng); });
+      ic.base_attitude = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized();
+      ic.base_angular_velocity = Eigen::Vector3d(u(rng), u(rng), u(rng));
+      const PlantReadout a = ff.readout(ff.makeInitialState(ic));
+      const PlantReadout b = dem.readout(dem.makeInitialState(ic));
+      EXPECT_NEAR(a.kinetic_energy, b.kinetic_energy, 1e-13 * (1 + a.kinetic_energy));
+      EXPECT_LT((a.L - b.L).norm(), 1e-13 * (1 + a.L.norm()));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace spacearm::plant

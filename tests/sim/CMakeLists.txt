@@ -1,0 +1,3 @@
+spacearm_add_test(sim_test
+  SOURCES EquivalenceTest.cpp ConservationTest.cpp TraceTest.cpp
+  LIBS spacearm_scenario)

@@ -1,0 +1,46 @@
+// Trace columns and CSV numbers.
+#include "sim/Trace.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <random>
+
+#include "sim/Simulation.h"
+
+namespace spacearm::sim {
+namespace {
+
+TEST(Trace, NumbersReadBackExactly) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1e3, 1e3);
+  for (int i = 0; i < 1000; ++i) {
+    const double x = u(rng) * std::pow(10.0, i % 40 - 20);
+    EXPECT_EQ(std::strtod(formatNumber(x).c_str(), nullptr), x);
+  }
+  EXPECT_EQ(formatNumber(0.1), "0.1");
+  EXPECT_EQ(formatNumber(-0.0), "0");
+  EXPECT_EQ(formatNumber(2.0), "2");
+}
+
+TEST(Trace, ColumnsOfTheIssue) {
+  const auto c = traceColumns(2);
+  const std::vector<std::string> expected{
+      "t",       "q2",      "q3",      "dq2",     "dq3",  "tau2", "tau3", "base_yaw",
+      "base_qw", "base_qx", "base_qy", "base_qz", "ee_x", "ee_y", "ee_z", "com_x",
+      "com_y",   "com_z",   "L_x",     "L_y",     "L_z",  "ke"};
+  EXPECT_EQ(c, expected);
+  EXPECT_EQ(traceColumns(3)[3], "q4");
+}
+
+TEST(Trace, CsvHasHeaderAndRows) {
+  Trace t({"t", "x"});
+  t.appendRow({0, 1.5});
+  t.appendRow({0.01, -2});
+  EXPECT_EQ(t.toCsv(), "t,x\n0,1.5\n0.01,-2\n");
+  EXPECT_THROW(t.appendRow({1}), std::invalid_argument);
+  EXPECT_THROW(t.column("y"), std::out_of_range);
+}
+
+}  // namespace
+}  // namespace spacearm::sim
