@@ -28,7 +28,7 @@ std::vector<scenario::Scenario> scenariosToRun(const RunOptions& o) {
 
 int run(const RunOptions& o) {
   const std::vector<scenario::Scenario> scenarios = scenariosToRun(o);
-  const bool one_file = !o.file.empty();
+  const bool one_file = !o.file.empty() || !o.embedded_case.empty();
   OutputStaging staging(o.out);
   int failed = 0;
   for (const scenario::Scenario& sc : scenarios) {

@@ -1,0 +1,2 @@
+spacearm_add_test(cli_test SOURCES CliTest.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(cli_test spacearm)

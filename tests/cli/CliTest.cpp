@@ -1,0 +1,133 @@
+// Drives the real spacearm executable: dem, run, and the exit status and message of bad input.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status;
+  std::string out;  // stdout and stderr together
+};
+
+Result spacearm(const std::string& args) {
+  const std::string cmd = std::string(SPACEARM_EXE) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+fs::path tempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("spacearm-cli-" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Cli, DemJsonIsTable5Unrounded) {
+  const Result r = spacearm("dem --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["links"].size(), 3u);
+  EXPECT_DOUBLE_EQ(j["links"][0]["W"].get<double>(), 1.0 / 3);
+  EXPECT_DOUBLE_EQ(j["links"][1]["W"].get<double>(), 0.75);
+  EXPECT_DOUBLE_EQ(j["links"][2]["W"].get<double>(), 11.0 / 12);
+  EXPECT_DOUBLE_EQ(j["links"][1]["lc"].get<double>(), 1.0 / 3);
+  EXPECT_DOUBLE_EQ(j["links"][2]["lc"].get<double>(), 5.0 / 12);
+  EXPECT_DOUBLE_EQ(j["links"][1]["m"].get<double>(), 1.8);
+  EXPECT_DOUBLE_EQ(j["links"][2]["m"].get<double>(), 1.2);
+  EXPECT_DOUBLE_EQ(j["links"][0]["I"].get<double>(), 0.4);
+}
+
+TEST(Cli, DemTablesShowThePrintedTable5) {
+  const Result r = spacearm("dem");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("0.916666667"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("printed"), std::string::npos);
+  EXPECT_NE(r.out.find("0.917"), std::string::npos);
+}
+
+TEST(Cli, RunWritesTheTrace) {
+  const fs::path d = tempDir("run");
+  const fs::path sc = d / "short.toml";
+  std::ofstream(sc) << "duration = 0.5\n[[torque]]\njoint = 2\nconstant = 1.0\n";
+  const Result r = spacearm("run " + sc.string() + " --out " + (d / "out").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string csv = readFile(d / "out" / "trace.csv");
+  EXPECT_EQ(csv.rfind("t,q2,q3,dq2,dq3,tau2,tau3,base_yaw,base_qw,base_qx,base_qy,base_qz,ee_x,ee_y,"
+                      "ee_z,com_x,com_y,com_z,L_x,L_y,L_z,ke\n",
+                      0),
+            0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 51);  // header + t = 0, 0.01, ..., 0.5
+  // From rest under +1 N m on joint 2, theta2 grows and the base turns negative (model.md).
+  std::istringstream lines(csv);
+  std::string line, last;
+  while (std::getline(lines, line)) last = line;
+  std::vector<double> v;
+  std::stringstream cells(last);
+  for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
+  EXPECT_DOUBLE_EQ(v[0], 0.5);
+  EXPECT_GT(v[1], 0.01);  // q2
+  EXPECT_LT(v[7], 0);     // base_yaw
+  EXPECT_DOUBLE_EQ(v[5], 1.0);
+}
+
+TEST(Cli, RunAnEmbeddedCase) {
+  const fs::path d = tempDir("case");
+  const Result r = spacearm("run --case open-loop-coast-dem --out " + d.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(fs::exists(d / "trace.csv"));
+  const Result bad = spacearm("run --case nope --out " + d.string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.out.find("open-loop-coast-dem"), std::string::npos) << bad.out;
+}
+
+// Each kind of bad input: status 2, a message with file:line:column and the key, nothing written.
+TEST(Cli, BadScenariosExitWithStatusTwoAndLeaveTheOutputIntact) {
+  const fs::path d = tempDir("bad");
+  const fs::path good = d / "good.toml";
+  std::ofstream(good) << "duration = 0.1\n";
+  ASSERT_EQ(spacearm("run " + good.string() + " --out " + (d / "out").string()).status, 0);
+  const std::string before = readFile(d / "out" / "trace.csv");
+
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"duration = 1\ncolour = 3\n", ":2:1: colour: unknown key"},
+      {"duration = \"x\"\n", ":1:12: duration: must be a number, not a string"},
+      {"[[system.body]]\nmass = -4\n[[system.body]]\n", ":2:8: system.body[0].mass: must be positive"},
+      {"[[system.body]]\n[[system.body]]\ninertia = 0\n", ":3:11: system.body[1].inertia: must be positive"},
+      {"duration = 0\n", ":1:12: duration: must be positive"},
+      {"output_interval = -0.01\n", ":1:19: output_interval: must be positive"},
+      {"duration = [\n", ":"}};
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const fs::path f = d / ("bad" + std::to_string(i) + ".toml");
+    std::ofstream(f) << cases[i].first;
+    const Result r = spacearm("run " + f.string() + " --out " + (d / "out").string());
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_NE(r.out.find(f.string() + cases[i].second), std::string::npos) << r.out;
+    EXPECT_EQ(readFile(d / "out" / "trace.csv"), before);
+  }
+  EXPECT_EQ(spacearm("run /nonexistent.toml --out " + (d / "out").string()).status, 2);
+  EXPECT_EQ(spacearm("dem " + (d / "bad0.toml").string()).status, 2);
+  EXPECT_EQ(spacearm("frobnicate").status, 2);
+}
+
+}  // namespace

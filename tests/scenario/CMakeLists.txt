@@ -1,0 +1,1 @@
+spacearm_add_test(scenario_test SOURCES ScenarioLoaderTest.cpp LIBS spacearm_scenario)
