@@ -14,8 +14,13 @@ $(BUILD)/CMakeCache.txt: | setup
 build: setup $(BUILD)/CMakeCache.txt
 	@cmake --build $(BUILD) -j $(JOBS)
 
-report: build
-	@$(BUILD)/spacearm report --out reports
+# Remade only when the program or a scenario changed; a failed run leaves the old output.
+SCENARIOS := $(wildcard assets/scenarios/*.toml)
+report: build reports/.made
+
+reports/.made: $(BUILD)/spacearm $(SCENARIOS)
+	@$(BUILD)/spacearm run --out reports
+	@touch $@
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
