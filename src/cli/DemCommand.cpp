@@ -20,13 +20,16 @@ bool isotropic(const Eigen::Matrix3d& I) {
   return (I - I(2, 2) * Eigen::Matrix3d::Identity()).norm() == 0;
 }
 
-nlohmann::json vectorJson(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json vectorJson(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
 
 int printJson(const model::DemParameters& dem) {
   nlohmann::json links = nlohmann::json::array();
   for (const auto& l : dem.links) {
     nlohmann::json inertia = nlohmann::json::array();
-    for (int r = 0; r < 3; ++r) inertia.push_back({l.inertia(r, 0), l.inertia(r, 1), l.inertia(r, 2)});
+    for (int r = 0; r < 3; ++r)
+      inertia.push_back({l.inertia(r, 0), l.inertia(r, 1), l.inertia(r, 2)});
     links.push_back({{"W", length(l.W)},
                      {"lc", length(l.lc)},
                      {"m", l.mass},
@@ -50,8 +53,9 @@ int printTables(const scenario::Scenario& sc, const model::DemParameters& dem) {
     const auto& b = p.bodies[i];
     char L[32] = "-";
     if (i > 0) std::snprintf(L, sizeof L, "%.4f", length(b.L));
-    std::printf("  %-6s %10s %10.4f %10.4f %12.4f%s\n", i == 0 ? "base" : std::to_string(i + 1).c_str(),
-                L, length(b.R), b.mass, b.inertia(2, 2), isotropic(b.inertia) ? "" : " (Izz)");
+    std::printf("  %-6s %10s %10.4f %10.4f %12.4f%s\n",
+                i == 0 ? "base" : std::to_string(i + 1).c_str(), L, length(b.R), b.mass,
+                b.inertia(2, 2), isotropic(b.inertia) ? "" : " (Izz)");
   }
   const bool table4 = sc.source == "built-in Table 4" || [&] {
     const auto t4 = model::table4();
@@ -64,7 +68,8 @@ int printTables(const scenario::Scenario& sc, const model::DemParameters& dem) {
     return true;
   }();
   const auto printed = model::printedTable5();
-  std::printf("\nTable 5: the DEM by Eq. (11)%s\n", table4 ? ", beside the paper's printed values" : "");
+  std::printf("\nTable 5: the DEM by Eq. (11)%s\n",
+              table4 ? ", beside the paper's printed values" : "");
   std::printf("  %-6s %12s %12s %12s %12s", "link", "W_i (m)", "l_ci (m)", "m'_i (kg)",
               "I'_i (kg m2)");
   if (table4) std::printf("   | printed: %6s %6s %6s %6s", "W", "l_c", "m", "I");

@@ -1,9 +1,9 @@
 // Staged, all-or-nothing output.
 #include "cli/OutputStaging.h"
 
+#include <unistd.h>
 #include <fstream>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace spacearm::cli {
 

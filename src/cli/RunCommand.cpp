@@ -22,7 +22,8 @@ std::vector<scenario::Scenario> scenariosToRun(const RunOptions& o) {
   if (!o.file.empty()) return {scenario::loadScenarioFile(o.file)};
   if (!o.embedded_case.empty()) return {scenario::embeddedScenario(o.embedded_case)};
   std::vector<scenario::Scenario> all;
-  for (const auto& e : scenario::embeddedScenarios()) all.push_back(scenario::embeddedScenario(e.name));
+  for (const auto& e : scenario::embeddedScenarios())
+    all.push_back(scenario::embeddedScenario(e.name));
   return all;
 }
 
@@ -36,9 +37,8 @@ int run(const RunOptions& o) {
     const std::string rel = one_file ? "trace.csv" : sc.name + "/trace.csv";
     staging.write(rel, r.trace.toCsv());
     if (r.ok) {
-      std::cerr << "spacearm: " << sc.name << ": " << r.trace.rowCount() << " rows, "
-                << r.steps << " steps -> " << (std::filesystem::path(o.out) / rel).string()
-                << "\n";
+      std::cerr << "spacearm: " << sc.name << ": " << r.trace.rowCount() << " rows, " << r.steps
+                << " steps -> " << (std::filesystem::path(o.out) / rel).string() << "\n";
     } else {
       ++failed;
       std::cerr << "spacearm: " << sc.name << ": FAILED: " << r.failure << "\n";

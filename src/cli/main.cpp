@@ -5,8 +5,9 @@
 #include "scenario/ScenarioError.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"spacearm: free-floating space manipulator, its DEM, and the controllers of "
-               "Kharabian (2014)"};
+  CLI::App app{
+      "spacearm: free-floating space manipulator, its DEM, and the controllers of "
+      "Kharabian (2014)"};
   app.require_subcommand(1);
   spacearm::cli::Action dem = spacearm::cli::addDemCommand(app);
   spacearm::cli::Action run = spacearm::cli::addRunCommand(app);

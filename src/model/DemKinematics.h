@@ -18,13 +18,13 @@ struct DemKinematics {
   int nu() const { return static_cast<int>(Jv.front().cols()); }
 
   // Per link i' (index 0 = 1'), in G with the origin at the pivot C0.
-  std::vector<Eigen::Matrix3d> R_Gi;   // orientation
-  std::vector<Eigen::Vector3d> p_Ci;   // centre of mass
-  std::vector<Eigen::Vector3d> p_Ji;   // joint J'_i (p_J0 = pivot = 0)
-  std::vector<Eigen::Vector3d> z_Ji;   // axis of J'_i in G (index 0 unused)
-  std::vector<Eigen::Vector3d> w_Gi;   // angular velocity
-  std::vector<Eigen::Vector3d> v_Ci;   // velocity of the centre of mass
-  std::vector<Eigen::Vector3d> v_Ji;   // velocity of the joint point
+  std::vector<Eigen::Matrix3d> R_Gi;              // orientation
+  std::vector<Eigen::Vector3d> p_Ci;              // centre of mass
+  std::vector<Eigen::Vector3d> p_Ji;              // joint J'_i (p_J0 = pivot = 0)
+  std::vector<Eigen::Vector3d> z_Ji;              // axis of J'_i in G (index 0 unused)
+  std::vector<Eigen::Vector3d> w_Gi;              // angular velocity
+  std::vector<Eigen::Vector3d> v_Ci;              // velocity of the centre of mass
+  std::vector<Eigen::Vector3d> v_Ji;              // velocity of the joint point
   Eigen::Vector3d p_E = Eigen::Vector3d::Zero();  // end effector
   // Jacobians (3 x nu): v_Ci = Jv[i] u, w_Gi = Jw[i] u, and their time derivatives along u.
   std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> Jv, Jw, dJv, dJw;

@@ -28,7 +28,8 @@ struct DemParameters {
 // with M the total mass and S_i = m_1 + ... + m_i,
 //   m'_i = m_i M^2 / (S_{i-1} S_i),  W_1 = R_1 m_1 / M,  W_i = (R_i S_i + L_i S_{i-1}) / M,
 //   l_c1 = 0,  l_ci = L_i S_{i-1} / M,  I'_i = I_i.
-// m'_1 is left at m_1 (Table 5 prints 4): its centre of mass sits on the pivot, so it has no effect.
+// m'_1 is left at m_1 (Table 5 prints 4): its centre of mass sits on the pivot, so it has no
+// effect.
 DemParameters mapToDem(const ManipulatorParameters& p);
 
 // Table 5 as printed (3 digits), for comparison only: the model never uses these values.

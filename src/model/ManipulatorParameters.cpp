@@ -13,9 +13,13 @@ double ManipulatorParameters::totalMass() const {
   return M;
 }
 
-Eigen::Matrix3d isotropicInertia(double I) { return I * Eigen::Matrix3d::Identity(); }
+Eigen::Matrix3d isotropicInertia(double I) {
+  return I * Eigen::Matrix3d::Identity();
+}
 
-ManipulatorParameters table4() { return planarChain(2); }
+ManipulatorParameters table4() {
+  return planarChain(2);
+}
 
 ManipulatorParameters planarChain(int arm_links) {
   ManipulatorParameters p;
@@ -58,7 +62,8 @@ std::vector<std::string> validate(const ManipulatorParameters& p) {
     }
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
     const Eigen::Vector3d d = eig.eigenvalues();  // ascending
-    if (!(d(0) > 0)) problems.push_back(bodyName(i) + ": inertia must be positive definite");
+    if (!(d(0) > 0))
+      problems.push_back(bodyName(i) + ": inertia must be positive definite");
     else if (d(0) + d(1) < d(2) * (1 - 1e-12))
       problems.push_back(bodyName(i) +
                          ": inertia violates the triangle inequality (no rigid body has it)");

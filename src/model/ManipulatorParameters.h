@@ -10,10 +10,10 @@ namespace spacearm::model {
 // One rigid body of the free-floating system. Its frame sits at its centre of mass; at zero joint
 // angles every body frame is parallel to the base frame. Vectors are in the body's own frame.
 struct BodyParameters {
-  double mass = 1.0;                                    // m_i, kg
+  double mass = 1.0;                                            // m_i, kg
   Eigen::Matrix3d inertia = 0.1 * Eigen::Matrix3d::Identity();  // I_i about C_i, kg m^2
-  Eigen::Vector3d L = Eigen::Vector3d::Zero();          // J_i -> C_i (unused for the base), m
-  Eigen::Vector3d R = Eigen::Vector3d::Zero();          // C_i -> J_{i+1}, or -> end effector, m
+  Eigen::Vector3d L = Eigen::Vector3d::Zero();  // J_i -> C_i (unused for the base), m
+  Eigen::Vector3d R = Eigen::Vector3d::Zero();  // C_i -> J_{i+1}, or -> end effector, m
 };
 
 // bodies[0] is the base (the paper's link 1), bodies[k] the arm link k+1. joint_axes[k] is the

@@ -16,11 +16,11 @@ namespace spacearm::model {
 struct ReducedDynamics {
   explicit ReducedDynamics(const DemParameters& dem);
 
-  Eigen::MatrixXd M;                 // M*
-  Eigen::MatrixXd C;                 // C*
-  std::vector<Eigen::MatrixXd> dM;   // dM*/dq_k, k = 0..n-1
-  Eigen::MatrixXd G;                 // M'_bb^-1 M'_ba: base rate = -G dq at zero momentum
-  DemKinematics kinematics;          // workspace
+  Eigen::MatrixXd M;                // M*
+  Eigen::MatrixXd C;                // C*
+  std::vector<Eigen::MatrixXd> dM;  // dM*/dq_k, k = 0..n-1
+  Eigen::MatrixXd G;                // M'_bb^-1 M'_ba: base rate = -G dq at zero momentum
+  DemKinematics kinematics;         // workspace
 };
 
 // Fills r for joint angles q and rates dq (size n each).

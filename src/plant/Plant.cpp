@@ -13,21 +13,27 @@ std::string toString(PlantKind kind) {
 }
 
 namespace {
-Vec3 toVec3(const Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
-Eigen::Vector3d toEigen(const Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+Vec3 toVec3(const Eigen::Vector3d& v) {
+  return Vec3(v.x(), v.y(), v.z());
+}
+Eigen::Vector3d toEigen(const Vec3& v) {
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
 
 Inertia toInertia(const Eigen::Matrix3d& I) {
   return Inertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2));
 }
 
 // A frame whose z axis is the joint axis: Pin mobilizers turn about z of their F and M frames.
-Rotation jointFrame(const Eigen::Vector3d& axis) { return Rotation(UnitVec3(toVec3(axis)), ZAxis); }
+Rotation jointFrame(const Eigen::Vector3d& axis) {
+  return Rotation(UnitVec3(toVec3(axis)), ZAxis);
+}
 
 const Vec3 kBaseColour(0.45, 0.55, 0.70);
 const Vec3 kLinkColour(0.90, 0.60, 0.00);  // Okabe-Ito orange
 const Vec3 kDemColour(0.00, 0.62, 0.45);   // Okabe-Ito bluish green
 const Vec3 kJointColour(0.25, 0.25, 0.25);
-const Vec3 kComColour(0.80, 0.47, 0.65);   // Okabe-Ito reddish purple
+const Vec3 kComColour(0.80, 0.47, 0.65);  // Okabe-Ito reddish purple
 }  // namespace
 
 // Applies the drive's torques to the active joints and integrates its auxiliary state z.
@@ -115,8 +121,7 @@ void Plant::buildDem(const model::DemParameters& dem) {
   // Each body frame sits at the link's centre of mass C'_i, parallel to the free-floating body's.
   const auto& l0 = dem.links[0];
   Body::Rigid pivot_body(MassProperties(l0.mass, Vec3(0), toInertia(l0.inertia)));
-  MobilizedBody::Ball pivot(matter_.Ground(), Transform(), pivot_body,
-                            Transform(-toVec3(l0.lc)));
+  MobilizedBody::Ball pivot(matter_.Ground(), Transform(), pivot_body, Transform(-toVec3(l0.lc)));
   decorate(pivot, -toVec3(l0.lc), toVec3(l0.W - l0.lc), 0, dem.links.size() == 1);
   base_ = pivot;
   MobilizedBody parent = pivot;
@@ -150,12 +155,12 @@ void Plant::decorate(MobilizedBody& body, const Vec3& p_B_in, const Vec3& p_B_ou
   if (index == 0 && !dem) {
     body.addBodyDecoration(Transform(), DecorativeBrick(Vec3(0.25)).setColor(colour));
   } else {
-    body.addBodyDecoration(Transform(p_B_in),
-                           DecorativeSphere(dem && index == 0 ? 0.07 : 0.06).setColor(kJointColour));
+    body.addBodyDecoration(
+        Transform(p_B_in),
+        DecorativeSphere(dem && index == 0 ? 0.07 : 0.06).setColor(kJointColour));
   }
   body.addBodyDecoration(Transform(), DecorativeSphere(0.035).setColor(kComColour));
-  if (last)
-    body.addBodyDecoration(Transform(p_B_out), DecorativeSphere(0.05).setColor(colour));
+  if (last) body.addBodyDecoration(Transform(p_B_out), DecorativeSphere(0.05).setColor(colour));
 }
 
 SimTK::State Plant::makeInitialState(const InitialConditions& ic) const {
@@ -199,9 +204,15 @@ DriveInput Plant::driveInput(const State& s) const {
   return in;
 }
 
-double Plant::epoch(const State& s) const { return drive_force_->epoch(s); }
-void Plant::setEpoch(State& s, double e) const { drive_force_->setEpoch(s, e); }
-Eigen::VectorXd Plant::auxiliaryState(const State& s) const { return drive_force_->z(s); }
+double Plant::epoch(const State& s) const {
+  return drive_force_->epoch(s);
+}
+void Plant::setEpoch(State& s, double e) const {
+  drive_force_->setEpoch(s, e);
+}
+Eigen::VectorXd Plant::auxiliaryState(const State& s) const {
+  return drive_force_->z(s);
+}
 
 Eigen::VectorXd Plant::jointTorques(const State& s) const {
   Eigen::VectorXd tau, dz;

@@ -1,9 +1,9 @@
 // The Simbody system of a plant: the free-floating manipulator or its DEM, from one parameter set.
 #pragma once
 
+#include <Simbody.h>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <Simbody.h>
 #include <memory>
 #include <string>
 #include <vector>
@@ -81,10 +81,10 @@ class Plant {
   SimTK::SimbodyMatterSubsystem matter_;
   SimTK::GeneralForceSubsystem forces_;
   std::shared_ptr<const JointDrive> drive_;
-  SimTK::MobilizedBody base_;                 // Free (free-floating) or Ball (DEM)
+  SimTK::MobilizedBody base_;  // Free (free-floating) or Ball (DEM)
   std::vector<SimTK::MobilizedBody::Pin> joints_;
-  SimTK::Vec3 p_last_E_;                      // end effector in the last body's frame
-  DriveForce* drive_force_ = nullptr;         // owned by forces_
+  SimTK::Vec3 p_last_E_;               // end effector in the last body's frame
+  DriveForce* drive_force_ = nullptr;  // owned by forces_
 };
 
 }  // namespace spacearm::plant

@@ -9,7 +9,9 @@ namespace spacearm::scenario {
 
 extern const std::vector<EmbeddedScenario> kEmbeddedScenarios;  // EmbeddedScenarioText.cpp
 
-const std::vector<EmbeddedScenario>& embeddedScenarios() { return kEmbeddedScenarios; }
+const std::vector<EmbeddedScenario>& embeddedScenarios() {
+  return kEmbeddedScenarios;
+}
 
 Scenario embeddedScenario(const std::string& name) {
   std::string names;

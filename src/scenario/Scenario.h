@@ -12,9 +12,9 @@
 namespace spacearm::scenario {
 
 struct Scenario {
-  std::string name;         // the file's `name`, else its stem
+  std::string name;  // the file's `name`, else its stem
   std::string description;
-  std::string source;       // where it came from: a path, or "embedded:NAME"
+  std::string source;  // where it came from: a path, or "embedded:NAME"
   model::ManipulatorParameters system = model::table4();
   plant::PlantKind plant = plant::PlantKind::FreeFloating;
   plant::InitialConditions initial;

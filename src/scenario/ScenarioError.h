@@ -9,9 +9,12 @@ namespace spacearm::scenario {
 class ScenarioError : public std::runtime_error {
  public:
   ScenarioError(std::string file, int line, int column, std::string key, const std::string& what)
-      : std::runtime_error(file + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                           ": " + (key.empty() ? std::string() : key + ": ") + what),
-        file_(std::move(file)), line_(line), column_(column), key_(std::move(key)) {}
+      : std::runtime_error(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
+                           (key.empty() ? std::string() : key + ": ") + what),
+        file_(std::move(file)),
+        line_(line),
+        column_(column),
+        key_(std::move(key)) {}
 
   const std::string& file() const { return file_; }
   int line() const { return line_; }

@@ -1,11 +1,11 @@
 // The TOML schema of a scenario file, read field by field with located errors.
 #include "scenario/ScenarioLoader.h"
 
+#include <toml++/toml.h>
 #include <cmath>
 #include <fstream>
 #include <optional>
 #include <sstream>
-#include <toml++/toml.h>
 
 namespace spacearm::scenario {
 
@@ -124,13 +124,20 @@ class Table {
   }
   static std::string typeName(const toml::node& n) {
     switch (n.type()) {
-      case toml::node_type::string: return "a string";
-      case toml::node_type::integer: return "an integer";
-      case toml::node_type::floating_point: return "a number";
-      case toml::node_type::boolean: return "a boolean";
-      case toml::node_type::array: return "an array";
-      case toml::node_type::table: return "a table";
-      default: return "a date or time";
+      case toml::node_type::string:
+        return "a string";
+      case toml::node_type::integer:
+        return "an integer";
+      case toml::node_type::floating_point:
+        return "a number";
+      case toml::node_type::boolean:
+        return "a boolean";
+      case toml::node_type::array:
+        return "an array";
+      case toml::node_type::table:
+        return "a table";
+      default:
+        return "a date or time";
     }
   }
   static std::string text(double x) {
@@ -236,9 +243,8 @@ Scenario readScenario(const toml::table& root, const std::string& file) {
     integ->allowOnly({"method", "accuracy", "constraint_tolerance", "max_step"});
     const std::string method = integ->string("method", sim::toString(sc.run.integrator.method));
     if (!sim::parseIntegratorMethod(method, sc.run.integrator.method))
-      integ->fail("method",
-                  "must be one of rk-merson, rk-feldberg, rk3, cpodes, verlet (got \"" + method +
-                      "\")");
+      integ->fail("method", "must be one of rk-merson, rk-feldberg, rk3, cpodes, verlet (got \"" +
+                                method + "\")");
     sc.run.integrator.accuracy = integ->positive("accuracy", sc.run.integrator.accuracy);
     sc.run.integrator.constraint_tolerance =
         integ->positive("constraint_tolerance", sc.run.integrator.constraint_tolerance);
@@ -260,8 +266,7 @@ Scenario readScenario(const toml::table& root, const std::string& file) {
     if (!(qa.norm() > 1e-12))
       init->fail("base_attitude", "must be a non-zero quaternion [w, x, y, z]");
     sc.initial.base_attitude = qa.normalized();
-    sc.initial.base_angular_velocity =
-        init->vec3("base_angular_velocity", Eigen::Vector3d::Zero());
+    sc.initial.base_angular_velocity = init->vec3("base_angular_velocity", Eigen::Vector3d::Zero());
   }
 
   sc.torques.assign(n, sim::TorqueProfile{});
@@ -293,8 +298,7 @@ Scenario parseScenario(std::string_view text, const std::string& source_name) {
   Scenario sc = readScenario(root, source_name);
   if (sc.name.empty()) {
     std::string stem = source_name.substr(source_name.find_last_of("/:") + 1);
-    if (stem.size() > 5 && stem.substr(stem.size() - 5) == ".toml")
-      stem.resize(stem.size() - 5);
+    if (stem.size() > 5 && stem.substr(stem.size() - 5) == ".toml") stem.resize(stem.size() - 5);
     sc.name = stem;
   }
   return sc;

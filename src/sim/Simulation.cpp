@@ -54,8 +54,8 @@ struct Recorder {
     v.push_back(s.getTime());
     for (auto* x : {&r.q, &r.dq, &tau}) v.insert(v.end(), x->data(), x->data() + x->size());
     v.push_back(yaw);
-    for (double c : {r.base_attitude.w(), r.base_attitude.x(), r.base_attitude.y(),
-                     r.base_attitude.z()})
+    for (double c :
+         {r.base_attitude.w(), r.base_attitude.x(), r.base_attitude.y(), r.base_attitude.z()})
       v.push_back(c);
     for (const auto* p : {&r.p_GE, &r.p_GC0, &r.L}) v.insert(v.end(), p->data(), p->data() + 3);
     v.push_back(r.kinetic_energy);
@@ -115,9 +115,8 @@ RunResult simulate(const plant::Plant& plant, const plant::InitialConditions& ic
         const auto status = integ->stepTo(t_stop);
         if (status == Integrator::StartOfContinuousInterval) continue;
         if (std::abs(integ->getTime() - t_stop) > 1e-12 * std::max(1.0, T))
-          throw std::runtime_error("integrator stopped at t = " +
-                                   formatNumber(integ->getTime()) + " before " +
-                                   formatNumber(t_stop));
+          throw std::runtime_error("integrator stopped at t = " + formatNumber(integ->getTime()) +
+                                   " before " + formatNumber(t_stop));
       }
       if (at_break) {
         // The drive's piecewise inputs switch here, between two steps.
@@ -146,11 +145,16 @@ RunResult simulate(const plant::Plant& plant, const plant::InitialConditions& ic
 
 std::string toString(IntegratorMethod m) {
   switch (m) {
-    case IntegratorMethod::RungeKuttaMerson: return "rk-merson";
-    case IntegratorMethod::RungeKuttaFeldberg: return "rk-feldberg";
-    case IntegratorMethod::RungeKutta3: return "rk3";
-    case IntegratorMethod::CPodes: return "cpodes";
-    case IntegratorMethod::Verlet: return "verlet";
+    case IntegratorMethod::RungeKuttaMerson:
+      return "rk-merson";
+    case IntegratorMethod::RungeKuttaFeldberg:
+      return "rk-feldberg";
+    case IntegratorMethod::RungeKutta3:
+      return "rk3";
+    case IntegratorMethod::CPodes:
+      return "cpodes";
+    case IntegratorMethod::Verlet:
+      return "verlet";
   }
   return "?";
 }

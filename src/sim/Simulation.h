@@ -21,7 +21,7 @@ struct IntegratorSettings {
 };
 
 struct RunSettings {
-  double duration = 20;         // s
+  double duration = 20;           // s
   double output_interval = 0.01;  // s
   IntegratorSettings integrator;
 };

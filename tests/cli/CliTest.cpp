@@ -73,10 +73,11 @@ TEST(Cli, RunWritesTheTrace) {
   const Result r = spacearm("run " + sc.string() + " --out " + (d / "out").string());
   ASSERT_EQ(r.status, 0) << r.out;
   const std::string csv = readFile(d / "out" / "trace.csv");
-  EXPECT_EQ(csv.rfind("t,q2,q3,dq2,dq3,tau2,tau3,base_yaw,base_qw,base_qx,base_qy,base_qz,ee_x,ee_y,"
-                      "ee_z,com_x,com_y,com_z,L_x,L_y,L_z,ke\n",
-                      0),
-            0u);
+  EXPECT_EQ(
+      csv.rfind("t,q2,q3,dq2,dq3,tau2,tau3,base_yaw,base_qw,base_qx,base_qy,base_qz,ee_x,ee_y,"
+                "ee_z,com_x,com_y,com_z,L_x,L_y,L_z,ke\n",
+                0),
+      0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 51);  // header + t = 0, 0.01, ..., 0.5
   // From rest under +1 N m on joint 2, theta2 grows and the base turns negative (model.md).
   std::istringstream lines(csv);
@@ -112,8 +113,10 @@ TEST(Cli, BadScenariosExitWithStatusTwoAndLeaveTheOutputIntact) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"duration = 1\ncolour = 3\n", ":2:1: colour: unknown key"},
       {"duration = \"x\"\n", ":1:12: duration: must be a number, not a string"},
-      {"[[system.body]]\nmass = -4\n[[system.body]]\n", ":2:8: system.body[0].mass: must be positive"},
-      {"[[system.body]]\n[[system.body]]\ninertia = 0\n", ":3:11: system.body[1].inertia: must be positive"},
+      {"[[system.body]]\nmass = -4\n[[system.body]]\n",
+       ":2:8: system.body[0].mass: must be positive"},
+      {"[[system.body]]\n[[system.body]]\ninertia = 0\n",
+       ":3:11: system.body[1].inertia: must be positive"},
       {"duration = 0\n", ":1:12: duration: must be positive"},
       {"output_interval = -0.01\n", ":1:19: output_interval: must be positive"},
       {"duration = [\n", ":"}};

@@ -12,7 +12,9 @@ bool mentions(const std::vector<std::string>& problems, const std::string& text)
   return false;
 }
 
-TEST(ManipulatorParameters, Table4IsValid) { EXPECT_TRUE(validate(table4()).empty()); }
+TEST(ManipulatorParameters, Table4IsValid) {
+  EXPECT_TRUE(validate(table4()).empty());
+}
 
 TEST(ManipulatorParameters, ImpossibleValuesAreNamed) {
   auto p = table4();

@@ -98,9 +98,8 @@ TEST_P(DemModelVersusSimbody, ReducedDynamicsIsTheZeroMomentumDynamics) {
   for (PlantKind kind : {PlantKind::Dem, PlantKind::FreeFloating}) {
     for (int trial = 0; trial < 10; ++trial) {
       RandomPose p = randomPose(rng, n);
-      const Eigen::VectorXd tau = Eigen::VectorXd::NullaryExpr(n, [&] {
-        return std::uniform_real_distribution<double>(-1, 1)(rng);
-      });
+      const Eigen::VectorXd tau = Eigen::VectorXd::NullaryExpr(
+          n, [&] { return std::uniform_real_distribution<double>(-1, 1)(rng); });
       const Plant plant(kind, params, std::make_shared<testing::ConstantTorque>(tau));
       model::ReducedDynamics r(dem);
       model::computeReducedDynamics(dem, p.q, p.dq, r);
@@ -113,8 +112,9 @@ TEST_P(DemModelVersusSimbody, ReducedDynamicsIsTheZeroMomentumDynamics) {
       for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) {
           const Eigen::VectorXd ei = Eigen::VectorXd::Unit(n, i), ej = Eigen::VectorXd::Unit(n, j);
-          const double Mij = i == j ? twiceEnergy(ei)
-                                    : (twiceEnergy(ei + ej) - twiceEnergy(ei) - twiceEnergy(ej)) / 2;
+          const double Mij = i == j
+                                 ? twiceEnergy(ei)
+                                 : (twiceEnergy(ei + ej) - twiceEnergy(ei) - twiceEnergy(ej)) / 2;
           EXPECT_NEAR(r.M(i, j), Mij, 1e-12) << toString(kind) << " M*(" << i << "," << j << ")";
         }
 

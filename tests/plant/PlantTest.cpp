@@ -21,8 +21,8 @@ TEST(Plant, Table4StretchedPoseHasTheSpecPositions) {
   EXPECT_NEAR(r.p_GE.x(), 2.0, 1e-15);
   EXPECT_NEAR(r.p_GE.tail<2>().norm(), 0.0, 1e-15);
   EXPECT_LT(r.p_GC0.norm(), 1e-15);
-  const SimTK::Vec3 base = ff.matter().getMobilizedBody(SimTK::MobilizedBodyIndex(1))
-                               .getBodyOriginLocation(s);
+  const SimTK::Vec3 base =
+      ff.matter().getMobilizedBody(SimTK::MobilizedBodyIndex(1)).getBodyOriginLocation(s);
   EXPECT_NEAR(base[0], -0.5, 1e-15);
 }
 

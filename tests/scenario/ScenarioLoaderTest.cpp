@@ -125,8 +125,9 @@ INSTANTIATE_TEST_SUITE_P(
                  "torque[0].joint: must be an active joint, 2 to 3"},
         BadInput{"initial q length", "[initial]\nq = [0.1]\n", 2, 5,
                  "initial.q: must have 2 entries (got 1)"},
-        BadInput{"negative step time", "[[torque]]\njoint = 2\nsteps = [{ value = 1, start = -2 }]\n",
-                 3, 31, "torque[0].steps[0].start: must not be negative"},
+        BadInput{"negative step time",
+                 "[[torque]]\njoint = 2\nsteps = [{ value = 1, start = -2 }]\n", 3, 31,
+                 "torque[0].steps[0].start: must not be negative"},
         BadInput{"TOML syntax", "duration = = 1\n", 1, 12, ""}));
 
 TEST(ScenarioLoader, MissingFileIsNamed) {

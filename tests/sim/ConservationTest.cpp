@@ -39,8 +39,8 @@ TEST_P(ConservationCase, FreeFloatingPlant) {
   EXPECT_LT(dL / scale, 1e-9);
 
   bool torque_free = true;
-  for (const auto& p : sc.torques) torque_free = torque_free && p.steps.empty() &&
-                                                 p.sinusoids.empty() && p.constant == 0;
+  for (const auto& p : sc.torques)
+    torque_free = torque_free && p.steps.empty() && p.sinusoids.empty() && p.constant == 0;
   if (torque_free) {
     const double ke0 = t.column("ke")[0];
     ASSERT_GT(ke0, 0.01);

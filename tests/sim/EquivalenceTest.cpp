@@ -51,8 +51,7 @@ scenario::Scenario withSystem(scenario::Scenario sc, const model::ManipulatorPar
   sc.torques.resize(n);
   sc.initial.q = Eigen::VectorXd::LinSpaced(n, 0.4, -0.6);
   sc.initial.dq = Eigen::VectorXd::LinSpaced(n, 0.2, -0.3);
-  for (int k = 0; k < n; ++k)
-    sc.torques[k].sinusoids = {{0.3 / (k + 1), 1.1 + 0.4 * k, 0.3 * k}};
+  for (int k = 0; k < n; ++k) sc.torques[k].sinusoids = {{0.3 / (k + 1), 1.1 + 0.4 * k, 0.3 * k}};
   return sc;
 }
 

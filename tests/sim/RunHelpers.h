@@ -11,8 +11,8 @@
 namespace spacearm::sim::testing {
 
 inline scenario::Scenario scenarioFile(const std::string& name) {
-  return scenario::loadScenarioFile(std::string(SPACEARM_SOURCE_DIR) + "/assets/scenarios/" +
-                                    name + ".toml");
+  return scenario::loadScenarioFile(std::string(SPACEARM_SOURCE_DIR) + "/assets/scenarios/" + name +
+                                    ".toml");
 }
 
 inline double maxAbsDifference(const Trace& a, const Trace& b, const std::string& column) {
