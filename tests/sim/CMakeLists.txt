@@ -1,3 +1,3 @@
 spacearm_add_test(sim_test
-  SOURCES EquivalenceTest.cpp ConservationTest.cpp TraceTest.cpp
+  SOURCES EquivalenceTest.cpp ConservationTest.cpp TraceTest.cpp MetricsTest.cpp ClosedLoopTest.cpp
   LIBS spacearm_scenario)

@@ -1,0 +1,13 @@
+# control/: fuzzy gain scheduler, sliding-mode-PID law, baselines, references, Lyapunov functions.
+add_library(spacearm_control
+  Gains.cpp
+  FuzzyGainScheduler.cpp
+  Reference.cpp
+  Controller.cpp
+  SlidingModePidController.cpp
+  PidController.cpp
+  ComputedTorqueController.cpp
+  ControllerFactory.cpp
+  Lyapunov.cpp)
+target_include_directories(spacearm_control PUBLIC ${SPACEARM_SOURCE_DIR}/src)
+target_link_libraries(spacearm_control PUBLIC spacearm_model Eigen3::Eigen PRIVATE spacearm_warnings)

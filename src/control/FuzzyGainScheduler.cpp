@@ -1,0 +1,131 @@
+// Tables 1-3 as printed, and the centre-average evaluation of Eqs. (39-41) with shifted exponents.
+#include "control/FuzzyGainScheduler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace spacearm::control {
+
+namespace {
+
+constexpr GainTerm S = GainTerm::Small;
+constexpr GainTerm B = GainTerm::Big;
+constexpr AlphaTerm A1 = AlphaTerm::One;
+constexpr AlphaTerm A2 = AlphaTerm::Two;
+constexpr AlphaTerm A3 = AlphaTerm::Three;
+
+// Beyond this an input has long reached its limit; bounding it keeps the exponents finite.
+constexpr double kLargestInput = 1e300;
+
+void checkInput(const FuzzyInputParameters& input, const char* name) {
+  const std::string prefix = std::string("fuzzy scheduler ") + name + ": ";
+  if (!(input.sigma > 0) || !std::isfinite(input.sigma))
+    throw std::invalid_argument(prefix + "sigma must be positive and finite");
+  if (!(input.universe_min < input.universe_max))
+    throw std::invalid_argument(prefix + "universe_min must be below universe_max");
+  for (double c : input.centres)
+    if (!std::isfinite(c)) throw std::invalid_argument(prefix + "centres must be finite");
+}
+
+}  // namespace
+
+// clang-format off
+RuleTable<GainTerm> table1KPN() {
+  return {{{S, B, B, B, B, B, S},
+           {S, B, B, B, B, B, S},
+           {S, S, B, B, B, S, S},
+           {S, S, S, B, S, S, S},
+           {S, S, B, B, B, S, S},
+           {S, B, B, B, B, B, S},
+           {S, B, B, B, B, B, S}}};
+}
+
+RuleTable<GainTerm> table2KDN() {
+  return {{{B, S, S, S, S, S, B},
+           {B, B, S, S, S, B, B},
+           {B, B, B, S, B, B, B},
+           {B, B, B, B, B, B, B},
+           {B, B, B, S, B, B, B},
+           {B, B, S, S, S, B, B},
+           {B, S, S, S, S, S, B}}};
+}
+
+RuleTable<AlphaTerm> table3Alpha() {
+  return {{{A1, A1, A1, A1, A1, A1, A1},
+           {A2, A2, A1, A1, A1, A2, A2},
+           {A3, A2, A2, A1, A2, A2, A3},
+           {A3, A3, A2, A2, A2, A3, A3},
+           {A3, A2, A2, A1, A2, A2, A3},
+           {A2, A2, A1, A1, A1, A2, A2},
+           {A1, A1, A1, A1, A1, A1, A1}}};
+}
+// clang-format on
+
+double membership(const FuzzyInputParameters& input, InputTerm term, double x) {
+  const double d = x - input.centres[static_cast<int>(term)];
+  return std::exp(-d * d / (2 * input.sigma * input.sigma));
+}
+
+FuzzyGainScheduler::FuzzyGainScheduler(const FuzzySchedulerParameters& parameters)
+    : parameters_(parameters) {
+  checkInput(parameters_.error, "error");
+  checkInput(parameters_.error_rate, "error_rate");
+  const GainRanges& r = parameters_.ranges;
+  if (!(r.KP_min <= r.KP_max) || !(r.KD_min <= r.KD_max) || !(r.KD_min > 0))
+    throw std::invalid_argument(
+        "fuzzy scheduler ranges: need KP_min <= KP_max and 0 < KD_min <= KD_max");
+  for (double a : parameters_.alpha_levels)
+    if (!(a > 0)) throw std::invalid_argument("fuzzy scheduler: alpha levels must be positive");
+}
+
+FuzzyGainScheduler::Grades FuzzyGainScheduler::grades(const FuzzyInputParameters& input,
+                                                      double x) const {
+  if (parameters_.clamp_to_universe)
+    x = std::clamp(x, input.universe_min, input.universe_max);
+  else
+    x = std::clamp(x, -kLargestInput, kLargestInput);  // NaN stays NaN
+  // Exponent of term k relative to term 0: ((x - c_k)^2 - (x - c_0)^2) / (2 sigma^2), written
+  // without squaring x so that it stays finite and accurate far from the centres.
+  const double c0 = input.centres[0];
+  const double scale = 1.0 / (2 * input.sigma * input.sigma);
+  Grades exponent;
+  double lowest = 0;
+  for (int k = 0; k < kInputTermCount; ++k) {
+    const double ck = input.centres[k];
+    exponent[k] = k == 0 ? 0.0 : (c0 - ck) * (2 * x - ck - c0) * scale;
+    lowest = std::min(lowest, exponent[k]);
+  }
+  Grades mu;
+  for (int k = 0; k < kInputTermCount; ++k) mu[k] = std::exp(lowest - exponent[k]);
+  return mu;
+}
+
+ScheduledGains FuzzyGainScheduler::evaluate(double e, double de) const {
+  const Grades mu_e = grades(parameters_.error, e);
+  const Grades mu_de = grades(parameters_.error_rate, de);
+  const auto gain_centre = [this](GainTerm t) {
+    return t == GainTerm::Big ? parameters_.big : parameters_.small;
+  };
+  double weights = 0, sum_KPN = 0, sum_KDN = 0, sum_alpha = 0;
+  for (int i = 0; i < kInputTermCount; ++i)
+    for (int j = 0; j < kInputTermCount; ++j) {
+      const double w = mu_e[i] * mu_de[j];  // product inference
+      weights += w;
+      sum_KPN += w * gain_centre(parameters_.KPN_rules[i][j]);
+      sum_KDN += w * gain_centre(parameters_.KDN_rules[i][j]);
+      sum_alpha += w * parameters_.alpha_levels[static_cast<int>(parameters_.alpha_rules[i][j])];
+    }
+  ScheduledGains g;
+  g.KPN = sum_KPN / weights;
+  g.KDN = sum_KDN / weights;
+  g.alpha = sum_alpha / weights;
+  const JointGains j = toJointGains(parameters_.ranges, {g.KPN, g.KDN, g.alpha});
+  g.KP = j.KP;
+  g.KD = j.KD;
+  g.KI = j.KI;
+  return g;
+}
+
+}  // namespace spacearm::control

@@ -1,0 +1,14 @@
+// Eq. (38) and the de-normalization of Eqs. (32-33).
+#include "control/Gains.h"
+
+namespace spacearm::control {
+
+JointGains toJointGains(const GainRanges& ranges, const NormalizedGains& normalized) {
+  JointGains g;
+  g.KP = ranges.KP_min + (ranges.KP_max - ranges.KP_min) * normalized.KPN;
+  g.KD = ranges.KD_min + (ranges.KD_max - ranges.KD_min) * normalized.KDN;
+  g.KI = g.KP * g.KP / (normalized.alpha * g.KD);
+  return g;
+}
+
+}  // namespace spacearm::control

@@ -1,0 +1,93 @@
+// The closed-loop drive: a controller on the active joints, plus step torque disturbances.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "control/Controller.h"
+#include "plant/JointDrive.h"
+#include "sim/TorqueProfile.h"
+
+namespace spacearm::sim {
+
+// Zero-order hold of the whole controller: it sees t, q, dq, z only at the sample instants
+// k / rate (k = 0, 1, ... while k / rate < horizon; always k = 0), and its tau and dz stay constant
+// in between.
+struct SamplingSettings {
+  double rate = 1000.0;  // Hz
+  double horizon = 0.0;  // s: the last sample is before this (the run's duration)
+};
+
+// What the drive applies at one input: the controller's output (diagnostics included), the
+// disturbance torque, and their sum, the torque on the plant.
+struct DriveEvaluation {
+  control::ControlOutput control;
+  Eigen::VectorXd disturbance;
+  Eigen::VectorXd tau;
+};
+
+// Drives the plant's active joints with a controller. The disturbances are added to the plant
+// torque; the controller never sees them. z is the controller's integral state.
+//
+// Continuous mode: the controller is evaluated at every integrator stage. Its reference must
+// not jump inside a step, and the simulation stops exactly at each breakpoint, but the last stage
+// of the step that ends at a breakpoint is evaluated at t == breakpoint while the epoch is still
+// the previous one; a right-continuous reference has already jumped there. So once t reaches the
+// first breakpoint after the epoch, the controller is evaluated at the left limit just below it.
+//
+// Sampled mode: the drive cannot see the state at the last sample from a later stage, so it
+// caches it. The simulation stops at each sample instant and advances the epoch there; the next
+// stage it evaluates is at t == epoch exactly, on the state at the sample. At such an input the
+// controller is evaluated and its output held; every other input reuses the held output until
+// the next sample (a step ending at a sample uses the old one: the left limit). Reference edges
+// are not breakpoints in this mode, as the controller only sees the reference at the samples.
+// The cache makes one drive serve one run at a time (a run's start, t == epoch == 0, resets it).
+class ControlledDrive : public plant::JointDrive {
+ public:
+  // disturbances[k]: the steps on active joint k (may be shorter than the joint count). Throws
+  // std::invalid_argument for a null controller, more disturbance lists than joints, a
+  // non-positive rate or a negative horizon.
+  ControlledDrive(std::unique_ptr<control::Controller> controller,
+                  std::vector<std::vector<TorqueStep>> disturbances = {},
+                  std::optional<SamplingSettings> sampling = std::nullopt);
+
+  int auxiliaryStateSize() const override;
+  // Continuous: every reference edge and disturbance start. Sampled: every sample instant and
+  // disturbance start. Sorted, without duplicates.
+  std::vector<double> breakpoints() const override;
+  void evaluate(const plant::DriveInput& in, Eigen::VectorXd& tau,
+                Eigen::VectorXd& dz) const override;
+
+  // The full evaluation at one input, as evaluate() would do it (and with the same effect on the
+  // sampled-mode hold). Sampled mode throws std::logic_error for an input after a sample that
+  // was never evaluated at its instant.
+  DriveEvaluation evaluateAt(const plant::DriveInput& in) const;
+
+  // The controller output of the latest evaluation (empty before the first one).
+  const control::ControlOutput& lastOutput() const { return last_; }
+  const control::Controller& controller() const { return *controller_; }
+  bool sampled() const { return sampling_.has_value(); }
+
+  // The disturbance torque on each of n joints at an epoch (steps on when start <= epoch).
+  Eigen::VectorXd disturbance(int n, double epoch) const;
+
+ private:
+  // The time the continuous-mode controller is evaluated at (see the class comment).
+  double controlTime(const plant::DriveInput& in) const;
+  // Index of the last sample instant <= epoch (-1 before the first).
+  long sampleIndex(double epoch) const;
+  void evaluateController(const plant::DriveInput& in) const;
+
+  mutable std::unique_ptr<control::Controller> controller_;  // evaluate() is const
+  std::vector<std::vector<TorqueStep>> disturbances_;
+  std::optional<SamplingSettings> sampling_;
+  std::vector<double> reference_edges_;  // sorted, unique
+  std::vector<double> sample_times_;     // sorted (sampled mode)
+
+  mutable control::ControlInput input_;  // scratch
+  mutable control::ControlOutput last_;
+  mutable long held_sample_ = -1;  // sampled mode: the sample last_ belongs to (-1: none)
+};
+
+}  // namespace spacearm::sim

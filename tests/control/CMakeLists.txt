@@ -1,0 +1,11 @@
+# control/ tests: the fuzzy map (also against fuzzylite), references, the laws, Lyapunov functions.
+spacearm_add_test(control_test
+  SOURCES
+    FuzzyGainSchedulerTest.cpp
+    FuzzyliteComparisonTest.cpp
+    ReferenceTest.cpp
+    LawsTest.cpp
+    LyapunovTest.cpp
+    ControllerFactoryTest.cpp
+  LIBS spacearm_control PkgConfig::fuzzylite)
+

@@ -1,0 +1,99 @@
+// The factory: kinds, defaults of every baseline, integral-state sizes, and its errors.
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <stdexcept>
+
+#include "control/ControllerFactory.h"
+#include "model/DemParameters.h"
+#include "model/ManipulatorParameters.h"
+
+namespace spacearm::control {
+namespace {
+
+model::DemParameters nominal() {
+  return model::mapToDem(model::table4());
+}
+std::vector<Reference> steps() {
+  return {StepReference{1.0, 0.0}, StepReference{0.5, 0.0}};
+}
+
+ControlOutput evaluateAt(Controller& c, double t) {
+  ControlInput in;
+  in.t = t;
+  in.q = Eigen::Vector2d(0.1, 0.2);
+  in.dq = Eigen::Vector2d(0.0, 0.0);
+  in.z = Eigen::VectorXd::Zero(c.integralStateSize());
+  ControlOutput out;
+  c.evaluate(in, out);
+  return out;
+}
+
+TEST(ControllerFactory, BuildsEveryKindWithItsName) {
+  for (const auto& kind : controllerKinds()) {
+    ControllerSettings s;
+    s.kind = kind;
+    auto c = makeController(s, nominal(), steps());
+    EXPECT_EQ(c->name(), kind);
+    EXPECT_EQ(c->jointCount(), 2);
+    EXPECT_EQ(c->integralStateSize(), kind == "fsmpid-literal" ? 4 : 2);
+    EXPECT_EQ(c->references().size(), 2u);
+    const ControlOutput out = evaluateAt(*c, 0.5);
+    EXPECT_TRUE(out.tau.allFinite()) << kind;
+    EXPECT_EQ(out.dz.size(), c->integralStateSize());
+  }
+}
+
+TEST(ControllerFactory, BaselineDefaultGains) {
+  ControllerSettings s;
+  s.kind = "smpid";
+  ControlOutput out = evaluateAt(*makeController(s, nominal(), steps()), 0);
+  EXPECT_DOUBLE_EQ(out.KP(0), 8.0);
+  EXPECT_DOUBLE_EQ(out.KD(0), 4.0);
+  EXPECT_DOUBLE_EQ(out.KI(1), 8.0);
+  s.kind = "pid";
+  out = evaluateAt(*makeController(s, nominal(), steps()), 0);
+  EXPECT_DOUBLE_EQ(out.KP(0), 10.0);
+  EXPECT_DOUBLE_EQ(out.KD(0), 4.0);
+  EXPECT_NEAR(out.KI(1), 25.0 / 3, 1e-14);
+  s.kind = "ctc";
+  s.ctc.omega = 2.0;
+  out = evaluateAt(*makeController(s, nominal(), steps()), 0);
+  EXPECT_DOUBLE_EQ(out.KP(0), 4.0);  // S = de + 2w e + w^2 int e
+  EXPECT_DOUBLE_EQ(out.KI(0), 4.0);
+  EXPECT_TRUE(std::isnan(out.alpha(0)));
+}
+
+TEST(ControllerFactory, LiteralLawIntegratesTheErrorToo) {
+  ControllerSettings s;
+  s.kind = "fsmpid-literal";
+  const ControlOutput out = evaluateAt(*makeController(s, nominal(), steps()), 1);
+  // e = (0.9, 0.3): dz = [K_I e; e].
+  EXPECT_DOUBLE_EQ(out.dz(2), 0.9);
+  EXPECT_DOUBLE_EQ(out.dz(3), 0.3);
+  EXPECT_NEAR(out.dz(0), out.KI(0) * 0.9, 1e-15);
+}
+
+TEST(ControllerFactory, Errors) {
+  ControllerSettings s;
+  s.kind = "lqr";
+  EXPECT_THROW(makeController(s, nominal(), steps()), std::invalid_argument);
+  s.kind = "open-loop";
+  EXPECT_THROW(makeController(s, nominal(), steps()), std::invalid_argument);
+  s.kind = "fsmpid";
+  EXPECT_THROW(makeController(s, nominal(), {StepReference{}}), std::invalid_argument);
+  s.sliding_mode.delta = 0;
+  EXPECT_THROW(makeController(s, nominal(), steps()), std::invalid_argument);
+  s = {};
+  auto c = makeController(s, nominal(), steps());
+  ControlInput in;
+  in.q = Eigen::Vector2d::Zero();
+  in.dq = Eigen::Vector2d::Zero();
+  in.z = Eigen::VectorXd::Zero(3);
+  ControlOutput out;
+  EXPECT_THROW(c->evaluate(in, out), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace spacearm::control
