@@ -1,0 +1,16 @@
+# plot/: the Cairo figure layer (ticks, axes, series, bands, heat maps, bars; PNG/SVG/PDF).
+add_library(spacearm_plot
+  Color.cpp
+  Colormap.cpp
+  TextFormat.cpp
+  Ticks.cpp
+  Fonts.cpp
+  Text.cpp
+  Legend.cpp
+  Layout.cpp
+  Draw.cpp
+  Output.cpp)
+target_include_directories(spacearm_plot PUBLIC ${SPACEARM_SOURCE_DIR}/src)
+target_link_libraries(spacearm_plot PUBLIC PkgConfig::Cairo PRIVATE spacearm_warnings)
+target_compile_definitions(spacearm_plot PRIVATE
+  SPACEARM_PLOT_DEFAULT_ASSETS="${SPACEARM_SOURCE_DIR}/assets")

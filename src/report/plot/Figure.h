@@ -1,0 +1,173 @@
+// The figure model: plain data of panels, series, bands, spans, markers, heat maps and bars.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "report/plot/Color.h"
+#include "report/plot/Colormap.h"
+
+namespace spacearm::plot {
+
+enum class Dash { Solid, Dashed, Dotted, DashDot };
+
+// A polyline through (x[i], y[i]); a non-finite value breaks the line there.
+struct LineSeries {
+  LineSeries() = default;
+  LineSeries(std::string name_, std::vector<double> x_, std::vector<double> y_,
+             std::optional<Color> color_ = std::nullopt, Dash dash_ = Dash::Solid,
+             double width_ = 1.5)
+      : name(std::move(name_)),
+        x(std::move(x_)),
+        y(std::move(y_)),
+        color(color_),
+        dash(dash_),
+        width(width_) {}
+
+  std::string name;  // legend entry; empty: not in the legend
+  std::vector<double> x, y;
+  std::optional<Color> color;  // default: the next Okabe-Ito colour of the panel
+  Dash dash = Dash::Solid;
+  double width = 1.5;  // pt
+};
+
+enum class MarkerShape { Circle, Square, Diamond, Cross };
+
+struct PointSeries {
+  PointSeries() = default;
+  PointSeries(std::string name_, std::vector<double> x_, std::vector<double> y_,
+              std::optional<Color> color_ = std::nullopt, MarkerShape shape_ = MarkerShape::Circle,
+              double size_ = 5.0)
+      : name(std::move(name_)),
+        x(std::move(x_)),
+        y(std::move(y_)),
+        color(color_),
+        shape(shape_),
+        size(size_) {}
+
+  std::string name;
+  std::vector<double> x, y;
+  std::optional<Color> color;
+  MarkerShape shape = MarkerShape::Circle;
+  double size = 5.0;  // pt, across
+};
+
+// A shaded horizontal band y0 <= y <= y1 over the whole x range (e.g. the boundary layer ±δ).
+struct HBand {
+  HBand() = default;
+  HBand(double y0_, double y1_, std::string name_ = {},
+        Color color_ = okabe_ito::sky_blue.withAlpha(0.25))
+      : y0(y0_), y1(y1_), name(std::move(name_)), color(color_) {}
+
+  double y0 = 0.0, y1 = 0.0;
+  std::string name;
+  Color color = okabe_ito::sky_blue.withAlpha(0.25);
+};
+
+// A shaded vertical span x0 <= x <= x1 over the whole y range (e.g. where dV/dt > 0).
+struct VSpan {
+  VSpan() = default;
+  VSpan(double x0_, double x1_, std::string name_ = {},
+        Color color_ = okabe_ito::vermillion.withAlpha(0.18))
+      : x0(x0_), x1(x1_), name(std::move(name_)), color(color_) {}
+
+  double x0 = 0.0, x1 = 0.0;
+  std::string name;  // one legend entry for all spans of the same name
+  Color color = okabe_ito::vermillion.withAlpha(0.18);
+};
+
+// A vertical line at x with a label near the top (disturbance onset, reference edges).
+struct VMarker {
+  VMarker() = default;
+  VMarker(double x_, std::string label_ = {}, Color color_ = ink::frame, Dash dash_ = Dash::Dashed)
+      : x(x_), label(std::move(label_)), color(color_), dash(dash_) {}
+
+  double x = 0.0;
+  std::string label;
+  Color color = ink::frame;
+  Dash dash = Dash::Dashed;
+};
+
+// A horizontal reference line at y with an optional label at the right end.
+struct HLine {
+  HLine() = default;
+  HLine(double y_, std::string label_ = {}, Color color_ = ink::frame, Dash dash_ = Dash::Dotted)
+      : y(y_), label(std::move(label_)), color(color_), dash(dash_) {}
+
+  double y = 0.0;
+  std::string label;
+  Color color = ink::frame;
+  Dash dash = Dash::Dotted;
+};
+
+struct Axis {
+  std::string label;          // e.g. axisLabel("time", "t", "s")
+  std::optional<double> min;  // default: data range with a 4 % margin
+  std::optional<double> max;
+  bool grid = true;
+};
+
+// A grid of values on the rectangle [x0, x1] x [y0, y1]: nx by ny equal cells, value of cell
+// (ix, iy) at values[iy * nx + ix], row iy = 0 at y0 (the bottom).
+struct HeatMap {
+  std::size_t nx = 0, ny = 0;
+  std::vector<double> values;
+  double x0 = 0.0, x1 = 1.0, y0 = 0.0, y1 = 1.0;
+  std::optional<double> vmin, vmax;  // default: the finite min and max of values
+  std::string colorbar_label;
+  Colormap colormap = Colormap::Viridis;
+  // Lines drawn over the map at these x and y values (the fuzzy rule grid).
+  std::vector<double> grid_x, grid_y;
+  Color grid_color = Color::hex(0xFFFFFF, 0.85);
+};
+
+// Grouped bars: for each category, one bar per series, side by side.
+struct BarSeries {
+  BarSeries() = default;
+  BarSeries(std::string name_, std::vector<double> values_,
+            std::optional<Color> color_ = std::nullopt)
+      : name(std::move(name_)), values(std::move(values_)), color(color_) {}
+
+  std::string name;
+  std::vector<double> values;  // one per category
+  std::optional<Color> color;
+};
+struct BarChart {
+  std::vector<std::string> categories;
+  std::vector<BarSeries> series;
+};
+
+enum class LegendPlacement { Auto, UpperRight, UpperLeft, LowerRight, LowerLeft, Outside, Hidden };
+
+// One plot area with its axes. An x-y panel by default; a heat map panel when heatmap is set
+// (series are then drawn over the map, e.g. a phase path); a bar panel when bars is set
+// (categories at x = 0, 1, ..., n - 1). Not both.
+struct Panel {
+  std::string title;
+  Axis x, y;
+  std::vector<LineSeries> lines;
+  std::vector<PointSeries> points;
+  std::vector<HBand> bands;
+  std::vector<VSpan> spans;
+  std::vector<VMarker> markers;
+  std::vector<HLine> hlines;
+  std::optional<HeatMap> heatmap;
+  std::optional<BarChart> bars;
+  LegendPlacement legend = LegendPlacement::Auto;
+  bool equal_aspect = false;  // one data unit as long across as up (paths in the plane)
+  double height = 220.0;      // pt, the panel's slot including its title and axis labels
+};
+
+// Panels stacked top to bottom. With share_x, all panels have one x range and only the
+// bottom one shows x tick labels and the x label (set it there). The figure is `width` wide
+// and 10 pt (style::kPad) + the title's line (if any) + the panels' heights high.
+struct Figure {
+  std::string title;
+  double width = 640.0;  // pt (= CSS px); the PNG is drawn at a device scale of 2 by default
+  std::vector<Panel> panels;
+  bool share_x = false;
+};
+
+}  // namespace spacearm::plot

@@ -1,0 +1,280 @@
+// The PNG, SVG and PDF surfaces, their byte streams, SVG id renumbering and atomic writes.
+#include "report/plot/Output.h"
+
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+#include <system_error>
+
+#include "report/plot/Draw.h"
+#include "report/plot/Layout.h"
+#include "report/plot/TextFormat.h"
+
+namespace spacearm::plot {
+namespace {
+
+cairo_status_t appendToString(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+struct ReadCursor {
+  std::string_view bytes;
+  std::size_t at = 0;
+};
+
+cairo_status_t readFromView(void* closure, unsigned char* data, unsigned int length) {
+  auto* c = static_cast<ReadCursor*>(closure);
+  if (c->bytes.size() - c->at < length) return CAIRO_STATUS_READ_ERROR;
+  std::memcpy(data, c->bytes.data() + c->at, length);
+  c->at += length;
+  return CAIRO_STATUS_SUCCESS;
+}
+
+void checkStatus(cairo_status_t s, const char* what) {
+  if (s != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error(std::string("cairo: ") + what + ": " + cairo_status_to_string(s));
+}
+
+// Draws on a fresh context of surface, finishes it, and checks every status on the way.
+void drawOn(cairo_surface_t* surface, const Figure& fig, const FigureLayout& layout,
+            const Fonts& fonts, double scale) {
+  cairo_t* cr = cairo_create(surface);
+  cairo_scale(cr, scale, scale);
+  cairo_set_font_options(cr, fonts.options());
+  drawFigure(cr, fig, layout, fonts);
+  const cairo_status_t s = cairo_status(cr);
+  cairo_destroy(cr);
+  cairo_surface_flush(surface);
+  checkStatus(s, "drawing");
+}
+
+int devicePixels(double pt, double scale) {
+  return static_cast<int>(std::ceil(pt * scale - 1e-9));
+}
+
+cairo_surface_t* drawImageSurface(const Figure& fig, const Fonts& fonts, double scale) {
+  if (!(scale > 0.0 && scale <= 16.0)) throw std::invalid_argument("render: scale in (0, 16]");
+  const FigureLayout layout = layoutFigure(fig, fonts);
+  cairo_surface_t* s = cairo_image_surface_create(
+      CAIRO_FORMAT_RGB24, devicePixels(layout.width, scale), devicePixels(layout.height, scale));
+  try {
+    checkStatus(cairo_surface_status(s), "image surface");
+    drawOn(s, fig, layout, fonts, scale);
+  } catch (...) {
+    cairo_surface_destroy(s);
+    throw;
+  }
+  return s;
+}
+
+Image imageOf(cairo_surface_t* s) {
+  const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
+  const int stride = cairo_image_surface_get_stride(s);
+  const auto format = cairo_image_surface_get_format(s);
+  const unsigned char* data = cairo_image_surface_get_data(s);
+  std::vector<Rgba8> px(static_cast<std::size_t>(w) * h);
+  for (int y = 0; y < h; ++y) {
+    const auto* row = reinterpret_cast<const std::uint32_t*>(data + y * stride);
+    for (int x = 0; x < w; ++x) {
+      const std::uint32_t v = row[x];
+      std::uint32_t a = format == CAIRO_FORMAT_ARGB32 ? (v >> 24) : 0xFF;
+      auto un = [&](std::uint32_t c) -> std::uint8_t {
+        if (a == 0) return 0;
+        return static_cast<std::uint8_t>(std::min<std::uint32_t>(255, (c * 255 + a / 2) / a));
+      };
+      px[static_cast<std::size_t>(y) * w + x] = {un((v >> 16) & 0xFF), un((v >> 8) & 0xFF),
+                                                 un(v & 0xFF), static_cast<std::uint8_t>(a)};
+    }
+  }
+  return Image(w, h, std::move(px));
+}
+
+bool isDigit(char c) {
+  return c >= '0' && c <= '9';
+}
+
+}  // namespace
+
+Image::Image(int width, int height, std::vector<Rgba8> pixels)
+    : width_(width), height_(height), pixels_(std::move(pixels)) {
+  if (width < 0 || height < 0 || pixels_.size() != static_cast<std::size_t>(width) * height)
+    throw std::invalid_argument("Image: pixel count does not match the size");
+}
+
+Rgba8 Image::pixel(int x, int y) const {
+  if (x < 0 || y < 0 || x >= width_ || y >= height_) throw std::out_of_range("Image::pixel");
+  return pixels_[static_cast<std::size_t>(y) * width_ + x];
+}
+
+Image renderImage(const Figure& fig, const Fonts& fonts, double scale) {
+  cairo_surface_t* s = drawImageSurface(fig, fonts, scale);
+  Image img = imageOf(s);
+  cairo_surface_destroy(s);
+  return img;
+}
+
+std::string renderPng(const Figure& fig, const Fonts& fonts, double scale) {
+  cairo_surface_t* s = drawImageSurface(fig, fonts, scale);
+  std::string out;
+  const cairo_status_t st = cairo_surface_write_to_png_stream(s, appendToString, &out);
+  cairo_surface_destroy(s);
+  checkStatus(st, "writing PNG");
+  return out;
+}
+
+std::string renderSvg(const Figure& fig, const Fonts& fonts) {
+  const FigureLayout layout = layoutFigure(fig, fonts);
+  std::string out;
+  cairo_surface_t* s =
+      cairo_svg_surface_create_for_stream(appendToString, &out, layout.width, layout.height);
+  cairo_svg_surface_restrict_to_version(s, CAIRO_SVG_VERSION_1_1);
+  cairo_svg_surface_set_document_unit(s, CAIRO_SVG_UNIT_PX);
+  try {
+    checkStatus(cairo_surface_status(s), "SVG surface");
+    drawOn(s, fig, layout, fonts, 1.0);
+    cairo_surface_finish(s);
+    checkStatus(cairo_surface_status(s), "finishing SVG");
+  } catch (...) {
+    cairo_surface_destroy(s);
+    throw;
+  }
+  cairo_surface_destroy(s);
+  return canonicalSvgIds(out);
+}
+
+std::string renderPdf(const Figure& fig, const Fonts& fonts) {
+  const FigureLayout layout = layoutFigure(fig, fonts);
+  std::string out;
+  cairo_surface_t* s =
+      cairo_pdf_surface_create_for_stream(appendToString, &out, layout.width, layout.height);
+  try {
+    checkStatus(cairo_surface_status(s), "PDF surface");
+    // cairo 1.16 stamps /CreationDate with the current time unless told otherwise; a date
+    // that is not ISO 8601 (here the empty string) makes it write none at all.
+    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, "");
+    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "spacearm");
+    if (!fig.title.empty())
+      cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_TITLE, sanitizeUtf8(fig.title).c_str());
+    drawOn(s, fig, layout, fonts, 1.0);
+    cairo_surface_finish(s);
+    checkStatus(cairo_surface_status(s), "finishing PDF");
+  } catch (...) {
+    cairo_surface_destroy(s);
+    throw;
+  }
+  cairo_surface_destroy(s);
+  return out;
+}
+
+Image decodePng(std::string_view png) {
+  ReadCursor cursor{png, 0};
+  cairo_surface_t* s = cairo_image_surface_create_from_png_stream(readFromView, &cursor);
+  const cairo_status_t st = cairo_surface_status(s);
+  if (st != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(s);
+    checkStatus(st, "reading PNG");
+  }
+  cairo_surface_flush(s);
+  Image img = imageOf(s);
+  cairo_surface_destroy(s);
+  return img;
+}
+
+std::string canonicalSvgIds(std::string_view svg) {
+  // cairo 1.16's SVG ids: "surfaceN" and "imageN" carry process-wide surface serials; the
+  // others are numbered per document but are renumbered too, so the rule is one for all.
+  static const char* const prefixes[] = {"surface", "image", "pattern", "mask", "clip", "glyph"};
+  std::map<std::string, std::map<std::string, int>> seen;  // prefix -> old number -> new
+  std::string out;
+  out.reserve(svg.size());
+  std::size_t i = 0;
+  while (i < svg.size()) {
+    // An id is introduced by id=" or referenced by #; look for one here.
+    std::size_t start = std::string_view::npos;
+    if (svg.compare(i, 4, "id=\"") == 0)
+      start = i + 4;
+    else if (svg[i] == '#')
+      start = i + 1;
+    if (start == std::string_view::npos) {
+      out.push_back(svg[i++]);
+      continue;
+    }
+    bool replaced = false;
+    for (const char* prefix : prefixes) {
+      const std::size_t plen = std::strlen(prefix);
+      if (svg.compare(start, plen, prefix) != 0) continue;
+      std::size_t j = start + plen;
+      // The number: digits, and for glyphs "font-glyph" (only the font part is renumbered).
+      const std::size_t num_begin = j;
+      while (j < svg.size() && isDigit(svg[j])) ++j;
+      if (j == num_begin) break;
+      const std::string old(svg.substr(num_begin, j - num_begin));
+      auto& m = seen[prefix];
+      const auto [it, inserted] = m.emplace(old, static_cast<int>(m.size()));
+      out.append(svg.substr(i, start - i));
+      out += prefix;
+      out += std::to_string(it->second);
+      i = j;
+      replaced = true;
+      break;
+    }
+    if (!replaced) {
+      out.append(svg.substr(i, start - i));
+      i = start;
+    }
+  }
+  return out;
+}
+
+void writeFileAtomic(const std::filesystem::path& path, std::string_view bytes) {
+  static std::atomic<unsigned> counter{0};
+  const auto dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  const auto tmp = dir / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) +
+                          "-" + std::to_string(counter++));
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw std::runtime_error("cannot create " + tmp.string());
+    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    f.close();
+    if (!f) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw std::runtime_error("cannot write " + tmp.string());
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " +
+                             ec.message());
+  }
+}
+
+SavedFigure saveFigure(const Figure& fig, const Fonts& fonts, const std::filesystem::path& stem,
+                       double png_scale) {
+  if (stem.has_parent_path()) std::filesystem::create_directories(stem.parent_path());
+  SavedFigure out;
+  out.png = stem;
+  out.png += ".png";
+  out.svg = stem;
+  out.svg += ".svg";
+  out.pdf = stem;
+  out.pdf += ".pdf";
+  writeFileAtomic(out.png, renderPng(fig, fonts, png_scale));
+  writeFileAtomic(out.svg, renderSvg(fig, fonts));
+  writeFileAtomic(out.pdf, renderPdf(fig, fonts));
+  return out;
+}
+
+}  // namespace spacearm::plot
