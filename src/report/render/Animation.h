@@ -1,0 +1,27 @@
+// An animated WebP from frames (WebPAnimEncoder): same frames and options give the same bytes.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "report/render/Image.h"
+
+namespace spacearm::render {
+
+struct AnimationOptions {
+  int frameDurationMs = 50;  // every frame shows this long
+  bool lossless = true;      // lossless (exact pixels) or lossy at `quality`
+  float quality = 50;        // lossy: 0..100; lossless: effort 0..100
+  int method = 2;            // 0 (fast) .. 6 (small); 2 and 50 are about 6x faster than 4 and
+                             // 75 for lossless frames of an arm, and about 2% larger
+  int loopCount = 0;         // 0: loop forever
+  int keyframeEvery = 24;    // at most this many frames between key frames (seeking)
+  Rgba8 background = Rgba8{255, 255, 255, 255};
+};
+
+// Frames of one size, in order. Throws RenderError on empty input, mixed sizes or an encoder
+// failure (with libwebp's message).
+std::vector<std::uint8_t> encodeAnimatedWebp(const std::vector<Image>& frames,
+                                             const AnimationOptions& options = AnimationOptions());
+
+}  // namespace spacearm::render

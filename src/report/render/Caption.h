@@ -1,0 +1,42 @@
+// A caption band under a frame: time, joint angles and torques in tab-aligned columns.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "report/render/Font.h"
+#include "report/render/Image.h"
+
+namespace spacearm::render {
+
+struct CaptionStyle {
+  double fontSizePx = 15;
+  double lineSpacing = 1.5;  // baseline to baseline, in font sizes
+  int paddingX = 14, paddingY = 9;
+  int columnGapPx = 26;
+  Rgba8 background = Rgba8{255, 255, 255, 255};
+  Rgba8 text = Rgba8{34, 34, 38, 255};
+  Rgba8 rule = Rgba8{212, 214, 219, 255};  // a 1-pixel line between frame and band
+};
+
+// The frame with a band below it holding the lines; '\t' separates columns, which are aligned
+// across lines. The font shrinks (to 8 px at least) when the columns would not fit the width.
+Image addCaption(const Image& frame, const std::vector<std::string>& lines, const Font& font,
+                 const CaptionStyle& style = CaptionStyle());
+
+// What the caption of an arm frame says.
+struct FrameStatus {
+  double time = 0;                       // s
+  std::vector<std::string> jointLabels;  // e.g. {"2", "3"}; empty: "1", "2", ...
+  std::vector<double> jointAngles;       // rad, shown in degrees
+  std::vector<double> torques;           // N m, same joints (may be empty)
+  int timeDecimals = 2, angleDecimals = 1, torqueDecimals = 2;
+};
+
+// Two lines: "t = 1.25 s \t q₂ = 10.0° \t q₃ = −4.5°" and " \t τ₂ = 1.20 N·m \t τ₃ = ...".
+std::vector<std::string> statusLines(const FrameStatus& status);
+
+// Fixed-point text with a real minus sign and no negative zero ("−0.00" prints as "0.00").
+std::string formatFixed(double value, int decimals);
+
+}  // namespace spacearm::render

@@ -1,0 +1,28 @@
+// A font file loaded through FreeType (never fontconfig) with explicit hinting, for Cairo text.
+#pragma once
+
+#include <string>
+
+typedef struct _cairo_font_face cairo_font_face_t;
+
+namespace spacearm::render {
+
+// Text is antialiased in grey with slight hinting and hinted metrics, fixed here, so that the
+// same font file gives the same pixels whatever the system's font configuration.
+class Font {
+ public:
+  // Throws RenderError naming FreeType and the path when the file cannot be loaded.
+  explicit Font(const std::string& path);
+  ~Font();
+  Font(const Font&) = delete;
+  Font& operator=(const Font&) = delete;
+
+  const std::string& path() const { return path_; }
+  cairo_font_face_t* cairoFace() const { return face_; }
+
+ private:
+  std::string path_;
+  cairo_font_face_t* face_ = nullptr;
+};
+
+}  // namespace spacearm::render

@@ -1,0 +1,28 @@
+// Per-channel comparison of two images with a tolerance, and the difference image to inspect.
+#pragma once
+
+#include <string>
+
+#include "report/render/Image.h"
+
+namespace spacearm::render {
+
+struct CompareOptions {
+  int tolerance = 8;              // per channel, 0..255: software rasterizers differ by a few
+  double maxBadFraction = 0.002;  // share of pixels allowed beyond the tolerance (edges)
+};
+
+struct CompareResult {
+  bool sizesMatch = false;
+  int maxDelta = 0;    // largest per-channel difference over the image
+  long badPixels = 0;  // pixels with some channel beyond the tolerance
+  double badFraction = 0.0;
+  bool passed = false;
+  Image diff;  // greyed expected image, bad pixels in red, smaller differences in amber
+  std::string summary() const;
+};
+
+CompareResult compareImages(const Image& expected, const Image& actual,
+                            const CompareOptions& options = CompareOptions());
+
+}  // namespace spacearm::render

@@ -1,0 +1,246 @@
+// OSMesa context creation, multisample framebuffer objects, resolve and read-back.
+#include "report/render/OffscreenContext.h"
+
+#include <cstring>
+#include <sstream>
+
+#include "report/render/GlApi.h"
+#include "report/render/RenderError.h"
+
+namespace spacearm::render {
+
+namespace {
+
+std::string sizeText(int w, int h) {
+  std::ostringstream s;
+  s << w << "x" << h;
+  return s.str();
+}
+
+std::string gibText(std::uint64_t bytes) {
+  std::ostringstream s;
+  s.precision(3);
+  s << static_cast<double>(bytes) / static_cast<double>(std::uint64_t{1} << 30) << " GiB";
+  return s.str();
+}
+
+const char* fboStatusName(GLenum status) {
+  switch (status) {
+    case GL_FRAMEBUFFER_COMPLETE:
+      return "GL_FRAMEBUFFER_COMPLETE";
+    case GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT:
+      return "GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT";
+    case GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT:
+      return "GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT";
+    case GL_FRAMEBUFFER_UNSUPPORTED:
+      return "GL_FRAMEBUFFER_UNSUPPORTED";
+    case GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE:
+      return "GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE";
+    default:
+      return "an unknown framebuffer status";
+  }
+}
+
+}  // namespace
+
+OffscreenContext::OffscreenContext(int width, int height, int samples)
+    : width_(width), height_(height), samples_(samples) {
+  const std::string what = "OSMesa offscreen context: cannot make a " + sizeText(width, height) +
+                           " framebuffer with " + std::to_string(samples) + "x MSAA: ";
+  if (width <= 0 || height <= 0) {
+    throw RenderError(what + "width and height must be at least 1 pixel");
+  }
+  if (samples < 1) throw RenderError(what + "the sample count must be at least 1");
+  // Per sample: colour (4 bytes), depth+stencil (4) and a depth copy (4); plus the resolved
+  // colour (4).
+  const std::uint64_t bytes = static_cast<std::uint64_t>(width) *
+                              static_cast<std::uint64_t>(height) *
+                              (12u * static_cast<std::uint64_t>(samples) + 4u);
+  if (bytes > kMaxFramebufferBytes) {
+    throw RenderError(what + "it would need " + gibText(bytes) + ", above the limit of " +
+                      gibText(kMaxFramebufferBytes));
+  }
+
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         24,
+                         OSMESA_STENCIL_BITS,
+                         0,
+                         OSMESA_ACCUM_BITS,
+                         0,
+                         OSMESA_PROFILE,
+                         OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         3,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         3,
+                         0};
+  OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+  if (ctx == nullptr) {
+    throw RenderError(
+        "OSMesa: OSMesaCreateContextAttribs could not create a GL 3.3 core profile context "
+        "(Mesa without OSMesa or llvmpipe support?)");
+  }
+  context_ = ctx;
+  dummy_.assign(4, 0);
+  try {
+    makeCurrent();
+    gl_ = std::make_unique<detail::GlApi>();
+    gl_->load();
+    const auto* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    const auto* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    version_ = v ? v : "";
+    renderer_ = r ? r : "";
+
+    GLint maxSize = 0, maxSamples = 0;
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+    if (width > maxSize || height > maxSize) {
+      throw RenderError(what + "each side must be at most GL_MAX_RENDERBUFFER_SIZE = " +
+                        std::to_string(maxSize) + " pixels on " + renderer_);
+    }
+    if (samples > 1 && samples > maxSamples) {
+      throw RenderError(what + "GL_MAX_SAMPLES is " + std::to_string(maxSamples) + " on " +
+                        renderer_);
+    }
+    while (glGetError() != GL_NO_ERROR) {
+    }
+
+    const detail::GlApi& gl = *gl_;
+    auto storage = [&](GLenum format) {
+      if (samples_ > 1) {
+        gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, format, width_, height_);
+      } else {
+        gl.RenderbufferStorage(GL_RENDERBUFFER, format, width_, height_);
+      }
+    };
+    auto check = [&](const char* which) {
+      const GLenum err = glGetError();
+      if (err != GL_NO_ERROR) {
+        throw RenderError(what + "allocating the " + std::string(which) + " failed with " +
+                          detail::glErrorName(err));
+      }
+      const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+      if (status != GL_FRAMEBUFFER_COMPLETE) {
+        throw RenderError(what + "the " + std::string(which) + " is incomplete (" +
+                          fboStatusName(status) + ")");
+      }
+    };
+
+    gl.GenFramebuffers(1, &drawFbo_);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+    gl.GenRenderbuffers(1, &drawColor_);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, drawColor_);
+    storage(GL_RGBA8);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, drawColor_);
+    gl.GenRenderbuffers(1, &drawDepth_);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, drawDepth_);
+    storage(GL_DEPTH24_STENCIL8);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                               drawDepth_);
+    check("multisample draw framebuffer");
+    if (samples_ > 1) {
+      GLint granted = 0;
+      gl.BindRenderbuffer(GL_RENDERBUFFER, drawColor_);
+      glGetIntegerv(GL_SAMPLES, &granted);
+      if (granted > 0) samples_ = granted;
+    }
+
+    gl.GenFramebuffers(1, &depthFbo_);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, depthFbo_);
+    gl.GenRenderbuffers(1, &depthSave_);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, depthSave_);
+    storage(GL_DEPTH24_STENCIL8);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                               depthSave_);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    check("depth copy framebuffer");
+
+    gl.GenFramebuffers(1, &resolveFbo_);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, resolveFbo_);
+    gl.GenRenderbuffers(1, &resolveColor_);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, resolveColor_);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                               resolveColor_);
+    check("resolve framebuffer");
+    gl.BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+  } catch (...) {
+    destroy();
+    throw;
+  }
+}
+
+OffscreenContext::~OffscreenContext() {
+  destroy();
+}
+
+void OffscreenContext::destroy() {
+  if (context_ != nullptr) {
+    // Destroying the context frees its framebuffers, renderbuffers, buffers and programs.
+    OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
+    context_ = nullptr;
+  }
+}
+
+void OffscreenContext::makeCurrent() {
+  if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), dummy_.data(), GL_UNSIGNED_BYTE, 1,
+                         1)) {
+    throw RenderError("OSMesa: OSMesaMakeCurrent failed for the offscreen context");
+  }
+}
+
+void OffscreenContext::bindForDrawing() {
+  makeCurrent();
+  gl_->BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+  glViewport(0, 0, width_, height_);
+}
+
+void OffscreenContext::saveDepth() {
+  gl_->BindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_);
+  gl_->BindFramebuffer(GL_DRAW_FRAMEBUFFER, depthFbo_);
+  gl_->BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_DEPTH_BUFFER_BIT,
+                       GL_NEAREST);
+  gl_->BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+}
+
+void OffscreenContext::restoreDepth() {
+  gl_->BindFramebuffer(GL_READ_FRAMEBUFFER, depthFbo_);
+  gl_->BindFramebuffer(GL_DRAW_FRAMEBUFFER, drawFbo_);
+  gl_->BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_DEPTH_BUFFER_BIT,
+                       GL_NEAREST);
+  gl_->BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+}
+
+Image OffscreenContext::resolveAndRead() {
+  const detail::GlApi& gl = *gl_;
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_);
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_);
+  gl.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  Image out(width_, height_);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, out.bytes().data());
+  const GLenum err = glGetError();
+  gl.BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+  if (err != GL_NO_ERROR) {
+    throw RenderError(std::string("OSMesa offscreen context: resolve and read-back failed with ") +
+                      detail::glErrorName(err));
+  }
+  // GL's rows run bottom-up: swap them in place.
+  const std::size_t rowBytes = static_cast<std::size_t>(width_) * 4;
+  rowScratch_.resize(rowBytes);
+  for (int y = 0; y < height_ / 2; ++y) {
+    std::uint8_t* a = out.row(y);
+    std::uint8_t* b = out.row(height_ - 1 - y);
+    std::memcpy(rowScratch_.data(), a, rowBytes);
+    std::memcpy(a, b, rowBytes);
+    std::memcpy(b, rowScratch_.data(), rowBytes);
+  }
+  return out;
+}
+
+}  // namespace spacearm::render

@@ -1,0 +1,65 @@
+// A headless OSMesa GL 3.3 core context with a 4x multisample framebuffer and its resolve target.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "report/render/Image.h"
+
+namespace spacearm::render {
+
+namespace detail {
+struct GlApi;
+}
+
+// Owns an OSMesa context (no display, no GPU: llvmpipe) and framebuffer objects: a draw target
+// with `samples` samples per pixel (colour RGBA8, depth 24 + stencil 8), a copy of its depth,
+// and a single-sample target it is resolved into (glBlitFramebuffer) before glReadPixels.
+// Construction throws RenderError, with text naming OSMesa and what failed, when the context or
+// the framebuffers cannot be made (zero or too large a size, too many samples, no memory).
+class OffscreenContext {
+ public:
+  // The largest framebuffer memory (all attachments, all samples) a context may ask for.
+  static constexpr std::uint64_t kMaxFramebufferBytes = std::uint64_t{2} << 30;
+
+  OffscreenContext(int width, int height, int samples = 4);
+  ~OffscreenContext();
+  OffscreenContext(const OffscreenContext&) = delete;
+  OffscreenContext& operator=(const OffscreenContext&) = delete;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int samples() const { return samples_; }  // as granted by the driver
+
+  // Makes the context current on this thread and binds the draw framebuffer.
+  void bindForDrawing();
+
+  // Resolves the draw framebuffer and reads it back, top row first.
+  Image resolveAndRead();
+
+  // Saves / restores the depth buffer of the draw framebuffer (same sample count).
+  void saveDepth();
+  void restoreDepth();
+
+  const detail::GlApi& gl() const { return *gl_; }
+  const std::string& glVersion() const { return version_; }
+  const std::string& glRenderer() const { return renderer_; }
+
+ private:
+  void makeCurrent();
+  void destroy();
+
+  int width_, height_, samples_;
+  void* context_ = nullptr;          // OSMesaContext
+  std::vector<std::uint8_t> dummy_;  // OSMesa's own (unused) colour buffer
+  std::vector<std::uint8_t> rowScratch_;
+  std::unique_ptr<detail::GlApi> gl_;
+  unsigned drawFbo_ = 0, drawColor_ = 0, drawDepth_ = 0;
+  unsigned resolveFbo_ = 0, resolveColor_ = 0;
+  unsigned depthFbo_ = 0, depthSave_ = 0;
+  std::string version_, renderer_;
+};
+
+}  // namespace spacearm::render

@@ -1,0 +1,61 @@
+// Draws scenes through an OffscreenContext: lit solids, ghosts, segments, grid; one or more views.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "report/render/Camera.h"
+#include "report/render/Image.h"
+#include "report/render/Scene.h"
+
+namespace spacearm::render {
+
+class OffscreenContext;
+
+// A rectangle of the frame in pixels, top-left origin.
+struct Viewport {
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
+// One scene seen by one camera in one rectangle of the frame (side-by-side frames).
+struct View {
+  const Scene* scene = nullptr;
+  Camera camera;
+  Viewport viewport;
+};
+
+// Owns its OSMesa context; render() makes it current on the calling thread, so use one Renderer
+// from one thread at a time (several Renderers may coexist).
+class Renderer {
+ public:
+  // A width x height frame with the given MSAA samples (1 = none). Throws RenderError.
+  Renderer(int width, int height, int samples = 4);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  int width() const;
+  int height() const;
+  int samples() const;  // as granted
+  const std::string& glRenderer() const;
+  const std::string& glVersion() const;
+
+  // The whole frame from one camera.
+  Image render(const Scene& scene, const Camera& camera);
+  // Several views in one frame; pixels outside every viewport are the first scene's background.
+  Image render(const std::vector<View>& views);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The step of the floor grid the renderer draws for this scene, camera and image size (0 when the
+// grid is off), e.g. to say "grid 0.5 m" in a caption.
+double gridSpacing(const Scene& scene, const Camera& camera, int width, int height);
+
+// n equal viewports side by side across a width x height frame, gap pixels between them.
+std::vector<Viewport> sideBySide(int width, int height, int n, int gap);
+
+}  // namespace spacearm::render

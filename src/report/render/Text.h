@@ -1,0 +1,36 @@
+// UTF-8 text drawn onto Images with Cairo and a Font, and its measurement.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "report/render/Font.h"
+#include "report/render/Image.h"
+
+namespace spacearm::render {
+
+enum class Align { Left, Center, Right };
+
+struct TextStyle {
+  double sizePx = 14;
+  Rgba8 color = Rgba8{34, 34, 38, 255};
+  Align align = Align::Left;
+};
+
+// One line of text: x is its left edge, centre or right edge (by align), y its baseline.
+struct TextItem {
+  std::string text;
+  double x = 0, baselineY = 0;
+  TextStyle style;
+};
+
+void drawText(Image& image, const Font& font, const std::vector<TextItem>& items);
+
+struct TextMetrics {
+  double width = 0;    // advance of the line
+  double ascent = 0;   // of the font at this size, above the baseline
+  double descent = 0;  // below the baseline
+};
+TextMetrics measureText(const Font& font, const std::string& text, double sizePx);
+
+}  // namespace spacearm::render

@@ -1,0 +1,108 @@
+// Camera projection and framing of a whole motion with margins and a fixed aspect.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "report/render/Camera.h"
+#include "report/render/RenderError.h"
+
+using namespace spacearm::render;
+
+TEST(Camera, DefaultLooksDownMinusZWithYUp) {
+  Camera cam;
+  cam.halfHeight = 2;
+  const Eigen::Vector2d c = cam.toPixel(Eigen::Vector3d(0, 0, 0), 400, 200);
+  EXPECT_NEAR(c.x(), 200, 1e-9);
+  EXPECT_NEAR(c.y(), 100, 1e-9);
+  // +x goes right, +y goes up (smaller row), 1 unit = 50 px (half height 2 over 100 px).
+  const Eigen::Vector2d px = cam.toPixel(Eigen::Vector3d(1, 0, 0), 400, 200);
+  const Eigen::Vector2d py = cam.toPixel(Eigen::Vector3d(0, 1, 0), 400, 200);
+  EXPECT_NEAR(px.x(), 250, 1e-9);
+  EXPECT_NEAR(py.y(), 50, 1e-9);
+  // Orthographic: depth does not move a point.
+  const Eigen::Vector2d pz = cam.toPixel(Eigen::Vector3d(1, 0, -3), 400, 200);
+  EXPECT_NEAR(pz.x(), 250, 1e-9);
+}
+
+namespace {
+
+// The box of points swept by a link of length 1.5 turning about (0.2, -0.1) from -40 to 130 deg.
+Bounds sweep(std::vector<Eigen::Vector3d>& points) {
+  Bounds b;
+  for (int i = 0; i <= 50; ++i) {
+    const double a = (-40 + 170.0 * i / 50) * 3.14159265358979 / 180;
+    const Eigen::Vector3d p(0.2 + 1.5 * std::cos(a), -0.1 + 1.5 * std::sin(a), 0.05);
+    points.push_back(p);
+    b.extend(p);
+    b.extend(Eigen::Vector3d(0.2, -0.1, -0.05));
+  }
+  points.push_back(Eigen::Vector3d(0.2, -0.1, -0.05));
+  return b;
+}
+
+void expectFramed(const Camera& cam, const std::vector<Eigen::Vector3d>& points, int w, int h,
+                  double margin) {
+  double minX = 1e9, maxX = -1e9, minY = 1e9, maxY = -1e9;
+  for (const auto& p : points) {
+    const Eigen::Vector2d q = cam.toPixel(p, w, h);
+    minX = std::min(minX, q.x());
+    maxX = std::max(maxX, q.x());
+    minY = std::min(minY, q.y());
+    maxY = std::max(maxY, q.y());
+  }
+  const double tol = 1e-6;
+  EXPECT_GE(minX, margin * w - tol);
+  EXPECT_LE(maxX, (1 - margin) * w + tol);
+  EXPECT_GE(minY, margin * h - tol);
+  EXPECT_LE(maxY, (1 - margin) * h + tol);
+  // Tight: some extreme point touches a margin.
+  const double slack = std::min({std::abs(minX - margin * w), std::abs(maxX - (1 - margin) * w),
+                                 std::abs(minY - margin * h), std::abs(maxY - (1 - margin) * h)});
+  EXPECT_LT(slack, 1e-3 * w) << minX << " " << maxX << " " << minY << " " << maxY;
+}
+
+}  // namespace
+
+TEST(Camera, FramesAWholeMotionWithMarginsAtAnyAspect) {
+  std::vector<Eigen::Vector3d> points;
+  const Bounds b = sweep(points);
+  for (auto [w, h] : {std::pair{800, 600}, std::pair{300, 600}, std::pair{1000, 200}}) {
+    Framing f;
+    f.margin = 0.1;
+    const Camera cam = frameBounds(b, static_cast<double>(w) / h, f);
+    expectFramed(cam, points, w, h, 0.1);
+    // The whole box is inside the near/far range.
+    for (const auto& c : b.corners()) {
+      const double depth = (c - cam.eye).dot(cam.forward());
+      EXPECT_GT(depth, cam.nearPlane);
+      EXPECT_LT(depth, cam.farPlane);
+    }
+  }
+}
+
+TEST(Camera, PerspectiveFramingKeepsEverythingInViewWithMargins) {
+  std::vector<Eigen::Vector3d> points;
+  const Bounds b = sweep(points);
+  Framing f;
+  f.projection = Projection::Perspective;
+  f.viewDirection = Eigen::Vector3d(0.3, 0.5, -1);
+  f.margin = 0.1;
+  const Camera cam = frameBounds(b, 4.0 / 3.0, f);
+  expectFramed(cam, b.corners(), 800, 600, 0.1);
+  for (const auto& c : b.corners()) {
+    const double depth = (c - cam.eye).dot(cam.forward());
+    EXPECT_GT(depth, cam.nearPlane);
+    EXPECT_LT(depth, cam.farPlane);
+  }
+}
+
+TEST(Camera, EmptyBoundsCannotBeFramed) {
+  EXPECT_THROW(frameBounds(Bounds(), 1.0), RenderError);
+}
+
+TEST(Camera, NiceGridSteps) {
+  EXPECT_DOUBLE_EQ(niceGridStep(3.8, 10), 0.5);
+  EXPECT_DOUBLE_EQ(niceGridStep(10, 10), 1.0);
+  EXPECT_DOUBLE_EQ(niceGridStep(0.23, 10), 0.02);
+}

@@ -1,0 +1,236 @@
+// Renderer: pixels where the geometry is, MSAA coverage on edges, ghosts, segments, viewports.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "TestSupport.h"
+#include "report/render/Compose.h"
+#include "report/render/Renderer.h"
+
+using namespace spacearm::render;
+using spacearm::render::test::near;
+using spacearm::render::test::toRgba8;
+
+namespace {
+
+Scene plainScene() {
+  Scene s;
+  s.grid.enabled = false;
+  s.background = Color(1, 1, 1);
+  s.lighting = test::flatLighting();
+  return s;
+}
+
+Camera topDown(double halfHeight) {
+  Camera c;
+  c.halfHeight = halfHeight;
+  c.eye = Eigen::Vector3d(0, 0, 10);
+  c.nearPlane = 1;
+  c.farPlane = 20;
+  return c;
+}
+
+Eigen::Isometry3d turned(double angle, const Eigen::Vector3d& p) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = p;
+  return T;
+}
+
+// Pixels that are neither (within tol) background nor the solid's colour.
+int intermediatePixels(const Image& im, Rgba8 bg, Rgba8 fg, int tol) {
+  int n = 0;
+  for (int y = 0; y < im.height(); ++y) {
+    for (int x = 0; x < im.width(); ++x) {
+      const Rgba8 p = im.at(x, y);
+      if (!near(p, bg, tol) && !near(p, fg, tol)) ++n;
+    }
+  }
+  return n;
+}
+
+}  // namespace
+
+TEST(Renderer, BoxPixelsAreWhereTheCameraProjectsThem) {
+  Scene s = plainScene();
+  const Color red(0.8f, 0.1f, 0.1f);
+  s.addBox(turned(0, Eigen::Vector3d(0.5, 0.25, 0)), Eigen::Vector3d(0.2, 0.1, 0.1), red);
+  const Camera cam = topDown(1.0);
+  Renderer r(160, 120);
+  const Image im = r.render(s, cam);
+  const Eigen::Vector2d c = cam.toPixel(Eigen::Vector3d(0.5, 0.25, 0.1), 160, 120);
+  EXPECT_TRUE(near(im.at(int(c.x()), int(c.y())), toRgba8(red), 2));
+  // Just inside and just outside the x edges (0.3 and 0.7).
+  const Eigen::Vector2d in = cam.toPixel(Eigen::Vector3d(0.66, 0.25, 0), 160, 120);
+  const Eigen::Vector2d out = cam.toPixel(Eigen::Vector3d(0.74, 0.25, 0), 160, 120);
+  EXPECT_TRUE(near(im.at(int(in.x()), int(in.y())), toRgba8(red), 2));
+  EXPECT_TRUE(near(im.at(int(out.x()), int(out.y())), Rgba8{255, 255, 255, 255}, 1));
+  // Mirror positions are empty: +y is up and +x right in the image.
+  const Eigen::Vector2d mirrored = cam.toPixel(Eigen::Vector3d(0.5, -0.25, 0), 160, 120);
+  EXPECT_TRUE(near(im.at(int(mirrored.x()), int(mirrored.y())), Rgba8{255, 255, 255, 255}, 1));
+  const Eigen::Vector2d left = cam.toPixel(Eigen::Vector3d(-0.5, 0.25, 0), 160, 120);
+  EXPECT_TRUE(near(im.at(int(left.x()), int(left.y())), Rgba8{255, 255, 255, 255}, 1));
+}
+
+TEST(Renderer, MultisamplingShowsCoverageOnSlantedEdges) {
+  Scene s = plainScene();
+  s.lighting.ambient = 1.0f;  // one flat colour: any other value on an edge is coverage
+  s.lighting.diffuse = 0.0f;
+  const Color dark(0.1f, 0.2f, 0.5f);
+  s.addBox(turned(0.35, Eigen::Vector3d::Zero()), Eigen::Vector3d(0.6, 0.3, 0.1), dark);
+  const Camera cam = topDown(1.0);
+  const Rgba8 bg{255, 255, 255, 255}, fg = toRgba8(dark);
+
+  Renderer msaa(120, 120, 4);
+  ASSERT_EQ(msaa.samples(), 4);
+  const Image smooth = msaa.render(s, cam);
+  Renderer aliased(120, 120, 1);
+  const Image jagged = aliased.render(s, cam);
+
+  // The box's perimeter is about 3.6 units = 216 px: with 4x MSAA many edge pixels are partly
+  // covered; without, every pixel is one colour or the other.
+  EXPECT_GT(intermediatePixels(smooth, bg, fg, 3), 60);
+  EXPECT_EQ(intermediatePixels(jagged, bg, fg, 3), 0);
+  // Partial coverage takes the levels of 4 samples: at least two of 1/4, 1/2 and 3/4 of the way
+  // from the background to the box colour appear (2 samples would give only 1/2).
+  int levels[3] = {0, 0, 0};
+  for (int y = 0; y < 120; ++y) {
+    for (int x = 0; x < 120; ++x) {
+      const double t = (255.0 - smooth.at(x, y).r) / (255.0 - fg.r);
+      for (int k = 0; k < 3; ++k) {
+        if (std::abs(t - 0.25 * (k + 1)) < 0.03) ++levels[k];
+      }
+    }
+  }
+  EXPECT_GE((levels[0] > 0) + (levels[1] > 0) + (levels[2] > 0), 2)
+      << levels[0] << " " << levels[1] << " " << levels[2];
+  EXPECT_GT(levels[0] + levels[2], 0);
+}
+
+TEST(Renderer, LightingShadesFacesByTheirAngleToTheLight) {
+  Scene s = plainScene();
+  s.lighting.toLight = Eigen::Vector3d(1, 0, 1).normalized();
+  s.lighting.ambient = 0.2f;
+  s.lighting.diffuse = 0.8f;
+  s.lighting.specular = 0.0f;
+  const Color c(1.0f, 1.0f, 1.0f);
+  s.background = Color(0, 0, 0);
+  s.addSphere(Eigen::Vector3d::Zero(), 0.8, c);
+  const Camera cam = topDown(1.0);
+  Renderer r(101, 101);
+  const Image im = r.render(s, cam);
+  // Centre: normal +z, cos 45 deg; towards +x the normal turns to the light, towards -x away.
+  const double centre = 255 * (0.2 + 0.8 * std::sqrt(0.5));
+  EXPECT_NEAR(im.at(50, 50).r, centre, 3);
+  EXPECT_GT(im.at(75, 50).r, im.at(50, 50).r + 20);
+  EXPECT_LT(im.at(25, 50).r, im.at(50, 50).r - 40);
+}
+
+TEST(Renderer, GhostsBlendOnceAndHideBehindCoincidentSolids) {
+  const Rgba8 white{255, 255, 255, 255};
+  const Color blue(0.0f, 0.0f, 1.0f), green(0.1f, 0.7f, 0.2f);
+  const float a = 0.3f;
+  const Color once = blue * a + Color(1, 1, 1) * (1 - a);
+  const Color twice = blue * a + once * (1 - a);
+
+  Scene s = plainScene();
+  s.lighting.ambient = 1.0f;  // every surface exactly its colour, whatever its normal
+  s.lighting.diffuse = 0.0f;
+  // A ghost made of two overlapping solids (a link and its joint sphere): one faint layer.
+  Scene ghost = plainScene();
+  ghost.addBox(turned(0, Eigen::Vector3d(-0.5, 0.5, 0)), Eigen::Vector3d(0.3, 0.1, 0.1), blue);
+  ghost.addSphere(Eigen::Vector3d(-0.5, 0.5, 0), 0.12, blue);
+  // A ghost exactly where an opaque solid is (desired pose = actual pose): the solid shows.
+  s.addBox(turned(0, Eigen::Vector3d(0.5, -0.5, 0)), Eigen::Vector3d(0.2, 0.2, 0.1), green);
+  ghost.addBox(turned(0, Eigen::Vector3d(0.5, -0.5, 0)), Eigen::Vector3d(0.2, 0.2, 0.1), blue);
+  GhostStyle style;
+  style.opacity = a;
+  const Scene scene = overlay(s, ghost, style);
+
+  const Camera cam = topDown(1.0);
+  Renderer r(200, 200);
+  const Image im = r.render(scene, cam);
+  auto at = [&](const Image& image, double x, double y) {
+    const Eigen::Vector2d p = cam.toPixel(Eigen::Vector3d(x, y, 0), 200, 200);
+    return image.at(int(p.x()), int(p.y()));
+  };
+  EXPECT_TRUE(near(at(im, -0.7, 0.5), toRgba8(once), 2));  // box alone
+  EXPECT_TRUE(near(at(im, -0.5, 0.5), toRgba8(once), 2));  // sphere over box
+  EXPECT_TRUE(near(at(im, -0.55, 0.45), toRgba8(once), 2));
+  EXPECT_TRUE(near(at(im, 0.5, -0.5), toRgba8(green), 2));  // coincident: the solid
+  EXPECT_TRUE(near(at(im, 0.0, 0.0), white, 1));
+  // Without the single-layer rule the overlap would be `twice`: make sure that is distinct.
+  ASSERT_FALSE(near(toRgba8(once), toRgba8(twice), 10));
+
+  // Ghosts of two different groups (say the desired pose and the DEM) do show through each other.
+  Scene one = plainScene();
+  one.addBox(turned(0, Eigen::Vector3d::Zero()), Eigen::Vector3d(0.3, 0.3, 0.1), blue);
+  GhostStyle g1 = style, g2 = style;
+  g1.group = 1;
+  g2.group = 2;
+  Scene base = plainScene();
+  base.lighting = s.lighting;
+  const Image both = r.render(overlay(overlay(base, one, g1), one, g2), cam);
+  EXPECT_TRUE(near(at(both, 0.0, 0.0), toRgba8(twice), 3));
+}
+
+TEST(Renderer, SegmentsHaveTheirPixelWidth) {
+  Scene s = plainScene();
+  const Color black(0, 0, 0);
+  s.addSegment(Eigen::Vector3d(-0.8, 0.0, 0), Eigen::Vector3d(0.8, 0.0, 0), black, 4.0f);
+  Renderer r(100, 100);
+  const Image im = r.render(s, topDown(1.0));
+  // The line y = 0 lies on the boundary between rows 49 and 50: 4 px cover rows 48..51.
+  int dark = 0;
+  for (int y = 40; y < 60; ++y) {
+    if (im.at(50, y).r < 128) ++dark;
+  }
+  EXPECT_EQ(dark, 4);
+  EXPECT_LT(im.at(50, 48).r, 10);
+  EXPECT_GT(im.at(50, 46).r, 245);
+  EXPECT_GT(im.at(2, 50).r, 245);  // beyond the end point (x = -0.8 is pixel 10)
+}
+
+TEST(Renderer, GridIsDrawnBehindTheSolids) {
+  Scene s = plainScene();
+  s.grid.enabled = true;
+  s.grid.spacing = 0.5;
+  s.grid.z = -0.5;
+  s.grid.widthPx = 2.0f;
+  Renderer r(200, 200);
+  const Camera cam = topDown(1.0);  // 100 px per unit, x = 0 at column 100
+  const Image im = r.render(s, cam);
+  EXPECT_LT(im.at(150, 30).r, 240);               // the line x = 0.5
+  EXPECT_LT(im.at(100, 30).r, im.at(150, 30).r);  // the y axis, darker
+  EXPECT_GT(im.at(130, 30).r, 250);               // between lines: background
+  EXPECT_GT(im.at(125, 30).r, 250);
+  EXPECT_DOUBLE_EQ(gridSpacing(s, cam, 200, 200), 0.5);
+  Scene automatic = s;
+  automatic.grid.spacing = 0;  // the view is 2 units across: a 0.2 step
+  EXPECT_DOUBLE_EQ(gridSpacing(automatic, cam, 200, 200), 0.2);
+
+  // A box over the line x = 0.25 of a finer grid hides it; the line shows beside the box.
+  s.grid.spacing = 0.25;
+  const Color red(0.8f, 0.1f, 0.1f);
+  s.addBox(turned(0, Eigen::Vector3d(0.25, 0.25, 0)), Eigen::Vector3d(0.1, 0.1, 0.1), red);
+  const Image im2 = r.render(s, cam);
+  EXPECT_TRUE(near(im2.at(125, 75), toRgba8(red), 2));
+  EXPECT_LT(im2.at(125, 30).r, 240);
+}
+
+TEST(Renderer, SideBySideViewportsShowTheirOwnScenes) {
+  Scene a = plainScene(), b = plainScene();
+  const Color red(0.8f, 0.1f, 0.1f), green(0.1f, 0.7f, 0.2f);
+  a.addBox(turned(0, Eigen::Vector3d::Zero()), Eigen::Vector3d(0.5, 0.5, 0.1), red);
+  b.addBox(turned(0, Eigen::Vector3d::Zero()), Eigen::Vector3d(0.5, 0.5, 0.1), green);
+  Renderer r(210, 100);
+  const auto vps = sideBySide(210, 100, 2, 10);
+  ASSERT_EQ(vps.size(), 2u);
+  EXPECT_EQ(vps[0].width, 100);
+  EXPECT_EQ(vps[1].x, 110);
+  const Image im = renderSideBySide(r, {&a, &b}, {topDown(1.0), topDown(1.0)}, 10);
+  EXPECT_TRUE(near(im.at(50, 50), toRgba8(red), 2));
+  EXPECT_TRUE(near(im.at(160, 50), toRgba8(green), 2));
+  EXPECT_TRUE(near(im.at(105, 50), Rgba8{214, 217, 222, 255}, 0));  // the gap
+  EXPECT_TRUE(near(im.at(5, 50), Rgba8{255, 255, 255, 255}, 1));    // a's margin
+}
