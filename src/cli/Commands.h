@@ -11,5 +11,6 @@ namespace spacearm::cli {
 using Action = std::function<int()>;
 Action addDemCommand(CLI::App& app);
 Action addRunCommand(CLI::App& app);
+Action addFuzzyCommand(CLI::App& app);
 
 }  // namespace spacearm::cli

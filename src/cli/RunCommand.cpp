@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "cli/Commands.h"
+#include "cli/MetricsJson.h"
 #include "cli/OutputStaging.h"
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioLoader.h"
@@ -20,7 +21,12 @@ struct RunOptions {
 // Loads everything first, so that bad input stops the command before anything is written.
 std::vector<scenario::Scenario> scenariosToRun(const RunOptions& o) {
   if (!o.file.empty()) return {scenario::loadScenarioFile(o.file)};
-  if (!o.embedded_case.empty()) return {scenario::embeddedScenario(o.embedded_case)};
+  if (!o.embedded_case.empty()) {
+    // The paper's cases answer to their short names too: --case step is paper-step.
+    for (const auto& e : scenario::embeddedScenarios())
+      if (e.name == "paper-" + o.embedded_case) return {scenario::embeddedScenario(e.name)};
+    return {scenario::embeddedScenario(o.embedded_case)};
+  }
   std::vector<scenario::Scenario> all;
   for (const auto& e : scenario::embeddedScenarios())
     all.push_back(scenario::embeddedScenario(e.name));
@@ -33,15 +39,26 @@ int run(const RunOptions& o) {
   OutputStaging staging(o.out);
   int failed = 0;
   for (const scenario::Scenario& sc : scenarios) {
-    const sim::RunResult r = scenario::runScenario(sc);
-    const std::string rel = one_file ? "trace.csv" : sc.name + "/trace.csv";
-    staging.write(rel, r.trace.toCsv());
-    if (r.ok) {
-      std::cerr << "spacearm: " << sc.name << ": " << r.trace.rowCount() << " rows, " << r.steps
-                << " steps -> " << (std::filesystem::path(o.out) / rel).string() << "\n";
-    } else {
-      ++failed;
-      std::cerr << "spacearm: " << sc.name << ": FAILED: " << r.failure << "\n";
+    // An open-loop scenario writes its trace.csv; a closed-loop one a folder per controller.
+    const bool open_loop_only = sc.controllers == std::vector<std::string>{"open-loop"};
+    const std::filesystem::path base = one_file ? "" : sc.name;
+    for (const std::string& controller : sc.controllers) {
+      const scenario::ControllerRun run = scenario::runController(sc, controller);
+      const sim::RunResult& r = run.result;
+      const std::filesystem::path dir = open_loop_only ? base : base / controller;
+      staging.write(dir / "trace.csv", r.trace.toCsv());
+      if (!open_loop_only)
+        staging.write(
+            dir / "metrics.json",
+            metricsJson(sc.name, controller, r.ok, r.failure, run.metrics).dump(2) + "\n");
+      const std::string label = sc.name + (open_loop_only ? "" : " / " + controller);
+      if (r.ok) {
+        std::cerr << "spacearm: " << label << ": " << r.trace.rowCount() << " rows, " << r.steps
+                  << " steps -> " << (std::filesystem::path(o.out) / dir).string() << "\n";
+      } else {
+        ++failed;
+        std::cerr << "spacearm: " << label << ": FAILED: " << r.failure << "\n";
+      }
     }
   }
   staging.commit();

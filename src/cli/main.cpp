@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   spacearm::cli::Action dem = spacearm::cli::addDemCommand(app);
   spacearm::cli::Action run = spacearm::cli::addRunCommand(app);
+  spacearm::cli::Action fuzzy = spacearm::cli::addFuzzyCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("dem")) return dem();
     if (app.got_subcommand("run")) return run();
+    if (app.got_subcommand("fuzzy")) return fuzzy();
   } catch (const spacearm::scenario::ScenarioError& e) {
     std::cerr << "spacearm: " << e.what() << "\n";
     return 2;

@@ -1,8 +1,12 @@
 // What to simulate: the system, the plant, the initial state, the run settings and the inputs.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "control/ControllerFactory.h"
+#include "control/Reference.h"
 
 #include "model/ManipulatorParameters.h"
 #include "plant/Plant.h"
@@ -20,6 +24,15 @@ struct Scenario {
   plant::InitialConditions initial;
   sim::RunSettings run;
   std::vector<sim::TorqueProfile> torques;  // prescribed torque per active joint (open loop)
+
+  // Closed loop: every controller listed runs the same case ("open-loop" runs `torques`).
+  std::vector<std::string> controllers = {"open-loop"};
+  std::vector<control::Reference> references;              // per active joint (default: 0)
+  std::vector<std::vector<sim::TorqueStep>> disturbances;  // per active joint, on the plant
+  control::ControllerSettings control;                     // the kind is set per run
+  std::optional<double> sample_rate;  // Hz: sampled with a zero-order hold; none: continuous
+  // The controller's own model, mapped through Eq. (11); none: the plant's parameters.
+  std::optional<model::ManipulatorParameters> estimate;
 };
 
 }  // namespace spacearm::scenario

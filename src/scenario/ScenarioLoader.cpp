@@ -2,7 +2,10 @@
 #include "scenario/ScenarioLoader.h"
 
 #include <toml++/toml.h>
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -62,6 +65,32 @@ class Table {
     if (!(x >= 0)) fail(key, "must not be negative (got " + text(x) + ")");
     return x;
   }
+  bool boolean(const std::string& key, bool fallback) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return fallback;
+    if (!n->is_boolean()) fail(key, "must be true or false, not " + typeName(*n));
+    return *n->value<bool>();
+  }
+  std::vector<std::string> strings(const std::string& key, std::size_t size,
+                                   std::vector<std::string> fallback) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return fallback;
+    const toml::array* a = n->as_array();
+    if (!a) fail(key, "must be an array of strings, not " + typeName(*n));
+    if (size && a->size() != size)
+      fail(key, "must have " + std::to_string(size) + " entries (got " + std::to_string(a->size()) +
+                    ")");
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const toml::node* e = a->get(i);
+      if (!e->is_string())
+        fail(e->source(), qualified(key) + "[" + std::to_string(i) + "]",
+             "must be a string, not " + typeName(*e));
+      out.emplace_back(*e->value<std::string_view>());
+    }
+    return out;
+  }
+  const toml::node* node(const std::string& key) const { return t_.get(key); }
   std::string string(const std::string& key, const std::string& fallback) const {
     const toml::node* n = t_.get(key);
     if (!n) return fallback;
@@ -166,8 +195,8 @@ Eigen::Matrix3d readInertia(const Table& t, const std::string& key, const Eigen:
   return I;
 }
 
-model::ManipulatorParameters readSystem(const Table& sys) {
-  sys.allowOnly({"body"});
+// The [[X.body]] array of a table: the base first, then each arm link.
+model::ManipulatorParameters readBodies(const Table& sys) {
   const auto bodies = sys.tables("body");
   if (bodies.size() < 2)
     sys.fail(sys.where(), sys.qualified("body"),
@@ -201,6 +230,11 @@ model::ManipulatorParameters readSystem(const Table& sys) {
   return p;
 }
 
+model::ManipulatorParameters readSystem(const Table& sys) {
+  sys.allowOnly({"body"});
+  return readBodies(sys);
+}
+
 sim::TorqueProfile readTorque(const Table& t) {
   t.allowOnly({"joint", "constant", "steps", "sinusoids"});
   sim::TorqueProfile p;
@@ -217,10 +251,187 @@ sim::TorqueProfile readTorque(const Table& t) {
   return p;
 }
 
+control::Reference readReference(const Table& t) {
+  const std::string kind = t.string("kind", "step");
+  if (kind == "step") {
+    t.allowOnly({"joint", "kind", "value", "time", "initial"});
+    control::StepReference r;
+    return control::StepReference{t.number("value", r.value), t.nonNegative("time", r.time),
+                                  t.number("initial", r.initial)};
+  }
+  if (kind == "pulse") {
+    t.allowOnly({"joint", "kind", "start", "end", "amplitude"});
+    control::PulseReference r;
+    r.start = t.nonNegative("start", r.start);
+    r.end = t.number("end", r.end);
+    if (!(r.end > r.start)) t.fail("end", "must be after start");
+    r.amplitude = t.number("amplitude", r.amplitude);
+    return r;
+  }
+  if (kind == "sinusoid") {
+    t.allowOnly({"joint", "kind", "amplitude", "angular_frequency", "phase", "offset"});
+    control::SinusoidReference r;
+    return control::SinusoidReference{t.number("amplitude", r.amplitude),
+                                      t.number("angular_frequency", r.omega),
+                                      t.number("phase", r.phase), t.number("offset", r.offset)};
+  }
+  if (kind == "piecewise") {
+    t.allowOnly({"joint", "kind", "initial", "holds"});
+    control::PiecewiseConstantReference r;
+    r.initial = t.number("initial", 0);
+    double previous = 0;
+    for (const Table& h : t.tables("holds")) {
+      h.allowOnly({"time", "value"});
+      const double time = h.nonNegative("time", 0);
+      if (time < previous) h.fail("time", "must not be before the previous hold");
+      previous = time;
+      r.holds.push_back({time, h.number("value", 0)});
+    }
+    return r;
+  }
+  t.fail("kind", "must be step, pulse, sinusoid or piecewise (got \"" + kind + "\")");
+}
+
+// Which active joint a [[reference]], [[torque]] or [[disturbance]] is for (index from 0).
+int readJoint(const Table& t, int n) {
+  if (!t.has("joint")) t.fail(t.where(), t.path(), "needs `joint` (2 for the first arm joint)");
+  const double j = t.number("joint", 0);
+  if (j != std::floor(j) || j < 2 || j > n + 1)
+    t.fail("joint", "must be an active joint, 2 to " + std::to_string(n + 1));
+  return static_cast<int>(j) - 2;
+}
+
+template <class Term>
+control::RuleTable<Term> readRules(const Table& t, const std::string& key,
+                                   const control::RuleTable<Term>& fallback, const char* symbols) {
+  if (!t.has(key)) return fallback;
+  const auto rows = t.strings(key, 7, {});
+  control::RuleTable<Term> table{};
+  for (int i = 0; i < 7; ++i) {
+    if (rows[i].size() != 7)
+      t.fail(key, "row " + std::to_string(i + 1) + " must have 7 rule symbols (got \"" + rows[i] +
+                      "\")");
+    for (int j = 0; j < 7; ++j) {
+      const char* at = std::strchr(symbols, std::toupper(static_cast<unsigned char>(rows[i][j])));
+      if (!at || !*at)
+        t.fail(key, "row " + std::to_string(i + 1) + ": '" + rows[i].substr(j, 1) +
+                        "' is not one of " + symbols);
+      table[i][j] = static_cast<Term>(at - symbols);
+    }
+  }
+  return table;
+}
+
+void readFuzzyInput(const Table& t, control::FuzzyInputParameters& p) {
+  t.allowOnly({"centres", "sigma", "universe"});
+  const auto c = t.numbers("centres", {7}, std::vector<double>(p.centres.begin(), p.centres.end()));
+  for (int k = 0; k < 7; ++k) p.centres[k] = c[k];
+  p.sigma = t.positive("sigma", p.sigma);
+  const auto u = t.numbers("universe", {2}, {p.universe_min, p.universe_max});
+  if (!(u[1] > u[0])) t.fail("universe", "must be [min, max] with min < max");
+  p.universe_min = u[0];
+  p.universe_max = u[1];
+}
+
+void readRanges(const Table& t, control::GainRanges& r) {
+  t.allowOnly({"KP_min", "KP_max", "KD_min", "KD_max"});
+  r.KP_min = t.nonNegative("KP_min", r.KP_min);
+  r.KP_max = t.positive("KP_max", r.KP_max);
+  r.KD_min = t.positive("KD_min", r.KD_min);
+  r.KD_max = t.positive("KD_max", r.KD_max);
+  if (r.KP_max < r.KP_min) t.fail("KP_max", "must not be below KP_min");
+  if (r.KD_max < r.KD_min) t.fail("KD_max", "must not be below KD_min");
+}
+
+void readFixedGains(const Table& t, control::FixedGainParameters& g) {
+  t.allowOnly({"KPN", "KDN", "alpha"});
+  g.normalized.KPN = t.number("KPN", g.normalized.KPN);
+  g.normalized.KDN = t.number("KDN", g.normalized.KDN);
+  g.normalized.alpha = t.positive("alpha", g.normalized.alpha);
+}
+
+void readControl(const Table& t, Scenario& sc) {
+  t.allowOnly({"mode", "rate", "k1", "k2", "delta", "robust_term", "gain_ranges", "fuzzy", "smpid",
+               "pid", "ctc", "literal"});
+  auto& c = sc.control;
+  const std::string mode = t.string("mode", "continuous");
+  if (mode == "sampled")
+    sc.sample_rate = t.positive("rate", 1000.0);
+  else if (mode != "continuous")
+    t.fail("mode", "must be \"continuous\" or \"sampled\" (got \"" + mode + "\")");
+  else if (t.has("rate"))
+    t.fail("rate", "only applies with mode = \"sampled\"");
+  c.sliding_mode.k1 = t.nonNegative("k1", c.sliding_mode.k1);
+  c.sliding_mode.k2 = t.nonNegative("k2", c.sliding_mode.k2);
+  c.sliding_mode.delta = t.positive("delta", c.sliding_mode.delta);
+  const std::string robust = t.string("robust_term", "sat");
+  if (robust == "sat")
+    c.sliding_mode.robust_term = control::RobustTerm::Saturation;
+  else if (robust == "sgn")
+    c.sliding_mode.robust_term = control::RobustTerm::Sign;
+  else
+    t.fail("robust_term", "must be \"sat\" or \"sgn\" (got \"" + robust + "\")");
+  if (auto r = t.table("gain_ranges")) {
+    readRanges(*r, c.fuzzy.ranges);
+    c.smpid.ranges = c.pid.gains.ranges = c.fuzzy.ranges;
+  }
+  if (auto f = t.table("fuzzy")) {
+    f->allowOnly({"error", "error_rate", "clamp_to_universe", "small", "big", "alpha_levels",
+                  "KPN_rules", "KDN_rules", "alpha_rules"});
+    if (auto e = f->table("error")) readFuzzyInput(*e, c.fuzzy.error);
+    if (auto e = f->table("error_rate")) readFuzzyInput(*e, c.fuzzy.error_rate);
+    c.fuzzy.clamp_to_universe = f->boolean("clamp_to_universe", c.fuzzy.clamp_to_universe);
+    c.fuzzy.small = f->number("small", c.fuzzy.small);
+    c.fuzzy.big = f->number("big", c.fuzzy.big);
+    const auto a =
+        f->numbers("alpha_levels", {3},
+                   {c.fuzzy.alpha_levels[0], c.fuzzy.alpha_levels[1], c.fuzzy.alpha_levels[2]});
+    for (int k = 0; k < 3; ++k) {
+      if (!(a[k] > 0)) f->fail("alpha_levels", "must be positive");
+      c.fuzzy.alpha_levels[k] = a[k];
+    }
+    c.fuzzy.KPN_rules = readRules(*f, "KPN_rules", c.fuzzy.KPN_rules, "SB");
+    c.fuzzy.KDN_rules = readRules(*f, "KDN_rules", c.fuzzy.KDN_rules, "SB");
+    c.fuzzy.alpha_rules = readRules(*f, "alpha_rules", c.fuzzy.alpha_rules, "123");
+  }
+  if (auto g = t.table("smpid")) readFixedGains(*g, c.smpid);
+  if (auto g = t.table("pid")) readFixedGains(*g, c.pid.gains);
+  if (auto g = t.table("ctc")) {
+    g->allowOnly({"omega"});
+    c.ctc.omega = g->positive("omega", c.ctc.omega);
+  }
+  if (auto l = t.table("literal")) {
+    l->allowOnly({"lambda1", "lambda2", "lambda3", "robust_sign"});
+    c.literal.lambda1 = l->number("lambda1", c.literal.lambda1);
+    c.literal.lambda2 = l->number("lambda2", c.literal.lambda2);
+    c.literal.lambda3 = l->number("lambda3", c.literal.lambda3);
+    c.literal.robust_sign = l->number("robust_sign", c.literal.robust_sign);
+  }
+}
+
+// The controller's estimate: its own bodies, and/or scale factors on the masses and inertias
+// ("mapping uncertainties" of the paper).
+model::ManipulatorParameters readEstimate(const Table& t, const model::ManipulatorParameters& p) {
+  t.allowOnly(
+      {"body", "base_mass_scale", "base_inertia_scale", "link_mass_scale", "link_inertia_scale"});
+  model::ManipulatorParameters e = t.has("body") ? readBodies(t) : p;
+  if (e.armLinkCount() != p.armLinkCount())
+    t.fail("body",
+           "must have as many arm links as the system (" + std::to_string(p.armLinkCount()) + ")");
+  const double bm = t.positive("base_mass_scale", 1), bi = t.positive("base_inertia_scale", 1),
+               lm = t.positive("link_mass_scale", 1), li = t.positive("link_inertia_scale", 1);
+  for (std::size_t i = 0; i < e.bodies.size(); ++i) {
+    e.bodies[i].mass *= i == 0 ? bm : lm;
+    e.bodies[i].inertia *= i == 0 ? bi : li;
+  }
+  return e;
+}
+
 Scenario readScenario(const toml::table& root, const std::string& file) {
   const Table top(root, "", file);
   top.allowOnly({"name", "description", "plant", "duration", "output_interval", "integrator",
-                 "system", "initial", "torque"});
+                 "system", "initial", "torque", "controllers", "reference", "disturbance",
+                 "control", "estimate"});
   Scenario sc;
   sc.source = file;
   sc.name = top.string("name", "");
@@ -272,15 +483,41 @@ Scenario readScenario(const toml::table& root, const std::string& file) {
   sc.torques.assign(n, sim::TorqueProfile{});
   std::vector<bool> seen(n, false);
   for (const Table& t : top.tables("torque")) {
-    if (!t.has("joint")) t.fail(t.where(), t.path(), "needs `joint` (2 for the first arm joint)");
-    const double j = t.number("joint", 0);
-    if (j != std::floor(j) || j < 2 || j > n + 1)
-      t.fail("joint", "must be an active joint, 2 to " + std::to_string(n + 1));
-    const int k = static_cast<int>(j) - 2;
+    const int k = readJoint(t, n);
     if (seen[k]) t.fail("joint", "joint " + std::to_string(k + 2) + " is given twice");
     seen[k] = true;
     sc.torques[k] = readTorque(t);
   }
+
+  sc.controllers = top.strings("controllers", 0, sc.controllers);
+  if (sc.controllers.empty()) top.fail("controllers", "must name at least one controller");
+  std::vector<std::string> known = control::controllerKinds();
+  known.push_back("open-loop");
+  for (std::size_t i = 0; i < sc.controllers.size(); ++i)
+    if (std::find(known.begin(), known.end(), sc.controllers[i]) == known.end()) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      top.fail(top.node("controllers")->as_array()->get(i)->source(),
+               "controllers[" + std::to_string(i) + "]",
+               "unknown controller \"" + sc.controllers[i] + "\" (known: " + list + ")");
+    }
+
+  sc.references.assign(n, control::StepReference{0.0, 0.0, 0.0});
+  std::fill(seen.begin(), seen.end(), false);
+  for (const Table& t : top.tables("reference")) {
+    const int k = readJoint(t, n);
+    if (seen[k]) t.fail("joint", "joint " + std::to_string(k + 2) + " is given twice");
+    seen[k] = true;
+    sc.references[k] = readReference(t);
+  }
+  sc.disturbances.assign(n, {});
+  for (const Table& t : top.tables("disturbance")) {
+    t.allowOnly({"joint", "start", "value"});
+    const int k = readJoint(t, n);
+    sc.disturbances[k].push_back({t.number("value", 0), t.nonNegative("start", 0)});
+  }
+  if (auto c = top.table("control")) readControl(*c, sc);
+  if (auto e = top.table("estimate")) sc.estimate = readEstimate(*e, sc.system);
   return sc;
 }
 

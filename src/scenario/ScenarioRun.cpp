@@ -1,14 +1,52 @@
-// From a scenario to a finished run.
+// From a scenario to finished runs.
 #include "scenario/ScenarioRun.h"
 
 #include <memory>
 
+#include "sim/ClosedLoopTrace.h"
+#include "sim/ControlledDrive.h"
+
 namespace spacearm::scenario {
+
+std::optional<double> disturbanceOnset(const Scenario& sc) {
+  std::optional<double> onset;
+  for (const auto& joint : sc.disturbances)
+    for (const auto& d : joint)
+      if (d.value != 0) onset = std::min(onset.value_or(d.start), d.start);
+  return onset;
+}
 
 sim::RunResult runScenario(const Scenario& sc) {
   auto drive = std::make_shared<sim::OpenLoopDrive>(sc.torques);
   const plant::Plant plant(sc.plant, sc.system, drive);
   return sim::simulate(plant, sc.initial, sc.run);
+}
+
+ControllerRun runController(const Scenario& sc, const std::string& controller) {
+  ControllerRun run;
+  run.controller = controller;
+  if (controller == "open-loop") {
+    run.result = runScenario(sc);
+    return run;
+  }
+  control::ControllerSettings settings = sc.control;
+  settings.kind = controller;
+  const model::DemParameters estimate = model::mapToDem(sc.estimate ? *sc.estimate : sc.system);
+  std::optional<sim::SamplingSettings> sampling;
+  if (sc.sample_rate) sampling = sim::SamplingSettings{*sc.sample_rate, sc.run.duration};
+  auto drive = std::make_shared<sim::ControlledDrive>(
+      control::makeController(settings, estimate, sc.references), sc.disturbances, sampling);
+  const plant::Plant plant(sc.plant, sc.system, drive);
+  const sim::ClosedLoopTrace columns(plant, *drive);
+  run.result = sim::simulate(plant, sc.initial, sc.run, &columns, /*full_rate=*/true);
+  if (!run.result.full_rate.columns().empty() && run.result.full_rate.rowCount() > 1) {
+    sim::MetricsContext cx;
+    cx.references = sc.references;
+    cx.disturbance_onset = disturbanceOnset(sc);
+    cx.delta = sc.control.sliding_mode.delta;
+    run.metrics = sim::computeRunMetrics(run.result.full_rate, cx);
+  }
+  return run;
 }
 
 }  // namespace spacearm::scenario

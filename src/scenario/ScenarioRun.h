@@ -1,11 +1,29 @@
-// Runs a scenario: builds its plant and drive, simulates, and returns the trace.
+// Runs a scenario: for each of its controllers, builds the plant and drive, simulates, measures.
 #pragma once
 
+#include <optional>
+#include <string>
+#include <vector>
+
 #include "scenario/Scenario.h"
+#include "sim/RunMetrics.h"
 #include "sim/Simulation.h"
 
 namespace spacearm::scenario {
 
+struct ControllerRun {
+  std::string controller;  // "fsmpid", ..., or "open-loop"
+  sim::RunResult result;   // trace at the output instants (+ full rate, closed loop)
+  std::optional<sim::RunMetrics> metrics;  // closed loop only
+};
+
+// One controller of the scenario's list (it must be in the list or be "open-loop").
+ControllerRun runController(const Scenario& sc, const std::string& controller);
+
+// The open-loop run of a scenario (prescribed torques): what the verification cases are.
 sim::RunResult runScenario(const Scenario& sc);
+
+// The disturbance onset (the earliest disturbance start), if any.
+std::optional<double> disturbanceOnset(const Scenario& sc);
 
 }  // namespace spacearm::scenario

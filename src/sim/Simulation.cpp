@@ -39,9 +39,17 @@ double unwrap(double previous, double angle) {
 
 struct Recorder {
   const plant::Plant& plant;
+  const TraceExtension* extension;
   Trace trace;
   double yaw = 0;
   bool first = true;
+
+  Recorder(const plant::Plant& p, const TraceExtension* ext) : plant(p), extension(ext) {
+    std::vector<std::string> columns = traceColumns(plant.activeJointCount());
+    if (extension)
+      for (const auto& c : extension->columns()) columns.push_back(c);
+    trace = Trace(columns);
+  }
 
   std::vector<double> row(const State& s) {
     const plant::PlantReadout r = plant.readout(s);
@@ -59,6 +67,10 @@ struct Recorder {
       v.push_back(c);
     for (const auto* p : {&r.p_GE, &r.p_GC0, &r.L}) v.insert(v.end(), p->data(), p->data() + 3);
     v.push_back(r.kinetic_energy);
+    if (extension) {
+      plant.system().realize(s, Stage::Acceleration);
+      extension->append(s, v);
+    }
     return v;
   }
 
@@ -84,9 +96,10 @@ std::vector<std::string> traceColumns(int n) {
 }
 
 RunResult simulate(const plant::Plant& plant, const plant::InitialConditions& ic,
-                   const RunSettings& settings) {
+                   const RunSettings& settings, const TraceExtension* extension, bool full_rate) {
   RunResult result;
-  Recorder recorder{plant, Trace(traceColumns(plant.activeJointCount()))};
+  Recorder recorder(plant, extension);
+  Recorder dense(plant, extension);
 
   State s0 = plant.makeInitialState(ic);
   std::unique_ptr<Integrator> integ = makeIntegrator(settings.integrator.method, plant.system());
@@ -95,6 +108,7 @@ RunResult simulate(const plant::Plant& plant, const plant::InitialConditions& ic
   if (settings.integrator.max_step > 0) integ->setMaximumStepSize(settings.integrator.max_step);
   integ->setAllowInterpolation(false);  // land exactly on every output instant
   integ->setInternalStepLimit(1000000);
+  integ->setReturnEveryInternalStep(full_rate);
 
   const double T = settings.duration;
   std::vector<double> breaks;
@@ -106,6 +120,7 @@ RunResult simulate(const plant::Plant& plant, const plant::InitialConditions& ic
     integ->initialize(s0);
     plant.system().realize(integ->getState(), Stage::Velocity);
     recorder.record(integ->getState());
+    if (full_rate) dense.record(integ->getState());
     long k = 1;  // output instants are k * interval, computed so that they do not drift
     for (;;) {
       const double t_out = std::min(T, static_cast<double>(k) * settings.output_interval);
@@ -114,6 +129,13 @@ RunResult simulate(const plant::Plant& plant, const plant::InitialConditions& ic
       if (t_stop > integ->getTime()) {
         const auto status = integ->stepTo(t_stop);
         if (status == Integrator::StartOfContinuousInterval) continue;
+        if (full_rate && integ->getTime() > dense.trace.column("t").back()) {
+          plant.system().realize(integ->getState(), Stage::Velocity);
+          if (!dense.record(integ->getState()))
+            throw std::runtime_error("the state turned non-finite at t = " +
+                                     formatNumber(integ->getTime()));
+        }
+        if (integ->getTime() < t_stop) continue;  // an internal step, returned for full_rate
         if (std::abs(integ->getTime() - t_stop) > 1e-12 * std::max(1.0, T))
           throw std::runtime_error("integrator stopped at t = " + formatNumber(integ->getTime()) +
                                    " before " + formatNumber(t_stop));
@@ -140,6 +162,7 @@ RunResult simulate(const plant::Plant& plant, const plant::InitialConditions& ic
   }
   result.steps = integ->getNumStepsTaken();
   result.trace = std::move(recorder.trace);
+  if (full_rate) result.full_rate = std::move(dense.trace);
   return result;
 }
 

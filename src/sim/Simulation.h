@@ -27,10 +27,20 @@ struct RunSettings {
 };
 
 struct RunResult {
-  Trace trace;
+  Trace trace;      // at the output instants
+  Trace full_rate;  // at every integrator step (when asked for): what metrics are computed on
   bool ok = true;
   std::string failure;  // why the run stopped early, when !ok
   int steps = 0;        // integrator steps taken
+};
+
+// Columns a run adds to the plant's own (e.g. the controller's S, V, gains), from a state
+// realized to Acceleration.
+class TraceExtension {
+ public:
+  virtual ~TraceExtension() = default;
+  virtual std::vector<std::string> columns() const = 0;
+  virtual void append(const SimTK::State& s, std::vector<double>& row) const = 0;
 };
 
 // The trace columns for n active joints (joints are numbered from 2, as in the paper).
@@ -39,8 +49,11 @@ std::vector<std::string> traceColumns(int active_joints);
 // Integrates to settings.duration. Stops at every output instant and at every breakpoint of the
 // plant's drive (where it advances the drive's epoch), so no input jumps inside a step. A run
 // whose state turns non-finite or whose integrator fails ends with ok = false and the trace so far.
+// With `extension`, its columns follow the plant's. With `full_rate`, every integrator step is
+// recorded too (RunResult::full_rate), so that metrics see the solution, not the output grid.
 RunResult simulate(const plant::Plant& plant, const plant::InitialConditions& ic,
-                   const RunSettings& settings);
+                   const RunSettings& settings, const TraceExtension* extension = nullptr,
+                   bool full_rate = false);
 
 std::string toString(IntegratorMethod m);
 bool parseIntegratorMethod(const std::string& name, IntegratorMethod& out);

@@ -1,0 +1,43 @@
+// The JSON form of RunMetrics.
+#include "cli/MetricsJson.h"
+
+namespace spacearm::cli {
+
+namespace {
+nlohmann::json orNull(const std::optional<double>& x) {
+  return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
+}
+}  // namespace
+
+nlohmann::json metricsJson(const std::string& case_name, const std::string& controller, bool ok,
+                           const std::string& failure, const std::optional<sim::RunMetrics>& m) {
+  nlohmann::json j = {{"case", case_name}, {"controller", controller}, {"ok", ok && m.has_value()}};
+  if (!ok) j["failure"] = failure;
+  nlohmann::json joints = nlohmann::json::object();
+  if (m)
+    for (std::size_t k = 0; k < m->joints.size(); ++k) {
+      const auto& jm = m->joints[k];
+      joints[std::to_string(k + 2)] = {{"iae", jm.iae},
+                                       {"ise", jm.ise},
+                                       {"itae", jm.itae},
+                                       {"overshoot_pct", orNull(jm.overshoot_pct)},
+                                       {"settling_time_s", orNull(jm.settling_time_s)},
+                                       {"steady_state_error", orNull(jm.steady_state_error)},
+                                       {"peak_torque", jm.peak_torque}};
+    }
+  j["joints"] = joints;
+  auto value = [&](auto field) { return m ? nlohmann::json(field(*m)) : nlohmann::json(nullptr); };
+  j["effort"] = value([](const sim::RunMetrics& r) { return r.effort; });
+  j["chattering"] = value([](const sim::RunMetrics& r) { return r.chattering; });
+  j["base_rotation_max"] = value([](const sim::RunMetrics& r) { return r.base_rotation_max; });
+  j["base_rotation_final"] = value([](const sim::RunMetrics& r) { return r.base_rotation_final; });
+  j["disturbance_peak"] = m ? orNull(m->disturbance_peak) : nullptr;
+  j["recovery_time_s"] = m ? orNull(m->recovery_time_s) : nullptr;
+  j["time_outside_boundary_s"] =
+      value([](const sim::RunMetrics& r) { return r.time_outside_boundary_s; });
+  j["dV_positive_share"] = m ? orNull(m->dV_positive_share) : nullptr;
+  j["dVM_positive_share"] = m ? orNull(m->dVM_positive_share) : nullptr;
+  return j;
+}
+
+}  // namespace spacearm::cli

@@ -1,0 +1,15 @@
+// metrics.json: one closed-loop run's metrics in the form of issue 3 (null where not applicable).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "sim/RunMetrics.h"
+
+namespace spacearm::cli {
+
+nlohmann::json metricsJson(const std::string& case_name, const std::string& controller, bool ok,
+                           const std::string& failure, const std::optional<sim::RunMetrics>& m);
+
+}  // namespace spacearm::cli

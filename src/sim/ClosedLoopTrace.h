@@ -1,0 +1,25 @@
+// The closed-loop trace columns: reference, error, sliding surface, Lyapunov functions, gains.
+#pragma once
+
+#include "plant/Plant.h"
+#include "sim/ControlledDrive.h"
+#include "sim/Simulation.h"
+
+namespace spacearm::sim {
+
+// qd, e, de, S per joint; V = 1/2 S^T S and V_M = 1/2 s^T M* s (s = K_D^-1 S) with their rates;
+// K_P, K_D, K_I per joint; the disturbance torque. The rates use the plant's accelerations:
+// dS = K_D (ddq_d - ddq) + K_P de + K_I e (gain rates neglected, as in control.md).
+class ClosedLoopTrace : public TraceExtension {
+ public:
+  ClosedLoopTrace(const plant::Plant& plant, const ControlledDrive& drive)
+      : plant_(plant), drive_(drive) {}
+  std::vector<std::string> columns() const override;
+  void append(const SimTK::State& s, std::vector<double>& row) const override;
+
+ private:
+  const plant::Plant& plant_;
+  const ControlledDrive& drive_;
+};
+
+}  // namespace spacearm::sim

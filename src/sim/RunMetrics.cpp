@@ -1,0 +1,105 @@
+// Assembles the run metrics from the per-signal functions of Metrics.h.
+#include "sim/RunMetrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/Metrics.h"
+
+namespace spacearm::sim {
+
+namespace {
+
+// Base rotation over time: the signed, unwrapped yaw change when the motion stays planar (the
+// quaternion's x, y parts stay ~0), else the rotation angle from the start attitude.
+std::vector<double> baseRotation(const Trace& tr) {
+  const auto &w = tr.column("base_qw"), &x = tr.column("base_qx"), &y = tr.column("base_qy"),
+             &z = tr.column("base_qz"), &yaw = tr.column("base_yaw");
+  bool planar = true;
+  for (std::size_t i = 0; i < w.size(); ++i)
+    planar = planar && std::abs(x[i]) < 1e-9 && std::abs(y[i]) < 1e-9;
+  std::vector<double> r(w.size());
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    if (planar) {
+      r[i] = yaw[i] - yaw[0];
+    } else {
+      const double dot = w[i] * w[0] + x[i] * x[0] + y[i] * y[0] + z[i] * z[0];
+      r[i] = 2 * std::acos(std::min(1.0, std::abs(dot)));
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+RunMetrics computeRunMetrics(const Trace& tr, const MetricsContext& cx) {
+  RunMetrics m;
+  const Series& t = tr.column("t");
+  const int n = static_cast<int>(cx.references.size());
+  const double end = t.empty() ? 0 : t.back();
+  const double edge_end = cx.disturbance_onset ? *cx.disturbance_onset : end;
+
+  std::vector<double> jumps;  // every reference jump: a torque jump there is not chattering
+  for (const auto& ref : cx.references)
+    for (const auto& edge : ref.edges()) jumps.push_back(edge.time);
+  std::vector<Series> tau_control(n);
+  std::vector<const Series*> S(n);
+  for (int k = 0; k < n; ++k) {
+    const std::string j = std::to_string(k + 2);
+    const Series &q = tr.column("q" + j), &e = tr.column("e" + j), &tau = tr.column("tau" + j),
+                 &dist = tr.column("dist" + j);
+    S[k] = &tr.column("S" + j);
+    tau_control[k].resize(tau.size());
+    for (std::size_t i = 0; i < tau.size(); ++i) tau_control[k][i] = tau[i] - dist[i];
+
+    JointMetrics jm;
+    jm.iae = integralAbsoluteError(t, e);
+    jm.ise = integralSquaredError(t, e);
+    jm.itae = integralTimeAbsoluteError(t, e);
+    std::vector<control::ReferenceEdge> edges;
+    for (const auto& edge : cx.references[k].edges())
+      if (edge.time < edge_end) edges.push_back(edge);
+    if (auto w = worstEdgeResponse(t, q, edges, edge_end)) {
+      jm.overshoot_pct = w->worst.overshoot_percent;
+      jm.settling_time_s = w->worst.settling_time;
+    }
+    jm.steady_state_error = steadyStateError(t, e, 5.0);
+    jm.peak_torque = peakAbs(tau_control[k]);
+    m.joints.push_back(jm);
+
+    m.chattering += totalVariation(t, tau_control[k], jumps);
+    if (cx.disturbance_onset) {
+      const auto peak = peakAbsAfter(t, e, *cx.disturbance_onset);
+      if (peak) m.disturbance_peak = std::max(m.disturbance_peak.value_or(0), *peak);
+    }
+  }
+  m.effort = controlEffort(t, tau_control);
+
+  if (cx.disturbance_onset) {
+    std::optional<double> worst = 0.0;
+    for (int k = 0; k < n && worst; ++k) {
+      const auto r =
+          recoveryTime(t, tr.column("e" + std::to_string(k + 2)), *cx.disturbance_onset, 1e-3);
+      worst = r ? std::optional<double>(std::max(*worst, *r)) : std::nullopt;
+    }
+    m.recovery_time_s = worst;
+  }
+
+  const std::vector<double> rot = baseRotation(tr);
+  for (double r : rot) m.base_rotation_max = std::max(m.base_rotation_max, std::abs(r));
+  m.base_rotation_final = rot.empty() ? 0 : rot.back();
+
+  const Series &dV = tr.column("dV"), &dVM = tr.column("dVM");
+  auto outside = [&](std::size_t i) {
+    for (int k = 0; k < n; ++k)
+      if (std::abs((*S[k])[i]) > cx.delta) return true;
+    return false;
+  };
+  m.time_outside_boundary_s = durationWhere(t, outside);
+  m.dV_positive_share = shareOfDurationWhere(t, outside, [&](std::size_t i) { return dV[i] > 0; });
+  m.dVM_positive_share =
+      shareOfDurationWhere(t, outside, [&](std::size_t i) { return dVM[i] > 0; });
+  return m;
+}
+
+}  // namespace spacearm::sim
