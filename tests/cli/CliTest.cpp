@@ -134,3 +134,85 @@ TEST(Cli, BadScenariosExitWithStatusTwoAndLeaveTheOutputIntact) {
 }
 
 }  // namespace
+
+namespace {
+
+std::vector<std::string> splitLine(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream s(line);
+  for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
+  return cells;
+}
+
+// The paper's step case from the embedded default: a folder per controller with its trace and
+// metrics; every law with integral action reaches zero steady-state error, after an overshoot.
+TEST(Cli, RunThePaperStepCase) {
+  const fs::path d = tempDir("paper-step");
+  const Result r = spacearm("run --case step --out " + d.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* c : {"fsmpid", "smpid", "pid", "ctc", "fsmpid-literal"}) {
+    const std::string csv = readFile(d / c / "trace.csv");
+    const std::vector<std::string> header = splitLine(csv.substr(0, csv.find('\n')));
+    for (const char* col :
+         {"qd2", "qd3", "e2",  "e3",  "de2", "de3", "S2",  "S3",  "V",     "dV",
+          "VM",  "dVM", "Kp2", "Kd2", "Ki2", "Kp3", "Kd3", "Ki3", "dist2", "dist3"})
+      EXPECT_NE(std::find(header.begin(), header.end(), col), header.end()) << c << " " << col;
+    const auto m = nlohmann::json::parse(readFile(d / c / "metrics.json"));
+    EXPECT_EQ(m["case"], "paper-step");
+    EXPECT_EQ(m["controller"], c);
+    EXPECT_TRUE(m["ok"].get<bool>());
+    for (const char* key :
+         {"effort", "chattering", "base_rotation_max", "base_rotation_final", "disturbance_peak",
+          "recovery_time_s", "time_outside_boundary_s", "dV_positive_share", "dVM_positive_share"})
+      EXPECT_TRUE(m.contains(key)) << key;
+    EXPECT_TRUE(m["disturbance_peak"].is_null());  // no disturbance in this case
+    for (const char* j : {"2", "3"}) {
+      const auto& jm = m["joints"][j];
+      for (const char* key : {"iae", "ise", "itae", "overshoot_pct", "settling_time_s",
+                              "steady_state_error", "peak_torque"})
+        EXPECT_TRUE(jm.contains(key)) << key;
+      EXPECT_LT(jm["steady_state_error"].get<double>(), 1e-4) << c << " joint " << j;
+      // No gravity, no friction: the integral of K_I e must vanish, so every law overshoots.
+      EXPECT_GT(jm["overshoot_pct"].get<double>(), 10.0) << c;
+      EXPECT_LT(jm["overshoot_pct"].get<double>(), 30.0) << c;
+    }
+    // The base turns by up to about 1 rad during the step (control.md).
+    EXPECT_GT(m["base_rotation_max"].get<double>(), 0.3) << c;
+    EXPECT_LT(m["base_rotation_max"].get<double>(), 1.5) << c;
+  }
+}
+
+TEST(Cli, FuzzyMapCsv) {
+  const Result r = spacearm("fuzzy --step 0.5 --range 1");
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::istringstream lines(r.out);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "e,de,kp,kd,alpha");
+  std::vector<std::vector<double>> rows;
+  while (std::getline(lines, line)) {
+    std::vector<double> v;
+    for (const auto& c : splitLine(line)) v.push_back(std::stod(c));
+    rows.push_back(v);
+  }
+  ASSERT_EQ(rows.size(), 25u);
+  EXPECT_EQ(rows[0][0], -1.0);  // e outer, de inner, ascending
+  EXPECT_EQ(rows[1][1], -0.5);
+  EXPECT_EQ(rows[5][0], -0.5);
+  // control.md's reference values at (0, 0), (1, 0), (0, 1).
+  const auto& c = rows[12];
+  EXPECT_NEAR(c[2], 0.715414193622600, 1e-12);
+  EXPECT_NEAR(c[3], 0.715425940985099, 1e-12);
+  EXPECT_NEAR(c[4], 1.751844152816588, 1e-12);
+  EXPECT_NEAR(rows[22][2], 0.991353282027222, 1e-12);
+  EXPECT_NEAR(rows[14][3], 0.993458612735066, 1e-12);
+  // Clamping: at the grid's corner beyond the universe, clamped equals the value at the edge.
+  const Result wide = spacearm("fuzzy --step 0.5 --range 1.5");
+  const Result raw = spacearm("fuzzy --step 0.5 --range 1.5 --no-clamp");
+  ASSERT_EQ(wide.status, 0);
+  ASSERT_EQ(raw.status, 0);
+  EXPECT_NE(wide.out, raw.out);
+  EXPECT_EQ(spacearm("fuzzy --step 0").status, 2);
+}
+
+}  // namespace

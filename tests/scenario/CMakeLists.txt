@@ -1,1 +1,2 @@
-spacearm_add_test(scenario_test SOURCES ScenarioLoaderTest.cpp LIBS spacearm_scenario)
+spacearm_add_test(scenario_test SOURCES ScenarioLoaderTest.cpp ClosedLoopScenarioTest.cpp
+  LIBS spacearm_scenario)

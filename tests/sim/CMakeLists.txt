@@ -1,3 +1,4 @@
 spacearm_add_test(sim_test
   SOURCES EquivalenceTest.cpp ConservationTest.cpp TraceTest.cpp MetricsTest.cpp ClosedLoopTest.cpp
+          RunMetricsTest.cpp
   LIBS spacearm_scenario)

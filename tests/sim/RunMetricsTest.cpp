@@ -1,0 +1,98 @@
+// The assembled run metrics on a synthetic closed-loop trace whose metrics are known by hand.
+#include "sim/RunMetrics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scenario/EmbeddedScenarios.h"
+#include "scenario/ScenarioRun.h"
+#include "sim/Simulation.h"
+
+namespace spacearm::sim {
+namespace {
+
+// One joint following a first-order step response q = 1 - exp(-t/T), e = exp(-t/T); S = 0.2 e;
+// dV = -S^2 (never positive); dVM > 0 for t < 1 only; torque tau = 2 e; base yaw = -0.1 t.
+Trace firstOrderTrace(double T, double duration, double dt) {
+  std::vector<std::string> c = traceColumns(1);
+  for (const char* x :
+       {"qd2", "e2", "de2", "S2", "V", "dV", "VM", "dVM", "Kp2", "Kd2", "Ki2", "dist2"})
+    c.push_back(x);
+  Trace tr(c);
+  for (double t = 0; t <= duration + 1e-12; t += dt) {
+    const double e = std::exp(-t / T), S = 0.2 * e, yaw = -0.1 * t;
+    std::vector<double> row(c.size(), 0.0);
+    auto set = [&](const char* name, double v) { row[tr.indexOf(name)] = v; };
+    set("t", t);
+    set("q2", 1 - e);
+    set("tau2", 2 * e);
+    set("base_yaw", yaw);
+    set("base_qw", std::cos(yaw / 2));
+    set("base_qz", std::sin(yaw / 2));
+    set("qd2", 1);
+    set("e2", e);
+    set("S2", S);
+    set("dV", -S * S);
+    set("dVM", t < 1 ? 1 : -1);
+    tr.appendRow(row);
+  }
+  return tr;
+}
+
+TEST(RunMetrics, FirstOrderResponseByHand) {
+  const double T = 0.5, dt = 1e-4;
+  const Trace tr = firstOrderTrace(T, 20, dt);
+  MetricsContext cx;
+  cx.references = {control::StepReference{1.0, 0.0, 0.0}};
+  cx.delta = 0.05;
+  const RunMetrics m = computeRunMetrics(tr, cx);
+  ASSERT_EQ(m.joints.size(), 1u);
+  const JointMetrics& j = m.joints[0];
+  EXPECT_NEAR(j.iae, T, 1e-6);       // int exp(-t/T) = T
+  EXPECT_NEAR(j.ise, T / 2, 1e-6);   // int exp(-2t/T) = T/2
+  EXPECT_NEAR(j.itae, T * T, 1e-6);  // int t exp(-t/T) = T^2
+  EXPECT_NEAR(*j.overshoot_pct, 0.0, 1e-12);
+  EXPECT_NEAR(*j.settling_time_s, T * std::log(50.0), 1e-6);  // 2 % band
+  EXPECT_LT(*j.steady_state_error, 1e-12);
+  EXPECT_DOUBLE_EQ(j.peak_torque, 2.0);
+  EXPECT_NEAR(m.effort, 4 * T / 2, 1e-6);  // int (2e)^2
+  // Monotone from 2 to ~0, less the first increment, which holds the reference jump at t = 0.
+  EXPECT_NEAR(m.chattering, 2 * std::exp(-dt / T), 1e-9);
+  EXPECT_NEAR(m.base_rotation_max, 2.0, 1e-9);
+  EXPECT_NEAR(m.base_rotation_final, -2.0, 1e-9);  // planar: the signed yaw change
+  EXPECT_FALSE(m.disturbance_peak.has_value());
+  EXPECT_FALSE(m.recovery_time_s.has_value());
+  EXPECT_NEAR(m.time_outside_boundary_s, T * std::log(4.0), 2 * dt);  // 0.2 e > 0.05
+  EXPECT_EQ(*m.dV_positive_share, 0.0);
+  EXPECT_NEAR(*m.dVM_positive_share, 1.0, 1e-3);  // t < 1 covers all of t < 0.69
+}
+
+TEST(RunMetrics, DisturbancePeakAndRecovery) {
+  const Trace tr = firstOrderTrace(0.5, 20, 1e-3);
+  MetricsContext cx;
+  cx.references = {control::StepReference{1.0, 0.0, 0.0}};
+  cx.disturbance_onset = 1.0;
+  const RunMetrics m = computeRunMetrics(tr, cx);
+  EXPECT_NEAR(*m.disturbance_peak, std::exp(-2.0), 1e-12);           // e at the onset
+  EXPECT_NEAR(*m.recovery_time_s, 0.5 * std::log(1e3) - 1.0, 1e-3);  // e < 1e-3 from there
+}
+
+// Integral action removes the steady-state error with the controller's model 20 % off too, and
+// the uncertain model does change the torques; the metrics come from every integrator step.
+TEST(RunMetrics, UncertainModelStillSettlesAndMetricsUseTheFullRate) {
+  const auto exact = scenario::runController(scenario::embeddedScenario("paper-step"), "fsmpid");
+  const auto uncertain =
+      scenario::runController(scenario::embeddedScenario("paper-step-uncertain"), "fsmpid");
+  ASSERT_TRUE(exact.result.ok && uncertain.result.ok);
+  ASSERT_TRUE(uncertain.metrics.has_value());
+  for (const auto& j : uncertain.metrics->joints) EXPECT_LT(*j.steady_state_error, 1e-4);
+  EXPECT_GT(
+      std::abs(exact.metrics->joints[0].peak_torque - uncertain.metrics->joints[0].peak_torque),
+      0.1);
+  EXPECT_GT(exact.result.full_rate.rowCount(), 2 * exact.result.trace.rowCount());
+  EXPECT_EQ(exact.result.full_rate.columns(), exact.result.trace.columns());
+}
+
+}  // namespace
+}  // namespace spacearm::sim
