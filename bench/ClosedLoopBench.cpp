@@ -1,0 +1,81 @@
+// Cost of the closed loop (fsmpid on the free-floating plant) beside the open-loop plant, per
+// simulated second and per integrator step, and of one controller evaluation.
+#include <benchmark/benchmark.h>
+
+#include "control/ControllerFactory.h"
+#include "scenario/EmbeddedScenarios.h"
+#include "scenario/ScenarioRun.h"
+#include "sim/ControlledDrive.h"
+
+namespace {
+
+using namespace spacearm;
+
+void report(benchmark::State& state, long steps, double seconds) {
+  const double it = static_cast<double>(state.iterations());
+  state.counters["steps/sim_s"] = benchmark::Counter(static_cast<double>(steps) / it / seconds);
+  state.counters["us/step"] = benchmark::Counter(
+      static_cast<double>(steps) / it,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// The plant and controller alone: no trace columns, no full-rate record.
+void closedLoopDynamics(benchmark::State& state) {
+  const scenario::Scenario sc = scenario::embeddedScenario("paper-step");
+  const model::DemParameters estimate = model::mapToDem(sc.system);
+  sim::RunSettings run = sc.run;
+  run.duration = 10;
+  long steps = 0;
+  for (auto _ : state) {
+    control::ControllerSettings settings = sc.control;
+    settings.kind = "fsmpid";
+    auto drive = std::make_shared<sim::ControlledDrive>(
+        control::makeController(settings, estimate, sc.references), sc.disturbances);
+    const plant::Plant plant(sc.plant, sc.system, drive);
+    steps += sim::simulate(plant, sc.initial, run).steps;
+  }
+  report(state, steps, run.duration);
+}
+BENCHMARK(closedLoopDynamics)->Unit(benchmark::kMillisecond);
+
+// What `spacearm run` does per controller: the above plus the closed-loop columns at the output
+// instants and at every step (for the metrics), and the metrics.
+void closedLoopRun(benchmark::State& state) {
+  scenario::Scenario sc = scenario::embeddedScenario("paper-step");
+  sc.run.duration = 10;
+  long steps = 0;
+  for (auto _ : state) steps += scenario::runController(sc, "fsmpid").result.steps;
+  report(state, steps, sc.run.duration);
+}
+BENCHMARK(closedLoopRun)->Unit(benchmark::kMillisecond);
+
+// The open-loop plant at the same accuracy (sinusoidal torques, same output interval).
+void openLoopPlant(benchmark::State& state) {
+  scenario::Scenario sc = scenario::embeddedScenario("open-loop-sinusoid-free-floating");
+  sc.run.duration = 10;
+  long steps = 0;
+  for (auto _ : state) steps += scenario::runScenario(sc).steps;
+  report(state, steps, sc.run.duration);
+}
+BENCHMARK(openLoopPlant)->Unit(benchmark::kMillisecond);
+
+void controllerEvaluation(benchmark::State& state) {
+  const scenario::Scenario sc = scenario::embeddedScenario("paper-step");
+  control::ControllerSettings settings = sc.control;
+  settings.kind = "fsmpid";
+  auto controller = control::makeController(settings, model::mapToDem(sc.system), sc.references);
+  control::ControlInput in;
+  in.t = 1.0;
+  in.q = Eigen::Vector2d(0.3, 0.1);
+  in.dq = Eigen::Vector2d(0.2, -0.1);
+  in.z = Eigen::VectorXd::Zero(controller->integralStateSize());
+  control::ControlOutput out;
+  for (auto _ : state) {
+    controller->evaluate(in, out);
+    benchmark::DoNotOptimize(out.tau(0));
+    in.q(0) += 1e-9;
+  }
+}
+BENCHMARK(controllerEvaluation);
+
+}  // namespace
