@@ -1,0 +1,138 @@
+// The figures of one closed-loop run (the paper's Figs. 8-15 and more) and of run comparisons.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "report/plot/Figure.h"
+#include "report/plot/Fonts.h"
+#include "sim/Trace.h"
+
+namespace spacearm::report {
+
+// Units (SI; control.md): q, e in rad, dq, de in rad/s, tau in N m. With S = K_D de + K_P e + z
+// and s = K_D^-1 S a velocity error, K_D is taken as dimensionless, so S is in rad/s, K_P in 1/s,
+// K_I in 1/s^2, V = 1/2 S^T S in rad^2/s^2 (dV/dt in rad^2/s^3), and V_M = 1/2 s^T M* s in J
+// (dV_M/dt in W).
+
+// What a figure needs to know about a run beyond its trace.
+struct RunInfo {
+  std::string case_name;                    // e.g. "step"
+  std::string controller;                   // e.g. "fsmpid"
+  double delta = 0.05;                      // boundary layer of sat(S/delta), rad/s
+  std::optional<double> disturbance_onset;  // s; set for runs with a disturbance
+  std::vector<double> reference_edges;      // s, the instants the reference jumps
+};
+
+// The figures of one run, in report order.
+enum class RunFigure {
+  Gains,            // Fig. 8
+  Trajectory,       // Fig. 9
+  Error,            // Fig. 10
+  Torque,           // Fig. 11
+  SlidingSurface,   // Fig. 12
+  Lyapunov,         // Fig. 13
+  LyapunovRate,     // Fig. 14
+  Disturbance,      // Fig. 15
+  BaseAttitude,     // beyond the paper
+  EndEffectorPath,  // beyond the paper
+  PhasePortrait,    // beyond the paper
+};
+std::vector<RunFigure> allRunFigures();
+
+// The stable file stem ("fig08-gains", ..., "phase-portrait") and a one-sentence caption.
+std::string figureStem(RunFigure which);
+std::string figureCaption(RunFigure which, const RunInfo& info);
+
+// The active joints of a trace: the numbers k = 2, 3, ... for which "q<k>" exists, consecutive
+// from 2. Throws std::invalid_argument when there is no "q2".
+std::vector<int> traceJoints(const sim::Trace& trace);
+
+// The trace columns a figure needs that the trace lacks (empty: it can be drawn).
+std::vector<std::string> missingColumns(RunFigure which, const sim::Trace& trace);
+// Whether the figure can be drawn: no column missing and, for Disturbance, an onset in info.
+bool hasFigure(RunFigure which, const sim::Trace& trace, const RunInfo& info);
+
+// One figure. Each throws std::invalid_argument naming the first missing column (or the missing
+// disturbance onset); see hasFigure.
+plot::Figure runFigure(RunFigure which, const sim::Trace& trace, const RunInfo& info);
+
+plot::Figure gainsFigure(const sim::Trace& trace, const RunInfo& info);       // Fig. 8
+plot::Figure trajectoryFigure(const sim::Trace& trace, const RunInfo& info);  // Fig. 9
+plot::Figure errorFigure(const sim::Trace& trace, const RunInfo& info);       // Fig. 10
+plot::Figure torqueFigure(const sim::Trace& trace, const RunInfo& info);      // Fig. 11
+// Fig. 12: one panel of S_k per joint, the band +-delta shaded, and a close-up of all S_k at
+// +-4 delta (the band is thin beside the start of a step). With delta <= 0 (the sgn variant):
+// no band and no close-up.
+plot::Figure slidingSurfaceFigure(const sim::Trace& trace, const RunInfo& info);
+plot::Figure lyapunovFigure(const sim::Trace& trace, const RunInfo& info);  // Fig. 13: V; V_M
+// Fig. 14: dV/dt and dV_M/dt, each with the spans where it is > 0 shaded (positiveIntervals,
+// gaps under 1/2000 of the run merged: below half a point on the page).
+plot::Figure lyapunovRateFigure(const sim::Trace& trace, const RunInfo& info);
+// Fig. 15: e_k from onset - 2 s to the end, the onset marked. Needs info.disturbance_onset.
+plot::Figure disturbanceFigure(const sim::Trace& trace, const RunInfo& info);
+plot::Figure baseAttitudeFigure(const sim::Trace& trace, const RunInfo& info);
+plot::Figure endEffectorPathFigure(const sim::Trace& trace, const RunInfo& info);  // equal aspect
+// e_k against de_k per joint over the fuzzy rule grid (term centres -1 + k/3, k = 0..6).
+plot::Figure phasePortraitFigure(const sim::Trace& trace, const RunInfo& info);
+
+// An interval [t0, t1] of time.
+struct Interval {
+  double t0 = 0.0, t1 = 0.0;
+};
+// The intervals where x > 0 (strictly; a non-finite sample counts as not positive), with the
+// ends interpolated linearly to the zero crossing between a positive and a non-positive sample
+// (a run of positive samples starting or ending the series ends at that sample). Intervals
+// separated by a gap of at most min_gap are merged. t non-decreasing, same size as x (else
+// std::invalid_argument).
+std::vector<Interval> positiveIntervals(const std::vector<double>& t, const std::vector<double>& x,
+                                        double min_gap = 0.0);
+
+// Several runs in one figure.
+struct LabeledTrace {
+  std::string label;  // legend entry, e.g. the controller's name
+  const sim::Trace* trace = nullptr;
+};
+// One panel per joint (joints of the first run) with the per-joint column <stem><k> of every run
+// ("e", "q", "dq", "de", "tau", "S"), or one panel for a scalar column ("V", "dV", "VM", "dVM",
+// "base_yaw", "ke"). Throws std::invalid_argument for an unknown stem, no runs, a null trace or a
+// missing column (named, with the run's label).
+plot::Figure comparisonFigure(const std::vector<LabeledTrace>& runs, const std::string& stem,
+                              const std::string& case_name);
+
+// A metric over cases (categories) and controllers (series) as grouped bars.
+struct MetricTable {
+  std::string metric;  // e.g. "IAE of joint 2"
+  std::string symbol;  // e.g. "IAE₂"
+  std::string unit;    // e.g. "rad s"
+  std::vector<std::string> cases;
+  std::vector<std::string> controllers;
+  std::vector<std::vector<double>> values;  // [controller][case]; NaN: not measured (no bar)
+};
+// Throws std::invalid_argument when values is not controllers x cases or there are no cases.
+plot::Figure metricBarsFigure(const MetricTable& table);
+
+// A saved figure: file names relative to the output folder, and its caption.
+struct WrittenFigure {
+  std::string stem;           // e.g. "fig08-gains"
+  std::string png, svg, pdf;  // "fig08-gains.png", ...
+  std::string caption;
+};
+// Saves every figure the run has (hasFigure) as <out_dir>/<stem>.png (2x), .svg and .pdf, in
+// the order of allRunFigures; creates out_dir. Same inputs, same bytes.
+std::vector<WrittenFigure> writeRunFigures(const sim::Trace& trace, const RunInfo& info,
+                                           const plot::Fonts& fonts,
+                                           const std::filesystem::path& out_dir);
+
+// Saves comparisonFigure for each stem whose column every run has ("compare-<stem>") and
+// metricBarsFigure for each table ("bars-<i>", i from 1), under out_dir.
+std::vector<WrittenFigure> writeComparisonFigures(const std::vector<LabeledTrace>& runs,
+                                                  const std::string& case_name,
+                                                  const std::vector<std::string>& stems,
+                                                  const std::vector<MetricTable>& tables,
+                                                  const plot::Fonts& fonts,
+                                                  const std::filesystem::path& out_dir);
+
+}  // namespace spacearm::report

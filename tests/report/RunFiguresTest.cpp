@@ -1,0 +1,765 @@
+// RunFigures: spans, bands, panels, series, missing columns, readable pages, identical files.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+
+#include "report/RunFigures.h"
+#include "report/plot/Layout.h"
+#include "report/plot/Output.h"
+#include "report/plot/Style.h"
+#include "report/plot/Text.h"
+
+namespace spacearm::report {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kPi = 3.14159265358979323846;
+
+// The trace columns of a closed-loop run with n active joints (as the simulator writes them).
+std::vector<std::string> closedLoopColumns(int n) {
+  std::vector<std::string> c{"t"};
+  const auto joints = [&](const char* stem) {
+    for (int k = 0; k < n; ++k) c.push_back(stem + std::to_string(k + 2));
+  };
+  joints("q");
+  joints("dq");
+  joints("tau");
+  for (const char* s : {"base_yaw", "base_qw", "base_qx", "base_qy", "base_qz", "ee_x", "ee_y",
+                        "ee_z", "com_x", "com_y", "com_z", "L_x", "L_y", "L_z", "ke"})
+    c.push_back(s);
+  joints("qd");
+  joints("e");
+  joints("de");
+  joints("S");
+  for (const char* s : {"V", "dV", "VM", "dVM"}) c.push_back(s);
+  for (int k = 0; k < n; ++k)
+    for (const char* s : {"Kp", "Kd", "Ki"}) c.push_back(s + std::to_string(k + 2));
+  joints("dist");
+  return c;
+}
+
+// A trace from named column functions of the sample index (unnamed columns are 0).
+sim::Trace makeTrace(const std::vector<std::string>& columns, std::size_t rows,
+                     const std::function<void(std::size_t, std::vector<double>&,
+                                              const std::function<double&(const char*)>&)>& fill) {
+  sim::Trace trace(columns);
+  std::vector<double> row(columns.size());
+  for (std::size_t i = 0; i < rows; ++i) {
+    std::fill(row.begin(), row.end(), 0.0);
+    const std::function<double&(const char*)> at = [&](const char* name) -> double& {
+      const auto it = std::find(columns.begin(), columns.end(), name);
+      if (it == columns.end()) throw std::logic_error(std::string("test: no column ") + name);
+      return row[static_cast<std::size_t>(it - columns.begin())];
+    };
+    fill(i, row, at);
+    trace.appendRow(row);
+  }
+  return trace;
+}
+
+// A realistic closed-loop run: each joint follows its piecewise-constant reference like a damped
+// second-order system with 17 % overshoot (zeta = 0.491), a +1 N m disturbance from `onset`
+// pushes the joints off and the integral brings them back; the other columns are consistent with
+// those (S = K_D de + K_P e + z, V = 1/2 S^T S, ...), gains vary with e and de like the fuzzy
+// scheduler's.
+struct SynthRun {
+  sim::Trace trace;
+  RunInfo info;
+};
+SynthRun realisticRun(const std::string& case_name, int n = 2, double dt = 0.01,
+                      double t_end = 40.0, double speed = 1.0) {
+  const double zeta = 0.491;
+  const double wd_factor = std::sqrt(1 - zeta * zeta);
+  RunInfo info;
+  info.case_name = case_name;
+  info.controller = "fsmpid";
+  info.delta = 0.05;
+  struct Edge {
+    double t, size;
+  };
+  std::vector<std::vector<Edge>> edges(n);
+  for (int k = 0; k < n; ++k) {
+    if (case_name == "pulse") {
+      edges[k] = {{5.0, 0.5}, {25.0, -0.5}};
+    } else {
+      edges[k] = {{0.0, k == 0 ? 1.0 : 0.5 / k}};
+    }
+  }
+  info.reference_edges =
+      case_name == "pulse" ? std::vector<double>{5.0, 25.0} : std::vector<double>{0.0};
+  if (case_name == "disturbance") info.disturbance_onset = 20.0;
+
+  const auto rows = static_cast<std::size_t>(std::lround(t_end / dt)) + 1;
+  std::vector<double> t(rows);
+  for (std::size_t i = 0; i < rows; ++i) t[i] = dt * static_cast<double>(i);
+  // Per joint: q, dq, ddq, qd.
+  std::vector<std::vector<double>> q(n, std::vector<double>(rows)), dq = q, ddq = q, qd = q;
+  for (int k = 0; k < n; ++k) {
+    const double wn = speed * (1.5 + 0.3 * k), a = zeta * wn, wd = wn * wd_factor;
+    for (std::size_t i = 0; i < rows; ++i) {
+      for (const Edge& ed : edges[k]) {
+        const double s = t[i] - ed.t;
+        if (s < 0) continue;
+        const double ex = std::exp(-a * s);
+        q[k][i] += ed.size * (1 - ex * (std::cos(wd * s) + a / wd * std::sin(wd * s)));
+        dq[k][i] += ed.size * wn * wn / wd * ex * std::sin(wd * s);
+        ddq[k][i] += ed.size * wn * wn / wd * ex * (wd * std::cos(wd * s) - a * std::sin(wd * s));
+        qd[k][i] += ed.size;
+      }
+      if (info.disturbance_onset && t[i] >= *info.disturbance_onset) {
+        const double s = t[i] - *info.disturbance_onset, b = 0.8, c = 0.04;
+        q[k][i] += c * s * std::exp(-b * s);
+        dq[k][i] += c * (1 - b * s) * std::exp(-b * s);
+        ddq[k][i] += c * (b * b * s - 2 * b) * std::exp(-b * s);
+      }
+    }
+  }
+  std::vector<std::vector<double>> S(n, std::vector<double>(rows)), KP = S, KD = S, KI = S;
+  for (int k = 0; k < n; ++k) {
+    double z = 0.0;
+    for (std::size_t i = 0; i < rows; ++i) {
+      const double e = qd[k][i] - q[k][i], de = -dq[k][i];
+      const double kpn = 0.72 - 0.6 * std::abs(e) / (1 + std::abs(e));
+      const double kdn = 0.25 + 0.45 * std::exp(-std::abs(de));
+      const double alpha = 1.75 + 0.9 * (1 - std::exp(-5 * std::abs(e)));
+      KP[k][i] = 4 + 8 * kpn;
+      KD[k][i] = 2 + 4 * kdn;
+      KI[k][i] = KP[k][i] * KP[k][i] / (alpha * KD[k][i]);
+      if (i > 0) z += 0.5 * dt * (KI[k][i] * e + KI[k][i - 1] * (qd[k][i - 1] - q[k][i - 1]));
+      S[k][i] = KD[k][i] * de + KP[k][i] * e + z;
+    }
+    // With no gravity or friction the torque at rest is zero, so S returns to zero (through the
+    // overshoot in the real loop); here the integral's end value is faded out instead. After a
+    // disturbance S settles near -(d - k2) / k1 = -0.9.
+    std::size_t settled = rows - 1;  // the last sample before a disturbance
+    if (info.disturbance_onset)
+      settled = static_cast<std::size_t>(std::lround(*info.disturbance_onset / dt)) - 1;
+    const double z_end = S[k][settled];
+    for (std::size_t i = 0; i < rows; ++i) {
+      S[k][i] -= z_end * (1 - std::exp(-t[i] / 1.5));
+      if (info.disturbance_onset && t[i] >= *info.disturbance_onset)
+        S[k][i] -= 0.9 * (1 - std::exp(-2 * (t[i] - *info.disturbance_onset)));
+    }
+  }
+  const auto rate = [&](const std::vector<double>& x, std::size_t i) {
+    if (i == 0) return (x[1] - x[0]) / dt;
+    if (i + 1 == rows) return (x[i] - x[i - 1]) / dt;
+    return (x[i + 1] - x[i - 1]) / (2 * dt);
+  };
+  std::vector<double> V(rows), VM(rows);
+  for (std::size_t i = 0; i < rows; ++i)
+    for (int k = 0; k < n; ++k) {
+      V[i] += 0.5 * S[k][i] * S[k][i];
+      const double s = S[k][i] / KD[k][i];
+      VM[i] += 0.5 * (3.0 / (1 + k)) * s * s;
+    }
+
+  SynthRun run{sim::Trace(closedLoopColumns(n)), info};
+  const auto cols = closedLoopColumns(n);
+  std::vector<double> row(cols.size());
+  const auto set = [&](const std::string& name, double v) {
+    row[static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin())] = v;
+  };
+  for (std::size_t i = 0; i < rows; ++i) {
+    std::fill(row.begin(), row.end(), 0.0);
+    set("t", t[i]);
+    double yaw = 0.0, ke = 0.0, dv = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const std::string j = std::to_string(k + 2);
+      const double m = 3.0 / (1 + k);
+      const bool on = info.disturbance_onset && t[i] >= *info.disturbance_onset;
+      const double dist = on ? 1.0 : 0.0;
+      const double comp = on ? -(1 - std::exp(-2 * (t[i] - *info.disturbance_onset))) : 0.0;
+      set("q" + j, q[k][i]);
+      set("dq" + j, dq[k][i]);
+      set("tau" + j, m * ddq[k][i] + 0.2 * dq[k][i] + comp + dist);
+      set("qd" + j, qd[k][i]);
+      set("e" + j, qd[k][i] - q[k][i]);
+      set("de" + j, -dq[k][i]);
+      set("S" + j, S[k][i]);
+      set("Kp" + j, KP[k][i]);
+      set("Kd" + j, KD[k][i]);
+      set("Ki" + j, KI[k][i]);
+      set("dist" + j, dist);
+      yaw -= (0.6 / (1 + k)) * q[k][i];
+      ke += 0.5 * m * dq[k][i] * dq[k][i];
+      dv += S[k][i] * rate(S[k], i);
+    }
+    set("base_yaw", yaw);
+    set("base_qw", std::cos(yaw / 2));
+    set("base_qz", std::sin(yaw / 2));
+    double angle = yaw, x = 0.6 * std::cos(yaw), y = 0.6 * std::sin(yaw);
+    for (int k = 0; k < n; ++k) {
+      angle += q[k][i];
+      x += (1.0 - 0.2 * k) * std::cos(angle);
+      y += (1.0 - 0.2 * k) * std::sin(angle);
+    }
+    set("ee_x", x);
+    set("ee_y", y);
+    set("ke", ke);
+    set("V", V[i]);
+    set("dV", dv);
+    set("VM", VM[i]);
+    set("dVM", rate(VM, i));
+    run.trace.appendRow(row);
+  }
+  return run;
+}
+
+// S2 = 0.2 exp(-t) cos(5t), S3 = 0, dV = S2 dS2/dt, dVM = sin(2t) on [0, 10] at dt.
+sim::Trace analyticTrace(double dt) {
+  const auto rows = static_cast<std::size_t>(std::lround(10.0 / dt)) + 1;
+  return makeTrace(closedLoopColumns(2), rows, [&](std::size_t i, auto&, const auto& at) {
+    const double t = dt * static_cast<double>(i);
+    const double s = 0.2 * std::exp(-t) * std::cos(5 * t);
+    const double ds = 0.2 * std::exp(-t) * (-std::cos(5 * t) - 5 * std::sin(5 * t));
+    at("t") = t;
+    at("S2") = s;
+    at("dV") = s * ds;
+    at("V") = 0.5 * s * s;
+    at("dVM") = std::sin(2 * t);
+  });
+}
+
+// Where dV/dt = S2 dS2/dt > 0 for the trace above: 5t in (pi/2 + k pi, pi - atan(1/5) + k pi).
+std::vector<Interval> analyticDvPositive(double t_end) {
+  std::vector<Interval> out;
+  for (int k = 0;; ++k) {
+    const double a = (kPi / 2 + k * kPi) / 5, b = (kPi - std::atan(0.2) + k * kPi) / 5;
+    if (a >= t_end) break;
+    out.push_back({a, std::min(b, t_end)});
+  }
+  return out;
+}
+
+// Colour tests on the rendered image.
+bool blueTinted(const plot::Rgba8& p) {
+  return p.b > p.r + 15;
+}
+bool vermillionTinted(const plot::Rgba8& p) {
+  return p.r > p.b + 15;
+}
+bool neutral(const plot::Rgba8& p) {
+  return std::abs(int(p.r) - int(p.b)) < 8 && std::abs(int(p.g) - int(p.b)) < 8;
+}
+
+class RunFiguresTest : public ::testing::Test {
+ protected:
+  plot::Fonts fonts;
+};
+
+TEST(PositiveIntervals, CrossingsInterpolatedAndRunsAtTheEnds) {
+  const std::vector<double> t = {0, 1, 2, 3, 4, 5};
+  auto iv = positiveIntervals(t, {-1, 1, 1, -3, -1, -1});
+  ASSERT_EQ(iv.size(), 1u);
+  EXPECT_DOUBLE_EQ(iv[0].t0, 0.5);
+  EXPECT_DOUBLE_EQ(iv[0].t1, 2.25);
+  iv = positiveIntervals(t, {2, -2, 0, 1, 0, 3});
+  ASSERT_EQ(iv.size(), 2u);
+  EXPECT_DOUBLE_EQ(iv[0].t0, 0.0);  // positive from the first sample
+  EXPECT_DOUBLE_EQ(iv[0].t1, 0.5);
+  EXPECT_DOUBLE_EQ(iv[1].t0, 2.0);  // 0 is not positive: from the zero sample
+  EXPECT_DOUBLE_EQ(iv[1].t1, 5.0);  // [2, 4] and [4, 5] touch: one interval, to the last sample
+  // Merging across gaps up to min_gap.
+  iv = positiveIntervals(t, {2, -2, -2, 1, -1, 3}, 0.5);
+  ASSERT_EQ(iv.size(), 3u);
+  EXPECT_DOUBLE_EQ(iv[1].t0, 2.0 + 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(iv[1].t1, 3.5);
+  EXPECT_DOUBLE_EQ(iv[2].t0, 4.25);
+  EXPECT_DOUBLE_EQ(iv[2].t1, 5.0);
+  iv = positiveIntervals(t, {2, -2, -2, 1, -1, 3}, 0.75);
+  ASSERT_EQ(iv.size(), 2u);
+  EXPECT_DOUBLE_EQ(iv[1].t0, 2.0 + 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(iv[1].t1, 5.0);
+  // NaN is not positive and gives no interpolation.
+  iv = positiveIntervals(t, {NAN, 1, NAN, -1, 1, 1});
+  ASSERT_EQ(iv.size(), 2u);
+  EXPECT_DOUBLE_EQ(iv[0].t0, 1.0);
+  EXPECT_DOUBLE_EQ(iv[0].t1, 1.0);
+  EXPECT_DOUBLE_EQ(iv[1].t0, 3.5);
+  EXPECT_TRUE(positiveIntervals(t, {0, 0, -1, 0, -2, 0}).empty());
+  EXPECT_THROW(positiveIntervals(t, {1, 2}), std::invalid_argument);
+  EXPECT_THROW(positiveIntervals({0, 2, 1}, {1, 2, 3}), std::invalid_argument);
+}
+
+TEST_F(RunFiguresTest, LyapunovRateSpansMatchTheAnalyticIntervals) {
+  const double dt = 0.001;
+  const sim::Trace trace = analyticTrace(dt);
+  const plot::Figure f = lyapunovRateFigure(trace, {});
+  ASSERT_EQ(f.panels.size(), 2u);
+  const auto expected = analyticDvPositive(10.0);
+  ASSERT_EQ(expected.size(), 16u);
+  const auto& spans = f.panels[0].spans;
+  ASSERT_EQ(spans.size(), expected.size());
+  for (std::size_t k = 0; k < spans.size(); ++k) {
+    EXPECT_NEAR(spans[k].x0, expected[k].t0, dt) << "span " << k;
+    EXPECT_NEAR(spans[k].x1, expected[k].t1, dt) << "span " << k;
+    EXPECT_EQ(spans[k].name, "dV/dt > 0");
+  }
+  // dVM = sin(2t) > 0 on (k pi, k pi + pi/2) for even k... i.e. (0, pi/2), (pi, 3pi/2), ...
+  const auto& mspans = f.panels[1].spans;
+  ASSERT_EQ(mspans.size(), 4u);  // (0, pi/2), (pi, 3pi/2), (2pi, 5pi/2), (3pi, 7pi/2)
+  for (std::size_t k = 0; k < mspans.size(); ++k) {
+    EXPECT_NEAR(mspans[k].x0, k * kPi, dt);
+    EXPECT_NEAR(mspans[k].x1, std::min(10.0, k * kPi + kPi / 2), dt);
+  }
+
+  // The spans are drawn: tinted in the middle of each positive interval, not in the middle of
+  // each gap (checked on a row of the plot away from the line, the grid and the zero line).
+  const plot::FigureLayout l = plot::layoutFigure(f, fonts);
+  const plot::Image img = plot::decodePng(plot::renderPng(f, fonts, 2.0));
+  const auto& pl = l.panels[0];
+  const auto& dv = trace.column("dV");
+  const auto rowFor = [&](double t) {
+    const double line_y = pl.y(dv[static_cast<std::size_t>(std::lround(t / dt))]);
+    for (double y = pl.plot.y + 4; y < pl.plot.bottom() - 4; y += 1.0) {
+      bool clear = std::abs(y - line_y) > 5 && std::abs(y - pl.y(0.0)) > 3;
+      for (double v : pl.y_axis.ticks.values) clear = clear && std::abs(y - pl.y(v)) > 3;
+      if (clear) return static_cast<int>(std::lround(2 * y));
+    }
+    return -1;
+  };
+  for (std::size_t k = 0; k + 1 < expected.size(); ++k) {
+    const double inside = (expected[k].t0 + expected[k].t1) / 2;
+    const double gap = (expected[k].t1 + expected[k + 1].t0) / 2;
+    for (double tm : {inside, gap}) {
+      const int row = rowFor(tm);
+      ASSERT_GE(row, 0);
+      const auto px = img.pixel(static_cast<int>(std::lround(2 * pl.x(tm))), row);
+      if (tm == inside)
+        EXPECT_TRUE(vermillionTinted(px)) << "t = " << tm;
+      else
+        EXPECT_TRUE(neutral(px)) << "t = " << tm;
+    }
+  }
+}
+
+TEST_F(RunFiguresTest, BoundaryBandIsAtPlusMinusDelta) {
+  const sim::Trace trace = analyticTrace(0.001);
+  RunInfo info;
+  info.delta = 0.05;
+  const plot::Figure f = slidingSurfaceFigure(trace, info);
+  ASSERT_EQ(f.panels.size(), 3u);  // S2, S3, the close-up
+  for (const auto& p : f.panels) {
+    ASSERT_EQ(p.bands.size(), 1u);
+    EXPECT_EQ(p.bands[0].y0, -0.05);
+    EXPECT_EQ(p.bands[0].y1, 0.05);
+  }
+  const plot::FigureLayout l = plot::layoutFigure(f, fonts);
+  // The close-up shows exactly +-4 delta.
+  EXPECT_DOUBLE_EQ(l.panels[2].y_axis.min, -0.2);
+  EXPECT_DOUBLE_EQ(l.panels[2].y_axis.max, 0.2);
+  const plot::Image img = plot::decodePng(plot::renderPng(f, fonts, 2.0));
+  // Panel of S2 at t = 0.05 s (S2 = 0.18, far above the band): down the column, the pixels
+  // within +-2 delta are tinted inside the band and neutral outside it.
+  for (std::size_t panel : {0u, 2u}) {
+    const auto& pl = l.panels[panel];
+    const double t = panel == 0 ? 0.05 : 2.0;  // at 2 s, S2 = 0.022 cos(10): inside; avoid it
+    const int col = static_cast<int>(std::lround(2 * pl.x(panel == 0 ? t : 7.2)));
+    const double top = pl.y(0.05), bottom = pl.y(-0.05);
+    int tinted = 0, inside_rows = 0;
+    for (int row = static_cast<int>(2 * pl.y(0.1)); row <= static_cast<int>(2 * pl.y(-0.1));
+         ++row) {
+      const double y = row / 2.0;
+      const auto px = img.pixel(col, row);
+      if (y < top - 1.5 || y > bottom + 1.5) {
+        EXPECT_FALSE(blueTinted(px)) << "panel " << panel << " row " << row;
+      } else if (y > top + 1.5 && y < bottom - 1.5) {
+        ++inside_rows;
+        tinted += blueTinted(px);
+      }
+    }
+    ASSERT_GT(inside_rows, 10);
+    EXPECT_GT(tinted, inside_rows * 8 / 10) << "panel " << panel;
+  }
+}
+
+TEST_F(RunFiguresTest, FiguresHaveTheExpectedPanelsSeriesAndLabels) {
+  const SynthRun run = realisticRun("disturbance");
+  const plot::Figure gains = gainsFigure(run.trace, run.info);
+  ASSERT_EQ(gains.panels.size(), 2u);
+  EXPECT_EQ(gains.panels[0].title, "joint 2");
+  EXPECT_EQ(gains.panels[1].title, "joint 3");
+  for (const auto& p : gains.panels) {
+    ASSERT_EQ(p.lines.size(), 3u);
+    EXPECT_EQ(p.lines[0].name, "K_P (1/s)");
+    EXPECT_EQ(p.lines[1].name, "K_D (1)");
+    EXPECT_EQ(p.lines[2].name, "K_I (1/s\u00B2)");
+  }
+  EXPECT_EQ(gains.panels[1].lines[2].y, run.trace.column("Ki3"));
+  RunInfo pid = run.info;
+  pid.controller = "pid";
+  EXPECT_EQ(gainsFigure(run.trace, pid).panels[0].lines[0].name, "K_P (N m/rad)");
+
+  const plot::Figure traj = trajectoryFigure(run.trace, run.info);
+  ASSERT_EQ(traj.panels.size(), 2u);
+  EXPECT_EQ(traj.panels[0].lines[0].name, "desired");
+  EXPECT_EQ(traj.panels[0].lines[0].y, run.trace.column("qd2"));
+  EXPECT_EQ(traj.panels[1].lines[1].y, run.trace.column("q3"));
+  EXPECT_EQ(traj.panels[1].y.label, "joint angle q\u2083 (rad)");
+
+  // Reference edges inside the run are marked (labelled on the top panel only).
+  const SynthRun pulse = realisticRun("pulse");
+  const plot::Figure ptraj = trajectoryFigure(pulse.trace, pulse.info);
+  ASSERT_EQ(ptraj.panels[0].markers.size(), 2u);
+  EXPECT_EQ(ptraj.panels[0].markers[0].x, 5.0);
+  EXPECT_EQ(ptraj.panels[0].markers[1].x, 25.0);
+  EXPECT_FALSE(ptraj.panels[0].markers[0].label.empty());
+  EXPECT_TRUE(ptraj.panels[1].markers[0].label.empty());
+
+  const plot::Figure torque = torqueFigure(run.trace, run.info);
+  ASSERT_EQ(torque.panels[0].lines.size(), 2u);  // torque and the disturbance
+  EXPECT_EQ(torque.panels[0].lines[1].name, "disturbance d\u2082");
+  const auto onset = std::find_if(torque.panels[0].markers.begin(), torque.panels[0].markers.end(),
+                                  [](const plot::VMarker& m) { return m.x == 20.0; });
+  EXPECT_NE(onset, torque.panels[0].markers.end());
+  // No disturbance column values: no disturbance series.
+  EXPECT_EQ(torqueFigure(pulse.trace, pulse.info).panels[0].lines.size(), 1u);
+
+  const plot::Figure lyap = lyapunovFigure(run.trace, run.info);
+  ASSERT_EQ(lyap.panels.size(), 2u);
+  EXPECT_EQ(lyap.panels[0].lines[0].y, run.trace.column("V"));
+  EXPECT_EQ(lyap.panels[1].lines[0].y, run.trace.column("VM"));
+  EXPECT_EQ(lyap.panels[1].y.label, "V_M (J)");
+
+  const plot::Figure dist = disturbanceFigure(run.trace, run.info);
+  ASSERT_EQ(dist.panels.size(), 2u);
+  for (const auto& p : dist.panels) {
+    EXPECT_GE(p.lines[0].x.front(), 18.0);
+    EXPECT_NEAR(p.lines[0].x.front(), 18.0, 1e-9);
+    EXPECT_EQ(p.markers.at(0).x, 20.0);
+  }
+  const plot::FigureLayout dl = plot::layoutFigure(dist, fonts);
+  EXPECT_DOUBLE_EQ(dl.panels[1].x_axis.min, 18.0);
+  EXPECT_DOUBLE_EQ(dl.panels[1].x_axis.max, 40.0);
+
+  const plot::Figure phase = phasePortraitFigure(run.trace, run.info);
+  ASSERT_EQ(phase.panels.size(), 2u);
+  ASSERT_EQ(phase.panels[0].markers.size(), 7u);
+  ASSERT_EQ(phase.panels[0].hlines.size(), 7u);
+  for (int k = 0; k <= 6; ++k) {
+    EXPECT_NEAR(phase.panels[0].markers[k].x, -1.0 + k / 3.0, 1e-15);
+    EXPECT_NEAR(phase.panels[0].hlines[k].y, -1.0 + k / 3.0, 1e-15);
+  }
+  EXPECT_EQ(phase.panels[0].markers[3].label, "ZO");
+  EXPECT_EQ(phase.panels[1].lines[0].x, run.trace.column("e3"));
+  EXPECT_EQ(phase.panels[1].lines[0].y, run.trace.column("de3"));
+
+  EXPECT_TRUE(endEffectorPathFigure(run.trace, run.info).panels[0].equal_aspect);
+
+  // Every figure: a title naming it, a unit on every y label and on the x label(s).
+  for (RunFigure which : allRunFigures()) {
+    const plot::Figure fig = runFigure(which, run.trace, run.info);
+    SCOPED_TRACE(figureStem(which));
+    EXPECT_FALSE(fig.title.empty());
+    const std::string stem = figureStem(which);
+    if (stem.rfind("fig", 0) == 0) {
+      EXPECT_EQ(fig.title.rfind("Fig. " + std::to_string(std::stoi(stem.substr(3, 2))) + ":", 0),
+                0u)
+          << fig.title;
+    }
+    EXPECT_NE(fig.title.find("disturbance, fsmpid"), std::string::npos) << fig.title;
+    for (std::size_t i = 0; i < fig.panels.size(); ++i) {
+      const auto& p = fig.panels[i];
+      EXPECT_NE(p.y.label.find('('), std::string::npos) << "panel " << i << ": " << p.y.label;
+      if (!fig.share_x || i + 1 == fig.panels.size()) {
+        EXPECT_NE(p.x.label.find('('), std::string::npos) << "panel " << i << ": " << p.x.label;
+      }
+    }
+  }
+}
+
+TEST_F(RunFiguresTest, JointsComeFromTheTrace) {
+  const SynthRun three = realisticRun("step", 3, 0.02, 10.0);
+  EXPECT_EQ(traceJoints(three.trace), (std::vector<int>{2, 3, 4}));
+  const plot::Figure e = errorFigure(three.trace, three.info);
+  ASSERT_EQ(e.panels.size(), 3u);
+  EXPECT_EQ(e.panels[2].y.label, "error e\u2084 (rad)");
+  EXPECT_EQ(e.panels[2].lines[0].y, three.trace.column("e4"));
+  EXPECT_EQ(gainsFigure(three.trace, three.info).panels.size(), 3u);
+  EXPECT_EQ(slidingSurfaceFigure(three.trace, three.info).panels.size(), 4u);
+  EXPECT_EQ(slidingSurfaceFigure(three.trace, three.info).panels[3].lines.size(), 3u);
+  EXPECT_EQ(phasePortraitFigure(three.trace, three.info).panels.size(), 3u);
+
+  // Joints are consecutive from 2.
+  const sim::Trace gap = makeTrace({"t", "q2", "q4", "e2", "e4"}, 3, [](auto, auto&, auto&) {});
+  EXPECT_EQ(traceJoints(gap), (std::vector<int>{2}));
+  EXPECT_EQ(errorFigure(gap, {}).panels.size(), 1u);
+}
+
+TEST_F(RunFiguresTest, MissingColumnsAreNamed) {
+  // An open-loop trace: joint states and torques, no controller columns.
+  std::vector<std::string> cols = closedLoopColumns(2);
+  cols.resize(static_cast<std::size_t>(std::find(cols.begin(), cols.end(), "qd2") - cols.begin()));
+  const sim::Trace open = makeTrace(cols, 50, [](std::size_t i, auto&, const auto& at) {
+    at("t") = 0.1 * static_cast<double>(i);
+    at("ee_x") = 1.0 + 0.01 * static_cast<double>(i);
+    at("ee_y") = 0.5;
+  });
+  try {
+    slidingSurfaceFigure(open, {});
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'S2'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("Fig. 12"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(missingColumns(RunFigure::SlidingSurface, open),
+            (std::vector<std::string>{"S2", "S3"}));
+  EXPECT_EQ(missingColumns(RunFigure::Gains, open),
+            (std::vector<std::string>{"Kp2", "Kd2", "Ki2", "Kp3", "Kd3", "Ki3"}));
+  EXPECT_EQ(missingColumns(RunFigure::Lyapunov, open), (std::vector<std::string>{"V", "VM"}));
+  EXPECT_TRUE(missingColumns(RunFigure::Torque, open).empty());
+  EXPECT_FALSE(hasFigure(RunFigure::SlidingSurface, open, {}));
+  EXPECT_TRUE(hasFigure(RunFigure::EndEffectorPath, open, {}));
+  for (RunFigure which : allRunFigures()) {
+    SCOPED_TRACE(figureStem(which));
+    RunInfo info;
+    info.disturbance_onset = 2.0;
+    if (hasFigure(which, open, info)) {
+      EXPECT_NO_THROW(runFigure(which, open, info));
+    } else {
+      EXPECT_THROW(runFigure(which, open, info), std::invalid_argument);
+    }
+  }
+  EXPECT_THROW(lyapunovRateFigure(open, {}), std::invalid_argument);
+
+  // A closed-loop trace without a disturbance onset has no Fig. 15.
+  const SynthRun step = realisticRun("step", 2, 0.05, 10.0);
+  EXPECT_TRUE(missingColumns(RunFigure::Disturbance, step.trace).empty());
+  EXPECT_FALSE(hasFigure(RunFigure::Disturbance, step.trace, step.info));
+  try {
+    disturbanceFigure(step.trace, step.info);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("disturbance onset"), std::string::npos) << e.what();
+  }
+
+  // No joints at all.
+  const sim::Trace none = makeTrace({"t", "ee_x", "ee_y"}, 3, [](auto, auto&, auto&) {});
+  EXPECT_THROW(traceJoints(none), std::invalid_argument);
+  EXPECT_EQ(missingColumns(RunFigure::Error, none), (std::vector<std::string>{"q2"}));
+  try {
+    errorFigure(none, {});
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'q2'"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(endEffectorPathFigure(none, {}));
+}
+
+TEST_F(RunFiguresTest, ComparisonAndBars) {
+  const SynthRun a = realisticRun("step", 2, 0.05, 20.0);
+  SynthRun b = realisticRun("step", 2, 0.02, 20.0);  // another time grid
+  const std::vector<LabeledTrace> runs = {{"fsmpid", &a.trace}, {"pid", &b.trace}};
+  const plot::Figure f = comparisonFigure(runs, "e", "step");
+  ASSERT_EQ(f.panels.size(), 2u);
+  ASSERT_EQ(f.panels[0].lines.size(), 2u);
+  EXPECT_EQ(f.panels[0].lines[0].name, "fsmpid");
+  EXPECT_EQ(f.panels[0].lines[1].name, "pid");
+  EXPECT_EQ(f.panels[1].lines[1].y, b.trace.column("e3"));
+  EXPECT_EQ(f.panels[1].y.label, "error e\u2083 (rad)");
+  EXPECT_EQ(comparisonFigure(runs, "V", "step").panels.size(), 1u);
+  EXPECT_THROW(comparisonFigure(runs, "nope", "step"), std::invalid_argument);
+  EXPECT_THROW(comparisonFigure({}, "e", "step"), std::invalid_argument);
+  const sim::Trace bare = makeTrace({"t", "q2", "q3"}, 3, [](auto, auto&, auto&) {});
+  try {
+    comparisonFigure({{"fsmpid", &a.trace}, {"open", &bare}}, "e", "step");
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'open' has no column 'e2'"), std::string::npos)
+        << e.what();
+  }
+
+  MetricTable t;
+  t.metric = "IAE of joint 2";
+  t.symbol = "IAE\u2082";
+  t.unit = "rad s";
+  t.cases = {"pulse", "step", "disturbance"};
+  t.controllers = {"fsmpid", "smpid", "pid", "ctc"};
+  t.values = {{0.5, 0.4, 0.45}, {0.6, 0.5, 0.7}, {0.9, 0.8, 1.1}, {0.3, NAN, 0.35}};
+  const plot::Figure bars = metricBarsFigure(t);
+  ASSERT_EQ(bars.panels.size(), 1u);
+  ASSERT_TRUE(bars.panels[0].bars.has_value());
+  EXPECT_EQ(bars.panels[0].bars->categories, t.cases);
+  ASSERT_EQ(bars.panels[0].bars->series.size(), 4u);
+  EXPECT_EQ(bars.panels[0].bars->series[2].name, "pid");
+  EXPECT_EQ(bars.panels[0].bars->series[2].values, t.values[2]);
+  EXPECT_EQ(bars.panels[0].y.label, "IAE\u2082 (rad s)");
+  EXPECT_EQ(bars.title, "IAE of joint 2 by case and controller");
+  MetricTable bad = t;
+  bad.values[1].pop_back();
+  EXPECT_THROW(metricBarsFigure(bad), std::invalid_argument);
+  bad = t;
+  bad.values.pop_back();
+  EXPECT_THROW(metricBarsFigure(bad), std::invalid_argument);
+}
+
+TEST_F(RunFiguresTest, UserTextInTitlesAndLegendsIsDrawnSafely) {
+  // Case and controller names come from user files: invalid UTF-8 must not stop the drawing.
+  SynthRun run = realisticRun("step", 2, 0.05, 10.0);
+  run.info.case_name = "bad\xff case <&>";
+  run.info.controller = "ctl\xc3";
+  const plot::Figure f = errorFigure(run.trace, run.info);
+  EXPECT_NE(f.title.find("bad\xff case"), std::string::npos);  // kept as given; drawn sanitized
+  EXPECT_NO_THROW(plot::renderPng(f, fonts));
+  EXPECT_NO_THROW(plot::renderSvg(f, fonts));
+  const plot::Figure c = comparisonFigure({{"lab\xfe", &run.trace}}, "tau", run.info.case_name);
+  EXPECT_NO_THROW(plot::renderPng(c, fonts));
+}
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST_F(RunFiguresTest, WriteRunFiguresWritesEveryFileTheSameWayTwice) {
+  const SynthRun run = realisticRun("disturbance");
+  const fs::path base = fs::path(::testing::TempDir()) / "runfigs-write";
+  fs::remove_all(base);
+  const auto first = writeRunFigures(run.trace, run.info, fonts, base / "a");
+  const auto second = writeRunFigures(run.trace, run.info, fonts, base / "b");
+  std::vector<std::string> stems;
+  for (const auto& w : first) stems.push_back(w.stem);
+  EXPECT_EQ(stems,
+            (std::vector<std::string>{"fig08-gains", "fig09-trajectory", "fig10-error",
+                                      "fig11-torque", "fig12-sliding-surface", "fig13-lyapunov",
+                                      "fig14-lyapunov-rate", "fig15-disturbance", "base-attitude",
+                                      "end-effector-path", "phase-portrait"}));
+  ASSERT_EQ(second.size(), first.size());
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    const auto& w = first[i];
+    EXPECT_EQ(w.png, w.stem + ".png");
+    EXPECT_FALSE(w.caption.empty());
+    for (const auto& name : {w.png, w.svg, w.pdf}) {
+      const std::string x = readFile(base / "a" / name), y = readFile(base / "b" / name);
+      EXPECT_GT(x.size(), 1000u) << name;
+      EXPECT_TRUE(x == y) << name << " differs between two writes";
+    }
+    const plot::Image img = plot::decodePng(readFile(base / "a" / w.png));
+    const plot::FigureLayout l =
+        plot::layoutFigure(runFigure(allRunFigures()[i], run.trace, run.info), fonts);
+    EXPECT_EQ(img.width(), static_cast<int>(std::ceil(2 * l.width))) << w.png;  // 2x
+  }
+  EXPECT_NE(first[7].caption.find("Fig. 15"), std::string::npos);
+
+  // A step run has everything but Fig. 15.
+  const SynthRun step = realisticRun("step", 2, 0.05, 20.0);
+  EXPECT_EQ(writeRunFigures(step.trace, step.info, fonts, base / "step").size(), 10u);
+  EXPECT_FALSE(fs::exists(base / "step" / "fig15-disturbance.png"));
+
+  // Comparisons and bars.
+  MetricTable t;
+  t.metric = "IAE of joint 2";
+  t.symbol = "IAE\u2082";
+  t.unit = "rad s";
+  t.cases = {"pulse", "step"};
+  t.controllers = {"fsmpid", "pid"};
+  t.values = {{0.5, 0.4}, {0.9, 0.8}};
+  const auto cmp = writeComparisonFigures({{"fsmpid", &run.trace}, {"pid", &step.trace}}, "step",
+                                          {"e", "tau", "S"}, {t}, fonts, base / "cmp");
+  std::vector<std::string> cstems;
+  for (const auto& w : cmp) {
+    cstems.push_back(w.stem);
+    for (const auto& name : {w.png, w.svg, w.pdf}) EXPECT_TRUE(fs::exists(base / "cmp" / name));
+  }
+  EXPECT_EQ(cstems, (std::vector<std::string>{"compare-e", "compare-tau", "compare-s",
+                                              "bars-01-iae-of-joint-2"}));
+  EXPECT_THROW(
+      writeComparisonFigures({{"fsmpid", &run.trace}}, "step", {"nope"}, {}, fonts, base / "cmp2"),
+      std::invalid_argument);
+}
+
+// Every figure of every case, the comparisons and the bars drawn readably: nothing at the page
+// edges, legends in the plot over none of the data, tick labels apart, marker labels apart. The
+// PNGs are left in <TempDir>/runfigs-preview for looking at.
+class Readable : public RunFiguresTest {};
+
+std::vector<std::pair<std::string, plot::Figure>> everyFigure() {
+  std::vector<std::pair<std::string, plot::Figure>> out;
+  static const SynthRun step = realisticRun("step");
+  static const SynthRun pulse = realisticRun("pulse");
+  static const SynthRun dist = realisticRun("disturbance");
+  for (const SynthRun* r : {&step, &pulse, &dist})
+    for (RunFigure which : allRunFigures())
+      if (hasFigure(which, r->trace, r->info))
+        out.emplace_back(r->info.case_name + "-" + figureStem(which),
+                         runFigure(which, r->trace, r->info));
+  static sim::Trace slower = [] {
+    SynthRun r = realisticRun("step", 2, 0.02, 40.0, 0.7);
+    return r.trace;
+  }();
+  const std::vector<LabeledTrace> runs = {{"fsmpid", &step.trace}, {"smpid", &slower}};
+  out.emplace_back("compare-e", comparisonFigure(runs, "e", "step"));
+  out.emplace_back("compare-V", comparisonFigure(runs, "V", "step"));
+  MetricTable t;
+  t.metric = "IAE of joint 2";
+  t.symbol = "IAE\u2082";
+  t.unit = "rad s";
+  t.cases = {"pulse", "step", "disturbance"};
+  t.controllers = {"fsmpid", "smpid", "pid", "ctc"};
+  t.values = {{0.5, 0.4, 0.45}, {0.6, 0.5, 0.7}, {0.9, 0.8, 1.1}, {0.3, NAN, 0.35}};
+  out.emplace_back("bars", metricBarsFigure(t));
+  return out;
+}
+
+TEST_F(Readable, EveryFigure) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "runfigs-preview";
+  fs::create_directories(dir);
+  plot::Measurer m(fonts);
+  const plot::TextStyle ts = plot::style::tickLabel();
+  const auto figures = everyFigure();
+  EXPECT_EQ(figures.size(), 10u + 10u + 11u + 3u);
+  for (const auto& [name, fig] : figures) {
+    SCOPED_TRACE(name);
+    const plot::FigureLayout l = plot::layoutFigure(fig, fonts);
+    const std::string png = plot::renderPng(fig, fonts, 2.0);
+    plot::writeFileAtomic(dir / (name + ".png"), png);
+    const plot::Image img = plot::decodePng(png);
+    const plot::Rgba8 white{255, 255, 255, 255};
+    bool clean = true;
+    for (int x = 0; x < img.width() && clean; ++x)
+      for (int y : {0, 1, 2, img.height() - 3, img.height() - 2, img.height() - 1})
+        clean = clean && img.pixel(x, y) == white;
+    for (int y = 0; y < img.height() && clean; ++y)
+      for (int x : {0, 1, 2, img.width() - 3, img.width() - 2, img.width() - 1})
+        clean = clean && img.pixel(x, y) == white;
+    EXPECT_TRUE(clean) << "something drawn at the page edge";
+    for (std::size_t i = 0; i < l.panels.size(); ++i) {
+      const auto& pl = l.panels[i];
+      const auto& p = fig.panels[i];
+      EXPECT_GE(pl.y_axis.ticks.values.size(), 2u) << "panel " << i;
+      if (pl.x_tick_labels && !pl.x_labels_rotated)
+        for (std::size_t k = 1; k < pl.x_axis.ticks.values.size(); ++k) {
+          const double gap = pl.x(pl.x_axis.ticks.values[k]) - pl.x(pl.x_axis.ticks.values[k - 1]);
+          const double need = (m.text().width(pl.x_axis.labels.labels[k], ts) +
+                               m.text().width(pl.x_axis.labels.labels[k - 1], ts)) /
+                              2;
+          EXPECT_GT(gap, need + 4) << "panel " << i << " x tick labels " << k;
+        }
+      if (pl.legend.placement != plot::LegendPlacement::Hidden) {
+        const plot::Rect b = pl.legend.box;
+        EXPECT_LE(b.right(), l.width) << "panel " << i;
+        if (pl.legend.placement != plot::LegendPlacement::Outside) {
+          for (const auto& s : p.lines)
+            for (std::size_t k = 0; k < s.x.size(); ++k)
+              ASSERT_FALSE(b.contains({pl.x(s.x[k]), pl.y(s.y[k])}))
+                  << "panel " << i << " legend over line point " << k;
+        }
+      }
+      for (std::size_t a = 0; a < pl.marker_labels.size(); ++a)
+        for (std::size_t c = a + 1; c < pl.marker_labels.size(); ++c)
+          if (pl.marker_labels[a].box.w > 0 && pl.marker_labels[c].box.w > 0) {
+            EXPECT_FALSE(pl.marker_labels[a].box.intersects(pl.marker_labels[c].box))
+                << "panel " << i << " marker labels " << a << ", " << c;
+          }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace spacearm::report
