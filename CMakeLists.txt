@@ -38,6 +38,13 @@ add_library(spacearm_warnings INTERFACE)
 target_compile_options(spacearm_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 set(SPACEARM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+# The commit, for the report's provenance ("unknown" outside a git checkout).
+execute_process(COMMAND git -C ${CMAKE_CURRENT_SOURCE_DIR} rev-parse --short=12 HEAD
+                OUTPUT_VARIABLE SPACEARM_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET RESULT_VARIABLE git_result)
+if(NOT git_result EQUAL 0)
+  set(SPACEARM_COMMIT "unknown")
+endif()
 add_subdirectory(src)
 
 enable_testing()

@@ -12,5 +12,6 @@ using Action = std::function<int()>;
 Action addDemCommand(CLI::App& app);
 Action addRunCommand(CLI::App& app);
 Action addFuzzyCommand(CLI::App& app);
+Action addReportCommand(CLI::App& app);
 
 }  // namespace spacearm::cli

@@ -18,6 +18,8 @@ class OutputStaging {
   // Writes `relative` (e.g. "case/trace.csv") into the staging folder.
   void write(const std::filesystem::path& relative, const std::string& bytes);
   void commit();
+  // The staging folder itself, for writers that lay out a tree of their own.
+  const std::filesystem::path& dir() const { return staging_; }
 
  private:
   std::filesystem::path target_, staging_;

@@ -2,8 +2,8 @@
 #include <iostream>
 
 #include "cli/Commands.h"
-#include "cli/MetricsJson.h"
 #include "cli/OutputStaging.h"
+#include "report/MetricsJson.h"
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioLoader.h"
 #include "scenario/ScenarioRun.h"
@@ -50,7 +50,7 @@ int run(const RunOptions& o) {
       if (!open_loop_only)
         staging.write(
             dir / "metrics.json",
-            metricsJson(sc.name, controller, r.ok, r.failure, run.metrics).dump(2) + "\n");
+            report::metricsJson(sc.name, controller, r.ok, r.failure, run.metrics).dump(2) + "\n");
       const std::string label = sc.name + (open_loop_only ? "" : " / " + controller);
       if (r.ok) {
         std::cerr << "spacearm: " << label << ": " << r.trace.rowCount() << " rows, " << r.steps

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   spacearm::cli::Action dem = spacearm::cli::addDemCommand(app);
   spacearm::cli::Action run = spacearm::cli::addRunCommand(app);
   spacearm::cli::Action fuzzy = spacearm::cli::addFuzzyCommand(app);
+  spacearm::cli::Action report = spacearm::cli::addReportCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("dem")) return dem();
     if (app.got_subcommand("run")) return run();
     if (app.got_subcommand("fuzzy")) return fuzzy();
+    if (app.got_subcommand("report")) return report();
   } catch (const spacearm::scenario::ScenarioError& e) {
     std::cerr << "spacearm: " << e.what() << "\n";
     return 2;

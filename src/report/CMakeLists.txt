@@ -2,7 +2,26 @@
 add_subdirectory(plot)
 add_subdirectory(render)
 
-# The report proper: per-run figures from traces (and the trace CSV reader).
-add_library(spacearm_report RunFigures.cpp TraceCsv.cpp)
+# The report proper: it reads finished runs as data and writes figures, frames, pages, summary.
+add_library(spacearm_report
+  RunFigures.cpp
+  TraceCsv.cpp
+  ModelFigures.cpp
+  FuzzyFigures.cpp
+  ArmFrames.cpp
+  MetricsJson.cpp
+  Claims.cpp
+  Readings.cpp
+  Sha256.cpp
+  Provenance.cpp
+  Pages.cpp
+  ReportBuilder.cpp)
 target_include_directories(spacearm_report PUBLIC ${SPACEARM_SOURCE_DIR}/src)
-target_link_libraries(spacearm_report PUBLIC spacearm_plot spacearm_sim PRIVATE spacearm_warnings)
+target_link_libraries(spacearm_report
+  PUBLIC spacearm_plot spacearm_render spacearm_scenario nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::Cairo PkgConfig::WebP tomlplusplus::tomlplusplus spacearm_warnings)
+target_compile_definitions(spacearm_report PRIVATE
+  SPACEARM_VERSION="${PROJECT_VERSION}"
+  SPACEARM_COMMIT="${SPACEARM_COMMIT}"
+  SPACEARM_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  SPACEARM_SOURCE_DIR="${SPACEARM_SOURCE_DIR}")

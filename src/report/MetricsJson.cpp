@@ -1,7 +1,7 @@
 // The JSON form of RunMetrics.
-#include "cli/MetricsJson.h"
+#include "report/MetricsJson.h"
 
-namespace spacearm::cli {
+namespace spacearm::report {
 
 namespace {
 nlohmann::json orNull(const std::optional<double>& x) {
@@ -40,4 +40,4 @@ nlohmann::json metricsJson(const std::string& case_name, const std::string& cont
   return j;
 }
 
-}  // namespace spacearm::cli
+}  // namespace spacearm::report

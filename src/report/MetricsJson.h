@@ -7,9 +7,9 @@
 
 #include "sim/RunMetrics.h"
 
-namespace spacearm::cli {
+namespace spacearm::report {
 
 nlohmann::json metricsJson(const std::string& case_name, const std::string& controller, bool ok,
                            const std::string& failure, const std::optional<sim::RunMetrics>& m);
 
-}  // namespace spacearm::cli
+}  // namespace spacearm::report

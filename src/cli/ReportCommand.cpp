@@ -1,0 +1,153 @@
+// `spacearm report`: run the cases (in parallel), then write the reproduction report.
+#include <unistd.h>
+
+#include <atomic>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "cli/Commands.h"
+#include "cli/OutputStaging.h"
+#include "report/ReportBuilder.h"
+#include "scenario/EmbeddedScenarios.h"
+#include "scenario/ScenarioLoader.h"
+
+namespace spacearm::cli {
+
+namespace {
+
+struct ReportOptions {
+  std::vector<std::string> files;
+  std::string out = "reports";
+  int jobs = 0;  // 0: the number of cores
+};
+
+// The default report: the paper's cases and their model-uncertainty variants.
+const char* kDefaultCases[] = {"paper-pulse",          "paper-step",
+                               "paper-disturbance",    "paper-pulse-uncertain",
+                               "paper-step-uncertain", "paper-disturbance-uncertain"};
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string embeddedText(const std::string& name) {
+  for (const auto& e : scenario::embeddedScenarios())
+    if (e.name == name) return e.text;
+  throw std::out_of_range("no embedded case '" + name + "'");
+}
+
+// A progress line on a terminal; nothing in a log.
+class ProgressLine {
+ public:
+  ProgressLine() : tty_(::isatty(2) != 0) {}
+  void operator()(const std::string& what, const std::string& stage) {
+    if (!tty_) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::cerr << "\r\033[K" << prefix_ << what << ": " << stage << std::flush;
+  }
+  void setPrefix(std::string p) { prefix_ = std::move(p); }
+  void done() {
+    if (tty_) std::cerr << "\r\033[K";
+  }
+
+ private:
+  bool tty_;
+  std::mutex mutex_;
+  std::string prefix_;
+};
+
+int makeReport(const ReportOptions& o) {
+  // Load everything first: bad input stops the command before anything is run or written.
+  std::vector<report::ReportCase> cases;
+  if (o.files.empty()) {
+    for (const char* name : kDefaultCases)
+      cases.push_back({scenario::embeddedScenario(name), embeddedText(name), {}});
+  } else {
+    for (const auto& f : o.files) {
+      scenario::Scenario sc = scenario::loadScenarioFile(f);
+      cases.push_back({std::move(sc), readText(f), {}});
+    }
+  }
+  for (auto& c : cases)
+    for (std::size_t i = 0; i < c.scenario.controllers.size(); ++i) c.runs.emplace_back();
+
+  report::ReportInput input;
+  input.model.equivalence_case = "open-loop-sinusoid";
+  input.model.conservation_case = "open-loop-coast";
+  const scenario::Scenario eq_ff = scenario::embeddedScenario("open-loop-sinusoid-free-floating");
+  const scenario::Scenario eq_dem = scenario::embeddedScenario("open-loop-sinusoid-dem");
+  const scenario::Scenario coast = scenario::embeddedScenario("open-loop-coast-free-floating");
+
+  // Every simulation is a job; results land in fixed slots, so the order of completion does not
+  // change the report.
+  std::vector<std::function<void()>> jobs;
+  ProgressLine progress;
+  std::atomic<int> finished{0};
+  int total = 0;
+  for (auto& c : cases)
+    for (std::size_t i = 0; i < c.runs.size(); ++i) {
+      jobs.push_back(
+          [&c, i] { c.runs[i] = scenario::runController(c.scenario, c.scenario.controllers[i]); });
+      ++total;
+    }
+  jobs.push_back([&] { input.model.free_floating = scenario::runScenario(eq_ff).trace; });
+  jobs.push_back([&] { input.model.dem = scenario::runScenario(eq_dem).trace; });
+  jobs.push_back([&] { input.model.coast = scenario::runScenario(coast).trace; });
+  total += 3;
+
+  const int threads =
+      o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::min<int>(threads, static_cast<int>(jobs.size())); ++t)
+    pool.emplace_back([&] {
+      for (std::size_t j; (j = next++) < jobs.size();) {
+        jobs[j]();
+        progress("simulate", std::to_string(++finished) + "/" + std::to_string(total));
+      }
+    });
+  for (auto& t : pool) t.join();
+
+  int failed = 0;
+  for (auto& c : cases)
+    for (const auto& r : c.runs)
+      if (!r.result.ok) {
+        ++failed;
+        progress.done();
+        std::cerr << "spacearm: " << c.scenario.name << " / " << r.controller
+                  << ": FAILED: " << r.result.failure << "\n";
+      }
+  for (auto& c : cases) input.cases.push_back(std::move(c));
+
+  OutputStaging staging(o.out);
+  report::writeReport(input, staging.dir(), [&](const std::string& what, const std::string& stage) {
+    progress(what, stage);
+  });
+  staging.commit();
+  progress.done();
+  std::cerr << "spacearm: report written to "
+            << (std::filesystem::path(o.out) / "index.html").string() << " (" << total - 3
+            << " runs, " << failed << " failed)\n";
+  return failed == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+Action addReportCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "report", "Run the cases and write the reproduction report (default: the paper's cases)");
+  auto o = std::make_shared<ReportOptions>();
+  cmd->add_option("scenarios", o->files, "Scenario files (default: the paper's cases, embedded)");
+  cmd->add_option("--out", o->out, "Output folder (default: reports)");
+  cmd->add_option("--jobs", o->jobs, "Simulations in parallel (default: the number of cores)")
+      ->check(CLI::NonNegativeNumber);
+  return [o] { return makeReport(*o); };
+}
+
+}  // namespace spacearm::cli

@@ -1,0 +1,450 @@
+// Posing the two plants from trace rows, one framing for the whole run, and the frame outputs.
+#include "report/ArmFrames.h"
+
+#include <Simbody.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "plant/Plant.h"
+#include "report/plot/Fonts.h"
+#include "report/render/Animation.h"
+#include "report/render/Caption.h"
+#include "report/render/Compose.h"
+#include "report/render/Filmstrip.h"
+#include "report/render/Font.h"
+#include "report/render/ImageIo.h"
+#include "report/render/Renderer.h"
+#include "report/render/SimbodyScene.h"
+#include "report/render/Text.h"
+
+namespace spacearm::report {
+
+namespace {
+
+using render::Color;
+using render::Image;
+using render::Rgba8;
+using render::Scene;
+
+// The plants are only posed, never integrated: no torque.
+class NoTorque : public plant::JointDrive {
+ public:
+  void evaluate(const plant::DriveInput& in, Eigen::VectorXd& tau,
+                Eigen::VectorXd& dz) const override {
+    tau = Eigen::VectorXd::Zero(in.q.size());
+    dz.resize(0);
+  }
+};
+
+const Color kComMarker(0.42f, 0.16f, 0.36f);  // darker than the bodies' COM spheres
+const Rgba8 kGap{214, 217, 222, 255};
+const Rgba8 kTitle{52, 54, 60, 255};
+const Rgba8 kLegend{98, 101, 110, 255};
+constexpr int kTileGapPx = 4;  // between the stacked views of a filmstrip tile
+
+std::string defaultFont() {
+  return (plot::defaultAssetsDir() / "fonts" / "DejaVuSans.ttf").string();
+}
+
+// One group of k = 2 .. n+1 columns "<prefix><k>": all present (their indices), none (empty), or
+// some (an error naming the first missing one).
+std::vector<int> jointColumns(const sim::Trace& trace, const std::string& prefix, int n,
+                              bool required) {
+  std::vector<int> idx;
+  std::string missing;
+  for (int k = 2; k <= n + 1; ++k) {
+    const std::string name = prefix + std::to_string(k);
+    const int i = trace.indexOf(name);
+    if (i < 0 && missing.empty()) missing = name;
+    idx.push_back(i);
+  }
+  if (missing.empty()) return idx;
+  const bool none = std::all_of(idx.begin(), idx.end(), [](int i) { return i < 0; });
+  if (none && !required) return {};
+  throw std::invalid_argument("ArmFrames: the trace has no column \"" + missing + "\" (the model has " +
+                              std::to_string(n) + " arm joints: " + prefix + "2 .. " + prefix +
+                              std::to_string(n + 1) + " are needed)");
+}
+
+int requiredColumn(const sim::Trace& trace, const std::string& name) {
+  const int i = trace.indexOf(name);
+  if (i < 0) throw std::invalid_argument("ArmFrames: the trace has no column \"" + name + "\"");
+  return i;
+}
+
+// C0 (or the DEM pivot) at the origin: a circle with a cross through it, above every solid.
+void addComMarker(Scene& scene, double z) {
+  const double r = 0.085, arm = 0.15;
+  const Eigen::Vector3d c(0, 0, z);
+  scene.addSegment(c - Eigen::Vector3d(arm, 0, 0), c + Eigen::Vector3d(arm, 0, 0), kComMarker,
+                   2.0f);
+  scene.addSegment(c - Eigen::Vector3d(0, arm, 0), c + Eigen::Vector3d(0, arm, 0), kComMarker,
+                   2.0f);
+  const int n = 32;
+  for (int i = 0; i < n; ++i) {
+    const double a0 = 2 * EIGEN_PI * i / n, a1 = 2 * EIGEN_PI * (i + 1) / n;
+    scene.addSegment(c + r * Eigen::Vector3d(std::cos(a0), std::sin(a0), 0),
+                     c + r * Eigen::Vector3d(std::cos(a1), std::sin(a1), 0), kComMarker, 2.0f);
+  }
+}
+
+}  // namespace
+
+struct ArmFrames::Impl {
+  ArmFrameOptions opt;
+  int n = 0;  // arm joints
+  std::vector<double> t;
+  std::vector<Eigen::VectorXd> q, qd, tau;
+  std::vector<Eigen::Quaterniond> attitude;
+
+  std::unique_ptr<plant::Plant> ff, dem;
+  mutable SimTK::State ffState, demState;
+  std::unique_ptr<render::Font> font;
+  mutable std::unique_ptr<render::Renderer> renderer;      // frames and animation
+  mutable std::unique_ptr<render::Renderer> tileRenderer;  // filmstrip tiles, made when needed
+
+  render::Bounds motion;  // every pose of both systems, with the markers
+  double markerZ = 0, gridZ = 0, gridStep = 0;
+  render::Camera camera;      // a view of the frame
+  render::Camera tileCamera;  // a view of a filmstrip tile
+
+  bool desired() const { return !qd.empty(); }
+  bool sideBySide() const { return opt.side_by_side; }
+  int frameWidth() const { return sideBySide() ? 2 * opt.width + opt.gap_px : opt.width; }
+
+  // The posed system's decorations; with a ghost of the desired pose when there is one.
+  Scene systemScene(const plant::Plant& p, SimTK::State& s, std::size_t row) const {
+    p.setPose(s, q[row], attitude[row]);
+    Scene scene = render::sceneFromSystem(p.system(), s);
+    if (desired()) {
+      p.setPose(s, qd[row], attitude[row]);
+      render::GhostStyle g;
+      g.opacity = opt.desired_opacity;
+      g.tint = true;
+      g.tintMix = 0.45f;
+      g.group = 1;
+      scene = render::overlay(scene, render::sceneFromSystem(p.system(), s), g);
+    }
+    return scene;
+  }
+
+  // What view 0 and (side by side) view 1 show for a row.
+  std::vector<Scene> scenes(std::size_t row, bool decorated = true) const {
+    std::vector<Scene> out;
+    Scene a = systemScene(*ff, ffState, row);
+    Scene b = systemScene(*dem, demState, row);
+    if (sideBySide()) {
+      out.push_back(std::move(a));
+      out.push_back(std::move(b));
+    } else {
+      // The DEM's own solids as a second ghost group (its desired ghost stays in group 1).
+      render::GhostStyle g;
+      g.opacity = opt.dem_ghost_opacity;
+      g.group = 2;
+      Scene ghost = b;
+      ghost.solids.erase(std::remove_if(ghost.solids.begin(), ghost.solids.end(),
+                                        [](const render::Solid& s) { return s.opacity < 1; }),
+                         ghost.solids.end());
+      out.push_back(render::overlay(a, ghost, g));
+    }
+    if (decorated) {
+      for (Scene& s : out) {
+        if (opt.show_com) addComMarker(s, markerZ);
+        s.grid.z = gridZ;
+        s.grid.spacing = gridStep;
+      }
+    }
+    return out;
+  }
+
+  render::Renderer& frameRenderer() const {
+    if (!renderer) renderer = std::make_unique<render::Renderer>(frameWidth(), opt.height, opt.samples);
+    return *renderer;
+  }
+
+  std::vector<render::Viewport> frameViewports() const {
+    if (!sideBySide()) return {render::Viewport{0, 0, opt.width, opt.height}};
+    return {render::Viewport{0, 0, opt.width, opt.height},
+            render::Viewport{opt.width + opt.gap_px, 0, opt.width, opt.height}};
+  }
+
+  std::vector<std::string> titles() const {
+    if (sideBySide()) return {"Free-floating system", "DEM (pivot at C₀)"};
+    return {"Free-floating system, DEM as green ghost"};
+  }
+
+  std::string legend() const {
+    std::string s;
+    if (opt.show_com) s += sideBySide() ? "⊕ C₀ (system centre of mass) / DEM pivot" : "⊕ C₀ = DEM pivot";
+    if (desired()) s += std::string(s.empty() ? "" : "    ") + "faint: desired pose";
+    return s;
+  }
+
+  Image render(std::size_t row) const {
+    if (row >= t.size()) {
+      throw std::out_of_range("ArmFrames: row " + std::to_string(row) + " of a trace of " +
+                              std::to_string(t.size()) + " rows");
+    }
+    const std::vector<Scene> sc = scenes(row);
+    const auto vps = frameViewports();
+    std::vector<render::View> views;
+    for (std::size_t i = 0; i < sc.size(); ++i) views.push_back(render::View{&sc[i], camera, vps[i]});
+    Image img = frameRenderer().render(views);
+    if (sideBySide()) render::fillRect(img, opt.width, 0, opt.gap_px, opt.height, kGap);
+    if (opt.titles) {
+      // The title of each view in its top-left corner (as drawViewTitles places them).
+      const double size = 15;
+      const render::TextMetrics tm = render::measureText(*font, "Hg", size);
+      std::vector<render::TextItem> items;
+      const auto names = titles();
+      for (std::size_t i = 0; i < vps.size(); ++i) {
+        render::TextItem it;
+        it.text = names[i];
+        it.style.sizePx = size;
+        it.style.color = kTitle;
+        it.x = vps[i].x + std::round(0.7 * size);
+        it.baselineY = vps[i].y + std::round(0.5 * size + tm.ascent);
+        items.push_back(it);
+      }
+      drawInBand(img, items, tm);
+      const std::string lg = legend();
+      if (!lg.empty()) {
+        render::TextItem it;
+        it.text = lg;
+        it.style.sizePx = 12;
+        it.style.color = kLegend;
+        it.x = vps[0].x + 10;
+        it.baselineY = vps[0].y + vps[0].height - 10;
+        drawInBand(img, {it}, render::measureText(*font, "Hg", it.style.sizePx));
+      }
+    }
+    if (!opt.caption) return img;
+    render::FrameStatus st;
+    st.time = t[row];
+    for (int k = 0; k < n; ++k) st.jointLabels.push_back(std::to_string(k + 2));
+    st.jointAngles.assign(q[row].data(), q[row].data() + n);
+    if (!tau.empty()) st.torques.assign(tau[row].data(), tau[row].data() + n);
+    return render::addCaption(img, render::statusLines(st), *font);
+  }
+
+  // Text on the band of the image its line occupies: Cairo then wraps (and converts) only that
+  // band, not the whole frame (about 4 ms a call for a side-by-side frame).
+  void drawInBand(Image& img, std::vector<render::TextItem> items,
+                  const render::TextMetrics& m) const {
+    if (items.empty()) return;
+    double top = items.front().baselineY, bottom = top;
+    for (const auto& it : items) {
+      top = std::min(top, it.baselineY);
+      bottom = std::max(bottom, it.baselineY);
+    }
+    const int y0 = std::max(0, static_cast<int>(std::floor(top - m.ascent)) - 2);
+    const int y1 = std::min(img.height(), static_cast<int>(std::ceil(bottom + m.descent)) + 2);
+    if (y1 <= y0) return;
+    Image band = render::crop(img, 0, y0, img.width(), y1 - y0);
+    for (auto& it : items) it.baselineY -= y0;
+    render::drawText(band, *font, items);
+    render::blit(img, band, 0, y0);
+  }
+
+  Image tile(std::size_t row) const {
+    const int w = opt.tile_width, h = opt.tile_height;
+    if (!tileRenderer) {
+      tileRenderer = std::make_unique<render::Renderer>(
+          w, sideBySide() ? 2 * h + kTileGapPx : h, opt.samples);
+    }
+    const std::vector<Scene> sc = scenes(row);
+    std::vector<render::Viewport> vps{render::Viewport{0, 0, w, h}};
+    if (sideBySide()) vps.push_back(render::Viewport{0, h + kTileGapPx, w, h});
+    std::vector<render::View> views;
+    for (std::size_t i = 0; i < sc.size(); ++i) views.push_back(render::View{&sc[i], tileCamera, vps[i]});
+    Image img = tileRenderer->render(views);
+    if (sideBySide()) {
+      render::fillRect(img, 0, h, w, kTileGapPx, kGap);
+      render::TextStyle ts;
+      ts.sizePx = 11;
+      ts.color = kLegend;
+      render::drawViewTitles(img, vps, {"free-floating", "DEM"}, *font, ts);
+    }
+    return img;
+  }
+
+  std::vector<std::size_t> rowsAt(int count) const {
+    return render::nearestSamples(t, render::filmstripTimes(t.front(), t.back(), count));
+  }
+};
+
+ArmFrames::ArmFrames(const model::ManipulatorParameters& params, const sim::Trace& trace,
+                     const ArmFrameOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.opt = options;
+  const ArmFrameOptions& o = m.opt;
+  if (o.width < 16 || o.height < 16 || o.tile_width < 16 || o.tile_height < 16) {
+    throw std::invalid_argument("ArmFrames: views and filmstrip tiles must be at least 16 x 16 px");
+  }
+  if (o.gap_px < 0) throw std::invalid_argument("ArmFrames: gap_px must not be negative");
+  const auto problems = model::validate(params);
+  if (!problems.empty()) {
+    throw std::invalid_argument("ArmFrames: invalid manipulator parameters: " + problems.front());
+  }
+  m.n = params.armLinkCount();
+  if (m.n < 1) throw std::invalid_argument("ArmFrames: the manipulator has no arm joint");
+
+  // Columns.
+  if (trace.rowCount() == 0) throw std::invalid_argument("ArmFrames: the trace has no rows");
+  const int it = requiredColumn(trace, "t");
+  const std::vector<int> iq = jointColumns(trace, "q", m.n, true);
+  const std::string extra = "q" + std::to_string(m.n + 2);
+  if (trace.indexOf(extra) >= 0) {
+    throw std::invalid_argument("ArmFrames: the trace has a column \"" + extra +
+                                "\" but the model has only " + std::to_string(m.n) + " arm joints");
+  }
+  const int iw = requiredColumn(trace, "base_qw"), ix = requiredColumn(trace, "base_qx"),
+            iy = requiredColumn(trace, "base_qy"), iz = requiredColumn(trace, "base_qz");
+  const std::vector<int> itau = jointColumns(trace, "tau", m.n, false);
+  const std::vector<int> iqd =
+      o.show_desired ? jointColumns(trace, "qd", m.n, false) : std::vector<int>{};
+
+  // Rows.
+  const std::vector<std::string>& names = trace.columns();
+  auto col = [&](int i) -> const std::vector<double>& { return trace.column(names[i]); };
+  auto vec = [&](const std::vector<int>& idx, std::size_t r, const char* what) {
+    Eigen::VectorXd v(m.n);
+    for (int k = 0; k < m.n; ++k) {
+      v(k) = col(idx[k])[r];
+      if (!std::isfinite(v(k))) {
+        throw std::invalid_argument("ArmFrames: " + names[idx[k]] + " is not finite in row " +
+                                    std::to_string(r) + " (" + what + ")");
+      }
+    }
+    return v;
+  };
+  const std::size_t rows = trace.rowCount();
+  for (std::size_t r = 0; r < rows; ++r) {
+    const double tr = col(it)[r];
+    if (!std::isfinite(tr) || (r > 0 && tr < m.t.back())) {
+      throw std::invalid_argument("ArmFrames: t must be finite and non-decreasing (row " +
+                                  std::to_string(r) + ")");
+    }
+    m.t.push_back(tr);
+    m.q.push_back(vec(iq, r, "joint angle"));
+    if (!iqd.empty()) m.qd.push_back(vec(iqd, r, "desired joint angle"));
+    if (!itau.empty()) {
+      Eigen::VectorXd v(m.n);
+      for (int k = 0; k < m.n; ++k) v(k) = col(itau[k])[r];  // shown as printed, nan included
+      m.tau.push_back(v);
+    }
+    Eigen::Quaterniond a(col(iw)[r], col(ix)[r], col(iy)[r], col(iz)[r]);
+    const double norm = a.norm();
+    if (!std::isfinite(norm) || std::abs(norm - 1) > 1e-3) {
+      throw std::invalid_argument("ArmFrames: the base attitude (base_qw..base_qz) in row " +
+                                  std::to_string(r) + " is not a unit quaternion");
+    }
+    m.attitude.push_back(a.normalized());
+  }
+
+  m.font = std::make_unique<render::Font>(o.font_path.empty() ? defaultFont() : o.font_path);
+  auto drive = std::make_shared<NoTorque>();
+  m.ff = std::make_unique<plant::Plant>(plant::PlantKind::FreeFloating, params, drive);
+  m.dem = std::make_unique<plant::Plant>(plant::PlantKind::Dem, params, drive);
+  // Only the bodies' own decorations: not Simbody's sketch of frames and mobilizers.
+  for (plant::Plant* p : {m.ff.get(), m.dem.get()}) {
+    p->updSystem().updMatterSubsystem().setShowDefaultGeometry(false);
+    p->updSystem().realizeTopology();
+  }
+  m.ffState = m.ff->system().getDefaultState();
+  m.demState = m.dem->system().getDefaultState();
+
+  // One framing for the whole run: every row of both systems (and their desired poses).
+  render::Bounds solids;
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (const Scene& s : m.scenes(r, false)) solids.extend(render::boundsOf(s));
+  }
+  const double span = std::max(solids.size().maxCoeff(), 1e-3);
+  m.markerZ = solids.max.z() + 0.05 * span;
+  m.gridZ = solids.min.z() - 0.02 * span;
+  m.motion = solids;
+  Scene marker;
+  addComMarker(marker, m.markerZ);
+  if (o.show_com) m.motion.extend(render::boundsOf(marker));
+  m.camera = render::frameBounds(m.motion, static_cast<double>(o.width) / o.height);
+  m.tileCamera = render::frameBounds(m.motion, static_cast<double>(o.tile_width) / o.tile_height);
+  // The grid step of the frame's view, kept for the tiles too.
+  Scene probe = m.scenes(0, false).front();
+  probe.grid.z = m.gridZ;
+  m.gridStep = render::gridSpacing(probe, m.camera, o.width, o.height);
+}
+
+ArmFrames::~ArmFrames() = default;
+
+const ArmFrameOptions& ArmFrames::options() const {
+  return impl_->opt;
+}
+std::size_t ArmFrames::rowCount() const {
+  return impl_->t.size();
+}
+bool ArmFrames::hasDesired() const {
+  return impl_->desired();
+}
+const render::Camera& ArmFrames::camera() const {
+  return impl_->camera;
+}
+
+Eigen::Vector2d ArmFrames::toFramePixel(const Eigen::Vector3d& world, int view) const {
+  const auto vps = impl_->frameViewports();
+  if (view < 0 || view >= static_cast<int>(vps.size())) {
+    throw std::out_of_range("ArmFrames: the frame has " + std::to_string(vps.size()) + " view(s)");
+  }
+  const render::Viewport& vp = vps[view];
+  return impl_->camera.toPixel(world, vp.width, vp.height) + Eigen::Vector2d(vp.x, vp.y);
+}
+
+render::Image ArmFrames::frame(std::size_t row) const {
+  return impl_->render(row);
+}
+
+std::size_t ArmFrames::middleRow() const {
+  const auto& t = impl_->t;
+  return render::nearestSamples(t, {(t.front() + t.back()) / 2}).front();
+}
+
+render::Image ArmFrames::filmstrip(int count) const {
+  if (count < 1) throw std::invalid_argument("ArmFrames::filmstrip: count must be at least 1");
+  std::vector<Image> tiles;
+  std::vector<std::string> labels;
+  for (std::size_t r : impl_->rowsAt(count)) {
+    tiles.push_back(impl_->tile(r));
+    labels.push_back(render::timeLabel(impl_->t[r]));
+  }
+  return render::makeFilmstrip(tiles, labels, *impl_->font);
+}
+
+std::vector<std::uint8_t> ArmFrames::animation(int frame_count, double fps) const {
+  if (frame_count < 1) throw std::invalid_argument("ArmFrames::animation: need at least 1 frame");
+  if (!(fps > 0 && fps <= 100)) {
+    throw std::invalid_argument("ArmFrames::animation: fps must be in (0, 100]");
+  }
+  std::vector<Image> frames;
+  for (std::size_t r : impl_->rowsAt(frame_count)) frames.push_back(impl_->render(r));
+  render::AnimationOptions ao;
+  ao.frameDurationMs = std::max(10, static_cast<int>(std::lround(1000.0 / fps)));
+  return render::encodeAnimatedWebp(frames, ao);
+}
+
+ArmFrameFiles ArmFrames::writeAll(const std::filesystem::path& out_dir,
+                                  const std::string& stem) const {
+  if (stem.empty() || stem.find('/') != std::string::npos) {
+    throw std::invalid_argument("ArmFrames::writeAll: the stem must be a non-empty file name");
+  }
+  std::filesystem::create_directories(out_dir);
+  ArmFrameFiles f{stem + "-frame.png", stem + "-filmstrip.png", stem + "-animation.webp"};
+  render::writePng((out_dir / f.frame).string(), frame(middleRow()));
+  render::writePng((out_dir / f.filmstrip).string(), filmstrip(6));
+  render::writeFile((out_dir / f.animation).string(),
+                    animation(impl_->opt.animation_frames, impl_->opt.animation_fps));
+  return f;
+}
+
+}  // namespace spacearm::report

@@ -1,0 +1,98 @@
+// Frames of a recorded run: the free-floating system and its DEM posed from a trace, rendered
+// headless (OSMesa) as a frame, a filmstrip and an animated WebP for the report.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "model/ManipulatorParameters.h"
+#include "report/render/Camera.h"
+#include "report/render/Image.h"
+#include "sim/Trace.h"
+
+namespace spacearm::report {
+
+struct ArmFrameOptions {
+  int width = 640, height = 400;  // of one view: a side-by-side frame is two views and a gap wide
+  int samples = 4;                // MSAA samples per pixel
+  bool side_by_side = true;       // free-floating left, DEM right; false: the DEM as a ghost
+                                  // over the free-floating system in one view
+  bool show_desired = true;       // the desired pose (qd columns, actual base attitude) as a
+                                  // faint ghost; skipped when the trace has no qd columns
+  bool show_com = true;           // C0 (free-floating) / the pivot (DEM): a circled cross
+  bool caption = true;            // time, joint angles, torques under the frame
+  bool titles = true;             // a title in each view and a one-line legend
+  float desired_opacity = 0.24f;
+  float dem_ghost_opacity = 0.45f;  // overlay mode only
+  int gap_px = 8;                   // between the two views
+  // Filmstrip tiles: one view of this size (side by side: the two views stacked in the tile).
+  int tile_width = 300, tile_height = 188;
+  // writeAll's animation.
+  int animation_frames = 60;
+  double animation_fps = 12;
+  // The bundled DejaVuSans.ttf, loaded by path through FreeType. Empty: the source tree's
+  // assets/fonts/DejaVuSans.ttf when the library was built with SPACEARM_SOURCE_DIR defined.
+  std::string font_path;
+};
+
+// The files writeAll wrote, as names inside its directory (for relative links from a page).
+struct ArmFrameFiles {
+  std::string frame;      // <stem>-frame.png
+  std::string filmstrip;  // <stem>-filmstrip.png
+  std::string animation;  // <stem>-animation.webp
+};
+
+// Poses the free-floating system and its DEM (built once from the parameters, with a drive that
+// applies no torque: they are only posed, never integrated) from the rows of a trace: joint
+// angles q2, q3, ... and base attitude base_qw..base_qz; the DEM takes the same attitude (its
+// frames are parallel to the free-floating system's) and has its pivot at C0, the origin. One
+// camera frames every row of both systems (and of the desired pose), so frames do not jump;
+// one Renderer (one OSMesa context) draws every frame. Not thread-safe: use from one thread.
+//
+// The trace needs t (non-decreasing), q<k> for k = 2 .. armLinkCount() + 1 and no further q<k>,
+// and base_qw, base_qx, base_qy, base_qz; the constructor throws std::invalid_argument naming
+// the first missing column (or the bad value) otherwise. tau<k> are shown when present;
+// qd<k> (all of them) give the desired-pose ghost.
+class ArmFrames {
+ public:
+  ArmFrames(const model::ManipulatorParameters& params, const sim::Trace& trace,
+            const ArmFrameOptions& options = ArmFrameOptions());
+  ~ArmFrames();
+  ArmFrames(const ArmFrames&) = delete;
+  ArmFrames& operator=(const ArmFrames&) = delete;
+
+  const ArmFrameOptions& options() const;
+  std::size_t rowCount() const;
+  bool hasDesired() const;  // the desired ghost is drawn (asked for and qd columns present)
+
+  // The frame of one trace row (std::out_of_range beyond the rows), with caption when asked.
+  render::Image frame(std::size_t row) const;
+  // The row nearest the middle of the run (writeAll's representative frame).
+  std::size_t middleRow() const;
+
+  // count poses evenly spaced in time over the run (nearest rows), each with its time stamp.
+  render::Image filmstrip(int count = 6) const;
+
+  // frame_count frames evenly spaced in time over the run (nearest rows), shown at fps frames
+  // per second, as an animated WebP (lossless; same input, same bytes).
+  std::vector<std::uint8_t> animation(int frame_count, double fps) const;
+
+  // Writes <stem>-frame.png (the middle row), <stem>-filmstrip.png and <stem>-animation.webp
+  // into out_dir (created), returning their names.
+  ArmFrameFiles writeAll(const std::filesystem::path& out_dir, const std::string& stem) const;
+
+  // Where the camera of each view looks (the same for both views), its view size, and the
+  // pixel of a world point in a view of the full frame: view 0 is the free-floating system
+  // (or the overlay), view 1 the DEM (side by side only).
+  const render::Camera& camera() const;
+  Eigen::Vector2d toFramePixel(const Eigen::Vector3d& world, int view) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace spacearm::report

@@ -1,0 +1,89 @@
+// Differences between the two plants, and drifts of conserved quantities, as figures.
+#include "report/ModelFigures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "report/plot/TextFormat.h"
+
+namespace spacearm::report {
+
+namespace {
+
+int jointCount(const sim::Trace& t) {
+  int n = 0;
+  while (t.indexOf("q" + std::to_string(n + 2)) >= 0) ++n;
+  return n;
+}
+
+plot::Panel timePanel(const std::string& title, const std::string& y_label) {
+  plot::Panel p;
+  p.title = title;
+  p.x.label = plot::axisLabel("time", "t", "s");
+  p.y.label = y_label;
+  p.height = 200;
+  return p;
+}
+
+}  // namespace
+
+plot::Figure equivalenceFigure(const sim::Trace& ff, const sim::Trace& dem,
+                               const std::string& case_name) {
+  if (ff.rowCount() != dem.rowCount())
+    throw std::invalid_argument("equivalenceFigure: the two traces differ in length");
+  const auto& t = ff.column("t");
+  plot::Figure fig;
+  fig.title = "DEM equivalence: free-floating system vs its DEM, same torques — " + case_name;
+  fig.share_x = true;
+  plot::Panel q = timePanel("joint angle difference", "|Δq| (nrad)");
+  for (int k = 0; k < jointCount(ff); ++k) {
+    const std::string c = "q" + std::to_string(k + 2);
+    std::vector<double> d(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i)
+      d[i] = std::abs(ff.column(c)[i] - dem.column(c)[i]) * 1e9;
+    q.lines.push_back({"|Δq" + plot::subscript(k + 2) + "|", t, d});
+  }
+  q.hlines.push_back({10.0, "test bound 1e-8 rad"});
+  plot::Panel e = timePanel("end-effector distance", "|Δp_E| (nm)");
+  std::vector<double> d(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    double s = 0;
+    for (const char* c : {"ee_x", "ee_y", "ee_z"})
+      s += std::pow(ff.column(c)[i] - dem.column(c)[i], 2);
+    d[i] = std::sqrt(s) * 1e9;
+  }
+  e.lines.push_back({"|Δp_E|", t, d});
+  fig.panels = {q, e};
+  return fig;
+}
+
+plot::Figure conservationFigure(const sim::Trace& ff, const std::string& case_name,
+                                bool torque_free) {
+  const auto& t = ff.column("t");
+  plot::Figure fig;
+  fig.title = "Conservation on the free-floating plant — " + case_name;
+  fig.share_x = true;
+  plot::Panel c0 = timePanel("centre of mass C0", "|p_C0| (pm)");
+  std::vector<double> drift(t.size()), dL(t.size()), dT(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    double s = 0, l = 0;
+    for (const char* c : {"com_x", "com_y", "com_z"}) s += std::pow(ff.column(c)[i], 2);
+    for (const char* c : {"L_x", "L_y", "L_z"}) l += std::pow(ff.column(c)[i] - ff.column(c)[0], 2);
+    drift[i] = std::sqrt(s) * 1e12;
+    dL[i] = std::sqrt(l) * 1e12;
+    dT[i] = (ff.column("ke")[i] - ff.column("ke")[0]) * 1e12;
+  }
+  c0.lines.push_back({"|p_C0|", t, drift});
+  plot::Panel L = timePanel("angular momentum about C0", "|L − L(0)| (pN m s)");
+  L.lines.push_back({"|L − L(0)|", t, dL});
+  fig.panels = {c0, L};
+  if (torque_free) {
+    plot::Panel T = timePanel("kinetic energy (no torque)", "T − T(0) (pJ)");
+    T.lines.push_back({"T − T(0)", t, dT});
+    fig.panels.push_back(T);
+  }
+  return fig;
+}
+
+}  // namespace spacearm::report

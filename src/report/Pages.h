@@ -1,0 +1,116 @@
+// The report's HTML pages (report.md, "The pages"): index.html and one page per case, rendered
+// from the mustache templates of <templates>/ with the style sheet <assets>/style.css inlined.
+//
+// A page is self-contained: the style is inlined in a <style> element, there is no script, no
+// remote font, style or image; figures and data files are referenced by relative path. Every
+// string of the context is HTML-escaped by the templates ({{ }}); only the style sheet is
+// inserted unescaped ({{{style}}}).
+//
+// ---- The context contract -------------------------------------------------------------------
+// The caller (the report command) passes one JSON object a page. Pages checks it against the
+// contract below before rendering and throws PageError naming the template and the offending
+// path ("index.html.mustache: context: claims[2].verdict_class: ...") when a required key is
+// missing or has the wrong kind. Keys beyond the contract are allowed (and ignored by the
+// templates). Kinds:
+//   text    a string or a number (numbers are formatted: integers as integers, other doubles
+//           with up to 6 significant digits, "NaN", "inf", "-inf"); pass a preformatted string
+//           to choose the digits or to add a unit.
+//   value   text or null; null (a metric that does not apply) renders as an empty cell, which
+//           the style sheet shows as an en dash.
+//   bool    true / false (shown as an "ok" / "failed" badge).
+//   link    a relative file path, as a path, not a URL ("step/fig08-gains.png", "../index.html");
+//           Pages percent-encodes it (spaces, '#', '?', '%', non-ASCII ...) so that the browser
+//           opens exactly that file. Absolute paths, "//host" and "scheme:" are rejected.
+//   fig     {"src": link, "alt": text, "caption": text (optional)}
+//   ?       marks an optional key (missing or null: the part is left out).
+//
+// index (renderIndex):
+//   {"title": text, "subtitle"?: text,
+//    "style": filled by Pages (a caller's value is replaced),
+//    "claims": [{"claim": text, "evidence": text, "verdict": text,
+//                "verdict_class": "holds" | "caveat" | "fails"}],
+//    "model": {"table4": [{"link", "L", "R", "m", "I": text}],
+//              "table5": [{"link", "W", "lc", "m", "I", "W_printed", "lc_printed", "m_printed",
+//                          "I_printed": value}],
+//              "figures": [fig], "notes": [text]},
+//    "fuzzy": {"figures": [fig]},
+//    "cases": [{"name": text, "description": text, "page": link, "ok": bool,
+//               "runs": [{"controller": text, "ok": bool, "iae2", "iae3", "overshoot2",
+//                         "overshoot3", "sse2", "sse3", "peak_torque": value}]}],
+//    "comparison": {"headers": [text], "rows": [{"cells": [value]}], "figures": [fig]},
+//    "frames"?: {"filmstrip": fig},
+//    "readings": [{"where": text, "reading": text, "reason": text}],
+//    "provenance": {"version": text, "commit": text, "build": text,
+//                   "dependencies": [{"name": text, "version": text}],
+//                   "scenarios": [{"name": text, "source": text, "sha256": text}]}}
+//   Units in the cases table: IAE in rad s, overshoot in %, steady-state error in rad, peak
+//   torque in N m (control.md, "Metrics").
+//
+// case (renderCase):
+//   {"title": text, "style": filled by Pages, "index_page": link (e.g. "index.html"),
+//    "case": {"name": text, "description": text, "source": text},
+//    "frames"?: {"frame"?: fig, "filmstrip"?: fig, "animation"?: fig},
+//    "comparison_figures": [fig],
+//    "runs": [{"controller": text, "ok": bool, "failure"?: text, "trace_csv": link,
+//              "metrics_json": link, "figures": [fig], "metrics": [{"name": text,
+//              "value": value}]}]}
+// All links are relative to the page's own folder.
+// ----------------------------------------------------------------------------------------------
+//
+// Templates: <templates>/index.html.mustache, <templates>/case.html.mustache, and partials
+// <templates>/partials/<name>.mustache (used as {{> name}}; a context key of the same name is a
+// context error, so that no user string can ever be taken for a template).
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace spacearm::report {
+
+// A template that cannot be read or parsed, or a context that breaks the contract. what() starts
+// with the template's file name ("case.html.mustache: ...").
+class PageError : public std::runtime_error {
+ public:
+  PageError(const std::string& template_name, const std::string& message);
+  const std::string& templateName() const { return template_name_; }
+
+ private:
+  std::string template_name_;
+};
+
+// SPACEARM_SOURCE_DIR/templates and SPACEARM_SOURCE_DIR/assets, fixed at compile time.
+std::filesystem::path defaultTemplatesDir();
+std::filesystem::path defaultPageAssetsDir();
+
+// How a JSON number appears in a page ("3", "0.333333", "1.5e-07", "NaN", "inf").
+std::string formatNumber(const nlohmann::json& number);
+
+// Percent-encodes a relative path for an href/src attribute: every byte outside
+// A-Z a-z 0-9 - . _ ~ / is written %XX. Throws std::invalid_argument for an empty or absolute
+// path, a leading "//" or a "scheme:" prefix.
+std::string relativeUrl(const std::string& path);
+
+class Pages {
+ public:
+  // Files are read at each render (so that a missing case template does not stop the index).
+  explicit Pages(std::filesystem::path templates_dir = defaultTemplatesDir(),
+                 std::filesystem::path assets_dir = defaultPageAssetsDir());
+
+  std::string renderIndex(const nlohmann::json& context) const;
+  std::string renderCase(const nlohmann::json& context) const;
+
+  // Writes `html` to `path` atomically: a temporary file beside it, then a rename, so that a
+  // reader never sees half a page. Creates the parent folder. Throws std::runtime_error.
+  static void writePage(const std::filesystem::path& path, const std::string& html);
+
+ private:
+  std::string render(const std::string& template_name, const nlohmann::json& schema,
+                     const nlohmann::json& context) const;
+
+  std::filesystem::path templates_dir_, assets_dir_;
+};
+
+}  // namespace spacearm::report

@@ -1,0 +1,12 @@
+// What made a report: program version and commit, dependency versions, scenario hashes.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+namespace spacearm::report {
+
+// {"version", "commit", "build", "dependencies": [{"name", "version"}]} (no dates: a report made
+// twice from the same inputs is byte-identical).
+nlohmann::json provenance();
+
+}  // namespace spacearm::report

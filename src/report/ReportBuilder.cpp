@@ -1,0 +1,410 @@
+// Lays out the report folder and fills it, part by part, in a fixed order (byte-identical output).
+#include "report/ReportBuilder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+#include "model/DemParameters.h"
+#include "report/ArmFrames.h"
+#include "report/Claims.h"
+#include "report/FuzzyFigures.h"
+#include "report/MetricsJson.h"
+#include "report/ModelFigures.h"
+#include "report/Pages.h"
+#include "report/Provenance.h"
+#include "report/Readings.h"
+#include "report/RunFigures.h"
+#include "report/Sha256.h"
+#include "report/plot/Fonts.h"
+#include "report/plot/Output.h"
+
+namespace spacearm::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The controller whose runs get the paper's figures: the paper's own.
+const char* kPaperController = "fsmpid";
+
+std::string fixed(double x, int digits) {
+  if (!std::isfinite(x)) return "—";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+  return buf;
+}
+std::string sci(double x) {
+  if (!std::isfinite(x)) return "—";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.2e", x);
+  return buf;
+}
+double number(const nlohmann::json& j) {
+  return j.is_number() ? j.get<double>() : NAN;
+}
+
+nlohmann::json figureJson(const std::string& src, const std::string& alt,
+                          const std::string& caption) {
+  return {{"src", src}, {"alt", alt}, {"caption", caption}};
+}
+
+nlohmann::json saveFigureJson(const plot::Figure& fig, const plot::Fonts& fonts,
+                              const fs::path& dir, const std::string& rel_dir,
+                              const std::string& stem, const std::string& caption) {
+  plot::saveFigure(fig, fonts, dir / rel_dir / stem);
+  return figureJson(rel_dir + "/" + stem + ".png", fig.title, caption);
+}
+
+double maxAbsDifference(const sim::Trace& a, const sim::Trace& b,
+                        const std::vector<std::string>& columns) {
+  double d = 0;
+  for (const auto& c : columns)
+    for (std::size_t i = 0; i < std::min(a.rowCount(), b.rowCount()); ++i)
+      d = std::max(d, std::abs(a.column(c)[i] - b.column(c)[i]));
+  return d;
+}
+
+// The model section: Table 4, Table 5 beside the printed one, and the measured figures.
+nlohmann::json modelSection(const ReportInput& in, const plot::Fonts& fonts, const fs::path& dir,
+                            nlohmann::json& summary_model) {
+  const model::ManipulatorParameters p = model::table4();
+  const model::DemParameters dem = model::mapToDem(p);
+  nlohmann::json t4 = nlohmann::json::array(), t5 = nlohmann::json::array();
+  for (std::size_t i = 0; i < p.bodies.size(); ++i) {
+    const auto& b = p.bodies[i];
+    t4.push_back({{"link", i == 0 ? std::string("base") : std::to_string(i + 1)},
+                  {"L", i == 0 ? std::string("—") : fixed(b.L.x(), 3)},
+                  {"R", fixed(b.R.x(), 3)},
+                  {"m", fixed(b.mass, 3)},
+                  {"I", fixed(b.inertia(2, 2), 3)}});
+  }
+  const auto printed = model::printedTable5();
+  for (std::size_t i = 0; i < dem.links.size(); ++i) {
+    const auto& l = dem.links[i];
+    t5.push_back({{"link", std::to_string(i + 1)},
+                  {"W", fixed(l.W.x(), 6)},
+                  {"lc", fixed(l.lc.x(), 6)},
+                  {"m", fixed(l.mass, 6)},
+                  {"I", fixed(l.inertia(2, 2), 6)},
+                  {"W_printed", fixed(printed[i].W, 3)},
+                  {"lc_printed", fixed(printed[i].lc, 3)},
+                  {"m_printed", fixed(printed[i].m, 1)},
+                  {"I_printed", fixed(printed[i].I, 1)}});
+  }
+  const ModelEvidence& m = in.model;
+  const int n = p.armLinkCount();
+  std::vector<std::string> q_cols, ee_cols{"ee_x", "ee_y", "ee_z"};
+  for (int k = 0; k < n; ++k) q_cols.push_back("q" + std::to_string(k + 2));
+  const double dq = maxAbsDifference(m.free_floating, m.dem, q_cols);
+  const double dee = maxAbsDifference(m.free_floating, m.dem, ee_cols);
+  double drift = 0, dL = 0, dT = 0;
+  const sim::Trace& c = m.coast;
+  for (std::size_t i = 0; i < c.rowCount(); ++i) {
+    drift = std::max(drift,
+                     std::hypot(c.column("com_x")[i], c.column("com_y")[i], c.column("com_z")[i]));
+    dL = std::max(dL, std::hypot(c.column("L_x")[i] - c.column("L_x")[0],
+                                 c.column("L_y")[i] - c.column("L_y")[0],
+                                 c.column("L_z")[i] - c.column("L_z")[0]));
+    dT = std::max(dT, std::abs(c.column("ke")[i] - c.column("ke")[0]));
+  }
+  const double L0 = std::hypot(c.column("L_x")[0], c.column("L_y")[0], c.column("L_z")[0]);
+  const double T0 = c.column("ke")[0];
+  summary_model = {{"equivalence_case", m.equivalence_case},
+                   {"equivalence_max_dq", dq},
+                   {"equivalence_max_dee", dee},
+                   {"conservation_case", m.conservation_case},
+                   {"com_drift_max", drift},
+                   {"momentum_change_relative", dL / L0},
+                   {"energy_change_relative", dT / T0}};
+
+  nlohmann::json figures = nlohmann::json::array();
+  figures.push_back(saveFigureJson(
+      equivalenceFigure(m.free_floating, m.dem, m.equivalence_case), fonts, dir, "model",
+      "equivalence",
+      "Same torques, same initial state: the free-floating system and its DEM, each integrated "
+      "by Simbody. Largest joint-angle difference " +
+          sci(dq) + " rad, end effector " + sci(dee) + " m over 20 s."));
+  figures.push_back(saveFigureJson(
+      conservationFigure(c, m.conservation_case, true), fonts, dir, "model", "conservation",
+      "Torque-free free-floating plant: C0 stays within " + sci(drift) +
+          " m of the origin; angular momentum changes by " + sci(dL / L0) +
+          " and kinetic energy by " + sci(dT / T0) + " (relative)."));
+  nlohmann::json notes = {
+      "Eq. (11) in the form of Liang, Xu and Bergerman (1998); exact values are used.",
+      "m'_1 has no effect: link 1's centre of mass sits on the pivot C0."};
+  return {{"table4", t4}, {"table5", t5}, {"figures", figures}, {"notes", notes}};
+}
+
+nlohmann::json fuzzySection(const scenario::Scenario& sc, const plot::Fonts& fonts,
+                            const fs::path& dir) {
+  nlohmann::json figures = nlohmann::json::array();
+  const std::pair<FuzzyOutput, const char*> outputs[] = {
+      {FuzzyOutput::KPN, "kpn"}, {FuzzyOutput::KDN, "kdn"}, {FuzzyOutput::Alpha, "alpha"}};
+  for (const auto& [which, stem] : outputs)
+    figures.push_back(saveFigureJson(
+        fuzzySurfaceFigure(sc.control.fuzzy, which), fonts, dir, "fuzzy", stem,
+        "Product inference and centre-average defuzzification over the 49 rules, 7 Gaussian terms "
+        "per input (sigma 0.3); white lines at the term centres."));
+  return {{"figures", figures}};
+}
+
+std::vector<double> edgeTimes(const scenario::Scenario& sc) {
+  std::vector<double> all;
+  for (const auto& r : sc.references)
+    for (const auto& e : r.edges()) all.push_back(e.time);
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  return all;
+}
+
+nlohmann::json metricRows(const nlohmann::json& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& [joint, jm] : m["joints"].items())
+    for (const auto& [key, v] : jm.items())
+      rows.push_back({{"name", key + " (joint " + joint + ")"},
+                      {"value", v.is_number() ? sci(v.get<double>()) : std::string("—")}});
+  for (const auto& [key, v] : m.items()) {
+    if (key == "joints" || key == "case" || key == "controller" || key == "ok") continue;
+    rows.push_back(
+        {{"name", key},
+         {"value", v.is_number() ? sci(v.get<double>())
+                                 : std::string(v.is_string() ? v.get<std::string>() : "—")}});
+  }
+  return rows;
+}
+
+// Frames of the paper's controller's run (or the first that finished): the free-floating system
+// beside its DEM, the desired pose as a ghost. Null when no run finished.
+nlohmann::json writeCaseFrames(const ReportCase& rc, const fs::path& case_dir) {
+  const scenario::ControllerRun* run = nullptr;
+  for (const auto& r : rc.runs)
+    if (r.result.ok && (!run || r.controller == kPaperController)) run = &r;
+  if (!run) return nullptr;
+  const ArmFrames frames(rc.scenario.system, run->result.trace);
+  const ArmFrameFiles files = frames.writeAll(case_dir / "frames", run->controller);
+  const std::string who = " (" + run->controller + ")";
+  return {{"frame", figureJson("frames/" + files.frame, "arm frame" + who,
+                               "Mid-run: the free-floating system (left) and its DEM (right), the "
+                               "desired pose as a faint ghost, C0 marked" +
+                                   who + ".")},
+          {"filmstrip", figureJson("frames/" + files.filmstrip, "filmstrip" + who,
+                                   "Six poses over the run" + who + ".")},
+          {"animation", figureJson("frames/" + files.animation, "animation" + who,
+                                   "The whole run, animated (WebP)" + who + ".")}};
+}
+
+// The comparison over every controller and case: a table of the main metrics and bar charts.
+nlohmann::json comparisonSection(const nlohmann::json& runs, const plot::Fonts& fonts,
+                                 const fs::path& dir) {
+  std::vector<std::string> cases, controllers;
+  for (const auto& r : runs) {
+    if (std::find(cases.begin(), cases.end(), r["case"]) == cases.end()) cases.push_back(r["case"]);
+    if (std::find(controllers.begin(), controllers.end(), r["controller"]) == controllers.end())
+      controllers.push_back(r["controller"]);
+  }
+  auto find = [&](const std::string& c, const std::string& k) -> const nlohmann::json* {
+    for (const auto& r : runs)
+      if (r["case"] == c && r["controller"] == k) return &r;
+    return nullptr;
+  };
+  auto joint = [](const nlohmann::json& r, const char* j, const char* key) {
+    return r["joints"].contains(j) ? number(r["joints"][j][key]) : NAN;
+  };
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& c : cases)
+    for (const auto& k : controllers) {
+      const nlohmann::json* r = find(c, k);
+      if (!r) continue;
+      rows.push_back(
+          {{"cells",
+            {c, k, fixed(joint(*r, "2", "iae"), 4), fixed(joint(*r, "3", "iae"), 4),
+             fixed(joint(*r, "2", "overshoot_pct"), 1), fixed(joint(*r, "3", "overshoot_pct"), 1),
+             sci(std::max(joint(*r, "2", "steady_state_error"),
+                          joint(*r, "3", "steady_state_error"))),
+             fixed(std::max(joint(*r, "2", "peak_torque"), joint(*r, "3", "peak_torque")), 2),
+             fixed(number((*r)["effort"]), 2), fixed(number((*r)["chattering"]), 2),
+             fixed(number((*r)["base_rotation_max"]), 3),
+             fixed(number((*r)["recovery_time_s"]), 2)}}});
+    }
+  struct Bar {
+    const char* stem;
+    const char* metric;
+    const char* symbol;
+    const char* unit;
+    std::function<double(const nlohmann::json&)> value;
+  };
+  const std::vector<Bar> bars = {
+      {"iae2", "IAE of joint 2", "IAE\u2082", "rad s",
+       [&](const nlohmann::json& r) { return joint(r, "2", "iae"); }},
+      {"overshoot2", "overshoot of joint 2", "overshoot", "%",
+       [&](const nlohmann::json& r) { return joint(r, "2", "overshoot_pct"); }},
+      {"peak-torque", "peak torque", "max |\u03c4|", "N m",
+       [&](const nlohmann::json& r) {
+         return std::max(joint(r, "2", "peak_torque"), joint(r, "3", "peak_torque"));
+       }},
+      {"effort", "control effort", "\u222b\u03c4\u1d40\u03c4 dt", "N\u00b2 m\u00b2 s",
+       [&](const nlohmann::json& r) { return number(r["effort"]); }}};
+  nlohmann::json figures = nlohmann::json::array();
+  for (const Bar& b : bars) {
+    MetricTable t;
+    t.metric = b.metric;
+    t.symbol = b.symbol;
+    t.unit = b.unit;
+    t.cases = cases;
+    t.controllers = controllers;
+    for (const auto& k : controllers) {
+      std::vector<double> v;
+      for (const auto& c : cases) {
+        const nlohmann::json* r = find(c, k);
+        v.push_back(r ? b.value(*r) : NAN);
+      }
+      t.values.push_back(v);
+    }
+    figures.push_back(
+        saveFigureJson(metricBarsFigure(t), fonts, dir, "comparison", std::string("bars-") + b.stem,
+                       std::string("The ") + b.metric + " of every controller in every case."));
+  }
+  return {{"headers",
+           {"case", "controller", "IAE\u2082", "IAE\u2083", "overshoot\u2082 %",
+            "overshoot\u2083 %", "steady-state error", "peak |\u03c4|", "effort", "chattering",
+            "base rotation", "recovery (s)"}},
+          {"rows", rows},
+          {"figures", figures}};
+}
+
+}  // namespace
+
+nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Progress& progress) {
+  const plot::Fonts fonts;
+  const Pages pages;
+  nlohmann::json summary;
+  summary["program"] = provenance();
+  nlohmann::json runs_json = nlohmann::json::array();
+  nlohmann::json scenarios = nlohmann::json::array();
+  nlohmann::json cases_index = nlohmann::json::array();
+
+  for (const ReportCase& rc : in.cases) {
+    const scenario::Scenario& sc = rc.scenario;
+    const fs::path case_dir = dir / sc.name;
+    scenarios.push_back({{"name", sc.name}, {"source", sc.source}, {"sha256", sha256Hex(rc.toml)}});
+    nlohmann::json case_runs = nlohmann::json::array(), index_runs = nlohmann::json::array();
+    std::vector<LabeledTrace> labeled;
+    bool case_ok = true;
+    for (const scenario::ControllerRun& run : rc.runs) {
+      progress(sc.name + " / " + run.controller, "write");
+      const fs::path run_dir = case_dir / run.controller;
+      fs::create_directories(run_dir);
+      plot::writeFileAtomic(run_dir / "trace.csv", run.result.trace.toCsv());
+      nlohmann::json m =
+          metricsJson(sc.name, run.controller, run.result.ok, run.result.failure, run.metrics);
+      plot::writeFileAtomic(run_dir / "metrics.json", m.dump(2) + "\n");
+      runs_json.push_back(m);
+      case_ok = case_ok && run.result.ok;
+      if (run.result.ok) labeled.push_back({run.controller, &run.result.trace});
+
+      nlohmann::json figures = nlohmann::json::array();
+      if (run.controller == kPaperController && run.result.ok) {
+        progress(sc.name + " / " + run.controller, "plot");
+        RunInfo info;
+        info.case_name = sc.name;
+        info.controller = run.controller;
+        info.delta = sc.control.sliding_mode.delta;
+        info.disturbance_onset = scenario::disturbanceOnset(sc);
+        info.reference_edges = edgeTimes(sc);
+        for (const WrittenFigure& w : writeRunFigures(run.result.trace, info, fonts, run_dir))
+          figures.push_back(figureJson(run.controller + "/" + w.png, w.caption, w.caption));
+      }
+      const auto& j2 = m["joints"].contains("2") ? m["joints"]["2"] : nlohmann::json::object();
+      const auto& j3 = m["joints"].contains("3") ? m["joints"]["3"] : nlohmann::json::object();
+      auto jv = [](const nlohmann::json& j, const char* k) {
+        return j.contains(k) ? number(j[k]) : NAN;
+      };
+      index_runs.push_back(
+          {{"controller", run.controller},
+           {"ok", run.result.ok},
+           {"iae2", fixed(jv(j2, "iae"), 4)},
+           {"iae3", fixed(jv(j3, "iae"), 4)},
+           {"overshoot2", fixed(jv(j2, "overshoot_pct"), 1)},
+           {"overshoot3", fixed(jv(j3, "overshoot_pct"), 1)},
+           {"sse2", sci(jv(j2, "steady_state_error"))},
+           {"sse3", sci(jv(j3, "steady_state_error"))},
+           {"peak_torque", fixed(std::max(jv(j2, "peak_torque"), jv(j3, "peak_torque")), 2)}});
+      case_runs.push_back({{"controller", run.controller},
+                           {"ok", run.result.ok},
+                           {"failure", run.result.failure},
+                           {"trace_csv", run.controller + "/trace.csv"},
+                           {"metrics_json", run.controller + "/metrics.json"},
+                           {"figures", figures},
+                           {"metrics", metricRows(m)}});
+    }
+    progress(sc.name, "compare");
+    nlohmann::json comparison = nlohmann::json::array();
+    if (!labeled.empty())
+      for (const WrittenFigure& w : writeComparisonFigures(
+               labeled, sc.name, {"e", "tau", "S", "V", "base_yaw"}, {}, fonts, case_dir))
+        comparison.push_back(figureJson(w.png, w.caption, w.caption));
+    progress(sc.name, "render");
+    const nlohmann::json frames = writeCaseFrames(rc, case_dir);
+    nlohmann::json case_page = {
+        {"title", sc.name + " — spacearm reproduction report"},
+        {"index_page", "../index.html"},
+        {"case", {{"name", sc.name}, {"description", sc.description}, {"source", sc.source}}},
+        {"comparison_figures", comparison},
+        {"runs", case_runs}};
+    if (!frames.is_null()) case_page["frames"] = frames;
+    Pages::writePage(case_dir / "index.html", pages.renderCase(case_page));
+    cases_index.push_back({{"name", sc.name},
+                           {"description", sc.description},
+                           {"page", sc.name + "/index.html"},
+                           {"ok", case_ok},
+                           {"runs", index_runs}});
+  }
+
+  progress("model", "plot");
+  nlohmann::json summary_model;
+  const nlohmann::json model = modelSection(in, fonts, dir, summary_model);
+  progress("fuzzy", "plot");
+  const nlohmann::json fuzzy =
+      fuzzySection(in.cases.empty() ? scenario::Scenario{} : in.cases.front().scenario, fonts, dir);
+  progress("comparison", "plot");
+  const nlohmann::json comparison = comparisonSection(runs_json, fonts, dir);
+
+  const std::vector<Claim> claims = auditClaims(runs_json, summary_model);
+  nlohmann::json claims_json = nlohmann::json::array();
+  for (const Claim& c : claims)
+    claims_json.push_back({{"claim", c.claim},
+                           {"evidence", c.evidence},
+                           {"verdict", c.verdict},
+                           {"verdict_class", c.verdict_class}});
+  nlohmann::json readings = nlohmann::json::array();
+  for (const Reading& r : readingsOfThePaper())
+    readings.push_back({{"where", r.where}, {"reading", r.reading}, {"reason", r.reason}});
+
+  nlohmann::json prov = provenance();
+  prov["scenarios"] = scenarios;
+  nlohmann::json index = {
+      {"title", "spacearm: a checked reproduction of Kharabian (2014)"},
+      {"subtitle",
+       "Fuzzy sliding-mode-PID control of a free-floating space manipulator through its "
+       "dynamically equivalent manipulator"},
+      {"claims", claims_json},
+      {"model", model},
+      {"fuzzy", fuzzy},
+      {"cases", cases_index},
+      {"comparison", comparison},
+      {"readings", readings},
+      {"provenance", prov}};
+  progress("index", "write");
+  Pages::writePage(dir / "index.html", pages.renderIndex(index));
+
+  summary["scenarios"] = scenarios;
+  summary["claims"] = claims_json;
+  summary["model"] = summary_model;
+  summary["runs"] = runs_json;
+  plot::writeFileAtomic(dir / "summary.json", summary.dump(2) + "\n");
+  return summary;
+}
+
+}  // namespace spacearm::report

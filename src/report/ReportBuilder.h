@@ -1,0 +1,45 @@
+// The whole reproduction report from finished runs: data, figures, frames, pages, summary.json.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "scenario/Scenario.h"
+#include "scenario/ScenarioRun.h"
+#include "sim/Trace.h"
+
+namespace spacearm::report {
+
+// One case: its scenario (and TOML text, for the hash) and a run per controller, in its order.
+struct ReportCase {
+  scenario::Scenario scenario;
+  std::string toml;
+  std::vector<scenario::ControllerRun> runs;
+};
+
+// The model section's evidence, measured by the caller with the same program: an open-loop case
+// on both plants (equivalence) and a torque-free case on the free-floating plant (conservation).
+struct ModelEvidence {
+  std::string equivalence_case;
+  sim::Trace free_floating, dem;
+  std::string conservation_case;
+  sim::Trace coast;
+};
+
+struct ReportInput {
+  std::vector<ReportCase> cases;
+  ModelEvidence model;
+};
+
+// Called as each part is written: (what, stage), e.g. ("paper-step", "plot").
+using Progress = std::function<void(const std::string&, const std::string&)>;
+
+// Writes everything under dir (the caller stages it, so a failure leaves the old report). The
+// report reads the runs as data: it simulates nothing. Returns summary.json's content.
+nlohmann::json writeReport(const ReportInput& input, const std::filesystem::path& dir,
+                           const Progress& progress);
+
+}  // namespace spacearm::report

@@ -1,0 +1,11 @@
+// SHA-256 (FIPS 180-4) of a byte string, as 64 hex digits: the scenario hashes of the provenance.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace spacearm::report {
+
+std::string sha256Hex(std::string_view bytes);
+
+}  // namespace spacearm::report
