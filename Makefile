@@ -14,13 +14,14 @@ $(BUILD)/CMakeCache.txt: | setup
 build: setup $(BUILD)/CMakeCache.txt
 	@cmake --build $(BUILD) -j $(JOBS)
 
-# Remade only when the program or a scenario changed; a failed run leaves the old output.
-SCENARIOS := $(wildcard assets/scenarios/*.toml)
-report: build reports/.made
+# Remade only when the program, a scenario, a template or the style changed; a failed run
+# leaves the old report in place.
+REPORT_INPUTS := $(wildcard assets/scenarios/*.toml templates/*.mustache templates/*/*.mustache) \
+                 assets/style.css
+report: build reports/index.html
 
-reports/.made: $(BUILD)/spacearm $(SCENARIOS)
-	@$(BUILD)/spacearm run --out reports
-	@touch $@
+reports/index.html: $(BUILD)/spacearm $(REPORT_INPUTS)
+	@$(BUILD)/spacearm report --out reports
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -2,6 +2,8 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <mutex>
@@ -22,6 +24,47 @@ struct ReportOptions {
   std::vector<std::string> files;
   std::string out = "reports";
   int jobs = 0;  // 0: the number of cores
+  bool timings = false;
+};
+
+// Wall time per stage, for --timings: each progress call closes the stage before it.
+class StageClock {
+ public:
+  using Clock = std::chrono::steady_clock;
+  void enter(const std::string& stage) {
+    const auto now = Clock::now();
+    if (!current_.empty()) add(current_, now - since_);
+    current_ = stage;
+    since_ = now;
+  }
+  void stop() { enter(""); }
+  std::string summary() const {
+    std::string out;
+    double total = 0;
+    for (const auto& [stage, seconds] : totals_) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "%s%s %.2f s", out.empty() ? "" : ", ", stage.c_str(),
+                    seconds);
+      out += buf;
+      total += seconds;
+    }
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "; total %.2f s", total);
+    return out + buf;
+  }
+
+ private:
+  void add(const std::string& stage, Clock::duration d) {
+    for (auto& [name, seconds] : totals_)
+      if (name == stage) {
+        seconds += std::chrono::duration<double>(d).count();
+        return;
+      }
+    totals_.emplace_back(stage, std::chrono::duration<double>(d).count());
+  }
+  std::vector<std::pair<std::string, double>> totals_;
+  std::string current_;
+  Clock::time_point since_;
 };
 
 // The default report: the paper's cases and their model-uncertainty variants.
@@ -103,6 +146,8 @@ int makeReport(const ReportOptions& o) {
 
   const int threads =
       o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  StageClock stages;
+  stages.enter("simulate");
   std::atomic<std::size_t> next{0};
   std::vector<std::thread> pool;
   for (int t = 0; t < std::min<int>(threads, static_cast<int>(jobs.size())); ++t)
@@ -127,13 +172,17 @@ int makeReport(const ReportOptions& o) {
 
   OutputStaging staging(o.out);
   report::writeReport(input, staging.dir(), [&](const std::string& what, const std::string& stage) {
+    stages.enter(stage == "compare" ? "plot" : stage);
     progress(what, stage);
   });
+  stages.enter("write");
   staging.commit();
+  stages.stop();
   progress.done();
   std::cerr << "spacearm: report written to "
             << (std::filesystem::path(o.out) / "index.html").string() << " (" << total - 3
             << " runs, " << failed << " failed)\n";
+  if (o.timings) std::cerr << "spacearm: timings: " << stages.summary() << "\n";
   return failed == 0 ? 0 : 1;
 }
 
@@ -147,6 +196,7 @@ Action addReportCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output folder (default: reports)");
   cmd->add_option("--jobs", o->jobs, "Simulations in parallel (default: the number of cores)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--timings", o->timings, "Print the wall time of each stage");
   return [o] { return makeReport(*o); };
 }
 

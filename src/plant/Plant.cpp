@@ -88,6 +88,8 @@ Plant::Plant(PlantKind kind, const model::ManipulatorParameters& params,
     : kind_(kind), matter_(system_), forces_(system_), drive_(std::move(drive)) {
   if (!drive_) throw std::invalid_argument("Plant: a drive is required");
   // Free-floating in space: no gravity, no contact. Simbody adds no gravity unless asked.
+  // Only our decorations describe the bodies (no default frames drawn by Simbody).
+  matter_.setShowDefaultGeometry(false);
   if (kind == PlantKind::FreeFloating)
     buildFreeFloating(params);
   else

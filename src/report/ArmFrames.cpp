@@ -63,9 +63,9 @@ std::vector<int> jointColumns(const sim::Trace& trace, const std::string& prefix
   if (missing.empty()) return idx;
   const bool none = std::all_of(idx.begin(), idx.end(), [](int i) { return i < 0; });
   if (none && !required) return {};
-  throw std::invalid_argument("ArmFrames: the trace has no column \"" + missing + "\" (the model has " +
-                              std::to_string(n) + " arm joints: " + prefix + "2 .. " + prefix +
-                              std::to_string(n + 1) + " are needed)");
+  throw std::invalid_argument("ArmFrames: the trace has no column \"" + missing +
+                              "\" (the model has " + std::to_string(n) + " arm joints: " + prefix +
+                              "2 .. " + prefix + std::to_string(n + 1) + " are needed)");
 }
 
 int requiredColumn(const sim::Trace& trace, const std::string& name) {
@@ -110,6 +110,8 @@ struct ArmFrames::Impl {
   render::Camera camera;      // a view of the frame
   render::Camera tileCamera;  // a view of a filmstrip tile
 
+  double lift = 0;  // overlay: the DEM ghost's height above the free-floating system
+
   bool desired() const { return !qd.empty(); }
   bool sideBySide() const { return opt.side_by_side; }
   int frameWidth() const { return sideBySide() ? 2 * opt.width + opt.gap_px : opt.width; }
@@ -139,7 +141,8 @@ struct ArmFrames::Impl {
       out.push_back(std::move(a));
       out.push_back(std::move(b));
     } else {
-      // The DEM's own solids as a second ghost group (its desired ghost stays in group 1).
+      // The DEM's own solids as a second ghost group (its desired ghost is left out: the
+      // free-floating one shows the desired pose).
       render::GhostStyle g;
       g.opacity = opt.dem_ghost_opacity;
       g.group = 2;
@@ -147,6 +150,9 @@ struct ArmFrames::Impl {
       ghost.solids.erase(std::remove_if(ghost.solids.begin(), ghost.solids.end(),
                                         [](const render::Solid& s) { return s.opacity < 1; }),
                          ghost.solids.end());
+      // Lifted towards the camera (which looks straight down -z, orthographic: the pixels do not
+      // move), so that it is seen over the free-floating links it lies along, not hidden by them.
+      for (render::Solid& s : ghost.solids) s.transform.pretranslate(Eigen::Vector3d(0, 0, lift));
       out.push_back(render::overlay(a, ghost, g));
     }
     if (decorated) {
@@ -160,7 +166,8 @@ struct ArmFrames::Impl {
   }
 
   render::Renderer& frameRenderer() const {
-    if (!renderer) renderer = std::make_unique<render::Renderer>(frameWidth(), opt.height, opt.samples);
+    if (!renderer)
+      renderer = std::make_unique<render::Renderer>(frameWidth(), opt.height, opt.samples);
     return *renderer;
   }
 
@@ -175,11 +182,47 @@ struct ArmFrames::Impl {
     return {"Free-floating system, DEM as green ghost"};
   }
 
-  std::string legend() const {
+  // What the marks mean: the C0 marker, then the desired ghost and the grid step.
+  std::vector<std::string> legend() const {
+    std::vector<std::string> lines;
+    if (opt.show_com) {
+      lines.push_back(sideBySide() ? "⊕ C₀ (system centre of mass) / DEM pivot"
+                                   : "⊕ C₀ = DEM pivot");
+    }
+    std::string second = desired() ? "faint: desired pose" : "";
+    if (gridStep > 0) {
+      second += std::string(second.empty() ? "" : "    ") + "grid " +
+                render::formatFixed(gridStep, gridStep < 0.1 ? 2 : 1) + " m";
+    }
+    if (!second.empty()) lines.push_back(second);
+    return lines;
+  }
+
+  static std::string joined(const std::vector<std::string>& lines) {
     std::string s;
-    if (opt.show_com) s += sideBySide() ? "⊕ C₀ (system centre of mass) / DEM pivot" : "⊕ C₀ = DEM pivot";
-    if (desired()) s += std::string(s.empty() ? "" : "    ") + "faint: desired pose";
+    for (const auto& l : lines) s += (s.empty() ? "" : "    ") + l;
     return s;
+  }
+
+  // The width addCaption's columns take at its default size (an upper bound if it shrinks them).
+  double captionWidth(const std::vector<std::string>& lines) const {
+    const render::CaptionStyle cs;
+    std::vector<double> col;
+    for (const auto& line : lines) {
+      std::size_t start = 0, c = 0;
+      for (;;) {
+        const std::size_t tab = line.find('\t', start);
+        const std::string cell = line.substr(start, tab == std::string::npos ? tab : tab - start);
+        if (col.size() <= c) col.push_back(0);
+        col[c] = std::max(col[c], render::measureText(*font, cell, cs.fontSizePx).width);
+        if (tab == std::string::npos) break;
+        start = tab + 1;
+        ++c;
+      }
+    }
+    double w = cs.paddingX;
+    for (std::size_t c = 0; c < col.size(); ++c) w += col[c] + (c > 0 ? cs.columnGapPx : 0);
+    return w;
   }
 
   Image render(std::size_t row) const {
@@ -190,7 +233,8 @@ struct ArmFrames::Impl {
     const std::vector<Scene> sc = scenes(row);
     const auto vps = frameViewports();
     std::vector<render::View> views;
-    for (std::size_t i = 0; i < sc.size(); ++i) views.push_back(render::View{&sc[i], camera, vps[i]});
+    for (std::size_t i = 0; i < sc.size(); ++i)
+      views.push_back(render::View{&sc[i], camera, vps[i]});
     Image img = frameRenderer().render(views);
     if (sideBySide()) render::fillRect(img, opt.width, 0, opt.gap_px, opt.height, kGap);
     if (opt.titles) {
@@ -209,24 +253,61 @@ struct ArmFrames::Impl {
         items.push_back(it);
       }
       drawInBand(img, items, tm);
-      const std::string lg = legend();
-      if (!lg.empty()) {
-        render::TextItem it;
-        it.text = lg;
-        it.style.sizePx = 12;
-        it.style.color = kLegend;
-        it.x = vps[0].x + 10;
-        it.baselineY = vps[0].y + vps[0].height - 10;
-        drawInBand(img, {it}, render::measureText(*font, "Hg", it.style.sizePx));
+    }
+    std::vector<std::string> lg = opt.titles ? legend() : std::vector<std::string>{};
+    const double legendSize = 12;
+
+    Image out = img;
+    if (opt.caption) {
+      render::FrameStatus st;
+      st.time = t[row];
+      for (int k = 0; k < n; ++k) st.jointLabels.push_back(std::to_string(k + 2));
+      st.jointAngles.assign(q[row].data(), q[row].data() + n);
+      if (!tau.empty()) st.torques.assign(tau[row].data(), tau[row].data() + n);
+      const std::vector<std::string> lines = render::statusLines(st);
+      // addCaption's band, drawn under a one-row stand-in so that Cairo converts only the band
+      // (drawing on the whole frame costs ~4 ms); the same pixels as addCaption(img, ...).
+      const Image band =
+          render::addCaption(Image(img.width(), 1, Rgba8{255, 255, 255, 255}), lines, *font);
+      out = Image(img.width(), img.height() + band.height() - 1);
+      render::blit(out, img, 0, 0);
+      render::blit(out, render::crop(band, 0, 1, band.width(), band.height() - 1), 0, img.height());
+      // The legend right-aligned in the band, on the caption's baselines, when it fits there.
+      if (lines.size() < lg.size()) lg = {joined(lg)};
+      double legendWidth = 0;
+      for (const auto& l : lg) {
+        legendWidth = std::max(legendWidth, render::measureText(*font, l, legendSize).width);
+      }
+      const render::CaptionStyle cs;
+      if (!lg.empty() &&
+          captionWidth(lines) + 2 * cs.columnGapPx + legendWidth + cs.paddingX <= out.width()) {
+        const render::TextMetrics cm = render::measureText(*font, "Hg", cs.fontSizePx);
+        const double top = img.height() + 1 + cs.paddingY;
+        std::vector<render::TextItem> items;
+        for (std::size_t r = 0; r < lg.size(); ++r) {
+          render::TextItem it;
+          it.text = lg[r];
+          it.style.sizePx = legendSize;
+          it.style.color = kLegend;
+          it.style.align = render::Align::Right;
+          it.x = out.width() - cs.paddingX;
+          it.baselineY = std::round(top + cm.ascent + r * cs.fontSizePx * cs.lineSpacing);
+          items.push_back(it);
+        }
+        drawInBand(out, items, render::measureText(*font, "Hg", legendSize));
+        lg.clear();
       }
     }
-    if (!opt.caption) return img;
-    render::FrameStatus st;
-    st.time = t[row];
-    for (int k = 0; k < n; ++k) st.jointLabels.push_back(std::to_string(k + 2));
-    st.jointAngles.assign(q[row].data(), q[row].data() + n);
-    if (!tau.empty()) st.torques.assign(tau[row].data(), tau[row].data() + n);
-    return render::addCaption(img, render::statusLines(st), *font);
+    if (!lg.empty()) {  // in the first view's bottom-left corner
+      render::TextItem it;
+      it.text = joined(lg);
+      it.style.sizePx = legendSize;
+      it.style.color = kLegend;
+      it.x = vps[0].x + 10;
+      it.baselineY = vps[0].y + vps[0].height - 10;
+      drawInBand(out, {it}, render::measureText(*font, "Hg", legendSize));
+    }
+    return out;
   }
 
   // Text on the band of the image its line occupies: Cairo then wraps (and converts) only that
@@ -251,14 +332,15 @@ struct ArmFrames::Impl {
   Image tile(std::size_t row) const {
     const int w = opt.tile_width, h = opt.tile_height;
     if (!tileRenderer) {
-      tileRenderer = std::make_unique<render::Renderer>(
-          w, sideBySide() ? 2 * h + kTileGapPx : h, opt.samples);
+      tileRenderer =
+          std::make_unique<render::Renderer>(w, sideBySide() ? 2 * h + kTileGapPx : h, opt.samples);
     }
     const std::vector<Scene> sc = scenes(row);
     std::vector<render::Viewport> vps{render::Viewport{0, 0, w, h}};
     if (sideBySide()) vps.push_back(render::Viewport{0, h + kTileGapPx, w, h});
     std::vector<render::View> views;
-    for (std::size_t i = 0; i < sc.size(); ++i) views.push_back(render::View{&sc[i], tileCamera, vps[i]});
+    for (std::size_t i = 0; i < sc.size(); ++i)
+      views.push_back(render::View{&sc[i], tileCamera, vps[i]});
     Image img = tileRenderer->render(views);
     if (sideBySide()) {
       render::fillRect(img, 0, h, w, kTileGapPx, kGap);
@@ -345,6 +427,10 @@ ArmFrames::ArmFrames(const model::ManipulatorParameters& params, const sim::Trac
     m.attitude.push_back(a.normalized());
   }
 
+  // Farther than any part of any pose reaches from C0.
+  for (const auto& b : params.bodies) m.lift += b.L.norm() + b.R.norm();
+  m.lift = 2 * m.lift + 0.5;
+
   m.font = std::make_unique<render::Font>(o.font_path.empty() ? defaultFont() : o.font_path);
   auto drive = std::make_shared<NoTorque>();
   m.ff = std::make_unique<plant::Plant>(plant::PlantKind::FreeFloating, params, drive);
@@ -357,9 +443,22 @@ ArmFrames::ArmFrames(const model::ManipulatorParameters& params, const sim::Trac
   m.ffState = m.ff->system().getDefaultState();
   m.demState = m.dem->system().getDefaultState();
 
-  // One framing for the whole run: every row of both systems (and their desired poses).
+  // One framing for the whole run: every row of both systems (and their desired poses). A row
+  // whose angles (joints, desired joints, base attitude) all lie within kSkip of the last row
+  // framed is skipped: no point of it is more than ~1.5 cm (kSkip times the reach, per angle)
+  // from where that row put it, well inside the framing's margin; runs that settle then cost
+  // a few poses, not thousands.
+  constexpr double kSkip = 2e-3;  // rad
   render::Bounds solids;
+  std::size_t last = 0;
   for (std::size_t r = 0; r < rows; ++r) {
+    if (r > 0 && r + 1 < rows) {
+      double d = (m.q[r] - m.q[last]).cwiseAbs().maxCoeff();
+      if (m.desired()) d = std::max(d, (m.qd[r] - m.qd[last]).cwiseAbs().maxCoeff());
+      d = std::max(d, m.attitude[r].angularDistance(m.attitude[last]));
+      if (d < kSkip) continue;
+    }
+    last = r;
     for (const Scene& s : m.scenes(r, false)) solids.extend(render::boundsOf(s));
   }
   const double span = std::max(solids.size().maxCoeff(), 1e-3);
@@ -370,7 +469,10 @@ ArmFrames::ArmFrames(const model::ManipulatorParameters& params, const sim::Trac
   addComMarker(marker, m.markerZ);
   if (o.show_com) m.motion.extend(render::boundsOf(marker));
   m.camera = render::frameBounds(m.motion, static_cast<double>(o.width) / o.height);
-  m.tileCamera = render::frameBounds(m.motion, static_cast<double>(o.tile_width) / o.tile_height);
+  render::Framing tileFraming;
+  tileFraming.margin = 0.09;  // a few pixels more than the frame's 6 % on small tiles
+  m.tileCamera =
+      render::frameBounds(m.motion, static_cast<double>(o.tile_width) / o.tile_height, tileFraming);
   // The grid step of the frame's view, kept for the tiles too.
   Scene probe = m.scenes(0, false).front();
   probe.grid.z = m.gridZ;
@@ -430,6 +532,8 @@ std::vector<std::uint8_t> ArmFrames::animation(int frame_count, double fps) cons
   for (std::size_t r : impl_->rowsAt(frame_count)) frames.push_back(impl_->render(r));
   render::AnimationOptions ao;
   ao.frameDurationMs = std::max(10, static_cast<int>(std::lround(1000.0 / fps)));
+  ao.lossless = impl_->opt.animation_lossless;
+  if (!ao.lossless) ao.quality = impl_->opt.animation_quality;
   return render::encodeAnimatedWebp(frames, ao);
 }
 

@@ -30,9 +30,13 @@ struct ArmFrameOptions {
   int gap_px = 8;                   // between the two views
   // Filmstrip tiles: one view of this size (side by side: the two views stacked in the tile).
   int tile_width = 300, tile_height = 188;
-  // writeAll's animation.
+  // writeAll's animation: frames over the run and their rate.
   int animation_frames = 60;
   double animation_fps = 12;
+  // Lossy at this quality (0..100) by default: about 1.5 s and 0.3 MB for 60 side-by-side
+  // frames, against about 7.5 s and 0.5 MB lossless (exact pixels).
+  bool animation_lossless = false;
+  float animation_quality = 85;
   // The bundled DejaVuSans.ttf, loaded by path through FreeType. Empty: the source tree's
   // assets/fonts/DejaVuSans.ttf when the library was built with SPACEARM_SOURCE_DIR defined.
   std::string font_path;
@@ -77,7 +81,7 @@ class ArmFrames {
   render::Image filmstrip(int count = 6) const;
 
   // frame_count frames evenly spaced in time over the run (nearest rows), shown at fps frames
-  // per second, as an animated WebP (lossless; same input, same bytes).
+  // per second, as an animated WebP (lossy or lossless by the options; same input, same bytes).
   std::vector<std::uint8_t> animation(int frame_count, double fps) const;
 
   // Writes <stem>-frame.png (the middle row), <stem>-filmstrip.png and <stem>-animation.webp

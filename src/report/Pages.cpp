@@ -104,7 +104,8 @@ json conform(const json& schema, const json& value, const std::string& path) {
       return value;
     }
     if (kind == "bool") {
-      if (!value.is_boolean()) throw ContextError{path, "must be a boolean, not " + describe(value)};
+      if (!value.is_boolean())
+        throw ContextError{path, "must be a boolean, not " + describe(value)};
       return value;
     }
     if (kind == "link") {
@@ -161,8 +162,8 @@ void checkNoPartialKeys(const json& value, const std::map<std::string, std::stri
     for (const auto& [key, sub] : value.items()) {
       const std::string sub_path = path.empty() ? key : path + "." + key;
       if (partials.count(key))
-        throw ContextError{sub_path, "the key \"" + key +
-                                         "\" is the name of a partial template; rename it"};
+        throw ContextError{sub_path,
+                           "the key \"" + key + "\" is the name of a partial template; rename it"};
       checkNoPartialKeys(sub, partials, sub_path);
     }
   } else if (value.is_array()) {
@@ -230,8 +231,12 @@ bool containsStyleEnd(const std::string& css) {
 PageError::PageError(const std::string& template_name, const std::string& message)
     : std::runtime_error(template_name + ": " + message), template_name_(template_name) {}
 
-fs::path defaultTemplatesDir() { return fs::path(SPACEARM_SOURCE_DIR) / "templates"; }
-fs::path defaultPageAssetsDir() { return fs::path(SPACEARM_SOURCE_DIR) / "assets"; }
+fs::path defaultTemplatesDir() {
+  return fs::path(SPACEARM_SOURCE_DIR) / "templates";
+}
+fs::path defaultPageAssetsDir() {
+  return fs::path(SPACEARM_SOURCE_DIR) / "assets";
+}
 
 std::string formatNumber(const json& number) {
   if (number.is_number_unsigned()) return std::to_string(number.get<std::uint64_t>());
@@ -325,8 +330,8 @@ std::string Pages::render(const std::string& name, const json& schema, const jso
     conformed["style"] = style;
     data = toData(conformed);
   } catch (const ContextError& e) {
-    throw PageError(name, "context" + (e.path.empty() ? std::string() : ": " + e.path) + ": " +
-                              e.message);
+    throw PageError(
+        name, "context" + (e.path.empty() ? std::string() : ": " + e.path) + ": " + e.message);
   }
   for (const auto& [partial_name, partial_text] : partials) {
     const std::string body = partial_text;
@@ -346,9 +351,8 @@ void Pages::writePage(const fs::path& path, const std::string& html) {
     fs::create_directories(parent, ec);
     if (ec) throw std::runtime_error("cannot create " + parent.string() + ": " + ec.message());
   }
-  const fs::path tmp =
-      parent / ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()) + "." +
-                std::to_string(counter++));
+  const fs::path tmp = parent / ("." + path.filename().string() + ".tmp." +
+                                 std::to_string(::getpid()) + "." + std::to_string(counter++));
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out.write(html.data(), static_cast<std::streamsize>(html.size()));

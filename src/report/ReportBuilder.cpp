@@ -2,6 +2,7 @@
 #include "report/ReportBuilder.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -28,6 +29,16 @@ namespace {
 
 // The controller whose runs get the paper's figures: the paper's own.
 const char* kPaperController = "fsmpid";
+
+// A case's folder name: its name with anything but [A-Za-z0-9._-] made '-', so that a name from a
+// user's file can neither leave the report folder nor need quoting.
+std::string folderName(const std::string& name) {
+  std::string out;
+  for (unsigned char c : name)
+    out += (std::isalnum(c) || c == '.' || c == '_' || c == '-') ? c : '-';
+  if (out.empty() || out[0] == '.') out = "case" + out;
+  return out;
+}
 
 std::string fixed(double x, int digits) {
   if (!std::isfinite(x)) return "—";
@@ -285,9 +296,13 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
   nlohmann::json scenarios = nlohmann::json::array();
   nlohmann::json cases_index = nlohmann::json::array();
 
+  std::vector<std::string> folders;
   for (const ReportCase& rc : in.cases) {
     const scenario::Scenario& sc = rc.scenario;
-    const fs::path case_dir = dir / sc.name;
+    std::string folder = folderName(sc.name);
+    while (std::find(folders.begin(), folders.end(), folder) != folders.end()) folder += "-";
+    folders.push_back(folder);
+    const fs::path case_dir = dir / folder;
     scenarios.push_back({{"name", sc.name}, {"source", sc.source}, {"sha256", sha256Hex(rc.toml)}});
     nlohmann::json case_runs = nlohmann::json::array(), index_runs = nlohmann::json::array();
     std::vector<LabeledTrace> labeled;
@@ -333,7 +348,8 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
            {"peak_torque", fixed(std::max(jv(j2, "peak_torque"), jv(j3, "peak_torque")), 2)}});
       case_runs.push_back({{"controller", run.controller},
                            {"ok", run.result.ok},
-                           {"failure", run.result.failure},
+                           {"failure", run.result.ok ? nlohmann::json(nullptr)
+                                                     : nlohmann::json(run.result.failure)},
                            {"trace_csv", run.controller + "/trace.csv"},
                            {"metrics_json", run.controller + "/metrics.json"},
                            {"figures", figures},
@@ -357,7 +373,7 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
     Pages::writePage(case_dir / "index.html", pages.renderCase(case_page));
     cases_index.push_back({{"name", sc.name},
                            {"description", sc.description},
-                           {"page", sc.name + "/index.html"},
+                           {"page", folder + "/index.html"},
                            {"ok", case_ok},
                            {"runs", index_runs}});
   }

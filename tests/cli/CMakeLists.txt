@@ -1,2 +1,3 @@
-spacearm_add_test(cli_test SOURCES CliTest.cpp LIBS nlohmann_json::nlohmann_json)
+spacearm_add_test(cli_test SOURCES CliTest.cpp ReportCommandTest.cpp
+  LIBS nlohmann_json::nlohmann_json)
 add_dependencies(cli_test spacearm)

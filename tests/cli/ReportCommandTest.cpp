@@ -1,0 +1,192 @@
+// `spacearm report` end to end on a short case: files and pages, escaping, byte-identical reruns,
+// and a failed input leaving the previous report.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int run(const std::string& args, std::string* out = nullptr) {
+  const std::string cmd = std::string(SPACEARM_EXE) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string text;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) text.append(buf.data(), n);
+  const int status = pclose(p);
+  if (out) *out = text;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::map<std::string, std::string> allFiles(const fs::path& root) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(root))
+    if (e.is_regular_file()) files[fs::relative(e.path(), root).string()] = readFile(e.path());
+  return files;
+}
+
+// A short closed-loop case whose name needs escaping in a page.
+fs::path shortCase(const fs::path& dir) {
+  const fs::path f = dir / "short.toml";
+  std::ofstream(f) << R"(name = "short <b>&amp;</b> case"
+description = "A 3 s step for the report test: <i>not</i> markup."
+duration = 3.0
+output_interval = 0.02
+controllers = ["fsmpid", "pid"]
+[integrator]
+accuracy = 1e-9
+[[reference]]
+joint = 2
+kind = "step"
+value = 0.5
+[[disturbance]]
+joint = 3
+start = 1.5
+value = 0.5
+)";
+  return f;
+}
+
+class ReportCommand : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    // ctest runs each test in a process of its own, some at once: one folder per process.
+    root_ = fs::temp_directory_path() / ("spacearm-report-test-" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+    const fs::path sc = shortCase(root_);
+    ASSERT_EQ(
+        run("report " + sc.string() + " --out " + (root_ / "a").string() + " --jobs 2", &log_), 0)
+        << log_;
+    ASSERT_EQ(run("report " + sc.string() + " --out " + (root_ / "b").string() + " --jobs 1"), 0);
+  }
+  static void TearDownTestSuite() { fs::remove_all(root_); }
+  static fs::path root_;
+  static std::string log_;
+};
+fs::path ReportCommand::root_;
+std::string ReportCommand::log_;
+
+void twoRunsAreByteIdentical(const fs::path& root) {
+  const auto a = allFiles(root / "a"), b = allFiles(root / "b");
+  ASSERT_GT(a.size(), 40u);
+  ASSERT_EQ(a.size(), b.size());
+  int compared = 0;
+  for (const auto& [name, bytes] : a) {
+    ASSERT_TRUE(b.count(name)) << name;
+    EXPECT_TRUE(bytes == b.at(name)) << name << " differs between two runs";
+    ++compared;
+  }
+  for (const char* ext : {".png", ".svg", ".pdf", ".csv", ".json", ".html", ".webp"}) {
+    bool seen = false;
+    for (const auto& [name, bytes] : a) seen = seen || fs::path(name).extension() == ext;
+    EXPECT_TRUE(seen) << "no " << ext << " file in the report";
+  }
+  EXPECT_GT(compared, 40);
+}
+
+void pagesReferenceOnlyFilesThatExist(const fs::path& root) {
+  const fs::path a = root / "a";
+  const std::regex attr(R"re((?:src|href)="([^"]*)")re");
+  int refs = 0;
+  for (const auto& e : fs::recursive_directory_iterator(a)) {
+    if (e.path().extension() != ".html") continue;
+    const std::string html = readFile(e.path());
+    EXPECT_EQ(html.find("http://"), std::string::npos) << e.path();
+    EXPECT_EQ(html.find("https://"), std::string::npos) << e.path();
+    EXPECT_EQ(html.find("<script"), std::string::npos) << e.path();
+    for (std::sregex_iterator it(html.begin(), html.end(), attr), end; it != end; ++it) {
+      std::string ref = (*it)[1];
+      if (ref.empty() || ref[0] == '#') continue;
+      ref = ref.substr(0, ref.find('#'));
+      // Undo the percent-encoding of the page's relative URLs.
+      std::string path;
+      for (std::size_t i = 0; i < ref.size(); ++i)
+        if (ref[i] == '%' && i + 2 < ref.size()) {
+          path += static_cast<char>(std::stoi(ref.substr(i + 1, 2), nullptr, 16));
+          i += 2;
+        } else {
+          path += ref[i];
+        }
+      EXPECT_TRUE(fs::exists(e.path().parent_path() / path)) << e.path() << " -> " << ref;
+      ++refs;
+    }
+  }
+  EXPECT_GT(refs, 30);
+}
+
+void scenarioStringsAreEscaped(const fs::path& root) {
+  const std::string index = readFile(root / "a" / "index.html");
+  EXPECT_EQ(index.find("<b>&amp;</b>"), std::string::npos);
+  EXPECT_NE(index.find("&lt;b&gt;&amp;amp;&lt;/b&gt;"), std::string::npos);
+  EXPECT_EQ(index.find("<i>not</i>"), std::string::npos);
+}
+
+void summaryHoldsMetricsClaimsVersionsAndHashes(const fs::path& root) {
+  const auto s = nlohmann::json::parse(readFile(root / "a" / "summary.json"));
+  ASSERT_EQ(s["runs"].size(), 2u);
+  EXPECT_EQ(s["runs"][0]["controller"], "fsmpid");
+  EXPECT_TRUE(s["runs"][0]["ok"].get<bool>());
+  EXPECT_TRUE(s["runs"][0]["disturbance_peak"].is_number());
+  EXPECT_GE(s["claims"].size(), 5u);
+  for (const auto& c : s["claims"]) {
+    const std::string v = c["verdict"];
+    EXPECT_TRUE(v == "holds" || v == "holds with caveat" || v == "does not hold") << v;
+  }
+  EXPECT_LT(s["model"]["equivalence_max_dq"].get<double>(), 1e-8);
+  EXPECT_EQ(s["scenarios"][0]["sha256"].get<std::string>().size(), 64u);
+  EXPECT_FALSE(s["program"]["dependencies"].empty());
+}
+
+void badInputLeavesThePreviousReport(const fs::path& root) {
+  const fs::path bad = root / "bad.toml";
+  std::ofstream(bad) << "controllers = [\"fsmpid\"]\nduration = -1\n";
+  const auto before = allFiles(root / "a");
+  std::string out;
+  EXPECT_EQ(run("report " + bad.string() + " --out " + (root / "a").string(), &out), 2);
+  EXPECT_NE(out.find(bad.string() + ":2:12: duration: must be positive"), std::string::npos) << out;
+  EXPECT_TRUE(allFiles(root / "a") == before);
+}
+
+// One test, so that the two report runs are made once (each takes a few seconds).
+TEST_F(ReportCommand, EndToEnd) {
+  {
+    SCOPED_TRACE("two runs");
+    twoRunsAreByteIdentical(root_);
+  }
+  {
+    SCOPED_TRACE("references");
+    pagesReferenceOnlyFilesThatExist(root_);
+  }
+  {
+    SCOPED_TRACE("escaping");
+    scenarioStringsAreEscaped(root_);
+  }
+  {
+    SCOPED_TRACE("summary");
+    summaryHoldsMetricsClaimsVersionsAndHashes(root_);
+  }
+  {
+    SCOPED_TRACE("bad input");
+    badInputLeavesThePreviousReport(root_);
+  }
+}
+
+}  // namespace
