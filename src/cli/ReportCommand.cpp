@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -27,30 +28,35 @@ struct ReportOptions {
   bool timings = false;
 };
 
-// Wall time per stage, for --timings: each progress call closes the stage before it.
+// Time per stage, for --timings: each progress call closes the calling thread's stage before it.
+// Stages that run in several threads at once add up their threads' times (thread-seconds).
 class StageClock {
  public:
   using Clock = std::chrono::steady_clock;
   void enter(const std::string& stage) {
+    std::lock_guard<std::mutex> lock(mutex_);
     const auto now = Clock::now();
-    if (!current_.empty()) add(current_, now - since_);
-    current_ = stage;
-    since_ = now;
+    auto& [current, since] = threads_[std::this_thread::get_id()];
+    if (!current.empty()) add(current, now - since);
+    current = stage == "idle" ? std::string() : stage;  // a thread that has run out of work
+    since = now;
   }
-  void stop() { enter(""); }
+  // Closes every thread's stage.
+  void stop() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto now = Clock::now();
+    for (auto& [id, open] : threads_)
+      if (!open.first.empty()) add(open.first, now - open.second), open.first.clear();
+  }
   std::string summary() const {
     std::string out;
-    double total = 0;
     for (const auto& [stage, seconds] : totals_) {
       char buf[96];
       std::snprintf(buf, sizeof buf, "%s%s %.2f s", out.empty() ? "" : ", ", stage.c_str(),
                     seconds);
       out += buf;
-      total += seconds;
     }
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "; total %.2f s", total);
-    return out + buf;
+    return out;
   }
 
  private:
@@ -62,9 +68,9 @@ class StageClock {
       }
     totals_.emplace_back(stage, std::chrono::duration<double>(d).count());
   }
+  std::mutex mutex_;
+  std::map<std::thread::id, std::pair<std::string, Clock::time_point>> threads_;
   std::vector<std::pair<std::string, double>> totals_;
-  std::string current_;
-  Clock::time_point since_;
 };
 
 // The default report: the paper's cases and their model-uncertainty variants.
@@ -90,7 +96,7 @@ class ProgressLine {
  public:
   ProgressLine() : tty_(::isatty(2) != 0) {}
   void operator()(const std::string& what, const std::string& stage) {
-    if (!tty_) return;
+    if (!tty_ || stage == "idle") return;
     std::lock_guard<std::mutex> lock(mutex_);
     std::cerr << "\r\033[K" << prefix_ << what << ": " << stage << std::flush;
   }
@@ -147,15 +153,17 @@ int makeReport(const ReportOptions& o) {
   const int threads =
       o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   StageClock stages;
-  stages.enter("simulate");
+  const auto started = StageClock::Clock::now();
   std::atomic<std::size_t> next{0};
   std::vector<std::thread> pool;
   for (int t = 0; t < std::min<int>(threads, static_cast<int>(jobs.size())); ++t)
     pool.emplace_back([&] {
       for (std::size_t j; (j = next++) < jobs.size();) {
+        stages.enter("simulate");
         jobs[j]();
         progress("simulate", std::to_string(++finished) + "/" + std::to_string(total));
       }
+      stages.enter("idle");
     });
   for (auto& t : pool) t.join();
 
@@ -171,10 +179,14 @@ int makeReport(const ReportOptions& o) {
   for (auto& c : cases) input.cases.push_back(std::move(c));
 
   OutputStaging staging(o.out);
-  report::writeReport(input, staging.dir(), [&](const std::string& what, const std::string& stage) {
-    stages.enter(stage == "compare" ? "plot" : stage);
-    progress(what, stage);
-  });
+  stages.stop();  // the simulations' threads are done
+  report::writeReport(
+      input, staging.dir(),
+      [&](const std::string& what, const std::string& stage) {
+        stages.enter(stage == "compare" ? "plot" : stage);
+        progress(what, stage);
+      },
+      threads);
   stages.enter("write");
   staging.commit();
   stages.stop();
@@ -182,7 +194,10 @@ int makeReport(const ReportOptions& o) {
   std::cerr << "spacearm: report written to "
             << (std::filesystem::path(o.out) / "index.html").string() << " (" << total - 3
             << " runs, " << failed << " failed)\n";
-  if (o.timings) std::cerr << "spacearm: timings: " << stages.summary() << "\n";
+  if (o.timings)
+    std::cerr << "spacearm: timings (thread-seconds): " << stages.summary() << "; wall "
+              << std::chrono::duration<double>(StageClock::Clock::now() - started).count()
+              << " s\n";
   return failed == 0 ? 0 : 1;
 }
 

@@ -2,10 +2,13 @@
 #include "report/ReportBuilder.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <functional>
+#include <thread>
 
 #include "model/DemParameters.h"
 #include "report/ArmFrames.h"
@@ -193,7 +196,14 @@ nlohmann::json writeCaseFrames(const ReportCase& rc, const fs::path& case_dir) {
   for (const auto& r : rc.runs)
     if (r.result.ok && (!run || r.controller == kPaperController)) run = &r;
   if (!run) return nullptr;
-  const ArmFrames frames(rc.scenario.system, run->result.trace);
+  // Sized for a page column; 36 animation frames over the run keep the report quick (the
+  // encoding is most of a case's rendering time).
+  ArmFrameOptions options;
+  options.width = 480;
+  options.height = 300;
+  options.animation_frames = 36;
+  options.animation_fps = 9;
+  const ArmFrames frames(rc.scenario.system, run->result.trace, options);
   const ArmFrameFiles files = frames.writeAll(case_dir / "frames", run->controller);
   const std::string who = " (" + run->controller + ")";
   return {{"frame", figureJson("frames/" + files.frame, "arm frame" + who,
@@ -285,9 +295,99 @@ nlohmann::json comparisonSection(const nlohmann::json& runs, const plot::Fonts& 
           {"figures", figures}};
 }
 
+// What one case contributes to the index and the summary.
+struct CaseOutput {
+  nlohmann::json scenario, index;
+  std::vector<nlohmann::json> runs;
+};
+
+// Writes one case's folder: data, the paper's figures, comparisons, frames and its page.
+CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::path& dir,
+                     const plot::Fonts& fonts, const Pages& pages, const Progress& progress) {
+  CaseOutput out;
+  const scenario::Scenario& sc = rc.scenario;
+  const fs::path case_dir = dir / folder;
+  out.scenario =
+      nlohmann::json({{"name", sc.name}, {"source", sc.source}, {"sha256", sha256Hex(rc.toml)}});
+  nlohmann::json case_runs = nlohmann::json::array(), index_runs = nlohmann::json::array();
+  std::vector<LabeledTrace> labeled;
+  bool case_ok = true;
+  for (const scenario::ControllerRun& run : rc.runs) {
+    progress(sc.name + " / " + run.controller, "write");
+    const fs::path run_dir = case_dir / run.controller;
+    fs::create_directories(run_dir);
+    plot::writeFileAtomic(run_dir / "trace.csv", run.result.trace.toCsv());
+    nlohmann::json m =
+        metricsJson(sc.name, run.controller, run.result.ok, run.result.failure, run.metrics);
+    plot::writeFileAtomic(run_dir / "metrics.json", m.dump(2) + "\n");
+    out.runs.push_back(m);
+    case_ok = case_ok && run.result.ok;
+    if (run.result.ok) labeled.push_back({run.controller, &run.result.trace});
+
+    nlohmann::json figures = nlohmann::json::array();
+    if (run.controller == kPaperController && run.result.ok) {
+      progress(sc.name + " / " + run.controller, "plot");
+      RunInfo info;
+      info.case_name = sc.name;
+      info.controller = run.controller;
+      info.delta = sc.control.sliding_mode.delta;
+      info.disturbance_onset = scenario::disturbanceOnset(sc);
+      info.reference_edges = edgeTimes(sc);
+      for (const WrittenFigure& w : writeRunFigures(run.result.trace, info, fonts, run_dir))
+        figures.push_back(figureJson(run.controller + "/" + w.png, w.caption, w.caption));
+    }
+    const auto& j2 = m["joints"].contains("2") ? m["joints"]["2"] : nlohmann::json::object();
+    const auto& j3 = m["joints"].contains("3") ? m["joints"]["3"] : nlohmann::json::object();
+    auto jv = [](const nlohmann::json& j, const char* k) {
+      return j.contains(k) ? number(j[k]) : NAN;
+    };
+    index_runs.push_back(
+        {{"controller", run.controller},
+         {"ok", run.result.ok},
+         {"iae2", fixed(jv(j2, "iae"), 4)},
+         {"iae3", fixed(jv(j3, "iae"), 4)},
+         {"overshoot2", fixed(jv(j2, "overshoot_pct"), 1)},
+         {"overshoot3", fixed(jv(j3, "overshoot_pct"), 1)},
+         {"sse2", sci(jv(j2, "steady_state_error"))},
+         {"sse3", sci(jv(j3, "steady_state_error"))},
+         {"peak_torque", fixed(std::max(jv(j2, "peak_torque"), jv(j3, "peak_torque")), 2)}});
+    case_runs.push_back(
+        {{"controller", run.controller},
+         {"ok", run.result.ok},
+         {"failure", run.result.ok ? nlohmann::json(nullptr) : nlohmann::json(run.result.failure)},
+         {"trace_csv", run.controller + "/trace.csv"},
+         {"metrics_json", run.controller + "/metrics.json"},
+         {"figures", figures},
+         {"metrics", metricRows(m)}});
+  }
+  progress(sc.name, "compare");
+  nlohmann::json comparison = nlohmann::json::array();
+  if (!labeled.empty())
+    for (const WrittenFigure& w : writeComparisonFigures(
+             labeled, sc.name, {"e", "tau", "S", "V", "base_yaw"}, {}, fonts, case_dir))
+      comparison.push_back(figureJson(w.png, w.caption, w.caption));
+  progress(sc.name, "render");
+  const nlohmann::json frames = writeCaseFrames(rc, case_dir);
+  nlohmann::json case_page = {
+      {"title", sc.name + " — spacearm reproduction report"},
+      {"index_page", "../index.html"},
+      {"case", {{"name", sc.name}, {"description", sc.description}, {"source", sc.source}}},
+      {"comparison_figures", comparison},
+      {"runs", case_runs}};
+  if (!frames.is_null()) case_page["frames"] = frames;
+  Pages::writePage(case_dir / "index.html", pages.renderCase(case_page));
+  out.index = nlohmann::json({{"name", sc.name},
+                              {"description", sc.description},
+                              {"page", folder + "/index.html"},
+                              {"ok", case_ok},
+                              {"runs", index_runs}});
+  return out;
+}
+
 }  // namespace
 
-nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Progress& progress) {
+nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Progress& progress,
+                           int jobs) {
   const plot::Fonts fonts;
   const Pages pages;
   nlohmann::json summary;
@@ -296,86 +396,39 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
   nlohmann::json scenarios = nlohmann::json::array();
   nlohmann::json cases_index = nlohmann::json::array();
 
+  // Case folders first (unique names), then the cases in parallel: each writes only its own
+  // folder, and the results are gathered in case order, so the output does not depend on jobs.
   std::vector<std::string> folders;
   for (const ReportCase& rc : in.cases) {
-    const scenario::Scenario& sc = rc.scenario;
-    std::string folder = folderName(sc.name);
+    std::string folder = folderName(rc.scenario.name);
     while (std::find(folders.begin(), folders.end(), folder) != folders.end()) folder += "-";
     folders.push_back(folder);
-    const fs::path case_dir = dir / folder;
-    scenarios.push_back({{"name", sc.name}, {"source", sc.source}, {"sha256", sha256Hex(rc.toml)}});
-    nlohmann::json case_runs = nlohmann::json::array(), index_runs = nlohmann::json::array();
-    std::vector<LabeledTrace> labeled;
-    bool case_ok = true;
-    for (const scenario::ControllerRun& run : rc.runs) {
-      progress(sc.name + " / " + run.controller, "write");
-      const fs::path run_dir = case_dir / run.controller;
-      fs::create_directories(run_dir);
-      plot::writeFileAtomic(run_dir / "trace.csv", run.result.trace.toCsv());
-      nlohmann::json m =
-          metricsJson(sc.name, run.controller, run.result.ok, run.result.failure, run.metrics);
-      plot::writeFileAtomic(run_dir / "metrics.json", m.dump(2) + "\n");
-      runs_json.push_back(m);
-      case_ok = case_ok && run.result.ok;
-      if (run.result.ok) labeled.push_back({run.controller, &run.result.trace});
-
-      nlohmann::json figures = nlohmann::json::array();
-      if (run.controller == kPaperController && run.result.ok) {
-        progress(sc.name + " / " + run.controller, "plot");
-        RunInfo info;
-        info.case_name = sc.name;
-        info.controller = run.controller;
-        info.delta = sc.control.sliding_mode.delta;
-        info.disturbance_onset = scenario::disturbanceOnset(sc);
-        info.reference_edges = edgeTimes(sc);
-        for (const WrittenFigure& w : writeRunFigures(run.result.trace, info, fonts, run_dir))
-          figures.push_back(figureJson(run.controller + "/" + w.png, w.caption, w.caption));
+  }
+  std::vector<CaseOutput> outputs(in.cases.size());
+  std::vector<std::exception_ptr> errors(in.cases.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    const plot::Fonts thread_fonts;  // FreeType faces are not shared between threads
+    for (std::size_t i; (i = next++) < in.cases.size();) {
+      try {
+        outputs[i] = writeCase(in.cases[i], folders[i], dir, thread_fonts, pages, progress);
+      } catch (...) {
+        errors[i] = std::current_exception();
       }
-      const auto& j2 = m["joints"].contains("2") ? m["joints"]["2"] : nlohmann::json::object();
-      const auto& j3 = m["joints"].contains("3") ? m["joints"]["3"] : nlohmann::json::object();
-      auto jv = [](const nlohmann::json& j, const char* k) {
-        return j.contains(k) ? number(j[k]) : NAN;
-      };
-      index_runs.push_back(
-          {{"controller", run.controller},
-           {"ok", run.result.ok},
-           {"iae2", fixed(jv(j2, "iae"), 4)},
-           {"iae3", fixed(jv(j3, "iae"), 4)},
-           {"overshoot2", fixed(jv(j2, "overshoot_pct"), 1)},
-           {"overshoot3", fixed(jv(j3, "overshoot_pct"), 1)},
-           {"sse2", sci(jv(j2, "steady_state_error"))},
-           {"sse3", sci(jv(j3, "steady_state_error"))},
-           {"peak_torque", fixed(std::max(jv(j2, "peak_torque"), jv(j3, "peak_torque")), 2)}});
-      case_runs.push_back({{"controller", run.controller},
-                           {"ok", run.result.ok},
-                           {"failure", run.result.ok ? nlohmann::json(nullptr)
-                                                     : nlohmann::json(run.result.failure)},
-                           {"trace_csv", run.controller + "/trace.csv"},
-                           {"metrics_json", run.controller + "/metrics.json"},
-                           {"figures", figures},
-                           {"metrics", metricRows(m)}});
     }
-    progress(sc.name, "compare");
-    nlohmann::json comparison = nlohmann::json::array();
-    if (!labeled.empty())
-      for (const WrittenFigure& w : writeComparisonFigures(
-               labeled, sc.name, {"e", "tau", "S", "V", "base_yaw"}, {}, fonts, case_dir))
-        comparison.push_back(figureJson(w.png, w.caption, w.caption));
-    progress(sc.name, "render");
-    const nlohmann::json frames = writeCaseFrames(rc, case_dir);
-    nlohmann::json case_page = {
-        {"title", sc.name + " — spacearm reproduction report"},
-        {"index_page", "../index.html"},
-        {"case", {{"name", sc.name}, {"description", sc.description}, {"source", sc.source}}},
-        {"comparison_figures", comparison},
-        {"runs", case_runs}};
-    if (!frames.is_null()) case_page["frames"] = frames;
-    Pages::writePage(case_dir / "index.html", pages.renderCase(case_page));
-    cases_index.push_back({{"name", sc.name},
-                           {"description", sc.description},
-                           {"page", folder + "/index.html"},
-                           {"ok", case_ok},
-                           {"runs", index_runs}});
+    progress("", "idle");
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min<int>(std::max(jobs, 1), static_cast<int>(in.cases.size())); ++t)
+    pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  for (CaseOutput& o : outputs) {
+    scenarios.push_back(o.scenario);
+    cases_index.push_back(o.index);
+    for (auto& r : o.runs) runs_json.push_back(r);
   }
 
   progress("model", "plot");

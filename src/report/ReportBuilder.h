@@ -34,12 +34,14 @@ struct ReportInput {
   ModelEvidence model;
 };
 
-// Called as each part is written: (what, stage), e.g. ("paper-step", "plot").
+// Called as each part is written: (what, stage), e.g. ("paper-step", "plot"); from several
+// threads at once when jobs > 1; ("", "idle") when a thread has no more work.
 using Progress = std::function<void(const std::string&, const std::string&)>;
 
 // Writes everything under dir (the caller stages it, so a failure leaves the old report). The
-// report reads the runs as data: it simulates nothing. Returns summary.json's content.
+// report reads the runs as data: it simulates nothing. Up to `jobs` cases are written at once.
+// Returns summary.json's content.
 nlohmann::json writeReport(const ReportInput& input, const std::filesystem::path& dir,
-                           const Progress& progress);
+                           const Progress& progress, int jobs = 1);
 
 }  // namespace spacearm::report
