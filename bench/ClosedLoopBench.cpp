@@ -19,12 +19,19 @@ void report(benchmark::State& state, long steps, double seconds) {
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+// The open-loop benchmark's settings (default accuracy 1e-12, 0.01 s output, 10 s), which the
+// closed-loop benchmarks use too, so that the comparison is at the same accuracy.
+sim::RunSettings openLoopSettings() {
+  sim::RunSettings run = scenario::embeddedScenario("open-loop-sinusoid-free-floating").run;
+  run.duration = 10;
+  return run;
+}
+
 // The plant and controller alone: no trace columns, no full-rate record.
 void closedLoopDynamics(benchmark::State& state) {
   const scenario::Scenario sc = scenario::embeddedScenario("paper-step");
   const model::DemParameters estimate = model::mapToDem(sc.system);
-  sim::RunSettings run = sc.run;
-  run.duration = 10;
+  sim::RunSettings run = openLoopSettings();
   long steps = 0;
   for (auto _ : state) {
     control::ControllerSettings settings = sc.control;
@@ -42,7 +49,7 @@ BENCHMARK(closedLoopDynamics)->Unit(benchmark::kMillisecond);
 // instants and at every step (for the metrics), and the metrics.
 void closedLoopRun(benchmark::State& state) {
   scenario::Scenario sc = scenario::embeddedScenario("paper-step");
-  sc.run.duration = 10;
+  sc.run = openLoopSettings();
   long steps = 0;
   for (auto _ : state) steps += scenario::runController(sc, "fsmpid").result.steps;
   report(state, steps, sc.run.duration);
