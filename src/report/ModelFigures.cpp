@@ -36,7 +36,7 @@ plot::Figure equivalenceFigure(const sim::Trace& ff, const sim::Trace& dem,
   plot::Figure fig;
   fig.title = "DEM equivalence: free-floating system vs its DEM, same torques — " + case_name;
   fig.share_x = true;
-  plot::Panel q = timePanel("joint angle difference", "|Δq| (nrad)");
+  plot::Panel q = timePanel("joint angle difference (the tests' bound: 10 nrad)", "|Δq| (nrad)");
   for (int k = 0; k < jointCount(ff); ++k) {
     const std::string c = "q" + std::to_string(k + 2);
     std::vector<double> d(t.size());
@@ -44,7 +44,6 @@ plot::Figure equivalenceFigure(const sim::Trace& ff, const sim::Trace& dem,
       d[i] = std::abs(ff.column(c)[i] - dem.column(c)[i]) * 1e9;
     q.lines.push_back({"|Δq" + plot::subscript(k + 2) + "|", t, d});
   }
-  q.hlines.push_back({10.0, "test bound 1e-8 rad"});
   plot::Panel e = timePanel("end-effector distance", "|Δp_E| (nm)");
   std::vector<double> d(t.size());
   for (std::size_t i = 0; i < t.size(); ++i) {
