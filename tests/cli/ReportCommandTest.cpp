@@ -1,10 +1,8 @@
 // `spacearm report` end to end on a short case: files and pages, escaping, byte-identical reruns,
 // and a failed input leaving the previous report.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -12,27 +10,18 @@
 #include <regex>
 #include <sstream>
 
+#include "cli/Spacearm.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-int run(const std::string& args, std::string* out = nullptr) {
-  const std::string cmd = std::string(SPACEARM_EXE) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string text;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) text.append(buf.data(), n);
-  const int status = pclose(p);
-  if (out) *out = text;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using spacearm::testing::readFile;
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+int run(const std::string& args, std::string* out = nullptr) {
+  const spacearm::testing::Result r = spacearm::testing::spacearm(args);
+  if (out) *out = r.out;
+  return r.status;
 }
 
 std::map<std::string, std::string> allFiles(const fs::path& root) {
