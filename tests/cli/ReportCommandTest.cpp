@@ -1,7 +1,10 @@
 // `spacearm report` end to end on a short case: files and pages, escaping, byte-identical reruns,
 // and a failed input leaving the previous report.
+#include <cairo.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
+
+#include <cstdlib>
 
 #include <filesystem>
 #include <fstream>
@@ -134,7 +137,8 @@ void summaryHoldsMetricsClaimsVersionsAndHashes(const fs::path& root) {
   EXPECT_EQ(s["runs"][0]["controller"], "fsmpid");
   EXPECT_TRUE(s["runs"][0]["ok"].get<bool>());
   EXPECT_TRUE(s["runs"][0]["disturbance_peak"].is_number());
-  EXPECT_GE(s["claims"].size(), 5u);
+  // A report of other cases audits only what it has evidence for: here the DEM equivalence.
+  EXPECT_GE(s["claims"].size(), 1u);
   for (const auto& c : s["claims"]) {
     const std::string v = c["verdict"];
     EXPECT_TRUE(v == "holds" || v == "holds with caveat" || v == "does not hold") << v;
@@ -154,6 +158,51 @@ void badInputLeavesThePreviousReport(const fs::path& root) {
   EXPECT_TRUE(allFiles(root / "a") == before);
 }
 
+// The real index as a browser shows it (Debian's headless Chromium): the masthead is drawn and
+// the figures load from their relative paths (the fuzzy heat maps' yellow, which nothing else on
+// the page has).
+void indexInAHeadlessBrowser(const fs::path& root) {
+  const char* chromium = "/usr/bin/chromium";
+  if (!fs::exists(chromium)) {
+    GTEST_SKIP() << chromium << " is absent (Debian package chromium): no screenshot";
+  }
+  const fs::path png = root / "index-shot.png";
+  const std::string cmd = std::string("timeout 180 ") + chromium +
+                          " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+                          " --disable-background-networking --disable-component-update"
+                          " --disable-sync --hide-scrollbars --user-data-dir='" +
+                          (root / "chromium-profile").string() +
+                          "' --window-size=1280,4000 --screenshot='" + png.string() + "' 'file://" +
+                          (root / "a" / "index.html").string() + "' >/dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  cairo_surface_t* shot = cairo_image_surface_create_from_png(png.c_str());
+  ASSERT_EQ(cairo_surface_status(shot), CAIRO_STATUS_SUCCESS) << png;
+  const int w = cairo_image_surface_get_width(shot), h = cairo_image_surface_get_height(shot);
+  EXPECT_EQ(w, 1280);
+  EXPECT_EQ(h, 4000);
+  const int stride = cairo_image_surface_get_stride(shot);
+  const unsigned char* data = cairo_image_surface_get_data(shot);
+  auto pixel = [&](int x, int y) {
+    return *reinterpret_cast<const std::uint32_t*>(data + static_cast<std::size_t>(y) * stride +
+                                                   4 * static_cast<std::size_t>(x));
+  };
+  long dark_masthead = 0, coloured = 0;
+  for (int x = 0; x < w; ++x)
+    for (int y = 0; y < 60; ++y) {
+      const std::uint32_t p = pixel(x, y);
+      dark_masthead += ((p >> 16 & 0xff) + (p >> 8 & 0xff) + (p & 0xff)) < 300;
+    }
+  for (int y = 0; y < h; y += 2)
+    for (int x = 0; x < w; x += 2) {
+      const std::uint32_t p = pixel(x, y);
+      const int r = p >> 16 & 0xff, g = p >> 8 & 0xff, b = p & 0xff;
+      coloured += r > 200 && g > 180 && b < 90;  // viridis yellow: only the fuzzy heat maps
+    }
+  cairo_surface_destroy(shot);
+  EXPECT_GT(dark_masthead, w * 60 * 8 / 10) << "no masthead in " << png;
+  EXPECT_GT(coloured, 1000) << "no figures on the page in " << png;
+}
+
 // One test, so that the two report runs are made once (each takes a few seconds).
 TEST_F(ReportCommand, EndToEnd) {
   {
@@ -171,6 +220,10 @@ TEST_F(ReportCommand, EndToEnd) {
   {
     SCOPED_TRACE("summary");
     summaryHoldsMetricsClaimsVersionsAndHashes(root_);
+  }
+  {
+    SCOPED_TRACE("browser");
+    indexInAHeadlessBrowser(root_);
   }
   {
     SCOPED_TRACE("bad input");

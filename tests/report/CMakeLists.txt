@@ -4,6 +4,7 @@ add_subdirectory(render)
 
 spacearm_add_test(report_test
   SOURCES RunFiguresTest.cpp TraceCsvTest.cpp Sha256Test.cpp PagesTest.cpp ArmFramesTest.cpp
+          ClaimsTest.cpp
   LIBS spacearm_report)
 # Needs Debian's chromium at /usr/bin/chromium (skips, saying so, without it).
 spacearm_add_test(report_screenshot_test SOURCES PageScreenshotTest.cpp
