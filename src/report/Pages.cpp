@@ -1,3 +1,4 @@
+// Rendering the pages: the context checked against the contract, converted to mustache data.
 #include "report/Pages.h"
 
 #include <unistd.h>
