@@ -2,6 +2,8 @@
 // simulated second and per integrator step, and of one controller evaluation.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+
 #include "control/ControllerFactory.h"
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioRun.h"
@@ -55,6 +57,53 @@ void closedLoopRun(benchmark::State& state) {
   report(state, steps, sc.run.duration);
 }
 BENCHMARK(closedLoopRun)->Unit(benchmark::kMillisecond);
+
+// The plant alone on the closed loop's own motion: the torques fsmpid applied (recorded at every
+// integrator step), replayed open loop by cubic Hermite interpolation, so that the integrator
+// meets the same trajectory, at the same accuracy.
+class ReplayDrive : public plant::JointDrive {
+ public:
+  explicit ReplayDrive(const sim::Trace& full_rate) : t_(full_rate.column("t")) {
+    for (const char* c : {"tau2", "tau3"}) tau_.push_back(full_rate.column(c));
+  }
+  void evaluate(const plant::DriveInput& in, Eigen::VectorXd& tau,
+                Eigen::VectorXd& dz) const override {
+    const auto it = std::upper_bound(t_.begin(), t_.end(), in.t);
+    const std::size_t i =
+        std::min<std::size_t>(std::max<std::ptrdiff_t>(it - t_.begin(), 1) - 1, t_.size() - 2);
+    const double h = t_[i + 1] - t_[i], s = (in.t - t_[i]) / h;
+    tau.resize(2);
+    for (int k = 0; k < 2; ++k) {
+      const auto& y = tau_[k];
+      auto slope = [&](std::size_t j) {
+        const std::size_t a = j == 0 ? 0 : j - 1, b = std::min(j + 1, t_.size() - 1);
+        return (y[b] - y[a]) / (t_[b] - t_[a]);
+      };
+      const double m0 = slope(i) * h, m1 = slope(i + 1) * h;
+      tau(k) = (2 * s * s * s - 3 * s * s + 1) * y[i] + (s * s * s - 2 * s * s + s) * m0 +
+               (-2 * s * s * s + 3 * s * s) * y[i + 1] + (s * s * s - s * s) * m1;
+    }
+    dz.resize(0);
+  }
+
+ private:
+  std::vector<double> t_;
+  std::vector<std::vector<double>> tau_;
+};
+
+void openLoopReplay(benchmark::State& state) {
+  scenario::Scenario sc = scenario::embeddedScenario("paper-step");
+  sc.run = openLoopSettings();
+  const sim::Trace full = scenario::runController(sc, "fsmpid").result.full_rate;
+  auto drive = std::make_shared<ReplayDrive>(full);
+  long steps = 0;
+  for (auto _ : state) {
+    const plant::Plant plant(sc.plant, sc.system, drive);
+    steps += sim::simulate(plant, sc.initial, sc.run).steps;
+  }
+  report(state, steps, sc.run.duration);
+}
+BENCHMARK(openLoopReplay)->Unit(benchmark::kMillisecond);
 
 // The open-loop plant at the same accuracy (sinusoidal torques, same output interval).
 void openLoopPlant(benchmark::State& state) {
