@@ -43,7 +43,6 @@ void OutputStaging::commit() {
       fs::rename(entry.path(), final_path);
     }
   }
-  committed_ = true;
 }
 
 }  // namespace spacearm::cli

@@ -23,7 +23,6 @@ class OutputStaging {
 
  private:
   std::filesystem::path target_, staging_;
-  bool committed_ = false;
 };
 
 }  // namespace spacearm::cli

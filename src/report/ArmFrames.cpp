@@ -435,11 +435,6 @@ ArmFrames::ArmFrames(const model::ManipulatorParameters& params, const sim::Trac
   auto drive = std::make_shared<NoTorque>();
   m.ff = std::make_unique<plant::Plant>(plant::PlantKind::FreeFloating, params, drive);
   m.dem = std::make_unique<plant::Plant>(plant::PlantKind::Dem, params, drive);
-  // Only the bodies' own decorations: not Simbody's sketch of frames and mobilizers.
-  for (plant::Plant* p : {m.ff.get(), m.dem.get()}) {
-    p->updSystem().updMatterSubsystem().setShowDefaultGeometry(false);
-    p->updSystem().realizeTopology();
-  }
   m.ffState = m.ff->system().getDefaultState();
   m.demState = m.dem->system().getDefaultState();
 
