@@ -6,6 +6,7 @@
 
 #include "report/ArmFrames.h"
 #include "report/RunFigures.h"
+#include "report/render/Animation.h"
 #include "report/plot/Fonts.h"
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioRun.h"
@@ -55,3 +56,55 @@ void runFigures(benchmark::State& state) {
 BENCHMARK(runFigures)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+// The pieces of a case's frames as the report makes them (480x300 views, 36 animation frames).
+report::ArmFrameOptions reportFrameOptions() {
+  report::ArmFrameOptions o;
+  o.width = 480;
+  o.height = 300;
+  return o;
+}
+
+void caseFramesSetup(benchmark::State& state) {
+  for (auto _ : state) {
+    const report::ArmFrames frames(model::table4(), stepTrace(), reportFrameOptions());
+    benchmark::DoNotOptimize(frames.rowCount());
+  }
+}
+BENCHMARK(caseFramesSetup)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+void caseFilmstrip(benchmark::State& state) {
+  const report::ArmFrames frames(model::table4(), stepTrace(), reportFrameOptions());
+  for (auto _ : state) benchmark::DoNotOptimize(frames.filmstrip(6).bytes().data());
+}
+BENCHMARK(caseFilmstrip)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+void caseAnimation(benchmark::State& state) {
+  const report::ArmFrames frames(model::table4(), stepTrace(), reportFrameOptions());
+  for (auto _ : state) benchmark::DoNotOptimize(frames.animation(36, 9).data());
+}
+BENCHMARK(caseAnimation)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// Encoding alone, on the frames of caseAnimation: lossy quality 85 at a libwebp method, with a
+// key frame at most every N frames (1: every frame a key frame).
+void animationEncode(benchmark::State& state) {
+  const report::ArmFrames frames(model::table4(), stepTrace(), reportFrameOptions());
+  std::vector<render::Image> images;
+  for (int i = 0; i < 36; ++i) images.push_back(frames.frame(i * (frames.rowCount() - 1) / 35));
+  render::AnimationOptions o;
+  o.lossless = false;
+  o.quality = 85;
+  o.method = static_cast<int>(state.range(0));
+  o.keyframeEvery = static_cast<int>(state.range(1));
+  std::size_t bytes = 0;
+  for (auto _ : state) bytes = render::encodeAnimatedWebp(images, o).size();
+  state.counters["kB"] = static_cast<double>(bytes) / 1000;
+}
+BENCHMARK(animationEncode)
+    ->Args({0, 1})
+    ->Args({0, 24})
+    ->Args({1, 1})
+    ->Args({2, 1})
+    ->Args({2, 24})
+    ->Args({4, 24})
+    ->Unit(benchmark::kMillisecond);

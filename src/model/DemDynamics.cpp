@@ -9,12 +9,18 @@ Eigen::Matrix3d inertiaInG(const DemParameters& dem, const DemKinematics& k, std
 }
 }  // namespace
 
-Eigen::MatrixXd massMatrix(const DemParameters& dem, const DemKinematics& k) {
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(k.nu(), k.nu());
+void massMatrix(const DemParameters& dem, const DemKinematics& k, Eigen::MatrixXd& M) {
+  M.setZero(k.nu(), k.nu());
   for (std::size_t i = 0; i < dem.links.size(); ++i) {
+    const Eigen::Matrix3d I = inertiaInG(dem, k, i);
     M.noalias() += dem.links[i].mass * k.Jv[i].transpose() * k.Jv[i];
-    M.noalias() += k.Jw[i].transpose() * inertiaInG(dem, k, i) * k.Jw[i];
+    M.noalias() += k.Jw[i].transpose() * I * k.Jw[i];
   }
+}
+
+Eigen::MatrixXd massMatrix(const DemParameters& dem, const DemKinematics& k) {
+  Eigen::MatrixXd M;
+  massMatrix(dem, k, M);
   return M;
 }
 
@@ -28,17 +34,29 @@ Eigen::MatrixXd coriolisMatrix(const DemParameters& dem, const DemKinematics& k)
   return C;
 }
 
-Eigen::MatrixXd massMatrixRate(const DemParameters& dem, const DemKinematics& k) {
-  Eigen::MatrixXd dM = Eigen::MatrixXd::Zero(k.nu(), k.nu());
+void massMatrixRate(const DemParameters& dem, const DemKinematics& k, Eigen::MatrixXd& dM) {
+  // a + a^T + b + b^T + Jw^T dI Jw, with a = m Jv^T dJv and b = Jw^T I dJw, accumulated in the
+  // lower triangle and mirrored (dM is symmetric); no temporaries on the heap.
+  dM.setZero(k.nu(), k.nu());
   for (std::size_t i = 0; i < dem.links.size(); ++i) {
     const Eigen::Matrix3d I = inertiaInG(dem, k, i);
     const Eigen::Matrix3d W = cross(k.w_Gi[i]);
     const Eigen::Matrix3d dI = W * I - I * W;
-    const Eigen::MatrixXd a = dem.links[i].mass * k.Jv[i].transpose() * k.dJv[i];
-    const Eigen::MatrixXd b = k.Jw[i].transpose() * I * k.dJw[i];
-    dM += a + a.transpose() + b + b.transpose();
-    dM.noalias() += k.Jw[i].transpose() * dI * k.Jw[i];
+    const double m = dem.links[i].mass;
+    const auto &Jv = k.Jv[i], &Jw = k.Jw[i], &dJv = k.dJv[i], &dJw = k.dJw[i];
+    for (int c = 0; c < k.nu(); ++c) {
+      const Eigen::Vector3d I_dJw = I * dJw.col(c), dI_Jw = dI * Jw.col(c);
+      for (int r = c; r < k.nu(); ++r)
+        dM(r, c) += m * (Jv.col(r).dot(dJv.col(c)) + dJv.col(r).dot(Jv.col(c))) +
+                    Jw.col(r).dot(I_dJw) + dJw.col(r).dot(I * Jw.col(c)) + Jw.col(r).dot(dI_Jw);
+    }
   }
+  dM.triangularView<Eigen::StrictlyUpper>() = dM.transpose();
+}
+
+Eigen::MatrixXd massMatrixRate(const DemParameters& dem, const DemKinematics& k) {
+  Eigen::MatrixXd dM;
+  massMatrixRate(dem, k, dM);
   return dM;
 }
 

@@ -18,28 +18,34 @@ void computeReducedDynamics(const DemParameters& dem, const Eigen::Ref<const Eig
                             const Eigen::Ref<const Eigen::VectorXd>& dq, ReducedDynamics& r) {
   const int n = dem.activeJointCount();
   const Eigen::Matrix3d R_identity = Eigen::Matrix3d::Identity();
-  Eigen::VectorXd u = Eigen::VectorXd::Zero(3 + n);
+  r.u.setZero(3 + n);
 
-  computeKinematics(dem, R_identity, q, u, r.kinematics);
-  const Eigen::MatrixXd Mp = massMatrix(dem, r.kinematics);
-  const auto Mbb = Mp.topLeftCorner<3, 3>();
-  const auto Mba = Mp.topRightCorner(3, n);
-  const auto Maa = Mp.bottomRightCorner(n, n);
+  computeKinematics(dem, R_identity, q, r.u, r.kinematics);
+  massMatrix(dem, r.kinematics, r.Mp);
+  const auto Mbb = r.Mp.topLeftCorner<3, 3>();
+  const auto Mba = r.Mp.topRightCorner(3, n);
+  const auto Maa = r.Mp.bottomRightCorner(n, n);
   const Eigen::LDLT<Eigen::Matrix3d> Mbb_ldlt(Mbb);
   r.G = Mbb_ldlt.solve(Mba);
-  r.M = Maa - Mba.transpose() * r.G;
+  r.M = Maa;
+  r.M.noalias() -= Mba.transpose() * r.G;
 
   // dM'/dq_k is dM'/dt along a unit rate of joint k with the base at rest (so its frame stays G).
   for (int k = 0; k < n; ++k) {
-    u.setZero();
-    u(3 + k) = 1;
-    computeKinematics(dem, R_identity, q, u, r.kinematics);
-    const Eigen::MatrixXd dMp = massMatrixRate(dem, r.kinematics);
-    const auto dMbb = dMp.topLeftCorner<3, 3>();
-    const auto dMba = dMp.topRightCorner(3, n);
-    const auto dMaa = dMp.bottomRightCorner(n, n);
-    const Eigen::MatrixXd cross_term = dMba.transpose() * r.G;
-    r.dM[k] = dMaa - cross_term - cross_term.transpose() + r.G.transpose() * dMbb * r.G;
+    r.u.setZero();
+    r.u(3 + k) = 1;
+    computeKinematics(dem, R_identity, q, r.u, r.kinematics);
+    massMatrixRate(dem, r.kinematics, r.dMp);
+    const auto dMbb = r.dMp.topLeftCorner<3, 3>();
+    const auto dMba = r.dMp.topRightCorner(3, n);
+    const auto dMaa = r.dMp.bottomRightCorner(n, n);
+    r.cross_term.noalias() = dMba.transpose() * r.G;
+    Eigen::MatrixXd& dM = r.dM[k];
+    dM = dMaa;
+    dM -= r.cross_term;
+    dM -= r.cross_term.transpose();
+    r.cross_term.noalias() = dMbb * r.G;  // reused: 3 x n
+    dM.noalias() += r.G.transpose() * r.cross_term;
   }
 
   for (int i = 0; i < n; ++i)

@@ -20,7 +20,9 @@ struct ReducedDynamics {
   Eigen::MatrixXd C;                // C*
   std::vector<Eigen::MatrixXd> dM;  // dM*/dq_k, k = 0..n-1
   Eigen::MatrixXd G;                // M'_bb^-1 M'_ba: base rate = -G dq at zero momentum
-  DemKinematics kinematics;         // workspace
+  DemKinematics kinematics;         // workspace, as are the rest
+  Eigen::MatrixXd Mp, dMp, cross_term;
+  Eigen::VectorXd u;
 };
 
 // Fills r for joint angles q and rates dq (size n each).

@@ -451,7 +451,8 @@ Scenario readScenario(const toml::table& root, const std::string& file) {
     top.fail("output_interval", "must not exceed the duration");
 
   if (auto integ = top.table("integrator")) {
-    integ->allowOnly({"method", "accuracy", "constraint_tolerance", "max_step"});
+    integ->allowOnly(
+        {"method", "accuracy", "constraint_tolerance", "max_step", "interpolate_output"});
     const std::string method = integ->string("method", sim::toString(sc.run.integrator.method));
     if (!sim::parseIntegratorMethod(method, sc.run.integrator.method))
       integ->fail("method", "must be one of rk-merson, rk-feldberg, rk3, cpodes, verlet (got \"" +
@@ -460,6 +461,8 @@ Scenario readScenario(const toml::table& root, const std::string& file) {
     sc.run.integrator.constraint_tolerance =
         integ->positive("constraint_tolerance", sc.run.integrator.constraint_tolerance);
     sc.run.integrator.max_step = integ->nonNegative("max_step", sc.run.integrator.max_step);
+    sc.run.integrator.interpolate_output =
+        integ->boolean("interpolate_output", sc.run.integrator.interpolate_output);
   }
 
   if (auto sys = top.table("system")) sc.system = readSystem(*sys);

@@ -93,10 +93,17 @@ void ControlledDrive::evaluateController(const plant::DriveInput& in) const {
     input_.t = in.t;
     held_sample_ = k;
   }
+  // The same input again (a recorded state after the integrator's own evaluation there, or
+  // torques, diagnostics and forces asked for at one state): the laws are functions of their input.
+  if (evaluated_ && input_.t == evaluated_t_ && input_.q == in.q && input_.dq == in.dq &&
+      input_.z == in.z)
+    return;
   input_.q = in.q;
   input_.dq = in.dq;
   input_.z = in.z;
   controller_->evaluate(input_, last_);
+  evaluated_ = true;
+  evaluated_t_ = input_.t;
 }
 
 void ControlledDrive::evaluate(const plant::DriveInput& in, Eigen::VectorXd& tau,

@@ -88,6 +88,8 @@ class ControlledDrive : public plant::JointDrive {
   mutable control::ControlInput input_;  // scratch
   mutable control::ControlOutput last_;
   mutable long held_sample_ = -1;  // sampled mode: the sample last_ belongs to (-1: none)
+  mutable bool evaluated_ = false;  // last_ is the controller's output at input_
+  mutable double evaluated_t_ = 0;
 };
 
 }  // namespace spacearm::sim

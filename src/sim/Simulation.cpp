@@ -74,9 +74,11 @@ struct Recorder {
     return v;
   }
 
-  bool record(const State& s) {
+  // Appends the row of s (to `also`'s trace as well, when given).
+  bool record(const State& s, Recorder* also = nullptr) {
     const std::vector<double> v = row(s);
     trace.appendRow(v);
+    if (also) also->trace.appendRow(v);
     return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
   }
 };
@@ -95,20 +97,58 @@ std::vector<std::string> traceColumns(int n) {
   return c;
 }
 
+namespace {
+
+// The state at the end of a step, enough for a cubic Hermite interpolant over the next one.
+struct StepEnd {
+  double t = 0;
+  Vector y, ydot;
+  void take(const MultibodySystem& system, const State& s) {
+    system.realize(s, Stage::Acceleration);  // cached: the integrator needs it for the next step
+    t = s.getTime();
+    y = s.getY();
+    ydot = s.getYDot();
+  }
+};
+
+// y(t) on [a.t, b.t] from the values and slopes at both ends, into `out` (time, y; the rest of
+// out, e.g. the drive's epoch, is the caller's), then projected onto the quaternion norms.
+void interpolate(const MultibodySystem& system, const StepEnd& a, const State& b, double t,
+                 double tolerance, State& out) {
+  const double h = b.getTime() - a.t, u = (t - a.t) / h;
+  const double h00 = (1 + 2 * u) * (1 - u) * (1 - u), h10 = u * (1 - u) * (1 - u);
+  const double h01 = u * u * (3 - 2 * u), h11 = u * u * (u - 1);
+  system.realize(b, Stage::Acceleration);  // the next step needs it too
+  const Vector& y1 = b.getY();
+  const Vector& ydot1 = b.getYDot();
+  out.setTime(t);
+  Vector& y = out.updY();
+  for (int i = 0; i < y.size(); ++i)
+    y[i] = h00 * a.y[i] + h10 * h * a.ydot[i] + h01 * y1[i] + h11 * h * ydot1[i];
+  system.project(out, tolerance);
+  system.realize(out, Stage::Velocity);
+}
+
+}  // namespace
+
 RunResult simulate(const plant::Plant& plant, const plant::InitialConditions& ic,
                    const RunSettings& settings, const TraceExtension* extension, bool full_rate) {
   RunResult result;
   Recorder recorder(plant, extension);
   Recorder dense(plant, extension);
+  const MultibodySystem& system = plant.system();
+  const bool interpolating = settings.integrator.interpolate_output;
 
   State s0 = plant.makeInitialState(ic);
-  std::unique_ptr<Integrator> integ = makeIntegrator(settings.integrator.method, plant.system());
+  std::unique_ptr<Integrator> integ = makeIntegrator(settings.integrator.method, system);
   integ->setAccuracy(settings.integrator.accuracy);
   integ->setConstraintTolerance(settings.integrator.constraint_tolerance);
   if (settings.integrator.max_step > 0) integ->setMaximumStepSize(settings.integrator.max_step);
-  integ->setAllowInterpolation(false);  // land exactly on every output instant
+  // Every stop is landed on exactly; interpolated output rows are made here, between steps,
+  // from y and dy/dt at both ends (Simbody's own interpolation copies a whole State per row).
+  integ->setAllowInterpolation(false);
   integ->setInternalStepLimit(1000000);
-  integ->setReturnEveryInternalStep(full_rate);
+  integ->setReturnEveryInternalStep(full_rate || interpolating);
 
   const double T = settings.duration;
   std::vector<double> breaks;
@@ -116,45 +156,59 @@ RunResult simulate(const plant::Plant& plant, const plant::InitialConditions& ic
     if (b > 0 && b < T) breaks.push_back(b);
   auto next_break = breaks.begin();
 
+  auto record = [&](Recorder& r, const State& s, Recorder* also = nullptr) {
+    if (!r.record(s, also))
+      throw std::runtime_error("the state turned non-finite at t = " + formatNumber(s.getTime()));
+  };
   try {
     integ->initialize(s0);
-    plant.system().realize(integ->getState(), Stage::Velocity);
+    system.realize(integ->getState(), Stage::Velocity);
     recorder.record(integ->getState());
     if (full_rate) dense.record(integ->getState());
+    State between = integ->getState();  // interpolated rows are made in this one
+    StepEnd before;
     long k = 1;  // output instants are k * interval, computed so that they do not drift
+    auto t_out = [&] { return std::min(T, static_cast<double>(k) * settings.output_interval); };
     for (;;) {
-      const double t_out = std::min(T, static_cast<double>(k) * settings.output_interval);
-      const bool at_break = next_break != breaks.end() && *next_break <= t_out;
-      const double t_stop = at_break ? *next_break : t_out;
-      if (t_stop > integ->getTime()) {
-        const auto status = integ->stepTo(t_stop);
-        if (status == Integrator::StartOfContinuousInterval) continue;
-        if (full_rate && integ->getTime() > dense.trace.column("t").back()) {
-          plant.system().realize(integ->getState(), Stage::Velocity);
-          if (!dense.record(integ->getState()))
-            throw std::runtime_error("the state turned non-finite at t = " +
-                                     formatNumber(integ->getTime()));
-        }
-        if (integ->getTime() < t_stop) continue;  // an internal step, returned for full_rate
-        if (std::abs(integ->getTime() - t_stop) > 1e-12 * std::max(1.0, T))
-          throw std::runtime_error("integrator stopped at t = " + formatNumber(integ->getTime()) +
-                                   " before " + formatNumber(t_stop));
+      // No step goes past the next breakpoint or the end.
+      const double limit = next_break != breaks.end() ? *next_break : T;
+      if (interpolating) before.take(system, integ->getAdvancedState());
+      const auto status = integ->stepTo(interpolating ? limit : std::min(t_out(), limit), limit);
+      if (status == Integrator::StartOfContinuousInterval) continue;
+      const State& advanced = integ->getAdvancedState();
+      const double t = advanced.getTime();
+      if (t > limit)
+        throw std::logic_error("the integrator went past t = " + formatNumber(limit));
+      // Output instants inside the step (only when interpolating: otherwise steps end on them).
+      // Full-rate records take them too, so that metrics see a grid as fine as without.
+      for (; t_out() < t; ++k) {
+        if (!interpolating)
+          throw std::runtime_error("integrator stepped past the output instant t = " +
+                                   formatNumber(t_out()));
+        plant.setEpoch(between, plant.epoch(advanced));
+        interpolate(system, before, advanced, t_out(), settings.integrator.constraint_tolerance,
+                    between);
+        record(recorder, between, full_rate ? &dense : nullptr);
       }
-      if (at_break) {
-        // The drive's piecewise inputs switch here, between two steps.
-        plant.setEpoch(integ->updAdvancedState(), t_stop);
+      system.realize(advanced, Stage::Velocity);
+      if (full_rate && t > dense.trace.column("t").back()) record(dense, advanced);
+      bool switched = false;
+      if (t == limit && next_break != breaks.end()) {
+        // The drive's piecewise inputs switch here, between two steps; a row at this instant
+        // shows the new inputs. Full-rate records hold both sides of the jump (two rows at one
+        // t), so that peaks see it and integrals over the next step start from it.
+        plant.setEpoch(integ->updAdvancedState(), t);
         integ->reinitialize(Stage::Dynamics, false);
         ++next_break;
-        if (t_stop < t_out) continue;
+        system.realize(integ->getState(), Stage::Velocity);
+        switched = true;
+        if (full_rate && t_out() != t) record(dense, integ->getState());
       }
-      plant.system().realize(integ->getState(), Stage::Velocity);
-      if (!recorder.record(integ->getState())) {
-        result.ok = false;
-        result.failure = "the state turned non-finite at t = " + formatNumber(t_out);
-        break;
+      if (t_out() == t) {
+        record(recorder, integ->getState(), full_rate && switched ? &dense : nullptr);
+        if (t >= T) break;
+        ++k;
       }
-      if (t_out >= T) break;
-      ++k;
     }
   } catch (const std::exception& e) {
     result.ok = false;

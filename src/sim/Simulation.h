@@ -18,6 +18,11 @@ struct IntegratorSettings {
   double accuracy = 1e-12;
   double constraint_tolerance = 1e-12;  // the Free and Ball mobilizers' quaternion norm
   double max_step = 0;                  // s; 0: no limit
+  // Output rows between breakpoints interpolated from the steps around them (Simbody's cubic
+  // Hermite, then projected) instead of steps that land on them: the step size is the error
+  // control's own, ~1/3 fewer steps on the paper's cases at a 0.02 s trace. Breakpoints and the
+  // end are landed on either way, and full-rate records are always the integrator's own steps.
+  bool interpolate_output = false;
 };
 
 struct RunSettings {
@@ -46,8 +51,9 @@ class TraceExtension {
 // The trace columns for n active joints (joints are numbered from 2, as in the paper).
 std::vector<std::string> traceColumns(int active_joints);
 
-// Integrates to settings.duration. Stops at every output instant and at every breakpoint of the
-// plant's drive (where it advances the drive's epoch), so no input jumps inside a step. A run
+// Integrates to settings.duration. Stops at every breakpoint of the plant's drive (where it
+// advances the drive's epoch), so no input jumps inside a step, and at every output instant
+// (unless the settings interpolate them). A run
 // whose state turns non-finite or whose integrator fails ends with ok = false and the trace so far.
 // With `extension`, its columns follow the plant's. With `full_rate`, every integrator step is
 // recorded too (RunResult::full_rate), so that metrics see the solution, not the output grid.
