@@ -6,8 +6,8 @@
 
 #include "report/ArmFrames.h"
 #include "report/RunFigures.h"
-#include "report/render/Animation.h"
 #include "report/plot/Fonts.h"
+#include "report/render/Animation.h"
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioRun.h"
 

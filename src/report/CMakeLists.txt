@@ -1,4 +1,5 @@
 # report/: the figures (plot/), the frames (render/) and the pages.
+add_subdirectory(png)
 add_subdirectory(plot)
 add_subdirectory(render)
 

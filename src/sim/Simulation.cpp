@@ -177,8 +177,7 @@ RunResult simulate(const plant::Plant& plant, const plant::InitialConditions& ic
       if (status == Integrator::StartOfContinuousInterval) continue;
       const State& advanced = integ->getAdvancedState();
       const double t = advanced.getTime();
-      if (t > limit)
-        throw std::logic_error("the integrator went past t = " + formatNumber(limit));
+      if (t > limit) throw std::logic_error("the integrator went past t = " + formatNumber(limit));
       // Output instants inside the step (only when interpolating: otherwise steps end on them).
       // Full-rate records take them too, so that metrics see a grid as fine as without.
       for (; t_out() < t; ++k) {

@@ -1,4 +1,5 @@
 # Tests of the report layers, one folder a layer, and of the report proper.
+add_subdirectory(png)
 add_subdirectory(plot)
 add_subdirectory(render)
 

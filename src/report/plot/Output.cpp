@@ -17,6 +17,7 @@
 #include "report/plot/Draw.h"
 #include "report/plot/Layout.h"
 #include "report/plot/TextFormat.h"
+#include "report/png/SurfacePng.h"
 
 namespace spacearm::plot {
 namespace {
@@ -124,11 +125,14 @@ Image renderImage(const Figure& fig, const Fonts& fonts, double scale) {
 
 std::string renderPng(const Figure& fig, const Fonts& fonts, double scale) {
   cairo_surface_t* s = drawImageSurface(fig, fonts, scale);
-  std::string out;
-  const cairo_status_t st = cairo_surface_write_to_png_stream(s, appendToString, &out);
-  cairo_surface_destroy(s);
-  checkStatus(st, "writing PNG");
-  return out;
+  try {
+    std::string out = png::encodeSurfacePng(s);
+    cairo_surface_destroy(s);
+    return out;
+  } catch (...) {
+    cairo_surface_destroy(s);
+    throw;
+  }
 }
 
 std::string renderSvg(const Figure& fig, const Fonts& fonts) {

@@ -1,4 +1,4 @@
-// PNG through Cairo's libpng writer and reader; file helpers.
+// PNG through the shared libpng writer and Cairo's reader; file helpers.
 #include "report/render/ImageIo.h"
 
 #include <cairo.h>
@@ -8,18 +8,13 @@
 #include <fstream>
 #include <iterator>
 
+#include "report/png/SurfacePng.h"
 #include "report/render/CairoImage.h"
 #include "report/render/RenderError.h"
 
 namespace spacearm::render {
 
 namespace {
-
-cairo_status_t appendBytes(void* closure, const unsigned char* data, unsigned int length) {
-  auto* out = static_cast<std::vector<std::uint8_t>*>(closure);
-  out->insert(out->end(), data, data + length);
-  return CAIRO_STATUS_SUCCESS;
-}
 
 struct ReadCursor {
   const std::vector<std::uint8_t>* bytes;
@@ -39,13 +34,15 @@ cairo_status_t readBytes(void* closure, unsigned char* data, unsigned int length
 std::vector<std::uint8_t> encodePng(const Image& image) {
   if (image.empty()) throw RenderError("encodePng: the image is empty");
   cairo_surface_t* s = detail::toCairoSurface(image);
-  std::vector<std::uint8_t> out;
-  const cairo_status_t st = cairo_surface_write_to_png_stream(s, appendBytes, &out);
-  cairo_surface_destroy(s);
-  if (st != CAIRO_STATUS_SUCCESS) {
-    throw RenderError(std::string("Cairo: PNG encoding failed: ") + cairo_status_to_string(st));
+  std::string png;
+  try {
+    png = png::encodeSurfacePng(s);
+  } catch (const std::exception& e) {
+    cairo_surface_destroy(s);
+    throw RenderError(std::string("PNG encoding failed: ") + e.what());
   }
-  return out;
+  cairo_surface_destroy(s);
+  return std::vector<std::uint8_t>(png.begin(), png.end());
 }
 
 void writePng(const std::string& path, const Image& image) {
