@@ -86,7 +86,7 @@ void caseAnimation(benchmark::State& state) {
 BENCHMARK(caseAnimation)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 // Encoding alone, on the frames of caseAnimation: lossy quality 85 at a libwebp method, with a
-// key frame at most every N frames (1: every frame a key frame).
+// key frame at most every N frames (1: every frame a key frame, 0: only the first).
 void animationEncode(benchmark::State& state) {
   const report::ArmFrames frames(model::table4(), stepTrace(), reportFrameOptions());
   std::vector<render::Image> images;
@@ -101,10 +101,9 @@ void animationEncode(benchmark::State& state) {
   state.counters["kB"] = static_cast<double>(bytes) / 1000;
 }
 BENCHMARK(animationEncode)
-    ->Args({0, 1})
-    ->Args({0, 24})
-    ->Args({1, 1})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({2, 0})
     ->Args({2, 1})
     ->Args({2, 24})
-    ->Args({4, 24})
     ->Unit(benchmark::kMillisecond);

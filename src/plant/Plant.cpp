@@ -245,10 +245,21 @@ PlantReadout Plant::readout(const State& s) const {
 
 void Plant::setPose(State& s, const Eigen::VectorXd& q,
                     const Eigen::Quaterniond& base_attitude) const {
-  InitialConditions ic;
-  ic.q = q;
-  ic.base_attitude = base_attitude;
-  s = makeInitialState(ic);
+  const int n = activeJointCount();
+  if (q.size() != n) throw std::invalid_argument("setPose: one joint angle per active joint");
+  // The steps of makeInitialState from a default state, on s itself (a State copy costs more
+  // than posing).
+  s.updU() = 0;
+  const Eigen::Quaterniond qa = base_attitude.normalized();
+  base_.setQToFitRotation(s, Rotation(Quaternion(qa.w(), qa.x(), qa.y(), qa.z())));
+  if (kind_ == PlantKind::FreeFloating) base_.setQToFitTranslation(s, Vec3(0));
+  for (int k = 0; k < n; ++k) joints_[k].setOneQ(s, 0, q(k));
+  if (kind_ == PlantKind::FreeFloating) {
+    system_.realize(s, Stage::Position);
+    const Vec3 p_GC0 = matter_.calcSystemMassCenterLocationInGround(s);
+    base_.setQToFitTranslation(s, base_.getBodyOriginLocation(s) - p_GC0);
+  }
+  system_.realize(s, Stage::Velocity);
 }
 
 }  // namespace spacearm::plant

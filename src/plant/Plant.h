@@ -64,7 +64,9 @@ class Plant {
 
   PlantReadout readout(const SimTK::State& s) const;  // needs Stage::Velocity
 
-  // Poses the system from joint angles and base attitude alone (for drawing a recorded row).
+  // Poses the system from joint angles and base attitude alone (for drawing a recorded row): at
+  // rest, C0 at the origin, as makeInitialState would. In place: s must be a state of this
+  // system (e.g. its default state); nothing is reallocated.
   void setPose(SimTK::State& s, const Eigen::VectorXd& q,
                const Eigen::Quaterniond& base_attitude) const;
 

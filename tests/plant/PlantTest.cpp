@@ -48,6 +48,32 @@ TEST(Plant, InitialStateCentresTheMassAndCancelsLinearMomentum) {
   }
 }
 
+// setPose on a reused state (from a moving one, too) gives exactly the Q of a fresh initial
+// state at rest: same attitude, angles and C0 at the origin.
+TEST(Plant, SetPoseInPlaceMatchesAFreshInitialState) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (PlantKind kind : {PlantKind::FreeFloating, PlantKind::Dem}) {
+    const Plant p(kind, testSystem(1), std::make_shared<NoTorque>());
+    const int n = p.activeJointCount();
+    InitialConditions moving;
+    moving.q = Eigen::VectorXd::Constant(n, 0.3);
+    moving.dq = Eigen::VectorXd::Constant(n, 0.7);
+    moving.base_angular_velocity = Eigen::Vector3d(0.1, 0.2, 0.3);
+    SimTK::State reused = p.makeInitialState(moving);
+    for (int trial = 0; trial < 5; ++trial) {
+      InitialConditions ic;
+      ic.q = Eigen::VectorXd::NullaryExpr(n, [&] { return 3 * u(rng); });
+      ic.base_attitude = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized();
+      const SimTK::State fresh = p.makeInitialState(ic);
+      p.setPose(reused, ic.q, ic.base_attitude);
+      for (int i = 0; i < fresh.getNQ(); ++i) EXPECT_EQ(reused.getQ()[i], fresh.getQ()[i]) << i;
+      EXPECT_EQ(reused.getU().normRMS(), 0.0);
+      EXPECT_EQ((p.readout(reused).p_GE - p.readout(fresh).p_GE).norm(), 0.0);
+    }
+  }
+}
+
 // The DEM's end effector coincides with the free-floating one (relative to C0) at every pose,
 // and the pivot is C0: the construction of Eq. (11), checked on Simbody's own kinematics.
 TEST(Plant, DemEndEffectorCoincidesWithFreeFloatingEndEffector) {

@@ -36,7 +36,10 @@ std::vector<std::uint8_t> encodeAnimatedWebp(const std::vector<Image>& frames,
   encOptions.minimize_size = 0;
   encOptions.allow_mixed = 0;
   encOptions.verbose = 0;
-  if (options.keyframeEvery <= 1) {
+  if (options.keyframeEvery <= 0) {
+    encOptions.kmax = 0;  // no key frames after the first
+    encOptions.kmin = 0;
+  } else if (options.keyframeEvery == 1) {
     encOptions.kmax = 1;
     encOptions.kmin = 0;
   } else {

@@ -15,7 +15,10 @@ struct AnimationOptions {
   int method = 2;            // 0 (fast) .. 6 (small); 2 and 50 are about 6x faster than 4 and
                              // 75 for lossless frames of an arm, and about 2% larger
   int loopCount = 0;         // 0: loop forever
-  int keyframeEvery = 24;    // at most this many frames between key frames (seeking)
+  // At most this many frames between key frames (for seeking); 1: every frame; 0: only the
+  // first. Each key-frame candidate is a second encoding of its frame: a short loop does best
+  // with 0 (a third less time and a little smaller than 24 for an arm's 36 frames).
+  int keyframeEvery = 0;
   Rgba8 background = Rgba8{255, 255, 255, 255};
 };
 
