@@ -1,10 +1,17 @@
 // spacearm: the command line.
+#include <malloc.h>
+
 #include <iostream>
 
 #include "cli/Commands.h"
 #include "scenario/ScenarioError.h"
 
 int main(int argc, char** argv) {
+  // Frames, figures and traces are buffers of a few MB, made and freed by the hundred: kept in
+  // the heap instead of mmap'd and returned each time, they cost no page faults on reuse
+  // (about a second of system time over the default report).
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   CLI::App app{
       "spacearm: free-floating space manipulator, its DEM, and the controllers of "
       "Kharabian (2014)"};

@@ -523,13 +523,18 @@ std::vector<std::uint8_t> ArmFrames::animation(int frame_count, double fps) cons
   if (!(fps > 0 && fps <= 100)) {
     throw std::invalid_argument("ArmFrames::animation: fps must be in (0, 100]");
   }
-  std::vector<Image> frames;
-  for (std::size_t r : impl_->rowsAt(frame_count)) frames.push_back(impl_->render(r));
   render::AnimationOptions ao;
   ao.frameDurationMs = std::max(10, static_cast<int>(std::lround(1000.0 / fps)));
   ao.lossless = impl_->opt.animation_lossless;
   if (!ao.lossless) ao.quality = impl_->opt.animation_quality;
-  return render::encodeAnimatedWebp(frames, ao);
+  // Each frame encoded as it is drawn: only one is ever held.
+  std::unique_ptr<render::AnimatedWebpEncoder> enc;
+  for (std::size_t r : impl_->rowsAt(frame_count)) {
+    const Image frame = impl_->render(r);
+    if (!enc) enc = std::make_unique<render::AnimatedWebpEncoder>(frame.width(), frame.height(), ao);
+    enc->add(frame);
+  }
+  return enc->finish();
 }
 
 ArmFrameFiles ArmFrames::writeAll(const std::filesystem::path& out_dir,

@@ -23,6 +23,7 @@
 #include "report/Sha256.h"
 #include "report/plot/Fonts.h"
 #include "report/plot/Output.h"
+#include "report/render/ImageIo.h"
 
 namespace spacearm::report {
 
@@ -196,15 +197,23 @@ nlohmann::json writeCaseFrames(const ReportCase& rc, const fs::path& case_dir) {
   for (const auto& r : rc.runs)
     if (r.result.ok && (!run || r.controller == kPaperController)) run = &r;
   if (!run) return nullptr;
-  // Sized for a page column; 36 animation frames over the run keep the report quick (the
-  // encoding is most of a case's rendering time).
-  ArmFrameOptions options;
-  options.width = 480;
-  options.height = 300;
-  options.animation_frames = 36;
-  options.animation_fps = 9;
-  const ArmFrames frames(rc.scenario.system, run->result.trace, options);
-  const ArmFrameFiles files = frames.writeAll(case_dir / "frames", run->controller);
+  // Sized for a page column. The still frame and the filmstrip show the two systems side by side;
+  // the animation overlays the DEM on the free-floating system in one view of the same size,
+  // which halves its cost (36 frames of it are most of a case's rendering time).
+  ArmFrameOptions still;
+  still.width = 480;
+  still.height = 300;
+  const ArmFrames frames(rc.scenario.system, run->result.trace, still);
+  ArmFrameOptions moving = still;
+  moving.side_by_side = false;
+  const ArmFrames overlay(rc.scenario.system, run->result.trace, moving);
+  const fs::path out = case_dir / "frames";
+  fs::create_directories(out);
+  const ArmFrameFiles files{run->controller + "-frame.png", run->controller + "-filmstrip.png",
+                            run->controller + "-animation.webp"};
+  render::writePng((out / files.frame).string(), frames.frame(frames.middleRow()));
+  render::writePng((out / files.filmstrip).string(), frames.filmstrip(6));
+  render::writeFile((out / files.animation).string(), overlay.animation(36, 9));
   const std::string who = " (" + run->controller + ")";
   return {{"frame", figureJson("frames/" + files.frame, "arm frame" + who,
                                "Mid-run: the free-floating system (left) and its DEM (right), the "
@@ -213,7 +222,9 @@ nlohmann::json writeCaseFrames(const ReportCase& rc, const fs::path& case_dir) {
           {"filmstrip", figureJson("frames/" + files.filmstrip, "filmstrip" + who,
                                    "Six poses over the run" + who + ".")},
           {"animation", figureJson("frames/" + files.animation, "animation" + who,
-                                   "The whole run, animated (WebP)" + who + ".")}};
+                                   "The whole run, animated (WebP): the DEM as a green ghost over the "
+                                   "free-floating system" +
+                                       who + ".")}};
 }
 
 // The comparison over every controller and case: a table of the main metrics and bar charts.

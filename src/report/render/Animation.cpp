@@ -5,25 +5,32 @@
 #include <webp/mux.h>
 
 #include <algorithm>
-#include <memory>
 #include <string>
 
 #include "report/render/RenderError.h"
 
 namespace spacearm::render {
 
-std::vector<std::uint8_t> encodeAnimatedWebp(const std::vector<Image>& frames,
-                                             const AnimationOptions& options) {
-  if (frames.empty()) throw RenderError("encodeAnimatedWebp: no frames");
-  const int w = frames.front().width(), h = frames.front().height();
-  for (const Image& f : frames) {
-    if (f.width() != w || f.height() != h) {
-      throw RenderError("encodeAnimatedWebp: the frames differ in size");
-    }
-  }
+struct AnimatedWebpEncoder::Impl {
+  int width = 0, height = 0;
+  int frameDurationMs = 0;
+  int timestamp = 0;
+  int frames = 0;
+  bool finished = false;
+  WebPConfig config;
+  std::unique_ptr<WebPAnimEncoder, void (*)(WebPAnimEncoder*)> enc{nullptr, WebPAnimEncoderDelete};
+};
+
+AnimatedWebpEncoder::AnimatedWebpEncoder(int width, int height, const AnimationOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  if (width < 1 || height < 1) throw RenderError("encodeAnimatedWebp: the frames are empty");
   if (options.frameDurationMs <= 0) {
     throw RenderError("encodeAnimatedWebp: the frame duration must be positive");
   }
+  Impl& m = *impl_;
+  m.width = width;
+  m.height = height;
+  m.frameDurationMs = options.frameDurationMs;
 
   WebPAnimEncoderOptions encOptions;
   if (!WebPAnimEncoderOptionsInit(&encOptions)) {
@@ -48,51 +55,71 @@ std::vector<std::uint8_t> encodeAnimatedWebp(const std::vector<Image>& frames,
     if (encOptions.kmin >= encOptions.kmax) encOptions.kmin = encOptions.kmax - 1;
   }
 
-  WebPConfig config;
-  if (!WebPConfigInit(&config)) throw RenderError("libwebp: WebPConfigInit failed");
-  config.lossless = options.lossless ? 1 : 0;
-  config.quality = std::clamp(options.quality, 0.0f, 100.0f);
-  config.method = std::clamp(options.method, 0, 6);
-  config.thread_level = 0;
-  config.exact = 0;
-  if (!WebPValidateConfig(&config)) throw RenderError("libwebp: invalid encoder configuration");
+  if (!WebPConfigInit(&m.config)) throw RenderError("libwebp: WebPConfigInit failed");
+  m.config.lossless = options.lossless ? 1 : 0;
+  m.config.quality = std::clamp(options.quality, 0.0f, 100.0f);
+  m.config.method = std::clamp(options.method, 0, 6);
+  m.config.thread_level = 0;
+  m.config.exact = 0;
+  if (!WebPValidateConfig(&m.config)) throw RenderError("libwebp: invalid encoder configuration");
 
-  std::unique_ptr<WebPAnimEncoder, void (*)(WebPAnimEncoder*)> enc(
-      WebPAnimEncoderNew(w, h, &encOptions), WebPAnimEncoderDelete);
-  if (!enc) throw RenderError("libwebp: WebPAnimEncoderNew failed");
+  m.enc.reset(WebPAnimEncoderNew(width, height, &encOptions));
+  if (!m.enc) throw RenderError("libwebp: WebPAnimEncoderNew failed");
+}
 
-  int timestamp = 0;
-  for (const Image& f : frames) {
-    WebPPicture pic;
-    if (!WebPPictureInit(&pic)) throw RenderError("libwebp: WebPPictureInit failed");
-    pic.width = w;
-    pic.height = h;
-    pic.use_argb = 1;
-    if (!WebPPictureImportRGBA(&pic, f.bytes().data(), w * 4)) {
-      WebPPictureFree(&pic);
-      throw RenderError("libwebp: WebPPictureImportRGBA failed (out of memory?)");
-    }
-    const int ok = WebPAnimEncoderAdd(enc.get(), &pic, timestamp, &config);
-    WebPPictureFree(&pic);
-    if (!ok) {
-      throw RenderError(std::string("libwebp: adding a frame failed: ") +
-                        WebPAnimEncoderGetError(enc.get()));
-    }
-    timestamp += options.frameDurationMs;
+AnimatedWebpEncoder::~AnimatedWebpEncoder() = default;
+
+void AnimatedWebpEncoder::add(const Image& f) {
+  Impl& m = *impl_;
+  if (m.finished) throw RenderError("encodeAnimatedWebp: a frame after the end");
+  if (f.width() != m.width || f.height() != m.height) {
+    throw RenderError("encodeAnimatedWebp: the frames differ in size");
   }
-  if (!WebPAnimEncoderAdd(enc.get(), nullptr, timestamp, nullptr)) {
+  WebPPicture pic;
+  if (!WebPPictureInit(&pic)) throw RenderError("libwebp: WebPPictureInit failed");
+  pic.width = m.width;
+  pic.height = m.height;
+  pic.use_argb = 1;
+  if (!WebPPictureImportRGBA(&pic, f.bytes().data(), m.width * 4)) {
+    WebPPictureFree(&pic);
+    throw RenderError("libwebp: WebPPictureImportRGBA failed (out of memory?)");
+  }
+  const int ok = WebPAnimEncoderAdd(m.enc.get(), &pic, m.timestamp, &m.config);
+  WebPPictureFree(&pic);
+  if (!ok) {
+    throw RenderError(std::string("libwebp: adding a frame failed: ") +
+                      WebPAnimEncoderGetError(m.enc.get()));
+  }
+  m.timestamp += m.frameDurationMs;
+  ++m.frames;
+}
+
+std::vector<std::uint8_t> AnimatedWebpEncoder::finish() {
+  Impl& m = *impl_;
+  if (m.finished) throw RenderError("encodeAnimatedWebp: finished twice");
+  if (m.frames == 0) throw RenderError("encodeAnimatedWebp: no frames");
+  m.finished = true;
+  if (!WebPAnimEncoderAdd(m.enc.get(), nullptr, m.timestamp, nullptr)) {
     throw RenderError(std::string("libwebp: closing the animation failed: ") +
-                      WebPAnimEncoderGetError(enc.get()));
+                      WebPAnimEncoderGetError(m.enc.get()));
   }
   WebPData data;
   WebPDataInit(&data);
-  if (!WebPAnimEncoderAssemble(enc.get(), &data)) {
+  if (!WebPAnimEncoderAssemble(m.enc.get(), &data)) {
     throw RenderError(std::string("libwebp: assembling the animation failed: ") +
-                      WebPAnimEncoderGetError(enc.get()));
+                      WebPAnimEncoderGetError(m.enc.get()));
   }
   std::vector<std::uint8_t> out(data.bytes, data.bytes + data.size);
   WebPDataClear(&data);
   return out;
+}
+
+std::vector<std::uint8_t> encodeAnimatedWebp(const std::vector<Image>& frames,
+                                             const AnimationOptions& options) {
+  if (frames.empty()) throw RenderError("encodeAnimatedWebp: no frames");
+  AnimatedWebpEncoder enc(frames.front().width(), frames.front().height(), options);
+  for (const Image& f : frames) enc.add(f);
+  return enc.finish();
 }
 
 }  // namespace spacearm::render

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "report/render/Image.h"
@@ -20,6 +21,26 @@ struct AnimationOptions {
   // with 0 (a third less time and a little smaller than 24 for an arm's 36 frames).
   int keyframeEvery = 0;
   Rgba8 background = Rgba8{255, 255, 255, 255};
+};
+
+// Frames in, one at a time, so that a caller need not hold them all: the encoder keeps what it
+// needs (the previous frame, the candidates). Not copyable; one animation per encoder.
+class AnimatedWebpEncoder {
+ public:
+  // Throws RenderError for a non-positive frame duration or a size below 1 x 1.
+  AnimatedWebpEncoder(int width, int height, const AnimationOptions& options = AnimationOptions());
+  ~AnimatedWebpEncoder();
+  AnimatedWebpEncoder(const AnimatedWebpEncoder&) = delete;
+  AnimatedWebpEncoder& operator=(const AnimatedWebpEncoder&) = delete;
+
+  // Throws RenderError for a frame of another size or an encoder failure (libwebp's message).
+  void add(const Image& frame);
+  // The animation; no frame may be added after it. Throws RenderError if there was no frame.
+  std::vector<std::uint8_t> finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 // Frames of one size, in order. Throws RenderError on empty input, mixed sizes or an encoder

@@ -127,6 +127,26 @@ TEST(Output, AnimatedWebpHoldsTheFramesWithTheirDurations) {
 TEST(Output, AnimationRejectsMixedSizes) {
   EXPECT_THROW(encodeAnimatedWebp({Image(10, 10), Image(10, 11)}), RenderError);
   EXPECT_THROW(encodeAnimatedWebp({}), RenderError);
+  AnimatedWebpEncoder enc(10, 10);
+  EXPECT_THROW(enc.add(Image(11, 10)), RenderError);
+  EXPECT_THROW(enc.finish(), RenderError);  // no frame yet
+  enc.add(Image(10, 10));
+  EXPECT_FALSE(enc.finish().empty());
+  EXPECT_THROW(enc.add(Image(10, 10)), RenderError);
+}
+
+// Frames added one at a time (what ArmFrames does) give the bytes of the whole vector at once.
+TEST(Output, StreamedFramesGiveTheSameAnimation) {
+  const Camera cam = sampleCamera(80, 60);
+  Renderer r(80, 60);
+  std::vector<Image> frames;
+  for (int i = 0; i < 5; ++i) frames.push_back(r.render(sample(0.3 * i), cam));
+  AnimationOptions lossy;
+  lossy.lossless = false;
+  lossy.quality = 85;
+  AnimatedWebpEncoder enc(80, 60, lossy);
+  for (const Image& f : frames) enc.add(f);
+  EXPECT_EQ(enc.finish(), encodeAnimatedWebp(frames, lossy));
 }
 
 TEST(Output, StatusLinesFormatTimeAnglesAndTorques) {
