@@ -16,6 +16,7 @@
 #include "report/render/Font.h"
 #include "report/render/ImageIo.h"
 #include "report/render/Renderer.h"
+#include "report/render/RendererCache.h"
 #include "report/render/SimbodyScene.h"
 #include "report/render/Text.h"
 
@@ -102,8 +103,9 @@ struct ArmFrames::Impl {
   std::unique_ptr<plant::Plant> ff, dem;
   mutable SimTK::State ffState, demState;
   std::unique_ptr<render::Font> font;
-  mutable std::unique_ptr<render::Renderer> renderer;      // frames and animation
-  mutable std::unique_ptr<render::Renderer> tileRenderer;  // filmstrip tiles, made when needed
+  // The renderers of the frames and of the filmstrip tiles: the caller's, or our own.
+  std::unique_ptr<render::RendererCache> ownRenderers;
+  render::RendererCache* renderers = nullptr;
 
   render::Bounds motion;  // every pose of both systems, with the markers
   double markerZ = 0, gridZ = 0, gridStep = 0;
@@ -166,9 +168,7 @@ struct ArmFrames::Impl {
   }
 
   render::Renderer& frameRenderer() const {
-    if (!renderer)
-      renderer = std::make_unique<render::Renderer>(frameWidth(), opt.height, opt.samples);
-    return *renderer;
+    return renderers->get(frameWidth(), opt.height, opt.samples);
   }
 
   std::vector<render::Viewport> frameViewports() const {
@@ -331,17 +331,15 @@ struct ArmFrames::Impl {
 
   Image tile(std::size_t row) const {
     const int w = opt.tile_width, h = opt.tile_height;
-    if (!tileRenderer) {
-      tileRenderer =
-          std::make_unique<render::Renderer>(w, sideBySide() ? 2 * h + kTileGapPx : h, opt.samples);
-    }
+    render::Renderer& tileRenderer =
+        renderers->get(w, sideBySide() ? 2 * h + kTileGapPx : h, opt.samples);
     const std::vector<Scene> sc = scenes(row);
     std::vector<render::Viewport> vps{render::Viewport{0, 0, w, h}};
     if (sideBySide()) vps.push_back(render::Viewport{0, h + kTileGapPx, w, h});
     std::vector<render::View> views;
     for (std::size_t i = 0; i < sc.size(); ++i)
       views.push_back(render::View{&sc[i], tileCamera, vps[i]});
-    Image img = tileRenderer->render(views);
+    Image img = tileRenderer.render(views);
     if (sideBySide()) {
       render::fillRect(img, 0, h, w, kTileGapPx, kGap);
       render::TextStyle ts;
@@ -358,10 +356,15 @@ struct ArmFrames::Impl {
 };
 
 ArmFrames::ArmFrames(const model::ManipulatorParameters& params, const sim::Trace& trace,
-                     const ArmFrameOptions& options)
+                     const ArmFrameOptions& options, render::RendererCache* renderers)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.opt = options;
+  if (!renderers) {
+    m.ownRenderers = std::make_unique<render::RendererCache>();
+    renderers = m.ownRenderers.get();
+  }
+  m.renderers = renderers;
   const ArmFrameOptions& o = m.opt;
   if (o.width < 16 || o.height < 16 || o.tile_width < 16 || o.tile_height < 16) {
     throw std::invalid_argument("ArmFrames: views and filmstrip tiles must be at least 16 x 16 px");
@@ -531,7 +534,8 @@ std::vector<std::uint8_t> ArmFrames::animation(int frame_count, double fps) cons
   std::unique_ptr<render::AnimatedWebpEncoder> enc;
   for (std::size_t r : impl_->rowsAt(frame_count)) {
     const Image frame = impl_->render(r);
-    if (!enc) enc = std::make_unique<render::AnimatedWebpEncoder>(frame.width(), frame.height(), ao);
+    if (!enc)
+      enc = std::make_unique<render::AnimatedWebpEncoder>(frame.width(), frame.height(), ao);
     enc->add(frame);
   }
   return enc->finish();

@@ -13,6 +13,10 @@
 #include "report/render/Image.h"
 #include "sim/Trace.h"
 
+namespace spacearm::render {
+class RendererCache;
+}
+
 namespace spacearm::report {
 
 struct ArmFrameOptions {
@@ -54,7 +58,9 @@ struct ArmFrameFiles {
 // angles q2, q3, ... and base attitude base_qw..base_qz; the DEM takes the same attitude (its
 // frames are parallel to the free-floating system's) and has its pivot at C0, the origin. One
 // camera frames every row of both systems (and of the desired pose), so frames do not jump;
-// one Renderer (one OSMesa context) draws every frame. Not thread-safe: use from one thread.
+// one Renderer (one OSMesa context) draws every frame, and one the filmstrip tiles: from the
+// given cache (which must outlive this), so that several runs' frames share them, or made
+// here. Not thread-safe: use from one thread (the cache's).
 //
 // The trace needs t (non-decreasing), q<k> for k = 2 .. armLinkCount() + 1 and no further q<k>,
 // and base_qw, base_qx, base_qy, base_qz; the constructor throws std::invalid_argument naming
@@ -63,7 +69,8 @@ struct ArmFrameFiles {
 class ArmFrames {
  public:
   ArmFrames(const model::ManipulatorParameters& params, const sim::Trace& trace,
-            const ArmFrameOptions& options = ArmFrameOptions());
+            const ArmFrameOptions& options = ArmFrameOptions(),
+            render::RendererCache* renderers = nullptr);
   ~ArmFrames();
   ArmFrames(const ArmFrames&) = delete;
   ArmFrames& operator=(const ArmFrames&) = delete;

@@ -24,6 +24,7 @@
 #include "report/plot/Fonts.h"
 #include "report/plot/Output.h"
 #include "report/render/ImageIo.h"
+#include "report/render/RendererCache.h"
 
 namespace spacearm::report {
 
@@ -192,7 +193,8 @@ nlohmann::json metricRows(const nlohmann::json& m) {
 
 // Frames of the paper's controller's run (or the first that finished): the free-floating system
 // beside its DEM, the desired pose as a ghost. Null when no run finished.
-nlohmann::json writeCaseFrames(const ReportCase& rc, const fs::path& case_dir) {
+nlohmann::json writeCaseFrames(const ReportCase& rc, const fs::path& case_dir,
+                               render::RendererCache& renderers) {
   const scenario::ControllerRun* run = nullptr;
   for (const auto& r : rc.runs)
     if (r.result.ok && (!run || r.controller == kPaperController)) run = &r;
@@ -203,10 +205,10 @@ nlohmann::json writeCaseFrames(const ReportCase& rc, const fs::path& case_dir) {
   ArmFrameOptions still;
   still.width = 480;
   still.height = 300;
-  const ArmFrames frames(rc.scenario.system, run->result.trace, still);
+  const ArmFrames frames(rc.scenario.system, run->result.trace, still, &renderers);
   ArmFrameOptions moving = still;
   moving.side_by_side = false;
-  const ArmFrames overlay(rc.scenario.system, run->result.trace, moving);
+  const ArmFrames overlay(rc.scenario.system, run->result.trace, moving, &renderers);
   const fs::path out = case_dir / "frames";
   fs::create_directories(out);
   const ArmFrameFiles files{run->controller + "-frame.png", run->controller + "-filmstrip.png",
@@ -215,16 +217,17 @@ nlohmann::json writeCaseFrames(const ReportCase& rc, const fs::path& case_dir) {
   render::writePng((out / files.filmstrip).string(), frames.filmstrip(6));
   render::writeFile((out / files.animation).string(), overlay.animation(36, 9));
   const std::string who = " (" + run->controller + ")";
-  return {{"frame", figureJson("frames/" + files.frame, "arm frame" + who,
-                               "Mid-run: the free-floating system (left) and its DEM (right), the "
-                               "desired pose as a faint ghost, C0 marked" +
-                                   who + ".")},
-          {"filmstrip", figureJson("frames/" + files.filmstrip, "filmstrip" + who,
-                                   "Six poses over the run" + who + ".")},
-          {"animation", figureJson("frames/" + files.animation, "animation" + who,
-                                   "The whole run, animated (WebP): the DEM as a green ghost over the "
-                                   "free-floating system" +
-                                       who + ".")}};
+  return {
+      {"frame", figureJson("frames/" + files.frame, "arm frame" + who,
+                           "Mid-run: the free-floating system (left) and its DEM (right), the "
+                           "desired pose as a faint ghost, C0 marked" +
+                               who + ".")},
+      {"filmstrip", figureJson("frames/" + files.filmstrip, "filmstrip" + who,
+                               "Six poses over the run" + who + ".")},
+      {"animation", figureJson("frames/" + files.animation, "animation" + who,
+                               "The whole run, animated (WebP): the DEM as a green ghost over the "
+                               "free-floating system" +
+                                   who + ".")}};
 }
 
 // The comparison over every controller and case: a table of the main metrics and bar charts.
@@ -314,7 +317,8 @@ struct CaseOutput {
 
 // Writes one case's folder: data, the paper's figures, comparisons, frames and its page.
 CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::path& dir,
-                     const plot::Fonts& fonts, const Pages& pages, const Progress& progress) {
+                     const plot::Fonts& fonts, render::RendererCache& renderers, const Pages& pages,
+                     const Progress& progress) {
   CaseOutput out;
   const scenario::Scenario& sc = rc.scenario;
   const fs::path case_dir = dir / folder;
@@ -378,7 +382,7 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
              labeled, sc.name, {"e", "tau", "S", "V", "base_yaw"}, {}, fonts, case_dir))
       comparison.push_back(figureJson(w.png, w.caption, w.caption));
   progress(sc.name, "render");
-  const nlohmann::json frames = writeCaseFrames(rc, case_dir);
+  const nlohmann::json frames = writeCaseFrames(rc, case_dir, renderers);
   nlohmann::json case_page = {
       {"title", sc.name + " — spacearm reproduction report"},
       {"index_page", "../index.html"},
@@ -419,10 +423,12 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
   std::vector<std::exception_ptr> errors(in.cases.size());
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
-    const plot::Fonts thread_fonts;  // FreeType faces are not shared between threads
+    const plot::Fonts thread_fonts;   // FreeType faces are not shared between threads
+    render::RendererCache renderers;  // nor are OSMesa contexts; reused from case to case
     for (std::size_t i; (i = next++) < in.cases.size();) {
       try {
-        outputs[i] = writeCase(in.cases[i], folders[i], dir, thread_fonts, pages, progress);
+        outputs[i] =
+            writeCase(in.cases[i], folders[i], dir, thread_fonts, renderers, pages, progress);
       } catch (...) {
         errors[i] = std::current_exception();
       }

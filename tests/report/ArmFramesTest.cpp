@@ -16,6 +16,7 @@
 #include "report/render/Caption.h"
 #include "report/render/Font.h"
 #include "report/render/ImageIo.h"
+#include "report/render/RendererCache.h"
 
 using namespace spacearm;
 using render::Image;
@@ -272,6 +273,26 @@ TEST(ArmFrames, SameInputGivesTheSameBytes) {
   const auto webp = a.animation(3, 10);
   EXPECT_EQ(b.animation(3, 10), webp);
   EXPECT_NE(render::encodePng(a.frame(1)), png0);
+}
+
+// Renderers shared through a cache (as the report shares them between cases and between the
+// side-by-side and overlay frames of a case) draw what fresh ones draw.
+TEST(ArmFrames, SharedRenderersDrawTheSameFrames) {
+  const sim::Trace tr = makeTrace(threePoses());
+  render::RendererCache cache;
+  report::ArmFrameOptions overlay;
+  overlay.side_by_side = false;
+  const report::ArmFrames a(model::table4(), tr, {}, &cache),
+      b(model::table4(), tr, overlay, &cache);
+  const report::ArmFrames fresh_a(model::table4(), tr), fresh_b(model::table4(), tr, overlay);
+  for (int pass = 0; pass < 2; ++pass) {  // interleaved, twice: no state carries over
+    EXPECT_EQ(a.frame(1), fresh_a.frame(1));
+    EXPECT_EQ(b.frame(2), fresh_b.frame(2));
+    EXPECT_EQ(a.filmstrip(3), fresh_a.filmstrip(3));
+  }
+  EXPECT_EQ(cache.size(), 3u);  // side-by-side frame, overlay frame, filmstrip tile
+  EXPECT_EQ(&cache.get(100, 80, 4), &cache.get(100, 80, 4));
+  EXPECT_EQ(cache.size(), 4u);
 }
 
 namespace {

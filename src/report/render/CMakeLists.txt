@@ -17,7 +17,8 @@ add_library(spacearm_render
   Filmstrip.cpp
   Animation.cpp
   Compose.cpp
-  SimbodyScene.cpp)
+  SimbodyScene.cpp
+  RendererCache.cpp)
 target_include_directories(spacearm_render PUBLIC ${SPACEARM_SOURCE_DIR}/src)
 target_link_libraries(spacearm_render
   PUBLIC Eigen3::Eigen SimTKsimbody SimTKmath SimTKcommon

@@ -1,0 +1,25 @@
+// Renderers kept for reuse, one per frame size: an OSMesa context and its compiled shaders cost
+// more to make (~0.1 s with llvmpipe) than a frame does to draw.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <tuple>
+
+#include "report/render/Renderer.h"
+
+namespace spacearm::render {
+
+// Not thread-safe: a cache and its renderers belong to one thread (OSMesa binds a context to the
+// thread that draws with it).
+class RendererCache {
+ public:
+  // The renderer of this size and sample count, made on first use.
+  Renderer& get(int width, int height, int samples);
+  std::size_t size() const { return renderers_.size(); }
+
+ private:
+  std::map<std::tuple<int, int, int>, std::unique_ptr<Renderer>> renderers_;
+};
+
+}  // namespace spacearm::render
