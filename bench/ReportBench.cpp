@@ -57,7 +57,8 @@ BENCHMARK(runFigures)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-// The pieces of a case's frames as the report makes them (480x300 views, 36 animation frames).
+// The pieces of a case's frames as the report makes them (480x300 views, side by side for the
+// still frame and filmstrip, overlaid for the 36 animation frames).
 report::ArmFrameOptions reportFrameOptions() {
   report::ArmFrameOptions o;
   o.width = 480;
@@ -80,7 +81,9 @@ void caseFilmstrip(benchmark::State& state) {
 BENCHMARK(caseFilmstrip)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 void caseAnimation(benchmark::State& state) {
-  const report::ArmFrames frames(model::table4(), stepTrace(), reportFrameOptions());
+  report::ArmFrameOptions overlay = reportFrameOptions();  // as the report animates a case
+  overlay.side_by_side = false;
+  const report::ArmFrames frames(model::table4(), stepTrace(), overlay);
   for (auto _ : state) benchmark::DoNotOptimize(frames.animation(36, 9).data());
 }
 BENCHMARK(caseAnimation)->UseRealTime()->Unit(benchmark::kMillisecond);

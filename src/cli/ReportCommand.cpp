@@ -139,16 +139,18 @@ int makeReport(const ReportOptions& o) {
   ProgressLine progress;
   std::atomic<int> finished{0};
   int total = 0;
+  // The model section's open-loop runs first: they are the longest (accuracy 1e-12), and a long
+  // job last would leave the other threads idle at the end.
+  jobs.push_back([&] { input.model.free_floating = scenario::runScenario(eq_ff).trace; });
+  jobs.push_back([&] { input.model.dem = scenario::runScenario(eq_dem).trace; });
+  jobs.push_back([&] { input.model.coast = scenario::runScenario(coast).trace; });
+  total += 3;
   for (auto& c : cases)
     for (std::size_t i = 0; i < c.runs.size(); ++i) {
       jobs.push_back(
           [&c, i] { c.runs[i] = scenario::runController(c.scenario, c.scenario.controllers[i]); });
       ++total;
     }
-  jobs.push_back([&] { input.model.free_floating = scenario::runScenario(eq_ff).trace; });
-  jobs.push_back([&] { input.model.dem = scenario::runScenario(eq_dem).trace; });
-  jobs.push_back([&] { input.model.coast = scenario::runScenario(coast).trace; });
-  total += 3;
 
   const int threads =
       o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));

@@ -419,24 +419,37 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
     while (std::find(folders.begin(), folders.end(), folder) != folders.end()) folder += "-";
     folders.push_back(folder);
   }
+  // The model and fuzzy sections need no run: they are two more jobs of the same pool, first
+  // (the cases' jobs are longer, so the pool ends more evenly).
+  const std::size_t n_jobs = in.cases.size() + 2;
   std::vector<CaseOutput> outputs(in.cases.size());
-  std::vector<std::exception_ptr> errors(in.cases.size());
+  std::vector<std::exception_ptr> errors(n_jobs);
+  nlohmann::json summary_model, model, fuzzy;
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     const plot::Fonts thread_fonts;   // FreeType faces are not shared between threads
     render::RendererCache renderers;  // nor are OSMesa contexts; reused from case to case
-    for (std::size_t i; (i = next++) < in.cases.size();) {
+    for (std::size_t j; (j = next++) < n_jobs;) {
       try {
-        outputs[i] =
-            writeCase(in.cases[i], folders[i], dir, thread_fonts, renderers, pages, progress);
+        if (j == 0) {
+          progress("model", "plot");
+          model = modelSection(in, thread_fonts, dir, summary_model);
+        } else if (j == 1) {
+          progress("fuzzy", "plot");
+          fuzzy = fuzzySection(in.cases.empty() ? scenario::Scenario{} : in.cases.front().scenario,
+                               thread_fonts, dir);
+        } else {
+          outputs[j - 2] = writeCase(in.cases[j - 2], folders[j - 2], dir, thread_fonts,
+                                     renderers, pages, progress);
+        }
       } catch (...) {
-        errors[i] = std::current_exception();
+        errors[j] = std::current_exception();
       }
     }
     progress("", "idle");
   };
   std::vector<std::thread> pool;
-  for (int t = 1; t < std::min<int>(std::max(jobs, 1), static_cast<int>(in.cases.size())); ++t)
+  for (int t = 1; t < std::min<int>(std::max(jobs, 1), static_cast<int>(n_jobs)); ++t)
     pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
@@ -448,12 +461,6 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
     for (auto& r : o.runs) runs_json.push_back(r);
   }
 
-  progress("model", "plot");
-  nlohmann::json summary_model;
-  const nlohmann::json model = modelSection(in, fonts, dir, summary_model);
-  progress("fuzzy", "plot");
-  const nlohmann::json fuzzy =
-      fuzzySection(in.cases.empty() ? scenario::Scenario{} : in.cases.front().scenario, fonts, dir);
   progress("comparison", "plot");
   const nlohmann::json comparison = comparisonSection(runs_json, fonts, dir);
 
