@@ -28,23 +28,26 @@ std::vector<Eigen::Vector3d> Bounds::corners() const {
   return c;
 }
 
+Bounds boundsOf(const Solid& s) {
+  Bounds local, b;
+  if (s.shape == Shape::Mesh) {
+    if (!s.mesh) return b;
+    for (const auto& p : s.mesh->positions) local.extend(p.cast<double>());
+  } else if (s.shape == Shape::Cone) {
+    local.extend(Eigen::Vector3d(-1, 0, -1));
+    local.extend(Eigen::Vector3d(1, 1, 1));
+  } else {
+    local.extend(Eigen::Vector3d::Constant(-1));
+    local.extend(Eigen::Vector3d::Constant(1));
+  }
+  if (local.empty()) return b;
+  for (const auto& c : local.corners()) b.extend(s.transform * c);
+  return b;
+}
+
 Bounds boundsOf(const Scene& scene) {
   Bounds b;
-  for (const Solid& s : scene.solids) {
-    Bounds local;
-    if (s.shape == Shape::Mesh) {
-      if (!s.mesh) continue;
-      for (const auto& p : s.mesh->positions) local.extend(p.cast<double>());
-    } else if (s.shape == Shape::Cone) {
-      local.extend(Eigen::Vector3d(-1, 0, -1));
-      local.extend(Eigen::Vector3d(1, 1, 1));
-    } else {
-      local.extend(Eigen::Vector3d::Constant(-1));
-      local.extend(Eigen::Vector3d::Constant(1));
-    }
-    if (local.empty()) continue;
-    for (const auto& c : local.corners()) b.extend(s.transform * c);
-  }
+  for (const Solid& s : scene.solids) b.extend(boundsOf(s));
   for (const Segment& s : scene.segments) {
     b.extend(s.a);
     b.extend(s.b);

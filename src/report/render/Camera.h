@@ -23,6 +23,8 @@ struct Bounds {
   std::vector<Eigen::Vector3d> corners() const;
 };
 
+// Bounds of a solid: its unit shape's box (or its mesh's), transformed.
+Bounds boundsOf(const Solid& solid);
 // Bounds of everything a scene draws (solids by their transformed unit-shape boxes, segments).
 Bounds boundsOf(const Scene& scene);
 // Bounds over many scenes, e.g. one per pose of a motion.

@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <optional>
 
 #include "report/render/GlApi.h"
 #include "report/render/Meshes.h"
@@ -110,6 +112,29 @@ GridLayout gridLayout(const Scene& scene, const Eigen::Matrix4d& viewProj) {
   out.step = g.spacing > 0 ? g.spacing : niceGridStep(span, 10);
   while (span / out.step > 400) out.step *= 2;
   return out;
+}
+
+// The window-depth range [0, 1] a set of solids can reach: their boxes' corners, projected.
+// Nullopt when a corner lies behind a perspective eye (the range is then unknown).
+struct DepthRange {
+  double min = std::numeric_limits<double>::infinity();
+  double max = -std::numeric_limits<double>::infinity();
+};
+std::optional<DepthRange> depthRange(const std::vector<const Solid*>& solids,
+                                     const Eigen::Matrix4d& viewProj) {
+  DepthRange r;
+  for (const Solid* s : solids) {
+    const Bounds b = boundsOf(*s);
+    if (b.empty()) continue;
+    for (const Eigen::Vector3d& c : b.corners()) {
+      const Eigen::Vector4d clip = viewProj * c.homogeneous();
+      if (clip.w() <= 1e-12) return std::nullopt;
+      const double z = 0.5 * (clip.z() / clip.w()) + 0.5;
+      r.min = std::min(r.min, z);
+      r.max = std::max(r.max, z);
+    }
+  }
+  return r;
 }
 
 }  // namespace
@@ -438,12 +463,32 @@ struct Renderer::Impl {
     std::sort(groups.begin(), groups.end());
     groups.erase(std::unique(groups.begin(), groups.end()), groups.end());
     if (!groups.empty()) {
-      if (groups.size() > 1) ctx.saveDepth();
+      // Before each later group the depth of the opaque solids alone is restored, unless every
+      // solid of the group lies in front of every solid of the earlier groups: their depth
+      // cannot hide it then, and the depth test gives what it would against the opaque depth.
+      // (So an overlay's lifted DEM ghost costs no depth copies, about 7 ms a frame.)
+      std::vector<bool> restore(groups.size(), false);
+      {
+        constexpr double kMargin = 1e-4;  // window depth; above the polygon offset's few ulps
+        double earlier_min = std::numeric_limits<double>::infinity();
+        for (std::size_t k = 0; k < groups.size(); ++k) {
+          std::vector<const Solid*> members;
+          for (const Solid& s : scene.solids)
+            if (s.opacity < 1.0f && s.opacity > 0.0f && s.ghostGroup == groups[k])
+              members.push_back(&s);
+          const std::optional<DepthRange> r = depthRange(members, vs.viewProj);
+          if (k > 0) restore[k] = !r || !(r->max + kMargin < earlier_min);
+          earlier_min =
+              r ? std::min(earlier_min, r->min) : -std::numeric_limits<double>::infinity();
+        }
+      }
+      const bool save = std::find(restore.begin(), restore.end(), true) != restore.end();
+      if (save) ctx.saveDepth();
       glEnable(GL_POLYGON_OFFSET_FILL);
       glPolygonOffset(1.0f, 8.0f);
       gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
       for (std::size_t k = 0; k < groups.size(); ++k) {
-        if (k > 0) {
+        if (restore[k]) {
           glDepthMask(GL_TRUE);
           ctx.restoreDepth();
         }

@@ -172,6 +172,16 @@ TEST(Renderer, GhostsBlendOnceAndHideBehindCoincidentSolids) {
   base.lighting = s.lighting;
   const Image both = r.render(overlay(overlay(base, one, g1), one, g2), cam);
   EXPECT_TRUE(near(at(both, 0.0, 0.0), toRgba8(twice), 3));
+
+  // The second group wholly in front of the first (the renderer then keeps the first's depth)
+  // or wholly behind it (it restores the opaque depth first): both show through either way.
+  for (double dz : {2.0, -2.0}) {
+    Scene moved = one;
+    for (Solid& solid : moved.solids) solid.transform.pretranslate(Eigen::Vector3d(0, 0, dz));
+    const Image im2 = r.render(overlay(overlay(base, one, g1), moved, g2), cam);
+    EXPECT_TRUE(near(at(im2, 0.0, 0.0), toRgba8(twice), 3)) << "dz " << dz;
+    EXPECT_TRUE(near(at(im2, 0.5, 0.5), white, 1));
+  }
 }
 
 TEST(Renderer, SegmentsHaveTheirPixelWidth) {
