@@ -1,44 +1,29 @@
-// libpng driver for Cairo image surfaces: fixed settings, written to memory.
+// The PNG container written by hand around a libdeflate-compressed image: it is small, and the
+// compression is most of a figure's cost.
 #include "report/png/SurfacePng.h"
 
-#include <png.h>
+#include <libdeflate.h>
 
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
-#include <vector>
 
 namespace spacearm::png {
 
 namespace {
 
-void appendToString(png_structp png, png_bytep data, png_size_t length) {
-  static_cast<std::string*>(png_get_io_ptr(png))
-      ->append(reinterpret_cast<const char*>(data), length);
+void putU32(std::string& out, std::uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out += static_cast<char>((v >> shift) & 255);
 }
-void noFlush(png_structp) {}
 
-[[noreturn]] void onError(png_structp, png_const_charp message) {
-  throw std::runtime_error(std::string("libpng: ") + message);
+// A chunk: length, type, data, CRC-32 of type and data.
+void putChunk(std::string& out, const char type[4], const void* data, std::size_t size) {
+  putU32(out, static_cast<std::uint32_t>(size));
+  const std::size_t start = out.size();
+  out.append(type, 4);
+  out.append(static_cast<const char*>(data), size);
+  putU32(out, libdeflate_crc32(0, out.data() + start, size + 4));
 }
-void onWarning(png_structp, png_const_charp) {}
-
-// Frees the write struct however the encoding ends.
-struct WriteStruct {
-  png_structp png = nullptr;
-  png_infop info = nullptr;
-  WriteStruct() {
-    png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, onError, onWarning);
-    if (!png) throw std::runtime_error("libpng: cannot create a write struct");
-    info = png_create_info_struct(png);
-    if (!info) {
-      png_destroy_write_struct(&png, nullptr);
-      throw std::runtime_error("libpng: cannot create an info struct");
-    }
-  }
-  ~WriteStruct() { png_destroy_write_struct(&png, &info); }
-  WriteStruct(const WriteStruct&) = delete;
-  WriteStruct& operator=(const WriteStruct&) = delete;
-};
 
 }  // namespace
 
@@ -54,22 +39,18 @@ std::string encodeSurfacePng(cairo_surface_t* surface) {
   const unsigned char* data = cairo_image_surface_get_data(surface);
   if (w <= 0 || h <= 0 || !data) throw std::runtime_error("PNG: the surface is empty");
 
-  std::string out;
-  WriteStruct ws;
-  png_set_write_fn(ws.png, &out, appendToString, noFlush);
-  png_set_compression_level(ws.png, 6);
-  png_set_filter(ws.png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
-  png_set_IHDR(ws.png, ws.info, static_cast<png_uint_32>(w), static_cast<png_uint_32>(h), 8,
-               alpha ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
-  png_write_info(ws.png, ws.info);
+  // The filtered image: each row a filter-type byte (0, none) and its pixels.
   const int channels = alpha ? 4 : 3;
-  std::vector<png_byte> row(static_cast<std::size_t>(w) * channels);
+  const std::size_t row_bytes = static_cast<std::size_t>(w) * channels + 1;
+  // Uninitialised (every byte is written): zeroing megabytes costs as much as compressing them.
+  const std::size_t raw_size = row_bytes * h;
+  const std::unique_ptr<std::uint8_t[]> raw(new std::uint8_t[raw_size]);
   for (int y = 0; y < h; ++y) {
     // Cairo keeps a pixel as a native-endian 32-bit word: A (or unused) R G B from the top.
     const auto* src =
         reinterpret_cast<const std::uint32_t*>(data + static_cast<std::size_t>(y) * stride);
-    png_byte* dst = row.data();
+    std::uint8_t* dst = raw.get() + y * row_bytes;
+    *dst++ = 0;
     for (int x = 0; x < w; ++x, dst += channels) {
       const std::uint32_t p = src[x];
       std::uint32_t r = (p >> 16) & 255, g = (p >> 8) & 255, b = p & 255;
@@ -82,15 +63,34 @@ std::string encodeSurfacePng(cairo_surface_t* surface) {
           g = (g * 255 + a / 2) / a;
           b = (b * 255 + a / 2) / a;
         }
-        dst[3] = static_cast<png_byte>(a);
+        dst[3] = static_cast<std::uint8_t>(a);
       }
-      dst[0] = static_cast<png_byte>(r);
-      dst[1] = static_cast<png_byte>(g);
-      dst[2] = static_cast<png_byte>(b);
+      dst[0] = static_cast<std::uint8_t>(r);
+      dst[1] = static_cast<std::uint8_t>(g);
+      dst[2] = static_cast<std::uint8_t>(b);
     }
-    png_write_row(ws.png, row.data());
   }
-  png_write_end(ws.png, ws.info);
+
+  std::unique_ptr<libdeflate_compressor, void (*)(libdeflate_compressor*)> compressor(
+      libdeflate_alloc_compressor(6), libdeflate_free_compressor);
+  if (!compressor) throw std::runtime_error("PNG: cannot allocate a compressor");
+  const std::size_t bound = libdeflate_zlib_compress_bound(compressor.get(), raw_size);
+  const std::unique_ptr<std::uint8_t[]> idat(new std::uint8_t[bound]);
+  const std::size_t idat_size =
+      libdeflate_zlib_compress(compressor.get(), raw.get(), raw_size, idat.get(), bound);
+  if (idat_size == 0) throw std::runtime_error("PNG: compression failed");
+
+  std::string out("\x89PNG\r\n\x1a\n", 8);
+  std::string ihdr;
+  putU32(ihdr, static_cast<std::uint32_t>(w));
+  putU32(ihdr, static_cast<std::uint32_t>(h));
+  ihdr += static_cast<char>(8);              // bit depth
+  ihdr += static_cast<char>(alpha ? 6 : 2);  // colour type: RGBA or RGB
+  ihdr += std::string(3, '\0');              // deflate, adaptive filtering, no interlace
+  out.reserve(8 + 25 + idat_size + 12 + 12);
+  putChunk(out, "IHDR", ihdr.data(), ihdr.size());
+  putChunk(out, "IDAT", idat.get(), idat_size);
+  putChunk(out, "IEND", nullptr, 0);
   return out;
 }
 
