@@ -243,6 +243,14 @@ PlantReadout Plant::readout(const State& s) const {
   return r;
 }
 
+void Plant::normalizeBaseAttitude(State& s) const {
+  const int i0 = base_.getFirstQIndex(s);  // Free and Ball: the quaternion comes first
+  Vector& q = s.updQ();
+  const double n = std::sqrt(q[i0] * q[i0] + q[i0 + 1] * q[i0 + 1] + q[i0 + 2] * q[i0 + 2] +
+                             q[i0 + 3] * q[i0 + 3]);
+  for (int i = 0; i < 4; ++i) q[i0 + i] /= n;
+}
+
 void Plant::setPose(State& s, const Eigen::VectorXd& q,
                     const Eigen::Quaterniond& base_attitude) const {
   const int n = activeJointCount();

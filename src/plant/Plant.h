@@ -64,6 +64,10 @@ class Plant {
 
   PlantReadout readout(const SimTK::State& s) const;  // needs Stage::Velocity
 
+  // Scales the base's (free-floating) or the pivot's (DEM) attitude quaternion to unit norm, the
+  // only constraint of both trees (e.g. after interpolating a state).
+  void normalizeBaseAttitude(SimTK::State& s) const;
+
   // Poses the system from joint angles and base attitude alone (for drawing a recorded row): at
   // rest, C0 at the origin, as makeInitialState would. In place: s must be a state of this
   // system (e.g. its default state); nothing is reallocated.

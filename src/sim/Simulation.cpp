@@ -112,9 +112,11 @@ struct StepEnd {
 };
 
 // y(t) on [a.t, b.t] from the values and slopes at both ends, into `out` (time, y; the rest of
-// out, e.g. the drive's epoch, is the caller's), then projected onto the quaternion norms.
-void interpolate(const MultibodySystem& system, const StepEnd& a, const State& b, double t,
-                 double tolerance, State& out) {
+// out, e.g. the drive's epoch, is the caller's), then put back on the unit quaternion: the one
+// constraint of these trees (what System::project would do, at a fifth of its cost).
+void interpolate(const plant::Plant& plant, const StepEnd& a, const State& b, double t,
+                 State& out) {
+  const MultibodySystem& system = plant.system();
   const double h = b.getTime() - a.t, u = (t - a.t) / h;
   const double h00 = (1 + 2 * u) * (1 - u) * (1 - u), h10 = u * (1 - u) * (1 - u);
   const double h01 = u * u * (3 - 2 * u), h11 = u * u * (u - 1);
@@ -125,7 +127,7 @@ void interpolate(const MultibodySystem& system, const StepEnd& a, const State& b
   Vector& y = out.updY();
   for (int i = 0; i < y.size(); ++i)
     y[i] = h00 * a.y[i] + h10 * h * a.ydot[i] + h01 * y1[i] + h11 * h * ydot1[i];
-  system.project(out, tolerance);
+  plant.normalizeBaseAttitude(out);
   system.realize(out, Stage::Velocity);
 }
 
@@ -185,8 +187,7 @@ RunResult simulate(const plant::Plant& plant, const plant::InitialConditions& ic
           throw std::runtime_error("integrator stepped past the output instant t = " +
                                    formatNumber(t_out()));
         plant.setEpoch(between, plant.epoch(advanced));
-        interpolate(system, before, advanced, t_out(), settings.integrator.constraint_tolerance,
-                    between);
+        interpolate(plant, before, advanced, t_out(), between);
         record(recorder, between, full_rate ? &dense : nullptr);
       }
       system.realize(advanced, Stage::Velocity);

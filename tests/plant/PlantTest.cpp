@@ -74,6 +74,29 @@ TEST(Plant, SetPoseInPlaceMatchesAFreshInitialState) {
   }
 }
 
+// After an interpolation the attitude quaternion is off unit length: scaled back, the pose is
+// the same and the norm exactly one (to rounding), on both trees.
+TEST(Plant, NormalizeBaseAttitudeRestoresTheUnitQuaternion) {
+  for (PlantKind kind : {PlantKind::FreeFloating, PlantKind::Dem}) {
+    const Plant p(kind, model::table4(), std::make_shared<NoTorque>());
+    InitialConditions ic;
+    ic.q = Eigen::Vector2d(0.4, -0.3);
+    ic.base_attitude = Eigen::Quaterniond(0.9, 0.1, -0.2, 0.3).normalized();
+    SimTK::State s = p.makeInitialState(ic);
+    const Eigen::Vector3d ee = p.readout(s).p_GE;
+    const SimTK::Vector q0 = s.getQ();
+    s.updQ()[0] *= 1 + 1e-9;  // the first four q are the quaternion
+    s.updQ()[2] *= 1 - 2e-9;
+    p.normalizeBaseAttitude(s);
+    p.system().realize(s, SimTK::Stage::Velocity);
+    double n2 = 0;
+    for (int i = 0; i < 4; ++i) n2 += s.getQ()[i] * s.getQ()[i];
+    EXPECT_NEAR(n2, 1.0, 4e-16);
+    for (int i = 4; i < s.getNQ(); ++i) EXPECT_EQ(s.getQ()[i], q0[i]);  // the rest untouched
+    EXPECT_LT((p.readout(s).p_GE - ee).norm(), 1e-8);
+  }
+}
+
 // The DEM's end effector coincides with the free-floating one (relative to C0) at every pose,
 // and the pivot is C0: the construction of Eq. (11), checked on Simbody's own kinematics.
 TEST(Plant, DemEndEffectorCoincidesWithFreeFloatingEndEffector) {
