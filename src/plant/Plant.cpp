@@ -171,18 +171,11 @@ SimTK::State Plant::makeInitialState(const InitialConditions& ic) const {
   if ((ic.q.size() != 0 && ic.q.size() != n) || (ic.dq.size() != 0 && ic.dq.size() != n))
     throw std::invalid_argument("initial joint angles and rates need one value per active joint");
   State s = system_.getDefaultState();
-  const Eigen::Quaterniond qa = ic.base_attitude.normalized();
-  base_.setQToFitRotation(s, Rotation(Quaternion(qa.w(), qa.x(), qa.y(), qa.z())));
+  setPose(s, ic.q.size() == 0 ? Eigen::VectorXd::Zero(n) : ic.q, ic.base_attitude);
   base_.setUToFitAngularVelocity(s, toVec3(ic.base_angular_velocity));
-  for (int k = 0; k < n; ++k) {
-    joints_[k].setOneQ(s, 0, value(ic.q, k));
-    joints_[k].setOneU(s, 0, value(ic.dq, k));
-  }
+  for (int k = 0; k < n; ++k) joints_[k].setOneU(s, 0, value(ic.dq, k));
   if (kind_ == PlantKind::FreeFloating) {
-    // Shift the whole system so that C0 sits at the origin and moves with zero velocity.
-    system_.realize(s, Stage::Position);
-    const Vec3 p_GC0 = matter_.calcSystemMassCenterLocationInGround(s);
-    base_.setQToFitTranslation(s, base_.getBodyOriginLocation(s) - p_GC0);
+    // C0 sits at the origin (setPose); now it must move with zero velocity.
     system_.realize(s, Stage::Velocity);
     const Vec3 v_GC0 = matter_.calcSystemMassCenterVelocityInGround(s);
     base_.setUToFitLinearVelocity(s, base_.getBodyOriginVelocity(s) - v_GC0);
@@ -255,14 +248,14 @@ void Plant::setPose(State& s, const Eigen::VectorXd& q,
                     const Eigen::Quaterniond& base_attitude) const {
   const int n = activeJointCount();
   if (q.size() != n) throw std::invalid_argument("setPose: one joint angle per active joint");
-  // The steps of makeInitialState from a default state, on s itself (a State copy costs more
-  // than posing).
+  // In place: a State copy costs more than posing.
   s.updU() = 0;
   const Eigen::Quaterniond qa = base_attitude.normalized();
   base_.setQToFitRotation(s, Rotation(Quaternion(qa.w(), qa.x(), qa.y(), qa.z())));
   if (kind_ == PlantKind::FreeFloating) base_.setQToFitTranslation(s, Vec3(0));
   for (int k = 0; k < n; ++k) joints_[k].setOneQ(s, 0, q(k));
   if (kind_ == PlantKind::FreeFloating) {
+    // Shift the whole system so that C0 sits at the origin.
     system_.realize(s, Stage::Position);
     const Vec3 p_GC0 = matter_.calcSystemMassCenterLocationInGround(s);
     base_.setQToFitTranslation(s, base_.getBodyOriginLocation(s) - p_GC0);

@@ -541,8 +541,8 @@ std::vector<std::uint8_t> ArmFrames::animation(int frame_count, double fps) cons
   return enc->finish();
 }
 
-ArmFrameFiles ArmFrames::writeAll(const std::filesystem::path& out_dir,
-                                  const std::string& stem) const {
+ArmFrameFiles ArmFrames::writeAll(const std::filesystem::path& out_dir, const std::string& stem,
+                                  const ArmFrames* animated) const {
   if (stem.empty() || stem.find('/') != std::string::npos) {
     throw std::invalid_argument("ArmFrames::writeAll: the stem must be a non-empty file name");
   }
@@ -550,8 +550,9 @@ ArmFrameFiles ArmFrames::writeAll(const std::filesystem::path& out_dir,
   ArmFrameFiles f{stem + "-frame.png", stem + "-filmstrip.png", stem + "-animation.webp"};
   render::writePng((out_dir / f.frame).string(), frame(middleRow()));
   render::writePng((out_dir / f.filmstrip).string(), filmstrip(6));
+  const ArmFrames& a = animated ? *animated : *this;
   render::writeFile((out_dir / f.animation).string(),
-                    animation(impl_->opt.animation_frames, impl_->opt.animation_fps));
+                    a.animation(a.options().animation_frames, a.options().animation_fps));
   return f;
 }
 

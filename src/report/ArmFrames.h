@@ -92,8 +92,10 @@ class ArmFrames {
   std::vector<std::uint8_t> animation(int frame_count, double fps) const;
 
   // Writes <stem>-frame.png (the middle row), <stem>-filmstrip.png and <stem>-animation.webp
-  // into out_dir (created), returning their names.
-  ArmFrameFiles writeAll(const std::filesystem::path& out_dir, const std::string& stem) const;
+  // into out_dir (created), returning their names. The animation is `animated`'s when given
+  // (e.g. an overlay of the same run beside this side-by-side one), with its options.
+  ArmFrameFiles writeAll(const std::filesystem::path& out_dir, const std::string& stem,
+                         const ArmFrames* animated = nullptr) const;
 
   // Where the camera of each view looks (the same for both views), its view size, and the
   // pixel of a world point in a view of the full frame: view 0 is the free-floating system

@@ -23,7 +23,6 @@
 #include "report/Sha256.h"
 #include "report/plot/Fonts.h"
 #include "report/plot/Output.h"
-#include "report/render/ImageIo.h"
 #include "report/render/RendererCache.h"
 
 namespace spacearm::report {
@@ -208,14 +207,10 @@ nlohmann::json writeCaseFrames(const ReportCase& rc, const fs::path& case_dir,
   const ArmFrames frames(rc.scenario.system, run->result.trace, still, &renderers);
   ArmFrameOptions moving = still;
   moving.side_by_side = false;
+  moving.animation_frames = 36;
+  moving.animation_fps = 9;
   const ArmFrames overlay(rc.scenario.system, run->result.trace, moving, &renderers);
-  const fs::path out = case_dir / "frames";
-  fs::create_directories(out);
-  const ArmFrameFiles files{run->controller + "-frame.png", run->controller + "-filmstrip.png",
-                            run->controller + "-animation.webp"};
-  render::writePng((out / files.frame).string(), frames.frame(frames.middleRow()));
-  render::writePng((out / files.filmstrip).string(), frames.filmstrip(6));
-  render::writeFile((out / files.animation).string(), overlay.animation(36, 9));
+  const ArmFrameFiles files = frames.writeAll(case_dir / "frames", run->controller, &overlay);
   const std::string who = " (" + run->controller + ")";
   return {
       {"frame", figureJson("frames/" + files.frame, "arm frame" + who,
@@ -439,8 +434,8 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
           fuzzy = fuzzySection(in.cases.empty() ? scenario::Scenario{} : in.cases.front().scenario,
                                thread_fonts, dir);
         } else {
-          outputs[j - 2] = writeCase(in.cases[j - 2], folders[j - 2], dir, thread_fonts,
-                                     renderers, pages, progress);
+          outputs[j - 2] = writeCase(in.cases[j - 2], folders[j - 2], dir, thread_fonts, renderers,
+                                     pages, progress);
         }
       } catch (...) {
         errors[j] = std::current_exception();
