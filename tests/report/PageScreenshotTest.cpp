@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "report/Pages.h"
+#include "report/TempDir.h"
 
 namespace spacearm::report {
 namespace {
@@ -29,22 +30,7 @@ using nlohmann::json;
 const char* kChromium = "/usr/bin/chromium";
 constexpr int kWidth = 1280, kHeight = 2000;
 
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "spacearm-shot-XXXXXX").string();
-    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using testing::TempDir;
 
 std::string readFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -335,7 +321,7 @@ bool haveChromium() {
 TEST(PageScreenshot, IndexRendersWithHeaderTextAndFigures) {
   if (!haveChromium())
     GTEST_SKIP() << kChromium << " is absent (Debian package `chromium`); not screenshotting";
-  TempDir dir;
+  TempDir dir("spacearm-shot");
   const fs::path out = dir.path() / "report";
   drawFigure(out / "model/dem-equivalence.png", 0, true);  // the patch to find
   drawFigure(out / "model/momentum.png", 1, false);
@@ -364,7 +350,7 @@ TEST(PageScreenshot, IndexRendersWithHeaderTextAndFigures) {
 TEST(PageScreenshot, CasePageShowsItsFigures) {
   if (!haveChromium())
     GTEST_SKIP() << kChromium << " is absent (Debian package `chromium`); not screenshotting";
-  TempDir dir;
+  TempDir dir("spacearm-shot");
   const fs::path out = dir.path() / "report";
   drawFigure(out / "step/frame.png", 6, false);
   drawFigure(out / "step/fsmpid/fig08-gains.png", 7, true);

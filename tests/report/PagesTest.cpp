@@ -1,6 +1,7 @@
 // The report pages: self-contained (every relative reference exists, nothing remote, the style
 // inlined), escaped, and clear about template and context errors.
 #include "report/Pages.h"
+#include "report/TempDir.h"
 
 #include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
@@ -36,22 +37,7 @@ const std::string kEvil = "<script>alert(\"x\")</script> & \"q\"";
 const std::string kEvilEscaped =
     "&lt;script&gt;alert(&quot;x&quot;)&lt;/script&gt; &amp; &quot;q&quot;";
 
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "spacearm-pages-XXXXXX").string();
-    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using testing::TempDir;
 
 void writeFile(const fs::path& path, const std::string& bytes) {
   fs::create_directories(path.parent_path());
@@ -260,7 +246,7 @@ std::set<std::string> checkReferences(const fs::path& out, const fs::path& page)
 }
 
 TEST(Pages, EveryRelativeReferenceExists) {
-  TempDir dir;
+  TempDir dir("spacearm-pages");
   writeFixture(dir.path(), "step");
   const auto from_index = checkReferences(dir.path(), dir.path() / "index.html");
   const auto from_case = checkReferences(dir.path(), dir.path() / "cases/step.html");
@@ -371,7 +357,7 @@ TEST(Pages, StyleIsInlined) {
   }
 
   // The style comes from the assets folder given, and a caller's "style" is replaced.
-  TempDir dir;
+  TempDir dir("spacearm-pages");
   writeFile(dir.path() / "style.css", "body { color: #123456; }\n");
   json ctx = indexContext("step");
   ctx["style"] = "</style><script>bad()</script>";
@@ -386,7 +372,7 @@ TEST(Pages, StyleIsInlined) {
 }
 
 TEST(Pages, MissingTemplateIsAClearError) {
-  TempDir dir;
+  TempDir dir("spacearm-pages");
   const Pages pages(dir.path() / "no-such-dir");
   try {
     pages.renderIndex(indexContext("step"));
@@ -408,7 +394,7 @@ TEST(Pages, MissingTemplateIsAClearError) {
 }
 
 TEST(Pages, BrokenTemplateOrPartialIsAClearError) {
-  TempDir dir;
+  TempDir dir("spacearm-pages");
   writeFile(dir.path() / "index.html.mustache", "<p>{{#claims}}{{claim}}</p>\n");
   try {
     Pages(dir.path()).renderIndex(indexContext("step"));
@@ -528,7 +514,7 @@ TEST(Pages, OptionalPartsAndVerdicts) {
 }
 
 TEST(Pages, WritePageIsAtomicAndLeavesNoTemporaries) {
-  TempDir dir;
+  TempDir dir("spacearm-pages");
   const fs::path page = dir.path() / "sub/dir/index.html";
   Pages::writePage(page, "first");
   EXPECT_EQ(readFile(page), "first");
