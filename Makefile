@@ -21,7 +21,7 @@ REPORT_INPUTS := $(wildcard assets/scenarios/*.toml templates/*.mustache templat
 report: build reports/index.html
 
 reports/index.html: $(BUILD)/spacearm $(REPORT_INPUTS)
-	@$(BUILD)/spacearm report --out reports
+	@$(BUILD)/spacearm report --out reports --force
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -1,6 +1,13 @@
 # cli/: the spacearm executable and its subcommands.
-add_executable(spacearm main.cpp DemCommand.cpp RunCommand.cpp ScenarioSource.cpp OutputStaging.cpp
+# The output folder's staging, on its own so that its tests can drive it directly.
+add_library(spacearm_output OutputStaging.cpp)
+target_include_directories(spacearm_output PUBLIC ${SPACEARM_SOURCE_DIR}/src)
+target_link_libraries(spacearm_output PRIVATE spacearm_warnings)
+
+add_executable(spacearm main.cpp CommonOptions.cpp DemCommand.cpp RunCommand.cpp ScenarioSource.cpp
   FuzzyCommand.cpp ReportCommand.cpp)
-target_link_libraries(spacearm PRIVATE spacearm_scenario spacearm_report CLI11::CLI11 nlohmann_json::nlohmann_json
-                      spacearm_warnings)
+target_link_libraries(spacearm PRIVATE spacearm_output spacearm_scenario spacearm_report CLI11::CLI11
+                      nlohmann_json::nlohmann_json spacearm_warnings)
+target_compile_definitions(spacearm PRIVATE SPACEARM_VERSION="${PROJECT_VERSION}"
+                           SPACEARM_COMMIT="${SPACEARM_COMMIT}")
 set_target_properties(spacearm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

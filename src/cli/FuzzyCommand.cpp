@@ -19,12 +19,18 @@ struct FuzzyOptions {
 };
 
 int printMap(const FuzzyOptions& o) {
-  if (!(o.step > 0) || !(o.range >= 0) || !std::isfinite(o.range))
+  if (!(o.step > 0) || !std::isfinite(o.step) || !(o.range >= 0) || !std::isfinite(o.range))
     throw std::invalid_argument("--step must be positive and --range non-negative");
+  // At most 1001 x 1001 rows (~50 MB of CSV): checked before the division can overflow.
+  constexpr long kMaxPerAxis = 1001;
+  if (2 * o.range / o.step > kMaxPerAxis)
+    throw std::invalid_argument("--range " + sim::formatNumber(o.range) + " --step " +
+                                sim::formatNumber(o.step) + " gives over " +
+                                std::to_string(kMaxPerAxis) +
+                                " points per axis; take a larger --step or a smaller --range");
   const long count = std::lround(2 * o.range / o.step);
   if (std::abs(count * o.step - 2 * o.range) > 1e-9 * std::max(1.0, o.range))
     throw std::invalid_argument("--range must be a whole number of --step on each side");
-  if (count > 100000) throw std::invalid_argument("the grid is too large (over 100000 per axis)");
   control::FuzzySchedulerParameters p = resolveScenario(o.file, "").control.fuzzy;
   if (o.no_clamp) p.clamp_to_universe = false;
   const control::FuzzyGainScheduler scheduler(p);

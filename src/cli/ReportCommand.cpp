@@ -12,8 +12,12 @@
 #include <thread>
 
 #include "cli/Commands.h"
+#include "cli/CommonOptions.h"
 #include "cli/OutputStaging.h"
+#include "cli/Progress.h"
+#include "cli/ScenarioSource.h"
 #include "report/ReportBuilder.h"
+#include "scenario/CaseName.h"
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioLoader.h"
 
@@ -26,6 +30,8 @@ struct ReportOptions {
   std::string out = "reports";
   int jobs = 0;  // 0: the number of cores
   bool timings = false;
+  bool force = false;
+  double max_wall = kDefaultMaxWall;
 };
 
 // Time per stage, for --timings: each progress call closes the calling thread's stage before it.
@@ -91,40 +97,30 @@ std::string embeddedText(const std::string& name) {
   throw std::out_of_range("no embedded case '" + name + "'");
 }
 
-// A progress line on a terminal; nothing in a log.
-class ProgressLine {
- public:
-  ProgressLine() : tty_(::isatty(2) != 0) {}
-  void operator()(const std::string& what, const std::string& stage) {
-    if (!tty_ || stage == "idle") return;
-    std::lock_guard<std::mutex> lock(mutex_);
-    std::cerr << "\r\033[K" << prefix_ << what << ": " << stage << std::flush;
-  }
-  void setPrefix(std::string p) { prefix_ = std::move(p); }
-  void done() {
-    if (tty_) std::cerr << "\r\033[K";
-  }
-
- private:
-  bool tty_;
-  std::mutex mutex_;
-  std::string prefix_;
-};
-
 int makeReport(const ReportOptions& o) {
-  // Load everything first: bad input stops the command before anything is run or written.
+  // Load everything and check the output folder first: bad input stops the command before
+  // anything is run or written.
   std::vector<report::ReportCase> cases;
   if (o.files.empty()) {
     for (const char* name : kDefaultCases)
       cases.push_back({scenario::embeddedScenario(name), embeddedText(name), {}});
   } else {
-    for (const auto& f : o.files) {
-      scenario::Scenario sc = scenario::loadScenarioFile(f);
-      cases.push_back({std::move(sc), readText(f), {}});
-    }
+    std::vector<scenario::Scenario> loaded = loadScenarioFiles(o.files);
+    for (std::size_t i = 0; i < loaded.size(); ++i)
+      cases.push_back({std::move(loaded[i]), readText(o.files[i]), {}});
   }
-  for (auto& c : cases)
+  std::vector<scenario::Scenario> all;
+  for (const auto& c : cases) all.push_back(c.scenario);
+  checkDistinctNames(all);
+  std::vector<std::string> entries = scenario::reservedCaseNames();
+  for (const auto& c : cases) entries.push_back(c.scenario.name);
+  OutputStaging staging(o.out, entries, o.force);
+
+  ProgressLine progress;
+  for (auto& c : cases) {
+    c.scenario.run.max_wall_seconds = o.max_wall;
     for (std::size_t i = 0; i < c.scenario.controllers.size(); ++i) c.runs.emplace_back();
+  }
 
   report::ReportInput input;
   input.model.equivalence_case = "open-loop-sinusoid";
@@ -136,7 +132,6 @@ int makeReport(const ReportOptions& o) {
   // Every simulation is a job; results land in fixed slots, so the order of completion does not
   // change the report.
   std::vector<std::function<void()>> jobs;
-  ProgressLine progress;
   std::atomic<int> finished{0};
   int total = 0;
   // The model section's open-loop runs first: they are the longest (accuracy 1e-12), and a long
@@ -147,8 +142,17 @@ int makeReport(const ReportOptions& o) {
   total += 3;
   for (auto& c : cases)
     for (std::size_t i = 0; i < c.runs.size(); ++i) {
-      jobs.push_back(
-          [&c, i] { c.runs[i] = scenario::runController(c.scenario, c.scenario.controllers[i]); });
+      jobs.push_back([&c, i, &progress, &finished, &total] {
+        scenario::Scenario sc = c.scenario;
+        const std::string label = sc.name + " / " + sc.controllers[i];
+        // Inside a long run too, on a terminal: where it is.
+        sc.run.progress = [&, label, T = sc.run.duration](double t) {
+          progress("simulate " + std::to_string(finished.load()) + "/" + std::to_string(total),
+                   label + ", t = " + sim::formatNumber(std::round(t * 10) / 10) + " of " +
+                       sim::formatNumber(T) + " s");
+        };
+        c.runs[i] = scenario::runController(sc, sc.controllers[i]);
+      });
       ++total;
     }
 
@@ -180,7 +184,6 @@ int makeReport(const ReportOptions& o) {
       }
   for (auto& c : cases) input.cases.push_back(std::move(c));
 
-  OutputStaging staging(o.out);
   stages.stop();  // the simulations' threads are done
   report::writeReport(
       input, staging.dir(),
@@ -195,7 +198,7 @@ int makeReport(const ReportOptions& o) {
   progress.done();
   std::cerr << "spacearm: report written to "
             << (std::filesystem::path(o.out) / "index.html").string() << " (" << total - 3
-            << " runs, " << failed << " failed)\n";
+            << (total - 3 == 1 ? " run, " : " runs, ") << failed << " failed)\n";
   if (o.timings)
     std::cerr << "spacearm: timings (thread-seconds): " << stages.summary() << "; wall "
               << std::chrono::duration<double>(StageClock::Clock::now() - started).count()
@@ -210,9 +213,9 @@ Action addReportCommand(CLI::App& app) {
       "report", "Run the cases and write the reproduction report (default: the paper's cases)");
   auto o = std::make_shared<ReportOptions>();
   cmd->add_option("scenarios", o->files, "Scenario files (default: the paper's cases, embedded)");
-  cmd->add_option("--out", o->out, "Output folder (default: reports)");
-  cmd->add_option("--jobs", o->jobs, "Simulations in parallel (default: the number of cores)")
-      ->check(CLI::NonNegativeNumber);
+  addOutputOptions(*cmd, o->out, o->force, "reports");
+  addJobsOption(*cmd, o->jobs);
+  addMaxWallOption(*cmd, o->max_wall);
   cmd->add_flag("--timings", o->timings, "Print the wall time of each stage");
   return [o] { return makeReport(*o); };
 }

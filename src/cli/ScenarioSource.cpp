@@ -1,18 +1,55 @@
-// Picks the scenario a command works on.
+// Picks and loads the scenarios a command works on.
 #include "cli/ScenarioSource.h"
 
+#include <iostream>
+#include <map>
+
+#include "scenario/CaseName.h"
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioLoader.h"
 
 namespace spacearm::cli {
 
 scenario::Scenario resolveScenario(const std::string& file, const std::string& embedded_case) {
-  if (!file.empty()) return scenario::loadScenarioFile(file);
-  if (!embedded_case.empty()) return scenario::embeddedScenario(embedded_case);
+  if (!file.empty()) return loadScenarioFiles({file}).front();
+  if (!embedded_case.empty()) return embeddedCase(embedded_case);
   scenario::Scenario sc;
   sc.name = "table4";
   sc.source = "built-in Table 4";
   return sc;
+}
+
+scenario::Scenario embeddedCase(const std::string& name) {
+  std::string names;
+  for (const auto& e : scenario::embeddedScenarios()) {
+    if (e.name == name || e.name == "paper-" + name) return scenario::embeddedScenario(e.name);
+    names += (names.empty() ? "" : ", ") + e.name;
+  }
+  throw scenario::ScenarioError("--case", 0, 0, "",
+                                "no embedded case '" + name + "' (there are: " + names + ")");
+}
+
+std::vector<scenario::Scenario> loadScenarioFiles(const std::vector<std::string>& files) {
+  std::vector<scenario::Scenario> out;
+  for (const auto& f : files) {
+    out.push_back(scenario::loadScenarioFile(f));
+    for (const auto& w : out.back().warnings) std::cerr << "spacearm: warning: " << w << "\n";
+  }
+  return out;
+}
+
+void checkDistinctNames(const std::vector<scenario::Scenario>& cases) {
+  std::map<std::string, const scenario::Scenario*> seen;
+  for (const auto& sc : cases) {
+    const auto [it, fresh] = seen.emplace(scenario::caseNameKey(sc.name), &sc);
+    if (fresh) continue;
+    const std::string what = "case name \"" + sc.name + "\"" +
+                             (sc.name_line ? "" : " (from the file name)") +
+                             " is already the name of " + it->second->source +
+                             "; each case needs a name of its own (set `name`)";
+    throw scenario::ScenarioError(sc.source, sc.name_line ? sc.name_line : 1,
+                                  sc.name_line ? sc.name_column : 1, "name", what);
+  }
 }
 
 }  // namespace spacearm::cli

@@ -4,7 +4,33 @@
 #include <iostream>
 
 #include "cli/Commands.h"
+#include "cli/OutputStaging.h"
 #include "scenario/ScenarioError.h"
+
+#ifndef SPACEARM_VERSION
+#define SPACEARM_VERSION "unknown"
+#endif
+#ifndef SPACEARM_COMMIT
+#define SPACEARM_COMMIT "unknown"
+#endif
+
+namespace {
+
+constexpr const char* kCommands[] = {"dem", "run", "fuzzy", "report", "help"};
+
+std::string commandList() {
+  std::string out;
+  for (const char* c : kCommands) out += (out.empty() ? "" : ", ") + std::string(c);
+  return out;
+}
+
+bool isCommand(const std::string& s) {
+  for (const char* c : kCommands)
+    if (s == c) return true;
+  return false;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   // Frames, figures and traces are buffers of a few MB, made and freed by the hundred: kept in
@@ -15,27 +41,62 @@ int main(int argc, char** argv) {
   CLI::App app{
       "spacearm: free-floating space manipulator, its DEM, and the controllers of "
       "Kharabian (2014)"};
+  app.set_version_flag("--version", std::string("spacearm ") + SPACEARM_VERSION + " (commit " +
+                                        SPACEARM_COMMIT + ")");
   app.require_subcommand(1);
   spacearm::cli::Action dem = spacearm::cli::addDemCommand(app);
   spacearm::cli::Action run = spacearm::cli::addRunCommand(app);
   spacearm::cli::Action fuzzy = spacearm::cli::addFuzzyCommand(app);
   spacearm::cli::Action report = spacearm::cli::addReportCommand(app);
+  auto* help = app.add_subcommand("help", "Print the help of spacearm, or of one command");
+  std::string help_topic;
+  help->add_option("command", help_topic, "The command (" + commandList() + ")");
+
+  // What CLI11 would answer with "A subcommand is required": name what is wrong instead.
+  if (argc < 2) {
+    std::cerr << app.help() << "\nspacearm: a command is required (" << commandList() << ")\n";
+    return 2;
+  }
+  const std::string first = argv[1];
+  if (first != "--help" && first != "-h" && first != "--version" && !isCommand(first)) {
+    std::cerr << "spacearm: unknown " << (first[0] == '-' ? "option" : "command") << " '" << first
+              << "' (commands: " << commandList() << "; spacearm help COMMAND for its options)\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;
   }
   try {
+    if (app.got_subcommand("help")) {
+      if (help_topic.empty()) {
+        std::cout << app.help();
+        return 0;
+      }
+      if (!isCommand(help_topic)) {
+        std::cerr << "spacearm: help: unknown command '" << help_topic
+                  << "' (commands: " << commandList() << ")\n";
+        return 2;
+      }
+      std::cout << app.get_subcommand(help_topic)->help();
+      return 0;
+    }
     if (app.got_subcommand("dem")) return dem();
     if (app.got_subcommand("run")) return run();
     if (app.got_subcommand("fuzzy")) return fuzzy();
     if (app.got_subcommand("report")) return report();
   } catch (const spacearm::scenario::ScenarioError& e) {
+    std::cerr << "spacearm: " << e.what() << "\n";
+    return 2;
+  } catch (const spacearm::cli::OutputError& e) {
     std::cerr << "spacearm: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 namespace spacearm::plant {
@@ -23,8 +24,18 @@ class JointDrive {
   // Size of z, integrated by the simulation together with the plant (e.g. a PID's integral).
   virtual int auxiliaryStateSize() const { return 0; }
 
-  // Times where the drive's inputs jump, in increasing order.
-  virtual std::vector<double> breakpoints() const { return {}; }
+  // The first time after t where the drive's inputs jump (+infinity when none follows). Asked
+  // one at a time, so that a drive with a breakpoint every millisecond holds none of them.
+  virtual double nextBreakpoint(double /*t*/) const {
+    return std::numeric_limits<double>::infinity();
+  }
+
+  // Every breakpoint in (0, horizon), in increasing order.
+  std::vector<double> breakpointsBefore(double horizon) const {
+    std::vector<double> out;
+    for (double b = nextBreakpoint(0); b < horizon; b = nextBreakpoint(b)) out.push_back(b);
+    return out;
+  }
 
   // tau: torque on each active joint; dz: dz/dt (size auxiliaryStateSize()).
   virtual void evaluate(const DriveInput& in, Eigen::VectorXd& tau, Eigen::VectorXd& dz) const = 0;

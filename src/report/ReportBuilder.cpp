@@ -24,6 +24,7 @@
 #include "report/plot/Fonts.h"
 #include "report/plot/Output.h"
 #include "report/render/RendererCache.h"
+#include "scenario/CaseName.h"
 
 namespace spacearm::report {
 
@@ -33,16 +34,6 @@ namespace {
 
 // The controller whose runs get the paper's figures: the paper's own.
 const char* kPaperController = "fsmpid";
-
-// A case's folder name: its name with anything but [A-Za-z0-9._-] made '-', so that a name from a
-// user's file can neither leave the report folder nor need quoting.
-std::string folderName(const std::string& name) {
-  std::string out;
-  for (unsigned char c : name)
-    out += (std::isalnum(c) || c == '.' || c == '_' || c == '-') ? c : '-';
-  if (out.empty() || out[0] == '.') out = "case" + out;
-  return out;
-}
 
 std::string fixed(double x, int digits) {
   if (!std::isfinite(x)) return "—";
@@ -406,12 +397,17 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
   nlohmann::json scenarios = nlohmann::json::array();
   nlohmann::json cases_index = nlohmann::json::array();
 
-  // Case folders first (unique names), then the cases in parallel: each writes only its own
-  // folder, and the results are gathered in case order, so the output does not depend on jobs.
+  // Case folders first: the case names, which the loader has checked to be safe folder names
+  // (CaseName.h) and the caller to be distinct. Then the cases in parallel: each writes only its
+  // own folder, and the results are gathered in case order, so the output does not depend on jobs.
   std::vector<std::string> folders;
   for (const ReportCase& rc : in.cases) {
-    std::string folder = folderName(rc.scenario.name);
-    while (std::find(folders.begin(), folders.end(), folder) != folders.end()) folder += "-";
+    const std::string& folder = rc.scenario.name;
+    if (const auto problem = scenario::caseNameProblem(folder))
+      throw std::invalid_argument("writeReport: case name \"" + folder + "\" " + *problem);
+    for (const auto& f : folders)
+      if (scenario::caseNameKey(f) == scenario::caseNameKey(folder))
+        throw std::invalid_argument("writeReport: two cases named \"" + folder + "\"");
     folders.push_back(folder);
   }
   // The model and fuzzy sections need no run: they are two more jobs of the same pool, first
@@ -431,7 +427,8 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
           model = modelSection(in, thread_fonts, dir, summary_model);
         } else if (j == 1) {
           progress("fuzzy", "plot");
-          fuzzy = fuzzySection(in.cases.empty() ? scenario::Scenario{} : in.cases.front().scenario,
+          static const scenario::Scenario kDefaults;  // no case: the default fuzzy constants
+          fuzzy = fuzzySection(in.cases.empty() ? kDefaults : in.cases.front().scenario,
                                thread_fonts, dir);
         } else {
           outputs[j - 2] = writeCase(in.cases[j - 2], folders[j - 2], dir, thread_fonts, renderers,

@@ -16,7 +16,8 @@
 namespace spacearm::scenario {
 
 struct Scenario {
-  std::string name;  // the file's `name`, else its stem
+  std::string name;  // the file's `name`, else its stem (a valid case name: CaseName.h)
+  int name_line = 0, name_column = 0;  // where `name` is set (0: taken from the file name)
   std::string description;
   std::string source;  // where it came from: a path, or "embedded:NAME"
   model::ManipulatorParameters system = model::table4();
@@ -33,6 +34,8 @@ struct Scenario {
   std::optional<double> sample_rate;  // Hz: sampled with a zero-order hold; none: continuous
   // The controller's own model, mapped through Eq. (11); none: the plant's parameters.
   std::optional<model::ManipulatorParameters> estimate;
+  // Valid keys that have no effect here, as located messages ("FILE:LINE:COLUMN: KEY: ...").
+  std::vector<std::string> warnings;
 };
 
 }  // namespace spacearm::scenario

@@ -1,4 +1,5 @@
-// A bad scenario input, located: file, line, column and the key that is wrong.
+// A bad scenario input, located: file, line, column and the key that is wrong (line 0: the file
+// as a whole, e.g. one that does not exist).
 #pragma once
 
 #include <stdexcept>
@@ -9,8 +10,10 @@ namespace spacearm::scenario {
 class ScenarioError : public std::runtime_error {
  public:
   ScenarioError(std::string file, int line, int column, std::string key, const std::string& what)
-      : std::runtime_error(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
-                           (key.empty() ? std::string() : key + ": ") + what),
+      : std::runtime_error(
+            file +
+            (line > 0 ? ":" + std::to_string(line) + ":" + std::to_string(column) : std::string()) +
+            ": " + (key.empty() ? std::string() : key + ": ") + what),
         file_(std::move(file)),
         line_(line),
         column_(column),

@@ -1,12 +1,18 @@
 // The TOML schema of a scenario file, read field by field with located errors.
 #include "scenario/ScenarioLoader.h"
 
+#include "scenario/CaseName.h"
+
 #include <toml++/toml.h>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <optional>
 #include <sstream>
 
@@ -15,6 +21,49 @@ namespace spacearm::scenario {
 namespace {
 
 using Location = toml::source_region;
+
+// The allowed values of a number: [lo, hi], either end open; the message names it with its unit.
+// The bounds keep every run finite in work and memory (README, "Limits").
+struct Range {
+  double lo, hi;
+  bool lo_open = false, hi_open = false;
+  const char* unit = "";
+
+  bool contains(double x) const {
+    return (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
+  }
+  std::string text() const {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%c%g, %g%c%s%s", lo_open ? '(' : '[', lo, hi,
+                  hi_open ? ')' : ']', *unit ? " " : "", unit);
+    return buf;
+  }
+};
+
+Range closed(double lo, double hi, const char* unit = "") {
+  return {lo, hi, false, false, unit};
+}
+Range positiveUpTo(double hi, const char* unit = "") {
+  return {0, hi, true, false, unit};
+}
+
+constexpr double kMaxTime = 1e5;       // s: any time or duration
+constexpr double kMaxRows = 1e6;       // output rows of a run (duration / output_interval)
+constexpr double kMaxSamples = 1e7;    // control samples of a sampled run (duration * rate)
+constexpr double kMaxTorque = 1e6;     // N m: prescribed torques and disturbances
+constexpr double kMaxAngle = 1e3;      // rad: joint angles and reference values
+constexpr double kMaxRate = 1e3;       // rad/s: joint and base rates
+constexpr double kMaxFrequency = 1e4;  // rad/s: sinusoids
+constexpr double kMaxMass = 1e9;       // kg
+constexpr double kMaxInertia = 1e12;   // kg m^2
+constexpr double kMaxLength = 1e3;     // m
+constexpr double kMaxGain = 1e6;       // gains and gain ranges
+constexpr int kMaxArmLinks = 32;
+const Range kTime = closed(0, kMaxTime, "s");
+const Range kAnyTorque = closed(-kMaxTorque, kMaxTorque, "N m");
+const Range kAnyAngle = closed(-kMaxAngle, kMaxAngle, "rad");
+const Range kAnyRate = closed(-kMaxRate, kMaxRate, "rad/s");
+const Range kGain = closed(0, kMaxGain);
 
 // A table being read, with its dotted path for messages.
 class Table {
@@ -50,20 +99,21 @@ class Table {
     return n && n->is_array();
   }
 
-  double number(const std::string& key, double fallback) const {
+  // A number in `range` (the message says which range, and what was given).
+  double number(const std::string& key, double fallback, const Range& range) const {
     const toml::node* n = t_.get(key);
     if (!n) return fallback;
-    return asNumber(*n, qualified(key));
-  }
-  double positive(const std::string& key, double fallback) const {
-    const double x = number(key, fallback);
-    if (!(x > 0)) fail(key, "must be positive (got " + text(x) + ")");
+    const double x = asNumber(*n, qualified(key));
+    if (!range.contains(x)) fail(key, "must be in " + range.text() + " (got " + text(x) + ")");
     return x;
   }
-  double nonNegative(const std::string& key, double fallback) const {
-    const double x = number(key, fallback);
-    if (!(x >= 0)) fail(key, "must not be negative (got " + text(x) + ")");
-    return x;
+  // A whole number in `range`.
+  long integer(const std::string& key, long fallback, const Range& range) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return fallback;
+    const double x = number(key, static_cast<double>(fallback), range);
+    if (x != std::floor(x)) fail(key, "must be a whole number (got " + text(x) + ")");
+    return static_cast<long>(x);
   }
   bool boolean(const std::string& key, bool fallback) const {
     const toml::node* n = t_.get(key);
@@ -99,7 +149,7 @@ class Table {
   }
   // A list of numbers of one of the allowed lengths.
   std::vector<double> numbers(const std::string& key, std::initializer_list<std::size_t> sizes,
-                              std::vector<double> fallback) const {
+                              std::vector<double> fallback, const Range& range) const {
     const toml::node* n = t_.get(key);
     if (!n) return fallback;
     const toml::array* a = n->as_array();
@@ -112,12 +162,18 @@ class Table {
       fail(key, "must have " + expected + " entries (got " + std::to_string(a->size()) + ")");
     }
     std::vector<double> out;
-    for (std::size_t i = 0; i < a->size(); ++i)
-      out.push_back(asNumber(*a->get(i), qualified(key) + "[" + std::to_string(i) + "]"));
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const std::string path = qualified(key) + "[" + std::to_string(i) + "]";
+      const double x = asNumber(*a->get(i), path);
+      if (!range.contains(x))
+        fail(a->get(i)->source(), path, "must be in " + range.text() + " (got " + text(x) + ")");
+      out.push_back(x);
+    }
     return out;
   }
-  Eigen::Vector3d vec3(const std::string& key, const Eigen::Vector3d& fallback) const {
-    const auto v = numbers(key, {3}, {fallback.x(), fallback.y(), fallback.z()});
+  Eigen::Vector3d vec3(const std::string& key, const Eigen::Vector3d& fallback,
+                       const Range& range) const {
+    const auto v = numbers(key, {3}, {fallback.x(), fallback.y(), fallback.z()}, range);
     return Eigen::Vector3d(v[0], v[1], v[2]);
   }
   std::optional<Table> table(const std::string& key) const {
@@ -147,6 +203,16 @@ class Table {
  private:
   double asNumber(const toml::node& n, const std::string& path) const {
     if (!n.is_number()) fail(n.source(), path, "must be a number, not " + typeName(n));
+    if (n.is_integer()) {
+      // Integers are int64 in TOML; a double holds them exactly only up to 2^53.
+      const std::int64_t i = *n.value_exact<std::int64_t>();
+      constexpr std::int64_t kExact = std::int64_t{1} << 53;
+      if (i > kExact || i < -kExact)
+        fail(n.source(), path,
+             "integer out of range: must be within +-2^53 = 9007199254740992 (got " +
+                 std::to_string(i) + ")");
+      return static_cast<double>(i);
+    }
     const double x = *n.value<double>();
     if (!std::isfinite(x)) fail(n.source(), path, "must be finite");
     return x;
@@ -171,8 +237,11 @@ class Table {
   }
   static std::string text(double x) {
     std::ostringstream s;
-    s << x;
-    return s.str();
+    s << std::setprecision(17) << x;
+    std::string out = s.str();
+    std::ostringstream shorter;
+    shorter << x;  // the short form when it reads back the same
+    return std::stod(shorter.str()) == x ? shorter.str() : out;
   }
 
   const toml::table& t_;
@@ -183,9 +252,9 @@ class Table {
 Eigen::Matrix3d readInertia(const Table& t, const std::string& key, const Eigen::Matrix3d& dflt) {
   if (!t.has(key)) return dflt;
   // A scalar is the isotropic reading of Table 4; 3 values are principal moments; 6 add products.
-  if (!t.isArray(key)) return model::isotropicInertia(t.positive(key, 1));
+  if (!t.isArray(key)) return model::isotropicInertia(t.number(key, 1, positiveUpTo(kMaxInertia)));
   Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
-  const auto v = t.numbers(key, {3, 6}, {});
+  const auto v = t.numbers(key, {3, 6}, {}, closed(-kMaxInertia, kMaxInertia, "kg m^2"));
   I.diagonal() << v[0], v[1], v[2];
   if (v.size() == 6) {
     I(0, 1) = I(1, 0) = v[3];
@@ -195,12 +264,26 @@ Eigen::Matrix3d readInertia(const Table& t, const std::string& key, const Eigen:
   return I;
 }
 
+// A joint axis: any direction, normalised; its norm must be far from 0 so the direction is sure.
+Eigen::Vector3d readAxis(const Table& b) {
+  const Eigen::Vector3d axis = b.vec3("axis", Eigen::Vector3d::UnitZ(), closed(-1e6, 1e6));
+  if (axis.norm() == 0) b.fail("axis", "must not be the zero vector");
+  if (!(axis.norm() >= 1e-6))
+    b.fail("axis", "must have a norm of at least 1e-6 (got " + std::to_string(axis.norm()) + ")");
+  return axis.normalized();
+}
+
 // The [[X.body]] array of a table: the base first, then each arm link.
 model::ManipulatorParameters readBodies(const Table& sys) {
   const auto bodies = sys.tables("body");
   if (bodies.size() < 2)
     sys.fail(sys.where(), sys.qualified("body"),
              "needs the base and at least one arm link ([[system.body]] twice or more)");
+  if (bodies.size() > kMaxArmLinks + 1)
+    sys.fail(bodies[kMaxArmLinks + 1].where(), sys.qualified("body"),
+             "at most " + std::to_string(kMaxArmLinks) + " arm links (got " +
+                 std::to_string(bodies.size() - 1) + ")");
+  const Range length = closed(-kMaxLength, kMaxLength, "m");
   model::ManipulatorParameters p;
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     const Table& b = bodies[i];
@@ -209,16 +292,12 @@ model::ManipulatorParameters readBodies(const Table& sys) {
     else
       b.allowOnly({"mass", "inertia", "L", "R", "axis"});
     model::BodyParameters body;
-    body.mass = b.positive("mass", body.mass);
+    body.mass = b.number("mass", body.mass, positiveUpTo(kMaxMass, "kg"));
     body.inertia = readInertia(b, "inertia", body.inertia);
-    body.L = b.vec3("L", Eigen::Vector3d::Zero());
-    body.R = b.vec3("R", Eigen::Vector3d::Zero());
+    body.L = b.vec3("L", Eigen::Vector3d::Zero(), length);
+    body.R = b.vec3("R", Eigen::Vector3d::Zero(), length);
     p.bodies.push_back(body);
-    if (i > 0) {
-      const Eigen::Vector3d axis = b.vec3("axis", Eigen::Vector3d::UnitZ());
-      if (!(axis.norm() > 1e-12)) b.fail("axis", "must not be the zero vector");
-      p.joint_axes.push_back(axis.normalized());
-    }
+    if (i > 0) p.joint_axes.push_back(readAxis(b));
     // Inertia must be that of a rigid body; the location is the inertia key, or the body.
     model::ManipulatorParameters one;
     one.bodies = {body, body};
@@ -238,15 +317,16 @@ model::ManipulatorParameters readSystem(const Table& sys) {
 sim::TorqueProfile readTorque(const Table& t) {
   t.allowOnly({"joint", "constant", "steps", "sinusoids"});
   sim::TorqueProfile p;
-  p.constant = t.number("constant", 0);
+  p.constant = t.number("constant", 0, kAnyTorque);
   for (const Table& s : t.tables("steps")) {
     s.allowOnly({"value", "start"});
-    p.steps.push_back({s.number("value", 0), s.nonNegative("start", 0)});
+    p.steps.push_back({s.number("value", 0, kAnyTorque), s.number("start", 0, kTime)});
   }
   for (const Table& s : t.tables("sinusoids")) {
     s.allowOnly({"amplitude", "angular_frequency", "phase"});
-    p.sinusoids.push_back(
-        {s.number("amplitude", 0), s.number("angular_frequency", 1), s.number("phase", 0)});
+    p.sinusoids.push_back({s.number("amplitude", 0, kAnyTorque),
+                           s.number("angular_frequency", 1, closed(0, kMaxFrequency, "rad/s")),
+                           s.number("phase", 0, kAnyAngle)});
   }
   return p;
 }
@@ -256,36 +336,38 @@ control::Reference readReference(const Table& t) {
   if (kind == "step") {
     t.allowOnly({"joint", "kind", "value", "time", "initial"});
     control::StepReference r;
-    return control::StepReference{t.number("value", r.value), t.nonNegative("time", r.time),
-                                  t.number("initial", r.initial)};
+    return control::StepReference{t.number("value", r.value, kAnyAngle),
+                                  t.number("time", r.time, kTime),
+                                  t.number("initial", r.initial, kAnyAngle)};
   }
   if (kind == "pulse") {
     t.allowOnly({"joint", "kind", "start", "end", "amplitude"});
     control::PulseReference r;
-    r.start = t.nonNegative("start", r.start);
-    r.end = t.number("end", r.end);
+    r.start = t.number("start", r.start, kTime);
+    r.end = t.number("end", r.end, kTime);
     if (!(r.end > r.start)) t.fail("end", "must be after start");
-    r.amplitude = t.number("amplitude", r.amplitude);
+    r.amplitude = t.number("amplitude", r.amplitude, kAnyAngle);
     return r;
   }
   if (kind == "sinusoid") {
     t.allowOnly({"joint", "kind", "amplitude", "angular_frequency", "phase", "offset"});
     control::SinusoidReference r;
-    return control::SinusoidReference{t.number("amplitude", r.amplitude),
-                                      t.number("angular_frequency", r.omega),
-                                      t.number("phase", r.phase), t.number("offset", r.offset)};
+    return control::SinusoidReference{
+        t.number("amplitude", r.amplitude, kAnyAngle),
+        t.number("angular_frequency", r.omega, closed(0, kMaxFrequency, "rad/s")),
+        t.number("phase", r.phase, kAnyAngle), t.number("offset", r.offset, kAnyAngle)};
   }
   if (kind == "piecewise") {
     t.allowOnly({"joint", "kind", "initial", "holds"});
     control::PiecewiseConstantReference r;
-    r.initial = t.number("initial", 0);
+    r.initial = t.number("initial", 0, kAnyAngle);
     double previous = 0;
     for (const Table& h : t.tables("holds")) {
       h.allowOnly({"time", "value"});
-      const double time = h.nonNegative("time", 0);
+      const double time = h.number("time", 0, kTime);
       if (time < previous) h.fail("time", "must not be before the previous hold");
       previous = time;
-      r.holds.push_back({time, h.number("value", 0)});
+      r.holds.push_back({time, h.number("value", 0, kAnyAngle)});
     }
     return r;
   }
@@ -295,8 +377,9 @@ control::Reference readReference(const Table& t) {
 // Which active joint a [[reference]], [[torque]] or [[disturbance]] is for (index from 0).
 int readJoint(const Table& t, int n) {
   if (!t.has("joint")) t.fail(t.where(), t.path(), "needs `joint` (2 for the first arm joint)");
-  const double j = t.number("joint", 0);
-  if (j != std::floor(j) || j < 2 || j > n + 1)
+  const Range joints = closed(2, n + 1);
+  const double j = t.number("joint", 0, closed(-1e300, 1e300));
+  if (j != std::floor(j) || !joints.contains(j))
     t.fail("joint", "must be an active joint, 2 to " + std::to_string(n + 1));
   return static_cast<int>(j) - 2;
 }
@@ -324,10 +407,15 @@ control::RuleTable<Term> readRules(const Table& t, const std::string& key,
 
 void readFuzzyInput(const Table& t, control::FuzzyInputParameters& p) {
   t.allowOnly({"centres", "sigma", "universe"});
-  const auto c = t.numbers("centres", {7}, std::vector<double>(p.centres.begin(), p.centres.end()));
-  for (int k = 0; k < 7; ++k) p.centres[k] = c[k];
-  p.sigma = t.positive("sigma", p.sigma);
-  const auto u = t.numbers("universe", {2}, {p.universe_min, p.universe_max});
+  const Range value = closed(-kMaxGain, kMaxGain);
+  const auto c =
+      t.numbers("centres", {7}, std::vector<double>(p.centres.begin(), p.centres.end()), value);
+  for (int k = 0; k < 7; ++k) {
+    if (k > 0 && !(c[k] > c[k - 1])) t.fail("centres", "must be in increasing order");
+    p.centres[k] = c[k];
+  }
+  p.sigma = t.number("sigma", p.sigma, positiveUpTo(kMaxGain));
+  const auto u = t.numbers("universe", {2}, {p.universe_min, p.universe_max}, value);
   if (!(u[1] > u[0])) t.fail("universe", "must be [min, max] with min < max");
   p.universe_min = u[0];
   p.universe_max = u[1];
@@ -335,35 +423,55 @@ void readFuzzyInput(const Table& t, control::FuzzyInputParameters& p) {
 
 void readRanges(const Table& t, control::GainRanges& r) {
   t.allowOnly({"KP_min", "KP_max", "KD_min", "KD_max"});
-  r.KP_min = t.nonNegative("KP_min", r.KP_min);
-  r.KP_max = t.positive("KP_max", r.KP_max);
-  r.KD_min = t.positive("KD_min", r.KD_min);
-  r.KD_max = t.positive("KD_max", r.KD_max);
+  // K_D is inverted by the laws (dq_r = dq_d + K_D^-1 (...)): its range stays away from 0.
+  r.KP_min = t.number("KP_min", r.KP_min, kGain);
+  r.KP_max = t.number("KP_max", r.KP_max, positiveUpTo(kMaxGain));
+  r.KD_min = t.number("KD_min", r.KD_min, closed(1e-6, kMaxGain));
+  r.KD_max = t.number("KD_max", r.KD_max, closed(1e-6, kMaxGain));
   if (r.KP_max < r.KP_min) t.fail("KP_max", "must not be below KP_min");
   if (r.KD_max < r.KD_min) t.fail("KD_max", "must not be below KD_min");
 }
 
+// Normalised gains K'_p, K'_d and the fuzzy output levels live in [0, 1] (Section 4): K_P and K_D
+// are then inside their ranges.
+const Range kNormalised = closed(0, 1);
+const Range kAlpha = closed(1e-3, 1e3);
+
 void readFixedGains(const Table& t, control::FixedGainParameters& g) {
   t.allowOnly({"KPN", "KDN", "alpha"});
-  g.normalized.KPN = t.number("KPN", g.normalized.KPN);
-  g.normalized.KDN = t.number("KDN", g.normalized.KDN);
-  g.normalized.alpha = t.positive("alpha", g.normalized.alpha);
+  g.normalized.KPN = t.number("KPN", g.normalized.KPN, kNormalised);
+  g.normalized.KDN = t.number("KDN", g.normalized.KDN, kNormalised);
+  g.normalized.alpha = t.number("alpha", g.normalized.alpha, kAlpha);
 }
+
+// The controllers that read each [control] sub-table: a table none of the listed controllers
+// reads is a warning (it does no harm, but the user likely meant another controller).
+const std::vector<std::pair<std::string, std::vector<std::string>>> kReadersOf = {
+    {"gain_ranges", {"fsmpid", "smpid", "pid", "fsmpid-literal"}},
+    {"fuzzy", {"fsmpid", "fsmpid-literal"}},
+    {"smpid", {"smpid"}},
+    {"pid", {"pid"}},
+    {"ctc", {"ctc"}},
+    {"literal", {"fsmpid-literal"}}};
 
 void readControl(const Table& t, Scenario& sc) {
   t.allowOnly({"mode", "rate", "k1", "k2", "delta", "robust_term", "gain_ranges", "fuzzy", "smpid",
                "pid", "ctc", "literal"});
   auto& c = sc.control;
   const std::string mode = t.string("mode", "continuous");
-  if (mode == "sampled")
-    sc.sample_rate = t.positive("rate", 1000.0);
-  else if (mode != "continuous")
+  if (mode == "sampled") {
+    sc.sample_rate = t.number("rate", 1000.0, closed(1e-3, 1e6, "Hz"));
+    if (sc.run.duration * *sc.sample_rate > kMaxSamples)
+      t.fail("rate", "duration x rate must be at most 1e7 control samples (got " +
+                         std::to_string(sc.run.duration * *sc.sample_rate) + ")");
+  } else if (mode != "continuous") {
     t.fail("mode", "must be \"continuous\" or \"sampled\" (got \"" + mode + "\")");
-  else if (t.has("rate"))
+  } else if (t.has("rate")) {
     t.fail("rate", "only applies with mode = \"sampled\"");
-  c.sliding_mode.k1 = t.nonNegative("k1", c.sliding_mode.k1);
-  c.sliding_mode.k2 = t.nonNegative("k2", c.sliding_mode.k2);
-  c.sliding_mode.delta = t.positive("delta", c.sliding_mode.delta);
+  }
+  c.sliding_mode.k1 = t.number("k1", c.sliding_mode.k1, kGain);
+  c.sliding_mode.k2 = t.number("k2", c.sliding_mode.k2, kGain);
+  c.sliding_mode.delta = t.number("delta", c.sliding_mode.delta, closed(1e-9, 1e3));
   const std::string robust = t.string("robust_term", "sat");
   if (robust == "sat")
     c.sliding_mode.robust_term = control::RobustTerm::Saturation;
@@ -381,15 +489,12 @@ void readControl(const Table& t, Scenario& sc) {
     if (auto e = f->table("error")) readFuzzyInput(*e, c.fuzzy.error);
     if (auto e = f->table("error_rate")) readFuzzyInput(*e, c.fuzzy.error_rate);
     c.fuzzy.clamp_to_universe = f->boolean("clamp_to_universe", c.fuzzy.clamp_to_universe);
-    c.fuzzy.small = f->number("small", c.fuzzy.small);
-    c.fuzzy.big = f->number("big", c.fuzzy.big);
-    const auto a =
-        f->numbers("alpha_levels", {3},
-                   {c.fuzzy.alpha_levels[0], c.fuzzy.alpha_levels[1], c.fuzzy.alpha_levels[2]});
-    for (int k = 0; k < 3; ++k) {
-      if (!(a[k] > 0)) f->fail("alpha_levels", "must be positive");
-      c.fuzzy.alpha_levels[k] = a[k];
-    }
+    c.fuzzy.small = f->number("small", c.fuzzy.small, kNormalised);
+    c.fuzzy.big = f->number("big", c.fuzzy.big, kNormalised);
+    const auto a = f->numbers(
+        "alpha_levels", {3},
+        {c.fuzzy.alpha_levels[0], c.fuzzy.alpha_levels[1], c.fuzzy.alpha_levels[2]}, kAlpha);
+    for (int k = 0; k < 3; ++k) c.fuzzy.alpha_levels[k] = a[k];
     c.fuzzy.KPN_rules = readRules(*f, "KPN_rules", c.fuzzy.KPN_rules, "SB");
     c.fuzzy.KDN_rules = readRules(*f, "KDN_rules", c.fuzzy.KDN_rules, "SB");
     c.fuzzy.alpha_rules = readRules(*f, "alpha_rules", c.fuzzy.alpha_rules, "123");
@@ -398,14 +503,31 @@ void readControl(const Table& t, Scenario& sc) {
   if (auto g = t.table("pid")) readFixedGains(*g, c.pid.gains);
   if (auto g = t.table("ctc")) {
     g->allowOnly({"omega"});
-    c.ctc.omega = g->positive("omega", c.ctc.omega);
+    c.ctc.omega = g->number("omega", c.ctc.omega, positiveUpTo(kMaxFrequency, "rad/s"));
   }
   if (auto l = t.table("literal")) {
     l->allowOnly({"lambda1", "lambda2", "lambda3", "robust_sign"});
-    c.literal.lambda1 = l->number("lambda1", c.literal.lambda1);
-    c.literal.lambda2 = l->number("lambda2", c.literal.lambda2);
-    c.literal.lambda3 = l->number("lambda3", c.literal.lambda3);
-    c.literal.robust_sign = l->number("robust_sign", c.literal.robust_sign);
+    const Range lambda = closed(-kMaxGain, kMaxGain);
+    c.literal.lambda1 = l->number("lambda1", c.literal.lambda1, lambda);
+    c.literal.lambda2 = l->number("lambda2", c.literal.lambda2, lambda);
+    c.literal.lambda3 = l->number("lambda3", c.literal.lambda3, lambda);
+    c.literal.robust_sign = l->number("robust_sign", c.literal.robust_sign, closed(-1, 1));
+    if (c.literal.robust_sign != 1 && c.literal.robust_sign != -1)
+      l->fail("robust_sign", "must be 1 or -1");
+  }
+  for (const auto& [table, readers] : kReadersOf) {
+    if (!t.has(table)) continue;
+    const bool read = std::any_of(readers.begin(), readers.end(), [&](const std::string& r) {
+      return std::find(sc.controllers.begin(), sc.controllers.end(), r) != sc.controllers.end();
+    });
+    if (!read) {
+      const Location& at = t.node(table)->source();
+      std::string list;
+      for (const auto& r : readers) list += (list.empty() ? "" : ", ") + r;
+      sc.warnings.push_back(sc.source + ":" + std::to_string(at.begin.line) + ":" +
+                            std::to_string(at.begin.column) + ": " + t.qualified(table) +
+                            ": has no effect: only " + list + " read it, and none is listed");
+    }
   }
 }
 
@@ -418,13 +540,105 @@ model::ManipulatorParameters readEstimate(const Table& t, const model::Manipulat
   if (e.armLinkCount() != p.armLinkCount())
     t.fail("body",
            "must have as many arm links as the system (" + std::to_string(p.armLinkCount()) + ")");
-  const double bm = t.positive("base_mass_scale", 1), bi = t.positive("base_inertia_scale", 1),
-               lm = t.positive("link_mass_scale", 1), li = t.positive("link_inertia_scale", 1);
+  const Range scale = closed(1e-3, 1e3);
+  const double bm = t.number("base_mass_scale", 1, scale),
+               bi = t.number("base_inertia_scale", 1, scale),
+               lm = t.number("link_mass_scale", 1, scale),
+               li = t.number("link_inertia_scale", 1, scale);
   for (std::size_t i = 0; i < e.bodies.size(); ++i) {
     e.bodies[i].mass *= i == 0 ? bm : lm;
     e.bodies[i].inertia *= i == 0 ? bi : li;
   }
   return e;
+}
+
+// The run's length and grid, the integrator and its limits.
+void readRun(const Table& top, sim::RunSettings& run) {
+  run.duration = top.number("duration", run.duration, positiveUpTo(kMaxTime, "s"));
+  run.output_interval =
+      top.number("output_interval", run.output_interval, closed(1e-6, kMaxTime, "s"));
+  if (run.output_interval > run.duration)
+    top.fail("output_interval", "must not exceed the duration");
+  if (run.duration / run.output_interval > kMaxRows)
+    top.fail("output_interval", "gives " + std::to_string(run.duration / run.output_interval) +
+                                    " output rows: at most 1e6 (duration / output_interval)");
+  auto integ = top.table("integrator");
+  if (!integ) return;
+  integ->allowOnly({"method", "accuracy", "constraint_tolerance", "max_step", "max_steps",
+                    "interpolate_output"});
+  const std::string method = integ->string("method", sim::toString(run.integrator.method));
+  if (!sim::parseIntegratorMethod(method, run.integrator.method))
+    integ->fail("method", "must be one of rk-merson, rk-feldberg, rk3, cpodes, verlet (got \"" +
+                              method + "\")");
+  // Tighter than 1e-14 is below what double precision can deliver; looser than 1e-2 is no
+  // solution at all (and Simbody asserts on accuracies near 1).
+  const Range accuracy = {1e-14, 1e-2, true, false};
+  run.integrator.accuracy = integ->number("accuracy", run.integrator.accuracy, accuracy);
+  run.integrator.constraint_tolerance =
+      integ->number("constraint_tolerance", run.integrator.constraint_tolerance, accuracy);
+  run.integrator.max_step =
+      integ->number("max_step", run.integrator.max_step, closed(0, run.duration, "s"));
+  if (run.integrator.max_step > 0 && run.duration / run.integrator.max_step > 1e8)
+    integ->fail("max_step", "would take over 1e8 steps (duration / max_step)");
+  run.integrator.max_steps = integ->integer("max_steps", run.integrator.max_steps, closed(1, 1e8));
+  run.integrator.interpolate_output =
+      integ->boolean("interpolate_output", run.integrator.interpolate_output);
+}
+
+void readInitial(const Table& init, int n, plant::InitialConditions& ic) {
+  init.allowOnly({"q", "dq", "base_attitude", "base_angular_velocity"});
+  const auto size = static_cast<std::size_t>(n);
+  const auto q = init.numbers("q", {size}, std::vector<double>(size, 0.0), kAnyAngle);
+  const auto dq = init.numbers("dq", {size}, std::vector<double>(size, 0.0), kAnyRate);
+  ic.q = Eigen::Map<const Eigen::VectorXd>(q.data(), n);
+  ic.dq = Eigen::Map<const Eigen::VectorXd>(dq.data(), n);
+  const auto a = init.numbers("base_attitude", {4}, {1, 0, 0, 0}, closed(-2, 2));
+  const Eigen::Quaterniond qa(a[0], a[1], a[2], a[3]);
+  // A unit quaternion, up to the rounding of its printed digits.
+  if (!(std::abs(qa.norm() - 1) <= 1e-6))
+    init.fail("base_attitude",
+              "must be a unit quaternion [w, x, y, z] (norm within 1e-6 of 1; got norm " +
+                  std::to_string(qa.norm()) + ")");
+  ic.base_attitude = qa.normalized();
+  ic.base_angular_velocity = init.vec3("base_angular_velocity", Eigen::Vector3d::Zero(), kAnyRate);
+}
+
+void readControllers(const Table& top, Scenario& sc) {
+  if (!top.has("controllers")) return;  // the default, open loop
+  sc.controllers = top.strings("controllers", 0, sc.controllers);
+  if (sc.controllers.empty()) top.fail("controllers", "must name at least one controller");
+  std::vector<std::string> known = control::controllerKinds();
+  known.push_back("open-loop");
+  for (std::size_t i = 0; i < sc.controllers.size(); ++i) {
+    const Location& at = top.node("controllers")->as_array()->get(i)->source();
+    if (std::find(known.begin(), known.end(), sc.controllers[i]) == known.end()) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      top.fail(at, "controllers[" + std::to_string(i) + "]",
+               "unknown controller \"" + sc.controllers[i] + "\" (known: " + list + ")");
+    }
+    if (std::find(sc.controllers.begin(), sc.controllers.begin() + i, sc.controllers[i]) !=
+        sc.controllers.begin() + i)
+      top.fail(at, "controllers[" + std::to_string(i) + "]",
+               "\"" + sc.controllers[i] + "\" is listed twice");
+  }
+}
+
+// Keys that only one kind of run reads are errors in a scenario without that kind of run:
+// prescribed torques need the open-loop run, references and the rest need a controller.
+void checkModeKeys(const Table& top, const Scenario& sc) {
+  const bool open_loop =
+      std::find(sc.controllers.begin(), sc.controllers.end(), "open-loop") != sc.controllers.end();
+  const bool closed_loop = sc.controllers.size() > (open_loop ? 1u : 0u);
+  if (!open_loop && top.has("torque"))
+    top.fail("torque",
+             "prescribed torques only drive the \"open-loop\" run, which `controllers` does not "
+             "list (add \"open-loop\" to it, or remove [[torque]])");
+  if (!closed_loop)
+    for (const char* key : {"reference", "disturbance", "control", "estimate"})
+      if (top.has(key))
+        top.fail(key, std::string("only applies to closed-loop runs, and `controllers` lists "
+                                  "none (e.g. controllers = [\"fsmpid\"])"));
 }
 
 Scenario readScenario(const toml::table& root, const std::string& file) {
@@ -435,6 +649,11 @@ Scenario readScenario(const toml::table& root, const std::string& file) {
   Scenario sc;
   sc.source = file;
   sc.name = top.string("name", "");
+  if (const toml::node* n = top.node("name")) {
+    sc.name_line = static_cast<int>(n->source().begin.line);
+    sc.name_column = static_cast<int>(n->source().begin.column);
+    if (const auto problem = caseNameProblem(sc.name)) top.fail("name", *problem);
+  }
   sc.description = top.string("description", "");
 
   const std::string plant = top.string("plant", "free-floating");
@@ -445,43 +664,12 @@ Scenario readScenario(const toml::table& root, const std::string& file) {
   else
     top.fail("plant", "must be \"free-floating\" or \"dem\" (got \"" + plant + "\")");
 
-  sc.run.duration = top.positive("duration", sc.run.duration);
-  sc.run.output_interval = top.positive("output_interval", sc.run.output_interval);
-  if (sc.run.output_interval > sc.run.duration)
-    top.fail("output_interval", "must not exceed the duration");
-
-  if (auto integ = top.table("integrator")) {
-    integ->allowOnly(
-        {"method", "accuracy", "constraint_tolerance", "max_step", "interpolate_output"});
-    const std::string method = integ->string("method", sim::toString(sc.run.integrator.method));
-    if (!sim::parseIntegratorMethod(method, sc.run.integrator.method))
-      integ->fail("method", "must be one of rk-merson, rk-feldberg, rk3, cpodes, verlet (got \"" +
-                                method + "\")");
-    sc.run.integrator.accuracy = integ->positive("accuracy", sc.run.integrator.accuracy);
-    sc.run.integrator.constraint_tolerance =
-        integ->positive("constraint_tolerance", sc.run.integrator.constraint_tolerance);
-    sc.run.integrator.max_step = integ->nonNegative("max_step", sc.run.integrator.max_step);
-    sc.run.integrator.interpolate_output =
-        integ->boolean("interpolate_output", sc.run.integrator.interpolate_output);
-  }
-
+  readRun(top, sc.run);
   if (auto sys = top.table("system")) sc.system = readSystem(*sys);
   const int n = sc.system.armLinkCount();
-
-  if (auto init = top.table("initial")) {
-    init->allowOnly({"q", "dq", "base_attitude", "base_angular_velocity"});
-    const auto size = static_cast<std::size_t>(n);
-    const auto q = init->numbers("q", {size}, std::vector<double>(size, 0.0));
-    const auto dq = init->numbers("dq", {size}, std::vector<double>(size, 0.0));
-    sc.initial.q = Eigen::Map<const Eigen::VectorXd>(q.data(), n);
-    sc.initial.dq = Eigen::Map<const Eigen::VectorXd>(dq.data(), n);
-    const auto a = init->numbers("base_attitude", {4}, {1, 0, 0, 0});
-    const Eigen::Quaterniond qa(a[0], a[1], a[2], a[3]);
-    if (!(qa.norm() > 1e-12))
-      init->fail("base_attitude", "must be a non-zero quaternion [w, x, y, z]");
-    sc.initial.base_attitude = qa.normalized();
-    sc.initial.base_angular_velocity = init->vec3("base_angular_velocity", Eigen::Vector3d::Zero());
-  }
+  if (auto init = top.table("initial")) readInitial(*init, n, sc.initial);
+  readControllers(top, sc);
+  checkModeKeys(top, sc);
 
   sc.torques.assign(n, sim::TorqueProfile{});
   std::vector<bool> seen(n, false);
@@ -491,19 +679,6 @@ Scenario readScenario(const toml::table& root, const std::string& file) {
     seen[k] = true;
     sc.torques[k] = readTorque(t);
   }
-
-  sc.controllers = top.strings("controllers", 0, sc.controllers);
-  if (sc.controllers.empty()) top.fail("controllers", "must name at least one controller");
-  std::vector<std::string> known = control::controllerKinds();
-  known.push_back("open-loop");
-  for (std::size_t i = 0; i < sc.controllers.size(); ++i)
-    if (std::find(known.begin(), known.end(), sc.controllers[i]) == known.end()) {
-      std::string list;
-      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-      top.fail(top.node("controllers")->as_array()->get(i)->source(),
-               "controllers[" + std::to_string(i) + "]",
-               "unknown controller \"" + sc.controllers[i] + "\" (known: " + list + ")");
-    }
 
   sc.references.assign(n, control::StepReference{0.0, 0.0, 0.0});
   std::fill(seen.begin(), seen.end(), false);
@@ -517,7 +692,7 @@ Scenario readScenario(const toml::table& root, const std::string& file) {
   for (const Table& t : top.tables("disturbance")) {
     t.allowOnly({"joint", "start", "value"});
     const int k = readJoint(t, n);
-    sc.disturbances[k].push_back({t.number("value", 0), t.nonNegative("start", 0)});
+    sc.disturbances[k].push_back({t.number("value", 0, kAnyTorque), t.number("start", 0, kTime)});
   }
   if (auto c = top.table("control")) readControl(*c, sc);
   if (auto e = top.table("estimate")) sc.estimate = readEstimate(*e, sc.system);
@@ -536,17 +711,22 @@ Scenario parseScenario(std::string_view text, const std::string& source_name) {
                         std::string(e.description()));
   }
   Scenario sc = readScenario(root, source_name);
-  if (sc.name.empty()) {
-    std::string stem = source_name.substr(source_name.find_last_of("/:") + 1);
-    if (stem.size() > 5 && stem.substr(stem.size() - 5) == ".toml") stem.resize(stem.size() - 5);
-    sc.name = stem;
-  }
+  if (sc.name.empty()) sc.name = caseNameFromFile(source_name);
   return sc;
 }
 
 Scenario loadScenarioFile(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) throw ScenarioError(path, 0, 0, "", "no such file");
+  if (std::filesystem::is_directory(status))
+    throw ScenarioError(path, 0, 0, "", "is a directory, not a scenario file");
+  if (!std::filesystem::is_regular_file(status))
+    throw ScenarioError(path, 0, 0, "", "is not a regular file");
+  if (std::filesystem::file_size(path, ec) > (1u << 20))
+    throw ScenarioError(path, 0, 0, "", "is over 1 MiB: not a scenario file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path, 0, 0, "", "cannot open the file");
+  if (!in) throw ScenarioError(path, 0, 0, "", "cannot be read (permission denied?)");
   std::ostringstream s;
   s << in.rdbuf();
   return parseScenario(s.str(), path);

@@ -16,17 +16,26 @@ std::optional<double> disturbanceOnset(const Scenario& sc) {
   return onset;
 }
 
-sim::RunResult runScenario(const Scenario& sc) {
+namespace {
+
+sim::RunResult failedRun(const std::exception& e) {
+  sim::RunResult r;
+  r.ok = false;
+  r.failure = e.what();
+  return r;
+}
+
+sim::RunResult openLoopRun(const Scenario& sc) {
   auto drive = std::make_shared<sim::OpenLoopDrive>(sc.torques);
   const plant::Plant plant(sc.plant, sc.system, drive);
   return sim::simulate(plant, sc.initial, sc.run);
 }
 
-ControllerRun runController(const Scenario& sc, const std::string& controller) {
+ControllerRun controllerRun(const Scenario& sc, const std::string& controller) {
   ControllerRun run;
   run.controller = controller;
   if (controller == "open-loop") {
-    run.result = runScenario(sc);
+    run.result = openLoopRun(sc);
     return run;
   }
   control::ControllerSettings settings = sc.control;
@@ -47,6 +56,29 @@ ControllerRun runController(const Scenario& sc, const std::string& controller) {
     run.metrics = sim::computeRunMetrics(run.result.full_rate, cx);
   }
   return run;
+}
+
+}  // namespace
+
+// What fails while the plant or controller is built, or the metrics computed, is a failed run
+// like a diverging one: the other runs go on.
+sim::RunResult runScenario(const Scenario& sc) {
+  try {
+    return openLoopRun(sc);
+  } catch (const std::exception& e) {
+    return failedRun(e);
+  }
+}
+
+ControllerRun runController(const Scenario& sc, const std::string& controller) {
+  try {
+    return controllerRun(sc, controller);
+  } catch (const std::exception& e) {
+    ControllerRun run;
+    run.controller = controller;
+    run.result = failedRun(e);
+    return run;
+  }
 }
 
 }  // namespace spacearm::scenario

@@ -17,7 +17,8 @@ struct ControllerRun {
   std::optional<sim::RunMetrics> metrics;  // closed loop only
 };
 
-// One controller of the scenario's list (it must be in the list or be "open-loop").
+// One controller of the scenario's list (it must be in the list or be "open-loop"). Never
+// throws: whatever stops the run is its `failure`.
 ControllerRun runController(const Scenario& sc, const std::string& controller);
 
 // The open-loop run of a scenario (prescribed torques): what the verification cases are.

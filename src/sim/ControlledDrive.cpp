@@ -34,25 +34,33 @@ ControlledDrive::ControlledDrive(std::unique_ptr<control::Controller> controller
       throw std::invalid_argument("ControlledDrive: the sampling rate must be positive");
     if (!(sampling_->horizon >= 0) || !std::isfinite(sampling_->horizon))
       throw std::invalid_argument("ControlledDrive: the sampling horizon must be >= 0");
-    // k / rate rather than accumulated sums, so that the instants do not drift.
-    for (long k = 0;; ++k) {
-      const double t = static_cast<double>(k) / sampling_->rate;
-      if (t >= sampling_->horizon && k > 0) break;
-      sample_times_.push_back(t);
-    }
+    // Instants k / rate rather than accumulated sums, so that they do not drift; computed as
+    // they are needed. The last is the largest k with k / rate < horizon (k = 0 at least).
+    const double k_end = std::ceil(sampling_->horizon * sampling_->rate);
+    if (!(k_end < 9e15)) throw std::invalid_argument("ControlledDrive: too many samples");
+    last_sample_ = std::max(0L, static_cast<long>(k_end));
+    while (last_sample_ > 0 && sampleTime(last_sample_) >= sampling_->horizon) --last_sample_;
+    while (sampleTime(last_sample_ + 1) < sampling_->horizon) ++last_sample_;
   }
+  for (const auto& joint : disturbances_)
+    for (const auto& step : joint) disturbance_starts_.push_back(step.start);
+  sortUnique(disturbance_starts_);
 }
 
 int ControlledDrive::auxiliaryStateSize() const {
   return controller_->integralStateSize();
 }
 
-std::vector<double> ControlledDrive::breakpoints() const {
-  std::vector<double> times = sampling_ ? sample_times_ : reference_edges_;
-  for (const auto& joint : disturbances_)
-    for (const auto& step : joint) times.push_back(step.start);
-  sortUnique(times);
-  return times;
+double ControlledDrive::nextBreakpoint(double t) const {
+  const auto after = [t](const std::vector<double>& v) {
+    const auto it = std::upper_bound(v.begin(), v.end(), t);
+    return it == v.end() ? std::numeric_limits<double>::infinity() : *it;
+  };
+  double next = after(disturbance_starts_);
+  if (!sampling_) return std::min(next, after(reference_edges_));
+  const long k = sampleIndex(t) + 1;
+  if (k <= last_sample_) next = std::min(next, sampleTime(k));
+  return next;
 }
 
 Eigen::VectorXd ControlledDrive::disturbance(int n, double epoch) const {
@@ -72,9 +80,13 @@ double ControlledDrive::controlTime(const plant::DriveInput& in) const {
 }
 
 long ControlledDrive::sampleIndex(double epoch) const {
-  return static_cast<long>(std::upper_bound(sample_times_.begin(), sample_times_.end(), epoch) -
-                           sample_times_.begin()) -
-         1;
+  if (epoch < 0) return -1;
+  if (epoch >= sampleTime(last_sample_)) return last_sample_;
+  // floor(epoch * rate), then corrected for the rounding of the product against k / rate.
+  long k = static_cast<long>(std::floor(epoch * sampling_->rate));
+  while (k > 0 && sampleTime(k) > epoch) --k;
+  while (k < last_sample_ && sampleTime(k + 1) <= epoch) ++k;
+  return k;
 }
 
 void ControlledDrive::evaluateController(const plant::DriveInput& in) const {
@@ -82,7 +94,7 @@ void ControlledDrive::evaluateController(const plant::DriveInput& in) const {
     input_.t = controlTime(in);
   } else {
     const long k = sampleIndex(in.epoch);
-    const bool at_sample = k >= 0 && in.t == in.epoch && sample_times_[k] == in.epoch;
+    const bool at_sample = k >= 0 && in.t == in.epoch && sampleTime(k) == in.epoch;
     if (!at_sample) {
       if (held_sample_ != k || k < 0)
         throw std::logic_error(

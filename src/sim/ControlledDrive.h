@@ -54,8 +54,8 @@ class ControlledDrive : public plant::JointDrive {
 
   int auxiliaryStateSize() const override;
   // Continuous: every reference edge and disturbance start. Sampled: every sample instant and
-  // disturbance start. Sorted, without duplicates.
-  std::vector<double> breakpoints() const override;
+  // disturbance start.
+  double nextBreakpoint(double t) const override;
   void evaluate(const plant::DriveInput& in, Eigen::VectorXd& tau,
                 Eigen::VectorXd& dz) const override;
 
@@ -75,19 +75,21 @@ class ControlledDrive : public plant::JointDrive {
  private:
   // The time the continuous-mode controller is evaluated at (see the class comment).
   double controlTime(const plant::DriveInput& in) const;
-  // Index of the last sample instant <= epoch (-1 before the first).
+  // Index of the last sample instant <= epoch (-1 before the first), and the instant of index k.
   long sampleIndex(double epoch) const;
+  double sampleTime(long k) const { return static_cast<double>(k) / sampling_->rate; }
   void evaluateController(const plant::DriveInput& in) const;
 
   mutable std::unique_ptr<control::Controller> controller_;  // evaluate() is const
   std::vector<std::vector<TorqueStep>> disturbances_;
   std::optional<SamplingSettings> sampling_;
-  std::vector<double> reference_edges_;  // sorted, unique
-  std::vector<double> sample_times_;     // sorted (sampled mode)
+  std::vector<double> reference_edges_;     // sorted, unique
+  std::vector<double> disturbance_starts_;  // sorted, unique
+  long last_sample_ = -1;                   // sampled mode: the index of the last sample instant
 
   mutable control::ControlInput input_;  // scratch
   mutable control::ControlOutput last_;
-  mutable long held_sample_ = -1;  // sampled mode: the sample last_ belongs to (-1: none)
+  mutable long held_sample_ = -1;   // sampled mode: the sample last_ belongs to (-1: none)
   mutable bool evaluated_ = false;  // last_ is the controller's output at input_
   mutable double evaluated_t_ = 0;
 };

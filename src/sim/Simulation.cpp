@@ -2,6 +2,7 @@
 #include "sim/Simulation.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <memory>
 
@@ -141,28 +142,49 @@ RunResult simulate(const plant::Plant& plant, const plant::InitialConditions& ic
   const MultibodySystem& system = plant.system();
   const bool interpolating = settings.integrator.interpolate_output;
 
-  State s0 = plant.makeInitialState(ic);
-  std::unique_ptr<Integrator> integ = makeIntegrator(settings.integrator.method, system);
-  integ->setAccuracy(settings.integrator.accuracy);
-  integ->setConstraintTolerance(settings.integrator.constraint_tolerance);
-  if (settings.integrator.max_step > 0) integ->setMaximumStepSize(settings.integrator.max_step);
-  // Every stop is landed on exactly; interpolated output rows are made here, between steps,
-  // from y and dy/dt at both ends (Simbody's own interpolation copies a whole State per row).
-  integ->setAllowInterpolation(false);
-  integ->setInternalStepLimit(1000000);
-  integ->setReturnEveryInternalStep(full_rate || interpolating);
-
   const double T = settings.duration;
-  std::vector<double> breaks;
-  for (double b : plant.drive().breakpoints())
-    if (b > 0 && b < T) breaks.push_back(b);
-  auto next_break = breaks.begin();
+  const plant::JointDrive& drive = plant.drive();
+  double next_break = drive.nextBreakpoint(0);
 
   auto record = [&](Recorder& r, const State& s, Recorder* also = nullptr) {
     if (!r.record(s, also))
       throw std::runtime_error("the state turned non-finite at t = " + formatNumber(s.getTime()));
   };
+  using Clock = std::chrono::steady_clock;
+  const auto started = Clock::now();
+  auto last_progress = started;
+  // Work limits, checked after each step: a run that would go on without end fails instead.
+  auto checkLimits = [&](const Integrator& integ, double t) {
+    if (integ.getNumStepsTaken() > settings.integrator.max_steps)
+      throw std::runtime_error("stopped at t = " + formatNumber(t) + " s after " +
+                               std::to_string(settings.integrator.max_steps) +
+                               " integrator steps (max_steps; the solution may be stiff or "
+                               "diverging)");
+    const auto now = Clock::now();
+    if (settings.max_wall_seconds > 0 &&
+        std::chrono::duration<double>(now - started).count() > settings.max_wall_seconds)
+      throw std::runtime_error("stopped at t = " + formatNumber(t) + " s of " + formatNumber(T) +
+                               " s: over the wall-time limit of " +
+                               formatNumber(settings.max_wall_seconds) + " s (--max-wall)");
+    if (settings.progress && now - last_progress > std::chrono::milliseconds(200)) {
+      last_progress = now;
+      settings.progress(t);
+    }
+  };
+  std::unique_ptr<Integrator> integ;
   try {
+    // Inside the try: Simbody throws for what it cannot build or start from.
+    State s0 = plant.makeInitialState(ic);
+    integ = makeIntegrator(settings.integrator.method, system);
+    integ->setAccuracy(settings.integrator.accuracy);
+    integ->setConstraintTolerance(settings.integrator.constraint_tolerance);
+    if (settings.integrator.max_step > 0) integ->setMaximumStepSize(settings.integrator.max_step);
+    // Every stop is landed on exactly; interpolated output rows are made here, between steps,
+    // from y and dy/dt at both ends (Simbody's own interpolation copies a whole State per row).
+    integ->setAllowInterpolation(false);
+    // Control comes back every 1000 steps at most, so that the work limits are checked.
+    integ->setInternalStepLimit(1000);
+    integ->setReturnEveryInternalStep(full_rate || interpolating);
     integ->initialize(s0);
     system.realize(integ->getState(), Stage::Velocity);
     recorder.record(integ->getState());
@@ -173,13 +195,14 @@ RunResult simulate(const plant::Plant& plant, const plant::InitialConditions& ic
     auto t_out = [&] { return std::min(T, static_cast<double>(k) * settings.output_interval); };
     for (;;) {
       // No step goes past the next breakpoint or the end.
-      const double limit = next_break != breaks.end() ? *next_break : T;
+      const double limit = std::min(next_break, T);
       if (interpolating) before.take(system, integ->getAdvancedState());
       const auto status = integ->stepTo(interpolating ? limit : std::min(t_out(), limit), limit);
       if (status == Integrator::StartOfContinuousInterval) continue;
       const State& advanced = integ->getAdvancedState();
       const double t = advanced.getTime();
       if (t > limit) throw std::logic_error("the integrator went past t = " + formatNumber(limit));
+      checkLimits(*integ, t);
       // Output instants inside the step (only when interpolating: otherwise steps end on them).
       // Full-rate records take them too, so that metrics see a grid as fine as without.
       for (; t_out() < t; ++k) {
@@ -193,13 +216,13 @@ RunResult simulate(const plant::Plant& plant, const plant::InitialConditions& ic
       system.realize(advanced, Stage::Velocity);
       if (full_rate && t > dense.trace.column("t").back()) record(dense, advanced);
       bool switched = false;
-      if (t == limit && next_break != breaks.end()) {
+      if (t == limit && next_break < T) {
         // The drive's piecewise inputs switch here, between two steps; a row at this instant
         // shows the new inputs. Full-rate records hold both sides of the jump (two rows at one
         // t), so that peaks see it and integrals over the next step start from it.
         plant.setEpoch(integ->updAdvancedState(), t);
         integ->reinitialize(Stage::Dynamics, false);
-        ++next_break;
+        next_break = drive.nextBreakpoint(t);
         system.realize(integ->getState(), Stage::Velocity);
         switched = true;
         if (full_rate && t_out() != t) record(dense, integ->getState());
@@ -214,7 +237,7 @@ RunResult simulate(const plant::Plant& plant, const plant::InitialConditions& ic
     result.ok = false;
     result.failure = e.what();
   }
-  result.steps = integ->getNumStepsTaken();
+  result.steps = integ ? integ->getNumStepsTaken() : 0;
   result.trace = std::move(recorder.trace);
   if (full_rate) result.full_rate = std::move(dense.trace);
   return result;

@@ -1,6 +1,7 @@
 // A run: integrate a plant from its initial state and record the trace at the output interval.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "plant/Plant.h"
@@ -23,12 +24,18 @@ struct IntegratorSettings {
   // control's own, ~1/3 fewer steps on the paper's cases at a 0.02 s trace. Breakpoints and the
   // end are landed on either way, and full-rate records are always the integrator's own steps.
   bool interpolate_output = false;
+  // A run that needs more steps than this fails (the paper's cases take at most ~12k): a bound
+  // on the work and on the full-rate record's memory.
+  long max_steps = 1000000;
 };
 
 struct RunSettings {
   double duration = 20;           // s
   double output_interval = 0.01;  // s
   IntegratorSettings integrator;
+  double max_wall_seconds = 0;  // a run still going after this wall time fails; 0: no limit
+  // Called now and then (at most every ~0.2 s of wall time) with the simulated time reached.
+  std::function<void(double t)> progress;
 };
 
 struct RunResult {

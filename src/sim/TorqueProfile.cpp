@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace spacearm::sim {
 
@@ -14,13 +15,12 @@ double TorqueProfile::at(double t, double epoch) const {
   return tau;
 }
 
-std::vector<double> OpenLoopDrive::breakpoints() const {
-  std::vector<double> times;
+double OpenLoopDrive::nextBreakpoint(double t) const {
+  double next = std::numeric_limits<double>::infinity();
   for (const auto& p : profiles_)
-    for (const auto& s : p.steps) times.push_back(s.start);
-  std::sort(times.begin(), times.end());
-  times.erase(std::unique(times.begin(), times.end()), times.end());
-  return times;
+    for (const auto& s : p.steps)
+      if (s.start > t) next = std::min(next, s.start);
+  return next;
 }
 
 void OpenLoopDrive::evaluate(const plant::DriveInput& in, Eigen::VectorXd& tau,

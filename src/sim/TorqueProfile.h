@@ -29,7 +29,7 @@ struct TorqueProfile {
 class OpenLoopDrive : public plant::JointDrive {
  public:
   explicit OpenLoopDrive(std::vector<TorqueProfile> per_joint) : profiles_(std::move(per_joint)) {}
-  std::vector<double> breakpoints() const override;
+  double nextBreakpoint(double t) const override;
   void evaluate(const plant::DriveInput& in, Eigen::VectorXd& tau,
                 Eigen::VectorXd& dz) const override;
 

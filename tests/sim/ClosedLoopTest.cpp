@@ -32,7 +32,7 @@ class RecordingDrive : public plant::JointDrive {
   explicit RecordingDrive(std::shared_ptr<const ControlledDrive> drive)
       : drive_(std::move(drive)) {}
   int auxiliaryStateSize() const override { return drive_->auxiliaryStateSize(); }
-  std::vector<double> breakpoints() const override { return drive_->breakpoints(); }
+  double nextBreakpoint(double t) const override { return drive_->nextBreakpoint(t); }
   void evaluate(const plant::DriveInput& in, Eigen::VectorXd& tau,
                 Eigen::VectorXd& dz) const override {
     drive_->evaluate(in, tau, dz);
@@ -115,7 +115,7 @@ TEST(ControlledDrive, BreakpointsAreTheSortedUnionOfEdgesAndDisturbanceStarts) {
   ControlledDrive drive(
       control::makeController(settings, model::mapToDem(model::table4()), std::move(refs)),
       {{TorqueStep{1.0, 20.0}}, {TorqueStep{1.0, 5.0}, TorqueStep{2.0, 30.0}}});
-  EXPECT_EQ(drive.breakpoints(), (std::vector<double>{5.0, 20.0, 25.0, 30.0}));
+  EXPECT_EQ(drive.breakpointsBefore(100), (std::vector<double>{5.0, 20.0, 25.0, 30.0}));
   EXPECT_EQ(drive.auxiliaryStateSize(), drive.controller().integralStateSize());
   const Eigen::VectorXd d = drive.disturbance(2, 25.0);
   EXPECT_EQ(d(0), 1.0);
@@ -158,7 +158,9 @@ TEST(ControlledDrive, SampledModeHoldsTheOutputOfTheSampleInstant) {
   ControlledDrive drive(
       control::makeController(settings, model::mapToDem(model::table4()), stepReferences()),
       {{TorqueStep{1.0, 0.0025}}}, SamplingSettings{1000.0, 0.01});
-  EXPECT_EQ(drive.breakpoints().size(), 11u);  // 0, 1, ..., 9 ms and the disturbance start
+  // 1, ..., 9 ms and the disturbance start (0 is the start itself, not a breakpoint after it)
+  EXPECT_EQ(drive.breakpointsBefore(1.0), (std::vector<double>{0.001, 0.002, 0.0025, 0.003, 0.004,
+                                                               0.005, 0.006, 0.007, 0.008, 0.009}));
   const int nz = drive.auxiliaryStateSize();
   Eigen::VectorXd tau, dz;
 

@@ -1,0 +1,56 @@
+// The shared options and their checks (a short message naming the option).
+#include "cli/CommonOptions.h"
+
+#include <cmath>
+
+namespace spacearm::cli {
+
+namespace {
+
+// A number in [lo, hi]; CLI11's own range check prints its bounds with every digit.
+CLI::Validator between(double lo, double hi, const std::string& what) {
+  return CLI::Validator(
+      [lo, hi, what](std::string& s) -> std::string {
+        std::size_t used = 0;
+        double x = 0;
+        try {
+          x = std::stod(s, &used);
+        } catch (...) {
+          used = 0;
+        }
+        if (used != s.size() || !std::isfinite(x) || x < lo || x > hi)
+          return "must be " + what + " (got '" + s + "')";
+        return "";
+      },
+      what);
+}
+
+}  // namespace
+
+void addOutputOptions(CLI::App& cmd, std::string& out, bool& force,
+                      const std::string& default_out) {
+  cmd.add_option("--out", out, "Output folder (default: " + default_out + ")");
+  cmd.add_flag("--force", force,
+               "Write into a folder that holds files spacearm did not write (they are left alone)");
+}
+
+void addJobsOption(CLI::App& cmd, int& jobs) {
+  cmd.add_option("--jobs", jobs, "Simulations in parallel, 1 to 256 (default: the number of cores)")
+      ->check(CLI::Validator(
+          [](std::string& s) -> std::string {
+            if (s.empty() || s.size() > 3 || s.find_first_not_of("0123456789") != s.npos ||
+                std::stoi(s) < 1 || std::stoi(s) > 256)
+              return "must be a whole number from 1 to 256 (got '" + s + "')";
+            return "";
+          },
+          "1-256"));
+}
+
+void addMaxWallOption(CLI::App& cmd, double& max_wall) {
+  cmd.add_option("--max-wall", max_wall,
+                 "Wall-time limit of each run in seconds, after which it is reported as failed "
+                 "(default: 600)")
+      ->check(between(0.001, 1e7, "a number of seconds from 0.001 to 1e7"));
+}
+
+}  // namespace spacearm::cli

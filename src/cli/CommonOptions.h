@@ -1,0 +1,20 @@
+// Options several subcommands share, with one meaning and one check each.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace spacearm::cli {
+
+// s of wall time a single run may take before it is stopped and reported as failed; no paper
+// case comes near it (the longest takes ~1 s).
+constexpr double kDefaultMaxWall = 600;
+
+// --out DIR and --force.
+void addOutputOptions(CLI::App& cmd, std::string& out, bool& force, const std::string& default_out);
+// --jobs N: 1 to 256 simulations at once (0, the default: the number of cores).
+void addJobsOption(CLI::App& cmd, int& jobs);
+// --max-wall SECONDS.
+void addMaxWallOption(CLI::App& cmd, double& max_wall);
+
+}  // namespace spacearm::cli
