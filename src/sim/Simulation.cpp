@@ -173,6 +173,13 @@ RunResult simulate(const plant::Plant& plant, const plant::InitialConditions& ic
   };
   std::unique_ptr<Integrator> integ;
   try {
+    // Simbody asserts (aborts) on these, rather than throwing: checked before it sees them.
+    const IntegratorSettings& is = settings.integrator;
+    if (!(is.accuracy > 0 && is.accuracy < 1) ||
+        !(is.constraint_tolerance > 0 && is.constraint_tolerance < 1))
+      throw std::invalid_argument("integrator accuracy and constraint tolerance must be in (0, 1)");
+    if (!(is.max_step >= 0) || !(T > 0) || !std::isfinite(T) || !(settings.output_interval > 0))
+      throw std::invalid_argument("duration, output interval and max_step must be positive");
     // Inside the try: Simbody throws for what it cannot build or start from.
     State s0 = plant.makeInitialState(ic);
     integ = makeIntegrator(settings.integrator.method, system);

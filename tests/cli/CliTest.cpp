@@ -94,11 +94,11 @@ TEST(Cli, BadScenariosExitWithStatusTwoAndLeaveTheOutputIntact) {
       {"duration = 1\ncolour = 3\n", ":2:1: colour: unknown key"},
       {"duration = \"x\"\n", ":1:12: duration: must be a number, not a string"},
       {"[[system.body]]\nmass = -4\n[[system.body]]\n",
-       ":2:8: system.body[0].mass: must be positive"},
+       ":2:8: system.body[0].mass: must be in (0, 1e+09] kg (got -4)"},
       {"[[system.body]]\n[[system.body]]\ninertia = 0\n",
-       ":3:11: system.body[1].inertia: must be positive"},
-      {"duration = 0\n", ":1:12: duration: must be positive"},
-      {"output_interval = -0.01\n", ":1:19: output_interval: must be positive"},
+       ":3:11: system.body[1].inertia: must be in (0, 1e+12] kg m^2 (got 0)"},
+      {"duration = 0\n", ":1:12: duration: must be in (0, 100000] s (got 0)"},
+      {"output_interval = -0.01\n", ":1:19: output_interval: must be in [1e-06, 100000] s"},
       {"duration = [\n", ":"}};
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const fs::path f = d / ("bad" + std::to_string(i) + ".toml");

@@ -1,2 +1,3 @@
 spacearm_add_test(scenario_test SOURCES ScenarioLoaderTest.cpp ClosedLoopScenarioTest.cpp
+  BadScenarioCorpusTest.cpp
   LIBS spacearm_scenario)

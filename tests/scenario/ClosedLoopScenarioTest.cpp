@@ -114,12 +114,16 @@ class BadClosedLoopScenario : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(BadClosedLoopScenario, IsLocatedAndNamed) {
   const BadInput& b = GetParam();
+  // Closed-loop keys are errors without a controller: the cases without a list get one, first.
+  const bool listed = std::string(b.toml).rfind("controllers", 0) == 0;
+  const std::string toml = listed ? b.toml : "controllers = [\"fsmpid\"]\n" + std::string(b.toml);
+  const int line = listed ? b.line : b.line + 1;
   try {
-    parseScenario(b.toml, "bad.toml");
+    parseScenario(toml, "bad.toml");
     FAIL() << "no error for: " << b.toml;
   } catch (const ScenarioError& e) {
     const std::string where =
-        "bad.toml:" + std::to_string(b.line) + ":" + std::to_string(b.column) + ": ";
+        "bad.toml:" + std::to_string(line) + ":" + std::to_string(b.column) + ": ";
     EXPECT_EQ(std::string(e.what()).rfind(where, 0), 0u) << e.what();
     EXPECT_NE(std::string(e.what()).find(b.message), std::string::npos) << e.what();
   }
@@ -140,7 +144,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"[[disturbance]]\njoint = 4\n", 2, 9, "disturbance[0].joint: must be an active"},
         BadInput{"[control]\nrobust_term = \"tanh\"\n", 2, 15, "control.robust_term: must be"},
         BadInput{"[control]\nrate = 100\n", 2, 8, "control.rate: only applies with"},
-        BadInput{"[control]\ndelta = 0\n", 2, 9, "control.delta: must be positive"},
+        BadInput{"[control]\ndelta = 0\n", 2, 9, "control.delta: must be in [1e-09, 1000] (got 0)"},
         BadInput{"[control.fuzzy]\nalpha_rules = [\"1111111\", \"1111111\", \"1111111\", "
                  "\"1111111\", \"1111111\", \"1111111\", \"111x111\"]\n",
                  2, 15, "control.fuzzy.alpha_rules: row 7: 'x' is not one of 123"},
@@ -149,7 +153,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"[control.gain_ranges]\nKD_min = 5\nKD_max = 3\n", 3, 10,
                  "control.gain_ranges.KD_max: must not be below KD_min"},
         BadInput{"[estimate]\nlink_mass_scale = -0.8\n", 2, 19,
-                 "estimate.link_mass_scale: must be positive"}));
+                 "estimate.link_mass_scale: must be in [0.001, 1000] (got -0.8)"}));
 
 }  // namespace
 }  // namespace spacearm::scenario

@@ -98,16 +98,16 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"wrong type", "duration = \"long\"\n", 1, 12,
                  "duration: must be a number, not a string"},
         BadInput{"non-positive duration", "duration = -1\n", 1, 12,
-                 "duration: must be positive (got -1)"},
+                 "duration: must be in (0, 100000] s (got -1)"},
         BadInput{"zero output interval", "output_interval = 0\n", 1, 19,
-                 "output_interval: must be positive"},
+                 "output_interval: must be in [1e-06, 100000] s (got 0)"},
         BadInput{"negative mass",
                  "[[system.body]]\nmass = 4.0\n[[system.body]]\nmass = -1.0\nL = [0.5, 0, 0]\n", 4,
-                 8, "system.body[1].mass: must be positive (got -1)"},
+                 8, "system.body[1].mass: must be in (0, 1e+09] kg (got -1)"},
         BadInput{"zero mass", "[[system.body]]\nmass = 0\n[[system.body]]\n", 2, 8,
-                 "system.body[0].mass: must be positive (got 0)"},
+                 "system.body[0].mass: must be in (0, 1e+09] kg (got 0)"},
         BadInput{"negative inertia", "[[system.body]]\ninertia = -0.4\n[[system.body]]\n", 2, 11,
-                 "system.body[0].inertia: must be positive"},
+                 "system.body[0].inertia: must be in (0, 1e+12] kg m^2 (got -0.4)"},
         BadInput{"impossible inertia",
                  "[[system.body]]\n[[system.body]]\ninertia = [0.1, 0.1, 0.5]\n", 3, 11,
                  "system.body[1].inertia: inertia violates the triangle inequality"},
@@ -127,17 +127,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "initial.q: must have 2 entries (got 1)"},
         BadInput{"negative step time",
                  "[[torque]]\njoint = 2\nsteps = [{ value = 1, start = -2 }]\n", 3, 31,
-                 "torque[0].steps[0].start: must not be negative"},
+                 "torque[0].steps[0].start: must be in [0, 100000] s (got -2)"},
         BadInput{"TOML syntax", "duration = = 1\n", 1, 12, ""}));
-
-TEST(ScenarioLoader, MissingFileIsNamed) {
-  try {
-    loadScenarioFile("/nonexistent/x.toml");
-    FAIL();
-  } catch (const ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/x.toml"), std::string::npos);
-  }
-}
 
 TEST(EmbeddedScenarios, AreTheAssetFilesAndAllParse) {
   ASSERT_GE(embeddedScenarios().size(), 8u);
