@@ -65,6 +65,13 @@ const Range kAnyAngle = closed(-kMaxAngle, kMaxAngle, "rad");
 const Range kAnyRate = closed(-kMaxRate, kMaxRate, "rad/s");
 const Range kGain = closed(0, kMaxGain);
 
+// A number in a message, as short as it reads.
+std::string shortText(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
 // A table being read, with its dotted path for messages.
 class Table {
  public:
@@ -252,7 +259,8 @@ class Table {
 Eigen::Matrix3d readInertia(const Table& t, const std::string& key, const Eigen::Matrix3d& dflt) {
   if (!t.has(key)) return dflt;
   // A scalar is the isotropic reading of Table 4; 3 values are principal moments; 6 add products.
-  if (!t.isArray(key)) return model::isotropicInertia(t.number(key, 1, positiveUpTo(kMaxInertia)));
+  if (!t.isArray(key))
+    return model::isotropicInertia(t.number(key, 1, positiveUpTo(kMaxInertia, "kg m^2")));
   Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
   const auto v = t.numbers(key, {3, 6}, {}, closed(-kMaxInertia, kMaxInertia, "kg m^2"));
   I.diagonal() << v[0], v[1], v[2];
@@ -269,7 +277,7 @@ Eigen::Vector3d readAxis(const Table& b) {
   const Eigen::Vector3d axis = b.vec3("axis", Eigen::Vector3d::UnitZ(), closed(-1e6, 1e6));
   if (axis.norm() == 0) b.fail("axis", "must not be the zero vector");
   if (!(axis.norm() >= 1e-6))
-    b.fail("axis", "must have a norm of at least 1e-6 (got " + std::to_string(axis.norm()) + ")");
+    b.fail("axis", "must have a norm of at least 1e-6 (got " + shortText(axis.norm()) + ")");
   return axis.normalized();
 }
 
@@ -463,7 +471,7 @@ void readControl(const Table& t, Scenario& sc) {
     sc.sample_rate = t.number("rate", 1000.0, closed(1e-3, 1e6, "Hz"));
     if (sc.run.duration * *sc.sample_rate > kMaxSamples)
       t.fail("rate", "duration x rate must be at most 1e7 control samples (got " +
-                         std::to_string(sc.run.duration * *sc.sample_rate) + ")");
+                         shortText(sc.run.duration * *sc.sample_rate) + ")");
   } else if (mode != "continuous") {
     t.fail("mode", "must be \"continuous\" or \"sampled\" (got \"" + mode + "\")");
   } else if (t.has("rate")) {
@@ -560,7 +568,7 @@ void readRun(const Table& top, sim::RunSettings& run) {
   if (run.output_interval > run.duration)
     top.fail("output_interval", "must not exceed the duration");
   if (run.duration / run.output_interval > kMaxRows)
-    top.fail("output_interval", "gives " + std::to_string(run.duration / run.output_interval) +
+    top.fail("output_interval", "gives " + shortText(run.duration / run.output_interval) +
                                     " output rows: at most 1e6 (duration / output_interval)");
   auto integ = top.table("integrator");
   if (!integ) return;
@@ -598,7 +606,7 @@ void readInitial(const Table& init, int n, plant::InitialConditions& ic) {
   if (!(std::abs(qa.norm() - 1) <= 1e-6))
     init.fail("base_attitude",
               "must be a unit quaternion [w, x, y, z] (norm within 1e-6 of 1; got norm " +
-                  std::to_string(qa.norm()) + ")");
+                  shortText(qa.norm()) + ")");
   ic.base_attitude = qa.normalized();
   ic.base_angular_velocity = init.vec3("base_angular_velocity", Eigen::Vector3d::Zero(), kAnyRate);
 }
