@@ -1,13 +1,13 @@
 # Tests mirror src/: one executable a layer, discovered by ctest.
 function(spacearm_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main spacearm_warnings)
   target_include_directories(${name} PRIVATE ${SPACEARM_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     SPACEARM_SOURCE_DIR="${SPACEARM_SOURCE_DIR}"
     SPACEARM_EXE="$<TARGET_FILE:spacearm>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${ARG_PROPERTIES})
 endfunction()
 
 add_subdirectory(model)

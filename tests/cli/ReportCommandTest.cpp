@@ -34,42 +34,20 @@ std::map<std::string, std::string> allFiles(const fs::path& root) {
   return files;
 }
 
-// A short closed-loop case whose name needs escaping in a page.
-fs::path shortCase(const fs::path& dir) {
-  const fs::path f = dir / "short.toml";
-  std::ofstream(f) << R"(name = "short <b>&amp;</b> case"
-description = "A 3 s step for the report test: <i>not</i> markup."
-duration = 3.0
-output_interval = 0.02
-controllers = ["fsmpid", "pid"]
-[integrator]
-accuracy = 1e-9
-[[reference]]
-joint = 2
-kind = "step"
-value = 0.5
-[[disturbance]]
-joint = 3
-start = 1.5
-value = 0.5
-)";
-  return f;
-}
-
+// The reports of tests/cli/short-case.toml, made by the ctest fixture report_command_reports
+// (two processes: --jobs 2 into a/, --jobs 1 into b/), or here when the test runs on its own.
 class ReportCommand : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    // ctest runs each test in a process of its own, some at once: one folder per process.
-    root_ = fs::temp_directory_path() / ("spacearm-report-test-" + std::to_string(::getpid()));
+    root_ = SPACEARM_REPORTS_DIR;
+    if (fs::exists(root_ / "a" / "index.html") && fs::exists(root_ / "b" / "index.html")) return;
+    const std::string sc = std::string(SPACEARM_SOURCE_DIR) + "/tests/cli/short-case.toml";
     fs::remove_all(root_);
     fs::create_directories(root_);
-    const fs::path sc = shortCase(root_);
-    ASSERT_EQ(
-        run("report " + sc.string() + " --out " + (root_ / "a").string() + " --jobs 2", &log_), 0)
+    ASSERT_EQ(run("report " + sc + " --out " + (root_ / "a").string() + " --jobs 2", &log_), 0)
         << log_;
-    ASSERT_EQ(run("report " + sc.string() + " --out " + (root_ / "b").string() + " --jobs 1"), 0);
+    ASSERT_EQ(run("report " + sc + " --out " + (root_ / "b").string() + " --jobs 1"), 0);
   }
-  static void TearDownTestSuite() { fs::remove_all(root_); }
   static fs::path root_;
   static std::string log_;
 };
@@ -125,10 +103,15 @@ void pagesReferenceOnlyFilesThatExist(const fs::path& root) {
 }
 
 void scenarioStringsAreEscaped(const fs::path& root) {
-  const std::string index = readFile(root / "a" / "index.html");
-  EXPECT_EQ(index.find("<b>&amp;</b>"), std::string::npos);
-  EXPECT_NE(index.find("&lt;b&gt;&amp;amp;&lt;/b&gt;"), std::string::npos);
-  EXPECT_EQ(index.find("<i>not</i>"), std::string::npos);
+  int pages = 0;
+  for (const fs::path& page :
+       {root / "a" / "index.html", root / "a" / "short-case" / "index.html"}) {
+    const std::string html = readFile(page);
+    EXPECT_EQ(html.find("<b>&amp;</b>"), std::string::npos) << page;
+    EXPECT_EQ(html.find("<i>not</i>"), std::string::npos) << page;
+    pages += html.find("&lt;b&gt;&amp;amp;&lt;/b&gt;") != std::string::npos;
+  }
+  EXPECT_GE(pages, 1);  // the description is shown, escaped
 }
 
 void summaryHoldsMetricsClaimsVersionsAndHashes(const fs::path& root) {
@@ -154,7 +137,9 @@ void badInputLeavesThePreviousReport(const fs::path& root) {
   const auto before = allFiles(root / "a");
   std::string out;
   EXPECT_EQ(run("report " + bad.string() + " --out " + (root / "a").string(), &out), 2);
-  EXPECT_NE(out.find(bad.string() + ":2:12: duration: must be positive"), std::string::npos) << out;
+  EXPECT_NE(out.find(bad.string() + ":2:12: duration: must be in (0, 100000] s (got -1)"),
+            std::string::npos)
+      << out;
   EXPECT_TRUE(allFiles(root / "a") == before);
 }
 
@@ -203,32 +188,25 @@ void indexInAHeadlessBrowser(const fs::path& root) {
   EXPECT_GT(coloured, 1000) << "no figures on the page in " << png;
 }
 
-// One test, so that the two report runs are made once (each takes a few seconds).
-TEST_F(ReportCommand, EndToEnd) {
-  {
-    SCOPED_TRACE("two runs");
-    twoRunsAreByteIdentical(root_);
-  }
-  {
-    SCOPED_TRACE("references");
-    pagesReferenceOnlyFilesThatExist(root_);
-  }
-  {
-    SCOPED_TRACE("escaping");
-    scenarioStringsAreEscaped(root_);
-  }
-  {
-    SCOPED_TRACE("summary");
-    summaryHoldsMetricsClaimsVersionsAndHashes(root_);
-  }
-  {
-    SCOPED_TRACE("browser");
-    indexInAHeadlessBrowser(root_);
-  }
-  {
-    SCOPED_TRACE("bad input");
-    badInputLeavesThePreviousReport(root_);
-  }
+// The two report runs are made once for the suite (each takes a few seconds); each part is a
+// test of its own, so that a missing browser skips the screenshot alone.
+TEST_F(ReportCommand, TwoRunsAreByteIdentical) {
+  twoRunsAreByteIdentical(root_);
+}
+TEST_F(ReportCommand, PagesReferenceOnlyFilesThatExist) {
+  pagesReferenceOnlyFilesThatExist(root_);
+}
+TEST_F(ReportCommand, ScenarioStringsAreEscaped) {
+  scenarioStringsAreEscaped(root_);
+}
+TEST_F(ReportCommand, SummaryHoldsMetricsClaimsVersionsAndHashes) {
+  summaryHoldsMetricsClaimsVersionsAndHashes(root_);
+}
+TEST_F(ReportCommand, IndexInAHeadlessBrowser) {
+  indexInAHeadlessBrowser(root_);
+}
+TEST_F(ReportCommand, BadInputLeavesThePreviousReport) {
+  badInputLeavesThePreviousReport(root_);
 }
 
 }  // namespace

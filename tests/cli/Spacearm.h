@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -17,8 +18,12 @@ struct Result {
   std::string out;  // stdout and stderr together
 };
 
-inline Result spacearm(const std::string& args) {
-  const std::string cmd = std::string(SPACEARM_EXE) + " " + args + " 2>&1";
+// Runs `spacearm ARGS` (in `cwd` when given, with `env` assignments such as "HOME=/x" before it).
+inline Result spacearm(const std::string& args, const std::filesystem::path& cwd = {},
+                       const std::string& env = "") {
+  const std::string cmd = (cwd.empty() ? std::string() : "cd '" + cwd.string() + "' && ") + env +
+                          (env.empty() ? "" : " ") + std::string(SPACEARM_EXE) + " " + args +
+                          " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;
@@ -26,6 +31,25 @@ inline Result spacearm(const std::string& args) {
   while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
   const int status = pclose(p);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+// Every regular file and symbolic link under root, by relative path, with its content.
+inline std::map<std::string, std::string> treeOf(const std::filesystem::path& root) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
+    const std::string rel = std::filesystem::relative(e.path(), root).string();
+    if (e.is_symlink())
+      files[rel] = "-> " + std::filesystem::read_symlink(e.path()).string();
+    else if (e.is_regular_file()) {
+      std::ifstream in(e.path(), std::ios::binary);
+      std::stringstream s;
+      s << in.rdbuf();
+      files[rel] = s.str();
+    } else if (e.is_directory()) {
+      files[rel + "/"] = "";
+    }
+  }
+  return files;
 }
 
 inline std::string readFile(const std::filesystem::path& p) {

@@ -1,0 +1,146 @@
+// The command line itself: version, help, unknown commands and options named, missing files,
+// option checks, where `run` writes by default, warnings, and cases that fail while others run.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli/Spacearm.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+using spacearm::testing::readFile;
+using spacearm::testing::Result;
+using spacearm::testing::spacearm;
+
+fs::path freshDir(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("spacearm-cmdline-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+bool has(const Result& r, const std::string& text) {
+  return r.out.find(text) != std::string::npos;
+}
+
+TEST(CommandLine, VersionAndHelp) {
+  const Result v = spacearm("--version");
+  EXPECT_EQ(v.status, 0);
+  EXPECT_EQ(v.out.rfind("spacearm 0.", 0), 0u) << v.out;
+  EXPECT_TRUE(has(v, "(commit ")) << v.out;
+
+  const Result h = spacearm("help");
+  EXPECT_EQ(h.status, 0);
+  for (const char* c : {"dem", "run", "fuzzy", "report", "help"}) EXPECT_TRUE(has(h, c)) << c;
+  const Result hr = spacearm("help report");
+  EXPECT_EQ(hr.status, 0);
+  for (const char* o : {"--out", "--force", "--jobs", "--max-wall", "--timings"})
+    EXPECT_TRUE(has(hr, o)) << o << "\n" << hr.out;
+  const Result hn = spacearm("help frobnicate");
+  EXPECT_EQ(hn.status, 2);
+  EXPECT_TRUE(has(hn, "unknown command 'frobnicate'")) << hn.out;
+}
+
+TEST(CommandLine, UnknownCommandsAndOptionsAreNamed) {
+  const Result c = spacearm("frobnicate");
+  EXPECT_EQ(c.status, 2);
+  EXPECT_TRUE(has(c, "unknown command 'frobnicate'")) << c.out;
+  const Result o = spacearm("--frobnicate");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_TRUE(has(o, "unknown option '--frobnicate'")) << o.out;
+  const Result so = spacearm("run --frobnicate");
+  EXPECT_EQ(so.status, 2);
+  EXPECT_TRUE(has(so, "--frobnicate")) << so.out;
+  const Result none = spacearm("");
+  EXPECT_EQ(none.status, 2);
+  EXPECT_TRUE(has(none, "a command is required")) << none.out;
+}
+
+TEST(CommandLine, MissingFilesAndFoldersAreNamed) {
+  const fs::path d = freshDir("files");
+  const Result m = spacearm("run " + (d / "nope.toml").string() + " --out " + (d / "o").string());
+  EXPECT_EQ(m.status, 2);
+  EXPECT_TRUE(has(m, (d / "nope.toml").string() + ": no such file")) << m.out;
+  const Result f = spacearm("report " + d.string() + " --out " + (d / "o").string());
+  EXPECT_EQ(f.status, 2);
+  EXPECT_TRUE(has(f, d.string() + ": is a directory, not a scenario file")) << f.out;
+  EXPECT_FALSE(fs::exists(d / "o"));
+}
+
+TEST(CommandLine, OptionValuesAreCheckedWithAShortMessage) {
+  for (const char* bad : {"abc", "0", "300", "-1", "1.5"}) {
+    const Result r = spacearm(std::string("report --jobs ") + bad);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_TRUE(has(r, "--jobs: must be a whole number from 1 to 256")) << r.out;
+    EXPECT_LT(r.out.size(), 200u) << r.out;
+  }
+  const Result w = spacearm("report --max-wall -3");
+  EXPECT_EQ(w.status, 2);
+  EXPECT_TRUE(has(w, "--max-wall")) << w.out;
+  // The fuzzy grid is bounded before it is built.
+  const Result g = spacearm("fuzzy --range 5000 --step 0.1");
+  EXPECT_EQ(g.status, 2);
+  EXPECT_TRUE(has(g, "over 1001 points per axis")) << g.out;
+  EXPECT_LT(g.out.size(), 300u);
+}
+
+TEST(CommandLine, RunWithoutOutWritesToAFolderOfItsOwn) {
+  const fs::path d = freshDir("runs");
+  const Result r = spacearm("run --case open-loop-coast-dem", d);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(fs::exists(d / "runs" / "open-loop-coast-dem" / "trace.csv"));
+  EXPECT_FALSE(fs::exists(d / "reports"));
+  // Again: the case's folder is replaced, nothing else in runs/ is touched.
+  std::ofstream(d / "runs" / "mine.txt") << "kept";
+  ASSERT_EQ(spacearm("run --case open-loop-coast-dem", d).status, 0);
+  EXPECT_EQ(readFile(d / "runs" / "mine.txt"), "kept");
+}
+
+TEST(CommandLine, KeysWithoutEffectAreWarnedAbout) {
+  const fs::path d = freshDir("warn");
+  std::ofstream(d / "w.toml")
+      << "duration = 0.2\ncontrollers = [\"pid\"]\n[control.ctc]\nomega = 2.0\n";
+  const Result r = spacearm("run " + (d / "w.toml").string() + " --out " + (d / "o").string());
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(has(r, "warning: " + (d / "w.toml").string() +
+                         ":3:1: control.ctc: has no effect: only ctc read it"))
+      << r.out;
+}
+
+// A case over its step limit and a case over the wall-time limit fail; the third completes, the
+// report is written with both failures in it, and the exit status is 1.
+TEST(CommandLine, FailedCasesAreReportedWhileTheOthersComplete) {
+  const fs::path d = freshDir("failing");
+  std::ofstream(d / "good.toml") << "duration = 0.5\ncontrollers = [\"pid\"]\n"
+                                    "[[reference]]\njoint = 2\nvalue = 0.2\n";
+  std::ofstream(d / "stiff.toml") << "duration = 0.5\ncontrollers = [\"pid\"]\n"
+                                     "[integrator]\nmax_steps = 20\n"
+                                     "[[reference]]\njoint = 2\nvalue = 0.2\n";
+  std::ofstream(d / "long.toml") << "duration = 50000\noutput_interval = 0.1\n"
+                                    "controllers = [\"fsmpid\"]\n"
+                                    "[[reference]]\njoint = 2\nvalue = 0.2\n";
+  const Result r =
+      spacearm("report " + (d / "good.toml").string() + " " + (d / "stiff.toml").string() + " " +
+               (d / "long.toml").string() + " --max-wall 1 --out " + (d / "r").string());
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_TRUE(has(r, "stiff / pid: FAILED: stopped at t = ")) << r.out;
+  EXPECT_TRUE(has(r, "after 20 integrator steps")) << r.out;
+  EXPECT_TRUE(has(r, "long / fsmpid: FAILED: ")) << r.out;
+  EXPECT_TRUE(has(r, "over the wall-time limit of 1 s (--max-wall)")) << r.out;
+  EXPECT_TRUE(has(r, "(3 runs, 2 failed)")) << r.out;
+  const auto summary = nlohmann::json::parse(readFile(d / "r" / "summary.json"));
+  int ok = 0, failed = 0;
+  for (const auto& run : summary["runs"]) (run["ok"].get<bool>() ? ok : failed)++;
+  EXPECT_EQ(ok, 1);
+  EXPECT_EQ(failed, 2);
+  EXPECT_NE(readFile(d / "r" / "stiff" / "index.html").find("after 20 integrator steps"),
+            std::string::npos);
+}
+
+}  // namespace
