@@ -4,5 +4,8 @@ add_subdirectory(plant)     # Simbody builders of the free-floating system and t
 add_subdirectory(control)   # fuzzy gain scheduler, sliding-mode-PID law, baselines
 add_subdirectory(scenario)  # TOML scenario files, located errors, embedded cases
 add_subdirectory(sim)       # a run: plant + controller + integrator, the trace, the metrics
+if(SPACEARM_FUZZ)  # the fuzz build needs the layers down to scenario/ only
+  return()
+endif()
 add_subdirectory(report)    # plot/ (Cairo figures), render/ (OSMesa frames), pages
 add_subdirectory(cli)       # the spacearm executable

@@ -8,6 +8,4 @@ add_executable(spacearm main.cpp CommonOptions.cpp DemCommand.cpp RunCommand.cpp
   FuzzyCommand.cpp ReportCommand.cpp)
 target_link_libraries(spacearm PRIVATE spacearm_output spacearm_scenario spacearm_report CLI11::CLI11
                       nlohmann_json::nlohmann_json spacearm_warnings)
-target_compile_definitions(spacearm PRIVATE SPACEARM_VERSION="${PROJECT_VERSION}"
-                           SPACEARM_COMMIT="${SPACEARM_COMMIT}")
 set_target_properties(spacearm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

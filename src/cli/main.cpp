@@ -5,14 +5,8 @@
 
 #include "cli/Commands.h"
 #include "cli/OutputStaging.h"
+#include "report/Provenance.h"
 #include "scenario/ScenarioError.h"
-
-#ifndef SPACEARM_VERSION
-#define SPACEARM_VERSION "unknown"
-#endif
-#ifndef SPACEARM_COMMIT
-#define SPACEARM_COMMIT "unknown"
-#endif
 
 namespace {
 
@@ -41,8 +35,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "spacearm: free-floating space manipulator, its DEM, and the controllers of "
       "Kharabian (2014)"};
-  app.set_version_flag("--version", std::string("spacearm ") + SPACEARM_VERSION + " (commit " +
-                                        SPACEARM_COMMIT + ")");
+  app.set_version_flag("--version", spacearm::report::versionLine());
   app.require_subcommand(1);
   spacearm::cli::Action dem = spacearm::cli::addDemCommand(app);
   spacearm::cli::Action run = spacearm::cli::addRunCommand(app);

@@ -23,6 +23,10 @@
 
 namespace spacearm::report {
 
+std::string versionLine() {
+  return std::string("spacearm ") + SPACEARM_VERSION + " (commit " + SPACEARM_COMMIT + ")";
+}
+
 nlohmann::json provenance() {
   const int webp = WebPGetEncoderVersion();
   auto dep = [](const std::string& name, const std::string& version) {

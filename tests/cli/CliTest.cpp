@@ -17,10 +17,7 @@ using spacearm::testing::Result;
 using spacearm::testing::spacearm;
 
 fs::path tempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("spacearm-cli-" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return spacearm::testing::freshDir("spacearm-cli", name);
 }
 
 TEST(Cli, DemJsonIsTable5Unrounded) {

@@ -13,20 +13,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using spacearm::testing::has;
 using spacearm::testing::readFile;
 using spacearm::testing::Result;
 using spacearm::testing::spacearm;
 
 fs::path freshDir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("spacearm-cmdline-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-bool has(const Result& r, const std::string& text) {
-  return r.out.find(text) != std::string::npos;
+  return spacearm::testing::freshDir("spacearm-cmdline", name);
 }
 
 TEST(CommandLine, VersionAndHelp) {

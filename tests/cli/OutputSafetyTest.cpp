@@ -23,21 +23,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using spacearm::testing::has;
 using spacearm::testing::readFile;
 using spacearm::testing::Result;
 using spacearm::testing::spacearm;
 using spacearm::testing::treeOf;
 
 fs::path freshDir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("spacearm-output-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-bool has(const Result& r, const std::string& text) {
-  return r.out.find(text) != std::string::npos;
+  return spacearm::testing::freshDir("spacearm-output", name);
 }
 
 // A short open-loop case: its report takes a few seconds (the model section's runs).

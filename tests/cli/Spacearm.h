@@ -2,6 +2,7 @@
 #pragma once
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -31,6 +32,19 @@ inline Result spacearm(const std::string& args, const std::filesystem::path& cwd
   while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
   const int status = pclose(p);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+inline bool has(const Result& r, const std::string& text) {
+  return r.out.find(text) != std::string::npos;
+}
+
+// A new empty folder of this test process's own under the temporary folder.
+inline std::filesystem::path freshDir(const std::string& prefix, const std::string& name) {
+  const std::filesystem::path d = std::filesystem::temp_directory_path() /
+                                  (prefix + "-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
 }
 
 // Every regular file and symbolic link under root, by relative path, with its content.
