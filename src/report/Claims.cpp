@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 namespace spacearm::report {
 
@@ -15,110 +16,207 @@ std::string num(double x, const char* fmt = "%.3g") {
   return buf;
 }
 
-Claim make(std::string claim, std::string evidence, int verdict) {
-  static const char* names[] = {"holds", "holds with caveat", "does not hold"};
-  static const char* classes[] = {"holds", "caveat", "fails"};
-  return {std::move(claim), std::move(evidence), names[verdict], classes[verdict]};
+using RunFilter = std::function<bool(const AuditedRun&)>;
+
+bool anyCase(const AuditedRun&) {
+  return true;
+}
+// The set-point cases: steps and no disturbance (the paper's step case and its uncertain
+// variant); the exact-model ones among them.
+bool stepCase(const AuditedRun& r) {
+  return r.step_references && !r.disturbed();
+}
+bool exactStepCase(const AuditedRun& r) {
+  return stepCase(r) && r.exact_model;
+}
+bool uncertainCase(const AuditedRun& r) {
+  return !r.exact_model;
+}
+bool disturbanceCase(const AuditedRun& r) {
+  return r.exact_model && r.disturbed();
 }
 
-// The largest of a joint metric over the runs that match, or NaN when none do.
-double worst(const nlohmann::json& runs, const std::string& controller, const std::string& tag,
-             const std::string& metric) {
+// The largest of a metric over the runs of `controller` that pass `filter`: NaN when none does,
+// infinity when one of them has no value (e.g. never settled).
+double worst(const std::vector<AuditedRun>& runs, const std::string& controller,
+             const RunFilter& filter,
+             const std::function<std::vector<std::optional<double>>(const sim::RunMetrics&)>& of) {
   double w = NAN;
   for (const auto& r : runs) {
-    if (r["controller"] != controller) continue;
-    if (std::string(r["case"]).find(tag) == std::string::npos) continue;
-    for (const auto& [joint, m] : r["joints"].items()) {
-      if (!m[metric].is_number()) return INFINITY;  // e.g. never settled
-      const double v = m[metric];
-      w = std::isnan(w) ? v : std::max(w, v);
+    if (r.controller != controller || !filter(r)) continue;
+    for (const auto& v : of(r.metrics)) {
+      if (!v) return INFINITY;
+      w = std::isnan(w) ? *v : std::max(w, *v);
     }
   }
   return w;
 }
 
-double runValue(const nlohmann::json& runs, const std::string& controller, const std::string& c,
-                const std::string& key) {
+auto jointMetric(std::optional<double> sim::JointMetrics::*field) {
+  return [field](const sim::RunMetrics& m) {
+    std::vector<std::optional<double>> v;
+    for (const auto& j : m.joints) v.push_back(j.*field);
+    return v;
+  };
+}
+auto runMetric(std::optional<double> sim::RunMetrics::*field) {
+  return [field](const sim::RunMetrics& m) { return std::vector<std::optional<double>>{m.*field}; };
+}
+auto runValue(double sim::RunMetrics::*field) {
+  return [field](const sim::RunMetrics& m) { return std::vector<std::optional<double>>{m.*field}; };
+}
+
+const AuditedRun* first(const std::vector<AuditedRun>& runs, const std::string& controller,
+                        const RunFilter& filter) {
   for (const auto& r : runs)
-    if (r["controller"] == controller && r["case"] == c && r[key].is_number()) return r[key];
-  return NAN;
+    if (r.controller == controller && filter(r)) return &r;
+  return nullptr;
+}
+
+bool measured(std::initializer_list<double> xs) {
+  return std::none_of(xs.begin(), xs.end(), [](double x) { return std::isnan(x); });
+}
+
+// What the sliding surface did under the disturbance, from the run's own end state: with
+// k1 S + k2 sat(S/delta) = -d at rest, S settles outside the boundary layer when |d| > k2.
+std::string slidingSurfaceUnderDisturbance(const AuditedRun& r) {
+  for (std::size_t j = 0; j < r.final_S.size() && j < r.disturbance.size(); ++j) {
+    const double d = r.disturbance[j];
+    if (d == 0) continue;
+    const double S = r.final_S[j];
+    const std::string joint = std::to_string(j + 2);
+    if (std::abs(S) <= r.delta)
+      return " S" + joint + " ends inside the boundary layer (" + num(S) +
+             ", delta = " + num(r.delta) + "): the sliding mode holds under the disturbance.";
+    const double predicted = -(d - std::copysign(r.k2, d)) / r.k1;
+    return " S" + joint + " ends at " + num(S) +
+           ", outside the boundary layer (delta = " + num(r.delta) +
+           "), where k1 S + k2 = -d gives -(" + num(d) + " - " + num(r.k2) + ")/" + num(r.k1) +
+           " = " + num(predicted) +
+           ": the sliding term alone does not reject the disturbance; the error returns to zero "
+           "through the integral term.";
+  }
+  return "";
 }
 
 }  // namespace
 
-std::vector<Claim> auditClaims(const nlohmann::json& runs, const nlohmann::json& model) {
+bool AuditedRun::disturbed() const {
+  return std::any_of(disturbance.begin(), disturbance.end(), [](double d) { return d != 0; });
+}
+
+std::string toString(Verdict v) {
+  switch (v) {
+    case Verdict::Holds:
+      return "holds";
+    case Verdict::HoldsWithCaveat:
+      return "holds with caveat";
+    case Verdict::DoesNotHold:
+      return "does not hold";
+  }
+  return "?";
+}
+
+std::string badgeClass(Verdict v) {
+  switch (v) {
+    case Verdict::Holds:
+      return "holds";
+    case Verdict::HoldsWithCaveat:
+      return "caveat";
+    case Verdict::DoesNotHold:
+      return "fails";
+  }
+  return "?";
+}
+
+std::vector<Claim> auditClaims(const std::vector<AuditedRun>& runs,
+                               const ModelClaimsEvidence& model) {
   std::vector<Claim> claims;
-  // A claim is audited only when the report holds its evidence (a report of other cases, or
-  // without some controller, leaves some out rather than judging them on nothing).
-  auto measured = [](std::initializer_list<double> xs) {
-    for (double x : xs)
-      if (std::isnan(x)) return false;
-    return true;
-  };
+  using V = Verdict;
 
-  const double dq = model.value("equivalence_max_dq", NAN);
-  if (measured({dq}))
+  if (model.equivalence_max_dq) {
+    const double dq = *model.equivalence_max_dq;
     claims.push_back(
-        make("Section 2: the DEM is dynamically equivalent to the free-floating manipulator: same "
-             "torques and initial conditions give the same joint trajectories.",
-             "Open loop, 20 s: largest joint-angle difference " + num(dq) + " rad, end effector " +
-                 num(model.value("equivalence_max_dee", NAN)) +
-                 " m (Simbody, both plants integrated separately).",
-             dq < 1e-8 ? 0 : 2));
+        {"Section 2: the DEM is dynamically equivalent to the free-floating manipulator: same "
+         "torques and initial conditions give the same joint trajectories.",
+         "Open loop, 20 s: largest joint-angle difference " + num(dq) + " rad, end effector " +
+             num(model.equivalence_max_dee.value_or(NAN)) +
+             " m (Simbody, both plants integrated separately).",
+         dq < 1e-8 ? V::Holds : V::DoesNotHold});
+  }
 
-  const double sse = worst(runs, "fsmpid", "paper-", "steady_state_error");
-  const double os = worst(runs, "fsmpid", "paper-step", "overshoot_pct");
-  if (measured({sse, os}))
+  const auto sse_of = jointMetric(&sim::JointMetrics::steady_state_error);
+  const auto os_of = jointMetric(&sim::JointMetrics::overshoot_pct);
+  const double sse = worst(runs, "fsmpid", anyCase, sse_of);
+  const double os = worst(runs, "fsmpid", stepCase, os_of);
+  if (measured({sse, os})) {
+    const bool overshoots = os > 5;
     claims.push_back(
-        make("Abstract, Section 6: fuzzy sliding-mode-PID control gives tracking with zero error.",
-             "fsmpid, every paper case: steady-state error at most " + num(sse) +
-                 " rad; but the step response overshoots by up to " + num(os, "%.1f") +
-                 " % (with no gravity or friction the integral of K_I e over a step must vanish).",
-             sse < 1e-4 ? 1 : 2));
+        {"Abstract, Section 6: fuzzy sliding-mode-PID control gives tracking with zero error.",
+         "fsmpid, every case: steady-state error at most " + num(sse) + " rad" +
+             (overshoots ? "; but the step response overshoots by up to " + num(os, "%.1f") +
+                               " % (with no gravity or friction the integral of K_I e over a "
+                               "step must vanish)."
+                         : "; step-response overshoot at most " + num(os, "%.1f") + " %."),
+         sse < 1e-4 ? (overshoots ? V::HoldsWithCaveat : V::Holds) : V::DoesNotHold});
+  }
 
-  const double sse_unc = worst(runs, "fsmpid", "-uncertain", "steady_state_error");
-  const double rec = runValue(runs, "fsmpid", "paper-disturbance", "recovery_time_s");
-  if (measured({sse_unc, rec}))
-    claims.push_back(make(
-        "Section 1: parametric uncertainties of the model and disturbances are handled entirely.",
-        "Controller model off by +/-20 %: steady-state error at most " + num(sse_unc) +
-            " rad; unit torque disturbance: error back under 1e-3 rad after " + num(rec) +
-            " s. With k2 = 0.1 below the 1 N m disturbance, S leaves the boundary layer and "
-            "settles "
-            "at -(1 - k2)/k1 = -0.9: the rejection comes from the integral term, not the sliding "
-            "mode.",
-        (sse_unc < 1e-4 && std::isfinite(rec)) ? 1 : 2));
+  const double sse_unc = worst(runs, "fsmpid", uncertainCase, sse_of);
+  double model_error = 0;
+  for (const auto& r : runs)
+    if (r.controller == "fsmpid" && uncertainCase(r))
+      model_error = std::max(model_error, r.model_error);
+  const double rec =
+      worst(runs, "fsmpid", disturbanceCase, runMetric(&sim::RunMetrics::recovery_time_s));
+  if (measured({sse_unc, rec})) {
+    const AuditedRun* disturbed = first(runs, "fsmpid", disturbanceCase);
+    const std::string surface = disturbed ? slidingSurfaceUnderDisturbance(*disturbed) : "";
+    claims.push_back(
+        {"Section 1: parametric uncertainties of the model and disturbances are handled entirely.",
+         "Controller model's masses and inertias off by up to " + num(100 * model_error, "%.0f") +
+             " %: steady-state error at most " + num(sse_unc) +
+             " rad; torque disturbance: error back under 1e-3 rad after " + num(rec) + " s." +
+             surface,
+         (sse_unc < 1e-4 && std::isfinite(rec))
+             ? (surface.find("outside") != std::string::npos ? V::HoldsWithCaveat : V::Holds)
+             : V::DoesNotHold});
+  }
 
-  const double dv = runValue(runs, "fsmpid", "paper-disturbance", "dV_positive_share");
-  const double dvs = runValue(runs, "fsmpid", "paper-step", "dV_positive_share");
-  if (measured({dv, dvs}))
-    claims.push_back(make(
-        "Eqs. (26)-(31), (44): V = 1/2 S^T S is a Lyapunov function, dV/dt <= -mu sum |S_i| <= 0.",
-        "Share of the time outside the boundary layer with dV/dt > 0: step case " + num(dvs) +
-            ", disturbance case " + num(dv) +
-            ". Eq. (29) holds a sign-indefinite -S^T M^-1 C S, so V is not a Lyapunov function in "
-            "general; V_M = 1/2 s^T M* s is (fixed gains, exact model).",
-        (dv > 0 || dvs > 0) ? 2 : 1));
+  const auto share = runMetric(&sim::RunMetrics::dV_positive_share);
+  const double dv = worst(runs, "fsmpid", disturbanceCase, share);
+  const double dvs = worst(runs, "fsmpid", exactStepCase, share);
+  if (measured({dv, dvs})) {
+    const bool rises = dv > 0 || dvs > 0;
+    claims.push_back(
+        {"Eqs. (26)-(31), (44): V = 1/2 S^T S is a Lyapunov function, dV/dt <= -mu sum |S_i| <= 0.",
+         "Share of the time outside the boundary layer with dV/dt > 0: step case " + num(dvs) +
+             ", disturbance case " + num(dv) + "." +
+             (rises ? " Eq. (29) holds a sign-indefinite -S^T M^-1 C S, so V is not a Lyapunov "
+                      "function in general; V_M = 1/2 s^T M* s is (fixed gains, exact model)."
+                    : " V did not increase outside the boundary layer in these runs."),
+         rises ? V::DoesNotHold : V::HoldsWithCaveat});
+  }
 
-  const double ch_f = runValue(runs, "fsmpid", "paper-step", "chattering");
-  const double ch_s = runValue(runs, "smpid", "paper-step", "chattering");
-  const double os_s = worst(runs, "smpid", "paper-step", "overshoot_pct");
+  const auto chattering = runValue(&sim::RunMetrics::chattering);
+  const double ch_f = worst(runs, "fsmpid", exactStepCase, chattering);
+  const double ch_s = worst(runs, "smpid", exactStepCase, chattering);
+  const double os_s = worst(runs, "smpid", stepCase, os_of);
   if (measured({os, os_s, ch_f, ch_s}))
     claims.push_back(
-        make("Section 4: fuzzy tuning of the PID-like surface avoids the oscillation of high fixed "
-             "gains and gives a smoother response.",
-             "Step case: overshoot fsmpid " + num(os, "%.1f") + " % vs fixed-gain smpid " +
-                 num(os_s, "%.1f") + " %; torque total variation fsmpid " + num(ch_f) +
-                 " vs smpid " + num(ch_s) + " N m.",
-             (os < os_s) ? (ch_f <= ch_s ? 0 : 1) : 2));
+        {"Section 4: fuzzy tuning of the PID-like surface avoids the oscillation of high fixed "
+         "gains and gives a smoother response.",
+         "Step case: overshoot fsmpid " + num(os, "%.1f") + " % vs fixed-gain smpid " +
+             num(os_s, "%.1f") + " %; torque total variation fsmpid " + num(ch_f) + " vs smpid " +
+             num(ch_s) + " N m.",
+         os < os_s ? (ch_f <= ch_s ? V::Holds : V::HoldsWithCaveat) : V::DoesNotHold});
 
-  const double sse_lit = worst(runs, "fsmpid-literal", "paper-", "steady_state_error");
+  const double sse_lit = worst(runs, "fsmpid-literal", anyCase, sse_of);
   if (measured({sse_lit}))
-    claims.push_back(make(
-        "Section 5: the printed parameters lambda_1 = lambda_3 = 1e-6, lambda_2 = I work.",
-        "fsmpid-literal (printed lambdas and sign): steady-state error at most " + num(sse_lit) +
-            " rad; its sigma_r is not consistent with S, so Eqs. (16)-(17) do not hold for it.",
-        sse_lit < 1e-4 ? 1 : 2));
+    claims.push_back(
+        {"Section 5: the printed parameters lambda_1 = lambda_3 = 1e-6, lambda_2 = I work.",
+         "fsmpid-literal (printed lambdas and sign): steady-state error at most " + num(sse_lit) +
+             " rad; its sigma_r is not consistent with S, so Eqs. (16)-(17) do not hold for it.",
+         sse_lit < 1e-4 ? V::HoldsWithCaveat : V::DoesNotHold});
   return claims;
 }
 

@@ -9,6 +9,7 @@
 #include <exception>
 #include <functional>
 #include <thread>
+#include <variant>
 
 #include "model/DemParameters.h"
 #include "report/ArmFrames.h"
@@ -385,6 +386,48 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
   return out;
 }
 
+// What the claims audit reads of each finished run: the kind of its case, from the scenario.
+std::vector<AuditedRun> auditedRuns(const ReportInput& in) {
+  std::vector<AuditedRun> out;
+  for (const ReportCase& rc : in.cases) {
+    const scenario::Scenario& sc = rc.scenario;
+    AuditedRun base;
+    base.case_name = sc.name;
+    base.exact_model = !sc.estimate.has_value();
+    if (sc.estimate)
+      for (std::size_t i = 0; i < sc.system.bodies.size(); ++i) {
+        const auto &plant = sc.system.bodies[i], &model = sc.estimate->bodies[i];
+        base.model_error =
+            std::max({base.model_error, std::abs(model.mass / plant.mass - 1),
+                      (model.inertia - plant.inertia).norm() / plant.inertia.norm()});
+      }
+    base.step_references = std::all_of(sc.references.begin(), sc.references.end(), [](auto& r) {
+      return std::holds_alternative<control::StepReference>(r.shape());
+    });
+    for (const auto& joint : sc.disturbances) {
+      double d = 0;
+      for (const auto& step : joint) d += step.value;
+      base.disturbance.push_back(d);
+    }
+    base.k1 = sc.control.sliding_mode.k1;
+    base.k2 = sc.control.sliding_mode.k2;
+    base.delta = sc.control.sliding_mode.delta;
+    for (const scenario::ControllerRun& run : rc.runs) {
+      if (!run.result.ok || !run.metrics) continue;
+      AuditedRun r = base;
+      r.controller = run.controller;
+      r.metrics = *run.metrics;
+      const sim::Trace& t = run.result.trace;
+      for (std::size_t j = 0; j < r.metrics.joints.size(); ++j) {
+        const std::string S = "S" + std::to_string(j + 2);
+        if (t.indexOf(S) >= 0 && t.rowCount() > 0) r.final_S.push_back(t.column(S).back());
+      }
+      out.push_back(std::move(r));
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Progress& progress,
@@ -456,13 +499,18 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
   progress("comparison", "plot");
   const nlohmann::json comparison = comparisonSection(runs_json, fonts, dir);
 
-  const std::vector<Claim> claims = auditClaims(runs_json, summary_model);
+  ModelClaimsEvidence model_evidence;
+  if (summary_model.contains("equivalence_max_dq")) {
+    model_evidence.equivalence_max_dq = summary_model["equivalence_max_dq"].get<double>();
+    model_evidence.equivalence_max_dee = summary_model["equivalence_max_dee"].get<double>();
+  }
+  const std::vector<Claim> claims = auditClaims(auditedRuns(in), model_evidence);
   nlohmann::json claims_json = nlohmann::json::array();
   for (const Claim& c : claims)
     claims_json.push_back({{"claim", c.claim},
                            {"evidence", c.evidence},
-                           {"verdict", c.verdict},
-                           {"verdict_class", c.verdict_class}});
+                           {"verdict", toString(c.verdict)},
+                           {"verdict_class", badgeClass(c.verdict)}});
   nlohmann::json readings = nlohmann::json::array();
   for (const Reading& r : readingsOfThePaper())
     readings.push_back({{"where", r.where}, {"reading", r.reading}, {"reason", r.reason}});
