@@ -9,3 +9,6 @@ add_executable(spacearm main.cpp CommonOptions.cpp DemCommand.cpp RunCommand.cpp
 target_link_libraries(spacearm PRIVATE spacearm_output spacearm_scenario spacearm_report CLI11::CLI11
                       nlohmann_json::nlohmann_json spacearm_warnings)
 set_target_properties(spacearm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# The program needs nothing of the source tree at run time (scenarios, templates, style sheet and
+# fonts are built in): `cmake --install` puts it in <prefix>/bin.
+install(TARGETS spacearm RUNTIME DESTINATION bin)

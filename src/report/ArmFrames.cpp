@@ -45,10 +45,6 @@ const Rgba8 kTitle{52, 54, 60, 255};
 const Rgba8 kLegend{98, 101, 110, 255};
 constexpr int kTileGapPx = 4;  // between the stacked views of a filmstrip tile
 
-std::string defaultFont() {
-  return (plot::defaultAssetsDir() / "fonts" / "DejaVuSans.ttf").string();
-}
-
 // One group of k = 2 .. n+1 columns "<prefix><k>": all present (their indices), none (empty), or
 // some (an error naming the first missing one).
 std::vector<int> jointColumns(const sim::Trace& trace, const std::string& prefix, int n,
@@ -434,7 +430,8 @@ ArmFrames::ArmFrames(const model::ManipulatorParameters& params, const sim::Trac
   for (const auto& b : params.bodies) m.lift += b.L.norm() + b.R.norm();
   m.lift = 2 * m.lift + 0.5;
 
-  m.font = std::make_unique<render::Font>(o.font_path.empty() ? defaultFont() : o.font_path);
+  m.font = o.font_path.empty() ? std::make_unique<render::Font>()
+                               : std::make_unique<render::Font>(o.font_path);
   auto drive = std::make_shared<NoTorque>();
   m.ff = std::make_unique<plant::Plant>(plant::PlantKind::FreeFloating, params, drive);
   m.dem = std::make_unique<plant::Plant>(plant::PlantKind::Dem, params, drive);

@@ -41,8 +41,7 @@ struct ArmFrameOptions {
   // frames, against about 7.5 s and 0.5 MB lossless (exact pixels).
   bool animation_lossless = false;
   float animation_quality = 85;
-  // The bundled DejaVuSans.ttf, loaded by path through FreeType. Empty: the source tree's
-  // assets/fonts/DejaVuSans.ttf when the library was built with SPACEARM_SOURCE_DIR defined.
+  // A font file for the captions. Empty: the bundled DejaVu Sans embedded in the program.
   std::string font_path;
 };
 

@@ -1,5 +1,6 @@
 # report/: the figures (plot/), the frames (render/) and the pages.
-add_subdirectory(png)
+add_subdirectory(resources)
+add_subdirectory(raster)
 add_subdirectory(plot)
 add_subdirectory(render)
 
@@ -20,9 +21,9 @@ add_library(spacearm_report
 target_include_directories(spacearm_report PUBLIC ${SPACEARM_SOURCE_DIR}/src)
 target_link_libraries(spacearm_report
   PUBLIC spacearm_plot spacearm_render spacearm_scenario nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::Cairo PkgConfig::WebP tomlplusplus::tomlplusplus spacearm_warnings)
+  PRIVATE spacearm_resources PkgConfig::Cairo PkgConfig::WebP tomlplusplus::tomlplusplus
+          spacearm_warnings)
 target_compile_definitions(spacearm_report PRIVATE
   SPACEARM_VERSION="${PROJECT_VERSION}"
   SPACEARM_COMMIT="${SPACEARM_COMMIT}"
-  SPACEARM_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
-  SPACEARM_SOURCE_DIR="${SPACEARM_SOURCE_DIR}")
+  SPACEARM_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

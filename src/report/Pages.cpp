@@ -8,6 +8,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -18,9 +19,7 @@
 
 #include <kainjow/mustache.hpp>
 
-#ifndef SPACEARM_SOURCE_DIR
-#error "SPACEARM_SOURCE_DIR must be defined by the build"
-#endif
+#include "report/resources/EmbeddedResources.h"
 
 namespace spacearm::report {
 namespace {
@@ -232,13 +231,6 @@ bool containsStyleEnd(const std::string& css) {
 PageError::PageError(const std::string& template_name, const std::string& message)
     : std::runtime_error(template_name + ": " + message), template_name_(template_name) {}
 
-fs::path defaultTemplatesDir() {
-  return fs::path(SPACEARM_SOURCE_DIR) / "templates";
-}
-fs::path defaultPageAssetsDir() {
-  return fs::path(SPACEARM_SOURCE_DIR) / "assets";
-}
-
 std::string formatNumber(const json& number) {
   if (number.is_number_unsigned()) return std::to_string(number.get<std::uint64_t>());
   if (number.is_number_integer()) return std::to_string(number.get<std::int64_t>());
@@ -274,8 +266,55 @@ std::string relativeUrl(const std::string& path) {
   return out;
 }
 
+Pages::Pages() = default;
+
 Pages::Pages(fs::path templates_dir, fs::path assets_dir)
     : templates_dir_(std::move(templates_dir)), assets_dir_(std::move(assets_dir)) {}
+
+std::string Pages::where(const std::string& relative) const {
+  if (!templates_dir_) return "embedded:" + relative;
+  return relative.rfind("templates/", 0) == 0
+             ? (*templates_dir_ / relative.substr(std::strlen("templates/"))).string()
+             : (*assets_dir_ / relative.substr(std::strlen("assets/"))).string();
+}
+
+std::optional<std::string> Pages::source(const std::string& relative) const {
+  if (!templates_dir_) {
+    const auto bytes = resources::find(relative);
+    return bytes ? std::optional<std::string>(std::string(*bytes)) : std::nullopt;
+  }
+  bool ok = false;
+  std::string text = readFile(where(relative), ok);
+  return ok ? std::optional<std::string>(std::move(text)) : std::nullopt;
+}
+
+std::map<std::string, std::string> Pages::partials(const std::string& template_name) const {
+  std::map<std::string, std::string> out;  // by name, in name order
+  const std::string suffix = ".mustache";
+  auto take = [&](const std::string& file) {
+    if (file.size() <= suffix.size() ||
+        file.compare(file.size() - suffix.size(), suffix.size(), suffix) != 0)
+      return;
+    const std::string name = file.substr(0, file.size() - suffix.size());
+    const auto text = source("templates/partials/" + file);
+    if (!text)
+      throw PageError(template_name,
+                      "cannot read the partial " + where("templates/partials/" + file));
+    out[name] = *text;
+  };
+  if (!templates_dir_) {
+    const std::string prefix = "templates/partials/";
+    for (const auto& r : resources::all())
+      if (r.path.rfind(prefix, 0) == 0) take(std::string(r.path.substr(prefix.size())));
+    return out;
+  }
+  std::error_code ec;
+  const fs::path dir = *templates_dir_ / "partials";
+  if (fs::is_directory(dir, ec))
+    for (const auto& entry : fs::directory_iterator(dir))
+      if (entry.is_regular_file()) take(entry.path().filename().string());
+  return out;
+}
 
 std::string Pages::renderIndex(const json& context) const {
   return render("index.html.mustache", indexSchema(), context);
@@ -286,38 +325,28 @@ std::string Pages::renderCase(const json& context) const {
 }
 
 std::string Pages::render(const std::string& name, const json& schema, const json& context) const {
-  bool ok = false;
-  const fs::path template_path = templates_dir_ / name;
-  const std::string text = readFile(template_path, ok);
-  if (!ok) throw PageError(name, "cannot read the template " + template_path.string());
+  const auto found = source("templates/" + name);
+  if (!found) throw PageError(name, "cannot read the template " + where("templates/" + name));
+  const std::string& text = *found;
 
-  // Partials: every <templates>/partials/<name>.mustache, in name order.
-  std::map<std::string, std::string> partials;
-  const fs::path partials_dir = templates_dir_ / "partials";
-  std::error_code ec;
-  if (fs::is_directory(partials_dir, ec)) {
-    for (const auto& entry : fs::directory_iterator(partials_dir)) {
-      if (!entry.is_regular_file() || entry.path().extension() != ".mustache") continue;
-      const std::string partial_name = entry.path().stem().string();
-      partials[partial_name] = readFile(entry.path(), ok);
-      if (!ok) throw PageError(name, "cannot read the partial " + entry.path().string());
-    }
-  }
+  // Partials: every templates/partials/<name>.mustache, in name order.
+  const std::map<std::string, std::string> partials = this->partials(name);
   for (const auto& ref : partialReferences(text))
     if (!partials.count(ref))
       throw PageError(name, "the partial \"" + ref + "\" does not exist (" +
-                                (partials_dir / (ref + ".mustache")).string() + ")");
+                                where("templates/partials/" + ref + ".mustache") + ")");
   for (const auto& [partial_name, partial_text] : partials)
     for (const auto& ref : partialReferences(partial_text))
       if (!partials.count(ref))
         throw PageError(partial_name + ".mustache",
                         "the partial \"" + ref + "\" does not exist (used by " + name + ")");
 
-  const fs::path style_path = assets_dir_ / "style.css";
-  const std::string style = readFile(style_path, ok);
-  if (!ok) throw PageError(name, "cannot read the style sheet " + style_path.string());
+  const auto found_style = source("assets/style.css");
+  if (!found_style)
+    throw PageError(name, "cannot read the style sheet " + where("assets/style.css"));
+  const std::string& style = *found_style;
   if (containsStyleEnd(style))
-    throw PageError(name, "the style sheet " + style_path.string() + " contains \"</style\"");
+    throw PageError(name, "the style sheet " + where("assets/style.css") + " contains \"</style\"");
 
   mstch::mustache tmpl{text};
   if (!tmpl.is_valid()) throw PageError(name, tmpl.error_message());

@@ -63,6 +63,8 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -81,10 +83,6 @@ class PageError : public std::runtime_error {
   std::string template_name_;
 };
 
-// SPACEARM_SOURCE_DIR/templates and SPACEARM_SOURCE_DIR/assets, fixed at compile time.
-std::filesystem::path defaultTemplatesDir();
-std::filesystem::path defaultPageAssetsDir();
-
 // How a JSON number appears in a page ("3", "0.333333", "1.5e-07", "NaN", "inf").
 std::string formatNumber(const nlohmann::json& number);
 
@@ -95,9 +93,12 @@ std::string relativeUrl(const std::string& path);
 
 class Pages {
  public:
-  // Files are read at each render (so that a missing case template does not stop the index).
-  explicit Pages(std::filesystem::path templates_dir = defaultTemplatesDir(),
-                 std::filesystem::path assets_dir = defaultPageAssetsDir());
+  // The templates and style sheet embedded in the program.
+  Pages();
+  // Those of a folder of templates (and its partials/) and a folder holding style.css, read at
+  // each render (so that a missing case template does not stop the index): for working on
+  // templates without a rebuild, and for tests.
+  Pages(std::filesystem::path templates_dir, std::filesystem::path assets_dir);
 
   std::string renderIndex(const nlohmann::json& context) const;
   std::string renderCase(const nlohmann::json& context) const;
@@ -110,7 +111,12 @@ class Pages {
   std::string render(const std::string& template_name, const nlohmann::json& schema,
                      const nlohmann::json& context) const;
 
-  std::filesystem::path templates_dir_, assets_dir_;
+  // "templates/..." or "assets/..." as the embedded resource or the file it is in the folders.
+  std::optional<std::string> source(const std::string& relative) const;
+  std::string where(const std::string& relative) const;
+  std::map<std::string, std::string> partials(const std::string& template_name) const;
+
+  std::optional<std::filesystem::path> templates_dir_, assets_dir_;  // none: embedded
 };
 
 }  // namespace spacearm::report

@@ -15,3 +15,9 @@ add_test(NAME report_command_reports
 '$<TARGET_FILE:spacearm>' report '${SPACEARM_SOURCE_DIR}/tests/cli/short-case.toml' --out '${reports_dir}/a' --jobs 2 && \
 '$<TARGET_FILE:spacearm>' report '${SPACEARM_SOURCE_DIR}/tests/cli/short-case.toml' --out '${reports_dir}/b' --jobs 1")
 set_tests_properties(report_command_reports PROPERTIES FIXTURES_SETUP short_case_reports TIMEOUT 600)
+
+# `cmake --install`, then the installed copy moved and run from another folder.
+add_test(NAME InstalledCopy.MakesTheSameReportElsewhere
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/InstalledCopy.sh ${CMAKE_BINARY_DIR} ${SPACEARM_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/installed-copy)
+set_tests_properties(InstalledCopy.MakesTheSameReportElsewhere PROPERTIES TIMEOUT 600)

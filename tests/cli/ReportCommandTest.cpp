@@ -21,8 +21,8 @@ namespace fs = std::filesystem;
 
 using spacearm::testing::readFile;
 
-int run(const std::string& args, std::string* out = nullptr) {
-  const spacearm::testing::Result r = spacearm::testing::spacearm(args);
+int run(const std::string& args, std::string* out = nullptr, const std::string& env = "") {
+  const spacearm::testing::Result r = spacearm::testing::spacearm(args, {}, env);
   if (out) *out = r.out;
   return r.status;
 }
@@ -188,6 +188,21 @@ void indexInAHeadlessBrowser(const fs::path& root) {
   EXPECT_GT(coloured, 1000) << "no figures on the page in " << png;
 }
 
+// FreeType reads FREETYPE_PROPERTIES when a library is made with FT_Init_FreeType; these would
+// change the hinting of the frame captions. The report's fonts never see them: the same bytes.
+void fontsIgnoreTheFreetypeEnvironment(const fs::path& root) {
+  const std::string sc = std::string(SPACEARM_SOURCE_DIR) + "/tests/cli/short-case.toml";
+  const fs::path env = root / "freetype-env";
+  fs::remove_all(env);
+  std::string out;
+  ASSERT_EQ(run("report " + sc + " --out " + env.string() + " --jobs 2", &out,
+                "FREETYPE_PROPERTIES='truetype:interpreter-version=35 autofitter:warping=1 "
+                "autofitter:no-stem-darkening=0'"),
+            0)
+      << out;
+  EXPECT_TRUE(allFiles(env) == allFiles(root / "a"));
+}
+
 // The two report runs are made once for the suite (each takes a few seconds); each part is a
 // test of its own, so that a missing browser skips the screenshot alone.
 TEST_F(ReportCommand, TwoRunsAreByteIdentical) {
@@ -207,6 +222,9 @@ TEST_F(ReportCommand, IndexInAHeadlessBrowser) {
 }
 TEST_F(ReportCommand, BadInputLeavesThePreviousReport) {
   badInputLeavesThePreviousReport(root_);
+}
+TEST_F(ReportCommand, FontsIgnoreTheFreetypeEnvironment) {
+  fontsIgnoreTheFreetypeEnvironment(root_);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // inlined), escaped, and clear about template and context errors.
 #include "report/Pages.h"
 #include "report/TempDir.h"
+#include "report/resources/EmbeddedResources.h"
 
 #include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
@@ -343,7 +344,7 @@ TEST(Pages, UserStringsAreEscaped) {
 }
 
 TEST(Pages, StyleIsInlined) {
-  const std::string css = readFile(defaultPageAssetsDir() / "style.css");
+  const std::string css = readFile((fs::path(SPACEARM_SOURCE_DIR) / "assets") / "style.css");
   ASSERT_GT(css.size(), 500u);
   const Pages pages;
   for (const std::string& html :
@@ -361,19 +362,21 @@ TEST(Pages, StyleIsInlined) {
   writeFile(dir.path() / "style.css", "body { color: #123456; }\n");
   json ctx = indexContext("step");
   ctx["style"] = "</style><script>bad()</script>";
-  const std::string html = Pages(defaultTemplatesDir(), dir.path()).renderIndex(ctx);
+  const std::string html =
+      Pages((fs::path(SPACEARM_SOURCE_DIR) / "templates"), dir.path()).renderIndex(ctx);
   EXPECT_NE(html.find("<style>\nbody { color: #123456; }\n"), std::string::npos);
   EXPECT_EQ(html.find("bad()"), std::string::npos);
 
   // A style sheet that would close the element is refused.
   writeFile(dir.path() / "style.css", "b{}</STYLE><script>x()</script>");
-  EXPECT_THROW(Pages(defaultTemplatesDir(), dir.path()).renderIndex(indexContext("step")),
+  EXPECT_THROW(Pages((fs::path(SPACEARM_SOURCE_DIR) / "templates"), dir.path())
+                   .renderIndex(indexContext("step")),
                PageError);
 }
 
 TEST(Pages, MissingTemplateIsAClearError) {
   TempDir dir("spacearm-pages");
-  const Pages pages(dir.path() / "no-such-dir");
+  const Pages pages(dir.path() / "no-such-dir", fs::path(SPACEARM_SOURCE_DIR) / "assets");
   try {
     pages.renderIndex(indexContext("step"));
     FAIL() << "no error";
@@ -397,7 +400,7 @@ TEST(Pages, BrokenTemplateOrPartialIsAClearError) {
   TempDir dir("spacearm-pages");
   writeFile(dir.path() / "index.html.mustache", "<p>{{#claims}}{{claim}}</p>\n");
   try {
-    Pages(dir.path()).renderIndex(indexContext("step"));
+    Pages(dir.path(), fs::path(SPACEARM_SOURCE_DIR) / "assets").renderIndex(indexContext("step"));
     FAIL() << "no error";
   } catch (const PageError& e) {
     const std::string what = e.what();
@@ -406,7 +409,7 @@ TEST(Pages, BrokenTemplateOrPartialIsAClearError) {
   }
   writeFile(dir.path() / "case.html.mustache", "{{> nowhere}}\n");
   try {
-    Pages(dir.path()).renderCase(caseContext("step"));
+    Pages(dir.path(), fs::path(SPACEARM_SOURCE_DIR) / "assets").renderCase(caseContext("step"));
     FAIL() << "no error";
   } catch (const PageError& e) {
     const std::string what = e.what();
@@ -417,7 +420,7 @@ TEST(Pages, BrokenTemplateOrPartialIsAClearError) {
   writeFile(dir.path() / "case.html.mustache", "{{> bad}}\n");
   writeFile(dir.path() / "partials/bad.mustache", "{{#runs}}oops\n");
   try {
-    Pages(dir.path()).renderCase(caseContext("step"));
+    Pages(dir.path(), fs::path(SPACEARM_SOURCE_DIR) / "assets").renderCase(caseContext("step"));
     FAIL() << "no error";
   } catch (const PageError& e) {
     EXPECT_NE(std::string(e.what()).find("runs"), std::string::npos) << e.what();
@@ -531,6 +534,38 @@ TEST(Pages, WritePageIsAtomicAndLeavesNoTemporaries) {
   for (const auto& e : fs::directory_iterator(dir.path() / "blocked"))
     names.push_back(e.path().filename().string());
   EXPECT_EQ(names, std::vector<std::string>{"index.html"});
+}
+
+}  // namespace
+}  // namespace spacearm::report
+
+namespace spacearm::report {
+namespace {
+
+// The program carries the templates, the style sheet and the fonts: the same bytes as the
+// source tree's, every one of them.
+TEST(EmbeddedResources, AreTheSourceTreesFiles) {
+  const fs::path root = SPACEARM_SOURCE_DIR;
+  std::vector<std::string> on_disk;
+  for (const auto& e : fs::recursive_directory_iterator(root / "templates"))
+    if (e.path().extension() == ".mustache") on_disk.push_back(fs::relative(e.path(), root));
+  for (const auto& e : fs::directory_iterator(root / "assets" / "fonts"))
+    if (e.path().extension() == ".ttf") on_disk.push_back(fs::relative(e.path(), root));
+  on_disk.push_back("assets/style.css");
+  std::sort(on_disk.begin(), on_disk.end());
+  std::vector<std::string> embedded;
+  for (const auto& r : resources::all()) {
+    embedded.emplace_back(r.path);
+    std::ifstream in(root / std::string(r.path), std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    EXPECT_TRUE(s.str() == r.bytes) << r.path;
+  }
+  EXPECT_EQ(embedded, on_disk);
+  EXPECT_FALSE(resources::find("templates/nope.mustache"));
+  // The pages made from them equal those made from the source tree's folders.
+  EXPECT_EQ(Pages().renderIndex(indexContext("step")),
+            Pages(root / "templates", root / "assets").renderIndex(indexContext("step")));
 }
 
 }  // namespace

@@ -11,6 +11,4 @@ add_library(spacearm_plot
   Draw.cpp
   Output.cpp)
 target_include_directories(spacearm_plot PUBLIC ${SPACEARM_SOURCE_DIR}/src)
-target_link_libraries(spacearm_plot PUBLIC PkgConfig::Cairo PRIVATE spacearm_png spacearm_warnings)
-target_compile_definitions(spacearm_plot PRIVATE
-  SPACEARM_PLOT_DEFAULT_ASSETS="${SPACEARM_SOURCE_DIR}/assets")
+target_link_libraries(spacearm_plot PUBLIC PkgConfig::Cairo PRIVATE spacearm_raster spacearm_warnings)

@@ -3,22 +3,15 @@
 
 #include <cairo.h>
 
-#include <filesystem>
-
 namespace spacearm::plot {
 
-// The assets folder of the source tree (SPACEARM_SOURCE_DIR/assets), fixed at compile time:
-// the default for callers that do not pass their own.
-std::filesystem::path defaultAssetsDir();
-
-// DejaVu Sans regular and bold from <assets>/fonts/, opened with FT_New_Face on a FreeType
-// library of our own (default modules, no FREETYPE_PROPERTIES from the environment) and wrapped
-// with cairo_ft_font_face_create_for_ft_face. Text set with these faces never goes through
-// fontconfig, and the font options below are set on every context, so neither the system's
-// font configuration nor its defaults change a figure.
+// DejaVu Sans regular and bold as embedded in the program, through FreeType alone
+// (raster/FontFace.h: no fontconfig, no FREETYPE_PROPERTIES from the environment), unhinted.
+// The font options below are set on every context, so neither the system's font configuration
+// nor its defaults change a figure.
 class Fonts {
  public:
-  explicit Fonts(const std::filesystem::path& assets_dir = defaultAssetsDir());
+  Fonts();
   ~Fonts();
   Fonts(const Fonts&) = delete;
   Fonts& operator=(const Fonts&) = delete;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <tuple>
 
 #include "report/plot/Style.h"
 #include "report/plot/Text.h"

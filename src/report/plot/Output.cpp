@@ -17,7 +17,7 @@
 #include "report/plot/Draw.h"
 #include "report/plot/Layout.h"
 #include "report/plot/TextFormat.h"
-#include "report/png/SurfacePng.h"
+#include "report/raster/SurfacePng.h"
 
 namespace spacearm::plot {
 namespace {
@@ -126,7 +126,7 @@ Image renderImage(const Figure& fig, const Fonts& fonts, double scale) {
 std::string renderPng(const Figure& fig, const Fonts& fonts, double scale) {
   cairo_surface_t* s = drawImageSurface(fig, fonts, scale);
   try {
-    std::string out = png::encodeSurfacePng(s);
+    std::string out = raster::encodeSurfacePng(s);
     cairo_surface_destroy(s);
     return out;
   } catch (...) {

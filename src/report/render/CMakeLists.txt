@@ -22,4 +22,4 @@ add_library(spacearm_render
 target_include_directories(spacearm_render PUBLIC ${SPACEARM_SOURCE_DIR}/src)
 target_link_libraries(spacearm_render
   PUBLIC Eigen3::Eigen SimTKsimbody SimTKmath SimTKcommon
-  PRIVATE PkgConfig::OSMesa PkgConfig::Cairo PkgConfig::WebP spacearm_png spacearm_warnings)
+  PRIVATE PkgConfig::OSMesa PkgConfig::Cairo PkgConfig::WebP spacearm_raster spacearm_warnings)

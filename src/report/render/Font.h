@@ -7,11 +7,14 @@ typedef struct _cairo_font_face cairo_font_face_t;
 
 namespace spacearm::render {
 
-// Text is antialiased in grey with slight hinting and hinted metrics, fixed here, so that the
-// same font file gives the same pixels whatever the system's font configuration.
+// Text is antialiased in grey with slight hinting and hinted metrics, fixed here, and loaded
+// through FreeType alone (raster/FontFace.h), so that the same font file gives the same pixels
+// whatever the system's font configuration or environment.
 class Font {
  public:
-  // Throws RenderError naming FreeType and the path when the file cannot be loaded.
+  // The bundled DejaVu Sans, as embedded in the program.
+  Font();
+  // A font file. Throws RenderError naming FreeType and the path when it cannot be loaded.
   explicit Font(const std::string& path);
   ~Font();
   Font(const Font&) = delete;

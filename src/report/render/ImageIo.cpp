@@ -1,4 +1,5 @@
-// PNG through the shared libpng writer and Cairo's reader; file helpers.
+// PNG through the shared writer of report/raster/ (hand-written around libdeflate) and Cairo's
+// reader; file helpers.
 #include "report/render/ImageIo.h"
 
 #include <cairo.h>
@@ -8,7 +9,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "report/png/SurfacePng.h"
+#include "report/raster/SurfacePng.h"
 #include "report/render/CairoImage.h"
 #include "report/render/RenderError.h"
 
@@ -36,7 +37,7 @@ std::vector<std::uint8_t> encodePng(const Image& image) {
   cairo_surface_t* s = detail::toCairoSurface(image);
   std::string png;
   try {
-    png = png::encodeSurfacePng(s);
+    png = raster::encodeSurfacePng(s);
   } catch (const std::exception& e) {
     cairo_surface_destroy(s);
     throw RenderError(std::string("PNG encoding failed: ") + e.what());

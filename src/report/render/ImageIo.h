@@ -1,4 +1,6 @@
-// PNG encoding and decoding of Images through Cairo (no timestamps: same pixels, same bytes).
+// PNG encoding of Images through the project's own PNG writer (report/raster/: the container
+// written by hand around libdeflate) and decoding through Cairo's reader (no timestamps: same
+// pixels, same bytes).
 #pragma once
 
 #include <cstdint>

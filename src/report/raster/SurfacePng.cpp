@@ -1,6 +1,6 @@
 // The PNG container written by hand around a libdeflate-compressed image: it is small, and the
 // compression is most of a figure's cost.
-#include "report/png/SurfacePng.h"
+#include "report/raster/SurfacePng.h"
 
 #include <libdeflate.h>
 
@@ -8,7 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
-namespace spacearm::png {
+namespace spacearm::raster {
 
 namespace {
 
@@ -94,4 +94,4 @@ std::string encodeSurfacePng(cairo_surface_t* surface) {
   return out;
 }
 
-}  // namespace spacearm::png
+}  // namespace spacearm::raster

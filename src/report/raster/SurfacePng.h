@@ -5,7 +5,7 @@
 
 #include <string>
 
-namespace spacearm::png {
+namespace spacearm::raster {
 
 // RGB24 surfaces become 8-bit RGB, ARGB32 ones 8-bit RGBA (un-premultiplied), as Cairo's own
 // writer does; no time stamp or other metadata, so the same pixels give the same bytes. No row
@@ -14,4 +14,4 @@ namespace spacearm::png {
 // time. Throws std::runtime_error for another surface format or an encoder failure.
 std::string encodeSurfacePng(cairo_surface_t* surface);
 
-}  // namespace spacearm::png
+}  // namespace spacearm::raster

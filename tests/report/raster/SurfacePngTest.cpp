@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "report/png/SurfacePng.h"
+#include "report/raster/SurfacePng.h"
 
-namespace spacearm::png {
+namespace spacearm::raster {
 namespace {
 
 // A surface with a gradient, flat areas and (ARGB32) every alpha level.
@@ -86,4 +86,4 @@ TEST(SurfacePng, RefusesOtherFormats) {
 }
 
 }  // namespace
-}  // namespace spacearm::png
+}  // namespace spacearm::raster

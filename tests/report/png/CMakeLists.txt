@@ -1,1 +1,0 @@
-spacearm_add_test(png_test SOURCES SurfacePngTest.cpp LIBS spacearm_png)

@@ -1,0 +1,1 @@
+spacearm_add_test(raster_test SOURCES SurfacePngTest.cpp LIBS spacearm_raster)
