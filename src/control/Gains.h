@@ -17,7 +17,7 @@ struct NormalizedGains {
   double alpha = 2.0;
 };
 
-// The min and max gains. The paper leaves them out (reading, control.md): K_P in [4, 12],
+// The min and max gains. The paper leaves them out (a reading, docs/readings.md): K_P in [4, 12],
 // K_D in [2, 6].
 struct GainRanges {
   double KP_min = 4.0;

@@ -20,9 +20,16 @@ struct ReducedDynamics {
   Eigen::MatrixXd C;                // C*
   std::vector<Eigen::MatrixXd> dM;  // dM*/dq_k, k = 0..n-1
   Eigen::MatrixXd G;                // M'_bb^-1 M'_ba: base rate = -G dq at zero momentum
-  DemKinematics kinematics;         // workspace, as are the rest
-  Eigen::MatrixXd Mp, dMp, cross_term;
-  Eigen::VectorXd u;
+
+  // Workspace: scratch buffers that computeReducedDynamics overwrites on every call (their values
+  // afterwards are intermediate results, not part of the answer). They live here, sized once by
+  // the constructor, so that a caller that keeps one ReducedDynamics and refills it (every
+  // controller does, at every evaluation) computes M*, C* without heap allocation. They are
+  // public because this is a plain data struct filled by a free function, like M and C above
+  // (parameters in DemParameters, results and scratch here); read only M, C, dM and G.
+  DemKinematics kinematics;
+  Eigen::MatrixXd Mp, dMp, cross_term;  // M', dM'/dq_k, a 3 x n or n x n product
+  Eigen::VectorXd u;                    // the DEM speeds the kinematics are computed at
 };
 
 // Fills r for joint angles q and rates dq (size n each).

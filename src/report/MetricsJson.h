@@ -1,4 +1,5 @@
-// metrics.json: one closed-loop run's metrics in the form of issue 3 (null where not applicable).
+// metrics.json: one closed-loop run's metrics, keys and definitions as in docs/metrics.md (null
+// where not applicable).
 #pragma once
 
 #include <nlohmann/json.hpp>

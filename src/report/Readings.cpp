@@ -1,4 +1,5 @@
-// The readings, in the paper's order. Keep in step with ../shared/spec/model.md and control.md.
+// The readings, in the paper's order. Keep in step with docs/readings.md, which gives each in
+// full.
 #include "report/Readings.h"
 
 namespace spacearm::report {

@@ -5,8 +5,7 @@
 
 namespace spacearm::sim {
 
-std::vector<std::string> ClosedLoopTrace::columns() const {
-  const int n = plant_.activeJointCount();
+std::vector<std::string> closedLoopColumns(int n) {
   std::vector<std::string> c;
   for (const char* prefix : {"qd", "e", "de", "S"})
     for (int k = 0; k < n; ++k) c.push_back(prefix + std::to_string(k + 2));
@@ -15,6 +14,10 @@ std::vector<std::string> ClosedLoopTrace::columns() const {
     for (const char* prefix : {"Kp", "Kd", "Ki"}) c.push_back(prefix + std::to_string(k + 2));
   for (int k = 0; k < n; ++k) c.push_back("dist" + std::to_string(k + 2));
   return c;
+}
+
+std::vector<std::string> ClosedLoopTrace::columns() const {
+  return closedLoopColumns(plant_.activeJointCount());
 }
 
 void ClosedLoopTrace::append(const SimTK::State& s, std::vector<double>& row) const {

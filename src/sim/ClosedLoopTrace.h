@@ -1,15 +1,22 @@
 // The closed-loop trace columns: reference, error, sliding surface, Lyapunov functions, gains.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "plant/Plant.h"
 #include "sim/ControlledDrive.h"
 #include "sim/Simulation.h"
 
 namespace spacearm::sim {
 
+// The columns ClosedLoopTrace adds after traceColumns(n), for n active joints (numbered from 2):
+// qd, e, de, S per joint; V, dV, VM, dVM; Kp, Kd, Ki per joint; dist per joint.
+std::vector<std::string> closedLoopColumns(int active_joints);
+
 // qd, e, de, S per joint; V = 1/2 S^T S and V_M = 1/2 s^T M* s (s = K_D^-1 S) with their rates;
 // K_P, K_D, K_I per joint; the disturbance torque. The rates use the plant's accelerations:
-// dS = K_D (ddq_d - ddq) + K_P de + K_I e (gain rates neglected, as in control.md).
+// dS = K_D (ddq_d - ddq) + K_P de + K_I e (gain rates neglected, docs/readings.md).
 class ClosedLoopTrace : public TraceExtension {
  public:
   ClosedLoopTrace(const plant::Plant& plant, const ControlledDrive& drive)

@@ -1,4 +1,4 @@
-// Performance metrics of a run: pure functions on sampled time series (t, x), per control.md.
+// Performance metrics of a run: pure functions on sampled time series (t, x) (docs/metrics.md).
 #pragma once
 
 #include <cstddef>

@@ -1,4 +1,4 @@
-// The metrics of one closed-loop run (control.md, "Metrics"), from its full-rate trace.
+// The metrics of one closed-loop run (docs/metrics.md), from its full-rate trace.
 #pragma once
 
 #include <optional>

@@ -38,10 +38,13 @@ TEST(ControllerFactory, BuildsEveryKindWithItsName) {
     EXPECT_EQ(c->name(), kind);
     EXPECT_EQ(c->jointCount(), 2);
     EXPECT_EQ(c->integralStateSize(), kind == "fsmpid-literal" ? 4 : 2);
-    EXPECT_EQ(c->references().size(), 2u);
     const ControlOutput out = evaluateAt(*c, 0.5);
     EXPECT_TRUE(out.tau.allFinite()) << kind;
     EXPECT_EQ(out.dz.size(), c->integralStateSize());
+    // Each joint follows its own reference: at t = 0.5 the steps are on, q_d = (1, 0.5), and
+    // e = q_d - q with q = (0.1, 0.2) (Eq. 13).
+    EXPECT_EQ(out.qd, Eigen::Vector2d(1.0, 0.5)) << kind;
+    EXPECT_LT((out.e - Eigen::Vector2d(0.9, 0.3)).norm(), 1e-15) << kind;
   }
 }
 

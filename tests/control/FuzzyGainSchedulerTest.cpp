@@ -1,5 +1,5 @@
-// The fuzzy map against control.md's reference values, the symmetries of Tables 1-3, and its
-// behaviour far outside the universe.
+// The fuzzy map against the reference values of docs/readings.md, the symmetries of Tables 1-3,
+// and its behaviour far outside the universe.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -21,7 +21,7 @@ struct ReferencePoint {
   double e, de, KPN, KDN, alpha;
 };
 
-// control.md, "Reference values of the map".
+// docs/readings.md, "Reference values of the map".
 constexpr std::array<ReferencePoint, 4> kReferencePoints = {{
     {0.0, 0.0, 0.715414193622600, 0.715425940985099, 1.751844152816588},
     {1.0, 0.0, 0.991353282027222, 0.059451800673507, 1.057711183273618},

@@ -4,8 +4,11 @@
 
 #include <fl/Headers.h>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "control/FuzzyGainScheduler.h"
 
@@ -86,34 +89,92 @@ class FuzzyliteEngine {
   std::string status_;
 };
 
-void compareOnGrid(bool clamp, double half_width) {
+// The grid compared: every (e, de) on a square of `steps` + 1 points a side over
+// [-half_width, half_width], de shifted off the term centres by 0.0123.
+struct GridPoint {
+  double e, de;
+};
+std::vector<GridPoint> squareGrid(double half_width, int steps) {
+  std::vector<GridPoint> grid;
+  for (int a = 0; a <= steps; ++a)
+    for (int b = 0; b <= steps; ++b)
+      grid.push_back({-half_width + 2 * half_width * a / steps,
+                      -half_width + 2 * half_width * b / steps + 0.0123});
+  return grid;
+}
+
+struct GridComparison {
+  std::size_t compared = 0;         // points where fuzzylite gave finite outputs to compare with
+  double max_difference = 0;        // over the three outputs
+  double min_KPN = 1, max_KPN = 0;  // the range of K'_p over the grid (fuzzylite's values)
+  double min_alpha = 3, max_alpha = 1;
+  GridPoint worst{0, 0};
+};
+
+GridComparison compareOnGrid(bool clamp, const std::vector<GridPoint>& grid) {
   FuzzyliteEngine reference(clamp);
-  ASSERT_TRUE(reference.ready()) << reference.status();
+  EXPECT_TRUE(reference.ready()) << reference.status();
   FuzzySchedulerParameters p;
   p.clamp_to_universe = clamp;
   const FuzzyGainScheduler scheduler(p);
-  int points = 0;
-  for (int a = 0; a <= 40; ++a)
-    for (int b = 0; b <= 40; ++b) {
-      const double e = -half_width + 2 * half_width * a / 40.0;
-      const double de = -half_width + 2 * half_width * b / 40.0 + 0.0123;
-      double KPN, KDN, alpha;
-      reference.evaluate(e, de, KPN, KDN, alpha);
-      const ScheduledGains g = scheduler.evaluate(e, de);
-      EXPECT_NEAR(g.KPN, KPN, 1e-12) << e << ", " << de;
-      EXPECT_NEAR(g.KDN, KDN, 1e-12) << e << ", " << de;
-      EXPECT_NEAR(g.alpha, alpha, 1e-12) << e << ", " << de;
-      ++points;
-    }
-  EXPECT_EQ(points, 41 * 41);
+  GridComparison c;
+  for (const GridPoint& x : grid) {
+    double KPN, KDN, alpha;
+    reference.evaluate(x.e, x.de, KPN, KDN, alpha);
+    if (!(std::isfinite(KPN) && std::isfinite(KDN) && std::isfinite(alpha))) continue;
+    const ScheduledGains g = scheduler.evaluate(x.e, x.de);
+    ++c.compared;
+    for (double d : {g.KPN - KPN, g.KDN - KDN, g.alpha - alpha})
+      if (!(std::abs(d) <= c.max_difference)) {  // a NaN difference is the worst too
+        c.max_difference = std::isnan(d) ? INFINITY : std::abs(d);
+        c.worst = x;
+      }
+    c.min_KPN = std::min(c.min_KPN, KPN);
+    c.max_KPN = std::max(c.max_KPN, KPN);
+    c.min_alpha = std::min(c.min_alpha, alpha);
+    c.max_alpha = std::max(c.max_alpha, alpha);
+  }
+  return c;
+}
+
+// Both evaluations on every point of the grid (fuzzylite finite everywhere: no point skipped),
+// within 1e-12 of each other, and the grid reaches beyond the universe and spans the map.
+void expectAgreementOnGrid(bool clamp, double half_width) {
+  const std::vector<GridPoint> grid = squareGrid(half_width, 40);
+  const GridComparison c = compareOnGrid(clamp, grid);
+  EXPECT_EQ(c.compared, grid.size());
+  EXPECT_LT(c.max_difference, 1e-12) << "worst at (" << c.worst.e << ", " << c.worst.de << ")";
+  // The grid exercises the clamp (or its absence): a quarter of it or more lies outside [-1, 1].
+  const auto outside =
+      static_cast<std::size_t>(std::count_if(grid.begin(), grid.end(), [](const GridPoint& x) {
+        return std::abs(x.e) > 1 || std::abs(x.de) > 1;
+      }));
+  EXPECT_GT(outside, grid.size() / 4);
+  // Not a flat map: K'_p and alpha run over most of [0, 1] and [1, 3].
+  EXPECT_GT(c.max_KPN - c.min_KPN, 0.9);
+  EXPECT_GT(c.max_alpha - c.min_alpha, 1.5);
 }
 
 TEST(FuzzyliteComparison, UnclampedMapAgreesOnAGrid) {
-  compareOnGrid(false, 1.6);
+  expectAgreementOnGrid(false, 1.6);
 }
 
 TEST(FuzzyliteComparison, ClampedMapAgreesWithLockedInputRange) {
-  compareOnGrid(true, 2.0);
+  expectAgreementOnGrid(true, 2.0);
+}
+
+// The comparison can fail: a scheduler with one rule consequent changed (Table 1, (ZO, ZO) made
+// Small) differs from fuzzylite's printed table by far more than the bound.
+TEST(FuzzyliteComparison, DetectsAChangedRule) {
+  FuzzyliteEngine reference(true);
+  ASSERT_TRUE(reference.ready()) << reference.status();
+  FuzzySchedulerParameters p;
+  p.KPN_rules[3][3] = GainTerm::Small;
+  const FuzzyGainScheduler changed(p);
+  double KPN, KDN, alpha;
+  reference.evaluate(0.0, 0.0, KPN, KDN, alpha);
+  EXPECT_GT(std::abs(changed.evaluate(0.0, 0.0).KPN - KPN), 0.1);
+  EXPECT_NEAR(changed.evaluate(0.0, 0.0).KDN, KDN, 1e-12);  // the other tables are unchanged
 }
 
 TEST(FuzzyliteComparison, AgreesWithTheReferenceValue) {

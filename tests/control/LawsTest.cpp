@@ -232,7 +232,7 @@ TEST(Laws, PidTorqueByHand) {
 }
 
 TEST(Laws, ControllerComputesWithItsOwnEstimate) {
-  // Base mass and inertia +20 %, link masses and inertias -20 % (control.md).
+  // Base mass and inertia +20 %, link masses and inertias -20 % (docs/readings.md).
   model::ManipulatorParameters p = model::table4();
   p.bodies[0].mass *= 1.2;
   p.bodies[0].inertia *= 1.2;

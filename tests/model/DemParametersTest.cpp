@@ -35,7 +35,7 @@ TEST(DemParameters, MatchesPrintedTable5ToItsRounding) {
 }
 
 // The DEM end effector is the free-floating one: at zero angles sum W_i = 2.0 m, the distance
-// from C0 (at x = 0) to the end effector (spec: C1 = -0.5, ..., end effector = 2.0).
+// from C0 (at x = 0) to the end effector (docs/readings.md: C1 = -0.5, ..., end effector = 2.0).
 TEST(DemParameters, LinkLengthsSumToEndEffectorDistance) {
   const DemParameters dem = mapToDem(table4());
   double sum = 0;
@@ -43,7 +43,7 @@ TEST(DemParameters, LinkLengthsSumToEndEffectorDistance) {
   EXPECT_NEAR(sum, 2.0, 1e-15);
 }
 
-// The reading the spec rejects (R_i S_i / S_{i-1}) would give W2 = 0.958, so ours must not.
+// The reading docs/readings.md rejects (R_i S_i / S_{i-1}) would give W2 = 0.958, so ours must not.
 TEST(DemParameters, RejectsTheOtherReadingOfEq11) {
   const DemParameters dem = mapToDem(table4());
   EXPECT_GT(std::abs(dem.links[1].W.x() - (0.5 * 5 / 4 + 0.5 * 4 / 6.0)), 0.2);

@@ -13,8 +13,9 @@ namespace {
 using testing::NoTorque;
 using testing::testSystem;
 
-// Spec geometry at zero angles with C0 at the origin: C1 = -0.5, J2 = 0, ..., end effector = 2.0.
-TEST(Plant, Table4StretchedPoseHasTheSpecPositions) {
+// The geometry of docs/readings.md at zero angles with C0 at the origin: C1 = -0.5, J2 = 0, ...,
+// end effector = 2.0.
+TEST(Plant, Table4StretchedPoseHasTheDocumentedPositions) {
   const Plant ff(PlantKind::FreeFloating, model::table4(), std::make_shared<NoTorque>());
   const SimTK::State s = ff.makeInitialState({});
   const PlantReadout r = ff.readout(s);

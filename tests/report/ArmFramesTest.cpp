@@ -125,7 +125,7 @@ TEST(ArmFrames, FreeFloatingEndEffectorIsWhereThePosePutsIt) {
   ASSERT_EQ(f.rowCount(), 3u);
   const report::ArmFrameOptions& o = f.options();
 
-  // q = 0, base at identity: the end effector 2.0 m along +x (model.md).
+  // q = 0, base at identity: the end effector 2.0 m along +x (docs/model.md).
   const Eigen::Vector3d E0(2.0, 0, 0);
   EXPECT_NEAR((table4Pose(0, 0, 0).E - E0).norm(), 0, 1e-12);
   const Image f0 = f.frame(0);

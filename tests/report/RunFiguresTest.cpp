@@ -13,6 +13,9 @@
 #include "report/plot/Output.h"
 #include "report/plot/Style.h"
 #include "report/plot/Text.h"
+#include "report/plot/TextFormat.h"
+#include "sim/ClosedLoopTrace.h"
+#include "sim/Simulation.h"
 
 namespace spacearm::report {
 namespace {
@@ -20,26 +23,12 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kPi = 3.14159265358979323846;
 
-// The trace columns of a closed-loop run with n active joints (as the simulator writes them).
-std::vector<std::string> closedLoopColumns(int n) {
-  std::vector<std::string> c{"t"};
-  const auto joints = [&](const char* stem) {
-    for (int k = 0; k < n; ++k) c.push_back(stem + std::to_string(k + 2));
-  };
-  joints("q");
-  joints("dq");
-  joints("tau");
-  for (const char* s : {"base_yaw", "base_qw", "base_qx", "base_qy", "base_qz", "ee_x", "ee_y",
-                        "ee_z", "com_x", "com_y", "com_z", "L_x", "L_y", "L_z", "ke"})
-    c.push_back(s);
-  joints("qd");
-  joints("e");
-  joints("de");
-  joints("S");
-  for (const char* s : {"V", "dV", "VM", "dVM"}) c.push_back(s);
-  for (int k = 0; k < n; ++k)
-    for (const char* s : {"Kp", "Kd", "Ki"}) c.push_back(s + std::to_string(k + 2));
-  joints("dist");
+// The trace columns of a closed-loop run with n active joints, as the simulator writes them:
+// the plant's (sim::traceColumns), then the closed-loop ones (sim::closedLoopColumns).
+std::vector<std::string> closedLoopTraceColumns(int n) {
+  std::vector<std::string> c = sim::traceColumns(n);
+  const std::vector<std::string> closed = sim::closedLoopColumns(n);
+  c.insert(c.end(), closed.begin(), closed.end());
   return c;
 }
 
@@ -159,8 +148,8 @@ SynthRun realisticRun(const std::string& case_name, int n = 2, double dt = 0.01,
       VM[i] += 0.5 * (3.0 / (1 + k)) * s * s;
     }
 
-  SynthRun run{sim::Trace(closedLoopColumns(n)), info};
-  const auto cols = closedLoopColumns(n);
+  SynthRun run{sim::Trace(closedLoopTraceColumns(n)), info};
+  const auto cols = closedLoopTraceColumns(n);
   std::vector<double> row(cols.size());
   const auto set = [&](const std::string& name, double v) {
     row[static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin())] = v;
@@ -214,7 +203,7 @@ SynthRun realisticRun(const std::string& case_name, int n = 2, double dt = 0.01,
 // S2 = 0.2 exp(-t) cos(5t), S3 = 0, dV = S2 dS2/dt, dVM = sin(2t) on [0, 10] at dt.
 sim::Trace analyticTrace(double dt) {
   const auto rows = static_cast<std::size_t>(std::lround(10.0 / dt)) + 1;
-  return makeTrace(closedLoopColumns(2), rows, [&](std::size_t i, auto&, const auto& at) {
+  return makeTrace(closedLoopTraceColumns(2), rows, [&](std::size_t i, auto&, const auto& at) {
     const double t = dt * static_cast<double>(i);
     const double s = 0.2 * std::exp(-t) * std::cos(5 * t);
     const double ds = 0.2 * std::exp(-t) * (-std::cos(5 * t) - 5 * std::sin(5 * t));
@@ -494,7 +483,7 @@ TEST_F(RunFiguresTest, JointsComeFromTheTrace) {
 
 TEST_F(RunFiguresTest, MissingColumnsAreNamed) {
   // An open-loop trace: joint states and torques, no controller columns.
-  std::vector<std::string> cols = closedLoopColumns(2);
+  std::vector<std::string> cols = closedLoopTraceColumns(2);
   cols.resize(static_cast<std::size_t>(std::find(cols.begin(), cols.end(), "qd2") - cols.begin()));
   const sim::Trace open = makeTrace(cols, 50, [](std::size_t i, auto&, const auto& at) {
     at("t") = 0.1 * static_cast<double>(i);
@@ -539,8 +528,13 @@ TEST_F(RunFiguresTest, MissingColumnsAreNamed) {
     EXPECT_NE(std::string(e.what()).find("disturbance onset"), std::string::npos) << e.what();
   }
 
-  // No joints at all.
-  const sim::Trace none = makeTrace({"t", "ee_x", "ee_y"}, 3, [](auto, auto&, auto&) {});
+  // No joints at all, only an end-effector path from (0, 1) to (1, 0.5).
+  const sim::Trace none =
+      makeTrace({"t", "ee_x", "ee_y"}, 3, [](std::size_t i, auto&, const auto& at) {
+        at("t") = static_cast<double>(i);
+        at("ee_x") = 0.5 * static_cast<double>(i);
+        at("ee_y") = 1.0 - 0.25 * static_cast<double>(i);
+      });
   EXPECT_THROW(traceJoints(none), std::invalid_argument);
   EXPECT_EQ(missingColumns(RunFigure::Error, none), (std::vector<std::string>{"q2"}));
   try {
@@ -549,7 +543,31 @@ TEST_F(RunFiguresTest, MissingColumnsAreNamed) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("'q2'"), std::string::npos) << e.what();
   }
-  EXPECT_NO_THROW(endEffectorPathFigure(none, {}));
+  // The end-effector path needs no joints: one panel, the path with its start and end marked,
+  // axes that hold it, one data unit as long across as up.
+  const plot::Figure path = endEffectorPathFigure(none, {});
+  ASSERT_EQ(path.panels.size(), 1u);
+  const plot::Panel& pp = path.panels[0];
+  ASSERT_EQ(pp.lines.size(), 1u);
+  EXPECT_EQ(pp.lines[0].x, none.column("ee_x"));
+  EXPECT_EQ(pp.lines[0].y, none.column("ee_y"));
+  ASSERT_EQ(pp.points.size(), 2u);
+  EXPECT_EQ(pp.points[0].name, "start");
+  EXPECT_EQ(pp.points[0].x, std::vector<double>{0.0});
+  EXPECT_EQ(pp.points[0].y, std::vector<double>{1.0});
+  EXPECT_EQ(pp.points[1].name, "end");
+  EXPECT_EQ(pp.points[1].x, std::vector<double>{1.0});
+  EXPECT_EQ(pp.points[1].y, std::vector<double>{0.5});
+  EXPECT_EQ(pp.x.label, "x (m)");
+  EXPECT_EQ(pp.y.label, "y (m)");
+  const plot::FigureLayout pl = plot::layoutFigure(path, fonts);
+  const auto& a = pl.panels[0];
+  EXPECT_LE(a.x_axis.min, 0.0);
+  EXPECT_GE(a.x_axis.max, 1.0);
+  EXPECT_LE(a.y_axis.min, 0.5);
+  EXPECT_GE(a.y_axis.max, 1.0);
+  EXPECT_NEAR(std::abs(a.x(1.0) - a.x(0.0)), std::abs(a.y(1.0) - a.y(0.0)), 1e-9);
+  EXPECT_GT(std::abs(a.x(1.0) - a.x(0.0)), 50.0);  // not a collapsed axis
 }
 
 TEST_F(RunFiguresTest, ComparisonAndBars) {
@@ -601,15 +619,52 @@ TEST_F(RunFiguresTest, ComparisonAndBars) {
 
 TEST_F(RunFiguresTest, UserTextInTitlesAndLegendsIsDrawnSafely) {
   // Case and controller names come from user files: invalid UTF-8 must not stop the drawing.
+  // What is laid out and drawn is the text with each invalid sequence replaced by U+FFFD, the
+  // same pixels as if the file had held U+FFFD there.
   SynthRun run = realisticRun("step", 2, 0.05, 10.0);
   run.info.case_name = "bad\xff case <&>";
   run.info.controller = "ctl\xc3";
+  RunInfo clean = run.info;
+  clean.case_name = "bad\uFFFD case <&>";
+  clean.controller = "ctl\uFFFD";
   const plot::Figure f = errorFigure(run.trace, run.info);
-  EXPECT_NE(f.title.find("bad\xff case"), std::string::npos);  // kept as given; drawn sanitized
-  EXPECT_NO_THROW(plot::renderPng(f, fonts));
-  EXPECT_NO_THROW(plot::renderSvg(f, fonts));
+  ASSERT_EQ(f.panels.size(), 2u);
+
+  const plot::FigureLayout l = plot::layoutFigure(f, fonts);
+  ASSERT_FALSE(l.title_lines.empty());
+  std::string title;
+  for (const auto& line : l.title_lines) {
+    EXPECT_EQ(plot::sanitizeUtf8(line), line) << "a title line is not valid UTF-8";
+    title += (title.empty() ? "" : " ") + line;
+  }
+  EXPECT_EQ(title, plot::sanitizeUtf8(f.title));
+  EXPECT_NE(title.find("bad\uFFFD case <&>, ctl\uFFFD"), std::string::npos) << title;
+
+  const std::string png = plot::renderPng(f, fonts);
+  EXPECT_TRUE(png == plot::renderPng(errorFigure(run.trace, clean), fonts));
+  EXPECT_TRUE(plot::renderSvg(f, fonts) == plot::renderSvg(errorFigure(run.trace, clean), fonts));
+  // ... and the title is drawn: dark text in the band above the first panel.
+  const plot::Image img = plot::decodePng(png);
+  EXPECT_EQ(img.width(), static_cast<int>(std::ceil(2 * l.width)));
+  int dark = 0;
+  for (int y = 0; y < static_cast<int>(2 * l.panels[0].slot.y); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const plot::Rgba8 p = img.pixel(x, y);
+      dark += p.r < 120 && p.g < 120 && p.b < 120;
+    }
+  EXPECT_GT(dark, 200) << "no title drawn";
+
+  // A series label from a user file: in the legend of each panel, drawn sanitized.
   const plot::Figure c = comparisonFigure({{"lab\xfe", &run.trace}}, "tau", run.info.case_name);
-  EXPECT_NO_THROW(plot::renderPng(c, fonts));
+  const plot::FigureLayout cl = plot::layoutFigure(c, fonts);
+  ASSERT_EQ(cl.panels.size(), 2u);
+  for (const auto& p : cl.panels) {
+    EXPECT_EQ(p.legend_entries.size(), 1u);
+    EXPECT_NE(p.legend.placement, plot::LegendPlacement::Hidden);
+  }
+  EXPECT_TRUE(plot::renderPng(c, fonts) ==
+              plot::renderPng(comparisonFigure({{"lab\uFFFD", &run.trace}}, "tau", clean.case_name),
+                              fonts));
 }
 
 std::string readFile(const fs::path& p) {

@@ -8,7 +8,7 @@
 namespace spacearm::scenario {
 namespace {
 
-TEST(ClosedLoopScenario, PaperCasesAreEmbeddedAsControlMdSaysThem) {
+TEST(ClosedLoopScenario, PaperCasesAreEmbeddedAsTheReadingsSayThem) {
   const std::vector<std::string> all{"fsmpid", "smpid", "pid", "ctc", "fsmpid-literal"};
   for (const char* name : {"paper-pulse", "paper-step", "paper-disturbance"}) {
     const Scenario sc = embeddedScenario(name);

@@ -7,6 +7,7 @@
 
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioRun.h"
+#include "sim/ClosedLoopTrace.h"
 #include "sim/Simulation.h"
 
 namespace spacearm::sim {
@@ -16,9 +17,7 @@ namespace {
 // dV = -S^2 (never positive); dVM > 0 for t < 1 only; torque tau = 2 e; base yaw = -0.1 t.
 Trace firstOrderTrace(double T, double duration, double dt) {
   std::vector<std::string> c = traceColumns(1);
-  for (const char* x :
-       {"qd2", "e2", "de2", "S2", "V", "dV", "VM", "dVM", "Kp2", "Kd2", "Ki2", "dist2"})
-    c.push_back(x);
+  for (const std::string& x : closedLoopColumns(1)) c.push_back(x);
   Trace tr(c);
   for (double t = 0; t <= duration + 1e-12; t += dt) {
     const double e = std::exp(-t / T), S = 0.2 * e, yaw = -0.1 * t;
@@ -92,6 +91,10 @@ TEST(RunMetrics, UncertainModelStillSettlesAndMetricsUseTheFullRate) {
       0.1);
   EXPECT_GT(exact.result.full_rate.rowCount(), 2 * exact.result.trace.rowCount());
   EXPECT_EQ(exact.result.full_rate.columns(), exact.result.trace.columns());
+  // A closed-loop run writes the plant's columns, then the closed-loop ones.
+  std::vector<std::string> columns = traceColumns(2);
+  for (const std::string& x : closedLoopColumns(2)) columns.push_back(x);
+  EXPECT_EQ(exact.result.trace.columns(), columns);
 }
 
 }  // namespace

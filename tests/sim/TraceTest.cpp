@@ -1,4 +1,4 @@
-// Trace columns and CSV numbers.
+// Trace columns (the plant's and the closed-loop ones) and CSV numbers.
 #include "sim/Trace.h"
 
 #include <gtest/gtest.h>
@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <random>
 
+#include "sim/ClosedLoopTrace.h"
 #include "sim/Simulation.h"
 
 namespace spacearm::sim {
@@ -23,7 +24,8 @@ TEST(Trace, NumbersReadBackExactly) {
   EXPECT_EQ(formatNumber(2.0), "2");
 }
 
-TEST(Trace, ColumnsOfTheIssue) {
+// The columns as the README lists them ("Trace columns"), for two active joints.
+TEST(Trace, ColumnsAsTheReadmeListsThem) {
   const auto c = traceColumns(2);
   const std::vector<std::string> expected{
       "t",       "q2",      "q3",      "dq2",     "dq3",  "tau2", "tau3", "base_yaw",
@@ -31,6 +33,16 @@ TEST(Trace, ColumnsOfTheIssue) {
       "com_y",   "com_z",   "L_x",     "L_y",     "L_z",  "ke"};
   EXPECT_EQ(c, expected);
   EXPECT_EQ(traceColumns(3)[3], "q4");
+}
+
+TEST(Trace, ClosedLoopColumnsAsTheReadmeListsThem) {
+  const std::vector<std::string> expected{"qd2", "qd3", "e2",  "e3",  "de2",   "de3",  "S2",
+                                          "S3",  "V",   "dV",  "VM",  "dVM",   "Kp2",  "Kd2",
+                                          "Ki2", "Kp3", "Kd3", "Ki3", "dist2", "dist3"};
+  EXPECT_EQ(closedLoopColumns(2), expected);
+  const auto three = closedLoopColumns(3);
+  EXPECT_EQ(three.size(), 3 * 4 + 4 + 3 * 3 + 3u);
+  EXPECT_EQ(three.back(), "dist4");
 }
 
 TEST(Trace, CsvHasHeaderAndRows) {
