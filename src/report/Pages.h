@@ -1,5 +1,6 @@
-// The report's HTML pages (report.md, "The pages"): index.html and one page per case, rendered
-// from the mustache templates of <templates>/ with the style sheet <assets>/style.css inlined.
+// The report's HTML pages (README.md, "The command line"): index.html and one page per case,
+// rendered from the mustache templates of <templates>/ with the style sheet <assets>/style.css
+// inlined.
 //
 // A page is self-contained: the style is inlined in a <style> element, there is no script, no
 // remote font, style or image; figures and data files are referenced by relative path. Every
@@ -44,7 +45,7 @@
 //                   "dependencies": [{"name": text, "version": text}],
 //                   "scenarios": [{"name": text, "source": text, "sha256": text}]}}
 //   Units in the cases table: IAE in rad s, overshoot in %, steady-state error in rad, peak
-//   torque in N m (control.md, "Metrics").
+//   torque in N m (docs/metrics.md).
 //
 // case (renderCase):
 //   {"title": text, "style": filled by Pages, "index_page": link (e.g. "index.html"),

@@ -1,4 +1,4 @@
-// Every reading of the paper this reproduction makes (model.md, control.md), with its reason.
+// Every reading of the paper this reproduction makes (docs/readings.md), with its reason.
 #pragma once
 
 #include <string>

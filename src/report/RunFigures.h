@@ -12,8 +12,8 @@
 
 namespace spacearm::report {
 
-// Units (SI; control.md): q, e in rad, dq, de in rad/s, tau in N m. With S = K_D de + K_P e + z
-// and s = K_D^-1 S a velocity error, K_D is taken as dimensionless, so S is in rad/s, K_P in 1/s,
+// Units (SI; docs/readings.md): q, e in rad, dq, de in rad/s, tau in N m. With S = K_D de + K_P e +
+// z and s = K_D^-1 S a velocity error, K_D is taken as dimensionless, so S is in rad/s, K_P in 1/s,
 // K_I in 1/s^2, V = 1/2 S^T S in rad^2/s^2 (dV/dt in rad^2/s^3), and V_M = 1/2 s^T M* s in J
 // (dV_M/dt in W).
 

@@ -56,7 +56,7 @@ TEST(Cli, RunWritesTheTrace) {
                 0),
       0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 51);  // header + t = 0, 0.01, ..., 0.5
-  // From rest under +1 N m on joint 2, theta2 grows and the base turns negative (model.md).
+  // From rest under +1 N m on joint 2, theta2 grows and the base turns negative (docs/readings.md).
   std::istringstream lines(csv);
   std::string line, last;
   while (std::getline(lines, line)) last = line;
@@ -153,7 +153,7 @@ TEST(Cli, RunThePaperStepCase) {
       EXPECT_GT(jm["overshoot_pct"].get<double>(), 10.0) << c;
       EXPECT_LT(jm["overshoot_pct"].get<double>(), 30.0) << c;
     }
-    // The base turns by up to about 1 rad during the step (control.md).
+    // The base turns by up to about 1 rad during the step (docs/readings.md).
     EXPECT_GT(m["base_rotation_max"].get<double>(), 0.3) << c;
     EXPECT_LT(m["base_rotation_max"].get<double>(), 1.5) << c;
   }
@@ -176,7 +176,7 @@ TEST(Cli, FuzzyMapCsv) {
   EXPECT_EQ(rows[0][0], -1.0);  // e outer, de inner, ascending
   EXPECT_EQ(rows[1][1], -0.5);
   EXPECT_EQ(rows[5][0], -0.5);
-  // control.md's reference values at (0, 0), (1, 0), (0, 1).
+  // The reference values of docs/readings.md at (0, 0), (1, 0), (0, 1).
   const auto& c = rows[12];
   EXPECT_NEAR(c[2], 0.715414193622600, 1e-12);
   EXPECT_NEAR(c[3], 0.715425940985099, 1e-12);
