@@ -5,7 +5,7 @@
 
 #include "cli/Commands.h"
 #include "cli/OutputStaging.h"
-#include "report/Provenance.h"
+#include "report/audit/Provenance.h"
 #include "scenario/ScenarioError.h"
 
 namespace {

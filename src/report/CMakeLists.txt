@@ -5,18 +5,19 @@ add_subdirectory(plot)
 add_subdirectory(render)
 
 # The report proper: it reads finished runs as data and writes figures, frames, pages, summary.
+# figures/ the per-run, model and fuzzy figures; frames/ the arm frames; pages/ the HTML pages;
+# audit/ the claims, readings, provenance and hashes; here the order of the work.
 add_library(spacearm_report
-  RunFigures.cpp
-  TraceCsv.cpp
-  ModelFigures.cpp
-  FuzzyFigures.cpp
-  ArmFrames.cpp
+  figures/RunFigures.cpp
+  figures/ModelFigures.cpp
+  figures/FuzzyFigures.cpp
+  frames/ArmFrames.cpp
+  pages/Pages.cpp
+  audit/Claims.cpp
+  audit/Readings.cpp
+  audit/Sha256.cpp
+  audit/Provenance.cpp
   MetricsJson.cpp
-  Claims.cpp
-  Readings.cpp
-  Sha256.cpp
-  Provenance.cpp
-  Pages.cpp
   ReportBuilder.cpp)
 target_include_directories(spacearm_report PUBLIC ${SPACEARM_SOURCE_DIR}/src)
 target_link_libraries(spacearm_report

@@ -3,10 +3,11 @@ add_subdirectory(raster)
 add_subdirectory(plot)
 add_subdirectory(render)
 
+# The report proper, its folders mirrored: figures/, frames/, pages/, audit/.
 spacearm_add_test(report_test
-  SOURCES RunFiguresTest.cpp TraceCsvTest.cpp Sha256Test.cpp PagesTest.cpp ArmFramesTest.cpp
-          ClaimsTest.cpp
+  SOURCES figures/RunFiguresTest.cpp frames/ArmFramesTest.cpp pages/PagesTest.cpp
+          audit/ClaimsTest.cpp audit/Sha256Test.cpp
   LIBS spacearm_report spacearm_resources)
 # Needs Debian's chromium at /usr/bin/chromium (skips, saying so, without it).
-spacearm_add_test(report_screenshot_test SOURCES PageScreenshotTest.cpp
+spacearm_add_test(report_screenshot_test SOURCES pages/PageScreenshotTest.cpp
   LIBS spacearm_report PkgConfig::Cairo)

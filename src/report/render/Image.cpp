@@ -75,34 +75,4 @@ void fillRect(Image& dst, int x, int y, int w, int h, Rgba8 c) {
   }
 }
 
-Image hconcat(const std::vector<Image>& images, int gap, Rgba8 background) {
-  int w = 0, h = 0;
-  for (std::size_t i = 0; i < images.size(); ++i) {
-    w += images[i].width() + (i > 0 ? gap : 0);
-    h = std::max(h, images[i].height());
-  }
-  Image out(w, h, background);
-  int x = 0;
-  for (const Image& im : images) {
-    blit(out, im, x, 0);
-    x += im.width() + gap;
-  }
-  return out;
-}
-
-Image vconcat(const std::vector<Image>& images, int gap, Rgba8 background) {
-  int w = 0, h = 0;
-  for (std::size_t i = 0; i < images.size(); ++i) {
-    h += images[i].height() + (i > 0 ? gap : 0);
-    w = std::max(w, images[i].width());
-  }
-  Image out(w, h, background);
-  int y = 0;
-  for (const Image& im : images) {
-    blit(out, im, 0, y);
-    y += im.height() + gap;
-  }
-  return out;
-}
-
 }  // namespace spacearm::render

@@ -54,8 +54,4 @@ Image crop(const Image& src, int x, int y, int w, int h);
 // Fills a rectangle (clipped) with a colour.
 void fillRect(Image& dst, int x, int y, int w, int h, Rgba8 c);
 
-// Images side by side (top-aligned) or stacked (left-aligned), gap pixels between, on background.
-Image hconcat(const std::vector<Image>& images, int gap, Rgba8 background);
-Image vconcat(const std::vector<Image>& images, int gap, Rgba8 background);
-
 }  // namespace spacearm::render

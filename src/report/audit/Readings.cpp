@@ -1,6 +1,6 @@
 // The readings, in the paper's order. Keep in step with docs/readings.md, which gives each in
 // full.
-#include "report/Readings.h"
+#include "report/audit/Readings.h"
 
 namespace spacearm::report {
 

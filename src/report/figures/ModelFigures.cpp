@@ -1,5 +1,5 @@
 // Differences between the two plants, and drifts of conserved quantities, as figures.
-#include "report/ModelFigures.h"
+#include "report/figures/ModelFigures.h"
 
 #include <algorithm>
 #include <cmath>

@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "report/Pages.h"
 #include "report/TempDir.h"
+#include "report/pages/Pages.h"
 
 namespace spacearm::report {
 namespace {

@@ -1,6 +1,6 @@
 // The claims audit: which claims a report has evidence for, the rules of the verdicts, and
 // evidence sentences that follow the numbers of the runs.
-#include "report/Claims.h"
+#include "report/audit/Claims.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The report pages: self-contained (every relative reference exists, nothing remote, the style
 // inlined), escaped, and clear about template and context errors.
-#include "report/Pages.h"
 #include "report/TempDir.h"
+#include "report/pages/Pages.h"
 #include "report/resources/EmbeddedResources.h"
 
 #include <gtest/gtest-spi.h>

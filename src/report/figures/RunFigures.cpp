@@ -1,5 +1,5 @@
 // The run figures: trace columns to plot::Figure in the paper's terms, and their files.
-#include "report/RunFigures.h"
+#include "report/figures/RunFigures.h"
 
 #include <algorithm>
 #include <cctype>

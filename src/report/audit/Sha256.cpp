@@ -1,5 +1,5 @@
 // A plain SHA-256: small, and not worth a crypto library for hashing a few scenario files.
-#include "report/Sha256.h"
+#include "report/audit/Sha256.h"
 
 #include <array>
 #include <cstdint>

@@ -1,5 +1,5 @@
 // Posing the two plants from trace rows, one framing for the whole run, and the frame outputs.
-#include "report/ArmFrames.h"
+#include "report/frames/ArmFrames.h"
 
 #include <Simbody.h>
 

@@ -12,7 +12,7 @@
 #include <stdexcept>
 
 #include "model/ManipulatorParameters.h"
-#include "report/ArmFrames.h"
+#include "report/frames/ArmFrames.h"
 #include "report/render/Caption.h"
 #include "report/render/Font.h"
 #include "report/render/ImageIo.h"

@@ -1,5 +1,5 @@
 // Versions compiled in or asked of the libraries themselves.
-#include "report/Provenance.h"
+#include "report/audit/Provenance.h"
 
 #include <SimTKcommon.h>
 #include <cairo.h>

@@ -1,5 +1,5 @@
 // Sampling the scheduler on a grid for the heat maps.
-#include "report/FuzzyFigures.h"
+#include "report/figures/FuzzyFigures.h"
 
 #include "report/plot/TextFormat.h"
 

@@ -1,5 +1,5 @@
 // Rendering the pages: the context checked against the contract, converted to mustache data.
-#include "report/Pages.h"
+#include "report/pages/Pages.h"
 
 #include <unistd.h>
 

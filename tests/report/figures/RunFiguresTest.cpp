@@ -8,7 +8,7 @@
 #include <functional>
 #include <iterator>
 
-#include "report/RunFigures.h"
+#include "report/figures/RunFigures.h"
 #include "report/plot/Layout.h"
 #include "report/plot/Output.h"
 #include "report/plot/Style.h"

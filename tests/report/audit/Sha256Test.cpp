@@ -1,5 +1,5 @@
 // SHA-256 against the FIPS 180-4 / NIST example vectors.
-#include "report/Sha256.h"
+#include "report/audit/Sha256.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The claims and the rules that give each its verdict from the measured numbers.
-#include "report/Claims.h"
+#include "report/audit/Claims.h"
 
 #include <algorithm>
 #include <cmath>
