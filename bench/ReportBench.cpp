@@ -4,8 +4,8 @@
 
 #include <filesystem>
 
-#include "report/ArmFrames.h"
-#include "report/RunFigures.h"
+#include "report/frames/ArmFrames.h"
+#include "report/figures/RunFigures.h"
 #include "report/plot/Fonts.h"
 #include "report/render/Animation.h"
 #include "scenario/EmbeddedScenarios.h"
