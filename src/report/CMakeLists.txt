@@ -18,7 +18,9 @@ add_library(spacearm_report
   audit/Sha256.cpp
   audit/Provenance.cpp
   MetricsJson.cpp
-  ReportBuilder.cpp)
+  ReportBuilder.cpp
+  ReportRun.cpp
+  StageClock.cpp)
 target_include_directories(spacearm_report PUBLIC ${SPACEARM_SOURCE_DIR}/src)
 target_link_libraries(spacearm_report
   PUBLIC spacearm_plot spacearm_render spacearm_scenario nlohmann_json::nlohmann_json

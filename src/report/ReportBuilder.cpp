@@ -13,6 +13,7 @@
 
 #include "model/DemParameters.h"
 #include "report/MetricsJson.h"
+#include "report/ParallelFor.h"
 #include "report/audit/Claims.h"
 #include "report/audit/Provenance.h"
 #include "report/audit/Readings.h"
@@ -455,41 +456,37 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
   }
   // The model and fuzzy sections need no run: they are two more jobs of the same pool, first
   // (the cases' jobs are longer, so the pool ends more evenly).
-  const std::size_t n_jobs = in.cases.size() + 2;
   std::vector<CaseOutput> outputs(in.cases.size());
-  std::vector<std::exception_ptr> errors(n_jobs);
   nlohmann::json summary_model, model, fuzzy;
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    const plot::Fonts thread_fonts;   // FreeType faces are not shared between threads
+  struct ThreadResources {
+    const plot::Fonts fonts;          // FreeType faces are not shared between threads
     render::RendererCache renderers;  // nor are OSMesa contexts; reused from case to case
-    for (std::size_t j; (j = next++) < n_jobs;) {
-      try {
+  };
+  parallelFor(
+      in.cases.size() + 2, jobs,
+      [&] {
+        // A thread out of work says so when its resources go.
+        struct Resources : ThreadResources {
+          const Progress* progress;
+          explicit Resources(const Progress* p) : progress(p) {}
+          ~Resources() { (*progress)("", "idle"); }
+        };
+        return std::make_unique<Resources>(&progress);
+      },
+      [&](std::size_t j, auto& thread) {
         if (j == 0) {
           progress("model", "plot");
-          model = modelSection(in, thread_fonts, dir, summary_model);
+          model = modelSection(in, thread->fonts, dir, summary_model);
         } else if (j == 1) {
           progress("fuzzy", "plot");
           static const scenario::Scenario kDefaults;  // no case: the default fuzzy constants
           fuzzy = fuzzySection(in.cases.empty() ? kDefaults : in.cases.front().scenario,
-                               thread_fonts, dir);
+                               thread->fonts, dir);
         } else {
-          outputs[j - 2] = writeCase(in.cases[j - 2], folders[j - 2], dir, thread_fonts, renderers,
-                                     pages, progress);
+          outputs[j - 2] = writeCase(in.cases[j - 2], folders[j - 2], dir, thread->fonts,
+                                     thread->renderers, pages, progress);
         }
-      } catch (...) {
-        errors[j] = std::current_exception();
-      }
-    }
-    progress("", "idle");
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::min<int>(std::max(jobs, 1), static_cast<int>(n_jobs)); ++t)
-    pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+      });
   for (CaseOutput& o : outputs) {
     scenarios.push_back(o.scenario);
     cases_index.push_back(o.index);

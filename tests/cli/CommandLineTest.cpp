@@ -122,9 +122,9 @@ TEST(CommandLine, FailedCasesAreReportedWhileTheOthersComplete) {
       spacearm("report " + (d / "good.toml").string() + " " + (d / "stiff.toml").string() + " " +
                (d / "long.toml").string() + " --max-wall 1 --out " + (d / "r").string());
   EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_TRUE(has(r, "stiff / pid: FAILED: stopped at t = ")) << r.out;
+  EXPECT_TRUE(has(r, "FAILED: stiff / pid: stopped at t = ")) << r.out;
   EXPECT_TRUE(has(r, "after 20 integrator steps")) << r.out;
-  EXPECT_TRUE(has(r, "long / fsmpid: FAILED: ")) << r.out;
+  EXPECT_TRUE(has(r, "FAILED: long / fsmpid: ")) << r.out;
   EXPECT_TRUE(has(r, "over the wall-time limit of 1 s (--max-wall)")) << r.out;
   EXPECT_TRUE(has(r, "(3 runs, 2 failed)")) << r.out;
   const auto summary = nlohmann::json::parse(readFile(d / "r" / "summary.json"));

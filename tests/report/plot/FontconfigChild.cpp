@@ -1,6 +1,7 @@
 // Child of FontconfigTest: a sample figure through the bundled fonts, and a control text
 // through cairo's fontconfig-backed "toy" API, both as PNG into the folder given.
 #include <cairo.h>
+#include <fontconfig/fontconfig.h>
 
 #include <cstdio>
 #include <exception>
@@ -39,5 +40,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;
   }
+  // The toy API's font cache (cairo) and configuration (fontconfig) are static: released here so
+  // that the sanitizer build's leak check sees none (docs/sanitizers.md).
+  cairo_debug_reset_static_data();
+  FcFini();
   return 0;
 }

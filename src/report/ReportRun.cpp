@@ -1,0 +1,89 @@
+// The simulations of a report as jobs of one pool, then the report itself.
+#include "report/ReportRun.h"
+
+#include <atomic>
+#include <cmath>
+#include <functional>
+
+#include "report/ParallelFor.h"
+#include "scenario/EmbeddedScenarios.h"
+
+namespace spacearm::report {
+
+ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem::path& dir,
+                           const ReportRunSettings& settings) {
+  const Progress progress = settings.progress ? settings.progress : [](auto&, auto&) {};
+  auto enter = [&](const std::string& stage) {
+    if (settings.clock) settings.clock->enter(stage);
+  };
+  ReportInput input;
+  input.model.equivalence_case = "open-loop-sinusoid";
+  input.model.conservation_case = "open-loop-coast";
+  const scenario::Scenario eq_ff = scenario::embeddedScenario("open-loop-sinusoid-free-floating");
+  const scenario::Scenario eq_dem = scenario::embeddedScenario("open-loop-sinusoid-dem");
+  const scenario::Scenario coast = scenario::embeddedScenario("open-loop-coast-free-floating");
+
+  // Every simulation is a job; results land in fixed slots, so the order of completion does not
+  // change the report. The model section's open-loop runs first: they are the longest (accuracy
+  // 1e-12), and a long job last would leave the other threads idle at the end.
+  std::vector<std::function<void()>> jobs;
+  jobs.push_back([&] { input.model.free_floating = scenario::runScenario(eq_ff).trace; });
+  jobs.push_back([&] { input.model.dem = scenario::runScenario(eq_dem).trace; });
+  jobs.push_back([&] { input.model.coast = scenario::runScenario(coast).trace; });
+  std::atomic<int> finished{0};
+  const int total = 3 + [&] {
+    int n = 0;
+    for (const auto& c : cases) n += static_cast<int>(c.scenario.controllers.size());
+    return n;
+  }();
+  for (auto& c : cases) {
+    c.runs.assign(c.scenario.controllers.size(), {});
+    for (std::size_t i = 0; i < c.runs.size(); ++i)
+      jobs.push_back([&, &c = c, i] {
+        scenario::Scenario sc = c.scenario;
+        const std::string label = sc.name + " / " + sc.controllers[i];
+        // Inside a long run too: where it is.
+        sc.run.progress = [&, label, T = sc.run.duration](double t) {
+          progress("simulate " + std::to_string(finished.load()) + "/" + std::to_string(total),
+                   label + ", t = " + sim::formatNumber(std::round(t * 10) / 10) + " of " +
+                       sim::formatNumber(T) + " s");
+        };
+        c.runs[i] = scenario::runController(sc, sc.controllers[i]);
+      });
+  }
+  // A thread out of work stops its clock.
+  struct IdleAtExit {
+    StageClock* clock;
+    ~IdleAtExit() {
+      if (clock) clock->enter("idle");
+    }
+  };
+  parallelFor(
+      jobs.size(), settings.jobs, [&] { return IdleAtExit{settings.clock}; },
+      [&](std::size_t j, IdleAtExit&) {
+        enter("simulate");
+        jobs[j]();
+        progress("simulate", std::to_string(++finished) + "/" + std::to_string(total));
+      });
+  if (settings.clock) settings.clock->stop();  // the simulations' threads are done
+
+  ReportRunOutcome outcome;
+  for (const auto& c : cases)
+    for (const auto& r : c.runs) {
+      ++outcome.runs;
+      if (!r.result.ok)
+        outcome.failures.push_back(c.scenario.name + " / " + r.controller + ": " +
+                                   r.result.failure);
+    }
+  input.cases = std::move(cases);
+  writeReport(
+      input, dir,
+      [&](const std::string& what, const std::string& stage) {
+        enter(stage == "compare" ? "plot" : stage);
+        progress(what, stage);
+      },
+      settings.jobs);
+  return outcome;
+}
+
+}  // namespace spacearm::report

@@ -1,0 +1,29 @@
+// A whole report from its cases: every simulation (in parallel), then the report written from
+// the runs. The order of the work lives here; the command line only loads and stages.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "report/ReportBuilder.h"
+#include "report/StageClock.h"
+
+namespace spacearm::report {
+
+struct ReportRunSettings {
+  int jobs = 1;                 // simulations (and then cases) at once
+  Progress progress;            // (what, stage), e.g. ("simulate 3/33", "paper-step / fsmpid ...")
+  StageClock* clock = nullptr;  // when given: the time of each stage
+};
+
+struct ReportRunOutcome {
+  int runs = 0;                       // the cases' runs (the model section's not counted)
+  std::vector<std::string> failures;  // "case / controller: why", in case order
+};
+
+// `cases` hold their scenarios (runs empty: they are made here). Writes into dir.
+ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem::path& dir,
+                           const ReportRunSettings& settings);
+
+}  // namespace spacearm::report
