@@ -8,6 +8,7 @@
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioRun.h"
 #include "sim/ControlledDrive.h"
+#include "sim/Simulation.h"
 
 namespace {
 

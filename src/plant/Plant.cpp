@@ -7,6 +7,9 @@
 namespace spacearm::plant {
 
 using namespace SimTK;
+// SimTK has a class Eigen (simmath's eigenvalue solver): under the using-directive, `Eigen::` is
+// ambiguous (clang says so; gcc picks the namespace). This alias makes it the library.
+namespace Eigen = ::Eigen;
 
 std::string toString(PlantKind kind) {
   return kind == PlantKind::FreeFloating ? "free-floating" : "dem";

@@ -11,20 +11,9 @@
 #include "model/DemParameters.h"
 #include "model/ManipulatorParameters.h"
 #include "plant/JointDrive.h"
+#include "plant/PlantKind.h"
 
 namespace spacearm::plant {
-
-enum class PlantKind { FreeFloating, Dem };
-std::string toString(PlantKind kind);
-
-// The free choices of an initial state. The base's position and linear velocity are not among
-// them: they are set so that C0 is at the origin and the total linear momentum is zero.
-struct InitialConditions {
-  Eigen::VectorXd q;   // active joint angles, rad (empty: zeros)
-  Eigen::VectorXd dq;  // active joint rates, rad/s (empty: zeros)
-  Eigen::Quaterniond base_attitude = Eigen::Quaterniond::Identity();  // base (or 1') in G
-  Eigen::Vector3d base_angular_velocity = Eigen::Vector3d::Zero();    // in G, rad/s
-};
 
 // Everything the trace records of one state, in the inertial frame G (origin at C0).
 struct PlantReadout {

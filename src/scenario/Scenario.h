@@ -9,8 +9,8 @@
 #include "control/Reference.h"
 
 #include "model/ManipulatorParameters.h"
-#include "plant/Plant.h"
-#include "sim/Simulation.h"
+#include "plant/PlantKind.h"
+#include "sim/Run.h"
 #include "sim/TorqueProfile.h"
 
 namespace spacearm::scenario {

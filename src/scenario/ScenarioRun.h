@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "scenario/Scenario.h"
+#include "sim/Run.h"
 #include "sim/RunMetrics.h"
-#include "sim/Simulation.h"
 
 namespace spacearm::scenario {
 
