@@ -77,7 +77,9 @@ TEST(RunLimits, ARunOverItsWallTimeFailsSoon) {
       << run.result.failure;
   EXPECT_LT(wall, 5.0);  // a bound on the limit's reaction, not a timing of the code
   EXPECT_GE(calls, 1);   // progress reported on the way
-  EXPECT_GT(run.result.trace.rowCount(), 1u);  // the trace so far
+  // The trace so far: from the start, short of the end.
+  ASSERT_GE(run.result.trace.rowCount(), 1u);
+  EXPECT_LT(run.result.trace.column("t").back(), sc.run.duration);
 }
 
 // Settings the loader refuses still never crash a run that is given them directly.
