@@ -29,7 +29,7 @@ std::unique_ptr<Integrator> makeIntegrator(IntegratorMethod m, const MultibodySy
 }
 
 // Yaw of the base about G's z axis, from its attitude quaternion.
-double yawOf(const Eigen::Quaterniond& q) {
+double yawOf(const ::Eigen::Quaterniond& q) {
   return std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
 }
 
@@ -54,7 +54,7 @@ struct Recorder {
 
   std::vector<double> row(const State& s) {
     const plant::PlantReadout r = plant.readout(s);
-    const Eigen::VectorXd tau = plant.jointTorques(s);
+    const ::Eigen::VectorXd tau = plant.jointTorques(s);
     const double raw_yaw = yawOf(r.base_attitude);
     yaw = first ? raw_yaw : unwrap(yaw, raw_yaw);
     first = false;
