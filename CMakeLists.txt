@@ -19,9 +19,16 @@ foreach(config RELEASE RELWITHDEBINFO MINSIZEREL)
 endforeach()
 add_compile_definitions($<$<NOT:$<CONFIG:Debug>>:EIGEN_NO_DEBUG>)
 
+# Sanitizer and fuzzing builds (SPACEARM_SANITIZE, SPACEARM_FUZZ): docs/sanitizers.md.
+include(cmake/Sanitizers.cmake)
+
 # Every dependency is found once, here; the layers link the imported targets.
 find_package(Simbody CONFIG REQUIRED)
 find_package(Eigen3 3.4 CONFIG REQUIRED)
+if(SPACEARM_FUZZ)
+  # The fuzz build stops at the scenario layer: nothing below needs more.
+  spacearm_header_only_tomlplusplus()
+else()
 find_package(tomlplusplus CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
@@ -33,6 +40,9 @@ pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo cairo-ft freetype2)
 pkg_check_modules(Deflate REQUIRED IMPORTED_TARGET libdeflate)
 pkg_check_modules(WebP REQUIRED IMPORTED_TARGET libwebp libwebpmux)
 pkg_check_modules(fuzzylite REQUIRED IMPORTED_TARGET fuzzylite)
+# Test-only: the fontconfig test's child releases fontconfig's configuration at exit (FcFini).
+pkg_check_modules(Fontconfig REQUIRED IMPORTED_TARGET fontconfig)
+endif()
 
 # Warnings on for our code only (imported targets' headers are system headers).
 add_library(spacearm_warnings INTERFACE)
@@ -48,6 +58,10 @@ if(NOT git_result EQUAL 0)
 endif()
 add_subdirectory(src)
 
+if(SPACEARM_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 enable_testing()
 include(GoogleTest)
 add_subdirectory(tests)
