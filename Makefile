@@ -3,7 +3,7 @@
 BUILD ?= build
 JOBS  ?= $(shell nproc)
 
-.PHONY: report test build setup bench format clean
+.PHONY: report test build program setup bench format clean
 
 setup:
 	@bash .ci/setup
@@ -11,14 +11,19 @@ setup:
 $(BUILD)/CMakeCache.txt: | setup
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
 
+# Everything (tests and benchmarks too), for `make test`.
 build: setup $(BUILD)/CMakeCache.txt
 	@cmake --build $(BUILD) -j $(JOBS)
+
+# Only what the report needs: the spacearm program (its libraries), not the tests.
+program: setup $(BUILD)/CMakeCache.txt
+	@cmake --build $(BUILD) -j $(JOBS) --target spacearm
 
 # Remade only when the program, a scenario, a template or the style changed; a failed run
 # leaves the old report in place.
 REPORT_INPUTS := $(wildcard assets/scenarios/*.toml templates/*.mustache templates/*/*.mustache) \
                  assets/style.css
-report: build reports/index.html
+report: program reports/index.html
 
 reports/index.html: $(BUILD)/spacearm $(REPORT_INPUTS)
 	@$(BUILD)/spacearm report --out reports --force
