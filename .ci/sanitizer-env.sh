@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Run-time options of the sanitizer builds (docs/sanitizers.md). Sourced by .ci/sanitize; to run
 # the ASan/UBSan tests by hand:  . .ci/sanitizer-env.sh && ctest --test-dir build-asan
 # Every variable already set is kept, so that a run can be tuned from outside.

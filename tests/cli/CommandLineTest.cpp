@@ -110,7 +110,8 @@ TEST(CommandLine, KeysWithoutEffectAreWarnedAbout) {
 // report is written with both failures in it, and the exit status is 1.
 TEST(CommandLine, FailedCasesAreReportedWhileTheOthersComplete) {
   const fs::path d = freshDir("failing");
-  std::ofstream(d / "good.toml") << "duration = 0.5\ncontrollers = [\"pid\"]\n"
+  // The good case is far below the wall-time limit even under the sanitizers' slowdown.
+  std::ofstream(d / "good.toml") << "duration = 0.05\ncontrollers = [\"pid\"]\n"
                                     "[[reference]]\njoint = 2\nvalue = 0.2\n";
   std::ofstream(d / "stiff.toml") << "duration = 0.5\ncontrollers = [\"pid\"]\n"
                                      "[integrator]\nmax_steps = 20\n"
@@ -120,12 +121,12 @@ TEST(CommandLine, FailedCasesAreReportedWhileTheOthersComplete) {
                                     "[[reference]]\njoint = 2\nvalue = 0.2\n";
   const Result r =
       spacearm("report " + (d / "good.toml").string() + " " + (d / "stiff.toml").string() + " " +
-               (d / "long.toml").string() + " --max-wall 1 --out " + (d / "r").string());
+               (d / "long.toml").string() + " --max-wall 5 --out " + (d / "r").string());
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_TRUE(has(r, "FAILED: stiff / pid: stopped at t = ")) << r.out;
   EXPECT_TRUE(has(r, "after 20 integrator steps")) << r.out;
   EXPECT_TRUE(has(r, "FAILED: long / fsmpid: ")) << r.out;
-  EXPECT_TRUE(has(r, "over the wall-time limit of 1 s (--max-wall)")) << r.out;
+  EXPECT_TRUE(has(r, "over the wall-time limit of 5 s (--max-wall)")) << r.out;
   EXPECT_TRUE(has(r, "(3 runs, 2 failed)")) << r.out;
   const auto summary = nlohmann::json::parse(readFile(d / "r" / "summary.json"));
   int ok = 0, failed = 0;

@@ -5,8 +5,3 @@ target_link_libraries(scenario_loader_fuzz PRIVATE spacearm_scenario spacearm_wa
 target_compile_options(scenario_loader_fuzz PRIVATE ${SPACEARM_FUZZ_TARGET_FLAGS})
 target_link_options(scenario_loader_fuzz PRIVATE ${SPACEARM_FUZZ_TARGET_FLAGS})
 set_target_properties(scenario_loader_fuzz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-
-# Until src/sim/Simulation.cpp declares `namespace Eigen = ::Eigen;` (see the header).
-set_source_files_properties(${SPACEARM_SOURCE_DIR}/src/sim/Simulation.cpp
-  DIRECTORY ${SPACEARM_SOURCE_DIR}/src/sim
-  PROPERTIES COMPILE_OPTIONS "-include;${CMAKE_CURRENT_SOURCE_DIR}/SimulationEigenWorkaround.h")
