@@ -32,16 +32,16 @@ else()
 find_package(tomlplusplus CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
-find_package(GTest CONFIG REQUIRED)
-find_package(benchmark CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo cairo-ft freetype2)
 pkg_check_modules(Deflate REQUIRED IMPORTED_TARGET libdeflate)
 pkg_check_modules(WebP REQUIRED IMPORTED_TARGET libwebp libwebpmux)
 pkg_check_modules(fuzzylite REQUIRED IMPORTED_TARGET fuzzylite)
-# Test-only: the fontconfig test's child releases fontconfig's configuration at exit (FcFini).
-pkg_check_modules(Fontconfig REQUIRED IMPORTED_TARGET fontconfig)
+# kainjow's mustache is one header with no CMake or pkg-config file of its own.
+find_path(MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
+add_library(kainjow::mustache INTERFACE IMPORTED)
+target_include_directories(kainjow::mustache SYSTEM INTERFACE ${MUSTACHE_INCLUDE_DIR})
 endif()
 
 # Warnings on for our code only (imported targets' headers are system headers).
@@ -62,6 +62,16 @@ if(SPACEARM_FUZZ)
   add_subdirectory(tests/fuzz)
   return()
 endif()
+# The tests and benchmarks, and what only they need, behind CTest's usual switch: a build for
+# the report alone (-DBUILD_TESTING=OFF) needs neither GoogleTest nor Google Benchmark.
+option(BUILD_TESTING "Build the tests and the benchmarks" ON)
+if(NOT BUILD_TESTING)
+  return()
+endif()
+find_package(GTest CONFIG REQUIRED)
+find_package(benchmark CONFIG REQUIRED)
+# Test-only: the fontconfig test's child releases fontconfig's configuration at exit (FcFini).
+pkg_check_modules(Fontconfig REQUIRED IMPORTED_TARGET fontconfig)
 enable_testing()
 include(GoogleTest)
 add_subdirectory(tests)

@@ -25,6 +25,7 @@ target_include_directories(spacearm_report PUBLIC ${SPACEARM_SOURCE_DIR}/src)
 target_link_libraries(spacearm_report
   PUBLIC spacearm_plot spacearm_render spacearm_scenario nlohmann_json::nlohmann_json
   PRIVATE spacearm_resources PkgConfig::Cairo PkgConfig::WebP tomlplusplus::tomlplusplus
+          kainjow::mustache
           spacearm_warnings)
 target_compile_definitions(spacearm_report PRIVATE
   SPACEARM_VERSION="${PROJECT_VERSION}"
