@@ -22,5 +22,6 @@ spacearm_add_test(plot_test
     SampleFigures.cpp
   LIBS spacearm_plot)
 target_compile_definitions(plot_test PRIVATE
-  PLOT_FONTCONFIG_CHILD="$<TARGET_FILE:plot_fontconfig_child>")
-add_dependencies(plot_test plot_fontconfig_child)
+  PLOT_FONTCONFIG_CHILD="$<TARGET_FILE:plot_fontconfig_child>"
+  PLOT_SAMPLES="$<TARGET_FILE:plot_samples>")
+add_dependencies(plot_test plot_fontconfig_child plot_samples)

@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
 
 #include "SampleFigures.h"
 #include "report/plot/Output.h"
@@ -66,6 +68,29 @@ INSTANTIATE_TEST_SUITE_P(Samples, Determinism,
                          ::testing::Values("trajectory", "sliding_surface", "lyapunov_rate",
                                            "fuzzy_surface", "comparison", "end_effector_path",
                                            "small_values"));
+
+// Two processes, as two report runs are: anything drawn from process state (cairo's counters,
+// the address of an object, an uninitialised value) that one process repeats would differ here.
+TEST(DeterminismAcrossProcesses, TwoProcessesWriteTheSameFiles) {
+  const auto base = std::filesystem::temp_directory_path() /
+                    ("spacearm_plot_processes_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(base);
+  for (const char* run : {"a", "b"}) {
+    const std::string command =
+        std::string(PLOT_SAMPLES) + " " + (base / run).string() + " > /dev/null";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  }
+  for (const auto& [stem, fig] : samples::all())
+    for (const char* ext : {".png", ".svg", ".pdf"}) {
+      const std::string a = slurp(base / "a" / (stem + ext)), b = slurp(base / "b" / (stem + ext));
+      ASSERT_GT(a.size(), 500u) << stem << ext;
+      EXPECT_TRUE(a == b) << stem << ext << " differs between two processes";
+    }
+  // And the files are the figures as this process draws them.
+  EXPECT_EQ(slurp(base / "a" / "sliding_surface.svg"),
+            renderSvg(samples::slidingSurface(), Fonts()));
+  std::filesystem::remove_all(base);
+}
 
 TEST(SvgIds, SurfaceSerialsAreRenumberedInDocumentOrder) {
   const std::string a =
