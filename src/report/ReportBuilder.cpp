@@ -429,23 +429,11 @@ std::vector<AuditedRun> auditedRuns(const ReportInput& in) {
   return out;
 }
 
-}  // namespace
-
-nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Progress& progress,
-                           int jobs) {
-  const plot::Fonts fonts;
-  const Pages pages;
-  nlohmann::json summary;
-  summary["program"] = provenance();
-  nlohmann::json runs_json = nlohmann::json::array();
-  nlohmann::json scenarios = nlohmann::json::array();
-  nlohmann::json cases_index = nlohmann::json::array();
-
-  // Case folders first: the case names, which the loader has checked to be safe folder names
-  // (CaseName.h) and the caller to be distinct. Then the cases in parallel: each writes only its
-  // own folder, and the results are gathered in case order, so the output does not depend on jobs.
+// The case folders: the case names, which the loader has checked to be safe folder names
+// (CaseName.h) and the caller to be distinct; checked again here, before anything is written.
+std::vector<std::string> caseFolders(const std::vector<ReportCase>& cases) {
   std::vector<std::string> folders;
-  for (const ReportCase& rc : in.cases) {
+  for (const ReportCase& rc : cases) {
     const std::string& folder = rc.scenario.name;
     if (const auto problem = scenario::caseNameProblem(folder))
       throw std::invalid_argument("writeReport: case name \"" + folder + "\" " + *problem);
@@ -454,10 +442,24 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
         throw std::invalid_argument("writeReport: two cases named \"" + folder + "\"");
     folders.push_back(folder);
   }
-  // The model and fuzzy sections need no run: they are two more jobs of the same pool, first
-  // (the cases' jobs are longer, so the pool ends more evenly).
-  std::vector<CaseOutput> outputs(in.cases.size());
-  nlohmann::json summary_model, model, fuzzy;
+  return folders;
+}
+
+// What the parallel part of the report gives the index and the summary.
+struct Sections {
+  std::vector<CaseOutput> cases;  // in case order
+  nlohmann::json model, summary_model, fuzzy;
+};
+
+// The model and fuzzy sections and every case, in parallel: each writes only its own files, and
+// the results are gathered in case order, so the output does not depend on jobs. The model and
+// fuzzy sections need no run: they are two more jobs of the same pool, first (the cases' jobs are
+// longer, so the pool ends more evenly).
+Sections writeSections(const ReportInput& in, const std::vector<std::string>& folders,
+                       const fs::path& dir, const Pages& pages, const Progress& progress,
+                       int jobs) {
+  Sections out;
+  out.cases.resize(in.cases.size());
   struct ThreadResources {
     const plot::Fonts fonts;          // FreeType faces are not shared between threads
     render::RendererCache renderers;  // nor are OSMesa contexts; reused from case to case
@@ -476,63 +478,87 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
       [&](std::size_t j, auto& thread) {
         if (j == 0) {
           progress("model", "plot");
-          model = modelSection(in, thread->fonts, dir, summary_model);
+          out.model = modelSection(in, thread->fonts, dir, out.summary_model);
         } else if (j == 1) {
           progress("fuzzy", "plot");
           static const scenario::Scenario kDefaults;  // no case: the default fuzzy constants
-          fuzzy = fuzzySection(in.cases.empty() ? kDefaults : in.cases.front().scenario,
-                               thread->fonts, dir);
+          out.fuzzy = fuzzySection(in.cases.empty() ? kDefaults : in.cases.front().scenario,
+                                   thread->fonts, dir);
         } else {
-          outputs[j - 2] = writeCase(in.cases[j - 2], folders[j - 2], dir, thread->fonts,
-                                     thread->renderers, pages, progress);
+          out.cases[j - 2] = writeCase(in.cases[j - 2], folders[j - 2], dir, thread->fonts,
+                                       thread->renderers, pages, progress);
         }
       });
-  for (CaseOutput& o : outputs) {
-    scenarios.push_back(o.scenario);
-    cases_index.push_back(o.index);
-    for (auto& r : o.runs) runs_json.push_back(r);
-  }
+  return out;
+}
 
-  progress("comparison", "plot");
-  const nlohmann::json comparison = comparisonSection(runs_json, fonts, dir);
-
+// The claims audit on the runs and the model section's equivalence measures.
+nlohmann::json claimsJson(const ReportInput& in, const nlohmann::json& summary_model) {
   ModelClaimsEvidence model_evidence;
   if (summary_model.contains("equivalence_max_dq")) {
     model_evidence.equivalence_max_dq = summary_model["equivalence_max_dq"].get<double>();
     model_evidence.equivalence_max_dee = summary_model["equivalence_max_dee"].get<double>();
   }
-  const std::vector<Claim> claims = auditClaims(auditedRuns(in), model_evidence);
-  nlohmann::json claims_json = nlohmann::json::array();
-  for (const Claim& c : claims)
-    claims_json.push_back({{"claim", c.claim},
-                           {"evidence", c.evidence},
-                           {"verdict", toString(c.verdict)},
-                           {"verdict_class", badgeClass(c.verdict)}});
+  nlohmann::json claims = nlohmann::json::array();
+  for (const Claim& c : auditClaims(auditedRuns(in), model_evidence))
+    claims.push_back({{"claim", c.claim},
+                      {"evidence", c.evidence},
+                      {"verdict", toString(c.verdict)},
+                      {"verdict_class", badgeClass(c.verdict)}});
+  return claims;
+}
+
+nlohmann::json readingsJson() {
   nlohmann::json readings = nlohmann::json::array();
   for (const Reading& r : readingsOfThePaper())
     readings.push_back({{"where", r.where}, {"reading", r.reading}, {"reason", r.reason}});
+  return readings;
+}
+
+}  // namespace
+
+nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Progress& progress,
+                           int jobs) {
+  const plot::Fonts fonts;
+  const Pages pages;
+  const std::vector<std::string> folders = caseFolders(in.cases);
+  Sections sections = writeSections(in, folders, dir, pages, progress, jobs);
+  nlohmann::json runs = nlohmann::json::array();
+  nlohmann::json scenarios = nlohmann::json::array();
+  nlohmann::json cases_index = nlohmann::json::array();
+  for (CaseOutput& o : sections.cases) {
+    scenarios.push_back(o.scenario);
+    cases_index.push_back(o.index);
+    for (auto& r : o.runs) runs.push_back(r);
+  }
+
+  progress("comparison", "plot");
+  const nlohmann::json comparison = comparisonSection(runs, fonts, dir);
+  const nlohmann::json claims = claimsJson(in, sections.summary_model);
 
   nlohmann::json prov = provenance();
   prov["scenarios"] = scenarios;
-  nlohmann::json index = {
+  const nlohmann::json index = {
       {"title", "spacearm: a checked reproduction of Kharabian (2014)"},
       {"subtitle",
        "Fuzzy sliding-mode-PID control of a free-floating space manipulator through its "
        "dynamically equivalent manipulator"},
-      {"claims", claims_json},
-      {"model", model},
-      {"fuzzy", fuzzy},
+      {"claims", claims},
+      {"model", sections.model},
+      {"fuzzy", sections.fuzzy},
       {"cases", cases_index},
       {"comparison", comparison},
-      {"readings", readings},
+      {"readings", readingsJson()},
       {"provenance", prov}};
   progress("index", "write");
   Pages::writePage(dir / "index.html", pages.renderIndex(index));
 
+  nlohmann::json summary;
+  summary["program"] = provenance();
   summary["scenarios"] = scenarios;
-  summary["claims"] = claims_json;
-  summary["model"] = summary_model;
-  summary["runs"] = runs_json;
+  summary["claims"] = claims;
+  summary["model"] = sections.summary_model;
+  summary["runs"] = runs;
   plot::writeFileAtomic(dir / "summary.json", summary.dump(2) + "\n");
   return summary;
 }

@@ -132,6 +132,164 @@ void interpolate(const plant::Plant& plant, const StepEnd& a, const State& b, do
   system.realize(out, Stage::Velocity);
 }
 
+// Simbody asserts (aborts) on these, rather than throwing: checked before it sees them.
+void checkSettings(const RunSettings& settings) {
+  const IntegratorSettings& is = settings.integrator;
+  if (!(is.accuracy > 0 && is.accuracy < 1) ||
+      !(is.constraint_tolerance > 0 && is.constraint_tolerance < 1))
+    throw std::invalid_argument("integrator accuracy and constraint tolerance must be in (0, 1)");
+  if (!(is.max_step >= 0) || !(settings.duration > 0) || !std::isfinite(settings.duration) ||
+      !(settings.output_interval > 0))
+    throw std::invalid_argument("duration, output interval and max_step must be positive");
+}
+
+// The integrator of the settings, started from s0. With `every_step`, each internal step comes
+// back to the caller (for full-rate records and for interpolated output rows).
+std::unique_ptr<Integrator> startIntegrator(const MultibodySystem& system,
+                                            const IntegratorSettings& is, bool every_step,
+                                            const State& s0) {
+  std::unique_ptr<Integrator> integ = makeIntegrator(is.method, system);
+  integ->setAccuracy(is.accuracy);
+  integ->setConstraintTolerance(is.constraint_tolerance);
+  if (is.max_step > 0) integ->setMaximumStepSize(is.max_step);
+  // Every stop is landed on exactly; interpolated output rows are made here, between steps,
+  // from y and dy/dt at both ends (Simbody's own interpolation copies a whole State per row).
+  integ->setAllowInterpolation(false);
+  // Control comes back every 1000 steps at most, so that the work limits are checked.
+  integ->setInternalStepLimit(1000);
+  integ->setReturnEveryInternalStep(every_step);
+  integ->initialize(s0);
+  system.realize(integ->getState(), Stage::Velocity);
+  return integ;
+}
+
+// Work limits, checked after each step: a run that would go on without end fails instead. Also
+// reports progress now and then.
+class WorkLimits {
+ public:
+  explicit WorkLimits(const RunSettings& settings)
+      : settings_(settings), started_(Clock::now()), last_progress_(started_) {}
+
+  void check(const Integrator& integ, double t) {
+    if (integ.getNumStepsTaken() > settings_.integrator.max_steps)
+      throw std::runtime_error("stopped at t = " + formatNumber(t) + " s after " +
+                               std::to_string(settings_.integrator.max_steps) +
+                               " integrator steps (max_steps; the solution may be stiff or "
+                               "diverging)");
+    const auto now = Clock::now();
+    if (settings_.max_wall_seconds > 0 &&
+        std::chrono::duration<double>(now - started_).count() > settings_.max_wall_seconds)
+      throw std::runtime_error("stopped at t = " + formatNumber(t) + " s of " +
+                               formatNumber(settings_.duration) +
+                               " s: over the wall-time limit of " +
+                               formatNumber(settings_.max_wall_seconds) + " s (--max-wall)");
+    if (settings_.progress && now - last_progress_ > std::chrono::milliseconds(200)) {
+      last_progress_ = now;
+      settings_.progress(t);
+    }
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  const RunSettings& settings_;
+  Clock::time_point started_, last_progress_;
+};
+
+// The integration from the initial state to the end: steps, output rows (landed on or
+// interpolated), the drive's breakpoints, and the full-rate record.
+class IntegrationLoop {
+ public:
+  IntegrationLoop(const plant::Plant& plant, const RunSettings& settings, Integrator& integ,
+                  Recorder& recorder, Recorder* dense)
+      : plant_(plant),
+        system_(plant.system()),
+        settings_(settings),
+        integ_(integ),
+        recorder_(recorder),
+        dense_(dense),
+        interpolating_(settings.integrator.interpolate_output),
+        T_(settings.duration),
+        next_break_(plant.drive().nextBreakpoint(0)),
+        limits_(settings),
+        between_(integ.getState()) {}
+
+  void run() {
+    recorder_.record(integ_.getState());
+    if (dense_) dense_->record(integ_.getState());
+    for (;;) {
+      // No step goes past the next breakpoint or the end.
+      const double limit = std::min(next_break_, T_);
+      if (interpolating_) before_.take(system_, integ_.getAdvancedState());
+      const auto status =
+          integ_.stepTo(interpolating_ ? limit : std::min(outputTime(), limit), limit);
+      if (status == Integrator::StartOfContinuousInterval) continue;
+      const State& advanced = integ_.getAdvancedState();
+      const double t = advanced.getTime();
+      if (t > limit) throw std::logic_error("the integrator went past t = " + formatNumber(limit));
+      limits_.check(integ_, t);
+      recordOutputInstantsInside(advanced, t);
+      system_.realize(advanced, Stage::Velocity);
+      if (dense_ && t > dense_->trace.column("t").back()) record(*dense_, advanced);
+      const bool switched = t == limit && next_break_ < T_ && switchDriveInputs(t);
+      if (outputTime() == t) {
+        record(recorder_, integ_.getState(), dense_ && switched ? dense_ : nullptr);
+        if (t >= T_) break;
+        ++k_;
+      }
+    }
+  }
+
+ private:
+  // Output instants are k * interval, computed so that they do not drift.
+  double outputTime() const {
+    return std::min(T_, static_cast<double>(k_) * settings_.output_interval);
+  }
+
+  void record(Recorder& r, const State& s, Recorder* also = nullptr) {
+    if (!r.record(s, also))
+      throw std::runtime_error("the state turned non-finite at t = " + formatNumber(s.getTime()));
+  }
+
+  // Output instants inside the step just taken (only when interpolating: otherwise steps end on
+  // them). Full-rate records take them too, so that metrics see a grid as fine as without.
+  void recordOutputInstantsInside(const State& advanced, double t) {
+    for (; outputTime() < t; ++k_) {
+      if (!interpolating_)
+        throw std::runtime_error("integrator stepped past the output instant t = " +
+                                 formatNumber(outputTime()));
+      plant_.setEpoch(between_, plant_.epoch(advanced));
+      interpolate(plant_, before_, advanced, outputTime(), between_);
+      record(recorder_, between_, dense_);
+    }
+  }
+
+  // The drive's piecewise inputs switch here, between two steps; a row at this instant shows the
+  // new inputs. Full-rate records hold both sides of the jump (two rows at one t), so that peaks
+  // see it and integrals over the next step start from it.
+  bool switchDriveInputs(double t) {
+    plant_.setEpoch(integ_.updAdvancedState(), t);
+    integ_.reinitialize(Stage::Dynamics, false);
+    next_break_ = plant_.drive().nextBreakpoint(t);
+    system_.realize(integ_.getState(), Stage::Velocity);
+    if (dense_ && outputTime() != t) record(*dense_, integ_.getState());
+    return true;
+  }
+
+  const plant::Plant& plant_;
+  const MultibodySystem& system_;
+  const RunSettings& settings_;
+  Integrator& integ_;
+  Recorder& recorder_;
+  Recorder* dense_;  // the full-rate record, or null
+  const bool interpolating_;
+  const double T_;
+  double next_break_;
+  WorkLimits limits_;
+  long k_ = 1;
+  State between_;  // interpolated rows are made in this one
+  StepEnd before_;
+};
+
 }  // namespace
 
 RunResult simulate(const plant::Plant& plant, const plant::InitialConditions& ic,
@@ -139,107 +297,14 @@ RunResult simulate(const plant::Plant& plant, const plant::InitialConditions& ic
   RunResult result;
   Recorder recorder(plant, extension);
   Recorder dense(plant, extension);
-  const MultibodySystem& system = plant.system();
-  const bool interpolating = settings.integrator.interpolate_output;
-
-  const double T = settings.duration;
-  const plant::JointDrive& drive = plant.drive();
-  double next_break = drive.nextBreakpoint(0);
-
-  auto record = [&](Recorder& r, const State& s, Recorder* also = nullptr) {
-    if (!r.record(s, also))
-      throw std::runtime_error("the state turned non-finite at t = " + formatNumber(s.getTime()));
-  };
-  using Clock = std::chrono::steady_clock;
-  const auto started = Clock::now();
-  auto last_progress = started;
-  // Work limits, checked after each step: a run that would go on without end fails instead.
-  auto checkLimits = [&](const Integrator& integ, double t) {
-    if (integ.getNumStepsTaken() > settings.integrator.max_steps)
-      throw std::runtime_error("stopped at t = " + formatNumber(t) + " s after " +
-                               std::to_string(settings.integrator.max_steps) +
-                               " integrator steps (max_steps; the solution may be stiff or "
-                               "diverging)");
-    const auto now = Clock::now();
-    if (settings.max_wall_seconds > 0 &&
-        std::chrono::duration<double>(now - started).count() > settings.max_wall_seconds)
-      throw std::runtime_error("stopped at t = " + formatNumber(t) + " s of " + formatNumber(T) +
-                               " s: over the wall-time limit of " +
-                               formatNumber(settings.max_wall_seconds) + " s (--max-wall)");
-    if (settings.progress && now - last_progress > std::chrono::milliseconds(200)) {
-      last_progress = now;
-      settings.progress(t);
-    }
-  };
   std::unique_ptr<Integrator> integ;
   try {
-    // Simbody asserts (aborts) on these, rather than throwing: checked before it sees them.
-    const IntegratorSettings& is = settings.integrator;
-    if (!(is.accuracy > 0 && is.accuracy < 1) ||
-        !(is.constraint_tolerance > 0 && is.constraint_tolerance < 1))
-      throw std::invalid_argument("integrator accuracy and constraint tolerance must be in (0, 1)");
-    if (!(is.max_step >= 0) || !(T > 0) || !std::isfinite(T) || !(settings.output_interval > 0))
-      throw std::invalid_argument("duration, output interval and max_step must be positive");
+    checkSettings(settings);
     // Inside the try: Simbody throws for what it cannot build or start from.
-    State s0 = plant.makeInitialState(ic);
-    integ = makeIntegrator(settings.integrator.method, system);
-    integ->setAccuracy(settings.integrator.accuracy);
-    integ->setConstraintTolerance(settings.integrator.constraint_tolerance);
-    if (settings.integrator.max_step > 0) integ->setMaximumStepSize(settings.integrator.max_step);
-    // Every stop is landed on exactly; interpolated output rows are made here, between steps,
-    // from y and dy/dt at both ends (Simbody's own interpolation copies a whole State per row).
-    integ->setAllowInterpolation(false);
-    // Control comes back every 1000 steps at most, so that the work limits are checked.
-    integ->setInternalStepLimit(1000);
-    integ->setReturnEveryInternalStep(full_rate || interpolating);
-    integ->initialize(s0);
-    system.realize(integ->getState(), Stage::Velocity);
-    recorder.record(integ->getState());
-    if (full_rate) dense.record(integ->getState());
-    State between = integ->getState();  // interpolated rows are made in this one
-    StepEnd before;
-    long k = 1;  // output instants are k * interval, computed so that they do not drift
-    auto t_out = [&] { return std::min(T, static_cast<double>(k) * settings.output_interval); };
-    for (;;) {
-      // No step goes past the next breakpoint or the end.
-      const double limit = std::min(next_break, T);
-      if (interpolating) before.take(system, integ->getAdvancedState());
-      const auto status = integ->stepTo(interpolating ? limit : std::min(t_out(), limit), limit);
-      if (status == Integrator::StartOfContinuousInterval) continue;
-      const State& advanced = integ->getAdvancedState();
-      const double t = advanced.getTime();
-      if (t > limit) throw std::logic_error("the integrator went past t = " + formatNumber(limit));
-      checkLimits(*integ, t);
-      // Output instants inside the step (only when interpolating: otherwise steps end on them).
-      // Full-rate records take them too, so that metrics see a grid as fine as without.
-      for (; t_out() < t; ++k) {
-        if (!interpolating)
-          throw std::runtime_error("integrator stepped past the output instant t = " +
-                                   formatNumber(t_out()));
-        plant.setEpoch(between, plant.epoch(advanced));
-        interpolate(plant, before, advanced, t_out(), between);
-        record(recorder, between, full_rate ? &dense : nullptr);
-      }
-      system.realize(advanced, Stage::Velocity);
-      if (full_rate && t > dense.trace.column("t").back()) record(dense, advanced);
-      bool switched = false;
-      if (t == limit && next_break < T) {
-        // The drive's piecewise inputs switch here, between two steps; a row at this instant
-        // shows the new inputs. Full-rate records hold both sides of the jump (two rows at one
-        // t), so that peaks see it and integrals over the next step start from it.
-        plant.setEpoch(integ->updAdvancedState(), t);
-        integ->reinitialize(Stage::Dynamics, false);
-        next_break = drive.nextBreakpoint(t);
-        system.realize(integ->getState(), Stage::Velocity);
-        switched = true;
-        if (full_rate && t_out() != t) record(dense, integ->getState());
-      }
-      if (t_out() == t) {
-        record(recorder, integ->getState(), full_rate && switched ? &dense : nullptr);
-        if (t >= T) break;
-        ++k;
-      }
-    }
+    integ = startIntegrator(plant.system(), settings.integrator,
+                            full_rate || settings.integrator.interpolate_output,
+                            plant.makeInitialState(ic));
+    IntegrationLoop(plant, settings, *integ, recorder, full_rate ? &dense : nullptr).run();
   } catch (const std::exception& e) {
     result.ok = false;
     result.failure = e.what();
