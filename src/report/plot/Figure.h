@@ -3,7 +3,6 @@
 
 #include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "report/plot/Color.h"
@@ -11,24 +10,16 @@
 
 namespace spacearm::plot {
 
+// The parts are plain aggregates: a brace list sets the leading fields, in order, and the
+// others keep the defaults written here.
+
 enum class Dash { Solid, Dashed, Dotted, DashDot };
 
 // A polyline through (x[i], y[i]); a non-finite value breaks the line there.
 struct LineSeries {
-  LineSeries() = default;
-  LineSeries(std::string name_, std::vector<double> x_, std::vector<double> y_,
-             std::optional<Color> color_ = std::nullopt, Dash dash_ = Dash::Solid,
-             double width_ = 1.5)
-      : name(std::move(name_)),
-        x(std::move(x_)),
-        y(std::move(y_)),
-        color(color_),
-        dash(dash_),
-        width(width_) {}
-
   std::string name;  // legend entry; empty: not in the legend
   std::vector<double> x, y;
-  std::optional<Color> color;  // default: the next Okabe-Ito colour of the panel
+  std::optional<Color> color = std::nullopt;  // default: the next Okabe-Ito colour of the panel
   Dash dash = Dash::Solid;
   double width = 1.5;  // pt
 };
@@ -36,68 +27,39 @@ struct LineSeries {
 enum class MarkerShape { Circle, Square, Diamond, Cross };
 
 struct PointSeries {
-  PointSeries() = default;
-  PointSeries(std::string name_, std::vector<double> x_, std::vector<double> y_,
-              std::optional<Color> color_ = std::nullopt, MarkerShape shape_ = MarkerShape::Circle,
-              double size_ = 5.0)
-      : name(std::move(name_)),
-        x(std::move(x_)),
-        y(std::move(y_)),
-        color(color_),
-        shape(shape_),
-        size(size_) {}
-
   std::string name;
   std::vector<double> x, y;
-  std::optional<Color> color;
+  std::optional<Color> color = std::nullopt;
   MarkerShape shape = MarkerShape::Circle;
   double size = 5.0;  // pt, across
 };
 
 // A shaded horizontal band y0 <= y <= y1 over the whole x range (e.g. the boundary layer ±δ).
 struct HBand {
-  HBand() = default;
-  HBand(double y0_, double y1_, std::string name_ = {},
-        Color color_ = okabe_ito::sky_blue.withAlpha(0.25))
-      : y0(y0_), y1(y1_), name(std::move(name_)), color(color_) {}
-
   double y0 = 0.0, y1 = 0.0;
-  std::string name;
+  std::string name = {};
   Color color = okabe_ito::sky_blue.withAlpha(0.25);
 };
 
 // A shaded vertical span x0 <= x <= x1 over the whole y range (e.g. where dV/dt > 0).
 struct VSpan {
-  VSpan() = default;
-  VSpan(double x0_, double x1_, std::string name_ = {},
-        Color color_ = okabe_ito::vermillion.withAlpha(0.18))
-      : x0(x0_), x1(x1_), name(std::move(name_)), color(color_) {}
-
   double x0 = 0.0, x1 = 0.0;
-  std::string name;  // one legend entry for all spans of the same name
+  std::string name = {};  // one legend entry for all spans of the same name
   Color color = okabe_ito::vermillion.withAlpha(0.18);
 };
 
 // A vertical line at x with a label near the top (disturbance onset, reference edges).
 struct VMarker {
-  VMarker() = default;
-  VMarker(double x_, std::string label_ = {}, Color color_ = ink::frame, Dash dash_ = Dash::Dashed)
-      : x(x_), label(std::move(label_)), color(color_), dash(dash_) {}
-
   double x = 0.0;
-  std::string label;
+  std::string label = {};
   Color color = ink::frame;
   Dash dash = Dash::Dashed;
 };
 
 // A horizontal reference line at y with an optional label at the right end.
 struct HLine {
-  HLine() = default;
-  HLine(double y_, std::string label_ = {}, Color color_ = ink::frame, Dash dash_ = Dash::Dotted)
-      : y(y_), label(std::move(label_)), color(color_), dash(dash_) {}
-
   double y = 0.0;
-  std::string label;
+  std::string label = {};
   Color color = ink::frame;
   Dash dash = Dash::Dotted;
 };
@@ -125,14 +87,9 @@ struct HeatMap {
 
 // Grouped bars: for each category, one bar per series, side by side.
 struct BarSeries {
-  BarSeries() = default;
-  BarSeries(std::string name_, std::vector<double> values_,
-            std::optional<Color> color_ = std::nullopt)
-      : name(std::move(name_)), values(std::move(values_)), color(color_) {}
-
   std::string name;
   std::vector<double> values;  // one per category
-  std::optional<Color> color;
+  std::optional<Color> color = std::nullopt;
 };
 struct BarChart {
   std::vector<std::string> categories;
