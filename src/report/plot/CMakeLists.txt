@@ -7,6 +7,7 @@ add_library(spacearm_plot
   Fonts.cpp
   Text.cpp
   Legend.cpp
+  Bars.cpp
   Layout.cpp
   Draw.cpp
   Output.cpp)

@@ -16,6 +16,7 @@ spacearm_add_test(plot_test
     GeometryTest.cpp
     HeatMapTest.cpp
     LegendTest.cpp
+    BarsTest.cpp
     DeterminismTest.cpp
     FontconfigTest.cpp
     SampleFiguresTest.cpp
