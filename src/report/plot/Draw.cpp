@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "report/plot/Bars.h"
 #include "report/plot/Style.h"
 #include "report/plot/Text.h"
 #include "report/plot/TextFormat.h"
@@ -40,6 +41,13 @@ void setDash(cairo_t* cr, Dash dash, double width) {
     }
   }
   cairo_set_line_cap(cr, dash == Dash::Solid ? CAIRO_LINE_CAP_BUTT : CAIRO_LINE_CAP_ROUND);
+}
+
+// The colour, width and dash of the lines stroked next.
+void setPen(cairo_t* cr, const Color& c, double width, Dash dash) {
+  setColor(cr, c);
+  cairo_set_line_width(cr, width);
+  setDash(cr, dash, width);
 }
 
 void strokeLine(cairo_t* cr, double x0, double y0, double x1, double y1) {
@@ -234,9 +242,7 @@ class PanelPainter {
       setColor(cr_, b.color);
       cairo_fill(cr_);
       // Edges of the band, so that it reads as a boundary layer.
-      setColor(cr_, b.color.withAlpha(std::min(1.0, b.color.a * 2.5)));
-      cairo_set_line_width(cr_, 0.6);
-      setDash(cr_, Dash::Solid, 0.6);
+      setPen(cr_, b.color.withAlpha(std::min(1.0, b.color.a * 2.5)), 0.6, Dash::Solid);
       strokeLine(cr_, pl_.plot.x, top, pl_.plot.right(), top);
       strokeLine(cr_, pl_.plot.x, bot, pl_.plot.right(), bot);
     }
@@ -244,9 +250,7 @@ class PanelPainter {
 
   void grid() {
     if (p_.heatmap) return;  // the map is the data; the rule grid is drawn instead
-    setColor(cr_, ink::grid);
-    cairo_set_line_width(cr_, style::kGridWidth);
-    setDash(cr_, Dash::Solid, style::kGridWidth);
+    setPen(cr_, ink::grid, style::kGridWidth, Dash::Solid);
     if (p_.y.grid)
       for (double v : pl_.y_axis.ticks.values) {
         const double y = pl_.y(v);
@@ -262,24 +266,16 @@ class PanelPainter {
   void bars() {
     if (!p_.bars) return;
     const auto& b = *p_.bars;
-    const std::size_t ns = std::max<std::size_t>(1, b.series.size());
-    const double bw = style::kBarGroup / static_cast<double>(ns);
     for (std::size_t c = 0; c < b.categories.size(); ++c)
       for (std::size_t s = 0; s < b.series.size(); ++s) {
         const double v = b.series[s].values[c];
         if (!std::isfinite(v)) continue;
-        const double left = c - style::kBarGroup / 2 + s * bw;
-        double x0 = pl_.x(left), x1 = pl_.x(left + bw);
-        const double gap = std::min(0.6, (x1 - x0) * 0.1);
-        x0 += gap, x1 -= gap;
-        const double y0 = pl_.y(0.0), y1 = pl_.y(v);
-        cairo_rectangle(cr_, x0, std::min(y0, y1), x1 - x0, std::abs(y1 - y0));
+        const Rect r = barRect(pl_.x, pl_.y, c, s, b.series.size(), v);
+        cairo_rectangle(cr_, r.x, r.y, r.w, r.h);
         setColor(cr_, pl_.bar_colors[s]);
         cairo_fill(cr_);
       }
-    setColor(cr_, ink::frame);
-    cairo_set_line_width(cr_, 0.8);
-    setDash(cr_, Dash::Solid, 0.8);
+    setPen(cr_, ink::frame, 0.8, Dash::Solid);
     const double y0 = pl_.y(0.0);
     strokeLine(cr_, pl_.plot.x, y0, pl_.plot.right(), y0);
   }
@@ -288,9 +284,7 @@ class PanelPainter {
     for (const auto& h : p_.hlines) {
       const double y = pl_.y(h.y);
       if (!std::isfinite(y)) continue;
-      setColor(cr_, h.color);
-      cairo_set_line_width(cr_, 0.9);
-      setDash(cr_, h.dash, 0.9);
+      setPen(cr_, h.color, 0.9, h.dash);
       strokeLine(cr_, pl_.plot.x, y, pl_.plot.right(), y);
       if (!h.label.empty())
         text_.draw(h.label, pl_.plot.right() - 4.0, y - 2.0, style::markerLabel(), HAlign::Right,
@@ -302,9 +296,7 @@ class PanelPainter {
     for (const auto& m : p_.markers) {
       const double x = pl_.x(m.x);
       if (!std::isfinite(x)) continue;
-      setColor(cr_, m.color);
-      cairo_set_line_width(cr_, 1.0);
-      setDash(cr_, m.dash, 1.0);
+      setPen(cr_, m.color, 1.0, m.dash);
       strokeLine(cr_, x, pl_.plot.y, x, pl_.plot.bottom());
     }
   }
@@ -314,9 +306,7 @@ class PanelPainter {
     for (std::size_t i = 0; i < p_.lines.size(); ++i) {
       const auto& s = p_.lines[i];
       tracePolyline(cr_, s.x, s.y, pl_.x, pl_.y);
-      setColor(cr_, pl_.line_colors[i]);
-      cairo_set_line_width(cr_, s.width);
-      setDash(cr_, s.dash, s.width);
+      setPen(cr_, pl_.line_colors[i], s.width, s.dash);
       cairo_stroke(cr_);
     }
   }
@@ -336,9 +326,7 @@ class PanelPainter {
     if (!p_.heatmap) return;
     const auto& h = *p_.heatmap;
     const auto strokeAll = [&](const Color& c, double w) {
-      setColor(cr_, c);
-      cairo_set_line_width(cr_, w);
-      setDash(cr_, Dash::Solid, w);
+      setPen(cr_, c, w, Dash::Solid);
       for (double v : h.grid_x) {
         const double x = pl_.x(v);
         if (std::isfinite(x)) strokeLine(cr_, x, pl_.plot.y, x, pl_.plot.bottom());
@@ -354,9 +342,7 @@ class PanelPainter {
   }
 
   void frame() {
-    setColor(cr_, ink::frame);
-    cairo_set_line_width(cr_, style::kFrameWidth);
-    setDash(cr_, Dash::Solid, style::kFrameWidth);
+    setPen(cr_, ink::frame, style::kFrameWidth, Dash::Solid);
     cairo_rectangle(cr_, pl_.plot.x, pl_.plot.y, pl_.plot.w, pl_.plot.h);
     cairo_stroke(cr_);
   }
@@ -393,9 +379,7 @@ class PanelPainter {
     double below = pl_.plot.bottom() + style::kTickLength;
     for (std::size_t i = 0; i < pl_.x_axis.ticks.values.size(); ++i) {
       const double x = pl_.x(pl_.x_axis.ticks.values[i]);
-      setColor(cr_, ink::frame);
-      cairo_set_line_width(cr_, style::kFrameWidth);
-      setDash(cr_, Dash::Solid, style::kFrameWidth);
+      setPen(cr_, ink::frame, style::kFrameWidth, Dash::Solid);
       strokeLine(cr_, x, pl_.plot.bottom(), x, pl_.plot.bottom() + style::kTickLength);
       if (!pl_.x_tick_labels) continue;
       const std::string& label = pl_.x_axis.labels.labels[i];
@@ -431,9 +415,7 @@ class PanelPainter {
     for (int k = 0; k < 256; ++k)
       px[k] = packRgb(colormapColor(p_.heatmap->colormap, (255 - k + 0.5) / 256.0));
     paintCells(cr_, 1, 256, r, px);
-    setColor(cr_, ink::frame);
-    cairo_set_line_width(cr_, 0.8);
-    setDash(cr_, Dash::Solid, 0.8);
+    setPen(cr_, ink::frame, 0.8, Dash::Solid);
     cairo_rectangle(cr_, r.x, r.y, r.w, r.h);
     cairo_stroke(cr_);
     const TextStyle ts = style::tickLabel();
@@ -468,9 +450,7 @@ class PanelPainter {
       const auto& ml = pl_.marker_labels[i];
       if (ml.box.w <= 0.0 || ml.row == 0) continue;
       const double x = pl_.x(p_.markers[i].x);
-      setColor(cr_, p_.markers[i].color.withAlpha(0.6));
-      cairo_set_line_width(cr_, 0.6);
-      setDash(cr_, Dash::Solid, 0.6);
+      setPen(cr_, p_.markers[i].color.withAlpha(0.6), 0.6, Dash::Solid);
       strokeLine(cr_, x, ml.box.bottom(), x, pl_.plot.y);
     }
     for (std::size_t i = 0; i < n; ++i) {
@@ -497,20 +477,16 @@ class PanelPainter {
     cairo_rectangle(cr_, b.x, b.y, b.w, b.h);
     cairo_set_source_rgba(cr_, 1, 1, 1, 0.92);
     cairo_fill_preserve(cr_);
-    setColor(cr_, Color::hex(0xBFBFBF));
-    cairo_set_line_width(cr_, 0.7);
-    setDash(cr_, Dash::Solid, 0.7);
+    setPen(cr_, Color::hex(0xBFBFBF), 0.7, Dash::Solid);
     cairo_stroke(cr_);
-    const double row = std::max(text_.height(ts), 10.0);
+    const double row = std::max(text_.height(ts), style::kLegendMinRow);
     double y = b.y + style::kLegendPad;
     for (const auto& e : pl_.legend_entries) {
       const double cy = y + row / 2.0;
       const double sx = b.x + style::kLegendPad;
       switch (e.kind) {
         case LegendEntry::Kind::Line:
-          setColor(cr_, e.color);
-          cairo_set_line_width(cr_, e.width);
-          setDash(cr_, e.dash, e.width);
+          setPen(cr_, e.color, e.width, e.dash);
           strokeLine(cr_, sx, cy, sx + style::kLegendSample, cy);
           break;
         case LegendEntry::Kind::Points:
@@ -520,13 +496,12 @@ class PanelPainter {
           cairo_rectangle(cr_, sx + 2.0, cy - 4.5, style::kLegendSample - 4.0, 9.0);
           setColor(cr_, e.color);
           cairo_fill_preserve(cr_);
-          setColor(cr_, e.color.withAlpha(std::min(1.0, e.color.a * 2.5)));
-          cairo_set_line_width(cr_, 0.6);
-          setDash(cr_, Dash::Solid, 0.6);
+          setPen(cr_, e.color.withAlpha(std::min(1.0, e.color.a * 2.5)), 0.6, Dash::Solid);
           cairo_stroke(cr_);
           break;
       }
-      text_.draw(e.name, sx + style::kLegendSample + 6.0, cy, ts, HAlign::Left, VAlign::Middle);
+      text_.draw(e.name, sx + style::kLegendSample + style::kLegendTextGap, cy, ts, HAlign::Left,
+                 VAlign::Middle);
       y += row + style::kLegendRowGap;
     }
   }

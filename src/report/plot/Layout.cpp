@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "report/plot/Bars.h"
 #include "report/plot/Style.h"
 #include "report/plot/Text.h"
 #include "report/plot/TextFormat.h"
@@ -37,11 +38,13 @@ void check(bool ok, const std::string& what) {
 
 void validate(const Figure& f) {
   check(!f.panels.empty(), "a figure needs at least one panel");
-  check(std::isfinite(f.width) && f.width >= 120.0, "width must be at least 120 pt");
+  check(std::isfinite(f.width) && f.width >= style::kMinFigureWidth,
+        "width must be at least 120 pt");
   for (std::size_t i = 0; i < f.panels.size(); ++i) {
     const Panel& p = f.panels[i];
     const std::string at = "panel " + std::to_string(i) + ": ";
-    check(std::isfinite(p.height) && p.height >= 60.0, at + "height must be at least 60 pt");
+    check(std::isfinite(p.height) && p.height >= style::kMinPanelHeight,
+          at + "height must be at least 60 pt");
     for (const auto& s : p.lines) check(s.x.size() == s.y.size(), at + "line x and y sizes differ");
     for (const auto& s : p.points)
       check(s.x.size() == s.y.size(), at + "points x and y sizes differ");
@@ -65,6 +68,12 @@ void validate(const Figure& f) {
   }
 }
 
+// Adds v[i] where partner[i] is finite: a point the line breaks at does not count.
+void addPaired(Range& r, const std::vector<double>& v, const std::vector<double>& partner) {
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (std::isfinite(partner[i])) r.add(v[i]);
+}
+
 Range dataX(const Panel& p) {
   Range r;
   if (p.bars) {
@@ -77,12 +86,8 @@ Range dataX(const Panel& p) {
     r.add(p.heatmap->x1);
     return r;
   }
-  for (const auto& s : p.lines)
-    for (std::size_t i = 0; i < s.x.size(); ++i)
-      if (std::isfinite(s.y[i])) r.add(s.x[i]);
-  for (const auto& s : p.points)
-    for (std::size_t i = 0; i < s.x.size(); ++i)
-      if (std::isfinite(s.y[i])) r.add(s.x[i]);
+  for (const auto& s : p.lines) addPaired(r, s.x, s.y);
+  for (const auto& s : p.points) addPaired(r, s.x, s.y);
   for (const auto& m : p.markers) r.add(m.x);
   if (r.empty())
     for (const auto& s : p.spans) r.add(s.x0), r.add(s.x1);
@@ -101,12 +106,8 @@ Range dataY(const Panel& p) {
     for (const auto& s : p.bars->series)
       for (double v : s.values) r.add(v);
   }
-  for (const auto& s : p.lines)
-    for (std::size_t i = 0; i < s.y.size(); ++i)
-      if (std::isfinite(s.x[i])) r.add(s.y[i]);
-  for (const auto& s : p.points)
-    for (std::size_t i = 0; i < s.y.size(); ++i)
-      if (std::isfinite(s.x[i])) r.add(s.y[i]);
+  for (const auto& s : p.lines) addPaired(r, s.y, s.x);
+  for (const auto& s : p.points) addPaired(r, s.y, s.x);
   for (const auto& b : p.bands) r.add(b.y0), r.add(b.y1);
   for (const auto& h : p.hlines) r.add(h.y);
   return r;
@@ -188,16 +189,6 @@ std::pair<double, double> colorRange(const HeatMap& h) {
   return {lo, hi};
 }
 
-struct Work {  // per panel, between the passes
-  bool rotated = false;
-  double y_lo = 0, y_hi = 1, x_lo = 0, x_hi = 1;
-  double right_extra = 0.0;  // colour bar
-  double legend_w = 0.0, legend_h = 0.0;
-  bool force_outside = false;
-  int marker_rows = 0;
-  double below = 0.0;  // decorations under the plot area
-};
-
 LegendEntry fillEntry(const std::string& name, const Color& color) {
   LegendEntry e;
   e.kind = LegendEntry::Kind::Fill;
@@ -257,17 +248,13 @@ std::vector<Point> occupiedSamples(const Panel& p, const PanelLayout& pl) {
   }
   if (p.bars) {
     const auto& b = *p.bars;
-    const std::size_t ns = std::max<std::size_t>(1, b.series.size());
-    const double bw = style::kBarGroup / static_cast<double>(ns);
     for (std::size_t c = 0; c < b.categories.size(); ++c)
       for (std::size_t s = 0; s < b.series.size(); ++s) {
         const double v = b.series[s].values[c];
         if (!std::isfinite(v)) continue;
-        const double x0 = pl.x(c - style::kBarGroup / 2 + s * bw),
-                     x1 = pl.x(c - style::kBarGroup / 2 + (s + 1) * bw);
-        const double y0 = std::min(pl.y(0.0), pl.y(v)), y1 = std::max(pl.y(0.0), pl.y(v));
-        for (double yy = y0; yy <= y1; yy += 3.0)
-          for (double xx = x0; xx <= x1; xx += 3.0)
+        const Rect bar = barRect(pl.x, pl.y, c, s, b.series.size(), v);
+        for (double yy = bar.y; yy <= bar.bottom(); yy += 3.0)
+          for (double xx = bar.x; xx <= bar.right(); xx += 3.0)
             if (clip.contains({xx, yy})) out.push_back({xx, yy});
       }
   }
@@ -356,260 +343,356 @@ std::pair<TextStyle, std::vector<std::string>> wrapTitle(const std::string& titl
   return {ts, lines};
 }
 
-}  // namespace
+// Colours: explicit, else the Okabe-Ito cycle over the panel's lines and then its points; bars
+// cycle on their own.
+void resolveColors(const Panel& p, PanelLayout& pl) {
+  std::size_t next = 0;
+  pl.line_colors.clear();
+  for (const auto& s : p.lines) pl.line_colors.push_back(s.color ? *s.color : seriesColor(next++));
+  pl.point_colors.clear();
+  for (const auto& s : p.points)
+    pl.point_colors.push_back(s.color ? *s.color : seriesColor(next++));
+  pl.bar_colors.clear();
+  if (p.bars)
+    for (std::size_t k = 0; k < p.bars->series.size(); ++k)
+      pl.bar_colors.push_back(p.bars->series[k].color ? *p.bars->series[k].color : seriesColor(k));
+}
 
-FigureLayout layoutFigure(const Figure& fig, const Fonts& fonts) {
-  validate(fig);
-  Measurer measurer(fonts);
-  const Text& text = measurer.text();
-  const std::size_t n = fig.panels.size();
-  const TextStyle tick = style::tickLabel(), axis = style::axisLabel();
+// The x axis of a bar panel: a tick and a label at each category.
+AxisLayout categoryAxis(double lo, double hi, const std::vector<std::string>& labels) {
+  AxisLayout a{lo, hi, {}, {}};
+  for (std::size_t c = 0; c < labels.size(); ++c) a.ticks.values.push_back(static_cast<double>(c));
+  a.ticks.exact = false;
+  a.labels.labels = labels;
+  return a;
+}
 
-  FigureLayout out;
-  out.width = fig.width;
-  double cursor = style::kPad;
-  if (!fig.title.empty()) {
-    std::tie(out.title_style, out.title_lines) =
-        wrapTitle(fig.title, fig.width - 2 * style::kPad, text);
-    cursor += static_cast<double>(out.title_lines.size()) * text.height(out.title_style) +
-              style::kTitleGap;
+constexpr int kMaxPasses = 8;
+
+struct Work {  // per panel, between the passes
+  double y_lo = 0, y_hi = 1, x_lo = 0, x_hi = 1;
+  double right_extra = 0.0;  // colour bar
+  double legend_w = 0.0, legend_h = 0.0;
+  bool force_outside = false;
+  int marker_rows = 0;
+  double below = 0.0;  // decorations under the plot area
+};
+
+// The steps of layoutFigure. Pass 1 goes down the panels: slot, what lies below the plot,
+// ranges, a first guess of the marker rows, the vertical placement, colours, legend size.
+// Pass 2 goes across, repeated while something needs more room (a legend moving outside, a
+// marker label row, wider y labels): widths, x axes, equal aspect, marker labels, legends.
+// Each of these only grows, so the passes settle.
+class Layouter {
+ public:
+  Layouter(const Figure& fig, const Text& text)
+      : fig_(fig), text_(text), work_(fig.panels.size()) {}
+
+  FigureLayout run() {
+    out_.width = fig_.width;
+    out_.panels.resize(fig_.panels.size());
+    double cursor = title();
+    sharedX();
+    for (std::size_t i = 0; i < fig_.panels.size(); ++i) down(i, cursor);
+    left_ = std::ceil(left_);
+    out_.height = std::ceil(cursor);
+    across();
+    return std::move(out_);
   }
-  out.panels.resize(n);
-  std::vector<Work> work(n);
 
-  Range shared;
-  double shared_margin = style::kMargin;  // none if any panel is a heat map or bars
-  if (fig.share_x)
-    for (const auto& p : fig.panels) {
-      shared.add(dataX(p));
-      if (p.heatmap || p.bars) shared_margin = 0.0;
+ private:
+  // The figure title, wrapped; returns where the first panel starts.
+  double title() {
+    double cursor = style::kPad;
+    if (fig_.title.empty()) return cursor;
+    std::tie(out_.title_style, out_.title_lines) =
+        wrapTitle(fig_.title, fig_.width - 2 * style::kPad, text_);
+    cursor += static_cast<double>(out_.title_lines.size()) * text_.height(out_.title_style) +
+              style::kTitleGap;
+    return cursor;
+  }
+
+  // The one x range of a figure sharing x, without a margin if any panel is a heat map or bars.
+  void sharedX() {
+    if (!fig_.share_x) return;
+    for (const auto& p : fig_.panels) {
+      shared_.add(dataX(p));
+      if (p.heatmap || p.bars) shared_margin_ = 0.0;
     }
-  const Panel& bottom = fig.panels.back();
+  }
+
+  const Axis& xAxis(std::size_t i) const {
+    return fig_.share_x ? fig_.panels.back().x : fig_.panels[i].x;
+  }
+
+  // Pass 1 for panel i, whose slot starts at cursor (moved to its end).
+  void down(std::size_t i, double& cursor) {
+    const Panel& p = fig_.panels[i];
+    PanelLayout& pl = out_.panels[i];
+    pl.slot = {0.0, cursor, fig_.width, p.height};
+    cursor += p.height;
+    belowPlot(i);
+    ranges(i);
+    guessMarkerRows(i);
+    left_ = std::max(left_, placeVertically(i));
+    resolveColors(p, pl);
+    legendSize(i);
+  }
+
+  // Which x labels the panel shows and the room they, the ticks and the gap take below it.
+  void belowPlot(std::size_t i) {
+    const Panel& p = fig_.panels[i];
+    PanelLayout& pl = out_.panels[i];
+    Work& wk = work_[i];
+    const bool last = i + 1 == fig_.panels.size();
+    const TextStyle tick = style::tickLabel();
+    pl.x_tick_labels = !fig_.share_x || last;
+    pl.x_label = pl.x_tick_labels && !xAxis(i).label.empty();
+    double tick_h = text_.height(tick);
+    if (p.bars) {
+      pl.category_labels.clear();
+      for (const auto& c : p.bars->categories) pl.category_labels.push_back(sanitizeUtf8(c));
+      const double est_w =
+          (fig_.width - style::kGuessAxesWidth) / static_cast<double>(p.bars->categories.size());
+      const double widest = maxWidth(pl.category_labels, text_, tick);
+      pl.x_labels_rotated = widest + style::kBarLabelGap > est_w;
+      if (pl.x_labels_rotated)
+        tick_h = widest * std::sin(style::kBarLabelAngle) +
+                 text_.height(tick) * std::cos(style::kBarLabelAngle);
+    }
+    wk.below = style::kTickLength;
+    if (pl.x_tick_labels) wk.below += style::kTickGap + tick_h;
+    if (pl.x_label) wk.below += style::kLabelGap + text_.height(style::axisLabel());
+    wk.below += last ? style::kPad : (fig_.share_x ? style::kSharedGap : style::kPanelGap);
+  }
+
+  // The x and y ranges (data with margins, or the axis limits) and a heat map's colour range.
+  void ranges(std::size_t i) {
+    const Panel& p = fig_.panels[i];
+    PanelLayout& pl = out_.panels[i];
+    Work& wk = work_[i];
+    const Range xr = fig_.share_x ? shared_ : dataX(p);
+    const double m = fig_.share_x ? shared_margin_ : ((p.heatmap || p.bars) ? 0.0 : style::kMargin);
+    std::tie(wk.x_lo, wk.x_hi) = resolveRange(xr, xAxis(i), m, m);
+    const Range yr = dataY(p);
+    double mlo = style::kMargin, mhi = style::kMargin;
+    if (p.heatmap) mlo = mhi = 0.0;
+    if (p.bars) {  // bars stand on zero: a margin only on the side away from it
+      mlo = (yr.lo < 0.0) ? style::kBarMargin : 0.0;
+      mhi = (yr.hi > 0.0) ? style::kBarMargin : 0.0;
+    }
+    std::tie(wk.y_lo, wk.y_hi) = resolveRange(yr, p.y, mlo, mhi);
+    if (p.heatmap) std::tie(pl.vmin, pl.vmax) = colorRange(*p.heatmap);
+  }
+
+  // A first guess of the marker label rows, on a plot of about the final width.
+  void guessMarkerRows(std::size_t i) {
+    Work& wk = work_[i];
+    const Rect est{style::kPad + style::kGuessLeftWidth, 0.0,
+                   fig_.width - 2 * style::kPad - style::kGuessSidesWidth, style::kGuessPlotHeight};
+    std::vector<MarkerLabel> scratch;
+    wk.marker_rows =
+        placeMarkerLabels(fig_.panels[i], LinearMap{wk.x_lo, wk.x_hi, est.x, est.right()}, est,
+                          text_, kMaxMarkerRows, scratch);
+  }
 
   // The vertical placement of panel i (from its slot, decorations and marker rows), its y
   // axis and colour bar axis; returns the left margin its y labels need.
-  const auto vertical = [&](std::size_t i) {
-    const Panel& p = fig.panels[i];
-    PanelLayout& pl = out.panels[i];
-    Work& wk = work[i];
-    double above = style::kPanelTopGap + wk.marker_rows * markerRowHeight(text);
-    if (!p.title.empty()) above += text.height(style::panelTitle()) + style::kPanelTitleGap;
+  double placeVertically(std::size_t i) {
+    const Panel& p = fig_.panels[i];
+    PanelLayout& pl = out_.panels[i];
+    Work& wk = work_[i];
+    const double rows_h = wk.marker_rows * markerRowHeight(text_);
+    double above = style::kPanelTopGap + rows_h;
+    if (!p.title.empty()) above += text_.height(style::panelTitle()) + style::kPanelTitleGap;
     // A "×10ⁿ" factor of the y axis needs a line above the plot when there is no title line.
     for (int attempt = 0; attempt < 2; ++attempt) {
       pl.plot.y = std::round(pl.slot.y + above);
       pl.plot.h = std::round(pl.slot.bottom() - wk.below) - pl.plot.y;
-      pl.title_bottom = pl.plot.y - wk.marker_rows * markerRowHeight(text) - style::kPanelTitleGap;
-      check(pl.plot.h >= 20.0, "panel " + std::to_string(i) + " is too short for its labels");
-      pl.y_axis = axisTicks(wk.y_lo, wk.y_hi, pl.plot.h, true, text);
+      pl.title_bottom = pl.plot.y - rows_h - style::kPanelTitleGap;
+      check(pl.plot.h >= style::kMinPlotHeight,
+            "panel " + std::to_string(i) + " is too short for its labels");
+      pl.y_axis = axisTicks(wk.y_lo, wk.y_hi, pl.plot.h, true, text_);
       if (pl.y_axis.labels.scale_exp == 0 || !p.title.empty() || wk.marker_rows > 0 || attempt == 1)
         break;
-      above += text.height(tick) + 2.0;
+      above += text_.height(style::tickLabel()) + style::kScaleLineGap;
     }
-    if (p.heatmap) {
-      pl.colorbar_axis = axisTicks(pl.vmin, pl.vmax, pl.plot.h, true, text);
-      wk.right_extra = style::kColorbarGap + style::kColorbarWidth + style::kTickLength +
-                       style::kTickGap + maxWidth(pl.colorbar_axis.labels.labels, text, tick);
-      if (!p.heatmap->colorbar_label.empty())
-        wk.right_extra += style::kLabelGap + text.height(axis);
-      if (pl.colorbar_axis.labels.scale_exp != 0)
-        wk.right_extra = std::max(
-            wk.right_extra,
-            style::kColorbarGap + text.width(scaleSuffix(pl.colorbar_axis.labels.scale_exp), tick));
-    }
-    double l = style::kPad + maxWidth(pl.y_axis.labels.labels, text, tick) + style::kTickGap +
-               style::kTickLength;
-    if (!p.y.label.empty()) l += text.height(axis) + style::kLabelGap;
+    if (p.heatmap) colorbarRoom(i);
+    return leftMargin(pl.y_axis, p.y);
+  }
+
+  // The colour bar's axis and the room it and its labels take right of the plot.
+  void colorbarRoom(std::size_t i) {
+    PanelLayout& pl = out_.panels[i];
+    Work& wk = work_[i];
+    const TextStyle tick = style::tickLabel();
+    pl.colorbar_axis = axisTicks(pl.vmin, pl.vmax, pl.plot.h, true, text_);
+    wk.right_extra = style::kColorbarGap + style::kColorbarWidth + style::kTickLength +
+                     style::kTickGap + maxWidth(pl.colorbar_axis.labels.labels, text_, tick);
+    if (!fig_.panels[i].heatmap->colorbar_label.empty())
+      wk.right_extra += style::kLabelGap + text_.height(style::axisLabel());
+    if (pl.colorbar_axis.labels.scale_exp != 0)
+      wk.right_extra = std::max(
+          wk.right_extra,
+          style::kColorbarGap + text_.width(scaleSuffix(pl.colorbar_axis.labels.scale_exp), tick));
+  }
+
+  // The room left of the plot for the y tick labels, ticks and y label.
+  double leftMargin(const AxisLayout& y_axis, const Axis& y) const {
+    double l = style::kPad + maxWidth(y_axis.labels.labels, text_, style::tickLabel()) +
+               style::kTickGap + style::kTickLength;
+    if (!y.label.empty()) l += text_.height(style::axisLabel()) + style::kLabelGap;
     return l;
-  };
+  }
 
-  // Pass 1: slots, ranges, colours, legend sizes, first vertical placement.
-  double left = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Panel& p = fig.panels[i];
-    PanelLayout& pl = out.panels[i];
-    Work& wk = work[i];
-    pl.slot = {0.0, cursor, fig.width, p.height};
-    cursor += p.height;
-
-    pl.x_tick_labels = !fig.share_x || i + 1 == n;
-    const Axis& xa = fig.share_x ? bottom.x : p.x;
-    pl.x_label = pl.x_tick_labels && !xa.label.empty();
-
-    double tick_h = text.height(tick);
-    if (p.bars) {
-      pl.category_labels.clear();
-      for (const auto& c : p.bars->categories) pl.category_labels.push_back(sanitizeUtf8(c));
-      const double est_w = (fig.width - 120.0) / static_cast<double>(p.bars->categories.size());
-      wk.rotated = maxWidth(pl.category_labels, text, tick) + 6.0 > est_w;
-      if (wk.rotated)
-        tick_h = maxWidth(pl.category_labels, text, tick) * std::sin(style::kBarLabelAngle) +
-                 text.height(tick) * std::cos(style::kBarLabelAngle);
-    }
-    pl.x_labels_rotated = wk.rotated;
-    wk.below = style::kTickLength;
-    if (pl.x_tick_labels) wk.below += style::kTickGap + tick_h;
-    if (pl.x_label) wk.below += style::kLabelGap + text.height(axis);
-    wk.below += (i + 1 == n) ? style::kPad : (fig.share_x ? style::kSharedGap : 14.0);
-
-    {
-      const Range xr = fig.share_x ? shared : dataX(p);
-      const double m = fig.share_x ? shared_margin : ((p.heatmap || p.bars) ? 0.0 : style::kMargin);
-      std::tie(wk.x_lo, wk.x_hi) = resolveRange(xr, xa, m, m);
-    }
-    {
-      const Range yr = dataY(p);
-      double mlo = style::kMargin, mhi = style::kMargin;
-      if (p.heatmap) mlo = mhi = 0.0;
-      if (p.bars) {
-        mlo = (yr.lo < 0.0) ? 0.06 : 0.0;
-        mhi = (yr.hi > 0.0) ? 0.06 : 0.0;
-      }
-      std::tie(wk.y_lo, wk.y_hi) = resolveRange(yr, p.y, mlo, mhi);
-    }
-    if (p.heatmap) std::tie(pl.vmin, pl.vmax) = colorRange(*p.heatmap);
-    // A first guess of the marker label rows, on a plot of about the final width.
-    {
-      const Rect est{style::kPad + 60.0, 0.0, fig.width - 2 * style::kPad - 80.0, 100.0};
-      std::vector<MarkerLabel> scratch;
-      wk.marker_rows = placeMarkerLabels(p, LinearMap{wk.x_lo, wk.x_hi, est.x, est.right()}, est,
-                                         text, kMaxMarkerRows, scratch);
-    }
-    left = std::max(left, vertical(i));
-
-    // Colours: explicit, else the Okabe-Ito cycle over the panel's lines and then its points.
-    std::size_t next = 0;
-    pl.line_colors.clear();
-    for (const auto& s : p.lines)
-      pl.line_colors.push_back(s.color ? *s.color : seriesColor(next++));
-    pl.point_colors.clear();
-    for (const auto& s : p.points)
-      pl.point_colors.push_back(s.color ? *s.color : seriesColor(next++));
-    pl.bar_colors.clear();
-    if (p.bars)
-      for (std::size_t k = 0; k < p.bars->series.size(); ++k)
-        pl.bar_colors.push_back(p.bars->series[k].color ? *p.bars->series[k].color
-                                                        : seriesColor(k));
-
+  // The legend's entries and its box size.
+  void legendSize(std::size_t i) {
+    const Panel& p = fig_.panels[i];
+    PanelLayout& pl = out_.panels[i];
+    Work& wk = work_[i];
     pl.legend_entries = legendEntries(p, pl);
     if (!pl.legend_entries.empty()) {
       const TextStyle ls = style::legend();
-      const double row = std::max(text.height(ls), 10.0);
+      const double row = std::max(text_.height(ls), style::kLegendMinRow);
       double tw = 0.0;
-      for (const auto& e : pl.legend_entries) tw = std::max(tw, text.width(e.name, ls));
-      wk.legend_w = std::ceil(2 * style::kLegendPad + style::kLegendSample + 6.0 + tw);
+      for (const auto& e : pl.legend_entries) tw = std::max(tw, text_.width(e.name, ls));
+      wk.legend_w =
+          std::ceil(2 * style::kLegendPad + style::kLegendSample + style::kLegendTextGap + tw);
       const auto rows = static_cast<double>(pl.legend_entries.size());
       wk.legend_h =
           std::ceil(2 * style::kLegendPad + rows * row + (rows - 1) * style::kLegendRowGap);
     }
     wk.force_outside = p.legend == LegendPlacement::Outside;
   }
-  left = std::ceil(left);
-  out.height = std::ceil(cursor);
 
-  // Pass 2, repeated while something needs more room (a legend moving outside, a marker
-  // label row, wider y labels): widths, x axes, equal aspect, marker labels, legends. Each
-  // of these only grows, so the passes settle.
-  double last_plot_w = fig.width - left - style::kPad;
-  for (int pass = 0; pass < 8; ++pass) {
+  // Pass 2, until nothing moves.
+  void across() {
+    double last_plot_w = fig_.width - left_ - style::kPad;
+    for (int pass = 0; pass < kMaxPasses; ++pass) {
+      const double plot_w = fig_.width - left_ - rightMargin(last_plot_w);
+      check(plot_w >= style::kMinPlotWidth, "figure too narrow for its labels and legends");
+      bool changed = pass > 0 && plot_w != last_plot_w;
+      last_plot_w = plot_w;
+      for (std::size_t i = 0; i < fig_.panels.size(); ++i) changed = across(i, plot_w) || changed;
+      if (!changed && pass >= 1) break;
+    }
+  }
+
+  // The room right of the plots: colour bars, outside legends and the part of the last x tick
+  // label that passes the plot's right edge (from the previous pass's ticks and width).
+  double rightMargin(double last_plot_w) const {
     double right = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      double r = work[i].right_extra;
-      if (work[i].force_outside && !out.panels[i].legend_entries.empty())
-        r += style::kLegendGap + work[i].legend_w;
+    for (std::size_t i = 0; i < fig_.panels.size(); ++i) {
+      double r = work_[i].right_extra;
+      if (work_[i].force_outside && !out_.panels[i].legend_entries.empty())
+        r += style::kLegendGap + work_[i].legend_w;
       right = std::max(right, r);
     }
-    // Room for the part of the last x tick label that passes the plot's right edge (from
-    // the previous pass's ticks and width).
     double overhang = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto& a = out.panels[i].x_axis;
+    for (const auto& pl : out_.panels) {
+      const auto& a = pl.x_axis;
       if (a.labels.labels.empty() || a.max <= a.min) continue;
       const double to_edge = (a.max - a.ticks.values.back()) / (a.max - a.min) * last_plot_w;
-      const double w = text.width(a.labels.labels.back(), tick);
+      const double w = text_.width(a.labels.labels.back(), style::tickLabel());
       overhang = std::max(overhang, w / 2.0 - to_edge);
     }
-    right = std::ceil(style::kPad + std::max(right, overhang));
-    const double plot_w = fig.width - left - right;
-    check(plot_w >= 40.0, "figure too narrow for its labels and legends");
-    const bool width_moved = pass > 0 && plot_w != last_plot_w;
-    last_plot_w = plot_w;
-
-    bool changed = width_moved;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Panel& p = fig.panels[i];
-      PanelLayout& pl = out.panels[i];
-      Work& wk = work[i];
-      pl.plot.x = left;
-      pl.plot.w = plot_w;
-      if (p.bars) {
-        AxisLayout a{wk.x_lo, wk.x_hi, {}, {}};
-        for (std::size_t c = 0; c < p.bars->categories.size(); ++c)
-          a.ticks.values.push_back(static_cast<double>(c));
-        a.ticks.exact = false;
-        a.labels.labels = pl.category_labels;
-        pl.x_axis = a;
-      } else {
-        pl.x_axis = axisTicks(wk.x_lo, wk.x_hi, plot_w, false, text);
-      }
-      pl.x = {wk.x_lo, wk.x_hi, pl.plot.x, pl.plot.right()};
-      pl.y = {wk.y_lo, wk.y_hi, pl.plot.bottom(), pl.plot.y};
-      if (p.equal_aspect) {
-        // One data unit the same length across and up: widen the tighter axis about its
-        // middle (from the ranges of pass 1, so that the passes do not compound).
-        double xlo = wk.x_lo, xhi = wk.x_hi, ylo = wk.y_lo, yhi = wk.y_hi;
-        const double sx = (xhi - xlo) / plot_w, sy = (yhi - ylo) / pl.plot.h;
-        if (sx > sy) {
-          const double c = (ylo + yhi) / 2, half = sx * pl.plot.h / 2;
-          ylo = c - half, yhi = c + half;
-        } else {
-          const double c = (xlo + xhi) / 2, half = sy * plot_w / 2;
-          xlo = c - half, xhi = c + half;
-        }
-        pl.x_axis = axisTicks(xlo, xhi, plot_w, false, text);
-        pl.y_axis = axisTicks(ylo, yhi, pl.plot.h, true, text);
-        const double need = style::kPad + maxWidth(pl.y_axis.labels.labels, text, tick) +
-                            style::kTickGap + style::kTickLength +
-                            (p.y.label.empty() ? 0.0 : text.height(axis) + style::kLabelGap);
-        if (need > left + 0.01) {
-          left = std::ceil(need);
-          changed = true;
-        }
-        pl.x = {xlo, xhi, pl.plot.x, pl.plot.right()};
-        pl.y = {ylo, yhi, pl.plot.bottom(), pl.plot.y};
-      }
-
-      // Marker labels with the real map; more rows than reserved: place the panel again (the
-      // next pass redoes the rest with the new plot height).
-      const int rows = placeMarkerLabels(p, pl.x, pl.plot, text, kMaxMarkerRows, pl.marker_labels);
-      if (rows > wk.marker_rows) {
-        wk.marker_rows = rows;
-        const double need = vertical(i);
-        if (need > left) left = std::ceil(need);
-        changed = true;
-      }
-      if (p.heatmap) {
-        pl.colorbar = Rect{pl.plot.right() + style::kColorbarGap, pl.plot.y, style::kColorbarWidth,
-                           pl.plot.h};
-        pl.colorbar_map = {pl.vmin, pl.vmax, pl.colorbar->bottom(), pl.colorbar->y};
-      }
-
-      if (pl.legend_entries.empty() || p.legend == LegendPlacement::Hidden) {
-        pl.legend = {};
-        continue;
-      }
-      const double outside_x = pl.plot.right() + wk.right_extra + style::kLegendGap;
-      const auto samples = occupiedSamples(p, pl);
-      pl.legend = chooseLegendPlace(pl.plot, wk.legend_w, wk.legend_h, samples,
-                                    wk.force_outside ? LegendPlacement::Outside : p.legend,
-                                    style::kLegendInset, outside_x);
-      if (pl.legend.placement == LegendPlacement::Outside && !wk.force_outside) {
-        wk.force_outside = true;
-        changed = true;
-      }
-    }
-    if (!changed && pass >= 1) break;
+    return std::ceil(style::kPad + std::max(right, overhang));
   }
-  return out;
+
+  // Pass 2 for panel i on a plot plot_w wide; true when something grew.
+  bool across(std::size_t i, double plot_w) {
+    const Panel& p = fig_.panels[i];
+    PanelLayout& pl = out_.panels[i];
+    const Work& wk = work_[i];
+    pl.plot.x = left_;
+    pl.plot.w = plot_w;
+    pl.x_axis = p.bars ? categoryAxis(wk.x_lo, wk.x_hi, pl.category_labels)
+                       : axisTicks(wk.x_lo, wk.x_hi, plot_w, false, text_);
+    pl.x = {wk.x_lo, wk.x_hi, pl.plot.x, pl.plot.right()};
+    pl.y = {wk.y_lo, wk.y_hi, pl.plot.bottom(), pl.plot.y};
+    bool changed = p.equal_aspect && equalAspect(i);
+    changed = markerLabels(i) || changed;
+    if (p.heatmap) {
+      pl.colorbar =
+          Rect{pl.plot.right() + style::kColorbarGap, pl.plot.y, style::kColorbarWidth, pl.plot.h};
+      pl.colorbar_map = {pl.vmin, pl.vmax, pl.colorbar->bottom(), pl.colorbar->y};
+    }
+    return placeLegend(i) || changed;
+  }
+
+  // One data unit the same length across and up: widen the tighter axis about its middle
+  // (from the ranges of pass 1, so that the passes do not compound). True if the y labels
+  // need a wider left margin.
+  bool equalAspect(std::size_t i) {
+    PanelLayout& pl = out_.panels[i];
+    const Work& wk = work_[i];
+    const double plot_w = pl.plot.w;
+    double xlo = wk.x_lo, xhi = wk.x_hi, ylo = wk.y_lo, yhi = wk.y_hi;
+    const double sx = (xhi - xlo) / plot_w, sy = (yhi - ylo) / pl.plot.h;
+    if (sx > sy) {
+      const double c = (ylo + yhi) / 2, half = sx * pl.plot.h / 2;
+      ylo = c - half, yhi = c + half;
+    } else {
+      const double c = (xlo + xhi) / 2, half = sy * plot_w / 2;
+      xlo = c - half, xhi = c + half;
+    }
+    pl.x_axis = axisTicks(xlo, xhi, plot_w, false, text_);
+    pl.y_axis = axisTicks(ylo, yhi, pl.plot.h, true, text_);
+    pl.x = {xlo, xhi, pl.plot.x, pl.plot.right()};
+    pl.y = {ylo, yhi, pl.plot.bottom(), pl.plot.y};
+    const double need = leftMargin(pl.y_axis, fig_.panels[i].y);
+    if (need <= left_ + 0.01) return false;
+    left_ = std::ceil(need);
+    return true;
+  }
+
+  // Marker labels with the real map; more rows than reserved: place the panel again (the
+  // next pass redoes the rest with the new plot height). True if it took more rows.
+  bool markerLabels(std::size_t i) {
+    PanelLayout& pl = out_.panels[i];
+    Work& wk = work_[i];
+    const int rows =
+        placeMarkerLabels(fig_.panels[i], pl.x, pl.plot, text_, kMaxMarkerRows, pl.marker_labels);
+    if (rows <= wk.marker_rows) return false;
+    wk.marker_rows = rows;
+    const double need = placeVertically(i);
+    if (need > left_) left_ = std::ceil(need);
+    return true;
+  }
+
+  // The legend in the corner that hides no data, else outside; true when it newly moved out.
+  bool placeLegend(std::size_t i) {
+    const Panel& p = fig_.panels[i];
+    PanelLayout& pl = out_.panels[i];
+    Work& wk = work_[i];
+    if (pl.legend_entries.empty() || p.legend == LegendPlacement::Hidden) {
+      pl.legend = {};
+      return false;
+    }
+    const double outside_x = pl.plot.right() + wk.right_extra + style::kLegendGap;
+    pl.legend = chooseLegendPlace(pl.plot, wk.legend_w, wk.legend_h, occupiedSamples(p, pl),
+                                  wk.force_outside ? LegendPlacement::Outside : p.legend,
+                                  style::kLegendInset, outside_x);
+    if (pl.legend.placement != LegendPlacement::Outside || wk.force_outside) return false;
+    wk.force_outside = true;
+    return true;
+  }
+
+  const Figure& fig_;
+  const Text& text_;
+  FigureLayout out_;
+  std::vector<Work> work_;
+  Range shared_;
+  double shared_margin_ = style::kMargin;
+  double left_ = 0.0;  // the plots' left edge, common to all panels
+};
+
+}  // namespace
+
+FigureLayout layoutFigure(const Figure& fig, const Fonts& fonts) {
+  validate(fig);
+  Measurer measurer(fonts);
+  return Layouter(fig, measurer.text()).run();
 }
 
 }  // namespace spacearm::plot

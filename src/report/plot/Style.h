@@ -23,8 +23,26 @@ inline constexpr double kLegendInset = 6.0;
 inline constexpr double kLegendPad = 6.0;
 inline constexpr double kLegendSample = 22.0;
 inline constexpr double kLegendRowGap = 3.0;
-inline constexpr double kBarGroup = 0.8;       // of a category's width
-inline constexpr double kBarLabelAngle = 0.6;  // rad, when category labels do not fit
+inline constexpr double kLegendTextGap = 6.0;   // a legend's sample to its text
+inline constexpr double kLegendMinRow = 10.0;   // a legend row is at least this high
+inline constexpr double kBarGroup = 0.8;        // of a category's width
+inline constexpr double kBarLabelAngle = 0.6;   // rad, when category labels do not fit
+inline constexpr double kBarLabelGap = 6.0;     // side-by-side category labels at least this apart
+inline constexpr double kBarMargin = 0.06;      // data margin of a bar chart's y range, away from 0
+inline constexpr double kBarMaxGap = 0.6;       // a bar's inset on either side, at most ...
+inline constexpr double kBarGapFraction = 0.1;  // ... and at most this part of its slot
+
+// Sizes the layout checks and the guesses it starts from (before the axes are measured).
+inline constexpr double kMinFigureWidth = 120.0;
+inline constexpr double kMinPanelHeight = 60.0;
+inline constexpr double kMinPlotHeight = 20.0;
+inline constexpr double kMinPlotWidth = 40.0;
+inline constexpr double kPanelGap = 14.0;          // between stacked panels, each with its x axis
+inline constexpr double kScaleLineGap = 2.0;       // under a "×10ⁿ" line above the plot
+inline constexpr double kGuessAxesWidth = 120.0;   // what axes and pads take of the width (bars)
+inline constexpr double kGuessLeftWidth = 60.0;    // y tick and axis labels, after kPad
+inline constexpr double kGuessSidesWidth = 80.0;   // both sides together, after the two kPads
+inline constexpr double kGuessPlotHeight = 100.0;  // marker label rows do not depend on it
 
 inline TextStyle title() {
   return {14.0, true, ink::text};
