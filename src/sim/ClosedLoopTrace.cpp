@@ -16,6 +16,13 @@ std::vector<std::string> closedLoopColumns(int n) {
   return c;
 }
 
+std::vector<std::string> closedLoopTraceColumns(int n) {
+  std::vector<std::string> c = traceColumns(n);
+  const std::vector<std::string> closed = closedLoopColumns(n);
+  c.insert(c.end(), closed.begin(), closed.end());
+  return c;
+}
+
 std::vector<std::string> ClosedLoopTrace::columns() const {
   return closedLoopColumns(plant_.activeJointCount());
 }

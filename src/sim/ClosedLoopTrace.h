@@ -14,6 +14,9 @@ namespace spacearm::sim {
 // qd, e, de, S per joint; V, dV, VM, dVM; Kp, Kd, Ki per joint; dist per joint.
 std::vector<std::string> closedLoopColumns(int active_joints);
 
+// Every column of a closed-loop run's trace, in order: traceColumns(n), then closedLoopColumns(n).
+std::vector<std::string> closedLoopTraceColumns(int active_joints);
+
 // qd, e, de, S per joint; V = 1/2 S^T S and V_M = 1/2 s^T M* s (s = K_D^-1 S) with their rates;
 // K_P, K_D, K_I per joint; the disturbance torque. The rates use the plant's accelerations:
 // dS = K_D (ddq_d - ddq) + K_P de + K_I e (gain rates neglected, docs/readings.md).

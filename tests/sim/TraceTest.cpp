@@ -45,6 +45,17 @@ TEST(Trace, ClosedLoopColumnsAsTheReadmeListsThem) {
   EXPECT_EQ(three.back(), "dist4");
 }
 
+// A closed-loop run's whole trace, one active joint: the plant's columns, then the controller's.
+TEST(Trace, ClosedLoopTraceColumnsAsTheReadmeListsThem) {
+  const std::vector<std::string> expected{
+      "t",       "q2",   "dq2",  "tau2", "base_yaw", "base_qw", "base_qx", "base_qy",
+      "base_qz", "ee_x", "ee_y", "ee_z", "com_x",    "com_y",   "com_z",   "L_x",
+      "L_y",     "L_z",  "ke",   "qd2",  "e2",       "de2",     "S2",      "V",
+      "dV",      "VM",   "dVM",  "Kp2",  "Kd2",      "Ki2",     "dist2"};
+  EXPECT_EQ(closedLoopTraceColumns(1), expected);
+  EXPECT_EQ(closedLoopTraceColumns(3).size(), 1 + 3 * 3 + 5 + 3 * 3 + 1 + 3 * 4 + 4 + 3 * 3 + 3u);
+}
+
 TEST(Trace, CsvHasHeaderAndRows) {
   Trace t({"t", "x"});
   t.appendRow({0, 1.5});
