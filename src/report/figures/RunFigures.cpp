@@ -23,70 +23,59 @@ namespace {
 // reference edges' grey dashes.
 constexpr plot::Color kOnsetColor = po::black;
 
-const std::string& figureName(RunFigure which) {
-  static const std::vector<std::string> names = {
-      "Fig. 8 (gains)",           "Fig. 9 (trajectory)",       "Fig. 10 (error)",
-      "Fig. 11 (torque)",         "Fig. 12 (sliding surface)", "Fig. 13 (Lyapunov function)",
-      "Fig. 14 (Lyapunov rate)",  "Fig. 15 (disturbance)",     "base attitude figure",
-      "end-effector path figure", "phase portrait figure"};
-  return names.at(static_cast<std::size_t>(which));
+// What every run figure has: its file stem, its name in messages and the trace columns it
+// needs, in the order they are checked (the named ones, then <stem><k> joint by joint).
+struct RunFigureEntry {
+  RunFigure which;
+  std::string stem, name;
+  std::vector<std::string> columns, joint_stems;
+};
+
+// In report order.
+const std::vector<RunFigureEntry>& runFigureTable() {
+  static const std::vector<RunFigureEntry> table = {
+      {RunFigure::Gains, "fig08-gains", "Fig. 8 (gains)", {"t"}, {"Kp", "Kd", "Ki"}},
+      {RunFigure::Trajectory, "fig09-trajectory", "Fig. 9 (trajectory)", {"t"}, {"qd", "q"}},
+      {RunFigure::Error, "fig10-error", "Fig. 10 (error)", {"t"}, {"e"}},
+      {RunFigure::Torque, "fig11-torque", "Fig. 11 (torque)", {"t"}, {"tau"}},
+      {RunFigure::SlidingSurface,
+       "fig12-sliding-surface",
+       "Fig. 12 (sliding surface)",
+       {"t"},
+       {"S"}},
+      {RunFigure::Lyapunov, "fig13-lyapunov", "Fig. 13 (Lyapunov function)", {"t", "V", "VM"}, {}},
+      {RunFigure::LyapunovRate,
+       "fig14-lyapunov-rate",
+       "Fig. 14 (Lyapunov rate)",
+       {"t", "dV", "dVM"},
+       {}},
+      {RunFigure::Disturbance, "fig15-disturbance", "Fig. 15 (disturbance)", {"t"}, {"e"}},
+      {RunFigure::BaseAttitude, "base-attitude", "base attitude figure", {"t", "base_yaw"}, {}},
+      {RunFigure::EndEffectorPath,
+       "end-effector-path",
+       "end-effector path figure",
+       {"ee_x", "ee_y"},
+       {}},
+      {RunFigure::PhasePortrait, "phase-portrait", "phase portrait figure", {}, {"e", "de"}},
+  };
+  return table;
+}
+
+const RunFigureEntry& entryOf(RunFigure which) {
+  for (const auto& e : runFigureTable())
+    if (e.which == which) return e;
+  throw std::invalid_argument("unknown run figure");
 }
 
 std::string jointColumn(const std::string& stem, int joint) {
   return stem + std::to_string(joint);
 }
 
-// The columns a figure needs, in the order they are checked.
-std::vector<std::string> requiredColumns(RunFigure which, const std::vector<int>& joints) {
-  std::vector<std::string> c;
-  const auto perJoint = [&](std::initializer_list<const char*> stems) {
-    for (int j : joints)
-      for (const char* s : stems) c.push_back(jointColumn(s, j));
-  };
-  switch (which) {
-    case RunFigure::Gains:
-      c.push_back("t");
-      perJoint({"Kp", "Kd", "Ki"});
-      break;
-    case RunFigure::Trajectory:
-      c.push_back("t");
-      perJoint({"qd", "q"});
-      break;
-    case RunFigure::Error:
-    case RunFigure::Disturbance:
-      c.push_back("t");
-      perJoint({"e"});
-      break;
-    case RunFigure::Torque:
-      c.push_back("t");
-      perJoint({"tau"});
-      break;
-    case RunFigure::SlidingSurface:
-      c.push_back("t");
-      perJoint({"S"});
-      break;
-    case RunFigure::Lyapunov:
-      c = {"t", "V", "VM"};
-      break;
-    case RunFigure::LyapunovRate:
-      c = {"t", "dV", "dVM"};
-      break;
-    case RunFigure::BaseAttitude:
-      c = {"t", "base_yaw"};
-      break;
-    case RunFigure::EndEffectorPath:
-      c = {"ee_x", "ee_y"};
-      break;
-    case RunFigure::PhasePortrait:
-      perJoint({"e", "de"});
-      break;
-  }
+std::vector<std::string> requiredColumns(const RunFigureEntry& e, const std::vector<int>& joints) {
+  std::vector<std::string> c = e.columns;
+  for (int j : joints)
+    for (const auto& s : e.joint_stems) c.push_back(jointColumn(s, j));
   return c;
-}
-
-bool perJoint(RunFigure which) {
-  return which != RunFigure::Lyapunov && which != RunFigure::LyapunovRate &&
-         which != RunFigure::BaseAttitude && which != RunFigure::EndEffectorPath;
 }
 
 // The joints "q2", "q3", ... of the trace, none if there is no "q2".
@@ -100,7 +89,7 @@ std::vector<int> jointsOf(const sim::Trace& trace) {
 std::vector<int> requireColumns(RunFigure which, const sim::Trace& trace) {
   const std::vector<std::string> missing = missingColumns(which, trace);
   if (!missing.empty())
-    throw std::invalid_argument(figureName(which) + ": the trace has no column '" +
+    throw std::invalid_argument(entryOf(which).name + ": the trace has no column '" +
                                 missing.front() + "'");
   return jointsOf(trace);
 }
@@ -132,20 +121,18 @@ double jointPanelHeight(std::size_t joints) {
 
 // Reference-edge markers (labelled in the first panel only) and the disturbance onset inside
 // (t_first, t_last]: a marker on the left frame would only hide the frame.
-void addEventMarkers(Panel& p, const RunInfo& info, const std::vector<double>& t, bool labels,
-                     bool edges = true) {
+void addEventMarkers(Panel& p, const RunInfo& info, const std::vector<double>& t, bool labels) {
   if (t.empty()) return;
   const double t0 = t.front(), t1 = t.back();
-  if (edges)
-    for (double te : info.reference_edges)
-      if (std::isfinite(te) && te > t0 && te <= t1)
-        p.markers.push_back({te, labels ? "reference edge" : "", plot::ink::frame, Dash::Dashed});
+  for (double te : info.reference_edges)
+    if (std::isfinite(te) && te > t0 && te <= t1)
+      p.markers.push_back({te, labels ? "reference edge" : "", plot::ink::frame, Dash::Dashed});
   if (info.disturbance_onset && *info.disturbance_onset > t0 && *info.disturbance_onset <= t1)
     p.markers.push_back(
         {*info.disturbance_onset, labels ? "disturbance on" : "", kOnsetColor, Dash::DashDot});
 }
 
-// Stacked panels sharing time, one per joint; the x label on the bottom one.
+// Stacked panels sharing time, one per joint; the x label on the bottom one (finishTimeFigure).
 Figure jointFigure(const std::string& title, const std::vector<int>& joints) {
   Figure f;
   f.title = title;
@@ -187,22 +174,360 @@ std::vector<plot::VSpan> positiveSpans(const std::vector<double>& t, const std::
   return out;
 }
 
-// Units of the gains: the sliding variable's (rad/s, K_D dimensionless), or the plain PID's
-// torque units.
-struct GainUnits {
-  std::string kp, kd, ki;
-};
-GainUnits gainUnits(const std::string& controller) {
-  if (controller == "pid") return {"N m/rad", "N m s/rad", "N m/(rad s)"};
-  return {"1/s", "1", "1/s\u00B2"};
+// The unit of a gain column ("Kp", "Kd", "Ki"): the sliding variable's (rad/s, K_D
+// dimensionless), or the plain PID's torque units.
+std::string gainUnit(const std::string& stem, const std::string& controller) {
+  const bool pid = controller == "pid";
+  if (stem == "Kp") return pid ? "N m/rad" : "1/s";
+  if (stem == "Kd") return pid ? "N m s/rad" : "1";
+  return pid ? "N m/(rad s)" : "1/s\u00B2";
 }
+
+// An axis label "<quantity> <symbol> (<unit>)".
+struct AxisText {
+  std::string quantity, symbol, unit;
+};
+
+// ---- The per-joint figures over time (Figs. 8-12, 15): one panel per joint sharing t.
+
+// What follows a line's legend text.
+enum class LegendTail { None, Joint, GainUnit };  // nothing, the joint's subscript, " (unit)"
+
+// A line of each joint's panel: the trace column <stem><joint>.
+struct JointLine {
+  std::string stem;
+  std::string legend;  // empty: not in the legend
+  LegendTail tail = LegendTail::None;
+  std::optional<plot::Color> color = std::nullopt;
+  Dash dash = Dash::Solid;
+  double width = 1.5;
+  bool only_if_nonzero = false;  // drawn when the column is there and not all zero
+};
+
+// What a per-joint figure adds to the skeleton.
+enum class JointExtra {
+  None,
+  BoundaryLayer,  // the band ±delta on each panel and a close-up of all S_k (if delta > 0)
+  FromOnset,      // from 2 s before the disturbance onset to the end, the onset marked
+};
+
+struct JointFigureSpec {
+  RunFigure which;
+  std::string title;  // before what the extra adds and the run suffix
+  std::vector<JointLine> lines;
+  AxisText y;  // the symbol, if any, takes the joint's subscript
+  bool zero_line = true;
+  JointExtra extra = JointExtra::None;
+  std::optional<double> y_min = std::nullopt;
+  plot::LegendPlacement legend = plot::LegendPlacement::Auto;
+};
+
+const std::vector<JointFigureSpec>& jointFigureSpecs() {
+  using T = LegendTail;
+  static const std::vector<JointFigureSpec> specs = {
+      // Gains are positive: their size is read against zero.
+      {RunFigure::Gains,
+       "Fig. 8: gains K_P, K_D, K_I over time",
+       {{"Kp", "K_P", T::GainUnit},
+        {"Kd", "K_D", T::GainUnit, std::nullopt, Dash::Dashed},
+        {"Ki", "K_I", T::GainUnit, std::nullopt, Dash::DashDot}},
+       {"gain", "", "units in legend"},
+       /*zero_line=*/false,
+       JointExtra::None,
+       /*y_min=*/0.0,
+       plot::LegendPlacement::Outside},
+      {RunFigure::Trajectory,
+       "Fig. 9: desired and actual joint angles",
+       {{"qd", "desired", T::None, po::black, Dash::Dashed, 1.2},
+        {"q", "actual", T::None, po::blue, Dash::Solid, 1.6}},
+       {"joint angle", "q", "rad"},
+       /*zero_line=*/false},
+      {RunFigure::Error,
+       "Fig. 10: joint angle error e = q_d \u2212 q",
+       {{"e", "", T::None, po::blue}},
+       {"error", "e", "rad"}},
+      {RunFigure::Torque,
+       "Fig. 11: exerted joint torque",
+       {{"tau", "torque \u03C4", T::Joint, po::blue},
+        {"dist", "disturbance d", T::Joint, po::orange, Dash::Dashed, 1.4,
+         /*only_if_nonzero=*/true}},
+       {"torque", "\u03C4", "N m"}},
+      {RunFigure::SlidingSurface,
+       "Fig. 12: sliding surfaces",
+       {{"S", "S", T::Joint, po::blue}},
+       {"sliding surface", "S", "rad/s"},
+       /*zero_line=*/true,
+       JointExtra::BoundaryLayer},
+      {RunFigure::Disturbance,
+       "Fig. 15: disturbance rejection, error",
+       {{"e", "", T::None, po::blue}},
+       {"error", "e", "rad"},
+       /*zero_line=*/true,
+       JointExtra::FromOnset},
+  };
+  return specs;
+}
+
+bool hasBoundaryLayer(const RunInfo& info) {
+  return std::isfinite(info.delta) && info.delta > 0.0;
+}
+
+const std::string& boundaryLayerName() {
+  static const std::string name = "boundary layer \u00B1\u03B4";
+  return name;
+}
+
+// Fig. 12's last panel: every S_k at +-4 delta, the band shaded.
+Panel boundaryLayerCloseUp(const sim::Trace& trace, const RunInfo& info,
+                           const std::vector<int>& joints) {
+  const auto& t = trace.column("t");
+  Panel p;
+  p.title = "close-up of the boundary layer (\u00B14\u03B4)";
+  p.bands.push_back({-info.delta, info.delta, boundaryLayerName()});
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    const Dash dash = i == 0 ? Dash::Solid : (i == 1 ? Dash::Dashed : Dash::DashDot);
+    p.lines.push_back(
+        {"S" + sub(joints[i]), t, trace.column(jointColumn("S", joints[i])), std::nullopt, dash});
+  }
+  p.hlines.push_back({0.0});
+  p.y.min = -4.0 * info.delta;
+  p.y.max = 4.0 * info.delta;
+  p.y.label = plot::axisLabel("sliding surface", "S", "rad/s");
+  p.height = jointPanelHeight(joints.size());
+  addEventMarkers(p, info, t, false);
+  return p;
+}
+
+// What the extra adds to the title.
+std::string extraTitle(JointExtra extra, const RunInfo& info) {
+  switch (extra) {
+    case JointExtra::None:
+      return "";
+    case JointExtra::BoundaryLayer:
+      return hasBoundaryLayer(info)
+                 ? " and the boundary layer \u00B1\u03B4 = \u00B1" + number(info.delta) + " rad/s"
+                 : " (no boundary layer)";
+    case JointExtra::FromOnset:
+      return " from t = " + number(*info.disturbance_onset) + " s";
+  }
+  return "";
+}
+
+// The line of the column <stem><joint>, over [t_from, end] when windowed.
+void addJointLine(Panel& p, const JointLine& l, int joint, const sim::Trace& trace,
+                  const RunInfo& info, std::optional<double> t_from) {
+  const std::string column = jointColumn(l.stem, joint);
+  if (l.only_if_nonzero && (trace.indexOf(column) < 0 || !anyNonZero(trace.column(column)))) return;
+  std::string name = l.legend;
+  if (l.tail == LegendTail::Joint) name += sub(joint);
+  if (l.tail == LegendTail::GainUnit) name += " (" + gainUnit(l.stem, info.controller) + ")";
+  const auto& t = trace.column("t");
+  if (!t_from) {
+    p.lines.push_back({name, t, trace.column(column), l.color, l.dash, l.width});
+    return;
+  }
+  auto [tw, xw] = from(t, trace.column(column), *t_from);
+  p.lines.push_back({name, std::move(tw), std::move(xw), l.color, l.dash, l.width});
+}
+
+Figure jointTimeFigure(const JointFigureSpec& spec, const sim::Trace& trace, const RunInfo& info) {
+  const bool windowed = spec.extra == JointExtra::FromOnset;
+  if (windowed && (!info.disturbance_onset || !std::isfinite(*info.disturbance_onset)))
+    throw std::invalid_argument(entryOf(spec.which).name + ": the run has no disturbance onset");
+  const auto joints = requireColumns(spec.which, trace);
+  const auto& t = trace.column("t");
+  const bool layer = spec.extra == JointExtra::BoundaryLayer && hasBoundaryLayer(info);
+  std::optional<double> t_from;
+  if (windowed) {
+    const double onset = *info.disturbance_onset;
+    t_from = t.empty() ? onset - 2.0 : std::max(t.front(), onset - 2.0);
+  }
+  Figure f = jointFigure(spec.title + extraTitle(spec.extra, info) + runSuffix(info), joints);
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    Panel& p = f.panels[i];
+    const int j = joints[i];
+    if (layer) p.bands.push_back({-info.delta, info.delta, boundaryLayerName()});
+    for (const JointLine& l : spec.lines) addJointLine(p, l, j, trace, info, t_from);
+    if (spec.zero_line) p.hlines.push_back({0.0});
+    p.y.label = plot::axisLabel(spec.y.quantity,
+                                spec.y.symbol.empty() ? "" : spec.y.symbol + sub(j), spec.y.unit);
+    p.y.min = spec.y_min;
+    p.legend = spec.legend;
+    if (windowed) {
+      const double onset = *info.disturbance_onset;
+      p.markers.push_back({onset, i == 0 ? "disturbance on, t = " + number(onset) + " s" : "",
+                           kOnsetColor, Dash::DashDot});
+    } else {
+      addEventMarkers(p, info, t, i == 0);
+    }
+  }
+  if (layer) f.panels.push_back(boundaryLayerCloseUp(trace, info, joints));
+  if (windowed) {
+    Panel& bottom = f.panels.back();
+    bottom.x.min = t_from;
+    if (!t.empty() && t.back() > *t_from) bottom.x.max = t.back();
+  }
+  finishTimeFigure(f);
+  return f;
+}
+
+// ---- The figures of scalar columns over time (Figs. 13, 14, the base attitude).
+
+struct ScalarPanel {
+  std::string title;
+  std::string column, legend;  // legend empty: not in the legend
+  plot::Color color;
+  AxisText y;
+  bool zero_line = false;
+  std::string positive_spans = {};  // non-empty: where the column is > 0 shaded, under this name
+  plot::LegendPlacement legend_at = plot::LegendPlacement::Auto;
+  double height = 200.0;
+};
+
+struct ScalarFigureSpec {
+  RunFigure which;
+  std::string title;  // before the run suffix
+  bool share_x = true;
+  std::vector<ScalarPanel> panels;
+};
+
+const std::vector<ScalarFigureSpec>& scalarFigureSpecs() {
+  using L = plot::LegendPlacement;
+  static const std::vector<ScalarFigureSpec> specs = {
+      {RunFigure::Lyapunov,
+       "Fig. 13: Lyapunov functions V (Eq. 44) and V_M",
+       /*share_x=*/true,
+       {{"the paper's V = \u00BD S\u1D40S", "V", "", po::blue, {"", "V", "rad\u00B2/s\u00B2"}},
+        {"inertia-weighted V_M = \u00BD s\u1D40M*s, s = K_D\u207B\u00B9S",
+         "VM",
+         "",
+         po::vermillion,
+         {"", "V_M", "J"}}}},
+      {RunFigure::LyapunovRate,
+       "Fig. 14: rates dV/dt and dV_M/dt, intervals where they are positive shaded",
+       /*share_x=*/true,
+       {{"dV/dt of the paper's V",
+         "dV",
+         "dV/dt",
+         po::blue,
+         {"", "dV/dt", "rad\u00B2/s\u00B3"},
+         /*zero_line=*/true,
+         "dV/dt > 0",
+         L::Outside},
+        {"dV_M/dt of the inertia-weighted V_M",
+         "dVM",
+         "dV_M/dt",
+         po::blue,
+         {"", "dV_M/dt", "W"},
+         /*zero_line=*/true,
+         "dV_M/dt > 0",
+         L::Outside}}},
+      {RunFigure::BaseAttitude,
+       "Base attitude: yaw of the free-floating base",
+       /*share_x=*/false,
+       {{"",
+         "base_yaw",
+         "",
+         po::blue,
+         {"base yaw", "\u03C8", "rad"},
+         /*zero_line=*/true,
+         "",
+         L::Auto,
+         /*height=*/240.0}}},
+  };
+  return specs;
+}
+
+Figure scalarTimeFigure(const ScalarFigureSpec& spec, const sim::Trace& trace,
+                        const RunInfo& info) {
+  requireColumns(spec.which, trace);
+  const auto& t = trace.column("t");
+  Figure f;
+  f.title = spec.title + runSuffix(info);
+  f.share_x = spec.share_x;
+  for (std::size_t i = 0; i < spec.panels.size(); ++i) {
+    const ScalarPanel& s = spec.panels[i];
+    const auto& x = trace.column(s.column);
+    Panel p;
+    p.title = s.title;
+    if (!s.positive_spans.empty()) p.spans = positiveSpans(t, x, s.positive_spans);
+    p.lines.push_back({s.legend, t, x, s.color});
+    if (s.zero_line) p.hlines.push_back({0.0});
+    p.y.label = plot::axisLabel(s.y.quantity, s.y.symbol, s.y.unit);
+    p.legend = s.legend_at;
+    p.height = s.height;
+    addEventMarkers(p, info, t, i == 0);
+    f.panels.push_back(std::move(p));
+  }
+  finishTimeFigure(f);
+  return f;
+}
+
+// ---- The paths in a plane (the end effector's, the phase portraits).
+
+// The path with its start and end marked; the end over the start, smaller: both visible when
+// the path returns.
+void addPath(Panel& p, const std::vector<double>& x, const std::vector<double>& y) {
+  p.lines.push_back({"path", x, y, po::blue});
+  if (x.empty()) return;
+  p.points.push_back(
+      {"start", {x.front()}, {y.front()}, po::bluish_green, plot::MarkerShape::Circle, 10});
+  p.points.push_back({"end", {x.back()}, {y.back()}, po::vermillion, plot::MarkerShape::Square, 6});
+}
+
+Figure pathFigure(const sim::Trace& trace, const RunInfo& info) {
+  requireColumns(RunFigure::EndEffectorPath, trace);
+  Figure f;
+  f.title = "End-effector path in the inertial plane" + runSuffix(info);
+  f.width = 520;
+  Panel p;
+  addPath(p, trace.column("ee_x"), trace.column("ee_y"));
+  p.x.label = plot::axisLabel("", "x", "m");
+  p.y.label = plot::axisLabel("", "y", "m");
+  p.equal_aspect = true;
+  p.legend = plot::LegendPlacement::Outside;
+  p.height = 360;
+  f.panels.push_back(std::move(p));
+  return f;
+}
+
+Figure phaseFigure(const sim::Trace& trace, const RunInfo& info) {
+  const auto joints = requireColumns(RunFigure::PhasePortrait, trace);
+  static const char* const kTerms[] = {"NB", "NM", "NS", "ZO", "PS", "PM", "PB"};
+  Figure f;
+  f.title = "Phase portraits (e, \u0117) over the fuzzy rule grid" + runSuffix(info);
+  f.width = 600;
+  const plot::Color grid_line = plot::Color::hex(0x8C8C8C);
+  for (int j : joints) {
+    Panel p;
+    p.title = "joint " + std::to_string(j);
+    for (int k = 0; k <= 6; ++k) {
+      const double c = -1.0 + k / 3.0;
+      const Dash dash = (k == 0 || k == 6) ? Dash::Dashed : Dash::Dotted;
+      p.markers.push_back({c, kTerms[k], grid_line, dash});
+      p.hlines.push_back({c, "", grid_line, dash});
+    }
+    addPath(p, trace.column(jointColumn("e", j)), trace.column(jointColumn("de", j)));
+    p.x.label = plot::axisLabel("error", "e" + sub(j), "rad");
+    p.y.label = plot::axisLabel("error rate", "\u0117" + sub(j), "rad/s");
+    p.x.grid = false;  // the rule grid is the grid
+    p.y.grid = false;
+    p.legend = plot::LegendPlacement::Outside;
+    p.height = 300;
+    f.panels.push_back(std::move(p));
+  }
+  return f;
+}
+
+// ---- Comparisons.
 
 // Descriptions of the comparable columns.
 struct Quantity {
   std::string stem, name, symbol, unit;
   bool per_joint = true;
 };
-const std::vector<Quantity>& quantities() {
+// The quantity of a column stem, or null.
+const Quantity* findQuantity(const std::string& stem) {
   static const std::vector<Quantity> q = {
       {"q", "joint angle", "q", "rad", true},
       {"qd", "desired joint angle", "q_d", "rad", true},
@@ -218,7 +543,9 @@ const std::vector<Quantity>& quantities() {
       {"base_yaw", "base yaw", "\u03C8", "rad", false},
       {"ke", "kinetic energy", "T", "J", false},
   };
-  return q;
+  const auto it =
+      std::find_if(q.begin(), q.end(), [&](const Quantity& x) { return x.stem == stem; });
+  return it == q.end() ? nullptr : &*it;
 }
 
 std::string slug(const std::string& s) {
@@ -250,38 +577,13 @@ WrittenFigure save(const Figure& fig, const plot::Fonts& fonts, const std::files
 }  // namespace
 
 std::vector<RunFigure> allRunFigures() {
-  return {RunFigure::Gains,           RunFigure::Trajectory,     RunFigure::Error,
-          RunFigure::Torque,          RunFigure::SlidingSurface, RunFigure::Lyapunov,
-          RunFigure::LyapunovRate,    RunFigure::Disturbance,    RunFigure::BaseAttitude,
-          RunFigure::EndEffectorPath, RunFigure::PhasePortrait};
+  std::vector<RunFigure> out;
+  for (const auto& e : runFigureTable()) out.push_back(e.which);
+  return out;
 }
 
 std::string figureStem(RunFigure which) {
-  switch (which) {
-    case RunFigure::Gains:
-      return "fig08-gains";
-    case RunFigure::Trajectory:
-      return "fig09-trajectory";
-    case RunFigure::Error:
-      return "fig10-error";
-    case RunFigure::Torque:
-      return "fig11-torque";
-    case RunFigure::SlidingSurface:
-      return "fig12-sliding-surface";
-    case RunFigure::Lyapunov:
-      return "fig13-lyapunov";
-    case RunFigure::LyapunovRate:
-      return "fig14-lyapunov-rate";
-    case RunFigure::Disturbance:
-      return "fig15-disturbance";
-    case RunFigure::BaseAttitude:
-      return "base-attitude";
-    case RunFigure::EndEffectorPath:
-      return "end-effector-path";
-    case RunFigure::PhasePortrait:
-      return "phase-portrait";
-  }
-  throw std::invalid_argument("figureStem: unknown figure");
+  return entryOf(which).stem;
 }
 
 std::string figureCaption(RunFigure which, const RunInfo& info) {
@@ -332,11 +634,12 @@ std::vector<int> traceJoints(const sim::Trace& trace) {
 }
 
 std::vector<std::string> missingColumns(RunFigure which, const sim::Trace& trace) {
+  const RunFigureEntry& e = entryOf(which);
   const std::vector<int> joints = jointsOf(trace);
   std::vector<std::string> out;
   // Without joints the joint columns cannot be listed: "q2" stands for them.
-  if (joints.empty() && perJoint(which)) out.push_back("q2");
-  for (const auto& c : requiredColumns(which, joints))
+  if (joints.empty() && !e.joint_stems.empty()) out.push_back("q2");
+  for (const auto& c : requiredColumns(e, joints))
     if (trace.indexOf(c) < 0) out.push_back(c);
   return out;
 }
@@ -347,305 +650,47 @@ bool hasFigure(RunFigure which, const sim::Trace& trace, const RunInfo& info) {
 }
 
 plot::Figure runFigure(RunFigure which, const sim::Trace& trace, const RunInfo& info) {
-  switch (which) {
-    case RunFigure::Gains:
-      return gainsFigure(trace, info);
-    case RunFigure::Trajectory:
-      return trajectoryFigure(trace, info);
-    case RunFigure::Error:
-      return errorFigure(trace, info);
-    case RunFigure::Torque:
-      return torqueFigure(trace, info);
-    case RunFigure::SlidingSurface:
-      return slidingSurfaceFigure(trace, info);
-    case RunFigure::Lyapunov:
-      return lyapunovFigure(trace, info);
-    case RunFigure::LyapunovRate:
-      return lyapunovRateFigure(trace, info);
-    case RunFigure::Disturbance:
-      return disturbanceFigure(trace, info);
-    case RunFigure::BaseAttitude:
-      return baseAttitudeFigure(trace, info);
-    case RunFigure::EndEffectorPath:
-      return endEffectorPathFigure(trace, info);
-    case RunFigure::PhasePortrait:
-      return phasePortraitFigure(trace, info);
-  }
+  for (const auto& spec : jointFigureSpecs())
+    if (spec.which == which) return jointTimeFigure(spec, trace, info);
+  for (const auto& spec : scalarFigureSpecs())
+    if (spec.which == which) return scalarTimeFigure(spec, trace, info);
+  if (which == RunFigure::EndEffectorPath) return pathFigure(trace, info);
+  if (which == RunFigure::PhasePortrait) return phaseFigure(trace, info);
   throw std::invalid_argument("runFigure: unknown figure");
 }
 
 plot::Figure gainsFigure(const sim::Trace& trace, const RunInfo& info) {
-  const auto joints = requireColumns(RunFigure::Gains, trace);
-  const auto& t = trace.column("t");
-  const GainUnits u = gainUnits(info.controller);
-  Figure f = jointFigure("Fig. 8: gains K_P, K_D, K_I over time" + runSuffix(info), joints);
-  for (std::size_t i = 0; i < joints.size(); ++i) {
-    Panel& p = f.panels[i];
-    const int j = joints[i];
-    p.lines.push_back({"K_P (" + u.kp + ")", t, trace.column(jointColumn("Kp", j))});
-    p.lines.push_back(
-        {"K_D (" + u.kd + ")", t, trace.column(jointColumn("Kd", j)), std::nullopt, Dash::Dashed});
-    p.lines.push_back(
-        {"K_I (" + u.ki + ")", t, trace.column(jointColumn("Ki", j)), std::nullopt, Dash::DashDot});
-    p.y.label = "gain (units in legend)";
-    p.y.min = 0.0;  // gains are positive: their size is read against zero
-    p.legend = plot::LegendPlacement::Outside;
-    addEventMarkers(p, info, t, i == 0);
-  }
-  finishTimeFigure(f);
-  return f;
+  return runFigure(RunFigure::Gains, trace, info);
 }
-
 plot::Figure trajectoryFigure(const sim::Trace& trace, const RunInfo& info) {
-  const auto joints = requireColumns(RunFigure::Trajectory, trace);
-  const auto& t = trace.column("t");
-  Figure f = jointFigure("Fig. 9: desired and actual joint angles" + runSuffix(info), joints);
-  for (std::size_t i = 0; i < joints.size(); ++i) {
-    Panel& p = f.panels[i];
-    const int j = joints[i];
-    p.lines.push_back(
-        {"desired", t, trace.column(jointColumn("qd", j)), po::black, Dash::Dashed, 1.2});
-    p.lines.push_back({"actual", t, trace.column(jointColumn("q", j)), po::blue, Dash::Solid, 1.6});
-    p.y.label = plot::axisLabel("joint angle", "q" + sub(j), "rad");
-    addEventMarkers(p, info, t, i == 0);
-  }
-  finishTimeFigure(f);
-  return f;
+  return runFigure(RunFigure::Trajectory, trace, info);
 }
-
 plot::Figure errorFigure(const sim::Trace& trace, const RunInfo& info) {
-  const auto joints = requireColumns(RunFigure::Error, trace);
-  const auto& t = trace.column("t");
-  Figure f = jointFigure("Fig. 10: joint angle error e = q_d \u2212 q" + runSuffix(info), joints);
-  for (std::size_t i = 0; i < joints.size(); ++i) {
-    Panel& p = f.panels[i];
-    const int j = joints[i];
-    p.lines.push_back({"", t, trace.column(jointColumn("e", j)), po::blue});
-    p.hlines.push_back({0.0});
-    p.y.label = plot::axisLabel("error", "e" + sub(j), "rad");
-    addEventMarkers(p, info, t, i == 0);
-  }
-  finishTimeFigure(f);
-  return f;
+  return runFigure(RunFigure::Error, trace, info);
 }
-
 plot::Figure torqueFigure(const sim::Trace& trace, const RunInfo& info) {
-  const auto joints = requireColumns(RunFigure::Torque, trace);
-  const auto& t = trace.column("t");
-  Figure f = jointFigure("Fig. 11: exerted joint torque" + runSuffix(info), joints);
-  for (std::size_t i = 0; i < joints.size(); ++i) {
-    Panel& p = f.panels[i];
-    const int j = joints[i];
-    p.lines.push_back({"torque \u03C4" + sub(j), t, trace.column(jointColumn("tau", j)), po::blue});
-    const std::string dist = jointColumn("dist", j);
-    if (trace.indexOf(dist) >= 0 && anyNonZero(trace.column(dist)))
-      p.lines.push_back(
-          {"disturbance d" + sub(j), t, trace.column(dist), po::orange, Dash::Dashed, 1.4});
-    p.hlines.push_back({0.0});
-    p.y.label = plot::axisLabel("torque", "\u03C4" + sub(j), "N m");
-    addEventMarkers(p, info, t, i == 0);
-  }
-  finishTimeFigure(f);
-  return f;
+  return runFigure(RunFigure::Torque, trace, info);
 }
-
 plot::Figure slidingSurfaceFigure(const sim::Trace& trace, const RunInfo& info) {
-  const auto joints = requireColumns(RunFigure::SlidingSurface, trace);
-  const auto& t = trace.column("t");
-  const bool layer = std::isfinite(info.delta) && info.delta > 0.0;
-  const std::string band_name = "boundary layer \u00B1\u03B4";
-  Figure f = jointFigure(
-      "Fig. 12: sliding surfaces" +
-          (layer ? " and the boundary layer \u00B1\u03B4 = \u00B1" + number(info.delta) + " rad/s"
-                 : std::string(" (no boundary layer)")) +
-          runSuffix(info),
-      joints);
-  for (std::size_t i = 0; i < joints.size(); ++i) {
-    Panel& p = f.panels[i];
-    const int j = joints[i];
-    if (layer) p.bands.push_back({-info.delta, info.delta, band_name});
-    p.lines.push_back({"S" + sub(j), t, trace.column(jointColumn("S", j)), po::blue});
-    p.hlines.push_back({0.0});
-    p.y.label = plot::axisLabel("sliding surface", "S" + sub(j), "rad/s");
-    addEventMarkers(p, info, t, i == 0);
-  }
-  if (layer) {
-    Panel p;
-    p.title = "close-up of the boundary layer (\u00B14\u03B4)";
-    p.bands.push_back({-info.delta, info.delta, band_name});
-    for (std::size_t i = 0; i < joints.size(); ++i) {
-      const Dash dash = i == 0 ? Dash::Solid : (i == 1 ? Dash::Dashed : Dash::DashDot);
-      p.lines.push_back(
-          {"S" + sub(joints[i]), t, trace.column(jointColumn("S", joints[i])), std::nullopt, dash});
-    }
-    p.hlines.push_back({0.0});
-    p.y.min = -4.0 * info.delta;
-    p.y.max = 4.0 * info.delta;
-    p.y.label = plot::axisLabel("sliding surface", "S", "rad/s");
-    p.height = jointPanelHeight(joints.size());
-    addEventMarkers(p, info, t, false);
-    f.panels.push_back(std::move(p));
-  }
-  finishTimeFigure(f);
-  return f;
+  return runFigure(RunFigure::SlidingSurface, trace, info);
 }
-
 plot::Figure lyapunovFigure(const sim::Trace& trace, const RunInfo& info) {
-  requireColumns(RunFigure::Lyapunov, trace);
-  const auto& t = trace.column("t");
-  Figure f;
-  f.title = "Fig. 13: Lyapunov functions V (Eq. 44) and V_M" + runSuffix(info);
-  f.share_x = true;
-  Panel v;
-  v.title = "the paper's V = \u00BD S\u1D40S";
-  v.lines.push_back({"", t, trace.column("V"), po::blue});
-  v.y.label = plot::axisLabel("", "V", "rad\u00B2/s\u00B2");
-  v.height = 200;
-  addEventMarkers(v, info, t, true);
-  Panel vm;
-  vm.title = "inertia-weighted V_M = \u00BD s\u1D40M*s, s = K_D\u207B\u00B9S";
-  vm.lines.push_back({"", t, trace.column("VM"), po::vermillion});
-  vm.y.label = plot::axisLabel("", "V_M", "J");
-  vm.height = 200;
-  addEventMarkers(vm, info, t, false);
-  f.panels = {std::move(v), std::move(vm)};
-  finishTimeFigure(f);
-  return f;
+  return runFigure(RunFigure::Lyapunov, trace, info);
 }
-
 plot::Figure lyapunovRateFigure(const sim::Trace& trace, const RunInfo& info) {
-  requireColumns(RunFigure::LyapunovRate, trace);
-  const auto& t = trace.column("t");
-  Figure f;
-  f.title = "Fig. 14: rates dV/dt and dV_M/dt, intervals where they are positive shaded" +
-            runSuffix(info);
-  f.share_x = true;
-  Panel dv;
-  dv.title = "dV/dt of the paper's V";
-  dv.spans = positiveSpans(t, trace.column("dV"), "dV/dt > 0");
-  dv.lines.push_back({"dV/dt", t, trace.column("dV"), po::blue});
-  dv.hlines.push_back({0.0});
-  dv.y.label = plot::axisLabel("", "dV/dt", "rad\u00B2/s\u00B3");
-  dv.legend = plot::LegendPlacement::Outside;
-  dv.height = 200;
-  addEventMarkers(dv, info, t, true);
-  Panel dvm;
-  dvm.title = "dV_M/dt of the inertia-weighted V_M";
-  dvm.spans = positiveSpans(t, trace.column("dVM"), "dV_M/dt > 0");
-  dvm.lines.push_back({"dV_M/dt", t, trace.column("dVM"), po::blue});
-  dvm.hlines.push_back({0.0});
-  dvm.y.label = plot::axisLabel("", "dV_M/dt", "W");
-  dvm.legend = plot::LegendPlacement::Outside;
-  dvm.height = 200;
-  addEventMarkers(dvm, info, t, false);
-  f.panels = {std::move(dv), std::move(dvm)};
-  finishTimeFigure(f);
-  return f;
+  return runFigure(RunFigure::LyapunovRate, trace, info);
 }
-
 plot::Figure disturbanceFigure(const sim::Trace& trace, const RunInfo& info) {
-  if (!info.disturbance_onset || !std::isfinite(*info.disturbance_onset))
-    throw std::invalid_argument(figureName(RunFigure::Disturbance) +
-                                ": the run has no disturbance onset");
-  const auto joints = requireColumns(RunFigure::Disturbance, trace);
-  const auto& t = trace.column("t");
-  const double onset = *info.disturbance_onset;
-  const double t_from = t.empty() ? onset - 2.0 : std::max(t.front(), onset - 2.0);
-  Figure f = jointFigure(
-      "Fig. 15: disturbance rejection, error from t = " + number(onset) + " s" + runSuffix(info),
-      joints);
-  for (std::size_t i = 0; i < joints.size(); ++i) {
-    Panel& p = f.panels[i];
-    const int j = joints[i];
-    auto [tw, ew] = from(t, trace.column(jointColumn("e", j)), t_from);
-    p.lines.push_back({"", std::move(tw), std::move(ew), po::blue});
-    p.hlines.push_back({0.0});
-    p.markers.push_back({onset, i == 0 ? "disturbance on, t = " + number(onset) + " s" : "",
-                         kOnsetColor, Dash::DashDot});
-    p.y.label = plot::axisLabel("error", "e" + sub(j), "rad");
-  }
-  Panel& bottom = f.panels.back();
-  bottom.x.min = t_from;
-  if (!t.empty() && t.back() > t_from) bottom.x.max = t.back();
-  finishTimeFigure(f);
-  return f;
+  return runFigure(RunFigure::Disturbance, trace, info);
 }
-
 plot::Figure baseAttitudeFigure(const sim::Trace& trace, const RunInfo& info) {
-  requireColumns(RunFigure::BaseAttitude, trace);
-  const auto& t = trace.column("t");
-  Figure f;
-  f.title = "Base attitude: yaw of the free-floating base" + runSuffix(info);
-  Panel p;
-  p.lines.push_back({"", t, trace.column("base_yaw"), po::blue});
-  p.hlines.push_back({0.0});
-  p.y.label = plot::axisLabel("base yaw", "\u03C8", "rad");
-  p.x.label = timeLabel();
-  p.height = 240;
-  addEventMarkers(p, info, t, true);
-  f.panels.push_back(std::move(p));
-  return f;
+  return runFigure(RunFigure::BaseAttitude, trace, info);
 }
-
 plot::Figure endEffectorPathFigure(const sim::Trace& trace, const RunInfo& info) {
-  requireColumns(RunFigure::EndEffectorPath, trace);
-  const auto& x = trace.column("ee_x");
-  const auto& y = trace.column("ee_y");
-  Figure f;
-  f.title = "End-effector path in the inertial plane" + runSuffix(info);
-  f.width = 520;
-  Panel p;
-  p.lines.push_back({"path", x, y, po::blue});
-  if (!x.empty()) {
-    // The end over the start, smaller: both visible when the path returns.
-    p.points.push_back(
-        {"start", {x.front()}, {y.front()}, po::bluish_green, plot::MarkerShape::Circle, 10});
-    p.points.push_back(
-        {"end", {x.back()}, {y.back()}, po::vermillion, plot::MarkerShape::Square, 6});
-  }
-  p.x.label = plot::axisLabel("", "x", "m");
-  p.y.label = plot::axisLabel("", "y", "m");
-  p.equal_aspect = true;
-  p.legend = plot::LegendPlacement::Outside;
-  p.height = 360;
-  f.panels.push_back(std::move(p));
-  return f;
+  return runFigure(RunFigure::EndEffectorPath, trace, info);
 }
-
 plot::Figure phasePortraitFigure(const sim::Trace& trace, const RunInfo& info) {
-  const auto joints = requireColumns(RunFigure::PhasePortrait, trace);
-  static const char* const kTerms[] = {"NB", "NM", "NS", "ZO", "PS", "PM", "PB"};
-  Figure f;
-  f.title = "Phase portraits (e, \u0117) over the fuzzy rule grid" + runSuffix(info);
-  f.width = 600;
-  const plot::Color grid_line = plot::Color::hex(0x8C8C8C);
-  for (int j : joints) {
-    const auto& e = trace.column(jointColumn("e", j));
-    const auto& de = trace.column(jointColumn("de", j));
-    Panel p;
-    p.title = "joint " + std::to_string(j);
-    for (int k = 0; k <= 6; ++k) {
-      const double c = -1.0 + k / 3.0;
-      const Dash dash = (k == 0 || k == 6) ? Dash::Dashed : Dash::Dotted;
-      p.markers.push_back({c, kTerms[k], grid_line, dash});
-      p.hlines.push_back({c, "", grid_line, dash});
-    }
-    p.lines.push_back({"path", e, de, po::blue});
-    if (!e.empty()) {
-      p.points.push_back(
-          {"start", {e.front()}, {de.front()}, po::bluish_green, plot::MarkerShape::Circle, 10});
-      p.points.push_back(
-          {"end", {e.back()}, {de.back()}, po::vermillion, plot::MarkerShape::Square, 6});
-    }
-    p.x.label = plot::axisLabel("error", "e" + sub(j), "rad");
-    p.y.label = plot::axisLabel("error rate", "\u0117" + sub(j), "rad/s");
-    p.x.grid = false;  // the rule grid is the grid
-    p.y.grid = false;
-    p.legend = plot::LegendPlacement::Outside;
-    p.height = 300;
-    f.panels.push_back(std::move(p));
-  }
-  return f;
+  return runFigure(RunFigure::PhasePortrait, trace, info);
 }
 
 std::vector<Interval> positiveIntervals(const std::vector<double>& t, const std::vector<double>& x,
@@ -681,11 +726,8 @@ std::vector<Interval> positiveIntervals(const std::vector<double>& t, const std:
 
 plot::Figure comparisonFigure(const std::vector<LabeledTrace>& runs, const std::string& stem,
                               const std::string& case_name) {
-  const auto& qs = quantities();
-  const auto q =
-      std::find_if(qs.begin(), qs.end(), [&](const Quantity& x) { return x.stem == stem; });
-  if (q == qs.end())
-    throw std::invalid_argument("comparisonFigure: unknown quantity '" + stem + "'");
+  const Quantity* q = findQuantity(stem);
+  if (!q) throw std::invalid_argument("comparisonFigure: unknown quantity '" + stem + "'");
   if (runs.empty()) throw std::invalid_argument("comparisonFigure: no runs");
   for (const auto& r : runs)
     if (!r.trace)
@@ -770,11 +812,8 @@ std::vector<WrittenFigure> writeComparisonFigures(const std::vector<LabeledTrace
   std::string labels;
   for (const auto& r : runs) labels += (labels.empty() ? "" : ", ") + r.label;
   for (const auto& stem : stems) {
-    const auto& qs = quantities();
-    const auto q =
-        std::find_if(qs.begin(), qs.end(), [&](const Quantity& x) { return x.stem == stem; });
-    if (q == qs.end())
-      throw std::invalid_argument("writeComparisonFigures: unknown quantity '" + stem + "'");
+    const Quantity* q = findQuantity(stem);
+    if (!q) throw std::invalid_argument("writeComparisonFigures: unknown quantity '" + stem + "'");
     bool all = !runs.empty();
     for (const auto& r : runs) {
       if (!r.trace) throw std::invalid_argument("writeComparisonFigures: a run has no trace");

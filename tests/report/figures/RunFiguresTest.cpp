@@ -15,22 +15,12 @@
 #include "report/plot/Text.h"
 #include "report/plot/TextFormat.h"
 #include "sim/ClosedLoopTrace.h"
-#include "sim/Simulation.h"
 
 namespace spacearm::report {
 namespace {
 
 namespace fs = std::filesystem;
 constexpr double kPi = 3.14159265358979323846;
-
-// The trace columns of a closed-loop run with n active joints, as the simulator writes them:
-// the plant's (sim::traceColumns), then the closed-loop ones (sim::closedLoopColumns).
-std::vector<std::string> closedLoopTraceColumns(int n) {
-  std::vector<std::string> c = sim::traceColumns(n);
-  const std::vector<std::string> closed = sim::closedLoopColumns(n);
-  c.insert(c.end(), closed.begin(), closed.end());
-  return c;
-}
 
 // A trace from named column functions of the sample index (unnamed columns are 0).
 sim::Trace makeTrace(const std::vector<std::string>& columns, std::size_t rows,
@@ -148,8 +138,8 @@ SynthRun realisticRun(const std::string& case_name, int n = 2, double dt = 0.01,
       VM[i] += 0.5 * (3.0 / (1 + k)) * s * s;
     }
 
-  SynthRun run{sim::Trace(closedLoopTraceColumns(n)), info};
-  const auto cols = closedLoopTraceColumns(n);
+  SynthRun run{sim::Trace(sim::closedLoopTraceColumns(n)), info};
+  const auto cols = sim::closedLoopTraceColumns(n);
   std::vector<double> row(cols.size());
   const auto set = [&](const std::string& name, double v) {
     row[static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin())] = v;
@@ -203,7 +193,7 @@ SynthRun realisticRun(const std::string& case_name, int n = 2, double dt = 0.01,
 // S2 = 0.2 exp(-t) cos(5t), S3 = 0, dV = S2 dS2/dt, dVM = sin(2t) on [0, 10] at dt.
 sim::Trace analyticTrace(double dt) {
   const auto rows = static_cast<std::size_t>(std::lround(10.0 / dt)) + 1;
-  return makeTrace(closedLoopTraceColumns(2), rows, [&](std::size_t i, auto&, const auto& at) {
+  return makeTrace(sim::closedLoopTraceColumns(2), rows, [&](std::size_t i, auto&, const auto& at) {
     const double t = dt * static_cast<double>(i);
     const double s = 0.2 * std::exp(-t) * std::cos(5 * t);
     const double ds = 0.2 * std::exp(-t) * (-std::cos(5 * t) - 5 * std::sin(5 * t));
@@ -483,7 +473,7 @@ TEST_F(RunFiguresTest, JointsComeFromTheTrace) {
 
 TEST_F(RunFiguresTest, MissingColumnsAreNamed) {
   // An open-loop trace: joint states and torques, no controller columns.
-  std::vector<std::string> cols = closedLoopTraceColumns(2);
+  std::vector<std::string> cols = sim::closedLoopTraceColumns(2);
   cols.resize(static_cast<std::size_t>(std::find(cols.begin(), cols.end(), "qd2") - cols.begin()));
   const sim::Trace open = makeTrace(cols, 50, [](std::size_t i, auto&, const auto& at) {
     at("t") = 0.1 * static_cast<double>(i);
@@ -505,16 +495,37 @@ TEST_F(RunFiguresTest, MissingColumnsAreNamed) {
   EXPECT_TRUE(missingColumns(RunFigure::Torque, open).empty());
   EXPECT_FALSE(hasFigure(RunFigure::SlidingSurface, open, {}));
   EXPECT_TRUE(hasFigure(RunFigure::EndEffectorPath, open, {}));
+  std::vector<std::string> drawn;
   for (RunFigure which : allRunFigures()) {
     SCOPED_TRACE(figureStem(which));
     RunInfo info;
     info.disturbance_onset = 2.0;
-    if (hasFigure(which, open, info)) {
-      EXPECT_NO_THROW(runFigure(which, open, info));
-    } else {
+    if (!hasFigure(which, open, info)) {
       EXPECT_THROW(runFigure(which, open, info), std::invalid_argument);
+      continue;
     }
+    // What can be drawn is drawn from the trace's columns, on plot areas inside the page.
+    const plot::Figure f = runFigure(which, open, info);
+    const plot::FigureLayout l = plot::layoutFigure(f, fonts);
+    ASSERT_FALSE(f.panels.empty());
+    for (std::size_t i = 0; i < f.panels.size(); ++i) {
+      ASSERT_FALSE(f.panels[i].lines.empty()) << "panel " << i;
+      for (const auto& line : f.panels[i].lines)
+        EXPECT_TRUE(std::any_of(open.columns().begin(), open.columns().end(),
+                                [&](const std::string& c) { return open.column(c) == line.y; }))
+            << "panel " << i << " line '" << line.name << "' is no column of the trace";
+      const plot::Rect& r = l.panels[i].plot;
+      EXPECT_GT(r.w, 200.0) << "panel " << i;
+      EXPECT_GT(r.h, 100.0) << "panel " << i;
+      EXPECT_GT(r.x, 0.0);
+      EXPECT_GT(r.y, 0.0);
+      EXPECT_LT(r.right(), l.width);
+      EXPECT_LT(r.bottom(), l.height);
+    }
+    drawn.push_back(figureStem(which));
   }
+  EXPECT_EQ(drawn,
+            (std::vector<std::string>{"fig11-torque", "base-attitude", "end-effector-path"}));
   EXPECT_THROW(lyapunovRateFigure(open, {}), std::invalid_argument);
 
   // A closed-loop trace without a disturbance onset has no Fig. 15.
