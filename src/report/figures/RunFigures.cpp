@@ -659,40 +659,6 @@ plot::Figure runFigure(RunFigure which, const sim::Trace& trace, const RunInfo& 
   throw std::invalid_argument("runFigure: unknown figure");
 }
 
-plot::Figure gainsFigure(const sim::Trace& trace, const RunInfo& info) {
-  return runFigure(RunFigure::Gains, trace, info);
-}
-plot::Figure trajectoryFigure(const sim::Trace& trace, const RunInfo& info) {
-  return runFigure(RunFigure::Trajectory, trace, info);
-}
-plot::Figure errorFigure(const sim::Trace& trace, const RunInfo& info) {
-  return runFigure(RunFigure::Error, trace, info);
-}
-plot::Figure torqueFigure(const sim::Trace& trace, const RunInfo& info) {
-  return runFigure(RunFigure::Torque, trace, info);
-}
-plot::Figure slidingSurfaceFigure(const sim::Trace& trace, const RunInfo& info) {
-  return runFigure(RunFigure::SlidingSurface, trace, info);
-}
-plot::Figure lyapunovFigure(const sim::Trace& trace, const RunInfo& info) {
-  return runFigure(RunFigure::Lyapunov, trace, info);
-}
-plot::Figure lyapunovRateFigure(const sim::Trace& trace, const RunInfo& info) {
-  return runFigure(RunFigure::LyapunovRate, trace, info);
-}
-plot::Figure disturbanceFigure(const sim::Trace& trace, const RunInfo& info) {
-  return runFigure(RunFigure::Disturbance, trace, info);
-}
-plot::Figure baseAttitudeFigure(const sim::Trace& trace, const RunInfo& info) {
-  return runFigure(RunFigure::BaseAttitude, trace, info);
-}
-plot::Figure endEffectorPathFigure(const sim::Trace& trace, const RunInfo& info) {
-  return runFigure(RunFigure::EndEffectorPath, trace, info);
-}
-plot::Figure phasePortraitFigure(const sim::Trace& trace, const RunInfo& info) {
-  return runFigure(RunFigure::PhasePortrait, trace, info);
-}
-
 std::vector<Interval> positiveIntervals(const std::vector<double>& t, const std::vector<double>& x,
                                         double min_gap) {
   if (t.size() != x.size())

@@ -28,17 +28,22 @@ struct RunInfo {
 
 // The figures of one run, in report order.
 enum class RunFigure {
-  Gains,            // Fig. 8
-  Trajectory,       // Fig. 9
-  Error,            // Fig. 10
-  Torque,           // Fig. 11
-  SlidingSurface,   // Fig. 12
-  Lyapunov,         // Fig. 13
-  LyapunovRate,     // Fig. 14
-  Disturbance,      // Fig. 15
-  BaseAttitude,     // beyond the paper
-  EndEffectorPath,  // beyond the paper
-  PhasePortrait,    // beyond the paper
+  Gains,       // Fig. 8: K_P, K_D, K_I per joint
+  Trajectory,  // Fig. 9: q_d and q per joint
+  Error,       // Fig. 10: e per joint
+  Torque,      // Fig. 11: tau per joint, with the disturbance torque where there is one
+  // Fig. 12: one panel of S_k per joint, the band +-delta shaded, and a close-up of all S_k at
+  // +-4 delta (the band is thin beside the start of a step). With delta <= 0 (the sgn variant):
+  // no band and no close-up.
+  SlidingSurface,
+  Lyapunov,  // Fig. 13: V; V_M
+  // Fig. 14: dV/dt and dV_M/dt, each with the spans where it is > 0 shaded (positiveIntervals,
+  // gaps under 1/2000 of the run merged: below half a point on the page).
+  LyapunovRate,
+  Disturbance,      // Fig. 15: e_k from onset - 2 s to the end, the onset marked
+  BaseAttitude,     // beyond the paper: the base's yaw
+  EndEffectorPath,  // beyond the paper: in the x-y plane, equal aspect
+  PhasePortrait,    // beyond the paper: e_k against de_k over the fuzzy rule grid
 };
 std::vector<RunFigure> allRunFigures();
 
@@ -55,28 +60,9 @@ std::vector<std::string> missingColumns(RunFigure which, const sim::Trace& trace
 // Whether the figure can be drawn: no column missing and, for Disturbance, an onset in info.
 bool hasFigure(RunFigure which, const sim::Trace& trace, const RunInfo& info);
 
-// One figure. Each throws std::invalid_argument naming the first missing column (or the missing
-// disturbance onset); see hasFigure.
+// One figure. Throws std::invalid_argument naming the first missing column (or, for
+// Disturbance, the missing disturbance onset); see hasFigure.
 plot::Figure runFigure(RunFigure which, const sim::Trace& trace, const RunInfo& info);
-
-plot::Figure gainsFigure(const sim::Trace& trace, const RunInfo& info);       // Fig. 8
-plot::Figure trajectoryFigure(const sim::Trace& trace, const RunInfo& info);  // Fig. 9
-plot::Figure errorFigure(const sim::Trace& trace, const RunInfo& info);       // Fig. 10
-plot::Figure torqueFigure(const sim::Trace& trace, const RunInfo& info);      // Fig. 11
-// Fig. 12: one panel of S_k per joint, the band +-delta shaded, and a close-up of all S_k at
-// +-4 delta (the band is thin beside the start of a step). With delta <= 0 (the sgn variant):
-// no band and no close-up.
-plot::Figure slidingSurfaceFigure(const sim::Trace& trace, const RunInfo& info);
-plot::Figure lyapunovFigure(const sim::Trace& trace, const RunInfo& info);  // Fig. 13: V; V_M
-// Fig. 14: dV/dt and dV_M/dt, each with the spans where it is > 0 shaded (positiveIntervals,
-// gaps under 1/2000 of the run merged: below half a point on the page).
-plot::Figure lyapunovRateFigure(const sim::Trace& trace, const RunInfo& info);
-// Fig. 15: e_k from onset - 2 s to the end, the onset marked. Needs info.disturbance_onset.
-plot::Figure disturbanceFigure(const sim::Trace& trace, const RunInfo& info);
-plot::Figure baseAttitudeFigure(const sim::Trace& trace, const RunInfo& info);
-plot::Figure endEffectorPathFigure(const sim::Trace& trace, const RunInfo& info);  // equal aspect
-// e_k against de_k per joint over the fuzzy rule grid (term centres -1 + k/3, k = 0..6).
-plot::Figure phasePortraitFigure(const sim::Trace& trace, const RunInfo& info);
 
 // An interval [t0, t1] of time.
 struct Interval {

@@ -1,8 +1,10 @@
 // Where a bar of a grouped bar chart stands on the page.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 
+#include "report/plot/Figure.h"
 #include "report/plot/Geometry.h"
 
 namespace spacearm::plot {
@@ -13,5 +15,16 @@ namespace spacearm::plot {
 // neighbours stay apart. The rectangle spans from y = 0 to y = value (either way up).
 Rect barRect(const LinearMap& x, const LinearMap& y, std::size_t category, std::size_t series,
              std::size_t series_count, double value);
+
+// f(rect, series) for every bar of the chart with a finite value (none where it is not),
+// category by category.
+template <class F>
+void forEachBar(const BarChart& b, const LinearMap& x, const LinearMap& y, F&& f) {
+  for (std::size_t c = 0; c < b.categories.size(); ++c)
+    for (std::size_t s = 0; s < b.series.size(); ++s) {
+      const double v = b.series[s].values[c];
+      if (std::isfinite(v)) f(barRect(x, y, c, s, b.series.size(), v), s);
+    }
+}
 
 }  // namespace spacearm::plot

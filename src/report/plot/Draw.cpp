@@ -265,16 +265,11 @@ class PanelPainter {
 
   void bars() {
     if (!p_.bars) return;
-    const auto& b = *p_.bars;
-    for (std::size_t c = 0; c < b.categories.size(); ++c)
-      for (std::size_t s = 0; s < b.series.size(); ++s) {
-        const double v = b.series[s].values[c];
-        if (!std::isfinite(v)) continue;
-        const Rect r = barRect(pl_.x, pl_.y, c, s, b.series.size(), v);
-        cairo_rectangle(cr_, r.x, r.y, r.w, r.h);
-        setColor(cr_, pl_.bar_colors[s]);
-        cairo_fill(cr_);
-      }
+    forEachBar(*p_.bars, pl_.x, pl_.y, [&](const Rect& r, std::size_t s) {
+      cairo_rectangle(cr_, r.x, r.y, r.w, r.h);
+      setColor(cr_, pl_.bar_colors[s]);
+      cairo_fill(cr_);
+    });
     setPen(cr_, ink::frame, 0.8, Dash::Solid);
     const double y0 = pl_.y(0.0);
     strokeLine(cr_, pl_.plot.x, y0, pl_.plot.right(), y0);

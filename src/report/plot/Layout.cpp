@@ -246,18 +246,12 @@ std::vector<Point> occupiedSamples(const Panel& p, const PanelLayout& pl) {
     const std::vector<Point> line = {{px, pl.plot.y}, {px, pl.plot.bottom()}};
     samplePolyline(line, 2.0, clip, out);
   }
-  if (p.bars) {
-    const auto& b = *p.bars;
-    for (std::size_t c = 0; c < b.categories.size(); ++c)
-      for (std::size_t s = 0; s < b.series.size(); ++s) {
-        const double v = b.series[s].values[c];
-        if (!std::isfinite(v)) continue;
-        const Rect bar = barRect(pl.x, pl.y, c, s, b.series.size(), v);
-        for (double yy = bar.y; yy <= bar.bottom(); yy += 3.0)
-          for (double xx = bar.x; xx <= bar.right(); xx += 3.0)
-            if (clip.contains({xx, yy})) out.push_back({xx, yy});
-      }
-  }
+  if (p.bars)  // a grid of samples 3 pt apart over each bar
+    forEachBar(*p.bars, pl.x, pl.y, [&](const Rect& bar, std::size_t) {
+      for (double yy = bar.y; yy <= bar.bottom(); yy += 3.0)
+        for (double xx = bar.x; xx <= bar.right(); xx += 3.0)
+          if (clip.contains({xx, yy})) out.push_back({xx, yy});
+    });
   return out;
 }
 

@@ -269,7 +269,7 @@ TEST(PositiveIntervals, CrossingsInterpolatedAndRunsAtTheEnds) {
 TEST_F(RunFiguresTest, LyapunovRateSpansMatchTheAnalyticIntervals) {
   const double dt = 0.001;
   const sim::Trace trace = analyticTrace(dt);
-  const plot::Figure f = lyapunovRateFigure(trace, {});
+  const plot::Figure f = runFigure(RunFigure::LyapunovRate, trace, {});
   ASSERT_EQ(f.panels.size(), 2u);
   const auto expected = analyticDvPositive(10.0);
   ASSERT_EQ(expected.size(), 16u);
@@ -322,7 +322,7 @@ TEST_F(RunFiguresTest, BoundaryBandIsAtPlusMinusDelta) {
   const sim::Trace trace = analyticTrace(0.001);
   RunInfo info;
   info.delta = 0.05;
-  const plot::Figure f = slidingSurfaceFigure(trace, info);
+  const plot::Figure f = runFigure(RunFigure::SlidingSurface, trace, info);
   ASSERT_EQ(f.panels.size(), 3u);  // S2, S3, the close-up
   for (const auto& p : f.panels) {
     ASSERT_EQ(p.bands.size(), 1u);
@@ -360,7 +360,7 @@ TEST_F(RunFiguresTest, BoundaryBandIsAtPlusMinusDelta) {
 
 TEST_F(RunFiguresTest, FiguresHaveTheExpectedPanelsSeriesAndLabels) {
   const SynthRun run = realisticRun("disturbance");
-  const plot::Figure gains = gainsFigure(run.trace, run.info);
+  const plot::Figure gains = runFigure(RunFigure::Gains, run.trace, run.info);
   ASSERT_EQ(gains.panels.size(), 2u);
   EXPECT_EQ(gains.panels[0].title, "joint 2");
   EXPECT_EQ(gains.panels[1].title, "joint 3");
@@ -373,9 +373,9 @@ TEST_F(RunFiguresTest, FiguresHaveTheExpectedPanelsSeriesAndLabels) {
   EXPECT_EQ(gains.panels[1].lines[2].y, run.trace.column("Ki3"));
   RunInfo pid = run.info;
   pid.controller = "pid";
-  EXPECT_EQ(gainsFigure(run.trace, pid).panels[0].lines[0].name, "K_P (N m/rad)");
+  EXPECT_EQ(runFigure(RunFigure::Gains, run.trace, pid).panels[0].lines[0].name, "K_P (N m/rad)");
 
-  const plot::Figure traj = trajectoryFigure(run.trace, run.info);
+  const plot::Figure traj = runFigure(RunFigure::Trajectory, run.trace, run.info);
   ASSERT_EQ(traj.panels.size(), 2u);
   EXPECT_EQ(traj.panels[0].lines[0].name, "desired");
   EXPECT_EQ(traj.panels[0].lines[0].y, run.trace.column("qd2"));
@@ -384,29 +384,29 @@ TEST_F(RunFiguresTest, FiguresHaveTheExpectedPanelsSeriesAndLabels) {
 
   // Reference edges inside the run are marked (labelled on the top panel only).
   const SynthRun pulse = realisticRun("pulse");
-  const plot::Figure ptraj = trajectoryFigure(pulse.trace, pulse.info);
+  const plot::Figure ptraj = runFigure(RunFigure::Trajectory, pulse.trace, pulse.info);
   ASSERT_EQ(ptraj.panels[0].markers.size(), 2u);
   EXPECT_EQ(ptraj.panels[0].markers[0].x, 5.0);
   EXPECT_EQ(ptraj.panels[0].markers[1].x, 25.0);
   EXPECT_FALSE(ptraj.panels[0].markers[0].label.empty());
   EXPECT_TRUE(ptraj.panels[1].markers[0].label.empty());
 
-  const plot::Figure torque = torqueFigure(run.trace, run.info);
+  const plot::Figure torque = runFigure(RunFigure::Torque, run.trace, run.info);
   ASSERT_EQ(torque.panels[0].lines.size(), 2u);  // torque and the disturbance
   EXPECT_EQ(torque.panels[0].lines[1].name, "disturbance d\u2082");
   const auto onset = std::find_if(torque.panels[0].markers.begin(), torque.panels[0].markers.end(),
                                   [](const plot::VMarker& m) { return m.x == 20.0; });
   EXPECT_NE(onset, torque.panels[0].markers.end());
   // No disturbance column values: no disturbance series.
-  EXPECT_EQ(torqueFigure(pulse.trace, pulse.info).panels[0].lines.size(), 1u);
+  EXPECT_EQ(runFigure(RunFigure::Torque, pulse.trace, pulse.info).panels[0].lines.size(), 1u);
 
-  const plot::Figure lyap = lyapunovFigure(run.trace, run.info);
+  const plot::Figure lyap = runFigure(RunFigure::Lyapunov, run.trace, run.info);
   ASSERT_EQ(lyap.panels.size(), 2u);
   EXPECT_EQ(lyap.panels[0].lines[0].y, run.trace.column("V"));
   EXPECT_EQ(lyap.panels[1].lines[0].y, run.trace.column("VM"));
   EXPECT_EQ(lyap.panels[1].y.label, "V_M (J)");
 
-  const plot::Figure dist = disturbanceFigure(run.trace, run.info);
+  const plot::Figure dist = runFigure(RunFigure::Disturbance, run.trace, run.info);
   ASSERT_EQ(dist.panels.size(), 2u);
   for (const auto& p : dist.panels) {
     EXPECT_GE(p.lines[0].x.front(), 18.0);
@@ -417,7 +417,7 @@ TEST_F(RunFiguresTest, FiguresHaveTheExpectedPanelsSeriesAndLabels) {
   EXPECT_DOUBLE_EQ(dl.panels[1].x_axis.min, 18.0);
   EXPECT_DOUBLE_EQ(dl.panels[1].x_axis.max, 40.0);
 
-  const plot::Figure phase = phasePortraitFigure(run.trace, run.info);
+  const plot::Figure phase = runFigure(RunFigure::PhasePortrait, run.trace, run.info);
   ASSERT_EQ(phase.panels.size(), 2u);
   ASSERT_EQ(phase.panels[0].markers.size(), 7u);
   ASSERT_EQ(phase.panels[0].hlines.size(), 7u);
@@ -429,7 +429,7 @@ TEST_F(RunFiguresTest, FiguresHaveTheExpectedPanelsSeriesAndLabels) {
   EXPECT_EQ(phase.panels[1].lines[0].x, run.trace.column("e3"));
   EXPECT_EQ(phase.panels[1].lines[0].y, run.trace.column("de3"));
 
-  EXPECT_TRUE(endEffectorPathFigure(run.trace, run.info).panels[0].equal_aspect);
+  EXPECT_TRUE(runFigure(RunFigure::EndEffectorPath, run.trace, run.info).panels[0].equal_aspect);
 
   // Every figure: a title naming it, a unit on every y label and on the x label(s).
   for (RunFigure which : allRunFigures()) {
@@ -456,19 +456,20 @@ TEST_F(RunFiguresTest, FiguresHaveTheExpectedPanelsSeriesAndLabels) {
 TEST_F(RunFiguresTest, JointsComeFromTheTrace) {
   const SynthRun three = realisticRun("step", 3, 0.02, 10.0);
   EXPECT_EQ(traceJoints(three.trace), (std::vector<int>{2, 3, 4}));
-  const plot::Figure e = errorFigure(three.trace, three.info);
+  const plot::Figure e = runFigure(RunFigure::Error, three.trace, three.info);
   ASSERT_EQ(e.panels.size(), 3u);
   EXPECT_EQ(e.panels[2].y.label, "error e\u2084 (rad)");
   EXPECT_EQ(e.panels[2].lines[0].y, three.trace.column("e4"));
-  EXPECT_EQ(gainsFigure(three.trace, three.info).panels.size(), 3u);
-  EXPECT_EQ(slidingSurfaceFigure(three.trace, three.info).panels.size(), 4u);
-  EXPECT_EQ(slidingSurfaceFigure(three.trace, three.info).panels[3].lines.size(), 3u);
-  EXPECT_EQ(phasePortraitFigure(three.trace, three.info).panels.size(), 3u);
+  EXPECT_EQ(runFigure(RunFigure::Gains, three.trace, three.info).panels.size(), 3u);
+  EXPECT_EQ(runFigure(RunFigure::SlidingSurface, three.trace, three.info).panels.size(), 4u);
+  EXPECT_EQ(runFigure(RunFigure::SlidingSurface, three.trace, three.info).panels[3].lines.size(),
+            3u);
+  EXPECT_EQ(runFigure(RunFigure::PhasePortrait, three.trace, three.info).panels.size(), 3u);
 
   // Joints are consecutive from 2.
   const sim::Trace gap = makeTrace({"t", "q2", "q4", "e2", "e4"}, 3, [](auto, auto&, auto&) {});
   EXPECT_EQ(traceJoints(gap), (std::vector<int>{2}));
-  EXPECT_EQ(errorFigure(gap, {}).panels.size(), 1u);
+  EXPECT_EQ(runFigure(RunFigure::Error, gap, {}).panels.size(), 1u);
 }
 
 TEST_F(RunFiguresTest, MissingColumnsAreNamed) {
@@ -481,7 +482,7 @@ TEST_F(RunFiguresTest, MissingColumnsAreNamed) {
     at("ee_y") = 0.5;
   });
   try {
-    slidingSurfaceFigure(open, {});
+    runFigure(RunFigure::SlidingSurface, open, {});
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("'S2'"), std::string::npos) << e.what();
@@ -526,14 +527,14 @@ TEST_F(RunFiguresTest, MissingColumnsAreNamed) {
   }
   EXPECT_EQ(drawn,
             (std::vector<std::string>{"fig11-torque", "base-attitude", "end-effector-path"}));
-  EXPECT_THROW(lyapunovRateFigure(open, {}), std::invalid_argument);
+  EXPECT_THROW(runFigure(RunFigure::LyapunovRate, open, {}), std::invalid_argument);
 
   // A closed-loop trace without a disturbance onset has no Fig. 15.
   const SynthRun step = realisticRun("step", 2, 0.05, 10.0);
   EXPECT_TRUE(missingColumns(RunFigure::Disturbance, step.trace).empty());
   EXPECT_FALSE(hasFigure(RunFigure::Disturbance, step.trace, step.info));
   try {
-    disturbanceFigure(step.trace, step.info);
+    runFigure(RunFigure::Disturbance, step.trace, step.info);
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("disturbance onset"), std::string::npos) << e.what();
@@ -549,14 +550,14 @@ TEST_F(RunFiguresTest, MissingColumnsAreNamed) {
   EXPECT_THROW(traceJoints(none), std::invalid_argument);
   EXPECT_EQ(missingColumns(RunFigure::Error, none), (std::vector<std::string>{"q2"}));
   try {
-    errorFigure(none, {});
+    runFigure(RunFigure::Error, none, {});
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("'q2'"), std::string::npos) << e.what();
   }
   // The end-effector path needs no joints: one panel, the path with its start and end marked,
   // axes that hold it, one data unit as long across as up.
-  const plot::Figure path = endEffectorPathFigure(none, {});
+  const plot::Figure path = runFigure(RunFigure::EndEffectorPath, none, {});
   ASSERT_EQ(path.panels.size(), 1u);
   const plot::Panel& pp = path.panels[0];
   ASSERT_EQ(pp.lines.size(), 1u);
@@ -638,7 +639,7 @@ TEST_F(RunFiguresTest, UserTextInTitlesAndLegendsIsDrawnSafely) {
   RunInfo clean = run.info;
   clean.case_name = "bad\uFFFD case <&>";
   clean.controller = "ctl\uFFFD";
-  const plot::Figure f = errorFigure(run.trace, run.info);
+  const plot::Figure f = runFigure(RunFigure::Error, run.trace, run.info);
   ASSERT_EQ(f.panels.size(), 2u);
 
   const plot::FigureLayout l = plot::layoutFigure(f, fonts);
@@ -652,8 +653,9 @@ TEST_F(RunFiguresTest, UserTextInTitlesAndLegendsIsDrawnSafely) {
   EXPECT_NE(title.find("bad\uFFFD case <&>, ctl\uFFFD"), std::string::npos) << title;
 
   const std::string png = plot::renderPng(f, fonts);
-  EXPECT_TRUE(png == plot::renderPng(errorFigure(run.trace, clean), fonts));
-  EXPECT_TRUE(plot::renderSvg(f, fonts) == plot::renderSvg(errorFigure(run.trace, clean), fonts));
+  EXPECT_TRUE(png == plot::renderPng(runFigure(RunFigure::Error, run.trace, clean), fonts));
+  EXPECT_TRUE(plot::renderSvg(f, fonts) ==
+              plot::renderSvg(runFigure(RunFigure::Error, run.trace, clean), fonts));
   // ... and the title is drawn: dark text in the band above the first panel.
   const plot::Image img = plot::decodePng(png);
   EXPECT_EQ(img.width(), static_cast<int>(std::ceil(2 * l.width)));
