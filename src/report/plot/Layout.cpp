@@ -567,7 +567,8 @@ class Layouter {
       check(plot_w >= style::kMinPlotWidth, "figure too narrow for its labels and legends");
       bool changed = pass > 0 && plot_w != last_plot_w;
       last_plot_w = plot_w;
-      for (std::size_t i = 0; i < fig_.panels.size(); ++i) changed = across(i, plot_w) || changed;
+      for (std::size_t i = 0; i < fig_.panels.size(); ++i)
+        changed = placeAcross(i, plot_w) || changed;
       if (!changed && pass >= 1) break;
     }
   }
@@ -594,7 +595,7 @@ class Layouter {
   }
 
   // Pass 2 for panel i on a plot plot_w wide; true when something grew.
-  bool across(std::size_t i, double plot_w) {
+  bool placeAcross(std::size_t i, double plot_w) {
     const Panel& p = fig_.panels[i];
     PanelLayout& pl = out_.panels[i];
     const Work& wk = work_[i];
