@@ -13,5 +13,6 @@ Action addDemCommand(CLI::App& app);
 Action addRunCommand(CLI::App& app);
 Action addFuzzyCommand(CLI::App& app);
 Action addReportCommand(CLI::App& app);
+Action addShowCommand(CLI::App& app);
 
 }  // namespace spacearm::cli

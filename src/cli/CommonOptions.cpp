@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "scenario/EmbeddedScenarios.h"
+
 namespace spacearm::cli {
 
 namespace {
@@ -51,6 +53,13 @@ void addMaxWallOption(CLI::App& cmd, double& max_wall) {
                  "Wall-time limit of each run in seconds, after which it is reported as failed "
                  "(default: 600)")
       ->check(between(0.001, 1e7, "a number of seconds from 0.001 to 1e7"));
+}
+
+void addScenarioOptions(CLI::App& cmd, std::string& file, std::string& embedded_case) {
+  auto* positional = cmd.add_option("scenario", file, "Scenario file (TOML)");
+  std::string names;
+  for (const auto& e : scenario::embeddedScenarios()) names += (names.empty() ? "" : ", ") + e.name;
+  cmd.add_option("--case", embedded_case, "Embedded case: " + names)->excludes(positional);
 }
 
 }  // namespace spacearm::cli

@@ -16,5 +16,7 @@ void addOutputOptions(CLI::App& cmd, std::string& out, bool& force, const std::s
 void addJobsOption(CLI::App& cmd, int& jobs);
 // --max-wall SECONDS.
 void addMaxWallOption(CLI::App& cmd, double& max_wall);
+// One scenario: a file (positional), or an embedded case by name (--case NAME).
+void addScenarioOptions(CLI::App& cmd, std::string& file, std::string& embedded_case);
 
 }  // namespace spacearm::cli

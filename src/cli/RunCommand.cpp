@@ -120,10 +120,7 @@ Action addRunCommand(CLI::App& app) {
       "Simulate a scenario and write its trace.csv (and metrics.json per controller); default: "
       "every embedded case");
   auto o = std::make_shared<RunOptions>();
-  auto* file = cmd->add_option("scenario", o->file, "Scenario file (TOML)");
-  std::string names;
-  for (const auto& e : scenario::embeddedScenarios()) names += (names.empty() ? "" : ", ") + e.name;
-  cmd->add_option("--case", o->embedded_case, "Embedded case: " + names)->excludes(file);
+  addScenarioOptions(*cmd, o->file, o->embedded_case);
   addOutputOptions(*cmd, o->out, o->force, std::string(kDefaultRunRoot) + "/<case>");
   addMaxWallOption(*cmd, o->max_wall);
   return [o] { return run(*o); };

@@ -8,6 +8,7 @@ add_custom_command(
   DEPENDS ${scenario_files} ${CMAKE_CURRENT_SOURCE_DIR}/EmbedScenarios.cmake
   COMMENT "Embedding assets/scenarios/*.toml")
 
-add_library(spacearm_scenario CaseName.cpp ScenarioLoader.cpp EmbeddedScenarios.cpp ScenarioRun.cpp ${embedded})
+add_library(spacearm_scenario CaseName.cpp ScenarioLoader.cpp ScenarioWriter.cpp EmbeddedScenarios.cpp
+            ScenarioRun.cpp ${embedded})
 target_link_libraries(spacearm_scenario PUBLIC spacearm_sim tomlplusplus::tomlplusplus
                       PRIVATE spacearm_warnings)

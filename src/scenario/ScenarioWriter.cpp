@@ -1,0 +1,227 @@
+// Writes a scenario as TOML with every value resolved, in the loader's own keys and order.
+#include "scenario/ScenarioWriter.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <type_traits>
+#include <variant>
+
+namespace spacearm::scenario {
+
+namespace {
+
+// The shortest decimal that reads back to x, always with a '.' or an exponent (a TOML float).
+std::string num(double x) {
+  if (!std::isfinite(x)) throw std::invalid_argument("resolvedScenarioToml: a non-finite number");
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  std::string s(buf, r.ptr);
+  if (s.find_first_of(".en") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20 || u == 0x7f) {
+      char esc[8];
+      std::snprintf(esc, sizeof esc, "\\u%04x", u);
+      out += esc;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+template <class Container>
+std::string list(const Container& values) {
+  std::string s = "[";
+  for (const auto& v : values) s += (s.size() > 1 ? ", " : "") + num(v);
+  return s + "]";
+}
+std::string vec3(const Eigen::Vector3d& v) { return list(std::vector<double>{v.x(), v.y(), v.z()}); }
+
+void writeBodies(std::ostream& o, const std::string& table, const model::ManipulatorParameters& p) {
+  for (std::size_t i = 0; i < p.bodies.size(); ++i) {
+    const model::BodyParameters& b = p.bodies[i];
+    o << "\n[[" << table << ".body]]" << (i == 0 ? "  # the base" : "") << "\n";
+    o << "mass = " << num(b.mass) << "\n";
+    const Eigen::Matrix3d& I = b.inertia;
+    o << "inertia = "
+      << list(std::vector<double>{I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)})
+      << "  # Ixx, Iyy, Izz, Ixy, Ixz, Iyz\n";
+    if (i > 0) o << "L = " << vec3(b.L) << "\n";
+    o << "R = " << vec3(b.R) << "\n";
+    if (i > 0) o << "axis = " << vec3(p.joint_axes[i - 1]) << "\n";
+  }
+}
+
+void writeReference(std::ostream& o, int joint, const control::Reference& r) {
+  o << "\n[[reference]]\njoint = " << joint << "\n";
+  std::visit(
+      [&](const auto& shape) {
+        using T = std::decay_t<decltype(shape)>;
+        if constexpr (std::is_same_v<T, control::StepReference>) {
+          o << "kind = \"step\"\nvalue = " << num(shape.value) << "\ntime = " << num(shape.time)
+            << "\ninitial = " << num(shape.initial) << "\n";
+        } else if constexpr (std::is_same_v<T, control::PulseReference>) {
+          o << "kind = \"pulse\"\nstart = " << num(shape.start) << "\nend = " << num(shape.end)
+            << "\namplitude = " << num(shape.amplitude) << "\n";
+        } else if constexpr (std::is_same_v<T, control::SinusoidReference>) {
+          o << "kind = \"sinusoid\"\namplitude = " << num(shape.amplitude)
+            << "\nangular_frequency = " << num(shape.omega) << "\nphase = " << num(shape.phase)
+            << "\noffset = " << num(shape.offset) << "\n";
+        } else {
+          o << "kind = \"piecewise\"\ninitial = " << num(shape.initial) << "\nholds = [";
+          for (std::size_t k = 0; k < shape.holds.size(); ++k)
+            o << (k ? ", " : "") << "{ time = " << num(shape.holds[k].time)
+              << ", value = " << num(shape.holds[k].value) << " }";
+          o << "]\n";
+        }
+      },
+      r.shape());
+}
+
+template <class Term>
+std::string rules(const control::RuleTable<Term>& table, const char* symbols) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    s += i ? ", \"" : "\"";
+    for (const Term t : table[i]) s += symbols[static_cast<int>(t)];
+    s += "\"";
+  }
+  return s + "]";
+}
+
+void writeFuzzyInput(std::ostream& o, const std::string& name,
+                     const control::FuzzyInputParameters& p) {
+  o << "\n[control.fuzzy." << name << "]\ncentres = " << list(p.centres)
+    << "\nsigma = " << num(p.sigma) << "\nuniverse = "
+    << list(std::vector<double>{p.universe_min, p.universe_max}) << "\n";
+}
+
+void writeFixedGains(std::ostream& o, const std::string& name,
+                     const control::FixedGainParameters& g) {
+  o << "\n[control." << name << "]\nKPN = " << num(g.normalized.KPN)
+    << "\nKDN = " << num(g.normalized.KDN) << "\nalpha = " << num(g.normalized.alpha) << "\n";
+}
+
+bool lists(const Scenario& sc, const std::string& controller) {
+  return std::find(sc.controllers.begin(), sc.controllers.end(), controller) !=
+         sc.controllers.end();
+}
+
+// The [control] table: every constant of the laws the scenario lists (a sub-table no listed law
+// reads would only draw a warning).
+void writeControl(std::ostream& o, const Scenario& sc) {
+  const control::ControllerSettings& c = sc.control;
+  o << "\n[control]\n";
+  if (sc.sample_rate)
+    o << "mode = \"sampled\"\nrate = " << num(*sc.sample_rate) << "  # Hz\n";
+  else
+    o << "mode = \"continuous\"\n";
+  o << "k1 = " << num(c.sliding_mode.k1) << "\nk2 = " << num(c.sliding_mode.k2)
+    << "\ndelta = " << num(c.sliding_mode.delta) << "\nrobust_term = "
+    << (c.sliding_mode.robust_term == control::RobustTerm::Saturation ? "\"sat\"" : "\"sgn\"")
+    << "\n";
+  const bool fuzzy = lists(sc, "fsmpid") || lists(sc, "fsmpid-literal");
+  if (fuzzy || lists(sc, "smpid") || lists(sc, "pid")) {
+    const control::GainRanges& r = c.fuzzy.ranges;
+    o << "\n[control.gain_ranges]\nKP_min = " << num(r.KP_min) << "\nKP_max = " << num(r.KP_max)
+      << "\nKD_min = " << num(r.KD_min) << "\nKD_max = " << num(r.KD_max) << "\n";
+  }
+  if (fuzzy) {
+    const control::FuzzySchedulerParameters& f = c.fuzzy;
+    o << "\n[control.fuzzy]\nclamp_to_universe = " << (f.clamp_to_universe ? "true" : "false")
+      << "\nsmall = " << num(f.small) << "\nbig = " << num(f.big)
+      << "\nalpha_levels = " << list(f.alpha_levels)
+      << "\nKPN_rules = " << rules(f.KPN_rules, "SB") << "\nKDN_rules = " << rules(f.KDN_rules, "SB")
+      << "\nalpha_rules = " << rules(f.alpha_rules, "123") << "\n";
+    writeFuzzyInput(o, "error", f.error);
+    writeFuzzyInput(o, "error_rate", f.error_rate);
+  }
+  if (lists(sc, "smpid")) writeFixedGains(o, "smpid", c.smpid);
+  if (lists(sc, "pid")) writeFixedGains(o, "pid", c.pid.gains);
+  if (lists(sc, "ctc")) o << "\n[control.ctc]\nomega = " << num(c.ctc.omega) << "  # rad/s\n";
+  if (lists(sc, "fsmpid-literal"))
+    o << "\n[control.literal]\nlambda1 = " << num(c.literal.lambda1)
+      << "\nlambda2 = " << num(c.literal.lambda2) << "\nlambda3 = " << num(c.literal.lambda3)
+      << "\nrobust_sign = " << num(c.literal.robust_sign) << "\n";
+}
+
+void writeTorque(std::ostream& o, int joint, const sim::TorqueProfile& p) {
+  o << "\n[[torque]]\njoint = " << joint << "\nconstant = " << num(p.constant) << "\nsteps = [";
+  for (std::size_t k = 0; k < p.steps.size(); ++k)
+    o << (k ? ", " : "") << "{ value = " << num(p.steps[k].value)
+      << ", start = " << num(p.steps[k].start) << " }";
+  o << "]\nsinusoids = [";
+  for (std::size_t k = 0; k < p.sinusoids.size(); ++k)
+    o << (k ? ", " : "") << "{ amplitude = " << num(p.sinusoids[k].amplitude)
+      << ", angular_frequency = " << num(p.sinusoids[k].angular_frequency)
+      << ", phase = " << num(p.sinusoids[k].phase) << " }";
+  o << "]\n";
+}
+
+}  // namespace
+
+std::string resolvedScenarioToml(const Scenario& sc) {
+  std::ostringstream o;
+  o << "# The resolved scenario: every value the run uses, defaults written out.\n";
+  o << "name = " << quoted(sc.name) << "\n";
+  if (!sc.description.empty()) o << "description = " << quoted(sc.description) << "\n";
+  o << "plant = " << (sc.plant == plant::PlantKind::Dem ? "\"dem\"" : "\"free-floating\"") << "\n";
+  o << "duration = " << num(sc.run.duration) << "  # s\n";
+  o << "output_interval = " << num(sc.run.output_interval) << "  # s\n";
+  o << "controllers = [";
+  for (std::size_t k = 0; k < sc.controllers.size(); ++k)
+    o << (k ? ", " : "") << quoted(sc.controllers[k]);
+  o << "]\n";
+
+  const sim::IntegratorSettings& is = sc.run.integrator;
+  o << "\n[integrator]\nmethod = " << quoted(sim::toString(is.method))
+    << "\naccuracy = " << num(is.accuracy)
+    << "\nconstraint_tolerance = " << num(is.constraint_tolerance)
+    << "\nmax_step = " << num(is.max_step) << "  # s; 0: no limit"
+    << "\nmax_steps = " << is.max_steps
+    << "\ninterpolate_output = " << (is.interpolate_output ? "true" : "false") << "\n";
+
+  const plant::InitialConditions& ic = sc.initial;
+  const int n = sc.system.armLinkCount();
+  std::vector<double> q(n, 0.0), dq(n, 0.0);
+  for (int k = 0; k < n && k < ic.q.size(); ++k) q[k] = ic.q[k];
+  for (int k = 0; k < n && k < ic.dq.size(); ++k) dq[k] = ic.dq[k];
+  o << "\n[initial]\nq = " << list(q) << "  # rad\ndq = " << list(dq) << "  # rad/s\n"
+    << "base_attitude = "
+    << list(std::vector<double>{ic.base_attitude.w(), ic.base_attitude.x(), ic.base_attitude.y(),
+                                ic.base_attitude.z()})
+    << "  # w, x, y, z\nbase_angular_velocity = " << vec3(ic.base_angular_velocity)
+    << "  # rad/s\n";
+
+  writeBodies(o, "system", sc.system);
+
+  const bool open_loop = lists(sc, "open-loop");
+  const bool closed_loop = sc.controllers.size() > (open_loop ? 1u : 0u);
+  if (open_loop)
+    for (int k = 0; k < static_cast<int>(sc.torques.size()); ++k) writeTorque(o, k + 2, sc.torques[k]);
+  if (closed_loop) {
+    for (int k = 0; k < static_cast<int>(sc.references.size()); ++k)
+      writeReference(o, k + 2, sc.references[k]);
+    for (int k = 0; k < static_cast<int>(sc.disturbances.size()); ++k)
+      for (const sim::TorqueStep& d : sc.disturbances[k])
+        o << "\n[[disturbance]]\njoint = " << k + 2 << "\nstart = " << num(d.start)
+          << "\nvalue = " << num(d.value) << "\n";
+    writeControl(o, sc);
+    if (sc.estimate) writeBodies(o, "estimate", *sc.estimate);
+  }
+  return o.str();
+}
+
+}  // namespace spacearm::scenario
