@@ -4,8 +4,8 @@
 
 #include <filesystem>
 
-#include "report/frames/ArmFrames.h"
 #include "report/figures/RunFigures.h"
+#include "report/frames/ArmFrames.h"
 #include "report/plot/Fonts.h"
 #include "report/render/Animation.h"
 #include "scenario/EmbeddedScenarios.h"
@@ -92,7 +92,7 @@ BENCHMARK(caseAnimation)->UseRealTime()->Unit(benchmark::kMillisecond);
 // key frame at most every N frames (1: every frame a key frame, 0: only the first).
 void animationEncode(benchmark::State& state) {
   const report::ArmFrames frames(model::table4(), stepTrace(), reportFrameOptions());
-  std::vector<render::Image> images;
+  std::vector<raster::Image> images;
   for (int i = 0; i < 36; ++i) images.push_back(frames.frame(i * (frames.rowCount() - 1) / 35));
   render::AnimationOptions o;
   o.lossless = false;

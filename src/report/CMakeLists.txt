@@ -1,5 +1,7 @@
-# report/: the figures (plot/), the frames (render/) and the pages.
+# report/: the figures (plot/), the frames (render/) and the pages; raster/ what the first two
+# share, files/ the safe writing of every file.
 add_subdirectory(resources)
+add_subdirectory(files)
 add_subdirectory(raster)
 add_subdirectory(plot)
 add_subdirectory(render)
@@ -24,8 +26,8 @@ add_library(spacearm_report
 target_include_directories(spacearm_report PUBLIC ${SPACEARM_SOURCE_DIR}/src)
 target_link_libraries(spacearm_report
   PUBLIC spacearm_plot spacearm_render spacearm_scenario nlohmann_json::nlohmann_json
-  PRIVATE spacearm_resources PkgConfig::Cairo PkgConfig::WebP tomlplusplus::tomlplusplus
-          spacearm_warnings)
+  PRIVATE spacearm_files spacearm_resources PkgConfig::Cairo PkgConfig::WebP
+          tomlplusplus::tomlplusplus spacearm_warnings)
 target_compile_definitions(spacearm_report PRIVATE
   SPACEARM_VERSION="${PROJECT_VERSION}"
   SPACEARM_COMMIT="${SPACEARM_COMMIT}"

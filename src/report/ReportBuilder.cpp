@@ -21,6 +21,7 @@
 #include "report/figures/FuzzyFigures.h"
 #include "report/figures/ModelFigures.h"
 #include "report/figures/RunFigures.h"
+#include "report/files/AtomicFile.h"
 #include "report/frames/ArmFrames.h"
 #include "report/pages/Pages.h"
 #include "report/plot/Fonts.h"
@@ -319,10 +320,10 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
     progress(sc.name + " / " + run.controller, "write");
     const fs::path run_dir = case_dir / run.controller;
     fs::create_directories(run_dir);
-    plot::writeFileAtomic(run_dir / "trace.csv", run.result.trace.toCsv());
+    files::writeFileAtomic(run_dir / "trace.csv", run.result.trace.toCsv());
     nlohmann::json m =
         metricsJson(sc.name, run.controller, run.result.ok, run.result.failure, run.metrics);
-    plot::writeFileAtomic(run_dir / "metrics.json", m.dump(2) + "\n");
+    files::writeFileAtomic(run_dir / "metrics.json", m.dump(2) + "\n");
     out.runs.push_back(m);
     case_ok = case_ok && run.result.ok;
     if (run.result.ok) labeled.push_back({run.controller, &run.result.trace});
@@ -378,7 +379,8 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
       {"comparison_figures", comparison},
       {"runs", case_runs}};
   if (!frames.is_null()) case_page["frames"] = frames;
-  Pages::writePage(case_dir / "index.html", pages.renderCase(case_page));
+  fs::create_directories(case_dir);
+  files::writeFileAtomic(case_dir / "index.html", pages.renderCase(case_page));
   out.index = nlohmann::json({{"name", sc.name},
                               {"description", sc.description},
                               {"page", folder + "/index.html"},
@@ -527,13 +529,13 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
       {"readings", readings},
       {"provenance", prov}};
   progress("index", "write");
-  Pages::writePage(dir / "index.html", pages.renderIndex(index));
+  files::writeFileAtomic(dir / "index.html", pages.renderIndex(index));
 
   summary["scenarios"] = scenarios;
   summary["claims"] = claims_json;
   summary["model"] = summary_model;
   summary["runs"] = runs_json;
-  plot::writeFileAtomic(dir / "summary.json", summary.dump(2) + "\n");
+  files::writeFileAtomic(dir / "summary.json", summary.dump(2) + "\n");
   return summary;
 }
 

@@ -1,4 +1,5 @@
 # Tests of the report layers, one folder a layer, and of the report proper.
+add_subdirectory(files)
 add_subdirectory(raster)
 add_subdirectory(plot)
 add_subdirectory(render)
@@ -7,7 +8,7 @@ add_subdirectory(render)
 spacearm_add_test(report_test
   SOURCES figures/RunFiguresTest.cpp frames/ArmFramesTest.cpp pages/PagesTest.cpp
           audit/ClaimsTest.cpp audit/Sha256Test.cpp
-  LIBS spacearm_report spacearm_resources)
+  LIBS spacearm_report spacearm_files spacearm_resources)
 # Needs Debian's chromium at /usr/bin/chromium (skips, saying so, without it).
 spacearm_add_test(report_screenshot_test SOURCES pages/PageScreenshotTest.cpp
-  LIBS spacearm_report PkgConfig::Cairo)
+  LIBS spacearm_report spacearm_files PkgConfig::Cairo)

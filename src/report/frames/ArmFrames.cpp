@@ -8,13 +8,14 @@
 #include <stdexcept>
 
 #include "plant/Plant.h"
+#include "report/files/AtomicFile.h"
 #include "report/plot/Fonts.h"
+#include "report/raster/Png.h"
 #include "report/render/Animation.h"
 #include "report/render/Caption.h"
 #include "report/render/Compose.h"
 #include "report/render/Filmstrip.h"
 #include "report/render/Font.h"
-#include "report/render/ImageIo.h"
 #include "report/render/Renderer.h"
 #include "report/render/RendererCache.h"
 #include "report/render/SimbodyScene.h"
@@ -24,9 +25,9 @@ namespace spacearm::report {
 
 namespace {
 
+using raster::Image;
+using raster::Rgba8;
 using render::Color;
-using render::Image;
-using render::Rgba8;
 using render::Scene;
 
 // The plants are only posed, never integrated: no torque.
@@ -232,7 +233,7 @@ struct ArmFrames::Impl {
     for (std::size_t i = 0; i < sc.size(); ++i)
       views.push_back(render::View{&sc[i], camera, vps[i]});
     Image img = frameRenderer().render(views);
-    if (sideBySide()) render::fillRect(img, opt.width, 0, opt.gap_px, opt.height, kGap);
+    if (sideBySide()) raster::fillRect(img, opt.width, 0, opt.gap_px, opt.height, kGap);
     if (opt.titles) {
       // The title of each view in its top-left corner (as drawViewTitles places them).
       const double size = 15;
@@ -266,8 +267,8 @@ struct ArmFrames::Impl {
       const Image band =
           render::addCaption(Image(img.width(), 1, Rgba8{255, 255, 255, 255}), lines, *font);
       out = Image(img.width(), img.height() + band.height() - 1);
-      render::blit(out, img, 0, 0);
-      render::blit(out, render::crop(band, 0, 1, band.width(), band.height() - 1), 0, img.height());
+      raster::blit(out, img, 0, 0);
+      raster::blit(out, raster::crop(band, 0, 1, band.width(), band.height() - 1), 0, img.height());
       // The legend right-aligned in the band, on the caption's baselines, when it fits there.
       if (lines.size() < lg.size()) lg = {joined(lg)};
       double legendWidth = 0;
@@ -319,10 +320,10 @@ struct ArmFrames::Impl {
     const int y0 = std::max(0, static_cast<int>(std::floor(top - m.ascent)) - 2);
     const int y1 = std::min(img.height(), static_cast<int>(std::ceil(bottom + m.descent)) + 2);
     if (y1 <= y0) return;
-    Image band = render::crop(img, 0, y0, img.width(), y1 - y0);
+    Image band = raster::crop(img, 0, y0, img.width(), y1 - y0);
     for (auto& it : items) it.baselineY -= y0;
     render::drawText(band, *font, items);
-    render::blit(img, band, 0, y0);
+    raster::blit(img, band, 0, y0);
   }
 
   Image tile(std::size_t row) const {
@@ -337,7 +338,7 @@ struct ArmFrames::Impl {
       views.push_back(render::View{&sc[i], tileCamera, vps[i]});
     Image img = tileRenderer.render(views);
     if (sideBySide()) {
-      render::fillRect(img, 0, h, w, kTileGapPx, kGap);
+      raster::fillRect(img, 0, h, w, kTileGapPx, kGap);
       render::TextStyle ts;
       ts.sizePx = 11;
       ts.color = kLegend;
@@ -498,7 +499,7 @@ Eigen::Vector2d ArmFrames::toFramePixel(const Eigen::Vector3d& world, int view) 
   return impl_->camera.toPixel(world, vp.width, vp.height) + Eigen::Vector2d(vp.x, vp.y);
 }
 
-render::Image ArmFrames::frame(std::size_t row) const {
+raster::Image ArmFrames::frame(std::size_t row) const {
   return impl_->render(row);
 }
 
@@ -507,7 +508,7 @@ std::size_t ArmFrames::middleRow() const {
   return render::nearestSamples(t, {(t.front() + t.back()) / 2}).front();
 }
 
-render::Image ArmFrames::filmstrip(int count) const {
+raster::Image ArmFrames::filmstrip(int count) const {
   if (count < 1) throw std::invalid_argument("ArmFrames::filmstrip: count must be at least 1");
   std::vector<Image> tiles;
   std::vector<std::string> labels;
@@ -545,11 +546,13 @@ ArmFrameFiles ArmFrames::writeAll(const std::filesystem::path& out_dir, const st
   }
   std::filesystem::create_directories(out_dir);
   ArmFrameFiles f{stem + "-frame.png", stem + "-filmstrip.png", stem + "-animation.webp"};
-  render::writePng((out_dir / f.frame).string(), frame(middleRow()));
-  render::writePng((out_dir / f.filmstrip).string(), filmstrip(6));
+  files::writeFileAtomic(out_dir / f.frame, raster::encodePng(frame(middleRow())));
+  files::writeFileAtomic(out_dir / f.filmstrip, raster::encodePng(filmstrip(6)));
   const ArmFrames& a = animated ? *animated : *this;
-  render::writeFile((out_dir / f.animation).string(),
-                    a.animation(a.options().animation_frames, a.options().animation_fps));
+  const std::vector<std::uint8_t> webp =
+      a.animation(a.options().animation_frames, a.options().animation_fps);
+  files::writeFileAtomic(out_dir / f.animation,
+                         std::string_view(reinterpret_cast<const char*>(webp.data()), webp.size()));
   return f;
 }
 

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "model/ManipulatorParameters.h"
+#include "report/raster/Image.h"
 #include "report/render/Camera.h"
-#include "report/render/Image.h"
 #include "sim/Trace.h"
 
 namespace spacearm::render {
@@ -79,12 +79,12 @@ class ArmFrames {
   bool hasDesired() const;  // the desired ghost is drawn (asked for and qd columns present)
 
   // The frame of one trace row (std::out_of_range beyond the rows), with caption when asked.
-  render::Image frame(std::size_t row) const;
+  raster::Image frame(std::size_t row) const;
   // The row nearest the middle of the run (writeAll's representative frame).
   std::size_t middleRow() const;
 
   // count poses evenly spaced in time over the run (nearest rows), each with its time stamp.
-  render::Image filmstrip(int count = 6) const;
+  raster::Image filmstrip(int count = 6) const;
 
   // frame_count frames evenly spaced in time over the run (nearest rows), shown at fps frames
   // per second, as an animated WebP (lossy or lossless by the options; same input, same bytes).

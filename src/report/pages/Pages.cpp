@@ -1,10 +1,7 @@
 // Rendering the pages: the context checked against the contract, converted to mustache data.
 #include "report/pages/Pages.h"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -371,34 +368,6 @@ std::string Pages::render(const std::string& name, const json& schema, const jso
   std::string html = tmpl.render(data);
   if (!tmpl.is_valid()) throw PageError(name, tmpl.error_message());
   return html;
-}
-
-void Pages::writePage(const fs::path& path, const std::string& html) {
-  static std::atomic<unsigned> counter{0};
-  const fs::path parent = path.parent_path();
-  std::error_code ec;
-  if (!parent.empty()) {
-    fs::create_directories(parent, ec);
-    if (ec) throw std::runtime_error("cannot create " + parent.string() + ": " + ec.message());
-  }
-  const fs::path tmp = parent / ("." + path.filename().string() + ".tmp." +
-                                 std::to_string(::getpid()) + "." + std::to_string(counter++));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(html.data(), static_cast<std::streamsize>(html.size()));
-    out.close();
-    if (!out) {
-      fs::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + tmp.string());
-    }
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw std::runtime_error("cannot move " + tmp.string() + " to " + path.string() + ": " +
-                             ec.message());
-  }
 }
 
 }  // namespace spacearm::report

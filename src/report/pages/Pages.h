@@ -104,10 +104,6 @@ class Pages {
   std::string renderIndex(const nlohmann::json& context) const;
   std::string renderCase(const nlohmann::json& context) const;
 
-  // Writes `html` to `path` atomically: a temporary file beside it, then a rename, so that a
-  // reader never sees half a page. Creates the parent folder. Throws std::runtime_error.
-  static void writePage(const std::filesystem::path& path, const std::string& html);
-
  private:
   std::string render(const std::string& template_name, const nlohmann::json& schema,
                      const nlohmann::json& context) const;

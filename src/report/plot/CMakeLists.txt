@@ -11,4 +11,5 @@ add_library(spacearm_plot
   Draw.cpp
   Output.cpp)
 target_include_directories(spacearm_plot PUBLIC ${SPACEARM_SOURCE_DIR}/src)
-target_link_libraries(spacearm_plot PUBLIC PkgConfig::Cairo PRIVATE spacearm_raster spacearm_warnings)
+target_link_libraries(spacearm_plot PUBLIC PkgConfig::Cairo spacearm_raster
+                      PRIVATE spacearm_files spacearm_warnings)

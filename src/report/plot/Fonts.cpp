@@ -28,10 +28,4 @@ Fonts::~Fonts() {
   cairo_font_face_destroy(regular_);
 }
 
-void Fonts::use(cairo_t* cr, double size, bool bold) const {
-  cairo_set_font_face(cr, face(bold));
-  cairo_set_font_size(cr, size);
-  cairo_set_font_options(cr, options_);
-}
-
 }  // namespace spacearm::plot

@@ -3,6 +3,8 @@
 
 #include <cairo.h>
 
+#include "report/raster/Text.h"
+
 namespace spacearm::plot {
 
 // DejaVu Sans regular and bold as embedded in the program, through FreeType alone
@@ -22,8 +24,8 @@ class Fonts {
   // size, the same on the PNG, SVG and PDF surfaces and at any device scale.
   const cairo_font_options_t* options() const { return options_; }
 
-  // Selects the face and size on cr and sets the options.
-  void use(cairo_t* cr, double size, bool bold) const;
+  // The face at a size with these options, for the text layer (raster/Text.h).
+  raster::FontSpec at(double size, bool bold) const { return {face(bold), options_, size}; }
 
  private:
   cairo_font_face_t* regular_ = nullptr;

@@ -1,22 +1,20 @@
-// The PNG, SVG and PDF surfaces, their byte streams, SVG id renumbering and atomic writes.
+// The PNG, SVG and PDF surfaces, their byte streams and SVG id renumbering.
 #include "report/plot/Output.h"
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <cairo.h>
-#include <unistd.h>
 
-#include <atomic>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <map>
 #include <stdexcept>
-#include <system_error>
 
+#include "report/files/AtomicFile.h"
 #include "report/plot/Draw.h"
 #include "report/plot/Layout.h"
 #include "report/plot/TextFormat.h"
+#include "report/raster/CairoImage.h"
 #include "report/raster/SurfacePng.h"
 
 namespace spacearm::plot {
@@ -24,19 +22,6 @@ namespace {
 
 cairo_status_t appendToString(void* closure, const unsigned char* data, unsigned int length) {
   static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
-struct ReadCursor {
-  std::string_view bytes;
-  std::size_t at = 0;
-};
-
-cairo_status_t readFromView(void* closure, unsigned char* data, unsigned int length) {
-  auto* c = static_cast<ReadCursor*>(closure);
-  if (c->bytes.size() - c->at < length) return CAIRO_STATUS_READ_ERROR;
-  std::memcpy(data, c->bytes.data() + c->at, length);
-  c->at += length;
   return CAIRO_STATUS_SUCCESS;
 }
 
@@ -77,50 +62,22 @@ cairo_surface_t* drawImageSurface(const Figure& fig, const Fonts& fonts, double 
   return s;
 }
 
-Image imageOf(cairo_surface_t* s) {
-  const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
-  const int stride = cairo_image_surface_get_stride(s);
-  const auto format = cairo_image_surface_get_format(s);
-  const unsigned char* data = cairo_image_surface_get_data(s);
-  std::vector<Rgba8> px(static_cast<std::size_t>(w) * h);
-  for (int y = 0; y < h; ++y) {
-    const auto* row = reinterpret_cast<const std::uint32_t*>(data + y * stride);
-    for (int x = 0; x < w; ++x) {
-      const std::uint32_t v = row[x];
-      std::uint32_t a = format == CAIRO_FORMAT_ARGB32 ? (v >> 24) : 0xFF;
-      auto un = [&](std::uint32_t c) -> std::uint8_t {
-        if (a == 0) return 0;
-        return static_cast<std::uint8_t>(std::min<std::uint32_t>(255, (c * 255 + a / 2) / a));
-      };
-      px[static_cast<std::size_t>(y) * w + x] = {un((v >> 16) & 0xFF), un((v >> 8) & 0xFF),
-                                                 un(v & 0xFF), static_cast<std::uint8_t>(a)};
-    }
-  }
-  return Image(w, h, std::move(px));
-}
-
 bool isDigit(char c) {
   return c >= '0' && c <= '9';
 }
 
 }  // namespace
 
-Image::Image(int width, int height, std::vector<Rgba8> pixels)
-    : width_(width), height_(height), pixels_(std::move(pixels)) {
-  if (width < 0 || height < 0 || pixels_.size() != static_cast<std::size_t>(width) * height)
-    throw std::invalid_argument("Image: pixel count does not match the size");
-}
-
-Rgba8 Image::pixel(int x, int y) const {
-  if (x < 0 || y < 0 || x >= width_ || y >= height_) throw std::out_of_range("Image::pixel");
-  return pixels_[static_cast<std::size_t>(y) * width_ + x];
-}
-
-Image renderImage(const Figure& fig, const Fonts& fonts, double scale) {
+raster::Image renderImage(const Figure& fig, const Fonts& fonts, double scale) {
   cairo_surface_t* s = drawImageSurface(fig, fonts, scale);
-  Image img = imageOf(s);
-  cairo_surface_destroy(s);
-  return img;
+  try {
+    raster::Image img = raster::fromCairoSurface(s);
+    cairo_surface_destroy(s);
+    return img;
+  } catch (...) {
+    cairo_surface_destroy(s);
+    throw;
+  }
 }
 
 std::string renderPng(const Figure& fig, const Fonts& fonts, double scale) {
@@ -179,20 +136,6 @@ std::string renderPdf(const Figure& fig, const Fonts& fonts) {
   return out;
 }
 
-Image decodePng(std::string_view png) {
-  ReadCursor cursor{png, 0};
-  cairo_surface_t* s = cairo_image_surface_create_from_png_stream(readFromView, &cursor);
-  const cairo_status_t st = cairo_surface_status(s);
-  if (st != CAIRO_STATUS_SUCCESS) {
-    cairo_surface_destroy(s);
-    checkStatus(st, "reading PNG");
-  }
-  cairo_surface_flush(s);
-  Image img = imageOf(s);
-  cairo_surface_destroy(s);
-  return img;
-}
-
 std::string canonicalSvgIds(std::string_view svg) {
   // cairo 1.16's SVG ids: "surfaceN" and "imageN" carry process-wide surface serials; the
   // others are numbered per document but are renumbered too, so the rule is one for all.
@@ -239,32 +182,6 @@ std::string canonicalSvgIds(std::string_view svg) {
   return out;
 }
 
-void writeFileAtomic(const std::filesystem::path& path, std::string_view bytes) {
-  static std::atomic<unsigned> counter{0};
-  const auto dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  const auto tmp = dir / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) +
-                          "-" + std::to_string(counter++));
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error("cannot create " + tmp.string());
-    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    f.close();
-    if (!f) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + tmp.string());
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " +
-                             ec.message());
-  }
-}
-
 SavedFigure saveFigure(const Figure& fig, const Fonts& fonts, const std::filesystem::path& stem,
                        double png_scale) {
   if (stem.has_parent_path()) std::filesystem::create_directories(stem.parent_path());
@@ -275,9 +192,9 @@ SavedFigure saveFigure(const Figure& fig, const Fonts& fonts, const std::filesys
   out.svg += ".svg";
   out.pdf = stem;
   out.pdf += ".pdf";
-  writeFileAtomic(out.png, renderPng(fig, fonts, png_scale));
-  writeFileAtomic(out.svg, renderSvg(fig, fonts));
-  writeFileAtomic(out.pdf, renderPdf(fig, fonts));
+  files::writeFileAtomic(out.png, renderPng(fig, fonts, png_scale));
+  files::writeFileAtomic(out.svg, renderSvg(fig, fonts));
+  files::writeFileAtomic(out.pdf, renderPdf(fig, fonts));
   return out;
 }
 

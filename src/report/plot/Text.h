@@ -1,4 +1,5 @@
-// Measuring and drawing one line of text with the bundled fonts, anchored and rotated.
+// Measuring and drawing one line of text with the bundled fonts, anchored and rotated: the
+// figures' front end of raster/Text.h (sizes in pt, styles, invalid UTF-8 made safe).
 #pragma once
 
 #include <cairo.h>
@@ -7,6 +8,7 @@
 
 #include "report/plot/Color.h"
 #include "report/plot/Fonts.h"
+#include "report/raster/Text.h"
 
 namespace spacearm::plot {
 
@@ -16,8 +18,8 @@ struct TextStyle {
   Color color = ink::text;
 };
 
-enum class HAlign { Left, Center, Right };
-enum class VAlign { Top, Middle, Baseline, Bottom };  // by the font's ascent and descent
+using raster::HAlign;
+using raster::VAlign;
 
 // Text on one cairo context. Sizes are of the font design (ascent, descent), not of the ink,
 // so that labels of different digits line up.
@@ -44,15 +46,11 @@ class Text {
 // of the right size exists. Measures agree with every surface (hinted metrics are off).
 class Measurer {
  public:
-  explicit Measurer(const Fonts& fonts);
-  ~Measurer();
-  Measurer(const Measurer&) = delete;
-  Measurer& operator=(const Measurer&) = delete;
+  explicit Measurer(const Fonts& fonts) : text_(context_.get(), fonts) {}
   const Text& text() const { return text_; }
 
  private:
-  cairo_surface_t* surface_;
-  cairo_t* cr_;
+  raster::MeasuringContext context_;
   Text text_;
 };
 

@@ -36,7 +36,7 @@ AnimatedWebpEncoder::AnimatedWebpEncoder(int width, int height, const AnimationO
   if (!WebPAnimEncoderOptionsInit(&encOptions)) {
     throw RenderError("libwebp: WebPAnimEncoderOptionsInit failed (library version mismatch?)");
   }
-  const Rgba8 bg = options.background;
+  const raster::Rgba8 bg = options.background;
   encOptions.anim_params.bgcolor = (std::uint32_t{bg.a} << 24) | (std::uint32_t{bg.r} << 16) |
                                    (std::uint32_t{bg.g} << 8) | std::uint32_t{bg.b};
   encOptions.anim_params.loop_count = options.loopCount;
@@ -69,7 +69,7 @@ AnimatedWebpEncoder::AnimatedWebpEncoder(int width, int height, const AnimationO
 
 AnimatedWebpEncoder::~AnimatedWebpEncoder() = default;
 
-void AnimatedWebpEncoder::add(const Image& f) {
+void AnimatedWebpEncoder::add(const raster::Image& f) {
   Impl& m = *impl_;
   if (m.finished) throw RenderError("encodeAnimatedWebp: a frame after the end");
   if (f.width() != m.width || f.height() != m.height) {
@@ -114,11 +114,11 @@ std::vector<std::uint8_t> AnimatedWebpEncoder::finish() {
   return out;
 }
 
-std::vector<std::uint8_t> encodeAnimatedWebp(const std::vector<Image>& frames,
+std::vector<std::uint8_t> encodeAnimatedWebp(const std::vector<raster::Image>& frames,
                                              const AnimationOptions& options) {
   if (frames.empty()) throw RenderError("encodeAnimatedWebp: no frames");
   AnimatedWebpEncoder enc(frames.front().width(), frames.front().height(), options);
-  for (const Image& f : frames) enc.add(f);
+  for (const raster::Image& f : frames) enc.add(f);
   return enc.finish();
 }
 

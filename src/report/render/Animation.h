@@ -5,7 +5,7 @@
 #include <memory>
 #include <vector>
 
-#include "report/render/Image.h"
+#include "report/raster/Image.h"
 
 namespace spacearm::render {
 
@@ -20,7 +20,7 @@ struct AnimationOptions {
   // first. Each key-frame candidate is a second encoding of its frame: a short loop does best
   // with 0 (a third less time and a little smaller than 24 for an arm's 36 frames).
   int keyframeEvery = 0;
-  Rgba8 background = Rgba8{255, 255, 255, 255};
+  raster::Rgba8 background = raster::Rgba8{255, 255, 255, 255};
 };
 
 // Frames in, one at a time, so that a caller need not hold them all: the encoder keeps what it
@@ -34,7 +34,7 @@ class AnimatedWebpEncoder {
   AnimatedWebpEncoder& operator=(const AnimatedWebpEncoder&) = delete;
 
   // Throws RenderError for a frame of another size or an encoder failure (libwebp's message).
-  void add(const Image& frame);
+  void add(const raster::Image& frame);
   // The animation; no frame may be added after it. Throws RenderError if there was no frame.
   std::vector<std::uint8_t> finish();
 
@@ -45,7 +45,7 @@ class AnimatedWebpEncoder {
 
 // Frames of one size, in order. Throws RenderError on empty input, mixed sizes or an encoder
 // failure (with libwebp's message).
-std::vector<std::uint8_t> encodeAnimatedWebp(const std::vector<Image>& frames,
+std::vector<std::uint8_t> encodeAnimatedWebp(const std::vector<raster::Image>& frames,
                                              const AnimationOptions& options = AnimationOptions());
 
 }  // namespace spacearm::render

@@ -1,11 +1,8 @@
-# render/: headless OSMesa frames of Simbody decorations: scene, camera, PNG, captions, filmstrip,
-# animated WebP.
+# render/: headless OSMesa frames of Simbody decorations: scene, camera, captions, filmstrip,
+# animated WebP (images, PNG and text from raster/).
 add_library(spacearm_render
   GlApi.cpp
   OffscreenContext.cpp
-  Image.cpp
-  CairoImage.cpp
-  ImageIo.cpp
   ImageCompare.cpp
   Scene.cpp
   Meshes.cpp
@@ -21,5 +18,5 @@ add_library(spacearm_render
   RendererCache.cpp)
 target_include_directories(spacearm_render PUBLIC ${SPACEARM_SOURCE_DIR}/src)
 target_link_libraries(spacearm_render
-  PUBLIC Eigen3::Eigen SimTKsimbody SimTKmath SimTKcommon
-  PRIVATE PkgConfig::OSMesa PkgConfig::Cairo PkgConfig::WebP spacearm_raster spacearm_warnings)
+  PUBLIC Eigen3::Eigen SimTKsimbody SimTKmath SimTKcommon spacearm_raster
+  PRIVATE PkgConfig::OSMesa PkgConfig::Cairo PkgConfig::WebP spacearm_warnings)

@@ -70,8 +70,8 @@ std::vector<std::string> statusLines(const FrameStatus& st) {
   return lines;
 }
 
-Image addCaption(const Image& frame, const std::vector<std::string>& lines, const Font& font,
-                 const CaptionStyle& style) {
+raster::Image addCaption(const raster::Image& frame, const std::vector<std::string>& lines,
+                         const Font& font, const CaptionStyle& style) {
   if (frame.empty()) throw RenderError("addCaption: the frame is empty");
   std::vector<std::vector<std::string>> rows;
   for (const std::string& line : lines) rows.push_back(splitTabs(line));
@@ -101,9 +101,9 @@ Image addCaption(const Image& frame, const std::vector<std::string>& lines, cons
       lines.empty() ? 0
                     : static_cast<int>(std::ceil(m.ascent + m.descent + step * (lines.size() - 1)));
   const int band = 1 + 2 * style.paddingY + textHeight;
-  Image out(frame.width(), frame.height() + band, style.background);
-  blit(out, frame, 0, 0);
-  fillRect(out, 0, frame.height(), frame.width(), 1, style.rule);
+  raster::Image out(frame.width(), frame.height() + band, style.background);
+  raster::blit(out, frame, 0, 0);
+  raster::fillRect(out, 0, frame.height(), frame.width(), 1, style.rule);
 
   std::vector<TextItem> items;
   const double top = frame.height() + 1 + style.paddingY;

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "report/raster/Image.h"
 #include "report/render/Font.h"
-#include "report/render/Image.h"
 
 namespace spacearm::render {
 
@@ -14,15 +14,15 @@ struct CaptionStyle {
   double lineSpacing = 1.5;  // baseline to baseline, in font sizes
   int paddingX = 14, paddingY = 9;
   int columnGapPx = 26;
-  Rgba8 background = Rgba8{255, 255, 255, 255};
-  Rgba8 text = Rgba8{34, 34, 38, 255};
-  Rgba8 rule = Rgba8{212, 214, 219, 255};  // a 1-pixel line between frame and band
+  raster::Rgba8 background = raster::Rgba8{255, 255, 255, 255};
+  raster::Rgba8 text = raster::Rgba8{34, 34, 38, 255};
+  raster::Rgba8 rule = raster::Rgba8{212, 214, 219, 255};  // a 1-pixel line between frame and band
 };
 
 // The frame with a band below it holding the lines; '\t' separates columns, which are aligned
 // across lines. The font shrinks (to 8 px at least) when the columns would not fit the width.
-Image addCaption(const Image& frame, const std::vector<std::string>& lines, const Font& font,
-                 const CaptionStyle& style = CaptionStyle());
+raster::Image addCaption(const raster::Image& frame, const std::vector<std::string>& lines,
+                         const Font& font, const CaptionStyle& style = CaptionStyle());
 
 // What the caption of an arm frame says.
 struct FrameStatus {

@@ -47,8 +47,9 @@ Scene overlay(const Scene& base, const Scene& ghost, const GhostStyle& style) {
   return out;
 }
 
-Image renderSideBySide(Renderer& renderer, const std::vector<const Scene*>& scenes,
-                       const std::vector<Camera>& cameras, int gapPx, Rgba8 gapColor) {
+raster::Image renderSideBySide(Renderer& renderer, const std::vector<const Scene*>& scenes,
+                               const std::vector<Camera>& cameras, int gapPx,
+                               raster::Rgba8 gapColor) {
   if (scenes.empty() || scenes.size() != cameras.size()) {
     throw RenderError("renderSideBySide: need one camera per scene, and at least one scene");
   }
@@ -62,15 +63,15 @@ Image renderSideBySide(Renderer& renderer, const std::vector<const Scene*>& scen
     v.viewport = vps[i];
     views.push_back(v);
   }
-  Image out = renderer.render(views);
+  raster::Image out = renderer.render(views);
   for (std::size_t i = 0; i + 1 < vps.size(); ++i) {
-    fillRect(out, vps[i].x + vps[i].width, 0, gapPx, out.height(), gapColor);
+    raster::fillRect(out, vps[i].x + vps[i].width, 0, gapPx, out.height(), gapColor);
   }
-  fillRect(out, vps.back().x + vps.back().width, 0, out.width(), out.height(), gapColor);
+  raster::fillRect(out, vps.back().x + vps.back().width, 0, out.width(), out.height(), gapColor);
   return out;
 }
 
-void drawViewTitles(Image& image, const std::vector<Viewport>& viewports,
+void drawViewTitles(raster::Image& image, const std::vector<Viewport>& viewports,
                     const std::vector<std::string>& titles, const Font& font,
                     const TextStyle& style) {
   std::vector<TextItem> items;

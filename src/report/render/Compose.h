@@ -28,12 +28,12 @@ Scene overlay(const Scene& base, const Scene& ghost, const GhostStyle& style = G
 
 // Scenes in equal viewports side by side, gap pixels of gapColor between them, each from its
 // camera; the cameras should be framed for the viewport's aspect (sideBySide(...)[i]).
-Image renderSideBySide(Renderer& renderer, const std::vector<const Scene*>& scenes,
-                       const std::vector<Camera>& cameras, int gapPx,
-                       Rgba8 gapColor = Rgba8{214, 217, 222, 255});
+raster::Image renderSideBySide(Renderer& renderer, const std::vector<const Scene*>& scenes,
+                               const std::vector<Camera>& cameras, int gapPx,
+                               raster::Rgba8 gapColor = raster::Rgba8{214, 217, 222, 255});
 
 // A title in the top-left corner of each viewport.
-void drawViewTitles(Image& image, const std::vector<Viewport>& viewports,
+void drawViewTitles(raster::Image& image, const std::vector<Viewport>& viewports,
                     const std::vector<std::string>& titles, const Font& font,
                     const TextStyle& style = TextStyle());
 

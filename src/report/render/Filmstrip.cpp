@@ -10,15 +10,16 @@
 
 namespace spacearm::render {
 
-Image makeFilmstrip(const std::vector<Image>& frames, const std::vector<std::string>& labels,
-                    const Font& font, const FilmstripStyle& style) {
+raster::Image makeFilmstrip(const std::vector<raster::Image>& frames,
+                            const std::vector<std::string>& labels, const Font& font,
+                            const FilmstripStyle& style) {
   if (frames.empty()) throw RenderError("makeFilmstrip: no frames");
   if (!labels.empty() && labels.size() != frames.size()) {
     throw RenderError("makeFilmstrip: " + std::to_string(labels.size()) + " labels for " +
                       std::to_string(frames.size()) + " frames");
   }
   const int w = frames.front().width(), h = frames.front().height();
-  for (const Image& f : frames) {
+  for (const raster::Image& f : frames) {
     if (f.width() != w || f.height() != h) {
       throw RenderError("makeFilmstrip: the frames differ in size");
     }
@@ -26,15 +27,15 @@ Image makeFilmstrip(const std::vector<Image>& frames, const std::vector<std::str
   const int n = static_cast<int>(frames.size());
   const int tileW = w + 2, tileH = h + 2;  // with the border
   const int band = labels.empty() ? 0 : style.labelBandPx;
-  Image out(2 * style.paddingPx + n * tileW + (n - 1) * style.gapPx,
-            2 * style.paddingPx + tileH + band, style.background);
+  raster::Image out(2 * style.paddingPx + n * tileW + (n - 1) * style.gapPx,
+                    2 * style.paddingPx + tileH + band, style.background);
   std::vector<TextItem> items;
   const TextMetrics m = measureText(font, "0", style.labelSizePx);
   for (int i = 0; i < n; ++i) {
     const int x = style.paddingPx + i * (tileW + style.gapPx);
     const int y = style.paddingPx;
-    fillRect(out, x, y, tileW, tileH, style.border);
-    blit(out, frames[i], x + 1, y + 1);
+    raster::fillRect(out, x, y, tileW, tileH, style.border);
+    raster::blit(out, frames[i], x + 1, y + 1);
     if (!labels.empty()) {
       TextItem it;
       it.text = labels[i];

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "report/raster/Image.h"
 #include "report/render/Font.h"
-#include "report/render/Image.h"
 
 namespace spacearm::render {
 
@@ -14,14 +14,15 @@ struct FilmstripStyle {
   int paddingPx = 10;  // around the strip
   double labelSizePx = 14;
   int labelBandPx = 26;
-  Rgba8 background = Rgba8{255, 255, 255, 255};
-  Rgba8 text = Rgba8{34, 34, 38, 255};
-  Rgba8 border = Rgba8{200, 203, 209, 255};  // 1-pixel frame around each tile
+  raster::Rgba8 background = raster::Rgba8{255, 255, 255, 255};
+  raster::Rgba8 text = raster::Rgba8{34, 34, 38, 255};
+  raster::Rgba8 border = raster::Rgba8{200, 203, 209, 255};  // 1-pixel frame around each tile
 };
 
 // Tiles of one size, left to right, each with its label centred under it.
-Image makeFilmstrip(const std::vector<Image>& frames, const std::vector<std::string>& labels,
-                    const Font& font, const FilmstripStyle& style = FilmstripStyle());
+raster::Image makeFilmstrip(const std::vector<raster::Image>& frames,
+                            const std::vector<std::string>& labels, const Font& font,
+                            const FilmstripStyle& style = FilmstripStyle());
 
 // count times from t0 to t1, both ends included, evenly spaced.
 std::vector<double> filmstripTimes(double t0, double t1, int count = 6);

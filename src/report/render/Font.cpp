@@ -22,6 +22,7 @@ Font::Font() : path_("DejaVuSans.ttf (bundled)") {
   } catch (const std::exception& e) {
     throw RenderError(e.what());
   }
+  makeOptions();
 }
 
 Font::Font(const std::string& path) : path_(path) {
@@ -30,10 +31,20 @@ Font::Font(const std::string& path) : path_(path) {
   } catch (const std::exception& e) {
     throw RenderError(std::string(e.what()) + " (loading font " + path + ")");
   }
+  makeOptions();
 }
 
 Font::~Font() {
+  cairo_font_options_destroy(options_);
   if (face_) cairo_font_face_destroy(face_);
+}
+
+void Font::makeOptions() {
+  options_ = cairo_font_options_create();
+  cairo_font_options_set_antialias(options_, CAIRO_ANTIALIAS_GRAY);
+  cairo_font_options_set_subpixel_order(options_, CAIRO_SUBPIXEL_ORDER_DEFAULT);
+  cairo_font_options_set_hint_style(options_, CAIRO_HINT_STYLE_SLIGHT);
+  cairo_font_options_set_hint_metrics(options_, CAIRO_HINT_METRICS_ON);
 }
 
 }  // namespace spacearm::render

@@ -4,6 +4,7 @@
 #include <string>
 
 typedef struct _cairo_font_face cairo_font_face_t;
+typedef struct _cairo_font_options cairo_font_options_t;
 
 namespace spacearm::render {
 
@@ -22,10 +23,15 @@ class Font {
 
   const std::string& path() const { return path_; }
   cairo_font_face_t* cairoFace() const { return face_; }
+  // Grey antialiasing, slight hinting, hinted metrics (advances in whole pixels).
+  const cairo_font_options_t* options() const { return options_; }
 
  private:
+  void makeOptions();
+
   std::string path_;
   cairo_font_face_t* face_ = nullptr;
+  cairo_font_options_t* options_ = nullptr;
 };
 
 }  // namespace spacearm::render

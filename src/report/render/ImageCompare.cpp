@@ -15,7 +15,7 @@ std::string CompareResult::summary() const {
   return s.str();
 }
 
-CompareResult compareImages(const Image& expected, const Image& actual,
+CompareResult compareImages(const raster::Image& expected, const raster::Image& actual,
                             const CompareOptions& options) {
   CompareResult r;
   r.sizesMatch = expected.width() == actual.width() && expected.height() == actual.height();
@@ -24,12 +24,13 @@ CompareResult compareImages(const Image& expected, const Image& actual,
     r.badPixels = static_cast<long>(std::max(expected.width(), actual.width())) *
                   std::max(expected.height(), actual.height());
     r.badFraction = 1.0;
-    r.diff = Image(std::max(expected.width(), actual.width()),
-                   std::max(expected.height(), actual.height()), Rgba8{255, 0, 0, 255});
+    r.diff =
+        raster::Image(std::max(expected.width(), actual.width()),
+                      std::max(expected.height(), actual.height()), raster::Rgba8{255, 0, 0, 255});
     return r;
   }
   const int w = expected.width(), h = expected.height();
-  r.diff = Image(w, h);
+  r.diff = raster::Image(w, h);
   for (int y = 0; y < h; ++y) {
     const std::uint8_t* e = expected.row(y);
     const std::uint8_t* a = actual.row(y);

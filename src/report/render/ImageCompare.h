@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "report/render/Image.h"
+#include "report/raster/Image.h"
 
 namespace spacearm::render {
 
@@ -18,11 +18,11 @@ struct CompareResult {
   long badPixels = 0;  // pixels with some channel beyond the tolerance
   double badFraction = 0.0;
   bool passed = false;
-  Image diff;  // greyed expected image, bad pixels in red, smaller differences in amber
+  raster::Image diff;  // greyed expected image, bad pixels in red, smaller differences in amber
   std::string summary() const;
 };
 
-CompareResult compareImages(const Image& expected, const Image& actual,
+CompareResult compareImages(const raster::Image& expected, const raster::Image& actual,
                             const CompareOptions& options = CompareOptions());
 
 }  // namespace spacearm::render

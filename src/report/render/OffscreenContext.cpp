@@ -214,7 +214,7 @@ void OffscreenContext::restoreDepth() {
   gl_->BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
 }
 
-Image OffscreenContext::resolveAndRead() {
+raster::Image OffscreenContext::resolveAndRead() {
   const detail::GlApi& gl = *gl_;
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_);
   gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_);
@@ -222,7 +222,7 @@ Image OffscreenContext::resolveAndRead() {
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  Image out(width_, height_);
+  raster::Image out(width_, height_);
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, out.bytes().data());
   const GLenum err = glGetError();
   gl.BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);

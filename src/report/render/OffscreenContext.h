@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "report/render/Image.h"
+#include "report/raster/Image.h"
 
 namespace spacearm::render {
 
@@ -37,7 +37,7 @@ class OffscreenContext {
   void bindForDrawing();
 
   // Resolves the draw framebuffer and reads it back, top row first.
-  Image resolveAndRead();
+  raster::Image resolveAndRead();
 
   // Saves / restores the depth buffer of the draw framebuffer (same sample count).
   void saveDepth();

@@ -538,7 +538,7 @@ struct Renderer::Impl {
     for (auto& kv : frameMeshes) release(kv.second);
   }
 
-  Image render(const std::vector<View>& views) {
+  raster::Image render(const std::vector<View>& views) {
     if (views.empty()) throw RenderError("Renderer::render: no views");
     for (const View& v : views) {
       if (v.scene == nullptr) throw RenderError("Renderer::render: a view has no scene");
@@ -591,7 +591,7 @@ const std::string& Renderer::glVersion() const {
   return impl_->ctx.glVersion();
 }
 
-Image Renderer::render(const Scene& scene, const Camera& camera) {
+raster::Image Renderer::render(const Scene& scene, const Camera& camera) {
   View v;
   v.scene = &scene;
   v.camera = camera;
@@ -599,7 +599,7 @@ Image Renderer::render(const Scene& scene, const Camera& camera) {
   return impl_->render({v});
 }
 
-Image Renderer::render(const std::vector<View>& views) {
+raster::Image Renderer::render(const std::vector<View>& views) {
   return impl_->render(views);
 }
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "report/raster/Image.h"
 #include "report/render/Camera.h"
-#include "report/render/Image.h"
 #include "report/render/Scene.h"
 
 namespace spacearm::render {
@@ -42,9 +42,9 @@ class Renderer {
   const std::string& glVersion() const;
 
   // The whole frame from one camera.
-  Image render(const Scene& scene, const Camera& camera);
+  raster::Image render(const Scene& scene, const Camera& camera);
   // Several views in one frame; pixels outside every viewport are the first scene's background.
-  Image render(const std::vector<View>& views);
+  raster::Image render(const std::vector<View>& views);
 
  private:
   struct Impl;

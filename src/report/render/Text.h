@@ -1,19 +1,20 @@
-// UTF-8 text drawn onto Images with Cairo and a Font, and its measurement.
+// UTF-8 text drawn onto Images with a Font, and its measurement: a front end of raster/Text.h.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "report/raster/Image.h"
+#include "report/raster/Text.h"
 #include "report/render/Font.h"
-#include "report/render/Image.h"
 
 namespace spacearm::render {
 
-enum class Align { Left, Center, Right };
+using Align = raster::HAlign;
 
 struct TextStyle {
   double sizePx = 14;
-  Rgba8 color = Rgba8{34, 34, 38, 255};
+  raster::Rgba8 color = raster::Rgba8{34, 34, 38, 255};
   Align align = Align::Left;
 };
 
@@ -24,7 +25,7 @@ struct TextItem {
   TextStyle style;
 };
 
-void drawText(Image& image, const Font& font, const std::vector<TextItem>& items);
+void drawText(raster::Image& image, const Font& font, const std::vector<TextItem>& items);
 
 struct TextMetrics {
   double width = 0;    // advance of the line

@@ -9,11 +9,13 @@
 #include <iterator>
 
 #include "report/figures/RunFigures.h"
+#include "report/files/AtomicFile.h"
 #include "report/plot/Layout.h"
 #include "report/plot/Output.h"
 #include "report/plot/Style.h"
 #include "report/plot/Text.h"
 #include "report/plot/TextFormat.h"
+#include "report/raster/Png.h"
 #include "sim/ClosedLoopTrace.h"
 #include "sim/Simulation.h"
 
@@ -227,13 +229,13 @@ std::vector<Interval> analyticDvPositive(double t_end) {
 }
 
 // Colour tests on the rendered image.
-bool blueTinted(const plot::Rgba8& p) {
+bool blueTinted(const raster::Rgba8& p) {
   return p.b > p.r + 15;
 }
-bool vermillionTinted(const plot::Rgba8& p) {
+bool vermillionTinted(const raster::Rgba8& p) {
   return p.r > p.b + 15;
 }
-bool neutral(const plot::Rgba8& p) {
+bool neutral(const raster::Rgba8& p) {
   return std::abs(int(p.r) - int(p.b)) < 8 && std::abs(int(p.g) - int(p.b)) < 8;
 }
 
@@ -301,7 +303,7 @@ TEST_F(RunFiguresTest, LyapunovRateSpansMatchTheAnalyticIntervals) {
   // The spans are drawn: tinted in the middle of each positive interval, not in the middle of
   // each gap (checked on a row of the plot away from the line, the grid and the zero line).
   const plot::FigureLayout l = plot::layoutFigure(f, fonts);
-  const plot::Image img = plot::decodePng(plot::renderPng(f, fonts, 2.0));
+  const raster::Image img = raster::decodePng(plot::renderPng(f, fonts, 2.0));
   const auto& pl = l.panels[0];
   const auto& dv = trace.column("dV");
   const auto rowFor = [&](double t) {
@@ -319,7 +321,7 @@ TEST_F(RunFiguresTest, LyapunovRateSpansMatchTheAnalyticIntervals) {
     for (double tm : {inside, gap}) {
       const int row = rowFor(tm);
       ASSERT_GE(row, 0);
-      const auto px = img.pixel(static_cast<int>(std::lround(2 * pl.x(tm))), row);
+      const auto px = img.at(static_cast<int>(std::lround(2 * pl.x(tm))), row);
       if (tm == inside)
         EXPECT_TRUE(vermillionTinted(px)) << "t = " << tm;
       else
@@ -343,7 +345,7 @@ TEST_F(RunFiguresTest, BoundaryBandIsAtPlusMinusDelta) {
   // The close-up shows exactly +-4 delta.
   EXPECT_DOUBLE_EQ(l.panels[2].y_axis.min, -0.2);
   EXPECT_DOUBLE_EQ(l.panels[2].y_axis.max, 0.2);
-  const plot::Image img = plot::decodePng(plot::renderPng(f, fonts, 2.0));
+  const raster::Image img = raster::decodePng(plot::renderPng(f, fonts, 2.0));
   // Panel of S2 at t = 0.05 s (S2 = 0.18, far above the band): down the column, the pixels
   // within +-2 delta are tinted inside the band and neutral outside it.
   for (std::size_t panel : {0u, 2u}) {
@@ -355,7 +357,7 @@ TEST_F(RunFiguresTest, BoundaryBandIsAtPlusMinusDelta) {
     for (int row = static_cast<int>(2 * pl.y(0.1)); row <= static_cast<int>(2 * pl.y(-0.1));
          ++row) {
       const double y = row / 2.0;
-      const auto px = img.pixel(col, row);
+      const auto px = img.at(col, row);
       if (y < top - 1.5 || y > bottom + 1.5) {
         EXPECT_FALSE(blueTinted(px)) << "panel " << panel << " row " << row;
       } else if (y > top + 1.5 && y < bottom - 1.5) {
@@ -644,12 +646,12 @@ TEST_F(RunFiguresTest, UserTextInTitlesAndLegendsIsDrawnSafely) {
   EXPECT_TRUE(png == plot::renderPng(errorFigure(run.trace, clean), fonts));
   EXPECT_TRUE(plot::renderSvg(f, fonts) == plot::renderSvg(errorFigure(run.trace, clean), fonts));
   // ... and the title is drawn: dark text in the band above the first panel.
-  const plot::Image img = plot::decodePng(png);
+  const raster::Image img = raster::decodePng(png);
   EXPECT_EQ(img.width(), static_cast<int>(std::ceil(2 * l.width)));
   int dark = 0;
   for (int y = 0; y < static_cast<int>(2 * l.panels[0].slot.y); ++y)
     for (int x = 0; x < img.width(); ++x) {
-      const plot::Rgba8 p = img.pixel(x, y);
+      const raster::Rgba8 p = img.at(x, y);
       dark += p.r < 120 && p.g < 120 && p.b < 120;
     }
   EXPECT_GT(dark, 200) << "no title drawn";
@@ -695,7 +697,7 @@ TEST_F(RunFiguresTest, WriteRunFiguresWritesEveryFileTheSameWayTwice) {
       EXPECT_GT(x.size(), 1000u) << name;
       EXPECT_TRUE(x == y) << name << " differs between two writes";
     }
-    const plot::Image img = plot::decodePng(readFile(base / "a" / w.png));
+    const raster::Image img = raster::decodePng(readFile(base / "a" / w.png));
     const plot::FigureLayout l =
         plot::layoutFigure(runFigure(allRunFigures()[i], run.trace, run.info), fonts);
     EXPECT_EQ(img.width(), static_cast<int>(std::ceil(2 * l.width))) << w.png;  // 2x
@@ -773,16 +775,16 @@ TEST_F(Readable, EveryFigure) {
     SCOPED_TRACE(name);
     const plot::FigureLayout l = plot::layoutFigure(fig, fonts);
     const std::string png = plot::renderPng(fig, fonts, 2.0);
-    plot::writeFileAtomic(dir / (name + ".png"), png);
-    const plot::Image img = plot::decodePng(png);
-    const plot::Rgba8 white{255, 255, 255, 255};
+    files::writeFileAtomic(dir / (name + ".png"), png);
+    const raster::Image img = raster::decodePng(png);
+    const raster::Rgba8 white{255, 255, 255, 255};
     bool clean = true;
     for (int x = 0; x < img.width() && clean; ++x)
       for (int y : {0, 1, 2, img.height() - 3, img.height() - 2, img.height() - 1})
-        clean = clean && img.pixel(x, y) == white;
+        clean = clean && img.at(x, y) == white;
     for (int y = 0; y < img.height() && clean; ++y)
       for (int x : {0, 1, 2, img.width() - 3, img.width() - 2, img.width() - 1})
-        clean = clean && img.pixel(x, y) == white;
+        clean = clean && img.at(x, y) == white;
     EXPECT_TRUE(clean) << "something drawn at the page edge";
     for (std::size_t i = 0; i < l.panels.size(); ++i) {
       const auto& pl = l.panels[i];

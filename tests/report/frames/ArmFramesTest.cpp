@@ -8,21 +8,28 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <stdexcept>
 
 #include "model/ManipulatorParameters.h"
 #include "report/frames/ArmFrames.h"
+#include "report/raster/Png.h"
 #include "report/render/Caption.h"
 #include "report/render/Font.h"
-#include "report/render/ImageIo.h"
 #include "report/render/RendererCache.h"
 
 using namespace spacearm;
-using render::Image;
-using render::Rgba8;
+using raster::Image;
+using raster::Rgba8;
 
 namespace {
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+}
 
 constexpr double kPi = 3.14159265358979323846;
 const double kDeg90 = kPi / 2;
@@ -265,14 +272,14 @@ TEST(ArmFrames, DesiredPoseIsAFaintGhost) {
 TEST(ArmFrames, SameInputGivesTheSameBytes) {
   const sim::Trace tr = makeTrace(threePoses());
   const report::ArmFrames a(model::table4(), tr), b(model::table4(), tr);
-  const auto png0 = render::encodePng(a.frame(0));
+  const auto png0 = raster::encodePng(a.frame(0));
   a.frame(2);  // posing other rows leaves nothing behind
-  EXPECT_EQ(render::encodePng(a.frame(0)), png0);
-  EXPECT_EQ(render::encodePng(b.frame(0)), png0);
-  EXPECT_EQ(render::encodePng(a.filmstrip(3)), render::encodePng(b.filmstrip(3)));
+  EXPECT_EQ(raster::encodePng(a.frame(0)), png0);
+  EXPECT_EQ(raster::encodePng(b.frame(0)), png0);
+  EXPECT_EQ(raster::encodePng(a.filmstrip(3)), raster::encodePng(b.filmstrip(3)));
   const auto webp = a.animation(3, 10);
   EXPECT_EQ(b.animation(3, 10), webp);
-  EXPECT_NE(render::encodePng(a.frame(1)), png0);
+  EXPECT_NE(raster::encodePng(a.frame(1)), png0);
 }
 
 // Renderers shared through a cache (as the report shares them between cases and between the
@@ -387,9 +394,9 @@ TEST(ArmFrames, WriteAllWritesTheThreeFiles) {
   EXPECT_EQ(files.filmstrip, "step-filmstrip.png");
   EXPECT_EQ(files.animation, "step-animation.webp");
   EXPECT_EQ(f.middleRow(), 1u);
-  EXPECT_TRUE(render::readPng((dir / files.frame).string()) == f.frame(1));
-  EXPECT_TRUE(render::readPng((dir / files.filmstrip).string()) == f.filmstrip(6));
-  const auto webp = render::readFile((dir / files.animation).string());
+  EXPECT_TRUE(raster::decodePng(slurp(dir / files.frame)) == f.frame(1));
+  EXPECT_TRUE(raster::decodePng(slurp(dir / files.filmstrip)) == f.filmstrip(6));
+  const std::string webp = slurp(dir / files.animation);
   ASSERT_GT(webp.size(), 12u);
   EXPECT_EQ(std::string(webp.begin() + 8, webp.begin() + 12), "WEBP");
   EXPECT_THROW(f.writeAll(dir, ""), std::invalid_argument);

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "report/TempDir.h"
+#include "report/files/AtomicFile.h"
 #include "report/pages/Pages.h"
 
 namespace spacearm::report {
@@ -330,7 +331,7 @@ TEST(PageScreenshot, IndexRendersWithHeaderTextAndFigures) {
   drawFigure(out / "fuzzy/alpha.png", 4, false);
   drawFigure(out / "comparison/iae.png", 5, false);
   const fs::path page = out / "index.html";
-  Pages::writePage(page, Pages().renderIndex(indexFixture()));
+  files::writeFileAtomic(page, Pages().renderIndex(indexFixture()));
 
   const Shot shot = load(screenshot(dir.path(), page));
   ASSERT_EQ(shot.width, kWidth);
@@ -358,7 +359,7 @@ TEST(PageScreenshot, CasePageShowsItsFigures) {
   drawFigure(out / "step/pid/fig08-gains.png", 9, false);
   drawFigure(out / "step/pid/fig09-trajectory.png", 10, false);
   const fs::path page = out / "case.html";
-  Pages::writePage(page, Pages().renderCase(caseFixture()));
+  files::writeFileAtomic(page, Pages().renderCase(caseFixture()));
 
   const Shot shot = load(screenshot(dir.path(), page));
   ASSERT_EQ(shot.width, kWidth);

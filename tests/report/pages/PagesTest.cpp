@@ -166,8 +166,8 @@ void writeFixture(const fs::path& out, const std::string& case_name) {
     writeFile(out / "cases/step" / c / "metrics.json", "{}\n");
   }
   const Pages pages;
-  Pages::writePage(out / "index.html", pages.renderIndex(indexContext(case_name)));
-  Pages::writePage(out / "cases/step.html", pages.renderCase(caseContext(case_name)));
+  writeFile(out / "index.html", pages.renderIndex(indexContext(case_name)));
+  writeFile(out / "cases/step.html", pages.renderCase(caseContext(case_name)));
 }
 
 std::string htmlUnescape(std::string s) {
@@ -514,26 +514,6 @@ TEST(Pages, OptionalPartsAndVerdicts) {
   html = pages.renderCase(c);
   EXPECT_EQ(html.find("LEAKED"), std::string::npos);
   EXPECT_NE(html.find("alt=\"Gains\"></figure>"), std::string::npos);
-}
-
-TEST(Pages, WritePageIsAtomicAndLeavesNoTemporaries) {
-  TempDir dir("spacearm-pages");
-  const fs::path page = dir.path() / "sub/dir/index.html";
-  Pages::writePage(page, "first");
-  EXPECT_EQ(readFile(page), "first");
-  Pages::writePage(page, "<p>second</p>");
-  EXPECT_EQ(readFile(page), "<p>second</p>");
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(page.parent_path()))
-    names.push_back(e.path().filename().string());
-  EXPECT_EQ(names, std::vector<std::string>{"index.html"});
-  // A folder in the way: an error, and no temporary left behind.
-  fs::create_directories(dir.path() / "blocked/index.html");
-  EXPECT_THROW(Pages::writePage(dir.path() / "blocked/index.html", "x"), std::runtime_error);
-  names.clear();
-  for (const auto& e : fs::directory_iterator(dir.path() / "blocked"))
-    names.push_back(e.path().filename().string());
-  EXPECT_EQ(names, std::vector<std::string>{"index.html"});
 }
 
 }  // namespace

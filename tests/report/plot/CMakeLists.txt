@@ -2,7 +2,7 @@
 
 # Renders a sample figure and a fontconfig-selected text in a child process (see FontconfigTest).
 add_executable(plot_fontconfig_child FontconfigChild.cpp SampleFigures.cpp)
-target_link_libraries(plot_fontconfig_child PRIVATE spacearm_plot PkgConfig::Fontconfig
+target_link_libraries(plot_fontconfig_child PRIVATE spacearm_plot spacearm_files PkgConfig::Fontconfig
                       spacearm_warnings)
 
 # Writes every sample figure to a folder: plot_samples OUTPUT_DIR.

@@ -92,16 +92,17 @@ TEST(AtomicWrite, SaveFigureWritesWholeFilesAndNoTemporaries) {
   EXPECT_EQ(slurp(saved.png), renderPng(f, fonts));
   EXPECT_EQ(slurp(saved.svg), renderSvg(f, fonts));
   EXPECT_EQ(slurp(saved.pdf), renderPdf(f, fonts));
-  // Overwriting goes through the same rename.
-  writeFileAtomic(saved.svg, "replaced");
-  EXPECT_EQ(slurp(saved.svg), "replaced");
+  // Saving another figure over it replaces the three files, leaving no temporary.
+  const Figure g = samples::trajectory();
+  saveFigure(g, fonts, dir / "sub" / "fig12");
+  EXPECT_EQ(slurp(saved.svg), renderSvg(g, fonts));
+  EXPECT_NE(renderSvg(g, fonts), renderSvg(f, fonts));
   std::size_t files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir / "sub")) {
     ++files;
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
   }
   EXPECT_EQ(files, 3u);
-  EXPECT_THROW(writeFileAtomic(dir / "missing" / "x.png", "x"), std::runtime_error);
   std::filesystem::remove_all(dir);
 }
 

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "SampleFigures.h"
+#include "report/files/AtomicFile.h"
 #include "report/plot/Output.h"
 
 int main(int argc, char** argv) {
@@ -18,7 +19,7 @@ int main(int argc, char** argv) {
   const std::filesystem::path dir = argv[1];
   try {
     const spacearm::plot::Fonts fonts;
-    spacearm::plot::writeFileAtomic(
+    spacearm::files::writeFileAtomic(
         dir / "figure.png",
         spacearm::plot::renderPng(spacearm::plot::samples::trajectory(), fonts));
     // The control: the same kind of text set by family name, which fontconfig resolves.

@@ -6,9 +6,14 @@
 #include "report/plot/Layout.h"
 #include "report/plot/Output.h"
 #include "report/plot/Style.h"
+#include "report/raster/Png.h"
 
 namespace spacearm::plot {
 namespace {
+
+using raster::decodePng;
+using raster::Image;
+using raster::Rgba8;
 
 constexpr double kScale = 2.0;
 
@@ -35,7 +40,7 @@ bool white(Rgba8 c) {
 // From an inside pixel, walk in (dx, dy) until a dark pixel: the frame (or the line).
 int walkToDark(const Image& img, int x, int y, int dx, int dy) {
   while (x >= 0 && y >= 0 && x < img.width() && y < img.height()) {
-    if (dark(img.pixel(x, y))) return dx != 0 ? x : y;
+    if (dark(img.at(x, y))) return dx != 0 ? x : y;
     x += dx, y += dy;
   }
   return -1;
@@ -67,8 +72,8 @@ void checkDiagonal(const Image& img, const PanelLayout& pl) {
   // The frame found by walking out from points well off the line, without the map.
   const int bx = static_cast<int>(kScale * pl.x(0.75)), by = static_cast<int>(kScale * pl.y(0.25));
   const int ax = static_cast<int>(kScale * pl.x(0.25)), ay = static_cast<int>(kScale * pl.y(0.6));
-  ASSERT_TRUE(white(img.pixel(bx, by)));
-  ASSERT_TRUE(white(img.pixel(ax, ay)));
+  ASSERT_TRUE(white(img.at(bx, by)));
+  ASSERT_TRUE(white(img.at(ax, ay)));
   const int right = walkToDark(img, bx, by, 1, 0), bottom = walkToDark(img, bx, by, 0, 1);
   const int left = walkToDark(img, ax, ay, -1, 0), top = walkToDark(img, ax, ay, 0, -1);
   ASSERT_GT(right, 0);
@@ -91,18 +96,18 @@ void checkDiagonal(const Image& img, const PanelLayout& pl) {
     EXPECT_NEAR(ex, mx, 2.0);
     EXPECT_NEAR(ey, my, 2.0);
     const int px = static_cast<int>(mx), py = static_cast<int>(my);
-    EXPECT_TRUE(dark(img.pixel(px, py))) << "t = " << t;
+    EXPECT_TRUE(dark(img.at(px, py))) << "t = " << t;
     // Off the line by 6 px across it: white.
-    EXPECT_TRUE(white(img.pixel(px + 6, py))) << "t = " << t;
-    EXPECT_TRUE(white(img.pixel(px, py + 6))) << "t = " << t;
+    EXPECT_TRUE(white(img.at(px + 6, py))) << "t = " << t;
+    EXPECT_TRUE(white(img.at(px, py + 6))) << "t = " << t;
   }
   // The point: its centre is vermillion (D55E00), 8 px away it is not.
   const int qx = static_cast<int>(kScale * pl.x(0.25)), qy = static_cast<int>(kScale * pl.y(0.75));
-  const Rgba8 c = img.pixel(qx, qy);
+  const Rgba8 c = img.at(qx, qy);
   EXPECT_NEAR(c.r, 0xD5, 2);
   EXPECT_NEAR(c.g, 0x5E, 2);
   EXPECT_NEAR(c.b, 0x00, 2);
-  EXPECT_TRUE(white(img.pixel(qx + 12, qy)));
+  EXPECT_TRUE(white(img.at(qx + 12, qy)));
 }
 
 TEST_F(Geometry, LineLandsOnExpectedPixelsOfTheImage) {

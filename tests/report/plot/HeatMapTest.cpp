@@ -8,9 +8,14 @@
 #include "report/plot/Colormap.h"
 #include "report/plot/Layout.h"
 #include "report/plot/Output.h"
+#include "report/raster/Png.h"
 
 namespace spacearm::plot {
 namespace {
+
+using raster::decodePng;
+using raster::Image;
+using raster::Rgba8;
 
 constexpr double kScale = 2.0;
 
@@ -55,7 +60,7 @@ class HeatMapPanel : public ::testing::Test {
   Image img = decodePng(renderPng(fig, fonts, kScale));
 
   Rgba8 at(double x, double y) const {
-    return img.pixel(static_cast<int>(kScale * x), static_cast<int>(kScale * y));
+    return img.at(static_cast<int>(kScale * x), static_cast<int>(kScale * y));
   }
 };
 
@@ -116,13 +121,13 @@ TEST_F(HeatMapPanel, ColourBarSpansMinToMax) {
   };
   int first = -1, last = -1;
   for (int y = 0; y < img.height(); ++y)
-    if (saturated(img.pixel(col, y))) {
+    if (saturated(img.at(col, y))) {
       if (first < 0) first = y;
       last = y;
     }
   EXPECT_NEAR(first, kScale * cb.y, 2.0);
   EXPECT_NEAR(last, kScale * cb.bottom(), 2.0);
-  const Rgba8 top = img.pixel(col, first + 1), bot = img.pixel(col, last - 1);
+  const Rgba8 top = img.at(col, first + 1), bot = img.at(col, last - 1);
   EXPECT_NEAR(top.r, kV1.r, 6);
   EXPECT_NEAR(top.g, kV1.g, 6);
   EXPECT_NEAR(top.b, kV1.b, 6);
@@ -149,7 +154,7 @@ TEST_F(HeatMapPanel, ExplicitColourRangeAndMissingValues) {
   const Image im = renderImage(f, fonts, kScale);
   const auto& p = l.panels[0];
   const auto px = [&](double x, double y) {
-    return im.pixel(static_cast<int>(kScale * p.x(x)), static_cast<int>(kScale * p.y(y)));
+    return im.at(static_cast<int>(kScale * p.x(x)), static_cast<int>(kScale * p.y(y)));
   };
   expectColor(px(3.5, 10.5), kV12, "8 of [5, 11]");
   expectColor(px(0.5, 10.5), Rgba8{0x9A, 0x9A, 0x9A, 255}, "NaN cell is grey");

@@ -10,9 +10,14 @@
 #include "report/plot/Output.h"
 #include "report/plot/Style.h"
 #include "report/plot/Text.h"
+#include "report/raster/Png.h"
 
 namespace spacearm::plot {
 namespace {
+
+using raster::decodePng;
+using raster::Image;
+using raster::Rgba8;
 
 class SampleFigure : public ::testing::TestWithParam<std::size_t> {
  protected:
@@ -31,10 +36,10 @@ TEST_P(SampleFigure, IsReadable) {
   // Nothing drawn in the outer 3 px ring: no label runs off the page.
   for (int x = 0; x < img.width(); ++x)
     for (int y : {0, 1, 2, img.height() - 3, img.height() - 2, img.height() - 1})
-      ASSERT_EQ(img.pixel(x, y), (Rgba8{255, 255, 255, 255})) << "at " << x << "," << y;
+      ASSERT_EQ(img.at(x, y), (Rgba8{255, 255, 255, 255})) << "at " << x << "," << y;
   for (int y = 0; y < img.height(); ++y)
     for (int x : {0, 1, 2, img.width() - 3, img.width() - 2, img.width() - 1})
-      ASSERT_EQ(img.pixel(x, y), (Rgba8{255, 255, 255, 255})) << "at " << x << "," << y;
+      ASSERT_EQ(img.at(x, y), (Rgba8{255, 255, 255, 255})) << "at " << x << "," << y;
 
   Measurer m(fonts);
   const TextStyle ts = style::tickLabel();
@@ -130,12 +135,12 @@ TEST(SampleFigures, LongTextsStayOnThePage) {
       }
   const Image img = decodePng(renderPng(f, fonts));
   for (int x = 0; x < img.width(); ++x) {
-    EXPECT_EQ(img.pixel(x, 0), (Rgba8{255, 255, 255, 255}));
-    EXPECT_EQ(img.pixel(x, img.height() - 1), (Rgba8{255, 255, 255, 255}));
+    EXPECT_EQ(img.at(x, 0), (Rgba8{255, 255, 255, 255}));
+    EXPECT_EQ(img.at(x, img.height() - 1), (Rgba8{255, 255, 255, 255}));
   }
   for (int y = 0; y < img.height(); ++y) {
-    EXPECT_EQ(img.pixel(0, y), (Rgba8{255, 255, 255, 255}));
-    EXPECT_EQ(img.pixel(img.width() - 1, y), (Rgba8{255, 255, 255, 255}));
+    EXPECT_EQ(img.at(0, y), (Rgba8{255, 255, 255, 255}));
+    EXPECT_EQ(img.at(img.width() - 1, y), (Rgba8{255, 255, 255, 255}));
   }
 }
 

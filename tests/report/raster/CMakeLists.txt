@@ -1,1 +1,2 @@
-spacearm_add_test(raster_test SOURCES SurfacePngTest.cpp LIBS spacearm_raster)
+spacearm_add_test(raster_test SOURCES SurfacePngTest.cpp ImageTest.cpp PngTest.cpp TextTest.cpp
+  LIBS spacearm_raster)

@@ -6,15 +6,17 @@
 #include <filesystem>
 
 #include "TestSupport.h"
+#include "report/raster/Png.h"
 #include "report/render/Animation.h"
 #include "report/render/Caption.h"
 #include "report/render/Filmstrip.h"
 #include "report/render/ImageCompare.h"
-#include "report/render/ImageIo.h"
 #include "report/render/RenderError.h"
 #include "report/render/Renderer.h"
 
 using namespace spacearm::render;
+namespace raster = spacearm::raster;
+using spacearm::render::test::writePng;
 
 namespace {
 
@@ -37,7 +39,7 @@ Camera sampleCamera(int w, int h) {
   return frameBounds(b, static_cast<double>(w) / h);
 }
 
-long darkPixels(const Image& im, int x0, int y0, int x1, int y1) {
+long darkPixels(const raster::Image& im, int x0, int y0, int x1, int y1) {
   long n = 0;
   for (int y = y0; y < y1; ++y) {
     for (int x = x0; x < x1; ++x) {
@@ -49,29 +51,19 @@ long darkPixels(const Image& im, int x0, int y0, int x1, int y1) {
 
 }  // namespace
 
-TEST(Output, PngRoundTripsExactly) {
-  Renderer r(96, 64);
-  const Image im = r.render(sample(0.3), sampleCamera(96, 64));
-  ASSERT_TRUE(im.opaque());
-  const auto bytes = encodePng(im);
-  ASSERT_GT(bytes.size(), 8u);
-  EXPECT_EQ(bytes[1], 'P');
-  EXPECT_EQ(decodePng(bytes), im);
-}
-
 TEST(Output, SameSceneGivesByteIdenticalPngAndWebp) {
   const Camera cam = sampleCamera(120, 90);
   Renderer r1(120, 90);
-  const Image a = r1.render(sample(0.4), cam);
-  const Image b = r1.render(sample(0.4), cam);
+  const raster::Image a = r1.render(sample(0.4), cam);
+  const raster::Image b = r1.render(sample(0.4), cam);
   Renderer r2(120, 90);  // a second context
-  const Image c = r2.render(sample(0.4), cam);
-  EXPECT_EQ(encodePng(a), encodePng(b));
-  EXPECT_EQ(encodePng(a), encodePng(c));
+  const raster::Image c = r2.render(sample(0.4), cam);
+  EXPECT_EQ(raster::encodePng(a), raster::encodePng(b));
+  EXPECT_EQ(raster::encodePng(a), raster::encodePng(c));
   // A different pose does give other bytes.
-  EXPECT_NE(encodePng(a), encodePng(r1.render(sample(0.5), cam)));
+  EXPECT_NE(raster::encodePng(a), raster::encodePng(r1.render(sample(0.5), cam)));
 
-  std::vector<Image> frames;
+  std::vector<raster::Image> frames;
   for (int i = 0; i < 4; ++i) frames.push_back(r1.render(sample(0.2 * i), cam));
   AnimationOptions lossy;
   lossy.lossless = false;
@@ -83,7 +75,7 @@ TEST(Output, SameSceneGivesByteIdenticalPngAndWebp) {
 TEST(Output, AnimatedWebpHoldsTheFramesWithTheirDurations) {
   const Camera cam = sampleCamera(80, 60);
   Renderer r(80, 60);
-  std::vector<Image> frames;
+  std::vector<raster::Image> frames;
   for (int i = 0; i < 3; ++i) frames.push_back(r.render(sample(0.5 * i), cam));
   AnimationOptions opt;
   opt.frameDurationMs = 120;
@@ -116,7 +108,7 @@ TEST(Output, AnimatedWebpHoldsTheFramesWithTheirDurations) {
   ASSERT_NE(rgba, nullptr);
   ASSERT_EQ(fw, 80);
   ASSERT_EQ(fh, 60);
-  Image decoded(fw, fh);
+  raster::Image decoded(fw, fh);
   std::copy(rgba, rgba + fw * fh * 4, decoded.bytes().begin());
   WebPFree(rgba);
   WebPDataClear(&frame.bitstream);
@@ -125,27 +117,27 @@ TEST(Output, AnimatedWebpHoldsTheFramesWithTheirDurations) {
 }
 
 TEST(Output, AnimationRejectsMixedSizes) {
-  EXPECT_THROW(encodeAnimatedWebp({Image(10, 10), Image(10, 11)}), RenderError);
+  EXPECT_THROW(encodeAnimatedWebp({raster::Image(10, 10), raster::Image(10, 11)}), RenderError);
   EXPECT_THROW(encodeAnimatedWebp({}), RenderError);
   AnimatedWebpEncoder enc(10, 10);
-  EXPECT_THROW(enc.add(Image(11, 10)), RenderError);
+  EXPECT_THROW(enc.add(raster::Image(11, 10)), RenderError);
   EXPECT_THROW(enc.finish(), RenderError);  // no frame yet
-  enc.add(Image(10, 10));
+  enc.add(raster::Image(10, 10));
   EXPECT_FALSE(enc.finish().empty());
-  EXPECT_THROW(enc.add(Image(10, 10)), RenderError);
+  EXPECT_THROW(enc.add(raster::Image(10, 10)), RenderError);
 }
 
 // Frames added one at a time (what ArmFrames does) give the bytes of the whole vector at once.
 TEST(Output, StreamedFramesGiveTheSameAnimation) {
   const Camera cam = sampleCamera(80, 60);
   Renderer r(80, 60);
-  std::vector<Image> frames;
+  std::vector<raster::Image> frames;
   for (int i = 0; i < 5; ++i) frames.push_back(r.render(sample(0.3 * i), cam));
   AnimationOptions lossy;
   lossy.lossless = false;
   lossy.quality = 85;
   AnimatedWebpEncoder enc(80, 60, lossy);
-  for (const Image& f : frames) enc.add(f);
+  for (const raster::Image& f : frames) enc.add(f);
   EXPECT_EQ(enc.finish(), encodeAnimatedWebp(frames, lossy));
 }
 
@@ -166,15 +158,15 @@ TEST(Output, StatusLinesFormatTimeAnglesAndTorques) {
 TEST(Output, CaptionBandHoldsTheTextUnderTheUnchangedFrame) {
   Font font(test::fontPath());
   Renderer r(320, 200);
-  const Image frame = r.render(sample(0.3), sampleCamera(320, 200));
+  const raster::Image frame = r.render(sample(0.3), sampleCamera(320, 200));
   FrameStatus st;
   st.time = 2.5;
   st.jointAngles = {0.1, 0.2};
   st.torques = {0.3, 0.4};
-  const Image out = addCaption(frame, statusLines(st), font);
+  const raster::Image out = addCaption(frame, statusLines(st), font);
   EXPECT_EQ(out.width(), frame.width());
   EXPECT_GT(out.height(), frame.height() + 2 * 15);
-  EXPECT_EQ(crop(out, 0, 0, frame.width(), frame.height()), frame);
+  EXPECT_EQ(raster::crop(out, 0, 0, frame.width(), frame.height()), frame);
   // Text on the left of both lines of the band; none at the far right.
   const int top = frame.height() + 1;
   const int mid = (top + out.height()) / 2;
@@ -191,7 +183,7 @@ TEST(Output, FilmstripLaysOutTilesWithTimeStamps) {
   Font font(test::fontPath());
   Renderer r(100, 80);
   const Camera cam = sampleCamera(100, 80);
-  std::vector<Image> tiles;
+  std::vector<raster::Image> tiles;
   std::vector<std::string> labels;
   for (double t : filmstripTimes(0, 5, 6)) {
     tiles.push_back(r.render(sample(t * 0.3), cam));
@@ -200,18 +192,19 @@ TEST(Output, FilmstripLaysOutTilesWithTimeStamps) {
   EXPECT_EQ(labels.front(), "t = 0.00 s");
   EXPECT_EQ(labels.back(), "t = 5.00 s");
   FilmstripStyle style;
-  const Image strip = makeFilmstrip(tiles, labels, font, style);
+  const raster::Image strip = makeFilmstrip(tiles, labels, font, style);
   const int tileW = 102;
   EXPECT_EQ(strip.width(), 2 * style.paddingPx + 6 * tileW + 5 * style.gapPx);
   EXPECT_EQ(strip.height(), 2 * style.paddingPx + 82 + style.labelBandPx);
   for (int i = 0; i < 6; ++i) {
     const int x = style.paddingPx + i * (tileW + style.gapPx);
     // The tile itself, inside its border.
-    EXPECT_EQ(crop(strip, x + 1, style.paddingPx + 1, 100, 80), tiles[i]);
+    EXPECT_EQ(raster::crop(strip, x + 1, style.paddingPx + 1, 100, 80), tiles[i]);
     // Its label below it.
     EXPECT_GT(darkPixels(strip, x, style.paddingPx + 82, x + tileW, strip.height()), 15) << i;
   }
-  EXPECT_THROW(makeFilmstrip({Image(10, 10), Image(11, 10)}, {}, font), RenderError);
+  EXPECT_THROW(makeFilmstrip({raster::Image(10, 10), raster::Image(11, 10)}, {}, font),
+               RenderError);
   writePng(test::outputDir() + "/filmstrip.png", strip);
 }
 
@@ -239,25 +232,25 @@ TEST(Output, MissingFontIsAClearError) {
 TEST(Output, ComparisonToleratesSmallDifferencesAndFlagsRealOnes) {
   Renderer r(120, 90);
   const Camera cam = sampleCamera(120, 90);
-  const Image a = r.render(sample(0.3), cam);
+  const raster::Image a = r.render(sample(0.3), cam);
   // A few levels everywhere: passes.
-  Image b = a;
+  raster::Image b = a;
   for (auto& v : b.bytes()) v = static_cast<std::uint8_t>(std::max(0, v - 3));
   for (std::size_t i = 3; i < b.bytes().size(); i += 4) b.bytes()[i] = 255;
   const CompareResult small = compareImages(a, b);
   EXPECT_TRUE(small.passed) << small.summary();
   EXPECT_EQ(small.maxDelta, 3);
   // Another pose: fails, and the diff marks the changed pixels in red.
-  const Image c = r.render(sample(0.5), cam);
+  const raster::Image c = r.render(sample(0.5), cam);
   const CompareResult big = compareImages(a, c);
   EXPECT_FALSE(big.passed) << big.summary();
   EXPECT_GT(big.badPixels, 50);
   long red = 0;
   for (int y = 0; y < 90; ++y) {
     for (int x = 0; x < 120; ++x) {
-      if (big.diff.at(x, y) == (Rgba8{230, 0, 0, 255})) ++red;
+      if (big.diff.at(x, y) == (raster::Rgba8{230, 0, 0, 255})) ++red;
     }
   }
   EXPECT_EQ(red, big.badPixels);
-  EXPECT_FALSE(compareImages(a, Image(10, 10)).passed);
+  EXPECT_FALSE(compareImages(a, raster::Image(10, 10)).passed);
 }

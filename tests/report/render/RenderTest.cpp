@@ -8,6 +8,7 @@
 #include "report/render/Renderer.h"
 
 using namespace spacearm::render;
+namespace raster = spacearm::raster;
 using spacearm::render::test::near;
 using spacearm::render::test::toRgba8;
 
@@ -38,11 +39,11 @@ Eigen::Isometry3d turned(double angle, const Eigen::Vector3d& p) {
 }
 
 // Pixels that are neither (within tol) background nor the solid's colour.
-int intermediatePixels(const Image& im, Rgba8 bg, Rgba8 fg, int tol) {
+int intermediatePixels(const raster::Image& im, raster::Rgba8 bg, raster::Rgba8 fg, int tol) {
   int n = 0;
   for (int y = 0; y < im.height(); ++y) {
     for (int x = 0; x < im.width(); ++x) {
-      const Rgba8 p = im.at(x, y);
+      const raster::Rgba8 p = im.at(x, y);
       if (!near(p, bg, tol) && !near(p, fg, tol)) ++n;
     }
   }
@@ -57,19 +58,20 @@ TEST(Renderer, BoxPixelsAreWhereTheCameraProjectsThem) {
   s.addBox(turned(0, Eigen::Vector3d(0.5, 0.25, 0)), Eigen::Vector3d(0.2, 0.1, 0.1), red);
   const Camera cam = topDown(1.0);
   Renderer r(160, 120);
-  const Image im = r.render(s, cam);
+  const raster::Image im = r.render(s, cam);
   const Eigen::Vector2d c = cam.toPixel(Eigen::Vector3d(0.5, 0.25, 0.1), 160, 120);
   EXPECT_TRUE(near(im.at(int(c.x()), int(c.y())), toRgba8(red), 2));
   // Just inside and just outside the x edges (0.3 and 0.7).
   const Eigen::Vector2d in = cam.toPixel(Eigen::Vector3d(0.66, 0.25, 0), 160, 120);
   const Eigen::Vector2d out = cam.toPixel(Eigen::Vector3d(0.74, 0.25, 0), 160, 120);
   EXPECT_TRUE(near(im.at(int(in.x()), int(in.y())), toRgba8(red), 2));
-  EXPECT_TRUE(near(im.at(int(out.x()), int(out.y())), Rgba8{255, 255, 255, 255}, 1));
+  EXPECT_TRUE(near(im.at(int(out.x()), int(out.y())), raster::Rgba8{255, 255, 255, 255}, 1));
   // Mirror positions are empty: +y is up and +x right in the image.
   const Eigen::Vector2d mirrored = cam.toPixel(Eigen::Vector3d(0.5, -0.25, 0), 160, 120);
-  EXPECT_TRUE(near(im.at(int(mirrored.x()), int(mirrored.y())), Rgba8{255, 255, 255, 255}, 1));
+  EXPECT_TRUE(
+      near(im.at(int(mirrored.x()), int(mirrored.y())), raster::Rgba8{255, 255, 255, 255}, 1));
   const Eigen::Vector2d left = cam.toPixel(Eigen::Vector3d(-0.5, 0.25, 0), 160, 120);
-  EXPECT_TRUE(near(im.at(int(left.x()), int(left.y())), Rgba8{255, 255, 255, 255}, 1));
+  EXPECT_TRUE(near(im.at(int(left.x()), int(left.y())), raster::Rgba8{255, 255, 255, 255}, 1));
 }
 
 TEST(Renderer, MultisamplingShowsCoverageOnSlantedEdges) {
@@ -79,13 +81,13 @@ TEST(Renderer, MultisamplingShowsCoverageOnSlantedEdges) {
   const Color dark(0.1f, 0.2f, 0.5f);
   s.addBox(turned(0.35, Eigen::Vector3d::Zero()), Eigen::Vector3d(0.6, 0.3, 0.1), dark);
   const Camera cam = topDown(1.0);
-  const Rgba8 bg{255, 255, 255, 255}, fg = toRgba8(dark);
+  const raster::Rgba8 bg{255, 255, 255, 255}, fg = toRgba8(dark);
 
   Renderer msaa(120, 120, 4);
   ASSERT_EQ(msaa.samples(), 4);
-  const Image smooth = msaa.render(s, cam);
+  const raster::Image smooth = msaa.render(s, cam);
   Renderer aliased(120, 120, 1);
-  const Image jagged = aliased.render(s, cam);
+  const raster::Image jagged = aliased.render(s, cam);
 
   // The box's perimeter is about 3.6 units = 216 px: with 4x MSAA many edge pixels are partly
   // covered; without, every pixel is one colour or the other.
@@ -118,7 +120,7 @@ TEST(Renderer, LightingShadesFacesByTheirAngleToTheLight) {
   s.addSphere(Eigen::Vector3d::Zero(), 0.8, c);
   const Camera cam = topDown(1.0);
   Renderer r(101, 101);
-  const Image im = r.render(s, cam);
+  const raster::Image im = r.render(s, cam);
   // Centre: normal +z, cos 45 deg; towards +x the normal turns to the light, towards -x away.
   const double centre = 255 * (0.2 + 0.8 * std::sqrt(0.5));
   EXPECT_NEAR(im.at(50, 50).r, centre, 3);
@@ -127,7 +129,7 @@ TEST(Renderer, LightingShadesFacesByTheirAngleToTheLight) {
 }
 
 TEST(Renderer, GhostsBlendOnceAndHideBehindCoincidentSolids) {
-  const Rgba8 white{255, 255, 255, 255};
+  const raster::Rgba8 white{255, 255, 255, 255};
   const Color blue(0.0f, 0.0f, 1.0f), green(0.1f, 0.7f, 0.2f);
   const float a = 0.3f;
   const Color once = blue * a + Color(1, 1, 1) * (1 - a);
@@ -149,8 +151,8 @@ TEST(Renderer, GhostsBlendOnceAndHideBehindCoincidentSolids) {
 
   const Camera cam = topDown(1.0);
   Renderer r(200, 200);
-  const Image im = r.render(scene, cam);
-  auto at = [&](const Image& image, double x, double y) {
+  const raster::Image im = r.render(scene, cam);
+  auto at = [&](const raster::Image& image, double x, double y) {
     const Eigen::Vector2d p = cam.toPixel(Eigen::Vector3d(x, y, 0), 200, 200);
     return image.at(int(p.x()), int(p.y()));
   };
@@ -170,7 +172,7 @@ TEST(Renderer, GhostsBlendOnceAndHideBehindCoincidentSolids) {
   g2.group = 2;
   Scene base = plainScene();
   base.lighting = s.lighting;
-  const Image both = r.render(overlay(overlay(base, one, g1), one, g2), cam);
+  const raster::Image both = r.render(overlay(overlay(base, one, g1), one, g2), cam);
   EXPECT_TRUE(near(at(both, 0.0, 0.0), toRgba8(twice), 3));
 
   // The second group wholly in front of the first (the renderer then keeps the first's depth)
@@ -178,7 +180,7 @@ TEST(Renderer, GhostsBlendOnceAndHideBehindCoincidentSolids) {
   for (double dz : {2.0, -2.0}) {
     Scene moved = one;
     for (Solid& solid : moved.solids) solid.transform.pretranslate(Eigen::Vector3d(0, 0, dz));
-    const Image im2 = r.render(overlay(overlay(base, one, g1), moved, g2), cam);
+    const raster::Image im2 = r.render(overlay(overlay(base, one, g1), moved, g2), cam);
     EXPECT_TRUE(near(at(im2, 0.0, 0.0), toRgba8(twice), 3)) << "dz " << dz;
     EXPECT_TRUE(near(at(im2, 0.5, 0.5), white, 1));
   }
@@ -189,7 +191,7 @@ TEST(Renderer, SegmentsHaveTheirPixelWidth) {
   const Color black(0, 0, 0);
   s.addSegment(Eigen::Vector3d(-0.8, 0.0, 0), Eigen::Vector3d(0.8, 0.0, 0), black, 4.0f);
   Renderer r(100, 100);
-  const Image im = r.render(s, topDown(1.0));
+  const raster::Image im = r.render(s, topDown(1.0));
   // The line y = 0 lies on the boundary between rows 49 and 50: 4 px cover rows 48..51.
   int dark = 0;
   for (int y = 40; y < 60; ++y) {
@@ -209,7 +211,7 @@ TEST(Renderer, GridIsDrawnBehindTheSolids) {
   s.grid.widthPx = 2.0f;
   Renderer r(200, 200);
   const Camera cam = topDown(1.0);  // 100 px per unit, x = 0 at column 100
-  const Image im = r.render(s, cam);
+  const raster::Image im = r.render(s, cam);
   EXPECT_LT(im.at(150, 30).r, 240);               // the line x = 0.5
   EXPECT_LT(im.at(100, 30).r, im.at(150, 30).r);  // the y axis, darker
   EXPECT_GT(im.at(130, 30).r, 250);               // between lines: background
@@ -223,7 +225,7 @@ TEST(Renderer, GridIsDrawnBehindTheSolids) {
   s.grid.spacing = 0.25;
   const Color red(0.8f, 0.1f, 0.1f);
   s.addBox(turned(0, Eigen::Vector3d(0.25, 0.25, 0)), Eigen::Vector3d(0.1, 0.1, 0.1), red);
-  const Image im2 = r.render(s, cam);
+  const raster::Image im2 = r.render(s, cam);
   EXPECT_TRUE(near(im2.at(125, 75), toRgba8(red), 2));
   EXPECT_LT(im2.at(125, 30).r, 240);
 }
@@ -238,9 +240,9 @@ TEST(Renderer, SideBySideViewportsShowTheirOwnScenes) {
   ASSERT_EQ(vps.size(), 2u);
   EXPECT_EQ(vps[0].width, 100);
   EXPECT_EQ(vps[1].x, 110);
-  const Image im = renderSideBySide(r, {&a, &b}, {topDown(1.0), topDown(1.0)}, 10);
+  const raster::Image im = renderSideBySide(r, {&a, &b}, {topDown(1.0), topDown(1.0)}, 10);
   EXPECT_TRUE(near(im.at(50, 50), toRgba8(red), 2));
   EXPECT_TRUE(near(im.at(160, 50), toRgba8(green), 2));
-  EXPECT_TRUE(near(im.at(105, 50), Rgba8{214, 217, 222, 255}, 0));  // the gap
-  EXPECT_TRUE(near(im.at(5, 50), Rgba8{255, 255, 255, 255}, 1));    // a's margin
+  EXPECT_TRUE(near(im.at(105, 50), raster::Rgba8{214, 217, 222, 255}, 0));  // the gap
+  EXPECT_TRUE(near(im.at(5, 50), raster::Rgba8{255, 255, 255, 255}, 1));    // a's margin
 }

@@ -10,14 +10,16 @@
 #include "TestSupport.h"
 #include "report/render/Compose.h"
 #include "report/render/ImageCompare.h"
-#include "report/render/ImageIo.h"
 #include "report/render/RenderError.h"
 #include "report/render/Renderer.h"
 #include "report/render/SimbodyScene.h"
 
 using namespace spacearm::render;
+namespace raster = spacearm::raster;
 using spacearm::render::test::near;
+using spacearm::render::test::readPng;
 using spacearm::render::test::toRgba8;
+using spacearm::render::test::writePng;
 
 namespace {
 
@@ -164,8 +166,8 @@ TEST(SimbodyScene, KnownPoseLightsTheProjectedPixels) {
   cam.farPlane = 10;
   const int W = 200, H = 200;
   Renderer r(W, H);
-  const Rgba8 linkColour = toRgba8(Color(0.85f, 0.35f, 0.10f));
-  const Rgba8 bg = toRgba8(Scene().background);
+  const raster::Rgba8 linkColour = toRgba8(Color(0.85f, 0.35f, 0.10f));
+  const raster::Rgba8 bg = toRgba8(Scene().background);
 
   auto shot = [&](double q) {
     link.pose(q);
@@ -174,13 +176,13 @@ TEST(SimbodyScene, KnownPoseLightsTheProjectedPixels) {
     s.lighting = test::flatLighting();  // the face toward the camera shows its exact colour
     return r.render(s, cam);
   };
-  auto pixel = [&](const Image& im, double x, double y) {
+  auto pixel = [&](const raster::Image& im, double x, double y) {
     const Eigen::Vector2d p = cam.toPixel(Eigen::Vector3d(x, y, w), W, H);
     return im.at(static_cast<int>(p.x()), static_cast<int>(p.y()));
   };
 
-  const Image at0 = shot(0);
-  const Image at90 = shot(EIGEN_PI / 2);
+  const raster::Image at0 = shot(0);
+  const raster::Image at90 = shot(EIGEN_PI / 2);
   // Link centre and near its far end; off the link: background.
   EXPECT_TRUE(near(pixel(at0, L / 2, 0), linkColour, 2));
   EXPECT_TRUE(near(pixel(at0, 0.95 * L, 0), linkColour, 2));
@@ -199,7 +201,7 @@ TEST(SimbodyScene, KnownPoseLightsTheProjectedPixels) {
 
 namespace {
 
-Image renderReferenceScene() {
+raster::Image renderReferenceScene() {
   test::TestArm arm;
   arm.pose(0.05, -0.03, -0.15, 0.6, -0.9);
   Scene scene = sceneFromSystem(arm.system, arm.state);
@@ -220,14 +222,14 @@ Image renderReferenceScene() {
 TEST(SimbodyScene, ArmMatchesTheReferenceImage) {
   const std::string ref =
       std::string(SPACEARM_SOURCE_DIR) + "/tests/report/render/reference/arm_ghost.png";
-  const Image actual = renderReferenceScene();
+  const raster::Image actual = renderReferenceScene();
   const char* update = std::getenv("SPACEARM_UPDATE_RENDER_REFERENCE");
   if (update && std::string(update) == "1") {
     writePng(ref, actual);
     GTEST_SKIP() << "wrote the reference " << ref << "; look at it before committing";
   }
   ASSERT_TRUE(std::filesystem::exists(ref)) << ref;
-  const Image expected = readPng(ref);
+  const raster::Image expected = readPng(ref);
   CompareOptions opt;
   opt.tolerance = 8;
   opt.maxBadFraction = 0.003;

@@ -6,6 +6,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+
+#include "report/raster/Png.h"
 
 namespace spacearm::render::test {
 
@@ -24,6 +29,26 @@ std::string outputDir() {
   return dir.string();
 }
 
+std::string readFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error("cannot open " + path + " for reading");
+  return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+}
+
+void writeFile(const std::string& path, std::string_view bytes) {
+  std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!f) throw std::runtime_error("cannot write " + path);
+}
+
+raster::Image readPng(const std::string& path) {
+  return raster::decodePng(readFile(path));
+}
+
+void writePng(const std::string& path, const raster::Image& image) {
+  writeFile(path, raster::encodePng(image));
+}
+
 Lighting flatLighting() {
   Lighting l;
   l.toLight = Eigen::Vector3d::UnitZ();
@@ -33,15 +58,15 @@ Lighting flatLighting() {
   return l;
 }
 
-bool near(Rgba8 a, Rgba8 b, int tol) {
+bool near(raster::Rgba8 a, raster::Rgba8 b, int tol) {
   return std::abs(a.r - b.r) <= tol && std::abs(a.g - b.g) <= tol && std::abs(a.b - b.b) <= tol;
 }
 
-Rgba8 toRgba8(const Color& c) {
+raster::Rgba8 toRgba8(const Color& c) {
   auto q = [](float v) {
     return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255));
   };
-  return Rgba8{q(c.x()), q(c.y()), q(c.z()), 255};
+  return raster::Rgba8{q(c.x()), q(c.y()), q(c.z()), 255};
 }
 
 }  // namespace spacearm::render::test

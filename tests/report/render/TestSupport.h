@@ -1,9 +1,10 @@
-// Test helpers: the font file, the output directory for failure images, flat lighting.
+// Test helpers: the font file, the output directory for failure images, PNG files, flat lighting.
 #pragma once
 
 #include <string>
+#include <string_view>
 
-#include "report/render/Image.h"
+#include "report/raster/Image.h"
 #include "report/render/Scene.h"
 
 namespace spacearm::render::test {
@@ -14,11 +15,17 @@ std::string fontPath();
 // A directory for images written by tests (created): $SPACEARM_TEST_OUTPUT_DIR or a temp dir.
 std::string outputDir();
 
+// Whole files, and images as PNG files (raster/Png.h).
+std::string readFile(const std::string& path);
+void writeFile(const std::string& path, std::string_view bytes);
+raster::Image readPng(const std::string& path);
+void writePng(const std::string& path, const raster::Image& image);
+
 // Lighting under which a face turned to the camera (+z) shows exactly its colour.
 Lighting flatLighting();
 
 // |a - b| per channel at most tol (alpha ignored).
-bool near(Rgba8 a, Rgba8 b, int tol);
-Rgba8 toRgba8(const Color& c);
+bool near(raster::Rgba8 a, raster::Rgba8 b, int tol);
+raster::Rgba8 toRgba8(const Color& c);
 
 }  // namespace spacearm::render::test

@@ -15,11 +15,13 @@
 #include "report/render/Caption.h"
 #include "report/render/Compose.h"
 #include "report/render/Filmstrip.h"
-#include "report/render/ImageIo.h"
 #include "report/render/Renderer.h"
 #include "report/render/SimbodyScene.h"
 
 using namespace spacearm::render;
+namespace raster = spacearm::raster;
+using spacearm::render::test::writeFile;
+using spacearm::render::test::writePng;
 
 namespace {
 
@@ -67,7 +69,7 @@ int main(int argc, char** argv) {
   {
     const Pose p = poseAt(3.0), d = poseAt(3.5);
     Scene s = armScene(arm, p, d);
-    Image frame = renderer.render(s, cam);
+    raster::Image frame = renderer.render(s, cam);
     FrameStatus st;
     st.time = p.t;
     st.jointLabels = {"2", "3"};
@@ -104,7 +106,7 @@ int main(int argc, char** argv) {
     const int w = 260, h = 195;
     Renderer small(w, h, 4);
     const Camera c = frameBounds(motionBounds, static_cast<double>(w) / h);
-    std::vector<Image> tiles;
+    std::vector<raster::Image> tiles;
     std::vector<std::string> labels;
     for (double t : filmstripTimes(0.0, 10.0, 6)) {
       Scene s = armScene(arm, poseAt(t), poseAt(t + 0.5));
@@ -126,7 +128,7 @@ int main(int argc, char** argv) {
     }
     const auto vps = sideBySide(W, H, 2, 8);
     const Camera ca = frameBounds(motionBounds, static_cast<double>(vps[0].width) / vps[0].height);
-    Image img = renderSideBySide(renderer, {&a, &b}, {ca, ca}, 8);
+    raster::Image img = renderSideBySide(renderer, {&a, &b}, {ca, ca}, 8);
     drawViewTitles(img, vps, {"free-floating system", "DEM"}, font);
     writePng(dir + "/side_by_side.png", img);
     GhostStyle g;
@@ -139,7 +141,7 @@ int main(int argc, char** argv) {
     const int w = 400, h = 300;
     Renderer small(w, h, 4);
     const Camera c = frameBounds(motionBounds, static_cast<double>(w) / h);
-    std::vector<Image> frames;
+    std::vector<raster::Image> frames;
     for (int i = 0; i < 50; ++i) {
       const double t = 0.2 * i;
       Scene s = armScene(arm, poseAt(t), poseAt(t + 0.5));
@@ -154,7 +156,7 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto bytes = encodeAnimatedWebp(frames);
     const auto t1 = std::chrono::steady_clock::now();
-    writeFile(dir + "/arm.webp", bytes);
+    writeFile(dir + "/arm.webp", std::string(bytes.begin(), bytes.end()));
     writePng(dir + "/anim_frame_10.png", frames[10]);
     std::printf("animated WebP: %zu frames, %zu bytes, %.0f ms to encode\n", frames.size(),
                 bytes.size(), std::chrono::duration<double, std::milli>(t1 - t0).count());
@@ -185,7 +187,7 @@ int main(int argc, char** argv) {
     f.projection = Projection::Perspective;
     f.viewDirection = Eigen::Vector3d(0.0, 0.9, -1.0);
     const Camera pc = frameBounds(boundsOf(s), static_cast<double>(W) / H, f);
-    Image img = renderer.render(s, pc);
+    raster::Image img = renderer.render(s, pc);
     char grid[64];
     std::snprintf(grid, sizeof grid, "grid %.2f m", gridSpacing(s, pc, W, H));
     writePng(dir + "/primitives.png", addCaption(img, {grid}, font));

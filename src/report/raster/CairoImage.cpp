@@ -1,11 +1,11 @@
 // Conversion between Images and Cairo image surfaces (premultiplied ARGB32 or RGB24).
-#include "report/render/CairoImage.h"
+#include "report/raster/CairoImage.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
-#include "report/render/RenderError.h"
-
-namespace spacearm::render::detail {
+namespace spacearm::raster {
 
 cairo_surface_t* toCairoSurface(const Image& image) {
   const bool opaque = image.opaque();
@@ -13,8 +13,8 @@ cairo_surface_t* toCairoSurface(const Image& image) {
                                                   image.width(), image.height());
   if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
     cairo_surface_destroy(s);
-    throw RenderError("Cairo: cannot create a " + std::to_string(image.width()) + "x" +
-                      std::to_string(image.height()) + " image surface");
+    throw std::runtime_error("Cairo: cannot create a " + std::to_string(image.width()) + "x" +
+                             std::to_string(image.height()) + " image surface");
   }
   cairo_surface_flush(s);
   unsigned char* data = cairo_image_surface_get_data(s);
@@ -43,7 +43,7 @@ Image fromCairoSurface(cairo_surface_t* s) {
   cairo_surface_flush(s);
   const cairo_format_t format = cairo_image_surface_get_format(s);
   if (format != CAIRO_FORMAT_ARGB32 && format != CAIRO_FORMAT_RGB24) {
-    throw RenderError("Cairo: only ARGB32 and RGB24 image surfaces can be read");
+    throw std::runtime_error("Cairo: only ARGB32 and RGB24 image surfaces can be read");
   }
   const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
   const int stride = cairo_image_surface_get_stride(s);
@@ -71,4 +71,4 @@ Image fromCairoSurface(cairo_surface_t* s) {
   return out;
 }
 
-}  // namespace spacearm::render::detail
+}  // namespace spacearm::raster

@@ -1,17 +1,16 @@
 // RGBA pixel buffer and rectangle blits.
-#include "report/render/Image.h"
+#include "report/raster/Image.h"
 
 #include <algorithm>
 #include <cstring>
+#include <stdexcept>
 
-#include "report/render/RenderError.h"
-
-namespace spacearm::render {
+namespace spacearm::raster {
 
 Image::Image(int width, int height, Rgba8 fill) : width_(width), height_(height) {
-  if (width < 0 || height < 0) throw RenderError("Image: negative size");
+  if (width < 0 || height < 0) throw std::invalid_argument("Image: negative size");
   data_.resize(static_cast<std::size_t>(width) * height * 4);  // zeros
-  if (fill == Rgba8{0, 0, 0, 0}) return;
+  if (fill == kTransparent) return;
   for (std::size_t i = 0; i < data_.size(); i += 4) {
     data_[i] = fill.r;
     data_[i + 1] = fill.g;
@@ -21,13 +20,13 @@ Image::Image(int width, int height, Rgba8 fill) : width_(width), height_(height)
 }
 
 Rgba8 Image::at(int x, int y) const {
-  if (x < 0 || y < 0 || x >= width_ || y >= height_) throw RenderError("Image::at out of range");
+  if (x < 0 || y < 0 || x >= width_ || y >= height_) throw std::out_of_range("Image::at");
   const std::uint8_t* p = row(y) + 4 * x;
   return Rgba8{p[0], p[1], p[2], p[3]};
 }
 
 void Image::set(int x, int y, Rgba8 c) {
-  if (x < 0 || y < 0 || x >= width_ || y >= height_) throw RenderError("Image::set out of range");
+  if (x < 0 || y < 0 || x >= width_ || y >= height_) throw std::out_of_range("Image::set");
   std::uint8_t* p = row(y) + 4 * x;
   p[0] = c.r;
   p[1] = c.g;
@@ -75,4 +74,4 @@ void fillRect(Image& dst, int x, int y, int w, int h, Rgba8 c) {
   }
 }
 
-}  // namespace spacearm::render
+}  // namespace spacearm::raster

@@ -4,24 +4,28 @@
 #include <cstdint>
 #include <vector>
 
-namespace spacearm::render {
+namespace spacearm::raster {
 
+// Straight (not premultiplied) alpha; opaque unless said otherwise.
 struct Rgba8 {
   std::uint8_t r = 0, g = 0, b = 0, a = 255;
   bool operator==(const Rgba8& o) const { return r == o.r && g == o.g && b == o.b && a == o.a; }
   bool operator!=(const Rgba8& o) const { return !(*this == o); }
 };
 
+inline constexpr Rgba8 kTransparent{0, 0, 0, 0};
+
 class Image {
  public:
   Image() = default;
-  Image(int width, int height, Rgba8 fill = Rgba8{0, 0, 0, 0});
+  // Throws std::invalid_argument for a negative size.
+  Image(int width, int height, Rgba8 fill = kTransparent);
 
   int width() const { return width_; }
   int height() const { return height_; }
   bool empty() const { return width_ == 0 || height_ == 0; }
 
-  // Pixel (x, y), x to the right, y down from the top-left corner.
+  // Pixel (x, y), x to the right, y down from the top-left corner; std::out_of_range outside.
   Rgba8 at(int x, int y) const;
   void set(int x, int y, Rgba8 c);
 
@@ -54,4 +58,4 @@ Image crop(const Image& src, int x, int y, int w, int h);
 // Fills a rectangle (clipped) with a colour.
 void fillRect(Image& dst, int x, int y, int w, int h, Rgba8 c);
 
-}  // namespace spacearm::render
+}  // namespace spacearm::raster
