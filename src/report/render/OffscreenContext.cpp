@@ -41,12 +41,9 @@ const char* fboStatusName(GLenum status) {
   }
 }
 
-}  // namespace
-
-OffscreenContext::OffscreenContext(int width, int height, int samples)
-    : width_(width), height_(height), samples_(samples) {
-  const std::string what = "OSMesa offscreen context: cannot make a " + sizeText(width, height) +
-                           " framebuffer with " + std::to_string(samples) + "x MSAA: ";
+// The request's own limits, before any GL call: a size of at least 1 x 1, a sample count of at
+// least 1, and framebuffer memory under kMaxFramebufferBytes.
+void checkRequest(int width, int height, int samples, const std::string& what) {
   if (width <= 0 || height <= 0) {
     throw RenderError(what + "width and height must be at least 1 pixel");
   }
@@ -56,11 +53,13 @@ OffscreenContext::OffscreenContext(int width, int height, int samples)
   const std::uint64_t bytes = static_cast<std::uint64_t>(width) *
                               static_cast<std::uint64_t>(height) *
                               (12u * static_cast<std::uint64_t>(samples) + 4u);
-  if (bytes > kMaxFramebufferBytes) {
+  if (bytes > OffscreenContext::kMaxFramebufferBytes) {
     throw RenderError(what + "it would need " + gibText(bytes) + ", above the limit of " +
-                      gibText(kMaxFramebufferBytes));
+                      gibText(OffscreenContext::kMaxFramebufferBytes));
   }
+}
 
+OSMesaContext createCoreContext() {
   const int attribs[] = {OSMESA_FORMAT,
                          OSMESA_RGBA,
                          OSMESA_DEPTH_BITS,
@@ -82,95 +81,116 @@ OffscreenContext::OffscreenContext(int width, int height, int samples)
         "OSMesa: OSMesaCreateContextAttribs could not create a GL 3.3 core profile context "
         "(Mesa without OSMesa or llvmpipe support?)");
   }
-  context_ = ctx;
+  return ctx;
+}
+
+}  // namespace
+
+OffscreenContext::OffscreenContext(int width, int height, int samples)
+    : width_(width), height_(height), samples_(samples) {
+  const std::string what = "OSMesa offscreen context: cannot make a " + sizeText(width, height) +
+                           " framebuffer with " + std::to_string(samples) + "x MSAA: ";
+  checkRequest(width, height, samples, what);
+  context_ = createCoreContext();
   dummy_.assign(4, 0);
   try {
-    makeCurrent();
-    gl_ = std::make_unique<detail::GlApi>();
-    gl_->load();
-    const auto* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-    const auto* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    version_ = v ? v : "";
-    renderer_ = r ? r : "";
-
-    GLint maxSize = 0, maxSamples = 0;
-    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
-    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-    if (width > maxSize || height > maxSize) {
-      throw RenderError(what + "each side must be at most GL_MAX_RENDERBUFFER_SIZE = " +
-                        std::to_string(maxSize) + " pixels on " + renderer_);
-    }
-    if (samples > 1 && samples > maxSamples) {
-      throw RenderError(what + "GL_MAX_SAMPLES is " + std::to_string(maxSamples) + " on " +
-                        renderer_);
-    }
-    while (glGetError() != GL_NO_ERROR) {
-    }
-
-    const detail::GlApi& gl = *gl_;
-    auto storage = [&](GLenum format) {
-      if (samples_ > 1) {
-        gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, format, width_, height_);
-      } else {
-        gl.RenderbufferStorage(GL_RENDERBUFFER, format, width_, height_);
-      }
-    };
-    auto check = [&](const char* which) {
-      const GLenum err = glGetError();
-      if (err != GL_NO_ERROR) {
-        throw RenderError(what + "allocating the " + std::string(which) + " failed with " +
-                          detail::glErrorName(err));
-      }
-      const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
-      if (status != GL_FRAMEBUFFER_COMPLETE) {
-        throw RenderError(what + "the " + std::string(which) + " is incomplete (" +
-                          fboStatusName(status) + ")");
-      }
-    };
-
-    gl.GenFramebuffers(1, &drawFbo_);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
-    gl.GenRenderbuffers(1, &drawColor_);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, drawColor_);
-    storage(GL_RGBA8);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, drawColor_);
-    gl.GenRenderbuffers(1, &drawDepth_);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, drawDepth_);
-    storage(GL_DEPTH24_STENCIL8);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                               drawDepth_);
-    check("multisample draw framebuffer");
-    if (samples_ > 1) {
-      GLint granted = 0;
-      gl.BindRenderbuffer(GL_RENDERBUFFER, drawColor_);
-      glGetIntegerv(GL_SAMPLES, &granted);
-      if (granted > 0) samples_ = granted;
-    }
-
-    gl.GenFramebuffers(1, &depthFbo_);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, depthFbo_);
-    gl.GenRenderbuffers(1, &depthSave_);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, depthSave_);
-    storage(GL_DEPTH24_STENCIL8);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                               depthSave_);
-    glDrawBuffer(GL_NONE);
-    glReadBuffer(GL_NONE);
-    check("depth copy framebuffer");
-
-    gl.GenFramebuffers(1, &resolveFbo_);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, resolveFbo_);
-    gl.GenRenderbuffers(1, &resolveColor_);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, resolveColor_);
-    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                               resolveColor_);
-    check("resolve framebuffer");
-    gl.BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+    loadGl();
+    checkDriverLimits(what);
+    makeDrawFramebuffer(what);
+    makeDepthCopyFramebuffer(what);
+    makeResolveFramebuffer(what);
+    gl_->BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
   } catch (...) {
     destroy();
     throw;
   }
+}
+
+void OffscreenContext::loadGl() {
+  makeCurrent();
+  gl_ = std::make_unique<detail::GlApi>();
+  gl_->load();
+  const auto* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  const auto* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  version_ = v ? v : "";
+  renderer_ = r ? r : "";
+}
+
+void OffscreenContext::checkDriverLimits(const std::string& what) {
+  GLint maxSize = 0, maxSamples = 0;
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+  glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+  if (width_ > maxSize || height_ > maxSize) {
+    throw RenderError(what + "each side must be at most GL_MAX_RENDERBUFFER_SIZE = " +
+                      std::to_string(maxSize) + " pixels on " + renderer_);
+  }
+  if (samples_ > 1 && samples_ > maxSamples) {
+    throw RenderError(what + "GL_MAX_SAMPLES is " + std::to_string(maxSamples) + " on " +
+                      renderer_);
+  }
+  while (glGetError() != GL_NO_ERROR) {
+  }
+}
+
+// A new renderbuffer, bound, allocated (with the draw target's samples, or one) and attached
+// to the bound framebuffer.
+unsigned OffscreenContext::attachRenderbuffer(unsigned attachment, unsigned format,
+                                              bool multisample) {
+  const detail::GlApi& gl = *gl_;
+  GLuint rb = 0;
+  gl.GenRenderbuffers(1, &rb);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, rb);
+  if (multisample && samples_ > 1) {
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, format, width_, height_);
+  } else {
+    gl.RenderbufferStorage(GL_RENDERBUFFER, format, width_, height_);
+  }
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, rb);
+  return rb;
+}
+
+void OffscreenContext::checkFramebuffer(const std::string& what, const char* which) const {
+  const GLenum err = glGetError();
+  if (err != GL_NO_ERROR) {
+    throw RenderError(what + "allocating the " + std::string(which) + " failed with " +
+                      detail::glErrorName(err));
+  }
+  const GLenum status = gl_->CheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    throw RenderError(what + "the " + std::string(which) + " is incomplete (" +
+                      fboStatusName(status) + ")");
+  }
+}
+
+void OffscreenContext::makeDrawFramebuffer(const std::string& what) {
+  gl_->GenFramebuffers(1, &drawFbo_);
+  gl_->BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+  drawColor_ = attachRenderbuffer(GL_COLOR_ATTACHMENT0, GL_RGBA8, true);
+  drawDepth_ = attachRenderbuffer(GL_DEPTH_STENCIL_ATTACHMENT, GL_DEPTH24_STENCIL8, true);
+  checkFramebuffer(what, "multisample draw framebuffer");
+  if (samples_ > 1) {
+    // The driver may grant more samples than asked for.
+    GLint granted = 0;
+    gl_->BindRenderbuffer(GL_RENDERBUFFER, drawColor_);
+    glGetIntegerv(GL_SAMPLES, &granted);
+    if (granted > 0) samples_ = granted;
+  }
+}
+
+void OffscreenContext::makeDepthCopyFramebuffer(const std::string& what) {
+  gl_->GenFramebuffers(1, &depthFbo_);
+  gl_->BindFramebuffer(GL_FRAMEBUFFER, depthFbo_);
+  depthSave_ = attachRenderbuffer(GL_DEPTH_STENCIL_ATTACHMENT, GL_DEPTH24_STENCIL8, true);
+  glDrawBuffer(GL_NONE);
+  glReadBuffer(GL_NONE);
+  checkFramebuffer(what, "depth copy framebuffer");
+}
+
+void OffscreenContext::makeResolveFramebuffer(const std::string& what) {
+  gl_->GenFramebuffers(1, &resolveFbo_);
+  gl_->BindFramebuffer(GL_FRAMEBUFFER, resolveFbo_);
+  resolveColor_ = attachRenderbuffer(GL_COLOR_ATTACHMENT0, GL_RGBA8, false);
+  checkFramebuffer(what, "resolve framebuffer");
 }
 
 OffscreenContext::~OffscreenContext() {

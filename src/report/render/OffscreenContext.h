@@ -48,6 +48,15 @@ class OffscreenContext {
   const std::string& glRenderer() const { return renderer_; }
 
  private:
+  // The construction's steps; `what` opens their error messages.
+  void loadGl();
+  void checkDriverLimits(const std::string& what);
+  void makeDrawFramebuffer(const std::string& what);
+  void makeDepthCopyFramebuffer(const std::string& what);
+  void makeResolveFramebuffer(const std::string& what);
+  unsigned attachRenderbuffer(unsigned attachment, unsigned format, bool multisample);
+  void checkFramebuffer(const std::string& what, const char* which) const;
+
   void makeCurrent();
   void destroy();
 
