@@ -184,18 +184,22 @@ struct Renderer::Impl {
     }
   }
 
+  // Throws with the driver's log of a shader or program that did not build.
+  template <class GetInfoLog>
+  [[noreturn]] static void buildFailed(GetInfoLog getInfoLog, GLuint object, const char* name,
+                                       const char* failure) {
+    char log[2048] = {0};
+    getInfoLog(object, sizeof log, nullptr, log);
+    throw RenderError(std::string("OSMesa renderer: the ") + name + failure + log);
+  }
+
   GLuint compile(GLenum type, const char* src, const char* name) {
     GLuint s = gl.CreateShader(type);
     gl.ShaderSource(s, 1, &src, nullptr);
     gl.CompileShader(s);
     GLint ok = 0;
     gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-      char log[2048] = {0};
-      gl.GetShaderInfoLog(s, sizeof log, nullptr, log);
-      throw RenderError(std::string("OSMesa renderer: the ") + name +
-                        " shader does not compile: " + log);
-    }
+    if (!ok) buildFailed(gl.GetShaderInfoLog, s, name, " shader does not compile: ");
     return s;
   }
 
@@ -210,12 +214,7 @@ struct Renderer::Impl {
     gl.DeleteShader(f);
     GLint ok = 0;
     gl.GetProgramiv(p, GL_LINK_STATUS, &ok);
-    if (!ok) {
-      char log[2048] = {0};
-      gl.GetProgramInfoLog(p, sizeof log, nullptr, log);
-      throw RenderError(std::string("OSMesa renderer: the ") + name +
-                        " program does not link: " + log);
-    }
+    if (!ok) buildFailed(gl.GetProgramInfoLog, p, name, " program does not link: ");
     return p;
   }
 
@@ -409,7 +408,12 @@ struct Renderer::Impl {
     return out;
   }
 
-  void drawView(const View& view) {
+  using FrameMeshes = std::map<const TriangleMesh*, GpuMesh>;
+
+  static bool isGhost(const Solid& s) { return s.opacity < 1.0f && s.opacity > 0.0f; }
+
+  // The view's viewport and scissor, cleared to its background; its projection.
+  ViewState beginView(const View& view) {
     const Scene& scene = *view.scene;
     const Viewport& r = view.viewport;
     const int H = ctx.height();
@@ -428,15 +432,17 @@ struct Renderer::Impl {
     vs.camera = &view.camera;
     vs.viewProj = view.camera.projectionMatrix(static_cast<double>(r.width) / r.height) *
                   view.camera.viewMatrix();
+    return vs;
+  }
 
-    std::map<const TriangleMesh*, GpuMesh> frameMeshes;
+  // 1. Opaque solids and segments; the translucent segments are returned for step 4.
+  std::vector<LineVertex> drawOpaque(const Scene& scene, const Camera& camera, const ViewState& vs,
+                                     FrameMeshes& frameMeshes) {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_BLEND);
     glCullFace(GL_BACK);
-
-    // 1. Opaque solids and segments.
-    setSolidUniforms(scene, view.camera, vs);
+    setSolidUniforms(scene, camera, vs);
     for (const Solid& s : scene.solids) {
       if (s.opacity >= 1.0f) drawSolid(s, vs, frameMeshes);
     }
@@ -446,96 +452,127 @@ struct Renderer::Impl {
                     std::min(1.0f, s.opacity), s.widthPx, vs);
     }
     drawLines(opaqueLines);
+    return ghostLines;
+  }
 
-    // 2. The floor grid: depth-tested against the solids, writing no depth.
+  // 2. The floor grid: depth-tested against the solids, writing no depth.
+  void drawGrid(const Scene& scene, const ViewState& vs) {
     glDepthMask(GL_FALSE);
     glDepthFunc(GL_LEQUAL);
     drawLines(gridLines(scene, vs));
+  }
 
-    // 3. Ghosts, group by group. A depth-only pass then a colour pass with LEQUAL makes each
-    // sample take only the group's nearest surface; the stencil lets it blend once even where
-    // two surfaces of the group tie in depth (where they intersect). The polygon offset keeps a
-    // ghost behind an opaque surface it coincides with (a desired pose equal to the actual one).
+  // The ghost groups of the scene, ascending.
+  static std::vector<int> ghostGroups(const Scene& scene) {
     std::vector<int> groups;
     for (const Solid& s : scene.solids) {
-      if (s.opacity < 1.0f && s.opacity > 0.0f) groups.push_back(s.ghostGroup);
+      if (isGhost(s)) groups.push_back(s.ghostGroup);
     }
     std::sort(groups.begin(), groups.end());
     groups.erase(std::unique(groups.begin(), groups.end()), groups.end());
-    if (!groups.empty()) {
-      // Before each later group the depth of the opaque solids alone is restored, unless every
-      // solid of the group lies in front of every solid of the earlier groups: their depth
-      // cannot hide it then, and the depth test gives what it would against the opaque depth.
-      // (So an overlay's lifted DEM ghost costs no depth copies, about 7 ms a frame.)
-      std::vector<bool> restore(groups.size(), false);
-      {
-        constexpr double kMargin = 1e-4;  // window depth; above the polygon offset's few ulps
-        double earlier_min = std::numeric_limits<double>::infinity();
-        for (std::size_t k = 0; k < groups.size(); ++k) {
-          std::vector<const Solid*> members;
-          for (const Solid& s : scene.solids)
-            if (s.opacity < 1.0f && s.opacity > 0.0f && s.ghostGroup == groups[k])
-              members.push_back(&s);
-          const std::optional<DepthRange> r = depthRange(members, vs.viewProj);
-          if (k > 0) restore[k] = !r || !(r->max + kMargin < earlier_min);
-          earlier_min =
-              r ? std::min(earlier_min, r->min) : -std::numeric_limits<double>::infinity();
-        }
-      }
-      const bool save = std::find(restore.begin(), restore.end(), true) != restore.end();
-      if (save) ctx.saveDepth();
-      glEnable(GL_POLYGON_OFFSET_FILL);
-      glPolygonOffset(1.0f, 8.0f);
-      gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-      for (std::size_t k = 0; k < groups.size(); ++k) {
-        if (restore[k]) {
-          glDepthMask(GL_TRUE);
-          ctx.restoreDepth();
-        }
-        setSolidUniforms(scene, view.camera, vs);
-        glDisable(GL_BLEND);
-        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    return groups;
+  }
+
+  // Before each later group the depth of the opaque solids alone is restored, unless every
+  // solid of the group lies in front of every solid of the earlier groups: their depth cannot
+  // hide it then, and the depth test gives what it would against the opaque depth. (So an
+  // overlay's lifted DEM ghost costs no depth copies, about 7 ms a frame.)
+  static std::vector<bool> depthRestores(const Scene& scene, const std::vector<int>& groups,
+                                         const ViewState& vs) {
+    std::vector<bool> restore(groups.size(), false);
+    constexpr double kMargin = 1e-4;  // window depth; above the polygon offset's few ulps
+    double earlier_min = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < groups.size(); ++k) {
+      std::vector<const Solid*> members;
+      for (const Solid& s : scene.solids)
+        if (isGhost(s) && s.ghostGroup == groups[k]) members.push_back(&s);
+      const std::optional<DepthRange> r = depthRange(members, vs.viewProj);
+      if (k > 0) restore[k] = !r || !(r->max + kMargin < earlier_min);
+      earlier_min = r ? std::min(earlier_min, r->min) : -std::numeric_limits<double>::infinity();
+    }
+    return restore;
+  }
+
+  // One ghost group: a depth-only pass, then a colour pass with LEQUAL that blends each sample
+  // once (the stencil counts it).
+  void drawGhostGroup(const Scene& scene, int group, const Camera& camera, const ViewState& vs,
+                      FrameMeshes& frameMeshes) {
+    setSolidUniforms(scene, camera, vs);
+    glDisable(GL_BLEND);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
+    for (const Solid& s : scene.solids) {
+      if (isGhost(s) && s.ghostGroup == group) drawSolid(s, vs, frameMeshes);
+    }
+    glStencilMask(0xFF);
+    glClearStencil(0);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_EQUAL, 0, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+    glEnable(GL_BLEND);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_FALSE);
+    glDepthFunc(GL_LEQUAL);
+    for (const Solid& s : scene.solids) {
+      if (isGhost(s) && s.ghostGroup == group) drawSolid(s, vs, frameMeshes);
+    }
+    glDisable(GL_STENCIL_TEST);
+  }
+
+  // 3. Ghosts, group by group. A depth-only pass then a colour pass with LEQUAL makes each
+  // sample take only the group's nearest surface; the stencil lets it blend once even where
+  // two surfaces of the group tie in depth (where they intersect). The polygon offset keeps a
+  // ghost behind an opaque surface it coincides with (a desired pose equal to the actual one).
+  void drawGhosts(const Scene& scene, const Camera& camera, const ViewState& vs,
+                  FrameMeshes& frameMeshes) {
+    const std::vector<int> groups = ghostGroups(scene);
+    if (groups.empty()) return;
+    const std::vector<bool> restore = depthRestores(scene, groups, vs);
+    const bool save = std::find(restore.begin(), restore.end(), true) != restore.end();
+    if (save) ctx.saveDepth();
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 8.0f);
+    gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    for (std::size_t k = 0; k < groups.size(); ++k) {
+      if (restore[k]) {
         glDepthMask(GL_TRUE);
-        glDepthFunc(GL_LESS);
-        for (const Solid& s : scene.solids) {
-          if (s.opacity < 1.0f && s.opacity > 0.0f && s.ghostGroup == groups[k]) {
-            drawSolid(s, vs, frameMeshes);
-          }
-        }
-        glStencilMask(0xFF);
-        glClearStencil(0);
-        glClear(GL_STENCIL_BUFFER_BIT);
-        glEnable(GL_STENCIL_TEST);
-        glStencilFunc(GL_EQUAL, 0, 0xFF);
-        glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
-        glEnable(GL_BLEND);
-        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        glDepthMask(GL_FALSE);
-        glDepthFunc(GL_LEQUAL);
-        for (const Solid& s : scene.solids) {
-          if (s.opacity < 1.0f && s.opacity > 0.0f && s.ghostGroup == groups[k]) {
-            drawSolid(s, vs, frameMeshes);
-          }
-        }
-        glDisable(GL_STENCIL_TEST);
+        ctx.restoreDepth();
       }
-      glDisable(GL_POLYGON_OFFSET_FILL);
+      drawGhostGroup(scene, groups[k], camera, vs, frameMeshes);
     }
+    glDisable(GL_POLYGON_OFFSET_FILL);
+  }
 
-    // 4. Translucent segments, blended, writing no depth.
-    if (!ghostLines.empty()) {
-      glEnable(GL_BLEND);
-      gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-      glDepthMask(GL_FALSE);
-      glDepthFunc(GL_LEQUAL);
-      drawLines(ghostLines);
-    }
+  // 4. Translucent segments, blended, writing no depth.
+  void drawTranslucentLines(const std::vector<LineVertex>& ghostLines) {
+    if (ghostLines.empty()) return;
+    glEnable(GL_BLEND);
+    gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    glDepthFunc(GL_LEQUAL);
+    drawLines(ghostLines);
+  }
 
+  // The state every view starts from, and this view's meshes freed.
+  void endView(FrameMeshes& frameMeshes) {
     glDisable(GL_BLEND);
     glDepthMask(GL_TRUE);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     gl.BindVertexArray(0);
     for (auto& kv : frameMeshes) release(kv.second);
+  }
+
+  void drawView(const View& view) {
+    const ViewState vs = beginView(view);
+    FrameMeshes frameMeshes;
+    const std::vector<LineVertex> ghostLines =
+        drawOpaque(*view.scene, view.camera, vs, frameMeshes);
+    drawGrid(*view.scene, vs);
+    drawGhosts(*view.scene, view.camera, vs, frameMeshes);
+    drawTranslucentLines(ghostLines);
+    endView(frameMeshes);
   }
 
   raster::Image render(const std::vector<View>& views) {
