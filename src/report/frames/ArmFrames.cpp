@@ -72,6 +72,12 @@ int requiredColumn(const sim::Trace& trace, const std::string& name) {
   return i;
 }
 
+// The trace's columns ArmFrames reads (indices); tau and qd empty when absent (or not asked).
+struct TraceColumns {
+  int t = -1, qw = -1, qx = -1, qy = -1, qz = -1;
+  std::vector<int> q, tau, qd;
+};
+
 // C0 (or the DEM pivot) at the origin: a circle with a cross through it, above every solid.
 void addComMarker(Scene& scene, double z) {
   const double r = 0.085, arm = 0.15;
@@ -110,6 +116,12 @@ struct ArmFrames::Impl {
   render::Camera tileCamera;  // a view of a filmstrip tile
 
   double lift = 0;  // overlay: the DEM ghost's height above the free-floating system
+
+  // The construction's steps, in this order.
+  TraceColumns findColumns(const sim::Trace& trace) const;
+  void readRows(const sim::Trace& trace, const TraceColumns& columns);
+  void makeSystems(const model::ManipulatorParameters& params);
+  void frameTheRun();
 
   bool desired() const { return !qd.empty(); }
   bool sideBySide() const { return opt.side_by_side; }
@@ -352,49 +364,60 @@ struct ArmFrames::Impl {
   }
 };
 
-ArmFrames::ArmFrames(const model::ManipulatorParameters& params, const sim::Trace& trace,
-                     const ArmFrameOptions& options, render::RendererCache* renderers)
-    : impl_(std::make_unique<Impl>()) {
-  Impl& m = *impl_;
-  m.opt = options;
-  if (!renderers) {
-    m.ownRenderers = std::make_unique<render::RendererCache>();
-    renderers = m.ownRenderers.get();
-  }
-  m.renderers = renderers;
-  const ArmFrameOptions& o = m.opt;
+namespace {
+
+void checkOptions(const ArmFrameOptions& o) {
   if (o.width < 16 || o.height < 16 || o.tile_width < 16 || o.tile_height < 16) {
     throw std::invalid_argument("ArmFrames: views and filmstrip tiles must be at least 16 x 16 px");
   }
   if (o.gap_px < 0) throw std::invalid_argument("ArmFrames: gap_px must not be negative");
+}
+
+// The number of arm joints of valid parameters.
+int armJoints(const model::ManipulatorParameters& params) {
   const auto problems = model::validate(params);
   if (!problems.empty()) {
     throw std::invalid_argument("ArmFrames: invalid manipulator parameters: " + problems.front());
   }
-  m.n = params.armLinkCount();
-  if (m.n < 1) throw std::invalid_argument("ArmFrames: the manipulator has no arm joint");
+  const int n = params.armLinkCount();
+  if (n < 1) throw std::invalid_argument("ArmFrames: the manipulator has no arm joint");
+  return n;
+}
 
-  // Columns.
+// Farther than any part of any pose reaches from C0.
+double ghostLift(const model::ManipulatorParameters& params) {
+  double reach = 0;
+  for (const auto& b : params.bodies) reach += b.L.norm() + b.R.norm();
+  return 2 * reach + 0.5;
+}
+
+}  // namespace
+
+TraceColumns ArmFrames::Impl::findColumns(const sim::Trace& trace) const {
   if (trace.rowCount() == 0) throw std::invalid_argument("ArmFrames: the trace has no rows");
-  const int it = requiredColumn(trace, "t");
-  const std::vector<int> iq = jointColumns(trace, "q", m.n, true);
-  const std::string extra = "q" + std::to_string(m.n + 2);
+  TraceColumns c;
+  c.t = requiredColumn(trace, "t");
+  c.q = jointColumns(trace, "q", n, true);
+  const std::string extra = "q" + std::to_string(n + 2);
   if (trace.indexOf(extra) >= 0) {
     throw std::invalid_argument("ArmFrames: the trace has a column \"" + extra +
-                                "\" but the model has only " + std::to_string(m.n) + " arm joints");
+                                "\" but the model has only " + std::to_string(n) + " arm joints");
   }
-  const int iw = requiredColumn(trace, "base_qw"), ix = requiredColumn(trace, "base_qx"),
-            iy = requiredColumn(trace, "base_qy"), iz = requiredColumn(trace, "base_qz");
-  const std::vector<int> itau = jointColumns(trace, "tau", m.n, false);
-  const std::vector<int> iqd =
-      o.show_desired ? jointColumns(trace, "qd", m.n, false) : std::vector<int>{};
+  c.qw = requiredColumn(trace, "base_qw");
+  c.qx = requiredColumn(trace, "base_qx");
+  c.qy = requiredColumn(trace, "base_qy");
+  c.qz = requiredColumn(trace, "base_qz");
+  c.tau = jointColumns(trace, "tau", n, false);
+  if (opt.show_desired) c.qd = jointColumns(trace, "qd", n, false);
+  return c;
+}
 
-  // Rows.
+void ArmFrames::Impl::readRows(const sim::Trace& trace, const TraceColumns& c) {
   const std::vector<std::string>& names = trace.columns();
   auto col = [&](int i) -> const std::vector<double>& { return trace.column(names[i]); };
   auto vec = [&](const std::vector<int>& idx, std::size_t r, const char* what) {
-    Eigen::VectorXd v(m.n);
-    for (int k = 0; k < m.n; ++k) {
+    Eigen::VectorXd v(n);
+    for (int k = 0; k < n; ++k) {
       v(k) = col(idx[k])[r];
       if (!std::isfinite(v(k))) {
         throw std::invalid_argument("ArmFrames: " + names[idx[k]] + " is not finite in row " +
@@ -405,74 +428,93 @@ ArmFrames::ArmFrames(const model::ManipulatorParameters& params, const sim::Trac
   };
   const std::size_t rows = trace.rowCount();
   for (std::size_t r = 0; r < rows; ++r) {
-    const double tr = col(it)[r];
-    if (!std::isfinite(tr) || (r > 0 && tr < m.t.back())) {
+    const double tr = col(c.t)[r];
+    if (!std::isfinite(tr) || (r > 0 && tr < t.back())) {
       throw std::invalid_argument("ArmFrames: t must be finite and non-decreasing (row " +
                                   std::to_string(r) + ")");
     }
-    m.t.push_back(tr);
-    m.q.push_back(vec(iq, r, "joint angle"));
-    if (!iqd.empty()) m.qd.push_back(vec(iqd, r, "desired joint angle"));
-    if (!itau.empty()) {
-      Eigen::VectorXd v(m.n);
-      for (int k = 0; k < m.n; ++k) v(k) = col(itau[k])[r];  // shown as printed, nan included
-      m.tau.push_back(v);
+    t.push_back(tr);
+    q.push_back(vec(c.q, r, "joint angle"));
+    if (!c.qd.empty()) qd.push_back(vec(c.qd, r, "desired joint angle"));
+    if (!c.tau.empty()) {
+      Eigen::VectorXd v(n);
+      for (int k = 0; k < n; ++k) v(k) = col(c.tau[k])[r];  // shown as printed, nan included
+      tau.push_back(v);
     }
-    Eigen::Quaterniond a(col(iw)[r], col(ix)[r], col(iy)[r], col(iz)[r]);
+    Eigen::Quaterniond a(col(c.qw)[r], col(c.qx)[r], col(c.qy)[r], col(c.qz)[r]);
     const double norm = a.norm();
     if (!std::isfinite(norm) || std::abs(norm - 1) > 1e-3) {
       throw std::invalid_argument("ArmFrames: the base attitude (base_qw..base_qz) in row " +
                                   std::to_string(r) + " is not a unit quaternion");
     }
-    m.attitude.push_back(a.normalized());
+    attitude.push_back(a.normalized());
   }
+}
 
-  // Farther than any part of any pose reaches from C0.
-  for (const auto& b : params.bodies) m.lift += b.L.norm() + b.R.norm();
-  m.lift = 2 * m.lift + 0.5;
-
-  m.font = o.font_path.empty() ? std::make_unique<render::Font>()
-                               : std::make_unique<render::Font>(o.font_path);
+void ArmFrames::Impl::makeSystems(const model::ManipulatorParameters& params) {
+  font = opt.font_path.empty() ? std::make_unique<render::Font>()
+                               : std::make_unique<render::Font>(opt.font_path);
   auto drive = std::make_shared<NoTorque>();
-  m.ff = std::make_unique<plant::Plant>(plant::PlantKind::FreeFloating, params, drive);
-  m.dem = std::make_unique<plant::Plant>(plant::PlantKind::Dem, params, drive);
-  m.ffState = m.ff->system().getDefaultState();
-  m.demState = m.dem->system().getDefaultState();
+  ff = std::make_unique<plant::Plant>(plant::PlantKind::FreeFloating, params, drive);
+  dem = std::make_unique<plant::Plant>(plant::PlantKind::Dem, params, drive);
+  ffState = ff->system().getDefaultState();
+  demState = dem->system().getDefaultState();
+}
 
-  // One framing for the whole run: every row of both systems (and their desired poses). A row
-  // whose angles (joints, desired joints, base attitude) all lie within kSkip of the last row
-  // framed is skipped: no point of it is more than ~1.5 cm (kSkip times the reach, per angle)
-  // from where that row put it, well inside the framing's margin; runs that settle then cost
-  // a few poses, not thousands.
+void ArmFrames::Impl::frameTheRun() {
+  // A row whose angles (joints, desired joints, base attitude) all lie within kSkip of the last
+  // row framed is skipped: no point of it is more than ~1.5 cm (kSkip times the reach, per
+  // angle) from where that row put it, well inside the framing's margin; runs that settle then
+  // cost a few poses, not thousands.
   constexpr double kSkip = 2e-3;  // rad
   render::Bounds solids;
   std::size_t last = 0;
+  const std::size_t rows = t.size();
   for (std::size_t r = 0; r < rows; ++r) {
     if (r > 0 && r + 1 < rows) {
-      double d = (m.q[r] - m.q[last]).cwiseAbs().maxCoeff();
-      if (m.desired()) d = std::max(d, (m.qd[r] - m.qd[last]).cwiseAbs().maxCoeff());
-      d = std::max(d, m.attitude[r].angularDistance(m.attitude[last]));
+      double d = (q[r] - q[last]).cwiseAbs().maxCoeff();
+      if (desired()) d = std::max(d, (qd[r] - qd[last]).cwiseAbs().maxCoeff());
+      d = std::max(d, attitude[r].angularDistance(attitude[last]));
       if (d < kSkip) continue;
     }
     last = r;
-    for (const Scene& s : m.scenes(r, false)) solids.extend(render::boundsOf(s));
+    for (const Scene& s : scenes(r, false)) solids.extend(render::boundsOf(s));
   }
   const double span = std::max(solids.size().maxCoeff(), 1e-3);
-  m.markerZ = solids.max.z() + 0.05 * span;
-  m.gridZ = solids.min.z() - 0.02 * span;
-  m.motion = solids;
+  markerZ = solids.max.z() + 0.05 * span;
+  gridZ = solids.min.z() - 0.02 * span;
+  motion = solids;
   Scene marker;
-  addComMarker(marker, m.markerZ);
-  if (o.show_com) m.motion.extend(render::boundsOf(marker));
-  m.camera = render::frameBounds(m.motion, static_cast<double>(o.width) / o.height);
+  addComMarker(marker, markerZ);
+  if (opt.show_com) motion.extend(render::boundsOf(marker));
+  camera = render::frameBounds(motion, static_cast<double>(opt.width) / opt.height);
   render::Framing tileFraming;
   tileFraming.margin = 0.09;  // a few pixels more than the frame's 6 % on small tiles
-  m.tileCamera =
-      render::frameBounds(m.motion, static_cast<double>(o.tile_width) / o.tile_height, tileFraming);
+  tileCamera = render::frameBounds(motion, static_cast<double>(opt.tile_width) / opt.tile_height,
+                                   tileFraming);
   // The grid step of the frame's view, kept for the tiles too.
-  Scene probe = m.scenes(0, false).front();
-  probe.grid.z = m.gridZ;
-  m.gridStep = render::gridSpacing(probe, m.camera, o.width, o.height);
+  Scene probe = scenes(0, false).front();
+  probe.grid.z = gridZ;
+  gridStep = render::gridSpacing(probe, camera, opt.width, opt.height);
+}
+
+ArmFrames::ArmFrames(const model::ManipulatorParameters& params, const sim::Trace& trace,
+                     const ArmFrameOptions& options, render::RendererCache* renderers)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.opt = options;
+  if (!renderers) {
+    m.ownRenderers = std::make_unique<render::RendererCache>();
+    renderers = m.ownRenderers.get();
+  }
+  m.renderers = renderers;
+  checkOptions(m.opt);
+  m.n = armJoints(params);
+  m.readRows(trace, m.findColumns(trace));
+  m.lift = ghostLift(params);
+  m.makeSystems(params);
+  // One framing for the whole run: every row of both systems (and their desired poses).
+  m.frameTheRun();
 }
 
 ArmFrames::~ArmFrames() = default;
