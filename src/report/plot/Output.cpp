@@ -62,6 +62,22 @@ cairo_surface_t* drawImageSurface(const Figure& fig, const Fonts& fonts, double 
   return s;
 }
 
+// Checks the vector surface (1 pt = 1 unit), draws on it, finishes it so that its stream is
+// complete, and destroys it, checking every status.
+void drawDocument(cairo_surface_t* s, const Figure& fig, const FigureLayout& layout,
+                  const Fonts& fonts, const std::string& kind) {
+  try {
+    checkStatus(cairo_surface_status(s), (kind + " surface").c_str());
+    drawOn(s, fig, layout, fonts, 1.0);
+    cairo_surface_finish(s);
+    checkStatus(cairo_surface_status(s), ("finishing " + kind).c_str());
+  } catch (...) {
+    cairo_surface_destroy(s);
+    throw;
+  }
+  cairo_surface_destroy(s);
+}
+
 bool isDigit(char c) {
   return c >= '0' && c <= '9';
 }
@@ -99,16 +115,7 @@ std::string renderSvg(const Figure& fig, const Fonts& fonts) {
       cairo_svg_surface_create_for_stream(appendToString, &out, layout.width, layout.height);
   cairo_svg_surface_restrict_to_version(s, CAIRO_SVG_VERSION_1_1);
   cairo_svg_surface_set_document_unit(s, CAIRO_SVG_UNIT_PX);
-  try {
-    checkStatus(cairo_surface_status(s), "SVG surface");
-    drawOn(s, fig, layout, fonts, 1.0);
-    cairo_surface_finish(s);
-    checkStatus(cairo_surface_status(s), "finishing SVG");
-  } catch (...) {
-    cairo_surface_destroy(s);
-    throw;
-  }
-  cairo_surface_destroy(s);
+  drawDocument(s, fig, layout, fonts, "SVG");
   return canonicalSvgIds(out);
 }
 
@@ -117,22 +124,13 @@ std::string renderPdf(const Figure& fig, const Fonts& fonts) {
   std::string out;
   cairo_surface_t* s =
       cairo_pdf_surface_create_for_stream(appendToString, &out, layout.width, layout.height);
-  try {
-    checkStatus(cairo_surface_status(s), "PDF surface");
-    // cairo 1.16 stamps /CreationDate with the current time unless told otherwise; a date
-    // that is not ISO 8601 (here the empty string) makes it write none at all.
-    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, "");
-    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "spacearm");
-    if (!fig.title.empty())
-      cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_TITLE, sanitizeUtf8(fig.title).c_str());
-    drawOn(s, fig, layout, fonts, 1.0);
-    cairo_surface_finish(s);
-    checkStatus(cairo_surface_status(s), "finishing PDF");
-  } catch (...) {
-    cairo_surface_destroy(s);
-    throw;
-  }
-  cairo_surface_destroy(s);
+  // cairo 1.16 stamps /CreationDate with the current time unless told otherwise; a date
+  // that is not ISO 8601 (here the empty string) makes it write none at all.
+  cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, "");
+  cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "spacearm");
+  if (!fig.title.empty())
+    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_TITLE, sanitizeUtf8(fig.title).c_str());
+  drawDocument(s, fig, layout, fonts, "PDF");
   return out;
 }
 

@@ -59,39 +59,29 @@ class SceneBuilder : public SimTK::DecorativeGeometryImplementation {
   }
 
   void implementBrickGeometry(const SimTK::DecorativeBrick& g) override {
-    if (!begin(g)) return;
-    add(g, Shape::Box, geomToWorld(g) * Eigen::Scaling(toEigen(g.getHalfLengths())));
-    ++stats_.drawn;
+    addSolid(g, Shape::Box, Eigen::Affine3d(Eigen::Scaling(toEigen(g.getHalfLengths()))));
   }
 
   void implementCylinderGeometry(const SimTK::DecorativeCylinder& g) override {
-    if (!begin(g)) return;
     const double r = g.getRadius(), h = g.getHalfHeight();
-    add(g, Shape::Cylinder, geomToWorld(g) * Eigen::Scaling(r, h, r));
-    ++stats_.drawn;
+    addSolid(g, Shape::Cylinder, Eigen::Affine3d(Eigen::Scaling(r, h, r)));
   }
 
   void implementCircleGeometry(const SimTK::DecorativeCircle& g) override {
-    if (!begin(g)) return;
     // A thin disc in the x-y plane: the unit cylinder's y axis turned onto z.
     const double r = g.getRadius();
-    const Eigen::Affine3d local =
-        placed(rotationYTo(Eigen::Vector3d::UnitZ()), Eigen::Vector3d::Zero(),
-               Eigen::Vector3d(r, options_.circleThickness / 2, r));
-    add(g, Shape::Cylinder, geomToWorld(g) * local);
-    ++stats_.drawn;
+    addSolid(g, Shape::Cylinder,
+             placed(rotationYTo(Eigen::Vector3d::UnitZ()), Eigen::Vector3d::Zero(),
+                    Eigen::Vector3d(r, options_.circleThickness / 2, r)));
   }
 
   void implementSphereGeometry(const SimTK::DecorativeSphere& g) override {
-    if (!begin(g)) return;
-    add(g, Shape::Sphere, geomToWorld(g) * Eigen::Scaling(g.getRadius()));
-    ++stats_.drawn;
+    addSolid(g, Shape::Sphere,
+             Eigen::Affine3d(Eigen::Scaling(Eigen::Vector3d::Constant(g.getRadius()))));
   }
 
   void implementEllipsoidGeometry(const SimTK::DecorativeEllipsoid& g) override {
-    if (!begin(g)) return;
-    add(g, Shape::Sphere, geomToWorld(g) * Eigen::Scaling(toEigen(g.getRadii())));
-    ++stats_.drawn;
+    addSolid(g, Shape::Sphere, Eigen::Affine3d(Eigen::Scaling(toEigen(g.getRadii()))));
   }
 
   void implementFrameGeometry(const SimTK::DecorativeFrame& g) override {
@@ -142,15 +132,20 @@ class SceneBuilder : public SimTK::DecorativeGeometryImplementation {
   }
 
   void implementConeGeometry(const SimTK::DecorativeCone& g) override {
-    if (!begin(g)) return;
     const double r = g.getBaseRadius(), h = g.getHeight();
-    const Eigen::Affine3d local = placed(rotationYTo(toEigen(g.getDirection())),
-                                         toEigen(g.getOrigin()), Eigen::Vector3d(r, h, r));
-    add(g, Shape::Cone, geomToWorld(g) * local);
-    ++stats_.drawn;
+    addSolid(g, Shape::Cone,
+             placed(rotationYTo(toEigen(g.getDirection())), toEigen(g.getOrigin()),
+                    Eigen::Vector3d(r, h, r)));
   }
 
  private:
+  // One unit shape placed by `local` in the decoration's frame, unless hidden (counted).
+  void addSolid(const SimTK::DecorativeGeometry& g, Shape shape, const Eigen::Affine3d& local) {
+    if (!begin(g)) return;
+    add(g, shape, geomToWorld(g) * local);
+    ++stats_.drawn;
+  }
+
   // False (and counted) when hidden.
   bool begin(const SimTK::DecorativeGeometry& g) {
     if (g.getRepresentation() == SimTK::DecorativeGeometry::Hide) {
