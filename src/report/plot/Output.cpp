@@ -8,7 +8,9 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <memory>
 #include <stdexcept>
+#include <utility>
 
 #include "report/files/AtomicFile.h"
 #include "report/plot/Draw.h"
@@ -47,35 +49,31 @@ int devicePixels(double pt, double scale) {
   return static_cast<int>(std::ceil(pt * scale - 1e-9));
 }
 
-cairo_surface_t* drawImageSurface(const Figure& fig, const Fonts& fonts, double scale) {
+// Owns a cairo surface: destroyed on every way out.
+using SurfacePtr = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
+
+SurfacePtr owned(cairo_surface_t* s) {
+  return SurfacePtr(s, cairo_surface_destroy);
+}
+
+SurfacePtr drawImageSurface(const Figure& fig, const Fonts& fonts, double scale) {
   if (!(scale > 0.0 && scale <= 16.0)) throw std::invalid_argument("render: scale in (0, 16]");
   const FigureLayout layout = layoutFigure(fig, fonts);
-  cairo_surface_t* s = cairo_image_surface_create(
-      CAIRO_FORMAT_RGB24, devicePixels(layout.width, scale), devicePixels(layout.height, scale));
-  try {
-    checkStatus(cairo_surface_status(s), "image surface");
-    drawOn(s, fig, layout, fonts, scale);
-  } catch (...) {
-    cairo_surface_destroy(s);
-    throw;
-  }
+  SurfacePtr s = owned(cairo_image_surface_create(
+      CAIRO_FORMAT_RGB24, devicePixels(layout.width, scale), devicePixels(layout.height, scale)));
+  checkStatus(cairo_surface_status(s.get()), "image surface");
+  drawOn(s.get(), fig, layout, fonts, scale);
   return s;
 }
 
-// Checks the vector surface (1 pt = 1 unit), draws on it, finishes it so that its stream is
-// complete, and destroys it, checking every status.
-void drawDocument(cairo_surface_t* s, const Figure& fig, const FigureLayout& layout,
-                  const Fonts& fonts, const std::string& kind) {
-  try {
-    checkStatus(cairo_surface_status(s), (kind + " surface").c_str());
-    drawOn(s, fig, layout, fonts, 1.0);
-    cairo_surface_finish(s);
-    checkStatus(cairo_surface_status(s), ("finishing " + kind).c_str());
-  } catch (...) {
-    cairo_surface_destroy(s);
-    throw;
-  }
-  cairo_surface_destroy(s);
+// Checks the vector surface (1 pt = 1 unit), draws on it and finishes it so that its stream is
+// complete, checking every status.
+void drawDocument(SurfacePtr s, const Figure& fig, const FigureLayout& layout, const Fonts& fonts,
+                  const std::string& kind) {
+  checkStatus(cairo_surface_status(s.get()), (kind + " surface").c_str());
+  drawOn(s.get(), fig, layout, fonts, 1.0);
+  cairo_surface_finish(s.get());
+  checkStatus(cairo_surface_status(s.get()), ("finishing " + kind).c_str());
 }
 
 bool isDigit(char c) {
@@ -85,52 +83,38 @@ bool isDigit(char c) {
 }  // namespace
 
 raster::Image renderImage(const Figure& fig, const Fonts& fonts, double scale) {
-  cairo_surface_t* s = drawImageSurface(fig, fonts, scale);
-  try {
-    raster::Image img = raster::fromCairoSurface(s);
-    cairo_surface_destroy(s);
-    return img;
-  } catch (...) {
-    cairo_surface_destroy(s);
-    throw;
-  }
+  return raster::fromCairoSurface(drawImageSurface(fig, fonts, scale).get());
 }
 
 std::string renderPng(const Figure& fig, const Fonts& fonts, double scale) {
-  cairo_surface_t* s = drawImageSurface(fig, fonts, scale);
-  try {
-    std::string out = raster::encodeSurfacePng(s);
-    cairo_surface_destroy(s);
-    return out;
-  } catch (...) {
-    cairo_surface_destroy(s);
-    throw;
-  }
+  return raster::encodeSurfacePng(drawImageSurface(fig, fonts, scale).get());
 }
 
 std::string renderSvg(const Figure& fig, const Fonts& fonts) {
   const FigureLayout layout = layoutFigure(fig, fonts);
   std::string out;
-  cairo_surface_t* s =
-      cairo_svg_surface_create_for_stream(appendToString, &out, layout.width, layout.height);
-  cairo_svg_surface_restrict_to_version(s, CAIRO_SVG_VERSION_1_1);
-  cairo_svg_surface_set_document_unit(s, CAIRO_SVG_UNIT_PX);
-  drawDocument(s, fig, layout, fonts, "SVG");
+  SurfacePtr s =
+      owned(cairo_svg_surface_create_for_stream(appendToString, &out, layout.width, layout.height));
+  cairo_svg_surface_restrict_to_version(s.get(), CAIRO_SVG_VERSION_1_1);
+  cairo_svg_surface_set_document_unit(s.get(), CAIRO_SVG_UNIT_PX);
+  drawDocument(std::move(s), fig, layout, fonts, "SVG");
   return canonicalSvgIds(out);
 }
 
 std::string renderPdf(const Figure& fig, const Fonts& fonts) {
   const FigureLayout layout = layoutFigure(fig, fonts);
   std::string out;
-  cairo_surface_t* s =
-      cairo_pdf_surface_create_for_stream(appendToString, &out, layout.width, layout.height);
+  SurfacePtr s =
+      owned(cairo_pdf_surface_create_for_stream(appendToString, &out, layout.width, layout.height));
   // cairo 1.16 stamps /CreationDate with the current time unless told otherwise; a date
   // that is not ISO 8601 (here the empty string) makes it write none at all.
-  cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, "");
-  cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "spacearm");
-  if (!fig.title.empty())
-    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_TITLE, sanitizeUtf8(fig.title).c_str());
-  drawDocument(s, fig, layout, fonts, "PDF");
+  cairo_pdf_surface_set_metadata(s.get(), CAIRO_PDF_METADATA_CREATE_DATE, "");
+  cairo_pdf_surface_set_metadata(s.get(), CAIRO_PDF_METADATA_CREATOR, "spacearm");
+  if (!fig.title.empty()) {
+    cairo_pdf_surface_set_metadata(s.get(), CAIRO_PDF_METADATA_TITLE,
+                                   sanitizeUtf8(fig.title).c_str());
+  }
+  drawDocument(std::move(s), fig, layout, fonts, "PDF");
   return out;
 }
 

@@ -493,6 +493,13 @@ struct Renderer::Impl {
     return restore;
   }
 
+  void drawGroupSolids(const Scene& scene, int group, const ViewState& vs,
+                       FrameMeshes& frameMeshes) {
+    for (const Solid& s : scene.solids) {
+      if (isGhost(s) && s.ghostGroup == group) drawSolid(s, vs, frameMeshes);
+    }
+  }
+
   // One ghost group: a depth-only pass, then a colour pass with LEQUAL that blends each sample
   // once (the stencil counts it).
   void drawGhostGroup(const Scene& scene, int group, const Camera& camera, const ViewState& vs,
@@ -502,9 +509,7 @@ struct Renderer::Impl {
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
-    for (const Solid& s : scene.solids) {
-      if (isGhost(s) && s.ghostGroup == group) drawSolid(s, vs, frameMeshes);
-    }
+    drawGroupSolids(scene, group, vs, frameMeshes);
     glStencilMask(0xFF);
     glClearStencil(0);
     glClear(GL_STENCIL_BUFFER_BIT);
@@ -515,9 +520,7 @@ struct Renderer::Impl {
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDepthMask(GL_FALSE);
     glDepthFunc(GL_LEQUAL);
-    for (const Solid& s : scene.solids) {
-      if (isGhost(s) && s.ghostGroup == group) drawSolid(s, vs, frameMeshes);
-    }
+    drawGroupSolids(scene, group, vs, frameMeshes);
     glDisable(GL_STENCIL_TEST);
   }
 
