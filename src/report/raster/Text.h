@@ -2,6 +2,9 @@
 // figures' labels (plot/Text.h) and the frames' captions (render/Text.h).
 #pragma once
 
+// The two front ends stay only as their layers' vocabularies (pt sizes, bold and Color on a
+// figure's context; pixel sizes and Rgba8 items onto an Image); neither measures nor draws.
+
 #include <cairo.h>
 
 #include <string>
