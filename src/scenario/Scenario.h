@@ -15,6 +15,16 @@
 
 namespace spacearm::scenario {
 
+// How the report shows a case (the [report] table).
+struct ReportSettings {
+  // The controllers whose runs get the per-run figures; none: every controller listed.
+  std::optional<std::vector<std::string>> figures_for;
+  // The arm frames' camera: "auto" (top-down when the motion is planar, else an axonometric
+  // view), "top", "front", "side", "iso", or "angles" with azimuth and elevation below.
+  std::string view = "auto";
+  double view_azimuth_deg = 0, view_elevation_deg = 90;  // with view = "angles"
+};
+
 struct Scenario {
   std::string name;  // the file's `name`, else its stem (a valid case name: CaseName.h)
   int name_line = 0, name_column = 0;  // where `name` is set (0: taken from the file name)
@@ -34,6 +44,7 @@ struct Scenario {
   std::optional<double> sample_rate;  // Hz: sampled with a zero-order hold; none: continuous
   // The controller's own model, mapped through Eq. (11); none: the plant's parameters.
   std::optional<model::ManipulatorParameters> estimate;
+  ReportSettings report;
   // Valid keys that have no effect here, as located messages ("FILE:LINE:COLUMN: KEY: ...").
   std::vector<std::string> warnings;
 };

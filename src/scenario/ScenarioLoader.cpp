@@ -632,6 +632,36 @@ void readControllers(const Table& top, Scenario& sc) {
   }
 }
 
+// [report]: which runs get the per-run figures, and the frames' camera.
+void readReportSettings(const Table& t, Scenario& sc) {
+  t.allowOnly({"figures_for", "view"});
+  if (t.has("figures_for")) {
+    const auto names = t.strings("figures_for", 0, {});
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (std::find(sc.controllers.begin(), sc.controllers.end(), names[i]) == sc.controllers.end())
+        t.fail(t.node("figures_for")->as_array()->get(i)->source(),
+               t.qualified("figures_for") + "[" + std::to_string(i) + "]",
+               "\"" + names[i] + "\" is not one of the scenario's `controllers`");
+    sc.report.figures_for = names;
+  }
+  if (t.isArray("view")) {
+    const auto v = t.numbers("view", {2}, {}, closed(-360, 360, "deg"));
+    if (!(std::abs(v[1]) <= 90))
+      t.fail("view", "elevation (the second number) must be in [-90, 90] deg");
+    sc.report.view = "angles";
+    sc.report.view_azimuth_deg = v[0];
+    sc.report.view_elevation_deg = v[1];
+  } else {
+    const std::string view = t.string("view", sc.report.view);
+    if (view != "auto" && view != "top" && view != "front" && view != "side" && view != "iso")
+      t.fail("view",
+             "must be \"auto\", \"top\", \"front\", \"side\", \"iso\" or [azimuth, "
+             "elevation] in degrees (got \"" +
+                 view + "\")");
+    sc.report.view = view;
+  }
+}
+
 // Keys that only one kind of run reads are errors in a scenario without that kind of run:
 // prescribed torques need the open-loop run, references and the rest need a controller.
 void checkModeKeys(const Table& top, const Scenario& sc) {
@@ -653,7 +683,7 @@ Scenario readScenario(const toml::table& root, const std::string& file) {
   const Table top(root, "", file);
   top.allowOnly({"name", "description", "plant", "duration", "output_interval", "integrator",
                  "system", "initial", "torque", "controllers", "reference", "disturbance",
-                 "control", "estimate"});
+                 "control", "estimate", "report"});
   Scenario sc;
   sc.source = file;
   sc.name = top.string("name", "");
@@ -704,6 +734,7 @@ Scenario readScenario(const toml::table& root, const std::string& file) {
   }
   if (auto c = top.table("control")) readControl(*c, sc);
   if (auto e = top.table("estimate")) sc.estimate = readEstimate(*e, sc.system);
+  if (auto r = top.table("report")) readReportSettings(*r, sc);
   return sc;
 }
 

@@ -47,7 +47,9 @@ std::string list(const Container& values) {
   for (const auto& v : values) s += (s.size() > 1 ? ", " : "") + num(v);
   return s + "]";
 }
-std::string vec3(const Eigen::Vector3d& v) { return list(std::vector<double>{v.x(), v.y(), v.z()}); }
+std::string vec3(const Eigen::Vector3d& v) {
+  return list(std::vector<double>{v.x(), v.y(), v.z()});
+}
 
 void writeBodies(std::ostream& o, const std::string& table, const model::ManipulatorParameters& p) {
   for (std::size_t i = 0; i < p.bodies.size(); ++i) {
@@ -104,8 +106,8 @@ std::string rules(const control::RuleTable<Term>& table, const char* symbols) {
 void writeFuzzyInput(std::ostream& o, const std::string& name,
                      const control::FuzzyInputParameters& p) {
   o << "\n[control.fuzzy." << name << "]\ncentres = " << list(p.centres)
-    << "\nsigma = " << num(p.sigma) << "\nuniverse = "
-    << list(std::vector<double>{p.universe_min, p.universe_max}) << "\n";
+    << "\nsigma = " << num(p.sigma)
+    << "\nuniverse = " << list(std::vector<double>{p.universe_min, p.universe_max}) << "\n";
 }
 
 void writeFixedGains(std::ostream& o, const std::string& name,
@@ -142,8 +144,8 @@ void writeControl(std::ostream& o, const Scenario& sc) {
     const control::FuzzySchedulerParameters& f = c.fuzzy;
     o << "\n[control.fuzzy]\nclamp_to_universe = " << (f.clamp_to_universe ? "true" : "false")
       << "\nsmall = " << num(f.small) << "\nbig = " << num(f.big)
-      << "\nalpha_levels = " << list(f.alpha_levels)
-      << "\nKPN_rules = " << rules(f.KPN_rules, "SB") << "\nKDN_rules = " << rules(f.KDN_rules, "SB")
+      << "\nalpha_levels = " << list(f.alpha_levels) << "\nKPN_rules = " << rules(f.KPN_rules, "SB")
+      << "\nKDN_rules = " << rules(f.KDN_rules, "SB")
       << "\nalpha_rules = " << rules(f.alpha_rules, "123") << "\n";
     writeFuzzyInput(o, "error", f.error);
     writeFuzzyInput(o, "error_rate", f.error_rate);
@@ -168,6 +170,21 @@ void writeTorque(std::ostream& o, int joint, const sim::TorqueProfile& p) {
       << ", angular_frequency = " << num(p.sinusoids[k].angular_frequency)
       << ", phase = " << num(p.sinusoids[k].phase) << " }";
   o << "]\n";
+}
+
+void writeReportSettings(std::ostream& o, const ReportSettings& r) {
+  o << "\n[report]\n";
+  if (r.figures_for) {
+    o << "figures_for = [";
+    for (std::size_t k = 0; k < r.figures_for->size(); ++k)
+      o << (k ? ", " : "") << quoted((*r.figures_for)[k]);
+    o << "]\n";
+  }
+  if (r.view == "angles")
+    o << "view = " << list(std::vector<double>{r.view_azimuth_deg, r.view_elevation_deg})
+      << "  # azimuth, elevation (deg)\n";
+  else
+    o << "view = " << quoted(r.view) << "\n";
 }
 
 }  // namespace
@@ -210,7 +227,8 @@ std::string resolvedScenarioToml(const Scenario& sc) {
   const bool open_loop = lists(sc, "open-loop");
   const bool closed_loop = sc.controllers.size() > (open_loop ? 1u : 0u);
   if (open_loop)
-    for (int k = 0; k < static_cast<int>(sc.torques.size()); ++k) writeTorque(o, k + 2, sc.torques[k]);
+    for (int k = 0; k < static_cast<int>(sc.torques.size()); ++k)
+      writeTorque(o, k + 2, sc.torques[k]);
   if (closed_loop) {
     for (int k = 0; k < static_cast<int>(sc.references.size()); ++k)
       writeReference(o, k + 2, sc.references[k]);
@@ -221,6 +239,7 @@ std::string resolvedScenarioToml(const Scenario& sc) {
     writeControl(o, sc);
     if (sc.estimate) writeBodies(o, "estimate", *sc.estimate);
   }
+  writeReportSettings(o, sc.report);
   return o.str();
 }
 

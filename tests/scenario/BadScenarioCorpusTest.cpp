@@ -81,7 +81,7 @@ constant = 1000000
   EXPECT_EQ(sc.run.integrator.accuracy, 0.01);
   EXPECT_EQ(sc.run.integrator.max_steps, 100000000);
   EXPECT_EQ(sc.initial.base_attitude.w(), 1.0);  // normalised: within 1e-6 of unit
-  EXPECT_EQ(sc.torques[0].constant, 1e6);  // an integer, exactly
+  EXPECT_EQ(sc.torques[0].constant, 1e6);        // an integer, exactly
   EXPECT_EQ(sc.name, "edges");
 }
 

@@ -11,7 +11,9 @@
 namespace spacearm::scenario {
 namespace {
 
-Scenario reread(const Scenario& sc) { return parseScenario(resolvedScenarioToml(sc), "resolved.toml"); }
+Scenario reread(const Scenario& sc) {
+  return parseScenario(resolvedScenarioToml(sc), "resolved.toml");
+}
 
 // The traces of every controller of sc, on the scenario and on its resolved TOML read back.
 void expectSameTraces(Scenario sc, double duration, double rtol) {
@@ -144,6 +146,9 @@ lambda2 = 0.8
 [estimate]
 link_mass_scale = 0.9
 base_inertia_scale = 1.1
+[report]
+figures_for = ["pid", "ctc"]
+view = [30, 20]
 )";
 
 TEST(ScenarioWriter, AUsersCaseWithEverySectionReadsBackAndRunsTheSame) {
@@ -153,9 +158,10 @@ TEST(ScenarioWriter, AUsersCaseWithEverySectionReadsBackAndRunsTheSame) {
   for (const char* line :
        {"plant = \"dem\"", "method = \"rk-feldberg\"", "accuracy = 1e-09", "rate = 200.0",
         "robust_term = \"sgn\"", "KP_max = 10.0", "clamp_to_universe = false",
-        "KPN_rules = [\"BBBBBBB\"", "sigma = 0.25", "sigma = 0.3", "omega = 3.0",
-        "lambda2 = 0.8", "lambda1 = 1e-06", "kind = \"piecewise\"", "[[estimate.body]]",
-        "constraint_tolerance = 1e-12", "description = \"a \\\"quoted\\\" description\""})
+        "KPN_rules = [\"BBBBBBB\"", "sigma = 0.25", "sigma = 0.3", "omega = 3.0", "lambda2 = 0.8",
+        "lambda1 = 1e-06", "kind = \"piecewise\"", "[[estimate.body]]",
+        "constraint_tolerance = 1e-12", "figures_for = [\"pid\", \"ctc\"]", "view = [30.0, 20.0]",
+        "description = \"a \\\"quoted\\\" description\""})
     EXPECT_NE(text.find(line), std::string::npos) << line << "\n" << text;
   // The estimate is written resolved: its link masses are the plant's times 0.9.
   EXPECT_NE(text.find("mass = 1.8\n"), std::string::npos);
