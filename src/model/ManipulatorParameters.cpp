@@ -1,7 +1,8 @@
 // Table 4 and the checks that keep a parameter set physical.
 #include "model/ManipulatorParameters.h"
 
-#include <Eigen/Eigenvalues>
+#include "model/RigidInertia.h"
+
 #include <cmath>
 #include <sstream>
 
@@ -55,18 +56,9 @@ std::vector<std::string> validate(const ManipulatorParameters& p) {
     const auto& b = p.bodies[i];
     if (!(b.mass > 0) || !std::isfinite(b.mass))
       problems.push_back(bodyName(i) + ": mass must be positive");
-    const Eigen::Matrix3d& I = b.inertia;
-    if (!I.allFinite() || (I - I.transpose()).norm() > 1e-12 * (1 + I.norm())) {
-      problems.push_back(bodyName(i) + ": inertia must be a finite symmetric tensor");
-      continue;
-    }
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
-    const Eigen::Vector3d d = eig.eigenvalues();  // ascending
-    if (!(d(0) > 0))
-      problems.push_back(bodyName(i) + ": inertia must be positive definite");
-    else if (d(0) + d(1) < d(2) * (1 - 1e-12))
-      problems.push_back(bodyName(i) +
-                         ": inertia violates the triangle inequality (no rigid body has it)");
+    const std::string inertia = inertiaProblem(b.inertia);
+    if (!inertia.empty()) problems.push_back(bodyName(i) + ": " + inertia);
+    if (inertia == kInertiaNotSymmetric) continue;
     if (!b.L.allFinite() || !b.R.allFinite())
       problems.push_back(bodyName(i) + ": L and R must be finite");
   }
