@@ -25,6 +25,8 @@ include(cmake/Sanitizers.cmake)
 # Every dependency is found once, here; the layers link the imported targets.
 find_package(Simbody CONFIG REQUIRED)
 find_package(Eigen3 3.4 CONFIG REQUIRED)
+# The scenario layer reads arms from URDF files (Debian's liburdfdom-dev, its own CMake config).
+find_package(urdfdom CONFIG REQUIRED)
 if(SPACEARM_FUZZ)
   # The fuzz build stops at the scenario layer: nothing below needs more.
   spacearm_header_only_tomlplusplus()

@@ -8,6 +8,8 @@ add_custom_command(
   DEPENDS ${scenario_files} ${CMAKE_CURRENT_SOURCE_DIR}/EmbedScenarios.cmake
   COMMENT "Embedding assets/scenarios/*.toml")
 
-add_library(spacearm_scenario CaseName.cpp ScenarioLoader.cpp EmbeddedScenarios.cpp ScenarioRun.cpp ${embedded})
+add_library(spacearm_scenario CaseName.cpp ScenarioLoader.cpp UrdfArm.cpp EmbeddedScenarios.cpp
+            ScenarioRun.cpp ${embedded})
+# urdfdom_model brings its TinyXML (urdf_parser.h includes it) and console_bridge.
 target_link_libraries(spacearm_scenario PUBLIC spacearm_sim tomlplusplus::tomlplusplus
-                      PRIVATE spacearm_warnings)
+                      PRIVATE urdfdom::urdfdom_model spacearm_warnings)

@@ -1,7 +1,9 @@
 // The TOML schema of a scenario file, read field by field with located errors.
 #include "scenario/ScenarioLoader.h"
 
+#include "model/RigidInertia.h"
 #include "scenario/CaseName.h"
+#include "scenario/UrdfArm.h"
 
 #include <toml++/toml.h>
 #include <algorithm>
@@ -206,6 +208,7 @@ class Table {
   }
   const Location& where() const { return t_.source(); }
   const std::string& path() const { return path_; }
+  const std::string& file() const { return file_; }
 
  private:
   double asNumber(const toml::node& n, const std::string& path) const {
@@ -307,19 +310,43 @@ model::ManipulatorParameters readBodies(const Table& sys) {
     p.bodies.push_back(body);
     if (i > 0) p.joint_axes.push_back(readAxis(b));
     // Inertia must be that of a rigid body; the location is the inertia key, or the body.
-    model::ManipulatorParameters one;
-    one.bodies = {body, body};
-    one.joint_axes = {Eigen::Vector3d::UnitZ()};
-    for (const std::string& problem : model::validate(one))
-      if (problem.find("inertia") != std::string::npos)
-        b.fail("inertia", problem.substr(problem.find(':') + 2));
+    const std::string problem = model::inertiaProblem(body.inertia);
+    if (!problem.empty()) b.fail("inertia", problem);
   }
   return p;
 }
 
+// The arm of a URDF file, its path relative to the scenario file. An embedded scenario has no
+// folder: its path must be absolute. A mistake of the file as a whole is located at `urdf`.
+model::ManipulatorParameters readUrdf(const Table& sys) {
+  const std::string given = sys.string("urdf", "");
+  if (given.empty()) sys.fail("urdf", "must name a URDF file");
+  std::filesystem::path path(given);
+  if (path.is_relative()) {
+    if (sys.file().rfind("embedded:", 0) == 0)
+      sys.fail("urdf",
+               "an embedded scenario has no folder: give an absolute path (got \"" + given + "\")");
+    path = std::filesystem::path(sys.file()).parent_path() / path;
+  }
+  UrdfArmLimits limits;
+  limits.max_arm_links = kMaxArmLinks;
+  limits.max_mass = kMaxMass;
+  limits.max_inertia = kMaxInertia;
+  limits.max_length = kMaxLength;
+  try {
+    return loadUrdfArm(path.string(), limits);
+  } catch (const ScenarioError& e) {
+    if (e.line() > 0) throw;
+    sys.fail("urdf", e.what());
+  }
+}
+
 model::ManipulatorParameters readSystem(const Table& sys) {
-  sys.allowOnly({"body"});
-  return readBodies(sys);
+  sys.allowOnly({"body", "urdf"});
+  if (!sys.has("urdf")) return readBodies(sys);
+  if (sys.has("body"))
+    sys.fail("urdf", "the arm is given twice: `urdf` and [[system.body]] together (keep one)");
+  return readUrdf(sys);
 }
 
 sim::TorqueProfile readTorque(const Table& t) {

@@ -1,0 +1,382 @@
+// URDF -> ManipulatorParameters: the chain walked from the root link, fixed links merged into the
+// body before them, every frame composed into the base's orientation at zero joint angles.
+#include "scenario/UrdfArm.h"
+
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <vector>
+
+#include "model/RigidInertia.h"
+
+namespace spacearm::scenario {
+
+namespace {
+
+std::string number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+// urdfdom reports its refusals through console_bridge, and goes on after some of them (an
+// unreadable <inertial> is left as mass 0): every error it logs is taken as a refusal, and
+// nothing it logs reaches stderr.
+class LogCapture : public console_bridge::OutputHandler {
+ public:
+  LogCapture()
+      : lock_(mutex()),
+        previous_handler_(console_bridge::getOutputHandler()),
+        previous_level_(console_bridge::getLogLevel()) {
+    console_bridge::useOutputHandler(this);
+    console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_ERROR);
+  }
+  ~LogCapture() override {
+    console_bridge::setLogLevel(previous_level_);
+    console_bridge::useOutputHandler(previous_handler_);
+  }
+  LogCapture(const LogCapture&) = delete;
+  LogCapture& operator=(const LogCapture&) = delete;
+
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors.push_back(text);
+  }
+  std::vector<std::string> errors;
+
+ private:
+  // console_bridge's handler is global: one parse at a time installs its own.
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
+  console_bridge::OutputHandler* previous_handler_;
+  console_bridge::LogLevel previous_level_;
+};
+
+Eigen::Vector3d vec(const urdf::Vector3& v) {
+  return {v.x, v.y, v.z};
+}
+Eigen::Matrix3d rotation(const urdf::Rotation& r) {
+  return Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
+}
+
+// A link frame in the root link's frame, at zero joint angles.
+struct Frame {
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+
+  Frame then(const urdf::Pose& pose) const {
+    return {R * rotation(pose.rotation), p + R * vec(pose.position)};
+  }
+};
+
+// The mass of one link: its centre of mass and inertia about it, in the root's orientation.
+struct Part {
+  double mass;
+  Eigen::Vector3d com;
+  Eigen::Matrix3d inertia;
+};
+
+// A body of the model: a moving link (or the root) and the links fixed to it.
+struct Body {
+  const urdf::Link* link;  // the moving link, or the root
+  std::vector<Part> parts;
+
+  double mass() const {
+    double m = 0;
+    for (const Part& p : parts) m += p.mass;
+    return m;
+  }
+  // One part is taken as it is, so that a body written as one link reads back exactly.
+  Eigen::Vector3d com() const {
+    if (parts.size() == 1) return parts[0].com;
+    Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();
+    for (const Part& p : parts) first_moment += p.mass * p.com;
+    return first_moment / mass();
+  }
+  // Parallel-axis theorem: each part's tensor moved from its own centre of mass to the body's.
+  Eigen::Matrix3d inertia() const {
+    if (parts.size() == 1) return parts[0].inertia;
+    const Eigen::Vector3d c = com();
+    Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+    for (const Part& p : parts) {
+      const Eigen::Vector3d d = p.com - c;
+      I += p.inertia + p.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+    }
+    return I;
+  }
+};
+
+class UrdfReader {
+ public:
+  UrdfReader(std::string text, std::string source, const UrdfArmLimits& limits)
+      : text_(std::move(text)), source_(std::move(source)), limits_(limits) {}
+
+  model::ManipulatorParameters read() {
+    indexElements();
+    parseModel();
+    return walkChain();
+  }
+
+ private:
+  [[noreturn]] void fail(const TiXmlElement* at, const std::string& key,
+                         const std::string& what) const {
+    throw ScenarioError(source_, at ? at->Row() : 0, at ? at->Column() : 0, key, what);
+  }
+  [[noreturn]] void failLink(const urdf::Link& link, std::initializer_list<const char*> inside,
+                             const std::string& what) const {
+    fail(element(links_, link.name, inside), "link \"" + link.name + "\"", what);
+  }
+  [[noreturn]] void failJoint(const urdf::Joint& joint, std::initializer_list<const char*> inside,
+                              const std::string& what) const {
+    fail(element(joints_, joint.name, inside), "joint \"" + joint.name + "\"", what);
+  }
+
+  // The element named `name`, or the deepest of its children along `inside` that exists.
+  static const TiXmlElement* element(const std::map<std::string, const TiXmlElement*>& index,
+                                     const std::string& name,
+                                     std::initializer_list<const char*> inside) {
+    const auto found = index.find(name);
+    if (found == index.end()) return nullptr;
+    const TiXmlElement* e = found->second;
+    for (const char* child : inside) {
+      const TiXmlElement* next = e->FirstChildElement(child);
+      if (!next) break;
+      e = next;
+    }
+    return e;
+  }
+
+  // urdfdom keeps no source lines: a second parse with TinyXML (which urdfdom itself parses
+  // with) finds where each <link> and <joint> starts.
+  void indexElements() {
+    if (text_.find('\0') != std::string::npos)
+      fail(nullptr, "", "holds a NUL byte: not a URDF (XML) file");
+    xml_.SetTabSize(1);  // columns count characters, as in the scenario's messages
+    xml_.Parse(text_.c_str(), nullptr, TIXML_ENCODING_UTF8);
+    if (xml_.Error()) {
+      const int row = xml_.ErrorRow(), column = xml_.ErrorCol();
+      throw ScenarioError(source_, std::max(row, 1), std::max(column, 1), "",
+                          std::string("not well-formed XML: ") + xml_.ErrorDesc());
+    }
+    const TiXmlElement* robot = xml_.RootElement();
+    if (!robot || std::string(robot->Value()) != "robot")
+      fail(robot, "", "the root element must be <robot>");
+    for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
+      const char* name = e->Attribute("name");
+      if (!name) continue;
+      const std::string tag = e->Value();
+      if (tag == "link") links_.emplace(name, e);
+      if (tag == "joint") joints_.emplace(name, e);
+    }
+  }
+
+  void parseModel() {
+    LogCapture log;
+    try {
+      model_ = urdf::parseURDF(text_);
+    } catch (const std::exception& e) {
+      log.errors.push_back(e.what());
+    }
+    if (!log.errors.empty() || !model_) {
+      std::string what = "urdfdom refuses it";
+      for (std::size_t i = 0; i < log.errors.size(); ++i)
+        what += (i == 0 ? ": " : "; ") + log.errors[i];
+      // Its messages name the element as "Link [name]" or "Joint [name]".
+      for (const std::string& e : log.errors)
+        for (const auto& [tag, index] :
+             {std::pair{"ink [", &links_}, std::pair{"oint [", &joints_}})
+          for (std::size_t at = e.find(tag); at != std::string::npos; at = e.find(tag, at + 1)) {
+            const std::size_t begin = at + std::strlen(tag), end = e.find(']', begin);
+            const std::string name = e.substr(begin, end - begin);
+            if (end != std::string::npos && index->count(name))
+              fail(index->at(name), (index == &links_ ? "link \"" : "joint \"") + name + "\"",
+                   what);
+          }
+      fail(nullptr, "", what);
+    }
+  }
+
+  // The link's own mass as a part of its body; a link with no <inertial>, or mass 0 and no
+  // inertia, is massless (a frame).
+  void addLink(Body& body, const urdf::Link& link, const Frame& frame) const {
+    if (!link.inertial) return;
+    const urdf::Inertial& in = *link.inertial;
+    const std::initializer_list<const char*> at_mass = {"inertial", "mass"};
+    const std::initializer_list<const char*> at_inertia = {"inertial", "inertia"};
+    const double m = in.mass;
+    if (!std::isfinite(m) || m < 0 || m > limits_.max_mass)
+      failLink(link, at_mass,
+               "mass must be in (0, " + number(limits_.max_mass) + "] kg (got " + number(m) + ")");
+    Eigen::Matrix3d I;
+    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    if (!I.allFinite() || I.cwiseAbs().maxCoeff() > limits_.max_inertia)
+      failLink(link, at_inertia,
+               "inertia entries must be within +-" + number(limits_.max_inertia) + " kg m^2");
+    if (m == 0) {
+      if (!(I.array() == 0).all())
+        failLink(link, at_mass, "mass must be positive (got 0) when the link has an inertia");
+      return;
+    }
+    const std::string problem = model::inertiaProblem(I);
+    if (!problem.empty()) failLink(link, at_inertia, problem);
+    const Frame inertial = frame.then(in.origin);
+    const Eigen::Matrix3d rotated = inertial.R * I * inertial.R.transpose();
+    body.parts.push_back({m, inertial.p, (rotated + rotated.transpose()) / 2});
+  }
+
+  // The body is complete: it must have a mass, within the scenario's bounds.
+  void checkBody(const Body& body) const {
+    const urdf::Link& link = *body.link;
+    const bool root = body.link == model_->getRoot().get();
+    if (body.parts.empty())
+      failLink(link, {"inertial", "mass"},
+               std::string(root ? "the base" : "a link that moves") +
+                   " needs a mass: an <inertial> with a positive mass, on it or on a link fixed "
+                   "to it");
+    if (body.mass() > limits_.max_mass)
+      failLink(link, {},
+               "with the links fixed to it, its mass is over " + number(limits_.max_mass) +
+                   " kg (got " + number(body.mass()) + ")");
+    if (body.inertia().cwiseAbs().maxCoeff() > limits_.max_inertia)
+      failLink(link, {},
+               "with the links fixed to it, its inertia has an entry over " +
+                   number(limits_.max_inertia) + " kg m^2");
+  }
+
+  model::ManipulatorParameters walkChain() const {
+    const urdf::Link* link = model_->getRoot().get();
+    Frame frame;
+    std::vector<Body> bodies{{link, {}}};
+    std::vector<const urdf::Joint*> joints;  // the active ones
+    std::vector<Eigen::Vector3d> joint_at, axes;
+    addLink(bodies.back(), *link, frame);
+    bool tip_is_frame = false;  // the chain ends in a massless link on a fixed joint
+    while (!link->child_joints.empty()) {
+      if (link->child_joints.size() > 1)
+        failLink(*link, {},
+                 "has " + std::to_string(link->child_joints.size()) + " child joints (\"" +
+                     link->child_joints[0]->name + "\", \"" + link->child_joints[1]->name +
+                     (link->child_joints.size() > 2 ? "\", ...)" : "\")") +
+                     ": the arm must be a chain, each link followed by one joint");
+      const urdf::Joint& joint = *link->child_joints[0];
+      link = model_->getLink(joint.child_link_name).get();
+      frame = frame.then(joint.parent_to_joint_origin_transform);
+      switch (joint.type) {
+        case urdf::Joint::REVOLUTE:
+        case urdf::Joint::CONTINUOUS: {
+          checkBody(bodies.back());
+          if (static_cast<int>(joints.size()) == limits_.max_arm_links)
+            failJoint(joint, {},
+                      "at most " + std::to_string(limits_.max_arm_links) +
+                          " arm links (revolute and continuous joints): this is one more");
+          const Eigen::Vector3d axis = frame.R * vec(joint.axis);
+          if (!(axis.norm() >= 1e-6))
+            failJoint(joint, {"axis"},
+                      "axis must have a norm of at least 1e-6 (got " + number(axis.norm()) + ")");
+          joints.push_back(&joint);
+          joint_at.push_back(frame.p);
+          axes.push_back(axis.normalized());
+          bodies.push_back({link, {}});
+          addLink(bodies.back(), *link, frame);
+          tip_is_frame = false;
+          break;
+        }
+        case urdf::Joint::FIXED: {
+          const std::size_t parts = bodies.back().parts.size();
+          addLink(bodies.back(), *link, frame);
+          tip_is_frame = bodies.back().parts.size() == parts;
+          break;
+        }
+        default: {
+          const char* type = joint.type == urdf::Joint::PRISMATIC  ? "prismatic"
+                             : joint.type == urdf::Joint::FLOATING ? "floating"
+                             : joint.type == urdf::Joint::PLANAR   ? "planar"
+                                                                   : "unknown";
+          failJoint(joint, {},
+                    std::string("type \"") + type +
+                        "\" is not supported: only revolute, continuous and fixed joints");
+        }
+      }
+    }
+    checkBody(bodies.back());
+    if (joints.empty())
+      failLink(*model_->getRoot(), {},
+               "the base is followed by no revolute or continuous joint: the arm needs one or "
+               "more");
+
+    model::ManipulatorParameters p;
+    std::vector<Eigen::Vector3d> com;
+    for (const Body& b : bodies) {
+      model::BodyParameters body;
+      body.mass = b.mass();
+      body.inertia = b.inertia();
+      p.bodies.push_back(body);
+      com.push_back(b.com());
+    }
+    const std::size_t n = joints.size();
+    // The end effector: the tip frame, or the last link's centre of mass (R = 0).
+    const Eigen::Vector3d end_effector = tip_is_frame ? frame.p : com[n];
+    for (std::size_t i = 0; i <= n; ++i) {
+      if (i > 0) p.bodies[i].L = com[i] - joint_at[i - 1];
+      p.bodies[i].R = (i < n ? joint_at[i] : end_effector) - com[i];
+      const Eigen::Vector3d& L = p.bodies[i].L;
+      const Eigen::Vector3d& R = p.bodies[i].R;
+      if (std::max(L.cwiseAbs().maxCoeff(), R.cwiseAbs().maxCoeff()) > limits_.max_length)
+        failLink(*bodies[i].link, {},
+                 "its centre of mass is over " + number(limits_.max_length) +
+                     " m (in x, y or z) from its joint or the next");
+    }
+    p.joint_axes = axes;
+    for (const std::string& problem : model::validate(p)) fail(nullptr, "", problem);
+    return p;
+  }
+
+  std::string text_;
+  std::string source_;
+  UrdfArmLimits limits_;
+  TiXmlDocument xml_;
+  std::map<std::string, const TiXmlElement*> links_, joints_;
+  urdf::ModelInterfaceSharedPtr model_;
+};
+
+}  // namespace
+
+model::ManipulatorParameters parseUrdfArm(std::string_view urdf_text,
+                                          const std::string& source_name,
+                                          const UrdfArmLimits& limits) {
+  return UrdfReader(std::string(urdf_text), source_name, limits).read();
+}
+
+model::ManipulatorParameters loadUrdfArm(const std::string& path, const UrdfArmLimits& limits) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) throw ScenarioError(path, 0, 0, "", "no such file");
+  if (std::filesystem::is_directory(status))
+    throw ScenarioError(path, 0, 0, "", "is a directory, not a URDF file");
+  if (!std::filesystem::is_regular_file(status))
+    throw ScenarioError(path, 0, 0, "", "is not a regular file");
+  if (std::filesystem::file_size(path, ec) > limits.max_file_bytes)
+    throw ScenarioError(
+        path, 0, 0, "",
+        "is over " + std::to_string(limits.max_file_bytes >> 20) + " MiB: not a URDF file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(path, 0, 0, "", "cannot be read (permission denied?)");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return parseUrdfArm(s.str(), path, limits);
+}
+
+}  // namespace spacearm::scenario
