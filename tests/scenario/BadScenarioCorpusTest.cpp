@@ -1,5 +1,7 @@
 // The corpus of bad scenario files (tests/scenario/bad/): each is refused with the located
-// message its first line expects, "# expect: LINE:COLUMN: KEY: message".
+// message its first line expects, "# expect: LINE:COLUMN: KEY: message" ($DIR: the corpus
+// folder), or "# expect: $DIR/NAME.urdf:LINE:COLUMN: KEY: message" for a mistake inside the URDF
+// file beside it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -41,7 +43,10 @@ TEST(BadScenarioCorpus, EachFileIsRefusedWithItsLocatedMessage) {
       loadScenarioFile(f.string());
       ADD_FAILURE() << f << ": accepted";
     } catch (const ScenarioError& e) {
-      EXPECT_EQ(std::string(e.what()), f.string() + ":" + expect);
+      std::string message = expect.rfind("$DIR/", 0) == 0 ? expect : f.string() + ":" + expect;
+      for (std::size_t at; (at = message.find("$DIR")) != std::string::npos;)
+        message.replace(at, 4, f.parent_path().string());
+      EXPECT_EQ(std::string(e.what()), message);
       EXPECT_GT(e.line(), 0) << f;
     }
   }
@@ -81,7 +86,7 @@ constant = 1000000
   EXPECT_EQ(sc.run.integrator.accuracy, 0.01);
   EXPECT_EQ(sc.run.integrator.max_steps, 100000000);
   EXPECT_EQ(sc.initial.base_attitude.w(), 1.0);  // normalised: within 1e-6 of unit
-  EXPECT_EQ(sc.torques[0].constant, 1e6);  // an integer, exactly
+  EXPECT_EQ(sc.torques[0].constant, 1e6);        // an integer, exactly
   EXPECT_EQ(sc.name, "edges");
 }
 

@@ -1,3 +1,3 @@
 spacearm_add_test(scenario_test SOURCES ScenarioLoaderTest.cpp ClosedLoopScenarioTest.cpp
-  BadScenarioCorpusTest.cpp
+  BadScenarioCorpusTest.cpp UrdfArmTest.cpp
   LIBS spacearm_scenario)
