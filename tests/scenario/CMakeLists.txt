@@ -1,3 +1,3 @@
 spacearm_add_test(scenario_test SOURCES ScenarioLoaderTest.cpp ClosedLoopScenarioTest.cpp
-  BadScenarioCorpusTest.cpp UrdfArmTest.cpp
+  BadScenarioCorpusTest.cpp UrdfArmTest.cpp ServicingArmTest.cpp
   LIBS spacearm_scenario)
