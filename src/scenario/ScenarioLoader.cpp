@@ -317,7 +317,8 @@ model::ManipulatorParameters readBodies(const Table& sys) {
 }
 
 // The arm of a URDF file, its path relative to the scenario file. An embedded scenario has no
-// folder: its path must be absolute. A mistake of the file as a whole is located at `urdf`.
+// folder: its path must be absolute. A mistake of the file as a whole is located at `urdf`; one
+// inside it, in the file (at the path from the working folder).
 model::ManipulatorParameters readUrdf(const Table& sys) {
   const std::string given = sys.string("urdf", "");
   if (given.empty()) sys.fail("urdf", "must name a URDF file");
@@ -337,7 +338,8 @@ model::ManipulatorParameters readUrdf(const Table& sys) {
     return loadUrdfArm(path.string(), limits);
   } catch (const ScenarioError& e) {
     if (e.line() > 0) throw;
-    sys.fail("urdf", e.what());
+    // The file as the scenario names it: where to look is the scenario's folder.
+    sys.fail("urdf", given + std::string(e.what()).substr(e.file().size()));
   }
 }
 

@@ -1,7 +1,7 @@
 // The corpus of bad scenario files (tests/scenario/bad/): each is refused with the located
-// message its first line expects, "# expect: LINE:COLUMN: KEY: message" ($DIR: the corpus
-// folder), or "# expect: $DIR/NAME.urdf:LINE:COLUMN: KEY: message" for a mistake inside the URDF
-// file beside it.
+// message its first line expects, "# expect: LINE:COLUMN: KEY: message". The URDF corpus
+// (tests/scenario/bad-urdf/) holds scenarios whose URDF file beside them is wrong, each
+// expecting "# expect: NAME.urdf:LINE:COLUMN: KEY: message", located in the URDF file.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,9 +15,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<fs::path> corpus() {
+std::vector<fs::path> corpus(const char* folder = "bad") {
   std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(fs::path(SPACEARM_SOURCE_DIR) / "tests/scenario/bad"))
+  for (const auto& e :
+       fs::directory_iterator(fs::path(SPACEARM_SOURCE_DIR) / "tests/scenario" / folder))
     if (e.path().extension() == ".toml") files.push_back(e.path());
   std::sort(files.begin(), files.end());
   return files;
@@ -43,10 +44,24 @@ TEST(BadScenarioCorpus, EachFileIsRefusedWithItsLocatedMessage) {
       loadScenarioFile(f.string());
       ADD_FAILURE() << f << ": accepted";
     } catch (const ScenarioError& e) {
-      std::string message = expect.rfind("$DIR/", 0) == 0 ? expect : f.string() + ":" + expect;
-      for (std::size_t at; (at = message.find("$DIR")) != std::string::npos;)
-        message.replace(at, 4, f.parent_path().string());
-      EXPECT_EQ(std::string(e.what()), message);
+      EXPECT_EQ(std::string(e.what()), f.string() + ":" + expect);
+      EXPECT_GT(e.line(), 0) << f;
+    }
+  }
+}
+
+TEST(BadUrdfCorpus, EachFileIsRefusedWithItsMessageLocatedInTheUrdf) {
+  const std::vector<fs::path> files = corpus("bad-urdf");
+  EXPECT_GE(files.size(), 14u);
+  for (const fs::path& f : files) {
+    const std::string expect = expected(f);
+    ASSERT_FALSE(expect.empty()) << f << ": no `# expect:` line";
+    try {
+      loadScenarioFile(f.string());
+      ADD_FAILURE() << f << ": accepted";
+    } catch (const ScenarioError& e) {
+      EXPECT_EQ(std::string(e.what()), (f.parent_path() / expect).string());
+      EXPECT_EQ(e.file(), (f.parent_path() / expect.substr(0, expect.find(':'))).string());
       EXPECT_GT(e.line(), 0) << f;
     }
   }
