@@ -52,9 +52,9 @@ std::string embeddedText(const std::string& name) {
   throw std::out_of_range("no embedded case '" + name + "'");
 }
 
-int makeReport(const ReportOptions& o) {
-  // Load everything and check the output folder first: bad input stops the command before
-  // anything is run or written.
+// The cases with their file texts (for the report's hashes): the files given, else the
+// paper's embedded cases; names checked to be distinct.
+std::vector<report::ReportCase> loadCases(const ReportOptions& o) {
   std::vector<report::ReportCase> cases;
   if (o.files.empty()) {
     for (const char* name : kDefaultCases)
@@ -67,11 +67,30 @@ int makeReport(const ReportOptions& o) {
   std::vector<scenario::Scenario> all;
   for (const auto& c : cases) all.push_back(c.scenario);
   checkDistinctNames(all);
+  for (auto& c : cases) c.scenario.run.max_wall_seconds = o.max_wall;
+  return cases;
+}
+
+// The closing lines: each failure, where the report is, and the stage timings if asked for.
+void printOutcome(const ReportOptions& o, const report::ReportRunOutcome& outcome,
+                  const report::StageClock& stages, double wall_seconds) {
+  for (const auto& f : outcome.failures) std::cerr << "spacearm: FAILED: " << f << "\n";
+  std::cerr << "spacearm: report written to "
+            << (std::filesystem::path(o.out) / "index.html").string() << " (" << outcome.runs
+            << (outcome.runs == 1 ? " run, " : " runs, ") << outcome.failures.size()
+            << " failed)\n";
+  if (o.timings)
+    std::cerr << "spacearm: timings (thread-seconds): " << stages.summary() << "; wall "
+              << wall_seconds << " s\n";
+}
+
+int makeReport(const ReportOptions& o) {
+  // Load everything and check the output folder first: bad input stops the command before
+  // anything is run or written.
+  std::vector<report::ReportCase> cases = loadCases(o);
   std::vector<std::string> entries = scenario::reservedCaseNames();
   for (const auto& c : cases) entries.push_back(c.scenario.name);
   OutputStaging staging(o.out, entries, o.force);
-
-  for (auto& c : cases) c.scenario.run.max_wall_seconds = o.max_wall;
 
   ProgressLine progress;
   report::StageClock stages;
@@ -87,16 +106,9 @@ int makeReport(const ReportOptions& o) {
   staging.commit();
   stages.stop();
   progress.done();
-  for (const auto& f : outcome.failures) std::cerr << "spacearm: FAILED: " << f << "\n";
-  const int failed = static_cast<int>(outcome.failures.size());
-  std::cerr << "spacearm: report written to "
-            << (std::filesystem::path(o.out) / "index.html").string() << " (" << outcome.runs
-            << (outcome.runs == 1 ? " run, " : " runs, ") << failed << " failed)\n";
-  if (o.timings)
-    std::cerr << "spacearm: timings (thread-seconds): " << stages.summary() << "; wall "
-              << std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()
-              << " s\n";
-  return failed == 0 ? 0 : 1;
+  printOutcome(o, outcome, stages,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  return outcome.failures.empty() ? 0 : 1;
 }
 
 }  // namespace

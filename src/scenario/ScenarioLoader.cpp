@@ -708,13 +708,8 @@ void checkModeKeys(const Table& top, const Scenario& sc) {
                                   "none (e.g. controllers = [\"fsmpid\"])"));
 }
 
-Scenario readScenario(const toml::table& root, const std::string& file) {
-  const Table top(root, "", file);
-  top.allowOnly({"name", "description", "plant", "duration", "output_interval", "integrator",
-                 "system", "initial", "torque", "controllers", "reference", "disturbance",
-                 "control", "estimate", "report"});
-  Scenario sc;
-  sc.source = file;
+// The case's name (checked to be a safe folder name), where it is set, and its description.
+void readIdentity(const Table& top, Scenario& sc) {
   sc.name = top.string("name", "");
   if (const toml::node* n = top.node("name")) {
     sc.name_line = static_cast<int>(n->source().begin.line);
@@ -722,45 +717,64 @@ Scenario readScenario(const toml::table& root, const std::string& file) {
     if (const auto problem = caseNameProblem(sc.name)) top.fail("name", *problem);
   }
   sc.description = top.string("description", "");
+}
 
+plant::PlantKind readPlantKind(const Table& top) {
   const std::string plant = top.string("plant", "free-floating");
-  if (plant == "free-floating")
-    sc.plant = plant::PlantKind::FreeFloating;
-  else if (plant == "dem")
-    sc.plant = plant::PlantKind::Dem;
-  else
+  if (plant == "free-floating") return plant::PlantKind::FreeFloating;
+  if (plant != "dem")
     top.fail("plant", "must be \"free-floating\" or \"dem\" (got \"" + plant + "\")");
+  return plant::PlantKind::Dem;
+}
 
+// One entry per active joint from an array of tables with a `joint` key ([[torque]],
+// [[reference]]): each joint at most once, the others keep `fallback`.
+template <class Entry, class ReadEntry>
+std::vector<Entry> readPerJoint(const Table& top, const std::string& key, int n, Entry fallback,
+                                ReadEntry read) {
+  std::vector<Entry> out(n, fallback);
+  std::vector<bool> seen(n, false);
+  for (const Table& t : top.tables(key)) {
+    const int k = readJoint(t, n);
+    if (seen[k]) t.fail("joint", "joint " + std::to_string(k + 2) + " is given twice");
+    seen[k] = true;
+    out[k] = read(t);
+  }
+  return out;
+}
+
+// [[disturbance]]: any number of steps per joint.
+std::vector<std::vector<sim::TorqueStep>> readDisturbances(const Table& top, int n) {
+  std::vector<std::vector<sim::TorqueStep>> out(n);
+  for (const Table& t : top.tables("disturbance")) {
+    t.allowOnly({"joint", "start", "value"});
+    const int k = readJoint(t, n);
+    out[k].push_back({t.number("value", 0, kAnyTorque), t.number("start", 0, kTime)});
+  }
+  return out;
+}
+
+Scenario readScenario(const toml::table& root, const std::string& file) {
+  const Table top(root, "", file);
+  top.allowOnly({"name", "description", "plant", "duration", "output_interval", "integrator",
+                 "system", "initial", "torque", "controllers", "reference", "disturbance",
+                 "control", "estimate", "report"});
+  Scenario sc;
+  sc.source = file;
+  readIdentity(top, sc);
+  sc.plant = readPlantKind(top);
   readRun(top, sc.run);
+  // The system first: the number of its joints sizes everything per joint below.
   if (auto sys = top.table("system")) sc.system = readSystem(*sys);
   const int n = sc.system.armLinkCount();
   if (auto init = top.table("initial")) readInitial(*init, n, sc.initial);
   readControllers(top, sc);
   checkModeKeys(top, sc);
-
-  sc.torques.assign(n, sim::TorqueProfile{});
-  std::vector<bool> seen(n, false);
-  for (const Table& t : top.tables("torque")) {
-    const int k = readJoint(t, n);
-    if (seen[k]) t.fail("joint", "joint " + std::to_string(k + 2) + " is given twice");
-    seen[k] = true;
-    sc.torques[k] = readTorque(t);
-  }
-
-  sc.references.assign(n, control::StepReference{0.0, 0.0, 0.0});
-  std::fill(seen.begin(), seen.end(), false);
-  for (const Table& t : top.tables("reference")) {
-    const int k = readJoint(t, n);
-    if (seen[k]) t.fail("joint", "joint " + std::to_string(k + 2) + " is given twice");
-    seen[k] = true;
-    sc.references[k] = readReference(t);
-  }
-  sc.disturbances.assign(n, {});
-  for (const Table& t : top.tables("disturbance")) {
-    t.allowOnly({"joint", "start", "value"});
-    const int k = readJoint(t, n);
-    sc.disturbances[k].push_back({t.number("value", 0, kAnyTorque), t.number("start", 0, kTime)});
-  }
+  sc.torques = readPerJoint(top, "torque", n, sim::TorqueProfile{}, readTorque);
+  sc.references = readPerJoint(top, "reference", n,
+                               control::Reference(control::StepReference{0.0, 0.0, 0.0}),
+                               readReference);
+  sc.disturbances = readDisturbances(top, n);
   if (auto c = top.table("control")) readControl(*c, sc);
   if (auto e = top.table("estimate")) sc.estimate = readEstimate(*e, sc.system);
   if (auto r = top.table("report")) readReportSettings(*r, sc);
