@@ -11,6 +11,7 @@ add_subdirectory(render)
 # audit/ the claims, readings, provenance and hashes; here the order of the work.
 add_library(spacearm_report
   figures/RunFigures.cpp
+  figures/RunFigureChoice.cpp
   figures/ModelFigures.cpp
   figures/FuzzyFigures.cpp
   frames/ArmFrames.cpp
@@ -21,6 +22,7 @@ add_library(spacearm_report
   audit/Provenance.cpp
   MetricsJson.cpp
   ReportBuilder.cpp
+  ScenarioSection.cpp
   ReportRun.cpp
   StageClock.cpp)
 target_include_directories(spacearm_report PUBLIC ${SPACEARM_SOURCE_DIR}/src)

@@ -11,7 +11,8 @@ nlohmann::json orNull(const std::optional<double>& x) {
 
 nlohmann::json metricsJson(const std::string& case_name, const std::string& controller, bool ok,
                            const std::string& failure, const std::optional<sim::RunMetrics>& m) {
-  nlohmann::json j = {{"case", case_name}, {"controller", controller}, {"ok", ok && m.has_value()}};
+  // ok: the run completed. An open-loop run has no metrics (they measure tracking), and is ok.
+  nlohmann::json j = {{"case", case_name}, {"controller", controller}, {"ok", ok}};
   if (!ok) j["failure"] = failure;
   nlohmann::json joints = nlohmann::json::object();
   if (m)

@@ -1,5 +1,5 @@
-// metrics.json: one closed-loop run's metrics, keys and definitions as in docs/metrics.md (null
-// where not applicable).
+// metrics.json: one run's metrics, keys and definitions as in docs/metrics.md (null where not
+// applicable, as every metric of an open-loop run); "ok" says the run completed.
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -14,20 +14,24 @@
 #include "model/DemParameters.h"
 #include "report/MetricsJson.h"
 #include "report/ParallelFor.h"
+#include "report/ScenarioSection.h"
 #include "report/audit/Claims.h"
 #include "report/audit/Provenance.h"
 #include "report/audit/Readings.h"
 #include "report/audit/Sha256.h"
 #include "report/figures/FuzzyFigures.h"
 #include "report/figures/ModelFigures.h"
+#include "report/figures/RunFigureChoice.h"
 #include "report/figures/RunFigures.h"
 #include "report/files/AtomicFile.h"
 #include "report/frames/ArmFrames.h"
 #include "report/pages/Pages.h"
 #include "report/plot/Fonts.h"
 #include "report/plot/Output.h"
+#include "report/plot/TextFormat.h"
 #include "report/render/RendererCache.h"
 #include "scenario/CaseName.h"
+#include "scenario/ScenarioWriter.h"
 
 namespace spacearm::report {
 
@@ -35,8 +39,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The controller whose runs get the paper's figures: the paper's own.
+// The controller whose run gets the arm frames when it is listed: the paper's own.
 const char* kPaperController = "fsmpid";
+const char* kOpenLoop = "open-loop";
+
+// The metrics' keys of the active joints, joint 2 first ("2", "3", ..., numbered as the paper).
+std::vector<std::string> jointKeys(std::size_t joints) {
+  std::vector<std::string> keys;
+  for (std::size_t k = 0; k < joints; ++k) keys.push_back(std::to_string(k + 2));
+  return keys;
+}
 
 std::string fixed(double x, int digits) {
   if (!std::isfinite(x)) return "—";
@@ -73,6 +85,44 @@ double maxAbsDifference(const sim::Trace& a, const sim::Trace& b,
     for (std::size_t i = 0; i < std::min(a.rowCount(), b.rowCount()); ++i)
       d = std::max(d, std::abs(a.column(c)[i] - b.column(c)[i]));
   return d;
+}
+
+bool sameSystem(const model::ManipulatorParameters& a, const model::ManipulatorParameters& b) {
+  if (a.bodies.size() != b.bodies.size() || a.joint_axes != b.joint_axes) return false;
+  for (std::size_t i = 0; i < a.bodies.size(); ++i) {
+    const auto &x = a.bodies[i], &y = b.bodies[i];
+    if (x.mass != y.mass || x.inertia != y.inertia || x.L != y.L || x.R != y.R) return false;
+  }
+  return true;
+}
+
+// Every system of the cases other than the paper's, in order of first use, each with its bodies
+// and its DEM by Eq. (11), named by the cases that simulate it.
+nlohmann::json otherSystems(const ReportInput& in) {
+  const model::ManipulatorParameters paper = model::table4();
+  std::vector<std::pair<const model::ManipulatorParameters*, std::vector<std::string>>> systems;
+  for (const ReportCase& rc : in.cases) {
+    const model::ManipulatorParameters& p = rc.scenario.system;
+    if (sameSystem(p, paper)) continue;
+    auto it = std::find_if(systems.begin(), systems.end(),
+                           [&](const auto& s) { return sameSystem(*s.first, p); });
+    if (it == systems.end())
+      systems.push_back({&p, {rc.scenario.name}});
+    else
+      it->second.push_back(rc.scenario.name);
+  }
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& [p, cases] : systems) {
+    std::string names;
+    for (std::size_t i = 0; i < cases.size(); ++i)
+      names += (i == 0 ? "" : i + 1 == cases.size() ? " and " : ", ") + cases[i];
+    const std::string joints =
+        std::to_string(p->armLinkCount()) + " active joint" + (p->armLinkCount() == 1 ? "" : "s");
+    out.push_back({{"name", "The system of " + names + " (" + joints + ")"},
+                   {"tables", nlohmann::json::array({bodiesTable("Bodies", *p),
+                                                     demTable("DEM, computed by Eq. (11)", *p)})}});
+  }
+  return out;
 }
 
 // The model section: Table 4, Table 5 beside the printed one, and the measured figures.
@@ -143,7 +193,11 @@ nlohmann::json modelSection(const ReportInput& in, const plot::Fonts& fonts, con
   nlohmann::json notes = {
       "Eq. (11) in the form of Liang, Xu and Bergerman (1998); exact values are used.",
       "m'_1 has no effect: link 1's centre of mass sits on the pivot C0."};
-  return {{"table4", t4}, {"table5", t5}, {"figures", figures}, {"notes", notes}};
+  nlohmann::json section = {{"table4", t4}, {"table5", t5}, {"figures", figures}, {"notes", notes}};
+  // Left out when there is none (an empty list would leave a blank line in the page).
+  nlohmann::json systems = otherSystems(in);
+  if (!systems.empty()) section["systems"] = systems;
+  return section;
 }
 
 nlohmann::json fuzzySection(const scenario::Scenario& sc, const plot::Fonts& fonts,
@@ -170,8 +224,8 @@ std::vector<double> edgeTimes(const scenario::Scenario& sc) {
 
 nlohmann::json metricRows(const nlohmann::json& m) {
   nlohmann::json rows = nlohmann::json::array();
-  for (const auto& [joint, jm] : m["joints"].items())
-    for (const auto& [key, v] : jm.items())
+  for (const std::string& joint : jointKeys(m["joints"].size()))
+    for (const auto& [key, v] : m["joints"][joint].items())
       rows.push_back({{"name", key + " (joint " + joint + ")"},
                       {"value", v.is_number() ? sci(v.get<double>()) : std::string("—")}});
   for (const auto& [key, v] : m.items()) {
@@ -206,11 +260,11 @@ nlohmann::json writeCaseFrames(const ReportCase& rc, const fs::path& case_dir,
   const ArmFrames overlay(rc.scenario.system, run->result.trace, moving, &renderers);
   const ArmFrameFiles files = frames.writeAll(case_dir / "frames", run->controller, &overlay);
   const std::string who = " (" + run->controller + ")";
+  const std::string ghost = frames.hasDesired() ? ", the desired pose as a faint ghost" : "";
   return {
       {"frame", figureJson("frames/" + files.frame, "arm frame" + who,
-                           "Mid-run: the free-floating system (left) and its DEM (right), the "
-                           "desired pose as a faint ghost, C0 marked" +
-                               who + ".")},
+                           "Mid-run: the free-floating system (left) and its DEM (right)" + ghost +
+                               ", C0 marked" + who + ".")},
       {"filmstrip", figureJson("frames/" + files.filmstrip, "filmstrip" + who,
                                "Six poses over the run" + who + ".")},
       {"animation", figureJson("frames/" + files.animation, "animation" + who,
@@ -219,21 +273,37 @@ nlohmann::json writeCaseFrames(const ReportCase& rc, const fs::path& case_dir,
                                    who + ".")}};
 }
 
-// The comparison over every controller and case: a table of the main metrics and bar charts.
+// The largest value of a joint metric over every joint of a run (NaN when none has it).
+double maxOverJoints(const nlohmann::json& r, const char* key) {
+  double m = NAN;
+  for (const auto& [joint, jm] : r["joints"].items()) {
+    const double v = jm.contains(key) ? number(jm[key]) : NAN;
+    if (std::isfinite(v)) m = std::isfinite(m) ? std::max(m, v) : v;
+  }
+  return m;
+}
+
+// The comparison over every controller and case: a table of the main metrics and bar charts,
+// per joint for every joint of any case (a case with fewer joints has no value there).
 nlohmann::json comparisonSection(const nlohmann::json& runs, const plot::Fonts& fonts,
                                  const fs::path& dir) {
   std::vector<std::string> cases, controllers;
+  std::size_t joint_count = 0;
   for (const auto& r : runs) {
+    // Open-loop runs have no tracking metrics: nothing to compare.
+    if (r["controller"] == kOpenLoop) continue;
     if (std::find(cases.begin(), cases.end(), r["case"]) == cases.end()) cases.push_back(r["case"]);
     if (std::find(controllers.begin(), controllers.end(), r["controller"]) == controllers.end())
       controllers.push_back(r["controller"]);
+    joint_count = std::max(joint_count, r["joints"].size());
   }
+  const std::vector<std::string> joints = jointKeys(joint_count);
   auto find = [&](const std::string& c, const std::string& k) -> const nlohmann::json* {
     for (const auto& r : runs)
       if (r["case"] == c && r["controller"] == k) return &r;
     return nullptr;
   };
-  auto joint = [](const nlohmann::json& r, const char* j, const char* key) {
+  auto joint = [](const nlohmann::json& r, const std::string& j, const char* key) {
     return r["joints"].contains(j) ? number(r["joints"][j][key]) : NAN;
   };
   nlohmann::json rows = nlohmann::json::array();
@@ -241,61 +311,61 @@ nlohmann::json comparisonSection(const nlohmann::json& runs, const plot::Fonts& 
     for (const auto& k : controllers) {
       const nlohmann::json* r = find(c, k);
       if (!r) continue;
-      rows.push_back(
-          {{"cells",
-            {c, k, fixed(joint(*r, "2", "iae"), 4), fixed(joint(*r, "3", "iae"), 4),
-             fixed(joint(*r, "2", "overshoot_pct"), 1), fixed(joint(*r, "3", "overshoot_pct"), 1),
-             sci(std::max(joint(*r, "2", "steady_state_error"),
-                          joint(*r, "3", "steady_state_error"))),
-             fixed(std::max(joint(*r, "2", "peak_torque"), joint(*r, "3", "peak_torque")), 2),
-             fixed(number((*r)["effort"]), 2), fixed(number((*r)["chattering"]), 2),
-             fixed(number((*r)["base_rotation_max"]), 3),
-             fixed(number((*r)["recovery_time_s"]), 2)}}});
+      nlohmann::json cells = {c, k};
+      for (const auto& j : joints) cells.push_back(fixed(joint(*r, j, "iae"), 4));
+      for (const auto& j : joints) cells.push_back(fixed(joint(*r, j, "overshoot_pct"), 1));
+      cells.push_back(sci(maxOverJoints(*r, "steady_state_error")));
+      cells.push_back(fixed(maxOverJoints(*r, "peak_torque"), 2));
+      cells.push_back(fixed(number((*r)["effort"]), 2));
+      cells.push_back(fixed(number((*r)["chattering"]), 2));
+      cells.push_back(fixed(number((*r)["base_rotation_max"]), 3));
+      cells.push_back(fixed(number((*r)["recovery_time_s"]), 2));
+      rows.push_back({{"cells", cells}});
     }
   struct Bar {
-    const char* stem;
-    const char* metric;
-    const char* symbol;
-    const char* unit;
+    std::string stem, metric, symbol, unit;
     std::function<double(const nlohmann::json&)> value;
   };
-  const std::vector<Bar> bars = {
-      {"iae2", "IAE of joint 2", "IAE\u2082", "rad s",
-       [&](const nlohmann::json& r) { return joint(r, "2", "iae"); }},
-      {"overshoot2", "overshoot of joint 2", "overshoot", "%",
-       [&](const nlohmann::json& r) { return joint(r, "2", "overshoot_pct"); }},
-      {"peak-torque", "peak torque", "max |\u03c4|", "N m",
-       [&](const nlohmann::json& r) {
-         return std::max(joint(r, "2", "peak_torque"), joint(r, "3", "peak_torque"));
-       }},
-      {"effort", "control effort", "\u222b\u03c4\u1d40\u03c4 dt", "N\u00b2 m\u00b2 s",
-       [&](const nlohmann::json& r) { return number(r["effort"]); }}};
+  std::vector<Bar> bars;
+  for (const auto& j : joints)
+    bars.push_back({"iae" + j, "IAE of joint " + j, "IAE" + plot::subscript(std::stoi(j)), "rad s",
+                    [&, j](const nlohmann::json& r) { return joint(r, j, "iae"); }});
+  for (const auto& j : joints)
+    bars.push_back({"overshoot" + j, "overshoot of joint " + j, "overshoot", "%",
+                    [&, j](const nlohmann::json& r) { return joint(r, j, "overshoot_pct"); }});
+  bars.push_back({"peak-torque", "peak torque", "max |\u03c4|", "N m",
+                  [&](const nlohmann::json& r) { return maxOverJoints(r, "peak_torque"); }});
+  bars.push_back({"effort", "control effort", "\u222b\u03c4\u1d40\u03c4 dt", "N\u00b2 m\u00b2 s",
+                  [&](const nlohmann::json& r) { return number(r["effort"]); }});
   nlohmann::json figures = nlohmann::json::array();
-  for (const Bar& b : bars) {
-    MetricTable t;
-    t.metric = b.metric;
-    t.symbol = b.symbol;
-    t.unit = b.unit;
-    t.cases = cases;
-    t.controllers = controllers;
-    for (const auto& k : controllers) {
-      std::vector<double> v;
-      for (const auto& c : cases) {
-        const nlohmann::json* r = find(c, k);
-        v.push_back(r ? b.value(*r) : NAN);
+  if (!cases.empty())
+    for (const Bar& b : bars) {
+      MetricTable t;
+      t.metric = b.metric;
+      t.symbol = b.symbol;
+      t.unit = b.unit;
+      t.cases = cases;
+      t.controllers = controllers;
+      for (const auto& k : controllers) {
+        std::vector<double> v;
+        for (const auto& c : cases) {
+          const nlohmann::json* r = find(c, k);
+          v.push_back(r ? b.value(*r) : NAN);
+        }
+        t.values.push_back(v);
       }
-      t.values.push_back(v);
+      figures.push_back(saveFigureJson(metricBarsFigure(t), fonts, dir, "comparison",
+                                       "bars-" + b.stem,
+                                       "The " + b.metric + " of every controller in every case."));
     }
-    figures.push_back(
-        saveFigureJson(metricBarsFigure(t), fonts, dir, "comparison", std::string("bars-") + b.stem,
-                       std::string("The ") + b.metric + " of every controller in every case."));
-  }
-  return {{"headers",
-           {"case", "controller", "IAE\u2082", "IAE\u2083", "overshoot\u2082 %",
-            "overshoot\u2083 %", "steady-state error", "peak |\u03c4|", "effort", "chattering",
-            "base rotation", "recovery (s)"}},
-          {"rows", rows},
-          {"figures", figures}};
+  nlohmann::json headers = {"case", "controller"};
+  for (const auto& j : joints) headers.push_back("IAE" + plot::subscript(std::stoi(j)));
+  for (const auto& j : joints)
+    headers.push_back("overshoot" + plot::subscript(std::stoi(j)) + " %");
+  for (const char* h : {"steady-state error", "peak |\u03c4|", "effort", "chattering",
+                        "base rotation", "recovery (s)"})
+    headers.push_back(h);
+  return {{"headers", headers}, {"rows", rows}, {"figures", figures}};
 }
 
 // What one case contributes to the index and the summary.
@@ -304,7 +374,49 @@ struct CaseOutput {
   std::vector<nlohmann::json> runs;
 };
 
-// Writes one case's folder: data, the paper's figures, comparisons, frames and its page.
+// Whether a run gets the per-run figures: every listed controller, or those of figures_for.
+bool getsFigures(const scenario::Scenario& sc, const std::string& controller) {
+  const auto& only = sc.report.figures_for;
+  return !only || std::find(only->begin(), only->end(), controller) != only->end();
+}
+
+bool torqueFree(const scenario::Scenario& sc) {
+  return std::all_of(sc.torques.begin(), sc.torques.end(), [](const sim::TorqueProfile& p) {
+    return p.constant == 0 &&
+           std::all_of(p.steps.begin(), p.steps.end(),
+                       [](const auto& s) { return s.value == 0; }) &&
+           std::all_of(p.sinusoids.begin(), p.sinusoids.end(),
+                       [](const auto& s) { return s.amplitude == 0; });
+  });
+}
+
+// The figures of an open-loop run beyond the paper's set: the joint angles and rates (one run of
+// the comparison figure, titled as the run's own), and the momentum and energy.
+void writeOpenLoopFigures(const scenario::Scenario& sc, const sim::Trace& trace,
+                          const plot::Fonts& fonts, const fs::path& case_dir,
+                          nlohmann::json& figures) {
+  const std::vector<LabeledTrace> one = {{kOpenLoop, &trace}};
+  auto alone = [&](const char* stem, const std::string& title, const std::string& caption) {
+    plot::Figure f = comparisonFigure(one, stem, sc.name);
+    f.title = title + " \u2014 " + sc.name + ", open loop";
+    for (auto& panel : f.panels) panel.legend = plot::LegendPlacement::Hidden;
+    figures.push_back(saveFigureJson(f, fonts, case_dir, kOpenLoop, stem, caption));
+  };
+  alone("q", "Joint angles", "Joint angle of each active joint under the prescribed torques.");
+  alone("dq", "Joint rates", "Joint rate of each active joint under the prescribed torques.");
+  const bool free = torqueFree(sc);
+  figures.push_back(saveFigureJson(
+      conservationFigure(trace, sc.name, free), fonts, case_dir, kOpenLoop, "momentum",
+      free ? "No torque acts: C0 should stay put and the angular momentum and kinetic energy "
+             "stay constant; their drifts show the integration error."
+           : "C0 and the angular momentum about it: the joint torques are internal, so both "
+             "should stay constant; their drifts show the integration error."));
+  if (!free)
+    alone("ke", "Kinetic energy", "Kinetic energy of the system: the joint torques do work on it.");
+}
+
+// Writes one case's folder: data, the per-run figures, comparisons, frames, the resolved
+// scenario and its page.
 CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::path& dir,
                      const plot::Fonts& fonts, render::RendererCache& renderers, const Pages& pages,
                      const Progress& progress) {
@@ -313,11 +425,13 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
   const fs::path case_dir = dir / folder;
   out.scenario =
       nlohmann::json({{"name", sc.name}, {"source", sc.source}, {"sha256", sha256Hex(rc.toml)}});
+  const std::vector<std::string> joints = jointKeys(sc.system.armLinkCount());
   nlohmann::json case_runs = nlohmann::json::array(), index_runs = nlohmann::json::array();
   std::vector<LabeledTrace> labeled;
   bool case_ok = true;
   for (const scenario::ControllerRun& run : rc.runs) {
     progress(sc.name + " / " + run.controller, "write");
+    const bool open_loop = run.controller == kOpenLoop;
     const fs::path run_dir = case_dir / run.controller;
     fs::create_directories(run_dir);
     files::writeFileAtomic(run_dir / "trace.csv", run.result.trace.toCsv());
@@ -326,10 +440,10 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
     files::writeFileAtomic(run_dir / "metrics.json", m.dump(2) + "\n");
     out.runs.push_back(m);
     case_ok = case_ok && run.result.ok;
-    if (run.result.ok) labeled.push_back({run.controller, &run.result.trace});
+    if (run.result.ok && !open_loop) labeled.push_back({run.controller, &run.result.trace});
 
-    nlohmann::json figures = nlohmann::json::array();
-    if (run.controller == kPaperController && run.result.ok) {
+    nlohmann::json figures = nlohmann::json::array(), figure_notes = nlohmann::json::array();
+    if (getsFigures(sc, run.controller) && run.result.ok) {
       progress(sc.name + " / " + run.controller, "plot");
       RunInfo info;
       info.case_name = sc.name;
@@ -337,54 +451,81 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
       info.delta = sc.control.sliding_mode.delta;
       info.disturbance_onset = scenario::disturbanceOnset(sc);
       info.reference_edges = edgeTimes(sc);
-      for (const WrittenFigure& w : writeRunFigures(run.result.trace, info, fonts, run_dir))
-        figures.push_back(figureJson(run.controller + "/" + w.png, w.caption, w.caption));
+      if (open_loop) writeOpenLoopFigures(sc, run.result.trace, fonts, case_dir, figures);
+      for (RunFigure which : applicableRunFigures(run.controller, run.result.trace, info)) {
+        plot::saveFigure(runFigure(which, run.result.trace, info), fonts,
+                         run_dir / figureStem(which));
+        const std::string caption = figureCaption(which, info);
+        figures.push_back(
+            figureJson(run.controller + "/" + figureStem(which) + ".png", caption, caption));
+      }
+      for (const std::string& note : leftOutNotes(run.controller)) figure_notes.push_back(note);
+    } else if (run.result.ok) {
+      std::string listed;
+      for (const auto& c : *sc.report.figures_for) listed += (listed.empty() ? "" : ", ") + c;
+      figure_notes.push_back("No per-run figures for " + run.controller +
+                             ": the scenario's [report] figures_for names " + listed +
+                             " alone. The comparison figures below show every controller.");
     }
-    const auto& j2 = m["joints"].contains("2") ? m["joints"]["2"] : nlohmann::json::object();
-    const auto& j3 = m["joints"].contains("3") ? m["joints"]["3"] : nlohmann::json::object();
-    auto jv = [](const nlohmann::json& j, const char* k) {
-      return j.contains(k) ? number(j[k]) : NAN;
+    nlohmann::json iae = nlohmann::json::array(), overshoot = nlohmann::json::array(),
+                   sse = nlohmann::json::array();
+    auto jv = [&](const std::string& j, const char* k) {
+      return m["joints"].contains(j) && m["joints"][j].contains(k) ? number(m["joints"][j][k])
+                                                                   : NAN;
     };
-    index_runs.push_back(
-        {{"controller", run.controller},
-         {"ok", run.result.ok},
-         {"iae2", fixed(jv(j2, "iae"), 4)},
-         {"iae3", fixed(jv(j3, "iae"), 4)},
-         {"overshoot2", fixed(jv(j2, "overshoot_pct"), 1)},
-         {"overshoot3", fixed(jv(j3, "overshoot_pct"), 1)},
-         {"sse2", sci(jv(j2, "steady_state_error"))},
-         {"sse3", sci(jv(j3, "steady_state_error"))},
-         {"peak_torque", fixed(std::max(jv(j2, "peak_torque"), jv(j3, "peak_torque")), 2)}});
-    case_runs.push_back(
-        {{"controller", run.controller},
-         {"ok", run.result.ok},
-         {"failure", run.result.ok ? nlohmann::json(nullptr) : nlohmann::json(run.result.failure)},
-         {"trace_csv", run.controller + "/trace.csv"},
-         {"metrics_json", run.controller + "/metrics.json"},
-         {"figures", figures},
-         {"metrics", metricRows(m)}});
+    for (const auto& j : joints) {
+      iae.push_back(fixed(jv(j, "iae"), 4));
+      overshoot.push_back(fixed(jv(j, "overshoot_pct"), 1));
+      sse.push_back(sci(jv(j, "steady_state_error")));
+    }
+    index_runs.push_back({{"controller", run.controller},
+                          {"ok", run.result.ok},
+                          {"iae", iae},
+                          {"overshoot", overshoot},
+                          {"sse", sse},
+                          {"peak_torque", fixed(maxOverJoints(m, "peak_torque"), 2)}});
+    nlohmann::json case_run = {
+        {"controller", run.controller},
+        {"ok", run.result.ok},
+        {"failure", run.result.ok ? nlohmann::json(nullptr) : nlohmann::json(run.result.failure)},
+        {"trace_csv", run.controller + "/trace.csv"},
+        {"metrics_json", run.controller + "/metrics.json"},
+        {"figures", figures},
+        {"metrics", metricRows(m)}};
+    if (!figure_notes.empty()) case_run["figure_notes"] = figure_notes;
+    if (open_loop)
+      case_run["metrics_note"] =
+          "The torques are prescribed: there is no reference, so no tracking metric (IAE, "
+          "overshoot, effort and the others of docs/metrics.md measure a controller); "
+          "metrics.json has them as null.";
+    case_runs.push_back(case_run);
   }
   progress(sc.name, "compare");
   nlohmann::json comparison = nlohmann::json::array();
-  if (!labeled.empty())
+  if (!labeled.empty() && rc.runs.size() > 1)
     for (const WrittenFigure& w : writeComparisonFigures(
              labeled, sc.name, {"e", "tau", "S", "V", "base_yaw"}, {}, fonts, case_dir))
       comparison.push_back(figureJson(w.png, w.caption, w.caption));
   progress(sc.name, "render");
   const nlohmann::json frames = writeCaseFrames(rc, case_dir, renderers);
+  fs::create_directories(case_dir);
+  files::writeFileAtomic(case_dir / "scenario.toml", scenario::resolvedScenarioToml(sc));
   nlohmann::json case_page = {
-      {"title", sc.name + " — spacearm reproduction report"},
+      {"title", sc.name + " \u2014 spacearm reproduction report"},
       {"index_page", "../index.html"},
       {"case", {{"name", sc.name}, {"description", sc.description}, {"source", sc.source}}},
+      {"scenario", scenarioSection(sc, "scenario.toml")},
       {"comparison_figures", comparison},
       {"runs", case_runs}};
+  if (rc.runs.size() <= 1)
+    case_page["comparison_note"] = "One run: there is nothing to compare it with.";
   if (!frames.is_null()) case_page["frames"] = frames;
-  fs::create_directories(case_dir);
   files::writeFileAtomic(case_dir / "index.html", pages.renderCase(case_page));
   out.index = nlohmann::json({{"name", sc.name},
                               {"description", sc.description},
                               {"page", folder + "/index.html"},
                               {"ok", case_ok},
+                              {"joints", joints},
                               {"runs", index_runs}});
   return out;
 }

@@ -21,3 +21,21 @@ add_test(NAME InstalledCopy.MakesTheSameReportElsewhere
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/InstalledCopy.sh ${CMAKE_BINARY_DIR} ${SPACEARM_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/installed-copy)
 set_tests_properties(InstalledCopy.MakesTheSameReportElsewhere PROPERTIES TIMEOUT 600)
+
+# Reports of arms and cases beyond the paper's (tests/cli/any-arm/: 3 links under pid and ctc, a
+# tilted joint axis, open loop): made once by a fixture, twice (--jobs 2 into a/, 1 into b/).
+set(any_arm_dir ${CMAKE_CURRENT_BINARY_DIR}/any-arm-reports)
+set(any_arm_cases
+  ${SPACEARM_SOURCE_DIR}/tests/cli/any-arm/three-link-pid-ctc.toml
+  ${SPACEARM_SOURCE_DIR}/tests/cli/any-arm/tilted-axis.toml
+  ${SPACEARM_SOURCE_DIR}/tests/cli/any-arm/open-loop-push.toml)
+list(JOIN any_arm_cases "' '" any_arm_args)
+spacearm_add_test(report_any_arm_test SOURCES ReportAnyArmTest.cpp
+  LIBS nlohmann_json::nlohmann_json PROPERTIES FIXTURES_REQUIRED any_arm_reports)
+target_compile_definitions(report_any_arm_test PRIVATE SPACEARM_ANY_ARM_DIR="${any_arm_dir}")
+add_dependencies(report_any_arm_test spacearm)
+add_test(NAME report_any_arm_reports
+  COMMAND sh -c "rm -rf '${any_arm_dir}' && mkdir -p '${any_arm_dir}' && \
+'$<TARGET_FILE:spacearm>' report '${any_arm_args}' --out '${any_arm_dir}/a' --jobs 2 && \
+'$<TARGET_FILE:spacearm>' report '${any_arm_args}' --out '${any_arm_dir}/b' --jobs 1")
+set_tests_properties(report_any_arm_reports PROPERTIES FIXTURES_SETUP any_arm_reports TIMEOUT 600)

@@ -27,7 +27,7 @@ using nlohmann::json;
 
 // The contracts of Pages.h, in a small schema language: a string names a kind (text, value,
 // bool, link, verdict, fig), an object lists keys (a trailing '?' marks an optional one), an
-// array of one element is a list of that element.
+// array of one element is a list of that element. "fig" and "table" name the schemas below.
 const json& indexSchema() {
   static const json schema = json::parse(R"({
     "title": "text", "subtitle?": "text",
@@ -37,12 +37,13 @@ const json& indexSchema() {
               "table5": [{"link": "text", "W": "value", "lc": "value", "m": "value",
                           "I": "value", "W_printed": "value", "lc_printed": "value",
                           "m_printed": "value", "I_printed": "value"}],
-              "figures": ["fig"], "notes": ["text"]},
+              "figures": ["fig"], "notes": ["text"], "systems?": [{"name": "text",
+                                                                   "tables": ["table"]}]},
     "fuzzy": {"figures": ["fig"]},
     "cases": [{"name": "text", "description": "text", "page": "link", "ok": "bool",
-               "runs": [{"controller": "text", "ok": "bool", "iae2": "value", "iae3": "value",
-                         "overshoot2": "value", "overshoot3": "value", "sse2": "value",
-                         "sse3": "value", "peak_torque": "value"}]}],
+               "joints": ["text"],
+               "runs": [{"controller": "text", "ok": "bool", "iae": ["value"],
+                         "overshoot": ["value"], "sse": ["value"], "peak_torque": "value"}]}],
     "comparison": {"headers": ["text"], "rows": [{"cells": ["value"]}], "figures": ["fig"]},
     "frames?": {"filmstrip": "fig"},
     "readings": [{"where": "text", "reading": "text", "reason": "text"}],
@@ -57,17 +58,24 @@ const json& caseSchema() {
   static const json schema = json::parse(R"({
     "title": "text", "index_page": "link",
     "case": {"name": "text", "description": "text", "source": "text"},
+    "scenario?": {"toml": "link", "summary": "text", "tables": ["table"]},
     "frames?": {"frame?": "fig", "filmstrip?": "fig", "animation?": "fig"},
-    "comparison_figures": ["fig"],
+    "comparison_figures": ["fig"], "comparison_note?": "text",
     "runs": [{"controller": "text", "ok": "bool", "failure?": "text", "trace_csv": "link",
-              "metrics_json": "link", "figures": ["fig"],
-              "metrics": [{"name": "text", "value": "value"}]}]
+              "metrics_json": "link", "figures": ["fig"], "figure_notes?": ["text"],
+              "metrics": [{"name": "text", "value": "value"}], "metrics_note?": "text"}]
   })");
   return schema;
 }
 
 const json& figureSchema() {
   static const json schema = json::parse(R"({"src": "link", "alt": "text", "caption?": "text"})");
+  return schema;
+}
+
+const json& tableSchema() {
+  static const json schema =
+      json::parse(R"({"title": "text", "headers": ["text"], "rows": [{"cells": ["value"]}]})");
   return schema;
 }
 
@@ -90,6 +98,7 @@ json conform(const json& schema, const json& value, const std::string& path) {
   if (schema.is_string()) {
     const auto& kind = schema.get_ref<const std::string&>();
     if (kind == "fig") return conform(figureSchema(), value, path);
+    if (kind == "table") return conform(tableSchema(), value, path);
     const bool text = value.is_string() || value.is_number();
     if (kind == "text") {
       if (!text) throw ContextError{path, "must be a string or a number, not " + describe(value)};

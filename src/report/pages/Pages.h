@@ -23,6 +23,8 @@
 //           Pages percent-encodes it (spaces, '#', '?', '%', non-ASCII ...) so that the browser
 //           opens exactly that file. Absolute paths, "//host" and "scheme:" are rejected.
 //   fig     {"src": link, "alt": text, "caption": text (optional)}
+//   table   {"title": text, "headers": [text], "rows": [{"cells": [value]}]} (the partial
+//           "table": a titled table that scrolls sideways inside itself when wider than the page)
 //   ?       marks an optional key (missing or null: the part is left out).
 //
 // index (renderIndex):
@@ -33,11 +35,13 @@
 //    "model": {"table4": [{"link", "L", "R", "m", "I": text}],
 //              "table5": [{"link", "W", "lc", "m", "I", "W_printed", "lc_printed", "m_printed",
 //                          "I_printed": value}],
-//              "figures": [fig], "notes": [text]},
+//              "figures": [fig], "notes": [text],
+//              "systems"?: [{"name": text, "tables": [table]}]},  (the other systems simulated)
 //    "fuzzy": {"figures": [fig]},
 //    "cases": [{"name": text, "description": text, "page": link, "ok": bool,
-//               "runs": [{"controller": text, "ok": bool, "iae2", "iae3", "overshoot2",
-//                         "overshoot3", "sse2", "sse3", "peak_torque": value}]}],
+//               "joints": [text] (the active joints' numbers, "2" first),
+//               "runs": [{"controller": text, "ok": bool, "iae", "overshoot", "sse": [value]
+//                         (one per joint, in the order of joints), "peak_torque": value}]}],
 //    "comparison": {"headers": [text], "rows": [{"cells": [value]}], "figures": [fig]},
 //    "frames"?: {"filmstrip": fig},
 //    "readings": [{"where": text, "reading": text, "reason": text}],
@@ -50,11 +54,14 @@
 // case (renderCase):
 //   {"title": text, "style": filled by Pages, "index_page": link (e.g. "index.html"),
 //    "case": {"name": text, "description": text, "source": text},
+//    "scenario"?: {"toml": link, "summary": text, "tables": [table]},  (what was simulated)
 //    "frames"?: {"frame"?: fig, "filmstrip"?: fig, "animation"?: fig},
 //    "comparison_figures": [fig],
+//    "comparison_note"?: text,  (given: the comparison section is replaced by this sentence)
 //    "runs": [{"controller": text, "ok": bool, "failure"?: text, "trace_csv": link,
-//              "metrics_json": link, "figures": [fig], "metrics": [{"name": text,
-//              "value": value}]}]}
+//              "metrics_json": link, "figures": [fig], "figure_notes"?: [text],
+//              "metrics": [{"name": text, "value": value}],
+//              "metrics_note"?: text}]}  (given: shown instead of the metrics table)
 // All links are relative to the page's own folder.
 // ----------------------------------------------------------------------------------------------
 //

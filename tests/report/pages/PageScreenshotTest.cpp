@@ -96,10 +96,11 @@ json fig(const std::string& src, const std::string& alt, const std::string& capt
 
 json run(const std::string& controller, double scale) {
   auto f = [](double x) { return json(x); };
-  return {{"controller", controller},      {"ok", true},
-          {"iae2", f(0.0412 * scale)},     {"iae3", f(0.0375 * scale)},
-          {"overshoot2", f(2.1 * scale)},  {"overshoot3", f(1.4 * scale)},
-          {"sse2", f(3.2e-5 * scale)},     {"sse3", nullptr},
+  return {{"controller", controller},
+          {"ok", true},
+          {"iae", {f(0.0412 * scale), f(0.0375 * scale)}},
+          {"overshoot", {f(2.1 * scale), f(1.4 * scale)}},
+          {"sse", {f(3.2e-5 * scale), nullptr}},
           {"peak_torque", f(18.6 * scale)}};
 }
 
@@ -113,6 +114,7 @@ json indexFixture() {
                      {"description", desc},
                      {"page", name + ".html"},
                      {"ok", name != "disturbance"},
+                     {"joints", {"2", "3"}},
                      {"runs", {run("fsmpid", 1.0), run("smc", 1.4), run("pid", 2.3)}}});
   }
   cases[2]["runs"][2]["ok"] = false;

@@ -105,15 +105,13 @@ json indexContext(const std::string& case_name) {
          {"description", "A step of 0.5 rad"},
          {"page", "cases/step.html"},
          {"ok", true},
+         {"joints", {"2", "3"}},
          {"runs",
           {{{"controller", "fsmpid"},
             {"ok", true},
-            {"iae2", 0.0123},
-            {"iae3", 0.02},
-            {"overshoot2", 1.5},
-            {"overshoot3", nullptr},
-            {"sse2", nullptr},
-            {"sse3", 1e-7},
+            {"iae", {0.0123, 0.02}},
+            {"overshoot", {1.5, nullptr}},
+            {"sse", {nullptr, 1e-7}},
             {"peak_torque", 12}}}}}}},
       {"comparison",
        {{"headers", {"case", "controller", "IAE"}},
@@ -481,7 +479,7 @@ TEST(Pages, NumbersAndNulls) {
   EXPECT_NE(html.find("<span class=\"printed\"></span>"), std::string::npos);       // null
   EXPECT_NE(html.find("<td>1e-07</td>"), std::string::npos);
   EXPECT_NE(html.find("<td>12</td>"), std::string::npos);
-  EXPECT_NE(html.find("<td></td>"), std::string::npos);  // sse2: null, an empty cell
+  EXPECT_NE(html.find("<td></td>"), std::string::npos);  // sse of joint 2: null, an empty cell
 }
 
 TEST(Pages, OptionalPartsAndVerdicts) {

@@ -1,0 +1,29 @@
+// Which per-run figures a run gets: those its law has a meaning for, and why the others are left
+// out.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "report/figures/RunFigures.h"
+
+namespace spacearm::report {
+
+// Why a figure says nothing about a run of `controller` (nullopt: it applies). Every law's trace
+// has the same columns (pid and ctc fill S, V, V_M and the gains by their own definitions, see
+// control/Controller.h), so the columns alone do not tell: the sliding surface and the Lyapunov
+// functions belong to the sliding-mode laws, the gains figure to the laws that schedule them.
+// "open-loop" has no reference: no error, surface, Lyapunov function or gains.
+std::optional<std::string> figureLeftOutBecause(RunFigure which, const std::string& controller);
+
+// The figures of allRunFigures() a run gets: those that apply (figureLeftOutBecause) and that
+// its trace can draw (hasFigure).
+std::vector<RunFigure> applicableRunFigures(const std::string& controller, const sim::Trace& trace,
+                                            const RunInfo& info);
+
+// One sentence per reason of the figures left out of a run, in figure order, e.g. "No Fig. 12
+// (sliding surface), Fig. 13 or Fig. 14 for pid: ...". Empty when none is left out for its law.
+std::vector<std::string> leftOutNotes(const std::string& controller);
+
+}  // namespace spacearm::report

@@ -1,0 +1,212 @@
+// `spacearm report` end to end on arms and cases beyond the paper's: a 3-link arm under pid and
+// ctc, a 2-link arm with a tilted joint axis, an open-loop case; one report of the three.
+#include <gtest/gtest.h>
+
+#include <charconv>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+
+#include "cli/Spacearm.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using spacearm::testing::readFile;
+
+const char* kCases[] = {"three-link-pid-ctc.toml", "tilted-axis.toml", "open-loop-push.toml"};
+
+std::string scenarios() {
+  std::string s;
+  for (const char* c : kCases)
+    s += " '" + std::string(SPACEARM_SOURCE_DIR) + "/tests/cli/any-arm/" + c + "'";
+  return s;
+}
+
+std::map<std::string, std::string> allFiles(const fs::path& root) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(root))
+    if (e.is_regular_file()) files[fs::relative(e.path(), root).string()] = readFile(e.path());
+  return files;
+}
+
+// The shortest decimal that reads back to x (as the pages write numbers).
+std::string shortest(double x) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// The report of the three cases into a/, and again (one job) into b/: made by the ctest fixture
+// report_any_arm_reports, or here when the test runs on its own.
+class ReportAnyArm : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = SPACEARM_ANY_ARM_DIR;
+    ok_ = fs::exists(root_ / "a" / "index.html") && fs::exists(root_ / "b" / "index.html");
+    if (ok_) return;
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+    const auto a = spacearm::testing::spacearm("report" + scenarios() + " --out '" +
+                                               (root_ / "a").string() + "' --jobs 2");
+    ok_ = a.status == 0;
+    log_ = a.out;
+    const auto b = spacearm::testing::spacearm("report" + scenarios() + " --out '" +
+                                               (root_ / "b").string() + "' --jobs 1");
+    ok_ = ok_ && b.status == 0;
+    log_ += b.out;
+  }
+  void SetUp() override { ASSERT_TRUE(ok_) << log_; }
+  static fs::path a() { return root_ / "a"; }
+  static fs::path root_;
+  static bool ok_;
+  static std::string log_;
+};
+fs::path ReportAnyArm::root_;
+bool ReportAnyArm::ok_ = false;
+std::string ReportAnyArm::log_;
+
+TEST_F(ReportAnyArm, EveryLinkedFileExists) {
+  const std::regex attr(R"re((?:src|href)="([^"]*)")re");
+  int refs = 0;
+  for (const fs::path page :
+       {a() / "index.html", a() / "three-link" / "index.html", a() / "tilted-axis" / "index.html",
+        a() / "open-loop-push" / "index.html"}) {
+    ASSERT_TRUE(fs::exists(page)) << page;
+    const std::string html = readFile(page);
+    for (std::sregex_iterator it(html.begin(), html.end(), attr), end; it != end; ++it) {
+      std::string ref = (*it)[1];
+      if (ref.empty() || ref[0] == '#') continue;
+      EXPECT_TRUE(fs::exists(page.parent_path() / ref.substr(0, ref.find('#'))))
+          << page << " -> " << ref;
+      ++refs;
+    }
+  }
+  EXPECT_GT(refs, 60);
+}
+
+TEST_F(ReportAnyArm, EveryJointIsInTheTables) {
+  const std::string index = readFile(a() / "index.html");
+  // The three-link case's row in the cases table has three IAE, overshoot and SSE columns.
+  for (const char* h : {"IAE e<sub>2</sub>", "IAE e<sub>3</sub>", "IAE e<sub>4</sub>",
+                        "Overshoot 4", "SSE 4", "IAE\u2084", "overshoot\u2084 %"})
+    EXPECT_TRUE(contains(index, h)) << h;
+  // The bars cover joint 4 too.
+  EXPECT_TRUE(fs::exists(a() / "comparison" / "bars-iae4.png"));
+  EXPECT_TRUE(fs::exists(a() / "comparison" / "bars-overshoot4.png"));
+  EXPECT_FALSE(fs::exists(a() / "comparison" / "bars-iae5.png"));
+  const std::string page = readFile(a() / "three-link" / "index.html");
+  for (const char* row :
+       {"iae (joint 2)", "iae (joint 3)", "iae (joint 4)", "steady_state_error (joint 4)"})
+    EXPECT_TRUE(contains(page, row)) << row;
+  // Joint 4's IAE in the table is the one of metrics.json.
+  const auto m = nlohmann::json::parse(readFile(a() / "three-link" / "ctc" / "metrics.json"));
+  char iae4[32];
+  std::snprintf(iae4, sizeof iae4, "%.4f", m["joints"]["4"]["iae"].get<double>());
+  EXPECT_GT(m["joints"]["4"]["iae"].get<double>(), 0.01);  // the arm moved
+  EXPECT_TRUE(contains(index, std::string("<td>") + iae4 + "</td>")) << iae4;
+}
+
+TEST_F(ReportAnyArm, FiguresForEveryListedLawThatApply) {
+  for (const char* law : {"pid", "ctc"}) {
+    const fs::path d = a() / "three-link" / law;
+    for (const char* fig : {"fig09-trajectory", "fig10-error", "fig11-torque", "base-attitude",
+                            "end-effector-path", "phase-portrait"})
+      EXPECT_TRUE(fs::exists(d / (std::string(fig) + ".png"))) << law << " " << fig;
+    for (const char* fig :
+         {"fig08-gains", "fig12-sliding-surface", "fig13-lyapunov", "fig14-lyapunov-rate"})
+      EXPECT_FALSE(fs::exists(d / (std::string(fig) + ".png"))) << law << " " << fig;
+  }
+  const std::string page = readFile(a() / "three-link" / "index.html");
+  EXPECT_TRUE(contains(page, "No Fig. 8 (gains) for ctc: ctc keeps its gains constant"));
+  EXPECT_TRUE(contains(page, "No Fig. 12 (sliding surface), Fig. 13 (V and V_M) or Fig. 14"));
+  // The sliding-mode law of the tilted arm gets them all.
+  for (const char* fig : {"fig08-gains", "fig12-sliding-surface", "fig13-lyapunov"})
+    EXPECT_TRUE(fs::exists(a() / "tilted-axis" / "fsmpid" / (std::string(fig) + ".png"))) << fig;
+}
+
+TEST_F(ReportAnyArm, OpenLoopRunIsOkEverywhereWithItsFigures) {
+  const auto m =
+      nlohmann::json::parse(readFile(a() / "open-loop-push" / "open-loop" / "metrics.json"));
+  EXPECT_TRUE(m["ok"].get<bool>());
+  EXPECT_TRUE(m["effort"].is_null());  // no tracking metric for prescribed torques
+  const auto s = nlohmann::json::parse(readFile(a() / "summary.json"));
+  int open_loop = 0;
+  for (const auto& r : s["runs"])
+    if (r["case"] == "open-loop-push") {
+      ++open_loop;
+      EXPECT_TRUE(r["ok"].get<bool>());
+    }
+  EXPECT_EQ(open_loop, 1);
+  const std::string page = readFile(a() / "open-loop-push" / "index.html");
+  EXPECT_TRUE(contains(page, "<span class=\"badge ok\">ok</span>"));
+  EXPECT_FALSE(contains(page, "badge failed"));
+  EXPECT_FALSE(contains(page, "<h2>Comparison</h2>"));
+  EXPECT_FALSE(contains(page, "ghost"));  // no desired pose to draw
+  EXPECT_FALSE(contains(page, "<th scope=\"row\">iae"));
+  const fs::path d = a() / "open-loop-push" / "open-loop";
+  for (const char* fig :
+       {"q", "dq", "momentum", "ke", "fig11-torque", "base-attitude", "end-effector-path"})
+    EXPECT_TRUE(fs::exists(d / (std::string(fig) + ".png"))) << fig;
+  EXPECT_FALSE(fs::exists(d / "fig10-error.png"));
+  const std::string index = readFile(a() / "index.html");
+  EXPECT_FALSE(contains(index, "badge failed"));
+}
+
+TEST_F(ReportAnyArm, ModelSectionShowsEachOtherSystem) {
+  const std::string index = readFile(a() / "index.html");
+  EXPECT_TRUE(contains(index, "The system of three-link (3 active joints)"));
+  EXPECT_TRUE(contains(index, "The system of tilted-axis (2 active joints)"));
+  // The open-loop case simulates the paper's system: Table 4, not a table of its own.
+  EXPECT_FALSE(contains(index, "The system of open-loop-push"));
+  EXPECT_TRUE(contains(index, "<td>(0, 0.6, 0.8)</td>"));  // the tilted axis
+  // Link 1' of the DEM (Eq. 11): W_1 = R_1 m_1 / M_total = 0.4 * 4 / 6.3 for the 3-link arm.
+  const std::string w1 = "(" + shortest(0.4 * 4.0 / 6.3) + ", 0, 0)";
+  EXPECT_TRUE(contains(index, "<td>" + w1 + "</td>")) << w1;
+}
+
+TEST_F(ReportAnyArm, ScenarioSectionAndFileRunToTheSameTraces) {
+  for (const char* c : {"three-link", "tilted-axis", "open-loop-push"}) {
+    const std::string page = readFile(a() / c / "index.html");
+    EXPECT_TRUE(contains(page, "<h2>Scenario</h2>")) << c;
+    EXPECT_TRUE(contains(page, "href=\"scenario.toml\"")) << c;
+    ASSERT_TRUE(fs::exists(a() / c / "scenario.toml")) << c;
+  }
+  const std::string three = readFile(a() / "three-link" / "index.html");
+  for (const char* part : {"<td>ctc: omega, triple pole</td><td>4.5</td><td>rad/s</td>",
+                           "<td>duration</td><td>1</td><td>s</td>", "<td>step</td>", "<td>0.8</td>",
+                           "<td>free-floating</td>"})
+    EXPECT_TRUE(contains(three, part)) << part;
+  const fs::path again = spacearm::testing::freshDir("spacearm-any-arm", "again");
+  for (const char* c : {"three-link", "tilted-axis", "open-loop-push"}) {
+    const auto r = spacearm::testing::spacearm("run '" + (a() / c / "scenario.toml").string() +
+                                               "' --out '" + (again / c).string() + "'");
+    ASSERT_EQ(r.status, 0) << r.out;
+  }
+  for (const char* law : {"pid", "ctc"})
+    EXPECT_TRUE(readFile(again / "three-link" / law / "trace.csv") ==
+                readFile(a() / "three-link" / law / "trace.csv"))
+        << law;
+  EXPECT_TRUE(readFile(again / "tilted-axis" / "fsmpid" / "trace.csv") ==
+              readFile(a() / "tilted-axis" / "fsmpid" / "trace.csv"));
+  EXPECT_TRUE(readFile(again / "open-loop-push" / "trace.csv") ==
+              readFile(a() / "open-loop-push" / "open-loop" / "trace.csv"));
+}
+
+TEST_F(ReportAnyArm, RerunIsByteIdentical) {
+  const auto x = allFiles(a()), y = allFiles(root_ / "b");
+  ASSERT_GT(x.size(), 100u);
+  ASSERT_EQ(x.size(), y.size());
+  for (const auto& [name, bytes] : x) {
+    ASSERT_TRUE(y.count(name)) << name;
+    EXPECT_TRUE(bytes == y.at(name)) << name << " differs between two runs";
+  }
+}
+
+}  // namespace
