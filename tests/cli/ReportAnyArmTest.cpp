@@ -2,7 +2,6 @@
 // ctc, a 2-link arm with a tilted joint axis, an open-loop case; one report of the three.
 #include <gtest/gtest.h>
 
-#include <charconv>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -30,13 +29,6 @@ std::map<std::string, std::string> allFiles(const fs::path& root) {
   for (const auto& e : fs::recursive_directory_iterator(root))
     if (e.is_regular_file()) files[fs::relative(e.path(), root).string()] = readFile(e.path());
   return files;
-}
-
-// The shortest decimal that reads back to x (as the pages write numbers).
-std::string shortest(double x) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
 }
 
 bool contains(const std::string& text, const std::string& part) {
@@ -75,7 +67,7 @@ std::string ReportAnyArm::log_;
 TEST_F(ReportAnyArm, EveryLinkedFileExists) {
   const std::regex attr(R"re((?:src|href)="([^"]*)")re");
   int refs = 0;
-  for (const fs::path page :
+  for (const fs::path& page :
        {a() / "index.html", a() / "three-link" / "index.html", a() / "tilted-axis" / "index.html",
         a() / "open-loop-push" / "index.html"}) {
     ASSERT_TRUE(fs::exists(page)) << page;
@@ -148,7 +140,9 @@ TEST_F(ReportAnyArm, OpenLoopRunIsOkEverywhereWithItsFigures) {
   EXPECT_TRUE(contains(page, "<span class=\"badge ok\">ok</span>"));
   EXPECT_FALSE(contains(page, "badge failed"));
   EXPECT_FALSE(contains(page, "<h2>Comparison</h2>"));
-  EXPECT_FALSE(contains(page, "ghost"));  // no desired pose to draw
+  EXPECT_FALSE(contains(page, "desired pose"));  // no reference: no desired-pose ghost drawn
+  EXPECT_TRUE(
+      contains(readFile(a() / "tilted-axis" / "index.html"), "the desired pose as a faint ghost"));
   EXPECT_FALSE(contains(page, "<th scope=\"row\">iae"));
   const fs::path d = a() / "open-loop-push" / "open-loop";
   for (const char* fig :
@@ -166,9 +160,23 @@ TEST_F(ReportAnyArm, ModelSectionShowsEachOtherSystem) {
   // The open-loop case simulates the paper's system: Table 4, not a table of its own.
   EXPECT_FALSE(contains(index, "The system of open-loop-push"));
   EXPECT_TRUE(contains(index, "<td>(0, 0.6, 0.8)</td>"));  // the tilted axis
-  // Link 1' of the DEM (Eq. 11): W_1 = R_1 m_1 / M_total = 0.4 * 4 / 6.3 for the 3-link arm.
-  const std::string w1 = "(" + shortest(0.4 * 4.0 / 6.3) + ", 0, 0)";
-  EXPECT_TRUE(contains(index, "<td>" + w1 + "</td>")) << w1;
+  // The DEM by Eq. (11) of the 3-link arm (masses 4, 1, 0.8, 0.5 kg; M = 6.3 kg), its table the
+  // first after "The system of three-link": W_1 = R_1 m_1 / M, l_c2 = L_2 m_1 / M,
+  // W_2 = L_2 m_1 / M + R_2 (m_1 + m_2) / M.
+  const std::string three = index.substr(index.find("The system of three-link"));
+  const std::smatch row1 = [&] {
+    std::smatch m;
+    std::regex_search(three, m, std::regex("<td>1′</td><td>\\(([^,]+), 0, 0\\)</td>"));
+    return m;
+  }();
+  ASSERT_EQ(row1.size(), 2u);
+  EXPECT_NEAR(std::stod(row1[1]), 0.4 * 4 / 6.3, 1e-15);
+  std::smatch row2;
+  ASSERT_TRUE(std::regex_search(
+      three, row2,
+      std::regex("<td>2′</td><td>\\(([^,]+), 0, 0\\)</td><td>\\(([^,]+), 0, 0\\)</td>")));
+  EXPECT_NEAR(std::stod(row2[1]), (0.25 * 4 + 0.25 * 5) / 6.3, 1e-15);
+  EXPECT_NEAR(std::stod(row2[2]), 0.25 * 4 / 6.3, 1e-15);
 }
 
 TEST_F(ReportAnyArm, ScenarioSectionAndFileRunToTheSameTraces) {
