@@ -115,7 +115,8 @@ struct ArmFrames::Impl {
   render::Camera camera;      // a view of the frame
   render::Camera tileCamera;  // a view of a filmstrip tile
 
-  double lift = 0;  // overlay: the DEM ghost's height above the free-floating system
+  double lift = 0;        // overlay: the DEM ghost's height above the free-floating system
+  int jointsPerLine = 0;  // of the caption (captionJointsPerLine)
 
   // The construction's steps, in this order.
   TraceColumns findColumns(const sim::Trace& trace) const;
@@ -213,25 +214,29 @@ struct ArmFrames::Impl {
     return s;
   }
 
-  // The width addCaption's columns take at its default size (an upper bound if it shrinks them).
+  // The width addCaption's columns take, from the left edge.
   double captionWidth(const std::vector<std::string>& lines) const {
     const render::CaptionStyle cs;
-    std::vector<double> col;
-    for (const auto& line : lines) {
-      std::size_t start = 0, c = 0;
-      for (;;) {
-        const std::size_t tab = line.find('\t', start);
-        const std::string cell = line.substr(start, tab == std::string::npos ? tab : tab - start);
-        if (col.size() <= c) col.push_back(0);
-        col[c] = std::max(col[c], render::measureText(*font, cell, cs.fontSizePx).width);
-        if (tab == std::string::npos) break;
-        start = tab + 1;
-        ++c;
+    return cs.paddingX + render::captionTextWidth(lines, *font, cs);
+  }
+
+  // The caption's joints per line: chosen once, from the widest value each column shows over
+  // the run, so that every frame has the same lines (and so the same size).
+  int captionJointsPerLine() const {
+    render::FrameStatus widest;
+    widest.time = -std::max(std::abs(t.front()), std::abs(t.back()));
+    for (int k = 0; k < n; ++k) {
+      widest.jointLabels.push_back(std::to_string(k + 2));
+      double qMax = 0, tauMax = 0;
+      for (std::size_t r = 0; r < t.size(); ++r) {
+        qMax = std::max(qMax, std::abs(q[r](k)));
+        if (!tau.empty() && std::isfinite(tau[r](k)))
+          tauMax = std::max(tauMax, std::abs(tau[r](k)));
       }
+      widest.jointAngles.push_back(-qMax);
+      if (!tau.empty()) widest.torques.push_back(-tauMax);
     }
-    double w = cs.paddingX;
-    for (std::size_t c = 0; c < col.size(); ++c) w += col[c] + (c > 0 ? cs.columnGapPx : 0);
-    return w;
+    return render::statusJointsPerLine(widest, *font, frameWidth());
   }
 
   Image render(std::size_t row) const {
@@ -273,7 +278,7 @@ struct ArmFrames::Impl {
       for (int k = 0; k < n; ++k) st.jointLabels.push_back(std::to_string(k + 2));
       st.jointAngles.assign(q[row].data(), q[row].data() + n);
       if (!tau.empty()) st.torques.assign(tau[row].data(), tau[row].data() + n);
-      const std::vector<std::string> lines = render::statusLines(st);
+      const std::vector<std::string> lines = render::statusLines(st, jointsPerLine);
       // addCaption's band, drawn under a one-row stand-in so that Cairo converts only the band
       // (drawing on the whole frame costs ~4 ms); the same pixels as addCaption(img, ...).
       const Image band =
@@ -513,6 +518,7 @@ ArmFrames::ArmFrames(const model::ManipulatorParameters& params, const sim::Trac
   m.readRows(trace, m.findColumns(trace));
   m.lift = ghostLift(params);
   m.makeSystems(params);
+  m.jointsPerLine = m.captionJointsPerLine();
   // One framing for the whole run: every row of both systems (and their desired poses).
   m.frameTheRun();
 }

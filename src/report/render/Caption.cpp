@@ -37,6 +37,33 @@ std::string subscript(const std::string& label) {
   return out;
 }
 
+// The widest cell of each column at a font size.
+std::vector<double> columnWidths(const std::vector<std::string>& lines, const Font& font,
+                                 double size) {
+  std::vector<double> widths;
+  for (const std::string& line : lines) {
+    const std::vector<std::string> cells = splitTabs(line);
+    if (widths.size() < cells.size()) widths.resize(cells.size(), 0.0);
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      widths[c] = std::max(widths[c], measureText(font, cells[c], size).width);
+    }
+  }
+  return widths;
+}
+
+// The longest start of text (whole UTF-8 characters) that fits room with "…" after it; "…"
+// alone, or nothing when even that does not fit.
+std::string shortened(const std::string& text, double room, const Font& font, double size) {
+  const std::string ellipsis = "…";
+  for (std::size_t end = text.size(); end > 0;) {
+    --end;
+    while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;
+    const std::string s = text.substr(0, end) + ellipsis;
+    if (measureText(font, s, size).width <= room) return s;
+  }
+  return "";
+}
+
 }  // namespace
 
 std::string formatFixed(double value, int decimals) {
@@ -49,25 +76,51 @@ std::string formatFixed(double value, int decimals) {
   return (value < 0 && !zero ? "−" : "") + s;
 }
 
-std::vector<std::string> statusLines(const FrameStatus& st) {
+std::vector<std::string> statusLines(const FrameStatus& st, int jointsPerLine) {
   auto label = [&](std::size_t i) {
     return subscript(i < st.jointLabels.size() ? st.jointLabels[i] : std::to_string(i + 1));
   };
-  std::string angles = "t = " + formatFixed(st.time, st.timeDecimals) + " s";
-  for (std::size_t i = 0; i < st.jointAngles.size(); ++i) {
-    angles += "\tq" + label(i) + " = " +
-              formatFixed(st.jointAngles[i] * (180.0 / 3.14159265358979323846), st.angleDecimals) +
-              "°";
-  }
-  std::vector<std::string> lines{angles};
-  if (!st.torques.empty()) {
-    std::string torques;
-    for (std::size_t i = 0; i < st.torques.size(); ++i) {
-      torques += "\tτ" + label(i) + " = " + formatFixed(st.torques[i], st.torqueDecimals) + " N·m";
+  const std::size_t joints = st.jointAngles.size();
+  const std::size_t perLine = jointsPerLine > 0 ? static_cast<std::size_t>(jointsPerLine)
+                                                : std::max<std::size_t>(joints, 1);
+  std::vector<std::string> lines;
+  for (std::size_t first = 0; first == 0 || first < joints; first += perLine) {
+    const std::size_t last = std::min(joints, first + perLine);
+    std::string angles = first == 0 ? "t = " + formatFixed(st.time, st.timeDecimals) + " s" : "";
+    for (std::size_t i = first; i < last; ++i) {
+      angles +=
+          "\tq" + label(i) + " = " +
+          formatFixed(st.jointAngles[i] * (180.0 / 3.14159265358979323846), st.angleDecimals) + "°";
     }
-    lines.push_back(torques);
+    lines.push_back(angles);
+    if (!st.torques.empty()) {
+      std::string torques;
+      for (std::size_t i = first; i < std::min(last, st.torques.size()); ++i) {
+        torques +=
+            "\tτ" + label(i) + " = " + formatFixed(st.torques[i], st.torqueDecimals) + " N·m";
+      }
+      lines.push_back(torques);
+    }
   }
   return lines;
+}
+
+int statusJointsPerLine(const FrameStatus& widest, const Font& font, int frameWidth,
+                        const CaptionStyle& style) {
+  const double room = frameWidth - 2.0 * style.paddingX;
+  for (int k = static_cast<int>(widest.jointAngles.size()); k > 1; --k) {
+    if (captionTextWidth(statusLines(widest, k), font, style) <= room) return k;
+  }
+  return 1;
+}
+
+double captionTextWidth(const std::vector<std::string>& lines, const Font& font,
+                        const CaptionStyle& style) {
+  const std::vector<double> widths = columnWidths(lines, font, style.fontSizePx);
+  double total = 0;
+  for (std::size_t c = 0; c < widths.size(); ++c)
+    total += widths[c] + (c > 0 ? style.columnGapPx : 0);
+  return total;
 }
 
 raster::Image addCaption(const raster::Image& frame, const std::vector<std::string>& lines,
@@ -75,26 +128,10 @@ raster::Image addCaption(const raster::Image& frame, const std::vector<std::stri
   if (frame.empty()) throw RenderError("addCaption: the frame is empty");
   std::vector<std::vector<std::string>> rows;
   for (const std::string& line : lines) rows.push_back(splitTabs(line));
-  // Column widths at a font size; the size shrinks (down to 8 px) until the columns fit.
-  double size = style.fontSizePx;
-  std::vector<double> colWidth;
-  for (;;) {
-    colWidth.clear();
-    for (const auto& cells : rows) {
-      if (colWidth.size() < cells.size()) colWidth.resize(cells.size(), 0.0);
-      for (std::size_t c = 0; c < cells.size(); ++c) {
-        colWidth[c] = std::max(colWidth[c], measureText(font, cells[c], size).width);
-      }
-    }
-    double total = 0;
-    for (std::size_t c = 0; c < colWidth.size(); ++c) {
-      total += colWidth[c] + (c > 0 ? style.columnGapPx * size / style.fontSizePx : 0.0);
-    }
-    const double room = frame.width() - 2.0 * style.paddingX;
-    if (total <= room || size <= 8) break;
-    size = std::max(8.0, std::floor(size * room / total * 2) / 2);
-  }
-  const double gap = style.columnGapPx * size / style.fontSizePx;
+  const double size = style.fontSizePx;
+  const std::vector<double> colWidth = columnWidths(lines, font, size);
+  const double gap = style.columnGapPx;
+  const double right = frame.width() - static_cast<double>(style.paddingX);
   const TextMetrics m = measureText(font, "Hg", size);
   const double step = size * style.lineSpacing;
   const int textHeight =
@@ -118,7 +155,10 @@ raster::Image addCaption(const raster::Image& frame, const std::vector<std::stri
         it.baselineY = baseline;
         it.style.sizePx = size;
         it.style.color = style.text;
-        items.push_back(it);
+        const bool fits = x + measureText(font, it.text, size).width <= right;
+        if (!fits) it.text = shortened(it.text, right - x, font, size);
+        if (!it.text.empty()) items.push_back(it);
+        if (!fits) break;  // the cells after it are left out
       }
       x += colWidth[c] + gap;
     }

@@ -19,6 +19,7 @@
 #include "report/render/Caption.h"
 #include "report/render/Font.h"
 #include "report/render/RendererCache.h"
+#include "report/render/Text.h"
 
 using namespace spacearm;
 using raster::Image;
@@ -360,6 +361,46 @@ TEST(ArmFrames, AnimationHasTheFramesOfItsRows) {
   EXPECT_LT(sum / first.bytes().size(), 2.0);
   const Rgba8 e = pixel(b.image, lossy.toFramePixel(Eigen::Vector3d(2, 0, 0), 0));
   EXPECT_TRUE(orange(e)) << str(e);
+}
+
+// A 3-link arm whose caption grows from "0.0°" to "−171.9°" and "−12345.68 N·m" per joint: every
+// frame has one size (the caption wraps the joints once for the run), so the animation encodes.
+TEST(ArmFrames, FramesOfAMovingThreeLinkArmHaveOneSize) {
+  const std::vector<std::string> cols{"t",    "q2",      "q3",      "q4",      "tau2",   "tau3",
+                                      "tau4", "base_qw", "base_qx", "base_qy", "base_qz"};
+  sim::Trace tr(cols);
+  tr.appendRow({0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0});
+  tr.appendRow({1, -3, -3, -3, -12345.678, -12345.678, -12345.678, 1, 0, 0, 0});
+  tr.appendRow({2, 0.5, 0, -0.5, 1, 0, 1, 1, 0, 0, 0});
+  for (bool side : {true, false}) {
+    report::ArmFrameOptions o;
+    o.width = 480;
+    o.height = 300;
+    o.side_by_side = side;
+    const report::ArmFrames f(model::planarChain(3), tr, o);
+    const Image first = f.frame(0);
+    for (std::size_t r = 1; r < 3; ++r) {
+      EXPECT_EQ(f.frame(r).width(), first.width()) << r;
+      EXPECT_EQ(f.frame(r).height(), first.height()) << r;
+    }
+    const FirstFrame a = firstFrame(f.animation(3, 10));
+    EXPECT_EQ(a.frames, 3);
+    EXPECT_EQ(a.canvasW, first.width());
+    EXPECT_EQ(a.canvasH, first.height());
+  }
+  // 480 px cannot hold three such joints to a line: the overlay's caption is taller than the
+  // 2-line caption of the same arm in a frame wide enough for all three.
+  report::ArmFrameOptions narrow, wide;
+  narrow.side_by_side = wide.side_by_side = false;
+  narrow.width = 480;
+  wide.width = 1400;
+  narrow.height = wide.height = 300;
+  narrow.titles = wide.titles = false;
+  const report::ArmFrames n(model::planarChain(3), tr, narrow), w(model::planarChain(3), tr, wide);
+  const render::TextMetrics m = render::measureText(render::Font(), "Hg", 15);
+  const int twoLines = 300 + 1 + 18 + static_cast<int>(std::ceil(m.ascent + m.descent + 22.5));
+  EXPECT_EQ(w.frame(1).height(), twoLines);
+  EXPECT_GT(n.frame(1).height(), twoLines);
 }
 
 TEST(ArmFrames, FilmstripHasCountTilesWithTimeStamps) {

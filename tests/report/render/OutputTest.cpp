@@ -3,6 +3,8 @@
 #include <webp/decode.h>
 #include <webp/mux.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "TestSupport.h"
@@ -13,6 +15,7 @@
 #include "report/render/ImageCompare.h"
 #include "report/render/RenderError.h"
 #include "report/render/Renderer.h"
+#include "report/render/Text.h"
 
 using namespace spacearm::render;
 namespace raster = spacearm::raster;
@@ -172,11 +175,82 @@ TEST(Output, CaptionBandHoldsTheTextUnderTheUnchangedFrame) {
   const int mid = (top + out.height()) / 2;
   EXPECT_GT(darkPixels(out, 0, top, 100, mid), 20);            // "t = 2.50 s"
   EXPECT_GT(darkPixels(out, 60, mid, 200, out.height()), 20);  // the torques
-  // The columns would overflow 320 px at 15 px: the font shrinks so that the text ends inside
-  // the right padding.
+  // The columns would overflow 320 px at 15 px: the line is cut so that the text ends inside
+  // the right padding, at the size asked for.
   EXPECT_EQ(darkPixels(out, 320 - CaptionStyle().paddingX + 2, top, 320, out.height()), 0);
   EXPECT_GT(darkPixels(out, 200, top, 320 - CaptionStyle().paddingX, out.height()), 20);
   writePng(test::outputDir() + "/caption.png", out);
+}
+
+TEST(Output, CaptionBandHeightDependsOnlyOnTheLineCount) {
+  Font font(test::fontPath());
+  const raster::Image frame(320, 60, raster::Rgba8{250, 250, 250, 255});
+  const raster::Image brief = addCaption(frame, {"t = 0 s", "t"}, font);
+  std::string wide = "t = 1234.56 s";
+  for (int k = 0; k < 12; ++k) wide += "\tq₁₂ = −123.4°";
+  const raster::Image full = addCaption(frame, {wide, wide}, font);
+  EXPECT_EQ(brief.width(), full.width());
+  EXPECT_EQ(brief.height(), full.height());
+  // The band of n lines at 15 px with the default style: 1 + 2 * 9 + ceil(ascent + descent +
+  // (n - 1) * 22.5) rows.
+  const TextMetrics m = measureText(font, "Hg", 15);
+  EXPECT_EQ(full.height(), 60 + 1 + 18 + static_cast<int>(std::ceil(m.ascent + m.descent + 22.5)));
+  EXPECT_EQ(addCaption(frame, {wide, wide, wide}, font).height(),
+            60 + 1 + 18 + static_cast<int>(std::ceil(m.ascent + m.descent + 45.0)));
+  // The long lines are cut at the right padding, their text as high as the short one's (the
+  // same size): the rows the ink spans are the same.
+  const int pad = CaptionStyle().paddingX;
+  EXPECT_EQ(darkPixels(full, 320 - pad + 2, 61, 320, full.height()), 0);
+  EXPECT_GT(darkPixels(full, 320 - 3 * pad, 61, 320 - pad, full.height()), 5);
+  auto inkRows = [](const raster::Image& im, int x0, int x1) {
+    int top = im.height(), bottom = -1;
+    for (int y = 61; y < im.height(); ++y)
+      for (int x = x0; x < x1; ++x)
+        if (im.at(x, y).r < 128) {
+          top = std::min(top, y);
+          bottom = std::max(bottom, y);
+        }
+    return std::pair<int, int>(top, bottom);
+  };
+  // "t" on both lines of both: the same glyphs at the same places.
+  EXPECT_EQ(inkRows(brief, 14, 20), inkRows(full, 14, 20));
+}
+
+TEST(Output, StatusLinesWrapJointsInLinePairs) {
+  FrameStatus st;
+  st.time = 0.5;
+  st.jointLabels = {"2", "3", "4"};
+  st.jointAngles = {EIGEN_PI, -EIGEN_PI / 2, 0};
+  st.torques = {1, -2, 3};
+  const std::vector<std::string> expected{"t = 0.50 s\tq₂ = 180.0°\tq₃ = −90.0°",
+                                          "\tτ₂ = 1.00 N·m\tτ₃ = −2.00 N·m", "\tq₄ = 0.0°",
+                                          "\tτ₄ = 3.00 N·m"};
+  EXPECT_EQ(statusLines(st, 2), expected);
+  EXPECT_EQ(statusLines(st, 3), statusLines(st));
+  EXPECT_EQ(statusLines(st, 1).size(), 6u);
+  st.torques.clear();
+  EXPECT_EQ(statusLines(st, 2),
+            (std::vector<std::string>{"t = 0.50 s\tq₂ = 180.0°\tq₃ = −90.0°", "\tq₄ = 0.0°"}));
+}
+
+TEST(Output, StatusJointsPerLineIsTheMostThatFit) {
+  Font font(test::fontPath());
+  FrameStatus widest;
+  widest.time = 40;
+  widest.jointAngles.assign(6, -3.0);  // "−171.9°"
+  widest.torques.assign(6, -123.456);  // "−123.46 N·m"
+  const CaptionStyle cs;
+  // Each column holds the wider of its q and tau cells; the time column heads the lines.
+  const double timeW = measureText(font, "t = 40.00 s", 15).width;
+  const double cellW = std::max(measureText(font, "q₂ = −171.9°", 15).width,
+                                measureText(font, "τ₂ = −123.46 N·m", 15).width);
+  for (int width : {300, 480, 640, 1288, 2000}) {
+    const double room = width - 2.0 * cs.paddingX;
+    const int k = statusJointsPerLine(widest, font, width);
+    const int byHand =
+        std::clamp(static_cast<int>(std::floor((room - timeW) / (cellW + cs.columnGapPx))), 1, 6);
+    EXPECT_EQ(k, byHand) << width << " px";
+  }
 }
 
 TEST(Output, FilmstripLaysOutTilesWithTimeStamps) {
