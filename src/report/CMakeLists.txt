@@ -14,6 +14,7 @@ add_library(spacearm_report
   figures/ModelFigures.cpp
   figures/FuzzyFigures.cpp
   frames/ArmFrames.cpp
+  frames/FrameView.cpp
   pages/Pages.cpp
   audit/Claims.cpp
   audit/Readings.cpp

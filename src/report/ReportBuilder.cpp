@@ -198,6 +198,8 @@ nlohmann::json writeCaseFrames(const ReportCase& rc, const fs::path& case_dir,
   ArmFrameOptions still;
   still.width = 480;
   still.height = 300;
+  still.view = {rc.scenario.report.view, rc.scenario.report.view_azimuth_deg,
+                rc.scenario.report.view_elevation_deg};
   const ArmFrames frames(rc.scenario.system, run->result.trace, still, &renderers);
   ArmFrameOptions moving = still;
   moving.side_by_side = false;

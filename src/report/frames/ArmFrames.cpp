@@ -20,6 +20,7 @@
 #include "report/render/RendererCache.h"
 #include "report/render/SimbodyScene.h"
 #include "report/render/Text.h"
+#include "report/render/Views.h"
 
 namespace spacearm::report {
 
@@ -78,20 +79,37 @@ struct TraceColumns {
   std::vector<int> q, tau, qd;
 };
 
-// C0 (or the DEM pivot) at the origin: a circle with a cross through it, above every solid.
-void addComMarker(Scene& scene, double z) {
+// A point from its coordinates along axes a and b of a plane normal to axis n at offset.
+Eigen::Vector3d inPlane(int n, double offset, double u, double v) {
+  Eigen::Vector3d p;
+  p[(n + 1) % 3] = u;
+  p[(n + 2) % 3] = v;
+  p[n] = offset;
+  return p;
+}
+
+// C0 (or the DEM pivot): a circle with a cross through it in the plane normal to world axis n
+// at `offset` along it (the origin's projection onto that plane), above every solid.
+void addComMarker(Scene& scene, int n, double offset) {
   const double r = 0.085, arm = 0.15;
-  const Eigen::Vector3d c(0, 0, z);
-  scene.addSegment(c - Eigen::Vector3d(arm, 0, 0), c + Eigen::Vector3d(arm, 0, 0), kComMarker,
-                   2.0f);
-  scene.addSegment(c - Eigen::Vector3d(0, arm, 0), c + Eigen::Vector3d(0, arm, 0), kComMarker,
-                   2.0f);
-  const int n = 32;
-  for (int i = 0; i < n; ++i) {
-    const double a0 = 2 * EIGEN_PI * i / n, a1 = 2 * EIGEN_PI * (i + 1) / n;
-    scene.addSegment(c + r * Eigen::Vector3d(std::cos(a0), std::sin(a0), 0),
-                     c + r * Eigen::Vector3d(std::cos(a1), std::sin(a1), 0), kComMarker, 2.0f);
+  const Eigen::Vector3d c = inPlane(n, offset, 0, 0);
+  scene.addSegment(c - inPlane(n, 0, arm, 0), c + inPlane(n, 0, arm, 0), kComMarker, 2.0f);
+  scene.addSegment(c - inPlane(n, 0, 0, arm), c + inPlane(n, 0, 0, arm), kComMarker, 2.0f);
+  const int count = 32;
+  for (int i = 0; i < count; ++i) {
+    const double a0 = 2 * EIGEN_PI * i / count, a1 = 2 * EIGEN_PI * (i + 1) / count;
+    scene.addSegment(c + r * inPlane(n, 0, std::cos(a0), std::sin(a0)),
+                     c + r * inPlane(n, 0, std::cos(a1), std::sin(a1)), kComMarker, 2.0f);
   }
+}
+
+// The world axis a view looks most along (z on ties): the grid's plane is normal to it.
+int mainAxis(const Eigen::Vector3d& direction) {
+  const Eigen::Vector3d d = direction.cwiseAbs();
+  int n = 2;
+  for (int k : {0, 1})
+    if (d[k] > d[n] + 1e-9) n = k;
+  return n;
 }
 
 }  // namespace
@@ -110,18 +128,26 @@ struct ArmFrames::Impl {
   std::unique_ptr<render::RendererCache> ownRenderers;
   render::RendererCache* renderers = nullptr;
 
-  render::Bounds motion;  // every pose of both systems, with the markers
-  double markerZ = 0, gridZ = 0, gridStep = 0;
+  render::Bounds motion;    // every pose of both systems, with the markers
+  bool planar = false;      // planarMotion
+  render::Framing framing;  // the view's direction, up and projection
+  bool planView = true;     // topView: the lighting of the scenes is left as it is
+  Eigen::Vector3d toLight = Eigen::Vector3d::UnitZ();  // other views: from the camera's side
+  // The grid's and the marker's planes: normal to world axis gridAxis, at these offsets.
+  int gridAxis = 2;
+  double markerOffset = 0, gridOffset = 0, gridStep = 0;
   render::Camera camera;      // a view of the frame
   render::Camera tileCamera;  // a view of a filmstrip tile
 
-  double lift = 0;        // overlay: the DEM ghost's height above the free-floating system
+  // Overlay: the DEM ghost's shift towards the camera above the free-floating system.
+  Eigen::Vector3d lift = Eigen::Vector3d::Zero();
   int jointsPerLine = 0;  // of the caption (captionJointsPerLine)
 
   // The construction's steps, in this order.
   TraceColumns findColumns(const sim::Trace& trace) const;
   void readRows(const sim::Trace& trace, const TraceColumns& columns);
   void makeSystems(const model::ManipulatorParameters& params);
+  void chooseView(const model::ManipulatorParameters& params);
   void frameTheRun();
 
   bool desired() const { return !qd.empty(); }
@@ -162,16 +188,18 @@ struct ArmFrames::Impl {
       ghost.solids.erase(std::remove_if(ghost.solids.begin(), ghost.solids.end(),
                                         [](const render::Solid& s) { return s.opacity < 1; }),
                          ghost.solids.end());
-      // Lifted towards the camera (which looks straight down -z, orthographic: the pixels do not
-      // move), so that it is seen over the free-floating links it lies along, not hidden by them.
-      for (render::Solid& s : ghost.solids) s.transform.pretranslate(Eigen::Vector3d(0, 0, lift));
+      // Lifted towards an orthographic camera (along its view: the pixels do not move), so that
+      // it is seen over the free-floating links it lies along, not hidden by them.
+      for (render::Solid& s : ghost.solids) s.transform.pretranslate(lift);
       out.push_back(render::overlay(a, ghost, g));
     }
     if (decorated) {
       for (Scene& s : out) {
-        if (opt.show_com) addComMarker(s, markerZ);
-        s.grid.z = gridZ;
+        if (opt.show_com) addComMarker(s, gridAxis, markerOffset);
+        s.grid.normal = gridAxis;
+        s.grid.offset = gridOffset;
         s.grid.spacing = gridStep;
+        if (!planView) s.lighting.toLight = toLight;
       }
     }
     return out;
@@ -486,21 +514,47 @@ void ArmFrames::Impl::frameTheRun() {
     for (const Scene& s : scenes(r, false)) solids.extend(render::boundsOf(s));
   }
   const double span = std::max(solids.size().maxCoeff(), 1e-3);
-  markerZ = solids.max.z() + 0.05 * span;
-  gridZ = solids.min.z() - 0.02 * span;
+  // The grid on the far side of the motion, seen from the camera, the marker on the near side:
+  // over every solid in an orthographic view (where that does not move its pixels), at C0 itself
+  // in perspective.
+  const int n = gridAxis;
+  const bool fromBelow = framing.viewDirection[n] > 0;  // the camera looks towards +axis
+  gridOffset = fromBelow ? solids.max[n] + 0.02 * span : solids.min[n] - 0.02 * span;
+  const bool ortho = framing.projection == render::Projection::Orthographic;
+  markerOffset =
+      !ortho ? 0.0 : (fromBelow ? solids.min[n] - 0.05 * span : solids.max[n] + 0.05 * span);
   motion = solids;
   Scene marker;
-  addComMarker(marker, markerZ);
+  addComMarker(marker, n, markerOffset);
   if (opt.show_com) motion.extend(render::boundsOf(marker));
-  camera = render::frameBounds(motion, static_cast<double>(opt.width) / opt.height);
-  render::Framing tileFraming;
+  camera = render::frameBounds(motion, static_cast<double>(opt.width) / opt.height, framing);
+  render::Framing tileFraming = framing;
   tileFraming.margin = 0.09;  // a few pixels more than the frame's 6 % on small tiles
   tileCamera = render::frameBounds(motion, static_cast<double>(opt.tile_width) / opt.tile_height,
                                    tileFraming);
   // The grid step of the frame's view, kept for the tiles too.
   Scene probe = scenes(0, false).front();
-  probe.grid.z = gridZ;
+  probe.grid.normal = n;
+  probe.grid.offset = gridOffset;
   gridStep = render::gridSpacing(probe, camera, opt.width, opt.height);
+}
+
+void ArmFrames::Impl::chooseView(const model::ManipulatorParameters& params) {
+  planar = planarMotion(params, attitude);
+  framing = frameViewFraming(opt.view, planar);
+  const render::Framing top = render::topView();
+  planView = framing.projection == top.projection && framing.viewDirection == top.viewDirection &&
+             framing.up == top.up;
+  gridAxis = mainAxis(framing.viewDirection);
+  // The light of the plan view, (-0.35, 0.45, 1) in its camera basis (right, up, towards the
+  // eye), turned with the camera.
+  const Eigen::Vector3d f = framing.viewDirection.normalized();
+  Eigen::Vector3d r = f.cross(framing.up);
+  if (r.norm() < 1e-12) r = f.unitOrthogonal();
+  r.normalize();
+  const Eigen::Vector3d u = r.cross(f);
+  toLight = (-0.35 * r + 0.45 * u - 1.0 * f).normalized();
+  if (framing.projection == render::Projection::Orthographic) lift = -f * ghostLift(params);
 }
 
 ArmFrames::ArmFrames(const model::ManipulatorParameters& params, const sim::Trace& trace,
@@ -516,7 +570,7 @@ ArmFrames::ArmFrames(const model::ManipulatorParameters& params, const sim::Trac
   checkOptions(m.opt);
   m.n = armJoints(params);
   m.readRows(trace, m.findColumns(trace));
-  m.lift = ghostLift(params);
+  m.chooseView(params);
   m.makeSystems(params);
   m.jointsPerLine = m.captionJointsPerLine();
   // One framing for the whole run: every row of both systems (and their desired poses).
@@ -536,6 +590,9 @@ bool ArmFrames::hasDesired() const {
 }
 const render::Camera& ArmFrames::camera() const {
   return impl_->camera;
+}
+bool ArmFrames::planar() const {
+  return impl_->planar;
 }
 
 Eigen::Vector2d ArmFrames::toFramePixel(const Eigen::Vector3d& world, int view) const {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "model/ManipulatorParameters.h"
+#include "report/frames/FrameView.h"
 #include "report/raster/Image.h"
 #include "report/render/Camera.h"
 #include "sim/Trace.h"
@@ -41,6 +42,8 @@ struct ArmFrameOptions {
   // frames, against about 7.5 s and 0.5 MB lossless (exact pixels).
   bool animation_lossless = false;
   float animation_quality = 85;
+  // The camera: "auto" is top-down when the motion is planar (planarMotion), else axonometric.
+  FrameView view;
   // A font file for the captions. Empty: the bundled DejaVu Sans embedded in the program.
   std::string font_path;
 };
@@ -100,6 +103,7 @@ class ArmFrames {
   // pixel of a world point in a view of the full frame: view 0 is the free-floating system
   // (or the overlay), view 1 the DEM (side by side only).
   const render::Camera& camera() const;
+  bool planar() const;  // planarMotion of the parameters and the trace's attitudes
   Eigen::Vector2d toFramePixel(const Eigen::Vector3d& world, int view) const;
 
  private:

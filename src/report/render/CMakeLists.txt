@@ -7,6 +7,7 @@ add_library(spacearm_render
   Scene.cpp
   Meshes.cpp
   Camera.cpp
+  Views.cpp
   Renderer.cpp
   Font.cpp
   Text.cpp

@@ -81,9 +81,11 @@ struct LineVertex {
   float color[4];
 };
 
-// Where the grid lies: its plane, the part of it the view sees, and its step.
+// Where the grid lies: its plane (normal to world axis n, at coordinate offset), the part of it
+// the view sees, and its step. Axes a and b span the plane, in the order (n + 1, n + 2) mod 3.
 struct GridLayout {
-  double z = 0;
+  int n = 2, a = 0, b = 1;
+  double offset = 0;
   double step = 1;
   Bounds region;  // on the plane; empty: the view does not see the plane
 };
@@ -91,10 +93,15 @@ struct GridLayout {
 GridLayout gridLayout(const Scene& scene, const Eigen::Matrix4d& viewProj) {
   GridLayout out;
   const Grid& g = scene.grid;
-  out.z = g.z;
-  if (std::isnan(out.z)) {
+  if (g.normal < 0 || g.normal > 2) throw RenderError("Grid: normal must be 0 (x), 1 (y) or 2 (z)");
+  out.n = g.normal;
+  out.a = (out.n + 1) % 3;
+  out.b = (out.n + 2) % 3;
+  const int n = out.n;
+  out.offset = g.offset;
+  if (std::isnan(out.offset)) {
     const Bounds b = boundsOf(scene);
-    out.z = b.empty() ? 0.0 : b.min.z() - std::max(1e-3, 0.02 * b.size().maxCoeff());
+    out.offset = b.empty() ? 0.0 : b.min[n] - std::max(1e-3, 0.02 * b.size().maxCoeff());
   }
   // Where the view's corner rays meet the plane (or, for rays that miss it, their far ends).
   const Eigen::Matrix4d inv = viewProj.inverse();
@@ -103,12 +110,13 @@ GridLayout gridLayout(const Scene& scene, const Eigen::Matrix4d& viewProj) {
     const Eigen::Vector4d n4 = inv * Eigen::Vector4d(x, y, -1, 1);
     const Eigen::Vector4d f4 = inv * Eigen::Vector4d(x, y, 1, 1);
     const Eigen::Vector3d pn = n4.head<3>() / n4.w(), pf = f4.head<3>() / f4.w();
-    const double dz = pf.z() - pn.z();
-    const double t = std::abs(dz) > 1e-12 ? (out.z - pn.z()) / dz : -1;
-    const Eigen::Vector3d p = t >= 0 && t <= 1 ? Eigen::Vector3d(pn + t * (pf - pn)) : pf;
-    out.region.extend(Eigen::Vector3d(p.x(), p.y(), out.z));
+    const double dn = pf[n] - pn[n];
+    const double t = std::abs(dn) > 1e-12 ? (out.offset - pn[n]) / dn : -1;
+    Eigen::Vector3d p = t >= 0 && t <= 1 ? Eigen::Vector3d(pn + t * (pf - pn)) : pf;
+    p[n] = out.offset;
+    out.region.extend(p);
   }
-  const double span = std::max(out.region.size().x(), out.region.size().y());
+  const double span = std::max(out.region.size()[out.a], out.region.size()[out.b]);
   out.step = g.spacing > 0 ? g.spacing : niceGridStep(span, 10);
   while (span / out.step > 400) out.step *= 2;
   return out;
@@ -381,12 +389,21 @@ struct Renderer::Impl {
     const GridLayout layout = gridLayout(scene, vs.viewProj);
     if (layout.region.empty()) return out;
     const Bounds& region = layout.region;
-    const double step = layout.step, z0 = layout.z;
-    const long i0 = static_cast<long>(std::floor(region.min.x() / step));
-    const long i1 = static_cast<long>(std::ceil(region.max.x() / step));
-    const long j0 = static_cast<long>(std::floor(region.min.y() / step));
-    const long j1 = static_cast<long>(std::ceil(region.max.y() / step));
-    const double x0 = i0 * step, x1 = i1 * step, y0 = j0 * step, y1 = j1 * step;
+    const double step = layout.step;
+    const int a = layout.a, b = layout.b;
+    const long i0 = static_cast<long>(std::floor(region.min[a] / step));
+    const long i1 = static_cast<long>(std::ceil(region.max[a] / step));
+    const long j0 = static_cast<long>(std::floor(region.min[b] / step));
+    const long j1 = static_cast<long>(std::ceil(region.max[b] / step));
+    const double a0 = i0 * step, a1 = i1 * step, b0 = j0 * step, b1 = j1 * step;
+    // A point of the plane from its coordinates along a and b.
+    auto at = [&](double u, double v) {
+      Eigen::Vector3d p;
+      p[a] = u;
+      p[b] = v;
+      p[layout.n] = layout.offset;
+      return p;
+    };
     const int major = std::max(1, g.majorEvery);
     // Minor lines first, then major, then axes, so that darker lines lie on top.
     for (int pass = 0; pass < 3; ++pass) {
@@ -394,15 +411,15 @@ struct Renderer::Impl {
         const int kind = i == 0 && g.axes ? 2 : (i % major == 0 ? 1 : 0);
         if (kind != pass) continue;
         const Color& c = kind == 2 ? g.axis : (kind == 1 ? g.major : g.minor);
-        appendSegment(out, Eigen::Vector3d(i * step, y0, z0), Eigen::Vector3d(i * step, y1, z0), c,
-                      1.0f, kind == 2 ? 1.5f * g.widthPx : g.widthPx, vs);
+        appendSegment(out, at(i * step, b0), at(i * step, b1), c, 1.0f,
+                      kind == 2 ? 1.5f * g.widthPx : g.widthPx, vs);
       }
       for (long j = j0; j <= j1; ++j) {
         const int kind = j == 0 && g.axes ? 2 : (j % major == 0 ? 1 : 0);
         if (kind != pass) continue;
         const Color& c = kind == 2 ? g.axis : (kind == 1 ? g.major : g.minor);
-        appendSegment(out, Eigen::Vector3d(x0, j * step, z0), Eigen::Vector3d(x1, j * step, z0), c,
-                      1.0f, kind == 2 ? 1.5f * g.widthPx : g.widthPx, vs);
+        appendSegment(out, at(a0, j * step), at(a1, j * step), c, 1.0f,
+                      kind == 2 ? 1.5f * g.widthPx : g.widthPx, vs);
       }
     }
     return out;

@@ -44,12 +44,15 @@ struct Segment {
   float widthPx = 2.0f;
 };
 
-// A square grid on the plane z = const, with every majorEvery-th line darker and the x and y
-// axes through the origin darker still. It covers what the camera sees of the plane.
+// A square grid on a plane normal to a world axis (the floor z = const by default), with every
+// majorEvery-th line darker and the two world axes in the plane through the origin darker still.
+// It covers what the camera sees of the plane.
 struct Grid {
   bool enabled = true;
   double spacing = 0;  // world units; 0: a 1-2-5 step giving about 10 cells across the view
-  double z = std::numeric_limits<double>::quiet_NaN();  // NaN: just below the scene's solids
+  int normal = 2;      // the world axis the plane is normal to: 0 x, 1 y, 2 z
+  // The plane's coordinate along that axis. NaN: just below the scene's solids (their least).
+  double offset = std::numeric_limits<double>::quiet_NaN();
   int majorEvery = 5;
   bool axes = true;
   Color minor = Color(0.885f, 0.895f, 0.91f);

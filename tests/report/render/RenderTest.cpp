@@ -207,7 +207,7 @@ TEST(Renderer, GridIsDrawnBehindTheSolids) {
   Scene s = plainScene();
   s.grid.enabled = true;
   s.grid.spacing = 0.5;
-  s.grid.z = -0.5;
+  s.grid.offset = -0.5;
   s.grid.widthPx = 2.0f;
   Renderer r(200, 200);
   const Camera cam = topDown(1.0);  // 100 px per unit, x = 0 at column 100

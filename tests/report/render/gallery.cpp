@@ -182,7 +182,7 @@ int main(int argc, char** argv) {
     s.addSegment(Eigen::Vector3d(-1.6, -1.1, 0), Eigen::Vector3d(1.6, -1.1, 0),
                  Color(0.2f, 0.2f, 0.25f), 3.0f);
     s.addBox(at(-0.6, 0.0, 0.1), Eigen::Vector3d(0.2, 0.2, 0.1), Color(0.2f, 0.3f, 0.9f), 0.3f);
-    s.grid.z = 0;
+    s.grid.offset = 0;
     Framing f;
     f.projection = Projection::Perspective;
     f.viewDirection = Eigen::Vector3d(0.0, 0.9, -1.0);
