@@ -11,6 +11,7 @@ add_subdirectory(render)
 # audit/ the claims, readings, provenance and hashes; here the order of the work.
 add_library(spacearm_report
   figures/RunFigures.cpp
+  figures/Attitude.cpp
   figures/ModelFigures.cpp
   figures/FuzzyFigures.cpp
   frames/ArmFrames.cpp

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "report/figures/Attitude.h"
 #include "report/plot/Color.h"
 #include "report/plot/Output.h"
 #include "report/plot/TextFormat.h"
@@ -475,8 +476,66 @@ void addPath(Panel& p, const std::vector<double>& x, const std::vector<double>& 
   p.points.push_back({"end", {x.back()}, {y.back()}, po::vermillion, plot::MarkerShape::Square, 6});
 }
 
+// Out of the plane: beyond this, in m (the end effector's z) or as a quaternion component (the
+// base's qx, qy: a turn about a horizontal axis), the motion is drawn in three dimensions.
+constexpr double kOutOfPlane = 1e-9;
+
+bool leavesPlane(const sim::Trace& trace, const char* column) {
+  if (trace.indexOf(column) < 0) return false;
+  const auto& z = trace.column(column);
+  return std::any_of(z.begin(), z.end(),
+                     [&](double v) { return !(std::abs(v - z.front()) <= kOutOfPlane); });
+}
+
+bool eeLeavesPlane(const sim::Trace& trace) {
+  return leavesPlane(trace, "ee_z");
+}
+
+bool baseTilts(const sim::Trace& trace) {
+  for (const char* c : {"base_qw", "base_qx", "base_qy", "base_qz"})
+    if (trace.indexOf(c) < 0) return false;
+  for (const char* c : {"base_qx", "base_qy"}) {
+    const auto& v = trace.column(c);
+    if (std::any_of(v.begin(), v.end(), [](double x) { return !(std::abs(x) <= kOutOfPlane); }))
+      return true;
+  }
+  return false;
+}
+
+// The path in three equal-aspect projections: x-y (from above), x-z (from the front, -y) and
+// y-z (from the side, +x), the views of the arm frames' top, front and side cameras.
+Figure pathFigure3d(const sim::Trace& trace, const RunInfo& info) {
+  Figure f;
+  f.title = "End-effector path in three dimensions" + runSuffix(info);
+  f.width = 520;
+  const auto& x = trace.column("ee_x");
+  const auto& y = trace.column("ee_y");
+  const auto& z = trace.column("ee_z");
+  struct Projection {
+    const char* title;
+    const std::vector<double>*u, *v;
+    const char *uName, *vName;
+  };
+  const Projection views[] = {{"x-y plane, seen from above", &x, &y, "x", "y"},
+                              {"x-z plane, seen from the front (-y)", &x, &z, "x", "z"},
+                              {"y-z plane, seen from the side (+x)", &y, &z, "y", "z"}};
+  for (const Projection& view : views) {
+    Panel p;
+    p.title = view.title;
+    addPath(p, *view.u, *view.v);
+    p.x.label = plot::axisLabel("", view.uName, "m");
+    p.y.label = plot::axisLabel("", view.vName, "m");
+    p.equal_aspect = true;
+    p.legend = f.panels.empty() ? plot::LegendPlacement::Outside : plot::LegendPlacement::Hidden;
+    p.height = 300;
+    f.panels.push_back(std::move(p));
+  }
+  return f;
+}
+
 Figure pathFigure(const sim::Trace& trace, const RunInfo& info) {
   requireColumns(RunFigure::EndEffectorPath, trace);
+  if (eeLeavesPlane(trace)) return pathFigure3d(trace, info);
   Figure f;
   f.title = "End-effector path in the inertial plane" + runSuffix(info);
   f.width = 520;
@@ -489,6 +548,67 @@ Figure pathFigure(const sim::Trace& trace, const RunInfo& info) {
   p.height = 360;
   f.panels.push_back(std::move(p));
   return f;
+}
+
+// A base that tilts: its rotation angle, and its roll, pitch and yaw (z-y-x, Attitude.h), from
+// the quaternion columns.
+Figure attitudeFigure3d(const sim::Trace& trace, const RunInfo& info) {
+  const auto& t = trace.column("t");
+  const auto& qw = trace.column("base_qw");
+  const auto& qx = trace.column("base_qx");
+  const auto& qy = trace.column("base_qy");
+  const auto& qz = trace.column("base_qz");
+  std::vector<double> angle, roll, pitch, yaw;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    angle.push_back(rotationAngle(qw[i], qx[i], qy[i], qz[i]));
+    const RollPitchYaw a = rollPitchYaw(qw[i], qx[i], qy[i], qz[i]);
+    roll.push_back(a.roll);
+    pitch.push_back(a.pitch);
+    yaw.push_back(a.yaw);
+  }
+  roll = unwrapAngles(std::move(roll));
+  yaw = unwrapAngles(std::move(yaw));
+  Figure f;
+  f.title = "Base attitude: rotation angle and z-y-x roll, pitch, yaw" + runSuffix(info);
+  f.share_x = true;
+  struct Series {
+    const char* title;
+    const std::vector<double>* x;
+    const char *quantity, *symbol;
+  };
+  const Series series[] = {{"rotation angle of the base from the inertial axes, 2 acos|q_w|",
+                            &angle, "rotation angle", "\u03B8"},
+                           {"roll: about the base's x (last of z-y-x)", &roll, "roll", "\u03C6"},
+                           {"pitch: about the base's y", &pitch, "pitch", "\u03D1"},
+                           {"yaw: about the inertial z (first of z-y-x)", &yaw, "yaw", "\u03C8"}};
+  for (std::size_t i = 0; i < std::size(series); ++i) {
+    Panel p;
+    p.title = series[i].title;
+    p.lines.push_back({"", t, *series[i].x, po::blue});
+    p.hlines.push_back({0.0});
+    p.y.label = plot::axisLabel(series[i].quantity, series[i].symbol, "rad");
+    p.height = 170;
+    addEventMarkers(p, info, t, i == 0);
+    f.panels.push_back(std::move(p));
+  }
+  finishTimeFigure(f);
+  return f;
+}
+
+// The caption of a figure drawn for this trace: the 3-D variants say what they show.
+std::string captionFor(RunFigure which, const sim::Trace& trace, const RunInfo& info) {
+  std::string run = info.case_name.empty() ? "this run" : "the " + info.case_name + " case";
+  if (!info.controller.empty()) run += " under " + info.controller;
+  if (which == RunFigure::BaseAttitude && baseTilts(trace)) {
+    return "Base attitude over time in " + run +
+           ": its rotation angle 2 acos|q_w| and its z-y-x (yaw, then pitch, then roll) angles "
+           "from the quaternion; the base tilts out of the x-y plane.";
+  }
+  if (which == RunFigure::EndEffectorPath && eeLeavesPlane(trace)) {
+    return "End-effector path in " + run +
+           " projected on the x-y, x-z and y-z planes, equal scales: it leaves the x-y plane.";
+  }
+  return figureCaption(which, info);
 }
 
 Figure phaseFigure(const sim::Trace& trace, const RunInfo& info) {
@@ -650,6 +770,8 @@ bool hasFigure(RunFigure which, const sim::Trace& trace, const RunInfo& info) {
 }
 
 plot::Figure runFigure(RunFigure which, const sim::Trace& trace, const RunInfo& info) {
+  if (which == RunFigure::BaseAttitude && hasFigure(which, trace, info) && baseTilts(trace))
+    return attitudeFigure3d(trace, info);
   for (const auto& spec : jointFigureSpecs())
     if (spec.which == which) return jointTimeFigure(spec, trace, info);
   for (const auto& spec : scalarFigureSpecs())
@@ -763,7 +885,7 @@ std::vector<WrittenFigure> writeRunFigures(const sim::Trace& trace, const RunInf
   for (RunFigure which : allRunFigures()) {
     if (!hasFigure(which, trace, info)) continue;
     out.push_back(save(runFigure(which, trace, info), fonts, out_dir, figureStem(which),
-                       figureCaption(which, info)));
+                       captionFor(which, trace, info)));
   }
   return out;
 }
