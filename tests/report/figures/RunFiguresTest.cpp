@@ -2,12 +2,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iterator>
 
+#include "report/figures/Attitude.h"
 #include "report/figures/RunFigures.h"
 #include "report/files/AtomicFile.h"
 #include "report/plot/Layout.h"
@@ -832,4 +834,127 @@ TEST_F(Readable, EveryFigure) {
 }
 
 }  // namespace
+}  // namespace spacearm::report
+
+namespace spacearm::report {
+namespace {
+
+// A unit quaternion (w, x, y, z) of a turn by angle about a unit axis, by hand.
+std::array<double, 4> turn(double angle, double ax, double ay, double az) {
+  const double s = std::sin(angle / 2);
+  return {std::cos(angle / 2), s * ax, s * ay, s * az};
+}
+// The Hamilton product a b (b applied first).
+std::array<double, 4> times(const std::array<double, 4>& a, const std::array<double, 4>& b) {
+  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+          a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+          a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
+}
+RollPitchYaw rpy(const std::array<double, 4>& q) {
+  return rollPitchYaw(q[0], q[1], q[2], q[3]);
+}
+
+}  // namespace
+
+TEST(Attitude, RollPitchYawOfHandMadeQuaternions) {
+  const RollPitchYaw z = rpy(turn(0.7, 0, 0, 1));
+  EXPECT_NEAR(z.yaw, 0.7, 1e-15);
+  EXPECT_NEAR(z.pitch, 0, 1e-15);
+  EXPECT_NEAR(z.roll, 0, 1e-15);
+  EXPECT_NEAR(rpy(turn(0.4, 0, 1, 0)).pitch, 0.4, 1e-15);
+  EXPECT_NEAR(rpy(turn(-1.1, 1, 0, 0)).roll, -1.1, 1e-15);
+  // z-y-x intrinsic: R = Rz(0.5) Ry(-0.3) Rx(0.2), the quaternion product in that order.
+  const auto q = times(turn(0.5, 0, 0, 1), times(turn(-0.3, 0, 1, 0), turn(0.2, 1, 0, 0)));
+  const RollPitchYaw a = rpy(q);
+  EXPECT_NEAR(a.yaw, 0.5, 1e-14);
+  EXPECT_NEAR(a.pitch, -0.3, 1e-14);
+  EXPECT_NEAR(a.roll, 0.2, 1e-14);
+  // The other order is other angles: x-y-z is not what is computed.
+  const RollPitchYaw b =
+      rpy(times(turn(0.2, 1, 0, 0), times(turn(-0.3, 0, 1, 0), turn(0.5, 0, 0, 1))));
+  EXPECT_GT(std::abs(b.yaw - 0.5), 1e-3);
+  // -q is the same rotation; a scaled q is normalised first.
+  const RollPitchYaw c = rollPitchYaw(-2 * q[0], -2 * q[1], -2 * q[2], -2 * q[3]);
+  EXPECT_NEAR(c.yaw, 0.5, 1e-14);
+  EXPECT_NEAR(c.pitch, -0.3, 1e-14);
+  EXPECT_NEAR(c.roll, 0.2, 1e-14);
+  // The rotation angle: 0.9 rad about (1, 2, 2) / 3, either sign of q; 2.5 rad about z.
+  const auto r = turn(0.9, 1.0 / 3, 2.0 / 3, 2.0 / 3);
+  EXPECT_NEAR(rotationAngle(r[0], r[1], r[2], r[3]), 0.9, 1e-15);
+  EXPECT_NEAR(rotationAngle(-r[0], -r[1], -r[2], -r[3]), 0.9, 1e-15);
+  const auto big = turn(2.5, 0, 0, 1);
+  EXPECT_NEAR(rotationAngle(big[0], big[1], big[2], big[3]), 2.5, 1e-15);
+  EXPECT_NEAR(rotationAngle(1, 1e-10, 0, 0), 2e-10, 1e-24);  // where acos would give 0
+  const std::vector<double> u = unwrapAngles({3.0, -3.0, 3.1, -3.1 + 2 * kPi + 2 * kPi});
+  EXPECT_NEAR(u[1], -3.0 + 2 * kPi, 1e-15);
+  EXPECT_NEAR(u[2], 3.1, 1e-15);
+  EXPECT_NEAR(u[3], -3.1 + 2 * kPi, 1e-14);
+}
+
+// A helix about z: x = cos t, y = sin t, z = 0.1 t; and the same path flat (z = 0.3 throughout).
+TEST(EndEffectorPath3d, HelixInThreeProjections) {
+  const auto helix = [](double lift) {
+    return makeTrace({"t", "ee_x", "ee_y", "ee_z"}, 50,
+                     [lift](std::size_t i, auto&, const auto& at) {
+                       const double t = 0.1 * static_cast<double>(i);
+                       at("t") = t;
+                       at("ee_x") = std::cos(t);
+                       at("ee_y") = std::sin(t);
+                       at("ee_z") = 0.3 + lift * t;
+                     });
+  };
+  const sim::Trace tr = helix(0.1);
+  const plot::Figure f = runFigure(RunFigure::EndEffectorPath, tr, {});
+  ASSERT_EQ(f.panels.size(), 3u);
+  const std::vector<std::pair<const char*, const char*>> uv{
+      {"ee_x", "ee_y"}, {"ee_x", "ee_z"}, {"ee_y", "ee_z"}};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const plot::Panel& p = f.panels[k];
+    ASSERT_EQ(p.lines.size(), 1u);
+    EXPECT_EQ(p.lines[0].x, tr.column(uv[k].first)) << k;
+    EXPECT_EQ(p.lines[0].y, tr.column(uv[k].second)) << k;
+    EXPECT_TRUE(p.equal_aspect);
+    ASSERT_EQ(p.points.size(), 2u);
+    EXPECT_EQ(p.points[1].x, std::vector<double>{tr.column(uv[k].first).back()});
+    EXPECT_EQ(p.points[1].y, std::vector<double>{tr.column(uv[k].second).back()});
+  }
+  EXPECT_NEAR(f.panels[1].lines[0].y.back(), 0.3 + 0.1 * 4.9, 1e-15);
+  // Flat at z = 0.3: the one x-y panel of the planar figure.
+  EXPECT_EQ(runFigure(RunFigure::EndEffectorPath, helix(0.0), {}).panels.size(), 1u);
+}
+
+// A base turning about z at 0.5 rad/s and then tilting about its x: the four panels hold the
+// rotation angle and the z-y-x angles of the quaternions; about z only, the yaw figure.
+TEST(BaseAttitude3d, RotationAngleAndRollPitchYaw) {
+  const auto trace = [](double tilt) {
+    return makeTrace({"t", "base_yaw", "base_qw", "base_qx", "base_qy", "base_qz"}, 21,
+                     [tilt](std::size_t i, auto&, const auto& at) {
+                       const double t = 0.1 * static_cast<double>(i);
+                       const auto q = times(turn(0.5 * t, 0, 0, 1), turn(tilt * t, 1, 0, 0));
+                       at("t") = t;
+                       at("base_yaw") = 0.5 * t;
+                       at("base_qw") = q[0];
+                       at("base_qx") = q[1];
+                       at("base_qy") = q[2];
+                       at("base_qz") = q[3];
+                     });
+  };
+  const sim::Trace tr = trace(0.3);
+  const plot::Figure f = runFigure(RunFigure::BaseAttitude, tr, {});
+  ASSERT_EQ(f.panels.size(), 4u);
+  for (const auto& p : f.panels) ASSERT_EQ(p.lines.size(), 1u);
+  for (std::size_t i = 0; i < 21; ++i) {
+    const double t = 0.1 * static_cast<double>(i);
+    // Rz(a) Rx(b) has w = cos(a/2) cos(b/2): the rotation angle 2 acos of that.
+    EXPECT_NEAR(f.panels[0].lines[0].y[i], 2 * std::acos(std::cos(0.25 * t) * std::cos(0.15 * t)),
+                1e-7)
+        << t;
+    EXPECT_NEAR(f.panels[1].lines[0].y[i], 0.3 * t, 1e-14) << t;  // roll
+    EXPECT_NEAR(f.panels[2].lines[0].y[i], 0.0, 1e-14) << t;      // pitch
+    EXPECT_NEAR(f.panels[3].lines[0].y[i], 0.5 * t, 1e-14) << t;  // yaw
+  }
+  EXPECT_EQ(runFigure(RunFigure::BaseAttitude, trace(0.0), {}).panels.size(), 1u);
+}
+
 }  // namespace spacearm::report

@@ -6,6 +6,7 @@
 
 #include "report/render/Camera.h"
 #include "report/render/RenderError.h"
+#include "report/render/Views.h"
 
 using namespace spacearm::render;
 
@@ -105,4 +106,57 @@ TEST(Camera, NiceGridSteps) {
   EXPECT_DOUBLE_EQ(niceGridStep(3.8, 10), 0.5);
   EXPECT_DOUBLE_EQ(niceGridStep(10, 10), 1.0);
   EXPECT_DOUBLE_EQ(niceGridStep(0.23, 10), 0.02);
+}
+
+namespace {
+
+// The camera's right, up and forward directions in world coordinates (rows of its view matrix).
+struct Basis {
+  Eigen::Vector3d right, up, forward;
+};
+Basis basisOf(const Camera& cam) {
+  const Eigen::Matrix4d v = cam.viewMatrix();
+  return {v.block<1, 3>(0, 0).transpose(), v.block<1, 3>(1, 0).transpose(),
+          -v.block<1, 3>(2, 0).transpose()};
+}
+
+void expectBasis(const Framing& f, Projection projection, const Eigen::Vector3d& right,
+                 const Eigen::Vector3d& up, const Eigen::Vector3d& forward, const char* name) {
+  Bounds b;
+  b.extend(Eigen::Vector3d(-1, -0.5, -0.2));
+  b.extend(Eigen::Vector3d(2, 1, 0.7));
+  const Camera cam = frameBounds(b, 1.6, f);
+  const Basis k = basisOf(cam);
+  EXPECT_EQ(cam.projection, projection) << name;
+  EXPECT_LT((k.right - right).norm(), 1e-12) << name << ": right " << k.right.transpose();
+  EXPECT_LT((k.up - up).norm(), 1e-12) << name << ": up " << k.up.transpose();
+  EXPECT_LT((k.forward - forward).norm(), 1e-12) << name << ": forward " << k.forward.transpose();
+}
+
+}  // namespace
+
+TEST(Views, EachNamedViewLooksTheWayItsNameSays) {
+  const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Y = Eigen::Vector3d::UnitY(),
+                        Z = Eigen::Vector3d::UnitZ();
+  const auto O = Projection::Orthographic, P = Projection::Perspective;
+  expectBasis(topView(), O, X, Y, -Z, "top");
+  expectBasis(frontView(), O, X, Z, Y, "front");
+  expectBasis(sideView(), O, Y, Z, -X, "side");
+  // Iso: from the diagonal (1, -1, 1); right is then (1, 1, 0) / sqrt 2, up (-1, 1, 2) / sqrt 6.
+  expectBasis(isoView(), P, Eigen::Vector3d(1, 1, 0) / std::sqrt(2.0),
+              Eigen::Vector3d(-1, 1, 2) / std::sqrt(6.0),
+              -Eigen::Vector3d(1, -1, 1) / std::sqrt(3.0), "iso");
+  // Azimuth 30 deg, elevation 20 deg: the eye at (cos 20 cos 30, cos 20 sin 30, sin 20).
+  const double c = std::cos(20 * EIGEN_PI / 180), s = std::sin(20 * EIGEN_PI / 180);
+  const double ca = std::cos(30 * EIGEN_PI / 180), sa = std::sin(30 * EIGEN_PI / 180);
+  expectBasis(angleView(30, 20), P, Eigen::Vector3d(-sa, ca, 0),
+              Eigen::Vector3d(-s * ca, -s * sa, c), -Eigen::Vector3d(c * ca, c * sa, s),
+              "angles 30 20");
+  // Straight down from azimuth -90: the top view's directions, in perspective.
+  expectBasis(angleView(-90, 90), P, X, Y, -Z, "angles -90 90");
+  // Azimuth -90, elevation 0 is the front view's direction; iso's angles are iso's.
+  expectBasis(angleView(-90, 0, O), O, X, Z, Y, "angles -90 0");
+  expectBasis(angleView(-45, std::atan(1 / std::sqrt(2.0)) * 180 / EIGEN_PI), P,
+              Eigen::Vector3d(1, 1, 0) / std::sqrt(2.0), Eigen::Vector3d(-1, 1, 2) / std::sqrt(6.0),
+              -Eigen::Vector3d(1, -1, 1) / std::sqrt(3.0), "angles of iso");
 }
