@@ -403,6 +403,86 @@ TEST(ArmFrames, FramesOfAMovingThreeLinkArmHaveOneSize) {
   EXPECT_GT(n.frame(1).height(), twoLines);
 }
 
+// Table 4 with joint 3 turning about (0, 1, 1) / sqrt 2: not planar.
+model::ManipulatorParameters tiltedArm() {
+  model::ManipulatorParameters p = model::table4();
+  p.joint_axes[1] = Eigen::Vector3d(0, 1, 1).normalized();
+  return p;
+}
+
+TEST(ArmFrames, CameraIsChosenPerCase) {
+  const report::ArmFrames flat(model::table4(), makeTrace(threePoses()), plainOptions());
+  EXPECT_TRUE(flat.planar());
+  EXPECT_EQ(flat.camera().projection, render::Projection::Orthographic);
+  EXPECT_LT((flat.camera().forward() + Eigen::Vector3d::UnitZ()).norm(), 1e-12);
+  // A joint axis off z: the iso perspective.
+  const report::ArmFrames tilted(tiltedArm(), makeTrace(threePoses()), plainOptions());
+  EXPECT_FALSE(tilted.planar());
+  EXPECT_EQ(tilted.camera().projection, render::Projection::Perspective);
+  EXPECT_LT((tilted.camera().forward() + Eigen::Vector3d(1, -1, 1).normalized()).norm(), 1e-12);
+  // Parallel axes, but the base turned about x in one row: not planar either.
+  sim::Trace turned({"t", "q2", "q3", "base_qw", "base_qx", "base_qy", "base_qz"});
+  turned.appendRow({0, 0, 0, 1, 0, 0, 0});
+  turned.appendRow({1, 0, 0, std::cos(0.1), std::sin(0.1), 0, 0});
+  EXPECT_FALSE(report::ArmFrames(model::table4(), turned, plainOptions()).planar());
+  // The axes all along x with the base turning x onto z: planar in the x-y plane.
+  model::ManipulatorParameters alongX = model::table4();
+  for (auto& a : alongX.joint_axes) a = Eigen::Vector3d::UnitX();
+  sim::Trace onto({"t", "q2", "q3", "base_qw", "base_qx", "base_qy", "base_qz"});
+  onto.appendRow({0, 0, 0, std::cos(-kPi / 4), 0, std::sin(-kPi / 4), 0});  // -90 deg about y
+  EXPECT_TRUE(report::ArmFrames(alongX, onto, plainOptions()).planar());
+  // The scenario's view overrides, whatever the motion.
+  const std::vector<std::pair<std::string, Eigen::Vector3d>> named{
+      {"top", -Eigen::Vector3d::UnitZ()},
+      {"front", Eigen::Vector3d::UnitY()},
+      {"side", -Eigen::Vector3d::UnitX()},
+      {"iso", -Eigen::Vector3d(1, -1, 1).normalized()}};
+  for (const auto& [name, forward] : named) {
+    for (const model::ManipulatorParameters& params : {model::table4(), tiltedArm()}) {
+      report::ArmFrameOptions o = plainOptions();
+      o.view.name = name;
+      const report::ArmFrames f(params, makeTrace(threePoses()), o);
+      EXPECT_LT((f.camera().forward() - forward).norm(), 1e-12) << name;
+    }
+  }
+  report::ArmFrameOptions o = plainOptions();
+  o.view = {"angles", 0, 0};  // the eye on +x: looking along -x
+  EXPECT_LT((report::ArmFrames(model::table4(), makeTrace(threePoses()), o).camera().forward() +
+             Eigen::Vector3d::UnitX())
+                .norm(),
+            1e-12);
+  o.view.name = "sideways";
+  EXPECT_THROW(report::ArmFrames(model::table4(), makeTrace(threePoses()), o),
+               std::invalid_argument);
+}
+
+// The arm stretched along +x, its base pitched up by 30 deg about -y: in the front view the end
+// effector is drawn where its height puts it, above where the flat arm's is.
+TEST(ArmFrames, FrontViewShowsTheOutOfPlaneExtent) {
+  report::ArmFrameOptions o = plainOptions();
+  o.view.name = "front";
+  o.show_com = false;
+  const double a = kPi / 6;
+  sim::Trace tr({"t", "q2", "q3", "base_qw", "base_qx", "base_qy", "base_qz"});
+  tr.appendRow({0, 0, 0, 1, 0, 0, 0});
+  tr.appendRow({1, 0, 0, std::cos(a / 2), 0, -std::sin(a / 2), 0});
+  const report::ArmFrames f(model::table4(), tr, o);
+  // The stretched arm's end effector is 2 m from C0 along the base's x (table4Pose).
+  const Eigen::Vector3d flatE = table4Pose(0, 0, 0).E;
+  const Eigen::Vector3d upE = Eigen::AngleAxisd(-a, Eigen::Vector3d::UnitY()) * flatE;
+  EXPECT_NEAR(upE.z(), flatE.x() * std::sin(a), 1e-12);
+  const Eigen::Vector2d p0 = f.toFramePixel(flatE, 0), p1 = f.toFramePixel(upE, 0);
+  EXPECT_LT(p1.y(), p0.y() - 40) << "higher on the image";
+  const Image flat = f.frame(0), up = f.frame(1);
+  EXPECT_TRUE(orange(pixel(flat, p0))) << str(pixel(flat, p0));
+  EXPECT_TRUE(orange(pixel(up, p1))) << str(pixel(up, p1));
+  EXPECT_FALSE(orange(pixel(up, p0))) << str(pixel(up, p0));
+  // In the top view the same two poses differ only along x: the height is not seen.
+  o.view.name = "top";
+  const report::ArmFrames top(model::table4(), tr, o);
+  EXPECT_NEAR(top.toFramePixel(flatE, 0).y(), top.toFramePixel(upE, 0).y(), 1e-9);
+}
+
 TEST(ArmFrames, FilmstripHasCountTilesWithTimeStamps) {
   const report::ArmFrames f(model::table4(), makeTrace(threePoses()));
   const report::ArmFrameOptions& o = f.options();
