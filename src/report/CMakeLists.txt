@@ -12,6 +12,7 @@ add_subdirectory(render)
 add_library(spacearm_report
   figures/RunFigures.cpp
   figures/RunFigureChoice.cpp
+  figures/Attitude.cpp
   figures/ModelFigures.cpp
   figures/FuzzyFigures.cpp
   frames/ArmFrames.cpp
