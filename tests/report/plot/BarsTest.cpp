@@ -4,6 +4,7 @@
 #include "report/plot/Bars.h"
 #include "report/plot/Layout.h"
 #include "report/plot/Output.h"
+#include "report/raster/Png.h"
 
 namespace spacearm::plot {
 namespace {
@@ -56,21 +57,21 @@ TEST(BarRect, TheDrawnBarsStandWhereItSays) {
   const Fonts fonts;
   const FigureLayout l = layoutFigure(f, fonts);
   const PanelLayout& pl = l.panels.at(0);
-  const Image img = decodePng(renderPng(f, fonts, 2.0));
-  const auto at = [&](double x, double y) { return img.pixel(int(2 * x), int(2 * y)); };
+  const raster::Image img = raster::decodePng(renderPng(f, fonts, 2.0));
+  const auto at = [&](double x, double y) { return img.at(int(2 * x), int(2 * y)); };
   const Color colors[] = {okabe_ito::blue, okabe_ito::vermillion};
   for (std::size_t c = 0; c < 2; ++c)
     for (std::size_t s = 0; s < 2; ++s) {
       SCOPED_TRACE("category " + std::to_string(c) + " series " + std::to_string(s));
       const Rect r = barRect(pl.x, pl.y, c, s, 2, b.series[s].values[c]);
-      const Rgba8 inside = at(r.x + r.w / 2, r.y + r.h / 2);
+      const raster::Rgba8 inside = at(r.x + r.w / 2, r.y + r.h / 2);
       EXPECT_NEAR(inside.r, 255 * colors[s].r, 1.5);
       EXPECT_NEAR(inside.g, 255 * colors[s].g, 1.5);
       EXPECT_NEAR(inside.b, 255 * colors[s].b, 1.5);
       // White 2 pt above the bar's top and beside its outer edges.
-      EXPECT_EQ(at(r.x + r.w / 2, r.y - 2.0), (Rgba8{255, 255, 255, 255}));
+      EXPECT_EQ(at(r.x + r.w / 2, r.y - 2.0), (raster::Rgba8{255, 255, 255, 255}));
       const double beside = s == 0 ? r.x - 2.0 : r.right() + 2.0;
-      EXPECT_EQ(at(beside, r.y + r.h / 2), (Rgba8{255, 255, 255, 255}));
+      EXPECT_EQ(at(beside, r.y + r.h / 2), (raster::Rgba8{255, 255, 255, 255}));
     }
 }
 
