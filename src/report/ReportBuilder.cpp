@@ -561,8 +561,7 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
   summary["claims"] = claims;
   summary["model"] = sections.summary_model;
   summary["runs"] = runs;
-  files::writeFileAtomic(dir / "summary.json", summary.dump(2) + "
-");
+  files::writeFileAtomic(dir / "summary.json", summary.dump(2) + "\n");
   return summary;
 }
 
