@@ -14,5 +14,6 @@ Action addRunCommand(CLI::App& app);
 Action addFuzzyCommand(CLI::App& app);
 Action addReportCommand(CLI::App& app);
 Action addShowCommand(CLI::App& app);
+Action addCompareCommand(CLI::App& app);
 
 }  // namespace spacearm::cli

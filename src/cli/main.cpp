@@ -10,7 +10,7 @@
 
 namespace {
 
-constexpr const char* kCommands[] = {"dem", "run", "fuzzy", "report", "show", "help"};
+constexpr const char* kCommands[] = {"dem", "run", "fuzzy", "report", "show", "compare", "help"};
 
 std::string commandList() {
   std::string out;
@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   spacearm::cli::Action fuzzy = spacearm::cli::addFuzzyCommand(app);
   spacearm::cli::Action report = spacearm::cli::addReportCommand(app);
   spacearm::cli::Action show = spacearm::cli::addShowCommand(app);
+  spacearm::cli::Action compare = spacearm::cli::addCompareCommand(app);
   auto* help = app.add_subcommand("help", "Print the help of spacearm, or of one command");
   std::string help_topic;
   help->add_option("command", help_topic, "The command (" + commandList() + ")");
@@ -88,6 +89,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("fuzzy")) return fuzzy();
     if (app.got_subcommand("report")) return report();
     if (app.got_subcommand("show")) return show();
+    if (app.got_subcommand("compare")) return compare();
   } catch (const spacearm::scenario::ScenarioError& e) {
     std::cerr << "spacearm: " << e.what() << "\n";
     return 2;

@@ -5,6 +5,7 @@ add_subdirectory(files)
 add_subdirectory(raster)
 add_subdirectory(plot)
 add_subdirectory(render)
+add_subdirectory(compare)
 
 # The report proper: it reads finished runs as data and writes figures, frames, pages, summary.
 # figures/ the per-run, model and fuzzy figures; frames/ the arm frames; pages/ the HTML pages;

@@ -1,6 +1,8 @@
 // The JSON form of RunMetrics.
 #include "report/MetricsJson.h"
 
+#include "report/audit/Provenance.h"
+
 namespace spacearm::report {
 
 namespace {
@@ -13,6 +15,9 @@ nlohmann::json metricsJson(const std::string& case_name, const std::string& cont
                            const std::string& failure, const std::optional<sim::RunMetrics>& m) {
   nlohmann::json j = {{"case", case_name}, {"controller", controller}, {"ok", ok && m.has_value()}};
   if (!ok) j["failure"] = failure;
+  const nlohmann::json program = provenance();
+  j["format_version"] = kFormatVersion;
+  j["program"] = {{"version", program["version"]}, {"commit", program["commit"]}};
   nlohmann::json joints = nlohmann::json::object();
   if (m)
     for (std::size_t k = 0; k < m->joints.size(); ++k) {

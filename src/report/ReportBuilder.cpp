@@ -556,6 +556,7 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
   files::writeFileAtomic(dir / "index.html", pages.renderIndex(index));
 
   nlohmann::json summary;
+  summary["format_version"] = kFormatVersion;
   summary["program"] = provenance();
   summary["scenarios"] = scenarios;
   summary["claims"] = claims;

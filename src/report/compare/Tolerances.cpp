@@ -1,0 +1,199 @@
+// The tolerance table and the tolerance file.
+#include "report/compare/Tolerances.h"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "report/compare/CompareError.h"
+
+namespace spacearm::report::compare {
+
+namespace {
+
+std::string leafOf(const std::string& path) {
+  const auto dot = path.rfind('.');
+  return dot == std::string::npos ? path : path.substr(dot + 1);
+}
+
+// "tau2" -> "tau"; a name without joint digits is its own stem.
+std::string stemOf(const std::string& column) {
+  std::size_t end = column.size();
+  while (end > 0 && std::isdigit(static_cast<unsigned char>(column[end - 1]))) --end;
+  return end == 0 ? column : column.substr(0, end);
+}
+
+bool contains(const std::vector<std::string>& names, const std::string& s) {
+  return std::find(names.begin(), names.end(), s) != names.end();
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+class FileReader {
+ public:
+  explicit FileReader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const toml::source_region& at, const std::string& key,
+                         const std::string& what) const {
+    throw CompareError(file_ + ":" + std::to_string(at.begin.line) + ":" +
+                       std::to_string(at.begin.column) + ": " + key + ": " + what);
+  }
+
+  double nonNegative(const toml::node& n, const std::string& key) const {
+    if (!n.is_number()) fail(n.source(), key, "must be a number");
+    const double x = n.value<double>().value_or(-1);
+    if (!std::isfinite(x) || x < 0) fail(n.source(), key, "must be a finite number >= 0");
+    return x;
+  }
+
+  // NAME = { rtol = R, atol = A }: the keys given replace those of `base`.
+  Tolerance tolerance(const toml::node& n, const std::string& key, Tolerance base) const {
+    const toml::table* t = n.as_table();
+    if (!t) fail(n.source(), key, "must be a table { rtol = R, atol = A }");
+    for (const auto& [k, v] : *t) {
+      const std::string name(k.str());
+      if (name == "rtol")
+        base.rtol = nonNegative(v, key + ".rtol");
+      else if (name == "atol")
+        base.atol = nonNegative(v, key + ".atol");
+      else
+        fail(k.source(), key + "." + name, "unknown key (rtol, atol)");
+    }
+    return base;
+  }
+
+  void read(const toml::table& root, ToleranceSettings& s) const {
+    for (const auto& [k, v] : root) {
+      const std::string section(k.str());
+      const toml::table* t = v.as_table();
+      if (section != "metrics" && section != "trace" && section != "images")
+        fail(k.source(), section, "unknown table (metrics, trace, images)");
+      if (!t) fail(v.source(), section, "must be a table");
+      for (const auto& [ek, ev] : *t) {
+        const std::string name(ek.str());
+        const std::string key = section + "." + name;
+        if (section == "metrics") {
+          if (!contains(metricNames(), leafOf(name)))
+            fail(ek.source(), key, "not a metric of metrics.json (" + joined(metricNames()) + ")");
+          s.metrics[name] = tolerance(ev, key, s.numbers);
+        } else if (section == "trace") {
+          if (!contains(traceColumnStems(), stemOf(name)))
+            fail(ek.source(), key, "not a trace column (" + joined(traceColumnStems()) + ")");
+          s.trace[name] = tolerance(ev, key, s.numbers);
+        } else if (name == "max_channel") {
+          const double x = nonNegative(ev, key);
+          if (x > 255 || x != std::floor(x)) fail(ev.source(), key, "must be an integer 0 to 255");
+          s.images.max_channel = static_cast<int>(x);
+        } else if (name == "share") {
+          const double x = nonNegative(ev, key);
+          if (x > 1) fail(ev.source(), key, "must be in [0, 1]");
+          s.images.share = x;
+        } else {
+          fail(ek.source(), key, "unknown key (max_channel, share)");
+        }
+      }
+    }
+  }
+
+ private:
+  std::string file_;
+};
+
+}  // namespace
+
+bool Tolerance::admits(double baseline, double changed) const {
+  if (std::isnan(baseline) || std::isnan(changed))
+    return std::isnan(baseline) && std::isnan(changed);
+  if (baseline == changed) return true;  // also equal infinities
+  return std::fabs(changed - baseline) <= atol + rtol * std::fabs(baseline);
+}
+
+const std::vector<std::string>& metricNames() {
+  static const std::vector<std::string> names = {"iae",
+                                                 "ise",
+                                                 "itae",
+                                                 "overshoot_pct",
+                                                 "settling_time_s",
+                                                 "steady_state_error",
+                                                 "peak_torque",
+                                                 "effort",
+                                                 "chattering",
+                                                 "base_rotation_max",
+                                                 "base_rotation_final",
+                                                 "disturbance_peak",
+                                                 "recovery_time_s",
+                                                 "time_outside_boundary_s",
+                                                 "dV_positive_share",
+                                                 "dVM_positive_share"};
+  return names;
+}
+
+const std::vector<MetricToleranceEntry>& metricToleranceTable() {
+  static const std::vector<MetricToleranceEntry> table = {
+      {"chattering",
+       {1e-3, 1e-9},
+       "a sum over control samples: a sign change that moves by one sample moves it"},
+      {"time_outside_boundary_s",
+       {1e-3, 1e-9},
+       "a sum over samples of |S| beyond the boundary layer: one sample in or out moves it"},
+      {"dV_positive_share",
+       {0, 1},
+       "the sign of dV/dt is rounding noise where V is constant; the claims audit compares what "
+       "matters (share above zero), so only present vs null counts"},
+      {"dVM_positive_share", {0, 1}, "as dV_positive_share, for dV_M/dt"}};
+  return table;
+}
+
+const std::vector<std::string>& traceColumnStems() {
+  static const std::vector<std::string> stems = {
+      "t",       "q",    "dq",   "tau",  "base_yaw", "base_qw", "base_qx", "base_qy",
+      "base_qz", "ee_x", "ee_y", "ee_z", "com_x",    "com_y",   "com_z",   "L_x",
+      "L_y",     "L_z",  "ke",   "qd",   "e",        "de",      "S",       "V",
+      "dV",      "VM",   "dVM",  "Kp",   "Kd",       "Ki",      "dist"};
+  return stems;
+}
+
+Tolerance ToleranceSettings::forMetric(const std::string& path) const {
+  const std::string leaf = leafOf(path);
+  if (auto it = metrics.find(path); it != metrics.end()) return it->second;
+  if (auto it = metrics.find(leaf); it != metrics.end()) return it->second;
+  for (const auto& e : metricToleranceTable())
+    if (e.metric == leaf)
+      return {std::max(e.at_least.rtol, numbers.rtol), std::max(e.at_least.atol, numbers.atol)};
+  return numbers;
+}
+
+Tolerance ToleranceSettings::forColumn(const std::string& column) const {
+  if (auto it = trace.find(column); it != trace.end()) return it->second;
+  if (auto it = trace.find(stemOf(column)); it != trace.end()) return it->second;
+  return numbers;
+}
+
+void readToleranceFile(const std::filesystem::path& file, ToleranceSettings& settings) {
+  const std::string name = file.string();
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw CompareError(name + ": is a directory");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw CompareError(name + ": no such file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  toml::table root;
+  try {
+    root = toml::parse(text.str(), name);
+  } catch (const toml::parse_error& e) {
+    throw CompareError(name + ":" + std::to_string(e.source().begin.line) + ":" +
+                       std::to_string(e.source().begin.column) + ": " +
+                       std::string(e.description()));
+  }
+  FileReader(name).read(root, settings);
+}
+
+}  // namespace spacearm::report::compare

@@ -1,0 +1,87 @@
+// Metrics by tolerance, verdicts exactly.
+#include "report/compare/ValueDifference.h"
+
+namespace spacearm::report::compare {
+
+namespace {
+
+void flatten(const nlohmann::json& j, const std::string& prefix,
+             std::map<std::string, nlohmann::json>& out) {
+  if (j.is_object()) {
+    for (const auto& [k, v] : j.items()) {
+      if (prefix.empty() && (k == "format_version" || k == "program")) continue;
+      flatten(v, prefix.empty() ? k : prefix + "." + k, out);
+    }
+  } else if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i) flatten(j[i], prefix + "." + std::to_string(i), out);
+  } else {
+    out[prefix] = j;
+  }
+}
+
+bool same(const nlohmann::json& a, const nlohmann::json& b, const Tolerance& t) {
+  if (a.is_number() && b.is_number()) return t.admits(a.get<double>(), b.get<double>());
+  return a == b;
+}
+
+std::map<std::string, nlohmann::json> claimsByText(const nlohmann::json& summary) {
+  std::map<std::string, nlohmann::json> claims;
+  if (summary.contains("claims") && summary["claims"].is_array())
+    for (const auto& c : summary["claims"])
+      if (c.contains("claim")) claims[c["claim"].get<std::string>()] = c;
+  return claims;
+}
+
+std::string field(const nlohmann::json& claim, const char* key) {
+  return claim.contains(key) && claim[key].is_string() ? claim[key].get<std::string>() : "";
+}
+
+}  // namespace
+
+std::map<std::string, nlohmann::json> flattenMetrics(const nlohmann::json& metrics) {
+  std::map<std::string, nlohmann::json> out;
+  flatten(metrics, "", out);
+  return out;
+}
+
+std::size_t compareMetrics(const std::string& run, const nlohmann::json& baseline,
+                           const nlohmann::json& changed, const ToleranceSettings& tolerances,
+                           Comparison& out) {
+  const auto a = flattenMetrics(baseline), b = flattenMetrics(changed);
+  std::size_t compared = 0;
+  for (const auto& [path, va] : a) {
+    const auto it = b.find(path);
+    if (it == b.end()) {
+      out.one_sided.push_back({"metric", run + ": " + path, true});
+      continue;
+    }
+    ++compared;
+    const Tolerance t = tolerances.forMetric(path);
+    if (!same(va, it->second, t)) out.metrics.push_back({run, path, va, it->second, t});
+  }
+  for (const auto& [path, vb] : b)
+    if (!a.count(path)) out.one_sided.push_back({"metric", run + ": " + path, false});
+  return compared;
+}
+
+std::size_t compareClaims(const nlohmann::json& baseline_summary,
+                          const nlohmann::json& changed_summary, Comparison& out) {
+  const auto a = claimsByText(baseline_summary), b = claimsByText(changed_summary);
+  std::size_t compared = 0;
+  for (const auto& [text, ca] : a) {
+    const auto it = b.find(text);
+    if (it == b.end()) {
+      out.one_sided.push_back({"claim", text, true});
+      continue;
+    }
+    ++compared;
+    if (field(ca, "verdict") != field(it->second, "verdict"))
+      out.claims.push_back({text, field(ca, "verdict"), field(it->second, "verdict"),
+                            field(ca, "evidence"), field(it->second, "evidence")});
+  }
+  for (const auto& [text, cb] : b)
+    if (!a.count(text)) out.one_sided.push_back({"claim", text, false});
+  return compared;
+}
+
+}  // namespace spacearm::report::compare
