@@ -3,6 +3,7 @@ add_subdirectory(files)
 add_subdirectory(raster)
 add_subdirectory(plot)
 add_subdirectory(render)
+add_subdirectory(compare)
 
 # The report proper, its folders mirrored: figures/, frames/, pages/, audit/.
 spacearm_add_test(report_test

@@ -113,6 +113,7 @@ bool Tolerance::admits(double baseline, double changed) const {
   if (std::isnan(baseline) || std::isnan(changed))
     return std::isnan(baseline) && std::isnan(changed);
   if (baseline == changed) return true;  // also equal infinities
+  if (std::isinf(baseline) || std::isinf(changed)) return false;
   return std::fabs(changed - baseline) <= atol + rtol * std::fabs(baseline);
 }
 
