@@ -21,3 +21,24 @@ add_test(NAME InstalledCopy.MakesTheSameReportElsewhere
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/InstalledCopy.sh ${CMAKE_BINARY_DIR} ${SPACEARM_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/installed-copy)
 set_tests_properties(InstalledCopy.MakesTheSameReportElsewhere PROPERTIES TIMEOUT 600)
+
+# The compare tests read three reports of 0.5 s cases, made once: the baseline, the same case with
+# one gain of pid changed, and the baseline's case beside a second case.
+set(compare_dir ${CMAKE_CURRENT_BINARY_DIR}/compare-reports)
+set(cases ${SPACEARM_SOURCE_DIR}/tests/cli)
+add_test(NAME compare_command_reports
+  COMMAND sh -c "rm -rf '${compare_dir}' && mkdir -p '${compare_dir}' && \
+'$<TARGET_FILE:spacearm>' report '${cases}/compare-base.toml' --out '${compare_dir}/base' --jobs 2 && \
+'$<TARGET_FILE:spacearm>' report '${cases}/compare-gain.toml' --out '${compare_dir}/gain' --jobs 2 && \
+'$<TARGET_FILE:spacearm>' report '${cases}/compare-base.toml' '${cases}/compare-other.toml' --out '${compare_dir}/two' --jobs 2")
+set_tests_properties(compare_command_reports PROPERTIES FIXTURES_SETUP compare_reports TIMEOUT 600)
+spacearm_add_test(compare_command_test SOURCES CompareCommandTest.cpp
+  LIBS nlohmann_json::nlohmann_json
+  PROPERTIES FIXTURES_REQUIRED compare_reports)
+target_compile_definitions(compare_command_test PRIVATE SPACEARM_COMPARE_DIR="${compare_dir}")
+add_dependencies(compare_command_test spacearm)
+# docs/ci-example.sh as written, the built spacearm injected through SPACEARM.
+add_test(NAME CiExample.RunsAsWritten
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/CiExample.sh $<TARGET_FILE:spacearm> ${SPACEARM_SOURCE_DIR}
+          ${compare_dir} ${CMAKE_CURRENT_BINARY_DIR}/ci-example)
+set_tests_properties(CiExample.RunsAsWritten PROPERTIES FIXTURES_REQUIRED compare_reports TIMEOUT 600)

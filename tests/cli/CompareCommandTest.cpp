@@ -1,0 +1,160 @@
+// `spacearm compare` through the real executable, on reports of 0.5 s cases made once by the
+// compare_command_reports fixture: identical reports, one gain changed, a case missing, bad
+// input, the output folder's rules, tolerance files.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/Spacearm.h"
+
+namespace spacearm::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kReports = SPACEARM_COMPARE_DIR;
+
+std::string q(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
+
+Result compare(const fs::path& a, const fs::path& b, const std::string& more = "") {
+  return spacearm("compare " + q(a) + " " + q(b) + (more.empty() ? "" : " " + more));
+}
+
+nlohmann::json json(const fs::path& p) {
+  return nlohmann::json::parse(readFile(p));
+}
+
+TEST(CompareCommand, IdenticalReportsExitZeroAndListNothing) {
+  const fs::path out = freshDir("compare", "same") / "out";
+  const Result r = compare(kReports / "base", kReports / "base", "--out " + q(out));
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(has(r, "nothing moved beyond tolerance (2 runs, ")) << r.out;
+  EXPECT_FALSE(has(r, "\n  ")) << r.out;  // no line of the table
+  const nlohmann::json j = json(out / "compare.json");
+  EXPECT_EQ(j["moved"], false);
+  EXPECT_EQ(j["format_version"], 1);
+  EXPECT_EQ(j["compared"]["runs"], 2);
+  EXPECT_GT(j["compared"]["images"].get<int>(), 10);
+  for (const char* k :
+       {"metrics", "trace_columns", "time_grids", "claims", "images", "one_side_only"})
+    EXPECT_TRUE(j[k].empty()) << k;
+  const std::string page = readFile(out / "index.html");
+  EXPECT_NE(page.find("<style>"), std::string::npos);
+  EXPECT_NE(page.find("Nothing moved beyond tolerance."), std::string::npos);
+  EXPECT_EQ(page.find("http"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / ".spacearm-output"));
+
+  const Result quiet = compare(kReports / "base", kReports / "base", "--quiet");
+  EXPECT_EQ(quiet.status, 0);
+  EXPECT_EQ(quiet.out, "");
+}
+
+TEST(CompareCommand, OneGainChangedMovesThatControllersMetricsAndFigures) {
+  const fs::path out = freshDir("compare", "gain") / "out";
+  const Result r = compare(kReports / "base", kReports / "gain", "--out " + q(out));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_TRUE(has(r, "\n  metric        gain-case/pid: joints.2.iae  ")) << r.out;
+  EXPECT_TRUE(has(r, "\n  trace column  gain-case/pid: tau2  ")) << r.out;
+  EXPECT_TRUE(has(r, "\n  image         gain-case/compare-tau.png  ")) << r.out;
+  EXPECT_FALSE(has(r, "gain-case/fsmpid")) << r.out;  // the other controller did not move
+
+  // The values listed are those of the two metrics.json files.
+  const nlohmann::json j = json(out / "compare.json");
+  EXPECT_EQ(j["moved"], true);
+  const double iae_base = json(kReports / "base/gain-case/pid/metrics.json")["joints"]["2"]["iae"];
+  const double iae_gain = json(kReports / "gain/gain-case/pid/metrics.json")["joints"]["2"]["iae"];
+  ASSERT_NE(iae_base, iae_gain);
+  bool found = false;
+  for (const auto& m : j["metrics"])
+    if (m["run"] == "gain-case/pid" && m["metric"] == "joints.2.iae") {
+      found = true;
+      EXPECT_EQ(m["baseline"].get<double>(), iae_base);
+      EXPECT_EQ(m["new"].get<double>(), iae_gain);
+    }
+  EXPECT_TRUE(found);
+
+  // Each moved image: baseline, new and difference beside it, PNG files the page shows.
+  ASSERT_FALSE(j["images"].empty());
+  const std::string page = readFile(out / "index.html");
+  for (const auto& im : j["images"]) {
+    for (const char* k : {"baseline_copy", "new_copy", "difference"}) {
+      const std::string rel = im[k];
+      EXPECT_EQ(readFile(out / rel).substr(1, 3), "PNG") << rel;
+      EXPECT_NE(page.find("src=\"" + rel + "\""), std::string::npos) << rel;
+    }
+    EXPECT_EQ(readFile(out / im["baseline_copy"].get<std::string>()),
+              readFile(kReports / "base" / im["path"].get<std::string>()));
+    EXPECT_GT(im["differing_pixels"].get<int>(), 0);
+  }
+  EXPECT_NE(page.find(std::to_string(iae_base).substr(0, 6)), std::string::npos);
+}
+
+TEST(CompareCommand, ACaseOnOneSideIsListed) {
+  const Result fewer = compare(kReports / "two", kReports / "base");
+  EXPECT_EQ(fewer.status, 1) << fewer.out;
+  EXPECT_TRUE(has(fewer, "\n  only baseline case other-case")) << fewer.out;
+  EXPECT_FALSE(has(fewer, "gain-case/")) << fewer.out;
+  const Result more = compare(kReports / "base", kReports / "two");
+  EXPECT_EQ(more.status, 1) << more.out;
+  EXPECT_TRUE(has(more, "\n  only new      case other-case")) << more.out;
+}
+
+TEST(CompareCommand, BadInputIsExitTwoNamingThePathAndLeavesTheOutputAlone) {
+  const fs::path d = freshDir("compare", "bad");
+  const fs::path out = d / "out";
+  ASSERT_EQ(compare(kReports / "base", kReports / "base", "--out " + q(out)).status, 0);
+  const auto before = treeOf(out);
+
+  const Result missing = compare(d / "nope", kReports / "base", "--out " + q(out));
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_EQ(missing.out, "spacearm: compare: " + (d / "nope").string() + ": no such folder\n");
+
+  fs::create_directories(d / "foreign");
+  std::ofstream(d / "foreign" / "notes.txt") << "not a report\n";
+  const Result foreign = compare(kReports / "base", d / "foreign", "--out " + q(out));
+  EXPECT_EQ(foreign.status, 2);
+  EXPECT_TRUE(has(foreign, (d / "foreign").string() + ": neither a spacearm report"))
+      << foreign.out;
+
+  fs::copy(kReports / "base", d / "v2", fs::copy_options::recursive);
+  nlohmann::json summary = json(d / "v2" / "summary.json");
+  summary["format_version"] = 2;
+  std::ofstream(d / "v2" / "summary.json") << summary.dump(2);
+  const Result v2 = compare(kReports / "base", d / "v2", "--out " + q(out));
+  EXPECT_EQ(v2.status, 2);
+  EXPECT_TRUE(has(v2, (d / "v2" / "summary.json").string() +
+                          ": format version 2, this spacearm compares format version 1"))
+      << v2.out;
+  EXPECT_EQ(treeOf(out), before);
+
+  // A folder of the user's files is not taken.
+  fs::create_directories(d / "mine");
+  std::ofstream(d / "mine" / "thesis.tex") << "x";
+  const Result mine = compare(kReports / "base", kReports / "base", "--out " + q(d / "mine"));
+  EXPECT_EQ(mine.status, 2);
+  EXPECT_FALSE(fs::exists(d / "mine" / "index.html"));
+}
+
+TEST(CompareCommand, ATolerancesFileOverridesAndItsBadKeysAreLocated) {
+  const fs::path d = freshDir("compare", "tol");
+  std::ofstream(d / "loose.toml") << "[metrics]\niae = { rtol = 1 }\n[images]\nmax_channel = 255\n";
+  const Result loose =
+      compare(kReports / "base", kReports / "gain", "--tolerances " + q(d / "loose.toml"));
+  EXPECT_EQ(loose.status, 1) << loose.out;
+  EXPECT_FALSE(has(loose, ": joints.2.iae ")) << loose.out;
+  EXPECT_TRUE(has(loose, "gain-case/pid: joints.2.ise ")) << loose.out;
+  EXPECT_FALSE(has(loose, "\n  image ")) << loose.out;
+
+  std::ofstream(d / "bad.toml") << "[metrics]\n\"joints.2.iea\" = { rtol = 1 }\n";
+  const Result bad =
+      compare(kReports / "base", kReports / "gain", "--tolerances " + q(d / "bad.toml"));
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_TRUE(has(bad, "spacearm: compare: " + (d / "bad.toml").string() +
+                           ":2:1: metrics.joints.2.iea: not a metric of metrics.json"))
+      << bad.out;
+}
+
+}  // namespace
+}  // namespace spacearm::testing
