@@ -1,9 +1,14 @@
 # Runs docs/ci-example.sh as written, with the built spacearm injected: against a baseline of
-# the same case (exit 0) and one made with another gain (exit 1), the compare page each time.
+# the same case (exit 0) and one made with another gain (exit 1), the compare page each time;
+# and docs/ci.md shows the script as it is.
 # Arguments: the spacearm executable, the source tree, the compare fixture's reports, a work dir.
 set -u
 exe=$1 src=$2 reports=$3 work=$4
 fail() { echo "CiExample: $*" >&2; exit 1; }
+
+# The page shows the script as it is.
+sed -n '/^```sh$/,/^```$/p' "$src/docs/ci.md" | sed '1d;$d' | cmp -s - "$src/docs/ci-example.sh" ||
+  fail "docs/ci.md does not show docs/ci-example.sh as it is"
 
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || fail "cannot make $work"
 cp "$src/tests/cli/compare-base.toml" my-case.toml

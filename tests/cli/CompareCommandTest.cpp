@@ -91,6 +91,25 @@ TEST(CompareCommand, OneGainChangedMovesThatControllersMetricsAndFigures) {
   EXPECT_NE(page.find(std::to_string(iae_base).substr(0, 6)), std::string::npos);
 }
 
+TEST(CompareCommand, RunOutputsCompareLikeReportsButNotWithThem) {
+  const fs::path d = freshDir("compare", "runs");
+  const std::string cases = std::string(SPACEARM_SOURCE_DIR) + "/tests/cli/";
+  ASSERT_EQ(spacearm("run " + cases + "compare-base.toml --out " + q(d / "base")).status, 0);
+  ASSERT_EQ(spacearm("run " + cases + "compare-gain.toml --out " + q(d / "gain")).status, 0);
+  const Result same = compare(d / "base", d / "base");
+  EXPECT_EQ(same.status, 0) << same.out;
+  EXPECT_TRUE(has(same, "nothing moved beyond tolerance (2 runs, ")) << same.out;
+  const Result moved = compare(d / "base", d / "gain");
+  EXPECT_EQ(moved.status, 1) << moved.out;
+  EXPECT_TRUE(has(moved, "\n  metric        pid: joints.2.iae  ")) << moved.out;
+  EXPECT_FALSE(has(moved, "fsmpid")) << moved.out;
+  const Result mixed = compare(d / "base", kReports / "base");
+  EXPECT_EQ(mixed.status, 2);
+  EXPECT_TRUE(has(mixed, (d / "base").string() + ": the output of spacearm run, compared with a "
+                                                 "report"))
+      << mixed.out;
+}
+
 TEST(CompareCommand, ACaseOnOneSideIsListed) {
   const Result fewer = compare(kReports / "two", kReports / "base");
   EXPECT_EQ(fewer.status, 1) << fewer.out;
