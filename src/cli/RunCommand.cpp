@@ -64,10 +64,11 @@ int runCase(scenario::Scenario sc, OutputStaging& staging, const std::filesystem
     // An open-loop scenario writes its trace.csv; a closed-loop one a folder per controller.
     const std::filesystem::path dir = openLoopOnly(sc) ? base : base / controller;
     staging.write(dir / "trace.csv", r.trace.toCsv());
-    if (!openLoopOnly(sc))
-      staging.write(
-          dir / "metrics.json",
-          report::metricsJson(sc.name, controller, r.ok, r.failure, run.metrics).dump(2) + "\n");
+    if (!openLoopOnly(sc)) {
+      const nlohmann::json m =
+          report::metricsJson(sc.name, controller, r.ok, r.failure, run.metrics);
+      staging.write(dir / "metrics.json", report::metricsFile(m).dump(2) + "\n");
+    }
     if (r.ok) {
       std::cerr << "spacearm: " << label << ": " << r.trace.rowCount() << " rows, " << r.steps
                 << " steps -> " << (std::filesystem::path(shown_root) / dir).string() << "\n";

@@ -15,9 +15,6 @@ nlohmann::json metricsJson(const std::string& case_name, const std::string& cont
                            const std::string& failure, const std::optional<sim::RunMetrics>& m) {
   nlohmann::json j = {{"case", case_name}, {"controller", controller}, {"ok", ok && m.has_value()}};
   if (!ok) j["failure"] = failure;
-  const nlohmann::json program = provenance();
-  j["format_version"] = kFormatVersion;
-  j["program"] = {{"version", program["version"]}, {"commit", program["commit"]}};
   nlohmann::json joints = nlohmann::json::object();
   if (m)
     for (std::size_t k = 0; k < m->joints.size(); ++k) {
@@ -43,6 +40,13 @@ nlohmann::json metricsJson(const std::string& case_name, const std::string& cont
   j["dV_positive_share"] = m ? orNull(m->dV_positive_share) : nullptr;
   j["dVM_positive_share"] = m ? orNull(m->dVM_positive_share) : nullptr;
   return j;
+}
+
+nlohmann::json metricsFile(nlohmann::json metrics) {
+  const nlohmann::json program = provenance();
+  metrics["format_version"] = kFormatVersion;
+  metrics["program"] = {{"version", program["version"]}, {"commit", program["commit"]}};
+  return metrics;
 }
 
 }  // namespace spacearm::report

@@ -1,5 +1,5 @@
 // metrics.json: one closed-loop run's metrics, keys and definitions as in docs/metrics.md (null
-// where not applicable), with the format version and the program that wrote them.
+// where not applicable); the file adds the format version and the program that wrote it.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -13,5 +13,9 @@ namespace spacearm::report {
 
 nlohmann::json metricsJson(const std::string& case_name, const std::string& controller, bool ok,
                            const std::string& failure, const std::optional<sim::RunMetrics>& m);
+
+// The metrics as the file holds them: with "format_version" and "program": {"version",
+// "commit"} (the summary's runs and the pages show the metrics alone).
+nlohmann::json metricsFile(nlohmann::json metrics);
 
 }  // namespace spacearm::report

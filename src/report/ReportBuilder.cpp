@@ -323,7 +323,7 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
     files::writeFileAtomic(run_dir / "trace.csv", run.result.trace.toCsv());
     nlohmann::json m =
         metricsJson(sc.name, run.controller, run.result.ok, run.result.failure, run.metrics);
-    files::writeFileAtomic(run_dir / "metrics.json", m.dump(2) + "\n");
+    files::writeFileAtomic(run_dir / "metrics.json", metricsFile(m).dump(2) + "\n");
     out.runs.push_back(m);
     case_ok = case_ok && run.result.ok;
     if (run.result.ok) labeled.push_back({run.controller, &run.result.trace});

@@ -26,6 +26,23 @@ nlohmann::json json(const fs::path& p) {
   return nlohmann::json::parse(readFile(p));
 }
 
+TEST(CompareCommand, TheReportsFilesCarryTheFormatVersion) {
+  const nlohmann::json summary = json(kReports / "base/summary.json");
+  EXPECT_EQ(summary["format_version"], 1);
+  const std::string commit = summary["program"]["commit"];
+  EXPECT_FALSE(commit.empty());
+  for (const char* run : {"fsmpid", "pid"}) {
+    const nlohmann::json m = json(kReports / "base/gain-case" / run / "metrics.json");
+    EXPECT_EQ(m["format_version"], 1) << run;
+    EXPECT_EQ(m["program"]["commit"], commit) << run;
+    EXPECT_EQ(m["program"]["version"], summary["program"]["version"]) << run;
+  }
+  // The stamp is the file's: the summary's runs and the case page show the metrics alone.
+  for (const auto& r : summary["runs"]) EXPECT_FALSE(r.contains("format_version"));
+  EXPECT_EQ(readFile(kReports / "base/gain-case/index.html").find("format_version"),
+            std::string::npos);
+}
+
 TEST(CompareCommand, IdenticalReportsExitZeroAndListNothing) {
   const fs::path out = freshDir("compare", "same") / "out";
   const Result r = compare(kReports / "base", kReports / "base", "--out " + q(out));

@@ -1,4 +1,5 @@
 // The compare page: what moved, each moved image as baseline, new and difference side by side.
+#include <cctype>
 #include <cstdio>
 
 #include "report/compare/CompareOutput.h"

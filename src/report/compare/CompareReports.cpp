@@ -16,8 +16,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// readReportSide has parsed it once (to check its format version): it is JSON.
 nlohmann::json readMetrics(const fs::path& file) {
-  return nlohmann::json::parse(readText(file));  // parsed once already by readReportSide
+  return nlohmann::json::parse(readText(file));
 }
 
 raster::Image readPng(const fs::path& file, const std::string& bytes) {

@@ -62,11 +62,14 @@ ReportSide readReportSide(const fs::path& root) {
     side.summary = readJson(summary);
     checkFormatVersion(side.summary, summary);
   }
-  // Staging folders and markers (dot names) are spacearm's bookkeeping, not output.
+  // Staging folders and markers (dot names) are spacearm's bookkeeping, not output; a compare
+  // output kept inside a report (--out new/compare) is not part of it.
   for (auto it = fs::recursive_directory_iterator(root, ec); !ec && it != fs::end(it);
        it.increment(ec)) {
-    if (hidden(it->path())) {
-      if (it->is_directory()) it.disable_recursion_pending();
+    std::error_code ignored;
+    const bool is_folder = it->is_directory(ignored);
+    if (hidden(it->path()) || (is_folder && fs::exists(it->path() / "compare.json", ignored))) {
+      if (is_folder) it.disable_recursion_pending();
       continue;
     }
     if (!it->is_regular_file()) continue;

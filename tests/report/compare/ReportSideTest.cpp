@@ -36,6 +36,8 @@ TEST(ReportSide, AReportsRunsAndImages) {
   write(d.path() / "case" / "pid" / "fig.png", "");
   write(d.path() / "model" / "a.png", "");
   write(d.path() / ".case.spacearm-staging-1" / "x" / "trace.csv", "t\n");
+  write(d.path() / "compare" / "compare.json", "{}");  // a compare output kept inside
+  write(d.path() / "compare" / "images" / "1-x-difference.png", "");
   const ReportSide s = readReportSide(d.path());
   EXPECT_TRUE(s.report);
   ASSERT_EQ(s.runs.size(), 1u);
