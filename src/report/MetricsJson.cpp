@@ -1,6 +1,8 @@
 // The JSON form of RunMetrics.
 #include "report/MetricsJson.h"
 
+#include "report/audit/Provenance.h"
+
 namespace spacearm::report {
 
 namespace {
@@ -39,6 +41,13 @@ nlohmann::json metricsJson(const std::string& case_name, const std::string& cont
   j["dV_positive_share"] = m ? orNull(m->dV_positive_share) : nullptr;
   j["dVM_positive_share"] = m ? orNull(m->dVM_positive_share) : nullptr;
   return j;
+}
+
+nlohmann::json metricsFile(nlohmann::json metrics) {
+  const nlohmann::json program = provenance();
+  metrics["format_version"] = kFormatVersion;
+  metrics["program"] = {{"version", program["version"]}, {"commit", program["commit"]}};
+  return metrics;
 }
 
 }  // namespace spacearm::report

@@ -1,16 +1,22 @@
 // metrics.json: one run's metrics, keys and definitions as in docs/metrics.md (null where not
-// applicable, as every metric of an open-loop run); "ok" says the run completed.
+// applicable, as every metric of an open-loop run); "ok" says the run completed. The file adds
+// the format version and the program that wrote it.
 #pragma once
 
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
+#include "report/FormatVersion.h"
 #include "sim/RunMetrics.h"
 
 namespace spacearm::report {
 
 nlohmann::json metricsJson(const std::string& case_name, const std::string& controller, bool ok,
                            const std::string& failure, const std::optional<sim::RunMetrics>& m);
+
+// The metrics as the file holds them: with "format_version" and "program": {"version",
+// "commit"} (the summary's runs and the pages show the metrics alone).
+nlohmann::json metricsFile(nlohmann::json metrics);
 
 }  // namespace spacearm::report

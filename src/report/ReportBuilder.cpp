@@ -439,7 +439,7 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
     files::writeFileAtomic(run_dir / "trace.csv", run.result.trace.toCsv());
     nlohmann::json m =
         metricsJson(sc.name, run.controller, run.result.ok, run.result.failure, run.metrics);
-    files::writeFileAtomic(run_dir / "metrics.json", m.dump(2) + "\n");
+    files::writeFileAtomic(run_dir / "metrics.json", metricsFile(m).dump(2) + "\n");
     out.runs.push_back(m);
     case_ok = case_ok && run.result.ok;
     if (run.result.ok && !open_loop) labeled.push_back({run.controller, &run.result.trace});
@@ -699,6 +699,7 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
   files::writeFileAtomic(dir / "index.html", pages.renderIndex(index));
 
   nlohmann::json summary;
+  summary["format_version"] = kFormatVersion;
   summary["program"] = provenance();
   summary["scenarios"] = scenarios;
   summary["claims"] = claims;
