@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -275,13 +276,20 @@ Eigen::Matrix3d readInertia(const Table& t, const std::string& key, const Eigen:
   return I;
 }
 
+// A vector already unit to the last few bits is kept as it is: normalising it again can move
+// its last digit, and a resolved scenario (ScenarioWriter) must read back to the same numbers.
+constexpr double kUnitNormSlack = 4 * std::numeric_limits<double>::epsilon();
+Eigen::Vector3d normalizedOnce(const Eigen::Vector3d& v) {
+  return std::abs(v.norm() - 1) <= kUnitNormSlack ? v : v.normalized();
+}
+
 // A joint axis: any direction, normalised; its norm must be far from 0 so the direction is sure.
 Eigen::Vector3d readAxis(const Table& b) {
   const Eigen::Vector3d axis = b.vec3("axis", Eigen::Vector3d::UnitZ(), closed(-1e6, 1e6));
   if (axis.norm() == 0) b.fail("axis", "must not be the zero vector");
   if (!(axis.norm() >= 1e-6))
     b.fail("axis", "must have a norm of at least 1e-6 (got " + shortText(axis.norm()) + ")");
-  return axis.normalized();
+  return normalizedOnce(axis);
 }
 
 // The [[X.body]] array of a table: the base first, then each arm link.
@@ -636,7 +644,7 @@ void readInitial(const Table& init, int n, plant::InitialConditions& ic) {
     init.fail("base_attitude",
               "must be a unit quaternion [w, x, y, z] (norm within 1e-6 of 1; got norm " +
                   shortText(qa.norm()) + ")");
-  ic.base_attitude = qa.normalized();
+  ic.base_attitude = std::abs(qa.norm() - 1) <= kUnitNormSlack ? qa : qa.normalized();
   ic.base_angular_velocity = init.vec3("base_angular_velocity", Eigen::Vector3d::Zero(), kAnyRate);
 }
 
@@ -771,9 +779,9 @@ Scenario readScenario(const toml::table& root, const std::string& file) {
   readControllers(top, sc);
   checkModeKeys(top, sc);
   sc.torques = readPerJoint(top, "torque", n, sim::TorqueProfile{}, readTorque);
-  sc.references = readPerJoint(top, "reference", n,
-                               control::Reference(control::StepReference{0.0, 0.0, 0.0}),
-                               readReference);
+  sc.references =
+      readPerJoint(top, "reference", n, control::Reference(control::StepReference{0.0, 0.0, 0.0}),
+                   readReference);
   sc.disturbances = readDisturbances(top, n);
   if (auto c = top.table("control")) readControl(*c, sc);
   if (auto e = top.table("estimate")) sc.estimate = readEstimate(*e, sc.system);

@@ -168,8 +168,8 @@ TEST(ScenarioWriter, AUsersCaseWithEverySectionReadsBackAndRunsTheSame) {
   // Prescribed torques have no effect without the open-loop run: not written.
   EXPECT_EQ(text.find("[[torque]]"), std::string::npos);
   EXPECT_EQ(resolvedScenarioToml(reread(sc)), text);
-  // The out-of-plane axis is normalised when read; its digits read back within rounding.
-  expectSameTraces(sc, 1.5, 1e-12);
+  // The out-of-plane axis is normalised when read, once: its written digits read back exactly.
+  expectSameTraces(sc, 1.5, 0);
 }
 
 TEST(ScenarioWriter, AnOpenLoopCaseKeepsItsTorquesAndNoControl) {
