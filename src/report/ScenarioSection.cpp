@@ -233,7 +233,10 @@ json scenarioSection(const scenario::Scenario& sc, const std::string& toml_link)
   if (sc.controllers.size() > (open_loop ? 1u : 0u)) {
     tables.push_back(controlTable(sc));
     tables.push_back(referencesTable(sc));
-    if (!sc.disturbances.empty()) tables.push_back(disturbancesTable(sc));
+    // Only a case with a disturbance step gets the table (the list holds one entry per joint).
+    if (std::any_of(sc.disturbances.begin(), sc.disturbances.end(),
+                    [](const auto& steps) { return !steps.empty(); }))
+      tables.push_back(disturbancesTable(sc));
     tables.push_back(sc.estimate
                          ? bodiesTable("The controller's estimate of the bodies", *sc.estimate)
                          : table("The controller's estimate of the bodies", {"Estimate"},
