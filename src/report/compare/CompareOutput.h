@@ -12,6 +12,10 @@
 
 namespace spacearm::report::compare {
 
+// A compared value as the table and the page show it: a number in `digits` significant digits,
+// a string as it is, anything else as JSON.
+std::string valueText(const nlohmann::json& j, int digits);
+
 // One line saying whether anything moved and how much was compared, then a line for each thing
 // that moved or is on one side only.
 std::string comparisonText(const Comparison& c);

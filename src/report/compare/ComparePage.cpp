@@ -37,15 +37,10 @@ std::string escaped(const std::string& s) {
 }
 
 std::string g(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", x);
-  return buf;
+  return valueText(x, 9);
 }
-
 std::string value(const nlohmann::json& j) {
-  if (j.is_number()) return g(j.get<double>());
-  if (j.is_string()) return j.get<std::string>();
-  return j.dump();
+  return valueText(j, 9);
 }
 
 std::string cell(const std::string& s) {

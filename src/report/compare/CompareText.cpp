@@ -5,18 +5,23 @@
 
 namespace spacearm::report::compare {
 
+std::string valueText(const nlohmann::json& j, int digits) {
+  if (j.is_number()) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.*g", digits, j.get<double>());
+    return buf;
+  }
+  if (j.is_string()) return j.get<std::string>();
+  return j.dump();
+}
+
 namespace {
 
 std::string g(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
+  return valueText(x, 6);
 }
-
 std::string value(const nlohmann::json& j) {
-  if (j.is_number()) return g(j.get<double>());
-  if (j.is_string()) return j.get<std::string>();
-  return j.dump();
+  return valueText(j, 6);
 }
 
 void row(std::string& out, const std::string& what, const std::string& name,
