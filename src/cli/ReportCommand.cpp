@@ -34,10 +34,12 @@ struct ReportOptions {
   double max_wall = kDefaultMaxWall;
 };
 
-// The default report: the paper's cases and their model-uncertainty variants.
+// The default report: the paper's cases and their model-uncertainty variants, then a case
+// beyond the paper (a 6-joint spatial arm).
 const char* kDefaultCases[] = {"paper-pulse",          "paper-step",
                                "paper-disturbance",    "paper-pulse-uncertain",
-                               "paper-step-uncertain", "paper-disturbance-uncertain"};
+                               "paper-step-uncertain", "paper-disturbance-uncertain",
+                               "spatial-arm-step"};
 
 std::string readText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -114,8 +116,9 @@ int makeReport(const ReportOptions& o) {
 }  // namespace
 
 Action addReportCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "report", "Run the cases and write the reproduction report (default: the paper's cases)");
+  auto* cmd = app.add_subcommand("report",
+                                 "Run the cases and write the reproduction report (default: the "
+                                 "paper's cases and a spatial arm)");
   auto o = std::make_shared<ReportOptions>();
   cmd->add_option("scenarios", o->files, "Scenario files (default: the paper's cases, embedded)");
   addOutputOptions(*cmd, o->out, o->force, "reports");

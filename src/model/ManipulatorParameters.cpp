@@ -47,6 +47,15 @@ std::string bodyName(std::size_t i) {
 }
 }  // namespace
 
+bool sameSystem(const ManipulatorParameters& a, const ManipulatorParameters& b) {
+  if (a.bodies.size() != b.bodies.size() || a.joint_axes != b.joint_axes) return false;
+  for (std::size_t i = 0; i < a.bodies.size(); ++i) {
+    const auto &x = a.bodies[i], &y = b.bodies[i];
+    if (x.mass != y.mass || x.inertia != y.inertia || x.L != y.L || x.R != y.R) return false;
+  }
+  return true;
+}
+
 std::vector<std::string> validate(const ManipulatorParameters& p) {
   std::vector<std::string> problems;
   if (p.bodies.size() < 2) problems.push_back("the system needs a base and at least one arm link");

@@ -36,6 +36,9 @@ ManipulatorParameters planarChain(int arm_links);
 // Isotropic inertia diag(I, I, I), the reading of Table 4's scalar I_i.
 Eigen::Matrix3d isotropicInertia(double I);
 
+// The same bodies and axes, number for number (two cases simulate the same system).
+bool sameSystem(const ManipulatorParameters& a, const ManipulatorParameters& b);
+
 // Problems that make the parameters impossible, each naming the field (empty when valid).
 std::vector<std::string> validate(const ManipulatorParameters& p);
 

@@ -25,6 +25,8 @@ add_library(spacearm_report
   audit/Provenance.cpp
   MetricsJson.cpp
   ReportBuilder.cpp
+  ModelSection.cpp
+  SectionParts.cpp
   ScenarioSection.cpp
   ReportRun.cpp
   StageClock.cpp)

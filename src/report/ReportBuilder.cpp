@@ -13,8 +13,10 @@
 
 #include "model/DemParameters.h"
 #include "report/MetricsJson.h"
+#include "report/ModelSection.h"
 #include "report/ParallelFor.h"
 #include "report/ScenarioSection.h"
+#include "report/SectionParts.h"
 #include "report/audit/Claims.h"
 #include "report/audit/Provenance.h"
 #include "report/audit/Readings.h"
@@ -50,154 +52,8 @@ std::vector<std::string> jointKeys(std::size_t joints) {
   return keys;
 }
 
-std::string fixed(double x, int digits) {
-  if (!std::isfinite(x)) return "—";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
-  return buf;
-}
-std::string sci(double x) {
-  if (!std::isfinite(x)) return "—";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.2e", x);
-  return buf;
-}
 double number(const nlohmann::json& j) {
   return j.is_number() ? j.get<double>() : NAN;
-}
-
-nlohmann::json figureJson(const std::string& src, const std::string& alt,
-                          const std::string& caption) {
-  return {{"src", src}, {"alt", alt}, {"caption", caption}};
-}
-
-nlohmann::json saveFigureJson(const plot::Figure& fig, const plot::Fonts& fonts,
-                              const fs::path& dir, const std::string& rel_dir,
-                              const std::string& stem, const std::string& caption) {
-  plot::saveFigure(fig, fonts, dir / rel_dir / stem);
-  return figureJson(rel_dir + "/" + stem + ".png", fig.title, caption);
-}
-
-double maxAbsDifference(const sim::Trace& a, const sim::Trace& b,
-                        const std::vector<std::string>& columns) {
-  double d = 0;
-  for (const auto& c : columns)
-    for (std::size_t i = 0; i < std::min(a.rowCount(), b.rowCount()); ++i)
-      d = std::max(d, std::abs(a.column(c)[i] - b.column(c)[i]));
-  return d;
-}
-
-bool sameSystem(const model::ManipulatorParameters& a, const model::ManipulatorParameters& b) {
-  if (a.bodies.size() != b.bodies.size() || a.joint_axes != b.joint_axes) return false;
-  for (std::size_t i = 0; i < a.bodies.size(); ++i) {
-    const auto &x = a.bodies[i], &y = b.bodies[i];
-    if (x.mass != y.mass || x.inertia != y.inertia || x.L != y.L || x.R != y.R) return false;
-  }
-  return true;
-}
-
-// Every system of the cases other than the paper's, in order of first use, each with its bodies
-// and its DEM by Eq. (11), named by the cases that simulate it.
-nlohmann::json otherSystems(const ReportInput& in) {
-  const model::ManipulatorParameters paper = model::table4();
-  std::vector<std::pair<const model::ManipulatorParameters*, std::vector<std::string>>> systems;
-  for (const ReportCase& rc : in.cases) {
-    const model::ManipulatorParameters& p = rc.scenario.system;
-    if (sameSystem(p, paper)) continue;
-    auto it = std::find_if(systems.begin(), systems.end(),
-                           [&](const auto& s) { return sameSystem(*s.first, p); });
-    if (it == systems.end())
-      systems.push_back({&p, {rc.scenario.name}});
-    else
-      it->second.push_back(rc.scenario.name);
-  }
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& [p, cases] : systems) {
-    std::string names;
-    for (std::size_t i = 0; i < cases.size(); ++i)
-      names += (i == 0 ? "" : i + 1 == cases.size() ? " and " : ", ") + cases[i];
-    const std::string joints =
-        std::to_string(p->armLinkCount()) + " active joint" + (p->armLinkCount() == 1 ? "" : "s");
-    out.push_back({{"name", "The system of " + names + " (" + joints + ")"},
-                   {"tables", nlohmann::json::array({bodiesTable("Bodies", *p),
-                                                     demTable("DEM, computed by Eq. (11)", *p)})}});
-  }
-  return out;
-}
-
-// The model section: Table 4, Table 5 beside the printed one, and the measured figures.
-nlohmann::json modelSection(const ReportInput& in, const plot::Fonts& fonts, const fs::path& dir,
-                            nlohmann::json& summary_model) {
-  const model::ManipulatorParameters p = model::table4();
-  const model::DemParameters dem = model::mapToDem(p);
-  nlohmann::json t4 = nlohmann::json::array(), t5 = nlohmann::json::array();
-  for (std::size_t i = 0; i < p.bodies.size(); ++i) {
-    const auto& b = p.bodies[i];
-    t4.push_back({{"link", i == 0 ? std::string("base") : std::to_string(i + 1)},
-                  {"L", i == 0 ? std::string("—") : fixed(b.L.x(), 3)},
-                  {"R", fixed(b.R.x(), 3)},
-                  {"m", fixed(b.mass, 3)},
-                  {"I", fixed(b.inertia(2, 2), 3)}});
-  }
-  const auto printed = model::printedTable5();
-  for (std::size_t i = 0; i < dem.links.size(); ++i) {
-    const auto& l = dem.links[i];
-    t5.push_back({{"link", std::to_string(i + 1)},
-                  {"W", fixed(l.W.x(), 6)},
-                  {"lc", fixed(l.lc.x(), 6)},
-                  {"m", fixed(l.mass, 6)},
-                  {"I", fixed(l.inertia(2, 2), 6)},
-                  {"W_printed", fixed(printed[i].W, 3)},
-                  {"lc_printed", fixed(printed[i].lc, 3)},
-                  {"m_printed", fixed(printed[i].m, 1)},
-                  {"I_printed", fixed(printed[i].I, 1)}});
-  }
-  const ModelEvidence& m = in.model;
-  const int n = p.armLinkCount();
-  std::vector<std::string> q_cols, ee_cols{"ee_x", "ee_y", "ee_z"};
-  for (int k = 0; k < n; ++k) q_cols.push_back("q" + std::to_string(k + 2));
-  const double dq = maxAbsDifference(m.free_floating, m.dem, q_cols);
-  const double dee = maxAbsDifference(m.free_floating, m.dem, ee_cols);
-  double drift = 0, dL = 0, dT = 0;
-  const sim::Trace& c = m.coast;
-  for (std::size_t i = 0; i < c.rowCount(); ++i) {
-    drift = std::max(drift,
-                     std::hypot(c.column("com_x")[i], c.column("com_y")[i], c.column("com_z")[i]));
-    dL = std::max(dL, std::hypot(c.column("L_x")[i] - c.column("L_x")[0],
-                                 c.column("L_y")[i] - c.column("L_y")[0],
-                                 c.column("L_z")[i] - c.column("L_z")[0]));
-    dT = std::max(dT, std::abs(c.column("ke")[i] - c.column("ke")[0]));
-  }
-  const double L0 = std::hypot(c.column("L_x")[0], c.column("L_y")[0], c.column("L_z")[0]);
-  const double T0 = c.column("ke")[0];
-  summary_model = {{"equivalence_case", m.equivalence_case},
-                   {"equivalence_max_dq", dq},
-                   {"equivalence_max_dee", dee},
-                   {"conservation_case", m.conservation_case},
-                   {"com_drift_max", drift},
-                   {"momentum_change_relative", dL / L0},
-                   {"energy_change_relative", dT / T0}};
-
-  nlohmann::json figures = nlohmann::json::array();
-  figures.push_back(saveFigureJson(
-      equivalenceFigure(m.free_floating, m.dem, m.equivalence_case), fonts, dir, "model",
-      "equivalence",
-      "Same torques, same initial state: the free-floating system and its DEM, each integrated "
-      "by Simbody. Largest joint-angle difference " +
-          sci(dq) + " rad, end effector " + sci(dee) + " m over 20 s."));
-  figures.push_back(saveFigureJson(
-      conservationFigure(c, m.conservation_case, true), fonts, dir, "model", "conservation",
-      "Torque-free free-floating plant: C0 stays within " + sci(drift) +
-          " m of the origin; angular momentum changes by " + sci(dL / L0) +
-          " and kinetic energy by " + sci(dT / T0) + " (relative)."));
-  nlohmann::json notes = {
-      "Eq. (11) in the form of Liang, Xu and Bergerman (1998); exact values are used.",
-      "m'_1 has no effect: link 1's centre of mass sits on the pivot C0."};
-  nlohmann::json section = {{"table4", t4}, {"table5", t5}, {"figures", figures}, {"notes", notes}};
-  // Left out when there is none (an empty list would leave a blank line in the page).
-  nlohmann::json systems = otherSystems(in);
-  if (!systems.empty()) section["systems"] = systems;
-  return section;
 }
 
 nlohmann::json fuzzySection(const scenario::Scenario& sc, const plot::Fonts& fonts,
@@ -427,6 +283,9 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
   const fs::path case_dir = dir / folder;
   out.scenario =
       nlohmann::json({{"name", sc.name}, {"source", sc.source}, {"sha256", sha256Hex(rc.toml)}});
+  // The arm's URDF is part of the input: its own hash beside the scenario's.
+  if (sc.urdf)
+    out.scenario["urdf"] = {{"source", sc.urdf->source}, {"sha256", sha256Hex(sc.urdf->text)}};
   const std::vector<std::string> joints = jointKeys(sc.system.armLinkCount());
   nlohmann::json case_runs = nlohmann::json::array(), index_runs = nlohmann::json::array();
   std::vector<LabeledTrace> labeled;
@@ -594,10 +453,12 @@ std::vector<std::string> caseFolders(const std::vector<ReportCase>& cases) {
 struct Sections {
   std::vector<CaseOutput> cases;  // in case order
   nlohmann::json model, summary_model, fuzzy;
+  std::vector<nlohmann::json> systems, summary_systems;  // in the order of in.systems
 };
 
-// The model and fuzzy sections and every case, in parallel: each writes only its own files, and
-// the results are gathered in case order, so the output does not depend on jobs. The model and
+// The model, fuzzy and other systems' sections and every case, in parallel: each writes only its
+// own files, and the results are gathered in case order, so the output does not depend on jobs.
+// The model and
 // fuzzy sections need no run: they are two more jobs of the same pool, first (the cases' jobs are
 // longer, so the pool ends more evenly).
 Sections writeSections(const ReportInput& in, const std::vector<std::string>& folders,
@@ -605,12 +466,15 @@ Sections writeSections(const ReportInput& in, const std::vector<std::string>& fo
                        int jobs) {
   Sections out;
   out.cases.resize(in.cases.size());
+  out.systems.resize(in.systems.size());
+  out.summary_systems.resize(in.systems.size());
+  const std::size_t first_case = 2 + in.systems.size();
   struct ThreadResources {
     const plot::Fonts fonts;          // FreeType faces are not shared between threads
     render::RendererCache renderers;  // nor are OSMesa contexts; reused from case to case
   };
   parallelFor(
-      in.cases.size() + 2, jobs,
+      first_case + in.cases.size(), jobs,
       [&] {
         // A thread out of work says so when its resources go.
         struct Resources : ThreadResources {
@@ -623,15 +487,20 @@ Sections writeSections(const ReportInput& in, const std::vector<std::string>& fo
       [&](std::size_t j, auto& thread) {
         if (j == 0) {
           progress("model", "plot");
-          out.model = modelSection(in, thread->fonts, dir, out.summary_model);
+          out.model = modelSection(in.model, thread->fonts, dir, out.summary_model);
         } else if (j == 1) {
           progress("fuzzy", "plot");
           static const scenario::Scenario kDefaults;  // no case: the default fuzzy constants
           out.fuzzy = fuzzySection(in.cases.empty() ? kDefaults : in.cases.front().scenario,
                                    thread->fonts, dir);
+        } else if (j < first_case) {
+          progress(in.systems[j - 2].cases.front(), "plot");
+          out.systems[j - 2] =
+              systemSection(in.systems[j - 2], thread->fonts, dir, out.summary_systems[j - 2]);
         } else {
-          out.cases[j - 2] = writeCase(in.cases[j - 2], folders[j - 2], dir, thread->fonts,
-                                       thread->renderers, pages, progress);
+          const std::size_t c = j - first_case;
+          out.cases[c] = writeCase(in.cases[c], folders[c], dir, thread->fonts, thread->renderers,
+                                   pages, progress);
         }
       });
   return out;
@@ -683,7 +552,7 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
 
   nlohmann::json prov = provenance();
   prov["scenarios"] = scenarios;
-  const nlohmann::json index = {
+  nlohmann::json index = {
       {"title", "spacearm: a checked reproduction of Kharabian (2014)"},
       {"subtitle",
        "Fuzzy sliding-mode-PID control of a free-floating space manipulator through its "
@@ -695,6 +564,8 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
       {"comparison", comparison},
       {"readings", readingsJson()},
       {"provenance", prov}};
+  // Left out when every case simulates the paper's system (the page then has no such section).
+  if (!sections.systems.empty()) index["beyond"] = {{"systems", sections.systems}};
   progress("index", "write");
   files::writeFileAtomic(dir / "index.html", pages.renderIndex(index));
 
@@ -704,6 +575,7 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
   summary["scenarios"] = scenarios;
   summary["claims"] = claims;
   summary["model"] = sections.summary_model;
+  summary["systems"] = sections.summary_systems;
   summary["runs"] = runs;
   files::writeFileAtomic(dir / "summary.json", summary.dump(2) + "\n");
   return summary;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "model/ManipulatorParameters.h"
 #include "scenario/Scenario.h"
 #include "scenario/ScenarioRun.h"
 #include "sim/Trace.h"
@@ -29,9 +30,18 @@ struct ModelEvidence {
   sim::Trace coast;
 };
 
+// A system other than the paper's: the cases that simulate it, and the same evidence measured on
+// it (the "Beyond the paper" section).
+struct SystemEvidence {
+  model::ManipulatorParameters system;
+  std::vector<std::string> cases;  // by name, in report order
+  ModelEvidence evidence;
+};
+
 struct ReportInput {
   std::vector<ReportCase> cases;
-  ModelEvidence model;
+  ModelEvidence model;                  // the paper's system
+  std::vector<SystemEvidence> systems;  // every other system of the cases
 };
 
 // Called as each part is written: (what, stage), e.g. ("paper-step", "plot"); from several

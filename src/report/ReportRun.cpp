@@ -5,8 +5,9 @@
 #include <cmath>
 #include <functional>
 
+#include "report/ModelSection.h"
 #include "report/ParallelFor.h"
-#include "scenario/EmbeddedScenarios.h"
+#include "scenario/VerificationCases.h"
 
 namespace spacearm::report {
 
@@ -17,21 +18,34 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
     if (settings.clock) settings.clock->enter(stage);
   };
   ReportInput input;
-  input.model.equivalence_case = "open-loop-sinusoid";
-  input.model.conservation_case = "open-loop-coast";
-  const scenario::Scenario eq_ff = scenario::embeddedScenario("open-loop-sinusoid-free-floating");
-  const scenario::Scenario eq_dem = scenario::embeddedScenario("open-loop-sinusoid-dem");
-  const scenario::Scenario coast = scenario::embeddedScenario("open-loop-coast-free-floating");
+  input.systems = otherSystems(cases);
+  // The verification runs of the paper's system and of every other one.
+  struct Verification {
+    ModelEvidence* evidence;
+    scenario::VerificationCases cases;
+  };
+  std::vector<Verification> checks;
+  checks.push_back({&input.model, scenario::verificationCases(model::table4(), "open-loop")});
+  for (SystemEvidence& s : input.systems)
+    checks.push_back({&s.evidence, scenario::verificationCases(s.system, s.cases.front())});
+  for (Verification& v : checks) {
+    v.evidence->equivalence_case = v.cases.equivalence_name;
+    v.evidence->conservation_case = v.cases.conservation_name;
+  }
 
   // Every simulation is a job; results land in fixed slots, so the order of completion does not
-  // change the report. The model section's open-loop runs first: they are the longest (accuracy
-  // 1e-12), and a long job last would leave the other threads idle at the end.
+  // change the report. The verification runs first: they are the longest (accuracy 1e-12 or
+  // 1e-11), and a long job last would leave the other threads idle at the end.
   std::vector<std::function<void()>> jobs;
-  jobs.push_back([&] { input.model.free_floating = scenario::runScenario(eq_ff).trace; });
-  jobs.push_back([&] { input.model.dem = scenario::runScenario(eq_dem).trace; });
-  jobs.push_back([&] { input.model.coast = scenario::runScenario(coast).trace; });
+  for (Verification& v : checks) {
+    ModelEvidence& e = *v.evidence;
+    const scenario::VerificationCases& c = v.cases;
+    jobs.push_back([&e, &c] { e.free_floating = scenario::runScenario(c.free_floating).trace; });
+    jobs.push_back([&e, &c] { e.dem = scenario::runScenario(c.dem).trace; });
+    jobs.push_back([&e, &c] { e.coast = scenario::runScenario(c.coast).trace; });
+  }
   std::atomic<int> finished{0};
-  const int total = 3 + [&] {
+  const int total = static_cast<int>(jobs.size()) + [&] {
     int n = 0;
     for (const auto& c : cases) n += static_cast<int>(c.scenario.controllers.size());
     return n;

@@ -1,15 +1,17 @@
 # scenario/: the TOML scenario files, their located errors, and the embedded cases.
-file(GLOB scenario_files CONFIGURE_DEPENDS ${SPACEARM_SOURCE_DIR}/assets/scenarios/*.toml)
+file(GLOB scenario_files CONFIGURE_DEPENDS ${SPACEARM_SOURCE_DIR}/assets/scenarios/*.toml
+     ${SPACEARM_SOURCE_DIR}/assets/robots/*.urdf)
 set(embedded ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedScenarioText.cpp)
 add_custom_command(
   OUTPUT ${embedded}
   COMMAND ${CMAKE_COMMAND} -DSCENARIO_DIR=${SPACEARM_SOURCE_DIR}/assets/scenarios
+          -DROBOT_DIR=${SPACEARM_SOURCE_DIR}/assets/robots
           -DOUTPUT=${embedded} -P ${CMAKE_CURRENT_SOURCE_DIR}/EmbedScenarios.cmake
   DEPENDS ${scenario_files} ${CMAKE_CURRENT_SOURCE_DIR}/EmbedScenarios.cmake
-  COMMENT "Embedding assets/scenarios/*.toml")
+  COMMENT "Embedding assets/scenarios/*.toml and assets/robots/*.urdf")
 
 add_library(spacearm_scenario CaseName.cpp ScenarioLoader.cpp ScenarioWriter.cpp UrdfArm.cpp
-            EmbeddedScenarios.cpp ScenarioRun.cpp ${embedded})
+            EmbeddedScenarios.cpp ScenarioRun.cpp VerificationCases.cpp ${embedded})
 # urdfdom_model brings its TinyXML (urdf_parser.h includes it) and console_bridge.
 target_link_libraries(spacearm_scenario PUBLIC spacearm_sim tomlplusplus::tomlplusplus
                       PRIVATE urdfdom::urdfdom_model spacearm_warnings)

@@ -8,9 +8,20 @@
 namespace spacearm::scenario {
 
 extern const std::vector<EmbeddedScenario> kEmbeddedScenarios;  // EmbeddedScenarioText.cpp
+extern const std::vector<EmbeddedRobot> kEmbeddedRobots;        // EmbeddedScenarioText.cpp
 
 const std::vector<EmbeddedScenario>& embeddedScenarios() {
   return kEmbeddedScenarios;
+}
+
+const std::vector<EmbeddedRobot>& embeddedRobots() {
+  return kEmbeddedRobots;
+}
+
+const EmbeddedRobot* embeddedRobot(const std::string& name) {
+  for (const auto& r : kEmbeddedRobots)
+    if (r.name == name) return &r;
+  return nullptr;
 }
 
 Scenario embeddedScenario(const std::string& name) {

@@ -31,6 +31,13 @@ struct Scenario {
   std::string description;
   std::string source;  // where it came from: a path, or "embedded:NAME"
   model::ManipulatorParameters system = model::table4();
+  // The URDF file the arm was read from, for the report's hashes; none: the arm is the
+  // scenario's own (or the default).
+  struct SourceFile {
+    std::string source;  // its path, or "embedded:robots/NAME.urdf"
+    std::string text;
+  };
+  std::optional<SourceFile> urdf;
   plant::PlantKind plant = plant::PlantKind::FreeFloating;
   plant::InitialConditions initial;
   sim::RunSettings run;

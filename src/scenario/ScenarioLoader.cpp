@@ -3,6 +3,7 @@
 
 #include "model/RigidInertia.h"
 #include "scenario/CaseName.h"
+#include "scenario/EmbeddedScenarios.h"
 #include "scenario/UrdfArm.h"
 
 #include <toml++/toml.h>
@@ -324,26 +325,44 @@ model::ManipulatorParameters readBodies(const Table& sys) {
   return p;
 }
 
-// The arm of a URDF file, its path relative to the scenario file. An embedded scenario has no
-// folder: its path must be absolute. A mistake of the file as a whole is located at `urdf`; one
-// inside it, in the file (at the path from the working folder).
-model::ManipulatorParameters readUrdf(const Table& sys) {
+// The arm of a URDF file, its path relative to the scenario file. An embedded scenario's folder
+// is assets/scenarios/ as shipped: a relative path "../robots/NAME.urdf" is the embedded robot
+// of that name (so the same text works embedded and from the source tree), any other must be
+// absolute. A mistake of the file as a whole is located at `urdf`; one inside it, in the file
+// (at the path from the working folder).
+model::ManipulatorParameters readUrdf(const Table& sys, std::optional<Scenario::SourceFile>& file) {
   const std::string given = sys.string("urdf", "");
   if (given.empty()) sys.fail("urdf", "must name a URDF file");
-  std::filesystem::path path(given);
-  if (path.is_relative()) {
-    if (sys.file().rfind("embedded:", 0) == 0)
-      sys.fail("urdf",
-               "an embedded scenario has no folder: give an absolute path (got \"" + given + "\")");
-    path = std::filesystem::path(sys.file()).parent_path() / path;
-  }
   UrdfArmLimits limits;
   limits.max_arm_links = kMaxArmLinks;
   limits.max_mass = kMaxMass;
   limits.max_inertia = kMaxInertia;
   limits.max_length = kMaxLength;
+  std::filesystem::path path(given);
+  if (path.is_relative() && sys.file().rfind("embedded:", 0) == 0) {
+    const std::filesystem::path shipped = path.lexically_normal();
+    const EmbeddedRobot* robot =
+        shipped.parent_path() == "../robots" && shipped.extension() == ".urdf"
+            ? embeddedRobot(shipped.stem().string())
+            : nullptr;
+    if (!robot) {
+      std::string names;
+      for (const auto& r : embeddedRobots())
+        names += (names.empty() ? "" : ", ") + ("../robots/" + r.name + ".urdf");
+      sys.fail("urdf", "an embedded scenario names a shipped robot (" + names +
+                           ") or an absolute path (got \"" + given + "\")");
+    }
+    file = Scenario::SourceFile{"embedded:robots/" + robot->name + ".urdf", robot->text};
+    return parseUrdfArm(robot->text, file->source, limits);
+  }
+  if (path.is_relative()) path = std::filesystem::path(sys.file()).parent_path() / path;
   try {
-    return loadUrdfArm(path.string(), limits);
+    model::ManipulatorParameters arm = loadUrdfArm(path.string(), limits);
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    file = Scenario::SourceFile{path.lexically_normal().string(), text.str()};
+    return arm;
   } catch (const ScenarioError& e) {
     if (e.line() > 0) throw;
     // The file as the scenario names it: where to look is the scenario's folder.
@@ -351,12 +370,13 @@ model::ManipulatorParameters readUrdf(const Table& sys) {
   }
 }
 
-model::ManipulatorParameters readSystem(const Table& sys) {
+model::ManipulatorParameters readSystem(const Table& sys,
+                                        std::optional<Scenario::SourceFile>& urdf) {
   sys.allowOnly({"body", "urdf"});
   if (!sys.has("urdf")) return readBodies(sys);
   if (sys.has("body"))
     sys.fail("urdf", "the arm is given twice: `urdf` and [[system.body]] together (keep one)");
-  return readUrdf(sys);
+  return readUrdf(sys, urdf);
 }
 
 sim::TorqueProfile readTorque(const Table& t) {
@@ -773,7 +793,7 @@ Scenario readScenario(const toml::table& root, const std::string& file) {
   sc.plant = readPlantKind(top);
   readRun(top, sc.run);
   // The system first: the number of its joints sizes everything per joint below.
-  if (auto sys = top.table("system")) sc.system = readSystem(*sys);
+  if (auto sys = top.table("system")) sc.system = readSystem(*sys, sc.urdf);
   const int n = sc.system.armLinkCount();
   if (auto init = top.table("initial")) readInitial(*init, n, sc.initial);
   readControllers(top, sc);

@@ -23,12 +23,13 @@ add_test(NAME InstalledCopy.MakesTheSameReportElsewhere
 set_tests_properties(InstalledCopy.MakesTheSameReportElsewhere PROPERTIES TIMEOUT 600)
 
 # Reports of arms and cases beyond the paper's (tests/cli/any-arm/: 3 links under pid and ctc, a
-# tilted joint axis, open loop): made once by a fixture, twice (--jobs 2 into a/, 1 into b/).
+# tilted joint axis, open loop, the 6-joint URDF arm): made once by a fixture, twice (--jobs 2 into a/, 1 into b/).
 set(any_arm_dir ${CMAKE_CURRENT_BINARY_DIR}/any-arm-reports)
 set(any_arm_cases
   ${SPACEARM_SOURCE_DIR}/tests/cli/any-arm/three-link-pid-ctc.toml
   ${SPACEARM_SOURCE_DIR}/tests/cli/any-arm/tilted-axis.toml
-  ${SPACEARM_SOURCE_DIR}/tests/cli/any-arm/open-loop-push.toml)
+  ${SPACEARM_SOURCE_DIR}/tests/cli/any-arm/open-loop-push.toml
+  ${SPACEARM_SOURCE_DIR}/tests/cli/any-arm/urdf-six-joint.toml)
 list(JOIN any_arm_cases "' '" any_arm_args)
 spacearm_add_test(report_any_arm_test SOURCES ReportAnyArmTest.cpp
   LIBS nlohmann_json::nlohmann_json PROPERTIES FIXTURES_REQUIRED any_arm_reports)

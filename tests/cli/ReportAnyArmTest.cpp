@@ -1,5 +1,6 @@
 // `spacearm report` end to end on arms and cases beyond the paper's: a 3-link arm under pid and
-// ctc, a 2-link arm with a tilted joint axis, an open-loop case; one report of the three.
+// ctc, a 2-link arm with a tilted joint axis, an open-loop case, the 6-joint URDF arm; one
+// report of the four.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -15,7 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 using spacearm::testing::readFile;
 
-const char* kCases[] = {"three-link-pid-ctc.toml", "tilted-axis.toml", "open-loop-push.toml"};
+const char* kCases[] = {"three-link-pid-ctc.toml", "tilted-axis.toml", "open-loop-push.toml",
+                        "urdf-six-joint.toml"};
 
 std::string scenarios() {
   std::string s;
@@ -35,7 +37,7 @@ bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
-// The report of the three cases into a/, and again (one job) into b/: made by the ctest fixture
+// The report of the four cases into a/, and again (one job) into b/: made by the ctest fixture
 // report_any_arm_reports, or here when the test runs on its own.
 class ReportAnyArm : public ::testing::Test {
  protected:
@@ -69,7 +71,7 @@ TEST_F(ReportAnyArm, EveryLinkedFileExists) {
   int refs = 0;
   for (const fs::path& page :
        {a() / "index.html", a() / "three-link" / "index.html", a() / "tilted-axis" / "index.html",
-        a() / "open-loop-push" / "index.html"}) {
+        a() / "open-loop-push" / "index.html", a() / "urdf-six-joint" / "index.html"}) {
     ASSERT_TRUE(fs::exists(page)) << page;
     const std::string html = readFile(page);
     for (std::sregex_iterator it(html.begin(), html.end(), attr), end; it != end; ++it) {
@@ -89,10 +91,11 @@ TEST_F(ReportAnyArm, EveryJointIsInTheTables) {
   for (const char* h : {"IAE e<sub>2</sub>", "IAE e<sub>3</sub>", "IAE e<sub>4</sub>",
                         "Overshoot 4", "SSE 4", "IAE\u2084", "overshoot\u2084 %"})
     EXPECT_TRUE(contains(index, h)) << h;
-  // The bars cover joint 4 too.
+  // The bars cover joint 4 too, and the six-joint arm's joints up to 7, no further.
   EXPECT_TRUE(fs::exists(a() / "comparison" / "bars-iae4.png"));
   EXPECT_TRUE(fs::exists(a() / "comparison" / "bars-overshoot4.png"));
-  EXPECT_FALSE(fs::exists(a() / "comparison" / "bars-iae5.png"));
+  EXPECT_TRUE(fs::exists(a() / "comparison" / "bars-iae7.png"));
+  EXPECT_FALSE(fs::exists(a() / "comparison" / "bars-iae8.png"));
   const std::string page = readFile(a() / "three-link" / "index.html");
   for (const char* row :
        {"iae (joint 2)", "iae (joint 3)", "iae (joint 4)", "steady_state_error (joint 4)"})
@@ -153,10 +156,13 @@ TEST_F(ReportAnyArm, OpenLoopRunIsOkEverywhereWithItsFigures) {
   EXPECT_FALSE(contains(index, "badge failed"));
 }
 
-TEST_F(ReportAnyArm, ModelSectionShowsEachOtherSystem) {
+TEST_F(ReportAnyArm, BeyondThePaperShowsEachOtherSystem) {
   const std::string index = readFile(a() / "index.html");
+  ASSERT_TRUE(contains(index, "<section id=\"beyond\">"));
   EXPECT_TRUE(contains(index, "The system of three-link (3 active joints)"));
   EXPECT_TRUE(contains(index, "The system of tilted-axis (2 active joints)"));
+  EXPECT_TRUE(contains(index, "The system of urdf-six-joint (6 active joints)"));
+  EXPECT_TRUE(contains(index, "<a href=\"urdf-six-joint/index.html\">urdf-six-joint</a>"));
   // The open-loop case simulates the paper's system: Table 4, not a table of its own.
   EXPECT_FALSE(contains(index, "The system of open-loop-push"));
   EXPECT_TRUE(contains(index, "<td>(0, 0.6, 0.8)</td>"));  // the tilted axis
@@ -179,8 +185,31 @@ TEST_F(ReportAnyArm, ModelSectionShowsEachOtherSystem) {
   EXPECT_NEAR(std::stod(row2[2]), 0.25 * 4 / 6.3, 1e-15);
 }
 
+// Each other system gets the paper's two checks, measured on it: the free-floating plant and its
+// DEM agree (the bound of the paper's system), the coast keeps momentum and energy.
+TEST_F(ReportAnyArm, EachOtherSystemIsCheckedLikeThePapers) {
+  const auto summary = nlohmann::json::parse(readFile(a() / "summary.json"));
+  const auto& systems = summary.at("systems");
+  ASSERT_EQ(systems.size(), 3u);
+  const char* names[] = {"three-link", "tilted-axis", "urdf-six-joint"};
+  const int links[] = {3, 2, 6};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto& s = systems[i];
+    EXPECT_EQ(s.at("cases"), nlohmann::json::array({names[i]}));
+    EXPECT_EQ(s.at("arm_links"), links[i]);
+    EXPECT_EQ(s.at("equivalence_case"), std::string(names[i]) + "-sinusoid");
+    EXPECT_LT(s.at("equivalence_max_dq").get<double>(), 1e-8) << names[i];
+    EXPECT_LT(s.at("equivalence_max_dee").get<double>(), 1e-8) << names[i];
+    EXPECT_LT(s.at("com_drift_max").get<double>(), 1e-9) << names[i];
+    EXPECT_LT(s.at("momentum_change_relative").get<double>(), 1e-9) << names[i];
+    EXPECT_LT(s.at("energy_change_relative").get<double>(), 1e-9) << names[i];
+    for (const char* fig : {"-equivalence.png", "-conservation.svg"})
+      EXPECT_TRUE(fs::exists(a() / "systems" / (std::string(names[i]) + fig))) << fig;
+  }
+}
+
 TEST_F(ReportAnyArm, ScenarioSectionAndFileRunToTheSameTraces) {
-  for (const char* c : {"three-link", "tilted-axis", "open-loop-push"}) {
+  for (const char* c : {"three-link", "tilted-axis", "open-loop-push", "urdf-six-joint"}) {
     const std::string page = readFile(a() / c / "index.html");
     EXPECT_TRUE(contains(page, "<h2>Scenario</h2>")) << c;
     EXPECT_TRUE(contains(page, "href=\"scenario.toml\"")) << c;
@@ -192,7 +221,7 @@ TEST_F(ReportAnyArm, ScenarioSectionAndFileRunToTheSameTraces) {
                            "<td>free-floating</td>"})
     EXPECT_TRUE(contains(three, part)) << part;
   const fs::path again = spacearm::testing::freshDir("spacearm-any-arm", "again");
-  for (const char* c : {"three-link", "tilted-axis", "open-loop-push"}) {
+  for (const char* c : {"three-link", "tilted-axis", "open-loop-push", "urdf-six-joint"}) {
     const auto r = spacearm::testing::spacearm("run '" + (a() / c / "scenario.toml").string() +
                                                "' --out '" + (again / c).string() + "'");
     ASSERT_EQ(r.status, 0) << r.out;
@@ -203,6 +232,9 @@ TEST_F(ReportAnyArm, ScenarioSectionAndFileRunToTheSameTraces) {
         << law;
   EXPECT_TRUE(readFile(again / "tilted-axis" / "fsmpid" / "trace.csv") ==
               readFile(a() / "tilted-axis" / "fsmpid" / "trace.csv"));
+  // The URDF arm's resolved scenario holds its bodies: the same system, the same trace.
+  EXPECT_TRUE(readFile(again / "urdf-six-joint" / "ctc" / "trace.csv") ==
+              readFile(a() / "urdf-six-joint" / "ctc" / "trace.csv"));
   EXPECT_TRUE(readFile(again / "open-loop-push" / "trace.csv") ==
               readFile(a() / "open-loop-push" / "open-loop" / "trace.csv"));
 }

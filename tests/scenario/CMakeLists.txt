@@ -1,3 +1,4 @@
 spacearm_add_test(scenario_test SOURCES ScenarioLoaderTest.cpp ClosedLoopScenarioTest.cpp
   BadScenarioCorpusTest.cpp ScenarioWriterTest.cpp UrdfArmTest.cpp ServicingArmTest.cpp
+  VerificationCasesTest.cpp
   LIBS spacearm_scenario)

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioLoader.h"
 #include "scenario/ScenarioRun.h"
 #include "scenario/UrdfArm.h"
@@ -99,10 +100,31 @@ TEST(ServicingArm, MomentumIsConservedOnTheFreeFloatingPlant) {
 // The shipped case loads, its arm from the file beside it (relative to the scenario).
 TEST(ServicingArm, TheSpatialStepCaseLoads) {
   const Scenario sc = loadScenarioFile(std::string(SPACEARM_SOURCE_DIR) +
-                                       "/assets/scenarios/extra/spatial-arm-step.toml");
+                                       "/assets/scenarios/spatial-arm-step.toml");
   EXPECT_EQ(sc.system.armLinkCount(), 6);
   EXPECT_EQ(sc.controllers, (std::vector<std::string>{"fsmpid", "smpid", "pid", "ctc"}));
   EXPECT_EQ(sc.system.bodies[2].mass, 16.0);
+}
+
+// Embedded, the case names its arm by the same relative path: the robot embedded beside it.
+TEST(ServicingArm, TheEmbeddedCaseReadsTheEmbeddedRobot) {
+  const Scenario embedded = embeddedScenario("spatial-arm-step");
+  const Scenario file = loadScenarioFile(std::string(SPACEARM_SOURCE_DIR) +
+                                         "/assets/scenarios/spatial-arm-step.toml");
+  EXPECT_TRUE(model::sameSystem(embedded.system, file.system));
+  EXPECT_TRUE(model::sameSystem(embedded.system, loadUrdfArm(kArm)));
+}
+
+TEST(ServicingArm, AnEmbeddedCaseNamingNoShippedRobotIsALocatedError) {
+  const std::string text = "[system]\nurdf = \"../robots/none.urdf\"\n";
+  try {
+    parseScenario(text, "embedded:mine");
+    FAIL() << "accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(std::string(e.what()).find("../robots/servicing-arm.urdf"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

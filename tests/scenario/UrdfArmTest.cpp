@@ -319,9 +319,16 @@ TEST(UrdfArmScenario, ThePathIsRelativeToTheScenarioFile) {
     FAIL();
   } catch (const ScenarioError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "embedded:t:2:8: system.urdf: an embedded scenario has no folder: give an absolute "
-              "path (got \"table4.urdf\")");
+              "embedded:t:2:8: system.urdf: an embedded scenario names a shipped robot "
+              "(../robots/servicing-arm.urdf, ../robots/table4.urdf) or an absolute path (got "
+              "\"table4.urdf\")");
   }
+  // As shipped, assets/scenarios/ sits beside assets/robots/: the embedded robot.
+  const Scenario shipped =
+      parseScenario("[system]\nurdf = \"../robots/table4.urdf\"\n", "embedded:t");
+  expectSameParameters(shipped.system, model::table4(), 0.0);
+  ASSERT_TRUE(shipped.urdf.has_value());
+  EXPECT_EQ(shipped.urdf->source, "embedded:robots/table4.urdf");
 }
 
 // The paper's step case on the Table 4 file runs exactly as on the built-in default.

@@ -37,8 +37,9 @@ const json& indexSchema() {
               "table5": [{"link": "text", "W": "value", "lc": "value", "m": "value",
                           "I": "value", "W_printed": "value", "lc_printed": "value",
                           "m_printed": "value", "I_printed": "value"}],
-              "figures": ["fig"], "notes": ["text"], "systems?": [{"name": "text",
-                                                                   "tables": ["table"]}]},
+              "figures": ["fig"], "notes": ["text"]},
+    "beyond?": {"systems": [{"name": "text", "tables": ["table"], "figures": ["fig"],
+                             "cases": [{"name": "text", "page": "link", "last": "bool"}]}]},
     "fuzzy": {"figures": ["fig"]},
     "cases": [{"name": "text", "description": "text", "page": "link", "ok": "bool",
                "joints": ["text"],
@@ -49,7 +50,8 @@ const json& indexSchema() {
     "readings": [{"where": "text", "reading": "text", "reason": "text"}],
     "provenance": {"version": "text", "commit": "text", "build": "text",
                    "dependencies": [{"name": "text", "version": "text"}],
-                   "scenarios": [{"name": "text", "source": "text", "sha256": "text"}]}
+                   "scenarios": [{"name": "text", "source": "text", "sha256": "text",
+                                  "urdf?": {"source": "text", "sha256": "text"}}]}
   })");
   return schema;
 }

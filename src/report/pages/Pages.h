@@ -35,8 +35,10 @@
 //    "model": {"table4": [{"link", "L", "R", "m", "I": text}],
 //              "table5": [{"link", "W", "lc", "m", "I", "W_printed", "lc_printed", "m_printed",
 //                          "I_printed": value}],
-//              "figures": [fig], "notes": [text],
-//              "systems"?: [{"name": text, "tables": [table]}]},  (the other systems simulated)
+//              "figures": [fig], "notes": [text]},
+//    "beyond"?: {"systems": [{"name": text, "tables": [table], "figures": [fig],
+//                             "cases": [{"name": text, "page": link, "last": bool}]}]}
+//               (the systems other than the paper's, with their checks and their cases),
 //    "fuzzy": {"figures": [fig]},
 //    "cases": [{"name": text, "description": text, "page": link, "ok": bool,
 //               "joints": [text] (the active joints' numbers, "2" first),
@@ -47,7 +49,9 @@
 //    "readings": [{"where": text, "reading": text, "reason": text}],
 //    "provenance": {"version": text, "commit": text, "build": text,
 //                   "dependencies": [{"name": text, "version": text}],
-//                   "scenarios": [{"name": text, "source": text, "sha256": text}]}}
+//                   "scenarios": [{"name": text, "source": text, "sha256": text,
+//                                  "urdf"?: {"source": text, "sha256": text}}]}}
+//                  (urdf: the file the case's arm was read from)
 //   Units in the cases table: IAE in rad s, overshoot in %, steady-state error in rad, peak
 //   torque in N m (docs/metrics.md).
 //
