@@ -500,7 +500,10 @@ void ArmFrames::Impl::frameTheRun() {
   // angle) from where that row put it, well inside the framing's margin; runs that settle then
   // cost a few poses, not thousands.
   constexpr double kSkip = 2e-3;  // rad
-  render::Bounds solids;
+  // In world axes (for the grid and the marker) and in the camera's (for the framing: an
+  // oblique view fits the motion itself, not the corners of its world box).
+  render::Bounds solids, in_view;
+  const Eigen::Matrix3d basis = render::viewBasis(framing);
   std::size_t last = 0;
   const std::size_t rows = t.size();
   for (std::size_t r = 0; r < rows; ++r) {
@@ -511,7 +514,10 @@ void ArmFrames::Impl::frameTheRun() {
       if (d < kSkip) continue;
     }
     last = r;
-    for (const Scene& s : scenes(r, false)) solids.extend(render::boundsOf(s));
+    for (const Scene& s : scenes(r, false)) {
+      solids.extend(render::boundsOf(s));
+      in_view.extend(render::boundsOf(s, basis));
+    }
   }
   const double span = std::max(solids.size().maxCoeff(), 1e-3);
   // The grid on the far side of the motion, seen from the camera, the marker on the near side:
@@ -526,12 +532,15 @@ void ArmFrames::Impl::frameTheRun() {
   motion = solids;
   Scene marker;
   addComMarker(marker, n, markerOffset);
-  if (opt.show_com) motion.extend(render::boundsOf(marker));
-  camera = render::frameBounds(motion, static_cast<double>(opt.width) / opt.height, framing);
+  if (opt.show_com) {
+    motion.extend(render::boundsOf(marker));
+    in_view.extend(render::boundsOf(marker, basis));
+  }
+  camera = render::frameViewBounds(in_view, static_cast<double>(opt.width) / opt.height, framing);
   render::Framing tileFraming = framing;
   tileFraming.margin = 0.09;  // a few pixels more than the frame's 6 % on small tiles
-  tileCamera = render::frameBounds(motion, static_cast<double>(opt.tile_width) / opt.tile_height,
-                                   tileFraming);
+  tileCamera = render::frameViewBounds(
+      in_view, static_cast<double>(opt.tile_width) / opt.tile_height, tileFraming);
   // The grid step of the frame's view, kept for the tiles too.
   Scene probe = scenes(0, false).front();
   probe.grid.normal = n;

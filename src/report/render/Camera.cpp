@@ -105,8 +105,47 @@ Eigen::Vector2d Camera::toPixel(const Eigen::Vector3d& world, int width, int hei
   return Eigen::Vector2d((ndc.x() + 1) / 2 * width, (1 - ndc.y()) / 2 * height);
 }
 
-Camera frameBounds(const Bounds& bounds, double aspect, const Framing& framing) {
-  if (bounds.empty()) throw RenderError("frameBounds: the bounds are empty (nothing to frame)");
+Eigen::Matrix3d viewBasis(const Framing& framing) {
+  const Eigen::Vector3d f = framing.viewDirection.normalized();
+  Eigen::Vector3d r = f.cross(framing.up);
+  if (r.norm() < 1e-12) r = f.unitOrthogonal();
+  r.normalize();
+  Eigen::Matrix3d basis;
+  basis.row(0) = r.transpose();
+  basis.row(1) = r.cross(f).transpose();
+  basis.row(2) = f.transpose();
+  return basis;
+}
+
+Bounds boundsOf(const Scene& scene, const Eigen::Matrix3d& basis) {
+  Bounds b;
+  for (const Solid& s : scene.solids) {
+    Bounds local;
+    if (s.shape == Shape::Mesh) {
+      if (!s.mesh) continue;
+      for (const auto& p : s.mesh->positions) local.extend(p.cast<double>());
+    } else if (s.shape == Shape::Cone) {
+      local.extend(Eigen::Vector3d(-1, 0, -1));
+      local.extend(Eigen::Vector3d(1, 1, 1));
+    } else {
+      local.extend(Eigen::Vector3d::Constant(-1));
+      local.extend(Eigen::Vector3d::Constant(1));
+    }
+    if (local.empty()) continue;
+    for (const auto& c : local.corners()) b.extend(basis * (s.transform * c));
+  }
+  for (const Segment& s : scene.segments) {
+    b.extend(basis * s.a);
+    b.extend(basis * s.b);
+  }
+  return b;
+}
+
+namespace {
+
+// The camera on points at offsets d (in the framing's basis: right, up, view direction) from c.
+Camera frameBox(const Eigen::Vector3d& c, const std::vector<Eigen::Vector3d>& d, double aspect,
+                const Framing& framing) {
   if (!(aspect > 0)) throw RenderError("frameBounds: the aspect ratio must be positive");
   if (!(framing.margin >= 0 && framing.margin < 0.45)) {
     throw RenderError("frameBounds: the margin must be in [0, 0.45)");
@@ -115,20 +154,10 @@ Camera frameBounds(const Bounds& bounds, double aspect, const Framing& framing) 
   cam.projection = framing.projection;
   cam.up = framing.up;
   cam.fovYDeg = framing.fovYDeg;
-  const Eigen::Vector3d f = framing.viewDirection.normalized();
-  Eigen::Vector3d r = f.cross(framing.up);
-  if (r.norm() < 1e-12) r = f.unitOrthogonal();
-  r.normalize();
-  const Eigen::Vector3d u = r.cross(f);
-
-  // Extents of the bounds in the camera basis about their centre.
-  const Eigen::Vector3d c = bounds.center();
-  double hx = 0, hy = 0, hz = 0;
-  for (const auto& p : bounds.corners()) {
-    hx = std::max(hx, std::abs((p - c).dot(r)));
-    hy = std::max(hy, std::abs((p - c).dot(u)));
-    hz = std::max(hz, std::abs((p - c).dot(f)));
-  }
+  const Eigen::Vector3d f = viewBasis(framing).row(2).transpose();
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+  for (const auto& p : d) half = half.cwiseMax(p.cwiseAbs());
+  const double hx = half.x(), hy = half.y(), hz = half.z();
   const double fill = 1 - 2 * framing.margin;
   const double extent = std::max({hx, hy, hz, 1e-6});
   cam.target = c;
@@ -144,16 +173,34 @@ Camera frameBounds(const Bounds& bounds, double aspect, const Framing& framing) 
     const double tanY = std::tan(framing.fovYDeg * EIGEN_PI / 360.0) * fill;
     const double tanX = tanY * aspect;
     double dist = hz + 1e-6;
-    for (const auto& p : bounds.corners()) {
-      const Eigen::Vector3d d = p - c;
-      const double x = d.dot(r), y = d.dot(u), z = d.dot(f);
-      dist = std::max({dist, std::abs(x) / tanX - z, std::abs(y) / tanY - z});
-    }
+    for (const auto& p : d)
+      dist = std::max({dist, std::abs(p.x()) / tanX - p.z(), std::abs(p.y()) / tanY - p.z()});
     cam.eye = c - f * dist;
     cam.nearPlane = std::max(1e-3, 0.5 * (dist - hz));
     cam.farPlane = dist + hz + 4 * extent + 1;
   }
   return cam;
+}
+
+}  // namespace
+
+Camera frameBounds(const Bounds& bounds, double aspect, const Framing& framing) {
+  if (bounds.empty()) throw RenderError("frameBounds: the bounds are empty (nothing to frame)");
+  // Extents of the bounds in the camera basis about their centre.
+  const Eigen::Matrix3d basis = viewBasis(framing);
+  const Eigen::Vector3d c = bounds.center();
+  std::vector<Eigen::Vector3d> d;
+  for (const auto& p : bounds.corners()) d.push_back(basis * (p - c));
+  return frameBox(c, d, aspect, framing);
+}
+
+Camera frameViewBounds(const Bounds& view_bounds, double aspect, const Framing& framing) {
+  if (view_bounds.empty())
+    throw RenderError("frameBounds: the bounds are empty (nothing to frame)");
+  const Eigen::Matrix3d basis = viewBasis(framing);
+  std::vector<Eigen::Vector3d> d;
+  for (const auto& p : view_bounds.corners()) d.push_back(p - view_bounds.center());
+  return frameBox(basis.transpose() * view_bounds.center(), d, aspect, framing);
 }
 
 double niceGridStep(double span, int targetCells) {

@@ -62,6 +62,17 @@ struct Framing {
 // margins, fixed for a whole motion when bounds cover the whole motion.
 Camera frameBounds(const Bounds& bounds, double aspect, const Framing& framing = Framing());
 
+// The framing's camera basis as rows: right, up, and the view direction (all unit).
+Eigen::Matrix3d viewBasis(const Framing& framing);
+
+// Bounds of the points of a scene (solids by their transformed box corners, segment ends) in
+// the coordinates `basis * p`: with viewBasis, a box aligned with the camera, which fits an
+// oblique view tightly where the world box's corners would stick out.
+Bounds boundsOf(const Scene& scene, const Eigen::Matrix3d& basis);
+
+// frameBounds for bounds given in viewBasis(framing) coordinates (see boundsOf above).
+Camera frameViewBounds(const Bounds& view_bounds, double aspect, const Framing& framing);
+
 // A 1-2-5 step near span / targetCells.
 double niceGridStep(double span, int targetCells = 10);
 

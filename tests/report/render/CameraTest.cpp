@@ -98,6 +98,35 @@ TEST(Camera, PerspectiveFramingKeepsEverythingInViewWithMargins) {
   }
 }
 
+// Framed by its box in the camera's own axes, a motion seen obliquely fills the margins in
+// perspective and orthographic views alike (the world box's corners would stick out of it: a
+// rod along the iso view's line of sight, (1, -1, 0) to (-1, 1, 0), has a world box whose other
+// corners (1, 1, 0) and (-1, -1, 0) lie far to its sides on the image).
+TEST(Camera, ViewAlignedBoundsFrameAnObliqueViewTightly) {
+  Scene rod;
+  rod.segments.push_back({Eigen::Vector3d(1, -1, 0), Eigen::Vector3d(-1, 1, 0)});
+  const std::vector<Eigen::Vector3d> ends = {rod.segments[0].a, rod.segments[0].b};
+  for (Projection p : {Projection::Perspective, Projection::Orthographic}) {
+    Framing f = isoView();
+    f.projection = p;
+    f.margin = 0.1;
+    const Camera cam = frameViewBounds(boundsOf(rod, viewBasis(f)), 4.0 / 3.0, f);
+    expectFramed(cam, ends, 800, 600, 0.1);
+    const Camera loose = frameBounds(boundsOf(rod), 4.0 / 3.0, f);
+    const double tight_px =
+        (cam.toPixel(ends[0], 800, 600) - cam.toPixel(ends[1], 800, 600)).norm();
+    const double loose_px =
+        (loose.toPixel(ends[0], 800, 600) - loose.toPixel(ends[1], 800, 600)).norm();
+    // Never looser; here, in orthographic, the world box's side corners set the scale.
+    EXPECT_GE(tight_px, loose_px - 1e-9);
+    if (p == Projection::Orthographic) EXPECT_GT(tight_px, 1.25 * loose_px);
+  }
+  // The basis: right, up, view direction, orthonormal and right-handed as right x up = -view.
+  const Eigen::Matrix3d basis = viewBasis(isoView());
+  EXPECT_LT((basis * basis.transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-15);
+  EXPECT_LT((basis.row(0).cross(basis.row(1)) + basis.row(2)).norm(), 1e-15);
+}
+
 TEST(Camera, EmptyBoundsCannotBeFramed) {
   EXPECT_THROW(frameBounds(Bounds(), 1.0), RenderError);
 }
