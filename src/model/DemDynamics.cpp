@@ -39,16 +39,22 @@ void massMatrixRate(const DemParameters& dem, const DemKinematics& k, Eigen::Mat
   // lower triangle and mirrored (dM is symmetric); no temporaries on the heap.
   dM.setZero(k.nu(), k.nu());
   for (std::size_t i = 0; i < dem.links.size(); ++i) {
+    const auto &Jv = k.Jv[i], &Jw = k.Jw[i], &dJv = k.dJv[i], &dJw = k.dJw[i];
+    // A link at rest with Jacobians at rest adds exact zeros: every link before the moving joint
+    // when M*'s derivatives take one joint's rate at a time (half the links on average).
+    if (k.w_Gi[i].isZero(0) && dJv.isZero(0) && dJw.isZero(0)) continue;
     const Eigen::Matrix3d I = inertiaInG(dem, k, i);
     const Eigen::Matrix3d W = cross(k.w_Gi[i]);
     const Eigen::Matrix3d dI = W * I - I * W;
     const double m = dem.links[i].mass;
-    const auto &Jv = k.Jv[i], &Jw = k.Jw[i], &dJv = k.dJv[i], &dJw = k.dJw[i];
     for (int c = 0; c < k.nu(); ++c) {
-      const Eigen::Vector3d I_dJw = I * dJw.col(c), dI_Jw = dI * Jw.col(c);
+      // Column c's factors once, so each entry is four dot products (the hot loop of M*'s
+      // derivatives: n + 3 squared entries, n times per evaluation).
+      const Eigen::Vector3d m_dJv = m * dJv.col(c), m_Jv = m * Jv.col(c);
+      const Eigen::Vector3d e = I * dJw.col(c) + dI * Jw.col(c), I_Jw = I * Jw.col(c);
       for (int r = c; r < k.nu(); ++r)
-        dM(r, c) += m * (Jv.col(r).dot(dJv.col(c)) + dJv.col(r).dot(Jv.col(c))) +
-                    Jw.col(r).dot(I_dJw) + dJw.col(r).dot(I * Jw.col(c)) + Jw.col(r).dot(dI_Jw);
+        dM(r, c) +=
+            Jv.col(r).dot(m_dJv) + dJv.col(r).dot(m_Jv) + Jw.col(r).dot(e) + dJw.col(r).dot(I_Jw);
     }
   }
   dM.triangularView<Eigen::StrictlyUpper>() = dM.transpose();
