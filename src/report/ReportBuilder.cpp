@@ -286,6 +286,9 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
   // The arm's URDF is part of the input: its own hash beside the scenario's.
   if (sc.urdf)
     out.scenario["urdf"] = {{"source", sc.urdf->source}, {"sha256", sha256Hex(sc.urdf->text)}};
+  if (sc.estimate_urdf)
+    out.scenario["estimate_urdf"] = {{"source", sc.estimate_urdf->source},
+                                     {"sha256", sha256Hex(sc.estimate_urdf->text)}};
   const std::vector<std::string> joints = jointKeys(sc.system.armLinkCount());
   nlohmann::json case_runs = nlohmann::json::array(), index_runs = nlohmann::json::array();
   std::vector<LabeledTrace> labeled;

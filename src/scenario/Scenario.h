@@ -51,6 +51,7 @@ struct Scenario {
   std::optional<double> sample_rate;  // Hz: sampled with a zero-order hold; none: continuous
   // The controller's own model, mapped through Eq. (11); none: the plant's parameters.
   std::optional<model::ManipulatorParameters> estimate;
+  std::optional<SourceFile> estimate_urdf;  // the file the estimate was read from, if any
   ReportSettings report;
   // Valid keys that have no effect here, as located messages ("FILE:LINE:COLUMN: KEY: ...").
   std::vector<std::string> warnings;

@@ -598,13 +598,21 @@ void readControl(const Table& t, Scenario& sc) {
 
 // The controller's estimate: its own bodies, and/or scale factors on the masses and inertias
 // ("mapping uncertainties" of the paper).
-model::ManipulatorParameters readEstimate(const Table& t, const model::ManipulatorParameters& p) {
-  t.allowOnly(
-      {"body", "base_mass_scale", "base_inertia_scale", "link_mass_scale", "link_inertia_scale"});
-  model::ManipulatorParameters e = t.has("body") ? readBodies(t) : p;
+// The controller's model: its own bodies (as [[estimate.body]] or a URDF file, like [system]),
+// else the system's, then scaled.
+model::ManipulatorParameters readEstimate(const Table& t, const model::ManipulatorParameters& p,
+                                          std::optional<Scenario::SourceFile>& urdf) {
+  t.allowOnly({"body", "urdf", "base_mass_scale", "base_inertia_scale", "link_mass_scale",
+               "link_inertia_scale"});
+  if (t.has("urdf") && t.has("body"))
+    t.fail("urdf", "the model is given twice: `urdf` and [[estimate.body]] together (keep one)");
+  model::ManipulatorParameters e = t.has("urdf")   ? readUrdf(t, urdf)
+                                   : t.has("body") ? readBodies(t)
+                                                   : p;
   if (e.armLinkCount() != p.armLinkCount())
-    t.fail("body",
-           "must have as many arm links as the system (" + std::to_string(p.armLinkCount()) + ")");
+    t.fail(t.has("urdf") ? "urdf" : "body", "must have as many arm links as the system (" +
+                                                std::to_string(p.armLinkCount()) + ", got " +
+                                                std::to_string(e.armLinkCount()) + ")");
   const Range scale = closed(1e-3, 1e3);
   const double bm = t.number("base_mass_scale", 1, scale),
                bi = t.number("base_inertia_scale", 1, scale),
@@ -804,7 +812,7 @@ Scenario readScenario(const toml::table& root, const std::string& file) {
                    readReference);
   sc.disturbances = readDisturbances(top, n);
   if (auto c = top.table("control")) readControl(*c, sc);
-  if (auto e = top.table("estimate")) sc.estimate = readEstimate(*e, sc.system);
+  if (auto e = top.table("estimate")) sc.estimate = readEstimate(*e, sc.system, sc.estimate_urdf);
   if (auto r = top.table("report")) readReportSettings(*r, sc);
   return sc;
 }

@@ -332,6 +332,34 @@ TEST(UrdfArmScenario, ThePathIsRelativeToTheScenarioFile) {
 }
 
 // The paper's step case on the Table 4 file runs exactly as on the built-in default.
+// The controller's model from a URDF file too, scaled like any estimate; its file is kept for
+// the report's hashes. Two models, or one of another size, are located errors.
+TEST(UrdfArmScenario, TheEstimateCanBeAUrdfFile) {
+  const std::string head = "controllers = [\"fsmpid\"]\n[estimate]\nurdf = \"" + kRobots;
+  const Scenario sc = parseScenario(head + "table4.urdf\"\nlink_mass_scale = 1.5\n", "e.toml");
+  ASSERT_TRUE(sc.estimate.has_value());
+  ASSERT_TRUE(sc.estimate_urdf.has_value());
+  EXPECT_EQ(sc.estimate_urdf->source, kRobots + "table4.urdf");
+  EXPECT_FALSE(sc.urdf.has_value());  // the plant is the default, not read from a file
+  const model::ManipulatorParameters t4 = model::table4();
+  EXPECT_EQ(sc.estimate->bodies[0].mass, t4.bodies[0].mass);
+  for (std::size_t i = 1; i < t4.bodies.size(); ++i)
+    EXPECT_DOUBLE_EQ(sc.estimate->bodies[i].mass, 1.5 * t4.bodies[i].mass) << i;
+  auto message = [&](const std::string& text) {
+    try {
+      parseScenario(text, "e.toml");
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message(head + "table4.urdf\"\n[[estimate.body]]\nmass = 1.0\n"),
+            "e.toml:3:8: estimate.urdf: the model is given twice: `urdf` and [[estimate.body]] "
+            "together (keep one)");
+  EXPECT_EQ(message(head + "servicing-arm.urdf\"\n"),
+            "e.toml:3:8: estimate.urdf: must have as many arm links as the system (2, got 6)");
+}
+
 TEST(UrdfArmScenario, PaperStepOnTheTable4FileGivesTheDefaultTraces) {
   std::string text;
   for (const auto& e : embeddedScenarios())

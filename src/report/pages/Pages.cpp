@@ -51,7 +51,8 @@ const json& indexSchema() {
     "provenance": {"version": "text", "commit": "text", "build": "text",
                    "dependencies": [{"name": "text", "version": "text"}],
                    "scenarios": [{"name": "text", "source": "text", "sha256": "text",
-                                  "urdf?": {"source": "text", "sha256": "text"}}]}
+                                  "urdf?": {"source": "text", "sha256": "text"},
+                                  "estimate_urdf?": {"source": "text", "sha256": "text"}}]}
   })");
   return schema;
 }

@@ -50,8 +50,9 @@
 //    "provenance": {"version": text, "commit": text, "build": text,
 //                   "dependencies": [{"name": text, "version": text}],
 //                   "scenarios": [{"name": text, "source": text, "sha256": text,
-//                                  "urdf"?: {"source": text, "sha256": text}}]}}
-//                  (urdf: the file the case's arm was read from)
+//                                  "urdf"?, "estimate_urdf"?: {"source": text,
+//                                                              "sha256": text}}]}}
+//                  (the files the case's arm and the controller's model were read from)
 //   Units in the cases table: IAE in rad s, overshoot in %, steady-state error in rad, peak
 //   torque in N m (docs/metrics.md).
 //
