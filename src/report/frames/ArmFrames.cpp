@@ -26,6 +26,11 @@ namespace spacearm::report {
 
 namespace {
 
+// The share of its distance from a perspective eye the overlay's ghost keeps: in front of the
+// links it lies along (which keep all of theirs), and beyond the near plane, which the framing
+// puts at half the nearest content's distance.
+constexpr double kPerspectiveGhostDistance = 0.6;
+
 using raster::Image;
 using raster::Rgba8;
 using render::Color;
@@ -171,7 +176,9 @@ struct ArmFrames::Impl {
   }
 
   // What view 0 and (side by side) view 1 show for a row.
-  std::vector<Scene> scenes(std::size_t row, bool decorated = true) const {
+  // `view`: the camera the scenes are drawn with (an overlay's ghost is lifted towards it).
+  std::vector<Scene> scenes(std::size_t row, bool decorated = true,
+                            const render::Camera* view = nullptr) const {
     std::vector<Scene> out;
     Scene a = systemScene(*ff, ffState, row);
     Scene b = systemScene(*dem, demState, row);
@@ -188,9 +195,17 @@ struct ArmFrames::Impl {
       ghost.solids.erase(std::remove_if(ghost.solids.begin(), ghost.solids.end(),
                                         [](const render::Solid& s) { return s.opacity < 1; }),
                          ghost.solids.end());
-      // Lifted towards an orthographic camera (along its view: the pixels do not move), so that
-      // it is seen over the free-floating links it lies along, not hidden by them.
-      for (render::Solid& s : ghost.solids) s.transform.pretranslate(lift);
+      // Lifted towards the camera without moving its pixels, so that it is seen over the
+      // free-floating links it lies along, not hidden by them: along the view in an
+      // orthographic camera, along each point's own ray (scaled about the eye) in perspective.
+      if (view && view->projection == render::Projection::Perspective) {
+        const Eigen::Affine3d towards_eye = Eigen::Translation3d(view->eye) *
+                                            Eigen::Scaling(kPerspectiveGhostDistance) *
+                                            Eigen::Translation3d(-view->eye);
+        for (render::Solid& s : ghost.solids) s.transform = towards_eye * s.transform;
+      } else {
+        for (render::Solid& s : ghost.solids) s.transform.pretranslate(lift);
+      }
       out.push_back(render::overlay(a, ghost, g));
     }
     if (decorated) {
@@ -272,7 +287,7 @@ struct ArmFrames::Impl {
       throw std::out_of_range("ArmFrames: row " + std::to_string(row) + " of a trace of " +
                               std::to_string(t.size()) + " rows");
     }
-    const std::vector<Scene> sc = scenes(row);
+    const std::vector<Scene> sc = scenes(row, true, &camera);
     const auto vps = frameViewports();
     std::vector<render::View> views;
     for (std::size_t i = 0; i < sc.size(); ++i)
@@ -375,7 +390,7 @@ struct ArmFrames::Impl {
     const int w = opt.tile_width, h = opt.tile_height;
     render::Renderer& tileRenderer =
         renderers->get(w, sideBySide() ? 2 * h + kTileGapPx : h, opt.samples);
-    const std::vector<Scene> sc = scenes(row);
+    const std::vector<Scene> sc = scenes(row, true, &tileCamera);
     std::vector<render::Viewport> vps{render::Viewport{0, 0, w, h}};
     if (sideBySide()) vps.push_back(render::Viewport{0, h + kTileGapPx, w, h});
     std::vector<render::View> views;

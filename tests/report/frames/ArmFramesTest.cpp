@@ -236,6 +236,23 @@ TEST(ArmFrames, OverlayDrawsTheDemAsAGhostInOneView) {
   EXPECT_TRUE(orange(link2)) << str(link2);
 }
 
+// In perspective too the ghost is seen over the links it lies along (brought towards the eye
+// along each point's ray, so it stays where the frame's camera puts it).
+TEST(ArmFrames, OverlayGhostIsOverTheLinksInPerspective) {
+  report::ArmFrameOptions o = plainOptions();
+  o.side_by_side = false;
+  o.view.name = "iso";
+  const report::ArmFrames f(model::table4(), makeTrace(threePoses()), o);
+  ASSERT_EQ(f.camera().projection, render::Projection::Perspective);
+  const Image im = f.frame(1);
+  const Rgba8 e = pixel(im, f.toFramePixel(table4Pose(kDeg90, 0, 0).E, 0));
+  EXPECT_FALSE(orange(e)) << str(e);
+  EXPECT_GT(e.g, e.r) << str(e);
+  const Rgba8 g = pixel(im, f.toFramePixel(Eigen::Vector3d(0.22, 0, 0), 0));
+  EXPECT_FALSE(background(g)) << str(g);
+  EXPECT_GT(g.g, g.r + 15) << str(g);
+}
+
 TEST(ArmFrames, DesiredPoseIsAFaintGhost) {
   // At q = 0, asked to be at q2 = 90 deg; then there (so that the framing is the same with and
   // without the ghost).
