@@ -36,9 +36,9 @@ int printMap(const FuzzyOptions& o) {
   const control::FuzzyGainScheduler scheduler(p);
   std::string out = "e,de,kp,kd,alpha\n";
   for (long i = 0; i <= count; ++i) {
-    const double e = -o.range + static_cast<double>(i) * o.step;  // e outer, de inner, ascending
+    const double e = sim::gridPoint(-o.range, o.step, i);  // e outer, de inner, ascending
     for (long j = 0; j <= count; ++j) {
-      const double de = -o.range + static_cast<double>(j) * o.step;
+      const double de = sim::gridPoint(-o.range, o.step, j);
       const control::ScheduledGains g = scheduler.evaluate(e, de);
       for (double x : {e, de, g.KPN, g.KDN}) out += sim::formatNumber(x) + ",";
       out += sim::formatNumber(g.alpha) + "\n";

@@ -10,6 +10,7 @@ void ControlOutput::resize(int n, int integral_state_size) {
   for (Eigen::VectorXd* v :
        {&tau, &qd, &dqd, &ddqd, &e, &de, &S, &dqr, &ddqr, &KPN, &KDN, &alpha, &KP, &KD, &KI})
     v->resize(n);
+  for (Eigen::VectorXd* v : {&KP_e, &KP_de, &KD_e, &KD_de}) v->setZero(n);
   dz.resize(integral_state_size);
   Mstar.resize(n, n);
   dMstar.resize(n, n);

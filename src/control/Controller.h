@@ -36,6 +36,9 @@ struct ControlOutput {
   Eigen::VectorXd dqr, ddqr;
   // Gains in force; KPN, KDN, alpha are NaN for ctc, which has none.
   Eigen::VectorXd KPN, KDN, alpha, KP, KD, KI;
+  // Partial derivatives of the scheduled K_P, K_D with respect to e and de (0 for fixed gains):
+  // with them, dK/dt = K_e de + K_de dde along a run, and dS/dt is exact.
+  Eigen::VectorXd KP_e, KP_de, KD_e, KD_de;
   // The controller's estimate M*(q) and dM*/dt = sum_k dM*/dq_k dq_k at the measured state
   // (pid does not use them; they are there so that V_M can be evaluated for every law).
   Eigen::MatrixXd Mstar, dMstar;

@@ -80,12 +80,14 @@ FuzzyGainScheduler::FuzzyGainScheduler(const FuzzySchedulerParameters& parameter
     if (!(a > 0)) throw std::invalid_argument("fuzzy scheduler: alpha levels must be positive");
 }
 
-FuzzyGainScheduler::Grades FuzzyGainScheduler::grades(const FuzzyInputParameters& input,
-                                                      double x) const {
+FuzzyGainScheduler::Grades FuzzyGainScheduler::grades(const FuzzyInputParameters& input, double x,
+                                                      Grades& slope) const {
+  const double raw = x;
   if (parameters_.clamp_to_universe)
     x = std::clamp(x, input.universe_min, input.universe_max);
   else
     x = std::clamp(x, -kLargestInput, kLargestInput);  // NaN stays NaN
+  const bool clamped = x != raw;
   // Exponent of term k relative to term 0: ((x - c_k)^2 - (x - c_0)^2) / (2 sigma^2), written
   // without squaring x so that it stays finite and accurate far from the centres.
   const double c0 = input.centres[0];
@@ -98,23 +100,41 @@ FuzzyGainScheduler::Grades FuzzyGainScheduler::grades(const FuzzyInputParameters
     lowest = std::min(lowest, exponent[k]);
   }
   Grades mu;
-  for (int k = 0; k < kInputTermCount; ++k) mu[k] = std::exp(lowest - exponent[k]);
+  for (int k = 0; k < kInputTermCount; ++k) {
+    mu[k] = std::exp(lowest - exponent[k]);
+    // The shift is a factor common to every grade: it cancels in the ratios, and so in their
+    // derivatives, which are those of the plain Gaussians.
+    slope[k] = clamped ? 0.0 : -(x - input.centres[k]) / (input.sigma * input.sigma);
+  }
   return mu;
 }
 
 ScheduledGains FuzzyGainScheduler::evaluate(double e, double de) const {
-  const Grades mu_e = grades(parameters_.error, e);
-  const Grades mu_de = grades(parameters_.error_rate, de);
+  Grades slope_e, slope_de;
+  const Grades mu_e = grades(parameters_.error, e, slope_e);
+  const Grades mu_de = grades(parameters_.error_rate, de, slope_de);
   const auto gain_centre = [this](GainTerm t) {
     return t == GainTerm::Big ? parameters_.big : parameters_.small;
   };
+  // Sums of w, w c and their derivatives d/de (w g_i), d/d(de) (w h_j), for each ratio
+  // K' = sum w c / sum w: dK'/dx = (d(sum w c)/dx - K' d(sum w)/dx) / sum w.
   double weights = 0, sum_KPN = 0, sum_KDN = 0, sum_alpha = 0;
+  double weights_e = 0, weights_de = 0, KPN_e = 0, KPN_de = 0, KDN_e = 0, KDN_de = 0;
   for (int i = 0; i < kInputTermCount; ++i)
     for (int j = 0; j < kInputTermCount; ++j) {
       const double w = mu_e[i] * mu_de[j];  // product inference
+      const double w_e = w * slope_e[i], w_de = w * slope_de[j];
+      const double cp = gain_centre(parameters_.KPN_rules[i][j]);
+      const double cd = gain_centre(parameters_.KDN_rules[i][j]);
       weights += w;
-      sum_KPN += w * gain_centre(parameters_.KPN_rules[i][j]);
-      sum_KDN += w * gain_centre(parameters_.KDN_rules[i][j]);
+      weights_e += w_e;
+      weights_de += w_de;
+      sum_KPN += w * cp;
+      KPN_e += w_e * cp;
+      KPN_de += w_de * cp;
+      sum_KDN += w * cd;
+      KDN_e += w_e * cd;
+      KDN_de += w_de * cd;
       sum_alpha += w * parameters_.alpha_levels[static_cast<int>(parameters_.alpha_rules[i][j])];
     }
   ScheduledGains g;
@@ -125,6 +145,11 @@ ScheduledGains FuzzyGainScheduler::evaluate(double e, double de) const {
   g.KP = j.KP;
   g.KD = j.KD;
   g.KI = j.KI;
+  const GainRanges& r = parameters_.ranges;
+  g.KP_e = (r.KP_max - r.KP_min) * (KPN_e - g.KPN * weights_e) / weights;
+  g.KP_de = (r.KP_max - r.KP_min) * (KPN_de - g.KPN * weights_de) / weights;
+  g.KD_e = (r.KD_max - r.KD_min) * (KDN_e - g.KDN * weights_e) / weights;
+  g.KD_de = (r.KD_max - r.KD_min) * (KDN_de - g.KDN * weights_de) / weights;
   return g;
 }
 

@@ -59,6 +59,10 @@ struct ScheduledGains {
   double KP = 0.0;     // K_P = K_Pmin + (K_Pmax - K_Pmin) K'_p
   double KD = 0.0;     // K_D = K_Dmin + (K_Dmax - K_Dmin) K'_d
   double KI = 0.0;     // K_I = K_P^2 / (alpha K_D) (Eq. 38)
+  // The partial derivatives of K_P and K_D with respect to the inputs e and de (0 where an input
+  // is clamped to its universe), so that dK/dt = dK/de de/dt + dK/d(de) d(de)/dt along a run.
+  double KP_e = 0.0, KP_de = 0.0;
+  double KD_e = 0.0, KD_de = 0.0;
 };
 
 // The grade of term k of an input at x, as plotted in Figure 5 (no clamping, no shift).
@@ -79,7 +83,8 @@ class FuzzyGainScheduler {
 
  private:
   using Grades = std::array<double, kInputTermCount>;
-  Grades grades(const FuzzyInputParameters& input, double x) const;
+  // The grades at x, and into `slope` d(ln mu_k)/dx (all 0 where x is clamped).
+  Grades grades(const FuzzyInputParameters& input, double x, Grades& slope) const;
 
   FuzzySchedulerParameters parameters_;
 };

@@ -49,6 +49,10 @@ void SlidingModePidController::evaluate(const ControlInput& in, ControlOutput& o
       out.KP(i) = g.KP;
       out.KD(i) = g.KD;
       out.KI(i) = g.KI;
+      out.KP_e(i) = g.KP_e;
+      out.KP_de(i) = g.KP_de;
+      out.KD_e(i) = g.KD_e;
+      out.KD_de(i) = g.KD_de;
     }
   }
 

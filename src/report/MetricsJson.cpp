@@ -20,13 +20,14 @@ nlohmann::json metricsJson(const std::string& case_name, const std::string& cont
   if (m)
     for (std::size_t k = 0; k < m->joints.size(); ++k) {
       const auto& jm = m->joints[k];
-      joints[std::to_string(k + 2)] = {{"iae", jm.iae},
-                                       {"ise", jm.ise},
-                                       {"itae", jm.itae},
-                                       {"overshoot_pct", orNull(jm.overshoot_pct)},
-                                       {"settling_time_s", orNull(jm.settling_time_s)},
-                                       {"steady_state_error", orNull(jm.steady_state_error)},
-                                       {"peak_torque", jm.peak_torque}};
+      joints[std::to_string(k + 2)] = {
+          {"iae", jm.iae},
+          {"ise", jm.ise},
+          {"itae", jm.itae},
+          {"overshoot_pct", orNull(jm.overshoot_pct)},
+          {"settling_time_s", orNull(jm.settling_time_s)},
+          {"steady_state_error_tail", orNull(jm.steady_state_error_tail)},
+          {"peak_torque", jm.peak_torque}};
     }
   j["joints"] = joints;
   auto value = [&](auto field) { return m ? nlohmann::json(field(*m)) : nlohmann::json(nullptr); };
@@ -38,8 +39,8 @@ nlohmann::json metricsJson(const std::string& case_name, const std::string& cont
   j["recovery_time_s"] = m ? orNull(m->recovery_time_s) : nullptr;
   j["time_outside_boundary_s"] =
       value([](const sim::RunMetrics& r) { return r.time_outside_boundary_s; });
-  j["dV_positive_share"] = m ? orNull(m->dV_positive_share) : nullptr;
-  j["dVM_positive_share"] = m ? orNull(m->dVM_positive_share) : nullptr;
+  j["dV_rising_share"] = m ? orNull(m->dV_rising_share) : nullptr;
+  j["dVM_rising_share"] = m ? orNull(m->dVM_rising_share) : nullptr;
   return j;
 }
 

@@ -316,7 +316,7 @@ nlohmann::json comparisonSection(const nlohmann::json& runs, const plot::Fonts& 
       nlohmann::json cells = {c, k};
       for (const auto& j : joints) cells.push_back(fixed(joint(*r, j, "iae"), 4));
       for (const auto& j : joints) cells.push_back(fixed(joint(*r, j, "overshoot_pct"), 1));
-      cells.push_back(sci(maxOverJoints(*r, "steady_state_error")));
+      cells.push_back(sci(maxOverJoints(*r, "steady_state_error_tail")));
       cells.push_back(fixed(maxOverJoints(*r, "peak_torque"), 2));
       cells.push_back(fixed(number((*r)["effort"]), 2));
       cells.push_back(fixed(number((*r)["chattering"]), 2));
@@ -478,7 +478,7 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
     for (const auto& j : joints) {
       iae.push_back(fixed(jv(j, "iae"), 4));
       overshoot.push_back(fixed(jv(j, "overshoot_pct"), 1));
-      sse.push_back(sci(jv(j, "steady_state_error")));
+      sse.push_back(sci(jv(j, "steady_state_error_tail")));
     }
     index_runs.push_back({{"controller", run.controller},
                           {"ok", run.result.ok},
@@ -506,7 +506,7 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
   nlohmann::json comparison = nlohmann::json::array();
   if (!labeled.empty() && rc.runs.size() > 1)
     for (const WrittenFigure& w : writeComparisonFigures(
-             labeled, sc.name, {"e", "tau", "S", "V", "base_yaw"}, {}, fonts, case_dir))
+             labeled, sc.name, {"e", "u", "S", "V", "base_yaw"}, {}, fonts, case_dir))
       comparison.push_back(figureJson(w.png, w.caption, w.caption));
   progress(sc.name, "render");
   const nlohmann::json frames = writeCaseFrames(rc, case_dir, renderers);

@@ -12,7 +12,8 @@ std::vector<std::string> closedLoopColumns(int n) {
   for (const char* name : {"V", "dV", "VM", "dVM"}) c.push_back(name);
   for (int k = 0; k < n; ++k)
     for (const char* prefix : {"Kp", "Kd", "Ki"}) c.push_back(prefix + std::to_string(k + 2));
-  for (int k = 0; k < n; ++k) c.push_back("dist" + std::to_string(k + 2));
+  for (const char* prefix : {"u", "dist"})
+    for (int k = 0; k < n; ++k) c.push_back(prefix + std::to_string(k + 2));
   return c;
 }
 
@@ -34,17 +35,17 @@ void ClosedLoopTrace::append(const SimTK::State& s, std::vector<double>& row) co
   const SimTK::Vector& udot = s.getUDot();
   Eigen::VectorXd ddq(n);
   for (int k = 0; k < n; ++k) ddq(k) = udot[udot.size() - n + k];
-  const Eigen::VectorXd dde = o.ddqd - ddq;
-  const Eigen::VectorXd dS = control::slidingSurfaceRate(o.e, o.de, dde, o.KP, o.KD, o.KI);
+  const control::SurfaceRates r = control::surfaceRates(o, ddq);
 
   for (const Eigen::VectorXd* v : {&o.qd, &o.e, &o.de, &o.S})
     row.insert(row.end(), v->data(), v->data() + n);
   row.push_back(control::slidingLyapunov(o.S));
-  row.push_back(control::slidingLyapunovRate(o.S, dS));
+  row.push_back(control::slidingLyapunovRate(o.S, r.dS));
   row.push_back(control::inertiaLyapunov(o.S, o.KD, o.Mstar));
-  row.push_back(control::inertiaLyapunovRate(o.S, dS, o.KD, o.Mstar, o.dMstar));
+  row.push_back(control::inertiaLyapunovRate(o.S, r.dS, o.KD, r.dKD, o.Mstar, o.dMstar));
   for (int k = 0; k < n; ++k)
     for (double g : {o.KP(k), o.KD(k), o.KI(k)}) row.push_back(g);
+  row.insert(row.end(), o.tau.data(), o.tau.data() + n);
   row.insert(row.end(), ev.disturbance.data(), ev.disturbance.data() + n);
 }
 

@@ -11,15 +11,17 @@
 namespace spacearm::sim {
 
 // The columns ClosedLoopTrace adds after traceColumns(n), for n active joints (numbered from 2):
-// qd, e, de, S per joint; V, dV, VM, dVM; Kp, Kd, Ki per joint; dist per joint.
+// qd, e, de, S per joint; V, dV, VM, dVM; Kp, Kd, Ki per joint; u per joint (the controller's
+// torque); dist per joint (the disturbance; the plant's tau = u + dist).
 std::vector<std::string> closedLoopColumns(int active_joints);
 
 // Every column of a closed-loop run's trace, in order: traceColumns(n), then closedLoopColumns(n).
 std::vector<std::string> closedLoopTraceColumns(int active_joints);
 
 // qd, e, de, S per joint; V = 1/2 S^T S and V_M = 1/2 s^T M* s (s = K_D^-1 S) with their rates;
-// K_P, K_D, K_I per joint; the disturbance torque. The rates use the plant's accelerations:
-// dS = K_D (ddq_d - ddq) + K_P de + K_I e (gain rates neglected, docs/readings.md).
+// K_P, K_D, K_I per joint; the controller's torque u and the disturbance torque. The rates use
+// the plant's accelerations and the scheduled gains' rates: dS = K_D dde + K_P de + K_I e +
+// dK_D/dt de + dK_P/dt e, the time derivative of S along the run.
 class ClosedLoopTrace : public TraceExtension {
  public:
   ClosedLoopTrace(const plant::Plant& plant, const ControlledDrive& drive)

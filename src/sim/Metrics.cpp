@@ -115,10 +115,10 @@ std::optional<WorstEdgeResponse> worstEdgeResponse(const Series& t, const Series
   return worst;
 }
 
-std::optional<double> steadyStateError(const Series& t, const Series& e, double window) {
+std::optional<double> tailError(const Series& t, const Series& e, double since, double fraction) {
   checkSizes(t, e, "the error");
   if (t.empty()) return std::nullopt;
-  const double from = t.back() - window;
+  const double from = t.back() - fraction * (t.back() - since);
   double m = 0;
   for (std::size_t i = 0; i < t.size(); ++i)
     if (t[i] >= from) m = std::max(m, std::abs(e[i]));

@@ -46,8 +46,10 @@ std::optional<WorstEdgeResponse> worstEdgeResponse(const Series& t, const Series
                                                    const std::vector<control::ReferenceEdge>& edges,
                                                    double end_time, double band = 0.02);
 
-// max |e| over the last `window` seconds (t >= t.back() - window); nullopt for an empty series.
-std::optional<double> steadyStateError(const Series& t, const Series& e, double window = 5.0);
+// max |e| over the last `fraction` of the time from `since` (e.g. the last reference change) to
+// the end: the samples with t >= t_N - fraction (t_N - since); nullopt for an empty series.
+std::optional<double> tailError(const Series& t, const Series& e, double since,
+                                double fraction = 0.1);
 
 // max |x| (0 for an empty series) and the last value (nullopt for an empty series).
 double peakAbs(const Series& x);

@@ -42,15 +42,17 @@ RunMetrics computeRunMetrics(const Trace& tr, const MetricsContext& cx) {
   std::vector<double> jumps;  // every reference jump: a torque jump there is not chattering
   for (const auto& ref : cx.references)
     for (const auto& edge : ref.edges()) jumps.push_back(edge.time);
-  std::vector<Series> tau_control(n);
+  // The last reference change at or before the end (the joints are coupled: any joint's).
+  double last_change = t.empty() ? 0 : t.front();
+  for (double te : jumps)
+    if (te <= end) last_change = std::max(last_change, te);
+  std::vector<Series> u(n);
   std::vector<const Series*> S(n);
   for (int k = 0; k < n; ++k) {
     const std::string j = std::to_string(k + 2);
-    const Series &q = tr.column("q" + j), &e = tr.column("e" + j), &tau = tr.column("tau" + j),
-                 &dist = tr.column("dist" + j);
+    const Series &q = tr.column("q" + j), &e = tr.column("e" + j);
     S[k] = &tr.column("S" + j);
-    tau_control[k].resize(tau.size());
-    for (std::size_t i = 0; i < tau.size(); ++i) tau_control[k][i] = tau[i] - dist[i];
+    u[k] = tr.column("u" + j);
 
     JointMetrics jm;
     jm.iae = integralAbsoluteError(t, e);
@@ -63,17 +65,17 @@ RunMetrics computeRunMetrics(const Trace& tr, const MetricsContext& cx) {
       jm.overshoot_pct = w->worst.overshoot_percent;
       jm.settling_time_s = w->worst.settling_time;
     }
-    jm.steady_state_error = steadyStateError(t, e, 5.0);
-    jm.peak_torque = peakAbs(tau_control[k]);
+    jm.steady_state_error_tail = tailError(t, e, last_change, 0.1);
+    jm.peak_torque = peakAbs(u[k]);
     m.joints.push_back(jm);
 
-    m.chattering += totalVariation(t, tau_control[k], jumps);
+    m.chattering += totalVariation(t, u[k], jumps);
     if (cx.disturbance_onset) {
       const auto peak = peakAbsAfter(t, e, *cx.disturbance_onset);
       if (peak) m.disturbance_peak = std::max(m.disturbance_peak.value_or(0), *peak);
     }
   }
-  m.effort = controlEffort(t, tau_control);
+  m.effort = controlEffort(t, u);
 
   if (cx.disturbance_onset) {
     std::optional<double> worst = 0.0;
@@ -96,9 +98,12 @@ RunMetrics computeRunMetrics(const Trace& tr, const MetricsContext& cx) {
     return false;
   };
   m.time_outside_boundary_s = durationWhere(t, outside);
-  m.dV_positive_share = shareOfDurationWhere(t, outside, [&](std::size_t i) { return dV[i] > 0; });
-  m.dVM_positive_share =
-      shareOfDurationWhere(t, outside, [&](std::size_t i) { return dVM[i] > 0; });
+  m.rise_threshold_V = cx.rise_per_second * peakAbs(tr.column("V"));
+  m.rise_threshold_VM = cx.rise_per_second * peakAbs(tr.column("VM"));
+  m.dV_rising_share =
+      shareOfDurationWhere(t, outside, [&](std::size_t i) { return dV[i] > m.rise_threshold_V; });
+  m.dVM_rising_share =
+      shareOfDurationWhere(t, outside, [&](std::size_t i) { return dVM[i] > m.rise_threshold_VM; });
   return m;
 }
 

@@ -11,29 +11,35 @@ namespace spacearm::sim {
 
 struct JointMetrics {
   double iae = 0, ise = 0, itae = 0;
-  std::optional<double> overshoot_pct;       // worst reference edge (before any disturbance)
-  std::optional<double> settling_time_s;     // 2 %, worst edge; nullopt: never settled or no edge
-  std::optional<double> steady_state_error;  // max |e| over the last 5 s
-  double peak_torque = 0;                    // max |controller torque|
+  std::optional<double> overshoot_pct;    // worst reference edge (before any disturbance)
+  std::optional<double> settling_time_s;  // 2 %, worst edge; nullopt: never settled or no edge
+  // max |e| over the last 10 % of the time since the last reference change (of any joint)
+  std::optional<double> steady_state_error_tail;
+  double peak_torque = 0;  // max |controller torque|
 };
 
 struct RunMetrics {
-  std::vector<JointMetrics> joints;          // joint 2 first
-  double effort = 0;                         // int tau^T tau dt (controller torque)
-  double chattering = 0;                     // total variation of tau, reference jumps excluded
-  double base_rotation_max = 0;              // max |base rotation| (rad) from the start attitude
-  double base_rotation_final = 0;            // signed yaw change in planar runs, else the angle
-  std::optional<double> disturbance_peak;    // max |e| after the onset
-  std::optional<double> recovery_time_s;     // until |e| < 1e-3 rad for good (worst joint)
-  double time_outside_boundary_s = 0;        // |S|_inf > delta
-  std::optional<double> dV_positive_share;   // of that time, the share with dV/dt > 0
-  std::optional<double> dVM_positive_share;  // ... with dV_M/dt > 0
+  std::vector<JointMetrics> joints;        // joint 2 first
+  double effort = 0;                       // int tau^T tau dt (controller torque)
+  double chattering = 0;                   // total variation of tau, reference jumps excluded
+  double base_rotation_max = 0;            // max |base rotation| (rad) from the start attitude
+  double base_rotation_final = 0;          // signed yaw change in planar runs, else the angle
+  std::optional<double> disturbance_peak;  // max |e| after the onset
+  std::optional<double> recovery_time_s;   // until |e| < 1e-3 rad for good (worst joint)
+  double time_outside_boundary_s = 0;      // |S|_inf > delta
+  // Of that time, the share during which V rises: dV/dt > rise_threshold_V (MetricsContext).
+  std::optional<double> dV_rising_share;
+  std::optional<double> dVM_rising_share;              // ... with dV_M/dt > rise_threshold_VM
+  double rise_threshold_V = 0, rise_threshold_VM = 0;  // what "rises" meant (1/s times V's unit)
 };
 
 struct MetricsContext {
   std::vector<control::Reference> references;  // per joint
   std::optional<double> disturbance_onset;     // s
   double delta = 0.05;                         // boundary layer
+  // A Lyapunov function rises where its rate exceeds this share of its largest value over the
+  // run, per second: far above the rounding of a constant V (docs/metrics.md).
+  double rise_per_second = 1e-6;
 };
 
 // `trace` must hold the closed-loop columns (see ClosedLoopTrace).

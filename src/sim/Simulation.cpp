@@ -240,10 +240,8 @@ class IntegrationLoop {
   }
 
  private:
-  // Output instants are k * interval, computed so that they do not drift.
-  double outputTime() const {
-    return std::min(T_, static_cast<double>(k_) * settings_.output_interval);
-  }
+  // Output instants are k * interval as decimals, computed so that they do not drift.
+  double outputTime() const { return std::min(T_, gridPoint(0.0, settings_.output_interval, k_)); }
 
   void record(Recorder& r, const State& s, Recorder* also = nullptr) {
     if (!r.record(s, also))

@@ -1,6 +1,7 @@
 // Trace storage and CSV output.
 #include "sim/Trace.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -36,6 +37,29 @@ std::string formatNumber(double x) {
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, x);
   return std::string(buf, r.ptr);
+}
+
+int decimalsOf(double x) {
+  if (!std::isfinite(x)) return 0;
+  const std::string s = formatNumber(std::abs(x));
+  const auto e = s.find('e');
+  const std::string mantissa = s.substr(0, e);
+  const auto dot = mantissa.find('.');
+  int decimals = dot == std::string::npos ? 0 : static_cast<int>(mantissa.size() - dot - 1);
+  if (e != std::string::npos) decimals -= std::stoi(s.substr(e + 1));
+  return std::max(0, decimals);
+}
+
+double gridPoint(double origin, double step, long k) {
+  const double raw = origin + static_cast<double>(k) * step;
+  const int decimals = std::max(decimalsOf(origin), decimalsOf(step));
+  if (decimals > 15 || !std::isfinite(raw)) return raw;
+  // 10^d is exact for d <= 22, and n / 10^d is correctly rounded: the double nearest the decimal.
+  double scale = 1;
+  for (int i = 0; i < decimals; ++i) scale *= 10;
+  const double n = std::round(raw * scale);
+  if (!(std::abs(n) < 9007199254740992.0)) return raw;  // 2^53: n would not be exact
+  return n / scale;
 }
 
 std::string Trace::toCsv() const {

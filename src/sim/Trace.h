@@ -30,4 +30,13 @@ class Trace {
 // The shortest decimal text that reads back as exactly x ("nan", "inf", "-inf" otherwise).
 std::string formatNumber(double x);
 
+// The digits after the decimal point of formatNumber(x) (0.02 -> 2, 1e-05 -> 5, 3 -> 0).
+int decimalsOf(double x);
+
+// Point k of the grid origin + k step, as the decimal it stands for: origin + k step rounded to
+// the decimals of origin and step (0.7 rather than 35 * 0.02 = 0.7000000000000001), so that
+// grids written by different runs join on their values. The plain origin + k step when those
+// decimals are too many for the rounding to be exact.
+double gridPoint(double origin, double step, long k);
+
 }  // namespace spacearm::sim

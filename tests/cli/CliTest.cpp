@@ -140,15 +140,15 @@ TEST(Cli, RunThePaperStepCase) {
     EXPECT_TRUE(m["ok"].get<bool>());
     for (const char* key :
          {"effort", "chattering", "base_rotation_max", "base_rotation_final", "disturbance_peak",
-          "recovery_time_s", "time_outside_boundary_s", "dV_positive_share", "dVM_positive_share"})
+          "recovery_time_s", "time_outside_boundary_s", "dV_rising_share", "dVM_rising_share"})
       EXPECT_TRUE(m.contains(key)) << key;
     EXPECT_TRUE(m["disturbance_peak"].is_null());  // no disturbance in this case
     for (const char* j : {"2", "3"}) {
       const auto& jm = m["joints"][j];
       for (const char* key : {"iae", "ise", "itae", "overshoot_pct", "settling_time_s",
-                              "steady_state_error", "peak_torque"})
+                              "steady_state_error_tail", "peak_torque"})
         EXPECT_TRUE(jm.contains(key)) << key;
-      EXPECT_LT(jm["steady_state_error"].get<double>(), 1e-4) << c << " joint " << j;
+      EXPECT_LT(jm["steady_state_error_tail"].get<double>(), 1e-4) << c << " joint " << j;
       // No gravity, no friction: the integral of K_I e must vanish, so every law overshoots.
       EXPECT_GT(jm["overshoot_pct"].get<double>(), 10.0) << c;
       EXPECT_LT(jm["overshoot_pct"].get<double>(), 30.0) << c;

@@ -95,7 +95,7 @@ TEST_F(ReportAnyArm, EveryJointIsInTheTables) {
   EXPECT_FALSE(fs::exists(a() / "comparison" / "bars-iae5.png"));
   const std::string page = readFile(a() / "three-link" / "index.html");
   for (const char* row :
-       {"iae (joint 2)", "iae (joint 3)", "iae (joint 4)", "steady_state_error (joint 4)"})
+       {"iae (joint 2)", "iae (joint 3)", "iae (joint 4)", "steady_state_error_tail (joint 4)"})
     EXPECT_TRUE(contains(page, row)) << row;
   // Joint 4's IAE in the table is the one of metrics.json.
   const auto m = nlohmann::json::parse(readFile(a() / "three-link" / "ctc" / "metrics.json"));

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "control/FuzzyGainScheduler.h"
 
@@ -98,6 +99,40 @@ TEST(FuzzyGainScheduler, MapIsEvenInEachInputAndNotSymmetricInSwappingThem) {
     }
   // (1, 0) and (0, 1) differ: the reference values.
   EXPECT_GT(std::abs(scheduler.evaluate(1, 0).KPN - scheduler.evaluate(0, 1).KPN), 0.9);
+}
+
+// The partial derivatives against central differences of the map itself, inside the universe and
+// (unclamped) outside it; 0 where an input is clamped.
+TEST(FuzzyGainScheduler, PartialDerivativesAreThoseOfTheMap) {
+  const double h = 1e-6;
+  for (const bool clamp : {true, false}) {
+    FuzzySchedulerParameters p;
+    p.clamp_to_universe = clamp;
+    const FuzzyGainScheduler scheduler(p);
+    for (const auto& [e, de] : {std::pair{0.0, 0.0}, {0.5, -0.3}, {-0.8, 0.65}, {0.13, 0.97}}) {
+      const ScheduledGains g = scheduler.evaluate(e, de);
+      const ScheduledGains ep = scheduler.evaluate(e + h, de), em = scheduler.evaluate(e - h, de);
+      const ScheduledGains dp = scheduler.evaluate(e, de + h), dm = scheduler.evaluate(e, de - h);
+      // Central differences of a map with second derivatives of order 10: error ~1e-11, rounding
+      // ~1e-16 * 10 / 1e-6 = 1e-9.
+      EXPECT_NEAR(g.KP_e, (ep.KP - em.KP) / (2 * h), 1e-7) << e << ", " << de;
+      EXPECT_NEAR(g.KP_de, (dp.KP - dm.KP) / (2 * h), 1e-7) << e << ", " << de;
+      EXPECT_NEAR(g.KD_e, (ep.KD - em.KD) / (2 * h), 1e-7) << e << ", " << de;
+      EXPECT_NEAR(g.KD_de, (dp.KD - dm.KD) / (2 * h), 1e-7) << e << ", " << de;
+    }
+  }
+  const FuzzyGainScheduler unclamped_scheduler(unclamped());
+  const ScheduledGains far = unclamped_scheduler.evaluate(1.7, -1.4);
+  const ScheduledGains ep = unclamped_scheduler.evaluate(1.7 + h, -1.4);
+  const ScheduledGains em = unclamped_scheduler.evaluate(1.7 - h, -1.4);
+  EXPECT_NEAR(far.KD_e, (ep.KD - em.KD) / (2 * h), 1e-7);
+  EXPECT_GT(std::abs(far.KD_e), 1e-3);  // it does move out there
+  const ScheduledGains clamped = FuzzyGainScheduler().evaluate(1.7, -1.4);
+  EXPECT_EQ(clamped.KP_e, 0.0);
+  EXPECT_EQ(clamped.KD_e, 0.0);
+  EXPECT_EQ(clamped.KP_de, 0.0);
+  EXPECT_EQ(clamped.KD_de, 0.0);
+  EXPECT_NE(FuzzyGainScheduler().evaluate(0.4, -1.4).KD_e, 0.0);  // e alone still inside
 }
 
 TEST(FuzzyGainScheduler, ClampedEqualsTheValueAtTheBoundary) {

@@ -192,12 +192,9 @@ TEST(Laws, ReferenceAccelerationIsTheRateOfTheReferenceVelocity) {
     c->evaluate(input(t0 - h, q0 - v * h + a * h * h / 2, v - a * h, z0 - dz0 * h), minus);
     const Eigen::VectorXd numeric = (plus.dqr - minus.dqr) / (2 * h);
     EXPECT_LT((at0.ddqr - numeric).norm(), 1e-7) << kind;
-    // ... and the sliding-surface rate is the rate of S (fixed gains).
-    const Eigen::VectorXd dS =
-        slidingSurfaceRate(at0.e, at0.de, at0.ddqd - a, at0.KP, at0.KD, at0.KI);
-    if (std::string(kind) != "fsmpid-literal") {  // scheduled gains: dS neglects their rates
-      EXPECT_LT((dS - (plus.S - minus.S) / (2 * h)).norm(), 1e-6) << kind;
-    }
+    // ... and the sliding-surface rate is the rate of S (the literal law's gains scheduled).
+    const Eigen::VectorXd dS = surfaceRates(at0, a).dS;
+    EXPECT_LT((dS - (plus.S - minus.S) / (2 * h)).norm(), 1e-6) << kind;
   }
 }
 
@@ -329,11 +326,10 @@ LyapunovRates lyapunovRates(Controller& c, const model::DemParameters& dem,
   c.evaluate(in, out);
   const Dynamics d = reduced(dem, in.q, in.dq);
   const Eigen::VectorXd ddq = d.M.ldlt().solve(out.tau - d.C * in.dq);
-  const Eigen::VectorXd dS =
-      slidingSurfaceRate(out.e, out.de, out.ddqd - ddq, out.KP, out.KD, out.KI);
+  const SurfaceRates r = surfaceRates(out, ddq);
   const Eigen::VectorXd s = out.S.cwiseQuotient(out.KD);
-  return {slidingLyapunovRate(out.S, dS),
-          inertiaLyapunovRate(out.S, dS, out.KD, out.Mstar, out.dMstar),
+  return {slidingLyapunovRate(out.S, r.dS),
+          inertiaLyapunovRate(out.S, r.dS, out.KD, r.dKD, out.Mstar, out.dMstar),
           -s.dot(out.S + 0.1 * sat(out.S / 0.05))};
 }
 

@@ -1,4 +1,4 @@
 spacearm_add_test(sim_test
   SOURCES EquivalenceTest.cpp ConservationTest.cpp TraceTest.cpp MetricsTest.cpp ClosedLoopTest.cpp
-          RunMetricsTest.cpp SimulationTest.cpp RunLimitsTest.cpp
+          RunMetricsTest.cpp SimulationTest.cpp RunLimitsTest.cpp LyapunovRateTest.cpp
   LIBS spacearm_scenario)

@@ -37,7 +37,7 @@ class RecordingDrive : public plant::JointDrive {
                 Eigen::VectorXd& dz) const override {
     drive_->evaluate(in, tau, dz);
     const long k = std::lround(in.t / kOutputInterval);
-    if (std::min(kDuration, static_cast<double>(k) * kOutputInterval) == in.t) inputs_[k] = in;
+    if (std::min(kDuration, gridPoint(0.0, kOutputInterval, k)) == in.t) inputs_[k] = in;
   }
   const std::map<long, plant::DriveInput>& inputs() const { return inputs_; }
 
@@ -205,7 +205,7 @@ TEST(ClosedLoop, StepCaseHasNoSteadyStateErrorAndOvershoots) {
     const Series& t = r.run.trace.column("t");
     ASSERT_NEAR(t.back(), kDuration, 1e-12);
     for (int j = 0; j < 2; ++j) {
-      const double sse = *steadyStateError(t, errorOf(r.run.trace, j, kTargets[j]), 5.0);
+      const double sse = *tailError(t, errorOf(r.run.trace, j, kTargets[j]), 0.0);
       const auto response = edgeResponse(t, r.run.trace.column("q" + std::to_string(j + 2)),
                                          control::ReferenceEdge{0.0, 0.0, kTargets[j]}, kDuration);
       ASSERT_TRUE(response);

@@ -134,14 +134,17 @@ TEST(Metrics, EdgeResponseDoesNotApply) {
   EXPECT_THROW(integralAbsoluteError(t, Series(3, 0.0)), std::invalid_argument);
 }
 
-TEST(Metrics, SteadyStateErrorIsTheMaxOverTheLastFiveSeconds) {
+TEST(Metrics, TailErrorIsTheMaxOverTheLastTenthSinceTheChange) {
   const double h = 1.0 / 64;
   const Series t = grid(0, h, 20 * 64);
   const Series e = sample(t, [](double s) { return -std::exp(-s); });
-  ASSERT_TRUE(steadyStateError(t, e).has_value());
-  EXPECT_DOUBLE_EQ(*steadyStateError(t, e), std::exp(-15.0));
-  EXPECT_DOUBLE_EQ(*steadyStateError(t, e, 10), std::exp(-10.0));
-  EXPECT_FALSE(steadyStateError({}, {}).has_value());
+  ASSERT_TRUE(tailError(t, e, 0.0).has_value());
+  // From 0 to 20 s: the last 2 s, from t = 18.
+  EXPECT_DOUBLE_EQ(*tailError(t, e, 0.0), std::exp(-18.0));
+  // A change at 10 s: the last tenth of 10 s is from 19 s; half of 20 s from 10 s.
+  EXPECT_DOUBLE_EQ(*tailError(t, e, 10.0), std::exp(-19.0));
+  EXPECT_DOUBLE_EQ(*tailError(t, e, 0.0, 0.5), std::exp(-10.0));
+  EXPECT_FALSE(tailError({}, {}, 0.0).has_value());
 }
 
 TEST(Metrics, PeakFinalAndEffort) {

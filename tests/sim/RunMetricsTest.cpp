@@ -26,6 +26,7 @@ Trace firstOrderTrace(double T, double duration, double dt) {
     set("t", t);
     set("q2", 1 - e);
     set("tau2", 2 * e);
+    set("u2", 2 * e);
     set("base_yaw", yaw);
     set("base_qw", std::cos(yaw / 2));
     set("base_qz", std::sin(yaw / 2));
@@ -53,7 +54,7 @@ TEST(RunMetrics, FirstOrderResponseByHand) {
   EXPECT_NEAR(j.itae, T * T, 1e-6);  // int t exp(-t/T) = T^2
   EXPECT_NEAR(*j.overshoot_pct, 0.0, 1e-12);
   EXPECT_NEAR(*j.settling_time_s, T * std::log(50.0), 1e-6);  // 2 % band
-  EXPECT_LT(*j.steady_state_error, 1e-12);
+  EXPECT_LT(*j.steady_state_error_tail, 1e-12);
   EXPECT_DOUBLE_EQ(j.peak_torque, 2.0);
   EXPECT_NEAR(m.effort, 4 * T / 2, 1e-6);  // int (2e)^2
   // Monotone from 2 to ~0, less the first increment, which holds the reference jump at t = 0.
@@ -63,8 +64,38 @@ TEST(RunMetrics, FirstOrderResponseByHand) {
   EXPECT_FALSE(m.disturbance_peak.has_value());
   EXPECT_FALSE(m.recovery_time_s.has_value());
   EXPECT_NEAR(m.time_outside_boundary_s, T * std::log(4.0), 2 * dt);  // 0.2 e > 0.05
-  EXPECT_EQ(*m.dV_positive_share, 0.0);
-  EXPECT_NEAR(*m.dVM_positive_share, 1.0, 1e-3);  // t < 1 covers all of t < 0.69
+  EXPECT_EQ(*m.dV_rising_share, 0.0);
+  EXPECT_NEAR(*m.dVM_rising_share, 1.0, 1e-3);  // t < 1 covers all of t < 0.69
+}
+
+// A piecewise reference 0 -> 1 at 2 s -> 0.4 at 10 s over 20 s, e decaying from each jump as
+// jump * exp(-(t - edge)) plus a slow 0.3 exp(-(t - 10)/4) from the last: the last change is at
+// 10 s, so the tail is [19, 20] s and its max |e| is at 19 s: 0.6 exp(-9) + 0.3 exp(-9/4).
+TEST(RunMetrics, TailErrorIsAfterTheLastReferenceChange) {
+  std::vector<std::string> c = traceColumns(1);
+  for (const std::string& x : closedLoopColumns(1)) c.push_back(x);
+  Trace tr(c);
+  const double dt = 1e-3;
+  const auto error = [](double t) {
+    if (t < 2) return 0.0;
+    if (t < 10) return std::exp(-(t - 2));
+    return -0.6 * std::exp(-(t - 10)) - 0.3 * std::exp(-(t - 10) / 4);
+  };
+  for (long i = 0; i <= 20000; ++i) {
+    const double t = static_cast<double>(i) * dt;
+    std::vector<double> row(c.size(), 0.0);
+    row[tr.indexOf("t")] = t;
+    row[tr.indexOf("e2")] = error(t);
+    row[tr.indexOf("base_qw")] = 1;
+    tr.appendRow(row);
+  }
+  MetricsContext cx;
+  cx.references = {control::PiecewiseConstantReference{{{2.0, 1.0}, {10.0, 0.4}}, 0.0}};
+  const RunMetrics m = computeRunMetrics(tr, cx);
+  const double expected = 0.6 * std::exp(-9.0) + 0.3 * std::exp(-9.0 / 4);  // 0.0316...
+  EXPECT_NEAR(*m.joints[0].steady_state_error_tail, expected, 1e-12);
+  // The max over the last 5 s would have been |e(15)|, 0.0891: 3 times more.
+  EXPECT_GT(std::abs(error(15.0)), 2.5 * expected);
 }
 
 TEST(RunMetrics, DisturbancePeakAndRecovery) {
@@ -85,7 +116,7 @@ TEST(RunMetrics, UncertainModelStillSettlesAndMetricsUseTheFullRate) {
       scenario::runController(scenario::embeddedScenario("paper-step-uncertain"), "fsmpid");
   ASSERT_TRUE(exact.result.ok && uncertain.result.ok);
   ASSERT_TRUE(uncertain.metrics.has_value());
-  for (const auto& j : uncertain.metrics->joints) EXPECT_LT(*j.steady_state_error, 1e-4);
+  for (const auto& j : uncertain.metrics->joints) EXPECT_LT(*j.steady_state_error_tail, 1e-4);
   EXPECT_GT(
       std::abs(exact.metrics->joints[0].peak_torque - uncertain.metrics->joints[0].peak_torque),
       0.1);

@@ -36,12 +36,12 @@ TEST(Trace, ColumnsAsTheReadmeListsThem) {
 }
 
 TEST(Trace, ClosedLoopColumnsAsTheReadmeListsThem) {
-  const std::vector<std::string> expected{"qd2", "qd3", "e2",  "e3",  "de2",   "de3",  "S2",
-                                          "S3",  "V",   "dV",  "VM",  "dVM",   "Kp2",  "Kd2",
-                                          "Ki2", "Kp3", "Kd3", "Ki3", "dist2", "dist3"};
+  const std::vector<std::string> expected{"qd2", "qd3", "e2", "e3",  "de2",   "de3",  "S2",  "S3",
+                                          "V",   "dV",  "VM", "dVM", "Kp2",   "Kd2",  "Ki2", "Kp3",
+                                          "Kd3", "Ki3", "u2", "u3",  "dist2", "dist3"};
   EXPECT_EQ(closedLoopColumns(2), expected);
   const auto three = closedLoopColumns(3);
-  EXPECT_EQ(three.size(), 3 * 4 + 4 + 3 * 3 + 3u);
+  EXPECT_EQ(three.size(), 3 * 4 + 4 + 3 * 3 + 3 + 3u);
   EXPECT_EQ(three.back(), "dist4");
 }
 
@@ -51,9 +51,32 @@ TEST(Trace, ClosedLoopTraceColumnsAsTheReadmeListsThem) {
       "t",       "q2",   "dq2",  "tau2", "base_yaw", "base_qw", "base_qx", "base_qy",
       "base_qz", "ee_x", "ee_y", "ee_z", "com_x",    "com_y",   "com_z",   "L_x",
       "L_y",     "L_z",  "ke",   "qd2",  "e2",       "de2",     "S2",      "V",
-      "dV",      "VM",   "dVM",  "Kp2",  "Kd2",      "Ki2",     "dist2"};
+      "dV",      "VM",   "dVM",  "Kp2",  "Kd2",      "Ki2",     "u2",      "dist2"};
   EXPECT_EQ(closedLoopTraceColumns(1), expected);
-  EXPECT_EQ(closedLoopTraceColumns(3).size(), 1 + 3 * 3 + 5 + 3 * 3 + 1 + 3 * 4 + 4 + 3 * 3 + 3u);
+  EXPECT_EQ(closedLoopTraceColumns(3).size(),
+            1 + 3 * 3 + 5 + 3 * 3 + 1 + 3 * 4 + 4 + 3 * 3 + 3 + 3u);
+}
+
+// Grid points are the decimals they stand for, not accumulated or multiplied-out binary sums.
+TEST(Trace, GridPointsAreTheirDecimals) {
+  EXPECT_NE(35 * 0.02, 0.7);  // what a plain product gives
+  EXPECT_EQ(gridPoint(0.0, 0.02, 35), 0.7);
+  EXPECT_EQ(formatNumber(gridPoint(0.0, 0.02, 35)), "0.7");
+  EXPECT_EQ(formatNumber(gridPoint(-1.2, 0.1, 1)), "-1.1");  // not -1.0999999999999999
+  EXPECT_EQ(gridPoint(-1.2, 0.1, 12), 0.0);
+  EXPECT_EQ(gridPoint(0.0, 1e-3, 2001), 2.001);
+  EXPECT_EQ(decimalsOf(0.02), 2);
+  EXPECT_EQ(decimalsOf(1e-5), 5);
+  EXPECT_EQ(decimalsOf(2.5e-7), 8);
+  EXPECT_EQ(decimalsOf(40.0), 0);
+  // Every point of a 0.02 s grid over 40 s writes as at most two decimals.
+  for (long k = 0; k <= 2000; ++k) {
+    const std::string s = formatNumber(gridPoint(0.0, 0.02, k));
+    const auto dot = s.find('.');
+    EXPECT_TRUE(dot == std::string::npos || s.size() - dot - 1 <= 2) << s;
+  }
+  // A step without a short decimal (1/3) is left as the plain product.
+  EXPECT_EQ(gridPoint(0.0, 1.0 / 3, 7), 7 * (1.0 / 3));
 }
 
 TEST(Trace, CsvHasHeaderAndRows) {

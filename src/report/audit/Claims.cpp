@@ -145,7 +145,7 @@ std::vector<Claim> auditClaims(const std::vector<AuditedRun>& runs,
          dq < 1e-8 ? V::Holds : V::DoesNotHold});
   }
 
-  const auto sse_of = jointMetric(&sim::JointMetrics::steady_state_error);
+  const auto sse_of = jointMetric(&sim::JointMetrics::steady_state_error_tail);
   const auto os_of = jointMetric(&sim::JointMetrics::overshoot_pct);
   const double sse = worst(runs, "fsmpid", anyCase, sse_of);
   const double os = worst(runs, "fsmpid", stepCase, os_of);
@@ -182,7 +182,7 @@ std::vector<Claim> auditClaims(const std::vector<AuditedRun>& runs,
              : V::DoesNotHold});
   }
 
-  const auto share = runMetric(&sim::RunMetrics::dV_positive_share);
+  const auto share = runMetric(&sim::RunMetrics::dV_rising_share);
   const double dv = worst(runs, "fsmpid", disturbanceCase, share);
   const double dvs = worst(runs, "fsmpid", exactStepCase, share);
   if (measured({dv, dvs})) {

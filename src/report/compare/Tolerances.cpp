@@ -123,7 +123,7 @@ const std::vector<std::string>& metricNames() {
                                                  "itae",
                                                  "overshoot_pct",
                                                  "settling_time_s",
-                                                 "steady_state_error",
+                                                 "steady_state_error_tail",
                                                  "peak_torque",
                                                  "effort",
                                                  "chattering",
@@ -132,8 +132,8 @@ const std::vector<std::string>& metricNames() {
                                                  "disturbance_peak",
                                                  "recovery_time_s",
                                                  "time_outside_boundary_s",
-                                                 "dV_positive_share",
-                                                 "dVM_positive_share"};
+                                                 "dV_rising_share",
+                                                 "dVM_rising_share"};
   return names;
 }
 
@@ -145,11 +145,10 @@ const std::vector<MetricToleranceEntry>& metricToleranceTable() {
       {"time_outside_boundary_s",
        {1e-3, 1e-9},
        "a sum over samples of |S| beyond the boundary layer: one sample in or out moves it"},
-      {"dV_positive_share",
-       {0, 1},
-       "the sign of dV/dt is rounding noise where V is constant; the claims audit compares what "
-       "matters (share above zero), so only present vs null counts"},
-      {"dVM_positive_share", {0, 1}, "as dV_positive_share, for dV_M/dt"}};
+      {"dV_rising_share",
+       {0, 1e-3},
+       "a share of the samples outside the boundary layer: one sample in or out moves it"},
+      {"dVM_rising_share", {0, 1e-3}, "as dV_rising_share, for dV_M/dt"}};
   return table;
 }
 
@@ -158,7 +157,7 @@ const std::vector<std::string>& traceColumnStems() {
       "t",       "q",    "dq",   "tau",  "base_yaw", "base_qw", "base_qx", "base_qy",
       "base_qz", "ee_x", "ee_y", "ee_z", "com_x",    "com_y",   "com_z",   "L_x",
       "L_y",     "L_z",  "ke",   "qd",   "e",        "de",      "S",       "V",
-      "dV",      "VM",   "dVM",  "Kp",   "Kd",       "Ki",      "dist"};
+      "dV",      "VM",   "dVM",  "Kp",   "Kd",       "Ki",      "u",       "dist"};
   return stems;
 }
 

@@ -82,9 +82,9 @@ struct LabeledTrace {
   const sim::Trace* trace = nullptr;
 };
 // One panel per joint (joints of the first run) with the per-joint column <stem><k> of every run
-// ("e", "q", "dq", "de", "tau", "S"), or one panel for a scalar column ("V", "dV", "VM", "dVM",
-// "base_yaw", "ke"). Throws std::invalid_argument for an unknown stem, no runs, a null trace or a
-// missing column (named, with the run's label).
+// ("e", "q", "dq", "de", "tau", "u", "S"), or one panel for a scalar column ("V", "dV", "VM",
+// "dVM", "base_yaw", "ke"). Throws std::invalid_argument for an unknown stem, no runs, a null trace
+// or a missing column (named, with the run's label).
 plot::Figure comparisonFigure(const std::vector<LabeledTrace>& runs, const std::string& stem,
                               const std::string& case_name);
 

@@ -24,11 +24,11 @@ AuditedRun run(Kind kind, const std::string& controller, double sse, double os, 
   r.delta = 0.05;
   r.final_S = {disturbed ? final_S : 0.0, 0.0};
   sim::JointMetrics j;
-  j.steady_state_error = sse;
+  j.steady_state_error_tail = sse;
   j.overshoot_pct = os;
   r.metrics.joints = {j, j};
   r.metrics.chattering = chattering;
-  r.metrics.dV_positive_share = dV_share;
+  r.metrics.dV_rising_share = dV_share;
   if (disturbed) r.metrics.recovery_time_s = recovery;
   return r;
 }
@@ -67,7 +67,7 @@ TEST(Claims, VerdictsFollowTheNumbers) {
   EXPECT_EQ(zero.verdict, Verdict::Holds);
   EXPECT_EQ(zero.evidence.find("overshoots"), std::string::npos) << zero.evidence;
   // V never rising: no sentence about the indefinite term.
-  for (auto& r : runs) r.metrics.dV_positive_share = 0.0;
+  for (auto& r : runs) r.metrics.dV_rising_share = 0.0;
   const Claim lyapunov = auditClaims(runs, kModel)[3];
   EXPECT_EQ(lyapunov.verdict, Verdict::HoldsWithCaveat);
   EXPECT_EQ(lyapunov.evidence.find("sign-indefinite"), std::string::npos) << lyapunov.evidence;

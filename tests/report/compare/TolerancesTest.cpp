@@ -44,7 +44,7 @@ TEST(Tolerance, TheTableWidensTheCommandLineAndNeverNarrowsIt) {
   ToleranceSettings s;
   s.numbers = {1e-6, 1e-9};
   EXPECT_DOUBLE_EQ(s.forMetric("chattering").rtol, 1e-3);
-  EXPECT_DOUBLE_EQ(s.forMetric("dV_positive_share").atol, 1.0);
+  EXPECT_DOUBLE_EQ(s.forMetric("dV_rising_share").atol, 1e-3);
   EXPECT_DOUBLE_EQ(s.forMetric("joints.2.iae").rtol, 1e-6);
   s.numbers = {0.1, 1e-9};
   EXPECT_DOUBLE_EQ(s.forMetric("chattering").rtol, 0.1);

@@ -161,6 +161,7 @@ SynthRun realisticRun(const std::string& case_name, int n = 2, double dt = 0.01,
       set("q" + j, q[k][i]);
       set("dq" + j, dq[k][i]);
       set("tau" + j, m * ddq[k][i] + 0.2 * dq[k][i] + comp + dist);
+      set("u" + j, m * ddq[k][i] + 0.2 * dq[k][i] + comp);
       set("qd" + j, qd[k][i]);
       set("e" + j, qd[k][i] - q[k][i]);
       set("de" + j, -dq[k][i]);
