@@ -7,6 +7,7 @@
 #include "scenario/CaseName.h"
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioLoader.h"
+#include "sim/ControlledDrive.h"
 
 namespace spacearm::cli {
 
@@ -34,6 +35,10 @@ std::vector<scenario::Scenario> loadScenarioFiles(const std::vector<std::string>
   for (const auto& f : files) {
     out.push_back(scenario::loadScenarioFile(f));
     for (const auto& w : out.back().warnings) std::cerr << "spacearm: warning: " << w << "\n";
+    const scenario::Scenario& sc = out.back();
+    if (sc.sample_rate)
+      if (const auto w = sim::sampledOutputWarning(sc.run.output_interval, *sc.sample_rate))
+        std::cerr << "spacearm: warning: " << f << ": " << *w << "\n";
   }
   return out;
 }

@@ -17,8 +17,10 @@ add_library(spacearm_report
   figures/ModelFigures.cpp
   figures/FuzzyFigures.cpp
   frames/ArmFrames.cpp
+  frames/FilmstripInstants.cpp
   frames/FrameView.cpp
   pages/Pages.cpp
+  audit/AuditedRuns.cpp
   audit/Claims.cpp
   audit/Readings.cpp
   audit/Sha256.cpp

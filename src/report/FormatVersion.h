@@ -5,6 +5,6 @@ namespace spacearm::report {
 
 // Raised when a key of either file is removed, renamed or changes meaning (a key added is not a
 // new format), so that `spacearm compare` refuses two reports it cannot compare key by key.
-inline constexpr int kFormatVersion = 1;
+inline constexpr int kFormatVersion = 2;
 
 }  // namespace spacearm::report

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <exception>
 #include <functional>
+#include <optional>
 #include <thread>
 #include <variant>
 
@@ -15,6 +16,7 @@
 #include "report/MetricsJson.h"
 #include "report/ParallelFor.h"
 #include "report/ScenarioSection.h"
+#include "report/audit/AuditedRuns.h"
 #include "report/audit/Claims.h"
 #include "report/audit/Provenance.h"
 #include "report/audit/Readings.h"
@@ -32,6 +34,7 @@
 #include "report/render/RendererCache.h"
 #include "scenario/CaseName.h"
 #include "scenario/ScenarioWriter.h"
+#include "sim/ControlledDrive.h"
 
 namespace spacearm::report {
 
@@ -260,7 +263,10 @@ nlohmann::json writeCaseFrames(const ReportCase& rc, const fs::path& case_dir,
   moving.animation_frames = 36;
   moving.animation_fps = 9;
   const ArmFrames overlay(rc.scenario.system, run->result.trace, moving, &renderers);
-  const ArmFrameFiles files = frames.writeAll(case_dir / "frames", run->controller, &overlay);
+  const std::vector<FilmstripInstant> instants = filmstripInstants(
+      run->result.trace, edgeTimes(rc.scenario), scenario::disturbanceOnset(rc.scenario));
+  const ArmFrameFiles files =
+      frames.writeAll(case_dir / "frames", run->controller, &overlay, &instants);
   const std::string who = " (" + run->controller + ")";
   const std::string ghost = frames.hasDesired() ? ", the desired pose as a faint ghost" : "";
   return {
@@ -268,7 +274,10 @@ nlohmann::json writeCaseFrames(const ReportCase& rc, const fs::path& case_dir,
                            "Mid-run: the free-floating system (left) and its DEM (right)" + ghost +
                                ", C0 marked" + who + ".")},
       {"filmstrip", figureJson("frames/" + files.filmstrip, "filmstrip" + who,
-                               "Six poses over the run" + who + ".")},
+                               "Poses at the run's telling instants (start, reference edges, "
+                               "disturbance onset, peak overshoot or error, settling; halfway "
+                               "between them when there are fewer than six)" +
+                                   who + ".")},
       {"animation", figureJson("frames/" + files.animation, "animation" + who,
                                "The whole run, animated (WebP): the DEM as a green ghost over the "
                                "free-floating system" +
@@ -431,6 +440,15 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
   nlohmann::json case_runs = nlohmann::json::array(), index_runs = nlohmann::json::array();
   std::vector<LabeledTrace> labeled;
   bool case_ok = true;
+  // A sampled controller's torque is drawn from the full-rate record, which holds both sides of
+  // every zero-order-hold step, when the trace's rows are further apart than a control period.
+  const std::optional<std::string> sampled_warning =
+      sc.sample_rate ? sim::sampledOutputWarning(sc.run.output_interval, *sc.sample_rate)
+                     : std::nullopt;
+  const auto drawn = [&](const scenario::ControllerRun& run) -> const sim::Trace& {
+    return sampled_warning && run.result.full_rate.rowCount() > 1 ? run.result.full_rate
+                                                                  : run.result.trace;
+  };
   for (const scenario::ControllerRun& run : rc.runs) {
     progress(sc.name + " / " + run.controller, "write");
     const bool open_loop = run.controller == kOpenLoop;
@@ -442,7 +460,7 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
     files::writeFileAtomic(run_dir / "metrics.json", metricsFile(m).dump(2) + "\n");
     out.runs.push_back(m);
     case_ok = case_ok && run.result.ok;
-    if (run.result.ok && !open_loop) labeled.push_back({run.controller, &run.result.trace});
+    if (run.result.ok && !open_loop) labeled.push_back({run.controller, &drawn(run)});
 
     nlohmann::json figures = nlohmann::json::array(), figure_notes = nlohmann::json::array();
     if (getsFigures(sc, run.controller) && run.result.ok) {
@@ -454,14 +472,15 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
       info.disturbance_onset = scenario::disturbanceOnset(sc);
       info.reference_edges = edgeTimes(sc);
       if (open_loop) writeOpenLoopFigures(sc, run.result.trace, fonts, case_dir, figures);
-      for (RunFigure which : applicableRunFigures(run.controller, run.result.trace, info)) {
-        plot::saveFigure(runFigure(which, run.result.trace, info), fonts,
-                         run_dir / figureStem(which));
+      for (RunFigure which : applicableRunFigures(run.controller, drawn(run), info)) {
+        plot::saveFigure(runFigure(which, drawn(run), info), fonts, run_dir / figureStem(which));
         const std::string caption = figureCaption(which, info);
         figures.push_back(
             figureJson(run.controller + "/" + figureStem(which) + ".png", caption, caption));
       }
       for (const std::string& note : leftOutNotes(run.controller)) figure_notes.push_back(note);
+      if (sampled_warning && !open_loop)
+        figure_notes.push_back("Sampled control: " + *sampled_warning + ".");
     } else if (run.result.ok) {
       std::string listed;
       for (const auto& c : *sc.report.figures_for) listed += (listed.empty() ? "" : ", ") + c;
@@ -529,48 +548,6 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
                               {"ok", case_ok},
                               {"joints", joints},
                               {"runs", index_runs}});
-  return out;
-}
-
-// What the claims audit reads of each finished run: the kind of its case, from the scenario.
-std::vector<AuditedRun> auditedRuns(const ReportInput& in) {
-  std::vector<AuditedRun> out;
-  for (const ReportCase& rc : in.cases) {
-    const scenario::Scenario& sc = rc.scenario;
-    AuditedRun base;
-    base.case_name = sc.name;
-    base.exact_model = !sc.estimate.has_value();
-    if (sc.estimate)
-      for (std::size_t i = 0; i < sc.system.bodies.size(); ++i) {
-        const auto &plant = sc.system.bodies[i], &model = sc.estimate->bodies[i];
-        base.model_error =
-            std::max({base.model_error, std::abs(model.mass / plant.mass - 1),
-                      (model.inertia - plant.inertia).norm() / plant.inertia.norm()});
-      }
-    base.step_references = std::all_of(sc.references.begin(), sc.references.end(), [](auto& r) {
-      return std::holds_alternative<control::StepReference>(r.shape());
-    });
-    for (const auto& joint : sc.disturbances) {
-      double d = 0;
-      for (const auto& step : joint) d += step.value;
-      base.disturbance.push_back(d);
-    }
-    base.k1 = sc.control.sliding_mode.k1;
-    base.k2 = sc.control.sliding_mode.k2;
-    base.delta = sc.control.sliding_mode.delta;
-    for (const scenario::ControllerRun& run : rc.runs) {
-      if (!run.result.ok || !run.metrics) continue;
-      AuditedRun r = base;
-      r.controller = run.controller;
-      r.metrics = *run.metrics;
-      const sim::Trace& t = run.result.trace;
-      for (std::size_t j = 0; j < r.metrics.joints.size(); ++j) {
-        const std::string S = "S" + std::to_string(j + 2);
-        if (t.indexOf(S) >= 0 && t.rowCount() > 0) r.final_S.push_back(t.column(S).back());
-      }
-      out.push_back(std::move(r));
-    }
-  }
   return out;
 }
 
@@ -645,7 +622,7 @@ nlohmann::json claimsJson(const ReportInput& in, const nlohmann::json& summary_m
     model_evidence.equivalence_max_dee = summary_model["equivalence_max_dee"].get<double>();
   }
   nlohmann::json claims = nlohmann::json::array();
-  for (const Claim& c : auditClaims(auditedRuns(in), model_evidence))
+  for (const Claim& c : auditClaims(auditedRuns(in.cases), model_evidence))
     claims.push_back({{"claim", c.claim},
                       {"evidence", c.evidence},
                       {"verdict", toString(c.verdict)},

@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "sim/Trace.h"
+
 namespace spacearm::sim {
 
 namespace {
@@ -45,6 +47,17 @@ ControlledDrive::ControlledDrive(std::unique_ptr<control::Controller> controller
   for (const auto& joint : disturbances_)
     for (const auto& step : joint) disturbance_starts_.push_back(step.start);
   sortUnique(disturbance_starts_);
+}
+
+std::optional<std::string> sampledOutputWarning(double output_interval, double rate) {
+  // A whole number of periods per row within rounding is still a row per period only at 1.
+  if (!(output_interval * rate > 1 + 1e-9)) return std::nullopt;
+  return "the output interval " + formatNumber(output_interval) +
+         " s is longer than the control period " + formatNumber(1 / rate) + " s (" +
+         formatNumber(rate) +
+         " Hz): trace.csv does not hold every zero-order-hold step and can alias them (a torque "
+         "that alternates every sample looks constant); the report's figures are drawn from the "
+         "full-rate record, which holds both sides of every step";
 }
 
 int ControlledDrive::auxiliaryStateSize() const {

@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "control/Controller.h"
@@ -18,6 +19,11 @@ struct SamplingSettings {
   double rate = 1000.0;  // Hz
   double horizon = 0.0;  // s: the last sample is before this (the run's duration)
 };
+
+// Why a trace at `output_interval` does not show a sampled controller as it acts, when its rows
+// are further apart than the control period 1 / rate (they can alias the held steps: a torque
+// that alternates every sample looks constant at every second one); nullopt otherwise.
+std::optional<std::string> sampledOutputWarning(double output_interval, double rate);
 
 // What the drive applies at one input: the controller's output (diagnostics included), the
 // disturbance torque, and their sum, the torque on the plant.

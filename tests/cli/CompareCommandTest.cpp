@@ -28,12 +28,12 @@ nlohmann::json json(const fs::path& p) {
 
 TEST(CompareCommand, TheReportsFilesCarryTheFormatVersion) {
   const nlohmann::json summary = json(kReports / "base/summary.json");
-  EXPECT_EQ(summary["format_version"], 1);
+  EXPECT_EQ(summary["format_version"], 2);
   const std::string commit = summary["program"]["commit"];
   EXPECT_FALSE(commit.empty());
   for (const char* run : {"fsmpid", "pid"}) {
     const nlohmann::json m = json(kReports / "base/gain-case" / run / "metrics.json");
-    EXPECT_EQ(m["format_version"], 1) << run;
+    EXPECT_EQ(m["format_version"], 2) << run;
     EXPECT_EQ(m["program"]["commit"], commit) << run;
     EXPECT_EQ(m["program"]["version"], summary["program"]["version"]) << run;
   }
@@ -51,7 +51,7 @@ TEST(CompareCommand, IdenticalReportsExitZeroAndListNothing) {
   EXPECT_FALSE(has(r, "\n  ")) << r.out;  // no line of the table
   const nlohmann::json j = json(out / "compare.json");
   EXPECT_EQ(j["moved"], false);
-  EXPECT_EQ(j["format_version"], 1);
+  EXPECT_EQ(j["format_version"], 2);
   EXPECT_EQ(j["compared"]["runs"], 2);
   EXPECT_GT(j["compared"]["images"].get<int>(), 10);
   for (const char* k :
@@ -156,12 +156,12 @@ TEST(CompareCommand, BadInputIsExitTwoNamingThePathAndLeavesTheOutputAlone) {
 
   fs::copy(kReports / "base", d / "v2", fs::copy_options::recursive);
   nlohmann::json summary = json(d / "v2" / "summary.json");
-  summary["format_version"] = 2;
+  summary["format_version"] = 3;
   std::ofstream(d / "v2" / "summary.json") << summary.dump(2);
   const Result v2 = compare(kReports / "base", d / "v2", "--out " + q(out));
   EXPECT_EQ(v2.status, 2);
   EXPECT_TRUE(has(v2, (d / "v2" / "summary.json").string() +
-                          ": format version 2, this spacearm compares format version 1"))
+                          ": format version 3, this spacearm compares format version 2"))
       << v2.out;
   EXPECT_EQ(treeOf(out), before);
 

@@ -7,8 +7,9 @@ add_subdirectory(compare)
 
 # The report proper, its folders mirrored: figures/, frames/, pages/, audit/.
 spacearm_add_test(report_test
-  SOURCES figures/RunFiguresTest.cpp frames/ArmFramesTest.cpp pages/PagesTest.cpp
-          audit/ClaimsTest.cpp audit/Sha256Test.cpp
+  SOURCES figures/RunFiguresTest.cpp frames/ArmFramesTest.cpp frames/FilmstripInstantsTest.cpp
+          pages/PagesTest.cpp
+          audit/ClaimsTest.cpp audit/ClaimsConvergenceTest.cpp audit/Sha256Test.cpp
   LIBS spacearm_report spacearm_files spacearm_resources)
 # Needs Debian's chromium at /usr/bin/chromium (skips, saying so, without it).
 spacearm_add_test(report_screenshot_test SOURCES pages/PageScreenshotTest.cpp

@@ -16,6 +16,15 @@ std::string num(double x, const char* fmt = "%.3g") {
   return buf;
 }
 
+// Errors below this are at the integrator's noise level in the paper's cases (ctc's final error
+// moves from 4e-11 to 2e-13 rad between accuracies 1e-10 and 1e-12): cited as a bound, not a
+// number, since only numbers that move by at most 1 % between the two are evidence.
+constexpr double kErrorFloor = 1e-6;  // rad
+
+std::string errorText(double x) {
+  return x < kErrorFloor ? std::string("below 1e-6 rad") : num(x) + " rad";
+}
+
 using RunFilter = std::function<bool(const AuditedRun&)>;
 
 bool anyCase(const AuditedRun&) {
@@ -153,7 +162,9 @@ std::vector<Claim> auditClaims(const std::vector<AuditedRun>& runs,
     const bool overshoots = os > 5;
     claims.push_back(
         {"Abstract, Section 6: fuzzy sliding-mode-PID control gives tracking with zero error.",
-         "fsmpid, every case: steady-state error at most " + num(sse) + " rad" +
+         "fsmpid, every case: steady-state error (max |e| over the last 10 % of the time since "
+         "the last reference change) " +
+             errorText(sse) +
              (overshoots ? "; but the step response overshoots by up to " + num(os, "%.1f") +
                                " % (with no gravity or friction the integral of K_I e over a "
                                "step must vanish)."
@@ -174,9 +185,8 @@ std::vector<Claim> auditClaims(const std::vector<AuditedRun>& runs,
     claims.push_back(
         {"Section 1: parametric uncertainties of the model and disturbances are handled entirely.",
          "Controller model's masses and inertias off by up to " + num(100 * model_error, "%.0f") +
-             " %: steady-state error at most " + num(sse_unc) +
-             " rad; torque disturbance: error back under 1e-3 rad after " + num(rec) + " s." +
-             surface,
+             " %: steady-state error " + errorText(sse_unc) +
+             "; torque disturbance: error back under 1e-3 rad after " + num(rec) + " s." + surface,
          (sse_unc < 1e-4 && std::isfinite(rec))
              ? (surface.find("outside") != std::string::npos ? V::HoldsWithCaveat : V::Holds)
              : V::DoesNotHold});
@@ -189,8 +199,9 @@ std::vector<Claim> auditClaims(const std::vector<AuditedRun>& runs,
     const bool rises = dv > 0 || dvs > 0;
     claims.push_back(
         {"Eqs. (26)-(31), (44): V = 1/2 S^T S is a Lyapunov function, dV/dt <= -mu sum |S_i| <= 0.",
-         "Share of the time outside the boundary layer with dV/dt > 0: step case " + num(dvs) +
-             ", disturbance case " + num(dv) + "." +
+         "Share of the time outside the boundary layer during which V rises (dV/dt above 1e-6 of "
+         "its largest value per second): step case " +
+             num(dvs) + ", disturbance case " + num(dv) + "." +
              (rises ? " Eq. (29) holds a sign-indefinite -S^T M^-1 C S, so V is not a Lyapunov "
                       "function in general; V_M = 1/2 s^T M* s is (fixed gains, exact model)."
                     : " V did not increase outside the boundary layer in these runs."),
@@ -214,8 +225,8 @@ std::vector<Claim> auditClaims(const std::vector<AuditedRun>& runs,
   if (measured({sse_lit}))
     claims.push_back(
         {"Section 5: the printed parameters lambda_1 = lambda_3 = 1e-6, lambda_2 = I work.",
-         "fsmpid-literal (printed lambdas and sign): steady-state error at most " + num(sse_lit) +
-             " rad; its sigma_r is not consistent with S, so Eqs. (16)-(17) do not hold for it.",
+         "fsmpid-literal (printed lambdas and sign): steady-state error " + errorText(sse_lit) +
+             "; its sigma_r is not consistent with S, so Eqs. (16)-(17) do not hold for it.",
          sse_lit < 1e-4 ? V::HoldsWithCaveat : V::DoesNotHold});
   return claims;
 }

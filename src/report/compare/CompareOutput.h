@@ -16,6 +16,9 @@ namespace spacearm::report::compare {
 // a string as it is, anything else as JSON.
 std::string valueText(const nlohmann::json& j, int digits);
 
+// "1 run", "2 runs": n and the noun in the number n takes.
+std::string countOf(std::size_t n, const char* one, const char* many);
+
 // One line saying whether anything moved and how much was compared, then a line for each thing
 // that moved or is on one side only.
 std::string comparisonText(const Comparison& c);

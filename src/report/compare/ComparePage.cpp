@@ -71,11 +71,12 @@ std::string page(const Comparison& c) {
   h += std::string("<p class=\"meta\">") +
        (c.moved() ? "<span class=\"badge fails\">moved</span>"
                   : "<span class=\"badge holds\">within tolerance</span>") +
-       " " + std::to_string(c.runs_compared) + " runs, " + std::to_string(c.metrics_compared) +
-       " metrics, " + std::to_string(c.columns_compared) + " trace columns, " +
-       std::to_string(c.claims_compared) + " claims, " + std::to_string(c.images_compared) +
-       " images compared; numbers rtol " + g(c.tolerances.numbers.rtol) + ", atol " +
-       g(c.tolerances.numbers.atol) +
+       " " + countOf(c.runs_compared, "run", "runs") + ", " +
+       countOf(c.metrics_compared, "metric", "metrics") + ", " +
+       countOf(c.columns_compared, "trace column", "trace columns") + ", " +
+       countOf(c.claims_compared, "claim", "claims") + ", " +
+       countOf(c.images_compared, "image", "images") + " compared; numbers rtol " +
+       g(c.tolerances.numbers.rtol) + ", atol " + g(c.tolerances.numbers.atol) +
        " (unless the metric's own); images: a pixel differs "
        "beyond a channel difference of " +
        std::to_string(c.tolerances.images.max_channel) + ", an image moves beyond " +
@@ -108,8 +109,8 @@ std::string page(const Comparison& c) {
     h += "</tbody></table></div>\n";
     for (const auto& r : c.grids)
       h += "<p class=\"note\">" + escaped(r.run) +
-           ": the time grids differ: " + std::to_string(r.baseline_rows) +
-           " rows in the baseline, " + std::to_string(r.changed_rows) + " in the new, " +
+           ": the time grids differ: " + countOf(r.baseline_rows, "row", "rows") +
+           " in the baseline, " + std::to_string(r.changed_rows) + " in the new, " +
            std::to_string(r.common_rows) + " at the same t (compared).</p>\n";
     h += "</section>\n";
   }
@@ -132,7 +133,7 @@ std::string page(const Comparison& c) {
         h += "size " + std::to_string(m.baseline_width) + "x" + std::to_string(m.baseline_height) +
              " &rarr; " + std::to_string(m.changed_width) + "x" + std::to_string(m.changed_height);
       else
-        h += std::to_string(m.differing_pixels) + " pixels (" + g(100 * m.differing_share) +
+        h += countOf(m.differing_pixels, "pixel", "pixels") + " (" + g(100 * m.differing_share) +
              " %) beyond the tolerance, largest channel difference " +
              std::to_string(m.max_channel_difference) +
              "; in the difference, red: beyond the tolerance, amber: within it";

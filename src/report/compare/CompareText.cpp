@@ -31,26 +31,26 @@ void row(std::string& out, const std::string& what, const std::string& name,
   out += buf + name + "  " + detail + "\n";
 }
 
-std::string count(std::size_t n, const char* one, const char* many) {
+}  // namespace
+
+std::string countOf(std::size_t n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
-}  // namespace
-
 std::string comparisonText(const Comparison& c) {
   std::string out = "spacearm compare: " + c.baseline + " -> " + c.changed + ": ";
-  const std::string compared = count(c.runs_compared, "run", "runs") + ", " +
-                               count(c.metrics_compared, "metric", "metrics") + ", " +
-                               count(c.columns_compared, "trace column", "trace columns") + ", " +
-                               count(c.claims_compared, "claim", "claims") + ", " +
-                               count(c.images_compared, "image", "images") + " compared";
+  const std::string compared = countOf(c.runs_compared, "run", "runs") + ", " +
+                               countOf(c.metrics_compared, "metric", "metrics") + ", " +
+                               countOf(c.columns_compared, "trace column", "trace columns") + ", " +
+                               countOf(c.claims_compared, "claim", "claims") + ", " +
+                               countOf(c.images_compared, "image", "images") + " compared";
   if (!c.moved()) return out + "nothing moved beyond tolerance (" + compared + ")\n";
   out +=
-      "moved: " + count(c.metrics.size(), "metric", "metrics") + ", " +
-      count(c.columns.size() + c.grids.size(), "trace column or grid", "trace columns or grids") +
-      ", " + count(c.claims.size(), "claim", "claims") + ", " +
-      count(c.images.size(), "image", "images") + "; " +
-      count(c.one_sided.size(), "entry", "entries") + " on one side only (" + compared + ")\n";
+      "moved: " + countOf(c.metrics.size(), "metric", "metrics") + ", " +
+      countOf(c.columns.size() + c.grids.size(), "trace column or grid", "trace columns or grids") +
+      ", " + countOf(c.claims.size(), "claim", "claims") + ", " +
+      countOf(c.images.size(), "image", "images") + "; " +
+      countOf(c.one_sided.size(), "entry", "entries") + " on one side only (" + compared + ")\n";
   for (const auto& m : c.metrics)
     row(out, "metric", m.run + ": " + m.metric, value(m.baseline) + " -> " + value(m.changed));
   for (const auto& k : c.columns)
@@ -59,7 +59,7 @@ std::string comparisonText(const Comparison& c) {
             g(k.tolerance.atol + k.tolerance.rtol * k.scale) + ")");
   for (const auto& r : c.grids)
     row(out, "time grid", r.run,
-        std::to_string(r.baseline_rows) + " -> " + std::to_string(r.changed_rows) + " rows, " +
+        std::to_string(r.baseline_rows) + " -> " + countOf(r.changed_rows, "row", "rows") + ", " +
             std::to_string(r.common_rows) + " at the same t");
   for (const auto& k : c.claims)
     row(out, "claim", "\"" + k.claim + "\"",
@@ -70,7 +70,7 @@ std::string comparisonText(const Comparison& c) {
         i.resized()
             ? std::to_string(i.baseline_width) + "x" + std::to_string(i.baseline_height) + " -> " +
                   std::to_string(i.changed_width) + "x" + std::to_string(i.changed_height)
-            : std::to_string(i.differing_pixels) + " pixels (" + g(100 * i.differing_share) +
+            : countOf(i.differing_pixels, "pixel", "pixels") + " (" + g(100 * i.differing_share) +
                   " %) beyond " + std::to_string(c.tolerances.images.max_channel) +
                   ", max channel difference " + std::to_string(i.max_channel_difference));
   for (const auto& o : c.one_sided)

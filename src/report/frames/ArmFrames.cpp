@@ -624,6 +624,20 @@ raster::Image ArmFrames::filmstrip(int count) const {
   return render::makeFilmstrip(tiles, labels, *impl_->font);
 }
 
+raster::Image ArmFrames::filmstrip(const std::vector<FilmstripInstant>& instants) const {
+  if (instants.empty()) throw std::invalid_argument("ArmFrames::filmstrip: no instants");
+  std::vector<double> times;
+  for (const auto& i : instants) times.push_back(i.t);
+  const std::vector<std::size_t> rows = render::nearestSamples(impl_->t, times);
+  std::vector<Image> tiles;
+  std::vector<std::string> labels;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    tiles.push_back(impl_->tile(rows[k]));
+    labels.push_back(filmstripLabel({impl_->t[rows[k]], instants[k].what}));
+  }
+  return render::makeFilmstrip(tiles, labels, *impl_->font);
+}
+
 std::vector<std::uint8_t> ArmFrames::animation(int frame_count, double fps) const {
   if (frame_count < 1) throw std::invalid_argument("ArmFrames::animation: need at least 1 frame");
   if (!(fps > 0 && fps <= 100)) {
@@ -645,14 +659,16 @@ std::vector<std::uint8_t> ArmFrames::animation(int frame_count, double fps) cons
 }
 
 ArmFrameFiles ArmFrames::writeAll(const std::filesystem::path& out_dir, const std::string& stem,
-                                  const ArmFrames* animated) const {
+                                  const ArmFrames* animated,
+                                  const std::vector<FilmstripInstant>* instants) const {
   if (stem.empty() || stem.find('/') != std::string::npos) {
     throw std::invalid_argument("ArmFrames::writeAll: the stem must be a non-empty file name");
   }
   std::filesystem::create_directories(out_dir);
   ArmFrameFiles f{stem + "-frame.png", stem + "-filmstrip.png", stem + "-animation.webp"};
   files::writeFileAtomic(out_dir / f.frame, raster::encodePng(frame(middleRow())));
-  files::writeFileAtomic(out_dir / f.filmstrip, raster::encodePng(filmstrip(6)));
+  files::writeFileAtomic(out_dir / f.filmstrip,
+                         raster::encodePng(instants ? filmstrip(*instants) : filmstrip(6)));
   const ArmFrames& a = animated ? *animated : *this;
   const std::vector<std::uint8_t> webp =
       a.animation(a.options().animation_frames, a.options().animation_fps);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "model/ManipulatorParameters.h"
+#include "report/frames/FilmstripInstants.h"
 #include "report/frames/FrameView.h"
 #include "report/raster/Image.h"
 #include "report/render/Camera.h"
@@ -88,6 +89,8 @@ class ArmFrames {
 
   // count poses evenly spaced in time over the run (nearest rows), each with its time stamp.
   raster::Image filmstrip(int count = 6) const;
+  // The poses at the given instants (nearest rows), each labelled with filmstripLabel.
+  raster::Image filmstrip(const std::vector<FilmstripInstant>& instants) const;
 
   // frame_count frames evenly spaced in time over the run (nearest rows), shown at fps frames
   // per second, as an animated WebP (lossy or lossless by the options; same input, same bytes).
@@ -95,9 +98,11 @@ class ArmFrames {
 
   // Writes <stem>-frame.png (the middle row), <stem>-filmstrip.png and <stem>-animation.webp
   // into out_dir (created), returning their names. The animation is `animated`'s when given
-  // (e.g. an overlay of the same run beside this side-by-side one), with its options.
+  // (e.g. an overlay of the same run beside this side-by-side one), with its options; the
+  // filmstrip the poses at `instants` when given, else six evenly spaced.
   ArmFrameFiles writeAll(const std::filesystem::path& out_dir, const std::string& stem,
-                         const ArmFrames* animated = nullptr) const;
+                         const ArmFrames* animated = nullptr,
+                         const std::vector<FilmstripInstant>* instants = nullptr) const;
 
   // Where the camera of each view looks (the same for both views), its view size, and the
   // pixel of a world point in a view of the full frame: view 0 is the free-floating system

@@ -52,6 +52,14 @@ TEST(Claims, EveryClaimWithItsEvidence) {
   EXPECT_EQ(claims[3].verdict, Verdict::DoesNotHold);      // dV > 0 half the time
   EXPECT_EQ(claims[4].verdict, Verdict::HoldsWithCaveat);  // less overshoot, more chattering
   EXPECT_NE(claims[1].evidence.find("18.0 %"), std::string::npos) << claims[1].evidence;
+  // An error at the integrator's noise level is a bound, not a number; above it, the number.
+  EXPECT_NE(claims[1].evidence.find("error (max |e| over the last 10 % of the time since the "
+                                    "last reference change) below 1e-6 rad"),
+            std::string::npos)
+      << claims[1].evidence;
+  EXPECT_EQ(claims[1].evidence.find("1e-12"), std::string::npos) << claims[1].evidence;
+  const auto above = auditClaims(paperRuns(3.5e-5), kModel)[1].evidence;
+  EXPECT_NE(above.find(") 3.5e-05 rad"), std::string::npos) << above;
   EXPECT_EQ(toString(Verdict::HoldsWithCaveat), "holds with caveat");
   EXPECT_EQ(badgeClass(Verdict::DoesNotHold), "fails");
 }

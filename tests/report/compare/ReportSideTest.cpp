@@ -30,8 +30,8 @@ std::string errorOf(const fs::path& root) {
 
 TEST(ReportSide, AReportsRunsAndImages) {
   testing::TempDir d("spacearm-side");
-  write(d.path() / "summary.json", R"({"format_version": 1, "claims": []})");
-  write(d.path() / "case" / "pid" / "metrics.json", R"({"format_version": 1})");
+  write(d.path() / "summary.json", R"({"format_version": 2, "claims": []})");
+  write(d.path() / "case" / "pid" / "metrics.json", R"({"format_version": 2})");
   write(d.path() / "case" / "pid" / "trace.csv", "t\n0\n");
   write(d.path() / "case" / "pid" / "fig.png", "");
   write(d.path() / "model" / "a.png", "");
@@ -55,10 +55,10 @@ TEST(ReportSide, MissingForeignAndOtherFormatsAreRefusedByPath) {
             (d.path() / "foreign").string() +
                 ": neither a spacearm report (no summary.json) nor the output of spacearm run (no "
                 "trace.csv or metrics.json)");
-  write(d.path() / "v2" / "summary.json", R"({"format_version": 2})");
+  write(d.path() / "v2" / "summary.json", R"({"format_version": 3})");
   EXPECT_EQ(errorOf(d.path() / "v2"),
             (d.path() / "v2" / "summary.json").string() +
-                ": format version 2, this spacearm compares format version 1: make both with the "
+                ": format version 3, this spacearm compares format version 2: make both with the "
                 "same spacearm");
   write(d.path() / "old" / "pid" / "metrics.json", R"({"case": "c"})");
   EXPECT_EQ(errorOf(d.path() / "old").substr(0, (d.path() / "old").string().size() + 36),
@@ -67,7 +67,7 @@ TEST(ReportSide, MissingForeignAndOtherFormatsAreRefusedByPath) {
 
 TEST(ReportSide, AReportIsNotComparedWithARunOutput) {
   testing::TempDir d("spacearm-side");
-  write(d.path() / "r" / "summary.json", R"({"format_version": 1})");
+  write(d.path() / "r" / "summary.json", R"({"format_version": 2})");
   write(d.path() / "o" / "pid" / "trace.csv", "t\n0\n");
   try {
     compareReports(d.path() / "r", d.path() / "o", ToleranceSettings{});

@@ -1,0 +1,51 @@
+// The audit's view of the runs: each case's kind from its scenario, each run's metrics and end S.
+#include "report/audit/AuditedRuns.h"
+
+#include <algorithm>
+#include <cmath>
+#include <variant>
+
+namespace spacearm::report {
+
+std::vector<AuditedRun> auditedRuns(const std::vector<ReportCase>& cases) {
+  std::vector<AuditedRun> out;
+  for (const ReportCase& rc : cases) {
+    const scenario::Scenario& sc = rc.scenario;
+    AuditedRun base;
+    base.case_name = sc.name;
+    base.exact_model = !sc.estimate.has_value();
+    if (sc.estimate)
+      for (std::size_t i = 0; i < sc.system.bodies.size(); ++i) {
+        const auto &plant = sc.system.bodies[i], &model = sc.estimate->bodies[i];
+        base.model_error =
+            std::max({base.model_error, std::abs(model.mass / plant.mass - 1),
+                      (model.inertia - plant.inertia).norm() / plant.inertia.norm()});
+      }
+    base.step_references = std::all_of(sc.references.begin(), sc.references.end(), [](auto& r) {
+      return std::holds_alternative<control::StepReference>(r.shape());
+    });
+    for (const auto& joint : sc.disturbances) {
+      double d = 0;
+      for (const auto& step : joint) d += step.value;
+      base.disturbance.push_back(d);
+    }
+    base.k1 = sc.control.sliding_mode.k1;
+    base.k2 = sc.control.sliding_mode.k2;
+    base.delta = sc.control.sliding_mode.delta;
+    for (const scenario::ControllerRun& run : rc.runs) {
+      if (!run.result.ok || !run.metrics) continue;
+      AuditedRun r = base;
+      r.controller = run.controller;
+      r.metrics = *run.metrics;
+      const sim::Trace& t = run.result.trace;
+      for (std::size_t j = 0; j < r.metrics.joints.size(); ++j) {
+        const std::string S = "S" + std::to_string(j + 2);
+        if (t.indexOf(S) >= 0 && t.rowCount() > 0) r.final_S.push_back(t.column(S).back());
+      }
+      out.push_back(std::move(r));
+    }
+  }
+  return out;
+}
+
+}  // namespace spacearm::report
