@@ -38,7 +38,7 @@ const std::vector<RunFigureEntry>& runFigureTable() {
       {RunFigure::Gains, "fig08-gains", "Fig. 8 (gains)", {"t"}, {"Kp", "Kd", "Ki"}},
       {RunFigure::Trajectory, "fig09-trajectory", "Fig. 9 (trajectory)", {"t"}, {"qd", "q"}},
       {RunFigure::Error, "fig10-error", "Fig. 10 (error)", {"t"}, {"e"}},
-      {RunFigure::Torque, "fig11-torque", "Fig. 11 (torque)", {"t"}, {"u"}},
+      {RunFigure::Torque, "fig11-torque", "Fig. 11 (torque)", {"t"}, {"tau"}},
       {RunFigure::SlidingSurface,
        "fig12-sliding-surface",
        "Fig. 12 (sliding surface)",
@@ -203,6 +203,8 @@ struct JointLine {
   Dash dash = Dash::Solid;
   double width = 1.5;
   bool only_if_nonzero = false;  // drawn when the column is there and not all zero
+  bool only_if_present = false;  // drawn when the column is there
+  std::string unless;            // not drawn when the trace has the column <unless><joint>
 };
 
 // What a per-joint figure adds to the skeleton.
@@ -248,11 +250,16 @@ const std::vector<JointFigureSpec>& jointFigureSpecs() {
        {{"e", "", T::None, po::blue}},
        {"error", "e", "rad"}},
       {RunFigure::Torque,
-       "Fig. 11: the controller's joint torque u (the joint gets u + d)",
-       {{"u", "controller torque u", T::Joint, po::blue},
+       "Fig. 11: joint torque",
+       // A closed-loop run: the controller's u, and the disturbance d beside it (the joint gets
+       // u + d); an open-loop one: the prescribed torque, which is what the joint gets.
+       {{"u", "controller torque u", T::Joint, po::blue, Dash::Solid, 1.5, false,
+         /*only_if_present=*/true},
+        {"tau", "torque \u03C4", T::Joint, po::blue, Dash::Solid, 1.5, false, false,
+         /*unless=*/"u"},
         {"dist", "disturbance d", T::Joint, po::orange, Dash::Dashed, 1.4,
          /*only_if_nonzero=*/true}},
-       {"torque", "u", "N m"}},
+       {"torque", "", "N m"}},
       {RunFigure::SlidingSurface,
        "Fig. 12: sliding surfaces",
        {{"S", "S", T::Joint, po::blue}},
@@ -319,6 +326,8 @@ void addJointLine(Panel& p, const JointLine& l, int joint, const sim::Trace& tra
                   const RunInfo& info, std::optional<double> t_from) {
   const std::string column = jointColumn(l.stem, joint);
   if (l.only_if_nonzero && (trace.indexOf(column) < 0 || !anyNonZero(trace.column(column)))) return;
+  if (l.only_if_present && trace.indexOf(column) < 0) return;
+  if (!l.unless.empty() && trace.indexOf(jointColumn(l.unless, joint)) >= 0) return;
   std::string name = l.legend;
   if (l.tail == LegendTail::Joint) name += sub(joint);
   if (l.tail == LegendTail::GainUnit) name += " (" + gainUnit(l.stem, info.controller) + ")";
@@ -720,8 +729,13 @@ std::string figureCaption(RunFigure which, const RunInfo& info) {
     case RunFigure::Error:
       return "Fig. 10: joint angle error e = q_d - q of each active joint in " + run + ".";
     case RunFigure::Torque:
-      return "Fig. 11: exerted joint torque of each active joint in " + run +
-             (info.disturbance_onset ? ", with the disturbance torque and its onset marked." : ".");
+      return std::string("Fig. 11: ") +
+             (info.controller == "open-loop" ? "the prescribed torque"
+                                             : "the controller's torque u") +
+             " of each active joint in " + run +
+             (info.disturbance_onset
+                  ? ", with the disturbance torque d and its onset marked (the joint gets u + d)."
+                  : ".");
     case RunFigure::SlidingSurface:
       return "Fig. 12: sliding surfaces S in " + run +
              ", the boundary layer |S| <= delta = " + sim::formatNumber(info.delta) +

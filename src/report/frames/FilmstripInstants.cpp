@@ -121,14 +121,16 @@ std::vector<FilmstripInstant> filmstripInstants(const sim::Trace& trace,
   const auto byRow = [](const Candidate& a, const Candidate& b) { return a.row < b.row; };
   std::sort(chosen.begin(), chosen.end(), byRow);
 
-  // Fill: halve the largest gap up to the last instant that is not the end.
+  // Fill: halve the largest gap up to the last instant that is not the end (up to the end when
+  // nothing but the start is known).
+  std::size_t span_end = 0;
+  for (const Candidate& c : chosen)
+    if (c.precedence != kEnd) span_end = std::max(span_end, c.row);
+  if (span_end == 0) span_end = t.size() - 1;
   while (chosen.size() < static_cast<std::size_t>(count)) {
-    std::size_t span = chosen.size();
-    while (span > 0 && chosen[span - 1].precedence == kEnd) --span;
-    if (span <= 1) span = chosen.size();  // nothing known but the start: the whole run
     std::size_t best = 0;
     double widest = 0;
-    for (std::size_t i = 0; i + 1 < span; ++i)
+    for (std::size_t i = 0; i + 1 < chosen.size() && chosen[i + 1].row <= span_end; ++i)
       if (chosen[i + 1].row > chosen[i].row + 1 && t[chosen[i + 1].row] - t[chosen[i].row] > widest)
         widest = t[chosen[i + 1].row] - t[chosen[i].row], best = i;
     if (!(widest > 0)) break;

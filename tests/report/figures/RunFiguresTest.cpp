@@ -399,6 +399,11 @@ TEST_F(RunFiguresTest, FiguresHaveTheExpectedPanelsSeriesAndLabels) {
   const plot::Figure torque = runFigure(RunFigure::Torque, run.trace, run.info);
   ASSERT_EQ(torque.panels[0].lines.size(), 2u);  // torque and the disturbance
   EXPECT_EQ(torque.panels[0].lines[1].name, "disturbance d\u2082");
+  // The controller's torque u and the disturbance beside it, not the applied u + d.
+  EXPECT_EQ(torque.panels[0].lines[0].name, "controller torque u\u2082");
+  EXPECT_EQ(torque.panels[0].lines[0].y, run.trace.column("u2"));
+  EXPECT_EQ(torque.panels[0].lines[1].y, run.trace.column("dist2"));
+  EXPECT_NE(run.trace.column("u2"), run.trace.column("tau2"));
   const auto onset = std::find_if(torque.panels[0].markers.begin(), torque.panels[0].markers.end(),
                                   [](const plot::VMarker& m) { return m.x == 20.0; });
   EXPECT_NE(onset, torque.panels[0].markers.end());
