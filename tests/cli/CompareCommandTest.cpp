@@ -74,7 +74,8 @@ TEST(CompareCommand, OneGainChangedMovesThatControllersMetricsAndFigures) {
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_TRUE(has(r, "\n  metric        gain-case/pid: joints.2.iae  ")) << r.out;
   EXPECT_TRUE(has(r, "\n  trace column  gain-case/pid: tau2  ")) << r.out;
-  EXPECT_TRUE(has(r, "\n  image         gain-case/compare-tau.png  ")) << r.out;
+  EXPECT_TRUE(has(r, "\n  trace column  gain-case/pid: u2  ")) << r.out;
+  EXPECT_TRUE(has(r, "\n  image         gain-case/compare-u.png  ")) << r.out;
   EXPECT_FALSE(has(r, "gain-case/fsmpid")) << r.out;  // the other controller did not move
 
   // The values listed are those of the two metrics.json files.
