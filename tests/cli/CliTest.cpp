@@ -190,6 +190,19 @@ TEST(Cli, FuzzyMapCsv) {
   ASSERT_EQ(raw.status, 0);
   EXPECT_NE(wide.out, raw.out);
   EXPECT_EQ(spacearm("fuzzy --step 0").status, 2);
+  // The default grid's points as their decimals: -1.1, not -1.0999999999999999.
+  const Result grid = spacearm("fuzzy");
+  ASSERT_EQ(grid.status, 0);
+  EXPECT_NE(grid.out.find("\n-1.1,-1.2,"), std::string::npos);
+  EXPECT_NE(grid.out.find("\n0.7,-0.1,"), std::string::npos);
+  std::istringstream all(grid.out);
+  std::getline(all, line);
+  while (std::getline(all, line))
+    for (const auto& c :
+         std::vector<std::string>{line.substr(0, line.find(',')), splitLine(line)[1]}) {
+      const auto dot = c.find('.');
+      EXPECT_TRUE(dot == std::string::npos || c.size() - dot - 1 == 1) << line;  // one decimal
+    }
 }
 
 }  // namespace
