@@ -69,6 +69,35 @@ TEST(Cli, RunWritesTheTrace) {
   EXPECT_DOUBLE_EQ(v[5], 1.0);
 }
 
+// A sampled controller whose trace is coarser than its control period: a warning on the terminal
+// and, in a report, on the run's page; none when the trace has a row per period.
+TEST(Cli, ACoarseTraceOfASampledControllerIsWarnedOf) {
+  const fs::path d = tempDir("sampled");
+  const std::string body =
+      "duration = 0.3\ncontrollers = [\"fsmpid\"]\n[control]\nmode = \"sampled\"\nrate = 100.0\n"
+      "[[reference]]\njoint = 2\nkind = \"step\"\nvalue = 0.2\n";
+  std::ofstream(d / "coarse.toml") << "name = \"coarse\"\noutput_interval = 0.02\n" << body;
+  std::ofstream(d / "fine.toml") << "name = \"fine\"\noutput_interval = 0.01\n" << body;
+  const std::string warning =
+      "the output interval 0.02 s is longer than the control period 0.01 s (100 Hz)";
+  const Result coarse =
+      spacearm("run " + (d / "coarse.toml").string() + " --out " + (d / "run-coarse").string());
+  ASSERT_EQ(coarse.status, 0) << coarse.out;
+  EXPECT_TRUE(spacearm::testing::has(
+      coarse, "spacearm: warning: " + (d / "coarse.toml").string() + ": " + warning))
+      << coarse.out;
+  const Result fine =
+      spacearm("run " + (d / "fine.toml").string() + " --out " + (d / "run-fine").string());
+  ASSERT_EQ(fine.status, 0) << fine.out;
+  EXPECT_FALSE(spacearm::testing::has(fine, "warning")) << fine.out;
+  const Result report = spacearm("report " + (d / "coarse.toml").string() + " --out " +
+                                 (d / "report").string() + " --jobs 1");
+  ASSERT_EQ(report.status, 0) << report.out;
+  EXPECT_TRUE(spacearm::testing::has(report, warning)) << report.out;
+  const std::string page = readFile(d / "report" / "coarse" / "index.html");
+  EXPECT_NE(page.find("Sampled control: " + warning), std::string::npos);
+}
+
 TEST(Cli, RunAnEmbeddedCase) {
   const fs::path d = tempDir("case");
   const Result r = spacearm("run --case open-loop-coast-dem --out " + d.string());
