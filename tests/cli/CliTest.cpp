@@ -69,6 +69,35 @@ TEST(Cli, RunWritesTheTrace) {
   EXPECT_DOUBLE_EQ(v[5], 1.0);
 }
 
+// A sampled controller whose trace is coarser than its control period: a warning on the terminal
+// and, in a report, on the run's page; none when the trace has a row per period.
+TEST(Cli, ACoarseTraceOfASampledControllerIsWarnedOf) {
+  const fs::path d = tempDir("sampled");
+  const std::string body =
+      "duration = 0.3\ncontrollers = [\"fsmpid\"]\n[control]\nmode = \"sampled\"\nrate = 100.0\n"
+      "[[reference]]\njoint = 2\nkind = \"step\"\nvalue = 0.2\n";
+  std::ofstream(d / "coarse.toml") << "name = \"coarse\"\noutput_interval = 0.02\n" << body;
+  std::ofstream(d / "fine.toml") << "name = \"fine\"\noutput_interval = 0.01\n" << body;
+  const std::string warning =
+      "the output interval 0.02 s is longer than the control period 0.01 s (100 Hz)";
+  const Result coarse =
+      spacearm("run " + (d / "coarse.toml").string() + " --out " + (d / "run-coarse").string());
+  ASSERT_EQ(coarse.status, 0) << coarse.out;
+  EXPECT_TRUE(spacearm::testing::has(
+      coarse, "spacearm: warning: " + (d / "coarse.toml").string() + ": " + warning))
+      << coarse.out;
+  const Result fine =
+      spacearm("run " + (d / "fine.toml").string() + " --out " + (d / "run-fine").string());
+  ASSERT_EQ(fine.status, 0) << fine.out;
+  EXPECT_FALSE(spacearm::testing::has(fine, "warning")) << fine.out;
+  const Result report = spacearm("report " + (d / "coarse.toml").string() + " --out " +
+                                 (d / "report").string() + " --jobs 1");
+  ASSERT_EQ(report.status, 0) << report.out;
+  EXPECT_TRUE(spacearm::testing::has(report, warning)) << report.out;
+  const std::string page = readFile(d / "report" / "coarse" / "index.html");
+  EXPECT_NE(page.find("Sampled control: " + warning), std::string::npos);
+}
+
 TEST(Cli, RunAnEmbeddedCase) {
   const fs::path d = tempDir("case");
   const Result r = spacearm("run --case open-loop-coast-dem --out " + d.string());
@@ -140,15 +169,15 @@ TEST(Cli, RunThePaperStepCase) {
     EXPECT_TRUE(m["ok"].get<bool>());
     for (const char* key :
          {"effort", "chattering", "base_rotation_max", "base_rotation_final", "disturbance_peak",
-          "recovery_time_s", "time_outside_boundary_s", "dV_positive_share", "dVM_positive_share"})
+          "recovery_time_s", "time_outside_boundary_s", "dV_rising_share", "dVM_rising_share"})
       EXPECT_TRUE(m.contains(key)) << key;
     EXPECT_TRUE(m["disturbance_peak"].is_null());  // no disturbance in this case
     for (const char* j : {"2", "3"}) {
       const auto& jm = m["joints"][j];
       for (const char* key : {"iae", "ise", "itae", "overshoot_pct", "settling_time_s",
-                              "steady_state_error", "peak_torque"})
+                              "steady_state_error_tail", "peak_torque"})
         EXPECT_TRUE(jm.contains(key)) << key;
-      EXPECT_LT(jm["steady_state_error"].get<double>(), 1e-4) << c << " joint " << j;
+      EXPECT_LT(jm["steady_state_error_tail"].get<double>(), 1e-4) << c << " joint " << j;
       // No gravity, no friction: the integral of K_I e must vanish, so every law overshoots.
       EXPECT_GT(jm["overshoot_pct"].get<double>(), 10.0) << c;
       EXPECT_LT(jm["overshoot_pct"].get<double>(), 30.0) << c;
@@ -190,6 +219,19 @@ TEST(Cli, FuzzyMapCsv) {
   ASSERT_EQ(raw.status, 0);
   EXPECT_NE(wide.out, raw.out);
   EXPECT_EQ(spacearm("fuzzy --step 0").status, 2);
+  // The default grid's points as their decimals: -1.1, not -1.0999999999999999.
+  const Result grid = spacearm("fuzzy");
+  ASSERT_EQ(grid.status, 0);
+  EXPECT_NE(grid.out.find("\n-1.1,-1.2,"), std::string::npos);
+  EXPECT_NE(grid.out.find("\n0.7,-0.1,"), std::string::npos);
+  std::istringstream all(grid.out);
+  std::getline(all, line);
+  while (std::getline(all, line))
+    for (const auto& c :
+         std::vector<std::string>{line.substr(0, line.find(',')), splitLine(line)[1]}) {
+      const auto dot = c.find('.');
+      EXPECT_TRUE(dot == std::string::npos || c.size() - dot - 1 == 1) << line;  // one decimal
+    }
 }
 
 }  // namespace

@@ -24,11 +24,11 @@ AuditedRun run(Kind kind, const std::string& controller, double sse, double os, 
   r.delta = 0.05;
   r.final_S = {disturbed ? final_S : 0.0, 0.0};
   sim::JointMetrics j;
-  j.steady_state_error = sse;
+  j.steady_state_error_tail = sse;
   j.overshoot_pct = os;
   r.metrics.joints = {j, j};
   r.metrics.chattering = chattering;
-  r.metrics.dV_positive_share = dV_share;
+  r.metrics.dV_rising_share = dV_share;
   if (disturbed) r.metrics.recovery_time_s = recovery;
   return r;
 }
@@ -52,6 +52,14 @@ TEST(Claims, EveryClaimWithItsEvidence) {
   EXPECT_EQ(claims[3].verdict, Verdict::DoesNotHold);      // dV > 0 half the time
   EXPECT_EQ(claims[4].verdict, Verdict::HoldsWithCaveat);  // less overshoot, more chattering
   EXPECT_NE(claims[1].evidence.find("18.0 %"), std::string::npos) << claims[1].evidence;
+  // An error at the integrator's noise level is a bound, not a number; above it, the number.
+  EXPECT_NE(claims[1].evidence.find("error (max |e| over the last 10 % of the time since the "
+                                    "last reference change) below 1e-6 rad"),
+            std::string::npos)
+      << claims[1].evidence;
+  EXPECT_EQ(claims[1].evidence.find("1e-12"), std::string::npos) << claims[1].evidence;
+  const auto above = auditClaims(paperRuns(3.5e-5), kModel)[1].evidence;
+  EXPECT_NE(above.find(") 3.5e-05 rad"), std::string::npos) << above;
   EXPECT_EQ(toString(Verdict::HoldsWithCaveat), "holds with caveat");
   EXPECT_EQ(badgeClass(Verdict::DoesNotHold), "fails");
 }
@@ -67,7 +75,7 @@ TEST(Claims, VerdictsFollowTheNumbers) {
   EXPECT_EQ(zero.verdict, Verdict::Holds);
   EXPECT_EQ(zero.evidence.find("overshoots"), std::string::npos) << zero.evidence;
   // V never rising: no sentence about the indefinite term.
-  for (auto& r : runs) r.metrics.dV_positive_share = 0.0;
+  for (auto& r : runs) r.metrics.dV_rising_share = 0.0;
   const Claim lyapunov = auditClaims(runs, kModel)[3];
   EXPECT_EQ(lyapunov.verdict, Verdict::HoldsWithCaveat);
   EXPECT_EQ(lyapunov.evidence.find("sign-indefinite"), std::string::npos) << lyapunov.evidence;
