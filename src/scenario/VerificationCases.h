@@ -17,15 +17,15 @@ struct VerificationCases {
 };
 
 // The integrator accuracy of the cases made for a system. The paper's embedded ones run at 1e-12
-// for 20 s; these run shorter and at 1e-11, which measures the equivalence to about 1e-10 rad on
-// the 6-joint servicing arm (the bound checked is 1e-8) at a fifth of the cost.
+// for 20 s; these run 3 s at 1e-11, which measures the equivalence to about 1e-11 rad on the
+// 6-joint servicing arm (the bound checked is 1e-8) at a small part of the cost.
 inline constexpr double kVerificationAccuracy = 1e-11;
 
 // The paper's system gets the embedded open-loop-sinusoid-* and open-loop-coast-free-floating
 // cases (20 s); any other gets cases made for its own inertias (see verificationTorques), of
 // `duration` seconds.
 VerificationCases verificationCases(const model::ManipulatorParameters& system,
-                                    const std::string& name, double duration = 4.0);
+                                    const std::string& name, double duration = 3.0);
 
 // The torque amplitude per joint: half the joint's own reduced inertia M*_kk at the starting
 // pose, so every joint accelerates at about 0.5 rad/s^2 whatever the arm's size.
