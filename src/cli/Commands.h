@@ -15,5 +15,8 @@ Action addFuzzyCommand(CLI::App& app);
 Action addReportCommand(CLI::App& app);
 Action addShowCommand(CLI::App& app);
 Action addCompareCommand(CLI::App& app);
+Action addFigureCommand(CLI::App& app);
+Action addFrameCommand(CLI::App& app);
+Action addListCommand(CLI::App& app);
 
 }  // namespace spacearm::cli

@@ -2,6 +2,8 @@
 #include "cli/CommonOptions.h"
 
 #include <cmath>
+#include <iostream>
+#include <streambuf>
 
 #include "scenario/EmbeddedScenarios.h"
 
@@ -27,7 +29,30 @@ CLI::Validator between(double lo, double hi, const std::string& what) {
       what);
 }
 
+// One process, one command line: the flag is the process's.
+bool quiet_flag = false;
+
+// A stream that drops what it is given.
+class NullBuffer : public std::streambuf {
+ protected:
+  int overflow(int c) override { return traits_type::not_eof(c); }
+};
+
 }  // namespace
+
+void addQuietOption(CLI::App& cmd) {
+  cmd.add_flag("--quiet,-q", quiet_flag, "Print errors only: no progress, info or warning lines");
+}
+
+bool quiet() {
+  return quiet_flag;
+}
+
+std::ostream& info() {
+  static NullBuffer null_buffer;
+  static std::ostream null_stream(&null_buffer);
+  return quiet_flag ? null_stream : std::cerr;
+}
 
 void addOutputOptions(CLI::App& cmd, std::string& out, bool& force,
                       const std::string& default_out) {

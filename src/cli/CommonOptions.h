@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <ostream>
 #include <string>
 
 namespace spacearm::cli {
@@ -16,6 +17,13 @@ void addOutputOptions(CLI::App& cmd, std::string& out, bool& force, const std::s
 void addJobsOption(CLI::App& cmd, int& jobs);
 // --max-wall SECONDS.
 void addMaxWallOption(CLI::App& cmd, double& max_wall);
+// --quiet: no progress, info or warning lines; errors only (and the command's own output: the
+// TOML of `show`, the JSON of `dem`, ...).
+void addQuietOption(CLI::App& cmd);
+bool quiet();
+// Where progress and info lines go: stderr, or nowhere under --quiet.
+std::ostream& info();
+
 // One scenario: a file (positional), or an embedded case by name (--case NAME).
 void addScenarioOptions(CLI::App& cmd, std::string& file, std::string& embedded_case);
 

@@ -1,4 +1,4 @@
-// A progress line on a terminal (stderr); nothing in a log.
+// A progress line on a terminal (stderr); nothing in a log or under --quiet.
 #pragma once
 
 #include <unistd.h>
@@ -7,11 +7,14 @@
 #include <mutex>
 #include <string>
 
+#include "cli/CommonOptions.h"
+
 namespace spacearm::cli {
 
 class ProgressLine {
  public:
-  ProgressLine() : tty_(::isatty(2) != 0) {}
+  // Nothing under --quiet.
+  ProgressLine() : tty_(::isatty(2) != 0 && !quiet()) {}
   // Called from several threads at once; ("", "idle") from a thread out of work is not shown.
   void operator()(const std::string& what, const std::string& stage) {
     if (!tty_ || stage == "idle") return;

@@ -1,7 +1,10 @@
 // `spacearm run`: simulate a scenario file, an embedded case, or every embedded case.
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "cli/Commands.h"
 #include "cli/CommonOptions.h"
@@ -9,8 +12,12 @@
 #include "cli/Progress.h"
 #include "cli/ScenarioSource.h"
 #include "report/MetricsJson.h"
+#include "report/audit/Provenance.h"
+#include "report/audit/Sha256.h"
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioRun.h"
+#include "scenario/ScenarioWriter.h"
+#include "sim/MetricCatalog.h"
 
 namespace spacearm::cli {
 
@@ -41,16 +48,91 @@ bool openLoopOnly(const scenario::Scenario& sc) {
   return sc.controllers == std::vector<std::string>{"open-loop"};
 }
 
-// The entries a case writes at the top of its folder: trace.csv, or a folder per controller.
+// The entries a case writes at the top of its folder: trace.csv, or a folder per controller;
+// and the resolved scenario (what `figure` and `frame` read a run folder's case from).
 std::vector<std::string> caseEntries(const scenario::Scenario& sc) {
-  if (openLoopOnly(sc)) return {"trace.csv"};
-  return sc.controllers;
+  std::vector<std::string> entries = sc.controllers;
+  if (openLoopOnly(sc)) entries = {"trace.csv"};
+  entries.push_back("scenario.toml");
+  return entries;
+}
+
+// The scenario's text as read, for its hash in summary.json (as the report's).
+std::string scenarioText(const scenario::Scenario& sc) {
+  const std::string embedded = "embedded:";
+  if (sc.source.rfind(embedded, 0) == 0) {
+    for (const auto& e : scenario::embeddedScenarios())
+      if (e.name == sc.source.substr(embedded.size())) return e.text;
+  }
+  std::ifstream in(sc.source, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string shortNumber(double x) {
+  if (!std::isfinite(x)) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", x);
+  return buf;
+}
+
+// A metric with its catalogue unit, e.g. "0.0312 rad s".
+std::string withUnit(const std::string& key, const std::string& value) {
+  const sim::MetricEntry* e = sim::findMetric(key);
+  return value + (e && *e->unit ? std::string(" ") + e->unit : "");
+}
+
+// The run's line: ok or failed, the key metrics (IAE and overshoot per joint, the steady-state
+// error and peak torque of the worst joint, the effort) and where it went.
+std::string summaryLine(const std::string& label, const sim::RunResult& r,
+                        const std::optional<sim::RunMetrics>& m, const std::string& where) {
+  std::string line = label + ": " + (r.ok ? "ok" : "FAILED");
+  if (m && !m->joints.empty()) {
+    std::string iae, overshoot;
+    double sse = 0, peak = 0;
+    for (const auto& j : m->joints) {
+      iae += (iae.empty() ? "" : " ") + shortNumber(j.iae);
+      overshoot += (overshoot.empty() ? "" : " ") +
+                   (j.overshoot_pct ? shortNumber(*j.overshoot_pct) : std::string("-"));
+      sse = std::max(sse, j.steady_state_error.value_or(NAN));
+      peak = std::max(peak, j.peak_torque);
+    }
+    line += ", iae " + withUnit("iae", iae) + ", overshoot_pct " +
+            withUnit("overshoot_pct", overshoot) + ", steady_state_error max " +
+            withUnit("steady_state_error", shortNumber(sse)) + ", peak_torque max " +
+            withUnit("peak_torque", shortNumber(peak)) + ", effort " +
+            withUnit("effort", shortNumber(m->effort));
+  } else if (r.ok) {
+    line += ", " + std::to_string(r.trace.rowCount()) + " rows (open loop: no metrics)";
+  }
+  return line + " -> " + where;
+}
+
+// What summary.json gathers: the scenarios (name, source, hash) and each run's metrics.
+struct Summary {
+  nlohmann::json scenarios = nlohmann::json::array();
+  nlohmann::json runs = nlohmann::json::array();
+};
+
+// summary.json with the report's schema where it applies: no claims and no model section.
+std::string summaryFile(const Summary& s) {
+  nlohmann::json j;
+  j["format_version"] = report::kFormatVersion;
+  j["program"] = report::provenance();
+  j["scenarios"] = s.scenarios;
+  j["runs"] = s.runs;
+  return j.dump(2) + "\n";
 }
 
 // Runs one case into `staging` under `base` ("" or the case's name); returns the failures.
 int runCase(scenario::Scenario sc, OutputStaging& staging, const std::filesystem::path& base,
-            const std::string& shown_root, double max_wall, ProgressLine& progress) {
+            const std::string& shown_root, double max_wall, ProgressLine& progress,
+            Summary& summary) {
   int failed = 0;
+  summary.scenarios.push_back(
+      {{"name", sc.name}, {"source", sc.source}, {"sha256", report::sha256Hex(scenarioText(sc))}});
+  staging.write(base / "scenario.toml", scenario::resolvedScenarioToml(sc));
   sc.run.max_wall_seconds = max_wall;
   for (const std::string& controller : sc.controllers) {
     const std::string label = sc.name + (openLoopOnly(sc) ? "" : " / " + controller);
@@ -64,15 +146,13 @@ int runCase(scenario::Scenario sc, OutputStaging& staging, const std::filesystem
     // An open-loop scenario writes its trace.csv; a closed-loop one a folder per controller.
     const std::filesystem::path dir = openLoopOnly(sc) ? base : base / controller;
     staging.write(dir / "trace.csv", r.trace.toCsv());
-    if (!openLoopOnly(sc)) {
-      const nlohmann::json m =
-          report::metricsJson(sc.name, controller, r.ok, r.failure, run.metrics);
+    const nlohmann::json m = report::metricsJson(sc.name, controller, r.ok, r.failure, run.metrics);
+    if (!openLoopOnly(sc))
       staging.write(dir / "metrics.json", report::metricsFile(m).dump(2) + "\n");
-    }
-    if (r.ok) {
-      std::cerr << "spacearm: " << label << ": " << r.trace.rowCount() << " rows, " << r.steps
-                << " steps -> " << (std::filesystem::path(shown_root) / dir).string() << "\n";
-    } else {
+    summary.runs.push_back(m);
+    const std::string where = (std::filesystem::path(shown_root) / dir).string();
+    if (!quiet()) std::cout << summaryLine(label, r, run.metrics, where) << std::endl;
+    if (!r.ok) {
       ++failed;
       std::cerr << "spacearm: " << label << ": FAILED: " << r.failure << "\n";
     }
@@ -93,20 +173,28 @@ int run(const RunOptions& o) {
       entries = caseEntries(scenarios.front());
     else
       for (const auto& sc : scenarios) entries.push_back(sc.name);
+    entries.push_back("summary.json");
     OutputStaging staging(o.out, entries, o.force);
+    Summary summary;
     for (const auto& sc : scenarios)
-      failed += runCase(sc, staging, one_case ? "" : sc.name, o.out, o.max_wall, progress);
+      failed += runCase(sc, staging, one_case ? "" : sc.name, o.out, o.max_wall, progress, summary);
+    staging.write("summary.json", summaryFile(summary));
     staging.commit();
   } else {
     // runs/<case>, each replaced on its own: every output folder is checked before any runs.
     std::vector<std::unique_ptr<OutputStaging>> stagings;
-    for (const auto& sc : scenarios)
+    for (const auto& sc : scenarios) {
+      std::vector<std::string> entries = caseEntries(sc);
+      entries.push_back("summary.json");
       stagings.push_back(std::make_unique<OutputStaging>(
-          std::filesystem::path(kDefaultRunRoot) / sc.name, caseEntries(sc), o.force));
+          std::filesystem::path(kDefaultRunRoot) / sc.name, entries, o.force));
+    }
     for (std::size_t i = 0; i < scenarios.size(); ++i) {
       const std::string root =
           (std::filesystem::path(kDefaultRunRoot) / scenarios[i].name).string();
-      failed += runCase(scenarios[i], *stagings[i], "", root, o.max_wall, progress);
+      Summary summary;
+      failed += runCase(scenarios[i], *stagings[i], "", root, o.max_wall, progress, summary);
+      stagings[i]->write("summary.json", summaryFile(summary));
       stagings[i]->commit();
     }
   }
@@ -118,12 +206,14 @@ int run(const RunOptions& o) {
 Action addRunCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "run",
-      "Simulate a scenario and write its trace.csv (and metrics.json per controller); default: "
-      "every embedded case");
+      "Simulate a scenario and write its trace.csv (and metrics.json per controller), its "
+      "resolved scenario.toml and a summary.json; print a line per run; default: every "
+      "embedded case");
   auto o = std::make_shared<RunOptions>();
   addScenarioOptions(*cmd, o->file, o->embedded_case);
   addOutputOptions(*cmd, o->out, o->force, std::string(kDefaultRunRoot) + "/<case>");
   addMaxWallOption(*cmd, o->max_wall);
+  addQuietOption(*cmd);
   return [o] { return run(*o); };
 }
 

@@ -10,7 +10,8 @@
 
 namespace {
 
-constexpr const char* kCommands[] = {"dem", "run", "fuzzy", "report", "show", "compare", "help"};
+constexpr const char* kCommands[] = {"dem",     "run",    "fuzzy", "report", "show",
+                                     "compare", "figure", "frame", "list",   "help"};
 
 std::string commandList() {
   std::string out;
@@ -43,6 +44,9 @@ int main(int argc, char** argv) {
   spacearm::cli::Action report = spacearm::cli::addReportCommand(app);
   spacearm::cli::Action show = spacearm::cli::addShowCommand(app);
   spacearm::cli::Action compare = spacearm::cli::addCompareCommand(app);
+  spacearm::cli::Action figure = spacearm::cli::addFigureCommand(app);
+  spacearm::cli::Action frame = spacearm::cli::addFrameCommand(app);
+  spacearm::cli::Action list = spacearm::cli::addListCommand(app);
   auto* help = app.add_subcommand("help", "Print the help of spacearm, or of one command");
   std::string help_topic;
   help->add_option("command", help_topic, "The command (" + commandList() + ")");
@@ -90,6 +94,9 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("report")) return report();
     if (app.got_subcommand("show")) return show();
     if (app.got_subcommand("compare")) return compare();
+    if (app.got_subcommand("figure")) return figure();
+    if (app.got_subcommand("frame")) return frame();
+    if (app.got_subcommand("list")) return list();
   } catch (const spacearm::scenario::ScenarioError& e) {
     std::cerr << "spacearm: " << e.what() << "\n";
     return 2;

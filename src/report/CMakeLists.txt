@@ -13,11 +13,13 @@ add_subdirectory(compare)
 add_library(spacearm_report
   figures/RunFigures.cpp
   figures/RunFigureChoice.cpp
+  figures/RunFigureRegistry.cpp
   figures/Attitude.cpp
   figures/ModelFigures.cpp
   figures/FuzzyFigures.cpp
   frames/ArmFrames.cpp
   frames/FrameView.cpp
+  frames/CaseFrames.cpp
   pages/Pages.cpp
   audit/Claims.cpp
   audit/Readings.cpp

@@ -22,9 +22,11 @@
 #include "report/figures/FuzzyFigures.h"
 #include "report/figures/ModelFigures.h"
 #include "report/figures/RunFigureChoice.h"
+#include "report/figures/RunFigureRegistry.h"
 #include "report/figures/RunFigures.h"
 #include "report/files/AtomicFile.h"
 #include "report/frames/ArmFrames.h"
+#include "report/frames/CaseFrames.h"
 #include "report/pages/Pages.h"
 #include "report/plot/Fonts.h"
 #include "report/plot/Output.h"
@@ -39,8 +41,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The controller whose run gets the arm frames when it is listed: the paper's own.
-const char* kPaperController = "fsmpid";
 const char* kOpenLoop = "open-loop";
 
 // The metrics' keys of the active joints, joint 2 first ("2", "3", ..., numbered as the paper).
@@ -213,15 +213,6 @@ nlohmann::json fuzzySection(const scenario::Scenario& sc, const plot::Fonts& fon
   return {{"figures", figures}};
 }
 
-std::vector<double> edgeTimes(const scenario::Scenario& sc) {
-  std::vector<double> all;
-  for (const auto& r : sc.references)
-    for (const auto& e : r.edges()) all.push_back(e.time);
-  std::sort(all.begin(), all.end());
-  all.erase(std::unique(all.begin(), all.end()), all.end());
-  return all;
-}
-
 nlohmann::json metricRows(const nlohmann::json& m) {
   nlohmann::json rows = nlohmann::json::array();
   for (const std::string& joint : jointKeys(m["joints"].size()))
@@ -242,23 +233,12 @@ nlohmann::json metricRows(const nlohmann::json& m) {
 // beside its DEM, the desired pose as a ghost. Null when no run finished.
 nlohmann::json writeCaseFrames(const ReportCase& rc, const fs::path& case_dir,
                                render::RendererCache& renderers) {
-  const scenario::ControllerRun* run = nullptr;
-  for (const auto& r : rc.runs)
-    if (r.result.ok && (!run || r.controller == kPaperController)) run = &r;
+  const scenario::ControllerRun* run = framedRun(rc.runs);
   if (!run) return nullptr;
-  // Sized for a page column. The still frame and the filmstrip show the two systems side by side;
-  // the animation overlays the DEM on the free-floating system in one view of the same size,
-  // which halves its cost (36 frames of it are most of a case's rendering time).
-  ArmFrameOptions still;
-  still.width = 480;
-  still.height = 300;
-  still.view = {rc.scenario.report.view, rc.scenario.report.view_azimuth_deg,
-                rc.scenario.report.view_elevation_deg};
-  const ArmFrames frames(rc.scenario.system, run->result.trace, still, &renderers);
-  ArmFrameOptions moving = still;
-  moving.side_by_side = false;
-  moving.animation_frames = 36;
-  moving.animation_fps = 9;
+  // The still frame and the filmstrip side by side; the animation overlaid (CaseFrames.h).
+  const ArmFrames frames(rc.scenario.system, run->result.trace, caseFrameOptions(rc.scenario),
+                         &renderers);
+  const ArmFrameOptions moving = caseAnimationOptions(rc.scenario);
   const ArmFrames overlay(rc.scenario.system, run->result.trace, moving, &renderers);
   const ArmFrameFiles files = frames.writeAll(case_dir / "frames", run->controller, &overlay);
   const std::string who = " (" + run->controller + ")";
@@ -382,39 +362,13 @@ bool getsFigures(const scenario::Scenario& sc, const std::string& controller) {
   return !only || std::find(only->begin(), only->end(), controller) != only->end();
 }
 
-bool torqueFree(const scenario::Scenario& sc) {
-  return std::all_of(sc.torques.begin(), sc.torques.end(), [](const sim::TorqueProfile& p) {
-    return p.constant == 0 &&
-           std::all_of(p.steps.begin(), p.steps.end(),
-                       [](const auto& s) { return s.value == 0; }) &&
-           std::all_of(p.sinusoids.begin(), p.sinusoids.end(),
-                       [](const auto& s) { return s.amplitude == 0; });
-  });
-}
-
-// The figures of an open-loop run beyond the paper's set: the joint angles and rates (one run of
-// the comparison figure, titled as the run's own), and the momentum and energy.
+// The figures of an open-loop run beyond the paper's set (RunFigureRegistry.h).
 void writeOpenLoopFigures(const scenario::Scenario& sc, const sim::Trace& trace,
                           const plot::Fonts& fonts, const fs::path& case_dir,
                           nlohmann::json& figures) {
-  const std::vector<LabeledTrace> one = {{kOpenLoop, &trace}};
-  auto alone = [&](const char* stem, const std::string& title, const std::string& caption) {
-    plot::Figure f = comparisonFigure(one, stem, sc.name);
-    f.title = title + " \u2014 " + sc.name + ", open loop";
-    for (auto& panel : f.panels) panel.legend = plot::LegendPlacement::Hidden;
-    figures.push_back(saveFigureJson(f, fonts, case_dir, kOpenLoop, stem, caption));
-  };
-  alone("q", "Joint angles", "Joint angle of each active joint under the prescribed torques.");
-  alone("dq", "Joint rates", "Joint rate of each active joint under the prescribed torques.");
-  const bool free = torqueFree(sc);
-  figures.push_back(saveFigureJson(
-      conservationFigure(trace, sc.name, free), fonts, case_dir, kOpenLoop, "momentum",
-      free ? "No torque acts: C0 should stay put and the angular momentum and kinetic energy "
-             "stay constant; their drifts show the integration error."
-           : "C0 and the angular momentum about it: the joint torques are internal, so both "
-             "should stay constant; their drifts show the integration error."));
-  if (!free)
-    alone("ke", "Kinetic energy", "Kinetic energy of the system: the joint torques do work on it.");
+  for (const std::string& name : openLoopFigureNames(sc))
+    figures.push_back(saveFigureJson(drawRunFigure(name, sc, kOpenLoop, trace), fonts, case_dir,
+                                     kOpenLoop, name, runFigureCaption(name, sc, kOpenLoop)));
 }
 
 // Writes one case's folder: data, the per-run figures, comparisons, frames, the resolved
@@ -447,12 +401,7 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
     nlohmann::json figures = nlohmann::json::array(), figure_notes = nlohmann::json::array();
     if (getsFigures(sc, run.controller) && run.result.ok) {
       progress(sc.name + " / " + run.controller, "plot");
-      RunInfo info;
-      info.case_name = sc.name;
-      info.controller = run.controller;
-      info.delta = sc.control.sliding_mode.delta;
-      info.disturbance_onset = scenario::disturbanceOnset(sc);
-      info.reference_edges = edgeTimes(sc);
+      const RunInfo info = runInfoOf(sc, run.controller);
       if (open_loop) writeOpenLoopFigures(sc, run.result.trace, fonts, case_dir, figures);
       for (RunFigure which : applicableRunFigures(run.controller, run.result.trace, info)) {
         plot::saveFigure(runFigure(which, run.result.trace, info), fonts,

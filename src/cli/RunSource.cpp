@@ -1,0 +1,158 @@
+// Finds and loads (or runs) the run a drawing command was pointed at.
+#include "cli/RunSource.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "cli/ScenarioSource.h"
+#include "control/ControllerFactory.h"
+#include "report/compare/TraceDifference.h"
+#include "report/frames/CaseFrames.h"
+#include "scenario/EmbeddedScenarios.h"
+#include "scenario/ScenarioLoader.h"
+#include "scenario/ScenarioRun.h"
+
+namespace spacearm::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kOpenLoop = "open-loop";
+
+std::string readText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot be read");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+sim::Trace readTrace(const fs::path& path) {
+  const report::compare::TraceTable table =
+      report::compare::parseTrace(readText(path), path.string());
+  sim::Trace trace(table.names);
+  std::vector<double> row(table.names.size());
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    for (std::size_t c = 0; c < row.size(); ++c) row[c] = table.columns[c][r];
+    trace.appendRow(row);
+  }
+  return trace;
+}
+
+bool isKnownLaw(const std::string& c) {
+  const std::vector<std::string> kinds = control::controllerKinds();
+  return c == kOpenLoop || std::find(kinds.begin(), kinds.end(), c) != kinds.end();
+}
+
+std::string lawList() {
+  std::string names;
+  for (const auto& k : control::controllerKinds()) names += k + ", ";
+  return names + kOpenLoop;
+}
+
+// A run folder (trace.csv in it): its metrics.json names the controller and says whether it
+// finished; `run` writes none for an open-loop case.
+SourcedRun readRunFolder(const fs::path& dir, const std::string& wanted) {
+  SourcedRun out;
+  out.where = dir.string();
+  out.controller = kOpenLoop;
+  if (fs::exists(dir / "metrics.json")) {
+    nlohmann::json m;
+    try {
+      m = nlohmann::json::parse(readText(dir / "metrics.json"));
+      out.controller = m.at("controller").get<std::string>();
+      out.ok = m.at("ok").get<bool>();
+      if (!out.ok && m.contains("failure")) out.failure = m["failure"].get<std::string>();
+    } catch (const nlohmann::json::exception& e) {
+      throw std::runtime_error((dir / "metrics.json").string() + ": not a metrics file (" +
+                               e.what() + ")");
+    }
+  }
+  if (!wanted.empty() && wanted != out.controller)
+    throw std::runtime_error(dir.string() + ": this run is " + out.controller +
+                             "'s, not --controller " + wanted + "'s");
+  const fs::path toml = fs::exists(dir / "scenario.toml") ? dir / "scenario.toml"
+                                                          : dir.parent_path() / "scenario.toml";
+  if (!fs::exists(toml))
+    throw std::runtime_error(dir.string() +
+                             ": no scenario.toml in the folder or its parent (the case folders "
+                             "of `spacearm run` and `spacearm report` hold one)");
+  out.scenario = loadScenarioFiles({toml.string()}).front();
+  out.trace = readTrace(dir / "trace.csv");
+  return out;
+}
+
+// A case folder: one of its <controller>/trace.csv.
+SourcedRun readCaseFolder(const fs::path& dir, const std::string& wanted) {
+  if (!fs::exists(dir / "scenario.toml"))
+    throw std::runtime_error(dir.string() +
+                             ": neither a run folder (trace.csv) nor a case folder "
+                             "(scenario.toml and a folder per controller)");
+  const scenario::Scenario sc = loadScenarioFiles({(dir / "scenario.toml").string()}).front();
+  std::vector<std::string> present;
+  for (const auto& c : sc.controllers)
+    if (fs::exists(dir / c / "trace.csv")) present.push_back(c);
+  std::string chosen = wanted;
+  if (chosen.empty()) {
+    if (present.empty())
+      throw std::runtime_error(dir.string() + ": no <controller>/trace.csv in the case folder");
+    const bool paper =
+        std::find(present.begin(), present.end(), report::kFramedController) != present.end();
+    chosen = paper ? report::kFramedController : present.front();
+  } else if (std::find(present.begin(), present.end(), chosen) == present.end()) {
+    std::string names;
+    for (const auto& p : present) names += (names.empty() ? "" : ", ") + p;
+    throw std::runtime_error(dir.string() + ": no run of --controller " + chosen +
+                             " (the folder has: " + (names.empty() ? "none" : names) + ")");
+  }
+  return readRunFolder(dir / chosen, chosen);
+}
+
+scenario::Scenario scenarioOf(const std::string& source) {
+  if (fs::exists(source) || source.find('/') != std::string::npos ||
+      fs::path(source).extension() == ".toml")
+    return loadScenarioFiles({source}).front();
+  for (const auto& e : scenario::embeddedScenarios())
+    if (e.name == source || e.name == "paper-" + source) return embeddedCase(source);
+  std::string names;
+  for (const auto& e : scenario::embeddedScenarios()) names += (names.empty() ? "" : ", ") + e.name;
+  throw std::runtime_error("'" + source +
+                           "' is no file, run folder or embedded case (the cases: " + names + ")");
+}
+
+}  // namespace
+
+SourcedRun sourceRun(const std::string& source, const std::string& controller, double max_wall) {
+  if (!controller.empty() && !isKnownLaw(controller))
+    throw std::runtime_error("--controller: no law '" + controller + "' (the laws: " + lawList() +
+                             ")");
+  const fs::path path(source);
+  if (fs::is_directory(path))
+    return fs::exists(path / "trace.csv") ? readRunFolder(path, controller)
+                                          : readCaseFolder(path, controller);
+  SourcedRun out;
+  out.scenario = scenarioOf(source);
+  scenario::Scenario& sc = out.scenario;
+  const auto& listed = sc.controllers;
+  out.controller = controller;
+  if (out.controller.empty())
+    out.controller =
+        std::find(listed.begin(), listed.end(), report::kFramedController) != listed.end()
+            ? report::kFramedController
+            : listed.front();
+  if (std::find(listed.begin(), listed.end(), out.controller) == listed.end())
+    sc.controllers.push_back(out.controller);
+  sc.run.max_wall_seconds = max_wall;
+  scenario::ControllerRun run = scenario::runController(sc, out.controller);
+  out.ok = run.result.ok;
+  out.failure = run.result.failure;
+  out.trace = std::move(run.result.trace);
+  return out;
+}
+
+}  // namespace spacearm::cli

@@ -1,0 +1,45 @@
+// The catalogue of run metrics (RunMetrics.h computes them; docs/metrics.md defines them fully).
+#include "sim/MetricCatalog.h"
+
+namespace spacearm::sim {
+
+const std::vector<MetricEntry>& metricCatalog() {
+  static const std::vector<MetricEntry> catalog = {
+      {"iae", "integral of absolute error", "rad s", "int |e_j| dt over the run", true},
+      {"ise", "integral of squared error", "rad^2 s", "int e_j^2 dt over the run", true},
+      {"itae", "integral of time-weighted absolute error", "rad s^2", "int t |e_j| dt over the run",
+       true},
+      {"overshoot_pct", "overshoot", "%",
+       "worst reference edge's excursion beyond the new value, in % of the edge's size", true},
+      {"settling_time_s", "settling time", "s",
+       "worst reference edge's time to stay within 2 % of its size (null: never settles)", true},
+      {"steady_state_error", "steady-state error", "rad", "max |e_j| over the last 5 s", true},
+      {"peak_torque", "peak torque", "N m", "max |controller torque| of the joint", true},
+      {"effort", "control effort", "N^2 m^2 s", "int tau_c^T tau_c dt (controller torque)", false},
+      {"chattering", "chattering", "N m",
+       "total variation of the controller torque, reference jumps left out", false},
+      {"base_rotation_max", "largest base rotation", "rad",
+       "max rotation of the base from its start attitude", false},
+      {"base_rotation_final", "final base rotation", "rad",
+       "the base rotation at the end (signed yaw change in planar runs)", false},
+      {"disturbance_peak", "disturbance peak error", "rad",
+       "max |e_j| over joints after the disturbance onset (null: no disturbance)", false},
+      {"recovery_time_s", "recovery time", "s",
+       "from the onset until |e_j| < 1e-3 rad for good, worst joint (null: none or never)", false},
+      {"time_outside_boundary_s", "time outside the boundary layer", "s",
+       "time during which max_j |S_j| > delta", false},
+      {"dV_positive_share", "share with dV/dt > 0", "",
+       "of the time outside the boundary layer, the share with dV/dt > 0", false},
+      {"dVM_positive_share", "share with dV_M/dt > 0", "",
+       "of the time outside the boundary layer, the share with dV_M/dt > 0", false},
+  };
+  return catalog;
+}
+
+const MetricEntry* findMetric(const std::string& key) {
+  for (const MetricEntry& e : metricCatalog())
+    if (key == e.key) return &e;
+  return nullptr;
+}
+
+}  // namespace spacearm::sim
