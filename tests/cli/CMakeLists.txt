@@ -60,3 +60,9 @@ add_test(NAME CiExample.RunsAsWritten
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/CiExample.sh $<TARGET_FILE:spacearm> ${SPACEARM_SOURCE_DIR}
           ${compare_dir} ${CMAKE_CURRENT_BINARY_DIR}/ci-example)
 set_tests_properties(CiExample.RunsAsWritten PROPERTIES FIXTURES_REQUIRED compare_reports TIMEOUT 600)
+
+# `spacearm figure` and `frame` against the short case's report (the report_command fixture).
+spacearm_add_test(figure_command_test SOURCES FigureCommandTest.cpp
+  LIBS nlohmann_json::nlohmann_json PROPERTIES FIXTURES_REQUIRED short_case_reports)
+target_compile_definitions(figure_command_test PRIVATE SPACEARM_REPORTS_DIR="${reports_dir}")
+add_dependencies(figure_command_test spacearm)
