@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/Commands.h"
+#include "cli/CommonOptions.h"
 #include "cli/ScenarioSource.h"
 #include "model/DemParameters.h"
 
@@ -95,6 +96,7 @@ Action addDemCommand(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
   cmd->add_option("scenario", *file, "Scenario file whose [system] to map (default: Table 4)");
   cmd->add_flag("--json", *json, "Print {\"links\": [{\"W\", \"lc\", \"m\", \"I\"}, ...]}");
+  addQuietOption(*cmd);
   return [file, json] {
     const scenario::Scenario sc = resolveScenario(*file, "");
     const model::DemParameters dem = model::mapToDem(sc.system);

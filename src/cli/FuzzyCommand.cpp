@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli/Commands.h"
+#include "cli/CommonOptions.h"
 #include "cli/ScenarioSource.h"
 #include "control/FuzzyGainScheduler.h"
 #include "sim/Trace.h"
@@ -58,6 +59,7 @@ Action addFuzzyCommand(CLI::App& app) {
   cmd->add_option("--step", o->step, "Grid step (default 0.1)");
   cmd->add_option("--range", o->range, "Half-width of the grid (default 1.2)");
   cmd->add_flag("--no-clamp", o->no_clamp, "Evaluate outside the universe without clamping");
+  addQuietOption(*cmd);
   return [o] { return printMap(*o); };
 }
 

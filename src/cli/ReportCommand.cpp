@@ -75,10 +75,9 @@ std::vector<report::ReportCase> loadCases(const ReportOptions& o) {
 void printOutcome(const ReportOptions& o, const report::ReportRunOutcome& outcome,
                   const report::StageClock& stages, double wall_seconds) {
   for (const auto& f : outcome.failures) std::cerr << "spacearm: FAILED: " << f << "\n";
-  std::cerr << "spacearm: report written to "
-            << (std::filesystem::path(o.out) / "index.html").string() << " (" << outcome.runs
-            << (outcome.runs == 1 ? " run, " : " runs, ") << outcome.failures.size()
-            << " failed)\n";
+  info() << "spacearm: report written to " << (std::filesystem::path(o.out) / "index.html").string()
+         << " (" << outcome.runs << (outcome.runs == 1 ? " run, " : " runs, ")
+         << outcome.failures.size() << " failed)\n";
   if (o.timings)
     std::cerr << "spacearm: timings (thread-seconds): " << stages.summary() << "; wall "
               << wall_seconds << " s\n";
@@ -121,7 +120,8 @@ Action addReportCommand(CLI::App& app) {
   addOutputOptions(*cmd, o->out, o->force, "reports");
   addJobsOption(*cmd, o->jobs);
   addMaxWallOption(*cmd, o->max_wall);
-  cmd->add_flag("--timings", o->timings, "Print the wall time of each stage");
+  cmd->add_flag("--timings", o->timings, "Print the wall time of each stage (also with --quiet)");
+  addQuietOption(*cmd);
   return [o] { return makeReport(*o); };
 }
 

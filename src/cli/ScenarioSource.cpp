@@ -4,6 +4,7 @@
 #include <iostream>
 #include <map>
 
+#include "cli/CommonOptions.h"
 #include "scenario/CaseName.h"
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioLoader.h"
@@ -33,7 +34,7 @@ std::vector<scenario::Scenario> loadScenarioFiles(const std::vector<std::string>
   std::vector<scenario::Scenario> out;
   for (const auto& f : files) {
     out.push_back(scenario::loadScenarioFile(f));
-    for (const auto& w : out.back().warnings) std::cerr << "spacearm: warning: " << w << "\n";
+    for (const auto& w : out.back().warnings) info() << "spacearm: warning: " << w << "\n";
   }
   return out;
 }

@@ -25,6 +25,7 @@ Action addShowCommand(CLI::App& app) {
       "read back to the same case; default: the built-in Table 4 defaults");
   auto o = std::make_shared<ShowOptions>();
   addScenarioOptions(*cmd, o->file, o->embedded_case);
+  addQuietOption(*cmd);
   return [o] {
     const scenario::Scenario sc = resolveScenario(o->file, o->embedded_case);
     std::cout << scenario::resolvedScenarioToml(sc);

@@ -1,4 +1,5 @@
 spacearm_add_test(cli_test SOURCES CliTest.cpp CommandLineTest.cpp OutputSafetyTest.cpp
+  QuietOptionTest.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(cli_test spacearm)
 
@@ -66,3 +67,14 @@ spacearm_add_test(figure_command_test SOURCES FigureCommandTest.cpp
   LIBS nlohmann_json::nlohmann_json PROPERTIES FIXTURES_REQUIRED short_case_reports)
 target_compile_definitions(figure_command_test PRIVATE SPACEARM_REPORTS_DIR="${reports_dir}")
 add_dependencies(figure_command_test spacearm)
+
+# `spacearm list` against the tables it prints from.
+spacearm_add_test(list_command_test SOURCES ListCommandTest.cpp
+  LIBS spacearm_report spacearm_scenario nlohmann_json::nlohmann_json)
+add_dependencies(list_command_test spacearm)
+
+# `spacearm run`'s lines and summary.json, beside the short case's report.
+spacearm_add_test(run_summary_test SOURCES RunSummaryTest.cpp
+  LIBS nlohmann_json::nlohmann_json PROPERTIES FIXTURES_REQUIRED short_case_reports)
+target_compile_definitions(run_summary_test PRIVATE SPACEARM_REPORTS_DIR="${reports_dir}")
+add_dependencies(run_summary_test spacearm)
