@@ -1,6 +1,7 @@
 // `spacearm report`: run the cases (in parallel), then write the reproduction report.
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -32,7 +33,27 @@ struct ReportOptions {
   bool timings = false;
   bool force = false;
   double max_wall = kDefaultMaxWall;
+  std::vector<std::string> only;  // figures, frames, pages; empty: all of them
+  bool no_animation = false;
+  bool no_model_section = false;
 };
+
+// The parts to write: those --only names (all without it), less the animation and the model
+// section when asked.
+report::ReportParts partsOf(const ReportOptions& o) {
+  report::ReportParts parts;
+  if (!o.only.empty()) {
+    auto named = [&](const char* part) {
+      return std::find(o.only.begin(), o.only.end(), part) != o.only.end();
+    };
+    parts.figures = named("figures");
+    parts.frames = named("frames");
+    parts.pages = named("pages");
+  }
+  parts.animation = !o.no_animation;
+  parts.model_section = !o.no_model_section;
+  return parts;
+}
 
 // The default report: the paper's cases and their model-uncertainty variants.
 const char* kDefaultCases[] = {"paper-pulse",          "paper-step",
@@ -75,9 +96,11 @@ std::vector<report::ReportCase> loadCases(const ReportOptions& o) {
 void printOutcome(const ReportOptions& o, const report::ReportRunOutcome& outcome,
                   const report::StageClock& stages, double wall_seconds) {
   for (const auto& f : outcome.failures) std::cerr << "spacearm: FAILED: " << f << "\n";
-  info() << "spacearm: report written to " << (std::filesystem::path(o.out) / "index.html").string()
-         << " (" << outcome.runs << (outcome.runs == 1 ? " run, " : " runs, ")
-         << outcome.failures.size() << " failed)\n";
+  const bool pages = partsOf(o).pages;
+  info() << "spacearm: report written to "
+         << (pages ? (std::filesystem::path(o.out) / "index.html").string() : o.out) << " ("
+         << outcome.runs << (outcome.runs == 1 ? " run, " : " runs, ") << outcome.failures.size()
+         << " failed)\n";
   if (o.timings)
     std::cerr << "spacearm: timings (thread-seconds): " << stages.summary() << "; wall "
               << wall_seconds << " s\n";
@@ -99,6 +122,7 @@ int makeReport(const ReportOptions& o) {
       o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   settings.progress = std::ref(progress);
   settings.clock = &stages;
+  settings.parts = partsOf(o);
   const report::ReportRunOutcome outcome =
       report::runReport(std::move(cases), staging.dir(), settings);
   stages.enter("write");
@@ -120,6 +144,16 @@ Action addReportCommand(CLI::App& app) {
   addOutputOptions(*cmd, o->out, o->force, "reports");
   addJobsOption(*cmd, o->jobs);
   addMaxWallOption(*cmd, o->max_wall);
+  cmd->add_option("--only", o->only,
+                  "Write only these parts, comma-separated: figures, frames, pages (the data, "
+                  "summary.json and each case's scenario.toml are always written)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"figures", "frames", "pages"}));
+  cmd->add_flag("--no-animation", o->no_animation,
+                "Write the frames without their animation (the slowest part of the frames)");
+  cmd->add_flag("--no-model-section", o->no_model_section,
+                "Leave out the model section and its three verification runs (and the DEM "
+                "equivalence claim)");
   cmd->add_flag("--timings", o->timings, "Print the wall time of each stage (also with --quiet)");
   addQuietOption(*cmd);
   return [o] { return makeReport(*o); };

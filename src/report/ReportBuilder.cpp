@@ -31,6 +31,7 @@
 #include "report/plot/Fonts.h"
 #include "report/plot/Output.h"
 #include "report/plot/TextFormat.h"
+#include "report/raster/Png.h"
 #include "report/render/RendererCache.h"
 #include "scenario/CaseName.h"
 #include "scenario/ScenarioWriter.h"
@@ -65,6 +66,20 @@ std::string sci(double x) {
 double number(const nlohmann::json& j) {
   return j.is_number() ? j.get<double>() : NAN;
 }
+
+// What the pages say of a part the report was written without (ReportParts).
+const char* kNoFigures =
+    "This report was written without its figures (spacearm report --only did not name them): the "
+    "pages show the tables alone; trace.csv and metrics.json are complete.";
+const char* kNoFiguresHere = "No figures: this report was written without them.";
+const char* kNoFrames =
+    "This report was written without the arm frames (spacearm report --only did not name them).";
+const char* kNoAnimation =
+    "This report was written without the animation (spacearm report --no-animation).";
+const char* kNoModelSection =
+    "This report was written without the model section (spacearm report --no-model-section): "
+    "the open-loop runs that check the DEM's equivalence and the conservation laws were not "
+    "made, so the Section 2 equivalence claim is not audited.";
 
 nlohmann::json figureJson(const std::string& src, const std::string& alt,
                           const std::string& caption) {
@@ -179,20 +194,23 @@ nlohmann::json modelSection(const ReportInput& in, const plot::Fonts& fonts, con
                    {"energy_change_relative", dT / T0}};
 
   nlohmann::json figures = nlohmann::json::array();
-  figures.push_back(saveFigureJson(
-      equivalenceFigure(m.free_floating, m.dem, m.equivalence_case), fonts, dir, "model",
-      "equivalence",
-      "Same torques, same initial state: the free-floating system and its DEM, each integrated "
-      "by Simbody. Largest joint-angle difference " +
-          sci(dq) + " rad, end effector " + sci(dee) + " m over 20 s."));
-  figures.push_back(saveFigureJson(
-      conservationFigure(c, m.conservation_case, true), fonts, dir, "model", "conservation",
-      "Torque-free free-floating plant: C0 stays within " + sci(drift) +
-          " m of the origin; angular momentum changes by " + sci(dL / L0) +
-          " and kinetic energy by " + sci(dT / T0) + " (relative)."));
   nlohmann::json notes = {
       "Eq. (11) in the form of Liang, Xu and Bergerman (1998); exact values are used.",
       "m'_1 has no effect: link 1's centre of mass sits on the pivot C0."};
+  if (!in.parts.figures) notes.push_back(kNoFiguresHere);
+  if (in.parts.figures) {
+    figures.push_back(saveFigureJson(
+        equivalenceFigure(m.free_floating, m.dem, m.equivalence_case), fonts, dir, "model",
+        "equivalence",
+        "Same torques, same initial state: the free-floating system and its DEM, each integrated "
+        "by Simbody. Largest joint-angle difference " +
+            sci(dq) + " rad, end effector " + sci(dee) + " m over 20 s."));
+    figures.push_back(saveFigureJson(
+        conservationFigure(c, m.conservation_case, true), fonts, dir, "model", "conservation",
+        "Torque-free free-floating plant: C0 stays within " + sci(drift) +
+            " m of the origin; angular momentum changes by " + sci(dL / L0) +
+            " and kinetic energy by " + sci(dT / T0) + " (relative)."));
+  }
   nlohmann::json section = {{"table4", t4}, {"table5", t5}, {"figures", figures}, {"notes", notes}};
   // Left out when there is none (an empty list would leave a blank line in the page).
   nlohmann::json systems = otherSystems(in);
@@ -201,8 +219,10 @@ nlohmann::json modelSection(const ReportInput& in, const plot::Fonts& fonts, con
 }
 
 nlohmann::json fuzzySection(const scenario::Scenario& sc, const plot::Fonts& fonts,
-                            const fs::path& dir) {
+                            const fs::path& dir, bool with_figures) {
   nlohmann::json figures = nlohmann::json::array();
+  if (!with_figures)
+    return {{"figures", figures}, {"notes", nlohmann::json::array({kNoFiguresHere})}};
   const std::pair<FuzzyOutput, const char*> outputs[] = {
       {FuzzyOutput::KPN, "kpn"}, {FuzzyOutput::KDN, "kdn"}, {FuzzyOutput::Alpha, "alpha"}};
   for (const auto& [which, stem] : outputs)
@@ -232,17 +252,32 @@ nlohmann::json metricRows(const nlohmann::json& m) {
 // Frames of the paper's controller's run (or the first that finished): the free-floating system
 // beside its DEM, the desired pose as a ghost. Null when no run finished.
 nlohmann::json writeCaseFrames(const ReportCase& rc, const fs::path& case_dir,
-                               render::RendererCache& renderers) {
+                               render::RendererCache& renderers, bool with_animation) {
   const scenario::ControllerRun* run = framedRun(rc.runs);
   if (!run) return nullptr;
   // The still frame and the filmstrip side by side; the animation overlaid (CaseFrames.h).
   const ArmFrames frames(rc.scenario.system, run->result.trace, caseFrameOptions(rc.scenario),
                          &renderers);
+  const std::string who = " (" + run->controller + ")";
+  const std::string ghost = frames.hasDesired() ? ", the desired pose as a faint ghost" : "";
+  if (!with_animation) {
+    // writeAll's still frame and filmstrip, without its animation.
+    const ArmFrameFiles files{run->controller + "-frame.png", run->controller + "-filmstrip.png",
+                              ""};
+    fs::create_directories(case_dir / "frames");
+    files::writeFileAtomic(case_dir / "frames" / files.frame,
+                           raster::encodePng(frames.frame(frames.middleRow())));
+    files::writeFileAtomic(case_dir / "frames" / files.filmstrip,
+                           raster::encodePng(frames.filmstrip(6)));
+    return {{"frame", figureJson("frames/" + files.frame, "arm frame" + who,
+                                 "Mid-run: the free-floating system (left) and its DEM (right)" +
+                                     ghost + ", C0 marked" + who + ".")},
+            {"filmstrip", figureJson("frames/" + files.filmstrip, "filmstrip" + who,
+                                     "Six poses over the run" + who + ".")}};
+  }
   const ArmFrameOptions moving = caseAnimationOptions(rc.scenario);
   const ArmFrames overlay(rc.scenario.system, run->result.trace, moving, &renderers);
   const ArmFrameFiles files = frames.writeAll(case_dir / "frames", run->controller, &overlay);
-  const std::string who = " (" + run->controller + ")";
-  const std::string ghost = frames.hasDesired() ? ", the desired pose as a faint ghost" : "";
   return {
       {"frame", figureJson("frames/" + files.frame, "arm frame" + who,
                            "Mid-run: the free-floating system (left) and its DEM (right)" + ghost +
@@ -268,7 +303,7 @@ double maxOverJoints(const nlohmann::json& r, const char* key) {
 // The comparison over every controller and case: a table of the main metrics and bar charts,
 // per joint for every joint of any case (a case with fewer joints has no value there).
 nlohmann::json comparisonSection(const nlohmann::json& runs, const plot::Fonts& fonts,
-                                 const fs::path& dir) {
+                                 const fs::path& dir, bool with_figures) {
   std::vector<std::string> cases, controllers;
   std::size_t joint_count = 0;
   for (const auto& r : runs) {
@@ -320,7 +355,7 @@ nlohmann::json comparisonSection(const nlohmann::json& runs, const plot::Fonts& 
   bars.push_back({"effort", "control effort", "\u222b\u03c4\u1d40\u03c4 dt", "N\u00b2 m\u00b2 s",
                   [&](const nlohmann::json& r) { return number(r["effort"]); }});
   nlohmann::json figures = nlohmann::json::array();
-  if (!cases.empty())
+  if (!cases.empty() && with_figures)
     for (const Bar& b : bars) {
       MetricTable t;
       t.metric = b.metric;
@@ -347,7 +382,19 @@ nlohmann::json comparisonSection(const nlohmann::json& runs, const plot::Fonts& 
   for (const char* h : {"steady-state error", "peak |\u03c4|", "effort", "chattering",
                         "base rotation", "recovery (s)"})
     headers.push_back(h);
-  return {{"headers", headers}, {"rows", rows}, {"figures", figures}};
+  nlohmann::json section = {{"headers", headers}, {"rows", rows}, {"figures", figures}};
+  if (!with_figures) section["note"] = kNoFiguresHere;
+  return section;
+}
+
+// One sentence for each part the report was written without (the model section's is the
+// index's own).
+nlohmann::json pageNotes(const ReportParts& parts) {
+  nlohmann::json notes = nlohmann::json::array();
+  if (!parts.figures) notes.push_back(kNoFigures);
+  if (!parts.frames) notes.push_back(kNoFrames);
+  if (parts.frames && !parts.animation) notes.push_back(kNoAnimation);
+  return notes;
 }
 
 // What one case contributes to the index and the summary.
@@ -375,7 +422,7 @@ void writeOpenLoopFigures(const scenario::Scenario& sc, const sim::Trace& trace,
 // scenario and its page.
 CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::path& dir,
                      const plot::Fonts& fonts, render::RendererCache& renderers, const Pages& pages,
-                     const Progress& progress) {
+                     const Progress& progress, const ReportParts& parts) {
   CaseOutput out;
   const scenario::Scenario& sc = rc.scenario;
   const fs::path case_dir = dir / folder;
@@ -399,7 +446,9 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
     if (run.result.ok && !open_loop) labeled.push_back({run.controller, &run.result.trace});
 
     nlohmann::json figures = nlohmann::json::array(), figure_notes = nlohmann::json::array();
-    if (getsFigures(sc, run.controller) && run.result.ok) {
+    if (!parts.figures) {
+      if (run.result.ok) figure_notes.push_back(kNoFiguresHere);
+    } else if (getsFigures(sc, run.controller) && run.result.ok) {
       progress(sc.name + " / " + run.controller, "plot");
       const RunInfo info = runInfoOf(sc, run.controller);
       if (open_loop) writeOpenLoopFigures(sc, run.result.trace, fonts, case_dir, figures);
@@ -453,12 +502,13 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
   }
   progress(sc.name, "compare");
   nlohmann::json comparison = nlohmann::json::array();
-  if (!labeled.empty() && rc.runs.size() > 1)
+  if (!labeled.empty() && rc.runs.size() > 1 && parts.figures)
     for (const WrittenFigure& w : writeComparisonFigures(
              labeled, sc.name, {"e", "tau", "S", "V", "base_yaw"}, {}, fonts, case_dir))
       comparison.push_back(figureJson(w.png, w.caption, w.caption));
   progress(sc.name, "render");
-  const nlohmann::json frames = writeCaseFrames(rc, case_dir, renderers);
+  const nlohmann::json frames =
+      parts.frames ? writeCaseFrames(rc, case_dir, renderers, parts.animation) : nullptr;
   fs::create_directories(case_dir);
   files::writeFileAtomic(case_dir / "scenario.toml", scenario::resolvedScenarioToml(sc));
   nlohmann::json case_page = {
@@ -470,8 +520,12 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
       {"runs", case_runs}};
   if (rc.runs.size() <= 1)
     case_page["comparison_note"] = "One run: there is nothing to compare it with.";
+  else if (!parts.figures)
+    case_page["comparison_note"] = kNoFiguresHere;
   if (!frames.is_null()) case_page["frames"] = frames;
-  files::writeFileAtomic(case_dir / "index.html", pages.renderCase(case_page));
+  const nlohmann::json notes = pageNotes(parts);
+  if (!notes.empty()) case_page["page_notes"] = notes;
+  if (parts.pages) files::writeFileAtomic(case_dir / "index.html", pages.renderCase(case_page));
   out.index = nlohmann::json({{"name", sc.name},
                               {"description", sc.description},
                               {"page", folder + "/index.html"},
@@ -571,16 +625,17 @@ Sections writeSections(const ReportInput& in, const std::vector<std::string>& fo
       },
       [&](std::size_t j, auto& thread) {
         if (j == 0) {
+          if (!in.parts.model_section) return;
           progress("model", "plot");
           out.model = modelSection(in, thread->fonts, dir, out.summary_model);
         } else if (j == 1) {
           progress("fuzzy", "plot");
           static const scenario::Scenario kDefaults;  // no case: the default fuzzy constants
           out.fuzzy = fuzzySection(in.cases.empty() ? kDefaults : in.cases.front().scenario,
-                                   thread->fonts, dir);
+                                   thread->fonts, dir, in.parts.figures);
         } else {
           out.cases[j - 2] = writeCase(in.cases[j - 2], folders[j - 2], dir, thread->fonts,
-                                       thread->renderers, pages, progress);
+                                       thread->renderers, pages, progress, in.parts);
         }
       });
   return out;
@@ -627,32 +682,40 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
   }
 
   progress("comparison", "plot");
-  const nlohmann::json comparison = comparisonSection(runs, fonts, dir);
+  const nlohmann::json comparison = comparisonSection(runs, fonts, dir, in.parts.figures);
   const nlohmann::json claims = claimsJson(in, sections.summary_model);
 
   nlohmann::json prov = provenance();
   prov["scenarios"] = scenarios;
-  const nlohmann::json index = {
+  nlohmann::json index = {
       {"title", "spacearm: a checked reproduction of Kharabian (2014)"},
       {"subtitle",
        "Fuzzy sliding-mode-PID control of a free-floating space manipulator through its "
        "dynamically equivalent manipulator"},
       {"claims", claims},
-      {"model", sections.model},
       {"fuzzy", sections.fuzzy},
       {"cases", cases_index},
       {"comparison", comparison},
       {"readings", readingsJson()},
       {"provenance", prov}};
-  progress("index", "write");
-  files::writeFileAtomic(dir / "index.html", pages.renderIndex(index));
+  if (in.parts.model_section)
+    index["model"] = sections.model;
+  else
+    index["model_note"] = kNoModelSection;
+  const nlohmann::json notes = pageNotes(in.parts);
+  if (!notes.empty()) index["page_notes"] = notes;
+  if (in.parts.pages) {
+    progress("index", "write");
+    files::writeFileAtomic(dir / "index.html", pages.renderIndex(index));
+  }
 
   nlohmann::json summary;
   summary["format_version"] = kFormatVersion;
   summary["program"] = provenance();
   summary["scenarios"] = scenarios;
   summary["claims"] = claims;
-  summary["model"] = sections.summary_model;
+  // Null without the model section (its runs were not made).
+  summary["model"] = in.parts.model_section ? sections.summary_model : nlohmann::json(nullptr);
   summary["runs"] = runs;
   files::writeFileAtomic(dir / "summary.json", summary.dump(2) + "\n");
   return summary;

@@ -29,9 +29,29 @@ struct ModelEvidence {
   sim::Trace coast;
 };
 
+// The parts a report can be written without. The data are always written: every run's
+// trace.csv and metrics.json, each case's scenario.toml, and summary.json. The pages say what is
+// missing (page_notes) and link and show only the files that are there.
+struct ReportParts {
+  // Every figure file (.png, .svg, .pdf): the per-run figures, each case's comparison figures,
+  // the comparison bars, the model and fuzzy figures. Without: the pages show the tables alone.
+  bool figures = true;
+  // <case>/frames/: the still frame, the filmstrip and the animation. Without: no frames section.
+  bool frames = true;
+  // index.html and <case>/index.html. Without: the data (and figures, frames) only.
+  bool pages = true;
+  // <case>/frames/<controller>-animation.webp (the longest part of the frames). Without: the
+  // frames section shows the still frame and the filmstrip.
+  bool animation = true;
+  // The model section: its open-loop verification runs (ReportRun), model/, summary.json's
+  // "model" and the Section 2 (DEM equivalence) claim. Without: the section says so.
+  bool model_section = true;
+};
+
 struct ReportInput {
   std::vector<ReportCase> cases;
-  ModelEvidence model;
+  ModelEvidence model;  // unused without parts.model_section
+  ReportParts parts;
 };
 
 // Called as each part is written: (what, stage), e.g. ("paper-step", "plot"); from several

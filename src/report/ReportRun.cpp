@@ -27,11 +27,14 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
   // change the report. The model section's open-loop runs first: they are the longest (accuracy
   // 1e-12), and a long job last would leave the other threads idle at the end.
   std::vector<std::function<void()>> jobs;
-  jobs.push_back([&] { input.model.free_floating = scenario::runScenario(eq_ff).trace; });
-  jobs.push_back([&] { input.model.dem = scenario::runScenario(eq_dem).trace; });
-  jobs.push_back([&] { input.model.coast = scenario::runScenario(coast).trace; });
+  input.parts = settings.parts;
+  if (settings.parts.model_section) {
+    jobs.push_back([&] { input.model.free_floating = scenario::runScenario(eq_ff).trace; });
+    jobs.push_back([&] { input.model.dem = scenario::runScenario(eq_dem).trace; });
+    jobs.push_back([&] { input.model.coast = scenario::runScenario(coast).trace; });
+  }
   std::atomic<int> finished{0};
-  const int total = 3 + [&] {
+  const int total = static_cast<int>(jobs.size()) + [&] {
     int n = 0;
     for (const auto& c : cases) n += static_cast<int>(c.scenario.controllers.size());
     return n;

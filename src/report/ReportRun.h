@@ -15,6 +15,7 @@ struct ReportRunSettings {
   int jobs = 1;                 // simulations (and then cases) at once
   Progress progress;            // (what, stage), e.g. ("simulate 3/33", "paper-step / fsmpid ...")
   StageClock* clock = nullptr;  // when given: the time of each stage
+  ReportParts parts;            // what is written (the model runs only for its model section)
 };
 
 struct ReportRunOutcome {

@@ -78,3 +78,9 @@ spacearm_add_test(run_summary_test SOURCES RunSummaryTest.cpp
   LIBS nlohmann_json::nlohmann_json PROPERTIES FIXTURES_REQUIRED short_case_reports)
 target_compile_definitions(run_summary_test PRIVATE SPACEARM_REPORTS_DIR="${reports_dir}")
 add_dependencies(run_summary_test spacearm)
+
+# `spacearm report` with parts left out, beside the short case's full report.
+spacearm_add_test(report_parts_test SOURCES ReportPartsTest.cpp
+  LIBS nlohmann_json::nlohmann_json PROPERTIES FIXTURES_REQUIRED short_case_reports)
+target_compile_definitions(report_parts_test PRIVATE SPACEARM_REPORTS_DIR="${reports_dir}")
+add_dependencies(report_parts_test spacearm)

@@ -30,21 +30,23 @@ using nlohmann::json;
 // array of one element is a list of that element. "fig" and "table" name the schemas below.
 const json& indexSchema() {
   static const json schema = json::parse(R"({
-    "title": "text", "subtitle?": "text",
+    "title": "text", "subtitle?": "text", "page_notes?": ["text"],
     "claims": [{"claim": "text", "evidence": "text", "verdict": "text",
                 "verdict_class": "verdict"}],
-    "model": {"table4": [{"link": "text", "L": "text", "R": "text", "m": "text", "I": "text"}],
+    "model?": {"table4": [{"link": "text", "L": "text", "R": "text", "m": "text", "I": "text"}],
               "table5": [{"link": "text", "W": "value", "lc": "value", "m": "value",
                           "I": "value", "W_printed": "value", "lc_printed": "value",
                           "m_printed": "value", "I_printed": "value"}],
               "figures": ["fig"], "notes": ["text"], "systems?": [{"name": "text",
                                                                    "tables": ["table"]}]},
-    "fuzzy": {"figures": ["fig"]},
+    "model_note?": "text",
+    "fuzzy": {"figures": ["fig"], "notes?": ["text"]},
     "cases": [{"name": "text", "description": "text", "page": "link", "ok": "bool",
                "joints": ["text"],
                "runs": [{"controller": "text", "ok": "bool", "iae": ["value"],
                          "overshoot": ["value"], "sse": ["value"], "peak_torque": "value"}]}],
-    "comparison": {"headers": ["text"], "rows": [{"cells": ["value"]}], "figures": ["fig"]},
+    "comparison": {"headers": ["text"], "rows": [{"cells": ["value"]}], "figures": ["fig"],
+                   "note?": "text"},
     "frames?": {"filmstrip": "fig"},
     "readings": [{"where": "text", "reading": "text", "reason": "text"}],
     "provenance": {"version": "text", "commit": "text", "build": "text",
@@ -56,7 +58,7 @@ const json& indexSchema() {
 
 const json& caseSchema() {
   static const json schema = json::parse(R"({
-    "title": "text", "index_page": "link",
+    "title": "text", "index_page": "link", "page_notes?": ["text"],
     "case": {"name": "text", "description": "text", "source": "text"},
     "scenario?": {"toml": "link", "summary": "text", "tables": ["table"]},
     "frames?": {"frame?": "fig", "filmstrip?": "fig", "animation?": "fig"},

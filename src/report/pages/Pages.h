@@ -30,19 +30,22 @@
 // index (renderIndex):
 //   {"title": text, "subtitle"?: text,
 //    "style": filled by Pages (a caller's value is replaced),
+//    "page_notes"?: [text],  (what the report was written without, atop the page)
 //    "claims": [{"claim": text, "evidence": text, "verdict": text,
 //                "verdict_class": "holds" | "caveat" | "fails"}],
-//    "model": {"table4": [{"link", "L", "R", "m", "I": text}],
+//    "model"?: {"table4": [{"link", "L", "R", "m", "I": text}],
 //              "table5": [{"link", "W", "lc", "m", "I", "W_printed", "lc_printed", "m_printed",
 //                          "I_printed": value}],
 //              "figures": [fig], "notes": [text],
 //              "systems"?: [{"name": text, "tables": [table]}]},  (the other systems simulated)
-//    "fuzzy": {"figures": [fig]},
+//    "model_note"?: text,  (shown in the model section, e.g. when there is no "model")
+//    "fuzzy": {"figures": [fig], "notes"?: [text]},
 //    "cases": [{"name": text, "description": text, "page": link, "ok": bool,
 //               "joints": [text] (the active joints' numbers, "2" first),
 //               "runs": [{"controller": text, "ok": bool, "iae", "overshoot", "sse": [value]
 //                         (one per joint, in the order of joints), "peak_torque": value}]}],
-//    "comparison": {"headers": [text], "rows": [{"cells": [value]}], "figures": [fig]},
+//    "comparison": {"headers": [text], "rows": [{"cells": [value]}], "figures": [fig],
+//                   "note"?: text},
 //    "frames"?: {"filmstrip": fig},
 //    "readings": [{"where": text, "reading": text, "reason": text}],
 //    "provenance": {"version": text, "commit": text, "build": text,
@@ -53,6 +56,7 @@
 //
 // case (renderCase):
 //   {"title": text, "style": filled by Pages, "index_page": link (e.g. "index.html"),
+//    "page_notes"?: [text],  (as the index's)
 //    "case": {"name": text, "description": text, "source": text},
 //    "scenario"?: {"toml": link, "summary": text, "tables": [table]},  (what was simulated)
 //    "frames"?: {"frame"?: fig, "filmstrip"?: fig, "animation"?: fig},
