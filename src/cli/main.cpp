@@ -77,7 +77,9 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("help")) {
       if (help_topic.empty()) {
-        std::cout << app.help();
+        // app.help() would show the chosen subcommand's (help's own) help: the program's instead.
+        std::cout << app.get_formatter()->make_help(&app, app.get_name(),
+                                                    CLI::AppFormatMode::Normal);
         return 0;
       }
       if (!isCommand(help_topic)) {

@@ -30,11 +30,19 @@ TEST(CommandLine, VersionAndHelp) {
 
   const Result h = spacearm("help");
   EXPECT_EQ(h.status, 0);
-  for (const char* c : {"dem", "run", "fuzzy", "report", "help"}) EXPECT_TRUE(has(h, c)) << c;
+  // The program's help (as --help), every command with its line; not the help of `help`.
+  EXPECT_EQ(h.out, spacearm("--help").out);
+  for (const char* c :
+       {"dem", "run", "fuzzy", "report", "show", "compare", "figure", "frame", "list", "help"})
+    EXPECT_TRUE(has(h, std::string("\n  ") + c + " ")) << c << "\n" << h.out;
   const Result hr = spacearm("help report");
   EXPECT_EQ(hr.status, 0);
-  for (const char* o : {"--out", "--force", "--jobs", "--max-wall", "--timings"})
+  for (const char* o : {"--out", "--force", "--jobs", "--max-wall", "--timings", "--only",
+                        "--no-animation", "--no-model-section", "--quiet"})
     EXPECT_TRUE(has(hr, o)) << o << "\n" << hr.out;
+  for (const char* o : {"--controller", "--format", "--width", "--height", "--out", "--quiet"})
+    EXPECT_TRUE(has(spacearm("help figure"), o)) << o;
+  EXPECT_TRUE(has(spacearm("help frame"), "--time"));
   const Result hn = spacearm("help frobnicate");
   EXPECT_EQ(hn.status, 2);
   EXPECT_TRUE(has(hn, "unknown command 'frobnicate'")) << hn.out;
