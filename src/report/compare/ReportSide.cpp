@@ -57,10 +57,12 @@ ReportSide readReportSide(const fs::path& root) {
   ReportSide side;
   side.root = root;
   const fs::path summary = root / "summary.json";
-  side.report = fs::is_regular_file(summary, ec);
-  if (side.report) {
-    side.summary = readJson(summary);
-    checkFormatVersion(side.summary, summary);
+  // `run` writes a summary.json too, without the report's claims audit: a run output.
+  if (fs::is_regular_file(summary, ec)) {
+    nlohmann::json s = readJson(summary);
+    checkFormatVersion(s, summary);
+    side.report = s.contains("claims");
+    if (side.report) side.summary = std::move(s);
   }
   // Staging folders and markers (dot names) are spacearm's bookkeeping, not output; a compare
   // output kept inside a report (--out new/compare) is not part of it.

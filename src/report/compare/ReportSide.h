@@ -17,7 +17,7 @@ struct RunFiles {
 
 struct ReportSide {
   std::filesystem::path root;
-  bool report = false;     // a report (summary.json at the top), else a run output
+  bool report = false;     // a report (summary.json with "claims" at the top), else a run output
   nlohmann::json summary;  // null for a run output
   // By the run's folder relative to the root ("paper-step/fsmpid", "fsmpid"; "." for the trace
   // of an open-loop case at the top).
