@@ -23,6 +23,11 @@ struct FrameOptions {
 };
 
 int drawFrame(const FrameOptions& o) {
+  // --out is checked before anything is run (the default name waits for the row's time).
+  if (outputFile(o.out, "frame.png").extension() != ".png") {
+    std::cerr << "spacearm: frame: --out " << o.out << ": a frame is a PNG (name it .png)\n";
+    return 2;
+  }
   const SourcedRun run = sourceRun(o.source, o.controller, o.max_wall);
   if (!run.ok) {
     std::cerr << "spacearm: frame: " << run.scenario.name << " / " << run.controller << " failed ("
@@ -43,10 +48,6 @@ int drawFrame(const FrameOptions& o) {
   const std::size_t row = render::nearestSamples(t, {o.time}).front();
   const std::filesystem::path file =
       outputFile(o.out, run.controller + "-frame-" + sim::formatNumber(t[row]) + "s.png");
-  if (file.extension() != ".png") {
-    std::cerr << "spacearm: frame: --out " << o.out << ": a frame is a PNG (name it .png)\n";
-    return 2;
-  }
   const report::ArmFrames frames(run.scenario.system, run.trace,
                                  report::caseFrameOptions(run.scenario));
   writeOutputFile(file, raster::encodePng(frames.frame(row)));

@@ -176,6 +176,9 @@ TEST_F(FigureCommand, FrameOutsideTheRunIsBadInput) {
     EXPECT_EQ(r.status, 2) << t;
     EXPECT_TRUE(has(r, "outside the run (0 to 3 s)")) << r.out;
   }
+  const Result jpg = spacearm("frame " + kCase + " --time 1 --out x.jpg", dir_);
+  EXPECT_EQ(jpg.status, 2);
+  EXPECT_TRUE(has(jpg, "a frame is a PNG")) << jpg.out;
   EXPECT_TRUE(fs::is_empty(dir_));
 }
 

@@ -67,8 +67,11 @@ TEST(ReportSide, MissingForeignAndOtherFormatsAreRefusedByPath) {
 
 TEST(ReportSide, AReportIsNotComparedWithARunOutput) {
   testing::TempDir d("spacearm-side");
-  write(d.path() / "r" / "summary.json", R"({"format_version": 1})");
+  write(d.path() / "r" / "summary.json", R"({"format_version": 1, "claims": []})");
   write(d.path() / "o" / "pid" / "trace.csv", "t\n0\n");
+  // `run` writes a summary.json too, without the claims audit: still a run output.
+  write(d.path() / "o" / "summary.json", R"({"format_version": 1, "runs": []})");
+  EXPECT_FALSE(readReportSide(d.path() / "o").report);
   try {
     compareReports(d.path() / "r", d.path() / "o", ToleranceSettings{});
     FAIL();
