@@ -197,8 +197,9 @@ nlohmann::json modelSection(const ReportInput& in, const plot::Fonts& fonts, con
   nlohmann::json notes = {
       "Eq. (11) in the form of Liang, Xu and Bergerman (1998); exact values are used.",
       "m'_1 has no effect: link 1's centre of mass sits on the pivot C0."};
-  if (!in.parts.figures) notes.push_back(kNoFiguresHere);
-  if (in.parts.figures) {
+  if (!in.parts.figures)
+    notes.push_back(kNoFiguresHere);
+  else {
     figures.push_back(saveFigureJson(
         equivalenceFigure(m.free_floating, m.dem, m.equivalence_case), fonts, dir, "model",
         "equivalence",
