@@ -90,13 +90,13 @@ std::string summaryLine(const std::string& label, const sim::RunResult& r,
   std::string line = label + ": " + (r.ok ? "ok" : "FAILED");
   if (m && !m->joints.empty()) {
     std::string iae, overshoot;
-    double sse = 0, peak = 0;
+    double sse = NAN, peak = NAN;  // fmax: the largest of the joints that have one
     for (const auto& j : m->joints) {
       iae += (iae.empty() ? "" : " ") + shortNumber(j.iae);
       overshoot += (overshoot.empty() ? "" : " ") +
                    (j.overshoot_pct ? shortNumber(*j.overshoot_pct) : std::string("-"));
-      sse = std::max(sse, j.steady_state_error.value_or(NAN));
-      peak = std::max(peak, j.peak_torque);
+      sse = std::fmax(sse, j.steady_state_error.value_or(NAN));
+      peak = std::fmax(peak, j.peak_torque);
     }
     line += ", iae " + withUnit("iae", iae) + ", overshoot_pct " +
             withUnit("overshoot_pct", overshoot) + ", steady_state_error max " +
@@ -150,7 +150,8 @@ int runCase(scenario::Scenario sc, OutputStaging& staging, const std::filesystem
     if (!openLoopOnly(sc))
       staging.write(dir / "metrics.json", report::metricsFile(m).dump(2) + "\n");
     summary.runs.push_back(m);
-    const std::string where = (std::filesystem::path(shown_root) / dir).string();
+    const std::string where =
+        dir.empty() ? shown_root : (std::filesystem::path(shown_root) / dir).string();
     if (!quiet()) std::cout << summaryLine(label, r, run.metrics, where) << std::endl;
     if (!r.ok) {
       ++failed;
