@@ -105,7 +105,7 @@ EvidenceMeasures measureEvidence(const ModelEvidence& m, int arm_links) {
 }
 
 nlohmann::json modelSection(const ModelEvidence& m, const plot::Fonts& fonts, const fs::path& dir,
-                            nlohmann::json& summary_model) {
+                            bool with_figures, nlohmann::json& summary_model) {
   const model::ManipulatorParameters p = model::table4();
   const model::DemParameters dem = model::mapToDem(p);
   nlohmann::json t4 = nlohmann::json::array(), t5 = nlohmann::json::array();
@@ -135,14 +135,16 @@ nlohmann::json modelSection(const ModelEvidence& m, const plot::Fonts& fonts, co
   nlohmann::json notes = {
       "Eq. (11) in the form of Liang, Xu and Bergerman (1998); exact values are used.",
       "m'_1 has no effect: link 1's centre of mass sits on the pivot C0."};
-  return {{"table4", t4},
-          {"table5", t5},
-          {"figures", evidenceFigures(m, e, fonts, dir, "model", "")},
-          {"notes", notes}};
+  nlohmann::json figures = nlohmann::json::array();
+  if (with_figures)
+    figures = evidenceFigures(m, e, fonts, dir, "model", "");
+  else
+    notes.push_back(kNoFiguresHere);
+  return {{"table4", t4}, {"table5", t5}, {"figures", figures}, {"notes", notes}};
 }
 
 nlohmann::json systemSection(const SystemEvidence& s, const plot::Fonts& fonts, const fs::path& dir,
-                             nlohmann::json& summary_system) {
+                             bool with_figures, nlohmann::json& summary_system) {
   const int n = s.system.armLinkCount();
   const EvidenceMeasures e = measureEvidence(s.evidence, n);
   summary_system = summaryOf(s.evidence, e);
@@ -154,13 +156,19 @@ nlohmann::json systemSection(const SystemEvidence& s, const plot::Fonts& fonts, 
                      {"page", s.cases[i] + "/index.html"},
                      {"last", i + 1 == s.cases.size()}});
   const std::string joints = std::to_string(n) + " active joint" + (n == 1 ? "" : "s");
-  // The first case names the figures: case names are distinct and safe file names.
-  return {
+  nlohmann::json section = {
       {"name", "The system of " + s.cases.front() + " (" + joints + ")"},
       {"cases", cases},
       {"tables", nlohmann::json::array({bodiesTable("Bodies", s.system),
                                         demTable("DEM, computed by Eq. (11)", s.system)})},
-      {"figures", evidenceFigures(s.evidence, e, fonts, dir, "systems", s.cases.front() + "-")}};
+      {"figures", nlohmann::json::array()}};
+  // The first case names the figures: case names are distinct and safe file names.
+  if (with_figures)
+    section["figures"] =
+        evidenceFigures(s.evidence, e, fonts, dir, "systems", s.cases.front() + "-");
+  else
+    section["notes"] = nlohmann::json::array({kNoFiguresHere});
+  return section;
 }
 
 }  // namespace spacearm::report

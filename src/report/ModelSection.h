@@ -27,13 +27,16 @@ EvidenceMeasures measureEvidence(const ModelEvidence& m, int arm_links);
 
 // The model section: Table 4, Table 5 beside the printed one, and the measured figures; fills
 // summary.json's "model" with the measures.
+// Without figures, a note says so in their place.
 nlohmann::json modelSection(const ModelEvidence& m, const plot::Fonts& fonts,
-                            const std::filesystem::path& dir, nlohmann::json& summary_model);
+                            const std::filesystem::path& dir, bool with_figures,
+                            nlohmann::json& summary_model);
 
 // One system of the "Beyond the paper" section: its bodies, its DEM by Eq. (11), the same two
 // checks as the paper's system (figures under dir/systems/), links to its cases; fills
 // summary_system with the measures. Case pages are at CASE/index.html.
 nlohmann::json systemSection(const SystemEvidence& s, const plot::Fonts& fonts,
-                             const std::filesystem::path& dir, nlohmann::json& summary_system);
+                             const std::filesystem::path& dir, bool with_figures,
+                             nlohmann::json& summary_system);
 
 }  // namespace spacearm::report

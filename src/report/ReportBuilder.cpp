@@ -26,13 +26,16 @@
 #include "report/figures/FuzzyFigures.h"
 #include "report/figures/ModelFigures.h"
 #include "report/figures/RunFigureChoice.h"
+#include "report/figures/RunFigureRegistry.h"
 #include "report/figures/RunFigures.h"
 #include "report/files/AtomicFile.h"
 #include "report/frames/ArmFrames.h"
+#include "report/frames/CaseFrames.h"
 #include "report/pages/Pages.h"
 #include "report/plot/Fonts.h"
 #include "report/plot/Output.h"
 #include "report/plot/TextFormat.h"
+#include "report/raster/Png.h"
 #include "report/render/RendererCache.h"
 #include "scenario/CaseName.h"
 #include "scenario/ScenarioWriter.h"
@@ -44,8 +47,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The controller whose run gets the arm frames when it is listed: the paper's own.
-const char* kPaperController = "fsmpid";
 const char* kOpenLoop = "open-loop";
 
 // The metrics' keys of the active joints, joint 2 first ("2", "3", ..., numbered as the paper).
@@ -59,9 +60,25 @@ double number(const nlohmann::json& j) {
   return j.is_number() ? j.get<double>() : NAN;
 }
 
+// What the pages say of a part the report was written without (ReportParts).
+const char* kNoFigures =
+    "This report was written without its figures (spacearm report --only did not name them): the "
+    "pages show the tables alone; trace.csv and metrics.json are complete.";
+const char* kNoFrames =
+    "This report was written without the arm frames (spacearm report --only did not name them).";
+const char* kNoAnimation =
+    "This report was written without the animation (spacearm report --no-animation).";
+const char* kNoModelSection =
+    "This report was written without the model section (spacearm report --no-model-section): "
+    "the open-loop runs that check the DEM's equivalence and the conservation laws were not "
+    "made (nor those of the systems beyond the paper's), so the Section 2 equivalence claim is not "
+    "audited.";
+
 nlohmann::json fuzzySection(const scenario::Scenario& sc, const plot::Fonts& fonts,
-                            const fs::path& dir) {
+                            const fs::path& dir, bool with_figures) {
   nlohmann::json figures = nlohmann::json::array();
+  if (!with_figures)
+    return {{"figures", figures}, {"notes", nlohmann::json::array({kNoFiguresHere})}};
   const std::pair<FuzzyOutput, const char*> outputs[] = {
       {FuzzyOutput::KPN, "kpn"}, {FuzzyOutput::KDN, "kdn"}, {FuzzyOutput::Alpha, "alpha"}};
   for (const auto& [which, stem] : outputs)
@@ -100,40 +117,43 @@ nlohmann::json metricRows(const nlohmann::json& m) {
 // Frames of the paper's controller's run (or the first that finished): the free-floating system
 // beside its DEM, the desired pose as a ghost. Null when no run finished.
 nlohmann::json writeCaseFrames(const ReportCase& rc, const fs::path& case_dir,
-                               render::RendererCache& renderers) {
-  const scenario::ControllerRun* run = nullptr;
-  for (const auto& r : rc.runs)
-    if (r.result.ok && (!run || r.controller == kPaperController)) run = &r;
+                               render::RendererCache& renderers, bool with_animation) {
+  const scenario::ControllerRun* run = framedRun(rc.runs);
   if (!run) return nullptr;
-  // Sized for a page column. The still frame and the filmstrip show the two systems side by side;
-  // the animation overlays the DEM on the free-floating system in one view of the same size,
-  // which halves its cost (36 frames of it are most of a case's rendering time).
-  ArmFrameOptions still;
-  still.width = 480;
-  still.height = 300;
-  still.view = {rc.scenario.report.view, rc.scenario.report.view_azimuth_deg,
-                rc.scenario.report.view_elevation_deg};
-  const ArmFrames frames(rc.scenario.system, run->result.trace, still, &renderers);
-  ArmFrameOptions moving = still;
-  moving.side_by_side = false;
-  moving.animation_frames = 36;
-  moving.animation_fps = 9;
-  const ArmFrames overlay(rc.scenario.system, run->result.trace, moving, &renderers);
+  // The still frame and the filmstrip side by side; the animation overlaid (CaseFrames.h).
+  const ArmFrames frames(rc.scenario.system, run->result.trace, caseFrameOptions(rc.scenario),
+                         &renderers);
   const std::vector<FilmstripInstant> instants = filmstripInstants(
       run->result.trace, edgeTimes(rc.scenario), scenario::disturbanceOnset(rc.scenario));
-  const ArmFrameFiles files =
-      frames.writeAll(case_dir / "frames", run->controller, &overlay, &instants);
   const std::string who = " (" + run->controller + ")";
   const std::string ghost = frames.hasDesired() ? ", the desired pose as a faint ghost" : "";
+  const std::string strip =
+      "Poses at the run's telling instants (start, reference edges, disturbance onset, peak "
+      "overshoot or error, settling; halfway between them when there are fewer than six)" +
+      who + ".";
+  if (!with_animation) {
+    // writeAll's still frame and filmstrip, without its animation.
+    const ArmFrameFiles files{run->controller + "-frame.png", run->controller + "-filmstrip.png",
+                              ""};
+    fs::create_directories(case_dir / "frames");
+    files::writeFileAtomic(case_dir / "frames" / files.frame,
+                           raster::encodePng(frames.frame(frames.middleRow())));
+    files::writeFileAtomic(case_dir / "frames" / files.filmstrip,
+                           raster::encodePng(frames.filmstrip(instants)));
+    return {{"frame", figureJson("frames/" + files.frame, "arm frame" + who,
+                                 "Mid-run: the free-floating system (left) and its DEM (right)" +
+                                     ghost + ", C0 marked" + who + ".")},
+            {"filmstrip", figureJson("frames/" + files.filmstrip, "filmstrip" + who, strip)}};
+  }
+  const ArmFrameOptions moving = caseAnimationOptions(rc.scenario);
+  const ArmFrames overlay(rc.scenario.system, run->result.trace, moving, &renderers);
+  const ArmFrameFiles files =
+      frames.writeAll(case_dir / "frames", run->controller, &overlay, &instants);
   return {
       {"frame", figureJson("frames/" + files.frame, "arm frame" + who,
                            "Mid-run: the free-floating system (left) and its DEM (right)" + ghost +
                                ", C0 marked" + who + ".")},
-      {"filmstrip", figureJson("frames/" + files.filmstrip, "filmstrip" + who,
-                               "Poses at the run's telling instants (start, reference edges, "
-                               "disturbance onset, peak overshoot or error, settling; halfway "
-                               "between them when there are fewer than six)" +
-                                   who + ".")},
+      {"filmstrip", figureJson("frames/" + files.filmstrip, "filmstrip" + who, strip)},
       {"animation", figureJson("frames/" + files.animation, "animation" + who,
                                "The whole run, animated (WebP): the DEM as a green ghost over the "
                                "free-floating system" +
@@ -153,7 +173,7 @@ double maxOverJoints(const nlohmann::json& r, const char* key) {
 // The comparison over every controller and case: a table of the main metrics and bar charts,
 // per joint for every joint of any case (a case with fewer joints has no value there).
 nlohmann::json comparisonSection(const nlohmann::json& runs, const plot::Fonts& fonts,
-                                 const fs::path& dir) {
+                                 const fs::path& dir, bool with_figures) {
   std::vector<std::string> cases, controllers;
   std::size_t joint_count = 0;
   for (const auto& r : runs) {
@@ -205,7 +225,7 @@ nlohmann::json comparisonSection(const nlohmann::json& runs, const plot::Fonts& 
   bars.push_back({"effort", "control effort", "\u222b\u03c4\u1d40\u03c4 dt", "N\u00b2 m\u00b2 s",
                   [&](const nlohmann::json& r) { return number(r["effort"]); }});
   nlohmann::json figures = nlohmann::json::array();
-  if (!cases.empty())
+  if (!cases.empty() && with_figures)
     for (const Bar& b : bars) {
       MetricTable t;
       t.metric = b.metric;
@@ -232,7 +252,19 @@ nlohmann::json comparisonSection(const nlohmann::json& runs, const plot::Fonts& 
   for (const char* h : {"steady-state error", "peak |\u03c4|", "effort", "chattering",
                         "base rotation", "recovery (s)"})
     headers.push_back(h);
-  return {{"headers", headers}, {"rows", rows}, {"figures", figures}};
+  nlohmann::json section = {{"headers", headers}, {"rows", rows}, {"figures", figures}};
+  if (!with_figures) section["note"] = kNoFiguresHere;
+  return section;
+}
+
+// One sentence for each part the report was written without (the model section's is the
+// index's own).
+nlohmann::json pageNotes(const ReportParts& parts) {
+  nlohmann::json notes = nlohmann::json::array();
+  if (!parts.figures) notes.push_back(kNoFigures);
+  if (!parts.frames) notes.push_back(kNoFrames);
+  if (parts.frames && !parts.animation) notes.push_back(kNoAnimation);
+  return notes;
 }
 
 // What one case contributes to the index and the summary.
@@ -247,46 +279,20 @@ bool getsFigures(const scenario::Scenario& sc, const std::string& controller) {
   return !only || std::find(only->begin(), only->end(), controller) != only->end();
 }
 
-bool torqueFree(const scenario::Scenario& sc) {
-  return std::all_of(sc.torques.begin(), sc.torques.end(), [](const sim::TorqueProfile& p) {
-    return p.constant == 0 &&
-           std::all_of(p.steps.begin(), p.steps.end(),
-                       [](const auto& s) { return s.value == 0; }) &&
-           std::all_of(p.sinusoids.begin(), p.sinusoids.end(),
-                       [](const auto& s) { return s.amplitude == 0; });
-  });
-}
-
-// The figures of an open-loop run beyond the paper's set: the joint angles and rates (one run of
-// the comparison figure, titled as the run's own), and the momentum and energy.
+// The figures of an open-loop run beyond the paper's set (RunFigureRegistry.h).
 void writeOpenLoopFigures(const scenario::Scenario& sc, const sim::Trace& trace,
                           const plot::Fonts& fonts, const fs::path& case_dir,
                           nlohmann::json& figures) {
-  const std::vector<LabeledTrace> one = {{kOpenLoop, &trace}};
-  auto alone = [&](const char* stem, const std::string& title, const std::string& caption) {
-    plot::Figure f = comparisonFigure(one, stem, sc.name);
-    f.title = title + " \u2014 " + sc.name + ", open loop";
-    for (auto& panel : f.panels) panel.legend = plot::LegendPlacement::Hidden;
-    figures.push_back(saveFigureJson(f, fonts, case_dir, kOpenLoop, stem, caption));
-  };
-  alone("q", "Joint angles", "Joint angle of each active joint under the prescribed torques.");
-  alone("dq", "Joint rates", "Joint rate of each active joint under the prescribed torques.");
-  const bool free = torqueFree(sc);
-  figures.push_back(saveFigureJson(
-      conservationFigure(trace, sc.name, free), fonts, case_dir, kOpenLoop, "momentum",
-      free ? "No torque acts: C0 should stay put and the angular momentum and kinetic energy "
-             "stay constant; their drifts show the integration error."
-           : "C0 and the angular momentum about it: the joint torques are internal, so both "
-             "should stay constant; their drifts show the integration error."));
-  if (!free)
-    alone("ke", "Kinetic energy", "Kinetic energy of the system: the joint torques do work on it.");
+  for (const std::string& name : openLoopFigureNames(sc))
+    figures.push_back(saveFigureJson(drawRunFigure(name, sc, kOpenLoop, trace), fonts, case_dir,
+                                     kOpenLoop, name, runFigureCaption(name, sc, kOpenLoop)));
 }
 
 // Writes one case's folder: data, the per-run figures, comparisons, frames, the resolved
 // scenario and its page.
 CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::path& dir,
                      const plot::Fonts& fonts, render::RendererCache& renderers, const Pages& pages,
-                     const Progress& progress) {
+                     const Progress& progress, const ReportParts& parts) {
   CaseOutput out;
   const scenario::Scenario& sc = rc.scenario;
   const fs::path case_dir = dir / folder;
@@ -325,14 +331,11 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
     if (run.result.ok && !open_loop) labeled.push_back({run.controller, &drawn(run)});
 
     nlohmann::json figures = nlohmann::json::array(), figure_notes = nlohmann::json::array();
-    if (getsFigures(sc, run.controller) && run.result.ok) {
+    if (!parts.figures) {
+      if (run.result.ok) figure_notes.push_back(kNoFiguresHere);
+    } else if (getsFigures(sc, run.controller) && run.result.ok) {
       progress(sc.name + " / " + run.controller, "plot");
-      RunInfo info;
-      info.case_name = sc.name;
-      info.controller = run.controller;
-      info.delta = sc.control.sliding_mode.delta;
-      info.disturbance_onset = scenario::disturbanceOnset(sc);
-      info.reference_edges = edgeTimes(sc);
+      const RunInfo info = runInfoOf(sc, run.controller);
       if (open_loop) writeOpenLoopFigures(sc, run.result.trace, fonts, case_dir, figures);
       for (RunFigure which : applicableRunFigures(run.controller, drawn(run), info)) {
         plot::saveFigure(runFigure(which, drawn(run), info), fonts, run_dir / figureStem(which));
@@ -385,12 +388,13 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
   }
   progress(sc.name, "compare");
   nlohmann::json comparison = nlohmann::json::array();
-  if (!labeled.empty() && rc.runs.size() > 1)
+  if (!labeled.empty() && rc.runs.size() > 1 && parts.figures)
     for (const WrittenFigure& w : writeComparisonFigures(
              labeled, sc.name, {"e", "u", "S", "V", "base_yaw"}, {}, fonts, case_dir))
       comparison.push_back(figureJson(w.png, w.caption, w.caption));
   progress(sc.name, "render");
-  const nlohmann::json frames = writeCaseFrames(rc, case_dir, renderers);
+  const nlohmann::json frames =
+      parts.frames ? writeCaseFrames(rc, case_dir, renderers, parts.animation) : nullptr;
   fs::create_directories(case_dir);
   files::writeFileAtomic(case_dir / "scenario.toml", scenario::resolvedScenarioToml(sc));
   nlohmann::json case_page = {
@@ -402,8 +406,12 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
       {"runs", case_runs}};
   if (rc.runs.size() <= 1)
     case_page["comparison_note"] = "One run: there is nothing to compare it with.";
+  else if (!parts.figures)
+    case_page["comparison_note"] = kNoFiguresHere;
   if (!frames.is_null()) case_page["frames"] = frames;
-  files::writeFileAtomic(case_dir / "index.html", pages.renderCase(case_page));
+  const nlohmann::json notes = pageNotes(parts);
+  if (!notes.empty()) case_page["page_notes"] = notes;
+  if (parts.pages) files::writeFileAtomic(case_dir / "index.html", pages.renderCase(case_page));
   out.index = nlohmann::json({{"name", sc.name},
                               {"description", sc.description},
                               {"page", folder + "/index.html"},
@@ -466,21 +474,24 @@ Sections writeSections(const ReportInput& in, const std::vector<std::string>& fo
       },
       [&](std::size_t j, auto& thread) {
         if (j == 0) {
+          if (!in.parts.model_section) return;
           progress("model", "plot");
-          out.model = modelSection(in.model, thread->fonts, dir, out.summary_model);
+          out.model =
+              modelSection(in.model, thread->fonts, dir, in.parts.figures, out.summary_model);
         } else if (j == 1) {
           progress("fuzzy", "plot");
           static const scenario::Scenario kDefaults;  // no case: the default fuzzy constants
           out.fuzzy = fuzzySection(in.cases.empty() ? kDefaults : in.cases.front().scenario,
-                                   thread->fonts, dir);
+                                   thread->fonts, dir, in.parts.figures);
         } else if (j < first_case) {
+          if (!in.parts.model_section) return;
           progress(in.systems[j - 2].cases.front(), "plot");
-          out.systems[j - 2] =
-              systemSection(in.systems[j - 2], thread->fonts, dir, out.summary_systems[j - 2]);
+          out.systems[j - 2] = systemSection(in.systems[j - 2], thread->fonts, dir,
+                                             in.parts.figures, out.summary_systems[j - 2]);
         } else {
           const std::size_t c = j - first_case;
           out.cases[c] = writeCase(in.cases[c], folders[c], dir, thread->fonts, thread->renderers,
-                                   pages, progress);
+                                   pages, progress, in.parts);
         }
       });
   return out;
@@ -527,7 +538,7 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
   }
 
   progress("comparison", "plot");
-  const nlohmann::json comparison = comparisonSection(runs, fonts, dir);
+  const nlohmann::json comparison = comparisonSection(runs, fonts, dir, in.parts.figures);
   const nlohmann::json claims = claimsJson(in, sections.summary_model);
 
   nlohmann::json prov = provenance();
@@ -538,24 +549,35 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
        "Fuzzy sliding-mode-PID control of a free-floating space manipulator through its "
        "dynamically equivalent manipulator"},
       {"claims", claims},
-      {"model", sections.model},
       {"fuzzy", sections.fuzzy},
       {"cases", cases_index},
       {"comparison", comparison},
       {"readings", readingsJson()},
       {"provenance", prov}};
-  // Left out when every case simulates the paper's system (the page then has no such section).
-  if (!sections.systems.empty()) index["beyond"] = {{"systems", sections.systems}};
-  progress("index", "write");
-  files::writeFileAtomic(dir / "index.html", pages.renderIndex(index));
+  if (in.parts.model_section)
+    index["model"] = sections.model;
+  else
+    index["model_note"] = kNoModelSection;
+  // Left out when every case simulates the paper's system (the page then has no such section),
+  // and without the model section (its checks were not made).
+  if (in.parts.model_section && !sections.systems.empty())
+    index["beyond"] = {{"systems", sections.systems}};
+  const nlohmann::json notes = pageNotes(in.parts);
+  if (!notes.empty()) index["page_notes"] = notes;
+  if (in.parts.pages) {
+    progress("index", "write");
+    files::writeFileAtomic(dir / "index.html", pages.renderIndex(index));
+  }
 
   nlohmann::json summary;
   summary["format_version"] = kFormatVersion;
   summary["program"] = provenance();
   summary["scenarios"] = scenarios;
   summary["claims"] = claims;
-  summary["model"] = sections.summary_model;
-  summary["systems"] = sections.summary_systems;
+  // Null without the model section (its runs were not made).
+  summary["model"] = in.parts.model_section ? sections.summary_model : nlohmann::json(nullptr);
+  summary["systems"] =
+      in.parts.model_section ? nlohmann::json(sections.summary_systems) : nlohmann::json(nullptr);
   summary["runs"] = runs;
   files::writeFileAtomic(dir / "summary.json", summary.dump(2) + "\n");
   return summary;

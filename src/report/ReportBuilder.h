@@ -30,6 +30,26 @@ struct ModelEvidence {
   sim::Trace coast;
 };
 
+// The parts a report can be written without. The data are always written: every run's
+// trace.csv and metrics.json, each case's scenario.toml, and summary.json. The pages say what is
+// missing (page_notes) and link and show only the files that are there.
+struct ReportParts {
+  // Every figure file (.png, .svg, .pdf): the per-run figures, each case's comparison figures,
+  // the comparison bars, the model and fuzzy figures. Without: the pages show the tables alone.
+  bool figures = true;
+  // <case>/frames/: the still frame, the filmstrip and the animation. Without: no frames section.
+  bool frames = true;
+  // index.html and <case>/index.html. Without: the data (and figures, frames) only.
+  bool pages = true;
+  // <case>/frames/<controller>-animation.webp (the longest part of the frames). Without: the
+  // frames section shows the still frame and the filmstrip.
+  bool animation = true;
+  // The model section and the other systems' checks: their open-loop verification runs
+  // (ReportRun), model/, systems/, summary.json's "model" and "systems", the "Beyond the paper"
+  // section and the Section 2 (DEM equivalence) claim. Without: the model section says so.
+  bool model_section = true;
+};
+
 // A system other than the paper's: the cases that simulate it, and the same evidence measured on
 // it (the "Beyond the paper" section).
 struct SystemEvidence {
@@ -40,8 +60,9 @@ struct SystemEvidence {
 
 struct ReportInput {
   std::vector<ReportCase> cases;
-  ModelEvidence model;                  // the paper's system
-  std::vector<SystemEvidence> systems;  // every other system of the cases
+  ModelEvidence model;                  // the paper's system (unused without parts.model_section)
+  std::vector<SystemEvidence> systems;  // every other system of the cases (likewise)
+  ReportParts parts;
 };
 
 // Called as each part is written: (what, stage), e.g. ("paper-step", "plot"); from several

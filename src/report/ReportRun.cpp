@@ -37,6 +37,8 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
   // change the report. The verification runs first: they are the longest (accuracy 1e-12 or
   // 1e-11), and a long job last would leave the other threads idle at the end.
   std::vector<std::function<void()>> jobs;
+  input.parts = settings.parts;
+  if (!settings.parts.model_section) checks.clear();
   for (Verification& v : checks) {
     ModelEvidence& e = *v.evidence;
     const scenario::VerificationCases& c = v.cases;

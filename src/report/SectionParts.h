@@ -10,6 +10,9 @@
 
 namespace spacearm::report {
 
+// What a section says in place of its figures when the report is written without them.
+inline constexpr const char* kNoFiguresHere = "No figures: this report was written without them.";
+
 // x with `digits` decimals ("%.*f"), "—" when not finite.
 std::string fixed(double x, int digits);
 // x as "%.2e", "—" when not finite.
