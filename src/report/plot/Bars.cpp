@@ -8,7 +8,7 @@
 
 namespace spacearm::plot {
 
-Rect barRect(const LinearMap& x, const LinearMap& y, std::size_t category, std::size_t series,
+Rect barRect(const AxisMap& x, const AxisMap& y, std::size_t category, std::size_t series,
              std::size_t series_count, double value) {
   const double bw = style::kBarGroup / static_cast<double>(std::max<std::size_t>(1, series_count));
   const double left =

@@ -4,6 +4,7 @@ add_library(spacearm_plot
   Colormap.cpp
   TextFormat.cpp
   Ticks.cpp
+  ScaleTicks.cpp
   Fonts.cpp
   Text.cpp
   Legend.cpp

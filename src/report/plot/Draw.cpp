@@ -59,7 +59,7 @@ void strokeLine(cairo_t* cr, double x0, double y0, double x1, double y1) {
 // A polyline with runs of points closer than 0.2 pt to the last kept one dropped (the last
 // of a run is kept), so that long traces stay small in SVG/PDF without changing their look.
 void tracePolyline(cairo_t* cr, const std::vector<double>& xs, const std::vector<double>& ys,
-                   const LinearMap& mx, const LinearMap& my) {
+                   const AxisMap& mx, const AxisMap& my) {
   bool open = false;
   double lx = 0, ly = 0;
   bool pending = false;
@@ -346,6 +346,10 @@ class PanelPainter {
     const TextStyle ts = style::tickLabel();
     setColor(cr_, ink::frame);
     cairo_set_line_width(cr_, style::kFrameWidth);
+    for (double v : pl_.y_axis.minor) {
+      const double y = pl_.y(v);
+      strokeLine(cr_, pl_.plot.x - style::kMinorTickLength, y, pl_.plot.x, y);
+    }
     double widest = 0.0;
     for (std::size_t i = 0; i < pl_.y_axis.ticks.values.size(); ++i) {
       const double y = pl_.y(pl_.y_axis.ticks.values[i]);
@@ -372,6 +376,11 @@ class PanelPainter {
   void xAxis() {
     const TextStyle ts = style::tickLabel();
     double below = pl_.plot.bottom() + style::kTickLength;
+    setPen(cr_, ink::frame, style::kFrameWidth, Dash::Solid);
+    for (double v : pl_.x_axis.minor) {
+      const double x = pl_.x(v);
+      strokeLine(cr_, x, pl_.plot.bottom(), x, pl_.plot.bottom() + style::kMinorTickLength);
+    }
     for (std::size_t i = 0; i < pl_.x_axis.ticks.values.size(); ++i) {
       const double x = pl_.x(pl_.x_axis.ticks.values[i]);
       setPen(cr_, ink::frame, style::kFrameWidth, Dash::Solid);

@@ -7,6 +7,7 @@
 
 #include "report/plot/Color.h"
 #include "report/plot/Colormap.h"
+#include "report/plot/Geometry.h"
 
 namespace spacearm::plot {
 
@@ -64,11 +65,20 @@ struct HLine {
   Dash dash = Dash::Dotted;
 };
 
+// An axis of an x-y panel. On a Log axis, values <= 0 are not drawn (a line breaks there) and
+// do not count in the automatic range; with none left it is the decade [1, 10] (and the margin).
+// Explicit limits of a Log axis must be positive. A SymLog axis is linear for |v| <= linear_width
+// and logarithmic beyond (Geometry.h); without linear_width it is the decade 10^(floor(log10
+// max|v|) - 5), or the decade of the smallest non-zero |v| if that is larger, or 1 when every value
+// is 0. The margin of an automatic range is 4 % of the range as drawn (of the decades on a Log
+// axis). Heat map and bar panels take linear axes only.
 struct Axis {
   std::string label;          // e.g. axisLabel("time", "t", "s")
   std::optional<double> min;  // default: data range with a 4 % margin
   std::optional<double> max;
   bool grid = true;
+  Scale scale = Scale::Linear;
+  std::optional<double> linear_width = std::nullopt;  // SymLog's c (> 0)
 };
 
 // A grid of values on the rectangle [x0, x1] x [y0, y1]: nx by ny equal cells, value of cell

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "report/plot/Bars.h"
+#include "report/plot/ScaleTicks.h"
 #include "report/plot/Style.h"
 #include "report/plot/Text.h"
 #include "report/plot/TextFormat.h"
@@ -65,85 +66,170 @@ void validate(const Figure& f) {
     }
     for (const auto& m : {p.x.min, p.x.max, p.y.min, p.y.max})
       check(!m || std::isfinite(*m), at + "axis limits must be finite");
+    for (const Axis* a : {&p.x, &p.y}) {
+      if (a->scale == Scale::Log)
+        for (const auto& m : {a->min, a->max})
+          check(!m || *m > 0.0, at + "the limits of a log axis must be positive");
+      if (a->scale == Scale::SymLog && a->linear_width)
+        check(std::isfinite(*a->linear_width) && *a->linear_width > 0.0,
+              at + "a symlog axis's linear_width must be positive");
+      if (a->scale != Scale::Linear)
+        check(!p.heatmap && !p.bars, at + "heat map and bar panels take linear axes only");
+    }
   }
 }
 
-// Adds v[i] where partner[i] is finite: a point the line breaks at does not count.
-void addPaired(Range& r, const std::vector<double>& v, const std::vector<double>& partner) {
+// Calls f(v[i]) where partner[i] is finite: a point the line breaks at does not count.
+template <class F>
+void eachPaired(const std::vector<double>& v, const std::vector<double>& partner, F&& f) {
   for (std::size_t i = 0; i < v.size(); ++i)
-    if (std::isfinite(partner[i])) r.add(v[i]);
+    if (std::isfinite(partner[i])) f(v[i]);
 }
 
-Range dataX(const Panel& p) {
-  Range r;
+// The x values that the automatic x range covers, in data units.
+template <class F>
+void eachX(const Panel& p, F&& f) {
   if (p.bars) {
-    r.add(-0.5);
-    r.add(static_cast<double>(p.bars->categories.size()) - 0.5);
-    return r;
+    f(-0.5);
+    f(static_cast<double>(p.bars->categories.size()) - 0.5);
+    return;
   }
   if (p.heatmap) {
-    r.add(p.heatmap->x0);
-    r.add(p.heatmap->x1);
-    return r;
+    f(p.heatmap->x0);
+    f(p.heatmap->x1);
+    return;
   }
-  for (const auto& s : p.lines) addPaired(r, s.x, s.y);
-  for (const auto& s : p.points) addPaired(r, s.x, s.y);
-  for (const auto& m : p.markers) r.add(m.x);
-  if (r.empty())
-    for (const auto& s : p.spans) r.add(s.x0), r.add(s.x1);
-  return r;
+  bool any = false;
+  const auto g = [&](double v) {
+    any = any || std::isfinite(v);
+    f(v);
+  };
+  for (const auto& s : p.lines) eachPaired(s.x, s.y, g);
+  for (const auto& s : p.points) eachPaired(s.x, s.y, g);
+  for (const auto& m : p.markers) g(m.x);
+  if (!any)
+    for (const auto& s : p.spans) f(s.x0), f(s.x1);
 }
 
-Range dataY(const Panel& p) {
-  Range r;
+// The y values that the automatic y range covers, in data units.
+template <class F>
+void eachY(const Panel& p, F&& f) {
   if (p.heatmap) {
-    r.add(p.heatmap->y0);
-    r.add(p.heatmap->y1);
-    return r;
+    f(p.heatmap->y0);
+    f(p.heatmap->y1);
+    return;
   }
   if (p.bars) {
-    r.add(0.0);
+    f(0.0);
     for (const auto& s : p.bars->series)
-      for (double v : s.values) r.add(v);
+      for (double v : s.values) f(v);
   }
-  for (const auto& s : p.lines) addPaired(r, s.y, s.x);
-  for (const auto& s : p.points) addPaired(r, s.y, s.x);
-  for (const auto& b : p.bands) r.add(b.y0), r.add(b.y1);
-  for (const auto& h : p.hlines) r.add(h.y);
+  for (const auto& s : p.lines) eachPaired(s.y, s.x, f);
+  for (const auto& s : p.points) eachPaired(s.y, s.x, f);
+  for (const auto& b : p.bands) f(b.y0), f(b.y1);
+  for (const auto& h : p.hlines) f(h.y);
+}
+
+constexpr int kSymLogDecades = 5;  // of an automatic linear width below the largest |v|
+
+// The scale of an axis over the values `each` visits: a symlog axis's linear width as given or
+// from the values (Figure.h).
+template <class Each>
+AxisScale scaleOf(const Axis& axis, Each&& each) {
+  AxisScale s{axis.scale, 1.0};
+  if (axis.scale != Scale::SymLog) return s;
+  if (axis.linear_width) {
+    s.linear_width = *axis.linear_width;
+    return s;
+  }
+  double top = 0.0, bottom = kInf;
+  each([&](double v) {
+    const double a = std::abs(v);
+    if (!std::isfinite(a) || a == 0.0) return;
+    top = std::max(top, a);
+    bottom = std::min(bottom, a);
+  });
+  if (top == 0.0) return s;
+  const double from_top = std::floor(std::log10(top)) - kSymLogDecades;
+  s.linear_width = std::pow(10.0, std::max(from_top, std::floor(std::log10(bottom))));
+  return s;
+}
+
+// The range of the values `each` visits, in the scale's terms (forward(v)).
+template <class Each>
+Range scaledRange(const AxisScale& scale, Each&& each) {
+  Range r;
+  each([&](double v) { r.add(scale.forward(v)); });
   return r;
 }
 
-// The axis range: explicit limits as given, automatic ones from the data with a margin.
-std::pair<double, double> resolveRange(Range r, const Axis& axis, double margin_lo,
-                                       double margin_hi) {
+// The axis range in data units: explicit limits as given, automatic ones from the data (r, in
+// the scale's terms) with a margin in the scale's terms.
+std::pair<double, double> resolveRange(Range r, const Axis& axis, const AxisScale& scale,
+                                       double margin_lo, double margin_hi) {
+  const bool linear = scale.kind == Scale::Linear;
   double lo = r.empty() ? 0.0 : r.lo;
   double hi = r.empty() ? 1.0 : r.hi;
-  if (axis.min) lo = *axis.min;
-  if (axis.max) hi = *axis.max;
+  if (r.empty() && scale.kind == Scale::SymLog) lo = -1.0;  // [-c, c]
+  if (axis.min) lo = scale.forward(*axis.min);
+  if (axis.max) hi = scale.forward(*axis.max);
   if (axis.min && axis.max) check(hi > lo, "axis max must be above axis min");
   if (hi < lo) {  // one explicit limit beyond all data
-    if (axis.min) hi = lo + std::max(1.0, std::abs(lo) * 0.1);
-    if (axis.max) lo = hi - std::max(1.0, std::abs(hi) * 0.1);
+    const double d = linear ? std::max(1.0, std::abs(axis.min ? lo : hi) * 0.1) : 1.0;
+    if (axis.min) hi = lo + d;
+    if (axis.max) lo = hi - d;
   }
-  const double scale = std::max({1e-300, std::abs(lo), std::abs(hi)});
-  if (hi - lo <= 1e-12 * scale) {
-    const double d = (lo == 0.0) ? 1.0 : std::abs(lo) * 0.1;
+  const double size = std::max({1e-300, std::abs(lo), std::abs(hi)});
+  if (hi - lo <= 1e-12 * size) {  // one value: a tenth of it (linear) or a decade either side
+    const double d = !linear ? 1.0 : (lo == 0.0) ? 1.0 : std::abs(lo) * 0.1;
     if (!axis.min) lo -= d;
     if (!axis.max) hi += d;
   }
   const double span = hi - lo;
   if (!axis.min) lo -= margin_lo * span;
   if (!axis.max) hi += margin_hi * span;
-  return {lo, hi};
+  if (linear) return {lo, hi};
+  return {axis.min ? *axis.min : scale.inverse(lo), axis.max ? *axis.max : scale.inverse(hi)};
+}
+
+// Ticks of a log or symlog axis, every stride-th decade labelled for the first stride (1, 2, 3,
+// 5, 10, ...) whose labels do not touch.
+AxisLayout scaleAxisTicks(double lo, double hi, const AxisScale& scale, double length,
+                          bool vertical, const Text& text) {
+  const TextStyle ts = style::tickLabel();
+  const AxisMap map{lo, hi, 0.0, length, scale};
+  AxisLayout out{lo, hi, {}, {}, scale, {}};
+  static const int strides[] = {1, 2, 3, 5, 10, 20, 50, 100};
+  for (int stride : strides) {
+    ScaleTicks t = scale.kind == Scale::Log ? logTicks(lo, hi, stride)
+                                            : symlogTicks(lo, hi, scale.linear_width, stride);
+    bool fits = true;
+    for (std::size_t i = 1; i < t.major.values.size() && fits; ++i) {
+      const double gap = std::abs(map(t.major.values[i]) - map(t.major.values[i - 1]));
+      const double need =
+          vertical ? text.height(ts) + 2.0
+                   : (text.width(t.labels.labels[i - 1], ts) + text.width(t.labels.labels[i], ts)) /
+                             2.0 +
+                         8.0;
+      fits = gap >= need;
+    }
+    out.ticks = std::move(t.major);
+    out.labels = std::move(t.labels);
+    out.minor = std::move(t.minor);
+    if (fits) break;
+  }
+  return out;
 }
 
 // The best ticks inside [lo, hi] over `length` pt: about one per 85 pt across or 42 pt up,
 // fewer while labels would touch (the legibility part of Talbot et al., done by search).
-AxisLayout axisTicks(double lo, double hi, double length, bool vertical, const Text& text) {
+AxisLayout axisTicks(double lo, double hi, double length, bool vertical, const Text& text,
+                     const AxisScale& scale = {}) {
+  if (scale.kind != Scale::Linear) return scaleAxisTicks(lo, hi, scale, length, vertical, text);
   const TextStyle ts = style::tickLabel();
   const int m0 = std::clamp(static_cast<int>(std::lround(length / (vertical ? 42.0 : 85.0))), 3,
                             vertical ? 9 : 10);
-  AxisLayout out{lo, hi, {}, {}};
+  AxisLayout out{lo, hi, {}, {}, scale, {}};
   for (int m = m0; m >= 2; --m) {
     TickOptions inside;
     inside.only_inside = true;
@@ -261,7 +347,7 @@ double markerRowHeight(const Text& text) {
 
 // Labels of the markers in rows above plot; returns how many rows they took (at most
 // max_rows: what does not fit goes in the top row).
-int placeMarkerLabels(const Panel& p, const LinearMap& x, const Rect& plot, const Text& text,
+int placeMarkerLabels(const Panel& p, const AxisMap& x, const Rect& plot, const Text& text,
                       int max_rows, std::vector<MarkerLabel>& out) {
   const TextStyle ts = style::markerLabel();
   const double h = markerRowHeight(text);
@@ -354,7 +440,7 @@ void resolveColors(const Panel& p, PanelLayout& pl) {
 
 // The x axis of a bar panel: a tick and a label at each category.
 AxisLayout categoryAxis(double lo, double hi, const std::vector<std::string>& labels) {
-  AxisLayout a{lo, hi, {}, {}};
+  AxisLayout a{lo, hi, {}, {}, {}, {}};
   for (std::size_t c = 0; c < labels.size(); ++c) a.ticks.values.push_back(static_cast<double>(c));
   a.ticks.exact = false;
   a.labels.labels = labels;
@@ -363,8 +449,9 @@ AxisLayout categoryAxis(double lo, double hi, const std::vector<std::string>& la
 
 constexpr int kMaxPasses = 8;
 
-struct Work {  // per panel, between the passes
-  double y_lo = 0, y_hi = 1, x_lo = 0, x_hi = 1;
+struct Work {                                     // per panel, between the passes
+  double y_lo = 0, y_hi = 1, x_lo = 0, x_hi = 1;  // data units
+  AxisScale x_scale, y_scale;
   double right_extra = 0.0;  // colour bar
   double legend_w = 0.0, legend_h = 0.0;
   bool force_outside = false;
@@ -409,10 +496,13 @@ class Layouter {
   // The one x range of a figure sharing x, without a margin if any panel is a heat map or bars.
   void sharedX() {
     if (!fig_.share_x) return;
-    for (const auto& p : fig_.panels) {
-      shared_.add(dataX(p));
+    const auto all = [&](auto&& f) {
+      for (const auto& p : fig_.panels) eachX(p, f);
+    };
+    shared_scale_ = scaleOf(fig_.panels.back().x, all);
+    shared_ = scaledRange(shared_scale_, all);
+    for (const auto& p : fig_.panels)
       if (p.heatmap || p.bars) shared_margin_ = 0.0;
-    }
   }
 
   const Axis& xAxis(std::size_t i) const {
@@ -465,17 +555,21 @@ class Layouter {
     const Panel& p = fig_.panels[i];
     PanelLayout& pl = out_.panels[i];
     Work& wk = work_[i];
-    const Range xr = fig_.share_x ? shared_ : dataX(p);
+    const auto xs = [&](auto&& f) { eachX(p, f); };
+    const auto ys = [&](auto&& f) { eachY(p, f); };
+    wk.x_scale = fig_.share_x ? shared_scale_ : scaleOf(p.x, xs);
+    const Range xr = fig_.share_x ? shared_ : scaledRange(wk.x_scale, xs);
     const double m = fig_.share_x ? shared_margin_ : ((p.heatmap || p.bars) ? 0.0 : style::kMargin);
-    std::tie(wk.x_lo, wk.x_hi) = resolveRange(xr, xAxis(i), m, m);
-    const Range yr = dataY(p);
+    std::tie(wk.x_lo, wk.x_hi) = resolveRange(xr, xAxis(i), wk.x_scale, m, m);
+    wk.y_scale = scaleOf(p.y, ys);
+    const Range yr = scaledRange(wk.y_scale, ys);
     double mlo = style::kMargin, mhi = style::kMargin;
     if (p.heatmap) mlo = mhi = 0.0;
     if (p.bars) {  // bars stand on zero: a margin only on the side away from it
       mlo = (yr.lo < 0.0) ? style::kBarMargin : 0.0;
       mhi = (yr.hi > 0.0) ? style::kBarMargin : 0.0;
     }
-    std::tie(wk.y_lo, wk.y_hi) = resolveRange(yr, p.y, mlo, mhi);
+    std::tie(wk.y_lo, wk.y_hi) = resolveRange(yr, p.y, wk.y_scale, mlo, mhi);
     if (p.heatmap) std::tie(pl.vmin, pl.vmax) = colorRange(*p.heatmap);
   }
 
@@ -486,8 +580,8 @@ class Layouter {
                    fig_.width - 2 * style::kPad - style::kGuessSidesWidth, style::kGuessPlotHeight};
     std::vector<MarkerLabel> scratch;
     wk.marker_rows =
-        placeMarkerLabels(fig_.panels[i], LinearMap{wk.x_lo, wk.x_hi, est.x, est.right()}, est,
-                          text_, kMaxMarkerRows, scratch);
+        placeMarkerLabels(fig_.panels[i], AxisMap{wk.x_lo, wk.x_hi, est.x, est.right(), wk.x_scale},
+                          est, text_, kMaxMarkerRows, scratch);
   }
 
   // The vertical placement of panel i (from its slot, decorations and marker rows), its y
@@ -506,7 +600,7 @@ class Layouter {
       pl.title_bottom = pl.plot.y - rows_h - style::kPanelTitleGap;
       check(pl.plot.h >= style::kMinPlotHeight,
             "panel " + std::to_string(i) + " is too short for its labels");
-      pl.y_axis = axisTicks(wk.y_lo, wk.y_hi, pl.plot.h, true, text_);
+      pl.y_axis = axisTicks(wk.y_lo, wk.y_hi, pl.plot.h, true, text_, wk.y_scale);
       if (pl.y_axis.labels.scale_exp == 0 || !p.title.empty() || wk.marker_rows > 0 || attempt == 1)
         break;
       above += text_.height(style::tickLabel()) + style::kScaleLineGap;
@@ -587,7 +681,8 @@ class Layouter {
     for (const auto& pl : out_.panels) {
       const auto& a = pl.x_axis;
       if (a.labels.labels.empty() || a.max <= a.min) continue;
-      const double to_edge = (a.max - a.ticks.values.back()) / (a.max - a.min) * last_plot_w;
+      const AxisMap map{a.min, a.max, 0.0, last_plot_w, a.scale};
+      const double to_edge = last_plot_w - map(a.ticks.values.back());
       const double w = text_.width(a.labels.labels.back(), style::tickLabel());
       overhang = std::max(overhang, w / 2.0 - to_edge);
     }
@@ -602,10 +697,12 @@ class Layouter {
     pl.plot.x = left_;
     pl.plot.w = plot_w;
     pl.x_axis = p.bars ? categoryAxis(wk.x_lo, wk.x_hi, pl.category_labels)
-                       : axisTicks(wk.x_lo, wk.x_hi, plot_w, false, text_);
-    pl.x = {wk.x_lo, wk.x_hi, pl.plot.x, pl.plot.right()};
-    pl.y = {wk.y_lo, wk.y_hi, pl.plot.bottom(), pl.plot.y};
-    bool changed = p.equal_aspect && equalAspect(i);
+                       : axisTicks(wk.x_lo, wk.x_hi, plot_w, false, text_, wk.x_scale);
+    pl.x = {wk.x_lo, wk.x_hi, pl.plot.x, pl.plot.right(), wk.x_scale};
+    pl.y = {wk.y_lo, wk.y_hi, pl.plot.bottom(), pl.plot.y, wk.y_scale};
+    const bool linear =
+        wk.x_scale.kind == Scale::Linear && wk.y_scale.kind == Scale::Linear;  // equal units
+    bool changed = p.equal_aspect && linear && equalAspect(i);
     changed = markerLabels(i) || changed;
     if (p.heatmap) {
       pl.colorbar =
@@ -677,7 +774,8 @@ class Layouter {
   const Text& text_;
   FigureLayout out_;
   std::vector<Work> work_;
-  Range shared_;
+  Range shared_;  // in shared_scale_'s terms
+  AxisScale shared_scale_;
   double shared_margin_ = style::kMargin;
   double left_ = 0.0;  // the plots' left edge, common to all panels
 };

@@ -16,8 +16,10 @@ namespace spacearm::plot {
 
 struct AxisLayout {
   double min = 0.0, max = 1.0;  // the axis range in data units
-  TickSet ticks;                // the ticks inside the range
+  TickSet ticks;                // the labelled ticks inside the range
   TickLabels labels;
+  AxisScale scale;            // the range and ticks are placed linearly in scale.forward
+  std::vector<double> minor;  // unlabelled ticks (log and symlog axes)
 };
 
 // A vertical marker's label, above the plot area (never over data), centred on its line and
@@ -32,7 +34,7 @@ struct PanelLayout {
   Rect slot;                  // the panel's share of the figure
   Rect plot;                  // the plot area: data maps into it
   double title_bottom = 0.0;  // the panel title's bottom (its text sits on it)
-  LinearMap x, y;
+  AxisMap x, y;
   AxisLayout x_axis, y_axis;
   bool x_tick_labels = true;  // false for upper panels sharing x
   bool x_label = true;
@@ -41,7 +43,7 @@ struct PanelLayout {
 
   // Heat map panels: the colour bar, vmin at its bottom, vmax at its top.
   std::optional<Rect> colorbar;
-  LinearMap colorbar_map;
+  AxisMap colorbar_map;
   AxisLayout colorbar_axis;
   double vmin = 0.0, vmax = 1.0;
 

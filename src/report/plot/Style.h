@@ -7,9 +7,10 @@ namespace spacearm::plot::style {
 
 inline constexpr double kPad = 10.0;  // around the figure
 inline constexpr double kTickLength = 4.0;
-inline constexpr double kTickGap = 3.0;   // tick mark to its label
-inline constexpr double kLabelGap = 5.0;  // tick labels to the axis label
-inline constexpr double kTitleGap = 6.0;  // figure title to the first panel
+inline constexpr double kMinorTickLength = 2.5;  // unlabelled ticks of log and symlog axes
+inline constexpr double kTickGap = 3.0;          // tick mark to its label
+inline constexpr double kLabelGap = 5.0;         // tick labels to the axis label
+inline constexpr double kTitleGap = 6.0;         // figure title to the first panel
 inline constexpr double kPanelTitleGap = 4.0;
 inline constexpr double kPanelTopGap = 8.0;  // above a plot area
 inline constexpr double kSharedGap = 10.0;   // between stacked panels sharing x

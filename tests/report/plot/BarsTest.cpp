@@ -18,8 +18,8 @@ void expectRect(const Rect& r, double x, double y, double w, double h) {
 
 // Three categories over x in [-0.5, 2.5] on 100 pt to 400 pt (100 pt a category); y = 0 at
 // 300 pt, y = 10 at 100 pt (20 pt a unit, up).
-const LinearMap kX{-0.5, 2.5, 100.0, 400.0};
-const LinearMap kY{0.0, 10.0, 300.0, 100.0};
+const AxisMap kX{-0.5, 2.5, 100.0, 400.0};
+const AxisMap kY{0.0, 10.0, 300.0, 100.0};
 
 TEST(BarRect, TwoSeriesSplitTheGroupAndAreInsetByAtMostSixTenthsOfAPoint) {
   // Group 0.8 wide about the category, 0.4 a series: category 1, series 0 spans
@@ -34,7 +34,7 @@ TEST(BarRect, TwoSeriesSplitTheGroupAndAreInsetByAtMostSixTenthsOfAPoint) {
 TEST(BarRect, NarrowBarsAreInsetByATenthOfTheirSlot) {
   // 10 pt a category, four series: 2 pt slots, inset 0.2 pt. Category 0, series 3 spans
   // [0.2, 0.4] -> [7, 9] pt.
-  const LinearMap x{-0.5, 2.5, 0.0, 30.0};
+  const AxisMap x{-0.5, 2.5, 0.0, 30.0};
   expectRect(barRect(x, kY, 0, 3, 4, 1.0), 7.2, 280.0, 1.6, 20.0);
 }
 

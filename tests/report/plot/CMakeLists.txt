@@ -12,6 +12,7 @@ target_link_libraries(plot_samples PRIVATE spacearm_plot spacearm_warnings)
 spacearm_add_test(plot_test
   SOURCES
     TicksTest.cpp
+    ScaleTicksTest.cpp
     TextFormatTest.cpp
     GeometryTest.cpp
     HeatMapTest.cpp
