@@ -19,6 +19,7 @@
 #include "report/audit/Provenance.h"
 #include "report/audit/Readings.h"
 #include "report/audit/Sha256.h"
+#include "report/figures/FigureSlots.h"
 #include "report/figures/FuzzyFigures.h"
 #include "report/figures/ModelFigures.h"
 #include "report/figures/RunFigureChoice.h"
@@ -249,14 +250,21 @@ nlohmann::json writeCaseFrames(const ReportCase& rc, const fs::path& case_dir,
   // Sized for a page column. The still frame and the filmstrip show the two systems side by side;
   // the animation overlays the DEM on the free-floating system in one view of the same size,
   // which halves its cost (36 frames of it are most of a case's rendering time).
+  // Drawn 1:1 for the page's slots (figures/FigureSlots.h): the still frame's two views and
+  // their gap, and the filmstrip's six tiles with its padding and gaps, fill a full slot; the
+  // animation's one view a half slot. Their captions are then their size in px on the page.
   ArmFrameOptions still;
-  still.width = 480;
-  still.height = 300;
+  still.width = (static_cast<int>(kFullSlot) - still.gap_px) / 2;
+  still.height = still.width * 5 / 8;
+  still.tile_width = (static_cast<int>(kFullSlot) - 2 * 10 - 5 * 10) / 6;
+  still.tile_height = still.tile_width * 5 / 8;
   still.view = {rc.scenario.report.view, rc.scenario.report.view_azimuth_deg,
                 rc.scenario.report.view_elevation_deg};
   const ArmFrames frames(rc.scenario.system, run->result.trace, still, &renderers);
   ArmFrameOptions moving = still;
   moving.side_by_side = false;
+  moving.width = static_cast<int>(kHalfSlot);
+  moving.height = moving.width * 5 / 8;
   moving.animation_frames = 36;
   moving.animation_fps = 9;
   const ArmFrames overlay(rc.scenario.system, run->result.trace, moving, &renderers);

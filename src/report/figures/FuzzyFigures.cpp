@@ -1,6 +1,7 @@
 // Sampling the scheduler on a grid for the heat maps.
 #include "report/figures/FuzzyFigures.h"
 
+#include "report/figures/FigureSlots.h"
 #include "report/plot/TextFormat.h"
 
 namespace spacearm::report {
@@ -39,7 +40,7 @@ plot::Figure fuzzySurfaceFigure(const control::FuzzySchedulerParameters& p, Fuzz
   plot::Figure fig;
   fig.title =
       std::string("Section 4: ") + names[w] + " over (e, \u0117), rule grid at the term centres";
-  fig.width = 560;
+  fig.width = kHalfSlot;
   fig.panels = {panel};
   return fig;
 }

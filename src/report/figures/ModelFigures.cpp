@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "report/figures/FigureSlots.h"
 #include "report/plot/TextFormat.h"
 
 namespace spacearm::report {
@@ -34,6 +35,7 @@ plot::Figure equivalenceFigure(const sim::Trace& ff, const sim::Trace& dem,
     throw std::invalid_argument("equivalenceFigure: the two traces differ in length");
   const auto& t = ff.column("t");
   plot::Figure fig;
+  fig.width = kHalfSlot;
   fig.title = "DEM equivalence: free-floating system vs its DEM, same torques — " + case_name;
   fig.share_x = true;
   plot::Panel q = timePanel("joint angle difference (the tests' bound: 10 nrad)", "|Δq| (nrad)");
@@ -61,6 +63,7 @@ plot::Figure conservationFigure(const sim::Trace& ff, const std::string& case_na
                                 bool torque_free) {
   const auto& t = ff.column("t");
   plot::Figure fig;
+  fig.width = kHalfSlot;
   fig.title = "Conservation on the free-floating plant — " + case_name;
   fig.share_x = true;
   plot::Panel c0 = timePanel("centre of mass C0", "|p_C0| (pm)");

@@ -7,8 +7,10 @@
 #include <stdexcept>
 
 #include "report/figures/Attitude.h"
+#include "report/figures/FigureSlots.h"
 #include "report/plot/Color.h"
 #include "report/plot/Output.h"
+#include "report/plot/ScaleTicks.h"
 #include "report/plot/TextFormat.h"
 
 namespace spacearm::report {
@@ -137,6 +139,7 @@ void addEventMarkers(Panel& p, const RunInfo& info, const std::vector<double>& t
 Figure jointFigure(const std::string& title, const std::vector<int>& joints) {
   Figure f;
   f.title = title;
+  f.width = kHalfSlot;
   f.share_x = true;
   for (int j : joints) {
     Panel p;
@@ -278,22 +281,22 @@ const std::string& boundaryLayerName() {
   return name;
 }
 
-// Fig. 12's last panel: every S_k at +-4 delta, the band shaded.
+// Fig. 12's last panel: every |S_k| on a log axis, the boundary layer's edge delta marked (a
+// linear close-up shows only the band; the decades show how fast and how far S falls into it).
 Panel boundaryLayerCloseUp(const sim::Trace& trace, const RunInfo& info,
                            const std::vector<int>& joints) {
   const auto& t = trace.column("t");
   Panel p;
-  p.title = "close-up of the boundary layer (\u00B14\u03B4)";
-  p.bands.push_back({-info.delta, info.delta, boundaryLayerName()});
+  p.title = "|S| on a log axis, the boundary layer's edge \u03B4 dotted";
   for (std::size_t i = 0; i < joints.size(); ++i) {
     const Dash dash = i == 0 ? Dash::Solid : (i == 1 ? Dash::Dashed : Dash::DashDot);
-    p.lines.push_back(
-        {"S" + sub(joints[i]), t, trace.column(jointColumn("S", joints[i])), std::nullopt, dash});
+    std::vector<double> magnitude = trace.column(jointColumn("S", joints[i]));
+    for (double& v : magnitude) v = std::abs(v);
+    p.lines.push_back({"|S" + sub(joints[i]) + "|", t, magnitude, std::nullopt, dash});
   }
-  p.hlines.push_back({0.0});
-  p.y.min = -4.0 * info.delta;
-  p.y.max = 4.0 * info.delta;
-  p.y.label = plot::axisLabel("sliding surface", "S", "rad/s");
+  p.hlines.push_back({info.delta, "\u03B4 = " + number(info.delta)});
+  p.y.scale = plot::Scale::Log;
+  p.y.label = plot::axisLabel("", "|S|", "rad/s");
   p.height = jointPanelHeight(joints.size());
   addEventMarkers(p, info, t, false);
   return p;
@@ -383,6 +386,8 @@ struct ScalarPanel {
   std::string positive_spans = {};  // non-empty: where the column is > 0 shaded, under this name
   plot::LegendPlacement legend_at = plot::LegendPlacement::Auto;
   double height = 200.0;
+  // V and V_M fall over many decades, their rates change sign: log and symlog axes.
+  plot::Scale scale = plot::Scale::Linear;
 };
 
 struct ScalarFigureSpec {
@@ -398,31 +403,49 @@ const std::vector<ScalarFigureSpec>& scalarFigureSpecs() {
       {RunFigure::Lyapunov,
        "Fig. 13: Lyapunov functions V (Eq. 44) and V_M",
        /*share_x=*/true,
-       {{"the paper's V = \u00BD S\u1D40S", "V", "", po::blue, {"", "V", "rad\u00B2/s\u00B2"}},
+       {{"the paper's V = \u00BD S\u1D40S",
+         "V",
+         "",
+         po::blue,
+         {"", "V", "rad\u00B2/s\u00B2"},
+         /*zero_line=*/false,
+         "",
+         L::Auto,
+         /*height=*/200.0,
+         plot::Scale::Log},
         {"inertia-weighted V_M = \u00BD s\u1D40M*s, s = K_D\u207B\u00B9S",
          "VM",
          "",
          po::vermillion,
-         {"", "V_M", "J"}}}},
+         {"", "V_M", "J"},
+         /*zero_line=*/false,
+         "",
+         L::Auto,
+         /*height=*/200.0,
+         plot::Scale::Log}}},
       {RunFigure::LyapunovRate,
        "Fig. 14: rates dV/dt and dV_M/dt, intervals where they are positive shaded",
        /*share_x=*/true,
-       {{"dV/dt of the paper's V",
+       {{"the paper's dV/dt",
          "dV",
          "dV/dt",
          po::blue,
          {"", "dV/dt", "rad\u00B2/s\u00B3"},
          /*zero_line=*/true,
          "dV/dt > 0",
-         L::Outside},
-        {"dV_M/dt of the inertia-weighted V_M",
+         L::Outside,
+         /*height=*/200.0,
+         plot::Scale::SymLog},
+        {"inertia-weighted dV_M/dt",
          "dVM",
          "dV_M/dt",
          po::blue,
          {"", "dV_M/dt", "W"},
          /*zero_line=*/true,
          "dV_M/dt > 0",
-         L::Outside}}},
+         L::Outside,
+         /*height=*/200.0,
+         plot::Scale::SymLog}}},
       {RunFigure::BaseAttitude,
        "Base attitude: yaw of the free-floating base",
        /*share_x=*/false,
@@ -445,6 +468,7 @@ Figure scalarTimeFigure(const ScalarFigureSpec& spec, const sim::Trace& trace,
   const auto& t = trace.column("t");
   Figure f;
   f.title = spec.title + runSuffix(info);
+  f.width = kHalfSlot;
   f.share_x = spec.share_x;
   for (std::size_t i = 0; i < spec.panels.size(); ++i) {
     const ScalarPanel& s = spec.panels[i];
@@ -455,6 +479,12 @@ Figure scalarTimeFigure(const ScalarFigureSpec& spec, const sim::Trace& trace,
     p.lines.push_back({s.legend, t, x, s.color});
     if (s.zero_line) p.hlines.push_back({0.0});
     p.y.label = plot::axisLabel(s.y.quantity, s.y.symbol, s.y.unit);
+    p.y.scale = s.scale;
+    if (s.scale == plot::Scale::SymLog) {
+      p.y.linear_width = plot::symlogLinearWidth(x);
+      const int k = static_cast<int>(std::lround(std::log10(*p.y.linear_width)));
+      p.title += ", linear in \u00B1" + plot::decadeLabel(k) + " " + s.y.unit;
+    }
     p.legend = s.legend_at;
     p.height = s.height;
     addEventMarkers(p, info, t, i == 0);
@@ -507,7 +537,7 @@ bool baseTilts(const sim::Trace& trace) {
 Figure pathFigure3d(const sim::Trace& trace, const RunInfo& info) {
   Figure f;
   f.title = "End-effector path in three dimensions" + runSuffix(info);
-  f.width = 520;
+  f.width = kHalfSlot;
   const auto& x = trace.column("ee_x");
   const auto& y = trace.column("ee_y");
   const auto& z = trace.column("ee_z");
@@ -538,7 +568,7 @@ Figure pathFigure(const sim::Trace& trace, const RunInfo& info) {
   if (eeLeavesPlane(trace)) return pathFigure3d(trace, info);
   Figure f;
   f.title = "End-effector path in the inertial plane" + runSuffix(info);
-  f.width = 520;
+  f.width = kHalfSlot;
   Panel p;
   addPath(p, trace.column("ee_x"), trace.column("ee_y"));
   p.x.label = plot::axisLabel("", "x", "m");
@@ -570,6 +600,7 @@ Figure attitudeFigure3d(const sim::Trace& trace, const RunInfo& info) {
   yaw = unwrapAngles(std::move(yaw));
   Figure f;
   f.title = "Base attitude: rotation angle and z-y-x roll, pitch, yaw" + runSuffix(info);
+  f.width = kHalfSlot;
   f.share_x = true;
   struct Series {
     const char* title;
@@ -616,7 +647,7 @@ Figure phaseFigure(const sim::Trace& trace, const RunInfo& info) {
   static const char* const kTerms[] = {"NB", "NM", "NS", "ZO", "PS", "PM", "PB"};
   Figure f;
   f.title = "Phase portraits (e, \u0117) over the fuzzy rule grid" + runSuffix(info);
-  f.width = 600;
+  f.width = kHalfSlot;
   const plot::Color grid_line = plot::Color::hex(0x8C8C8C);
   for (int j : joints) {
     Panel p;
@@ -645,6 +676,7 @@ Figure phaseFigure(const sim::Trace& trace, const RunInfo& info) {
 struct Quantity {
   std::string stem, name, symbol, unit;
   bool per_joint = true;
+  plot::Scale scale = plot::Scale::Linear;  // V, V_M over decades; their rates signed
 };
 // The quantity of a column stem, or null.
 const Quantity* findQuantity(const std::string& stem) {
@@ -656,10 +688,10 @@ const Quantity* findQuantity(const std::string& stem) {
       {"de", "error rate", "\u0117", "rad/s", true},
       {"tau", "torque", "\u03C4", "N m", true},
       {"S", "sliding surface", "S", "rad/s", true},
-      {"V", "Lyapunov function", "V", "rad\u00B2/s\u00B2", false},
-      {"dV", "Lyapunov rate", "dV/dt", "rad\u00B2/s\u00B3", false},
-      {"VM", "inertia-weighted Lyapunov function", "V_M", "J", false},
-      {"dVM", "inertia-weighted Lyapunov rate", "dV_M/dt", "W", false},
+      {"V", "Lyapunov function", "V", "rad\u00B2/s\u00B2", false, plot::Scale::Log},
+      {"dV", "Lyapunov rate", "dV/dt", "rad\u00B2/s\u00B3", false, plot::Scale::SymLog},
+      {"VM", "inertia-weighted Lyapunov function", "V_M", "J", false, plot::Scale::Log},
+      {"dVM", "inertia-weighted Lyapunov rate", "dV_M/dt", "W", false, plot::Scale::SymLog},
       {"base_yaw", "base yaw", "\u03C8", "rad", false},
       {"ke", "kinetic energy", "T", "J", false},
   };
@@ -824,6 +856,7 @@ plot::Figure comparisonFigure(const std::vector<LabeledTrace>& runs, const std::
       q->per_joint ? traceJoints(*runs.front().trace) : std::vector<int>{0};
   Figure f;
   f.title = "Controllers compared: " + q->name + (case_name.empty() ? "" : " \u2014 " + case_name);
+  f.width = kHalfSlot;
   f.share_x = true;
   for (int j : joints) {
     const std::string column = q->per_joint ? jointColumn(stem, j) : stem;
@@ -842,6 +875,7 @@ plot::Figure comparisonFigure(const std::vector<LabeledTrace>& runs, const std::
     }
     if (stem != "q" && stem != "qd") p.hlines.push_back({0.0});
     p.y.label = plot::axisLabel(q->name, q->symbol + (q->per_joint ? sub(j) : ""), q->unit);
+    p.y.scale = q->scale;
     p.legend = plot::LegendPlacement::Outside;
     p.height = joints.size() == 1 ? 260.0 : jointPanelHeight(joints.size());
     f.panels.push_back(std::move(p));
@@ -863,6 +897,7 @@ plot::Figure metricBarsFigure(const MetricTable& table) {
                                   " values for " + std::to_string(table.cases.size()) + " cases");
   Figure f;
   f.title = table.metric + " by case and controller";
+  f.width = kHalfSlot;
   Panel p;
   plot::BarChart b;
   b.categories = table.cases;

@@ -130,8 +130,6 @@ void eachY(const Panel& p, F&& f) {
   for (const auto& h : p.hlines) f(h.y);
 }
 
-constexpr int kSymLogDecades = 5;  // of an automatic linear width below the largest |v|
-
 // The scale of an axis over the values `each` visits: a symlog axis's linear width as given or
 // from the values (Figure.h).
 template <class Each>
@@ -142,16 +140,9 @@ AxisScale scaleOf(const Axis& axis, Each&& each) {
     s.linear_width = *axis.linear_width;
     return s;
   }
-  double top = 0.0, bottom = kInf;
-  each([&](double v) {
-    const double a = std::abs(v);
-    if (!std::isfinite(a) || a == 0.0) return;
-    top = std::max(top, a);
-    bottom = std::min(bottom, a);
-  });
-  if (top == 0.0) return s;
-  const double from_top = std::floor(std::log10(top)) - kSymLogDecades;
-  s.linear_width = std::pow(10.0, std::max(from_top, std::floor(std::log10(bottom))));
+  std::vector<double> values;
+  each([&](double v) { values.push_back(v); });
+  s.linear_width = symlogLinearWidth(values);
   return s;
 }
 
@@ -384,8 +375,8 @@ int placeMarkerLabels(const Panel& p, const AxisMap& x, const Rect& plot, const 
 
 constexpr int kMaxMarkerRows = 6;
 
-// The figure title in lines that fit `room`: greedy word wrap at the title size, at most two
-// lines; if it still does not fit, smaller type (down to 8 pt).
+// The figure title in lines that fit `room`: greedy word wrap at the title size, at most three
+// lines; if it still does not fit, smaller type (down to style::kMinTitleSize).
 std::pair<TextStyle, std::vector<std::string>> wrapTitle(const std::string& title, double room,
                                                          const Text& text) {
   std::vector<std::string> words;
@@ -403,7 +394,7 @@ std::pair<TextStyle, std::vector<std::string>> wrapTitle(const std::string& titl
   }
   TextStyle ts = style::title();
   std::vector<std::string> lines;
-  for (; ts.size >= 8.0; ts.size -= 0.5) {
+  for (; ts.size >= style::kMinTitleSize; ts.size -= 0.5) {
     lines.clear();
     std::string line;
     bool fits = true;
@@ -418,8 +409,9 @@ std::pair<TextStyle, std::vector<std::string>> wrapTitle(const std::string& titl
       fits = fits && text.width(line, ts) <= room;
     }
     if (!line.empty()) lines.push_back(line);
-    if (fits && lines.size() <= 2) break;
+    if (fits && lines.size() <= 3) break;
   }
+  ts.size = std::max(ts.size, style::kMinTitleSize);  // the last lines tried were at this size
   return {ts, lines};
 }
 

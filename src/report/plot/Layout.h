@@ -56,7 +56,7 @@ struct PanelLayout {
 struct FigureLayout {
   double width = 0.0, height = 0.0;
   TextStyle title_style;                 // the figure title's type (smaller if it is long)
-  std::vector<std::string> title_lines;  // the title wrapped to the width (one or two lines)
+  std::vector<std::string> title_lines;  // the title wrapped to the width (up to three lines)
   std::vector<PanelLayout> panels;
 };
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "report/plot/TextFormat.h"
@@ -26,10 +27,10 @@ double multiple(int m, int k) {
   return k >= 0 ? m * decade(k) : k >= -22 ? m / decade(-k) : m * decade(k);
 }
 
-// A tolerance for "inside [lo, hi]" of values that are rounded powers of ten.
+// "Inside [lo, hi]" for values that are rounded powers of ten: each end loosened by a part in
+// 10^12 of itself (relative, since a log axis's ends may be decades apart).
 bool inside(double v, double lo, double hi) {
-  const double tol = 1e-12 * std::max(std::abs(lo), std::abs(hi));
-  return v >= lo - tol && v <= hi + tol;
+  return v >= lo - 1e-12 * std::abs(lo) && v <= hi + 1e-12 * std::abs(hi);
 }
 
 // m x 10^k as a label: "10ᵏ" for m = 1, "m" for k = 0, else "m×10ᵏ".
@@ -62,6 +63,20 @@ void checkStride(int stride, const char* who) {
 }
 
 }  // namespace
+
+double symlogLinearWidth(const std::vector<double>& values) {
+  constexpr int kDecades = 8;  // of the log part below the largest |v|
+  double top = 0.0, bottom = std::numeric_limits<double>::infinity();
+  for (double v : values) {
+    const double a = std::abs(v);
+    if (!std::isfinite(a) || a == 0.0) continue;
+    top = std::max(top, a);
+    bottom = std::min(bottom, a);
+  }
+  if (top == 0.0) return 1.0;
+  const int from_top = static_cast<int>(std::floor(std::log10(top))) - kDecades;
+  return decade(std::max(from_top, static_cast<int>(std::floor(std::log10(bottom)))));
+}
 
 std::string decadeLabel(int k) {
   return "10" + superscript(k);

@@ -35,6 +35,11 @@ ScaleTicks logTicks(double lo, double hi, int stride = 1);
 // a range that is not finite and increasing, c <= 0 or a stride below 1.
 ScaleTicks symlogTicks(double lo, double hi, double c, int stride = 1);
 
+// The automatic linear width of a symlog axis over these values (Figure.h): the decade
+// 10^(floor(log10 max|v|) - 8), or that of the smallest non-zero |v| if larger; 1 when no
+// value is finite and non-zero.
+double symlogLinearWidth(const std::vector<double>& values);
+
 // "10ᵏ" with superscript digits and U+207B for negative k: decadeLabel(-3) = "10⁻³".
 std::string decadeLabel(int k);
 

@@ -1,4 +1,6 @@
-// The look shared by layout and drawing: type sizes, gaps, line widths (all in pt).
+// The look shared by layout and drawing: type sizes, gaps, line widths (all in pt). A figure is
+// shown 1 pt = 1 CSS px (report/figures/FigureSlots.h), so these are the sizes a reader sees:
+// tick labels 11 px, nothing smaller than 11.
 #pragma once
 
 #include "report/plot/Text.h"
@@ -46,22 +48,23 @@ inline constexpr double kGuessSidesWidth = 80.0;   // both sides together, after
 inline constexpr double kGuessPlotHeight = 100.0;  // marker label rows do not depend on it
 
 inline TextStyle title() {
-  return {14.0, true, ink::text};
+  return {13.5, true, ink::text};
 }
+inline constexpr double kMinTitleSize = 11.0;  // a long title wraps, then shrinks to this
 inline TextStyle panelTitle() {
-  return {11.0, true, ink::text};
+  return {11.5, true, ink::text};
 }
 inline TextStyle axisLabel() {
-  return {10.5, false, ink::text};
+  return {11.5, false, ink::text};
 }
 inline TextStyle tickLabel() {
-  return {9.5, false, Color::hex(0x333333)};
+  return {11.0, false, Color::hex(0x333333)};
 }
 inline TextStyle legend() {
-  return {9.5, false, ink::text};
+  return {11.0, false, ink::text};
 }
 inline TextStyle markerLabel() {
-  return {9.0, false, ink::text};
+  return {11.0, false, ink::text};
 }
 
 }  // namespace spacearm::plot::style

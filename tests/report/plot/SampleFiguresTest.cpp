@@ -100,7 +100,7 @@ TEST_P(SampleFigure, IsReadable) {
 
 INSTANTIATE_TEST_SUITE_P(All, SampleFigure, ::testing::Range<std::size_t>(0, 7));
 
-// Long texts are not cut: a long title wraps (and gets smaller if two lines are not enough),
+// Long texts are not cut: a long title wraps (and gets smaller if three lines are not enough),
 // crowded marker labels stack in rows.
 TEST(SampleFigures, LongTextsStayOnThePage) {
   Fonts fonts;
@@ -119,12 +119,13 @@ TEST(SampleFigures, LongTextsStayOnThePage) {
     joined += (joined.empty() ? "" : " ") + line;
   }
   EXPECT_EQ(joined, f.title);
-  // A title of three lines' worth is set smaller to keep to two.
+  // A title of four lines' worth is set smaller to keep to three, never below the minimum.
   Figure g = f;
-  g.title = f.title + " and then some more words to make it longer still";
+  g.title = f.title + " and then some more words to make it longer still, and more";
   const FigureLayout lg = layoutFigure(g, fonts);
-  EXPECT_EQ(lg.title_lines.size(), 2u);
+  EXPECT_EQ(lg.title_lines.size(), 3u);
   EXPECT_LT(lg.title_style.size, style::title().size);
+  EXPECT_GE(lg.title_style.size, style::kMinTitleSize);
   const auto& ml = l.panels[0].marker_labels;
   ASSERT_EQ(ml.size(), 5u);
   EXPECT_GT(std::max({ml[3].row, ml[4].row}), 0) << "crowded labels go up a row";

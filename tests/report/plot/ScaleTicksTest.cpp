@@ -192,7 +192,8 @@ TEST(ScaleLayout, LogOfOneValueSpansADecadeEitherSide) {
   EXPECT_EQ(y.labels.labels, (S{"10\u2070", "10\u00B9"}));
 }
 
-// Values <= 0 are left out of a log axis's range: [1e-3, 1e2] with 4 % of its five decades.
+// Values <= 0 are left out of a log axis's range: [1e-3, 1e2] with 4 % of its five decades;
+// no tick (major or minor) outside the range.
 TEST(ScaleLayout, LogIgnoresNonPositiveValues) {
   const FigureLayout l =
       layoutFigure(onePanel({0, 1, 2, 3, 4}, {-1, 0, 1e-3, 1e2, 0}, Scale::Log), fonts());
@@ -202,6 +203,18 @@ TEST(ScaleLayout, LogIgnoresNonPositiveValues) {
   EXPECT_EQ(y.ticks.values.front(), 1e-3);
   EXPECT_EQ(y.ticks.values.back(), 1e2);
   EXPECT_TRUE(std::isnan(l.panels[0].y(0.0)));
+  for (double v : y.minor) {
+    EXPECT_GE(v, y.min);
+    EXPECT_LE(v, y.max);
+  }
+}
+
+// A range far below 1: ticks beyond it (here 1e-29, 1e-30) are not taken as inside.
+TEST(LogTicks, TinyRangesKeepTheirEnds) {
+  const ScaleTicks t = logTicks(3e-29, 2e3, 3);
+  EXPECT_EQ(t.major.values.front(), 1e-27);
+  EXPECT_EQ(t.minor.front(), 1e-28);
+  EXPECT_EQ(t.major.values.back(), 1e3);
 }
 
 // Nothing positive: the decade [1, 10] and its margin.
@@ -223,13 +236,14 @@ TEST(ScaleLayout, SymlogOfZerosIsTheUnitLinearPart) {
   EXPECT_EQ(y.ticks.values, (V{-1, 0, 1}));
 }
 
-// The automatic linear width: five decades below the largest |v| (1e3 -> 1e-2), unless the
+// The automatic linear width: eight decades below the largest |v| (1e3 -> 1e-5), unless the
 // smallest non-zero |v| is a larger decade (20 -> 10).
 TEST(ScaleLayout, SymlogLinearWidthFromTheData) {
   EXPECT_DOUBLE_EQ(layoutFigure(onePanel({0, 1, 2}, {-1e3, 1e-9, 5e-2}, Scale::SymLog), fonts())
                        .panels[0]
                        .y_axis.scale.linear_width,
-                   1e-2);
+                   1e-5);
+  EXPECT_EQ(symlogLinearWidth({-2.5e3, 1e-12, 0.0, NAN}), 1e-5);  // floor(log10 2500) = 3
   EXPECT_DOUBLE_EQ(layoutFigure(onePanel({0, 1}, {-1e3, 20}, Scale::SymLog), fonts())
                        .panels[0]
                        .y_axis.scale.linear_width,
