@@ -19,6 +19,7 @@ add_library(spacearm_report
   frames/ArmFrames.cpp
   frames/FrameView.cpp
   pages/Pages.cpp
+  pages/FigureContext.cpp
   audit/Claims.cpp
   audit/Readings.cpp
   audit/Sha256.cpp

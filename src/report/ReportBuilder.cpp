@@ -26,10 +26,12 @@
 #include "report/figures/RunFigures.h"
 #include "report/files/AtomicFile.h"
 #include "report/frames/ArmFrames.h"
+#include "report/pages/FigureContext.h"
 #include "report/pages/Pages.h"
 #include "report/plot/Fonts.h"
 #include "report/plot/Output.h"
 #include "report/plot/TextFormat.h"
+#include "report/render/Filmstrip.h"
 #include "report/render/RendererCache.h"
 #include "scenario/CaseName.h"
 #include "scenario/ScenarioWriter.h"
@@ -67,16 +69,17 @@ double number(const nlohmann::json& j) {
   return j.is_number() ? j.get<double>() : NAN;
 }
 
-nlohmann::json figureJson(const std::string& src, const std::string& alt,
+// A plot figure's context on the page in page_dir (its PNG at 2x, its SVG and PDF beside it).
+nlohmann::json figureJson(const fs::path& page_dir, const std::string& src, const std::string& alt,
                           const std::string& caption) {
-  return {{"src", src}, {"alt", alt}, {"caption", caption}};
+  return figureContext(page_dir, src, alt, caption, kFigureDensity);
 }
 
 nlohmann::json saveFigureJson(const plot::Figure& fig, const plot::Fonts& fonts,
                               const fs::path& dir, const std::string& rel_dir,
                               const std::string& stem, const std::string& caption) {
-  plot::saveFigure(fig, fonts, dir / rel_dir / stem);
-  return figureJson(rel_dir + "/" + stem + ".png", fig.title, caption);
+  plot::saveFigure(fig, fonts, dir / rel_dir / stem, kFigureDensity);
+  return figureJson(dir, rel_dir + "/" + stem + ".png", fig.title, caption);
 }
 
 double maxAbsDifference(const sim::Trace& a, const sim::Trace& b,
@@ -256,7 +259,9 @@ nlohmann::json writeCaseFrames(const ReportCase& rc, const fs::path& case_dir,
   ArmFrameOptions still;
   still.width = (static_cast<int>(kFullSlot) - still.gap_px) / 2;
   still.height = still.width * 5 / 8;
-  still.tile_width = (static_cast<int>(kFullSlot) - 2 * 10 - 5 * 10) / 6;
+  // The filmstrip: six tiles, each in a 1 px border, with its padding and gaps.
+  const render::FilmstripStyle strip;
+  still.tile_width = (static_cast<int>(kFullSlot) - 2 * strip.paddingPx - 5 * strip.gapPx) / 6 - 2;
   still.tile_height = still.tile_width * 5 / 8;
   still.view = {rc.scenario.report.view, rc.scenario.report.view_azimuth_deg,
                 rc.scenario.report.view_elevation_deg};
@@ -271,16 +276,18 @@ nlohmann::json writeCaseFrames(const ReportCase& rc, const fs::path& case_dir,
   const ArmFrameFiles files = frames.writeAll(case_dir / "frames", run->controller, &overlay);
   const std::string who = " (" + run->controller + ")";
   const std::string ghost = frames.hasDesired() ? ", the desired pose as a faint ghost" : "";
-  return {
-      {"frame", figureJson("frames/" + files.frame, "arm frame" + who,
-                           "Mid-run: the free-floating system (left) and its DEM (right)" + ghost +
-                               ", C0 marked" + who + ".")},
-      {"filmstrip", figureJson("frames/" + files.filmstrip, "filmstrip" + who,
-                               "Six poses over the run" + who + ".")},
-      {"animation", figureJson("frames/" + files.animation, "animation" + who,
-                               "The whole run, animated (WebP): the DEM as a green ghost over the "
-                               "free-floating system" +
-                                   who + ".")}};
+  return {{"frame", figureContext(case_dir, "frames/" + files.frame, "arm frame" + who,
+                                  "Mid-run: the free-floating system (left) and its DEM (right)" +
+                                      ghost + ", C0 marked" + who + ".",
+                                  kFrameDensity)},
+          {"filmstrip", figureContext(case_dir, "frames/" + files.filmstrip, "filmstrip" + who,
+                                      "Six poses over the run" + who + ".", kFrameDensity)},
+          {"animation",
+           figureContext(case_dir, "frames/" + files.animation, "animation" + who,
+                         "The whole run, animated (WebP): the DEM as a green ghost over the "
+                         "free-floating system" +
+                             who + ".",
+                         kFrameDensity)}};
 }
 
 // The largest value of a joint metric over every joint of a run (NaN when none has it).
@@ -464,10 +471,10 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
       if (open_loop) writeOpenLoopFigures(sc, run.result.trace, fonts, case_dir, figures);
       for (RunFigure which : applicableRunFigures(run.controller, run.result.trace, info)) {
         plot::saveFigure(runFigure(which, run.result.trace, info), fonts,
-                         run_dir / figureStem(which));
+                         run_dir / figureStem(which), kFigureDensity);
         const std::string caption = figureCaption(which, info);
-        figures.push_back(
-            figureJson(run.controller + "/" + figureStem(which) + ".png", caption, caption));
+        figures.push_back(figureJson(case_dir, run.controller + "/" + figureStem(which) + ".png",
+                                     caption, caption));
       }
       for (const std::string& note : leftOutNotes(run.controller)) figure_notes.push_back(note);
     } else if (run.result.ok) {
@@ -515,7 +522,7 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
   if (!labeled.empty() && rc.runs.size() > 1)
     for (const WrittenFigure& w : writeComparisonFigures(
              labeled, sc.name, {"e", "tau", "S", "V", "base_yaw"}, {}, fonts, case_dir))
-      comparison.push_back(figureJson(w.png, w.caption, w.caption));
+      comparison.push_back(figureJson(case_dir, w.png, w.caption, w.caption));
   progress(sc.name, "render");
   const nlohmann::json frames = writeCaseFrames(rc, case_dir, renderers);
   fs::create_directories(case_dir);

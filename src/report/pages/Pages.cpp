@@ -69,7 +69,9 @@ const json& caseSchema() {
 }
 
 const json& figureSchema() {
-  static const json schema = json::parse(R"({"src": "link", "alt": "text", "caption?": "text"})");
+  static const json schema = json::parse(R"({"src": "link", "alt": "text", "caption?": "text",
+                                            "width?": "text", "height?": "text",
+                                            "density?": "text", "svg?": "link", "pdf?": "link"})");
   return schema;
 }
 

@@ -22,7 +22,11 @@
 //   link    a relative file path, as a path, not a URL ("step/fig08-gains.png", "../index.html");
 //           Pages percent-encodes it (spaces, '#', '?', '%', non-ASCII ...) so that the browser
 //           opens exactly that file. Absolute paths, "//host" and "scheme:" are rejected.
-//   fig     {"src": link, "alt": text, "caption": text (optional)}
+//   fig     {"src": link, "alt": text, "caption"?: text, "width"?, "height"?: text (the image's
+//           CSS size in px: the page shows it at that size, at most the column's width),
+//           "density"?: text (image pixels per CSS px), "svg"?, "pdf"?: link (the same figure as
+//           SVG and PDF)}; the image links to itself (a click opens it at full size), and the
+//           SVG and PDF are linked under it (FigureContext.h fills these from the files)
 //   table   {"title": text, "headers": [text], "rows": [{"cells": [value]}]} (the partial
 //           "table": a titled table that scrolls sideways inside itself when wider than the page)
 //   ?       marks an optional key (missing or null: the part is left out).
