@@ -13,3 +13,8 @@ spacearm_add_test(report_test
 # Needs Debian's chromium at /usr/bin/chromium (skips, saying so, without it).
 spacearm_add_test(report_screenshot_test SOURCES pages/PageScreenshotTest.cpp
   LIBS spacearm_report spacearm_files PkgConfig::Cairo)
+# Runs the program (tests/cli/short-case.toml) and measures its pages in /usr/bin/chromium
+# (skips, saying so, when chromium cannot start; SPACEARM_REQUIRE_CHROMIUM=1 makes that fail).
+spacearm_add_test(report_browser_test SOURCES pages/FigureSizeBrowserTest.cpp
+  LIBS spacearm_report nlohmann_json::nlohmann_json)
+add_dependencies(report_browser_test spacearm)
