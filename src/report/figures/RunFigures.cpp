@@ -211,7 +211,7 @@ struct JointLine {
 // What a per-joint figure adds to the skeleton.
 enum class JointExtra {
   None,
-  BoundaryLayer,  // the band ±delta on each panel and a close-up of all S_k (if delta > 0)
+  BoundaryLayer,  // the band ±delta on each panel and all |S_k| against delta (if delta > 0)
   FromOnset,      // from 2 s before the disturbance onset to the end, the onset marked
 };
 
@@ -287,14 +287,21 @@ Panel boundaryLayerCloseUp(const sim::Trace& trace, const RunInfo& info,
                            const std::vector<int>& joints) {
   const auto& t = trace.column("t");
   Panel p;
-  p.title = "|S| on a log axis, the boundary layer's edge \u03B4 dotted";
+  p.title = "|S| on a log axis against the boundary layer's edge \u03B4";
   for (std::size_t i = 0; i < joints.size(); ++i) {
     const Dash dash = i == 0 ? Dash::Solid : (i == 1 ? Dash::Dashed : Dash::DashDot);
     std::vector<double> magnitude = trace.column(jointColumn("S", joints[i]));
     for (double& v : magnitude) v = std::abs(v);
     p.lines.push_back({"|S" + sub(joints[i]) + "|", t, magnitude, std::nullopt, dash});
   }
-  p.hlines.push_back({info.delta, "\u03B4 = " + number(info.delta)});
+  // The edge as a legend entry rather than a line label, which the legend could cover.
+  if (!t.empty())
+    p.lines.push_back({"\u03B4 = " + number(info.delta) + " rad/s",
+                       {t.front(), t.back()},
+                       {info.delta, info.delta},
+                       plot::ink::frame,
+                       Dash::Dotted,
+                       1.2});
   p.y.scale = plot::Scale::Log;
   p.y.label = plot::axisLabel("", "|S|", "rad/s");
   p.height = jointPanelHeight(joints.size());
@@ -756,14 +763,15 @@ std::string figureCaption(RunFigure which, const RunInfo& info) {
     case RunFigure::SlidingSurface:
       return "Fig. 12: sliding surfaces S in " + run +
              ", the boundary layer |S| <= delta = " + sim::formatNumber(info.delta) +
-             " rad/s shaded; the last panel is a close-up.";
+             " rad/s shaded; the last panel shows |S| on a log axis against delta.";
     case RunFigure::Lyapunov:
       return "Fig. 13: the paper's V = 1/2 S^T S (Eq. 44) and the inertia-weighted V_M = "
              "1/2 s^T M* s in " +
-             run + ".";
+             run + ", on log axes (where V is 0 nothing is drawn).";
     case RunFigure::LyapunovRate:
       return "Fig. 14: dV/dt and dV_M/dt in " + run +
-             ", the intervals where each is positive shaded (V is then not decreasing).";
+             " on symmetric-log axes (linear near 0, logarithmic beyond), the intervals where "
+             "each is positive shaded (V is then not decreasing).";
     case RunFigure::Disturbance:
       return "Fig. 15: disturbance rejection in " + run +
              ": joint angle errors from 2 s before the disturbance onset (marked) to the end.";

@@ -32,13 +32,14 @@ enum class RunFigure {
   Trajectory,  // Fig. 9: q_d and q per joint
   Error,       // Fig. 10: e per joint
   Torque,      // Fig. 11: tau per joint, with the disturbance torque where there is one
-  // Fig. 12: one panel of S_k per joint, the band +-delta shaded, and a close-up of all S_k at
-  // +-4 delta (the band is thin beside the start of a step). With delta <= 0 (the sgn variant):
-  // no band and no close-up.
+  // Fig. 12: one panel of S_k per joint, the band +-delta shaded, and a panel of every |S_k| on a
+  // log axis with delta marked (the band is thin beside the start of a step; the decades show
+  // how far S falls into it). With delta <= 0 (the sgn variant): no band and no |S| panel.
   SlidingSurface,
-  Lyapunov,  // Fig. 13: V; V_M
-  // Fig. 14: dV/dt and dV_M/dt, each with the spans where it is > 0 shaded (positiveIntervals,
-  // gaps under 1/2000 of the run merged: below half a point on the page).
+  Lyapunov,  // Fig. 13: V; V_M, on log axes (they fall over many decades)
+  // Fig. 14: dV/dt and dV_M/dt on symlog axes (the linear width, chosen from the data, in the
+  // panel title), each with the spans where it is > 0 shaded (positiveIntervals, gaps under
+  // 1/2000 of the run merged: below half a point on the page).
   LyapunovRate,
   Disturbance,      // Fig. 15: e_k from onset - 2 s to the end, the onset marked
   BaseAttitude,     // beyond the paper: the base's yaw

@@ -327,23 +327,39 @@ TEST_F(RunFiguresTest, BoundaryBandIsAtPlusMinusDelta) {
   RunInfo info;
   info.delta = 0.05;
   const plot::Figure f = runFigure(RunFigure::SlidingSurface, trace, info);
-  ASSERT_EQ(f.panels.size(), 3u);  // S2, S3, the close-up
-  for (const auto& p : f.panels) {
-    ASSERT_EQ(p.bands.size(), 1u);
-    EXPECT_EQ(p.bands[0].y0, -0.05);
-    EXPECT_EQ(p.bands[0].y1, 0.05);
+  ASSERT_EQ(f.panels.size(), 3u);  // S2, S3, |S| on a log axis
+  for (std::size_t i = 0; i < 2; ++i) {
+    ASSERT_EQ(f.panels[i].bands.size(), 1u);
+    EXPECT_EQ(f.panels[i].bands[0].y0, -0.05);
+    EXPECT_EQ(f.panels[i].bands[0].y1, 0.05);
   }
+  // The last panel: |S2|, |S3| (all 0 here: nothing drawn) and delta, on a log axis.
+  const plot::Panel& mag = f.panels[2];
+  EXPECT_EQ(mag.y.scale, plot::Scale::Log);
+  ASSERT_EQ(mag.lines.size(), 3u);
+  for (std::size_t i = 0; i < trace.rowCount(); i += 97)
+    EXPECT_EQ(mag.lines[0].y[i], std::abs(trace.column("S2")[i]));
+  EXPECT_EQ(mag.lines[2].y, (std::vector<double>{0.05, 0.05}));
   const plot::FigureLayout l = plot::layoutFigure(f, fonts);
-  // The close-up shows exactly +-4 delta.
-  EXPECT_DOUBLE_EQ(l.panels[2].y_axis.min, -0.2);
-  EXPECT_DOUBLE_EQ(l.panels[2].y_axis.max, 0.2);
   const raster::Image img = raster::decodePng(plot::renderPng(f, fonts, 2.0));
+  {
+    // |S2| at t = 0.6 s is 0.2 exp(-0.6) |cos 3| = 0.10866: the blue line passes within 2 px
+    // of its log-mapped point.
+    const auto& pl = l.panels[2];
+    const double v = 0.2 * std::exp(-0.6) * std::abs(std::cos(3.0));
+    const int cx = static_cast<int>(std::lround(2 * pl.x(0.6)));
+    const int cy = static_cast<int>(std::lround(2 * pl.y(v)));
+    EXPECT_NEAR(pl.y(v), pl.y(0.05) + (pl.y(0.5) - pl.y(0.05)) * std::log10(v / 0.05), 1e-9);
+    bool found = false;
+    for (int dy = -4; dy <= 4 && !found; ++dy)
+      for (int dx = -4; dx <= 4 && !found; ++dx) found = blueTinted(img.at(cx + dx, cy + dy));
+    EXPECT_TRUE(found) << "no |S2| line near its point at t = 0.6 s";
+  }
   // Panel of S2 at t = 0.05 s (S2 = 0.18, far above the band): down the column, the pixels
   // within +-2 delta are tinted inside the band and neutral outside it.
-  for (std::size_t panel : {0u, 2u}) {
+  for (std::size_t panel : {0u}) {
     const auto& pl = l.panels[panel];
-    const double t = panel == 0 ? 0.05 : 2.0;  // at 2 s, S2 = 0.022 cos(10): inside; avoid it
-    const int col = static_cast<int>(std::lround(2 * pl.x(panel == 0 ? t : 7.2)));
+    const int col = static_cast<int>(std::lround(2 * pl.x(0.05)));
     const double top = pl.y(0.05), bottom = pl.y(-0.05);
     int tinted = 0, inside_rows = 0;
     for (int row = static_cast<int>(2 * pl.y(0.1)); row <= static_cast<int>(2 * pl.y(-0.1));
@@ -466,8 +482,9 @@ TEST_F(RunFiguresTest, JointsComeFromTheTrace) {
   EXPECT_EQ(e.panels[2].lines[0].y, three.trace.column("e4"));
   EXPECT_EQ(runFigure(RunFigure::Gains, three.trace, three.info).panels.size(), 3u);
   EXPECT_EQ(runFigure(RunFigure::SlidingSurface, three.trace, three.info).panels.size(), 4u);
+  // |S2|, |S3|, |S4| and the line at delta.
   EXPECT_EQ(runFigure(RunFigure::SlidingSurface, three.trace, three.info).panels[3].lines.size(),
-            3u);
+            4u);
   EXPECT_EQ(runFigure(RunFigure::PhasePortrait, three.trace, three.info).panels.size(), 3u);
 
   // Joints are consecutive from 2.

@@ -97,8 +97,8 @@ struct Browser {
                             " --headless --no-sandbox --disable-gpu --no-first-run"
                             " --disable-background-networking --disable-component-update"
                             " --disable-sync --hide-scrollbars --user-data-dir='" +
-                            (work / "profile").string() + "' --window-size=" +
-                            std::to_string(width) +
+                            (work / "profile").string() +
+                            "' --window-size=" + std::to_string(width) +
                             ",1600 --virtual-time-budget=20000 --dump-dom '" + url + "' >'" +
                             out.string() + "' 2>'" + err.string() + "'";
     const int rc = std::system(cmd.c_str());
@@ -236,7 +236,8 @@ TEST_F(FigureSizeBrowser, At1400EveryImageIsShownAtItsNaturalSize) {
 }
 
 TEST_F(FigureSizeBrowser, At800HalfSlotsKeepTheirSizeAndTheRestFits) {
-  for (const char* which : {"index", "case"}) checkPage(browser_.measure(page(which), 800), page(which), 800, false);
+  for (const char* which : {"index", "case"})
+    checkPage(browser_.measure(page(which), 800), page(which), 800, false);
 }
 
 TEST_F(FigureSizeBrowser, PrintStyleDropsTheContentsAndFitsThePaper) {

@@ -223,7 +223,8 @@ std::string lower(std::string s) {
 std::set<std::string> checkReferences(const fs::path& out, const fs::path& page) {
   const std::string html = readFile(page);
   std::set<std::string> files;
-  for (const auto& ref : references(html)) {
+  const auto all = references(html);
+  for (const auto& ref : std::set<std::string>(all.begin(), all.end())) {  // each once
     EXPECT_FALSE(isRemote(ref)) << page << ": remote reference " << ref;
     EXPECT_FALSE(!ref.empty() && ref.front() == '/') << page << ": absolute reference " << ref;
     if (ref.empty()) {
@@ -506,12 +507,12 @@ TEST(Pages, OptionalPartsAndVerdicts) {
        p = html.find("class=\"failure\"", p + 1))
     ++failures;
   EXPECT_EQ(failures, 1u);
-  // A figure without a caption has no figcaption, even inside a captioned frame set.
+  // A figure without a caption has only its file links under it, even inside a captioned run.
   c["runs"][0]["figures"][0].erase("caption");
   c["runs"][0]["caption"] = "LEAKED";
   html = pages.renderCase(c);
   EXPECT_EQ(html.find("LEAKED"), std::string::npos);
-  EXPECT_NE(html.find("alt=\"Gains\"></figure>"), std::string::npos);
+  EXPECT_NE(html.find("alt=\"Gains\"></a><figcaption><span class=\"files\">"), std::string::npos);
 }
 
 }  // namespace
@@ -544,6 +545,34 @@ TEST(EmbeddedResources, AreTheSourceTreesFiles) {
   // The pages made from them equal those made from the source tree's folders.
   EXPECT_EQ(Pages().renderIndex(indexContext("step")),
             Pages(root / "templates", root / "assets").renderIndex(indexContext("step")));
+}
+
+// A figure's size, density and files: the image at its CSS size, linked to itself, its SVG and
+// PDF linked; without them, neither attributes nor links (and nothing taken from the run).
+TEST(Pages, FigureSizeAndFileLinks) {
+  json c = caseContext("step");
+  json& f = c["runs"][0]["figures"][0];
+  f["width"] = 440;
+  f["height"] = 448;
+  f["density"] = 2.0;
+  f["svg"] = "step/fsmpid/fig 08.svg";
+  f["pdf"] = "step/fsmpid/fig 08.pdf";
+  c["runs"][0]["width"] = 7777;  // must not leak into the other figure
+  const std::string html = Pages().renderCase(c);
+  const std::string src = f["src"];
+  EXPECT_NE(html.find("<a class=\"full-size\" href=\"" + relativeUrl(src) +
+                      "\" title=\"Open at full size\"><img src=\"" + relativeUrl(src) +
+                      "\" alt=\"Gains\" width=\"440\" height=\"448\" data-density=\"2\"></a>"),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("<a href=\"step/fsmpid/fig%2008.svg\" type=\"image/svg+xml\">SVG</a>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<a href=\"step/fsmpid/fig%2008.pdf\" type=\"application/pdf\">PDF</a>"),
+            std::string::npos);
+  EXPECT_EQ(html.find("7777"), std::string::npos);
+  EXPECT_NE(html.find("alt=\"Trajectory\"></a>"), std::string::npos);  // no size given: none
+  f["svg"] = "/abs.svg";
+  EXPECT_THROW(Pages().renderCase(c), PageError);
 }
 
 }  // namespace
