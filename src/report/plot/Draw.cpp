@@ -470,8 +470,12 @@ class PanelPainter {
 
   void title() {
     if (p_.title.empty()) return;
-    text_.draw(p_.title, pl_.plot.x, pl_.title_bottom, style::panelTitle(), HAlign::Left,
-               VAlign::Bottom);
+    const double h = text_.height(style::panelTitle());
+    const auto n = static_cast<double>(pl_.title_lines.size());
+    for (std::size_t k = 0; k < pl_.title_lines.size(); ++k)
+      text_.draw(pl_.title_lines[k], pl_.title_box.x,
+                 pl_.title_bottom - (n - 1.0 - static_cast<double>(k)) * h, style::panelTitle(),
+                 HAlign::Left, VAlign::Bottom);
   }
 
   void legend() {

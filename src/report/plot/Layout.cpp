@@ -375,14 +375,14 @@ int placeMarkerLabels(const Panel& p, const AxisMap& x, const Rect& plot, const 
 
 constexpr int kMaxMarkerRows = 6;
 
-// The figure title in lines that fit `room`: greedy word wrap at the title size, at most three
-// lines; if it still does not fit, smaller type (down to style::kMinTitleSize).
-std::pair<TextStyle, std::vector<std::string>> wrapTitle(const std::string& title, double room,
-                                                         const Text& text) {
+// Greedy word wrap of s in ts to lines of at most `room` (a word wider than that stays whole);
+// `fits` tells whether every line does.
+std::vector<std::string> wrapWords(const std::string& s, const TextStyle& ts, double room,
+                                   const Text& text, bool& fits) {
   std::vector<std::string> words;
   {
     std::string w;
-    for (char c : sanitizeUtf8(title)) {
+    for (char c : sanitizeUtf8(s)) {
       if (c == ' ') {
         if (!w.empty()) words.push_back(w);
         w.clear();
@@ -392,23 +392,32 @@ std::pair<TextStyle, std::vector<std::string>> wrapTitle(const std::string& titl
     }
     if (!w.empty()) words.push_back(w);
   }
+  std::vector<std::string> lines;
+  std::string line;
+  fits = true;
+  for (const auto& w : words) {
+    const std::string longer = line.empty() ? w : line + " " + w;
+    if (line.empty() || text.width(longer, ts) <= room) {
+      line = longer;
+    } else {
+      lines.push_back(line);
+      line = w;
+    }
+    fits = fits && text.width(line, ts) <= room;
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+// The figure title in lines that fit `room`: greedy word wrap at the title size, at most three
+// lines; if it still does not fit, smaller type (down to style::kMinTitleSize).
+std::pair<TextStyle, std::vector<std::string>> wrapTitle(const std::string& title, double room,
+                                                         const Text& text) {
   TextStyle ts = style::title();
   std::vector<std::string> lines;
   for (; ts.size >= style::kMinTitleSize; ts.size -= 0.5) {
-    lines.clear();
-    std::string line;
     bool fits = true;
-    for (const auto& w : words) {
-      const std::string longer = line.empty() ? w : line + " " + w;
-      if (line.empty() || text.width(longer, ts) <= room) {
-        line = longer;
-      } else {
-        lines.push_back(line);
-        line = w;
-      }
-      fits = fits && text.width(line, ts) <= room;
-    }
-    if (!line.empty()) lines.push_back(line);
+    lines = wrapWords(title, ts, room, text, fits);
     if (fits && lines.size() <= 3) break;
   }
   ts.size = std::max(ts.size, style::kMinTitleSize);  // the last lines tried were at this size
@@ -584,7 +593,14 @@ class Layouter {
     Work& wk = work_[i];
     const double rows_h = wk.marker_rows * markerRowHeight(text_);
     double above = style::kPanelTopGap + rows_h;
-    if (!p.title.empty()) above += text_.height(style::panelTitle()) + style::kPanelTitleGap;
+    pl.title_lines.clear();
+    if (!p.title.empty()) {
+      bool fits = true;
+      pl.title_lines =
+          wrapWords(p.title, style::panelTitle(), fig_.width - 2 * style::kPad, text_, fits);
+      above += static_cast<double>(pl.title_lines.size()) * text_.height(style::panelTitle()) +
+               style::kPanelTitleGap;
+    }
     // A "×10ⁿ" factor of the y axis needs a line above the plot when there is no title line.
     for (int attempt = 0; attempt < 2; ++attempt) {
       pl.plot.y = std::round(pl.slot.y + above);
@@ -688,6 +704,7 @@ class Layouter {
     const Work& wk = work_[i];
     pl.plot.x = left_;
     pl.plot.w = plot_w;
+    titleBox(i);
     pl.x_axis = p.bars ? categoryAxis(wk.x_lo, wk.x_hi, pl.category_labels)
                        : axisTicks(wk.x_lo, wk.x_hi, plot_w, false, text_, wk.x_scale);
     pl.x = {wk.x_lo, wk.x_hi, pl.plot.x, pl.plot.right(), wk.x_scale};
@@ -702,6 +719,18 @@ class Layouter {
       pl.colorbar_map = {pl.vmin, pl.vmax, pl.colorbar->bottom(), pl.colorbar->y};
     }
     return placeLegend(i) || changed;
+  }
+
+  // The panel title's box: its lines above title_bottom, from the plot's left edge unless that
+  // would take its widest line past the right pad.
+  void titleBox(std::size_t i) {
+    PanelLayout& pl = out_.panels[i];
+    const double h = text_.height(style::panelTitle());
+    double w = 0.0;
+    for (const auto& line : pl.title_lines) w = std::max(w, text_.width(line, style::panelTitle()));
+    const double x = std::max(style::kPad, std::min(pl.plot.x, fig_.width - style::kPad - w));
+    const double n = static_cast<double>(pl.title_lines.size());
+    pl.title_box = {x, pl.title_bottom - n * h, w, n * h};
   }
 
   // One data unit the same length across and up: widen the tighter axis about its middle

@@ -33,7 +33,12 @@ struct MarkerLabel {
 struct PanelLayout {
   Rect slot;                  // the panel's share of the figure
   Rect plot;                  // the plot area: data maps into it
-  double title_bottom = 0.0;  // the panel title's bottom (its text sits on it)
+  double title_bottom = 0.0;  // the panel title's bottom (its last line sits on it)
+  // The panel title wrapped to the figure's width (as many lines as it needs), and the box it
+  // takes: from the plot's left edge, or further left when a line would pass the figure's right
+  // pad.
+  std::vector<std::string> title_lines;
+  Rect title_box;
   AxisMap x, y;
   AxisLayout x_axis, y_axis;
   bool x_tick_labels = true;  // false for upper panels sharing x

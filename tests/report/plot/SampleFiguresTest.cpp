@@ -79,9 +79,11 @@ TEST_P(SampleFigure, IsReadable) {
     }
     // Marker labels: above the plot (never over data), within its width, apart from each
     // other and from the panel title.
-    Rect title_box{pl.plot.x, pl.title_bottom - m.text().height(style::panelTitle()),
-                   m.text().width(p.title, style::panelTitle()),
-                   m.text().height(style::panelTitle())};
+    const Rect& title_box = pl.title_box;
+    if (!p.title.empty()) {
+      EXPECT_GE(title_box.x, style::kPad - 1e-9);
+      EXPECT_LE(title_box.right(), l.width - style::kPad + 1e-9) << "the panel title is cut";
+    }
     for (std::size_t a = 0; a < pl.marker_labels.size(); ++a) {
       const Rect& box = pl.marker_labels[a].box;
       if (box.w <= 0) continue;
