@@ -168,7 +168,7 @@ std::pair<std::vector<double>, std::vector<double>> from(const std::vector<doubl
   return out;
 }
 
-// Spans of positive x, merged across gaps under half a point of a 640 pt wide figure.
+// Spans of positive x, merged across gaps under 1/2000 of the run (under half a point of a plot).
 std::vector<plot::VSpan> positiveSpans(const std::vector<double>& t, const std::vector<double>& x,
                                        const std::string& name) {
   const double duration = t.empty() ? 0.0 : t.back() - t.front();
