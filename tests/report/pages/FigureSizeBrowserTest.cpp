@@ -57,7 +57,7 @@ window.addEventListener('load', () => {
     const link = img.closest('a');
     const files = [...img.closest('figure').querySelectorAll('figcaption a')];
     out.images.push({src: img.getAttribute('src'), width: r.width, height: r.height,
-                     right: r.right, natural_width: img.naturalWidth,
+                     left: r.left, top: r.top, right: r.right, natural_width: img.naturalWidth,
                      natural_height: img.naturalHeight, density: Number(img.dataset.density || 0),
                      link: link ? link.getAttribute('href') : '',
                      files: files.map(a => a.getAttribute('href'))});
@@ -232,6 +232,15 @@ TEST_F(FigureSizeBrowser, At1400EveryImageIsShownAtItsNaturalSize) {
     // Wide enough for every table: none needs its scroll bar.
     for (const auto& t : m["tables"])
       EXPECT_LE(t["box_scroll"].get<double>(), t["box_width"].get<double>() + 1) << t["cls"];
+    // Half slots two to a row: some plot figure starts on the row of the one before it.
+    int beside = 0;
+    const auto& images = m["images"];
+    for (std::size_t i = 1; i < images.size(); ++i)
+      beside += images[i]["density"] == kFigureDensity &&
+                images[i - 1]["density"] == kFigureDensity &&
+                images[i]["top"] == images[i - 1]["top"] &&
+                images[i]["left"].get<double>() > images[i - 1]["right"].get<double>();
+    EXPECT_GT(beside, 0) << "no two plot figures side by side";
   }
 }
 
