@@ -23,6 +23,7 @@ add_library(spacearm_report
   frames/CaseFrames.cpp
   pages/Pages.cpp
   audit/AuditedRuns.cpp
+  pages/FigureContext.cpp
   audit/Claims.cpp
   audit/Readings.cpp
   audit/Sha256.cpp

@@ -23,6 +23,7 @@
 #include "report/audit/Provenance.h"
 #include "report/audit/Readings.h"
 #include "report/audit/Sha256.h"
+#include "report/figures/FigureSlots.h"
 #include "report/figures/FuzzyFigures.h"
 #include "report/figures/ModelFigures.h"
 #include "report/figures/RunFigureChoice.h"
@@ -31,11 +32,13 @@
 #include "report/files/AtomicFile.h"
 #include "report/frames/ArmFrames.h"
 #include "report/frames/CaseFrames.h"
+#include "report/pages/FigureContext.h"
 #include "report/pages/Pages.h"
 #include "report/plot/Fonts.h"
 #include "report/plot/Output.h"
 #include "report/plot/TextFormat.h"
 #include "report/raster/Png.h"
+#include "report/render/Filmstrip.h"
 #include "report/render/RendererCache.h"
 #include "scenario/CaseName.h"
 #include "scenario/ScenarioWriter.h"
@@ -140,24 +143,29 @@ nlohmann::json writeCaseFrames(const ReportCase& rc, const fs::path& case_dir,
                            raster::encodePng(frames.frame(frames.middleRow())));
     files::writeFileAtomic(case_dir / "frames" / files.filmstrip,
                            raster::encodePng(frames.filmstrip(instants)));
-    return {{"frame", figureJson("frames/" + files.frame, "arm frame" + who,
-                                 "Mid-run: the free-floating system (left) and its DEM (right)" +
-                                     ghost + ", C0 marked" + who + ".")},
-            {"filmstrip", figureJson("frames/" + files.filmstrip, "filmstrip" + who, strip)}};
+    return {{"frame", figureContext(case_dir, "frames/" + files.frame, "arm frame" + who,
+                                    "Mid-run: the free-floating system (left) and its DEM (right)" +
+                                        ghost + ", C0 marked" + who + ".",
+                                    kFrameDensity)},
+            {"filmstrip", figureContext(case_dir, "frames/" + files.filmstrip, "filmstrip" + who,
+                                        strip, kFrameDensity)}};
   }
   const ArmFrameOptions moving = caseAnimationOptions(rc.scenario);
   const ArmFrames overlay(rc.scenario.system, run->result.trace, moving, &renderers);
   const ArmFrameFiles files =
       frames.writeAll(case_dir / "frames", run->controller, &overlay, &instants);
-  return {
-      {"frame", figureJson("frames/" + files.frame, "arm frame" + who,
-                           "Mid-run: the free-floating system (left) and its DEM (right)" + ghost +
-                               ", C0 marked" + who + ".")},
-      {"filmstrip", figureJson("frames/" + files.filmstrip, "filmstrip" + who, strip)},
-      {"animation", figureJson("frames/" + files.animation, "animation" + who,
-                               "The whole run, animated (WebP): the DEM as a green ghost over the "
-                               "free-floating system" +
-                                   who + ".")}};
+  return {{"frame", figureContext(case_dir, "frames/" + files.frame, "arm frame" + who,
+                                  "Mid-run: the free-floating system (left) and its DEM (right)" +
+                                      ghost + ", C0 marked" + who + ".",
+                                  kFrameDensity)},
+          {"filmstrip", figureContext(case_dir, "frames/" + files.filmstrip, "filmstrip" + who,
+                                      strip, kFrameDensity)},
+          {"animation",
+           figureContext(case_dir, "frames/" + files.animation, "animation" + who,
+                         "The whole run, animated (WebP): the DEM as a green ghost over the "
+                         "free-floating system" +
+                             who + ".",
+                         kFrameDensity)}};
 }
 
 // The largest value of a joint metric over every joint of a run (NaN when none has it).
@@ -338,10 +346,11 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
       const RunInfo info = runInfoOf(sc, run.controller);
       if (open_loop) writeOpenLoopFigures(sc, run.result.trace, fonts, case_dir, figures);
       for (RunFigure which : applicableRunFigures(run.controller, drawn(run), info)) {
-        plot::saveFigure(runFigure(which, drawn(run), info), fonts, run_dir / figureStem(which));
+        plot::saveFigure(runFigure(which, drawn(run), info), fonts, run_dir / figureStem(which),
+                         kFigureDensity);
         const std::string caption = figureCaption(which, info);
-        figures.push_back(
-            figureJson(run.controller + "/" + figureStem(which) + ".png", caption, caption));
+        figures.push_back(figureJson(case_dir, run.controller + "/" + figureStem(which) + ".png",
+                                     caption, caption));
       }
       for (const std::string& note : leftOutNotes(run.controller)) figure_notes.push_back(note);
       if (sampled_warning && !open_loop)
@@ -391,7 +400,7 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
   if (!labeled.empty() && rc.runs.size() > 1 && parts.figures)
     for (const WrittenFigure& w : writeComparisonFigures(
              labeled, sc.name, {"e", "u", "S", "V", "base_yaw"}, {}, fonts, case_dir))
-      comparison.push_back(figureJson(w.png, w.caption, w.caption));
+      comparison.push_back(figureJson(case_dir, w.png, w.caption, w.caption));
   progress(sc.name, "render");
   const nlohmann::json frames =
       parts.frames ? writeCaseFrames(rc, case_dir, renderers, parts.animation) : nullptr;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "report/figures/FigureSlots.h"
+#include "report/pages/FigureContext.h"
 #include "report/plot/Output.h"
 
 namespace spacearm::report {
@@ -22,16 +24,16 @@ std::string sci(double x) {
   return buf;
 }
 
-nlohmann::json figureJson(const std::string& src, const std::string& alt,
-                          const std::string& caption) {
-  return {{"src", src}, {"alt", alt}, {"caption", caption}};
+nlohmann::json figureJson(const std::filesystem::path& page_dir, const std::string& src,
+                          const std::string& alt, const std::string& caption) {
+  return figureContext(page_dir, src, alt, caption, kFigureDensity);
 }
 
 nlohmann::json saveFigureJson(const plot::Figure& fig, const plot::Fonts& fonts,
                               const std::filesystem::path& dir, const std::string& rel_dir,
                               const std::string& stem, const std::string& caption) {
-  plot::saveFigure(fig, fonts, dir / rel_dir / stem);
-  return figureJson(rel_dir + "/" + stem + ".png", fig.title, caption);
+  plot::saveFigure(fig, fonts, dir / rel_dir / stem, kFigureDensity);
+  return figureJson(dir, rel_dir + "/" + stem + ".png", fig.title, caption);
 }
 
 }  // namespace spacearm::report

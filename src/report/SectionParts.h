@@ -18,11 +18,12 @@ std::string fixed(double x, int digits);
 // x as "%.2e", "—" when not finite.
 std::string sci(double x);
 
-// A figure of a page: {"src", "alt", "caption"}.
-nlohmann::json figureJson(const std::string& src, const std::string& alt,
-                          const std::string& caption);
+// A plot figure of the page in page_dir (src relative to it): pages/FigureContext.h's context,
+// its PNG at kFigureDensity, its SVG and PDF beside it.
+nlohmann::json figureJson(const std::filesystem::path& page_dir, const std::string& src,
+                          const std::string& alt, const std::string& caption);
 
-// Saves fig as dir/rel_dir/stem.{png,svg,pdf} and returns its figure entry (the PNG).
+// Saves fig as dir/rel_dir/stem.{png,svg,pdf} and returns its figure entry for the page in dir.
 nlohmann::json saveFigureJson(const plot::Figure& fig, const plot::Fonts& fonts,
                               const std::filesystem::path& dir, const std::string& rel_dir,
                               const std::string& stem, const std::string& caption);

@@ -118,12 +118,12 @@ TEST_F(FigureCommand, SizeIsInPointsAndThePngHasTwoPixelsAPoint) {
                             " fig10-error --width 500 --height 420 --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_EQ(pngSize(readFile(out)), std::make_pair(1000u, 840u));
-  // The default: the report's 640 pt wide figure.
+  // The default: the report's figure, drawn for its half slot on the page (440 pt).
   ASSERT_EQ(spacearm("figure " + (reportDir() / "short-case/fsmpid").string() +
                      " fig10-error --out " + (dir_ / "d.png").string())
                 .status,
             0);
-  EXPECT_EQ(pngSize(readFile(dir_ / "d.png")).first, 1280u);
+  EXPECT_EQ(pngSize(readFile(dir_ / "d.png")).first, 880u);
   EXPECT_EQ(spacearm("figure " + kCase + " fig10-error --height 120", dir_).status, 2);
 }
 

@@ -14,10 +14,10 @@ namespace spacearm::report {
 // The controller whose run gets the frames when it is listed: the paper's own.
 inline constexpr const char* kFramedController = "fsmpid";
 
-// The still frame and the filmstrip: the two systems side by side, sized for a page column, in
+// The still frame and the filmstrip: the two systems side by side, filling a full slot, in
 // the scenario's [report] view.
 ArmFrameOptions caseFrameOptions(const scenario::Scenario& sc);
-// The animation: the DEM overlaid on the free-floating system in one view of the same size,
+// The animation: the DEM overlaid on the free-floating system in one view of a half slot,
 // which halves its cost (36 frames of it are most of a case's rendering time).
 ArmFrameOptions caseAnimationOptions(const scenario::Scenario& sc);
 
