@@ -43,6 +43,7 @@
 #include "scenario/CaseName.h"
 #include "scenario/ScenarioWriter.h"
 #include "sim/ControlledDrive.h"
+#include "sim/MetricCatalog.h"
 
 namespace spacearm::report {
 
@@ -101,20 +102,42 @@ std::vector<double> edgeTimes(const scenario::Scenario& sc) {
   return all;
 }
 
-nlohmann::json metricRows(const nlohmann::json& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (const std::string& joint : jointKeys(m["joints"].size()))
-    for (const auto& [key, v] : m["joints"][joint].items())
-      rows.push_back({{"name", key + " (joint " + joint + ")"},
-                      {"value", v.is_number() ? sci(v.get<double>()) : std::string("—")}});
-  for (const auto& [key, v] : m.items()) {
-    if (key == "joints" || key == "case" || key == "controller" || key == "ok") continue;
-    rows.push_back(
-        {{"name", key},
-         {"value", v.is_number() ? sci(v.get<double>())
-                                 : std::string(v.is_string() ? v.get<std::string>() : "—")}});
+// A metric's unit as a page writes it (the catalogue's "rad^2 s" as "rad² s").
+std::string pageUnit(std::string unit) {
+  for (std::size_t at; (at = unit.find("^2")) != std::string::npos;) unit.replace(at, 2, "\u00b2");
+  return unit;
+}
+
+std::string metricCell(const nlohmann::json& v) {
+  return v.is_number()   ? shortNumber(v.get<double>())
+         : v.is_string() ? v.get<std::string>()
+                         : std::string("—");
+}
+
+// A run's metrics as its page shows them, named and with their units (sim/MetricCatalog.h): the
+// per-joint ones with a column per joint, then the run's own.
+nlohmann::json metricTables(const nlohmann::json& m) {
+  const std::vector<std::string> joints = jointKeys(m["joints"].size());
+  nlohmann::json headers = nlohmann::json::array(), per_joint = nlohmann::json::array(),
+                 per_run = nlohmann::json::array();
+  for (const std::string& j : joints) headers.push_back("joint " + j);
+  for (const sim::MetricEntry& e : sim::metricCatalog()) {
+    if (e.per_joint) {
+      nlohmann::json values = nlohmann::json::array();
+      for (const std::string& j : joints)
+        values.push_back(metricCell(m["joints"][j].value(e.key, nlohmann::json())));
+      per_joint.push_back({{"name", e.name}, {"unit", pageUnit(e.unit)}, {"values", values}});
+    } else if (m.contains(e.key)) {
+      per_run.push_back(
+          {{"name", e.name}, {"unit", pageUnit(e.unit)}, {"value", metricCell(m[e.key])}});
+    }
   }
-  return rows;
+  // A key the catalogue does not know yet is shown under its own name rather than left out.
+  for (const auto& [key, v] : m.items())
+    if (key != "joints" && key != "case" && key != "controller" && key != "ok" &&
+        !sim::findMetric(key))
+      per_run.push_back({{"name", key}, {"unit", ""}, {"value", metricCell(v)}});
+  return {{"joints", headers}, {"per_joint", per_joint}, {"per_run", per_run}};
 }
 
 // Frames of the paper's controller's run (or the first that finished): the free-floating system
@@ -386,7 +409,7 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
         {"trace_csv", run.controller + "/trace.csv"},
         {"metrics_json", run.controller + "/metrics.json"},
         {"figures", figures},
-        {"metrics", metricRows(m)}};
+        {"metrics", metricTables(m)}};
     if (!figure_notes.empty()) case_run["figure_notes"] = figure_notes;
     if (open_loop)
       case_run["metrics_note"] =

@@ -2,6 +2,8 @@
 #include "report/ScenarioSection.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <type_traits>
 #include <variant>
 
@@ -19,14 +21,28 @@ std::string num(double x) {
   return sim::formatNumber(x);
 }
 
+// A body's vector or tensor entry: ten significant digits, every digit a scenario file or a URDF
+// gives in practice; past them, and below 1e-12 of the largest entry beside it, is the round-off
+// of a URDF's frame changes (0.09999999999999998 for 0.1, an off-diagonal -2.9e-16 beside 1.35).
+// The resolved scenario.toml the page links keeps every digit.
+std::string entry(double x, double largest) {
+  if (std::abs(x) <= 1e-12 * largest) x = 0;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", x);
+  return buf;
+}
+
 std::string vec3(const Eigen::Vector3d& v) {
-  return "(" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + ")";
+  const double largest = v.cwiseAbs().maxCoeff();
+  return "(" + entry(v.x(), largest) + ", " + entry(v.y(), largest) + ", " + entry(v.z(), largest) +
+         ")";
 }
 
 // The six distinct entries of a symmetric tensor, in the scenario file's order.
 std::string tensor(const Eigen::Matrix3d& I) {
-  return "(" + num(I(0, 0)) + ", " + num(I(1, 1)) + ", " + num(I(2, 2)) + ", " + num(I(0, 1)) +
-         ", " + num(I(0, 2)) + ", " + num(I(1, 2)) + ")";
+  const double m = I.cwiseAbs().maxCoeff();
+  return "(" + entry(I(0, 0), m) + ", " + entry(I(1, 1), m) + ", " + entry(I(2, 2), m) + ", " +
+         entry(I(0, 1), m) + ", " + entry(I(0, 2), m) + ", " + entry(I(1, 2), m) + ")";
 }
 
 template <class Container>
@@ -199,7 +215,7 @@ json bodiesTable(const std::string& title, const model::ManipulatorParameters& p
   json rows = json::array();
   for (std::size_t i = 0; i < p.bodies.size(); ++i) {
     const model::BodyParameters& b = p.bodies[i];
-    rows.push_back(row({i == 0 ? std::string("1 (base)") : std::to_string(i + 1), num(b.mass),
+    rows.push_back(row({i == 0 ? std::string("1 (base)") : std::to_string(i + 1), entry(b.mass, 0),
                         tensor(b.inertia), i == 0 ? std::string() : vec3(b.L), vec3(b.R),
                         i == 0 ? std::string() : vec3(p.joint_axes[i - 1])}));
   }
@@ -214,8 +230,8 @@ json demTable(const std::string& title, const model::ManipulatorParameters& p) {
   json rows = json::array();
   for (std::size_t i = 0; i < dem.links.size(); ++i) {
     const model::DemLink& l = dem.links[i];
-    rows.push_back(row(
-        {std::to_string(i + 1) + "\u2032", vec3(l.W), vec3(l.lc), num(l.mass), tensor(l.inertia)}));
+    rows.push_back(row({std::to_string(i + 1) + "\u2032", vec3(l.W), vec3(l.lc), entry(l.mass, 0),
+                        tensor(l.inertia)}));
   }
   return table(title,
                {"Link", "W (m)", "l\u1d9c (m)", "m\u2032 (kg)",

@@ -7,6 +7,7 @@
 #include "report/figures/FigureSlots.h"
 #include "report/pages/FigureContext.h"
 #include "report/plot/Output.h"
+#include "report/plot/TextFormat.h"
 
 namespace spacearm::report {
 
@@ -22,6 +23,29 @@ std::string sci(double x) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.2e", x);
   return buf;
+}
+
+std::string shortNumber(double x) {
+  if (!std::isfinite(x)) return "—";
+  if (x == 0) return "0";
+  char buf[64];
+  const double a = std::abs(x);
+  if (a >= 9999.5) {  // "%.4g" would write 1e+04
+    std::snprintf(buf, sizeof buf, "%.0f", x);
+  } else if (a >= 1e-3) {
+    std::snprintf(buf, sizeof buf, "%.4g", x);
+  } else {
+    int exp10 = static_cast<int>(std::floor(std::log10(a)));
+    double mantissa = x / std::pow(10.0, exp10);
+    // 9.996e-5 rounds to "10.00": carry it into the exponent.
+    if (std::abs(mantissa) >= 9.995) {
+      mantissa /= 10;
+      ++exp10;
+    }
+    std::snprintf(buf, sizeof buf, "%.2f \u00d7 10", mantissa);
+    return plot::withUnicodeMinus(buf) + plot::superscript(exp10);
+  }
+  return plot::withUnicodeMinus(buf);
 }
 
 nlohmann::json figureJson(const std::filesystem::path& page_dir, const std::string& src,

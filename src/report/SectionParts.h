@@ -17,6 +17,10 @@ inline constexpr const char* kNoFiguresHere = "No figures: this report was writt
 std::string fixed(double x, int digits);
 // x as "%.2e", "—" when not finite.
 std::string sci(double x);
+// x to be read in a table: four significant digits, plain from 0.001 to 9999 ("0.01234",
+// "12.35"), whole from 10000, "1.23 × 10⁻⁵" below 0.001, a real minus sign; "0", "—" when not
+// finite.
+std::string shortNumber(double x);
 
 // A plot figure of the page in page_dir (src relative to it): pages/FigureContext.h's context,
 // its PNG at kFigureDensity, its SVG and PDF beside it.

@@ -97,9 +97,12 @@ TEST_F(ReportAnyArm, EveryJointIsInTheTables) {
   EXPECT_TRUE(fs::exists(a() / "comparison" / "bars-iae7.png"));
   EXPECT_FALSE(fs::exists(a() / "comparison" / "bars-iae8.png"));
   const std::string page = readFile(a() / "three-link" / "index.html");
-  for (const char* row :
-       {"iae (joint 2)", "iae (joint 3)", "iae (joint 4)", "steady_state_error_tail (joint 4)"})
-    EXPECT_TRUE(contains(page, row)) << row;
+  // The run's metrics: a column per joint, a row per metric.
+  for (const char* cell : {"<th scope=\"col\">joint 2</th><th scope=\"col\">joint 3</th><th "
+                           "scope=\"col\">joint 4</th><th scope=\"col\" class=\"unit\">Unit</th>",
+                           "<th scope=\"row\">integral of absolute error</th>",
+                           "<th scope=\"row\">steady-state error</th>"})
+    EXPECT_TRUE(contains(page, cell)) << cell;
   // Joint 4's IAE in the table is the one of metrics.json.
   const auto m = nlohmann::json::parse(readFile(a() / "three-link" / "ctc" / "metrics.json"));
   char iae4[32];
@@ -176,13 +179,14 @@ TEST_F(ReportAnyArm, BeyondThePaperShowsEachOtherSystem) {
     return m;
   }();
   ASSERT_EQ(row1.size(), 2u);
-  EXPECT_NEAR(std::stod(row1[1]), 0.4 * 4 / 6.3, 1e-15);
+  // Ten significant digits on the page (scenario.toml keeps every digit).
+  EXPECT_NEAR(std::stod(row1[1]), 0.4 * 4 / 6.3, 1e-10);
   std::smatch row2;
   ASSERT_TRUE(std::regex_search(
       three, row2,
       std::regex("<td>2′</td><td>\\(([^,]+), 0, 0\\)</td><td>\\(([^,]+), 0, 0\\)</td>")));
-  EXPECT_NEAR(std::stod(row2[1]), (0.25 * 4 + 0.25 * 5) / 6.3, 1e-15);
-  EXPECT_NEAR(std::stod(row2[2]), 0.25 * 4 / 6.3, 1e-15);
+  EXPECT_NEAR(std::stod(row2[1]), (0.25 * 4 + 0.25 * 5) / 6.3, 1e-10);
+  EXPECT_NEAR(std::stod(row2[2]), 0.25 * 4 / 6.3, 1e-10);
 }
 
 // Each other system gets the paper's two checks, measured on it: the free-floating plant and its

@@ -8,7 +8,7 @@ add_subdirectory(compare)
 # The report proper, its folders mirrored: figures/, frames/, pages/, audit/.
 spacearm_add_test(report_test
   SOURCES figures/RunFiguresTest.cpp frames/ArmFramesTest.cpp frames/FilmstripInstantsTest.cpp
-          pages/PagesTest.cpp pages/FigureContextTest.cpp
+          ScenarioSectionTest.cpp SectionPartsTest.cpp pages/PagesTest.cpp pages/FigureContextTest.cpp
           audit/ClaimsTest.cpp audit/ClaimsConvergenceTest.cpp audit/Sha256Test.cpp
   LIBS spacearm_report spacearm_files spacearm_resources)
 # Needs Debian's chromium at /usr/bin/chromium (skips, saying so, without it).

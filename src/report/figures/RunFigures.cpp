@@ -207,7 +207,7 @@ struct JointLine {
   double width = 1.5;
   bool only_if_nonzero = false;  // drawn when the column is there and not all zero
   bool only_if_present = false;  // drawn when the column is there
-  std::string unless;            // not drawn when the trace has the column <unless><joint>
+  std::string unless = "";       // not drawn when the trace has the column <unless><joint>
 };
 
 // What a per-joint figure adds to the skeleton.

@@ -69,7 +69,10 @@ const json& caseSchema() {
     "comparison_figures": ["fig"], "comparison_note?": "text",
     "runs": [{"controller": "text", "ok": "bool", "failure?": "text", "trace_csv": "link",
               "metrics_json": "link", "figures": ["fig"], "figure_notes?": ["text"],
-              "metrics": [{"name": "text", "value": "value"}], "metrics_note?": "text"}]
+              "metrics": {"joints": ["text"],
+                          "per_joint": [{"name": "text", "unit": "text", "values": ["text"]}],
+                          "per_run": [{"name": "text", "unit": "text", "value": "text"}]},
+              "metrics_note?": "text"}]
   })");
   return schema;
 }

@@ -74,7 +74,9 @@
 //    "comparison_note"?: text,  (given: the comparison section is replaced by this sentence)
 //    "runs": [{"controller": text, "ok": bool, "failure"?: text, "trace_csv": link,
 //              "metrics_json": link, "figures": [fig], "figure_notes"?: [text],
-//              "metrics": [{"name": text, "value": value}],
+//              "metrics": {"joints": ["joint 2", ...],
+//                          "per_joint": [{"name": text, "unit": text, "values": [text]}],
+//                          "per_run": [{"name": text, "unit": text, "value": text}]},
 //              "metrics_note"?: text}]}  (given: shown instead of the metrics table)
 // All links are relative to the page's own folder.
 // ----------------------------------------------------------------------------------------------

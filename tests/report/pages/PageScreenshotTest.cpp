@@ -220,9 +220,14 @@ json caseFixture() {
           {fig(d + "fig08-gains.png", "Gains", "Fig. 8: fuzzy gain estimates."),
            fig(d + "fig09-trajectory.png", "Trajectory", "Fig. 9: desired vs actual trajectory.")}},
          {"metrics",
-          {{{"name", "IAE e2 (rad s)"}, {"value", 0.0412}},
-           {{"name", "Overshoot 2 (%)"}, {"value", 2.1}},
-           {{"name", "Settling time 3 (s)"}, {"value", nullptr}}}}});
+          {{"joints", {"joint 2", "joint 3"}},
+           {"per_joint",
+            {{{"name", "integral of absolute error"},
+              {"unit", "rad s"},
+              {"values", {"0.0412", "0.0388"}}},
+             {{"name", "overshoot"}, {"unit", "%"}, {"values", {"2.1", "1.9"}}},
+             {{"name", "settling time"}, {"unit", "s"}, {"values", {"—", "3.12"}}}}},
+           {"per_run", {{{"name", "chattering"}, {"unit", "N m"}, {"value", "0.5"}}}}}}});
   }
   return {{"title", "Case step"},
           {"index_page", "index.html"},

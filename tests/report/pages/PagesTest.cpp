@@ -58,6 +58,14 @@ std::string readFile(const fs::path& path) {
   return ss.str();
 }
 
+// A run's metrics tables with one per-joint metric of value iae and one per-run metric.
+json metrics(const std::string& iae) {
+  return {{"joints", {"joint 2"}},
+          {"per_joint",
+           {{{"name", "integral of absolute error"}, {"unit", "rad s"}, {"values", {iae}}}}},
+          {"per_run", {{{"name", "chattering"}, {"unit", "N m"}, {"value", "0.5"}}}}};
+}
+
 json fig(const std::string& src, const std::string& alt, const std::string& caption) {
   return {{"src", src}, {"alt", alt}, {"caption", caption}};
 }
@@ -145,14 +153,14 @@ json caseContext(const std::string& case_name) {
              {"figures",
               {fig("step/fig08-gains.png", "Gains", "Fig. 8"),
                fig("step/fig09-trajectory.png", "Trajectory", "Fig. 9")}},
-             {"metrics", {{{"name", "IAE e2 (rad s)"}, {"value", 0.0123}}}}},
+             {"metrics", metrics("0.0123")}},
             {{"controller", "pid"},
              {"ok", false},
              {"failure", "integration failed at t = 3 s"},
              {"trace_csv", "step/pid/trace.csv"},
              {"metrics_json", "step/pid/metrics.json"},
              {"figures", json::array()},
-             {"metrics", {{{"name", "IAE e2 (rad s)"}, {"value", nullptr}}}}}}}};
+             {"metrics", metrics("—")}}}}};
 }
 
 // Writes the fixture's files and both pages under `out`.

@@ -119,7 +119,9 @@ TEST(Camera, ViewAlignedBoundsFrameAnObliqueViewTightly) {
         (loose.toPixel(ends[0], 800, 600) - loose.toPixel(ends[1], 800, 600)).norm();
     // Never looser; here, in orthographic, the world box's side corners set the scale.
     EXPECT_GE(tight_px, loose_px - 1e-9);
-    if (p == Projection::Orthographic) EXPECT_GT(tight_px, 1.25 * loose_px);
+    if (p == Projection::Orthographic) {
+      EXPECT_GT(tight_px, 1.25 * loose_px);
+    }
   }
   // The basis: right, up, view direction, orthonormal and right-handed as right x up = -view.
   const Eigen::Matrix3d basis = viewBasis(isoView());
