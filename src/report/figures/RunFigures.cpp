@@ -12,6 +12,7 @@
 #include "report/plot/Output.h"
 #include "report/plot/ScaleTicks.h"
 #include "report/plot/TextFormat.h"
+#include "sim/RunMetrics.h"
 
 namespace spacearm::report {
 
@@ -168,12 +169,15 @@ std::pair<std::vector<double>, std::vector<double>> from(const std::vector<doubl
   return out;
 }
 
-// Spans of positive x, merged across gaps under 1/2000 of the run (under half a point of a plot).
-std::vector<plot::VSpan> positiveSpans(const std::vector<double>& t, const std::vector<double>& x,
-                                       const std::string& name) {
+// Spans where x exceeds `above`, merged across gaps under 1/2000 of the run (under half a point
+// of a plot).
+std::vector<plot::VSpan> spansAbove(const std::vector<double>& t, const std::vector<double>& x,
+                                    double above, const std::string& name) {
   const double duration = t.empty() ? 0.0 : t.back() - t.front();
+  std::vector<double> excess(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) excess[i] = x[i] - above;
   std::vector<plot::VSpan> out;
-  for (const Interval& iv : positiveIntervals(t, x, duration / 2000.0))
+  for (const Interval& iv : positiveIntervals(t, excess, duration / 2000.0))
     out.push_back({iv.t0, iv.t1, name});
   return out;
 }
@@ -399,11 +403,16 @@ struct ScalarPanel {
   plot::Color color;
   AxisText y;
   bool zero_line = false;
-  std::string positive_spans = {};  // non-empty: where the column is > 0 shaded, under this name
+  // Non-empty: where the column (a rate) shows `rate_of` rising shaded, under this name.
+  std::string positive_spans = {};
   plot::LegendPlacement legend_at = plot::LegendPlacement::Auto;
   double height = 200.0;
   // V and V_M fall over many decades, their rates change sign: log and symlog axes.
   plot::Scale scale = plot::Scale::Linear;
+  // The function the column is the rate of: it rises where the rate exceeds
+  // sim::MetricsContext's rise_per_second of its largest value, as the metrics count it
+  // (dV_rising_share), so that the rounding of a constant V is not shaded.
+  std::string rate_of = {};
 };
 
 struct ScalarFigureSpec {
@@ -440,7 +449,7 @@ const std::vector<ScalarFigureSpec>& scalarFigureSpecs() {
          /*height=*/200.0,
          plot::Scale::Log}}},
       {RunFigure::LyapunovRate,
-       "Fig. 14: rates dV/dt and dV_M/dt, intervals where they are positive shaded",
+       "Fig. 14: rates dV/dt and dV_M/dt, intervals where V and V_M rise shaded",
        /*share_x=*/true,
        {{"the paper's dV/dt",
          "dV",
@@ -448,20 +457,22 @@ const std::vector<ScalarFigureSpec>& scalarFigureSpecs() {
          po::blue,
          {"", "dV/dt", "rad\u00B2/s\u00B3"},
          /*zero_line=*/true,
-         "dV/dt > 0",
+         "V rising",
          L::Outside,
          /*height=*/200.0,
-         plot::Scale::SymLog},
+         plot::Scale::SymLog,
+         "V"},
         {"inertia-weighted dV_M/dt",
          "dVM",
          "dV_M/dt",
          po::blue,
          {"", "dV_M/dt", "W"},
          /*zero_line=*/true,
-         "dV_M/dt > 0",
+         "V_M rising",
          L::Outside,
          /*height=*/200.0,
-         plot::Scale::SymLog}}},
+         plot::Scale::SymLog,
+         "VM"}}},
       {RunFigure::BaseAttitude,
        "Base attitude: yaw of the free-floating base",
        /*share_x=*/false,
@@ -491,7 +502,15 @@ Figure scalarTimeFigure(const ScalarFigureSpec& spec, const sim::Trace& trace,
     const auto& x = trace.column(s.column);
     Panel p;
     p.title = s.title;
-    if (!s.positive_spans.empty()) p.spans = positiveSpans(t, x, s.positive_spans);
+    if (!s.positive_spans.empty()) {
+      double above = 0;
+      if (!s.rate_of.empty() && trace.indexOf(s.rate_of) >= 0) {
+        double largest = 0;
+        for (double v : trace.column(s.rate_of)) largest = std::max(largest, std::abs(v));
+        above = sim::MetricsContext{}.rise_per_second * largest;
+      }
+      p.spans = spansAbove(t, x, above, s.positive_spans);
+    }
     p.lines.push_back({s.legend, t, x, s.color});
     if (s.zero_line) p.hlines.push_back({0.0});
     p.y.label = plot::axisLabel(s.y.quantity, s.y.symbol, s.y.unit);
@@ -786,7 +805,8 @@ std::string figureCaption(RunFigure which, const RunInfo& info) {
     case RunFigure::LyapunovRate:
       return "Fig. 14: dV/dt and dV_M/dt in " + run +
              " on symmetric-log axes (linear near 0, logarithmic beyond), the intervals where "
-             "each is positive shaded (V is then not decreasing).";
+             "each rises shaded: the rate above 10\u207b\u2076 of the function's largest value per "
+             "second, as the rising-share metrics count it (below, the rounding of a constant V).";
     case RunFigure::Disturbance:
       return "Fig. 15: disturbance rejection in " + run +
              ": joint angle errors from 2 s before the disturbance onset (marked) to the end.";

@@ -276,14 +276,19 @@ TEST_F(RunFiguresTest, LyapunovRateSpansMatchTheAnalyticIntervals) {
   const sim::Trace trace = analyticTrace(dt);
   const plot::Figure f = runFigure(RunFigure::LyapunovRate, trace, {});
   ASSERT_EQ(f.panels.size(), 2u);
-  const auto expected = analyticDvPositive(10.0);
-  ASSERT_EQ(expected.size(), 16u);
+  // Shaded where V rises as the metrics count it: dV/dt above 1e-6 of max V (0.02) per second,
+  // 2e-8. Up to t = 5 s that threshold moves the analytic intervals' ends by under dt; past
+  // t = 8.1 s, |dV/dt| <= 0.204 e^-2t stays under it and nothing is shaded.
+  const auto expected = analyticDvPositive(5.0);
+  ASSERT_EQ(expected.size(), 8u);
   const auto& spans = f.panels[0].spans;
-  ASSERT_EQ(spans.size(), expected.size());
-  for (std::size_t k = 0; k < spans.size(); ++k) {
+  ASSERT_GT(spans.size(), expected.size());
+  ASSERT_LT(spans.size(), analyticDvPositive(10.0).size());
+  EXPECT_LT(spans.back().x1, 8.1);
+  for (std::size_t k = 0; k < expected.size(); ++k) {
     EXPECT_NEAR(spans[k].x0, expected[k].t0, dt) << "span " << k;
     EXPECT_NEAR(spans[k].x1, expected[k].t1, dt) << "span " << k;
-    EXPECT_EQ(spans[k].name, "dV/dt > 0");
+    EXPECT_EQ(spans[k].name, "V rising");
   }
   // dVM = sin(2t) > 0 on (k pi, k pi + pi/2) for even k... i.e. (0, pi/2), (pi, 3pi/2), ...
   const auto& mspans = f.panels[1].spans;
@@ -321,6 +326,22 @@ TEST_F(RunFiguresTest, LyapunovRateSpansMatchTheAnalyticIntervals) {
         EXPECT_TRUE(neutral(px)) << "t = " << tm;
     }
   }
+}
+
+TEST_F(RunFiguresTest, TheRoundingOfAConstantVIsNotShaded) {
+  // V held at 0.01 (a converged run), its rate the integrator's rounding, +-1e-15 alternately:
+  // well under 1e-6 of V per second, so V does not rise anywhere.
+  const sim::Trace trace =
+      makeTrace(sim::closedLoopTraceColumns(2), 1001, [&](std::size_t i, auto&, const auto& at) {
+        at("t") = 0.01 * static_cast<double>(i);
+        at("V") = 0.01;
+        at("dV") = i % 2 ? 1e-15 : -1e-15;
+        at("VM") = 0.02;
+        at("dVM") = i % 2 ? 3e-15 : -3e-15;
+      });
+  const plot::Figure f = runFigure(RunFigure::LyapunovRate, trace, {});
+  EXPECT_TRUE(f.panels[0].spans.empty());
+  EXPECT_TRUE(f.panels[1].spans.empty());
 }
 
 TEST_F(RunFiguresTest, BoundaryBandIsAtPlusMinusDelta) {
