@@ -82,6 +82,7 @@ int requiredColumn(const sim::Trace& trace, const std::string& name) {
 struct TraceColumns {
   int t = -1, qw = -1, qx = -1, qy = -1, qz = -1;
   std::vector<int> q, tau, qd;
+  std::string torque_symbol;  // of the torque columns read: "u" (the controller's) or "τ"
 };
 
 // A point from its coordinates along axes a and b of a plane normal to axis n at offset.
@@ -124,6 +125,7 @@ struct ArmFrames::Impl {
   int n = 0;  // arm joints
   std::vector<double> t;
   std::vector<Eigen::VectorXd> q, qd, tau;
+  std::string torqueSymbol = "τ";
   std::vector<Eigen::Quaterniond> attitude;
 
   std::unique_ptr<plant::Plant> ff, dem;
@@ -267,6 +269,7 @@ struct ArmFrames::Impl {
   // the run, so that every frame has the same lines (and so the same size).
   int captionJointsPerLine() const {
     render::FrameStatus widest;
+    widest.torqueSymbol = torqueSymbol;
     widest.time = -std::max(std::abs(t.front()), std::abs(t.back()));
     for (int k = 0; k < n; ++k) {
       widest.jointLabels.push_back(std::to_string(k + 2));
@@ -321,6 +324,7 @@ struct ArmFrames::Impl {
       for (int k = 0; k < n; ++k) st.jointLabels.push_back(std::to_string(k + 2));
       st.jointAngles.assign(q[row].data(), q[row].data() + n);
       if (!tau.empty()) st.torques.assign(tau[row].data(), tau[row].data() + n);
+      st.torqueSymbol = torqueSymbol;
       const std::vector<std::string> lines = render::statusLines(st, jointsPerLine);
       // addCaption's band, drawn under a one-row stand-in so that Cairo converts only the band
       // (drawing on the whole frame costs ~4 ms); the same pixels as addCaption(img, ...).
@@ -455,7 +459,14 @@ TraceColumns ArmFrames::Impl::findColumns(const sim::Trace& trace) const {
   c.qx = requiredColumn(trace, "base_qx");
   c.qy = requiredColumn(trace, "base_qy");
   c.qz = requiredColumn(trace, "base_qz");
-  c.tau = jointColumns(trace, "tau", n, false);
+  // The controller's torque when the trace has it, as Fig. 11 and the metrics show it; the
+  // applied torque (the prescribed one in open loop) otherwise.
+  c.tau = jointColumns(trace, "u", n, false);
+  c.torque_symbol = "u";
+  if (c.tau.empty()) {
+    c.tau = jointColumns(trace, "tau", n, false);
+    c.torque_symbol = "τ";
+  }
   if (opt.show_desired) c.qd = jointColumns(trace, "qd", n, false);
   return c;
 }
@@ -485,6 +496,7 @@ void ArmFrames::Impl::readRows(const sim::Trace& trace, const TraceColumns& c) {
     q.push_back(vec(c.q, r, "joint angle"));
     if (!c.qd.empty()) qd.push_back(vec(c.qd, r, "desired joint angle"));
     if (!c.tau.empty()) {
+      torqueSymbol = c.torque_symbol;
       Eigen::VectorXd v(n);
       for (int k = 0; k < n; ++k) v(k) = col(c.tau[k])[r];  // shown as printed, nan included
       tau.push_back(v);

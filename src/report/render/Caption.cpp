@@ -96,8 +96,8 @@ std::vector<std::string> statusLines(const FrameStatus& st, int jointsPerLine) {
     if (!st.torques.empty()) {
       std::string torques;
       for (std::size_t i = first; i < std::min(last, st.torques.size()); ++i) {
-        torques +=
-            "\tτ" + label(i) + " = " + formatFixed(st.torques[i], st.torqueDecimals) + " N·m";
+        torques += "\t" + st.torqueSymbol + label(i) + " = " +
+                   formatFixed(st.torques[i], st.torqueDecimals) + " N·m";
       }
       lines.push_back(torques);
     }

@@ -37,6 +37,8 @@ struct FrameStatus {
   std::vector<std::string> jointLabels;  // e.g. {"2", "3"}; empty: "1", "2", ...
   std::vector<double> jointAngles;       // rad, shown in degrees
   std::vector<double> torques;           // N m, same joints (may be empty)
+  // "τ" for the torque the joint gets, "u" for the controller's (the two differ by a disturbance).
+  std::string torqueSymbol = "τ";
   int timeDecimals = 2, angleDecimals = 1, torqueDecimals = 2;
 };
 

@@ -287,6 +287,30 @@ TEST(ArmFrames, DesiredPoseIsAFaintGhost) {
   EXPECT_FALSE(openLoop.hasDesired());
 }
 
+TEST(ArmFrames, CaptionShowsTheControllersTorqueWhenTheTraceHasIt) {
+  // A closed-loop trace holds u (the controller's) beside tau = u + d: the caption shows u, as
+  // Fig. 11 and the metrics do, so a different tau leaves the frame as it is.
+  std::vector<Row> rows = threePoses();
+  for (Row& r : rows) r.tau2 = r.tau3 = 7.0;
+  const report::ArmFrames with_u(model::table4(), makeTrace(rows, false, {}, {"u2", "u3"}),
+                                 plainOptions());
+  for (Row& r : rows) r.tau2 = r.tau3 = 9.0;
+  const report::ArmFrames other_tau(model::table4(), makeTrace(rows, false, {}, {"u2", "u3"}),
+                                    plainOptions());
+  const report::ArmFrames tau_only(model::table4(), makeTrace(rows, false), plainOptions());
+  EXPECT_TRUE(with_u.frame(1) == other_tau.frame(1));
+  EXPECT_FALSE(with_u.frame(1) == tau_only.frame(1));
+}
+
+TEST(Caption, TheTorqueSymbolIsTheStatusOne) {
+  render::FrameStatus st;
+  st.jointLabels = {"2"};
+  st.jointAngles = {0};
+  st.torques = {1.5};
+  st.torqueSymbol = "u";
+  EXPECT_EQ(render::statusLines(st)[1], "\tu\u2082 = 1.50 N\u00b7m");
+}
+
 TEST(ArmFrames, SameInputGivesTheSameBytes) {
   const sim::Trace tr = makeTrace(threePoses());
   const report::ArmFrames a(model::table4(), tr), b(model::table4(), tr);
