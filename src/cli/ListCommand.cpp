@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cli/Commands.h"
+#include "cli/CommonOptions.h"
 #include "control/ControllerFactory.h"
 #include "report/figures/RunFigureRegistry.h"
 #include "scenario/EmbeddedScenarios.h"
@@ -40,8 +41,9 @@ void printCases(std::ostream& out) {
 void printControllers(std::ostream& out) {
   out << "Controllers (a scenario's controllers = [...]; --controller of figure and frame):\n";
   std::vector<std::pair<std::string, std::string>> rows;
-  for (const auto& k : control::controllerKinds()) rows.push_back({k, ""});
-  rows.push_back({"open-loop", "(no controller: the scenario's prescribed torques)"});
+  for (const auto& k : control::controllerKinds())
+    rows.push_back({k, control::controllerDescription(k)});
+  rows.push_back({"open-loop", "no controller: the scenario's prescribed torques"});
   printRows(out, rows);
 }
 
@@ -73,6 +75,8 @@ Action addListCommand(CLI::App& app) {
   auto section = std::make_shared<std::string>();
   cmd->add_option("section", *section, "Only one: cases, controllers, figures or metrics")
       ->check(CLI::IsMember({"cases", "controllers", "figures", "metrics"}));
+  // Accepted as by every command; the list is the command's own output, so it is printed.
+  addQuietOption(*cmd);
   return [section] {
     std::ostringstream out;
     bool first = true;

@@ -31,6 +31,9 @@ struct ControllerSettings {
 // The kinds makeController knows (open-loop is prescribed torque, handled by the simulation).
 std::vector<std::string> controllerKinds();
 
+// One line on what the law of `kind` is (empty for a kind makeController does not know).
+std::string controllerDescription(const std::string& kind);
+
 // Builds the law named by settings.kind with its own model `estimate` (never the plant's) and one
 // reference per active joint. Throws std::invalid_argument for an unknown kind, a wrong number
 // of references, or invalid parameters.

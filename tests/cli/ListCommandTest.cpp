@@ -53,7 +53,11 @@ TEST(ListCommand, ControllersAreTheFactorysAndOpenLoop) {
   const auto rows = rowsOf("controllers");
   const std::vector<std::string> kinds = spacearm::control::controllerKinds();
   ASSERT_EQ(rows.size(), kinds.size() + 1);
-  for (std::size_t i = 0; i < kinds.size(); ++i) EXPECT_EQ(rows[i].first, kinds[i]);
+  for (std::size_t i = 0; i < kinds.size(); ++i) {
+    EXPECT_EQ(rows[i].first, kinds[i]);
+    EXPECT_EQ(rows[i].second, spacearm::control::controllerDescription(kinds[i]));
+    EXPECT_FALSE(rows[i].second.empty()) << kinds[i];
+  }
   EXPECT_EQ(rows.back().first, "open-loop");
 }
 

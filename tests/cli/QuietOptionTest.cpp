@@ -83,6 +83,11 @@ TEST_F(Quiet, NothingButTheResult) {
   EXPECT_EQ(show.err, "");
   EXPECT_NE(show.out.find("name = \"w\""), std::string::npos);
   EXPECT_NE(run("dem w.toml -q", dir_).out.find("Table 5"), std::string::npos);
+  // list's output is its result: the same with --quiet.
+  const Streams list = run("list --quiet", dir_);
+  EXPECT_EQ(list.status, 0);
+  EXPECT_EQ(list.out, run("list", dir_).out);
+  EXPECT_EQ(list.err, "");
 }
 
 TEST_F(Quiet, ErrorsAreStillPrinted) {
