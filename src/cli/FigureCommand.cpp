@@ -81,7 +81,7 @@ int drawFigure(const FigureOptions& o) {
                         : format == "pdf" ? plot::renderPdf(fig, fonts)
                                           : plot::renderPng(fig, fonts));
   info() << "spacearm: " << run.scenario.name << " / " << run.controller << ": " << o.name << " -> "
-         << file.string() << "\n";
+         << outputName(file) << "\n";
   return 0;
 }
 
@@ -109,7 +109,8 @@ Action addFigureCommand(CLI::App& app) {
                   "Figure height in pt: the panels are stretched alike (default: the report's)")
       ->check(CLI::Range(100.0, 8000.0));
   cmd->add_option("--out", o->out,
-                  "Output file, or a folder for NAME.FORMAT (default: NAME.FORMAT here)");
+                  "Output file, a folder for NAME.FORMAT, or - for the standard output (default: "
+                  "NAME.FORMAT here)");
   addMaxWallOption(*cmd, o->max_wall);
   addQuietOption(*cmd);
   return [o] { return drawFigure(*o); };

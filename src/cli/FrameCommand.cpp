@@ -24,7 +24,8 @@ struct FrameOptions {
 
 int drawFrame(const FrameOptions& o) {
   // --out is checked before anything is run (the default name waits for the row's time).
-  if (outputFile(o.out, "frame.png").extension() != ".png") {
+  const std::filesystem::path checked = outputFile(o.out, "frame.png");
+  if (checked != kStandardOutput && checked.extension() != ".png") {
     std::cerr << "spacearm: frame: --out " << o.out << ": a frame is a PNG (name it .png)\n";
     return 2;
   }
@@ -52,7 +53,7 @@ int drawFrame(const FrameOptions& o) {
                                  report::caseFrameOptions(run.scenario));
   writeOutputFile(file, raster::encodePng(frames.frame(row)));
   info() << "spacearm: " << run.scenario.name << " / " << run.controller << ": row " << row
-         << " (t = " << sim::formatNumber(t[row]) << " s) -> " << file.string() << "\n";
+         << " (t = " << sim::formatNumber(t[row]) << " s) -> " << outputName(file) << "\n";
   return 0;
 }
 
@@ -74,7 +75,8 @@ Action addFrameCommand(CLI::App& app) {
   cmd->add_option("--controller", o->controller,
                   "The run's law (default: fsmpid when the scenario lists it, else its first)");
   cmd->add_option("--out", o->out,
-                  "Output PNG, or a folder for it (default: CONTROLLER-frame-Ts.png here)");
+                  "Output PNG, a folder for it, or - for the standard output (default: "
+                  "CONTROLLER-frame-Ts.png here)");
   addMaxWallOption(*cmd, o->max_wall);
   addQuietOption(*cmd);
   return [o] { return drawFrame(*o); };

@@ -153,6 +153,34 @@ TEST_F(FigureCommand, DefaultOutIsTheNameHereAndOtherFilesAreLeftAlone) {
       spacearm("figure " + kCase + " fig10-error --out " + (dir_ / "no/x.png").string()).status, 2);
 }
 
+TEST_F(FigureCommand, StandardOutputDevicesAndLinksAreWrittenNotReplaced) {
+  const std::string run = (reportDir() / "short-case/fsmpid").string();
+  const std::string svg = readFile(reportDir() / "short-case/fsmpid/fig10-error.svg");
+  // "-" and /dev/stdout on a pipe: the bytes go down the pipe (the messages to stderr, here none).
+  for (const std::string out : {"-", "/dev/stdout"}) {
+    const fs::path piped = dir_ / "piped.svg";
+    const Result r = spacearm("figure " + run + " fig10-error --format svg -q --out " + out +
+                              " | cat > '" + piped.string() + "'");
+    ASSERT_EQ(r.status, 0) << r.out;
+    EXPECT_TRUE(readFile(piped) == svg) << out;
+  }
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status("/dev/stdout")) ||
+              fs::is_character_file(fs::status("/dev/stdout")));
+  // A symbolic link stays one: the file it points to gets the figure.
+  std::ofstream(dir_ / "real.svg") << "old";
+  fs::create_symlink(dir_ / "real.svg", dir_ / "link.svg");
+  ASSERT_EQ(spacearm("figure " + run + " fig10-error --out " + (dir_ / "link.svg").string()).status,
+            0);
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir_ / "link.svg")));
+  EXPECT_TRUE(readFile(dir_ / "real.svg") == svg);
+  // frame: "-" is accepted as a PNG's destination.
+  const Result f = spacearm("frame " + (reportDir() / "short-case").string() +
+                            " --time 1.5 -q --out - | cat > '" + (dir_ / "f.png").string() + "'");
+  ASSERT_EQ(f.status, 0) << f.out;
+  EXPECT_TRUE(readFile(dir_ / "f.png") ==
+              readFile(reportDir() / "short-case/frames/fsmpid-frame.png"));
+}
+
 TEST_F(FigureCommand, FrameAtTheMiddleIsTheReportsFrame) {
   const fs::path report = reportDir();
   // The report's frame is the row nearest the middle of the 3 s run.
