@@ -126,17 +126,23 @@ nlohmann::json metricTables(const nlohmann::json& m) {
       nlohmann::json values = nlohmann::json::array();
       for (const std::string& j : joints)
         values.push_back(metricCell(m["joints"][j].value(e.key, nlohmann::json())));
-      per_joint.push_back({{"name", e.name}, {"unit", pageUnit(e.unit)}, {"values", values}});
+      per_joint.push_back({{"name", e.name},
+                           {"definition", e.definition},
+                           {"unit", pageUnit(e.unit)},
+                           {"values", values}});
     } else if (m.contains(e.key)) {
-      per_run.push_back(
-          {{"name", e.name}, {"unit", pageUnit(e.unit)}, {"value", metricCell(m[e.key])}});
+      per_run.push_back({{"name", e.name},
+                         {"definition", e.definition},
+                         {"unit", pageUnit(e.unit)},
+                         {"value", metricCell(m[e.key])}});
     }
   }
   // A key the catalogue does not know yet is shown under its own name rather than left out.
   for (const auto& [key, v] : m.items())
     if (key != "joints" && key != "case" && key != "controller" && key != "ok" &&
         !sim::findMetric(key))
-      per_run.push_back({{"name", key}, {"unit", ""}, {"value", metricCell(v)}});
+      per_run.push_back(
+          {{"name", key}, {"definition", ""}, {"unit", ""}, {"value", metricCell(v)}});
   return {{"joints", headers}, {"per_joint", per_joint}, {"per_run", per_run}};
 }
 

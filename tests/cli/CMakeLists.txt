@@ -73,6 +73,7 @@ add_dependencies(figure_command_test spacearm)
 spacearm_add_test(list_command_test SOURCES ListCommandTest.cpp
   LIBS spacearm_report spacearm_scenario nlohmann_json::nlohmann_json)
 add_dependencies(list_command_test spacearm)
+target_compile_definitions(list_command_test PRIVATE SPACEARM_DOCS_DIR="${SPACEARM_SOURCE_DIR}/docs")
 
 # `spacearm run`'s lines and summary.json, beside the short case's report.
 spacearm_add_test(run_summary_test SOURCES RunSummaryTest.cpp

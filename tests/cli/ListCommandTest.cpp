@@ -2,6 +2,8 @@
 // factory, the figure registry and the metric catalogue (and that catalogue against metrics.json).
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -91,6 +93,23 @@ TEST(ListCommand, MetricsAreTheCataloguesWithUnits) {
               std::string::npos)
         << rows[i].second;
   }
+}
+
+TEST(ListCommand, EveryCatalogueMetricIsDefinedInTheDocs) {
+  // docs/metrics.md holds the full definitions, a table row per key under "## Per joint" and
+  // "## Per run": none missing, none extra (its model-section measures have their own section).
+  std::ifstream f(std::string(SPACEARM_DOCS_DIR) + "/metrics.md");
+  ASSERT_TRUE(f) << SPACEARM_DOCS_DIR;
+  std::set<std::string> documented;
+  bool run_metrics = false;
+  for (std::string line; std::getline(f, line);) {
+    if (line.rfind("## ", 0) == 0) run_metrics = line.rfind("## Per ", 0) == 0;
+    if (run_metrics && line.rfind("| `", 0) == 0)
+      documented.insert(line.substr(3, line.find('`', 3) - 3));
+  }
+  std::set<std::string> catalogued;
+  for (const auto& m : spacearm::sim::metricCatalog()) catalogued.insert(m.key);
+  EXPECT_EQ(documented, catalogued);
 }
 
 TEST(ListCommand, EverySectionWithoutAnArgument) {

@@ -98,10 +98,12 @@ TEST_F(ReportAnyArm, EveryJointIsInTheTables) {
   EXPECT_FALSE(fs::exists(a() / "comparison" / "bars-iae8.png"));
   const std::string page = readFile(a() / "three-link" / "index.html");
   // The run's metrics: a column per joint, a row per metric.
-  for (const char* cell : {"<th scope=\"col\">joint 2</th><th scope=\"col\">joint 3</th><th "
-                           "scope=\"col\">joint 4</th><th scope=\"col\" class=\"unit\">Unit</th>",
-                           "<th scope=\"row\">integral of absolute error</th>",
-                           "<th scope=\"row\">steady-state error</th>"})
+  for (const char* cell :
+       {"<th scope=\"col\">joint 2</th><th scope=\"col\">joint 3</th><th "
+        "scope=\"col\">joint 4</th><th scope=\"col\" class=\"unit\">Unit</th>",
+        "<th scope=\"row\">integral of absolute error<span",
+        "<th scope=\"row\">steady-state error<span class=\"definition\">max |e_j| "
+        "over the last 10 % of the time since the last reference change</span></th>"})
     EXPECT_TRUE(contains(page, cell)) << cell;
   // Joint 4's IAE in the table is the one of metrics.json.
   const auto m = nlohmann::json::parse(readFile(a() / "three-link" / "ctc" / "metrics.json"));

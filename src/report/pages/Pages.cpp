@@ -70,8 +70,10 @@ const json& caseSchema() {
     "runs": [{"controller": "text", "ok": "bool", "failure?": "text", "trace_csv": "link",
               "metrics_json": "link", "figures": ["fig"], "figure_notes?": ["text"],
               "metrics": {"joints": ["text"],
-                          "per_joint": [{"name": "text", "unit": "text", "values": ["text"]}],
-                          "per_run": [{"name": "text", "unit": "text", "value": "text"}]},
+                          "per_joint": [{"name": "text", "definition": "text", "unit": "text",
+                                         "values": ["text"]}],
+                          "per_run": [{"name": "text", "definition": "text", "unit": "text",
+                                       "value": "text"}]},
               "metrics_note?": "text"}]
   })");
   return schema;

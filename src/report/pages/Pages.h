@@ -75,8 +75,10 @@
 //    "runs": [{"controller": text, "ok": bool, "failure"?: text, "trace_csv": link,
 //              "metrics_json": link, "figures": [fig], "figure_notes"?: [text],
 //              "metrics": {"joints": ["joint 2", ...],
-//                          "per_joint": [{"name": text, "unit": text, "values": [text]}],
-//                          "per_run": [{"name": text, "unit": text, "value": text}]},
+//                          "per_joint": [{"name": text, "definition": text, "unit": text,
+//                                         "values": [text]}],
+//                          "per_run": [{"name": text, "definition": text, "unit": text,
+//                                       "value": text}]},  (sim/MetricCatalog.h's entries)
 //              "metrics_note"?: text}]}  (given: shown instead of the metrics table)
 // All links are relative to the page's own folder.
 // ----------------------------------------------------------------------------------------------

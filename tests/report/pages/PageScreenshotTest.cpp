@@ -223,11 +223,16 @@ json caseFixture() {
           {{"joints", {"joint 2", "joint 3"}},
            {"per_joint",
             {{{"name", "integral of absolute error"},
+              {"definition", "int |e_j| dt"},
               {"unit", "rad s"},
               {"values", {"0.0412", "0.0388"}}},
-             {{"name", "overshoot"}, {"unit", "%"}, {"values", {"2.1", "1.9"}}},
-             {{"name", "settling time"}, {"unit", "s"}, {"values", {"—", "3.12"}}}}},
-           {"per_run", {{{"name", "chattering"}, {"unit", "N m"}, {"value", "0.5"}}}}}}});
+             {{"name", "overshoot"}, {"definition", ""}, {"unit", "%"}, {"values", {"2.1", "1.9"}}},
+             {{"name", "settling time"},
+              {"definition", ""},
+              {"unit", "s"},
+              {"values", {"—", "3.12"}}}}},
+           {"per_run",
+            {{{"name", "chattering"}, {"definition", ""}, {"unit", "N m"}, {"value", "0.5"}}}}}}});
   }
   return {{"title", "Case step"},
           {"index_page", "index.html"},

@@ -62,8 +62,12 @@ std::string readFile(const fs::path& path) {
 json metrics(const std::string& iae) {
   return {{"joints", {"joint 2"}},
           {"per_joint",
-           {{{"name", "integral of absolute error"}, {"unit", "rad s"}, {"values", {iae}}}}},
-          {"per_run", {{{"name", "chattering"}, {"unit", "N m"}, {"value", "0.5"}}}}};
+           {{{"name", "integral of absolute error"},
+             {"definition", "int |e_j| dt"},
+             {"unit", "rad s"},
+             {"values", {iae}}}}},
+          {"per_run",
+           {{{"name", "chattering"}, {"definition", ""}, {"unit", "N m"}, {"value", "0.5"}}}}};
 }
 
 json fig(const std::string& src, const std::string& alt, const std::string& caption) {
