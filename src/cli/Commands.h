@@ -18,5 +18,7 @@ Action addCompareCommand(CLI::App& app);
 Action addFigureCommand(CLI::App& app);
 Action addFrameCommand(CLI::App& app);
 Action addListCommand(CLI::App& app);
+Action addSweepCommand(CLI::App& app);
+Action addMergeCommand(CLI::App& app);
 
 }  // namespace spacearm::cli

@@ -57,19 +57,6 @@ std::vector<std::string> caseEntries(const scenario::Scenario& sc) {
   return entries;
 }
 
-// The scenario's text as read, for its hash in summary.json (as the report's).
-std::string scenarioText(const scenario::Scenario& sc) {
-  const std::string embedded = "embedded:";
-  if (sc.source.rfind(embedded, 0) == 0) {
-    for (const auto& e : scenario::embeddedScenarios())
-      if (e.name == sc.source.substr(embedded.size())) return e.text;
-  }
-  std::ifstream in(sc.source, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 std::string shortNumber(double x) {
   if (!std::isfinite(x)) return "-";
   char buf[32];

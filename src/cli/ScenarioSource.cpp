@@ -1,8 +1,11 @@
 // Picks and loads the scenarios a command works on.
 #include "cli/ScenarioSource.h"
 
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
+#include <sstream>
 
 #include "cli/CommonOptions.h"
 #include "scenario/CaseName.h"
@@ -42,6 +45,26 @@ std::vector<scenario::Scenario> loadScenarioFiles(const std::vector<std::string>
         info() << "spacearm: warning: " << f << ": " << *w << "\n";
   }
   return out;
+}
+
+std::string scenarioText(const scenario::Scenario& sc) {
+  const std::string embedded = "embedded:";
+  if (sc.source.rfind(embedded, 0) == 0) {
+    for (const auto& e : scenario::embeddedScenarios())
+      if (e.name == sc.source.substr(embedded.size())) return e.text;
+  }
+  std::ifstream in(sc.source, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+scenario::Scenario scenarioByWord(const std::string& word) {
+  std::error_code ec;
+  if (std::filesystem::exists(word, ec) || word.find('/') != std::string::npos ||
+      word.find(".toml") != std::string::npos)
+    return loadScenarioFiles({word}).front();
+  return embeddedCase(word);
 }
 
 void checkDistinctNames(const std::vector<scenario::Scenario>& cases) {

@@ -18,6 +18,13 @@ scenario::Scenario embeddedCase(const std::string& name);
 // Every scenario file, loaded before anything runs (their warnings printed to stderr).
 std::vector<scenario::Scenario> loadScenarioFiles(const std::vector<std::string>& files);
 
+// The scenario's text as read (the file's bytes, or the embedded text), for its SHA-256.
+std::string scenarioText(const scenario::Scenario& sc);
+
+// A command's one scenario, as `sweep` takes it: a file when one exists there (or the word looks
+// like a path: "/" or ".toml" in it), else an embedded case by name.
+scenario::Scenario scenarioByWord(const std::string& word);
+
 // Two cases whose names are one folder (letter case aside) are an error at the later one's name.
 void checkDistinctNames(const std::vector<scenario::Scenario>& cases);
 

@@ -10,8 +10,8 @@
 
 namespace {
 
-constexpr const char* kCommands[] = {"dem",     "run",    "fuzzy", "report", "show",
-                                     "compare", "figure", "frame", "list",   "help"};
+constexpr const char* kCommands[] = {"dem",    "run",   "fuzzy", "report", "show",  "compare",
+                                     "figure", "frame", "list",  "sweep",  "merge", "help"};
 
 std::string commandList() {
   std::string out;
@@ -47,6 +47,8 @@ int main(int argc, char** argv) {
   spacearm::cli::Action figure = spacearm::cli::addFigureCommand(app);
   spacearm::cli::Action frame = spacearm::cli::addFrameCommand(app);
   spacearm::cli::Action list = spacearm::cli::addListCommand(app);
+  spacearm::cli::Action sweep = spacearm::cli::addSweepCommand(app);
+  spacearm::cli::Action merge = spacearm::cli::addMergeCommand(app);
   auto* help = app.add_subcommand("help", "Print the help of spacearm, or of one command");
   std::string help_topic;
   help->add_option("command", help_topic, "The command (" + commandList() + ")");
@@ -99,6 +101,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("figure")) return figure();
     if (app.got_subcommand("frame")) return frame();
     if (app.got_subcommand("list")) return list();
+    if (app.got_subcommand("sweep")) return sweep();
+    if (app.got_subcommand("merge")) return merge();
   } catch (const spacearm::scenario::ScenarioError& e) {
     std::cerr << "spacearm: " << e.what() << "\n";
     return 2;

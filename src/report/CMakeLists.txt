@@ -22,6 +22,8 @@ add_library(spacearm_report
   frames/FrameView.cpp
   frames/CaseFrames.cpp
   pages/Pages.cpp
+  sweep/SweepStatistics.cpp
+  sweep/SweepPage.cpp
   audit/AuditedRuns.cpp
   audit/Claims.cpp
   audit/Readings.cpp
@@ -36,7 +38,7 @@ add_library(spacearm_report
   StageClock.cpp)
 target_include_directories(spacearm_report PUBLIC ${SPACEARM_SOURCE_DIR}/src)
 target_link_libraries(spacearm_report
-  PUBLIC spacearm_plot spacearm_render spacearm_scenario nlohmann_json::nlohmann_json
+  PUBLIC spacearm_plot spacearm_render spacearm_scenario spacearm_sweep nlohmann_json::nlohmann_json
   PRIVATE spacearm_files spacearm_resources PkgConfig::Cairo PkgConfig::WebP
           tomlplusplus::tomlplusplus kainjow::mustache spacearm_warnings)
 target_compile_definitions(spacearm_report PRIVATE

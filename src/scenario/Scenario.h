@@ -10,6 +10,7 @@
 
 #include "model/ManipulatorParameters.h"
 #include "plant/PlantKind.h"
+#include "scenario/SweepSettings.h"
 #include "sim/Run.h"
 #include "sim/TorqueProfile.h"
 
@@ -53,6 +54,8 @@ struct Scenario {
   std::optional<model::ManipulatorParameters> estimate;
   std::optional<SourceFile> estimate_urdf;  // the file the estimate was read from, if any
   ReportSettings report;
+  // The [sweep] table, when the file has one (`spacearm sweep` uses its defaults without).
+  std::optional<SweepSettings> sweep;
   // Valid keys that have no effect here, as located messages ("FILE:LINE:COLUMN: KEY: ...").
   std::vector<std::string> warnings;
 };

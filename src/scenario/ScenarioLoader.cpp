@@ -727,6 +727,39 @@ void readReportSettings(const Table& t, Scenario& sc) {
   }
 }
 
+// [sweep]: how many plants `spacearm sweep` draws, how far from the controller's model, which
+// parameters and from which seed.
+SweepSettings readSweepSettings(const Table& t) {
+  t.allowOnly({"runs", "spread", "seed", "parameters", "distribution"});
+  SweepSettings s;
+  s.runs = t.integer("runs", s.runs, closed(1, static_cast<double>(kMaxSweepRuns)));
+  s.spread = t.number("spread", s.spread, closed(0, kMaxSweepSpread));
+  s.seed = static_cast<std::uint64_t>(
+      t.integer("seed", static_cast<long>(s.seed), closed(0, static_cast<double>(kMaxSweepSeed))));
+  if (t.has("parameters")) {
+    const auto names = t.strings("parameters", 0, {});
+    if (names.empty()) t.fail("parameters", "must name at least one of mass, inertia, length");
+    std::vector<std::string> chosen;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const auto& known = sweepParameterNames();
+      const Location& at = t.node("parameters")->as_array()->get(i)->source();
+      const std::string key = t.qualified("parameters") + "[" + std::to_string(i) + "]";
+      if (std::find(known.begin(), known.end(), names[i]) == known.end())
+        t.fail(at, key, "unknown parameter \"" + names[i] + "\" (known: mass, inertia, length)");
+      if (std::find(names.begin(), names.begin() + i, names[i]) != names.begin() + i)
+        t.fail(at, key, "\"" + names[i] + "\" is listed twice");
+    }
+    // Kept in the one order of sweepParameterNames(): the same set is the same sweep.
+    for (const auto& n : sweepParameterNames())
+      if (std::find(names.begin(), names.end(), n) != names.end()) chosen.push_back(n);
+    s.parameters = chosen;
+  }
+  s.distribution = t.string("distribution", s.distribution);
+  if (s.distribution != "uniform")
+    t.fail("distribution", "must be \"uniform\" (got \"" + s.distribution + "\")");
+  return s;
+}
+
 // Keys that only one kind of run reads are errors in a scenario without that kind of run:
 // prescribed torques need the open-loop run, references and the rest need a controller.
 void checkModeKeys(const Table& top, const Scenario& sc) {
@@ -738,7 +771,7 @@ void checkModeKeys(const Table& top, const Scenario& sc) {
              "prescribed torques only drive the \"open-loop\" run, which `controllers` does not "
              "list (add \"open-loop\" to it, or remove [[torque]])");
   if (!closed_loop)
-    for (const char* key : {"reference", "disturbance", "control", "estimate"})
+    for (const char* key : {"reference", "disturbance", "control", "estimate", "sweep"})
       if (top.has(key))
         top.fail(key, std::string("only applies to closed-loop runs, and `controllers` lists "
                                   "none (e.g. controllers = [\"fsmpid\"])"));
@@ -794,7 +827,7 @@ Scenario readScenario(const toml::table& root, const std::string& file) {
   const Table top(root, "", file);
   top.allowOnly({"name", "description", "plant", "duration", "output_interval", "integrator",
                  "system", "initial", "torque", "controllers", "reference", "disturbance",
-                 "control", "estimate", "report"});
+                 "control", "estimate", "report", "sweep"});
   Scenario sc;
   sc.source = file;
   readIdentity(top, sc);
@@ -814,6 +847,7 @@ Scenario readScenario(const toml::table& root, const std::string& file) {
   if (auto c = top.table("control")) readControl(*c, sc);
   if (auto e = top.table("estimate")) sc.estimate = readEstimate(*e, sc.system, sc.estimate_urdf);
   if (auto r = top.table("report")) readReportSettings(*r, sc);
+  if (auto s = top.table("sweep")) sc.sweep = readSweepSettings(*s);
   return sc;
 }
 

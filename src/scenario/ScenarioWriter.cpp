@@ -187,6 +187,16 @@ void writeReportSettings(std::ostream& o, const ReportSettings& r) {
     o << "view = " << quoted(r.view) << "\n";
 }
 
+// Only when the file had one: [sweep] changes no run, and a report's scenario.toml stays as it was.
+void writeSweepSettings(std::ostream& o, const std::optional<SweepSettings>& s) {
+  if (!s) return;
+  o << "\n[sweep]\nruns = " << s->runs << "\nspread = " << num(s->spread) << "\nseed = " << s->seed
+    << "\nparameters = [";
+  for (std::size_t k = 0; k < s->parameters.size(); ++k)
+    o << (k ? ", " : "") << quoted(s->parameters[k]);
+  o << "]\ndistribution = " << quoted(s->distribution) << "\n";
+}
+
 }  // namespace
 
 std::string resolvedScenarioToml(const Scenario& sc) {
@@ -240,6 +250,7 @@ std::string resolvedScenarioToml(const Scenario& sc) {
     if (sc.estimate) writeBodies(o, "estimate", *sc.estimate);
   }
   writeReportSettings(o, sc.report);
+  writeSweepSettings(o, sc.sweep);
   return o.str();
 }
 

@@ -74,6 +74,20 @@ const json& caseSchema() {
   return schema;
 }
 
+const json& sweepSchema() {
+  static const json schema = json::parse(R"({
+    "title": "text", "summary": "text",
+    "metrics": [{"name": "text", "how": "text", "plot?": "fig", "note?": "text"}],
+    "controllers": [{"name": "text", "ok_runs": "text", "failed_runs": "text",
+                     "worst": [{"run": "text", "iae": "value", "overshoot": "value",
+                                "peak_torque": "value", "command": "text"}]}],
+    "any_failed": "bool",
+    "failed": [{"controller": "text", "run": "text", "reason": "text", "command": "text"}],
+    "meta": [{"key": "text", "value": "text"}]
+  })");
+  return schema;
+}
+
 const json& figureSchema() {
   static const json schema = json::parse(R"({"src": "link", "alt": "text", "caption?": "text"})");
   return schema;
@@ -334,6 +348,10 @@ std::string Pages::renderIndex(const json& context) const {
 
 std::string Pages::renderCase(const json& context) const {
   return render("case.html.mustache", caseSchema(), context);
+}
+
+std::string Pages::renderSweep(const json& context) const {
+  return render("sweep.html.mustache", sweepSchema(), context);
 }
 
 std::string Pages::render(const std::string& name, const json& schema, const json& context) const {

@@ -72,6 +72,15 @@
 //              "metrics_json": link, "figures": [fig], "figure_notes"?: [text],
 //              "metrics": [{"name": text, "value": value}],
 //              "metrics_note"?: text}]}  (given: shown instead of the metrics table)
+// sweep (renderSweep):
+//   {"title": text, "summary": text,
+//    "metrics": [{"name": text, "how": text, "plot"?: fig, "note"?: text}],
+//    "controllers": [{"name": text, "ok_runs": text, "failed_runs": text,
+//                     "worst": [{"run": text, "iae", "overshoot", "peak_torque": value,
+//                                "command": text}]}],
+//    "any_failed": bool,
+//    "failed": [{"controller": text, "run": text, "reason": text, "command": text}],
+//    "meta": [{"key": text, "value": text}]}
 // All links are relative to the page's own folder.
 // ----------------------------------------------------------------------------------------------
 //
@@ -120,6 +129,7 @@ class Pages {
 
   std::string renderIndex(const nlohmann::json& context) const;
   std::string renderCase(const nlohmann::json& context) const;
+  std::string renderSweep(const nlohmann::json& context) const;
 
  private:
   std::string render(const std::string& template_name, const nlohmann::json& schema,

@@ -1,0 +1,14 @@
+// The runs table as CSV: the database's columns in its order, one row per controller and run.
+#pragma once
+
+#include <string>
+
+#include "sweep/SweepDatabase.h"
+
+namespace spacearm::sweep {
+
+// Header and rows in SweepData's order; numbers in the shortest form that reads back exactly,
+// NULL as an empty field; text fields quoted when they hold a comma, quote or line break.
+std::string runsCsv(const SweepData& data);
+
+}  // namespace spacearm::sweep

@@ -1,0 +1,116 @@
+// A sweep's run: draw, simulate, flatten the metrics.
+#include "sweep/SweepRun.h"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "scenario/ScenarioRun.h"
+#include "sim/MetricCatalog.h"
+#include "sweep/PlantDraws.h"
+
+namespace spacearm::sweep {
+
+namespace {
+
+const model::ManipulatorParameters& controllerModel(const scenario::Scenario& sc) {
+  return sc.estimate ? *sc.estimate : sc.system;
+}
+
+std::optional<double> jointMetric(const sim::JointMetrics& j, const std::string& key) {
+  if (key == "iae") return j.iae;
+  if (key == "ise") return j.ise;
+  if (key == "itae") return j.itae;
+  if (key == "overshoot_pct") return j.overshoot_pct;
+  if (key == "settling_time_s") return j.settling_time_s;
+  if (key == "steady_state_error_tail") return j.steady_state_error_tail;
+  if (key == "peak_torque") return j.peak_torque;
+  throw std::logic_error("sweep: no joint metric " + key);
+}
+
+std::optional<double> runMetric(const sim::RunMetrics& m, const std::string& key) {
+  if (key == "effort") return m.effort;
+  if (key == "chattering") return m.chattering;
+  if (key == "base_rotation_max") return m.base_rotation_max;
+  if (key == "base_rotation_final") return m.base_rotation_final;
+  if (key == "disturbance_peak") return m.disturbance_peak;
+  if (key == "recovery_time_s") return m.recovery_time_s;
+  if (key == "time_outside_boundary_s") return m.time_outside_boundary_s;
+  if (key == "dV_rising_share") return m.dV_rising_share;
+  if (key == "dVM_rising_share") return m.dVM_rising_share;
+  throw std::logic_error("sweep: no run metric " + key);
+}
+
+}  // namespace
+
+std::vector<std::string> sweptControllers(const scenario::Scenario& sc) {
+  std::vector<std::string> out;
+  for (const auto& c : sc.controllers)
+    if (c != "open-loop") out.push_back(c);
+  return out;
+}
+
+SweepColumns sweepColumns(const scenario::Scenario& sc, const scenario::SweepSettings& s) {
+  SweepColumns c;
+  c.draws = drawColumns(controllerModel(sc).bodies.size(), s.parameters);
+  const int joints = sc.system.armLinkCount();
+  for (const auto& e : sim::metricCatalog()) {
+    if (e.per_joint)
+      for (int j = 0; j < joints; ++j)
+        c.metrics.push_back(std::string(e.key) + "_" + std::to_string(j + 2));
+    else
+      c.metrics.push_back(e.key);
+  }
+  return c;
+}
+
+scenario::Scenario drawnScenario(const scenario::Scenario& sc, const scenario::SweepSettings& s,
+                                 long k) {
+  scenario::Scenario d = sc;
+  const model::ManipulatorParameters& model = controllerModel(sc);
+  d.estimate = model;
+  d.system = drawnPlant(model, drawFactors(runSeed(s.seed, k), model.bodies.size(), s.spread),
+                        s.parameters);
+  return d;
+}
+
+RunRow runSweepRun(const scenario::Scenario& sc, const scenario::SweepSettings& s,
+                   const SweepColumns& columns, const std::string& controller, long k,
+                   double max_wall) {
+  RunRow row;
+  row.run = k;
+  row.controller = controller;
+  row.seed = runSeed(s.seed, k);
+  scenario::Scenario d = drawnScenario(sc, s, k);
+  d.run.max_wall_seconds = max_wall;
+  row.draws = drawValues(d.system, s.parameters);
+  const auto start = std::chrono::steady_clock::now();
+  const scenario::ControllerRun run = scenario::runController(d, controller);
+  row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  row.ok = run.result.ok && run.metrics.has_value();
+  if (!run.result.ok)
+    row.reason = run.result.failure;
+  else if (!run.metrics)
+    row.reason = "the run gave no metrics (fewer than two samples)";
+  // The metrics' keys come from the catalogue: "iae_2" is key "iae" of joint 2.
+  const int joints = sc.system.armLinkCount();
+  row.metrics.assign(columns.metrics.size(), std::nullopt);
+  if (row.ok) {
+    std::size_t i = 0;
+    for (const auto& e : sim::metricCatalog()) {
+      if (e.per_joint)
+        for (int j = 0; j < joints; ++j)
+          row.metrics[i++] = jointMetric(run.metrics->joints[j], e.key);
+      else
+        row.metrics[i++] = runMetric(*run.metrics, e.key);
+    }
+  }
+  return row;
+}
+
+std::vector<long> shardRuns(long runs, long index, long count) {
+  std::vector<long> out;
+  for (long k = index - 1; k < runs; k += count) out.push_back(k);
+  return out;
+}
+
+}  // namespace spacearm::sweep
