@@ -62,7 +62,12 @@ sweep::SweepData merged(const std::vector<std::string>& parts) {
   std::vector<sweep::SweepData> read;
   std::vector<std::string> where;
   for (const auto& p : parts) {
-    where.push_back(databaseOf(p).string());
+    const std::string db = databaseOf(p).string();
+    std::error_code ec;
+    for (const auto& w : where)
+      if (std::filesystem::equivalent(w, db, ec))
+        throw sweep::SweepError(db + ": given twice (as " + w + ")");
+    where.push_back(db);
     read.push_back(sweep::readSweepDatabase(where.back()));
   }
   const sweep::SweepData& first = read.front();

@@ -118,8 +118,8 @@ sweep::SweepMeta metaOf(const scenario::Scenario& sc, const scenario::SweepSetti
 }
 
 // The row as one JSON object: what --only-run prints, every column but the wall time.
-nlohmann::json rowJson(const sweep::SweepColumns& c, const sweep::RunRow& r) {
-  nlohmann::json j = nlohmann::json::object();
+nlohmann::ordered_json rowJson(const sweep::SweepColumns& c, const sweep::RunRow& r) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
   j["run"] = r.run;
   j["controller"] = r.controller;
   char seed[24];
@@ -127,10 +127,12 @@ nlohmann::json rowJson(const sweep::SweepColumns& c, const sweep::RunRow& r) {
   j["seed"] = seed;
   for (std::size_t i = 0; i < c.draws.size(); ++i) j[c.draws[i]] = r.draws[i];
   for (std::size_t i = 0; i < c.metrics.size(); ++i)
-    j[c.metrics[i]] = r.metrics[i] && std::isfinite(*r.metrics[i]) ? nlohmann::json(*r.metrics[i])
-                                                                   : nlohmann::json(nullptr);
+    j[c.metrics[i]] = r.metrics[i] && std::isfinite(*r.metrics[i])
+                          ? nlohmann::ordered_json(*r.metrics[i])
+                          : nlohmann::ordered_json(nullptr);
   j["status"] = r.ok ? "ok" : "failed";
   j["reason"] = r.reason;
+  j["steps"] = r.steps;
   return j;
 }
 

@@ -734,8 +734,12 @@ SweepSettings readSweepSettings(const Table& t) {
   SweepSettings s;
   s.runs = t.integer("runs", s.runs, closed(1, static_cast<double>(kMaxSweepRuns)));
   s.spread = t.number("spread", s.spread, closed(0, kMaxSweepSpread));
-  s.seed = static_cast<std::uint64_t>(
-      t.integer("seed", static_cast<long>(s.seed), closed(0, static_cast<double>(kMaxSweepSeed))));
+  // Any TOML integer within +-2^53 reads (asNumber); a seed is one of the non-negative ones.
+  const long seed = t.integer("seed", static_cast<long>(s.seed), closed(-1e300, 1e300));
+  if (seed < 0)
+    t.fail("seed", "must be a whole number from 0 to 2^53 = 9007199254740992 (got " +
+                       std::to_string(seed) + ")");
+  s.seed = static_cast<std::uint64_t>(seed);
   if (t.has("parameters")) {
     const auto names = t.strings("parameters", 0, {});
     if (names.empty()) t.fail("parameters", "must name at least one of mass, inertia, length");

@@ -26,7 +26,7 @@ std::string runsCsv(const SweepData& data) {
   std::string out = "run,controller,seed";
   for (const auto& c : data.columns.draws) out += "," + c;
   for (const auto& c : data.columns.metrics) out += "," + c;
-  out += ",status,reason,wall_s\n";
+  out += ",status,reason,steps,wall_s\n";
   for (const RunRow& r : data.rows) {
     char seed[24];
     std::snprintf(seed, sizeof seed, "%016llx", static_cast<unsigned long long>(r.seed));
@@ -34,7 +34,7 @@ std::string runsCsv(const SweepData& data) {
     for (double x : r.draws) out += "," + number(x);
     for (const auto& x : r.metrics) out += "," + number(x);
     out += std::string(",") + (r.ok ? "ok" : "failed") + "," + field(r.reason) + "," +
-           sim::formatNumber(r.wall_s) + "\n";
+           std::to_string(r.steps) + "," + sim::formatNumber(r.wall_s) + "\n";
   }
   return out;
 }

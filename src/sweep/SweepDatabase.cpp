@@ -16,7 +16,7 @@ namespace {
 
 // The first and last columns of the runs table; the drawn parameters and the metrics between.
 const std::vector<std::string> kLeading = {"run", "controller", "seed"};
-const std::vector<std::string> kTrailing = {"status", "reason", "wall_s"};
+const std::vector<std::string> kTrailing = {"status", "reason", "steps", "wall_s"};
 
 std::string joined(const std::vector<std::string>& v) {
   std::string out;
@@ -128,7 +128,8 @@ void writeSweepDatabase(const std::filesystem::path& path, const SweepData& data
   for (const auto& c : data.columns.draws) create += ", " + quotedName(c) + " REAL";
   for (const auto& c : data.columns.metrics) create += ", " + quotedName(c) + " REAL";
   create +=
-      ", status TEXT NOT NULL, reason TEXT NOT NULL, wall_s REAL NOT NULL, "
+      ", status TEXT NOT NULL, reason TEXT NOT NULL, steps INTEGER NOT NULL, "
+      "wall_s REAL NOT NULL, "
       "PRIMARY KEY (controller, run))";
   db.exec(create);
 
@@ -157,6 +158,7 @@ void writeSweepDatabase(const std::filesystem::path& path, const SweepData& data
     for (const auto& x : r.metrics) db.bind(run.get(), i++, x);
     db.bind(run.get(), i++, std::string(r.ok ? "ok" : "failed"));
     db.bind(run.get(), i++, r.reason);
+    sqlite3_bind_int64(run.get(), i++, r.steps);
     sqlite3_bind_double(run.get(), i++, r.wall_s);
     db.step(run.get());
   }
@@ -221,6 +223,7 @@ SweepData readSweepDatabase(const std::filesystem::path& path) {
     for (std::size_t k = 0; k < data.columns.metrics.size(); ++k) r.metrics.push_back(number(i++));
     r.ok = text(i++) == "ok";
     r.reason = text(i++);
+    r.steps = static_cast<long>(sqlite3_column_int64(s.get(), i++));
     r.wall_s = number(i++).value_or(0);
     data.rows.push_back(std::move(r));
   }

@@ -87,6 +87,7 @@ RunRow runSweepRun(const scenario::Scenario& sc, const scenario::SweepSettings& 
   const scenario::ControllerRun run = scenario::runController(d, controller);
   row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   row.ok = run.result.ok && run.metrics.has_value();
+  row.steps = run.result.steps;
   if (!run.result.ok)
     row.reason = run.result.failure;
   else if (!run.metrics)

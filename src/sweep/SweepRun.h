@@ -27,6 +27,7 @@ struct RunRow {
   std::vector<std::optional<double>> metrics;  // none: not applicable, or the run failed
   bool ok = true;
   std::string reason;  // why it failed ("" when ok)
+  long steps = 0;      // integrator steps taken (to the end, or to where it stopped)
   double wall_s = 0;   // wall time of the run: not reproducible, left out of every comparison
 };
 

@@ -14,3 +14,6 @@ spacearm_add_test(report_test
 # Needs Debian's chromium at /usr/bin/chromium (skips, saying so, without it).
 spacearm_add_test(report_screenshot_test SOURCES pages/PageScreenshotTest.cpp
   LIBS spacearm_report spacearm_files PkgConfig::Cairo)
+# The sweep page: box-plot statistics and ECDFs, the figures and the page from rows.
+spacearm_add_test(report_sweep_test SOURCES sweep/SweepStatisticsTest.cpp sweep/SweepPageTest.cpp
+  LIBS spacearm_report)

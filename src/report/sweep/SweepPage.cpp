@@ -71,6 +71,13 @@ std::string shellWord(const std::string& s) {
   return out + "'";
 }
 
+// "mass,inertia" as "mass, inertia".
+std::string listed(std::string s) {
+  for (std::size_t i = s.find(','); i != std::string::npos; i = s.find(',', i + 2))
+    s.insert(i + 1, " ");
+  return s;
+}
+
 }  // namespace
 
 const std::vector<SweepMetric>& sweepPageMetrics() {
@@ -109,7 +116,7 @@ plot::Figure sweepMetricFigure(const sweep::SweepData& data, const SweepMetric& 
   // Narrow enough that two sit side by side with their tick labels above 11 px on the page.
   fig.width = 340;
   plot::Panel box;
-  box.title = "box plots (whiskers at 1.5 IQR, outliers as dots)";
+  box.title = "box plot";
   box.bars = plot::BarChart{controllers, {}};
   box.y.label = label(m);
   box.legend = plot::LegendPlacement::Hidden;
@@ -177,9 +184,10 @@ std::string writeSweepPage(
   const auto controllers = controllersOf(data);
   json ctx;
   ctx["title"] = "Sweep of " + meta("scenario_name");
-  ctx["summary"] = meta("runs") + " runs per controller; each plant's " + meta("parameters") +
-                   " drawn (" + meta("distribution") + ") within \u00b1" + meta("spread") +
-                   " of the controller's model; seed " + meta("seed") + ".";
+  ctx["summary"] = meta("runs") + " runs per controller; each plant's " +
+                   listed(meta("parameters")) + " drawn (" + meta("distribution") +
+                   ") within \u00b1" + meta("spread") + " of the controller's model; seed " +
+                   meta("seed") + ".";
 
   json metrics = json::array();
   for (const SweepMetric& m : sweepPageMetrics()) {
