@@ -85,3 +85,14 @@ spacearm_add_test(report_parts_test SOURCES ReportPartsTest.cpp
   LIBS nlohmann_json::nlohmann_json PROPERTIES FIXTURES_REQUIRED short_case_reports)
 target_compile_definitions(report_parts_test PRIVATE SPACEARM_REPORTS_DIR="${reports_dir}")
 add_dependencies(report_parts_test spacearm)
+
+# `spacearm sweep` and `merge` through the executable: the CSV against the database, --only-run
+# against its row, a failed run recorded, bad input refused.
+spacearm_add_test(sweep_command_test SOURCES SweepCommandTest.cpp
+  LIBS spacearm_sweep nlohmann_json::nlohmann_json)
+add_dependencies(sweep_command_test spacearm)
+# A sweep in 4 shards through GNU parallel, merged, against the unsharded sweep.
+add_test(NAME SweepShards.MergedEqualsUnsharded
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/SweepShards.sh $<TARGET_FILE:spacearm> ${SPACEARM_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/sweep-shards)
+set_tests_properties(SweepShards.MergedEqualsUnsharded PROPERTIES TIMEOUT 600)
