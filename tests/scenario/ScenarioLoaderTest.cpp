@@ -1,5 +1,6 @@
 // Scenario files: the values they set, and the located message for each kind of mistake.
 #include "scenario/ScenarioLoader.h"
+#include "scenario/ScenarioWriter.h"
 
 #include <gtest/gtest.h>
 
@@ -138,6 +139,47 @@ TEST(EmbeddedScenarios, AreTheAssetFilesAndAllParse) {
     EXPECT_EQ(sc.source, "embedded:" + e.name);
   }
   EXPECT_THROW(embeddedScenario("nope"), std::out_of_range);
+}
+
+}  // namespace
+}  // namespace spacearm::scenario
+
+namespace spacearm::scenario {
+namespace {
+
+TEST(ScenarioLoaderSweep, ReadsTheSweepTableWithItsDefaults) {
+  const Scenario none = parseScenario("controllers = [\"pid\"]\n", "a.toml");
+  EXPECT_FALSE(none.sweep);
+  const Scenario sc = parseScenario(
+      "controllers = [\"pid\"]\n[sweep]\nruns = 7\nparameters = [\"length\", \"mass\"]\n",
+      "a.toml");
+  ASSERT_TRUE(sc.sweep);
+  EXPECT_EQ(sc.sweep->runs, 7);
+  EXPECT_EQ(sc.sweep->spread, 0.2);
+  EXPECT_EQ(sc.sweep->seed, 1u);
+  EXPECT_EQ(sc.sweep->distribution, "uniform");
+  // Kept in the one order (mass, inertia, length), whatever the file's.
+  EXPECT_EQ(sc.sweep->parameters, (std::vector<std::string>{"mass", "length"}));
+  const Scenario big = parseScenario(
+      "controllers = [\"pid\"]\n[sweep]\nseed = 9007199254740992\nspread = 0.95\n", "a.toml");
+  EXPECT_EQ(big.sweep->seed, std::uint64_t{1} << 53);
+}
+
+TEST(ScenarioLoaderSweep, TheResolvedScenarioKeepsTheSweepTable) {
+  const Scenario sc = parseScenario(
+      "controllers = [\"pid\"]\n[sweep]\nruns = 3\nspread = 0.125\nseed = 77\nparameters = "
+      "[\"inertia\"]\n",
+      "a.toml");
+  const Scenario back = parseScenario(resolvedScenarioToml(sc), "b.toml");
+  ASSERT_TRUE(back.sweep);
+  EXPECT_EQ(back.sweep->runs, 3);
+  EXPECT_EQ(back.sweep->spread, 0.125);
+  EXPECT_EQ(back.sweep->seed, 77u);
+  EXPECT_EQ(back.sweep->parameters, std::vector<std::string>{"inertia"});
+  // Without a [sweep] table, none is written.
+  EXPECT_EQ(
+      resolvedScenarioToml(parseScenario("controllers = [\"pid\"]\n", "a.toml")).find("[sweep]"),
+      std::string::npos);
 }
 
 }  // namespace
