@@ -96,3 +96,8 @@ add_test(NAME SweepShards.MergedEqualsUnsharded
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/SweepShards.sh $<TARGET_FILE:spacearm> ${SPACEARM_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/sweep-shards)
 set_tests_properties(SweepShards.MergedEqualsUnsharded PROPERTIES TIMEOUT 600)
+# examples/slurm/sweep.sbatch with a stand-in sbatch: the array, the merge after it, the same page.
+add_test(NAME SlurmExample.SubmitsTheArrayAndTheMergeAfterIt
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/SlurmExample.sh $<TARGET_FILE:spacearm> ${SPACEARM_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/slurm-example)
+set_tests_properties(SlurmExample.SubmitsTheArrayAndTheMergeAfterIt PROPERTIES TIMEOUT 600)
