@@ -122,7 +122,7 @@ plot::Figure sweepMetricFigure(const sweep::SweepData& data, const SweepMetric& 
   box.legend = plot::LegendPlacement::Hidden;
   box.height = 210;
   plot::Panel ecdf;
-  ecdf.title = "empirical CDF";
+  ecdf.title = "empirical CDF (colours as above)";
   ecdf.x.label = label(m);
   ecdf.y.label = "share of runs";
   ecdf.y.min = 0;
@@ -160,7 +160,8 @@ plot::Figure sweepMetricFigure(const sweep::SweepData& data, const SweepMetric& 
     box.y.min = lo - pad;
     box.y.max = hi + pad;
   }
-  ecdf.legend = plot::LegendPlacement::LowerRight;
+  // The box plot above names the controllers in the same colours: the steps keep the width.
+  ecdf.legend = plot::LegendPlacement::Hidden;
   fig.panels = {box, ecdf};
   return fig;
 }
