@@ -155,7 +155,9 @@ int onlyRun(const scenario::Scenario& sc, const scenario::SweepSettings& s,
   }
   int failed = 0;
   for (const auto& c : controllers) {
-    const sweep::RunRow row = sweep::runSweepRun(sc, s, columns, c, o.only_run, o.max_wall);
+    scenario::ControllerRun run;
+    const sweep::RunRow row =
+        sweep::runSweepRun(sc, s, columns, c, o.only_run, o.max_wall, staging ? &run : nullptr);
     std::cout << rowJson(columns, row).dump() << std::endl;
     if (!row.ok) {
       ++failed;
@@ -163,10 +165,6 @@ int onlyRun(const scenario::Scenario& sc, const scenario::SweepSettings& s,
                 << ": FAILED: " << row.reason << "\n";
     }
     if (staging) {
-      // The same simulation again, for its trace: a run is deterministic.
-      scenario::Scenario d = sweep::drawnScenario(sc, s, o.only_run);
-      d.run.max_wall_seconds = o.max_wall;
-      const scenario::ControllerRun run = scenario::runController(d, c);
       staging->write(std::filesystem::path(c) / "trace.csv", run.result.trace.toCsv());
       staging->write(std::filesystem::path(c) / "metrics.json",
                      report::metricsFile(report::metricsJson(sc.name, c, run.result.ok,

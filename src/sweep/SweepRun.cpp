@@ -75,7 +75,7 @@ scenario::Scenario drawnScenario(const scenario::Scenario& sc, const scenario::S
 
 RunRow runSweepRun(const scenario::Scenario& sc, const scenario::SweepSettings& s,
                    const SweepColumns& columns, const std::string& controller, long k,
-                   double max_wall) {
+                   double max_wall, scenario::ControllerRun* run_out) {
   RunRow row;
   row.run = k;
   row.controller = controller;
@@ -105,6 +105,7 @@ RunRow runSweepRun(const scenario::Scenario& sc, const scenario::SweepSettings& 
         row.metrics[i++] = runMetric(*run.metrics, e.key);
     }
   }
+  if (run_out) *run_out = run;
   return row;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "scenario/Scenario.h"
+#include "scenario/ScenarioRun.h"
 #include "scenario/SweepSettings.h"
 
 namespace spacearm::sweep {
@@ -42,10 +43,11 @@ scenario::Scenario drawnScenario(const scenario::Scenario& sc, const scenario::S
                                  long k);
 
 // Run k for `controller`, its metrics flattened into `columns.metrics`' order. Never throws: a
-// run that fails is a row with ok = false and its reason.
+// run that fails is a row with ok = false and its reason. `run`, when given, receives the run
+// itself (its trace, for writing it out).
 RunRow runSweepRun(const scenario::Scenario& sc, const scenario::SweepSettings& s,
                    const SweepColumns& columns, const std::string& controller, long k,
-                   double max_wall);
+                   double max_wall, scenario::ControllerRun* run = nullptr);
 
 // The indices of the runs of shard `index` (1-based) of `count`: k with k % count == index - 1.
 std::vector<long> shardRuns(long runs, long index, long count);

@@ -103,6 +103,14 @@ TEST(SweepCommand, OnlyRunGivesTheSameMetricsAsItsRowInTheSweep) {
   EXPECT_EQ(m["joints"]["2"]["iae"].get<double>(), *row.metrics[column(d, "iae_2")]);
   EXPECT_TRUE(fs::exists(dir / "r5/pid/trace.csv"));
   EXPECT_TRUE(fs::exists(dir / "r5/scenario.toml"));
+  // The drawn scenario, run by `run`, is that run again.
+  const Result again = spacearm("run '" + (dir / "r5/scenario.toml").string() + "' --out '" +
+                                (dir / "again").string() + "' -q");
+  ASSERT_EQ(again.status, 0) << again.out;
+  const nlohmann::json a = nlohmann::json::parse(readFile(dir / "again/pid/metrics.json"));
+  EXPECT_EQ(a["joints"]["3"]["peak_torque"].get<double>(),
+            *row.metrics[column(d, "peak_torque_3")]);
+  EXPECT_EQ(a["chattering"].get<double>(), *row.metrics[column(d, "chattering")]);
   // Without --controller: a line per controller.
   const Result both = spacearm("sweep '" + kCase + "' --only-run 2");
   ASSERT_EQ(both.status, 0) << both.out;
