@@ -10,7 +10,8 @@ case=$src/tests/cli/sweep-case.toml
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || fail "cannot make $work"
 
 "$exe" sweep "$case" --out whole --jobs 2 --format csv -q || fail "unsharded sweep: exit $?"
-parallel -j2 --halt now,fail=1 "$exe" sweep "$case" --shard {}/4 --out parts/{} --jobs 1 -q \
+# --will-cite: no notice on a terminal; HOME: parallel keeps its ~/.parallel in the work dir.
+HOME=$work parallel --will-cite -j2 --halt now,fail=1 "$exe" sweep "$case" --shard {}/4 --out parts/{} --jobs 1 -q \
   ::: 1 2 3 4 || fail "a shard failed"
 for k in 1 2 3 4; do
   [ -f parts/$k/sweep.sqlite ] || fail "shard $k wrote no sweep.sqlite"
