@@ -25,6 +25,7 @@ add_library(spacearm_report
   sweep/SweepStatistics.cpp
   sweep/SweepPage.cpp
   audit/AuditedRuns.cpp
+  pages/FigureContext.cpp
   audit/Claims.cpp
   audit/Readings.cpp
   audit/Sha256.cpp

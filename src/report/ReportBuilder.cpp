@@ -23,6 +23,7 @@
 #include "report/audit/Provenance.h"
 #include "report/audit/Readings.h"
 #include "report/audit/Sha256.h"
+#include "report/figures/FigureSlots.h"
 #include "report/figures/FuzzyFigures.h"
 #include "report/figures/ModelFigures.h"
 #include "report/figures/RunFigureChoice.h"
@@ -31,15 +32,18 @@
 #include "report/files/AtomicFile.h"
 #include "report/frames/ArmFrames.h"
 #include "report/frames/CaseFrames.h"
+#include "report/pages/FigureContext.h"
 #include "report/pages/Pages.h"
 #include "report/plot/Fonts.h"
 #include "report/plot/Output.h"
 #include "report/plot/TextFormat.h"
 #include "report/raster/Png.h"
+#include "report/render/Filmstrip.h"
 #include "report/render/RendererCache.h"
 #include "scenario/CaseName.h"
 #include "scenario/ScenarioWriter.h"
 #include "sim/ControlledDrive.h"
+#include "sim/MetricCatalog.h"
 
 namespace spacearm::report {
 
@@ -98,20 +102,42 @@ std::vector<double> edgeTimes(const scenario::Scenario& sc) {
   return all;
 }
 
-nlohmann::json metricRows(const nlohmann::json& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (const std::string& joint : jointKeys(m["joints"].size()))
-    for (const auto& [key, v] : m["joints"][joint].items())
-      rows.push_back({{"name", key + " (joint " + joint + ")"},
-                      {"value", v.is_number() ? sci(v.get<double>()) : std::string("—")}});
-  for (const auto& [key, v] : m.items()) {
-    if (key == "joints" || key == "case" || key == "controller" || key == "ok") continue;
-    rows.push_back(
-        {{"name", key},
-         {"value", v.is_number() ? sci(v.get<double>())
-                                 : std::string(v.is_string() ? v.get<std::string>() : "—")}});
+// A metric's unit as a page writes it (the catalogue's "rad^2 s" as "rad² s").
+std::string pageUnit(std::string unit) {
+  for (std::size_t at; (at = unit.find("^2")) != std::string::npos;) unit.replace(at, 2, "\u00b2");
+  return unit;
+}
+
+std::string metricCell(const nlohmann::json& v) {
+  return v.is_number()   ? shortNumber(v.get<double>())
+         : v.is_string() ? v.get<std::string>()
+                         : std::string("—");
+}
+
+// A run's metrics as its page shows them, named and with their units (sim/MetricCatalog.h): the
+// per-joint ones with a column per joint, then the run's own.
+nlohmann::json metricTables(const nlohmann::json& m) {
+  const std::vector<std::string> joints = jointKeys(m["joints"].size());
+  nlohmann::json headers = nlohmann::json::array(), per_joint = nlohmann::json::array(),
+                 per_run = nlohmann::json::array();
+  for (const std::string& j : joints) headers.push_back("joint " + j);
+  for (const sim::MetricEntry& e : sim::metricCatalog()) {
+    if (e.per_joint) {
+      nlohmann::json values = nlohmann::json::array();
+      for (const std::string& j : joints)
+        values.push_back(metricCell(m["joints"][j].value(e.key, nlohmann::json())));
+      per_joint.push_back({{"name", e.name}, {"unit", pageUnit(e.unit)}, {"values", values}});
+    } else if (m.contains(e.key)) {
+      per_run.push_back(
+          {{"name", e.name}, {"unit", pageUnit(e.unit)}, {"value", metricCell(m[e.key])}});
+    }
   }
-  return rows;
+  // A key the catalogue does not know yet is shown under its own name rather than left out.
+  for (const auto& [key, v] : m.items())
+    if (key != "joints" && key != "case" && key != "controller" && key != "ok" &&
+        !sim::findMetric(key))
+      per_run.push_back({{"name", key}, {"unit", ""}, {"value", metricCell(v)}});
+  return {{"joints", headers}, {"per_joint", per_joint}, {"per_run", per_run}};
 }
 
 // Frames of the paper's controller's run (or the first that finished): the free-floating system
@@ -140,24 +166,29 @@ nlohmann::json writeCaseFrames(const ReportCase& rc, const fs::path& case_dir,
                            raster::encodePng(frames.frame(frames.middleRow())));
     files::writeFileAtomic(case_dir / "frames" / files.filmstrip,
                            raster::encodePng(frames.filmstrip(instants)));
-    return {{"frame", figureJson("frames/" + files.frame, "arm frame" + who,
-                                 "Mid-run: the free-floating system (left) and its DEM (right)" +
-                                     ghost + ", C0 marked" + who + ".")},
-            {"filmstrip", figureJson("frames/" + files.filmstrip, "filmstrip" + who, strip)}};
+    return {{"frame", figureContext(case_dir, "frames/" + files.frame, "arm frame" + who,
+                                    "Mid-run: the free-floating system (left) and its DEM (right)" +
+                                        ghost + ", C0 marked" + who + ".",
+                                    kFrameDensity)},
+            {"filmstrip", figureContext(case_dir, "frames/" + files.filmstrip, "filmstrip" + who,
+                                        strip, kFrameDensity)}};
   }
   const ArmFrameOptions moving = caseAnimationOptions(rc.scenario);
   const ArmFrames overlay(rc.scenario.system, run->result.trace, moving, &renderers);
   const ArmFrameFiles files =
       frames.writeAll(case_dir / "frames", run->controller, &overlay, &instants);
-  return {
-      {"frame", figureJson("frames/" + files.frame, "arm frame" + who,
-                           "Mid-run: the free-floating system (left) and its DEM (right)" + ghost +
-                               ", C0 marked" + who + ".")},
-      {"filmstrip", figureJson("frames/" + files.filmstrip, "filmstrip" + who, strip)},
-      {"animation", figureJson("frames/" + files.animation, "animation" + who,
-                               "The whole run, animated (WebP): the DEM as a green ghost over the "
-                               "free-floating system" +
-                                   who + ".")}};
+  return {{"frame", figureContext(case_dir, "frames/" + files.frame, "arm frame" + who,
+                                  "Mid-run: the free-floating system (left) and its DEM (right)" +
+                                      ghost + ", C0 marked" + who + ".",
+                                  kFrameDensity)},
+          {"filmstrip", figureContext(case_dir, "frames/" + files.filmstrip, "filmstrip" + who,
+                                      strip, kFrameDensity)},
+          {"animation",
+           figureContext(case_dir, "frames/" + files.animation, "animation" + who,
+                         "The whole run, animated (WebP): the DEM as a green ghost over the "
+                         "free-floating system" +
+                             who + ".",
+                         kFrameDensity)}};
 }
 
 // The largest value of a joint metric over every joint of a run (NaN when none has it).
@@ -338,10 +369,11 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
       const RunInfo info = runInfoOf(sc, run.controller);
       if (open_loop) writeOpenLoopFigures(sc, run.result.trace, fonts, case_dir, figures);
       for (RunFigure which : applicableRunFigures(run.controller, drawn(run), info)) {
-        plot::saveFigure(runFigure(which, drawn(run), info), fonts, run_dir / figureStem(which));
+        plot::saveFigure(runFigure(which, drawn(run), info), fonts, run_dir / figureStem(which),
+                         kFigureDensity);
         const std::string caption = figureCaption(which, info);
-        figures.push_back(
-            figureJson(run.controller + "/" + figureStem(which) + ".png", caption, caption));
+        figures.push_back(figureJson(case_dir, run.controller + "/" + figureStem(which) + ".png",
+                                     caption, caption));
       }
       for (const std::string& note : leftOutNotes(run.controller)) figure_notes.push_back(note);
       if (sampled_warning && !open_loop)
@@ -377,7 +409,7 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
         {"trace_csv", run.controller + "/trace.csv"},
         {"metrics_json", run.controller + "/metrics.json"},
         {"figures", figures},
-        {"metrics", metricRows(m)}};
+        {"metrics", metricTables(m)}};
     if (!figure_notes.empty()) case_run["figure_notes"] = figure_notes;
     if (open_loop)
       case_run["metrics_note"] =
@@ -391,7 +423,7 @@ CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::
   if (!labeled.empty() && rc.runs.size() > 1 && parts.figures)
     for (const WrittenFigure& w : writeComparisonFigures(
              labeled, sc.name, {"e", "u", "S", "V", "base_yaw"}, {}, fonts, case_dir))
-      comparison.push_back(figureJson(w.png, w.caption, w.caption));
+      comparison.push_back(figureJson(case_dir, w.png, w.caption, w.caption));
   progress(sc.name, "render");
   const nlohmann::json frames =
       parts.frames ? writeCaseFrames(rc, case_dir, renderers, parts.animation) : nullptr;

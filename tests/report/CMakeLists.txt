@@ -8,7 +8,7 @@ add_subdirectory(compare)
 # The report proper, its folders mirrored: figures/, frames/, pages/, audit/.
 spacearm_add_test(report_test
   SOURCES figures/RunFiguresTest.cpp frames/ArmFramesTest.cpp frames/FilmstripInstantsTest.cpp
-          pages/PagesTest.cpp
+          ScenarioSectionTest.cpp SectionPartsTest.cpp pages/PagesTest.cpp pages/FigureContextTest.cpp
           audit/ClaimsTest.cpp audit/ClaimsConvergenceTest.cpp audit/Sha256Test.cpp
   LIBS spacearm_report spacearm_files spacearm_resources)
 # Needs Debian's chromium at /usr/bin/chromium (skips, saying so, without it).
@@ -17,3 +17,8 @@ spacearm_add_test(report_screenshot_test SOURCES pages/PageScreenshotTest.cpp
 # The sweep page: box-plot statistics and ECDFs, the figures and the page from rows.
 spacearm_add_test(report_sweep_test SOURCES sweep/SweepStatisticsTest.cpp sweep/SweepPageTest.cpp
   LIBS spacearm_report)
+# Runs the program (tests/cli/short-case.toml) and measures its pages in /usr/bin/chromium
+# (skips, saying so, when chromium cannot start; SPACEARM_REQUIRE_CHROMIUM=1 makes that fail).
+spacearm_add_test(report_browser_test SOURCES pages/FigureSizeBrowserTest.cpp
+  LIBS spacearm_report nlohmann_json::nlohmann_json)
+add_dependencies(report_browser_test spacearm)

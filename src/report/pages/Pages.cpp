@@ -69,7 +69,10 @@ const json& caseSchema() {
     "comparison_figures": ["fig"], "comparison_note?": "text",
     "runs": [{"controller": "text", "ok": "bool", "failure?": "text", "trace_csv": "link",
               "metrics_json": "link", "figures": ["fig"], "figure_notes?": ["text"],
-              "metrics": [{"name": "text", "value": "value"}], "metrics_note?": "text"}]
+              "metrics": {"joints": ["text"],
+                          "per_joint": [{"name": "text", "unit": "text", "values": ["text"]}],
+                          "per_run": [{"name": "text", "unit": "text", "value": "text"}]},
+              "metrics_note?": "text"}]
   })");
   return schema;
 }
@@ -89,7 +92,9 @@ const json& sweepSchema() {
 }
 
 const json& figureSchema() {
-  static const json schema = json::parse(R"({"src": "link", "alt": "text", "caption?": "text"})");
+  static const json schema = json::parse(R"({"src": "link", "alt": "text", "caption?": "text",
+                                            "width?": "text", "height?": "text",
+                                            "density?": "text", "svg?": "link", "pdf?": "link"})");
   return schema;
 }
 

@@ -1,4 +1,6 @@
-// The look shared by layout and drawing: type sizes, gaps, line widths (all in pt).
+// The look shared by layout and drawing: type sizes, gaps, line widths (all in pt). A figure is
+// shown 1 pt = 1 CSS px (report/figures/FigureSlots.h), so these are the sizes a reader sees:
+// tick labels 11 px, nothing smaller than 11.
 #pragma once
 
 #include "report/plot/Text.h"
@@ -7,9 +9,10 @@ namespace spacearm::plot::style {
 
 inline constexpr double kPad = 10.0;  // around the figure
 inline constexpr double kTickLength = 4.0;
-inline constexpr double kTickGap = 3.0;   // tick mark to its label
-inline constexpr double kLabelGap = 5.0;  // tick labels to the axis label
-inline constexpr double kTitleGap = 6.0;  // figure title to the first panel
+inline constexpr double kMinorTickLength = 2.5;  // unlabelled ticks of log and symlog axes
+inline constexpr double kTickGap = 3.0;          // tick mark to its label
+inline constexpr double kLabelGap = 5.0;         // tick labels to the axis label
+inline constexpr double kTitleGap = 6.0;         // figure title to the first panel
 inline constexpr double kPanelTitleGap = 4.0;
 inline constexpr double kPanelTopGap = 8.0;  // above a plot area
 inline constexpr double kSharedGap = 10.0;   // between stacked panels sharing x
@@ -45,22 +48,23 @@ inline constexpr double kGuessSidesWidth = 80.0;   // both sides together, after
 inline constexpr double kGuessPlotHeight = 100.0;  // marker label rows do not depend on it
 
 inline TextStyle title() {
-  return {14.0, true, ink::text};
+  return {13.5, true, ink::text};
 }
+inline constexpr double kMinTitleSize = 11.0;  // a long title wraps, then shrinks to this
 inline TextStyle panelTitle() {
-  return {11.0, true, ink::text};
+  return {11.5, true, ink::text};
 }
 inline TextStyle axisLabel() {
-  return {10.5, false, ink::text};
+  return {11.5, false, ink::text};
 }
 inline TextStyle tickLabel() {
-  return {9.5, false, Color::hex(0x333333)};
+  return {11.0, false, Color::hex(0x333333)};
 }
 inline TextStyle legend() {
-  return {9.5, false, ink::text};
+  return {11.0, false, ink::text};
 }
 inline TextStyle markerLabel() {
-  return {9.0, false, ink::text};
+  return {11.0, false, ink::text};
 }
 
 }  // namespace spacearm::plot::style

@@ -58,6 +58,14 @@ std::string readFile(const fs::path& path) {
   return ss.str();
 }
 
+// A run's metrics tables with one per-joint metric of value iae and one per-run metric.
+json metrics(const std::string& iae) {
+  return {{"joints", {"joint 2"}},
+          {"per_joint",
+           {{{"name", "integral of absolute error"}, {"unit", "rad s"}, {"values", {iae}}}}},
+          {"per_run", {{{"name", "chattering"}, {"unit", "N m"}, {"value", "0.5"}}}}};
+}
+
 json fig(const std::string& src, const std::string& alt, const std::string& caption) {
   return {{"src", src}, {"alt", alt}, {"caption", caption}};
 }
@@ -145,14 +153,14 @@ json caseContext(const std::string& case_name) {
              {"figures",
               {fig("step/fig08-gains.png", "Gains", "Fig. 8"),
                fig("step/fig09-trajectory.png", "Trajectory", "Fig. 9")}},
-             {"metrics", {{{"name", "IAE e2 (rad s)"}, {"value", 0.0123}}}}},
+             {"metrics", metrics("0.0123")}},
             {{"controller", "pid"},
              {"ok", false},
              {"failure", "integration failed at t = 3 s"},
              {"trace_csv", "step/pid/trace.csv"},
              {"metrics_json", "step/pid/metrics.json"},
              {"figures", json::array()},
-             {"metrics", {{{"name", "IAE e2 (rad s)"}, {"value", nullptr}}}}}}}};
+             {"metrics", metrics("—")}}}}};
 }
 
 // Writes the fixture's files and both pages under `out`.
@@ -223,7 +231,8 @@ std::string lower(std::string s) {
 std::set<std::string> checkReferences(const fs::path& out, const fs::path& page) {
   const std::string html = readFile(page);
   std::set<std::string> files;
-  for (const auto& ref : references(html)) {
+  const auto all = references(html);
+  for (const auto& ref : std::set<std::string>(all.begin(), all.end())) {  // each once
     EXPECT_FALSE(isRemote(ref)) << page << ": remote reference " << ref;
     EXPECT_FALSE(!ref.empty() && ref.front() == '/') << page << ": absolute reference " << ref;
     if (ref.empty()) {
@@ -506,12 +515,12 @@ TEST(Pages, OptionalPartsAndVerdicts) {
        p = html.find("class=\"failure\"", p + 1))
     ++failures;
   EXPECT_EQ(failures, 1u);
-  // A figure without a caption has no figcaption, even inside a captioned frame set.
+  // A figure without a caption has only its file links under it, even inside a captioned run.
   c["runs"][0]["figures"][0].erase("caption");
   c["runs"][0]["caption"] = "LEAKED";
   html = pages.renderCase(c);
   EXPECT_EQ(html.find("LEAKED"), std::string::npos);
-  EXPECT_NE(html.find("alt=\"Gains\"></figure>"), std::string::npos);
+  EXPECT_NE(html.find("alt=\"Gains\"></a><figcaption><span class=\"files\">"), std::string::npos);
 }
 
 }  // namespace
@@ -544,6 +553,34 @@ TEST(EmbeddedResources, AreTheSourceTreesFiles) {
   // The pages made from them equal those made from the source tree's folders.
   EXPECT_EQ(Pages().renderIndex(indexContext("step")),
             Pages(root / "templates", root / "assets").renderIndex(indexContext("step")));
+}
+
+// A figure's size, density and files: the image at its CSS size, linked to itself, its SVG and
+// PDF linked; without them, neither attributes nor links (and nothing taken from the run).
+TEST(Pages, FigureSizeAndFileLinks) {
+  json c = caseContext("step");
+  json& f = c["runs"][0]["figures"][0];
+  f["width"] = 440;
+  f["height"] = 448;
+  f["density"] = 2.0;
+  f["svg"] = "step/fsmpid/fig 08.svg";
+  f["pdf"] = "step/fsmpid/fig 08.pdf";
+  c["runs"][0]["width"] = 7777;  // must not leak into the other figure
+  const std::string html = Pages().renderCase(c);
+  const std::string src = f["src"];
+  EXPECT_NE(html.find("<a class=\"full-size\" href=\"" + relativeUrl(src) +
+                      "\" title=\"Open at full size\"><img src=\"" + relativeUrl(src) +
+                      "\" alt=\"Gains\" width=\"440\" height=\"448\" data-density=\"2\"></a>"),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("<a href=\"step/fsmpid/fig%2008.svg\" type=\"image/svg+xml\">SVG</a>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<a href=\"step/fsmpid/fig%2008.pdf\" type=\"application/pdf\">PDF</a>"),
+            std::string::npos);
+  EXPECT_EQ(html.find("7777"), std::string::npos);
+  EXPECT_NE(html.find("alt=\"Trajectory\"></a>"), std::string::npos);  // no size given: none
+  f["svg"] = "/abs.svg";
+  EXPECT_THROW(Pages().renderCase(c), PageError);
 }
 
 }  // namespace
