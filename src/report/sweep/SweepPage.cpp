@@ -3,8 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
+#include "report/figures/FigureSlots.h"
+#include "report/pages/FigureContext.h"
 #include "report/pages/Pages.h"
 #include "report/plot/Output.h"
 #include "report/sweep/SweepStatistics.h"
@@ -71,6 +74,16 @@ std::string shellWord(const std::string& s) {
   return out + "'";
 }
 
+// The width and height of PNG bytes, from their IHDR chunk (big-endian, at bytes 16 and 20).
+PixelSize pngSize(const std::string& png) {
+  auto word = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(png.at(at + i));
+    return static_cast<int>(v);
+  };
+  return {word(16), word(20)};
+}
+
 // "mass,inertia" as "mass, inertia".
 std::string listed(std::string s) {
   for (std::size_t i = s.find(','); i != std::string::npos; i = s.find(',', i + 2))
@@ -113,8 +126,8 @@ plot::Figure sweepMetricFigure(const sweep::SweepData& data, const SweepMetric& 
   const auto controllers = controllersOf(data);
   plot::Figure fig;
   fig.title = m.name;
-  // Narrow enough that two sit side by side with their tick labels above 11 px on the page.
-  fig.width = 340;
+  // A half slot: shown at its own size, two side by side (figures/FigureSlots.h).
+  fig.width = kHalfSlot;
   plot::Panel box;
   box.title = "box plot";
   box.bars = plot::BarChart{controllers, {}};
@@ -200,12 +213,18 @@ std::string writeSweepPage(
                       " does not apply to this scenario, or every run failed).";
     } else {
       const plot::Figure fig = sweepMetricFigure(data, m);
-      write(m.key + ".png", plot::renderPng(fig, fonts));
+      const std::string png = plot::renderPng(fig, fonts, kFigureDensity);
+      write(m.key + ".png", png);
       write(m.key + ".svg", plot::renderSvg(fig, fonts));
-      entry["plot"] = {
-          {"src", m.key + ".png"},
-          {"alt", "box plots and ECDFs of " + label(m)},
-          {"caption", label(m) + " per run: " + m.how + ". The same as SVG: " + m.key + ".svg"}};
+      // The image's CSS size, as figureContext gives the report's: its pixels over the density.
+      const PixelSize px = pngSize(png);
+      entry["plot"] = {{"src", m.key + ".png"},
+                       {"alt", "box plots and ECDFs of " + label(m)},
+                       {"caption", label(m) + " per run: " + m.how + "."},
+                       {"width", std::lround(px.width / kFigureDensity)},
+                       {"height", std::lround(px.height / kFigureDensity)},
+                       {"density", kFigureDensity},
+                       {"svg", m.key + ".svg"}};
     }
     metrics.push_back(entry);
   }
