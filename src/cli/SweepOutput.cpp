@@ -14,6 +14,7 @@ std::vector<std::string> sweepEntries(bool page, bool csv) {
     for (const auto& m : report::sweepPageMetrics()) {
       e.push_back(m.key + ".png");
       e.push_back(m.key + ".svg");
+      e.push_back(m.key + ".pdf");
     }
   }
   if (csv) e.push_back("runs.csv");

@@ -216,6 +216,7 @@ std::string writeSweepPage(
       const std::string png = plot::renderPng(fig, fonts, kFigureDensity);
       write(m.key + ".png", png);
       write(m.key + ".svg", plot::renderSvg(fig, fonts));
+      write(m.key + ".pdf", plot::renderPdf(fig, fonts));
       // The image's CSS size, as figureContext gives the report's: its pixels over the density.
       const PixelSize px = pngSize(png);
       entry["plot"] = {{"src", m.key + ".png"},
@@ -224,7 +225,8 @@ std::string writeSweepPage(
                        {"width", std::lround(px.width / kFigureDensity)},
                        {"height", std::lround(px.height / kFigureDensity)},
                        {"density", kFigureDensity},
-                       {"svg", m.key + ".svg"}};
+                       {"svg", m.key + ".svg"},
+                       {"pdf", m.key + ".pdf"}};
     }
     metrics.push_back(entry);
   }

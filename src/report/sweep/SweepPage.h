@@ -37,7 +37,7 @@ plot::Figure sweepMetricFigure(const sweep::SweepData& data, const SweepMetric& 
 // The command that reruns run k of `controller` alone (`spacearm sweep ... --only-run K`).
 std::string rerunCommand(const sweep::SweepData& data, const std::string& controller, long k);
 
-// Writes every figure (`<key>.png`, `<key>.svg`) through `write` (a path relative to the page's
+// Writes every figure (`<key>.png`, `<key>.svg`, `<key>.pdf`) through `write` (a path relative to the page's
 // folder and the bytes) and returns index.html. Made from the rows and the meta table alone
 // (never the wall times), so a merged sweep gives the same bytes as an unsharded one.
 std::string writeSweepPage(

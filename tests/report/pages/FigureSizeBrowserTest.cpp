@@ -1,5 +1,6 @@
 // The report's figures as a reader sees them: headless Chromium (Debian's `chromium`) lays out
-// a report made by the program (tests/cli/short-case.toml) at 1400 and 800 CSS px, and a script
+// a report made by the program (tests/cli/short-case.toml) and a sweep's page
+// (tests/cli/sweep-case.toml) at 1400 and 800 CSS px, and a script
 // put into a copy of each page measures every image and table. Each image must be shown at its
 // natural size over its density (PNG figures at 2 device px per CSS px, frames 1:1), so that the
 // figures' type, sized in CSS px (plot/Style.h, render/Caption.h, render/Filmstrip.h), is at
@@ -151,6 +152,12 @@ class FigureSizeBrowser : public ::testing::Test {
                             "/tests/cli/short-case.toml' --out '" + report_.string() +
                             "' --jobs 2 >'" + (dir_->path() / "report.log").string() + "' 2>&1";
     report_rc_ = std::system(cmd.c_str());
+    // And a sweep's page (tests/cli/sweep-case.toml: 8 runs of two laws).
+    const std::string sweep = std::string("'") + SPACEARM_EXE + "' sweep '" + SPACEARM_SOURCE_DIR +
+                              "/tests/cli/sweep-case.toml' --out '" +
+                              (dir_->path() / "sweep").string() + "' --jobs 2 >>'" +
+                              (dir_->path() / "report.log").string() + "' 2>&1";
+    if (report_rc_ == 0) report_rc_ = std::system(sweep.c_str());
   }
   static void TearDownTestSuite() {
     delete dir_;
@@ -167,6 +174,7 @@ class FigureSizeBrowser : public ::testing::Test {
   }
 
   static fs::path page(const std::string& which) {
+    if (which == std::string("sweep")) return dir_->path() / "sweep" / "index.html";
     return which == "index" ? report_ / "index.html" : report_ / "short-case" / "index.html";
   }
 
@@ -226,7 +234,7 @@ void checkPage(const json& m, const fs::path& page, int width, bool natural_size
 }
 
 TEST_F(FigureSizeBrowser, At1400EveryImageIsShownAtItsNaturalSize) {
-  for (const char* which : {"index", "case"}) {
+  for (const char* which : {"index", "case", "sweep"}) {
     const json m = browser_.measure(page(which), 1400);
     checkPage(m, page(which), 1400, true);
     // Wide enough for every table: none needs its scroll bar.
@@ -245,12 +253,12 @@ TEST_F(FigureSizeBrowser, At1400EveryImageIsShownAtItsNaturalSize) {
 }
 
 TEST_F(FigureSizeBrowser, At800HalfSlotsKeepTheirSizeAndTheRestFits) {
-  for (const char* which : {"index", "case"})
+  for (const char* which : {"index", "case", "sweep"})
     checkPage(browser_.measure(page(which), 800), page(which), 800, false);
 }
 
 TEST_F(FigureSizeBrowser, PrintStyleDropsTheContentsAndFitsThePaper) {
-  for (const char* which : {"index", "case"}) {
+  for (const char* which : {"index", "case", "sweep"}) {
     SCOPED_TRACE(which);
     const json m = browser_.measure(page(which), 700, /*print=*/true);  // A4 less margins
     EXPECT_EQ(m["toc"], "none");
