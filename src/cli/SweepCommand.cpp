@@ -234,7 +234,7 @@ int sweepCommand(const SweepOptions& o) {
   for (const auto& r : data.rows) failed += r.ok ? 0 : 1;
   if (!quiet())
     std::cout << sc.name << ": " << data.rows.size() << " runs (" << controllers.size()
-              << " controllers" << (whole ? "" : ", shard " + o.shard) << "), " << failed
+              << (controllers.size() == 1 ? " controller" : " controllers") << (whole ? "" : ", shard " + o.shard) << "), " << failed
               << " failed -> " << out << std::endl;
   return 0;
 }
