@@ -191,9 +191,10 @@ int sweepCommand(const SweepOptions& o) {
                                     joined(controllers) + ")");
     controllers = {o.controller};
   }
+  // Every option is checked before anything runs, those --only-run does not use too.
+  const auto [shard_k, shard_n] = o.shard.empty() ? std::pair<long, long>{1, 1} : shardOf(o.shard);
   if (o.only_run >= 0) return onlyRun(sc, s, controllers, o);
 
-  const auto [shard_k, shard_n] = o.shard.empty() ? std::pair<long, long>{1, 1} : shardOf(o.shard);
   const bool whole = o.shard.empty();
   const bool csv = csvFormat(o.format);
   const std::string out = o.out.empty() ? "sweeps/" + sc.name : o.out;
@@ -234,8 +235,9 @@ int sweepCommand(const SweepOptions& o) {
   for (const auto& r : data.rows) failed += r.ok ? 0 : 1;
   if (!quiet())
     std::cout << sc.name << ": " << data.rows.size() << " runs (" << controllers.size()
-              << (controllers.size() == 1 ? " controller" : " controllers") << (whole ? "" : ", shard " + o.shard) << "), " << failed
-              << " failed -> " << out << std::endl;
+              << (controllers.size() == 1 ? " controller" : " controllers")
+              << (whole ? "" : ", shard " + o.shard) << "), " << failed << " failed -> " << out
+              << std::endl;
   return 0;
 }
 
