@@ -211,6 +211,13 @@ TEST(MergeCommand, RefusesMissingAndDuplicateRunsAndPartsOfOtherSweeps) {
   const Result ok =
       spacearm("merge '" + p1 + "' '" + p2 + "' --out '" + (dir / "m").string() + "'");
   ASSERT_EQ(ok.status, 0) << ok.out;
+  EXPECT_TRUE(has(ok, "sweep-case: 16 runs from 2 parts")) << ok.out;
+  // --quiet: nothing at all, from a shard or a merge.
+  EXPECT_EQ(
+      spacearm("sweep '" + kCase + "' --shard 1/2 --out '" + (dir / "q").string() + "' -q").out,
+      "");
+  EXPECT_EQ(spacearm("merge '" + p1 + "' '" + p2 + "' --out '" + (dir / "m").string() + "' -q").out,
+            "");
   EXPECT_EQ(sweep::readSweepDatabase(dir / "m/sweep.sqlite").rows.size(), 16u);
   const Result missing = spacearm("merge '" + p1 + "' --out '" + (dir / "x").string() + "'");
   EXPECT_EQ(missing.status, 2);
