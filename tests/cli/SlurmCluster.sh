@@ -169,7 +169,8 @@ n_jobs=$(grep -c '^JobId=' jobs.txt || true)
 n_done=$(grep 'JobState=COMPLETED ' jobs.txt | grep -c ' ExitCode=0:0 ' || true)
 n_tasks=$(grep -c ' ArrayTaskId=[0-9]* ' jobs.txt || true)
 if [ "$n_jobs" -ne $((SHARDS + 1)) ] || [ "$n_done" -ne "$n_jobs" ] || [ "$n_tasks" -ne "$SHARDS" ]; then
-  cat jobs.txt >&2
+  awk '{ for (i = 1; i <= NF; i++) if ($i ~ /^(JobId|ArrayTaskId|JobName|JobState|Reason|ExitCode)=/)
+          printf "%s ", $i; print "" }' jobs.txt >&2
   for f in slurm-*.out; do [ -f "$f" ] && { echo "----- $f"; cat "$f"; } >&2; done
   logs
   fail "expected $SHARDS array tasks and a merge, all COMPLETED with exit 0: $n_tasks tasks, $n_done of $n_jobs jobs"
