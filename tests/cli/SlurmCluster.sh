@@ -56,6 +56,7 @@ if [ ${#missing[@]} -gt 0 ]; then
     cannot_start "apt-get install ${missing[*]} failed"
 fi
 
+up_time=$SECONDS  # the daemons' start, without the packages' installation
 rm -rf "$work" && mkdir -p "$work"/{state,spool,log,run,jobs} && work=$(realpath "$work")
 ours=()  # the daemons this script started, stopped by the trap
 cleanup() {
@@ -142,7 +143,7 @@ ours+=("$!")
 node_idle() { [ "$(sinfo --noheader --nodes="$host" --format=%T)" = idle ]; }
 wait_for 60 node_idle ||
   cannot_start "node $host is not idle after 60 s: $(sinfo --noheader --format='%T %E' 2>&1)"
-say "Slurm up in $((SECONDS - start_time)) s: $(sinfo --noheader --format='%P %a %D %T %N %c CPUs')"
+say "Slurm up in $((SECONDS - up_time)) s: $(sinfo --noheader --format='%P %a %D %T %N %c CPUs')"
 
 # The example as written, from the folder the parts go to (its submission mode); it prints the
 # merge's job id.
