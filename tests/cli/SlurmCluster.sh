@@ -134,15 +134,22 @@ $node NodeAddr=127.0.0.1 State=UNKNOWN
 PartitionName=ci Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 EOF
 
+# A controller already answering on the port (say, left by a killed run) would take the jobs.
+! scontrol ping > /dev/null 2>&1 ||
+  cannot_start "a slurmctld already answers on this machine: $(scontrol ping 2>&1)"
 # -D: in the foreground, so that $! is the daemon; their own logs go to log/*.log.
 slurmctld -D -f "$SLURM_CONF" > "$work/log/slurmctld.stderr.log" 2>&1 &
-ours+=("$!")
+ctld=$!
+ours+=("$ctld")
 wait_for 30 scontrol ping || cannot_start "slurmctld does not answer (scontrol ping)"
 slurmd -D -f "$SLURM_CONF" > "$work/log/slurmd.stderr.log" 2>&1 &
-ours+=("$!")
+slurmd=$!
+ours+=("$slurmd")
 node_idle() { [ "$(sinfo --noheader --nodes="$host" --format=%T)" = idle ]; }
 wait_for 60 node_idle ||
   cannot_start "node $host is not idle after 60 s: $(sinfo --noheader --format='%T %E' 2>&1)"
+kill -0 "$ctld" 2> /dev/null && kill -0 "$slurmd" 2> /dev/null ||
+  cannot_start "slurmctld or slurmd exited (another cluster's daemons on the ports?)"
 say "Slurm up in $((SECONDS - up_time)) s: $(sinfo --noheader --format='%P %a %D %T %N %c CPUs')"
 
 # The example as written, from the folder the parts go to (its submission mode); it prints the
