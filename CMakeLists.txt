@@ -34,6 +34,8 @@ else()
 find_package(tomlplusplus CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
+# The gain tuner's optimizers (Debian's libnlopt-dev ships NLopt's own CMake config).
+find_package(NLopt CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo cairo-ft freetype2)

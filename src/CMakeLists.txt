@@ -1,5 +1,6 @@
 # One folder a layer. A layer links only layers before it in the order model, plant, control,
-# sim, scenario (its runController drives sim/), sweep, report, cli. scenario/ is added before sim/
+# sim, scenario (its runController drives sim/), sweep, report, cli; tune/ links none of them
+# (the command gives it its runs). scenario/ is added before sim/
 # below; that is harmless, as CMake resolves target links only after reading every folder.
 add_subdirectory(model)     # Table 4 parameters, Eq. (11), the DEM's M', C', M*, C* (Eigen)
 add_subdirectory(plant)     # Simbody builders of the free-floating system and the DEM
@@ -10,5 +11,6 @@ if(SPACEARM_FUZZ)  # the fuzz build needs the layers down to scenario/ only
   return()
 endif()
 add_subdirectory(sweep)     # robustness sweeps: drawn plants, the runs' rows, their SQLite file
+add_subdirectory(tune)      # the gain tuner: NLopt's global search and local polish
 add_subdirectory(report)    # plot/ (Cairo figures), render/ (OSMesa frames), pages
 add_subdirectory(cli)       # the spacearm executable

@@ -20,5 +20,6 @@ Action addFrameCommand(CLI::App& app);
 Action addListCommand(CLI::App& app);
 Action addSweepCommand(CLI::App& app);
 Action addMergeCommand(CLI::App& app);
+Action addTuneCommand(CLI::App& app);
 
 }  // namespace spacearm::cli

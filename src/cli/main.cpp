@@ -10,8 +10,9 @@
 
 namespace {
 
-constexpr const char* kCommands[] = {"dem",    "run",   "fuzzy", "report", "show",  "compare",
-                                     "figure", "frame", "list",  "sweep",  "merge", "help"};
+constexpr const char* kCommands[] = {"dem",     "run",    "fuzzy", "report", "show",
+                                     "compare", "figure", "frame", "list",   "sweep",
+                                     "merge",   "tune",   "help"};
 
 std::string commandList() {
   std::string out;
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
   spacearm::cli::Action list = spacearm::cli::addListCommand(app);
   spacearm::cli::Action sweep = spacearm::cli::addSweepCommand(app);
   spacearm::cli::Action merge = spacearm::cli::addMergeCommand(app);
+  spacearm::cli::Action tune = spacearm::cli::addTuneCommand(app);
   auto* help = app.add_subcommand("help", "Print the help of spacearm, or of one command");
   std::string help_topic;
   help->add_option("command", help_topic, "The command (" + commandList() + ")");
@@ -103,6 +105,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("list")) return list();
     if (app.got_subcommand("sweep")) return sweep();
     if (app.got_subcommand("merge")) return merge();
+    if (app.got_subcommand("tune")) return tune();
   } catch (const spacearm::scenario::ScenarioError& e) {
     std::cerr << "spacearm: " << e.what() << "\n";
     return 2;

@@ -1,0 +1,131 @@
+// The objective and limits of `spacearm tune`, from the metric catalogue's keys.
+#include "cli/TuneCriteria.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "sim/MetricCatalog.h"
+#include "sim/Trace.h"
+
+namespace spacearm::cli {
+
+namespace {
+
+std::optional<double> jointMetric(const sim::JointMetrics& j, const std::string& key) {
+  if (key == "iae") return j.iae;
+  if (key == "ise") return j.ise;
+  if (key == "itae") return j.itae;
+  if (key == "overshoot_pct") return j.overshoot_pct;
+  if (key == "settling_time_s") return j.settling_time_s;
+  if (key == "steady_state_error_tail") return j.steady_state_error_tail;
+  if (key == "peak_torque") return j.peak_torque;
+  throw std::logic_error("tune: no joint metric " + key);
+}
+
+std::optional<double> runMetric(const sim::RunMetrics& m, const std::string& key) {
+  if (key == "effort") return m.effort;
+  if (key == "chattering") return m.chattering;
+  if (key == "base_rotation_max") return m.base_rotation_max;
+  if (key == "disturbance_peak") return m.disturbance_peak;
+  if (key == "recovery_time_s") return m.recovery_time_s;
+  if (key == "time_outside_boundary_s") return m.time_outside_boundary_s;
+  throw std::logic_error("tune: no run metric " + key);
+}
+
+bool perJoint(const std::string& key) {
+  const sim::MetricEntry* e = sim::findMetric(key);
+  return e && e->per_joint;
+}
+
+std::string keyList() {
+  std::string out;
+  for (const auto& k : tunableMetrics()) out += (out.empty() ? "" : ", ") + k;
+  return out;
+}
+
+}  // namespace
+
+const std::vector<std::string>& tunableMetrics() {
+  static const std::vector<std::string> keys = {"iae",
+                                                "ise",
+                                                "itae",
+                                                "overshoot_pct",
+                                                "settling_time_s",
+                                                "steady_state_error_tail",
+                                                "peak_torque",
+                                                "effort",
+                                                "chattering",
+                                                "base_rotation_max",
+                                                "disturbance_peak",
+                                                "recovery_time_s",
+                                                "time_outside_boundary_s"};
+  return keys;
+}
+
+void checkTunableMetric(const std::string& key, const std::string& option) {
+  const auto& keys = tunableMetrics();
+  if (std::find(keys.begin(), keys.end(), key) != keys.end()) return;
+  const std::string why = sim::findMetric(key)
+                              ? "is a metric tune does not take (not a cost to lower)"
+                              : "is not a metric (spacearm list metrics)";
+  throw std::invalid_argument(option + ": '" + key + "' " + why + "; tune takes " + keyList());
+}
+
+MetricLimit parseLimit(const std::string& text) {
+  const auto fail = [&](const std::string& why) {
+    throw std::invalid_argument("--limit '" + text + "': " + why +
+                                " (expected KEY<=X or KEY>=X, e.g. peak_torque<=10)");
+  };
+  std::size_t at = text.find("<=");
+  const bool at_most = at != std::string::npos;
+  if (!at_most) at = text.find(">=");
+  if (at == std::string::npos) fail("no <= or >=");
+  MetricLimit l;
+  l.key = text.substr(0, at);
+  l.at_most = at_most;
+  if (l.key.empty()) fail("no metric before the comparison");
+  const std::string number = text.substr(at + 2);
+  std::size_t used = 0;
+  try {
+    l.bound = std::stod(number, &used);
+  } catch (...) {
+    used = 0;
+  }
+  if (number.empty() || used != number.size() || !std::isfinite(l.bound))
+    fail("'" + number + "' is not a finite number");
+  checkTunableMetric(l.key, "--limit '" + text + "'");
+  return l;
+}
+
+std::string MetricLimit::text() const {
+  return key + (at_most ? "<=" : ">=") + sim::formatNumber(bound);
+}
+
+std::optional<double> objectiveValue(const sim::RunMetrics& m, const std::string& key) {
+  if (!perJoint(key)) return runMetric(m, key);
+  double sum = 0;
+  for (const auto& j : m.joints) {
+    const std::optional<double> v = jointMetric(j, key);
+    if (!v) return std::nullopt;
+    sum += *v;
+  }
+  return sum;
+}
+
+std::optional<double> limitedValue(const sim::RunMetrics& m, const MetricLimit& limit) {
+  if (!perJoint(limit.key)) return runMetric(m, limit.key);
+  std::optional<double> worst;
+  for (const auto& j : m.joints) {
+    const std::optional<double> v = jointMetric(j, limit.key);
+    if (!v) return std::nullopt;
+    if (!worst || (limit.at_most ? *v > *worst : *v < *worst)) worst = v;
+  }
+  return worst;
+}
+
+double limitExcess(double value, const MetricLimit& limit) {
+  return limit.at_most ? value - limit.bound : limit.bound - value;
+}
+
+}  // namespace spacearm::cli

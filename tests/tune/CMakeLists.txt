@@ -1,0 +1,1 @@
+spacearm_add_test(tune_test SOURCES GainTunerTest.cpp LIBS spacearm_tune)
