@@ -103,22 +103,29 @@ void gainBox(const scenario::Scenario& sc, const std::string& controller,
   }
 }
 
+// What a point is judged by: the objective and the limits, each with the joints it counts.
+struct Criteria {
+  std::string objective;
+  std::vector<bool> objective_joints;
+  std::vector<MetricLimit> limits;
+  std::vector<std::vector<bool>> limit_joints;
+};
+
 // One point's run and what the tuner needs of it; `metrics` receives the run's metrics.
 tune::Evaluation evaluateGains(scenario::Scenario sc, const std::string& controller,
-                               const std::vector<double>& x, const std::string& objective,
-                               const std::vector<MetricLimit>& limits,
+                               const std::vector<double>& x, const Criteria& c,
                                std::optional<sim::RunMetrics>* metrics = nullptr) {
   setGains(sc, controller, x);
   const scenario::ControllerRun run = scenario::runController(sc, controller);
   if (metrics) *metrics = run.metrics;
   tune::Evaluation e;
   if (!run.result.ok || !run.metrics) return e;
-  const std::optional<double> f = objectiveValue(*run.metrics, objective);
+  const std::optional<double> f = objectiveValue(*run.metrics, c.objective, c.objective_joints);
   if (!f) return e;
-  for (const MetricLimit& l : limits) {
-    const std::optional<double> v = limitedValue(*run.metrics, l);
+  for (std::size_t i = 0; i < c.limits.size(); ++i) {
+    const std::optional<double> v = limitedValue(*run.metrics, c.limits[i], c.limit_joints[i]);
     if (!v) return e;
-    e.constraints.push_back(limitExcess(*v, l));
+    e.constraints.push_back(limitExcess(*v, c.limits[i]));
   }
   e.ok = true;
   e.objective = *f;
@@ -138,15 +145,16 @@ bool perJoint(const std::string& key) {
 // "KPN = 0.5, KDN = 0.5, alpha = 2: iae = 1.2 rad s, peak_torque = 8 N m" (every number in
 // its shortest form that reads back exactly).
 std::string pointLine(const std::vector<double>& x, const std::optional<sim::RunMetrics>& m,
-                      const std::string& objective, const std::vector<MetricLimit>& limits) {
+                      const Criteria& c) {
   std::string line;
   for (int k = 0; k < 3; ++k)
     line += std::string(k ? ", " : "") + kGainNames[k] + " = " + sim::formatNumber(x[k]);
   if (!m) return line + ": the run failed";
-  const std::optional<double> f = objectiveValue(*m, objective);
-  line += ": " + objective + " = " + (f ? sim::formatNumber(*f) + unitOf(objective) : "none");
-  for (const MetricLimit& l : limits) {
-    const std::optional<double> v = limitedValue(*m, l);
+  const std::optional<double> f = objectiveValue(*m, c.objective, c.objective_joints);
+  line += ": " + c.objective + " = " + (f ? sim::formatNumber(*f) + unitOf(c.objective) : "none");
+  for (std::size_t i = 0; i < c.limits.size(); ++i) {
+    const MetricLimit& l = c.limits[i];
+    const std::optional<double> v = limitedValue(*m, l, c.limit_joints[i]);
     line += ", " + l.key + " = " + (v ? sim::formatNumber(*v) + unitOf(l.key) : "none") + " (" +
             (!v                        ? "violated"
              : limitExcess(*v, l) <= 0 ? "holds"
@@ -162,13 +170,21 @@ int tuneGains(const TuneOptions& o) {
     throw std::invalid_argument("--controller: '" + o.controller +
                                 "' has no fixed gains to tune (tune takes smpid or pid)");
   checkTunableMetric(o.objective, "--objective");
-  std::vector<MetricLimit> limits;
-  for (const auto& t : o.limits) limits.push_back(parseLimit(t));
+  Criteria c;
+  c.objective = o.objective;
+  for (const auto& t : o.limits) c.limits.push_back(parseLimit(t));
+  const std::vector<MetricLimit>& limits = c.limits;
+  if (!o.alpha_range.empty()) parseAlphaRange(o.alpha_range);
   scenario::Scenario sc = scenarioByWord(o.scenario);
   if (sc.controllers == std::vector<std::string>{"open-loop"})
     throw std::invalid_argument(sc.source +
                                 ": is open loop (controllers = [\"open-loop\"]): no gains to tune");
+  c.objective_joints = countedJoints(sc, c.objective, "--objective");
+  for (const auto& l : c.limits)
+    c.limit_joints.push_back(countedJoints(sc, l.key, "--limit '" + l.text() + "'"));
   sc.controllers = {o.controller};
+  // The report's figures are then this law's (a list naming others would not load).
+  sc.report.figures_for.reset();
   sc.run.max_wall_seconds = o.max_wall;
   const std::filesystem::path file =
       outputFile(o.out, "tuned-" + sc.name + "-" + o.controller + ".toml");
@@ -184,7 +200,7 @@ int tuneGains(const TuneOptions& o) {
   p.evaluate = [&](const std::vector<double>& x) {
     progress(label, "evaluation " + std::to_string(++made) + " of at most " +
                         std::to_string(o.evaluations));
-    return evaluateGains(sc, o.controller, x, o.objective, limits);
+    return evaluateGains(sc, o.controller, x, c);
   };
   const tune::TuneResult r = tune::tune(p);
   progress.done();
@@ -193,8 +209,8 @@ int tuneGains(const TuneOptions& o) {
   std::vector<double> centre(3);
   for (int k = 0; k < 3; ++k) centre[k] = (p.lower[k] + p.upper[k]) / 2;
   std::optional<sim::RunMetrics> centre_metrics, tuned_metrics;
-  evaluateGains(sc, o.controller, centre, o.objective, limits, &centre_metrics);
-  evaluateGains(sc, o.controller, r.x, o.objective, limits, &tuned_metrics);
+  evaluateGains(sc, o.controller, centre, c, &centre_metrics);
+  evaluateGains(sc, o.controller, r.x, c, &tuned_metrics);
 
   std::ostringstream text;
   text << label << ": objective " << o.objective
@@ -204,8 +220,8 @@ int tuneGains(const TuneOptions& o) {
     for (const auto& l : limits)
       text << " " << l.text() << (perJoint(l.key) ? " (worst joint)" : "");
   }
-  text << "\n  centre: " << pointLine(centre, centre_metrics, o.objective, limits) << "\n";
-  text << "  tuned:  " << pointLine(r.x, tuned_metrics, o.objective, limits) << "\n";
+  text << "\n  centre: " << pointLine(centre, centre_metrics, c) << "\n";
+  text << "  tuned:  " << pointLine(r.x, tuned_metrics, c) << "\n";
   text << "  evaluations: " << r.evaluations << " (" << r.global_evaluations << " global, "
        << r.polish_evaluations << " polish), " << r.failed_evaluations
        << " failed or undefined; seed " << o.seed << "\n";

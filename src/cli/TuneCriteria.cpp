@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "scenario/ScenarioRun.h"
 #include "sim/MetricCatalog.h"
 #include "sim/Trace.h"
 
@@ -102,22 +103,52 @@ std::string MetricLimit::text() const {
   return key + (at_most ? "<=" : ">=") + sim::formatNumber(bound);
 }
 
-std::optional<double> objectiveValue(const sim::RunMetrics& m, const std::string& key) {
+std::vector<bool> countedJoints(const scenario::Scenario& sc, const std::string& key,
+                                const std::string& option) {
+  const int n = sc.system.armLinkCount();
+  std::vector<bool> counted(static_cast<std::size_t>(n), true);
+  const std::optional<double> onset = scenario::disturbanceOnset(sc);
+  if ((key == "disturbance_peak" || key == "recovery_time_s") && !onset)
+    throw std::invalid_argument(option + ": " + key + " needs a disturbance, and " + sc.source +
+                                " has none");
+  if (key != "overshoot_pct" && key != "settling_time_s") return counted;
+  const double edge_end = onset ? *onset : sc.run.duration;
+  bool any = false;
+  for (int k = 0; k < n; ++k) {
+    bool edge = false;
+    if (static_cast<std::size_t>(k) < sc.references.size())
+      for (const auto& e : sc.references[static_cast<std::size_t>(k)].edges())
+        edge = edge || e.time < edge_end;
+    counted[static_cast<std::size_t>(k)] = edge;
+    any = any || edge;
+  }
+  if (!any)
+    throw std::invalid_argument(option + ": " + key + " needs a reference edge (a step, pulse or " +
+                                "piecewise reference) before any disturbance, and " + sc.source +
+                                " has none");
+  return counted;
+}
+
+std::optional<double> objectiveValue(const sim::RunMetrics& m, const std::string& key,
+                                     const std::vector<bool>& counted) {
   if (!perJoint(key)) return runMetric(m, key);
   double sum = 0;
-  for (const auto& j : m.joints) {
-    const std::optional<double> v = jointMetric(j, key);
+  for (std::size_t k = 0; k < m.joints.size(); ++k) {
+    if (k < counted.size() && !counted[k]) continue;
+    const std::optional<double> v = jointMetric(m.joints[k], key);
     if (!v) return std::nullopt;
     sum += *v;
   }
   return sum;
 }
 
-std::optional<double> limitedValue(const sim::RunMetrics& m, const MetricLimit& limit) {
+std::optional<double> limitedValue(const sim::RunMetrics& m, const MetricLimit& limit,
+                                   const std::vector<bool>& counted) {
   if (!perJoint(limit.key)) return runMetric(m, limit.key);
   std::optional<double> worst;
-  for (const auto& j : m.joints) {
-    const std::optional<double> v = jointMetric(j, limit.key);
+  for (std::size_t k = 0; k < m.joints.size(); ++k) {
+    if (k < counted.size() && !counted[k]) continue;
+    const std::optional<double> v = jointMetric(m.joints[k], limit.key);
     if (!v) return std::nullopt;
     if (!worst || (limit.at_most ? *v > *worst : *v < *worst)) worst = v;
   }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "scenario/Scenario.h"
 #include "sim/RunMetrics.h"
 
 namespace spacearm::cli {
@@ -29,13 +30,23 @@ struct MetricLimit {
 // Throws std::invalid_argument naming --limit and the text for anything else.
 MetricLimit parseLimit(const std::string& text);
 
-// The objective: a per-joint metric summed over the joints, a per-run one as it is; none when
-// the run does not define it (an overshoot without a reference edge, a settling that never comes).
-std::optional<double> objectiveValue(const sim::RunMetrics& m, const std::string& key);
+// The joints a per-joint metric counts over: every one, but for overshoot_pct and
+// settling_time_s those whose reference has an edge before the disturbance (the others have
+// none to measure). Throws std::invalid_argument naming `option` when the scenario defines the
+// metric nowhere: an edge metric without an edge, disturbance_peak and recovery_time_s without
+// a disturbance.
+std::vector<bool> countedJoints(const scenario::Scenario& sc, const std::string& key,
+                                const std::string& option);
 
-// The value a limit bounds: a per-joint metric at its worst joint (the largest for <=, the
-// smallest for >=); none when a joint lacks it.
-std::optional<double> limitedValue(const sim::RunMetrics& m, const MetricLimit& limit);
+// The objective: a per-joint metric summed over the counted joints, a per-run one as it is; none
+// when the run does not define it (a settling that never comes: the point is then infeasible).
+std::optional<double> objectiveValue(const sim::RunMetrics& m, const std::string& key,
+                                     const std::vector<bool>& counted);
+
+// The value a limit bounds: a per-joint metric at its worst counted joint (the largest for <=,
+// the smallest for >=); none when a counted joint lacks it.
+std::optional<double> limitedValue(const sim::RunMetrics& m, const MetricLimit& limit,
+                                   const std::vector<bool>& counted);
 
 // The constraint of NLopt's convention, <= 0 when the limit holds: value - X, or X - value.
 double limitExcess(double value, const MetricLimit& limit);

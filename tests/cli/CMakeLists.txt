@@ -101,3 +101,7 @@ add_test(NAME SlurmExample.SubmitsTheArrayAndTheMergeAfterIt
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/SlurmExample.sh $<TARGET_FILE:spacearm> ${SPACEARM_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/slurm-example)
 set_tests_properties(SlurmExample.SubmitsTheArrayAndTheMergeAfterIt PROPERTIES TIMEOUT 600)
+
+# `spacearm tune` through the executable: a case's answer by hand, the tuned file run back, bad input.
+spacearm_add_test(tune_command_test SOURCES TuneCommandTest.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(tune_command_test spacearm)

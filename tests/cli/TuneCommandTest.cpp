@@ -1,0 +1,135 @@
+// `spacearm tune` through the real executable: the answer of a case worked by hand, the tuned
+// file run back to the printed objective, the same bytes twice, bad input refused.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "cli/Spacearm.h"
+
+namespace spacearm::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kCase = std::string(SPACEARM_SOURCE_DIR) + "/tests/cli/tune-pid-step.toml";
+
+// The hand case's command: K'_p the one free gain, peak_torque <= X.
+std::string handCase(const std::string& bound, const fs::path& out) {
+  return "tune '" + kCase + "' --controller pid --alpha-range 3,3 --limit 'peak_torque<=" + bound +
+         "' --evaluations 30 --out '" + out.string() + "'";
+}
+
+struct Printed {
+  double KPN, KDN, alpha, iae, peak_torque;
+};
+
+Printed tunedLine(const Result& r) {
+  const std::regex line(
+      "tuned:  KPN = (\\S+), KDN = (\\S+), alpha = (\\S+): iae = (\\S+) rad s, peak_torque = "
+      "(\\S+) N m \\(holds\\)");
+  std::smatch m;
+  if (!std::regex_search(r.out, m, line)) throw std::runtime_error("no tuned line in\n" + r.out);
+  return {std::stod(m[1]), std::stod(m[2]), std::stod(m[3]), std::stod(m[4]), std::stod(m[5])};
+}
+
+// At t = 0 pid's torque is K_P e(0) = 0.5 K_P (de(0) = 0 from rest, z(0) = 0), the run's peak;
+// IAE falls with K_P (measured: 0.439 at K_P = 4 down to 0.278 at 12), so the best K_P under
+// peak_torque <= X is X / 0.5, K'_p = (2 X - K_Pmin) / (K_Pmax - K_Pmin). COBYLA lands on the
+// constraint within rounding: 1e-9 asked. Both sides of the centre (K'_p = 0.5).
+TEST(TuneCommand, FindsTheGainWorkedByHandOnTheTorqueLimit) {
+  const fs::path dir = freshDir("tune", "hand");
+  for (const auto& [bound, expected] : std::vector<std::pair<std::string, double>>{
+           {"3.3", (6.6 - 4) / 8}, {"5.1", (10.2 - 4) / 8}}) {
+    const Result r = spacearm(handCase(bound, dir / "t.toml"));
+    ASSERT_EQ(r.status, 0) << r.out;
+    const Printed p = tunedLine(r);
+    EXPECT_NEAR(p.KPN, expected, 1e-9) << r.out;
+    EXPECT_EQ(p.KDN, 0.5);  // held: K_D's range is one value
+    EXPECT_EQ(p.alpha, 3.0);
+    EXPECT_LE(p.peak_torque, std::stod(bound));
+    EXPECT_NEAR(p.peak_torque, std::stod(bound), 1e-8);
+  }
+}
+
+// The file is a complete scenario: `run` reads it and gives the printed objective, to the bit.
+TEST(TuneCommand, WritesAScenarioThatRunsToThePrintedObjective) {
+  const fs::path dir = freshDir("tune", "rerun");
+  const Result r = spacearm(handCase("5.1", dir / "t.toml"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  const Printed p = tunedLine(r);
+  const Result run =
+      spacearm("run '" + (dir / "t.toml").string() + "' --out '" + (dir / "run").string() + "' -q");
+  ASSERT_EQ(run.status, 0) << run.out;
+  const auto m = nlohmann::json::parse(readFile(dir / "run/pid/metrics.json"));
+  const auto& j = m["joints"];
+  EXPECT_EQ(0.0 + j["2"]["iae"].get<double>() + j["3"]["iae"].get<double>(), p.iae);
+  EXPECT_EQ(std::max(j["2"]["peak_torque"].get<double>(), j["3"]["peak_torque"].get<double>()),
+            p.peak_torque);
+}
+
+// Same inputs, same output and the same file, byte for byte; another seed is another search.
+TEST(TuneCommand, IsDeterministic) {
+  const fs::path dir = freshDir("tune", "twice");
+  const std::string args =
+      "tune '" + kCase + "' --controller pid --limit 'overshoot_pct<=18' --evaluations 24 --out ";
+  const Result a = spacearm(args + "'" + (dir / "a.toml").string() + "'");
+  const Result b = spacearm(args + "'" + (dir / "b.toml").string() + "'");
+  ASSERT_EQ(a.status, 0) << a.out;
+  ASSERT_EQ(b.status, 0) << b.out;
+  EXPECT_EQ(a.out.substr(0, a.out.find("->")), b.out.substr(0, b.out.find("->")));
+  EXPECT_EQ(readFile(dir / "a.toml"), readFile(dir / "b.toml"));
+  const Result c = spacearm(args + "'" + (dir / "c.toml").string() + "' --seed 2");
+  ASSERT_EQ(c.status, 0) << c.out;
+  EXPECT_NE(a.out.substr(0, a.out.find("->")), c.out.substr(0, c.out.find("->")));
+}
+
+// The default file: tuned-<case>-<controller>.toml in the working folder.
+TEST(TuneCommand, WritesItsDefaultFileInTheWorkingFolder) {
+  const fs::path dir = freshDir("tune", "default");
+  const Result r = spacearm("tune '" + kCase + "' --controller pid --evaluations 4 -q", dir);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(fs::exists(dir / "tuned-tune-pid-step-pid.toml"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+}
+
+// Bad input: exit 2, a message naming the option (or the file), nothing written.
+TEST(TuneCommand, RefusesBadInputNamingTheOption) {
+  const fs::path dir = freshDir("tune", "bad");
+  const std::string out = " --out '" + (dir / "t.toml").string() + "'";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--controller ctc", "--controller: 'ctc' has no fixed gains to tune"},
+      {"--controller nope", "--controller: 'nope'"},
+      {"--objective nope", "--objective: 'nope' is not a metric"},
+      {"--objective dV_rising_share",
+       "--objective: 'dV_rising_share' is a metric tune does not take"},
+      {"--limit 'peak_torque<4'", "--limit 'peak_torque<4': no <= or >="},
+      {"--limit 'peak_torque<=four'", "--limit 'peak_torque<=four': 'four' is not a finite number"},
+      {"--limit 'nope<=1'", "--limit 'nope<=1': 'nope' is not a metric"},
+      {"--limit '<=1'", "--limit '<=1': no metric before the comparison"},
+      {"--alpha-range 3", "--alpha-range '3': no comma"},
+      {"--alpha-range 3,2", "--alpha-range '3,2': out of range or MIN > MAX"},
+      {"--evaluations 1", "--evaluations"},
+      {"--objective recovery_time_s", "--objective: recovery_time_s needs a disturbance"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Result r = spacearm("tune '" + kCase + "' " + args + out);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.out;
+    EXPECT_TRUE(has(r, message)) << args << "\n" << r.out;
+    EXPECT_FALSE(fs::exists(dir / "t.toml")) << args;
+  }
+  const Result open_loop = spacearm("tune open-loop-step-free-floating" + out);
+  EXPECT_EQ(open_loop.status, 2) << open_loop.out;
+  EXPECT_TRUE(has(open_loop, "is open loop")) << open_loop.out;
+  const Result missing = spacearm("tune '" + (dir / "none.toml").string() + "'" + out);
+  EXPECT_EQ(missing.status, 2) << missing.out;
+  EXPECT_TRUE(has(missing, "none.toml: no such file")) << missing.out;
+  const Result no_folder =
+      spacearm("tune '" + kCase + "' --out '" + (dir / "no/t.toml").string() + "'");
+  EXPECT_EQ(no_folder.status, 2) << no_folder.out;
+  EXPECT_TRUE(has(no_folder, "--out")) << no_folder.out;
+  EXPECT_FALSE(fs::exists(dir / "t.toml"));
+}
+
+}  // namespace
+}  // namespace spacearm::testing
