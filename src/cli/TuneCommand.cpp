@@ -216,9 +216,10 @@ int tuneGains(const TuneOptions& o) {
   text << label << ": objective " << o.objective
        << (perJoint(o.objective) ? " (summed over the active joints)" : "");
   if (!limits.empty()) {
-    text << ", limits";
-    for (const auto& l : limits)
-      text << " " << l.text() << (perJoint(l.key) ? " (worst joint)" : "");
+    text << ", limits ";
+    for (std::size_t i = 0; i < limits.size(); ++i)
+      text << (i ? ", " : "") << limits[i].text()
+           << (perJoint(limits[i].key) ? " (worst joint)" : "");
   }
   text << "\n  centre: " << pointLine(centre, centre_metrics, c) << "\n";
   text << "  tuned:  " << pointLine(r.x, tuned_metrics, c) << "\n";
@@ -259,7 +260,8 @@ Action addTuneCommand(CLI::App& app) {
   cmd->add_option("--objective", o->objective,
                   "The metric to minimise (default iae; per-joint metrics summed over the joints)");
   cmd->add_option("--limit", o->limits,
-                  "KEY<=X or KEY>=X on a metric (per-joint metrics: the worst joint); repeatable");
+                  "KEY<=X or KEY>=X on a metric (per-joint metrics: the worst joint); repeatable")
+      ->allow_extra_args(false);
   cmd->add_option("--evaluations", o->evaluations,
                   "Runs in all, global search and polish (default " +
                       std::to_string(kDefaultEvaluations) + ")")
