@@ -93,6 +93,17 @@ TEST(TuneCommand, WritesItsDefaultFileInTheWorkingFolder) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
 }
 
+// `help` lists the command; `help tune` its options.
+TEST(TuneCommand, IsInTheHelp) {
+  const Result h = spacearm("help");
+  EXPECT_TRUE(has(h, "\n  tune ")) << h.out;
+  const Result ht = spacearm("help tune");
+  EXPECT_EQ(ht.status, 0);
+  for (const char* o : {"--controller", "--objective", "--limit", "--evaluations", "--seed",
+                        "--alpha-range", "--out", "--max-wall", "--quiet"})
+    EXPECT_TRUE(has(ht, o)) << o << "\n" << ht.out;
+}
+
 // Bad input: exit 2, a message naming the option (or the file), nothing written.
 TEST(TuneCommand, RefusesBadInputNamingTheOption) {
   const fs::path dir = freshDir("tune", "bad");
