@@ -142,6 +142,15 @@ bool perJoint(const std::string& key) {
   return e && e->per_joint;
 }
 
+// "joint 2" or "joints 2, 3": the joints a per-joint metric counts over.
+std::string jointList(const std::vector<bool>& counted) {
+  std::string list;
+  int count = 0;
+  for (std::size_t k = 0; k < counted.size(); ++k)
+    if (counted[k]) list += (count++ ? ", " : "") + std::to_string(k + 2);
+  return (count == 1 ? "joint " : "joints ") + list;
+}
+
 // "KPN = 0.5, KDN = 0.5, alpha = 2: iae = 1.2 rad s, peak_torque = 8 N m" (every number in
 // its shortest form that reads back exactly).
 std::string pointLine(const std::vector<double>& x, const std::optional<sim::RunMetrics>& m,
@@ -214,12 +223,13 @@ int tuneGains(const TuneOptions& o) {
 
   std::ostringstream text;
   text << label << ": objective " << o.objective
-       << (perJoint(o.objective) ? " (summed over the active joints)" : "");
+       << (perJoint(o.objective) ? " (summed over " + jointList(c.objective_joints) + ")" : "");
   if (!limits.empty()) {
     text << ", limits ";
     for (std::size_t i = 0; i < limits.size(); ++i)
       text << (i ? ", " : "") << limits[i].text()
-           << (perJoint(limits[i].key) ? " (worst joint)" : "");
+           << (perJoint(limits[i].key) ? " (the worst of " + jointList(c.limit_joints[i]) + ")"
+                                       : "");
   }
   text << "\n  centre: " << pointLine(centre, centre_metrics, c) << "\n";
   text << "  tuned:  " << pointLine(r.x, tuned_metrics, c) << "\n";

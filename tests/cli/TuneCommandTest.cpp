@@ -43,6 +43,12 @@ TEST(TuneCommand, FindsTheGainWorkedByHandOnTheTorqueLimit) {
            {"3.3", (6.6 - 4) / 8}, {"5.1", (10.2 - 4) / 8}}) {
     const Result r = spacearm(handCase(bound, dir / "t.toml"));
     ASSERT_EQ(r.status, 0) << r.out;
+    // The hand relation itself, at the centre (K_P = 8): a peak of 0.5 K_P = 4 N m.
+    EXPECT_TRUE(has(r, "centre: KPN = 0.5, KDN = 0.5, alpha = 3: iae = ")) << r.out;
+    EXPECT_TRUE(has(r, ", peak_torque = 4 N m (")) << r.out;
+    EXPECT_TRUE(has(r, "objective iae (summed over joints 2, 3), limits peak_torque<=" + bound +
+                           " (the worst of joints 2, 3)"))
+        << r.out;
     const Printed p = tunedLine(r);
     EXPECT_NEAR(p.KPN, expected, 1e-9) << r.out;
     EXPECT_EQ(p.KDN, 0.5);  // held: K_D's range is one value
