@@ -58,6 +58,26 @@ TEST(TuneCommand, FindsTheGainWorkedByHandOnTheTorqueLimit) {
   }
 }
 
+// `>=` bounds the smallest joint's value: the least effort with every joint's peak torque at
+// least 1.2 N m lifts joint 3's (the smaller: 1.07 N m at the centre) to the bound.
+TEST(TuneCommand, BoundsTheWeakestJointFromBelow) {
+  const fs::path dir = freshDir("tune", "at-least");
+  const Result r = spacearm("tune '" + kCase +
+                            "' --controller pid --alpha-range 3,3 --objective effort --limit "
+                            "'peak_torque>=1.2' --evaluations 30 --out '" +
+                            (dir / "t.toml").string() + "'");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(has(r, "limits peak_torque>=1.2 (the worst of joints 2, 3)")) << r.out;
+  EXPECT_TRUE(has(r, "centre: KPN = 0.5, KDN = 0.5, alpha = 3: effort = ")) << r.out;
+  EXPECT_TRUE(has(r, ", peak_torque = 1.07138932190477")) << r.out;  // joint 3's, violated
+  std::smatch m;
+  ASSERT_TRUE(
+      std::regex_search(r.out, m, std::regex("tuned:  .*peak_torque = (\\S+) N m \\(holds\\)")))
+      << r.out;
+  EXPECT_GE(std::stod(m[1]), 1.2);
+  EXPECT_LE(std::stod(m[1]), 1.201) << r.out;
+}
+
 // The file is a complete scenario: `run` reads it and gives the printed objective, to the bit.
 TEST(TuneCommand, WritesAScenarioThatRunsToThePrintedObjective) {
   const fs::path dir = freshDir("tune", "rerun");
