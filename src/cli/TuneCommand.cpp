@@ -200,6 +200,10 @@ int tuneGains(const TuneOptions& o) {
 
   tune::TuneProblem p;
   gainBox(sc, o.controller, o.alpha_range, p.lower, p.upper);
+  // From the scenario's own gains: the tuned ones are never worse by the tuner's order.
+  const control::NormalizedGains& own_gains = lawGains(sc, o.controller).normalized;
+  const std::vector<double> own = {own_gains.KPN, own_gains.KDN, own_gains.alpha};
+  p.start = own;
   p.constraint_count = limits.size();
   p.evaluations = o.evaluations;
   p.seed = o.seed;
@@ -217,9 +221,11 @@ int tuneGains(const TuneOptions& o) {
   // The centre of the box, for comparison (outside the budget).
   std::vector<double> centre(3);
   for (int k = 0; k < 3; ++k) centre[k] = (p.lower[k] + p.upper[k]) / 2;
-  std::optional<sim::RunMetrics> centre_metrics, tuned_metrics;
+  std::optional<sim::RunMetrics> centre_metrics, own_metrics, tuned_metrics;
   evaluateGains(sc, o.controller, centre, c, &centre_metrics);
   evaluateGains(sc, o.controller, r.x, c, &tuned_metrics);
+  // The scenario's own gains too, when they are not the centre (pid's defaults are not).
+  if (own != centre) evaluateGains(sc, o.controller, own, c, &own_metrics);
 
   std::ostringstream text;
   text << label << ": objective " << o.objective
@@ -232,6 +238,7 @@ int tuneGains(const TuneOptions& o) {
                                        : "");
   }
   text << "\n  centre: " << pointLine(centre, centre_metrics, c) << "\n";
+  if (own != centre) text << "  scenario's: " << pointLine(own, own_metrics, c) << "\n";
   text << "  tuned:  " << pointLine(r.x, tuned_metrics, c) << "\n";
   text << "  evaluations: " << r.evaluations << " (" << r.global_evaluations << " global, "
        << r.polish_evaluations << " polish), " << r.failed_evaluations
@@ -246,10 +253,11 @@ int tuneGains(const TuneOptions& o) {
   setGains(tuned, o.controller, r.x);
   std::string limits_text;
   for (const auto& l : limits) limits_text += " --limit " + l.text();
-  tuned.description = "The gains of spacearm tune " + sc.name + " --controller " + o.controller +
-                      " --objective " + o.objective + limits_text + " --evaluations " +
-                      std::to_string(o.evaluations) + " --seed " + std::to_string(o.seed) +
-                      (sc.description.empty() ? "" : ". " + sc.description);
+  tuned.description =
+      "The gains of spacearm tune " + sc.name + " --controller " + o.controller + " --objective " +
+      o.objective + limits_text + (o.alpha_range.empty() ? "" : " --alpha-range " + o.alpha_range) +
+      " --evaluations " + std::to_string(o.evaluations) + " --seed " + std::to_string(o.seed) +
+      (sc.description.empty() ? "" : ". " + sc.description);
   writeOutputFile(file, scenario::resolvedScenarioToml(tuned));
   text << "  -> " << file.string() << "\n";
   std::cout << text.str();

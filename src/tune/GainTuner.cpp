@@ -26,6 +26,17 @@ class Search {
 
   std::size_t freeCount() const { return free_.size(); }
 
+  // The start in the unit box: the given point clamped into the box, else the centre.
+  std::vector<double> startUnit() const {
+    std::vector<double> u(free_.size(), 0.5);
+    if (p_.start.empty()) return u;
+    for (std::size_t k = 0; k < free_.size(); ++k) {
+      const std::size_t i = free_[k];
+      u[k] = std::clamp((p_.start[i] - p_.lower[i]) / (p_.upper[i] - p_.lower[i]), 0.0, 1.0);
+    }
+    return u;
+  }
+
   std::vector<double> point(const std::vector<double>& u) const {
     std::vector<double> x = p_.lower;
     for (std::size_t k = 0; k < free_.size(); ++k) {
@@ -138,6 +149,8 @@ TuneResult tune(const TuneProblem& p) {
   if (!(p.polish_share >= 0 && p.polish_share < 1))
     throw std::invalid_argument("tune: the polish share must be in [0, 1)");
   if (!p.evaluate) throw std::invalid_argument("tune: no objective");
+  if (!p.start.empty() && p.start.size() != p.lower.size())
+    throw std::invalid_argument("tune: the start needs a value per variable");
 
   Search search(p);
   const std::size_t n = search.freeCount();
@@ -151,7 +164,7 @@ TuneResult tune(const TuneProblem& p) {
   const int global_budget = p.evaluations - polish_budget;
 
   // Global: ISRES (stochastic ranking evolution strategy; the box and inequality constraints
-  // natively), from the box's centre, its random numbers from the seed alone.
+  // natively), from the start (its first individual), its random numbers from the seed alone.
   nlopt::srand(static_cast<unsigned long>(p.seed));
   nlopt::opt global(nlopt::GN_ISRES, static_cast<unsigned>(n));
   // A population small enough for several generations within the budget (NLopt's default,
@@ -159,7 +172,7 @@ TuneResult tune(const TuneProblem& p) {
   const int population = std::max(4, std::min(10 * static_cast<int>(n + 1), global_budget / 6));
   global.set_population(static_cast<unsigned>(population));
   global.set_maxeval(global_budget);
-  runStage(global, search, std::vector<double>(n, 0.5), p.constraint_count);
+  runStage(global, search, search.startUnit(), p.constraint_count);
   TuneResult& r = search.result();
   r.global_evaluations = r.evaluations;
   r.global_algorithm = global.get_algorithm_name();

@@ -19,6 +19,9 @@ struct Evaluation {
 
 struct TuneProblem {
   std::vector<double> lower, upper;  // the box; a variable with lower == upper is held there
+  // The first point evaluated (clamped into the box), so that the result is never worse than it;
+  // empty: the box's centre.
+  std::vector<double> start;
   std::size_t constraint_count = 0;
   std::function<Evaluation(const std::vector<double>&)> evaluate;
   int evaluations = 300;       // the whole budget, both stages
@@ -44,7 +47,7 @@ double violation(const Evaluation& e);
 bool better(const Evaluation& a, const Evaluation& b);
 
 // Same problem and seed, same result, bit for bit. Throws std::invalid_argument for an empty
-// or inverted box, a budget under 2, or a polish share outside [0, 1).
+// or inverted box, a start of another size, a budget under 2, or a polish share outside [0, 1).
 TuneResult tune(const TuneProblem& problem);
 
 }  // namespace spacearm::tune

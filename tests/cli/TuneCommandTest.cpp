@@ -98,16 +98,21 @@ TEST(TuneCommand, WritesAScenarioThatRunsToThePrintedObjective) {
 TEST(TuneCommand, IsDeterministic) {
   const fs::path dir = freshDir("tune", "twice");
   const std::string args =
-      "tune '" + kCase + "' --controller pid --limit 'overshoot_pct<=18' --evaluations 24 --out ";
+      "tune '" + kCase + "' --controller pid --limit 'overshoot_pct<=19' --evaluations 40 --out ";
   const Result a = spacearm(args + "'" + (dir / "a.toml").string() + "'");
   const Result b = spacearm(args + "'" + (dir / "b.toml").string() + "'");
   ASSERT_EQ(a.status, 0) << a.out;
   ASSERT_EQ(b.status, 0) << b.out;
   EXPECT_EQ(a.out.substr(0, a.out.find("->")), b.out.substr(0, b.out.find("->")));
   EXPECT_EQ(readFile(dir / "a.toml"), readFile(dir / "b.toml"));
+  // The tuned line alone (the seed is printed too).
+  const auto tuned = [](const Result& r) {
+    const std::size_t at = r.out.find("tuned:");
+    return r.out.substr(at, r.out.find('\n', at) - at);
+  };
   const Result c = spacearm(args + "'" + (dir / "c.toml").string() + "' --seed 2");
   ASSERT_EQ(c.status, 0) << c.out;
-  EXPECT_NE(a.out.substr(0, a.out.find("->")), c.out.substr(0, c.out.find("->")));
+  EXPECT_NE(tuned(a), tuned(c)) << a.out << c.out;
 }
 
 // The default file: tuned-<case>-<controller>.toml in the working folder.

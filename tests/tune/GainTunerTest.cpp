@@ -109,6 +109,25 @@ TEST(GainTuner, TakesFailedEvaluationsAsInfeasible) {
   EXPECT_NEAR(r.x[0], 0.3, 1e-4);
 }
 
+// The start is the first point evaluated (clamped into the box): the result is never worse.
+TEST(GainTuner, StartsFromTheGivenPoint) {
+  TuneProblem p = parabola();
+  std::vector<double> first;
+  p.start = {0.9};
+  p.evaluations = 10;
+  p.evaluate = [&](const std::vector<double>& x) {
+    if (first.empty()) first = x;
+    return Evaluation{true, (x[0] - 0.3) * (x[0] - 0.3) + 1, {}};
+  };
+  const TuneResult r = tune(p);
+  EXPECT_EQ(first, (std::vector<double>{0.9}));
+  EXPECT_LE(r.best.objective, 1.36);
+  first.clear();
+  p.start = {7};
+  tune(p);
+  EXPECT_EQ(first, (std::vector<double>{1.0}));
+}
+
 TEST(GainTuner, OrdersFeasibleBeforeInfeasible) {
   const Evaluation feasible{true, 5, {-1}}, low_but_infeasible{true, 1, {0.5}},
       less_infeasible{true, 9, {0.1}}, failed{};
