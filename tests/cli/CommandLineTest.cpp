@@ -33,7 +33,7 @@ TEST(CommandLine, VersionAndHelp) {
   // The program's help (as --help), every command with its line; not the help of `help`.
   EXPECT_EQ(h.out, spacearm("--help").out);
   for (const char* c : {"dem", "run", "fuzzy", "report", "show", "compare", "figure", "frame",
-                        "list", "sweep", "merge", "help"})
+                        "list", "sweep", "merge", "tune", "help"})
     EXPECT_TRUE(has(h, std::string("\n  ") + c + " ")) << c << "\n" << h.out;
   const Result hr = spacearm("help report");
   EXPECT_EQ(hr.status, 0);
