@@ -13,27 +13,6 @@ namespace spacearm::cli {
 
 namespace {
 
-std::optional<double> jointMetric(const sim::JointMetrics& j, const std::string& key) {
-  if (key == "iae") return j.iae;
-  if (key == "ise") return j.ise;
-  if (key == "itae") return j.itae;
-  if (key == "overshoot_pct") return j.overshoot_pct;
-  if (key == "settling_time_s") return j.settling_time_s;
-  if (key == "steady_state_error_tail") return j.steady_state_error_tail;
-  if (key == "peak_torque") return j.peak_torque;
-  throw std::logic_error("tune: no joint metric " + key);
-}
-
-std::optional<double> runMetric(const sim::RunMetrics& m, const std::string& key) {
-  if (key == "effort") return m.effort;
-  if (key == "chattering") return m.chattering;
-  if (key == "base_rotation_max") return m.base_rotation_max;
-  if (key == "disturbance_peak") return m.disturbance_peak;
-  if (key == "recovery_time_s") return m.recovery_time_s;
-  if (key == "time_outside_boundary_s") return m.time_outside_boundary_s;
-  throw std::logic_error("tune: no run metric " + key);
-}
-
 bool perJoint(const std::string& key) {
   const sim::MetricEntry* e = sim::findMetric(key);
   return e && e->per_joint;
@@ -131,11 +110,11 @@ std::vector<bool> countedJoints(const scenario::Scenario& sc, const std::string&
 
 std::optional<double> objectiveValue(const sim::RunMetrics& m, const std::string& key,
                                      const std::vector<bool>& counted) {
-  if (!perJoint(key)) return runMetric(m, key);
+  if (!perJoint(key)) return sim::runMetricValue(m, key);
   double sum = 0;
   for (std::size_t k = 0; k < m.joints.size(); ++k) {
     if (k < counted.size() && !counted[k]) continue;
-    const std::optional<double> v = jointMetric(m.joints[k], key);
+    const std::optional<double> v = sim::jointMetricValue(m.joints[k], key);
     if (!v) return std::nullopt;
     sum += *v;
   }
@@ -144,11 +123,11 @@ std::optional<double> objectiveValue(const sim::RunMetrics& m, const std::string
 
 std::optional<double> limitedValue(const sim::RunMetrics& m, const MetricLimit& limit,
                                    const std::vector<bool>& counted) {
-  if (!perJoint(limit.key)) return runMetric(m, limit.key);
+  if (!perJoint(limit.key)) return sim::runMetricValue(m, limit.key);
   std::optional<double> worst;
   for (std::size_t k = 0; k < m.joints.size(); ++k) {
     if (k < counted.size() && !counted[k]) continue;
-    const std::optional<double> v = jointMetric(m.joints[k], limit.key);
+    const std::optional<double> v = sim::jointMetricValue(m.joints[k], limit.key);
     if (!v) return std::nullopt;
     if (!worst || (limit.at_most ? *v > *worst : *v < *worst)) worst = v;
   }

@@ -1,6 +1,8 @@
 // The catalogue of run metrics (RunMetrics.h computes them; docs/metrics.md defines them fully).
 #include "sim/MetricCatalog.h"
 
+#include <stdexcept>
+
 namespace spacearm::sim {
 
 const std::vector<MetricEntry>& metricCatalog() {
@@ -43,6 +45,30 @@ const MetricEntry* findMetric(const std::string& key) {
   for (const MetricEntry& e : metricCatalog())
     if (key == e.key) return &e;
   return nullptr;
+}
+
+std::optional<double> jointMetricValue(const JointMetrics& j, const std::string& key) {
+  if (key == "iae") return j.iae;
+  if (key == "ise") return j.ise;
+  if (key == "itae") return j.itae;
+  if (key == "overshoot_pct") return j.overshoot_pct;
+  if (key == "settling_time_s") return j.settling_time_s;
+  if (key == "steady_state_error_tail") return j.steady_state_error_tail;
+  if (key == "peak_torque") return j.peak_torque;
+  throw std::logic_error("no joint metric " + key);
+}
+
+std::optional<double> runMetricValue(const RunMetrics& m, const std::string& key) {
+  if (key == "effort") return m.effort;
+  if (key == "chattering") return m.chattering;
+  if (key == "base_rotation_max") return m.base_rotation_max;
+  if (key == "base_rotation_final") return m.base_rotation_final;
+  if (key == "disturbance_peak") return m.disturbance_peak;
+  if (key == "recovery_time_s") return m.recovery_time_s;
+  if (key == "time_outside_boundary_s") return m.time_outside_boundary_s;
+  if (key == "dV_rising_share") return m.dV_rising_share;
+  if (key == "dVM_rising_share") return m.dVM_rising_share;
+  throw std::logic_error("no run metric " + key);
 }
 
 }  // namespace spacearm::sim

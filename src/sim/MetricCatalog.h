@@ -2,8 +2,11 @@
 // (docs/metrics.md has the full definitions), for `spacearm list` and the run summary line.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "sim/RunMetrics.h"
 
 namespace spacearm::sim {
 
@@ -20,5 +23,10 @@ const std::vector<MetricEntry>& metricCatalog();
 
 // The entry of `key` (nullptr when there is none).
 const MetricEntry* findMetric(const std::string& key);
+
+// The value of a per-joint / per-run metric by its catalogue key. Throws std::logic_error for a
+// key that is not one of that kind.
+std::optional<double> jointMetricValue(const JointMetrics& j, const std::string& key);
+std::optional<double> runMetricValue(const RunMetrics& m, const std::string& key);
 
 }  // namespace spacearm::sim

@@ -16,30 +16,6 @@ const model::ManipulatorParameters& controllerModel(const scenario::Scenario& sc
   return sc.estimate ? *sc.estimate : sc.system;
 }
 
-std::optional<double> jointMetric(const sim::JointMetrics& j, const std::string& key) {
-  if (key == "iae") return j.iae;
-  if (key == "ise") return j.ise;
-  if (key == "itae") return j.itae;
-  if (key == "overshoot_pct") return j.overshoot_pct;
-  if (key == "settling_time_s") return j.settling_time_s;
-  if (key == "steady_state_error_tail") return j.steady_state_error_tail;
-  if (key == "peak_torque") return j.peak_torque;
-  throw std::logic_error("sweep: no joint metric " + key);
-}
-
-std::optional<double> runMetric(const sim::RunMetrics& m, const std::string& key) {
-  if (key == "effort") return m.effort;
-  if (key == "chattering") return m.chattering;
-  if (key == "base_rotation_max") return m.base_rotation_max;
-  if (key == "base_rotation_final") return m.base_rotation_final;
-  if (key == "disturbance_peak") return m.disturbance_peak;
-  if (key == "recovery_time_s") return m.recovery_time_s;
-  if (key == "time_outside_boundary_s") return m.time_outside_boundary_s;
-  if (key == "dV_rising_share") return m.dV_rising_share;
-  if (key == "dVM_rising_share") return m.dVM_rising_share;
-  throw std::logic_error("sweep: no run metric " + key);
-}
-
 }  // namespace
 
 std::vector<std::string> sweptControllers(const scenario::Scenario& sc) {
@@ -100,9 +76,9 @@ RunRow runSweepRun(const scenario::Scenario& sc, const scenario::SweepSettings& 
     for (const auto& e : sim::metricCatalog()) {
       if (e.per_joint)
         for (int j = 0; j < joints; ++j)
-          row.metrics[i++] = jointMetric(run.metrics->joints[j], e.key);
+          row.metrics[i++] = sim::jointMetricValue(run.metrics->joints[j], e.key);
       else
-        row.metrics[i++] = runMetric(*run.metrics, e.key);
+        row.metrics[i++] = sim::runMetricValue(*run.metrics, e.key);
     }
   }
   if (run_out) *run_out = run;
