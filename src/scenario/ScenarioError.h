@@ -15,6 +15,7 @@ class ScenarioError : public std::runtime_error {
             (line > 0 ? ":" + std::to_string(line) + ":" + std::to_string(column) : std::string()) +
             ": " + (key.empty() ? std::string() : key + ": ") + what),
         file_(std::move(file)),
+        detail_((key.empty() ? std::string() : key + ": ") + what),
         line_(line),
         column_(column),
         key_(std::move(key)) {}
@@ -23,9 +24,12 @@ class ScenarioError : public std::runtime_error {
   int line() const { return line_; }
   int column() const { return column_; }
   const std::string& key() const { return key_; }
+  // The message without its location ("key: what").
+  const std::string& detail() const { return detail_; }
 
  private:
   std::string file_;
+  std::string detail_;
   int line_, column_;
   std::string key_;
 };

@@ -333,6 +333,8 @@ model::ManipulatorParameters readBodies(const Table& sys) {
 model::ManipulatorParameters readUrdf(const Table& sys, std::optional<Scenario::SourceFile>& file) {
   const std::string given = sys.string("urdf", "");
   if (given.empty()) sys.fail("urdf", "must name a URDF file");
+  if (given.find('\0') != std::string::npos)
+    sys.fail("urdf", "a file name cannot hold a NUL character");
   UrdfArmLimits limits;
   limits.max_arm_links = kMaxArmLinks;
   limits.max_mass = kMaxMass;
@@ -366,7 +368,7 @@ model::ManipulatorParameters readUrdf(const Table& sys, std::optional<Scenario::
   } catch (const ScenarioError& e) {
     if (e.line() > 0) throw;
     // The file as the scenario names it: where to look is the scenario's folder.
-    sys.fail("urdf", given + std::string(e.what()).substr(e.file().size()));
+    sys.fail("urdf", given + ": " + e.detail());
   }
 }
 
