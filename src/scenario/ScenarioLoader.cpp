@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -253,7 +254,8 @@ class Table {
     std::string out = s.str();
     std::ostringstream shorter;
     shorter << x;  // the short form when it reads back the same
-    return std::stod(shorter.str()) == x ? shorter.str() : out;
+    // strtod, not stod: a subnormal reads back with ERANGE, which stod throws for.
+    return std::strtod(shorter.str().c_str(), nullptr) == x ? shorter.str() : out;
   }
 
   const toml::table& t_;
