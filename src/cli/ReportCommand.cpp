@@ -20,7 +20,9 @@
 #include "report/ReportRun.h"
 #include "scenario/CaseName.h"
 #include "scenario/EmbeddedScenarios.h"
+#include "scenario/ScenarioError.h"
 #include "scenario/ScenarioLoader.h"
+#include "sweep/SweepRun.h"
 
 namespace spacearm::cli {
 
@@ -36,7 +38,14 @@ struct ReportOptions {
   std::vector<std::string> only;  // figures, frames, pages; empty: all of them
   bool no_animation = false;
   bool no_model_section = false;
+  // The robustness and tuning section: the default report's sweep case, or the one named here
+  // for a report of other files; --no-robustness leaves it out.
+  std::string robustness;
+  bool no_robustness = false;
 };
+
+// The sweep of the default report's robustness section (an embedded case).
+constexpr const char* kRobustnessCase = "robustness-step";
 
 // The parts to write: those --only names (all without it), less the animation and the model
 // section when asked.
@@ -112,6 +121,19 @@ int makeReport(const ReportOptions& o) {
   // Load everything and check the output folder first: bad input stops the command before
   // anything is run or written.
   std::vector<report::ReportCase> cases = loadCases(o);
+  std::optional<report::RobustnessSettings> robustness;
+  if (!o.no_robustness && (o.files.empty() || !o.robustness.empty())) {
+    robustness.emplace();
+    robustness->sweep_case = o.robustness.empty() ? scenario::embeddedScenario(kRobustnessCase)
+                                                  : scenarioByWord(o.robustness);
+    if (sweep::sweptControllers(robustness->sweep_case).empty())
+      throw scenario::ScenarioError(robustness->sweep_case.source, 0, 0, "controllers",
+                                    "--robustness: a sweep needs a closed-loop controller, and "
+                                    "the scenario lists none");
+    robustness->sweep_case.run.max_wall_seconds = o.max_wall;
+    // The default report tunes the paper's cases only (its spatial arm is not the claims').
+    robustness->tune_paper_system_only = o.files.empty();
+  }
   std::vector<std::string> entries = scenario::reservedCaseNames();
   for (const auto& c : cases) entries.push_back(c.scenario.name);
   OutputStaging staging(o.out, entries, o.force);
@@ -125,6 +147,7 @@ int makeReport(const ReportOptions& o) {
   settings.progress = std::ref(progress);
   settings.clock = &stages;
   settings.parts = partsOf(o);
+  settings.robustness = robustness;
   const report::ReportRunOutcome outcome =
       report::runReport(std::move(cases), staging.dir(), settings);
   stages.enter("write");
@@ -157,6 +180,13 @@ Action addReportCommand(CLI::App& app) {
   cmd->add_flag("--no-model-section", o->no_model_section,
                 "Leave out the model section and its three verification runs (and the DEM "
                 "equivalence claim)");
+  cmd->add_option("--robustness", o->robustness,
+                  "Add the robustness and tuning section to a report of these files: sweep this "
+                  "scenario (a file or an embedded case; its [sweep] table) and tune smpid in "
+                  "every case that runs fsmpid beside it (the default report has it, on " +
+                      std::string(kRobustnessCase) + ")");
+  cmd->add_flag("--no-robustness", o->no_robustness,
+                "Leave out the robustness and tuning section (its sweep and tunings)");
   cmd->add_flag("--timings", o->timings, "Print the wall time of each stage (also with --quiet)");
   addQuietOption(*cmd);
   return [o] { return makeReport(*o); };

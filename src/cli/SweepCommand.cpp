@@ -17,8 +17,7 @@
 #include "report/FormatVersion.h"
 #include "report/MetricsJson.h"
 #include "report/ParallelFor.h"
-#include "report/audit/Provenance.h"
-#include "report/audit/Sha256.h"
+#include "report/sweep/SweepMeta.h"
 #include "scenario/ScenarioError.h"
 #include "scenario/ScenarioRun.h"
 #include "scenario/ScenarioWriter.h"
@@ -100,21 +99,7 @@ std::string joined(const std::vector<std::string>& v) {
 
 sweep::SweepMeta metaOf(const scenario::Scenario& sc, const scenario::SweepSettings& s,
                         const std::vector<std::string>& controllers, const std::string& shard) {
-  const nlohmann::json program = report::provenance();
-  return {{"schema_version", std::to_string(sweep::kSweepSchemaVersion)},
-          {"format_version", std::to_string(report::kFormatVersion)},
-          {"spacearm_version", program["version"].get<std::string>()},
-          {"spacearm_commit", program["commit"].get<std::string>()},
-          {"scenario_name", sc.name},
-          {"scenario_source", sc.source},
-          {"scenario_sha256", report::sha256Hex(scenarioText(sc))},
-          {"controllers", joined(controllers)},
-          {"runs", std::to_string(s.runs)},
-          {"spread", sim::formatNumber(s.spread)},
-          {"seed", std::to_string(s.seed)},
-          {"parameters", joined(s.parameters)},
-          {"distribution", s.distribution},
-          {"shard", shard}};
+  return report::sweepMeta(sc, scenarioText(sc), s, controllers, shard);
 }
 
 // The row as one JSON object: what --only-run prints, every column but the wall time.

@@ -24,6 +24,10 @@ add_library(spacearm_report
   pages/Pages.cpp
   sweep/SweepStatistics.cpp
   sweep/SweepPage.cpp
+  sweep/SweepMeta.cpp
+  robustness/RobustnessStudy.cpp
+  robustness/GainComparison.cpp
+  robustness/RobustnessSection.cpp
   audit/AuditedRuns.cpp
   pages/FigureContext.cpp
   audit/Claims.cpp
@@ -39,7 +43,8 @@ add_library(spacearm_report
   StageClock.cpp)
 target_include_directories(spacearm_report PUBLIC ${SPACEARM_SOURCE_DIR}/src)
 target_link_libraries(spacearm_report
-  PUBLIC spacearm_plot spacearm_render spacearm_scenario spacearm_sweep nlohmann_json::nlohmann_json
+  PUBLIC spacearm_plot spacearm_render spacearm_scenario spacearm_sweep spacearm_fixed_gains
+         nlohmann_json::nlohmann_json
   PRIVATE spacearm_files spacearm_resources PkgConfig::Cairo PkgConfig::WebP
           tomlplusplus::tomlplusplus kainjow::mustache spacearm_warnings)
 target_compile_definitions(spacearm_report PRIVATE

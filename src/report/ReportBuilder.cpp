@@ -40,6 +40,7 @@
 #include "report/raster/Png.h"
 #include "report/render/Filmstrip.h"
 #include "report/render/RendererCache.h"
+#include "report/robustness/RobustnessSection.h"
 #include "scenario/CaseName.h"
 #include "scenario/ScenarioWriter.h"
 #include "sim/ControlledDrive.h"
@@ -480,6 +481,7 @@ struct Sections {
   std::vector<CaseOutput> cases;  // in case order
   nlohmann::json model, summary_model, fuzzy;
   std::vector<nlohmann::json> systems, summary_systems;  // in the order of in.systems
+  nlohmann::json robustness, summary_robustness;          // null without the study
 };
 
 // The model, fuzzy and other systems' sections and every case, in parallel: each writes only its
@@ -494,7 +496,8 @@ Sections writeSections(const ReportInput& in, const std::vector<std::string>& fo
   out.cases.resize(in.cases.size());
   out.systems.resize(in.systems.size());
   out.summary_systems.resize(in.systems.size());
-  const std::size_t first_case = 2 + in.systems.size();
+  const std::size_t robustness_job = 2 + in.systems.size();
+  const std::size_t first_case = robustness_job + 1;
   struct ThreadResources {
     const plot::Fonts fonts;          // FreeType faces are not shared between threads
     render::RendererCache renderers;  // nor are OSMesa contexts; reused from case to case
@@ -521,6 +524,11 @@ Sections writeSections(const ReportInput& in, const std::vector<std::string>& fo
           static const scenario::Scenario kDefaults;  // no case: the default fuzzy constants
           out.fuzzy = fuzzySection(in.cases.empty() ? kDefaults : in.cases.front().scenario,
                                    thread->fonts, dir, in.parts.figures);
+        } else if (j == robustness_job) {
+          if (!in.robustness) return;
+          progress("robustness", "plot");
+          out.robustness = robustnessSection(*in.robustness, in.cases, thread->fonts, dir,
+                                             in.parts.figures, out.summary_robustness);
         } else if (j < first_case) {
           if (!in.parts.model_section) return;
           progress(in.systems[j - 2].cases.front(), "plot");
@@ -543,7 +551,9 @@ nlohmann::json claimsJson(const ReportInput& in, const nlohmann::json& summary_m
     model_evidence.equivalence_max_dee = summary_model["equivalence_max_dee"].get<double>();
   }
   nlohmann::json claims = nlohmann::json::array();
-  for (const Claim& c : auditClaims(auditedRuns(in.cases), model_evidence))
+  std::optional<RobustnessClaimsEvidence> robustness;
+  if (in.robustness) robustness = robustnessClaimsEvidence(*in.robustness, in.cases);
+  for (const Claim& c : auditClaims(auditedRuns(in.cases), model_evidence, robustness))
     claims.push_back({{"claim", c.claim},
                       {"evidence", c.evidence},
                       {"verdict", toString(c.verdict)},
@@ -600,6 +610,7 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
   // and without the model section (its checks were not made).
   if (in.parts.model_section && !sections.systems.empty())
     index["beyond"] = {{"systems", sections.systems}};
+  if (in.robustness) index["robustness"] = sections.robustness;
   const nlohmann::json notes = pageNotes(in.parts);
   if (!notes.empty()) index["page_notes"] = notes;
   if (in.parts.pages) {
@@ -616,6 +627,8 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
   summary["model"] = in.parts.model_section ? sections.summary_model : nlohmann::json(nullptr);
   summary["systems"] =
       in.parts.model_section ? nlohmann::json(sections.summary_systems) : nlohmann::json(nullptr);
+  // Null when the report has no robustness and tuning section.
+  summary["robustness"] = in.robustness ? sections.summary_robustness : nlohmann::json(nullptr);
   summary["runs"] = runs;
   files::writeFileAtomic(dir / "summary.json", summary.dump(2) + "\n");
   return summary;

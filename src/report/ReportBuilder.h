@@ -3,11 +3,13 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "model/ManipulatorParameters.h"
+#include "report/robustness/RobustnessStudy.h"
 #include "scenario/Scenario.h"
 #include "scenario/ScenarioRun.h"
 #include "sim/Trace.h"
@@ -62,6 +64,8 @@ struct ReportInput {
   std::vector<ReportCase> cases;
   ModelEvidence model;                  // the paper's system (unused without parts.model_section)
   std::vector<SystemEvidence> systems;  // every other system of the cases (likewise)
+  // The robustness and tuning section's runs; none: the report has no such section.
+  std::optional<RobustnessEvidence> robustness;
   ReportParts parts;
 };
 

@@ -1,15 +1,72 @@
 // The simulations of a report as jobs of one pool, then the report itself.
 #include "report/ReportRun.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <functional>
+#include <future>
 
 #include "report/ModelSection.h"
 #include "report/ParallelFor.h"
 #include "scenario/VerificationCases.h"
+#include "sweep/SweepRun.h"
 
 namespace spacearm::report {
+
+namespace {
+
+// The study's runs as jobs: each tuning (after the fsmpid run of its case), then the sweep's
+// runs, small ones that even out the end of the pool.
+void addRobustnessJobs(const RobustnessSettings& settings, const std::vector<ReportCase>& cases,
+                       const std::vector<int>& fsmpid_of,
+                       std::vector<std::promise<void>>& fsmpid_done, RobustnessEvidence& out,
+                       std::vector<std::function<void()>>& jobs) {
+  out.sweep_case = settings.sweep_case;
+  out.sweep = settings.sweep_case.sweep.value_or(scenario::SweepSettings{});
+  out.data = sweepFrame(out.sweep_case, out.sweep);
+  const auto tuned_here = [&](const scenario::Scenario& sc) {
+    return tunedCase(sc) && (!settings.tune_paper_system_only ||
+                             model::sameSystem(sc.system, model::table4()));
+  };
+  std::size_t tuned = 0;
+  for (const auto& c : cases) tuned += tuned_here(c.scenario) ? 1 : 0;
+  out.tunings.resize(tuned);
+  std::size_t t = 0;
+  for (std::size_t ci = 0; ci < cases.size(); ++ci) {
+    if (!tuned_here(cases[ci].scenario)) continue;
+    jobs.push_back([&, ci, slot = t++] {
+      fsmpid_done[ci].get_future().wait();
+      const ReportCase& c = cases[ci];
+      const scenario::ControllerRun& f = c.runs[static_cast<std::size_t>(fsmpid_of[ci])];
+      CaseTuning& r = out.tunings[slot];
+      if (!f.result.ok || !f.metrics) {
+        r.case_name = c.scenario.name;
+        r.failure = "fsmpid's run of the case failed: no peak torque to tune under";
+        return;
+      }
+      double peak = 0;
+      for (const auto& j : f.metrics->joints) peak = std::max(peak, j.peak_torque);
+      r = runCaseTuning(c.scenario, settings, peak);
+    });
+  }
+  const std::vector<std::string> controllers = sweep::sweptControllers(out.sweep_case);
+  out.data.rows.resize(controllers.size() * static_cast<std::size_t>(out.sweep.runs));
+  for (std::size_t ctl = 0; ctl < controllers.size(); ++ctl)
+    for (long k = 0; k < out.sweep.runs; ++k)
+      jobs.push_back([&out, &settings, controller = controllers[ctl],
+                      slot = ctl * static_cast<std::size_t>(out.sweep.runs) +
+                             static_cast<std::size_t>(k),
+                      k] {
+        sweep::RunRow row = sweep::runSweepRun(out.sweep_case, out.sweep, out.data.columns,
+                                               controller, k,
+                                               settings.sweep_case.run.max_wall_seconds);
+        row.wall_s = 0;  // not reproducible: the report's files are the same on every run
+        out.data.rows[slot] = std::move(row);
+      });
+}
+
+}  // namespace
 
 ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem::path& dir,
                            const ReportRunSettings& settings) {
@@ -47,15 +104,27 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
     jobs.push_back([&e, &c] { e.coast = scenario::runScenario(c.coast).trace; });
   }
   std::atomic<int> finished{0};
-  const int total = static_cast<int>(jobs.size()) + [&] {
-    int n = 0;
-    for (const auto& c : cases) n += static_cast<int>(c.scenario.controllers.size());
-    return n;
-  }();
-  for (auto& c : cases) {
+  int total = 0;  // every job, counted once they are all made (the progress lines read it)
+  // The study's tunings wait for fsmpid's run of their case (its peak torque is their limit):
+  // that run's job comes earlier in the pool, so it has been taken by the time one waits.
+  std::vector<std::promise<void>> fsmpid_done(cases.size());
+  std::vector<int> fsmpid_of(cases.size(), -1);
+  for (std::size_t ci = 0; ci < cases.size(); ++ci) {
+    const auto& list = cases[ci].scenario.controllers;
+    const auto at = std::find(list.begin(), list.end(), "fsmpid");
+    if (at != list.end()) fsmpid_of[ci] = static_cast<int>(at - list.begin());
+  }
+  for (std::size_t ci = 0; ci < cases.size(); ++ci) {
+    ReportCase& c = cases[ci];
     c.runs.assign(c.scenario.controllers.size(), {});
     for (std::size_t i = 0; i < c.runs.size(); ++i)
-      jobs.push_back([&, &c = c, i] {
+      jobs.push_back([&, &c = c, ci, i] {
+        struct Signal {  // set however the job ends
+          std::promise<void>* p;
+          ~Signal() {
+            if (p) p->set_value();
+          }
+        } signal{fsmpid_of[ci] == static_cast<int>(i) ? &fsmpid_done[ci] : nullptr};
         scenario::Scenario sc = c.scenario;
         const std::string label = sc.name + " / " + sc.controllers[i];
         // Inside a long run too: where it is.
@@ -67,6 +136,9 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
         c.runs[i] = scenario::runController(sc, sc.controllers[i]);
       });
   }
+  if (settings.robustness) addRobustnessJobs(*settings.robustness, cases, fsmpid_of, fsmpid_done,
+                                             input.robustness.emplace(), jobs);
+  total = static_cast<int>(jobs.size());
   // A thread out of work stops its clock.
   struct IdleAtExit {
     StageClock* clock;

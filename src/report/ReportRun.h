@@ -3,11 +3,13 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "report/ReportBuilder.h"
 #include "report/StageClock.h"
+#include "report/robustness/RobustnessStudy.h"
 
 namespace spacearm::report {
 
@@ -16,6 +18,8 @@ struct ReportRunSettings {
   Progress progress;            // (what, stage), e.g. ("simulate 3/33", "paper-step / fsmpid ...")
   StageClock* clock = nullptr;  // when given: the time of each stage
   ReportParts parts;            // what is written (the model runs only for its model section)
+  // The robustness and tuning study (its runs are jobs of the same pool); none: no such section.
+  std::optional<RobustnessSettings> robustness;
 };
 
 struct ReportRunOutcome {

@@ -15,8 +15,9 @@ bool allowedByte(unsigned char c) {
 }  // namespace
 
 const std::vector<std::string>& reservedCaseNames() {
-  static const std::vector<std::string> names = {"index.html", "summary.json", "model", "fuzzy",
-                                                 "comparison"};
+  static const std::vector<std::string> names = {"index.html", "summary.json", "model",
+                                                 "fuzzy",      "comparison",   "systems",
+                                                 "robustness"};
   return names;
 }
 
@@ -44,7 +45,7 @@ std::optional<std::string> caseNameProblem(const std::string& name) {
   if (std::find(reserved.begin(), reserved.end(), caseNameKey(name)) != reserved.end())
     return "\"" + name +
            "\" is a name the report uses for itself (reserved: index.html, "
-           "summary.json, model, fuzzy, comparison)";
+           "summary.json, model, fuzzy, comparison, systems, robustness)";
   return std::nullopt;
 }
 

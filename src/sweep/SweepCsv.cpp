@@ -22,11 +22,11 @@ std::string number(const std::optional<double>& x) {
 
 }  // namespace
 
-std::string runsCsv(const SweepData& data) {
+std::string runsCsv(const SweepData& data, bool with_wall_times) {
   std::string out = "run,controller,seed";
   for (const auto& c : data.columns.draws) out += "," + c;
   for (const auto& c : data.columns.metrics) out += "," + c;
-  out += ",status,reason,steps,wall_s\n";
+  out += std::string(",status,reason,steps") + (with_wall_times ? ",wall_s" : "") + "\n";
   for (const RunRow& r : data.rows) {
     char seed[24];
     std::snprintf(seed, sizeof seed, "%016llx", static_cast<unsigned long long>(r.seed));
@@ -34,7 +34,8 @@ std::string runsCsv(const SweepData& data) {
     for (double x : r.draws) out += "," + number(x);
     for (const auto& x : r.metrics) out += "," + number(x);
     out += std::string(",") + (r.ok ? "ok" : "failed") + "," + field(r.reason) + "," +
-           std::to_string(r.steps) + "," + sim::formatNumber(r.wall_s) + "\n";
+           std::to_string(r.steps) +
+           (with_wall_times ? "," + sim::formatNumber(r.wall_s) : std::string()) + "\n";
   }
   return out;
 }

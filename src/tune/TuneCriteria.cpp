@@ -1,5 +1,5 @@
-// The objective and limits of `spacearm tune`, from the metric catalogue's keys.
-#include "cli/TuneCriteria.h"
+// The objective and limits of a gain tuning, from the metric catalogue's keys.
+#include "tune/TuneCriteria.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include "sim/MetricCatalog.h"
 #include "sim/Trace.h"
 
-namespace spacearm::cli {
+namespace spacearm::tune {
 
 namespace {
 
@@ -138,4 +138,4 @@ double limitExcess(double value, const MetricLimit& limit) {
   return limit.at_most ? value - limit.bound : limit.bound - value;
 }
 
-}  // namespace spacearm::cli
+}  // namespace spacearm::tune

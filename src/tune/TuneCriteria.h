@@ -9,7 +9,7 @@
 #include "scenario/Scenario.h"
 #include "sim/RunMetrics.h"
 
-namespace spacearm::cli {
+namespace spacearm::tune {
 
 // The catalogue keys tune takes: lower is better and the value is a performance of the run
 // (not base_rotation_final, signed, nor the Lyapunov diagnostics dV_rising_share and
@@ -51,4 +51,4 @@ std::optional<double> limitedValue(const sim::RunMetrics& m, const MetricLimit& 
 // The constraint of NLopt's convention, <= 0 when the limit holds: value - X, or X - value.
 double limitExcess(double value, const MetricLimit& limit);
 
-}  // namespace spacearm::cli
+}  // namespace spacearm::tune

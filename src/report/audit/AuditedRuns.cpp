@@ -13,6 +13,7 @@ std::vector<AuditedRun> auditedRuns(const std::vector<ReportCase>& cases) {
     const scenario::Scenario& sc = rc.scenario;
     AuditedRun base;
     base.case_name = sc.name;
+    base.paper_system = model::sameSystem(sc.system, model::table4());
     base.exact_model = !sc.estimate.has_value();
     if (sc.estimate)
       for (std::size_t i = 0; i < sc.system.bodies.size(); ++i) {

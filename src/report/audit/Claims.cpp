@@ -108,6 +108,58 @@ std::string slidingSurfaceUnderDisturbance(const AuditedRun& r) {
   return "";
 }
 
+// Section 4's claim on the study's evidence: the oscillation (overshoot) and the smoothness
+// (chattering) of fsmpid against the centre gains and against the best fixed gains the tuner
+// found under fsmpid's own peak torque, in every tuned case; IAE cited beside them.
+Claim fuzzyTuningClaim(const RobustnessClaimsEvidence& e) {
+  std::vector<std::string> cases;
+  for (const auto& c : e.comparisons)
+    if (std::find(cases.begin(), cases.end(), c.case_name) == cases.end())
+      cases.push_back(c.case_name);
+  bool centre_overshoot = true, both_all = true;
+  std::string text, lost, lost_centre;
+  for (const auto& name : cases) {
+    std::string line;
+    for (const char* key : {"overshoot_pct", "chattering", "iae"}) {
+      const MetricComparison* m = nullptr;
+      for (const auto& c : e.comparisons)
+        if (c.case_name == name && std::string(c.metric.key) == key) m = &c;
+      if (!m) continue;
+      const bool judged = std::string(key) != "iae";
+      const bool over_centre = m->beats == Beats::Both || m->beats == Beats::CentreOnly;
+      const bool over_tuned = m->beats == Beats::Both || m->beats == Beats::TunedOnly;
+      if (judged) {
+        if (std::string(key) == "overshoot_pct") centre_overshoot = centre_overshoot && over_centre;
+        both_all = both_all && over_centre && over_tuned;
+        if (!over_tuned) lost += (lost.empty() ? "" : ", ") + name + " " + m->metric.name;
+        if (!over_centre)
+          lost_centre += (lost_centre.empty() ? "" : ", ") + name + " " + m->metric.name;
+      }
+      line += (line.empty() ? "" : "; ") + std::string(m->metric.name) + " " + num(m->fsmpid) +
+              " vs " + num(m->centre) + " (centre) and " + num(m->tuned) + " (tuned)";
+    }
+    if (std::find_if(e.comparisons.begin(), e.comparisons.end(), [&](const MetricComparison& c) {
+          return c.case_name == name && std::string(c.metric.key) == "overshoot_pct";
+        }) == e.comparisons.end())
+      centre_overshoot = false;  // no overshoot to judge in that case
+    text += " " + name + ": " + line + ".";
+  }
+  const Verdict v = both_all           ? Verdict::Holds
+                    : centre_overshoot ? Verdict::HoldsWithCaveat
+                                       : Verdict::DoesNotHold;
+  return {"Section 4: fuzzy tuning of the PID-like surface avoids the oscillation of high fixed "
+          "gains and gives a smoother response.",
+          "fsmpid against the same law with fixed gains: the centre of the gain ranges, and the "
+          "gains tuned per case (least IAE with no joint's peak torque above fsmpid's; " +
+              std::to_string(e.tune_evaluations) + " evaluations)." + text +
+              (lost_centre.empty()
+                   ? std::string()
+                   : " The centre gains match or beat fsmpid on: " + lost_centre + ".") +
+              (lost.empty() ? std::string()
+                            : " The tuned fixed gains match or beat fsmpid on: " + lost + "."),
+          v};
+}
+
 }  // namespace
 
 bool AuditedRun::disturbed() const {
@@ -138,8 +190,14 @@ std::string badgeClass(Verdict v) {
   return "?";
 }
 
-std::vector<Claim> auditClaims(const std::vector<AuditedRun>& runs,
-                               const ModelClaimsEvidence& model) {
+std::vector<Claim> auditClaims(const std::vector<AuditedRun>& all_runs,
+                               const ModelClaimsEvidence& model,
+                               const std::optional<RobustnessClaimsEvidence>& robustness) {
+  std::vector<AuditedRun> runs;
+  const bool paper = std::any_of(all_runs.begin(), all_runs.end(),
+                                 [](const AuditedRun& r) { return r.paper_system; });
+  for (const auto& r : all_runs)
+    if (r.paper_system || !paper) runs.push_back(r);
   std::vector<Claim> claims;
   using V = Verdict;
 
@@ -182,12 +240,38 @@ std::vector<Claim> auditClaims(const std::vector<AuditedRun>& runs,
   if (measured({sse_unc, rec})) {
     const AuditedRun* disturbed = first(runs, "fsmpid", disturbanceCase);
     const std::string surface = disturbed ? slidingSurfaceUnderDisturbance(*disturbed) : "";
+    std::string swept;
+    bool sweep_holds = true;
+    if (robustness && robustness->runs > 0) {
+      const RobustnessClaimsEvidence& e = *robustness;
+      // Handled: every drawn plant's run finishes and settles, and none is much worse than the
+      // typical one (IAE within 10 % of the median). The error at the end of the sweep's short
+      // horizon is cited, not judged: it is still falling there.
+      sweep_holds = e.fsmpid_ok == e.runs && e.fsmpid_settled == e.runs &&
+                    e.fsmpid_iae_max <= 1.1 * e.fsmpid_iae_median;
+      swept = " Over " + std::to_string(e.runs) + " plants whose masses, inertias and lengths are "
+              "drawn within \u00b1" + num(100 * e.spread, "%.0f") + " % of the model (" +
+              e.sweep_case + ", " + num(e.sweep_duration) + " s): fsmpid finished " +
+              std::to_string(e.fsmpid_ok) + " of " + std::to_string(e.runs) + ", settled in " +
+              std::to_string(e.fsmpid_settled) +
+              (e.fsmpid_ok > 0
+                   ? ", largest error over the last 10 % of the run " +
+                         errorText(e.fsmpid_worst_sse) +
+                         ", IAE median " + num(e.fsmpid_iae_median) + " rad s (largest " +
+                         num(e.fsmpid_iae_max) + ")" +
+                         (std::isnan(e.smpid_iae_median)
+                              ? std::string()
+                              : ", smpid's median " + num(e.smpid_iae_median))
+                   : std::string()) +
+              ".";
+    }
     claims.push_back(
         {"Section 1: parametric uncertainties of the model and disturbances are handled entirely.",
          "Controller model's masses and inertias off by up to " + num(100 * model_error, "%.0f") +
              " %: steady-state error " + errorText(sse_unc) +
-             "; torque disturbance: error back under 1e-3 rad after " + num(rec) + " s." + surface,
-         (sse_unc < 1e-4 && std::isfinite(rec))
+             "; torque disturbance: error back under 1e-3 rad after " + num(rec) + " s." +
+             surface + swept,
+         (sse_unc < 1e-4 && std::isfinite(rec) && sweep_holds)
              ? (surface.find("outside") != std::string::npos ? V::HoldsWithCaveat : V::Holds)
              : V::DoesNotHold});
   }
@@ -212,7 +296,9 @@ std::vector<Claim> auditClaims(const std::vector<AuditedRun>& runs,
   const double ch_f = worst(runs, "fsmpid", exactStepCase, chattering);
   const double ch_s = worst(runs, "smpid", exactStepCase, chattering);
   const double os_s = worst(runs, "smpid", stepCase, os_of);
-  if (measured({os, os_s, ch_f, ch_s}))
+  if (robustness && !robustness->comparisons.empty())
+    claims.push_back(fuzzyTuningClaim(*robustness));
+  else if (measured({os, os_s, ch_f, ch_s}))
     claims.push_back(
         {"Section 4: fuzzy tuning of the PID-like surface avoids the oscillation of high fixed "
          "gains and gives a smoother response.",

@@ -1,0 +1,82 @@
+// The study's runs: which cases are tuned, over which horizon, under which limit.
+#include "report/robustness/RobustnessStudy.h"
+
+#include <algorithm>
+
+#include "report/sweep/SweepMeta.h"
+#include "scenario/EmbeddedScenarios.h"
+#include "sweep/SweepRun.h"
+
+namespace spacearm::report {
+
+double judgedDuration(const scenario::Scenario& sc, double tail) {
+  double last = 0;
+  for (const auto& r : sc.references)
+    for (const auto& e : r.edges())
+      if (e.time < sc.run.duration) last = std::max(last, e.time);
+  for (const auto& joint : sc.disturbances)
+    for (const auto& d : joint)
+      if (d.start < sc.run.duration) last = std::max(last, d.start);
+  return std::min(sc.run.duration, last + tail);
+}
+
+bool tunedCase(const scenario::Scenario& sc) {
+  const auto has = [&](const char* c) {
+    return std::find(sc.controllers.begin(), sc.controllers.end(), c) != sc.controllers.end();
+  };
+  bool edge = false;
+  for (const auto& r : sc.references) edge = edge || !r.edges().empty();
+  return has("fsmpid") && has("smpid") && !sc.estimate && edge;
+}
+
+tune::FixedGainTuning caseTuning(const scenario::Scenario& sc, const RobustnessSettings& s,
+                                 double fsmpid_peak) {
+  tune::FixedGainTuning t;
+  t.controller = "smpid";
+  t.objective = "iae";
+  t.limits = {tune::MetricLimit{"peak_torque", true, fsmpid_peak}};
+  t.evaluations = s.tune_evaluations;
+  t.seed = s.tune_seed;
+  t.duration = judgedDuration(sc, s.tune_tail);
+  t.accuracy = s.tune_accuracy;
+  t.max_wall = sc.run.max_wall_seconds;
+  // The report reruns the tuned gains on the whole case; the judged reruns would be spent twice.
+  t.rerun_points = false;
+  return t;
+}
+
+CaseTuning runCaseTuning(const scenario::Scenario& sc, const RobustnessSettings& s,
+                         double fsmpid_peak) {
+  CaseTuning out;
+  out.case_name = sc.name;
+  out.tuning = caseTuning(sc, s, fsmpid_peak);
+  out.judged_duration = out.tuning.duration;
+  try {
+    const tune::FixedGainOutcome o = tune::tuneFixedGains(sc, out.tuning);
+    out.search = o.search;
+    out.centre = o.centre;
+    out.tuned = o.tuned;
+    const scenario::ControllerRun run = scenario::runController(out.tuned, "smpid");
+    if (run.result.ok && run.metrics)
+      out.tuned_metrics = run.metrics;
+    else
+      out.failure = "the tuned gains' run of the case failed: " + run.result.failure;
+  } catch (const std::exception& e) {
+    out.failure = e.what();
+  }
+  return out;
+}
+
+sweep::SweepData sweepFrame(const scenario::Scenario& sc, const scenario::SweepSettings& s) {
+  sweep::SweepData data;
+  std::string text;
+  const std::string embedded = "embedded:";
+  if (sc.source.rfind(embedded, 0) == 0)
+    for (const auto& e : scenario::embeddedScenarios())
+      if (e.name == sc.source.substr(embedded.size())) text = e.text;
+  data.meta = sweepMeta(sc, text, s, sweep::sweptControllers(sc), "all");
+  data.columns = sweep::sweepColumns(sc, s);
+  return data;
+}
+
+}  // namespace spacearm::report

@@ -1,0 +1,78 @@
+// The best fixed gains of smpid or pid for a scenario: the gain tuner on runs of the scenario,
+// within its gain ranges, judged by a tune criterion (an objective and limits on its metrics).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "scenario/Scenario.h"
+#include "sim/RunMetrics.h"
+#include "tune/GainTuner.h"
+#include "tune/TuneCriteria.h"
+
+namespace spacearm::tune {
+
+// The decision variables, in this order: K'_p, K'_d, alpha (the normalised gains of Eq. (33)).
+inline constexpr const char* kGainNames[] = {"KPN", "KDN", "alpha"};
+
+// What is tuned and how.
+struct FixedGainTuning {
+  std::string controller = "smpid";  // or "pid"
+  std::string objective = "iae";
+  std::vector<MetricLimit> limits;
+  int evaluations = 200;  // the whole budget, global search and polish
+  std::uint64_t seed = 1;
+  // alpha's range; none: the fuzzy scheduler's alpha levels (what the paper lets alpha be).
+  std::optional<std::pair<double, double>> alpha_range;
+  // The runs judged: the scenario over its first `duration` seconds (0: all of it) at this
+  // integrator accuracy (0: the scenario's). A shorter or coarser run ranks the gains at less
+  // cost; the tuned scenario keeps the case's own duration and accuracy.
+  double duration = 0;
+  double accuracy = 0;
+  double max_wall = 600;  // per run, s
+  // Run the centre, own and tuned points again after the search for their metrics.
+  bool rerun_points = true;
+};
+
+// What a point is judged by: the objective and the limits, each with the joints it counts.
+struct TuneCriteria {
+  std::string objective;
+  std::vector<bool> objective_joints;
+  std::vector<MetricLimit> limits;
+  std::vector<std::vector<bool>> limit_joints;
+};
+
+struct FixedGainOutcome {
+  scenario::Scenario judged;  // the scenario the runs simulate (duration, accuracy applied)
+  TuneCriteria criteria;
+  TuneResult search;
+  std::vector<double> centre, own;  // the box's centre and the scenario's own gains
+  // Their runs' metrics on `judged` (none: the run failed); own's only when it is not the centre.
+  std::optional<sim::RunMetrics> centre_metrics, own_metrics, tuned_metrics;
+  scenario::Scenario tuned;  // the scenario as given (own duration and accuracy), tuned gains
+};
+
+// The fixed-gain parameters `controller` runs with in `sc`.
+control::FixedGainParameters& lawGains(scenario::Scenario& sc, const std::string& controller);
+const control::FixedGainParameters& lawGains(const scenario::Scenario& sc,
+                                             const std::string& controller);
+// Sets K'_p, K'_d and alpha (x in kGainNames' order).
+void setGains(scenario::Scenario& sc, const std::string& controller, const std::vector<double>& x);
+// The gains of `controller` in `sc`, in kGainNames' order.
+std::vector<double> gainsOf(const scenario::Scenario& sc, const std::string& controller);
+
+// Checks everything before the first run: throws std::invalid_argument naming the option
+// (--controller, --objective, --limit) for a controller without fixed gains, an open-loop
+// scenario, a metric that is not tunable or that the scenario defines nowhere.
+TuneCriteria checkedCriteria(const scenario::Scenario& sc, const FixedGainTuning& t);
+
+// The search, then the centre, own and tuned points run again for their metrics. `progress`
+// (when given) is called before each evaluation with its number. Same inputs, same outcome.
+FixedGainOutcome tuneFixedGains(const scenario::Scenario& sc, const FixedGainTuning& t,
+                                const std::function<void(int)>& progress = {});
+
+}  // namespace spacearm::tune
