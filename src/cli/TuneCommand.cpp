@@ -22,11 +22,11 @@
 namespace spacearm::cli {
 
 using tune::kGainNames;
-using tune::MetricLimit;
-using tune::TuneCriteria;
 using tune::limitedValue;
 using tune::limitExcess;
+using tune::MetricLimit;
 using tune::objectiveValue;
+using tune::TuneCriteria;
 
 namespace {
 
@@ -143,8 +143,8 @@ int tuneGains(const TuneOptions& o) {
   ProgressLine progress;
   const std::string label = sc.name + " / " + o.controller;
   const tune::FixedGainOutcome out = tune::tuneFixedGains(sc, t, [&](int made) {
-    progress(label, "evaluation " + std::to_string(made) + " of at most " +
-                        std::to_string(o.evaluations));
+    progress(label,
+             "evaluation " + std::to_string(made) + " of at most " + std::to_string(o.evaluations));
   });
   progress.done();
   const tune::TuneResult& r = out.search;
@@ -187,8 +187,7 @@ int tuneGains(const TuneOptions& o) {
       "The gains of spacearm tune " + sc.name + " --controller " + o.controller + " --objective " +
       o.objective + limits_text + (o.alpha_range.empty() ? "" : " --alpha-range " + o.alpha_range) +
       horizonOptions(o) + " --evaluations " + std::to_string(o.evaluations) + " --seed " +
-      std::to_string(o.seed) +
-      (sc.description.empty() ? "" : ". " + sc.description);
+      std::to_string(o.seed) + (sc.description.empty() ? "" : ". " + sc.description);
   writeOutputFile(file, scenario::resolvedScenarioToml(tuned));
   text << "  -> " << file.string() << "\n";
   std::cout << text.str();

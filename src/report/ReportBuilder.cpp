@@ -481,7 +481,7 @@ struct Sections {
   std::vector<CaseOutput> cases;  // in case order
   nlohmann::json model, summary_model, fuzzy;
   std::vector<nlohmann::json> systems, summary_systems;  // in the order of in.systems
-  nlohmann::json robustness, summary_robustness;          // null without the study
+  nlohmann::json robustness, summary_robustness;         // null without the study
 };
 
 // The model, fuzzy and other systems' sections and every case, in parallel: each writes only its

@@ -26,8 +26,8 @@ void addRobustnessJobs(const RobustnessSettings& settings, const std::vector<Rep
   out.sweep = settings.sweep_case.sweep.value_or(scenario::SweepSettings{});
   out.data = sweepFrame(out.sweep_case, out.sweep);
   const auto tuned_here = [&](const scenario::Scenario& sc) {
-    return tunedCase(sc) && (!settings.tune_paper_system_only ||
-                             model::sameSystem(sc.system, model::table4()));
+    return tunedCase(sc) &&
+           (!settings.tune_paper_system_only || model::sameSystem(sc.system, model::table4()));
   };
   std::size_t tuned = 0;
   for (const auto& c : cases) tuned += tuned_here(c.scenario) ? 1 : 0;
@@ -54,16 +54,15 @@ void addRobustnessJobs(const RobustnessSettings& settings, const std::vector<Rep
   out.data.rows.resize(controllers.size() * static_cast<std::size_t>(out.sweep.runs));
   for (std::size_t ctl = 0; ctl < controllers.size(); ++ctl)
     for (long k = 0; k < out.sweep.runs; ++k)
-      jobs.push_back([&out, &settings, controller = controllers[ctl],
-                      slot = ctl * static_cast<std::size_t>(out.sweep.runs) +
-                             static_cast<std::size_t>(k),
-                      k] {
-        sweep::RunRow row = sweep::runSweepRun(out.sweep_case, out.sweep, out.data.columns,
-                                               controller, k,
-                                               settings.sweep_case.run.max_wall_seconds);
-        row.wall_s = 0;  // not reproducible: the report's files are the same on every run
-        out.data.rows[slot] = std::move(row);
-      });
+      jobs.push_back(
+          [&out, &settings, controller = controllers[ctl],
+           slot = ctl * static_cast<std::size_t>(out.sweep.runs) + static_cast<std::size_t>(k), k] {
+            sweep::RunRow row =
+                sweep::runSweepRun(out.sweep_case, out.sweep, out.data.columns, controller, k,
+                                   settings.sweep_case.run.max_wall_seconds);
+            row.wall_s = 0;  // not reproducible: the report's files are the same on every run
+            out.data.rows[slot] = std::move(row);
+          });
 }
 
 }  // namespace
@@ -136,8 +135,9 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
         c.runs[i] = scenario::runController(sc, sc.controllers[i]);
       });
   }
-  if (settings.robustness) addRobustnessJobs(*settings.robustness, cases, fsmpid_of, fsmpid_done,
-                                             input.robustness.emplace(), jobs);
+  if (settings.robustness)
+    addRobustnessJobs(*settings.robustness, cases, fsmpid_of, fsmpid_done,
+                      input.robustness.emplace(), jobs);
   total = static_cast<int>(jobs.size());
   // A thread out of work stops its clock.
   struct IdleAtExit {

@@ -15,9 +15,8 @@ bool allowedByte(unsigned char c) {
 }  // namespace
 
 const std::vector<std::string>& reservedCaseNames() {
-  static const std::vector<std::string> names = {"index.html", "summary.json", "model",
-                                                 "fuzzy",      "comparison",   "systems",
-                                                 "robustness"};
+  static const std::vector<std::string> names = {"index.html", "summary.json", "model",     "fuzzy",
+                                                 "comparison", "systems",      "robustness"};
   return names;
 }
 

@@ -106,3 +106,9 @@ set_tests_properties(SlurmExample.SubmitsTheArrayAndTheMergeAfterIt PROPERTIES T
 # `spacearm tune` through the executable: a case's answer by hand, the tuned file run back, bad input.
 spacearm_add_test(tune_command_test SOURCES TuneCommandTest.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(tune_command_test spacearm)
+
+# The report's robustness and tuning section: its sweep against `spacearm sweep`, its tuned gains
+# against `spacearm tune`, its compared numbers against the runs.
+spacearm_add_test(report_robustness_test SOURCES ReportRobustnessTest.cpp
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(report_robustness_test spacearm)

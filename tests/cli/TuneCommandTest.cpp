@@ -2,6 +2,7 @@
 // file run back to the printed objective, the same bytes twice, bad input refused.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
 
@@ -113,6 +114,37 @@ TEST(TuneCommand, IsDeterministic) {
   const Result c = spacearm(args + "'" + (dir / "c.toml").string() + "' --seed 2");
   ASSERT_EQ(c.status, 0) << c.out;
   EXPECT_NE(tuned(a), tuned(c)) << a.out << c.out;
+}
+
+// --duration and --accuracy judge each point on a shorter, coarser run: the same search as on a
+// file with that duration and accuracy, while the tuned file keeps the case's own.
+TEST(TuneCommand, JudgesOnTheHorizonAndAccuracyAsked) {
+  const fs::path dir = freshDir("tune", "horizon");
+  std::string text = readFile(kCase);
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    text.replace(text.find(from), from.size(), to);
+  };
+  replace("duration = 3.0", "duration = 1.5");
+  replace("accuracy = 1e-9", "accuracy = 1e-7");
+  const fs::path shorter = dir / "tune-pid-step.toml";  // the same name: the same labels
+  std::ofstream(shorter) << text;
+  const std::string args = " --controller pid --limit 'overshoot_pct<=19' --evaluations 20 --out ";
+  const Result a = spacearm("tune '" + kCase + "' --duration 1.5 --accuracy 1e-7" + args + "'" +
+                            (dir / "a.toml").string() + "'");
+  const Result b =
+      spacearm("tune '" + shorter.string() + "'" + args + "'" + (dir / "b.toml").string() + "'");
+  ASSERT_EQ(a.status, 0) << a.out;
+  ASSERT_EQ(b.status, 0) << b.out;
+  const auto from = [](const Result& r, const std::string& key) {
+    const std::size_t at = r.out.find(key);
+    return r.out.substr(at, r.out.find('\n', at) - at);
+  };
+  EXPECT_EQ(from(a, "tuned:"), from(b, "tuned:"));
+  EXPECT_EQ(from(a, "centre:"), from(b, "centre:"));
+  EXPECT_NE(a.out.find("judged on the first 1.5 s at accuracy 1e-07"), std::string::npos) << a.out;
+  const std::string tuned = readFile(dir / "a.toml");
+  EXPECT_NE(tuned.find("duration = 3.0"), std::string::npos) << tuned;
+  EXPECT_NE(tuned.find("--duration 1.5 --accuracy 1e-07"), std::string::npos) << tuned;
 }
 
 // The default file: tuned-<case>-<controller>.toml in the working folder.

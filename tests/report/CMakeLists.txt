@@ -10,6 +10,8 @@ spacearm_add_test(report_test
   SOURCES figures/RunFiguresTest.cpp frames/ArmFramesTest.cpp frames/FilmstripInstantsTest.cpp
           ScenarioSectionTest.cpp SectionPartsTest.cpp pages/PagesTest.cpp pages/FigureContextTest.cpp
           audit/ClaimsTest.cpp audit/ClaimsConvergenceTest.cpp audit/Sha256Test.cpp
+          audit/RobustnessClaimsTest.cpp robustness/GainComparisonTest.cpp
+          robustness/RobustnessStudyTest.cpp
   LIBS spacearm_report spacearm_files spacearm_resources)
 # Needs Debian's chromium at /usr/bin/chromium (skips, saying so, without it).
 spacearm_add_test(report_screenshot_test SOURCES pages/PageScreenshotTest.cpp

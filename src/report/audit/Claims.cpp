@@ -147,17 +147,18 @@ Claim fuzzyTuningClaim(const RobustnessClaimsEvidence& e) {
   const Verdict v = both_all           ? Verdict::Holds
                     : centre_overshoot ? Verdict::HoldsWithCaveat
                                        : Verdict::DoesNotHold;
-  return {"Section 4: fuzzy tuning of the PID-like surface avoids the oscillation of high fixed "
-          "gains and gives a smoother response.",
-          "fsmpid against the same law with fixed gains: the centre of the gain ranges, and the "
-          "gains tuned per case (least IAE with no joint's peak torque above fsmpid's; " +
-              std::to_string(e.tune_evaluations) + " evaluations)." + text +
-              (lost_centre.empty()
-                   ? std::string()
-                   : " The centre gains match or beat fsmpid on: " + lost_centre + ".") +
-              (lost.empty() ? std::string()
-                            : " The tuned fixed gains match or beat fsmpid on: " + lost + "."),
-          v};
+  return {
+      "Section 4: fuzzy tuning of the PID-like surface avoids the oscillation of high fixed "
+      "gains and gives a smoother response.",
+      "fsmpid against the same law with fixed gains: the centre of the gain ranges, and the "
+      "gains tuned per case (least IAE with no joint's peak torque above fsmpid's; " +
+          std::to_string(e.tune_evaluations) + " evaluations)." + text +
+          (lost_centre.empty()
+               ? std::string()
+               : " The centre gains match or beat fsmpid on: " + lost_centre + ".") +
+          (lost.empty() ? std::string()
+                        : " The tuned fixed gains match or beat fsmpid on: " + lost + "."),
+      v};
 }
 
 }  // namespace
@@ -237,43 +238,54 @@ std::vector<Claim> auditClaims(const std::vector<AuditedRun>& all_runs,
       model_error = std::max(model_error, r.model_error);
   const double rec =
       worst(runs, "fsmpid", disturbanceCase, runMetric(&sim::RunMetrics::recovery_time_s));
-  if (measured({sse_unc, rec})) {
-    const AuditedRun* disturbed = first(runs, "fsmpid", disturbanceCase);
-    const std::string surface = disturbed ? slidingSurfaceUnderDisturbance(*disturbed) : "";
-    std::string swept;
-    bool sweep_holds = true;
-    if (robustness && robustness->runs > 0) {
+  // Each part of the evidence the report has: an uncertain model, a disturbance, the sweep; the
+  // claim holds when every part does.
+  const bool swept = robustness && robustness->runs > 0;
+  if (!std::isnan(sse_unc) || !std::isnan(rec) || swept) {
+    std::vector<std::string> parts;
+    bool holds = true, caveat = false;
+    if (!std::isnan(sse_unc)) {
+      parts.push_back("Controller model's masses and inertias off by up to " +
+                      num(100 * model_error, "%.0f") + " %: steady-state error " +
+                      errorText(sse_unc) + ".");
+      holds = holds && sse_unc < 1e-4;
+    }
+    if (!std::isnan(rec)) {
+      const AuditedRun* disturbed = first(runs, "fsmpid", disturbanceCase);
+      const std::string surface = disturbed ? slidingSurfaceUnderDisturbance(*disturbed) : "";
+      parts.push_back("Torque disturbance: error back under 1e-3 rad after " + num(rec) + " s." +
+                      surface);
+      holds = holds && std::isfinite(rec);
+      caveat = surface.find("outside") != std::string::npos;
+    }
+    if (swept) {
       const RobustnessClaimsEvidence& e = *robustness;
       // Handled: every drawn plant's run finishes and settles, and none is much worse than the
       // typical one (IAE within 10 % of the median). The error at the end of the sweep's short
       // horizon is cited, not judged: it is still falling there.
-      sweep_holds = e.fsmpid_ok == e.runs && e.fsmpid_settled == e.runs &&
-                    e.fsmpid_iae_max <= 1.1 * e.fsmpid_iae_median;
-      swept = " Over " + std::to_string(e.runs) + " plants whose masses, inertias and lengths are "
-              "drawn within \u00b1" + num(100 * e.spread, "%.0f") + " % of the model (" +
-              e.sweep_case + ", " + num(e.sweep_duration) + " s): fsmpid finished " +
-              std::to_string(e.fsmpid_ok) + " of " + std::to_string(e.runs) + ", settled in " +
-              std::to_string(e.fsmpid_settled) +
-              (e.fsmpid_ok > 0
-                   ? ", largest error over the last 10 % of the run " +
-                         errorText(e.fsmpid_worst_sse) +
-                         ", IAE median " + num(e.fsmpid_iae_median) + " rad s (largest " +
-                         num(e.fsmpid_iae_max) + ")" +
-                         (std::isnan(e.smpid_iae_median)
-                              ? std::string()
-                              : ", smpid's median " + num(e.smpid_iae_median))
-                   : std::string()) +
-              ".";
+      holds = holds && e.fsmpid_ok == e.runs && e.fsmpid_settled == e.runs &&
+              e.fsmpid_iae_max <= 1.1 * e.fsmpid_iae_median;
+      parts.push_back("Over " + std::to_string(e.runs) +
+                      " plants whose masses, inertias and lengths are drawn within \u00b1" +
+                      num(100 * e.spread, "%.0f") + " % of the model (" + e.sweep_case + ", " +
+                      num(e.sweep_duration) + " s): fsmpid finished " +
+                      std::to_string(e.fsmpid_ok) + " of " + std::to_string(e.runs) +
+                      ", settled in " + std::to_string(e.fsmpid_settled) +
+                      (e.fsmpid_ok > 0 ? ", largest error over the last 10 % of the run " +
+                                             errorText(e.fsmpid_worst_sse) + ", IAE median " +
+                                             num(e.fsmpid_iae_median) + " rad s (largest " +
+                                             num(e.fsmpid_iae_max) + ")" +
+                                             (std::isnan(e.smpid_iae_median)
+                                                  ? std::string()
+                                                  : ", smpid's median " + num(e.smpid_iae_median))
+                                       : std::string()) +
+                      ".");
     }
+    std::string evidence;
+    for (const auto& p : parts) evidence += (evidence.empty() ? "" : " ") + p;
     claims.push_back(
         {"Section 1: parametric uncertainties of the model and disturbances are handled entirely.",
-         "Controller model's masses and inertias off by up to " + num(100 * model_error, "%.0f") +
-             " %: steady-state error " + errorText(sse_unc) +
-             "; torque disturbance: error back under 1e-3 rad after " + num(rec) + " s." +
-             surface + swept,
-         (sse_unc < 1e-4 && std::isfinite(rec) && sweep_holds)
-             ? (surface.find("outside") != std::string::npos ? V::HoldsWithCaveat : V::Holds)
-             : V::DoesNotHold});
+         evidence, holds ? (caveat ? V::HoldsWithCaveat : V::Holds) : V::DoesNotHold});
   }
 
   const auto share = runMetric(&sim::RunMetrics::dV_rising_share);

@@ -44,11 +44,11 @@ struct ModelClaimsEvidence {
 // against the centre and the tuned fixed gains per metric and case.
 struct RobustnessClaimsEvidence {
   std::string sweep_case;
-  double sweep_duration = 0;  // s
-  double spread = 0;          // each drawn parameter within +-spread of the model
-  long runs = 0;              // per controller
-  long fsmpid_ok = 0;         // fsmpid's runs that finished
-  long fsmpid_settled = 0;    // of them, those whose every joint settled in the 2 % band
+  double sweep_duration = 0;      // s
+  double spread = 0;              // each drawn parameter within +-spread of the model
+  long runs = 0;                  // per controller
+  long fsmpid_ok = 0;             // fsmpid's runs that finished
+  long fsmpid_settled = 0;        // of them, those whose every joint settled in the 2 % band
   double fsmpid_worst_sse = NAN;  // the largest steady-state error over them (rad)
   double fsmpid_iae_median = NAN, fsmpid_iae_max = NAN;  // IAE summed over the joints
   double smpid_iae_median = NAN;                         // NaN: smpid not swept

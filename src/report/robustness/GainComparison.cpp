@@ -54,8 +54,7 @@ std::string toString(Beats b) {
 }
 
 bool beatsBy(double a, double b, const ComparedMetric& m) {
-  const double margin =
-      std::strcmp(m.key, "chattering") == 0 ? kChatteringBeatMargin : kBeatMargin;
+  const double margin = std::strcmp(m.key, "chattering") == 0 ? kChatteringBeatMargin : kBeatMargin;
   if (std::isinf(b)) return std::isfinite(a);  // settles, against never
   return a < b - margin * std::abs(b);
 }

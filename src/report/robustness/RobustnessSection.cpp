@@ -86,9 +86,9 @@ std::string tunedFile(const CaseTuning& t) {
 std::string tuneCommand(const CaseTuning& t) {
   std::string limits;
   for (const auto& l : t.tuning.limits) limits += " --limit '" + l.text() + "'";
-  return "spacearm tune " + t.case_name + " --controller smpid --objective " +
-         t.tuning.objective + limits + " --duration " + sim::formatNumber(t.judged_duration) +
-         " --accuracy " + sim::formatNumber(t.tuning.accuracy) + " --evaluations " +
+  return "spacearm tune " + t.case_name + " --controller smpid --objective " + t.tuning.objective +
+         limits + " --duration " + sim::formatNumber(t.judged_duration) + " --accuracy " +
+         sim::formatNumber(t.tuning.accuracy) + " --evaluations " +
          std::to_string(t.tuning.evaluations) + " --seed " + std::to_string(t.tuning.seed);
 }
 
@@ -107,8 +107,7 @@ json sweepTable(const RobustnessEvidence& e) {
                       medianAndRange(sweptValues(e.data, c, *iae)),
                       medianAndRange(sweptValues(e.data, c, *os)),
                       medianAndRange(sweptValues(e.data, c, *peak)),
-                      medianAndRange(sweptValues(e.data, c, *rot)),
-                      [&] {
+                      medianAndRange(sweptValues(e.data, c, *rot)), [&] {
                         const double w = worstSteadyStateError(e.data, c);
                         return std::isnan(w) ? std::string("\u2014") : shortNumber(w);
                       }()}}});
@@ -134,23 +133,23 @@ json tuningTable(const RobustnessEvidence& e, const std::vector<ReportCase>& cas
     const ReportCase* rc = findCase(cases, t.case_name);
     const sim::RunMetrics* centre = rc ? metricsOf(*rc, "smpid") : nullptr;
     const ComparedMetric& iae = comparedMetrics().front();
-    rows.push_back(
-        {{"cells",
-          {t.case_name, sim::formatNumber(t.judged_duration) + " s",
-           shortNumber(t.tuning.limits.front().bound),
-           shortNumber(x[0]) + ", " + shortNumber(x[1]) + ", " + shortNumber(x[2]),
-           shortNumber(k.KP) + ", " + shortNumber(k.KD) + ", " + shortNumber(k.KI),
-           (centre ? cell(comparedValue(*centre, iae)) : "\u2014") + " \u2192 " +
-               (t.tuned_metrics ? cell(comparedValue(*t.tuned_metrics, iae)) : "\u2014"),
-           std::to_string(t.search->evaluations) +
-               (t.search->feasible ? "" : ", none within the limit") +
-               (t.failure.empty() ? "" : "; " + t.failure)}}});
+    rows.push_back({{"cells",
+                     {t.case_name, sim::formatNumber(t.judged_duration) + " s",
+                      shortNumber(t.tuning.limits.front().bound),
+                      shortNumber(x[0]) + ", " + shortNumber(x[1]) + ", " + shortNumber(x[2]),
+                      shortNumber(k.KP) + ", " + shortNumber(k.KD) + ", " + shortNumber(k.KI),
+                      (centre ? cell(comparedValue(*centre, iae)) : "\u2014") + " \u2192 " +
+                          (t.tuned_metrics ? cell(comparedValue(*t.tuned_metrics, iae)) : "\u2014"),
+                      std::to_string(t.search->evaluations) +
+                          (t.search->feasible ? "" : ", none within the limit") +
+                          (t.failure.empty() ? "" : "; " + t.failure)}}});
   }
-  return {{"title", "Tuned fixed gains (smpid): least IAE with every joint's peak torque at most "
-                    "fsmpid's"},
+  return {{"title",
+           "Tuned fixed gains (smpid): least IAE with every joint's peak torque at most "
+           "fsmpid's"},
           {"headers",
-           {"Case", "Judged over", "Peak torque limit (N m)", "K'_p, K'_d, alpha",
-            "K_P, K_D, K_I", "IAE, centre \u2192 tuned (rad s)", "Runs"}},
+           {"Case", "Judged over", "Peak torque limit (N m)", "K'_p, K'_d, alpha", "K_P, K_D, K_I",
+            "IAE, centre \u2192 tuned (rad s)", "Runs"}},
           {"rows", rows}};
 }
 
@@ -167,8 +166,7 @@ json comparisonTable(const std::vector<MetricComparison>& comparisons) {
                                                           : "beats-one"}});
   }
   return {{"title", "fsmpid against fixed gains, per metric and case (lower is better)"},
-          {"headers",
-           {"Case", "Metric", "fsmpid", "Centre gains", "Tuned gains", "fsmpid beats"}},
+          {"headers", {"Case", "Metric", "fsmpid", "Centre gains", "Tuned gains", "fsmpid beats"}},
           {"rows", rows}};
 }
 
@@ -229,19 +227,21 @@ RobustnessClaimsEvidence robustnessClaimsEvidence(const RobustnessEvidence& e,
 }
 
 json robustnessSection(const RobustnessEvidence& e, const std::vector<ReportCase>& cases,
-                       const plot::Fonts& fonts, const fs::path& dir, bool figures,
-                       json& summary) {
+                       const plot::Fonts& fonts, const fs::path& dir, bool figures, json& summary) {
   const fs::path out = dir / "robustness";
   fs::create_directories(out / "sweep");
   // The runs' table without the wall times, so that the report is the same bytes every time.
   std::string csv = sweep::runsCsv(e.data, false);
   files::writeFileAtomic(out / "runs.csv", csv);
   if (figures)
-    writeSweepPage(e.data, fonts, [&](const fs::path& rel, const std::string& bytes) {
-      files::writeFileAtomic(out / "sweep" / rel, bytes);
-    });
+    files::writeFileAtomic(
+        out / "sweep" / "index.html",
+        writeSweepPage(e.data, fonts, [&](const fs::path& rel, const std::string& bytes) {
+          files::writeFileAtomic(out / "sweep" / rel, bytes);
+        }));
   for (const CaseTuning& t : e.tunings)
-    if (t.search) files::writeFileAtomic(out / tunedFile(t), scenario::resolvedScenarioToml(t.tuned));
+    if (t.search)
+      files::writeFileAtomic(out / tunedFile(t), scenario::resolvedScenarioToml(t.tuned));
 
   const std::vector<MetricComparison> comparisons = gainComparisons(e, cases);
   json section;
@@ -252,8 +252,9 @@ json robustnessSection(const RobustnessEvidence& e, const std::vector<ReportCase
   for (const auto& p : e.sweep.parameters) params += (params.empty() ? "" : ", ") + p;
   section["sweep_summary"] =
       std::to_string(e.sweep.runs) + " runs each of " + names + " on " + e.sweep_case.name + " (" +
-      sim::formatNumber(e.sweep_case.run.duration) + " s), each plant's " + params + " drawn (" + e.sweep.distribution + ", seed " + std::to_string(e.sweep.seed) +
-      ") within \u00b1" + sim::formatNumber(100 * e.sweep.spread) +
+      sim::formatNumber(e.sweep_case.run.duration) + " s), each plant's " + params + " drawn (" +
+      e.sweep.distribution + ", seed " + std::to_string(e.sweep.seed) + ") within \u00b1" +
+      sim::formatNumber(100 * e.sweep.spread) +
       " % of the controller's model, which the controller keeps; integrator accuracy " +
       sim::formatNumber(e.sweep_case.run.integrator.accuracy) + ".";
   section["sweep_command"] = "spacearm sweep " + e.sweep_case.name;

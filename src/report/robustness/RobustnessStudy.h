@@ -34,8 +34,8 @@ struct RobustnessSettings {
 // One case's tuning, and its tuned gains run on the whole case as the report runs it.
 struct CaseTuning {
   std::string case_name;
-  tune::FixedGainTuning tuning;  // what was asked (the limit: fsmpid's peak torque)
-  double judged_duration = 0;    // s
+  tune::FixedGainTuning tuning;            // what was asked (the limit: fsmpid's peak torque)
+  double judged_duration = 0;              // s
   std::optional<tune::TuneResult> search;  // none: not tuned (see failure)
   std::vector<double> centre;              // the gain box's centre (the case's smpid gains)
   scenario::Scenario tuned;                // the case with the tuned gains, smpid only
