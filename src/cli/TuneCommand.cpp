@@ -44,6 +44,7 @@ struct TuneOptions {
   std::string alpha_range;  // "MIN,MAX"; empty: the fuzzy scheduler's alpha levels
   std::string out;
   double max_wall = kDefaultMaxWall;
+  double polish_share = 0.25;
   double duration = 0;  // 0: the scenario's
   double accuracy = 0;  // 0: the scenario's
 };
@@ -127,6 +128,7 @@ int tuneGains(const TuneOptions& o) {
   for (const auto& l : o.limits) t.limits.push_back(tune::parseLimit(l));
   if (!o.alpha_range.empty()) t.alpha_range = parseAlphaRange(o.alpha_range);
   t.evaluations = o.evaluations;
+  t.polish_share = o.polish_share;
   t.seed = o.seed;
   t.duration = o.duration;
   t.accuracy = o.accuracy;
@@ -186,7 +188,9 @@ int tuneGains(const TuneOptions& o) {
   tuned.description =
       "The gains of spacearm tune " + sc.name + " --controller " + o.controller + " --objective " +
       o.objective + limits_text + (o.alpha_range.empty() ? "" : " --alpha-range " + o.alpha_range) +
-      horizonOptions(o) + " --evaluations " + std::to_string(o.evaluations) + " --seed " +
+      horizonOptions(o) + " --evaluations " + std::to_string(o.evaluations) +
+      (o.polish_share != 0.25 ? " --polish-share " + sim::formatNumber(o.polish_share) : "") +
+      " --seed " +
       std::to_string(o.seed) + (sc.description.empty() ? "" : ". " + sc.description);
   writeOutputFile(file, scenario::resolvedScenarioToml(tuned));
   text << "  -> " << file.string() << "\n";
@@ -214,6 +218,10 @@ Action addTuneCommand(CLI::App& app) {
                   "Runs in all, global search and polish (default " +
                       std::to_string(kDefaultEvaluations) + ")")
       ->check(CLI::Range(2, kMaxEvaluations));
+  cmd->add_option("--polish-share", o->polish_share,
+                  "The share of the evaluations left for the local polish, 0 to 0.95 (default "
+                  "0.25; small budgets do better with about half)")
+      ->check(CLI::Range(0.0, 0.95));
   cmd->add_option("--seed", o->seed, "The global search's seed (default 1)");
   cmd->add_option("--alpha-range", o->alpha_range,
                   "MIN,MAX of alpha (default: the fuzzy scheduler's alpha levels, 1 to 3)");

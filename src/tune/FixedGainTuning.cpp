@@ -111,6 +111,7 @@ FixedGainOutcome tuneFixedGains(const scenario::Scenario& sc, const FixedGainTun
   p.start = out.own;
   p.constraint_count = t.limits.size();
   p.evaluations = t.evaluations;
+  p.polish_share = t.polish_share;
   p.seed = t.seed;
   int made = 0;
   p.evaluate = [&](const std::vector<double>& x) {

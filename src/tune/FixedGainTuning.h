@@ -25,6 +25,7 @@ struct FixedGainTuning {
   std::string objective = "iae";
   std::vector<MetricLimit> limits;
   int evaluations = 200;  // the whole budget, global search and polish
+  double polish_share = 0.25;  // of the budget, left for the local polish
   std::uint64_t seed = 1;
   // alpha's range; none: the fuzzy scheduler's alpha levels (what the paper lets alpha be).
   std::optional<std::pair<double, double>> alpha_range;

@@ -89,7 +89,8 @@ std::string tuneCommand(const CaseTuning& t) {
   return "spacearm tune " + t.case_name + " --controller smpid --objective " + t.tuning.objective +
          limits + " --duration " + sim::formatNumber(t.judged_duration) + " --accuracy " +
          sim::formatNumber(t.tuning.accuracy) + " --evaluations " +
-         std::to_string(t.tuning.evaluations) + " --seed " + std::to_string(t.tuning.seed);
+         std::to_string(t.tuning.evaluations) + " --polish-share " +
+         sim::formatNumber(t.tuning.polish_share) + " --seed " + std::to_string(t.tuning.seed);
 }
 
 json sweepTable(const RobustnessEvidence& e) {

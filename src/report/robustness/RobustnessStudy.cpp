@@ -36,6 +36,9 @@ tune::FixedGainTuning caseTuning(const scenario::Scenario& sc, const RobustnessS
   t.objective = "iae";
   t.limits = {tune::MetricLimit{"peak_torque", true, fsmpid_peak}};
   t.evaluations = s.tune_evaluations;
+  // Half the budget for the polish: on so few runs the global search only finds the region (on
+  // paper-step, 10 s judged, IAE 0.569 in 16 runs against 0.706 with a quarter; 0.552 in 64).
+  t.polish_share = 0.5;
   t.seed = s.tune_seed;
   t.duration = judgedDuration(sc, s.tune_tail);
   t.accuracy = s.tune_accuracy;
