@@ -137,7 +137,8 @@ json tuningTable(const RobustnessEvidence& e, const std::vector<ReportCase>& cas
     rows.push_back({{"cells",
                      {t.case_name, sim::formatNumber(t.judged_duration) + " s",
                       shortNumber(t.tuning.limits.front().bound),
-                      shortNumber(x[0]) + ", " + shortNumber(x[1]) + ", " + shortNumber(x[2]),
+                      // Three decimals: K'_p, K'_d in [0, 1] (a polish's 1e-17 on the edge is 0).
+                      fixed(x[0], 3) + ", " + fixed(x[1], 3) + ", " + fixed(x[2], 3),
                       shortNumber(k.KP) + ", " + shortNumber(k.KD) + ", " + shortNumber(k.KI),
                       (centre ? cell(comparedValue(*centre, iae)) : "\u2014") + " \u2192 " +
                           (t.tuned_metrics ? cell(comparedValue(*t.tuned_metrics, iae)) : "\u2014"),
@@ -146,11 +147,11 @@ json tuningTable(const RobustnessEvidence& e, const std::vector<ReportCase>& cas
                           (t.failure.empty() ? "" : "; " + t.failure)}}});
   }
   return {{"title",
-           "Tuned fixed gains (smpid): least IAE with every joint's peak torque at most "
+           "Tuned fixed gains (smpid): least IAE (rad s) with every joint's peak torque at most "
            "fsmpid's"},
           {"headers",
-           {"Case", "Judged over", "Peak torque limit (N m)", "K'_p, K'_d, alpha", "K_P, K_D, K_I",
-            "IAE, centre \u2192 tuned (rad s)", "Runs"}},
+           {"Case", "Judged", "Limit (N m)", "K'_p, K'_d, \u03b1", "K_P, K_D, K_I",
+            "IAE centre \u2192 tuned", "Runs"}},
           {"rows", rows}};
 }
 
