@@ -763,8 +763,10 @@ SweepSettings readSweepSettings(const Table& t) {
     s.parameters = chosen;
   }
   s.distribution = t.string("distribution", s.distribution);
-  if (s.distribution != "uniform")
-    t.fail("distribution", "must be \"uniform\" (got \"" + s.distribution + "\")");
+  const auto& kinds = sweepDistributionNames();
+  if (std::find(kinds.begin(), kinds.end(), s.distribution) == kinds.end())
+    t.fail("distribution",
+           "must be \"uniform\" or \"normal\" (got \"" + s.distribution + "\")");
   return s;
 }
 

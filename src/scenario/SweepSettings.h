@@ -14,12 +14,19 @@ inline const std::vector<std::string>& sweepParameterNames() {
   return names;
 }
 
+// How the factors are drawn (sweep/PlantDraws.h): uniform over +-spread, or a normal of sigma
+// spread / 3 truncated at +-spread.
+inline const std::vector<std::string>& sweepDistributionNames() {
+  static const std::vector<std::string> names = {"uniform", "normal"};
+  return names;
+}
+
 struct SweepSettings {
   long runs = 20;       // runs per controller
   double spread = 0.2;  // each factor within [1 - spread, 1 + spread]
   std::uint64_t seed = 1;
   std::vector<std::string> parameters = sweepParameterNames();  // in this order
-  std::string distribution = "uniform";                         // the only one so far
+  std::string distribution = "uniform";                         // sweepDistributionNames()
 };
 
 // The bounds the loader and the command line check: a spread below 1 keeps every factor

@@ -2,6 +2,7 @@
 #include "sweep/PlantDraws.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace spacearm::sweep {
 
@@ -33,12 +34,26 @@ std::uint64_t runSeed(std::uint64_t sweep_seed, long k) {
   return mix64(sweep_seed + (static_cast<std::uint64_t>(k) + 1) * kGolden);
 }
 
-PlantFactors drawFactors(std::uint64_t run_seed, std::size_t bodies, double spread) {
+PlantFactors drawFactors(std::uint64_t run_seed, std::size_t bodies, double spread,
+                         const std::string& distribution) {
+  const bool normal = distribution == "normal";
+  if (!normal && distribution != "uniform")
+    throw std::invalid_argument("drawFactors: no distribution \"" + distribution + "\"");
   SplitMix64 g(run_seed);
+  const auto irwinHall = [&] {
+    double z;
+    do {
+      double sum = 0;
+      for (int k = 0; k < 12; ++k) sum += unitInterval(g.next());
+      z = sum - 6;
+    } while (z > 3 || z < -3);
+    return z;
+  };
   PlantFactors f;
   for (auto* v : {&f.mass, &f.inertia, &f.length})
     for (std::size_t i = 0; i < bodies; ++i)
-      v->push_back(1 + spread * (2 * unitInterval(g.next()) - 1));
+      v->push_back(normal ? 1 + spread / 3 * irwinHall()
+                          : 1 + spread * (2 * unitInterval(g.next()) - 1));
   return f;
 }
 

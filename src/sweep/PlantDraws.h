@@ -38,8 +38,13 @@ struct PlantFactors {
   std::vector<double> mass, inertia, length;
 };
 
-// 1 + spread (2u - 1), u from unitInterval: uniform over [1 - spread, 1 + spread).
-PlantFactors drawFactors(std::uint64_t run_seed, std::size_t bodies, double spread);
+// How a factor is drawn from the stream (the [sweep] table's `distribution`):
+// - "uniform": 1 + spread (2u - 1), u from unitInterval: uniform over [1 - spread, 1 + spread);
+// - "normal": 1 + (spread / 3) z, z approximately standard normal as the Irwin-Hall sum of twelve
+//   u less 6 (arithmetic only, so the same bits everywhere, unlike a libm's log and cos), drawn
+//   again while |z| > 3: a normal truncated at +-3 sigma = +-spread.
+PlantFactors drawFactors(std::uint64_t run_seed, std::size_t bodies, double spread,
+                         const std::string& distribution = "uniform");
 
 // The model with the chosen parameters scaled (mass, the inertia tensor as a whole, the L and R
 // vectors); the others as in the model. Factors are positive (spread < 1): a valid system stays

@@ -44,7 +44,7 @@ scenario::Scenario drawnScenario(const scenario::Scenario& sc, const scenario::S
   scenario::Scenario d = sc;
   const model::ManipulatorParameters& model = controllerModel(sc);
   d.estimate = model;
-  d.system = drawnPlant(model, drawFactors(runSeed(s.seed, k), model.bodies.size(), s.spread),
+  d.system = drawnPlant(model, drawFactors(runSeed(s.seed, k), model.bodies.size(), s.spread, s.distribution),
                         s.parameters);
   return d;
 }

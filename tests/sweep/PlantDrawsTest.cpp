@@ -1,7 +1,9 @@
 // The sweep's draws: known values of the generator, draws independent of sharding, physical plants.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
+#include <stdexcept>
 
 #include "sweep/PlantDraws.h"
 #include "sweep/SweepRun.h"
@@ -53,6 +55,47 @@ TEST(PlantDraws, RunSeedsAndDrawsAreTheKnownValues) {
   EXPECT_EQ(h.mass[0], 1.0598653173730426);
   EXPECT_EQ(h.inertia[0], 1.0023968489133863);
   EXPECT_EQ(h.length[0], 1.049418385651186);
+}
+
+// The normal draws, against the same arithmetic in another language (Python's floats are IEEE
+// doubles, its sum in the same order): the Irwin-Hall sum of twelve outputs less 6, times
+// spread / 3; run 170 of seed 7 redraws once (a sum beyond +-3).
+TEST(PlantDraws, NormalDrawsAreTheKnownValues) {
+  const PlantFactors f = drawFactors(runSeed(1, 5), 3, 0.2, "normal");
+  EXPECT_EQ(f.mass[0], 1.1054583292848992);
+  EXPECT_EQ(f.mass[1], 1.0910364782128454);
+  EXPECT_EQ(f.mass[2], 1.1047091585515363);
+  const PlantFactors h = drawFactors(runSeed(42, 99), 1, 0.2, "normal");
+  EXPECT_EQ(h.mass[0], 1.0393578339588532);
+  EXPECT_EQ(h.inertia[0], 0.9419965996266826);
+  EXPECT_EQ(h.length[0], 0.9651052464863786);
+  const PlantFactors r = drawFactors(runSeed(7, 170), 3, 0.3, "normal");
+  EXPECT_EQ(r.mass[0], 0.9156012851489905);
+  EXPECT_EQ(r.mass[1], 0.8110015542660562);
+  EXPECT_EQ(r.mass[2], 1.005713584708541);
+  EXPECT_THROW(drawFactors(1, 1, 0.2, "gaussian"), std::invalid_argument);
+}
+
+// Within +-spread always; over many runs the mean is 1 and the standard deviation that of a
+// normal of sigma spread / 3 truncated at 3 sigma (0.9866 sigma), to sampling error.
+TEST(PlantDraws, NormalDrawsHaveTheirMomentsAndStayWithinTheSpread) {
+  const double spread = 0.3, sigma = spread / 3;
+  double sum = 0, sum2 = 0;
+  long n = 0;
+  for (long k = 0; k < 4000; ++k) {
+    const PlantFactors f = drawFactors(runSeed(3, k), 3, spread, "normal");
+    for (const auto* v : {&f.mass, &f.inertia, &f.length})
+      for (double x : *v) {
+        EXPECT_GE(x, 1 - spread);
+        EXPECT_LE(x, 1 + spread);
+        sum += x - 1;
+        sum2 += (x - 1) * (x - 1);
+        ++n;
+      }
+  }
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  EXPECT_NEAR(mean, 0, 4 * sigma / std::sqrt(n));  // 4 standard errors
+  EXPECT_NEAR(sd / sigma, 0.9866, 0.02);
 }
 
 TEST(PlantDraws, ARunsDrawsDependOnlyOnTheSeedAndItsIndex) {

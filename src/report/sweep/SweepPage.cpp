@@ -198,10 +198,12 @@ std::string writeSweepPage(
   const auto controllers = controllersOf(data);
   json ctx;
   ctx["title"] = "Sweep of " + meta("scenario_name");
+  const std::string how = meta("distribution") == "normal"
+                              ? "normal, sigma a third of the spread, truncated at 3 sigma"
+                              : meta("distribution");
   ctx["summary"] = meta("runs") + " runs per controller; each plant's " +
-                   listed(meta("parameters")) + " drawn (" + meta("distribution") +
-                   ") within \u00b1" + meta("spread") + " of the controller's model; seed " +
-                   meta("seed") + ".";
+                   listed(meta("parameters")) + " drawn (" + how + ") within \u00b1" +
+                   meta("spread") + " of the controller's model; seed " + meta("seed") + ".";
 
   json metrics = json::array();
   for (const SweepMetric& m : sweepPageMetrics()) {
