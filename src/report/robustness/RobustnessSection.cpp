@@ -45,13 +45,10 @@ const SweepMetric* pageMetric(const std::string& key) {
   return nullptr;
 }
 
-// A controller's finite values of a sweep page metric.
+// A controller's finite values of a sweep page metric, ascending.
 std::vector<double> sweptValues(const sweep::SweepData& d, const std::string& controller,
                                 const SweepMetric& m) {
-  std::vector<double> v;
-  for (const auto& r : d.rows)
-    if (r.controller == controller)
-      if (const auto x = sweepMetricValue(d, r, m); x && std::isfinite(*x)) v.push_back(*x);
+  std::vector<double> v = sweepValues(d, controller, m);
   std::sort(v.begin(), v.end());
   return v;
 }

@@ -42,15 +42,6 @@ std::vector<std::string> controllersOf(const sweep::SweepData& data) {
   return out;
 }
 
-// Every finite value of `m` over the runs of `controller`.
-std::vector<double> valuesOf(const sweep::SweepData& data, const std::string& controller,
-                             const SweepMetric& m) {
-  std::vector<double> out;
-  for (const auto& r : data.rows)
-    if (r.controller == controller)
-      if (const auto v = sweepMetricValue(data, r, m); v && std::isfinite(*v)) out.push_back(*v);
-  return out;
-}
 
 std::string label(const SweepMetric& m) {
   return m.name + (m.unit.empty() ? "" : " (" + m.unit + ")");
@@ -122,6 +113,15 @@ std::optional<double> sweepMetricValue(const sweep::SweepData& data, const sweep
   return out;
 }
 
+std::vector<double> sweepValues(const sweep::SweepData& data, const std::string& controller,
+                                const SweepMetric& m) {
+  std::vector<double> out;
+  for (const auto& r : data.rows)
+    if (r.controller == controller)
+      if (const auto v = sweepMetricValue(data, r, m); v && std::isfinite(*v)) out.push_back(*v);
+  return out;
+}
+
 plot::Figure sweepMetricFigure(const sweep::SweepData& data, const SweepMetric& m) {
   const auto controllers = controllersOf(data);
   plot::Figure fig;
@@ -143,7 +143,7 @@ plot::Figure sweepMetricFigure(const sweep::SweepData& data, const SweepMetric& 
   ecdf.height = 200;
   double lo = INFINITY, hi = -INFINITY;
   for (std::size_t c = 0; c < controllers.size(); ++c) {
-    const std::vector<double> v = valuesOf(data, controllers[c], m);
+    const std::vector<double> v = sweepValues(data, controllers[c], m);
     if (v.empty()) continue;
     const plot::Color color = palette()[c % palette().size()];
     const BoxStatistics b = boxStatistics(v);
@@ -209,7 +209,7 @@ std::string writeSweepPage(
   for (const SweepMetric& m : sweepPageMetrics()) {
     json entry = {{"name", label(m)}, {"how", m.how}};
     bool any = false;
-    for (const auto& c : controllers) any = any || !valuesOf(data, c, m).empty();
+    for (const auto& c : controllers) any = any || !sweepValues(data, c, m).empty();
     if (!any) {
       entry["note"] = label(m) + ": no run has a value (" + m.how +
                       " does not apply to this scenario, or every run failed).";

@@ -31,6 +31,10 @@ const std::vector<SweepMetric>& sweepPageMetrics();
 std::optional<double> sweepMetricValue(const sweep::SweepData& data, const sweep::RunRow& row,
                                        const SweepMetric& m);
 
+// Every finite value of `m` over the runs of `controller`, in row order.
+std::vector<double> sweepValues(const sweep::SweepData& data, const std::string& controller,
+                                const SweepMetric& m);
+
 // The figure of one metric: a box plot per controller over an ECDF per controller.
 plot::Figure sweepMetricFigure(const sweep::SweepData& data, const SweepMetric& m);
 
