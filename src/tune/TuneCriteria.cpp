@@ -27,19 +27,16 @@ std::string keyList() {
 }  // namespace
 
 const std::vector<std::string>& tunableMetrics() {
-  static const std::vector<std::string> keys = {"iae",
-                                                "ise",
-                                                "itae",
-                                                "overshoot_pct",
-                                                "settling_time_s",
-                                                "steady_state_error_tail",
-                                                "peak_torque",
-                                                "effort",
-                                                "chattering",
-                                                "base_rotation_max",
-                                                "disturbance_peak",
-                                                "recovery_time_s",
-                                                "time_outside_boundary_s"};
+  // The catalogue's keys but the signed final base rotation and the Lyapunov diagnostics.
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> out;
+    for (const auto& e : sim::metricCatalog()) {
+      const std::string key = e.key;
+      if (key != "base_rotation_final" && key != "dV_rising_share" && key != "dVM_rising_share")
+        out.push_back(key);
+    }
+    return out;
+  }();
   return keys;
 }
 

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "report/compare/CompareError.h"
+#include "sim/MetricCatalog.h"
 
 namespace spacearm::report::compare {
 
@@ -118,22 +119,12 @@ bool Tolerance::admits(double baseline, double changed) const {
 }
 
 const std::vector<std::string>& metricNames() {
-  static const std::vector<std::string> names = {"iae",
-                                                 "ise",
-                                                 "itae",
-                                                 "overshoot_pct",
-                                                 "settling_time_s",
-                                                 "steady_state_error_tail",
-                                                 "peak_torque",
-                                                 "effort",
-                                                 "chattering",
-                                                 "base_rotation_max",
-                                                 "base_rotation_final",
-                                                 "disturbance_peak",
-                                                 "recovery_time_s",
-                                                 "time_outside_boundary_s",
-                                                 "dV_rising_share",
-                                                 "dVM_rising_share"};
+  // The catalogue's keys, in its order (every metric metrics.json holds).
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& e : sim::metricCatalog()) out.push_back(e.key);
+    return out;
+  }();
   return names;
 }
 
