@@ -309,7 +309,11 @@ RunResult simulate(const plant::Plant& plant, const plant::InitialConditions& ic
   }
   result.steps = integ ? integ->getNumStepsTaken() : 0;
   result.trace = std::move(recorder.trace);
-  if (full_rate) result.full_rate = std::move(dense.trace);
+  result.trace.shrinkToFit();
+  if (full_rate) {
+    result.full_rate = std::move(dense.trace);
+    result.full_rate.shrinkToFit();
+  }
   return result;
 }
 

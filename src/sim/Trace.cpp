@@ -24,6 +24,10 @@ void Trace::appendRow(const std::vector<double>& row) {
   for (std::size_t i = 0; i < row.size(); ++i) data_[i].push_back(row[i]);
 }
 
+void Trace::shrinkToFit() {
+  for (auto& c : data_) c.shrink_to_fit();
+}
+
 const std::vector<double>& Trace::column(const std::string& name) const {
   const int i = indexOf(name);
   if (i < 0) throw std::out_of_range("trace has no column '" + name + "'");

@@ -16,6 +16,9 @@ class Trace {
   int indexOf(const std::string& column) const;  // -1 when absent
 
   void appendRow(const std::vector<double>& row);
+  // Gives back the room the columns grew into beyond their rows (up to half of it): a report
+  // holds every run's record at once.
+  void shrinkToFit();
   // One column over time. Throws std::out_of_range naming the column when absent.
   const std::vector<double>& column(const std::string& name) const;
 
