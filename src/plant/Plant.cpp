@@ -53,10 +53,10 @@ class Plant::DriveForce : public Force::Custom::Implementation {
 
   void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&,
                  Vector& mobility_forces) const override {
-    const DriveInput in = plant_.driveInput(s);
-    plant_.drive_->evaluate(in, tau_, dz_);
+    plant_.fillDriveInput(s, in_);
+    plant_.drive_->evaluate(in_, tau_, dz_);
     for (int k = 0; k < plant_.activeJointCount(); ++k)
-      plant_.joints_[k].applyOneMobilityForce(s, 0, tau_(k), mobility_forces);
+      mobility_forces[plant_.joint_u_[k]] += tau_(k);  // what applyOneMobilityForce does
     if (dz_.size() > 0) {
       Vector& zdot = plant_.forces_.updZDot(s);
       for (int i = 0; i < dz_.size(); ++i) zdot[z_start_ + i] = dz_(i);
@@ -66,11 +66,15 @@ class Plant::DriveForce : public Force::Custom::Implementation {
   Real calcPotentialEnergy(const State&) const override { return 0; }
 
   Eigen::VectorXd z(const State& s) const {
+    Eigen::VectorXd z;
+    fillZ(s, z);
+    return z;
+  }
+  void fillZ(const State& s, Eigen::VectorXd& z) const {
     const int nz = plant_.drive_->auxiliaryStateSize();
-    Eigen::VectorXd z(nz);
+    z.resize(nz);
     const Vector& all = plant_.forces_.getZ(s);
     for (int i = 0; i < nz; ++i) z(i) = all[z_start_ + i];
-    return z;
   }
   double epoch(const State& s) const {
     return Value<double>::downcast(plant_.forces_.getDiscreteVariable(s, epoch_index_));
@@ -83,7 +87,9 @@ class Plant::DriveForce : public Force::Custom::Implementation {
   const Plant& plant_;
   mutable ZIndex z_start_;
   mutable DiscreteVariableIndex epoch_index_;
-  mutable Eigen::VectorXd tau_, dz_;  // scratch: calcForce is const and runs at every stage
+  // Scratch: calcForce is const and runs at every stage; kept, so that no stage allocates.
+  mutable DriveInput in_;
+  mutable Eigen::VectorXd tau_, dz_;
 };
 
 Plant::Plant(PlantKind kind, const model::ManipulatorParameters& params,
@@ -100,6 +106,11 @@ Plant::Plant(PlantKind kind, const model::ManipulatorParameters& params,
   drive_force_ = new DriveForce(*this);
   Force::Custom(forces_, drive_force_);
   system_.realizeTopology();
+  const State& s = system_.getDefaultState();  // realized through Model: indices assigned
+  for (const auto& joint : joints_) {
+    joint_q_.push_back(joint.getFirstQIndex(s));
+    joint_u_.push_back(joint.getFirstUIndex(s));
+  }
 }
 
 void Plant::buildFreeFloating(const model::ManipulatorParameters& p) {
@@ -188,18 +199,24 @@ SimTK::State Plant::makeInitialState(const InitialConditions& ic) const {
 }
 
 DriveInput Plant::driveInput(const State& s) const {
-  const int n = activeJointCount();
   DriveInput in;
+  fillDriveInput(s, in);
+  return in;
+}
+
+void Plant::fillDriveInput(const State& s, DriveInput& in) const {
+  const int n = activeJointCount();
   in.t = s.getTime();
   in.epoch = epoch(s);
   in.q.resize(n);
   in.dq.resize(n);
+  const Vector& q = s.getQ(matter_.getMySubsystemIndex());  // the partition the indices are of
+  const Vector& u = s.getU(matter_.getMySubsystemIndex());
   for (int k = 0; k < n; ++k) {
-    in.q(k) = joints_[k].getOneQ(s, 0);
-    in.dq(k) = joints_[k].getOneU(s, 0);
+    in.q(k) = q[joint_q_[k]];
+    in.dq(k) = u[joint_u_[k]];
   }
-  in.z = drive_force_->z(s);
-  return in;
+  drive_force_->fillZ(s, in.z);
 }
 
 double Plant::epoch(const State& s) const {

@@ -45,6 +45,8 @@ class Plant {
 
   // Inputs to the drive at this state (t, q, dq, z, epoch).
   DriveInput driveInput(const SimTK::State& s) const;
+  // The same into `in`, reusing its vectors' storage (for the force, at every stage).
+  void fillDriveInput(const SimTK::State& s, DriveInput& in) const;
   double epoch(const SimTK::State& s) const;
   void setEpoch(SimTK::State& s, double epoch) const;
   Eigen::VectorXd auxiliaryState(const SimTK::State& s) const;
@@ -78,6 +80,10 @@ class Plant {
   std::shared_ptr<const JointDrive> drive_;
   SimTK::MobilizedBody base_;  // Free (free-floating) or Ball (DEM)
   std::vector<SimTK::MobilizedBody::Pin> joints_;
+  // Each joint's angle and rate in the state's q and u, fixed once the model is: read and
+  // written directly at every stage, instead of looked up through the mobilizer each time.
+  std::vector<SimTK::QIndex> joint_q_;
+  std::vector<SimTK::UIndex> joint_u_;
   SimTK::Vec3 p_last_E_;               // end effector in the last body's frame
   DriveForce* drive_force_ = nullptr;  // owned by forces_
 };

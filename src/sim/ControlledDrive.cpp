@@ -134,7 +134,15 @@ void ControlledDrive::evaluateController(const plant::DriveInput& in) const {
 void ControlledDrive::evaluate(const plant::DriveInput& in, Eigen::VectorXd& tau,
                                Eigen::VectorXd& dz) const {
   evaluateController(in);
-  tau = last_.tau + disturbance(static_cast<int>(in.q.size()), in.epoch);
+  // In place, as last_.tau + disturbance(n, epoch) sums, without a temporary at every stage.
+  tau = last_.tau;
+  for (int k = 0; k < tau.size(); ++k) {
+    double d = 0;  // added even when 0: the sum turns a -0 torque into +0, as before
+    if (k < static_cast<int>(disturbances_.size()))
+      for (const auto& step : disturbances_[k])
+        if (step.start <= in.epoch) d += step.value;
+    tau(k) += d;
+  }
   dz = last_.dz;  // sampled mode: K_I e held too, i.e. z integrates by forward Euler
 }
 
