@@ -3,7 +3,7 @@
 BUILD ?= build
 JOBS  ?= $(shell nproc)
 
-.PHONY: report test build program setup bench format clean
+.PHONY: report test build program setup bench bench-scaling format clean
 
 setup:
 	@bash .ci/setup
@@ -31,8 +31,16 @@ reports/index.html: $(BUILD)/spacearm $(REPORT_INPUTS)
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# Google Benchmark, then the report timings of bench/peer-compare.sh: the default report (wall,
+# CPU, peak memory), the six paper cases, and the paper-only report beside the Python peer's job.
+# The peer's folder: PEER_DIR=... (default ../shared/peers/python); NO_PEER=1 leaves it out.
 bench: build
 	@$(BUILD)/bench/spacearm_bench
+	@SPACEARM=$(BUILD)/spacearm bash bench/peer-compare.sh
+
+# The scaling table of the README (duration, joints, cases, --jobs): a few minutes.
+bench-scaling: program
+	@SPACEARM=$(BUILD)/spacearm bash bench/scaling.sh
 
 format:
 	@clang-format -i $$(git ls-files '*.cpp' '*.h')
