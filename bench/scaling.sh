@@ -1,15 +1,19 @@
 #!/usr/bin/env bash
-# Scaling table: one run's cost vs simulated duration and joint count, the report's vs cases and --jobs.
-# Usage: bench/scaling.sh   (SPACEARM=path/to/spacearm, default build/spacearm; REPEAT=n, default
-# 2: each figure is the fastest of n runs). Prints a Markdown table on stdout.
+# Scaling table: a run's cost vs simulated duration and joints, the report's vs cases and --jobs.
+# Usage: bench/scaling.sh   (SPACEARM=path/to/spacearm, default build/spacearm; REPEAT=n,
+# default 2: each figure is the fastest of n runs). Prints a Markdown table on stdout.
 set -euo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 SPACEARM="${SPACEARM:-$REPO/build/spacearm}"
 REPEAT="${REPEAT:-2}"
 WORK="$(mktemp -d /tmp/spacearm-scaling.XXXXXX)"
 trap 'rm -rf "$WORK"' EXIT
-[[ -x "$SPACEARM" ]] || { echo "no program at $SPACEARM (build it first: make program)" >&2; exit 1; }
-[[ -x /usr/bin/time ]] || { echo "needs GNU time at /usr/bin/time (Debian package time)" >&2; exit 1; }
+fail() {
+  echo "$1" >&2
+  exit 1
+}
+[[ -x "$SPACEARM" ]] || fail "no program at $SPACEARM (build it first: make program)"
+[[ -x /usr/bin/time ]] || fail "needs GNU time at /usr/bin/time (Debian package time)"
 
 # The fastest wall time of REPEAT runs of a command, and its CPU time (user + sys).
 best() {
@@ -66,14 +70,16 @@ chain() {
   echo "$f"
 }
 
-echo "$("$SPACEARM" --version | head -1); $(nproc) cores; load $(cut -d' ' -f1-3 /proc/loadavg); fastest of $REPEAT"
+load="$(cut -d' ' -f1-3 /proc/loadavg)"
+echo "$("$SPACEARM" --version | head -1); $(nproc) cores; load $load; fastest of $REPEAT"
 echo
 echo "| what | size | wall | CPU |"
 echo "|---|---|---|---|"
 
 # One closed-loop run (paper-step, fsmpid) against the simulated duration.
 for T in 10 40 100 400; do
-  sed "s/^duration = .*/duration = $T.0/" "$REPO/bench/paper-fsmpid/paper-step.toml" >"$WORK/step-$T.toml"
+  sed "s/^duration = .*/duration = $T.0/" "$REPO/bench/paper-fsmpid/paper-step.toml" \
+    >"$WORK/step-$T.toml"
   row "one run, paper-step / fsmpid, simulated s" "$T" \
     $(best "$SPACEARM" run "$WORK/step-$T.toml" --out "$WORK/out" --force --quiet)
 done
