@@ -47,12 +47,14 @@ struct TuneOptions {
   double polish_share = 0.25;
   double duration = 0;  // 0: the scenario's
   double accuracy = 0;  // 0: the scenario's
+  std::string method;   // "": the scenario's
 };
 
 // " --duration T --accuracy A" as given (empty without them).
 std::string horizonOptions(const TuneOptions& o) {
   return (o.duration > 0 ? " --duration " + sim::formatNumber(o.duration) : std::string()) +
-         (o.accuracy > 0 ? " --accuracy " + sim::formatNumber(o.accuracy) : std::string());
+         (o.accuracy > 0 ? " --accuracy " + sim::formatNumber(o.accuracy) : std::string()) +
+         (o.method.empty() ? std::string() : " --method " + o.method);
 }
 
 // --alpha-range MIN,MAX: within the loader's range for alpha, MIN <= MAX.
@@ -132,6 +134,15 @@ int tuneGains(const TuneOptions& o) {
   t.seed = o.seed;
   t.duration = o.duration;
   t.accuracy = o.accuracy;
+  if (!o.method.empty()) {
+    sim::IntegratorMethod m;
+    if (!sim::parseIntegratorMethod(o.method, m))
+      throw std::invalid_argument(
+          "--method: must be one of rk-merson, rk-feldberg, rk3, cpodes, "
+          "verlet (got '" +
+          o.method + "')");
+    t.method = m;
+  }
   t.max_wall = o.max_wall;
   if (o.controller != "smpid" && o.controller != "pid")
     throw std::invalid_argument("--controller: '" + o.controller +
@@ -166,9 +177,11 @@ int tuneGains(const TuneOptions& o) {
                                        : "");
   }
   if (out.judged.run.duration != sc.run.duration ||
-      out.judged.run.integrator.accuracy != sc.run.integrator.accuracy)
+      out.judged.run.integrator.accuracy != sc.run.integrator.accuracy ||
+      out.judged.run.integrator.method != sc.run.integrator.method)
     text << "; judged on the first " << sim::formatNumber(out.judged.run.duration)
-         << " s at accuracy " << sim::formatNumber(out.judged.run.integrator.accuracy);
+         << " s at accuracy " << sim::formatNumber(out.judged.run.integrator.accuracy) << " ("
+         << sim::toString(out.judged.run.integrator.method) << ")";
   text << "\n  centre: " << pointLine(centre, out.centre_metrics, c) << "\n";
   if (own != centre) text << "  scenario's: " << pointLine(own, out.own_metrics, c) << "\n";
   text << "  tuned:  " << pointLine(r.x, out.tuned_metrics, c) << "\n";
@@ -190,8 +203,7 @@ int tuneGains(const TuneOptions& o) {
       o.objective + limits_text + (o.alpha_range.empty() ? "" : " --alpha-range " + o.alpha_range) +
       horizonOptions(o) + " --evaluations " + std::to_string(o.evaluations) +
       (o.polish_share != 0.25 ? " --polish-share " + sim::formatNumber(o.polish_share) : "") +
-      " --seed " +
-      std::to_string(o.seed) + (sc.description.empty() ? "" : ". " + sc.description);
+      " --seed " + std::to_string(o.seed) + (sc.description.empty() ? "" : ". " + sc.description);
   writeOutputFile(file, scenario::resolvedScenarioToml(tuned));
   text << "  -> " << file.string() << "\n";
   std::cout << text.str();
@@ -235,6 +247,9 @@ Action addTuneCommand(CLI::App& app) {
                   "Judge each point at this integrator accuracy (default: the scenario's); the "
                   "tuned scenario keeps its own")
       ->check(CLI::Range(1e-14, 1e-2));
+  cmd->add_option("--method", o->method,
+                  "Judge each point with this integrator: rk-merson, rk-feldberg, rk3, cpodes, "
+                  "verlet (default: the scenario's); the tuned scenario keeps its own");
   addMaxWallOption(*cmd, o->max_wall);
   addQuietOption(*cmd);
   return [o] { return tuneGains(*o); };

@@ -103,6 +103,7 @@ FixedGainOutcome tuneFixedGains(const scenario::Scenario& sc, const FixedGainTun
   judged.run.max_wall_seconds = t.max_wall;
   if (t.duration > 0) judged.run.duration = std::min(t.duration, judged.run.duration);
   if (t.accuracy > 0) judged.run.integrator.accuracy = t.accuracy;
+  if (t.method) judged.run.integrator.method = *t.method;
 
   TuneProblem p;
   gainBox(sc, t, p.lower, p.upper);

@@ -24,7 +24,7 @@ struct FixedGainTuning {
   std::string controller = "smpid";  // or "pid"
   std::string objective = "iae";
   std::vector<MetricLimit> limits;
-  int evaluations = 200;  // the whole budget, global search and polish
+  int evaluations = 200;       // the whole budget, global search and polish
   double polish_share = 0.25;  // of the budget, left for the local polish
   std::uint64_t seed = 1;
   // alpha's range; none: the fuzzy scheduler's alpha levels (what the paper lets alpha be).
@@ -34,6 +34,9 @@ struct FixedGainTuning {
   // cost; the tuned scenario keeps the case's own duration and accuracy.
   double duration = 0;
   double accuracy = 0;
+  // And with this integrator (none: the scenario's). An implicit one (cpodes) takes far fewer
+  // steps where the law's high gains make the closed loop stiff.
+  std::optional<sim::IntegratorMethod> method;
   double max_wall = 600;  // per run, s
   // Run the centre, own and tuned points again after the search for their metrics.
   bool rerun_points = true;

@@ -185,6 +185,11 @@ TEST(TuneCommand, RefusesBadInputNamingTheOption) {
       {"--alpha-range 3,2", "--alpha-range '3,2': out of range or MIN > MAX"},
       {"--evaluations 1", "--evaluations"},
       {"--objective recovery_time_s", "--objective: recovery_time_s needs a disturbance"},
+      {"--method euler",
+       "--method: must be one of rk-merson, rk-feldberg, rk3, cpodes, verlet "
+       "(got 'euler')"},
+      {"--polish-share 0.99", "--polish-share"},
+      {"--duration 0", "--duration"},
   };
   for (const auto& [args, message] : cases) {
     const Result r = spacearm("tune '" + kCase + "' " + args + out);

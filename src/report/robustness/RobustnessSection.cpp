@@ -85,8 +85,9 @@ std::string tuneCommand(const CaseTuning& t) {
   for (const auto& l : t.tuning.limits) limits += " --limit '" + l.text() + "'";
   return "spacearm tune " + t.case_name + " --controller smpid --objective " + t.tuning.objective +
          limits + " --duration " + sim::formatNumber(t.judged_duration) + " --accuracy " +
-         sim::formatNumber(t.tuning.accuracy) + " --evaluations " +
-         std::to_string(t.tuning.evaluations) + " --polish-share " +
+         sim::formatNumber(t.tuning.accuracy) +
+         (t.tuning.method ? " --method " + sim::toString(*t.tuning.method) : std::string()) +
+         " --evaluations " + std::to_string(t.tuning.evaluations) + " --polish-share " +
          sim::formatNumber(t.tuning.polish_share) + " --seed " + std::to_string(t.tuning.seed);
 }
 

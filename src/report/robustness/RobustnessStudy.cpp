@@ -42,6 +42,9 @@ tune::FixedGainTuning caseTuning(const scenario::Scenario& sc, const RobustnessS
   t.seed = s.tune_seed;
   t.duration = judgedDuration(sc, s.tune_tail);
   t.accuracy = s.tune_accuracy;
+  // Implicit: smpid's closed loop is stiff (RK-Merson's steps are set by stability, about 50 per
+  // second at any accuracy); CPodes takes a quarter of them for the same IAE to 1e-5.
+  t.method = s.tune_method;
   t.max_wall = sc.run.max_wall_seconds;
   // The report reruns the tuned gains on the whole case; the judged reruns would be spent twice.
   t.rerun_points = false;

@@ -25,6 +25,7 @@ struct RobustnessSettings {
   // The runs of a tuning are judged at this accuracy, up to `tune_tail` seconds after the case's
   // last reference edge or disturbance start (the responses to all of them, not the long rest).
   double tune_accuracy = 1e-8;
+  sim::IntegratorMethod tune_method = sim::IntegratorMethod::CPodes;
   double tune_tail = 10;
   // Only the cases that simulate the paper's Table 4 system are tuned (the paper's claims are on
   // it); false: every case tunedCase takes.
