@@ -151,8 +151,8 @@ Claim fuzzyTuningClaim(const RobustnessClaimsEvidence& e) {
       "Section 4: fuzzy tuning of the PID-like surface avoids the oscillation of high fixed "
       "gains and gives a smoother response.",
       "fsmpid against the same law with fixed gains: the centre of the gain ranges, and the "
-      "gains tuned per case (least IAE with no joint's peak torque above fsmpid's; " +
-          std::to_string(e.tune_evaluations) + " evaluations)." + text +
+      "gains tuned per case (least IAE with no joint's peak torque above fsmpid's; a budget of " +
+          std::to_string(e.tune_evaluations) + " runs; see Robustness and tuning)." + text +
           (lost_centre.empty()
                ? std::string()
                : " The centre gains match or beat fsmpid on: " + lost_centre + ".") +

@@ -113,7 +113,7 @@ TEST(RobustnessClaims, FuzzyTuningAgainstTheCentreAndTheTunedGains) {
   EXPECT_NE(holds.evidence.find("a: overshoot (worst joint) 18 vs 24 (centre) and 31 (tuned)"),
             std::string::npos)
       << holds.evidence;
-  EXPECT_NE(holds.evidence.find("16 evaluations"), std::string::npos);
+  EXPECT_NE(holds.evidence.find("a budget of 16 runs"), std::string::npos);
   // The centre gains chatter less (as measured in the paper's cases): a caveat, named.
   e.comparisons[1] = compared("a", "chattering", 30, 15, 30);
   const Claim caveat = named(auditClaims(runs(), kModel, e), claim);
