@@ -498,6 +498,16 @@ Sections writeSections(const ReportInput& in, const std::vector<std::string>& fo
   out.summary_systems.resize(in.systems.size());
   const std::size_t robustness_job = 2 + in.systems.size();
   const std::size_t first_case = robustness_job + 1;
+  // The longest cases first (most runs times joints: the figures and frames of each), so that
+  // no long case is left to one thread at the end; the slots keep the report's own order.
+  std::vector<std::size_t> case_order(in.cases.size());
+  for (std::size_t c = 0; c < case_order.size(); ++c) case_order[c] = c;
+  const auto weight = [&](std::size_t c) {
+    return in.cases[c].runs.size() *
+           static_cast<std::size_t>(std::max(1, in.cases[c].scenario.system.armLinkCount()));
+  };
+  std::stable_sort(case_order.begin(), case_order.end(),
+                   [&](std::size_t a, std::size_t b) { return weight(a) > weight(b); });
   struct ThreadResources {
     const plot::Fonts fonts;          // FreeType faces are not shared between threads
     render::RendererCache renderers;  // nor are OSMesa contexts; reused from case to case
@@ -535,7 +545,7 @@ Sections writeSections(const ReportInput& in, const std::vector<std::string>& fo
           out.systems[j - 2] = systemSection(in.systems[j - 2], thread->fonts, dir,
                                              in.parts.figures, out.summary_systems[j - 2]);
         } else {
-          const std::size_t c = j - first_case;
+          const std::size_t c = case_order[j - first_case];
           out.cases[c] = writeCase(in.cases[c], folders[c], dir, thread->fonts, thread->renderers,
                                    pages, progress, in.parts);
         }
