@@ -10,11 +10,17 @@
 #include "report/ModelSection.h"
 #include "report/ParallelFor.h"
 #include "scenario/VerificationCases.h"
+#include "sim/ControlledDrive.h"
 #include "sweep/SweepRun.h"
 
 namespace spacearm::report {
 
 namespace {
+
+// Whether the case's figures are drawn from the runs' full-rate records (ReportBuilder.cpp).
+bool drawsFromFullRate(const scenario::Scenario& sc) {
+  return sc.sample_rate && sim::sampledOutputWarning(sc.run.output_interval, *sc.sample_rate);
+}
 
 // The study's runs as jobs: each tuning (after the fsmpid run of its case), then the sweep's
 // runs, small ones that even out the end of the pool.
@@ -133,6 +139,9 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
                        sim::formatNumber(T) + " s");
         };
         c.runs[i] = scenario::runController(sc, sc.controllers[i]);
+        // The metrics are made from the full-rate record; the pages draw from it only for a
+        // sampled law whose trace rows are further apart than its period (writeCase).
+        if (!drawsFromFullRate(sc)) c.runs[i].result.full_rate = sim::Trace();
       });
   }
   if (settings.robustness)
