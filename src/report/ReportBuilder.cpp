@@ -2,20 +2,17 @@
 #include "report/ReportBuilder.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <functional>
 #include <optional>
-#include <thread>
 #include <variant>
 
 #include "model/DemParameters.h"
 #include "report/MetricsJson.h"
 #include "report/ModelSection.h"
-#include "report/ParallelFor.h"
 #include "report/ScenarioSection.h"
 #include "report/SectionParts.h"
 #include "report/audit/AuditedRuns.h"
@@ -328,9 +325,9 @@ void writeOpenLoopFigures(const scenario::Scenario& sc, const sim::Trace& trace,
 
 // Writes one case's folder: data, the per-run figures, comparisons, frames, the resolved
 // scenario and its page.
-CaseOutput writeCase(const ReportCase& rc, const std::string& folder, const fs::path& dir,
-                     const plot::Fonts& fonts, render::RendererCache& renderers, const Pages& pages,
-                     const Progress& progress, const ReportParts& parts) {
+CaseOutput writeCaseFolder(const ReportCase& rc, const std::string& folder, const fs::path& dir,
+                           const plot::Fonts& fonts, render::RendererCache& renderers,
+                           const Pages& pages, const Progress& progress, const ReportParts& parts) {
   CaseOutput out;
   const scenario::Scenario& sc = rc.scenario;
   const fs::path case_dir = dir / folder;
@@ -467,90 +464,13 @@ std::vector<std::string> caseFolders(const std::vector<ReportCase>& cases) {
   for (const ReportCase& rc : cases) {
     const std::string& folder = rc.scenario.name;
     if (const auto problem = scenario::caseNameProblem(folder))
-      throw std::invalid_argument("writeReport: case name \"" + folder + "\" " + *problem);
+      throw std::invalid_argument("ReportWriter: case name \"" + folder + "\" " + *problem);
     for (const auto& f : folders)
       if (scenario::caseNameKey(f) == scenario::caseNameKey(folder))
-        throw std::invalid_argument("writeReport: two cases named \"" + folder + "\"");
+        throw std::invalid_argument("ReportWriter: two cases named \"" + folder + "\"");
     folders.push_back(folder);
   }
   return folders;
-}
-
-// What the parallel part of the report gives the index and the summary.
-struct Sections {
-  std::vector<CaseOutput> cases;  // in case order
-  nlohmann::json model, summary_model, fuzzy;
-  std::vector<nlohmann::json> systems, summary_systems;  // in the order of in.systems
-  nlohmann::json robustness, summary_robustness;         // null without the study
-};
-
-// The model, fuzzy and other systems' sections and every case, in parallel: each writes only its
-// own files, and the results are gathered in case order, so the output does not depend on jobs.
-// The model and
-// fuzzy sections need no run: they are two more jobs of the same pool, first (the cases' jobs are
-// longer, so the pool ends more evenly).
-Sections writeSections(const ReportInput& in, const std::vector<std::string>& folders,
-                       const fs::path& dir, const Pages& pages, const Progress& progress,
-                       int jobs) {
-  Sections out;
-  out.cases.resize(in.cases.size());
-  out.systems.resize(in.systems.size());
-  out.summary_systems.resize(in.systems.size());
-  const std::size_t robustness_job = 2 + in.systems.size();
-  const std::size_t first_case = robustness_job + 1;
-  // The longest cases first (most runs times joints: the figures and frames of each), so that
-  // no long case is left to one thread at the end; the slots keep the report's own order.
-  std::vector<std::size_t> case_order(in.cases.size());
-  for (std::size_t c = 0; c < case_order.size(); ++c) case_order[c] = c;
-  const auto weight = [&](std::size_t c) {
-    return in.cases[c].runs.size() *
-           static_cast<std::size_t>(std::max(1, in.cases[c].scenario.system.armLinkCount()));
-  };
-  std::stable_sort(case_order.begin(), case_order.end(),
-                   [&](std::size_t a, std::size_t b) { return weight(a) > weight(b); });
-  struct ThreadResources {
-    const plot::Fonts fonts;          // FreeType faces are not shared between threads
-    render::RendererCache renderers;  // nor are OSMesa contexts; reused from case to case
-  };
-  parallelFor(
-      first_case + in.cases.size(), jobs,
-      [&] {
-        // A thread out of work says so when its resources go.
-        struct Resources : ThreadResources {
-          const Progress* progress;
-          explicit Resources(const Progress* p) : progress(p) {}
-          ~Resources() { (*progress)("", "idle"); }
-        };
-        return std::make_unique<Resources>(&progress);
-      },
-      [&](std::size_t j, auto& thread) {
-        if (j == 0) {
-          if (!in.parts.model_section) return;
-          progress("model", "plot");
-          out.model =
-              modelSection(in.model, thread->fonts, dir, in.parts.figures, out.summary_model);
-        } else if (j == 1) {
-          progress("fuzzy", "plot");
-          static const scenario::Scenario kDefaults;  // no case: the default fuzzy constants
-          out.fuzzy = fuzzySection(in.cases.empty() ? kDefaults : in.cases.front().scenario,
-                                   thread->fonts, dir, in.parts.figures);
-        } else if (j == robustness_job) {
-          if (!in.robustness) return;
-          progress("robustness", "plot");
-          out.robustness = robustnessSection(*in.robustness, in.cases, thread->fonts, dir,
-                                             in.parts.figures, out.summary_robustness);
-        } else if (j < first_case) {
-          if (!in.parts.model_section) return;
-          progress(in.systems[j - 2].cases.front(), "plot");
-          out.systems[j - 2] = systemSection(in.systems[j - 2], thread->fonts, dir,
-                                             in.parts.figures, out.summary_systems[j - 2]);
-        } else {
-          const std::size_t c = case_order[j - first_case];
-          out.cases[c] = writeCase(in.cases[c], folders[c], dir, thread->fonts, thread->renderers,
-                                   pages, progress, in.parts);
-        }
-      });
-  return out;
 }
 
 // The claims audit on the runs and the model section's equivalence measures.
@@ -571,6 +491,13 @@ nlohmann::json claimsJson(const ReportInput& in, const nlohmann::json& summary_m
   return claims;
 }
 
+// A section's verification runs, once it is written.
+void letGo(ModelEvidence& e) {
+  e.free_floating = sim::Trace();
+  e.dem = sim::Trace();
+  e.coast = sim::Trace();
+}
+
 nlohmann::json readingsJson() {
   nlohmann::json readings = nlohmann::json::array();
   for (const Reading& r : readingsOfThePaper())
@@ -580,24 +507,95 @@ nlohmann::json readingsJson() {
 
 }  // namespace
 
-nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Progress& progress,
-                           int jobs) {
-  const plot::Fonts fonts;
+struct ReportWriter::Impl {
+  ReportInput& in;
+  const fs::path dir;
+  const Progress progress;
   const Pages pages;
-  const std::vector<std::string> folders = caseFolders(in.cases);
-  Sections sections = writeSections(in, folders, dir, pages, progress, jobs);
+  const std::vector<std::string> folders;
+  // What the parts give the index and the summary, each in its own slot.
+  std::vector<CaseOutput> cases;  // in case order
+  nlohmann::json model, summary_model, fuzzy;
+  std::vector<nlohmann::json> systems, summary_systems;  // in the order of in.systems
+  nlohmann::json robustness, summary_robustness;         // null without the study
+
+  Impl(ReportInput& input, fs::path d, Progress p)
+      : in(input),
+        dir(std::move(d)),
+        progress(std::move(p)),
+        folders(caseFolders(input.cases)),
+        cases(input.cases.size()),
+        systems(input.systems.size()),
+        summary_systems(input.systems.size()) {}
+};
+
+ReportWriter::ReportWriter(ReportInput& input, fs::path dir, Progress progress)
+    : impl_(std::make_unique<Impl>(input, std::move(dir), std::move(progress))) {}
+
+ReportWriter::~ReportWriter() = default;
+
+void ReportWriter::writeModelSection(ThreadResources& thread) {
+  Impl& m = *impl_;
+  if (!m.in.parts.model_section) return;
+  m.progress("model", "plot");
+  m.model = modelSection(m.in.model, thread.fonts, m.dir, m.in.parts.figures, m.summary_model);
+  letGo(m.in.model);
+}
+
+void ReportWriter::writeFuzzySection(ThreadResources& thread) {
+  Impl& m = *impl_;
+  m.progress("fuzzy", "plot");
+  static const scenario::Scenario kDefaults;  // no case: the default fuzzy constants
+  m.fuzzy = fuzzySection(m.in.cases.empty() ? kDefaults : m.in.cases.front().scenario, thread.fonts,
+                         m.dir, m.in.parts.figures);
+}
+
+void ReportWriter::writeSystemSection(std::size_t system, ThreadResources& thread) {
+  Impl& m = *impl_;
+  if (!m.in.parts.model_section) return;
+  SystemEvidence& s = m.in.systems.at(system);
+  m.progress(s.cases.front(), "plot");
+  m.systems[system] =
+      systemSection(s, thread.fonts, m.dir, m.in.parts.figures, m.summary_systems[system]);
+  letGo(s.evidence);
+}
+
+void ReportWriter::writeRobustnessSection(ThreadResources& thread) {
+  Impl& m = *impl_;
+  if (!m.in.robustness) return;
+  m.progress("robustness", "plot");
+  m.robustness = robustnessSection(*m.in.robustness, m.in.cases, thread.fonts, m.dir,
+                                   m.in.parts.figures, m.summary_robustness);
+}
+
+void ReportWriter::writeCase(std::size_t c, ThreadResources& thread) {
+  Impl& m = *impl_;
+  ReportCase& rc = m.in.cases.at(c);
+  m.cases[c] = writeCaseFolder(rc, m.folders[c], m.dir, thread.fonts, thread.renderers, m.pages,
+                               m.progress, m.in.parts);
+  for (scenario::ControllerRun& run : rc.runs) {
+    run.result.trace = run.result.trace.lastRow();
+    run.result.full_rate = sim::Trace();
+  }
+}
+
+nlohmann::json ReportWriter::finish() {
+  Impl& m = *impl_;
+  const ReportInput& in = m.in;
+  const fs::path& dir = m.dir;
+  const plot::Fonts fonts;
   nlohmann::json runs = nlohmann::json::array();
   nlohmann::json scenarios = nlohmann::json::array();
   nlohmann::json cases_index = nlohmann::json::array();
-  for (CaseOutput& o : sections.cases) {
+  for (CaseOutput& o : m.cases) {
     scenarios.push_back(o.scenario);
     cases_index.push_back(o.index);
     for (auto& r : o.runs) runs.push_back(r);
   }
 
-  progress("comparison", "plot");
+  m.progress("comparison", "plot");
   const nlohmann::json comparison = comparisonSection(runs, fonts, dir, in.parts.figures);
-  const nlohmann::json claims = claimsJson(in, sections.summary_model);
+  const nlohmann::json claims = claimsJson(in, m.summary_model);
 
   nlohmann::json prov = provenance();
   prov["scenarios"] = scenarios;
@@ -607,25 +605,24 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
        "Fuzzy sliding-mode-PID control of a free-floating space manipulator through its "
        "dynamically equivalent manipulator"},
       {"claims", claims},
-      {"fuzzy", sections.fuzzy},
+      {"fuzzy", m.fuzzy},
       {"cases", cases_index},
       {"comparison", comparison},
       {"readings", readingsJson()},
       {"provenance", prov}};
   if (in.parts.model_section)
-    index["model"] = sections.model;
+    index["model"] = m.model;
   else
     index["model_note"] = kNoModelSection;
   // Left out when every case simulates the paper's system (the page then has no such section),
   // and without the model section (its checks were not made).
-  if (in.parts.model_section && !sections.systems.empty())
-    index["beyond"] = {{"systems", sections.systems}};
-  if (in.robustness) index["robustness"] = sections.robustness;
+  if (in.parts.model_section && !m.systems.empty()) index["beyond"] = {{"systems", m.systems}};
+  if (in.robustness) index["robustness"] = m.robustness;
   const nlohmann::json notes = pageNotes(in.parts);
   if (!notes.empty()) index["page_notes"] = notes;
   if (in.parts.pages) {
-    progress("index", "write");
-    files::writeFileAtomic(dir / "index.html", pages.renderIndex(index));
+    m.progress("index", "write");
+    files::writeFileAtomic(dir / "index.html", m.pages.renderIndex(index));
   }
 
   nlohmann::json summary;
@@ -634,11 +631,11 @@ nlohmann::json writeReport(const ReportInput& in, const fs::path& dir, const Pro
   summary["scenarios"] = scenarios;
   summary["claims"] = claims;
   // Null without the model section (its runs were not made).
-  summary["model"] = in.parts.model_section ? sections.summary_model : nlohmann::json(nullptr);
+  summary["model"] = in.parts.model_section ? m.summary_model : nlohmann::json(nullptr);
   summary["systems"] =
-      in.parts.model_section ? nlohmann::json(sections.summary_systems) : nlohmann::json(nullptr);
+      in.parts.model_section ? nlohmann::json(m.summary_systems) : nlohmann::json(nullptr);
   // Null when the report has no robustness and tuning section.
-  summary["robustness"] = in.robustness ? sections.summary_robustness : nlohmann::json(nullptr);
+  summary["robustness"] = in.robustness ? m.summary_robustness : nlohmann::json(nullptr);
   summary["runs"] = runs;
   files::writeFileAtomic(dir / "summary.json", summary.dump(2) + "\n");
   return summary;

@@ -3,12 +3,15 @@
 
 #include <filesystem>
 #include <functional>
-#include <optional>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "model/ManipulatorParameters.h"
+#include "report/plot/Fonts.h"
+#include "report/render/RendererCache.h"
 #include "report/robustness/RobustnessStudy.h"
 #include "scenario/Scenario.h"
 #include "scenario/ScenarioRun.h"
@@ -73,10 +76,43 @@ struct ReportInput {
 // threads at once when jobs > 1; ("", "idle") when a thread has no more work.
 using Progress = std::function<void(const std::string&, const std::string&)>;
 
-// Writes everything under dir (the caller stages it, so a failure leaves the old report). The
-// report reads the runs as data: it simulates nothing. Up to `jobs` cases are written at once.
-// Returns summary.json's content.
-nlohmann::json writeReport(const ReportInput& input, const std::filesystem::path& dir,
-                           const Progress& progress, int jobs = 1);
+// Writes a report under dir (the caller stages it, so a failure leaves the old report) from
+// finished runs: it simulates nothing. Each part is written as soon as its runs are done, from
+// any thread, each into its own files and its own slot of what the index needs, so the order in
+// which the parts come changes no byte; finish() then writes the index and summary.json.
+class ReportWriter {
+ public:
+  // What a thread draws with: FreeType faces and OSMesa contexts are not shared between threads;
+  // the contexts are reused from case to case.
+  struct ThreadResources {
+    const plot::Fonts fonts;
+    render::RendererCache renderers;
+  };
+
+  // Checks the case names (throws std::invalid_argument before anything is written). `input`
+  // outlives the writer; the parts let go of the traces they no longer need.
+  ReportWriter(ReportInput& input, std::filesystem::path dir, Progress progress);
+  ~ReportWriter();
+  ReportWriter(const ReportWriter&) = delete;
+  ReportWriter& operator=(const ReportWriter&) = delete;
+
+  // The parts, each once, after the runs it reads are done.
+  void writeModelSection(ThreadResources& thread);  // input.model's runs (then let go)
+  void writeFuzzySection(ThreadResources& thread);  // no run
+  void writeSystemSection(std::size_t system, ThreadResources& thread);  // its runs (let go)
+  // The study's runs and the cases' (their metrics).
+  void writeRobustnessSection(ThreadResources& thread);
+  // The case's runs. Afterwards each run keeps only its trace's last row (the claims audit reads
+  // the final S) and its metrics.
+  void writeCase(std::size_t c, ThreadResources& thread);
+
+  // After every part: the comparison, the claims audit, index.html and summary.json. Returns
+  // summary.json's content.
+  nlohmann::json finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace spacearm::report

@@ -1,14 +1,15 @@
-// The simulations of a report as jobs of one pool, then the report itself.
+// A whole report as one pool of jobs: every simulation, and each part as soon as its runs are done.
 #include "report/ReportRun.h"
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <functional>
-#include <future>
+#include <memory>
+#include <optional>
 
+#include "report/JobGraph.h"
 #include "report/ModelSection.h"
-#include "report/ParallelFor.h"
 #include "scenario/VerificationCases.h"
 #include "sim/ControlledDrive.h"
 #include "sweep/SweepRun.h"
@@ -17,17 +18,32 @@ namespace spacearm::report {
 
 namespace {
 
+using Thread = ReportWriter::ThreadResources;
+using Graph = JobGraph<Thread>;
+using Id = Graph::Id;
+
+// The ranks of the pool's jobs: a part is written as soon as its runs are done (so that its
+// traces can go), the simulations come in the order they were added (the longest first), and the
+// sweep's small runs last, to even out the end.
+constexpr int kWrite = 0;
+constexpr int kSimulate = 1;
+constexpr int kSweepRun = 2;
+
 // Whether the case's figures are drawn from the runs' full-rate records (ReportBuilder.cpp).
 bool drawsFromFullRate(const scenario::Scenario& sc) {
   return sc.sample_rate && sim::sampledOutputWarning(sc.run.output_interval, *sc.sample_rate);
 }
 
-// The study's runs as jobs: each tuning (after the fsmpid run of its case), then the sweep's
-// runs, small ones that even out the end of the pool.
-void addRobustnessJobs(const RobustnessSettings& settings, const std::vector<ReportCase>& cases,
-                       const std::vector<int>& fsmpid_of,
-                       std::vector<std::promise<void>>& fsmpid_done, RobustnessEvidence& out,
-                       std::vector<std::function<void()>>& jobs) {
+// Adds a simulation job of a rank after some others; returns its id.
+using AddSimulation =
+    std::function<Id(int rank, std::function<void()> run, const std::vector<Id>& after)>;
+
+// The study's runs as jobs: each tuning after the fsmpid run of its case (its peak torque is the
+// tuning's limit), then the sweep's runs. Returns every job's id.
+std::vector<Id> addRobustnessJobs(const RobustnessSettings& settings,
+                                  const std::vector<ReportCase>& cases,
+                                  const std::vector<std::optional<Id>>& fsmpid_run,
+                                  RobustnessEvidence& out, const AddSimulation& add) {
   out.sweep_case = settings.sweep_case;
   out.sweep = settings.sweep_case.sweep.value_or(scenario::SweepSettings{});
   out.data = sweepFrame(out.sweep_case, out.sweep);
@@ -38,29 +54,39 @@ void addRobustnessJobs(const RobustnessSettings& settings, const std::vector<Rep
   std::size_t tuned = 0;
   for (const auto& c : cases) tuned += tuned_here(c.scenario) ? 1 : 0;
   out.tunings.resize(tuned);
+  std::vector<Id> ids;
   std::size_t t = 0;
   for (std::size_t ci = 0; ci < cases.size(); ++ci) {
     if (!tuned_here(cases[ci].scenario)) continue;
-    jobs.push_back([&, ci, slot = t++] {
-      fsmpid_done[ci].get_future().wait();
-      const ReportCase& c = cases[ci];
-      const scenario::ControllerRun& f = c.runs[static_cast<std::size_t>(fsmpid_of[ci])];
-      CaseTuning& r = out.tunings[slot];
-      if (!f.result.ok || !f.metrics) {
-        r.case_name = c.scenario.name;
-        r.failure = "fsmpid's run of the case failed: no peak torque to tune under";
-        return;
-      }
-      double peak = 0;
-      for (const auto& j : f.metrics->joints) peak = std::max(peak, j.peak_torque);
-      r = runCaseTuning(c.scenario, settings, peak);
-    });
+    const int fsmpid = static_cast<int>(std::find(cases[ci].scenario.controllers.begin(),
+                                                  cases[ci].scenario.controllers.end(), "fsmpid") -
+                                        cases[ci].scenario.controllers.begin());
+    std::vector<Id> after;
+    if (fsmpid_run[ci]) after.push_back(*fsmpid_run[ci]);
+    ids.push_back(add(
+        kSimulate,
+        [&, ci, fsmpid, slot = t++] {
+          const ReportCase& c = cases[ci];
+          CaseTuning& r = out.tunings[slot];
+          const bool has_fsmpid = fsmpid < static_cast<int>(c.runs.size());
+          const scenario::ControllerRun* f = has_fsmpid ? &c.runs[fsmpid] : nullptr;
+          if (!f || !f->result.ok || !f->metrics) {
+            r.case_name = c.scenario.name;
+            r.failure = "fsmpid's run of the case failed: no peak torque to tune under";
+          } else {
+            double peak = 0;
+            for (const auto& j : f->metrics->joints) peak = std::max(peak, j.peak_torque);
+            r = runCaseTuning(c.scenario, settings, peak);
+          }
+        },
+        after));
   }
   const std::vector<std::string> controllers = sweep::sweptControllers(out.sweep_case);
   out.data.rows.resize(controllers.size() * static_cast<std::size_t>(out.sweep.runs));
   for (std::size_t ctl = 0; ctl < controllers.size(); ++ctl)
     for (long k = 0; k < out.sweep.runs; ++k)
-      jobs.push_back(
+      ids.push_back(add(
+          kSweepRun,
           [&out, &settings, controller = controllers[ctl],
            slot = ctl * static_cast<std::size_t>(out.sweep.runs) + static_cast<std::size_t>(k), k] {
             sweep::RunRow row =
@@ -68,7 +94,9 @@ void addRobustnessJobs(const RobustnessSettings& settings, const std::vector<Rep
                                    settings.sweep_case.run.max_wall_seconds);
             row.wall_s = 0;  // not reproducible: the report's files are the same on every run
             out.data.rows[slot] = std::move(row);
-          });
+          },
+          {}));
+  return ids;
 }
 
 }  // namespace
@@ -80,7 +108,14 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
     if (settings.clock) settings.clock->enter(stage);
   };
   ReportInput input;
+  input.parts = settings.parts;
   input.systems = otherSystems(cases);
+  input.cases = std::move(cases);
+  ReportWriter writer(input, dir, [&](const std::string& what, const std::string& stage) {
+    enter(stage == "compare" ? "plot" : stage);
+    progress(what, stage);
+  });
+
   // The verification runs of the paper's system and of every other one.
   struct Verification {
     ModelEvidence* evidence;
@@ -94,92 +129,109 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
     v.evidence->equivalence_case = v.cases.equivalence_name;
     v.evidence->conservation_case = v.cases.conservation_name;
   }
-
-  // Every simulation is a job; results land in fixed slots, so the order of completion does not
-  // change the report. The verification runs first: they are the longest (accuracy 1e-12 or
-  // 1e-11), and a long job last would leave the other threads idle at the end.
-  std::vector<std::function<void()>> jobs;
-  input.parts = settings.parts;
   if (!settings.parts.model_section) checks.clear();
-  for (Verification& v : checks) {
-    ModelEvidence& e = *v.evidence;
-    const scenario::VerificationCases& c = v.cases;
-    jobs.push_back([&e, &c] { e.free_floating = scenario::runScenario(c.free_floating).trace; });
-    jobs.push_back([&e, &c] { e.dem = scenario::runScenario(c.dem).trace; });
-    jobs.push_back([&e, &c] { e.coast = scenario::runScenario(c.coast).trace; });
-  }
+
+  // Every simulation and every part of the report is a job of one pool; results land in fixed
+  // slots, so the order of completion does not change the report.
+  Graph graph;
   std::atomic<int> finished{0};
-  int total = 0;  // every job, counted once they are all made (the progress lines read it)
-  // The study's tunings wait for fsmpid's run of their case (its peak torque is their limit):
-  // that run's job comes earlier in the pool, so it has been taken by the time one waits.
-  std::vector<std::promise<void>> fsmpid_done(cases.size());
-  std::vector<int> fsmpid_of(cases.size(), -1);
-  for (std::size_t ci = 0; ci < cases.size(); ++ci) {
-    const auto& list = cases[ci].scenario.controllers;
-    const auto at = std::find(list.begin(), list.end(), "fsmpid");
-    if (at != list.end()) fsmpid_of[ci] = static_cast<int>(at - list.begin());
-  }
-  for (std::size_t ci = 0; ci < cases.size(); ++ci) {
-    ReportCase& c = cases[ci];
-    c.runs.assign(c.scenario.controllers.size(), {});
-    for (std::size_t i = 0; i < c.runs.size(); ++i)
-      jobs.push_back([&, &c = c, ci, i] {
-        struct Signal {  // set however the job ends
-          std::promise<void>* p;
-          ~Signal() {
-            if (p) p->set_value();
-          }
-        } signal{fsmpid_of[ci] == static_cast<int>(i) ? &fsmpid_done[ci] : nullptr};
-        scenario::Scenario sc = c.scenario;
-        const std::string label = sc.name + " / " + sc.controllers[i];
-        // Inside a long run too: where it is.
-        sc.run.progress = [&, label, T = sc.run.duration](double t) {
-          progress("simulate " + std::to_string(finished.load()) + "/" + std::to_string(total),
-                   label + ", t = " + sim::formatNumber(std::round(t * 10) / 10) + " of " +
-                       sim::formatNumber(T) + " s");
-        };
-        c.runs[i] = scenario::runController(sc, sc.controllers[i]);
-        // The metrics are made from the full-rate record; the pages draw from it only for a
-        // sampled law whose trace rows are further apart than its period (writeCase).
-        if (!drawsFromFullRate(sc)) c.runs[i].result.full_rate = sim::Trace();
-      });
-  }
-  if (settings.robustness)
-    addRobustnessJobs(*settings.robustness, cases, fsmpid_of, fsmpid_done,
-                      input.robustness.emplace(), jobs);
-  total = static_cast<int>(jobs.size());
-  // A thread out of work stops its clock.
-  struct IdleAtExit {
-    StageClock* clock;
-    ~IdleAtExit() {
-      if (clock) clock->enter("idle");
-    }
+  int total = 0;  // the simulations, counted once they are all made (the progress lines read it)
+  const std::function<void()> simulated = [&] {
+    progress("simulate", std::to_string(++finished) + "/" + std::to_string(total));
   };
-  parallelFor(
-      jobs.size(), settings.jobs, [&] { return IdleAtExit{settings.clock}; },
-      [&](std::size_t j, IdleAtExit&) {
-        enter("simulate");
-        jobs[j]();
-        progress("simulate", std::to_string(++finished) + "/" + std::to_string(total));
-      });
-  if (settings.clock) settings.clock->stop();  // the simulations' threads are done
+  const AddSimulation simulation = [&](int rank, std::function<void()> run,
+                                       const std::vector<Id>& after) {
+    ++total;
+    return graph.add(
+        rank,
+        [&enter, &simulated, run = std::move(run)](auto&) {
+          enter("simulate");
+          run();
+          simulated();
+        },
+        after);
+  };
+
+  graph.add(kWrite, [&](Thread& thread) { writer.writeFuzzySection(thread); });
+  // The verification runs first: they are the longest (accuracy 1e-12 or 1e-11).
+  for (std::size_t k = 0; k < checks.size(); ++k) {
+    ModelEvidence& e = *checks[k].evidence;
+    const scenario::VerificationCases& c = checks[k].cases;
+    const std::vector<Id> runs = {
+        simulation(kSimulate,
+                   [&e, &c] { e.free_floating = scenario::runScenario(c.free_floating).trace; },
+                   {}),
+        simulation(kSimulate, [&e, &c] { e.dem = scenario::runScenario(c.dem).trace; }, {}),
+        simulation(kSimulate, [&e, &c] { e.coast = scenario::runScenario(c.coast).trace; }, {})};
+    if (k == 0)
+      graph.add(
+          kWrite, [&](Thread& thread) { writer.writeModelSection(thread); }, runs);
+    else
+      graph.add(
+          kWrite, [&, k](Thread& thread) { writer.writeSystemSection(k - 1, thread); }, runs);
+  }
+  std::vector<Id> all_case_runs;
+  std::vector<std::optional<Id>> fsmpid_run(input.cases.size());
+  for (std::size_t ci = 0; ci < input.cases.size(); ++ci) {
+    ReportCase& c = input.cases[ci];
+    c.runs.assign(c.scenario.controllers.size(), {});
+    std::vector<Id> runs;
+    for (std::size_t i = 0; i < c.runs.size(); ++i) {
+      runs.push_back(simulation(
+          kSimulate,
+          [&, &c = c, i] {
+            scenario::Scenario sc = c.scenario;
+            const std::string label = sc.name + " / " + sc.controllers[i];
+            // Inside a long run too: where it is.
+            sc.run.progress = [&, label, T = sc.run.duration](double t) {
+              progress("simulate " + std::to_string(finished.load()) + "/" + std::to_string(total),
+                       label + ", t = " + sim::formatNumber(std::round(t * 10) / 10) + " of " +
+                           sim::formatNumber(T) + " s");
+            };
+            c.runs[i] = scenario::runController(sc, sc.controllers[i]);
+            // The metrics are made from the full-rate record; the pages draw from it only for a
+            // sampled law whose trace rows are further apart than its period (writeCase).
+            if (!drawsFromFullRate(sc)) c.runs[i].result.full_rate = sim::Trace();
+          },
+          {}));
+      if (c.scenario.controllers[i] == "fsmpid") fsmpid_run[ci] = runs.back();
+    }
+    all_case_runs.insert(all_case_runs.end(), runs.begin(), runs.end());
+    graph.add(
+        kWrite, [&, ci](Thread& thread) { writer.writeCase(ci, thread); }, runs);
+  }
+  if (settings.robustness) {
+    std::vector<Id> study = addRobustnessJobs(*settings.robustness, input.cases, fsmpid_run,
+                                              input.robustness.emplace(), simulation);
+    // The section compares with the cases' own runs (their metrics).
+    study.insert(study.end(), all_case_runs.begin(), all_case_runs.end());
+    graph.add(
+        kWrite, [&](Thread& thread) { writer.writeRobustnessSection(thread); }, study);
+  }
+  // A thread out of work stops its clock when its resources go.
+  struct Resources : ReportWriter::ThreadResources {
+    std::function<void()> idle;
+    ~Resources() { idle(); }
+  };
+  graph.run(settings.jobs, [&] {
+    auto r = std::make_unique<Resources>();
+    r->idle = [&] {
+      enter("idle");
+      progress("", "idle");
+    };
+    return r;
+  });
+  if (settings.clock) settings.clock->stop();
 
   ReportRunOutcome outcome;
-  for (const auto& c : cases)
+  for (const auto& c : input.cases)
     for (const auto& r : c.runs) {
       ++outcome.runs;
       if (!r.result.ok)
         outcome.failures.push_back(c.scenario.name + " / " + r.controller + ": " +
                                    r.result.failure);
     }
-  input.cases = std::move(cases);
-  writeReport(
-      input, dir,
-      [&](const std::string& what, const std::string& stage) {
-        enter(stage == "compare" ? "plot" : stage);
-        progress(what, stage);
-      },
-      settings.jobs);
+  writer.finish();
   return outcome;
 }
 

@@ -1,5 +1,6 @@
-// A whole report from its cases: every simulation (in parallel), then the report written from
-// the runs. The order of the work lives here; the command line only loads and stages.
+// A whole report from its cases: every simulation and every part of the report in one pool, each
+// part written as soon as its runs are done. The order of the work lives here; the command line
+// only loads and stages.
 #pragma once
 
 #include <filesystem>
@@ -14,7 +15,7 @@
 namespace spacearm::report {
 
 struct ReportRunSettings {
-  int jobs = 1;                 // simulations (and then cases) at once
+  int jobs = 1;                 // threads: simulations and parts at once
   Progress progress;            // (what, stage), e.g. ("simulate 3/33", "paper-step / fsmpid ...")
   StageClock* clock = nullptr;  // when given: the time of each stage
   ReportParts parts;            // what is written (the model runs only for its model section)

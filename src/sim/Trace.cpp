@@ -28,6 +28,13 @@ void Trace::shrinkToFit() {
   for (auto& c : data_) c.shrink_to_fit();
 }
 
+Trace Trace::lastRow() const {
+  Trace last(columns_);
+  if (rowCount() == 0) return last;
+  for (std::size_t c = 0; c < data_.size(); ++c) last.data_[c].push_back(data_[c].back());
+  return last;
+}
+
 const std::vector<double>& Trace::column(const std::string& name) const {
   const int i = indexOf(name);
   if (i < 0) throw std::out_of_range("trace has no column '" + name + "'");

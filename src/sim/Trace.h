@@ -19,6 +19,9 @@ class Trace {
   // Gives back the room the columns grew into beyond their rows (up to half of it): a report
   // holds every run's record at once.
   void shrinkToFit();
+  // The same columns with the last row alone (none when there is no row): what a finished
+  // report case keeps of a run once its files are written.
+  Trace lastRow() const;
   // One column over time. Throws std::out_of_range naming the column when absent.
   const std::vector<double>& column(const std::string& name) const;
 

@@ -13,6 +13,8 @@ spacearm_add_test(report_test
           audit/RobustnessClaimsTest.cpp robustness/GainComparisonTest.cpp
           robustness/RobustnessStudyTest.cpp
   LIBS spacearm_report spacearm_files spacearm_resources)
+# The job pool the report's simulations and parts share.
+spacearm_add_test(report_job_graph_test SOURCES JobGraphTest.cpp LIBS spacearm_report)
 # Needs Debian's chromium at /usr/bin/chromium (skips, saying so, without it).
 spacearm_add_test(report_screenshot_test SOURCES pages/PageScreenshotTest.cpp
   LIBS spacearm_report spacearm_files PkgConfig::Cairo)

@@ -79,6 +79,20 @@ TEST(Trace, GridPointsAreTheirDecimals) {
   EXPECT_EQ(gridPoint(0.0, 1.0 / 3, 7), 7 * (1.0 / 3));
 }
 
+TEST(Trace, LastRowKeepsTheColumnsAndTheFinalValues) {
+  Trace t({"t", "S2"});
+  EXPECT_EQ(t.lastRow().rowCount(), 0u);
+  EXPECT_EQ(t.lastRow().columns(), t.columns());
+  t.appendRow({0.0, 1.5});
+  t.appendRow({0.1, -0.25});
+  const Trace last = t.lastRow();
+  EXPECT_EQ(last.columns(), t.columns());
+  ASSERT_EQ(last.rowCount(), 1u);
+  EXPECT_EQ(last.column("t").front(), 0.1);
+  EXPECT_EQ(last.column("S2").front(), -0.25);
+  EXPECT_EQ(t.rowCount(), 2u);  // the record itself is left as it was
+}
+
 TEST(Trace, CsvHasHeaderAndRows) {
   Trace t({"t", "x"});
   t.appendRow({0, 1.5});
