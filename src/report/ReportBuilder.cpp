@@ -518,6 +518,7 @@ struct ReportWriter::Impl {
   nlohmann::json model, summary_model, fuzzy;
   std::vector<nlohmann::json> systems, summary_systems;  // in the order of in.systems
   nlohmann::json robustness, summary_robustness;         // null without the study
+  nlohmann::json comparison;                             // writeComparison's
 
   Impl(ReportInput& input, fs::path d, Progress p)
       : in(input),
@@ -568,6 +569,17 @@ void ReportWriter::writeRobustnessSection(ThreadResources& thread) {
                                    m.in.parts.figures, m.summary_robustness);
 }
 
+void ReportWriter::writeComparison(ThreadResources& thread) {
+  Impl& m = *impl_;
+  m.progress("comparison", "plot");
+  nlohmann::json runs = nlohmann::json::array();
+  for (const ReportCase& rc : m.in.cases)
+    for (const scenario::ControllerRun& run : rc.runs)
+      runs.push_back(metricsJson(rc.scenario.name, run.controller, run.result.ok,
+                                 run.result.failure, run.metrics));
+  m.comparison = comparisonSection(runs, thread.fonts, m.dir, m.in.parts.figures);
+}
+
 void ReportWriter::writeCase(std::size_t c, ThreadResources& thread) {
   Impl& m = *impl_;
   ReportCase& rc = m.in.cases.at(c);
@@ -583,7 +595,6 @@ nlohmann::json ReportWriter::finish() {
   Impl& m = *impl_;
   const ReportInput& in = m.in;
   const fs::path& dir = m.dir;
-  const plot::Fonts fonts;
   nlohmann::json runs = nlohmann::json::array();
   nlohmann::json scenarios = nlohmann::json::array();
   nlohmann::json cases_index = nlohmann::json::array();
@@ -593,8 +604,7 @@ nlohmann::json ReportWriter::finish() {
     for (auto& r : o.runs) runs.push_back(r);
   }
 
-  m.progress("comparison", "plot");
-  const nlohmann::json comparison = comparisonSection(runs, fonts, dir, in.parts.figures);
+  const nlohmann::json& comparison = m.comparison;
   const nlohmann::json claims = claimsJson(in, m.summary_model);
 
   nlohmann::json prov = provenance();

@@ -102,11 +102,13 @@ class ReportWriter {
   void writeSystemSection(std::size_t system, ThreadResources& thread);  // its runs (let go)
   // The study's runs and the cases' (their metrics).
   void writeRobustnessSection(ThreadResources& thread);
+  // The comparison over every case and controller: every case's runs (their metrics).
+  void writeComparison(ThreadResources& thread);
   // The case's runs. Afterwards each run keeps only its trace's last row (the claims audit reads
   // the final S) and its metrics.
   void writeCase(std::size_t c, ThreadResources& thread);
 
-  // After every part: the comparison, the claims audit, index.html and summary.json. Returns
+  // After every part: the claims audit, index.html and summary.json. Returns
   // summary.json's content.
   nlohmann::json finish();
 

@@ -200,6 +200,10 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
     graph.add(
         kWrite, [&, ci](Thread& thread) { writer.writeCase(ci, thread); }, runs);
   }
+  // The comparison's bars read only the metrics: drawn once every case's runs are done, beside
+  // the last cases' pages rather than after them.
+  graph.add(
+      kWrite, [&](Thread& thread) { writer.writeComparison(thread); }, all_case_runs);
   if (settings.robustness) {
     std::vector<Id> study = addRobustnessJobs(*settings.robustness, input.cases, fsmpid_run,
                                               input.robustness.emplace(), simulation);
