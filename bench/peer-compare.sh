@@ -4,18 +4,10 @@
 # from the repository). SPACEARM=path/to/spacearm (default build/spacearm); NO_PEER=1 skips
 # the peer. Prints wall, CPU and peak resident memory of each job, and the peer / spacearm ratio.
 set -euo pipefail
-REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-SPACEARM="${SPACEARM:-$REPO/build/spacearm}"
+BENCH_NAME=bench
+# shellcheck source=bench/common.sh
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 PEER_DIR="${1:-${PEER_DIR:-$REPO/../shared/peers/python}}"
-WORK="$(mktemp -d /tmp/spacearm-bench.XXXXXX)"
-trap 'rm -rf "$WORK"' EXIT
-
-fail() {
-  echo "$1" >&2
-  exit 1
-}
-[[ -x "$SPACEARM" ]] || fail "no program at $SPACEARM (build it first: make program)"
-[[ -x /usr/bin/time ]] || fail "needs GNU time at /usr/bin/time (Debian package time)"
 
 # One timed command: prints "wall user sys peak_kib" (GNU time's own figures). A failed
 # command prints its errors and stops the script (set -e, through the assignment).

@@ -3,17 +3,10 @@
 # Usage: bench/scaling.sh   (SPACEARM=path/to/spacearm, default build/spacearm; REPEAT=n,
 # default 2: each figure is the fastest of n runs). Prints a Markdown table on stdout.
 set -euo pipefail
-REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-SPACEARM="${SPACEARM:-$REPO/build/spacearm}"
+BENCH_NAME=scaling
+# shellcheck source=bench/common.sh
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 REPEAT="${REPEAT:-2}"
-WORK="$(mktemp -d /tmp/spacearm-scaling.XXXXXX)"
-trap 'rm -rf "$WORK"' EXIT
-fail() {
-  echo "$1" >&2
-  exit 1
-}
-[[ -x "$SPACEARM" ]] || fail "no program at $SPACEARM (build it first: make program)"
-[[ -x /usr/bin/time ]] || fail "needs GNU time at /usr/bin/time (Debian package time)"
 
 # The fastest wall time of REPEAT runs of a command, and its CPU time (user + sys).
 best() {
