@@ -146,8 +146,8 @@ nlohmann::json metricTables(const nlohmann::json& m) {
 
 // Frames of the paper's controller's run (or the first that finished): the free-floating system
 // beside its DEM, the desired pose as a ghost. Null when no run finished.
-nlohmann::json writeCaseFrames(const ReportCase& rc, const fs::path& case_dir,
-                               render::RendererCache& renderers, bool with_animation) {
+nlohmann::json drawCaseFrames(const ReportCase& rc, const fs::path& case_dir,
+                              render::RendererCache& renderers, bool with_animation) {
   const scenario::ControllerRun* run = framedRun(rc.runs);
   if (!run) return nullptr;
   // The still frame and the filmstrip side by side; the animation overlaid (CaseFrames.h).
@@ -323,11 +323,16 @@ void writeOpenLoopFigures(const scenario::Scenario& sc, const sim::Trace& trace,
                                      kOpenLoop, name, runFigureCaption(name, sc, kOpenLoop)));
 }
 
-// Writes one case's folder: data, the per-run figures, comparisons, frames, the resolved
-// scenario and its page.
-CaseOutput writeCaseFolder(const ReportCase& rc, const std::string& folder, const fs::path& dir,
-                           const plot::Fonts& fonts, render::RendererCache& renderers,
-                           const Pages& pages, const Progress& progress, const ReportParts& parts) {
+// A case's folder but its frames and its page: what the page and the index are made from.
+struct CaseDraft {
+  CaseOutput out;
+  nlohmann::json page;  // the case page's content but its frames
+};
+
+// Writes one case's data, its per-run figures, its comparisons and its resolved scenario.
+CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder, const fs::path& dir,
+                          const plot::Fonts& fonts, const Progress& progress,
+                          const ReportParts& parts) {
   CaseOutput out;
   const scenario::Scenario& sc = rc.scenario;
   const fs::path case_dir = dir / folder;
@@ -428,9 +433,6 @@ CaseOutput writeCaseFolder(const ReportCase& rc, const std::string& folder, cons
     for (const WrittenFigure& w : writeComparisonFigures(
              labeled, sc.name, {"e", "u", "S", "V", "base_yaw"}, {}, fonts, case_dir))
       comparison.push_back(figureJson(case_dir, w.png, w.caption, w.caption));
-  progress(sc.name, "render");
-  const nlohmann::json frames =
-      parts.frames ? writeCaseFrames(rc, case_dir, renderers, parts.animation) : nullptr;
   fs::create_directories(case_dir);
   files::writeFileAtomic(case_dir / "scenario.toml", scenario::resolvedScenarioToml(sc));
   nlohmann::json case_page = {
@@ -444,17 +446,15 @@ CaseOutput writeCaseFolder(const ReportCase& rc, const std::string& folder, cons
     case_page["comparison_note"] = "One run: there is nothing to compare it with.";
   else if (!parts.figures)
     case_page["comparison_note"] = kNoFiguresHere;
-  if (!frames.is_null()) case_page["frames"] = frames;
   const nlohmann::json notes = pageNotes(parts);
   if (!notes.empty()) case_page["page_notes"] = notes;
-  if (parts.pages) files::writeFileAtomic(case_dir / "index.html", pages.renderCase(case_page));
   out.index = nlohmann::json({{"name", sc.name},
                               {"description", sc.description},
                               {"page", folder + "/index.html"},
                               {"ok", case_ok},
                               {"joints", joints},
                               {"runs", index_runs}});
-  return out;
+  return {std::move(out), std::move(case_page)};
 }
 
 // The case folders: the case names, which the loader has checked to be safe folder names
@@ -514,7 +514,8 @@ struct ReportWriter::Impl {
   const Pages pages;
   const std::vector<std::string> folders;
   // What the parts give the index and the summary, each in its own slot.
-  std::vector<CaseOutput> cases;  // in case order
+  std::vector<CaseDraft> cases;        // in case order
+  std::vector<nlohmann::json> frames;  // each case's frames section (null: none)
   nlohmann::json model, summary_model, fuzzy;
   std::vector<nlohmann::json> systems, summary_systems;  // in the order of in.systems
   nlohmann::json robustness, summary_robustness;         // null without the study
@@ -526,6 +527,7 @@ struct ReportWriter::Impl {
         progress(std::move(p)),
         folders(caseFolders(input.cases)),
         cases(input.cases.size()),
+        frames(input.cases.size()),
         systems(input.systems.size()),
         summary_systems(input.systems.size()) {}
 };
@@ -580,12 +582,27 @@ void ReportWriter::writeComparison(ThreadResources& thread) {
   m.comparison = comparisonSection(runs, thread.fonts, m.dir, m.in.parts.figures);
 }
 
-void ReportWriter::writeCase(std::size_t c, ThreadResources& thread) {
+void ReportWriter::writeCaseData(std::size_t c, ThreadResources& thread) {
   Impl& m = *impl_;
-  ReportCase& rc = m.in.cases.at(c);
-  m.cases[c] = writeCaseFolder(rc, m.folders[c], m.dir, thread.fonts, thread.renderers, m.pages,
-                               m.progress, m.in.parts);
-  for (scenario::ControllerRun& run : rc.runs) {
+  m.cases.at(c) =
+      writeCaseFolder(m.in.cases[c], m.folders[c], m.dir, thread.fonts, m.progress, m.in.parts);
+}
+
+void ReportWriter::writeCaseFrames(std::size_t c, ThreadResources& thread) {
+  Impl& m = *impl_;
+  if (!m.in.parts.frames) return;
+  const ReportCase& rc = m.in.cases.at(c);
+  m.progress(rc.scenario.name, "render");
+  m.frames[c] = drawCaseFrames(rc, m.dir / m.folders[c], thread.renderers, m.in.parts.animation);
+}
+
+void ReportWriter::writeCasePage(std::size_t c) {
+  Impl& m = *impl_;
+  nlohmann::json& page = m.cases.at(c).page;
+  if (!m.frames[c].is_null()) page["frames"] = m.frames[c];
+  if (m.in.parts.pages)
+    files::writeFileAtomic(m.dir / m.folders[c] / "index.html", m.pages.renderCase(page));
+  for (scenario::ControllerRun& run : m.in.cases[c].runs) {
     run.result.trace = run.result.trace.lastRow();
     run.result.full_rate = sim::Trace();
   }
@@ -598,7 +615,8 @@ nlohmann::json ReportWriter::finish() {
   nlohmann::json runs = nlohmann::json::array();
   nlohmann::json scenarios = nlohmann::json::array();
   nlohmann::json cases_index = nlohmann::json::array();
-  for (CaseOutput& o : m.cases) {
+  for (const CaseDraft& d : m.cases) {
+    const CaseOutput& o = d.out;
     scenarios.push_back(o.scenario);
     cases_index.push_back(o.index);
     for (auto& r : o.runs) runs.push_back(r);

@@ -104,9 +104,13 @@ class ReportWriter {
   void writeRobustnessSection(ThreadResources& thread);
   // The comparison over every case and controller: every case's runs (their metrics).
   void writeComparison(ThreadResources& thread);
-  // The case's runs. Afterwards each run keeps only its trace's last row (the claims audit reads
-  // the final S) and its metrics.
-  void writeCase(std::size_t c, ThreadResources& thread);
+  // A case in three parts: its data, per-run figures, comparisons and resolved scenario; its
+  // frames (its framed run: the paper's controller's, or the first that finished); then, after
+  // both, its page. Each part reads the case's runs. After the page each run keeps only its
+  // trace's last row (the claims audit reads the final S) and its metrics.
+  void writeCaseData(std::size_t c, ThreadResources& thread);
+  void writeCaseFrames(std::size_t c, ThreadResources& thread);
+  void writeCasePage(std::size_t c);
 
   // After every part: the claims audit, index.html and summary.json. Returns
   // summary.json's content.

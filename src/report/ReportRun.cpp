@@ -197,8 +197,12 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
       if (c.scenario.controllers[i] == "fsmpid") fsmpid_run[ci] = runs.back();
     }
     all_case_runs.insert(all_case_runs.end(), runs.begin(), runs.end());
-    graph.add(
-        kWrite, [&, ci](Thread& thread) { writer.writeCase(ci, thread); }, runs);
+    // Its frames beside its figures, on another thread when one is free; then its page.
+    const Id data = graph.add(
+        kWrite, [&, ci](Thread& thread) { writer.writeCaseData(ci, thread); }, runs);
+    const Id frames = graph.add(
+        kWrite, [&, ci](Thread& thread) { writer.writeCaseFrames(ci, thread); }, runs);
+    graph.add(kWrite, [&, ci](Thread&) { writer.writeCasePage(ci); }, {data, frames});
   }
   // The comparison's bars read only the metrics: drawn once every case's runs are done, beside
   // the last cases' pages rather than after them.
