@@ -1,6 +1,7 @@
 // OSMesa context creation, multisample framebuffer objects, resolve and read-back.
 #include "report/render/OffscreenContext.h"
 
+#include <algorithm>
 #include <cstring>
 #include <sstream>
 
@@ -84,18 +85,27 @@ OSMesaContext createCoreContext() {
   return ctx;
 }
 
+// What the errors of a width x height request open with.
+std::string requestText(int width, int height, int samples) {
+  return "OSMesa offscreen context: cannot make a " + sizeText(width, height) +
+         " framebuffer with " + std::to_string(samples) + "x MSAA: ";
+}
+
 }  // namespace
 
 OffscreenContext::OffscreenContext(int width, int height, int samples)
-    : width_(width), height_(height), samples_(samples) {
-  const std::string what = "OSMesa offscreen context: cannot make a " + sizeText(width, height) +
-                           " framebuffer with " + std::to_string(samples) + "x MSAA: ";
+    : width_(width),
+      height_(height),
+      samples_(samples),
+      bufferWidth_(width),
+      bufferHeight_(height) {
+  const std::string what = requestText(width, height, samples);
   checkRequest(width, height, samples, what);
   context_ = createCoreContext();
   dummy_.assign(4, 0);
   try {
     loadGl();
-    checkDriverLimits(what);
+    checkDriverLimits(what, width, height);
     makeDrawFramebuffer(what);
     makeDepthCopyFramebuffer(what);
     makeResolveFramebuffer(what);
@@ -116,11 +126,11 @@ void OffscreenContext::loadGl() {
   renderer_ = r ? r : "";
 }
 
-void OffscreenContext::checkDriverLimits(const std::string& what) {
+void OffscreenContext::checkDriverLimits(const std::string& what, int width, int height) {
   GLint maxSize = 0, maxSamples = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
   glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-  if (width_ > maxSize || height_ > maxSize) {
+  if (width > maxSize || height > maxSize) {
     throw RenderError(what + "each side must be at most GL_MAX_RENDERBUFFER_SIZE = " +
                       std::to_string(maxSize) + " pixels on " + renderer_);
   }
@@ -136,17 +146,23 @@ void OffscreenContext::checkDriverLimits(const std::string& what) {
 // to the bound framebuffer.
 unsigned OffscreenContext::attachRenderbuffer(unsigned attachment, unsigned format,
                                               bool multisample) {
-  const detail::GlApi& gl = *gl_;
   GLuint rb = 0;
-  gl.GenRenderbuffers(1, &rb);
+  gl_->GenRenderbuffers(1, &rb);
+  allocateRenderbuffer(rb, format, multisample);
+  gl_->FramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, rb);
+  return rb;
+}
+
+// The storage of a renderbuffer at the buffers' size, left bound.
+void OffscreenContext::allocateRenderbuffer(unsigned rb, unsigned format, bool multisample) {
+  const detail::GlApi& gl = *gl_;
   gl.BindRenderbuffer(GL_RENDERBUFFER, rb);
   if (multisample && samples_ > 1) {
-    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, format, width_, height_);
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, format, bufferWidth_,
+                                      bufferHeight_);
   } else {
-    gl.RenderbufferStorage(GL_RENDERBUFFER, format, width_, height_);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, format, bufferWidth_, bufferHeight_);
   }
-  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, rb);
-  return rb;
 }
 
 void OffscreenContext::checkFramebuffer(const std::string& what, const char* which) const {
@@ -210,6 +226,35 @@ void OffscreenContext::makeCurrent() {
                          1)) {
     throw RenderError("OSMesa: OSMesaMakeCurrent failed for the offscreen context");
   }
+}
+
+void OffscreenContext::resize(int width, int height) {
+  if (width == width_ && height == height_) return;
+  if (width <= 0 || height <= 0) {
+    checkRequest(width, height, samples_, requestText(width, height, samples_));
+  }
+  const int bw = std::max(bufferWidth_, width), bh = std::max(bufferHeight_, height);
+  if (bw != bufferWidth_ || bh != bufferHeight_) {
+    const std::string what = requestText(bw, bh, samples_);
+    checkRequest(bw, bh, samples_, what);
+    makeCurrent();
+    checkDriverLimits(what, bw, bh);
+    bufferWidth_ = bw;
+    bufferHeight_ = bh;
+    // The renderbuffers stay attached to their framebuffers through a new storage.
+    allocateRenderbuffer(drawColor_, GL_RGBA8, true);
+    allocateRenderbuffer(drawDepth_, GL_DEPTH24_STENCIL8, true);
+    allocateRenderbuffer(depthSave_, GL_DEPTH24_STENCIL8, true);
+    allocateRenderbuffer(resolveColor_, GL_RGBA8, false);
+    gl_->BindFramebuffer(GL_FRAMEBUFFER, depthFbo_);
+    checkFramebuffer(what, "depth copy framebuffer");
+    gl_->BindFramebuffer(GL_FRAMEBUFFER, resolveFbo_);
+    checkFramebuffer(what, "resolve framebuffer");
+    gl_->BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+    checkFramebuffer(what, "multisample draw framebuffer");
+  }
+  width_ = width;
+  height_ = height;
 }
 
 void OffscreenContext::bindForDrawing() {

@@ -19,6 +19,11 @@ struct GlApi;
 // and a single-sample target it is resolved into (glBlitFramebuffer) before glReadPixels.
 // Construction throws RenderError, with text naming OSMesa and what failed, when the context or
 // the framebuffers cannot be made (zero or too large a size, too many samples, no memory).
+//
+// The frame (width() x height()) is the framebuffers' bottom-left corner in GL terms, their
+// first rows in memory: resize() to a smaller frame keeps the buffers, and a larger one grows
+// them, so one context (its shaders and llvmpipe's compiled variants of them) serves frames of
+// every size. llvmpipe's pixels depend on a pixel's position in the buffers, not on their size.
 class OffscreenContext {
  public:
   // The largest framebuffer memory (all attachments, all samples) a context may ask for.
@@ -33,13 +38,19 @@ class OffscreenContext {
   int height() const { return height_; }
   int samples() const { return samples_; }  // as granted by the driver
 
+  // Makes the frame width x height, growing the framebuffers (to the larger of their size and
+  // this one on each side) when it does not fit. Throws RenderError as construction does.
+  void resize(int width, int height);
+  int bufferWidth() const { return bufferWidth_; }
+  int bufferHeight() const { return bufferHeight_; }
+
   // Makes the context current on this thread and binds the draw framebuffer.
   void bindForDrawing();
 
-  // Resolves the draw framebuffer and reads it back, top row first.
+  // Resolves the frame of the draw framebuffer and reads it back, top row first.
   raster::Image resolveAndRead();
 
-  // Saves / restores the depth buffer of the draw framebuffer (same sample count).
+  // Saves / restores the frame's depth in the draw framebuffer (same sample count).
   void saveDepth();
   void restoreDepth();
 
@@ -50,17 +61,19 @@ class OffscreenContext {
  private:
   // The construction's steps; `what` opens their error messages.
   void loadGl();
-  void checkDriverLimits(const std::string& what);
+  void checkDriverLimits(const std::string& what, int width, int height);
   void makeDrawFramebuffer(const std::string& what);
   void makeDepthCopyFramebuffer(const std::string& what);
   void makeResolveFramebuffer(const std::string& what);
   unsigned attachRenderbuffer(unsigned attachment, unsigned format, bool multisample);
+  void allocateRenderbuffer(unsigned rb, unsigned format, bool multisample);
   void checkFramebuffer(const std::string& what, const char* which) const;
 
   void makeCurrent();
   void destroy();
 
   int width_, height_, samples_;
+  int bufferWidth_, bufferHeight_;   // of the framebuffers, at least the frame's
   void* context_ = nullptr;          // OSMesaContext
   std::vector<std::uint8_t> dummy_;  // OSMesa's own (unused) colour buffer
   std::vector<std::uint8_t> rowScratch_;

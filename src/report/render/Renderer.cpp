@@ -610,7 +610,13 @@ struct Renderer::Impl {
     ctx.bindForDrawing();
     while (glGetError() != GL_NO_ERROR) {
     }
-    glDisable(GL_SCISSOR_TEST);
+    // A frame smaller than the buffers is cleared alone (the rest is never read).
+    if (ctx.width() < ctx.bufferWidth() || ctx.height() < ctx.bufferHeight()) {
+      glScissor(0, 0, ctx.width(), ctx.height());
+      glEnable(GL_SCISSOR_TEST);
+    } else {
+      glDisable(GL_SCISSOR_TEST);
+    }
     const Color& bg = views.front().scene->background;
     glClearColor(bg.x(), bg.y(), bg.z(), 1.0f);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -631,6 +637,10 @@ Renderer::Renderer(int width, int height, int samples)
     : impl_(std::make_unique<Impl>(width, height, samples)) {}
 
 Renderer::~Renderer() = default;
+
+void Renderer::resize(int width, int height) {
+  impl_->ctx.resize(width, height);
+}
 
 int Renderer::width() const {
   return impl_->ctx.width();

@@ -35,6 +35,10 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
+  // Makes the frame width x height; the context, its shaders and meshes are kept (the
+  // framebuffers grow when the frame does not fit them). Throws RenderError.
+  void resize(int width, int height);
+
   int width() const;
   int height() const;
   int samples() const;  // as granted

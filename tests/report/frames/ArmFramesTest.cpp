@@ -339,9 +339,14 @@ TEST(ArmFrames, SharedRenderersDrawTheSameFrames) {
     EXPECT_EQ(b.frame(2), fresh_b.frame(2));
     EXPECT_EQ(a.filmstrip(3), fresh_a.filmstrip(3));
   }
-  EXPECT_EQ(cache.size(), 3u);  // side-by-side frame, overlay frame, filmstrip tile
-  EXPECT_EQ(&cache.get(100, 80, 4), &cache.get(100, 80, 4));
-  EXPECT_EQ(cache.size(), 4u);
+  EXPECT_EQ(cache.size(), 1u);  // one for every frame size of the same sample count
+  render::Renderer& r = cache.get(100, 80, 4);
+  EXPECT_EQ(&cache.get(120, 60, 4), &r);
+  EXPECT_EQ(r.width(), 120);
+  EXPECT_EQ(r.height(), 60);
+  EXPECT_EQ(cache.size(), 1u);
+  EXPECT_NE(&cache.get(100, 80, 1), &r);
+  EXPECT_EQ(cache.size(), 2u);
 }
 
 namespace {

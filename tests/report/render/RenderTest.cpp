@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "TestSupport.h"
 #include "report/render/Compose.h"
+#include "report/render/RenderError.h"
 #include "report/render/Renderer.h"
 
 using namespace spacearm::render;
@@ -245,4 +247,36 @@ TEST(Renderer, SideBySideViewportsShowTheirOwnScenes) {
   EXPECT_TRUE(near(im.at(160, 50), toRgba8(green), 2));
   EXPECT_TRUE(near(im.at(105, 50), raster::Rgba8{214, 217, 222, 255}, 0));  // the gap
   EXPECT_TRUE(near(im.at(5, 50), raster::Rgba8{255, 255, 255, 255}, 1));    // a's margin
+}
+
+// A renderer resized to a smaller frame, or grown to a larger one, draws what a fresh renderer of
+// that size draws, to the byte (the report shares one renderer between its frame sizes).
+TEST(Renderer, ResizedDrawsWhatAFreshRendererDraws) {
+  Scene s = plainScene();
+  s.grid.enabled = true;
+  const Color red(0.8f, 0.1f, 0.1f), blue(0.0f, 0.0f, 1.0f);
+  s.addBox(turned(0.4, Eigen::Vector3d(0.2, -0.1, 0)), Eigen::Vector3d(0.4, 0.2, 0.1), red);
+  s.addSphere(Eigen::Vector3d(-0.4, 0.3, 0), 0.25, red);
+  s.addSegment(Eigen::Vector3d(-0.8, -0.6, 0.2), Eigen::Vector3d(0.7, 0.5, 0.2), red, 3.0f);
+  Scene ghost = plainScene();
+  ghost.addBox(turned(-0.3, Eigen::Vector3d(0.1, 0.2, 0)), Eigen::Vector3d(0.4, 0.15, 0.1), blue);
+  GhostStyle g;
+  g.opacity = 0.3f;
+  const Scene scene = overlay(s, ghost, g);
+  const Camera cam = topDown(1.0);
+
+  Renderer shared(230, 150);
+  for (const auto& [w, h] : {std::pair{120, 90}, std::pair{230, 150}, std::pair{260, 70}}) {
+    shared.resize(w, h);
+    EXPECT_EQ(shared.width(), w);
+    EXPECT_EQ(shared.height(), h);
+    Renderer fresh(w, h);
+    EXPECT_EQ(shared.render(scene, cam), fresh.render(scene, cam)) << w << "x" << h;
+  }
+  // Several views in a frame smaller than the buffers.
+  shared.resize(150, 60);
+  Renderer fresh(150, 60);
+  EXPECT_EQ(renderSideBySide(shared, {&scene, &s}, {cam, cam}, 6),
+            renderSideBySide(fresh, {&scene, &s}, {cam, cam}, 6));
+  EXPECT_THROW(shared.resize(0, 10), RenderError);
 }
