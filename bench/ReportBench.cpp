@@ -6,8 +6,10 @@
 
 #include "report/figures/RunFigures.h"
 #include "report/frames/ArmFrames.h"
+#include "report/frames/CaseFrames.h"
 #include "report/plot/Fonts.h"
 #include "report/render/Animation.h"
+#include "report/render/RendererCache.h"
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioRun.h"
 
@@ -87,6 +89,25 @@ void caseAnimation(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(frames.animation(36, 9).data());
 }
 BENCHMARK(caseAnimation)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// A paper case's frame files as the report writes them (report/ReportBuilder.cpp): the still
+// frame and the filmstrip side by side, the 36-frame overlay animation, the PNG and WebP
+// encoding, with renderers shared from iteration to iteration as from case to case. The CPU
+// column is the whole process's, llvmpipe's rasterizer threads included.
+void caseFrameFiles(benchmark::State& state) {
+  const scenario::Scenario sc = scenario::embeddedScenario("paper-step");
+  render::RendererCache renderers;
+  const auto dir = std::filesystem::temp_directory_path() / "spacearm-bench-frames";
+  for (auto _ : state) {
+    const report::ArmFrames frames(sc.system, stepTrace(), report::caseFrameOptions(sc),
+                                   &renderers);
+    const report::ArmFrames overlay(sc.system, stepTrace(), report::caseAnimationOptions(sc),
+                                    &renderers);
+    benchmark::DoNotOptimize(frames.writeAll(dir, "fsmpid", &overlay));
+  }
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(caseFrameFiles)->UseRealTime()->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 // Encoding alone, on the frames of caseAnimation: lossy quality 85 at a libwebp method, with a
 // key frame at most every N frames (1: every frame a key frame, 0: only the first).
