@@ -429,19 +429,24 @@ struct Renderer::Impl {
 
   static bool isGhost(const Solid& s) { return s.opacity < 1.0f && s.opacity > 0.0f; }
 
-  // The view's viewport and scissor, cleared to its background; its projection.
-  ViewState beginView(const View& view) {
+  // The view's viewport and scissor, cleared to its background (unless `cleared`: the frame's
+  // clear did it); its projection.
+  ViewState beginView(const View& view, bool cleared) {
     const Scene& scene = *view.scene;
     const Viewport& r = view.viewport;
     const int H = ctx.height();
     glViewport(r.x, H - r.y - r.height, r.width, r.height);
     glScissor(r.x, H - r.y - r.height, r.width, r.height);
     glEnable(GL_SCISSOR_TEST);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glDepthMask(GL_TRUE);
-    glClearColor(scene.background.x(), scene.background.y(), scene.background.z(), 1.0f);
-    glClearDepth(1.0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (!cleared) {
+      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      glDepthMask(GL_TRUE);
+      glStencilMask(0xFF);
+      glClearColor(scene.background.x(), scene.background.y(), scene.background.z(), 1.0f);
+      glClearDepth(1.0);
+      glClearStencil(0);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    }
 
     ViewState vs;
     vs.vpWidth = r.width;
@@ -518,9 +523,10 @@ struct Renderer::Impl {
   }
 
   // One ghost group: a depth-only pass, then a colour pass with LEQUAL that blends each sample
-  // once (the stencil counts it).
-  void drawGhostGroup(const Scene& scene, int group, const Camera& camera, const ViewState& vs,
-                      FrameMeshes& frameMeshes) {
+  // once: the stencil, below `ref` where this group has not drawn yet, is set to it where it has
+  // (so the groups of a view, numbered 1, 2, ..., need no stencil clear between them).
+  void drawGhostGroup(const Scene& scene, int group, int ref, const Camera& camera,
+                      const ViewState& vs, FrameMeshes& frameMeshes) {
     setSolidUniforms(scene, camera, vs);
     glDisable(GL_BLEND);
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
@@ -528,11 +534,9 @@ struct Renderer::Impl {
     glDepthFunc(GL_LESS);
     drawGroupSolids(scene, group, vs, frameMeshes);
     glStencilMask(0xFF);
-    glClearStencil(0);
-    glClear(GL_STENCIL_BUFFER_BIT);
     glEnable(GL_STENCIL_TEST);
-    glStencilFunc(GL_EQUAL, 0, 0xFF);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+    glStencilFunc(GL_GREATER, ref, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
     glEnable(GL_BLEND);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDepthMask(GL_FALSE);
@@ -555,12 +559,19 @@ struct Renderer::Impl {
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 8.0f);
     gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    int ref = 0;  // the view's clear left the stencil at 0
     for (std::size_t k = 0; k < groups.size(); ++k) {
       if (restore[k]) {
         glDepthMask(GL_TRUE);
         ctx.restoreDepth();
       }
-      drawGhostGroup(scene, groups[k], camera, vs, frameMeshes);
+      if (++ref > 255) {  // the stencil's 8 bits are used up: start again from 0
+        glStencilMask(0xFF);
+        glClearStencil(0);
+        glClear(GL_STENCIL_BUFFER_BIT);
+        ref = 1;
+      }
+      drawGhostGroup(scene, groups[k], ref, camera, vs, frameMeshes);
     }
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
@@ -584,8 +595,8 @@ struct Renderer::Impl {
     for (auto& kv : frameMeshes) release(kv.second);
   }
 
-  void drawView(const View& view) {
-    const ViewState vs = beginView(view);
+  void drawView(const View& view, bool cleared) {
+    const ViewState vs = beginView(view, cleared);
     FrameMeshes frameMeshes;
     const std::vector<LineVertex> ghostLines =
         drawOpaque(*view.scene, view.camera, vs, frameMeshes);
@@ -610,8 +621,15 @@ struct Renderer::Impl {
     ctx.bindForDrawing();
     while (glGetError() != GL_NO_ERROR) {
     }
-    // A frame smaller than the buffers is cleared alone (the rest is never read).
-    if (ctx.width() < ctx.bufferWidth() || ctx.height() < ctx.bufferHeight()) {
+    // The pixels outside every view, in the first scene's background. When the first view fills
+    // the frame, the whole buffers are cleared for it: llvmpipe clears them tile by tile as it
+    // draws, where a clear of part of them (scissored) is a quad drawn like any other. A frame
+    // smaller than the buffers is otherwise cleared alone (the rest is never read).
+    const Viewport& first = views.front().viewport;
+    const bool fills =
+        first.x == 0 && first.y == 0 && first.width == ctx.width() && first.height == ctx.height();
+    const bool part = ctx.width() < ctx.bufferWidth() || ctx.height() < ctx.bufferHeight();
+    if (part && !fills) {
       glScissor(0, 0, ctx.width(), ctx.height());
       glEnable(GL_SCISSOR_TEST);
     } else {
@@ -621,8 +639,11 @@ struct Renderer::Impl {
     glClearColor(bg.x(), bg.y(), bg.z(), 1.0f);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDepthMask(GL_TRUE);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    for (const View& v : views) drawView(v);
+    glStencilMask(0xFF);
+    glClearDepth(1.0);
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    for (std::size_t i = 0; i < views.size(); ++i) drawView(views[i], i == 0 && fills);
     glDisable(GL_SCISSOR_TEST);
     const GLenum err = glGetError();
     if (err != GL_NO_ERROR) {
