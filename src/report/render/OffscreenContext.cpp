@@ -107,7 +107,6 @@ OffscreenContext::OffscreenContext(int width, int height, int samples)
     loadGl();
     checkDriverLimits(what, width, height);
     makeDrawFramebuffer(what);
-    makeDepthCopyFramebuffer(what);
     makeResolveFramebuffer(what);
     gl_->BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
   } catch (...) {
@@ -244,10 +243,12 @@ void OffscreenContext::resize(int width, int height) {
     // The renderbuffers stay attached to their framebuffers through a new storage.
     allocateRenderbuffer(drawColor_, GL_RGBA8, true);
     allocateRenderbuffer(drawDepth_, GL_DEPTH24_STENCIL8, true);
-    allocateRenderbuffer(depthSave_, GL_DEPTH24_STENCIL8, true);
     allocateRenderbuffer(resolveColor_, GL_RGBA8, false);
-    gl_->BindFramebuffer(GL_FRAMEBUFFER, depthFbo_);
-    checkFramebuffer(what, "depth copy framebuffer");
+    if (depthFbo_ != 0) {
+      allocateRenderbuffer(depthSave_, GL_DEPTH24_STENCIL8, true);
+      gl_->BindFramebuffer(GL_FRAMEBUFFER, depthFbo_);
+      checkFramebuffer(what, "depth copy framebuffer");
+    }
     gl_->BindFramebuffer(GL_FRAMEBUFFER, resolveFbo_);
     checkFramebuffer(what, "resolve framebuffer");
     gl_->BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
@@ -264,6 +265,10 @@ void OffscreenContext::bindForDrawing() {
 }
 
 void OffscreenContext::saveDepth() {
+  // Made on first use: most scenes never need it, and it is as large as the draw target's depth.
+  if (depthFbo_ == 0) {
+    makeDepthCopyFramebuffer(requestText(bufferWidth_, bufferHeight_, samples_));
+  }
   gl_->BindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_);
   gl_->BindFramebuffer(GL_DRAW_FRAMEBUFFER, depthFbo_);
   gl_->BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_DEPTH_BUFFER_BIT,

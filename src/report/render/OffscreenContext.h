@@ -15,8 +15,9 @@ struct GlApi;
 }
 
 // Owns an OSMesa context (no display, no GPU: llvmpipe) and framebuffer objects: a draw target
-// with `samples` samples per pixel (colour RGBA8, depth 24 + stencil 8), a copy of its depth,
-// and a single-sample target it is resolved into (glBlitFramebuffer) before glReadPixels.
+// with `samples` samples per pixel (colour RGBA8, depth 24 + stencil 8), a copy of its depth
+// (made by the first saveDepth), and a single-sample target it is resolved into
+// (glBlitFramebuffer) before glReadPixels.
 // Construction throws RenderError, with text naming OSMesa and what failed, when the context or
 // the framebuffers cannot be made (zero or too large a size, too many samples, no memory).
 //
@@ -50,7 +51,8 @@ class OffscreenContext {
   // Resolves the frame of the draw framebuffer and reads it back, top row first.
   raster::Image resolveAndRead();
 
-  // Saves / restores the frame's depth in the draw framebuffer (same sample count).
+  // Saves / restores the frame's depth in the draw framebuffer (same sample count). The first
+  // save makes the copy's framebuffer (RenderError when it cannot).
   void saveDepth();
   void restoreDepth();
 
