@@ -56,9 +56,9 @@ SurfacePtr owned(cairo_surface_t* s) {
   return SurfacePtr(s, cairo_surface_destroy);
 }
 
-SurfacePtr drawImageSurface(const Figure& fig, const Fonts& fonts, double scale) {
+SurfacePtr drawImageSurface(const Figure& fig, const FigureLayout& layout, const Fonts& fonts,
+                            double scale) {
   if (!(scale > 0.0 && scale <= 16.0)) throw std::invalid_argument("render: scale in (0, 16]");
-  const FigureLayout layout = layoutFigure(fig, fonts);
   SurfacePtr s = owned(cairo_image_surface_create(
       CAIRO_FORMAT_RGB24, devicePixels(layout.width, scale), devicePixels(layout.height, scale)));
   checkStatus(cairo_surface_status(s.get()), "image surface");
@@ -80,18 +80,12 @@ bool isDigit(char c) {
   return c >= '0' && c <= '9';
 }
 
-}  // namespace
-
-raster::Image renderImage(const Figure& fig, const Fonts& fonts, double scale) {
-  return raster::fromCairoSurface(drawImageSurface(fig, fonts, scale).get());
+// The outputs of a figure laid out once (saveFigure lays it out once for all three).
+std::string pngOf(const Figure& fig, const FigureLayout& layout, const Fonts& fonts, double scale) {
+  return raster::encodeSurfacePng(drawImageSurface(fig, layout, fonts, scale).get());
 }
 
-std::string renderPng(const Figure& fig, const Fonts& fonts, double scale) {
-  return raster::encodeSurfacePng(drawImageSurface(fig, fonts, scale).get());
-}
-
-std::string renderSvg(const Figure& fig, const Fonts& fonts) {
-  const FigureLayout layout = layoutFigure(fig, fonts);
+std::string svgOf(const Figure& fig, const FigureLayout& layout, const Fonts& fonts) {
   std::string out;
   SurfacePtr s =
       owned(cairo_svg_surface_create_for_stream(appendToString, &out, layout.width, layout.height));
@@ -101,8 +95,7 @@ std::string renderSvg(const Figure& fig, const Fonts& fonts) {
   return canonicalSvgIds(out);
 }
 
-std::string renderPdf(const Figure& fig, const Fonts& fonts) {
-  const FigureLayout layout = layoutFigure(fig, fonts);
+std::string pdfOf(const Figure& fig, const FigureLayout& layout, const Fonts& fonts) {
   std::string out;
   SurfacePtr s =
       owned(cairo_pdf_surface_create_for_stream(appendToString, &out, layout.width, layout.height));
@@ -116,6 +109,25 @@ std::string renderPdf(const Figure& fig, const Fonts& fonts) {
   }
   drawDocument(std::move(s), fig, layout, fonts, "PDF");
   return out;
+}
+
+}  // namespace
+
+raster::Image renderImage(const Figure& fig, const Fonts& fonts, double scale) {
+  return raster::fromCairoSurface(
+      drawImageSurface(fig, layoutFigure(fig, fonts), fonts, scale).get());
+}
+
+std::string renderPng(const Figure& fig, const Fonts& fonts, double scale) {
+  return pngOf(fig, layoutFigure(fig, fonts), fonts, scale);
+}
+
+std::string renderSvg(const Figure& fig, const Fonts& fonts) {
+  return svgOf(fig, layoutFigure(fig, fonts), fonts);
+}
+
+std::string renderPdf(const Figure& fig, const Fonts& fonts) {
+  return pdfOf(fig, layoutFigure(fig, fonts), fonts);
 }
 
 std::string canonicalSvgIds(std::string_view svg) {
@@ -174,9 +186,10 @@ SavedFigure saveFigure(const Figure& fig, const Fonts& fonts, const std::filesys
   out.svg += ".svg";
   out.pdf = stem;
   out.pdf += ".pdf";
-  files::writeFileAtomic(out.png, renderPng(fig, fonts, png_scale));
-  files::writeFileAtomic(out.svg, renderSvg(fig, fonts));
-  files::writeFileAtomic(out.pdf, renderPdf(fig, fonts));
+  const FigureLayout layout = layoutFigure(fig, fonts);
+  files::writeFileAtomic(out.png, pngOf(fig, layout, fonts, png_scale));
+  files::writeFileAtomic(out.svg, svgOf(fig, layout, fonts));
+  files::writeFileAtomic(out.pdf, pdfOf(fig, layout, fonts));
   return out;
 }
 
