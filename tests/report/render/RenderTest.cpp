@@ -280,3 +280,34 @@ TEST(Renderer, ResizedDrawsWhatAFreshRendererDraws) {
             renderSideBySide(fresh, {&scene, &s}, {cam, cam}, 6));
   EXPECT_THROW(shared.resize(0, 10), RenderError);
 }
+
+// More ghost groups than the stencil's 8 bits count: each still blends once, and over the 255th
+// group's pixels too (the groups after it start the stencil again from 0).
+TEST(Renderer, ManyGhostGroupsEachBlendOnce) {
+  const Color blue(0.0f, 0.0f, 1.0f);
+  const float a = 0.3f;
+  const Color once = blue * a + Color(1, 1, 1) * (1 - a);
+  const Color twice = blue * a + once * (1 - a);
+  Scene s = plainScene();
+  s.lighting.ambient = 1.0f;
+  s.lighting.diffuse = 0.0f;
+  const int columns = 20, rows = 15;  // 300 groups, one box each in a 10 x 10 px cell
+  auto centre = [&](int i) {
+    return Eigen::Vector3d(-0.95 + 0.1 * (i % columns), -0.7 + 0.1 * (i / columns), 0);
+  };
+  auto addGhost = [&](int i, int group) {
+    Solid& box = s.addBox(turned(0, centre(i)), Eigen::Vector3d(0.03, 0.03, 0.03), blue);
+    box.opacity = a;
+    box.ghostGroup = group;
+  };
+  for (int i = 0; i < columns * rows; ++i) addGhost(i, i + 1);
+  addGhost(254, 301);  // over group 255's box
+  const Camera cam = topDown(0.75);
+  Renderer r(200, 150);
+  const raster::Image im = r.render(s, cam);
+  for (int i = 0; i < columns * rows; ++i) {
+    const Eigen::Vector2d p = cam.toPixel(centre(i), 200, 150);
+    EXPECT_TRUE(near(im.at(int(p.x()), int(p.y())), toRgba8(i == 254 ? twice : once), 2))
+        << "group " << i + 1;
+  }
+}
