@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "TestSupport.h"
 #include "report/render/Compose.h"
+#include "report/render/RenderError.h"
 #include "report/render/Renderer.h"
 
 using namespace spacearm::render;
@@ -245,4 +247,67 @@ TEST(Renderer, SideBySideViewportsShowTheirOwnScenes) {
   EXPECT_TRUE(near(im.at(160, 50), toRgba8(green), 2));
   EXPECT_TRUE(near(im.at(105, 50), raster::Rgba8{214, 217, 222, 255}, 0));  // the gap
   EXPECT_TRUE(near(im.at(5, 50), raster::Rgba8{255, 255, 255, 255}, 1));    // a's margin
+}
+
+// A renderer resized to a smaller frame, or grown to a larger one, draws what a fresh renderer of
+// that size draws, to the byte (the report shares one renderer between its frame sizes).
+TEST(Renderer, ResizedDrawsWhatAFreshRendererDraws) {
+  Scene s = plainScene();
+  s.grid.enabled = true;
+  const Color red(0.8f, 0.1f, 0.1f), blue(0.0f, 0.0f, 1.0f);
+  s.addBox(turned(0.4, Eigen::Vector3d(0.2, -0.1, 0)), Eigen::Vector3d(0.4, 0.2, 0.1), red);
+  s.addSphere(Eigen::Vector3d(-0.4, 0.3, 0), 0.25, red);
+  s.addSegment(Eigen::Vector3d(-0.8, -0.6, 0.2), Eigen::Vector3d(0.7, 0.5, 0.2), red, 3.0f);
+  Scene ghost = plainScene();
+  ghost.addBox(turned(-0.3, Eigen::Vector3d(0.1, 0.2, 0)), Eigen::Vector3d(0.4, 0.15, 0.1), blue);
+  GhostStyle g;
+  g.opacity = 0.3f;
+  const Scene scene = overlay(s, ghost, g);
+  const Camera cam = topDown(1.0);
+
+  Renderer shared(230, 150);
+  for (const auto& [w, h] : {std::pair{120, 90}, std::pair{230, 150}, std::pair{260, 70}}) {
+    shared.resize(w, h);
+    EXPECT_EQ(shared.width(), w);
+    EXPECT_EQ(shared.height(), h);
+    Renderer fresh(w, h);
+    EXPECT_EQ(shared.render(scene, cam), fresh.render(scene, cam)) << w << "x" << h;
+  }
+  // Several views in a frame smaller than the buffers.
+  shared.resize(150, 60);
+  Renderer fresh(150, 60);
+  EXPECT_EQ(renderSideBySide(shared, {&scene, &s}, {cam, cam}, 6),
+            renderSideBySide(fresh, {&scene, &s}, {cam, cam}, 6));
+  EXPECT_THROW(shared.resize(0, 10), RenderError);
+}
+
+// More ghost groups than the stencil's 8 bits count: each still blends once, and over the 255th
+// group's pixels too (the groups after it start the stencil again from 0).
+TEST(Renderer, ManyGhostGroupsEachBlendOnce) {
+  const Color blue(0.0f, 0.0f, 1.0f);
+  const float a = 0.3f;
+  const Color once = blue * a + Color(1, 1, 1) * (1 - a);
+  const Color twice = blue * a + once * (1 - a);
+  Scene s = plainScene();
+  s.lighting.ambient = 1.0f;
+  s.lighting.diffuse = 0.0f;
+  const int columns = 20, rows = 15;  // 300 groups, one box each in a 10 x 10 px cell
+  auto centre = [&](int i) {
+    return Eigen::Vector3d(-0.95 + 0.1 * (i % columns), -0.7 + 0.1 * (i / columns), 0);
+  };
+  auto addGhost = [&](int i, int group) {
+    Solid& box = s.addBox(turned(0, centre(i)), Eigen::Vector3d(0.03, 0.03, 0.03), blue);
+    box.opacity = a;
+    box.ghostGroup = group;
+  };
+  for (int i = 0; i < columns * rows; ++i) addGhost(i, i + 1);
+  addGhost(254, 301);  // over group 255's box
+  const Camera cam = topDown(0.75);
+  Renderer r(200, 150);
+  const raster::Image im = r.render(s, cam);
+  for (int i = 0; i < columns * rows; ++i) {
+    const Eigen::Vector2d p = cam.toPixel(centre(i), 200, 150);
+    EXPECT_TRUE(near(im.at(int(p.x()), int(p.y())), toRgba8(i == 254 ? twice : once), 2))
+        << "group " << i + 1;
+  }
 }
