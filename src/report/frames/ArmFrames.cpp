@@ -223,7 +223,7 @@ struct ArmFrames::Impl {
   }
 
   render::Renderer& frameRenderer() const {
-    return renderers->get(frameWidth(), opt.height, opt.samples);
+    return renderers->get(frameWidth(), opt.height, opt.samples, opt.supersample);
   }
 
   std::vector<render::Viewport> frameViewports() const {
@@ -393,7 +393,7 @@ struct ArmFrames::Impl {
   Image tile(std::size_t row) const {
     const int w = opt.tile_width, h = opt.tile_height;
     render::Renderer& tileRenderer =
-        renderers->get(w, sideBySide() ? 2 * h + kTileGapPx : h, opt.samples);
+        renderers->get(w, sideBySide() ? 2 * h + kTileGapPx : h, opt.samples, opt.supersample);
     const std::vector<Scene> sc = scenes(row, true, &tileCamera);
     std::vector<render::Viewport> vps{render::Viewport{0, 0, w, h}};
     if (sideBySide()) vps.push_back(render::Viewport{0, h + kTileGapPx, w, h});

@@ -24,6 +24,7 @@ namespace spacearm::report {
 struct ArmFrameOptions {
   int width = 640, height = 400;  // of one view: a side-by-side frame is two views and a gap wide
   int samples = 4;                // MSAA samples per pixel
+  int supersample = 1;            // device pixels a side per frame pixel (render::Renderer)
   bool side_by_side = true;       // free-floating left, DEM right; false: the DEM as a ghost
                                   // over the free-floating system in one view
   bool show_desired = true;       // the desired pose (qd columns, actual base attitude) as a

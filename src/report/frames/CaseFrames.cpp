@@ -17,6 +17,9 @@ ArmFrameOptions caseFrameOptions(const scenario::Scenario& sc) {
   const render::FilmstripStyle strip;
   still.tile_width = (static_cast<int>(kFullSlot) - 2 * strip.paddingPx - 5 * strip.gapPx) / 6 - 2;
   still.tile_height = still.tile_width * 5 / 8;
+  // 2 x 2 supersampling in place of 4x MSAA: the same edges, at a third of llvmpipe's cost.
+  still.samples = 1;
+  still.supersample = 2;
   still.view = {sc.report.view, sc.report.view_azimuth_deg, sc.report.view_elevation_deg};
   return still;
 }

@@ -145,6 +145,28 @@ std::optional<DepthRange> depthRange(const std::vector<const Solid*>& solids,
   return r;
 }
 
+// Each frame pixel the rounded mean of its scale x scale device pixels (a box filter: the
+// supersampled frame's antialiasing).
+raster::Image downsample(raster::Image device, int scale) {
+  if (scale == 1) return device;
+  const int w = device.width() / scale, h = device.height() / scale;
+  raster::Image out(w, h);
+  const int n = scale * scale;
+  for (int y = 0; y < h; ++y) {
+    std::uint8_t* dst = out.row(y);
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 4; ++c) {
+        int sum = 0;
+        for (int dy = 0; dy < scale; ++dy) {
+          const std::uint8_t* src = device.row(y * scale + dy) + 4 * x * scale + c;
+          for (int dx = 0; dx < scale; ++dx) sum += src[4 * dx];
+        }
+        dst[4 * x + c] = static_cast<std::uint8_t>((sum + n / 2) / n);
+      }
+  }
+  return out;
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -156,7 +178,12 @@ struct Renderer::Impl {
   std::map<std::pair<Shape, int>, GpuMesh> unitMeshes;
   GLuint lineVao = 0, lineVbo = 0;
 
-  Impl(int w, int h, int samples) : ctx(w, h, samples), gl(ctx.gl()) {
+  int scale;  // device pixels per frame pixel along each side (supersampling)
+
+  Impl(int w, int h, int samples, int supersample)
+      : ctx(checkedScale(supersample) * w, supersample * h, samples),
+        gl(ctx.gl()),
+        scale(supersample) {
     ctx.bindForDrawing();
     solidProgram = link(kSolidVertex, kSolidFragment, "solid");
     lineProgram = link(kLineVertex, kLineFragment, "line");
@@ -190,6 +217,12 @@ struct Renderer::Impl {
       throw RenderError(std::string("OSMesa renderer: setting up shaders and meshes failed with ") +
                         detail::glErrorName(err));
     }
+  }
+
+  static int checkedScale(int supersample) {
+    if (supersample < 1 || supersample > 4)
+      throw RenderError("Renderer: supersampling must be 1 to 4 device pixels a side");
+    return supersample;
   }
 
   // Throws with the driver's log of a shader or program that did not build.
@@ -272,15 +305,16 @@ struct Renderer::Impl {
 
   struct ViewState {
     Eigen::Matrix4d viewProj;
-    int vpWidth, vpHeight;
+    int vpWidth, vpHeight;  // device pixels
+    double scale;           // device pixels per frame pixel
     const Camera* camera;
     // Pixels per world unit at a point (for the level of detail of curved shapes).
     double pixelsPerUnit(const Eigen::Vector3d& p) const {
       if (camera->projection == Projection::Orthographic) {
-        return vpHeight / (2 * camera->halfHeight);
+        return vpHeight / scale / (2 * camera->halfHeight);
       }
       const double depth = std::max((p - camera->eye).dot(camera->forward()), camera->nearPlane);
-      return vpHeight / (2 * std::tan(camera->fovYDeg * EIGEN_PI / 360.0) * depth);
+      return vpHeight / scale / (2 * std::tan(camera->fovYDeg * EIGEN_PI / 360.0) * depth);
     }
   };
 
@@ -351,7 +385,7 @@ struct Renderer::Impl {
     const double len = d.norm();
     d = len > 1e-9 ? Eigen::Vector2d(d / len) : Eigen::Vector2d(1, 0);
     const Eigen::Vector2d n(-d.y(), d.x());
-    const double hw = widthPx / 2.0;
+    const double hw = widthPx * vs.scale / 2.0;  // widths are in frame pixels
     auto vertex = [&](const Eigen::Vector4d& clip, double along, double side) {
       const Eigen::Vector2d offPx = d * along * hw + n * side * hw;
       const Eigen::Vector2d offNdc = offPx.cwiseQuotient(half);
@@ -451,6 +485,7 @@ struct Renderer::Impl {
     ViewState vs;
     vs.vpWidth = r.width;
     vs.vpHeight = r.height;
+    vs.scale = scale;
     vs.camera = &view.camera;
     vs.viewProj = view.camera.projectionMatrix(static_cast<double>(r.width) / r.height) *
                   view.camera.viewMatrix();
@@ -606,18 +641,26 @@ struct Renderer::Impl {
     endView(frameMeshes);
   }
 
-  raster::Image render(const std::vector<View>& views) {
-    if (views.empty()) throw RenderError("Renderer::render: no views");
-    for (const View& v : views) {
+  int frameWidth() const { return ctx.width() / scale; }
+  int frameHeight() const { return ctx.height() / scale; }
+
+  raster::Image render(const std::vector<View>& frame_views) {
+    if (frame_views.empty()) throw RenderError("Renderer::render: no views");
+    for (const View& v : frame_views) {
       if (v.scene == nullptr) throw RenderError("Renderer::render: a view has no scene");
       const Viewport& r = v.viewport;
-      if (r.width <= 0 || r.height <= 0 || r.x < 0 || r.y < 0 || r.x + r.width > ctx.width() ||
-          r.y + r.height > ctx.height()) {
+      if (r.width <= 0 || r.height <= 0 || r.x < 0 || r.y < 0 || r.x + r.width > frameWidth() ||
+          r.y + r.height > frameHeight()) {
         throw RenderError("Renderer::render: a viewport lies outside the " +
-                          std::to_string(ctx.width()) + "x" + std::to_string(ctx.height()) +
+                          std::to_string(frameWidth()) + "x" + std::to_string(frameHeight()) +
                           " frame");
       }
     }
+    // The views in device pixels.
+    std::vector<View> views = frame_views;
+    for (View& v : views)
+      v.viewport = {v.viewport.x * scale, v.viewport.y * scale, v.viewport.width * scale,
+                    v.viewport.height * scale};
     ctx.bindForDrawing();
     while (glGetError() != GL_NO_ERROR) {
     }
@@ -650,24 +693,27 @@ struct Renderer::Impl {
       throw RenderError(std::string("OSMesa renderer: drawing failed with ") +
                         detail::glErrorName(err));
     }
-    return ctx.resolveAndRead();
+    return downsample(ctx.resolveAndRead(), scale);
   }
 };
 
-Renderer::Renderer(int width, int height, int samples)
-    : impl_(std::make_unique<Impl>(width, height, samples)) {}
+Renderer::Renderer(int width, int height, int samples, int supersample)
+    : impl_(std::make_unique<Impl>(width, height, samples, supersample)) {}
 
 Renderer::~Renderer() = default;
 
 void Renderer::resize(int width, int height) {
-  impl_->ctx.resize(width, height);
+  impl_->ctx.resize(impl_->scale * width, impl_->scale * height);
 }
 
 int Renderer::width() const {
-  return impl_->ctx.width();
+  return impl_->frameWidth();
 }
 int Renderer::height() const {
-  return impl_->ctx.height();
+  return impl_->frameHeight();
+}
+int Renderer::supersample() const {
+  return impl_->scale;
 }
 int Renderer::samples() const {
   return impl_->ctx.samples();

@@ -29,8 +29,11 @@ struct View {
 // from one thread at a time (several Renderers may coexist).
 class Renderer {
  public:
-  // A width x height frame with the given MSAA samples (1 = none). Throws RenderError.
-  Renderer(int width, int height, int samples = 4);
+  // A width x height frame with the given MSAA samples (1 = none), drawn at `supersample` device
+  // pixels a side per frame pixel (1 to 4) and averaged down to the frame: 2 with 1 sample
+  // antialiases like 4x MSAA, at a fraction of llvmpipe's multisampling cost. Line widths and
+  // the curved shapes' detail are in frame pixels either way. Throws RenderError.
+  Renderer(int width, int height, int samples = 4, int supersample = 1);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -41,7 +44,8 @@ class Renderer {
 
   int width() const;
   int height() const;
-  int samples() const;  // as granted
+  int samples() const;      // as granted
+  int supersample() const;  // device pixels a side per frame pixel
   const std::string& glRenderer() const;
   const std::string& glVersion() const;
 

@@ -1,12 +1,13 @@
-// One Renderer per sample count, made when first asked for and resized to each frame asked for.
+// One Renderer per sample count and supersampling, made on first use, resized to each frame.
+// frame asked for.
 #include "report/render/RendererCache.h"
 
 namespace spacearm::render {
 
-Renderer& RendererCache::get(int width, int height, int samples) {
-  std::unique_ptr<Renderer>& r = renderers_[samples];
+Renderer& RendererCache::get(int width, int height, int samples, int supersample) {
+  std::unique_ptr<Renderer>& r = renderers_[{samples, supersample}];
   if (!r) {
-    r = std::make_unique<Renderer>(width, height, samples);
+    r = std::make_unique<Renderer>(width, height, samples, supersample);
   } else {
     r->resize(width, height);
   }

@@ -111,6 +111,77 @@ TEST(Renderer, MultisamplingShowsCoverageOnSlantedEdges) {
   EXPECT_GT(levels[0] + levels[2], 0);
 }
 
+// Supersampling is a box filter over a frame drawn at twice the size: each pixel the rounded
+// mean of the 2 x 2 device pixels of the same scene drawn alone at 240 x 240.
+TEST(Renderer, SupersamplingIsTheMeanOfADoubleSizeFrame) {
+  Scene s = plainScene();
+  const Color dark(0.1f, 0.2f, 0.5f);
+  s.addBox(turned(0.35, Eigen::Vector3d::Zero()), Eigen::Vector3d(0.6, 0.3, 0.1), dark);
+  s.addBox(turned(-0.2, Eigen::Vector3d(0.4, -0.5, 0)), Eigen::Vector3d(0.2, 0.2, 0.1),
+           Color(0.9f, 0.3f, 0.1f));
+  const Camera cam = topDown(1.0);
+  Renderer ss(120, 120, 1, 2);
+  ASSERT_EQ(ss.width(), 120);
+  ASSERT_EQ(ss.supersample(), 2);
+  const raster::Image frame = ss.render(s, cam);
+  ASSERT_EQ(frame.width(), 120);
+  ASSERT_EQ(frame.height(), 120);
+  Renderer big(240, 240, 1);
+  const raster::Image device = big.render(s, cam);
+  int differing = 0;
+  for (int y = 0; y < 120; ++y)
+    for (int x = 0; x < 120; ++x) {
+      int sum[4] = {0, 0, 0, 0};
+      for (int dy = 0; dy < 2; ++dy)
+        for (int dx = 0; dx < 2; ++dx) {
+          const raster::Rgba8 p = device.at(2 * x + dx, 2 * y + dy);
+          sum[0] += p.r, sum[1] += p.g, sum[2] += p.b, sum[3] += p.a;
+        }
+      const raster::Rgba8 mean{
+          static_cast<std::uint8_t>((sum[0] + 2) / 4), static_cast<std::uint8_t>((sum[1] + 2) / 4),
+          static_cast<std::uint8_t>((sum[2] + 2) / 4), static_cast<std::uint8_t>((sum[3] + 2) / 4)};
+      differing += frame.at(x, y) != mean;
+    }
+  EXPECT_EQ(differing, 0);
+}
+
+// 2 x 2 supersampling with one sample antialiases like 4x MSAA: the slanted edges take the
+// levels of four samples, and the two frames agree but for a few levels along the edges.
+TEST(Renderer, SupersamplingAntialiasesLikeMultisampling) {
+  Scene s = plainScene();
+  s.lighting.ambient = 1.0f;
+  s.lighting.diffuse = 0.0f;
+  const Color dark(0.1f, 0.2f, 0.5f);
+  s.addBox(turned(0.35, Eigen::Vector3d::Zero()), Eigen::Vector3d(0.6, 0.3, 0.1), dark);
+  const Camera cam = topDown(1.0);
+  const raster::Rgba8 bg{255, 255, 255, 255}, fg = toRgba8(dark);
+  const raster::Image ss = Renderer(120, 120, 1, 2).render(s, cam);
+  const raster::Image msaa = Renderer(120, 120, 4).render(s, cam);
+  EXPECT_GT(intermediatePixels(ss, bg, fg, 3), 60);
+  int far = 0;
+  for (int y = 0; y < 120; ++y)
+    for (int x = 0; x < 120; ++x) far += !near(ss.at(x, y), msaa.at(x, y), 100);
+  EXPECT_EQ(far, 0);  // never more than a coverage step or two (64 levels each) apart
+}
+
+// Widths in pixels are frame pixels: a 4 px segment is about 4 px wide, supersampled or not.
+TEST(Renderer, SupersampledLineWidthsAreInFramePixels) {
+  Scene s = plainScene();
+  s.grid.enabled = false;
+  const Color black(0, 0, 0);
+  s.addSegment(Eigen::Vector3d(-0.8, 0, 0), Eigen::Vector3d(0.8, 0, 0), black, 4.0f);
+  const Camera cam = topDown(1.0);
+  const auto darkRows = [](const raster::Image& im) {
+    int rows = 0;
+    for (int y = 0; y < im.height(); ++y) rows += im.at(60, y).r < 128;
+    return rows;
+  };
+  EXPECT_EQ(darkRows(Renderer(120, 120, 1, 2).render(s, cam)),
+            darkRows(Renderer(120, 120, 1).render(s, cam)));
+  EXPECT_NEAR(darkRows(Renderer(120, 120, 1, 2).render(s, cam)), 4, 1);
+  EXPECT_THROW(Renderer(16, 16, 1, 5), RenderError);
+}
+
 TEST(Renderer, LightingShadesFacesByTheirAngleToTheLight) {
   Scene s = plainScene();
   s.lighting.toLight = Eigen::Vector3d(1, 0, 1).normalized();
