@@ -107,7 +107,8 @@ OffscreenContext::OffscreenContext(int width, int height, int samples)
     loadGl();
     checkDriverLimits(what, width, height);
     makeDrawFramebuffer(what);
-    makeResolveFramebuffer(what);
+    // One sample: the draw target is read back as it is.
+    if (samples_ > 1) makeResolveFramebuffer(what);
     gl_->BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
   } catch (...) {
     destroy();
@@ -243,14 +244,16 @@ void OffscreenContext::resize(int width, int height) {
     // The renderbuffers stay attached to their framebuffers through a new storage.
     allocateRenderbuffer(drawColor_, GL_RGBA8, true);
     allocateRenderbuffer(drawDepth_, GL_DEPTH24_STENCIL8, true);
-    allocateRenderbuffer(resolveColor_, GL_RGBA8, false);
+    if (resolveFbo_ != 0) allocateRenderbuffer(resolveColor_, GL_RGBA8, false);
     if (depthFbo_ != 0) {
       allocateRenderbuffer(depthSave_, GL_DEPTH24_STENCIL8, true);
       gl_->BindFramebuffer(GL_FRAMEBUFFER, depthFbo_);
       checkFramebuffer(what, "depth copy framebuffer");
     }
-    gl_->BindFramebuffer(GL_FRAMEBUFFER, resolveFbo_);
-    checkFramebuffer(what, "resolve framebuffer");
+    if (resolveFbo_ != 0) {
+      gl_->BindFramebuffer(GL_FRAMEBUFFER, resolveFbo_);
+      checkFramebuffer(what, "resolve framebuffer");
+    }
     gl_->BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
     checkFramebuffer(what, "multisample draw framebuffer");
   }
@@ -286,10 +289,13 @@ void OffscreenContext::restoreDepth() {
 
 raster::Image OffscreenContext::resolveAndRead() {
   const detail::GlApi& gl = *gl_;
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_);
-  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_);
-  gl.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
+  if (resolveFbo_ != 0) {
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_);
+    gl.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
+                       GL_NEAREST);
+  }
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_ != 0 ? resolveFbo_ : drawFbo_);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   raster::Image out(width_, height_);

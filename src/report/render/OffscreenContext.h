@@ -16,8 +16,8 @@ struct GlApi;
 
 // Owns an OSMesa context (no display, no GPU: llvmpipe) and framebuffer objects: a draw target
 // with `samples` samples per pixel (colour RGBA8, depth 24 + stencil 8), a copy of its depth
-// (made by the first saveDepth), and a single-sample target it is resolved into
-// (glBlitFramebuffer) before glReadPixels.
+// (made by the first saveDepth), and, with more than one sample, a single-sample target it is
+// resolved into (glBlitFramebuffer) before glReadPixels.
 // Construction throws RenderError, with text naming OSMesa and what failed, when the context or
 // the framebuffers cannot be made (zero or too large a size, too many samples, no memory).
 //
