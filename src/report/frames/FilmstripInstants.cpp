@@ -148,7 +148,8 @@ std::vector<FilmstripInstant> filmstripInstants(const sim::Trace& trace,
 
 std::string filmstripLabel(const FilmstripInstant& instant) {
   const std::string time = render::timeLabel(instant.t);
-  return instant.what.empty() ? time : time + ", " + instant.what;
+  // Two lines: "t = 20.84 s, peak error" is wider than a tile.
+  return instant.what.empty() ? time : time + "\n" + instant.what;
 }
 
 }  // namespace spacearm::report

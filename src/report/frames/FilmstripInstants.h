@@ -30,7 +30,8 @@ std::vector<FilmstripInstant> filmstripInstants(const sim::Trace& trace,
                                                 std::optional<double> disturbance_onset,
                                                 int count = 6);
 
-// "t = 1.24 s, peak overshoot" (the time alone for an untitled instant).
+// "t = 1.24 s\npeak overshoot": the time, and on a second line what happens (the time alone for
+// an untitled instant).
 std::string filmstripLabel(const FilmstripInstant& instant);
 
 }  // namespace spacearm::report

@@ -26,7 +26,22 @@ raster::Image makeFilmstrip(const std::vector<raster::Image>& frames,
   }
   const int n = static_cast<int>(frames.size());
   const int tileW = w + 2, tileH = h + 2;  // with the border
-  const int band = labels.empty() ? 0 : style.labelBandPx;
+  // A label's lines are split at '\n': the band grows by a line for each line past the first.
+  std::vector<std::vector<std::string>> lines;
+  std::size_t most = 1;
+  for (const std::string& label : labels) {
+    std::vector<std::string> l;
+    for (std::size_t from = 0;;) {
+      const std::size_t at = label.find('\n', from);
+      l.push_back(label.substr(from, at == std::string::npos ? std::string::npos : at - from));
+      if (at == std::string::npos) break;
+      from = at + 1;
+    }
+    most = std::max(most, l.size());
+    lines.push_back(std::move(l));
+  }
+  const int lineStep = static_cast<int>(std::lround(style.labelSizePx * 1.3));
+  const int band = labels.empty() ? 0 : style.labelBandPx + static_cast<int>(most - 1) * lineStep;
   raster::Image out(2 * style.paddingPx + n * tileW + (n - 1) * style.gapPx,
                     2 * style.paddingPx + tileH + band, style.background);
   std::vector<TextItem> items;
@@ -37,14 +52,21 @@ raster::Image makeFilmstrip(const std::vector<raster::Image>& frames,
     raster::fillRect(out, x, y, tileW, tileH, style.border);
     raster::blit(out, frames[i], x + 1, y + 1);
     if (!labels.empty()) {
-      TextItem it;
-      it.text = labels[i];
-      it.x = x + tileW / 2.0;
-      it.baselineY = std::round(y + tileH + (band + m.ascent - m.descent) / 2.0);
-      it.style.sizePx = style.labelSizePx;
-      it.style.color = style.text;
-      it.style.align = Align::Center;
-      items.push_back(it);
+      // The lines centred in the band as a block, each centred under the tile.
+      const std::vector<std::string>& l = lines[i];
+      const double first =
+          y + tileH +
+          (band - (static_cast<int>(l.size()) - 1) * lineStep + m.ascent - m.descent) / 2.0;
+      for (std::size_t k = 0; k < l.size(); ++k) {
+        TextItem it;
+        it.text = l[k];
+        it.x = x + tileW / 2.0;
+        it.baselineY = std::round(first + static_cast<double>(k) * lineStep);
+        it.style.sizePx = style.labelSizePx;
+        it.style.color = style.text;
+        it.style.align = Align::Center;
+        items.push_back(it);
+      }
     }
   }
   drawText(out, font, items);

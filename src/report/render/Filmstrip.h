@@ -19,7 +19,8 @@ struct FilmstripStyle {
   raster::Rgba8 border = raster::Rgba8{200, 203, 209, 255};  // 1-pixel frame around each tile
 };
 
-// Tiles of one size, left to right, each with its label centred under it.
+// Tiles of one size, left to right, each with its label centred under it; a label's lines are
+// split at '\n' (the band below the tiles grows by a line for each one past the first).
 raster::Image makeFilmstrip(const std::vector<raster::Image>& frames,
                             const std::vector<std::string>& labels, const Font& font,
                             const FilmstripStyle& style = FilmstripStyle());

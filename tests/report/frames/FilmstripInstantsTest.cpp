@@ -53,7 +53,7 @@ TEST(FilmstripInstants, AStepCaseShowsItsTransientNotSixSettledPoses) {
   EXPECT_DOUBLE_EQ(*settled, 3.32);
   for (const auto& i : in) EXPECT_LE(i.t, *settled);
   for (std::size_t k = 1; k < in.size(); ++k) EXPECT_LT(in[k - 1].t, in[k].t);
-  EXPECT_EQ(filmstripLabel(in[0]), "t = 0.00 s, start");
+  EXPECT_EQ(filmstripLabel(in[0]), "t = 0.00 s\nstart");
 }
 
 TEST(FilmstripInstants, TheDisturbanceOnsetAndItsPeakErrorAreShown) {

@@ -253,6 +253,30 @@ TEST(Output, StatusJointsPerLineIsTheMostThatFit) {
   }
 }
 
+// A label of two lines ("t = 20.84 s" over "peak error") takes a second line under its tile
+// instead of running into the next tile's label.
+TEST(Output, FilmstripLabelsOfTwoLinesStayUnderTheirTiles) {
+  Font font(test::fontPath());
+  // The report's tiles: 139 px wide (six in a 920 px slot).
+  std::vector<raster::Image> tiles(4, raster::Image(139, 80, raster::Rgba8{250, 250, 250, 255}));
+  const std::vector<std::string> labels(4, "t = 20.84 s\ndisturbance on");
+  FilmstripStyle style;
+  const raster::Image strip = makeFilmstrip(tiles, labels, font, style);
+  const int tileW = 141, lineStep = 18;  // 14 px type, lines 1.3 apart
+  EXPECT_EQ(strip.height(), 2 * style.paddingPx + 82 + style.labelBandPx + lineStep);
+  const int bandTop = style.paddingPx + 82, mid = bandTop + (strip.height() - bandTop) / 2;
+  for (int i = 0; i < 4; ++i) {
+    const int x = style.paddingPx + i * (tileW + style.gapPx);
+    EXPECT_GT(darkPixels(strip, x, bandTop, x + tileW, mid), 15) << i;         // the time
+    EXPECT_GT(darkPixels(strip, x, mid, x + tileW, strip.height()), 15) << i;  // what happens
+    // Nothing in the gap to the next tile.
+    if (i < 3) {
+      EXPECT_EQ(darkPixels(strip, x + tileW, bandTop, x + tileW + style.gapPx, strip.height()), 0)
+          << i;
+    }
+  }
+}
+
 TEST(Output, FilmstripLaysOutTilesWithTimeStamps) {
   Font font(test::fontPath());
   Renderer r(100, 80);
