@@ -348,11 +348,7 @@ CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder, const
   nlohmann::json case_runs = nlohmann::json::array(), index_runs = nlohmann::json::array();
   std::vector<LabeledTrace> labeled;
   bool case_ok = true;
-  // A sampled controller's torque is drawn from the full-rate record, which holds both sides of
-  // every zero-order-hold step, when the trace's rows are further apart than a control period.
-  const std::optional<std::string> sampled_warning =
-      sc.sample_rate ? sim::sampledOutputWarning(sc.run.output_interval, *sc.sample_rate)
-                     : std::nullopt;
+  const std::optional<std::string> sampled_warning = fullRateDrawingReason(sc);
   const auto drawn = [&](const scenario::ControllerRun& run) -> const sim::Trace& {
     return sampled_warning && run.result.full_rate.rowCount() > 1 ? run.result.full_rate
                                                                   : run.result.trace;
@@ -506,6 +502,11 @@ nlohmann::json readingsJson() {
 }
 
 }  // namespace
+
+std::optional<std::string> fullRateDrawingReason(const scenario::Scenario& sc) {
+  return sc.sample_rate ? sim::sampledOutputWarning(sc.run.output_interval, *sc.sample_rate)
+                        : std::nullopt;
+}
 
 struct ReportWriter::Impl {
   ReportInput& in;

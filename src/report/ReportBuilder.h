@@ -72,6 +72,11 @@ struct ReportInput {
   ReportParts parts;
 };
 
+// Why the case's figures are drawn from its runs' full-rate records (which hold both sides of
+// every zero-order-hold step), not their traces: a sampled law whose trace rows are further apart
+// than its control period. Nullopt: they are drawn from the traces, and the records are not read.
+std::optional<std::string> fullRateDrawingReason(const scenario::Scenario& sc);
+
 // Called as each part is written: (what, stage), e.g. ("paper-step", "plot"); from several
 // threads at once when jobs > 1; ("", "idle") when a thread has no more work.
 using Progress = std::function<void(const std::string&, const std::string&)>;

@@ -11,7 +11,6 @@
 #include "report/JobGraph.h"
 #include "report/ModelSection.h"
 #include "scenario/VerificationCases.h"
-#include "sim/ControlledDrive.h"
 #include "sweep/SweepRun.h"
 
 namespace spacearm::report {
@@ -28,11 +27,6 @@ using Id = Graph::Id;
 constexpr int kWrite = 0;
 constexpr int kSimulate = 1;
 constexpr int kSweepRun = 2;
-
-// Whether the case's figures are drawn from the runs' full-rate records (ReportBuilder.cpp).
-bool drawsFromFullRate(const scenario::Scenario& sc) {
-  return sc.sample_rate && sim::sampledOutputWarning(sc.run.output_interval, *sc.sample_rate);
-}
 
 // Adds a simulation job of a rank after some others; returns its id.
 using AddSimulation =
@@ -189,9 +183,9 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
                            sim::formatNumber(T) + " s");
             };
             c.runs[i] = scenario::runController(sc, sc.controllers[i]);
-            // The metrics are made from the full-rate record; the pages draw from it only for a
-            // sampled law whose trace rows are further apart than its period (writeCase).
-            if (!drawsFromFullRate(sc)) c.runs[i].result.full_rate = sim::Trace();
+            // The metrics are made from the full-rate record; the figures draw from it only when
+            // fullRateDrawingReason says so.
+            if (!fullRateDrawingReason(sc)) c.runs[i].result.full_rate = sim::Trace();
           },
           {}));
       if (c.scenario.controllers[i] == "fsmpid") fsmpid_run[ci] = runs.back();
