@@ -287,7 +287,7 @@ void OffscreenContext::restoreDepth() {
   gl_->BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
 }
 
-raster::Image OffscreenContext::resolveAndRead() {
+const std::uint8_t* OffscreenContext::resolveAndReadBottomUp() {
   const detail::GlApi& gl = *gl_;
   if (resolveFbo_ != 0) {
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_);
@@ -298,24 +298,25 @@ raster::Image OffscreenContext::resolveAndRead() {
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_ != 0 ? resolveFbo_ : drawFbo_);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  raster::Image out(width_, height_);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, out.bytes().data());
+  // Kept between frames and not cleared: glReadPixels writes every byte.
+  readBuffer_.resize(static_cast<std::size_t>(width_) * height_ * 4);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, readBuffer_.data());
   const GLenum err = glGetError();
   gl.BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
   if (err != GL_NO_ERROR) {
     throw RenderError(std::string("OSMesa offscreen context: resolve and read-back failed with ") +
                       detail::glErrorName(err));
   }
-  // GL's rows run bottom-up: swap them in place.
+  return readBuffer_.data();
+}
+
+raster::Image OffscreenContext::resolveAndRead() {
+  const std::uint8_t* pixels = resolveAndReadBottomUp();
+  // GL's rows run bottom-up.
   const std::size_t rowBytes = static_cast<std::size_t>(width_) * 4;
-  rowScratch_.resize(rowBytes);
-  for (int y = 0; y < height_ / 2; ++y) {
-    std::uint8_t* a = out.row(y);
-    std::uint8_t* b = out.row(height_ - 1 - y);
-    std::memcpy(rowScratch_.data(), a, rowBytes);
-    std::memcpy(a, b, rowBytes);
-    std::memcpy(b, rowScratch_.data(), rowBytes);
-  }
+  raster::Image out(width_, height_);
+  for (int y = 0; y < height_; ++y)
+    std::memcpy(out.row(y), pixels + (height_ - 1 - y) * rowBytes, rowBytes);
   return out;
 }
 

@@ -50,6 +50,9 @@ class OffscreenContext {
 
   // Resolves the frame of the draw framebuffer and reads it back, top row first.
   raster::Image resolveAndRead();
+  // The same as GL gives it: width() x height() RGBA pixels, bottom row first, in a buffer the
+  // context keeps (valid until its next read or resize). For a caller that copies them anyway.
+  const std::uint8_t* resolveAndReadBottomUp();
 
   // Saves / restores the frame's depth in the draw framebuffer (same sample count). The first
   // save makes the copy's framebuffer (RenderError when it cannot).
@@ -78,7 +81,7 @@ class OffscreenContext {
   int bufferWidth_, bufferHeight_;   // of the framebuffers, at least the frame's
   void* context_ = nullptr;          // OSMesaContext
   std::vector<std::uint8_t> dummy_;  // OSMesa's own (unused) colour buffer
-  std::vector<std::uint8_t> rowScratch_;
+  std::vector<std::uint8_t> readBuffer_;  // the last read-back, bottom row first
   std::unique_ptr<detail::GlApi> gl_;
   unsigned drawFbo_ = 0, drawColor_ = 0, drawDepth_ = 0;
   unsigned resolveFbo_ = 0, resolveColor_ = 0;

@@ -146,11 +146,27 @@ std::optional<DepthRange> depthRange(const std::vector<const Solid*>& solids,
 }
 
 // Each frame pixel the rounded mean of its scale x scale device pixels (a box filter: the
-// supersampled frame's antialiasing).
-raster::Image downsample(raster::Image device, int scale) {
-  if (scale == 1) return device;
-  const int w = device.width() / scale, h = device.height() / scale;
+// supersampled frame's antialiasing), from the device frame as GL reads it (bottom row first);
+// the frame comes out top row first.
+raster::Image downsample(const std::uint8_t* device, int device_width, int device_height,
+                         int scale) {
+  const int w = device_width / scale, h = device_height / scale;
+  const std::size_t device_row = static_cast<std::size_t>(device_width) * 4;
+  // Device row r counted from the top.
+  const auto from_top = [&](int r) { return device + (device_height - 1 - r) * device_row; };
   raster::Image out(w, h);
+  if (scale == 2) {  // the report's frames: a fixed filter the compiler vectorizes
+    for (int y = 0; y < h; ++y) {
+      const std::uint8_t* a = from_top(2 * y);
+      const std::uint8_t* b = from_top(2 * y + 1);
+      std::uint8_t* dst = out.row(y);
+      for (int i = 0; i < 4 * w; ++i) {
+        const int x = i / 4, c = i % 4, at = 8 * x + c;
+        dst[i] = static_cast<std::uint8_t>((a[at] + a[at + 4] + b[at] + b[at + 4] + 2) / 4);
+      }
+    }
+    return out;
+  }
   const int n = scale * scale;
   for (int y = 0; y < h; ++y) {
     std::uint8_t* dst = out.row(y);
@@ -158,7 +174,7 @@ raster::Image downsample(raster::Image device, int scale) {
       for (int c = 0; c < 4; ++c) {
         int sum = 0;
         for (int dy = 0; dy < scale; ++dy) {
-          const std::uint8_t* src = device.row(y * scale + dy) + 4 * x * scale + c;
+          const std::uint8_t* src = from_top(y * scale + dy) + 4 * x * scale + c;
           for (int dx = 0; dx < scale; ++dx) sum += src[4 * dx];
         }
         dst[4 * x + c] = static_cast<std::uint8_t>((sum + n / 2) / n);
@@ -693,7 +709,8 @@ struct Renderer::Impl {
       throw RenderError(std::string("OSMesa renderer: drawing failed with ") +
                         detail::glErrorName(err));
     }
-    return downsample(ctx.resolveAndRead(), scale);
+    if (scale == 1) return ctx.resolveAndRead();
+    return downsample(ctx.resolveAndReadBottomUp(), ctx.width(), ctx.height(), scale);
   }
 };
 

@@ -111,14 +111,42 @@ TEST(Renderer, MultisamplingShowsCoverageOnSlantedEdges) {
   EXPECT_GT(levels[0] + levels[2], 0);
 }
 
+namespace {
+
+// How many pixels of `frame` differ from the rounded mean of their scale x scale pixels of
+// `device` (the same scene at scale times the size).
+int pixelsNotTheDeviceMean(const raster::Image& frame, const raster::Image& device, int scale) {
+  const int n = scale * scale;
+  int differing = 0;
+  for (int y = 0; y < frame.height(); ++y)
+    for (int x = 0; x < frame.width(); ++x) {
+      int sum[4] = {0, 0, 0, 0};
+      for (int dy = 0; dy < scale; ++dy)
+        for (int dx = 0; dx < scale; ++dx) {
+          const raster::Rgba8 p = device.at(scale * x + dx, scale * y + dy);
+          sum[0] += p.r, sum[1] += p.g, sum[2] += p.b, sum[3] += p.a;
+        }
+      const auto mean = [&](int k) { return static_cast<std::uint8_t>((sum[k] + n / 2) / n); };
+      differing += frame.at(x, y) != raster::Rgba8{mean(0), mean(1), mean(2), mean(3)};
+    }
+  return differing;
+}
+
+Scene twoBoxes() {
+  Scene s = plainScene();
+  s.addBox(turned(0.35, Eigen::Vector3d::Zero()), Eigen::Vector3d(0.6, 0.3, 0.1),
+           Color(0.1f, 0.2f, 0.5f));
+  s.addBox(turned(-0.2, Eigen::Vector3d(0.4, -0.5, 0)), Eigen::Vector3d(0.2, 0.2, 0.1),
+           Color(0.9f, 0.3f, 0.1f));
+  return s;
+}
+
+}  // namespace
+
 // Supersampling is a box filter over a frame drawn at twice the size: each pixel the rounded
 // mean of the 2 x 2 device pixels of the same scene drawn alone at 240 x 240.
 TEST(Renderer, SupersamplingIsTheMeanOfADoubleSizeFrame) {
-  Scene s = plainScene();
-  const Color dark(0.1f, 0.2f, 0.5f);
-  s.addBox(turned(0.35, Eigen::Vector3d::Zero()), Eigen::Vector3d(0.6, 0.3, 0.1), dark);
-  s.addBox(turned(-0.2, Eigen::Vector3d(0.4, -0.5, 0)), Eigen::Vector3d(0.2, 0.2, 0.1),
-           Color(0.9f, 0.3f, 0.1f));
+  const Scene s = twoBoxes();
   const Camera cam = topDown(1.0);
   Renderer ss(120, 120, 1, 2);
   ASSERT_EQ(ss.width(), 120);
@@ -126,23 +154,19 @@ TEST(Renderer, SupersamplingIsTheMeanOfADoubleSizeFrame) {
   const raster::Image frame = ss.render(s, cam);
   ASSERT_EQ(frame.width(), 120);
   ASSERT_EQ(frame.height(), 120);
-  Renderer big(240, 240, 1);
-  const raster::Image device = big.render(s, cam);
-  int differing = 0;
-  for (int y = 0; y < 120; ++y)
-    for (int x = 0; x < 120; ++x) {
-      int sum[4] = {0, 0, 0, 0};
-      for (int dy = 0; dy < 2; ++dy)
-        for (int dx = 0; dx < 2; ++dx) {
-          const raster::Rgba8 p = device.at(2 * x + dx, 2 * y + dy);
-          sum[0] += p.r, sum[1] += p.g, sum[2] += p.b, sum[3] += p.a;
-        }
-      const raster::Rgba8 mean{
-          static_cast<std::uint8_t>((sum[0] + 2) / 4), static_cast<std::uint8_t>((sum[1] + 2) / 4),
-          static_cast<std::uint8_t>((sum[2] + 2) / 4), static_cast<std::uint8_t>((sum[3] + 2) / 4)};
-      differing += frame.at(x, y) != mean;
-    }
-  EXPECT_EQ(differing, 0);
+  const raster::Image device = Renderer(240, 240, 1).render(s, cam);
+  EXPECT_EQ(pixelsNotTheDeviceMean(frame, device, 2), 0);
+}
+
+// The same for 3 x 3 (the filter of any other scale than 2), on a frame that is not square.
+TEST(Renderer, SupersamplingByThreeIsTheMeanOfATripleSizeFrame) {
+  const Scene s = twoBoxes();
+  const Camera cam = topDown(1.0);
+  const raster::Image frame = Renderer(90, 70, 1, 3).render(s, cam);
+  ASSERT_EQ(frame.width(), 90);
+  ASSERT_EQ(frame.height(), 70);
+  const raster::Image device = Renderer(270, 210, 1).render(s, cam);
+  EXPECT_EQ(pixelsNotTheDeviceMean(frame, device, 3), 0);
 }
 
 // 2 x 2 supersampling with one sample antialiases like 4x MSAA: the slanted edges take the
