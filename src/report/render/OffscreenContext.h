@@ -78,9 +78,9 @@ class OffscreenContext {
   void destroy();
 
   int width_, height_, samples_;
-  int bufferWidth_, bufferHeight_;   // of the framebuffers, at least the frame's
-  void* context_ = nullptr;          // OSMesaContext
-  std::vector<std::uint8_t> dummy_;  // OSMesa's own (unused) colour buffer
+  int bufferWidth_, bufferHeight_;        // of the framebuffers, at least the frame's
+  void* context_ = nullptr;               // OSMesaContext
+  std::vector<std::uint8_t> dummy_;       // OSMesa's own (unused) colour buffer
   std::vector<std::uint8_t> readBuffer_;  // the last read-back, bottom row first
   std::unique_ptr<detail::GlApi> gl_;
   unsigned drawFbo_ = 0, drawColor_ = 0, drawDepth_ = 0;
