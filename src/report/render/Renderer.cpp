@@ -160,10 +160,9 @@ raster::Image downsample(const std::uint8_t* device, int device_width, int devic
       const std::uint8_t* a = from_top(2 * y);
       const std::uint8_t* b = from_top(2 * y + 1);
       std::uint8_t* dst = out.row(y);
-      for (int i = 0; i < 4 * w; ++i) {
-        const int x = i / 4, c = i % 4, at = 8 * x + c;
-        dst[i] = static_cast<std::uint8_t>((a[at] + a[at + 4] + b[at] + b[at + 4] + 2) / 4);
-      }
+      for (int x = 0; x < w; ++x, a += 8, b += 8, dst += 4)
+        for (int c = 0; c < 4; ++c)
+          dst[c] = static_cast<std::uint8_t>((a[c] + a[c + 4] + b[c] + b[c + 4] + 2) / 4);
     }
     return out;
   }
