@@ -18,6 +18,7 @@
 #include "cli/Progress.h"
 #include "cli/ScenarioSource.h"
 #include "report/ReportRun.h"
+#include "report/render/OffscreenContext.h"
 #include "scenario/CaseName.h"
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioError.h"
@@ -138,12 +139,15 @@ int makeReport(const ReportOptions& o) {
   for (const auto& c : cases) entries.push_back(c.scenario.name);
   OutputStaging staging(o.out, entries, o.force);
 
+  report::ReportRunSettings settings;
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  settings.jobs = o.jobs > 0 ? o.jobs : cores;
+  // The report's jobs fill the cores: llvmpipe's own rasterizer threads would only take turns
+  // with them (3-case job 1.50 -> 1.46 s on 2 cores, docs/performance.md).
+  if (settings.jobs >= cores) render::rasterizeOnCallingThreads();
   ProgressLine progress;
   report::StageClock stages;
   const auto started = std::chrono::steady_clock::now();
-  report::ReportRunSettings settings;
-  settings.jobs =
-      o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   settings.progress = std::ref(progress);
   settings.clock = &stages;
   settings.parts = partsOf(o);

@@ -2,6 +2,7 @@
 #include "report/render/OffscreenContext.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
 
@@ -92,6 +93,10 @@ std::string requestText(int width, int height, int samples) {
 }
 
 }  // namespace
+
+void rasterizeOnCallingThreads() {
+  setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);  // read by llvmpipe when its screen is made
+}
 
 OffscreenContext::OffscreenContext(int width, int height, int samples)
     : width_(width),

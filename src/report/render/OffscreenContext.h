@@ -14,6 +14,12 @@ namespace detail {
 struct GlApi;
 }
 
+// llvmpipe rasterizes on threads of its own, one per core by default (LP_NUM_THREADS). A caller
+// whose own threads already keep every core busy asks it to rasterize on the calling threads
+// instead, so that its threads do not compete with llvmpipe's. Call before the process's first
+// context and while no other thread runs (it sets the environment); a value the user set is kept.
+void rasterizeOnCallingThreads();
+
 // Owns an OSMesa context (no display, no GPU: llvmpipe) and framebuffer objects: a draw target
 // with `samples` samples per pixel (colour RGBA8, depth 24 + stencil 8), a copy of its depth
 // (made by the first saveDepth), and, with more than one sample, a single-sample target it is
