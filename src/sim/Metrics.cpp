@@ -175,15 +175,46 @@ std::optional<double> recoveryTime(const Series& t, const Series& e, double t0, 
   return t[k] + bandCrossing(e[k], e[k + 1], threshold) * (t[k + 1] - t[k]) - t0;
 }
 
-double durationWhere(const Series& t, const SamplePredicate& holds) {
-  return trapezoid(t, [&](std::size_t i) { return holds(i) ? 1.0 : 0.0; });
+namespace {
+
+// The part [lo, hi] of [0, 1] where a + (b - a) u > 0 (lo >= hi: none).
+void positivePart(double a, double b, double& lo, double& hi) {
+  if (a > 0 && b > 0) {
+    lo = 0, hi = 1;
+  } else if (a > 0) {  // falls to b <= 0
+    lo = 0, hi = a / (a - b);
+  } else if (b > 0) {  // rises from a <= 0
+    lo = a / (a - b), hi = 1;
+  } else {  // neither end positive (or not a number)
+    lo = 1, hi = 0;
+  }
 }
 
-std::optional<double> shareOfDurationWhere(const Series& t, const SamplePredicate& outer,
-                                           const SamplePredicate& inner) {
-  const double total = durationWhere(t, outer);
+}  // namespace
+
+double durationWherePositive(const Series& t, const SampleMargin& g) {
+  double sum = 0, lo = 0, hi = 0;
+  for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+    positivePart(g(i), g(i + 1), lo, hi);
+    if (hi > lo) sum += (hi - lo) * (t[i + 1] - t[i]);
+  }
+  return sum;
+}
+
+std::optional<double> shareOfDurationWherePositive(const Series& t, const SampleMargin& outer,
+                                                   const SampleMargin& inner) {
+  double total = 0, both = 0, lo = 0, hi = 0, lo_in = 0, hi_in = 0;
+  for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+    positivePart(outer(i), outer(i + 1), lo, hi);
+    if (!(hi > lo)) continue;
+    const double h = t[i + 1] - t[i];
+    total += (hi - lo) * h;
+    positivePart(inner(i), inner(i + 1), lo_in, hi_in);
+    const double from = std::max(lo, lo_in), to = std::min(hi, hi_in);
+    if (to > from) both += (to - from) * h;
+  }
   if (!(total > 0)) return std::nullopt;
-  return durationWhere(t, [&](std::size_t i) { return outer(i) && inner(i); }) / total;
+  return both / total;
 }
 
 }  // namespace spacearm::sim

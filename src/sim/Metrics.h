@@ -70,13 +70,14 @@ std::optional<double> peakAbsAfter(const Series& t, const Series& x, double t0);
 // sample is at or after t0.
 std::optional<double> recoveryTime(const Series& t, const Series& e, double t0, double threshold);
 
-// Time during which a predicate of the sample index holds: each interval counts in proportion to
-// how many of its two end samples satisfy it (1, 1/2 or 0 of its length).
-using SamplePredicate = std::function<bool(std::size_t)>;
-double durationWhere(const Series& t, const SamplePredicate& holds);
-// The share of durationWhere(outer) during which inner holds as well, in [0, 1]; nullopt when
-// outer never holds.
-std::optional<double> shareOfDurationWhere(const Series& t, const SamplePredicate& outer,
-                                           const SamplePredicate& inner);
+// Time during which a margin g is positive, g given at each sample and linear between them: an
+// interval whose ends have g of both signs counts from where its line crosses 0, so that the
+// time converges with the samples (as h^2), not with where they fall (as h). g = 0 does not hold.
+using SampleMargin = std::function<double(std::size_t)>;
+double durationWherePositive(const Series& t, const SampleMargin& g);
+// The share of durationWherePositive(outer) during which inner is positive as well (both linear
+// between samples), in [0, 1]; nullopt when outer is never positive.
+std::optional<double> shareOfDurationWherePositive(const Series& t, const SampleMargin& outer,
+                                                   const SampleMargin& inner);
 
 }  // namespace spacearm::sim

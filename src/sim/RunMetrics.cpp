@@ -92,18 +92,20 @@ RunMetrics computeRunMetrics(const Trace& tr, const MetricsContext& cx) {
   m.base_rotation_final = rot.empty() ? 0 : rot.back();
 
   const Series &dV = tr.column("dV"), &dVM = tr.column("dVM");
+  // Margins, linear between samples: how far max_j |S_j| is above delta, a rate above its
+  // threshold.
   auto outside = [&](std::size_t i) {
-    for (int k = 0; k < n; ++k)
-      if (std::abs((*S[k])[i]) > cx.delta) return true;
-    return false;
+    double s = 0;
+    for (int k = 0; k < n; ++k) s = std::max(s, std::abs((*S[k])[i]));
+    return s - cx.delta;
   };
-  m.time_outside_boundary_s = durationWhere(t, outside);
+  m.time_outside_boundary_s = durationWherePositive(t, outside);
   m.rise_threshold_V = cx.rise_per_second * peakAbs(tr.column("V"));
   m.rise_threshold_VM = cx.rise_per_second * peakAbs(tr.column("VM"));
-  m.dV_rising_share =
-      shareOfDurationWhere(t, outside, [&](std::size_t i) { return dV[i] > m.rise_threshold_V; });
-  m.dVM_rising_share =
-      shareOfDurationWhere(t, outside, [&](std::size_t i) { return dVM[i] > m.rise_threshold_VM; });
+  m.dV_rising_share = shareOfDurationWherePositive(
+      t, outside, [&](std::size_t i) { return dV[i] - m.rise_threshold_V; });
+  m.dVM_rising_share = shareOfDurationWherePositive(
+      t, outside, [&](std::size_t i) { return dVM[i] - m.rise_threshold_VM; });
   return m;
 }
 

@@ -204,22 +204,41 @@ TEST(Metrics, DisturbanceRecovery) {
   EXPECT_FALSE(recoveryTime(t, e, 41, 1e-3).has_value());
 }
 
-TEST(Metrics, DurationAndShareOfPredicates) {
+// Margins linear in t are positive for exactly their time, wherever the samples fall.
+TEST(Metrics, DurationAndShareOfPositiveMarginsAreExactForLines) {
   const double h = 1.0 / 64;
   const Series t = grid(0, h, 10 * 64);
-  const auto outer = [&](std::size_t i) { return t[i] >= 2 && t[i] <= 6; };
-  const auto inner = [&](std::size_t i) { return t[i] >= 5; };
-  // [2, 6] fully, plus half of each of the two intervals that straddle its ends.
-  EXPECT_NEAR(durationWhere(t, outer), 4 + h, 1e-12);
-  ASSERT_TRUE(shareOfDurationWhere(t, outer, inner).has_value());
-  EXPECT_NEAR(*shareOfDurationWhere(t, outer, inner), (1 + h) / (4 + h), 1e-12);
-  EXPECT_FALSE(shareOfDurationWhere(
-                   t, [](std::size_t) { return false; }, inner)
+  // 2 - |t - 4|: positive on (2, 6) (its kink at t = 4 is a sample); t - 5.1: on (5.1, 10].
+  const auto outer = [&](std::size_t i) { return 2 - std::abs(t[i] - 4); };
+  const auto inner = [&](std::size_t i) { return t[i] - 5.1; };
+  EXPECT_NEAR(durationWherePositive(t, outer), 4, 1e-12);
+  EXPECT_NEAR(durationWherePositive(t, inner), 4.9, 1e-12);
+  ASSERT_TRUE(shareOfDurationWherePositive(t, outer, inner).has_value());
+  EXPECT_NEAR(*shareOfDurationWherePositive(t, outer, inner), 0.9 / 4, 1e-12);
+  EXPECT_FALSE(shareOfDurationWherePositive(
+                   t, [](std::size_t) { return -1.0; }, inner)
                    .has_value());
-  EXPECT_NEAR(durationWhere(t, [](std::size_t) { return true; }), 10, 1e-12);
-  // Every interval has one end where "i odd" holds: half of each, half of the run.
-  EXPECT_NEAR(durationWhere(t, [](std::size_t i) { return i % 2 == 1; }), 5, 1e-12);
-  EXPECT_NEAR(durationWhere(t, [](std::size_t i) { return i == 0; }), h / 2, 1e-15);
+  EXPECT_NEAR(durationWherePositive(t, [](std::size_t) { return 1.0; }), 10, 1e-12);
+  // Zero is not positive: a margin that only touches 0, or is 0 throughout, holds nowhere.
+  EXPECT_EQ(durationWherePositive(t, [](std::size_t) { return 0.0; }), 0.0);
+  EXPECT_EQ(durationWherePositive(t, [&](std::size_t i) { return -std::abs(t[i] - 3); }), 0.0);
+  // Not a number holds nowhere either (the interval on each side of it).
+  EXPECT_NEAR(durationWherePositive(t, [](std::size_t i) { return i == 64 ? std::nan("") : 1.0; }),
+              10 - 2 * h, 1e-12);
+}
+
+// A curved margin: cos t - 1/2 is positive on [0, pi/3) and (5 pi/3, 7 pi/3) within [0, 10],
+// pi in all. The chord moves each of the three crossings by at most h^2 |g''| / (8 |g'|) =
+// h^2 0.5 / (8 sin(pi/3)): the error bound falls as h^2. (Counting an interval with one positive
+// end as half of it, the sample-counting rule, is off by up to h / 2 per crossing.)
+TEST(Metrics, DurationOfACurvedMarginConvergesAsTheSquareOfTheStep) {
+  for (const double h : {1.0 / 64, 1.0 / 128, 1.0 / 256}) {
+    const Series t = grid(0, h, static_cast<int>(10 / h));
+    const auto g = [&](std::size_t i) { return std::cos(t[i]) - 0.5; };
+    const double bound = 3 * h * h * 0.5 / (8 * std::sin(kPi / 3));
+    EXPECT_NEAR(durationWherePositive(t, g), kPi, bound) << "h = " << h;
+    EXPECT_GT(std::abs(durationWherePositive(t, g) - kPi), bound / 100) << "h = " << h;
+  }
 }
 
 }  // namespace

@@ -135,10 +135,8 @@ const std::vector<MetricToleranceEntry>& metricToleranceTable() {
        "a sum over control samples: a sign change that moves by one sample moves it"},
       {"time_outside_boundary_s",
        {1e-3, 1e-9},
-       "a sum over samples of |S| beyond the boundary layer: one sample in or out moves it"},
-      {"dV_rising_share",
-       {0, 1e-3},
-       "a share of the samples outside the boundary layer: one sample in or out moves it"},
+       "a time found between the integrator's steps: it moves with where they fall"},
+      {"dV_rising_share", {0, 1e-3}, "a share of such times: it moves with where the steps fall"},
       {"dVM_rising_share", {0, 1e-3}, "as dV_rising_share, for dV_M/dt"}};
   return table;
 }
