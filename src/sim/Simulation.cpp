@@ -177,16 +177,17 @@ class WorkLimits {
                                " integrator steps (max_steps; the solution may be stiff or "
                                "diverging)");
     const auto now = Clock::now();
+    // Progress first: a run stopped by its wall-time limit has said how far it got.
+    if (settings_.progress && now - last_progress_ > std::chrono::milliseconds(200)) {
+      last_progress_ = now;
+      settings_.progress(t);
+    }
     if (settings_.max_wall_seconds > 0 &&
         std::chrono::duration<double>(now - started_).count() > settings_.max_wall_seconds)
       throw std::runtime_error("stopped at t = " + formatNumber(t) + " s of " +
                                formatNumber(settings_.duration) +
                                " s: over the wall-time limit of " +
                                formatNumber(settings_.max_wall_seconds) + " s (--max-wall)");
-    if (settings_.progress && now - last_progress_ > std::chrono::milliseconds(200)) {
-      last_progress_ = now;
-      settings_.progress(t);
-    }
   }
 
  private:
