@@ -120,7 +120,10 @@ TEST(RunMetrics, UncertainModelStillSettlesAndMetricsUseTheFullRate) {
   EXPECT_GT(
       std::abs(exact.metrics->joints[0].peak_torque - uncertain.metrics->joints[0].peak_torque),
       0.1);
-  EXPECT_GT(exact.result.full_rate.rowCount(), 2 * exact.result.trace.rowCount());
+  // Every integrator step (as well as the output rows between them).
+  EXPECT_GT(exact.result.steps, 1000);
+  EXPECT_GT(exact.result.full_rate.rowCount(), exact.result.steps);
+  EXPECT_GT(exact.result.full_rate.rowCount(), exact.result.trace.rowCount());
   EXPECT_EQ(exact.result.full_rate.columns(), exact.result.trace.columns());
   // A closed-loop run writes the plant's columns, then the closed-loop ones.
   std::vector<std::string> columns = traceColumns(2);

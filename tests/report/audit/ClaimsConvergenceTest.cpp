@@ -1,6 +1,6 @@
-// The claims audit on converged numbers only: the paper's cases, shortened, at integrator
-// accuracies 1e-10 and 1e-12 give the same verdicts, and every metric the audit cites moves by
-// at most 1 % between them.
+// The claims audit on converged numbers only: the paper's cases, shortened, with their own
+// integrator (CPodes at 1e-10) and with RK-Merson at 1e-12 give the same verdicts, and every
+// metric the audit cites moves by at most 1 % between them.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,15 +17,19 @@ namespace {
 
 // The cases the claims read (each kind of case of the audit: exact and uncertain step, and
 // disturbance), half as long: the step cases over 20 s, the disturbance from 10 s of 20 s; the
-// controllers the claims name. Long enough that the verdicts are those of the full cases.
-std::vector<ReportCase> paperCases(double accuracy) {
+// controllers the claims name. Long enough that the verdicts are those of the full cases. With
+// `reference`, RK-Merson at 1e-12 in place of the files' integrator.
+std::vector<ReportCase> paperCases(bool reference) {
   std::vector<ReportCase> cases;
   for (const char* name : {"paper-step", "paper-step-uncertain", "paper-disturbance"}) {
     ReportCase rc;
     rc.scenario = scenario::embeddedScenario(name);
     scenario::Scenario& sc = rc.scenario;
     sc.run.duration = 20.0;
-    sc.run.integrator.accuracy = accuracy;
+    if (reference) {
+      sc.run.integrator.method = sim::IntegratorMethod::RungeKuttaMerson;
+      sc.run.integrator.accuracy = 1e-12;
+    }
     for (auto& joint : sc.disturbances)
       for (auto& step : joint) step.start = 10.0;
     for (const char* c : {"fsmpid", "smpid", "fsmpid-literal"})
@@ -46,8 +50,10 @@ void expectConverged(const std::optional<double>& a, const std::optional<double>
   if (a) expectConverged(*a, *b, what);
 }
 
-TEST(ClaimsConvergence, VerdictsAndCitedMetricsAreTheSameAtBothAccuracies) {
-  const std::vector<ReportCase> coarse_cases = paperCases(1e-10), fine_cases = paperCases(1e-12);
+TEST(ClaimsConvergence, VerdictsAndCitedMetricsAreThoseOfRkMersonAt1e12) {
+  const std::vector<ReportCase> coarse_cases = paperCases(false), fine_cases = paperCases(true);
+  ASSERT_EQ(coarse_cases.front().scenario.run.integrator.method, sim::IntegratorMethod::CPodes);
+  ASSERT_EQ(coarse_cases.front().scenario.run.integrator.accuracy, 1e-10);
   const std::vector<AuditedRun> coarse = auditedRuns(coarse_cases), fine = auditedRuns(fine_cases);
   ASSERT_EQ(coarse.size(), 9u);
   ASSERT_EQ(fine.size(), coarse.size());
