@@ -45,16 +45,19 @@ struct TuneOptions {
   std::string out;
   double max_wall = kDefaultMaxWall;
   double polish_share = 0.25;
-  double duration = 0;  // 0: the scenario's
-  double accuracy = 0;  // 0: the scenario's
-  std::string method;   // "": the scenario's
+  double duration = 0;         // 0: the scenario's
+  double accuracy = 0;         // 0: the scenario's
+  std::string method;          // "": the scenario's
+  double output_interval = 0;  // 0: the scenario's
 };
 
-// " --duration T --accuracy A" as given (empty without them).
+// " --duration T --accuracy A --method M --output-interval H" as given (empty without them).
 std::string horizonOptions(const TuneOptions& o) {
   return (o.duration > 0 ? " --duration " + sim::formatNumber(o.duration) : std::string()) +
          (o.accuracy > 0 ? " --accuracy " + sim::formatNumber(o.accuracy) : std::string()) +
-         (o.method.empty() ? std::string() : " --method " + o.method);
+         (o.method.empty() ? std::string() : " --method " + o.method) +
+         (o.output_interval > 0 ? " --output-interval " + sim::formatNumber(o.output_interval)
+                                : std::string());
 }
 
 // --alpha-range MIN,MAX: within the loader's range for alpha, MIN <= MAX.
@@ -134,6 +137,7 @@ int tuneGains(const TuneOptions& o) {
   t.seed = o.seed;
   t.duration = o.duration;
   t.accuracy = o.accuracy;
+  t.output_interval = o.output_interval;
   if (!o.method.empty()) {
     sim::IntegratorMethod m;
     if (!sim::parseIntegratorMethod(o.method, m))
@@ -178,10 +182,12 @@ int tuneGains(const TuneOptions& o) {
   }
   if (out.judged.run.duration != sc.run.duration ||
       out.judged.run.integrator.accuracy != sc.run.integrator.accuracy ||
-      out.judged.run.integrator.method != sc.run.integrator.method)
+      out.judged.run.integrator.method != sc.run.integrator.method ||
+      out.judged.run.output_interval != sc.run.output_interval)
     text << "; judged on the first " << sim::formatNumber(out.judged.run.duration)
          << " s at accuracy " << sim::formatNumber(out.judged.run.integrator.accuracy) << " ("
-         << sim::toString(out.judged.run.integrator.method) << ")";
+         << sim::toString(out.judged.run.integrator.method) << "), rows every "
+         << sim::formatNumber(out.judged.run.output_interval) << " s";
   text << "\n  centre: " << pointLine(centre, out.centre_metrics, c) << "\n";
   if (own != centre) text << "  scenario's: " << pointLine(own, out.own_metrics, c) << "\n";
   text << "  tuned:  " << pointLine(r.x, out.tuned_metrics, c) << "\n";
@@ -250,6 +256,11 @@ Action addTuneCommand(CLI::App& app) {
   cmd->add_option("--method", o->method,
                   "Judge each point with this integrator: rk-merson, rk-feldberg, rk3, cpodes, "
                   "verlet (default: the scenario's); the tuned scenario keeps its own");
+  cmd->add_option("--output-interval", o->output_interval,
+                  "Judge each point with trace rows this many seconds apart (default: the "
+                  "scenario's; the metrics come from every integrator step and these rows); the "
+                  "tuned scenario keeps its own")
+      ->check(CLI::Range(1e-6, 1e6));
   addMaxWallOption(*cmd, o->max_wall);
   addQuietOption(*cmd);
   return [o] { return tuneGains(*o); };

@@ -104,6 +104,12 @@ FixedGainOutcome tuneFixedGains(const scenario::Scenario& sc, const FixedGainTun
   if (t.duration > 0) judged.run.duration = std::min(t.duration, judged.run.duration);
   if (t.accuracy > 0) judged.run.integrator.accuracy = t.accuracy;
   if (t.method) judged.run.integrator.method = *t.method;
+  if (t.output_interval > 0) judged.run.output_interval = t.output_interval;
+  if (judged.run.duration / judged.run.output_interval > 1e6)
+    throw std::invalid_argument("--output-interval " +
+                                sim::formatNumber(judged.run.output_interval) +
+                                " s: more than a million rows over the judged " +
+                                sim::formatNumber(judged.run.duration) + " s");
 
   TuneProblem p;
   gainBox(sc, t, p.lower, p.upper);

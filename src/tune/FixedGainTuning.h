@@ -37,6 +37,9 @@ struct FixedGainTuning {
   // And with this integrator (none: the scenario's). An implicit one (cpodes) takes far fewer
   // steps where the law's high gains make the closed loop stiff.
   std::optional<sim::IntegratorMethod> method;
+  // And with trace rows this far apart (0: the scenario's). The metrics are made from every step
+  // and these rows, so coarser rows cost less and move them little.
+  double output_interval = 0;
   double max_wall = 600;  // per run, s
   // Run the centre, own and tuned points again after the search for their metrics.
   bool rerun_points = true;

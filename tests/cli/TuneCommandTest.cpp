@@ -116,8 +116,9 @@ TEST(TuneCommand, IsDeterministic) {
   EXPECT_NE(tuned(a), tuned(c)) << a.out << c.out;
 }
 
-// --duration and --accuracy judge each point on a shorter, coarser run: the same search as on a
-// file with that duration and accuracy, while the tuned file keeps the case's own.
+// --duration, --accuracy and --output-interval judge each point on a shorter, coarser run: the
+// same search as on a file with that duration, accuracy and output interval, while the tuned
+// file keeps the case's own.
 TEST(TuneCommand, JudgesOnTheHorizonAndAccuracyAsked) {
   const fs::path dir = freshDir("tune", "horizon");
   std::string text = readFile(kCase);
@@ -126,11 +127,13 @@ TEST(TuneCommand, JudgesOnTheHorizonAndAccuracyAsked) {
   };
   replace("duration = 3.0", "duration = 1.5");
   replace("accuracy = 1e-9", "accuracy = 1e-7");
+  replace("output_interval = 0.02", "output_interval = 0.1");
   const fs::path shorter = dir / "tune-pid-step.toml";  // the same name: the same labels
   std::ofstream(shorter) << text;
   const std::string args = " --controller pid --limit 'overshoot_pct<=19' --evaluations 20 --out ";
-  const Result a = spacearm("tune '" + kCase + "' --duration 1.5 --accuracy 1e-7" + args + "'" +
-                            (dir / "a.toml").string() + "'");
+  const Result a =
+      spacearm("tune '" + kCase + "' --duration 1.5 --accuracy 1e-7 --output-interval 0.1" + args +
+               "'" + (dir / "a.toml").string() + "'");
   const Result b =
       spacearm("tune '" + shorter.string() + "'" + args + "'" + (dir / "b.toml").string() + "'");
   ASSERT_EQ(a.status, 0) << a.out;
@@ -141,10 +144,19 @@ TEST(TuneCommand, JudgesOnTheHorizonAndAccuracyAsked) {
   };
   EXPECT_EQ(from(a, "tuned:"), from(b, "tuned:"));
   EXPECT_EQ(from(a, "centre:"), from(b, "centre:"));
-  EXPECT_NE(a.out.find("judged on the first 1.5 s at accuracy 1e-07"), std::string::npos) << a.out;
+  EXPECT_NE(a.out.find("judged on the first 1.5 s at accuracy 1e-07 (rk-merson), rows every 0.1 s"),
+            std::string::npos)
+      << a.out;
+  // Judged on other rows, the search's points are not quite the same.
+  const Result c = spacearm("tune '" + kCase + "' --duration 1.5 --accuracy 1e-7" + args + "'" +
+                            (dir / "c.toml").string() + "'");
+  ASSERT_EQ(c.status, 0) << c.out;
+  EXPECT_NE(from(a, "centre:"), from(c, "centre:"));
   const std::string tuned = readFile(dir / "a.toml");
   EXPECT_NE(tuned.find("duration = 3.0"), std::string::npos) << tuned;
-  EXPECT_NE(tuned.find("--duration 1.5 --accuracy 1e-07"), std::string::npos) << tuned;
+  EXPECT_NE(tuned.find("output_interval = 0.02"), std::string::npos) << tuned;
+  EXPECT_NE(tuned.find("--duration 1.5 --accuracy 1e-07 --output-interval 0.1"), std::string::npos)
+      << tuned;
 }
 
 // The default file: tuned-<case>-<controller>.toml in the working folder.
@@ -190,6 +202,8 @@ TEST(TuneCommand, RefusesBadInputNamingTheOption) {
        "(got 'euler')"},
       {"--polish-share 0.99", "--polish-share"},
       {"--duration 0", "--duration"},
+      {"--output-interval 0", "--output-interval"},
+      {"--output-interval 1e-6", "--output-interval 1e-06 s: more than a million rows"},
   };
   for (const auto& [args, message] : cases) {
     const Result r = spacearm("tune '" + kCase + "' " + args + out);

@@ -87,6 +87,9 @@ std::string tuneCommand(const CaseTuning& t) {
          limits + " --duration " + sim::formatNumber(t.judged_duration) + " --accuracy " +
          sim::formatNumber(t.tuning.accuracy) +
          (t.tuning.method ? " --method " + sim::toString(*t.tuning.method) : std::string()) +
+         (t.tuning.output_interval > 0
+              ? " --output-interval " + sim::formatNumber(t.tuning.output_interval)
+              : std::string()) +
          " --evaluations " + std::to_string(t.tuning.evaluations) + " --polish-share " +
          sim::formatNumber(t.tuning.polish_share) + " --seed " + std::to_string(t.tuning.seed);
 }

@@ -45,6 +45,11 @@ tune::FixedGainTuning caseTuning(const scenario::Scenario& sc, const RobustnessS
   // Implicit: smpid's closed loop is stiff (RK-Merson's steps are set by stability, about 50 per
   // second at any accuracy); CPodes takes a quarter of them for the same IAE to 1e-5.
   t.method = s.tune_method;
+  // Rows 0.2 s apart, where the cases' own are 0.02 s: the metrics come from every step and the
+  // rows, and the steps are closer than 0.2 s where anything happens (IAE of smpid and pid on
+  // the three cases within 2e-5 relative, peak torque equal, at 0.92 of the default report's
+  // CPU; docs/robustness.md).
+  t.output_interval = s.tune_output_interval;
   t.max_wall = sc.run.max_wall_seconds;
   // The report reruns the tuned gains on the whole case; the judged reruns would be spent twice.
   t.rerun_points = false;

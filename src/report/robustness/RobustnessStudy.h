@@ -26,6 +26,7 @@ struct RobustnessSettings {
   // last reference edge or disturbance start (the responses to all of them, not the long rest).
   double tune_accuracy = 1e-8;
   sim::IntegratorMethod tune_method = sim::IntegratorMethod::CPodes;
+  double tune_output_interval = 0.2;  // s, the judged runs' trace rows
   double tune_tail = 10;
   // Only the cases that simulate the paper's Table 4 system are tuned (the paper's claims are on
   // it); false: every case tunedCase takes.
