@@ -292,20 +292,28 @@ void OffscreenContext::restoreDepth() {
   gl_->BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
 }
 
-const std::uint8_t* OffscreenContext::resolveAndReadBottomUp() {
+void OffscreenContext::resolve() {
   const detail::GlApi& gl = *gl_;
   if (resolveFbo_ != 0) {
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_);
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_);
     gl.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
                        GL_NEAREST);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
   }
+}
+
+const std::uint8_t* OffscreenContext::readRows(int first, int count) {
+  if (first < 0 || count < 0 || first + count > height_)
+    throw RenderError("OSMesa offscreen context: rows " + std::to_string(first) + " to " +
+                      std::to_string(first + count) + " are outside the frame");
+  const detail::GlApi& gl = *gl_;
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_ != 0 ? resolveFbo_ : drawFbo_);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  // Kept between frames and not cleared: glReadPixels writes every byte.
-  readBuffer_.resize(static_cast<std::size_t>(width_) * height_ * 4);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, readBuffer_.data());
+  // Kept between reads and not cleared: glReadPixels writes every byte.
+  readBuffer_.resize(static_cast<std::size_t>(width_) * count * 4);
+  glReadPixels(0, first, width_, count, GL_RGBA, GL_UNSIGNED_BYTE, readBuffer_.data());
   const GLenum err = glGetError();
   gl.BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
   if (err != GL_NO_ERROR) {
@@ -316,7 +324,8 @@ const std::uint8_t* OffscreenContext::resolveAndReadBottomUp() {
 }
 
 raster::Image OffscreenContext::resolveAndRead() {
-  const std::uint8_t* pixels = resolveAndReadBottomUp();
+  resolve();
+  const std::uint8_t* pixels = readRows(0, height_);
   // GL's rows run bottom-up.
   const std::size_t rowBytes = static_cast<std::size_t>(width_) * 4;
   raster::Image out(width_, height_);

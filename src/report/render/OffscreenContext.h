@@ -56,9 +56,12 @@ class OffscreenContext {
 
   // Resolves the frame of the draw framebuffer and reads it back, top row first.
   raster::Image resolveAndRead();
-  // The same as GL gives it: width() x height() RGBA pixels, bottom row first, in a buffer the
-  // context keeps (valid until its next read or resize). For a caller that copies them anyway.
-  const std::uint8_t* resolveAndReadBottomUp();
+  // The same in parts, for a caller that copies the pixels anyway: resolve() once, then
+  // readRows(first, count) for GL rows [first, first + count) (counted from the bottom), each
+  // width() RGBA pixels, bottom row first, in a buffer the context keeps (valid until its next
+  // read): a band at a time, so that no whole frame is held twice.
+  void resolve();
+  const std::uint8_t* readRows(int first, int count);
 
   // Saves / restores the frame's depth in the draw framebuffer (same sample count). The first
   // save makes the copy's framebuffer (RenderError when it cannot).
@@ -87,7 +90,7 @@ class OffscreenContext {
   int bufferWidth_, bufferHeight_;        // of the framebuffers, at least the frame's
   void* context_ = nullptr;               // OSMesaContext
   std::vector<std::uint8_t> dummy_;       // OSMesa's own (unused) colour buffer
-  std::vector<std::uint8_t> readBuffer_;  // the last read-back, bottom row first
+  std::vector<std::uint8_t> readBuffer_;  // the last rows read, bottom row first
   std::unique_ptr<detail::GlApi> gl_;
   unsigned drawFbo_ = 0, drawColor_ = 0, drawDepth_ = 0;
   unsigned resolveFbo_ = 0, resolveColor_ = 0;
