@@ -59,6 +59,16 @@ void closedLoopRun(benchmark::State& state) {
 }
 BENCHMARK(closedLoopRun)->Unit(benchmark::kMillisecond);
 
+// The same with the case's own settings, as the report runs it (CPodes at 1e-10, 40 s, 0.02 s
+// rows interpolated between steps).
+void closedLoopRunAsFiled(benchmark::State& state) {
+  const scenario::Scenario sc = scenario::embeddedScenario("paper-step");
+  long steps = 0;
+  for (auto _ : state) steps += scenario::runController(sc, "fsmpid").result.steps;
+  report(state, steps, sc.run.duration);
+}
+BENCHMARK(closedLoopRunAsFiled)->Unit(benchmark::kMillisecond);
+
 // The plant alone on the closed loop's own motion: the torques fsmpid applied (recorded at every
 // integrator step), replayed open loop by cubic Hermite interpolation, so that the integrator
 // meets the same trajectory, at the same accuracy.

@@ -29,7 +29,8 @@ row() {  # what, value, then the figures of best
   printf '| %s | %s | %s s | %s s |\n' "$1" "$2" "$3" "$4"
 }
 
-# A planar chain of n links on a free-floating base, a step on every joint, fsmpid.
+# A planar chain of n links on a free-floating base, a step on every joint, fsmpid, with the
+# paper files' integrator settings.
 chain() {
   local n="$1" f="$WORK/chain-$1.toml"
   {
@@ -39,6 +40,7 @@ chain() {
     echo "output_interval = 0.02"
     echo 'controllers = ["fsmpid"]'
     echo '[integrator]'
+    echo 'method = "cpodes"'
     echo 'accuracy = 1e-10'
     echo 'interpolate_output = true'
     echo '[[system.body]]'
