@@ -60,6 +60,19 @@ execute_process(COMMAND git -C ${CMAKE_CURRENT_SOURCE_DIR} rev-parse --short=12 
 if(NOT git_result EQUAL 0)
   set(SPACEARM_COMMIT "unknown")
 endif()
+# Configured again when HEAD moves (a commit, a checkout, a reset: git writes HEAD or its
+# reflog), so that an incremental build's provenance names its own commit; only the file that
+# prints it is compiled again.
+execute_process(COMMAND git -C ${CMAKE_CURRENT_SOURCE_DIR} rev-parse --absolute-git-dir
+                OUTPUT_VARIABLE git_dir OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET
+                RESULT_VARIABLE git_dir_result)
+if(git_dir_result EQUAL 0)
+  foreach(moves_with_head ${git_dir}/HEAD ${git_dir}/logs/HEAD)
+    if(EXISTS ${moves_with_head})
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${moves_with_head})
+    endif()
+  endforeach()
+endif()
 add_subdirectory(src)
 
 if(SPACEARM_FUZZ)

@@ -47,7 +47,6 @@ target_link_libraries(spacearm_report
          nlohmann_json::nlohmann_json
   PRIVATE spacearm_files spacearm_resources PkgConfig::Cairo PkgConfig::WebP
           tomlplusplus::tomlplusplus kainjow::mustache spacearm_warnings)
-target_compile_definitions(spacearm_report PRIVATE
-  SPACEARM_VERSION="${PROJECT_VERSION}"
-  SPACEARM_COMMIT="${SPACEARM_COMMIT}"
-  SPACEARM_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+# On the one file that prints them: a new commit compiles it alone again.
+set_source_files_properties(audit/Provenance.cpp PROPERTIES COMPILE_DEFINITIONS
+  "SPACEARM_VERSION=\"${PROJECT_VERSION}\";SPACEARM_COMMIT=\"${SPACEARM_COMMIT}\";SPACEARM_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\"")
