@@ -47,6 +47,7 @@ target_link_libraries(spacearm_report
          nlohmann_json::nlohmann_json
   PRIVATE spacearm_files spacearm_resources PkgConfig::Cairo PkgConfig::WebP
           tomlplusplus::tomlplusplus kainjow::mustache spacearm_warnings)
-# On the one file that prints them: a new commit compiles it alone again.
-set_source_files_properties(audit/Provenance.cpp PROPERTIES COMPILE_DEFINITIONS
-  "SPACEARM_VERSION=\"${PROJECT_VERSION}\";SPACEARM_COMMIT=\"${SPACEARM_COMMIT}\";SPACEARM_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\"")
+# The version, commit and build type in a generated file of their own (rewritten only when they
+# change): a new commit compiles it alone again.
+configure_file(audit/BuildInfo.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/BuildInfo.cpp @ONLY)
+target_sources(spacearm_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/BuildInfo.cpp)

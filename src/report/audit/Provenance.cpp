@@ -11,20 +11,12 @@
 
 #include <string>
 
-#ifndef SPACEARM_VERSION
-#define SPACEARM_VERSION "unknown"
-#endif
-#ifndef SPACEARM_COMMIT
-#define SPACEARM_COMMIT "unknown"
-#endif
-#ifndef SPACEARM_BUILD_TYPE
-#define SPACEARM_BUILD_TYPE "unknown"
-#endif
+#include "report/audit/BuildInfo.h"
 
 namespace spacearm::report {
 
 std::string versionLine() {
-  return std::string("spacearm ") + SPACEARM_VERSION + " (commit " + SPACEARM_COMMIT + ")";
+  return std::string("spacearm ") + kBuildVersion + " (commit " + kBuildCommit + ")";
 }
 
 nlohmann::json provenance() {
@@ -53,9 +45,9 @@ nlohmann::json provenance() {
   deps.push_back(dep("nlohmann-json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
                                           std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
                                           std::to_string(NLOHMANN_JSON_VERSION_PATCH)));
-  return {{"version", SPACEARM_VERSION},
-          {"commit", SPACEARM_COMMIT},
-          {"build", SPACEARM_BUILD_TYPE},
+  return {{"version", kBuildVersion},
+          {"commit", kBuildCommit},
+          {"build", kBuildType},
           {"dependencies", deps}};
 }
 
