@@ -1,7 +1,8 @@
-# One folder a layer. A layer links only layers before it in the order model, plant, control,
+# One folder a layer. A layer links only layers before it in the order base, model, plant, control,
 # sim, scenario (its runController drives sim/), sweep, report, cli; tune/ links none of them
 # (the command gives it its runs). scenario/ is added before sim/
 # below; that is harmless, as CMake resolves target links only after reading every folder.
+add_subdirectory(base)      # bounded input files, shell/terminal/CSV quoting (no domain)
 add_subdirectory(model)     # Table 4 parameters, Eq. (11), the DEM's M', C', M*, C* (Eigen)
 add_subdirectory(plant)     # Simbody builders of the free-floating system and the DEM
 add_subdirectory(control)   # fuzzy gain scheduler, sliding-mode-PID law, baselines

@@ -10,6 +10,7 @@ function(spacearm_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${ARG_PROPERTIES})
 endfunction()
 
+add_subdirectory(base)
 add_subdirectory(model)
 add_subdirectory(plant)
 add_subdirectory(control)
