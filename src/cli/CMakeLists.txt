@@ -2,7 +2,7 @@
 # The output folder's staging, on its own so that its tests can drive it directly.
 add_library(spacearm_output OutputStaging.cpp)
 target_include_directories(spacearm_output PUBLIC ${SPACEARM_SOURCE_DIR}/src)
-target_link_libraries(spacearm_output PRIVATE spacearm_warnings)
+target_link_libraries(spacearm_output PRIVATE spacearm_base spacearm_warnings)
 
 add_executable(spacearm main.cpp CommonOptions.cpp DemCommand.cpp RunCommand.cpp ScenarioSource.cpp
   FuzzyCommand.cpp ReportCommand.cpp ShowCommand.cpp CompareCommand.cpp

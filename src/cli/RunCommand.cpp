@@ -13,7 +13,7 @@
 #include "cli/ScenarioSource.h"
 #include "report/MetricsJson.h"
 #include "report/audit/Provenance.h"
-#include "report/audit/Sha256.h"
+#include "base/Sha256.h"
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioRun.h"
 #include "scenario/ScenarioWriter.h"
@@ -118,7 +118,7 @@ int runCase(scenario::Scenario sc, OutputStaging& staging, const std::filesystem
             Summary& summary) {
   int failed = 0;
   summary.scenarios.push_back(
-      {{"name", sc.name}, {"source", sc.source}, {"sha256", report::sha256Hex(scenarioText(sc))}});
+      {{"name", sc.name}, {"source", sc.source}, {"sha256", base::sha256Hex(scenarioText(sc))}});
   staging.write(base / "scenario.toml", scenario::resolvedScenarioToml(sc));
   sc.run.max_wall_seconds = max_wall;
   for (const std::string& controller : sc.controllers) {

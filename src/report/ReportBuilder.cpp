@@ -19,7 +19,7 @@
 #include "report/audit/Claims.h"
 #include "report/audit/Provenance.h"
 #include "report/audit/Readings.h"
-#include "report/audit/Sha256.h"
+#include "base/Sha256.h"
 #include "report/figures/FigureSlots.h"
 #include "report/figures/FuzzyFigures.h"
 #include "report/figures/ModelFigures.h"
@@ -337,13 +337,13 @@ CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder, const
   const scenario::Scenario& sc = rc.scenario;
   const fs::path case_dir = dir / folder;
   out.scenario =
-      nlohmann::json({{"name", sc.name}, {"source", sc.source}, {"sha256", sha256Hex(rc.toml)}});
+      nlohmann::json({{"name", sc.name}, {"source", sc.source}, {"sha256", base::sha256Hex(rc.toml)}});
   // The arm's URDF is part of the input: its own hash beside the scenario's.
   if (sc.urdf)
-    out.scenario["urdf"] = {{"source", sc.urdf->source}, {"sha256", sha256Hex(sc.urdf->text)}};
+    out.scenario["urdf"] = {{"source", sc.urdf->source}, {"sha256", base::sha256Hex(sc.urdf->text)}};
   if (sc.estimate_urdf)
     out.scenario["estimate_urdf"] = {{"source", sc.estimate_urdf->source},
-                                     {"sha256", sha256Hex(sc.estimate_urdf->text)}};
+                                     {"sha256", base::sha256Hex(sc.estimate_urdf->text)}};
   const std::vector<std::string> joints = jointKeys(sc.system.armLinkCount());
   nlohmann::json case_runs = nlohmann::json::array(), index_runs = nlohmann::json::array();
   std::vector<LabeledTrace> labeled;

@@ -9,7 +9,7 @@ add_subdirectory(compare)
 spacearm_add_test(report_test
   SOURCES figures/RunFiguresTest.cpp frames/ArmFramesTest.cpp frames/FilmstripInstantsTest.cpp
           ScenarioSectionTest.cpp SectionPartsTest.cpp pages/PagesTest.cpp pages/FigureContextTest.cpp
-          audit/ClaimsTest.cpp audit/ClaimsConvergenceTest.cpp audit/Sha256Test.cpp
+          audit/ClaimsTest.cpp audit/ClaimsConvergenceTest.cpp 
           audit/RobustnessClaimsTest.cpp robustness/GainComparisonTest.cpp
           robustness/RobustnessStudyTest.cpp
   LIBS spacearm_report spacearm_files spacearm_resources)

@@ -3,7 +3,7 @@
 
 #include "report/FormatVersion.h"
 #include "report/audit/Provenance.h"
-#include "report/audit/Sha256.h"
+#include "base/Sha256.h"
 #include "sim/Trace.h"
 
 namespace spacearm::report {
@@ -28,7 +28,7 @@ sweep::SweepMeta sweepMeta(const scenario::Scenario& sc, const std::string& scen
           {"spacearm_commit", program["commit"].get<std::string>()},
           {"scenario_name", sc.name},
           {"scenario_source", sc.source},
-          {"scenario_sha256", sha256Hex(scenario_text)},
+          {"scenario_sha256", base::sha256Hex(scenario_text)},
           {"controllers", joined(controllers)},
           {"runs", std::to_string(s.runs)},
           {"spread", sim::formatNumber(s.spread)},

@@ -1,11 +1,11 @@
 // A plain SHA-256: small, and not worth a crypto library for hashing a few scenario files.
-#include "report/audit/Sha256.h"
+#include "base/Sha256.h"
 
 #include <array>
 #include <cstdint>
 #include <vector>
 
-namespace spacearm::report {
+namespace spacearm::base {
 
 namespace {
 constexpr std::array<std::uint32_t, 64> kK = {
@@ -68,4 +68,4 @@ std::string sha256Hex(std::string_view bytes) {
   return out;
 }
 
-}  // namespace spacearm::report
+}  // namespace spacearm::base

@@ -1,9 +1,9 @@
 // SHA-256 against the FIPS 180-4 / NIST example vectors.
-#include "report/audit/Sha256.h"
+#include "base/Sha256.h"
 
 #include <gtest/gtest.h>
 
-namespace spacearm::report {
+namespace spacearm::base {
 namespace {
 
 TEST(Sha256, NistVectors) {
@@ -16,4 +16,4 @@ TEST(Sha256, NistVectors) {
 }
 
 }  // namespace
-}  // namespace spacearm::report
+}  // namespace spacearm::base

@@ -4,8 +4,8 @@
 #include <string>
 #include <string_view>
 
-namespace spacearm::report {
+namespace spacearm::base {
 
 std::string sha256Hex(std::string_view bytes);
 
-}  // namespace spacearm::report
+}  // namespace spacearm::base
