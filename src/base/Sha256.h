@@ -1,4 +1,4 @@
-// SHA-256 (FIPS 180-4) of a byte string, as 64 hex digits: the scenario hashes of the provenance.
+// SHA-256 (FIPS 180-4) of a byte string, as 64 hex digits: provenance and the output manifest.
 #pragma once
 
 #include <string>
