@@ -1,10 +1,11 @@
 // The temporary beside the target, written, closed and renamed; removed on every failure.
 #include "report/files/AtomicFile.h"
 
+#include "base/CheckedWrite.h"
+
 #include <unistd.h>
 
 #include <atomic>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -32,19 +33,7 @@ void removeQuietly(const fs::path& p) {
 
 void writeFileAtomic(const fs::path& path, std::string_view bytes) {
   const fs::path tmp = temporaryBeside(path);
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) {
-      removeQuietly(tmp);
-      throw std::runtime_error("cannot create " + tmp.string());
-    }
-    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    f.close();
-    if (!f) {
-      removeQuietly(tmp);
-      throw std::runtime_error("cannot write " + tmp.string());
-    }
-  }
+  base::writeWholeFile(tmp, bytes, base::Durability::kClosed, path);
   std::error_code ec;
   fs::rename(tmp, path, ec);
   if (ec) {

@@ -93,7 +93,14 @@ TEST(AtomicFile, AFailedWriteLeavesTheOldFileAndNoTemporary) {
   const std::string big(1 << 20, 'x');
   {
     FileSizeLimit limit(4096);
-    EXPECT_THROW(writeFileAtomic(p, big), std::runtime_error);
+    std::string message;
+    try {
+      writeFileAtomic(p, big);
+    } catch (const std::runtime_error& e) {
+      message = e.what();
+    }
+    // The file it stands for, and the OS's reason.
+    EXPECT_EQ(message, "cannot write " + p.string() + ": File too large");
   }
   EXPECT_EQ(slurp(p), "{\"old\": true}\n");
   EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"summary.json"});
