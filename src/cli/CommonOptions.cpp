@@ -5,6 +5,7 @@
 #include <iostream>
 #include <streambuf>
 
+#include "base/QuotedText.h"
 #include "scenario/EmbeddedScenarios.h"
 
 namespace spacearm::cli {
@@ -23,7 +24,7 @@ CLI::Validator between(double lo, double hi, const std::string& what) {
           used = 0;
         }
         if (used != s.size() || !std::isfinite(x) || x < lo || x > hi)
-          return "must be " + what + " (got '" + s + "')";
+          return "must be " + what + " (got '" + base::terminalSafe(s) + "')";
         return "";
       },
       what);
@@ -78,6 +79,29 @@ void addMaxWallOption(CLI::App& cmd, double& max_wall) {
                  "Wall-time limit of each run in seconds, after which it is reported as failed "
                  "(default: 600)")
       ->check(between(0.001, 1e7, "a number of seconds from 0.001 to 1e7"));
+}
+
+void checkEveryNumber(CLI::App& app) {
+  for (CLI::Option* opt : app.get_options()) {
+    const std::string type = opt->get_type_name();
+    if (type.rfind("FLOAT", 0) != 0 && type.rfind("INT", 0) != 0 && type.rfind("UINT", 0) != 0)
+      continue;
+    opt->check(CLI::Validator(
+        [](std::string& s) -> std::string {
+          std::size_t used = 0;
+          double x = 0;
+          try {
+            x = std::stod(s, &used);
+          } catch (...) {
+            used = 0;
+          }
+          if (used != s.size() || !std::isfinite(x))
+            return "must be a finite number (got '" + base::terminalSafe(s) + "')";
+          return "";
+        },
+        "", "finite"));
+  }
+  for (CLI::App* sub : app.get_subcommands({})) checkEveryNumber(*sub);
 }
 
 void addScenarioOptions(CLI::App& cmd, std::string& file, std::string& embedded_case) {

@@ -24,6 +24,11 @@ bool quiet();
 // Where progress and info lines go: stderr, or nowhere under --quiet.
 std::ostream& info();
 
+// Every numeric option of `app` and its subcommands (CLI11's type FLOAT, INT or UINT, one value
+// or several) refuses NaN, infinities and what does not read as a number whole, naming the
+// option; an option's own range check comes on top. Called once, after every option is added.
+void checkEveryNumber(CLI::App& app);
+
 // One scenario: a file (positional), or an embedded case by name (--case NAME).
 void addScenarioOptions(CLI::App& cmd, std::string& file, std::string& embedded_case);
 

@@ -34,7 +34,9 @@ int compare(const CompareOptions& o) {
     // The output folder is checked before the work, and replaced only when it is done.
     std::unique_ptr<OutputStaging> staging;
     if (!o.out.empty())
-      staging = std::make_unique<OutputStaging>(o.out, cmp::comparisonEntries(), o.force);
+      staging = std::make_unique<OutputStaging>(
+          o.out, cmp::comparisonEntries(), o.force,
+          std::vector<std::filesystem::path>{o.baseline, o.changed});
     const cmp::Comparison c = cmp::compareReports(o.baseline, o.changed, tolerances);
     if (staging) {
       for (const auto& [path, bytes] : cmp::comparisonFiles(c)) staging->write(path, bytes);
@@ -72,7 +74,7 @@ Action addCompareCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--tolerances", o->tolerances_file,
                   "A TOML file of tolerances per metric, trace column and for images");
-  cmd->add_flag("--quiet", o->quiet, "Print nothing; the exit status says it");
+  cmd->add_flag("--quiet,-q", o->quiet, "Print nothing; the exit status says it");
   return [o] { return compare(*o); };
 }
 

@@ -136,7 +136,8 @@ int mergeCommand(const MergeOptions& o) {
   // Everything is read and checked before the output folder is touched.
   const sweep::SweepData data = merged(o.parts);
   const bool csv = csvFormat(o.format);
-  OutputStaging staging(o.out, sweepEntries(true, csv), o.force);
+  OutputStaging staging(o.out, sweepEntries(true, csv), o.force,
+                        std::vector<std::filesystem::path>(o.parts.begin(), o.parts.end()));
   writeSweepOutput(staging, data, true, csv);
   staging.commit();
   if (!quiet())

@@ -140,8 +140,7 @@ OutputManifest parseManifest(const std::string& text, const fs::path& file) {
                       "entries but not what they held, so they cannot be told from files of "
                       "yours; move what you want to keep out of the folder and remove it (or "
                       "choose another --out)");
-  if (line != kHeader)
-    badLine(file, 1, "the first line is not \"" + std::string(kHeader) + "\"");
+  if (line != kHeader) badLine(file, 1, "the first line is not \"" + std::string(kHeader) + "\"");
   OutputManifest m;
   while (std::getline(in, line)) {
     ++n;
@@ -191,7 +190,8 @@ bool entryIsAsWritten(const fs::path& root, const std::string& top, const Output
     const std::string rel = todo.back();
     todo.pop_back();
     const auto it = m.items.find(rel);
-    if (it == m.items.end()) return fail("'" + base::terminalSafe(rel) + "' was not written by spacearm");
+    if (it == m.items.end())
+      return fail("'" + base::terminalSafe(rel) + "' was not written by spacearm");
     const Found f = lstatOf(root / rel);
     if (!f.exists) continue;
     if (it->second.folder) {

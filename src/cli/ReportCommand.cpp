@@ -137,7 +137,8 @@ int makeReport(const ReportOptions& o) {
   }
   std::vector<std::string> entries = scenario::reservedCaseNames();
   for (const auto& c : cases) entries.push_back(c.scenario.name);
-  OutputStaging staging(o.out, entries, o.force);
+  OutputStaging staging(o.out, entries, o.force,
+                        std::vector<std::filesystem::path>(o.files.begin(), o.files.end()));
 
   report::ReportRunSettings settings;
   const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));

@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 
+#include "base/Sha256.h"
 #include "cli/Commands.h"
 #include "cli/CommonOptions.h"
 #include "cli/OutputStaging.h"
@@ -13,7 +14,6 @@
 #include "cli/ScenarioSource.h"
 #include "report/MetricsJson.h"
 #include "report/audit/Provenance.h"
-#include "base/Sha256.h"
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioRun.h"
 #include "scenario/ScenarioWriter.h"
@@ -162,7 +162,7 @@ int run(const RunOptions& o) {
     else
       for (const auto& sc : scenarios) entries.push_back(sc.name);
     entries.push_back("summary.json");
-    OutputStaging staging(o.out, entries, o.force);
+    OutputStaging staging(o.out, entries, o.force, {std::filesystem::path(o.file)});
     Summary summary;
     for (const auto& sc : scenarios)
       failed += runCase(sc, staging, one_case ? "" : sc.name, o.out, o.max_wall, progress, summary);

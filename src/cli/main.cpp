@@ -2,8 +2,11 @@
 #include <malloc.h>
 
 #include <iostream>
+#include <sstream>
 
+#include "base/QuotedText.h"
 #include "cli/Commands.h"
+#include "cli/CommonOptions.h"
 #include "cli/OutputStaging.h"
 #include "report/audit/Provenance.h"
 #include "scenario/ScenarioError.h"
@@ -54,6 +57,7 @@ int main(int argc, char** argv) {
   auto* help = app.add_subcommand("help", "Print the help of spacearm, or of one command");
   std::string help_topic;
   help->add_option("command", help_topic, "The command (" + commandList() + ")");
+  spacearm::cli::checkEveryNumber(app);
 
   // What CLI11 would answer with "A subcommand is required": name what is wrong instead.
   if (argc < 2) {
@@ -75,7 +79,16 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    // CLI11 echoes the values it refuses: escaped, like every other message.
+    std::ostringstream out, err;
+    app.exit(e, out, err);
+    std::cout << out.str();
+    const std::string text = err.str();
+    for (std::size_t start = 0, nl; start < text.size(); start = nl + 1) {
+      nl = text.find('\n', start);
+      if (nl == std::string::npos) nl = text.size();
+      std::cerr << spacearm::base::terminalSafe(text.substr(start, nl - start)) << "\n";
+    }
     return 2;
   }
   try {
@@ -106,14 +119,18 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("sweep")) return sweep();
     if (app.got_subcommand("merge")) return merge();
     if (app.got_subcommand("tune")) return tune();
-  } catch (const spacearm::scenario::ScenarioError& e) {
-    std::cerr << "spacearm: " << e.what() << "\n";
-    return 2;
-  } catch (const spacearm::cli::OutputError& e) {
-    std::cerr << "spacearm: " << e.what() << "\n";
-    return 2;
   } catch (const std::exception& e) {
-    std::cerr << "spacearm: " << e.what() << "\n";
+    // Scenario errors, refused output folders and every other failure: one line each, with
+    // what came from the user's files escaped (no escape sequence reaches the terminal).
+    const std::string text = e.what();
+    std::cerr << "spacearm: ";
+    for (std::size_t start = 0, nl; start <= text.size(); start = nl + 1) {
+      nl = text.find('\n', start);
+      if (nl == std::string::npos) nl = text.size();
+      std::cerr << (start ? "\n" : "")
+                << spacearm::base::terminalSafe(text.substr(start, nl - start));
+    }
+    std::cerr << "\n";
     return 2;
   }
   return 2;

@@ -1,7 +1,11 @@
+# A preloaded library that kills spacearm at its N-th rename (the commit's steps).
+add_library(kill_at_rename MODULE KillAtRename.cpp)
+target_link_libraries(kill_at_rename PRIVATE ${CMAKE_DL_LIBS})
 spacearm_add_test(cli_test SOURCES CliTest.cpp CommandLineTest.cpp OutputSafetyTest.cpp
   QuietOptionTest.cpp
   LIBS nlohmann_json::nlohmann_json)
-add_dependencies(cli_test spacearm)
+add_dependencies(cli_test spacearm kill_at_rename)
+target_compile_definitions(cli_test PRIVATE KILL_AT_RENAME_LIB="$<TARGET_FILE:kill_at_rename>")
 
 # The end-to-end report tests read two reports of one short case, made once by a fixture (two
 # processes, --jobs 2 and --jobs 1) instead of once per test process.
@@ -112,3 +116,6 @@ add_dependencies(tune_command_test spacearm)
 spacearm_add_test(report_robustness_test SOURCES ReportRobustnessTest.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(report_robustness_test spacearm)
+
+# The output staging driven directly (forged markers, concurrency, a full tmpfs when root).
+spacearm_add_test(output_staging_test SOURCES OutputStagingTest.cpp LIBS spacearm_output)

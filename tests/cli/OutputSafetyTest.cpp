@@ -13,6 +13,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 #include "cli/Spacearm.h"
@@ -167,27 +168,87 @@ TEST(OutputSafety, EveryBadScenarioFileLeavesThePreviousOutput) {
   EXPECT_TRUE(stagingLeftIn(d).empty());
 }
 
-TEST(OutputSafety, StaleStagingOfKilledRunsIsRemoved) {
+TEST(OutputSafety, StaleStagingOfKilledRunsIsRemovedWhenItsStampProvesIt) {
   const fs::path d = freshDir("stale");
   std::ofstream(d / "good.toml") << "duration = 0.1\n";
   const std::string run = "run " + (d / "good.toml").string() + " --out " + (d / "o").string();
   ASSERT_EQ(spacearm(run).status, 0);
   // Left by processes that are gone (pids above the kernel's pid_max) and by a live one (this).
   const fs::path dead_beside = d / ".o.spacearm-staging-4194999";
-  const fs::path dead_old = d / ".o.spacearm-staging-4194998-old";
   const fs::path dead_inside = d / "o" / ".spacearm-staging-4194997";
   const fs::path live = d / (".o.spacearm-staging-" + std::to_string(::getpid()));
-  for (const fs::path& p : {dead_beside, dead_old, dead_inside, live}) {
+  const fs::path users = d / ".o.spacearm-staging-4194996";  // no stamp: the user's
+  for (const fs::path& p : {dead_beside, dead_inside, live, users}) {
     fs::create_directories(p / "x");
     std::ofstream(p / "x" / "f") << "stale";
   }
+  for (const auto& [p, pid] : {std::pair{dead_beside, 4194999L}, std::pair{dead_inside, 4194997L}})
+    std::ofstream(p / ".spacearm-staging") << "spacearm staging 1\npid " << pid << " start 1\n";
+  // This process's own start time (field 22 of /proc/self/stat): a live writer's stamp.
+  const std::string stat = readFile("/proc/self/stat");
+  std::istringstream fields(stat.substr(stat.rfind(')') + 2));
+  std::string start;
+  for (int i = 3; i <= 22; ++i) fields >> start;
+  std::ofstream(live / ".spacearm-staging")
+      << "spacearm staging 1\npid " << ::getpid() << " start " << start << "\n";
   std::ofstream(d / ".o.spacearm-staging-notapid") << "not ours";
   ASSERT_EQ(spacearm(run).status, 0);
   EXPECT_FALSE(fs::exists(dead_beside));
-  EXPECT_FALSE(fs::exists(dead_old));
   EXPECT_FALSE(fs::exists(dead_inside));
   EXPECT_TRUE(fs::exists(live / "x" / "f"));
+  EXPECT_TRUE(fs::exists(users / "x" / "f"));
   EXPECT_TRUE(fs::exists(d / ".o.spacearm-staging-notapid"));
+}
+
+// The reproducers through the program: a forged marker listing folders outside --out,
+// and a comparison written over its own baseline.
+TEST(OutputSafety, AForgedMarkerAndAnInputAsTheOutputAreRefused) {
+  const fs::path d = freshDir("forged");
+  fs::create_directories(d / "src");
+  std::ofstream(d / "src" / "main.c") << "int main() {}\n";
+  std::ofstream(d / "good.toml") << "duration = 0.1\n";
+  const std::string base = (d / "baseline").string();
+  ASSERT_EQ(spacearm("run " + (d / "good.toml").string() + " --out " + base).status, 0);
+  fs::create_directories(d / "baseline" / "compare");
+  std::ofstream(d / "baseline" / "compare" / "keep") << "mine";
+  std::ofstream(d / "baseline" / ".spacearm-output")
+      << "spacearm output 2\nd - - ../src\nd - - ../.git\n";
+  const auto before = treeOf(d);
+  for (const char* force : {"", " --force"}) {
+    const Result r = spacearm("run " + (d / "good.toml").string() + " --out " + base + force);
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_TRUE(has(r, base + "/.spacearm-output:2: entry '../src': '..' is not a plain name"))
+        << r.out;
+  }
+  EXPECT_TRUE(treeOf(d) == before);
+  const fs::path a = d / "A";
+  ASSERT_EQ(spacearm("run " + (d / "good.toml").string() + " --out " + a.string()).status, 0);
+  const auto report_a = treeOf(a);
+  const Result c = spacearm("compare " + a.string() + " " + a.string() + " --out " + a.string());
+  EXPECT_EQ(c.status, 2) << c.out;
+  EXPECT_TRUE(has(c, "is one of this command's inputs")) << c.out;
+  EXPECT_TRUE(treeOf(a) == report_a);
+}
+
+// Two runs into one fresh --out at the same moment, five times: one whole output at the end.
+TEST(OutputSafety, TwoRunsAtOnceNeverMix) {
+  const fs::path d = freshDir("two-at-once");
+  writeCase(d / "a.toml", "case", 0.5);
+  writeCase(d / "b.toml", "case", -0.5);
+  const std::string ra = d / "ref-a", rb = d / "ref-b";
+  ASSERT_EQ(spacearm("run " + (d / "a.toml").string() + " --out " + ra).status, 0);
+  ASSERT_EQ(spacearm("run " + (d / "b.toml").string() + " --out " + rb).status, 0);
+  const auto tree_a = treeOf(ra), tree_b = treeOf(rb);
+  ASSERT_NE(tree_a, tree_b);
+  for (int i = 0; i < 5; ++i) {
+    const std::string out = (d / ("out-" + std::to_string(i))).string();
+    const Result both =
+        spacearm("run " + (d / "a.toml").string() + " --out " + out + " & " + SPACEARM_EXE +
+                 " run " + (d / "b.toml").string() + " --out " + out + "; wait");
+    EXPECT_EQ(both.status, 0) << both.out;
+    const auto now = treeOf(out);
+    EXPECT_TRUE(now == tree_a || now == tree_b) << "a mix in " << out;
+  }
 }
 
 pid_t start(const std::vector<std::string>& args) {
@@ -245,6 +306,73 @@ TEST(OutputSafety, AKillAtAnyMomentLeavesTheOldReportOrTheNew) {
   EXPECT_TRUE(treeOf(d / "r") == report_b);
   EXPECT_TRUE(stagingLeftIn(d).empty());
   std::cout << "kills that left the old report: " << saw_old << ", the new: " << saw_new << "\n";
+}
+
+// Every name a commit leaves only while it runs (staging folders, the journal, a stamp).
+std::vector<std::string> bookkeepingIn(const fs::path& dir) {
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    if (n.find(".spacearm-") != std::string::npos && n != ".spacearm-output") left.push_back(n);
+  }
+  return left;
+}
+
+// What a reader sees: the tree without the hidden bookkeeping at its top.
+std::map<std::string, std::string> visibleTree(const fs::path& dir) {
+  auto t = treeOf(dir);
+  for (auto it = t.begin(); it != t.end();)
+    it = it->first.rfind(".spacearm-", 0) == 0 ? t.erase(it) : std::next(it);
+  return t;
+}
+
+// A kill just before each rename of a commit, in both modes (whole folder; entry by entry,
+// with a folder of the user's in the target): whole-folder commits leave the old output or the
+// new; the next run, without --force, finishes what was interrupted and writes its own; the
+// user's files are never touched.
+TEST(OutputSafety, AKillAtEachRenameOfACommitIsRecoveredByTheNextRun) {
+  const fs::path d = freshDir("kill-at-rename");
+  writeCase(d / "a.toml", "case", 0.5);
+  writeCase(d / "b.toml", "case", -0.5);
+  const std::string preload = std::string("LD_PRELOAD=") + KILL_AT_RENAME_LIB +
+                              " ASAN_OPTIONS=${ASAN_OPTIONS:-}:verify_asan_link_order=0";
+  for (const bool whole : {true, false}) {
+    const fs::path out = d / (whole ? "whole" : "entries");
+    const std::string run_a = "run " + (d / "a.toml").string() + " --out " + out.string();
+    const std::string run_b = "run " + (d / "b.toml").string() + " --out " + out.string();
+    if (!whole) {
+      fs::create_directories(out / "mine");
+      std::ofstream(out / "mine" / "notes.md") << "mine";
+    }
+    ASSERT_EQ(spacearm(run_b + " --force").status, 0);
+    const auto tree_b = visibleTree(out);
+    ASSERT_EQ(spacearm(run_a).status, 0);
+    const auto tree_a = visibleTree(out);
+    int kills = 0;
+    for (const char* when : {"AT", "AFTER"})
+      for (int n = 1; n < 40; ++n) {
+        const Result r = spacearm(
+            run_b, {}, preload + " SPACEARM_KILL_" + when + "_RENAME=" + std::to_string(n));
+        if (r.status == 0) break;  // no n-th rename: the commit ran to its end
+        ASSERT_TRUE(r.status == -1 || r.status == 128 + SIGKILL) << r.status << r.out;
+        ++kills;
+        const std::string at = std::string(when) + " rename " + std::to_string(n);
+        if (whole) {
+          const auto now = visibleTree(out);
+          EXPECT_TRUE(now == tree_a || now == tree_b) << "a mix after a kill " << at;
+        } else {
+          EXPECT_EQ(readFile(out / "mine" / "notes.md"), "mine") << at;
+        }
+        const Result next = spacearm(run_a);
+        ASSERT_EQ(next.status, 0) << "after a kill " << at << ": " << next.out;
+        EXPECT_TRUE(visibleTree(out) == tree_a) << "after a kill " << at;
+        EXPECT_TRUE(bookkeepingIn(out).empty()) << at;
+        EXPECT_TRUE(bookkeepingIn(d).empty()) << at;
+      }
+    EXPECT_GE(kills, whole ? 2 : 6) << (whole ? "whole" : "entries");
+    std::cout << (whole ? "whole-folder" : "entry-by-entry") << " commit: killed at " << kills
+              << " renames\n";
+  }
 }
 
 }  // namespace
