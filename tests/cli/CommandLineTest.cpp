@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "cli/Spacearm.h"
 
@@ -89,6 +90,47 @@ TEST(CommandLine, OptionValuesAreCheckedWithAShortMessage) {
   EXPECT_EQ(g.status, 2);
   EXPECT_TRUE(has(g, "over 1001 points per axis")) << g.out;
   EXPECT_LT(g.out.size(), 300u);
+}
+
+// Every option whose help gives a numeric type, of every command: NaN, infinities and a number
+// past double's range are refused with the option named, before anything runs.
+TEST(CommandLine, EveryNumericOptionRefusesNanAndInfinity) {
+  int checked = 0;
+  for (const char* c : {"dem", "run", "fuzzy", "report", "show", "compare", "figure", "frame",
+                        "list", "sweep", "merge", "tune"}) {
+    std::istringstream help(spacearm(std::string("help ") + c).out);
+    std::string line;
+    while (std::getline(help, line)) {
+      std::istringstream words(line);
+      std::string option, type;
+      words >> option >> type;
+      if (option.rfind("--", 0) != 0) continue;
+      option = option.substr(option.find_last_of(',') + 1);
+      if (type.rfind("FLOAT", 0) != 0 && type.rfind("INT", 0) != 0 && type.rfind("UINT", 0) != 0)
+        continue;
+      for (const char* bad : {"nan", "inf", "-inf", "1e999", "NaN"}) {
+        const Result r = spacearm(std::string(c) + " " + option + " " + bad);
+        EXPECT_EQ(r.status, 2) << c << " " << option << " " << bad << ": " << r.out;
+        EXPECT_TRUE(has(r, option + ": ")) << c << " " << option << " " << bad << ": " << r.out;
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 15);
+}
+
+TEST(CommandLine, EchoedValuesCarryNoControlCharacters) {
+  const Result r = spacearm("compare --rtol \"$(printf '\\033]0;owned\\007')\" a b");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(has(r, "\\e]0;owned\\x07")) << r.out;
+  EXPECT_EQ(r.out.find('\x1b'), std::string::npos) << r.out;
+  const fs::path d = freshDir("escape");
+  // A TOML escape puts the ESC into the string; the message echoes the string.
+  std::ofstream(d / "e.toml") << "duration = 0.1\ncontrollers = [\"pid\\u001b[31m\"]\n";
+  const Result n = spacearm("run " + (d / "e.toml").string() + " --out " + (d / "o").string());
+  EXPECT_EQ(n.status, 2);
+  EXPECT_EQ(n.out.find('\x1b'), std::string::npos) << n.out;
+  EXPECT_TRUE(has(n, "unknown controller \"pid\\e[31m\"")) << n.out;
 }
 
 TEST(CommandLine, RunWithoutOutWritesToAFolderOfItsOwn) {
