@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "base/InputFile.h"
 #include "cli/Commands.h"
 #include "cli/CommonOptions.h"
 #include "cli/OutputStaging.h"
@@ -73,10 +74,7 @@ const char* kDefaultCases[] = {"paper-pulse",          "paper-step",
                                "spatial-arm-step"};
 
 std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return base::readInputFile(path, std::size_t{1} << 20);
 }
 
 std::string embeddedText(const std::string& name) {

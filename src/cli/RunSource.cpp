@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "base/InputFile.h"
 #include "cli/ScenarioSource.h"
 #include "control/ControllerFactory.h"
 #include "report/compare/TraceDifference.h"
@@ -24,12 +25,9 @@ namespace {
 
 constexpr const char* kOpenLoop = "open-loop";
 
+// A run's trace.csv or metrics.json: a regular file of bounded size (never a pipe or a device).
 std::string readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot be read");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return base::readInputFile(path, std::size_t{1} << 30);
 }
 
 sim::Trace readTrace(const fs::path& path) {

@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "base/InputFile.h"
 #include "cli/CommonOptions.h"
 #include "scenario/CaseName.h"
 #include "scenario/EmbeddedScenarios.h"
@@ -53,10 +54,7 @@ std::string scenarioText(const scenario::Scenario& sc) {
     for (const auto& e : scenario::embeddedScenarios())
       if (e.name == sc.source.substr(embedded.size())) return e.text;
   }
-  std::ifstream in(sc.source, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return base::readInputFile(sc.source, std::size_t{1} << 20);
 }
 
 scenario::Scenario scenarioByWord(const std::string& word) {
