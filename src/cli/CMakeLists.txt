@@ -8,7 +8,7 @@ add_executable(spacearm main.cpp CommonOptions.cpp DemCommand.cpp RunCommand.cpp
   FuzzyCommand.cpp ReportCommand.cpp ShowCommand.cpp CompareCommand.cpp
   FigureCommand.cpp FrameCommand.cpp RunSource.cpp FileOutput.cpp ListCommand.cpp
   SweepCommand.cpp MergeCommand.cpp SweepOutput.cpp TuneCommand.cpp)
-target_link_libraries(spacearm PRIVATE spacearm_output spacearm_scenario spacearm_sweep spacearm_fixed_gains spacearm_report spacearm_compare
+target_link_libraries(spacearm PRIVATE spacearm_base spacearm_output spacearm_scenario spacearm_sweep spacearm_fixed_gains spacearm_report spacearm_compare
                       CLI11::CLI11 nlohmann_json::nlohmann_json spacearm_warnings)
 set_target_properties(spacearm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # The program needs nothing of the source tree at run time (scenarios, templates, style sheet and

@@ -2,6 +2,7 @@
 #include <iostream>
 #include <memory>
 
+#include "base/QuotedText.h"
 #include "cli/Commands.h"
 #include "cli/CommonOptions.h"
 #include "cli/OutputStaging.h"
@@ -27,9 +28,8 @@ struct CompareOptions {
 int compare(const CompareOptions& o) {
   namespace cmp = report::compare;
   try {
-    cmp::ToleranceSettings tolerances;
-    tolerances.numbers = {o.rtol, o.atol};
-    tolerances.images = {o.image_tolerance, o.image_share};
+    cmp::ToleranceSettings tolerances =
+        cmp::commandLineTolerances(o.rtol, o.atol, o.image_tolerance, o.image_share);
     if (!o.tolerances_file.empty()) cmp::readToleranceFile(o.tolerances_file, tolerances);
     // The output folder is checked before the work, and replaced only when it is done.
     std::unique_ptr<OutputStaging> staging;
@@ -43,7 +43,8 @@ int compare(const CompareOptions& o) {
     if (!o.quiet) std::cout << cmp::comparisonText(c);
     return c.moved() ? 1 : 0;
   } catch (const cmp::CompareError& e) {
-    std::cerr << "spacearm: compare: " << e.what() << "\n";
+    // The message may quote a hostile file's bytes: echoed with its control characters escaped.
+    std::cerr << "spacearm: compare: " << base::terminalSafe(e.what()) << "\n";
     return 2;
   }
 }

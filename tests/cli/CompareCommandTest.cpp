@@ -2,6 +2,7 @@
 // compare_command_reports fixture: identical reports, one gain changed, a case missing, bad
 // input, the output folder's rules, tolerance files.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <nlohmann/json.hpp>
 
@@ -191,6 +192,78 @@ TEST(CompareCommand, ATolerancesFileOverridesAndItsBadKeysAreLocated) {
   EXPECT_TRUE(has(bad, "spacearm: compare: " + (d / "bad.toml").string() +
                            ":2:1: metrics.joints.2.iea: not a metric of metrics.json"))
       << bad.out;
+}
+
+TEST(CompareCommand, NanTolerancesAreRefusedByTheirOption) {
+  const Result nan = compare(kReports / "base", kReports / "gain", "--rtol nan --image-share nan");
+  EXPECT_EQ(nan.status, 2);
+  EXPECT_EQ(nan.out, "spacearm: compare: --rtol: must be a finite number >= 0, not nan\n");
+  const Result share = compare(kReports / "base", kReports / "gain", "--image-share nan");
+  EXPECT_EQ(share.status, 2);
+  EXPECT_EQ(share.out, "spacearm: compare: --image-share: must be a number in [0, 1], not nan\n");
+  const Result inf = compare(kReports / "base", kReports / "gain", "--atol inf");
+  EXPECT_EQ(inf.status, 2);
+  EXPECT_TRUE(has(inf, "--atol: Value inf not in range")) << inf.out;  // CLI11's range check
+}
+
+TEST(CompareCommand, HostileFilesAreRefusedByNameAndLeaveNoOutput) {
+  const fs::path d = freshDir("compare", "hostile");
+  const fs::path out = d / "out";
+  // A pipe as --tolerances: refused, not waited on.
+  ASSERT_EQ(::mkfifo((d / "tol.toml").c_str(), 0600), 0);
+  const Result fifo = compare(kReports / "base", kReports / "base",
+                              "--tolerances " + q(d / "tol.toml") + " --out " + q(out));
+  EXPECT_EQ(fifo.status, 2);
+  EXPECT_EQ(fifo.out, "spacearm: compare: " + (d / "tol.toml").string() +
+                          ": is a pipe (FIFO), not a regular file; refusing to read it\n");
+  // metrics.json nested 200,000 deep.
+  fs::copy(kReports / "base", d / "deep", fs::copy_options::recursive);
+  const fs::path metrics = d / "deep" / "gain-case" / "pid" / "metrics.json";
+  ASSERT_TRUE(fs::exists(metrics));
+  std::ofstream(metrics) << std::string(200000, '[') << std::string(200000, ']');
+  const Result deep = compare(kReports / "base", d / "deep", "--out " + q(out));
+  EXPECT_EQ(deep.status, 2);
+  EXPECT_EQ(deep.out, "spacearm: compare: " + metrics.string() +
+                          ": arrays and objects nested deeper than 64 levels (at byte 64); not a "
+                          "file spacearm wrote\n");
+  // A claim's text that is a number.
+  fs::copy(kReports / "base", d / "B", fs::copy_options::recursive);
+  nlohmann::json summary = json(d / "B" / "summary.json");
+  ASSERT_GE(summary["claims"].size(), 2u);
+  summary["claims"][1]["claim"] = 3;
+  std::ofstream(d / "B" / "summary.json") << summary.dump(2);
+  const Result claim = compare(kReports / "base", d / "B", "--out " + q(out));
+  EXPECT_EQ(claim.status, 2);
+  EXPECT_EQ(claim.out, "spacearm: compare: " + (d / "B" / "summary.json").string() +
+                           ": /claims/1/claim: expected a string, got a number\n");
+  // A PNG that says it is 20000 x 20000: refused from its header, at once.
+  fs::copy(kReports / "base", d / "big", fs::copy_options::recursive);
+  std::string png;
+  for (const auto& e : fs::recursive_directory_iterator(d / "big"))
+    if (e.path().extension() == ".png") {
+      png = e.path().string();
+      break;
+    }
+  ASSERT_FALSE(png.empty());
+  std::string bytes = readFile(png);
+  for (int i = 0; i < 8; ++i) bytes[16 + i] = "\x00\x00\x4e\x20\x00\x00\x4e\x20"[i];
+  std::ofstream(png, std::ios::binary) << bytes;
+  const Result big = compare(kReports / "base", d / "big", "--out " + q(out));
+  EXPECT_EQ(big.status, 2);
+  EXPECT_EQ(big.out, "spacearm: compare: " + png +
+                         ": a PNG of 20000 x 20000 pixels, over the 16384 pixels a side and 32 "
+                         "Mpixel in all that compare decodes; not a figure spacearm wrote\n");
+  // A message quoting a file's control characters is echoed with them escaped.
+  fs::create_directories(d / "esc" / "pid");
+  std::ofstream(d / "esc" / "pid" / "trace.csv") << "t,q2\n0,\x1b[31mred\n";
+  fs::create_directories(d / "esc2" / "pid");
+  std::ofstream(d / "esc2" / "pid" / "trace.csv") << "t,q2\n0,1\n";
+  const Result esc = compare(d / "esc", d / "esc2");
+  EXPECT_EQ(esc.status, 2);
+  EXPECT_EQ(esc.out, "spacearm: compare: " + (d / "esc" / "pid" / "trace.csv").string() +
+                         ":2: q2: '\\e[31mred' is not a number\n");
+  EXPECT_FALSE(fs::exists(out));
+  fs::remove_all(d);
 }
 
 }  // namespace

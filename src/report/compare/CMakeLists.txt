@@ -13,4 +13,4 @@ add_library(spacearm_compare
 target_include_directories(spacearm_compare PUBLIC ${SPACEARM_SOURCE_DIR}/src)
 target_link_libraries(spacearm_compare
   PUBLIC spacearm_raster nlohmann_json::nlohmann_json
-  PRIVATE spacearm_sim spacearm_resources tomlplusplus::tomlplusplus spacearm_warnings)
+  PRIVATE spacearm_base spacearm_sim spacearm_resources tomlplusplus::tomlplusplus spacearm_warnings)

@@ -8,7 +8,6 @@
 #include "report/compare/ReportSide.h"
 #include "report/compare/TraceDifference.h"
 #include "report/compare/ValueDifference.h"
-#include "report/raster/Png.h"
 
 namespace spacearm::report::compare {
 
@@ -16,17 +15,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// readReportSide has parsed it once (to check its format version): it is JSON.
+// readReportSide has checked it once; it is read again (it may have changed since).
 nlohmann::json readMetrics(const fs::path& file) {
-  return nlohmann::json::parse(readText(file));
-}
-
-raster::Image readPng(const fs::path& file, const std::string& bytes) {
-  try {
-    return raster::decodePng(bytes);
-  } catch (const std::runtime_error& e) {
-    throw CompareError(file.string() + ": not a PNG spacearm can read: " + e.what());
-  }
+  nlohmann::json j = parseJson(readText(file, kMaxMetricsBytes), file.string());
+  checkMetrics(j, file.string());
+  return j;
 }
 
 std::string caseOf(const std::string& run) {
@@ -66,8 +59,9 @@ void compareRuns(const ReportSide& a, const ReportSide& b, Comparison& out) {
                                              readMetrics(fb.metrics_json), out.tolerances, out);
     if (oneFile(fa.trace_csv, fb.trace_csv, "trace.csv"))
       out.columns_compared += compareTraces(
-          run, parseTrace(readText(fa.trace_csv), fa.trace_csv.string()),
-          parseTrace(readText(fb.trace_csv), fb.trace_csv.string()), out.tolerances, out);
+          run, parseTrace(readText(fa.trace_csv, kMaxTraceBytes), fa.trace_csv.string()),
+          parseTrace(readText(fb.trace_csv, kMaxTraceBytes), fb.trace_csv.string()), out.tolerances,
+          out);
   }
   for (const auto& [run, fb] : b.runs)
     if (!a.runs.count(run) && !missingCase(run, cases_a))
@@ -83,10 +77,12 @@ void compareImages(const ReportSide& a, const ReportSide& b, Comparison& out) {
       continue;
     }
     ++out.images_compared;
-    const std::string pa = readText(a.root / path), pb = readText(b.root / path);
+    const std::string pa = readText(a.root / path, kMaxPngBytes),
+                      pb = readText(b.root / path, kMaxPngBytes);
     if (pa == pb) continue;
-    ImageChange c = imageDifference(path, readPng(a.root / path, pa), readPng(b.root / path, pb),
-                                    out.tolerances.images);
+    const raster::Image ia = decodeComparedPng(pa, (a.root / path).string());
+    const raster::Image ib = decodeComparedPng(pb, (b.root / path).string());
+    ImageChange c = imageDifference(path, ia, ib, out.tolerances.images);
     if (!imageMoved(c, out.tolerances.images)) continue;
     c.baseline_png = pa;
     c.changed_png = pb;
@@ -100,6 +96,7 @@ void compareImages(const ReportSide& a, const ReportSide& b, Comparison& out) {
 
 Comparison compareReports(const fs::path& baseline, const fs::path& changed,
                           const ToleranceSettings& tolerances) {
+  checkTolerances(tolerances);
   const ReportSide a = readReportSide(baseline), b = readReportSide(changed);
   if (a.report != b.report)
     throw CompareError((a.report ? changed : baseline).string() +

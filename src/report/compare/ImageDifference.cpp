@@ -3,6 +3,11 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+
+#include "report/compare/CompareError.h"
+#include "report/raster/Png.h"
 
 namespace spacearm::report::compare {
 
@@ -25,7 +30,43 @@ raster::Rgba8 beyond(int d) {
   return {255, gb, gb, 255};
 }
 
+std::uint32_t bigEndian(std::string_view b, std::size_t at) {
+  return std::uint32_t(static_cast<unsigned char>(b[at])) << 24 |
+         std::uint32_t(static_cast<unsigned char>(b[at + 1])) << 16 |
+         std::uint32_t(static_cast<unsigned char>(b[at + 2])) << 8 |
+         std::uint32_t(static_cast<unsigned char>(b[at + 3]));
+}
+
 }  // namespace
+
+PngSize checkedPngSize(std::string_view png, const std::string& file) {
+  static constexpr char kSignature[] = "\x89PNG\r\n\x1a\n";
+  // Signature (8), IHDR's length (4, always 13) and type (4), width (4), height (4).
+  if (png.size() < 24 || std::memcmp(png.data(), kSignature, 8) != 0)
+    throw CompareError(file + ": not a PNG (no PNG signature)");
+  if (bigEndian(png, 8) != 13 || png.substr(12, 4) != "IHDR")
+    throw CompareError(file + ": not a PNG spacearm can read (no IHDR chunk first)");
+  const PngSize size{bigEndian(png, 16), bigEndian(png, 20)};
+  const std::string wxh = std::to_string(size.width) + " x " + std::to_string(size.height);
+  if (size.width == 0 || size.height == 0)
+    throw CompareError(file + ": a PNG of " + wxh + " pixels (empty)");
+  if (size.width > kMaxPngSide || size.height > kMaxPngSide ||
+      std::uint64_t{size.width} * size.height > kMaxPngPixels)
+    throw CompareError(file + ": a PNG of " + wxh + " pixels, over the " +
+                       std::to_string(kMaxPngSide) + " pixels a side and " +
+                       std::to_string(kMaxPngPixels >> 20) +
+                       " Mpixel in all that compare decodes; not a figure spacearm wrote");
+  return size;
+}
+
+raster::Image decodeComparedPng(std::string_view png, const std::string& file) {
+  checkedPngSize(png, file);
+  try {
+    return raster::decodePng(png);
+  } catch (const std::runtime_error& e) {
+    throw CompareError(file + ": not a PNG spacearm can read: " + e.what());
+  }
+}
 
 ImageChange imageDifference(const std::string& path, const raster::Image& baseline,
                             const raster::Image& changed, const ImageTolerance& tolerance) {

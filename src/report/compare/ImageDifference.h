@@ -2,13 +2,33 @@
 // image that shows where (amplified, so that a one-level change is visible).
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "report/compare/Comparison.h"
 #include "report/compare/Tolerances.h"
 #include "report/raster/Image.h"
 
 namespace spacearm::report::compare {
+
+// The largest PNG compare decodes: each side at most 16384 pixels (twice the widest figure or
+// filmstrip a report holds at its density) and at most 32 Mpixel in all, 128 MiB as RGBA; a
+// comparison holds about five such buffers at once (two decodes, two images, the difference).
+inline constexpr std::uint32_t kMaxPngSide = 16384;
+inline constexpr std::uint64_t kMaxPngPixels = std::uint64_t{32} << 20;
+
+struct PngSize {
+  std::uint32_t width = 0, height = 0;
+};
+
+// The size in a PNG's IHDR chunk, read before anything is decoded. Throws CompareError
+// "FILE: ..." when the bytes do not start with a PNG signature and an IHDR chunk, or the size is
+// zero or over the bounds above.
+PngSize checkedPngSize(std::string_view png, const std::string& file);
+
+// checkedPngSize, then the decode (Cairo); CompareError naming the file when either fails.
+raster::Image decodeComparedPng(std::string_view png, const std::string& file);
 
 // The difference of `changed` from `baseline`. Where the sizes differ only the sizes are set.
 // The difference image is the baseline in faded grey, pixels that moved within the tolerance in

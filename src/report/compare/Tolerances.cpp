@@ -6,9 +6,10 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
 #include <sstream>
+#include <utility>
 
+#include "base/InputFile.h"
 #include "report/compare/CompareError.h"
 #include "sim/MetricCatalog.h"
 
@@ -166,17 +167,62 @@ Tolerance ToleranceSettings::forColumn(const std::string& column) const {
   return numbers;
 }
 
+namespace {
+
+std::string shownNumber(double x) {
+  std::ostringstream o;
+  o << x;
+  return o.str();
+}
+
+void checkNonNegative(double x, const std::string& name) {
+  if (!std::isfinite(x) || x < 0)
+    throw CompareError(name + ": must be a finite number >= 0, not " + shownNumber(x));
+}
+
+void checkImages(const ImageTolerance& t, const std::string& channel, const std::string& share) {
+  if (t.max_channel < 0 || t.max_channel > 255)
+    throw CompareError(channel + ": must be an integer 0 to 255, not " +
+                       std::to_string(t.max_channel));
+  if (!std::isfinite(t.share) || t.share < 0 || t.share > 1)
+    throw CompareError(share + ": must be a number in [0, 1], not " + shownNumber(t.share));
+}
+
+}  // namespace
+
+ToleranceSettings commandLineTolerances(double rtol, double atol, int image_tolerance,
+                                        double image_share) {
+  checkNonNegative(rtol, "--rtol");
+  checkNonNegative(atol, "--atol");
+  ToleranceSettings s;
+  s.numbers = {rtol, atol};
+  s.images = {image_tolerance, image_share};
+  checkImages(s.images, "--image-tolerance", "--image-share");
+  return s;
+}
+
+void checkTolerances(const ToleranceSettings& s) {
+  checkNonNegative(s.numbers.rtol, "numbers.rtol");
+  checkNonNegative(s.numbers.atol, "numbers.atol");
+  for (const auto& [table, entries] : {std::pair{"metrics.", &s.metrics}, {"trace.", &s.trace}})
+    for (const auto& [name, t] : *entries) {
+      checkNonNegative(t.rtol, table + name + ".rtol");
+      checkNonNegative(t.atol, table + name + ".atol");
+    }
+  checkImages(s.images, "images.max_channel", "images.share");
+}
+
 void readToleranceFile(const std::filesystem::path& file, ToleranceSettings& settings) {
   const std::string name = file.string();
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) throw CompareError(name + ": is a directory");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw CompareError(name + ": no such file");
-  std::ostringstream text;
-  text << in.rdbuf();
+  std::string text;
+  try {
+    text = base::readInputFile(file, kMaxToleranceFileBytes);
+  } catch (const base::InputFileError& e) {
+    throw CompareError(e.what());
+  }
   toml::table root;
   try {
-    root = toml::parse(text.str(), name);
+    root = toml::parse(text, name);
   } catch (const toml::parse_error& e) {
     throw CompareError(name + ":" + std::to_string(e.source().begin.line) + ":" +
                        std::to_string(e.source().begin.column) + ": " +

@@ -2,6 +2,7 @@
 // the defaults of the command line and the overrides of a tolerance file.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -50,12 +51,26 @@ struct ToleranceSettings {
   Tolerance forColumn(const std::string& column) const;
 };
 
+// The bound on a tolerance file: a few lines are all it needs.
+inline constexpr std::size_t kMaxToleranceFileBytes = std::size_t{1} << 20;
+
+// The command line's tolerances, each checked: rtol and atol finite and >= 0, max_channel 0 to
+// 255, share in [0, 1]. Throws CompareError naming the option ("--rtol: must be a finite number
+// >= 0, not nan"); NaN would admit every change, since no comparison with it holds.
+ToleranceSettings commandLineTolerances(double rtol, double atol, int image_tolerance,
+                                        double image_share);
+
+// The same checks on settings however they were made (compareReports calls it), naming the
+// entry ("numbers.rtol", "metrics.iae.atol", "images.share").
+void checkTolerances(const ToleranceSettings& settings);
+
 // Reads a tolerance file into `settings` (its entries replace the defaults):
 //   [metrics]  NAME = { rtol = R, atol = A }   (either or both)
 //   [trace]    COLUMN = { rtol = R, atol = A }
 //   [images]   max_channel = T, share = S
 // Throws CompareError "FILE:LINE:COLUMN: KEY: what is wrong" for an unknown table, metric,
-// column or key, a wrong type or a negative value; "FILE: no such file" when it cannot be read.
+// column or key, a wrong type, a value that is negative or not finite; "FILE: REASON" when it
+// cannot be read (not a regular file, over kMaxToleranceFileBytes, no such file).
 void readToleranceFile(const std::filesystem::path& file, ToleranceSettings& settings);
 
 }  // namespace spacearm::report::compare

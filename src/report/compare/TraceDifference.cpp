@@ -1,6 +1,7 @@
 // The trace comparison: rows matched by t, then the largest difference of each column.
 #include "report/compare/TraceDifference.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -47,22 +48,33 @@ TraceTable parseTrace(const std::string& csv, const std::string& file) {
     start = end + 1;
     ++line_no;
     if (line.empty()) continue;
-    const std::vector<std::string> cells = split(line);
+    // Counted before the line is split, so that a line of a million commas is not a million
+    // strings.
+    const std::size_t width =
+        static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
     if (t.names.empty()) {
-      t.names = cells;
-      t.columns.resize(cells.size());
+      if (width > kMaxTraceColumns)
+        throw CompareError(file + ":" + std::to_string(line_no) + ": " + std::to_string(width) +
+                           " columns, over the " + std::to_string(kMaxTraceColumns) +
+                           " a trace may have");
+      t.names = split(line);
+      t.columns.resize(t.names.size());
       continue;
     }
-    if (cells.size() != t.names.size())
-      throw CompareError(file + ":" + std::to_string(line_no) + ": " +
-                         std::to_string(cells.size()) + " cells, the header has " +
-                         std::to_string(t.names.size()));
+    if (width != t.names.size())
+      throw CompareError(file + ":" + std::to_string(line_no) + ": " + std::to_string(width) +
+                         " cells, the header has " + std::to_string(t.names.size()));
+    const std::vector<std::string> cells = split(line);
     for (std::size_t i = 0; i < cells.size(); ++i) {
       char* stop = nullptr;
       const double x = std::strtod(cells[i].c_str(), &stop);
       if (cells[i].empty() || *stop != '\0')
         throw CompareError(file + ":" + std::to_string(line_no) + ": " + t.names[i] + ": '" +
                            cells[i] + "' is not a number");
+      // Rows are matched by t: a NaN would break the ordering they are matched in.
+      if (i == 0 && !std::isfinite(x))
+        throw CompareError(file + ":" + std::to_string(line_no) + ": t: '" + cells[i] +
+                           "' is not a finite time");
       t.columns[i].push_back(x);
     }
   }

@@ -16,8 +16,12 @@ struct TraceTable {
   std::size_t rows() const { return columns.empty() ? 0 : columns.front().size(); }
 };
 
-// Throws CompareError "FILE:LINE: ..." for a row of another width or a cell that is no number,
-// and for a table without a t column.
+// The most columns a trace may have: spacearm writes about 20 plus 12 a joint (a 6-joint arm
+// has under 100); a header of millions of empty names would otherwise cost a vector each.
+inline constexpr std::size_t kMaxTraceColumns = 4096;
+
+// Throws CompareError "FILE:LINE: ..." for a row of another width, a cell that is no number, a t
+// that is not finite, a header of more than kMaxTraceColumns, and a table without a t column.
 TraceTable parseTrace(const std::string& csv, const std::string& file);
 
 // Appends to `out` what moved in `run` between the two traces: columns beyond their tolerance

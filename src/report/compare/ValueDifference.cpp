@@ -1,21 +1,30 @@
 // Metrics by tolerance, verdicts exactly.
 #include "report/compare/ValueDifference.h"
 
+#include <utility>
+#include <vector>
+
 namespace spacearm::report::compare {
 
 namespace {
 
-void flatten(const nlohmann::json& j, const std::string& prefix,
-             std::map<std::string, nlohmann::json>& out) {
-  if (j.is_object()) {
-    for (const auto& [k, v] : j.items()) {
-      if (prefix.empty() && (k == "format_version" || k == "program")) continue;
-      flatten(v, prefix.empty() ? k : prefix + "." + k, out);
+// Iterative (a stack of what is left to walk), so that no nesting can exhaust the call stack.
+void flatten(const nlohmann::json& root, std::map<std::string, nlohmann::json>& out) {
+  std::vector<std::pair<const nlohmann::json*, std::string>> todo = {{&root, ""}};
+  while (!todo.empty()) {
+    auto [j, prefix] = std::move(todo.back());
+    todo.pop_back();
+    if (j->is_object()) {
+      for (const auto& [k, v] : j->items()) {
+        if (prefix.empty() && (k == "format_version" || k == "program")) continue;
+        todo.emplace_back(&v, prefix.empty() ? k : prefix + "." + k);
+      }
+    } else if (j->is_array()) {
+      for (std::size_t i = 0; i < j->size(); ++i)
+        todo.emplace_back(&(*j)[i], prefix + "." + std::to_string(i));
+    } else {
+      out[prefix] = *j;
     }
-  } else if (j.is_array()) {
-    for (std::size_t i = 0; i < j.size(); ++i) flatten(j[i], prefix + "." + std::to_string(i), out);
-  } else {
-    out[prefix] = j;
   }
 }
 
@@ -28,19 +37,22 @@ std::map<std::string, nlohmann::json> claimsByText(const nlohmann::json& summary
   std::map<std::string, nlohmann::json> claims;
   if (summary.contains("claims") && summary["claims"].is_array())
     for (const auto& c : summary["claims"])
-      if (c.contains("claim")) claims[c["claim"].get<std::string>()] = c;
+      if (c.is_object() && c.contains("claim") && c["claim"].is_string())
+        claims[c["claim"].get<std::string>()] = c;
   return claims;
 }
 
 std::string field(const nlohmann::json& claim, const char* key) {
-  return claim.contains(key) && claim[key].is_string() ? claim[key].get<std::string>() : "";
+  return claim.is_object() && claim.contains(key) && claim[key].is_string()
+             ? claim[key].get<std::string>()
+             : "";
 }
 
 }  // namespace
 
 std::map<std::string, nlohmann::json> flattenMetrics(const nlohmann::json& metrics) {
   std::map<std::string, nlohmann::json> out;
-  flatten(metrics, "", out);
+  flatten(metrics, out);
   return out;
 }
 

@@ -97,7 +97,7 @@ TEST(ToleranceFile, AMissingFileIsNamed) {
     readToleranceFile("/nonexistent/tol.toml", s);
     FAIL();
   } catch (const CompareError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/tol.toml: no such file");
+    EXPECT_STREQ(e.what(), "/nonexistent/tol.toml: cannot open: No such file or directory");
   }
 }
 
