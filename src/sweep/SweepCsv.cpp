@@ -3,13 +3,16 @@
 
 #include <cstdio>
 
+#include "base/QuotedText.h"
 #include "sim/Trace.h"
 
 namespace spacearm::sweep {
 
 namespace {
 
-std::string field(const std::string& s) {
+// A text cell: never a formula to a spreadsheet (a reason may quote a file's text), then quoted.
+std::string field(const std::string& text) {
+  const std::string s = base::spreadsheetSafe(text);
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string out = "\"";
   for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
@@ -24,8 +27,8 @@ std::string number(const std::optional<double>& x) {
 
 std::string runsCsv(const SweepData& data, bool with_wall_times) {
   std::string out = "run,controller,seed";
-  for (const auto& c : data.columns.draws) out += "," + c;
-  for (const auto& c : data.columns.metrics) out += "," + c;
+  for (const auto& c : data.columns.draws) out += "," + field(c);
+  for (const auto& c : data.columns.metrics) out += "," + field(c);
   out += std::string(",status,reason,steps") + (with_wall_times ? ",wall_s" : "") + "\n";
   for (const RunRow& r : data.rows) {
     char seed[24];

@@ -8,7 +8,8 @@
 namespace spacearm::sweep {
 
 // Header and rows in SweepData's order; numbers in the shortest form that reads back exactly,
-// NULL as an empty field; text fields quoted when they hold a comma, quote or line break.
+// NULL as an empty field; text fields through base::spreadsheetSafe (no cell a spreadsheet runs
+// as a formula), then quoted when they hold a comma, quote or line break.
 // Without wall times the last column (wall_s, not reproducible) is left out.
 std::string runsCsv(const SweepData& data, bool with_wall_times = true);
 

@@ -2,6 +2,7 @@
 // program) and the `runs` table (one row per controller and run). docs/sweeps.md has the schema.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -41,7 +42,23 @@ void sortRows(SweepData& data);
 // Writes a new file at `path` (which must not exist) in one transaction.
 void writeSweepDatabase(const std::filesystem::path& path, const SweepData& data);
 
-// Reads a file written by writeSweepDatabase; throws SweepError for anything else.
+// What a sweep file may hold before it is refused. A sweep has at most kMaxSweepRuns runs of each
+// of at most kMaxSweepControllers controllers, so at most 1.6 million rows (each row read is
+// checked against the meta's runs and controllers, and a repeated one is refused, so the row
+// count cannot pass runs x controllers); such a file is a few hundred MiB.
+inline constexpr std::size_t kMaxSweepFileBytes = std::size_t{1} << 30;
+inline constexpr std::size_t kMaxSweepControllers = 16;
+inline constexpr std::size_t kMaxMetaRows = 256;
+inline constexpr std::size_t kMaxSweepText = std::size_t{64} << 10;  // a meta value or a reason
+// The SQLite virtual-machine steps one read may take, a backstop for what the checks above miss:
+// reading the largest sweep takes about a tenth of it.
+inline constexpr long long kMaxSweepReadSteps = 4'000'000'000LL;
+
+// Reads a file written by writeSweepDatabase; throws SweepError for anything else: not a regular
+// file or over kMaxSweepFileBytes, `meta` or `runs` not a plain table (a view, a virtual table),
+// a NULL where spacearm writes a value, a value of another type or out of range (named by table,
+// row and column), a run or controller outside the meta's, a row repeated. Opened read-only,
+// with triggers and views off and the schema untrusted.
 SweepData readSweepDatabase(const std::filesystem::path& path);
 
 }  // namespace spacearm::sweep

@@ -78,7 +78,7 @@ TEST(SweepDatabase, AFileThatIsNotASweepIsRefusedByName) {
     readSweepDatabase(missing);
     ADD_FAILURE();
   } catch (const SweepError& e) {
-    EXPECT_EQ(std::string(e.what()), missing.string() + ": no such file");
+    EXPECT_EQ(std::string(e.what()), missing.string() + ": cannot open: No such file or directory");
   }
   const fs::path text = freshFile("not-a-db.sqlite");
   std::ofstream(text) << "hello, this is text\n";
