@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 
+#include "base/QuotedText.h"
 #include "cli/Commands.h"
 #include "cli/CommonOptions.h"
 #include "cli/OutputStaging.h"
@@ -98,6 +99,7 @@ sweep::SweepData merged(const std::vector<std::string>& parts) {
     if (key == "shard") value = "all";
   out.columns = first.columns;
   const auto controllers = split(sweep::metaValue(first.meta, "controllers", where[0]));
+  // Checked by the reader: a whole number from 1 to kMaxSweepRuns.
   const long runs = std::stol(sweep::metaValue(first.meta, "runs", where[0]));
   // Which part each (controller, run) came from: a second one is a duplicate.
   std::map<std::pair<std::string, long>, std::size_t> from;
@@ -134,14 +136,22 @@ sweep::SweepData merged(const std::vector<std::string>& parts) {
 
 int mergeCommand(const MergeOptions& o) {
   // Everything is read and checked before the output folder is touched.
-  const sweep::SweepData data = merged(o.parts);
+  sweep::SweepData data;
+  try {
+    data = merged(o.parts);
+  } catch (const sweep::SweepError& e) {
+    // The message may quote a part's text: echoed with its control characters escaped.
+    std::cerr << "spacearm: " << base::terminalSafe(e.what()) << "\n";
+    return 2;
+  }
   const bool csv = csvFormat(o.format);
   OutputStaging staging(o.out, sweepEntries(true, csv), o.force);
   writeSweepOutput(staging, data, true, csv);
   staging.commit();
   if (!quiet())
-    std::cout << sweep::metaValue(data.meta, "scenario_name", o.out) << ": " << data.rows.size()
-              << " runs from " << o.parts.size() << " parts -> " << o.out << std::endl;
+    std::cout << base::terminalSafe(sweep::metaValue(data.meta, "scenario_name", o.out)) << ": "
+              << data.rows.size() << " runs from " << o.parts.size() << " parts -> " << o.out
+              << std::endl;
   return 0;
 }
 

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "base/QuotedText.h"
 #include "cli/Commands.h"
 #include "cli/CommonOptions.h"
 #include "cli/FileOutput.h"
@@ -55,7 +56,7 @@ struct TuneOptions {
 std::string horizonOptions(const TuneOptions& o) {
   return (o.duration > 0 ? " --duration " + sim::formatNumber(o.duration) : std::string()) +
          (o.accuracy > 0 ? " --accuracy " + sim::formatNumber(o.accuracy) : std::string()) +
-         (o.method.empty() ? std::string() : " --method " + o.method) +
+         (o.method.empty() ? std::string() : " --method " + base::shellQuoted(o.method)) +
          (o.output_interval > 0 ? " --output-interval " + sim::formatNumber(o.output_interval)
                                 : std::string());
 }
@@ -202,12 +203,15 @@ int tuneGains(const TuneOptions& o) {
   }
   scenario::Scenario tuned = out.tuned;
   tuned.run.max_wall_seconds = o.max_wall;
+  // The command as one could paste it: each value one shell word.
+  auto word = [](const std::string& v) { return " " + base::shellQuoted(v); };
   std::string limits_text;
-  for (const auto& l : limits) limits_text += " --limit " + l.text();
+  for (const auto& l : limits) limits_text += " --limit" + word(l.text());
   tuned.description =
-      "The gains of spacearm tune " + sc.name + " --controller " + o.controller + " --objective " +
-      o.objective + limits_text + (o.alpha_range.empty() ? "" : " --alpha-range " + o.alpha_range) +
-      horizonOptions(o) + " --evaluations " + std::to_string(o.evaluations) +
+      "The gains of spacearm tune" + word(sc.name) + " --controller" + word(o.controller) +
+      " --objective" + word(o.objective) + limits_text +
+      (o.alpha_range.empty() ? "" : " --alpha-range" + word(o.alpha_range)) + horizonOptions(o) +
+      " --evaluations " + std::to_string(o.evaluations) +
       (o.polish_share != 0.25 ? " --polish-share " + sim::formatNumber(o.polish_share) : "") +
       " --seed " + std::to_string(o.seed) + (sc.description.empty() ? "" : ". " + sc.description);
   writeOutputFile(file, scenario::resolvedScenarioToml(tuned));

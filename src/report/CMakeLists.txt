@@ -45,7 +45,7 @@ target_include_directories(spacearm_report PUBLIC ${SPACEARM_SOURCE_DIR}/src)
 target_link_libraries(spacearm_report
   PUBLIC spacearm_plot spacearm_render spacearm_scenario spacearm_sweep spacearm_fixed_gains
          nlohmann_json::nlohmann_json
-  PRIVATE spacearm_files spacearm_resources PkgConfig::Cairo PkgConfig::WebP
+  PRIVATE spacearm_base spacearm_files spacearm_resources PkgConfig::Cairo PkgConfig::WebP
           tomlplusplus::tomlplusplus kainjow::mustache spacearm_warnings)
 # The version, commit and build type in a generated file of their own (rewritten only when they
 # change): a new commit compiles it alone again.

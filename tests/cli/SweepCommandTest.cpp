@@ -247,5 +247,45 @@ TEST(MergeCommand, RefusesMissingAndDuplicateRunsAndPartsOfOtherSweeps) {
   fs::remove_all(dir);
 }
 
+TEST(MergeCommand, AHostilePartIsRefusedAndItsTextNeverRunsAnywhere) {
+  const fs::path dir = freshDir("merge", "hostile");
+  ASSERT_EQ(spacearm("sweep '" + kCase + "' --out '" + (dir / "p").string() + "' -q").status, 0);
+  const sweep::SweepData data = sweep::readSweepDatabase(dir / "p/sweep.sqlite");
+  // A reason that a spreadsheet would run as a formula: runs.csv holds it as text.
+  sweep::SweepData formula = data;
+  formula.rows[0].ok = false;
+  formula.rows[0].reason = "=HYPERLINK(\"http://evil\",\"x\")";
+  sweep::writeSweepDatabase(dir / "formula.sqlite", formula);
+  const Result csv = spacearm("merge '" + (dir / "formula.sqlite").string() + "' --out '" +
+                              (dir / "m").string() + "' --format csv -q");
+  ASSERT_EQ(csv.status, 0) << csv.out;
+  const std::string runs = readFile(dir / "m/runs.csv");
+  EXPECT_NE(runs.find(",failed,\"'=HYPERLINK(\"\"http://evil\"\",\"\"x\"\")\","), std::string::npos)
+      << runs;
+  EXPECT_EQ(runs.find(",=HYPERLINK"), std::string::npos);
+  // A spread that is a shell command: refused before anything is written.
+  sweep::SweepData spread = data;
+  for (auto& [k, v] : spread.meta)
+    if (k == "spread") v = "0.2; touch " + (dir / "pwned").string();
+  sweep::writeSweepDatabase(dir / "spread.sqlite", spread);
+  const Result bad = spacearm("merge '" + (dir / "spread.sqlite").string() + "' --out '" +
+                              (dir / "x").string() + "'");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(bad.out, "spacearm: " + (dir / "spread.sqlite").string() +
+                         ": meta: spread: \"0.2; touch " + (dir / "pwned").string() +
+                         "\" is not a number from 0 to 0.95\n");
+  EXPECT_FALSE(fs::exists(dir / "x"));
+  // A scenario name with terminal escapes is echoed with them escaped.
+  sweep::SweepData name = data;
+  for (auto& [k, v] : name.meta)
+    if (k == "scenario_name") v = "case\x1b]0;owned\x07";
+  sweep::writeSweepDatabase(dir / "name.sqlite", name);
+  const Result echoed = spacearm("merge '" + (dir / "name.sqlite").string() + "' --out '" +
+                                 (dir / "n").string() + "'");
+  ASSERT_EQ(echoed.status, 0) << echoed.out;
+  EXPECT_EQ(echoed.out.substr(0, 40), "case\\e]0;owned\\x07: 16 runs from 1 parts");
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace spacearm::testing

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/QuotedText.h"
 #include "report/SectionParts.h"
 #include "report/figures/FigureSlots.h"
 #include "report/files/AtomicFile.h"
@@ -79,19 +80,23 @@ std::string tunedFile(const CaseTuning& t) {
   return "tuned-" + t.case_name + "-smpid.toml";
 }
 
-// The command that makes the same tuning (its judged runs), for the page.
+// The command that makes the same tuning (its judged runs), for the page: each value one shell
+// word, so that a copied command runs as shown.
 std::string tuneCommand(const CaseTuning& t) {
+  auto word = [](const std::string& s) { return " " + base::shellQuoted(s); };
   std::string limits;
-  for (const auto& l : t.tuning.limits) limits += " --limit '" + l.text() + "'";
-  return "spacearm tune " + t.case_name + " --controller smpid --objective " + t.tuning.objective +
-         limits + " --duration " + sim::formatNumber(t.judged_duration) + " --accuracy " +
-         sim::formatNumber(t.tuning.accuracy) +
-         (t.tuning.method ? " --method " + sim::toString(*t.tuning.method) : std::string()) +
+  for (const auto& l : t.tuning.limits) limits += " --limit" + word(l.text());
+  return "spacearm tune" + word(t.case_name) + " --controller smpid --objective" +
+         word(t.tuning.objective) + limits + " --duration" +
+         word(sim::formatNumber(t.judged_duration)) + " --accuracy" +
+         word(sim::formatNumber(t.tuning.accuracy)) +
+         (t.tuning.method ? " --method" + word(sim::toString(*t.tuning.method)) : std::string()) +
          (t.tuning.output_interval > 0
-              ? " --output-interval " + sim::formatNumber(t.tuning.output_interval)
+              ? " --output-interval" + word(sim::formatNumber(t.tuning.output_interval))
               : std::string()) +
-         " --evaluations " + std::to_string(t.tuning.evaluations) + " --polish-share " +
-         sim::formatNumber(t.tuning.polish_share) + " --seed " + std::to_string(t.tuning.seed);
+         " --evaluations" + word(std::to_string(t.tuning.evaluations)) + " --polish-share" +
+         word(sim::formatNumber(t.tuning.polish_share)) + " --seed" +
+         word(std::to_string(t.tuning.seed));
 }
 
 json sweepTable(const RobustnessEvidence& e) {
@@ -260,7 +265,7 @@ json robustnessSection(const RobustnessEvidence& e, const std::vector<ReportCase
       sim::formatNumber(100 * e.sweep.spread) +
       " % of the controller's model, which the controller keeps; integrator accuracy " +
       sim::formatNumber(e.sweep_case.run.integrator.accuracy) + ".";
-  section["sweep_command"] = "spacearm sweep " + e.sweep_case.name;
+  section["sweep_command"] = "spacearm sweep " + base::shellQuoted(e.sweep_case.name);
   section["sweep_table"] = sweepTable(e);
   if (figures) {
     section["sweep_page"] = "robustness/sweep/index.html";

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "base/QuotedText.h"
 #include "report/figures/FigureSlots.h"
 #include "report/pages/FigureContext.h"
 #include "report/pages/Pages.h"
@@ -42,7 +43,6 @@ std::vector<std::string> controllersOf(const sweep::SweepData& data) {
   return out;
 }
 
-
 std::string label(const SweepMetric& m) {
   return m.name + (m.unit.empty() ? "" : " (" + m.unit + ")");
 }
@@ -52,17 +52,6 @@ std::string shown(const std::optional<double>& x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", *x);
   return buf;
-}
-
-// A path or a case name as one shell word.
-std::string shellWord(const std::string& s) {
-  const bool plain = !s.empty() && s.find_first_not_of(
-                                       "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnop"
-                                       "qrstuvwxyz0123456789-_./+=:,") == std::string::npos;
-  if (plain) return s;
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
 }
 
 // The width and height of PNG bytes, from their IHDR chunk (big-endian, at bytes 16 and 20).
@@ -184,11 +173,13 @@ std::string rerunCommand(const sweep::SweepData& data, const std::string& contro
   const std::string embedded = "embedded:";
   const std::string scenario =
       source.rfind(embedded, 0) == 0 ? source.substr(embedded.size()) : source;
-  return "spacearm sweep " + shellWord(scenario) + " --spread " +
-         sweep::metaValue(data.meta, "spread", "sweep") + " --seed " +
-         sweep::metaValue(data.meta, "seed", "sweep") + " --runs " +
-         sweep::metaValue(data.meta, "runs", "sweep") + " --only-run " + std::to_string(k) +
-         " --controller " + shellWord(controller);
+  // Every value is one shell word: the file's values are checked when read, and quoted anyway.
+  auto word = [](const std::string& s) { return base::shellQuoted(s); };
+  return "spacearm sweep " + word(scenario) + " --spread " +
+         word(sweep::metaValue(data.meta, "spread", "sweep")) + " --seed " +
+         word(sweep::metaValue(data.meta, "seed", "sweep")) + " --runs " +
+         word(sweep::metaValue(data.meta, "runs", "sweep")) + " --only-run " +
+         word(std::to_string(k)) + " --controller " + word(controller);
 }
 
 std::string writeSweepPage(

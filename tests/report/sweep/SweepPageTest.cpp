@@ -88,5 +88,19 @@ TEST(SweepPage, ThePageListsTheWorstAndTheFailedRunsWithTheirCommands) {
   EXPECT_EQ(writeSweepPage(other, fonts, [](const auto&, const auto&) {}), html);
 }
 
+TEST(SweepPage, EveryValueOfARerunCommandIsOneShellWord) {
+  // As a library caller could pass them, unchecked: the command still runs only spacearm.
+  sweep::SweepData d = rows();
+  for (auto& [k, v] : d.meta) {
+    if (k == "spread") v = "0.2; touch pwned";
+    if (k == "scenario_source") v = "my case's.toml";
+    if (k == "seed") v = "$(id)";
+  }
+  EXPECT_EQ(rerunCommand(d, "pid", 3),
+            "spacearm sweep 'my case'\\''s.toml' --spread '0.2; touch pwned' --seed '$(id)' --runs "
+            "12 --only-run 3 --controller pid");
+  EXPECT_EQ(rerunCommand(rows(), "-x", 3).substr(71), "--controller '-x'");
+}
+
 }  // namespace
 }  // namespace spacearm::report
