@@ -75,7 +75,8 @@ nlohmann::json parseJson(const std::string& text, const std::string& file) {
   }
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number beyond a double (1e999).
     throw CompareError(file + ": not JSON: " + e.what());
   }
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <set>
 #include <utility>
 
 #include "report/compare/CompareError.h"
@@ -58,6 +59,12 @@ TraceTable parseTrace(const std::string& csv, const std::string& file) {
                            " columns, over the " + std::to_string(kMaxTraceColumns) +
                            " a trace may have");
       t.names = split(line);
+      // Columns are matched by name: a name twice would be compared with the wrong column.
+      std::set<std::string> seen;
+      for (const auto& name : t.names)
+        if (!seen.insert(name).second)
+          throw CompareError(file + ":" + std::to_string(line_no) + ": column '" + name +
+                             "' is there twice");
       t.columns.resize(t.names.size());
       continue;
     }

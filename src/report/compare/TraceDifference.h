@@ -21,7 +21,8 @@ struct TraceTable {
 inline constexpr std::size_t kMaxTraceColumns = 4096;
 
 // Throws CompareError "FILE:LINE: ..." for a row of another width, a cell that is no number, a t
-// that is not finite, a header of more than kMaxTraceColumns, and a table without a t column.
+// that is not finite, a header of more than kMaxTraceColumns or with a name twice, and a table
+// without a t column.
 TraceTable parseTrace(const std::string& csv, const std::string& file);
 
 // Appends to `out` what moved in `run` between the two traces: columns beyond their tolerance

@@ -72,6 +72,15 @@ TEST(HostileInput, AMetricsJsonNestedTooDeepIsRefusedBeforeItIsParsed) {
   EXPECT_NO_THROW(parseJson(ok, "x.json"));
 }
 
+// Found by compare_json_fuzz: nlohmann reports a number beyond a double as out_of_range, not as
+// a parse_error; it escaped as another exception, without the file's name.
+TEST(HostileInput, ANumberBeyondADoubleIsNotJsonNamingTheFile) {
+  EXPECT_EQ(
+      errorOf([] { parseJson("{\"format_version\": 2, \"x\": 2.02e0828236476346956}", "m.json"); }),
+      "m.json: not JSON: [json.exception.out_of_range.406] number overflow parsing "
+      "'2.02e0828236476346956'");
+}
+
 TEST(HostileInput, FlatteningDeepMetricsDoesNotRecurse) {
   nlohmann::json j = 1.5;
   for (int i = 0; i < 100000; ++i) j = nlohmann::json::array({std::move(j)});
@@ -175,6 +184,13 @@ TEST(HostileInput, ATraceOfMillionsOfColumnsOrANanTimeIsRefused) {
             "w/trace.csv:3: t: 'nan' is not a finite time");
   EXPECT_EQ(errorOf([] { parseTrace("t,q2\n0,1\n1," + std::string(100000, ',') + "\n", "x"); }),
             "x:3: 100002 cells, the header has 2");
+}
+
+// Found by compare_trace_fuzz: with a column name twice, the second was compared with the first
+// of the other side, and a trace moved against itself.
+TEST(HostileInput, ATraceColumnNamedTwiceIsRefused) {
+  EXPECT_EQ(errorOf([] { parseTrace("t,Ki3,Ki3\n0,1,2\n", "w/trace.csv"); }),
+            "w/trace.csv:1: column 'Ki3' is there twice");
 }
 
 TEST(HostileInput, NanInfAndNegativeTolerancesAreRefusedByName) {
