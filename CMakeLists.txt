@@ -28,8 +28,12 @@ find_package(Eigen3 3.4 CONFIG REQUIRED)
 # The scenario layer reads arms from URDF files (Debian's liburdfdom-dev, its own CMake config).
 find_package(urdfdom CONFIG REQUIRED)
 if(SPACEARM_FUZZ)
-  # The fuzz build stops at the scenario layer: nothing below needs more.
+  # The fuzz build stops at the scenario layer, with compare's and merge's readers beside it.
   spacearm_header_only_tomlplusplus()
+  find_package(nlohmann_json CONFIG REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo)
+  pkg_check_modules(Deflate REQUIRED IMPORTED_TARGET libdeflate)
 else()
 find_package(tomlplusplus CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)

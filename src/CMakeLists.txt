@@ -8,7 +8,10 @@ add_subdirectory(plant)     # Simbody builders of the free-floating system and t
 add_subdirectory(control)   # fuzzy gain scheduler, sliding-mode-PID law, baselines
 add_subdirectory(scenario)  # TOML scenario files, located errors, embedded cases
 add_subdirectory(sim)       # a run: plant + controller + integrator, the trace, the metrics
-if(SPACEARM_FUZZ)  # the fuzz build needs the layers down to scenario/ only
+if(SPACEARM_FUZZ)  # the fuzz build: the layers down to scenario/, and what compare and merge read
+  add_subdirectory(sweep)           # the SQLite reader of merge
+  add_subdirectory(report/raster)   # PNG bytes only (spacearm_png)
+  add_subdirectory(report/compare)  # its readers only (spacearm_compare_readers)
   return()
 endif()
 add_subdirectory(sweep)     # robustness sweeps: drawn plants, the runs' rows, their SQLite file

@@ -5,3 +5,20 @@ target_link_libraries(scenario_loader_fuzz PRIVATE spacearm_scenario spacearm_wa
 target_compile_options(scenario_loader_fuzz PRIVATE ${SPACEARM_FUZZ_TARGET_FLAGS})
 target_link_options(scenario_loader_fuzz PRIVATE ${SPACEARM_FUZZ_TARGET_FLAGS})
 set_target_properties(scenario_loader_fuzz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# compare's readers (summary.json and metrics.json, trace.csv, PNG) and merge's SQLite reader,
+# a target each; merge_seeds writes the sweep files .ci/sanitize seeds the last one with.
+function(spacearm_reader_fuzz name source library)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${library} spacearm_warnings)
+  target_compile_options(${name} PRIVATE ${SPACEARM_FUZZ_TARGET_FLAGS})
+  target_link_options(${name} PRIVATE ${SPACEARM_FUZZ_TARGET_FLAGS})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endfunction()
+spacearm_reader_fuzz(compare_json_fuzz CompareJsonFuzz.cpp spacearm_compare_readers)
+spacearm_reader_fuzz(compare_trace_fuzz CompareTraceFuzz.cpp spacearm_compare_readers)
+spacearm_reader_fuzz(compare_png_fuzz ComparePngFuzz.cpp spacearm_compare_readers)
+spacearm_reader_fuzz(merge_reader_fuzz MergeReaderFuzz.cpp spacearm_sweep)
+add_executable(merge_seeds MergeSeeds.cpp)
+target_link_libraries(merge_seeds PRIVATE spacearm_sweep spacearm_warnings)
+set_target_properties(merge_seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
