@@ -50,8 +50,8 @@ inline constexpr std::size_t kMaxSweepFileBytes = std::size_t{1} << 30;
 inline constexpr std::size_t kMaxSweepControllers = 16;
 inline constexpr std::size_t kMaxMetaRows = 256;
 inline constexpr std::size_t kMaxSweepText = std::size_t{64} << 10;  // a meta value or a reason
-// The SQLite virtual-machine steps one read may take, a backstop for what the checks above miss:
-// reading the largest sweep takes about a tenth of it.
+// The SQLite virtual-machine steps one read may take, a backstop for what the checks above miss;
+// set far above what a plain table of the largest sweep should need (not measured at that size).
 inline constexpr long long kMaxSweepReadSteps = 4'000'000'000LL;
 
 // Reads a file written by writeSweepDatabase; throws SweepError for anything else: not a regular
