@@ -197,10 +197,15 @@ TEST(CompareCommand, ATolerancesFileOverridesAndItsBadKeysAreLocated) {
 TEST(CompareCommand, NanTolerancesAreRefusedByTheirOption) {
   const Result nan = compare(kReports / "base", kReports / "gain", "--rtol nan --image-share nan");
   EXPECT_EQ(nan.status, 2);
-  EXPECT_EQ(nan.out, "spacearm: compare: --rtol: must be a finite number >= 0, not nan\n");
+  // The command line's check of every numeric option answers first; the library's own
+  // (compare_test, NanInfAndNegativeTolerancesAreRefusedByName) stays behind it.
+  EXPECT_EQ(nan.out,
+            "--rtol: must be a finite number (got 'nan')\nRun with --help for more information.\n");
   const Result share = compare(kReports / "base", kReports / "gain", "--image-share nan");
   EXPECT_EQ(share.status, 2);
-  EXPECT_EQ(share.out, "spacearm: compare: --image-share: must be a number in [0, 1], not nan\n");
+  EXPECT_EQ(share.out,
+            "--image-share: must be a finite number (got 'nan')\nRun with --help for more "
+            "information.\n");
   const Result inf = compare(kReports / "base", kReports / "gain", "--atol inf");
   EXPECT_EQ(inf.status, 2);
   EXPECT_TRUE(has(inf, "--atol: Value inf not in range")) << inf.out;  // CLI11's range check
