@@ -45,7 +45,6 @@ pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo cairo-ft freetype2)
 pkg_check_modules(Deflate REQUIRED IMPORTED_TARGET libdeflate)
 pkg_check_modules(WebP REQUIRED IMPORTED_TARGET libwebp libwebpmux)
-pkg_check_modules(fuzzylite REQUIRED IMPORTED_TARGET fuzzylite)
 # kainjow's mustache is one header with no CMake or pkg-config file of its own.
 find_path(MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
 add_library(kainjow::mustache INTERFACE IMPORTED)
@@ -55,6 +54,11 @@ endif()
 # Warnings on for our code only (imported targets' headers are system headers).
 add_library(spacearm_warnings INTERFACE)
 target_compile_options(spacearm_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# CI builds with warnings as errors, so that a new warning cannot land.
+option(SPACEARM_WERROR "Treat spacearm's own warnings as errors" OFF)
+if(SPACEARM_WERROR)
+  target_compile_options(spacearm_warnings INTERFACE -Werror)
+endif()
 
 set(SPACEARM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 # The commit, for the report's provenance ("unknown" outside a git checkout).
@@ -93,6 +97,8 @@ find_package(GTest CONFIG REQUIRED)
 find_package(benchmark CONFIG REQUIRED)
 # Test-only: the fontconfig test's child releases fontconfig's configuration at exit (FcFini).
 pkg_check_modules(Fontconfig REQUIRED IMPORTED_TARGET fontconfig)
+# Test-only: the fuzzy map is checked against fuzzylite's.
+pkg_check_modules(fuzzylite REQUIRED IMPORTED_TARGET fuzzylite)
 enable_testing()
 include(GoogleTest)
 add_subdirectory(tests)

@@ -1,29 +1,41 @@
-# The two commands of the README: `make report` and `make test`. Both install the missing
-# Debian packages first (.ci/setup), then configure and build a Release build under build/.
+# The two commands of the README: `make report` and `make test`. Each installs the missing
+# Debian packages it needs first (.ci/setup: the program's for the report, the tests' too for
+# the tests), then configures and builds a Release build under build/.
 BUILD ?= build
 JOBS  ?= $(shell nproc)
+# More CMake options, e.g. CMAKE_ARGS=-DSPACEARM_WERROR=ON (CI's).
+CMAKE_ARGS ?=
 
-.PHONY: report test build program setup bench bench-scaling format clean
+.PHONY: report test build program setup setup-program bench bench-scaling format clean
+
+setup-program:
+	@bash .ci/setup program
 
 setup:
-	@bash .ci/setup
+	@bash .ci/setup program test
 
-$(BUILD)/CMakeCache.txt: | setup
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+# A first configure is for the program alone (no GoogleTest, Benchmark or fontconfig needed);
+# `make build` turns the tests on in the same folder.
+$(BUILD)/CMakeCache.txt: | setup-program
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF $(CMAKE_ARGS)
 
 # Everything (tests and benchmarks too), for `make test`.
 build: setup $(BUILD)/CMakeCache.txt
+	@cmake -S . -B $(BUILD) -DBUILD_TESTING=ON $(CMAKE_ARGS) > /dev/null
 	@cmake --build $(BUILD) -j $(JOBS)
 
 # Only what the report needs: the spacearm program (its libraries), not the tests.
-program: setup $(BUILD)/CMakeCache.txt
+program: setup-program $(BUILD)/CMakeCache.txt
 	@cmake --build $(BUILD) -j $(JOBS) --target spacearm
 
 # Remade only when the program, a scenario, a template or the style changed; a failed run
 # leaves the old report in place.
 REPORT_INPUTS := $(wildcard assets/scenarios/*.toml templates/*.mustache templates/*/*.mustache) \
                  assets/style.css
-report: program reports/index.html
+# The report is made by a second make once the program is built, so that `make -j report`
+# never compares against (or runs) a program that is still being linked.
+report: program
+	@$(MAKE) --no-print-directory reports/index.html
 
 reports/index.html: $(BUILD)/spacearm $(REPORT_INPUTS)
 	@$(BUILD)/spacearm report --out reports --force

@@ -10,7 +10,7 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:check_initialization_order=1:
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$spacearm_ci_dir/lsan.supp:print_suppressions=0}
 # Every UB is fatal (the builds also compile with -fno-sanitize-recover=undefined), with a stack.
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-# Symbolised stacks (llvm-14, .ci/debian-packages); addr2line otherwise.
+# Symbolised stacks (llvm-14, .ci/packages/ci); addr2line otherwise.
 if [ -z "${ASAN_SYMBOLIZER_PATH:-}" ] && [ -x /usr/bin/llvm-symbolizer-14 ]; then
   export ASAN_SYMBOLIZER_PATH=/usr/bin/llvm-symbolizer-14
 fi

@@ -52,7 +52,6 @@ class SlidingModePidController : public ModelBasedController {
   int integralStateSize() const override { return literal_ ? 2 * jointCount() : jointCount(); }
   void evaluate(const ControlInput& in, ControlOutput& out) override;
 
-  const SlidingModeParameters& slidingModeParameters() const { return sliding_mode_; }
 
  private:
   std::string name_;

@@ -65,11 +65,6 @@ class Plant::DriveForce : public Force::Custom::Implementation {
 
   Real calcPotentialEnergy(const State&) const override { return 0; }
 
-  Eigen::VectorXd z(const State& s) const {
-    Eigen::VectorXd z;
-    fillZ(s, z);
-    return z;
-  }
   void fillZ(const State& s, Eigen::VectorXd& z) const {
     const int nz = plant_.drive_->auxiliaryStateSize();
     z.resize(nz);
@@ -224,9 +219,6 @@ double Plant::epoch(const State& s) const {
 }
 void Plant::setEpoch(State& s, double e) const {
   drive_force_->setEpoch(s, e);
-}
-Eigen::VectorXd Plant::auxiliaryState(const State& s) const {
-  return drive_force_->z(s);
 }
 
 Eigen::VectorXd Plant::jointTorques(const State& s) const {

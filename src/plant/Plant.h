@@ -36,7 +36,6 @@ class Plant {
   PlantKind kind() const { return kind_; }
   int activeJointCount() const { return static_cast<int>(joints_.size()); }
   const SimTK::MultibodySystem& system() const { return system_; }
-  SimTK::MultibodySystem& updSystem() { return system_; }
   const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
   const JointDrive& drive() const { return *drive_; }
 
@@ -49,7 +48,6 @@ class Plant {
   void fillDriveInput(const SimTK::State& s, DriveInput& in) const;
   double epoch(const SimTK::State& s) const;
   void setEpoch(SimTK::State& s, double epoch) const;
-  Eigen::VectorXd auxiliaryState(const SimTK::State& s) const;
   // The joint torques the drive applies at this state.
   Eigen::VectorXd jointTorques(const SimTK::State& s) const;
 

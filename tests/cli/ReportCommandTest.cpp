@@ -13,6 +13,7 @@
 #include <regex>
 #include <sstream>
 
+#include "ChromiumRequirement.h"
 #include "cli/Spacearm.h"
 
 namespace {
@@ -149,7 +150,8 @@ void badInputLeavesThePreviousReport(const fs::path& root) {
 void indexInAHeadlessBrowser(const fs::path& root) {
   const char* chromium = "/usr/bin/chromium";
   if (!fs::exists(chromium)) {
-    GTEST_SKIP() << chromium << " is absent (Debian package chromium): no screenshot";
+    SPACEARM_WITHOUT_CHROMIUM(std::string(chromium) +
+                              " is absent (Debian package chromium): no screenshot");
   }
   const fs::path png = root / "index-shot.png";
   const std::string cmd = std::string("timeout 180 ") + chromium +

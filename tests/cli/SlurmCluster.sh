@@ -40,7 +40,7 @@ wait_for() {
 
 [ "$(id -u)" -eq 0 ] || cannot_start "must run as root (it starts munged and the Slurm daemons)"
 [ -x "$exe" ] || fail "no executable $exe"
-command -v sqlite3 > /dev/null || fail "sqlite3 is not installed (.ci/debian-packages)"
+command -v sqlite3 > /dev/null || fail "sqlite3 is not installed (.ci/packages/test)"
 
 # The packages: Debian 12's slurm-wlm (22.05) and munge, installed only when missing.
 missing=()

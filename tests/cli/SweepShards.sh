@@ -4,8 +4,8 @@
 set -u
 exe=$1 src=$2 work=$3
 fail() { echo "SweepShards: $*" >&2; exit 1; }
-command -v parallel > /dev/null || fail "GNU parallel is not installed (.ci/debian-packages)"
-command -v sqlite3 > /dev/null || fail "sqlite3 is not installed (.ci/debian-packages)"
+command -v parallel > /dev/null || fail "GNU parallel is not installed (.ci/packages/test)"
+command -v sqlite3 > /dev/null || fail "sqlite3 is not installed (.ci/packages/test)"
 case=$src/tests/cli/sweep-case.toml
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || fail "cannot make $work"
 

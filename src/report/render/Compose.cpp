@@ -33,14 +33,6 @@ void appendGhost(Scene& out, const Scene& ghost, const GhostStyle& style) {
 
 }  // namespace
 
-Scene ghosted(const Scene& scene, const GhostStyle& style) {
-  Scene out = scene;
-  out.solids.clear();
-  out.segments.clear();
-  appendGhost(out, scene, style);
-  return out;
-}
-
 Scene overlay(const Scene& base, const Scene& ghost, const GhostStyle& style) {
   Scene out = base;
   appendGhost(out, ghost, style);

@@ -19,9 +19,6 @@ struct GhostStyle {
   int group = 1;  // ghost group (each group blends as one layer; the base's ghosts are group 0)
 };
 
-// The scene's solids and segments made faint.
-Scene ghosted(const Scene& scene, const GhostStyle& style = GhostStyle());
-
 // base, plus the solids and segments of ghost made faint (ghost's grid, lighting and background
 // are not used).
 Scene overlay(const Scene& base, const Scene& ghost, const GhostStyle& style = GhostStyle());

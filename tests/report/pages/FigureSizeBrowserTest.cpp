@@ -20,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ChromiumRequirement.h"
 #include "report/TempDir.h"
 #include "report/figures/FigureSlots.h"
 #include "report/plot/Style.h"
@@ -168,9 +169,7 @@ class FigureSizeBrowser : public ::testing::Test {
       ASSERT_EQ(report_rc_, 0) << readFile(dir_->path() / "report.log");
       return;
     }
-    const char* require = std::getenv("SPACEARM_REQUIRE_CHROMIUM");
-    if (require && std::string(require) == "1") FAIL() << why_not_;
-    GTEST_SKIP() << why_not_ << "; not measuring the pages in a browser";
+    SPACEARM_WITHOUT_CHROMIUM(why_not_ + "; not measuring the pages in a browser");
   }
 
   static fs::path page(const std::string& which) {

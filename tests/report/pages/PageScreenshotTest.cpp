@@ -3,7 +3,8 @@
 // requested size, a drawn masthead, text, and the fixture's figures (a magenta patch drawn into
 // them proves that the images were found by their relative paths).
 //
-// Skipped (GTEST_SKIP) only when /usr/bin/chromium is absent. Set SPACEARM_PAGE_SCREENSHOT_DIR
+// Skipped (GTEST_SKIP) only when /usr/bin/chromium is absent, and then failed instead under
+// SPACEARM_REQUIRE_CHROMIUM=1. Set SPACEARM_PAGE_SCREENSHOT_DIR
 // to keep the screenshots (index.png, case.png) and the pages with their figures (site/) there.
 #include <cairo.h>
 #include <gtest/gtest.h>
@@ -18,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "ChromiumRequirement.h"
 #include "report/TempDir.h"
 #include "report/files/AtomicFile.h"
 #include "report/pages/Pages.h"
@@ -333,7 +335,8 @@ bool haveChromium() {
 
 TEST(PageScreenshot, IndexRendersWithHeaderTextAndFigures) {
   if (!haveChromium())
-    GTEST_SKIP() << kChromium << " is absent (Debian package `chromium`); not screenshotting";
+    SPACEARM_WITHOUT_CHROMIUM(std::string(kChromium) +
+                              " is absent (Debian package `chromium`); not screenshotting");
   TempDir dir("spacearm-shot");
   const fs::path out = dir.path() / "report";
   drawFigure(out / "model/dem-equivalence.png", 0, true);  // the patch to find
@@ -362,7 +365,8 @@ TEST(PageScreenshot, IndexRendersWithHeaderTextAndFigures) {
 
 TEST(PageScreenshot, CasePageShowsItsFigures) {
   if (!haveChromium())
-    GTEST_SKIP() << kChromium << " is absent (Debian package `chromium`); not screenshotting";
+    SPACEARM_WITHOUT_CHROMIUM(std::string(kChromium) +
+                              " is absent (Debian package `chromium`); not screenshotting");
   TempDir dir("spacearm-shot");
   const fs::path out = dir.path() / "report";
   drawFigure(out / "step/frame.png", 6, false);
