@@ -6,7 +6,7 @@ JOBS  ?= $(shell nproc)
 # More CMake options, e.g. CMAKE_ARGS=-DSPACEARM_WERROR=ON (CI's).
 CMAKE_ARGS ?=
 
-.PHONY: report test build program setup setup-program bench bench-scaling format clean
+.PHONY: report test build program setup setup-program readme-picture bench bench-scaling format clean
 
 setup-program:
 	@bash .ci/setup program
@@ -39,6 +39,10 @@ report: program
 
 reports/index.html: $(BUILD)/spacearm $(REPORT_INPUTS)
 	@$(BUILD)/spacearm report --out reports --force
+
+# The README's picture: the spatial arm's filmstrip from the default report's frames.
+readme-picture: report
+	@cp reports/spatial-arm-step/frames/fsmpid-filmstrip.png docs/images/spatial-arm-filmstrip.png
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -1,4 +1,4 @@
-# bench/: speed figures for the README (Google Benchmark): `make bench`.
+# bench/: speed figures for docs/performance.md (Google Benchmark): `make bench`.
 add_executable(spacearm_bench PlantBench.cpp ModelBench.cpp ClosedLoopBench.cpp ReportBench.cpp)
 target_link_libraries(spacearm_bench PRIVATE spacearm_scenario spacearm_report benchmark::benchmark_main
                       spacearm_warnings)

@@ -1,5 +1,5 @@
 // Cost of the report's pieces: one arm frame at the report's size and at 800x600, and the
-// figures of one run. (The whole report by stage: `spacearm report --timings`, see README.)
+// figures of one run. (The whole report by stage: `spacearm report --timings`, see docs/performance.md.)
 #include <benchmark/benchmark.h>
 
 #include <filesystem>

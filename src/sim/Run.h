@@ -14,7 +14,7 @@ enum class IntegratorMethod { RungeKuttaMerson, RungeKuttaFeldberg, RungeKutta3,
 struct IntegratorSettings {
   // RK-Merson (4th order, error-controlled) at 1e-12: the free-floating and DEM plants then agree
   // to better than 1e-9 rad over 20 s in every verification case, inside the 1e-8 equivalence
-  // bound; 1e-10 leaves ~1e-7 rad in a fast-spinning case (see README).
+  // bound; 1e-10 leaves ~1e-7 rad in a fast-spinning case (docs/integrator.md).
   IntegratorMethod method = IntegratorMethod::RungeKuttaMerson;
   double accuracy = 1e-12;
   double constraint_tolerance = 1e-12;  // the Free and Ball mobilizers' quaternion norm

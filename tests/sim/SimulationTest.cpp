@@ -57,7 +57,7 @@ TEST(Simulation, InterpolatedRowsAgreeWithLandedRows) {
       EXPECT_LT(relative(ma.joints[j].iae, mb.joints[j].iae), 1e-5) << controller << j;
       EXPECT_LT(relative(ma.joints[j].peak_torque, mb.joints[j].peak_torque), 1e-6);
     }
-    // Within the metrics' accuracy (README, "Integrator"): ctc's effort moves by 2.6e-5, its
+    // Within the metrics' accuracy (docs/integrator.md): ctc's effort moves by 2.6e-5, its
     // torque peaking at each edge, where the two step sequences differ most.
     EXPECT_LT(relative(ma.effort, mb.effort), 1e-4) << controller;
   }

@@ -24,7 +24,7 @@ TEST(Trace, NumbersReadBackExactly) {
   EXPECT_EQ(formatNumber(2.0), "2");
 }
 
-// The columns as the README lists them ("Trace columns"), for two active joints.
+// The columns as the docs/command-line.md lists them ("Trace columns"), for two active joints.
 TEST(Trace, ColumnsAsTheReadmeListsThem) {
   const auto c = traceColumns(2);
   const std::vector<std::string> expected{

@@ -1,4 +1,4 @@
-// The report's HTML pages (README.md, "The command line"): index.html and one page per case,
+// The report's HTML pages (docs/command-line.md): index.html and one page per case,
 // rendered from the mustache templates of <templates>/ with the style sheet <assets>/style.css
 // inlined.
 //
