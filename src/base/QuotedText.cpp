@@ -56,6 +56,19 @@ std::string terminalSafe(std::string_view text) {
   return out;
 }
 
+std::string terminalSafeLines(std::string_view text) {
+  std::string out;
+  for (std::size_t start = 0; start <= text.size();) {
+    std::size_t nl = text.find('\n', start);
+    if (nl == std::string_view::npos) nl = text.size();
+    out += terminalSafe(text.substr(start, nl - start));
+    if (nl == text.size()) break;
+    out += '\n';
+    start = nl + 1;
+  }
+  return out;
+}
+
 std::string spreadsheetSafe(std::string_view cell) {
   if (cell.empty()) return std::string();
   const char c = cell.front();

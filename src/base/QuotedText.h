@@ -16,6 +16,9 @@ std::string shellQuoted(std::string_view text);
 // change colours or set the window title. Printable UTF-8 is left as it is.
 std::string terminalSafe(std::string_view text);
 
+// The same, line by line: the newlines of a multi-line message kept, everything else escaped.
+std::string terminalSafeLines(std::string_view text);
+
 // A CSV cell that a spreadsheet will not run as a formula: a text starting with '=', '+', '-',
 // '@', a tab or a carriage return gets a leading "'" (OWASP's advice), except a number such
 // as "-1.5e-3", which is left as it is. Quoting for CSV (commas, quotes) is the caller's.

@@ -42,7 +42,8 @@ int compare(const CompareOptions& o) {
       for (const auto& [path, bytes] : cmp::comparisonFiles(c)) staging->write(path, bytes);
       staging->commit();
     }
-    if (!o.quiet) std::cout << cmp::comparisonText(c);
+    // Metric names and claims come from the reports read: escaped like every echoed text.
+    if (!o.quiet) std::cout << base::terminalSafeLines(cmp::comparisonText(c));
     return c.moved() ? 1 : 0;
   } catch (const cmp::CompareError& e) {
     // The message may quote a hostile file's bytes: echoed with its control characters escaped.

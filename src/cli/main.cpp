@@ -83,12 +83,7 @@ int main(int argc, char** argv) {
     std::ostringstream out, err;
     app.exit(e, out, err);
     std::cout << out.str();
-    const std::string text = err.str();
-    for (std::size_t start = 0, nl; start < text.size(); start = nl + 1) {
-      nl = text.find('\n', start);
-      if (nl == std::string::npos) nl = text.size();
-      std::cerr << spacearm::base::terminalSafe(text.substr(start, nl - start)) << "\n";
-    }
+    std::cerr << spacearm::base::terminalSafeLines(err.str());
     return 2;
   }
   try {
@@ -122,15 +117,7 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     // Scenario errors, refused output folders and every other failure: one line each, with
     // what came from the user's files escaped (no escape sequence reaches the terminal).
-    const std::string text = e.what();
-    std::cerr << "spacearm: ";
-    for (std::size_t start = 0, nl; start <= text.size(); start = nl + 1) {
-      nl = text.find('\n', start);
-      if (nl == std::string::npos) nl = text.size();
-      std::cerr << (start ? "\n" : "")
-                << spacearm::base::terminalSafe(text.substr(start, nl - start));
-    }
-    std::cerr << "\n";
+    std::cerr << "spacearm: " << spacearm::base::terminalSafeLines(e.what()) << "\n";
     return 2;
   }
   return 2;

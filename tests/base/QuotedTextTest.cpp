@@ -49,6 +49,12 @@ TEST(QuotedText, EchoedTextHoldsNoControlCharacter) {
   }
 }
 
+TEST(QuotedText, MessagesKeepTheirLinesAndLoseTheirControls) {
+  EXPECT_EQ(spacearm::base::terminalSafeLines("one\x1b[2J\ntwo\r\n"), "one\\e[2J\ntwo\\r\n");
+  EXPECT_EQ(spacearm::base::terminalSafeLines(""), "");
+  EXPECT_EQ(spacearm::base::terminalSafeLines("\n\n"), "\n\n");
+}
+
 TEST(QuotedText, SpreadsheetCellsCarryNoFormula) {
   EXPECT_EQ(spreadsheetSafe("=HYPERLINK(\"x\")"), "'=HYPERLINK(\"x\")");
   EXPECT_EQ(spreadsheetSafe("+cmd"), "'+cmd");
