@@ -12,6 +12,8 @@ add_custom_command(
 
 add_library(spacearm_scenario CaseName.cpp ScenarioLoader.cpp ScenarioWriter.cpp UrdfArm.cpp
             EmbeddedScenarios.cpp ScenarioRun.cpp VerificationCases.cpp ${embedded})
-# urdfdom_model brings its TinyXML (urdf_parser.h includes it) and console_bridge.
+# urdfdom_model brings its TinyXML (urdf_parser.h includes it) and console_bridge; spacearm_base
+# reads the file within bounds.
 target_link_libraries(spacearm_scenario PUBLIC spacearm_sim tomlplusplus::tomlplusplus
-                      PRIVATE urdfdom::urdfdom_model spacearm_warnings)
+                      PRIVATE urdfdom::urdfdom_model spacearm_base
+                              spacearm_warnings)

@@ -361,11 +361,10 @@ model::ManipulatorParameters readUrdf(const Table& sys, std::optional<Scenario::
   }
   if (path.is_relative()) path = std::filesystem::path(sys.file()).parent_path() / path;
   try {
-    model::ManipulatorParameters arm = loadUrdfArm(path.string(), limits);
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    file = Scenario::SourceFile{path.lexically_normal().string(), text.str()};
+    // Read once: the text parsed is the text the report hashes.
+    std::string text = readUrdfFile(path.string(), limits);
+    model::ManipulatorParameters arm = parseUrdfArm(text, path.string(), limits);
+    file = Scenario::SourceFile{path.lexically_normal().string(), std::move(text)};
     return arm;
   } catch (const ScenarioError& e) {
     if (e.line() > 0) throw;

@@ -11,13 +11,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <mutex>
-#include <sstream>
 #include <vector>
 
+#include "base/InputFile.h"
 #include "model/RigidInertia.h"
 
 namespace spacearm::scenario {
@@ -360,23 +358,19 @@ model::ManipulatorParameters parseUrdfArm(std::string_view urdf_text,
   return UrdfReader(std::string(urdf_text), source_name, limits).read();
 }
 
+std::string readUrdfFile(const std::string& path, const UrdfArmLimits& limits) {
+  try {
+    return base::readInputFile(path, static_cast<std::size_t>(limits.max_file_bytes));
+  } catch (const base::InputFileError& e) {
+    // Its message is "PATH: REASON"; the error names the path itself.
+    std::string reason = e.what();
+    if (reason.rfind(path + ": ", 0) == 0) reason.erase(0, path.size() + 2);
+    throw ScenarioError(path, 0, 0, "", reason);
+  }
+}
+
 model::ManipulatorParameters loadUrdfArm(const std::string& path, const UrdfArmLimits& limits) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status)) throw ScenarioError(path, 0, 0, "", "no such file");
-  if (std::filesystem::is_directory(status))
-    throw ScenarioError(path, 0, 0, "", "is a directory, not a URDF file");
-  if (!std::filesystem::is_regular_file(status))
-    throw ScenarioError(path, 0, 0, "", "is not a regular file");
-  if (std::filesystem::file_size(path, ec) > limits.max_file_bytes)
-    throw ScenarioError(
-        path, 0, 0, "",
-        "is over " + std::to_string(limits.max_file_bytes >> 20) + " MiB: not a URDF file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path, 0, 0, "", "cannot be read (permission denied?)");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parseUrdfArm(s.str(), path, limits);
+  return parseUrdfArm(readUrdfFile(path, limits), path, limits);
 }
 
 }  // namespace spacearm::scenario

@@ -31,6 +31,10 @@ model::ManipulatorParameters parseUrdfArm(std::string_view urdf_text,
                                           const std::string& source_name,
                                           const UrdfArmLimits& limits = {});
 
+// The text of a URDF file: a regular file of at most limits.max_file_bytes (a pipe, a device, a
+// folder, a loop of symbolic links or a larger file is refused with the reason, at line 0).
+std::string readUrdfFile(const std::string& path, const UrdfArmLimits& limits = {});
+
 // The same, from a file (a missing or unreadable file: line 0).
 model::ManipulatorParameters loadUrdfArm(const std::string& path, const UrdfArmLimits& limits = {});
 
