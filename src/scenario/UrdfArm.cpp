@@ -13,6 +13,7 @@
 #include <cstring>
 #include <map>
 #include <mutex>
+#include <set>
 #include <vector>
 
 #include "base/InputFile.h"
@@ -172,6 +173,7 @@ class UrdfReader {
     const TiXmlElement* robot = xml_.RootElement();
     if (!robot || std::string(robot->Value()) != "robot")
       fail(robot, "", "the root element must be <robot>");
+    robot_ = robot;
     for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
       const char* name = e->Attribute("name");
       if (!name) continue;
@@ -256,6 +258,8 @@ class UrdfReader {
 
   model::ManipulatorParameters walkChain() const {
     const urdf::Link* link = model_->getRoot().get();
+    // urdfdom takes a link with two parents, or one that is its own: the walk would go round.
+    std::set<const urdf::Link*> visited{link};
     Frame frame;
     std::vector<Body> bodies{{link, {}}};
     std::vector<const urdf::Joint*> joints;  // the active ones
@@ -270,7 +274,15 @@ class UrdfReader {
                      (link->child_joints.size() > 2 ? "\", ...)" : "\")") +
                      ": the arm must be a chain, each link followed by one joint");
       const urdf::Joint& joint = *link->child_joints[0];
+      if (joint.child_link_name == joint.parent_link_name)
+        failJoint(joint, {},
+                  "its parent and its child are the same link \"" + joint.child_link_name +
+                      "\": a joint joins two links");
       link = model_->getLink(joint.child_link_name).get();
+      if (!visited.insert(link).second)
+        failJoint(joint, {"child"},
+                  "closes a cycle: its child link \"" + joint.child_link_name +
+                      "\" is already on the chain from the base (each link has one parent)");
       frame = frame.then(joint.parent_to_joint_origin_transform);
       switch (joint.type) {
         case urdf::Joint::REVOLUTE:
@@ -310,6 +322,16 @@ class UrdfReader {
       }
     }
     checkBody(bodies.back());
+    // With one root and no cycle every link is on the walk; a link off it hangs from a cycle.
+    for (const TiXmlElement* e = robot_->FirstChildElement("link"); e;
+         e = e->NextSiblingElement("link")) {
+      const char* name = e->Attribute("name");
+      const urdf::LinkConstSharedPtr off = name ? model_->getLink(name) : nullptr;
+      if (off && !visited.count(off.get()))
+        failLink(*off, {},
+                 "is not reached from the base \"" + model_->getRoot()->name +
+                     "\": the joints leading to it form a cycle");
+    }
     if (joints.empty())
       failLink(*model_->getRoot(), {},
                "the base is followed by no revolute or continuous joint: the arm needs one or "
@@ -346,6 +368,7 @@ class UrdfReader {
   std::string source_;
   UrdfArmLimits limits_;
   TiXmlDocument xml_;
+  const TiXmlElement* robot_ = nullptr;
   std::map<std::string, const TiXmlElement*> links_, joints_;
   urdf::ModelInterfaceSharedPtr model_;
 };

@@ -40,6 +40,73 @@ std::string answerWithin(const std::function<void()>& read, double seconds = 20)
   return answer.get();
 }
 
+std::string refusal(const std::string& text, const UrdfArmLimits& limits = {}) {
+  return answerWithin([&] { parseUrdfArm(text, "x.urdf", limits); });
+}
+
+// A valid 1-link arm, open at the end (10 lines): what follows is line 11.
+const std::string kArmHead = R"(<robot name="h">
+  <link name="base">
+    <inertial><mass value="4"/><inertia ixx="0.4" ixy="0" ixz="0" iyy="0.4" iyz="0" izz="0.4"/></inertial>
+  </link>
+  <joint name="J2" type="continuous">
+    <parent link="base"/><child link="link2"/><origin xyz="0.5 0 0"/>
+  </joint>
+  <link name="link2">
+    <inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>
+  </link>
+)";
+const std::string kArm = kArmHead + "</robot>\n";
+
+TEST(UrdfHostile, TheArmTheseTestsChangeIsAccepted) {
+  EXPECT_EQ(refusal(kArm), "accepted");
+}
+
+// urdfdom takes a link with two parents: walked naively, the chain goes round for ever (growing
+// with each massive link, or in place with massless ones).
+TEST(UrdfHostile, AFixedJointThatClosesACycleIsNamedWithItsLink) {
+  for (const std::string inertial :
+       {"",
+        "<inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" "
+        "iyz=\"0\" izz=\"1\"/></inertial>"})
+    EXPECT_EQ(refusal(kArmHead +
+                      "  <joint name=\"weld\" type=\"fixed\"><parent link=\"link2\"/>"
+                      "<child link=\"frame\"/></joint>\n"
+                      "  <link name=\"frame\">" +
+                      inertial +
+                      "</link>\n"
+                      "  <joint name=\"back\" type=\"fixed\">\n"
+                      "    <parent link=\"frame\"/><child link=\"link2\"/>\n"
+                      "  </joint>\n</robot>\n"),
+              "x.urdf:14:27: joint \"back\": closes a cycle: its child link \"link2\" is already "
+              "on the chain from the base (each link has one parent)")
+        << (inertial.empty() ? "massless" : "massive");
+}
+
+// Its parent and child the same: once read as one arm link after another, up to the limit.
+TEST(UrdfHostile, AJointFromALinkToItselfIsNamed) {
+  for (const char* type : {"revolute", "continuous", "fixed"})
+    EXPECT_EQ(refusal(kArmHead + "  <joint name=\"spin\" type=\"" + type +
+                      "\"><parent link=\"link2\"/><child link=\"link2\"/>"
+                      "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n"
+                      "</robot>\n"),
+              "x.urdf:11:3: joint \"spin\": its parent and its child are the same link \"link2\": "
+              "a joint joins two links")
+        << type;
+}
+
+// A cycle the base does not reach: its links have parents, so none of them is a second root.
+TEST(UrdfHostile, ALinkOnACycleOffTheChainIsNamed) {
+  EXPECT_EQ(refusal(kArmHead +
+                    "  <link name=\"a\"/><link name=\"b\"/>\n"
+                    "  <joint name=\"ab\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/>"
+                    "</joint>\n"
+                    "  <joint name=\"ba\" type=\"fixed\"><parent link=\"b\"/><child link=\"a\"/>"
+                    "</joint>\n</robot>\n"),
+            "x.urdf:11:3: link \"a\": is not reached from the base \"base\": the joints leading "
+            "to it form a cycle");
+}
+
 // A scratch folder of this test program.
 fs::path scratch() {
   const fs::path d =
