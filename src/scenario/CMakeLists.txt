@@ -11,9 +11,10 @@ add_custom_command(
   COMMENT "Embedding assets/scenarios/*.toml and assets/robots/*.urdf")
 
 add_library(spacearm_scenario CaseName.cpp ScenarioLoader.cpp ScenarioWriter.cpp UrdfArm.cpp
-            EmbeddedScenarios.cpp ScenarioRun.cpp VerificationCases.cpp ${embedded})
-# urdfdom_model brings its TinyXML (urdf_parser.h includes it) and console_bridge; spacearm_base
-# reads the file within bounds.
+            UrdfXml.cpp EmbeddedScenarios.cpp ScenarioRun.cpp VerificationCases.cpp ${embedded})
+# urdfdom_model brings its TinyXML (urdf_parser.h includes it) and console_bridge. libxml2 checks
+# a URDF is well-formed XML before TinyXML reads it (TinyXML is lenient); spacearm_base reads it.
+find_package(LibXml2 REQUIRED)
 target_link_libraries(spacearm_scenario PUBLIC spacearm_sim tomlplusplus::tomlplusplus
-                      PRIVATE urdfdom::urdfdom_model spacearm_base
+                      PRIVATE urdfdom::urdfdom_model LibXml2::LibXml2 spacearm_base
                               spacearm_warnings)

@@ -18,6 +18,7 @@
 
 #include "base/InputFile.h"
 #include "model/RigidInertia.h"
+#include "scenario/UrdfXml.h"
 
 namespace spacearm::scenario {
 
@@ -161,8 +162,7 @@ class UrdfReader {
   // urdfdom keeps no source lines: a second parse with TinyXML (which urdfdom itself parses
   // with) finds where each <link> and <joint> starts.
   void indexElements() {
-    if (text_.find('\0') != std::string::npos)
-      fail(nullptr, "", "holds a NUL byte: not a URDF (XML) file");
+    text_ = checkUrdfXml(text_, source_, limits_);
     xml_.SetTabSize(1);  // columns count characters, as in the scenario's messages
     xml_.Parse(text_.c_str(), nullptr, TIXML_ENCODING_UTF8);
     if (xml_.Error()) {

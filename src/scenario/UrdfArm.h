@@ -1,6 +1,7 @@
 // An arm described in URDF, read into the model's parameters (independent of the scenario TOML).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -17,6 +18,12 @@ struct UrdfArmLimits {
   double max_inertia = 1e12;                  // kg m^2, per tensor entry
   double max_length = 1e3;                    // m, per component of L and R
   std::uintmax_t max_file_bytes = 16u << 20;  // a URDF names its meshes, it does not hold them
+  // The shape of the XML, bounded before any parser builds a tree of it (docs/model.md, "A
+  // hostile URDF file"): far above any arm's, far below what exhausts TinyXML's stack (one
+  // recursion a level) or its time (each attribute compared with those before it).
+  int max_xml_depth = 64;
+  int max_xml_attributes = 64;  // on one element; <inertia> has the most a URDF uses, 6
+  std::size_t max_xml_elements = 100000;
 };
 
 // The root link is the base; each revolute or continuous joint starts an arm link (its limits
@@ -25,8 +32,9 @@ struct UrdfArmLimits {
 // of mass. Every vector is expressed in the base's orientation at zero joint angles.
 //
 // A mistake in the file is a ScenarioError located in it (`source_name`:LINE:COLUMN, the key
-// naming the element); one that belongs to the file as a whole (it cannot be read, or urdfdom
-// refuses it without naming an element) has line 0.
+// naming the element); one that belongs to the file as a whole (it cannot be read, is over the
+// size limit, or urdfdom refuses it without naming an element) has line 0. The text must be
+// well-formed XML within the limits' shape, its DOCTYPE (if any) declaring no entity.
 model::ManipulatorParameters parseUrdfArm(std::string_view urdf_text,
                                           const std::string& source_name,
                                           const UrdfArmLimits& limits = {});

@@ -52,7 +52,7 @@ TEST(BadScenarioCorpus, EachFileIsRefusedWithItsLocatedMessage) {
 
 TEST(BadUrdfCorpus, EachFileIsRefusedWithItsMessageLocatedInTheUrdf) {
   const std::vector<fs::path> files = corpus("bad-urdf");
-  EXPECT_GE(files.size(), 14u);
+  EXPECT_GE(files.size(), 22u);
   for (const fs::path& f : files) {
     const std::string expect = expected(f);
     ASSERT_FALSE(expect.empty()) << f << ": no `# expect:` line";

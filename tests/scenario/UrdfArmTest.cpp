@@ -290,7 +290,8 @@ std::string refusal(const std::string& text) {
 
 TEST(UrdfArm, MistakesOfTheWholeTextAreLocated) {
   EXPECT_EQ(refusal("<robot name=\"x\">\n  <link name=\"a\">\n</robot>\n"),
-            "x.urdf:3:1: not well-formed XML: Error reading end tag.");
+            "x.urdf:3:9: not well-formed XML: Opening and ending tag mismatch: link line 2 and "
+            "robot");
   EXPECT_EQ(refusal("<?xml version=\"1.0\"?>\n<arm/>\n"),
             "x.urdf:2:1: the root element must be <robot>");
   EXPECT_EQ(refusal(std::string("<robot name=\"x\"/>\0", 18)),

@@ -107,6 +107,165 @@ TEST(UrdfHostile, ALinkOnACycleOffTheChainIsNamed) {
             "to it form a cycle");
 }
 
+// 50,000 nested elements (350 KB) overflowed the stack of TinyXML, which recurses a level.
+TEST(UrdfHostile, DeepNestingIsRefusedBeforeAnyParserSeesIt) {
+  const int n = 50000;
+  std::string deep = "<robot name=\"x\">";
+  for (int i = 0; i < n; ++i) deep += "<a>";
+  for (int i = 0; i < n; ++i) deep += "</a>";
+  deep += "</robot>\n";
+  ASSERT_GT(deep.size(), 350000u);
+  // <robot> is level 1: the 64th <a> is level 65.
+  const std::string expected =
+      "x.urdf:1:" + std::to_string(17 + 63 * 3) +
+      ": element <a>: nested more than 64 elements deep; a URDF needs fewer than 10";
+  EXPECT_EQ(refusal(deep), expected);
+  // Unclosed, or self-closed at the bottom: the same.
+  EXPECT_EQ(refusal(deep.substr(0, 16 + 3 * n)), expected);
+  // 64 levels are read: <robot>, <gazebo> and 62 more.
+  std::string nested = kArmHead + "<gazebo>";
+  for (int i = 0; i < 62; ++i) nested += "<a>";
+  for (int i = 0; i < 62; ++i) nested += "</a>";
+  EXPECT_EQ(refusal(nested + "</gazebo></robot>\n"), "accepted");
+  EXPECT_EQ(refusal(nested + "<a/></gazebo></robot>\n"), "accepted");  // self-closed: no level
+  std::string unclosed = kArmHead + "<gazebo>";
+  for (int i = 0; i < 63; ++i) unclosed += "<a>";
+  EXPECT_EQ(refusal(unclosed + "</robot>\n"),
+            "x.urdf:11:" + std::to_string(9 + 62 * 3) +
+                ": element <a>: nested more than 64 elements deep; a URDF needs fewer than 10");
+}
+
+// 40,000 attributes took 12 s: TinyXML compares each attribute's name with those before it.
+TEST(UrdfHostile, ManyAttributesAreRefusedBeforeAnyParserSeesThem) {
+  std::string many = "<robot name=\"x\"";
+  for (int i = 0; i < 40000; ++i) many += " a" + std::to_string(i) + "=\"\"";
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(refusal(many + "/>\n"),
+            "x.urdf:1:1: element <robot>: has more than 64 attributes; a URDF element has at "
+            "most 6");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 2);
+  // 64 are read (urdfdom ignores those it does not know); unquoted values count once each.
+  std::string arm = kArm;
+  std::string sixty_four = "<robot name=\"h\"";
+  for (int i = 1; i < 64; ++i) sixty_four += " a" + std::to_string(i) + "=\"\"";
+  EXPECT_EQ(refusal(arm.replace(0, 16, sixty_four + ">")), "accepted");
+  std::string unquoted = "<robot name=\"h\"";
+  for (int i = 1; i < 64; ++i) unquoted += " a" + std::to_string(i) + "=v";
+  EXPECT_EQ(refusal(unquoted + ">"),
+            "x.urdf:1:20: not well-formed XML: AttValue: \" or ' expected");
+}
+
+// Each element is a node in three trees (libxml2's, and TinyXML's twice); a small one is 4 bytes.
+TEST(UrdfHostile, MoreElementsThanTheLimitAreRefused) {
+  UrdfArmLimits limits;
+  ASSERT_EQ(limits.max_xml_elements, 100000u);
+  // kArmHead has 13 elements, <gazebo> is the 14th.
+  auto gazebo = [](std::size_t elements) {
+    std::string s = kArmHead + "<gazebo>\n";
+    for (std::size_t i = 14; i < elements; ++i) s += "<a/>\n";
+    return s + "</gazebo></robot>\n";
+  };
+  EXPECT_EQ(refusal(gazebo(100000)), "accepted");
+  EXPECT_EQ(refusal(gazebo(100001)),
+            "x.urdf:" + std::to_string(11 + 100001 - 14) +
+                ":1: element <a>: the file has more than 100000 elements; a URDF arm needs a few "
+                "thousand at most");
+}
+
+TEST(UrdfHostile, ATextOverTheSizeLimitIsRefusedAsAWhole) {
+  UrdfArmLimits limits;
+  EXPECT_EQ(limits.max_file_bytes, 16u << 20);
+  limits.max_file_bytes = 1u << 20;
+  std::string text = kArm + "<!--" + std::string((1u << 20) - kArm.size() - 7, ' ') + "-->";
+  ASSERT_EQ(text.size(), 1u << 20);
+  EXPECT_EQ(refusal(text, limits), "accepted");
+  EXPECT_EQ(refusal(text + "\n", limits),
+            "x.urdf: is 1048577 bytes, over the limit of 1 MiB for a URDF file");
+}
+
+// TinyXML takes an unquoted value (and more that is not XML); libxml2 checks first.
+TEST(UrdfHostile, TextThatIsNotXmlIsRefusedAtTheMistake) {
+  EXPECT_EQ(refusal("<robot name=x>\n</robot>\n"),
+            "x.urdf:1:13: not well-formed XML: AttValue: \" or ' expected");
+  EXPECT_EQ(refusal(kArmHead + "  <link name=\"a\" name=\"b\"/>\n</robot>\n"),
+            "x.urdf:11:26: not well-formed XML: Attribute name redefined");
+  EXPECT_EQ(refusal(kArmHead + "  <link name=\"a\">&nbsp;</link>\n</robot>\n"),
+            "x.urdf:11:24: not well-formed XML: Entity 'nbsp' not defined");
+  EXPECT_EQ(refusal(kArm + "<robot name=\"second\"/>\n"),
+            "x.urdf:12:1: not well-formed XML: Extra content at the end of the document");
+  EXPECT_EQ(refusal(kArmHead + "<link name=\"\xff\"/></robot>"),
+            "x.urdf:11:13: not well-formed XML: Input is not proper UTF-8, indicate encoding ! "
+            "Bytes: 0xFF 0x22 0x2F 0x3E");
+  EXPECT_EQ(refusal(""), "x.urdf:1:1: not well-formed XML: Document is empty");
+  // Namespaces are not URDF's: an undeclared prefix is still XML 1.0.
+  EXPECT_EQ(refusal(kArmHead + "<gazebo><xacro:x a=\"1\"/></gazebo></robot>\n"), "accepted");
+}
+
+const std::string kHarmlessDoctype = R"(<?xml version="1.0"?>
+<!DOCTYPE robot [
+  <!ELEMENT robot ANY>
+  <!-- a comment holding ]> and <!ENTITY x "y"> -->
+  <!ATTLIST joint type (revolute|continuous|fixed) #REQUIRED name CDATA #IMPLIED>
+  <?a processing instruction?>
+]>)";
+
+// A DOCTYPE was read as the root element. One that changes nothing urdfdom reads is taken as it
+// is; the mistakes after it keep their lines and columns.
+TEST(UrdfHostile, AHarmlessDoctypeIsAccepted) {
+  const model::ManipulatorParameters plain = parseUrdfArm(kArm, "x.urdf");
+  for (const std::string& doctype : {kHarmlessDoctype + "\n", std::string("<!DOCTYPE robot>\n"),
+                                     std::string("<!DOCTYPE robot [<!ELEMENT robot ANY>]>\n")}) {
+    const model::ManipulatorParameters p = parseUrdfArm(doctype + kArm, "x.urdf");
+    ASSERT_EQ(p.bodies.size(), plain.bodies.size()) << doctype;
+    EXPECT_EQ(p.bodies[1].mass, plain.bodies[1].mass);
+    EXPECT_EQ(p.bodies[0].R, plain.bodies[0].R);
+  }
+  std::string mass_zero = kArm;
+  mass_zero.replace(mass_zero.find("<mass value=\"1\"/>"), 17, "<mass value=\"-1\"/>");
+  EXPECT_EQ(refusal(kHarmlessDoctype + "\n" + mass_zero),
+            "x.urdf:16:15: link \"link2\": mass must be in (0, 1e+09] kg (got -1)");
+  EXPECT_EQ(refusal(kHarmlessDoctype + mass_zero),
+            "x.urdf:15:15: link \"link2\": mass must be in (0, 1e+09] kg (got -1)");
+  EXPECT_EQ(refusal("<!DOCTYPE robot [<!ELEMENT robot ANY>]><arm/>"),
+            "x.urdf:1:40: the root element must be <robot>");
+}
+
+// Entities are never expanded: a DOCTYPE that declares or refers to any is refused, and so are
+// an external DTD and attribute defaults (which urdfdom would not apply).
+TEST(UrdfHostile, ADoctypeWithEntitiesOrAnExternalDtdIsRefused) {
+  std::string laughs = "<?xml version=\"1.0\"?>\n<!DOCTYPE robot [\n <!ENTITY l0 \"lol\">\n";
+  for (int i = 1; i < 10; ++i) {
+    laughs += " <!ENTITY l" + std::to_string(i) + " \"";
+    for (int k = 0; k < 10; ++k) laughs += "&l" + std::to_string(i - 1) + ";";
+    laughs += "\">\n";
+  }
+  laughs += "]>\n<robot name=\"&l9;\"/>\n";
+  const std::string entity =
+      ": DOCTYPE: declares an entity: a DOCTYPE with entity declarations is not accepted (a URDF "
+      "uses none, and their expansion can make a small file huge)";
+  EXPECT_EQ(refusal(laughs), "x.urdf:3:2" + entity);
+  EXPECT_EQ(refusal("<!DOCTYPE robot [\n<!-- -->\n<!ENTITY % p \"x\">]>\n" + kArm),
+            "x.urdf:3:1" + entity);
+  EXPECT_EQ(refusal("<!DOCTYPE robot [ %p; ]>\n" + kArm),
+            "x.urdf:1:19: DOCTYPE: refers to a parameter entity: a DOCTYPE with entity "
+            "declarations or references is not accepted");
+  EXPECT_EQ(refusal("<!DOCTYPE robot SYSTEM \"robot.dtd\">\n" + kArm),
+            "x.urdf:1:1: DOCTYPE: names an external DTD (SYSTEM): nothing outside the URDF file "
+            "is read");
+  EXPECT_EQ(
+      refusal("<!DOCTYPE robot PUBLIC \"-//x//y\" \"http://example.invalid/r.dtd\">\n" + kArm),
+      "x.urdf:1:1: DOCTYPE: names an external DTD (PUBLIC): nothing outside the URDF file "
+      "is read");
+  EXPECT_EQ(refusal("<!DOCTYPE robot [\n  <!ATTLIST link name CDATA \"base\">\n]>\n" + kArm),
+            "x.urdf:2:3: DOCTYPE: <!ATTLIST> gives an attribute a default value, which urdfdom "
+            "would not apply: write the attribute on the element");
+  EXPECT_EQ(refusal("<!DOCTYPE robot [\n  <!ATTLIST link name CDATA #FIXED 'a'>\n]>\n" + kArm),
+            "x.urdf:2:3: DOCTYPE: <!ATTLIST> gives an attribute a default value, which urdfdom "
+            "would not apply: write the attribute on the element");
+  // What is not a DOCTYPE at all is libxml2's to name.
+  EXPECT_EQ(refusal("<!DOCTYPE robot [ junk ]>\n" + kArm).rfind("x.urdf:1:", 0), 0u);
+}
+
 // A scratch folder of this test program.
 fs::path scratch() {
   const fs::path d =
