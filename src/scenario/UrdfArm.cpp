@@ -191,9 +191,15 @@ class UrdfReader {
       log.errors.push_back(e.what());
     }
     if (!log.errors.empty() || !model_) {
+      // Its messages can quote a whole attribute: each is cut to a length a terminal shows.
+      constexpr std::size_t kShown = 4, kLength = 300;
       std::string what = "urdfdom refuses it";
-      for (std::size_t i = 0; i < log.errors.size(); ++i)
-        what += (i == 0 ? ": " : "; ") + log.errors[i];
+      for (std::size_t i = 0; i < std::min(log.errors.size(), kShown); ++i)
+        what += (i == 0 ? ": " : "; ") + (log.errors[i].size() > kLength
+                                              ? log.errors[i].substr(0, kLength) + "..."
+                                              : log.errors[i]);
+      if (log.errors.size() > kShown)
+        what += "; and " + std::to_string(log.errors.size() - kShown) + " more";
       // Its messages name the element as "Link [name]" or "Joint [name]".
       for (const std::string& e : log.errors)
         for (const auto& [tag, index] :

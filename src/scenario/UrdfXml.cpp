@@ -3,13 +3,12 @@
 // takes unquoted values and more). libxml2 only ever sees a text within the bounds.
 #include "scenario/UrdfXml.h"
 
-#include <libxml/hash.h>
 #include <libxml/parser.h>
+#include <libxml/parserInternals.h>
 #include <libxml/tree.h>
 #include <libxml/xmlerror.h>
 
 #include <algorithm>
-#include <climits>
 #include <cstddef>
 #include <memory>
 #include <mutex>
@@ -265,13 +264,19 @@ class ShapeScan {
   int depth_ = 0;
 };
 
-// The first error libxml2 reports (a fatal one, that is a well-formedness error, if any).
-struct XmlErrors {
+// What libxml2 reports: its first error (a fatal one, that is a well-formedness error, if any),
+// and whether an entity is declared.
+struct XmlCheck {
   struct Error {
     int line = 0, column = 0;
     std::string message;
   };
   std::optional<Error> first_fatal, first;
+  bool declares_entities = false;
+
+  static XmlCheck& of(void* context) {
+    return *static_cast<XmlCheck*>(static_cast<xmlParserCtxtPtr>(context)->_private);
+  }
 };
 
 std::string oneLine(const char* message) {
@@ -283,43 +288,58 @@ std::string oneLine(const char* message) {
   return s;
 }
 
-// Whether the document declares entities (refused), once it is known to be well-formed.
+// libxml2's push parser, fed in pieces and building no tree: one buffer of over 10 MB would be
+// refused ("Huge input lookup"), and a tree of a large text would cost as much again as the two
+// TinyXML builds after it. Returns whether the text declares an entity.
 bool checkWellFormed(const std::string& text, const std::string& source) {
   static std::once_flag init;
   std::call_once(init, xmlInitParser);
-  if (text.size() > static_cast<std::size_t>(INT_MAX))
-    throw ScenarioError(source, 0, 0, "", "is too large for the XML parser");
-  const std::unique_ptr<xmlParserCtxt, void (*)(xmlParserCtxtPtr)> ctxt(xmlNewParserCtxt(),
-                                                                        xmlFreeParserCtxt);
-  if (!ctxt) throw ScenarioError(source, 0, 0, "", "out of memory for the XML parser");
-  XmlErrors errors;
-  ctxt->_private = &errors;
+  XmlCheck check;
+  xmlSAXHandler sax{};
+  sax.initialized = XML_SAX2_MAGIC;
   // Generic, as the handler's error parameter became const in later libxml2.
-  xmlStructuredErrorFunc on_error = [](void* context, auto* e) {
-    auto& found = *static_cast<XmlErrors*>(static_cast<xmlParserCtxtPtr>(context)->_private);
+  sax.serror = [](void* context, auto* e) {
+    XmlCheck& found = XmlCheck::of(context);
     // Undeclared namespace prefixes leave the text well-formed XML 1.0; urdfdom ignores them.
     if (e == nullptr || e->level < XML_ERR_ERROR || e->domain == XML_FROM_NAMESPACE) return;
-    const XmlErrors::Error error{e->line, e->int2, oneLine(e->message)};
+    XmlCheck::Error error{e->line, e->int2, oneLine(e->message)};
+    const auto* ctxt = static_cast<xmlParserCtxtPtr>(context);
+    // At the end of the text, the push parser names an unclosed element "extra content".
+    if (e->code == XML_ERR_DOCUMENT_END && ctxt->nameNr > 0 && ctxt->name)
+      error.message =
+          "Premature end of data in tag " + shown(reinterpret_cast<const char*>(ctxt->name));
+    if (error.message.find("Huge input lookup") != std::string::npos)
+      error.message += " (one comment, text or tag of over 10 MB)";
     if (!found.first) found.first = error;
     if (!found.first_fatal && e->level == XML_ERR_FATAL) found.first_fatal = error;
   };
-  ctxt->sax->serror = on_error;
+  sax.entityDecl = [](void* context, const xmlChar*, int, const xmlChar*, const xmlChar*,
+                      xmlChar*) { XmlCheck::of(context).declares_entities = true; };
+  const std::unique_ptr<xmlParserCtxt, void (*)(xmlParserCtxtPtr)> ctxt(
+      xmlCreatePushParserCtxt(&sax, nullptr, nullptr, 0, nullptr), xmlFreeParserCtxt);
+  if (!ctxt) throw ScenarioError(source, 0, 0, "", "out of memory for the XML parser");
+  ctxt->_private = &check;
   // No entity substitution (XML_PARSE_NOENT off), no external DTD (XML_PARSE_DTDLOAD off), no
-  // network, libxml2's own size limits kept (XML_PARSE_HUGE off).
-  const std::unique_ptr<xmlDoc, void (*)(xmlDocPtr)> doc(
-      xmlCtxtReadMemory(ctxt.get(), text.data(), static_cast<int>(text.size()), nullptr, "UTF-8",
-                        XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING),
-      xmlFreeDoc);
-  if (!doc || !ctxt->wellFormed) {
-    const XmlErrors::Error e = errors.first_fatal ? *errors.first_fatal
-                               : errors.first     ? *errors.first
-                                                  : XmlErrors::Error{1, 1, "cannot be parsed"};
+  // network, libxml2's own size limits kept (XML_PARSE_HUGE off); read as UTF-8, as TinyXML does.
+  xmlCtxtUseOptions(ctxt.get(), XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
+  xmlSwitchEncoding(ctxt.get(), XML_CHAR_ENCODING_UTF8);
+  constexpr std::size_t kPiece = std::size_t{1} << 16;
+  for (std::size_t at = 0; at < text.size() && ctxt->wellFormed; at += kPiece)
+    xmlParseChunk(ctxt.get(), text.data() + at,
+                  static_cast<int>(std::min(kPiece, text.size() - at)), 0);
+  if (ctxt->wellFormed) xmlParseChunk(ctxt.get(), nullptr, 0, 1);
+  if (ctxt->myDoc) {
+    xmlFreeDoc(ctxt->myDoc);
+    ctxt->myDoc = nullptr;
+  }
+  if (!ctxt->wellFormed) {
+    const XmlCheck::Error e = check.first_fatal ? *check.first_fatal
+                              : check.first     ? *check.first
+                                                : XmlCheck::Error{1, 1, "cannot be parsed"};
     throw ScenarioError(source, std::max(e.line, 1), std::max(e.column, 1), "",
                         "not well-formed XML: " + e.message);
   }
-  const xmlDtdPtr dtd = doc->intSubset;
-  return dtd && ((dtd->entities && xmlHashSize(static_cast<xmlHashTablePtr>(dtd->entities)) > 0) ||
-                 (dtd->pentities && xmlHashSize(static_cast<xmlHashTablePtr>(dtd->pentities)) > 0));
+  return check.declares_entities;
 }
 
 }  // namespace
@@ -332,6 +352,8 @@ std::string checkUrdfXml(const std::string& text, const std::string& source_name
                             std::to_string(limits.max_file_bytes >> 20) + " MiB for a URDF file");
   if (text.find('\0') != std::string::npos)
     throw ScenarioError(source_name, 0, 0, "", "holds a NUL byte: not a URDF (XML) file");
+  if (text.find('<') == std::string::npos)
+    throw ScenarioError(source_name, 0, 0, "", "holds no element: not a URDF (XML) file");
   ShapeScan scan(text, source_name, limits);
   scan.run();
   // The scan refuses entity declarations before libxml2 sees them; this holds if it missed one.

@@ -183,6 +183,18 @@ TEST(UrdfHostile, ATextOverTheSizeLimitIsRefusedAsAWhole) {
             "x.urdf: is 1048577 bytes, over the limit of 1 MiB for a URDF file");
 }
 
+// urdfdom quotes the attribute it cannot read: a message of a few hundred characters, not 8 MB.
+TEST(UrdfHostile, AHugeAttributeUrdfdomRefusesIsQuotedInPart) {
+  std::string text = kArm;
+  text.replace(text.find("xyz=\"0.5 0 0\""), 13, "xyz=\"" + std::string(4000000, '1') + " 2\"");
+  const std::string message = refusal(text);
+  EXPECT_EQ(message.rfind("x.urdf:5:3: joint \"J2\": urdfdom refuses it: ", 0), 0u) << message;
+  EXPECT_LT(message.size(), 500u) << message;
+  EXPECT_NE(message.find("111...; Malformed parent origin element for joint [J2]"),
+            std::string::npos)
+      << message;
+}
+
 // TinyXML takes an unquoted value (and more that is not XML); libxml2 checks first.
 TEST(UrdfHostile, TextThatIsNotXmlIsRefusedAtTheMistake) {
   EXPECT_EQ(refusal("<robot name=x>\n</robot>\n"),
@@ -196,7 +208,10 @@ TEST(UrdfHostile, TextThatIsNotXmlIsRefusedAtTheMistake) {
   EXPECT_EQ(refusal(kArmHead + "<link name=\"\xff\"/></robot>"),
             "x.urdf:11:13: not well-formed XML: Input is not proper UTF-8, indicate encoding ! "
             "Bytes: 0xFF 0x22 0x2F 0x3E");
-  EXPECT_EQ(refusal(""), "x.urdf:1:1: not well-formed XML: Document is empty");
+  EXPECT_EQ(refusal(""), "x.urdf: holds no element: not a URDF (XML) file");
+  EXPECT_EQ(refusal(" \n"), "x.urdf: holds no element: not a URDF (XML) file");
+  EXPECT_EQ(refusal(kArmHead),
+            "x.urdf:10:10: not well-formed XML: Premature end of data in tag robot");
   // Namespaces are not URDF's: an undeclared prefix is still XML 1.0.
   EXPECT_EQ(refusal(kArmHead + "<gazebo><xacro:x a=\"1\"/></gazebo></robot>\n"), "accepted");
 }
