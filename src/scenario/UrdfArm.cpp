@@ -13,7 +13,9 @@
 #include <cstring>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
+#include <utility>
 #include <vector>
 
 #include "base/InputFile.h"
@@ -124,8 +126,17 @@ class UrdfReader {
   UrdfReader(std::string text, std::string source, const UrdfArmLimits& limits)
       : text_(std::move(text)), source_(std::move(source)), limits_(limits) {}
 
+  ~UrdfReader() {
+    // A model's links hold their children: a cycle that got past the checks would leak.
+    if (model_)
+      for (auto& named : model_->links_) named.second->child_links.clear();
+  }
+  UrdfReader(const UrdfReader&) = delete;
+  UrdfReader& operator=(const UrdfReader&) = delete;
+
   model::ManipulatorParameters read() {
     indexElements();
+    checkJointGraph();
     parseModel();
     return walkChain();
   }
@@ -180,6 +191,84 @@ class UrdfReader {
       const std::string tag = e->Value();
       if (tag == "link") links_.emplace(name, e);
       if (tag == "joint") joints_.emplace(name, e);
+    }
+  }
+
+  // urdfdom takes a link with two parent joints, and cycles of joints: its model then holds
+  // itself (walked for ever, never freed), or it refuses the file for want of a root and leaks
+  // the links. So the joints are checked first, from the text: each link has one parent joint
+  // at most, and none is its own ancestor. A union-find of the links joined so far keeps this
+  // linear: a joint onto a link with no parent yet closes a cycle if and only if its parent is
+  // already in that link's tree.
+  void checkJointGraph() const {
+    struct Parent {
+      const TiXmlElement* joint;
+      std::string link;
+    };
+    std::map<std::string, Parent> parent_of;
+    std::map<std::string, std::string> set_of;  // union-find over link names
+    auto find = [&](const std::string& link) {
+      std::string root = link;
+      for (auto it = set_of.find(root); it != set_of.end() && it->second != root;
+           it = set_of.find(root))
+        root = it->second;
+      for (std::string at = link; at != root;) {  // path compression
+        std::string& next = set_of[at];
+        at = std::exchange(next, root);
+      }
+      return root;
+    };
+    for (const TiXmlElement* e = robot_->FirstChildElement("joint"); e;
+         e = e->NextSiblingElement("joint")) {
+      const TiXmlElement* parent_element = e->FirstChildElement("parent");
+      const TiXmlElement* child_element = e->FirstChildElement("child");
+      const char* name = e->Attribute("name");
+      const char* parent = parent_element ? parent_element->Attribute("link") : nullptr;
+      const char* child = child_element ? child_element->Attribute("link") : nullptr;
+      if (!name || !parent || !child) continue;  // urdfdom's to refuse
+      const std::string key = std::string("joint \"") + name + "\"";
+      if (std::string(parent) == child)
+        fail(e, key,
+             std::string("its parent and its child are the same link \"") + child +
+                 "\": a joint joins two links");
+      // The links from `child` down to `parent` when `child` is an ancestor of it (parent_of has
+      // no cycle yet: each is refused as it forms).
+      auto cycle = [&]() -> std::optional<std::string> {
+        std::vector<std::string> round{parent};
+        while (round.back() != child) {
+          const auto up = parent_of.find(round.back());
+          if (up == parent_of.end()) return std::nullopt;
+          round.push_back(up->second.link);
+        }
+        std::reverse(round.begin(), round.end());
+        round.push_back(child);
+        std::string text;
+        for (std::size_t i = 0; i < round.size(); ++i) {
+          if (round.size() > 9 && i == 4) {
+            text += " -> ...";
+            i = round.size() - 4;
+          }
+          text += (i == 0 ? "\"" : " -> \"") + round[i] + "\"";
+        }
+        return text;
+      };
+      auto failCycle = [&](const std::string& links) {
+        fail(child_element, key,
+             "closes a cycle of links: " + links + "; a URDF's joints make a tree from the base");
+      };
+      const auto had = parent_of.find(child);
+      if (had != parent_of.end()) {
+        if (const auto links = cycle()) failCycle(*links);
+        fail(child_element, key,
+             std::string("its child link \"") + child + "\" already has a parent joint, \"" +
+                 had->second.joint->Attribute("name") + "\": a link has one parent joint");
+      }
+      // A link with no parent yet is the root of its tree: a cycle if its parent is in it.
+      const std::string parent_set = find(parent), child_set = find(child);
+      if (parent_set == child_set) failCycle(cycle().value_or("?"));
+      parent_of.emplace(child, Parent{e, parent});
+      set_of[child_set] = parent_set;
+      set_of.emplace(parent_set, parent_set);
     }
   }
 
@@ -264,7 +353,7 @@ class UrdfReader {
 
   model::ManipulatorParameters walkChain() const {
     const urdf::Link* link = model_->getRoot().get();
-    // urdfdom takes a link with two parents, or one that is its own: the walk would go round.
+    // checkJointGraph() rules cycles out; the walk holds even if one got past.
     std::set<const urdf::Link*> visited{link};
     Frame frame;
     std::vector<Body> bodies{{link, {}}};
@@ -328,16 +417,6 @@ class UrdfReader {
       }
     }
     checkBody(bodies.back());
-    // With one root and no cycle every link is on the walk; a link off it hangs from a cycle.
-    for (const TiXmlElement* e = robot_->FirstChildElement("link"); e;
-         e = e->NextSiblingElement("link")) {
-      const char* name = e->Attribute("name");
-      const urdf::LinkConstSharedPtr off = name ? model_->getLink(name) : nullptr;
-      if (off && !visited.count(off.get()))
-        failLink(*off, {},
-                 "is not reached from the base \"" + model_->getRoot()->name +
-                     "\": the joints leading to it form a cycle");
-    }
     if (joints.empty())
       failLink(*model_->getRoot(), {},
                "the base is followed by no revolute or continuous joint: the arm needs one or "

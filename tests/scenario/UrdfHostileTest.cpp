@@ -78,8 +78,8 @@ TEST(UrdfHostile, AFixedJointThatClosesACycleIsNamedWithItsLink) {
                       "  <joint name=\"back\" type=\"fixed\">\n"
                       "    <parent link=\"frame\"/><child link=\"link2\"/>\n"
                       "  </joint>\n</robot>\n"),
-              "x.urdf:14:27: joint \"back\": closes a cycle: its child link \"link2\" is already "
-              "on the chain from the base (each link has one parent)")
+              "x.urdf:14:27: joint \"back\": closes a cycle of links: \"link2\" -> \"frame\" -> "
+              "\"link2\"; a URDF's joints make a tree from the base")
         << (inertial.empty() ? "massless" : "massive");
 }
 
@@ -96,15 +96,51 @@ TEST(UrdfHostile, AJointFromALinkToItselfIsNamed) {
 }
 
 // A cycle the base does not reach: its links have parents, so none of them is a second root.
-TEST(UrdfHostile, ALinkOnACycleOffTheChainIsNamed) {
+// And one through the base, which leaves no root: urdfdom refused it and leaked its links.
+TEST(UrdfHostile, EveryCycleIsNamedBeforeUrdfdomReadsIt) {
   EXPECT_EQ(refusal(kArmHead +
                     "  <link name=\"a\"/><link name=\"b\"/>\n"
                     "  <joint name=\"ab\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/>"
                     "</joint>\n"
                     "  <joint name=\"ba\" type=\"fixed\"><parent link=\"b\"/><child link=\"a\"/>"
                     "</joint>\n</robot>\n"),
-            "x.urdf:11:3: link \"a\": is not reached from the base \"base\": the joints leading "
-            "to it form a cycle");
+            "x.urdf:13:51: joint \"ba\": closes a cycle of links: \"a\" -> \"b\" -> \"a\"; a "
+            "URDF's joints make a tree from the base");
+  EXPECT_EQ(refusal(kArmHead + "  <joint name=\"back\" type=\"fixed\"><parent link=\"link2\"/>"
+                               "<child link=\"base\"/></joint>\n</robot>\n"),
+            "x.urdf:11:57: joint \"back\": closes a cycle of links: \"base\" -> \"link2\" -> "
+            "\"base\"; a URDF's joints make a tree from the base");
+  // A long one is cut in the middle.
+  std::string ring = "<robot name=\"r\">\n";
+  for (int i = 0; i < 20; ++i)
+    ring += "<link name=\"l" + std::to_string(i) + "\"/><joint name=\"j" + std::to_string(i) +
+            "\" type=\"fixed\"><parent link=\"l" + std::to_string(i) + "\"/><child link=\"l" +
+            std::to_string((i + 1) % 20) + "\"/></joint>\n";
+  EXPECT_EQ(refusal(ring + "</robot>\n"),
+            "x.urdf:21:70: joint \"j19\": closes a cycle of links: \"l0\" -> \"l1\" -> \"l2\" -> "
+            "\"l3\" -> ... -> \"l17\" -> \"l18\" -> \"l19\" -> \"l0\"; a URDF's joints make a "
+            "tree from the base");
+  // Two parents without a cycle: the second named.
+  EXPECT_EQ(refusal(kArmHead + "  <link name=\"other\"/>\n"
+                               "  <joint name=\"J3\" type=\"fixed\"><parent link=\"other\"/>"
+                               "<child link=\"link2\"/></joint>\n</robot>\n"),
+            "x.urdf:12:55: joint \"J3\": its child link \"link2\" already has a parent joint, "
+            "\"J2\": a link has one parent joint");
+}
+
+// The check of the joints and the walk are linear: a chain of 12,000 fixed links (84,000 elements)
+// is read at once.
+TEST(UrdfHostile, ALongChainOfFixedLinksIsReadInLinearTime) {
+  std::string chain = kArmHead;
+  for (int i = 0; i < 12000; ++i)
+    chain += "<joint name=\"f" + std::to_string(i) + "\" type=\"fixed\"><parent link=\"" +
+             (i == 0 ? std::string("link2") : "p" + std::to_string(i - 1)) + "\"/><child link=\"p" +
+             std::to_string(i) + "\"/></joint><link name=\"p" + std::to_string(i) +
+             "\"><inertial><mass value=\"1e-3\"/><inertia ixx=\"1e-6\" ixy=\"0\" ixz=\"0\" "
+             "iyy=\"1e-6\" iyz=\"0\" izz=\"1e-6\"/></inertial></link>\n";
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(refusal(chain + "</robot>\n"), "accepted");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10);
 }
 
 // 50,000 nested elements (350 KB) overflowed the stack of TinyXML, which recurses a level.
