@@ -5,3 +5,9 @@ target_link_libraries(scenario_loader_fuzz PRIVATE spacearm_scenario spacearm_wa
 target_compile_options(scenario_loader_fuzz PRIVATE ${SPACEARM_FUZZ_TARGET_FLAGS})
 target_link_options(scenario_loader_fuzz PRIVATE ${SPACEARM_FUZZ_TARGET_FLAGS})
 set_target_properties(scenario_loader_fuzz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+add_executable(urdf_arm_fuzz UrdfArmFuzz.cpp)
+target_link_libraries(urdf_arm_fuzz PRIVATE spacearm_scenario spacearm_warnings)
+target_compile_options(urdf_arm_fuzz PRIVATE ${SPACEARM_FUZZ_TARGET_FLAGS})
+target_link_options(urdf_arm_fuzz PRIVATE ${SPACEARM_FUZZ_TARGET_FLAGS})
+set_target_properties(urdf_arm_fuzz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
