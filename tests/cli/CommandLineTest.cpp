@@ -74,6 +74,43 @@ TEST(CommandLine, MissingFilesAndFoldersAreNamed) {
   EXPECT_FALSE(fs::exists(d / "o"));
 }
 
+// Every bad URDF of the corpus, and the hostile ones made here (a 50,000-deep nesting, a loop of
+// symbolic links): exit 2 with the located message, no crash, no hang.
+TEST(CommandLine, EveryBadUrdfIsRefusedWithStatus2) {
+  const fs::path corpus = fs::path(SPACEARM_SOURCE_DIR) / "tests" / "scenario" / "bad-urdf";
+  const fs::path d = freshDir("bad-urdf");
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(corpus)) {
+    if (e.path().extension() != ".toml") continue;
+    std::ifstream in(e.path());
+    std::string expect;
+    std::getline(in, expect);
+    expect = expect.substr(std::string("# expect: ").size());
+    const Result r = spacearm("run " + e.path().string() + " --out " + (d / "o").string());
+    EXPECT_EQ(r.status, 2) << e.path() << "\n" << r.out;
+    EXPECT_EQ(r.out, "spacearm: " + (corpus / expect).string() + "\n");
+    ++files;
+  }
+  EXPECT_GE(files, 22);
+  std::string deep = "<robot name=\"x\">";
+  for (int i = 0; i < 50000; ++i) deep += "<a>";
+  std::ofstream(d / "deep.urdf") << deep << "\n";
+  std::ofstream(d / "s.toml") << "[system]\nurdf = \"deep.urdf\"\n";
+  const Result r = spacearm("run " + (d / "s.toml").string() + " --out " + (d / "o").string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_EQ(r.out, "spacearm: " + (d / "deep.urdf").string() +
+                       ":1:206: element <a>: nested more than 64 elements deep; a URDF needs "
+                       "fewer than 10\n");
+  fs::create_symlink("loop.urdf", d / "loop.urdf");
+  std::ofstream(d / "s.toml") << "[system]\nurdf = \"loop.urdf\"\n";
+  const Result loop = spacearm("run " + (d / "s.toml").string() + " --out " + (d / "o").string());
+  EXPECT_EQ(loop.status, 2) << loop.out;
+  EXPECT_EQ(loop.out, "spacearm: " + (d / "s.toml").string() +
+                          ":2:8: system.urdf: loop.urdf: cannot open: Too many levels of symbolic "
+                          "links\n");
+  EXPECT_FALSE(fs::exists(d / "o"));
+}
+
 TEST(CommandLine, OptionValuesAreCheckedWithAShortMessage) {
   for (const char* bad : {"abc", "0", "300", "-1", "1.5"}) {
     const Result r = spacearm(std::string("report --jobs ") + bad);
