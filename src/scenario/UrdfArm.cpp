@@ -11,14 +11,16 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <mutex>
-#include <sstream>
+#include <optional>
+#include <set>
+#include <utility>
 #include <vector>
 
+#include "base/InputFile.h"
 #include "model/RigidInertia.h"
+#include "scenario/UrdfXml.h"
 
 namespace spacearm::scenario {
 
@@ -124,8 +126,17 @@ class UrdfReader {
   UrdfReader(std::string text, std::string source, const UrdfArmLimits& limits)
       : text_(std::move(text)), source_(std::move(source)), limits_(limits) {}
 
+  ~UrdfReader() {
+    // A model's links hold their children: a cycle that got past the checks would leak.
+    if (model_)
+      for (auto& named : model_->links_) named.second->child_links.clear();
+  }
+  UrdfReader(const UrdfReader&) = delete;
+  UrdfReader& operator=(const UrdfReader&) = delete;
+
   model::ManipulatorParameters read() {
     indexElements();
+    checkJointGraph();
     parseModel();
     return walkChain();
   }
@@ -162,8 +173,7 @@ class UrdfReader {
   // urdfdom keeps no source lines: a second parse with TinyXML (which urdfdom itself parses
   // with) finds where each <link> and <joint> starts.
   void indexElements() {
-    if (text_.find('\0') != std::string::npos)
-      fail(nullptr, "", "holds a NUL byte: not a URDF (XML) file");
+    text_ = checkUrdfXml(text_, source_, limits_);
     xml_.SetTabSize(1);  // columns count characters, as in the scenario's messages
     xml_.Parse(text_.c_str(), nullptr, TIXML_ENCODING_UTF8);
     if (xml_.Error()) {
@@ -174,12 +184,91 @@ class UrdfReader {
     const TiXmlElement* robot = xml_.RootElement();
     if (!robot || std::string(robot->Value()) != "robot")
       fail(robot, "", "the root element must be <robot>");
+    robot_ = robot;
     for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
       const char* name = e->Attribute("name");
       if (!name) continue;
       const std::string tag = e->Value();
       if (tag == "link") links_.emplace(name, e);
       if (tag == "joint") joints_.emplace(name, e);
+    }
+  }
+
+  // urdfdom takes a link with two parent joints, and cycles of joints: its model then holds
+  // itself (walked for ever, never freed), or it refuses the file for want of a root and leaks
+  // the links. So the joints are checked first, from the text: each link has one parent joint
+  // at most, and none is its own ancestor. A union-find of the links joined so far keeps this
+  // linear: a joint onto a link with no parent yet closes a cycle if and only if its parent is
+  // already in that link's tree.
+  void checkJointGraph() const {
+    struct Parent {
+      const TiXmlElement* joint;
+      std::string link;
+    };
+    std::map<std::string, Parent> parent_of;
+    std::map<std::string, std::string> set_of;  // union-find over link names
+    auto find = [&](const std::string& link) {
+      std::string root = link;
+      for (auto it = set_of.find(root); it != set_of.end() && it->second != root;
+           it = set_of.find(root))
+        root = it->second;
+      for (std::string at = link; at != root;) {  // path compression
+        std::string& next = set_of[at];
+        at = std::exchange(next, root);
+      }
+      return root;
+    };
+    for (const TiXmlElement* e = robot_->FirstChildElement("joint"); e;
+         e = e->NextSiblingElement("joint")) {
+      const TiXmlElement* parent_element = e->FirstChildElement("parent");
+      const TiXmlElement* child_element = e->FirstChildElement("child");
+      const char* name = e->Attribute("name");
+      const char* parent = parent_element ? parent_element->Attribute("link") : nullptr;
+      const char* child = child_element ? child_element->Attribute("link") : nullptr;
+      if (!name || !parent || !child) continue;  // urdfdom's to refuse
+      const std::string key = std::string("joint \"") + name + "\"";
+      if (std::string(parent) == child)
+        fail(e, key,
+             std::string("its parent and its child are the same link \"") + child +
+                 "\": a joint joins two links");
+      // The links from `child` down to `parent` when `child` is an ancestor of it (parent_of has
+      // no cycle yet: each is refused as it forms).
+      auto cycle = [&]() -> std::optional<std::string> {
+        std::vector<std::string> round{parent};
+        while (round.back() != child) {
+          const auto up = parent_of.find(round.back());
+          if (up == parent_of.end()) return std::nullopt;
+          round.push_back(up->second.link);
+        }
+        std::reverse(round.begin(), round.end());
+        round.push_back(child);
+        std::string text;
+        for (std::size_t i = 0; i < round.size(); ++i) {
+          if (round.size() > 9 && i == 4) {
+            text += " -> ...";
+            i = round.size() - 4;
+          }
+          text += (i == 0 ? "\"" : " -> \"") + round[i] + "\"";
+        }
+        return text;
+      };
+      auto failCycle = [&](const std::string& links) {
+        fail(child_element, key,
+             "closes a cycle of links: " + links + "; a URDF's joints make a tree from the base");
+      };
+      const auto had = parent_of.find(child);
+      if (had != parent_of.end()) {
+        if (const auto links = cycle()) failCycle(*links);
+        fail(child_element, key,
+             std::string("its child link \"") + child + "\" already has a parent joint, \"" +
+                 had->second.joint->Attribute("name") + "\": a link has one parent joint");
+      }
+      // A link with no parent yet is the root of its tree: a cycle if its parent is in it.
+      const std::string parent_set = find(parent), child_set = find(child);
+      if (parent_set == child_set) failCycle(cycle().value_or("?"));
+      parent_of.emplace(child, Parent{e, parent});
+      set_of[child_set] = parent_set;
+      set_of.emplace(parent_set, parent_set);
     }
   }
 
@@ -191,9 +280,15 @@ class UrdfReader {
       log.errors.push_back(e.what());
     }
     if (!log.errors.empty() || !model_) {
+      // Its messages can quote a whole attribute: each is cut to a length a terminal shows.
+      constexpr std::size_t kShown = 4, kLength = 300;
       std::string what = "urdfdom refuses it";
-      for (std::size_t i = 0; i < log.errors.size(); ++i)
-        what += (i == 0 ? ": " : "; ") + log.errors[i];
+      for (std::size_t i = 0; i < std::min(log.errors.size(), kShown); ++i)
+        what += (i == 0 ? ": " : "; ") + (log.errors[i].size() > kLength
+                                              ? log.errors[i].substr(0, kLength) + "..."
+                                              : log.errors[i]);
+      if (log.errors.size() > kShown)
+        what += "; and " + std::to_string(log.errors.size() - kShown) + " more";
       // Its messages name the element as "Link [name]" or "Joint [name]".
       for (const std::string& e : log.errors)
         for (const auto& [tag, index] :
@@ -258,6 +353,8 @@ class UrdfReader {
 
   model::ManipulatorParameters walkChain() const {
     const urdf::Link* link = model_->getRoot().get();
+    // checkJointGraph() rules cycles out; the walk holds even if one got past.
+    std::set<const urdf::Link*> visited{link};
     Frame frame;
     std::vector<Body> bodies{{link, {}}};
     std::vector<const urdf::Joint*> joints;  // the active ones
@@ -272,7 +369,15 @@ class UrdfReader {
                      (link->child_joints.size() > 2 ? "\", ...)" : "\")") +
                      ": the arm must be a chain, each link followed by one joint");
       const urdf::Joint& joint = *link->child_joints[0];
+      if (joint.child_link_name == joint.parent_link_name)
+        failJoint(joint, {},
+                  "its parent and its child are the same link \"" + joint.child_link_name +
+                      "\": a joint joins two links");
       link = model_->getLink(joint.child_link_name).get();
+      if (!visited.insert(link).second)
+        failJoint(joint, {"child"},
+                  "closes a cycle: its child link \"" + joint.child_link_name +
+                      "\" is already on the chain from the base (each link has one parent)");
       frame = frame.then(joint.parent_to_joint_origin_transform);
       switch (joint.type) {
         case urdf::Joint::REVOLUTE:
@@ -348,6 +453,7 @@ class UrdfReader {
   std::string source_;
   UrdfArmLimits limits_;
   TiXmlDocument xml_;
+  const TiXmlElement* robot_ = nullptr;
   std::map<std::string, const TiXmlElement*> links_, joints_;
   urdf::ModelInterfaceSharedPtr model_;
 };
@@ -360,23 +466,19 @@ model::ManipulatorParameters parseUrdfArm(std::string_view urdf_text,
   return UrdfReader(std::string(urdf_text), source_name, limits).read();
 }
 
+std::string readUrdfFile(const std::string& path, const UrdfArmLimits& limits) {
+  try {
+    return base::readInputFile(path, static_cast<std::size_t>(limits.max_file_bytes));
+  } catch (const base::InputFileError& e) {
+    // Its message is "PATH: REASON"; the error names the path itself.
+    std::string reason = e.what();
+    if (reason.rfind(path + ": ", 0) == 0) reason.erase(0, path.size() + 2);
+    throw ScenarioError(path, 0, 0, "", reason);
+  }
+}
+
 model::ManipulatorParameters loadUrdfArm(const std::string& path, const UrdfArmLimits& limits) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status)) throw ScenarioError(path, 0, 0, "", "no such file");
-  if (std::filesystem::is_directory(status))
-    throw ScenarioError(path, 0, 0, "", "is a directory, not a URDF file");
-  if (!std::filesystem::is_regular_file(status))
-    throw ScenarioError(path, 0, 0, "", "is not a regular file");
-  if (std::filesystem::file_size(path, ec) > limits.max_file_bytes)
-    throw ScenarioError(
-        path, 0, 0, "",
-        "is over " + std::to_string(limits.max_file_bytes >> 20) + " MiB: not a URDF file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path, 0, 0, "", "cannot be read (permission denied?)");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parseUrdfArm(s.str(), path, limits);
+  return parseUrdfArm(readUrdfFile(path, limits), path, limits);
 }
 
 }  // namespace spacearm::scenario
