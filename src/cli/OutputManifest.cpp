@@ -29,6 +29,8 @@ struct Found {
   bool file = false;
   std::uint64_t size = 0;
   mode_t mode = 0;
+  std::uint64_t dev = 0, ino = 0;
+  std::int64_t mtime_ns = 0, ctime_ns = 0;
 };
 
 Found lstatOf(const fs::path& p) {
@@ -40,11 +42,25 @@ Found lstatOf(const fs::path& p) {
   f.file = S_ISREG(st.st_mode);
   f.size = static_cast<std::uint64_t>(st.st_size);
   f.mode = st.st_mode;
+  f.dev = static_cast<std::uint64_t>(st.st_dev);
+  f.ino = static_cast<std::uint64_t>(st.st_ino);
+  f.mtime_ns = std::int64_t{st.st_mtim.tv_sec} * 1000000000 + st.st_mtim.tv_nsec;
+  f.ctime_ns = std::int64_t{st.st_ctim.tv_sec} * 1000000000 + st.st_ctim.tv_nsec;
   return f;
 }
 
 std::string hashOf(const fs::path& p) {
-  return base::sha256Hex(base::readInputFile(p, kMaxHashedFile));
+  return base::sha256OfFile(p, kMaxHashedFile);
+}
+
+std::string hashOf(const fs::path& p, const Found& f, HashMemo* memo) {
+  if (!memo) return hashOf(p);
+  HashMemo::Seen& seen = memo->files[{f.dev, f.ino}];
+  if (!seen.sha256.empty() && seen.size == f.size && seen.mtime_ns == f.mtime_ns &&
+      seen.ctime_ns == f.ctime_ns)
+    return seen.sha256;
+  seen = HashMemo::Seen{f.size, f.mtime_ns, f.ctime_ns, hashOf(p)};
+  return seen.sha256;
 }
 
 // The names in a folder, sorted (a walk in a fixed order gives the same manifest every time).
@@ -180,7 +196,7 @@ OutputManifest parseManifest(const std::string& text, const fs::path& file) {
 }
 
 bool entryIsAsWritten(const fs::path& root, const std::string& top, const OutputManifest& m,
-                      std::string* why) {
+                      std::string* why, HashMemo* memo) {
   const auto fail = [&](const std::string& reason) {
     if (why) *why = reason;
     return false;
@@ -199,7 +215,7 @@ bool entryIsAsWritten(const fs::path& root, const std::string& top, const Output
       for (const auto& n : namesIn(root / rel)) todo.push_back(rel + "/" + n);
     } else {
       if (!f.file) return fail("'" + rel + "' was a file and is no longer a plain one");
-      if (f.size != it->second.size || hashOf(root / rel) != it->second.sha256)
+      if (f.size != it->second.size || hashOf(root / rel, f, memo) != it->second.sha256)
         return fail("'" + rel + "' has changed since spacearm wrote it");
     }
   }

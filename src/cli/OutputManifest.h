@@ -44,12 +44,26 @@ OutputManifest parseManifest(const std::string& text, const std::filesystem::pat
 // hidden name, a '/', a byte other than letters, digits, '.', '_', '-' and '+', or over 255 bytes.
 std::string plainNameProblem(const std::string& name);
 
+// The hashes of files already read, by device and inode, with the size and the modification and
+// change times they had: a file whose stat still shows all four is not read again (a write
+// changes the change time, which no one can set back), so the previous output is hashed once a
+// run, not once when it is checked and again when it is removed.
+struct HashMemo {
+  struct Seen {
+    std::uint64_t size = 0;
+    std::int64_t mtime_ns = 0, ctime_ns = 0;
+    std::string sha256;
+  };
+  std::map<std::pair<std::uint64_t, std::uint64_t>, Seen> files;
+};
+
 // Whether the top-level entry `top` under `root` is, today, exactly what `m` lists under it:
 // every file and folder there listed with its type, size and hash (items listed but missing
 // are allowed: removing a file of spacearm's is the user's right). When not, `why` (if given)
 // says which item differs and how.
 bool entryIsAsWritten(const std::filesystem::path& root, const std::string& top,
-                      const OutputManifest& m, std::string* why = nullptr);
+                      const OutputManifest& m, std::string* why = nullptr,
+                      HashMemo* memo = nullptr);
 
 // Whether any folder or file under root/top has no write permission bit at all (the user made
 // it read-only, e.g. with chmod -R a-w); its relative path, if so.

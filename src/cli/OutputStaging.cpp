@@ -172,7 +172,7 @@ bool insideOf(const fs::path& inner, const fs::path& outer) {
 // proves spacearm's goes, the user's files that are the same files in `target` (hard links)
 // go, anything else of the user's goes back into `target` where its name is free, and what
 // still cannot be placed is kept and reported.
-void removeOldOutput(const fs::path& old, const fs::path& target) {
+void removeOldOutput(const fs::path& old, const fs::path& target, HashMemo* memo = nullptr) {
   std::optional<OutputManifest> m;
   try {
     m = readMarker(old / kOutputMarker);
@@ -191,7 +191,7 @@ void removeOldOutput(const fs::path& old, const fs::path& target) {
     std::error_code e2;
     if (n == kOutputMarker || n == kStamp) {
       fs::remove(p, e2);
-    } else if (m && m->lists(n) && entryIsAsWritten(old, n, *m)) {
+    } else if (m && m->lists(n) && entryIsAsWritten(old, n, *m, nullptr, memo)) {
       fs::remove_all(p, e2);
     } else if (existsNoFollow(now) && fs::equivalent(p, now, e2) && !isFolderNoFollow(p)) {
       fs::remove(p, e2);
@@ -479,7 +479,7 @@ void OutputStaging::classifyEntries(const std::string& shown,
       }
     }
     std::string why;
-    if (previous_.lists(n) && entryIsAsWritten(target_, n, previous_, &why)) {
+    if (previous_.lists(n) && entryIsAsWritten(target_, n, previous_, &why, &memo_)) {
       ours_.push_back(n);
       continue;
     }
@@ -584,7 +584,7 @@ void OutputStaging::commitWhole() {
   ::unlink((target_ / kStamp).c_str());
   // staging_ now holds the old output. What the user put there while this run was writing (or
   // replaced, as editors do) is not lost with it.
-  removeOldOutput(staging_, target_);
+  removeOldOutput(staging_, target_, &memo_);
 }
 
 void OutputStaging::commitEntries() {

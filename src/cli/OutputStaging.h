@@ -71,6 +71,7 @@ class OutputStaging {
   std::filesystem::path target_;  // absolute
   std::filesystem::path staging_;
   OutputManifest previous_;              // the target's marker
+  HashMemo memo_;                        // the previous output's files, hashed once a run
   std::vector<std::string> ours_;        // the target's entries that are as spacearm wrote them
   std::vector<std::string> user_files_;  // the user's plain files at the target's top
   int lock_fd_ = -1;                     // the target folder, flock'ed

@@ -150,6 +150,24 @@ TEST(OutputStaging, AFileTheUserChangedIsTheirsAndNamedInTheRefusal) {
   EXPECT_EQ(readFile(d / "other" / "pid" / "mine.txt"), "x");
 }
 
+// The previous output is hashed once, when the run starts; a file of it edited while the run
+// works is seen (its change time moved) and kept, not removed with the old output.
+TEST(OutputStaging, AFileEditedDuringTheRunIsKeptWhenTheOldOutputGoes) {
+  const fs::path d = freshDir("edited-meanwhile");
+  writeOutput(d / "out", kFirst);
+  {
+    OutputStaging s(d / "out", {"index.html", "pid"}, false);
+    s.write("index.html", "new");
+    s.write("pid/trace.csv", "new");
+    std::ofstream(d / "out" / "pid" / "metrics.json", std::ios::app) << " edited";
+    s.commit();
+  }
+  EXPECT_EQ(readFile(d / "out" / "index.html"), "new");
+  const fs::path kept = d / (".out.spacearm-staging-" + std::to_string(::getpid()));
+  EXPECT_EQ(readFile(kept / "pid" / "metrics.json"), "{} edited");
+  EXPECT_FALSE(fs::exists(kept / "index.html"));  // unchanged: removed as spacearm's
+}
+
 TEST(OutputStaging, MarkersThatAreNotRegularFilesAreRefusedAtOnce) {
   const fs::path d = freshDir("marker-kinds");
   fs::create_directories(d / "a" / ".spacearm-output");
