@@ -429,9 +429,10 @@ OutputStaging::OutputStaging(fs::path target, std::vector<std::string> entries, 
       }
       rollForward(target_, parseJournal(text, journal));
     }
+    classifyEntries(shown, entries, force, inputs);
+    // Only once every check has passed: what killed runs left, where it is provably theirs.
     removeStale(parent, "." + name + kStagingInfix, target_);
     removeStale(target_, kStagingInfix, target_);
-    classifyEntries(shown, entries, force, inputs);
     staging_ = whole_ ? parent / ("." + name + kStagingInfix + std::to_string(::getpid()))
                       : target_ / (kStagingInfix + std::to_string(::getpid()));
     if (existsNoFollow(staging_))
@@ -465,6 +466,10 @@ void OutputStaging::classifyEntries(const std::string& shown,
   std::sort(names.begin(), names.end());
   for (const std::string& n : names) {
     if (n == kOutputMarker) continue;
+    // A killed run's staging folder, provably spacearm's: removed once the checks pass.
+    if (const long pid = stagingPid(n, kStagingInfix);
+        pid > 0 && provenStaleStaging(target_ / n, pid))
+      continue;
     // What a kill left of a commit's own bookkeeping: a stamp in the new output (whole-folder
     // commit), a journal's temporary (entry by entry).
     if (n == kStamp || n == ".spacearm-journal.tmp") {

@@ -223,8 +223,8 @@ TEST(OutputStaging, AnOutputThatIsAnInputIsRefused) {
   EXPECT_TRUE(fs::exists(d / "A" / "compare" / "index.html"));
 }
 
-// Staging folders: removed when their stamp proves them spacearm's and their process gone;
-// a folder of the user's that only looks like one is kept, even by a run that is refused.
+// Staging folders: removed when their stamp proves them spacearm's and their process gone, and
+// only by a run whose checks pass; a folder of the user's that only looks like one is kept.
 TEST(OutputStaging, OnlyStampedStagingOfDeadRunsIsRemoved) {
   const fs::path d = freshDir("stamps");
   writeOutput(d / "o", kFirst);
@@ -239,8 +239,12 @@ TEST(OutputStaging, OnlyStampedStagingOfDeadRunsIsRemoved) {
   std::ofstream(forged_pid / ".spacearm-staging") << "spacearm staging 1\npid 1 start 1\n";
   fs::create_directories(d / "o" / "mine");  // entry by entry from now on
   std::ofstream(d / "o" / "index.html", std::ios::app) << "changed";
-  EXPECT_FALSE(refusal([&] { writeOutput(d / "o", kFirst); }).empty());  // refused...
-  EXPECT_FALSE(fs::exists(stamped));                                     // ...after cleaning
+  // A refused run removes nothing, not even what is provably a killed run's.
+  EXPECT_FALSE(refusal([&] { writeOutput(d / "o", kFirst); }).empty());
+  EXPECT_TRUE(fs::exists(stamped / "x" / "f"));
+  // A run whose checks pass removes the stamped one only.
+  writeOutput(d / "o", {{"ctc/trace.csv", "t\n"}});
+  EXPECT_FALSE(fs::exists(stamped));
   EXPECT_TRUE(fs::exists(unstamped / "x" / "f"));
   EXPECT_TRUE(fs::exists(forged_pid / "x" / "f"));
 }
