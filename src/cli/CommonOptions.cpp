@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <optional>
 #include <streambuf>
 
 #include "base/QuotedText.h"
@@ -12,18 +13,25 @@ namespace spacearm::cli {
 
 namespace {
 
+// The whole of `s` as a finite number, or nothing (NaN, infinities, trailing text, overflow).
+std::optional<double> finiteNumber(const std::string& s) {
+  std::size_t used = 0;
+  double x = 0;
+  try {
+    x = std::stod(s, &used);
+  } catch (...) {
+    return std::nullopt;
+  }
+  if (used != s.size() || !std::isfinite(x)) return std::nullopt;
+  return x;
+}
+
 // A number in [lo, hi]; CLI11's own range check prints its bounds with every digit.
 CLI::Validator between(double lo, double hi, const std::string& what) {
   return CLI::Validator(
       [lo, hi, what](std::string& s) -> std::string {
-        std::size_t used = 0;
-        double x = 0;
-        try {
-          x = std::stod(s, &used);
-        } catch (...) {
-          used = 0;
-        }
-        if (used != s.size() || !std::isfinite(x) || x < lo || x > hi)
+        const std::optional<double> x = finiteNumber(s);
+        if (!x || *x < lo || *x > hi)
           return "must be " + what + " (got '" + base::terminalSafe(s) + "')";
         return "";
       },
@@ -88,14 +96,7 @@ void checkEveryNumber(CLI::App& app) {
       continue;
     opt->check(CLI::Validator(
         [](std::string& s) -> std::string {
-          std::size_t used = 0;
-          double x = 0;
-          try {
-            x = std::stod(s, &used);
-          } catch (...) {
-            used = 0;
-          }
-          if (used != s.size() || !std::isfinite(x))
+          if (!finiteNumber(s))
             return "must be a finite number (got '" + base::terminalSafe(s) + "')";
           return "";
         },
