@@ -1,15 +1,16 @@
 // Cost of the report's pieces: one arm frame at the report's size and at 800x600, and the
-// figures of one run. (The whole report by stage: `spacearm report --timings`, see docs/performance.md.)
+// figures of one run. (The whole report by stage: `spacearm report --timings`, see
+// docs/performance.md.)
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 
+#include "graphics/plot/Fonts.h"
+#include "graphics/render/Animation.h"
+#include "graphics/render/RendererCache.h"
 #include "report/figures/RunFigures.h"
 #include "report/frames/ArmFrames.h"
 #include "report/frames/CaseFrames.h"
-#include "report/plot/Fonts.h"
-#include "report/render/Animation.h"
-#include "report/render/RendererCache.h"
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioRun.h"
 
@@ -46,7 +47,7 @@ BENCHMARK(armFrame)
     ->Unit(benchmark::kMillisecond);
 
 void runFigures(benchmark::State& state) {
-  const plot::Fonts fonts;
+  const graphics::plot::Fonts fonts;
   report::RunInfo info;
   info.case_name = "paper-step";
   info.controller = "fsmpid";
@@ -96,7 +97,7 @@ BENCHMARK(caseAnimation)->UseRealTime()->Unit(benchmark::kMillisecond);
 // column is the whole process's, llvmpipe's rasterizer threads included.
 void caseFrameFiles(benchmark::State& state) {
   const scenario::Scenario sc = scenario::embeddedScenario("paper-step");
-  render::RendererCache renderers;
+  graphics::render::RendererCache renderers;
   const auto dir = std::filesystem::temp_directory_path() / "spacearm-bench-frames";
   for (auto _ : state) {
     const report::ArmFrames frames(sc.system, stepTrace(), report::caseFrameOptions(sc),
@@ -113,15 +114,15 @@ BENCHMARK(caseFrameFiles)->UseRealTime()->MeasureProcessCPUTime()->Unit(benchmar
 // key frame at most every N frames (1: every frame a key frame, 0: only the first).
 void animationEncode(benchmark::State& state) {
   const report::ArmFrames frames(model::table4(), stepTrace(), reportFrameOptions());
-  std::vector<raster::Image> images;
+  std::vector<graphics::raster::Image> images;
   for (int i = 0; i < 36; ++i) images.push_back(frames.frame(i * (frames.rowCount() - 1) / 35));
-  render::AnimationOptions o;
+  graphics::render::AnimationOptions o;
   o.lossless = false;
   o.quality = 85;
   o.method = static_cast<int>(state.range(0));
   o.keyframeEvery = static_cast<int>(state.range(1));
   std::size_t bytes = 0;
-  for (auto _ : state) bytes = render::encodeAnimatedWebp(images, o).size();
+  for (auto _ : state) bytes = graphics::render::encodeAnimatedWebp(images, o).size();
   state.counters["kB"] = static_cast<double>(bytes) / 1000;
 }
 BENCHMARK(animationEncode)

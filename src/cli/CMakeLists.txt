@@ -1,15 +1,15 @@
-# cli/: the spacearm executable and its subcommands.
-# The output folder's staging, on its own so that its tests can drive it directly.
-add_library(spacearm_output OutputManifest.cpp OutputStaging.cpp)
-target_include_directories(spacearm_output PUBLIC ${SPACEARM_SOURCE_DIR}/src)
-target_link_libraries(spacearm_output PRIVATE spacearm_base spacearm_warnings)
+# cli/: the spacearm executable: its subcommands, their options, and the output folder's staging
+# (a library with main.cpp apart, so that the tests can drive the commands' parts directly).
+add_library(spacearm_cli OutputManifest.cpp OutputStaging.cpp CommonOptions.cpp DemCommand.cpp
+  RunCommand.cpp ScenarioSource.cpp FuzzyCommand.cpp ReportCommand.cpp ShowCommand.cpp
+  CompareCommand.cpp FigureCommand.cpp FrameCommand.cpp RunSource.cpp FileOutput.cpp
+  ListCommand.cpp SweepCommand.cpp MergeCommand.cpp SweepOutput.cpp TuneCommand.cpp)
+spacearm_layer(spacearm_cli)
+target_link_libraries(spacearm_cli PUBLIC spacearm_report spacearm_compare CLI11::CLI11
+                      nlohmann_json::nlohmann_json PRIVATE spacearm_warnings)
 
-add_executable(spacearm main.cpp CommonOptions.cpp DemCommand.cpp RunCommand.cpp ScenarioSource.cpp
-  FuzzyCommand.cpp ReportCommand.cpp ShowCommand.cpp CompareCommand.cpp
-  FigureCommand.cpp FrameCommand.cpp RunSource.cpp FileOutput.cpp ListCommand.cpp
-  SweepCommand.cpp MergeCommand.cpp SweepOutput.cpp TuneCommand.cpp)
-target_link_libraries(spacearm PRIVATE spacearm_output spacearm_base spacearm_scenario spacearm_sweep spacearm_fixed_gains spacearm_report spacearm_compare
-                      CLI11::CLI11 nlohmann_json::nlohmann_json spacearm_warnings)
+add_executable(spacearm main.cpp)
+target_link_libraries(spacearm PRIVATE spacearm_cli spacearm_warnings)
 set_target_properties(spacearm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # The program needs nothing of the source tree at run time (scenarios, templates, style sheet and
 # fonts are built in): `cmake --install` puts it in <prefix>/bin.

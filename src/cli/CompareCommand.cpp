@@ -6,9 +6,9 @@
 #include "cli/Commands.h"
 #include "cli/CommonOptions.h"
 #include "cli/OutputStaging.h"
-#include "report/compare/CompareError.h"
-#include "report/compare/CompareOutput.h"
-#include "report/compare/CompareReports.h"
+#include "compare/CompareError.h"
+#include "compare/CompareOutput.h"
+#include "compare/CompareReports.h"
 
 namespace spacearm::cli {
 
@@ -26,7 +26,7 @@ struct CompareOptions {
 };
 
 int compare(const CompareOptions& o) {
-  namespace cmp = report::compare;
+  namespace cmp = spacearm::compare;
   try {
     cmp::ToleranceSettings tolerances =
         cmp::commandLineTolerances(o.rtol, o.atol, o.image_tolerance, o.image_share);

@@ -7,9 +7,9 @@
 #include "cli/CommonOptions.h"
 #include "cli/FileOutput.h"
 #include "cli/RunSource.h"
+#include "graphics/plot/Layout.h"
+#include "graphics/plot/Output.h"
 #include "report/figures/RunFigureRegistry.h"
-#include "report/plot/Layout.h"
-#include "report/plot/Output.h"
 
 namespace spacearm::cli {
 
@@ -32,12 +32,13 @@ std::string formatOf(const FigureOptions& o) {
 
 // Sets the figure's size: the width as given, the height by scaling every panel alike (the title
 // and margins keep their size).
-void resize(plot::Figure& fig, const plot::Fonts& fonts, double width, double height) {
+void resize(graphics::plot::Figure& fig, const graphics::plot::Fonts& fonts, double width,
+            double height) {
   if (width > 0) fig.width = width;
   if (height <= 0) return;
   double panels = 0;
   for (const auto& p : fig.panels) panels += p.height;
-  const double fixed = plot::layoutFigure(fig, fonts).height - panels;
+  const double fixed = graphics::plot::layoutFigure(fig, fonts).height - panels;
   const double scale = (height - fixed) / panels;
   // Below 80 pt per panel (at the default 220) the axis labels overlap.
   if (!(scale * 220 >= 80))
@@ -68,8 +69,8 @@ int drawFigure(const FigureOptions& o) {
               << run.failure << "): the report draws no figure of it\n";
     return 1;
   }
-  const plot::Fonts fonts;
-  plot::Figure fig;
+  const graphics::plot::Fonts fonts;
+  graphics::plot::Figure fig;
   try {
     fig = report::drawRunFigure(o.name, run.scenario, run.controller, run.trace);
   } catch (const std::invalid_argument& e) {
@@ -77,9 +78,9 @@ int drawFigure(const FigureOptions& o) {
     return 2;
   }
   resize(fig, fonts, o.width, o.height);
-  writeOutputFile(file, format == "svg"   ? plot::renderSvg(fig, fonts)
-                        : format == "pdf" ? plot::renderPdf(fig, fonts)
-                                          : plot::renderPng(fig, fonts));
+  writeOutputFile(file, format == "svg"   ? graphics::plot::renderSvg(fig, fonts)
+                        : format == "pdf" ? graphics::plot::renderPdf(fig, fonts)
+                                          : graphics::plot::renderPng(fig, fonts));
   info() << "spacearm: " << run.scenario.name << " / " << run.controller << ": " << o.name << " -> "
          << outputName(file) << "\n";
   return 0;

@@ -5,7 +5,7 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "report/files/AtomicFile.h"
+#include "base/AtomicFile.h"
 
 namespace spacearm::cli {
 
@@ -43,10 +43,10 @@ void writeOutputFile(const fs::path& file, const std::string& bytes) {
     return;
   }
   if (fs::is_symlink(fs::symlink_status(file, ec)) && fs::exists(target)) {
-    files::writeFileAtomic(fs::canonical(file), bytes);
+    base::writeFileAtomic(fs::canonical(file), bytes);
     return;
   }
-  files::writeFileAtomic(file, bytes);
+  base::writeFileAtomic(file, bytes);
 }
 
 std::string outputName(const fs::path& file) {

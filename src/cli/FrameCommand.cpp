@@ -7,10 +7,10 @@
 #include "cli/CommonOptions.h"
 #include "cli/FileOutput.h"
 #include "cli/RunSource.h"
+#include "graphics/raster/Png.h"
+#include "graphics/render/Filmstrip.h"
 #include "report/frames/ArmFrames.h"
 #include "report/frames/CaseFrames.h"
-#include "report/raster/Png.h"
-#include "report/render/Filmstrip.h"
 
 namespace spacearm::cli {
 
@@ -46,12 +46,12 @@ int drawFrame(const FrameOptions& o) {
   }
   // As the report picks its rows (the earlier of two equally near; at a jump's two rows at one
   // instant, the first): frames pose recorded states, none is interpolated.
-  const std::size_t row = render::nearestSamples(t, {o.time}).front();
+  const std::size_t row = graphics::render::nearestSamples(t, {o.time}).front();
   const std::filesystem::path file =
       outputFile(o.out, run.controller + "-frame-" + sim::formatNumber(t[row]) + "s.png");
   const report::ArmFrames frames(run.scenario.system, run.trace,
                                  report::caseFrameOptions(run.scenario));
-  writeOutputFile(file, raster::encodePng(frames.frame(row)));
+  writeOutputFile(file, graphics::raster::encodePng(frames.frame(row)));
   info() << "spacearm: " << run.scenario.name << " / " << run.controller << ": row " << row
          << " (t = " << sim::formatNumber(t[row]) << " s) -> " << outputName(file) << "\n";
   return 0;

@@ -18,8 +18,8 @@
 #include "cli/OutputStaging.h"
 #include "cli/Progress.h"
 #include "cli/ScenarioSource.h"
+#include "graphics/render/OffscreenContext.h"
 #include "report/ReportRun.h"
-#include "report/render/OffscreenContext.h"
 #include "scenario/CaseName.h"
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioError.h"
@@ -120,7 +120,7 @@ int makeReport(const ReportOptions& o) {
   // Load everything and check the output folder first: bad input stops the command before
   // anything is run or written.
   std::vector<report::ReportCase> cases = loadCases(o);
-  std::optional<report::RobustnessSettings> robustness;
+  std::optional<study::RobustnessSettings> robustness;
   if (!o.no_robustness && (o.files.empty() || !o.robustness.empty())) {
     robustness.emplace();
     robustness->sweep_case = o.robustness.empty() ? scenario::embeddedScenario(kRobustnessCase)
@@ -143,7 +143,7 @@ int makeReport(const ReportOptions& o) {
   settings.jobs = o.jobs > 0 ? o.jobs : cores;
   // The report's jobs fill the cores: llvmpipe's own rasterizer threads would only take turns
   // with them (3-case job 1.50 -> 1.46 s on 2 cores, docs/performance.md).
-  if (settings.jobs >= cores) render::rasterizeOnCallingThreads();
+  if (settings.jobs >= cores) graphics::render::rasterizeOnCallingThreads();
   ProgressLine progress;
   report::StageClock stages;
   const auto started = std::chrono::steady_clock::now();

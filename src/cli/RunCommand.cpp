@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 
+#include "base/Provenance.h"
 #include "base/Sha256.h"
 #include "cli/Commands.h"
 #include "cli/CommonOptions.h"
@@ -13,7 +14,6 @@
 #include "cli/Progress.h"
 #include "cli/ScenarioSource.h"
 #include "report/MetricsJson.h"
-#include "report/audit/Provenance.h"
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioRun.h"
 #include "scenario/ScenarioWriter.h"
@@ -105,8 +105,8 @@ struct Summary {
 // summary.json with the report's schema where it applies: no claims and no model section.
 std::string summaryFile(const Summary& s) {
   nlohmann::json j;
-  j["format_version"] = report::kFormatVersion;
-  j["program"] = report::provenance();
+  j["format_version"] = base::kFormatVersion;
+  j["program"] = base::provenance();
   j["scenarios"] = s.scenarios;
   j["runs"] = s.runs;
   return j.dump(2) + "\n";

@@ -10,8 +10,8 @@
 
 #include "base/InputFile.h"
 #include "cli/ScenarioSource.h"
+#include "compare/TraceDifference.h"
 #include "control/ControllerFactory.h"
-#include "report/compare/TraceDifference.h"
 #include "report/frames/CaseFrames.h"
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioLoader.h"
@@ -31,8 +31,7 @@ std::string readText(const fs::path& path) {
 }
 
 sim::Trace readTrace(const fs::path& path) {
-  const report::compare::TraceTable table =
-      report::compare::parseTrace(readText(path), path.string());
+  const compare::TraceTable table = compare::parseTrace(readText(path), path.string());
   sim::Trace trace(table.names);
   std::vector<double> row(table.names.size());
   for (std::size_t r = 0; r < table.rows(); ++r) {

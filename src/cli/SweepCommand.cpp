@@ -8,22 +8,22 @@
 #include <stdexcept>
 #include <thread>
 
+#include "base/FormatVersion.h"
+#include "base/ParallelFor.h"
 #include "cli/Commands.h"
 #include "cli/CommonOptions.h"
 #include "cli/OutputStaging.h"
 #include "cli/Progress.h"
 #include "cli/ScenarioSource.h"
 #include "cli/SweepOutput.h"
-#include "report/FormatVersion.h"
 #include "report/MetricsJson.h"
-#include "report/ParallelFor.h"
-#include "report/sweep/SweepMeta.h"
 #include "scenario/ScenarioError.h"
 #include "scenario/ScenarioRun.h"
 #include "scenario/ScenarioWriter.h"
 #include "sim/Trace.h"
 #include "sweep/PlantDraws.h"
 #include "sweep/SweepDatabase.h"
+#include "sweep/SweepMeta.h"
 
 namespace spacearm::cli {
 
@@ -99,7 +99,7 @@ std::string joined(const std::vector<std::string>& v) {
 
 sweep::SweepMeta metaOf(const scenario::Scenario& sc, const scenario::SweepSettings& s,
                         const std::vector<std::string>& controllers, const std::string& shard) {
-  return report::sweepMeta(sc, scenarioText(sc), s, controllers, shard);
+  return sweep::sweepMeta(sc, scenarioText(sc), s, controllers, shard);
 }
 
 // The row as one JSON object: what --only-run prints, every column but the wall time.
@@ -204,7 +204,7 @@ int sweepCommand(const SweepOptions& o) {
       o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   ProgressLine progress;
   std::atomic<std::size_t> done{0};
-  report::parallelFor(
+  base::parallelFor(
       tasks.size(), jobs, [] { return 0; },
       [&](std::size_t i, int&) {
         data.rows[i] =

@@ -1,8 +1,8 @@
 // Writing a sweep's output folder.
 #include "cli/SweepOutput.h"
 
-#include "report/plot/Fonts.h"
-#include "report/sweep/SweepPage.h"
+#include "graphics/plot/Fonts.h"
+#include "report/pages/SweepPage.h"
 #include "sweep/SweepCsv.h"
 
 namespace spacearm::cli {
@@ -26,7 +26,7 @@ void writeSweepOutput(OutputStaging& staging, const sweep::SweepData& data, bool
   sweep::writeSweepDatabase(db, data);
   const sweep::SweepData stored = sweep::readSweepDatabase(db);
   if (page) {
-    const plot::Fonts fonts;
+    const graphics::plot::Fonts fonts;
     const std::string html = report::writeSweepPage(
         stored, fonts, [&](const std::filesystem::path& rel, const std::string& bytes) {
           staging.write(rel, bytes);

@@ -4,11 +4,11 @@
 #include <iostream>
 #include <sstream>
 
+#include "base/Provenance.h"
 #include "base/QuotedText.h"
 #include "cli/Commands.h"
 #include "cli/CommonOptions.h"
 #include "cli/OutputStaging.h"
-#include "report/audit/Provenance.h"
 #include "scenario/ScenarioError.h"
 
 namespace {
@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "spacearm: free-floating space manipulator, its DEM, and the controllers of "
       "Kharabian (2014)"};
-  app.set_version_flag("--version", spacearm::report::versionLine());
+  app.set_version_flag("--version", spacearm::base::versionLine());
   app.require_subcommand(1);
   spacearm::cli::Action dem = spacearm::cli::addDemCommand(app);
   spacearm::cli::Action run = spacearm::cli::addRunCommand(app);

@@ -9,5 +9,5 @@ add_library(spacearm_control
   ComputedTorqueController.cpp
   ControllerFactory.cpp
   Lyapunov.cpp)
-target_include_directories(spacearm_control PUBLIC ${SPACEARM_SOURCE_DIR}/src)
+spacearm_layer(spacearm_control)
 target_link_libraries(spacearm_control PUBLIC spacearm_model Eigen3::Eigen PRIVATE spacearm_warnings)

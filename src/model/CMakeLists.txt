@@ -6,5 +6,5 @@ add_library(spacearm_model
   DemKinematics.cpp
   DemDynamics.cpp
   ReducedDynamics.cpp)
-target_include_directories(spacearm_model PUBLIC ${SPACEARM_SOURCE_DIR}/src)
+spacearm_layer(spacearm_model)
 target_link_libraries(spacearm_model PUBLIC Eigen3::Eigen PRIVATE spacearm_warnings)

@@ -1,7 +1,7 @@
 // The JSON form of RunMetrics.
 #include "report/MetricsJson.h"
 
-#include "report/audit/Provenance.h"
+#include "base/Provenance.h"
 
 namespace spacearm::report {
 
@@ -45,8 +45,8 @@ nlohmann::json metricsJson(const std::string& case_name, const std::string& cont
 }
 
 nlohmann::json metricsFile(nlohmann::json metrics) {
-  const nlohmann::json program = provenance();
-  metrics["format_version"] = kFormatVersion;
+  const nlohmann::json program = base::provenance();
+  metrics["format_version"] = base::kFormatVersion;
   metrics["program"] = {{"version", program["version"]}, {"commit", program["commit"]}};
   return metrics;
 }

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "report/FormatVersion.h"
+#include "base/FormatVersion.h"
 #include "sim/RunMetrics.h"
 
 namespace spacearm::report {

@@ -8,8 +8,8 @@
 #include <memory>
 #include <optional>
 
-#include "report/JobGraph.h"
-#include "report/ModelSection.h"
+#include "base/JobGraph.h"
+#include "report/sections/ModelSection.h"
 #include "scenario/VerificationCases.h"
 #include "sweep/SweepRun.h"
 
@@ -18,7 +18,7 @@ namespace spacearm::report {
 namespace {
 
 using Thread = ReportWriter::ThreadResources;
-using Graph = JobGraph<Thread>;
+using Graph = base::JobGraph<Thread>;
 using Id = Graph::Id;
 
 // The ranks of the pool's jobs: a part is written as soon as its runs are done (so that its
@@ -34,15 +34,15 @@ using AddSimulation =
 
 // The study's runs as jobs: each tuning after the fsmpid run of its case (its peak torque is the
 // tuning's limit), then the sweep's runs. Returns every job's id.
-std::vector<Id> addRobustnessJobs(const RobustnessSettings& settings,
+std::vector<Id> addRobustnessJobs(const study::RobustnessSettings& settings,
                                   const std::vector<ReportCase>& cases,
                                   const std::vector<std::optional<Id>>& fsmpid_run,
-                                  RobustnessEvidence& out, const AddSimulation& add) {
+                                  study::RobustnessEvidence& out, const AddSimulation& add) {
   out.sweep_case = settings.sweep_case;
   out.sweep = settings.sweep_case.sweep.value_or(scenario::SweepSettings{});
-  out.data = sweepFrame(out.sweep_case, out.sweep);
+  out.data = study::sweepFrame(out.sweep_case, out.sweep);
   const auto tuned_here = [&](const scenario::Scenario& sc) {
-    return tunedCase(sc) &&
+    return study::tunedCase(sc) &&
            (!settings.tune_paper_system_only || model::sameSystem(sc.system, model::table4()));
   };
   std::size_t tuned = 0;
@@ -61,7 +61,7 @@ std::vector<Id> addRobustnessJobs(const RobustnessSettings& settings,
         kSimulate,
         [&, ci, fsmpid, slot = t++] {
           const ReportCase& c = cases[ci];
-          CaseTuning& r = out.tunings[slot];
+          study::CaseTuning& r = out.tunings[slot];
           const bool has_fsmpid = fsmpid < static_cast<int>(c.runs.size());
           const scenario::ControllerRun* f = has_fsmpid ? &c.runs[fsmpid] : nullptr;
           if (!f || !f->result.ok || !f->metrics) {
@@ -70,7 +70,7 @@ std::vector<Id> addRobustnessJobs(const RobustnessSettings& settings,
           } else {
             double peak = 0;
             for (const auto& j : f->metrics->joints) peak = std::max(peak, j.peak_torque);
-            r = runCaseTuning(c.scenario, settings, peak);
+            r = study::runCaseTuning(c.scenario, settings, peak);
           }
         },
         after));

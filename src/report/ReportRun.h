@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "report/ReportBuilder.h"
+#include "report/ReportWriter.h"
 #include "report/StageClock.h"
-#include "report/robustness/RobustnessStudy.h"
+#include "study/RobustnessStudy.h"
 
 namespace spacearm::report {
 
@@ -20,7 +20,7 @@ struct ReportRunSettings {
   StageClock* clock = nullptr;  // when given: the time of each stage
   ReportParts parts;            // what is written (the model runs only for its model section)
   // The robustness and tuning study (its runs are jobs of the same pool); none: no such section.
-  std::optional<RobustnessSettings> robustness;
+  std::optional<study::RobustnessSettings> robustness;
 };
 
 struct ReportRunOutcome {

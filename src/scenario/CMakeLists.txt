@@ -12,6 +12,7 @@ add_custom_command(
 
 add_library(spacearm_scenario CaseName.cpp ScenarioLoader.cpp ScenarioWriter.cpp UrdfArm.cpp
             UrdfXml.cpp EmbeddedScenarios.cpp ScenarioRun.cpp VerificationCases.cpp ${embedded})
+spacearm_layer(spacearm_scenario)
 # urdfdom_model brings its TinyXML (urdf_parser.h includes it) and console_bridge. libxml2 checks
 # a URDF is well-formed XML before TinyXML reads it (TinyXML is lenient); spacearm_base reads it.
 find_package(LibXml2 REQUIRED)

@@ -2,4 +2,5 @@
 add_library(spacearm_sim TorqueProfile.cpp Trace.cpp Run.cpp Simulation.cpp Metrics.cpp
   ControlledDrive.cpp
   ClosedLoopTrace.cpp RunMetrics.cpp MetricCatalog.cpp)
+spacearm_layer(spacearm_sim)
 target_link_libraries(spacearm_sim PUBLIC spacearm_plant spacearm_control PRIVATE spacearm_warnings)

@@ -118,4 +118,4 @@ spacearm_add_test(report_robustness_test SOURCES ReportRobustnessTest.cpp
 add_dependencies(report_robustness_test spacearm)
 
 # The output staging driven directly (forged markers, concurrency, a full tmpfs when root).
-spacearm_add_test(output_staging_test SOURCES OutputStagingTest.cpp LIBS spacearm_output)
+spacearm_add_test(output_staging_test SOURCES OutputStagingTest.cpp LIBS spacearm_cli)

@@ -7,11 +7,11 @@
 #include <cstdint>
 #include <string>
 
-#include "report/compare/CompareError.h"
-#include "report/compare/ReportSide.h"
-#include "report/compare/ValueDifference.h"
+#include "compare/CompareError.h"
+#include "compare/ReportSide.h"
+#include "compare/ValueDifference.h"
 
-namespace cmp = spacearm::report::compare;
+namespace cmp = spacearm::compare;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -5,16 +5,16 @@
 #include <cstdint>
 #include <string_view>
 
-#include "report/compare/CompareError.h"
-#include "report/compare/ImageDifference.h"
+#include "compare/CompareError.h"
+#include "compare/ImageDifference.h"
 
-namespace cmp = spacearm::report::compare;
+namespace cmp = spacearm::compare;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view png(reinterpret_cast<const char*>(data), size);
   try {
     const cmp::PngSize header = cmp::checkedPngSize(png, "fig.png");
-    const spacearm::raster::Image image = cmp::decodeComparedPng(png, "fig.png");
+    const spacearm::graphics::raster::Image image = cmp::decodeComparedPng(png, "fig.png");
     if (image.width() != static_cast<int>(header.width) ||
         image.height() != static_cast<int>(header.height))
       __builtin_trap();

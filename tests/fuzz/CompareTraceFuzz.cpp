@@ -5,10 +5,10 @@
 #include <cstdint>
 #include <string>
 
-#include "report/compare/CompareError.h"
-#include "report/compare/TraceDifference.h"
+#include "compare/CompareError.h"
+#include "compare/TraceDifference.h"
 
-namespace cmp = spacearm::report::compare;
+namespace cmp = spacearm::compare;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string csv(reinterpret_cast<const char*>(data), size);

@@ -7,11 +7,11 @@
 
 namespace spacearm::report {
 
-std::vector<AuditedRun> auditedRuns(const std::vector<ReportCase>& cases) {
-  std::vector<AuditedRun> out;
+std::vector<study::AuditedRun> auditedRuns(const std::vector<ReportCase>& cases) {
+  std::vector<study::AuditedRun> out;
   for (const ReportCase& rc : cases) {
     const scenario::Scenario& sc = rc.scenario;
-    AuditedRun base;
+    study::AuditedRun base;
     base.case_name = sc.name;
     base.paper_system = model::sameSystem(sc.system, model::table4());
     base.exact_model = !sc.estimate.has_value();
@@ -35,7 +35,7 @@ std::vector<AuditedRun> auditedRuns(const std::vector<ReportCase>& cases) {
     base.delta = sc.control.sliding_mode.delta;
     for (const scenario::ControllerRun& run : rc.runs) {
       if (!run.result.ok || !run.metrics) continue;
-      AuditedRun r = base;
+      study::AuditedRun r = base;
       r.controller = run.controller;
       r.metrics = *run.metrics;
       const sim::Trace& t = run.result.trace;

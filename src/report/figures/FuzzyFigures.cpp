@@ -1,15 +1,15 @@
 // Sampling the scheduler on a grid for the heat maps.
 #include "report/figures/FuzzyFigures.h"
 
+#include "graphics/plot/TextFormat.h"
 #include "report/figures/FigureSlots.h"
-#include "report/plot/TextFormat.h"
 
 namespace spacearm::report {
 
-plot::Figure fuzzySurfaceFigure(const control::FuzzySchedulerParameters& p, FuzzyOutput which,
-                                double range, std::size_t cells) {
+graphics::plot::Figure fuzzySurfaceFigure(const control::FuzzySchedulerParameters& p,
+                                          FuzzyOutput which, double range, std::size_t cells) {
   const control::FuzzyGainScheduler scheduler(p);
-  plot::HeatMap h;
+  graphics::plot::HeatMap h;
   h.nx = h.ny = cells;
   h.x0 = h.y0 = -range;
   h.x1 = h.y1 = range;
@@ -28,16 +28,16 @@ plot::Figure fuzzySurfaceFigure(const control::FuzzySchedulerParameters& p, Fuzz
   h.colorbar_label = bars[w];
   for (double c : p.error.centres) h.grid_x.push_back(c);
   for (double c : p.error_rate.centres) h.grid_y.push_back(c);
-  plot::Panel panel;
+  graphics::plot::Panel panel;
   panel.title = std::string("Fuzzy surface of ") + names[w] +
                 (p.clamp_to_universe ? ", inputs clamped to the universe" : ", unclamped");
-  panel.x.label = plot::axisLabel("error", "e", "rad");
-  panel.y.label = plot::axisLabel("error rate", "\u0117", "rad/s");
+  panel.x.label = graphics::plot::axisLabel("error", "e", "rad");
+  panel.y.label = graphics::plot::axisLabel("error rate", "\u0117", "rad/s");
   panel.x.grid = panel.y.grid = false;
   panel.heatmap = h;
   panel.equal_aspect = true;
   panel.height = 420;
-  plot::Figure fig;
+  graphics::plot::Figure fig;
   fig.title =
       std::string("Section 4: ") + names[w] + " over (e, \u0117), rule grid at the term centres";
   fig.width = kHalfSlot;

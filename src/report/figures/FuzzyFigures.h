@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "control/FuzzyGainScheduler.h"
-#include "report/plot/Figure.h"
+#include "graphics/plot/Figure.h"
 
 namespace spacearm::report {
 
@@ -12,7 +12,8 @@ enum class FuzzyOutput { KPN, KDN, Alpha };
 
 // Over [-range, range]^2 (default a little past the universe, to show the clamping), with the
 // rule grid (the term centres) drawn over it.
-plot::Figure fuzzySurfaceFigure(const control::FuzzySchedulerParameters& p, FuzzyOutput which,
-                                double range = 1.2, std::size_t cells = 121);
+graphics::plot::Figure fuzzySurfaceFigure(const control::FuzzySchedulerParameters& p,
+                                          FuzzyOutput which, double range = 1.2,
+                                          std::size_t cells = 121);
 
 }  // namespace spacearm::report

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "graphics/plot/TextFormat.h"
 #include "report/figures/FigureSlots.h"
-#include "report/plot/TextFormat.h"
 
 namespace spacearm::report {
 
@@ -18,10 +18,10 @@ int jointCount(const sim::Trace& t) {
   return n;
 }
 
-plot::Panel timePanel(const std::string& title, const std::string& y_label) {
-  plot::Panel p;
+graphics::plot::Panel timePanel(const std::string& title, const std::string& y_label) {
+  graphics::plot::Panel p;
   p.title = title;
-  p.x.label = plot::axisLabel("time", "t", "s");
+  p.x.label = graphics::plot::axisLabel("time", "t", "s");
   p.y.label = y_label;
   p.height = 200;
   return p;
@@ -29,24 +29,25 @@ plot::Panel timePanel(const std::string& title, const std::string& y_label) {
 
 }  // namespace
 
-plot::Figure equivalenceFigure(const sim::Trace& ff, const sim::Trace& dem,
-                               const std::string& case_name) {
+graphics::plot::Figure equivalenceFigure(const sim::Trace& ff, const sim::Trace& dem,
+                                         const std::string& case_name) {
   if (ff.rowCount() != dem.rowCount())
     throw std::invalid_argument("equivalenceFigure: the two traces differ in length");
   const auto& t = ff.column("t");
-  plot::Figure fig;
+  graphics::plot::Figure fig;
   fig.width = kHalfSlot;
   fig.title = "DEM equivalence: free-floating system vs its DEM, same torques — " + case_name;
   fig.share_x = true;
-  plot::Panel q = timePanel("joint angle difference (the tests' bound: 10 nrad)", "|Δq| (nrad)");
+  graphics::plot::Panel q =
+      timePanel("joint angle difference (the tests' bound: 10 nrad)", "|Δq| (nrad)");
   for (int k = 0; k < jointCount(ff); ++k) {
     const std::string c = "q" + std::to_string(k + 2);
     std::vector<double> d(t.size());
     for (std::size_t i = 0; i < t.size(); ++i)
       d[i] = std::abs(ff.column(c)[i] - dem.column(c)[i]) * 1e9;
-    q.lines.push_back({"|Δq" + plot::subscript(k + 2) + "|", t, d});
+    q.lines.push_back({"|Δq" + graphics::plot::subscript(k + 2) + "|", t, d});
   }
-  plot::Panel e = timePanel("end-effector distance", "|Δp_E| (nm)");
+  graphics::plot::Panel e = timePanel("end-effector distance", "|Δp_E| (nm)");
   std::vector<double> d(t.size());
   for (std::size_t i = 0; i < t.size(); ++i) {
     double s = 0;
@@ -59,14 +60,14 @@ plot::Figure equivalenceFigure(const sim::Trace& ff, const sim::Trace& dem,
   return fig;
 }
 
-plot::Figure conservationFigure(const sim::Trace& ff, const std::string& case_name,
-                                bool torque_free) {
+graphics::plot::Figure conservationFigure(const sim::Trace& ff, const std::string& case_name,
+                                          bool torque_free) {
   const auto& t = ff.column("t");
-  plot::Figure fig;
+  graphics::plot::Figure fig;
   fig.width = kHalfSlot;
   fig.title = "Conservation on the free-floating plant — " + case_name;
   fig.share_x = true;
-  plot::Panel c0 = timePanel("centre of mass C0", "|p_C0| (pm)");
+  graphics::plot::Panel c0 = timePanel("centre of mass C0", "|p_C0| (pm)");
   std::vector<double> drift(t.size()), dL(t.size()), dT(t.size());
   for (std::size_t i = 0; i < t.size(); ++i) {
     double s = 0, l = 0;
@@ -77,11 +78,11 @@ plot::Figure conservationFigure(const sim::Trace& ff, const std::string& case_na
     dT[i] = (ff.column("ke")[i] - ff.column("ke")[0]) * 1e12;
   }
   c0.lines.push_back({"|p_C0|", t, drift});
-  plot::Panel L = timePanel("angular momentum about C0", "|L − L(0)| (pN m s)");
+  graphics::plot::Panel L = timePanel("angular momentum about C0", "|L − L(0)| (pN m s)");
   L.lines.push_back({"|L − L(0)|", t, dL});
   fig.panels = {c0, L};
   if (torque_free) {
-    plot::Panel T = timePanel("kinetic energy (no torque)", "T − T(0) (pJ)");
+    graphics::plot::Panel T = timePanel("kinetic energy (no torque)", "T − T(0) (pJ)");
     T.lines.push_back({"T − T(0)", t, dT});
     fig.panels.push_back(T);
   }

@@ -130,8 +130,8 @@ std::vector<std::string> openLoopFigureNames(const scenario::Scenario& sc) {
   return names;
 }
 
-plot::Figure drawRunFigure(const std::string& name, const scenario::Scenario& sc,
-                           const std::string& controller, const sim::Trace& trace) {
+graphics::plot::Figure drawRunFigure(const std::string& name, const scenario::Scenario& sc,
+                                     const std::string& controller, const sim::Trace& trace) {
   if (const auto which = checkedFigure(name, sc, controller)) {
     const RunInfo info = runInfoOf(sc, controller);
     if (!hasFigure(*which, trace, info)) {
@@ -144,10 +144,10 @@ plot::Figure drawRunFigure(const std::string& name, const scenario::Scenario& sc
   }
   if (name == "momentum") return conservationFigure(trace, sc.name, torqueFree(sc));
   const std::vector<LabeledTrace> one = {{kOpenLoop, &trace}};
-  plot::Figure f = comparisonFigure(one, name, sc.name);
+  graphics::plot::Figure f = comparisonFigure(one, name, sc.name);
   for (const OpenLoopEntry& e : kOpenLoopFigures)
     if (e.name == name) f.title = std::string(e.title) + " \u2014 " + sc.name + ", open loop";
-  for (auto& panel : f.panels) panel.legend = plot::LegendPlacement::Hidden;
+  for (auto& panel : f.panels) panel.legend = graphics::plot::LegendPlacement::Hidden;
   return f;
 }
 

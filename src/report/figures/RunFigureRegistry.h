@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "graphics/plot/Figure.h"
 #include "report/figures/RunFigures.h"
-#include "report/plot/Figure.h"
 #include "scenario/Scenario.h"
 #include "sim/Trace.h"
 
@@ -34,8 +34,8 @@ std::vector<std::string> openLoopFigureNames(const scenario::Scenario& sc);
 // std::invalid_argument when the report has no such figure for this run: an unknown name (the
 // message lists the valid ones), a figure of the other kind of run (open/closed loop), one its
 // law has no meaning for (figureLeftOutBecause), or one its trace cannot draw.
-plot::Figure drawRunFigure(const std::string& name, const scenario::Scenario& sc,
-                           const std::string& controller, const sim::Trace& trace);
+graphics::plot::Figure drawRunFigure(const std::string& name, const scenario::Scenario& sc,
+                                     const std::string& controller, const sim::Trace& trace);
 
 // The caption the report's page gives the figure (same conditions as drawRunFigure).
 std::string runFigureCaption(const std::string& name, const scenario::Scenario& sc,

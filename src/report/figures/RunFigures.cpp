@@ -1,4 +1,4 @@
-// The run figures: trace columns to plot::Figure in the paper's terms, and their files.
+// The run figures: trace columns to graphics::plot::Figure in the paper's terms, and their files.
 #include "report/figures/RunFigures.h"
 
 #include <algorithm>
@@ -6,26 +6,26 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "graphics/plot/Color.h"
+#include "graphics/plot/Output.h"
+#include "graphics/plot/ScaleTicks.h"
+#include "graphics/plot/TextFormat.h"
 #include "report/figures/Attitude.h"
 #include "report/figures/FigureSlots.h"
-#include "report/plot/Color.h"
-#include "report/plot/Output.h"
-#include "report/plot/ScaleTicks.h"
-#include "report/plot/TextFormat.h"
 #include "sim/RunMetrics.h"
 
 namespace spacearm::report {
 
-namespace po = plot::okabe_ito;
-using plot::Dash;
-using plot::Figure;
-using plot::Panel;
+namespace po = graphics::plot::okabe_ito;
+using graphics::plot::Dash;
+using graphics::plot::Figure;
+using graphics::plot::Panel;
 
 namespace {
 
 // The disturbance onset's line: black dash-dot, apart from the series colours and from the
 // reference edges' grey dashes.
-constexpr plot::Color kOnsetColor = po::black;
+constexpr graphics::plot::Color kOnsetColor = po::black;
 
 // What every run figure has: its file stem, its name in messages and the trace columns it
 // needs, in the order they are checked (the named ones, then <stem><k> joint by joint).
@@ -106,16 +106,16 @@ std::string runSuffix(const RunInfo& info) {
 }
 
 std::string sub(int joint) {
-  return plot::subscript(joint);
+  return graphics::plot::subscript(joint);
 }
 
 std::string timeLabel() {
-  return plot::axisLabel("time", "t", "s");
+  return graphics::plot::axisLabel("time", "t", "s");
 }
 
 // Shortest exact decimal of a parameter for titles (with the typographic minus).
 std::string number(double v) {
-  return plot::withUnicodeMinus(sim::formatNumber(v));
+  return graphics::plot::withUnicodeMinus(sim::formatNumber(v));
 }
 
 // Panel height per joint panel: two joints 200 pt each, more a little lower.
@@ -130,7 +130,8 @@ void addEventMarkers(Panel& p, const RunInfo& info, const std::vector<double>& t
   const double t0 = t.front(), t1 = t.back();
   for (double te : info.reference_edges)
     if (std::isfinite(te) && te > t0 && te <= t1)
-      p.markers.push_back({te, labels ? "reference edge" : "", plot::ink::frame, Dash::Dashed});
+      p.markers.push_back(
+          {te, labels ? "reference edge" : "", graphics::plot::ink::frame, Dash::Dashed});
   if (info.disturbance_onset && *info.disturbance_onset > t0 && *info.disturbance_onset <= t1)
     p.markers.push_back(
         {*info.disturbance_onset, labels ? "disturbance on" : "", kOnsetColor, Dash::DashDot});
@@ -171,12 +172,13 @@ std::pair<std::vector<double>, std::vector<double>> from(const std::vector<doubl
 
 // Spans where x exceeds `above`, merged across gaps under 1/2000 of the run (under half a point
 // of a plot).
-std::vector<plot::VSpan> spansAbove(const std::vector<double>& t, const std::vector<double>& x,
-                                    double above, const std::string& name) {
+std::vector<graphics::plot::VSpan> spansAbove(const std::vector<double>& t,
+                                              const std::vector<double>& x, double above,
+                                              const std::string& name) {
   const double duration = t.empty() ? 0.0 : t.back() - t.front();
   std::vector<double> excess(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) excess[i] = x[i] - above;
-  std::vector<plot::VSpan> out;
+  std::vector<graphics::plot::VSpan> out;
   for (const Interval& iv : positiveIntervals(t, excess, duration / 2000.0))
     out.push_back({iv.t0, iv.t1, name});
   return out;
@@ -206,7 +208,7 @@ struct JointLine {
   std::string stem;
   std::string legend;  // empty: not in the legend
   LegendTail tail = LegendTail::None;
-  std::optional<plot::Color> color = std::nullopt;
+  std::optional<graphics::plot::Color> color = std::nullopt;
   Dash dash = Dash::Solid;
   double width = 1.5;
   bool only_if_nonzero = false;  // drawn when the column is there and not all zero
@@ -229,7 +231,7 @@ struct JointFigureSpec {
   bool zero_line = true;
   JointExtra extra = JointExtra::None;
   std::optional<double> y_min = std::nullopt;
-  plot::LegendPlacement legend = plot::LegendPlacement::Auto;
+  graphics::plot::LegendPlacement legend = graphics::plot::LegendPlacement::Auto;
 };
 
 const std::vector<JointFigureSpec>& jointFigureSpecs() {
@@ -245,7 +247,7 @@ const std::vector<JointFigureSpec>& jointFigureSpecs() {
        /*zero_line=*/false,
        JointExtra::None,
        /*y_min=*/0.0,
-       plot::LegendPlacement::Outside},
+       graphics::plot::LegendPlacement::Outside},
       {RunFigure::Trajectory,
        "Fig. 9: desired and actual joint angles",
        {{"qd", "desired", T::None, po::black, Dash::Dashed, 1.2},
@@ -310,11 +312,11 @@ Panel boundaryLayerCloseUp(const sim::Trace& trace, const RunInfo& info,
     p.lines.push_back({"\u03B4 = " + number(info.delta) + " rad/s",
                        {t.front(), t.back()},
                        {info.delta, info.delta},
-                       plot::ink::frame,
+                       graphics::plot::ink::frame,
                        Dash::Dotted,
                        1.2});
-  p.y.scale = plot::Scale::Log;
-  p.y.label = plot::axisLabel("", "|S|", "rad/s");
+  p.y.scale = graphics::plot::Scale::Log;
+  p.y.label = graphics::plot::axisLabel("", "|S|", "rad/s");
   p.height = jointPanelHeight(joints.size());
   addEventMarkers(p, info, t, false);
   return p;
@@ -373,8 +375,8 @@ Figure jointTimeFigure(const JointFigureSpec& spec, const sim::Trace& trace, con
     if (layer) p.bands.push_back({-info.delta, info.delta, boundaryLayerName()});
     for (const JointLine& l : spec.lines) addJointLine(p, l, j, trace, info, t_from);
     if (spec.zero_line) p.hlines.push_back({0.0});
-    p.y.label = plot::axisLabel(spec.y.quantity,
-                                spec.y.symbol.empty() ? "" : spec.y.symbol + sub(j), spec.y.unit);
+    p.y.label = graphics::plot::axisLabel(
+        spec.y.quantity, spec.y.symbol.empty() ? "" : spec.y.symbol + sub(j), spec.y.unit);
     p.y.min = spec.y_min;
     p.legend = spec.legend;
     if (windowed) {
@@ -400,15 +402,15 @@ Figure jointTimeFigure(const JointFigureSpec& spec, const sim::Trace& trace, con
 struct ScalarPanel {
   std::string title;
   std::string column, legend;  // legend empty: not in the legend
-  plot::Color color;
+  graphics::plot::Color color;
   AxisText y;
   bool zero_line = false;
   // Non-empty: where the column (a rate) shows `rate_of` rising shaded, under this name.
   std::string positive_spans = {};
-  plot::LegendPlacement legend_at = plot::LegendPlacement::Auto;
+  graphics::plot::LegendPlacement legend_at = graphics::plot::LegendPlacement::Auto;
   double height = 200.0;
   // V and V_M fall over many decades, their rates change sign: log and symlog axes.
-  plot::Scale scale = plot::Scale::Linear;
+  graphics::plot::Scale scale = graphics::plot::Scale::Linear;
   // The function the column is the rate of: it rises where the rate exceeds
   // sim::MetricsContext's rise_per_second of its largest value, as the metrics count it
   // (dV_rising_share), so that the rounding of a constant V is not shaded.
@@ -423,7 +425,7 @@ struct ScalarFigureSpec {
 };
 
 const std::vector<ScalarFigureSpec>& scalarFigureSpecs() {
-  using L = plot::LegendPlacement;
+  using L = graphics::plot::LegendPlacement;
   static const std::vector<ScalarFigureSpec> specs = {
       {RunFigure::Lyapunov,
        "Fig. 13: Lyapunov functions V (Eq. 44) and V_M",
@@ -437,7 +439,7 @@ const std::vector<ScalarFigureSpec>& scalarFigureSpecs() {
          "",
          L::Auto,
          /*height=*/200.0,
-         plot::Scale::Log},
+         graphics::plot::Scale::Log},
         {"inertia-weighted V_M = \u00BD s\u1D40M*s, s = K_D\u207B\u00B9S",
          "VM",
          "",
@@ -447,7 +449,7 @@ const std::vector<ScalarFigureSpec>& scalarFigureSpecs() {
          "",
          L::Auto,
          /*height=*/200.0,
-         plot::Scale::Log}}},
+         graphics::plot::Scale::Log}}},
       {RunFigure::LyapunovRate,
        "Fig. 14: rates dV/dt and dV_M/dt, intervals where V and V_M rise shaded",
        /*share_x=*/true,
@@ -460,7 +462,7 @@ const std::vector<ScalarFigureSpec>& scalarFigureSpecs() {
          "V rising",
          L::Outside,
          /*height=*/200.0,
-         plot::Scale::SymLog,
+         graphics::plot::Scale::SymLog,
          "V"},
         {"inertia-weighted dV_M/dt",
          "dVM",
@@ -471,7 +473,7 @@ const std::vector<ScalarFigureSpec>& scalarFigureSpecs() {
          "V_M rising",
          L::Outside,
          /*height=*/200.0,
-         plot::Scale::SymLog,
+         graphics::plot::Scale::SymLog,
          "VM"}}},
       {RunFigure::BaseAttitude,
        "Base attitude: yaw of the free-floating base",
@@ -513,12 +515,12 @@ Figure scalarTimeFigure(const ScalarFigureSpec& spec, const sim::Trace& trace,
     }
     p.lines.push_back({s.legend, t, x, s.color});
     if (s.zero_line) p.hlines.push_back({0.0});
-    p.y.label = plot::axisLabel(s.y.quantity, s.y.symbol, s.y.unit);
+    p.y.label = graphics::plot::axisLabel(s.y.quantity, s.y.symbol, s.y.unit);
     p.y.scale = s.scale;
-    if (s.scale == plot::Scale::SymLog) {
-      p.y.linear_width = plot::symlogLinearWidth(x);
+    if (s.scale == graphics::plot::Scale::SymLog) {
+      p.y.linear_width = graphics::plot::symlogLinearWidth(x);
       const int k = static_cast<int>(std::lround(std::log10(*p.y.linear_width)));
-      p.title += ", linear in \u00B1" + plot::decadeLabel(k) + " " + s.y.unit;
+      p.title += ", linear in \u00B1" + graphics::plot::decadeLabel(k) + " " + s.y.unit;
     }
     p.legend = s.legend_at;
     p.height = s.height;
@@ -536,9 +538,14 @@ Figure scalarTimeFigure(const ScalarFigureSpec& spec, const sim::Trace& trace,
 void addPath(Panel& p, const std::vector<double>& x, const std::vector<double>& y) {
   p.lines.push_back({"path", x, y, po::blue});
   if (x.empty()) return;
+  p.points.push_back({"start",
+                      {x.front()},
+                      {y.front()},
+                      po::bluish_green,
+                      graphics::plot::MarkerShape::Circle,
+                      10});
   p.points.push_back(
-      {"start", {x.front()}, {y.front()}, po::bluish_green, plot::MarkerShape::Circle, 10});
-  p.points.push_back({"end", {x.back()}, {y.back()}, po::vermillion, plot::MarkerShape::Square, 6});
+      {"end", {x.back()}, {y.back()}, po::vermillion, graphics::plot::MarkerShape::Square, 6});
 }
 
 // Out of the plane: beyond this, in m (the end effector's z) or as a quaternion component (the
@@ -588,10 +595,11 @@ Figure pathFigure3d(const sim::Trace& trace, const RunInfo& info) {
     Panel p;
     p.title = view.title;
     addPath(p, *view.u, *view.v);
-    p.x.label = plot::axisLabel("", view.uName, "m");
-    p.y.label = plot::axisLabel("", view.vName, "m");
+    p.x.label = graphics::plot::axisLabel("", view.uName, "m");
+    p.y.label = graphics::plot::axisLabel("", view.vName, "m");
     p.equal_aspect = true;
-    p.legend = f.panels.empty() ? plot::LegendPlacement::Outside : plot::LegendPlacement::Hidden;
+    p.legend = f.panels.empty() ? graphics::plot::LegendPlacement::Outside
+                                : graphics::plot::LegendPlacement::Hidden;
     p.height = 300;
     f.panels.push_back(std::move(p));
   }
@@ -606,10 +614,10 @@ Figure pathFigure(const sim::Trace& trace, const RunInfo& info) {
   f.width = kHalfSlot;
   Panel p;
   addPath(p, trace.column("ee_x"), trace.column("ee_y"));
-  p.x.label = plot::axisLabel("", "x", "m");
-  p.y.label = plot::axisLabel("", "y", "m");
+  p.x.label = graphics::plot::axisLabel("", "x", "m");
+  p.y.label = graphics::plot::axisLabel("", "y", "m");
   p.equal_aspect = true;
-  p.legend = plot::LegendPlacement::Outside;
+  p.legend = graphics::plot::LegendPlacement::Outside;
   p.height = 360;
   f.panels.push_back(std::move(p));
   return f;
@@ -652,7 +660,7 @@ Figure attitudeFigure3d(const sim::Trace& trace, const RunInfo& info) {
     p.title = series[i].title;
     p.lines.push_back({"", t, *series[i].x, po::blue});
     p.hlines.push_back({0.0});
-    p.y.label = plot::axisLabel(series[i].quantity, series[i].symbol, "rad");
+    p.y.label = graphics::plot::axisLabel(series[i].quantity, series[i].symbol, "rad");
     p.height = 170;
     addEventMarkers(p, info, t, i == 0);
     f.panels.push_back(std::move(p));
@@ -683,7 +691,7 @@ Figure phaseFigure(const sim::Trace& trace, const RunInfo& info) {
   Figure f;
   f.title = "Phase portraits (e, \u0117) over the fuzzy rule grid" + runSuffix(info);
   f.width = kHalfSlot;
-  const plot::Color grid_line = plot::Color::hex(0x8C8C8C);
+  const graphics::plot::Color grid_line = graphics::plot::Color::hex(0x8C8C8C);
   for (int j : joints) {
     Panel p;
     p.title = "joint " + std::to_string(j);
@@ -694,11 +702,11 @@ Figure phaseFigure(const sim::Trace& trace, const RunInfo& info) {
       p.hlines.push_back({c, "", grid_line, dash});
     }
     addPath(p, trace.column(jointColumn("e", j)), trace.column(jointColumn("de", j)));
-    p.x.label = plot::axisLabel("error", "e" + sub(j), "rad");
-    p.y.label = plot::axisLabel("error rate", "\u0117" + sub(j), "rad/s");
+    p.x.label = graphics::plot::axisLabel("error", "e" + sub(j), "rad");
+    p.y.label = graphics::plot::axisLabel("error rate", "\u0117" + sub(j), "rad/s");
     p.x.grid = false;  // the rule grid is the grid
     p.y.grid = false;
-    p.legend = plot::LegendPlacement::Outside;
+    p.legend = graphics::plot::LegendPlacement::Outside;
     p.height = 300;
     f.panels.push_back(std::move(p));
   }
@@ -711,7 +719,8 @@ Figure phaseFigure(const sim::Trace& trace, const RunInfo& info) {
 struct Quantity {
   std::string stem, name, symbol, unit;
   bool per_joint = true;
-  plot::Scale scale = plot::Scale::Linear;  // V, V_M over decades; their rates signed
+  graphics::plot::Scale scale =
+      graphics::plot::Scale::Linear;  // V, V_M over decades; their rates signed
 };
 // The quantity of a column stem, or null.
 const Quantity* findQuantity(const std::string& stem) {
@@ -724,10 +733,11 @@ const Quantity* findQuantity(const std::string& stem) {
       {"tau", "applied torque", "\u03C4", "N m", true},
       {"u", "controller torque", "u", "N m", true},
       {"S", "sliding surface", "S", "rad/s", true},
-      {"V", "Lyapunov function", "V", "rad\u00B2/s\u00B2", false, plot::Scale::Log},
-      {"dV", "Lyapunov rate", "dV/dt", "rad\u00B2/s\u00B3", false, plot::Scale::SymLog},
-      {"VM", "inertia-weighted Lyapunov function", "V_M", "J", false, plot::Scale::Log},
-      {"dVM", "inertia-weighted Lyapunov rate", "dV_M/dt", "W", false, plot::Scale::SymLog},
+      {"V", "Lyapunov function", "V", "rad\u00B2/s\u00B2", false, graphics::plot::Scale::Log},
+      {"dV", "Lyapunov rate", "dV/dt", "rad\u00B2/s\u00B3", false, graphics::plot::Scale::SymLog},
+      {"VM", "inertia-weighted Lyapunov function", "V_M", "J", false, graphics::plot::Scale::Log},
+      {"dVM", "inertia-weighted Lyapunov rate", "dV_M/dt", "W", false,
+       graphics::plot::Scale::SymLog},
       {"base_yaw", "base yaw", "\u03C8", "rad", false},
       {"ke", "kinetic energy", "T", "J", false},
   };
@@ -756,9 +766,9 @@ bool anyNaN(const MetricTable& t) {
   return false;
 }
 
-WrittenFigure save(const Figure& fig, const plot::Fonts& fonts, const std::filesystem::path& dir,
-                   const std::string& stem, std::string caption) {
-  plot::saveFigure(fig, fonts, dir / stem);
+WrittenFigure save(const Figure& fig, const graphics::plot::Fonts& fonts,
+                   const std::filesystem::path& dir, const std::string& stem, std::string caption) {
+  graphics::plot::saveFigure(fig, fonts, dir / stem);
   return {stem, stem + ".png", stem + ".svg", stem + ".pdf", std::move(caption)};
 }
 
@@ -844,7 +854,7 @@ bool hasFigure(RunFigure which, const sim::Trace& trace, const RunInfo& info) {
   return missingColumns(which, trace).empty();
 }
 
-plot::Figure runFigure(RunFigure which, const sim::Trace& trace, const RunInfo& info) {
+graphics::plot::Figure runFigure(RunFigure which, const sim::Trace& trace, const RunInfo& info) {
   if (which == RunFigure::BaseAttitude && hasFigure(which, trace, info) && baseTilts(trace))
     return attitudeFigure3d(trace, info);
   for (const auto& spec : jointFigureSpecs())
@@ -887,8 +897,8 @@ std::vector<Interval> positiveIntervals(const std::vector<double>& t, const std:
   return out;
 }
 
-plot::Figure comparisonFigure(const std::vector<LabeledTrace>& runs, const std::string& stem,
-                              const std::string& case_name) {
+graphics::plot::Figure comparisonFigure(const std::vector<LabeledTrace>& runs,
+                                        const std::string& stem, const std::string& case_name) {
   const Quantity* q = findQuantity(stem);
   if (!q) throw std::invalid_argument("comparisonFigure: unknown quantity '" + stem + "'");
   if (runs.empty()) throw std::invalid_argument("comparisonFigure: no runs");
@@ -917,9 +927,10 @@ plot::Figure comparisonFigure(const std::vector<LabeledTrace>& runs, const std::
                          kDashes[r % 4], r == 0 ? 1.8 : 1.5});
     }
     if (stem != "q" && stem != "qd") p.hlines.push_back({0.0});
-    p.y.label = plot::axisLabel(q->name, q->symbol + (q->per_joint ? sub(j) : ""), q->unit);
+    p.y.label =
+        graphics::plot::axisLabel(q->name, q->symbol + (q->per_joint ? sub(j) : ""), q->unit);
     p.y.scale = q->scale;
-    p.legend = plot::LegendPlacement::Outside;
+    p.legend = graphics::plot::LegendPlacement::Outside;
     p.height = joints.size() == 1 ? 260.0 : jointPanelHeight(joints.size());
     f.panels.push_back(std::move(p));
   }
@@ -927,7 +938,7 @@ plot::Figure comparisonFigure(const std::vector<LabeledTrace>& runs, const std::
   return f;
 }
 
-plot::Figure metricBarsFigure(const MetricTable& table) {
+graphics::plot::Figure metricBarsFigure(const MetricTable& table) {
   if (table.cases.empty()) throw std::invalid_argument("metricBarsFigure: no cases");
   if (table.values.size() != table.controllers.size())
     throw std::invalid_argument("metricBarsFigure: " + std::to_string(table.values.size()) +
@@ -942,22 +953,22 @@ plot::Figure metricBarsFigure(const MetricTable& table) {
   f.title = table.metric + " by case and controller";
   f.width = kHalfSlot;
   Panel p;
-  plot::BarChart b;
+  graphics::plot::BarChart b;
   b.categories = table.cases;
   for (std::size_t i = 0; i < table.controllers.size(); ++i)
     b.series.push_back({table.controllers[i], table.values[i]});
   p.bars = std::move(b);
   // The title names the metric; the axis its symbol (or name) and unit.
-  p.y.label = table.symbol.empty() ? plot::axisLabel(table.metric, "", table.unit)
-                                   : plot::axisLabel("", table.symbol, table.unit);
-  p.legend = plot::LegendPlacement::Outside;
+  p.y.label = table.symbol.empty() ? graphics::plot::axisLabel(table.metric, "", table.unit)
+                                   : graphics::plot::axisLabel("", table.symbol, table.unit);
+  p.legend = graphics::plot::LegendPlacement::Outside;
   p.height = 280;
   f.panels.push_back(std::move(p));
   return f;
 }
 
 std::vector<WrittenFigure> writeRunFigures(const sim::Trace& trace, const RunInfo& info,
-                                           const plot::Fonts& fonts,
+                                           const graphics::plot::Fonts& fonts,
                                            const std::filesystem::path& out_dir) {
   std::vector<WrittenFigure> out;
   for (RunFigure which : allRunFigures()) {
@@ -972,7 +983,7 @@ std::vector<WrittenFigure> writeComparisonFigures(const std::vector<LabeledTrace
                                                   const std::string& case_name,
                                                   const std::vector<std::string>& stems,
                                                   const std::vector<MetricTable>& tables,
-                                                  const plot::Fonts& fonts,
+                                                  const graphics::plot::Fonts& fonts,
                                                   const std::filesystem::path& out_dir) {
   std::vector<WrittenFigure> out;
   std::string labels;

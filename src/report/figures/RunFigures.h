@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "report/plot/Figure.h"
-#include "report/plot/Fonts.h"
+#include "graphics/plot/Figure.h"
+#include "graphics/plot/Fonts.h"
 #include "sim/Trace.h"
 
 namespace spacearm::report {
@@ -63,7 +63,7 @@ bool hasFigure(RunFigure which, const sim::Trace& trace, const RunInfo& info);
 
 // One figure. Throws std::invalid_argument naming the first missing column (or, for
 // Disturbance, the missing disturbance onset); see hasFigure.
-plot::Figure runFigure(RunFigure which, const sim::Trace& trace, const RunInfo& info);
+graphics::plot::Figure runFigure(RunFigure which, const sim::Trace& trace, const RunInfo& info);
 
 // An interval [t0, t1] of time.
 struct Interval {
@@ -86,8 +86,8 @@ struct LabeledTrace {
 // ("e", "q", "dq", "de", "tau", "u", "S"), or one panel for a scalar column ("V", "dV", "VM",
 // "dVM", "base_yaw", "ke"). Throws std::invalid_argument for an unknown stem, no runs, a null trace
 // or a missing column (named, with the run's label).
-plot::Figure comparisonFigure(const std::vector<LabeledTrace>& runs, const std::string& stem,
-                              const std::string& case_name);
+graphics::plot::Figure comparisonFigure(const std::vector<LabeledTrace>& runs,
+                                        const std::string& stem, const std::string& case_name);
 
 // A metric over cases (categories) and controllers (series) as grouped bars.
 struct MetricTable {
@@ -99,7 +99,7 @@ struct MetricTable {
   std::vector<std::vector<double>> values;  // [controller][case]; NaN: not measured (no bar)
 };
 // Throws std::invalid_argument when values is not controllers x cases or there are no cases.
-plot::Figure metricBarsFigure(const MetricTable& table);
+graphics::plot::Figure metricBarsFigure(const MetricTable& table);
 
 // A saved figure: file names relative to the output folder, and its caption.
 struct WrittenFigure {
@@ -110,7 +110,7 @@ struct WrittenFigure {
 // Saves every figure the run has (hasFigure) as <out_dir>/<stem>.png (2x), .svg and .pdf, in
 // the order of allRunFigures; creates out_dir. Same inputs, same bytes.
 std::vector<WrittenFigure> writeRunFigures(const sim::Trace& trace, const RunInfo& info,
-                                           const plot::Fonts& fonts,
+                                           const graphics::plot::Fonts& fonts,
                                            const std::filesystem::path& out_dir);
 
 // Saves comparisonFigure for each stem whose column every run has ("compare-<stem>") and
@@ -119,7 +119,7 @@ std::vector<WrittenFigure> writeComparisonFigures(const std::vector<LabeledTrace
                                                   const std::string& case_name,
                                                   const std::vector<std::string>& stems,
                                                   const std::vector<MetricTable>& tables,
-                                                  const plot::Fonts& fonts,
+                                                  const graphics::plot::Fonts& fonts,
                                                   const std::filesystem::path& out_dir);
 
 }  // namespace spacearm::report

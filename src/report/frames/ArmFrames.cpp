@@ -7,20 +7,20 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "base/AtomicFile.h"
+#include "graphics/plot/Fonts.h"
+#include "graphics/raster/Png.h"
+#include "graphics/render/Animation.h"
+#include "graphics/render/Caption.h"
+#include "graphics/render/Compose.h"
+#include "graphics/render/Filmstrip.h"
+#include "graphics/render/Font.h"
+#include "graphics/render/Renderer.h"
+#include "graphics/render/RendererCache.h"
+#include "graphics/render/SimbodyScene.h"
+#include "graphics/render/Text.h"
+#include "graphics/render/Views.h"
 #include "plant/Plant.h"
-#include "report/files/AtomicFile.h"
-#include "report/plot/Fonts.h"
-#include "report/raster/Png.h"
-#include "report/render/Animation.h"
-#include "report/render/Caption.h"
-#include "report/render/Compose.h"
-#include "report/render/Filmstrip.h"
-#include "report/render/Font.h"
-#include "report/render/Renderer.h"
-#include "report/render/RendererCache.h"
-#include "report/render/SimbodyScene.h"
-#include "report/render/Text.h"
-#include "report/render/Views.h"
 
 namespace spacearm::report {
 
@@ -31,10 +31,10 @@ namespace {
 // puts at half the nearest content's distance.
 constexpr double kPerspectiveGhostDistance = 0.6;
 
-using raster::Image;
-using raster::Rgba8;
-using render::Color;
-using render::Scene;
+using graphics::raster::Image;
+using graphics::raster::Rgba8;
+using graphics::render::Color;
+using graphics::render::Scene;
 
 // The plants are only posed, never integrated: no torque.
 class NoTorque : public plant::JointDrive {
@@ -130,21 +130,21 @@ struct ArmFrames::Impl {
 
   std::unique_ptr<plant::Plant> ff, dem;
   mutable SimTK::State ffState, demState;
-  std::unique_ptr<render::Font> font;
+  std::unique_ptr<graphics::render::Font> font;
   // The renderers of the frames and of the filmstrip tiles: the caller's, or our own.
-  std::unique_ptr<render::RendererCache> ownRenderers;
-  render::RendererCache* renderers = nullptr;
+  std::unique_ptr<graphics::render::RendererCache> ownRenderers;
+  graphics::render::RendererCache* renderers = nullptr;
 
-  render::Bounds motion;    // every pose of both systems, with the markers
-  bool planar = false;      // planarMotion
-  render::Framing framing;  // the view's direction, up and projection
-  bool planView = true;     // topView: the lighting of the scenes is left as it is
+  graphics::render::Bounds motion;    // every pose of both systems, with the markers
+  bool planar = false;                // planarMotion
+  graphics::render::Framing framing;  // the view's direction, up and projection
+  bool planView = true;               // topView: the lighting of the scenes is left as it is
   Eigen::Vector3d toLight = Eigen::Vector3d::UnitZ();  // other views: from the camera's side
   // The grid's and the marker's planes: normal to world axis gridAxis, at these offsets.
   int gridAxis = 2;
   double markerOffset = 0, gridOffset = 0, gridStep = 0;
-  render::Camera camera;      // a view of the frame
-  render::Camera tileCamera;  // a view of a filmstrip tile
+  graphics::render::Camera camera;      // a view of the frame
+  graphics::render::Camera tileCamera;  // a view of a filmstrip tile
 
   // Overlay: the DEM ghost's shift towards the camera above the free-floating system.
   Eigen::Vector3d lift = Eigen::Vector3d::Zero();
@@ -164,15 +164,15 @@ struct ArmFrames::Impl {
   // The posed system's decorations; with a ghost of the desired pose when there is one.
   Scene systemScene(const plant::Plant& p, SimTK::State& s, std::size_t row) const {
     p.setPose(s, q[row], attitude[row]);
-    Scene scene = render::sceneFromSystem(p.system(), s);
+    Scene scene = graphics::render::sceneFromSystem(p.system(), s);
     if (desired()) {
       p.setPose(s, qd[row], attitude[row]);
-      render::GhostStyle g;
+      graphics::render::GhostStyle g;
       g.opacity = opt.desired_opacity;
       g.tint = true;
       g.tintMix = 0.45f;
       g.group = 1;
-      scene = render::overlay(scene, render::sceneFromSystem(p.system(), s), g);
+      scene = graphics::render::overlay(scene, graphics::render::sceneFromSystem(p.system(), s), g);
     }
     return scene;
   }
@@ -180,7 +180,7 @@ struct ArmFrames::Impl {
   // What view 0 and (side by side) view 1 show for a row.
   // `view`: the camera the scenes are drawn with (an overlay's ghost is lifted towards it).
   std::vector<Scene> scenes(std::size_t row, bool decorated = true,
-                            const render::Camera* view = nullptr) const {
+                            const graphics::render::Camera* view = nullptr) const {
     std::vector<Scene> out;
     Scene a = systemScene(*ff, ffState, row);
     Scene b = systemScene(*dem, demState, row);
@@ -190,25 +190,26 @@ struct ArmFrames::Impl {
     } else {
       // The DEM's own solids as a second ghost group (its desired ghost is left out: the
       // free-floating one shows the desired pose).
-      render::GhostStyle g;
+      graphics::render::GhostStyle g;
       g.opacity = opt.dem_ghost_opacity;
       g.group = 2;
       Scene ghost = b;
-      ghost.solids.erase(std::remove_if(ghost.solids.begin(), ghost.solids.end(),
-                                        [](const render::Solid& s) { return s.opacity < 1; }),
-                         ghost.solids.end());
+      ghost.solids.erase(
+          std::remove_if(ghost.solids.begin(), ghost.solids.end(),
+                         [](const graphics::render::Solid& s) { return s.opacity < 1; }),
+          ghost.solids.end());
       // Lifted towards the camera without moving its pixels, so that it is seen over the
       // free-floating links it lies along, not hidden by them: along the view in an
       // orthographic camera, along each point's own ray (scaled about the eye) in perspective.
-      if (view && view->projection == render::Projection::Perspective) {
+      if (view && view->projection == graphics::render::Projection::Perspective) {
         const Eigen::Affine3d towards_eye = Eigen::Translation3d(view->eye) *
                                             Eigen::Scaling(kPerspectiveGhostDistance) *
                                             Eigen::Translation3d(-view->eye);
-        for (render::Solid& s : ghost.solids) s.transform = towards_eye * s.transform;
+        for (graphics::render::Solid& s : ghost.solids) s.transform = towards_eye * s.transform;
       } else {
-        for (render::Solid& s : ghost.solids) s.transform.pretranslate(lift);
+        for (graphics::render::Solid& s : ghost.solids) s.transform.pretranslate(lift);
       }
-      out.push_back(render::overlay(a, ghost, g));
+      out.push_back(graphics::render::overlay(a, ghost, g));
     }
     if (decorated) {
       for (Scene& s : out) {
@@ -222,14 +223,14 @@ struct ArmFrames::Impl {
     return out;
   }
 
-  render::Renderer& frameRenderer() const {
+  graphics::render::Renderer& frameRenderer() const {
     return renderers->get(frameWidth(), opt.height, opt.samples, opt.supersample);
   }
 
-  std::vector<render::Viewport> frameViewports() const {
-    if (!sideBySide()) return {render::Viewport{0, 0, opt.width, opt.height}};
-    return {render::Viewport{0, 0, opt.width, opt.height},
-            render::Viewport{opt.width + opt.gap_px, 0, opt.width, opt.height}};
+  std::vector<graphics::render::Viewport> frameViewports() const {
+    if (!sideBySide()) return {graphics::render::Viewport{0, 0, opt.width, opt.height}};
+    return {graphics::render::Viewport{0, 0, opt.width, opt.height},
+            graphics::render::Viewport{opt.width + opt.gap_px, 0, opt.width, opt.height}};
   }
 
   std::vector<std::string> titles() const {
@@ -247,7 +248,7 @@ struct ArmFrames::Impl {
     std::string second = desired() ? "faint: desired pose" : "";
     if (gridStep > 0) {
       second += std::string(second.empty() ? "" : "    ") + "grid " +
-                render::formatFixed(gridStep, gridStep < 0.1 ? 2 : 1) + " m";
+                graphics::render::formatFixed(gridStep, gridStep < 0.1 ? 2 : 1) + " m";
     }
     if (!second.empty()) lines.push_back(second);
     return lines;
@@ -261,14 +262,14 @@ struct ArmFrames::Impl {
 
   // The width addCaption's columns take, from the left edge.
   double captionWidth(const std::vector<std::string>& lines) const {
-    const render::CaptionStyle cs;
-    return cs.paddingX + render::captionTextWidth(lines, *font, cs);
+    const graphics::render::CaptionStyle cs;
+    return cs.paddingX + graphics::render::captionTextWidth(lines, *font, cs);
   }
 
   // The caption's joints per line: chosen once, from the widest value each column shows over
   // the run, so that every frame has the same lines (and so the same size).
   int captionJointsPerLine() const {
-    render::FrameStatus widest;
+    graphics::render::FrameStatus widest;
     widest.torqueSymbol = torqueSymbol;
     widest.time = -std::max(std::abs(t.front()), std::abs(t.back()));
     for (int k = 0; k < n; ++k) {
@@ -282,7 +283,7 @@ struct ArmFrames::Impl {
       widest.jointAngles.push_back(-qMax);
       if (!tau.empty()) widest.torques.push_back(-tauMax);
     }
-    return render::statusJointsPerLine(widest, *font, frameWidth());
+    return graphics::render::statusJointsPerLine(widest, *font, frameWidth());
   }
 
   Image render(std::size_t row) const {
@@ -292,19 +293,19 @@ struct ArmFrames::Impl {
     }
     const std::vector<Scene> sc = scenes(row, true, &camera);
     const auto vps = frameViewports();
-    std::vector<render::View> views;
+    std::vector<graphics::render::View> views;
     for (std::size_t i = 0; i < sc.size(); ++i)
-      views.push_back(render::View{&sc[i], camera, vps[i]});
+      views.push_back(graphics::render::View{&sc[i], camera, vps[i]});
     Image img = frameRenderer().render(views);
-    if (sideBySide()) raster::fillRect(img, opt.width, 0, opt.gap_px, opt.height, kGap);
+    if (sideBySide()) graphics::raster::fillRect(img, opt.width, 0, opt.gap_px, opt.height, kGap);
     if (opt.titles) {
       // The title of each view in its top-left corner (as drawViewTitles places them).
       const double size = 15;
-      const render::TextMetrics tm = render::measureText(*font, "Hg", size);
-      std::vector<render::TextItem> items;
+      const graphics::render::TextMetrics tm = graphics::render::measureText(*font, "Hg", size);
+      std::vector<graphics::render::TextItem> items;
       const auto names = titles();
       for (std::size_t i = 0; i < vps.size(); ++i) {
-        render::TextItem it;
+        graphics::render::TextItem it;
         it.text = names[i];
         it.style.sizePx = size;
         it.style.color = kTitle;
@@ -319,62 +320,66 @@ struct ArmFrames::Impl {
 
     Image out = img;
     if (opt.caption) {
-      render::FrameStatus st;
+      graphics::render::FrameStatus st;
       st.time = t[row];
       for (int k = 0; k < n; ++k) st.jointLabels.push_back(std::to_string(k + 2));
       st.jointAngles.assign(q[row].data(), q[row].data() + n);
       if (!tau.empty()) st.torques.assign(tau[row].data(), tau[row].data() + n);
       st.torqueSymbol = torqueSymbol;
-      const std::vector<std::string> lines = render::statusLines(st, jointsPerLine);
+      const std::vector<std::string> lines = graphics::render::statusLines(st, jointsPerLine);
       // addCaption's band, drawn under a one-row stand-in so that Cairo converts only the band
       // (drawing on the whole frame costs ~4 ms); the same pixels as addCaption(img, ...).
-      const Image band =
-          render::addCaption(Image(img.width(), 1, Rgba8{255, 255, 255, 255}), lines, *font);
+      const Image band = graphics::render::addCaption(
+          Image(img.width(), 1, Rgba8{255, 255, 255, 255}), lines, *font);
       out = Image(img.width(), img.height() + band.height() - 1);
-      raster::blit(out, img, 0, 0);
-      raster::blit(out, raster::crop(band, 0, 1, band.width(), band.height() - 1), 0, img.height());
+      graphics::raster::blit(out, img, 0, 0);
+      graphics::raster::blit(out,
+                             graphics::raster::crop(band, 0, 1, band.width(), band.height() - 1), 0,
+                             img.height());
       // The legend right-aligned in the band, on the caption's baselines, when it fits there.
       if (lines.size() < lg.size()) lg = {joined(lg)};
       double legendWidth = 0;
       for (const auto& l : lg) {
-        legendWidth = std::max(legendWidth, render::measureText(*font, l, legendSize).width);
+        legendWidth =
+            std::max(legendWidth, graphics::render::measureText(*font, l, legendSize).width);
       }
-      const render::CaptionStyle cs;
+      const graphics::render::CaptionStyle cs;
       if (!lg.empty() &&
           captionWidth(lines) + 2 * cs.columnGapPx + legendWidth + cs.paddingX <= out.width()) {
-        const render::TextMetrics cm = render::measureText(*font, "Hg", cs.fontSizePx);
+        const graphics::render::TextMetrics cm =
+            graphics::render::measureText(*font, "Hg", cs.fontSizePx);
         const double top = img.height() + 1 + cs.paddingY;
-        std::vector<render::TextItem> items;
+        std::vector<graphics::render::TextItem> items;
         for (std::size_t r = 0; r < lg.size(); ++r) {
-          render::TextItem it;
+          graphics::render::TextItem it;
           it.text = lg[r];
           it.style.sizePx = legendSize;
           it.style.color = kLegend;
-          it.style.align = render::Align::Right;
+          it.style.align = graphics::render::Align::Right;
           it.x = out.width() - cs.paddingX;
           it.baselineY = std::round(top + cm.ascent + r * cs.fontSizePx * cs.lineSpacing);
           items.push_back(it);
         }
-        drawInBand(out, items, render::measureText(*font, "Hg", legendSize));
+        drawInBand(out, items, graphics::render::measureText(*font, "Hg", legendSize));
         lg.clear();
       }
     }
     if (!lg.empty()) {  // in the first view's bottom-left corner
-      render::TextItem it;
+      graphics::render::TextItem it;
       it.text = joined(lg);
       it.style.sizePx = legendSize;
       it.style.color = kLegend;
       it.x = vps[0].x + 10;
       it.baselineY = vps[0].y + vps[0].height - 10;
-      drawInBand(out, {it}, render::measureText(*font, "Hg", legendSize));
+      drawInBand(out, {it}, graphics::render::measureText(*font, "Hg", legendSize));
     }
     return out;
   }
 
   // Text on the band of the image its line occupies: Cairo then wraps (and converts) only that
   // band, not the whole frame (about 4 ms a call for a side-by-side frame).
-  void drawInBand(Image& img, std::vector<render::TextItem> items,
-                  const render::TextMetrics& m) const {
+  void drawInBand(Image& img, std::vector<graphics::render::TextItem> items,
+                  const graphics::render::TextMetrics& m) const {
     if (items.empty()) return;
     double top = items.front().baselineY, bottom = top;
     for (const auto& it : items) {
@@ -384,35 +389,36 @@ struct ArmFrames::Impl {
     const int y0 = std::max(0, static_cast<int>(std::floor(top - m.ascent)) - 2);
     const int y1 = std::min(img.height(), static_cast<int>(std::ceil(bottom + m.descent)) + 2);
     if (y1 <= y0) return;
-    Image band = raster::crop(img, 0, y0, img.width(), y1 - y0);
+    Image band = graphics::raster::crop(img, 0, y0, img.width(), y1 - y0);
     for (auto& it : items) it.baselineY -= y0;
-    render::drawText(band, *font, items);
-    raster::blit(img, band, 0, y0);
+    graphics::render::drawText(band, *font, items);
+    graphics::raster::blit(img, band, 0, y0);
   }
 
   Image tile(std::size_t row) const {
     const int w = opt.tile_width, h = opt.tile_height;
-    render::Renderer& tileRenderer =
+    graphics::render::Renderer& tileRenderer =
         renderers->get(w, sideBySide() ? 2 * h + kTileGapPx : h, opt.samples, opt.supersample);
     const std::vector<Scene> sc = scenes(row, true, &tileCamera);
-    std::vector<render::Viewport> vps{render::Viewport{0, 0, w, h}};
-    if (sideBySide()) vps.push_back(render::Viewport{0, h + kTileGapPx, w, h});
-    std::vector<render::View> views;
+    std::vector<graphics::render::Viewport> vps{graphics::render::Viewport{0, 0, w, h}};
+    if (sideBySide()) vps.push_back(graphics::render::Viewport{0, h + kTileGapPx, w, h});
+    std::vector<graphics::render::View> views;
     for (std::size_t i = 0; i < sc.size(); ++i)
-      views.push_back(render::View{&sc[i], tileCamera, vps[i]});
+      views.push_back(graphics::render::View{&sc[i], tileCamera, vps[i]});
     Image img = tileRenderer.render(views);
     if (sideBySide()) {
-      raster::fillRect(img, 0, h, w, kTileGapPx, kGap);
-      render::TextStyle ts;
+      graphics::raster::fillRect(img, 0, h, w, kTileGapPx, kGap);
+      graphics::render::TextStyle ts;
       ts.sizePx = 11;
       ts.color = kLegend;
-      render::drawViewTitles(img, vps, {"free-floating", "DEM"}, *font, ts);
+      graphics::render::drawViewTitles(img, vps, {"free-floating", "DEM"}, *font, ts);
     }
     return img;
   }
 
   std::vector<std::size_t> rowsAt(int count) const {
-    return render::nearestSamples(t, render::filmstripTimes(t.front(), t.back(), count));
+    return graphics::render::nearestSamples(
+        t, graphics::render::filmstripTimes(t.front(), t.back(), count));
   }
 };
 
@@ -512,8 +518,8 @@ void ArmFrames::Impl::readRows(const sim::Trace& trace, const TraceColumns& c) {
 }
 
 void ArmFrames::Impl::makeSystems(const model::ManipulatorParameters& params) {
-  font = opt.font_path.empty() ? std::make_unique<render::Font>()
-                               : std::make_unique<render::Font>(opt.font_path);
+  font = opt.font_path.empty() ? std::make_unique<graphics::render::Font>()
+                               : std::make_unique<graphics::render::Font>(opt.font_path);
   auto drive = std::make_shared<NoTorque>();
   ff = std::make_unique<plant::Plant>(plant::PlantKind::FreeFloating, params, drive);
   dem = std::make_unique<plant::Plant>(plant::PlantKind::Dem, params, drive);
@@ -529,8 +535,8 @@ void ArmFrames::Impl::frameTheRun() {
   constexpr double kSkip = 2e-3;  // rad
   // In world axes (for the grid and the marker) and in the camera's (for the framing: an
   // oblique view fits the motion itself, not the corners of its world box).
-  render::Bounds solids, in_view;
-  const Eigen::Matrix3d basis = render::viewBasis(framing);
+  graphics::render::Bounds solids, in_view;
+  const Eigen::Matrix3d basis = graphics::render::viewBasis(framing);
   std::size_t last = 0;
   const std::size_t rows = t.size();
   for (std::size_t r = 0; r < rows; ++r) {
@@ -542,8 +548,8 @@ void ArmFrames::Impl::frameTheRun() {
     }
     last = r;
     for (const Scene& s : scenes(r, false)) {
-      solids.extend(render::boundsOf(s));
-      in_view.extend(render::boundsOf(s, basis));
+      solids.extend(graphics::render::boundsOf(s));
+      in_view.extend(graphics::render::boundsOf(s, basis));
     }
   }
   const double span = std::max(solids.size().maxCoeff(), 1e-3);
@@ -553,32 +559,33 @@ void ArmFrames::Impl::frameTheRun() {
   const int n = gridAxis;
   const bool fromBelow = framing.viewDirection[n] > 0;  // the camera looks towards +axis
   gridOffset = fromBelow ? solids.max[n] + 0.02 * span : solids.min[n] - 0.02 * span;
-  const bool ortho = framing.projection == render::Projection::Orthographic;
+  const bool ortho = framing.projection == graphics::render::Projection::Orthographic;
   markerOffset =
       !ortho ? 0.0 : (fromBelow ? solids.min[n] - 0.05 * span : solids.max[n] + 0.05 * span);
   motion = solids;
   Scene marker;
   addComMarker(marker, n, markerOffset);
   if (opt.show_com) {
-    motion.extend(render::boundsOf(marker));
-    in_view.extend(render::boundsOf(marker, basis));
+    motion.extend(graphics::render::boundsOf(marker));
+    in_view.extend(graphics::render::boundsOf(marker, basis));
   }
-  camera = render::frameViewBounds(in_view, static_cast<double>(opt.width) / opt.height, framing);
-  render::Framing tileFraming = framing;
+  camera = graphics::render::frameViewBounds(in_view, static_cast<double>(opt.width) / opt.height,
+                                             framing);
+  graphics::render::Framing tileFraming = framing;
   tileFraming.margin = 0.09;  // a few pixels more than the frame's 6 % on small tiles
-  tileCamera = render::frameViewBounds(
+  tileCamera = graphics::render::frameViewBounds(
       in_view, static_cast<double>(opt.tile_width) / opt.tile_height, tileFraming);
   // The grid step of the frame's view, kept for the tiles too.
   Scene probe = scenes(0, false).front();
   probe.grid.normal = n;
   probe.grid.offset = gridOffset;
-  gridStep = render::gridSpacing(probe, camera, opt.width, opt.height);
+  gridStep = graphics::render::gridSpacing(probe, camera, opt.width, opt.height);
 }
 
 void ArmFrames::Impl::chooseView(const model::ManipulatorParameters& params) {
   planar = planarMotion(params, attitude);
   framing = frameViewFraming(opt.view, planar);
-  const render::Framing top = render::topView();
+  const graphics::render::Framing top = graphics::render::topView();
   planView = framing.projection == top.projection && framing.viewDirection == top.viewDirection &&
              framing.up == top.up;
   gridAxis = mainAxis(framing.viewDirection);
@@ -590,16 +597,17 @@ void ArmFrames::Impl::chooseView(const model::ManipulatorParameters& params) {
   r.normalize();
   const Eigen::Vector3d u = r.cross(f);
   toLight = (-0.35 * r + 0.45 * u - 1.0 * f).normalized();
-  if (framing.projection == render::Projection::Orthographic) lift = -f * ghostLift(params);
+  if (framing.projection == graphics::render::Projection::Orthographic)
+    lift = -f * ghostLift(params);
 }
 
 ArmFrames::ArmFrames(const model::ManipulatorParameters& params, const sim::Trace& trace,
-                     const ArmFrameOptions& options, render::RendererCache* renderers)
+                     const ArmFrameOptions& options, graphics::render::RendererCache* renderers)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.opt = options;
   if (!renderers) {
-    m.ownRenderers = std::make_unique<render::RendererCache>();
+    m.ownRenderers = std::make_unique<graphics::render::RendererCache>();
     renderers = m.ownRenderers.get();
   }
   m.renderers = renderers;
@@ -624,7 +632,7 @@ std::size_t ArmFrames::rowCount() const {
 bool ArmFrames::hasDesired() const {
   return impl_->desired();
 }
-const render::Camera& ArmFrames::camera() const {
+const graphics::render::Camera& ArmFrames::camera() const {
   return impl_->camera;
 }
 bool ArmFrames::planar() const {
@@ -636,42 +644,42 @@ Eigen::Vector2d ArmFrames::toFramePixel(const Eigen::Vector3d& world, int view) 
   if (view < 0 || view >= static_cast<int>(vps.size())) {
     throw std::out_of_range("ArmFrames: the frame has " + std::to_string(vps.size()) + " view(s)");
   }
-  const render::Viewport& vp = vps[view];
+  const graphics::render::Viewport& vp = vps[view];
   return impl_->camera.toPixel(world, vp.width, vp.height) + Eigen::Vector2d(vp.x, vp.y);
 }
 
-raster::Image ArmFrames::frame(std::size_t row) const {
+graphics::raster::Image ArmFrames::frame(std::size_t row) const {
   return impl_->render(row);
 }
 
 std::size_t ArmFrames::middleRow() const {
   const auto& t = impl_->t;
-  return render::nearestSamples(t, {(t.front() + t.back()) / 2}).front();
+  return graphics::render::nearestSamples(t, {(t.front() + t.back()) / 2}).front();
 }
 
-raster::Image ArmFrames::filmstrip(int count) const {
+graphics::raster::Image ArmFrames::filmstrip(int count) const {
   if (count < 1) throw std::invalid_argument("ArmFrames::filmstrip: count must be at least 1");
   std::vector<Image> tiles;
   std::vector<std::string> labels;
   for (std::size_t r : impl_->rowsAt(count)) {
     tiles.push_back(impl_->tile(r));
-    labels.push_back(render::timeLabel(impl_->t[r]));
+    labels.push_back(graphics::render::timeLabel(impl_->t[r]));
   }
-  return render::makeFilmstrip(tiles, labels, *impl_->font);
+  return graphics::render::makeFilmstrip(tiles, labels, *impl_->font);
 }
 
-raster::Image ArmFrames::filmstrip(const std::vector<FilmstripInstant>& instants) const {
+graphics::raster::Image ArmFrames::filmstrip(const std::vector<FilmstripInstant>& instants) const {
   if (instants.empty()) throw std::invalid_argument("ArmFrames::filmstrip: no instants");
   std::vector<double> times;
   for (const auto& i : instants) times.push_back(i.t);
-  const std::vector<std::size_t> rows = render::nearestSamples(impl_->t, times);
+  const std::vector<std::size_t> rows = graphics::render::nearestSamples(impl_->t, times);
   std::vector<Image> tiles;
   std::vector<std::string> labels;
   for (std::size_t k = 0; k < rows.size(); ++k) {
     tiles.push_back(impl_->tile(rows[k]));
     labels.push_back(filmstripLabel({impl_->t[rows[k]], instants[k].what}));
   }
-  return render::makeFilmstrip(tiles, labels, *impl_->font);
+  return graphics::render::makeFilmstrip(tiles, labels, *impl_->font);
 }
 
 std::vector<std::uint8_t> ArmFrames::animation(int frame_count, double fps) const {
@@ -679,16 +687,17 @@ std::vector<std::uint8_t> ArmFrames::animation(int frame_count, double fps) cons
   if (!(fps > 0 && fps <= 100)) {
     throw std::invalid_argument("ArmFrames::animation: fps must be in (0, 100]");
   }
-  render::AnimationOptions ao;
+  graphics::render::AnimationOptions ao;
   ao.frameDurationMs = std::max(10, static_cast<int>(std::lround(1000.0 / fps)));
   ao.lossless = impl_->opt.animation_lossless;
   if (!ao.lossless) ao.quality = impl_->opt.animation_quality;
   // Each frame encoded as it is drawn: only one is ever held.
-  std::unique_ptr<render::AnimatedWebpEncoder> enc;
+  std::unique_ptr<graphics::render::AnimatedWebpEncoder> enc;
   for (std::size_t r : impl_->rowsAt(frame_count)) {
     const Image frame = impl_->render(r);
     if (!enc)
-      enc = std::make_unique<render::AnimatedWebpEncoder>(frame.width(), frame.height(), ao);
+      enc = std::make_unique<graphics::render::AnimatedWebpEncoder>(frame.width(), frame.height(),
+                                                                    ao);
     enc->add(frame);
   }
   return enc->finish();
@@ -702,14 +711,14 @@ ArmFrameFiles ArmFrames::writeAll(const std::filesystem::path& out_dir, const st
   }
   std::filesystem::create_directories(out_dir);
   ArmFrameFiles f{stem + "-frame.png", stem + "-filmstrip.png", stem + "-animation.webp"};
-  files::writeFileAtomic(out_dir / f.frame, raster::encodePng(frame(middleRow())));
-  files::writeFileAtomic(out_dir / f.filmstrip,
-                         raster::encodePng(instants ? filmstrip(*instants) : filmstrip(6)));
+  base::writeFileAtomic(out_dir / f.frame, graphics::raster::encodePng(frame(middleRow())));
+  base::writeFileAtomic(out_dir / f.filmstrip, graphics::raster::encodePng(
+                                                   instants ? filmstrip(*instants) : filmstrip(6)));
   const ArmFrames& a = animated ? *animated : *this;
   const std::vector<std::uint8_t> webp =
       a.animation(a.options().animation_frames, a.options().animation_fps);
-  files::writeFileAtomic(out_dir / f.animation,
-                         std::string_view(reinterpret_cast<const char*>(webp.data()), webp.size()));
+  base::writeFileAtomic(out_dir / f.animation,
+                        std::string_view(reinterpret_cast<const char*>(webp.data()), webp.size()));
   return f;
 }
 

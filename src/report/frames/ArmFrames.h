@@ -8,14 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "graphics/raster/Image.h"
+#include "graphics/render/Camera.h"
 #include "model/ManipulatorParameters.h"
 #include "report/frames/FilmstripInstants.h"
 #include "report/frames/FrameView.h"
-#include "report/raster/Image.h"
-#include "report/render/Camera.h"
 #include "sim/Trace.h"
 
-namespace spacearm::render {
+namespace spacearm::graphics::render {
 class RendererCache;
 }
 
@@ -24,14 +24,14 @@ namespace spacearm::report {
 struct ArmFrameOptions {
   int width = 640, height = 400;  // of one view: a side-by-side frame is two views and a gap wide
   int samples = 4;                // MSAA samples per pixel
-  int supersample = 1;            // device pixels a side per frame pixel (render::Renderer)
-  bool side_by_side = true;       // free-floating left, DEM right; false: the DEM as a ghost
-                                  // over the free-floating system in one view
-  bool show_desired = true;       // the desired pose (qd columns, actual base attitude) as a
-                                  // faint ghost; skipped when the trace has no qd columns
-  bool show_com = true;           // C0 (free-floating) / the pivot (DEM): a circled cross
-  bool caption = true;            // time, joint angles, torques under the frame
-  bool titles = true;             // a title in each view and a one-line legend
+  int supersample = 1;       // device pixels a side per frame pixel (graphics::render::Renderer)
+  bool side_by_side = true;  // free-floating left, DEM right; false: the DEM as a ghost
+                             // over the free-floating system in one view
+  bool show_desired = true;  // the desired pose (qd columns, actual base attitude) as a
+                             // faint ghost; skipped when the trace has no qd columns
+  bool show_com = true;      // C0 (free-floating) / the pivot (DEM): a circled cross
+  bool caption = true;       // time, joint angles, torques under the frame
+  bool titles = true;        // a title in each view and a one-line legend
   float desired_opacity = 0.24f;
   float dem_ghost_opacity = 0.45f;  // overlay mode only
   int gap_px = 8;                   // between the two views
@@ -74,7 +74,7 @@ class ArmFrames {
  public:
   ArmFrames(const model::ManipulatorParameters& params, const sim::Trace& trace,
             const ArmFrameOptions& options = ArmFrameOptions(),
-            render::RendererCache* renderers = nullptr);
+            graphics::render::RendererCache* renderers = nullptr);
   ~ArmFrames();
   ArmFrames(const ArmFrames&) = delete;
   ArmFrames& operator=(const ArmFrames&) = delete;
@@ -84,14 +84,14 @@ class ArmFrames {
   bool hasDesired() const;  // the desired ghost is drawn (asked for and qd columns present)
 
   // The frame of one trace row (std::out_of_range beyond the rows), with caption when asked.
-  raster::Image frame(std::size_t row) const;
+  graphics::raster::Image frame(std::size_t row) const;
   // The row nearest the middle of the run (writeAll's representative frame).
   std::size_t middleRow() const;
 
   // count poses evenly spaced in time over the run (nearest rows), each with its time stamp.
-  raster::Image filmstrip(int count = 6) const;
+  graphics::raster::Image filmstrip(int count = 6) const;
   // The poses at the given instants (nearest rows), each labelled with filmstripLabel.
-  raster::Image filmstrip(const std::vector<FilmstripInstant>& instants) const;
+  graphics::raster::Image filmstrip(const std::vector<FilmstripInstant>& instants) const;
 
   // frame_count frames evenly spaced in time over the run (nearest rows), shown at fps frames
   // per second, as an animated WebP (lossy or lossless by the options; same input, same bytes).
@@ -108,7 +108,7 @@ class ArmFrames {
   // Where the camera of each view looks (the same for both views), its view size, and the
   // pixel of a world point in a view of the full frame: view 0 is the free-floating system
   // (or the overlay), view 1 the DEM (side by side only).
-  const render::Camera& camera() const;
+  const graphics::render::Camera& camera() const;
   bool planar() const;  // planarMotion of the parameters and the trace's attitudes
   Eigen::Vector2d toFramePixel(const Eigen::Vector3d& world, int view) const;
 

@@ -1,8 +1,8 @@
 // The report's choice of run, size and camera for a case's arm frames.
 #include "report/frames/CaseFrames.h"
 
+#include "graphics/render/Filmstrip.h"
 #include "report/figures/FigureSlots.h"
-#include "report/render/Filmstrip.h"
 
 namespace spacearm::report {
 
@@ -14,7 +14,7 @@ ArmFrameOptions caseFrameOptions(const scenario::Scenario& sc) {
   still.width = (static_cast<int>(kFullSlot) - still.gap_px) / 2;
   still.height = still.width * 5 / 8;
   // The filmstrip: six tiles, each in a 1 px border, with its padding and gaps.
-  const render::FilmstripStyle strip;
+  const graphics::render::FilmstripStyle strip;
   still.tile_width = (static_cast<int>(kFullSlot) - 2 * strip.paddingPx - 5 * strip.gapPx) / 6 - 2;
   still.tile_height = still.tile_width * 5 / 8;
   // 2 x 2 supersampling in place of 4x MSAA: the same edges, at a third of llvmpipe's cost.

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <map>
 
-#include "report/render/Filmstrip.h"
+#include "graphics/render/Filmstrip.h"
 
 namespace spacearm::report {
 
@@ -135,7 +135,7 @@ std::vector<FilmstripInstant> filmstripInstants(const sim::Trace& trace,
         widest = t[chosen[i + 1].row] - t[chosen[i].row], best = i;
     if (!(widest > 0)) break;
     const double mid = (t[chosen[best].row] + t[chosen[best + 1].row]) / 2;
-    std::size_t row = render::nearestSamples(t, {mid}).front();
+    std::size_t row = graphics::render::nearestSamples(t, {mid}).front();
     row = std::clamp(row, chosen[best].row + 1, chosen[best + 1].row - 1);
     chosen.push_back({row, kFill, ""});
     std::sort(chosen.begin(), chosen.end(), byRow);
@@ -147,7 +147,7 @@ std::vector<FilmstripInstant> filmstripInstants(const sim::Trace& trace,
 }
 
 std::string filmstripLabel(const FilmstripInstant& instant) {
-  const std::string time = render::timeLabel(instant.t);
+  const std::string time = graphics::render::timeLabel(instant.t);
   // Two lines: "t = 20.84 s, peak error" is wider than a tile.
   return instant.what.empty() ? time : time + "\n" + instant.what;
 }

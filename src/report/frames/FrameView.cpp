@@ -3,7 +3,7 @@
 
 #include <stdexcept>
 
-#include "report/render/Views.h"
+#include "graphics/render/Views.h"
 
 namespace spacearm::report {
 
@@ -22,13 +22,15 @@ bool planarMotion(const model::ManipulatorParameters& params,
   return true;
 }
 
-render::Framing frameViewFraming(const FrameView& view, bool planar) {
-  if (view.name == "auto") return planar ? render::topView() : render::isoView();
-  if (view.name == "top") return render::topView();
-  if (view.name == "front") return render::frontView();
-  if (view.name == "side") return render::sideView();
-  if (view.name == "iso") return render::isoView();
-  if (view.name == "angles") return render::angleView(view.azimuth_deg, view.elevation_deg);
+graphics::render::Framing frameViewFraming(const FrameView& view, bool planar) {
+  if (view.name == "auto")
+    return planar ? graphics::render::topView() : graphics::render::isoView();
+  if (view.name == "top") return graphics::render::topView();
+  if (view.name == "front") return graphics::render::frontView();
+  if (view.name == "side") return graphics::render::sideView();
+  if (view.name == "iso") return graphics::render::isoView();
+  if (view.name == "angles")
+    return graphics::render::angleView(view.azimuth_deg, view.elevation_deg);
   throw std::invalid_argument("ArmFrames: unknown view \"" + view.name +
                               "\" (auto, top, front, side, iso or angles)");
 }

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "graphics/render/Camera.h"
 #include "model/ManipulatorParameters.h"
-#include "report/render/Camera.h"
 
 namespace spacearm::report {
 
@@ -29,6 +29,6 @@ bool planarMotion(const model::ManipulatorParameters& params,
 
 // The framing a view names; "auto" is topView when planar, else isoView. Throws
 // std::invalid_argument for an unknown name.
-render::Framing frameViewFraming(const FrameView& view, bool planar);
+graphics::render::Framing frameViewFraming(const FrameView& view, bool planar);
 
 }  // namespace spacearm::report

@@ -16,7 +16,7 @@
 
 #include <kainjow/mustache.hpp>
 
-#include "report/resources/EmbeddedResources.h"
+#include "base/EmbeddedResources.h"
 
 namespace spacearm::report {
 namespace {
@@ -313,7 +313,7 @@ std::string Pages::where(const std::string& relative) const {
 
 std::optional<std::string> Pages::source(const std::string& relative) const {
   if (!templates_dir_) {
-    const auto bytes = resources::find(relative);
+    const auto bytes = base::embeddedResource(relative);
     return bytes ? std::optional<std::string>(std::string(*bytes)) : std::nullopt;
   }
   bool ok = false;
@@ -337,7 +337,7 @@ std::map<std::string, std::string> Pages::partials(const std::string& template_n
   };
   if (!templates_dir_) {
     const std::string prefix = "templates/partials/";
-    for (const auto& r : resources::all())
+    for (const auto& r : base::embeddedResources())
       if (r.path.rfind(prefix, 0) == 0) take(std::string(r.path.substr(prefix.size())));
     return out;
   }

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "report/audit/AuditedRuns.h"
-#include "report/audit/Claims.h"
 #include "scenario/EmbeddedScenarios.h"
+#include "study/Claims.h"
 
 namespace spacearm::report {
 namespace {
@@ -54,7 +54,8 @@ TEST(ClaimsConvergence, VerdictsAndCitedMetricsAreThoseOfRkMersonAt1e12) {
   const std::vector<ReportCase> coarse_cases = paperCases(false), fine_cases = paperCases(true);
   ASSERT_EQ(coarse_cases.front().scenario.run.integrator.method, sim::IntegratorMethod::CPodes);
   ASSERT_EQ(coarse_cases.front().scenario.run.integrator.accuracy, 1e-10);
-  const std::vector<AuditedRun> coarse = auditedRuns(coarse_cases), fine = auditedRuns(fine_cases);
+  const std::vector<study::AuditedRun> coarse = auditedRuns(coarse_cases),
+                                       fine = auditedRuns(fine_cases);
   ASSERT_EQ(coarse.size(), 9u);
   ASSERT_EQ(fine.size(), coarse.size());
   for (std::size_t i = 0; i < coarse.size(); ++i) {
@@ -77,7 +78,8 @@ TEST(ClaimsConvergence, VerdictsAndCitedMetricsAreThoseOfRkMersonAt1e12) {
         expectConverged(coarse[i].final_S[j], fine[i].final_S[j], joint + " final S");
     }
   }
-  const auto claims_coarse = auditClaims(coarse, {}), claims_fine = auditClaims(fine, {});
+  const auto claims_coarse = study::auditClaims(coarse, {}),
+             claims_fine = study::auditClaims(fine, {});
   ASSERT_EQ(claims_coarse.size(), 5u);  // every claim of the runs (no model evidence given)
   ASSERT_EQ(claims_fine.size(), claims_coarse.size());
   for (std::size_t k = 0; k < claims_coarse.size(); ++k) {
@@ -89,11 +91,11 @@ TEST(ClaimsConvergence, VerdictsAndCitedMetricsAreThoseOfRkMersonAt1e12) {
   // The verdicts of the full report: zero error and the handling of uncertainty hold with
   // caveats; the Lyapunov claim fails on V's real rises; smoother, with a caveat; the literal
   // parameters, with a caveat.
-  EXPECT_EQ(claims_coarse[0].verdict, Verdict::HoldsWithCaveat) << claims_coarse[0].evidence;
-  EXPECT_EQ(claims_coarse[1].verdict, Verdict::HoldsWithCaveat) << claims_coarse[1].evidence;
-  EXPECT_EQ(claims_coarse[2].verdict, Verdict::DoesNotHold) << claims_coarse[2].evidence;
-  EXPECT_EQ(claims_coarse[3].verdict, Verdict::HoldsWithCaveat) << claims_coarse[3].evidence;
-  EXPECT_EQ(claims_coarse[4].verdict, Verdict::HoldsWithCaveat) << claims_coarse[4].evidence;
+  EXPECT_EQ(claims_coarse[0].verdict, study::Verdict::HoldsWithCaveat) << claims_coarse[0].evidence;
+  EXPECT_EQ(claims_coarse[1].verdict, study::Verdict::HoldsWithCaveat) << claims_coarse[1].evidence;
+  EXPECT_EQ(claims_coarse[2].verdict, study::Verdict::DoesNotHold) << claims_coarse[2].evidence;
+  EXPECT_EQ(claims_coarse[3].verdict, study::Verdict::HoldsWithCaveat) << claims_coarse[3].evidence;
+  EXPECT_EQ(claims_coarse[4].verdict, study::Verdict::HoldsWithCaveat) << claims_coarse[4].evidence;
 }
 
 }  // namespace

@@ -9,15 +9,15 @@
 #include <functional>
 #include <iterator>
 
+#include "base/AtomicFile.h"
+#include "graphics/plot/Layout.h"
+#include "graphics/plot/Output.h"
+#include "graphics/plot/Style.h"
+#include "graphics/plot/Text.h"
+#include "graphics/plot/TextFormat.h"
+#include "graphics/raster/Png.h"
 #include "report/figures/Attitude.h"
 #include "report/figures/RunFigures.h"
-#include "report/files/AtomicFile.h"
-#include "report/plot/Layout.h"
-#include "report/plot/Output.h"
-#include "report/plot/Style.h"
-#include "report/plot/Text.h"
-#include "report/plot/TextFormat.h"
-#include "report/raster/Png.h"
 #include "sim/ClosedLoopTrace.h"
 
 namespace spacearm::report {
@@ -222,19 +222,19 @@ std::vector<Interval> analyticDvPositive(double t_end) {
 }
 
 // Colour tests on the rendered image.
-bool blueTinted(const raster::Rgba8& p) {
+bool blueTinted(const graphics::raster::Rgba8& p) {
   return p.b > p.r + 15;
 }
-bool vermillionTinted(const raster::Rgba8& p) {
+bool vermillionTinted(const graphics::raster::Rgba8& p) {
   return p.r > p.b + 15;
 }
-bool neutral(const raster::Rgba8& p) {
+bool neutral(const graphics::raster::Rgba8& p) {
   return std::abs(int(p.r) - int(p.b)) < 8 && std::abs(int(p.g) - int(p.b)) < 8;
 }
 
 class RunFiguresTest : public ::testing::Test {
  protected:
-  plot::Fonts fonts;
+  graphics::plot::Fonts fonts;
 };
 
 TEST(PositiveIntervals, CrossingsInterpolatedAndRunsAtTheEnds) {
@@ -274,7 +274,7 @@ TEST(PositiveIntervals, CrossingsInterpolatedAndRunsAtTheEnds) {
 TEST_F(RunFiguresTest, LyapunovRateSpansMatchTheAnalyticIntervals) {
   const double dt = 0.001;
   const sim::Trace trace = analyticTrace(dt);
-  const plot::Figure f = runFigure(RunFigure::LyapunovRate, trace, {});
+  const graphics::plot::Figure f = runFigure(RunFigure::LyapunovRate, trace, {});
   ASSERT_EQ(f.panels.size(), 2u);
   // Shaded where V rises as the metrics count it: dV/dt above 1e-6 of max V (0.02) per second,
   // 2e-8. Up to t = 5 s that threshold moves the analytic intervals' ends by under dt; past
@@ -300,8 +300,9 @@ TEST_F(RunFiguresTest, LyapunovRateSpansMatchTheAnalyticIntervals) {
 
   // The spans are drawn: tinted in the middle of each positive interval, not in the middle of
   // each gap (checked on a row of the plot away from the line, the grid and the zero line).
-  const plot::FigureLayout l = plot::layoutFigure(f, fonts);
-  const raster::Image img = raster::decodePng(plot::renderPng(f, fonts, 2.0));
+  const graphics::plot::FigureLayout l = graphics::plot::layoutFigure(f, fonts);
+  const graphics::raster::Image img =
+      graphics::raster::decodePng(graphics::plot::renderPng(f, fonts, 2.0));
   const auto& pl = l.panels[0];
   const auto& dv = trace.column("dV");
   const auto rowFor = [&](double t) {
@@ -339,7 +340,7 @@ TEST_F(RunFiguresTest, TheRoundingOfAConstantVIsNotShaded) {
         at("VM") = 0.02;
         at("dVM") = i % 2 ? 3e-15 : -3e-15;
       });
-  const plot::Figure f = runFigure(RunFigure::LyapunovRate, trace, {});
+  const graphics::plot::Figure f = runFigure(RunFigure::LyapunovRate, trace, {});
   EXPECT_TRUE(f.panels[0].spans.empty());
   EXPECT_TRUE(f.panels[1].spans.empty());
 }
@@ -348,7 +349,7 @@ TEST_F(RunFiguresTest, BoundaryBandIsAtPlusMinusDelta) {
   const sim::Trace trace = analyticTrace(0.001);
   RunInfo info;
   info.delta = 0.05;
-  const plot::Figure f = runFigure(RunFigure::SlidingSurface, trace, info);
+  const graphics::plot::Figure f = runFigure(RunFigure::SlidingSurface, trace, info);
   ASSERT_EQ(f.panels.size(), 3u);  // S2, S3, |S| on a log axis
   for (std::size_t i = 0; i < 2; ++i) {
     ASSERT_EQ(f.panels[i].bands.size(), 1u);
@@ -356,14 +357,15 @@ TEST_F(RunFiguresTest, BoundaryBandIsAtPlusMinusDelta) {
     EXPECT_EQ(f.panels[i].bands[0].y1, 0.05);
   }
   // The last panel: |S2|, |S3| (all 0 here: nothing drawn) and delta, on a log axis.
-  const plot::Panel& mag = f.panels[2];
-  EXPECT_EQ(mag.y.scale, plot::Scale::Log);
+  const graphics::plot::Panel& mag = f.panels[2];
+  EXPECT_EQ(mag.y.scale, graphics::plot::Scale::Log);
   ASSERT_EQ(mag.lines.size(), 3u);
   for (std::size_t i = 0; i < trace.rowCount(); i += 97)
     EXPECT_EQ(mag.lines[0].y[i], std::abs(trace.column("S2")[i]));
   EXPECT_EQ(mag.lines[2].y, (std::vector<double>{0.05, 0.05}));
-  const plot::FigureLayout l = plot::layoutFigure(f, fonts);
-  const raster::Image img = raster::decodePng(plot::renderPng(f, fonts, 2.0));
+  const graphics::plot::FigureLayout l = graphics::plot::layoutFigure(f, fonts);
+  const graphics::raster::Image img =
+      graphics::raster::decodePng(graphics::plot::renderPng(f, fonts, 2.0));
   {
     // |S2| at t = 0.6 s is 0.2 exp(-0.6) |cos 3| = 0.10866: the blue line passes within 2 px
     // of its log-mapped point.
@@ -402,7 +404,7 @@ TEST_F(RunFiguresTest, BoundaryBandIsAtPlusMinusDelta) {
 
 TEST_F(RunFiguresTest, FiguresHaveTheExpectedPanelsSeriesAndLabels) {
   const SynthRun run = realisticRun("disturbance");
-  const plot::Figure gains = runFigure(RunFigure::Gains, run.trace, run.info);
+  const graphics::plot::Figure gains = runFigure(RunFigure::Gains, run.trace, run.info);
   ASSERT_EQ(gains.panels.size(), 2u);
   EXPECT_EQ(gains.panels[0].title, "joint 2");
   EXPECT_EQ(gains.panels[1].title, "joint 3");
@@ -417,7 +419,7 @@ TEST_F(RunFiguresTest, FiguresHaveTheExpectedPanelsSeriesAndLabels) {
   pid.controller = "pid";
   EXPECT_EQ(runFigure(RunFigure::Gains, run.trace, pid).panels[0].lines[0].name, "K_P (N m/rad)");
 
-  const plot::Figure traj = runFigure(RunFigure::Trajectory, run.trace, run.info);
+  const graphics::plot::Figure traj = runFigure(RunFigure::Trajectory, run.trace, run.info);
   ASSERT_EQ(traj.panels.size(), 2u);
   EXPECT_EQ(traj.panels[0].lines[0].name, "desired");
   EXPECT_EQ(traj.panels[0].lines[0].y, run.trace.column("qd2"));
@@ -426,14 +428,14 @@ TEST_F(RunFiguresTest, FiguresHaveTheExpectedPanelsSeriesAndLabels) {
 
   // Reference edges inside the run are marked (labelled on the top panel only).
   const SynthRun pulse = realisticRun("pulse");
-  const plot::Figure ptraj = runFigure(RunFigure::Trajectory, pulse.trace, pulse.info);
+  const graphics::plot::Figure ptraj = runFigure(RunFigure::Trajectory, pulse.trace, pulse.info);
   ASSERT_EQ(ptraj.panels[0].markers.size(), 2u);
   EXPECT_EQ(ptraj.panels[0].markers[0].x, 5.0);
   EXPECT_EQ(ptraj.panels[0].markers[1].x, 25.0);
   EXPECT_FALSE(ptraj.panels[0].markers[0].label.empty());
   EXPECT_TRUE(ptraj.panels[1].markers[0].label.empty());
 
-  const plot::Figure torque = runFigure(RunFigure::Torque, run.trace, run.info);
+  const graphics::plot::Figure torque = runFigure(RunFigure::Torque, run.trace, run.info);
   ASSERT_EQ(torque.panels[0].lines.size(), 2u);  // torque and the disturbance
   EXPECT_EQ(torque.panels[0].lines[1].name, "disturbance d\u2082");
   // The controller's torque u and the disturbance beside it, not the applied u + d.
@@ -442,29 +444,29 @@ TEST_F(RunFiguresTest, FiguresHaveTheExpectedPanelsSeriesAndLabels) {
   EXPECT_EQ(torque.panels[0].lines[1].y, run.trace.column("dist2"));
   EXPECT_NE(run.trace.column("u2"), run.trace.column("tau2"));
   const auto onset = std::find_if(torque.panels[0].markers.begin(), torque.panels[0].markers.end(),
-                                  [](const plot::VMarker& m) { return m.x == 20.0; });
+                                  [](const graphics::plot::VMarker& m) { return m.x == 20.0; });
   EXPECT_NE(onset, torque.panels[0].markers.end());
   // No disturbance column values: no disturbance series.
   EXPECT_EQ(runFigure(RunFigure::Torque, pulse.trace, pulse.info).panels[0].lines.size(), 1u);
 
-  const plot::Figure lyap = runFigure(RunFigure::Lyapunov, run.trace, run.info);
+  const graphics::plot::Figure lyap = runFigure(RunFigure::Lyapunov, run.trace, run.info);
   ASSERT_EQ(lyap.panels.size(), 2u);
   EXPECT_EQ(lyap.panels[0].lines[0].y, run.trace.column("V"));
   EXPECT_EQ(lyap.panels[1].lines[0].y, run.trace.column("VM"));
   EXPECT_EQ(lyap.panels[1].y.label, "V_M (J)");
 
-  const plot::Figure dist = runFigure(RunFigure::Disturbance, run.trace, run.info);
+  const graphics::plot::Figure dist = runFigure(RunFigure::Disturbance, run.trace, run.info);
   ASSERT_EQ(dist.panels.size(), 2u);
   for (const auto& p : dist.panels) {
     EXPECT_GE(p.lines[0].x.front(), 18.0);
     EXPECT_NEAR(p.lines[0].x.front(), 18.0, 1e-9);
     EXPECT_EQ(p.markers.at(0).x, 20.0);
   }
-  const plot::FigureLayout dl = plot::layoutFigure(dist, fonts);
+  const graphics::plot::FigureLayout dl = graphics::plot::layoutFigure(dist, fonts);
   EXPECT_DOUBLE_EQ(dl.panels[1].x_axis.min, 18.0);
   EXPECT_DOUBLE_EQ(dl.panels[1].x_axis.max, 40.0);
 
-  const plot::Figure phase = runFigure(RunFigure::PhasePortrait, run.trace, run.info);
+  const graphics::plot::Figure phase = runFigure(RunFigure::PhasePortrait, run.trace, run.info);
   ASSERT_EQ(phase.panels.size(), 2u);
   ASSERT_EQ(phase.panels[0].markers.size(), 7u);
   ASSERT_EQ(phase.panels[0].hlines.size(), 7u);
@@ -480,7 +482,7 @@ TEST_F(RunFiguresTest, FiguresHaveTheExpectedPanelsSeriesAndLabels) {
 
   // Every figure: a title naming it, a unit on every y label and on the x label(s).
   for (RunFigure which : allRunFigures()) {
-    const plot::Figure fig = runFigure(which, run.trace, run.info);
+    const graphics::plot::Figure fig = runFigure(which, run.trace, run.info);
     SCOPED_TRACE(figureStem(which));
     EXPECT_FALSE(fig.title.empty());
     const std::string stem = figureStem(which);
@@ -503,7 +505,7 @@ TEST_F(RunFiguresTest, FiguresHaveTheExpectedPanelsSeriesAndLabels) {
 TEST_F(RunFiguresTest, JointsComeFromTheTrace) {
   const SynthRun three = realisticRun("step", 3, 0.02, 10.0);
   EXPECT_EQ(traceJoints(three.trace), (std::vector<int>{2, 3, 4}));
-  const plot::Figure e = runFigure(RunFigure::Error, three.trace, three.info);
+  const graphics::plot::Figure e = runFigure(RunFigure::Error, three.trace, three.info);
   ASSERT_EQ(e.panels.size(), 3u);
   EXPECT_EQ(e.panels[2].y.label, "error e\u2084 (rad)");
   EXPECT_EQ(e.panels[2].lines[0].y, three.trace.column("e4"));
@@ -554,8 +556,8 @@ TEST_F(RunFiguresTest, MissingColumnsAreNamed) {
       continue;
     }
     // What can be drawn is drawn from the trace's columns, on plot areas inside the page.
-    const plot::Figure f = runFigure(which, open, info);
-    const plot::FigureLayout l = plot::layoutFigure(f, fonts);
+    const graphics::plot::Figure f = runFigure(which, open, info);
+    const graphics::plot::FigureLayout l = graphics::plot::layoutFigure(f, fonts);
     ASSERT_FALSE(f.panels.empty());
     for (std::size_t i = 0; i < f.panels.size(); ++i) {
       ASSERT_FALSE(f.panels[i].lines.empty()) << "panel " << i;
@@ -563,7 +565,7 @@ TEST_F(RunFiguresTest, MissingColumnsAreNamed) {
         EXPECT_TRUE(std::any_of(open.columns().begin(), open.columns().end(),
                                 [&](const std::string& c) { return open.column(c) == line.y; }))
             << "panel " << i << " line '" << line.name << "' is no column of the trace";
-      const plot::Rect& r = l.panels[i].plot;
+      const graphics::plot::Rect& r = l.panels[i].plot;
       EXPECT_GT(r.w, 200.0) << "panel " << i;
       EXPECT_GT(r.h, 100.0) << "panel " << i;
       EXPECT_GT(r.x, 0.0);
@@ -605,9 +607,9 @@ TEST_F(RunFiguresTest, MissingColumnsAreNamed) {
   }
   // The end-effector path needs no joints: one panel, the path with its start and end marked,
   // axes that hold it, one data unit as long across as up.
-  const plot::Figure path = runFigure(RunFigure::EndEffectorPath, none, {});
+  const graphics::plot::Figure path = runFigure(RunFigure::EndEffectorPath, none, {});
   ASSERT_EQ(path.panels.size(), 1u);
-  const plot::Panel& pp = path.panels[0];
+  const graphics::plot::Panel& pp = path.panels[0];
   ASSERT_EQ(pp.lines.size(), 1u);
   EXPECT_EQ(pp.lines[0].x, none.column("ee_x"));
   EXPECT_EQ(pp.lines[0].y, none.column("ee_y"));
@@ -620,7 +622,7 @@ TEST_F(RunFiguresTest, MissingColumnsAreNamed) {
   EXPECT_EQ(pp.points[1].y, std::vector<double>{0.5});
   EXPECT_EQ(pp.x.label, "x (m)");
   EXPECT_EQ(pp.y.label, "y (m)");
-  const plot::FigureLayout pl = plot::layoutFigure(path, fonts);
+  const graphics::plot::FigureLayout pl = graphics::plot::layoutFigure(path, fonts);
   const auto& a = pl.panels[0];
   EXPECT_LE(a.x_axis.min, 0.0);
   EXPECT_GE(a.x_axis.max, 1.0);
@@ -634,7 +636,7 @@ TEST_F(RunFiguresTest, ComparisonAndBars) {
   const SynthRun a = realisticRun("step", 2, 0.05, 20.0);
   SynthRun b = realisticRun("step", 2, 0.02, 20.0);  // another time grid
   const std::vector<LabeledTrace> runs = {{"fsmpid", &a.trace}, {"pid", &b.trace}};
-  const plot::Figure f = comparisonFigure(runs, "e", "step");
+  const graphics::plot::Figure f = comparisonFigure(runs, "e", "step");
   ASSERT_EQ(f.panels.size(), 2u);
   ASSERT_EQ(f.panels[0].lines.size(), 2u);
   EXPECT_EQ(f.panels[0].lines[0].name, "fsmpid");
@@ -660,7 +662,7 @@ TEST_F(RunFiguresTest, ComparisonAndBars) {
   t.cases = {"pulse", "step", "disturbance"};
   t.controllers = {"fsmpid", "smpid", "pid", "ctc"};
   t.values = {{0.5, 0.4, 0.45}, {0.6, 0.5, 0.7}, {0.9, 0.8, 1.1}, {0.3, NAN, 0.35}};
-  const plot::Figure bars = metricBarsFigure(t);
+  const graphics::plot::Figure bars = metricBarsFigure(t);
   ASSERT_EQ(bars.panels.size(), 1u);
   ASSERT_TRUE(bars.panels[0].bars.has_value());
   EXPECT_EQ(bars.panels[0].bars->categories, t.cases);
@@ -687,45 +689,47 @@ TEST_F(RunFiguresTest, UserTextInTitlesAndLegendsIsDrawnSafely) {
   RunInfo clean = run.info;
   clean.case_name = "bad\uFFFD case <&>";
   clean.controller = "ctl\uFFFD";
-  const plot::Figure f = runFigure(RunFigure::Error, run.trace, run.info);
+  const graphics::plot::Figure f = runFigure(RunFigure::Error, run.trace, run.info);
   ASSERT_EQ(f.panels.size(), 2u);
 
-  const plot::FigureLayout l = plot::layoutFigure(f, fonts);
+  const graphics::plot::FigureLayout l = graphics::plot::layoutFigure(f, fonts);
   ASSERT_FALSE(l.title_lines.empty());
   std::string title;
   for (const auto& line : l.title_lines) {
-    EXPECT_EQ(plot::sanitizeUtf8(line), line) << "a title line is not valid UTF-8";
+    EXPECT_EQ(graphics::plot::sanitizeUtf8(line), line) << "a title line is not valid UTF-8";
     title += (title.empty() ? "" : " ") + line;
   }
-  EXPECT_EQ(title, plot::sanitizeUtf8(f.title));
+  EXPECT_EQ(title, graphics::plot::sanitizeUtf8(f.title));
   EXPECT_NE(title.find("bad\uFFFD case <&>, ctl\uFFFD"), std::string::npos) << title;
 
-  const std::string png = plot::renderPng(f, fonts);
-  EXPECT_TRUE(png == plot::renderPng(runFigure(RunFigure::Error, run.trace, clean), fonts));
-  EXPECT_TRUE(plot::renderSvg(f, fonts) ==
-              plot::renderSvg(runFigure(RunFigure::Error, run.trace, clean), fonts));
+  const std::string png = graphics::plot::renderPng(f, fonts);
+  EXPECT_TRUE(png ==
+              graphics::plot::renderPng(runFigure(RunFigure::Error, run.trace, clean), fonts));
+  EXPECT_TRUE(graphics::plot::renderSvg(f, fonts) ==
+              graphics::plot::renderSvg(runFigure(RunFigure::Error, run.trace, clean), fonts));
   // ... and the title is drawn: dark text in the band above the first panel.
-  const raster::Image img = raster::decodePng(png);
+  const graphics::raster::Image img = graphics::raster::decodePng(png);
   EXPECT_EQ(img.width(), static_cast<int>(std::ceil(2 * l.width)));
   int dark = 0;
   for (int y = 0; y < static_cast<int>(2 * l.panels[0].slot.y); ++y)
     for (int x = 0; x < img.width(); ++x) {
-      const raster::Rgba8 p = img.at(x, y);
+      const graphics::raster::Rgba8 p = img.at(x, y);
       dark += p.r < 120 && p.g < 120 && p.b < 120;
     }
   EXPECT_GT(dark, 200) << "no title drawn";
 
   // A series label from a user file: in the legend of each panel, drawn sanitized.
-  const plot::Figure c = comparisonFigure({{"lab\xfe", &run.trace}}, "tau", run.info.case_name);
-  const plot::FigureLayout cl = plot::layoutFigure(c, fonts);
+  const graphics::plot::Figure c =
+      comparisonFigure({{"lab\xfe", &run.trace}}, "tau", run.info.case_name);
+  const graphics::plot::FigureLayout cl = graphics::plot::layoutFigure(c, fonts);
   ASSERT_EQ(cl.panels.size(), 2u);
   for (const auto& p : cl.panels) {
     EXPECT_EQ(p.legend_entries.size(), 1u);
-    EXPECT_NE(p.legend.placement, plot::LegendPlacement::Hidden);
+    EXPECT_NE(p.legend.placement, graphics::plot::LegendPlacement::Hidden);
   }
-  EXPECT_TRUE(plot::renderPng(c, fonts) ==
-              plot::renderPng(comparisonFigure({{"lab\uFFFD", &run.trace}}, "tau", clean.case_name),
-                              fonts));
+  EXPECT_TRUE(graphics::plot::renderPng(c, fonts) ==
+              graphics::plot::renderPng(
+                  comparisonFigure({{"lab\uFFFD", &run.trace}}, "tau", clean.case_name), fonts));
 }
 
 std::string readFile(const fs::path& p) {
@@ -756,9 +760,9 @@ TEST_F(RunFiguresTest, WriteRunFiguresWritesEveryFileTheSameWayTwice) {
       EXPECT_GT(x.size(), 1000u) << name;
       EXPECT_TRUE(x == y) << name << " differs between two writes";
     }
-    const raster::Image img = raster::decodePng(readFile(base / "a" / w.png));
-    const plot::FigureLayout l =
-        plot::layoutFigure(runFigure(allRunFigures()[i], run.trace, run.info), fonts);
+    const graphics::raster::Image img = graphics::raster::decodePng(readFile(base / "a" / w.png));
+    const graphics::plot::FigureLayout l =
+        graphics::plot::layoutFigure(runFigure(allRunFigures()[i], run.trace, run.info), fonts);
     EXPECT_EQ(img.width(), static_cast<int>(std::ceil(2 * l.width))) << w.png;  // 2x
   }
   EXPECT_NE(first[7].caption.find("Fig. 15"), std::string::npos);
@@ -795,8 +799,8 @@ TEST_F(RunFiguresTest, WriteRunFiguresWritesEveryFileTheSameWayTwice) {
 // PNGs are left in <TempDir>/runfigs-preview for looking at.
 class Readable : public RunFiguresTest {};
 
-std::vector<std::pair<std::string, plot::Figure>> everyFigure() {
-  std::vector<std::pair<std::string, plot::Figure>> out;
+std::vector<std::pair<std::string, graphics::plot::Figure>> everyFigure() {
+  std::vector<std::pair<std::string, graphics::plot::Figure>> out;
   static const SynthRun step = realisticRun("step");
   static const SynthRun pulse = realisticRun("pulse");
   static const SynthRun dist = realisticRun("disturbance");
@@ -826,17 +830,17 @@ std::vector<std::pair<std::string, plot::Figure>> everyFigure() {
 TEST_F(Readable, EveryFigure) {
   const fs::path dir = fs::path(::testing::TempDir()) / "runfigs-preview";
   fs::create_directories(dir);
-  plot::Measurer m(fonts);
-  const plot::TextStyle ts = plot::style::tickLabel();
+  graphics::plot::Measurer m(fonts);
+  const graphics::plot::TextStyle ts = graphics::plot::style::tickLabel();
   const auto figures = everyFigure();
   EXPECT_EQ(figures.size(), 10u + 10u + 11u + 3u);
   for (const auto& [name, fig] : figures) {
     SCOPED_TRACE(name);
-    const plot::FigureLayout l = plot::layoutFigure(fig, fonts);
-    const std::string png = plot::renderPng(fig, fonts, 2.0);
-    files::writeFileAtomic(dir / (name + ".png"), png);
-    const raster::Image img = raster::decodePng(png);
-    const raster::Rgba8 white{255, 255, 255, 255};
+    const graphics::plot::FigureLayout l = graphics::plot::layoutFigure(fig, fonts);
+    const std::string png = graphics::plot::renderPng(fig, fonts, 2.0);
+    base::writeFileAtomic(dir / (name + ".png"), png);
+    const graphics::raster::Image img = graphics::raster::decodePng(png);
+    const graphics::raster::Rgba8 white{255, 255, 255, 255};
     bool clean = true;
     for (int x = 0; x < img.width() && clean; ++x)
       for (int y : {0, 1, 2, img.height() - 3, img.height() - 2, img.height() - 1})
@@ -857,10 +861,10 @@ TEST_F(Readable, EveryFigure) {
                               2;
           EXPECT_GT(gap, need + 4) << "panel " << i << " x tick labels " << k;
         }
-      if (pl.legend.placement != plot::LegendPlacement::Hidden) {
-        const plot::Rect b = pl.legend.box;
+      if (pl.legend.placement != graphics::plot::LegendPlacement::Hidden) {
+        const graphics::plot::Rect b = pl.legend.box;
         EXPECT_LE(b.right(), l.width) << "panel " << i;
-        if (pl.legend.placement != plot::LegendPlacement::Outside) {
+        if (pl.legend.placement != graphics::plot::LegendPlacement::Outside) {
           for (const auto& s : p.lines)
             for (std::size_t k = 0; k < s.x.size(); ++k)
               ASSERT_FALSE(b.contains({pl.x(s.x[k]), pl.y(s.y[k])}))
@@ -949,12 +953,12 @@ TEST(EndEffectorPath3d, HelixInThreeProjections) {
                      });
   };
   const sim::Trace tr = helix(0.1);
-  const plot::Figure f = runFigure(RunFigure::EndEffectorPath, tr, {});
+  const graphics::plot::Figure f = runFigure(RunFigure::EndEffectorPath, tr, {});
   ASSERT_EQ(f.panels.size(), 3u);
   const std::vector<std::pair<const char*, const char*>> uv{
       {"ee_x", "ee_y"}, {"ee_x", "ee_z"}, {"ee_y", "ee_z"}};
   for (std::size_t k = 0; k < 3; ++k) {
-    const plot::Panel& p = f.panels[k];
+    const graphics::plot::Panel& p = f.panels[k];
     ASSERT_EQ(p.lines.size(), 1u);
     EXPECT_EQ(p.lines[0].x, tr.column(uv[k].first)) << k;
     EXPECT_EQ(p.lines[0].y, tr.column(uv[k].second)) << k;
@@ -985,7 +989,7 @@ TEST(BaseAttitude3d, RotationAngleAndRollPitchYaw) {
                      });
   };
   const sim::Trace tr = trace(0.3);
-  const plot::Figure f = runFigure(RunFigure::BaseAttitude, tr, {});
+  const graphics::plot::Figure f = runFigure(RunFigure::BaseAttitude, tr, {});
   ASSERT_EQ(f.panels.size(), 4u);
   for (const auto& p : f.panels) ASSERT_EQ(p.lines.size(), 1u);
   for (std::size_t i = 0; i < 21; ++i) {

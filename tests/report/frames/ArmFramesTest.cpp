@@ -13,17 +13,17 @@
 #include <map>
 #include <stdexcept>
 
+#include "graphics/raster/Png.h"
+#include "graphics/render/Caption.h"
+#include "graphics/render/Font.h"
+#include "graphics/render/RendererCache.h"
+#include "graphics/render/Text.h"
 #include "model/ManipulatorParameters.h"
 #include "report/frames/ArmFrames.h"
-#include "report/raster/Png.h"
-#include "report/render/Caption.h"
-#include "report/render/Font.h"
-#include "report/render/RendererCache.h"
-#include "report/render/Text.h"
 
 using namespace spacearm;
-using raster::Image;
-using raster::Rgba8;
+using graphics::raster::Image;
+using graphics::raster::Rgba8;
 
 namespace {
 
@@ -243,7 +243,7 @@ TEST(ArmFrames, OverlayGhostIsOverTheLinksInPerspective) {
   o.side_by_side = false;
   o.view.name = "iso";
   const report::ArmFrames f(model::table4(), makeTrace(threePoses()), o);
-  ASSERT_EQ(f.camera().projection, render::Projection::Perspective);
+  ASSERT_EQ(f.camera().projection, graphics::render::Projection::Perspective);
   const Image im = f.frame(1);
   const Rgba8 e = pixel(im, f.toFramePixel(table4Pose(kDeg90, 0, 0).E, 0));
   EXPECT_FALSE(orange(e)) << str(e);
@@ -303,32 +303,33 @@ TEST(ArmFrames, CaptionShowsTheControllersTorqueWhenTheTraceHasIt) {
 }
 
 TEST(Caption, TheTorqueSymbolIsTheStatusOne) {
-  render::FrameStatus st;
+  graphics::render::FrameStatus st;
   st.jointLabels = {"2"};
   st.jointAngles = {0};
   st.torques = {1.5};
   st.torqueSymbol = "u";
-  EXPECT_EQ(render::statusLines(st)[1], "\tu\u2082 = 1.50 N\u00b7m");
+  EXPECT_EQ(graphics::render::statusLines(st)[1], "\tu\u2082 = 1.50 N\u00b7m");
 }
 
 TEST(ArmFrames, SameInputGivesTheSameBytes) {
   const sim::Trace tr = makeTrace(threePoses());
   const report::ArmFrames a(model::table4(), tr), b(model::table4(), tr);
-  const auto png0 = raster::encodePng(a.frame(0));
+  const auto png0 = graphics::raster::encodePng(a.frame(0));
   a.frame(2);  // posing other rows leaves nothing behind
-  EXPECT_EQ(raster::encodePng(a.frame(0)), png0);
-  EXPECT_EQ(raster::encodePng(b.frame(0)), png0);
-  EXPECT_EQ(raster::encodePng(a.filmstrip(3)), raster::encodePng(b.filmstrip(3)));
+  EXPECT_EQ(graphics::raster::encodePng(a.frame(0)), png0);
+  EXPECT_EQ(graphics::raster::encodePng(b.frame(0)), png0);
+  EXPECT_EQ(graphics::raster::encodePng(a.filmstrip(3)),
+            graphics::raster::encodePng(b.filmstrip(3)));
   const auto webp = a.animation(3, 10);
   EXPECT_EQ(b.animation(3, 10), webp);
-  EXPECT_NE(raster::encodePng(a.frame(1)), png0);
+  EXPECT_NE(graphics::raster::encodePng(a.frame(1)), png0);
 }
 
 // Renderers shared through a cache (as the report shares them between cases and between the
 // side-by-side and overlay frames of a case) draw what fresh ones draw.
 TEST(ArmFrames, SharedRenderersDrawTheSameFrames) {
   const sim::Trace tr = makeTrace(threePoses());
-  render::RendererCache cache;
+  graphics::render::RendererCache cache;
   report::ArmFrameOptions overlay;
   overlay.side_by_side = false;
   const report::ArmFrames a(model::table4(), tr, {}, &cache),
@@ -340,7 +341,7 @@ TEST(ArmFrames, SharedRenderersDrawTheSameFrames) {
     EXPECT_EQ(a.filmstrip(3), fresh_a.filmstrip(3));
   }
   EXPECT_EQ(cache.size(), 1u);  // one for every frame size of the same sample count
-  render::Renderer& r = cache.get(100, 80, 4);
+  graphics::render::Renderer& r = cache.get(100, 80, 4);
   EXPECT_EQ(&cache.get(120, 60, 4), &r);
   EXPECT_EQ(r.width(), 120);
   EXPECT_EQ(r.height(), 60);
@@ -443,7 +444,8 @@ TEST(ArmFrames, FramesOfAMovingThreeLinkArmHaveOneSize) {
   narrow.height = wide.height = 300;
   narrow.titles = wide.titles = false;
   const report::ArmFrames n(model::planarChain(3), tr, narrow), w(model::planarChain(3), tr, wide);
-  const render::TextMetrics m = render::measureText(render::Font(), "Hg", 15);
+  const graphics::render::TextMetrics m =
+      graphics::render::measureText(graphics::render::Font(), "Hg", 15);
   const int twoLines = 300 + 1 + 18 + static_cast<int>(std::ceil(m.ascent + m.descent + 22.5));
   EXPECT_EQ(w.frame(1).height(), twoLines);
   EXPECT_GT(n.frame(1).height(), twoLines);
@@ -459,12 +461,12 @@ model::ManipulatorParameters tiltedArm() {
 TEST(ArmFrames, CameraIsChosenPerCase) {
   const report::ArmFrames flat(model::table4(), makeTrace(threePoses()), plainOptions());
   EXPECT_TRUE(flat.planar());
-  EXPECT_EQ(flat.camera().projection, render::Projection::Orthographic);
+  EXPECT_EQ(flat.camera().projection, graphics::render::Projection::Orthographic);
   EXPECT_LT((flat.camera().forward() + Eigen::Vector3d::UnitZ()).norm(), 1e-12);
   // A joint axis off z: the iso perspective.
   const report::ArmFrames tilted(tiltedArm(), makeTrace(threePoses()), plainOptions());
   EXPECT_FALSE(tilted.planar());
-  EXPECT_EQ(tilted.camera().projection, render::Projection::Perspective);
+  EXPECT_EQ(tilted.camera().projection, graphics::render::Projection::Perspective);
   EXPECT_LT((tilted.camera().forward() + Eigen::Vector3d(1, -1, 1).normalized()).norm(), 1e-12);
   // Parallel axes, but the base turned about x in one row: not planar either.
   sim::Trace turned({"t", "q2", "q3", "base_qw", "base_qx", "base_qy", "base_qz"});
@@ -561,8 +563,8 @@ TEST(ArmFrames, WriteAllWritesTheThreeFiles) {
   EXPECT_EQ(files.filmstrip, "step-filmstrip.png");
   EXPECT_EQ(files.animation, "step-animation.webp");
   EXPECT_EQ(f.middleRow(), 1u);
-  EXPECT_TRUE(raster::decodePng(slurp(dir / files.frame)) == f.frame(1));
-  EXPECT_TRUE(raster::decodePng(slurp(dir / files.filmstrip)) == f.filmstrip(6));
+  EXPECT_TRUE(graphics::raster::decodePng(slurp(dir / files.frame)) == f.frame(1));
+  EXPECT_TRUE(graphics::raster::decodePng(slurp(dir / files.filmstrip)) == f.filmstrip(6));
   const std::string webp = slurp(dir / files.animation);
   ASSERT_GT(webp.size(), 12u);
   EXPECT_EQ(std::string(webp.begin() + 8, webp.begin() + 12), "WEBP");
@@ -577,17 +579,18 @@ TEST(ArmFrames, CaptionSaysTheRowsTimeAnglesAndTorques) {
   o.caption = false;
   const report::ArmFrames without(model::table4(), makeTrace(threePoses()), o);
   // Row 1: t = 1 s, q = (90, 0) deg, tau = (-2, 0.5) N m.
-  render::FrameStatus st;
+  graphics::render::FrameStatus st;
   st.time = 1.0;
   st.jointLabels = {"2", "3"};
   st.jointAngles = {kDeg90, 0};
   st.torques = {-2.0, 0.5};
-  const render::Font font(o.font_path);
-  const Image expected = render::addCaption(without.frame(1), render::statusLines(st), font);
+  const graphics::render::Font font(o.font_path);
+  const Image expected =
+      graphics::render::addCaption(without.frame(1), graphics::render::statusLines(st), font);
   EXPECT_TRUE(with.frame(1) == expected);
   st.torques = {-2.0, 0.6};
-  EXPECT_FALSE(with.frame(1) ==
-               render::addCaption(without.frame(1), render::statusLines(st), font));
+  EXPECT_FALSE(with.frame(1) == graphics::render::addCaption(
+                                    without.frame(1), graphics::render::statusLines(st), font));
 }
 
 TEST(ArmFrames, CaptionAndTitlesCanBeTurnedOff) {

@@ -7,16 +7,16 @@
 #include <stdexcept>
 #include <string>
 
-#include "report/TempDir.h"
+#include "TempDir.h"
+#include "graphics/plot/Output.h"
+#include "graphics/raster/Png.h"
 #include "report/pages/FigureContext.h"
-#include "report/plot/Output.h"
-#include "report/raster/Png.h"
 
 namespace spacearm::report {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::TempDir;
+using test_support::TempDir;
 
 void write(const fs::path& p, const std::string& bytes) {
   std::ofstream(p, std::ios::binary) << bytes;
@@ -77,15 +77,15 @@ TEST(ImagePixelSize, PngAndTheThreeWebpHeaders) {
 // A rendered figure: the header's size is the decoded image's.
 TEST(ImagePixelSize, AgreesWithTheDecodedPng) {
   TempDir dir("spacearm-image-size");
-  plot::Figure f;
+  graphics::plot::Figure f;
   f.width = 440;
-  plot::Panel p;
+  graphics::plot::Panel p;
   p.lines.push_back({"", {0, 1}, {0, 1}});
   f.panels.push_back(p);
-  const plot::Fonts fonts;
-  const std::string png = plot::renderPng(f, fonts, 2.0);
+  const graphics::plot::Fonts fonts;
+  const std::string png = graphics::plot::renderPng(f, fonts, 2.0);
   write(dir.path() / "f.png", png);
-  const raster::Image img = raster::decodePng(png);
+  const graphics::raster::Image img = graphics::raster::decodePng(png);
   const auto size = imagePixelSize(dir.path() / "f.png");
   ASSERT_TRUE(size);
   EXPECT_EQ(size->width, img.width());

@@ -21,18 +21,18 @@
 #include <nlohmann/json.hpp>
 
 #include "ChromiumRequirement.h"
-#include "report/TempDir.h"
+#include "TempDir.h"
+#include "graphics/plot/Style.h"
+#include "graphics/render/Caption.h"
+#include "graphics/render/Filmstrip.h"
 #include "report/figures/FigureSlots.h"
-#include "report/plot/Style.h"
-#include "report/render/Caption.h"
-#include "report/render/Filmstrip.h"
 
 namespace spacearm::report {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using testing::TempDir;
+using test_support::TempDir;
 
 const char* kChromium = "/usr/bin/chromium";
 
@@ -191,8 +191,9 @@ int FigureSizeBrowser::report_rc_ = -1;
 
 // The smallest type of an image, in its own pixels over its density (CSS px at natural size).
 double smallestType(double density) {
-  if (density == kFigureDensity) return plot::style::tickLabel().size;  // 1 pt = 1 CSS px
-  return std::min(render::CaptionStyle().fontSizePx, render::FilmstripStyle().labelSizePx);
+  if (density == kFigureDensity) return graphics::plot::style::tickLabel().size;  // 1 pt = 1 CSS px
+  return std::min(graphics::render::CaptionStyle().fontSizePx,
+                  graphics::render::FilmstripStyle().labelSizePx);
 }
 
 void checkPage(const json& m, const fs::path& page, int width, bool natural_size) {

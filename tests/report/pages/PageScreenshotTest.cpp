@@ -20,8 +20,8 @@
 #include <vector>
 
 #include "ChromiumRequirement.h"
-#include "report/TempDir.h"
-#include "report/files/AtomicFile.h"
+#include "TempDir.h"
+#include "base/AtomicFile.h"
 #include "report/pages/Pages.h"
 
 namespace spacearm::report {
@@ -33,7 +33,7 @@ using nlohmann::json;
 const char* kChromium = "/usr/bin/chromium";
 constexpr int kWidth = 1280, kHeight = 2000;
 
-using testing::TempDir;
+using test_support::TempDir;
 
 std::string readFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -346,7 +346,7 @@ TEST(PageScreenshot, IndexRendersWithHeaderTextAndFigures) {
   drawFigure(out / "fuzzy/alpha.png", 4, false);
   drawFigure(out / "comparison/iae.png", 5, false);
   const fs::path page = out / "index.html";
-  files::writeFileAtomic(page, Pages().renderIndex(indexFixture()));
+  base::writeFileAtomic(page, Pages().renderIndex(indexFixture()));
 
   const Shot shot = load(screenshot(dir.path(), page));
   ASSERT_EQ(shot.width, kWidth);
@@ -375,7 +375,7 @@ TEST(PageScreenshot, CasePageShowsItsFigures) {
   drawFigure(out / "step/pid/fig08-gains.png", 9, false);
   drawFigure(out / "step/pid/fig09-trajectory.png", 10, false);
   const fs::path page = out / "case.html";
-  files::writeFileAtomic(page, Pages().renderCase(caseFixture()));
+  base::writeFileAtomic(page, Pages().renderCase(caseFixture()));
 
   const Shot shot = load(screenshot(dir.path(), page));
   ASSERT_EQ(shot.width, kWidth);

@@ -1,8 +1,8 @@
 // The report pages: self-contained (every relative reference exists, nothing remote, the style
 // inlined), escaped, and clear about template and context errors.
-#include "report/TempDir.h"
+#include "TempDir.h"
+#include "base/EmbeddedResources.h"
 #include "report/pages/Pages.h"
-#include "report/resources/EmbeddedResources.h"
 
 #include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
@@ -38,7 +38,7 @@ const std::string kEvil = "<script>alert(\"x\")</script> & \"q\"";
 const std::string kEvilEscaped =
     "&lt;script&gt;alert(&quot;x&quot;)&lt;/script&gt; &amp; &quot;q&quot;";
 
-using testing::TempDir;
+using test_support::TempDir;
 
 void writeFile(const fs::path& path, const std::string& bytes) {
   fs::create_directories(path.parent_path());
@@ -545,7 +545,7 @@ TEST(EmbeddedResources, AreTheSourceTreesFiles) {
   on_disk.push_back("assets/style.css");
   std::sort(on_disk.begin(), on_disk.end());
   std::vector<std::string> embedded;
-  for (const auto& r : resources::all()) {
+  for (const auto& r : base::embeddedResources()) {
     embedded.emplace_back(r.path);
     std::ifstream in(root / std::string(r.path), std::ios::binary);
     std::ostringstream s;
@@ -553,7 +553,7 @@ TEST(EmbeddedResources, AreTheSourceTreesFiles) {
     EXPECT_TRUE(s.str() == r.bytes) << r.path;
   }
   EXPECT_EQ(embedded, on_disk);
-  EXPECT_FALSE(resources::find("templates/nope.mustache"));
+  EXPECT_FALSE(base::embeddedResource("templates/nope.mustache"));
   // The pages made from them equal those made from the source tree's folders.
   EXPECT_EQ(Pages().renderIndex(indexContext("step")),
             Pages(root / "templates", root / "assets").renderIndex(indexContext("step")));

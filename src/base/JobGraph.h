@@ -1,0 +1,125 @@
+// Jobs with dependencies on a fixed set of threads: the report's simulations and writing in one
+// pool.
+#pragma once
+
+#include <condition_variable>
+#include <cstddef>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+#include <thread>
+#include <utility>
+#include <vector>
+
+namespace spacearm::base {
+
+// Each job may wait for earlier ones. A free thread takes, of the jobs whose dependencies are
+// done, the one of the lowest rank, then the earliest added. `State` is a thread's own (fonts,
+// OpenGL contexts: what threads cannot share), made when the thread starts and destroyed when
+// no job is left. A job that throws stops nothing but the jobs that wait for it (they are not
+// run); once all are done, the exception of the earliest added job that threw is rethrown.
+template <class State>
+class JobGraph {
+ public:
+  using Id = std::size_t;
+  using Job = std::function<void(State&)>;
+
+  // A job runs after every job of `after` (earlier ids) is done.
+  Id add(int rank, Job job, const std::vector<Id>& after = {}) {
+    const Id id = nodes_.size();
+    Node n;
+    n.rank = rank;
+    n.job = std::move(job);
+    for (Id d : after) {
+      if (d >= id)
+        throw std::invalid_argument("JobGraph::add: a job can wait only for earlier jobs");
+      nodes_[d].dependents.push_back(id);
+      ++n.waiting_for;
+    }
+    nodes_.push_back(std::move(n));
+    return id;
+  }
+
+  std::size_t size() const { return nodes_.size(); }
+
+  // Runs every job on up to `threads` threads (the calling one among them).
+  template <class MakeState>
+  void run(int threads, MakeState&& make_state) {
+    for (Id i = 0; i < nodes_.size(); ++i)
+      if (nodes_[i].waiting_for == 0) ready_.insert({nodes_[i].rank, i});
+    left_ = nodes_.size();
+    auto worker = [&] {
+      auto state = make_state();
+      for (;;) {
+        Id i;
+        {
+          std::unique_lock<std::mutex> lock(mutex_);
+          changed_.wait(lock, [&] { return left_ == 0 || !ready_.empty(); });
+          if (ready_.empty()) return;  // and left_ == 0: every job is done or skipped
+          i = ready_.begin()->second;
+          ready_.erase(ready_.begin());
+        }
+        std::exception_ptr error;
+        try {
+          nodes_[i].job(*state);
+        } catch (...) {
+          error = std::current_exception();
+        }
+        finish(i, error);
+      }
+    };
+    const std::size_t count =
+        std::min<std::size_t>(std::max(threads, 1), std::max<std::size_t>(nodes_.size(), 1));
+    std::vector<std::thread> pool;
+    for (std::size_t t = 1; t < count; ++t) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+    for (const Node& n : nodes_)
+      if (n.error) std::rethrow_exception(n.error);
+  }
+
+ private:
+  struct Node {
+    int rank = 0;
+    Job job;
+    std::vector<Id> dependents;
+    std::size_t waiting_for = 0;
+    std::exception_ptr error;
+  };
+
+  // Marks job i done; its dependents become ready, or, when it failed, are skipped (with theirs).
+  void finish(Id i, std::exception_ptr error) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    nodes_[i].error = error;
+    --left_;
+    std::vector<Id> skipped;
+    for (Id d : nodes_[i].dependents) {
+      if (error) {
+        skipped.push_back(d);
+      } else if (nodes_[d].waiting_for != kSkipped && --nodes_[d].waiting_for == 0) {
+        ready_.insert({nodes_[d].rank, d});
+      }
+    }
+    // A skipped job counts as done once, however many of its dependencies failed.
+    while (!skipped.empty()) {
+      const Id d = skipped.back();
+      skipped.pop_back();
+      if (nodes_[d].waiting_for == kSkipped) continue;
+      nodes_[d].waiting_for = kSkipped;
+      --left_;
+      for (Id e : nodes_[d].dependents) skipped.push_back(e);
+    }
+    changed_.notify_all();
+  }
+
+  static constexpr std::size_t kSkipped = static_cast<std::size_t>(-1);
+  std::vector<Node> nodes_;
+  std::set<std::pair<int, Id>> ready_;
+  std::size_t left_ = 0;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+};
+
+}  // namespace spacearm::base

@@ -1,0 +1,73 @@
+// Writes the whole report from finished runs: data, figures, frames, pages, summary.json.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "graphics/plot/Fonts.h"
+#include "graphics/render/RendererCache.h"
+#include "report/ReportInput.h"
+#include "scenario/Scenario.h"
+
+namespace spacearm::report {
+
+// Why the case's figures are drawn from its runs' full-rate records (which hold both sides of
+// every zero-order-hold step), not their traces: a sampled law whose trace rows are further apart
+// than its control period. Nullopt: they are drawn from the traces, and the records are not read.
+std::optional<std::string> fullRateDrawingReason(const scenario::Scenario& sc);
+
+// Called as each part is written: (what, stage), e.g. ("paper-step", "plot"); from several
+// threads at once when jobs > 1; ("", "idle") when a thread has no more work.
+using Progress = std::function<void(const std::string&, const std::string&)>;
+
+// Writes a report under dir (the caller stages it, so a failure leaves the old report) from
+// finished runs: it simulates nothing. Each part is written as soon as its runs are done, from
+// any thread, each into its own files and its own slot of what the index needs, so the order in
+// which the parts come changes no byte; finish() then writes the index and summary.json.
+class ReportWriter {
+ public:
+  // What a thread draws with: FreeType faces and OSMesa contexts are not shared between threads;
+  // the contexts are reused from case to case.
+  struct ThreadResources {
+    const graphics::plot::Fonts fonts;
+    graphics::render::RendererCache renderers;
+  };
+
+  // Checks the case names (throws std::invalid_argument before anything is written). `input`
+  // outlives the writer; the parts let go of the traces they no longer need.
+  ReportWriter(ReportInput& input, std::filesystem::path dir, Progress progress);
+  ~ReportWriter();
+  ReportWriter(const ReportWriter&) = delete;
+  ReportWriter& operator=(const ReportWriter&) = delete;
+
+  // The parts, each once, after the runs it reads are done.
+  void writeModelSection(ThreadResources& thread);  // input.model's runs (then let go)
+  void writeFuzzySection(ThreadResources& thread);  // no run
+  void writeSystemSection(std::size_t system, ThreadResources& thread);  // its runs (let go)
+  // The study's runs and the cases' (their metrics).
+  void writeRobustnessSection(ThreadResources& thread);
+  // The comparison over every case and controller: every case's runs (their metrics).
+  void writeComparison(ThreadResources& thread);
+  // A case in three parts: its data, per-run figures, comparisons and resolved scenario; its
+  // frames (its framed run: the paper's controller's, or the first that finished); then, after
+  // both, its page. Each part reads the case's runs. After the page each run keeps only its
+  // trace's last row (the claims audit reads the final S) and its metrics.
+  void writeCaseData(std::size_t c, ThreadResources& thread);
+  void writeCaseFrames(std::size_t c, ThreadResources& thread);
+  void writeCasePage(std::size_t c);
+
+  // After every part: the claims audit, index.html and summary.json. Returns
+  // summary.json's content.
+  nlohmann::json finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace spacearm::report

@@ -1,0 +1,42 @@
+// The sections that check the model: the paper's system (Tables 4 and 5) and every other system.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "graphics/plot/Fonts.h"
+#include "report/ReportInput.h"
+
+namespace spacearm::report {
+
+// The systems of `cases` other than the paper's, in order of first use, with the cases that
+// simulate each (their evidence left empty).
+std::vector<SystemEvidence> otherSystems(const std::vector<ReportCase>& cases);
+
+// What the verification runs measured (over the traces' common rows).
+struct EvidenceMeasures {
+  double max_dq = 0;                    // rad: largest |q_i(free-floating) - q_i(DEM)|
+  double max_dee = 0;                   // m: largest end-effector distance between the two
+  double com_drift = 0;                 // m: largest distance of C0 from the origin while coasting
+  double momentum_change_relative = 0;  // max |L(t) - L(0)| / |L(0)| while coasting
+  double energy_change_relative = 0;    // max |T(t) - T(0)| / T(0) while coasting
+  double equivalence_seconds = 0, conservation_seconds = 0;  // the runs' spans
+};
+
+EvidenceMeasures measureEvidence(const ModelEvidence& m, int arm_links);
+
+// The model section: Table 4, Table 5 beside the printed one, and the measured figures; fills
+// summary.json's "model" with the measures.
+// Without figures, a note says so in their place.
+nlohmann::json modelSection(const ModelEvidence& m, const graphics::plot::Fonts& fonts,
+                            const std::filesystem::path& dir, bool with_figures,
+                            nlohmann::json& summary_model);
+
+// One system of the "Beyond the paper" section: its bodies, its DEM by Eq. (11), the same two
+// checks as the paper's system (figures under dir/systems/), links to its cases; fills
+// summary_system with the measures. Case pages are at CASE/index.html.
+nlohmann::json systemSection(const SystemEvidence& s, const graphics::plot::Fonts& fonts,
+                             const std::filesystem::path& dir, bool with_figures,
+                             nlohmann::json& summary_system);
+
+}  // namespace spacearm::report

@@ -1,0 +1,272 @@
+// The resolved scenario as tables: the same values `spacearm show` writes, laid out to be read.
+#include "report/sections/ScenarioSection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <type_traits>
+#include <variant>
+
+#include "model/DemParameters.h"
+#include "sim/Trace.h"
+
+namespace spacearm::report {
+
+namespace {
+
+using nlohmann::json;
+
+// Exact values, as in the scenario file: the page says what was simulated, not a rounding of it.
+std::string num(double x) {
+  return sim::formatNumber(x);
+}
+
+// A body's vector or tensor entry: ten significant digits, every digit a scenario file or a URDF
+// gives in practice; past them, and below 1e-12 of the largest entry beside it, is the round-off
+// of a URDF's frame changes (0.09999999999999998 for 0.1, an off-diagonal -2.9e-16 beside 1.35).
+// The resolved scenario.toml the page links keeps every digit.
+std::string entry(double x, double largest) {
+  if (std::abs(x) <= 1e-12 * largest) x = 0;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", x);
+  return buf;
+}
+
+std::string vec3(const Eigen::Vector3d& v) {
+  const double largest = v.cwiseAbs().maxCoeff();
+  return "(" + entry(v.x(), largest) + ", " + entry(v.y(), largest) + ", " + entry(v.z(), largest) +
+         ")";
+}
+
+// The six distinct entries of a symmetric tensor, in the scenario file's order.
+std::string tensor(const Eigen::Matrix3d& I) {
+  const double m = I.cwiseAbs().maxCoeff();
+  return "(" + entry(I(0, 0), m) + ", " + entry(I(1, 1), m) + ", " + entry(I(2, 2), m) + ", " +
+         entry(I(0, 1), m) + ", " + entry(I(0, 2), m) + ", " + entry(I(1, 2), m) + ")";
+}
+
+template <class Container>
+std::string list(const Container& values) {
+  std::string s;
+  for (const auto& v : values) s += (s.empty() ? "" : ", ") + num(v);
+  return "(" + s + ")";
+}
+
+json table(const std::string& title, std::vector<std::string> headers, json rows) {
+  return {{"title", title}, {"headers", std::move(headers)}, {"rows", std::move(rows)}};
+}
+
+json row(std::vector<std::string> cells) {
+  return {{"cells", std::move(cells)}};
+}
+
+// Rows of (setting, value, unit).
+struct Settings {
+  json rows = json::array();
+  void add(const std::string& name, const std::string& value, const std::string& unit = "") {
+    rows.push_back(row({name, value, unit}));
+  }
+  json as(const std::string& title) {
+    return table(title, {"Setting", "Value", "Unit"}, std::move(rows));
+  }
+};
+
+bool lists(const scenario::Scenario& sc, const std::string& controller) {
+  return std::find(sc.controllers.begin(), sc.controllers.end(), controller) !=
+         sc.controllers.end();
+}
+
+json runTable(const scenario::Scenario& sc) {
+  Settings s;
+  s.add("plant", plant::toString(sc.plant));
+  std::string controllers;
+  for (const auto& c : sc.controllers) controllers += (controllers.empty() ? "" : ", ") + c;
+  s.add("controllers", controllers);
+  s.add("duration", num(sc.run.duration), "s");
+  s.add("output interval", num(sc.run.output_interval), "s");
+  const sim::IntegratorSettings& is = sc.run.integrator;
+  s.add("integrator", sim::toString(is.method));
+  s.add("accuracy", num(is.accuracy), "relative");
+  s.add("constraint tolerance", num(is.constraint_tolerance));
+  s.add("max step", is.max_step > 0 ? num(is.max_step) : "no limit", is.max_step > 0 ? "s" : "");
+  s.add("max steps", std::to_string(is.max_steps));
+  s.add("output rows", is.interpolate_output ? "interpolated between steps" : "landed on");
+  const plant::InitialConditions& ic = sc.initial;
+  const int n = sc.system.armLinkCount();
+  std::vector<double> q(n, 0.0), dq(n, 0.0);
+  for (int k = 0; k < n && k < ic.q.size(); ++k) q[k] = ic.q[k];
+  for (int k = 0; k < n && k < ic.dq.size(); ++k) dq[k] = ic.dq[k];
+  s.add("initial q (joint 2 first)", list(q), "rad");
+  s.add("initial dq", list(dq), "rad/s");
+  const Eigen::Quaterniond& a = ic.base_attitude;
+  s.add("initial base attitude (w, x, y, z)",
+        list(std::vector<double>{a.w(), a.x(), a.y(), a.z()}));
+  s.add("initial base angular velocity", vec3(ic.base_angular_velocity), "rad/s");
+  if (!lists(sc, "open-loop") || sc.controllers.size() > 1)
+    s.add("control", sc.sample_rate ? "sampled, zero-order hold" : "continuous");
+  if (sc.sample_rate) s.add("sample rate", num(*sc.sample_rate), "Hz");
+  return s.as("Run");
+}
+
+json controlTable(const scenario::Scenario& sc) {
+  const control::ControllerSettings& c = sc.control;
+  Settings s;
+  const bool fuzzy = lists(sc, "fsmpid") || lists(sc, "fsmpid-literal");
+  if (fuzzy || lists(sc, "smpid")) {
+    s.add("k1 (sliding mode)", num(c.sliding_mode.k1));
+    s.add("k2 (sliding mode)", num(c.sliding_mode.k2), "N m");
+    s.add("delta, boundary layer", num(c.sliding_mode.delta), "rad/s");
+    s.add("robust term",
+          c.sliding_mode.robust_term == control::RobustTerm::Saturation ? "sat" : "sgn");
+  }
+  if (fuzzy || lists(sc, "smpid") || lists(sc, "pid")) {
+    const control::GainRanges& r = c.fuzzy.ranges;
+    s.add("K_P range", "[" + num(r.KP_min) + ", " + num(r.KP_max) + "]", "1/s");
+    s.add("K_D range", "[" + num(r.KD_min) + ", " + num(r.KD_max) + "]");
+  }
+  if (fuzzy) {
+    const control::FuzzySchedulerParameters& f = c.fuzzy;
+    s.add("fuzzy: clamp inputs to universe", f.clamp_to_universe ? "yes" : "no");
+    s.add("fuzzy: Small, Big output centres", num(f.small) + ", " + num(f.big));
+    s.add("fuzzy: alpha levels", list(f.alpha_levels));
+    s.add("fuzzy: error term centres", list(f.error.centres), "rad");
+    s.add("fuzzy: error sigma, universe",
+          num(f.error.sigma) + ", [" + num(f.error.universe_min) + ", " +
+              num(f.error.universe_max) + "]",
+          "rad");
+    s.add("fuzzy: error-rate term centres", list(f.error_rate.centres), "rad/s");
+    s.add("fuzzy: error-rate sigma, universe",
+          num(f.error_rate.sigma) + ", [" + num(f.error_rate.universe_min) + ", " +
+              num(f.error_rate.universe_max) + "]",
+          "rad/s");
+  }
+  auto fixed = [&](const std::string& law, const control::FixedGainParameters& g) {
+    s.add(law + ": K'_p, K'_d, alpha",
+          num(g.normalized.KPN) + ", " + num(g.normalized.KDN) + ", " + num(g.normalized.alpha));
+  };
+  if (lists(sc, "smpid")) fixed("smpid", c.smpid);
+  if (lists(sc, "pid")) fixed("pid", c.pid.gains);
+  if (lists(sc, "ctc")) s.add("ctc: omega, triple pole", num(c.ctc.omega), "rad/s");
+  if (lists(sc, "fsmpid-literal"))
+    s.add("fsmpid-literal: lambda1, lambda2, lambda3, robust sign",
+          num(c.literal.lambda1) + ", " + num(c.literal.lambda2) + ", " + num(c.literal.lambda3) +
+              ", " + num(c.literal.robust_sign));
+  return s.as("Control constants");
+}
+
+json referencesTable(const scenario::Scenario& sc) {
+  json rows = json::array();
+  for (std::size_t k = 0; k < sc.references.size(); ++k)
+    std::visit(
+        [&](const auto& r) {
+          using T = std::decay_t<decltype(r)>;
+          const std::string joint = std::to_string(k + 2);
+          if constexpr (std::is_same_v<T, control::StepReference>)
+            rows.push_back(row({joint, "step",
+                                "from " + num(r.initial) + " rad to " + num(r.value) + " rad at " +
+                                    num(r.time) + " s"}));
+          else if constexpr (std::is_same_v<T, control::PulseReference>)
+            rows.push_back(row(
+                {joint, "pulse",
+                 num(r.amplitude) + " rad from " + num(r.start) + " s to " + num(r.end) + " s"}));
+          else if constexpr (std::is_same_v<T, control::SinusoidReference>)
+            rows.push_back(row({joint, "sinusoid",
+                                num(r.offset) + " + " + num(r.amplitude) + " sin(" + num(r.omega) +
+                                    " t + " + num(r.phase) + ") rad"}));
+          else {
+            std::string holds = num(r.initial) + " rad";
+            for (const auto& h : r.holds)
+              holds += ", " + num(h.value) + " rad from " + num(h.time) + " s";
+            rows.push_back(row({joint, "piecewise constant", holds}));
+          }
+        },
+        sc.references[k].shape());
+  return table("References", {"Joint", "Kind", "Desired angle"}, std::move(rows));
+}
+
+json disturbancesTable(const scenario::Scenario& sc) {
+  json rows = json::array();
+  for (std::size_t k = 0; k < sc.disturbances.size(); ++k)
+    for (const auto& d : sc.disturbances[k])
+      rows.push_back(row({std::to_string(k + 2), num(d.start), num(d.value)}));
+  return table("Disturbances (torque steps on the plant)", {"Joint", "From (s)", "Torque (N m)"},
+               std::move(rows));
+}
+
+json torquesTable(const scenario::Scenario& sc) {
+  json rows = json::array();
+  for (std::size_t k = 0; k < sc.torques.size(); ++k) {
+    const sim::TorqueProfile& p = sc.torques[k];
+    std::string steps, sines;
+    for (const auto& s : p.steps)
+      steps += (steps.empty() ? "" : ", ") + num(s.value) + " from " + num(s.start) + " s";
+    for (const auto& s : p.sinusoids)
+      sines += (sines.empty() ? "" : ", ") + num(s.amplitude) + " sin(" + num(s.angular_frequency) +
+               " t + " + num(s.phase) + ")";
+    rows.push_back(row({std::to_string(k + 2), num(p.constant), steps, sines}));
+  }
+  return table("Prescribed torques (N m; t in s)", {"Joint", "Constant", "Steps", "Sinusoids"},
+               std::move(rows));
+}
+
+}  // namespace
+
+json bodiesTable(const std::string& title, const model::ManipulatorParameters& p) {
+  json rows = json::array();
+  for (std::size_t i = 0; i < p.bodies.size(); ++i) {
+    const model::BodyParameters& b = p.bodies[i];
+    rows.push_back(row({i == 0 ? std::string("1 (base)") : std::to_string(i + 1), entry(b.mass, 0),
+                        tensor(b.inertia), i == 0 ? std::string() : vec3(b.L), vec3(b.R),
+                        i == 0 ? std::string() : vec3(p.joint_axes[i - 1])}));
+  }
+  return table(
+      title,
+      {"Body", "m (kg)", "I: xx, yy, zz, xy, xz, yz (kg m\u00b2)", "L (m)", "R (m)", "joint axis"},
+      std::move(rows));
+}
+
+json demTable(const std::string& title, const model::ManipulatorParameters& p) {
+  const model::DemParameters dem = model::mapToDem(p);
+  json rows = json::array();
+  for (std::size_t i = 0; i < dem.links.size(); ++i) {
+    const model::DemLink& l = dem.links[i];
+    rows.push_back(row({std::to_string(i + 1) + "\u2032", vec3(l.W), vec3(l.lc), entry(l.mass, 0),
+                        tensor(l.inertia)}));
+  }
+  return table(title,
+               {"Link", "W (m)", "l\u1d9c (m)", "m\u2032 (kg)",
+                "I\u2032: xx, yy, zz, xy, xz, yz (kg m\u00b2)"},
+               std::move(rows));
+}
+
+json scenarioSection(const scenario::Scenario& sc, const std::string& toml_link) {
+  json tables = json::array();
+  tables.push_back(runTable(sc));
+  tables.push_back(bodiesTable("Bodies of the " + plant::toString(sc.plant) + " plant", sc.system));
+  tables.push_back(demTable("Its DEM, by Eq. (11)", sc.system));
+  const bool open_loop = lists(sc, "open-loop");
+  if (open_loop) tables.push_back(torquesTable(sc));
+  if (sc.controllers.size() > (open_loop ? 1u : 0u)) {
+    tables.push_back(controlTable(sc));
+    tables.push_back(referencesTable(sc));
+    // Only a case with a disturbance step gets the table (the list holds one entry per joint).
+    if (std::any_of(sc.disturbances.begin(), sc.disturbances.end(),
+                    [](const auto& steps) { return !steps.empty(); }))
+      tables.push_back(disturbancesTable(sc));
+    tables.push_back(sc.estimate
+                         ? bodiesTable("The controller's estimate of the bodies", *sc.estimate)
+                         : table("The controller's estimate of the bodies", {"Estimate"},
+                                 json::array({row({"the plant's own bodies (exact model)"})})));
+  }
+  const int n = sc.system.armLinkCount();
+  std::string controllers;
+  for (const auto& c : sc.controllers) controllers += (controllers.empty() ? "" : ", ") + c;
+  const std::string summary =
+      plant::toString(sc.plant) + " plant, " + std::to_string(n) + " active joint" +
+      (n == 1 ? "" : "s") + ", " + num(sc.run.duration) + " s, " +
+      (open_loop && sc.controllers.size() == 1 ? std::string("prescribed torques")
+                                               : "controllers " + controllers);
+  return {{"toml", toml_link}, {"summary", summary}, {"tables", tables}};
+}
+
+}  // namespace spacearm::report

@@ -1,5 +1,0 @@
-spacearm_add_test(compare_test
-  SOURCES ImageDifferenceTest.cpp TolerancesTest.cpp TraceDifferenceTest.cpp
-          ValueDifferenceTest.cpp ReportSideTest.cpp CompareOutputTest.cpp
-          HostileInputTest.cpp
-  LIBS spacearm_compare spacearm_raster)
