@@ -10,8 +10,10 @@ add_custom_command(
   DEPENDS ${scenario_files} ${CMAKE_CURRENT_SOURCE_DIR}/EmbedScenarios.cmake
   COMMENT "Embedding assets/scenarios/*.toml and assets/robots/*.urdf")
 
-add_library(spacearm_scenario CaseName.cpp ScenarioLoader.cpp ScenarioWriter.cpp UrdfArm.cpp
-            UrdfXml.cpp EmbeddedScenarios.cpp ScenarioRun.cpp VerificationCases.cpp ${embedded})
+add_library(spacearm_scenario CaseName.cpp ScenarioLoader.cpp LocatedToml.cpp SystemReaders.cpp
+            ControlReaders.cpp JointInputReaders.cpp SettingsReaders.cpp ScenarioWriter.cpp
+            UrdfArm.cpp UrdfXml.cpp EmbeddedScenarios.cpp ScenarioRun.cpp VerificationCases.cpp
+            ${embedded})
 # urdfdom_model brings its TinyXML (urdf_parser.h includes it) and console_bridge. libxml2 checks
 # a URDF is well-formed XML before TinyXML reads it (TinyXML is lenient); spacearm_base reads it.
 find_package(LibXml2 REQUIRED)

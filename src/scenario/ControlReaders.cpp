@@ -1,0 +1,202 @@
+// The `controllers` list and the [control] table: the sampling, the sliding-mode terms, the gain
+// ranges, the fuzzy scheduler and each controller's own gains.
+#include "scenario/ControlReaders.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+
+#include "scenario/ScenarioLimits.h"
+
+namespace spacearm::scenario {
+
+namespace {
+
+template <class Term>
+control::RuleTable<Term> readRules(const LocatedTable& t, const std::string& key,
+                                   const control::RuleTable<Term>& fallback, const char* symbols) {
+  if (!t.has(key)) return fallback;
+  const auto rows = t.strings(key, 7, {});
+  control::RuleTable<Term> table{};
+  for (int i = 0; i < 7; ++i) {
+    if (rows[i].size() != 7)
+      t.fail(key, "row " + std::to_string(i + 1) + " must have 7 rule symbols (got \"" + rows[i] +
+                      "\")");
+    for (int j = 0; j < 7; ++j) {
+      const char* at = std::strchr(symbols, std::toupper(static_cast<unsigned char>(rows[i][j])));
+      if (!at || !*at)
+        t.fail(key, "row " + std::to_string(i + 1) + ": '" + rows[i].substr(j, 1) +
+                        "' is not one of " + symbols);
+      table[i][j] = static_cast<Term>(at - symbols);
+    }
+  }
+  return table;
+}
+
+void readFuzzyInput(const LocatedTable& t, control::FuzzyInputParameters& p) {
+  t.allowOnly({"centres", "sigma", "universe"});
+  const NumberRange value = closed(-kMaxGain, kMaxGain);
+  const auto c =
+      t.numbers("centres", {7}, std::vector<double>(p.centres.begin(), p.centres.end()), value);
+  for (int k = 0; k < 7; ++k) {
+    if (k > 0 && !(c[k] > c[k - 1])) t.fail("centres", "must be in increasing order");
+    p.centres[k] = c[k];
+  }
+  p.sigma = t.number("sigma", p.sigma, positiveUpTo(kMaxGain));
+  const auto u = t.numbers("universe", {2}, {p.universe_min, p.universe_max}, value);
+  if (!(u[1] > u[0])) t.fail("universe", "must be [min, max] with min < max");
+  p.universe_min = u[0];
+  p.universe_max = u[1];
+}
+
+void readRanges(const LocatedTable& t, control::GainRanges& r) {
+  t.allowOnly({"KP_min", "KP_max", "KD_min", "KD_max"});
+  // K_D is inverted by the laws (dq_r = dq_d + K_D^-1 (...)): its range stays away from 0.
+  r.KP_min = t.number("KP_min", r.KP_min, kGain);
+  r.KP_max = t.number("KP_max", r.KP_max, positiveUpTo(kMaxGain));
+  r.KD_min = t.number("KD_min", r.KD_min, closed(1e-6, kMaxGain));
+  r.KD_max = t.number("KD_max", r.KD_max, closed(1e-6, kMaxGain));
+  if (r.KP_max < r.KP_min) t.fail("KP_max", "must not be below KP_min");
+  if (r.KD_max < r.KD_min) t.fail("KD_max", "must not be below KD_min");
+}
+
+// Normalised gains K'_p, K'_d and the fuzzy output levels live in [0, 1] (Section 4): K_P and K_D
+// are then inside their ranges.
+const NumberRange kNormalised = closed(0, 1);
+const NumberRange kAlpha = closed(1e-3, 1e3);
+
+void readFixedGains(const LocatedTable& t, control::FixedGainParameters& g) {
+  t.allowOnly({"KPN", "KDN", "alpha"});
+  g.normalized.KPN = t.number("KPN", g.normalized.KPN, kNormalised);
+  g.normalized.KDN = t.number("KDN", g.normalized.KDN, kNormalised);
+  g.normalized.alpha = t.number("alpha", g.normalized.alpha, kAlpha);
+}
+
+// The controllers that read each [control] sub-table: a table none of the listed controllers
+// reads is a warning (it does no harm, but the user likely meant another controller).
+const std::vector<std::pair<std::string, std::vector<std::string>>> kReadersOf = {
+    {"gain_ranges", {"fsmpid", "smpid", "pid", "fsmpid-literal"}},
+    {"fuzzy", {"fsmpid", "fsmpid-literal"}},
+    {"smpid", {"smpid"}},
+    {"pid", {"pid"}},
+    {"ctc", {"ctc"}},
+    {"literal", {"fsmpid-literal"}}};
+
+// mode and rate: continuous control, or sampled at `rate` within the bound on samples.
+void readSampling(const LocatedTable& t, Scenario& sc) {
+  const std::string mode = t.string("mode", "continuous");
+  if (mode == "sampled") {
+    sc.sample_rate = t.number("rate", 1000.0, closed(1e-3, 1e6, "Hz"));
+    if (sc.run.duration * *sc.sample_rate > kMaxSamples)
+      t.fail("rate", "duration x rate must be at most 1e7 control samples (got " +
+                         shortText(sc.run.duration * *sc.sample_rate) + ")");
+  } else if (mode != "continuous") {
+    t.fail("mode", "must be \"continuous\" or \"sampled\" (got \"" + mode + "\")");
+  } else if (t.has("rate")) {
+    t.fail("rate", "only applies with mode = \"sampled\"");
+  }
+}
+
+void readSlidingMode(const LocatedTable& t, control::SlidingModeParameters& s) {
+  s.k1 = t.number("k1", s.k1, kGain);
+  s.k2 = t.number("k2", s.k2, kGain);
+  s.delta = t.number("delta", s.delta, closed(1e-9, 1e3));
+  const std::string robust = t.string("robust_term", "sat");
+  if (robust == "sat")
+    s.robust_term = control::RobustTerm::Saturation;
+  else if (robust == "sgn")
+    s.robust_term = control::RobustTerm::Sign;
+  else
+    t.fail("robust_term", "must be \"sat\" or \"sgn\" (got \"" + robust + "\")");
+}
+
+// [control.fuzzy]: the scheduler's inputs, output levels and rule tables.
+void readFuzzy(const LocatedTable& f, control::FuzzySchedulerParameters& p) {
+  f.allowOnly({"error", "error_rate", "clamp_to_universe", "small", "big", "alpha_levels",
+               "KPN_rules", "KDN_rules", "alpha_rules"});
+  if (auto e = f.table("error")) readFuzzyInput(*e, p.error);
+  if (auto e = f.table("error_rate")) readFuzzyInput(*e, p.error_rate);
+  p.clamp_to_universe = f.boolean("clamp_to_universe", p.clamp_to_universe);
+  p.small = f.number("small", p.small, kNormalised);
+  p.big = f.number("big", p.big, kNormalised);
+  const auto a = f.numbers("alpha_levels", {3},
+                           {p.alpha_levels[0], p.alpha_levels[1], p.alpha_levels[2]}, kAlpha);
+  for (int k = 0; k < 3; ++k) p.alpha_levels[k] = a[k];
+  p.KPN_rules = readRules(f, "KPN_rules", p.KPN_rules, "SB");
+  p.KDN_rules = readRules(f, "KDN_rules", p.KDN_rules, "SB");
+  p.alpha_rules = readRules(f, "alpha_rules", p.alpha_rules, "123");
+}
+
+void readLiteral(const LocatedTable& l, control::LiteralReadingParameters& p) {
+  l.allowOnly({"lambda1", "lambda2", "lambda3", "robust_sign"});
+  const NumberRange lambda = closed(-kMaxGain, kMaxGain);
+  p.lambda1 = l.number("lambda1", p.lambda1, lambda);
+  p.lambda2 = l.number("lambda2", p.lambda2, lambda);
+  p.lambda3 = l.number("lambda3", p.lambda3, lambda);
+  p.robust_sign = l.number("robust_sign", p.robust_sign, closed(-1, 1));
+  if (p.robust_sign != 1 && p.robust_sign != -1) l.fail("robust_sign", "must be 1 or -1");
+}
+
+// A warning for each sub-table of [control] that no controller of the scenario reads.
+void warnUnreadTables(const LocatedTable& t, Scenario& sc) {
+  for (const auto& [table, readers] : kReadersOf) {
+    if (!t.has(table)) continue;
+    const bool read = std::any_of(readers.begin(), readers.end(), [&](const std::string& r) {
+      return std::find(sc.controllers.begin(), sc.controllers.end(), r) != sc.controllers.end();
+    });
+    if (!read) {
+      const Location& at = t.node(table)->source();
+      std::string list;
+      for (const auto& r : readers) list += (list.empty() ? "" : ", ") + r;
+      sc.warnings.push_back(sc.source + ":" + std::to_string(at.begin.line) + ":" +
+                            std::to_string(at.begin.column) + ": " + t.qualified(table) +
+                            ": has no effect: only " + list + " read it, and none is listed");
+    }
+  }
+}
+
+}  // namespace
+
+void readControllers(const LocatedTable& top, Scenario& sc) {
+  if (!top.has("controllers")) return;  // the default, open loop
+  sc.controllers = top.strings("controllers", 0, sc.controllers);
+  if (sc.controllers.empty()) top.fail("controllers", "must name at least one controller");
+  std::vector<std::string> known = control::controllerKinds();
+  known.push_back("open-loop");
+  for (std::size_t i = 0; i < sc.controllers.size(); ++i) {
+    const Location& at = top.node("controllers")->as_array()->get(i)->source();
+    if (std::find(known.begin(), known.end(), sc.controllers[i]) == known.end()) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      top.fail(at, "controllers[" + std::to_string(i) + "]",
+               "unknown controller \"" + sc.controllers[i] + "\" (known: " + list + ")");
+    }
+    if (std::find(sc.controllers.begin(), sc.controllers.begin() + i, sc.controllers[i]) !=
+        sc.controllers.begin() + i)
+      top.fail(at, "controllers[" + std::to_string(i) + "]",
+               "\"" + sc.controllers[i] + "\" is listed twice");
+  }
+}
+
+void readControl(const LocatedTable& t, Scenario& sc) {
+  t.allowOnly({"mode", "rate", "k1", "k2", "delta", "robust_term", "gain_ranges", "fuzzy", "smpid",
+               "pid", "ctc", "literal"});
+  auto& c = sc.control;
+  readSampling(t, sc);
+  readSlidingMode(t, c.sliding_mode);
+  if (auto r = t.table("gain_ranges")) {
+    readRanges(*r, c.fuzzy.ranges);
+    c.smpid.ranges = c.pid.gains.ranges = c.fuzzy.ranges;
+  }
+  if (auto f = t.table("fuzzy")) readFuzzy(*f, c.fuzzy);
+  if (auto g = t.table("smpid")) readFixedGains(*g, c.smpid);
+  if (auto g = t.table("pid")) readFixedGains(*g, c.pid.gains);
+  if (auto g = t.table("ctc")) {
+    g->allowOnly({"omega"});
+    c.ctc.omega = g->number("omega", c.ctc.omega, positiveUpTo(kMaxFrequency, "rad/s"));
+  }
+  if (auto l = t.table("literal")) readLiteral(*l, c.literal);
+  warnUnreadTables(t, sc);
+}
+
+}  // namespace spacearm::scenario
