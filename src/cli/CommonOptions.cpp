@@ -6,6 +6,7 @@
 #include <optional>
 #include <streambuf>
 
+#include "base/JoinedText.h"
 #include "base/QuotedText.h"
 #include "scenario/EmbeddedScenarios.h"
 
@@ -107,8 +108,8 @@ void checkEveryNumber(CLI::App& app) {
 
 void addScenarioOptions(CLI::App& cmd, std::string& file, std::string& embedded_case) {
   auto* positional = cmd.add_option("scenario", file, "Scenario file (TOML)");
-  std::string names;
-  for (const auto& e : scenario::embeddedScenarios()) names += (names.empty() ? "" : ", ") + e.name;
+  const std::string names =
+      base::joined(scenario::embeddedScenarios(), ", ", [](const auto& e) { return e.name; });
   cmd.add_option("--case", embedded_case, "Embedded case: " + names)->excludes(positional);
 }
 

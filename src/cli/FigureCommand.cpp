@@ -1,8 +1,10 @@
 // `spacearm figure`: one of the report's per-run figures, from a scenario or a run folder.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
 
+#include "base/JoinedText.h"
 #include "cli/Commands.h"
 #include "cli/CommonOptions.h"
 #include "cli/FileOutput.h"
@@ -49,13 +51,11 @@ void resize(plot::Figure& fig, const plot::Fonts& fonts, double width, double he
 
 int drawFigure(const FigureOptions& o) {
   // The name and the output are checked before anything is run.
-  bool known = false;
-  std::string names;
-  for (const auto& f : report::runFigureRegistry()) {
-    known = known || f.name == o.name;
-    names += (names.empty() ? "" : ", ") + f.name;
-  }
+  const auto& figures = report::runFigureRegistry();
+  const bool known =
+      std::any_of(figures.begin(), figures.end(), [&](const auto& f) { return f.name == o.name; });
   if (!known) {
+    const std::string names = base::joined(figures, ", ", [](const auto& f) { return f.name; });
     std::cerr << "spacearm: figure: no figure '" << o.name << "'; the per-run figures: " << names
               << "\n";
     return 2;

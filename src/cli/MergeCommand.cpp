@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 
+#include "base/JoinedText.h"
 #include "base/QuotedText.h"
 #include "cli/Commands.h"
 #include "cli/CommonOptions.h"
@@ -48,15 +49,14 @@ std::vector<std::string> split(const std::string& s) {
 
 // Runs as "3, 7, 12-15".
 std::string runList(const std::vector<long>& runs) {
-  std::string out;
+  std::vector<std::string> spans;
   for (std::size_t i = 0; i < runs.size();) {
     std::size_t j = i;
     while (j + 1 < runs.size() && runs[j + 1] == runs[j] + 1) ++j;
-    out += (out.empty() ? "" : ", ") + std::to_string(runs[i]) +
-           (j > i ? "-" + std::to_string(runs[j]) : "");
+    spans.push_back(std::to_string(runs[i]) + (j > i ? "-" + std::to_string(runs[j]) : ""));
     i = j + 1;
   }
-  return out;
+  return base::joined(spans, ", ");
 }
 
 sweep::SweepData merged(const std::vector<std::string>& parts) {
@@ -117,19 +117,17 @@ sweep::SweepData merged(const std::vector<std::string>& parts) {
                                 r.controller + " is also in " + where[it->second]);
       out.rows.push_back(std::move(r));
     }
-  std::string missing;
+  std::vector<std::string> missing;
   for (const auto& c : controllers) {
     std::vector<long> absent;
     for (long k = 0; k < runs; ++k)
       if (!from.count({c, k})) absent.push_back(k);
-    if (!absent.empty()) missing += (missing.empty() ? "" : "; ") + c + ": " + runList(absent);
+    if (!absent.empty()) missing.push_back(c + ": " + runList(absent));
   }
-  if (!missing.empty()) {
-    std::string list;
-    for (const auto& w : where) list += (list.empty() ? "" : ", ") + w;
-    throw sweep::SweepError(list + ": runs: missing runs (of 0 to " + std::to_string(runs - 1) +
-                            ") " + missing + " (a shard not given, or not finished?)");
-  }
+  if (!missing.empty())
+    throw sweep::SweepError(base::joined(where, ", ") + ": runs: missing runs (of 0 to " +
+                            std::to_string(runs - 1) + ") " + base::joined(missing, "; ") +
+                            " (a shard not given, or not finished?)");
   sweep::sortRows(out);
   return out;
 }

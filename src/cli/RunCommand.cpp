@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 
+#include "base/JoinedText.h"
 #include "base/Sha256.h"
 #include "cli/Commands.h"
 #include "cli/CommonOptions.h"
@@ -76,12 +77,13 @@ std::string summaryLine(const std::string& label, const sim::RunResult& r,
                         const std::optional<sim::RunMetrics>& m, const std::string& where) {
   std::string line = label + ": " + (r.ok ? "ok" : "FAILED");
   if (m && !m->joints.empty()) {
-    std::string iae, overshoot;
+    const std::string iae =
+        base::joined(m->joints, " ", [](const auto& j) { return shortNumber(j.iae); });
+    const std::string overshoot = base::joined(m->joints, " ", [](const auto& j) {
+      return j.overshoot_pct ? shortNumber(*j.overshoot_pct) : std::string("-");
+    });
     double sse = NAN, peak = NAN;  // fmax: the largest of the joints that have one
     for (const auto& j : m->joints) {
-      iae += (iae.empty() ? "" : " ") + shortNumber(j.iae);
-      overshoot += (overshoot.empty() ? "" : " ") +
-                   (j.overshoot_pct ? shortNumber(*j.overshoot_pct) : std::string("-"));
       sse = std::fmax(sse, j.steady_state_error_tail.value_or(NAN));
       peak = std::fmax(peak, j.peak_torque);
     }

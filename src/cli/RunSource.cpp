@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "base/InputFile.h"
+#include "base/JoinedText.h"
 #include "cli/ScenarioSource.h"
 #include "control/ControllerFactory.h"
 #include "report/compare/TraceDifference.h"
@@ -48,9 +49,9 @@ bool isKnownLaw(const std::string& c) {
 }
 
 std::string lawList() {
-  std::string names;
-  for (const auto& k : control::controllerKinds()) names += k + ", ";
-  return names + kOpenLoop;
+  std::vector<std::string> laws = control::controllerKinds();
+  laws.push_back(kOpenLoop);
+  return base::joined(laws, ", ");
 }
 
 // A run folder (trace.csv in it): its metrics.json names the controller and says whether it
@@ -103,8 +104,7 @@ SourcedRun readCaseFolder(const fs::path& dir, const std::string& wanted) {
         std::find(present.begin(), present.end(), report::kFramedController) != present.end();
     chosen = paper ? report::kFramedController : present.front();
   } else if (std::find(present.begin(), present.end(), chosen) == present.end()) {
-    std::string names;
-    for (const auto& p : present) names += (names.empty() ? "" : ", ") + p;
+    const std::string names = base::joined(present, ", ");
     throw std::runtime_error(dir.string() + ": no run of --controller " + chosen +
                              " (the folder has: " + (names.empty() ? "none" : names) + ")");
   }
@@ -117,8 +117,8 @@ scenario::Scenario scenarioOf(const std::string& source) {
     return loadScenarioFiles({source}).front();
   for (const auto& e : scenario::embeddedScenarios())
     if (e.name == source || e.name == "paper-" + source) return embeddedCase(source);
-  std::string names;
-  for (const auto& e : scenario::embeddedScenarios()) names += (names.empty() ? "" : ", ") + e.name;
+  const std::string names =
+      base::joined(scenario::embeddedScenarios(), ", ", [](const auto& e) { return e.name; });
   throw std::runtime_error("'" + source +
                            "' is no file, run folder or embedded case (the cases: " + names + ")");
 }

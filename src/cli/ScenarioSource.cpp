@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "base/InputFile.h"
+#include "base/JoinedText.h"
 #include "cli/CommonOptions.h"
 #include "scenario/CaseName.h"
 #include "scenario/EmbeddedScenarios.h"
@@ -26,11 +27,10 @@ scenario::Scenario resolveScenario(const std::string& file, const std::string& e
 }
 
 scenario::Scenario embeddedCase(const std::string& name) {
-  std::string names;
-  for (const auto& e : scenario::embeddedScenarios()) {
+  for (const auto& e : scenario::embeddedScenarios())
     if (e.name == name || e.name == "paper-" + name) return scenario::embeddedScenario(e.name);
-    names += (names.empty() ? "" : ", ") + e.name;
-  }
+  const std::string names =
+      base::joined(scenario::embeddedScenarios(), ", ", [](const auto& e) { return e.name; });
   throw scenario::ScenarioError("--case", 0, 0, "",
                                 "no embedded case '" + name + "' (there are: " + names + ")");
 }

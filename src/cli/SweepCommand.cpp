@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "base/JoinedText.h"
 #include "cli/Commands.h"
 #include "cli/CommonOptions.h"
 #include "cli/OutputStaging.h"
@@ -91,12 +92,6 @@ std::pair<long, long> shardOf(const std::string& text) {
   return {k, n};
 }
 
-std::string joined(const std::vector<std::string>& v) {
-  std::string out;
-  for (const auto& s : v) out += (out.empty() ? "" : ",") + s;
-  return out;
-}
-
 sweep::SweepMeta metaOf(const scenario::Scenario& sc, const scenario::SweepSettings& s,
                         const std::vector<std::string>& controllers, const std::string& shard) {
   return report::sweepMeta(sc, scenarioText(sc), s, controllers, shard);
@@ -173,7 +168,7 @@ int sweepCommand(const SweepOptions& o) {
   if (!o.controller.empty()) {
     if (std::find(controllers.begin(), controllers.end(), o.controller) == controllers.end())
       badOption("--controller", "'" + o.controller + "' is not one of the scenario's (" +
-                                    joined(controllers) + ")");
+                                    base::joined(controllers, ",") + ")");
     controllers = {o.controller};
   }
   // Every option is checked before anything runs, those --only-run does not use too.

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "base/JoinedText.h"
+
 namespace spacearm::control {
 
 namespace {
@@ -65,8 +67,7 @@ std::unique_ptr<Controller> makeController(const ControllerSettings& settings,
   if (kind == "ctc")
     return std::make_unique<ComputedTorqueController>(estimate, std::move(references),
                                                       settings.ctc);
-  std::string known;
-  for (const auto& k : controllerKinds()) known += (known.empty() ? "" : ", ") + k;
+  const std::string known = base::joined(controllerKinds(), ", ");
   if (kind == "open-loop")
     throw std::invalid_argument(
         "controller kind open-loop is prescribed torque, not a controller (known: " + known + ")");

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cstring>
 
+#include "base/JoinedText.h"
 #include "scenario/ScenarioLimits.h"
 
 namespace spacearm::scenario {
@@ -146,8 +147,7 @@ void warnUnreadTables(const LocatedTable& t, Scenario& sc) {
     });
     if (!read) {
       const Location& at = t.node(table)->source();
-      std::string list;
-      for (const auto& r : readers) list += (list.empty() ? "" : ", ") + r;
+      const std::string list = base::joined(readers, ", ");
       sc.warnings.push_back(sc.source + ":" + std::to_string(at.begin.line) + ":" +
                             std::to_string(at.begin.column) + ": " + t.qualified(table) +
                             ": has no effect: only " + list + " read it, and none is listed");
@@ -165,12 +165,10 @@ void readControllers(const LocatedTable& top, Scenario& sc) {
   known.push_back("open-loop");
   for (std::size_t i = 0; i < sc.controllers.size(); ++i) {
     const Location& at = top.node("controllers")->as_array()->get(i)->source();
-    if (std::find(known.begin(), known.end(), sc.controllers[i]) == known.end()) {
-      std::string list;
-      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    if (std::find(known.begin(), known.end(), sc.controllers[i]) == known.end())
       top.fail(at, "controllers[" + std::to_string(i) + "]",
-               "unknown controller \"" + sc.controllers[i] + "\" (known: " + list + ")");
-    }
+               "unknown controller \"" + sc.controllers[i] +
+                   "\" (known: " + base::joined(known, ", ") + ")");
     if (std::find(sc.controllers.begin(), sc.controllers.begin() + i, sc.controllers[i]) !=
         sc.controllers.begin() + i)
       top.fail(at, "controllers[" + std::to_string(i) + "]",

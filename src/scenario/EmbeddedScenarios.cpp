@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "base/JoinedText.h"
 #include "scenario/ScenarioLoader.h"
 
 namespace spacearm::scenario {
@@ -25,11 +26,10 @@ const EmbeddedRobot* embeddedRobot(const std::string& name) {
 }
 
 Scenario embeddedScenario(const std::string& name) {
-  std::string names;
-  for (const auto& e : kEmbeddedScenarios) {
+  for (const auto& e : kEmbeddedScenarios)
     if (e.name == name) return parseScenario(e.text, "embedded:" + e.name);
-    names += (names.empty() ? "" : ", ") + e.name;
-  }
+  const std::string names =
+      base::joined(kEmbeddedScenarios, ", ", [](const auto& e) { return e.name; });
   throw std::out_of_range("no embedded case '" + name + "' (there are: " + names + ")");
 }
 

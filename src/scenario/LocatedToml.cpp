@@ -8,6 +8,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "base/JoinedText.h"
+
 namespace spacearm::scenario {
 
 namespace {
@@ -141,8 +143,8 @@ std::vector<double> LocatedTable::numbers(const std::string& key,
   bool size_ok = sizes.size() == 0;
   for (auto s : sizes) size_ok = size_ok || a->size() == s;
   if (!size_ok) {
-    std::string expected;
-    for (auto s : sizes) expected += (expected.empty() ? "" : " or ") + std::to_string(s);
+    const std::string expected =
+        base::joined(sizes, " or ", [](std::size_t s) { return std::to_string(s); });
     fail(key, "must have " + expected + " entries (got " + std::to_string(a->size()) + ")");
   }
   std::vector<double> out;

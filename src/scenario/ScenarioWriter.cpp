@@ -9,6 +9,8 @@
 #include <type_traits>
 #include <variant>
 
+#include "base/JoinedText.h"
+
 namespace spacearm::scenario {
 
 namespace {
@@ -43,9 +45,7 @@ std::string quoted(const std::string& s) {
 
 template <class Container>
 std::string list(const Container& values) {
-  std::string s = "[";
-  for (const auto& v : values) s += (s.size() > 1 ? ", " : "") + num(v);
-  return s + "]";
+  return "[" + base::joined(values, ", ", [](const auto& v) { return num(v); }) + "]";
 }
 std::string vec3(const Eigen::Vector3d& v) {
   return list(std::vector<double>{v.x(), v.y(), v.z()});
@@ -83,9 +83,9 @@ void writeReference(std::ostream& o, int joint, const control::Reference& r) {
             << "\noffset = " << num(shape.offset) << "\n";
         } else {
           o << "kind = \"piecewise\"\ninitial = " << num(shape.initial) << "\nholds = [";
-          for (std::size_t k = 0; k < shape.holds.size(); ++k)
-            o << (k ? ", " : "") << "{ time = " << num(shape.holds[k].time)
-              << ", value = " << num(shape.holds[k].value) << " }";
+          o << base::joined(shape.holds, ", ", [](const auto& h) {
+            return "{ time = " + num(h.time) + ", value = " + num(h.value) + " }";
+          });
           o << "]\n";
         }
       },
@@ -94,13 +94,12 @@ void writeReference(std::ostream& o, int joint, const control::Reference& r) {
 
 template <class Term>
 std::string rules(const control::RuleTable<Term>& table, const char* symbols) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < table.size(); ++i) {
-    s += i ? ", \"" : "\"";
-    for (const Term t : table[i]) s += symbols[static_cast<int>(t)];
-    s += "\"";
-  }
-  return s + "]";
+  const auto row = [symbols](const auto& terms) {
+    std::string s = "\"";
+    for (const Term t : terms) s += symbols[static_cast<int>(t)];
+    return s + "\"";
+  };
+  return "[" + base::joined(table, ", ", row) + "]";
 }
 
 void writeFuzzyInput(std::ostream& o, const std::string& name,
@@ -161,24 +160,21 @@ void writeControl(std::ostream& o, const Scenario& sc) {
 
 void writeTorque(std::ostream& o, int joint, const sim::TorqueProfile& p) {
   o << "\n[[torque]]\njoint = " << joint << "\nconstant = " << num(p.constant) << "\nsteps = [";
-  for (std::size_t k = 0; k < p.steps.size(); ++k)
-    o << (k ? ", " : "") << "{ value = " << num(p.steps[k].value)
-      << ", start = " << num(p.steps[k].start) << " }";
+  o << base::joined(p.steps, ", ", [](const sim::TorqueStep& s) {
+    return "{ value = " + num(s.value) + ", start = " + num(s.start) + " }";
+  });
   o << "]\nsinusoids = [";
-  for (std::size_t k = 0; k < p.sinusoids.size(); ++k)
-    o << (k ? ", " : "") << "{ amplitude = " << num(p.sinusoids[k].amplitude)
-      << ", angular_frequency = " << num(p.sinusoids[k].angular_frequency)
-      << ", phase = " << num(p.sinusoids[k].phase) << " }";
+  o << base::joined(p.sinusoids, ", ", [](const auto& s) {
+    return "{ amplitude = " + num(s.amplitude) +
+           ", angular_frequency = " + num(s.angular_frequency) + ", phase = " + num(s.phase) + " }";
+  });
   o << "]\n";
 }
 
 void writeReportSettings(std::ostream& o, const ReportSettings& r) {
   o << "\n[report]\n";
   if (r.figures_for) {
-    o << "figures_for = [";
-    for (std::size_t k = 0; k < r.figures_for->size(); ++k)
-      o << (k ? ", " : "") << quoted((*r.figures_for)[k]);
-    o << "]\n";
+    o << "figures_for = [" << base::joined(*r.figures_for, ", ", quoted) << "]\n";
   }
   if (r.view == "angles")
     o << "view = " << list(std::vector<double>{r.view_azimuth_deg, r.view_elevation_deg})
@@ -191,10 +187,8 @@ void writeReportSettings(std::ostream& o, const ReportSettings& r) {
 void writeSweepSettings(std::ostream& o, const std::optional<SweepSettings>& s) {
   if (!s) return;
   o << "\n[sweep]\nruns = " << s->runs << "\nspread = " << num(s->spread) << "\nseed = " << s->seed
-    << "\nparameters = [";
-  for (std::size_t k = 0; k < s->parameters.size(); ++k)
-    o << (k ? ", " : "") << quoted(s->parameters[k]);
-  o << "]\ndistribution = " << quoted(s->distribution) << "\n";
+    << "\nparameters = [" << base::joined(s->parameters, ", ", quoted)
+    << "]\ndistribution = " << quoted(s->distribution) << "\n";
 }
 
 }  // namespace
@@ -207,10 +201,7 @@ std::string resolvedScenarioToml(const Scenario& sc) {
   o << "plant = " << (sc.plant == plant::PlantKind::Dem ? "\"dem\"" : "\"free-floating\"") << "\n";
   o << "duration = " << num(sc.run.duration) << "  # s\n";
   o << "output_interval = " << num(sc.run.output_interval) << "  # s\n";
-  o << "controllers = [";
-  for (std::size_t k = 0; k < sc.controllers.size(); ++k)
-    o << (k ? ", " : "") << quoted(sc.controllers[k]);
-  o << "]\n";
+  o << "controllers = [" << base::joined(sc.controllers, ", ", quoted) << "]\n";
 
   const sim::IntegratorSettings& is = sc.run.integrator;
   o << "\n[integrator]\nmethod = " << quoted(sim::toString(is.method))

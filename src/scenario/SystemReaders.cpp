@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "base/JoinedText.h"
 #include "model/RigidInertia.h"
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioLimits.h"
@@ -100,9 +101,9 @@ model::ManipulatorParameters readUrdf(const LocatedTable& sys,
             ? embeddedRobot(shipped.stem().string())
             : nullptr;
     if (!robot) {
-      std::string names;
-      for (const auto& r : embeddedRobots())
-        names += (names.empty() ? "" : ", ") + ("../robots/" + r.name + ".urdf");
+      const std::string names = base::joined(embeddedRobots(), ", ", [](const EmbeddedRobot& r) {
+        return "../robots/" + r.name + ".urdf";
+      });
       sys.fail("urdf", "an embedded scenario names a shipped robot (" + names +
                            ") or an absolute path (got \"" + given + "\")");
     }

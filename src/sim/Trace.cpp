@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "base/JoinedText.h"
+
 namespace spacearm::sim {
 
 Trace::Trace(std::vector<std::string> columns)
@@ -74,19 +76,12 @@ double gridPoint(double origin, double step, long k) {
 }
 
 std::string Trace::toCsv() const {
-  std::string out;
-  for (std::size_t i = 0; i < columns_.size(); ++i) {
-    if (i) out += ',';
-    out += columns_[i];
-  }
-  out += '\n';
-  for (std::size_t r = 0; r < rowCount(); ++r) {
-    for (std::size_t i = 0; i < columns_.size(); ++i) {
-      if (i) out += ',';
-      out += formatNumber(data_[i][r]);
-    }
-    out += '\n';
-  }
+  std::string out = base::joined(columns_, ",") + "\n";
+  for (std::size_t r = 0; r < rowCount(); ++r)
+    out +=
+        base::joined(data_, ",",
+                     [r](const std::vector<double>& column) { return formatNumber(column[r]); }) +
+        "\n";
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "base/JoinedText.h"
 #include "scenario/ScenarioRun.h"
 #include "sim/MetricCatalog.h"
 #include "sim/Trace.h"
@@ -19,9 +20,7 @@ bool perJoint(const std::string& key) {
 }
 
 std::string keyList() {
-  std::string out;
-  for (const auto& k : tunableMetrics()) out += (out.empty() ? "" : ", ") + k;
-  return out;
+  return base::joined(tunableMetrics(), ", ");
 }
 
 }  // namespace
