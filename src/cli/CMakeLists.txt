@@ -1,6 +1,6 @@
 # cli/: the spacearm executable and its subcommands.
 # The output folder's staging, on its own so that its tests can drive it directly.
-add_library(spacearm_output OutputManifest.cpp OutputStaging.cpp)
+add_library(spacearm_output OutputManifest.cpp OutputStaging.cpp StagingStamp.cpp)
 target_include_directories(spacearm_output PUBLIC ${SPACEARM_SOURCE_DIR}/src)
 target_link_libraries(spacearm_output PRIVATE spacearm_base spacearm_warnings)
 

@@ -3,7 +3,6 @@
 #include "cli/OutputStaging.h"
 
 #include <fcntl.h>
-#include <signal.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -13,13 +12,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include "base/CheckedWrite.h"
 #include "base/InputFile.h"
+#include "base/JoinedText.h"
 #include "base/QuotedText.h"
+#include "cli/StagingStamp.h"
 
 namespace spacearm::cli {
 
@@ -28,10 +28,12 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kStagingInfix = ".spacearm-staging-";
-// Inside a staging folder: who made it (the pid and its start time, so a reused pid is seen).
-constexpr const char* kStamp = ".spacearm-staging";
 // Inside the target, while an entry-by-entry commit is under way: which staging it installs.
 constexpr const char* kJournal = ".spacearm-journal";
+// The journal while it is written, renamed to kJournal once whole.
+constexpr const char* kJournalTemporary = ".spacearm-journal.tmp";
+// The first line of a journal.
+constexpr const char* kJournalHeader = "spacearm journal 1";
 // Far above any manifest or journal spacearm writes (a report's is some 100 KiB).
 constexpr std::size_t kMarkerCap = std::size_t{16} << 20;
 
@@ -41,9 +43,10 @@ bool contains(const std::vector<std::string>& v, const std::string& x) {
 
 // "NAME" and "NAME, NAME and 3 more": for messages.
 std::string someOf(const std::vector<std::string>& names) {
-  std::string out;
-  for (std::size_t i = 0; i < names.size() && i < 3; ++i)
-    out += (i ? ", '" : "'") + base::terminalSafe(names[i]) + "'";
+  const std::vector<std::string> first(names.begin(),
+                                       names.begin() + std::min<std::size_t>(names.size(), 3));
+  std::string out = base::joined(
+      first, ", ", [](const std::string& n) { return "'" + base::terminalSafe(n) + "'"; });
   if (names.size() > 3) out += " and " + std::to_string(names.size() - 3) + " more";
   return out;
 }
@@ -68,58 +71,6 @@ bool isFolderNoFollow(const fs::path& p) {
   bool exists = false;
   const struct stat st = lstatOr(p, exists);
   return exists && S_ISDIR(st.st_mode);
-}
-
-// The start time of a process in clock ticks since boot (field 22 of /proc/PID/stat), or "".
-std::string processStartTime(long pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
-  std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::size_t close = all.rfind(')');
-  if (close == std::string::npos) return "";
-  std::istringstream fields(all.substr(close + 2));
-  std::string f;
-  for (int i = 3; i <= 22 && (fields >> f); ++i) {
-  }
-  return f;
-}
-
-std::string stampText(long pid) {
-  return "spacearm staging 1\npid " + std::to_string(pid) + " start " + processStartTime(pid) +
-         "\n";
-}
-
-// The pid in a staging folder's name ("<prefix><pid>" or "<prefix><pid>-old"), or 0.
-long stagingPid(const std::string& name, const std::string& prefix) {
-  if (name.compare(0, prefix.size(), prefix) != 0) return 0;
-  std::string rest = name.substr(prefix.size());
-  if (rest.size() > 4 && rest.compare(rest.size() - 4, 4, "-old") == 0)
-    rest.resize(rest.size() - 4);
-  if (rest.empty() || rest.size() > 10 ||
-      !std::all_of(rest.begin(), rest.end(), [](char c) { return c >= '0' && c <= '9'; }))
-    return 0;
-  return std::strtol(rest.c_str(), nullptr, 10);
-}
-
-// The stamp of a staging folder of a process that is gone: true only when the stamp is ours,
-// names the pid of the folder's name, and that pid is dead or now another process.
-bool provenStaleStaging(const fs::path& dir, long pid) {
-  std::string text;
-  try {
-    text = base::readInputFile(dir / kStamp, 4096);
-  } catch (const std::exception&) {
-    return false;
-  }
-  std::istringstream in(text);
-  std::string header, pid_word, start_word, start;
-  long stamped = 0;
-  std::getline(in, header);
-  if (header != "spacearm staging 1" || !(in >> pid_word >> stamped >> start_word) ||
-      pid_word != "pid" || start_word != "start" || stamped != pid)
-    return false;
-  in >> start;
-  if (pid == ::getpid()) return false;
-  const bool alive = ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
-  return !alive || processStartTime(pid) != start;
 }
 
 // A manifest file of ours, or nullopt when there is none; throws OutputError when the file is
@@ -225,8 +176,7 @@ void removeStale(const fs::path& dir, const std::string& prefix, const fs::path&
     if (pid <= 0 || !isFolderNoFollow(p)) continue;
     if (provenStaleStaging(p, pid))
       removeTree(p, "the stale staging folder");
-    else if (pid != ::getpid() && !(::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM) &&
-             existsNoFollow(p / kOutputMarker))
+    else if (!ownerAlive(pid) && existsNoFollow(p / kOutputMarker))
       removeOldOutput(p, target);
   }
 }
@@ -237,7 +187,7 @@ struct Journal {
 };
 
 std::string journalText(const Journal& j) {
-  std::string out = "spacearm journal 1\nstaging " + j.staging + "\n";
+  std::string out = std::string(kJournalHeader) + "\nstaging " + j.staging + "\n";
   for (const auto& r : j.removals) out += "remove " + r + "\n";
   return out;
 }
@@ -254,7 +204,8 @@ Journal parseJournal(const std::string& text, const fs::path& file) {
   while (std::getline(in, line)) {
     ++n;
     if (n == 1) {
-      if (line != "spacearm journal 1") bad("the first line is not \"spacearm journal 1\"");
+      if (line != kJournalHeader)
+        bad("the first line is not \"" + std::string(kJournalHeader) + "\"");
       continue;
     }
     const std::size_t space = line.find(' ');
@@ -323,6 +274,81 @@ void rollForward(const fs::path& target, const Journal& j) {
     throw std::runtime_error("cannot remove " + (target / kJournal).string() + ": " +
                              std::strerror(errno));
   if (existsNoFollow(staging)) removeTree(staging, "the earlier output, kept at");
+}
+
+// The names in `target`, sorted.
+std::vector<std::string> sortedEntries(const fs::path& target, const std::string& shown) {
+  std::error_code ec;
+  std::vector<std::string> names;
+  for (fs::directory_iterator it(target, ec), end; !ec && it != end; it.increment(ec))
+    names.push_back(it->path().filename().string());
+  if (ec)
+    throw OutputError("--out " + shown + ": cannot list " + target.string() + ": " + ec.message());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// What a kill left of a commit's own bookkeeping, removed when it is that: a stamp in the new
+// output (whole-folder commit), a journal's temporary (entry by entry).
+bool removedBookkeeping(const fs::path& target, const std::string& n) {
+  if (n != kStamp && n != kJournalTemporary) return false;
+  std::string text;
+  try {
+    text = base::readInputFile(target / n, 4096);
+  } catch (const std::exception&) {
+    return false;
+  }
+  if (!headedBy(text, n == kStamp ? kStampHeader : kJournalHeader)) return false;
+  ::unlink((target / n).c_str());
+  return true;
+}
+
+// Refuses an output whose entry would replace one of the user's (`changed`: those that were
+// spacearm's, and why they are no longer), with or without --force.
+void refuseReplacingTheUsers(const std::string& shown, const std::vector<std::string>& entries,
+                             const std::vector<std::string>& users,
+                             const std::vector<std::pair<std::string, std::string>>& changed) {
+  for (const auto& e : entries) {
+    if (!contains(users, e)) continue;
+    std::string detail = "was not written by spacearm";
+    for (const auto& [n, why] : changed)
+      if (n == e) detail = "is no longer what spacearm wrote (" + why + ")";
+    throw OutputError("--out " + shown + ": '" + base::terminalSafe(e) + "' there " + detail +
+                      ", and the output has an entry of that name; refusing to replace it, with " +
+                      "or without --force (move it away, choose another --out, or rename the " +
+                      "case)");
+  }
+}
+
+// Refuses an output that would replace one of spacearm's entries holding an input of the
+// command's.
+void refuseReplacingInputs(const std::string& shown, const fs::path& target,
+                           const std::vector<std::string>& ours,
+                           const std::vector<fs::path>& inputs) {
+  std::error_code ec;
+  for (const fs::path& in : inputs) {
+    if (in.empty()) continue;
+    const fs::path abs = fs::weakly_canonical(fs::absolute(in), ec);
+    if (ec || !insideOf(abs, target) || abs == target) continue;
+    const std::string top = abs.lexically_relative(target).begin()->string();
+    if (contains(ours, top))
+      throw OutputError("--out " + shown + ": holds " + base::terminalSafe(in.string()) +
+                        ", one of this command's inputs, in spacearm's '" + top +
+                        "', which this run would replace; choose another --out");
+  }
+}
+
+// Whether `target` can be exchanged whole: it is no mount point, and does not hold the working
+// folder of this process (nor that of the shell that started it).
+bool exchangeableFolder(const fs::path& target) {
+  struct stat st_target {
+  }, st_parent{};
+  const bool mount = ::stat(target.c_str(), &st_target) == 0 &&
+                     ::stat(target.parent_path().c_str(), &st_parent) == 0 &&
+                     st_target.st_dev != st_parent.st_dev;
+  std::error_code ec;
+  const fs::path cwd = fs::weakly_canonical(fs::current_path(ec), ec);
+  return !mount && !insideOf(cwd, target);
 }
 
 }  // namespace
@@ -457,32 +483,13 @@ void OutputStaging::classifyEntries(const std::string& shown,
   if (marker) previous_ = *marker;
   std::vector<std::string> users, user_folders;
   std::vector<std::pair<std::string, std::string>> changed;  // ours once, changed since
-  std::error_code ec;
-  std::vector<std::string> names;
-  for (fs::directory_iterator it(target_, ec), end; !ec && it != end; it.increment(ec))
-    names.push_back(it->path().filename().string());
-  if (ec)
-    throw OutputError("--out " + shown + ": cannot list " + target_.string() + ": " + ec.message());
-  std::sort(names.begin(), names.end());
-  for (const std::string& n : names) {
+  for (const std::string& n : sortedEntries(target_, shown)) {
     if (n == kOutputMarker) continue;
     // A killed run's staging folder, provably spacearm's: removed once the checks pass.
     if (const long pid = stagingPid(n, kStagingInfix);
         pid > 0 && provenStaleStaging(target_ / n, pid))
       continue;
-    // What a kill left of a commit's own bookkeeping: a stamp in the new output (whole-folder
-    // commit), a journal's temporary (entry by entry).
-    if (n == kStamp || n == ".spacearm-journal.tmp") {
-      std::string text;
-      try {
-        text = base::readInputFile(target_ / n, 4096);
-      } catch (const std::exception&) {
-      }
-      if (text.rfind(n == kStamp ? "spacearm staging 1\n" : "spacearm journal 1\n", 0) == 0) {
-        ::unlink((target_ / n).c_str());
-        continue;
-      }
-    }
+    if (removedBookkeeping(target_, n)) continue;
     std::string why;
     if (previous_.lists(n) && entryIsAsWritten(target_, n, previous_, &why, &memo_)) {
       ours_.push_back(n);
@@ -499,40 +506,16 @@ void OutputStaging::classifyEntries(const std::string& shown,
     throw OutputError("--out " + shown + ": the folder holds files spacearm did not " + "write (" +
                       someOf(users) + "); choose a new or empty folder, or pass " +
                       "--force to write beside them (they are then left as they are)");
-  for (const auto& e : entries) {
-    if (!contains(users, e)) continue;
-    std::string detail = "was not written by spacearm";
-    for (const auto& [n, why] : changed)
-      if (n == e) detail = "is no longer what spacearm wrote (" + why + ")";
-    throw OutputError("--out " + shown + ": '" + base::terminalSafe(e) + "' there " + detail +
-                      ", and the output has an entry of that name; refusing to replace it, with " +
-                      "or without --force (move it away, choose another --out, or rename the " +
-                      "case)");
-  }
+  refuseReplacingTheUsers(shown, entries, users, changed);
   for (const auto& n : ours_)
     if (const auto ro = readOnlyItem(target_, n))
       throw OutputError("--out " + shown + ": '" + base::terminalSafe(*ro) +
                         "' there is read-only (no write permission for anyone); spacearm leaves " +
                         "it as it is (chmod -R u+w it to let spacearm replace it)");
-  for (const fs::path& in : inputs) {
-    if (in.empty()) continue;
-    const fs::path abs = fs::weakly_canonical(fs::absolute(in), ec);
-    if (ec || !insideOf(abs, target_) || abs == target_) continue;
-    const std::string top = abs.lexically_relative(target_).begin()->string();
-    if (contains(ours_, top))
-      throw OutputError("--out " + shown + ": holds " + base::terminalSafe(in.string()) +
-                        ", one of this command's inputs, in spacearm's '" + top +
-                        "', which this run would replace; choose another --out");
-  }
+  refuseReplacingInputs(shown, target_, ours_, inputs);
   // Entry by entry where a whole-folder exchange would move what is not ours: folders of the
   // user's, the working folder of this process (and of the shell that started it), a mount.
-  struct stat st_target {
-  }, st_parent{};
-  const bool mount = ::stat(target_.c_str(), &st_target) == 0 &&
-                     ::stat(target_.parent_path().c_str(), &st_parent) == 0 &&
-                     st_target.st_dev != st_parent.st_dev;
-  const fs::path cwd = fs::weakly_canonical(fs::current_path(ec), ec);
-  whole_ = user_folders.empty() && !mount && !insideOf(cwd, target_);
+  whole_ = user_folders.empty() && exchangeableFolder(target_);
 }
 
 OutputStaging::~OutputStaging() {
@@ -600,7 +583,7 @@ void OutputStaging::commitEntries() {
   j.staging = staging_.filename().string();
   for (const auto& n : ours_)
     if (!fresh.lists(n)) j.removals.push_back(n);
-  const fs::path journal = target_ / kJournal, tmp = target_ / ".spacearm-journal.tmp";
+  const fs::path journal = target_ / kJournal, tmp = target_ / kJournalTemporary;
   base::writeWholeFile(tmp, journalText(j), base::Durability::kSynced, journal);
   renameOrThrow(tmp, journal);
   base::syncFolder(target_);
