@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "base/JoinedText.h"
 #include "base/QuotedText.h"
 #include "cli/Commands.h"
 #include "cli/CommonOptions.h"
@@ -97,37 +98,39 @@ bool perJoint(const std::string& key) {
 
 // "joint 2" or "joints 2, 3": the joints a per-joint metric counts over.
 std::string jointList(const std::vector<bool>& counted) {
-  std::string list;
-  int count = 0;
+  std::vector<std::size_t> joints;
   for (std::size_t k = 0; k < counted.size(); ++k)
-    if (counted[k]) list += (count++ ? ", " : "") + std::to_string(k + 2);
-  return (count == 1 ? "joint " : "joints ") + list;
+    if (counted[k]) joints.push_back(k + 2);
+  return (joints.size() == 1 ? "joint " : "joints ") +
+         base::joined(joints, ", ", [](std::size_t j) { return std::to_string(j); });
 }
 
 // "KPN = 0.5, KDN = 0.5, alpha = 2: iae = 1.2 rad s, peak_torque = 8 N m" (every number in
 // its shortest form that reads back exactly).
 std::string pointLine(const std::vector<double>& x, const std::optional<sim::RunMetrics>& m,
                       const TuneCriteria& c) {
-  std::string line;
+  std::vector<std::string> gains;
   for (int k = 0; k < 3; ++k)
-    line += std::string(k ? ", " : "") + kGainNames[k] + " = " + sim::formatNumber(x[k]);
-  if (!m) return line + ": the run failed";
+    gains.push_back(std::string(kGainNames[k]) + " = " + sim::formatNumber(x[k]));
+  const std::string point = base::joined(gains, ", ");
+  if (!m) return point + ": the run failed";
   const std::optional<double> f = objectiveValue(*m, c.objective, c.objective_joints);
-  line += ": " + c.objective + " = " + (f ? sim::formatNumber(*f) + unitOf(c.objective) : "none");
+  std::vector<std::string> values = {c.objective + " = " +
+                                     (f ? sim::formatNumber(*f) + unitOf(c.objective) : "none")};
   for (std::size_t i = 0; i < c.limits.size(); ++i) {
     const MetricLimit& l = c.limits[i];
     const std::optional<double> v = limitedValue(*m, l, c.limit_joints[i]);
-    line += ", " + l.key + " = " + (v ? sim::formatNumber(*v) + unitOf(l.key) : "none") + " (" +
-            (!v                        ? "violated"
-             : limitExcess(*v, l) <= 0 ? "holds"
-                                       : "violated") +
-            ")";
+    values.push_back(l.key + " = " + (v ? sim::formatNumber(*v) + unitOf(l.key) : "none") + " (" +
+                     (!v                        ? "violated"
+                      : limitExcess(*v, l) <= 0 ? "holds"
+                                                : "violated") +
+                     ")");
   }
-  return line;
+  return point + ": " + base::joined(values, ", ");
 }
 
-int tuneGains(const TuneOptions& o) {
-  // Everything is checked before the first run.
+// The tuner's settings from the options, each one checked.
+tune::FixedGainTuning tuningOf(const TuneOptions& o) {
   tune::FixedGainTuning t;
   t.controller = o.controller;
   t.objective = o.objective;
@@ -153,34 +156,31 @@ int tuneGains(const TuneOptions& o) {
     throw std::invalid_argument("--controller: '" + o.controller +
                                 "' has no fixed gains to tune (tune takes smpid or pid)");
   tune::checkTunableMetric(o.objective, "--objective");
-  const scenario::Scenario sc = scenarioByWord(o.scenario);
-  tune::checkedCriteria(sc, t);
-  const std::filesystem::path file =
-      outputFile(o.out, "tuned-" + sc.name + "-" + o.controller + ".toml");
+  return t;
+}
 
-  ProgressLine progress;
-  const std::string label = sc.name + " / " + o.controller;
-  const tune::FixedGainOutcome out = tune::tuneFixedGains(sc, t, [&](int made) {
-    progress(label,
-             "evaluation " + std::to_string(made) + " of at most " + std::to_string(o.evaluations));
-  });
-  progress.done();
+// "peak_torque<=8 (the worst of joints 2, 3), ...": the limits as the search counts them.
+std::string limitsText(const TuneCriteria& c) {
+  std::vector<std::string> limits;
+  for (std::size_t i = 0; i < c.limits.size(); ++i)
+    limits.push_back(
+        c.limits[i].text() +
+        (perJoint(c.limits[i].key) ? " (the worst of " + jointList(c.limit_joints[i]) + ")" : ""));
+  return base::joined(limits, ", ");
+}
+
+// What the search judged and found: its criteria, its horizon where not the scenario's, the
+// centre of the ranges, the scenario's own gains, the tuned ones and the evaluations made.
+std::string outcomeText(const TuneOptions& o, const std::string& label,
+                        const scenario::Scenario& sc, const tune::FixedGainOutcome& out) {
   const tune::TuneResult& r = out.search;
   const TuneCriteria& c = out.criteria;
-  const std::vector<MetricLimit>& limits = c.limits;
   const std::vector<double>& centre = out.centre;
   const std::vector<double>& own = out.own;
-
   std::ostringstream text;
   text << label << ": objective " << o.objective
        << (perJoint(o.objective) ? " (summed over " + jointList(c.objective_joints) + ")" : "");
-  if (!limits.empty()) {
-    text << ", limits ";
-    for (std::size_t i = 0; i < limits.size(); ++i)
-      text << (i ? ", " : "") << limits[i].text()
-           << (perJoint(limits[i].key) ? " (the worst of " + jointList(c.limit_joints[i]) + ")"
-                                       : "");
-  }
+  if (!c.limits.empty()) text << ", limits " << limitsText(c);
   if (out.judged.run.duration != sc.run.duration ||
       out.judged.run.integrator.accuracy != sc.run.integrator.accuracy ||
       out.judged.run.integrator.method != sc.run.integrator.method ||
@@ -195,28 +195,52 @@ int tuneGains(const TuneOptions& o) {
   text << "  evaluations: " << r.evaluations << " (" << r.global_evaluations << " global, "
        << r.polish_evaluations << " polish), " << r.failed_evaluations
        << " failed or undefined; seed " << o.seed << "\n";
-  if (!r.feasible) {
-    std::cout << text.str();
-    std::cerr << "spacearm: tune: no point within the limits in " << r.evaluations
+  return text.str();
+}
+
+// The tuned scenario's description: the command that tuned it, as one could paste it (each
+// value one shell word), then the scenario's own description.
+std::string tunedDescription(const TuneOptions& o, const scenario::Scenario& sc,
+                             const std::vector<MetricLimit>& limits) {
+  auto word = [](const std::string& v) { return " " + base::shellQuoted(v); };
+  std::string limits_text;
+  for (const auto& l : limits) limits_text += " --limit" + word(l.text());
+  return "The gains of spacearm tune" + word(sc.name) + " --controller" + word(o.controller) +
+         " --objective" + word(o.objective) + limits_text +
+         (o.alpha_range.empty() ? "" : " --alpha-range" + word(o.alpha_range)) + horizonOptions(o) +
+         " --evaluations " + std::to_string(o.evaluations) +
+         (o.polish_share != 0.25 ? " --polish-share " + sim::formatNumber(o.polish_share) : "") +
+         " --seed " + std::to_string(o.seed) +
+         (sc.description.empty() ? "" : ". " + sc.description);
+}
+
+int tuneGains(const TuneOptions& o) {
+  // Everything is checked before the first run.
+  const tune::FixedGainTuning t = tuningOf(o);
+  const scenario::Scenario sc = scenarioByWord(o.scenario);
+  tune::checkedCriteria(sc, t);
+  const std::filesystem::path file =
+      outputFile(o.out, "tuned-" + sc.name + "-" + o.controller + ".toml");
+
+  ProgressLine progress;
+  const std::string label = sc.name + " / " + o.controller;
+  const tune::FixedGainOutcome out = tune::tuneFixedGains(sc, t, [&](int made) {
+    progress(label,
+             "evaluation " + std::to_string(made) + " of at most " + std::to_string(o.evaluations));
+  });
+  progress.done();
+  const std::string text = outcomeText(o, label, sc, out);
+  if (!out.search.feasible) {
+    std::cout << text;
+    std::cerr << "spacearm: tune: no point within the limits in " << out.search.evaluations
               << " evaluations (the tuned line is the least violating); nothing written\n";
     return 1;
   }
   scenario::Scenario tuned = out.tuned;
   tuned.run.max_wall_seconds = o.max_wall;
-  // The command as one could paste it: each value one shell word.
-  auto word = [](const std::string& v) { return " " + base::shellQuoted(v); };
-  std::string limits_text;
-  for (const auto& l : limits) limits_text += " --limit" + word(l.text());
-  tuned.description =
-      "The gains of spacearm tune" + word(sc.name) + " --controller" + word(o.controller) +
-      " --objective" + word(o.objective) + limits_text +
-      (o.alpha_range.empty() ? "" : " --alpha-range" + word(o.alpha_range)) + horizonOptions(o) +
-      " --evaluations " + std::to_string(o.evaluations) +
-      (o.polish_share != 0.25 ? " --polish-share " + sim::formatNumber(o.polish_share) : "") +
-      " --seed " + std::to_string(o.seed) + (sc.description.empty() ? "" : ". " + sc.description);
+  tuned.description = tunedDescription(o, sc, out.criteria.limits);
   writeOutputFile(file, scenario::resolvedScenarioToml(tuned));
-  text << "  -> " << file.string() << "\n";
-  std::cout << text.str();
+  std::cout << text << "  -> " << file.string() << "\n";
   return 0;
 }
 
