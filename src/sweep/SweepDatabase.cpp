@@ -11,9 +11,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <numeric>
 #include <set>
 
 #include "base/InputFile.h"
+#include "base/JoinedText.h"
 #include "scenario/SweepSettings.h"
 #include "sim/Trace.h"
 
@@ -24,12 +26,6 @@ namespace {
 // The first and last columns of the runs table; the drawn parameters and the metrics between.
 const std::vector<std::string> kLeading = {"run", "controller", "seed"};
 const std::vector<std::string> kTrailing = {"status", "reason", "steps", "wall_s"};
-
-std::string joined(const std::vector<std::string>& v) {
-  std::string out;
-  for (const auto& s : v) out += (out.empty() ? "" : ",") + s;
-  return out;
-}
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
@@ -143,8 +139,8 @@ void writeSweepDatabase(const std::filesystem::path& path, const SweepData& data
   Statement meta = db.prepare("INSERT INTO meta (key, value) VALUES (?1, ?2)");
   SweepMeta rows = data.meta;
   // The columns between the fixed ones, so that a reader tells the drawn from the measured.
-  rows.emplace_back("draw_columns", joined(data.columns.draws));
-  rows.emplace_back("metric_columns", joined(data.columns.metrics));
+  rows.emplace_back("draw_columns", base::joined(data.columns.draws, ","));
+  rows.emplace_back("metric_columns", base::joined(data.columns.metrics, ","));
   for (const auto& [k, v] : rows) {
     db.bind(meta.get(), 1, k);
     db.bind(meta.get(), 2, v);
@@ -153,9 +149,12 @@ void writeSweepDatabase(const std::filesystem::path& path, const SweepData& data
 
   const std::size_t n =
       kLeading.size() + data.columns.draws.size() + data.columns.metrics.size() + kTrailing.size();
-  std::string insert = "INSERT INTO runs VALUES (";
-  for (std::size_t i = 1; i <= n; ++i) insert += (i > 1 ? ", ?" : "?") + std::to_string(i);
-  Statement run = db.prepare(insert + ")");
+  std::vector<std::size_t> places(n);
+  std::iota(places.begin(), places.end(), 1);
+  const std::string insert =
+      "INSERT INTO runs VALUES (" +
+      base::joined(places, ", ", [](std::size_t i) { return "?" + std::to_string(i); }) + ")";
+  Statement run = db.prepare(insert);
   for (const RunRow& r : data.rows) {
     int i = 1;
     sqlite3_bind_int64(run.get(), i++, r.run);
@@ -399,6 +398,92 @@ void checkMeta(const Reader& db, const SweepMeta& meta, SweepColumns& columns,
   }
 }
 
+// The meta table's rows in the file's order: each key a name, and there once.
+SweepMeta readMetaRows(Reader& db) {
+  SweepMeta meta;
+  Statement s = db.prepare("SELECT key, value FROM meta ORDER BY rowid");
+  if (sqlite3_column_count(s.get()) != 2) db.fail("meta: not the columns key, value");
+  for (std::size_t row = 1; db.step(s.get()); ++row) {
+    if (row > kMaxMetaRows) db.fail("meta: more than " + std::to_string(kMaxMetaRows) + " rows");
+    const Cells c(db, s.get(), "meta: row " + std::to_string(row));
+    std::string key = c.text(0);
+    if (!nameLike(key, "_")) c.fail(0, shown(key) + " is not a key (letters, digits, _)");
+    const Cells named(db, s.get(), "meta: row " + std::to_string(row) + " (" + key + ")");
+    std::string value = named.text(1);
+    for (const auto& [k, v] : meta)
+      if (k == key) c.fail(0, shown(key) + " is there twice");
+    meta.emplace_back(std::move(key), std::move(value));
+  }
+  return meta;
+}
+
+// The columns of `runs`, by name and in order: the leading ones, the draws and the metrics the
+// meta table names, the trailing ones.
+void checkRunColumns(const Reader& db, sqlite3_stmt* st, const SweepColumns& columns) {
+  std::vector<std::string> expected = kLeading;
+  expected.insert(expected.end(), columns.draws.begin(), columns.draws.end());
+  expected.insert(expected.end(), columns.metrics.begin(), columns.metrics.end());
+  expected.insert(expected.end(), kTrailing.begin(), kTrailing.end());
+  const int n = sqlite3_column_count(st);
+  if (n != static_cast<int>(expected.size()))
+    db.fail("runs: " + std::to_string(n) + " columns, the meta table names " +
+            std::to_string(expected.size()));
+  for (int i = 0; i < n; ++i)
+    if (sqlite3_column_name(st, i) != expected[i])
+      db.fail("runs: column " + std::to_string(i + 1) + " is " + shown(sqlite3_column_name(st, i)) +
+              ", expected \"" + expected[i] + "\"");
+}
+
+// What the meta table says the rows of `runs` may hold, and the runs read so far.
+struct RunsRead {
+  const SweepColumns& columns;
+  const std::vector<std::string>& controllers;
+  long runs;
+  std::set<std::pair<std::size_t, long>> seen;  // (controller, run)
+};
+
+// Row `row` of `runs`, each cell checked; a (controller, run) pair read before is an error.
+RunRow readRunRow(const Reader& db, sqlite3_stmt* st, std::size_t row, RunsRead& read) {
+  Cells c(db, st, "runs: row " + std::to_string(row));
+  RunRow r;
+  int i = 0;
+  const long long run = c.integer(i);
+  if (run < 0 || run >= read.runs)
+    c.fail(i, std::to_string(run) + " is not a run of 0 to " + std::to_string(read.runs - 1));
+  r.run = static_cast<long>(run);
+  ++i;
+  r.controller = c.text(i);
+  const auto which = std::find(read.controllers.begin(), read.controllers.end(), r.controller);
+  if (which == read.controllers.end())
+    c.fail(i, shown(r.controller) + " is not one of the meta's controllers");
+  ++i;
+  c = Cells(db, st,
+            "runs: row " + std::to_string(row) + " (run " + std::to_string(run) + " of " +
+                r.controller + ")");
+  if (!read.seen.insert({static_cast<std::size_t>(which - read.controllers.begin()), r.run}).second)
+    db.fail("runs: row " + std::to_string(row) + ": run " + std::to_string(run) + " of " +
+            r.controller + " is there twice");
+  const std::string seed = c.text(i);
+  if (seed.size() != 16 || seed.find_first_not_of("0123456789abcdef") != std::string::npos)
+    c.fail(i, shown(seed) + " is not 16 hexadecimal digits");
+  r.seed = std::strtoull(seed.c_str(), nullptr, 16);
+  ++i;
+  for (std::size_t k = 0; k < read.columns.draws.size(); ++k) r.draws.push_back(c.finite(i++));
+  for (std::size_t k = 0; k < read.columns.metrics.size(); ++k) r.metrics.push_back(c.number(i++));
+  const std::string status = c.text(i);
+  if (status != "ok" && status != "failed") c.fail(i, shown(status) + " is not ok or failed");
+  r.ok = status == "ok";
+  ++i;
+  r.reason = c.text(i++);
+  const long long steps = c.integer(i);
+  if (steps < 0) c.fail(i, std::to_string(steps) + ", expected a count >= 0");
+  r.steps = static_cast<long>(steps);
+  ++i;
+  r.wall_s = c.finite(i);
+  if (r.wall_s < 0) c.fail(i, sim::formatNumber(r.wall_s) + ", expected a time >= 0");
+  return r;
+}
+
 }  // namespace
 
 SweepData readSweepDatabase(const std::filesystem::path& path) {
@@ -406,21 +491,7 @@ SweepData readSweepDatabase(const std::filesystem::path& path) {
   db.requireTable("meta");
   db.requireTable("runs");
   SweepData data;
-  {
-    Statement s = db.prepare("SELECT key, value FROM meta ORDER BY rowid");
-    if (sqlite3_column_count(s.get()) != 2) db.fail("meta: not the columns key, value");
-    for (std::size_t row = 1; db.step(s.get()); ++row) {
-      if (row > kMaxMetaRows) db.fail("meta: more than " + std::to_string(kMaxMetaRows) + " rows");
-      const Cells c(db, s.get(), "meta: row " + std::to_string(row));
-      std::string key = c.text(0);
-      if (!nameLike(key, "_")) c.fail(0, shown(key) + " is not a key (letters, digits, _)");
-      const Cells named(db, s.get(), "meta: row " + std::to_string(row) + " (" + key + ")");
-      std::string value = named.text(1);
-      for (const auto& [k, v] : data.meta)
-        if (k == key) c.fail(0, shown(key) + " is there twice");
-      data.meta.emplace_back(std::move(key), std::move(value));
-    }
-  }
+  data.meta = readMetaRows(db);
   std::vector<std::string> controllers;
   long runs = 0;
   checkMeta(db, data.meta, data.columns, controllers, runs);
@@ -429,64 +500,13 @@ SweepData readSweepDatabase(const std::filesystem::path& path) {
                                    return e.first == "draw_columns" || e.first == "metric_columns";
                                  }),
                   data.meta.end());
-
-  std::vector<std::string> expected = kLeading;
-  expected.insert(expected.end(), data.columns.draws.begin(), data.columns.draws.end());
-  expected.insert(expected.end(), data.columns.metrics.begin(), data.columns.metrics.end());
-  expected.insert(expected.end(), kTrailing.begin(), kTrailing.end());
   // No ORDER BY: rows are checked as they come (a bound on them holds before any sort), and
   // sorted here.
   Statement s = db.prepare("SELECT * FROM runs");
-  const int n = sqlite3_column_count(s.get());
-  if (n != static_cast<int>(expected.size()))
-    db.fail("runs: " + std::to_string(n) + " columns, the meta table names " +
-            std::to_string(expected.size()));
-  for (int i = 0; i < n; ++i)
-    if (sqlite3_column_name(s.get(), i) != expected[i])
-      db.fail("runs: column " + std::to_string(i + 1) + " is " +
-              shown(sqlite3_column_name(s.get(), i)) + ", expected \"" + expected[i] + "\"");
-  std::set<std::pair<std::size_t, long>> seen;
-  for (std::size_t row = 1; db.step(s.get()); ++row) {
-    Cells c(db, s.get(), "runs: row " + std::to_string(row));
-    RunRow r;
-    int i = 0;
-    const long long run = c.integer(i);
-    if (run < 0 || run >= runs)
-      c.fail(i, std::to_string(run) + " is not a run of 0 to " + std::to_string(runs - 1));
-    r.run = static_cast<long>(run);
-    ++i;
-    r.controller = c.text(i);
-    const auto which = std::find(controllers.begin(), controllers.end(), r.controller);
-    if (which == controllers.end())
-      c.fail(i, shown(r.controller) + " is not one of the meta's controllers");
-    ++i;
-    c = Cells(db, s.get(),
-              "runs: row " + std::to_string(row) + " (run " + std::to_string(run) + " of " +
-                  r.controller + ")");
-    if (!seen.insert({static_cast<std::size_t>(which - controllers.begin()), r.run}).second)
-      db.fail("runs: row " + std::to_string(row) + ": run " + std::to_string(run) + " of " +
-              r.controller + " is there twice");
-    const std::string seed = c.text(i);
-    if (seed.size() != 16 || seed.find_first_not_of("0123456789abcdef") != std::string::npos)
-      c.fail(i, shown(seed) + " is not 16 hexadecimal digits");
-    r.seed = std::strtoull(seed.c_str(), nullptr, 16);
-    ++i;
-    for (std::size_t k = 0; k < data.columns.draws.size(); ++k) r.draws.push_back(c.finite(i++));
-    for (std::size_t k = 0; k < data.columns.metrics.size(); ++k)
-      r.metrics.push_back(c.number(i++));
-    const std::string status = c.text(i);
-    if (status != "ok" && status != "failed") c.fail(i, shown(status) + " is not ok or failed");
-    r.ok = status == "ok";
-    ++i;
-    r.reason = c.text(i++);
-    const long long steps = c.integer(i);
-    if (steps < 0) c.fail(i, std::to_string(steps) + ", expected a count >= 0");
-    r.steps = static_cast<long>(steps);
-    ++i;
-    r.wall_s = c.finite(i);
-    if (r.wall_s < 0) c.fail(i, sim::formatNumber(r.wall_s) + ", expected a time >= 0");
-    data.rows.push_back(std::move(r));
-  }
+  checkRunColumns(db, s.get(), data.columns);
+  RunsRead read{data.columns, controllers, runs, {}};
+  for (std::size_t row = 1; db.step(s.get()); ++row)
+    data.rows.push_back(readRunRow(db, s.get(), row, read));
   sortRows(data);
   return data;
 }
