@@ -1,6 +1,6 @@
 # base/: what every layer may use and that knows nothing of space manipulators: reading an input
 # file within bounds, writing a file whole (checked, atomic), quoting for the shell, the terminal
-# and spreadsheets, SHA-256, the program's provenance, the job graph, the embedded resources.
+# and spreadsheets, SHA-256, joined lists, the program's provenance, the job graph, the embedded resources.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 # templates/, assets/style.css and assets/fonts/ built into the program.
