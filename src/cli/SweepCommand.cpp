@@ -9,8 +9,8 @@
 #include <thread>
 
 #include "base/FormatVersion.h"
+#include "base/JobGraph.h"
 #include "base/JoinedText.h"
-#include "base/ParallelFor.h"
 #include "cli/Commands.h"
 #include "cli/CommonOptions.h"
 #include "cli/OutputStaging.h"
@@ -199,14 +199,17 @@ int sweepCommand(const SweepOptions& o) {
       o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   ProgressLine progress;
   std::atomic<std::size_t> done{0};
-  base::parallelFor(
-      tasks.size(), jobs, [] { return 0; },
-      [&](std::size_t i, int&) {
-        data.rows[i] =
-            sweep::runSweepRun(sc, s, columns, tasks[i].controller, tasks[i].k, o.max_wall);
-        progress("sweep " + sc.name,
-                 std::to_string(++done) + " of " + std::to_string(tasks.size()) + " runs");
-      });
+  // The runs share nothing a thread must own: no state per thread.
+  struct NoThreadState {};
+  base::JobGraph<NoThreadState> pool;
+  for (std::size_t i = 0; i < tasks.size(); ++i)
+    pool.add(0, [&, i](NoThreadState&) {
+      data.rows[i] =
+          sweep::runSweepRun(sc, s, columns, tasks[i].controller, tasks[i].k, o.max_wall);
+      progress("sweep " + sc.name,
+               std::to_string(++done) + " of " + std::to_string(tasks.size()) + " runs");
+    });
+  pool.run(jobs, [] { return std::make_unique<NoThreadState>(); });
   progress.done();
   sweep::sortRows(data);
   writeSweepOutput(staging, data, whole, csv);

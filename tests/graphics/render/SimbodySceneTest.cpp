@@ -221,7 +221,7 @@ graphics::raster::Image renderReferenceScene() {
 // deliberate change, and then look at it): SPACEARM_UPDATE_RENDER_REFERENCE=1.
 TEST(SimbodyScene, ArmMatchesTheReferenceImage) {
   const std::string ref =
-      std::string(SPACEARM_SOURCE_DIR) + "/tests/report/render/reference/arm_ghost.png";
+      std::string(SPACEARM_SOURCE_DIR) + "/tests/graphics/render/reference/arm_ghost.png";
   const graphics::raster::Image actual = renderReferenceScene();
   const char* update = std::getenv("SPACEARM_UPDATE_RENDER_REFERENCE");
   if (update && std::string(update) == "1") {
