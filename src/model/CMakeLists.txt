@@ -7,4 +7,5 @@ add_library(spacearm_model
   DemDynamics.cpp
   ReducedDynamics.cpp)
 spacearm_layer(spacearm_model)
-target_link_libraries(spacearm_model PUBLIC Eigen3::Eigen PRIVATE spacearm_warnings)
+# Every layer may use base: it reaches them all through model.
+target_link_libraries(spacearm_model PUBLIC spacearm_base Eigen3::Eigen PRIVATE spacearm_warnings)
