@@ -14,6 +14,7 @@
 #include "cli/FileOutput.h"
 #include "cli/Progress.h"
 #include "cli/ScenarioSource.h"
+#include "model/JointNumbering.h"
 #include "scenario/ScenarioRun.h"
 #include "scenario/ScenarioWriter.h"
 #include "sim/MetricCatalog.h"
@@ -100,7 +101,7 @@ std::string jointList(const std::vector<bool>& counted) {
   std::string list;
   int count = 0;
   for (std::size_t k = 0; k < counted.size(); ++k)
-    if (counted[k]) list += (count++ ? ", " : "") + std::to_string(k + 2);
+    if (counted[k]) list += (count++ ? ", " : "") + model::jointLabel(k);
   return (count == 1 ? "joint " : "joints ") + list;
 }
 

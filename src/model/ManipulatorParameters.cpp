@@ -1,6 +1,7 @@
 // Table 4 and the checks that keep a parameter set physical.
 #include "model/ManipulatorParameters.h"
 
+#include "model/JointNumbering.h"
 #include "model/RigidInertia.h"
 
 #include <cmath>
@@ -74,7 +75,7 @@ std::vector<std::string> validate(const ManipulatorParameters& p) {
   for (std::size_t k = 0; k < p.joint_axes.size(); ++k) {
     const double n = p.joint_axes[k].norm();
     if (!std::isfinite(n) || std::abs(n - 1) > 1e-9)
-      problems.push_back("joint " + std::to_string(k + 2) + ": axis must be a unit vector");
+      problems.push_back("joint " + model::jointLabel(k) + ": axis must be a unit vector");
   }
   return problems;
 }

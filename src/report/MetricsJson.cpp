@@ -1,6 +1,7 @@
 // The JSON form of RunMetrics.
 #include "report/MetricsJson.h"
 
+#include "model/JointNumbering.h"
 #include "report/audit/Provenance.h"
 
 namespace spacearm::report {
@@ -20,7 +21,7 @@ nlohmann::json metricsJson(const std::string& case_name, const std::string& cont
   if (m)
     for (std::size_t k = 0; k < m->joints.size(); ++k) {
       const auto& jm = m->joints[k];
-      joints[std::to_string(k + 2)] = {
+      joints[model::jointLabel(k)] = {
           {"iae", jm.iae},
           {"ise", jm.ise},
           {"itae", jm.itae},

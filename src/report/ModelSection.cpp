@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "model/DemParameters.h"
+#include "model/JointNumbering.h"
 #include "report/ScenarioSection.h"
 #include "report/SectionParts.h"
 #include "report/figures/ModelFigures.h"
@@ -82,7 +83,7 @@ std::vector<SystemEvidence> otherSystems(const std::vector<ReportCase>& cases) {
 EvidenceMeasures measureEvidence(const ModelEvidence& m, int arm_links) {
   EvidenceMeasures e;
   std::vector<std::string> q_cols, ee_cols{"ee_x", "ee_y", "ee_z"};
-  for (int k = 0; k < arm_links; ++k) q_cols.push_back("q" + std::to_string(k + 2));
+  for (int k = 0; k < arm_links; ++k) q_cols.push_back("q" + model::jointLabel(k));
   e.max_dq = maxAbsDifference(m.free_floating, m.dem, q_cols);
   e.max_dee = maxAbsDifference(m.free_floating, m.dem, ee_cols);
   e.equivalence_seconds = std::min(span(m.free_floating), span(m.dem));

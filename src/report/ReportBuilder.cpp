@@ -11,6 +11,7 @@
 #include <variant>
 
 #include "model/DemParameters.h"
+#include "model/JointNumbering.h"
 #include "report/MetricsJson.h"
 #include "report/ModelSection.h"
 #include "report/ScenarioSection.h"
@@ -54,7 +55,7 @@ const char* kOpenLoop = "open-loop";
 // The metrics' keys of the active joints, joint 2 first ("2", "3", ..., numbered as the paper).
 std::vector<std::string> jointKeys(std::size_t joints) {
   std::vector<std::string> keys;
-  for (std::size_t k = 0; k < joints; ++k) keys.push_back(std::to_string(k + 2));
+  for (std::size_t k = 0; k < joints; ++k) keys.push_back(model::jointLabel(k));
   return keys;
 }
 

@@ -8,6 +8,7 @@
 #include <variant>
 
 #include "model/DemParameters.h"
+#include "model/JointNumbering.h"
 #include "sim/Trace.h"
 
 namespace spacearm::report {
@@ -160,7 +161,7 @@ json referencesTable(const scenario::Scenario& sc) {
     std::visit(
         [&](const auto& r) {
           using T = std::decay_t<decltype(r)>;
-          const std::string joint = std::to_string(k + 2);
+          const std::string joint = model::jointLabel(k);
           if constexpr (std::is_same_v<T, control::StepReference>)
             rows.push_back(row({joint, "step",
                                 "from " + num(r.initial) + " rad to " + num(r.value) + " rad at " +
@@ -188,7 +189,7 @@ json disturbancesTable(const scenario::Scenario& sc) {
   json rows = json::array();
   for (std::size_t k = 0; k < sc.disturbances.size(); ++k)
     for (const auto& d : sc.disturbances[k])
-      rows.push_back(row({std::to_string(k + 2), num(d.start), num(d.value)}));
+      rows.push_back(row({model::jointLabel(k), num(d.start), num(d.value)}));
   return table("Disturbances (torque steps on the plant)", {"Joint", "From (s)", "Torque (N m)"},
                std::move(rows));
 }
@@ -203,7 +204,7 @@ json torquesTable(const scenario::Scenario& sc) {
     for (const auto& s : p.sinusoids)
       sines += (sines.empty() ? "" : ", ") + num(s.amplitude) + " sin(" + num(s.angular_frequency) +
                " t + " + num(s.phase) + ")";
-    rows.push_back(row({std::to_string(k + 2), num(p.constant), steps, sines}));
+    rows.push_back(row({model::jointLabel(k), num(p.constant), steps, sines}));
   }
   return table("Prescribed torques (N m; t in s)", {"Joint", "Constant", "Steps", "Sinusoids"},
                std::move(rows));

@@ -1,6 +1,7 @@
 // The TOML schema of a scenario file, read field by field with located errors.
 #include "scenario/ScenarioLoader.h"
 
+#include "model/JointNumbering.h"
 #include "model/RigidInertia.h"
 #include "scenario/CaseName.h"
 #include "scenario/EmbeddedScenarios.h"
@@ -814,7 +815,7 @@ std::vector<Entry> readPerJoint(const Table& top, const std::string& key, int n,
   std::vector<bool> seen(n, false);
   for (const Table& t : top.tables(key)) {
     const int k = readJoint(t, n);
-    if (seen[k]) t.fail("joint", "joint " + std::to_string(k + 2) + " is given twice");
+    if (seen[k]) t.fail("joint", "joint " + model::jointLabel(k) + " is given twice");
     seen[k] = true;
     out[k] = read(t);
   }

@@ -9,6 +9,8 @@
 #include <type_traits>
 #include <variant>
 
+#include "model/JointNumbering.h"
+
 namespace spacearm::scenario {
 
 namespace {
@@ -238,13 +240,13 @@ std::string resolvedScenarioToml(const Scenario& sc) {
   const bool closed_loop = sc.controllers.size() > (open_loop ? 1u : 0u);
   if (open_loop)
     for (int k = 0; k < static_cast<int>(sc.torques.size()); ++k)
-      writeTorque(o, k + 2, sc.torques[k]);
+      writeTorque(o, model::jointNumber(k), sc.torques[k]);
   if (closed_loop) {
     for (int k = 0; k < static_cast<int>(sc.references.size()); ++k)
-      writeReference(o, k + 2, sc.references[k]);
+      writeReference(o, model::jointNumber(k), sc.references[k]);
     for (int k = 0; k < static_cast<int>(sc.disturbances.size()); ++k)
       for (const sim::TorqueStep& d : sc.disturbances[k])
-        o << "\n[[disturbance]]\njoint = " << k + 2 << "\nstart = " << num(d.start)
+        o << "\n[[disturbance]]\njoint = " << model::jointNumber(k) << "\nstart = " << num(d.start)
           << "\nvalue = " << num(d.value) << "\n";
     writeControl(o, sc);
     if (sc.estimate) writeBodies(o, "estimate", *sc.estimate);

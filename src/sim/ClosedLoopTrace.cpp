@@ -2,18 +2,19 @@
 #include "sim/ClosedLoopTrace.h"
 
 #include "control/Lyapunov.h"
+#include "model/JointNumbering.h"
 
 namespace spacearm::sim {
 
 std::vector<std::string> closedLoopColumns(int n) {
   std::vector<std::string> c;
   for (const char* prefix : {"qd", "e", "de", "S"})
-    for (int k = 0; k < n; ++k) c.push_back(prefix + std::to_string(k + 2));
+    for (int k = 0; k < n; ++k) c.push_back(prefix + model::jointLabel(k));
   for (const char* name : {"V", "dV", "VM", "dVM"}) c.push_back(name);
   for (int k = 0; k < n; ++k)
-    for (const char* prefix : {"Kp", "Kd", "Ki"}) c.push_back(prefix + std::to_string(k + 2));
+    for (const char* prefix : {"Kp", "Kd", "Ki"}) c.push_back(prefix + model::jointLabel(k));
   for (const char* prefix : {"u", "dist"})
-    for (int k = 0; k < n; ++k) c.push_back(prefix + std::to_string(k + 2));
+    for (int k = 0; k < n; ++k) c.push_back(prefix + model::jointLabel(k));
   return c;
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/JointNumbering.h"
 #include "sim/Metrics.h"
 
 namespace spacearm::sim {
@@ -49,7 +50,7 @@ RunMetrics computeRunMetrics(const Trace& tr, const MetricsContext& cx) {
   std::vector<Series> u(n);
   std::vector<const Series*> S(n);
   for (int k = 0; k < n; ++k) {
-    const std::string j = std::to_string(k + 2);
+    const std::string j = model::jointLabel(k);
     const Series &q = tr.column("q" + j), &e = tr.column("e" + j);
     S[k] = &tr.column("S" + j);
     u[k] = tr.column("u" + j);
@@ -81,7 +82,7 @@ RunMetrics computeRunMetrics(const Trace& tr, const MetricsContext& cx) {
     std::optional<double> worst = 0.0;
     for (int k = 0; k < n && worst; ++k) {
       const auto r =
-          recoveryTime(t, tr.column("e" + std::to_string(k + 2)), *cx.disturbance_onset, 1e-3);
+          recoveryTime(t, tr.column("e" + model::jointLabel(k)), *cx.disturbance_onset, 1e-3);
       worst = r ? std::optional<double>(std::max(*worst, *r)) : std::nullopt;
     }
     m.recovery_time_s = worst;

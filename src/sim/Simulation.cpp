@@ -6,6 +6,8 @@
 #include <cmath>
 #include <memory>
 
+#include "model/JointNumbering.h"
+
 namespace spacearm::sim {
 
 using namespace SimTK;
@@ -89,7 +91,7 @@ struct Recorder {
 std::vector<std::string> traceColumns(int n) {
   std::vector<std::string> c{"t"};
   for (const char* prefix : {"q", "dq", "tau"})
-    for (int k = 0; k < n; ++k) c.push_back(prefix + std::to_string(k + 2));
+    for (int k = 0; k < n; ++k) c.push_back(prefix + model::jointLabel(k));
   for (const char* name : {"base_yaw", "base_qw", "base_qx", "base_qy", "base_qz"})
     c.push_back(name);
   for (const char* v : {"ee", "com", "L"})

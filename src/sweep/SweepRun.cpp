@@ -4,6 +4,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "model/JointNumbering.h"
 #include "scenario/ScenarioRun.h"
 #include "sim/MetricCatalog.h"
 #include "sweep/PlantDraws.h"
@@ -32,7 +33,7 @@ SweepColumns sweepColumns(const scenario::Scenario& sc, const scenario::SweepSet
   for (const auto& e : sim::metricCatalog()) {
     if (e.per_joint)
       for (int j = 0; j < joints; ++j)
-        c.metrics.push_back(std::string(e.key) + "_" + std::to_string(j + 2));
+        c.metrics.push_back(std::string(e.key) + "_" + model::jointLabel(j));
     else
       c.metrics.push_back(e.key);
   }

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <variant>
 
+#include "model/JointNumbering.h"
+
 namespace spacearm::report {
 
 std::vector<AuditedRun> auditedRuns(const std::vector<ReportCase>& cases) {
@@ -40,7 +42,7 @@ std::vector<AuditedRun> auditedRuns(const std::vector<ReportCase>& cases) {
       r.metrics = *run.metrics;
       const sim::Trace& t = run.result.trace;
       for (std::size_t j = 0; j < r.metrics.joints.size(); ++j) {
-        const std::string S = "S" + std::to_string(j + 2);
+        const std::string S = "S" + model::jointLabel(j);
         if (t.indexOf(S) >= 0 && t.rowCount() > 0) r.final_S.push_back(t.column(S).back());
       }
       out.push_back(std::move(r));

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <functional>
 
+#include "model/JointNumbering.h"
+
 namespace spacearm::report {
 
 namespace {
@@ -93,7 +95,7 @@ std::string slidingSurfaceUnderDisturbance(const AuditedRun& r) {
     const double d = r.disturbance[j];
     if (d == 0) continue;
     const double S = r.final_S[j];
-    const std::string joint = std::to_string(j + 2);
+    const std::string joint = model::jointLabel(j);
     if (std::abs(S) <= r.delta)
       return " S" + joint + " ends inside the boundary layer (" + num(S) +
              ", delta = " + num(r.delta) + "): the sliding mode holds under the disturbance.";

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "model/JointNumbering.h"
 #include "report/figures/FigureSlots.h"
 #include "report/plot/TextFormat.h"
 
@@ -14,7 +15,7 @@ namespace {
 
 int jointCount(const sim::Trace& t) {
   int n = 0;
-  while (t.indexOf("q" + std::to_string(n + 2)) >= 0) ++n;
+  while (t.indexOf("q" + model::jointLabel(n)) >= 0) ++n;
   return n;
 }
 
@@ -40,11 +41,11 @@ plot::Figure equivalenceFigure(const sim::Trace& ff, const sim::Trace& dem,
   fig.share_x = true;
   plot::Panel q = timePanel("joint angle difference (the tests' bound: 10 nrad)", "|Δq| (nrad)");
   for (int k = 0; k < jointCount(ff); ++k) {
-    const std::string c = "q" + std::to_string(k + 2);
+    const std::string c = "q" + model::jointLabel(k);
     std::vector<double> d(t.size());
     for (std::size_t i = 0; i < t.size(); ++i)
       d[i] = std::abs(ff.column(c)[i] - dem.column(c)[i]) * 1e9;
-    q.lines.push_back({"|Δq" + plot::subscript(k + 2) + "|", t, d});
+    q.lines.push_back({"|Δq" + plot::subscript(model::jointNumber(k)) + "|", t, d});
   }
   plot::Panel e = timePanel("end-effector distance", "|Δp_E| (nm)");
   std::vector<double> d(t.size());

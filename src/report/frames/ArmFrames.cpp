@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "model/JointNumbering.h"
 #include "plant/Plant.h"
 #include "report/files/AtomicFile.h"
 #include "report/plot/Fonts.h"
@@ -272,7 +273,7 @@ struct ArmFrames::Impl {
     widest.torqueSymbol = torqueSymbol;
     widest.time = -std::max(std::abs(t.front()), std::abs(t.back()));
     for (int k = 0; k < n; ++k) {
-      widest.jointLabels.push_back(std::to_string(k + 2));
+      widest.jointLabels.push_back(model::jointLabel(k));
       double qMax = 0, tauMax = 0;
       for (std::size_t r = 0; r < t.size(); ++r) {
         qMax = std::max(qMax, std::abs(q[r](k)));
@@ -321,7 +322,7 @@ struct ArmFrames::Impl {
     if (opt.caption) {
       render::FrameStatus st;
       st.time = t[row];
-      for (int k = 0; k < n; ++k) st.jointLabels.push_back(std::to_string(k + 2));
+      for (int k = 0; k < n; ++k) st.jointLabels.push_back(model::jointLabel(k));
       st.jointAngles.assign(q[row].data(), q[row].data() + n);
       if (!tau.empty()) st.torques.assign(tau[row].data(), tau[row].data() + n);
       st.torqueSymbol = torqueSymbol;
@@ -450,7 +451,7 @@ TraceColumns ArmFrames::Impl::findColumns(const sim::Trace& trace) const {
   TraceColumns c;
   c.t = requiredColumn(trace, "t");
   c.q = jointColumns(trace, "q", n, true);
-  const std::string extra = "q" + std::to_string(n + 2);
+  const std::string extra = "q" + model::jointLabel(n);
   if (trace.indexOf(extra) >= 0) {
     throw std::invalid_argument("ArmFrames: the trace has a column \"" + extra +
                                 "\" but the model has only " + std::to_string(n) + " arm joints");
