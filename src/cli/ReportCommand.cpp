@@ -153,7 +153,7 @@ int makeReport(const ReportOptions& o) {
   settings.robustness = robustness;
   const report::ReportRunOutcome outcome =
       report::runReport(std::move(cases), staging.dir(), settings);
-  stages.enter("write");
+  stages.enter(report::ReportStage::Write);
   staging.commit();
   stages.stop();
   progress.done();

@@ -332,7 +332,7 @@ struct CaseDraft {
 
 // Writes one case's data, its per-run figures, its comparisons and its resolved scenario.
 CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder, const fs::path& dir,
-                          const plot::Fonts& fonts, const Progress& progress,
+                          const plot::Fonts& fonts, const PartProgress& progress,
                           const ReportParts& parts) {
   CaseOutput out;
   const scenario::Scenario& sc = rc.scenario;
@@ -355,7 +355,7 @@ CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder, const
                                                                   : run.result.trace;
   };
   for (const scenario::ControllerRun& run : rc.runs) {
-    progress(sc.name + " / " + run.controller, "write");
+    progress(sc.name + " / " + run.controller, ReportStage::Write);
     const bool open_loop = run.controller == kOpenLoop;
     const fs::path run_dir = case_dir / run.controller;
     fs::create_directories(run_dir);
@@ -371,7 +371,7 @@ CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder, const
     if (!parts.figures) {
       if (run.result.ok) figure_notes.push_back(kNoFiguresHere);
     } else if (getsFigures(sc, run.controller) && run.result.ok) {
-      progress(sc.name + " / " + run.controller, "plot");
+      progress(sc.name + " / " + run.controller, ReportStage::Plot);
       const RunInfo info = runInfoOf(sc, run.controller);
       if (open_loop) writeOpenLoopFigures(sc, run.result.trace, fonts, case_dir, figures);
       for (RunFigure which : applicableRunFigures(run.controller, drawn(run), info)) {
@@ -424,7 +424,7 @@ CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder, const
           "metrics.json has them as null.";
     case_runs.push_back(case_run);
   }
-  progress(sc.name, "compare");
+  progress(sc.name, ReportStage::Compare);
   nlohmann::json comparison = nlohmann::json::array();
   if (!labeled.empty() && rc.runs.size() > 1 && parts.figures)
     for (const WrittenFigure& w : writeComparisonFigures(
@@ -512,7 +512,7 @@ std::optional<std::string> fullRateDrawingReason(const scenario::Scenario& sc) {
 struct ReportWriter::Impl {
   ReportInput& in;
   const fs::path dir;
-  const Progress progress;
+  const PartProgress progress;
   const Pages pages;
   const std::vector<std::string> folders;
   // What the parts give the index and the summary, each in its own slot.
@@ -523,7 +523,7 @@ struct ReportWriter::Impl {
   nlohmann::json robustness, summary_robustness;         // null without the study
   nlohmann::json comparison;                             // writeComparison's
 
-  Impl(ReportInput& input, fs::path d, Progress p)
+  Impl(ReportInput& input, fs::path d, PartProgress p)
       : in(input),
         dir(std::move(d)),
         progress(std::move(p)),
@@ -534,7 +534,7 @@ struct ReportWriter::Impl {
         summary_systems(input.systems.size()) {}
 };
 
-ReportWriter::ReportWriter(ReportInput& input, fs::path dir, Progress progress)
+ReportWriter::ReportWriter(ReportInput& input, fs::path dir, PartProgress progress)
     : impl_(std::make_unique<Impl>(input, std::move(dir), std::move(progress))) {}
 
 ReportWriter::~ReportWriter() = default;
@@ -542,14 +542,14 @@ ReportWriter::~ReportWriter() = default;
 void ReportWriter::writeModelSection(ThreadResources& thread) {
   Impl& m = *impl_;
   if (!m.in.parts.model_section) return;
-  m.progress("model", "plot");
+  m.progress("model", ReportStage::Plot);
   m.model = modelSection(m.in.model, thread.fonts, m.dir, m.in.parts.figures, m.summary_model);
   letGo(m.in.model);
 }
 
 void ReportWriter::writeFuzzySection(ThreadResources& thread) {
   Impl& m = *impl_;
-  m.progress("fuzzy", "plot");
+  m.progress("fuzzy", ReportStage::Plot);
   static const scenario::Scenario kDefaults;  // no case: the default fuzzy constants
   m.fuzzy = fuzzySection(m.in.cases.empty() ? kDefaults : m.in.cases.front().scenario, thread.fonts,
                          m.dir, m.in.parts.figures);
@@ -559,7 +559,7 @@ void ReportWriter::writeSystemSection(std::size_t system, ThreadResources& threa
   Impl& m = *impl_;
   if (!m.in.parts.model_section) return;
   SystemEvidence& s = m.in.systems.at(system);
-  m.progress(s.cases.front(), "plot");
+  m.progress(s.cases.front(), ReportStage::Plot);
   m.systems[system] =
       systemSection(s, thread.fonts, m.dir, m.in.parts.figures, m.summary_systems[system]);
   letGo(s.evidence);
@@ -568,14 +568,14 @@ void ReportWriter::writeSystemSection(std::size_t system, ThreadResources& threa
 void ReportWriter::writeRobustnessSection(ThreadResources& thread) {
   Impl& m = *impl_;
   if (!m.in.robustness) return;
-  m.progress("robustness", "plot");
+  m.progress("robustness", ReportStage::Plot);
   m.robustness = robustnessSection(*m.in.robustness, m.in.cases, thread.fonts, m.dir,
                                    m.in.parts.figures, m.summary_robustness);
 }
 
 void ReportWriter::writeComparison(ThreadResources& thread) {
   Impl& m = *impl_;
-  m.progress("comparison", "plot");
+  m.progress("comparison", ReportStage::Plot);
   nlohmann::json runs = nlohmann::json::array();
   for (const ReportCase& rc : m.in.cases)
     for (const scenario::ControllerRun& run : rc.runs)
@@ -594,7 +594,7 @@ void ReportWriter::writeCaseFrames(std::size_t c, ThreadResources& thread) {
   Impl& m = *impl_;
   if (!m.in.parts.frames) return;
   const ReportCase& rc = m.in.cases.at(c);
-  m.progress(rc.scenario.name, "render");
+  m.progress(rc.scenario.name, ReportStage::Render);
   m.frames[c] = drawCaseFrames(rc, m.dir / m.folders[c], thread.renderers, m.in.parts.animation);
 }
 
@@ -651,7 +651,7 @@ nlohmann::json ReportWriter::finish() {
   const nlohmann::json notes = pageNotes(in.parts);
   if (!notes.empty()) index["page_notes"] = notes;
   if (in.parts.pages) {
-    m.progress("index", "write");
+    m.progress("index", ReportStage::Write);
     files::writeFileAtomic(dir / "index.html", m.pages.renderIndex(index));
   }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "model/ManipulatorParameters.h"
+#include "report/StageClock.h"
 #include "report/plot/Fonts.h"
 #include "report/render/RendererCache.h"
 #include "report/robustness/RobustnessStudy.h"
@@ -80,6 +81,8 @@ std::optional<std::string> fullRateDrawingReason(const scenario::Scenario& sc);
 // Called as each part is written: (what, stage), e.g. ("paper-step", "plot"); from several
 // threads at once when jobs > 1; ("", "idle") when a thread has no more work.
 using Progress = std::function<void(const std::string&, const std::string&)>;
+// The writer's own: (what, stage) as it starts each part, e.g. ("paper-step", Plot).
+using PartProgress = std::function<void(const std::string&, ReportStage)>;
 
 // Writes a report under dir (the caller stages it, so a failure leaves the old report) from
 // finished runs: it simulates nothing. Each part is written as soon as its runs are done, from
@@ -96,7 +99,7 @@ class ReportWriter {
 
   // Checks the case names (throws std::invalid_argument before anything is written). `input`
   // outlives the writer; the parts let go of the traces they no longer need.
-  ReportWriter(ReportInput& input, std::filesystem::path dir, Progress progress);
+  ReportWriter(ReportInput& input, std::filesystem::path dir, PartProgress progress);
   ~ReportWriter();
   ReportWriter(const ReportWriter&) = delete;
   ReportWriter& operator=(const ReportWriter&) = delete;

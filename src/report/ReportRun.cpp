@@ -98,16 +98,16 @@ std::vector<Id> addRobustnessJobs(const RobustnessSettings& settings,
 ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem::path& dir,
                            const ReportRunSettings& settings) {
   const Progress progress = settings.progress ? settings.progress : [](auto&, auto&) {};
-  auto enter = [&](const std::string& stage) {
+  auto enter = [&](ReportStage stage) {
     if (settings.clock) settings.clock->enter(stage);
   };
   ReportInput input;
   input.parts = settings.parts;
   input.systems = otherSystems(cases);
   input.cases = std::move(cases);
-  ReportWriter writer(input, dir, [&](const std::string& what, const std::string& stage) {
-    enter(stage == "compare" ? "plot" : stage);
-    progress(what, stage);
+  ReportWriter writer(input, dir, [&](const std::string& what, ReportStage stage) {
+    enter(stage);
+    progress(what, stageName(stage));
   });
 
   // The verification runs of the paper's system and of every other one.
@@ -139,7 +139,7 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
     return graph.add(
         rank,
         [&enter, &simulated, run = std::move(run)](auto&) {
-          enter("simulate");
+          enter(ReportStage::Simulate);
           run();
           simulated();
         },
@@ -218,8 +218,8 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
   graph.run(settings.jobs, [&] {
     auto r = std::make_unique<Resources>();
     r->idle = [&] {
-      enter("idle");
-      progress("", "idle");
+      enter(ReportStage::Idle);
+      progress("", stageName(ReportStage::Idle));
     };
     return r;
   });

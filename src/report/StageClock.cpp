@@ -5,12 +5,32 @@
 
 namespace spacearm::report {
 
-void StageClock::enter(const std::string& stage) {
+const char* stageName(ReportStage stage) {
+  switch (stage) {
+    case ReportStage::Simulate:
+      return "simulate";
+    case ReportStage::Plot:
+      return "plot";
+    case ReportStage::Compare:
+      return "compare";
+    case ReportStage::Render:
+      return "render";
+    case ReportStage::Write:
+      return "write";
+    case ReportStage::Idle:
+      return "idle";
+  }
+  return "";
+}
+
+void StageClock::enter(ReportStage stage) {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto now = Clock::now();
   auto& [current, since] = threads_[std::this_thread::get_id()];
-  if (!current.empty()) add(current, now - since);
-  current = stage == "idle" ? std::string() : stage;
+  if (current) add(*current, now - since);
+  current.reset();
+  if (stage != ReportStage::Idle)
+    current = stage == ReportStage::Compare ? ReportStage::Plot : stage;
   since = now;
 }
 
@@ -18,22 +38,23 @@ void StageClock::stop() {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto now = Clock::now();
   for (auto& [id, open] : threads_)
-    if (!open.first.empty()) add(open.first, now - open.second), open.first.clear();
+    if (open.first) add(*open.first, now - open.second), open.first.reset();
 }
 
 std::string StageClock::summary() const {
   std::string out;
   for (const auto& [stage, seconds] : totals_) {
     char buf[96];
-    std::snprintf(buf, sizeof buf, "%s%s %.2f s", out.empty() ? "" : ", ", stage.c_str(), seconds);
+    std::snprintf(buf, sizeof buf, "%s%s %.2f s", out.empty() ? "" : ", ", stageName(stage),
+                  seconds);
     out += buf;
   }
   return out;
 }
 
-void StageClock::add(const std::string& stage, Clock::duration d) {
-  for (auto& [name, seconds] : totals_)
-    if (name == stage) {
+void StageClock::add(ReportStage stage, Clock::duration d) {
+  for (auto& [which, seconds] : totals_)
+    if (which == stage) {
       seconds += std::chrono::duration<double>(d).count();
       return;
     }
