@@ -38,7 +38,7 @@ void closedLoopDynamics(benchmark::State& state) {
   long steps = 0;
   for (auto _ : state) {
     control::ControllerSettings settings = sc.control;
-    settings.kind = "fsmpid";
+    settings.kind = control::ControllerKind::Fsmpid;
     auto drive = std::make_shared<sim::ControlledDrive>(
         control::makeController(settings, estimate, sc.references), sc.disturbances);
     const plant::Plant plant(sc.plant, sc.system, drive);
@@ -54,7 +54,8 @@ void closedLoopRun(benchmark::State& state) {
   scenario::Scenario sc = scenario::embeddedScenario("paper-step");
   sc.run = openLoopSettings();
   long steps = 0;
-  for (auto _ : state) steps += scenario::runController(sc, "fsmpid").result.steps;
+  for (auto _ : state)
+    steps += scenario::runController(sc, control::ControllerKind::Fsmpid).result.steps;
   report(state, steps, sc.run.duration);
 }
 BENCHMARK(closedLoopRun)->Unit(benchmark::kMillisecond);
@@ -64,7 +65,8 @@ BENCHMARK(closedLoopRun)->Unit(benchmark::kMillisecond);
 void closedLoopRunAsFiled(benchmark::State& state) {
   const scenario::Scenario sc = scenario::embeddedScenario("paper-step");
   long steps = 0;
-  for (auto _ : state) steps += scenario::runController(sc, "fsmpid").result.steps;
+  for (auto _ : state)
+    steps += scenario::runController(sc, control::ControllerKind::Fsmpid).result.steps;
   report(state, steps, sc.run.duration);
 }
 BENCHMARK(closedLoopRunAsFiled)->Unit(benchmark::kMillisecond);
@@ -105,7 +107,8 @@ class ReplayDrive : public plant::JointDrive {
 void openLoopReplay(benchmark::State& state) {
   scenario::Scenario sc = scenario::embeddedScenario("paper-step");
   sc.run = openLoopSettings();
-  const sim::Trace full = scenario::runController(sc, "fsmpid").result.full_rate;
+  const sim::Trace full =
+      scenario::runController(sc, control::ControllerKind::Fsmpid).result.full_rate;
   auto drive = std::make_shared<ReplayDrive>(full);
   long steps = 0;
   for (auto _ : state) {
@@ -129,7 +132,7 @@ BENCHMARK(openLoopPlant)->Unit(benchmark::kMillisecond);
 void controllerEvaluation(benchmark::State& state) {
   const scenario::Scenario sc = scenario::embeddedScenario("paper-step");
   control::ControllerSettings settings = sc.control;
-  settings.kind = "fsmpid";
+  settings.kind = control::ControllerKind::Fsmpid;
   auto controller = control::makeController(settings, model::mapToDem(sc.system), sc.references);
   control::ControlInput in;
   in.t = 1.0;

@@ -21,7 +21,7 @@ const sim::Trace& stepTrace() {
   static const sim::Trace trace = [] {
     scenario::Scenario sc = scenario::embeddedScenario("paper-step");
     sc.run.duration = 10;
-    return scenario::runController(sc, "fsmpid").result.trace;
+    return scenario::runController(sc, control::ControllerKind::Fsmpid).result.trace;
   }();
   return trace;
 }

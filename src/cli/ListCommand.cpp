@@ -41,9 +41,8 @@ void printCases(std::ostream& out) {
 void printControllers(std::ostream& out) {
   out << "Controllers (a scenario's controllers = [...]; --controller of figure and frame):\n";
   std::vector<std::pair<std::string, std::string>> rows;
-  for (const auto& k : control::controllerKinds())
-    rows.push_back({k, control::controllerDescription(k)});
-  rows.push_back({"open-loop", "no controller: the scenario's prescribed torques"});
+  for (const control::ControllerKind k : control::allControllerKinds())
+    rows.push_back({control::nameOf(k), control::traitsOf(k).description});
   printRows(out, rows);
 }
 

@@ -45,13 +45,14 @@ std::vector<scenario::Scenario> scenariosToRun(const RunOptions& o) {
 }
 
 bool openLoopOnly(const scenario::Scenario& sc) {
-  return sc.controllers == std::vector<std::string>{"open-loop"};
+  return sc.controllers == std::vector<control::ControllerKind>{control::ControllerKind::OpenLoop};
 }
 
 // The entries a case writes at the top of its folder: trace.csv, or a folder per controller;
 // and the resolved scenario (what `figure` and `frame` read a run folder's case from).
 std::vector<std::string> caseEntries(const scenario::Scenario& sc) {
-  std::vector<std::string> entries = sc.controllers;
+  std::vector<std::string> entries;
+  for (const control::ControllerKind c : sc.controllers) entries.push_back(control::nameOf(c));
   if (openLoopOnly(sc)) entries = {"trace.csv"};
   entries.push_back("scenario.toml");
   return entries;
@@ -121,13 +122,14 @@ int runCase(scenario::Scenario sc, OutputStaging& staging, const std::filesystem
       {{"name", sc.name}, {"source", sc.source}, {"sha256", base::sha256Hex(scenarioText(sc))}});
   staging.write(base / "scenario.toml", scenario::resolvedScenarioToml(sc));
   sc.run.max_wall_seconds = max_wall;
-  for (const std::string& controller : sc.controllers) {
+  for (const control::ControllerKind kind : sc.controllers) {
+    const std::string controller = control::nameOf(kind);
     const std::string label = sc.name + (openLoopOnly(sc) ? "" : " / " + controller);
     sc.run.progress = [&, T = sc.run.duration](double t) {
       progress(label, "t = " + sim::formatNumber(std::round(t * 10) / 10) + " of " +
                           sim::formatNumber(T) + " s");
     };
-    const scenario::ControllerRun run = scenario::runController(sc, controller);
+    const scenario::ControllerRun run = scenario::runController(sc, kind);
     progress.done();
     const sim::RunResult& r = run.result;
     // An open-loop scenario writes its trace.csv; a closed-loop one a folder per controller.

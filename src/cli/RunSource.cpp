@@ -23,8 +23,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kOpenLoop = "open-loop";
-
 // A run's trace.csv or metrics.json: a regular file of bounded size (never a pipe or a device).
 std::string readText(const fs::path& path) {
   return base::readInputFile(path, std::size_t{1} << 30);
@@ -42,23 +40,12 @@ sim::Trace readTrace(const fs::path& path) {
   return trace;
 }
 
-bool isKnownLaw(const std::string& c) {
-  const std::vector<std::string> kinds = control::controllerKinds();
-  return c == kOpenLoop || std::find(kinds.begin(), kinds.end(), c) != kinds.end();
-}
-
-std::string lawList() {
-  std::string names;
-  for (const auto& k : control::controllerKinds()) names += k + ", ";
-  return names + kOpenLoop;
-}
-
 // A run folder (trace.csv in it): its metrics.json names the controller and says whether it
 // finished; `run` writes none for an open-loop case.
 SourcedRun readRunFolder(const fs::path& dir, const std::string& wanted) {
   SourcedRun out;
   out.where = dir.string();
-  out.controller = kOpenLoop;
+  out.controller = control::nameOf(control::ControllerKind::OpenLoop);
   if (fs::exists(dir / "metrics.json")) {
     nlohmann::json m;
     try {
@@ -93,15 +80,15 @@ SourcedRun readCaseFolder(const fs::path& dir, const std::string& wanted) {
                              "(scenario.toml and a folder per controller)");
   const scenario::Scenario sc = loadScenarioFiles({(dir / "scenario.toml").string()}).front();
   std::vector<std::string> present;
-  for (const auto& c : sc.controllers)
-    if (fs::exists(dir / c / "trace.csv")) present.push_back(c);
+  for (const control::ControllerKind c : sc.controllers)
+    if (fs::exists(dir / control::nameOf(c) / "trace.csv")) present.push_back(control::nameOf(c));
   std::string chosen = wanted;
   if (chosen.empty()) {
     if (present.empty())
       throw std::runtime_error(dir.string() + ": no <controller>/trace.csv in the case folder");
-    const bool paper =
-        std::find(present.begin(), present.end(), report::kFramedController) != present.end();
-    chosen = paper ? report::kFramedController : present.front();
+    const std::string paper = control::nameOf(report::kFramedController);
+    chosen =
+        std::find(present.begin(), present.end(), paper) != present.end() ? paper : present.front();
   } else if (std::find(present.begin(), present.end(), chosen) == present.end()) {
     std::string names;
     for (const auto& p : present) names += (names.empty() ? "" : ", ") + p;
@@ -126,9 +113,10 @@ scenario::Scenario scenarioOf(const std::string& source) {
 }  // namespace
 
 SourcedRun sourceRun(const std::string& source, const std::string& controller, double max_wall) {
-  if (!controller.empty() && !isKnownLaw(controller))
-    throw std::runtime_error("--controller: no law '" + controller + "' (the laws: " + lawList() +
-                             ")");
+  const std::optional<control::ControllerKind> wanted = control::controllerKindNamed(controller);
+  if (!controller.empty() && !wanted)
+    throw std::runtime_error("--controller: no law '" + controller + "' (the laws: " +
+                             control::joinedNames(control::allControllerKinds()) + ")");
   const fs::path path(source);
   if (fs::is_directory(path))
     return fs::exists(path / "trace.csv") ? readRunFolder(path, controller)
@@ -137,16 +125,15 @@ SourcedRun sourceRun(const std::string& source, const std::string& controller, d
   out.scenario = scenarioOf(source);
   scenario::Scenario& sc = out.scenario;
   const auto& listed = sc.controllers;
-  out.controller = controller;
-  if (out.controller.empty())
-    out.controller =
-        std::find(listed.begin(), listed.end(), report::kFramedController) != listed.end()
-            ? report::kFramedController
-            : listed.front();
-  if (std::find(listed.begin(), listed.end(), out.controller) == listed.end())
-    sc.controllers.push_back(out.controller);
+  control::ControllerKind kind = listed.front();
+  if (wanted)
+    kind = *wanted;
+  else if (std::find(listed.begin(), listed.end(), report::kFramedController) != listed.end())
+    kind = report::kFramedController;
+  out.controller = control::nameOf(kind);
+  if (std::find(listed.begin(), listed.end(), kind) == listed.end()) sc.controllers.push_back(kind);
   sc.run.max_wall_seconds = max_wall;
-  scenario::ControllerRun run = scenario::runController(sc, out.controller);
+  scenario::ControllerRun run = scenario::runController(sc, kind);
   out.ok = run.result.ok;
   out.failure = run.result.failure;
   out.trace = std::move(run.result.trace);

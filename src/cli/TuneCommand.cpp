@@ -38,7 +38,7 @@ constexpr int kMaxEvaluations = 100000;
 
 struct TuneOptions {
   std::string scenario;
-  std::string controller = "smpid";
+  std::string controller = control::nameOf(control::ControllerKind::Smpid);
   std::string objective = "iae";
   std::vector<std::string> limits;
   int evaluations = kDefaultEvaluations;
@@ -130,7 +130,6 @@ std::string pointLine(const std::vector<double>& x, const std::optional<sim::Run
 int tuneGains(const TuneOptions& o) {
   // Everything is checked before the first run.
   tune::FixedGainTuning t;
-  t.controller = o.controller;
   t.objective = o.objective;
   for (const auto& l : o.limits) t.limits.push_back(tune::parseLimit(l));
   if (!o.alpha_range.empty()) t.alpha_range = parseAlphaRange(o.alpha_range);
@@ -150,9 +149,7 @@ int tuneGains(const TuneOptions& o) {
     t.method = m;
   }
   t.max_wall = o.max_wall;
-  if (o.controller != "smpid" && o.controller != "pid")
-    throw std::invalid_argument("--controller: '" + o.controller +
-                                "' has no fixed gains to tune (tune takes smpid or pid)");
+  t.controller = tune::tunableController(o.controller);
   tune::checkTunableMetric(o.objective, "--objective");
   const scenario::Scenario sc = scenarioByWord(o.scenario);
   tune::checkedCriteria(sc, t);

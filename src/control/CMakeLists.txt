@@ -7,6 +7,7 @@ add_library(spacearm_control
   SlidingModePidController.cpp
   PidController.cpp
   ComputedTorqueController.cpp
+  ControllerKind.cpp
   ControllerFactory.cpp
   Lyapunov.cpp)
 target_include_directories(spacearm_control PUBLIC ${SPACEARM_SOURCE_DIR}/src)

@@ -7,6 +7,7 @@
 
 #include "control/ComputedTorqueController.h"
 #include "control/Controller.h"
+#include "control/ControllerKind.h"
 #include "control/FuzzyGainScheduler.h"
 #include "control/Gains.h"
 #include "control/PidController.h"
@@ -18,7 +19,7 @@ namespace spacearm::control {
 
 struct ControllerSettings {
   // One of controllerKinds(): fsmpid, smpid, pid, ctc, fsmpid-literal.
-  std::string kind = "fsmpid";
+  ControllerKind kind = ControllerKind::Fsmpid;
   SlidingModeParameters sliding_mode;  // k1, k2, delta, sat/sgn: fsmpid, smpid, fsmpid-literal
   LiteralReadingParameters literal;    // the printed lambdas and sign: fsmpid-literal
   FuzzySchedulerParameters fuzzy;      // fsmpid, fsmpid-literal
@@ -29,14 +30,11 @@ struct ControllerSettings {
 };
 
 // The kinds makeController knows (open-loop is prescribed torque, handled by the simulation).
-std::vector<std::string> controllerKinds();
+std::vector<ControllerKind> controllerKinds();
 
-// One line on what the law of `kind` is (empty for a kind makeController does not know).
-std::string controllerDescription(const std::string& kind);
-
-// Builds the law named by settings.kind with its own model `estimate` (never the plant's) and one
-// reference per active joint. Throws std::invalid_argument for an unknown kind, a wrong number
-// of references, or invalid parameters.
+// Builds the law of settings.kind with its own model `estimate` (never the plant's) and one
+// reference per active joint. Throws std::invalid_argument for open-loop, a wrong number of
+// references, or invalid parameters.
 std::unique_ptr<Controller> makeController(const ControllerSettings& settings,
                                            const model::DemParameters& estimate,
                                            std::vector<Reference> references);

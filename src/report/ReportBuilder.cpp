@@ -50,8 +50,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kOpenLoop = "open-loop";
-
 // The metrics' keys of the active joints, joint 2 first ("2", "3", ..., numbered as the paper).
 std::vector<std::string> jointKeys(std::size_t joints) {
   std::vector<std::string> keys;
@@ -156,7 +154,8 @@ nlohmann::json drawCaseFrames(const ReportCase& rc, const fs::path& case_dir,
                          &renderers);
   const std::vector<FilmstripInstant> instants = filmstripInstants(
       run->result.trace, edgeTimes(rc.scenario), scenario::disturbanceOnset(rc.scenario));
-  const std::string who = " (" + run->controller + ")";
+  const std::string controller = control::nameOf(run->controller);
+  const std::string who = " (" + controller + ")";
   const std::string ghost = frames.hasDesired() ? ", the desired pose as a faint ghost" : "";
   const std::string strip =
       "Poses at the run's telling instants (start, reference edges, disturbance onset, peak "
@@ -164,8 +163,7 @@ nlohmann::json drawCaseFrames(const ReportCase& rc, const fs::path& case_dir,
       who + ".";
   if (!with_animation) {
     // writeAll's still frame and filmstrip, without its animation.
-    const ArmFrameFiles files{run->controller + "-frame.png", run->controller + "-filmstrip.png",
-                              ""};
+    const ArmFrameFiles files{controller + "-frame.png", controller + "-filmstrip.png", ""};
     fs::create_directories(case_dir / "frames");
     files::writeFileAtomic(case_dir / "frames" / files.frame,
                            raster::encodePng(frames.frame(frames.middleRow())));
@@ -180,8 +178,7 @@ nlohmann::json drawCaseFrames(const ReportCase& rc, const fs::path& case_dir,
   }
   const ArmFrameOptions moving = caseAnimationOptions(rc.scenario);
   const ArmFrames overlay(rc.scenario.system, run->result.trace, moving, &renderers);
-  const ArmFrameFiles files =
-      frames.writeAll(case_dir / "frames", run->controller, &overlay, &instants);
+  const ArmFrameFiles files = frames.writeAll(case_dir / "frames", controller, &overlay, &instants);
   return {{"frame", figureContext(case_dir, "frames/" + files.frame, "arm frame" + who,
                                   "Mid-run: the free-floating system (left) and its DEM (right)" +
                                       ghost + ", C0 marked" + who + ".",
@@ -214,7 +211,7 @@ nlohmann::json comparisonSection(const nlohmann::json& runs, const plot::Fonts& 
   std::size_t joint_count = 0;
   for (const auto& r : runs) {
     // Open-loop runs have no tracking metrics: nothing to compare.
-    if (r["controller"] == kOpenLoop) continue;
+    if (r["controller"] == control::nameOf(control::ControllerKind::OpenLoop)) continue;
     if (std::find(cases.begin(), cases.end(), r["case"]) == cases.end()) cases.push_back(r["case"]);
     if (std::find(controllers.begin(), controllers.end(), r["controller"]) == controllers.end())
       controllers.push_back(r["controller"]);
@@ -310,7 +307,7 @@ struct CaseOutput {
 };
 
 // Whether a run gets the per-run figures: every listed controller, or those of figures_for.
-bool getsFigures(const scenario::Scenario& sc, const std::string& controller) {
+bool getsFigures(const scenario::Scenario& sc, control::ControllerKind controller) {
   const auto& only = sc.report.figures_for;
   return !only || std::find(only->begin(), only->end(), controller) != only->end();
 }
@@ -319,9 +316,10 @@ bool getsFigures(const scenario::Scenario& sc, const std::string& controller) {
 void writeOpenLoopFigures(const scenario::Scenario& sc, const sim::Trace& trace,
                           const plot::Fonts& fonts, const fs::path& case_dir,
                           nlohmann::json& figures) {
+  const std::string open_loop = control::nameOf(control::ControllerKind::OpenLoop);
   for (const std::string& name : openLoopFigureNames(sc))
-    figures.push_back(saveFigureJson(drawRunFigure(name, sc, kOpenLoop, trace), fonts, case_dir,
-                                     kOpenLoop, name, runFigureCaption(name, sc, kOpenLoop)));
+    figures.push_back(saveFigureJson(drawRunFigure(name, sc, open_loop, trace), fonts, case_dir,
+                                     open_loop, name, runFigureCaption(name, sc, open_loop)));
 }
 
 // A case's folder but its frames and its page: what the page and the index are made from.
@@ -355,39 +353,38 @@ CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder, const
                                                                   : run.result.trace;
   };
   for (const scenario::ControllerRun& run : rc.runs) {
-    progress(sc.name + " / " + run.controller, ReportStage::Write);
-    const bool open_loop = run.controller == kOpenLoop;
-    const fs::path run_dir = case_dir / run.controller;
+    const std::string name = control::nameOf(run.controller);  // its folder, as files name it
+    progress(sc.name + " / " + name, ReportStage::Write);
+    const bool open_loop = control::traitsOf(run.controller).open_loop;
+    const fs::path run_dir = case_dir / name;
     fs::create_directories(run_dir);
     files::writeFileAtomic(run_dir / "trace.csv", run.result.trace.toCsv());
-    nlohmann::json m =
-        metricsJson(sc.name, run.controller, run.result.ok, run.result.failure, run.metrics);
+    nlohmann::json m = metricsJson(sc.name, name, run.result.ok, run.result.failure, run.metrics);
     files::writeFileAtomic(run_dir / "metrics.json", metricsFile(m).dump(2) + "\n");
     out.runs.push_back(m);
     case_ok = case_ok && run.result.ok;
-    if (run.result.ok && !open_loop) labeled.push_back({run.controller, &drawn(run)});
+    if (run.result.ok && !open_loop) labeled.push_back({name, &drawn(run)});
 
     nlohmann::json figures = nlohmann::json::array(), figure_notes = nlohmann::json::array();
     if (!parts.figures) {
       if (run.result.ok) figure_notes.push_back(kNoFiguresHere);
     } else if (getsFigures(sc, run.controller) && run.result.ok) {
-      progress(sc.name + " / " + run.controller, ReportStage::Plot);
-      const RunInfo info = runInfoOf(sc, run.controller);
+      progress(sc.name + " / " + name, ReportStage::Plot);
+      const RunInfo info = runInfoOf(sc, name);
       if (open_loop) writeOpenLoopFigures(sc, run.result.trace, fonts, case_dir, figures);
-      for (RunFigure which : applicableRunFigures(run.controller, drawn(run), info)) {
+      for (RunFigure which : applicableRunFigures(name, drawn(run), info)) {
         plot::saveFigure(runFigure(which, drawn(run), info), fonts, run_dir / figureStem(which),
                          kFigureDensity);
         const std::string caption = figureCaption(which, info);
-        figures.push_back(figureJson(case_dir, run.controller + "/" + figureStem(which) + ".png",
-                                     caption, caption));
+        figures.push_back(
+            figureJson(case_dir, name + "/" + figureStem(which) + ".png", caption, caption));
       }
-      for (const std::string& note : leftOutNotes(run.controller)) figure_notes.push_back(note);
+      for (const std::string& note : leftOutNotes(name)) figure_notes.push_back(note);
       if (sampled_warning && !open_loop)
         figure_notes.push_back("Sampled control: " + *sampled_warning + ".");
     } else if (run.result.ok) {
-      std::string listed;
-      for (const auto& c : *sc.report.figures_for) listed += (listed.empty() ? "" : ", ") + c;
-      figure_notes.push_back("No per-run figures for " + run.controller +
+      const std::string listed = control::joinedNames(*sc.report.figures_for);
+      figure_notes.push_back("No per-run figures for " + name +
                              ": the scenario's [report] figures_for names " + listed +
                              " alone. The comparison figures below show every controller.");
     }
@@ -402,18 +399,18 @@ CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder, const
       overshoot.push_back(fixed(jv(j, "overshoot_pct"), 1));
       sse.push_back(sci(jv(j, "steady_state_error_tail")));
     }
-    index_runs.push_back({{"controller", run.controller},
+    index_runs.push_back({{"controller", name},
                           {"ok", run.result.ok},
                           {"iae", iae},
                           {"overshoot", overshoot},
                           {"sse", sse},
                           {"peak_torque", fixed(maxOverJoints(m, "peak_torque"), 2)}});
     nlohmann::json case_run = {
-        {"controller", run.controller},
+        {"controller", name},
         {"ok", run.result.ok},
         {"failure", run.result.ok ? nlohmann::json(nullptr) : nlohmann::json(run.result.failure)},
-        {"trace_csv", run.controller + "/trace.csv"},
-        {"metrics_json", run.controller + "/metrics.json"},
+        {"trace_csv", name + "/trace.csv"},
+        {"metrics_json", name + "/metrics.json"},
         {"figures", figures},
         {"metrics", metricTables(m)}};
     if (!figure_notes.empty()) case_run["figure_notes"] = figure_notes;
@@ -579,7 +576,7 @@ void ReportWriter::writeComparison(ThreadResources& thread) {
   nlohmann::json runs = nlohmann::json::array();
   for (const ReportCase& rc : m.in.cases)
     for (const scenario::ControllerRun& run : rc.runs)
-      runs.push_back(metricsJson(rc.scenario.name, run.controller, run.result.ok,
+      runs.push_back(metricsJson(rc.scenario.name, control::nameOf(run.controller), run.result.ok,
                                  run.result.failure, run.metrics));
   m.comparison = comparisonSection(runs, thread.fonts, m.dir, m.in.parts.figures);
 }

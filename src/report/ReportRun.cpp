@@ -52,9 +52,9 @@ std::vector<Id> addRobustnessJobs(const RobustnessSettings& settings,
   std::size_t t = 0;
   for (std::size_t ci = 0; ci < cases.size(); ++ci) {
     if (!tuned_here(cases[ci].scenario)) continue;
-    const int fsmpid = static_cast<int>(std::find(cases[ci].scenario.controllers.begin(),
-                                                  cases[ci].scenario.controllers.end(), "fsmpid") -
-                                        cases[ci].scenario.controllers.begin());
+    const auto& listed = cases[ci].scenario.controllers;
+    const int fsmpid = static_cast<int>(
+        std::find(listed.begin(), listed.end(), control::ControllerKind::Fsmpid) - listed.begin());
     std::vector<Id> after;
     if (fsmpid_run[ci]) after.push_back(*fsmpid_run[ci]);
     ids.push_back(add(
@@ -175,7 +175,7 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
           kSimulate,
           [&, &c = c, i] {
             scenario::Scenario sc = c.scenario;
-            const std::string label = sc.name + " / " + sc.controllers[i];
+            const std::string label = sc.name + " / " + control::nameOf(sc.controllers[i]);
             // Inside a long run too: where it is.
             sc.run.progress = [&, label, T = sc.run.duration](double t) {
               progress("simulate " + std::to_string(finished.load()) + "/" + std::to_string(total),
@@ -188,7 +188,8 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
             if (!fullRateDrawingReason(sc)) c.runs[i].result.full_rate = sim::Trace();
           },
           {}));
-      if (c.scenario.controllers[i] == "fsmpid") fsmpid_run[ci] = runs.back();
+      if (c.scenario.controllers[i] == control::ControllerKind::Fsmpid)
+        fsmpid_run[ci] = runs.back();
     }
     all_case_runs.insert(all_case_runs.end(), runs.begin(), runs.end());
     // Its frames beside its figures, on another thread when one is free; then its page.
@@ -230,7 +231,7 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
     for (const auto& r : c.runs) {
       ++outcome.runs;
       if (!r.result.ok)
-        outcome.failures.push_back(c.scenario.name + " / " + r.controller + ": " +
+        outcome.failures.push_back(c.scenario.name + " / " + control::nameOf(r.controller) + ": " +
                                    r.result.failure);
     }
   writer.finish();

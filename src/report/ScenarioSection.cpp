@@ -72,7 +72,7 @@ struct Settings {
   }
 };
 
-bool lists(const scenario::Scenario& sc, const std::string& controller) {
+bool lists(const scenario::Scenario& sc, control::ControllerKind controller) {
   return std::find(sc.controllers.begin(), sc.controllers.end(), controller) !=
          sc.controllers.end();
 }
@@ -80,9 +80,7 @@ bool lists(const scenario::Scenario& sc, const std::string& controller) {
 json runTable(const scenario::Scenario& sc) {
   Settings s;
   s.add("plant", plant::toString(sc.plant));
-  std::string controllers;
-  for (const auto& c : sc.controllers) controllers += (controllers.empty() ? "" : ", ") + c;
-  s.add("controllers", controllers);
+  s.add("controllers", control::joinedNames(sc.controllers));
   s.add("duration", num(sc.run.duration), "s");
   s.add("output interval", num(sc.run.output_interval), "s");
   const sim::IntegratorSettings& is = sc.run.integrator;
@@ -103,7 +101,7 @@ json runTable(const scenario::Scenario& sc) {
   s.add("initial base attitude (w, x, y, z)",
         list(std::vector<double>{a.w(), a.x(), a.y(), a.z()}));
   s.add("initial base angular velocity", vec3(ic.base_angular_velocity), "rad/s");
-  if (!lists(sc, "open-loop") || sc.controllers.size() > 1)
+  if (!lists(sc, control::ControllerKind::OpenLoop) || sc.controllers.size() > 1)
     s.add("control", sc.sample_rate ? "sampled, zero-order hold" : "continuous");
   if (sc.sample_rate) s.add("sample rate", num(*sc.sample_rate), "Hz");
   return s.as("Run");
@@ -112,15 +110,19 @@ json runTable(const scenario::Scenario& sc) {
 json controlTable(const scenario::Scenario& sc) {
   const control::ControllerSettings& c = sc.control;
   Settings s;
-  const bool fuzzy = lists(sc, "fsmpid") || lists(sc, "fsmpid-literal");
-  if (fuzzy || lists(sc, "smpid")) {
+  const auto reads = [&](control::ControlTable t) { return control::anyReads(sc.controllers, t); };
+  const bool fuzzy = reads(control::ControlTable::Fuzzy);
+  const bool sliding_mode =
+      std::any_of(sc.controllers.begin(), sc.controllers.end(),
+                  [](control::ControllerKind k) { return control::traitsOf(k).sliding_surface; });
+  if (sliding_mode) {
     s.add("k1 (sliding mode)", num(c.sliding_mode.k1));
     s.add("k2 (sliding mode)", num(c.sliding_mode.k2), "N m");
     s.add("delta, boundary layer", num(c.sliding_mode.delta), "rad/s");
     s.add("robust term",
           c.sliding_mode.robust_term == control::RobustTerm::Saturation ? "sat" : "sgn");
   }
-  if (fuzzy || lists(sc, "smpid") || lists(sc, "pid")) {
+  if (reads(control::ControlTable::GainRanges)) {
     const control::GainRanges& r = c.fuzzy.ranges;
     s.add("K_P range", "[" + num(r.KP_min) + ", " + num(r.KP_max) + "]", "1/s");
     s.add("K_D range", "[" + num(r.KD_min) + ", " + num(r.KD_max) + "]");
@@ -145,10 +147,11 @@ json controlTable(const scenario::Scenario& sc) {
     s.add(law + ": K'_p, K'_d, alpha",
           num(g.normalized.KPN) + ", " + num(g.normalized.KDN) + ", " + num(g.normalized.alpha));
   };
-  if (lists(sc, "smpid")) fixed("smpid", c.smpid);
-  if (lists(sc, "pid")) fixed("pid", c.pid.gains);
-  if (lists(sc, "ctc")) s.add("ctc: omega, triple pole", num(c.ctc.omega), "rad/s");
-  if (lists(sc, "fsmpid-literal"))
+  if (reads(control::ControlTable::Smpid)) fixed("smpid", c.smpid);
+  if (reads(control::ControlTable::Pid)) fixed("pid", c.pid.gains);
+  if (reads(control::ControlTable::Ctc))
+    s.add("ctc: omega, triple pole", num(c.ctc.omega), "rad/s");
+  if (reads(control::ControlTable::Literal))
     s.add("fsmpid-literal: lambda1, lambda2, lambda3, robust sign",
           num(c.literal.lambda1) + ", " + num(c.literal.lambda2) + ", " + num(c.literal.lambda3) +
               ", " + num(c.literal.robust_sign));
@@ -245,7 +248,7 @@ json scenarioSection(const scenario::Scenario& sc, const std::string& toml_link)
   tables.push_back(runTable(sc));
   tables.push_back(bodiesTable("Bodies of the " + plant::toString(sc.plant) + " plant", sc.system));
   tables.push_back(demTable("Its DEM, by Eq. (11)", sc.system));
-  const bool open_loop = lists(sc, "open-loop");
+  const bool open_loop = lists(sc, control::ControllerKind::OpenLoop);
   if (open_loop) tables.push_back(torquesTable(sc));
   if (sc.controllers.size() > (open_loop ? 1u : 0u)) {
     tables.push_back(controlTable(sc));
@@ -260,8 +263,7 @@ json scenarioSection(const scenario::Scenario& sc, const std::string& toml_link)
                                  json::array({row({"the plant's own bodies (exact model)"})})));
   }
   const int n = sc.system.armLinkCount();
-  std::string controllers;
-  for (const auto& c : sc.controllers) controllers += (controllers.empty() ? "" : ", ") + c;
+  const std::string controllers = control::joinedNames(sc.controllers);
   const std::string summary =
       plant::toString(sc.plant) + " plant, " + std::to_string(n) + " active joint" +
       (n == 1 ? "" : "s") + ", " + num(sc.run.duration) + " s, " +

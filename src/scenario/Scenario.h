@@ -19,7 +19,7 @@ namespace spacearm::scenario {
 // How the report shows a case (the [report] table).
 struct ReportSettings {
   // The controllers whose runs get the per-run figures; none: every controller listed.
-  std::optional<std::vector<std::string>> figures_for;
+  std::optional<std::vector<control::ControllerKind>> figures_for;
   // The arm frames' camera: "auto" (top-down when the motion is planar, else an axonometric
   // view), "top", "front", "side", "iso", or "angles" with azimuth and elevation below.
   std::string view = "auto";
@@ -44,8 +44,8 @@ struct Scenario {
   sim::RunSettings run;
   std::vector<sim::TorqueProfile> torques;  // prescribed torque per active joint (open loop)
 
-  // Closed loop: every controller listed runs the same case ("open-loop" runs `torques`).
-  std::vector<std::string> controllers = {"open-loop"};
+  // Closed loop: every controller listed runs the same case (open-loop runs `torques`).
+  std::vector<control::ControllerKind> controllers = {control::ControllerKind::OpenLoop};
   std::vector<control::Reference> references;              // per active joint (default: 0)
   std::vector<std::vector<sim::TorqueStep>> disturbances;  // per active joint, on the plant
   control::ControllerSettings control;                     // the kind is set per run

@@ -513,16 +513,6 @@ void readFixedGains(const Table& t, control::FixedGainParameters& g) {
   g.normalized.alpha = t.number("alpha", g.normalized.alpha, kAlpha);
 }
 
-// The controllers that read each [control] sub-table: a table none of the listed controllers
-// reads is a warning (it does no harm, but the user likely meant another controller).
-const std::vector<std::pair<std::string, std::vector<std::string>>> kReadersOf = {
-    {"gain_ranges", {"fsmpid", "smpid", "pid", "fsmpid-literal"}},
-    {"fuzzy", {"fsmpid", "fsmpid-literal"}},
-    {"smpid", {"smpid"}},
-    {"pid", {"pid"}},
-    {"ctc", {"ctc"}},
-    {"literal", {"fsmpid-literal"}}};
-
 void readControl(const Table& t, Scenario& sc) {
   t.allowOnly({"mode", "rate", "k1", "k2", "delta", "robust_term", "gain_ranges", "fuzzy", "smpid",
                "pid", "ctc", "literal"});
@@ -584,18 +574,17 @@ void readControl(const Table& t, Scenario& sc) {
     if (c.literal.robust_sign != 1 && c.literal.robust_sign != -1)
       l->fail("robust_sign", "must be 1 or -1");
   }
-  for (const auto& [table, readers] : kReadersOf) {
-    if (!t.has(table)) continue;
-    const bool read = std::any_of(readers.begin(), readers.end(), [&](const std::string& r) {
-      return std::find(sc.controllers.begin(), sc.controllers.end(), r) != sc.controllers.end();
-    });
-    if (!read) {
-      const Location& at = t.node(table)->source();
-      std::string list;
-      for (const auto& r : readers) list += (list.empty() ? "" : ", ") + r;
-      sc.warnings.push_back(sc.source + ":" + std::to_string(at.begin.line) + ":" +
-                            std::to_string(at.begin.column) + ": " + t.qualified(table) +
-                            ": has no effect: only " + list + " read it, and none is listed");
+  // A table none of the listed controllers reads is a warning (it does no harm, but the user
+  // likely meant another controller).
+  for (const control::ControlTable table : control::allControlTables()) {
+    const std::string key = control::keyOf(table);
+    if (!t.has(key)) continue;
+    if (!control::anyReads(sc.controllers, table)) {
+      const Location& at = t.node(key)->source();
+      sc.warnings.push_back(
+          sc.source + ":" + std::to_string(at.begin.line) + ":" + std::to_string(at.begin.column) +
+          ": " + t.qualified(key) + ": has no effect: only " +
+          control::joinedNames(control::readersOf(table)) + " read it, and none is listed");
     }
   }
 }
@@ -682,22 +671,20 @@ void readInitial(const Table& init, int n, plant::InitialConditions& ic) {
 
 void readControllers(const Table& top, Scenario& sc) {
   if (!top.has("controllers")) return;  // the default, open loop
-  sc.controllers = top.strings("controllers", 0, sc.controllers);
-  if (sc.controllers.empty()) top.fail("controllers", "must name at least one controller");
-  std::vector<std::string> known = control::controllerKinds();
-  known.push_back("open-loop");
-  for (std::size_t i = 0; i < sc.controllers.size(); ++i) {
+  const std::vector<std::string> names = top.strings("controllers", 0, {});
+  if (names.empty()) top.fail("controllers", "must name at least one controller");
+  sc.controllers.clear();
+  for (std::size_t i = 0; i < names.size(); ++i) {
     const Location& at = top.node("controllers")->as_array()->get(i)->source();
-    if (std::find(known.begin(), known.end(), sc.controllers[i]) == known.end()) {
-      std::string list;
-      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    const std::optional<control::ControllerKind> kind = control::controllerKindNamed(names[i]);
+    if (!kind)
       top.fail(at, "controllers[" + std::to_string(i) + "]",
-               "unknown controller \"" + sc.controllers[i] + "\" (known: " + list + ")");
-    }
-    if (std::find(sc.controllers.begin(), sc.controllers.begin() + i, sc.controllers[i]) !=
-        sc.controllers.begin() + i)
+               "unknown controller \"" + names[i] +
+                   "\" (known: " + control::joinedNames(control::allControllerKinds()) + ")");
+    if (std::find(sc.controllers.begin(), sc.controllers.end(), *kind) != sc.controllers.end())
       top.fail(at, "controllers[" + std::to_string(i) + "]",
-               "\"" + sc.controllers[i] + "\" is listed twice");
+               "\"" + names[i] + "\" is listed twice");
+    sc.controllers.push_back(*kind);
   }
 }
 
@@ -706,12 +693,16 @@ void readReportSettings(const Table& t, Scenario& sc) {
   t.allowOnly({"figures_for", "view"});
   if (t.has("figures_for")) {
     const auto names = t.strings("figures_for", 0, {});
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (std::find(sc.controllers.begin(), sc.controllers.end(), names[i]) == sc.controllers.end())
+    auto& only = sc.report.figures_for.emplace();
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const auto kind = control::controllerKindNamed(names[i]);
+      if (!kind ||
+          std::find(sc.controllers.begin(), sc.controllers.end(), *kind) == sc.controllers.end())
         t.fail(t.node("figures_for")->as_array()->get(i)->source(),
                t.qualified("figures_for") + "[" + std::to_string(i) + "]",
                "\"" + names[i] + "\" is not one of the scenario's `controllers`");
-    sc.report.figures_for = names;
+      only.push_back(*kind);
+    }
   }
   if (t.isArray("view")) {
     const auto v = t.numbers("view", {2}, {}, closed(-360, 360, "deg"));
@@ -773,8 +764,8 @@ SweepSettings readSweepSettings(const Table& t) {
 // Keys that only one kind of run reads are errors in a scenario without that kind of run:
 // prescribed torques need the open-loop run, references and the rest need a controller.
 void checkModeKeys(const Table& top, const Scenario& sc) {
-  const bool open_loop =
-      std::find(sc.controllers.begin(), sc.controllers.end(), "open-loop") != sc.controllers.end();
+  const bool open_loop = std::find(sc.controllers.begin(), sc.controllers.end(),
+                                   control::ControllerKind::OpenLoop) != sc.controllers.end();
   const bool closed_loop = sc.controllers.size() > (open_loop ? 1u : 0u);
   if (!open_loop && top.has("torque"))
     top.fail("torque",

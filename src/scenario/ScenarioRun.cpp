@@ -31,10 +31,10 @@ sim::RunResult openLoopRun(const Scenario& sc) {
   return sim::simulate(plant, sc.initial, sc.run);
 }
 
-ControllerRun controllerRun(const Scenario& sc, const std::string& controller) {
+ControllerRun controllerRun(const Scenario& sc, control::ControllerKind controller) {
   ControllerRun run;
   run.controller = controller;
-  if (controller == "open-loop") {
+  if (control::traitsOf(controller).open_loop) {
     run.result = openLoopRun(sc);
     return run;
   }
@@ -70,7 +70,7 @@ sim::RunResult runScenario(const Scenario& sc) {
   }
 }
 
-ControllerRun runController(const Scenario& sc, const std::string& controller) {
+ControllerRun runController(const Scenario& sc, control::ControllerKind controller) {
   try {
     return controllerRun(sc, controller);
   } catch (const std::exception& e) {

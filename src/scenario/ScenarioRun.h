@@ -12,14 +12,14 @@
 namespace spacearm::scenario {
 
 struct ControllerRun {
-  std::string controller;  // "fsmpid", ..., or "open-loop"
-  sim::RunResult result;   // trace at the output instants (+ full rate, closed loop)
+  control::ControllerKind controller = control::ControllerKind::OpenLoop;
+  sim::RunResult result;  // trace at the output instants (+ full rate, closed loop)
   std::optional<sim::RunMetrics> metrics;  // closed loop only
 };
 
-// One controller of the scenario's list (it must be in the list or be "open-loop"). Never
+// One controller of the scenario's list (it must be in the list or be open-loop). Never
 // throws: whatever stops the run is its `failure`.
-ControllerRun runController(const Scenario& sc, const std::string& controller);
+ControllerRun runController(const Scenario& sc, control::ControllerKind controller);
 
 // The open-loop run of a scenario (prescribed torques): what the verification cases are.
 sim::RunResult runScenario(const Scenario& sc);

@@ -118,7 +118,7 @@ void writeFixedGains(std::ostream& o, const std::string& name,
     << "\nKDN = " << num(g.normalized.KDN) << "\nalpha = " << num(g.normalized.alpha) << "\n";
 }
 
-bool lists(const Scenario& sc, const std::string& controller) {
+bool lists(const Scenario& sc, control::ControllerKind controller) {
   return std::find(sc.controllers.begin(), sc.controllers.end(), controller) !=
          sc.controllers.end();
 }
@@ -136,8 +136,9 @@ void writeControl(std::ostream& o, const Scenario& sc) {
     << "\ndelta = " << num(c.sliding_mode.delta) << "\nrobust_term = "
     << (c.sliding_mode.robust_term == control::RobustTerm::Saturation ? "\"sat\"" : "\"sgn\"")
     << "\n";
-  const bool fuzzy = lists(sc, "fsmpid") || lists(sc, "fsmpid-literal");
-  if (fuzzy || lists(sc, "smpid") || lists(sc, "pid")) {
+  const auto reads = [&](control::ControlTable t) { return control::anyReads(sc.controllers, t); };
+  const bool fuzzy = reads(control::ControlTable::Fuzzy);
+  if (reads(control::ControlTable::GainRanges)) {
     const control::GainRanges& r = c.fuzzy.ranges;
     o << "\n[control.gain_ranges]\nKP_min = " << num(r.KP_min) << "\nKP_max = " << num(r.KP_max)
       << "\nKD_min = " << num(r.KD_min) << "\nKD_max = " << num(r.KD_max) << "\n";
@@ -152,10 +153,11 @@ void writeControl(std::ostream& o, const Scenario& sc) {
     writeFuzzyInput(o, "error", f.error);
     writeFuzzyInput(o, "error_rate", f.error_rate);
   }
-  if (lists(sc, "smpid")) writeFixedGains(o, "smpid", c.smpid);
-  if (lists(sc, "pid")) writeFixedGains(o, "pid", c.pid.gains);
-  if (lists(sc, "ctc")) o << "\n[control.ctc]\nomega = " << num(c.ctc.omega) << "  # rad/s\n";
-  if (lists(sc, "fsmpid-literal"))
+  if (reads(control::ControlTable::Smpid)) writeFixedGains(o, "smpid", c.smpid);
+  if (reads(control::ControlTable::Pid)) writeFixedGains(o, "pid", c.pid.gains);
+  if (reads(control::ControlTable::Ctc))
+    o << "\n[control.ctc]\nomega = " << num(c.ctc.omega) << "  # rad/s\n";
+  if (reads(control::ControlTable::Literal))
     o << "\n[control.literal]\nlambda1 = " << num(c.literal.lambda1)
       << "\nlambda2 = " << num(c.literal.lambda2) << "\nlambda3 = " << num(c.literal.lambda3)
       << "\nrobust_sign = " << num(c.literal.robust_sign) << "\n";
@@ -179,7 +181,7 @@ void writeReportSettings(std::ostream& o, const ReportSettings& r) {
   if (r.figures_for) {
     o << "figures_for = [";
     for (std::size_t k = 0; k < r.figures_for->size(); ++k)
-      o << (k ? ", " : "") << quoted((*r.figures_for)[k]);
+      o << (k ? ", " : "") << quoted(control::nameOf((*r.figures_for)[k]));
     o << "]\n";
   }
   if (r.view == "angles")
@@ -211,7 +213,7 @@ std::string resolvedScenarioToml(const Scenario& sc) {
   o << "output_interval = " << num(sc.run.output_interval) << "  # s\n";
   o << "controllers = [";
   for (std::size_t k = 0; k < sc.controllers.size(); ++k)
-    o << (k ? ", " : "") << quoted(sc.controllers[k]);
+    o << (k ? ", " : "") << quoted(control::nameOf(sc.controllers[k]));
   o << "]\n";
 
   const sim::IntegratorSettings& is = sc.run.integrator;
@@ -236,7 +238,7 @@ std::string resolvedScenarioToml(const Scenario& sc) {
 
   writeBodies(o, "system", sc.system);
 
-  const bool open_loop = lists(sc, "open-loop");
+  const bool open_loop = lists(sc, control::ControllerKind::OpenLoop);
   const bool closed_loop = sc.controllers.size() > (open_loop ? 1u : 0u);
   if (open_loop)
     for (int k = 0; k < static_cast<int>(sc.torques.size()); ++k)

@@ -30,7 +30,7 @@ Scenario base(const model::ManipulatorParameters& system, const std::string& nam
   s.name = name + "-" + what;
   s.source = "derived:" + name;
   s.system = system;
-  s.controllers = {"open-loop"};
+  s.controllers = {control::ControllerKind::OpenLoop};
   s.run.duration = duration;
   s.run.output_interval = 0.01;
   s.run.integrator.accuracy = kVerificationAccuracy;

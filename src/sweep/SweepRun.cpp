@@ -21,8 +21,8 @@ const model::ManipulatorParameters& controllerModel(const scenario::Scenario& sc
 
 std::vector<std::string> sweptControllers(const scenario::Scenario& sc) {
   std::vector<std::string> out;
-  for (const auto& c : sc.controllers)
-    if (c != "open-loop") out.push_back(c);
+  for (const control::ControllerKind c : sc.controllers)
+    if (!control::traitsOf(c).open_loop) out.push_back(control::nameOf(c));
   return out;
 }
 
@@ -61,7 +61,9 @@ RunRow runSweepRun(const scenario::Scenario& sc, const scenario::SweepSettings& 
   d.run.max_wall_seconds = max_wall;
   row.draws = drawValues(d.system, s.parameters);
   const auto start = std::chrono::steady_clock::now();
-  const scenario::ControllerRun run = scenario::runController(d, controller);
+  // The name is one of sweptControllers(sc) (the sweep's files carry names).
+  const scenario::ControllerRun run =
+      scenario::runController(d, control::controllerKindNamed(controller).value());
   row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   row.ok = run.result.ok && run.metrics.has_value();
   row.steps = run.result.steps;

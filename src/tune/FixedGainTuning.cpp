@@ -31,7 +31,7 @@ void gainBox(const scenario::Scenario& sc, const FixedGainTuning& t, std::vector
 }
 
 // One point's run and what the tuner needs of it; `metrics` receives the run's metrics.
-Evaluation evaluateGains(scenario::Scenario sc, const std::string& controller,
+Evaluation evaluateGains(scenario::Scenario sc, control::ControllerKind controller,
                          const std::vector<double>& x, const TuneCriteria& c,
                          std::optional<sim::RunMetrics>* metrics = nullptr) {
   setGains(sc, controller, x);
@@ -53,33 +53,51 @@ Evaluation evaluateGains(scenario::Scenario sc, const std::string& controller,
 
 }  // namespace
 
-control::FixedGainParameters& lawGains(scenario::Scenario& sc, const std::string& controller) {
-  return controller == "pid" ? sc.control.pid.gains : sc.control.smpid;
+// "tune takes smpid or pid": the kinds whose traits say their gains can be tuned.
+std::string tunableList() {
+  std::vector<control::ControllerKind> kinds;
+  for (control::ControllerKind k : control::allControllerKinds())
+    if (control::traitsOf(k).tunable_gains) kinds.push_back(k);
+  std::string out;
+  for (std::size_t i = 0; i < kinds.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == kinds.size() ? " or " : ", ") + control::nameOf(kinds[i]);
+  return out;
+}
+
+control::ControllerKind tunableController(const std::string& name) {
+  const std::optional<control::ControllerKind> kind = control::controllerKindNamed(name);
+  if (!kind || !control::traitsOf(*kind).tunable_gains)
+    throw std::invalid_argument("--controller: '" + name +
+                                "' has no fixed gains to tune (tune takes " + tunableList() + ")");
+  return *kind;
+}
+
+control::FixedGainParameters& lawGains(scenario::Scenario& sc, control::ControllerKind controller) {
+  return controller == control::ControllerKind::Pid ? sc.control.pid.gains : sc.control.smpid;
 }
 
 const control::FixedGainParameters& lawGains(const scenario::Scenario& sc,
-                                             const std::string& controller) {
-  return controller == "pid" ? sc.control.pid.gains : sc.control.smpid;
+                                             control::ControllerKind controller) {
+  return controller == control::ControllerKind::Pid ? sc.control.pid.gains : sc.control.smpid;
 }
 
-void setGains(scenario::Scenario& sc, const std::string& controller, const std::vector<double>& x) {
+void setGains(scenario::Scenario& sc, control::ControllerKind controller,
+              const std::vector<double>& x) {
   control::NormalizedGains& g = lawGains(sc, controller).normalized;
   g.KPN = x.at(0);
   g.KDN = x.at(1);
   g.alpha = x.at(2);
 }
 
-std::vector<double> gainsOf(const scenario::Scenario& sc, const std::string& controller) {
+std::vector<double> gainsOf(const scenario::Scenario& sc, control::ControllerKind controller) {
   const control::NormalizedGains& g = lawGains(sc, controller).normalized;
   return {g.KPN, g.KDN, g.alpha};
 }
 
 TuneCriteria checkedCriteria(const scenario::Scenario& sc, const FixedGainTuning& t) {
-  if (t.controller != "smpid" && t.controller != "pid")
-    throw std::invalid_argument("--controller: '" + t.controller +
-                                "' has no fixed gains to tune (tune takes smpid or pid)");
+  tunableController(control::nameOf(t.controller));
   checkTunableMetric(t.objective, "--objective");
-  if (sc.controllers == std::vector<std::string>{"open-loop"})
+  if (sc.controllers == std::vector<control::ControllerKind>{control::ControllerKind::OpenLoop})
     throw std::invalid_argument(sc.source +
                                 ": is open loop (controllers = [\"open-loop\"]): no gains to tune");
   TuneCriteria c;

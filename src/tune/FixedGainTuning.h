@@ -21,7 +21,7 @@ inline constexpr const char* kGainNames[] = {"KPN", "KDN", "alpha"};
 
 // What is tuned and how.
 struct FixedGainTuning {
-  std::string controller = "smpid";  // or "pid"
+  control::ControllerKind controller = control::ControllerKind::Smpid;  // or Pid
   std::string objective = "iae";
   std::vector<MetricLimit> limits;
   int evaluations = 200;       // the whole budget, global search and polish
@@ -63,14 +63,19 @@ struct FixedGainOutcome {
   scenario::Scenario tuned;  // the scenario as given (own duration and accuracy), tuned gains
 };
 
+// The kind named `name` when its fixed gains can be tuned; else throws std::invalid_argument
+// naming --controller.
+control::ControllerKind tunableController(const std::string& name);
+
 // The fixed-gain parameters `controller` runs with in `sc`.
-control::FixedGainParameters& lawGains(scenario::Scenario& sc, const std::string& controller);
+control::FixedGainParameters& lawGains(scenario::Scenario& sc, control::ControllerKind controller);
 const control::FixedGainParameters& lawGains(const scenario::Scenario& sc,
-                                             const std::string& controller);
+                                             control::ControllerKind controller);
 // Sets K'_p, K'_d and alpha (x in kGainNames' order).
-void setGains(scenario::Scenario& sc, const std::string& controller, const std::vector<double>& x);
+void setGains(scenario::Scenario& sc, control::ControllerKind controller,
+              const std::vector<double>& x);
 // The gains of `controller` in `sc`, in kGainNames' order.
-std::vector<double> gainsOf(const scenario::Scenario& sc, const std::string& controller);
+std::vector<double> gainsOf(const scenario::Scenario& sc, control::ControllerKind controller);
 
 // Checks everything before the first run: throws std::invalid_argument naming the option
 // (--controller, --objective, --limit) for a controller without fixed gains, an open-loop

@@ -53,12 +53,12 @@ TEST(ListCommand, CasesAreTheEmbeddedScenariosWithTheirDescriptions) {
 
 TEST(ListCommand, ControllersAreTheFactorysAndOpenLoop) {
   const auto rows = rowsOf("controllers");
-  const std::vector<std::string> kinds = spacearm::control::controllerKinds();
+  const auto kinds = spacearm::control::controllerKinds();
   ASSERT_EQ(rows.size(), kinds.size() + 1);
   for (std::size_t i = 0; i < kinds.size(); ++i) {
-    EXPECT_EQ(rows[i].first, kinds[i]);
-    EXPECT_EQ(rows[i].second, spacearm::control::controllerDescription(kinds[i]));
-    EXPECT_FALSE(rows[i].second.empty()) << kinds[i];
+    EXPECT_EQ(rows[i].first, spacearm::control::nameOf(kinds[i]));
+    EXPECT_EQ(rows[i].second, spacearm::control::traitsOf(kinds[i]).description);
+    EXPECT_FALSE(rows[i].second.empty()) << rows[i].first;
   }
   EXPECT_EQ(rows.back().first, "open-loop");
 }

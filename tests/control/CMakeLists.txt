@@ -7,5 +7,6 @@ spacearm_add_test(control_test
     LawsTest.cpp
     LyapunovTest.cpp
     ControllerFactoryTest.cpp
+    ControllerKindTest.cpp
   LIBS spacearm_control PkgConfig::fuzzylite)
 

@@ -35,32 +35,32 @@ TEST(ControllerFactory, BuildsEveryKindWithItsName) {
     ControllerSettings s;
     s.kind = kind;
     auto c = makeController(s, nominal(), steps());
-    EXPECT_EQ(c->name(), kind);
+    EXPECT_EQ(c->name(), nameOf(kind));
     EXPECT_EQ(c->jointCount(), 2);
-    EXPECT_EQ(c->integralStateSize(), kind == "fsmpid-literal" ? 4 : 2);
+    EXPECT_EQ(c->integralStateSize(), kind == ControllerKind::FsmpidLiteral ? 4 : 2);
     const ControlOutput out = evaluateAt(*c, 0.5);
-    EXPECT_TRUE(out.tau.allFinite()) << kind;
+    EXPECT_TRUE(out.tau.allFinite()) << nameOf(kind);
     EXPECT_EQ(out.dz.size(), c->integralStateSize());
     // Each joint follows its own reference: at t = 0.5 the steps are on, q_d = (1, 0.5), and
     // e = q_d - q with q = (0.1, 0.2) (Eq. 13).
-    EXPECT_EQ(out.qd, Eigen::Vector2d(1.0, 0.5)) << kind;
-    EXPECT_LT((out.e - Eigen::Vector2d(0.9, 0.3)).norm(), 1e-15) << kind;
+    EXPECT_EQ(out.qd, Eigen::Vector2d(1.0, 0.5)) << nameOf(kind);
+    EXPECT_LT((out.e - Eigen::Vector2d(0.9, 0.3)).norm(), 1e-15) << nameOf(kind);
   }
 }
 
 TEST(ControllerFactory, BaselineDefaultGains) {
   ControllerSettings s;
-  s.kind = "smpid";
+  s.kind = ControllerKind::Smpid;
   ControlOutput out = evaluateAt(*makeController(s, nominal(), steps()), 0);
   EXPECT_DOUBLE_EQ(out.KP(0), 8.0);
   EXPECT_DOUBLE_EQ(out.KD(0), 4.0);
   EXPECT_DOUBLE_EQ(out.KI(1), 8.0);
-  s.kind = "pid";
+  s.kind = ControllerKind::Pid;
   out = evaluateAt(*makeController(s, nominal(), steps()), 0);
   EXPECT_DOUBLE_EQ(out.KP(0), 10.0);
   EXPECT_DOUBLE_EQ(out.KD(0), 4.0);
   EXPECT_NEAR(out.KI(1), 25.0 / 3, 1e-14);
-  s.kind = "ctc";
+  s.kind = ControllerKind::Ctc;
   s.ctc.omega = 2.0;
   out = evaluateAt(*makeController(s, nominal(), steps()), 0);
   EXPECT_DOUBLE_EQ(out.KP(0), 4.0);  // S = de + 2w e + w^2 int e
@@ -70,7 +70,7 @@ TEST(ControllerFactory, BaselineDefaultGains) {
 
 TEST(ControllerFactory, LiteralLawIntegratesTheErrorToo) {
   ControllerSettings s;
-  s.kind = "fsmpid-literal";
+  s.kind = ControllerKind::FsmpidLiteral;
   const ControlOutput out = evaluateAt(*makeController(s, nominal(), steps()), 1);
   // e = (0.9, 0.3): dz = [K_I e; e].
   EXPECT_DOUBLE_EQ(out.dz(2), 0.9);
@@ -80,11 +80,9 @@ TEST(ControllerFactory, LiteralLawIntegratesTheErrorToo) {
 
 TEST(ControllerFactory, Errors) {
   ControllerSettings s;
-  s.kind = "lqr";
+  s.kind = ControllerKind::OpenLoop;
   EXPECT_THROW(makeController(s, nominal(), steps()), std::invalid_argument);
-  s.kind = "open-loop";
-  EXPECT_THROW(makeController(s, nominal(), steps()), std::invalid_argument);
-  s.kind = "fsmpid";
+  s.kind = ControllerKind::Fsmpid;
   EXPECT_THROW(makeController(s, nominal(), {StepReference{}}), std::invalid_argument);
   s.sliding_mode.delta = 0;
   EXPECT_THROW(makeController(s, nominal(), steps()), std::invalid_argument);

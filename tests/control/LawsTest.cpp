@@ -29,7 +29,7 @@ std::unique_ptr<Controller> make(const std::string& kind, const model::DemParame
                                  std::vector<Reference> references,
                                  RobustTerm robust = RobustTerm::Saturation) {
   ControllerSettings settings;
-  settings.kind = kind;
+  settings.kind = controllerKindNamed(kind).value();
   settings.sliding_mode.robust_term = robust;
   return makeController(settings, dem, std::move(references));
 }

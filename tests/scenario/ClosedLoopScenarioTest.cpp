@@ -9,10 +9,10 @@ namespace spacearm::scenario {
 namespace {
 
 TEST(ClosedLoopScenario, PaperCasesAreEmbeddedAsTheReadingsSayThem) {
-  const std::vector<std::string> all{"fsmpid", "smpid", "pid", "ctc", "fsmpid-literal"};
+  const std::string all = "fsmpid, smpid, pid, ctc, fsmpid-literal";
   for (const char* name : {"paper-pulse", "paper-step", "paper-disturbance"}) {
     const Scenario sc = embeddedScenario(name);
-    EXPECT_EQ(sc.controllers, all) << name;
+    EXPECT_EQ(control::joinedNames(sc.controllers), all) << name;
     EXPECT_EQ(sc.run.duration, 40.0);
     EXPECT_FALSE(sc.estimate.has_value());
     EXPECT_FALSE(sc.sample_rate.has_value());
@@ -83,7 +83,7 @@ omega = 3.0
 link_mass_scale = 0.5
 )",
                                     "s.toml");
-  EXPECT_EQ(sc.controllers, (std::vector<std::string>{"smpid", "open-loop"}));
+  EXPECT_EQ(control::joinedNames(sc.controllers), "smpid, open-loop");
   EXPECT_EQ(sc.references[1].at(0.5).qd, 0.1);
   EXPECT_EQ(sc.references[1].at(2.5).qd, -0.3);
   EXPECT_NEAR(sc.references[0].at(0.25).qd, 0.4 * std::sin(0.5), 1e-15);

@@ -19,9 +19,10 @@ Scenario reread(const Scenario& sc) {
 void expectSameTraces(Scenario sc, double duration, double rtol) {
   sc.run.duration = duration;
   const Scenario back = reread(sc);
-  for (const std::string& controller : sc.controllers) {
-    const sim::Trace a = runController(sc, controller).result.trace;
-    const sim::Trace b = runController(back, controller).result.trace;
+  for (const control::ControllerKind kind : sc.controllers) {
+    const std::string controller = control::nameOf(kind);
+    const sim::Trace a = runController(sc, kind).result.trace;
+    const sim::Trace b = runController(back, kind).result.trace;
     ASSERT_EQ(a.columns(), b.columns()) << sc.name << " / " << controller;
     ASSERT_EQ(a.rowCount(), b.rowCount()) << sc.name << " / " << controller;
     ASSERT_GT(a.rowCount(), 10u);

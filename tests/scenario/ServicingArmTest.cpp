@@ -102,7 +102,7 @@ TEST(ServicingArm, TheSpatialStepCaseLoads) {
   const Scenario sc = loadScenarioFile(std::string(SPACEARM_SOURCE_DIR) +
                                        "/assets/scenarios/spatial-arm-step.toml");
   EXPECT_EQ(sc.system.armLinkCount(), 6);
-  EXPECT_EQ(sc.controllers, (std::vector<std::string>{"fsmpid", "smpid", "pid", "ctc"}));
+  EXPECT_EQ(control::joinedNames(sc.controllers), "fsmpid, smpid, pid, ctc");
   EXPECT_EQ(sc.system.bodies[2].mass, 16.0);
 }
 

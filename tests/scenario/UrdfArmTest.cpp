@@ -370,9 +370,10 @@ TEST(UrdfArmScenario, PaperStepOnTheTable4FileGivesTheDefaultTraces) {
   const Scenario from_urdf = parseScenario(
       text + "\n[system]\nurdf = \"" + kRobots + "table4.urdf\"\n", "embedded:paper-step");
   ASSERT_EQ(builtin.controllers.size(), 5u);
-  for (const std::string& controller : builtin.controllers) {
-    const ControllerRun a = runController(builtin, controller);
-    const ControllerRun b = runController(from_urdf, controller);
+  for (const control::ControllerKind kind : builtin.controllers) {
+    const std::string controller = control::nameOf(kind);
+    const ControllerRun a = runController(builtin, kind);
+    const ControllerRun b = runController(from_urdf, kind);
     ASSERT_TRUE(a.result.ok) << controller << ": " << a.result.failure;
     ASSERT_TRUE(b.result.ok) << controller << ": " << b.result.failure;
     ASSERT_EQ(a.result.trace.columns(), b.result.trace.columns());

@@ -68,7 +68,7 @@ struct Case {
 
 ClosedLoopRun runClosedLoop(const Case& c) {
   control::ControllerSettings settings;
-  settings.kind = c.kind;
+  settings.kind = control::controllerKindNamed(c.kind).value();
   // The exact model: the controller's estimate is the plant's own parameters.
   const model::ManipulatorParameters params = model::table4();
   ClosedLoopRun r;
@@ -154,7 +154,7 @@ TEST(ControlledDrive, AStageAtTheNextEdgeSeesTheReferenceBeforeIt) {
 
 TEST(ControlledDrive, SampledModeHoldsTheOutputOfTheSampleInstant) {
   control::ControllerSettings settings;
-  settings.kind = "pid";  // tau = K_D de + K_P e + z: easy to predict
+  settings.kind = control::ControllerKind::Pid;  // tau = K_D de + K_P e + z: easy to predict
   ControlledDrive drive(
       control::makeController(settings, model::mapToDem(model::table4()), stepReferences()),
       {{TorqueStep{1.0, 0.0025}}}, SamplingSettings{1000.0, 0.01});

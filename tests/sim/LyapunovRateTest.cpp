@@ -19,7 +19,8 @@ Trace fineTrace(const std::string& controller) {
   sc.run.duration = 3.0;
   sc.run.output_interval = kRow;
   sc.run.integrator.accuracy = 1e-12;
-  const scenario::ControllerRun r = scenario::runController(sc, controller);
+  const scenario::ControllerRun r =
+      scenario::runController(sc, control::controllerKindNamed(controller).value());
   EXPECT_TRUE(r.result.ok) << r.result.failure;
   return r.result.trace;
 }

@@ -17,7 +17,7 @@ namespace {
 
 std::unique_ptr<control::Controller> pid() {
   control::ControllerSettings settings;
-  settings.kind = "pid";
+  settings.kind = control::ControllerKind::Pid;
   return control::makeController(
       settings, model::mapToDem(model::table4()),
       {control::StepReference{1.0, 0.0, 0.0}, control::StepReference{0.5, 0.0, 0.0}});
@@ -52,7 +52,7 @@ scenario::Scenario shortStep() {
 TEST(RunLimits, ARunOverItsStepLimitFailsWithTheReason) {
   scenario::Scenario sc = shortStep();
   sc.run.integrator.max_steps = 50;
-  const auto run = scenario::runController(sc, "fsmpid");
+  const auto run = scenario::runController(sc, control::ControllerKind::Fsmpid);
   EXPECT_FALSE(run.result.ok);
   EXPECT_NE(run.result.failure.find("after 50 integrator steps"), std::string::npos)
       << run.result.failure;
@@ -69,7 +69,7 @@ TEST(RunLimits, ARunOverItsWallTimeFailsSoon) {
     ++calls;
   };
   const auto started = std::chrono::steady_clock::now();
-  const auto run = scenario::runController(sc, "fsmpid");
+  const auto run = scenario::runController(sc, control::ControllerKind::Fsmpid);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   EXPECT_FALSE(run.result.ok);
@@ -87,7 +87,7 @@ TEST(RunLimits, SimbodyRefusingTheSettingsIsAFailedRun) {
   for (double accuracy : {1.0, 1e300, 0.0, -1.0}) {
     scenario::Scenario sc = shortStep();
     sc.run.integrator.accuracy = accuracy;
-    const auto run = scenario::runController(sc, "pid");
+    const auto run = scenario::runController(sc, control::ControllerKind::Pid);
     EXPECT_FALSE(run.result.ok) << accuracy;
     EXPECT_FALSE(run.result.failure.empty()) << accuracy;
   }

@@ -111,9 +111,10 @@ TEST(RunMetrics, DisturbancePeakAndRecovery) {
 // Integral action removes the steady-state error with the controller's model 20 % off too, and
 // the uncertain model does change the torques; the metrics come from every integrator step.
 TEST(RunMetrics, UncertainModelStillSettlesAndMetricsUseTheFullRate) {
-  const auto exact = scenario::runController(scenario::embeddedScenario("paper-step"), "fsmpid");
-  const auto uncertain =
-      scenario::runController(scenario::embeddedScenario("paper-step-uncertain"), "fsmpid");
+  const auto exact = scenario::runController(scenario::embeddedScenario("paper-step"),
+                                             control::ControllerKind::Fsmpid);
+  const auto uncertain = scenario::runController(scenario::embeddedScenario("paper-step-uncertain"),
+                                                 control::ControllerKind::Fsmpid);
   ASSERT_TRUE(exact.result.ok && uncertain.result.ok);
   ASSERT_TRUE(uncertain.metrics.has_value());
   for (const auto& j : uncertain.metrics->joints) EXPECT_LT(*j.steady_state_error_tail, 1e-4);

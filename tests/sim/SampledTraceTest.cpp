@@ -29,7 +29,7 @@ TEST(SampledTrace, TheFullRateRecordHoldsEveryStepThatTheTraceAliases) {
   scenario::Scenario sc = testing::scenarioFile("paper-step");
   sc.run.duration = 5.0;
   sc.sample_rate = 100.0;
-  const scenario::ControllerRun r = scenario::runController(sc, "fsmpid");
+  const scenario::ControllerRun r = scenario::runController(sc, control::ControllerKind::Fsmpid);
   ASSERT_TRUE(r.result.ok) << r.result.failure;
   const Trace& full = r.result.full_rate;
   const auto &t = full.column("t"), &u = full.column("u2");

@@ -33,17 +33,19 @@ double relative(double a, double b) {
 // Cubic Hermite rows between steps of ~10-60 ms: their error is far below what a plot or a
 // metric can show, and the integrator takes its own steps instead of landing on every row.
 TEST(Simulation, InterpolatedRowsAgreeWithLandedRows) {
-  for (const char* controller : {"fsmpid", "ctc"}) {
+  for (const auto controller : {control::ControllerKind::Fsmpid, control::ControllerKind::Ctc}) {
     const auto a = scenario::runController(pulseCase(true), controller);
     const auto b = scenario::runController(pulseCase(false), controller);
     ASSERT_TRUE(a.result.ok && b.result.ok) << a.result.failure << b.result.failure;
     ASSERT_EQ(a.result.trace.rowCount(), b.result.trace.rowCount());
     EXPECT_EQ(a.result.trace.column("t"), b.result.trace.column("t"));  // the same instants
     for (const char* c : {"q2", "q3", "dq2", "base_qw", "base_qz", "ee_x", "com_x"})
-      EXPECT_LT(maxAbsDifference(a.result.trace, b.result.trace, c), 1e-7) << controller << c;
+      EXPECT_LT(maxAbsDifference(a.result.trace, b.result.trace, c), 1e-7)
+          << control::nameOf(controller) << c;
     for (const char* c : {"tau2", "tau3", "S2", "V"})
-      EXPECT_LT(maxAbsDifference(a.result.trace, b.result.trace, c), 1e-6) << controller << c;
-    EXPECT_LT(a.result.steps, b.result.steps * 0.9) << controller;
+      EXPECT_LT(maxAbsDifference(a.result.trace, b.result.trace, c), 1e-6)
+          << control::nameOf(controller) << c;
+    EXPECT_LT(a.result.steps, b.result.steps * 0.9) << control::nameOf(controller);
     // Quaternion norms stay projected.
     const Trace& t = a.result.trace;
     for (std::size_t i = 0; i < t.rowCount(); ++i) {
@@ -54,12 +56,13 @@ TEST(Simulation, InterpolatedRowsAgreeWithLandedRows) {
     // Integral metrics on the full-rate record do not see the difference.
     const RunMetrics &ma = *a.metrics, &mb = *b.metrics;
     for (int j = 0; j < 2; ++j) {
-      EXPECT_LT(relative(ma.joints[j].iae, mb.joints[j].iae), 1e-5) << controller << j;
+      EXPECT_LT(relative(ma.joints[j].iae, mb.joints[j].iae), 1e-5)
+          << control::nameOf(controller) << j;
       EXPECT_LT(relative(ma.joints[j].peak_torque, mb.joints[j].peak_torque), 1e-6);
     }
     // Within the metrics' accuracy (docs/integrator.md): ctc's effort moves by 2.6e-5, its
     // torque peaking at each edge, where the two step sequences differ most.
-    EXPECT_LT(relative(ma.effort, mb.effort), 1e-4) << controller;
+    EXPECT_LT(relative(ma.effort, mb.effort), 1e-4) << control::nameOf(controller);
   }
 }
 
@@ -68,7 +71,7 @@ TEST(Simulation, InterpolatedRowsAgreeWithLandedRows) {
 // shows the right limit. With a PD-like law the torque jumps by K_P * 0.5 there.
 TEST(Simulation, FullRateRecordHoldsBothSidesOfAJump) {
   for (bool interpolate : {true, false}) {
-    const auto r = scenario::runController(pulseCase(interpolate), "pid");
+    const auto r = scenario::runController(pulseCase(interpolate), control::ControllerKind::Pid);
     ASSERT_TRUE(r.result.ok) << r.result.failure;
     const Trace& d = r.result.full_rate;
     const auto& t = d.column("t");
@@ -114,7 +117,7 @@ class CountingController : public control::Controller {
 
 TEST(ControlledDrive, EvaluatesTheLawOncePerInput) {
   control::ControllerSettings settings;
-  settings.kind = "fsmpid";
+  settings.kind = control::ControllerKind::Fsmpid;
   auto counting = std::make_unique<CountingController>(control::makeController(
       settings, model::mapToDem(model::table4()),
       {control::StepReference{1.0, 0.0, 0.0}, control::StepReference{0.5, 0.0, 0.0}}));

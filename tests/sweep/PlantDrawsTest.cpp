@@ -100,7 +100,7 @@ TEST(PlantDraws, NormalDrawsHaveTheirMomentsAndStayWithinTheSpread) {
 
 TEST(PlantDraws, ARunsDrawsDependOnlyOnTheSeedAndItsIndex) {
   scenario::Scenario sc;
-  sc.controllers = {"pid"};
+  sc.controllers = {control::ControllerKind::Pid};
   scenario::SweepSettings s;
   s.runs = 23;
   const auto direct = [&](long k) { return drawnScenario(sc, s, k).system; };

@@ -46,7 +46,7 @@ TEST(SweepRun, TheRowHoldsTheRunsMetricsUnderTheirColumnNames) {
   EXPECT_EQ(row.seed, runSeed(1, 1));
   EXPECT_GT(row.steps, 0);
   const scenario::ControllerRun run =
-      scenario::runController(drawnScenario(sc, *sc.sweep, 1), "pid");
+      scenario::runController(drawnScenario(sc, *sc.sweep, 1), control::ControllerKind::Pid);
   ASSERT_TRUE(run.metrics);
   auto column = [&](const std::string& name) {
     const auto it = std::find(c.metrics.begin(), c.metrics.end(), name);

@@ -27,6 +27,7 @@ std::string errorText(double x) {
   return x < kErrorFloor ? std::string("below 1e-6 rad") : num(x) + " rad";
 }
 
+using Kind = control::ControllerKind;
 using RunFilter = std::function<bool(const AuditedRun&)>;
 
 bool anyCase(const AuditedRun&) {
@@ -49,7 +50,7 @@ bool disturbanceCase(const AuditedRun& r) {
 
 // The largest of a metric over the runs of `controller` that pass `filter`: NaN when none does,
 // infinity when one of them has no value (e.g. never settled).
-double worst(const std::vector<AuditedRun>& runs, const std::string& controller,
+double worst(const std::vector<AuditedRun>& runs, control::ControllerKind controller,
              const RunFilter& filter,
              const std::function<std::vector<std::optional<double>>(const sim::RunMetrics&)>& of) {
   double w = NAN;
@@ -77,7 +78,7 @@ auto runValue(double sim::RunMetrics::*field) {
   return [field](const sim::RunMetrics& m) { return std::vector<std::optional<double>>{m.*field}; };
 }
 
-const AuditedRun* first(const std::vector<AuditedRun>& runs, const std::string& controller,
+const AuditedRun* first(const std::vector<AuditedRun>& runs, control::ControllerKind controller,
                         const RunFilter& filter) {
   for (const auto& r : runs)
     if (r.controller == controller && filter(r)) return &r;
@@ -217,8 +218,8 @@ std::vector<Claim> auditClaims(const std::vector<AuditedRun>& all_runs,
 
   const auto sse_of = jointMetric(&sim::JointMetrics::steady_state_error_tail);
   const auto os_of = jointMetric(&sim::JointMetrics::overshoot_pct);
-  const double sse = worst(runs, "fsmpid", anyCase, sse_of);
-  const double os = worst(runs, "fsmpid", stepCase, os_of);
+  const double sse = worst(runs, Kind::Fsmpid, anyCase, sse_of);
+  const double os = worst(runs, Kind::Fsmpid, stepCase, os_of);
   if (measured({sse, os})) {
     const bool overshoots = os > 5;
     claims.push_back(
@@ -233,13 +234,13 @@ std::vector<Claim> auditClaims(const std::vector<AuditedRun>& all_runs,
          sse < 1e-4 ? (overshoots ? V::HoldsWithCaveat : V::Holds) : V::DoesNotHold});
   }
 
-  const double sse_unc = worst(runs, "fsmpid", uncertainCase, sse_of);
+  const double sse_unc = worst(runs, Kind::Fsmpid, uncertainCase, sse_of);
   double model_error = 0;
   for (const auto& r : runs)
-    if (r.controller == "fsmpid" && uncertainCase(r))
+    if (r.controller == Kind::Fsmpid && uncertainCase(r))
       model_error = std::max(model_error, r.model_error);
   const double rec =
-      worst(runs, "fsmpid", disturbanceCase, runMetric(&sim::RunMetrics::recovery_time_s));
+      worst(runs, Kind::Fsmpid, disturbanceCase, runMetric(&sim::RunMetrics::recovery_time_s));
   // Each part of the evidence the report has: an uncertain model, a disturbance, the sweep; the
   // claim holds when every part does.
   const bool swept = robustness && robustness->runs > 0;
@@ -253,7 +254,7 @@ std::vector<Claim> auditClaims(const std::vector<AuditedRun>& all_runs,
       holds = holds && sse_unc < 1e-4;
     }
     if (!std::isnan(rec)) {
-      const AuditedRun* disturbed = first(runs, "fsmpid", disturbanceCase);
+      const AuditedRun* disturbed = first(runs, Kind::Fsmpid, disturbanceCase);
       const std::string surface = disturbed ? slidingSurfaceUnderDisturbance(*disturbed) : "";
       parts.push_back("Torque disturbance: error back under 1e-3 rad after " + num(rec) + " s." +
                       surface);
@@ -291,8 +292,8 @@ std::vector<Claim> auditClaims(const std::vector<AuditedRun>& all_runs,
   }
 
   const auto share = runMetric(&sim::RunMetrics::dV_rising_share);
-  const double dv = worst(runs, "fsmpid", disturbanceCase, share);
-  const double dvs = worst(runs, "fsmpid", exactStepCase, share);
+  const double dv = worst(runs, Kind::Fsmpid, disturbanceCase, share);
+  const double dvs = worst(runs, Kind::Fsmpid, exactStepCase, share);
   if (measured({dv, dvs})) {
     const bool rises = dv > 0 || dvs > 0;
     claims.push_back(
@@ -307,9 +308,9 @@ std::vector<Claim> auditClaims(const std::vector<AuditedRun>& all_runs,
   }
 
   const auto chattering = runValue(&sim::RunMetrics::chattering);
-  const double ch_f = worst(runs, "fsmpid", exactStepCase, chattering);
-  const double ch_s = worst(runs, "smpid", exactStepCase, chattering);
-  const double os_s = worst(runs, "smpid", stepCase, os_of);
+  const double ch_f = worst(runs, Kind::Fsmpid, exactStepCase, chattering);
+  const double ch_s = worst(runs, Kind::Smpid, exactStepCase, chattering);
+  const double os_s = worst(runs, Kind::Smpid, stepCase, os_of);
   if (robustness && !robustness->comparisons.empty())
     claims.push_back(fuzzyTuningClaim(*robustness));
   else if (measured({os, os_s, ch_f, ch_s}))
@@ -321,7 +322,7 @@ std::vector<Claim> auditClaims(const std::vector<AuditedRun>& all_runs,
              num(ch_s) + " N m.",
          os < os_s ? (ch_f <= ch_s ? V::Holds : V::HoldsWithCaveat) : V::DoesNotHold});
 
-  const double sse_lit = worst(runs, "fsmpid-literal", anyCase, sse_of);
+  const double sse_lit = worst(runs, Kind::FsmpidLiteral, anyCase, sse_of);
   if (measured({sse_lit}))
     claims.push_back(
         {"Section 5: the printed parameters lambda_1 = lambda_3 = 1e-6, lambda_2 = I work.",

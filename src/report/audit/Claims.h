@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "control/ControllerKind.h"
 #include "report/robustness/GainComparison.h"
 #include "sim/RunMetrics.h"
 
@@ -21,7 +22,7 @@ std::string badgeClass(Verdict v);
 // not from its name), its controller and settings, and its metrics.
 struct AuditedRun {
   std::string case_name;
-  std::string controller;
+  control::ControllerKind controller = control::ControllerKind::Fsmpid;
   bool paper_system = true;          // the plant is the paper's Table 4 system
   bool exact_model = true;           // the controller computes with the plant's own parameters
   double model_error = 0;            // else: the largest relative error of its masses and inertias

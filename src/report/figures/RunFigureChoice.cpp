@@ -1,15 +1,17 @@
 // The per-run figures each law has a meaning for.
 #include "report/figures/RunFigureChoice.h"
 
+#include "control/ControllerKind.h"
+
 namespace spacearm::report {
 
 namespace {
 
-bool isSlidingMode(const std::string& c) {
-  return c == "fsmpid" || c == "smpid" || c == "fsmpid-literal";
-}
-bool schedulesGains(const std::string& c) {
-  return c == "fsmpid" || c == "fsmpid-literal";
+// The traits of the law a run names (a run folder may name one this program does not know: it
+// has none of them).
+const control::ControllerTraits* traitsNamed(const std::string& controller) {
+  const std::optional<control::ControllerKind> kind = control::controllerKindNamed(controller);
+  return kind ? &control::traitsOf(*kind) : nullptr;
 }
 
 // The figure's name in a sentence.
@@ -44,18 +46,19 @@ const char* label(RunFigure which) {
 }  // namespace
 
 std::optional<std::string> figureLeftOutBecause(RunFigure which, const std::string& controller) {
-  const bool open_loop = controller == "open-loop";
+  const control::ControllerTraits* traits = traitsNamed(controller);
+  const bool open_loop = traits && traits->open_loop;
   switch (which) {
     case RunFigure::Gains:
       if (open_loop) return "an open-loop run has no controller";
-      if (!schedulesGains(controller))
+      if (!traits || !traits->fuzzy_scheduled)
         return controller + " keeps its gains constant: there is no schedule to show";
       return std::nullopt;
     case RunFigure::SlidingSurface:
     case RunFigure::Lyapunov:
     case RunFigure::LyapunovRate:
       if (open_loop) return "an open-loop run has no controller";
-      if (!isSlidingMode(controller))
+      if (!traits || !traits->sliding_surface)
         return controller +
                " is not a sliding-mode law: its S, V and V_M are not quantities it acts on";
       return std::nullopt;

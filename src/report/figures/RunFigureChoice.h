@@ -14,7 +14,7 @@ namespace spacearm::report {
 // has the same columns (pid and ctc fill S, V, V_M and the gains by their own definitions, see
 // control/Controller.h), so the columns alone do not tell: the sliding surface and the Lyapunov
 // functions belong to the sliding-mode laws, the gains figure to the laws that schedule them.
-// "open-loop" has no reference: no error, surface, Lyapunov function or gains.
+// An open-loop run has no reference: no error, surface, Lyapunov function or gains.
 std::optional<std::string> figureLeftOutBecause(RunFigure which, const std::string& controller);
 
 // The figures of allRunFigures() a run gets: those that apply (figureLeftOutBecause) and that

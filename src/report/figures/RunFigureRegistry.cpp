@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "control/ControllerKind.h"
 #include "report/figures/ModelFigures.h"
 #include "report/figures/RunFigureChoice.h"
 #include "scenario/ScenarioRun.h"
@@ -11,8 +12,6 @@
 namespace spacearm::report {
 
 namespace {
-
-const char* kOpenLoop = "open-loop";
 
 // The open-loop figures: name, title (as the figure's own, over one run of the comparison
 // figure) and caption; "momentum" is the conservation figure, captioned by torqueFree.
@@ -69,7 +68,8 @@ std::optional<RunFigure> closedLoopFigure(const std::string& name) {
 std::optional<RunFigure> checkedFigure(const std::string& name, const scenario::Scenario& sc,
                                        const std::string& controller) {
   const RegisteredFigure& f = registered(name);
-  const bool open_loop = controller == kOpenLoop;
+  const bool open_loop =
+      control::controllerKindNamed(controller) == control::ControllerKind::OpenLoop;
   if (f.open_loop != open_loop)
     throw std::invalid_argument("figure '" + name + "' is drawn for " +
                                 (f.open_loop ? "open-loop runs" : "closed-loop runs") +
@@ -143,7 +143,8 @@ plot::Figure drawRunFigure(const std::string& name, const scenario::Scenario& sc
     return runFigure(*which, trace, info);
   }
   if (name == "momentum") return conservationFigure(trace, sc.name, torqueFree(sc));
-  const std::vector<LabeledTrace> one = {{kOpenLoop, &trace}};
+  const std::vector<LabeledTrace> one = {
+      {control::nameOf(control::ControllerKind::OpenLoop), &trace}};
   plot::Figure f = comparisonFigure(one, name, sc.name);
   for (const OpenLoopEntry& e : kOpenLoopFigures)
     if (e.name == name) f.title = std::string(e.title) + " \u2014 " + sc.name + ", open loop";

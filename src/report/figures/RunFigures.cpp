@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "control/ControllerKind.h"
 #include "report/figures/Attitude.h"
 #include "report/figures/FigureSlots.h"
 #include "report/plot/Color.h"
@@ -185,7 +186,8 @@ std::vector<plot::VSpan> spansAbove(const std::vector<double>& t, const std::vec
 // The unit of a gain column ("Kp", "Kd", "Ki"): the sliding variable's (rad/s, K_D
 // dimensionless), or the plain PID's torque units.
 std::string gainUnit(const std::string& stem, const std::string& controller) {
-  const bool pid = controller == "pid";
+  const auto kind = control::controllerKindNamed(controller);
+  const bool pid = kind && control::traitsOf(*kind).family == control::LawFamily::Pid;
   if (stem == "Kp") return pid ? "N m/rad" : "1/s";
   if (stem == "Kd") return pid ? "N m s/rad" : "1";
   return pid ? "N m/(rad s)" : "1/s\u00B2";
@@ -788,8 +790,9 @@ std::string figureCaption(RunFigure which, const RunInfo& info) {
       return "Fig. 10: joint angle error e = q_d - q of each active joint in " + run + ".";
     case RunFigure::Torque:
       return std::string("Fig. 11: ") +
-             (info.controller == "open-loop" ? "the prescribed torque"
-                                             : "the controller's torque u") +
+             (control::controllerKindNamed(info.controller) == control::ControllerKind::OpenLoop
+                  ? "the prescribed torque"
+                  : "the controller's torque u") +
              " of each active joint in " + run +
              (info.disturbance_onset
                   ? ", with the disturbance torque d and its onset marked (the joint gets u + d)."

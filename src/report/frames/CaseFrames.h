@@ -12,7 +12,7 @@
 namespace spacearm::report {
 
 // The controller whose run gets the frames when it is listed: the paper's own.
-inline constexpr const char* kFramedController = "fsmpid";
+inline constexpr control::ControllerKind kFramedController = control::ControllerKind::Fsmpid;
 
 // The still frame and the filmstrip: the two systems side by side, filling a full slot, in
 // the scenario's [report] view.

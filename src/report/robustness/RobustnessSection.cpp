@@ -34,7 +34,7 @@ const ReportCase* findCase(const std::vector<ReportCase>& cases, const std::stri
   return nullptr;
 }
 
-const sim::RunMetrics* metricsOf(const ReportCase& c, const std::string& controller) {
+const sim::RunMetrics* metricsOf(const ReportCase& c, control::ControllerKind controller) {
   for (const auto& r : c.runs)
     if (r.controller == controller && r.result.ok && r.metrics) return &*r.metrics;
   return nullptr;
@@ -136,9 +136,9 @@ json tuningTable(const RobustnessEvidence& e, const std::vector<ReportCase>& cas
       continue;
     }
     const std::vector<double>& x = t.search->x;
-    const control::JointGains k = tune::lawGains(t.tuned, "smpid").gains();
+    const control::JointGains k = tune::lawGains(t.tuned, control::ControllerKind::Smpid).gains();
     const ReportCase* rc = findCase(cases, t.case_name);
-    const sim::RunMetrics* centre = rc ? metricsOf(*rc, "smpid") : nullptr;
+    const sim::RunMetrics* centre = rc ? metricsOf(*rc, control::ControllerKind::Smpid) : nullptr;
     const ComparedMetric& iae = comparedMetrics().front();
     rows.push_back({{"cells",
                      {t.case_name, sim::formatNumber(t.judged_duration) + " s",
@@ -186,8 +186,8 @@ std::vector<MetricComparison> gainComparisons(const RobustnessEvidence& e,
   for (const CaseTuning& t : e.tunings) {
     const ReportCase* rc = findCase(cases, t.case_name);
     if (!rc || !t.tuned_metrics) continue;
-    const sim::RunMetrics* f = metricsOf(*rc, "fsmpid");
-    const sim::RunMetrics* c = metricsOf(*rc, "smpid");
+    const sim::RunMetrics* f = metricsOf(*rc, control::ControllerKind::Fsmpid);
+    const sim::RunMetrics* c = metricsOf(*rc, control::ControllerKind::Smpid);
     if (!f || !c) continue;
     for (auto& m : compareGains(t.case_name, *f, *c, *t.tuned_metrics)) out.push_back(m);
   }
@@ -201,15 +201,15 @@ RobustnessClaimsEvidence robustnessClaimsEvidence(const RobustnessEvidence& e,
   r.sweep_duration = e.sweep_case.run.duration;
   r.spread = e.sweep.spread;
   const auto controllers = sweep::sweptControllers(e.sweep_case);
-  const bool fsmpid =
-      std::find(controllers.begin(), controllers.end(), "fsmpid") != controllers.end();
-  if (fsmpid) {
+  // The sweep's rows name their controller as its file does.
+  const std::string fsmpid = control::nameOf(control::ControllerKind::Fsmpid);
+  if (std::find(controllers.begin(), controllers.end(), fsmpid) != controllers.end()) {
     r.runs = e.sweep.runs;
-    for (const auto& row : e.data.rows) r.fsmpid_ok += row.controller == "fsmpid" && row.ok;
-    r.fsmpid_worst_sse = worstSteadyStateError(e.data, "fsmpid");
+    for (const auto& row : e.data.rows) r.fsmpid_ok += row.controller == fsmpid && row.ok;
+    r.fsmpid_worst_sse = worstSteadyStateError(e.data, fsmpid);
     // Settled: every joint with an overshoot (a reference edge) has a settling time.
     for (const auto& row : e.data.rows) {
-      if (row.controller != "fsmpid" || !row.ok) continue;
+      if (row.controller != fsmpid || !row.ok) continue;
       bool settled = true;
       for (std::size_t i = 0; i < e.data.columns.metrics.size(); ++i) {
         const std::string& c = e.data.columns.metrics[i];
@@ -221,12 +221,13 @@ RobustnessClaimsEvidence robustnessClaimsEvidence(const RobustnessEvidence& e,
       }
       r.fsmpid_settled += settled;
     }
-    const std::vector<double> v = sweptValues(e.data, "fsmpid", *pageMetric("iae"));
+    const std::vector<double> v = sweptValues(e.data, fsmpid, *pageMetric("iae"));
     if (!v.empty()) {
       r.fsmpid_iae_median = quantile(v, 0.5);
       r.fsmpid_iae_max = v.back();
     }
-    const std::vector<double> s = sweptValues(e.data, "smpid", *pageMetric("iae"));
+    const std::vector<double> s =
+        sweptValues(e.data, control::nameOf(control::ControllerKind::Smpid), *pageMetric("iae"));
     if (!s.empty()) r.smpid_iae_median = quantile(s, 0.5);
   }
   r.tune_evaluations = e.tunings.empty() ? 0 : e.tunings.front().tuning.evaluations;

@@ -21,18 +21,19 @@ double judgedDuration(const scenario::Scenario& sc, double tail) {
 }
 
 bool tunedCase(const scenario::Scenario& sc) {
-  const auto has = [&](const char* c) {
+  const auto has = [&](control::ControllerKind c) {
     return std::find(sc.controllers.begin(), sc.controllers.end(), c) != sc.controllers.end();
   };
   bool edge = false;
   for (const auto& r : sc.references) edge = edge || !r.edges().empty();
-  return has("fsmpid") && has("smpid") && !sc.estimate && edge;
+  return has(control::ControllerKind::Fsmpid) && has(control::ControllerKind::Smpid) &&
+         !sc.estimate && edge;
 }
 
 tune::FixedGainTuning caseTuning(const scenario::Scenario& sc, const RobustnessSettings& s,
                                  double fsmpid_peak) {
   tune::FixedGainTuning t;
-  t.controller = "smpid";
+  t.controller = control::ControllerKind::Smpid;
   t.objective = "iae";
   t.limits = {tune::MetricLimit{"peak_torque", true, fsmpid_peak}};
   t.evaluations = s.tune_evaluations;
@@ -67,7 +68,8 @@ CaseTuning runCaseTuning(const scenario::Scenario& sc, const RobustnessSettings&
     out.search = o.search;
     out.centre = o.centre;
     out.tuned = o.tuned;
-    const scenario::ControllerRun run = scenario::runController(out.tuned, "smpid");
+    const scenario::ControllerRun run =
+        scenario::runController(out.tuned, control::ControllerKind::Smpid);
     if (run.result.ok && run.metrics)
       out.tuned_metrics = run.metrics;
     else

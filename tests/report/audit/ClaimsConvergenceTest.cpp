@@ -33,7 +33,7 @@ std::vector<ReportCase> paperCases(bool reference) {
     for (auto& joint : sc.disturbances)
       for (auto& step : joint) step.start = 10.0;
     for (const char* c : {"fsmpid", "smpid", "fsmpid-literal"})
-      rc.runs.push_back(scenario::runController(sc, c));
+      rc.runs.push_back(scenario::runController(sc, control::controllerKindNamed(c).value()));
     cases.push_back(std::move(rc));
   }
   return cases;
@@ -59,7 +59,7 @@ TEST(ClaimsConvergence, VerdictsAndCitedMetricsAreThoseOfRkMersonAt1e12) {
   ASSERT_EQ(fine.size(), coarse.size());
   for (std::size_t i = 0; i < coarse.size(); ++i) {
     const sim::RunMetrics &a = coarse[i].metrics, &b = fine[i].metrics;
-    const std::string run = coarse[i].case_name + " " + coarse[i].controller;
+    const std::string run = coarse[i].case_name + " " + control::nameOf(coarse[i].controller);
     expectConverged(a.dV_rising_share, b.dV_rising_share, run + " dV_rising_share");
     expectConverged(a.dVM_rising_share, b.dVM_rising_share, run + " dVM_rising_share");
     expectConverged(a.recovery_time_s, b.recovery_time_s, run + " recovery_time_s");

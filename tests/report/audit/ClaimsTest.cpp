@@ -13,7 +13,7 @@ AuditedRun run(Kind kind, const std::string& controller, double sse, double os, 
                double dV_share, double recovery, double final_S = -0.9) {
   AuditedRun r;
   r.case_name = "case";
-  r.controller = controller;
+  r.controller = control::controllerKindNamed(controller).value();
   r.exact_model = kind == Kind::Step || kind == Kind::Disturbance;
   r.model_error = r.exact_model ? 0.0 : 0.2;
   r.step_references = true;

@@ -11,7 +11,7 @@ namespace {
 AuditedRun run(const std::string& controller, bool disturbed, bool exact, double os, double ch) {
   AuditedRun r;
   r.case_name = "case";
-  r.controller = controller;
+  r.controller = control::controllerKindNamed(controller).value();
   r.exact_model = exact;
   r.model_error = exact ? 0.0 : 0.2;
   r.step_references = true;

@@ -23,7 +23,7 @@ TEST(RobustnessStudy, TunedAreTheCasesWithFsmpidBesideSmpidOnTheExactModel) {
   EXPECT_FALSE(tunedCase(scenario::embeddedScenario("paper-step-uncertain")));  // an estimate
   EXPECT_FALSE(tunedCase(scenario::embeddedScenario("open-loop-step-dem")));
   scenario::Scenario no_smpid = scenario::embeddedScenario("paper-step");
-  no_smpid.controllers = {"fsmpid", "pid"};
+  no_smpid.controllers = {control::ControllerKind::Fsmpid, control::ControllerKind::Pid};
   EXPECT_FALSE(tunedCase(no_smpid));
 }
 
@@ -32,7 +32,7 @@ TEST(RobustnessStudy, TheTuningMinimisesIaeUnderFsmpidsPeakTorque) {
   s.tune_evaluations = 24;
   s.tune_seed = 7;
   const tune::FixedGainTuning t = caseTuning(scenario::embeddedScenario("paper-pulse"), s, 7.5);
-  EXPECT_EQ(t.controller, "smpid");
+  EXPECT_EQ(t.controller, control::ControllerKind::Smpid);
   EXPECT_EQ(t.objective, "iae");
   ASSERT_EQ(t.limits.size(), 1u);
   EXPECT_EQ(t.limits[0].text(), "peak_torque<=7.5");
