@@ -15,6 +15,7 @@
 #include "cli/FileOutput.h"
 #include "cli/Progress.h"
 #include "cli/ScenarioSource.h"
+#include "model/JointNumbering.h"
 #include "scenario/ScenarioRun.h"
 #include "scenario/ScenarioWriter.h"
 #include "sim/MetricCatalog.h"
@@ -38,7 +39,7 @@ constexpr int kMaxEvaluations = 100000;
 
 struct TuneOptions {
   std::string scenario;
-  std::string controller = "smpid";
+  std::string controller = control::nameOf(control::ControllerKind::Smpid);
   std::string objective = "iae";
   std::vector<std::string> limits;
   int evaluations = kDefaultEvaluations;
@@ -100,9 +101,9 @@ bool perJoint(const std::string& key) {
 std::string jointList(const std::vector<bool>& counted) {
   std::vector<std::size_t> joints;
   for (std::size_t k = 0; k < counted.size(); ++k)
-    if (counted[k]) joints.push_back(k + 2);
+    if (counted[k]) joints.push_back(k);
   return (joints.size() == 1 ? "joint " : "joints ") +
-         base::joined(joints, ", ", [](std::size_t j) { return std::to_string(j); });
+         base::joined(joints, ", ", [](std::size_t k) { return model::jointLabel(k); });
 }
 
 // "KPN = 0.5, KDN = 0.5, alpha = 2: iae = 1.2 rad s, peak_torque = 8 N m" (every number in
@@ -132,7 +133,6 @@ std::string pointLine(const std::vector<double>& x, const std::optional<sim::Run
 // The tuner's settings from the options, each one checked.
 tune::FixedGainTuning tuningOf(const TuneOptions& o) {
   tune::FixedGainTuning t;
-  t.controller = o.controller;
   t.objective = o.objective;
   for (const auto& l : o.limits) t.limits.push_back(tune::parseLimit(l));
   if (!o.alpha_range.empty()) t.alpha_range = parseAlphaRange(o.alpha_range);
@@ -152,9 +152,7 @@ tune::FixedGainTuning tuningOf(const TuneOptions& o) {
     t.method = m;
   }
   t.max_wall = o.max_wall;
-  if (o.controller != "smpid" && o.controller != "pid")
-    throw std::invalid_argument("--controller: '" + o.controller +
-                                "' has no fixed gains to tune (tune takes smpid or pid)");
+  t.controller = tune::tunableController(o.controller);
   tune::checkTunableMetric(o.objective, "--objective");
   return t;
 }

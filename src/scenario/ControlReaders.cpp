@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "base/JoinedText.h"
+#include "control/ControllerKind.h"
 #include "scenario/ScenarioLimits.h"
 
 namespace spacearm::scenario {
@@ -73,16 +74,6 @@ void readFixedGains(const LocatedTable& t, control::FixedGainParameters& g) {
   g.normalized.alpha = t.number("alpha", g.normalized.alpha, kAlpha);
 }
 
-// The controllers that read each [control] sub-table: a table none of the listed controllers
-// reads is a warning (it does no harm, but the user likely meant another controller).
-const std::vector<std::pair<std::string, std::vector<std::string>>> kReadersOf = {
-    {"gain_ranges", {"fsmpid", "smpid", "pid", "fsmpid-literal"}},
-    {"fuzzy", {"fsmpid", "fsmpid-literal"}},
-    {"smpid", {"smpid"}},
-    {"pid", {"pid"}},
-    {"ctc", {"ctc"}},
-    {"literal", {"fsmpid-literal"}}};
-
 // mode and rate: continuous control, or sampled at `rate` within the bound on samples.
 void readSampling(const LocatedTable& t, Scenario& sc) {
   const std::string mode = t.string("mode", "continuous");
@@ -140,17 +131,17 @@ void readLiteral(const LocatedTable& l, control::LiteralReadingParameters& p) {
 
 // A warning for each sub-table of [control] that no controller of the scenario reads.
 void warnUnreadTables(const LocatedTable& t, Scenario& sc) {
-  for (const auto& [table, readers] : kReadersOf) {
-    if (!t.has(table)) continue;
-    const bool read = std::any_of(readers.begin(), readers.end(), [&](const std::string& r) {
-      return std::find(sc.controllers.begin(), sc.controllers.end(), r) != sc.controllers.end();
-    });
-    if (!read) {
-      const Location& at = t.node(table)->source();
-      const std::string list = base::joined(readers, ", ");
-      sc.warnings.push_back(sc.source + ":" + std::to_string(at.begin.line) + ":" +
-                            std::to_string(at.begin.column) + ": " + t.qualified(table) +
-                            ": has no effect: only " + list + " read it, and none is listed");
+  // A table none of the listed controllers reads is a warning (it does no harm, but the user
+  // likely meant another controller).
+  for (const control::ControlTable table : control::allControlTables()) {
+    const std::string key = control::keyOf(table);
+    if (!t.has(key)) continue;
+    if (!control::anyReads(sc.controllers, table)) {
+      const Location& at = t.node(key)->source();
+      sc.warnings.push_back(
+          sc.source + ":" + std::to_string(at.begin.line) + ":" + std::to_string(at.begin.column) +
+          ": " + t.qualified(key) + ": has no effect: only " +
+          control::joinedNames(control::readersOf(table)) + " read it, and none is listed");
     }
   }
 }
@@ -159,20 +150,20 @@ void warnUnreadTables(const LocatedTable& t, Scenario& sc) {
 
 void readControllers(const LocatedTable& top, Scenario& sc) {
   if (!top.has("controllers")) return;  // the default, open loop
-  sc.controllers = top.strings("controllers", 0, sc.controllers);
-  if (sc.controllers.empty()) top.fail("controllers", "must name at least one controller");
-  std::vector<std::string> known = control::controllerKinds();
-  known.push_back("open-loop");
-  for (std::size_t i = 0; i < sc.controllers.size(); ++i) {
+  const std::vector<std::string> names = top.strings("controllers", 0, {});
+  if (names.empty()) top.fail("controllers", "must name at least one controller");
+  sc.controllers.clear();
+  for (std::size_t i = 0; i < names.size(); ++i) {
     const Location& at = top.node("controllers")->as_array()->get(i)->source();
-    if (std::find(known.begin(), known.end(), sc.controllers[i]) == known.end())
+    const std::optional<control::ControllerKind> kind = control::controllerKindNamed(names[i]);
+    if (!kind)
       top.fail(at, "controllers[" + std::to_string(i) + "]",
-               "unknown controller \"" + sc.controllers[i] +
-                   "\" (known: " + base::joined(known, ", ") + ")");
-    if (std::find(sc.controllers.begin(), sc.controllers.begin() + i, sc.controllers[i]) !=
-        sc.controllers.begin() + i)
+               "unknown controller \"" + names[i] +
+                   "\" (known: " + control::joinedNames(control::allControllerKinds()) + ")");
+    if (std::find(sc.controllers.begin(), sc.controllers.end(), *kind) != sc.controllers.end())
       top.fail(at, "controllers[" + std::to_string(i) + "]",
-               "\"" + sc.controllers[i] + "\" is listed twice");
+               "\"" + names[i] + "\" is listed twice");
+    sc.controllers.push_back(*kind);
   }
 }
 

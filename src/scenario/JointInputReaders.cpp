@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "model/JointNumbering.h"
 #include "scenario/ScenarioLimits.h"
 
 namespace spacearm::scenario {
@@ -89,7 +90,7 @@ std::vector<Entry> readPerJoint(const LocatedTable& top, const std::string& key,
   std::vector<bool> seen(n, false);
   for (const LocatedTable& t : top.tables(key)) {
     const int k = readJoint(t, n);
-    if (seen[k]) t.fail("joint", "joint " + std::to_string(k + 2) + " is given twice");
+    if (seen[k]) t.fail("joint", "joint " + model::jointLabel(k) + " is given twice");
     seen[k] = true;
     out[k] = read(t);
   }

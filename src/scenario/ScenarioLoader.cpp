@@ -23,7 +23,8 @@ namespace {
 // prescribed torques need the open-loop run, references and the rest need a controller.
 void checkModeKeys(const LocatedTable& top, const Scenario& sc) {
   const bool open_loop =
-      std::find(sc.controllers.begin(), sc.controllers.end(), "open-loop") != sc.controllers.end();
+      std::find(sc.controllers.begin(), sc.controllers.end(),
+                control::ControllerKind::OpenLoop) != sc.controllers.end();
   const bool closed_loop = sc.controllers.size() > (open_loop ? 1u : 0u);
   if (!open_loop && top.has("torque"))
     top.fail("torque",

@@ -10,6 +10,7 @@
 #include <variant>
 
 #include "base/JoinedText.h"
+#include "model/JointNumbering.h"
 
 namespace spacearm::scenario {
 
@@ -115,7 +116,7 @@ void writeFixedGains(std::ostream& o, const std::string& name,
     << "\nKDN = " << num(g.normalized.KDN) << "\nalpha = " << num(g.normalized.alpha) << "\n";
 }
 
-bool lists(const Scenario& sc, const std::string& controller) {
+bool lists(const Scenario& sc, control::ControllerKind controller) {
   return std::find(sc.controllers.begin(), sc.controllers.end(), controller) !=
          sc.controllers.end();
 }
@@ -133,8 +134,9 @@ void writeControl(std::ostream& o, const Scenario& sc) {
     << "\ndelta = " << num(c.sliding_mode.delta) << "\nrobust_term = "
     << (c.sliding_mode.robust_term == control::RobustTerm::Saturation ? "\"sat\"" : "\"sgn\"")
     << "\n";
-  const bool fuzzy = lists(sc, "fsmpid") || lists(sc, "fsmpid-literal");
-  if (fuzzy || lists(sc, "smpid") || lists(sc, "pid")) {
+  const auto reads = [&](control::ControlTable t) { return control::anyReads(sc.controllers, t); };
+  const bool fuzzy = reads(control::ControlTable::Fuzzy);
+  if (reads(control::ControlTable::GainRanges)) {
     const control::GainRanges& r = c.fuzzy.ranges;
     o << "\n[control.gain_ranges]\nKP_min = " << num(r.KP_min) << "\nKP_max = " << num(r.KP_max)
       << "\nKD_min = " << num(r.KD_min) << "\nKD_max = " << num(r.KD_max) << "\n";
@@ -149,10 +151,11 @@ void writeControl(std::ostream& o, const Scenario& sc) {
     writeFuzzyInput(o, "error", f.error);
     writeFuzzyInput(o, "error_rate", f.error_rate);
   }
-  if (lists(sc, "smpid")) writeFixedGains(o, "smpid", c.smpid);
-  if (lists(sc, "pid")) writeFixedGains(o, "pid", c.pid.gains);
-  if (lists(sc, "ctc")) o << "\n[control.ctc]\nomega = " << num(c.ctc.omega) << "  # rad/s\n";
-  if (lists(sc, "fsmpid-literal"))
+  if (reads(control::ControlTable::Smpid)) writeFixedGains(o, "smpid", c.smpid);
+  if (reads(control::ControlTable::Pid)) writeFixedGains(o, "pid", c.pid.gains);
+  if (reads(control::ControlTable::Ctc))
+    o << "\n[control.ctc]\nomega = " << num(c.ctc.omega) << "  # rad/s\n";
+  if (reads(control::ControlTable::Literal))
     o << "\n[control.literal]\nlambda1 = " << num(c.literal.lambda1)
       << "\nlambda2 = " << num(c.literal.lambda2) << "\nlambda3 = " << num(c.literal.lambda3)
       << "\nrobust_sign = " << num(c.literal.robust_sign) << "\n";
@@ -174,7 +177,7 @@ void writeTorque(std::ostream& o, int joint, const sim::TorqueProfile& p) {
 void writeReportSettings(std::ostream& o, const ReportSettings& r) {
   o << "\n[report]\n";
   if (r.figures_for) {
-    o << "figures_for = [" << base::joined(*r.figures_for, ", ", quoted) << "]\n";
+    o << "figures_for = [" << base::joined(*r.figures_for, ", ", [&](control::ControllerKind c) { return quoted(control::nameOf(c)); }) << "]\n";
   }
   if (r.view == "angles")
     o << "view = " << list(std::vector<double>{r.view_azimuth_deg, r.view_elevation_deg})
@@ -201,7 +204,7 @@ std::string resolvedScenarioToml(const Scenario& sc) {
   o << "plant = " << (sc.plant == plant::PlantKind::Dem ? "\"dem\"" : "\"free-floating\"") << "\n";
   o << "duration = " << num(sc.run.duration) << "  # s\n";
   o << "output_interval = " << num(sc.run.output_interval) << "  # s\n";
-  o << "controllers = [" << base::joined(sc.controllers, ", ", quoted) << "]\n";
+  o << "controllers = [" << base::joined(sc.controllers, ", ", [&](control::ControllerKind c) { return quoted(control::nameOf(c)); }) << "]\n";
 
   const sim::IntegratorSettings& is = sc.run.integrator;
   o << "\n[integrator]\nmethod = " << quoted(sim::toString(is.method))
@@ -225,17 +228,17 @@ std::string resolvedScenarioToml(const Scenario& sc) {
 
   writeBodies(o, "system", sc.system);
 
-  const bool open_loop = lists(sc, "open-loop");
+  const bool open_loop = lists(sc, control::ControllerKind::OpenLoop);
   const bool closed_loop = sc.controllers.size() > (open_loop ? 1u : 0u);
   if (open_loop)
     for (int k = 0; k < static_cast<int>(sc.torques.size()); ++k)
-      writeTorque(o, k + 2, sc.torques[k]);
+      writeTorque(o, model::jointNumber(k), sc.torques[k]);
   if (closed_loop) {
     for (int k = 0; k < static_cast<int>(sc.references.size()); ++k)
-      writeReference(o, k + 2, sc.references[k]);
+      writeReference(o, model::jointNumber(k), sc.references[k]);
     for (int k = 0; k < static_cast<int>(sc.disturbances.size()); ++k)
       for (const sim::TorqueStep& d : sc.disturbances[k])
-        o << "\n[[disturbance]]\njoint = " << k + 2 << "\nstart = " << num(d.start)
+        o << "\n[[disturbance]]\njoint = " << model::jointNumber(k) << "\nstart = " << num(d.start)
           << "\nvalue = " << num(d.value) << "\n";
     writeControl(o, sc);
     if (sc.estimate) writeBodies(o, "estimate", *sc.estimate);

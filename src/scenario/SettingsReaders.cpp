@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "control/ControllerKind.h"
 #include "scenario/ScenarioLimits.h"
 
 namespace spacearm::scenario {
@@ -47,12 +48,16 @@ void readReportSettings(const LocatedTable& t, Scenario& sc) {
   t.allowOnly({"figures_for", "view"});
   if (t.has("figures_for")) {
     const auto names = t.strings("figures_for", 0, {});
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (std::find(sc.controllers.begin(), sc.controllers.end(), names[i]) == sc.controllers.end())
+    auto& only = sc.report.figures_for.emplace();
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const auto kind = control::controllerKindNamed(names[i]);
+      if (!kind ||
+          std::find(sc.controllers.begin(), sc.controllers.end(), *kind) == sc.controllers.end())
         t.fail(t.node("figures_for")->as_array()->get(i)->source(),
                t.qualified("figures_for") + "[" + std::to_string(i) + "]",
                "\"" + names[i] + "\" is not one of the scenario's `controllers`");
-    sc.report.figures_for = names;
+      only.push_back(*kind);
+    }
   }
   if (t.isArray("view")) {
     const auto v = t.numbers("view", {2}, {}, closed(-360, 360, "deg"));

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "graphics/plot/TextFormat.h"
+#include "model/JointNumbering.h"
 #include "report/figures/FigureSlots.h"
 
 namespace spacearm::report {
@@ -14,7 +15,7 @@ namespace {
 
 int jointCount(const sim::Trace& t) {
   int n = 0;
-  while (t.indexOf("q" + std::to_string(n + 2)) >= 0) ++n;
+  while (t.indexOf("q" + model::jointLabel(n)) >= 0) ++n;
   return n;
 }
 
@@ -41,11 +42,11 @@ graphics::plot::Figure equivalenceFigure(const sim::Trace& ff, const sim::Trace&
   graphics::plot::Panel q =
       timePanel("joint angle difference (the tests' bound: 10 nrad)", "|Δq| (nrad)");
   for (int k = 0; k < jointCount(ff); ++k) {
-    const std::string c = "q" + std::to_string(k + 2);
+    const std::string c = "q" + model::jointLabel(k);
     std::vector<double> d(t.size());
     for (std::size_t i = 0; i < t.size(); ++i)
       d[i] = std::abs(ff.column(c)[i] - dem.column(c)[i]) * 1e9;
-    q.lines.push_back({"|Δq" + graphics::plot::subscript(k + 2) + "|", t, d});
+    q.lines.push_back({"|Δq" + graphics::plot::subscript(model::jointNumber(k)) + "|", t, d});
   }
   graphics::plot::Panel e = timePanel("end-effector distance", "|Δp_E| (nm)");
   std::vector<double> d(t.size());
