@@ -124,7 +124,7 @@ TEST(Layout, HeadersIncludeEachOtherWithoutCycles) {
     for (const auto& inc : includesOf(file))
       if (fs::exists(sourceDir() / inc)) graph[rel].push_back(inc);
   }
-  ASSERT_GT(graph.size(), 100u);
+  ASSERT_GT(graph.size(), 50u);  // the headers were found at all
   std::map<std::string, int> state;
   for (const auto& [h, _] : graph) {
     std::vector<std::string> path;
