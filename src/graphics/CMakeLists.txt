@@ -13,15 +13,14 @@ if(SPACEARM_FUZZ)
 endif()
 add_library(spacearm_graphics
   ${png_sources}
-  raster/FontFace.cpp
+  raster/Font.cpp
+  raster/Utf8.cpp
   raster/Text.cpp
   plot/Color.cpp
   plot/Colormap.cpp
   plot/TextFormat.cpp
   plot/Ticks.cpp
   plot/ScaleTicks.cpp
-  plot/Fonts.cpp
-  plot/Text.cpp
   plot/Legend.cpp
   plot/Bars.cpp
   plot/Layout.cpp
@@ -35,8 +34,6 @@ add_library(spacearm_graphics
   render/Camera.cpp
   render/Views.cpp
   render/Renderer.cpp
-  render/Font.cpp
-  render/Text.cpp
   render/Caption.cpp
   render/Filmstrip.cpp
   render/Animation.cpp

@@ -6,11 +6,14 @@
 
 #include "graphics/plot/Bars.h"
 #include "graphics/plot/Style.h"
-#include "graphics/plot/Text.h"
 #include "graphics/plot/TextFormat.h"
+#include "graphics/raster/Text.h"
 
 namespace spacearm::graphics::plot {
 namespace {
+
+using raster::HAlign;
+using raster::VAlign;
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -171,9 +174,9 @@ std::uint32_t packRgb(const Color& c) {
 
 class PanelPainter {
  public:
-  PanelPainter(cairo_t* cr, const Panel& p, const PanelLayout& pl, const Text& text,
-               std::string_view x_label)
-      : cr_(cr), p_(p), pl_(pl), text_(text), x_label_(x_label) {}
+  PanelPainter(cairo_t* cr, const Panel& p, const PanelLayout& pl, const raster::Text& text,
+               const Fonts& fonts, std::string_view x_label)
+      : cr_(cr), p_(p), pl_(pl), text_(text), fonts_(fonts), x_label_(x_label) {}
 
   void paint() {
     clipToPlot([&] {
@@ -282,8 +285,8 @@ class PanelPainter {
       setPen(cr_, h.color, 0.9, h.dash);
       strokeLine(cr_, pl_.plot.x, y, pl_.plot.right(), y);
       if (!h.label.empty())
-        text_.draw(h.label, pl_.plot.right() - 4.0, y - 2.0, style::markerLabel(), HAlign::Right,
-                   VAlign::Bottom);
+        text_.draw(h.label, pl_.plot.right() - 4.0, y - 2.0, fonts_.at(style::markerLabel()),
+                   HAlign::Right, VAlign::Bottom);
     }
   }
 
@@ -343,7 +346,7 @@ class PanelPainter {
   }
 
   void yAxis() {
-    const TextStyle ts = style::tickLabel();
+    const raster::TextStyle ts = fonts_.at(style::tickLabel());
     setColor(cr_, ink::frame);
     cairo_set_line_width(cr_, style::kFrameWidth);
     for (double v : pl_.y_axis.minor) {
@@ -364,17 +367,17 @@ class PanelPainter {
       text_.draw(scaleSuffix(pl_.y_axis.labels.scale_exp), pl_.plot.x - 2.0, pl_.plot.y - 3.0, ts,
                  HAlign::Right, VAlign::Bottom);
     if (!p_.y.label.empty()) {
+      const raster::TextStyle ls = fonts_.at(style::axisLabel());
       const double x =
           pl_.plot.x - style::kTickLength - style::kTickGap - widest - style::kLabelGap;
-      const double cx = std::max(x - text_.descent(style::axisLabel()),
-                                 style::kPad + text_.ascent(style::axisLabel()));
-      text_.draw(p_.y.label, cx, pl_.plot.y + pl_.plot.h / 2, style::axisLabel(), HAlign::Center,
-                 VAlign::Baseline, kPi / 2);
+      const double cx = std::max(x - text_.descent(ls), style::kPad + text_.ascent(ls));
+      text_.draw(p_.y.label, cx, pl_.plot.y + pl_.plot.h / 2, ls, HAlign::Center, VAlign::Baseline,
+                 kPi / 2);
     }
   }
 
   void xAxis() {
-    const TextStyle ts = style::tickLabel();
+    const raster::TextStyle ts = fonts_.at(style::tickLabel());
     double below = pl_.plot.bottom() + style::kTickLength;
     setPen(cr_, ink::frame, style::kFrameWidth, Dash::Solid);
     for (double v : pl_.x_axis.minor) {
@@ -407,8 +410,8 @@ class PanelPainter {
       text_.draw(scaleSuffix(pl_.x_axis.labels.scale_exp), pl_.plot.right(), below, ts,
                  HAlign::Right, VAlign::Top);
     if (pl_.x_label && !x_label_.empty())
-      text_.draw(x_label_, pl_.plot.x + pl_.plot.w / 2, below, style::axisLabel(), HAlign::Center,
-                 VAlign::Top);
+      text_.draw(x_label_, pl_.plot.x + pl_.plot.w / 2, below, fonts_.at(style::axisLabel()),
+                 HAlign::Center, VAlign::Top);
   }
 
   void colorbar() {
@@ -422,7 +425,7 @@ class PanelPainter {
     setPen(cr_, ink::frame, 0.8, Dash::Solid);
     cairo_rectangle(cr_, r.x, r.y, r.w, r.h);
     cairo_stroke(cr_);
-    const TextStyle ts = style::tickLabel();
+    const raster::TextStyle ts = fonts_.at(style::tickLabel());
     double widest = 0.0;
     for (std::size_t i = 0; i < pl_.colorbar_axis.ticks.values.size(); ++i) {
       const double y = pl_.colorbar_map(pl_.colorbar_axis.ticks.values[i]);
@@ -437,15 +440,16 @@ class PanelPainter {
       text_.draw(scaleSuffix(pl_.colorbar_axis.labels.scale_exp), r.x, r.y - 3.0, ts, HAlign::Left,
                  VAlign::Bottom);
     if (!p_.heatmap->colorbar_label.empty()) {
+      const raster::TextStyle ls = fonts_.at(style::axisLabel());
       const double x = r.right() + style::kTickLength + style::kTickGap + widest +
-                       style::kLabelGap + text_.ascent(style::axisLabel());
-      text_.draw(p_.heatmap->colorbar_label, x, r.y + r.h / 2, style::axisLabel(), HAlign::Center,
-                 VAlign::Baseline, kPi / 2);
+                       style::kLabelGap + text_.ascent(ls);
+      text_.draw(p_.heatmap->colorbar_label, x, r.y + r.h / 2, ls, HAlign::Center, VAlign::Baseline,
+                 kPi / 2);
     }
   }
 
   void markerLabels() {
-    const TextStyle ts = style::markerLabel();
+    const raster::TextStyle ts = fonts_.at(style::markerLabel());
     const std::size_t n = std::min(p_.markers.size(), pl_.marker_labels.size());
     // Stems first, from labels of upper rows down to their lines; then each label on a white
     // ground (outside the plot), so that a stem passing behind a lower label does not cross
@@ -470,18 +474,19 @@ class PanelPainter {
 
   void title() {
     if (p_.title.empty()) return;
-    const double h = text_.height(style::panelTitle());
+    const raster::TextStyle ts = fonts_.at(style::panelTitle());
+    const double h = text_.height(ts);
     const auto n = static_cast<double>(pl_.title_lines.size());
     for (std::size_t k = 0; k < pl_.title_lines.size(); ++k)
       text_.draw(pl_.title_lines[k], pl_.title_box.x,
-                 pl_.title_bottom - (n - 1.0 - static_cast<double>(k)) * h, style::panelTitle(),
-                 HAlign::Left, VAlign::Bottom);
+                 pl_.title_bottom - (n - 1.0 - static_cast<double>(k)) * h, ts, HAlign::Left,
+                 VAlign::Bottom);
   }
 
   void legend() {
     if (pl_.legend.placement == LegendPlacement::Hidden || pl_.legend_entries.empty()) return;
     const Rect& b = pl_.legend.box;
-    const TextStyle ts = style::legend();
+    const raster::TextStyle ts = fonts_.at(style::legend());
     cairo_rectangle(cr_, b.x, b.y, b.w, b.h);
     cairo_set_source_rgba(cr_, 1, 1, 1, 0.92);
     cairo_fill_preserve(cr_);
@@ -517,26 +522,28 @@ class PanelPainter {
   cairo_t* cr_;
   const Panel& p_;
   const PanelLayout& pl_;
-  const Text& text_;
+  const raster::Text& text_;
+  const Fonts& fonts_;
   std::string_view x_label_;  // the bottom panel's when x is shared
 };
 
 }  // namespace
 
 void drawFigure(cairo_t* cr, const Figure& fig, const FigureLayout& layout, const Fonts& fonts) {
-  const Text text(cr, fonts);
+  const raster::Text text(cr);
+  const raster::TextStyle title = fonts.at(layout.title_style);
   cairo_save(cr);
   setColor(cr, ink::background);
   cairo_rectangle(cr, 0, 0, layout.width, layout.height);
   cairo_fill(cr);
   double y = style::kPad;
   for (const auto& line : layout.title_lines) {
-    text.draw(line, layout.width / 2, y, layout.title_style, HAlign::Center, VAlign::Top);
-    y += text.height(layout.title_style);
+    text.draw(line, layout.width / 2, y, title, HAlign::Center, VAlign::Top);
+    y += text.height(title);
   }
   for (std::size_t i = 0; i < fig.panels.size(); ++i) {
     const std::string& x_label = fig.share_x ? fig.panels.back().x.label : fig.panels[i].x.label;
-    PanelPainter(cr, fig.panels[i], layout.panels[i], text, x_label).paint();
+    PanelPainter(cr, fig.panels[i], layout.panels[i], text, fonts, x_label).paint();
   }
   cairo_restore(cr);
 }

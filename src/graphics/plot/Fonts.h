@@ -1,36 +1,41 @@
-// The bundled fonts, loaded through FreeType with explicit rendering options (no fontconfig).
+// The figures' fonts: DejaVu Sans regular and bold, unhinted, and the type of a text role in them.
 #pragma once
 
 #include <cairo.h>
 
+#include "graphics/plot/Color.h"
+#include "graphics/raster/Font.h"
 #include "graphics/raster/Text.h"
 
 namespace spacearm::graphics::plot {
 
-// DejaVu Sans regular and bold as embedded in the program, through FreeType alone
-// (raster/FontFace.h: no fontconfig, no FREETYPE_PROPERTIES from the environment), unhinted.
-// The font options below are set on every context, so neither the system's font configuration
-// nor its defaults change a figure.
+// The type of a role of text in a figure (title, axis label, tick label: plot/Style.h).
+struct TextStyle {
+  double size = 10.0;  // pt
+  bool bold = false;
+  Color color = ink::text;
+};
+
+// Unhinted (raster::Hinting::None), so that glyph advances are linear in the size and the same
+// on the PNG, SVG and PDF surfaces. The font options are set on every context, so neither the
+// system's font configuration nor its defaults change a figure.
 class Fonts {
  public:
-  Fonts();
-  ~Fonts();
+  Fonts() = default;
   Fonts(const Fonts&) = delete;
   Fonts& operator=(const Fonts&) = delete;
 
-  cairo_font_face_t* face(bool bold) const { return bold ? bold_ : regular_; }
+  const cairo_font_options_t* options() const { return regular_.options(); }
 
-  // Grey antialiasing, no hinting, no hinted metrics: glyph advances are then linear in the
-  // size, the same on the PNG, SVG and PDF surfaces and at any device scale.
-  const cairo_font_options_t* options() const { return options_; }
-
-  // The face at a size with these options, for the text layer (raster/Text.h).
-  raster::FontSpec at(double size, bool bold) const { return {face(bold), options_, size}; }
+  // The role's type for the text code (raster/Text.h).
+  raster::TextStyle at(const TextStyle& role) const {
+    const Color& c = role.color;
+    return {role.bold ? &bold_ : &regular_, role.size, {c.r, c.g, c.b, c.a}};
+  }
 
  private:
-  cairo_font_face_t* regular_ = nullptr;
-  cairo_font_face_t* bold_ = nullptr;
-  cairo_font_options_t* options_ = nullptr;
+  raster::Font regular_{raster::Hinting::None};
+  raster::Font bold_{raster::Hinting::None, true};
 };
 
 }  // namespace spacearm::graphics::plot

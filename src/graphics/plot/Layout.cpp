@@ -10,8 +10,9 @@
 #include "graphics/plot/Bars.h"
 #include "graphics/plot/ScaleTicks.h"
 #include "graphics/plot/Style.h"
-#include "graphics/plot/Text.h"
 #include "graphics/plot/TextFormat.h"
+#include "graphics/raster/Text.h"
+#include "graphics/raster/Utf8.h"
 
 namespace spacearm::graphics::plot {
 namespace {
@@ -186,8 +187,7 @@ std::pair<double, double> resolveRange(Range r, const Axis& axis, const AxisScal
 // Ticks of a log or symlog axis, every stride-th decade labelled for the first stride (1, 2, 3,
 // 5, 10, ...) whose labels do not touch.
 AxisLayout scaleAxisTicks(double lo, double hi, const AxisScale& scale, double length,
-                          bool vertical, const Text& text) {
-  const TextStyle ts = style::tickLabel();
+                          bool vertical, const raster::Text& text, const raster::TextStyle& ts) {
   const AxisMap map{lo, hi, 0.0, length, scale};
   AxisLayout out{lo, hi, {}, {}, scale, {}};
   static const int strides[] = {1, 2, 3, 5, 10, 20, 50, 100};
@@ -214,10 +214,9 @@ AxisLayout scaleAxisTicks(double lo, double hi, const AxisScale& scale, double l
 
 // The best ticks inside [lo, hi] over `length` pt: about one per 85 pt across or 42 pt up,
 // fewer while labels would touch (the legibility part of Talbot et al., done by search).
-AxisLayout axisTicks(double lo, double hi, double length, bool vertical, const Text& text,
-                     const AxisScale& scale = {}) {
-  if (scale.kind != Scale::Linear) return scaleAxisTicks(lo, hi, scale, length, vertical, text);
-  const TextStyle ts = style::tickLabel();
+AxisLayout axisTicks(double lo, double hi, double length, bool vertical, const raster::Text& text,
+                     const raster::TextStyle& ts, const AxisScale& scale = {}) {
+  if (scale.kind != Scale::Linear) return scaleAxisTicks(lo, hi, scale, length, vertical, text, ts);
   const int m0 = std::clamp(static_cast<int>(std::lround(length / (vertical ? 42.0 : 85.0))), 3,
                             vertical ? 9 : 10);
   AxisLayout out{lo, hi, {}, {}, scale, {}};
@@ -244,7 +243,8 @@ AxisLayout axisTicks(double lo, double hi, double length, bool vertical, const T
   return out;
 }
 
-double maxWidth(const std::vector<std::string>& labels, const Text& text, const TextStyle& ts) {
+double maxWidth(const std::vector<std::string>& labels, const raster::Text& text,
+                const raster::TextStyle& ts) {
   double w = 0.0;
   for (const auto& s : labels) w = std::max(w, text.width(s, ts));
   return w;
@@ -332,16 +332,15 @@ std::vector<Point> occupiedSamples(const Panel& p, const PanelLayout& pl) {
   return out;
 }
 
-double markerRowHeight(const Text& text) {
-  return text.height(style::markerLabel()) + 2.0;
+double markerRowHeight(const raster::Text& text, const raster::TextStyle& ts) {
+  return text.height(ts) + 2.0;
 }
 
 // Labels of the markers in rows above plot; returns how many rows they took (at most
 // max_rows: what does not fit goes in the top row).
-int placeMarkerLabels(const Panel& p, const AxisMap& x, const Rect& plot, const Text& text,
-                      int max_rows, std::vector<MarkerLabel>& out) {
-  const TextStyle ts = style::markerLabel();
-  const double h = markerRowHeight(text);
+int placeMarkerLabels(const Panel& p, const AxisMap& x, const Rect& plot, const raster::Text& text,
+                      const raster::TextStyle& ts, int max_rows, std::vector<MarkerLabel>& out) {
+  const double h = markerRowHeight(text, ts);
   out.clear();
   int used = 0;
   std::vector<MarkerLabel> placed;
@@ -377,12 +376,12 @@ constexpr int kMaxMarkerRows = 6;
 
 // Greedy word wrap of s in ts to lines of at most `room` (a word wider than that stays whole);
 // `fits` tells whether every line does.
-std::vector<std::string> wrapWords(const std::string& s, const TextStyle& ts, double room,
-                                   const Text& text, bool& fits) {
+std::vector<std::string> wrapWords(const std::string& s, const raster::TextStyle& ts, double room,
+                                   const raster::Text& text, bool& fits) {
   std::vector<std::string> words;
   {
     std::string w;
-    for (char c : sanitizeUtf8(s)) {
+    for (char c : raster::sanitizeUtf8(s)) {
       if (c == ' ') {
         if (!w.empty()) words.push_back(w);
         w.clear();
@@ -412,12 +411,13 @@ std::vector<std::string> wrapWords(const std::string& s, const TextStyle& ts, do
 // The figure title in lines that fit `room`: greedy word wrap at the title size, at most three
 // lines; if it still does not fit, smaller type (down to style::kMinTitleSize).
 std::pair<TextStyle, std::vector<std::string>> wrapTitle(const std::string& title, double room,
-                                                         const Text& text) {
+                                                         const raster::Text& text,
+                                                         const Fonts& fonts) {
   TextStyle ts = style::title();
   std::vector<std::string> lines;
   for (; ts.size >= style::kMinTitleSize; ts.size -= 0.5) {
     bool fits = true;
-    lines = wrapWords(title, ts, room, text, fits);
+    lines = wrapWords(title, fonts.at(ts), room, text, fits);
     if (fits && lines.size() <= 3) break;
   }
   ts.size = std::max(ts.size, style::kMinTitleSize);  // the last lines tried were at this size
@@ -467,8 +467,8 @@ struct Work {                                     // per panel, between the pass
 // Each of these only grows, so the passes settle.
 class Layouter {
  public:
-  Layouter(const Figure& fig, const Text& text)
-      : fig_(fig), text_(text), work_(fig.panels.size()) {}
+  Layouter(const Figure& fig, const raster::Text& text, const Fonts& fonts)
+      : fig_(fig), text_(text), fonts_(fonts), work_(fig.panels.size()) {}
 
   FigureLayout run() {
     out_.width = fig_.width;
@@ -488,9 +488,10 @@ class Layouter {
     double cursor = style::kPad;
     if (fig_.title.empty()) return cursor;
     std::tie(out_.title_style, out_.title_lines) =
-        wrapTitle(fig_.title, fig_.width - 2 * style::kPad, text_);
-    cursor += static_cast<double>(out_.title_lines.size()) * text_.height(out_.title_style) +
-              style::kTitleGap;
+        wrapTitle(fig_.title, fig_.width - 2 * style::kPad, text_, fonts_);
+    cursor +=
+        static_cast<double>(out_.title_lines.size()) * text_.height(fonts_.at(out_.title_style)) +
+        style::kTitleGap;
     return cursor;
   }
 
@@ -530,13 +531,14 @@ class Layouter {
     PanelLayout& pl = out_.panels[i];
     Work& wk = work_[i];
     const bool last = i + 1 == fig_.panels.size();
-    const TextStyle tick = style::tickLabel();
+    const raster::TextStyle tick = tickLabel();
     pl.x_tick_labels = !fig_.share_x || last;
     pl.x_label = pl.x_tick_labels && !xAxis(i).label.empty();
     double tick_h = text_.height(tick);
     if (p.bars) {
       pl.category_labels.clear();
-      for (const auto& c : p.bars->categories) pl.category_labels.push_back(sanitizeUtf8(c));
+      for (const auto& c : p.bars->categories)
+        pl.category_labels.push_back(raster::sanitizeUtf8(c));
       const double est_w =
           (fig_.width - style::kGuessAxesWidth) / static_cast<double>(p.bars->categories.size());
       const double widest = maxWidth(pl.category_labels, text_, tick);
@@ -547,7 +549,7 @@ class Layouter {
     }
     wk.below = style::kTickLength;
     if (pl.x_tick_labels) wk.below += style::kTickGap + tick_h;
-    if (pl.x_label) wk.below += style::kLabelGap + text_.height(style::axisLabel());
+    if (pl.x_label) wk.below += style::kLabelGap + text_.height(fonts_.at(style::axisLabel()));
     wk.below += last ? style::kPad : (fig_.share_x ? style::kSharedGap : style::kPanelGap);
   }
 
@@ -582,7 +584,7 @@ class Layouter {
     std::vector<MarkerLabel> scratch;
     wk.marker_rows =
         placeMarkerLabels(fig_.panels[i], AxisMap{wk.x_lo, wk.x_hi, est.x, est.right(), wk.x_scale},
-                          est, text_, kMaxMarkerRows, scratch);
+                          est, text_, fonts_.at(style::markerLabel()), kMaxMarkerRows, scratch);
   }
 
   // The vertical placement of panel i (from its slot, decorations and marker rows), its y
@@ -591,14 +593,15 @@ class Layouter {
     const Panel& p = fig_.panels[i];
     PanelLayout& pl = out_.panels[i];
     Work& wk = work_[i];
-    const double rows_h = wk.marker_rows * markerRowHeight(text_);
+    const double rows_h = wk.marker_rows * markerRowHeight(text_, fonts_.at(style::markerLabel()));
     double above = style::kPanelTopGap + rows_h;
     pl.title_lines.clear();
     if (!p.title.empty()) {
       bool fits = true;
-      pl.title_lines =
-          wrapWords(p.title, style::panelTitle(), fig_.width - 2 * style::kPad, text_, fits);
-      above += static_cast<double>(pl.title_lines.size()) * text_.height(style::panelTitle()) +
+      pl.title_lines = wrapWords(p.title, fonts_.at(style::panelTitle()),
+                                 fig_.width - 2 * style::kPad, text_, fits);
+      above += static_cast<double>(pl.title_lines.size()) *
+                   text_.height(fonts_.at(style::panelTitle())) +
                style::kPanelTitleGap;
     }
     // A "×10ⁿ" factor of the y axis needs a line above the plot when there is no title line.
@@ -608,10 +611,10 @@ class Layouter {
       pl.title_bottom = pl.plot.y - rows_h - style::kPanelTitleGap;
       check(pl.plot.h >= style::kMinPlotHeight,
             "panel " + std::to_string(i) + " is too short for its labels");
-      pl.y_axis = axisTicks(wk.y_lo, wk.y_hi, pl.plot.h, true, text_, wk.y_scale);
+      pl.y_axis = axisTicks(wk.y_lo, wk.y_hi, pl.plot.h, true, text_, tickLabel(), wk.y_scale);
       if (pl.y_axis.labels.scale_exp == 0 || !p.title.empty() || wk.marker_rows > 0 || attempt == 1)
         break;
-      above += text_.height(style::tickLabel()) + style::kScaleLineGap;
+      above += text_.height(tickLabel()) + style::kScaleLineGap;
     }
     if (p.heatmap) colorbarRoom(i);
     return leftMargin(pl.y_axis, p.y);
@@ -621,12 +624,12 @@ class Layouter {
   void colorbarRoom(std::size_t i) {
     PanelLayout& pl = out_.panels[i];
     Work& wk = work_[i];
-    const TextStyle tick = style::tickLabel();
-    pl.colorbar_axis = axisTicks(pl.vmin, pl.vmax, pl.plot.h, true, text_);
+    const raster::TextStyle tick = tickLabel();
+    pl.colorbar_axis = axisTicks(pl.vmin, pl.vmax, pl.plot.h, true, text_, tick);
     wk.right_extra = style::kColorbarGap + style::kColorbarWidth + style::kTickLength +
                      style::kTickGap + maxWidth(pl.colorbar_axis.labels.labels, text_, tick);
     if (!fig_.panels[i].heatmap->colorbar_label.empty())
-      wk.right_extra += style::kLabelGap + text_.height(style::axisLabel());
+      wk.right_extra += style::kLabelGap + text_.height(fonts_.at(style::axisLabel()));
     if (pl.colorbar_axis.labels.scale_exp != 0)
       wk.right_extra = std::max(
           wk.right_extra,
@@ -635,9 +638,9 @@ class Layouter {
 
   // The room left of the plot for the y tick labels, ticks and y label.
   double leftMargin(const AxisLayout& y_axis, const Axis& y) const {
-    double l = style::kPad + maxWidth(y_axis.labels.labels, text_, style::tickLabel()) +
-               style::kTickGap + style::kTickLength;
-    if (!y.label.empty()) l += text_.height(style::axisLabel()) + style::kLabelGap;
+    double l = style::kPad + maxWidth(y_axis.labels.labels, text_, tickLabel()) + style::kTickGap +
+               style::kTickLength;
+    if (!y.label.empty()) l += text_.height(fonts_.at(style::axisLabel())) + style::kLabelGap;
     return l;
   }
 
@@ -648,7 +651,7 @@ class Layouter {
     Work& wk = work_[i];
     pl.legend_entries = legendEntries(p, pl);
     if (!pl.legend_entries.empty()) {
-      const TextStyle ls = style::legend();
+      const raster::TextStyle ls = fonts_.at(style::legend());
       const double row = std::max(text_.height(ls), style::kLegendMinRow);
       double tw = 0.0;
       for (const auto& e : pl.legend_entries) tw = std::max(tw, text_.width(e.name, ls));
@@ -691,7 +694,7 @@ class Layouter {
       if (a.labels.labels.empty() || a.max <= a.min) continue;
       const AxisMap map{a.min, a.max, 0.0, last_plot_w, a.scale};
       const double to_edge = last_plot_w - map(a.ticks.values.back());
-      const double w = text_.width(a.labels.labels.back(), style::tickLabel());
+      const double w = text_.width(a.labels.labels.back(), tickLabel());
       overhang = std::max(overhang, w / 2.0 - to_edge);
     }
     return std::ceil(style::kPad + std::max(right, overhang));
@@ -706,7 +709,7 @@ class Layouter {
     pl.plot.w = plot_w;
     titleBox(i);
     pl.x_axis = p.bars ? categoryAxis(wk.x_lo, wk.x_hi, pl.category_labels)
-                       : axisTicks(wk.x_lo, wk.x_hi, plot_w, false, text_, wk.x_scale);
+                       : axisTicks(wk.x_lo, wk.x_hi, plot_w, false, text_, tickLabel(), wk.x_scale);
     pl.x = {wk.x_lo, wk.x_hi, pl.plot.x, pl.plot.right(), wk.x_scale};
     pl.y = {wk.y_lo, wk.y_hi, pl.plot.bottom(), pl.plot.y, wk.y_scale};
     const bool linear =
@@ -725,9 +728,10 @@ class Layouter {
   // would take its widest line past the right pad.
   void titleBox(std::size_t i) {
     PanelLayout& pl = out_.panels[i];
-    const double h = text_.height(style::panelTitle());
+    const raster::TextStyle ts = fonts_.at(style::panelTitle());
+    const double h = text_.height(ts);
     double w = 0.0;
-    for (const auto& line : pl.title_lines) w = std::max(w, text_.width(line, style::panelTitle()));
+    for (const auto& line : pl.title_lines) w = std::max(w, text_.width(line, ts));
     const double x = std::max(style::kPad, std::min(pl.plot.x, fig_.width - style::kPad - w));
     const double n = static_cast<double>(pl.title_lines.size());
     pl.title_box = {x, pl.title_bottom - n * h, w, n * h};
@@ -749,8 +753,8 @@ class Layouter {
       const double c = (xlo + xhi) / 2, half = sy * plot_w / 2;
       xlo = c - half, xhi = c + half;
     }
-    pl.x_axis = axisTicks(xlo, xhi, plot_w, false, text_);
-    pl.y_axis = axisTicks(ylo, yhi, pl.plot.h, true, text_);
+    pl.x_axis = axisTicks(xlo, xhi, plot_w, false, text_, tickLabel());
+    pl.y_axis = axisTicks(ylo, yhi, pl.plot.h, true, text_, tickLabel());
     pl.x = {xlo, xhi, pl.plot.x, pl.plot.right()};
     pl.y = {ylo, yhi, pl.plot.bottom(), pl.plot.y};
     const double need = leftMargin(pl.y_axis, fig_.panels[i].y);
@@ -765,7 +769,8 @@ class Layouter {
     PanelLayout& pl = out_.panels[i];
     Work& wk = work_[i];
     const int rows =
-        placeMarkerLabels(fig_.panels[i], pl.x, pl.plot, text_, kMaxMarkerRows, pl.marker_labels);
+        placeMarkerLabels(fig_.panels[i], pl.x, pl.plot, text_, fonts_.at(style::markerLabel()),
+                          kMaxMarkerRows, pl.marker_labels);
     if (rows <= wk.marker_rows) return false;
     wk.marker_rows = rows;
     const double need = placeVertically(i);
@@ -791,8 +796,11 @@ class Layouter {
     return true;
   }
 
+  raster::TextStyle tickLabel() const { return fonts_.at(style::tickLabel()); }
+
   const Figure& fig_;
-  const Text& text_;
+  const raster::Text& text_;
+  const Fonts& fonts_;
   FigureLayout out_;
   std::vector<Work> work_;
   Range shared_;  // in shared_scale_'s terms
@@ -805,8 +813,8 @@ class Layouter {
 
 FigureLayout layoutFigure(const Figure& fig, const Fonts& fonts) {
   validate(fig);
-  Measurer measurer(fonts);
-  return Layouter(fig, measurer.text()).run();
+  const raster::Measurer measurer;
+  return Layouter(fig, measurer.text(), fonts).run();
 }
 
 }  // namespace spacearm::graphics::plot

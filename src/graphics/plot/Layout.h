@@ -9,7 +9,6 @@
 #include "graphics/plot/Fonts.h"
 #include "graphics/plot/Geometry.h"
 #include "graphics/plot/Legend.h"
-#include "graphics/plot/Text.h"
 #include "graphics/plot/Ticks.h"
 
 namespace spacearm::graphics::plot {

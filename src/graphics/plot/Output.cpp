@@ -15,9 +15,9 @@
 #include "base/AtomicFile.h"
 #include "graphics/plot/Draw.h"
 #include "graphics/plot/Layout.h"
-#include "graphics/plot/TextFormat.h"
 #include "graphics/raster/CairoImage.h"
 #include "graphics/raster/SurfacePng.h"
+#include "graphics/raster/Utf8.h"
 
 namespace spacearm::graphics::plot {
 namespace {
@@ -105,7 +105,7 @@ std::string pdfOf(const Figure& fig, const FigureLayout& layout, const Fonts& fo
   cairo_pdf_surface_set_metadata(s.get(), CAIRO_PDF_METADATA_CREATOR, "spacearm");
   if (!fig.title.empty()) {
     cairo_pdf_surface_set_metadata(s.get(), CAIRO_PDF_METADATA_TITLE,
-                                   sanitizeUtf8(fig.title).c_str());
+                                   raster::sanitizeUtf8(fig.title).c_str());
   }
   drawDocument(std::move(s), fig, layout, fonts, "PDF");
   return out;

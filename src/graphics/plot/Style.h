@@ -3,7 +3,7 @@
 // tick labels 11 px, nothing smaller than 11.
 #pragma once
 
-#include "graphics/plot/Text.h"
+#include "graphics/plot/Fonts.h"
 
 namespace spacearm::graphics::plot::style {
 

@@ -31,8 +31,4 @@ std::string subscript(int n);
 // out, axisLabel("gain", "K_P", "") = "gain K_P". A unit of "1" or "" means dimensionless.
 std::string axisLabel(std::string_view name, std::string_view symbol, std::string_view unit);
 
-// s with every invalid UTF-8 sequence replaced by U+FFFD (Cairo refuses invalid UTF-8, and
-// titles come from user files).
-std::string sanitizeUtf8(std::string_view s);
-
 }  // namespace spacearm::graphics::plot

@@ -1,64 +1,88 @@
-// One line of text on a cairo context, measured and drawn: the one implementation behind the
-// figures' labels (plot/Text.h) and the frames' captions (render/Text.h).
+// One line of text measured and drawn, anchored and rotated, on a cairo context or an Image: the
+// one text code of the figures (plot/) and the frames' captions (render/).
 #pragma once
-
-// The two front ends stay only as their layers' vocabularies (pt sizes, bold and Color on a
-// figure's context; pixel sizes and Rgba8 items onto an Image); neither measures nor draws.
 
 #include <cairo.h>
 
 #include <string>
+#include <string_view>
+#include <vector>
+
+#include "graphics/raster/Font.h"
+#include "graphics/raster/Image.h"
 
 namespace spacearm::graphics::raster {
-
-// A face at a size with its font options. The hinting is a parameter of the font, not of the
-// text code: the face's FreeType load flags (raster/FontFace.h) and the options' hint style and
-// hint metrics. The figures use none (advances linear in the size, the same on every surface),
-// the captions slight hinting with hinted metrics (crisp at small pixel sizes).
-struct FontSpec {
-  cairo_font_face_t* face = nullptr;
-  const cairo_font_options_t* options = nullptr;
-  double size = 10.0;  // in the context's user units
-};
 
 // Components in [0, 1], straight alpha.
 struct UnitRgba {
   double r = 0.0, g = 0.0, b = 0.0, a = 1.0;
+  static UnitRgba of(Rgba8 c) { return {c.r / 255.0, c.g / 255.0, c.b / 255.0, c.a / 255.0}; }
+};
+
+// A font at a size in a colour.
+struct TextStyle {
+  const Font* font = nullptr;
+  double size = 10.0;  // in the context's user units (pt for figures, pixels for frames)
+  UnitRgba color;
 };
 
 enum class HAlign { Left, Center, Right };
 enum class VAlign { Top, Middle, Baseline, Bottom };  // by the font's ascent and descent
 
-// Of the font design, not of the ink, so that labels of different digits line up.
-struct FontExtents {
-  double ascent = 0.0, descent = 0.0;
+// Text on one cairo context; cr's state is kept. Sizes are of the font design (ascent,
+// descent), not of the ink, so that labels of different digits line up. Invalid UTF-8 is drawn
+// as U+FFFD.
+class Text {
+ public:
+  explicit Text(cairo_t* cr) : cr_(cr) {}
+
+  double width(std::string_view utf8, const TextStyle& style) const;  // the advance
+  double ascent(const TextStyle& style) const;
+  double descent(const TextStyle& style) const;
+  double height(const TextStyle& style) const { return ascent(style) + descent(style); }
+
+  // Draws the line with its anchor (h, v) at (x, y), turned by angle (radians, counter-clockwise
+  // on the page: pi/2 reads bottom to top).
+  void draw(std::string_view utf8, double x, double y, const TextStyle& style, HAlign h, VAlign v,
+            double angle = 0.0) const;
+
+ private:
+  cairo_t* cr_;
 };
 
-// Selects the face, size and options on cr (left selected).
-void selectFont(cairo_t* cr, const FontSpec& font);
-
-// The advance of the UTF-8 line (cr's state is kept).
-double textAdvance(cairo_t* cr, const FontSpec& font, const std::string& utf8);
-FontExtents fontExtents(cairo_t* cr, const FontSpec& font);
-
-// Draws the line with its anchor (h, v) at (x, y), turned by angle (radians, counter-clockwise
-// on the page: pi/2 reads bottom to top). cr's state is kept.
-void drawText(cairo_t* cr, const FontSpec& font, const std::string& utf8, double x, double y,
-              HAlign h, VAlign v, double angle, const UnitRgba& color);
-
-// A context for measuring only (a 1x1 image surface), before any surface of the right size
-// exists. Measures agree with every surface of the same font options.
-class MeasuringContext {
+// Text on a context for measuring only (a 1x1 image surface), before any surface of the right
+// size exists. Measures agree with every surface of the same font options.
+class Measurer {
  public:
-  MeasuringContext();
-  ~MeasuringContext();
-  MeasuringContext(const MeasuringContext&) = delete;
-  MeasuringContext& operator=(const MeasuringContext&) = delete;
-  cairo_t* get() const { return cr_; }
+  Measurer();
+  ~Measurer();
+  Measurer(const Measurer&) = delete;
+  Measurer& operator=(const Measurer&) = delete;
+  const Text& text() const { return text_; }
 
  private:
   cairo_surface_t* surface_;
   cairo_t* cr_;
+  Text text_;
 };
+
+// One line of text on an Image: x is its left edge, centre or right edge (by align), y its
+// baseline.
+struct TextItem {
+  std::string text;
+  double x = 0, baselineY = 0;
+  TextStyle style;
+  HAlign align = HAlign::Left;
+};
+
+// Throws std::runtime_error when cairo fails.
+void drawText(Image& image, const std::vector<TextItem>& items);
+
+struct TextMetrics {
+  double width = 0;    // advance of the line
+  double ascent = 0;   // of the font at this size, above the baseline
+  double descent = 0;  // below the baseline
+};
+TextMetrics measureText(const Font& font, std::string_view utf8, double size);
 
 }  // namespace spacearm::graphics::raster

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "graphics/raster/Text.h"
 #include "graphics/render/RenderError.h"
-#include "graphics/render/Text.h"
 
 namespace spacearm::graphics::render {
 
@@ -38,14 +38,14 @@ std::string subscript(const std::string& label) {
 }
 
 // The widest cell of each column at a font size.
-std::vector<double> columnWidths(const std::vector<std::string>& lines, const Font& font,
+std::vector<double> columnWidths(const std::vector<std::string>& lines, const raster::Font& font,
                                  double size) {
   std::vector<double> widths;
   for (const std::string& line : lines) {
     const std::vector<std::string> cells = splitTabs(line);
     if (widths.size() < cells.size()) widths.resize(cells.size(), 0.0);
     for (std::size_t c = 0; c < cells.size(); ++c) {
-      widths[c] = std::max(widths[c], measureText(font, cells[c], size).width);
+      widths[c] = std::max(widths[c], raster::measureText(font, cells[c], size).width);
     }
   }
   return widths;
@@ -53,13 +53,13 @@ std::vector<double> columnWidths(const std::vector<std::string>& lines, const Fo
 
 // The longest start of text (whole UTF-8 characters) that fits room with "…" after it; "…"
 // alone, or nothing when even that does not fit.
-std::string shortened(const std::string& text, double room, const Font& font, double size) {
+std::string shortened(const std::string& text, double room, const raster::Font& font, double size) {
   const std::string ellipsis = "…";
   for (std::size_t end = text.size(); end > 0;) {
     --end;
     while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;
     const std::string s = text.substr(0, end) + ellipsis;
-    if (measureText(font, s, size).width <= room) return s;
+    if (raster::measureText(font, s, size).width <= room) return s;
   }
   return "";
 }
@@ -105,7 +105,7 @@ std::vector<std::string> statusLines(const FrameStatus& st, int jointsPerLine) {
   return lines;
 }
 
-int statusJointsPerLine(const FrameStatus& widest, const Font& font, int frameWidth,
+int statusJointsPerLine(const FrameStatus& widest, const raster::Font& font, int frameWidth,
                         const CaptionStyle& style) {
   const double room = frameWidth - 2.0 * style.paddingX;
   for (int k = static_cast<int>(widest.jointAngles.size()); k > 1; --k) {
@@ -114,7 +114,7 @@ int statusJointsPerLine(const FrameStatus& widest, const Font& font, int frameWi
   return 1;
 }
 
-double captionTextWidth(const std::vector<std::string>& lines, const Font& font,
+double captionTextWidth(const std::vector<std::string>& lines, const raster::Font& font,
                         const CaptionStyle& style) {
   const std::vector<double> widths = columnWidths(lines, font, style.fontSizePx);
   double total = 0;
@@ -124,7 +124,7 @@ double captionTextWidth(const std::vector<std::string>& lines, const Font& font,
 }
 
 raster::Image addCaption(const raster::Image& frame, const std::vector<std::string>& lines,
-                         const Font& font, const CaptionStyle& style) {
+                         const raster::Font& font, const CaptionStyle& style) {
   if (frame.empty()) throw RenderError("addCaption: the frame is empty");
   std::vector<std::vector<std::string>> rows;
   for (const std::string& line : lines) rows.push_back(splitTabs(line));
@@ -132,7 +132,7 @@ raster::Image addCaption(const raster::Image& frame, const std::vector<std::stri
   const std::vector<double> colWidth = columnWidths(lines, font, size);
   const double gap = style.columnGapPx;
   const double right = frame.width() - static_cast<double>(style.paddingX);
-  const TextMetrics m = measureText(font, "Hg", size);
+  const raster::TextMetrics m = raster::measureText(font, "Hg", size);
   const double step = size * style.lineSpacing;
   const int textHeight =
       lines.empty() ? 0
@@ -142,20 +142,19 @@ raster::Image addCaption(const raster::Image& frame, const std::vector<std::stri
   raster::blit(out, frame, 0, 0);
   raster::fillRect(out, 0, frame.height(), frame.width(), 1, style.rule);
 
-  std::vector<TextItem> items;
+  std::vector<raster::TextItem> items;
   const double top = frame.height() + 1 + style.paddingY;
   for (std::size_t r = 0; r < rows.size(); ++r) {
     double x = style.paddingX;
     const double baseline = std::round(top + m.ascent + r * step);
     for (std::size_t c = 0; c < rows[r].size(); ++c) {
       if (!rows[r][c].empty()) {
-        TextItem it;
+        raster::TextItem it;
         it.text = rows[r][c];
         it.x = x;
         it.baselineY = baseline;
-        it.style.sizePx = size;
-        it.style.color = style.text;
-        const bool fits = x + measureText(font, it.text, size).width <= right;
+        it.style = {&font, size, raster::UnitRgba::of(style.text)};
+        const bool fits = x + raster::measureText(font, it.text, size).width <= right;
         if (!fits) it.text = shortened(it.text, right - x, font, size);
         if (!it.text.empty()) items.push_back(it);
         if (!fits) break;  // the cells after it are left out
@@ -163,7 +162,7 @@ raster::Image addCaption(const raster::Image& frame, const std::vector<std::stri
       x += colWidth[c] + gap;
     }
   }
-  drawText(out, font, items);
+  raster::drawText(out, items);
   return out;
 }
 

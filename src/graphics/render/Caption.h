@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "graphics/raster/Font.h"
 #include "graphics/raster/Image.h"
-#include "graphics/render/Font.h"
 
 namespace spacearm::graphics::render {
 
@@ -25,10 +25,10 @@ struct CaptionStyle {
 // their text says. A line that would pass the right padding is cut there, its last shown cell
 // ending in "…" (statusJointsPerLine chooses lines that fit).
 raster::Image addCaption(const raster::Image& frame, const std::vector<std::string>& lines,
-                         const Font& font, const CaptionStyle& style = CaptionStyle());
+                         const raster::Font& font, const CaptionStyle& style = CaptionStyle());
 
 // The width addCaption's aligned columns take (the padding not included).
-double captionTextWidth(const std::vector<std::string>& lines, const Font& font,
+double captionTextWidth(const std::vector<std::string>& lines, const raster::Font& font,
                         const CaptionStyle& style = CaptionStyle());
 
 // What the caption of an arm frame says.
@@ -51,7 +51,7 @@ std::vector<std::string> statusLines(const FrameStatus& status, int jointsPerLin
 // given width in addCaption. `widest` holds the widest values a run shows (e.g. each joint's
 // largest magnitude, negated for the minus sign), so that every frame of the run fits in the
 // same lines.
-int statusJointsPerLine(const FrameStatus& widest, const Font& font, int frameWidth,
+int statusJointsPerLine(const FrameStatus& widest, const raster::Font& font, int frameWidth,
                         const CaptionStyle& style = CaptionStyle());
 
 // Fixed-point text with a real minus sign and no negative zero ("−0.00" prints as "0.00").

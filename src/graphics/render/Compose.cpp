@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "graphics/raster/Text.h"
 #include "graphics/render/RenderError.h"
 
 namespace spacearm::graphics::render {
@@ -64,20 +65,20 @@ raster::Image renderSideBySide(Renderer& renderer, const std::vector<const Scene
 }
 
 void drawViewTitles(raster::Image& image, const std::vector<Viewport>& viewports,
-                    const std::vector<std::string>& titles, const Font& font,
-                    const TextStyle& style) {
-  std::vector<TextItem> items;
-  const TextMetrics m = measureText(font, "Hg", style.sizePx);
+                    const std::vector<std::string>& titles, const raster::Font& font, double sizePx,
+                    raster::Rgba8 color) {
+  std::vector<raster::TextItem> items;
+  const raster::TextStyle style{&font, sizePx, raster::UnitRgba::of(color)};
+  const raster::TextMetrics m = raster::measureText(font, "Hg", sizePx);
   for (std::size_t i = 0; i < viewports.size() && i < titles.size(); ++i) {
-    TextItem it;
+    raster::TextItem it;
     it.text = titles[i];
     it.style = style;
-    it.style.align = Align::Left;
-    it.x = viewports[i].x + std::round(0.7 * style.sizePx);
-    it.baselineY = viewports[i].y + std::round(0.5 * style.sizePx + m.ascent);
+    it.x = viewports[i].x + std::round(0.7 * sizePx);
+    it.baselineY = viewports[i].y + std::round(0.5 * sizePx + m.ascent);
     items.push_back(it);
   }
-  drawText(image, font, items);
+  raster::drawText(image, items);
 }
 
 }  // namespace spacearm::graphics::render

@@ -4,10 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "graphics/render/Font.h"
+#include "graphics/raster/Font.h"
 #include "graphics/render/Renderer.h"
 #include "graphics/render/Scene.h"
-#include "graphics/render/Text.h"
 
 namespace spacearm::graphics::render {
 
@@ -31,7 +30,7 @@ raster::Image renderSideBySide(Renderer& renderer, const std::vector<const Scene
 
 // A title in the top-left corner of each viewport.
 void drawViewTitles(raster::Image& image, const std::vector<Viewport>& viewports,
-                    const std::vector<std::string>& titles, const Font& font,
-                    const TextStyle& style = TextStyle());
+                    const std::vector<std::string>& titles, const raster::Font& font,
+                    double sizePx = 14, raster::Rgba8 color = raster::Rgba8{34, 34, 38, 255});
 
 }  // namespace spacearm::graphics::render

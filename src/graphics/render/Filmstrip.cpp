@@ -4,14 +4,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "graphics/raster/Text.h"
 #include "graphics/render/Caption.h"
 #include "graphics/render/RenderError.h"
-#include "graphics/render/Text.h"
 
 namespace spacearm::graphics::render {
 
 raster::Image makeFilmstrip(const std::vector<raster::Image>& frames,
-                            const std::vector<std::string>& labels, const Font& font,
+                            const std::vector<std::string>& labels, const raster::Font& font,
                             const FilmstripStyle& style) {
   if (frames.empty()) throw RenderError("makeFilmstrip: no frames");
   if (!labels.empty() && labels.size() != frames.size()) {
@@ -44,8 +44,8 @@ raster::Image makeFilmstrip(const std::vector<raster::Image>& frames,
   const int band = labels.empty() ? 0 : style.labelBandPx + static_cast<int>(most - 1) * lineStep;
   raster::Image out(2 * style.paddingPx + n * tileW + (n - 1) * style.gapPx,
                     2 * style.paddingPx + tileH + band, style.background);
-  std::vector<TextItem> items;
-  const TextMetrics m = measureText(font, "0", style.labelSizePx);
+  std::vector<raster::TextItem> items;
+  const raster::TextMetrics m = raster::measureText(font, "0", style.labelSizePx);
   for (int i = 0; i < n; ++i) {
     const int x = style.paddingPx + i * (tileW + style.gapPx);
     const int y = style.paddingPx;
@@ -58,18 +58,17 @@ raster::Image makeFilmstrip(const std::vector<raster::Image>& frames,
           y + tileH +
           (band - (static_cast<int>(l.size()) - 1) * lineStep + m.ascent - m.descent) / 2.0;
       for (std::size_t k = 0; k < l.size(); ++k) {
-        TextItem it;
+        raster::TextItem it;
         it.text = l[k];
         it.x = x + tileW / 2.0;
         it.baselineY = std::round(first + static_cast<double>(k) * lineStep);
-        it.style.sizePx = style.labelSizePx;
-        it.style.color = style.text;
-        it.style.align = Align::Center;
+        it.style = {&font, style.labelSizePx, raster::UnitRgba::of(style.text)};
+        it.align = raster::HAlign::Center;
         items.push_back(it);
       }
     }
   }
-  drawText(out, font, items);
+  raster::drawText(out, items);
   return out;
 }
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "graphics/raster/Font.h"
 #include "graphics/raster/Image.h"
-#include "graphics/render/Font.h"
 
 namespace spacearm::graphics::render {
 
@@ -22,7 +22,7 @@ struct FilmstripStyle {
 // Tiles of one size, left to right, each with its label centred under it; a label's lines are
 // split at '\n' (the band below the tiles grows by a line for each one past the first).
 raster::Image makeFilmstrip(const std::vector<raster::Image>& frames,
-                            const std::vector<std::string>& labels, const Font& font,
+                            const std::vector<std::string>& labels, const raster::Font& font,
                             const FilmstripStyle& style = FilmstripStyle());
 
 // count times from t0 to t1, both ends included, evenly spaced.

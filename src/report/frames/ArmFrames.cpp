@@ -9,16 +9,16 @@
 
 #include "base/AtomicFile.h"
 #include "graphics/plot/Fonts.h"
+#include "graphics/raster/Font.h"
 #include "graphics/raster/Png.h"
+#include "graphics/raster/Text.h"
 #include "graphics/render/Animation.h"
 #include "graphics/render/Caption.h"
 #include "graphics/render/Compose.h"
 #include "graphics/render/Filmstrip.h"
-#include "graphics/render/Font.h"
 #include "graphics/render/Renderer.h"
 #include "graphics/render/RendererCache.h"
 #include "graphics/render/SimbodyScene.h"
-#include "graphics/render/Text.h"
 #include "graphics/render/Views.h"
 #include "plant/Plant.h"
 
@@ -130,7 +130,7 @@ struct ArmFrames::Impl {
 
   std::unique_ptr<plant::Plant> ff, dem;
   mutable SimTK::State ffState, demState;
-  std::unique_ptr<graphics::render::Font> font;
+  std::unique_ptr<graphics::raster::Font> font;
   // The renderers of the frames and of the filmstrip tiles: the caller's, or our own.
   std::unique_ptr<graphics::render::RendererCache> ownRenderers;
   graphics::render::RendererCache* renderers = nullptr;
@@ -301,14 +301,13 @@ struct ArmFrames::Impl {
     if (opt.titles) {
       // The title of each view in its top-left corner (as drawViewTitles places them).
       const double size = 15;
-      const graphics::render::TextMetrics tm = graphics::render::measureText(*font, "Hg", size);
-      std::vector<graphics::render::TextItem> items;
+      const graphics::raster::TextMetrics tm = graphics::raster::measureText(*font, "Hg", size);
+      std::vector<graphics::raster::TextItem> items;
       const auto names = titles();
       for (std::size_t i = 0; i < vps.size(); ++i) {
-        graphics::render::TextItem it;
+        graphics::raster::TextItem it;
         it.text = names[i];
-        it.style.sizePx = size;
-        it.style.color = kTitle;
+        it.style = {font.get(), size, graphics::raster::UnitRgba::of(kTitle)};
         it.x = vps[i].x + std::round(0.7 * size);
         it.baselineY = vps[i].y + std::round(0.5 * size + tm.ascent);
         items.push_back(it);
@@ -341,45 +340,43 @@ struct ArmFrames::Impl {
       double legendWidth = 0;
       for (const auto& l : lg) {
         legendWidth =
-            std::max(legendWidth, graphics::render::measureText(*font, l, legendSize).width);
+            std::max(legendWidth, graphics::raster::measureText(*font, l, legendSize).width);
       }
       const graphics::render::CaptionStyle cs;
       if (!lg.empty() &&
           captionWidth(lines) + 2 * cs.columnGapPx + legendWidth + cs.paddingX <= out.width()) {
-        const graphics::render::TextMetrics cm =
-            graphics::render::measureText(*font, "Hg", cs.fontSizePx);
+        const graphics::raster::TextMetrics cm =
+            graphics::raster::measureText(*font, "Hg", cs.fontSizePx);
         const double top = img.height() + 1 + cs.paddingY;
-        std::vector<graphics::render::TextItem> items;
+        std::vector<graphics::raster::TextItem> items;
         for (std::size_t r = 0; r < lg.size(); ++r) {
-          graphics::render::TextItem it;
+          graphics::raster::TextItem it;
           it.text = lg[r];
-          it.style.sizePx = legendSize;
-          it.style.color = kLegend;
-          it.style.align = graphics::render::Align::Right;
+          it.style = {font.get(), legendSize, graphics::raster::UnitRgba::of(kLegend)};
+          it.align = graphics::raster::HAlign::Right;
           it.x = out.width() - cs.paddingX;
           it.baselineY = std::round(top + cm.ascent + r * cs.fontSizePx * cs.lineSpacing);
           items.push_back(it);
         }
-        drawInBand(out, items, graphics::render::measureText(*font, "Hg", legendSize));
+        drawInBand(out, items, graphics::raster::measureText(*font, "Hg", legendSize));
         lg.clear();
       }
     }
     if (!lg.empty()) {  // in the first view's bottom-left corner
-      graphics::render::TextItem it;
+      graphics::raster::TextItem it;
       it.text = joined(lg);
-      it.style.sizePx = legendSize;
-      it.style.color = kLegend;
+      it.style = {font.get(), legendSize, graphics::raster::UnitRgba::of(kLegend)};
       it.x = vps[0].x + 10;
       it.baselineY = vps[0].y + vps[0].height - 10;
-      drawInBand(out, {it}, graphics::render::measureText(*font, "Hg", legendSize));
+      drawInBand(out, {it}, graphics::raster::measureText(*font, "Hg", legendSize));
     }
     return out;
   }
 
   // Text on the band of the image its line occupies: Cairo then wraps (and converts) only that
   // band, not the whole frame (about 4 ms a call for a side-by-side frame).
-  void drawInBand(Image& img, std::vector<graphics::render::TextItem> items,
-                  const graphics::render::TextMetrics& m) const {
+  void drawInBand(Image& img, std::vector<graphics::raster::TextItem> items,
+                  const graphics::raster::TextMetrics& m) const {
     if (items.empty()) return;
     double top = items.front().baselineY, bottom = top;
     for (const auto& it : items) {
@@ -391,7 +388,7 @@ struct ArmFrames::Impl {
     if (y1 <= y0) return;
     Image band = graphics::raster::crop(img, 0, y0, img.width(), y1 - y0);
     for (auto& it : items) it.baselineY -= y0;
-    graphics::render::drawText(band, *font, items);
+    graphics::raster::drawText(band, items);
     graphics::raster::blit(img, band, 0, y0);
   }
 
@@ -408,10 +405,7 @@ struct ArmFrames::Impl {
     Image img = tileRenderer.render(views);
     if (sideBySide()) {
       graphics::raster::fillRect(img, 0, h, w, kTileGapPx, kGap);
-      graphics::render::TextStyle ts;
-      ts.sizePx = 11;
-      ts.color = kLegend;
-      graphics::render::drawViewTitles(img, vps, {"free-floating", "DEM"}, *font, ts);
+      graphics::render::drawViewTitles(img, vps, {"free-floating", "DEM"}, *font, 11, kLegend);
     }
     return img;
   }
@@ -518,8 +512,10 @@ void ArmFrames::Impl::readRows(const sim::Trace& trace, const TraceColumns& c) {
 }
 
 void ArmFrames::Impl::makeSystems(const model::ManipulatorParameters& params) {
-  font = opt.font_path.empty() ? std::make_unique<graphics::render::Font>()
-                               : std::make_unique<graphics::render::Font>(opt.font_path);
+  using graphics::raster::Hinting;
+  font = opt.font_path.empty()
+             ? std::make_unique<graphics::raster::Font>(Hinting::Slight)
+             : std::make_unique<graphics::raster::Font>(opt.font_path, Hinting::Slight);
   auto drive = std::make_shared<NoTorque>();
   ff = std::make_unique<plant::Plant>(plant::PlantKind::FreeFloating, params, drive);
   dem = std::make_unique<plant::Plant>(plant::PlantKind::Dem, params, drive);

@@ -9,8 +9,8 @@
 #include "graphics/plot/Layout.h"
 #include "graphics/plot/Output.h"
 #include "graphics/plot/Style.h"
-#include "graphics/plot/Text.h"
 #include "graphics/raster/Png.h"
+#include "graphics/raster/Text.h"
 
 namespace spacearm::graphics::plot {
 namespace {
@@ -41,8 +41,8 @@ TEST_P(SampleFigure, IsReadable) {
     for (int x : {0, 1, 2, img.width() - 3, img.width() - 2, img.width() - 1})
       ASSERT_EQ(img.at(x, y), (Rgba8{255, 255, 255, 255})) << "at " << x << "," << y;
 
-  Measurer m(fonts);
-  const TextStyle ts = style::tickLabel();
+  const raster::Measurer m;
+  const raster::TextStyle ts = fonts.at(style::tickLabel());
   const Rect page{0, 0, l.width, l.height};
   for (std::size_t i = 0; i < l.panels.size(); ++i) {
     const auto& pl = l.panels[i];
@@ -112,12 +112,13 @@ TEST(SampleFigures, LongTextsStayOnThePage) {
   f.panels[0].markers.push_back({5.5, "a second label close to the first"});
   f.panels[0].markers.push_back({6.0, "and a third one"});
   const FigureLayout l = layoutFigure(f, fonts);
-  Measurer m(fonts);
+  const raster::Measurer m;
   ASSERT_EQ(l.title_lines.size(), 2u);
   EXPECT_LE(l.title_style.size, style::title().size);
   std::string joined;
   for (const auto& line : l.title_lines) {
-    EXPECT_LE(m.text().width(line, l.title_style), f.width - 2 * style::kPad + 1e-9) << line;
+    EXPECT_LE(m.text().width(line, fonts.at(l.title_style)), f.width - 2 * style::kPad + 1e-9)
+        << line;
     joined += (joined.empty() ? "" : " ") + line;
   }
   EXPECT_EQ(joined, f.title);

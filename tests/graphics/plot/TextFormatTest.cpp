@@ -1,4 +1,4 @@
-// Number and label text: exact decimals, U+2212, sub/superscripts, units, UTF-8 repair.
+// Number and label text: exact decimals, U+2212, sub/superscripts, units.
 #include <gtest/gtest.h>
 
 #include "graphics/plot/TextFormat.h"
@@ -48,15 +48,6 @@ TEST(TextFormat, AxisLabels) {
   EXPECT_EQ(axisLabel("gain", "K_P", ""), "gain K_P");
   EXPECT_EQ(axisLabel("", "q", "rad"), "q (rad)");
   EXPECT_EQ(axisLabel("ratio", "", "1"), "ratio");
-}
-
-TEST(TextFormat, SanitizeUtf8) {
-  EXPECT_EQ(sanitizeUtf8("caf\xC3\xA9 \xCF\x84"), "caf\xC3\xA9 \xCF\x84");
-  EXPECT_EQ(sanitizeUtf8("a\xFFz"), "a\uFFFDz");
-  EXPECT_EQ(sanitizeUtf8("\xC0\xAF"), "\uFFFD\uFFFD");            // overlong '/'
-  EXPECT_EQ(sanitizeUtf8("\xED\xA0\x80"), "\uFFFD\uFFFD\uFFFD");  // a surrogate
-  EXPECT_EQ(sanitizeUtf8("x\ny"), "x\uFFFDy");
-  EXPECT_EQ(sanitizeUtf8("\xE2\x88"), "\uFFFD\uFFFD");  // cut short
 }
 
 }  // namespace

@@ -1,2 +1,2 @@
 spacearm_add_test(raster_test SOURCES SurfacePngTest.cpp ImageTest.cpp PngTest.cpp TextTest.cpp
-  LIBS spacearm_graphics)
+  Utf8Test.cpp LIBS spacearm_graphics)

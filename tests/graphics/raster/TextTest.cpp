@@ -2,17 +2,18 @@
 // and the anchors and rotation of drawn text by where its ink lands.
 #include "graphics/raster/Text.h"
 
-#include <cairo-ft.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 
 #include "graphics/raster/CairoImage.h"
-#include "graphics/raster/FontFace.h"
+#include "graphics/raster/Font.h"
 #include "graphics/raster/Image.h"
 
 namespace spacearm::graphics::raster {
@@ -38,37 +39,15 @@ int fontField(std::string_view ttf, const char* tag, std::size_t offset, bool is
   return 0;
 }
 
-class FontOptions {
- public:
-  FontOptions(cairo_hint_style_t style, cairo_hint_metrics_t metrics)
-      : o_(cairo_font_options_create()) {
-    cairo_font_options_set_antialias(o_, CAIRO_ANTIALIAS_GRAY);
-    cairo_font_options_set_hint_style(o_, style);
-    cairo_font_options_set_hint_metrics(o_, metrics);
-  }
-  ~FontOptions() { cairo_font_options_destroy(o_); }
-  FontOptions(const FontOptions&) = delete;
-  FontOptions& operator=(const FontOptions&) = delete;
-  const cairo_font_options_t* get() const { return o_; }
-
- private:
-  cairo_font_options_t* o_;
-};
-
 class TextTest : public ::testing::Test {
  protected:
-  ~TextTest() override {
-    cairo_font_face_destroy(unhinted_);
-    cairo_font_face_destroy(hinted_);
-  }
-  FontSpec plain(double size) const { return {unhinted_, plain_.get(), size}; }
-  FontSpec crisp(double size) const { return {hinted_, crisp_.get(), size}; }
+  TextStyle plain(double size) const { return {&unhinted_, size, {0, 0, 0, 1}}; }
+  TextStyle crisp(double size) const { return {&hinted_, size, {0, 0, 0, 1}}; }
+  double advance(const TextStyle& style, const char* s) const { return m_.text().width(s, style); }
 
-  cairo_font_face_t* unhinted_ = fontFace(bundledFont(false), FT_LOAD_NO_HINTING, "regular");
-  cairo_font_face_t* hinted_ = fontFace(bundledFont(false), FT_LOAD_TARGET_LIGHT, "regular");
-  FontOptions plain_{CAIRO_HINT_STYLE_NONE, CAIRO_HINT_METRICS_OFF};
-  FontOptions crisp_{CAIRO_HINT_STYLE_SLIGHT, CAIRO_HINT_METRICS_ON};
-  MeasuringContext m_;
+  const Font unhinted_{Hinting::None};
+  const Font hinted_{Hinting::Slight};
+  const Measurer m_;
 };
 
 TEST_F(TextTest, UnhintedExtentsAreTheFontTablesScaledToTheSize) {
@@ -78,21 +57,20 @@ TEST_F(TextTest, UnhintedExtentsAreTheFontTablesScaledToTheSize) {
   const double descender = fontField(ttf, "hhea", 6, true);
   ASSERT_GT(em, 0);
   for (double size : {8.0, 10.0, 23.5}) {
-    const FontExtents e = fontExtents(m_.get(), plain(size));
-    EXPECT_NEAR(e.ascent, size * ascender / em, 1e-9) << size;
-    EXPECT_NEAR(e.descent, -size * descender / em, 1e-9) << size;
+    EXPECT_NEAR(m_.text().ascent(plain(size)), size * ascender / em, 1e-9) << size;
+    EXPECT_NEAR(m_.text().descent(plain(size)), -size * descender / em, 1e-9) << size;
   }
 }
 
 TEST_F(TextTest, UnhintedAdvancesAreLinearHintedOnesWholePixels) {
-  const double h10 = textAdvance(m_.get(), plain(10), "H");
+  const double h10 = advance(plain(10), "H");
   EXPECT_GT(h10, 5.0);
-  EXPECT_NEAR(textAdvance(m_.get(), plain(30), "H"), 3 * h10, 1e-4);  // 16.16 advances
-  EXPECT_NEAR(textAdvance(m_.get(), plain(10), "HHHH"), 4 * h10, 1e-9);
-  EXPECT_EQ(textAdvance(m_.get(), plain(10), ""), 0.0);
+  EXPECT_NEAR(advance(plain(30), "H"), 3 * h10, 1e-4);  // 16.16 advances
+  EXPECT_NEAR(advance(plain(10), "HHHH"), 4 * h10, 1e-9);
+  EXPECT_EQ(advance(plain(10), ""), 0.0);
   // Slight hinting with hinted metrics rounds each advance to the pixel grid.
   for (double size : {9.0, 13.0, 15.0}) {
-    const double a = textAdvance(m_.get(), crisp(size), "t = 1.25 s");
+    const double a = advance(crisp(size), "t = 1.25 s");
     EXPECT_EQ(a, std::round(a)) << size;
   }
 }
@@ -132,14 +110,14 @@ Ink inkOf(const Image& im) {
 }
 
 TEST_F(TextTest, AnchorsShiftByTheAdvanceAndTheFontExtents) {
-  const FontSpec f = plain(20);
-  const double adv = textAdvance(m_.get(), f, "Hg");
-  const FontExtents e = fontExtents(m_.get(), f);
-  const UnitRgba black{0, 0, 0, 1};
+  const TextStyle f = plain(20);
+  const double adv = advance(f, "Hg");
+  const TextMetrics e = measureText(unhinted_, "Hg", 20);
+  EXPECT_EQ(e.width, adv);
   Canvas left, right, top;
-  drawText(left.cr(), f, "Hg", 30.0, 50.0, HAlign::Left, VAlign::Baseline, 0.0, black);
-  drawText(right.cr(), f, "Hg", 30.0 + adv, 50.0, HAlign::Right, VAlign::Baseline, 0.0, black);
-  drawText(top.cr(), f, "Hg", 30.0, 50.0 - e.ascent, HAlign::Left, VAlign::Top, 0.0, black);
+  Text(left.cr()).draw("Hg", 30.0, 50.0, f, HAlign::Left, VAlign::Baseline);
+  Text(right.cr()).draw("Hg", 30.0 + adv, 50.0, f, HAlign::Right, VAlign::Baseline);
+  Text(top.cr()).draw("Hg", 30.0, 50.0 - e.ascent, f, HAlign::Left, VAlign::Top);
   const Image im = left.image();
   EXPECT_EQ(right.image(), im);
   EXPECT_EQ(top.image(), im);
@@ -154,18 +132,35 @@ TEST_F(TextTest, AnchorsShiftByTheAdvanceAndTheFontExtents) {
 }
 
 TEST_F(TextTest, AQuarterTurnReadsBottomToTop) {
-  const FontSpec f = plain(16);
-  const double adv = textAdvance(m_.get(), f, "HHHH");
+  const TextStyle f = plain(16);
+  const double adv = advance(f, "HHHH");
   Canvas c;
-  drawText(c.cr(), f, "HHHH", 60.0, 90.0, HAlign::Left, VAlign::Baseline, kPi / 2,
-           UnitRgba{0, 0, 0, 1});
+  Text(c.cr()).draw("HHHH", 60.0, 90.0, f, HAlign::Left, VAlign::Baseline, kPi / 2);
   // The baseline runs up from (60, 90): the letters stand to its left.
   const Ink k = inkOf(c.image());
   EXPECT_LE(k.right, 60);
-  EXPECT_GE(k.left, static_cast<int>(60 - fontExtents(m_.get(), f).ascent) - 1);
+  EXPECT_GE(k.left, static_cast<int>(60 - m_.text().ascent(f)) - 1);
   EXPECT_LE(k.bottom, 90);
   EXPECT_GE(k.top, static_cast<int>(90 - adv) - 1);
   EXPECT_LT(k.top, static_cast<int>(90 - adv) + 4);
+}
+
+TEST(Font, AMissingFileIsAClearError) {
+  try {
+    const Font f("/nonexistent/NoSuchFont.ttf", Hinting::Slight);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("FreeType"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("/nonexistent/NoSuchFont.ttf"), std::string::npos) << msg;
+  }
+}
+
+TEST(Font, InvalidUtf8IsDrawnAsReplacementCharacters) {
+  const Font font(Hinting::None);
+  const Measurer m;
+  const TextStyle style{&font, 12, {0, 0, 0, 1}};
+  EXPECT_EQ(m.text().width("a\xFFz", style), m.text().width("a\uFFFDz", style));
 }
 
 }  // namespace

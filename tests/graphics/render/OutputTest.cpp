@@ -9,13 +9,13 @@
 
 #include "TestSupport.h"
 #include "graphics/raster/Png.h"
+#include "graphics/raster/Text.h"
 #include "graphics/render/Animation.h"
 #include "graphics/render/Caption.h"
 #include "graphics/render/Filmstrip.h"
 #include "graphics/render/ImageCompare.h"
 #include "graphics/render/RenderError.h"
 #include "graphics/render/Renderer.h"
-#include "graphics/render/Text.h"
 
 using namespace spacearm::graphics::render;
 namespace graphics = spacearm::graphics;
@@ -162,7 +162,7 @@ TEST(Output, StatusLinesFormatTimeAnglesAndTorques) {
 }
 
 TEST(Output, CaptionBandHoldsTheTextUnderTheUnchangedFrame) {
-  Font font(test::fontPath());
+  const graphics::raster::Font font(test::fontPath(), graphics::raster::Hinting::Slight);
   Renderer r(320, 200);
   const graphics::raster::Image frame = r.render(sample(0.3), sampleCamera(320, 200));
   FrameStatus st;
@@ -186,7 +186,7 @@ TEST(Output, CaptionBandHoldsTheTextUnderTheUnchangedFrame) {
 }
 
 TEST(Output, CaptionBandHeightDependsOnlyOnTheLineCount) {
-  Font font(test::fontPath());
+  const graphics::raster::Font font(test::fontPath(), graphics::raster::Hinting::Slight);
   const graphics::raster::Image frame(320, 60, graphics::raster::Rgba8{250, 250, 250, 255});
   const graphics::raster::Image brief = addCaption(frame, {"t = 0 s", "t"}, font);
   std::string wide = "t = 1234.56 s";
@@ -196,7 +196,7 @@ TEST(Output, CaptionBandHeightDependsOnlyOnTheLineCount) {
   EXPECT_EQ(brief.height(), full.height());
   // The band of n lines at 15 px with the default style: 1 + 2 * 9 + ceil(ascent + descent +
   // (n - 1) * 22.5) rows.
-  const TextMetrics m = measureText(font, "Hg", 15);
+  const graphics::raster::TextMetrics m = graphics::raster::measureText(font, "Hg", 15);
   EXPECT_EQ(full.height(), 60 + 1 + 18 + static_cast<int>(std::ceil(m.ascent + m.descent + 22.5)));
   EXPECT_EQ(addCaption(frame, {wide, wide, wide}, font).height(),
             60 + 1 + 18 + static_cast<int>(std::ceil(m.ascent + m.descent + 45.0)));
@@ -237,16 +237,16 @@ TEST(Output, StatusLinesWrapJointsInLinePairs) {
 }
 
 TEST(Output, StatusJointsPerLineIsTheMostThatFit) {
-  Font font(test::fontPath());
+  const graphics::raster::Font font(test::fontPath(), graphics::raster::Hinting::Slight);
   FrameStatus widest;
   widest.time = 40;
   widest.jointAngles.assign(6, -3.0);  // "−171.9°"
   widest.torques.assign(6, -123.456);  // "−123.46 N·m"
   const CaptionStyle cs;
   // Each column holds the wider of its q and tau cells; the time column heads the lines.
-  const double timeW = measureText(font, "t = 40.00 s", 15).width;
-  const double cellW = std::max(measureText(font, "q₂ = −171.9°", 15).width,
-                                measureText(font, "τ₂ = −123.46 N·m", 15).width);
+  const double timeW = graphics::raster::measureText(font, "t = 40.00 s", 15).width;
+  const double cellW = std::max(graphics::raster::measureText(font, "q₂ = −171.9°", 15).width,
+                                graphics::raster::measureText(font, "τ₂ = −123.46 N·m", 15).width);
   for (int width : {300, 480, 640, 1288, 2000}) {
     const double room = width - 2.0 * cs.paddingX;
     const int k = statusJointsPerLine(widest, font, width);
@@ -259,7 +259,7 @@ TEST(Output, StatusJointsPerLineIsTheMostThatFit) {
 // A label of two lines ("t = 20.84 s" over "peak error") takes a second line under its tile
 // instead of running into the next tile's label.
 TEST(Output, FilmstripLabelsOfTwoLinesStayUnderTheirTiles) {
-  Font font(test::fontPath());
+  const graphics::raster::Font font(test::fontPath(), graphics::raster::Hinting::Slight);
   // The report's tiles: 139 px wide (six in a 920 px slot).
   std::vector<graphics::raster::Image> tiles(
       4, graphics::raster::Image(139, 80, graphics::raster::Rgba8{250, 250, 250, 255}));
@@ -282,7 +282,7 @@ TEST(Output, FilmstripLabelsOfTwoLinesStayUnderTheirTiles) {
 }
 
 TEST(Output, FilmstripLaysOutTilesWithTimeStamps) {
-  Font font(test::fontPath());
+  const graphics::raster::Font font(test::fontPath(), graphics::raster::Hinting::Slight);
   Renderer r(100, 80);
   const Camera cam = sampleCamera(100, 80);
   std::vector<graphics::raster::Image> tiles;
@@ -319,17 +319,6 @@ TEST(Output, FilmstripSampleTimes) {
   const std::vector<double> samples{0, 0.5, 1.0, 1.5, 2.0};
   const auto idx = nearestSamples(samples, {0.0, 0.74, 0.76, 9.0, -1.0});
   EXPECT_EQ(idx, (std::vector<std::size_t>{0, 1, 2, 4, 0}));
-}
-
-TEST(Output, MissingFontIsAClearError) {
-  try {
-    Font f("/nonexistent/NoSuchFont.ttf");
-    FAIL() << "no exception";
-  } catch (const RenderError& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("FreeType"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("/nonexistent/NoSuchFont.ttf"), std::string::npos) << msg;
-  }
 }
 
 TEST(Output, ComparisonToleratesSmallDifferencesAndFlagsRealOnes) {

@@ -47,7 +47,7 @@ Scene armScene(test::TestArm& arm, const Pose& p, const Pose& desired) {
 int main(int argc, char** argv) {
   const std::string dir = argc > 1 ? argv[1] : "/tmp/spacearm_render_gallery";
   std::filesystem::create_directories(dir);
-  Font font(test::fontPath());
+  const graphics::raster::Font font(test::fontPath(), graphics::raster::Hinting::Slight);
   test::TestArm arm;
 
   // Bounds of the whole motion (actual and desired), so that the camera is fixed.

@@ -13,9 +13,10 @@
 #include "graphics/plot/Layout.h"
 #include "graphics/plot/Output.h"
 #include "graphics/plot/Style.h"
-#include "graphics/plot/Text.h"
 #include "graphics/plot/TextFormat.h"
 #include "graphics/raster/Png.h"
+#include "graphics/raster/Text.h"
+#include "graphics/raster/Utf8.h"
 #include "report/figures/Attitude.h"
 #include "report/figures/RunFigures.h"
 #include "sim/ClosedLoopTrace.h"
@@ -696,10 +697,10 @@ TEST_F(RunFiguresTest, UserTextInTitlesAndLegendsIsDrawnSafely) {
   ASSERT_FALSE(l.title_lines.empty());
   std::string title;
   for (const auto& line : l.title_lines) {
-    EXPECT_EQ(graphics::plot::sanitizeUtf8(line), line) << "a title line is not valid UTF-8";
+    EXPECT_EQ(graphics::raster::sanitizeUtf8(line), line) << "a title line is not valid UTF-8";
     title += (title.empty() ? "" : " ") + line;
   }
-  EXPECT_EQ(title, graphics::plot::sanitizeUtf8(f.title));
+  EXPECT_EQ(title, graphics::raster::sanitizeUtf8(f.title));
   EXPECT_NE(title.find("bad\uFFFD case <&>, ctl\uFFFD"), std::string::npos) << title;
 
   const std::string png = graphics::plot::renderPng(f, fonts);
@@ -830,8 +831,8 @@ std::vector<std::pair<std::string, graphics::plot::Figure>> everyFigure() {
 TEST_F(Readable, EveryFigure) {
   const fs::path dir = fs::path(::testing::TempDir()) / "runfigs-preview";
   fs::create_directories(dir);
-  graphics::plot::Measurer m(fonts);
-  const graphics::plot::TextStyle ts = graphics::plot::style::tickLabel();
+  const graphics::raster::Measurer m;
+  const graphics::raster::TextStyle ts = fonts.at(graphics::plot::style::tickLabel());
   const auto figures = everyFigure();
   EXPECT_EQ(figures.size(), 10u + 10u + 11u + 3u);
   for (const auto& [name, fig] : figures) {

@@ -13,11 +13,11 @@
 #include <map>
 #include <stdexcept>
 
+#include "graphics/raster/Font.h"
 #include "graphics/raster/Png.h"
+#include "graphics/raster/Text.h"
 #include "graphics/render/Caption.h"
-#include "graphics/render/Font.h"
 #include "graphics/render/RendererCache.h"
-#include "graphics/render/Text.h"
 #include "model/ManipulatorParameters.h"
 #include "report/frames/ArmFrames.h"
 
@@ -444,8 +444,8 @@ TEST(ArmFrames, FramesOfAMovingThreeLinkArmHaveOneSize) {
   narrow.height = wide.height = 300;
   narrow.titles = wide.titles = false;
   const report::ArmFrames n(model::planarChain(3), tr, narrow), w(model::planarChain(3), tr, wide);
-  const graphics::render::TextMetrics m =
-      graphics::render::measureText(graphics::render::Font(), "Hg", 15);
+  const graphics::raster::TextMetrics m = graphics::raster::measureText(
+      graphics::raster::Font(graphics::raster::Hinting::Slight), "Hg", 15);
   const int twoLines = 300 + 1 + 18 + static_cast<int>(std::ceil(m.ascent + m.descent + 22.5));
   EXPECT_EQ(w.frame(1).height(), twoLines);
   EXPECT_GT(n.frame(1).height(), twoLines);
@@ -584,7 +584,7 @@ TEST(ArmFrames, CaptionSaysTheRowsTimeAnglesAndTorques) {
   st.jointLabels = {"2", "3"};
   st.jointAngles = {kDeg90, 0};
   st.torques = {-2.0, 0.5};
-  const graphics::render::Font font(o.font_path);
+  const graphics::raster::Font font(o.font_path, graphics::raster::Hinting::Slight);
   const Image expected =
       graphics::render::addCaption(without.frame(1), graphics::render::statusLines(st), font);
   EXPECT_TRUE(with.frame(1) == expected);

@@ -1,5 +1,5 @@
-// One FreeType library for the process, its faces, and their cairo font faces.
-#include "graphics/raster/FontFace.h"
+// One FreeType library for the process, its faces, their cairo font faces and font options.
+#include "graphics/raster/Font.h"
 
 #include <cairo-ft.h>
 #include <ft2build.h>
@@ -92,21 +92,49 @@ cairo_font_face_t* makeFace(std::unique_ptr<FaceOwner> owner, std::string_view b
   return cf;
 }
 
-}  // namespace
-
-cairo_font_face_t* fontFace(std::string_view bytes, int load_flags, const std::string& name) {
-  return makeFace(std::make_unique<FaceOwner>(), bytes, load_flags, name);
+// The FT_LOAD_* flags cairo loads glyphs with, and the matching font options.
+int loadFlags(Hinting hinting) {
+  return hinting == Hinting::None ? FT_LOAD_NO_HINTING : FT_LOAD_TARGET_LIGHT;
 }
 
-cairo_font_face_t* fontFaceFromFile(const std::filesystem::path& file, int load_flags) {
+cairo_font_options_t* fontOptions(Hinting hinting) {
+  cairo_font_options_t* o = cairo_font_options_create();
+  cairo_font_options_set_antialias(o, CAIRO_ANTIALIAS_GRAY);
+  if (hinting == Hinting::None) {
+    cairo_font_options_set_hint_style(o, CAIRO_HINT_STYLE_NONE);
+    cairo_font_options_set_hint_metrics(o, CAIRO_HINT_METRICS_OFF);
+    cairo_font_options_set_subpixel_order(o, CAIRO_SUBPIXEL_ORDER_RGB);
+  } else {
+    cairo_font_options_set_subpixel_order(o, CAIRO_SUBPIXEL_ORDER_DEFAULT);
+    cairo_font_options_set_hint_style(o, CAIRO_HINT_STYLE_SLIGHT);
+    cairo_font_options_set_hint_metrics(o, CAIRO_HINT_METRICS_ON);
+  }
+  return o;
+}
+
+}  // namespace
+
+Font::Font(Hinting hinting, bool bold)
+    : name_(bold ? "DejaVuSans-Bold.ttf (bundled)" : "DejaVuSans.ttf (bundled)") {
+  face_ = makeFace(std::make_unique<FaceOwner>(), bundledFont(bold), loadFlags(hinting), name_);
+  options_ = fontOptions(hinting);
+}
+
+Font::Font(const std::filesystem::path& file, Hinting hinting) : name_(file.string()) {
   auto owner = std::make_unique<FaceOwner>();
   std::ifstream in(file, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
-  if (!in) throw std::runtime_error("FreeType: cannot read the font file " + file.string());
+  if (!in) throw std::runtime_error("FreeType: cannot read the font file " + name_);
   owner->bytes = s.str();
   const std::string_view bytes = owner->bytes;
-  return makeFace(std::move(owner), bytes, load_flags, file.string());
+  face_ = makeFace(std::move(owner), bytes, loadFlags(hinting), name_);
+  options_ = fontOptions(hinting);
+}
+
+Font::~Font() {
+  cairo_font_options_destroy(options_);
+  cairo_font_face_destroy(face_);
 }
 
 std::string_view bundledFont(bool bold) {
