@@ -28,7 +28,6 @@ add_library(spacearm_graphics
   plot/Output.cpp
   render/GlApi.cpp
   render/OffscreenContext.cpp
-  render/ImageCompare.cpp
   render/Scene.cpp
   render/Meshes.cpp
   render/Camera.cpp

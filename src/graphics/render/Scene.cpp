@@ -1,4 +1,4 @@
-// Scene builders: primitives placed by poses, composite rods, arrows and frame axes.
+// Scene builders: primitives placed by poses, composite rods and arrows.
 #include "graphics/render/Scene.h"
 
 #include <cmath>
@@ -55,11 +55,6 @@ Solid& Scene::addSphere(const Eigen::Vector3d& center, double radius, const Colo
               opacity);
 }
 
-Solid& Scene::addEllipsoid(const Eigen::Isometry3d& pose, const Eigen::Vector3d& radii,
-                           const Color& color, float opacity) {
-  return push(*this, Shape::Sphere, scaled(pose, radii), color, opacity);
-}
-
 Solid& Scene::addCone(const Eigen::Isometry3d& pose, double baseRadius, double height,
                       const Color& color, float opacity) {
   return push(*this, Shape::Cone, scaled(pose, Eigen::Vector3d(baseRadius, height, baseRadius)),
@@ -108,16 +103,6 @@ Segment& Scene::addSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, c
   s.opacity = opacity;
   segments.push_back(s);
   return segments.back();
-}
-
-void Scene::addFrameAxes(const Eigen::Isometry3d& pose, double length, float opacity) {
-  const Color colors[3] = {Color(0.84f, 0.19f, 0.15f), Color(0.20f, 0.63f, 0.17f),
-                           Color(0.17f, 0.35f, 0.80f)};
-  const double r = 0.025 * length;
-  for (int i = 0; i < 3; ++i) {
-    addArrow(pose.translation(), pose * (Eigen::Vector3d::Unit(i) * length), r, 0.22 * length,
-             colors[i], opacity);
-  }
 }
 
 }  // namespace spacearm::graphics::render

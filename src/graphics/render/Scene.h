@@ -84,8 +84,6 @@ struct Scene {
                      const Color& color, float opacity = 1.0f);  // axis: the pose's y
   Solid& addSphere(const Eigen::Vector3d& center, double radius, const Color& color,
                    float opacity = 1.0f);
-  Solid& addEllipsoid(const Eigen::Isometry3d& pose, const Eigen::Vector3d& radii,
-                      const Color& color, float opacity = 1.0f);
   Solid& addCone(const Eigen::Isometry3d& pose, double baseRadius, double height,
                  const Color& color, float opacity = 1.0f);  // apex along the pose's +y
   Solid& addMesh(const Eigen::Affine3d& transform, std::shared_ptr<const TriangleMesh> mesh,
@@ -97,8 +95,6 @@ struct Scene {
                 double tipLength, const Color& color, float opacity = 1.0f);
   Segment& addSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Color& color,
                       float widthPx = 2.0f, float opacity = 1.0f);
-  // Frame axes at a pose: x red, y green, z blue arrows of the given length.
-  void addFrameAxes(const Eigen::Isometry3d& pose, double length, float opacity = 1.0f);
 };
 
 // The rotation taking +y to the unit vector dir (any one of them when dir = -y).

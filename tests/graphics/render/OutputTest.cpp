@@ -13,7 +13,6 @@
 #include "graphics/render/Animation.h"
 #include "graphics/render/Caption.h"
 #include "graphics/render/Filmstrip.h"
-#include "graphics/render/ImageCompare.h"
 #include "graphics/render/RenderError.h"
 #include "graphics/render/Renderer.h"
 
@@ -329,12 +328,12 @@ TEST(Output, ComparisonToleratesSmallDifferencesAndFlagsRealOnes) {
   graphics::raster::Image b = a;
   for (auto& v : b.bytes()) v = static_cast<std::uint8_t>(std::max(0, v - 3));
   for (std::size_t i = 3; i < b.bytes().size(); i += 4) b.bytes()[i] = 255;
-  const CompareResult small = compareImages(a, b);
+  const test::CompareResult small = test::compareImages(a, b);
   EXPECT_TRUE(small.passed) << small.summary();
   EXPECT_EQ(small.maxDelta, 3);
   // Another pose: fails, and the diff marks the changed pixels in red.
   const graphics::raster::Image c = r.render(sample(0.5), cam);
-  const CompareResult big = compareImages(a, c);
+  const test::CompareResult big = test::compareImages(a, c);
   EXPECT_FALSE(big.passed) << big.summary();
   EXPECT_GT(big.badPixels, 50);
   long red = 0;
@@ -344,5 +343,5 @@ TEST(Output, ComparisonToleratesSmallDifferencesAndFlagsRealOnes) {
     }
   }
   EXPECT_EQ(red, big.badPixels);
-  EXPECT_FALSE(compareImages(a, graphics::raster::Image(10, 10)).passed);
+  EXPECT_FALSE(test::compareImages(a, graphics::raster::Image(10, 10)).passed);
 }

@@ -9,7 +9,6 @@
 #include "TestArm.h"
 #include "TestSupport.h"
 #include "graphics/render/Compose.h"
-#include "graphics/render/ImageCompare.h"
 #include "graphics/render/RenderError.h"
 #include "graphics/render/Renderer.h"
 #include "graphics/render/SimbodyScene.h"
@@ -221,7 +220,7 @@ graphics::raster::Image renderReferenceScene() {
 // deliberate change, and then look at it): SPACEARM_UPDATE_RENDER_REFERENCE=1.
 TEST(SimbodyScene, ArmMatchesTheReferenceImage) {
   const std::string ref =
-      std::string(SPACEARM_SOURCE_DIR) + "/tests/report/render/reference/arm_ghost.png";
+      std::string(SPACEARM_SOURCE_DIR) + "/tests/graphics/render/reference/arm_ghost.png";
   const graphics::raster::Image actual = renderReferenceScene();
   const char* update = std::getenv("SPACEARM_UPDATE_RENDER_REFERENCE");
   if (update && std::string(update) == "1") {
@@ -230,10 +229,10 @@ TEST(SimbodyScene, ArmMatchesTheReferenceImage) {
   }
   ASSERT_TRUE(std::filesystem::exists(ref)) << ref;
   const graphics::raster::Image expected = readPng(ref);
-  CompareOptions opt;
+  test::CompareOptions opt;
   opt.tolerance = 8;
   opt.maxBadFraction = 0.003;
-  const CompareResult cmp = compareImages(expected, actual, opt);
+  const test::CompareResult cmp = test::compareImages(expected, actual, opt);
   if (!cmp.passed) {
     const std::string dir = test::outputDir();
     writePng(dir + "/arm_ghost.actual.png", actual);

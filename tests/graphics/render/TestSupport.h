@@ -1,4 +1,5 @@
-// Test helpers: the font file, the output directory for failure images, PNG files, flat lighting.
+// Test helpers: the font file, the output directory for failure images, PNG files, flat lighting,
+// tolerant image comparison.
 #pragma once
 
 #include <string>
@@ -27,5 +28,31 @@ Lighting flatLighting();
 // |a - b| per channel at most tol (alpha ignored).
 bool near(graphics::raster::Rgba8 a, graphics::raster::Rgba8 b, int tol);
 graphics::raster::Rgba8 toRgba8(const Color& c);
+
+// A sphere scaled by radii along the pose's axes.
+Solid& addEllipsoid(Scene& scene, const Eigen::Isometry3d& pose, const Eigen::Vector3d& radii,
+                    const Color& color);
+// Frame axes at a pose: x red, y green, z blue arrows of the given length.
+void addFrameAxes(Scene& scene, const Eigen::Isometry3d& pose, double length);
+
+// Per-channel comparison of two images with a tolerance, and the difference image to inspect.
+struct CompareOptions {
+  int tolerance = 8;              // per channel, 0..255: software rasterizers differ by a few
+  double maxBadFraction = 0.002;  // share of pixels allowed beyond the tolerance (edges)
+};
+
+struct CompareResult {
+  bool sizesMatch = false;
+  int maxDelta = 0;    // largest per-channel difference over the image
+  long badPixels = 0;  // pixels with some channel beyond the tolerance
+  double badFraction = 0.0;
+  bool passed = false;
+  graphics::raster::Image diff;  // greyed expected image, bad pixels in red, smaller in amber
+  std::string summary() const;
+};
+
+CompareResult compareImages(const graphics::raster::Image& expected,
+                            const graphics::raster::Image& actual,
+                            const CompareOptions& options = CompareOptions());
 
 }  // namespace spacearm::graphics::render::test

@@ -173,10 +173,10 @@ int main(int argc, char** argv) {
     s.addBox(at(-1.2, 0.6, 0.15, 0.4), Eigen::Vector3d(0.3, 0.2, 0.15), Color(0.45f, 0.55f, 0.7f));
     s.addCylinder(at(0, 0.6, 0.12, -0.6), 0.12, 0.35, Color(0.9f, 0.6f, 0.0f));
     s.addSphere(Eigen::Vector3d(1.2, 0.6, 0.25), 0.25, Color(0.8f, 0.47f, 0.65f));
-    s.addEllipsoid(at(-1.2, -0.6, 0.12, 0.3), Eigen::Vector3d(0.35, 0.2, 0.12),
-                   Color(0.0f, 0.62f, 0.45f));
+    test::addEllipsoid(s, at(-1.2, -0.6, 0.12, 0.3), Eigen::Vector3d(0.35, 0.2, 0.12),
+                       Color(0.0f, 0.62f, 0.45f));
     s.addCone(at(0, -0.6, 0.0), 0.2, 0.45, Color(0.84f, 0.37f, 0.0f));
-    s.addFrameAxes(at(1.2, -0.6, 0.0, 0.5), 0.4);
+    test::addFrameAxes(s, at(1.2, -0.6, 0.0, 0.5), 0.4);
     Solid& wire = s.addSphere(Eigen::Vector3d(0.6, 0.0, 0.2), 0.18, Color(0.3f, 0.3f, 0.3f));
     wire.wireframe = true;
     s.addSegment(Eigen::Vector3d(-1.6, -1.1, 0), Eigen::Vector3d(1.6, -1.1, 0),
