@@ -23,6 +23,9 @@ add_library(spacearm_graphics
   plot/ScaleTicks.cpp
   plot/Legend.cpp
   plot/Bars.cpp
+  plot/DataRanges.cpp
+  plot/AxisTicks.cpp
+  plot/PanelLegend.cpp
   plot/Layout.cpp
   plot/Draw.cpp
   plot/Output.cpp

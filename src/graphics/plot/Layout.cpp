@@ -7,7 +7,10 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "graphics/plot/AxisTicks.h"
 #include "graphics/plot/Bars.h"
+#include "graphics/plot/DataRanges.h"
+#include "graphics/plot/PanelLegend.h"
 #include "graphics/plot/ScaleTicks.h"
 #include "graphics/plot/Style.h"
 #include "graphics/plot/TextFormat.h"
@@ -17,319 +20,47 @@
 namespace spacearm::graphics::plot {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-struct Range {
-  double lo = kInf, hi = -kInf;
-  void add(double v) {
-    if (!std::isfinite(v)) return;
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
-  void add(const Range& r) {
-    if (r.empty()) return;
-    add(r.lo);
-    add(r.hi);
-  }
-  bool empty() const { return !(lo <= hi); }
-};
-
-void check(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("figure: " + what);
-}
-
 void validate(const Figure& f) {
-  check(!f.panels.empty(), "a figure needs at least one panel");
-  check(std::isfinite(f.width) && f.width >= style::kMinFigureWidth,
-        "width must be at least 120 pt");
+  checkFigure(!f.panels.empty(), "a figure needs at least one panel");
+  checkFigure(std::isfinite(f.width) && f.width >= style::kMinFigureWidth,
+              "width must be at least 120 pt");
   for (std::size_t i = 0; i < f.panels.size(); ++i) {
     const Panel& p = f.panels[i];
     const std::string at = "panel " + std::to_string(i) + ": ";
-    check(std::isfinite(p.height) && p.height >= style::kMinPanelHeight,
-          at + "height must be at least 60 pt");
-    for (const auto& s : p.lines) check(s.x.size() == s.y.size(), at + "line x and y sizes differ");
+    checkFigure(std::isfinite(p.height) && p.height >= style::kMinPanelHeight,
+                at + "height must be at least 60 pt");
+    for (const auto& s : p.lines)
+      checkFigure(s.x.size() == s.y.size(), at + "line x and y sizes differ");
     for (const auto& s : p.points)
-      check(s.x.size() == s.y.size(), at + "points x and y sizes differ");
-    check(!(p.heatmap && p.bars), at + "a panel is a heat map or a bar chart, not both");
+      checkFigure(s.x.size() == s.y.size(), at + "points x and y sizes differ");
+    checkFigure(!(p.heatmap && p.bars), at + "a panel is a heat map or a bar chart, not both");
     if (p.heatmap) {
       const HeatMap& h = *p.heatmap;
-      check(h.nx > 0 && h.ny > 0 && h.values.size() == h.nx * h.ny,
-            at + "heat map values must be nx * ny");
-      check(std::isfinite(h.x0) && std::isfinite(h.x1) && std::isfinite(h.y0) &&
-                std::isfinite(h.y1) && h.x1 > h.x0 && h.y1 > h.y0,
-            at + "heat map extent must be finite with x1 > x0, y1 > y0");
+      checkFigure(h.nx > 0 && h.ny > 0 && h.values.size() == h.nx * h.ny,
+                  at + "heat map values must be nx * ny");
+      checkFigure(std::isfinite(h.x0) && std::isfinite(h.x1) && std::isfinite(h.y0) &&
+                      std::isfinite(h.y1) && h.x1 > h.x0 && h.y1 > h.y0,
+                  at + "heat map extent must be finite with x1 > x0, y1 > y0");
     }
     if (p.bars) {
-      check(!p.bars->categories.empty(), at + "a bar chart needs categories");
+      checkFigure(!p.bars->categories.empty(), at + "a bar chart needs categories");
       for (const auto& s : p.bars->series)
-        check(s.values.size() == p.bars->categories.size(),
-              at + "each bar series needs one value per category");
+        checkFigure(s.values.size() == p.bars->categories.size(),
+                    at + "each bar series needs one value per category");
     }
     for (const auto& m : {p.x.min, p.x.max, p.y.min, p.y.max})
-      check(!m || std::isfinite(*m), at + "axis limits must be finite");
+      checkFigure(!m || std::isfinite(*m), at + "axis limits must be finite");
     for (const Axis* a : {&p.x, &p.y}) {
       if (a->scale == Scale::Log)
         for (const auto& m : {a->min, a->max})
-          check(!m || *m > 0.0, at + "the limits of a log axis must be positive");
+          checkFigure(!m || *m > 0.0, at + "the limits of a log axis must be positive");
       if (a->scale == Scale::SymLog && a->linear_width)
-        check(std::isfinite(*a->linear_width) && *a->linear_width > 0.0,
-              at + "a symlog axis's linear_width must be positive");
+        checkFigure(std::isfinite(*a->linear_width) && *a->linear_width > 0.0,
+                    at + "a symlog axis's linear_width must be positive");
       if (a->scale != Scale::Linear)
-        check(!p.heatmap && !p.bars, at + "heat map and bar panels take linear axes only");
+        checkFigure(!p.heatmap && !p.bars, at + "heat map and bar panels take linear axes only");
     }
   }
-}
-
-// Calls f(v[i]) where partner[i] is finite: a point the line breaks at does not count.
-template <class F>
-void eachPaired(const std::vector<double>& v, const std::vector<double>& partner, F&& f) {
-  for (std::size_t i = 0; i < v.size(); ++i)
-    if (std::isfinite(partner[i])) f(v[i]);
-}
-
-// The x values that the automatic x range covers, in data units.
-template <class F>
-void eachX(const Panel& p, F&& f) {
-  if (p.bars) {
-    f(-0.5);
-    f(static_cast<double>(p.bars->categories.size()) - 0.5);
-    return;
-  }
-  if (p.heatmap) {
-    f(p.heatmap->x0);
-    f(p.heatmap->x1);
-    return;
-  }
-  bool any = false;
-  const auto g = [&](double v) {
-    any = any || std::isfinite(v);
-    f(v);
-  };
-  for (const auto& s : p.lines) eachPaired(s.x, s.y, g);
-  for (const auto& s : p.points) eachPaired(s.x, s.y, g);
-  for (const auto& m : p.markers) g(m.x);
-  if (!any)
-    for (const auto& s : p.spans) f(s.x0), f(s.x1);
-}
-
-// The y values that the automatic y range covers, in data units.
-template <class F>
-void eachY(const Panel& p, F&& f) {
-  if (p.heatmap) {
-    f(p.heatmap->y0);
-    f(p.heatmap->y1);
-    return;
-  }
-  if (p.bars) {
-    f(0.0);
-    for (const auto& s : p.bars->series)
-      for (double v : s.values) f(v);
-  }
-  for (const auto& s : p.lines) eachPaired(s.y, s.x, f);
-  for (const auto& s : p.points) eachPaired(s.y, s.x, f);
-  for (const auto& b : p.bands) f(b.y0), f(b.y1);
-  for (const auto& h : p.hlines) f(h.y);
-}
-
-// The scale of an axis over the values `each` visits: a symlog axis's linear width as given or
-// from the values (Figure.h).
-template <class Each>
-AxisScale scaleOf(const Axis& axis, Each&& each) {
-  AxisScale s{axis.scale, 1.0};
-  if (axis.scale != Scale::SymLog) return s;
-  if (axis.linear_width) {
-    s.linear_width = *axis.linear_width;
-    return s;
-  }
-  std::vector<double> values;
-  each([&](double v) { values.push_back(v); });
-  s.linear_width = symlogLinearWidth(values);
-  return s;
-}
-
-// The range of the values `each` visits, in the scale's terms (forward(v)).
-template <class Each>
-Range scaledRange(const AxisScale& scale, Each&& each) {
-  Range r;
-  each([&](double v) { r.add(scale.forward(v)); });
-  return r;
-}
-
-// The axis range in data units: explicit limits as given, automatic ones from the data (r, in
-// the scale's terms) with a margin in the scale's terms.
-std::pair<double, double> resolveRange(Range r, const Axis& axis, const AxisScale& scale,
-                                       double margin_lo, double margin_hi) {
-  const bool linear = scale.kind == Scale::Linear;
-  double lo = r.empty() ? 0.0 : r.lo;
-  double hi = r.empty() ? 1.0 : r.hi;
-  if (r.empty() && scale.kind == Scale::SymLog) lo = -1.0;  // [-c, c]
-  if (axis.min) lo = scale.forward(*axis.min);
-  if (axis.max) hi = scale.forward(*axis.max);
-  if (axis.min && axis.max) check(hi > lo, "axis max must be above axis min");
-  if (hi < lo) {  // one explicit limit beyond all data
-    const double d = linear ? std::max(1.0, std::abs(axis.min ? lo : hi) * 0.1) : 1.0;
-    if (axis.min) hi = lo + d;
-    if (axis.max) lo = hi - d;
-  }
-  const double size = std::max({1e-300, std::abs(lo), std::abs(hi)});
-  if (hi - lo <= 1e-12 * size) {  // one value: a tenth of it (linear) or a decade either side
-    const double d = !linear ? 1.0 : (lo == 0.0) ? 1.0 : std::abs(lo) * 0.1;
-    if (!axis.min) lo -= d;
-    if (!axis.max) hi += d;
-  }
-  const double span = hi - lo;
-  if (!axis.min) lo -= margin_lo * span;
-  if (!axis.max) hi += margin_hi * span;
-  if (linear) return {lo, hi};
-  return {axis.min ? *axis.min : scale.inverse(lo), axis.max ? *axis.max : scale.inverse(hi)};
-}
-
-// Ticks of a log or symlog axis, every stride-th decade labelled for the first stride (1, 2, 3,
-// 5, 10, ...) whose labels do not touch.
-AxisLayout scaleAxisTicks(double lo, double hi, const AxisScale& scale, double length,
-                          bool vertical, const raster::Text& text, const raster::TextStyle& ts) {
-  const AxisMap map{lo, hi, 0.0, length, scale};
-  AxisLayout out{lo, hi, {}, {}, scale, {}};
-  static const int strides[] = {1, 2, 3, 5, 10, 20, 50, 100};
-  for (int stride : strides) {
-    ScaleTicks t = scale.kind == Scale::Log ? logTicks(lo, hi, stride)
-                                            : symlogTicks(lo, hi, scale.linear_width, stride);
-    bool fits = true;
-    for (std::size_t i = 1; i < t.major.values.size() && fits; ++i) {
-      const double gap = std::abs(map(t.major.values[i]) - map(t.major.values[i - 1]));
-      const double need =
-          vertical ? text.height(ts) + 2.0
-                   : (text.width(t.labels.labels[i - 1], ts) + text.width(t.labels.labels[i], ts)) /
-                             2.0 +
-                         8.0;
-      fits = gap >= need;
-    }
-    out.ticks = std::move(t.major);
-    out.labels = std::move(t.labels);
-    out.minor = std::move(t.minor);
-    if (fits) break;
-  }
-  return out;
-}
-
-// The best ticks inside [lo, hi] over `length` pt: about one per 85 pt across or 42 pt up,
-// fewer while labels would touch (the legibility part of Talbot et al., done by search).
-AxisLayout axisTicks(double lo, double hi, double length, bool vertical, const raster::Text& text,
-                     const raster::TextStyle& ts, const AxisScale& scale = {}) {
-  if (scale.kind != Scale::Linear) return scaleAxisTicks(lo, hi, scale, length, vertical, text, ts);
-  const int m0 = std::clamp(static_cast<int>(std::lround(length / (vertical ? 42.0 : 85.0))), 3,
-                            vertical ? 9 : 10);
-  AxisLayout out{lo, hi, {}, {}, scale, {}};
-  for (int m = m0; m >= 2; --m) {
-    TickOptions inside;
-    inside.only_inside = true;
-    TickSet t = extendedTicks(lo, hi, m, inside).within(lo, hi);
-    for (int extra = 1; t.values.size() < 2 && extra <= 6; ++extra)
-      t = extendedTicks(lo, hi, m + extra, inside).within(lo, hi);
-    TickLabels l = labelTicks(t);
-    bool fits = true;
-    const double per = length / (hi - lo);
-    for (std::size_t i = 1; i < t.values.size() && fits; ++i) {
-      const double gap = (t.values[i] - t.values[i - 1]) * per;
-      const double need =
-          vertical ? text.height(ts) + 2.0
-                   : (text.width(l.labels[i - 1], ts) + text.width(l.labels[i], ts)) / 2.0 + 8.0;
-      fits = gap >= need;
-    }
-    out.ticks = std::move(t);
-    out.labels = std::move(l);
-    if (fits) break;
-  }
-  return out;
-}
-
-double maxWidth(const std::vector<std::string>& labels, const raster::Text& text,
-                const raster::TextStyle& ts) {
-  double w = 0.0;
-  for (const auto& s : labels) w = std::max(w, text.width(s, ts));
-  return w;
-}
-
-// The colour range of a heat map: as given, else the finite min and max.
-std::pair<double, double> colorRange(const HeatMap& h) {
-  Range r;
-  for (double v : h.values) r.add(v);
-  double lo = h.vmin ? *h.vmin : (r.empty() ? 0.0 : r.lo);
-  double hi = h.vmax ? *h.vmax : (r.empty() ? 1.0 : r.hi);
-  check(std::isfinite(lo) && std::isfinite(hi), "heat map vmin/vmax must be finite");
-  if (h.vmin && h.vmax) check(hi > lo, "heat map vmax must be above vmin");
-  if (hi <= lo) {
-    const double d = lo == 0.0 ? 0.5 : std::abs(lo) * 0.05;
-    if (!h.vmin) lo -= d;
-    if (!h.vmax || hi <= lo) hi = lo + 2 * d;
-  }
-  return {lo, hi};
-}
-
-LegendEntry fillEntry(const std::string& name, const Color& color) {
-  LegendEntry e;
-  e.kind = LegendEntry::Kind::Fill;
-  e.name = name;
-  e.color = color;
-  return e;
-}
-
-std::vector<LegendEntry> legendEntries(const Panel& p, const PanelLayout& pl) {
-  std::vector<LegendEntry> out;
-  for (std::size_t i = 0; i < p.lines.size(); ++i) {
-    const auto& s = p.lines[i];
-    if (!s.name.empty())
-      out.push_back({LegendEntry::Kind::Line, s.name, pl.line_colors[i], s.dash, s.width,
-                     MarkerShape::Circle, 5.0});
-  }
-  for (std::size_t i = 0; i < p.points.size(); ++i) {
-    const auto& s = p.points[i];
-    if (!s.name.empty())
-      out.push_back({LegendEntry::Kind::Points, s.name, pl.point_colors[i], Dash::Solid, 1.0,
-                     s.shape, s.size});
-  }
-  for (const auto& b : p.bands)
-    if (!b.name.empty()) out.push_back(fillEntry(b.name, b.color));
-  std::vector<std::string> seen;
-  for (const auto& s : p.spans) {
-    if (s.name.empty() || std::find(seen.begin(), seen.end(), s.name) != seen.end()) continue;
-    seen.push_back(s.name);
-    out.push_back(fillEntry(s.name, s.color));
-  }
-  if (p.bars)
-    for (std::size_t i = 0; i < p.bars->series.size(); ++i)
-      if (!p.bars->series[i].name.empty())
-        out.push_back(fillEntry(p.bars->series[i].name, pl.bar_colors[i]));
-  return out;
-}
-
-// What the data covers on the page: the samples a legend box is checked against.
-std::vector<Point> occupiedSamples(const Panel& p, const PanelLayout& pl) {
-  std::vector<Point> out;
-  const Rect clip = pl.plot;
-  std::vector<Point> pts;
-  for (const auto& s : p.lines) {
-    pts.clear();
-    for (std::size_t i = 0; i < s.x.size(); ++i) pts.push_back({pl.x(s.x[i]), pl.y(s.y[i])});
-    samplePolyline(pts, 2.0, clip, out);
-  }
-  for (const auto& s : p.points)
-    for (std::size_t i = 0; i < s.x.size(); ++i) {
-      const Point q{pl.x(s.x[i]), pl.y(s.y[i])};
-      if (std::isfinite(q.x) && std::isfinite(q.y) && clip.contains(q)) out.push_back(q);
-    }
-  for (const auto& m : p.markers) {
-    const double px = pl.x(m.x);
-    const std::vector<Point> line = {{px, pl.plot.y}, {px, pl.plot.bottom()}};
-    samplePolyline(line, 2.0, clip, out);
-  }
-  if (p.bars)  // a grid of samples 3 pt apart over each bar
-    forEachBar(*p.bars, pl.x, pl.y, [&](const Rect& bar, std::size_t) {
-      for (double yy = bar.y; yy <= bar.bottom(); yy += 3.0)
-        for (double xx = bar.x; xx <= bar.right(); xx += 3.0)
-          if (clip.contains({xx, yy})) out.push_back({xx, yy});
-    });
-  return out;
 }
 
 double markerRowHeight(const raster::Text& text, const raster::TextStyle& ts) {
@@ -437,15 +168,6 @@ void resolveColors(const Panel& p, PanelLayout& pl) {
   if (p.bars)
     for (std::size_t k = 0; k < p.bars->series.size(); ++k)
       pl.bar_colors.push_back(p.bars->series[k].color ? *p.bars->series[k].color : seriesColor(k));
-}
-
-// The x axis of a bar panel: a tick and a label at each category.
-AxisLayout categoryAxis(double lo, double hi, const std::vector<std::string>& labels) {
-  AxisLayout a{lo, hi, {}, {}, {}, {}};
-  for (std::size_t c = 0; c < labels.size(); ++c) a.ticks.values.push_back(static_cast<double>(c));
-  a.ticks.exact = false;
-  a.labels.labels = labels;
-  return a;
 }
 
 constexpr int kMaxPasses = 8;
@@ -609,8 +331,8 @@ class Layouter {
       pl.plot.y = std::round(pl.slot.y + above);
       pl.plot.h = std::round(pl.slot.bottom() - wk.below) - pl.plot.y;
       pl.title_bottom = pl.plot.y - rows_h - style::kPanelTitleGap;
-      check(pl.plot.h >= style::kMinPlotHeight,
-            "panel " + std::to_string(i) + " is too short for its labels");
+      checkFigure(pl.plot.h >= style::kMinPlotHeight,
+                  "panel " + std::to_string(i) + " is too short for its labels");
       pl.y_axis = axisTicks(wk.y_lo, wk.y_hi, pl.plot.h, true, text_, tickLabel(), wk.y_scale);
       if (pl.y_axis.labels.scale_exp == 0 || !p.title.empty() || wk.marker_rows > 0 || attempt == 1)
         break;
@@ -669,7 +391,7 @@ class Layouter {
     double last_plot_w = fig_.width - left_ - style::kPad;
     for (int pass = 0; pass < kMaxPasses; ++pass) {
       const double plot_w = fig_.width - left_ - rightMargin(last_plot_w);
-      check(plot_w >= style::kMinPlotWidth, "figure too narrow for its labels and legends");
+      checkFigure(plot_w >= style::kMinPlotWidth, "figure too narrow for its labels and legends");
       bool changed = pass > 0 && plot_w != last_plot_w;
       last_plot_w = plot_w;
       for (std::size_t i = 0; i < fig_.panels.size(); ++i)
