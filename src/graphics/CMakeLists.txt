@@ -35,6 +35,10 @@ add_library(spacearm_graphics
   render/Meshes.cpp
   render/Camera.cpp
   render/Views.cpp
+  render/Shaders.cpp
+  render/GridLayout.cpp
+  render/DepthRange.cpp
+  render/Downsample.cpp
   render/Renderer.cpp
   render/Caption.cpp
   render/Filmstrip.cpp

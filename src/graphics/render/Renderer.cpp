@@ -7,69 +7,18 @@
 #include <map>
 #include <optional>
 
+#include "graphics/render/DepthRange.h"
+#include "graphics/render/Downsample.h"
 #include "graphics/render/GlApi.h"
+#include "graphics/render/GridLayout.h"
 #include "graphics/render/Meshes.h"
 #include "graphics/render/OffscreenContext.h"
 #include "graphics/render/RenderError.h"
+#include "graphics/render/Shaders.h"
 
 namespace spacearm::graphics::render {
 
 namespace {
-
-const char* kSolidVertex = R"(#version 330 core
-layout(location = 0) in vec3 aPos;
-layout(location = 1) in vec3 aNormal;
-uniform mat4 uModel;
-uniform mat4 uViewProj;
-uniform mat3 uNormalMat;
-out vec3 vWorld;
-out vec3 vNormal;
-void main() {
-  vec4 w = uModel * vec4(aPos, 1.0);
-  vWorld = w.xyz;
-  vNormal = uNormalMat * aNormal;
-  gl_Position = uViewProj * w;
-}
-)";
-
-const char* kSolidFragment = R"(#version 330 core
-in vec3 vWorld;
-in vec3 vNormal;
-uniform vec4 uColor;
-uniform vec3 uToLight;
-uniform vec4 uLight;  // ambient, diffuse, specular, shininess
-uniform vec3 uEye;
-uniform vec3 uToEye;
-uniform int uPerspective;
-out vec4 fragColor;
-void main() {
-  vec3 n = normalize(vNormal);
-  if (!gl_FrontFacing) n = -n;
-  vec3 v = uPerspective == 1 ? normalize(uEye - vWorld) : uToEye;
-  vec3 l = uToLight;
-  float d = max(dot(n, l), 0.0);
-  float s = 0.0;
-  if (d > 0.0) s = pow(max(dot(n, normalize(l + v)), 0.0), uLight.w);
-  vec3 c = uColor.rgb * (uLight.x + uLight.y * d) + vec3(uLight.z * s);
-  fragColor = vec4(min(c, vec3(1.0)), uColor.a);
-}
-)";
-
-const char* kLineVertex = R"(#version 330 core
-layout(location = 0) in vec4 aClip;
-layout(location = 1) in vec4 aColor;
-out vec4 vColor;
-void main() {
-  vColor = aColor;
-  gl_Position = aClip;
-}
-)";
-
-const char* kLineFragment = R"(#version 330 core
-in vec4 vColor;
-out vec4 fragColor;
-void main() { fragColor = vColor; }
-)";
 
 struct GpuMesh {
   GLuint vao = 0, vbo = 0, ebo = 0;
@@ -80,122 +29,6 @@ struct LineVertex {
   float clip[4];
   float color[4];
 };
-
-// Where the grid lies: its plane (normal to world axis n, at coordinate offset), the part of it
-// the view sees, and its step. Axes a and b span the plane, in the order (n + 1, n + 2) mod 3.
-struct GridLayout {
-  int n = 2, a = 0, b = 1;
-  double offset = 0;
-  double step = 1;
-  Bounds region;  // on the plane; empty: the view does not see the plane
-};
-
-GridLayout gridLayout(const Scene& scene, const Eigen::Matrix4d& viewProj) {
-  GridLayout out;
-  const Grid& g = scene.grid;
-  if (g.normal < 0 || g.normal > 2) throw RenderError("Grid: normal must be 0 (x), 1 (y) or 2 (z)");
-  out.n = g.normal;
-  out.a = (out.n + 1) % 3;
-  out.b = (out.n + 2) % 3;
-  const int n = out.n;
-  out.offset = g.offset;
-  if (std::isnan(out.offset)) {
-    const Bounds b = boundsOf(scene);
-    out.offset = b.empty() ? 0.0 : b.min[n] - std::max(1e-3, 0.02 * b.size().maxCoeff());
-  }
-  // Where the view's corner rays meet the plane (or, for rays that miss it, their far ends).
-  const Eigen::Matrix4d inv = viewProj.inverse();
-  for (int i = 0; i < 4; ++i) {
-    const double x = i & 1 ? 1 : -1, y = i & 2 ? 1 : -1;
-    const Eigen::Vector4d n4 = inv * Eigen::Vector4d(x, y, -1, 1);
-    const Eigen::Vector4d f4 = inv * Eigen::Vector4d(x, y, 1, 1);
-    const Eigen::Vector3d pn = n4.head<3>() / n4.w(), pf = f4.head<3>() / f4.w();
-    const double dn = pf[n] - pn[n];
-    const double t = std::abs(dn) > 1e-12 ? (out.offset - pn[n]) / dn : -1;
-    Eigen::Vector3d p = t >= 0 && t <= 1 ? Eigen::Vector3d(pn + t * (pf - pn)) : pf;
-    p[n] = out.offset;
-    out.region.extend(p);
-  }
-  const double span = std::max(out.region.size()[out.a], out.region.size()[out.b]);
-  out.step = g.spacing > 0 ? g.spacing : niceGridStep(span, 10);
-  while (span / out.step > 400) out.step *= 2;
-  return out;
-}
-
-// The window-depth range [0, 1] a set of solids can reach: their boxes' corners, projected.
-// Nullopt when a corner lies behind a perspective eye (the range is then unknown).
-struct DepthRange {
-  double min = std::numeric_limits<double>::infinity();
-  double max = -std::numeric_limits<double>::infinity();
-};
-std::optional<DepthRange> depthRange(const std::vector<const Solid*>& solids,
-                                     const Eigen::Matrix4d& viewProj) {
-  DepthRange r;
-  for (const Solid* s : solids) {
-    const Bounds b = boundsOf(*s);
-    if (b.empty()) continue;
-    for (const Eigen::Vector3d& c : b.corners()) {
-      const Eigen::Vector4d clip = viewProj * c.homogeneous();
-      if (clip.w() <= 1e-12) return std::nullopt;
-      const double z = 0.5 * (clip.z() / clip.w()) + 0.5;
-      r.min = std::min(r.min, z);
-      r.max = std::max(r.max, z);
-    }
-  }
-  return r;
-}
-
-// Frame rows [y0, y1) of `out`, each pixel the rounded mean of its scale x scale device pixels (a
-// box filter: the supersampled frame's antialiasing); device_row(r) is device row r from the top.
-template <class DeviceRow>
-void downsampleRows(const DeviceRow& device_row, int scale, int y0, int y1, raster::Image& out) {
-  const int w = out.width();
-  if (scale == 2) {  // the report's frames: a fixed filter the compiler vectorizes
-    for (int y = y0; y < y1; ++y) {
-      const std::uint8_t* a = device_row(2 * y);
-      const std::uint8_t* b = device_row(2 * y + 1);
-      std::uint8_t* dst = out.row(y);
-      for (int x = 0; x < w; ++x, a += 8, b += 8, dst += 4)
-        for (int c = 0; c < 4; ++c)
-          dst[c] = static_cast<std::uint8_t>((a[c] + a[c + 4] + b[c] + b[c + 4] + 2) / 4);
-    }
-    return;
-  }
-  const int n = scale * scale;
-  for (int y = y0; y < y1; ++y) {
-    std::uint8_t* dst = out.row(y);
-    for (int x = 0; x < w; ++x)
-      for (int c = 0; c < 4; ++c) {
-        int sum = 0;
-        for (int dy = 0; dy < scale; ++dy) {
-          const std::uint8_t* src = device_row(y * scale + dy) + 4 * x * scale + c;
-          for (int dx = 0; dx < scale; ++dx) sum += src[4 * dx];
-        }
-        dst[4 * x + c] = static_cast<std::uint8_t>((sum + n / 2) / n);
-      }
-  }
-}
-
-// The supersampled frame read back from the context and filtered down, a band of rows at a time.
-raster::Image readDownsampled(OffscreenContext& ctx, int scale) {
-  constexpr int kBandDeviceRows = 64;  // 0.5 MB of the report's largest frame per read
-  const int device_w = ctx.width(), device_h = ctx.height();
-  raster::Image out(device_w / scale, device_h / scale);
-  const std::size_t device_row_bytes = static_cast<std::size_t>(device_w) * 4;
-  const int band = std::max(1, kBandDeviceRows / scale);  // frame rows per read
-  ctx.resolve();
-  for (int y0 = 0; y0 < out.height(); y0 += band) {
-    const int y1 = std::min(out.height(), y0 + band);
-    // Device rows [scale y0, scale y1) from the top are GL rows [first, device_h - scale y0).
-    const int first = device_h - scale * y1;
-    const std::uint8_t* rows = ctx.readRows(first, scale * (y1 - y0));
-    const auto device_row = [&](int r) {
-      return rows + (device_h - 1 - r - first) * device_row_bytes;
-    };
-    downsampleRows(device_row, scale, y0, y1, out);
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -215,8 +48,8 @@ struct Renderer::Impl {
         gl(ctx.gl()),
         scale(supersample) {
     ctx.bindForDrawing();
-    solidProgram = link(kSolidVertex, kSolidFragment, "solid");
-    lineProgram = link(kLineVertex, kLineFragment, "line");
+    solidProgram = render::solidProgram(gl);
+    lineProgram = render::lineProgram(gl);
     uModel = gl.GetUniformLocation(solidProgram, "uModel");
     uViewProj = gl.GetUniformLocation(solidProgram, "uViewProj");
     uNormalMat = gl.GetUniformLocation(solidProgram, "uNormalMat");
@@ -253,40 +86,6 @@ struct Renderer::Impl {
     if (supersample < 1 || supersample > 4)
       throw RenderError("Renderer: supersampling must be 1 to 4 device pixels a side");
     return supersample;
-  }
-
-  // Throws with the driver's log of a shader or program that did not build.
-  template <class GetInfoLog>
-  [[noreturn]] static void buildFailed(GetInfoLog getInfoLog, GLuint object, const char* name,
-                                       const char* failure) {
-    char log[2048] = {0};
-    getInfoLog(object, sizeof log, nullptr, log);
-    throw RenderError(std::string("OSMesa renderer: the ") + name + failure + log);
-  }
-
-  GLuint compile(GLenum type, const char* src, const char* name) {
-    GLuint s = gl.CreateShader(type);
-    gl.ShaderSource(s, 1, &src, nullptr);
-    gl.CompileShader(s);
-    GLint ok = 0;
-    gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) buildFailed(gl.GetShaderInfoLog, s, name, " shader does not compile: ");
-    return s;
-  }
-
-  GLuint link(const char* vs, const char* fs, const char* name) {
-    GLuint v = compile(GL_VERTEX_SHADER, vs, name);
-    GLuint f = compile(GL_FRAGMENT_SHADER, fs, name);
-    GLuint p = gl.CreateProgram();
-    gl.AttachShader(p, v);
-    gl.AttachShader(p, f);
-    gl.LinkProgram(p);
-    gl.DeleteShader(v);
-    gl.DeleteShader(f);
-    GLint ok = 0;
-    gl.GetProgramiv(p, GL_LINK_STATUS, &ok);
-    if (!ok) buildFailed(gl.GetProgramInfoLog, p, name, " program does not link: ");
-    return p;
   }
 
   GpuMesh upload(const TriangleMesh& m) {
