@@ -28,10 +28,13 @@ std::vector<Eigen::Vector3d> Bounds::corners() const {
   return c;
 }
 
-Bounds boundsOf(const Solid& s) {
-  Bounds local, b;
+namespace {
+
+// The solid's box before its transform: the unit shape's, or its mesh's (empty without one).
+Bounds localBounds(const Solid& s) {
+  Bounds local;
   if (s.shape == Shape::Mesh) {
-    if (!s.mesh) return b;
+    if (!s.mesh) return local;
     for (const auto& p : s.mesh->positions) local.extend(p.cast<double>());
   } else if (s.shape == Shape::Cone) {
     local.extend(Eigen::Vector3d(-1, 0, -1));
@@ -40,6 +43,14 @@ Bounds boundsOf(const Solid& s) {
     local.extend(Eigen::Vector3d::Constant(-1));
     local.extend(Eigen::Vector3d::Constant(1));
   }
+  return local;
+}
+
+}  // namespace
+
+Bounds boundsOf(const Solid& s) {
+  Bounds b;
+  const Bounds local = localBounds(s);
   if (local.empty()) return b;
   for (const auto& c : local.corners()) b.extend(s.transform * c);
   return b;
@@ -120,17 +131,7 @@ Eigen::Matrix3d viewBasis(const Framing& framing) {
 Bounds boundsOf(const Scene& scene, const Eigen::Matrix3d& basis) {
   Bounds b;
   for (const Solid& s : scene.solids) {
-    Bounds local;
-    if (s.shape == Shape::Mesh) {
-      if (!s.mesh) continue;
-      for (const auto& p : s.mesh->positions) local.extend(p.cast<double>());
-    } else if (s.shape == Shape::Cone) {
-      local.extend(Eigen::Vector3d(-1, 0, -1));
-      local.extend(Eigen::Vector3d(1, 1, 1));
-    } else {
-      local.extend(Eigen::Vector3d::Constant(-1));
-      local.extend(Eigen::Vector3d::Constant(1));
-    }
+    const Bounds local = localBounds(s);
     if (local.empty()) continue;
     for (const auto& c : local.corners()) b.extend(basis * (s.transform * c));
   }
