@@ -10,7 +10,7 @@ void checkFigure(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("figure: " + what);
 }
 
-std::pair<double, double> resolveRange(Range r, const Axis& axis, const AxisScale& scale,
+std::pair<double, double> resolveRange(DataRange r, const Axis& axis, const AxisScale& scale,
                                        double margin_lo, double margin_hi) {
   const bool linear = scale.kind == Scale::Linear;
   double lo = r.empty() ? 0.0 : r.lo;
@@ -38,7 +38,7 @@ std::pair<double, double> resolveRange(Range r, const Axis& axis, const AxisScal
 }
 
 std::pair<double, double> colorRange(const HeatMap& h) {
-  Range r;
+  DataRange r;
   for (double v : h.values) r.add(v);
   double lo = h.vmin ? *h.vmin : (r.empty() ? 0.0 : r.lo);
   double hi = h.vmax ? *h.vmax : (r.empty() ? 1.0 : r.hi);

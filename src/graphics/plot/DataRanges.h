@@ -1,6 +1,7 @@
 // The ranges a panel's data covers along x, y and the colour scale, in an axis scale's terms.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -15,16 +16,16 @@ namespace spacearm::graphics::plot {
 // Throws std::invalid_argument("figure: " + what) unless ok.
 void checkFigure(bool ok, const std::string& what);
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-struct Range {
-  double lo = kInf, hi = -kInf;
+// The span of the finite values added; empty until one is.
+struct DataRange {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
   void add(double v) {
     if (!std::isfinite(v)) return;
     lo = std::min(lo, v);
     hi = std::max(hi, v);
   }
-  void add(const Range& r) {
+  void add(const DataRange& r) {
     if (r.empty()) return;
     add(r.lo);
     add(r.hi);
@@ -101,15 +102,15 @@ AxisScale scaleOf(const Axis& axis, Each&& each) {
 
 // The range of the values `each` visits, in the scale's terms (forward(v)).
 template <class Each>
-Range scaledRange(const AxisScale& scale, Each&& each) {
-  Range r;
+DataRange scaledRange(const AxisScale& scale, Each&& each) {
+  DataRange r;
   each([&](double v) { r.add(scale.forward(v)); });
   return r;
 }
 
 // The axis range in data units: explicit limits as given, automatic ones from the data (r, in
 // the scale's terms) with a margin in the scale's terms.
-std::pair<double, double> resolveRange(Range r, const Axis& axis, const AxisScale& scale,
+std::pair<double, double> resolveRange(DataRange r, const Axis& axis, const AxisScale& scale,
                                        double margin_lo, double margin_hi);
 
 // The colour range of a heat map: as given, else the finite min and max.

@@ -283,11 +283,11 @@ class Layouter {
     const auto xs = [&](auto&& f) { eachX(p, f); };
     const auto ys = [&](auto&& f) { eachY(p, f); };
     wk.x_scale = fig_.share_x ? shared_scale_ : scaleOf(p.x, xs);
-    const Range xr = fig_.share_x ? shared_ : scaledRange(wk.x_scale, xs);
+    const DataRange xr = fig_.share_x ? shared_ : scaledRange(wk.x_scale, xs);
     const double m = fig_.share_x ? shared_margin_ : ((p.heatmap || p.bars) ? 0.0 : style::kMargin);
     std::tie(wk.x_lo, wk.x_hi) = resolveRange(xr, xAxis(i), wk.x_scale, m, m);
     wk.y_scale = scaleOf(p.y, ys);
-    const Range yr = scaledRange(wk.y_scale, ys);
+    const DataRange yr = scaledRange(wk.y_scale, ys);
     double mlo = style::kMargin, mhi = style::kMargin;
     if (p.heatmap) mlo = mhi = 0.0;
     if (p.bars) {  // bars stand on zero: a margin only on the side away from it
@@ -525,7 +525,7 @@ class Layouter {
   const Fonts& fonts_;
   FigureLayout out_;
   std::vector<Work> work_;
-  Range shared_;  // in shared_scale_'s terms
+  DataRange shared_;  // in shared_scale_'s terms
   AxisScale shared_scale_;
   double shared_margin_ = style::kMargin;
   double left_ = 0.0;  // the plots' left edge, common to all panels
