@@ -13,30 +13,33 @@ if(SPACEARM_FUZZ)
 endif()
 add_library(spacearm_graphics
   ${png_sources}
-  raster/FontFace.cpp
+  raster/Font.cpp
+  raster/Utf8.cpp
   raster/Text.cpp
   plot/Color.cpp
   plot/Colormap.cpp
   plot/TextFormat.cpp
   plot/Ticks.cpp
   plot/ScaleTicks.cpp
-  plot/Fonts.cpp
-  plot/Text.cpp
   plot/Legend.cpp
   plot/Bars.cpp
+  plot/DataRanges.cpp
+  plot/AxisTicks.cpp
+  plot/PanelLegend.cpp
   plot/Layout.cpp
   plot/Draw.cpp
   plot/Output.cpp
   render/GlApi.cpp
   render/OffscreenContext.cpp
-  render/ImageCompare.cpp
   render/Scene.cpp
   render/Meshes.cpp
   render/Camera.cpp
   render/Views.cpp
+  render/Shaders.cpp
+  render/GridLayout.cpp
+  render/DepthRange.cpp
+  render/Downsample.cpp
   render/Renderer.cpp
-  render/Font.cpp
-  render/Text.cpp
   render/Caption.cpp
   render/Filmstrip.cpp
   render/Animation.cpp

@@ -7,341 +7,71 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "graphics/plot/AxisTicks.h"
 #include "graphics/plot/Bars.h"
+#include "graphics/plot/DataRanges.h"
+#include "graphics/plot/PanelLegend.h"
 #include "graphics/plot/ScaleTicks.h"
 #include "graphics/plot/Style.h"
-#include "graphics/plot/Text.h"
 #include "graphics/plot/TextFormat.h"
+#include "graphics/raster/Text.h"
+#include "graphics/raster/Utf8.h"
 
 namespace spacearm::graphics::plot {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-struct Range {
-  double lo = kInf, hi = -kInf;
-  void add(double v) {
-    if (!std::isfinite(v)) return;
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
-  void add(const Range& r) {
-    if (r.empty()) return;
-    add(r.lo);
-    add(r.hi);
-  }
-  bool empty() const { return !(lo <= hi); }
-};
-
-void check(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("figure: " + what);
-}
-
 void validate(const Figure& f) {
-  check(!f.panels.empty(), "a figure needs at least one panel");
-  check(std::isfinite(f.width) && f.width >= style::kMinFigureWidth,
-        "width must be at least 120 pt");
+  checkFigure(!f.panels.empty(), "a figure needs at least one panel");
+  checkFigure(std::isfinite(f.width) && f.width >= style::kMinFigureWidth,
+              "width must be at least 120 pt");
   for (std::size_t i = 0; i < f.panels.size(); ++i) {
     const Panel& p = f.panels[i];
     const std::string at = "panel " + std::to_string(i) + ": ";
-    check(std::isfinite(p.height) && p.height >= style::kMinPanelHeight,
-          at + "height must be at least 60 pt");
-    for (const auto& s : p.lines) check(s.x.size() == s.y.size(), at + "line x and y sizes differ");
+    checkFigure(std::isfinite(p.height) && p.height >= style::kMinPanelHeight,
+                at + "height must be at least 60 pt");
+    for (const auto& s : p.lines)
+      checkFigure(s.x.size() == s.y.size(), at + "line x and y sizes differ");
     for (const auto& s : p.points)
-      check(s.x.size() == s.y.size(), at + "points x and y sizes differ");
-    check(!(p.heatmap && p.bars), at + "a panel is a heat map or a bar chart, not both");
+      checkFigure(s.x.size() == s.y.size(), at + "points x and y sizes differ");
+    checkFigure(!(p.heatmap && p.bars), at + "a panel is a heat map or a bar chart, not both");
     if (p.heatmap) {
       const HeatMap& h = *p.heatmap;
-      check(h.nx > 0 && h.ny > 0 && h.values.size() == h.nx * h.ny,
-            at + "heat map values must be nx * ny");
-      check(std::isfinite(h.x0) && std::isfinite(h.x1) && std::isfinite(h.y0) &&
-                std::isfinite(h.y1) && h.x1 > h.x0 && h.y1 > h.y0,
-            at + "heat map extent must be finite with x1 > x0, y1 > y0");
+      checkFigure(h.nx > 0 && h.ny > 0 && h.values.size() == h.nx * h.ny,
+                  at + "heat map values must be nx * ny");
+      checkFigure(std::isfinite(h.x0) && std::isfinite(h.x1) && std::isfinite(h.y0) &&
+                      std::isfinite(h.y1) && h.x1 > h.x0 && h.y1 > h.y0,
+                  at + "heat map extent must be finite with x1 > x0, y1 > y0");
     }
     if (p.bars) {
-      check(!p.bars->categories.empty(), at + "a bar chart needs categories");
+      checkFigure(!p.bars->categories.empty(), at + "a bar chart needs categories");
       for (const auto& s : p.bars->series)
-        check(s.values.size() == p.bars->categories.size(),
-              at + "each bar series needs one value per category");
+        checkFigure(s.values.size() == p.bars->categories.size(),
+                    at + "each bar series needs one value per category");
     }
     for (const auto& m : {p.x.min, p.x.max, p.y.min, p.y.max})
-      check(!m || std::isfinite(*m), at + "axis limits must be finite");
+      checkFigure(!m || std::isfinite(*m), at + "axis limits must be finite");
     for (const Axis* a : {&p.x, &p.y}) {
       if (a->scale == Scale::Log)
         for (const auto& m : {a->min, a->max})
-          check(!m || *m > 0.0, at + "the limits of a log axis must be positive");
+          checkFigure(!m || *m > 0.0, at + "the limits of a log axis must be positive");
       if (a->scale == Scale::SymLog && a->linear_width)
-        check(std::isfinite(*a->linear_width) && *a->linear_width > 0.0,
-              at + "a symlog axis's linear_width must be positive");
+        checkFigure(std::isfinite(*a->linear_width) && *a->linear_width > 0.0,
+                    at + "a symlog axis's linear_width must be positive");
       if (a->scale != Scale::Linear)
-        check(!p.heatmap && !p.bars, at + "heat map and bar panels take linear axes only");
+        checkFigure(!p.heatmap && !p.bars, at + "heat map and bar panels take linear axes only");
     }
   }
 }
 
-// Calls f(v[i]) where partner[i] is finite: a point the line breaks at does not count.
-template <class F>
-void eachPaired(const std::vector<double>& v, const std::vector<double>& partner, F&& f) {
-  for (std::size_t i = 0; i < v.size(); ++i)
-    if (std::isfinite(partner[i])) f(v[i]);
-}
-
-// The x values that the automatic x range covers, in data units.
-template <class F>
-void eachX(const Panel& p, F&& f) {
-  if (p.bars) {
-    f(-0.5);
-    f(static_cast<double>(p.bars->categories.size()) - 0.5);
-    return;
-  }
-  if (p.heatmap) {
-    f(p.heatmap->x0);
-    f(p.heatmap->x1);
-    return;
-  }
-  bool any = false;
-  const auto g = [&](double v) {
-    any = any || std::isfinite(v);
-    f(v);
-  };
-  for (const auto& s : p.lines) eachPaired(s.x, s.y, g);
-  for (const auto& s : p.points) eachPaired(s.x, s.y, g);
-  for (const auto& m : p.markers) g(m.x);
-  if (!any)
-    for (const auto& s : p.spans) f(s.x0), f(s.x1);
-}
-
-// The y values that the automatic y range covers, in data units.
-template <class F>
-void eachY(const Panel& p, F&& f) {
-  if (p.heatmap) {
-    f(p.heatmap->y0);
-    f(p.heatmap->y1);
-    return;
-  }
-  if (p.bars) {
-    f(0.0);
-    for (const auto& s : p.bars->series)
-      for (double v : s.values) f(v);
-  }
-  for (const auto& s : p.lines) eachPaired(s.y, s.x, f);
-  for (const auto& s : p.points) eachPaired(s.y, s.x, f);
-  for (const auto& b : p.bands) f(b.y0), f(b.y1);
-  for (const auto& h : p.hlines) f(h.y);
-}
-
-// The scale of an axis over the values `each` visits: a symlog axis's linear width as given or
-// from the values (Figure.h).
-template <class Each>
-AxisScale scaleOf(const Axis& axis, Each&& each) {
-  AxisScale s{axis.scale, 1.0};
-  if (axis.scale != Scale::SymLog) return s;
-  if (axis.linear_width) {
-    s.linear_width = *axis.linear_width;
-    return s;
-  }
-  std::vector<double> values;
-  each([&](double v) { values.push_back(v); });
-  s.linear_width = symlogLinearWidth(values);
-  return s;
-}
-
-// The range of the values `each` visits, in the scale's terms (forward(v)).
-template <class Each>
-Range scaledRange(const AxisScale& scale, Each&& each) {
-  Range r;
-  each([&](double v) { r.add(scale.forward(v)); });
-  return r;
-}
-
-// The axis range in data units: explicit limits as given, automatic ones from the data (r, in
-// the scale's terms) with a margin in the scale's terms.
-std::pair<double, double> resolveRange(Range r, const Axis& axis, const AxisScale& scale,
-                                       double margin_lo, double margin_hi) {
-  const bool linear = scale.kind == Scale::Linear;
-  double lo = r.empty() ? 0.0 : r.lo;
-  double hi = r.empty() ? 1.0 : r.hi;
-  if (r.empty() && scale.kind == Scale::SymLog) lo = -1.0;  // [-c, c]
-  if (axis.min) lo = scale.forward(*axis.min);
-  if (axis.max) hi = scale.forward(*axis.max);
-  if (axis.min && axis.max) check(hi > lo, "axis max must be above axis min");
-  if (hi < lo) {  // one explicit limit beyond all data
-    const double d = linear ? std::max(1.0, std::abs(axis.min ? lo : hi) * 0.1) : 1.0;
-    if (axis.min) hi = lo + d;
-    if (axis.max) lo = hi - d;
-  }
-  const double size = std::max({1e-300, std::abs(lo), std::abs(hi)});
-  if (hi - lo <= 1e-12 * size) {  // one value: a tenth of it (linear) or a decade either side
-    const double d = !linear ? 1.0 : (lo == 0.0) ? 1.0 : std::abs(lo) * 0.1;
-    if (!axis.min) lo -= d;
-    if (!axis.max) hi += d;
-  }
-  const double span = hi - lo;
-  if (!axis.min) lo -= margin_lo * span;
-  if (!axis.max) hi += margin_hi * span;
-  if (linear) return {lo, hi};
-  return {axis.min ? *axis.min : scale.inverse(lo), axis.max ? *axis.max : scale.inverse(hi)};
-}
-
-// Ticks of a log or symlog axis, every stride-th decade labelled for the first stride (1, 2, 3,
-// 5, 10, ...) whose labels do not touch.
-AxisLayout scaleAxisTicks(double lo, double hi, const AxisScale& scale, double length,
-                          bool vertical, const Text& text) {
-  const TextStyle ts = style::tickLabel();
-  const AxisMap map{lo, hi, 0.0, length, scale};
-  AxisLayout out{lo, hi, {}, {}, scale, {}};
-  static const int strides[] = {1, 2, 3, 5, 10, 20, 50, 100};
-  for (int stride : strides) {
-    ScaleTicks t = scale.kind == Scale::Log ? logTicks(lo, hi, stride)
-                                            : symlogTicks(lo, hi, scale.linear_width, stride);
-    bool fits = true;
-    for (std::size_t i = 1; i < t.major.values.size() && fits; ++i) {
-      const double gap = std::abs(map(t.major.values[i]) - map(t.major.values[i - 1]));
-      const double need =
-          vertical ? text.height(ts) + 2.0
-                   : (text.width(t.labels.labels[i - 1], ts) + text.width(t.labels.labels[i], ts)) /
-                             2.0 +
-                         8.0;
-      fits = gap >= need;
-    }
-    out.ticks = std::move(t.major);
-    out.labels = std::move(t.labels);
-    out.minor = std::move(t.minor);
-    if (fits) break;
-  }
-  return out;
-}
-
-// The best ticks inside [lo, hi] over `length` pt: about one per 85 pt across or 42 pt up,
-// fewer while labels would touch (the legibility part of Talbot et al., done by search).
-AxisLayout axisTicks(double lo, double hi, double length, bool vertical, const Text& text,
-                     const AxisScale& scale = {}) {
-  if (scale.kind != Scale::Linear) return scaleAxisTicks(lo, hi, scale, length, vertical, text);
-  const TextStyle ts = style::tickLabel();
-  const int m0 = std::clamp(static_cast<int>(std::lround(length / (vertical ? 42.0 : 85.0))), 3,
-                            vertical ? 9 : 10);
-  AxisLayout out{lo, hi, {}, {}, scale, {}};
-  for (int m = m0; m >= 2; --m) {
-    TickOptions inside;
-    inside.only_inside = true;
-    TickSet t = extendedTicks(lo, hi, m, inside).within(lo, hi);
-    for (int extra = 1; t.values.size() < 2 && extra <= 6; ++extra)
-      t = extendedTicks(lo, hi, m + extra, inside).within(lo, hi);
-    TickLabels l = labelTicks(t);
-    bool fits = true;
-    const double per = length / (hi - lo);
-    for (std::size_t i = 1; i < t.values.size() && fits; ++i) {
-      const double gap = (t.values[i] - t.values[i - 1]) * per;
-      const double need =
-          vertical ? text.height(ts) + 2.0
-                   : (text.width(l.labels[i - 1], ts) + text.width(l.labels[i], ts)) / 2.0 + 8.0;
-      fits = gap >= need;
-    }
-    out.ticks = std::move(t);
-    out.labels = std::move(l);
-    if (fits) break;
-  }
-  return out;
-}
-
-double maxWidth(const std::vector<std::string>& labels, const Text& text, const TextStyle& ts) {
-  double w = 0.0;
-  for (const auto& s : labels) w = std::max(w, text.width(s, ts));
-  return w;
-}
-
-// The colour range of a heat map: as given, else the finite min and max.
-std::pair<double, double> colorRange(const HeatMap& h) {
-  Range r;
-  for (double v : h.values) r.add(v);
-  double lo = h.vmin ? *h.vmin : (r.empty() ? 0.0 : r.lo);
-  double hi = h.vmax ? *h.vmax : (r.empty() ? 1.0 : r.hi);
-  check(std::isfinite(lo) && std::isfinite(hi), "heat map vmin/vmax must be finite");
-  if (h.vmin && h.vmax) check(hi > lo, "heat map vmax must be above vmin");
-  if (hi <= lo) {
-    const double d = lo == 0.0 ? 0.5 : std::abs(lo) * 0.05;
-    if (!h.vmin) lo -= d;
-    if (!h.vmax || hi <= lo) hi = lo + 2 * d;
-  }
-  return {lo, hi};
-}
-
-LegendEntry fillEntry(const std::string& name, const Color& color) {
-  LegendEntry e;
-  e.kind = LegendEntry::Kind::Fill;
-  e.name = name;
-  e.color = color;
-  return e;
-}
-
-std::vector<LegendEntry> legendEntries(const Panel& p, const PanelLayout& pl) {
-  std::vector<LegendEntry> out;
-  for (std::size_t i = 0; i < p.lines.size(); ++i) {
-    const auto& s = p.lines[i];
-    if (!s.name.empty())
-      out.push_back({LegendEntry::Kind::Line, s.name, pl.line_colors[i], s.dash, s.width,
-                     MarkerShape::Circle, 5.0});
-  }
-  for (std::size_t i = 0; i < p.points.size(); ++i) {
-    const auto& s = p.points[i];
-    if (!s.name.empty())
-      out.push_back({LegendEntry::Kind::Points, s.name, pl.point_colors[i], Dash::Solid, 1.0,
-                     s.shape, s.size});
-  }
-  for (const auto& b : p.bands)
-    if (!b.name.empty()) out.push_back(fillEntry(b.name, b.color));
-  std::vector<std::string> seen;
-  for (const auto& s : p.spans) {
-    if (s.name.empty() || std::find(seen.begin(), seen.end(), s.name) != seen.end()) continue;
-    seen.push_back(s.name);
-    out.push_back(fillEntry(s.name, s.color));
-  }
-  if (p.bars)
-    for (std::size_t i = 0; i < p.bars->series.size(); ++i)
-      if (!p.bars->series[i].name.empty())
-        out.push_back(fillEntry(p.bars->series[i].name, pl.bar_colors[i]));
-  return out;
-}
-
-// What the data covers on the page: the samples a legend box is checked against.
-std::vector<Point> occupiedSamples(const Panel& p, const PanelLayout& pl) {
-  std::vector<Point> out;
-  const Rect clip = pl.plot;
-  std::vector<Point> pts;
-  for (const auto& s : p.lines) {
-    pts.clear();
-    for (std::size_t i = 0; i < s.x.size(); ++i) pts.push_back({pl.x(s.x[i]), pl.y(s.y[i])});
-    samplePolyline(pts, 2.0, clip, out);
-  }
-  for (const auto& s : p.points)
-    for (std::size_t i = 0; i < s.x.size(); ++i) {
-      const Point q{pl.x(s.x[i]), pl.y(s.y[i])};
-      if (std::isfinite(q.x) && std::isfinite(q.y) && clip.contains(q)) out.push_back(q);
-    }
-  for (const auto& m : p.markers) {
-    const double px = pl.x(m.x);
-    const std::vector<Point> line = {{px, pl.plot.y}, {px, pl.plot.bottom()}};
-    samplePolyline(line, 2.0, clip, out);
-  }
-  if (p.bars)  // a grid of samples 3 pt apart over each bar
-    forEachBar(*p.bars, pl.x, pl.y, [&](const Rect& bar, std::size_t) {
-      for (double yy = bar.y; yy <= bar.bottom(); yy += 3.0)
-        for (double xx = bar.x; xx <= bar.right(); xx += 3.0)
-          if (clip.contains({xx, yy})) out.push_back({xx, yy});
-    });
-  return out;
-}
-
-double markerRowHeight(const Text& text) {
-  return text.height(style::markerLabel()) + 2.0;
+double markerRowHeight(const raster::Text& text, const raster::TextStyle& ts) {
+  return text.height(ts) + 2.0;
 }
 
 // Labels of the markers in rows above plot; returns how many rows they took (at most
 // max_rows: what does not fit goes in the top row).
-int placeMarkerLabels(const Panel& p, const AxisMap& x, const Rect& plot, const Text& text,
-                      int max_rows, std::vector<MarkerLabel>& out) {
-  const TextStyle ts = style::markerLabel();
-  const double h = markerRowHeight(text);
+int placeMarkerLabels(const Panel& p, const AxisMap& x, const Rect& plot, const raster::Text& text,
+                      const raster::TextStyle& ts, int max_rows, std::vector<MarkerLabel>& out) {
+  const double h = markerRowHeight(text, ts);
   out.clear();
   int used = 0;
   std::vector<MarkerLabel> placed;
@@ -377,12 +107,12 @@ constexpr int kMaxMarkerRows = 6;
 
 // Greedy word wrap of s in ts to lines of at most `room` (a word wider than that stays whole);
 // `fits` tells whether every line does.
-std::vector<std::string> wrapWords(const std::string& s, const TextStyle& ts, double room,
-                                   const Text& text, bool& fits) {
+std::vector<std::string> wrapWords(const std::string& s, const raster::TextStyle& ts, double room,
+                                   const raster::Text& text, bool& fits) {
   std::vector<std::string> words;
   {
     std::string w;
-    for (char c : sanitizeUtf8(s)) {
+    for (char c : raster::sanitizeUtf8(s)) {
       if (c == ' ') {
         if (!w.empty()) words.push_back(w);
         w.clear();
@@ -412,12 +142,13 @@ std::vector<std::string> wrapWords(const std::string& s, const TextStyle& ts, do
 // The figure title in lines that fit `room`: greedy word wrap at the title size, at most three
 // lines; if it still does not fit, smaller type (down to style::kMinTitleSize).
 std::pair<TextStyle, std::vector<std::string>> wrapTitle(const std::string& title, double room,
-                                                         const Text& text) {
+                                                         const raster::Text& text,
+                                                         const Fonts& fonts) {
   TextStyle ts = style::title();
   std::vector<std::string> lines;
   for (; ts.size >= style::kMinTitleSize; ts.size -= 0.5) {
     bool fits = true;
-    lines = wrapWords(title, ts, room, text, fits);
+    lines = wrapWords(title, fonts.at(ts), room, text, fits);
     if (fits && lines.size() <= 3) break;
   }
   ts.size = std::max(ts.size, style::kMinTitleSize);  // the last lines tried were at this size
@@ -439,15 +170,6 @@ void resolveColors(const Panel& p, PanelLayout& pl) {
       pl.bar_colors.push_back(p.bars->series[k].color ? *p.bars->series[k].color : seriesColor(k));
 }
 
-// The x axis of a bar panel: a tick and a label at each category.
-AxisLayout categoryAxis(double lo, double hi, const std::vector<std::string>& labels) {
-  AxisLayout a{lo, hi, {}, {}, {}, {}};
-  for (std::size_t c = 0; c < labels.size(); ++c) a.ticks.values.push_back(static_cast<double>(c));
-  a.ticks.exact = false;
-  a.labels.labels = labels;
-  return a;
-}
-
 constexpr int kMaxPasses = 8;
 
 struct Work {                                     // per panel, between the passes
@@ -467,8 +189,8 @@ struct Work {                                     // per panel, between the pass
 // Each of these only grows, so the passes settle.
 class Layouter {
  public:
-  Layouter(const Figure& fig, const Text& text)
-      : fig_(fig), text_(text), work_(fig.panels.size()) {}
+  Layouter(const Figure& fig, const raster::Text& text, const Fonts& fonts)
+      : fig_(fig), text_(text), fonts_(fonts), work_(fig.panels.size()) {}
 
   FigureLayout run() {
     out_.width = fig_.width;
@@ -488,9 +210,10 @@ class Layouter {
     double cursor = style::kPad;
     if (fig_.title.empty()) return cursor;
     std::tie(out_.title_style, out_.title_lines) =
-        wrapTitle(fig_.title, fig_.width - 2 * style::kPad, text_);
-    cursor += static_cast<double>(out_.title_lines.size()) * text_.height(out_.title_style) +
-              style::kTitleGap;
+        wrapTitle(fig_.title, fig_.width - 2 * style::kPad, text_, fonts_);
+    cursor +=
+        static_cast<double>(out_.title_lines.size()) * text_.height(fonts_.at(out_.title_style)) +
+        style::kTitleGap;
     return cursor;
   }
 
@@ -530,13 +253,14 @@ class Layouter {
     PanelLayout& pl = out_.panels[i];
     Work& wk = work_[i];
     const bool last = i + 1 == fig_.panels.size();
-    const TextStyle tick = style::tickLabel();
+    const raster::TextStyle tick = tickLabel();
     pl.x_tick_labels = !fig_.share_x || last;
     pl.x_label = pl.x_tick_labels && !xAxis(i).label.empty();
     double tick_h = text_.height(tick);
     if (p.bars) {
       pl.category_labels.clear();
-      for (const auto& c : p.bars->categories) pl.category_labels.push_back(sanitizeUtf8(c));
+      for (const auto& c : p.bars->categories)
+        pl.category_labels.push_back(raster::sanitizeUtf8(c));
       const double est_w =
           (fig_.width - style::kGuessAxesWidth) / static_cast<double>(p.bars->categories.size());
       const double widest = maxWidth(pl.category_labels, text_, tick);
@@ -547,7 +271,7 @@ class Layouter {
     }
     wk.below = style::kTickLength;
     if (pl.x_tick_labels) wk.below += style::kTickGap + tick_h;
-    if (pl.x_label) wk.below += style::kLabelGap + text_.height(style::axisLabel());
+    if (pl.x_label) wk.below += style::kLabelGap + text_.height(fonts_.at(style::axisLabel()));
     wk.below += last ? style::kPad : (fig_.share_x ? style::kSharedGap : style::kPanelGap);
   }
 
@@ -559,11 +283,11 @@ class Layouter {
     const auto xs = [&](auto&& f) { eachX(p, f); };
     const auto ys = [&](auto&& f) { eachY(p, f); };
     wk.x_scale = fig_.share_x ? shared_scale_ : scaleOf(p.x, xs);
-    const Range xr = fig_.share_x ? shared_ : scaledRange(wk.x_scale, xs);
+    const DataRange xr = fig_.share_x ? shared_ : scaledRange(wk.x_scale, xs);
     const double m = fig_.share_x ? shared_margin_ : ((p.heatmap || p.bars) ? 0.0 : style::kMargin);
     std::tie(wk.x_lo, wk.x_hi) = resolveRange(xr, xAxis(i), wk.x_scale, m, m);
     wk.y_scale = scaleOf(p.y, ys);
-    const Range yr = scaledRange(wk.y_scale, ys);
+    const DataRange yr = scaledRange(wk.y_scale, ys);
     double mlo = style::kMargin, mhi = style::kMargin;
     if (p.heatmap) mlo = mhi = 0.0;
     if (p.bars) {  // bars stand on zero: a margin only on the side away from it
@@ -582,7 +306,7 @@ class Layouter {
     std::vector<MarkerLabel> scratch;
     wk.marker_rows =
         placeMarkerLabels(fig_.panels[i], AxisMap{wk.x_lo, wk.x_hi, est.x, est.right(), wk.x_scale},
-                          est, text_, kMaxMarkerRows, scratch);
+                          est, text_, fonts_.at(style::markerLabel()), kMaxMarkerRows, scratch);
   }
 
   // The vertical placement of panel i (from its slot, decorations and marker rows), its y
@@ -591,14 +315,15 @@ class Layouter {
     const Panel& p = fig_.panels[i];
     PanelLayout& pl = out_.panels[i];
     Work& wk = work_[i];
-    const double rows_h = wk.marker_rows * markerRowHeight(text_);
+    const double rows_h = wk.marker_rows * markerRowHeight(text_, fonts_.at(style::markerLabel()));
     double above = style::kPanelTopGap + rows_h;
     pl.title_lines.clear();
     if (!p.title.empty()) {
       bool fits = true;
-      pl.title_lines =
-          wrapWords(p.title, style::panelTitle(), fig_.width - 2 * style::kPad, text_, fits);
-      above += static_cast<double>(pl.title_lines.size()) * text_.height(style::panelTitle()) +
+      pl.title_lines = wrapWords(p.title, fonts_.at(style::panelTitle()),
+                                 fig_.width - 2 * style::kPad, text_, fits);
+      above += static_cast<double>(pl.title_lines.size()) *
+                   text_.height(fonts_.at(style::panelTitle())) +
                style::kPanelTitleGap;
     }
     // A "×10ⁿ" factor of the y axis needs a line above the plot when there is no title line.
@@ -606,12 +331,12 @@ class Layouter {
       pl.plot.y = std::round(pl.slot.y + above);
       pl.plot.h = std::round(pl.slot.bottom() - wk.below) - pl.plot.y;
       pl.title_bottom = pl.plot.y - rows_h - style::kPanelTitleGap;
-      check(pl.plot.h >= style::kMinPlotHeight,
-            "panel " + std::to_string(i) + " is too short for its labels");
-      pl.y_axis = axisTicks(wk.y_lo, wk.y_hi, pl.plot.h, true, text_, wk.y_scale);
+      checkFigure(pl.plot.h >= style::kMinPlotHeight,
+                  "panel " + std::to_string(i) + " is too short for its labels");
+      pl.y_axis = axisTicks(wk.y_lo, wk.y_hi, pl.plot.h, true, text_, tickLabel(), wk.y_scale);
       if (pl.y_axis.labels.scale_exp == 0 || !p.title.empty() || wk.marker_rows > 0 || attempt == 1)
         break;
-      above += text_.height(style::tickLabel()) + style::kScaleLineGap;
+      above += text_.height(tickLabel()) + style::kScaleLineGap;
     }
     if (p.heatmap) colorbarRoom(i);
     return leftMargin(pl.y_axis, p.y);
@@ -621,12 +346,12 @@ class Layouter {
   void colorbarRoom(std::size_t i) {
     PanelLayout& pl = out_.panels[i];
     Work& wk = work_[i];
-    const TextStyle tick = style::tickLabel();
-    pl.colorbar_axis = axisTicks(pl.vmin, pl.vmax, pl.plot.h, true, text_);
+    const raster::TextStyle tick = tickLabel();
+    pl.colorbar_axis = axisTicks(pl.vmin, pl.vmax, pl.plot.h, true, text_, tick);
     wk.right_extra = style::kColorbarGap + style::kColorbarWidth + style::kTickLength +
                      style::kTickGap + maxWidth(pl.colorbar_axis.labels.labels, text_, tick);
     if (!fig_.panels[i].heatmap->colorbar_label.empty())
-      wk.right_extra += style::kLabelGap + text_.height(style::axisLabel());
+      wk.right_extra += style::kLabelGap + text_.height(fonts_.at(style::axisLabel()));
     if (pl.colorbar_axis.labels.scale_exp != 0)
       wk.right_extra = std::max(
           wk.right_extra,
@@ -635,9 +360,9 @@ class Layouter {
 
   // The room left of the plot for the y tick labels, ticks and y label.
   double leftMargin(const AxisLayout& y_axis, const Axis& y) const {
-    double l = style::kPad + maxWidth(y_axis.labels.labels, text_, style::tickLabel()) +
-               style::kTickGap + style::kTickLength;
-    if (!y.label.empty()) l += text_.height(style::axisLabel()) + style::kLabelGap;
+    double l = style::kPad + maxWidth(y_axis.labels.labels, text_, tickLabel()) + style::kTickGap +
+               style::kTickLength;
+    if (!y.label.empty()) l += text_.height(fonts_.at(style::axisLabel())) + style::kLabelGap;
     return l;
   }
 
@@ -648,7 +373,7 @@ class Layouter {
     Work& wk = work_[i];
     pl.legend_entries = legendEntries(p, pl);
     if (!pl.legend_entries.empty()) {
-      const TextStyle ls = style::legend();
+      const raster::TextStyle ls = fonts_.at(style::legend());
       const double row = std::max(text_.height(ls), style::kLegendMinRow);
       double tw = 0.0;
       for (const auto& e : pl.legend_entries) tw = std::max(tw, text_.width(e.name, ls));
@@ -666,7 +391,7 @@ class Layouter {
     double last_plot_w = fig_.width - left_ - style::kPad;
     for (int pass = 0; pass < kMaxPasses; ++pass) {
       const double plot_w = fig_.width - left_ - rightMargin(last_plot_w);
-      check(plot_w >= style::kMinPlotWidth, "figure too narrow for its labels and legends");
+      checkFigure(plot_w >= style::kMinPlotWidth, "figure too narrow for its labels and legends");
       bool changed = pass > 0 && plot_w != last_plot_w;
       last_plot_w = plot_w;
       for (std::size_t i = 0; i < fig_.panels.size(); ++i)
@@ -691,7 +416,7 @@ class Layouter {
       if (a.labels.labels.empty() || a.max <= a.min) continue;
       const AxisMap map{a.min, a.max, 0.0, last_plot_w, a.scale};
       const double to_edge = last_plot_w - map(a.ticks.values.back());
-      const double w = text_.width(a.labels.labels.back(), style::tickLabel());
+      const double w = text_.width(a.labels.labels.back(), tickLabel());
       overhang = std::max(overhang, w / 2.0 - to_edge);
     }
     return std::ceil(style::kPad + std::max(right, overhang));
@@ -706,7 +431,7 @@ class Layouter {
     pl.plot.w = plot_w;
     titleBox(i);
     pl.x_axis = p.bars ? categoryAxis(wk.x_lo, wk.x_hi, pl.category_labels)
-                       : axisTicks(wk.x_lo, wk.x_hi, plot_w, false, text_, wk.x_scale);
+                       : axisTicks(wk.x_lo, wk.x_hi, plot_w, false, text_, tickLabel(), wk.x_scale);
     pl.x = {wk.x_lo, wk.x_hi, pl.plot.x, pl.plot.right(), wk.x_scale};
     pl.y = {wk.y_lo, wk.y_hi, pl.plot.bottom(), pl.plot.y, wk.y_scale};
     const bool linear =
@@ -725,9 +450,10 @@ class Layouter {
   // would take its widest line past the right pad.
   void titleBox(std::size_t i) {
     PanelLayout& pl = out_.panels[i];
-    const double h = text_.height(style::panelTitle());
+    const raster::TextStyle ts = fonts_.at(style::panelTitle());
+    const double h = text_.height(ts);
     double w = 0.0;
-    for (const auto& line : pl.title_lines) w = std::max(w, text_.width(line, style::panelTitle()));
+    for (const auto& line : pl.title_lines) w = std::max(w, text_.width(line, ts));
     const double x = std::max(style::kPad, std::min(pl.plot.x, fig_.width - style::kPad - w));
     const double n = static_cast<double>(pl.title_lines.size());
     pl.title_box = {x, pl.title_bottom - n * h, w, n * h};
@@ -749,8 +475,8 @@ class Layouter {
       const double c = (xlo + xhi) / 2, half = sy * plot_w / 2;
       xlo = c - half, xhi = c + half;
     }
-    pl.x_axis = axisTicks(xlo, xhi, plot_w, false, text_);
-    pl.y_axis = axisTicks(ylo, yhi, pl.plot.h, true, text_);
+    pl.x_axis = axisTicks(xlo, xhi, plot_w, false, text_, tickLabel());
+    pl.y_axis = axisTicks(ylo, yhi, pl.plot.h, true, text_, tickLabel());
     pl.x = {xlo, xhi, pl.plot.x, pl.plot.right()};
     pl.y = {ylo, yhi, pl.plot.bottom(), pl.plot.y};
     const double need = leftMargin(pl.y_axis, fig_.panels[i].y);
@@ -765,7 +491,8 @@ class Layouter {
     PanelLayout& pl = out_.panels[i];
     Work& wk = work_[i];
     const int rows =
-        placeMarkerLabels(fig_.panels[i], pl.x, pl.plot, text_, kMaxMarkerRows, pl.marker_labels);
+        placeMarkerLabels(fig_.panels[i], pl.x, pl.plot, text_, fonts_.at(style::markerLabel()),
+                          kMaxMarkerRows, pl.marker_labels);
     if (rows <= wk.marker_rows) return false;
     wk.marker_rows = rows;
     const double need = placeVertically(i);
@@ -791,11 +518,14 @@ class Layouter {
     return true;
   }
 
+  raster::TextStyle tickLabel() const { return fonts_.at(style::tickLabel()); }
+
   const Figure& fig_;
-  const Text& text_;
+  const raster::Text& text_;
+  const Fonts& fonts_;
   FigureLayout out_;
   std::vector<Work> work_;
-  Range shared_;  // in shared_scale_'s terms
+  DataRange shared_;  // in shared_scale_'s terms
   AxisScale shared_scale_;
   double shared_margin_ = style::kMargin;
   double left_ = 0.0;  // the plots' left edge, common to all panels
@@ -805,8 +535,8 @@ class Layouter {
 
 FigureLayout layoutFigure(const Figure& fig, const Fonts& fonts) {
   validate(fig);
-  Measurer measurer(fonts);
-  return Layouter(fig, measurer.text()).run();
+  const raster::Measurer measurer;
+  return Layouter(fig, measurer.text(), fonts).run();
 }
 
 }  // namespace spacearm::graphics::plot
