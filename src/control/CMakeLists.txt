@@ -10,4 +10,4 @@ add_library(spacearm_control
   ControllerFactory.cpp
   Lyapunov.cpp)
 spacearm_layer(spacearm_control)
-target_link_libraries(spacearm_control PUBLIC spacearm_model Eigen3::Eigen PRIVATE spacearm_warnings)
+target_link_libraries(spacearm_control PUBLIC spacearm_model Eigen3::Eigen PRIVATE spacearm_base spacearm_warnings)

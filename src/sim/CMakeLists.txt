@@ -3,4 +3,4 @@ add_library(spacearm_sim TorqueProfile.cpp Trace.cpp Run.cpp Simulation.cpp Metr
   ControlledDrive.cpp
   ClosedLoopTrace.cpp RunMetrics.cpp MetricCatalog.cpp)
 spacearm_layer(spacearm_sim)
-target_link_libraries(spacearm_sim PUBLIC spacearm_plant spacearm_control PRIVATE spacearm_warnings)
+target_link_libraries(spacearm_sim PUBLIC spacearm_plant spacearm_control PRIVATE spacearm_base spacearm_warnings)

@@ -4,4 +4,4 @@
 # and the box from the gain ranges (used by `spacearm tune` and the report's study).
 add_library(spacearm_tune GainTuner.cpp FixedGainTuning.cpp TuneCriteria.cpp)
 spacearm_layer(spacearm_tune)
-target_link_libraries(spacearm_tune PUBLIC spacearm_scenario PRIVATE NLopt::nlopt spacearm_warnings)
+target_link_libraries(spacearm_tune PUBLIC spacearm_scenario PRIVATE NLopt::nlopt spacearm_base spacearm_warnings)
