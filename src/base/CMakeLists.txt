@@ -1,6 +1,7 @@
 # base/: what every layer may use and that knows nothing of space manipulators: reading an input
 # file within bounds, writing a file whole (checked, atomic), quoting for the shell, the terminal
-# and spreadsheets, SHA-256, joined lists, the program's provenance, the job graph, the embedded resources.
+# and spreadsheets, SHA-256, joined lists, the program's provenance, the job graph, the embedded
+# resources and the pages rendered from them.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 # templates/, assets/style.css and assets/fonts/ built into the program.
@@ -32,3 +33,7 @@ spacearm_layer(spacearm_base)
 target_link_libraries(spacearm_base PUBLIC nlohmann_json::nlohmann_json
                       PRIVATE OpenSSL::Crypto SimTKcommon Eigen3::Eigen PkgConfig::Cairo
                               PkgConfig::WebP tomlplusplus::tomlplusplus spacearm_warnings)
+if(NOT SPACEARM_FUZZ)  # the fuzz build has no pages (and no mustache)
+  target_sources(spacearm_base PRIVATE PageTemplate.cpp)
+  target_link_libraries(spacearm_base PRIVATE kainjow::mustache)
+endif()

@@ -28,5 +28,4 @@ add_library(spacearm_report
 spacearm_layer(spacearm_report)
 target_link_libraries(spacearm_report
   PUBLIC spacearm_graphics spacearm_study spacearm_base nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::Cairo PkgConfig::WebP tomlplusplus::tomlplusplus kainjow::mustache
-          spacearm_warnings)
+  PRIVATE PkgConfig::Cairo PkgConfig::WebP tomlplusplus::tomlplusplus spacearm_warnings)

@@ -1,28 +1,18 @@
-// Rendering the pages: the context checked against the contract, converted to mustache data.
+// Rendering the pages: the context checked against the contract, then base::PageTemplate.
 #include "report/pages/Pages.h"
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
-#include <cmath>
-#include <cstring>
-#include <fstream>
-#include <map>
 #include <regex>
-#include <sstream>
-#include <system_error>
 #include <utility>
 #include <vector>
 
-#include <kainjow/mustache.hpp>
-
-#include "base/EmbeddedResources.h"
+#include "base/PageTemplate.h"
 
 namespace spacearm::report {
 namespace {
 
 namespace fs = std::filesystem;
-namespace mstch = kainjow::mustache;
 using nlohmann::json;
 
 // The contracts of Pages.h, in a small schema language: a string names a kind (text, value,
@@ -188,93 +178,13 @@ json conform(const json& schema, const json& value, const std::string& path) {
   return out;
 }
 
-// A key that names a partial would let a context string be rendered as a template.
-void checkNoPartialKeys(const json& value, const std::map<std::string, std::string>& partials,
-                        const std::string& path) {
-  if (value.is_object()) {
-    for (const auto& [key, sub] : value.items()) {
-      const std::string sub_path = path.empty() ? key : path + "." + key;
-      if (partials.count(key))
-        throw ContextError{sub_path,
-                           "the key \"" + key + "\" is the name of a partial template; rename it"};
-      checkNoPartialKeys(sub, partials, sub_path);
-    }
-  } else if (value.is_array()) {
-    for (std::size_t i = 0; i < value.size(); ++i)
-      checkNoPartialKeys(value[i], partials, path + "[" + std::to_string(i) + "]");
-  }
-}
-
-mstch::data toData(const json& v) {
-  switch (v.type()) {
-    case json::value_t::object: {
-      mstch::data d{mstch::data::type::object};
-      for (const auto& [key, sub] : v.items()) d.set(key, toData(sub));
-      return d;
-    }
-    case json::value_t::array: {
-      mstch::data d{mstch::data::type::list};
-      for (const auto& sub : v) d.push_back(toData(sub));
-      return d;
-    }
-    case json::value_t::string:
-      return mstch::data{v.get<std::string>()};
-    case json::value_t::boolean:
-      return mstch::data{v.get<bool>()};
-    case json::value_t::number_integer:
-    case json::value_t::number_unsigned:
-    case json::value_t::number_float:
-      return mstch::data{formatNumber(v)};
-    case json::value_t::null:
-      return mstch::data{false};
-    default:
-      throw ContextError{"", "binary data cannot be rendered"};
-  }
-}
-
-std::string readFile(const fs::path& path, bool& ok) {
-  std::ifstream in(path, std::ios::binary);
-  ok = static_cast<bool>(in);
-  if (!ok) return {};
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  ok = !in.bad();
-  return ss.str();
-}
-
-// The {{> name}} tags of a template.
-std::vector<std::string> partialReferences(const std::string& text) {
-  static const std::regex tag(R"(\{\{>\s*([^\s}]+)\s*\}\})");
-  std::vector<std::string> names;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), tag); it != std::sregex_iterator();
-       ++it)
-    names.push_back((*it)[1].str());
-  return names;
-}
-
-bool containsStyleEnd(const std::string& css) {
-  std::string lower(css.size(), '\0');
-  std::transform(css.begin(), css.end(), lower.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return lower.find("</style") != std::string::npos;
-}
-
 }  // namespace
 
 PageError::PageError(const std::string& template_name, const std::string& message)
     : std::runtime_error(template_name + ": " + message), template_name_(template_name) {}
 
 std::string formatNumber(const json& number) {
-  if (number.is_number_unsigned()) return std::to_string(number.get<std::uint64_t>());
-  if (number.is_number_integer()) return std::to_string(number.get<std::int64_t>());
-  if (!number.is_number_float()) throw std::invalid_argument("formatNumber: not a number");
-  const double x = number.get<double>();
-  if (std::isnan(x)) return "NaN";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  if (x == 0) return "0";  // also -0
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, 6);
-  return std::string(buf, res.ptr);
+  return base::pageNumber(number);
 }
 
 std::string relativeUrl(const std::string& path) {
@@ -302,52 +212,7 @@ std::string relativeUrl(const std::string& path) {
 Pages::Pages() = default;
 
 Pages::Pages(fs::path templates_dir, fs::path assets_dir)
-    : templates_dir_(std::move(templates_dir)), assets_dir_(std::move(assets_dir)) {}
-
-std::string Pages::where(const std::string& relative) const {
-  if (!templates_dir_) return "embedded:" + relative;
-  return relative.rfind("templates/", 0) == 0
-             ? (*templates_dir_ / relative.substr(std::strlen("templates/"))).string()
-             : (*assets_dir_ / relative.substr(std::strlen("assets/"))).string();
-}
-
-std::optional<std::string> Pages::source(const std::string& relative) const {
-  if (!templates_dir_) {
-    const auto bytes = base::embeddedResource(relative);
-    return bytes ? std::optional<std::string>(std::string(*bytes)) : std::nullopt;
-  }
-  bool ok = false;
-  std::string text = readFile(where(relative), ok);
-  return ok ? std::optional<std::string>(std::move(text)) : std::nullopt;
-}
-
-std::map<std::string, std::string> Pages::partials(const std::string& template_name) const {
-  std::map<std::string, std::string> out;  // by name, in name order
-  const std::string suffix = ".mustache";
-  auto take = [&](const std::string& file) {
-    if (file.size() <= suffix.size() ||
-        file.compare(file.size() - suffix.size(), suffix.size(), suffix) != 0)
-      return;
-    const std::string name = file.substr(0, file.size() - suffix.size());
-    const auto text = source("templates/partials/" + file);
-    if (!text)
-      throw PageError(template_name,
-                      "cannot read the partial " + where("templates/partials/" + file));
-    out[name] = *text;
-  };
-  if (!templates_dir_) {
-    const std::string prefix = "templates/partials/";
-    for (const auto& r : base::embeddedResources())
-      if (r.path.rfind(prefix, 0) == 0) take(std::string(r.path.substr(prefix.size())));
-    return out;
-  }
-  std::error_code ec;
-  const fs::path dir = *templates_dir_ / "partials";
-  if (fs::is_directory(dir, ec))
-    for (const auto& entry : fs::directory_iterator(dir))
-      if (entry.is_regular_file()) take(entry.path().filename().string());
-  return out;
-}
+    : sources_(std::move(templates_dir), std::move(assets_dir)) {}
 
 std::string Pages::renderIndex(const json& context) const {
   return render("index.html.mustache", indexSchema(), context);
@@ -362,52 +227,22 @@ std::string Pages::renderSweep(const json& context) const {
 }
 
 std::string Pages::render(const std::string& name, const json& schema, const json& context) const {
-  const auto found = source("templates/" + name);
-  if (!found) throw PageError(name, "cannot read the template " + where("templates/" + name));
-  const std::string& text = *found;
-
-  // Partials: every templates/partials/<name>.mustache, in name order.
-  const std::map<std::string, std::string> partials = this->partials(name);
-  for (const auto& ref : partialReferences(text))
-    if (!partials.count(ref))
-      throw PageError(name, "the partial \"" + ref + "\" does not exist (" +
-                                where("templates/partials/" + ref + ".mustache") + ")");
-  for (const auto& [partial_name, partial_text] : partials)
-    for (const auto& ref : partialReferences(partial_text))
-      if (!partials.count(ref))
-        throw PageError(partial_name + ".mustache",
-                        "the partial \"" + ref + "\" does not exist (used by " + name + ")");
-
-  const auto found_style = source("assets/style.css");
-  if (!found_style)
-    throw PageError(name, "cannot read the style sheet " + where("assets/style.css"));
-  const std::string& style = *found_style;
-  if (containsStyleEnd(style))
-    throw PageError(name, "the style sheet " + where("assets/style.css") + " contains \"</style\"");
-
-  mstch::mustache tmpl{text};
-  if (!tmpl.is_valid()) throw PageError(name, tmpl.error_message());
-
-  mstch::data data;
   try {
-    if (!context.is_object()) throw ContextError{"", "must be an object, not " + describe(context)};
-    json conformed = conform(schema, context, "");
-    conformed.erase("style");
-    checkNoPartialKeys(conformed, partials, "");
-    conformed["style"] = style;
-    data = toData(conformed);
-  } catch (const ContextError& e) {
-    throw PageError(
-        name, "context" + (e.path.empty() ? std::string() : ": " + e.path) + ": " + e.message);
+    const base::PageTemplate page(name, sources_);
+    json conformed;
+    try {
+      if (!context.is_object())
+        throw ContextError{"", "must be an object, not " + describe(context)};
+      conformed = conform(schema, context, "");
+      conformed.erase("style");
+    } catch (const ContextError& e) {
+      throw PageError(
+          name, "context" + (e.path.empty() ? std::string() : ": " + e.path) + ": " + e.message);
+    }
+    return page.render(std::move(conformed));
+  } catch (const base::PageTemplateError& e) {
+    throw PageError(e.templateName(), e.message());
   }
-  for (const auto& [partial_name, partial_text] : partials) {
-    const std::string body = partial_text;
-    data.set(partial_name, mstch::data{mstch::partial{[body] { return body; }}});
-  }
-
-  std::string html = tmpl.render(data);
-  if (!tmpl.is_valid()) throw PageError(name, tmpl.error_message());
-  return html;
 }
 
 }  // namespace spacearm::report

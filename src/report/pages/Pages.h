@@ -98,12 +98,12 @@
 #pragma once
 
 #include <filesystem>
-#include <map>
-#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
+
+#include "base/PageTemplate.h"
 
 namespace spacearm::report {
 
@@ -143,12 +143,7 @@ class Pages {
   std::string render(const std::string& template_name, const nlohmann::json& schema,
                      const nlohmann::json& context) const;
 
-  // "templates/..." or "assets/..." as the embedded resource or the file it is in the folders.
-  std::optional<std::string> source(const std::string& relative) const;
-  std::string where(const std::string& relative) const;
-  std::map<std::string, std::string> partials(const std::string& template_name) const;
-
-  std::optional<std::filesystem::path> templates_dir_, assets_dir_;  // none: embedded
+  base::PageSources sources_;  // embedded, or the folders
 };
 
 }  // namespace spacearm::report
