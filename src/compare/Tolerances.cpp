@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "base/InputFile.h"
+#include "base/JoinedText.h"
 #include "compare/CompareError.h"
 #include "sim/MetricCatalog.h"
 
@@ -31,12 +32,6 @@ std::string stemOf(const std::string& column) {
 
 bool contains(const std::vector<std::string>& names, const std::string& s) {
   return std::find(names.begin(), names.end(), s) != names.end();
-}
-
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
 }
 
 class FileReader {
@@ -84,11 +79,13 @@ class FileReader {
         const std::string key = section + "." + name;
         if (section == "metrics") {
           if (!contains(metricNames(), leafOf(name)))
-            fail(ek.source(), key, "not a metric of metrics.json (" + joined(metricNames()) + ")");
+            fail(ek.source(), key,
+                 "not a metric of metrics.json (" + base::joined(metricNames(), ", ") + ")");
           s.metrics[name] = tolerance(ev, key, s.numbers);
         } else if (section == "trace") {
           if (!contains(traceColumnStems(), stemOf(name)))
-            fail(ek.source(), key, "not a trace column (" + joined(traceColumnStems()) + ")");
+            fail(ek.source(), key,
+                 "not a trace column (" + base::joined(traceColumnStems(), ", ") + ")");
           s.trace[name] = tolerance(ev, key, s.numbers);
         } else if (name == "max_channel") {
           const double x = nonNegative(ev, key);
