@@ -8,7 +8,7 @@ if(SPACEARM_FUZZ)
   add_library(spacearm_compare ${reader_sources})
 else()
   add_library(spacearm_compare ${reader_sources} CompareReports.cpp CompareText.cpp
-                               CompareJson.cpp ComparePage.cpp)
+                               CompareJson.cpp ComparePageView.cpp ComparePage.cpp)
 endif()
 spacearm_layer(spacearm_compare)
 target_link_libraries(spacearm_compare

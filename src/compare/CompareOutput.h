@@ -19,6 +19,9 @@ std::string valueText(const nlohmann::json& j, int digits);
 // "1 run", "2 runs": n and the noun in the number n takes.
 std::string countOf(std::size_t n, const char* one, const char* many);
 
+// How much was compared: "2 runs, 52 metrics, 86 trace columns, 1 claim, 26 images compared".
+std::string comparedText(const Comparison& c);
+
 // One line saying whether anything moved and how much was compared, then a line for each thing
 // that moved or is on one side only.
 std::string comparisonText(const Comparison& c);

@@ -1,6 +1,8 @@
 // The terminal's table of what moved.
 #include <cstdio>
+#include <vector>
 
+#include "base/JoinedText.h"
 #include "compare/CompareOutput.h"
 
 namespace spacearm::compare {
@@ -37,13 +39,17 @@ std::string countOf(std::size_t n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
+std::string comparedText(const Comparison& c) {
+  const std::vector<std::string> counts{
+      countOf(c.runs_compared, "run", "runs"), countOf(c.metrics_compared, "metric", "metrics"),
+      countOf(c.columns_compared, "trace column", "trace columns"),
+      countOf(c.claims_compared, "claim", "claims"), countOf(c.images_compared, "image", "images")};
+  return base::joined(counts, ", ") + " compared";
+}
+
 std::string comparisonText(const Comparison& c) {
   std::string out = "spacearm compare: " + c.baseline + " -> " + c.changed + ": ";
-  const std::string compared = countOf(c.runs_compared, "run", "runs") + ", " +
-                               countOf(c.metrics_compared, "metric", "metrics") + ", " +
-                               countOf(c.columns_compared, "trace column", "trace columns") + ", " +
-                               countOf(c.claims_compared, "claim", "claims") + ", " +
-                               countOf(c.images_compared, "image", "images") + " compared";
+  const std::string compared = comparedText(c);
   if (!c.moved()) return out + "nothing moved beyond tolerance (" + compared + ")\n";
   out +=
       "moved: " + countOf(c.metrics.size(), "metric", "metrics") + ", " +
