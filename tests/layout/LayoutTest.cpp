@@ -71,10 +71,12 @@ std::vector<std::string> includesOf(const fs::path& file) {
 }
 
 TEST(Layout, EveryFolderOfSrcIsALayer) {
-  for (const auto& e : fs::directory_iterator(sourceDir()))
-    if (e.is_directory())
+  for (const auto& e : fs::directory_iterator(sourceDir())) {
+    if (e.is_directory()) {
       EXPECT_GE(rank(e.path().filename().string()), 0)
           << e.path().filename() << " is not in the layers' order";
+    }
+  }
 }
 
 TEST(Layout, IncludesPointDownTheLayers) {
