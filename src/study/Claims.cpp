@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <functional>
 
+#include "base/JoinedText.h"
 #include "model/JointNumbering.h"
 
 namespace spacearm::study {
@@ -23,12 +24,22 @@ std::string num(double x, const char* fmt = "%.3g") {
 // number, since only numbers that move by at most 1 % between the two are evidence.
 constexpr double kErrorFloor = 1e-6;  // rad
 
+// "Zero error": a steady-state error well under this (docs/readings.md).
+constexpr double kZeroError = 1e-4;  // rad
+// Dynamic equivalence: the open-loop trajectories agree to this (docs/readings.md).
+constexpr double kEquivalent = 1e-8;  // rad
+// A step response overshooting by more than this is the zero-error claim's caveat.
+constexpr double kOvershootCaveat = 5;  // %
+// Handled by the sweep: no drawn plant's IAE more than this share above the median.
+constexpr double kSweepIaeSpread = 1.1;
+
 std::string errorText(double x) {
   return x < kErrorFloor ? std::string("below 1e-6 rad") : num(x) + " rad";
 }
 
 using Kind = control::ControllerKind;
 using RunFilter = std::function<bool(const AuditedRun&)>;
+using Runs = std::vector<AuditedRun>;
 
 bool anyCase(const AuditedRun&) {
   return true;
@@ -50,8 +61,7 @@ bool disturbanceCase(const AuditedRun& r) {
 
 // The largest of a metric over the runs of `controller` that pass `filter`: NaN when none does,
 // infinity when one of them has no value (e.g. never settled).
-double worst(const std::vector<AuditedRun>& runs, control::ControllerKind controller,
-             const RunFilter& filter,
+double worst(const Runs& runs, control::ControllerKind controller, const RunFilter& filter,
              const std::function<std::vector<std::optional<double>>(const sim::RunMetrics&)>& of) {
   double w = NAN;
   for (const auto& r : runs) {
@@ -77,8 +87,10 @@ auto runMetric(std::optional<double> sim::RunMetrics::*field) {
 auto runValue(double sim::RunMetrics::*field) {
   return [field](const sim::RunMetrics& m) { return std::vector<std::optional<double>>{m.*field}; };
 }
+const auto kSteadyStateError = jointMetric(&sim::JointMetrics::steady_state_error_tail);
+const auto kOvershoot = jointMetric(&sim::JointMetrics::overshoot_pct);
 
-const AuditedRun* first(const std::vector<AuditedRun>& runs, control::ControllerKind controller,
+const AuditedRun* first(const Runs& runs, control::ControllerKind controller,
                         const RunFilter& filter) {
   for (const auto& r : runs)
     if (r.controller == controller && filter(r)) return &r;
@@ -89,79 +101,330 @@ bool measured(std::initializer_list<double> xs) {
   return std::none_of(xs.begin(), xs.end(), [](double x) { return std::isnan(x); });
 }
 
-// What the sliding surface did under the disturbance, from the run's own end state: with
+Verdict verdictOf(bool holds, bool caveat) {
+  return holds ? (caveat ? Verdict::HoldsWithCaveat : Verdict::Holds) : Verdict::DoesNotHold;
+}
+
+// Section 2: the DEM's open-loop trajectories against the manipulator's.
+std::optional<Claim> equivalenceClaim(const ModelClaimsEvidence& model) {
+  if (!model.equivalence_max_dq) return std::nullopt;
+  const double dq = *model.equivalence_max_dq;
+  return Claim{
+      "Section 2: the DEM is dynamically equivalent to the free-floating manipulator: same "
+      "torques and initial conditions give the same joint trajectories.",
+      "Open loop, 20 s: largest joint-angle difference " + num(dq) + " rad, end effector " +
+          num(model.equivalence_max_dee.value_or(NAN)) +
+          " m (Simbody, both plants integrated separately).",
+      verdictOf(dq < kEquivalent, false)};
+}
+
+// The abstract's zero error: fsmpid's worst steady-state error over every case, and its worst
+// step overshoot (the caveat).
+struct ZeroErrorFacts {
+  double sse = NAN, overshoot = NAN;
+  bool overshoots() const { return overshoot > kOvershootCaveat; }
+  Verdict verdict() const { return verdictOf(sse < kZeroError, overshoots()); }
+};
+
+ZeroErrorFacts zeroErrorFacts(const Runs& runs) {
+  return {worst(runs, Kind::Fsmpid, anyCase, kSteadyStateError),
+          worst(runs, Kind::Fsmpid, stepCase, kOvershoot)};
+}
+
+std::optional<Claim> zeroErrorClaim(const ZeroErrorFacts& f) {
+  if (!measured({f.sse, f.overshoot})) return std::nullopt;
+  return Claim{
+      "Abstract, Section 6: fuzzy sliding-mode-PID control gives tracking with zero error.",
+      "fsmpid, every case: steady-state error (max |e| over the last 10 % of the time since the "
+      "last reference change) " +
+          errorText(f.sse) +
+          (f.overshoots()
+               ? "; but the step response overshoots by up to " + num(f.overshoot, "%.1f") +
+                     " % (with no gravity or friction the integral of K_I e over a "
+                     "step must vanish)."
+               : "; step-response overshoot at most " + num(f.overshoot, "%.1f") + " %."),
+      f.verdict()};
+}
+
+// The sliding surface at the end of a disturbance run, on its first disturbed joint: with
 // k1 S + k2 sat(S/delta) = -d at rest, S settles outside the boundary layer when |d| > k2.
-std::string slidingSurfaceUnderDisturbance(const AuditedRun& r) {
-  for (std::size_t j = 0; j < r.final_S.size() && j < r.disturbance.size(); ++j) {
-    const double d = r.disturbance[j];
-    if (d == 0) continue;
-    const double S = r.final_S[j];
-    const std::string joint = model::jointLabel(j);
-    if (std::abs(S) <= r.delta)
-      return " S" + joint + " ends inside the boundary layer (" + num(S) +
-             ", delta = " + num(r.delta) + "): the sliding mode holds under the disturbance.";
-    const double predicted = -(d - std::copysign(r.k2, d)) / r.k1;
-    return " S" + joint + " ends at " + num(S) +
-           ", outside the boundary layer (delta = " + num(r.delta) +
-           "), where k1 S + k2 = -d gives -(" + num(d) + " - " + num(r.k2) + ")/" + num(r.k1) +
-           " = " + num(predicted) +
-           ": the sliding term alone does not reject the disturbance; the error returns to zero "
-           "through the integral term.";
+struct SurfaceAtEnd {
+  std::size_t joint = 0;
+  double S = 0, d = 0, delta = 0, k1 = 0, k2 = 0;
+  bool inside() const { return std::abs(S) <= delta; }
+  double predicted() const { return -(d - std::copysign(k2, d)) / k1; }
+};
+
+std::optional<SurfaceAtEnd> surfaceAtEnd(const AuditedRun& r) {
+  for (std::size_t j = 0; j < r.final_S.size() && j < r.disturbance.size(); ++j)
+    if (r.disturbance[j] != 0)
+      return SurfaceAtEnd{j, r.final_S[j], r.disturbance[j], r.delta, r.k1, r.k2};
+  return std::nullopt;
+}
+
+std::string surfaceSentence(const SurfaceAtEnd& s) {
+  const std::string joint = model::jointLabel(s.joint);
+  if (s.inside())
+    return " S" + joint + " ends inside the boundary layer (" + num(s.S) +
+           ", delta = " + num(s.delta) + "): the sliding mode holds under the disturbance.";
+  return " S" + joint + " ends at " + num(s.S) +
+         ", outside the boundary layer (delta = " + num(s.delta) +
+         "), where k1 S + k2 = -d gives -(" + num(s.d) + " - " + num(s.k2) + ")/" + num(s.k1) +
+         " = " + num(s.predicted()) +
+         ": the sliding term alone does not reject the disturbance; the error returns to zero "
+         "through the integral term.";
+}
+
+// Section 1's claim rests on each part of the evidence the report has: an uncertain model, a
+// disturbance, the sweep; it holds when every part does.
+struct UncertainModelFacts {
+  double sse = NAN, model_error = 0;
+  bool holds() const { return sse < kZeroError; }
+};
+struct DisturbanceFacts {
+  double recovery = NAN;                // s; infinite: never recovered
+  std::optional<SurfaceAtEnd> surface;  // of the first disturbance run
+  bool holds() const { return std::isfinite(recovery); }
+  bool caveat() const { return surface && !surface->inside(); }
+};
+// Handled: every drawn plant's run finishes and settles, and none is much worse than the typical
+// one. The error at the end of the sweep's short horizon is cited, not judged: it is still
+// falling there.
+bool sweepHandled(const RobustnessClaimsEvidence& e) {
+  return e.fsmpid_ok == e.runs && e.fsmpid_settled == e.runs &&
+         e.fsmpid_iae_max <= kSweepIaeSpread * e.fsmpid_iae_median;
+}
+struct UncertaintyFacts {
+  std::optional<UncertainModelFacts> model;
+  std::optional<DisturbanceFacts> disturbance;
+  const RobustnessClaimsEvidence* sweep = nullptr;
+  bool any() const { return model || disturbance || sweep; }
+  Verdict verdict() const {
+    const bool holds = (!model || model->holds()) && (!disturbance || disturbance->holds()) &&
+                       (!sweep || sweepHandled(*sweep));
+    return verdictOf(holds, disturbance && disturbance->caveat());
   }
-  return "";
+};
+
+UncertaintyFacts uncertaintyFacts(const Runs& runs,
+                                  const std::optional<RobustnessClaimsEvidence>& robustness) {
+  UncertaintyFacts f;
+  if (const double sse = worst(runs, Kind::Fsmpid, uncertainCase, kSteadyStateError);
+      !std::isnan(sse)) {
+    f.model = UncertainModelFacts{sse, 0};
+    for (const auto& r : runs)
+      if (r.controller == Kind::Fsmpid && uncertainCase(r))
+        f.model->model_error = std::max(f.model->model_error, r.model_error);
+  }
+  if (const double rec =
+          worst(runs, Kind::Fsmpid, disturbanceCase, runMetric(&sim::RunMetrics::recovery_time_s));
+      !std::isnan(rec)) {
+    const AuditedRun* disturbed = first(runs, Kind::Fsmpid, disturbanceCase);
+    f.disturbance = DisturbanceFacts{rec, disturbed ? surfaceAtEnd(*disturbed) : std::nullopt};
+  }
+  if (robustness && robustness->runs > 0) f.sweep = &*robustness;
+  return f;
+}
+
+std::string sweepSentence(const RobustnessClaimsEvidence& e) {
+  return "Over " + std::to_string(e.runs) +
+         " plants whose masses, inertias and lengths are drawn within \u00b1" +
+         num(100 * e.spread, "%.0f") + " % of the model (" + e.sweep_case + ", " +
+         num(e.sweep_duration) + " s): fsmpid finished " + std::to_string(e.fsmpid_ok) + " of " +
+         std::to_string(e.runs) + ", settled in " + std::to_string(e.fsmpid_settled) +
+         (e.fsmpid_ok > 0
+              ? ", largest error over the last 10 % of the run " + errorText(e.fsmpid_worst_sse) +
+                    ", IAE median " + num(e.fsmpid_iae_median) + " rad s (largest " +
+                    num(e.fsmpid_iae_max) + ")" +
+                    (std::isnan(e.smpid_iae_median) ? std::string()
+                                                    : ", smpid's median " + num(e.smpid_iae_median))
+              : std::string()) +
+         ".";
+}
+
+std::optional<Claim> uncertaintyClaim(const UncertaintyFacts& f) {
+  if (!f.any()) return std::nullopt;
+  std::vector<std::string> parts;
+  if (f.model)
+    parts.push_back("Controller model's masses and inertias off by up to " +
+                    num(100 * f.model->model_error, "%.0f") + " %: steady-state error " +
+                    errorText(f.model->sse) + ".");
+  if (f.disturbance)
+    parts.push_back("Torque disturbance: error back under 1e-3 rad after " +
+                    num(f.disturbance->recovery) + " s." +
+                    (f.disturbance->surface ? surfaceSentence(*f.disturbance->surface) : ""));
+  if (f.sweep) parts.push_back(sweepSentence(*f.sweep));
+  return Claim{
+      "Section 1: parametric uncertainties of the model and disturbances are handled entirely.",
+      base::joined(parts, " "), f.verdict()};
+}
+
+// Eqs. (26)-(31), (44): the share of the time outside the boundary layer during which V rises,
+// in the step and the disturbance case. Not rising is no proof: a caveat at best.
+struct LyapunovFacts {
+  double step = NAN, disturbance = NAN;
+  bool rises() const { return disturbance > 0 || step > 0; }
+  Verdict verdict() const { return rises() ? Verdict::DoesNotHold : Verdict::HoldsWithCaveat; }
+};
+
+std::optional<Claim> lyapunovClaim(const Runs& runs) {
+  const auto share = runMetric(&sim::RunMetrics::dV_rising_share);
+  const LyapunovFacts f{worst(runs, Kind::Fsmpid, exactStepCase, share),
+                        worst(runs, Kind::Fsmpid, disturbanceCase, share)};
+  if (!measured({f.disturbance, f.step})) return std::nullopt;
+  return Claim{
+      "Eqs. (26)-(31), (44): V = 1/2 S^T S is a Lyapunov function, dV/dt <= -mu sum |S_i| <= 0.",
+      "Share of the time outside the boundary layer during which V rises (dV/dt above 1e-6 of its "
+      "largest value per second): step case " +
+          num(f.step) + ", disturbance case " + num(f.disturbance) + "." +
+          (f.rises() ? " Eq. (29) holds a sign-indefinite -S^T M^-1 C S, so V is not a Lyapunov "
+                       "function in general; V_M = 1/2 s^T M* s is (fixed gains, exact model)."
+                     : " V did not increase outside the boundary layer in these runs."),
+      f.verdict()};
+}
+
+const char* const kFuzzyTuningClaim =
+    "Section 4: fuzzy tuning of the PID-like surface avoids the oscillation of high fixed gains "
+    "and gives a smoother response.";
+
+// Section 4's claim without the study: fsmpid against the fixed-gain smpid in the step case,
+// on overshoot (the oscillation) and torque total variation (the smoothness).
+struct StepTuningFacts {
+  double overshoot = NAN, overshoot_smpid = NAN, chattering = NAN, chattering_smpid = NAN;
+  Verdict verdict() const {
+    return verdictOf(overshoot<overshoot_smpid, chattering> chattering_smpid);
+  }
+};
+
+std::optional<Claim> stepTuningClaim(const Runs& runs, double fsmpid_overshoot) {
+  const auto chattering = runValue(&sim::RunMetrics::chattering);
+  const StepTuningFacts f{fsmpid_overshoot, worst(runs, Kind::Smpid, stepCase, kOvershoot),
+                          worst(runs, Kind::Fsmpid, exactStepCase, chattering),
+                          worst(runs, Kind::Smpid, exactStepCase, chattering)};
+  if (!measured({f.overshoot, f.overshoot_smpid, f.chattering, f.chattering_smpid}))
+    return std::nullopt;
+  return Claim{kFuzzyTuningClaim,
+               "Step case: overshoot fsmpid " + num(f.overshoot, "%.1f") +
+                   " % vs fixed-gain smpid " + num(f.overshoot_smpid, "%.1f") +
+                   " %; torque total variation fsmpid " + num(f.chattering) + " vs smpid " +
+                   num(f.chattering_smpid) + " N m.",
+               f.verdict()};
 }
 
 // Section 4's claim on the study's evidence: the oscillation (overshoot) and the smoothness
 // (chattering) of fsmpid against the centre gains and against the best fixed gains the tuner
 // found under fsmpid's own peak torque, in every tuned case; IAE cited beside them.
-Claim fuzzyTuningClaim(const RobustnessClaimsEvidence& e) {
-  std::vector<std::string> cases;
-  for (const auto& c : e.comparisons)
-    if (std::find(cases.begin(), cases.end(), c.case_name) == cases.end())
-      cases.push_back(c.case_name);
-  bool centre_overshoot = true, both_all = true;
-  std::string text, lost, lost_centre;
-  for (const auto& name : cases) {
-    std::string line;
-    for (const char* key : {"overshoot_pct", "chattering", "iae"}) {
-      const MetricComparison* m = nullptr;
-      for (const auto& c : e.comparisons)
-        if (c.case_name == name && std::string(c.metric.key) == key) m = &c;
-      if (!m) continue;
-      const bool judged = std::string(key) != "iae";
-      const bool over_centre = m->beats == Beats::Both || m->beats == Beats::CentreOnly;
-      const bool over_tuned = m->beats == Beats::Both || m->beats == Beats::TunedOnly;
-      if (judged) {
-        if (std::string(key) == "overshoot_pct") centre_overshoot = centre_overshoot && over_centre;
-        both_all = both_all && over_centre && over_tuned;
-        if (!over_tuned) lost += (lost.empty() ? "" : ", ") + name + " " + m->metric.name;
-        if (!over_centre)
-          lost_centre += (lost_centre.empty() ? "" : ", ") + name + " " + m->metric.name;
-      }
-      line += (line.empty() ? "" : "; ") + std::string(m->metric.name) + " " + num(m->fsmpid) +
-              " vs " + num(m->centre) + " (centre) and " + num(m->tuned) + " (tuned)";
-    }
-    if (std::find_if(e.comparisons.begin(), e.comparisons.end(), [&](const MetricComparison& c) {
-          return c.case_name == name && std::string(c.metric.key) == "overshoot_pct";
-        }) == e.comparisons.end())
-      centre_overshoot = false;  // no overshoot to judge in that case
-    text += " " + name + ": " + line + ".";
+constexpr const char* kCitedKeys[] = {"overshoot_pct", "chattering", "iae"};
+bool judged(const MetricComparison& m) {
+  return std::string(m.metric.key) != "iae";
+}
+bool overCentre(const MetricComparison& m) {
+  return m.beats == Beats::Both || m.beats == Beats::CentreOnly;
+}
+bool overTuned(const MetricComparison& m) {
+  return m.beats == Beats::Both || m.beats == Beats::TunedOnly;
+}
+
+// One tuned case's comparisons on the cited metrics, in kCitedKeys' order (those it has).
+struct TunedCase {
+  std::string name;
+  std::vector<const MetricComparison*> metrics;
+  // fsmpid's overshoot below the centre gains' (false when the case has none to judge).
+  bool overshoot_over_centre() const {
+    for (const MetricComparison* m : metrics)
+      if (std::string(m->metric.key) == "overshoot_pct") return overCentre(*m);
+    return false;
   }
-  const Verdict v = both_all           ? Verdict::Holds
-                    : centre_overshoot ? Verdict::HoldsWithCaveat
-                                       : Verdict::DoesNotHold;
+};
+
+std::vector<TunedCase> tunedCases(const std::vector<MetricComparison>& comparisons) {
+  std::vector<TunedCase> cases;
+  for (const auto& c : comparisons)
+    if (std::none_of(cases.begin(), cases.end(),
+                     [&](const TunedCase& t) { return t.name == c.case_name; }))
+      cases.push_back({c.case_name, {}});
+  for (TunedCase& t : cases)
+    for (const char* key : kCitedKeys) {
+      // The last comparison of the key, should a case have it twice.
+      const MetricComparison* m = nullptr;
+      for (const auto& c : comparisons)
+        if (c.case_name == t.name && std::string(c.metric.key) == key) m = &c;
+      if (m) t.metrics.push_back(m);
+    }
+  return cases;
+}
+
+// The judged metrics, over every case, on which fsmpid does not beat the fixed gains `over`.
+std::vector<std::string> notBeaten(const std::vector<TunedCase>& cases,
+                                   bool (*over)(const MetricComparison&)) {
+  std::vector<std::string> out;
+  for (const TunedCase& t : cases)
+    for (const MetricComparison* m : t.metrics)
+      if (judged(*m) && !over(*m)) out.push_back(t.name + " " + m->metric.name);
+  return out;
+}
+
+// Holds when fsmpid beats both fixed gains on every judged metric of every case; with a caveat
+// when it beats the centre gains' overshoot in every case.
+Verdict fuzzyTuningVerdict(const std::vector<TunedCase>& cases) {
+  const bool both_all = notBeaten(cases, overCentre).empty() && notBeaten(cases, overTuned).empty();
+  const bool centre_overshoot = std::all_of(
+      cases.begin(), cases.end(), [](const TunedCase& t) { return t.overshoot_over_centre(); });
+  return both_all           ? Verdict::Holds
+         : centre_overshoot ? Verdict::HoldsWithCaveat
+                            : Verdict::DoesNotHold;
+}
+
+std::string casesSentences(const std::vector<TunedCase>& cases) {
+  std::string text;
+  for (const TunedCase& t : cases)
+    text += " " + t.name + ": " +
+            base::joined(t.metrics, "; ",
+                         [](const MetricComparison* m) {
+                           return std::string(m->metric.name) + " " + num(m->fsmpid) + " vs " +
+                                  num(m->centre) + " (centre) and " + num(m->tuned) + " (tuned)";
+                         }) +
+            ".";
+  return text;
+}
+
+Claim fuzzyTuningClaim(const RobustnessClaimsEvidence& e) {
+  const std::vector<TunedCase> cases = tunedCases(e.comparisons);
+  const std::vector<std::string> lost_centre = notBeaten(cases, overCentre);
+  const std::vector<std::string> lost = notBeaten(cases, overTuned);
   return {
-      "Section 4: fuzzy tuning of the PID-like surface avoids the oscillation of high fixed "
-      "gains and gives a smoother response.",
+      kFuzzyTuningClaim,
       "fsmpid against the same law with fixed gains: the centre of the gain ranges, and the "
       "gains tuned per case (least IAE with no joint's peak torque above fsmpid's; a budget of " +
-          std::to_string(e.tune_evaluations) + " runs; see Robustness and tuning)." + text +
-          (lost_centre.empty()
-               ? std::string()
-               : " The centre gains match or beat fsmpid on: " + lost_centre + ".") +
+          std::to_string(e.tune_evaluations) + " runs; see Robustness and tuning)." +
+          casesSentences(cases) +
+          (lost_centre.empty() ? std::string()
+                               : " The centre gains match or beat fsmpid on: " +
+                                     base::joined(lost_centre, ", ") + ".") +
           (lost.empty() ? std::string()
-                        : " The tuned fixed gains match or beat fsmpid on: " + lost + "."),
-      v};
+                        : " The tuned fixed gains match or beat fsmpid on: " +
+                              base::joined(lost, ", ") + "."),
+      fuzzyTuningVerdict(cases)};
+}
+
+// Section 5: the printed lambdas work only with a caveat, since their sigma_r is not S's.
+std::optional<Claim> literalClaim(const Runs& runs) {
+  const double sse = worst(runs, Kind::FsmpidLiteral, anyCase, kSteadyStateError);
+  if (!measured({sse})) return std::nullopt;
+  return Claim{"Section 5: the printed parameters lambda_1 = lambda_3 = 1e-6, lambda_2 = I work.",
+               "fsmpid-literal (printed lambdas and sign): steady-state error " + errorText(sse) +
+                   "; its sigma_r is not consistent with S, so Eqs. (16)-(17) do not hold for it.",
+               sse < kZeroError ? Verdict::HoldsWithCaveat : Verdict::DoesNotHold};
+}
+
+// The runs the claims are judged on: the paper's system's, when there are any.
+Runs judgedRuns(const Runs& all_runs) {
+  const bool paper = std::any_of(all_runs.begin(), all_runs.end(),
+                                 [](const AuditedRun& r) { return r.paper_system; });
+  Runs runs;
+  for (const auto& r : all_runs)
+    if (r.paper_system || !paper) runs.push_back(r);
+  return runs;
 }
 
 }  // namespace
@@ -197,138 +460,21 @@ std::string badgeClass(Verdict v) {
 std::vector<Claim> auditClaims(const std::vector<AuditedRun>& all_runs,
                                const ModelClaimsEvidence& model,
                                const std::optional<RobustnessClaimsEvidence>& robustness) {
-  std::vector<AuditedRun> runs;
-  const bool paper = std::any_of(all_runs.begin(), all_runs.end(),
-                                 [](const AuditedRun& r) { return r.paper_system; });
-  for (const auto& r : all_runs)
-    if (r.paper_system || !paper) runs.push_back(r);
+  const Runs runs = judgedRuns(all_runs);
+  const ZeroErrorFacts zero_error = zeroErrorFacts(runs);
   std::vector<Claim> claims;
-  using V = Verdict;
-
-  if (model.equivalence_max_dq) {
-    const double dq = *model.equivalence_max_dq;
-    claims.push_back(
-        {"Section 2: the DEM is dynamically equivalent to the free-floating manipulator: same "
-         "torques and initial conditions give the same joint trajectories.",
-         "Open loop, 20 s: largest joint-angle difference " + num(dq) + " rad, end effector " +
-             num(model.equivalence_max_dee.value_or(NAN)) +
-             " m (Simbody, both plants integrated separately).",
-         dq < 1e-8 ? V::Holds : V::DoesNotHold});
-  }
-
-  const auto sse_of = jointMetric(&sim::JointMetrics::steady_state_error_tail);
-  const auto os_of = jointMetric(&sim::JointMetrics::overshoot_pct);
-  const double sse = worst(runs, Kind::Fsmpid, anyCase, sse_of);
-  const double os = worst(runs, Kind::Fsmpid, stepCase, os_of);
-  if (measured({sse, os})) {
-    const bool overshoots = os > 5;
-    claims.push_back(
-        {"Abstract, Section 6: fuzzy sliding-mode-PID control gives tracking with zero error.",
-         "fsmpid, every case: steady-state error (max |e| over the last 10 % of the time since "
-         "the last reference change) " +
-             errorText(sse) +
-             (overshoots ? "; but the step response overshoots by up to " + num(os, "%.1f") +
-                               " % (with no gravity or friction the integral of K_I e over a "
-                               "step must vanish)."
-                         : "; step-response overshoot at most " + num(os, "%.1f") + " %."),
-         sse < 1e-4 ? (overshoots ? V::HoldsWithCaveat : V::Holds) : V::DoesNotHold});
-  }
-
-  const double sse_unc = worst(runs, Kind::Fsmpid, uncertainCase, sse_of);
-  double model_error = 0;
-  for (const auto& r : runs)
-    if (r.controller == Kind::Fsmpid && uncertainCase(r))
-      model_error = std::max(model_error, r.model_error);
-  const double rec =
-      worst(runs, Kind::Fsmpid, disturbanceCase, runMetric(&sim::RunMetrics::recovery_time_s));
-  // Each part of the evidence the report has: an uncertain model, a disturbance, the sweep; the
-  // claim holds when every part does.
-  const bool swept = robustness && robustness->runs > 0;
-  if (!std::isnan(sse_unc) || !std::isnan(rec) || swept) {
-    std::vector<std::string> parts;
-    bool holds = true, caveat = false;
-    if (!std::isnan(sse_unc)) {
-      parts.push_back("Controller model's masses and inertias off by up to " +
-                      num(100 * model_error, "%.0f") + " %: steady-state error " +
-                      errorText(sse_unc) + ".");
-      holds = holds && sse_unc < 1e-4;
-    }
-    if (!std::isnan(rec)) {
-      const AuditedRun* disturbed = first(runs, Kind::Fsmpid, disturbanceCase);
-      const std::string surface = disturbed ? slidingSurfaceUnderDisturbance(*disturbed) : "";
-      parts.push_back("Torque disturbance: error back under 1e-3 rad after " + num(rec) + " s." +
-                      surface);
-      holds = holds && std::isfinite(rec);
-      caveat = surface.find("outside") != std::string::npos;
-    }
-    if (swept) {
-      const RobustnessClaimsEvidence& e = *robustness;
-      // Handled: every drawn plant's run finishes and settles, and none is much worse than the
-      // typical one (IAE within 10 % of the median). The error at the end of the sweep's short
-      // horizon is cited, not judged: it is still falling there.
-      holds = holds && e.fsmpid_ok == e.runs && e.fsmpid_settled == e.runs &&
-              e.fsmpid_iae_max <= 1.1 * e.fsmpid_iae_median;
-      parts.push_back("Over " + std::to_string(e.runs) +
-                      " plants whose masses, inertias and lengths are drawn within \u00b1" +
-                      num(100 * e.spread, "%.0f") + " % of the model (" + e.sweep_case + ", " +
-                      num(e.sweep_duration) + " s): fsmpid finished " +
-                      std::to_string(e.fsmpid_ok) + " of " + std::to_string(e.runs) +
-                      ", settled in " + std::to_string(e.fsmpid_settled) +
-                      (e.fsmpid_ok > 0 ? ", largest error over the last 10 % of the run " +
-                                             errorText(e.fsmpid_worst_sse) + ", IAE median " +
-                                             num(e.fsmpid_iae_median) + " rad s (largest " +
-                                             num(e.fsmpid_iae_max) + ")" +
-                                             (std::isnan(e.smpid_iae_median)
-                                                  ? std::string()
-                                                  : ", smpid's median " + num(e.smpid_iae_median))
-                                       : std::string()) +
-                      ".");
-    }
-    std::string evidence;
-    for (const auto& p : parts) evidence += (evidence.empty() ? "" : " ") + p;
-    claims.push_back(
-        {"Section 1: parametric uncertainties of the model and disturbances are handled entirely.",
-         evidence, holds ? (caveat ? V::HoldsWithCaveat : V::Holds) : V::DoesNotHold});
-  }
-
-  const auto share = runMetric(&sim::RunMetrics::dV_rising_share);
-  const double dv = worst(runs, Kind::Fsmpid, disturbanceCase, share);
-  const double dvs = worst(runs, Kind::Fsmpid, exactStepCase, share);
-  if (measured({dv, dvs})) {
-    const bool rises = dv > 0 || dvs > 0;
-    claims.push_back(
-        {"Eqs. (26)-(31), (44): V = 1/2 S^T S is a Lyapunov function, dV/dt <= -mu sum |S_i| <= 0.",
-         "Share of the time outside the boundary layer during which V rises (dV/dt above 1e-6 of "
-         "its largest value per second): step case " +
-             num(dvs) + ", disturbance case " + num(dv) + "." +
-             (rises ? " Eq. (29) holds a sign-indefinite -S^T M^-1 C S, so V is not a Lyapunov "
-                      "function in general; V_M = 1/2 s^T M* s is (fixed gains, exact model)."
-                    : " V did not increase outside the boundary layer in these runs."),
-         rises ? V::DoesNotHold : V::HoldsWithCaveat});
-  }
-
-  const auto chattering = runValue(&sim::RunMetrics::chattering);
-  const double ch_f = worst(runs, Kind::Fsmpid, exactStepCase, chattering);
-  const double ch_s = worst(runs, Kind::Smpid, exactStepCase, chattering);
-  const double os_s = worst(runs, Kind::Smpid, stepCase, os_of);
+  auto add = [&](std::optional<Claim> c) {
+    if (c) claims.push_back(std::move(*c));
+  };
+  add(equivalenceClaim(model));
+  add(zeroErrorClaim(zero_error));
+  add(uncertaintyClaim(uncertaintyFacts(runs, robustness)));
+  add(lyapunovClaim(runs));
   if (robustness && !robustness->comparisons.empty())
-    claims.push_back(fuzzyTuningClaim(*robustness));
-  else if (measured({os, os_s, ch_f, ch_s}))
-    claims.push_back(
-        {"Section 4: fuzzy tuning of the PID-like surface avoids the oscillation of high fixed "
-         "gains and gives a smoother response.",
-         "Step case: overshoot fsmpid " + num(os, "%.1f") + " % vs fixed-gain smpid " +
-             num(os_s, "%.1f") + " %; torque total variation fsmpid " + num(ch_f) + " vs smpid " +
-             num(ch_s) + " N m.",
-         os < os_s ? (ch_f <= ch_s ? V::Holds : V::HoldsWithCaveat) : V::DoesNotHold});
-
-  const double sse_lit = worst(runs, Kind::FsmpidLiteral, anyCase, sse_of);
-  if (measured({sse_lit}))
-    claims.push_back(
-        {"Section 5: the printed parameters lambda_1 = lambda_3 = 1e-6, lambda_2 = I work.",
-         "fsmpid-literal (printed lambdas and sign): steady-state error " + errorText(sse_lit) +
-             "; its sigma_r is not consistent with S, so Eqs. (16)-(17) do not hold for it.",
-         sse_lit < 1e-4 ? V::HoldsWithCaveat : V::DoesNotHold});
+    add(fuzzyTuningClaim(*robustness));
+  else
+    add(stepTuningClaim(runs, zero_error.overshoot));
+  add(literalClaim(runs));
   return claims;
 }
 

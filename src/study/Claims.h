@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "control/ControllerKind.h"
-#include "study/GainComparison.h"
 #include "sim/RunMetrics.h"
 #include "study/GainComparison.h"
 
