@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "base/AtomicFile.h"
+#include "base/JoinedText.h"
 #include "base/QuotedText.h"
 #include "report/figures/FigureSlots.h"
 #include "report/pages/FigureContext.h"
@@ -66,6 +68,14 @@ double worstSteadyStateError(const sweep::SweepData& d, const std::string& contr
   return w;
 }
 
+// How many of a controller's sweep runs finished, and how many failed.
+std::pair<long, long> finishedAndFailed(const sweep::SweepData& d, const std::string& controller) {
+  long ok = 0, failed = 0;
+  for (const auto& r : d.rows)
+    if (r.controller == controller) (r.ok ? ok : failed) += 1;
+  return {ok, failed};
+}
+
 std::string cell(const std::optional<double>& x) {
   return x ? shortNumber(*x) : std::string("\u2014");
 }
@@ -106,9 +116,7 @@ json sweepTable(const study::RobustnessEvidence& e) {
   const SweepMetric* peak = pageMetric("peak_torque");
   const SweepMetric* rot = pageMetric("base_rotation_max");
   for (const auto& c : sweep::sweptControllers(e.sweep_case)) {
-    long ok = 0, failed = 0;
-    for (const auto& r : e.data.rows)
-      if (r.controller == c) (r.ok ? ok : failed) += 1;
+    const auto [ok, failed] = finishedAndFailed(e.data, c);
     rows.push_back({{"cells",
                      {c, std::to_string(ok) + " of " + std::to_string(ok + failed),
                       medianAndRange(sweptValues(e.data, c, *iae)),
@@ -140,17 +148,18 @@ json tuningTable(const study::RobustnessEvidence& e, const std::vector<ReportCas
     const ReportCase* rc = findCase(cases, t.case_name);
     const sim::RunMetrics* centre = rc ? metricsOf(*rc, control::ControllerKind::Smpid) : nullptr;
     const study::ComparedMetric& iae = study::comparedMetrics().front();
-    rows.push_back({{"cells",
-                     {t.case_name, sim::formatNumber(t.judged_duration) + " s",
-                      shortNumber(t.tuning.limits.front().bound),
-                      // Three decimals: K'_p, K'_d in [0, 1] (a polish's 1e-17 on the edge is 0).
-                      fixed(x[0], 3) + ", " + fixed(x[1], 3) + ", " + fixed(x[2], 3),
-                      shortNumber(k.KP) + ", " + shortNumber(k.KD) + ", " + shortNumber(k.KI),
-                      (centre ? cell(study::comparedValue(*centre, iae)) : "\u2014") + " \u2192 " +
-                          (t.tuned_metrics ? cell(study::comparedValue(*t.tuned_metrics, iae)) : "\u2014"),
-                      std::to_string(t.search->evaluations) +
-                          (t.search->feasible ? "" : ", none within the limit") +
-                          (t.failure.empty() ? "" : "; " + t.failure)}}});
+    rows.push_back(
+        {{"cells",
+          {t.case_name, sim::formatNumber(t.judged_duration) + " s",
+           shortNumber(t.tuning.limits.front().bound),
+           // Three decimals: K'_p, K'_d in [0, 1] (a polish's 1e-17 on the edge is 0).
+           fixed(x[0], 3) + ", " + fixed(x[1], 3) + ", " + fixed(x[2], 3),
+           shortNumber(k.KP) + ", " + shortNumber(k.KD) + ", " + shortNumber(k.KI),
+           (centre ? cell(study::comparedValue(*centre, iae)) : "\u2014") + " \u2192 " +
+               (t.tuned_metrics ? cell(study::comparedValue(*t.tuned_metrics, iae)) : "\u2014"),
+           std::to_string(t.search->evaluations) +
+               (t.search->feasible ? "" : ", none within the limit") +
+               (t.failure.empty() ? "" : "; " + t.failure)}}});
   }
   return {{"title",
            "Tuned fixed gains (smpid): least IAE (rad s) with every joint's peak torque at most "
@@ -176,6 +185,134 @@ json comparisonTable(const std::vector<study::MetricComparison>& comparisons) {
   return {{"title", "fsmpid against fixed gains, per metric and case (lower is better)"},
           {"headers", {"Case", "Metric", "fsmpid", "Centre gains", "Tuned gains", "fsmpid beats"}},
           {"rows", rows}};
+}
+
+// robustness/ (`out`): the runs' table, the sweep's page when `figures`, a tuned scenario per
+// tuned case.
+void writeRobustnessFiles(const study::RobustnessEvidence& e, const graphics::plot::Fonts& fonts,
+                          const fs::path& out, bool figures) {
+  fs::create_directories(out / "sweep");
+  // The runs' table without the wall times, so that the report is the same bytes every time.
+  base::writeFileAtomic(out / "runs.csv", sweep::runsCsv(e.data, false));
+  if (figures)
+    base::writeFileAtomic(
+        out / "sweep" / "index.html",
+        writeSweepPage(e.data, fonts, [&](const fs::path& rel, const std::string& bytes) {
+          base::writeFileAtomic(out / "sweep" / rel, bytes);
+        }));
+  for (const study::CaseTuning& t : e.tunings)
+    if (t.search)
+      base::writeFileAtomic(out / tunedFile(t), scenario::resolvedScenarioToml(t.tuned));
+}
+
+std::string sweepSummary(const study::RobustnessEvidence& e) {
+  return std::to_string(e.sweep.runs) + " runs each of " +
+         base::joined(sweep::sweptControllers(e.sweep_case), ", ") + " on " + e.sweep_case.name +
+         " (" + sim::formatNumber(e.sweep_case.run.duration) + " s), each plant's " +
+         base::joined(e.sweep.parameters, ", ") + " drawn (" + e.sweep.distribution + ", seed " +
+         std::to_string(e.sweep.seed) + ") within \u00b1" +
+         sim::formatNumber(100 * e.sweep.spread) +
+         " % of the controller's model, which the controller keeps; integrator accuracy " +
+         sim::formatNumber(e.sweep_case.run.integrator.accuracy) + ".";
+}
+
+// The index's sweep figures that the sweep's page drew.
+json sweepFigures(const fs::path& dir) {
+  json figs = json::array();
+  for (const char* key : kIndexFigures) {
+    const SweepMetric* m = pageMetric(key);
+    if (!fs::exists(dir / "robustness" / "sweep" / (std::string(key) + ".png"))) continue;
+    figs.push_back(figureContext(dir, "robustness/sweep/" + std::string(key) + ".png",
+                                 "box plots and ECDFs of " + m->name + " over the sweep",
+                                 m->name + " per run: " + m->how + ".", kFigureDensity));
+  }
+  return figs;
+}
+
+// Each tuned scenario with the command that makes it again.
+json tuningFiles(const study::RobustnessEvidence& e) {
+  json tunings = json::array();
+  for (const study::CaseTuning& t : e.tunings)
+    if (t.search)
+      tunings.push_back({{"case", t.case_name},
+                         {"file", "robustness/" + tunedFile(t)},
+                         {"command", tuneCommand(t)}});
+  return tunings;
+}
+
+std::string comparisonSummary(const std::vector<study::MetricComparison>& comparisons) {
+  long both = 0, centre_only = 0, tuned_only = 0, neither = 0;
+  for (const auto& c : comparisons)
+    (c.beats == study::Beats::Both         ? both
+     : c.beats == study::Beats::CentreOnly ? centre_only
+     : c.beats == study::Beats::TunedOnly  ? tuned_only
+                                           : neither) += 1;
+  return "Of " + std::to_string(comparisons.size()) + " (case, metric) pairs, fsmpid beats both " +
+         "fixed-gain runs on " + std::to_string(both) + ", only the centre gains on " +
+         std::to_string(centre_only) + ", only the tuned gains on " + std::to_string(tuned_only) +
+         " and neither on " + std::to_string(neither) + " (beating means lower by more than " +
+         sim::formatNumber(100 * study::kBeatMargin) + " %, chattering " +
+         sim::formatNumber(100 * study::kChatteringBeatMargin) + " %: the metrics' accuracy).";
+}
+
+// summary.json's sweep: its settings and each controller's distributions.
+json sweepSummaryJson(const study::RobustnessEvidence& e) {
+  json sweep = {{"case", e.sweep_case.name},
+                {"runs", e.sweep.runs},
+                {"spread", e.sweep.spread},
+                {"seed", e.sweep.seed},
+                {"parameters", e.sweep.parameters},
+                {"duration", e.sweep_case.run.duration},
+                {"accuracy", e.sweep_case.run.integrator.accuracy}};
+  json per = json::object();
+  for (const auto& c : sweep::sweptControllers(e.sweep_case)) {
+    const auto [ok, failed] = finishedAndFailed(e.data, c);
+    json entry = {{"finished", ok}, {"failed", failed}};
+    for (const char* key : {"iae", "overshoot_pct", "peak_torque", "chattering"}) {
+      const std::vector<double> v = sweptValues(e.data, c, *pageMetric(key));
+      if (!v.empty())
+        entry[key] = {{"median", study::quantile(v, 0.5)}, {"min", v.front()}, {"max", v.back()}};
+    }
+    const double sse = worstSteadyStateError(e.data, c);
+    entry["steady_state_error_max"] = std::isnan(sse) ? json(nullptr) : json(sse);
+    per[c] = entry;
+  }
+  sweep["controllers"] = per;
+  return sweep;
+}
+
+// summary.json's "robustness": the numbers behind the tables.
+json robustnessSummary(const study::RobustnessEvidence& e,
+                       const std::vector<study::MetricComparison>& comparisons) {
+  json s;
+  s["sweep"] = sweepSummaryJson(e);
+  json st = json::array();
+  for (const study::CaseTuning& t : e.tunings) {
+    json entry = {{"case", t.case_name},
+                  {"judged_duration", t.judged_duration},
+                  {"accuracy", t.tuning.accuracy},
+                  {"peak_torque_limit", t.tuning.limits.front().bound},
+                  {"failure", t.failure}};
+    if (t.search)
+      entry["search"] = {{"KPN", t.search->x[0]},
+                         {"KDN", t.search->x[1]},
+                         {"alpha", t.search->x[2]},
+                         {"feasible", t.search->feasible},
+                         {"evaluations", t.search->evaluations},
+                         {"judged_iae", t.search->best.objective}};
+    st.push_back(entry);
+  }
+  s["tunings"] = st;
+  json sc = json::array();
+  for (const auto& c : comparisons)
+    sc.push_back({{"case", c.case_name},
+                  {"metric", c.metric.key},
+                  {"fsmpid", c.fsmpid},
+                  {"centre", c.centre},
+                  {"tuned", c.tuned},
+                  {"fsmpid_beats", toString(c.beats)}});
+  s["comparisons"] = sc;
+  return s;
 }
 
 }  // namespace
@@ -238,128 +375,26 @@ study::RobustnessClaimsEvidence robustnessClaimsEvidence(const study::Robustness
 json robustnessSection(const study::RobustnessEvidence& e, const std::vector<ReportCase>& cases,
                        const graphics::plot::Fonts& fonts, const fs::path& dir, bool figures,
                        json& summary) {
-  const fs::path out = dir / "robustness";
-  fs::create_directories(out / "sweep");
-  // The runs' table without the wall times, so that the report is the same bytes every time.
-  std::string csv = sweep::runsCsv(e.data, false);
-  base::writeFileAtomic(out / "runs.csv", csv);
-  if (figures)
-    base::writeFileAtomic(
-        out / "sweep" / "index.html",
-        writeSweepPage(e.data, fonts, [&](const fs::path& rel, const std::string& bytes) {
-          base::writeFileAtomic(out / "sweep" / rel, bytes);
-        }));
-  for (const study::CaseTuning& t : e.tunings)
-    if (t.search)
-      base::writeFileAtomic(out / tunedFile(t), scenario::resolvedScenarioToml(t.tuned));
-
+  writeRobustnessFiles(e, fonts, dir / "robustness", figures);
   const std::vector<study::MetricComparison> comparisons = gainComparisons(e, cases);
   json section;
-  const auto controllers = sweep::sweptControllers(e.sweep_case);
-  std::string names;
-  for (const auto& c : controllers) names += (names.empty() ? "" : ", ") + c;
-  std::string params;
-  for (const auto& p : e.sweep.parameters) params += (params.empty() ? "" : ", ") + p;
-  section["sweep_summary"] =
-      std::to_string(e.sweep.runs) + " runs each of " + names + " on " + e.sweep_case.name + " (" +
-      sim::formatNumber(e.sweep_case.run.duration) + " s), each plant's " + params + " drawn (" +
-      e.sweep.distribution + ", seed " + std::to_string(e.sweep.seed) + ") within \u00b1" +
-      sim::formatNumber(100 * e.sweep.spread) +
-      " % of the controller's model, which the controller keeps; integrator accuracy " +
-      sim::formatNumber(e.sweep_case.run.integrator.accuracy) + ".";
+  section["sweep_summary"] = sweepSummary(e);
   section["sweep_command"] = "spacearm sweep " + base::shellQuoted(e.sweep_case.name);
   section["sweep_table"] = sweepTable(e);
   if (figures) {
     section["sweep_page"] = "robustness/sweep/index.html";
-    json figs = json::array();
-    for (const char* key : kIndexFigures) {
-      const SweepMetric* m = pageMetric(key);
-      if (!fs::exists(out / "sweep" / (std::string(key) + ".png"))) continue;
-      figs.push_back(figureContext(dir, "robustness/sweep/" + std::string(key) + ".png",
-                                   "box plots and ECDFs of " + m->name + " over the sweep",
-                                   m->name + " per run: " + m->how + ".", kFigureDensity));
-    }
-    section["figures"] = figs;
+    section["figures"] = sweepFigures(dir);
   } else {
     section["figures_note"] = kNoFiguresHere;
   }
   section["runs_csv"] = "robustness/runs.csv";
   section["tuning_table"] = tuningTable(e, cases);
-  json tunings = json::array();
-  for (const study::CaseTuning& t : e.tunings)
-    if (t.search)
-      tunings.push_back({{"case", t.case_name},
-                         {"file", "robustness/" + tunedFile(t)},
-                         {"command", tuneCommand(t)}});
+  const json tunings = tuningFiles(e);
   section["has_tunings"] = !tunings.empty();
   section["tunings"] = tunings;
   section["comparison_table"] = comparisonTable(comparisons);
-  long both = 0, centre_only = 0, tuned_only = 0, neither = 0;
-  for (const auto& c : comparisons)
-    (c.beats == study::Beats::Both         ? both
-     : c.beats == study::Beats::CentreOnly ? centre_only
-     : c.beats == study::Beats::TunedOnly  ? tuned_only
-                                           : neither) += 1;
-  section["comparison_summary"] =
-      "Of " + std::to_string(comparisons.size()) + " (case, metric) pairs, fsmpid beats both " +
-      "fixed-gain runs on " + std::to_string(both) + ", only the centre gains on " +
-      std::to_string(centre_only) + ", only the tuned gains on " + std::to_string(tuned_only) +
-      " and neither on " + std::to_string(neither) + " (beating means lower by more than " +
-      sim::formatNumber(100 * study::kBeatMargin) + " %, chattering " +
-      sim::formatNumber(100 * study::kChatteringBeatMargin) + " %: the metrics' accuracy).";
-
-  // summary.json: the numbers behind the tables.
-  json s;
-  s["sweep"] = {{"case", e.sweep_case.name},
-                {"runs", e.sweep.runs},
-                {"spread", e.sweep.spread},
-                {"seed", e.sweep.seed},
-                {"parameters", e.sweep.parameters},
-                {"duration", e.sweep_case.run.duration},
-                {"accuracy", e.sweep_case.run.integrator.accuracy}};
-  json per = json::object();
-  for (const auto& c : controllers) {
-    long ok = 0, failed = 0;
-    for (const auto& r : e.data.rows)
-      if (r.controller == c) (r.ok ? ok : failed) += 1;
-    json entry = {{"finished", ok}, {"failed", failed}};
-    for (const char* key : {"iae", "overshoot_pct", "peak_torque", "chattering"}) {
-      const std::vector<double> v = sweptValues(e.data, c, *pageMetric(key));
-      if (!v.empty())
-        entry[key] = {{"median", study::quantile(v, 0.5)}, {"min", v.front()}, {"max", v.back()}};
-    }
-    const double sse = worstSteadyStateError(e.data, c);
-    entry["steady_state_error_max"] = std::isnan(sse) ? json(nullptr) : json(sse);
-    per[c] = entry;
-  }
-  s["sweep"]["controllers"] = per;
-  json st = json::array();
-  for (const study::CaseTuning& t : e.tunings) {
-    json entry = {{"case", t.case_name},
-                  {"judged_duration", t.judged_duration},
-                  {"accuracy", t.tuning.accuracy},
-                  {"peak_torque_limit", t.tuning.limits.front().bound},
-                  {"failure", t.failure}};
-    if (t.search)
-      entry["search"] = {{"KPN", t.search->x[0]},
-                         {"KDN", t.search->x[1]},
-                         {"alpha", t.search->x[2]},
-                         {"feasible", t.search->feasible},
-                         {"evaluations", t.search->evaluations},
-                         {"judged_iae", t.search->best.objective}};
-    st.push_back(entry);
-  }
-  s["tunings"] = st;
-  json sc = json::array();
-  for (const auto& c : comparisons)
-    sc.push_back({{"case", c.case_name},
-                  {"metric", c.metric.key},
-                  {"fsmpid", c.fsmpid},
-                  {"centre", c.centre},
-                  {"tuned", c.tuned},
-                  {"fsmpid_beats", toString(c.beats)}});
-  s["comparisons"] = sc;
-  summary = s;
+  section["comparison_summary"] = comparisonSummary(comparisons);
+  summary = robustnessSummary(e, comparisons);
   return section;
 }
 
