@@ -184,20 +184,14 @@ std::string rerunCommand(const sweep::SweepData& data, const std::string& contro
          word(std::to_string(k)) + " --controller " + word(controller);
 }
 
-std::string writeSweepPage(
+namespace {
+
+// Each page metric's entry: its figure, written through `write`, or a note when no run has a
+// value.
+json metricEntries(
     const sweep::SweepData& data, const graphics::plot::Fonts& fonts,
     const std::function<void(const std::filesystem::path&, const std::string&)>& write) {
-  auto meta = [&](const std::string& key) { return sweep::metaValue(data.meta, key, "sweep"); };
   const auto controllers = controllersOf(data);
-  json ctx;
-  ctx["title"] = "Sweep of " + meta("scenario_name");
-  const std::string how = meta("distribution") == "normal"
-                              ? "normal, sigma a third of the spread, truncated at 3 sigma"
-                              : meta("distribution");
-  ctx["summary"] = meta("runs") + " runs per controller; each plant's " +
-                   listed(meta("parameters")) + " drawn (" + how + ") within \u00b1" +
-                   meta("spread") + " of the controller's model; seed " + meta("seed") + ".";
-
   json metrics = json::array();
   for (const SweepMetric& m : sweepPageMetrics()) {
     json entry = {{"name", label(m)}, {"how", m.how}};
@@ -225,43 +219,64 @@ std::string writeSweepPage(
     }
     metrics.push_back(entry);
   }
-  ctx["metrics"] = metrics;
+  return metrics;
+}
 
+// A controller's entry: its finished and failed counts and its worst runs by IAE; its failed
+// runs are added to `failed`.
+json controllerEntry(const sweep::SweepData& data, const std::string& c, json& failed) {
   const SweepMetric& iae = sweepPageMetrics().front();
   const SweepMetric& overshoot = sweepPageMetrics()[1];
   const SweepMetric& peak = sweepPageMetrics()[2];
+  std::vector<const sweep::RunRow*> ok;
+  long n_failed = 0;
+  for (const auto& r : data.rows) {
+    if (r.controller != c) continue;
+    if (r.ok && sweepMetricValue(data, r, iae)) ok.push_back(&r);
+    if (!r.ok) {
+      ++n_failed;
+      failed.push_back({{"controller", c},
+                        {"run", r.run},
+                        {"reason", r.reason},
+                        {"command", rerunCommand(data, c, r.run)}});
+    }
+  }
+  // Worst first; equal IAEs by run index, so that the order is the same every time.
+  std::stable_sort(ok.begin(), ok.end(), [&](const sweep::RunRow* a, const sweep::RunRow* b) {
+    return *sweepMetricValue(data, *a, iae) > *sweepMetricValue(data, *b, iae);
+  });
+  json worst = json::array();
+  for (std::size_t i = 0; i < ok.size() && i < kWorstRuns; ++i)
+    worst.push_back({{"run", ok[i]->run},
+                     {"iae", shown(sweepMetricValue(data, *ok[i], iae))},
+                     {"overshoot", shown(sweepMetricValue(data, *ok[i], overshoot))},
+                     {"peak_torque", shown(sweepMetricValue(data, *ok[i], peak))},
+                     {"command", rerunCommand(data, c, ok[i]->run)}});
+  return {{"name", c},
+          {"ok_runs", static_cast<long>(ok.size())},
+          {"failed_runs", n_failed},
+          {"worst", worst}};
+}
+
+}  // namespace
+
+std::string writeSweepPage(
+    const sweep::SweepData& data, const graphics::plot::Fonts& fonts,
+    const std::function<void(const std::filesystem::path&, const std::string&)>& write) {
+  auto meta = [&](const std::string& key) { return sweep::metaValue(data.meta, key, "sweep"); };
+  json ctx;
+  ctx["title"] = "Sweep of " + meta("scenario_name");
+  const std::string how = meta("distribution") == "normal"
+                              ? "normal, sigma a third of the spread, truncated at 3 sigma"
+                              : meta("distribution");
+  ctx["summary"] = meta("runs") + " runs per controller; each plant's " +
+                   listed(meta("parameters")) + " drawn (" + how + ") within \u00b1" +
+                   meta("spread") + " of the controller's model; seed " + meta("seed") + ".";
+  ctx["metrics"] = metricEntries(data, fonts, write);
   json per_controller = json::array();
   json failed = json::array();
-  for (const auto& c : controllers) {
-    std::vector<const sweep::RunRow*> ok;
-    long n_failed = 0;
-    for (const auto& r : data.rows) {
-      if (r.controller != c) continue;
-      if (r.ok && sweepMetricValue(data, r, iae)) ok.push_back(&r);
-      if (!r.ok) {
-        ++n_failed;
-        failed.push_back({{"controller", c},
-                          {"run", r.run},
-                          {"reason", r.reason},
-                          {"command", rerunCommand(data, c, r.run)}});
-      }
-    }
-    // Worst first; equal IAEs by run index, so that the order is the same every time.
-    std::stable_sort(ok.begin(), ok.end(), [&](const sweep::RunRow* a, const sweep::RunRow* b) {
-      return *sweepMetricValue(data, *a, iae) > *sweepMetricValue(data, *b, iae);
-    });
-    json worst = json::array();
-    for (std::size_t i = 0; i < ok.size() && i < kWorstRuns; ++i)
-      worst.push_back({{"run", ok[i]->run},
-                       {"iae", shown(sweepMetricValue(data, *ok[i], iae))},
-                       {"overshoot", shown(sweepMetricValue(data, *ok[i], overshoot))},
-                       {"peak_torque", shown(sweepMetricValue(data, *ok[i], peak))},
-                       {"command", rerunCommand(data, c, ok[i]->run)}});
-    per_controller.push_back({{"name", c},
-                              {"ok_runs", static_cast<long>(ok.size())},
-                              {"failed_runs", n_failed},
-                              {"worst", worst}});
-  }
+  for (const auto& c : controllersOf(data))
+    per_controller.push_back(controllerEntry(data, c, failed));
   ctx["controllers"] = per_controller;
   ctx["failed"] = failed;
   ctx["any_failed"] = !failed.empty();
