@@ -7,6 +7,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "base/JoinedText.h"
 #include "model/DemParameters.h"
 #include "model/JointNumbering.h"
 #include "sim/Trace.h"
@@ -48,9 +49,7 @@ std::string tensor(const Eigen::Matrix3d& I) {
 
 template <class Container>
 std::string list(const Container& values) {
-  std::string s;
-  for (const auto& v : values) s += (s.empty() ? "" : ", ") + num(v);
-  return "(" + s + ")";
+  return "(" + base::joined(values, ", ", [](double v) { return num(v); }) + ")";
 }
 
 json table(const std::string& title, std::vector<std::string> headers, json rows) {
@@ -178,10 +177,10 @@ json referencesTable(const scenario::Scenario& sc) {
                                 num(r.offset) + " + " + num(r.amplitude) + " sin(" + num(r.omega) +
                                     " t + " + num(r.phase) + ") rad"}));
           else {
-            std::string holds = num(r.initial) + " rad";
+            std::vector<std::string> holds = {num(r.initial) + " rad"};
             for (const auto& h : r.holds)
-              holds += ", " + num(h.value) + " rad from " + num(h.time) + " s";
-            rows.push_back(row({joint, "piecewise constant", holds}));
+              holds.push_back(num(h.value) + " rad from " + num(h.time) + " s");
+            rows.push_back(row({joint, "piecewise constant", base::joined(holds, ", ")}));
           }
         },
         sc.references[k].shape());
@@ -201,12 +200,11 @@ json torquesTable(const scenario::Scenario& sc) {
   json rows = json::array();
   for (std::size_t k = 0; k < sc.torques.size(); ++k) {
     const sim::TorqueProfile& p = sc.torques[k];
-    std::string steps, sines;
-    for (const auto& s : p.steps)
-      steps += (steps.empty() ? "" : ", ") + num(s.value) + " from " + num(s.start) + " s";
-    for (const auto& s : p.sinusoids)
-      sines += (sines.empty() ? "" : ", ") + num(s.amplitude) + " sin(" + num(s.angular_frequency) +
-               " t + " + num(s.phase) + ")";
+    const std::string steps = base::joined(
+        p.steps, ", ", [](const auto& s) { return num(s.value) + " from " + num(s.start) + " s"; });
+    const std::string sines = base::joined(p.sinusoids, ", ", [](const auto& s) {
+      return num(s.amplitude) + " sin(" + num(s.angular_frequency) + " t + " + num(s.phase) + ")";
+    });
     rows.push_back(row({model::jointLabel(k), num(p.constant), steps, sines}));
   }
   return table("Prescribed torques (N m; t in s)", {"Joint", "Constant", "Steps", "Sinusoids"},
