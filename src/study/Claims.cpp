@@ -30,7 +30,7 @@ constexpr double kZeroError = 1e-4;  // rad
 constexpr double kEquivalent = 1e-8;  // rad
 // A step response overshooting by more than this is the zero-error claim's caveat.
 constexpr double kOvershootCaveat = 5;  // %
-// Handled by the sweep: no drawn plant's IAE more than this share above the median.
+// Handled by the sweep: no drawn plant's IAE above this multiple of the median (10 % over).
 constexpr double kSweepIaeSpread = 1.1;
 
 std::string errorText(double x) {
