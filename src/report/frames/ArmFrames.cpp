@@ -706,7 +706,8 @@ std::vector<std::uint8_t> ArmFrames::animation(int frame_count, double fps) cons
 
 ArmFrameFiles ArmFrames::writeAll(const std::filesystem::path& out_dir, const std::string& stem,
                                   const ArmFrames* animated,
-                                  const std::vector<FilmstripInstant>* instants) const {
+                                  const std::vector<FilmstripInstant>* instants,
+                                  bool with_animation) const {
   if (stem.empty() || stem.find('/') != std::string::npos) {
     throw std::invalid_argument("ArmFrames::writeAll: the stem must be a non-empty file name");
   }
@@ -715,6 +716,10 @@ ArmFrameFiles ArmFrames::writeAll(const std::filesystem::path& out_dir, const st
   base::writeFileAtomic(out_dir / f.frame, graphics::raster::encodePng(frame(middleRow())));
   base::writeFileAtomic(out_dir / f.filmstrip, graphics::raster::encodePng(
                                                    instants ? filmstrip(*instants) : filmstrip(6)));
+  if (!with_animation) {
+    f.animation.clear();
+    return f;
+  }
   const ArmFrames& a = animated ? *animated : *this;
   const std::vector<std::uint8_t> webp =
       a.animation(a.options().animation_frames, a.options().animation_fps);

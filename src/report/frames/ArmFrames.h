@@ -100,10 +100,12 @@ class ArmFrames {
   // Writes <stem>-frame.png (the middle row), <stem>-filmstrip.png and <stem>-animation.webp
   // into out_dir (created), returning their names. The animation is `animated`'s when given
   // (e.g. an overlay of the same run beside this side-by-side one), with its options; the
-  // filmstrip the poses at `instants` when given, else six evenly spaced.
+  // filmstrip the poses at `instants` when given, else six evenly spaced. Without
+  // with_animation no animation is written (its name is then empty): it is the longest part.
   ArmFrameFiles writeAll(const std::filesystem::path& out_dir, const std::string& stem,
                          const ArmFrames* animated = nullptr,
-                         const std::vector<FilmstripInstant>* instants = nullptr) const;
+                         const std::vector<FilmstripInstant>* instants = nullptr,
+                         bool with_animation = true) const;
 
   // Where the camera of each view looks (the same for both views), its view size, and the
   // pixel of a world point in a view of the full frame: view 0 is the free-floating system
