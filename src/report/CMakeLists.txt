@@ -15,13 +15,16 @@ add_library(spacearm_report
   pages/Pages.cpp
   pages/FigureContext.cpp
   pages/SweepPage.cpp
+  pages/PageViews.cpp
   sections/ModelSection.cpp
   sections/SectionParts.cpp
   sections/ScenarioSection.cpp
   sections/RobustnessSection.cpp
+  sections/ComparisonSection.cpp
   audit/AuditedRuns.cpp
   audit/Readings.cpp
   MetricsJson.cpp
+  CaseFolder.cpp
   ReportWriter.cpp
   ReportRun.cpp
   StageClock.cpp)

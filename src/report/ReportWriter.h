@@ -12,23 +12,17 @@
 #include "graphics/plot/Fonts.h"
 #include "graphics/render/RendererCache.h"
 #include "model/ManipulatorParameters.h"
+#include "report/CaseFolder.h"
 #include "report/ReportInput.h"
 #include "report/StageClock.h"
-#include "study/RobustnessStudy.h"
 #include "scenario/Scenario.h"
+#include "study/RobustnessStudy.h"
 
 namespace spacearm::report {
-
-// Why the case's figures are drawn from its runs' full-rate records (which hold both sides of
-// every zero-order-hold step), not their traces: a sampled law whose trace rows are further apart
-// than its control period. Nullopt: they are drawn from the traces, and the records are not read.
-std::optional<std::string> fullRateDrawingReason(const scenario::Scenario& sc);
 
 // Called as each part is written: (what, stage), e.g. ("paper-step", "plot"); from several
 // threads at once when jobs > 1; ("", "idle") when a thread has no more work.
 using Progress = std::function<void(const std::string&, const std::string&)>;
-// The writer's own: (what, stage) as it starts each part, e.g. ("paper-step", Plot).
-using PartProgress = std::function<void(const std::string&, ReportStage)>;
 
 // Writes a report under dir (the caller stages it, so a failure leaves the old report) from
 // finished runs: it simulates nothing. Each part is written as soon as its runs are done, from

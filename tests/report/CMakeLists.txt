@@ -2,7 +2,8 @@
 spacearm_add_test(report_test
   SOURCES figures/RunFiguresTest.cpp frames/ArmFramesTest.cpp frames/FilmstripInstantsTest.cpp
           sections/ScenarioSectionTest.cpp sections/SectionPartsTest.cpp pages/PagesTest.cpp
-          pages/FigureContextTest.cpp pages/SweepPageTest.cpp audit/ClaimsConvergenceTest.cpp
+          pages/FigureContextTest.cpp pages/SweepPageTest.cpp pages/PageViewsTest.cpp
+          audit/ClaimsConvergenceTest.cpp
   LIBS spacearm_report)
 # Needs Debian's chromium at /usr/bin/chromium (skips, saying so, without it).
 spacearm_add_test(report_screenshot_test SOURCES pages/PageScreenshotTest.cpp

@@ -1,0 +1,249 @@
+// One case's folder, run by run: data, figures, comparisons, frames, and its page's view.
+#include "report/CaseFolder.h"
+
+#include <algorithm>
+
+#include "base/AtomicFile.h"
+#include "base/Sha256.h"
+#include "control/ControllerKind.h"
+#include "graphics/plot/Output.h"
+#include "report/MetricsJson.h"
+#include "report/figures/FigureSlots.h"
+#include "report/figures/RunFigureChoice.h"
+#include "report/figures/RunFigureRegistry.h"
+#include "report/figures/RunFigures.h"
+#include "report/frames/ArmFrames.h"
+#include "report/frames/CaseFrames.h"
+#include "report/frames/FilmstripInstants.h"
+#include "report/pages/FigureContext.h"
+#include "report/sections/ScenarioSection.h"
+#include "report/sections/SectionParts.h"
+#include "scenario/ScenarioWriter.h"
+#include "sim/ControlledDrive.h"
+
+namespace spacearm::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<double> edgeTimes(const scenario::Scenario& sc) {
+  std::vector<double> all;
+  for (const auto& r : sc.references)
+    for (const auto& e : r.edges()) all.push_back(e.time);
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  return all;
+}
+
+// The case as summary.json and the provenance name it: its source and the hash of its text.
+nlohmann::json caseScenarioJson(const ReportCase& rc) {
+  const scenario::Scenario& sc = rc.scenario;
+  nlohmann::json j = {
+      {"name", sc.name}, {"source", sc.source}, {"sha256", base::sha256Hex(rc.toml)}};
+  // The arm's URDF is part of the input: its own hash beside the scenario's.
+  if (sc.urdf)
+    j["urdf"] = {{"source", sc.urdf->source}, {"sha256", base::sha256Hex(sc.urdf->text)}};
+  if (sc.estimate_urdf)
+    j["estimate_urdf"] = {{"source", sc.estimate_urdf->source},
+                          {"sha256", base::sha256Hex(sc.estimate_urdf->text)}};
+  return j;
+}
+
+// Whether a run gets the per-run figures: every listed controller, or those of figures_for.
+bool getsFigures(const scenario::Scenario& sc, control::ControllerKind controller) {
+  const auto& only = sc.report.figures_for;
+  return !only || std::find(only->begin(), only->end(), controller) != only->end();
+}
+
+// The figures of an open-loop run beyond the paper's set (RunFigureRegistry.h).
+void writeOpenLoopFigures(const scenario::Scenario& sc, const sim::Trace& trace,
+                          const graphics::plot::Fonts& fonts, const fs::path& case_dir,
+                          std::vector<nlohmann::json>& figures) {
+  const std::string open_loop = control::nameOf(control::ControllerKind::OpenLoop);
+  for (const std::string& name : openLoopFigureNames(sc))
+    figures.push_back(saveFigureJson(drawRunFigure(name, sc, open_loop, trace), fonts, case_dir,
+                                     open_loop, name, runFigureCaption(name, sc, open_loop)));
+}
+
+// Writes the run's trace.csv and metrics.json into run_dir; returns its metrics (the file's
+// content but its provenance).
+nlohmann::json writeRunData(const std::string& case_name, const scenario::ControllerRun& run,
+                            const fs::path& run_dir) {
+  fs::create_directories(run_dir);
+  base::writeFileAtomic(run_dir / "trace.csv", run.result.trace.toCsv());
+  nlohmann::json m = metricsJson(case_name, control::nameOf(run.controller), run.result.ok,
+                                 run.result.failure, run.metrics);
+  base::writeFileAtomic(run_dir / "metrics.json", metricsFile(m).dump(2) + "\n");
+  return m;
+}
+
+// The run on its case's page but its figures.
+CaseRunView caseRunView(const scenario::ControllerRun& run) {
+  const std::string name = control::nameOf(run.controller);
+  CaseRunView v;
+  v.controller = name;
+  v.ok = run.result.ok;
+  if (!run.result.ok) v.failure = run.result.failure;
+  v.trace_csv = name + "/trace.csv";
+  v.metrics_json = name + "/metrics.json";
+  v.metrics = metricTableView(run);
+  if (control::traitsOf(run.controller).open_loop)
+    v.metrics_note =
+        "The torques are prescribed: there is no reference, so no tracking metric (IAE, "
+        "overshoot, effort and the others of docs/metrics.md measure a controller); "
+        "metrics.json has them as null.";
+  return v;
+}
+
+// What the per-run figures are drawn from, and why (fullRateDrawingReason).
+struct Drawing {
+  std::optional<std::string> sampled_warning;
+  const sim::Trace& of(const scenario::ControllerRun& run) const {
+    return sampled_warning && run.result.full_rate.rowCount() > 1 ? run.result.full_rate
+                                                                  : run.result.trace;
+  }
+};
+
+// Saves the run's figures (those that apply to it) and adds them to its view, with the notes on
+// those it has not.
+void addRunFigures(const scenario::Scenario& sc, const scenario::ControllerRun& run,
+                   const Drawing& drawing, const graphics::plot::Fonts& fonts,
+                   const fs::path& case_dir, const PartProgress& progress, const ReportParts& parts,
+                   CaseRunView& v) {
+  if (!run.result.ok) return;
+  const std::string& name = v.controller;
+  const bool open_loop = control::traitsOf(run.controller).open_loop;
+  if (!parts.figures) {
+    v.figure_notes.push_back(kNoFiguresHere);
+  } else if (getsFigures(sc, run.controller)) {
+    progress(sc.name + " / " + name, ReportStage::Plot);
+    const RunInfo info = runInfoOf(sc, name);
+    if (open_loop) writeOpenLoopFigures(sc, run.result.trace, fonts, case_dir, v.figures);
+    const sim::Trace& drawn = drawing.of(run);
+    for (RunFigure which : applicableRunFigures(name, drawn, info)) {
+      graphics::plot::saveFigure(runFigure(which, drawn, info), fonts,
+                                 case_dir / name / figureStem(which), kFigureDensity);
+      const std::string caption = figureCaption(which, info);
+      v.figures.push_back(
+          figureJson(case_dir, name + "/" + figureStem(which) + ".png", caption, caption));
+    }
+    for (const std::string& note : leftOutNotes(name)) v.figure_notes.push_back(note);
+    if (drawing.sampled_warning && !open_loop)
+      v.figure_notes.push_back("Sampled control: " + *drawing.sampled_warning + ".");
+  } else {
+    const std::string listed = control::joinedNames(*sc.report.figures_for);
+    v.figure_notes.push_back("No per-run figures for " + name +
+                             ": the scenario's [report] figures_for names " + listed +
+                             " alone. The comparison figures below show every controller.");
+  }
+}
+
+// The case's comparison figures of its closed-loop runs that finished, or why there are none.
+void addCaseComparison(const ReportCase& rc, const std::vector<LabeledTrace>& labeled,
+                       const graphics::plot::Fonts& fonts, const fs::path& case_dir,
+                       const ReportParts& parts, CasePageView& page) {
+  if (!labeled.empty() && rc.runs.size() > 1 && parts.figures)
+    for (const WrittenFigure& w : writeComparisonFigures(
+             labeled, rc.scenario.name, {"e", "u", "S", "V", "base_yaw"}, {}, fonts, case_dir))
+      page.comparison_figures.push_back(figureJson(case_dir, w.png, w.caption, w.caption));
+  if (rc.runs.size() <= 1)
+    page.comparison_note = "One run: there is nothing to compare it with.";
+  else if (!parts.figures)
+    page.comparison_note = kNoFiguresHere;
+}
+
+// The case's page and its index entry but their runs.
+CaseDraft caseDraft(const ReportCase& rc, const std::string& folder, const ReportParts& parts) {
+  const scenario::Scenario& sc = rc.scenario;
+  CaseDraft d;
+  d.out.scenario = caseScenarioJson(rc);
+  d.out.index.name = sc.name;
+  d.out.index.description = sc.description;
+  d.out.index.page = folder + "/index.html";
+  d.out.index.joints = jointKeys(sc.system.armLinkCount());
+  d.page.title = sc.name + " \u2014 spacearm reproduction report";
+  d.page.index_page = "../index.html";
+  d.page.case_name = sc.name;
+  d.page.description = sc.description;
+  d.page.source = sc.source;
+  d.page.scenario = scenarioSection(sc, "scenario.toml");
+  d.page.page_notes = pageNotes(parts);
+  return d;
+}
+
+}  // namespace
+
+std::optional<std::string> fullRateDrawingReason(const scenario::Scenario& sc) {
+  return sc.sample_rate ? sim::sampledOutputWarning(sc.run.output_interval, *sc.sample_rate)
+                        : std::nullopt;
+}
+
+CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder, const fs::path& dir,
+                          const graphics::plot::Fonts& fonts, const PartProgress& progress,
+                          const ReportParts& parts) {
+  const scenario::Scenario& sc = rc.scenario;
+  const fs::path case_dir = dir / folder;
+  CaseDraft d = caseDraft(rc, folder, parts);
+  const Drawing drawing{fullRateDrawingReason(sc)};
+  std::vector<LabeledTrace> labeled;
+  for (const scenario::ControllerRun& run : rc.runs) {
+    const std::string name = control::nameOf(run.controller);  // its folder, as files name it
+    progress(sc.name + " / " + name, ReportStage::Write);
+    d.out.runs.push_back(writeRunData(sc.name, run, case_dir / name));
+    d.out.index.ok = d.out.index.ok && run.result.ok;
+    if (run.result.ok && !control::traitsOf(run.controller).open_loop)
+      labeled.push_back({name, &drawing.of(run)});
+    CaseRunView v = caseRunView(run);
+    addRunFigures(sc, run, drawing, fonts, case_dir, progress, parts, v);
+    d.out.index.runs.push_back(indexRunView(run, d.out.index.joints.size()));
+    d.page.runs.push_back(std::move(v));
+  }
+  progress(sc.name, ReportStage::Compare);
+  addCaseComparison(rc, labeled, fonts, case_dir, parts, d.page);
+  fs::create_directories(case_dir);
+  base::writeFileAtomic(case_dir / "scenario.toml", scenario::resolvedScenarioToml(sc));
+  return d;
+}
+
+nlohmann::json drawCaseFrames(const ReportCase& rc, const fs::path& case_dir,
+                              graphics::render::RendererCache& renderers, bool with_animation) {
+  const scenario::ControllerRun* run = framedRun(rc.runs);
+  if (!run) return nullptr;
+  // The still frame and the filmstrip side by side; the animation overlaid (CaseFrames.h).
+  const ArmFrames frames(rc.scenario.system, run->result.trace, caseFrameOptions(rc.scenario),
+                         &renderers);
+  const std::vector<FilmstripInstant> instants = filmstripInstants(
+      run->result.trace, edgeTimes(rc.scenario), scenario::disturbanceOnset(rc.scenario));
+  std::optional<ArmFrames> overlay;
+  if (with_animation)
+    overlay.emplace(rc.scenario.system, run->result.trace, caseAnimationOptions(rc.scenario),
+                    &renderers);
+  const std::string controller = control::nameOf(run->controller);
+  const ArmFrameFiles files = frames.writeAll(
+      case_dir / "frames", controller, overlay ? &*overlay : nullptr, &instants, with_animation);
+  const std::string who = " (" + controller + ")";
+  const std::string ghost = frames.hasDesired() ? ", the desired pose as a faint ghost" : "";
+  nlohmann::json section = {
+      {"frame", figureContext(case_dir, "frames/" + files.frame, "arm frame" + who,
+                              "Mid-run: the free-floating system (left) and its DEM (right)" +
+                                  ghost + ", C0 marked" + who + ".",
+                              kFrameDensity)},
+      {"filmstrip",
+       figureContext(case_dir, "frames/" + files.filmstrip, "filmstrip" + who,
+                     "Poses at the run's telling instants (start, reference edges, disturbance "
+                     "onset, peak overshoot or error, settling; halfway between them when there "
+                     "are fewer than six)" +
+                         who + ".",
+                     kFrameDensity)}};
+  if (with_animation)
+    section["animation"] =
+        figureContext(case_dir, "frames/" + files.animation, "animation" + who,
+                      "The whole run, animated (WebP): the DEM as a green ghost over the "
+                      "free-floating system" +
+                          who + ".",
+                      kFrameDensity);
+  return section;
+}
+
+}  // namespace spacearm::report

@@ -1,0 +1,176 @@
+// The page views from the runs, and each view's JSON for the templates.
+#include "report/pages/PageViews.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "control/ControllerKind.h"
+#include "model/JointNumbering.h"
+#include "report/sections/SectionParts.h"
+#include "sim/MetricCatalog.h"
+
+namespace spacearm::report {
+
+namespace {
+
+// What the pages say of a part the report was written without (ReportParts).
+const char* kNoFigures =
+    "This report was written without its figures (spacearm report --only did not name them): the "
+    "pages show the tables alone; trace.csv and metrics.json are complete.";
+const char* kNoFrames =
+    "This report was written without the arm frames (spacearm report --only did not name them).";
+const char* kNoAnimation =
+    "This report was written without the animation (spacearm report --no-animation).";
+
+// A metric's unit as a page writes it (the catalogue's "rad^2 s" as "rad² s").
+std::string pageUnit(std::string unit) {
+  for (std::size_t at; (at = unit.find("^2")) != std::string::npos;) unit.replace(at, 2, "\u00b2");
+  return unit;
+}
+
+// A value of the metrics table: a metric that does not apply is a dash.
+std::string metricCell(const std::optional<double>& v) {
+  return v ? shortNumber(*v) : std::string("—");
+}
+
+}  // namespace
+
+std::vector<std::string> jointKeys(std::size_t joints) {
+  std::vector<std::string> keys;
+  for (std::size_t k = 0; k < joints; ++k) keys.push_back(model::jointLabel(k));
+  return keys;
+}
+
+double jointValue(const std::optional<sim::RunMetrics>& m, std::size_t joint, const char* key) {
+  if (!m || joint >= m->joints.size()) return NAN;
+  return sim::jointMetricValue(m->joints[joint], key).value_or(NAN);
+}
+
+double worstJoint(const std::optional<sim::RunMetrics>& m, const char* key) {
+  double worst = NAN;
+  for (std::size_t k = 0; m && k < m->joints.size(); ++k) {
+    const double v = jointValue(m, k, key);
+    if (std::isfinite(v)) worst = std::isfinite(worst) ? std::max(worst, v) : v;
+  }
+  return worst;
+}
+
+MetricTableView metricTableView(const scenario::ControllerRun& run) {
+  const std::optional<sim::RunMetrics>& m = run.metrics;
+  const std::size_t joints = m ? m->joints.size() : 0;
+  MetricTableView v;
+  for (const std::string& j : jointKeys(joints)) v.joints.push_back("joint " + j);
+  for (const sim::MetricEntry& e : sim::metricCatalog()) {
+    if (e.per_joint) {
+      MetricRowView row{e.name, e.definition, pageUnit(e.unit), {}};
+      for (std::size_t k = 0; k < joints; ++k)
+        row.values.push_back(metricCell(sim::jointMetricValue(m->joints[k], e.key)));
+      v.per_joint.push_back(std::move(row));
+    } else {
+      const std::optional<double> value = m ? sim::runMetricValue(*m, e.key) : std::nullopt;
+      v.per_run.push_back({e.name, e.definition, pageUnit(e.unit), metricCell(value)});
+    }
+  }
+  // Shown under its own name, as metrics.json's one key the catalogue does not know.
+  if (!run.result.ok) v.per_run.push_back({"failure", "", "", run.result.failure});
+  return v;
+}
+
+IndexRunView indexRunView(const scenario::ControllerRun& run, std::size_t joints) {
+  IndexRunView v;
+  v.controller = control::nameOf(run.controller);
+  v.ok = run.result.ok;
+  for (std::size_t k = 0; k < joints; ++k) {
+    v.iae.push_back(fixed(jointValue(run.metrics, k, "iae"), 4));
+    v.overshoot.push_back(fixed(jointValue(run.metrics, k, "overshoot_pct"), 1));
+    v.sse.push_back(sci(jointValue(run.metrics, k, "steady_state_error_tail")));
+  }
+  v.peak_torque = fixed(worstJoint(run.metrics, "peak_torque"), 2);
+  return v;
+}
+
+std::vector<std::string> pageNotes(const ReportParts& parts) {
+  std::vector<std::string> notes;
+  if (!parts.figures) notes.push_back(kNoFigures);
+  if (!parts.frames) notes.push_back(kNoFrames);
+  if (parts.frames && !parts.animation) notes.push_back(kNoAnimation);
+  return notes;
+}
+
+nlohmann::json toJson(const MetricTableView& v) {
+  nlohmann::json per_joint = nlohmann::json::array(), per_run = nlohmann::json::array();
+  for (const MetricRowView& r : v.per_joint)
+    per_joint.push_back(
+        {{"name", r.name}, {"definition", r.definition}, {"unit", r.unit}, {"values", r.values}});
+  for (const RunMetricRowView& r : v.per_run)
+    per_run.push_back(
+        {{"name", r.name}, {"definition", r.definition}, {"unit", r.unit}, {"value", r.value}});
+  return {{"joints", v.joints}, {"per_joint", per_joint}, {"per_run", per_run}};
+}
+
+nlohmann::json toJson(const CaseRunView& v) {
+  nlohmann::json j = {{"controller", v.controller},
+                      {"ok", v.ok},
+                      {"failure", v.failure ? nlohmann::json(*v.failure) : nlohmann::json()},
+                      {"trace_csv", v.trace_csv},
+                      {"metrics_json", v.metrics_json},
+                      {"figures", nlohmann::json(v.figures)},
+                      {"metrics", toJson(v.metrics)}};
+  if (!v.figure_notes.empty()) j["figure_notes"] = v.figure_notes;
+  if (v.metrics_note) j["metrics_note"] = *v.metrics_note;
+  return j;
+}
+
+nlohmann::json toJson(const CasePageView& v) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (const CaseRunView& r : v.runs) runs.push_back(toJson(r));
+  nlohmann::json j = {
+      {"title", v.title},
+      {"index_page", v.index_page},
+      {"case", {{"name", v.case_name}, {"description", v.description}, {"source", v.source}}},
+      {"scenario", v.scenario},
+      {"comparison_figures", nlohmann::json(v.comparison_figures)},
+      {"runs", runs}};
+  if (v.comparison_note) j["comparison_note"] = *v.comparison_note;
+  if (!v.page_notes.empty()) j["page_notes"] = v.page_notes;
+  if (!v.frames.is_null()) j["frames"] = v.frames;
+  return j;
+}
+
+nlohmann::json toJson(const IndexRunView& v) {
+  return {{"controller", v.controller}, {"ok", v.ok},   {"iae", v.iae},
+          {"overshoot", v.overshoot},   {"sse", v.sse}, {"peak_torque", v.peak_torque}};
+}
+
+nlohmann::json toJson(const IndexCaseView& v) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (const IndexRunView& r : v.runs) runs.push_back(toJson(r));
+  return {{"name", v.name}, {"description", v.description}, {"page", v.page},
+          {"ok", v.ok},     {"joints", v.joints},           {"runs", runs}};
+}
+
+nlohmann::json toJson(const ComparisonView& v) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& cells : v.rows) rows.push_back({{"cells", cells}});
+  nlohmann::json j = {
+      {"headers", v.headers}, {"rows", rows}, {"figures", nlohmann::json(v.figures)}};
+  if (v.note) j["note"] = *v.note;
+  return j;
+}
+
+nlohmann::json toJson(const IndexView& v) {
+  nlohmann::json cases = nlohmann::json::array();
+  for (const IndexCaseView& c : v.cases) cases.push_back(toJson(c));
+  nlohmann::json j = {{"title", v.title},       {"subtitle", v.subtitle},
+                      {"claims", v.claims},     {"fuzzy", v.fuzzy},
+                      {"cases", cases},         {"comparison", toJson(v.comparison)},
+                      {"readings", v.readings}, {"provenance", v.provenance}};
+  if (v.model) j["model"] = *v.model;
+  if (v.model_note) j["model_note"] = *v.model_note;
+  if (!v.beyond.empty()) j["beyond"] = {{"systems", v.beyond}};
+  if (v.robustness) j["robustness"] = *v.robustness;
+  if (!v.page_notes.empty()) j["page_notes"] = v.page_notes;
+  return j;
+}
+
+}  // namespace spacearm::report

@@ -1,0 +1,145 @@
+// The page views: their numbers against values made independently of them, and their JSON
+// against the pages' contract (Pages renders it).
+#include "report/pages/PageViews.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "control/ControllerKind.h"
+#include "report/pages/Pages.h"
+#include "report/sections/ComparisonSection.h"
+#include "report/sections/SectionParts.h"
+#include "scenario/ScenarioLoader.h"
+#include "scenario/ScenarioRun.h"
+
+namespace spacearm::report {
+namespace {
+
+using control::ControllerKind;
+
+scenario::ControllerRun runWith(ControllerKind kind, std::vector<double> peaks) {
+  scenario::ControllerRun run;
+  run.controller = kind;
+  run.result.ok = true;
+  sim::RunMetrics m;
+  for (double p : peaks) {
+    sim::JointMetrics j;
+    j.peak_torque = p;
+    j.iae = 0.1 * p;
+    m.joints.push_back(j);
+  }
+  m.effort = 12.345;
+  run.metrics = m;
+  return run;
+}
+
+TEST(PageViews, WorstJointPeakTorqueIsTheLargestTorqueOfTheRunsTrace) {
+  const scenario::Scenario sc = scenario::parseScenario(R"(
+name = "views"
+duration = 0.4
+output_interval = 0.02
+controllers = ["pid"]
+[[reference]]
+joint = 2
+kind = "step"
+value = 0.3
+)",
+                                                        "views.toml");
+  const scenario::ControllerRun run = scenario::runController(sc, ControllerKind::Pid);
+  ASSERT_TRUE(run.result.ok) << run.result.failure;
+  ASSERT_TRUE(run.metrics);
+  // The controller's torque columns of the record the metrics are made from.
+  const sim::Trace& record =
+      run.result.full_rate.rowCount() > 1 ? run.result.full_rate : run.result.trace;
+  double peak = 0;
+  for (std::size_t k = 0; k < run.metrics->joints.size(); ++k)
+    for (double u : record.column("u" + jointKeys(run.metrics->joints.size())[k]))
+      peak = std::max(peak, std::abs(u));
+  ASSERT_GT(peak, 0);
+  EXPECT_DOUBLE_EQ(worstJoint(run.metrics, "peak_torque"), peak);
+  const IndexRunView row = indexRunView(run, run.metrics->joints.size());
+  EXPECT_EQ(row.peak_torque, fixed(peak, 2));
+  EXPECT_EQ(row.controller, "pid");
+  EXPECT_EQ(row.iae.size(), run.metrics->joints.size());
+}
+
+TEST(PageViews, AJointTheRunHasNotIsADash) {
+  const scenario::ControllerRun run = runWith(ControllerKind::Pid, {1.0, 4.5});
+  EXPECT_TRUE(std::isnan(jointValue(run.metrics, 2, "iae")));
+  const IndexRunView row = indexRunView(run, 3);
+  EXPECT_EQ(row.iae, (std::vector<std::string>{"0.1000", "0.4500", "—"}));
+  EXPECT_EQ(row.peak_torque, "4.50");
+  EXPECT_EQ(row.overshoot, (std::vector<std::string>{"—", "—", "—"}));
+}
+
+TEST(PageViews, MetricTableHasEveryCatalogueEntryAndAFailedRunsFailure) {
+  scenario::ControllerRun failed;
+  failed.controller = ControllerKind::Smpid;
+  failed.result.ok = false;
+  failed.result.failure = "integrator stalled";
+  const MetricTableView v = metricTableView(failed);
+  EXPECT_TRUE(v.joints.empty());
+  ASSERT_FALSE(v.per_run.empty());
+  EXPECT_EQ(v.per_run.back().name, "failure");
+  EXPECT_EQ(v.per_run.back().value, "integrator stalled");
+  for (const MetricRowView& r : v.per_joint) EXPECT_TRUE(r.values.empty());
+
+  const MetricTableView ok = metricTableView(runWith(ControllerKind::Fsmpid, {2.0, 3.0}));
+  EXPECT_EQ(ok.joints, (std::vector<std::string>{"joint 2", "joint 3"}));
+  const auto effort =
+      std::find_if(ok.per_run.begin(), ok.per_run.end(),
+                   [](const RunMetricRowView& r) { return r.name == "control effort"; });
+  ASSERT_NE(effort, ok.per_run.end());
+  EXPECT_EQ(effort->value, shortNumber(12.345));
+  EXPECT_EQ(effort->unit, "N\u00b2 m\u00b2 s");
+}
+
+TEST(PageViews, ComparisonLeavesOutOpenLoopRunsAndFillsEveryColumn) {
+  std::vector<ReportCase> cases(2);
+  cases[0].scenario.name = "two-joints";
+  cases[0].runs = {runWith(ControllerKind::OpenLoop, {}), runWith(ControllerKind::Pid, {1, 2})};
+  cases[1].scenario.name = "three-joints";
+  cases[1].runs = {runWith(ControllerKind::Fsmpid, {1, 2, 7}),
+                   runWith(ControllerKind::Pid, {3, 1, 1})};
+  const graphics::plot::Fonts fonts;
+  const ComparisonView v = comparisonSection(cases, fonts, "unused", false);
+  EXPECT_EQ(v.headers.size(), 2u + 2 * 3 + 6);
+  ASSERT_EQ(v.rows.size(), 3u);
+  for (const auto& cells : v.rows) EXPECT_EQ(cells.size(), v.headers.size());
+  EXPECT_EQ(v.rows[0][0], "two-joints");
+  EXPECT_EQ(v.rows[0][1], "pid");
+  EXPECT_EQ(v.rows[0][4], "—");  // the case has no joint 4
+  // Controllers in the order they first come (pid, in the first case), in every case.
+  EXPECT_EQ(v.rows[1][1], "pid");
+  EXPECT_EQ(v.rows[1][9], "3.00");  // the worst joint's peak torque
+  EXPECT_EQ(v.rows[2][1], "fsmpid");
+  EXPECT_EQ(v.rows[2][9], "7.00");
+  EXPECT_TRUE(v.figures.empty());
+  EXPECT_EQ(v.note, std::optional<std::string>(kNoFiguresHere));
+}
+
+TEST(PageViews, CasePageJsonKeepsThePagesContract) {
+  CasePageView page;
+  page.title = "t";
+  page.index_page = "../index.html";
+  page.case_name = "c";
+  CaseRunView run;
+  run.controller = "pid";
+  run.trace_csv = "pid/trace.csv";
+  run.metrics_json = "pid/metrics.json";
+  run.metrics = metricTableView(runWith(ControllerKind::Pid, {1.5}));
+  page.runs.push_back(run);
+  page.comparison_note = "One run: there is nothing to compare it with.";
+  const nlohmann::json j = toJson(page);
+  EXPECT_FALSE(j.contains("frames"));
+  EXPECT_FALSE(j.contains("page_notes"));
+  EXPECT_TRUE(j["runs"][0]["failure"].is_null());
+  const std::string html = Pages().renderCase(j);
+  EXPECT_NE(html.find("One run: there is nothing to compare it with."), std::string::npos);
+  EXPECT_NE(html.find("joint 2"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace spacearm::report
