@@ -93,12 +93,164 @@ std::vector<Id> addRobustnessJobs(const study::RobustnessSettings& settings,
   return ids;
 }
 
+// The pool of jobs: every simulation and every part of the report; results land in fixed slots,
+// so the order of completion does not change the report.
+struct Jobs {
+  Jobs(const Progress& p, const std::function<void(ReportStage)>& e) : progress(p), enter(e) {}
+  Graph graph;
+  std::atomic<int> finished{0};
+  int total = 0;  // the simulations, counted once they are all made (the progress lines read it)
+  const Progress& progress;
+  const std::function<void(ReportStage)>& enter;
+
+  Id simulation(int rank, std::function<void()> run, const std::vector<Id>& after) {
+    ++total;
+    return graph.add(
+        rank,
+        [this, run = std::move(run)](auto&) {
+          enter(ReportStage::Simulate);
+          run();
+          progress("simulate", std::to_string(++finished) + "/" + std::to_string(total));
+        },
+        after);
+  }
+  AddSimulation adder() {
+    return [this](int rank, std::function<void()> run, const std::vector<Id>& after) {
+      return simulation(rank, std::move(run), after);
+    };
+  }
+};
+
+// The verification runs of one system, and the evidence they fill.
+struct Verification {
+  ModelEvidence* evidence;
+  scenario::VerificationCases cases;
+};
+
+// Those of the paper's system and of every other one (named, but none run, without the model
+// section).
+std::vector<Verification> verificationChecks(ReportInput& input) {
+  std::vector<Verification> checks;
+  // The paper's system's embedded cases are named open-loop-sinusoid-* (a case name's prefix).
+  checks.push_back({&input.model, scenario::verificationCases(model::table4(), "open-loop")});
+  for (SystemEvidence& s : input.systems)
+    checks.push_back({&s.evidence, scenario::verificationCases(s.system, s.cases.front())});
+  for (Verification& v : checks) {
+    v.evidence->equivalence_case = v.cases.equivalence_name;
+    v.evidence->conservation_case = v.cases.conservation_name;
+  }
+  if (!input.parts.model_section) checks.clear();
+  return checks;
+}
+
+// The verification runs, each system's section after its three.
+void addVerificationJobs(std::vector<Verification>& checks, ReportWriter& writer, Jobs& jobs) {
+  for (std::size_t k = 0; k < checks.size(); ++k) {
+    ModelEvidence& e = *checks[k].evidence;
+    const scenario::VerificationCases& c = checks[k].cases;
+    const std::vector<Id> runs = {
+        jobs.simulation(
+            kSimulate, [&e, &c] { e.free_floating = scenario::runScenario(c.free_floating).trace; },
+            {}),
+        jobs.simulation(kSimulate, [&e, &c] { e.dem = scenario::runScenario(c.dem).trace; }, {}),
+        jobs.simulation(kSimulate, [&e, &c] { e.coast = scenario::runScenario(c.coast).trace; },
+                        {})};
+    if (k == 0)
+      jobs.graph.add(
+          kWrite, [&](Thread& thread) { writer.writeModelSection(thread); }, runs);
+    else
+      jobs.graph.add(
+          kWrite, [&, k](Thread& thread) { writer.writeSystemSection(k - 1, thread); }, runs);
+  }
+}
+
+// The run of the case's i-th controller.
+Id addControllerRun(ReportCase& c, std::size_t i, Jobs& jobs) {
+  return jobs.simulation(
+      kSimulate,
+      [&c, &jobs, i] {
+        scenario::Scenario sc = c.scenario;
+        const std::string label = sc.name + " / " + control::nameOf(sc.controllers[i]);
+        // Inside a long run too: where it is.
+        sc.run.progress = [&jobs, label, T = sc.run.duration](double t) {
+          jobs.progress(
+              "simulate " + std::to_string(jobs.finished.load()) + "/" + std::to_string(jobs.total),
+              label + ", t = " + sim::formatNumber(std::round(t * 10) / 10) + " of " +
+                  sim::formatNumber(T) + " s");
+        };
+        c.runs[i] = scenario::runController(sc, sc.controllers[i]);
+        // The metrics are made from the full-rate record; the figures draw from it only when
+        // fullRateDrawingReason says so.
+        if (!fullRateDrawingReason(sc)) c.runs[i].result.full_rate = sim::Trace();
+      },
+      {});
+}
+
+// The cases' runs, and which of them the study waits for.
+struct CaseRunIds {
+  std::vector<Id> all;
+  std::vector<std::optional<Id>> fsmpid;  // per case: its fsmpid run's
+};
+
+// Every case's runs, then its data and its frames (on another thread when one is free), then
+// its page.
+CaseRunIds addCaseJobs(ReportInput& input, ReportWriter& writer, Jobs& jobs) {
+  CaseRunIds ids;
+  ids.fsmpid.resize(input.cases.size());
+  for (std::size_t ci = 0; ci < input.cases.size(); ++ci) {
+    ReportCase& c = input.cases[ci];
+    c.runs.assign(c.scenario.controllers.size(), {});
+    std::vector<Id> runs;
+    for (std::size_t i = 0; i < c.runs.size(); ++i) {
+      runs.push_back(addControllerRun(c, i, jobs));
+      if (c.scenario.controllers[i] == control::ControllerKind::Fsmpid)
+        ids.fsmpid[ci] = runs.back();
+    }
+    ids.all.insert(ids.all.end(), runs.begin(), runs.end());
+    const Id data = jobs.graph.add(
+        kWrite, [&, ci](Thread& thread) { writer.writeCaseData(ci, thread); }, runs);
+    const Id frames = jobs.graph.add(
+        kWrite, [&, ci](Thread& thread) { writer.writeCaseFrames(ci, thread); }, runs);
+    jobs.graph.add(kWrite, [&, ci](Thread&) { writer.writeCasePage(ci); }, {data, frames});
+  }
+  return ids;
+}
+
+// Runs the pool on `threads` threads; a thread out of work stops its clock when its resources go.
+void runPool(Graph& graph, int threads, const Progress& progress,
+             const std::function<void(ReportStage)>& enter) {
+  struct Resources : ReportWriter::ThreadResources {
+    std::function<void()> idle;
+    ~Resources() { idle(); }
+  };
+  graph.run(threads, [&] {
+    auto r = std::make_unique<Resources>();
+    r->idle = [&] {
+      enter(ReportStage::Idle);
+      progress("", stageName(ReportStage::Idle));
+    };
+    return r;
+  });
+}
+
+ReportRunOutcome outcomeOf(const std::vector<ReportCase>& cases) {
+  ReportRunOutcome outcome;
+  for (const auto& c : cases)
+    for (const auto& r : c.runs) {
+      ++outcome.runs;
+      if (!r.result.ok)
+        outcome.failures.push_back(c.scenario.name + " / " + control::nameOf(r.controller) + ": " +
+                                   r.result.failure);
+    }
+  return outcome;
+}
+
 }  // namespace
 
 ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem::path& dir,
                            const ReportRunSettings& settings) {
   const Progress progress = settings.progress ? settings.progress : [](auto&, auto&) {};
-  auto enter = [&](ReportStage stage) {
+  const std::function<void(ReportStage)> enter = [&](ReportStage stage) {
     if (settings.clock) settings.clock->enter(stage);
   };
   ReportInput input;
@@ -109,131 +261,28 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
     enter(stage);
     progress(what, stageName(stage));
   });
+  std::vector<Verification> checks = verificationChecks(input);
 
-  // The verification runs of the paper's system and of every other one.
-  struct Verification {
-    ModelEvidence* evidence;
-    scenario::VerificationCases cases;
-  };
-  std::vector<Verification> checks;
-  checks.push_back({&input.model, scenario::verificationCases(model::table4(), "open-loop")});
-  for (SystemEvidence& s : input.systems)
-    checks.push_back({&s.evidence, scenario::verificationCases(s.system, s.cases.front())});
-  for (Verification& v : checks) {
-    v.evidence->equivalence_case = v.cases.equivalence_name;
-    v.evidence->conservation_case = v.cases.conservation_name;
-  }
-  if (!settings.parts.model_section) checks.clear();
-
-  // Every simulation and every part of the report is a job of one pool; results land in fixed
-  // slots, so the order of completion does not change the report.
-  Graph graph;
-  std::atomic<int> finished{0};
-  int total = 0;  // the simulations, counted once they are all made (the progress lines read it)
-  const std::function<void()> simulated = [&] {
-    progress("simulate", std::to_string(++finished) + "/" + std::to_string(total));
-  };
-  const AddSimulation simulation = [&](int rank, std::function<void()> run,
-                                       const std::vector<Id>& after) {
-    ++total;
-    return graph.add(
-        rank,
-        [&enter, &simulated, run = std::move(run)](auto&) {
-          enter(ReportStage::Simulate);
-          run();
-          simulated();
-        },
-        after);
-  };
-
-  graph.add(kWrite, [&](Thread& thread) { writer.writeFuzzySection(thread); });
+  Jobs jobs(progress, enter);
+  jobs.graph.add(kWrite, [&](Thread& thread) { writer.writeFuzzySection(thread); });
   // The verification runs first: they are the longest (accuracy 1e-12 or 1e-11).
-  for (std::size_t k = 0; k < checks.size(); ++k) {
-    ModelEvidence& e = *checks[k].evidence;
-    const scenario::VerificationCases& c = checks[k].cases;
-    const std::vector<Id> runs = {
-        simulation(kSimulate,
-                   [&e, &c] { e.free_floating = scenario::runScenario(c.free_floating).trace; },
-                   {}),
-        simulation(kSimulate, [&e, &c] { e.dem = scenario::runScenario(c.dem).trace; }, {}),
-        simulation(kSimulate, [&e, &c] { e.coast = scenario::runScenario(c.coast).trace; }, {})};
-    if (k == 0)
-      graph.add(
-          kWrite, [&](Thread& thread) { writer.writeModelSection(thread); }, runs);
-    else
-      graph.add(
-          kWrite, [&, k](Thread& thread) { writer.writeSystemSection(k - 1, thread); }, runs);
-  }
-  std::vector<Id> all_case_runs;
-  std::vector<std::optional<Id>> fsmpid_run(input.cases.size());
-  for (std::size_t ci = 0; ci < input.cases.size(); ++ci) {
-    ReportCase& c = input.cases[ci];
-    c.runs.assign(c.scenario.controllers.size(), {});
-    std::vector<Id> runs;
-    for (std::size_t i = 0; i < c.runs.size(); ++i) {
-      runs.push_back(simulation(
-          kSimulate,
-          [&, &c = c, i] {
-            scenario::Scenario sc = c.scenario;
-            const std::string label = sc.name + " / " + control::nameOf(sc.controllers[i]);
-            // Inside a long run too: where it is.
-            sc.run.progress = [&, label, T = sc.run.duration](double t) {
-              progress("simulate " + std::to_string(finished.load()) + "/" + std::to_string(total),
-                       label + ", t = " + sim::formatNumber(std::round(t * 10) / 10) + " of " +
-                           sim::formatNumber(T) + " s");
-            };
-            c.runs[i] = scenario::runController(sc, sc.controllers[i]);
-            // The metrics are made from the full-rate record; the figures draw from it only when
-            // fullRateDrawingReason says so.
-            if (!fullRateDrawingReason(sc)) c.runs[i].result.full_rate = sim::Trace();
-          },
-          {}));
-      if (c.scenario.controllers[i] == control::ControllerKind::Fsmpid)
-        fsmpid_run[ci] = runs.back();
-    }
-    all_case_runs.insert(all_case_runs.end(), runs.begin(), runs.end());
-    // Its frames beside its figures, on another thread when one is free; then its page.
-    const Id data = graph.add(
-        kWrite, [&, ci](Thread& thread) { writer.writeCaseData(ci, thread); }, runs);
-    const Id frames = graph.add(
-        kWrite, [&, ci](Thread& thread) { writer.writeCaseFrames(ci, thread); }, runs);
-    graph.add(kWrite, [&, ci](Thread&) { writer.writeCasePage(ci); }, {data, frames});
-  }
+  addVerificationJobs(checks, writer, jobs);
+  const CaseRunIds case_runs = addCaseJobs(input, writer, jobs);
   // The comparison's bars read only the metrics: drawn once every case's runs are done, beside
   // the last cases' pages rather than after them.
-  graph.add(
-      kWrite, [&](Thread& thread) { writer.writeComparison(thread); }, all_case_runs);
+  jobs.graph.add(
+      kWrite, [&](Thread& thread) { writer.writeComparison(thread); }, case_runs.all);
   if (settings.robustness) {
-    std::vector<Id> study = addRobustnessJobs(*settings.robustness, input.cases, fsmpid_run,
-                                              input.robustness.emplace(), simulation);
+    std::vector<Id> study = addRobustnessJobs(*settings.robustness, input.cases, case_runs.fsmpid,
+                                              input.robustness.emplace(), jobs.adder());
     // The section compares with the cases' own runs (their metrics).
-    study.insert(study.end(), all_case_runs.begin(), all_case_runs.end());
-    graph.add(
+    study.insert(study.end(), case_runs.all.begin(), case_runs.all.end());
+    jobs.graph.add(
         kWrite, [&](Thread& thread) { writer.writeRobustnessSection(thread); }, study);
   }
-  // A thread out of work stops its clock when its resources go.
-  struct Resources : ReportWriter::ThreadResources {
-    std::function<void()> idle;
-    ~Resources() { idle(); }
-  };
-  graph.run(settings.jobs, [&] {
-    auto r = std::make_unique<Resources>();
-    r->idle = [&] {
-      enter(ReportStage::Idle);
-      progress("", stageName(ReportStage::Idle));
-    };
-    return r;
-  });
+  runPool(jobs.graph, settings.jobs, progress, enter);
   if (settings.clock) settings.clock->stop();
-
-  ReportRunOutcome outcome;
-  for (const auto& c : input.cases)
-    for (const auto& r : c.runs) {
-      ++outcome.runs;
-      if (!r.result.ok)
-        outcome.failures.push_back(c.scenario.name + " / " + control::nameOf(r.controller) + ": " +
-                                   r.result.failure);
-    }
+  ReportRunOutcome outcome = outcomeOf(input.cases);
   writer.finish();
   return outcome;
 }
