@@ -2,7 +2,15 @@
 # frames (frames/), sections (sections/) and pages (pages/); audit/ turns the runs into the
 # claims audit's input and holds the readings of the paper; here the order of the work.
 add_library(spacearm_report
-  figures/RunFigures.cpp
+  figures/RunFigureTable.cpp
+  figures/RunFigureColumns.cpp
+  figures/RunFigureCaptions.cpp
+  figures/FigureParts.cpp
+  figures/JointFigures.cpp
+  figures/ScalarFigures.cpp
+  figures/PathFigures.cpp
+  figures/ComparisonFigures.cpp
+  figures/FigureFiles.cpp
   figures/RunFigureChoice.cpp
   figures/RunFigureRegistry.cpp
   figures/Attitude.cpp

@@ -1,7 +1,9 @@
 // The per-run figures each law has a meaning for.
 #include "report/figures/RunFigureChoice.h"
 
+#include "base/JoinedText.h"
 #include "control/ControllerKind.h"
+#include "report/figures/RunFigureTable.h"
 
 namespace spacearm::report {
 
@@ -14,33 +16,12 @@ const control::ControllerTraits* traitsNamed(const std::string& controller) {
   return kind ? &control::traitsOf(*kind) : nullptr;
 }
 
-// The figure's name in a sentence.
-const char* label(RunFigure which) {
-  switch (which) {
-    case RunFigure::Gains:
-      return "Fig. 8 (gains)";
-    case RunFigure::Trajectory:
-      return "Fig. 9 (trajectory)";
-    case RunFigure::Error:
-      return "Fig. 10 (error)";
-    case RunFigure::Torque:
-      return "Fig. 11 (torque)";
-    case RunFigure::SlidingSurface:
-      return "Fig. 12 (sliding surface)";
-    case RunFigure::Lyapunov:
-      return "Fig. 13 (V and V_M)";
-    case RunFigure::LyapunovRate:
-      return "Fig. 14 (dV/dt and dV_M/dt)";
-    case RunFigure::Disturbance:
-      return "Fig. 15 (disturbance)";
-    case RunFigure::BaseAttitude:
-      return "the base attitude figure";
-    case RunFigure::EndEffectorPath:
-      return "the end-effector path";
-    case RunFigure::PhasePortrait:
-      return "the phase portrait";
-  }
-  return "";
+// "Fig. 12 (sliding surface), Fig. 13 (V and V_M) or Fig. 14 (dV/dt and dV_M/dt)".
+std::string listed(const std::vector<RunFigure>& figures) {
+  const auto label = [](RunFigure which) { return runFigureRow(which).label; };
+  const std::vector<RunFigure> before_last(figures.begin(), figures.end() - 1);
+  return base::joined(before_last, ", ", label) + (before_last.empty() ? "" : " or ") +
+         label(figures.back());
 }
 
 }  // namespace
@@ -48,29 +29,22 @@ const char* label(RunFigure which) {
 std::optional<std::string> figureLeftOutBecause(RunFigure which, const std::string& controller) {
   const control::ControllerTraits* traits = traitsNamed(controller);
   const bool open_loop = traits && traits->open_loop;
-  switch (which) {
-    case RunFigure::Gains:
+  switch (runFigureRow(which).law) {
+    case LawNeed::GainSchedule:
       if (open_loop) return "an open-loop run has no controller";
       if (!traits || !traits->fuzzy_scheduled)
         return controller + " keeps its gains constant: there is no schedule to show";
       return std::nullopt;
-    case RunFigure::SlidingSurface:
-    case RunFigure::Lyapunov:
-    case RunFigure::LyapunovRate:
+    case LawNeed::SlidingSurface:
       if (open_loop) return "an open-loop run has no controller";
       if (!traits || !traits->sliding_surface)
         return controller +
                " is not a sliding-mode law: its S, V and V_M are not quantities it acts on";
       return std::nullopt;
-    case RunFigure::Trajectory:
-    case RunFigure::Error:
-    case RunFigure::Disturbance:
-    case RunFigure::PhasePortrait:
+    case LawNeed::Reference:
       if (open_loop) return "an open-loop run has no reference, so no error";
       return std::nullopt;
-    case RunFigure::Torque:
-    case RunFigure::BaseAttitude:
-    case RunFigure::EndEffectorPath:
+    case LawNeed::Any:
       return std::nullopt;
   }
   return std::nullopt;
@@ -100,13 +74,7 @@ std::vector<std::string> leftOutNotes(const std::string& controller) {
   }
   std::vector<std::string> notes;
   for (const auto& [why, figures] : groups) {
-    std::string names;
-    for (std::size_t i = 0; i < figures.size(); ++i)
-      names += std::string(i == 0                    ? ""
-                           : i + 1 == figures.size() ? " or "
-                                                     : ", ") +
-               label(figures[i]);
-    notes.push_back("No " + names + " for " + controller + ": " + why + ".");
+    notes.push_back("No " + listed(figures) + " for " + controller + ": " + why + ".");
   }
   return notes;
 }

@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "base/JoinedText.h"
 #include "control/ControllerKind.h"
 #include "report/figures/ModelFigures.h"
 #include "report/figures/RunFigureChoice.h"
+#include "report/figures/RunFigureTable.h"
 #include "scenario/ScenarioRun.h"
 
 namespace spacearm::report {
@@ -46,9 +48,8 @@ std::string momentumCaption(bool torque_free) {
 }
 
 std::string validNames() {
-  std::string names;
-  for (const auto& f : runFigureRegistry()) names += (names.empty() ? "" : ", ") + f.name;
-  return names;
+  return base::joined(runFigureRegistry(), ", ",
+                      [](const RegisteredFigure& f) -> const std::string& { return f.name; });
 }
 
 const RegisteredFigure& registered(const std::string& name) {
@@ -59,8 +60,8 @@ const RegisteredFigure& registered(const std::string& name) {
 }
 
 std::optional<RunFigure> closedLoopFigure(const std::string& name) {
-  for (RunFigure which : allRunFigures())
-    if (figureStem(which) == name) return which;
+  for (const RunFigureRow& row : runFigureTable())
+    if (row.stem == name) return row.which;
   return std::nullopt;
 }
 
@@ -93,8 +94,8 @@ std::optional<RunFigure> checkedFigure(const std::string& name, const scenario::
 const std::vector<RegisteredFigure>& runFigureRegistry() {
   static const std::vector<RegisteredFigure> registry = [] {
     std::vector<RegisteredFigure> r;
-    for (RunFigure which : allRunFigures())
-      r.push_back({figureStem(which), figureCaption(which, RunInfo{}), false});
+    for (const RunFigureRow& row : runFigureTable())
+      r.push_back({row.stem, row.caption(RunInfo{}), false});
     for (const OpenLoopEntry& e : kOpenLoopFigures) {
       const std::string description =
           e.name == std::string("momentum")

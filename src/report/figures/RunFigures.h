@@ -46,6 +46,8 @@ enum class RunFigure {
   EndEffectorPath,  // beyond the paper: in the x-y plane, equal aspect
   PhasePortrait,    // beyond the paper: e_k against de_k over the fuzzy rule grid
 };
+// In report order: the rows of runFigureTable (RunFigureTable.h), which says for each figure its
+// stem, caption, drawing and the columns and laws it needs.
 std::vector<RunFigure> allRunFigures();
 
 // The stable file stem ("fig08-gains", ..., "phase-portrait") and a one-sentence caption.
