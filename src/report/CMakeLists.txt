@@ -17,6 +17,11 @@ add_library(spacearm_report
   figures/ModelFigures.cpp
   figures/FuzzyFigures.cpp
   frames/ArmFrames.cpp
+  frames/ArmScene.cpp
+  frames/ArmFrame.cpp
+  frames/ArmFilmstrip.cpp
+  frames/ArmAnimation.cpp
+  frames/ArmFrameFiles.cpp
   frames/FilmstripInstants.cpp
   frames/FrameView.cpp
   frames/CaseFrames.cpp

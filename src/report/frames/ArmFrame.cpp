@@ -1,0 +1,207 @@
+// One arm frame: the views of a trace row, their titles, the caption band and the legend.
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "base/JoinedText.h"
+#include "graphics/render/Caption.h"
+#include "graphics/render/Compose.h"
+#include "graphics/render/Filmstrip.h"
+#include "model/JointNumbering.h"
+#include "report/frames/ArmFramesImpl.h"
+
+namespace spacearm::report {
+
+using graphics::raster::Image;
+using graphics::raster::Rgba8;
+using graphics::render::Scene;
+
+namespace {
+
+constexpr double kTitleSize = 15;
+constexpr double kLegendSize = 12;
+
+}  // namespace
+
+graphics::render::Renderer& ArmFrames::Impl::frameRenderer() const {
+  return renderers->get(frameWidth(), opt.height, opt.samples, opt.supersample);
+}
+
+std::vector<graphics::render::Viewport> ArmFrames::Impl::frameViewports() const {
+  if (!sideBySide()) return {graphics::render::Viewport{0, 0, opt.width, opt.height}};
+  return {graphics::render::Viewport{0, 0, opt.width, opt.height},
+          graphics::render::Viewport{opt.width + opt.gap_px, 0, opt.width, opt.height}};
+}
+
+std::vector<std::string> ArmFrames::Impl::titles() const {
+  if (sideBySide()) return {"Free-floating system", "DEM (pivot at C₀)"};
+  return {"Free-floating system, DEM as green ghost"};
+}
+
+// The C0 marker, then the desired ghost and the grid step.
+std::vector<std::string> ArmFrames::Impl::legend() const {
+  std::vector<std::string> lines;
+  if (opt.show_com) {
+    lines.push_back(sideBySide() ? "⊕ C₀ (system centre of mass) / DEM pivot" : "⊕ C₀ = DEM pivot");
+  }
+  std::string second = desired() ? "faint: desired pose" : "";
+  if (gridStep > 0) {
+    second += std::string(second.empty() ? "" : "    ") + "grid " +
+              graphics::render::formatFixed(gridStep, gridStep < 0.1 ? 2 : 1) + " m";
+  }
+  if (!second.empty()) lines.push_back(second);
+  return lines;
+}
+
+double ArmFrames::Impl::captionWidth(const std::vector<std::string>& lines) const {
+  const graphics::render::CaptionStyle cs;
+  return cs.paddingX + graphics::render::captionTextWidth(lines, *font, cs);
+}
+
+int ArmFrames::Impl::captionJointsPerLine() const {
+  graphics::render::FrameStatus widest;
+  widest.torqueSymbol = torqueSymbol;
+  widest.time = -std::max(std::abs(t.front()), std::abs(t.back()));
+  for (int k = 0; k < n; ++k) {
+    widest.jointLabels.push_back(model::jointLabel(k));
+    double qMax = 0, tauMax = 0;
+    for (std::size_t r = 0; r < t.size(); ++r) {
+      qMax = std::max(qMax, std::abs(q[r](k)));
+      if (!tau.empty() && std::isfinite(tau[r](k))) tauMax = std::max(tauMax, std::abs(tau[r](k)));
+    }
+    widest.jointAngles.push_back(-qMax);
+    if (!tau.empty()) widest.torques.push_back(-tauMax);
+  }
+  return graphics::render::statusJointsPerLine(widest, *font, frameWidth());
+}
+
+Image ArmFrames::Impl::drawViews(std::size_t row,
+                                 const std::vector<graphics::render::Viewport>& vps) const {
+  const std::vector<Scene> sc = scenes(row, true, &camera);
+  std::vector<graphics::render::View> views;
+  for (std::size_t i = 0; i < sc.size(); ++i)
+    views.push_back(graphics::render::View{&sc[i], camera, vps[i]});
+  Image img = frameRenderer().render(views);
+  if (sideBySide())
+    graphics::raster::fillRect(img, opt.width, 0, opt.gap_px, opt.height, kFrameGap);
+  if (opt.titles) {
+    // The title of each view in its top-left corner (as drawViewTitles places them).
+    const graphics::render::TextMetrics tm = graphics::render::measureText(*font, "Hg", kTitleSize);
+    std::vector<graphics::render::TextItem> items;
+    const auto names = titles();
+    for (std::size_t i = 0; i < vps.size(); ++i) {
+      graphics::render::TextItem it;
+      it.text = names[i];
+      it.style.sizePx = kTitleSize;
+      it.style.color = kFrameTitle;
+      it.x = vps[i].x + std::round(0.7 * kTitleSize);
+      it.baselineY = vps[i].y + std::round(0.5 * kTitleSize + tm.ascent);
+      items.push_back(it);
+    }
+    drawInBand(img, items, tm);
+  }
+  return img;
+}
+
+Image ArmFrames::Impl::withCaption(const Image& img, std::size_t row,
+                                   std::vector<std::string>& lg) const {
+  graphics::render::FrameStatus st;
+  st.time = t[row];
+  for (int k = 0; k < n; ++k) st.jointLabels.push_back(model::jointLabel(k));
+  st.jointAngles.assign(q[row].data(), q[row].data() + n);
+  if (!tau.empty()) st.torques.assign(tau[row].data(), tau[row].data() + n);
+  st.torqueSymbol = torqueSymbol;
+  const std::vector<std::string> lines = graphics::render::statusLines(st, jointsPerLine);
+  // addCaption's band, drawn under a one-row stand-in so that Cairo converts only the band
+  // (drawing on the whole frame costs ~4 ms); the same pixels as addCaption(img, ...).
+  const Image band =
+      graphics::render::addCaption(Image(img.width(), 1, Rgba8{255, 255, 255, 255}), lines, *font);
+  Image out(img.width(), img.height() + band.height() - 1);
+  graphics::raster::blit(out, img, 0, 0);
+  graphics::raster::blit(out, graphics::raster::crop(band, 0, 1, band.width(), band.height() - 1),
+                         0, img.height());
+  // The legend right-aligned in the band, on the caption's baselines, when it fits there.
+  if (lines.size() < lg.size()) lg = {base::joined(lg, "    ")};
+  double legendWidth = 0;
+  for (const auto& l : lg)
+    legendWidth = std::max(legendWidth, graphics::render::measureText(*font, l, kLegendSize).width);
+  const graphics::render::CaptionStyle cs;
+  if (lg.empty() ||
+      captionWidth(lines) + 2 * cs.columnGapPx + legendWidth + cs.paddingX > out.width())
+    return out;
+  const graphics::render::TextMetrics cm =
+      graphics::render::measureText(*font, "Hg", cs.fontSizePx);
+  const double top = img.height() + 1 + cs.paddingY;
+  std::vector<graphics::render::TextItem> items;
+  for (std::size_t r = 0; r < lg.size(); ++r) {
+    graphics::render::TextItem it;
+    it.text = lg[r];
+    it.style.sizePx = kLegendSize;
+    it.style.color = kFrameLegend;
+    it.style.align = graphics::render::Align::Right;
+    it.x = out.width() - cs.paddingX;
+    it.baselineY = std::round(top + cm.ascent + r * cs.fontSizePx * cs.lineSpacing);
+    items.push_back(it);
+  }
+  drawInBand(out, items, graphics::render::measureText(*font, "Hg", kLegendSize));
+  lg.clear();
+  return out;
+}
+
+Image ArmFrames::Impl::render(std::size_t row) const {
+  if (row >= t.size()) {
+    throw std::out_of_range("ArmFrames: row " + std::to_string(row) + " of a trace of " +
+                            std::to_string(t.size()) + " rows");
+  }
+  const auto vps = frameViewports();
+  const Image img = drawViews(row, vps);
+  std::vector<std::string> lg = opt.titles ? legend() : std::vector<std::string>{};
+  Image out = opt.caption ? withCaption(img, row, lg) : img;
+  if (!lg.empty()) {  // in the first view's bottom-left corner
+    graphics::render::TextItem it;
+    it.text = base::joined(lg, "    ");
+    it.style.sizePx = kLegendSize;
+    it.style.color = kFrameLegend;
+    it.x = vps[0].x + 10;
+    it.baselineY = vps[0].y + vps[0].height - 10;
+    drawInBand(out, {it}, graphics::render::measureText(*font, "Hg", kLegendSize));
+  }
+  return out;
+}
+
+void ArmFrames::Impl::drawInBand(Image& img, std::vector<graphics::render::TextItem> items,
+                                 const graphics::render::TextMetrics& m) const {
+  if (items.empty()) return;
+  double top = items.front().baselineY, bottom = top;
+  for (const auto& it : items) {
+    top = std::min(top, it.baselineY);
+    bottom = std::max(bottom, it.baselineY);
+  }
+  const int y0 = std::max(0, static_cast<int>(std::floor(top - m.ascent)) - 2);
+  const int y1 = std::min(img.height(), static_cast<int>(std::ceil(bottom + m.descent)) + 2);
+  if (y1 <= y0) return;
+  Image band = graphics::raster::crop(img, 0, y0, img.width(), y1 - y0);
+  for (auto& it : items) it.baselineY -= y0;
+  graphics::render::drawText(band, *font, items);
+  graphics::raster::blit(img, band, 0, y0);
+}
+
+graphics::raster::Image ArmFrames::frame(std::size_t row) const {
+  return impl_->render(row);
+}
+
+std::size_t ArmFrames::middleRow() const {
+  const auto& t = impl_->t;
+  return graphics::render::nearestSamples(t, {(t.front() + t.back()) / 2}).front();
+}
+
+Eigen::Vector2d ArmFrames::toFramePixel(const Eigen::Vector3d& world, int view) const {
+  const auto vps = impl_->frameViewports();
+  if (view < 0 || view >= static_cast<int>(vps.size())) {
+    throw std::out_of_range("ArmFrames: the frame has " + std::to_string(vps.size()) + " view(s)");
+  }
+  const graphics::render::Viewport& vp = vps[view];
+  return impl_->camera.toPixel(world, vp.width, vp.height) + Eigen::Vector2d(vp.x, vp.y);
+}
+
+}  // namespace spacearm::report

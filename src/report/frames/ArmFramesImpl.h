@@ -1,0 +1,112 @@
+// What ArmFrames holds: the trace's rows, the two posed plants, the run's one framing and the
+// renderers; its parts are defined by idea in ArmFrames.cpp (reading the trace), ArmScene.cpp,
+// ArmFrame.cpp, ArmFilmstrip.cpp, ArmAnimation.cpp and ArmFrameFiles.cpp.
+#pragma once
+
+#include <Simbody.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "graphics/raster/Image.h"
+#include "graphics/render/Font.h"
+#include "graphics/render/Renderer.h"
+#include "graphics/render/RendererCache.h"
+#include "graphics/render/Text.h"
+#include "graphics/render/Views.h"
+#include "plant/Plant.h"
+#include "report/frames/ArmFrames.h"
+
+namespace spacearm::report {
+
+inline constexpr graphics::raster::Rgba8 kFrameGap{214, 217, 222, 255};  // between the views
+inline constexpr graphics::raster::Rgba8 kFrameTitle{52, 54, 60, 255};
+inline constexpr graphics::raster::Rgba8 kFrameLegend{98, 101, 110, 255};
+
+// The trace's columns ArmFrames reads (indices); tau and qd empty when absent (or not asked).
+struct TraceColumns {
+  int t = -1, qw = -1, qx = -1, qy = -1, qz = -1;
+  std::vector<int> q, tau, qd;
+  std::string torque_symbol;  // of the torque columns read: "u" (the controller's) or "τ"
+};
+
+struct ArmFrames::Impl {
+  ArmFrameOptions opt;
+  int n = 0;  // arm joints
+  std::vector<double> t;
+  std::vector<Eigen::VectorXd> q, qd, tau;
+  std::string torqueSymbol = "τ";
+  std::vector<Eigen::Quaterniond> attitude;
+
+  std::unique_ptr<plant::Plant> ff, dem;
+  mutable SimTK::State ffState, demState;
+  std::unique_ptr<graphics::render::Font> font;
+  // The renderers of the frames and of the filmstrip tiles: the caller's, or our own.
+  std::unique_ptr<graphics::render::RendererCache> ownRenderers;
+  graphics::render::RendererCache* renderers = nullptr;
+
+  graphics::render::Bounds motion;    // every pose of both systems, with the markers
+  bool planar = false;                // planarMotion
+  graphics::render::Framing framing;  // the view's direction, up and projection
+  bool planView = true;               // topView: the lighting of the scenes is left as it is
+  Eigen::Vector3d toLight = Eigen::Vector3d::UnitZ();  // other views: from the camera's side
+  // The grid's and the marker's planes: normal to world axis gridAxis, at these offsets.
+  int gridAxis = 2;
+  double markerOffset = 0, gridOffset = 0, gridStep = 0;
+  graphics::render::Camera camera;      // a view of the frame
+  graphics::render::Camera tileCamera;  // a view of a filmstrip tile
+
+  // Overlay: the DEM ghost's shift towards the camera above the free-floating system.
+  Eigen::Vector3d lift = Eigen::Vector3d::Zero();
+  int jointsPerLine = 0;  // of the caption (captionJointsPerLine)
+
+  // The construction's steps, in this order (ArmFrames.cpp, ArmScene.cpp).
+  TraceColumns findColumns(const sim::Trace& trace) const;
+  void readRows(const sim::Trace& trace, const TraceColumns& columns);
+  void chooseView(const model::ManipulatorParameters& params);
+  void makeSystems(const model::ManipulatorParameters& params);
+  void frameTheRun();
+
+  bool desired() const { return !qd.empty(); }
+  bool sideBySide() const { return opt.side_by_side; }
+  int frameWidth() const { return sideBySide() ? 2 * opt.width + opt.gap_px : opt.width; }
+
+  // The scenes of a pose (ArmScene.cpp). The posed system's decorations, with a ghost of the
+  // desired pose when there is one.
+  graphics::render::Scene systemScene(const plant::Plant& p, SimTK::State& s,
+                                      std::size_t row) const;
+  // What view 0 and (side by side) view 1 show for a row. `view`: the camera the scenes are
+  // drawn with (an overlay's ghost is lifted towards it).
+  std::vector<graphics::render::Scene> scenes(std::size_t row, bool decorated = true,
+                                              const graphics::render::Camera* view = nullptr) const;
+
+  // One frame (ArmFrame.cpp): the views with their titles, then the caption band under them and
+  // the legend in it (or, where it does not fit, in the first view's bottom-left corner).
+  graphics::render::Renderer& frameRenderer() const;
+  std::vector<graphics::render::Viewport> frameViewports() const;
+  std::vector<std::string> titles() const;
+  std::vector<std::string> legend() const;  // what the marks mean
+  // The width addCaption's columns take, from the left edge.
+  double captionWidth(const std::vector<std::string>& lines) const;
+  graphics::raster::Image drawViews(std::size_t row,
+                                    const std::vector<graphics::render::Viewport>& vps) const;
+  // The views with the caption of the row under them; the legend put in its band when it fits
+  // there (then emptied).
+  graphics::raster::Image withCaption(const graphics::raster::Image& views, std::size_t row,
+                                      std::vector<std::string>& legend_lines) const;
+  // The caption's joints per line: chosen once, from the widest value each column shows over
+  // the run, so that every frame has the same lines (and so the same size).
+  int captionJointsPerLine() const;
+  graphics::raster::Image render(std::size_t row) const;
+  // Text on the band of the image its line occupies: Cairo then wraps (and converts) only that
+  // band, not the whole frame (about 4 ms a call for a side-by-side frame).
+  void drawInBand(graphics::raster::Image& img, std::vector<graphics::render::TextItem> items,
+                  const graphics::render::TextMetrics& m) const;
+
+  // The filmstrip (ArmFilmstrip.cpp).
+  graphics::raster::Image tile(std::size_t row) const;
+  std::vector<std::size_t> rowsAt(int count) const;  // count rows evenly spaced in time
+};
+
+}  // namespace spacearm::report
