@@ -1,4 +1,4 @@
-// The frame files of a run: its middle frame, its filmstrip and its animation.
+// The frame files of a run: its middle frame, its filmstrip and (when asked) its animation.
 #include <stdexcept>
 #include <string_view>
 
@@ -15,11 +15,13 @@ ArmFrameFiles ArmFrames::writeAll(const std::filesystem::path& out_dir, const st
     throw std::invalid_argument("ArmFrames::writeAll: the stem must be a non-empty file name");
   }
   std::filesystem::create_directories(out_dir);
-  ArmFrameFiles f{stem + "-frame.png", stem + "-filmstrip.png", stem + "-animation.webp"};
+  ArmFrameFiles f{stem + "-frame.png", stem + "-filmstrip.png", ""};
   base::writeFileAtomic(out_dir / f.frame, graphics::raster::encodePng(frame(middleRow())));
   base::writeFileAtomic(out_dir / f.filmstrip, graphics::raster::encodePng(
                                                    instants ? filmstrip(*instants) : filmstrip(6)));
-  const ArmFrames& a = animated ? *animated : *this;
+  if (!animated) return f;
+  f.animation = stem + "-animation.webp";
+  const ArmFrames& a = *animated;
   const std::vector<std::uint8_t> webp =
       a.animation(a.options().animation_frames, a.options().animation_fps);
   base::writeFileAtomic(out_dir / f.animation,

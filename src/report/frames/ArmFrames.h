@@ -54,7 +54,7 @@ struct ArmFrameOptions {
 struct ArmFrameFiles {
   std::string frame;      // <stem>-frame.png
   std::string filmstrip;  // <stem>-filmstrip.png
-  std::string animation;  // <stem>-animation.webp
+  std::string animation;  // <stem>-animation.webp; empty when no animation was asked for
 };
 
 // Poses the free-floating system and its DEM (built once from the parameters, with a drive that
@@ -97,10 +97,11 @@ class ArmFrames {
   // per second, as an animated WebP (lossy or lossless by the options; same input, same bytes).
   std::vector<std::uint8_t> animation(int frame_count, double fps) const;
 
-  // Writes <stem>-frame.png (the middle row), <stem>-filmstrip.png and <stem>-animation.webp
-  // into out_dir (created), returning their names. The animation is `animated`'s when given
-  // (e.g. an overlay of the same run beside this side-by-side one), with its options; the
-  // filmstrip the poses at `instants` when given, else six evenly spaced.
+  // Writes <stem>-frame.png (the middle row) and <stem>-filmstrip.png into out_dir (created),
+  // and <stem>-animation.webp when `animated` is given: its animation, with its options (e.g.
+  // an overlay of the same run beside this side-by-side one, or this one itself); nullptr: no
+  // animation. Returns their names. The filmstrip shows the poses at `instants` when given, else
+  // six evenly spaced.
   ArmFrameFiles writeAll(const std::filesystem::path& out_dir, const std::string& stem,
                          const ArmFrames* animated = nullptr,
                          const std::vector<FilmstripInstant>* instants = nullptr) const;

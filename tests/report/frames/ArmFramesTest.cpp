@@ -558,7 +558,7 @@ TEST(ArmFrames, WriteAllWritesTheThreeFiles) {
   const std::filesystem::path dir =
       std::filesystem::path(::testing::TempDir()) / "spacearm_arm_frames";
   std::filesystem::remove_all(dir);
-  const report::ArmFrameFiles files = f.writeAll(dir, "step");
+  const report::ArmFrameFiles files = f.writeAll(dir, "step", &f);
   EXPECT_EQ(files.frame, "step-frame.png");
   EXPECT_EQ(files.filmstrip, "step-filmstrip.png");
   EXPECT_EQ(files.animation, "step-animation.webp");
@@ -569,6 +569,18 @@ TEST(ArmFrames, WriteAllWritesTheThreeFiles) {
   ASSERT_GT(webp.size(), 12u);
   EXPECT_EQ(std::string(webp.begin() + 8, webp.begin() + 12), "WEBP");
   EXPECT_THROW(f.writeAll(dir, ""), std::invalid_argument);
+}
+
+TEST(ArmFrames, WriteAllWithoutAnAnimationWritesTheFrameAndTheFilmstrip) {
+  const report::ArmFrames f(model::table4(), makeTrace(threePoses()));
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / "spacearm_arm_frames_still";
+  std::filesystem::remove_all(dir);
+  const report::ArmFrameFiles files = f.writeAll(dir, "step", nullptr);
+  EXPECT_EQ(files.animation, "");
+  EXPECT_TRUE(graphics::raster::decodePng(slurp(dir / files.frame)) == f.frame(1));
+  EXPECT_TRUE(graphics::raster::decodePng(slurp(dir / files.filmstrip)) == f.filmstrip(6));
+  EXPECT_FALSE(std::filesystem::exists(dir / "step-animation.webp"));
 }
 
 TEST(ArmFrames, CaptionSaysTheRowsTimeAnglesAndTorques) {
