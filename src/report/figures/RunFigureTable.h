@@ -26,14 +26,15 @@ struct NeededColumns {
   std::vector<std::string> columns, joint_stems;
 };
 
+// One figure of a closed-loop run.
 struct RunFigureRow {
   RunFigure which;
   std::string stem;   // the file stem, e.g. "fig08-gains"
   std::string label;  // in a sentence, e.g. "Fig. 8 (gains)"
-  LawNeed law;
+  LawNeed law;        // the laws it applies to
   NeededColumns needs;
   std::string (*caption)(const RunInfo& info);
-  // Draws `which` (its family's function: the figure the row is of is passed to it).
+  // Its family's drawing (JointFigures.h, ScalarFigures.h, PathFigures.h), given `which`.
   graphics::plot::Figure (*draw)(RunFigure which, const sim::Trace& trace, const RunInfo& info);
   bool needs_onset = false;  // drawn only for a run with a disturbance
 };
