@@ -220,8 +220,8 @@ nlohmann::json drawCaseFrames(const ReportCase& rc, const fs::path& case_dir,
     overlay.emplace(rc.scenario.system, run->result.trace, caseAnimationOptions(rc.scenario),
                     &renderers);
   const std::string controller = control::nameOf(run->controller);
-  const ArmFrameFiles files = frames.writeAll(
-      case_dir / "frames", controller, overlay ? &*overlay : nullptr, &instants, with_animation);
+  const ArmFrameFiles files =
+      frames.writeAll(case_dir / "frames", controller, overlay ? &*overlay : nullptr, &instants);
   const std::string who = " (" + controller + ")";
   const std::string ghost = frames.hasDesired() ? ", the desired pose as a faint ghost" : "";
   nlohmann::json section = {
