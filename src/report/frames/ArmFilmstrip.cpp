@@ -29,10 +29,7 @@ Image ArmFrames::Impl::tile(std::size_t row) const {
   Image img = tileRenderer.render(views);
   if (sideBySide()) {
     graphics::raster::fillRect(img, 0, h, w, kTileGapPx, kFrameGap);
-    graphics::render::TextStyle ts;
-    ts.sizePx = 11;
-    ts.color = kFrameLegend;
-    graphics::render::drawViewTitles(img, vps, {"free-floating", "DEM"}, *font, ts);
+    graphics::render::drawViewTitles(img, vps, {"free-floating", "DEM"}, *font, 11, kFrameLegend);
   }
   return img;
 }

@@ -86,14 +86,13 @@ Image ArmFrames::Impl::drawViews(std::size_t row,
     graphics::raster::fillRect(img, opt.width, 0, opt.gap_px, opt.height, kFrameGap);
   if (opt.titles) {
     // The title of each view in its top-left corner (as drawViewTitles places them).
-    const graphics::render::TextMetrics tm = graphics::render::measureText(*font, "Hg", kTitleSize);
-    std::vector<graphics::render::TextItem> items;
+    const graphics::raster::TextMetrics tm = graphics::raster::measureText(*font, "Hg", kTitleSize);
+    std::vector<graphics::raster::TextItem> items;
     const auto names = titles();
     for (std::size_t i = 0; i < vps.size(); ++i) {
-      graphics::render::TextItem it;
+      graphics::raster::TextItem it;
       it.text = names[i];
-      it.style.sizePx = kTitleSize;
-      it.style.color = kFrameTitle;
+      it.style = {font.get(), kTitleSize, graphics::raster::UnitRgba::of(kFrameTitle)};
       it.x = vps[i].x + std::round(0.7 * kTitleSize);
       it.baselineY = vps[i].y + std::round(0.5 * kTitleSize + tm.ascent);
       items.push_back(it);
@@ -124,26 +123,25 @@ Image ArmFrames::Impl::withCaption(const Image& img, std::size_t row,
   if (lines.size() < lg.size()) lg = {base::joined(lg, "    ")};
   double legendWidth = 0;
   for (const auto& l : lg)
-    legendWidth = std::max(legendWidth, graphics::render::measureText(*font, l, kLegendSize).width);
+    legendWidth = std::max(legendWidth, graphics::raster::measureText(*font, l, kLegendSize).width);
   const graphics::render::CaptionStyle cs;
   if (lg.empty() ||
       captionWidth(lines) + 2 * cs.columnGapPx + legendWidth + cs.paddingX > out.width())
     return out;
-  const graphics::render::TextMetrics cm =
-      graphics::render::measureText(*font, "Hg", cs.fontSizePx);
+  const graphics::raster::TextMetrics cm =
+      graphics::raster::measureText(*font, "Hg", cs.fontSizePx);
   const double top = img.height() + 1 + cs.paddingY;
-  std::vector<graphics::render::TextItem> items;
+  std::vector<graphics::raster::TextItem> items;
   for (std::size_t r = 0; r < lg.size(); ++r) {
-    graphics::render::TextItem it;
+    graphics::raster::TextItem it;
     it.text = lg[r];
-    it.style.sizePx = kLegendSize;
-    it.style.color = kFrameLegend;
-    it.style.align = graphics::render::Align::Right;
+    it.style = {font.get(), kLegendSize, graphics::raster::UnitRgba::of(kFrameLegend)};
+    it.align = graphics::raster::HAlign::Right;
     it.x = out.width() - cs.paddingX;
     it.baselineY = std::round(top + cm.ascent + r * cs.fontSizePx * cs.lineSpacing);
     items.push_back(it);
   }
-  drawInBand(out, items, graphics::render::measureText(*font, "Hg", kLegendSize));
+  drawInBand(out, items, graphics::raster::measureText(*font, "Hg", kLegendSize));
   lg.clear();
   return out;
 }
@@ -158,19 +156,18 @@ Image ArmFrames::Impl::render(std::size_t row) const {
   std::vector<std::string> lg = opt.titles ? legend() : std::vector<std::string>{};
   Image out = opt.caption ? withCaption(img, row, lg) : img;
   if (!lg.empty()) {  // in the first view's bottom-left corner
-    graphics::render::TextItem it;
+    graphics::raster::TextItem it;
     it.text = base::joined(lg, "    ");
-    it.style.sizePx = kLegendSize;
-    it.style.color = kFrameLegend;
+    it.style = {font.get(), kLegendSize, graphics::raster::UnitRgba::of(kFrameLegend)};
     it.x = vps[0].x + 10;
     it.baselineY = vps[0].y + vps[0].height - 10;
-    drawInBand(out, {it}, graphics::render::measureText(*font, "Hg", kLegendSize));
+    drawInBand(out, {it}, graphics::raster::measureText(*font, "Hg", kLegendSize));
   }
   return out;
 }
 
-void ArmFrames::Impl::drawInBand(Image& img, std::vector<graphics::render::TextItem> items,
-                                 const graphics::render::TextMetrics& m) const {
+void ArmFrames::Impl::drawInBand(Image& img, std::vector<graphics::raster::TextItem> items,
+                                 const graphics::raster::TextMetrics& m) const {
   if (items.empty()) return;
   double top = items.front().baselineY, bottom = top;
   for (const auto& it : items) {
@@ -182,7 +179,7 @@ void ArmFrames::Impl::drawInBand(Image& img, std::vector<graphics::render::TextI
   if (y1 <= y0) return;
   Image band = graphics::raster::crop(img, 0, y0, img.width(), y1 - y0);
   for (auto& it : items) it.baselineY -= y0;
-  graphics::render::drawText(band, *font, items);
+  graphics::raster::drawText(band, items);
   graphics::raster::blit(img, band, 0, y0);
 }
 

@@ -135,8 +135,10 @@ void ArmFrames::Impl::readRows(const sim::Trace& trace, const TraceColumns& c) {
 }
 
 void ArmFrames::Impl::makeSystems(const model::ManipulatorParameters& params) {
-  font = opt.font_path.empty() ? std::make_unique<graphics::render::Font>()
-                               : std::make_unique<graphics::render::Font>(opt.font_path);
+  using graphics::raster::Hinting;
+  font = opt.font_path.empty()
+             ? std::make_unique<graphics::raster::Font>(Hinting::Slight)
+             : std::make_unique<graphics::raster::Font>(opt.font_path, Hinting::Slight);
   auto drive = std::make_shared<NoTorque>();
   ff = std::make_unique<plant::Plant>(plant::PlantKind::FreeFloating, params, drive);
   dem = std::make_unique<plant::Plant>(plant::PlantKind::Dem, params, drive);

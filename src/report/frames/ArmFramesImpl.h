@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "graphics/raster/Font.h"
 #include "graphics/raster/Image.h"
-#include "graphics/render/Font.h"
+#include "graphics/raster/Text.h"
 #include "graphics/render/Renderer.h"
 #include "graphics/render/RendererCache.h"
-#include "graphics/render/Text.h"
 #include "graphics/render/Views.h"
 #include "plant/Plant.h"
 #include "report/frames/ArmFrames.h"
@@ -41,7 +41,7 @@ struct ArmFrames::Impl {
 
   std::unique_ptr<plant::Plant> ff, dem;
   mutable SimTK::State ffState, demState;
-  std::unique_ptr<graphics::render::Font> font;
+  std::unique_ptr<graphics::raster::Font> font;
   // The renderers of the frames and of the filmstrip tiles: the caller's, or our own.
   std::unique_ptr<graphics::render::RendererCache> ownRenderers;
   graphics::render::RendererCache* renderers = nullptr;
@@ -101,8 +101,8 @@ struct ArmFrames::Impl {
   graphics::raster::Image render(std::size_t row) const;
   // Text on the band of the image its line occupies: Cairo then wraps (and converts) only that
   // band, not the whole frame (about 4 ms a call for a side-by-side frame).
-  void drawInBand(graphics::raster::Image& img, std::vector<graphics::render::TextItem> items,
-                  const graphics::render::TextMetrics& m) const;
+  void drawInBand(graphics::raster::Image& img, std::vector<graphics::raster::TextItem> items,
+                  const graphics::raster::TextMetrics& m) const;
 
   // The filmstrip (ArmFilmstrip.cpp).
   graphics::raster::Image tile(std::size_t row) const;
