@@ -29,6 +29,8 @@ add_library(spacearm_report
   pages/FigureContext.cpp
   pages/SweepPage.cpp
   pages/PageViews.cpp
+  pages/FigureView.cpp
+  pages/SectionViews.cpp
   sections/ModelSection.cpp
   sections/SectionParts.cpp
   sections/ScenarioSection.cpp

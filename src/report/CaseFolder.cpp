@@ -37,17 +37,15 @@ std::vector<double> edgeTimes(const scenario::Scenario& sc) {
 }
 
 // The case as summary.json and the provenance name it: its source and the hash of its text.
-nlohmann::json caseScenarioJson(const ReportCase& rc) {
+ScenarioSourceView caseScenarioSource(const ReportCase& rc) {
   const scenario::Scenario& sc = rc.scenario;
-  nlohmann::json j = {
-      {"name", sc.name}, {"source", sc.source}, {"sha256", base::sha256Hex(rc.toml)}};
+  ScenarioSourceView v{sc.name, sc.source, base::sha256Hex(rc.toml), std::nullopt, std::nullopt};
   // The arm's URDF is part of the input: its own hash beside the scenario's.
-  if (sc.urdf)
-    j["urdf"] = {{"source", sc.urdf->source}, {"sha256", base::sha256Hex(sc.urdf->text)}};
+  if (sc.urdf) v.urdf = SourceFileView{sc.urdf->source, base::sha256Hex(sc.urdf->text)};
   if (sc.estimate_urdf)
-    j["estimate_urdf"] = {{"source", sc.estimate_urdf->source},
-                          {"sha256", base::sha256Hex(sc.estimate_urdf->text)}};
-  return j;
+    v.estimate_urdf =
+        SourceFileView{sc.estimate_urdf->source, base::sha256Hex(sc.estimate_urdf->text)};
+  return v;
 }
 
 // Whether a run gets the per-run figures: every listed controller, or those of figures_for.
@@ -59,10 +57,10 @@ bool getsFigures(const scenario::Scenario& sc, control::ControllerKind controlle
 // The figures of an open-loop run beyond the paper's set (RunFigureRegistry.h).
 void writeOpenLoopFigures(const scenario::Scenario& sc, const sim::Trace& trace,
                           const graphics::plot::Fonts& fonts, const fs::path& case_dir,
-                          std::vector<nlohmann::json>& figures) {
+                          std::vector<FigureView>& figures) {
   const std::string open_loop = control::nameOf(control::ControllerKind::OpenLoop);
   for (const std::string& name : openLoopFigureNames(sc))
-    figures.push_back(saveFigureJson(drawRunFigure(name, sc, open_loop, trace), fonts, case_dir,
+    figures.push_back(saveFigureView(drawRunFigure(name, sc, open_loop, trace), fonts, case_dir,
                                      open_loop, name, runFigureCaption(name, sc, open_loop)));
 }
 
@@ -126,7 +124,7 @@ void addRunFigures(const scenario::Scenario& sc, const scenario::ControllerRun& 
                                  case_dir / name / figureStem(which), kFigureDensity);
       const std::string caption = figureCaption(which, info);
       v.figures.push_back(
-          figureJson(case_dir, name + "/" + figureStem(which) + ".png", caption, caption));
+          plotFigure(case_dir, name + "/" + figureStem(which) + ".png", caption, caption));
     }
     for (const std::string& note : leftOutNotes(name)) v.figure_notes.push_back(note);
     if (drawing.sampled_warning && !open_loop)
@@ -146,7 +144,7 @@ void addCaseComparison(const ReportCase& rc, const std::vector<LabeledTrace>& la
   if (!labeled.empty() && rc.runs.size() > 1 && parts.figures)
     for (const WrittenFigure& w : writeComparisonFigures(
              labeled, rc.scenario.name, {"e", "u", "S", "V", "base_yaw"}, {}, fonts, case_dir))
-      page.comparison_figures.push_back(figureJson(case_dir, w.png, w.caption, w.caption));
+      page.comparison_figures.push_back(plotFigure(case_dir, w.png, w.caption, w.caption));
   if (rc.runs.size() <= 1)
     page.comparison_note = "One run: there is nothing to compare it with.";
   else if (!parts.figures)
@@ -157,7 +155,7 @@ void addCaseComparison(const ReportCase& rc, const std::vector<LabeledTrace>& la
 CaseDraft caseDraft(const ReportCase& rc, const std::string& folder, const ReportParts& parts) {
   const scenario::Scenario& sc = rc.scenario;
   CaseDraft d;
-  d.out.scenario = caseScenarioJson(rc);
+  d.out.scenario = caseScenarioSource(rc);
   d.out.index.name = sc.name;
   d.out.index.description = sc.description;
   d.out.index.page = folder + "/index.html";
@@ -206,10 +204,11 @@ CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder, const
   return d;
 }
 
-nlohmann::json drawCaseFrames(const ReportCase& rc, const fs::path& case_dir,
-                              graphics::render::RendererCache& renderers, bool with_animation) {
+std::optional<FramesSectionView> drawCaseFrames(const ReportCase& rc, const fs::path& case_dir,
+                                                graphics::render::RendererCache& renderers,
+                                                bool with_animation) {
   const scenario::ControllerRun* run = framedRun(rc.runs);
-  if (!run) return nullptr;
+  if (!run) return std::nullopt;
   // The still frame and the filmstrip side by side; the animation overlaid (CaseFrames.h).
   const ArmFrames frames(rc.scenario.system, run->result.trace, caseFrameOptions(rc.scenario),
                          &renderers);
@@ -224,20 +223,20 @@ nlohmann::json drawCaseFrames(const ReportCase& rc, const fs::path& case_dir,
       frames.writeAll(case_dir / "frames", controller, overlay ? &*overlay : nullptr, &instants);
   const std::string who = " (" + controller + ")";
   const std::string ghost = frames.hasDesired() ? ", the desired pose as a faint ghost" : "";
-  nlohmann::json section = {
-      {"frame", figureContext(case_dir, "frames/" + files.frame, "arm frame" + who,
-                              "Mid-run: the free-floating system (left) and its DEM (right)" +
-                                  ghost + ", C0 marked" + who + ".",
-                              kFrameDensity)},
-      {"filmstrip",
-       figureContext(case_dir, "frames/" + files.filmstrip, "filmstrip" + who,
-                     "Poses at the run's telling instants (start, reference edges, disturbance "
-                     "onset, peak overshoot or error, settling; halfway between them when there "
-                     "are fewer than six)" +
-                         who + ".",
-                     kFrameDensity)}};
+  FramesSectionView section;
+  section.frame = figureContext(case_dir, "frames/" + files.frame, "arm frame" + who,
+                                "Mid-run: the free-floating system (left) and its DEM (right)" +
+                                    ghost + ", C0 marked" + who + ".",
+                                kFrameDensity);
+  section.filmstrip =
+      figureContext(case_dir, "frames/" + files.filmstrip, "filmstrip" + who,
+                    "Poses at the run's telling instants (start, reference edges, disturbance "
+                    "onset, peak overshoot or error, settling; halfway between them when there "
+                    "are fewer than six)" +
+                        who + ".",
+                    kFrameDensity);
   if (with_animation)
-    section["animation"] =
+    section.animation =
         figureContext(case_dir, "frames/" + files.animation, "animation" + who,
                       "The whole run, animated (WebP): the DEM as a green ghost over the "
                       "free-floating system" +

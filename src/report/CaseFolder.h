@@ -24,7 +24,7 @@ std::optional<std::string> fullRateDrawingReason(const scenario::Scenario& sc);
 
 // What one case contributes to the index and the summary.
 struct CaseOutput {
-  nlohmann::json scenario;           // summary.json's and the provenance's entry (with hashes)
+  ScenarioSourceView scenario;       // summary.json's and the provenance's entry (with hashes)
   IndexCaseView index;               // its row of the index
   std::vector<nlohmann::json> runs;  // its runs' metrics, as metrics.json holds them
 };
@@ -46,8 +46,10 @@ CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder,
 
 // Draws the frames of the case's framed run (the paper's controller's, or the first that
 // finished) into case_dir/frames/: the still frame, the filmstrip and, with_animation, the
-// animation. Returns the page's frames section; null when no run finished.
-nlohmann::json drawCaseFrames(const ReportCase& rc, const std::filesystem::path& case_dir,
-                              graphics::render::RendererCache& renderers, bool with_animation);
+// animation. Returns the page's frames section; none when no run finished.
+std::optional<FramesSectionView> drawCaseFrames(const ReportCase& rc,
+                                                const std::filesystem::path& case_dir,
+                                                graphics::render::RendererCache& renderers,
+                                                bool with_animation);
 
 }  // namespace spacearm::report

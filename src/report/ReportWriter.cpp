@@ -30,19 +30,21 @@ const char* kNoModelSection =
     "made (nor those of the systems beyond the paper's), so the Section 2 equivalence claim is not "
     "audited.";
 
-nlohmann::json fuzzySection(const scenario::Scenario& sc, const graphics::plot::Fonts& fonts,
-                            const fs::path& dir, bool with_figures) {
-  nlohmann::json figures = nlohmann::json::array();
-  if (!with_figures)
-    return {{"figures", figures}, {"notes", nlohmann::json::array({kNoFiguresHere})}};
+FuzzySectionView fuzzySection(const scenario::Scenario& sc, const graphics::plot::Fonts& fonts,
+                              const fs::path& dir, bool with_figures) {
+  FuzzySectionView v;
+  if (!with_figures) {
+    v.notes = {kNoFiguresHere};
+    return v;
+  }
   const std::pair<FuzzyOutput, const char*> outputs[] = {
       {FuzzyOutput::KPN, "kpn"}, {FuzzyOutput::KDN, "kdn"}, {FuzzyOutput::Alpha, "alpha"}};
   for (const auto& [which, stem] : outputs)
-    figures.push_back(saveFigureJson(
+    v.figures.push_back(saveFigureView(
         fuzzySurfaceFigure(sc.control.fuzzy, which), fonts, dir, "fuzzy", stem,
         "Product inference and centre-average defuzzification over the 49 rules, 7 Gaussian terms "
         "per input (sigma 0.3); white lines at the term centres."));
-  return {{"figures", figures}};
+  return v;
 }
 
 // The case folders: the case names, which the loader has checked to be safe folder names
@@ -62,21 +64,20 @@ std::vector<std::string> caseFolders(const std::vector<ReportCase>& cases) {
 }
 
 // The claims audit on the runs and the model section's equivalence measures.
-nlohmann::json claimsJson(const ReportInput& in, const nlohmann::json& summary_model) {
+std::vector<ClaimRowView> claimRows(const ReportInput& in,
+                                    const std::optional<EvidenceSummary>& summary_model) {
   study::ModelClaimsEvidence model_evidence;
-  if (summary_model.contains("equivalence_max_dq")) {
-    model_evidence.equivalence_max_dq = summary_model["equivalence_max_dq"].get<double>();
-    model_evidence.equivalence_max_dee = summary_model["equivalence_max_dee"].get<double>();
+  if (summary_model) {
+    model_evidence.equivalence_max_dq = summary_model->measures.max_dq;
+    model_evidence.equivalence_max_dee = summary_model->measures.max_dee;
   }
-  nlohmann::json claims = nlohmann::json::array();
+  std::vector<ClaimRowView> claims;
   std::optional<study::RobustnessClaimsEvidence> robustness;
   if (in.robustness) robustness = robustnessClaimsEvidence(*in.robustness, in.cases);
   for (const study::Claim& c :
        study::auditClaims(auditedRuns(in.cases), model_evidence, robustness))
-    claims.push_back({{"claim", c.claim},
-                      {"evidence", c.evidence},
-                      {"verdict", toString(c.verdict)},
-                      {"verdict_class", study::badgeClass(c.verdict)}});
+    claims.push_back(
+        {c.claim, c.evidence, std::string(toString(c.verdict)), study::badgeClass(c.verdict)});
   return claims;
 }
 
@@ -87,10 +88,9 @@ void letGo(ModelEvidence& e) {
   e.coast = sim::Trace();
 }
 
-nlohmann::json readingsJson() {
-  nlohmann::json readings = nlohmann::json::array();
-  for (const Reading& r : readingsOfThePaper())
-    readings.push_back({{"where", r.where}, {"reading", r.reading}, {"reason", r.reason}});
+std::vector<ReadingView> readingViews() {
+  std::vector<ReadingView> readings;
+  for (const Reading& r : readingsOfThePaper()) readings.push_back({r.where, r.reading, r.reason});
   return readings;
 }
 
@@ -103,12 +103,16 @@ struct ReportWriter::Impl {
   const Pages pages;
   const std::vector<std::string> folders;
   // What the parts give the index and the summary, each in its own slot.
-  std::vector<CaseDraft> cases;        // in case order
-  std::vector<nlohmann::json> frames;  // each case's frames section (null: none)
-  nlohmann::json model, summary_model, fuzzy;
-  std::vector<nlohmann::json> systems, summary_systems;  // in the order of in.systems
-  nlohmann::json robustness, summary_robustness;         // null without the study
-  ComparisonView comparison;                             // writeComparison's
+  std::vector<CaseDraft> cases;                          // in case order
+  std::vector<std::optional<FramesSectionView>> frames;  // each case's frames section
+  ModelSectionView model;
+  std::optional<EvidenceSummary> summary_model;  // none: the model section was not written
+  FuzzySectionView fuzzy;
+  std::vector<SystemSectionView> systems;           // in the order of in.systems
+  std::vector<SystemSummary> summary_systems;       // likewise
+  std::optional<RobustnessSectionView> robustness;  // none without the study
+  nlohmann::json summary_robustness;                // null without the study
+  ComparisonView comparison;                        // writeComparison's
 
   Impl(ReportInput& input, fs::path d, PartProgress p)
       : in(input),
@@ -121,7 +125,8 @@ struct ReportWriter::Impl {
         summary_systems(input.systems.size()) {}
 
   // The index from every part's slot.
-  IndexView indexView(const nlohmann::json& claims, const nlohmann::json& scenarios) const {
+  IndexView indexView(const std::vector<ClaimRowView>& claims,
+                      const std::vector<ScenarioSourceView>& scenarios) const {
     IndexView v;
     v.title = "spacearm: a checked reproduction of Kharabian (2014)";
     v.subtitle =
@@ -130,9 +135,9 @@ struct ReportWriter::Impl {
     v.page_notes = pageNotes(in.parts);
     v.claims = claims;
     v.fuzzy = fuzzy;
-    v.readings = readingsJson();
-    v.provenance = base::provenance();
-    v.provenance["scenarios"] = scenarios;
+    v.readings = readingViews();
+    v.provenance = provenanceView(base::provenance());
+    v.provenance.scenarios = scenarios;
     if (in.parts.model_section)
       v.model = model;
     else
@@ -140,26 +145,30 @@ struct ReportWriter::Impl {
     // Left out when every case simulates the paper's system (the page then has no such
     // section), and without the model section (its checks were not made).
     if (in.parts.model_section) v.beyond = systems;
-    if (in.robustness) v.robustness = robustness;
+    v.robustness = robustness;
     for (const CaseDraft& d : cases) v.cases.push_back(d.out.index);
     v.comparison = comparison;
     return v;
   }
 
   // summary.json: the claims, the sections' measures and every run's metrics.
-  nlohmann::json summary(const nlohmann::json& claims, const nlohmann::json& scenarios) const {
-    nlohmann::json runs = nlohmann::json::array();
+  nlohmann::json summary(const std::vector<ClaimRowView>& claims,
+                         const std::vector<ScenarioSourceView>& scenarios) const {
+    nlohmann::json runs = nlohmann::json::array(), sources = nlohmann::json::array(),
+                   systems_json = nlohmann::json::array();
     for (const CaseDraft& d : cases)
       for (const auto& r : d.out.runs) runs.push_back(r);
+    for (const ScenarioSourceView& sc : scenarios) sources.push_back(toJson(sc));
+    for (const SystemSummary& sy : summary_systems) systems_json.push_back(toJson(sy));
     nlohmann::json s;
     s["format_version"] = base::kFormatVersion;
     s["program"] = base::provenance();
-    s["scenarios"] = scenarios;
-    s["claims"] = claims;
+    s["scenarios"] = sources;
+    s["claims"] = toJson(claims);
     // Null without the model section (its runs were not made).
-    s["model"] = in.parts.model_section ? summary_model : nlohmann::json(nullptr);
-    s["systems"] =
-        in.parts.model_section ? nlohmann::json(summary_systems) : nlohmann::json(nullptr);
+    s["model"] =
+        in.parts.model_section && summary_model ? toJson(*summary_model) : nlohmann::json(nullptr);
+    s["systems"] = in.parts.model_section ? systems_json : nlohmann::json(nullptr);
     // Null when the report has no robustness and tuning section.
     s["robustness"] = in.robustness ? summary_robustness : nlohmann::json(nullptr);
     s["runs"] = runs;
@@ -176,7 +185,9 @@ void ReportWriter::writeModelSection(ThreadResources& thread) {
   Impl& m = *impl_;
   if (!m.in.parts.model_section) return;
   m.progress("model", ReportStage::Plot);
-  m.model = modelSection(m.in.model, thread.fonts, m.dir, m.in.parts.figures, m.summary_model);
+  EvidenceSummary summary;
+  m.model = modelSection(m.in.model, thread.fonts, m.dir, m.in.parts.figures, summary);
+  m.summary_model = summary;
   letGo(m.in.model);
 }
 
@@ -240,9 +251,9 @@ void ReportWriter::writeCasePage(std::size_t c) {
 
 nlohmann::json ReportWriter::finish() {
   Impl& m = *impl_;
-  nlohmann::json scenarios = nlohmann::json::array();
+  std::vector<ScenarioSourceView> scenarios;
   for (const CaseDraft& d : m.cases) scenarios.push_back(d.out.scenario);
-  const nlohmann::json claims = claimsJson(m.in, m.summary_model);
+  const std::vector<ClaimRowView> claims = claimRows(m.in, m.summary_model);
   if (m.in.parts.pages) {
     m.progress("index", ReportStage::Write);
     base::writeFileAtomic(m.dir / "index.html",

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "AuditedRunFixture.h"
 #include "study/Claims.h"
 
 namespace spacearm::study {
@@ -15,25 +16,15 @@ constexpr double kDelta = 0.05, kK1 = 2.0, kK2 = 0.1;
 
 // An fsmpid run (or `controller`'s) on the paper's system; `disturbance` on joint 3 only.
 AuditedRun run(const char* controller, bool exact, double disturbance, double final_S = 0) {
-  AuditedRun r;
-  r.case_name = "case";
-  r.controller = control::controllerKindNamed(controller).value();
-  r.exact_model = exact;
-  r.model_error = exact ? 0.0 : 0.2;
-  r.step_references = true;
-  r.disturbance = {0.0, disturbance};
-  r.k1 = kK1;
-  r.k2 = kK2;
-  r.delta = kDelta;
-  r.final_S = {0.0, final_S};
-  sim::JointMetrics j;
-  j.steady_state_error_tail = 1e-9;
-  j.overshoot_pct = 2.0;
-  r.metrics.joints = {j, j};
-  r.metrics.chattering = 10;
-  r.metrics.dV_rising_share = 0.0;
-  if (disturbance != 0) r.metrics.recovery_time_s = 3.0;
-  return r;
+  fixture::RunChoice c;
+  c.controller = controller;
+  c.exact = exact;
+  c.disturbance = {0.0, disturbance};
+  c.final_S = {0.0, final_S};
+  c.k1 = kK1;
+  c.k2 = kK2;
+  c.delta = kDelta;
+  return fixture::auditedRun(c);
 }
 
 // The step and the disturbance case of fsmpid and smpid, exact model.

@@ -3,31 +3,22 @@
 // paper's system only.
 #include <gtest/gtest.h>
 
+#include "AuditedRunFixture.h"
 #include "study/Claims.h"
 
 namespace spacearm::study {
 namespace {
 
 AuditedRun run(const std::string& controller, bool disturbed, bool exact, double os, double ch) {
-  AuditedRun r;
-  r.case_name = "case";
-  r.controller = control::controllerKindNamed(controller).value();
-  r.exact_model = exact;
-  r.model_error = exact ? 0.0 : 0.2;
-  r.step_references = true;
-  r.disturbance = {disturbed ? 1.0 : 0.0, 0.0};
-  r.k1 = 1.0;
-  r.k2 = 0.1;
-  r.delta = 0.05;
-  r.final_S = {0.0, 0.0};  // inside the boundary layer: no caveat from the surface
-  sim::JointMetrics j;
-  j.steady_state_error_tail = 1e-9;
-  j.overshoot_pct = os;
-  r.metrics.joints = {j, j};
-  r.metrics.chattering = ch;
-  r.metrics.dV_rising_share = 0.0;
-  if (disturbed) r.metrics.recovery_time_s = 4.9;
-  return r;
+  fixture::RunChoice c;
+  c.controller = controller;
+  c.exact = exact;
+  c.disturbance = {disturbed ? 1.0 : 0.0, 0.0};
+  c.k1 = 1.0;
+  c.overshoot_pct = os;
+  c.chattering = ch;
+  c.recovery_time_s = 4.9;
+  return fixture::auditedRun(c);
 }
 
 std::vector<AuditedRun> runs() {

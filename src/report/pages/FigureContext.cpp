@@ -55,25 +55,28 @@ std::optional<PixelSize> imagePixelSize(const fs::path& file) {
   return std::nullopt;
 }
 
-nlohmann::json figureContext(const fs::path& page_dir, const std::string& src,
-                             const std::string& alt, const std::string& caption, double density) {
+FigureView figureContext(const fs::path& page_dir, const std::string& src, const std::string& alt,
+                         const std::string& caption, double density) {
   const fs::path file = page_dir / src;
   if (!(density > 0.0))
     throw std::invalid_argument("figureContext: " + file.string() + ": density must be positive");
   const auto size = imagePixelSize(file);
   if (!size || size->width <= 0 || size->height <= 0)
     throw std::invalid_argument("figureContext: cannot read the image size of " + file.string());
-  nlohmann::json fig = {{"src", src},
-                        {"alt", alt},
-                        {"caption", caption},
-                        {"width", std::lround(size->width / density)},
-                        {"height", std::lround(size->height / density)},
-                        {"density", density}};
+  FigureView fig{src,
+                 alt,
+                 caption,
+                 std::lround(size->width / density),
+                 std::lround(size->height / density),
+                 density,
+                 std::nullopt,
+                 std::nullopt};
   const fs::path rel(src);
   for (const char* kind : {"svg", "pdf"}) {
     fs::path other = rel;
     other.replace_extension(std::string(".") + kind);
-    if (other != rel && fs::is_regular_file(page_dir / other)) fig[kind] = other.generic_string();
+    if (other != rel && fs::is_regular_file(page_dir / other))
+      (kind == std::string_view("svg") ? fig.svg : fig.pdf) = other.generic_string();
   }
   return fig;
 }

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include <nlohmann/json.hpp>
+#include "report/pages/FigureView.h"
 
 namespace spacearm::report {
 
@@ -18,11 +18,11 @@ struct PixelSize {
 // file that is missing, short, or neither.
 std::optional<PixelSize> imagePixelSize(const std::filesystem::path& file);
 
-// The "fig" context of Pages.h for the image at page_dir / src (src relative to the page):
-// {"src", "alt", "caption", "width", "height" (CSS px: pixels / density, rounded), "density",
-// and "svg" / "pdf" when <stem>.svg / <stem>.pdf are beside the image}. Throws
-// std::invalid_argument naming the file when its size cannot be read or density <= 0.
-nlohmann::json figureContext(const std::filesystem::path& page_dir, const std::string& src,
-                             const std::string& alt, const std::string& caption, double density);
+// The figure view of the image at page_dir / src (src relative to the page): its CSS size
+// (pixels / density, rounded), and its svg / pdf when <stem>.svg / <stem>.pdf are beside the
+// image. Throws std::invalid_argument naming the file when its size cannot be read or
+// density <= 0.
+FigureView figureContext(const std::filesystem::path& page_dir, const std::string& src,
+                         const std::string& alt, const std::string& caption, double density);
 
 }  // namespace spacearm::report

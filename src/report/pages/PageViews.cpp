@@ -114,7 +114,7 @@ nlohmann::json toJson(const CaseRunView& v) {
                       {"failure", v.failure ? nlohmann::json(*v.failure) : nlohmann::json()},
                       {"trace_csv", v.trace_csv},
                       {"metrics_json", v.metrics_json},
-                      {"figures", nlohmann::json(v.figures)},
+                      {"figures", toJson(v.figures)},
                       {"metrics", toJson(v.metrics)}};
   if (!v.figure_notes.empty()) j["figure_notes"] = v.figure_notes;
   if (v.metrics_note) j["metrics_note"] = *v.metrics_note;
@@ -128,12 +128,12 @@ nlohmann::json toJson(const CasePageView& v) {
       {"title", v.title},
       {"index_page", v.index_page},
       {"case", {{"name", v.case_name}, {"description", v.description}, {"source", v.source}}},
-      {"scenario", v.scenario},
-      {"comparison_figures", nlohmann::json(v.comparison_figures)},
+      {"comparison_figures", toJson(v.comparison_figures)},
       {"runs", runs}};
   if (v.comparison_note) j["comparison_note"] = *v.comparison_note;
   if (!v.page_notes.empty()) j["page_notes"] = v.page_notes;
-  if (!v.frames.is_null()) j["frames"] = v.frames;
+  if (v.scenario) j["scenario"] = toJson(*v.scenario);
+  if (v.frames) j["frames"] = toJson(*v.frames);
   return j;
 }
 
@@ -152,23 +152,29 @@ nlohmann::json toJson(const IndexCaseView& v) {
 nlohmann::json toJson(const ComparisonView& v) {
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& cells : v.rows) rows.push_back({{"cells", cells}});
-  nlohmann::json j = {
-      {"headers", v.headers}, {"rows", rows}, {"figures", nlohmann::json(v.figures)}};
+  nlohmann::json j = {{"headers", v.headers}, {"rows", rows}, {"figures", toJson(v.figures)}};
   if (v.note) j["note"] = *v.note;
   return j;
 }
 
 nlohmann::json toJson(const IndexView& v) {
-  nlohmann::json cases = nlohmann::json::array();
+  nlohmann::json cases = nlohmann::json::array(), readings = nlohmann::json::array(),
+                 beyond = nlohmann::json::array();
   for (const IndexCaseView& c : v.cases) cases.push_back(toJson(c));
-  nlohmann::json j = {{"title", v.title},       {"subtitle", v.subtitle},
-                      {"claims", v.claims},     {"fuzzy", v.fuzzy},
-                      {"cases", cases},         {"comparison", toJson(v.comparison)},
-                      {"readings", v.readings}, {"provenance", v.provenance}};
-  if (v.model) j["model"] = *v.model;
+  for (const ReadingView& r : v.readings) readings.push_back(toJson(r));
+  for (const SystemSectionView& s : v.beyond) beyond.push_back(toJson(s));
+  nlohmann::json j = {{"title", v.title},
+                      {"subtitle", v.subtitle},
+                      {"claims", toJson(v.claims)},
+                      {"fuzzy", toJson(v.fuzzy)},
+                      {"cases", cases},
+                      {"comparison", toJson(v.comparison)},
+                      {"readings", readings},
+                      {"provenance", toJson(v.provenance)}};
+  if (v.model) j["model"] = toJson(*v.model);
   if (v.model_note) j["model_note"] = *v.model_note;
-  if (!v.beyond.empty()) j["beyond"] = {{"systems", v.beyond}};
-  if (v.robustness) j["robustness"] = *v.robustness;
+  if (!v.beyond.empty()) j["beyond"] = {{"systems", beyond}};
+  if (v.robustness) j["robustness"] = toJson(*v.robustness);
   if (!v.page_notes.empty()) j["page_notes"] = v.page_notes;
   return j;
 }

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "report/ReportInput.h"
+#include "report/pages/FigureView.h"
+#include "report/pages/SectionViews.h"
 #include "scenario/ScenarioRun.h"
 #include "sim/RunMetrics.h"
 
@@ -35,7 +37,7 @@ struct CaseRunView {
   bool ok = true;
   std::optional<std::string> failure;
   std::string trace_csv, metrics_json;  // links from the case page
-  std::vector<nlohmann::json> figures;  // pages/FigureContext.h's figure contexts
+  std::vector<FigureView> figures;
   std::vector<std::string> figure_notes;
   MetricTableView metrics;
   std::optional<std::string> metrics_note;  // shown instead of the metrics table
@@ -45,9 +47,9 @@ struct CaseRunView {
 struct CasePageView {
   std::string title, index_page;
   std::string case_name, description, source;
-  nlohmann::json scenario;  // sections/ScenarioSection.h's
-  nlohmann::json frames;    // null: no frames section
-  std::vector<nlohmann::json> comparison_figures;
+  std::optional<ScenarioSectionView> scenario;  // sections/ScenarioSection.h's
+  std::optional<FramesSectionView> frames;      // none: no frames section
+  std::vector<FigureView> comparison_figures;
   std::optional<std::string> comparison_note;
   std::vector<CaseRunView> runs;
   std::vector<std::string> page_notes;
@@ -73,20 +75,22 @@ struct IndexCaseView {
 struct ComparisonView {
   std::vector<std::string> headers;
   std::vector<std::vector<std::string>> rows;
-  std::vector<nlohmann::json> figures;
+  std::vector<FigureView> figures;
   std::optional<std::string> note;
 };
 
-// The report's index. The sections the other parts write (claims, model, fuzzy, the systems
-// beyond the paper's, robustness, readings, provenance) are their JSON as those parts make it.
+// The report's index, its sections as the sections/ make them.
 struct IndexView {
   std::string title, subtitle;
   std::vector<std::string> page_notes;
-  nlohmann::json claims, fuzzy, readings, provenance;
-  std::optional<nlohmann::json> model;
+  std::vector<ClaimRowView> claims;
+  FuzzySectionView fuzzy;
+  std::vector<ReadingView> readings;
+  ProvenanceView provenance;
+  std::optional<ModelSectionView> model;
   std::optional<std::string> model_note;  // in the model section's place
-  std::vector<nlohmann::json> beyond;     // the other systems; none: no such section
-  std::optional<nlohmann::json> robustness;
+  std::vector<SystemSectionView> beyond;  // the other systems; none: no such section
+  std::optional<RobustnessSectionView> robustness;
   std::vector<IndexCaseView> cases;
   ComparisonView comparison;
 };

@@ -98,10 +98,9 @@ std::vector<Bar> comparisonBars(std::size_t joints) {
   return bars;
 }
 
-std::vector<nlohmann::json> comparisonFigures(const Compared& cmp,
-                                              const graphics::plot::Fonts& fonts,
-                                              const std::filesystem::path& dir) {
-  std::vector<nlohmann::json> figures;
+std::vector<FigureView> comparisonFigures(const Compared& cmp, const graphics::plot::Fonts& fonts,
+                                          const std::filesystem::path& dir) {
+  std::vector<FigureView> figures;
   if (cmp.cases.empty()) return figures;
   for (const Bar& b : comparisonBars(cmp.joints)) {
     MetricTable t;
@@ -118,7 +117,7 @@ std::vector<nlohmann::json> comparisonFigures(const Compared& cmp,
       }
       t.values.push_back(v);
     }
-    figures.push_back(saveFigureJson(metricBarsFigure(t), fonts, dir, "comparison",
+    figures.push_back(saveFigureView(metricBarsFigure(t), fonts, dir, "comparison",
                                      "bars-" + b.stem,
                                      "The " + b.metric + " of every controller in every case."));
   }

@@ -7,8 +7,6 @@
 
 #include "model/DemParameters.h"
 #include "model/JointNumbering.h"
-#include "report/sections/ScenarioSection.h"
-#include "report/sections/SectionParts.h"
 #include "report/figures/ModelFigures.h"
 #include "report/sections/ScenarioSection.h"
 #include "report/sections/SectionParts.h"
@@ -32,29 +30,23 @@ double span(const sim::Trace& t) {
   return t.rowCount() > 1 ? t.column("t").back() - t.column("t").front() : 0;
 }
 
-nlohmann::json summaryOf(const ModelEvidence& m, const EvidenceMeasures& e) {
-  return {{"equivalence_case", m.equivalence_case},
-          {"equivalence_max_dq", e.max_dq},
-          {"equivalence_max_dee", e.max_dee},
-          {"conservation_case", m.conservation_case},
-          {"com_drift_max", e.com_drift},
-          {"momentum_change_relative", e.momentum_change_relative},
-          {"energy_change_relative", e.energy_change_relative}};
+EvidenceSummary summaryOf(const ModelEvidence& m, const EvidenceMeasures& e) {
+  return {m.equivalence_case, m.conservation_case, e};
 }
 
 // The equivalence and conservation figures with their measured captions, as dir/folder/PREFIX*.
-nlohmann::json evidenceFigures(const ModelEvidence& m, const EvidenceMeasures& e,
-                               const graphics::plot::Fonts& fonts, const fs::path& dir,
-                               const std::string& folder, const std::string& prefix) {
-  nlohmann::json figures = nlohmann::json::array();
-  figures.push_back(saveFigureJson(
+std::vector<FigureView> evidenceFigures(const ModelEvidence& m, const EvidenceMeasures& e,
+                                        const graphics::plot::Fonts& fonts, const fs::path& dir,
+                                        const std::string& folder, const std::string& prefix) {
+  std::vector<FigureView> figures;
+  figures.push_back(saveFigureView(
       equivalenceFigure(m.free_floating, m.dem, m.equivalence_case), fonts, dir, folder,
       prefix + "equivalence",
       "Same torques, same initial state: the free-floating system and its DEM, each integrated "
       "by Simbody. Largest joint-angle difference " +
           sci(e.max_dq) + " rad, end effector " + sci(e.max_dee) + " m over " +
           fixed(e.equivalence_seconds, 0) + " s."));
-  figures.push_back(saveFigureJson(
+  figures.push_back(saveFigureView(
       conservationFigure(m.coast, m.conservation_case, true), fonts, dir, folder,
       prefix + "conservation",
       "Torque-free free-floating plant: C0 stays within " + sci(e.com_drift) +
@@ -107,72 +99,72 @@ EvidenceMeasures measureEvidence(const ModelEvidence& m, int arm_links) {
   return e;
 }
 
-nlohmann::json modelSection(const ModelEvidence& m, const graphics::plot::Fonts& fonts,
-                            const fs::path& dir, bool with_figures, nlohmann::json& summary_model) {
+nlohmann::json toJson(const EvidenceSummary& s) {
+  const EvidenceMeasures& e = s.measures;
+  return {{"equivalence_case", s.equivalence_case},
+          {"equivalence_max_dq", e.max_dq},
+          {"equivalence_max_dee", e.max_dee},
+          {"conservation_case", s.conservation_case},
+          {"com_drift_max", e.com_drift},
+          {"momentum_change_relative", e.momentum_change_relative},
+          {"energy_change_relative", e.energy_change_relative}};
+}
+
+nlohmann::json toJson(const SystemSummary& s) {
+  nlohmann::json j = toJson(s.evidence);
+  j["cases"] = s.cases;
+  j["arm_links"] = s.arm_links;
+  return j;
+}
+
+ModelSectionView modelSection(const ModelEvidence& m, const graphics::plot::Fonts& fonts,
+                              const fs::path& dir, bool with_figures,
+                              EvidenceSummary& summary_model) {
   const model::ManipulatorParameters p = model::table4();
   const model::DemParameters dem = model::mapToDem(p);
-  nlohmann::json t4 = nlohmann::json::array(), t5 = nlohmann::json::array();
+  ModelSectionView v;
   for (std::size_t i = 0; i < p.bodies.size(); ++i) {
     const auto& b = p.bodies[i];
-    t4.push_back({{"link", i == 0 ? std::string("base") : std::to_string(i + 1)},
-                  {"L", i == 0 ? std::string("—") : fixed(b.L.x(), 3)},
-                  {"R", fixed(b.R.x(), 3)},
-                  {"m", fixed(b.mass, 3)},
-                  {"I", fixed(b.inertia(2, 2), 3)}});
+    v.table4.push_back({i == 0 ? std::string("base") : std::to_string(i + 1),
+                        i == 0 ? std::string("—") : fixed(b.L.x(), 3), fixed(b.R.x(), 3),
+                        fixed(b.mass, 3), fixed(b.inertia(2, 2), 3)});
   }
   const auto printed = model::printedTable5();
   for (std::size_t i = 0; i < dem.links.size(); ++i) {
     const auto& l = dem.links[i];
-    t5.push_back({{"link", std::to_string(i + 1)},
-                  {"W", fixed(l.W.x(), 6)},
-                  {"lc", fixed(l.lc.x(), 6)},
-                  {"m", fixed(l.mass, 6)},
-                  {"I", fixed(l.inertia(2, 2), 6)},
-                  {"W_printed", fixed(printed[i].W, 3)},
-                  {"lc_printed", fixed(printed[i].lc, 3)},
-                  {"m_printed", fixed(printed[i].m, 1)},
-                  {"I_printed", fixed(printed[i].I, 1)}});
+    v.table5.push_back({std::to_string(i + 1), fixed(l.W.x(), 6), fixed(l.lc.x(), 6),
+                        fixed(l.mass, 6), fixed(l.inertia(2, 2), 6), fixed(printed[i].W, 3),
+                        fixed(printed[i].lc, 3), fixed(printed[i].m, 1), fixed(printed[i].I, 1)});
   }
   const EvidenceMeasures e = measureEvidence(m, p.armLinkCount());
   summary_model = summaryOf(m, e);
-  nlohmann::json notes = {
-      "Eq. (11) in the form of Liang, Xu and Bergerman (1998); exact values are used.",
-      "m'_1 has no effect: link 1's centre of mass sits on the pivot C0."};
-  nlohmann::json figures = nlohmann::json::array();
+  v.notes = {"Eq. (11) in the form of Liang, Xu and Bergerman (1998); exact values are used.",
+             "m'_1 has no effect: link 1's centre of mass sits on the pivot C0."};
   if (with_figures)
-    figures = evidenceFigures(m, e, fonts, dir, "model", "");
+    v.figures = evidenceFigures(m, e, fonts, dir, "model", "");
   else
-    notes.push_back(kNoFiguresHere);
-  return {{"table4", t4}, {"table5", t5}, {"figures", figures}, {"notes", notes}};
+    v.notes.push_back(kNoFiguresHere);
+  return v;
 }
 
-nlohmann::json systemSection(const SystemEvidence& s, const graphics::plot::Fonts& fonts,
-                             const fs::path& dir, bool with_figures,
-                             nlohmann::json& summary_system) {
+SystemSectionView systemSection(const SystemEvidence& s, const graphics::plot::Fonts& fonts,
+                                const fs::path& dir, bool with_figures,
+                                SystemSummary& summary_system) {
   const int n = s.system.armLinkCount();
   const EvidenceMeasures e = measureEvidence(s.evidence, n);
-  summary_system = summaryOf(s.evidence, e);
-  summary_system["cases"] = s.cases;
-  summary_system["arm_links"] = n;
-  nlohmann::json cases = nlohmann::json::array();
+  summary_system = {summaryOf(s.evidence, e), s.cases, n};
+  SystemSectionView v;
   for (std::size_t i = 0; i < s.cases.size(); ++i)
-    cases.push_back({{"name", s.cases[i]},
-                     {"page", s.cases[i] + "/index.html"},
-                     {"last", i + 1 == s.cases.size()}});
+    v.cases.push_back({s.cases[i], s.cases[i] + "/index.html", i + 1 == s.cases.size()});
   const std::string joints = std::to_string(n) + " active joint" + (n == 1 ? "" : "s");
-  nlohmann::json section = {
-      {"name", "The system of " + s.cases.front() + " (" + joints + ")"},
-      {"cases", cases},
-      {"tables", nlohmann::json::array({bodiesTable("Bodies", s.system),
-                                        demTable("DEM, computed by Eq. (11)", s.system)})},
-      {"figures", nlohmann::json::array()}};
+  v.name = "The system of " + s.cases.front() + " (" + joints + ")";
+  v.tables = {bodiesTable("Bodies", s.system), demTable("DEM, computed by Eq. (11)", s.system)};
   // The first case names the figures: case names are distinct and safe file names.
   if (with_figures)
-    section["figures"] =
-        evidenceFigures(s.evidence, e, fonts, dir, "systems", s.cases.front() + "-");
+    v.figures = evidenceFigures(s.evidence, e, fonts, dir, "systems", s.cases.front() + "-");
   else
-    section["notes"] = nlohmann::json::array({kNoFiguresHere});
-  return section;
+    v.notes = {kNoFiguresHere};
+  return v;
 }
 
 }  // namespace spacearm::report

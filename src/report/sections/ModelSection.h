@@ -3,9 +3,12 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "graphics/plot/Fonts.h"
 #include "report/ReportInput.h"
+#include "report/pages/SectionViews.h"
 
 namespace spacearm::report {
 
@@ -25,18 +28,33 @@ struct EvidenceMeasures {
 
 EvidenceMeasures measureEvidence(const ModelEvidence& m, int arm_links);
 
+// The checks of a system, named by their cases, and what they measured.
+struct EvidenceSummary {
+  std::string equivalence_case, conservation_case;
+  EvidenceMeasures measures;
+};
+// A system other than the paper's: its checks, its cases and its active joints.
+struct SystemSummary {
+  EvidenceSummary evidence;
+  std::vector<std::string> cases;
+  int arm_links = 0;
+};
+// summary.json's "model" and each of its "systems".
+nlohmann::json toJson(const EvidenceSummary& s);
+nlohmann::json toJson(const SystemSummary& s);
+
 // The model section: Table 4, Table 5 beside the printed one, and the measured figures; fills
-// summary.json's "model" with the measures.
+// summary_model with the measures.
 // Without figures, a note says so in their place.
-nlohmann::json modelSection(const ModelEvidence& m, const graphics::plot::Fonts& fonts,
-                            const std::filesystem::path& dir, bool with_figures,
-                            nlohmann::json& summary_model);
+ModelSectionView modelSection(const ModelEvidence& m, const graphics::plot::Fonts& fonts,
+                              const std::filesystem::path& dir, bool with_figures,
+                              EvidenceSummary& summary_model);
 
 // One system of the "Beyond the paper" section: its bodies, its DEM by Eq. (11), the same two
 // checks as the paper's system (figures under dir/systems/), links to its cases; fills
 // summary_system with the measures. Case pages are at CASE/index.html.
-nlohmann::json systemSection(const SystemEvidence& s, const graphics::plot::Fonts& fonts,
-                             const std::filesystem::path& dir, bool with_figures,
-                             nlohmann::json& summary_system);
+SystemSectionView systemSection(const SystemEvidence& s, const graphics::plot::Fonts& fonts,
+                                const std::filesystem::path& dir, bool with_figures,
+                                SystemSummary& summary_system);
 
 }  // namespace spacearm::report

@@ -109,38 +109,36 @@ std::string tuneCommand(const study::CaseTuning& t) {
          word(std::to_string(t.tuning.seed));
 }
 
-json sweepTable(const study::RobustnessEvidence& e) {
-  json rows = json::array();
+TableView sweepTable(const study::RobustnessEvidence& e) {
+  std::vector<TableRowView> rows;
   const SweepMetric* iae = pageMetric("iae");
   const SweepMetric* os = pageMetric("overshoot_pct");
   const SweepMetric* peak = pageMetric("peak_torque");
   const SweepMetric* rot = pageMetric("base_rotation_max");
   for (const auto& c : sweep::sweptControllers(e.sweep_case)) {
     const auto [ok, failed] = finishedAndFailed(e.data, c);
-    rows.push_back({{"cells",
-                     {c, std::to_string(ok) + " of " + std::to_string(ok + failed),
-                      medianAndRange(sweptValues(e.data, c, *iae)),
-                      medianAndRange(sweptValues(e.data, c, *os)),
-                      medianAndRange(sweptValues(e.data, c, *peak)),
-                      medianAndRange(sweptValues(e.data, c, *rot)), [&] {
-                        const double w = worstSteadyStateError(e.data, c);
-                        return std::isnan(w) ? std::string("\u2014") : shortNumber(w);
-                      }()}}});
+    const double sse = worstSteadyStateError(e.data, c);
+    rows.push_back(
+        {{c, std::to_string(ok) + " of " + std::to_string(ok + failed),
+          medianAndRange(sweptValues(e.data, c, *iae)), medianAndRange(sweptValues(e.data, c, *os)),
+          medianAndRange(sweptValues(e.data, c, *peak)),
+          medianAndRange(sweptValues(e.data, c, *rot)),
+          std::isnan(sse) ? std::string("\u2014") : shortNumber(sse)},
+         std::nullopt});
   }
-  return {{"title", "The sweep: median (smallest \u2013 largest) over the drawn plants"},
-          {"headers",
-           {"Controller", "Finished", "IAE (rad s)", "Overshoot (%)", "Peak torque (N m)",
-            "Base rotation (rad)", "Largest SSE (rad)"}},
-          {"rows", rows}};
+  return {"The sweep: median (smallest \u2013 largest) over the drawn plants",
+          {"Controller", "Finished", "IAE (rad s)", "Overshoot (%)", "Peak torque (N m)",
+           "Base rotation (rad)", "Largest SSE (rad)"},
+          std::move(rows)};
 }
 
-json tuningTable(const study::RobustnessEvidence& e, const std::vector<ReportCase>& cases) {
-  json rows = json::array();
+TableView tuningTable(const study::RobustnessEvidence& e, const std::vector<ReportCase>& cases) {
+  std::vector<TableRowView> rows;
   for (const study::CaseTuning& t : e.tunings) {
     if (!t.search) {
       const std::string dash = "\u2014";
       rows.push_back(
-          {{"cells", {t.case_name, dash, dash, dash, dash, dash, "not tuned: " + t.failure}}});
+          {{t.case_name, dash, dash, dash, dash, dash, "not tuned: " + t.failure}, std::nullopt});
       continue;
     }
     const std::vector<double>& x = t.search->x;
@@ -149,42 +147,40 @@ json tuningTable(const study::RobustnessEvidence& e, const std::vector<ReportCas
     const sim::RunMetrics* centre = rc ? metricsOf(*rc, control::ControllerKind::Smpid) : nullptr;
     const study::ComparedMetric& iae = study::comparedMetrics().front();
     rows.push_back(
-        {{"cells",
-          {t.case_name, sim::formatNumber(t.judged_duration) + " s",
-           shortNumber(t.tuning.limits.front().bound),
-           // Three decimals: K'_p, K'_d in [0, 1] (a polish's 1e-17 on the edge is 0).
-           fixed(x[0], 3) + ", " + fixed(x[1], 3) + ", " + fixed(x[2], 3),
-           shortNumber(k.KP) + ", " + shortNumber(k.KD) + ", " + shortNumber(k.KI),
-           (centre ? cell(study::comparedValue(*centre, iae)) : "\u2014") + " \u2192 " +
-               (t.tuned_metrics ? cell(study::comparedValue(*t.tuned_metrics, iae)) : "\u2014"),
-           std::to_string(t.search->evaluations) +
-               (t.search->feasible ? "" : ", none within the limit") +
-               (t.failure.empty() ? "" : "; " + t.failure)}}});
+        {{t.case_name, sim::formatNumber(t.judged_duration) + " s",
+          shortNumber(t.tuning.limits.front().bound),
+          // Three decimals: K'_p, K'_d in [0, 1] (a polish's 1e-17 on the edge is 0).
+          fixed(x[0], 3) + ", " + fixed(x[1], 3) + ", " + fixed(x[2], 3),
+          shortNumber(k.KP) + ", " + shortNumber(k.KD) + ", " + shortNumber(k.KI),
+          (centre ? cell(study::comparedValue(*centre, iae)) : "\u2014") + " \u2192 " +
+              (t.tuned_metrics ? cell(study::comparedValue(*t.tuned_metrics, iae)) : "\u2014"),
+          std::to_string(t.search->evaluations) +
+              (t.search->feasible ? "" : ", none within the limit") +
+              (t.failure.empty() ? "" : "; " + t.failure)},
+         std::nullopt});
   }
-  return {{"title",
-           "Tuned fixed gains (smpid): least IAE (rad s) with every joint's peak torque at most "
-           "fsmpid's"},
-          {"headers",
-           {"Case", "Judged", "Limit (N m)", "K'_p, K'_d, \u03b1", "K_P, K_D, K_I",
-            "IAE centre \u2192 tuned", "Runs"}},
-          {"rows", rows}};
+  return {
+      "Tuned fixed gains (smpid): least IAE (rad s) with every joint's peak torque at most "
+      "fsmpid's",
+      {"Case", "Judged", "Limit (N m)", "K'_p, K'_d, \u03b1", "K_P, K_D, K_I",
+       "IAE centre \u2192 tuned", "Runs"},
+      std::move(rows)};
 }
 
-json comparisonTable(const std::vector<study::MetricComparison>& comparisons) {
-  json rows = json::array();
+TableView comparisonTable(const std::vector<study::MetricComparison>& comparisons) {
+  std::vector<TableRowView> rows;
   for (const auto& c : comparisons) {
     const std::string unit = *c.metric.unit ? std::string(" (") + c.metric.unit + ")" : "";
     auto value = [](double x) { return std::isinf(x) ? std::string("never") : shortNumber(x); };
-    rows.push_back({{"cells",
-                     {c.case_name, std::string(c.metric.name) + unit, value(c.fsmpid),
-                      value(c.centre), value(c.tuned), toString(c.beats)}},
-                    {"class", c.beats == study::Beats::Both      ? "beats-both"
-                              : c.beats == study::Beats::Neither ? "beats-neither"
-                                                                 : "beats-one"}});
+    rows.push_back({{c.case_name, std::string(c.metric.name) + unit, value(c.fsmpid),
+                     value(c.centre), value(c.tuned), toString(c.beats)},
+                    c.beats == study::Beats::Both      ? "beats-both"
+                    : c.beats == study::Beats::Neither ? "beats-neither"
+                                                       : "beats-one"});
   }
-  return {{"title", "fsmpid against fixed gains, per metric and case (lower is better)"},
-          {"headers", {"Case", "Metric", "fsmpid", "Centre gains", "Tuned gains", "fsmpid beats"}},
-          {"rows", rows}};
+  return {"fsmpid against fixed gains, per metric and case (lower is better)",
+          {"Case", "Metric", "fsmpid", "Centre gains", "Tuned gains", "fsmpid beats"},
+          std::move(rows)};
 }
 
 // robustness/ (`out`): the runs' table, the sweep's page when `figures`, a tuned scenario per
@@ -217,8 +213,8 @@ std::string sweepSummary(const study::RobustnessEvidence& e) {
 }
 
 // The index's sweep figures that the sweep's page drew.
-json sweepFigures(const fs::path& dir) {
-  json figs = json::array();
+std::vector<FigureView> sweepFigures(const fs::path& dir) {
+  std::vector<FigureView> figs;
   for (const char* key : kIndexFigures) {
     const SweepMetric* m = pageMetric(key);
     if (!fs::exists(dir / "robustness" / "sweep" / (std::string(key) + ".png"))) continue;
@@ -230,13 +226,10 @@ json sweepFigures(const fs::path& dir) {
 }
 
 // Each tuned scenario with the command that makes it again.
-json tuningFiles(const study::RobustnessEvidence& e) {
-  json tunings = json::array();
+std::vector<TunedFileView> tuningFiles(const study::RobustnessEvidence& e) {
+  std::vector<TunedFileView> tunings;
   for (const study::CaseTuning& t : e.tunings)
-    if (t.search)
-      tunings.push_back({{"case", t.case_name},
-                         {"file", "robustness/" + tunedFile(t)},
-                         {"command", tuneCommand(t)}});
+    if (t.search) tunings.push_back({t.case_name, "robustness/" + tunedFile(t), tuneCommand(t)});
   return tunings;
 }
 
@@ -372,30 +365,29 @@ study::RobustnessClaimsEvidence robustnessClaimsEvidence(const study::Robustness
   return r;
 }
 
-json robustnessSection(const study::RobustnessEvidence& e, const std::vector<ReportCase>& cases,
-                       const graphics::plot::Fonts& fonts, const fs::path& dir, bool figures,
-                       json& summary) {
+RobustnessSectionView robustnessSection(const study::RobustnessEvidence& e,
+                                        const std::vector<ReportCase>& cases,
+                                        const graphics::plot::Fonts& fonts, const fs::path& dir,
+                                        bool figures, json& summary) {
   writeRobustnessFiles(e, fonts, dir / "robustness", figures);
   const std::vector<study::MetricComparison> comparisons = gainComparisons(e, cases);
-  json section;
-  section["sweep_summary"] = sweepSummary(e);
-  section["sweep_command"] = "spacearm sweep " + base::shellQuoted(e.sweep_case.name);
-  section["sweep_table"] = sweepTable(e);
+  RobustnessSectionView v;
+  v.sweep_summary = sweepSummary(e);
+  v.sweep_command = "spacearm sweep " + base::shellQuoted(e.sweep_case.name);
+  v.sweep_table = sweepTable(e);
   if (figures) {
-    section["sweep_page"] = "robustness/sweep/index.html";
-    section["figures"] = sweepFigures(dir);
+    v.sweep_page = "robustness/sweep/index.html";
+    v.figures = sweepFigures(dir);
   } else {
-    section["figures_note"] = kNoFiguresHere;
+    v.figures_note = kNoFiguresHere;
   }
-  section["runs_csv"] = "robustness/runs.csv";
-  section["tuning_table"] = tuningTable(e, cases);
-  const json tunings = tuningFiles(e);
-  section["has_tunings"] = !tunings.empty();
-  section["tunings"] = tunings;
-  section["comparison_table"] = comparisonTable(comparisons);
-  section["comparison_summary"] = comparisonSummary(comparisons);
+  v.runs_csv = "robustness/runs.csv";
+  v.tuning_table = tuningTable(e, cases);
+  v.tunings = tuningFiles(e);
+  v.comparison_table = comparisonTable(comparisons);
+  v.comparison_summary = comparisonSummary(comparisons);
   summary = robustnessSummary(e, comparisons);
-  return section;
+  return v;
 }
 
 }  // namespace spacearm::report

@@ -11,6 +11,7 @@
 
 #include "graphics/plot/Fonts.h"
 #include "report/ReportInput.h"
+#include "report/pages/SectionViews.h"
 #include "study/Claims.h"
 #include "study/GainComparison.h"
 #include "study/RobustnessStudy.h"
@@ -28,12 +29,12 @@ study::RobustnessClaimsEvidence robustnessClaimsEvidence(const study::Robustness
                                                          const std::vector<ReportCase>& cases);
 
 // Writes robustness/ under dir (the sweep's page and figures when `figures`, runs.csv, a tuned
-// scenario per case) and returns the index page's context; `summary` receives summary.json's
+// scenario per case) and returns the index page's section; `summary` receives summary.json's
 // "robustness".
-nlohmann::json robustnessSection(const study::RobustnessEvidence& e,
-                                 const std::vector<ReportCase>& cases,
-                                 const graphics::plot::Fonts& fonts,
-                                 const std::filesystem::path& dir, bool figures,
-                                 nlohmann::json& summary);
+RobustnessSectionView robustnessSection(const study::RobustnessEvidence& e,
+                                        const std::vector<ReportCase>& cases,
+                                        const graphics::plot::Fonts& fonts,
+                                        const std::filesystem::path& dir, bool figures,
+                                        nlohmann::json& summary);
 
 }  // namespace spacearm::report

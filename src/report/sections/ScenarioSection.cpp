@@ -16,8 +16,6 @@ namespace spacearm::report {
 
 namespace {
 
-using nlohmann::json;
-
 // Exact values, as in the scenario file: the page says what was simulated, not a rounding of it.
 std::string num(double x) {
   return sim::formatNumber(x);
@@ -52,21 +50,23 @@ std::string list(const Container& values) {
   return "(" + base::joined(values, ", ", [](double v) { return num(v); }) + ")";
 }
 
-json table(const std::string& title, std::vector<std::string> headers, json rows) {
-  return {{"title", title}, {"headers", std::move(headers)}, {"rows", std::move(rows)}};
+using Rows = std::vector<TableRowView>;
+
+TableView table(const std::string& title, std::vector<std::string> headers, Rows rows) {
+  return {title, std::move(headers), std::move(rows)};
 }
 
-json row(std::vector<std::string> cells) {
-  return {{"cells", std::move(cells)}};
+TableRowView row(std::vector<std::string> cells) {
+  return {std::move(cells), std::nullopt};
 }
 
 // Rows of (setting, value, unit).
 struct Settings {
-  json rows = json::array();
+  Rows rows;
   void add(const std::string& name, const std::string& value, const std::string& unit = "") {
     rows.push_back(row({name, value, unit}));
   }
-  json as(const std::string& title) {
+  TableView as(const std::string& title) {
     return table(title, {"Setting", "Value", "Unit"}, std::move(rows));
   }
 };
@@ -76,7 +76,7 @@ bool lists(const scenario::Scenario& sc, control::ControllerKind controller) {
          sc.controllers.end();
 }
 
-json runTable(const scenario::Scenario& sc) {
+TableView runTable(const scenario::Scenario& sc) {
   Settings s;
   s.add("plant", plant::toString(sc.plant));
   s.add("controllers", control::joinedNames(sc.controllers));
@@ -106,7 +106,7 @@ json runTable(const scenario::Scenario& sc) {
   return s.as("Run");
 }
 
-json controlTable(const scenario::Scenario& sc) {
+TableView controlTable(const scenario::Scenario& sc) {
   const control::ControllerSettings& c = sc.control;
   Settings s;
   const auto reads = [&](control::ControlTable t) { return control::anyReads(sc.controllers, t); };
@@ -157,8 +157,8 @@ json controlTable(const scenario::Scenario& sc) {
   return s.as("Control constants");
 }
 
-json referencesTable(const scenario::Scenario& sc) {
-  json rows = json::array();
+TableView referencesTable(const scenario::Scenario& sc) {
+  Rows rows;
   for (std::size_t k = 0; k < sc.references.size(); ++k)
     std::visit(
         [&](const auto& r) {
@@ -187,8 +187,8 @@ json referencesTable(const scenario::Scenario& sc) {
   return table("References", {"Joint", "Kind", "Desired angle"}, std::move(rows));
 }
 
-json disturbancesTable(const scenario::Scenario& sc) {
-  json rows = json::array();
+TableView disturbancesTable(const scenario::Scenario& sc) {
+  Rows rows;
   for (std::size_t k = 0; k < sc.disturbances.size(); ++k)
     for (const auto& d : sc.disturbances[k])
       rows.push_back(row({model::jointLabel(k), num(d.start), num(d.value)}));
@@ -196,8 +196,8 @@ json disturbancesTable(const scenario::Scenario& sc) {
                std::move(rows));
 }
 
-json torquesTable(const scenario::Scenario& sc) {
-  json rows = json::array();
+TableView torquesTable(const scenario::Scenario& sc) {
+  Rows rows;
   for (std::size_t k = 0; k < sc.torques.size(); ++k) {
     const sim::TorqueProfile& p = sc.torques[k];
     const std::string steps = base::joined(
@@ -213,8 +213,8 @@ json torquesTable(const scenario::Scenario& sc) {
 
 }  // namespace
 
-json bodiesTable(const std::string& title, const model::ManipulatorParameters& p) {
-  json rows = json::array();
+TableView bodiesTable(const std::string& title, const model::ManipulatorParameters& p) {
+  Rows rows;
   for (std::size_t i = 0; i < p.bodies.size(); ++i) {
     const model::BodyParameters& b = p.bodies[i];
     rows.push_back(row({i == 0 ? std::string("1 (base)") : std::to_string(i + 1), entry(b.mass, 0),
@@ -227,9 +227,9 @@ json bodiesTable(const std::string& title, const model::ManipulatorParameters& p
       std::move(rows));
 }
 
-json demTable(const std::string& title, const model::ManipulatorParameters& p) {
+TableView demTable(const std::string& title, const model::ManipulatorParameters& p) {
   const model::DemParameters dem = model::mapToDem(p);
-  json rows = json::array();
+  Rows rows;
   for (std::size_t i = 0; i < dem.links.size(); ++i) {
     const model::DemLink& l = dem.links[i];
     rows.push_back(row({std::to_string(i + 1) + "\u2032", vec3(l.W), vec3(l.lc), entry(l.mass, 0),
@@ -241,8 +241,8 @@ json demTable(const std::string& title, const model::ManipulatorParameters& p) {
                std::move(rows));
 }
 
-json scenarioSection(const scenario::Scenario& sc, const std::string& toml_link) {
-  json tables = json::array();
+ScenarioSectionView scenarioSection(const scenario::Scenario& sc, const std::string& toml_link) {
+  std::vector<TableView> tables;
   tables.push_back(runTable(sc));
   tables.push_back(bodiesTable("Bodies of the " + plant::toString(sc.plant) + " plant", sc.system));
   tables.push_back(demTable("Its DEM, by Eq. (11)", sc.system));
@@ -258,7 +258,7 @@ json scenarioSection(const scenario::Scenario& sc, const std::string& toml_link)
     tables.push_back(sc.estimate
                          ? bodiesTable("The controller's estimate of the bodies", *sc.estimate)
                          : table("The controller's estimate of the bodies", {"Estimate"},
-                                 json::array({row({"the plant's own bodies (exact model)"})})));
+                                 Rows{row({"the plant's own bodies (exact model)"})}));
   }
   const int n = sc.system.armLinkCount();
   const std::string controllers = control::joinedNames(sc.controllers);
@@ -267,7 +267,7 @@ json scenarioSection(const scenario::Scenario& sc, const std::string& toml_link)
       (n == 1 ? "" : "s") + ", " + num(sc.run.duration) + " s, " +
       (open_loop && sc.controllers.size() == 1 ? std::string("prescribed torques")
                                                : "controllers " + controllers);
-  return {{"toml", toml_link}, {"summary", summary}, {"tables", tables}};
+  return {toml_link, summary, std::move(tables)};
 }
 
 }  // namespace spacearm::report

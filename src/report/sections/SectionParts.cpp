@@ -48,16 +48,16 @@ std::string shortNumber(double x) {
   return graphics::plot::withUnicodeMinus(buf);
 }
 
-nlohmann::json figureJson(const std::filesystem::path& page_dir, const std::string& src,
-                          const std::string& alt, const std::string& caption) {
+FigureView plotFigure(const std::filesystem::path& page_dir, const std::string& src,
+                      const std::string& alt, const std::string& caption) {
   return figureContext(page_dir, src, alt, caption, kFigureDensity);
 }
 
-nlohmann::json saveFigureJson(const graphics::plot::Figure& fig, const graphics::plot::Fonts& fonts,
-                              const std::filesystem::path& dir, const std::string& rel_dir,
-                              const std::string& stem, const std::string& caption) {
+FigureView saveFigureView(const graphics::plot::Figure& fig, const graphics::plot::Fonts& fonts,
+                          const std::filesystem::path& dir, const std::string& rel_dir,
+                          const std::string& stem, const std::string& caption) {
   graphics::plot::saveFigure(fig, fonts, dir / rel_dir / stem, kFigureDensity);
-  return figureJson(dir, rel_dir + "/" + stem + ".png", fig.title, caption);
+  return plotFigure(dir, rel_dir + "/" + stem + ".png", fig.title, caption);
 }
 
 }  // namespace spacearm::report

@@ -2,11 +2,11 @@
 #pragma once
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "graphics/plot/Figure.h"
 #include "graphics/plot/Fonts.h"
+#include "report/pages/FigureView.h"
 
 namespace spacearm::report {
 
@@ -22,14 +22,14 @@ std::string sci(double x);
 // finite.
 std::string shortNumber(double x);
 
-// A plot figure of the page in page_dir (src relative to it): pages/FigureContext.h's context,
+// A plot figure of the page in page_dir (src relative to it): pages/FigureContext.h's view,
 // its PNG at kFigureDensity, its SVG and PDF beside it.
-nlohmann::json figureJson(const std::filesystem::path& page_dir, const std::string& src,
-                          const std::string& alt, const std::string& caption);
+FigureView plotFigure(const std::filesystem::path& page_dir, const std::string& src,
+                      const std::string& alt, const std::string& caption);
 
-// Saves fig as dir/rel_dir/stem.{png,svg,pdf} and returns its figure entry for the page in dir.
-nlohmann::json saveFigureJson(const graphics::plot::Figure& fig, const graphics::plot::Fonts& fonts,
-                              const std::filesystem::path& dir, const std::string& rel_dir,
-                              const std::string& stem, const std::string& caption);
+// Saves fig as dir/rel_dir/stem.{png,svg,pdf} and returns its figure view for the page in dir.
+FigureView saveFigureView(const graphics::plot::Figure& fig, const graphics::plot::Fonts& fonts,
+                          const std::filesystem::path& dir, const std::string& rel_dir,
+                          const std::string& stem, const std::string& caption);
 
 }  // namespace spacearm::report

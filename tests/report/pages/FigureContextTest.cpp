@@ -99,16 +99,16 @@ TEST(FigureContext, CssSizeDensityAndTheFilesBeside) {
   write(dir.path() / "run/fig.png", pngHeader());
   write(dir.path() / "run/fig.svg", "<svg/>");
   auto c = figureContext(dir.path(), "run/fig.png", "alt", "caption", 2.0);
-  EXPECT_EQ(c["src"], "run/fig.png");
-  EXPECT_EQ(c["width"], 440);
-  EXPECT_EQ(c["height"], 449);  // 897 / 2 = 448.5, rounded away from zero
-  EXPECT_EQ(c["density"], 2.0);
-  EXPECT_EQ(c["svg"], "run/fig.svg");
-  EXPECT_FALSE(c.contains("pdf"));  // not written: not linked
+  EXPECT_EQ(c.src, "run/fig.png");
+  EXPECT_EQ(c.width, 440);
+  EXPECT_EQ(c.height, 449);  // 897 / 2 = 448.5, rounded away from zero
+  EXPECT_EQ(c.density, 2.0);
+  EXPECT_EQ(c.svg, "run/fig.svg");
+  EXPECT_FALSE(c.pdf);  // not written: not linked
   write(dir.path() / "run/fig.pdf", "%PDF");
   c = figureContext(dir.path(), "run/fig.png", "alt", "caption", 1.0);
-  EXPECT_EQ(c["width"], 880);
-  EXPECT_EQ(c["pdf"], "run/fig.pdf");
+  EXPECT_EQ(c.width, 880);
+  EXPECT_EQ(c.pdf, "run/fig.pdf");
   EXPECT_THROW(figureContext(dir.path(), "run/none.png", "a", "c", 2.0), std::invalid_argument);
   EXPECT_THROW(figureContext(dir.path(), "run/fig.png", "a", "c", 0.0), std::invalid_argument);
 }

@@ -11,12 +11,12 @@
 namespace spacearm::report {
 namespace {
 
-std::string cell(const nlohmann::json& table, int row, int column) {
-  return table["rows"][row]["cells"][column].get<std::string>();
+std::string cell(const TableView& table, int row, int column) {
+  return table.rows.at(row).cells.at(column);
 }
 
 TEST(BodiesTable, ThePapersValuesAreShownAsWritten) {
-  const nlohmann::json t = bodiesTable("Bodies", model::table4());
+  const TableView t = bodiesTable("Bodies", model::table4());
   EXPECT_EQ(cell(t, 0, 1), "4");
   EXPECT_EQ(cell(t, 0, 2), "(0.4, 0.4, 0.4, 0, 0, 0)");
   EXPECT_EQ(cell(t, 1, 2), "(0.1, 0.1, 0.1, 0, 0, 0)");
@@ -33,7 +33,7 @@ TEST(BodiesTable, RoundOffOfAFrameChangeIsNotShown) {
       1.3477;
   p.bodies[2].R = {0.45, 1e-7, 0};  // small, but not round-off: kept
   p.joint_axes[1] = {1, 0, 2.220446049250313e-16};
-  const nlohmann::json t = bodiesTable("Bodies", p);
+  const TableView t = bodiesTable("Bodies", p);
   EXPECT_EQ(cell(t, 1, 3), "(0.1, 0, 0)");
   EXPECT_EQ(cell(t, 1, 2), "(0.0288, 1.3477, 1.3477, 0, 0, 0)");
   EXPECT_EQ(cell(t, 2, 4), "(0.45, 1e-07, 0)");
@@ -44,7 +44,7 @@ TEST(DemTable, TheDemOfThePapersSystemByHand) {
   // Eq. (11) on Table 4 (M = 4 + 1 + 1 = 6 kg): W_1 = R_1 m_1 / M = 1/3, m'_1 = m_1;
   // l_c2 = L_2 m_1 / M = 1/3, W_2 = l_c2 + R_2 (m_1 + m_2) / M = 0.75,
   // m'_2 = m_2 M^2 / (m_1 (m_1 + m_2)) = 1.8 (Table 5 prints 0.333, 0.333, 0.75, 1.8).
-  const nlohmann::json t = demTable("DEM", model::table4());
+  const TableView t = demTable("DEM", model::table4());
   EXPECT_EQ(cell(t, 0, 1), "(0.3333333333, 0, 0)");
   EXPECT_EQ(cell(t, 0, 3), "4");
   EXPECT_EQ(cell(t, 1, 1), "(0.75, 0, 0)");
