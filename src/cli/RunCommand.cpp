@@ -15,6 +15,7 @@
 #include "cli/Progress.h"
 #include "cli/ScenarioSource.h"
 #include "report/MetricsJson.h"
+#include "report/TraceColumns.h"
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioRun.h"
 #include "scenario/ScenarioWriter.h"
@@ -137,7 +138,11 @@ int runCase(scenario::Scenario sc, OutputStaging& staging, const std::filesystem
     // An open-loop scenario writes its trace.csv; a closed-loop one a folder per controller.
     const std::filesystem::path dir = openLoopOnly(sc) ? base : base / controller;
     staging.write(dir / "trace.csv", r.trace.toCsv());
-    const nlohmann::json m = report::metricsJson(sc.name, controller, r.ok, r.failure, run.metrics);
+    if (report::hasJointNames(sc.system))
+      staging.write(dir / "trace-columns.json",
+                    report::traceColumnsJson(r.trace.columns(), sc.system).dump(2) + "\n");
+    const nlohmann::json m = report::metricsJson(sc.name, controller, r.ok, r.failure, run.metrics,
+                                                 sc.system.joint_names);
     if (!openLoopOnly(sc))
       staging.write(dir / "metrics.json", report::metricsFile(m).dump(2) + "\n");
     summary.runs.push_back(m);

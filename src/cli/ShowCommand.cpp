@@ -28,7 +28,7 @@ Action addShowCommand(CLI::App& app) {
   addQuietOption(*cmd);
   return [o] {
     const scenario::Scenario sc = resolveScenario(o->file, o->embedded_case);
-    std::cout << scenario::resolvedScenarioToml(sc);
+    std::cout << scenario::resolvedScenarioToml(sc, /*say_origins=*/true);
     return 0;
   };
 }

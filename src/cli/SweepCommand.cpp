@@ -18,6 +18,7 @@
 #include "cli/ScenarioSource.h"
 #include "cli/SweepOutput.h"
 #include "report/MetricsJson.h"
+#include "report/TraceColumns.h"
 #include "scenario/ScenarioError.h"
 #include "scenario/ScenarioRun.h"
 #include "scenario/ScenarioWriter.h"
@@ -146,9 +147,14 @@ int onlyRun(const scenario::Scenario& sc, const scenario::SweepSettings& s,
     }
     if (staging) {
       staging->write(std::filesystem::path(c) / "trace.csv", run.result.trace.toCsv());
+      if (report::hasJointNames(sc.system))
+        staging->write(std::filesystem::path(c) / "trace-columns.json",
+                       report::traceColumnsJson(run.result.trace.columns(), sc.system).dump(2) +
+                           "\n");
       staging->write(std::filesystem::path(c) / "metrics.json",
                      report::metricsFile(report::metricsJson(sc.name, c, run.result.ok,
-                                                             run.result.failure, run.metrics))
+                                                             run.result.failure, run.metrics,
+                                                             sc.system.joint_names))
                              .dump(2) +
                          "\n");
     }

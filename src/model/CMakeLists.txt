@@ -1,6 +1,7 @@
 # model/: the constant description of the system and the DEM's dynamics in plain Eigen.
 add_library(spacearm_model
   ManipulatorParameters.cpp
+  JointNames.cpp
   RigidInertia.cpp
   DemParameters.cpp
   DemKinematics.cpp

@@ -14,14 +14,21 @@ struct BodyParameters {
   Eigen::Matrix3d inertia = 0.1 * Eigen::Matrix3d::Identity();  // I_i about C_i, kg m^2
   Eigen::Vector3d L = Eigen::Vector3d::Zero();  // J_i -> C_i (unused for the base), m
   Eigen::Vector3d R = Eigen::Vector3d::Zero();  // C_i -> J_{i+1}, or -> end effector, m
+  std::string name;  // the link's name (a URDF link, a TOML `name`); empty: none, numbered
 };
 
 // bodies[0] is the base (the paper's link 1), bodies[k] the arm link k+1. joint_axes[k] is the
 // axis of joint J_{k+2}, which connects bodies[k] to bodies[k+1], as a unit vector in the frame
 // of bodies[k] (equally of bodies[k+1]: a revolute joint leaves its axis fixed in both).
+// Names are the system's description, not its dynamics: no equation reads them, and two systems
+// that differ only in names are the same system (sameSystem).
 struct ManipulatorParameters {
   std::vector<BodyParameters> bodies;
   std::vector<Eigen::Vector3d> joint_axes;
+  // joint_names[k]: the name of joint J_{k+2} (a URDF joint, a TOML `joint_name`); shorter than
+  // joint_axes, or an entry empty: that joint has none and is known by its number.
+  std::vector<std::string> joint_names;
+  std::string name;  // the robot's name (a URDF <robot name>); empty: none
 
   int armLinkCount() const { return static_cast<int>(bodies.size()) - 1; }
   double totalMass() const;

@@ -37,6 +37,7 @@ add_library(spacearm_report
   audit/AuditedRuns.cpp
   audit/Readings.cpp
   MetricsJson.cpp
+  TraceColumns.cpp
   CaseFolder.cpp
   ReportWriter.cpp
   ReportRun.cpp

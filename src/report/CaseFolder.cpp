@@ -8,6 +8,7 @@
 #include "control/ControllerKind.h"
 #include "graphics/plot/Output.h"
 #include "report/MetricsJson.h"
+#include "report/TraceColumns.h"
 #include "report/figures/FigureSlots.h"
 #include "report/figures/RunFigureChoice.h"
 #include "report/figures/RunFigureRegistry.h"
@@ -68,18 +69,22 @@ void writeOpenLoopFigures(const scenario::Scenario& sc, const sim::Trace& trace,
 
 // Writes the run's trace.csv and metrics.json into run_dir; returns its metrics (the file's
 // content but its provenance).
-nlohmann::json writeRunData(const std::string& case_name, const scenario::ControllerRun& run,
+nlohmann::json writeRunData(const scenario::Scenario& sc, const scenario::ControllerRun& run,
                             const fs::path& run_dir) {
   fs::create_directories(run_dir);
   base::writeFileAtomic(run_dir / "trace.csv", run.result.trace.toCsv());
-  nlohmann::json m = metricsJson(case_name, control::nameOf(run.controller), run.result.ok,
-                                 run.result.failure, run.metrics);
+  if (hasJointNames(sc.system))
+    base::writeFileAtomic(run_dir / "trace-columns.json",
+                          traceColumnsJson(run.result.trace.columns(), sc.system).dump(2) + "\n");
+  nlohmann::json m = metricsJson(sc.name, control::nameOf(run.controller), run.result.ok,
+                                 run.result.failure, run.metrics, sc.system.joint_names);
   base::writeFileAtomic(run_dir / "metrics.json", metricsFile(m).dump(2) + "\n");
   return m;
 }
 
 // The run on its case's page but its figures.
-CaseRunView caseRunView(const scenario::ControllerRun& run) {
+CaseRunView caseRunView(const scenario::ControllerRun& run,
+                        const model::ManipulatorParameters& system) {
   const std::string name = control::nameOf(run.controller);
   CaseRunView v;
   v.controller = name;
@@ -87,7 +92,7 @@ CaseRunView caseRunView(const scenario::ControllerRun& run) {
   if (!run.result.ok) v.failure = run.result.failure;
   v.trace_csv = name + "/trace.csv";
   v.metrics_json = name + "/metrics.json";
-  v.metrics = metricTableView(run);
+  v.metrics = metricTableView(run, system);
   if (control::traitsOf(run.controller).open_loop)
     v.metrics_note =
         "The torques are prescribed: there is no reference, so no tracking metric (IAE, "
@@ -144,8 +149,9 @@ void addCaseComparison(const ReportCase& rc, const std::vector<LabeledTrace>& la
                        const graphics::plot::Fonts& fonts, const fs::path& case_dir,
                        const ReportParts& parts, CasePageView& page) {
   if (!labeled.empty() && rc.runs.size() > 1 && parts.figures)
-    for (const WrittenFigure& w : writeComparisonFigures(
-             labeled, rc.scenario.name, {"e", "u", "S", "V", "base_yaw"}, {}, fonts, case_dir))
+    for (const WrittenFigure& w :
+         writeComparisonFigures(labeled, rc.scenario.name, {"e", "u", "S", "V", "base_yaw"}, {},
+                                fonts, case_dir, rc.scenario.system.joint_names))
       page.comparison_figures.push_back(figureJson(case_dir, w.png, w.caption, w.caption));
   if (rc.runs.size() <= 1)
     page.comparison_note = "One run: there is nothing to compare it with.";
@@ -190,11 +196,11 @@ CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder, const
   for (const scenario::ControllerRun& run : rc.runs) {
     const std::string name = control::nameOf(run.controller);  // its folder, as files name it
     progress(sc.name + " / " + name, ReportStage::Write);
-    d.out.runs.push_back(writeRunData(sc.name, run, case_dir / name));
+    d.out.runs.push_back(writeRunData(sc, run, case_dir / name));
     d.out.index.ok = d.out.index.ok && run.result.ok;
     if (run.result.ok && !control::traitsOf(run.controller).open_loop)
       labeled.push_back({name, &drawing.of(run)});
-    CaseRunView v = caseRunView(run);
+    CaseRunView v = caseRunView(run, sc.system);
     addRunFigures(sc, run, drawing, fonts, case_dir, progress, parts, v);
     d.out.index.runs.push_back(indexRunView(run, d.out.index.joints.size()));
     d.page.runs.push_back(std::move(v));

@@ -13,7 +13,8 @@ nlohmann::json orNull(const std::optional<double>& x) {
 }  // namespace
 
 nlohmann::json metricsJson(const std::string& case_name, const std::string& controller, bool ok,
-                           const std::string& failure, const std::optional<sim::RunMetrics>& m) {
+                           const std::string& failure, const std::optional<sim::RunMetrics>& m,
+                           const std::vector<std::string>& joint_names) {
   // ok: the run completed. An open-loop run has no metrics (they measure tracking), and is ok.
   nlohmann::json j = {{"case", case_name}, {"controller", controller}, {"ok", ok}};
   if (!ok) j["failure"] = failure;
@@ -29,6 +30,8 @@ nlohmann::json metricsJson(const std::string& case_name, const std::string& cont
           {"settling_time_s", orNull(jm.settling_time_s)},
           {"steady_state_error_tail", orNull(jm.steady_state_error_tail)},
           {"peak_torque", jm.peak_torque}};
+      if (k < joint_names.size() && !joint_names[k].empty())
+        joints[model::jointLabel(k)]["name"] = joint_names[k];
     }
   j["joints"] = joints;
   auto value = [&](auto field) { return m ? nlohmann::json(field(*m)) : nlohmann::json(nullptr); };

@@ -12,8 +12,11 @@
 
 namespace spacearm::report {
 
+// The keys of "joints" are the joints' numbers ("2", "3", ...); a joint with a name
+// (joint_names[k] for joint k + 2) has it beside its metrics as "name".
 nlohmann::json metricsJson(const std::string& case_name, const std::string& controller, bool ok,
-                           const std::string& failure, const std::optional<sim::RunMetrics>& m);
+                           const std::string& failure, const std::optional<sim::RunMetrics>& m,
+                           const std::vector<std::string>& joint_names = {});
 
 // The metrics as the file holds them: with "format_version" and "program": {"version",
 // "commit"} (the summary's runs and the pages show the metrics alone).

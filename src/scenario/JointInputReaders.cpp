@@ -3,8 +3,9 @@
 #include "scenario/JointInputReaders.h"
 
 #include <cmath>
+#include <optional>
 
-#include "model/JointNumbering.h"
+#include "model/JointNames.h"
 #include "scenario/ScenarioLimits.h"
 
 namespace spacearm::scenario {
@@ -28,14 +29,16 @@ sim::TorqueProfile readTorque(const LocatedTable& t) {
   return p;
 }
 
-control::Reference readReference(const LocatedTable& t) {
+// One [[reference]] of a joint that starts at `q0`: a step's and a piecewise reference's
+// `initial` and a sinusoid's `offset` default to q0, so an unsaid start is where the joint is.
+control::Reference readReference(const LocatedTable& t, double q0) {
   const std::string kind = t.string("kind", "step");
   if (kind == "step") {
     t.allowOnly({"joint", "kind", "value", "time", "initial"});
     control::StepReference r;
     return control::StepReference{t.number("value", r.value, kAnyAngle),
                                   t.number("time", r.time, kTime),
-                                  t.number("initial", r.initial, kAnyAngle)};
+                                  t.number("initial", q0, kAnyAngle)};
   }
   if (kind == "pulse") {
     t.allowOnly({"joint", "kind", "start", "end", "amplitude"});
@@ -52,12 +55,12 @@ control::Reference readReference(const LocatedTable& t) {
     return control::SinusoidReference{
         t.number("amplitude", r.amplitude, kAnyAngle),
         t.number("angular_frequency", r.omega, closed(0, kMaxFrequency, "rad/s")),
-        t.number("phase", r.phase, kAnyAngle), t.number("offset", r.offset, kAnyAngle)};
+        t.number("phase", r.phase, kAnyAngle), t.number("offset", q0, kAnyAngle)};
   }
   if (kind == "piecewise") {
     t.allowOnly({"joint", "kind", "initial", "holds"});
     control::PiecewiseConstantReference r;
-    r.initial = t.number("initial", 0, kAnyAngle);
+    r.initial = t.number("initial", q0, kAnyAngle);
     double previous = 0;
     for (const LocatedTable& h : t.tables("holds")) {
       h.allowOnly({"time", "value"});
@@ -71,49 +74,93 @@ control::Reference readReference(const LocatedTable& t) {
   t.fail("kind", "must be step, pulse, sinusoid or piecewise (got \"" + kind + "\")");
 }
 
-// Which active joint a [[reference]], [[torque]] or [[disturbance]] is for (index from 0).
-int readJoint(const LocatedTable& t, int n) {
-  if (!t.has("joint")) t.fail(t.where(), t.path(), "needs `joint` (2 for the first arm joint)");
+// Which active joint a [[reference]], [[torque]] or [[disturbance]] is for (index from 0): its
+// number (`joint = 3`) or its name (`joint = "shoulder_lift_joint"`).
+int readJoint(const LocatedTable& t, const model::ManipulatorParameters& p) {
+  const int n = p.armLinkCount();
+  const std::string names = model::jointNameList(p);
+  if (!t.has("joint"))
+    t.fail(t.where(), t.path(),
+           "needs `joint`: a number, 2 for the first arm joint" +
+               (names.empty() ? std::string() : ", or a name: " + names));
+  if (const toml::node* node = t.node("joint"); node && node->is_string()) {
+    const std::string name = t.string("joint", "");
+    if (const auto k = model::jointByName(p, name)) return *k;
+    t.fail("joint",
+           "no joint is named \"" + name + "\" (" +
+               (names.empty() ? "this system's joints have no names: give a number, 2 to " +
+                                    std::to_string(n + 1)
+                              : "the joints: " + names) +
+               ")");
+  }
   const NumberRange joints = closed(2, n + 1);
   const double j = t.number("joint", 0, closed(-1e300, 1e300));
   if (j != std::floor(j) || !joints.contains(j))
-    t.fail("joint", "must be an active joint, 2 to " + std::to_string(n + 1));
+    t.fail("joint", "must be an active joint, 2 to " + std::to_string(n + 1) +
+                        (names.empty() ? std::string() : ", or a name: " + names));
   return static_cast<int>(j) - 2;
 }
 
 // One entry per active joint from an array of tables with a `joint` key ([[torque]],
-// [[reference]]): each joint at most once, the others keep `fallback`.
-template <class Entry, class ReadEntry>
-std::vector<Entry> readPerJoint(const LocatedTable& top, const std::string& key, int n,
-                                Entry fallback, ReadEntry read) {
-  std::vector<Entry> out(n, fallback);
-  std::vector<bool> seen(n, false);
+// [[reference]]): each joint at most once, read by `read(table, k)`; the others `fallback(k)`.
+template <class Entry, class ReadEntry, class Fallback>
+std::vector<Entry> readPerJoint(const LocatedTable& top, const std::string& key,
+                                const model::ManipulatorParameters& p, Fallback fallback,
+                                ReadEntry read) {
+  const int n = p.armLinkCount();
+  std::vector<std::optional<Entry>> given(n);
   for (const LocatedTable& t : top.tables(key)) {
-    const int k = readJoint(t, n);
-    if (seen[k]) t.fail("joint", "joint " + model::jointLabel(k) + " is given twice");
-    seen[k] = true;
-    out[k] = read(t);
+    const int k = readJoint(t, p);
+    if (given[k]) t.fail("joint", model::jointTitle(p, k) + " is given twice");
+    given[k] = read(t, k);
   }
+  std::vector<Entry> out;
+  for (int k = 0; k < n; ++k) out.push_back(given[k] ? *given[k] : fallback(k));
   return out;
+}
+
+double startAngle(const Eigen::VectorXd& q0, int k) {
+  return k < q0.size() ? q0[k] : 0.0;
 }
 
 }  // namespace
 
-std::vector<sim::TorqueProfile> readTorques(const LocatedTable& top, int n) {
-  return readPerJoint(top, "torque", n, sim::TorqueProfile{}, readTorque);
+std::vector<sim::TorqueProfile> readTorques(const LocatedTable& top,
+                                            const model::ManipulatorParameters& p) {
+  return readPerJoint<sim::TorqueProfile>(
+      top, "torque", p, [](int) { return sim::TorqueProfile{}; },
+      [](const LocatedTable& t, int) { return readTorque(t); });
 }
 
-std::vector<control::Reference> readReferences(const LocatedTable& top, int n) {
-  return readPerJoint(top, "reference", n,
-                      control::Reference(control::StepReference{0.0, 0.0, 0.0}), readReference);
+std::vector<control::Reference> readReferences(const LocatedTable& top,
+                                               const model::ManipulatorParameters& p,
+                                               const Eigen::VectorXd& q0,
+                                               std::vector<ReferenceOrigin>& origins) {
+  origins.assign(p.armLinkCount(), ReferenceOrigin::Held);
+  for (const LocatedTable& t : top.tables("reference")) {
+    const int k = readJoint(t, p);
+    const std::string kind = t.string("kind", "step");
+    const bool start_given = kind == "sinusoid" ? t.has("offset")
+                             : kind == "pulse"  ? true
+                                                : t.has("initial");
+    origins[k] = start_given ? ReferenceOrigin::Given : ReferenceOrigin::StartFromInitial;
+  }
+  return readPerJoint<control::Reference>(
+      top, "reference", p,
+      [&](int k) {
+        const double q = startAngle(q0, k);
+        return control::Reference(control::StepReference{q, 0.0, q});
+      },
+      [&](const LocatedTable& t, int k) { return readReference(t, startAngle(q0, k)); });
 }
 
 // [[disturbance]]: any number of steps per joint.
-std::vector<std::vector<sim::TorqueStep>> readDisturbances(const LocatedTable& top, int n) {
-  std::vector<std::vector<sim::TorqueStep>> out(n);
+std::vector<std::vector<sim::TorqueStep>> readDisturbances(const LocatedTable& top,
+                                                           const model::ManipulatorParameters& p) {
+  std::vector<std::vector<sim::TorqueStep>> out(p.armLinkCount());
   for (const LocatedTable& t : top.tables("disturbance")) {
     t.allowOnly({"joint", "start", "value"});
-    const int k = readJoint(t, n);
+    const int k = readJoint(t, p);
     out[k].push_back({t.number("value", 0, kAnyTorque), t.number("start", 0, kTime)});
   }
   return out;

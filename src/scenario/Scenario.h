@@ -26,6 +26,13 @@ struct ReportSettings {
   double view_azimuth_deg = 0, view_elevation_deg = 90;  // with view = "angles"
 };
 
+// Where a joint's reference came from, for `spacearm show`'s comments.
+enum class ReferenceOrigin {
+  Given,             // a [[reference]] with every start value it has given
+  StartFromInitial,  // a [[reference]] whose `initial` (step, piecewise) or `offset` is [initial] q
+  Held,              // no [[reference]]: the joint holds its [initial] q
+};
+
 struct Scenario {
   std::string name;  // the file's `name`, else its stem (a valid case name: CaseName.h)
   int name_line = 0, name_column = 0;  // where `name` is set (0: taken from the file name)
@@ -46,7 +53,8 @@ struct Scenario {
 
   // Closed loop: every controller listed runs the same case (open-loop runs `torques`).
   std::vector<control::ControllerKind> controllers = {control::ControllerKind::OpenLoop};
-  std::vector<control::Reference> references;              // per active joint (default: 0)
+  std::vector<control::Reference> references;      // per active joint (default: hold [initial] q)
+  std::vector<ReferenceOrigin> reference_origins;  // per active joint (empty: all Given)
   std::vector<std::vector<sim::TorqueStep>> disturbances;  // per active joint, on the plant
   control::ControllerSettings control;                     // the kind is set per run
   std::optional<double> sample_rate;  // Hz: sampled with a zero-order hold; none: continuous

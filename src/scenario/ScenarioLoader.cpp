@@ -72,9 +72,9 @@ Scenario readScenario(const toml::table& root, const std::string& file) {
   if (auto init = top.table("initial")) readInitial(*init, n, sc.initial);
   readControllers(top, sc);
   checkModeKeys(top, sc);
-  sc.torques = readTorques(top, n);
-  sc.references = readReferences(top, n);
-  sc.disturbances = readDisturbances(top, n);
+  sc.torques = readTorques(top, sc.system);
+  sc.references = readReferences(top, sc.system, sc.initial.q, sc.reference_origins);
+  sc.disturbances = readDisturbances(top, sc.system);
   if (auto c = top.table("control")) readControl(*c, sc);
   if (auto e = top.table("estimate")) sc.estimate = readEstimate(*e, sc.system, sc.estimate_urdf);
   if (auto r = top.table("report")) readReportSettings(*r, sc);

@@ -10,6 +10,7 @@
 #include <variant>
 
 #include "base/JoinedText.h"
+#include "model/JointNames.h"
 #include "model/JointNumbering.h"
 
 namespace spacearm::scenario {
@@ -52,10 +53,22 @@ std::string vec3(const Eigen::Vector3d& v) {
   return list(std::vector<double>{v.x(), v.y(), v.z()});
 }
 
+// A body's `name`, and its joint's `joint_name` when the loader would not read the joint's name
+// from the body's (JointInputReaders: the joint takes the link's name without one).
+void writeNames(std::ostream& o, const model::ManipulatorParameters& p, std::size_t i) {
+  const model::BodyParameters& b = p.bodies[i];
+  if (!b.name.empty()) o << "name = " << quoted(b.name) << "\n";
+  if (i == 0) return;
+  const std::string joint = model::jointName(p, static_cast<int>(i) - 1);
+  if (joint != b.name) o << "joint_name = " << quoted(joint) << "\n";
+}
+
 void writeBodies(std::ostream& o, const std::string& table, const model::ManipulatorParameters& p) {
+  if (!p.name.empty()) o << "\n[" << table << "]\nname = " << quoted(p.name) << "\n";
   for (std::size_t i = 0; i < p.bodies.size(); ++i) {
     const model::BodyParameters& b = p.bodies[i];
     o << "\n[[" << table << ".body]]" << (i == 0 ? "  # the base" : "") << "\n";
+    writeNames(o, p, i);
     o << "mass = " << num(b.mass) << "\n";
     const Eigen::Matrix3d& I = b.inertia;
     o << "inertia = "
@@ -67,8 +80,31 @@ void writeBodies(std::ostream& o, const std::string& table, const model::Manipul
   }
 }
 
-void writeReference(std::ostream& o, int joint, const control::Reference& r) {
-  o << "\n[[reference]]\njoint = " << joint << "\n";
+// `joint = 3`, with the joint's name beside it when it has one.
+std::string jointLine(const model::ManipulatorParameters& p, int k) {
+  const std::string name = model::jointName(p, k);
+  return "joint = " + model::jointLabel(k) + (name.empty() ? "" : "  # " + name) + "\n";
+}
+
+// Where the reference's start came from, said only by `show` (a case folder's file stays plain).
+std::string originNote(ReferenceOrigin origin, const control::Reference& r) {
+  const bool sinusoid = std::holds_alternative<control::SinusoidReference>(r.shape());
+  switch (origin) {
+    case ReferenceOrigin::Held:
+      return "# No [[reference]] names this joint: it holds its angle at the start ([initial] "
+             "q).\n";
+    case ReferenceOrigin::StartFromInitial:
+      return std::string("# `") + (sinusoid ? "offset" : "initial") +
+             "` not given: the joint's angle at the start ([initial] q).\n";
+    case ReferenceOrigin::Given:
+      break;
+  }
+  return "";
+}
+
+void writeReference(std::ostream& o, const std::string& joint, const std::string& note,
+                    const control::Reference& r) {
+  o << "\n[[reference]]\n" << note << joint;
   std::visit(
       [&](const auto& shape) {
         using T = std::decay_t<decltype(shape)>;
@@ -161,8 +197,8 @@ void writeControl(std::ostream& o, const Scenario& sc) {
       << "\nrobust_sign = " << num(c.literal.robust_sign) << "\n";
 }
 
-void writeTorque(std::ostream& o, int joint, const sim::TorqueProfile& p) {
-  o << "\n[[torque]]\njoint = " << joint << "\nconstant = " << num(p.constant) << "\nsteps = [";
+void writeTorque(std::ostream& o, const std::string& joint, const sim::TorqueProfile& p) {
+  o << "\n[[torque]]\n" << joint << "constant = " << num(p.constant) << "\nsteps = [";
   o << base::joined(p.steps, ", ", [](const sim::TorqueStep& s) {
     return "{ value = " + num(s.value) + ", start = " + num(s.start) + " }";
   });
@@ -177,7 +213,9 @@ void writeTorque(std::ostream& o, int joint, const sim::TorqueProfile& p) {
 void writeReportSettings(std::ostream& o, const ReportSettings& r) {
   o << "\n[report]\n";
   if (r.figures_for) {
-    o << "figures_for = [" << base::joined(*r.figures_for, ", ", [&](control::ControllerKind c) { return quoted(control::nameOf(c)); }) << "]\n";
+    o << "figures_for = [" << base::joined(*r.figures_for, ", ", [&](control::ControllerKind c) {
+      return quoted(control::nameOf(c));
+    }) << "]\n";
   }
   if (r.view == "angles")
     o << "view = " << list(std::vector<double>{r.view_azimuth_deg, r.view_elevation_deg})
@@ -196,7 +234,7 @@ void writeSweepSettings(std::ostream& o, const std::optional<SweepSettings>& s) 
 
 }  // namespace
 
-std::string resolvedScenarioToml(const Scenario& sc) {
+std::string resolvedScenarioToml(const Scenario& sc, bool say_origins) {
   std::ostringstream o;
   o << "# The resolved scenario: every value the run uses, defaults written out.\n";
   o << "name = " << quoted(sc.name) << "\n";
@@ -204,7 +242,9 @@ std::string resolvedScenarioToml(const Scenario& sc) {
   o << "plant = " << (sc.plant == plant::PlantKind::Dem ? "\"dem\"" : "\"free-floating\"") << "\n";
   o << "duration = " << num(sc.run.duration) << "  # s\n";
   o << "output_interval = " << num(sc.run.output_interval) << "  # s\n";
-  o << "controllers = [" << base::joined(sc.controllers, ", ", [&](control::ControllerKind c) { return quoted(control::nameOf(c)); }) << "]\n";
+  o << "controllers = [" << base::joined(sc.controllers, ", ", [&](control::ControllerKind c) {
+    return quoted(control::nameOf(c));
+  }) << "]\n";
 
   const sim::IntegratorSettings& is = sc.run.integrator;
   o << "\n[integrator]\nmethod = " << quoted(sim::toString(is.method))
@@ -230,16 +270,22 @@ std::string resolvedScenarioToml(const Scenario& sc) {
 
   const bool open_loop = lists(sc, control::ControllerKind::OpenLoop);
   const bool closed_loop = sc.controllers.size() > (open_loop ? 1u : 0u);
+  const model::ManipulatorParameters& p = sc.system;
   if (open_loop)
     for (int k = 0; k < static_cast<int>(sc.torques.size()); ++k)
-      writeTorque(o, model::jointNumber(k), sc.torques[k]);
+      writeTorque(o, jointLine(p, k), sc.torques[k]);
   if (closed_loop) {
-    for (int k = 0; k < static_cast<int>(sc.references.size()); ++k)
-      writeReference(o, model::jointNumber(k), sc.references[k]);
+    for (int k = 0; k < static_cast<int>(sc.references.size()); ++k) {
+      const auto at = static_cast<std::size_t>(k);
+      const ReferenceOrigin origin = say_origins && at < sc.reference_origins.size()
+                                         ? sc.reference_origins[at]
+                                         : ReferenceOrigin::Given;
+      writeReference(o, jointLine(p, k), originNote(origin, sc.references[k]), sc.references[k]);
+    }
     for (int k = 0; k < static_cast<int>(sc.disturbances.size()); ++k)
       for (const sim::TorqueStep& d : sc.disturbances[k])
-        o << "\n[[disturbance]]\njoint = " << model::jointNumber(k) << "\nstart = " << num(d.start)
-          << "\nvalue = " << num(d.value) << "\n";
+        o << "\n[[disturbance]]\n"
+          << jointLine(p, k) << "start = " << num(d.start) << "\nvalue = " << num(d.value) << "\n";
     writeControl(o, sc);
     if (sc.estimate) writeBodies(o, "estimate", *sc.estimate);
   }

@@ -12,6 +12,8 @@ namespace spacearm::scenario {
 // when the file gave them another way), the integrator, every control constant, the references,
 // disturbances, prescribed torques and the controller's own model. Keys that have no effect in
 // the scenario's mode (see the loader) are left out, as the loader would refuse them.
-std::string resolvedScenarioToml(const Scenario& sc);
+// With `say_origins` (`spacearm show`), a reference whose start the file did not give says in a
+// comment where it came from (the joint's [initial] q); a case folder's copy goes without.
+std::string resolvedScenarioToml(const Scenario& sc, bool say_origins = false);
 
 }  // namespace spacearm::scenario

@@ -45,6 +45,21 @@ Eigen::Vector3d readAxis(const LocatedTable& b) {
   return normalizedOnce(axis);
 }
 
+// Joint names call joints in [[reference]] and the like: each must be one joint's.
+void checkJointNames(const std::vector<LocatedTable>& bodies,
+                     const model::ManipulatorParameters& p) {
+  for (std::size_t k = 0; k < p.joint_names.size(); ++k) {
+    const std::string& name = p.joint_names[k];
+    const LocatedTable& b = bodies[k + 1];
+    const std::string key = b.has("joint_name") ? "joint_name" : "name";
+    if (name.empty()) continue;
+    for (std::size_t j = 0; j < k; ++j)
+      if (p.joint_names[j] == name)
+        b.fail(key, "joint name \"" + name + "\" is already joint " + std::to_string(j + 2) +
+                        "'s: each joint's name must be its own");
+  }
+}
+
 // The [[X.body]] array of a table: the base first, then each arm link.
 model::ManipulatorParameters readBodies(const LocatedTable& sys) {
   const auto bodies = sys.tables("body");
@@ -60,10 +75,13 @@ model::ManipulatorParameters readBodies(const LocatedTable& sys) {
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     const LocatedTable& b = bodies[i];
     if (i == 0)
-      b.allowOnly({"mass", "inertia", "R"});
+      b.allowOnly({"name", "mass", "inertia", "R"});
     else
-      b.allowOnly({"mass", "inertia", "L", "R", "axis"});
+      b.allowOnly({"name", "joint_name", "mass", "inertia", "L", "R", "axis"});
     model::BodyParameters body;
+    body.name = b.string("name", "");
+    // The joint into an arm link is called by `joint_name`, else by the link's own `name`.
+    if (i > 0) p.joint_names.push_back(b.string("joint_name", body.name));
     body.mass = b.number("mass", body.mass, positiveUpTo(kMaxMass, "kg"));
     body.inertia = readInertia(b, "inertia", body.inertia);
     body.L = b.vec3("L", Eigen::Vector3d::Zero(), length);
@@ -74,6 +92,7 @@ model::ManipulatorParameters readBodies(const LocatedTable& sys) {
     const std::string problem = model::inertiaProblem(body.inertia);
     if (!problem.empty()) b.fail("inertia", problem);
   }
+  checkJointNames(bodies, p);
   return p;
 }
 
@@ -128,11 +147,14 @@ model::ManipulatorParameters readUrdf(const LocatedTable& sys,
 
 model::ManipulatorParameters readSystem(const LocatedTable& sys,
                                         std::optional<Scenario::SourceFile>& urdf) {
-  sys.allowOnly({"body", "urdf"});
-  if (!sys.has("urdf")) return readBodies(sys);
-  if (sys.has("body"))
+  sys.allowOnly({"name", "body", "urdf"});
+  if (sys.has("urdf") && sys.has("body"))
     sys.fail("urdf", "the arm is given twice: `urdf` and [[system.body]] together (keep one)");
-  return readUrdf(sys, urdf);
+  if (sys.has("urdf") && sys.has("name"))
+    sys.fail("name", "the URDF file names the robot (<robot name>): keep one");
+  model::ManipulatorParameters p = sys.has("urdf") ? readUrdf(sys, urdf) : readBodies(sys);
+  if (!sys.has("urdf")) p.name = sys.string("name", "");
+  return p;
 }
 
 // The controller's estimate: its own bodies, and/or scale factors on the masses and inertias

@@ -428,6 +428,7 @@ class UrdfReader {
       model::BodyParameters body;
       body.mass = b.mass();
       body.inertia = b.inertia();
+      body.name = b.link->name;  // the link that starts the body (links fixed to it merge in)
       p.bodies.push_back(body);
       com.push_back(b.com());
     }
@@ -445,6 +446,8 @@ class UrdfReader {
                      " m (in x, y or z) from its joint or the next");
     }
     p.joint_axes = axes;
+    for (const urdf::Joint* j : joints) p.joint_names.push_back(j->name);
+    p.name = model_->getName();
     for (const std::string& problem : model::validate(p)) fail(nullptr, "", problem);
     return p;
   }

@@ -39,7 +39,8 @@ const Quantity* findQuantity(const std::string& stem) {
 }
 
 graphics::plot::Figure comparisonFigure(const std::vector<LabeledTrace>& runs,
-                                        const std::string& stem, const std::string& case_name) {
+                                        const std::string& stem, const std::string& case_name,
+                                        const std::vector<std::string>& joint_names) {
   const Quantity* q = findQuantity(stem);
   if (!q) throw std::invalid_argument("comparisonFigure: unknown quantity '" + stem + "'");
   if (runs.empty()) throw std::invalid_argument("comparisonFigure: no runs");
@@ -55,7 +56,7 @@ graphics::plot::Figure comparisonFigure(const std::vector<LabeledTrace>& runs,
   for (int j : joints) {
     const std::string column = q->per_joint ? jointColumn(stem, j) : stem;
     Panel p;
-    if (q->per_joint) p.title = "joint " + std::to_string(j);
+    if (q->per_joint) p.title = jointPanelTitle(j, joint_names);
     for (std::size_t r = 0; r < runs.size(); ++r) {
       const sim::Trace& tr = *runs[r].trace;
       for (const char* c : {"t", column.c_str()})

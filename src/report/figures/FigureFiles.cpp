@@ -60,7 +60,8 @@ std::vector<WrittenFigure> writeComparisonFigures(const std::vector<LabeledTrace
                                                   const std::vector<std::string>& stems,
                                                   const std::vector<MetricTable>& tables,
                                                   const graphics::plot::Fonts& fonts,
-                                                  const std::filesystem::path& out_dir) {
+                                                  const std::filesystem::path& out_dir,
+                                                  const std::vector<std::string>& joint_names) {
   std::vector<WrittenFigure> out;
   const std::string labels =
       base::joined(runs, ", ", [](const LabeledTrace& r) -> const std::string& { return r.label; });
@@ -74,7 +75,7 @@ std::vector<WrittenFigure> writeComparisonFigures(const std::vector<LabeledTrace
       all = all && r.trace->indexOf(probe) >= 0 && r.trace->indexOf("t") >= 0;
     }
     if (!all) continue;
-    out.push_back(save(comparisonFigure(runs, stem, case_name), fonts, out_dir,
+    out.push_back(save(comparisonFigure(runs, stem, case_name, joint_names), fonts, out_dir,
                        "compare-" + slug(stem),
                        "The " + q->name + " of " + labels +
                            (case_name.empty() ? "" : " in the " + case_name + " case") + "."));

@@ -26,6 +26,18 @@ std::string sub(int joint) {
   return graphics::plot::subscript(joint);
 }
 
+std::string jointPanelTitle(int joint, const std::vector<std::string>& joint_names) {
+  const std::string tail = jointNameTail(joint, joint_names);
+  return "joint " + std::to_string(joint) + (tail.empty() ? "" : " (" + tail.substr(1) + ")");
+}
+
+std::string jointNameTail(int joint, const std::vector<std::string>& joint_names) {
+  const int k = joint - 2;
+  if (k < 0 || static_cast<std::size_t>(k) >= joint_names.size()) return "";
+  const std::string& name = joint_names[static_cast<std::size_t>(k)];
+  return name.empty() ? "" : " " + name;
+}
+
 std::string timeLabel() {
   return graphics::plot::axisLabel("time", "t", "s");
 }
@@ -50,14 +62,15 @@ void addEventMarkers(Panel& p, const RunInfo& info, const std::vector<double>& t
         {*info.disturbance_onset, labels ? "disturbance on" : "", kOnsetColor, Dash::DashDot});
 }
 
-Figure jointFigure(const std::string& title, const std::vector<int>& joints) {
+Figure jointFigure(const std::string& title, const std::vector<int>& joints,
+                   const std::vector<std::string>& joint_names) {
   Figure f;
   f.title = title;
   f.width = kHalfSlot;
   f.share_x = true;
   for (int j : joints) {
     Panel p;
-    p.title = "joint " + std::to_string(j);
+    p.title = jointPanelTitle(j, joint_names);
     p.height = jointPanelHeight(joints.size());
     f.panels.push_back(std::move(p));
   }

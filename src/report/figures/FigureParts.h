@@ -34,6 +34,11 @@ std::vector<int> requireColumns(RunFigure which, const sim::Trace& trace);
 // " — step, fsmpid" (what is known of the run), for titles.
 std::string runSuffix(const RunInfo& info);
 std::string sub(int joint);  // the joint's subscript
+// A joint's panel title: "joint 3 (shoulder_lift_joint)", or "joint 3" when it has no name;
+// joint_names[k] names joint k + 2.
+std::string jointPanelTitle(int joint, const std::vector<std::string>& joint_names);
+// The joint's name after a legend's symbol (" shoulder_lift_joint"), or "" when it has none.
+std::string jointNameTail(int joint, const std::vector<std::string>& joint_names);
 std::string timeLabel();
 // Shortest exact decimal of a parameter for titles (with the typographic minus).
 std::string number(double v);
@@ -47,7 +52,8 @@ void addEventMarkers(graphics::plot::Panel& p, const RunInfo& info, const std::v
                      bool labels);
 
 // Stacked panels sharing time, one per joint; the x label on the bottom one (finishTimeFigure).
-graphics::plot::Figure jointFigure(const std::string& title, const std::vector<int>& joints);
+graphics::plot::Figure jointFigure(const std::string& title, const std::vector<int>& joints,
+                                   const std::vector<std::string>& joint_names);
 void finishTimeFigure(graphics::plot::Figure& f);
 
 }  // namespace spacearm::report

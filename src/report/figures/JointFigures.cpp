@@ -150,7 +150,8 @@ Panel boundaryLayerCloseUp(const sim::Trace& trace, const RunInfo& info,
     const Dash dash = i == 0 ? Dash::Solid : (i == 1 ? Dash::Dashed : Dash::DashDot);
     std::vector<double> magnitude = trace.column(jointColumn("S", joints[i]));
     for (double& v : magnitude) v = std::abs(v);
-    p.lines.push_back({"|S" + sub(joints[i]) + "|", t, magnitude, std::nullopt, dash});
+    p.lines.push_back({"|S" + sub(joints[i]) + "|" + jointNameTail(joints[i], info.joint_names), t,
+                       magnitude, std::nullopt, dash});
   }
   // The edge as a legend entry rather than a line label, which the legend could cover.
   if (!t.empty())
@@ -214,7 +215,8 @@ Figure drawJointFigure(const JointFigureSpec& spec, const sim::Trace& trace, con
     const double onset = *info.disturbance_onset;
     t_from = t.empty() ? onset - 2.0 : std::max(t.front(), onset - 2.0);
   }
-  Figure f = jointFigure(spec.title + extraTitle(spec.extra, info) + runSuffix(info), joints);
+  Figure f = jointFigure(spec.title + extraTitle(spec.extra, info) + runSuffix(info), joints,
+                         info.joint_names);
   for (std::size_t i = 0; i < joints.size(); ++i) {
     Panel& p = f.panels[i];
     const int j = joints[i];

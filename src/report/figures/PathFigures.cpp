@@ -103,7 +103,7 @@ Figure phasePortraitFigure(RunFigure which, const sim::Trace& trace, const RunIn
   const graphics::plot::Color grid_line = graphics::plot::Color::hex(0x8C8C8C);
   for (int j : joints) {
     Panel p;
-    p.title = "joint " + std::to_string(j);
+    p.title = jointPanelTitle(j, info.joint_names);
     for (int k = 0; k <= 6; ++k) {
       const double c = -1.0 + k / 3.0;
       const auto dash =

@@ -115,6 +115,7 @@ RunInfo runInfoOf(const scenario::Scenario& sc, const std::string& controller) {
   info.controller = controller;
   info.delta = sc.control.sliding_mode.delta;
   info.disturbance_onset = scenario::disturbanceOnset(sc);
+  info.joint_names = sc.system.joint_names;
   for (const auto& r : sc.references)
     for (const auto& e : r.edges()) info.reference_edges.push_back(e.time);
   std::sort(info.reference_edges.begin(), info.reference_edges.end());
@@ -146,7 +147,7 @@ graphics::plot::Figure drawRunFigure(const std::string& name, const scenario::Sc
   if (name == "momentum") return conservationFigure(trace, sc.name, torqueFree(sc));
   const std::vector<LabeledTrace> one = {
       {control::nameOf(control::ControllerKind::OpenLoop), &trace}};
-  graphics::plot::Figure f = comparisonFigure(one, name, sc.name);
+  graphics::plot::Figure f = comparisonFigure(one, name, sc.name, sc.system.joint_names);
   for (const OpenLoopEntry& e : kOpenLoopFigures)
     if (e.name == name) f.title = std::string(e.title) + " \u2014 " + sc.name + ", open loop";
   for (auto& panel : f.panels) panel.legend = graphics::plot::LegendPlacement::Hidden;

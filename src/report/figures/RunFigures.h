@@ -24,6 +24,8 @@ struct RunInfo {
   double delta = 0.05;                      // boundary layer of sat(S/delta), rad/s
   std::optional<double> disturbance_onset;  // s; set for runs with a disturbance
   std::vector<double> reference_edges;      // s, the instants the reference jumps
+  // joint_names[k]: the name of joint k + 2 ("" or past the end: none), for panel titles.
+  std::vector<std::string> joint_names;
 };
 
 // The figures of one run, in report order.
@@ -87,9 +89,10 @@ struct LabeledTrace {
 // One panel per joint (joints of the first run) with the per-joint column <stem><k> of every run
 // ("e", "q", "dq", "de", "tau", "u", "S"), or one panel for a scalar column ("V", "dV", "VM",
 // "dVM", "base_yaw", "ke"). Throws std::invalid_argument for an unknown stem, no runs, a null trace
-// or a missing column (named, with the run's label).
+// or a missing column (named, with the run's label). joint_names as RunInfo's, for the titles.
 graphics::plot::Figure comparisonFigure(const std::vector<LabeledTrace>& runs,
-                                        const std::string& stem, const std::string& case_name);
+                                        const std::string& stem, const std::string& case_name,
+                                        const std::vector<std::string>& joint_names = {});
 
 // A metric over cases (categories) and controllers (series) as grouped bars.
 struct MetricTable {
@@ -122,6 +125,7 @@ std::vector<WrittenFigure> writeComparisonFigures(const std::vector<LabeledTrace
                                                   const std::vector<std::string>& stems,
                                                   const std::vector<MetricTable>& tables,
                                                   const graphics::plot::Fonts& fonts,
-                                                  const std::filesystem::path& out_dir);
+                                                  const std::filesystem::path& out_dir,
+                                                  const std::vector<std::string>& joint_names = {});
 
 }  // namespace spacearm::report

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "control/ControllerKind.h"
+#include "model/JointNames.h"
 #include "model/JointNumbering.h"
 #include "report/sections/SectionParts.h"
 #include "sim/MetricCatalog.h"
@@ -55,11 +56,13 @@ double worstJoint(const std::optional<sim::RunMetrics>& m, const char* key) {
   return worst;
 }
 
-MetricTableView metricTableView(const scenario::ControllerRun& run) {
+MetricTableView metricTableView(const scenario::ControllerRun& run,
+                                const model::ManipulatorParameters& system) {
   const std::optional<sim::RunMetrics>& m = run.metrics;
   const std::size_t joints = m ? m->joints.size() : 0;
   MetricTableView v;
-  for (const std::string& j : jointKeys(joints)) v.joints.push_back("joint " + j);
+  for (std::size_t k = 0; k < joints; ++k)
+    v.joints.push_back(model::jointTitle(system, static_cast<int>(k)));
   for (const sim::MetricEntry& e : sim::metricCatalog()) {
     if (e.per_joint) {
       MetricRowView row{e.name, e.definition, pageUnit(e.unit), {}};

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "model/ManipulatorParameters.h"
 #include "report/ReportInput.h"
 #include "scenario/ScenarioRun.h"
 #include "sim/RunMetrics.h"
@@ -100,7 +101,9 @@ double jointValue(const std::optional<sim::RunMetrics>& m, std::size_t joint, co
 double worstJoint(const std::optional<sim::RunMetrics>& m, const char* key);
 
 // The run's metrics table; a failed run's failure is a row of its own.
-MetricTableView metricTableView(const scenario::ControllerRun& run);
+// Its joint columns are headed "joint 3", or "joint 3 (shoulder_lift_joint)" when `system` names it.
+MetricTableView metricTableView(const scenario::ControllerRun& run,
+                                const model::ManipulatorParameters& system);
 // The run's row of the index, over the case's `joints` joints.
 IndexRunView indexRunView(const scenario::ControllerRun& run, std::size_t joints);
 

@@ -7,8 +7,6 @@
 
 #include "model/DemParameters.h"
 #include "model/JointNumbering.h"
-#include "report/sections/ScenarioSection.h"
-#include "report/sections/SectionParts.h"
 #include "report/figures/ModelFigures.h"
 #include "report/sections/ScenarioSection.h"
 #include "report/sections/SectionParts.h"
@@ -161,7 +159,8 @@ nlohmann::json systemSection(const SystemEvidence& s, const graphics::plot::Font
                      {"last", i + 1 == s.cases.size()}});
   const std::string joints = std::to_string(n) + " active joint" + (n == 1 ? "" : "s");
   nlohmann::json section = {
-      {"name", "The system of " + s.cases.front() + " (" + joints + ")"},
+      {"name", "The system of " + s.cases.front() +
+                   (s.system.name.empty() ? "" : ": robot " + s.system.name) + " (" + joints + ")"},
       {"cases", cases},
       {"tables", nlohmann::json::array({bodiesTable("Bodies", s.system),
                                         demTable("DEM, computed by Eq. (11)", s.system)})},

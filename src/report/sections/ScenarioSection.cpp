@@ -9,6 +9,7 @@
 
 #include "base/JoinedText.h"
 #include "model/DemParameters.h"
+#include "model/JointNames.h"
 #include "model/JointNumbering.h"
 #include "sim/Trace.h"
 
@@ -163,12 +164,19 @@ json referencesTable(const scenario::Scenario& sc) {
     std::visit(
         [&](const auto& r) {
           using T = std::decay_t<decltype(r)>;
-          const std::string joint = model::jointLabel(k);
-          if constexpr (std::is_same_v<T, control::StepReference>)
-            rows.push_back(row({joint, "step",
-                                "from " + num(r.initial) + " rad to " + num(r.value) + " rad at " +
-                                    num(r.time) + " s"}));
-          else if constexpr (std::is_same_v<T, control::PulseReference>)
+          const std::string joint = model::jointCell(sc.system, static_cast<int>(k));
+          const bool held = k < sc.reference_origins.size() &&
+                            sc.reference_origins[k] == scenario::ReferenceOrigin::Held;
+          if constexpr (std::is_same_v<T, control::StepReference>) {
+            if (held)
+              rows.push_back(row({joint, "hold",
+                                  num(r.value) + " rad, its angle at the start (no [[reference]] "
+                                                 "names it)"}));
+            else
+              rows.push_back(row({joint, "step",
+                                  "from " + num(r.initial) + " rad to " + num(r.value) +
+                                      " rad at " + num(r.time) + " s"}));
+          } else if constexpr (std::is_same_v<T, control::PulseReference>)
             rows.push_back(row(
                 {joint, "pulse",
                  num(r.amplitude) + " rad from " + num(r.start) + " s to " + num(r.end) + " s"}));
@@ -191,7 +199,8 @@ json disturbancesTable(const scenario::Scenario& sc) {
   json rows = json::array();
   for (std::size_t k = 0; k < sc.disturbances.size(); ++k)
     for (const auto& d : sc.disturbances[k])
-      rows.push_back(row({model::jointLabel(k), num(d.start), num(d.value)}));
+      rows.push_back(
+          row({model::jointCell(sc.system, static_cast<int>(k)), num(d.start), num(d.value)}));
   return table("Disturbances (torque steps on the plant)", {"Joint", "From (s)", "Torque (N m)"},
                std::move(rows));
 }
@@ -205,7 +214,8 @@ json torquesTable(const scenario::Scenario& sc) {
     const std::string sines = base::joined(p.sinusoids, ", ", [](const auto& s) {
       return num(s.amplitude) + " sin(" + num(s.angular_frequency) + " t + " + num(s.phase) + ")";
     });
-    rows.push_back(row({model::jointLabel(k), num(p.constant), steps, sines}));
+    rows.push_back(
+        row({model::jointCell(sc.system, static_cast<int>(k)), num(p.constant), steps, sines}));
   }
   return table("Prescribed torques (N m; t in s)", {"Joint", "Constant", "Steps", "Sinusoids"},
                std::move(rows));
@@ -217,9 +227,12 @@ json bodiesTable(const std::string& title, const model::ManipulatorParameters& p
   json rows = json::array();
   for (std::size_t i = 0; i < p.bodies.size(); ++i) {
     const model::BodyParameters& b = p.bodies[i];
-    rows.push_back(row({i == 0 ? std::string("1 (base)") : std::to_string(i + 1), entry(b.mass, 0),
-                        tensor(b.inertia), i == 0 ? std::string() : vec3(b.L), vec3(b.R),
-                        i == 0 ? std::string() : vec3(p.joint_axes[i - 1])}));
+    const std::string body = i == 0 ? (b.name.empty() ? "1 (base)" : "1 (base: " + b.name + ")")
+                             : b.name.empty() ? std::to_string(i + 1)
+                                              : std::to_string(i + 1) + " (" + b.name + ")";
+    rows.push_back(
+        row({body, entry(b.mass, 0), tensor(b.inertia), i == 0 ? std::string() : vec3(b.L),
+             vec3(b.R), i == 0 ? std::string() : vec3(p.joint_axes[i - 1])}));
   }
   return table(
       title,
