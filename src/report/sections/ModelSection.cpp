@@ -157,7 +157,8 @@ SystemSectionView systemSection(const SystemEvidence& s, const graphics::plot::F
   for (std::size_t i = 0; i < s.cases.size(); ++i)
     v.cases.push_back({s.cases[i], s.cases[i] + "/index.html", i + 1 == s.cases.size()});
   const std::string joints = std::to_string(n) + " active joint" + (n == 1 ? "" : "s");
-  v.name = "The system of " + s.cases.front() + " (" + joints + ")";
+  v.name = "The system of " + s.cases.front() +
+           (s.system.name.empty() ? "" : ": robot " + s.system.name) + " (" + joints + ")";
   v.tables = {bodiesTable("Bodies", s.system), demTable("DEM, computed by Eq. (11)", s.system)};
   // The first case names the figures: case names are distinct and safe file names.
   if (with_figures)
