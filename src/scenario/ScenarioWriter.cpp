@@ -64,7 +64,9 @@ void writeNames(std::ostream& o, const model::ManipulatorParameters& p, std::siz
 }
 
 void writeBodies(std::ostream& o, const std::string& table, const model::ManipulatorParameters& p) {
-  if (!p.name.empty()) o << "\n[" << table << "]\nname = " << quoted(p.name) << "\n";
+  // The robot's name is the system's ([estimate] has none: the controller's model of the robot).
+  if (!p.name.empty() && table == "system")
+    o << "\n[" << table << "]\nname = " << quoted(p.name) << "\n";
   for (std::size_t i = 0; i < p.bodies.size(); ++i) {
     const model::BodyParameters& b = p.bodies[i];
     o << "\n[[" << table << ".body]]" << (i == 0 ? "  # the base" : "") << "\n";

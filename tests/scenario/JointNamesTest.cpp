@@ -134,5 +134,16 @@ TEST(JointNames, ShowsResolvedReferencesReadBackTheSame) {
   EXPECT_EQ(back.references[1].at(0.3).qd, -1.2);
 }
 
+// The controller's model of a named arm keeps the names, and the resolved file reads back.
+TEST(JointNames, AnEstimateOfANamedArmReadsBackTheSame) {
+  const Scenario sc = parseScenario(ur5("[[reference]]\njoint = \"wrist_1_joint\"\nvalue = -1.0\n"
+                                        "[estimate]\nlink_mass_scale = 0.8\n"),
+                                    kFile);
+  ASSERT_TRUE(sc.estimate);
+  EXPECT_EQ(sc.estimate->joint_names, sc.system.joint_names);
+  const std::string text = resolvedScenarioToml(sc);
+  EXPECT_EQ(resolvedScenarioToml(parseScenario(text, "resolved.toml")), text);
+}
+
 }  // namespace
 }  // namespace spacearm::scenario

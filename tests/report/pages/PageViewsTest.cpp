@@ -79,15 +79,20 @@ TEST(PageViews, MetricTableHasEveryCatalogueEntryAndAFailedRunsFailure) {
   failed.controller = ControllerKind::Smpid;
   failed.result.ok = false;
   failed.result.failure = "integrator stalled";
-  const MetricTableView v = metricTableView(failed);
+  const MetricTableView v = metricTableView(failed, model::table4());
   EXPECT_TRUE(v.joints.empty());
   ASSERT_FALSE(v.per_run.empty());
   EXPECT_EQ(v.per_run.back().name, "failure");
   EXPECT_EQ(v.per_run.back().value, "integrator stalled");
   for (const MetricRowView& r : v.per_joint) EXPECT_TRUE(r.values.empty());
 
-  const MetricTableView ok = metricTableView(runWith(ControllerKind::Fsmpid, {2.0, 3.0}));
+  const MetricTableView ok =
+      metricTableView(runWith(ControllerKind::Fsmpid, {2.0, 3.0}), model::table4());
   EXPECT_EQ(ok.joints, (std::vector<std::string>{"joint 2", "joint 3"}));
+  model::ManipulatorParameters named = model::table4();
+  named.joint_names = {"", "elbow"};  // one joint named, one not
+  EXPECT_EQ(metricTableView(runWith(ControllerKind::Fsmpid, {2.0, 3.0}), named).joints,
+            (std::vector<std::string>{"joint 2", "joint 3 (elbow)"}));
   const auto effort =
       std::find_if(ok.per_run.begin(), ok.per_run.end(),
                    [](const RunMetricRowView& r) { return r.name == "control effort"; });
@@ -129,7 +134,7 @@ TEST(PageViews, CasePageJsonKeepsThePagesContract) {
   run.controller = "pid";
   run.trace_csv = "pid/trace.csv";
   run.metrics_json = "pid/metrics.json";
-  run.metrics = metricTableView(runWith(ControllerKind::Pid, {1.5}));
+  run.metrics = metricTableView(runWith(ControllerKind::Pid, {1.5}), model::table4());
   page.runs.push_back(run);
   page.comparison_note = "One run: there is nothing to compare it with.";
   const nlohmann::json j = toJson(page);
