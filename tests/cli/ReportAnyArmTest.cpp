@@ -166,7 +166,9 @@ TEST_F(ReportAnyArm, BeyondThePaperShowsEachOtherSystem) {
   ASSERT_TRUE(contains(index, "<section id=\"beyond\">"));
   EXPECT_TRUE(contains(index, "The system of three-link (3 active joints)"));
   EXPECT_TRUE(contains(index, "The system of tilted-axis (2 active joints)"));
-  EXPECT_TRUE(contains(index, "The system of urdf-six-joint (6 active joints)"));
+  // A URDF arm's section names its robot (<robot name="servicing-arm">).
+  EXPECT_TRUE(
+      contains(index, "The system of urdf-six-joint: robot servicing-arm (6 active joints)"));
   EXPECT_TRUE(contains(index, "<a href=\"urdf-six-joint/index.html\">urdf-six-joint</a>"));
   // The open-loop case simulates the paper's system: Table 4, not a table of its own.
   EXPECT_FALSE(contains(index, "The system of open-loop-push"));
