@@ -2,10 +2,23 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
 namespace spacearm::model {
+
+// A shape a body is drawn as (a URDF <visual>), placed in the body's frame. Drawing only: the
+// dynamics never read it, and sameSystem ignores it.
+struct Visual {
+  enum class Shape { Box, Cylinder, Sphere, Mesh };
+  Shape shape = Shape::Box;
+  // Box: full edge lengths along the shape's x, y, z; Cylinder: (radius, radius, length) with its
+  // axis along the shape's z (URDF's); Sphere: (radius, radius, radius); Mesh: the scale.
+  Eigen::Vector3d size = Eigen::Vector3d::Ones();
+  std::string mesh_file;  // Mesh: the file as resolved from the URDF's folder
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // shape -> body frame (at C_i)
+};
 
 // One rigid body of the free-floating system. Its frame sits at its centre of mass; at zero joint
 // angles every body frame is parallel to the base frame. Vectors are in the body's own frame.
@@ -14,6 +27,7 @@ struct BodyParameters {
   Eigen::Matrix3d inertia = 0.1 * Eigen::Matrix3d::Identity();  // I_i about C_i, kg m^2
   Eigen::Vector3d L = Eigen::Vector3d::Zero();  // J_i -> C_i (unused for the base), m
   Eigen::Vector3d R = Eigen::Vector3d::Zero();  // C_i -> J_{i+1}, or -> end effector, m
+  std::vector<Visual> visuals;                  // empty: drawn as a stick figure
 };
 
 // bodies[0] is the base (the paper's link 1), bodies[k] the arm link k+1. joint_axes[k] is the

@@ -20,6 +20,7 @@
 
 #include "base/InputFile.h"
 #include "model/RigidInertia.h"
+#include "scenario/UrdfVisuals.h"
 #include "scenario/UrdfXml.h"
 
 namespace spacearm::scenario {
@@ -95,6 +96,7 @@ struct Part {
 struct Body {
   const urdf::Link* link;  // the moving link, or the root
   std::vector<Part> parts;
+  std::vector<model::Visual> visuals;  // in the root frame (shifted to the body's C_i at the end)
 
   double mass() const {
     double m = 0;
@@ -307,6 +309,11 @@ class UrdfReader {
   // The link's own mass as a part of its body; a link with no <inertial>, or mass 0 and no
   // inertia, is massless (a frame).
   void addLink(Body& body, const urdf::Link& link, const Frame& frame) const {
+    Eigen::Isometry3d link_frame = Eigen::Isometry3d::Identity();
+    link_frame.linear() = frame.R;
+    link_frame.translation() = frame.p;
+    for (model::Visual& v : urdfVisuals(link, link_frame, source_))
+      body.visuals.push_back(std::move(v));
     if (!link.inertial) return;
     const urdf::Inertial& in = *link.inertial;
     const std::initializer_list<const char*> at_mass = {"inertial", "mass"};
@@ -356,7 +363,7 @@ class UrdfReader {
     // checkJointGraph() rules cycles out; the walk holds even if one got past.
     std::set<const urdf::Link*> visited{link};
     Frame frame;
-    std::vector<Body> bodies{{link, {}}};
+    std::vector<Body> bodies{{link, {}, {}}};
     std::vector<const urdf::Joint*> joints;  // the active ones
     std::vector<Eigen::Vector3d> joint_at, axes;
     addLink(bodies.back(), *link, frame);
@@ -394,7 +401,7 @@ class UrdfReader {
           joints.push_back(&joint);
           joint_at.push_back(frame.p);
           axes.push_back(axis.normalized());
-          bodies.push_back({link, {}});
+          bodies.push_back({link, {}, {}});
           addLink(bodies.back(), *link, frame);
           tip_is_frame = false;
           break;
@@ -428,6 +435,8 @@ class UrdfReader {
       model::BodyParameters body;
       body.mass = b.mass();
       body.inertia = b.inertia();
+      body.visuals = b.visuals;  // body frames are parallel to the root's at zero angles
+      for (model::Visual& v : body.visuals) v.pose.pretranslate(-b.com());
       p.bodies.push_back(body);
       com.push_back(b.com());
     }
