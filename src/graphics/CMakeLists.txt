@@ -45,6 +45,7 @@ add_library(spacearm_graphics
   render/Animation.cpp
   render/Compose.cpp
   render/SimbodyScene.cpp
+  render/MeshFile.cpp
   render/RendererCache.cpp)
 spacearm_layer(spacearm_graphics)
 target_link_libraries(spacearm_graphics

@@ -18,6 +18,8 @@ add_library(spacearm_report
   figures/FuzzyFigures.cpp
   frames/ArmFrames.cpp
   frames/ArmScene.cpp
+  frames/ArmDrawing.cpp
+  frames/BaseBox.cpp
   frames/ArmFrame.cpp
   frames/ArmFilmstrip.cpp
   frames/ArmAnimation.cpp

@@ -24,12 +24,17 @@ Image ArmFrames::Impl::tile(std::size_t row) const {
   std::vector<graphics::render::Viewport> vps{graphics::render::Viewport{0, 0, w, h}};
   if (sideBySide()) vps.push_back(graphics::render::Viewport{0, h + kTileGapPx, w, h});
   std::vector<graphics::render::View> views;
-  for (std::size_t i = 0; i < sc.size(); ++i)
-    views.push_back(graphics::render::View{&sc[i], tileCamera, vps[i]});
+  for (std::size_t i = 0; i < sc.size(); ++i) {
+    graphics::render::Viewport content = vps[i];  // under the title band
+    content.y += tileBand;
+    content.height -= tileBand;
+    views.push_back(graphics::render::View{&sc[i], tileCamera, content});
+  }
   Image img = tileRenderer.render(views);
   if (sideBySide()) {
     graphics::raster::fillRect(img, 0, h, w, kTileGapPx, kFrameGap);
-    graphics::render::drawViewTitles(img, vps, {"free-floating", "DEM"}, *font, 11, kFrameLegend);
+    graphics::render::drawViewTitles(img, vps, {"free-floating", "DEM"}, *font, kTileTitleSize,
+                                     kFrameLegend);
   }
   return img;
 }

@@ -18,7 +18,6 @@ using graphics::render::Scene;
 
 namespace {
 
-constexpr double kTitleSize = 15;
 constexpr double kLegendSize = 12;
 
 }  // namespace
@@ -31,6 +30,15 @@ std::vector<graphics::render::Viewport> ArmFrames::Impl::frameViewports() const 
   if (!sideBySide()) return {graphics::render::Viewport{0, 0, opt.width, opt.height}};
   return {graphics::render::Viewport{0, 0, opt.width, opt.height},
           graphics::render::Viewport{opt.width + opt.gap_px, 0, opt.width, opt.height}};
+}
+
+std::vector<graphics::render::Viewport> ArmFrames::Impl::contentViewports() const {
+  std::vector<graphics::render::Viewport> vps = frameViewports();
+  for (auto& vp : vps) {
+    vp.y += viewBand;
+    vp.height -= viewBand;
+  }
+  return vps;
 }
 
 std::vector<std::string> ArmFrames::Impl::titles() const {
@@ -58,7 +66,7 @@ double ArmFrames::Impl::captionWidth(const std::vector<std::string>& lines) cons
   return cs.paddingX + graphics::render::captionTextWidth(lines, *font, cs);
 }
 
-int ArmFrames::Impl::captionJointsPerLine() const {
+graphics::render::FrameStatus ArmFrames::Impl::widestStatus() const {
   graphics::render::FrameStatus widest;
   widest.torqueSymbol = torqueSymbol;
   widest.time = -std::max(std::abs(t.front()), std::abs(t.back()));
@@ -72,15 +80,35 @@ int ArmFrames::Impl::captionJointsPerLine() const {
     widest.jointAngles.push_back(-qMax);
     if (!tau.empty()) widest.torques.push_back(-tauMax);
   }
-  return graphics::render::statusJointsPerLine(widest, *font, frameWidth());
+  return widest;
+}
+
+int ArmFrames::Impl::captionJointsPerLine() const {
+  return graphics::render::statusJointsPerLine(widestStatus(), *font, frameWidth());
+}
+
+bool ArmFrames::Impl::legendNeedsALine() const {
+  if (!opt.titles) return false;
+  std::vector<std::string> lg = legend();
+  if (!opt.caption) return !lg.empty();
+  const std::vector<std::string> lines =
+      graphics::render::statusLines(widestStatus(), jointsPerLine);
+  if (lines.size() < lg.size()) lg = {base::joined(lg, "    ")};
+  double legendWidth = 0;
+  for (const auto& l : lg)
+    legendWidth = std::max(legendWidth, graphics::raster::measureText(*font, l, kLegendSize).width);
+  const graphics::render::CaptionStyle cs;
+  return !lg.empty() &&
+         captionWidth(lines) + 2 * cs.columnGapPx + legendWidth + cs.paddingX > frameWidth();
 }
 
 Image ArmFrames::Impl::drawViews(std::size_t row,
                                  const std::vector<graphics::render::Viewport>& vps) const {
   const std::vector<Scene> sc = scenes(row, true, &camera);
+  const std::vector<graphics::render::Viewport> content = contentViewports();
   std::vector<graphics::render::View> views;
   for (std::size_t i = 0; i < sc.size(); ++i)
-    views.push_back(graphics::render::View{&sc[i], camera, vps[i]});
+    views.push_back(graphics::render::View{&sc[i], camera, content[i]});
   Image img = frameRenderer().render(views);
   if (sideBySide())
     graphics::raster::fillRect(img, opt.width, 0, opt.gap_px, opt.height, kFrameGap);
@@ -110,7 +138,8 @@ Image ArmFrames::Impl::withCaption(const Image& img, std::size_t row,
   st.jointAngles.assign(q[row].data(), q[row].data() + n);
   if (!tau.empty()) st.torques.assign(tau[row].data(), tau[row].data() + n);
   st.torqueSymbol = torqueSymbol;
-  const std::vector<std::string> lines = graphics::render::statusLines(st, jointsPerLine);
+  std::vector<std::string> lines = graphics::render::statusLines(st, jointsPerLine);
+  if (legendLine) lines.push_back("");  // the legend's own line, at the band's foot
   // addCaption's band, drawn under a one-row stand-in so that Cairo converts only the band
   // (drawing on the whole frame costs ~4 ms); the same pixels as addCaption(img, ...).
   const Image band =
@@ -125,12 +154,23 @@ Image ArmFrames::Impl::withCaption(const Image& img, std::size_t row,
   for (const auto& l : lg)
     legendWidth = std::max(legendWidth, graphics::raster::measureText(*font, l, kLegendSize).width);
   const graphics::render::CaptionStyle cs;
-  if (lg.empty() ||
-      captionWidth(lines) + 2 * cs.columnGapPx + legendWidth + cs.paddingX > out.width())
-    return out;
   const graphics::raster::TextMetrics cm =
       graphics::raster::measureText(*font, "Hg", cs.fontSizePx);
   const double top = img.height() + 1 + cs.paddingY;
+  if (legendLine && !lg.empty()) {
+    graphics::raster::TextItem it;
+    it.text = base::joined(lg, "    ");
+    it.style = {font.get(), kLegendSize, graphics::raster::UnitRgba::of(kFrameLegend)};
+    it.x = cs.paddingX;
+    it.baselineY =
+        std::round(top + cm.ascent + (lines.size() - 1) * cs.fontSizePx * cs.lineSpacing);
+    drawInBand(out, {it}, graphics::raster::measureText(*font, "Hg", kLegendSize));
+    lg.clear();
+    return out;
+  }
+  if (lg.empty() ||
+      captionWidth(lines) + 2 * cs.columnGapPx + legendWidth + cs.paddingX > out.width())
+    return out;
   std::vector<graphics::raster::TextItem> items;
   for (std::size_t r = 0; r < lg.size(); ++r) {
     graphics::raster::TextItem it;
@@ -155,13 +195,19 @@ Image ArmFrames::Impl::render(std::size_t row) const {
   const Image img = drawViews(row, vps);
   std::vector<std::string> lg = opt.titles ? legend() : std::vector<std::string>{};
   Image out = opt.caption ? withCaption(img, row, lg) : img;
-  if (!lg.empty()) {  // in the first view's bottom-left corner
+  if (!lg.empty()) {  // no caption: a band of its own under the views
+    const graphics::raster::TextMetrics m = graphics::raster::measureText(*font, "Hg", kLegendSize);
+    const int pad = static_cast<int>(std::round(0.5 * kLegendSize));
+    const int height = static_cast<int>(std::ceil(m.ascent + m.descent)) + 2 * pad;
+    Image band(out.width(), out.height() + height, Rgba8{255, 255, 255, 255});
+    graphics::raster::blit(band, out, 0, 0);
     graphics::raster::TextItem it;
     it.text = base::joined(lg, "    ");
     it.style = {font.get(), kLegendSize, graphics::raster::UnitRgba::of(kFrameLegend)};
-    it.x = vps[0].x + 10;
-    it.baselineY = vps[0].y + vps[0].height - 10;
-    drawInBand(out, {it}, graphics::raster::measureText(*font, "Hg", kLegendSize));
+    it.x = graphics::render::CaptionStyle().paddingX;
+    it.baselineY = std::round(out.height() + pad + m.ascent);
+    drawInBand(band, {it}, m);
+    return band;
   }
   return out;
 }
@@ -193,7 +239,7 @@ std::size_t ArmFrames::middleRow() const {
 }
 
 Eigen::Vector2d ArmFrames::toFramePixel(const Eigen::Vector3d& world, int view) const {
-  const auto vps = impl_->frameViewports();
+  const auto vps = impl_->contentViewports();
   if (view < 0 || view >= static_cast<int>(vps.size())) {
     throw std::out_of_range("ArmFrames: the frame has " + std::to_string(vps.size()) + " view(s)");
   }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <stdexcept>
 
 #include "model/JointNumbering.h"
@@ -139,9 +140,24 @@ void ArmFrames::Impl::makeSystems(const model::ManipulatorParameters& params) {
   font = opt.font_path.empty()
              ? std::make_unique<graphics::raster::Font>(Hinting::Slight)
              : std::make_unique<graphics::raster::Font>(opt.font_path, Hinting::Slight);
+  // Each title band: the title's line with half its size above it (where it is drawn) and a
+  // quarter below.
+  auto band = [&](double size) {
+    const graphics::raster::TextMetrics m = graphics::raster::measureText(*font, "Hg", size);
+    return static_cast<int>(std::ceil(0.75 * size + m.ascent + m.descent));
+  };
+  viewBand = opt.titles ? band(kTitleSize) : 0;
+  tileBand = opt.titles && sideBySide() ? band(kTileTitleSize) : 0;
+  if (opt.height < 3 * viewBand) viewBand = 0;  // too small for a band: the view keeps it all
+  if (opt.tile_height < 3 * tileBand) tileBand = 0;
   auto drive = std::make_shared<NoTorque>();
   ff = std::make_unique<plant::Plant>(plant::PlantKind::FreeFloating, params, drive);
   dem = std::make_unique<plant::Plant>(plant::PlantKind::Dem, params, drive);
+  ffDrawing = std::make_unique<ArmDrawing>(plant::PlantKind::FreeFloating, params);
+  demDrawing = std::make_unique<ArmDrawing>(plant::PlantKind::Dem, params);
+  // A mesh that cannot be read is said once, where the frames are drawn.
+  for (const std::string& w : ffDrawing->warnings())
+    std::cerr << "spacearm: warning: " << w << "\n";
   ffState = ff->system().getDefaultState();
   demState = dem->system().getDefaultState();
 }
@@ -164,6 +180,7 @@ ArmFrames::ArmFrames(const model::ManipulatorParameters& params, const sim::Trac
   m.jointsPerLine = m.captionJointsPerLine();
   // One framing for the whole run: every row of both systems (and their desired poses).
   m.frameTheRun();
+  m.legendLine = m.legendNeedsALine();
 }
 
 ArmFrames::~ArmFrames() = default;

@@ -12,10 +12,12 @@
 #include "graphics/raster/Font.h"
 #include "graphics/raster/Image.h"
 #include "graphics/raster/Text.h"
+#include "graphics/render/Caption.h"
 #include "graphics/render/Renderer.h"
 #include "graphics/render/RendererCache.h"
 #include "graphics/render/Views.h"
 #include "plant/Plant.h"
+#include "report/frames/ArmDrawing.h"
 #include "report/frames/ArmFrames.h"
 
 namespace spacearm::report {
@@ -23,6 +25,8 @@ namespace spacearm::report {
 inline constexpr graphics::raster::Rgba8 kFrameGap{214, 217, 222, 255};  // between the views
 inline constexpr graphics::raster::Rgba8 kFrameTitle{52, 54, 60, 255};
 inline constexpr graphics::raster::Rgba8 kFrameLegend{98, 101, 110, 255};
+inline constexpr double kTitleSize = 15;      // a view's title, px
+inline constexpr double kTileTitleSize = 11;  // a filmstrip tile's view's title, px
 
 // The trace's columns ArmFrames reads (indices); tau and qd empty when absent (or not asked).
 struct TraceColumns {
@@ -40,6 +44,7 @@ struct ArmFrames::Impl {
   std::vector<Eigen::Quaterniond> attitude;
 
   std::unique_ptr<plant::Plant> ff, dem;
+  std::unique_ptr<ArmDrawing> ffDrawing, demDrawing;  // how each is drawn (sized to the arm)
   mutable SimTK::State ffState, demState;
   std::unique_ptr<graphics::raster::Font> font;
   // The renderers of the frames and of the filmstrip tiles: the caller's, or our own.
@@ -60,6 +65,10 @@ struct ArmFrames::Impl {
   // Overlay: the DEM ghost's shift towards the camera above the free-floating system.
   Eigen::Vector3d lift = Eigen::Vector3d::Zero();
   int jointsPerLine = 0;  // of the caption (captionJointsPerLine)
+  // The bands at the top of a view (a filmstrip tile's view) kept for its title, above what the
+  // camera frames: a title is never drawn over the arm. 0 without titles.
+  int viewBand = 0, tileBand = 0;
+  bool legendLine = false;  // legendNeedsALine
 
   // The construction's steps, in this order (ArmFrames.cpp, ArmScene.cpp).
   TraceColumns findColumns(const sim::Trace& trace) const;
@@ -74,8 +83,8 @@ struct ArmFrames::Impl {
 
   // The scenes of a pose (ArmScene.cpp). The posed system's decorations, with a ghost of the
   // desired pose when there is one.
-  graphics::render::Scene systemScene(const plant::Plant& p, SimTK::State& s,
-                                      std::size_t row) const;
+  graphics::render::Scene systemScene(const plant::Plant& p, const ArmDrawing& drawing,
+                                      SimTK::State& s, std::size_t row) const;
   // What view 0 and (side by side) view 1 show for a row. `view`: the camera the scenes are
   // drawn with (an overlay's ghost is lifted towards it).
   std::vector<graphics::render::Scene> scenes(std::size_t row, bool decorated = true,
@@ -85,6 +94,8 @@ struct ArmFrames::Impl {
   // the legend in it (or, where it does not fit, in the first view's bottom-left corner).
   graphics::render::Renderer& frameRenderer() const;
   std::vector<graphics::render::Viewport> frameViewports() const;
+  // The part of each view under its title band: what the camera frames and draws.
+  std::vector<graphics::render::Viewport> contentViewports() const;
   std::vector<std::string> titles() const;
   std::vector<std::string> legend() const;  // what the marks mean
   // The width addCaption's columns take, from the left edge.
@@ -98,6 +109,10 @@ struct ArmFrames::Impl {
   // The caption's joints per line: chosen once, from the widest value each column shows over
   // the run, so that every frame has the same lines (and so the same size).
   int captionJointsPerLine() const;
+  graphics::render::FrameStatus widestStatus() const;  // each joint's widest values of the run
+  // The legend does not fit beside the run's widest caption: it takes a line of its own under it
+  // (for the whole run, so that every frame has one size), never the view's corner over the arm.
+  bool legendNeedsALine() const;
   graphics::raster::Image render(std::size_t row) const;
   // Text on the band of the image its line occupies: Cairo then wraps (and converts) only that
   // band, not the whole frame (about 4 ms a call for a side-by-side frame).

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "graphics/render/Compose.h"
-#include "graphics/render/SimbodyScene.h"
 #include "report/frames/ArmFramesImpl.h"
 
 namespace spacearm::report {
@@ -31,9 +30,10 @@ Eigen::Vector3d inPlane(int n, double offset, double u, double v) {
 }
 
 // C0 (or the DEM pivot): a circle with a cross through it in the plane normal to world axis n
-// at `offset` along it (the origin's projection onto that plane), above every solid.
-void addComMarker(Scene& scene, int n, double offset) {
-  const double r = 0.085, arm = 0.15;
+// at `offset` along it (the origin's projection onto that plane), above every solid; of radius r
+// (ArmSizes::marker), its cross reaching 1.75 r.
+void addComMarker(Scene& scene, int n, double offset, double r) {
+  const double arm = 1.75 * r;
   const Eigen::Vector3d c = inPlane(n, offset, 0, 0);
   scene.addSegment(c - inPlane(n, 0, arm, 0), c + inPlane(n, 0, arm, 0), kComMarker, 2.0f);
   scene.addSegment(c - inPlane(n, 0, 0, arm), c + inPlane(n, 0, 0, arm), kComMarker, 2.0f);
@@ -63,10 +63,11 @@ double ghostLift(const model::ManipulatorParameters& params) {
 
 }  // namespace
 
-graphics::render::Scene ArmFrames::Impl::systemScene(const plant::Plant& p, SimTK::State& s,
+graphics::render::Scene ArmFrames::Impl::systemScene(const plant::Plant& p,
+                                                     const ArmDrawing& drawing, SimTK::State& s,
                                                      std::size_t row) const {
   p.setPose(s, q[row], attitude[row]);
-  Scene scene = graphics::render::sceneFromSystem(p.system(), s);
+  Scene scene = drawing.posed(p, s);
   if (desired()) {
     p.setPose(s, qd[row], attitude[row]);
     graphics::render::GhostStyle g;
@@ -74,7 +75,7 @@ graphics::render::Scene ArmFrames::Impl::systemScene(const plant::Plant& p, SimT
     g.tint = true;
     g.tintMix = 0.45f;
     g.group = 1;
-    scene = graphics::render::overlay(scene, graphics::render::sceneFromSystem(p.system(), s), g);
+    scene = graphics::render::overlay(scene, drawing.posed(p, s), g);
   }
   return scene;
 }
@@ -82,8 +83,8 @@ graphics::render::Scene ArmFrames::Impl::systemScene(const plant::Plant& p, SimT
 std::vector<Scene> ArmFrames::Impl::scenes(std::size_t row, bool decorated,
                                            const graphics::render::Camera* view) const {
   std::vector<Scene> out;
-  Scene a = systemScene(*ff, ffState, row);
-  Scene b = systemScene(*dem, demState, row);
+  Scene a = systemScene(*ff, *ffDrawing, ffState, row);
+  Scene b = systemScene(*dem, *demDrawing, demState, row);
   if (sideBySide()) {
     out.push_back(std::move(a));
     out.push_back(std::move(b));
@@ -113,7 +114,7 @@ std::vector<Scene> ArmFrames::Impl::scenes(std::size_t row, bool decorated,
   }
   if (decorated) {
     for (Scene& s : out) {
-      if (opt.show_com) addComMarker(s, gridAxis, markerOffset);
+      if (opt.show_com) addComMarker(s, gridAxis, markerOffset, ffDrawing->sizes().marker);
       s.grid.normal = gridAxis;
       s.grid.offset = gridOffset;
       s.grid.spacing = gridStep;
@@ -179,22 +180,22 @@ void ArmFrames::Impl::frameTheRun() {
       !ortho ? 0.0 : (fromBelow ? solids.min[n] - 0.05 * span : solids.max[n] + 0.05 * span);
   motion = solids;
   Scene marker;
-  addComMarker(marker, n, markerOffset);
+  addComMarker(marker, n, markerOffset, ffDrawing->sizes().marker);
   if (opt.show_com) {
     motion.extend(graphics::render::boundsOf(marker));
     in_view.extend(graphics::render::boundsOf(marker, basis));
   }
-  camera = graphics::render::frameViewBounds(in_view, static_cast<double>(opt.width) / opt.height,
-                                             framing);
+  camera = graphics::render::frameViewBounds(
+      in_view, static_cast<double>(opt.width) / (opt.height - viewBand), framing);
   graphics::render::Framing tileFraming = framing;
   tileFraming.margin = 0.09;  // a few pixels more than the frame's 6 % on small tiles
   tileCamera = graphics::render::frameViewBounds(
-      in_view, static_cast<double>(opt.tile_width) / opt.tile_height, tileFraming);
+      in_view, static_cast<double>(opt.tile_width) / (opt.tile_height - tileBand), tileFraming);
   // The grid step of the frame's view, kept for the tiles too.
   Scene probe = scenes(0, false).front();
   probe.grid.normal = n;
   probe.grid.offset = gridOffset;
-  gridStep = graphics::render::gridSpacing(probe, camera, opt.width, opt.height);
+  gridStep = graphics::render::gridSpacing(probe, camera, opt.width, opt.height - viewBand);
 }
 
 }  // namespace spacearm::report
