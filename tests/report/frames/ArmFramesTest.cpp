@@ -200,14 +200,15 @@ TEST(ArmFrames, DemViewShowsItsEndEffectorAtTheSamePlace) {
     // The gap between the views.
     EXPECT_EQ(im.at(o.width + o.gap_px / 2, o.height / 2), (Rgba8{214, 217, 222, 255}));
   }
-  // On the DEM's first link (pivot C0 -> J'2 = W1 = 1/3 m along the base's x) at q2 = 90 deg,
-  // where the free-floating system has nothing (clear of the C0 marker's cross, 0.15 m).
+  // On the DEM's first link (pivot C0 -> J'2 = W1 = 1/3 m along the base's x) at q2 = 90 deg
+  // (clear of the C0 marker's cross, 0.15 m), where the free-floating view shows no DEM link
+  // (there the edge of its base box, C1 = (-1/6, -1/3) with half edges sqrt(0.6)/2, reaches).
   const Eigen::Vector3d onW1(0.22, 0, 0);
   const Image im = f.frame(1);
   const Rgba8 dem = pixel(im, f.toFramePixel(onW1, 1));
   const Rgba8 ff = pixel(im, f.toFramePixel(onW1, 0));
   EXPECT_TRUE(green(dem)) << str(dem);
-  EXPECT_TRUE(background(ff)) << str(ff);
+  EXPECT_FALSE(green(ff)) << str(ff);
   EXPECT_THROW(f.toFramePixel(onW1, 2), std::out_of_range);
   EXPECT_THROW(f.frame(3), std::out_of_range);
 }
