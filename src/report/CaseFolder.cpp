@@ -161,7 +161,9 @@ CaseDraft caseDraft(const ReportCase& rc, const std::string& folder, const Repor
   d.out.index.name = sc.name;
   d.out.index.description = sc.description;
   d.out.index.page = folder + "/index.html";
-  d.out.index.joints = jointKeys(sc.system.armLinkCount());
+  const std::size_t joints = sc.system.armLinkCount();
+  d.out.index.worst_joint = joints > kJointColumnsUpTo;
+  d.out.index.joints = jointKeys(d.out.index.worst_joint ? 0 : joints);
   d.page.title = sc.name + " \u2014 spacearm reproduction report";
   d.page.index_page = "../index.html";
   d.page.case_name = sc.name;
@@ -196,7 +198,7 @@ CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder, const
       labeled.push_back({name, &drawing.of(run)});
     CaseRunView v = caseRunView(run);
     addRunFigures(sc, run, drawing, fonts, case_dir, progress, parts, v);
-    d.out.index.runs.push_back(indexRunView(run, d.out.index.joints.size()));
+    d.out.index.runs.push_back(indexRunView(run, sc.system.armLinkCount()));
     d.page.runs.push_back(std::move(v));
   }
   progress(sc.name, ReportStage::Compare);

@@ -16,7 +16,9 @@ Rect barRect(const AxisMap& x, const AxisMap& y, std::size_t category, std::size
   double x0 = x(left), x1 = x(left + bw);
   const double gap = std::min(style::kBarMaxGap, (x1 - x0) * style::kBarGapFraction);
   x0 += gap, x1 -= gap;
-  const double y0 = y(0.0), y1 = y(value);
+  // On a log axis a bar stands on the axis's lower end, which is where its zero would be.
+  const double base = y.scale.kind == Scale::Log ? std::min(y.d0, y.d1) : 0.0;
+  const double y0 = y(base), y1 = y(value);
   return {x0, std::min(y0, y1), x1 - x0, std::abs(y1 - y0)};
 }
 

@@ -71,7 +71,8 @@ struct HLine {
 // and logarithmic beyond (Geometry.h); without linear_width it is the decade 10^(floor(log10
 // max|v|) - 5), or the decade of the smallest non-zero |v| if that is larger, or 1 when every value
 // is 0. The margin of an automatic range is 4 % of the range as drawn (of the decades on a Log
-// axis). Heat map and bar panels take linear axes only.
+// axis). Heat map panels take linear axes only; a bar chart a linear x (its categories) and a
+// linear or log y (on a log y the bars stand on the axis's lower end).
 struct Axis {
   std::string label;          // e.g. axisLabel("time", "t", "s")
   std::optional<double> min;  // default: data range with a 4 % margin

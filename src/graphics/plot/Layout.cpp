@@ -57,8 +57,11 @@ void validate(const Figure& f) {
       if (a->scale == Scale::SymLog && a->linear_width)
         checkFigure(std::isfinite(*a->linear_width) && *a->linear_width > 0.0,
                     at + "a symlog axis's linear_width must be positive");
+      // A bar chart's categories need a linear x; its values may take a log y (bars then
+      // stand on the axis's lower end).
       if (a->scale != Scale::Linear)
-        checkFigure(!p.heatmap && !p.bars, at + "heat map and bar panels take linear axes only");
+        checkFigure(!p.heatmap && !(p.bars && a == &p.x),
+                    at + "heat map panels and bar charts' category axes are linear only");
     }
   }
 }

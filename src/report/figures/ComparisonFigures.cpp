@@ -2,6 +2,7 @@
 #include "report/figures/ComparisonFigures.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "graphics/plot/TextFormat.h"
@@ -79,7 +80,9 @@ graphics::plot::Figure comparisonFigure(const std::vector<LabeledTrace>& runs,
   return f;
 }
 
-graphics::plot::Figure metricBarsFigure(const MetricTable& table) {
+namespace {
+
+void checkTable(const MetricTable& table) {
   if (table.cases.empty()) throw std::invalid_argument("metricBarsFigure: no cases");
   if (table.values.size() != table.controllers.size())
     throw std::invalid_argument("metricBarsFigure: " + std::to_string(table.values.size()) +
@@ -90,21 +93,69 @@ graphics::plot::Figure metricBarsFigure(const MetricTable& table) {
       throw std::invalid_argument("metricBarsFigure: controller '" + table.controllers[i] +
                                   "' has " + std::to_string(table.values[i].size()) +
                                   " values for " + std::to_string(table.cases.size()) + " cases");
+}
+
+}  // namespace
+
+graphics::plot::Axis barValueAxis(const std::vector<MetricTable>& panels) {
+  double lo = INFINITY, hi = 0.0;
+  bool non_positive = false;
+  for (const MetricTable& t : panels)
+    for (const auto& row : t.values)
+      for (double v : row) {
+        if (!std::isfinite(v)) continue;
+        if (v > 0.0) {
+          lo = std::min(lo, v);
+          hi = std::max(hi, v);
+        } else {
+          non_positive = true;
+        }
+      }
+  graphics::plot::Axis a;
+  if (!(hi > 100.0 * lo)) return a;
+  // Six decades below the largest value are as far as a bar's length reads; a value below them
+  // (a law that tracks exactly, to rounding) is drawn near zero, on the linear part of a symlog.
+  const double floor = hi * 1e-6;
+  if (!non_positive && lo >= floor) {
+    a.scale = graphics::plot::Scale::Log;
+    return a;
+  }
+  a.scale = graphics::plot::Scale::SymLog;
+  a.linear_width = std::max(lo, floor);
+  return a;
+}
+
+graphics::plot::Figure metricBarsFigure(const MetricTable& table) {
+  return metricBarsFigure(std::vector<MetricTable>{table});
+}
+
+graphics::plot::Figure metricBarsFigure(const std::vector<MetricTable>& panels) {
+  if (panels.empty()) throw std::invalid_argument("metricBarsFigure: no tables");
+  for (const MetricTable& t : panels) checkTable(t);
+  const MetricTable& first = panels.front();
+  const graphics::plot::Axis value_axis = barValueAxis(panels);
   Figure f;
-  f.title = table.metric + " by case and controller";
+  f.title =
+      first.metric + (panels.size() > 1 ? " by joint and controller" : " by case and controller");
   f.width = kHalfSlot;
-  Panel p;
-  graphics::plot::BarChart b;
-  b.categories = table.cases;
-  for (std::size_t i = 0; i < table.controllers.size(); ++i)
-    b.series.push_back({table.controllers[i], table.values[i]});
-  p.bars = std::move(b);
-  // The title names the metric; the axis its symbol (or name) and unit.
-  p.y.label = table.symbol.empty() ? graphics::plot::axisLabel(table.metric, "", table.unit)
-                                   : graphics::plot::axisLabel("", table.symbol, table.unit);
-  p.legend = graphics::plot::LegendPlacement::Outside;
-  p.height = 280;
-  f.panels.push_back(std::move(p));
+  for (const MetricTable& table : panels) {
+    Panel p;
+    if (panels.size() > 1) p.title = table.group;
+    graphics::plot::BarChart b;
+    b.categories = table.cases;
+    for (std::size_t i = 0; i < table.controllers.size(); ++i)
+      b.series.push_back({table.controllers[i], table.values[i]});
+    p.bars = std::move(b);
+    p.y = value_axis;
+    // The title names the metric; the axis its symbol (or name) and unit.
+    p.y.label = first.symbol.empty() ? graphics::plot::axisLabel(first.metric, "", first.unit)
+                                     : graphics::plot::axisLabel("", first.symbol, first.unit);
+    // The panels share their series: one legend, beside the first.
+    p.legend = f.panels.empty() ? graphics::plot::LegendPlacement::Outside
+                                : graphics::plot::LegendPlacement::Hidden;
+    p.height = panels.size() > 1 ? 200 : 280;
+    f.panels.push_back(std::move(p));
+  }
   return f;
 }
 

@@ -91,17 +91,27 @@ struct LabeledTrace {
 graphics::plot::Figure comparisonFigure(const std::vector<LabeledTrace>& runs,
                                         const std::string& stem, const std::string& case_name);
 
-// A metric over cases (categories) and controllers (series) as grouped bars.
+// A metric over categories (cases, or one case's joints) and controllers (series) as grouped
+// bars.
 struct MetricTable {
-  std::string metric;  // e.g. "IAE of joint 2"
-  std::string symbol;  // e.g. "IAE₂"
-  std::string unit;    // e.g. "rad s"
-  std::vector<std::string> cases;
+  std::string metric;              // e.g. "IAE of joint 2"
+  std::string symbol;              // e.g. "IAE₂"
+  std::string unit;                // e.g. "rad s"
+  std::vector<std::string> cases;  // the categories
   std::vector<std::string> controllers;
   std::vector<std::vector<double>> values;  // [controller][case]; NaN: not measured (no bar)
+  std::string group;                        // the panel's title when a figure has several
 };
 // Throws std::invalid_argument when values is not controllers x cases or there are no cases.
 graphics::plot::Figure metricBarsFigure(const MetricTable& table);
+// One metric in several panels (e.g. a case each, its joints the categories), one figure;
+// the tables share metric, symbol and unit (the first's name the figure). Throws as above, and
+// for no tables.
+graphics::plot::Figure metricBarsFigure(const std::vector<MetricTable>& panels);
+// The value axis of bars: linear unless the positive values span more than two decades, then
+// log; symlog when some values are 0 or below or lie more than six decades under the largest
+// (linear below the smallest positive value, or below the sixth decade under the largest).
+graphics::plot::Axis barValueAxis(const std::vector<MetricTable>& panels);
 
 // A saved figure: file names relative to the output folder, and its caption.
 struct WrittenFigure {

@@ -41,6 +41,10 @@ std::vector<std::string> jointKeys(std::size_t joints) {
   return keys;
 }
 
+std::string jointDisplayName(const std::optional<sim::RunMetrics>&, std::size_t joint) {
+  return "joint " + model::jointLabel(joint);
+}
+
 double jointValue(const std::optional<sim::RunMetrics>& m, std::size_t joint, const char* key) {
   if (!m || joint >= m->joints.size()) return NAN;
   return sim::jointMetricValue(m->joints[joint], key).value_or(NAN);
@@ -55,6 +59,25 @@ double worstJoint(const std::optional<sim::RunMetrics>& m, const char* key) {
   return worst;
 }
 
+namespace {
+
+// The per-joint metrics' column headers when a table has a row per joint: as the field writes
+// them, so that eight columns fit the page at 800 px (the definitions follow the table).
+std::string abbreviationOf(const sim::MetricEntry& e) {
+  static const std::pair<const char*, const char*> kShort[] = {{"iae", "IAE"},
+                                                               {"ise", "ISE"},
+                                                               {"itae", "ITAE"},
+                                                               {"overshoot_pct", "overshoot"},
+                                                               {"settling_time_s", "settling"},
+                                                               {"steady_state_error_tail", "SSE"},
+                                                               {"peak_torque", "peak |\u03c4|"}};
+  for (const auto& [key, abbreviation] : kShort)
+    if (std::string(key) == e.key) return abbreviation;
+  return e.name;
+}
+
+}  // namespace
+
 MetricTableView metricTableView(const scenario::ControllerRun& run) {
   const std::optional<sim::RunMetrics>& m = run.metrics;
   const std::size_t joints = m ? m->joints.size() : 0;
@@ -62,7 +85,7 @@ MetricTableView metricTableView(const scenario::ControllerRun& run) {
   for (const std::string& j : jointKeys(joints)) v.joints.push_back("joint " + j);
   for (const sim::MetricEntry& e : sim::metricCatalog()) {
     if (e.per_joint) {
-      MetricRowView row{e.name, e.definition, pageUnit(e.unit), {}};
+      MetricRowView row{e.name, e.definition, pageUnit(e.unit), abbreviationOf(e), {}};
       for (std::size_t k = 0; k < joints; ++k)
         row.values.push_back(metricCell(sim::jointMetricValue(m->joints[k], e.key)));
       v.per_joint.push_back(std::move(row));
@@ -73,19 +96,45 @@ MetricTableView metricTableView(const scenario::ControllerRun& run) {
   }
   // Shown under its own name, as metrics.json's one key the catalogue does not know.
   if (!run.result.ok) v.per_run.push_back({"failure", "", "", run.result.failure});
+  if (joints > kJointColumnsUpTo)
+    for (std::size_t k = 0; k < joints; ++k) {
+      JointMetricRowView row{jointDisplayName(m, k), {}};
+      for (const MetricRowView& metric : v.per_joint) row.values.push_back(metric.values[k]);
+      v.by_joint.push_back(std::move(row));
+    }
   return v;
+}
+
+std::string worstJointCell(const std::optional<sim::RunMetrics>& m, const char* key,
+                           const std::function<std::string(double)>& format) {
+  std::size_t worst = 0;
+  double value = NAN;
+  for (std::size_t j = 0; m && j < m->joints.size(); ++j) {
+    const double v = jointValue(m, j, key);
+    if (std::isfinite(v) && !(v <= value)) value = v, worst = j;
+  }
+  if (!std::isfinite(value)) return format(value);
+  return format(value) + ", " + jointDisplayName(m, worst);
 }
 
 IndexRunView indexRunView(const scenario::ControllerRun& run, std::size_t joints) {
   IndexRunView v;
   v.controller = control::nameOf(run.controller);
   v.ok = run.result.ok;
+  v.peak_torque = fixed(worstJoint(run.metrics, "peak_torque"), 2);
+  if (joints > kJointColumnsUpTo) {
+    v.iae = {worstJointCell(run.metrics, "iae", [](double x) { return fixed(x, 4); })};
+    v.overshoot = {
+        worstJointCell(run.metrics, "overshoot_pct", [](double x) { return fixed(x, 1); })};
+    v.sse = {
+        worstJointCell(run.metrics, "steady_state_error_tail", [](double x) { return sci(x); })};
+    return v;
+  }
   for (std::size_t k = 0; k < joints; ++k) {
     v.iae.push_back(fixed(jointValue(run.metrics, k, "iae"), 4));
     v.overshoot.push_back(fixed(jointValue(run.metrics, k, "overshoot_pct"), 1));
     v.sse.push_back(sci(jointValue(run.metrics, k, "steady_state_error_tail")));
   }
-  v.peak_torque = fixed(worstJoint(run.metrics, "peak_torque"), 2);
   return v;
 }
 
@@ -100,12 +149,25 @@ std::vector<std::string> pageNotes(const ReportParts& parts) {
 nlohmann::json toJson(const MetricTableView& v) {
   nlohmann::json per_joint = nlohmann::json::array(), per_run = nlohmann::json::array();
   for (const MetricRowView& r : v.per_joint)
-    per_joint.push_back(
-        {{"name", r.name}, {"definition", r.definition}, {"unit", r.unit}, {"values", r.values}});
+    per_joint.push_back({{"name", r.name},
+                         {"definition", r.definition},
+                         {"unit", r.unit},
+                         {"abbreviation", r.abbreviation},
+                         {"values", r.values}});
   for (const RunMetricRowView& r : v.per_run)
     per_run.push_back(
         {{"name", r.name}, {"definition", r.definition}, {"unit", r.unit}, {"value", r.value}});
-  return {{"joints", v.joints}, {"per_joint", per_joint}, {"per_run", per_run}};
+  nlohmann::json j = {{"joints", v.joints},
+                      {"per_joint", per_joint},
+                      {"per_run", per_run},
+                      {"rows_by_joint", !v.by_joint.empty()}};
+  if (!v.by_joint.empty()) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const JointMetricRowView& r : v.by_joint)
+      rows.push_back({{"joint", r.joint}, {"values", r.values}});
+    j["by_joint"] = rows;
+  }
+  return j;
 }
 
 nlohmann::json toJson(const CaseRunView& v) {
@@ -145,8 +207,13 @@ nlohmann::json toJson(const IndexRunView& v) {
 nlohmann::json toJson(const IndexCaseView& v) {
   nlohmann::json runs = nlohmann::json::array();
   for (const IndexRunView& r : v.runs) runs.push_back(toJson(r));
-  return {{"name", v.name}, {"description", v.description}, {"page", v.page},
-          {"ok", v.ok},     {"joints", v.joints},           {"runs", runs}};
+  return {{"name", v.name},
+          {"description", v.description},
+          {"page", v.page},
+          {"ok", v.ok},
+          {"joints", v.joints},
+          {"runs", runs},
+          {"worst_joint", v.worst_joint}};
 }
 
 nlohmann::json toJson(const ComparisonView& v) {

@@ -2,6 +2,7 @@
 // step to the templates' context (Pages.h has the contract each view's JSON keeps).
 #pragma once
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -13,20 +14,36 @@
 
 namespace spacearm::report {
 
+// Tables give a column per joint while a case has at most this many joints (the paper's arm
+// has 2: its tables fit the page at 800 px); beyond it the index and the comparison give each
+// run's worst joint, and a run's metrics table has a row per joint.
+inline constexpr std::size_t kJointColumnsUpTo = 3;
+
 // A metric of a run's table: a value per joint (per-joint metrics) or one for the run.
 struct MetricRowView {
   std::string name, definition, unit;
+  std::string abbreviation;         // a column header when the joints are rows ("IAE", "SSE", ...)
   std::vector<std::string> values;  // per joint
 };
 struct RunMetricRowView {
   std::string name, definition, unit, value;
 };
 
+// A joint's row of the per-joint metrics when the joints are rows.
+struct JointMetricRowView {
+  std::string joint;
+  std::vector<std::string> values;  // per metric, as MetricTableView::per_joint
+};
+
 // A run's metrics as its page shows them (sim/MetricCatalog.h's entries, named, with units).
+// Up to kJointColumnsUpTo joints the per-joint metrics are rows and the joints columns; beyond
+// it `by_joint` holds the same values with a row per joint (`per_joint` still names the
+// metrics, their definitions and units, the columns' order).
 struct MetricTableView {
   std::vector<std::string> joints;  // "joint 2", "joint 3", ...
   std::vector<MetricRowView> per_joint;
   std::vector<RunMetricRowView> per_run;
+  std::vector<JointMetricRowView> by_joint;
 };
 
 // One run on its case's page.
@@ -53,7 +70,8 @@ struct CasePageView {
   std::vector<std::string> page_notes;
 };
 
-// One run's row of the index's cases table: the tracking metrics per joint, as text.
+// One run's row of the index's cases table: the tracking metrics per joint, as text (beyond
+// kJointColumnsUpTo joints one cell each: the worst joint's value and its name).
 struct IndexRunView {
   std::string controller;
   bool ok = true;
@@ -65,7 +83,8 @@ struct IndexRunView {
 struct IndexCaseView {
   std::string name, description, page;
   bool ok = true;
-  std::vector<std::string> joints;  // "2", "3", ...
+  std::vector<std::string> joints;  // "2", "3", ...; none when worst_joint
+  bool worst_joint = false;         // the runs' cells are their worst joints'
   std::vector<IndexRunView> runs;
 };
 
@@ -94,8 +113,15 @@ struct IndexView {
 // The metrics' keys of the active joints, joint 2 first ("2", "3", ..., numbered as the paper).
 std::vector<std::string> jointKeys(std::size_t joints);
 
+// How the pages name a run's joint `joint` (from 0): "joint 2", "joint 3", ...
+std::string jointDisplayName(const std::optional<sim::RunMetrics>& m, std::size_t joint);
+
 // A joint metric of a run by its catalogue key; NaN when the run has no such joint or value.
 double jointValue(const std::optional<sim::RunMetrics>& m, std::size_t joint, const char* key);
+// The largest value of a joint metric over the run's joints, formatted, with the joint's name
+// ("0.0530, joint 4"); the format of NaN alone when no joint has one.
+std::string worstJointCell(const std::optional<sim::RunMetrics>& m, const char* key,
+                           const std::function<std::string(double)>& format);
 // The largest value of a joint metric over the run's joints (NaN when none has it).
 double worstJoint(const std::optional<sim::RunMetrics>& m, const char* key);
 

@@ -34,7 +34,7 @@ const json& indexSchema() {
                              "notes?": ["text"]}]},
     "fuzzy": {"figures": ["fig"], "notes?": ["text"]},
     "cases": [{"name": "text", "description": "text", "page": "link", "ok": "bool",
-               "joints": ["text"],
+               "joints": ["text"], "worst_joint": "bool",
                "runs": [{"controller": "text", "ok": "bool", "iae": ["value"],
                          "overshoot": ["value"], "sse": ["value"], "peak_torque": "value"}]}],
     "comparison": {"headers": ["text"], "rows": [{"cells": ["value"]}], "figures": ["fig"],
@@ -61,9 +61,11 @@ const json& caseSchema() {
               "metrics_json": "link", "figures": ["fig"], "figure_notes?": ["text"],
               "metrics": {"joints": ["text"],
                           "per_joint": [{"name": "text", "definition": "text", "unit": "text",
-                                         "values": ["text"]}],
+                                         "abbreviation": "text", "values": ["text"]}],
                           "per_run": [{"name": "text", "definition": "text", "unit": "text",
-                                       "value": "text"}]},
+                                       "value": "text"}],
+                          "rows_by_joint": "bool",
+                          "by_joint?": [{"joint": "text", "values": ["text"]}]},
               "metrics_note?": "text"}]
   })");
   return schema;

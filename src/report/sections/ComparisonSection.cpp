@@ -16,6 +16,9 @@ namespace spacearm::report {
 
 namespace {
 
+// Beyond kJointColumnsUpTo joints the table gives each run's worst joint, and the bars are one
+// figure per metric, a panel per case, its joints the categories.
+
 // The runs compared, their cases and controllers in the order they first come.
 struct Compared {
   std::vector<std::string> cases;
@@ -60,10 +63,15 @@ std::vector<std::vector<std::string>> comparisonRows(const Compared& cmp) {
       if (!r) continue;
       const std::optional<sim::RunMetrics>& m = r->metrics;
       std::vector<std::string> cells = {c, control::nameOf(k)};
-      for (std::size_t j = 0; j < cmp.joints; ++j)
-        cells.push_back(fixed(jointValue(m, j, "iae"), 4));
-      for (std::size_t j = 0; j < cmp.joints; ++j)
-        cells.push_back(fixed(jointValue(m, j, "overshoot_pct"), 1));
+      if (cmp.joints <= kJointColumnsUpTo) {
+        for (std::size_t j = 0; j < cmp.joints; ++j)
+          cells.push_back(fixed(jointValue(m, j, "iae"), 4));
+        for (std::size_t j = 0; j < cmp.joints; ++j)
+          cells.push_back(fixed(jointValue(m, j, "overshoot_pct"), 1));
+      } else {
+        cells.push_back(worstJointCell(m, "iae", [](double x) { return fixed(x, 4); }));
+        cells.push_back(worstJointCell(m, "overshoot_pct", [](double x) { return fixed(x, 1); }));
+      }
       cells.push_back(sci(worstJoint(m, "steady_state_error_tail")));
       cells.push_back(fixed(worstJoint(m, "peak_torque"), 2));
       cells.push_back(fixed(runValue(m, "effort"), 2));
@@ -83,12 +91,12 @@ struct Bar {
 
 std::vector<Bar> comparisonBars(std::size_t joints) {
   std::vector<Bar> bars;
-  const std::vector<std::string> keys = jointKeys(joints);
-  for (std::size_t j = 0; j < joints; ++j)
+  const std::vector<std::string> keys = jointKeys(joints <= kJointColumnsUpTo ? joints : 0);
+  for (std::size_t j = 0; j < keys.size(); ++j)
     bars.push_back({"iae" + keys[j], "IAE of joint " + keys[j],
                     "IAE" + graphics::plot::subscript(std::stoi(keys[j])), "rad s",
                     [j](const auto& m) { return jointValue(m, j, "iae"); }});
-  for (std::size_t j = 0; j < joints; ++j)
+  for (std::size_t j = 0; j < keys.size(); ++j)
     bars.push_back({"overshoot" + keys[j], "overshoot of joint " + keys[j], "overshoot", "%",
                     [j](const auto& m) { return jointValue(m, j, "overshoot_pct"); }});
   bars.push_back({"peak-torque", "peak torque", "max |\u03c4|", "N m",
@@ -98,11 +106,63 @@ std::vector<Bar> comparisonBars(std::size_t joints) {
   return bars;
 }
 
+// A per-joint metric as one figure: a panel per case, the case's joints grouped.
+struct JointBar {
+  std::string stem, metric, symbol, unit, key;
+};
+
+std::vector<MetricTable> jointBarPanels(const Compared& cmp, const JointBar& b) {
+  std::vector<MetricTable> panels;
+  for (const auto& c : cmp.cases) {
+    MetricTable t;
+    t.metric = b.metric;
+    t.symbol = b.symbol;
+    t.unit = b.unit;
+    t.group = c;
+    const scenario::ControllerRun* any = nullptr;
+    for (const control::ControllerKind k : cmp.controllers)
+      if (const auto* r = cmp.find(c, k); r && r->metrics && !any) any = r;
+    if (!any) continue;
+    for (std::size_t j = 0; j < any->metrics->joints.size(); ++j)
+      t.cases.push_back(jointDisplayName(any->metrics, j));
+    for (const control::ControllerKind k : cmp.controllers) {
+      const scenario::ControllerRun* r = cmp.find(c, k);
+      if (!r) continue;
+      t.controllers.push_back(control::nameOf(k));
+      std::vector<double> v;
+      for (std::size_t j = 0; j < t.cases.size(); ++j)
+        v.push_back(jointValue(r->metrics, j, b.key.c_str()));
+      t.values.push_back(std::move(v));
+    }
+    panels.push_back(std::move(t));
+  }
+  return panels;
+}
+
+std::vector<nlohmann::json> jointGroupedFigures(const Compared& cmp,
+                                                const graphics::plot::Fonts& fonts,
+                                                const std::filesystem::path& dir) {
+  std::vector<nlohmann::json> figures;
+  for (const JointBar& b :
+       {JointBar{"iae", "IAE", "IAE", "rad s", "iae"},
+        JointBar{"overshoot", "overshoot", "overshoot", "%", "overshoot_pct"}}) {
+    const std::vector<MetricTable> panels = jointBarPanels(cmp, b);
+    if (panels.empty()) continue;
+    figures.push_back(saveFigureJson(metricBarsFigure(panels), fonts, dir, "comparison",
+                                     "bars-" + b.stem,
+                                     "The " + b.metric +
+                                         " of every joint under every controller, a panel per "
+                                         "case."));
+  }
+  return figures;
+}
+
 std::vector<nlohmann::json> comparisonFigures(const Compared& cmp,
                                               const graphics::plot::Fonts& fonts,
                                               const std::filesystem::path& dir) {
   std::vector<nlohmann::json> figures;
   if (cmp.cases.empty()) return figures;
+  if (cmp.joints > kJointColumnsUpTo) figures = jointGroupedFigures(cmp, fonts, dir);
   for (const Bar& b : comparisonBars(cmp.joints)) {
     MetricTable t;
     t.metric = b.metric;
@@ -127,7 +187,11 @@ std::vector<nlohmann::json> comparisonFigures(const Compared& cmp,
 
 std::vector<std::string> comparisonHeaders(std::size_t joints) {
   std::vector<std::string> headers = {"case", "controller"};
-  const std::vector<std::string> keys = jointKeys(joints);
+  if (joints > kJointColumnsUpTo) {
+    headers.push_back("IAE, worst joint");
+    headers.push_back("overshoot %, worst joint");
+  }
+  const std::vector<std::string> keys = jointKeys(joints <= kJointColumnsUpTo ? joints : 0);
   for (const auto& j : keys) headers.push_back("IAE" + graphics::plot::subscript(std::stoi(j)));
   for (const auto& j : keys)
     headers.push_back("overshoot" + graphics::plot::subscript(std::stoi(j)) + " %");

@@ -38,6 +38,23 @@ TEST(BarRect, NarrowBarsAreInsetByATenthOfTheirSlot) {
   expectRect(barRect(x, kY, 0, 3, 4, 1.0), 7.2, 280.0, 1.6, 20.0);
 }
 
+TEST(BarRect, OnALogAxisABarStandsOnTheAxisLowerEnd) {
+  // y from 1e-3 (300 pt) to 10 (100 pt): 50 pt a decade. A value of 1e-1 stands 100 pt tall
+  // from the bottom (two decades); a value of 0 or below has no bar.
+  AxisMap y{1e-3, 10.0, 300.0, 100.0};
+  y.scale.kind = Scale::Log;
+  expectRect(barRect(kX, y, 1, 0, 2, 1e-1), 210.6, 200.0, 38.8, 100.0);
+  BarChart b;
+  b.categories = {"a", "b"};
+  b.series.push_back({"one", {0.0, 1.0}});
+  int drawn = 0;
+  forEachBar(b, kX, y, [&](const Rect& r, std::size_t) {
+    ++drawn;
+    EXPECT_NEAR(r.h, 150.0, 1e-9);  // 1 is three decades above 1e-3
+  });
+  EXPECT_EQ(drawn, 1);
+}
+
 TEST(BarRect, NoSeriesCountsAsOne) {
   // The whole group [0.6, 1.4] -> [210, 290] pt.
   expectRect(barRect(kX, kY, 1, 0, 0, 5.0), 210.6, 200.0, 78.8, 100.0);

@@ -260,12 +260,16 @@ TEST(ScaleLayout, RejectsWhatALogAxisCannotShow) {
   Figure w = onePanel({0, 1}, {1, 2}, Scale::SymLog);
   w.panels[0].y.linear_width = -1.0;
   EXPECT_THROW(layoutFigure(w, fonts()), std::invalid_argument);
+  // A bar chart's categories stand on a linear x; its values may take a log y.
   Figure bars;
   Panel p;
   p.bars = BarChart{{"a"}, {{"s", {1.0}}}};
-  p.y.scale = Scale::Log;
+  p.x.scale = Scale::Log;
   bars.panels.push_back(p);
   EXPECT_THROW(layoutFigure(bars, fonts()), std::invalid_argument);
+  bars.panels[0].x.scale = Scale::Linear;
+  bars.panels[0].y.scale = Scale::Log;
+  EXPECT_NO_THROW(layoutFigure(bars, fonts()));
 }
 
 // ---- Drawn: the line is where the map says, and it breaks at a value <= 0.

@@ -680,6 +680,41 @@ TEST_F(RunFiguresTest, ComparisonAndBars) {
   EXPECT_THROW(metricBarsFigure(bad), std::invalid_argument);
 }
 
+TEST_F(RunFiguresTest, BarsTakeALogAxisOnlyWhereTheValuesSpanMoreThanTwoDecades) {
+  const auto table = [](std::vector<std::vector<double>> values) {
+    MetricTable t;
+    t.metric = "IAE";
+    t.cases = {"joint 2", "joint 3"};
+    t.controllers.assign(values.size(), "law");
+    t.values = std::move(values);
+    return t;
+  };
+  using graphics::plot::Scale;
+  // 0.5 to 40: under two decades.
+  EXPECT_EQ(barValueAxis({table({{0.5, 40.0}})}).scale, Scale::Linear);
+  // 0.01 to 40 across two panels: log.
+  EXPECT_EQ(barValueAxis({table({{0.5, 40.0}}), table({{0.01, 1.0}})}).scale, Scale::Log);
+  // A zero among decades: symlog, linear up to the smallest positive value.
+  const graphics::plot::Axis zero = barValueAxis({table({{0.0, 40.0}, {0.01, NAN}})});
+  EXPECT_EQ(zero.scale, Scale::SymLog);
+  EXPECT_EQ(zero.linear_width, 0.01);
+  // An exact law's 1e-13 beside 2.0: the axis stops six decades under the largest value.
+  const graphics::plot::Axis exact = barValueAxis({table({{1e-13, 2.0}})});
+  EXPECT_EQ(exact.scale, Scale::SymLog);
+  EXPECT_DOUBLE_EQ(*exact.linear_width, 2e-6);
+  // Several panels: one figure, a panel a table, titled by its group, one legend.
+  MetricTable a = table({{0.5, 40.0}}), b = table({{0.01, 1.0}});
+  a.group = "ur5-step";
+  b.group = "ur5-disturbance";
+  const graphics::plot::Figure f = metricBarsFigure({a, b});
+  ASSERT_EQ(f.panels.size(), 2u);
+  EXPECT_EQ(f.panels[1].title, "ur5-disturbance");
+  EXPECT_EQ(f.panels[0].y.scale, Scale::Log);
+  EXPECT_EQ(f.panels[1].legend, graphics::plot::LegendPlacement::Hidden);
+  EXPECT_EQ(f.title, "IAE by joint and controller");
+  EXPECT_THROW(metricBarsFigure(std::vector<MetricTable>{}), std::invalid_argument);
+}
+
 TEST_F(RunFiguresTest, UserTextInTitlesAndLegendsIsDrawnSafely) {
   // Case and controller names come from user files: invalid UTF-8 must not stop the drawing.
   // What is laid out and drawn is the text with each invalid sequence replaced by U+FFFD, the

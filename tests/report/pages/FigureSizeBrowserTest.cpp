@@ -159,6 +159,13 @@ class FigureSizeBrowser : public ::testing::Test {
                               (dir_->path() / "sweep").string() + "' --jobs 2 >>'" +
                               (dir_->path() / "report.log").string() + "' 2>&1";
     if (report_rc_ == 0) report_rc_ = std::system(sweep.c_str());
+    // And a report of a user's arms with many joints (tests/arms/: 6 and 12 joints).
+    const std::string arms = std::string("'") + SPACEARM_EXE + "' report '" + SPACEARM_SOURCE_DIR +
+                             "/tests/arms/ur5-step.toml' '" + SPACEARM_SOURCE_DIR +
+                             "/tests/arms/snake-12-step.toml' --out '" +
+                             (dir_->path() / "arms").string() + "' --jobs 2 >>'" +
+                             (dir_->path() / "report.log").string() + "' 2>&1";
+    if (report_rc_ == 0) report_rc_ = std::system(arms.c_str());
   }
   static void TearDownTestSuite() {
     delete dir_;
@@ -267,6 +274,24 @@ TEST_F(FigureSizeBrowser, PrintStyleDropsTheContentsAndFitsThePaper) {
       EXPECT_LE(t["box_scroll"].get<double>(), t["box_width"].get<double>() + 1)
           << t["cls"] << ": a printed table would be cut";
   }
+}
+
+// Six and twelve joints: every table of the index and of the case pages fits the page without
+// its scroll bar, at 1400 and at 800 CSS px.
+TEST_F(FigureSizeBrowser, ManyJointsTablesFitWithoutScrolling) {
+  const fs::path arms = dir_->path() / "arms";
+  for (const fs::path& p : {arms / "index.html", arms / "ur5-step" / "index.html",
+                            arms / "snake-12-step" / "index.html"})
+    for (const int width : {1400, 800}) {
+      SCOPED_TRACE(p.string() + " at " + std::to_string(width) + " px");
+      const json m = browser_.measure(p, width);
+      checkPage(m, p, width, width == 1400);
+      ASSERT_GT(m["tables"].size(), 0u);
+      for (const auto& t : m["tables"])
+        EXPECT_LE(t["box_scroll"].get<double>(), t["box_width"].get<double>() + 1)
+            << t["cls"] << ": wider than its box (" << t["box_scroll"] << " > " << t["box_width"]
+            << " px)";
+    }
 }
 
 }  // namespace

@@ -120,6 +120,53 @@ TEST(PageViews, ComparisonLeavesOutOpenLoopRunsAndFillsEveryColumn) {
   EXPECT_EQ(v.note, std::optional<std::string>(kNoFiguresHere));
 }
 
+TEST(PageViews, BeyondThreeJointsTheComparisonGivesEachRunsWorstJoint) {
+  std::vector<ReportCase> cases(1);
+  cases[0].scenario.name = "seven-joints";
+  // IAE = peak / 10: the worst joint is the one with the largest peak torque.
+  cases[0].runs = {runWith(ControllerKind::Pid, {1, 2, 9, 3, 1, 1, 1}),
+                   runWith(ControllerKind::Ctc, {5, 1, 1, 1, 1, 1, 6})};
+  const graphics::plot::Fonts fonts;
+  const ComparisonView v = comparisonSection(cases, fonts, "unused", false);
+  // case, controller, the two worst-joint columns, and the six run columns: 10 at any joint count.
+  ASSERT_EQ(v.headers.size(), 10u);
+  EXPECT_EQ(v.headers[2], "IAE, worst joint");
+  ASSERT_EQ(v.rows.size(), 2u);
+  EXPECT_EQ(v.rows[0][2], "0.9000, joint 4");  // the third joint is joint 4 in the paper's count
+  EXPECT_EQ(v.rows[1][2], "0.6000, joint 8");
+  EXPECT_EQ(v.rows[1][5], "6.00");  // peak torque
+}
+
+TEST(PageViews, BeyondThreeJointsTheIndexRowHasOneWorstCellAndTheMetricsARowPerJoint) {
+  const scenario::ControllerRun run = runWith(ControllerKind::Pid, {1, 2, 9, 3});
+  const IndexRunView row = indexRunView(run, 4);
+  EXPECT_EQ(row.iae, (std::vector<std::string>{"0.9000, joint 4"}));
+  EXPECT_EQ(row.overshoot, (std::vector<std::string>{"—"}));
+  EXPECT_EQ(row.peak_torque, "9.00");
+  const MetricTableView t = metricTableView(run);
+  ASSERT_EQ(t.by_joint.size(), 4u);
+  EXPECT_EQ(t.by_joint[2].joint, "joint 4");
+  // The same cells as the metrics' rows, read the other way.
+  ASSERT_EQ(t.by_joint[2].values.size(), t.per_joint.size());
+  for (std::size_t m = 0; m < t.per_joint.size(); ++m)
+    EXPECT_EQ(t.by_joint[2].values[m], t.per_joint[m].values[2]);
+  // Up to three joints the joints stay columns.
+  EXPECT_TRUE(metricTableView(runWith(ControllerKind::Pid, {1, 2, 3})).by_joint.empty());
+  // And the page renders the rows, a joint's name at the start of each.
+  CasePageView page;
+  page.title = "t";
+  page.index_page = "../index.html";
+  page.case_name = "c";
+  CaseRunView v;
+  v.controller = "pid";
+  v.trace_csv = "pid/trace.csv";
+  v.metrics_json = "pid/metrics.json";
+  v.metrics = t;
+  page.runs.push_back(v);
+  const std::string html = Pages().renderCase(toJson(page));
+  EXPECT_NE(html.find("<tr><th scope=\"row\">joint 5</th>"), std::string::npos);
+}
+
 TEST(PageViews, CasePageJsonKeepsThePagesContract) {
   CasePageView page;
   page.title = "t";
