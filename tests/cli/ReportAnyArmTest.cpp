@@ -89,13 +89,18 @@ TEST_F(ReportAnyArm, EveryJointIsInTheTables) {
   const std::string index = readFile(a() / "index.html");
   // The three-link case's row in the cases table has three IAE, overshoot and SSE columns.
   for (const char* h : {"IAE e<sub>2</sub>", "IAE e<sub>3</sub>", "IAE e<sub>4</sub>",
-                        "Overshoot 4", "SSE 4", "IAE\u2084", "overshoot\u2084 %"})
+                        "Overshoot 4", "SSE 4"})
     EXPECT_TRUE(contains(index, h)) << h;
-  // The bars cover joint 4 too, and the six-joint arm's joints up to 7, no further.
-  EXPECT_TRUE(fs::exists(a() / "comparison" / "bars-iae4.png"));
-  EXPECT_TRUE(fs::exists(a() / "comparison" / "bars-overshoot4.png"));
-  EXPECT_TRUE(fs::exists(a() / "comparison" / "bars-iae7.png"));
-  EXPECT_FALSE(fs::exists(a() / "comparison" / "bars-iae8.png"));
+  // The six-joint arm's case gives each run's worst joint, and so does the comparison, which
+  // spans it: a column per joint up to three joints only (docs/metrics.md).
+  EXPECT_TRUE(contains(index, "<th scope=\"col\">IAE, worst joint</th>"));
+  EXPECT_TRUE(contains(index, "<th scope=\"col\">IAE, worst joint</th><th scope=\"col\">"
+                              "overshoot %, worst joint</th>"));
+  EXPECT_FALSE(contains(index, "IAE\u2087"));
+  // The bars: one figure per metric, a panel per case with its joints grouped.
+  EXPECT_TRUE(fs::exists(a() / "comparison" / "bars-iae.png"));
+  EXPECT_TRUE(fs::exists(a() / "comparison" / "bars-overshoot.png"));
+  EXPECT_FALSE(fs::exists(a() / "comparison" / "bars-iae4.png"));
   const std::string page = readFile(a() / "three-link" / "index.html");
   // The run's metrics: a column per joint, a row per metric.
   for (const char* cell :
@@ -111,6 +116,10 @@ TEST_F(ReportAnyArm, EveryJointIsInTheTables) {
   std::snprintf(iae4, sizeof iae4, "%.4f", m["joints"]["4"]["iae"].get<double>());
   EXPECT_GT(m["joints"]["4"]["iae"].get<double>(), 0.01);  // the arm moved
   EXPECT_TRUE(contains(index, std::string("<td>") + iae4 + "</td>")) << iae4;
+  // The six-joint arm's metrics: a row per joint, the metrics' short names the columns.
+  const std::string six = readFile(a() / "urdf-six-joint" / "index.html");
+  EXPECT_TRUE(contains(six, "<table class=\"numeric metrics by-joint\">"));
+  EXPECT_TRUE(contains(six, "<th scope=\"col\" title=\"integral of absolute error\">IAE"));
 }
 
 TEST_F(ReportAnyArm, FiguresForEveryListedLawThatApply) {
