@@ -8,6 +8,7 @@
 #include "control/ControllerKind.h"
 #include "graphics/plot/Output.h"
 #include "report/MetricsJson.h"
+#include "report/TraceColumns.h"
 #include "report/figures/FigureSlots.h"
 #include "report/figures/RunFigureChoice.h"
 #include "report/figures/RunFigureRegistry.h"
@@ -37,17 +38,15 @@ std::vector<double> edgeTimes(const scenario::Scenario& sc) {
 }
 
 // The case as summary.json and the provenance name it: its source and the hash of its text.
-nlohmann::json caseScenarioJson(const ReportCase& rc) {
+ScenarioSourceView caseScenarioSource(const ReportCase& rc) {
   const scenario::Scenario& sc = rc.scenario;
-  nlohmann::json j = {
-      {"name", sc.name}, {"source", sc.source}, {"sha256", base::sha256Hex(rc.toml)}};
+  ScenarioSourceView v{sc.name, sc.source, base::sha256Hex(rc.toml), std::nullopt, std::nullopt};
   // The arm's URDF is part of the input: its own hash beside the scenario's.
-  if (sc.urdf)
-    j["urdf"] = {{"source", sc.urdf->source}, {"sha256", base::sha256Hex(sc.urdf->text)}};
+  if (sc.urdf) v.urdf = SourceFileView{sc.urdf->source, base::sha256Hex(sc.urdf->text)};
   if (sc.estimate_urdf)
-    j["estimate_urdf"] = {{"source", sc.estimate_urdf->source},
-                          {"sha256", base::sha256Hex(sc.estimate_urdf->text)}};
-  return j;
+    v.estimate_urdf =
+        SourceFileView{sc.estimate_urdf->source, base::sha256Hex(sc.estimate_urdf->text)};
+  return v;
 }
 
 // Whether a run gets the per-run figures: every listed controller, or those of figures_for.
@@ -59,27 +58,31 @@ bool getsFigures(const scenario::Scenario& sc, control::ControllerKind controlle
 // The figures of an open-loop run beyond the paper's set (RunFigureRegistry.h).
 void writeOpenLoopFigures(const scenario::Scenario& sc, const sim::Trace& trace,
                           const graphics::plot::Fonts& fonts, const fs::path& case_dir,
-                          std::vector<nlohmann::json>& figures) {
+                          std::vector<FigureView>& figures) {
   const std::string open_loop = control::nameOf(control::ControllerKind::OpenLoop);
   for (const std::string& name : openLoopFigureNames(sc))
-    figures.push_back(saveFigureJson(drawRunFigure(name, sc, open_loop, trace), fonts, case_dir,
+    figures.push_back(saveFigureView(drawRunFigure(name, sc, open_loop, trace), fonts, case_dir,
                                      open_loop, name, runFigureCaption(name, sc, open_loop)));
 }
 
 // Writes the run's trace.csv and metrics.json into run_dir; returns its metrics (the file's
 // content but its provenance).
-nlohmann::json writeRunData(const std::string& case_name, const scenario::ControllerRun& run,
+nlohmann::json writeRunData(const scenario::Scenario& sc, const scenario::ControllerRun& run,
                             const fs::path& run_dir) {
   fs::create_directories(run_dir);
   base::writeFileAtomic(run_dir / "trace.csv", run.result.trace.toCsv());
-  nlohmann::json m = metricsJson(case_name, control::nameOf(run.controller), run.result.ok,
-                                 run.result.failure, run.metrics);
+  if (hasJointNames(sc.system))
+    base::writeFileAtomic(run_dir / "trace-columns.json",
+                          traceColumnsJson(run.result.trace.columns(), sc.system).dump(2) + "\n");
+  nlohmann::json m = metricsJson(sc.name, control::nameOf(run.controller), run.result.ok,
+                                 run.result.failure, run.metrics, sc.system.joint_names);
   base::writeFileAtomic(run_dir / "metrics.json", metricsFile(m).dump(2) + "\n");
   return m;
 }
 
 // The run on its case's page but its figures.
-CaseRunView caseRunView(const scenario::ControllerRun& run) {
+CaseRunView caseRunView(const scenario::ControllerRun& run,
+                        const model::ManipulatorParameters& system) {
   const std::string name = control::nameOf(run.controller);
   CaseRunView v;
   v.controller = name;
@@ -87,7 +90,7 @@ CaseRunView caseRunView(const scenario::ControllerRun& run) {
   if (!run.result.ok) v.failure = run.result.failure;
   v.trace_csv = name + "/trace.csv";
   v.metrics_json = name + "/metrics.json";
-  v.metrics = metricTableView(run);
+  v.metrics = metricTableView(run, system);
   if (control::traitsOf(run.controller).open_loop)
     v.metrics_note =
         "The torques are prescribed: there is no reference, so no tracking metric (IAE, "
@@ -126,7 +129,7 @@ void addRunFigures(const scenario::Scenario& sc, const scenario::ControllerRun& 
                                  case_dir / name / figureStem(which), kFigureDensity);
       const std::string caption = figureCaption(which, info);
       v.figures.push_back(
-          figureJson(case_dir, name + "/" + figureStem(which) + ".png", caption, caption));
+          plotFigure(case_dir, name + "/" + figureStem(which) + ".png", caption, caption));
     }
     for (const std::string& note : leftOutNotes(name)) v.figure_notes.push_back(note);
     if (drawing.sampled_warning && !open_loop)
@@ -144,9 +147,10 @@ void addCaseComparison(const ReportCase& rc, const std::vector<LabeledTrace>& la
                        const graphics::plot::Fonts& fonts, const fs::path& case_dir,
                        const ReportParts& parts, CasePageView& page) {
   if (!labeled.empty() && rc.runs.size() > 1 && parts.figures)
-    for (const WrittenFigure& w : writeComparisonFigures(
-             labeled, rc.scenario.name, {"e", "u", "S", "V", "base_yaw"}, {}, fonts, case_dir))
-      page.comparison_figures.push_back(figureJson(case_dir, w.png, w.caption, w.caption));
+    for (const WrittenFigure& w :
+         writeComparisonFigures(labeled, rc.scenario.name, {"e", "u", "S", "V", "base_yaw"}, {},
+                                fonts, case_dir, rc.scenario.system.joint_names))
+      page.comparison_figures.push_back(plotFigure(case_dir, w.png, w.caption, w.caption));
   if (rc.runs.size() <= 1)
     page.comparison_note = "One run: there is nothing to compare it with.";
   else if (!parts.figures)
@@ -157,7 +161,7 @@ void addCaseComparison(const ReportCase& rc, const std::vector<LabeledTrace>& la
 CaseDraft caseDraft(const ReportCase& rc, const std::string& folder, const ReportParts& parts) {
   const scenario::Scenario& sc = rc.scenario;
   CaseDraft d;
-  d.out.scenario = caseScenarioJson(rc);
+  d.out.scenario = caseScenarioSource(rc);
   d.out.index.name = sc.name;
   d.out.index.description = sc.description;
   d.out.index.page = folder + "/index.html";
@@ -192,13 +196,13 @@ CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder, const
   for (const scenario::ControllerRun& run : rc.runs) {
     const std::string name = control::nameOf(run.controller);  // its folder, as files name it
     progress(sc.name + " / " + name, ReportStage::Write);
-    d.out.runs.push_back(writeRunData(sc.name, run, case_dir / name));
+    d.out.runs.push_back(writeRunData(sc, run, case_dir / name));
     d.out.index.ok = d.out.index.ok && run.result.ok;
     if (run.result.ok && !control::traitsOf(run.controller).open_loop)
       labeled.push_back({name, &drawing.of(run)});
-    CaseRunView v = caseRunView(run);
+    CaseRunView v = caseRunView(run, sc.system);
     addRunFigures(sc, run, drawing, fonts, case_dir, progress, parts, v);
-    d.out.index.runs.push_back(indexRunView(run, sc.system.armLinkCount()));
+    d.out.index.runs.push_back(indexRunView(run, sc.system.armLinkCount(), sc.system));
     d.page.runs.push_back(std::move(v));
   }
   progress(sc.name, ReportStage::Compare);
@@ -208,10 +212,11 @@ CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder, const
   return d;
 }
 
-nlohmann::json drawCaseFrames(const ReportCase& rc, const fs::path& case_dir,
-                              graphics::render::RendererCache& renderers, bool with_animation) {
+std::optional<FramesSectionView> drawCaseFrames(const ReportCase& rc, const fs::path& case_dir,
+                                                graphics::render::RendererCache& renderers,
+                                                bool with_animation) {
   const scenario::ControllerRun* run = framedRun(rc.runs);
-  if (!run) return nullptr;
+  if (!run) return std::nullopt;
   // The still frame and the filmstrip side by side; the animation overlaid (CaseFrames.h).
   const ArmFrames frames(rc.scenario.system, run->result.trace, caseFrameOptions(rc.scenario),
                          &renderers);
@@ -226,20 +231,20 @@ nlohmann::json drawCaseFrames(const ReportCase& rc, const fs::path& case_dir,
       frames.writeAll(case_dir / "frames", controller, overlay ? &*overlay : nullptr, &instants);
   const std::string who = " (" + controller + ")";
   const std::string ghost = frames.hasDesired() ? ", the desired pose as a faint ghost" : "";
-  nlohmann::json section = {
-      {"frame", figureContext(case_dir, "frames/" + files.frame, "arm frame" + who,
-                              "Mid-run: the free-floating system (left) and its DEM (right)" +
-                                  ghost + ", C0 marked" + who + ".",
-                              kFrameDensity)},
-      {"filmstrip",
-       figureContext(case_dir, "frames/" + files.filmstrip, "filmstrip" + who,
-                     "Poses at the run's telling instants (start, reference edges, disturbance "
-                     "onset, peak overshoot or error, settling; halfway between them when there "
-                     "are fewer than six)" +
-                         who + ".",
-                     kFrameDensity)}};
+  FramesSectionView section;
+  section.frame = figureContext(case_dir, "frames/" + files.frame, "arm frame" + who,
+                                "Mid-run: the free-floating system (left) and its DEM (right)" +
+                                    ghost + ", C0 marked" + who + ".",
+                                kFrameDensity);
+  section.filmstrip =
+      figureContext(case_dir, "frames/" + files.filmstrip, "filmstrip" + who,
+                    "Poses at the run's telling instants (start, reference edges, disturbance "
+                    "onset, peak overshoot or error, settling; halfway between them when there "
+                    "are fewer than six)" +
+                        who + ".",
+                    kFrameDensity);
   if (with_animation)
-    section["animation"] =
+    section.animation =
         figureContext(case_dir, "frames/" + files.animation, "animation" + who,
                       "The whole run, animated (WebP): the DEM as a green ghost over the "
                       "free-floating system" +

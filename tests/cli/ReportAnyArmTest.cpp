@@ -88,14 +88,15 @@ TEST_F(ReportAnyArm, EveryLinkedFileExists) {
 TEST_F(ReportAnyArm, EveryJointIsInTheTables) {
   const std::string index = readFile(a() / "index.html");
   // The three-link case's row in the cases table has three IAE, overshoot and SSE columns.
-  for (const char* h : {"IAE e<sub>2</sub>", "IAE e<sub>3</sub>", "IAE e<sub>4</sub>",
-                        "Overshoot 4", "SSE 4"})
+  for (const char* h :
+       {"IAE e<sub>2</sub>", "IAE e<sub>3</sub>", "IAE e<sub>4</sub>", "Overshoot 4", "SSE 4"})
     EXPECT_TRUE(contains(index, h)) << h;
   // The six-joint arm's case gives each run's worst joint, and so does the comparison, which
   // spans it: a column per joint up to three joints only (docs/metrics.md).
   EXPECT_TRUE(contains(index, "<th scope=\"col\">IAE, worst joint</th>"));
-  EXPECT_TRUE(contains(index, "<th scope=\"col\">IAE, worst joint</th><th scope=\"col\">"
-                              "overshoot %, worst joint</th>"));
+  EXPECT_TRUE(contains(index,
+                       "<th scope=\"col\">IAE, worst joint</th><th scope=\"col\">"
+                       "overshoot %, worst joint</th>"));
   EXPECT_FALSE(contains(index, "IAE\u2087"));
   // The bars: one figure per metric, a panel per case with its joints grouped.
   EXPECT_TRUE(fs::exists(a() / "comparison" / "bars-iae.png"));

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "control/ControllerKind.h"
+#include "model/JointNames.h"
 #include "model/JointNumbering.h"
 #include "report/sections/SectionParts.h"
 #include "sim/MetricCatalog.h"
@@ -41,8 +42,9 @@ std::vector<std::string> jointKeys(std::size_t joints) {
   return keys;
 }
 
-std::string jointDisplayName(const std::optional<sim::RunMetrics>&, std::size_t joint) {
-  return "joint " + model::jointLabel(joint);
+std::string jointDisplayName(const model::ManipulatorParameters& system, std::size_t joint) {
+  const std::string name = model::jointName(system, static_cast<int>(joint));
+  return name.empty() ? "joint " + model::jointLabel(joint) : name;
 }
 
 double jointValue(const std::optional<sim::RunMetrics>& m, std::size_t joint, const char* key) {
@@ -78,11 +80,13 @@ std::string abbreviationOf(const sim::MetricEntry& e) {
 
 }  // namespace
 
-MetricTableView metricTableView(const scenario::ControllerRun& run) {
+MetricTableView metricTableView(const scenario::ControllerRun& run,
+                                const model::ManipulatorParameters& system) {
   const std::optional<sim::RunMetrics>& m = run.metrics;
   const std::size_t joints = m ? m->joints.size() : 0;
   MetricTableView v;
-  for (const std::string& j : jointKeys(joints)) v.joints.push_back("joint " + j);
+  for (std::size_t k = 0; k < joints; ++k)
+    v.joints.push_back(model::jointTitle(system, static_cast<int>(k)));
   for (const sim::MetricEntry& e : sim::metricCatalog()) {
     if (e.per_joint) {
       MetricRowView row{e.name, e.definition, pageUnit(e.unit), abbreviationOf(e), {}};
@@ -98,7 +102,7 @@ MetricTableView metricTableView(const scenario::ControllerRun& run) {
   if (!run.result.ok) v.per_run.push_back({"failure", "", "", run.result.failure});
   if (joints > kJointColumnsUpTo)
     for (std::size_t k = 0; k < joints; ++k) {
-      JointMetricRowView row{jointDisplayName(m, k), {}};
+      JointMetricRowView row{model::jointTitle(system, static_cast<int>(k)), {}};
       for (const MetricRowView& metric : v.per_joint) row.values.push_back(metric.values[k]);
       v.by_joint.push_back(std::move(row));
     }
@@ -106,7 +110,8 @@ MetricTableView metricTableView(const scenario::ControllerRun& run) {
 }
 
 std::string worstJointCell(const std::optional<sim::RunMetrics>& m, const char* key,
-                           const std::function<std::string(double)>& format) {
+                           const std::function<std::string(double)>& format,
+                           const model::ManipulatorParameters& system) {
   std::size_t worst = 0;
   double value = NAN;
   for (std::size_t j = 0; m && j < m->joints.size(); ++j) {
@@ -114,20 +119,22 @@ std::string worstJointCell(const std::optional<sim::RunMetrics>& m, const char* 
     if (std::isfinite(v) && !(v <= value)) value = v, worst = j;
   }
   if (!std::isfinite(value)) return format(value);
-  return format(value) + ", " + jointDisplayName(m, worst);
+  return format(value) + ", " + jointDisplayName(system, worst);
 }
 
-IndexRunView indexRunView(const scenario::ControllerRun& run, std::size_t joints) {
+IndexRunView indexRunView(const scenario::ControllerRun& run, std::size_t joints,
+                          const model::ManipulatorParameters& system) {
   IndexRunView v;
   v.controller = control::nameOf(run.controller);
   v.ok = run.result.ok;
   v.peak_torque = fixed(worstJoint(run.metrics, "peak_torque"), 2);
   if (joints > kJointColumnsUpTo) {
-    v.iae = {worstJointCell(run.metrics, "iae", [](double x) { return fixed(x, 4); })};
-    v.overshoot = {
-        worstJointCell(run.metrics, "overshoot_pct", [](double x) { return fixed(x, 1); })};
-    v.sse = {
-        worstJointCell(run.metrics, "steady_state_error_tail", [](double x) { return sci(x); })};
+    v.iae = {worstJointCell(
+        run.metrics, "iae", [](double x) { return fixed(x, 4); }, system)};
+    v.overshoot = {worstJointCell(
+        run.metrics, "overshoot_pct", [](double x) { return fixed(x, 1); }, system)};
+    v.sse = {worstJointCell(
+        run.metrics, "steady_state_error_tail", [](double x) { return sci(x); }, system)};
     return v;
   }
   for (std::size_t k = 0; k < joints; ++k) {
@@ -176,7 +183,7 @@ nlohmann::json toJson(const CaseRunView& v) {
                       {"failure", v.failure ? nlohmann::json(*v.failure) : nlohmann::json()},
                       {"trace_csv", v.trace_csv},
                       {"metrics_json", v.metrics_json},
-                      {"figures", nlohmann::json(v.figures)},
+                      {"figures", toJson(v.figures)},
                       {"metrics", toJson(v.metrics)}};
   if (!v.figure_notes.empty()) j["figure_notes"] = v.figure_notes;
   if (v.metrics_note) j["metrics_note"] = *v.metrics_note;
@@ -190,12 +197,12 @@ nlohmann::json toJson(const CasePageView& v) {
       {"title", v.title},
       {"index_page", v.index_page},
       {"case", {{"name", v.case_name}, {"description", v.description}, {"source", v.source}}},
-      {"scenario", v.scenario},
-      {"comparison_figures", nlohmann::json(v.comparison_figures)},
+      {"comparison_figures", toJson(v.comparison_figures)},
       {"runs", runs}};
   if (v.comparison_note) j["comparison_note"] = *v.comparison_note;
   if (!v.page_notes.empty()) j["page_notes"] = v.page_notes;
-  if (!v.frames.is_null()) j["frames"] = v.frames;
+  if (v.scenario) j["scenario"] = toJson(*v.scenario);
+  if (v.frames) j["frames"] = toJson(*v.frames);
   return j;
 }
 
@@ -219,23 +226,29 @@ nlohmann::json toJson(const IndexCaseView& v) {
 nlohmann::json toJson(const ComparisonView& v) {
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& cells : v.rows) rows.push_back({{"cells", cells}});
-  nlohmann::json j = {
-      {"headers", v.headers}, {"rows", rows}, {"figures", nlohmann::json(v.figures)}};
+  nlohmann::json j = {{"headers", v.headers}, {"rows", rows}, {"figures", toJson(v.figures)}};
   if (v.note) j["note"] = *v.note;
   return j;
 }
 
 nlohmann::json toJson(const IndexView& v) {
-  nlohmann::json cases = nlohmann::json::array();
+  nlohmann::json cases = nlohmann::json::array(), readings = nlohmann::json::array(),
+                 beyond = nlohmann::json::array();
   for (const IndexCaseView& c : v.cases) cases.push_back(toJson(c));
-  nlohmann::json j = {{"title", v.title},       {"subtitle", v.subtitle},
-                      {"claims", v.claims},     {"fuzzy", v.fuzzy},
-                      {"cases", cases},         {"comparison", toJson(v.comparison)},
-                      {"readings", v.readings}, {"provenance", v.provenance}};
-  if (v.model) j["model"] = *v.model;
+  for (const ReadingView& r : v.readings) readings.push_back(toJson(r));
+  for (const SystemSectionView& s : v.beyond) beyond.push_back(toJson(s));
+  nlohmann::json j = {{"title", v.title},
+                      {"subtitle", v.subtitle},
+                      {"claims", toJson(v.claims)},
+                      {"fuzzy", toJson(v.fuzzy)},
+                      {"cases", cases},
+                      {"comparison", toJson(v.comparison)},
+                      {"readings", readings},
+                      {"provenance", toJson(v.provenance)}};
+  if (v.model) j["model"] = toJson(*v.model);
   if (v.model_note) j["model_note"] = *v.model_note;
-  if (!v.beyond.empty()) j["beyond"] = {{"systems", v.beyond}};
-  if (v.robustness) j["robustness"] = *v.robustness;
+  if (!v.beyond.empty()) j["beyond"] = {{"systems", beyond}};
+  if (v.robustness) j["robustness"] = toJson(*v.robustness);
   if (!v.page_notes.empty()) j["page_notes"] = v.page_notes;
   return j;
 }

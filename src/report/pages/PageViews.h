@@ -8,7 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "model/ManipulatorParameters.h"
 #include "report/ReportInput.h"
+#include "report/pages/FigureView.h"
+#include "report/pages/SectionViews.h"
 #include "scenario/ScenarioRun.h"
 #include "sim/RunMetrics.h"
 
@@ -52,7 +55,7 @@ struct CaseRunView {
   bool ok = true;
   std::optional<std::string> failure;
   std::string trace_csv, metrics_json;  // links from the case page
-  std::vector<nlohmann::json> figures;  // pages/FigureContext.h's figure contexts
+  std::vector<FigureView> figures;
   std::vector<std::string> figure_notes;
   MetricTableView metrics;
   std::optional<std::string> metrics_note;  // shown instead of the metrics table
@@ -62,9 +65,9 @@ struct CaseRunView {
 struct CasePageView {
   std::string title, index_page;
   std::string case_name, description, source;
-  nlohmann::json scenario;  // sections/ScenarioSection.h's
-  nlohmann::json frames;    // null: no frames section
-  std::vector<nlohmann::json> comparison_figures;
+  std::optional<ScenarioSectionView> scenario;  // sections/ScenarioSection.h's
+  std::optional<FramesSectionView> frames;      // none: no frames section
+  std::vector<FigureView> comparison_figures;
   std::optional<std::string> comparison_note;
   std::vector<CaseRunView> runs;
   std::vector<std::string> page_notes;
@@ -92,20 +95,22 @@ struct IndexCaseView {
 struct ComparisonView {
   std::vector<std::string> headers;
   std::vector<std::vector<std::string>> rows;
-  std::vector<nlohmann::json> figures;
+  std::vector<FigureView> figures;
   std::optional<std::string> note;
 };
 
-// The report's index. The sections the other parts write (claims, model, fuzzy, the systems
-// beyond the paper's, robustness, readings, provenance) are their JSON as those parts make it.
+// The report's index, its sections as the sections/ make them.
 struct IndexView {
   std::string title, subtitle;
   std::vector<std::string> page_notes;
-  nlohmann::json claims, fuzzy, readings, provenance;
-  std::optional<nlohmann::json> model;
+  std::vector<ClaimRowView> claims;
+  FuzzySectionView fuzzy;
+  std::vector<ReadingView> readings;
+  ProvenanceView provenance;
+  std::optional<ModelSectionView> model;
   std::optional<std::string> model_note;  // in the model section's place
-  std::vector<nlohmann::json> beyond;     // the other systems; none: no such section
-  std::optional<nlohmann::json> robustness;
+  std::vector<SystemSectionView> beyond;  // the other systems; none: no such section
+  std::optional<RobustnessSectionView> robustness;
   std::vector<IndexCaseView> cases;
   ComparisonView comparison;
 };
@@ -113,22 +118,28 @@ struct IndexView {
 // The metrics' keys of the active joints, joint 2 first ("2", "3", ..., numbered as the paper).
 std::vector<std::string> jointKeys(std::size_t joints);
 
-// How the pages name a run's joint `joint` (from 0): "joint 2", "joint 3", ...
-std::string jointDisplayName(const std::optional<sim::RunMetrics>& m, std::size_t joint);
+// How a worst-joint cell, a joint's row and a bar's category name active joint `joint` (from
+// 0): its name ("shoulder_lift_joint") when the system gives one, else "joint 3".
+std::string jointDisplayName(const model::ManipulatorParameters& system, std::size_t joint);
 
 // A joint metric of a run by its catalogue key; NaN when the run has no such joint or value.
 double jointValue(const std::optional<sim::RunMetrics>& m, std::size_t joint, const char* key);
 // The largest value of a joint metric over the run's joints, formatted, with the joint's name
 // ("0.0530, joint 4"); the format of NaN alone when no joint has one.
 std::string worstJointCell(const std::optional<sim::RunMetrics>& m, const char* key,
-                           const std::function<std::string(double)>& format);
+                           const std::function<std::string(double)>& format,
+                           const model::ManipulatorParameters& system);
 // The largest value of a joint metric over the run's joints (NaN when none has it).
 double worstJoint(const std::optional<sim::RunMetrics>& m, const char* key);
 
 // The run's metrics table; a failed run's failure is a row of its own.
-MetricTableView metricTableView(const scenario::ControllerRun& run);
+// Its joint columns are headed "joint 3", or "joint 3 (shoulder_lift_joint)" when `system` names
+// it.
+MetricTableView metricTableView(const scenario::ControllerRun& run,
+                                const model::ManipulatorParameters& system);
 // The run's row of the index, over the case's `joints` joints.
-IndexRunView indexRunView(const scenario::ControllerRun& run, std::size_t joints);
+IndexRunView indexRunView(const scenario::ControllerRun& run, std::size_t joints,
+                          const model::ManipulatorParameters& system = {});
 
 // One sentence for each part the report was written without (the model section's is the
 // index's own).

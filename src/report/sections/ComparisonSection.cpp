@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <string>
 
 #include "control/ControllerKind.h"
@@ -25,6 +26,7 @@ struct Compared {
   std::vector<control::ControllerKind> controllers;
   std::size_t joints = 0;
   std::vector<std::pair<std::string, const scenario::ControllerRun*>> runs;  // (case, run)
+  std::map<std::string, const model::ManipulatorParameters*> systems;        // by case
 
   const scenario::ControllerRun* find(const std::string& c, control::ControllerKind k) const {
     for (const auto& [case_name, run] : runs)
@@ -46,6 +48,7 @@ Compared comparedRuns(const std::vector<ReportCase>& cases) {
         out.controllers.push_back(run.controller);
       out.joints = std::max(out.joints, run.metrics ? run.metrics->joints.size() : 0);
       out.runs.emplace_back(c, &run);
+      out.systems[c] = &rc.scenario.system;
     }
   return out;
 }
@@ -69,8 +72,11 @@ std::vector<std::vector<std::string>> comparisonRows(const Compared& cmp) {
         for (std::size_t j = 0; j < cmp.joints; ++j)
           cells.push_back(fixed(jointValue(m, j, "overshoot_pct"), 1));
       } else {
-        cells.push_back(worstJointCell(m, "iae", [](double x) { return fixed(x, 4); }));
-        cells.push_back(worstJointCell(m, "overshoot_pct", [](double x) { return fixed(x, 1); }));
+        const model::ManipulatorParameters& system = *cmp.systems.at(c);
+        cells.push_back(worstJointCell(
+            m, "iae", [](double x) { return fixed(x, 4); }, system));
+        cells.push_back(worstJointCell(
+            m, "overshoot_pct", [](double x) { return fixed(x, 1); }, system));
       }
       cells.push_back(sci(worstJoint(m, "steady_state_error_tail")));
       cells.push_back(fixed(worstJoint(m, "peak_torque"), 2));
@@ -124,7 +130,7 @@ std::vector<MetricTable> jointBarPanels(const Compared& cmp, const JointBar& b) 
       if (const auto* r = cmp.find(c, k); r && r->metrics && !any) any = r;
     if (!any) continue;
     for (std::size_t j = 0; j < any->metrics->joints.size(); ++j)
-      t.cases.push_back(jointDisplayName(any->metrics, j));
+      t.cases.push_back(jointDisplayName(*cmp.systems.at(c), j));
     for (const control::ControllerKind k : cmp.controllers) {
       const scenario::ControllerRun* r = cmp.find(c, k);
       if (!r) continue;
@@ -139,16 +145,15 @@ std::vector<MetricTable> jointBarPanels(const Compared& cmp, const JointBar& b) 
   return panels;
 }
 
-std::vector<nlohmann::json> jointGroupedFigures(const Compared& cmp,
-                                                const graphics::plot::Fonts& fonts,
-                                                const std::filesystem::path& dir) {
-  std::vector<nlohmann::json> figures;
+std::vector<FigureView> jointGroupedFigures(const Compared& cmp, const graphics::plot::Fonts& fonts,
+                                            const std::filesystem::path& dir) {
+  std::vector<FigureView> figures;
   for (const JointBar& b :
        {JointBar{"iae", "IAE", "IAE", "rad s", "iae"},
         JointBar{"overshoot", "overshoot", "overshoot", "%", "overshoot_pct"}}) {
     const std::vector<MetricTable> panels = jointBarPanels(cmp, b);
     if (panels.empty()) continue;
-    figures.push_back(saveFigureJson(metricBarsFigure(panels), fonts, dir, "comparison",
+    figures.push_back(saveFigureView(metricBarsFigure(panels), fonts, dir, "comparison",
                                      "bars-" + b.stem,
                                      "The " + b.metric +
                                          " of every joint under every controller, a panel per "
@@ -157,10 +162,9 @@ std::vector<nlohmann::json> jointGroupedFigures(const Compared& cmp,
   return figures;
 }
 
-std::vector<nlohmann::json> comparisonFigures(const Compared& cmp,
-                                              const graphics::plot::Fonts& fonts,
-                                              const std::filesystem::path& dir) {
-  std::vector<nlohmann::json> figures;
+std::vector<FigureView> comparisonFigures(const Compared& cmp, const graphics::plot::Fonts& fonts,
+                                          const std::filesystem::path& dir) {
+  std::vector<FigureView> figures;
   if (cmp.cases.empty()) return figures;
   if (cmp.joints > kJointColumnsUpTo) figures = jointGroupedFigures(cmp, fonts, dir);
   for (const Bar& b : comparisonBars(cmp.joints)) {
@@ -178,7 +182,7 @@ std::vector<nlohmann::json> comparisonFigures(const Compared& cmp,
       }
       t.values.push_back(v);
     }
-    figures.push_back(saveFigureJson(metricBarsFigure(t), fonts, dir, "comparison",
+    figures.push_back(saveFigureView(metricBarsFigure(t), fonts, dir, "comparison",
                                      "bars-" + b.stem,
                                      "The " + b.metric + " of every controller in every case."));
   }

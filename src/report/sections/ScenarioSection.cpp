@@ -9,14 +9,13 @@
 
 #include "base/JoinedText.h"
 #include "model/DemParameters.h"
+#include "model/JointNames.h"
 #include "model/JointNumbering.h"
 #include "sim/Trace.h"
 
 namespace spacearm::report {
 
 namespace {
-
-using nlohmann::json;
 
 // Exact values, as in the scenario file: the page says what was simulated, not a rounding of it.
 std::string num(double x) {
@@ -52,21 +51,23 @@ std::string list(const Container& values) {
   return "(" + base::joined(values, ", ", [](double v) { return num(v); }) + ")";
 }
 
-json table(const std::string& title, std::vector<std::string> headers, json rows) {
-  return {{"title", title}, {"headers", std::move(headers)}, {"rows", std::move(rows)}};
+using Rows = std::vector<TableRowView>;
+
+TableView table(const std::string& title, std::vector<std::string> headers, Rows rows) {
+  return {title, std::move(headers), std::move(rows)};
 }
 
-json row(std::vector<std::string> cells) {
-  return {{"cells", std::move(cells)}};
+TableRowView row(std::vector<std::string> cells) {
+  return {std::move(cells), std::nullopt};
 }
 
 // Rows of (setting, value, unit).
 struct Settings {
-  json rows = json::array();
+  Rows rows;
   void add(const std::string& name, const std::string& value, const std::string& unit = "") {
     rows.push_back(row({name, value, unit}));
   }
-  json as(const std::string& title) {
+  TableView as(const std::string& title) {
     return table(title, {"Setting", "Value", "Unit"}, std::move(rows));
   }
 };
@@ -76,7 +77,7 @@ bool lists(const scenario::Scenario& sc, control::ControllerKind controller) {
          sc.controllers.end();
 }
 
-json runTable(const scenario::Scenario& sc) {
+TableView runTable(const scenario::Scenario& sc) {
   Settings s;
   s.add("plant", plant::toString(sc.plant));
   s.add("controllers", control::joinedNames(sc.controllers));
@@ -106,7 +107,7 @@ json runTable(const scenario::Scenario& sc) {
   return s.as("Run");
 }
 
-json controlTable(const scenario::Scenario& sc) {
+TableView controlTable(const scenario::Scenario& sc) {
   const control::ControllerSettings& c = sc.control;
   Settings s;
   const auto reads = [&](control::ControlTable t) { return control::anyReads(sc.controllers, t); };
@@ -157,18 +158,25 @@ json controlTable(const scenario::Scenario& sc) {
   return s.as("Control constants");
 }
 
-json referencesTable(const scenario::Scenario& sc) {
-  json rows = json::array();
+TableView referencesTable(const scenario::Scenario& sc) {
+  Rows rows;
   for (std::size_t k = 0; k < sc.references.size(); ++k)
     std::visit(
         [&](const auto& r) {
           using T = std::decay_t<decltype(r)>;
-          const std::string joint = model::jointLabel(k);
-          if constexpr (std::is_same_v<T, control::StepReference>)
-            rows.push_back(row({joint, "step",
-                                "from " + num(r.initial) + " rad to " + num(r.value) + " rad at " +
-                                    num(r.time) + " s"}));
-          else if constexpr (std::is_same_v<T, control::PulseReference>)
+          const std::string joint = model::jointCell(sc.system, static_cast<int>(k));
+          const bool held = k < sc.reference_origins.size() &&
+                            sc.reference_origins[k] == scenario::ReferenceOrigin::Held;
+          if constexpr (std::is_same_v<T, control::StepReference>) {
+            if (held)
+              rows.push_back(row({joint, "hold",
+                                  num(r.value) + " rad, its angle at the start (no [[reference]] "
+                                                 "names it)"}));
+            else
+              rows.push_back(row({joint, "step",
+                                  "from " + num(r.initial) + " rad to " + num(r.value) +
+                                      " rad at " + num(r.time) + " s"}));
+          } else if constexpr (std::is_same_v<T, control::PulseReference>)
             rows.push_back(row(
                 {joint, "pulse",
                  num(r.amplitude) + " rad from " + num(r.start) + " s to " + num(r.end) + " s"}));
@@ -187,17 +195,18 @@ json referencesTable(const scenario::Scenario& sc) {
   return table("References", {"Joint", "Kind", "Desired angle"}, std::move(rows));
 }
 
-json disturbancesTable(const scenario::Scenario& sc) {
-  json rows = json::array();
+TableView disturbancesTable(const scenario::Scenario& sc) {
+  Rows rows;
   for (std::size_t k = 0; k < sc.disturbances.size(); ++k)
     for (const auto& d : sc.disturbances[k])
-      rows.push_back(row({model::jointLabel(k), num(d.start), num(d.value)}));
+      rows.push_back(
+          row({model::jointCell(sc.system, static_cast<int>(k)), num(d.start), num(d.value)}));
   return table("Disturbances (torque steps on the plant)", {"Joint", "From (s)", "Torque (N m)"},
                std::move(rows));
 }
 
-json torquesTable(const scenario::Scenario& sc) {
-  json rows = json::array();
+TableView torquesTable(const scenario::Scenario& sc) {
+  Rows rows;
   for (std::size_t k = 0; k < sc.torques.size(); ++k) {
     const sim::TorqueProfile& p = sc.torques[k];
     const std::string steps = base::joined(
@@ -205,7 +214,8 @@ json torquesTable(const scenario::Scenario& sc) {
     const std::string sines = base::joined(p.sinusoids, ", ", [](const auto& s) {
       return num(s.amplitude) + " sin(" + num(s.angular_frequency) + " t + " + num(s.phase) + ")";
     });
-    rows.push_back(row({model::jointLabel(k), num(p.constant), steps, sines}));
+    rows.push_back(
+        row({model::jointCell(sc.system, static_cast<int>(k)), num(p.constant), steps, sines}));
   }
   return table("Prescribed torques (N m; t in s)", {"Joint", "Constant", "Steps", "Sinusoids"},
                std::move(rows));
@@ -213,13 +223,16 @@ json torquesTable(const scenario::Scenario& sc) {
 
 }  // namespace
 
-json bodiesTable(const std::string& title, const model::ManipulatorParameters& p) {
-  json rows = json::array();
+TableView bodiesTable(const std::string& title, const model::ManipulatorParameters& p) {
+  Rows rows;
   for (std::size_t i = 0; i < p.bodies.size(); ++i) {
     const model::BodyParameters& b = p.bodies[i];
-    rows.push_back(row({i == 0 ? std::string("1 (base)") : std::to_string(i + 1), entry(b.mass, 0),
-                        tensor(b.inertia), i == 0 ? std::string() : vec3(b.L), vec3(b.R),
-                        i == 0 ? std::string() : vec3(p.joint_axes[i - 1])}));
+    const std::string body = i == 0 ? (b.name.empty() ? "1 (base)" : "1 (base: " + b.name + ")")
+                             : b.name.empty() ? std::to_string(i + 1)
+                                              : std::to_string(i + 1) + " (" + b.name + ")";
+    rows.push_back(
+        row({body, entry(b.mass, 0), tensor(b.inertia), i == 0 ? std::string() : vec3(b.L),
+             vec3(b.R), i == 0 ? std::string() : vec3(p.joint_axes[i - 1])}));
   }
   return table(
       title,
@@ -227,9 +240,9 @@ json bodiesTable(const std::string& title, const model::ManipulatorParameters& p
       std::move(rows));
 }
 
-json demTable(const std::string& title, const model::ManipulatorParameters& p) {
+TableView demTable(const std::string& title, const model::ManipulatorParameters& p) {
   const model::DemParameters dem = model::mapToDem(p);
-  json rows = json::array();
+  Rows rows;
   for (std::size_t i = 0; i < dem.links.size(); ++i) {
     const model::DemLink& l = dem.links[i];
     rows.push_back(row({std::to_string(i + 1) + "\u2032", vec3(l.W), vec3(l.lc), entry(l.mass, 0),
@@ -241,8 +254,8 @@ json demTable(const std::string& title, const model::ManipulatorParameters& p) {
                std::move(rows));
 }
 
-json scenarioSection(const scenario::Scenario& sc, const std::string& toml_link) {
-  json tables = json::array();
+ScenarioSectionView scenarioSection(const scenario::Scenario& sc, const std::string& toml_link) {
+  std::vector<TableView> tables;
   tables.push_back(runTable(sc));
   tables.push_back(bodiesTable("Bodies of the " + plant::toString(sc.plant) + " plant", sc.system));
   tables.push_back(demTable("Its DEM, by Eq. (11)", sc.system));
@@ -258,7 +271,7 @@ json scenarioSection(const scenario::Scenario& sc, const std::string& toml_link)
     tables.push_back(sc.estimate
                          ? bodiesTable("The controller's estimate of the bodies", *sc.estimate)
                          : table("The controller's estimate of the bodies", {"Estimate"},
-                                 json::array({row({"the plant's own bodies (exact model)"})})));
+                                 Rows{row({"the plant's own bodies (exact model)"})}));
   }
   const int n = sc.system.armLinkCount();
   const std::string controllers = control::joinedNames(sc.controllers);
@@ -267,7 +280,7 @@ json scenarioSection(const scenario::Scenario& sc, const std::string& toml_link)
       (n == 1 ? "" : "s") + ", " + num(sc.run.duration) + " s, " +
       (open_loop && sc.controllers.size() == 1 ? std::string("prescribed torques")
                                                : "controllers " + controllers);
-  return {{"toml", toml_link}, {"summary", summary}, {"tables", tables}};
+  return {toml_link, summary, std::move(tables)};
 }
 
 }  // namespace spacearm::report
