@@ -53,10 +53,10 @@ TEST(JointLabels, TablesMetricsAndTraceColumnsNameTheJoints) {
   p.bodies[0].name = "bus";
   p.bodies[2].name = "forearm";
   p.joint_names = {"shoulder", "elbow"};
-  const nlohmann::json bodies = bodiesTable("Bodies", p);
-  EXPECT_EQ(bodies["rows"][0]["cells"][0], "1 (base: bus)");
-  EXPECT_EQ(bodies["rows"][1]["cells"][0], "2");
-  EXPECT_EQ(bodies["rows"][2]["cells"][0], "3 (forearm)");
+  const TableView bodies = bodiesTable("Bodies", p);
+  EXPECT_EQ(bodies.rows[0].cells[0], "1 (base: bus)");
+  EXPECT_EQ(bodies.rows[1].cells[0], "2");
+  EXPECT_EQ(bodies.rows[2].cells[0], "3 (forearm)");
 
   sim::RunMetrics m;
   m.joints.resize(2);

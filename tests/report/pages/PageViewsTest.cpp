@@ -148,7 +148,7 @@ TEST(PageViews, BeyondThreeJointsTheIndexRowHasOneWorstCellAndTheMetricsARowPerJ
   EXPECT_EQ(row.iae, (std::vector<std::string>{"0.9000, joint 4"}));
   EXPECT_EQ(row.overshoot, (std::vector<std::string>{"—"}));
   EXPECT_EQ(row.peak_torque, "9.00");
-  const MetricTableView t = metricTableView(run);
+  const MetricTableView t = metricTableView(run, model::ManipulatorParameters{});
   ASSERT_EQ(t.by_joint.size(), 4u);
   EXPECT_EQ(t.by_joint[2].joint, "joint 4");
   // The same cells as the metrics' rows, read the other way.
@@ -156,7 +156,8 @@ TEST(PageViews, BeyondThreeJointsTheIndexRowHasOneWorstCellAndTheMetricsARowPerJ
   for (std::size_t m = 0; m < t.per_joint.size(); ++m)
     EXPECT_EQ(t.by_joint[2].values[m], t.per_joint[m].values[2]);
   // Up to three joints the joints stay columns.
-  EXPECT_TRUE(metricTableView(runWith(ControllerKind::Pid, {1, 2, 3})).by_joint.empty());
+  EXPECT_TRUE(
+      metricTableView(runWith(ControllerKind::Pid, {1, 2, 3}), model::table4()).by_joint.empty());
   // And the page renders the rows, a joint's name at the start of each.
   CasePageView page;
   page.title = "t";
