@@ -61,10 +61,10 @@ const json& caseSchema() {
               "metrics_json": "link", "figures": ["fig"], "figure_notes?": ["text"],
               "metrics": {"joints": ["text"],
                           "per_joint": [{"name": "text", "definition": "text", "unit": "text",
-                                         "abbreviation": "text", "values": ["text"]}],
+                                         "abbreviation?": "text", "values": ["text"]}],
                           "per_run": [{"name": "text", "definition": "text", "unit": "text",
                                        "value": "text"}],
-                          "rows_by_joint": "bool",
+                          "rows_by_joint?": "bool",
                           "by_joint?": [{"joint": "text", "values": ["text"]}]},
               "metrics_note?": "text"}]
   })");
