@@ -19,6 +19,7 @@
 #include "cli/Progress.h"
 #include "cli/ScenarioSource.h"
 #include "graphics/render/OffscreenContext.h"
+#include "model/ManipulatorParameters.h"
 #include "report/ReportRun.h"
 #include "scenario/CaseName.h"
 #include "scenario/EmbeddedScenarios.h"
@@ -40,6 +41,7 @@ struct ReportOptions {
   std::vector<std::string> only;  // figures, frames, pages; empty: all of them
   bool no_animation = false;
   bool no_model_section = false;
+  bool paper_sections = false;  // the paper's sections in a report of other files
   // The robustness and tuning section: the default report's sweep case, or the one named here
   // for a report of other files; --no-robustness leaves it out.
   std::string robustness;
@@ -72,6 +74,20 @@ const char* kDefaultCases[] = {"paper-pulse",          "paper-step",
                                "paper-disturbance",    "paper-pulse-uncertain",
                                "paper-step-uncertain", "paper-disturbance-uncertain",
                                "spatial-arm-step"};
+
+// The default report reproduces the paper; a report of files is a study of them, with the
+// paper's sections when one of its cases simulates the paper's system (or when asked).
+report::ReportFraming framingOf(const ReportOptions& o,
+                                const std::vector<report::ReportCase>& cases) {
+  report::ReportFraming f;
+  f.reproduction = o.files.empty();
+  const model::ManipulatorParameters paper = model::table4();
+  f.paper_sections = f.reproduction || o.paper_sections ||
+                     std::any_of(cases.begin(), cases.end(), [&](const report::ReportCase& c) {
+                       return model::sameSystem(c.scenario.system, paper);
+                     });
+  return f;
+}
 
 std::string readText(const std::string& path) {
   return base::readInputFile(path, std::size_t{1} << 20);
@@ -150,6 +166,7 @@ int makeReport(const ReportOptions& o) {
   settings.progress = std::ref(progress);
   settings.clock = &stages;
   settings.parts = partsOf(o);
+  settings.framing = framingOf(o, cases);
   settings.robustness = robustness;
   const report::ReportRunOutcome outcome =
       report::runReport(std::move(cases), staging.dir(), settings);
@@ -183,6 +200,10 @@ Action addReportCommand(CLI::App& app) {
   cmd->add_flag("--no-model-section", o->no_model_section,
                 "Leave out the model section and its three verification runs (and the DEM "
                 "equivalence claim)");
+  cmd->add_flag("--paper-sections", o->paper_sections,
+                "In a report of scenario files, show the paper's sections (claims audit, Tables 4 "
+                "and 5, fuzzy scheduler, readings of the paper) even when no case simulates the "
+                "paper's system");
   cmd->add_option("--robustness", o->robustness,
                   "Add the robustness and tuning section to a report of these files: sweep this "
                   "scenario (a file or an embedded case; its [sweep] table) and tune smpid in "

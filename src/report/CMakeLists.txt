@@ -36,6 +36,7 @@ add_library(spacearm_report
   sections/ScenarioSection.cpp
   sections/RobustnessSection.cpp
   sections/ComparisonSection.cpp
+  sections/StudySystems.cpp
   audit/AuditedRuns.cpp
   audit/Readings.cpp
   MetricsJson.cpp

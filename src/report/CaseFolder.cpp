@@ -152,7 +152,8 @@ void addCaseComparison(const ReportCase& rc, const std::vector<LabeledTrace>& la
 }
 
 // The case's page and its index entry but their runs.
-CaseDraft caseDraft(const ReportCase& rc, const std::string& folder, const ReportParts& parts) {
+CaseDraft caseDraft(const ReportCase& rc, const std::string& folder, const ReportParts& parts,
+                    const ReportFraming& framing) {
   const scenario::Scenario& sc = rc.scenario;
   CaseDraft d;
   d.out.scenario = caseScenarioSource(rc);
@@ -160,7 +161,11 @@ CaseDraft caseDraft(const ReportCase& rc, const std::string& folder, const Repor
   d.out.index.description = sc.description;
   d.out.index.page = folder + "/index.html";
   d.out.index.joints = jointKeys(sc.system.armLinkCount());
-  d.page.title = sc.name + " \u2014 spacearm reproduction report";
+  if (!framing.reproduction) {
+    d.page.index_kicker = "Study report";
+    d.page.index_label = "study report";
+  }
+  d.page.title = sc.name + " \u2014 spacearm " + d.page.index_label;
   d.page.index_page = "../index.html";
   d.page.case_name = sc.name;
   d.page.description = sc.description;
@@ -179,10 +184,10 @@ std::optional<std::string> fullRateDrawingReason(const scenario::Scenario& sc) {
 
 CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder, const fs::path& dir,
                           const graphics::plot::Fonts& fonts, const PartProgress& progress,
-                          const ReportParts& parts) {
+                          const ReportParts& parts, const ReportFraming& framing) {
   const scenario::Scenario& sc = rc.scenario;
   const fs::path case_dir = dir / folder;
-  CaseDraft d = caseDraft(rc, folder, parts);
+  CaseDraft d = caseDraft(rc, folder, parts, framing);
   const Drawing drawing{fullRateDrawingReason(sc)};
   std::vector<LabeledTrace> labeled;
   for (const scenario::ControllerRun& run : rc.runs) {

@@ -42,7 +42,8 @@ using PartProgress = std::function<void(const std::string&, ReportStage)>;
 // resolved scenario under dir/folder.
 CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder,
                           const std::filesystem::path& dir, const graphics::plot::Fonts& fonts,
-                          const PartProgress& progress, const ReportParts& parts);
+                          const PartProgress& progress, const ReportParts& parts,
+                          const ReportFraming& framing = {});
 
 // Draws the frames of the case's framed run (the paper's controller's, or the first that
 // finished) into case_dir/frames/: the still frame, the filmstrip and, with_animation, the

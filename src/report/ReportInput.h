@@ -50,6 +50,16 @@ struct ReportParts {
   bool model_section = true;
 };
 
+// How the index presents the report: the paper's reproduction (the default report), or a study
+// of the cases a user gave, opening with their systems.
+struct ReportFraming {
+  // The paper's title and kicker; false: the title of the cases' [report] title, else their
+  // systems' and names, and "Study report".
+  bool reproduction = true;
+  // The paper's sections: the claims audit, Tables 4 and 5, the fuzzy scheduler, the readings.
+  bool paper_sections = true;
+};
+
 // A system other than the paper's: the cases that simulate it, and the same evidence measured on
 // it (the "Beyond the paper" section).
 struct SystemEvidence {
@@ -65,6 +75,7 @@ struct ReportInput {
   // The robustness and tuning section's runs; none: the report has no such section.
   std::optional<study::RobustnessEvidence> robustness;
   ReportParts parts;
+  ReportFraming framing;
 };
 
 }  // namespace spacearm::report

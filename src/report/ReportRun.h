@@ -19,6 +19,7 @@ struct ReportRunSettings {
   Progress progress;            // (what, stage), e.g. ("simulate 3/33", "paper-step / fsmpid ...")
   StageClock* clock = nullptr;  // when given: the time of each stage
   ReportParts parts;            // what is written (the model runs only for its model section)
+  ReportFraming framing;        // the paper's reproduction, or a study of the cases given
   // The robustness and tuning study (its runs are jobs of the same pool); none: no such section.
   std::optional<study::RobustnessSettings> robustness;
 };

@@ -14,6 +14,7 @@
 #include "report/sections/ModelSection.h"
 #include "report/sections/RobustnessSection.h"
 #include "report/sections/SectionParts.h"
+#include "report/sections/StudySystems.h"
 #include "scenario/CaseName.h"
 #include "study/Claims.h"
 
@@ -128,27 +129,43 @@ struct ReportWriter::Impl {
   IndexView indexView(const std::vector<ClaimRowView>& claims,
                       const std::vector<ScenarioSourceView>& scenarios) const {
     IndexView v;
-    v.title = "spacearm: a checked reproduction of Kharabian (2014)";
-    v.subtitle =
-        "Fuzzy sliding-mode-PID control of a free-floating space manipulator through its "
-        "dynamically equivalent manipulator";
+    framing(v);
     v.page_notes = pageNotes(in.parts);
-    v.claims = claims;
-    v.fuzzy = fuzzy;
-    v.readings = readingViews();
+    if (in.framing.paper_sections) {
+      v.claims = claims;
+      v.fuzzy = fuzzy;
+      v.readings = readingViews();
+      if (in.parts.model_section)
+        v.model = model;
+      else
+        v.model_note = kNoModelSection;
+    }
     v.provenance = provenanceView(base::provenance());
     v.provenance.scenarios = scenarios;
-    if (in.parts.model_section)
-      v.model = model;
-    else
-      v.model_note = kNoModelSection;
-    // Left out when every case simulates the paper's system (the page then has no such
-    // section), and without the model section (its checks were not made).
-    if (in.parts.model_section) v.beyond = systems;
     v.robustness = robustness;
     for (const CaseDraft& d : cases) v.cases.push_back(d.out.index);
     v.comparison = comparison;
     return v;
+  }
+
+  // The title, the kicker and the systems: the paper's, or the study's (ReportFraming).
+  void framing(IndexView& v) const {
+    if (in.framing.reproduction) {
+      v.title = "spacearm: a checked reproduction of Kharabian (2014)";
+      v.subtitle =
+          "Fuzzy sliding-mode-PID control of a free-floating space manipulator through its "
+          "dynamically equivalent manipulator";
+      // Left out when every case simulates the paper's system (the page then has no such
+      // section), and without the model section (its checks were not made).
+      if (in.parts.model_section) v.beyond = systems;
+      return;
+    }
+    v.kicker = "Study report";
+    v.title = studyTitle(in.cases);
+    v.paper_sections = in.framing.paper_sections;
+    for (std::size_t i = 0; i < in.systems.size(); ++i)
+      v.study_systems.push_back(studySystemSection(in.systems[i], in.cases,
+                                                   in.parts.model_section ? &systems[i] : nullptr));
   }
 
   // summary.json: the claims, the sections' measures and every run's metrics.
@@ -193,6 +210,7 @@ void ReportWriter::writeModelSection(ThreadResources& thread) {
 
 void ReportWriter::writeFuzzySection(ThreadResources& thread) {
   Impl& m = *impl_;
+  if (!m.in.framing.paper_sections) return;
   m.progress("fuzzy", ReportStage::Plot);
   static const scenario::Scenario kDefaults;  // no case: the default fuzzy constants
   m.fuzzy = fuzzySection(m.in.cases.empty() ? kDefaults : m.in.cases.front().scenario, thread.fonts,
@@ -225,8 +243,8 @@ void ReportWriter::writeComparison(ThreadResources& thread) {
 
 void ReportWriter::writeCaseData(std::size_t c, ThreadResources& thread) {
   Impl& m = *impl_;
-  m.cases.at(c) =
-      writeCaseFolder(m.in.cases[c], m.folders[c], m.dir, thread.fonts, m.progress, m.in.parts);
+  m.cases.at(c) = writeCaseFolder(m.in.cases[c], m.folders[c], m.dir, thread.fonts, m.progress,
+                                  m.in.parts, m.in.framing);
 }
 
 void ReportWriter::writeCaseFrames(std::size_t c, ThreadResources& thread) {

@@ -18,6 +18,8 @@ namespace spacearm::scenario {
 
 // How the report shows a case (the [report] table).
 struct ReportSettings {
+  // The report's title (the first case's that gives one); none: made from the cases' names.
+  std::optional<std::string> title;
   // The controllers whose runs get the per-run figures; none: every controller listed.
   std::optional<std::vector<control::ControllerKind>> figures_for;
   // The arm frames' camera: "auto" (top-down when the motion is planar, else an axonometric

@@ -176,6 +176,7 @@ void writeTorque(std::ostream& o, int joint, const sim::TorqueProfile& p) {
 
 void writeReportSettings(std::ostream& o, const ReportSettings& r) {
   o << "\n[report]\n";
+  if (r.title) o << "title = " << quoted(*r.title) << "\n";
   if (r.figures_for) {
     o << "figures_for = [" << base::joined(*r.figures_for, ", ", [&](control::ControllerKind c) { return quoted(control::nameOf(c)); }) << "]\n";
   }

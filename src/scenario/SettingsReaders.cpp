@@ -43,9 +43,18 @@ void readRun(const LocatedTable& top, sim::RunSettings& run) {
       integ->boolean("interpolate_output", run.integrator.interpolate_output);
 }
 
-// [report]: which runs get the per-run figures, and the frames' camera.
+// [report]: the report's title, which runs get the per-run figures, and the frames' camera.
 void readReportSettings(const LocatedTable& t, Scenario& sc) {
-  t.allowOnly({"figures_for", "view"});
+  t.allowOnly({"title", "figures_for", "view"});
+  if (t.has("title")) {
+    const std::string title = t.string("title", "");
+    if (title.find_first_not_of(" \t") == std::string::npos) t.fail("title", "must not be empty");
+    if (title.size() > 200) t.fail("title", "must be at most 200 bytes long");
+    if (std::any_of(title.begin(), title.end(),
+                    [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }))
+      t.fail("title", "must be one line of text, without control characters");
+    sc.report.title = title;
+  }
   if (t.has("figures_for")) {
     const auto names = t.strings("figures_for", 0, {});
     auto& only = sc.report.figures_for.emplace();

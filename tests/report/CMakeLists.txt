@@ -3,7 +3,7 @@ spacearm_add_test(report_test
   SOURCES figures/RunFiguresTest.cpp frames/ArmFramesTest.cpp frames/FilmstripInstantsTest.cpp
           sections/ScenarioSectionTest.cpp sections/SectionPartsTest.cpp pages/PagesTest.cpp
           pages/FigureContextTest.cpp pages/SweepPageTest.cpp pages/PageViewsTest.cpp
-          audit/ClaimsConvergenceTest.cpp
+          audit/ClaimsConvergenceTest.cpp sections/StudySystemsTest.cpp
   LIBS spacearm_report)
 # Needs Debian's chromium at /usr/bin/chromium (skips, saying so, without it).
 spacearm_add_test(report_screenshot_test SOURCES pages/PageScreenshotTest.cpp
@@ -13,3 +13,19 @@ spacearm_add_test(report_screenshot_test SOURCES pages/PageScreenshotTest.cpp
 spacearm_add_test(report_browser_test SOURCES pages/FigureSizeBrowserTest.cpp
   LIBS spacearm_report nlohmann_json::nlohmann_json)
 add_dependencies(report_browser_test spacearm)
+
+# The index's framing, end to end: the default report (the paper's) and studies of a user's
+# 3-link arm (tests/report/study/), each made once by a fixture.
+set(framing_dir ${CMAKE_CURRENT_BINARY_DIR}/framing-reports)
+set(study ${CMAKE_CURRENT_SOURCE_DIR}/study)
+spacearm_add_test(report_framing_test SOURCES ReportFramingTest.cpp
+  PROPERTIES FIXTURES_REQUIRED framing_reports)
+target_compile_definitions(report_framing_test PRIVATE SPACEARM_FRAMING_DIR="${framing_dir}")
+add_dependencies(report_framing_test spacearm)
+add_test(NAME report_framing_reports
+  COMMAND sh -c "rm -rf '${framing_dir}' && mkdir -p '${framing_dir}' && \
+'$<TARGET_FILE:spacearm>' report --out '${framing_dir}/paper' --jobs 2 --quiet && \
+'$<TARGET_FILE:spacearm>' report '${study}/three-link.toml' '${study}/three-link-one.toml' --out '${framing_dir}/study' --jobs 2 --quiet && \
+'$<TARGET_FILE:spacearm>' report '${study}/three-link.toml' --no-model-section --out '${framing_dir}/study-no-model' --jobs 2 --quiet && \
+'$<TARGET_FILE:spacearm>' report '${study}/three-link.toml' --paper-sections --no-animation --out '${framing_dir}/study-paper' --jobs 2 --quiet")
+set_tests_properties(report_framing_reports PROPERTIES FIXTURES_SETUP framing_reports TIMEOUT 900)

@@ -148,6 +148,7 @@ lambda2 = 0.8
 link_mass_scale = 0.9
 base_inertia_scale = 1.1
 [report]
+title = "A \"quoted\" title"
 figures_for = ["pid", "ctc"]
 view = [30, 20]
 )";
@@ -162,6 +163,7 @@ TEST(ScenarioWriter, AUsersCaseWithEverySectionReadsBackAndRunsTheSame) {
         "KPN_rules = [\"BBBBBBB\"", "sigma = 0.25", "sigma = 0.3", "omega = 3.0", "lambda2 = 0.8",
         "lambda1 = 1e-06", "kind = \"piecewise\"", "[[estimate.body]]",
         "constraint_tolerance = 1e-12", "figures_for = [\"pid\", \"ctc\"]", "view = [30.0, 20.0]",
+        "title = \"A \\\"quoted\\\" title\"",
         "description = \"a \\\"quoted\\\" description\""})
     EXPECT_NE(text.find(line), std::string::npos) << line << "\n" << text;
   // The estimate is written resolved: its link masses are the plant's times 0.9.

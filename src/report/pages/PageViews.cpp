@@ -127,6 +127,8 @@ nlohmann::json toJson(const CasePageView& v) {
   nlohmann::json j = {
       {"title", v.title},
       {"index_page", v.index_page},
+      {"index_kicker", v.index_kicker},
+      {"index_label", v.index_label},
       {"case", {{"name", v.case_name}, {"description", v.description}, {"source", v.source}}},
       {"comparison_figures", toJson(v.comparison_figures)},
       {"runs", runs}};
@@ -159,18 +161,24 @@ nlohmann::json toJson(const ComparisonView& v) {
 
 nlohmann::json toJson(const IndexView& v) {
   nlohmann::json cases = nlohmann::json::array(), readings = nlohmann::json::array(),
-                 beyond = nlohmann::json::array();
+                 beyond = nlohmann::json::array(), study = nlohmann::json::array();
   for (const IndexCaseView& c : v.cases) cases.push_back(toJson(c));
   for (const ReadingView& r : v.readings) readings.push_back(toJson(r));
   for (const SystemSectionView& s : v.beyond) beyond.push_back(toJson(s));
-  nlohmann::json j = {{"title", v.title},
-                      {"subtitle", v.subtitle},
-                      {"claims", toJson(v.claims)},
-                      {"fuzzy", toJson(v.fuzzy)},
+  for (const SystemSectionView& s : v.study_systems) study.push_back(toJson(s));
+  nlohmann::json j = {{"kicker", v.kicker},
+                      {"title", v.title},
+                      {"paper", v.paper_sections},
                       {"cases", cases},
                       {"comparison", toJson(v.comparison)},
-                      {"readings", readings},
                       {"provenance", toJson(v.provenance)}};
+  if (!v.subtitle.empty()) j["subtitle"] = v.subtitle;
+  if (v.paper_sections) {
+    j["claims"] = toJson(v.claims);
+    j["readings"] = readings;
+  }
+  if (v.fuzzy) j["fuzzy"] = toJson(*v.fuzzy);
+  if (!v.study_systems.empty()) j["study_systems"] = {{"systems", study}};
   if (v.model) j["model"] = toJson(*v.model);
   if (v.model_note) j["model_note"] = *v.model_note;
   if (!v.beyond.empty()) j["beyond"] = {{"systems", beyond}};

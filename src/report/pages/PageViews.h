@@ -46,6 +46,8 @@ struct CaseRunView {
 // A case's page.
 struct CasePageView {
   std::string title, index_page;
+  // How the page names the index: "Reproduction report" / "reproduction report", or a study's.
+  std::string index_kicker = "Reproduction report", index_label = "reproduction report";
   std::string case_name, description, source;
   std::optional<ScenarioSectionView> scenario;  // sections/ScenarioSection.h's
   std::optional<FramesSectionView> frames;      // none: no frames section
@@ -81,10 +83,15 @@ struct ComparisonView {
 
 // The report's index, its sections as the sections/ make them.
 struct IndexView {
-  std::string title, subtitle;
+  std::string kicker = "Reproduction report";
+  std::string title, subtitle;  // an empty subtitle: none
   std::vector<std::string> page_notes;
+  // A study's systems, atop the page (ReportFraming); none: no such section.
+  std::vector<SystemSectionView> study_systems;
+  // The paper's sections: the claims audit, the model (or model_note) and the readings.
+  bool paper_sections = true;
   std::vector<ClaimRowView> claims;
-  FuzzySectionView fuzzy;
+  std::optional<FuzzySectionView> fuzzy;
   std::vector<ReadingView> readings;
   ProvenanceView provenance;
   std::optional<ModelSectionView> model;

@@ -20,8 +20,13 @@ using nlohmann::json;
 // array of one element is a list of that element. "fig" and "table" name the schemas below.
 const json& indexSchema() {
   static const json schema = json::parse(R"({
-    "title": "text", "subtitle?": "text", "page_notes?": ["text"],
-    "claims": [{"claim": "text", "evidence": "text", "verdict": "text",
+    "kicker": "text", "title": "text", "subtitle?": "text", "page_notes?": ["text"],
+    "paper": "bool",
+    "study_systems?": {"systems": [{"name": "text", "sources": ["text"], "tables": ["table"],
+                                    "figures": ["fig"],
+                                    "cases": [{"name": "text", "page": "link", "last": "bool"}],
+                                    "notes?": ["text"]}]},
+    "claims?": [{"claim": "text", "evidence": "text", "verdict": "text",
                 "verdict_class": "verdict"}],
     "model?": {"table4": [{"link": "text", "L": "text", "R": "text", "m": "text", "I": "text"}],
               "table5": [{"link": "text", "W": "value", "lc": "value", "m": "value",
@@ -32,7 +37,7 @@ const json& indexSchema() {
     "beyond?": {"systems": [{"name": "text", "tables": ["table"], "figures": ["fig"],
                              "cases": [{"name": "text", "page": "link", "last": "bool"}],
                              "notes?": ["text"]}]},
-    "fuzzy": {"figures": ["fig"], "notes?": ["text"]},
+    "fuzzy?": {"figures": ["fig"], "notes?": ["text"]},
     "cases": [{"name": "text", "description": "text", "page": "link", "ok": "bool",
                "joints": ["text"],
                "runs": [{"controller": "text", "ok": "bool", "iae": ["value"],
@@ -40,7 +45,7 @@ const json& indexSchema() {
     "comparison": {"headers": ["text"], "rows": [{"cells": ["value"]}], "figures": ["fig"],
                    "note?": "text"},
     "frames?": {"filmstrip": "fig"},
-    "readings": [{"where": "text", "reading": "text", "reason": "text"}],
+    "readings?": [{"where": "text", "reading": "text", "reason": "text"}],
     "provenance": {"version": "text", "commit": "text", "build": "text",
                    "dependencies": [{"name": "text", "version": "text"}],
                    "scenarios": [{"name": "text", "source": "text", "sha256": "text",
@@ -52,7 +57,8 @@ const json& indexSchema() {
 
 const json& caseSchema() {
   static const json schema = json::parse(R"({
-    "title": "text", "index_page": "link", "page_notes?": ["text"],
+    "title": "text", "index_page": "link", "index_kicker": "text", "index_label": "text",
+    "page_notes?": ["text"],
     "case": {"name": "text", "description": "text", "source": "text"},
     "scenario?": {"toml": "link", "summary": "text", "tables": ["table"]},
     "frames?": {"frame?": "fig", "filmstrip?": "fig", "animation?": "fig"},
@@ -72,6 +78,7 @@ const json& caseSchema() {
 const json& sweepSchema() {
   static const json schema = json::parse(R"({
     "title": "text", "summary": "text",
+    "data_href": "link", "data_name": "text", "data_is_database": "bool",
     "metrics": [{"name": "text", "how": "text", "plot?": "fig", "note?": "text"}],
     "controllers": [{"name": "text", "ok_runs": "text", "failed_runs": "text",
                      "worst": [{"run": "text", "iae": "value", "overshoot": "value",

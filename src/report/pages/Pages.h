@@ -32,10 +32,16 @@
 //   ?       marks an optional key (missing or null: the part is left out).
 //
 // index (renderIndex):
-//   {"title": text, "subtitle"?: text,
+//   {"kicker": text ("Reproduction report", "Study report"), "title": text, "subtitle"?: text,
 //    "style": filled by Pages (a caller's value is replaced),
 //    "page_notes"?: [text],  (what the report was written without, atop the page)
-//    "claims": [{"claim": text, "evidence": text, "verdict": text,
+//    "paper": bool,  (the paper's sections: claims, model or model_note, readings)
+//    "study_systems"?: {"systems": [{"name": text, "sources": [text], "tables": [table],
+//                                    "figures": [fig], "cases": as beyond's,
+//                                    "notes"?: [text]}]}
+//               (a study's systems, atop the page: where each was read from, its tables, its
+//                checks),
+//    "claims"?: [{"claim": text, "evidence": text, "verdict": text,
 //                "verdict_class": "holds" | "caveat" | "fails"}],
 //    "model"?: {"table4": [{"link", "L", "R", "m", "I": text}],
 //              "table5": [{"link", "W", "lc", "m", "I", "W_printed", "lc_printed", "m_printed",
@@ -46,7 +52,7 @@
 //                             "cases": [{"name": text, "page": link, "last": bool}],
 //                             "notes"?: [text]}]}
 //               (the systems other than the paper's, with their checks and their cases),
-//    "fuzzy": {"figures": [fig], "notes"?: [text]},
+//    "fuzzy"?: {"figures": [fig], "notes"?: [text]},
 //    "cases": [{"name": text, "description": text, "page": link, "ok": bool,
 //               "joints": [text] (the active joints' numbers, "2" first),
 //               "runs": [{"controller": text, "ok": bool, "iae", "overshoot", "sse": [value]
@@ -54,7 +60,7 @@
 //    "comparison": {"headers": [text], "rows": [{"cells": [value]}], "figures": [fig],
 //                   "note"?: text},
 //    "frames"?: {"filmstrip": fig},
-//    "readings": [{"where": text, "reading": text, "reason": text}],
+//    "readings"?: [{"where": text, "reading": text, "reason": text}],
 //    "provenance": {"version": text, "commit": text, "build": text,
 //                   "dependencies": [{"name": text, "version": text}],
 //                   "scenarios": [{"name": text, "source": text, "sha256": text,
@@ -66,6 +72,8 @@
 //
 // case (renderCase):
 //   {"title": text, "style": filled by Pages, "index_page": link (e.g. "index.html"),
+//    "index_kicker": text, "index_label": text,  (the index's name: "Reproduction report",
+//                                                  "reproduction report", or a study's)
 //    "page_notes"?: [text],  (as the index's)
 //    "case": {"name": text, "description": text, "source": text},
 //    "scenario"?: {"toml": link, "summary": text, "tables": [table]},  (what was simulated)
@@ -82,6 +90,8 @@
 //              "metrics_note"?: text}]}  (given: shown instead of the metrics table)
 // sweep (renderSweep):
 //   {"title": text, "summary": text,
+//    "data_href": link, "data_name": text, "data_is_database": bool,  (the runs' file: the
+//                                              sweep's sweep.sqlite, or a report's runs.csv)
 //    "metrics": [{"name": text, "how": text, "plot"?: fig, "note"?: text}],
 //    "controllers": [{"name": text, "ok_runs": text, "failed_runs": text,
 //                     "worst": [{"run": text, "iae", "overshoot", "peak_torque": value,

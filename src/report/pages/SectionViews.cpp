@@ -81,6 +81,7 @@ json toJson(const SystemSectionView& v) {
             {"tables", array(v.tables)},
             {"figures", toJson(v.figures)}};
   if (!v.notes.empty()) j["notes"] = v.notes;
+  if (!v.sources.empty()) j["sources"] = v.sources;
   return j;
 }
 
@@ -94,15 +95,16 @@ json toJson(const RobustnessSectionView& v) {
   json tunings = json::array();
   for (const TunedFileView& t : v.tunings)
     tunings.push_back({{"case", t.case_name}, {"file", t.file}, {"command", t.command}});
-  json j = {{"sweep_summary", v.sweep_summary},
-            {"sweep_command", v.sweep_command},
-            {"sweep_table", toJson(v.sweep_table)},
-            {"runs_csv", v.runs_csv},
-            {"tuning_table", toJson(v.tuning_table)},
-            {"has_tunings", !v.tunings.empty()},
-            {"tunings", tunings},
-            {"comparison_table", toJson(v.comparison_table)},
+  json j = {{"sweep_summary", v.sweep_summary},          {"sweep_command", v.sweep_command},
+            {"sweep_table", toJson(v.sweep_table)},      {"runs_csv", v.runs_csv},
+            {"has_tunings", !v.tunings.empty()},         {"tunings", tunings},
             {"comparison_summary", v.comparison_summary}};
+  if (v.tuning_note) {
+    j["tuning_note"] = *v.tuning_note;
+  } else {
+    j["tuning_table"] = toJson(v.tuning_table);
+    j["comparison_table"] = toJson(v.comparison_table);
+  }
   if (v.sweep_page) j["sweep_page"] = *v.sweep_page;
   if (v.figures) j["figures"] = toJson(*v.figures);
   if (v.figures_note) j["figures_note"] = *v.figures_note;

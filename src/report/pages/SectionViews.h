@@ -49,6 +49,7 @@ struct SystemCaseView {
 };
 struct SystemSectionView {
   std::string name;
+  std::vector<std::string> sources;  // where it was read from (a study's systems)
   std::vector<TableView> tables;
   std::vector<FigureView> figures;
   std::vector<SystemCaseView> cases;
@@ -76,6 +77,8 @@ struct RobustnessSectionView {
   std::vector<TunedFileView> tunings;
   TableView comparison_table;
   std::string comparison_summary;
+  // Given: no case was tuned, and this says why in place of the two tables.
+  std::optional<std::string> tuning_note;
 };
 
 // A reading of the paper (audit/Readings.h).

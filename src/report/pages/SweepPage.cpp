@@ -262,7 +262,8 @@ json controllerEntry(const sweep::SweepData& data, const std::string& c, json& f
 
 std::string writeSweepPage(
     const sweep::SweepData& data, const graphics::plot::Fonts& fonts,
-    const std::function<void(const std::filesystem::path&, const std::string&)>& write) {
+    const std::function<void(const std::filesystem::path&, const std::string&)>& write,
+    const SweepDataLink& link) {
   auto meta = [&](const std::string& key) { return sweep::metaValue(data.meta, key, "sweep"); };
   json ctx;
   ctx["title"] = "Sweep of " + meta("scenario_name");
@@ -272,6 +273,9 @@ std::string writeSweepPage(
   ctx["summary"] = meta("runs") + " runs per controller; each plant's " +
                    listed(meta("parameters")) + " drawn (" + how + ") within \u00b1" +
                    meta("spread") + " of the controller's model; seed " + meta("seed") + ".";
+  ctx["data_href"] = link.href;
+  ctx["data_name"] = std::filesystem::path(link.href).filename().string();
+  ctx["data_is_database"] = link.database;
   ctx["metrics"] = metricEntries(data, fonts, write);
   json per_controller = json::array();
   json failed = json::array();

@@ -44,8 +44,16 @@ std::string rerunCommand(const sweep::SweepData& data, const std::string& contro
 // Writes every figure (`<key>.png`, `<key>.svg`, `<key>.pdf`) through `write` (a path relative to
 // the page's folder and the bytes) and returns index.html. Made from the rows and the meta table
 // alone (never the wall times), so a merged sweep gives the same bytes as an unsharded one.
+// The file of the sweep's runs the page links: `spacearm sweep`'s sweep.sqlite beside it, or
+// the report's runs.csv (a table of the same rows, no database).
+struct SweepDataLink {
+  std::string href = "sweep.sqlite";  // relative to the page
+  bool database = true;               // the sweep's database (its `runs` and `meta` tables)
+};
+
 std::string writeSweepPage(
     const sweep::SweepData& data, const graphics::plot::Fonts& fonts,
-    const std::function<void(const std::filesystem::path&, const std::string&)>& write);
+    const std::function<void(const std::filesystem::path&, const std::string&)>& write,
+    const SweepDataLink& link = {});
 
 }  // namespace spacearm::report

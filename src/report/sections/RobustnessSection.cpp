@@ -30,6 +30,12 @@ namespace {
 // whatever the plant, the same in every run.)
 const char* const kIndexFigures[] = {"iae", "overshoot_pct", "base_rotation_max"};
 
+// Why a report has no tuned gains (study/RobustnessStudy.cpp's tunedCase).
+const char* kNoTunedCase =
+    "No case was tuned: a case is tuned when it runs both fsmpid and smpid, has a reference step "
+    "or pulse, and gives its controller the plant's own model (no [estimate]); none of this "
+    "report's cases does.";
+
 const ReportCase* findCase(const std::vector<ReportCase>& cases, const std::string& name) {
   for (const auto& c : cases)
     if (c.scenario.name == name) return &c;
@@ -86,18 +92,24 @@ std::string medianAndRange(const std::vector<double>& v) {
          shortNumber(v.back()) + ")";
 }
 
+// How a command names a case: an embedded case by its name, a file by its path (as given).
+std::string caseWord(const scenario::Scenario& sc) {
+  return sc.source.rfind("embedded:", 0) == 0 ? sc.name : sc.source;
+}
+
 std::string tunedFile(const study::CaseTuning& t) {
   return "tuned-" + t.case_name + "-smpid.toml";
 }
 
 // The command that makes the same tuning (its judged runs), for the page: each value one shell
 // word, so that a copied command runs as shown.
-std::string tuneCommand(const study::CaseTuning& t) {
+std::string tuneCommand(const study::CaseTuning& t, const std::vector<ReportCase>& cases) {
   auto word = [](const std::string& s) { return " " + base::shellQuoted(s); };
   std::string limits;
   for (const auto& l : t.tuning.limits) limits += " --limit" + word(l.text());
-  return "spacearm tune" + word(t.case_name) + " --controller smpid --objective" +
-         word(t.tuning.objective) + limits + " --duration" +
+  const ReportCase* rc = findCase(cases, t.case_name);
+  return "spacearm tune" + word(rc ? caseWord(rc->scenario) : t.case_name) +
+         " --controller smpid --objective" + word(t.tuning.objective) + limits + " --duration" +
          word(sim::formatNumber(t.judged_duration)) + " --accuracy" +
          word(sim::formatNumber(t.tuning.accuracy)) +
          (t.tuning.method ? " --method" + word(sim::toString(*t.tuning.method)) : std::string()) +
@@ -191,11 +203,13 @@ void writeRobustnessFiles(const study::RobustnessEvidence& e, const graphics::pl
   // The runs' table without the wall times, so that the report is the same bytes every time.
   base::writeFileAtomic(out / "runs.csv", sweep::runsCsv(e.data, false));
   if (figures)
-    base::writeFileAtomic(
-        out / "sweep" / "index.html",
-        writeSweepPage(e.data, fonts, [&](const fs::path& rel, const std::string& bytes) {
-          base::writeFileAtomic(out / "sweep" / rel, bytes);
-        }));
+    base::writeFileAtomic(out / "sweep" / "index.html",
+                          writeSweepPage(
+                              e.data, fonts,
+                              [&](const fs::path& rel, const std::string& bytes) {
+                                base::writeFileAtomic(out / "sweep" / rel, bytes);
+                              },
+                              SweepDataLink{"../runs.csv", false}));
   for (const study::CaseTuning& t : e.tunings)
     if (t.search)
       base::writeFileAtomic(out / tunedFile(t), scenario::resolvedScenarioToml(t.tuned));
@@ -226,14 +240,21 @@ std::vector<FigureView> sweepFigures(const fs::path& dir) {
 }
 
 // Each tuned scenario with the command that makes it again.
-std::vector<TunedFileView> tuningFiles(const study::RobustnessEvidence& e) {
+std::vector<TunedFileView> tuningFiles(const study::RobustnessEvidence& e,
+                                       const std::vector<ReportCase>& cases) {
   std::vector<TunedFileView> tunings;
   for (const study::CaseTuning& t : e.tunings)
-    if (t.search) tunings.push_back({t.case_name, "robustness/" + tunedFile(t), tuneCommand(t)});
+    if (t.search)
+      tunings.push_back({t.case_name, "robustness/" + tunedFile(t), tuneCommand(t, cases)});
   return tunings;
 }
 
-std::string comparisonSummary(const std::vector<study::MetricComparison>& comparisons) {
+std::string comparisonSummary(const std::vector<study::MetricComparison>& comparisons,
+                              const study::RobustnessEvidence& e) {
+  if (comparisons.empty())
+    return e.tunings.empty() ? std::string("Nothing to compare: no case was tuned (above).")
+                             : "No comparison: no tuned case has finished fsmpid, smpid and "
+                               "tuned-gain runs to compare.";
   long both = 0, centre_only = 0, tuned_only = 0, neither = 0;
   for (const auto& c : comparisons)
     (c.beats == study::Beats::Both         ? both
@@ -373,7 +394,7 @@ RobustnessSectionView robustnessSection(const study::RobustnessEvidence& e,
   const std::vector<study::MetricComparison> comparisons = gainComparisons(e, cases);
   RobustnessSectionView v;
   v.sweep_summary = sweepSummary(e);
-  v.sweep_command = "spacearm sweep " + base::shellQuoted(e.sweep_case.name);
+  v.sweep_command = "spacearm sweep " + base::shellQuoted(caseWord(e.sweep_case));
   v.sweep_table = sweepTable(e);
   if (figures) {
     v.sweep_page = "robustness/sweep/index.html";
@@ -383,9 +404,10 @@ RobustnessSectionView robustnessSection(const study::RobustnessEvidence& e,
   }
   v.runs_csv = "robustness/runs.csv";
   v.tuning_table = tuningTable(e, cases);
-  v.tunings = tuningFiles(e);
+  v.tunings = tuningFiles(e, cases);
   v.comparison_table = comparisonTable(comparisons);
-  v.comparison_summary = comparisonSummary(comparisons);
+  v.comparison_summary = comparisonSummary(comparisons, e);
+  if (e.tunings.empty()) v.tuning_note = kNoTunedCase;
   summary = robustnessSummary(e, comparisons);
   return v;
 }

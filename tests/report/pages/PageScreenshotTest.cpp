@@ -121,6 +121,8 @@ json indexFixture() {
   }
   cases[2]["runs"][2]["ok"] = false;
   return {
+      {"kicker", "Reproduction report"},
+      {"paper", true},
       {"title", "Fuzzy sliding-mode-PID control of a free-floating space manipulator"},
       {"subtitle",
        "A checked reproduction of Kharabian (2014), IJCA 7(2), through the "
@@ -238,6 +240,8 @@ json caseFixture() {
   }
   return {{"title", "Case step"},
           {"index_page", "index.html"},
+          {"index_kicker", "Reproduction report"},
+          {"index_label", "reproduction report"},
           {"case",
            {{"name", "step"},
             {"description", "Step of 0.5 rad on joints 2 and 3 at t = 5 s."},

@@ -84,6 +84,8 @@ const std::vector<std::string> kCaseImages = {  // relative to cases/
 
 json indexContext(const std::string& case_name) {
   return {
+      {"kicker", "Reproduction report"},
+      {"paper", true},
       {"title", "Fuzzy sliding-mode-PID control of a free-floating space manipulator"},
       {"subtitle", "Kharabian (2014), reproduced"},
       {"claims",
@@ -143,6 +145,8 @@ json indexContext(const std::string& case_name) {
 json caseContext(const std::string& case_name) {
   return {{"title", "Case " + case_name},
           {"index_page", "../index.html"},
+          {"index_kicker", "Reproduction report"},
+          {"index_label", "reproduction report"},
           {"case", {{"name", case_name}, {"description", "A step"}, {"source", "step.toml"}}},
           {"frames",
            {{"frame", fig("step/frame.png", "Frame", "t = 0 s")},
@@ -453,8 +457,8 @@ TEST(Pages, ContextErrorsNameTheTemplateAndThePath) {
     }
   };
   json ctx = indexContext("step");
-  ctx.erase("claims");
-  expectError(ctx, true, "claims: missing");
+  ctx.erase("kicker");
+  expectError(ctx, true, "kicker: missing");
   ctx = indexContext("step");
   ctx["claims"][1]["verdict_class"] = "great";
   expectError(ctx, true, "claims[1].verdict_class");

@@ -1,0 +1,33 @@
+// A study's front matter: the report's title from the cases, and each system the cases simulate
+// as the study's index opens with it (where it was read from, its mass properties, its checks).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "model/ManipulatorParameters.h"
+#include "report/ReportInput.h"
+#include "report/pages/SectionViews.h"
+
+namespace spacearm::report {
+
+// The `name` of a URDF's <robot> element; empty when there is none.
+std::string urdfRobotName(const std::string& urdf_text);
+
+// A study report's title: the first case's [report] title, else each system's robot name (when
+// read from a URDF) with the cases that simulate it ("ur5_on_bus: ur5-step, ur5-disturbance"),
+// the systems separated by "; ".
+std::string studyTitle(const std::vector<ReportCase>& cases);
+
+// The system's total mass, centre of mass (from the base's centre of mass, in the base frame)
+// and inertia about that centre, all at zero joint angles (every body frame parallel to the
+// base's, DemParameters.h's convention).
+TableView massPropertiesTable(const model::ManipulatorParameters& p);
+
+// The system of a study's index: `checked` (sections/ModelSection.h's systemSection, its checks
+// and figures) named by where the system was read from, with its mass properties. Without
+// `checked` (a report without the model section): its tables, and why its checks are missing.
+SystemSectionView studySystemSection(const SystemEvidence& s, const std::vector<ReportCase>& cases,
+                                     const SystemSectionView* checked);
+
+}  // namespace spacearm::report
