@@ -161,12 +161,17 @@ TEST_F(ReportAnyArm, OpenLoopRunIsOkEverywhereWithItsFigures) {
   EXPECT_FALSE(contains(index, "badge failed"));
 }
 
-TEST_F(ReportAnyArm, BeyondThePaperShowsEachOtherSystem) {
+// A report of files is a study: its systems atop the page (the paper's system, which the
+// open-loop case simulates, in the paper's own sections).
+TEST_F(ReportAnyArm, TheStudyShowsEachOtherSystem) {
   const std::string index = readFile(a() / "index.html");
-  ASSERT_TRUE(contains(index, "<section id=\"beyond\">"));
+  ASSERT_TRUE(contains(index, "<section id=\"systems\">"));
+  EXPECT_FALSE(contains(index, "<section id=\"beyond\">"));
   EXPECT_TRUE(contains(index, "The system of three-link (3 active joints)"));
   EXPECT_TRUE(contains(index, "The system of tilted-axis (2 active joints)"));
-  EXPECT_TRUE(contains(index, "The system of urdf-six-joint (6 active joints)"));
+  // A URDF's system by its robot's name, and the file it was read from.
+  EXPECT_TRUE(contains(index, "servicing-arm (6 active joints)"));
+  EXPECT_TRUE(contains(index, "Read from the URDF robot servicing-arm, "));
   EXPECT_TRUE(contains(index, "<a href=\"urdf-six-joint/index.html\">urdf-six-joint</a>"));
   // The open-loop case simulates the paper's system: Table 4, not a table of its own.
   EXPECT_FALSE(contains(index, "The system of open-loop-push"));

@@ -97,11 +97,10 @@ TEST(ReportRobustness, TheTunedGainsAreThoseOfSpacearmTune) {
                                   {"&amp;", "&"}})
     for (std::size_t q; (q = command.find(entity)) != std::string::npos;)
       command.replace(q, entity.size(), c);
-  const std::string name = "robustness-case ";
-  ASSERT_EQ(command.rfind(name, 0), 0u) << command;
+  // The case is named by its file, as given to the report: the command runs as printed.
+  ASSERT_EQ(command.rfind(kDir + "robustness-case.toml ", 0), 0u) << command;
   const fs::path d = freshDir("robustness", "tune");
-  const auto r = spacearm("tune '" + kDir + "robustness-case.toml' " + command.substr(name.size()) +
-                          " --out '" + (d / "t.toml").string() + "' --quiet");
+  const auto r = spacearm("tune " + command + " --out '" + (d / "t.toml").string() + "' --quiet");
   ASSERT_EQ(r.status, 0) << command << "\n" << r.out;
   auto gains = [](const std::string& toml) {
     std::string out;
