@@ -3,7 +3,7 @@
 add_library(spacearm_cli OutputManifest.cpp OutputStaging.cpp StagingStamp.cpp CommonOptions.cpp DemCommand.cpp
   RunCommand.cpp ScenarioSource.cpp FuzzyCommand.cpp ReportCommand.cpp ShowCommand.cpp
   CompareCommand.cpp FigureCommand.cpp FrameCommand.cpp RunSource.cpp FileOutput.cpp
-  ListCommand.cpp SweepCommand.cpp MergeCommand.cpp SweepOutput.cpp TuneCommand.cpp)
+  ListCommand.cpp SweepCommand.cpp MergeCommand.cpp SweepOutput.cpp TuneCommand.cpp RunVerdicts.cpp)
 spacearm_layer(spacearm_cli)
 target_link_libraries(spacearm_cli PUBLIC spacearm_report spacearm_compare CLI11::CLI11
                       nlohmann_json::nlohmann_json PRIVATE spacearm_warnings)

@@ -17,6 +17,7 @@
 #include "cli/CommonOptions.h"
 #include "cli/OutputStaging.h"
 #include "cli/Progress.h"
+#include "cli/RunVerdicts.h"
 #include "cli/ScenarioSource.h"
 #include "graphics/render/OffscreenContext.h"
 #include "report/ReportRun.h"
@@ -25,6 +26,7 @@
 #include "scenario/ScenarioError.h"
 #include "scenario/ScenarioLoader.h"
 #include "sweep/SweepRun.h"
+#include "tune/PidStability.h"
 
 namespace spacearm::cli {
 
@@ -44,6 +46,7 @@ struct ReportOptions {
   // for a report of other files; --no-robustness leaves it out.
   std::string robustness;
   bool no_robustness = false;
+  FailOn fail_on;
 };
 
 // The sweep of the default report's robustness section (an embedded case).
@@ -99,6 +102,9 @@ std::vector<report::ReportCase> loadCases(const ReportOptions& o) {
   for (const auto& c : cases) all.push_back(c.scenario);
   checkDistinctNames(all);
   for (auto& c : cases) c.scenario.run.max_wall_seconds = o.max_wall;
+  for (const auto& c : cases)
+    if (const auto w = tune::pidStabilityWarning(c.scenario))
+      info() << "spacearm: warning: " << c.scenario.name << ": " << *w << "\n";
   return cases;
 }
 
@@ -107,10 +113,11 @@ void printOutcome(const ReportOptions& o, const report::ReportRunOutcome& outcom
                   const report::StageClock& stages, double wall_seconds) {
   for (const auto& f : outcome.failures) std::cerr << "spacearm: FAILED: " << f << "\n";
   const bool pages = partsOf(o).pages;
+  std::vector<sim::RunVerdict> verdicts;
+  for (const auto& run : outcome.verdicts) verdicts.push_back(run.second);
   info() << "spacearm: report written to "
          << (pages ? (std::filesystem::path(o.out) / "index.html").string() : o.out) << " ("
-         << outcome.runs << (outcome.runs == 1 ? " run, " : " runs, ") << outcome.failures.size()
-         << " failed)\n";
+         << verdictTally(verdicts) << ")\n";
   if (o.timings)
     std::cerr << "spacearm: timings (thread-seconds): " << stages.summary() << "; wall "
               << wall_seconds << " s\n";
@@ -159,7 +166,7 @@ int makeReport(const ReportOptions& o) {
   progress.done();
   printOutcome(o, outcome, stages,
                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
-  return outcome.failures.empty() ? 0 : 1;
+  return reportFailOn(o.fail_on, outcome.verdicts) ? 1 : 0;
 }
 
 }  // namespace
@@ -190,6 +197,7 @@ Action addReportCommand(CLI::App& app) {
                       std::string(kRobustnessCase) + ")");
   cmd->add_flag("--no-robustness", o->no_robustness,
                 "Leave out the robustness and tuning section (its sweep and tunings)");
+  addFailOnOption(*cmd, o->fail_on);
   cmd->add_flag("--timings", o->timings, "Print the wall time of each stage (also with --quiet)");
   addQuietOption(*cmd);
   return [o] { return makeReport(*o); };

@@ -13,12 +13,14 @@
 #include "cli/CommonOptions.h"
 #include "cli/OutputStaging.h"
 #include "cli/Progress.h"
+#include "cli/RunVerdicts.h"
 #include "cli/ScenarioSource.h"
 #include "report/MetricsJson.h"
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioRun.h"
 #include "scenario/ScenarioWriter.h"
 #include "sim/MetricCatalog.h"
+#include "tune/PidStability.h"
 
 namespace spacearm::cli {
 
@@ -33,6 +35,7 @@ struct RunOptions {
   std::string out;  // empty: runs/<case>
   bool force = false;
   double max_wall = kDefaultMaxWall;
+  FailOn fail_on;
 };
 
 // Loads everything first, so that bad input stops the command before anything is written.
@@ -72,11 +75,14 @@ std::string withUnit(const std::string& key, const std::string& value) {
   return value + (e && *e->unit ? std::string(" ") + e->unit : "");
 }
 
-// The run's line: ok or failed, the key metrics (IAE and overshoot per joint, the steady-state
-// error and peak torque of the worst joint, the effort) and where it went.
-std::string summaryLine(const std::string& label, const sim::RunResult& r,
-                        const std::optional<sim::RunMetrics>& m, const std::string& where) {
-  std::string line = label + ": " + (r.ok ? "ok" : "FAILED");
+// The run's line: its verdict (open loop, settled at a time, ...), the key metrics (IAE and
+// overshoot per joint, the steady-state error and peak torque of the worst joint, the effort) and
+// where it went.
+std::string summaryLine(const std::string& label, const scenario::ControllerRun& run,
+                        const std::string& where) {
+  const sim::RunResult& r = run.result;
+  const std::optional<sim::RunMetrics>& m = run.metrics;
+  std::string line = label + ": " + sim::verdictSummary(run.verdict);
   if (m && !m->joints.empty()) {
     const std::string iae =
         base::joined(m->joints, " ", [](const auto& j) { return shortNumber(j.iae); });
@@ -94,7 +100,7 @@ std::string summaryLine(const std::string& label, const sim::RunResult& r,
             withUnit("peak_torque", shortNumber(peak)) + ", effort " +
             withUnit("effort", shortNumber(m->effort));
   } else if (r.ok) {
-    line += ", " + std::to_string(r.trace.rowCount()) + " rows (open loop: no metrics)";
+    line += ", " + std::to_string(r.trace.rowCount()) + " rows (no metrics)";
   }
   return line + " -> " + where;
 }
@@ -104,6 +110,9 @@ struct Summary {
   nlohmann::json scenarios = nlohmann::json::array();
   nlohmann::json runs = nlohmann::json::array();
 };
+
+// Every run's label and verdict, over all the cases of the command.
+using Verdicts = std::vector<std::pair<std::string, sim::RunVerdict>>;
 
 // summary.json with the report's schema where it applies: no claims and no model section.
 std::string summaryFile(const Summary& s) {
@@ -115,15 +124,16 @@ std::string summaryFile(const Summary& s) {
   return j.dump(2) + "\n";
 }
 
-// Runs one case into `staging` under `base` ("" or the case's name); returns the failures.
-int runCase(scenario::Scenario sc, OutputStaging& staging, const std::filesystem::path& base,
-            const std::string& shown_root, double max_wall, ProgressLine& progress,
-            Summary& summary) {
-  int failed = 0;
+// Runs one case into `staging` under `base` ("" or the case's name).
+void runCase(scenario::Scenario sc, OutputStaging& staging, const std::filesystem::path& base,
+             const std::string& shown_root, double max_wall, ProgressLine& progress,
+             Summary& summary, Verdicts& verdicts) {
   summary.scenarios.push_back(
       {{"name", sc.name}, {"source", sc.source}, {"sha256", base::sha256Hex(scenarioText(sc))}});
   staging.write(base / "scenario.toml", scenario::resolvedScenarioToml(sc));
   sc.run.max_wall_seconds = max_wall;
+  if (const auto w = tune::pidStabilityWarning(sc))
+    info() << "spacearm: warning: " << sc.name << ": " << *w << "\n";
   for (const control::ControllerKind kind : sc.controllers) {
     const std::string controller = control::nameOf(kind);
     const std::string label = sc.name + (openLoopOnly(sc) ? "" : " / " + controller);
@@ -137,19 +147,19 @@ int runCase(scenario::Scenario sc, OutputStaging& staging, const std::filesystem
     // An open-loop scenario writes its trace.csv; a closed-loop one a folder per controller.
     const std::filesystem::path dir = openLoopOnly(sc) ? base : base / controller;
     staging.write(dir / "trace.csv", r.trace.toCsv());
-    const nlohmann::json m = report::metricsJson(sc.name, controller, r.ok, r.failure, run.metrics);
+    nlohmann::json m = report::metricsJson(sc.name, controller, r.ok, r.failure, run.metrics);
+    m["verdict"] = report::verdictJson(run.verdict);
+    verdicts.emplace_back(label, run.verdict);
     if (!openLoopOnly(sc))
       staging.write(dir / "metrics.json", report::metricsFile(m).dump(2) + "\n");
     summary.runs.push_back(m);
     const std::string where =
         dir.empty() ? shown_root : (std::filesystem::path(shown_root) / dir).string();
-    if (!quiet()) std::cout << summaryLine(label, r, run.metrics, where) << std::endl;
+    if (!quiet()) std::cout << summaryLine(label, run, where) << std::endl;
     if (!r.ok) {
-      ++failed;
       std::cerr << "spacearm: " << label << ": FAILED: " << r.failure << "\n";
     }
   }
-  return failed;
 }
 
 int run(const RunOptions& o) {
@@ -157,7 +167,7 @@ int run(const RunOptions& o) {
   const bool one_case = !o.file.empty() || !o.embedded_case.empty();
   checkDistinctNames(scenarios);
   ProgressLine progress;
-  int failed = 0;
+  Verdicts verdicts;
   if (!o.out.empty()) {
     // One folder: the case's entries at its top, or (every embedded case) a folder per case.
     std::vector<std::string> entries;
@@ -169,7 +179,7 @@ int run(const RunOptions& o) {
     OutputStaging staging(o.out, entries, o.force, {std::filesystem::path(o.file)});
     Summary summary;
     for (const auto& sc : scenarios)
-      failed += runCase(sc, staging, one_case ? "" : sc.name, o.out, o.max_wall, progress, summary);
+      runCase(sc, staging, one_case ? "" : sc.name, o.out, o.max_wall, progress, summary, verdicts);
     staging.write("summary.json", summaryFile(summary));
     staging.commit();
   } else {
@@ -185,12 +195,15 @@ int run(const RunOptions& o) {
       const std::string root =
           (std::filesystem::path(kDefaultRunRoot) / scenarios[i].name).string();
       Summary summary;
-      failed += runCase(scenarios[i], *stagings[i], "", root, o.max_wall, progress, summary);
+      runCase(scenarios[i], *stagings[i], "", root, o.max_wall, progress, summary, verdicts);
       stagings[i]->write("summary.json", summaryFile(summary));
       stagings[i]->commit();
     }
   }
-  return failed == 0 ? 0 : 1;
+  std::vector<sim::RunVerdict> all;
+  for (const auto& v : verdicts) all.push_back(v.second);
+  if (!quiet()) std::cout << verdictTally(all) << std::endl;
+  return reportFailOn(o.fail_on, verdicts) ? 1 : 0;
 }
 
 }  // namespace
@@ -205,6 +218,7 @@ Action addRunCommand(CLI::App& app) {
   addScenarioOptions(*cmd, o->file, o->embedded_case);
   addOutputOptions(*cmd, o->out, o->force, std::string(kDefaultRunRoot) + "/<case>");
   addMaxWallOption(*cmd, o->max_wall);
+  addFailOnOption(*cmd, o->fail_on);
   addQuietOption(*cmd);
   return [o] { return run(*o); };
 }

@@ -167,6 +167,11 @@ std::string limitsText(const TuneCriteria& c) {
   return base::joined(limits, ", ");
 }
 
+// "; settled at 3.2 s": a point's verdict after its metrics ("" when it was not run again).
+std::string verdictPart(const std::optional<sim::RunVerdict>& v) {
+  return v ? "; " + sim::verdictSummary(*v) : "";
+}
+
 // What the search judged and found: its criteria, its horizon where not the scenario's, the
 // centre of the ranges, the scenario's own gains, the tuned ones and the evaluations made.
 std::string outcomeText(const TuneOptions& o, const std::string& label,
@@ -187,9 +192,13 @@ std::string outcomeText(const TuneOptions& o, const std::string& label,
          << " s at accuracy " << sim::formatNumber(out.judged.run.integrator.accuracy) << " ("
          << sim::toString(out.judged.run.integrator.method) << "), rows every "
          << sim::formatNumber(out.judged.run.output_interval) << " s";
-  text << "\n  centre: " << pointLine(centre, out.centre_metrics, c) << "\n";
-  if (own != centre) text << "  scenario's: " << pointLine(own, out.own_metrics, c) << "\n";
-  text << "  tuned:  " << pointLine(r.x, out.tuned_metrics, c) << "\n";
+  text << "\n  centre: " << pointLine(centre, out.centre_metrics, c)
+       << verdictPart(out.centre_verdict) << "\n";
+  if (own != centre)
+    text << "  scenario's: " << pointLine(own, out.own_metrics, c) << verdictPart(out.own_verdict)
+         << "\n";
+  text << "  tuned:  " << pointLine(r.x, out.tuned_metrics, c) << verdictPart(out.tuned_verdict)
+       << "\n";
   text << "  evaluations: " << r.evaluations << " (" << r.global_evaluations << " global, "
        << r.polish_evaluations << " polish), " << r.failed_evaluations
        << " failed or undefined; seed " << o.seed << "\n";
@@ -212,6 +221,15 @@ std::string tunedDescription(const TuneOptions& o, const scenario::Scenario& sc,
          (sc.description.empty() ? "" : ". " + sc.description);
 }
 
+// The best gains are what the user takes away: say so when their run does not settle.
+void warnUnsettled(const tune::FixedGainOutcome& out) {
+  if (!out.tuned_verdict || out.tuned_verdict->verdict == sim::Verdict::Settled) return;
+  const sim::RunVerdict& v = *out.tuned_verdict;
+  std::cerr << "spacearm: tune: warning: the tuned gains' run is " << sim::verdictSummary(v)
+            << (v.reasons.empty() ? "" : " (" + base::joined(v.reasons, "; ") + ")")
+            << ": the objective ranks them best, but they do not settle\n";
+}
+
 int tuneGains(const TuneOptions& o) {
   // Everything is checked before the first run.
   const tune::FixedGainTuning t = tuningOf(o);
@@ -228,6 +246,7 @@ int tuneGains(const TuneOptions& o) {
   });
   progress.done();
   const std::string text = outcomeText(o, label, sc, out);
+  warnUnsettled(out);
   if (!out.search.feasible) {
     std::cout << text;
     std::cerr << "spacearm: tune: no point within the limits in " << out.search.evaluations

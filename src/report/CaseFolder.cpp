@@ -20,6 +20,7 @@
 #include "report/sections/SectionParts.h"
 #include "scenario/ScenarioWriter.h"
 #include "sim/ControlledDrive.h"
+#include "tune/PidStability.h"
 
 namespace spacearm::report {
 
@@ -74,6 +75,7 @@ nlohmann::json writeRunData(const std::string& case_name, const scenario::Contro
   base::writeFileAtomic(run_dir / "trace.csv", run.result.trace.toCsv());
   nlohmann::json m = metricsJson(case_name, control::nameOf(run.controller), run.result.ok,
                                  run.result.failure, run.metrics);
+  m["verdict"] = verdictJson(run.verdict);
   base::writeFileAtomic(run_dir / "metrics.json", metricsFile(m).dump(2) + "\n");
   return m;
 }
@@ -88,6 +90,10 @@ CaseRunView caseRunView(const scenario::ControllerRun& run) {
   v.trace_csv = name + "/trace.csv";
   v.metrics_json = name + "/metrics.json";
   v.metrics = metricTableView(run);
+  v.verdict = sim::verdictSummary(run.verdict);
+  v.verdict_class = "run-" + sim::verdictKey(run.verdict.verdict);
+  // A failed run's failure has its own line.
+  if (run.result.ok) v.verdict_reasons = run.verdict.reasons;
   if (control::traitsOf(run.controller).open_loop)
     v.metrics_note =
         "The torques are prescribed: there is no reference, so no tracking metric (IAE, "
@@ -195,6 +201,7 @@ CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder, const
     if (run.result.ok && !control::traitsOf(run.controller).open_loop)
       labeled.push_back({name, &drawing.of(run)});
     CaseRunView v = caseRunView(run);
+    if (run.controller == control::ControllerKind::Pid) v.gain_note = tune::pidStabilityWarning(sc);
     addRunFigures(sc, run, drawing, fonts, case_dir, progress, parts, v);
     d.out.index.runs.push_back(indexRunView(run, d.out.index.joints.size()));
     d.page.runs.push_back(std::move(v));
@@ -214,7 +221,8 @@ nlohmann::json drawCaseFrames(const ReportCase& rc, const fs::path& case_dir,
   const ArmFrames frames(rc.scenario.system, run->result.trace, caseFrameOptions(rc.scenario),
                          &renderers);
   const std::vector<FilmstripInstant> instants = filmstripInstants(
-      run->result.trace, edgeTimes(rc.scenario), scenario::disturbanceOnset(rc.scenario));
+      run->result.trace, edgeTimes(rc.scenario), scenario::disturbanceOnset(rc.scenario),
+      run->verdict.verdict == sim::Verdict::Settled);
   std::optional<ArmFrames> overlay;
   if (with_animation)
     overlay.emplace(rc.scenario.system, run->result.trace, caseAnimationOptions(rc.scenario),

@@ -45,6 +45,17 @@ nlohmann::json metricsJson(const std::string& case_name, const std::string& cont
   return j;
 }
 
+nlohmann::json verdictJson(const sim::RunVerdict& v) {
+  auto flag = [](const std::optional<bool>& b) {
+    return b ? nlohmann::json(*b) : nlohmann::json(nullptr);
+  };
+  return {{"verdict", sim::verdictKey(v.verdict)},
+          {"settling_time_s", orNull(v.settling_time_s)},
+          {"reasons", v.reasons},
+          {"torque_saturated", flag(v.torque_saturated)},
+          {"limit_exceeded", flag(v.limit_exceeded)}};
+}
+
 nlohmann::json metricsFile(nlohmann::json metrics) {
   const nlohmann::json program = base::provenance();
   metrics["format_version"] = base::kFormatVersion;

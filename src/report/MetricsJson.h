@@ -9,11 +9,17 @@
 
 #include "base/FormatVersion.h"
 #include "sim/RunMetrics.h"
+#include "sim/RunVerdict.h"
 
 namespace spacearm::report {
 
 nlohmann::json metricsJson(const std::string& case_name, const std::string& controller, bool ok,
                            const std::string& failure, const std::optional<sim::RunMetrics>& m);
+
+// The run's verdict (docs/metrics.md, "The verdict"): {"verdict": key, "settling_time_s",
+// "reasons", "torque_saturated", "limit_exceeded"}, null where unknown; what a run's JSON holds
+// under "verdict".
+nlohmann::json verdictJson(const sim::RunVerdict& v);
 
 // The metrics as the file holds them: with "format_version" and "program": {"version",
 // "commit"} (the summary's runs and the pages show the metrics alone).

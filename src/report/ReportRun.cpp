@@ -238,6 +238,8 @@ ReportRunOutcome outcomeOf(const std::vector<ReportCase>& cases) {
   for (const auto& c : cases)
     for (const auto& r : c.runs) {
       ++outcome.runs;
+      outcome.verdicts.emplace_back(c.scenario.name + " / " + control::nameOf(r.controller),
+                                    r.verdict);
       if (!r.result.ok)
         outcome.failures.push_back(c.scenario.name + " / " + control::nameOf(r.controller) + ": " +
                                    r.result.failure);

@@ -6,10 +6,12 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "report/ReportWriter.h"
 #include "report/StageClock.h"
+#include "sim/RunVerdict.h"
 #include "study/RobustnessStudy.h"
 
 namespace spacearm::report {
@@ -26,6 +28,8 @@ struct ReportRunSettings {
 struct ReportRunOutcome {
   int runs = 0;                       // the cases' runs (the model section's not counted)
   std::vector<std::string> failures;  // "case / controller: why", in case order
+  // Each run's label ("case / controller") and verdict, in case order.
+  std::vector<std::pair<std::string, sim::RunVerdict>> verdicts;
 };
 
 // `cases` hold their scenarios (runs empty: they are made here). Writes into dir.

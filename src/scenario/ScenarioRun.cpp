@@ -36,6 +36,7 @@ ControllerRun controllerRun(const Scenario& sc, control::ControllerKind controll
   run.controller = controller;
   if (control::traitsOf(controller).open_loop) {
     run.result = openLoopRun(sc);
+    run.verdict = sim::openLoopVerdict(run.result.ok, run.result.failure);
     return run;
   }
   control::ControllerSettings settings = sc.control;
@@ -48,13 +49,14 @@ ControllerRun controllerRun(const Scenario& sc, control::ControllerKind controll
   const plant::Plant plant(sc.plant, sc.system, drive);
   const sim::ClosedLoopTrace columns(plant, *drive);
   run.result = sim::simulate(plant, sc.initial, sc.run, &columns, /*full_rate=*/true);
-  if (!run.result.full_rate.columns().empty() && run.result.full_rate.rowCount() > 1) {
-    sim::MetricsContext cx;
-    cx.references = sc.references;
-    cx.disturbance_onset = disturbanceOnset(sc);
-    cx.delta = sc.control.sliding_mode.delta;
+  sim::MetricsContext cx;
+  cx.references = sc.references;
+  cx.disturbance_onset = disturbanceOnset(sc);
+  cx.delta = sc.control.sliding_mode.delta;
+  if (!run.result.full_rate.columns().empty() && run.result.full_rate.rowCount() > 1)
     run.metrics = sim::computeRunMetrics(run.result.full_rate, cx);
-  }
+  run.verdict =
+      sim::judgeRun(run.result.ok, run.result.failure, run.result.full_rate, run.metrics, cx);
   return run;
 }
 
@@ -77,6 +79,7 @@ ControllerRun runController(const Scenario& sc, control::ControllerKind controll
     ControllerRun run;
     run.controller = controller;
     run.result = failedRun(e);
+    run.verdict = sim::openLoopVerdict(false, run.result.failure);
     return run;
   }
 }

@@ -8,6 +8,7 @@
 #include "scenario/Scenario.h"
 #include "sim/Run.h"
 #include "sim/RunMetrics.h"
+#include "sim/RunVerdict.h"
 
 namespace spacearm::scenario {
 
@@ -15,6 +16,7 @@ struct ControllerRun {
   control::ControllerKind controller = control::ControllerKind::OpenLoop;
   sim::RunResult result;  // trace at the output instants (+ full rate, closed loop)
   std::optional<sim::RunMetrics> metrics;  // closed loop only
+  sim::RunVerdict verdict;                 // open loop, failed, or judged (docs/metrics.md)
 };
 
 // One controller of the scenario's list (it must be in the list or be open-loop). Never

@@ -250,8 +250,11 @@ std::optional<Claim> uncertaintyClaim(const UncertaintyFacts& f) {
                     num(100 * f.model->model_error, "%.0f") + " %: steady-state error " +
                     errorText(f.model->sse) + ".");
   if (f.disturbance)
-    parts.push_back("Torque disturbance: error back under 1e-3 rad after " +
-                    num(f.disturbance->recovery) + " s." +
+    parts.push_back((std::isfinite(f.disturbance->recovery)
+                         ? "Torque disturbance: error back under 1e-3 rad after " +
+                               num(f.disturbance->recovery) + " s."
+                         : std::string("Torque disturbance: the error never came back under "
+                                       "1e-3 rad by the end of the run.")) +
                     (f.disturbance->surface ? surfaceSentence(*f.disturbance->surface) : ""));
   if (f.sweep) parts.push_back(sweepSentence(*f.sweep));
   return Claim{

@@ -30,13 +30,15 @@ void gainBox(const scenario::Scenario& sc, const FixedGainTuning& t, std::vector
   }
 }
 
-// One point's run and what the tuner needs of it; `metrics` receives the run's metrics.
+// One point's run and what the tuner needs of it; `metrics` and `verdict` receive the run's.
 Evaluation evaluateGains(scenario::Scenario sc, control::ControllerKind controller,
                          const std::vector<double>& x, const TuneCriteria& c,
-                         std::optional<sim::RunMetrics>* metrics = nullptr) {
+                         std::optional<sim::RunMetrics>* metrics = nullptr,
+                         std::optional<sim::RunVerdict>* verdict = nullptr) {
   setGains(sc, controller, x);
   const scenario::ControllerRun run = scenario::runController(sc, controller);
   if (metrics) *metrics = run.metrics;
+  if (verdict) *verdict = run.verdict;
   Evaluation e;
   if (!run.result.ok || !run.metrics) return e;
   const std::optional<double> f = objectiveValue(*run.metrics, c.objective, c.objective_joints);
@@ -149,11 +151,14 @@ FixedGainOutcome tuneFixedGains(const scenario::Scenario& sc, const FixedGainTun
   out.centre.resize(3);
   for (int k = 0; k < 3; ++k) out.centre[k] = (p.lower[k] + p.upper[k]) / 2;
   if (t.rerun_points) {
-    evaluateGains(judged, t.controller, out.centre, out.criteria, &out.centre_metrics);
-    evaluateGains(judged, t.controller, out.search.x, out.criteria, &out.tuned_metrics);
+    evaluateGains(judged, t.controller, out.centre, out.criteria, &out.centre_metrics,
+                  &out.centre_verdict);
+    evaluateGains(judged, t.controller, out.search.x, out.criteria, &out.tuned_metrics,
+                  &out.tuned_verdict);
     // The scenario's own gains too, when they are not the centre (pid's defaults are not).
     if (out.own != out.centre)
-      evaluateGains(judged, t.controller, out.own, out.criteria, &out.own_metrics);
+      evaluateGains(judged, t.controller, out.own, out.criteria, &out.own_metrics,
+                    &out.own_verdict);
   }
 
   out.tuned = sc;

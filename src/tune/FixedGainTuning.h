@@ -11,6 +11,7 @@
 
 #include "scenario/Scenario.h"
 #include "sim/RunMetrics.h"
+#include "sim/RunVerdict.h"
 #include "tune/GainTuner.h"
 #include "tune/TuneCriteria.h"
 
@@ -60,6 +61,8 @@ struct FixedGainOutcome {
   std::vector<double> centre, own;  // the box's centre and the scenario's own gains
   // Their runs' metrics on `judged` (none: the run failed); own's only when it is not the centre.
   std::optional<sim::RunMetrics> centre_metrics, own_metrics, tuned_metrics;
+  // Their runs' verdicts (docs/metrics.md): whether the tuned gains settle at all.
+  std::optional<sim::RunVerdict> centre_verdict, own_verdict, tuned_verdict;
   scenario::Scenario tuned;  // the scenario as given (own duration and accuracy), tuned gains
 };
 

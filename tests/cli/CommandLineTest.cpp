@@ -214,7 +214,8 @@ TEST(CommandLine, FailedCasesAreReportedWhileTheOthersComplete) {
   EXPECT_TRUE(has(r, "after 20 integrator steps")) << r.out;
   EXPECT_TRUE(has(r, "FAILED: long / fsmpid: ")) << r.out;
   EXPECT_TRUE(has(r, "over the wall-time limit of 5 s (--max-wall)")) << r.out;
-  EXPECT_TRUE(has(r, "(3 runs, 2 failed)")) << r.out;
+  // The 0.05 s case cannot settle its step in that time: bounded, not settled.
+  EXPECT_TRUE(has(r, "(3 runs: 0 settled, 1 not settled, 0 diverging, 2 failed)")) << r.out;
   const auto summary = nlohmann::json::parse(readFile(d / "r" / "summary.json"));
   int ok = 0, failed = 0;
   for (const auto& run : summary["runs"]) (run["ok"].get<bool>() ? ok : failed)++;

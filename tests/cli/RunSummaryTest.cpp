@@ -50,14 +50,25 @@ TEST_F(RunSummary, OneLinePerRunWithItsMetrics) {
   std::istringstream lines(r.out);
   std::vector<std::string> got;
   for (std::string line; std::getline(lines, line);) got.push_back(line);
-  ASSERT_EQ(got.size(), 2u) << r.out;  // fsmpid, pid: nothing else
+  ASSERT_EQ(got.size(), 3u) << r.out;  // fsmpid, pid, the tally: nothing else
+  int settled = 0, not_settled = 0;
   for (std::size_t i = 0; i < 2; ++i) {
     const std::string c = i == 0 ? "fsmpid" : "pid";
     const auto m = nlohmann::json::parse(readFile(dir_ / "o" / c / "metrics.json"));
+    // The verdict as metrics.json has it, in the line's words: "settled at T s", "not settled".
+    const auto& v = m["verdict"];
+    std::string verdict = v["verdict"];
+    (verdict == "settled" ? settled : not_settled)++;
+    if (verdict == "not-settled") verdict = "not settled";
+    if (!v["settling_time_s"].is_null()) {
+      char at[32];
+      std::snprintf(at, sizeof at, " at %.3g s", v["settling_time_s"].get<double>());
+      verdict += at;
+    }
     const auto& j2 = m["joints"]["2"];
     const auto& j3 = m["joints"]["3"];
     const std::string want =
-        "short-case / " + c + ": ok, iae " + g4(j2["iae"]) + " " + g4(j3["iae"]) +
+        "short-case / " + c + ": " + verdict + ", iae " + g4(j2["iae"]) + " " + g4(j3["iae"]) +
         " rad s, overshoot_pct " + g4(j2["overshoot_pct"]) + " " +
         (j3["overshoot_pct"].is_null() ? "-" : g4(j3["overshoot_pct"])) +
         " %, steady_state_error_tail max " +
@@ -68,6 +79,8 @@ TEST_F(RunSummary, OneLinePerRunWithItsMetrics) {
         " N m, effort " + g4(m["effort"]) + " N^2 m^2 s -> " + (dir_ / "o" / c).string();
     EXPECT_EQ(got[i], want);
   }
+  EXPECT_EQ(got[2], "2 runs: " + std::to_string(settled) + " settled, " +
+                        std::to_string(not_settled) + " not settled, 0 diverging, 0 failed");
 }
 
 TEST_F(RunSummary, SummaryJsonIsTheReportsWhereItApplies) {
@@ -110,6 +123,44 @@ TEST_F(RunSummary, AFailedRunSaysSoAndExitsWithOne) {
   const auto s = nlohmann::json::parse(readFile(dir_ / "o" / "summary.json"));
   EXPECT_FALSE(s["runs"][0]["ok"].get<bool>());
   EXPECT_TRUE(s["runs"][0]["failure"].is_string());
+}
+
+// The 7-joint arm under pid with its default gains is unstable (K_D K_P = 40 < J K_I): its run
+// completes, so the default exit status is 0; --fail-on diverging makes it 1, after writing.
+TEST_F(RunSummary, FailOnSetsTheExitStatusFromTheVerdicts) {
+  const std::string arm = std::string(SPACEARM_SOURCE_DIR) + "/tests/arms/ssrms-step.toml";
+  const Result plain = spacearm("run " + arm + " --out " + (dir_ / "a").string());
+  ASSERT_EQ(plain.status, 0) << plain.out;
+  EXPECT_NE(plain.out.find("ssrms-step / pid: diverging"), std::string::npos) << plain.out;
+  EXPECT_NE(plain.out.find("3 runs: 2 settled, 0 not settled, 1 diverging, 0 failed"),
+            std::string::npos)
+      << plain.out;
+  // The warning before the runs names the alpha that would meet the condition.
+  EXPECT_NE(plain.out.find("warning: ssrms-step: pid's gains"), std::string::npos) << plain.out;
+  EXPECT_NE(plain.out.find("alpha above"), std::string::npos) << plain.out;
+  const auto s = nlohmann::json::parse(readFile(dir_ / "a" / "summary.json"));
+  ASSERT_EQ(s["runs"].size(), 3u);
+  EXPECT_EQ(s["runs"][1]["verdict"]["verdict"], "diverging");
+  EXPECT_FALSE(s["runs"][1]["verdict"]["reasons"].empty());
+  EXPECT_EQ(s["runs"][0]["verdict"]["verdict"], "settled");
+  EXPECT_TRUE(s["runs"][0]["verdict"]["settling_time_s"].is_number());
+
+  const Result strict =
+      spacearm("run " + arm + " --out " + (dir_ / "b").string() + " --fail-on failed,diverging");
+  EXPECT_EQ(strict.status, 1) << strict.out;
+  EXPECT_NE(strict.out.find("--fail-on diverging: ssrms-step / pid: diverging"), std::string::npos)
+      << strict.out;
+  EXPECT_TRUE(fs::exists(dir_ / "b" / "summary.json"));  // everything written first
+  EXPECT_TRUE(fs::exists(dir_ / "b" / "ctc" / "metrics.json"));
+  // Conditions no run meets: 0.
+  EXPECT_EQ(spacearm("run " + arm + " --out " + (dir_ / "c").string() +
+                     " --fail-on not-settled,saturated,limit -q")
+                .status,
+            0);
+  // Not a condition: bad input, nothing run.
+  const Result bad = spacearm("run " + arm + " --out " + (dir_ / "d").string() + " --fail-on late");
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_FALSE(fs::exists(dir_ / "d"));
 }
 
 TEST_F(RunSummary, EachDefaultFolderHasItsOwnSummary) {

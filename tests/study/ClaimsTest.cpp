@@ -96,6 +96,22 @@ TEST(Claims, DisturbanceEvidenceIsComputedFromTheRun) {
   EXPECT_EQ(inside.verdict, Verdict::Holds);
 }
 
+// A disturbance run that never recovers says so, not "after inf s".
+TEST(Claims, ARunThatNeverRecoversIsSaidToNeverComeBack) {
+  auto runs = paperRuns(1e-12);
+  for (auto& r : runs)
+    if (r.disturbance[0] != 0) r.metrics.recovery_time_s.reset();
+  const Claim c = auditClaims(runs, kModel)[2];
+  EXPECT_NE(c.evidence.find("the error never came back under 1e-3 rad by the end of the run"),
+            std::string::npos)
+      << c.evidence;
+  EXPECT_EQ(c.evidence.find("inf"), std::string::npos) << c.evidence;
+  EXPECT_EQ(c.verdict, Verdict::DoesNotHold);
+  const Claim back = auditClaims(paperRuns(1e-12), kModel)[2];
+  EXPECT_NE(back.evidence.find("back under 1e-3 rad after 4.9 s"), std::string::npos)
+      << back.evidence;
+}
+
 TEST(Claims, OnlyClaimsWithEvidenceAreAudited) {
   EXPECT_EQ(auditClaims({}, kModel).size(), 1u);
   EXPECT_TRUE(auditClaims({}, {}).empty());

@@ -1,2 +1,3 @@
-# The gain tuner on plain functions with known optima (no simulation).
-spacearm_add_test(tune_test SOURCES GainTunerTest.cpp LIBS spacearm_tune)
+# The gain tuner on plain functions with known optima (no simulation); pid's stability condition
+# on an arm's reduced inertia.
+spacearm_add_test(tune_test SOURCES GainTunerTest.cpp PidStabilityTest.cpp LIBS spacearm_tune)

@@ -44,7 +44,8 @@ std::optional<std::size_t> settlingRow(const std::vector<const std::vector<doubl
 
 // The peak and settling candidates of the segment [first, last) of rows.
 void segmentCandidates(const std::vector<const std::vector<double>*>& e, std::size_t first,
-                       std::size_t last, bool disturbance, std::vector<Candidate>& out) {
+                       std::size_t last, bool disturbance, bool settles,
+                       std::vector<Candidate>& out) {
   if (e.empty() || first + 1 >= last) return;
   double peak = 0, band = 0;
   std::size_t peak_row = first;
@@ -63,7 +64,7 @@ void segmentCandidates(const std::vector<const std::vector<double>*>& e, std::si
     if (peak > 0) out.push_back({peak_row, kPeak, "peak overshoot"});
     band = 0.02 * largestError(e, first);
   }
-  if (band > 0)
+  if (band > 0 && settles)
     if (const auto row = settlingRow(e, first, last, band))
       out.push_back({*row, kSettled, "settled"});
 }
@@ -73,7 +74,7 @@ void segmentCandidates(const std::vector<const std::vector<double>*>& e, std::si
 std::vector<FilmstripInstant> filmstripInstants(const sim::Trace& trace,
                                                 const std::vector<double>& reference_edges,
                                                 std::optional<double> disturbance_onset,
-                                                int count) {
+                                                bool settles, int count) {
   const std::vector<double>& t = trace.column("t");
   if (t.empty() || count < 1) return {};
   std::vector<const std::vector<double>*> e;
@@ -98,7 +99,7 @@ std::vector<FilmstripInstant> filmstripInstants(const sim::Trace& trace,
     const std::size_t first = firstRowAtOrAfter(t, it->first);
     const std::size_t last = next == starts.end() ? t.size() : firstRowAtOrAfter(t, next->first);
     const std::size_t before = candidates.size();
-    segmentCandidates(e, first, last, it->second, candidates);
+    segmentCandidates(e, first, last, it->second, settles, candidates);
     if (next == starts.end())
       for (std::size_t c = before; c < candidates.size(); ++c)
         settled_at_end = settled_at_end || candidates[c].precedence == kSettled;

@@ -24,11 +24,12 @@ struct FilmstripInstant {
 // the end are kept in that order of precedence. With fewer, the largest gaps before the last
 // instant that is not the end are halved (untitled tiles), so that no two tiles show the same
 // settled pose; with nothing known but the start and the end (open loop), the gaps of the whole
-// run. Times are those of the trace's rows.
+// run. Times are those of the trace's rows. `settles` is whether the run's verdict is settled
+// (sim/RunVerdict.h): without it no tile is called settled, whatever the segments' errors do.
 std::vector<FilmstripInstant> filmstripInstants(const sim::Trace& trace,
                                                 const std::vector<double>& reference_edges,
                                                 std::optional<double> disturbance_onset,
-                                                int count = 6);
+                                                bool settles, int count = 6);
 
 // "t = 1.24 s\npeak overshoot": the time, and on a second line what happens (the time alone for
 // an untitled instant).

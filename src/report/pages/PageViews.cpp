@@ -86,6 +86,8 @@ IndexRunView indexRunView(const scenario::ControllerRun& run, std::size_t joints
     v.sse.push_back(sci(jointValue(run.metrics, k, "steady_state_error_tail")));
   }
   v.peak_torque = fixed(worstJoint(run.metrics, "peak_torque"), 2);
+  v.verdict = sim::verdictSummary(run.verdict);
+  v.verdict_class = "run-" + sim::verdictKey(run.verdict.verdict);
   return v;
 }
 
@@ -118,6 +120,10 @@ nlohmann::json toJson(const CaseRunView& v) {
                       {"metrics", toJson(v.metrics)}};
   if (!v.figure_notes.empty()) j["figure_notes"] = v.figure_notes;
   if (v.metrics_note) j["metrics_note"] = *v.metrics_note;
+  j["verdict"] = v.verdict;
+  j["verdict_class"] = v.verdict_class;
+  if (!v.verdict_reasons.empty()) j["verdict_reasons"] = {{"reasons", v.verdict_reasons}};
+  if (v.gain_note) j["gain_note"] = *v.gain_note;
   return j;
 }
 
@@ -138,8 +144,14 @@ nlohmann::json toJson(const CasePageView& v) {
 }
 
 nlohmann::json toJson(const IndexRunView& v) {
-  return {{"controller", v.controller}, {"ok", v.ok},   {"iae", v.iae},
-          {"overshoot", v.overshoot},   {"sse", v.sse}, {"peak_torque", v.peak_torque}};
+  return {{"controller", v.controller},
+          {"ok", v.ok},
+          {"iae", v.iae},
+          {"overshoot", v.overshoot},
+          {"sse", v.sse},
+          {"peak_torque", v.peak_torque},
+          {"verdict", v.verdict},
+          {"verdict_class", v.verdict_class}};
 }
 
 nlohmann::json toJson(const IndexCaseView& v) {

@@ -39,6 +39,12 @@ struct CaseRunView {
   std::vector<std::string> figure_notes;
   MetricTableView metrics;
   std::optional<std::string> metrics_note;  // shown instead of the metrics table
+  // The verdict (sim/RunVerdict.h): its words with the settling time, its key (the badge's
+  // class) and its reasons.
+  std::string verdict, verdict_class;
+  std::vector<std::string> verdict_reasons;
+  // pid whose gains break the stability condition on the arm (tune/PidStability.h).
+  std::optional<std::string> gain_note;
 };
 
 // A case's page.
@@ -59,6 +65,7 @@ struct IndexRunView {
   bool ok = true;
   std::vector<std::string> iae, overshoot, sse;  // one per joint of the case
   std::string peak_torque;                       // the worst joint's
+  std::string verdict, verdict_class;            // as CaseRunView's
 };
 
 // One case of the index.

@@ -36,7 +36,8 @@ const json& indexSchema() {
     "cases": [{"name": "text", "description": "text", "page": "link", "ok": "bool",
                "joints": ["text"],
                "runs": [{"controller": "text", "ok": "bool", "iae": ["value"],
-                         "overshoot": ["value"], "sse": ["value"], "peak_torque": "value"}]}],
+                         "overshoot": ["value"], "sse": ["value"], "peak_torque": "value",
+                         "verdict": "text", "verdict_class": "text"}]}],
     "comparison": {"headers": ["text"], "rows": [{"cells": ["value"]}], "figures": ["fig"],
                    "note?": "text"},
     "frames?": {"filmstrip": "fig"},
@@ -64,7 +65,8 @@ const json& caseSchema() {
                                          "values": ["text"]}],
                           "per_run": [{"name": "text", "definition": "text", "unit": "text",
                                        "value": "text"}]},
-              "metrics_note?": "text"}]
+              "metrics_note?": "text", "verdict": "text", "verdict_class": "text",
+              "verdict_reasons?": {"reasons": ["text"]}, "gain_note?": "text"}]
   })");
   return schema;
 }

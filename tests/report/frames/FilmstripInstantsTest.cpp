@@ -33,7 +33,7 @@ double settledAt(const sim::Trace& tr, double from, double to, double band) {
 
 TEST(FilmstripInstants, AStepCaseShowsItsTransientNotSixSettledPoses) {
   const sim::Trace tr = stepAndDisturbance(false);
-  const auto in = filmstripInstants(tr, {0.0}, std::nullopt, 6);
+  const auto in = filmstripInstants(tr, {0.0}, std::nullopt, true, 6);
   ASSERT_EQ(in.size(), 6u);
   // The edge at the start, the overshoot peak, settling at 2 % of e(0) = 1; no end tile (the
   // pose there is the settled one), and three halfway tiles inside the transient.
@@ -58,7 +58,7 @@ TEST(FilmstripInstants, AStepCaseShowsItsTransientNotSixSettledPoses) {
 
 TEST(FilmstripInstants, TheDisturbanceOnsetAndItsPeakErrorAreShown) {
   const sim::Trace tr = stepAndDisturbance(true);
-  const auto in = filmstripInstants(tr, {0.0}, 20.0, 6);
+  const auto in = filmstripInstants(tr, {0.0}, 20.0, true, 6);
   ASSERT_EQ(in.size(), 6u);
   std::vector<std::string> what;
   for (const auto& i : in) what.push_back(i.what);
@@ -72,10 +72,22 @@ TEST(FilmstripInstants, TheDisturbanceOnsetAndItsPeakErrorAreShown) {
   EXPECT_DOUBLE_EQ(in[5].t, 26.84);
 }
 
+TEST(FilmstripInstants, ARunThatIsNotSettledHasNoSettledTile) {
+  // The same trace, judged not settled (as the run's verdict says of a joint that never comes
+  // back): its errors fall under 2 % of e(0), but no tile may be called settled, and the end is
+  // shown instead.
+  const sim::Trace tr = stepAndDisturbance(false);
+  const auto in = filmstripInstants(tr, {0.0}, std::nullopt, false, 6);
+  ASSERT_EQ(in.size(), 6u);
+  for (const auto& i : in) EXPECT_NE(i.what, "settled");
+  EXPECT_EQ(in.back().what, "end");
+  EXPECT_EQ(in.back().t, tr.column("t").back());
+}
+
 TEST(FilmstripInstants, AnOpenLoopTraceHasItsStartEndAndEvenTiles) {
   sim::Trace tr({"t", "q2"});
   for (long i = 0; i <= 100; ++i) tr.appendRow({sim::gridPoint(0.0, 0.1, i), 0.0});
-  const auto in = filmstripInstants(tr, {}, std::nullopt, 5);
+  const auto in = filmstripInstants(tr, {}, std::nullopt, true, 5);
   ASSERT_EQ(in.size(), 5u);
   EXPECT_EQ(in.front().what, "start");
   EXPECT_EQ(in.back().what, "end");
