@@ -206,6 +206,8 @@ CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder, const
     d.out.index.runs.push_back(indexRunView(run, d.out.index.joints.size()));
     d.page.runs.push_back(std::move(v));
   }
+  d.out.index.verdict = sim::verdictText(caseVerdict(rc.runs));
+  d.out.index.verdict_class = "run-" + sim::verdictKey(caseVerdict(rc.runs));
   progress(sc.name, ReportStage::Compare);
   addCaseComparison(rc, labeled, fonts, case_dir, parts, d.page);
   fs::create_directories(case_dir);

@@ -23,7 +23,8 @@ std::string jointName(int k) {
   return "joint " + model::jointLabel(k);
 }
 
-// The first sample where joint k's error or rate passes its bound, as a sentence; "" if none.
+// The first sample where joint k's error passes its bound (or its rate is not finite), as a
+// sentence; "" if none.
 std::string divergence(const Trace& tr, int k, const DivergenceBounds& b) {
   const std::string j = model::jointLabel(k);
   const Series &t = tr.column("t"), &q = tr.column("q" + j), &dq = tr.column("dq" + j),
@@ -38,9 +39,8 @@ std::string divergence(const Trace& tr, int k, const DivergenceBounds& b) {
              " s, past " + number(error_bound) + " rad (" + number(b.error_factor) +
              " x its largest commanded move " + number(span) + " rad, at least " +
              number(b.error_floor) + " rad)";
-    if (!(std::abs(dq[i]) <= b.rate_bound))
-      return jointName(k) + ": |dq| = " + number(std::abs(dq[i])) +
-             " rad/s at t = " + number(t[i]) + " s, past " + number(b.rate_bound) + " rad/s";
+    if (!std::isfinite(dq[i]))
+      return jointName(k) + ": dq = " + number(dq[i]) + " at t = " + number(t[i]) + " s";
   }
   return "";
 }
@@ -141,7 +141,16 @@ void judgeSettling(const Trace& tr, const RunMetrics& m, const MetricsContext& c
       worst = std::max(worst, *jm.settling_time_s);
     }
   }
-  if (!any_edge) {
+  if (!any_edge && cx.disturbance_onset) {
+    // Holding against a disturbance: settled once the error is back for good (recovery_time_s).
+    if (m.recovery_time_s) {
+      v.verdict = Verdict::Settled;
+      v.settling_time_s = m.recovery_time_s;
+    } else {
+      v.verdict = Verdict::NotSettled;
+      v.reasons.push_back("not back under 1e-3 rad by the end after the disturbance");
+    }
+  } else if (!any_edge) {
     v.verdict = Verdict::Bounded;
     v.reasons.push_back("no reference edge to settle on; within the divergence bounds");
   } else if (settled) {

@@ -23,16 +23,15 @@ enum class Verdict {
 // The bounds of "diverging", per joint j. A stable loop's error stays within its start error
 // plus its overshoot (an underdamped second-order step response peaks below twice the step);
 // three times the largest move the reference asks for, and at least half a turn, is past any
-// overshoot of a stable loop. A joint rate of a turn per second is past what any arm of the
-// cases is asked for by a factor of ten and more (docs/metrics.md).
-// And a rate that grows geometrically with no input to drive it is an unstable mode, whatever
-// its size yet: the peak |dq_j| of each of the last two quarters of the time since the last input
-// change at least growth_ratio times the quarter's before (a rate that only ramps up from rest
-// grows by 3/2 then 4/3 there), above growth_floor, the error not falling.
+// overshoot of a stable loop (docs/metrics.md). No fixed bound on the rates: a settled ctc run
+// of the UR5-like arm peaks at 5.65 rad/s. A rate that grows geometrically with no input to drive
+// it is an unstable mode, whatever its size yet: the peak |dq_j| of each of the last two quarters
+// of the time since the last input change at least growth_ratio times the quarter's before (a rate
+// that only ramps up from rest grows by 3/2 then 4/3 there), above growth_floor, the error not
+// falling.
 struct DivergenceBounds {
   double error_factor = 3.0;               // |e_j| > error_factor * span_j ...
   double error_floor = 3.141592653589793;  // ... and > error_floor (rad)
-  double rate_bound = 6.283185307179586;   // |dq_j| > rate_bound (rad/s)
   double growth_ratio = 1.5;
   double growth_floor = 0.01;  // rad/s
 };

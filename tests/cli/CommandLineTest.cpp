@@ -225,4 +225,28 @@ TEST(CommandLine, FailedCasesAreReportedWhileTheOthersComplete) {
             std::string::npos);
 }
 
+// --fail-on on `report`: the 0.05 s case cannot settle its step, a completed run: exit 0 by
+// default and under --fail-on diverging, 1 under --fail-on not-settled, the report written.
+TEST(CommandLine, ReportFailOnCountsTheVerdictsNamed) {
+  const fs::path d = freshDir("fail-on");
+  std::ofstream(d / "good.toml") << "duration = 0.05\ncontrollers = [\"pid\"]\n"
+                                    "[[reference]]\njoint = 2\nvalue = 0.2\n";
+  const std::string report =
+      "report " + (d / "good.toml").string() + " --no-model-section --only pages --out ";
+  const Result plain = spacearm(report + (d / "a").string());
+  EXPECT_EQ(plain.status, 0) << plain.out;
+  EXPECT_TRUE(has(plain, "(1 run: 0 settled, 1 not settled, 0 diverging, 0 failed)")) << plain.out;
+  EXPECT_EQ(spacearm(report + (d / "b").string() + " --fail-on diverging").status, 0);
+  const Result strict = spacearm(report + (d / "c").string() + " --fail-on failed,not-settled");
+  EXPECT_EQ(strict.status, 1) << strict.out;
+  EXPECT_TRUE(has(strict, "--fail-on not-settled: good / pid: not settled")) << strict.out;
+  EXPECT_TRUE(fs::exists(d / "c" / "index.html"));
+  EXPECT_TRUE(fs::exists(d / "c" / "summary.json"));
+  const auto summary = nlohmann::json::parse(readFile(d / "c" / "summary.json"));
+  EXPECT_EQ(summary["runs"][0]["verdict"]["verdict"], "not-settled");
+  EXPECT_NE(readFile(d / "c" / "good" / "index.html")
+                .find("<span class=\"badge run-not-settled\">not settled</span>"),
+            std::string::npos);
+}
+
 }  // namespace

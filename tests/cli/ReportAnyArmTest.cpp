@@ -145,8 +145,10 @@ TEST_F(ReportAnyArm, OpenLoopRunIsOkEverywhereWithItsFigures) {
     }
   EXPECT_EQ(open_loop, 1);
   const std::string page = readFile(a() / "open-loop-push" / "index.html");
-  EXPECT_TRUE(contains(page, "<span class=\"badge ok\">ok</span>"));
-  EXPECT_FALSE(contains(page, "badge failed"));
+  // Judged as what it is: an open-loop run, nothing to settle.
+  EXPECT_TRUE(contains(page, "<span class=\"badge run-open-loop\">open loop</span>"));
+  EXPECT_FALSE(contains(page, "badge run-failed"));
+  EXPECT_EQ(m["verdict"]["verdict"], "open-loop");
   EXPECT_FALSE(contains(page, "<h2>Comparison</h2>"));
   EXPECT_FALSE(contains(page, "desired pose"));  // no reference: no desired-pose ghost drawn
   EXPECT_TRUE(
@@ -158,7 +160,7 @@ TEST_F(ReportAnyArm, OpenLoopRunIsOkEverywhereWithItsFigures) {
     EXPECT_TRUE(fs::exists(d / (std::string(fig) + ".png"))) << fig;
   EXPECT_FALSE(fs::exists(d / "fig10-error.png"));
   const std::string index = readFile(a() / "index.html");
-  EXPECT_FALSE(contains(index, "badge failed"));
+  EXPECT_FALSE(contains(index, "badge run-failed"));
 }
 
 TEST_F(ReportAnyArm, BeyondThePaperShowsEachOtherSystem) {

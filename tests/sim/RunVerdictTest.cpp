@@ -151,6 +151,32 @@ TEST(RunVerdict, AFailedRunIsFailedAndLimitsAreFlaggedWhenKnown) {
   EXPECT_EQ(clear.limit_exceeded, std::optional<bool>(false));
 }
 
+// Every joint held, a disturbance at t = 1: the error 0.1 e^-(t - 1) is back under 1e-3 rad at
+// t - 1 = ln 100; held off at 0.1 rad, it never is.
+TEST(RunVerdict, AHeldJointIsSettledWhenItRecoversFromTheDisturbance) {
+  MetricsContext cx;
+  cx.references = {control::StepReference{1.0, 0.0, 1.0}};  // value = initial: no edge
+  cx.disturbance_onset = 1.0;
+  JointTrace back, off;
+  for (long i = 0; i <= 10000; ++i) {
+    const double t = i * 1e-3, g = t < 1 ? 0 : 0.1 * std::exp(-(t - 1));
+    back.add(t, 1 - g, t < 1 ? 0 : g, 0);
+    off.add(t, t < 1 ? 1 : 0.9, 0, 0);
+  }
+  const RunVerdict v = judgeRun(true, "", back.trace, computeRunMetrics(back.trace, cx), cx);
+  EXPECT_EQ(v.verdict, Verdict::Settled) << verdictSummary(v);
+  ASSERT_TRUE(v.settling_time_s);
+  EXPECT_NEAR(*v.settling_time_s, std::log(100.0), 1e-6);
+  const RunVerdict held = judgeRun(true, "", off.trace, computeRunMetrics(off.trace, cx), cx);
+  EXPECT_EQ(held.verdict, Verdict::NotSettled);
+  // Without the disturbance there is nothing to settle on.
+  cx.disturbance_onset.reset();
+  JointTrace still;
+  for (long i = 0; i <= 1000; ++i) still.add(i * 1e-3, 1, 0, 0);
+  EXPECT_EQ(judgeRun(true, "", still.trace, computeRunMetrics(still.trace, cx), cx).verdict,
+            Verdict::Bounded);
+}
+
 // The paper's step case under its law: settled, at the worst joint's settling time, and every
 // row after it inside every joint's band (checked on the trace, not through the metrics).
 TEST(RunVerdict, ThePapersStepCaseSettles) {

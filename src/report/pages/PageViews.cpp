@@ -91,6 +91,16 @@ IndexRunView indexRunView(const scenario::ControllerRun& run, std::size_t joints
   return v;
 }
 
+sim::Verdict caseVerdict(const std::vector<scenario::ControllerRun>& runs) {
+  static const sim::Verdict order[] = {sim::Verdict::Failed,     sim::Verdict::Diverging,
+                                       sim::Verdict::NotSettled, sim::Verdict::Bounded,
+                                       sim::Verdict::Settled,    sim::Verdict::OpenLoop};
+  for (const sim::Verdict v : order)
+    for (const auto& r : runs)
+      if (r.verdict.verdict == v) return v;
+  return sim::Verdict::OpenLoop;
+}
+
 std::vector<std::string> pageNotes(const ReportParts& parts) {
   std::vector<std::string> notes;
   if (!parts.figures) notes.push_back(kNoFigures);
@@ -157,8 +167,10 @@ nlohmann::json toJson(const IndexRunView& v) {
 nlohmann::json toJson(const IndexCaseView& v) {
   nlohmann::json runs = nlohmann::json::array();
   for (const IndexRunView& r : v.runs) runs.push_back(toJson(r));
-  return {{"name", v.name}, {"description", v.description}, {"page", v.page},
-          {"ok", v.ok},     {"joints", v.joints},           {"runs", runs}};
+  return {{"name", v.name},       {"description", v.description},
+          {"page", v.page},       {"ok", v.ok},
+          {"joints", v.joints},   {"runs", runs},
+          {"verdict", v.verdict}, {"verdict_class", v.verdict_class}};
 }
 
 nlohmann::json toJson(const ComparisonView& v) {

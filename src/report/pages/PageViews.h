@@ -74,7 +74,13 @@ struct IndexCaseView {
   bool ok = true;
   std::vector<std::string> joints;  // "2", "3", ...
   std::vector<IndexRunView> runs;
+  // The worst of its runs' verdicts (caseVerdict), as the runs' badges show theirs.
+  std::string verdict, verdict_class;
 };
+
+// The worst of the runs' verdicts, failed first, then diverging, not settled, bounded, settled,
+// open loop: what a case's badge says.
+sim::Verdict caseVerdict(const std::vector<scenario::ControllerRun>& runs);
 
 // The comparison over every case and controller: the main metrics' table and their bars.
 struct ComparisonView {

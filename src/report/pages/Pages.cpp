@@ -34,7 +34,7 @@ const json& indexSchema() {
                              "notes?": ["text"]}]},
     "fuzzy": {"figures": ["fig"], "notes?": ["text"]},
     "cases": [{"name": "text", "description": "text", "page": "link", "ok": "bool",
-               "joints": ["text"],
+               "joints": ["text"], "verdict": "text", "verdict_class": "text",
                "runs": [{"controller": "text", "ok": "bool", "iae": ["value"],
                          "overshoot": ["value"], "sse": ["value"], "peak_torque": "value",
                          "verdict": "text", "verdict_class": "text"}]}],

@@ -103,7 +103,9 @@ json run(const std::string& controller, double scale) {
           {"iae", {f(0.0412 * scale), f(0.0375 * scale)}},
           {"overshoot", {f(2.1 * scale), f(1.4 * scale)}},
           {"sse", {f(3.2e-5 * scale), nullptr}},
-          {"peak_torque", f(18.6 * scale)}};
+          {"peak_torque", f(18.6 * scale)},
+          {"verdict", "settled at 4.2 s"},
+          {"verdict_class", "run-settled"}};
 }
 
 json indexFixture() {
@@ -117,9 +119,13 @@ json indexFixture() {
                      {"page", name + ".html"},
                      {"ok", name != "disturbance"},
                      {"joints", {"2", "3"}},
+                     {"verdict", name != "disturbance" ? "settled" : "failed"},
+                     {"verdict_class", name != "disturbance" ? "run-settled" : "run-failed"},
                      {"runs", {run("fsmpid", 1.0), run("smc", 1.4), run("pid", 2.3)}}});
   }
   cases[2]["runs"][2]["ok"] = false;
+  cases[2]["runs"][2]["verdict"] = "failed";
+  cases[2]["runs"][2]["verdict_class"] = "run-failed";
   return {
       {"title", "Fuzzy sliding-mode-PID control of a free-floating space manipulator"},
       {"subtitle",
@@ -216,6 +222,8 @@ json caseFixture() {
     runs.push_back(
         {{"controller", c},
          {"ok", true},
+         {"verdict", "settled at 3.12 s"},
+         {"verdict_class", "run-settled"},
          {"trace_csv", d + "trace.csv"},
          {"metrics_json", d + "metrics.json"},
          {"figures",
