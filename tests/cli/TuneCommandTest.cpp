@@ -59,6 +59,20 @@ TEST(TuneCommand, FindsTheGainWorkedByHandOnTheTorqueLimit) {
   }
 }
 
+// The 3 s hand case's pid does not bring joint 2 inside its 2 % band in 3 s at any of the
+// three points: each line says so, and a warning says the tuned gains do not settle.
+TEST(TuneCommand, SaysWhenTheTunedGainsDoNotSettle) {
+  const fs::path dir = freshDir("tune", "verdict");
+  const Result r = spacearm(handCase("3.3", dir / "t.toml"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(has(r, "peak_torque = 3.3 N m (holds); not settled\n")) << r.out;
+  EXPECT_TRUE(has(r, "peak_torque = 4 N m (violated); not settled\n")) << r.out;
+  EXPECT_TRUE(has(r,
+                  "warning: the tuned gains' run is not settled (joint 2: outside its 2 % "
+                  "band at the end of its window)"))
+      << r.out;
+}
+
 // `>=` bounds the smallest joint's value: the least effort with every joint's peak torque at
 // least 1.2 N m lifts joint 3's (the smaller: 1.07 N m at the centre) to the bound.
 TEST(TuneCommand, BoundsTheWeakestJointFromBelow) {
