@@ -21,6 +21,7 @@
 #include "report/sections/SectionParts.h"
 #include "scenario/ScenarioWriter.h"
 #include "sim/ControlledDrive.h"
+#include "tune/PidStability.h"
 
 namespace spacearm::report {
 
@@ -76,6 +77,7 @@ nlohmann::json writeRunData(const scenario::Scenario& sc, const scenario::Contro
                           traceColumnsJson(run.result.trace.columns(), sc.system).dump(2) + "\n");
   nlohmann::json m = metricsJson(sc.name, control::nameOf(run.controller), run.result.ok,
                                  run.result.failure, run.metrics, sc.system.joint_names);
+  m["verdict"] = verdictJson(run.verdict);
   base::writeFileAtomic(run_dir / "metrics.json", metricsFile(m).dump(2) + "\n");
   return m;
 }
@@ -91,6 +93,10 @@ CaseRunView caseRunView(const scenario::ControllerRun& run,
   v.trace_csv = name + "/trace.csv";
   v.metrics_json = name + "/metrics.json";
   v.metrics = metricTableView(run, system);
+  v.verdict = sim::verdictSummary(run.verdict);
+  v.verdict_class = "run-" + sim::verdictKey(run.verdict.verdict);
+  // A failed run's failure has its own line.
+  if (run.result.ok) v.verdict_reasons = run.verdict.reasons;
   if (control::traitsOf(run.controller).open_loop)
     v.metrics_note =
         "The torques are prescribed: there is no reference, so no tracking metric (IAE, "
@@ -206,10 +212,13 @@ CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder, const
     if (run.result.ok && !control::traitsOf(run.controller).open_loop)
       labeled.push_back({name, &drawing.of(run)});
     CaseRunView v = caseRunView(run, sc.system);
+    if (run.controller == control::ControllerKind::Pid) v.gain_note = tune::pidStabilityWarning(sc);
     addRunFigures(sc, run, drawing, fonts, case_dir, progress, parts, v);
     d.out.index.runs.push_back(indexRunView(run, sc.system.armLinkCount(), sc.system));
     d.page.runs.push_back(std::move(v));
   }
+  d.out.index.verdict = sim::verdictText(caseVerdict(rc.runs));
+  d.out.index.verdict_class = "run-" + sim::verdictKey(caseVerdict(rc.runs));
   progress(sc.name, ReportStage::Compare);
   addCaseComparison(rc, labeled, fonts, case_dir, parts, d.page);
   fs::create_directories(case_dir);
@@ -226,7 +235,8 @@ std::optional<FramesSectionView> drawCaseFrames(const ReportCase& rc, const fs::
   const ArmFrames frames(rc.scenario.system, run->result.trace, caseFrameOptions(rc.scenario),
                          &renderers);
   const std::vector<FilmstripInstant> instants = filmstripInstants(
-      run->result.trace, edgeTimes(rc.scenario), scenario::disturbanceOnset(rc.scenario));
+      run->result.trace, edgeTimes(rc.scenario), scenario::disturbanceOnset(rc.scenario),
+      run->verdict.verdict == sim::Verdict::Settled);
   std::optional<ArmFrames> overlay;
   if (with_animation)
     overlay.emplace(rc.scenario.system, run->result.trace, caseAnimationOptions(rc.scenario),

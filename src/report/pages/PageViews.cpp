@@ -142,7 +142,19 @@ IndexRunView indexRunView(const scenario::ControllerRun& run, std::size_t joints
     v.overshoot.push_back(fixed(jointValue(run.metrics, k, "overshoot_pct"), 1));
     v.sse.push_back(sci(jointValue(run.metrics, k, "steady_state_error_tail")));
   }
+  v.verdict = sim::verdictSummary(run.verdict);
+  v.verdict_class = "run-" + sim::verdictKey(run.verdict.verdict);
   return v;
+}
+
+sim::Verdict caseVerdict(const std::vector<scenario::ControllerRun>& runs) {
+  static const sim::Verdict order[] = {sim::Verdict::Failed,     sim::Verdict::Diverging,
+                                       sim::Verdict::NotSettled, sim::Verdict::Bounded,
+                                       sim::Verdict::Settled,    sim::Verdict::OpenLoop};
+  for (const sim::Verdict v : order)
+    for (const auto& r : runs)
+      if (r.verdict.verdict == v) return v;
+  return sim::Verdict::OpenLoop;
 }
 
 std::vector<std::string> pageNotes(const ReportParts& parts) {
@@ -187,6 +199,10 @@ nlohmann::json toJson(const CaseRunView& v) {
                       {"metrics", toJson(v.metrics)}};
   if (!v.figure_notes.empty()) j["figure_notes"] = v.figure_notes;
   if (v.metrics_note) j["metrics_note"] = *v.metrics_note;
+  j["verdict"] = v.verdict;
+  j["verdict_class"] = v.verdict_class;
+  if (!v.verdict_reasons.empty()) j["verdict_reasons"] = {{"reasons", v.verdict_reasons}};
+  if (v.gain_note) j["gain_note"] = *v.gain_note;
   return j;
 }
 
@@ -209,8 +225,14 @@ nlohmann::json toJson(const CasePageView& v) {
 }
 
 nlohmann::json toJson(const IndexRunView& v) {
-  return {{"controller", v.controller}, {"ok", v.ok},   {"iae", v.iae},
-          {"overshoot", v.overshoot},   {"sse", v.sse}, {"peak_torque", v.peak_torque}};
+  return {{"controller", v.controller},
+          {"ok", v.ok},
+          {"iae", v.iae},
+          {"overshoot", v.overshoot},
+          {"sse", v.sse},
+          {"peak_torque", v.peak_torque},
+          {"verdict", v.verdict},
+          {"verdict_class", v.verdict_class}};
 }
 
 nlohmann::json toJson(const IndexCaseView& v) {
@@ -222,6 +244,8 @@ nlohmann::json toJson(const IndexCaseView& v) {
           {"ok", v.ok},
           {"joints", v.joints},
           {"runs", runs},
+          {"verdict", v.verdict},
+          {"verdict_class", v.verdict_class},
           {"worst_joint", v.worst_joint}};
 }
 

@@ -59,6 +59,12 @@ struct CaseRunView {
   std::vector<std::string> figure_notes;
   MetricTableView metrics;
   std::optional<std::string> metrics_note;  // shown instead of the metrics table
+  // The verdict (sim/RunVerdict.h): its words with the settling time, its key (the badge's
+  // class) and its reasons.
+  std::string verdict, verdict_class;
+  std::vector<std::string> verdict_reasons;
+  // pid whose gains break the stability condition on the arm (tune/PidStability.h).
+  std::optional<std::string> gain_note;
 };
 
 // A case's page.
@@ -82,6 +88,7 @@ struct IndexRunView {
   bool ok = true;
   std::vector<std::string> iae, overshoot, sse;  // one per joint of the case
   std::string peak_torque;                       // the worst joint's
+  std::string verdict, verdict_class;            // as CaseRunView's
 };
 
 // One case of the index.
@@ -91,7 +98,13 @@ struct IndexCaseView {
   std::vector<std::string> joints;  // "2", "3", ...; none when worst_joint
   bool worst_joint = false;         // the runs' cells are their worst joints'
   std::vector<IndexRunView> runs;
+  // The worst of its runs' verdicts (caseVerdict), as the runs' badges show theirs.
+  std::string verdict, verdict_class;
 };
+
+// The worst of the runs' verdicts, failed first, then diverging, not settled, bounded, settled,
+// open loop: what a case's badge says.
+sim::Verdict caseVerdict(const std::vector<scenario::ControllerRun>& runs);
 
 // The comparison over every case and controller: the main metrics' table and their bars.
 struct ComparisonView {

@@ -39,9 +39,11 @@ const json& indexSchema() {
                              "notes?": ["text"]}]},
     "fuzzy?": {"figures": ["fig"], "notes?": ["text"]},
     "cases": [{"name": "text", "description": "text", "page": "link", "ok": "bool",
-               "joints": ["text"], "worst_joint?": "bool",
+               "joints": ["text"], "worst_joint?": "bool", "verdict": "text",
+               "verdict_class": "text",
                "runs": [{"controller": "text", "ok": "bool", "iae": ["value"],
-                         "overshoot": ["value"], "sse": ["value"], "peak_torque": "value"}]}],
+                         "overshoot": ["value"], "sse": ["value"], "peak_torque": "value",
+                         "verdict": "text", "verdict_class": "text"}]}],
     "comparison": {"headers": ["text"], "rows": [{"cells": ["value"]}], "figures": ["fig"],
                    "note?": "text"},
     "frames?": {"filmstrip": "fig"},
@@ -72,7 +74,8 @@ const json& caseSchema() {
                                        "value": "text"}],
                           "rows_by_joint?": "bool",
                           "by_joint?": [{"joint": "text", "values": ["text"]}]},
-              "metrics_note?": "text"}]
+              "metrics_note?": "text", "verdict": "text", "verdict_class": "text",
+              "verdict_reasons?": {"reasons": ["text"]}, "gain_note?": "text"}]
   })");
   return schema;
 }
