@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 #include "model/JointNumbering.h"
 #include "sim/Metrics.h"
@@ -84,9 +85,10 @@ std::string growth(const Trace& tr, int k, double since, const DivergenceBounds&
 
 // Whether joint k ends inside the band of its last edge before `edge_end` (true without one).
 bool endsInBand(const Trace& tr, int k, const control::Reference& ref, double edge_end) {
-  const control::ReferenceEdge* last = nullptr;
+  // edges() returns its edges by value: keep the last one, not a pointer into the temporary.
+  std::optional<control::ReferenceEdge> last;
   for (const auto& edge : ref.edges())
-    if (edge.time < edge_end && edge.size() != 0) last = &edge;
+    if (edge.time < edge_end && edge.size() != 0) last = edge;
   const Series& q = tr.column("q" + model::jointLabel(k));
   if (!last || q.empty()) return true;
   return std::abs(q.back() - last->to) < 0.02 * std::abs(last->size());
