@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,17 @@ struct BodyParameters {
   Eigen::Vector3d L = Eigen::Vector3d::Zero();  // J_i -> C_i (unused for the base), m
   Eigen::Vector3d R = Eigen::Vector3d::Zero();  // C_i -> J_{i+1}, or -> end effector, m
   std::string name;  // the link's name (a URDF link, a TOML `name`); empty: none, numbered
-  std::vector<Visual> visuals;                  // empty: drawn as a stick figure
+  std::vector<Visual> visuals;  // empty: drawn as a stick figure
+};
+
+// What a joint's actuator and stops allow (a URDF <limit>, a TOML setting). The dynamics never
+// read them: the controller's torque is clipped to `effort` (control), the angle and rate limits
+// are checked and reported, not enforced (no joint stops).
+struct JointLimits {
+  std::optional<double> effort;        // |u_j| <= effort, N m
+  std::optional<double> lower, upper;  // lower <= q_j <= upper, rad
+  std::optional<double> velocity;      // |dq_j| <= velocity, rad/s
+  bool any() const { return effort || lower || upper || velocity; }
 };
 
 // bodies[0] is the base (the paper's link 1), bodies[k] the arm link k+1. joint_axes[k] is the
@@ -43,6 +54,9 @@ struct ManipulatorParameters {
   // joint_axes, or an entry empty: that joint has none and is known by its number.
   std::vector<std::string> joint_names;
   std::string name;  // the robot's name (a URDF <robot name>); empty: none
+  // joint_limits[k]: the limits of joint J_{k+2}; shorter than joint_axes: the rest have none.
+  // Like the names, not part of the dynamics (sameSystem ignores them).
+  std::vector<JointLimits> joint_limits;
 
   int armLinkCount() const { return static_cast<int>(bodies.size()) - 1; }
   double totalMass() const;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "model/ManipulatorParameters.h"
 #include "sim/RunMetrics.h"
 #include "sim/Trace.h"
 
@@ -36,11 +37,8 @@ struct DivergenceBounds {
   double growth_floor = 0.01;  // rad/s
 };
 
-// A joint's limits, when the model carries them (none today: the flags are then unknown).
-struct JointLimits {
-  std::optional<double> effort;        // |u_j| <= effort (N m)
-  std::optional<double> lower, upper;  // lower <= q_j <= upper (rad)
-};
+// A joint's limits, as the model carries them (none: the flags are unknown).
+using JointLimits = model::JointLimits;
 
 struct RunVerdict {
   Verdict verdict = Verdict::OpenLoop;
