@@ -15,7 +15,7 @@
 #include "cli/FileOutput.h"
 #include "cli/Progress.h"
 #include "cli/ScenarioSource.h"
-#include "model/JointNumbering.h"
+#include "model/JointNames.h"
 #include "scenario/ScenarioRun.h"
 #include "scenario/ScenarioWriter.h"
 #include "sim/MetricCatalog.h"
@@ -97,13 +97,14 @@ bool perJoint(const std::string& key) {
   return e && e->per_joint;
 }
 
-// "joint 2" or "joints 2, 3": the joints a per-joint metric counts over.
-std::string jointList(const std::vector<bool>& counted) {
-  std::vector<std::size_t> joints;
+// "joint 2" or "joints 2, 3" ("joints 2 (shoulder_pan_joint), 3 (...)" when they have names):
+// the joints a per-joint metric counts over.
+std::string jointList(const std::vector<bool>& counted, const model::ManipulatorParameters& p) {
+  std::vector<int> joints;
   for (std::size_t k = 0; k < counted.size(); ++k)
-    if (counted[k]) joints.push_back(k);
+    if (counted[k]) joints.push_back(static_cast<int>(k));
   return (joints.size() == 1 ? "joint " : "joints ") +
-         base::joined(joints, ", ", [](std::size_t k) { return model::jointLabel(k); });
+         base::joined(joints, ", ", [&](int k) { return model::jointCell(p, k); });
 }
 
 // "KPN = 0.5, KDN = 0.5, alpha = 2: iae = 1.2 rad s, peak_torque = 8 N m" (every number in
@@ -158,12 +159,13 @@ tune::FixedGainTuning tuningOf(const TuneOptions& o) {
 }
 
 // "peak_torque<=8 (the worst of joints 2, 3), ...": the limits as the search counts them.
-std::string limitsText(const TuneCriteria& c) {
+std::string limitsText(const TuneCriteria& c, const model::ManipulatorParameters& p) {
   std::vector<std::string> limits;
   for (std::size_t i = 0; i < c.limits.size(); ++i)
-    limits.push_back(
-        c.limits[i].text() +
-        (perJoint(c.limits[i].key) ? " (the worst of " + jointList(c.limit_joints[i]) + ")" : ""));
+    limits.push_back(c.limits[i].text() +
+                     (perJoint(c.limits[i].key)
+                          ? " (the worst of " + jointList(c.limit_joints[i], p) + ")"
+                          : ""));
   return base::joined(limits, ", ");
 }
 
@@ -182,8 +184,9 @@ std::string outcomeText(const TuneOptions& o, const std::string& label,
   const std::vector<double>& own = out.own;
   std::ostringstream text;
   text << label << ": objective " << o.objective
-       << (perJoint(o.objective) ? " (summed over " + jointList(c.objective_joints) + ")" : "");
-  if (!c.limits.empty()) text << ", limits " << limitsText(c);
+       << (perJoint(o.objective) ? " (summed over " + jointList(c.objective_joints, sc.system) + ")"
+                                 : "");
+  if (!c.limits.empty()) text << ", limits " << limitsText(c, sc.system);
   if (out.judged.run.duration != sc.run.duration ||
       out.judged.run.integrator.accuracy != sc.run.integrator.accuracy ||
       out.judged.run.integrator.method != sc.run.integrator.method ||

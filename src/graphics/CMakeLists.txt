@@ -50,4 +50,5 @@ add_library(spacearm_graphics
 spacearm_layer(spacearm_graphics)
 target_link_libraries(spacearm_graphics
   PUBLIC spacearm_base Eigen3::Eigen SimTKsimbody SimTKmath SimTKcommon PkgConfig::Cairo
-  PRIVATE PkgConfig::OSMesa PkgConfig::Deflate PkgConfig::WebP spacearm_warnings)
+  PRIVATE PkgConfig::OSMesa PkgConfig::Deflate PkgConfig::WebP PkgConfig::Assimp
+          spacearm_warnings)

@@ -18,6 +18,7 @@ add_library(spacearm_report
   figures/FuzzyFigures.cpp
   frames/ArmFrames.cpp
   frames/ArmScene.cpp
+  frames/SystemPicture.cpp
   frames/ArmDrawing.cpp
   frames/BaseBox.cpp
   frames/ArmFrame.cpp
@@ -39,6 +40,7 @@ add_library(spacearm_report
   sections/RobustnessSection.cpp
   sections/ComparisonSection.cpp
   sections/StudySystems.cpp
+  sections/StudySystemPicture.cpp
   audit/AuditedRuns.cpp
   audit/Readings.cpp
   MetricsJson.cpp

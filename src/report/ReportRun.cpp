@@ -270,6 +270,10 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
   jobs.graph.add(kWrite, [&](Thread& thread) { writer.writeFuzzySection(thread); });
   // The verification runs first: they are the longest (accuracy 1e-12 or 1e-11).
   addVerificationJobs(checks, writer, jobs);
+  // A study's systems at their initial poses: no run to wait for.
+  if (!input.framing.reproduction && input.parts.frames)
+    for (std::size_t k = 0; k < input.systems.size(); ++k)
+      jobs.graph.add(kWrite, [&, k](Thread& thread) { writer.writeSystemPicture(k, thread); });
   const CaseRunIds case_runs = addCaseJobs(input, writer, jobs);
   // The comparison's bars read only the metrics: drawn once every case's runs are done, beside
   // the last cases' pages rather than after them.

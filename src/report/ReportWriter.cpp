@@ -111,6 +111,7 @@ struct ReportWriter::Impl {
   FuzzySectionView fuzzy;
   std::vector<SystemSectionView> systems;           // in the order of in.systems
   std::vector<SystemSummary> summary_systems;       // likewise
+  std::vector<std::optional<FigureView>> pictures;  // likewise (writeSystemPicture's)
   std::optional<RobustnessSectionView> robustness;  // none without the study
   nlohmann::json summary_robustness;                // null without the study
   ComparisonView comparison;                        // writeComparison's
@@ -123,7 +124,8 @@ struct ReportWriter::Impl {
         cases(input.cases.size()),
         frames(input.cases.size()),
         systems(input.systems.size()),
-        summary_systems(input.systems.size()) {}
+        summary_systems(input.systems.size()),
+        pictures(input.systems.size()) {}
 
   // The index from every part's slot.
   IndexView indexView(const std::vector<ClaimRowView>& claims,
@@ -163,9 +165,11 @@ struct ReportWriter::Impl {
     v.kicker = "Study report";
     v.title = studyTitle(in.cases);
     v.paper_sections = in.framing.paper_sections;
-    for (std::size_t i = 0; i < in.systems.size(); ++i)
+    for (std::size_t i = 0; i < in.systems.size(); ++i) {
       v.study_systems.push_back(studySystemSection(in.systems[i], in.cases,
                                                    in.parts.model_section ? &systems[i] : nullptr));
+      v.study_systems.back().picture = pictures[i];
+    }
   }
 
   // summary.json: the claims, the sections' measures and every run's metrics.
@@ -225,6 +229,14 @@ void ReportWriter::writeSystemSection(std::size_t system, ThreadResources& threa
   m.systems[system] =
       systemSection(s, thread.fonts, m.dir, m.in.parts.figures, m.summary_systems[system]);
   letGo(s.evidence);
+}
+
+void ReportWriter::writeSystemPicture(std::size_t system, ThreadResources& thread) {
+  Impl& m = *impl_;
+  if (m.in.framing.reproduction || !m.in.parts.frames) return;
+  const SystemEvidence& s = m.in.systems.at(system);
+  m.progress(s.cases.front(), ReportStage::Render);
+  m.pictures[system] = studySystemPicture(s, m.in.cases, m.dir, thread.renderers);
 }
 
 void ReportWriter::writeRobustnessSection(ThreadResources& thread) {

@@ -48,6 +48,9 @@ class ReportWriter {
   void writeModelSection(ThreadResources& thread);  // input.model's runs (then let go)
   void writeFuzzySection(ThreadResources& thread);  // no run
   void writeSystemSection(std::size_t system, ThreadResources& thread);  // its runs (let go)
+  // A study's system at its initial pose (no run; none in the paper's reproduction or
+  // without frames).
+  void writeSystemPicture(std::size_t system, ThreadResources& thread);
   // The study's runs and the cases' (their metrics).
   void writeRobustnessSection(ThreadResources& thread);
   // The comparison over every case and controller: every case's runs (their metrics).

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "base/InputFile.h"
+#include "base/SignificantDigits.h"
 #include "model/RigidInertia.h"
 #include "scenario/UrdfVisuals.h"
 #include "scenario/UrdfXml.h"
@@ -28,9 +29,7 @@ namespace spacearm::scenario {
 namespace {
 
 std::string number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
+  return base::significantDigits(x, 6);
 }
 
 // urdfdom reports its refusals through console_bridge, and goes on after some of them (an

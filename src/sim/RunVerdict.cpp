@@ -7,18 +7,13 @@
 #include <limits>
 #include <optional>
 
+#include "base/SignificantDigits.h"
 #include "model/JointNumbering.h"
 #include "sim/Metrics.h"
 
 namespace spacearm::sim {
 
 namespace {
-
-std::string number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", x);
-  return buf;
-}
 
 std::string jointName(int k) {
   return "joint " + model::jointLabel(k);
@@ -36,12 +31,15 @@ std::string divergence(const Trace& tr, int k, const DivergenceBounds& b) {
   const double error_bound = std::max(b.error_factor * span, b.error_floor);
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (!(std::abs(e[i]) <= error_bound))
-      return jointName(k) + ": |e| = " + number(std::abs(e[i])) + " rad at t = " + number(t[i]) +
-             " s, past " + number(error_bound) + " rad (" + number(b.error_factor) +
-             " x its largest commanded move " + number(span) + " rad, at least " +
-             number(b.error_floor) + " rad)";
+      return jointName(k) + ": |e| = " + base::significantDigits(std::abs(e[i])) +
+             " rad at t = " + base::significantDigits(t[i]) + " s, past " +
+             base::significantDigits(error_bound) + " rad (" +
+             base::significantDigits(b.error_factor) + " x its largest commanded move " +
+             base::significantDigits(span) + " rad, at least " +
+             base::significantDigits(b.error_floor) + " rad)";
     if (!std::isfinite(dq[i]))
-      return jointName(k) + ": dq = " + number(dq[i]) + " at t = " + number(t[i]) + " s";
+      return jointName(k) + ": dq = " + base::significantDigits(dq[i]) +
+             " at t = " + base::significantDigits(t[i]) + " s";
   }
   return "";
 }
@@ -76,10 +74,11 @@ std::string growth(const Trace& tr, int k, double since, const DivergenceBounds&
   }
   if (rate[3] > b.growth_floor && rate[2] >= b.growth_ratio * rate[1] &&
       rate[3] >= b.growth_ratio * rate[2] && error[3] >= error[2])
-    return jointName(k) + ": |dq| peaks at " + number(rate[1]) + ", " + number(rate[2]) + ", " +
-           number(rate[3]) + " rad/s over the last three quarters of the time since the " +
-           "last input change (t = " + number(since) + " s), growing by " + number(b.growth_ratio) +
-           " x or more each, with |e| not falling";
+    return jointName(k) + ": |dq| peaks at " + base::significantDigits(rate[1]) + ", " +
+           base::significantDigits(rate[2]) + ", " + base::significantDigits(rate[3]) +
+           " rad/s over the last three quarters of the time since the " +
+           "last input change (t = " + base::significantDigits(since) + " s), growing by " +
+           base::significantDigits(b.growth_ratio) + " x or more each, with |e| not falling";
   return "";
 }
 
@@ -107,8 +106,9 @@ void flagLimits(const Trace& tr, const std::vector<JointLimits>& limits, RunVerd
       }();
       v.torque_saturated = v.torque_saturated.value_or(false) || peak > *l.effort;
       if (peak > *l.effort)
-        v.reasons.push_back(jointName(static_cast<int>(k)) + ": torque " + number(peak) +
-                            " N m past its effort limit " + number(*l.effort) + " N m");
+        v.reasons.push_back(jointName(static_cast<int>(k)) + ": torque " +
+                            base::significantDigits(peak) + " N m past its effort limit " +
+                            base::significantDigits(*l.effort) + " N m");
     }
     if (l.lower || l.upper) {
       bool out = false;
@@ -226,7 +226,7 @@ std::string verdictKey(Verdict v) {
 
 std::string verdictSummary(const RunVerdict& v) {
   std::string s = verdictText(v.verdict);
-  if (v.settling_time_s) s += " at " + number(*v.settling_time_s) + " s";
+  if (v.settling_time_s) s += " at " + base::significantDigits(*v.settling_time_s) + " s";
   if (v.torque_saturated.value_or(false)) s += ", saturated";
   if (v.limit_exceeded.value_or(false)) s += ", past a limit";
   return s;

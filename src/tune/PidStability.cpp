@@ -4,8 +4,9 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "base/SignificantDigits.h"
 #include "model/DemParameters.h"
-#include "model/JointNumbering.h"
+#include "model/JointNames.h"
 #include "model/ReducedDynamics.h"
 
 namespace spacearm::tune {
@@ -13,9 +14,7 @@ namespace spacearm::tune {
 namespace {
 
 std::string number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", x);
-  return buf;
+  return base::significantDigits(x);
 }
 
 }  // namespace
@@ -44,7 +43,7 @@ std::optional<std::string> pidStabilityWarning(const scenario::Scenario& sc) {
   const PidStability s = pidStability(sc);
   if (s.stable()) return std::nullopt;
   return "pid's gains (K_P = " + number(s.KP) + ", K_D = " + number(s.KD) +
-         ", K_I = " + number(s.KI) + ") cannot hold joint " + model::jointLabel(s.joint) +
+         ", K_I = " + number(s.KI) + ") cannot hold " + model::jointTitle(sc.system, s.joint) +
          ": its reduced inertia at the initial pose is M* = " + number(s.inertia) +
          " kg m^2, and J s^3 + K_D s^2 + K_P s + K_I is stable only if K_D K_P > J K_I (" +
          number(s.KD * s.KP) + " < " + number(s.inertia * s.KI) + "); alpha above " +

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "model/ManipulatorParameters.h"
+#include "plant/NoTorque.h"
 #include "plant/Plant.h"
 
 namespace spacearm::plant::testing {
@@ -17,13 +18,7 @@ inline model::ManipulatorParameters testSystem(int which) {
 }
 
 // Torque-free drive: the plant tests look at configurations, not at motion.
-class NoTorque : public JointDrive {
- public:
-  void evaluate(const DriveInput& in, Eigen::VectorXd& tau, Eigen::VectorXd& dz) const override {
-    tau = Eigen::VectorXd::Zero(in.q.size());
-    dz.resize(0);
-  }
-};
+using plant::NoTorque;
 
 // A fixed torque vector, to probe the forward dynamics.
 class ConstantTorque : public JointDrive {

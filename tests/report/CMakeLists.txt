@@ -7,7 +7,8 @@ spacearm_add_test(report_test
   LIBS spacearm_report)
 # The arm frames' drawing and framing; an image against a reference (render's TestSupport).
 spacearm_add_test(report_frames_test
-  SOURCES frames/BaseBoxTest.cpp frames/FramingTest.cpp frames/ArmDrawingTest.cpp ../graphics/render/TestSupport.cpp
+  SOURCES frames/BaseBoxTest.cpp frames/FramingTest.cpp frames/ArmDrawingTest.cpp frames/SystemPictureTest.cpp
+          ../graphics/render/TestSupport.cpp
   LIBS spacearm_report)
 # Needs Debian's chromium at /usr/bin/chromium (skips, saying so, without it).
 spacearm_add_test(report_screenshot_test SOURCES pages/PageScreenshotTest.cpp

@@ -88,8 +88,9 @@ std::vector<std::string> statusLines(const FrameStatus& st, int jointsPerLine) {
     const std::size_t last = std::min(joints, first + perLine);
     std::string angles = first == 0 ? "t = " + formatFixed(st.time, st.timeDecimals) + " s" : "";
     for (std::size_t i = first; i < last; ++i) {
+      const bool named = i < st.jointNames.size() && !st.jointNames[i].empty();
       angles +=
-          "\tq" + label(i) + " = " +
+          "\t" + (named ? st.jointNames[i] + ": " : std::string()) + "q" + label(i) + " = " +
           formatFixed(st.jointAngles[i] * (180.0 / 3.14159265358979323846), st.angleDecimals) + "°";
     }
     lines.push_back(angles);

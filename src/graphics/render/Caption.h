@@ -35,8 +35,10 @@ double captionTextWidth(const std::vector<std::string>& lines, const raster::Fon
 struct FrameStatus {
   double time = 0;                       // s
   std::vector<std::string> jointLabels;  // e.g. {"2", "3"}; empty: "1", "2", ...
-  std::vector<double> jointAngles;       // rad, shown in degrees
-  std::vector<double> torques;           // N m, same joints (may be empty)
+  // Each joint's name ("" or none: unnamed), before its angle: "elbow: q₄ = 10.0°".
+  std::vector<std::string> jointNames;
+  std::vector<double> jointAngles;  // rad, shown in degrees
+  std::vector<double> torques;      // N m, same joints (may be empty)
   // "τ" for the torque the joint gets, "u" for the controller's (the two differ by a disturbance).
   std::string torqueSymbol = "τ";
   int timeDecimals = 2, angleDecimals = 1, torqueDecimals = 2;

@@ -72,6 +72,7 @@ graphics::render::FrameStatus ArmFrames::Impl::widestStatus() const {
   widest.time = -std::max(std::abs(t.front()), std::abs(t.back()));
   for (int k = 0; k < n; ++k) {
     widest.jointLabels.push_back(model::jointLabel(k));
+    widest.jointNames.push_back(jointNames[k]);
     double qMax = 0, tauMax = 0;
     for (std::size_t r = 0; r < t.size(); ++r) {
       qMax = std::max(qMax, std::abs(q[r](k)));
@@ -135,6 +136,7 @@ Image ArmFrames::Impl::withCaption(const Image& img, std::size_t row,
   graphics::render::FrameStatus st;
   st.time = t[row];
   for (int k = 0; k < n; ++k) st.jointLabels.push_back(model::jointLabel(k));
+  st.jointNames = jointNames;
   st.jointAngles.assign(q[row].data(), q[row].data() + n);
   if (!tau.empty()) st.torques.assign(tau[row].data(), tau[row].data() + n);
   st.torqueSymbol = torqueSymbol;

@@ -6,22 +6,14 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "model/JointNames.h"
 #include "model/JointNumbering.h"
+#include "plant/NoTorque.h"
 #include "report/frames/ArmFramesImpl.h"
 
 namespace spacearm::report {
 
 namespace {
-
-// The plants are only posed, never integrated: no torque.
-class NoTorque : public plant::JointDrive {
- public:
-  void evaluate(const plant::DriveInput& in, Eigen::VectorXd& tau,
-                Eigen::VectorXd& dz) const override {
-    tau = Eigen::VectorXd::Zero(in.q.size());
-    dz.resize(0);
-  }
-};
 
 // One group of k = 2 .. n+1 columns "<prefix><k>": all present (their indices), none (empty), or
 // some (an error naming the first missing one).
@@ -150,7 +142,8 @@ void ArmFrames::Impl::makeSystems(const model::ManipulatorParameters& params) {
   tileBand = opt.titles && sideBySide() ? band(kTileTitleSize) : 0;
   if (opt.height < 3 * viewBand) viewBand = 0;  // too small for a band: the view keeps it all
   if (opt.tile_height < 3 * tileBand) tileBand = 0;
-  auto drive = std::make_shared<NoTorque>();
+  // The plants are only posed, never integrated: no torque.
+  auto drive = std::make_shared<plant::NoTorque>();
   ff = std::make_unique<plant::Plant>(plant::PlantKind::FreeFloating, params, drive);
   dem = std::make_unique<plant::Plant>(plant::PlantKind::Dem, params, drive);
   ffDrawing = std::make_unique<ArmDrawing>(plant::PlantKind::FreeFloating, params);
@@ -174,6 +167,7 @@ ArmFrames::ArmFrames(const model::ManipulatorParameters& params, const sim::Trac
   m.renderers = renderers;
   checkOptions(m.opt);
   m.n = armJoints(params);
+  for (int k = 0; k < m.n; ++k) m.jointNames.push_back(model::jointName(params, k));
   m.readRows(trace, m.findColumns(trace));
   m.chooseView(params);
   m.makeSystems(params);
@@ -199,6 +193,20 @@ const graphics::render::Camera& ArmFrames::camera() const {
 }
 bool ArmFrames::planar() const {
   return impl_->planar;
+}
+
+std::vector<Eigen::Vector3d> ArmFrames::bodyOrigins(std::size_t row) const {
+  const Impl& m = *impl_;
+  if (row >= m.t.size()) throw std::out_of_range("ArmFrames: no row " + std::to_string(row));
+  m.ff->setPose(m.ffState, m.q[row], m.attitude[row]);
+  const SimTK::SimbodyMatterSubsystem& matter = m.ff->matter();
+  std::vector<Eigen::Vector3d> out;
+  for (int b = 1; b < matter.getNumBodies(); ++b) {
+    const SimTK::Vec3 p =
+        matter.getMobilizedBody(SimTK::MobilizedBodyIndex(b)).getBodyOriginLocation(m.ffState);
+    out.emplace_back(p[0], p[1], p[2]);
+  }
+  return out;
 }
 
 }  // namespace spacearm::report

@@ -32,6 +32,7 @@ struct ArmFrameOptions {
   bool show_com = true;      // C0 (free-floating) / the pivot (DEM): a circled cross
   bool caption = true;       // time, joint angles, torques under the frame
   bool titles = true;        // a title in each view and a one-line legend
+  bool show_dem = true;      // false (overlay only): the free-floating system alone, no DEM ghost
   float desired_opacity = 0.24f;
   float dem_ghost_opacity = 0.45f;  // overlay mode only
   int gap_px = 8;                   // between the two views
@@ -112,6 +113,9 @@ class ArmFrames {
   const graphics::render::Camera& camera() const;
   bool planar() const;  // planarMotion of the parameters and the trace's attitudes
   Eigen::Vector2d toFramePixel(const Eigen::Vector3d& world, int view) const;
+  // Where the free-floating system's body frames (each at its body's centre of mass, the base
+  // first) are in the world at a row (std::out_of_range beyond the rows).
+  std::vector<Eigen::Vector3d> bodyOrigins(std::size_t row) const;
 
  private:
   struct Impl;

@@ -37,7 +37,8 @@ struct TraceColumns {
 
 struct ArmFrames::Impl {
   ArmFrameOptions opt;
-  int n = 0;  // arm joints
+  int n = 0;                            // arm joints
+  std::vector<std::string> jointNames;  // model::jointName of each ("" for none)
   std::vector<double> t;
   std::vector<Eigen::VectorXd> q, qd, tau;
   std::string torqueSymbol = "τ";

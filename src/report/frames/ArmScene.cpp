@@ -88,6 +88,8 @@ std::vector<Scene> ArmFrames::Impl::scenes(std::size_t row, bool decorated,
   if (sideBySide()) {
     out.push_back(std::move(a));
     out.push_back(std::move(b));
+  } else if (!opt.show_dem) {
+    out.push_back(std::move(a));
   } else {
     // The DEM's own solids as a second ghost group (its desired ghost is left out: the
     // free-floating one shows the desired pose).

@@ -82,6 +82,7 @@ json toJson(const SystemSectionView& v) {
             {"figures", toJson(v.figures)}};
   if (!v.notes.empty()) j["notes"] = v.notes;
   if (!v.sources.empty()) j["sources"] = v.sources;
+  if (v.picture) j["picture"] = toJson(*v.picture);
   return j;
 }
 

@@ -52,6 +52,7 @@ struct SystemSectionView {
   std::vector<std::string> sources;  // where it was read from (a study's systems)
   std::vector<TableView> tables;
   std::vector<FigureView> figures;
+  std::optional<FigureView> picture;  // a study's system at its initial pose, with its names
   std::vector<SystemCaseView> cases;
   std::vector<std::string> notes;  // none: no "notes" key
 };

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "base/JoinedText.h"
+#include "base/SignificantDigits.h"
 #include "report/sections/ScenarioSection.h"
 #include "report/sections/SectionParts.h"
 
@@ -38,9 +39,7 @@ std::string labelOf(const scenario::Scenario& sc) {
 }
 
 std::string number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
+  return base::significantDigits(x, 6);
 }
 
 std::string vec3(const Eigen::Vector3d& v) {

@@ -2,12 +2,17 @@
 // as the study's index opens with it (where it was read from, its mass properties, its checks).
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "model/ManipulatorParameters.h"
 #include "report/ReportInput.h"
 #include "report/pages/SectionViews.h"
+
+namespace spacearm::graphics::render {
+class RendererCache;
+}
 
 namespace spacearm::report {
 
@@ -29,5 +34,11 @@ TableView massPropertiesTable(const model::ManipulatorParameters& p);
 // `checked` (a report without the model section): its tables, and why its checks are missing.
 SystemSectionView studySystemSection(const SystemEvidence& s, const std::vector<ReportCase>& cases,
                                      const SystemSectionView* checked);
+
+// The system at the initial pose of its first case (frames/SystemPicture.h), written as
+// <dir>/systems/<first case>-picture.png and shown 1:1.
+FigureView studySystemPicture(const SystemEvidence& s, const std::vector<ReportCase>& cases,
+                              const std::filesystem::path& dir,
+                              graphics::render::RendererCache& renderers);
 
 }  // namespace spacearm::report

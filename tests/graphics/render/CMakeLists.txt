@@ -7,5 +7,5 @@ target_compile_definitions(spacearm_render_gallery PRIVATE SPACEARM_SOURCE_DIR="
 
 spacearm_add_test(render_test
   SOURCES ContextTest.cpp MeshTest.cpp CameraTest.cpp RenderTest.cpp OutputTest.cpp
-          SimbodySceneTest.cpp TestArm.cpp TestSupport.cpp
+          SimbodySceneTest.cpp MeshFileTest.cpp TestArm.cpp TestSupport.cpp
   LIBS spacearm_graphics PkgConfig::WebP)

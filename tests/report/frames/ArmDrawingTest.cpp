@@ -9,6 +9,7 @@
 #include <fstream>
 #include <memory>
 
+#include "plant/NoTorque.h"
 #include "report/frames/BaseBox.h"
 
 using namespace spacearm;
@@ -17,22 +18,13 @@ using graphics::render::Solid;
 
 namespace {
 
-class NoTorque : public plant::JointDrive {
- public:
-  void evaluate(const plant::DriveInput& in, Eigen::VectorXd& tau,
-                Eigen::VectorXd& dz) const override {
-    tau = Eigen::VectorXd::Zero(in.q.size());
-    dz.resize(0);
-  }
-};
-
 struct Posed {
   graphics::render::Scene scene;
   Eigen::Affine3d base;  // the base's body frame in the world
 };
 
 Posed pose(const model::ManipulatorParameters& p, const report::ArmDrawing& drawing) {
-  plant::Plant plant(plant::PlantKind::FreeFloating, p, std::make_shared<NoTorque>());
+  plant::Plant plant(plant::PlantKind::FreeFloating, p, std::make_shared<plant::NoTorque>());
   SimTK::State s = plant.system().getDefaultState();
   const Eigen::Quaterniond attitude(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 1, 0).normalized()));
   plant.setPose(s, Eigen::VectorXd::Constant(p.armLinkCount(), 0.3), attitude);

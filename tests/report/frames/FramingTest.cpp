@@ -11,6 +11,7 @@
 #include "graphics/render/TestSupport.h"
 #include "model/DemParameters.h"
 #include "model/ManipulatorParameters.h"
+#include "plant/NoTorque.h"
 #include "plant/Plant.h"
 #include "report/frames/ArmDrawing.h"
 #include "report/frames/ArmFrames.h"
@@ -20,15 +21,6 @@ using namespace spacearm;
 using graphics::raster::Image;
 
 namespace {
-
-class NoTorque : public plant::JointDrive {
- public:
-  void evaluate(const plant::DriveInput& in, Eigen::VectorXd& tau,
-                Eigen::VectorXd& dz) const override {
-    tau = Eigen::VectorXd::Zero(in.q.size());
-    dz.resize(0);
-  }
-};
 
 // A 3-joint spatial arm (axes z, y, y) of total length `length` (the base's centre of mass to
 // the end effector, ArmSizes::armLength) on a base of side 0.3 length, as 5 % of the length of
@@ -84,7 +76,7 @@ struct Mark {
 
 std::vector<Mark> sweptMarks(plant::PlantKind kind, const model::ManipulatorParameters& params,
                              const SweptRun& run) {
-  plant::Plant plant(kind, params, std::make_shared<NoTorque>());
+  plant::Plant plant(kind, params, std::make_shared<plant::NoTorque>());
   SimTK::State s = plant.system().getDefaultState();
   const report::ArmSizes z = report::armSizes(params);
   const bool dem = kind == plant::PlantKind::Dem;
