@@ -10,6 +10,7 @@
 #include "graphics/raster/CairoImage.h"
 #include "graphics/raster/Font.h"
 #include "graphics/raster/Text.h"
+#include "graphics/render/Scene.h"
 #include "model/JointNames.h"
 #include "model/JointNumbering.h"
 #include "report/frames/ArmFrames.h"
@@ -135,8 +136,11 @@ SystemPicture drawSystemPicture(const model::ManipulatorParameters& params,
   const int left_column = left.empty() ? 0 : static_cast<int>(std::ceil(left_width + 3 * pad));
   const int right_column = right.empty() ? 0 : static_cast<int>(std::ceil(right_width + 3 * pad));
   out.view_x = left_column;
-  out.image =
-      Image(left_column + view.width() + right_column, view.height(), Rgba8{255, 255, 255, 255});
+  // The columns in the view's own background (cleared as GL clears it), the picture one piece.
+  const graphics::render::Color bg = graphics::render::Scene().background;
+  auto byte = [](float c) { return static_cast<std::uint8_t>(std::lround(255.0f * c)); };
+  out.image = Image(left_column + view.width() + right_column, view.height(),
+                    Rgba8{byte(bg.x()), byte(bg.y()), byte(bg.z()), 255});
   graphics::raster::blit(out.image, view, left_column, 0);
   const graphics::raster::TextMetrics m = graphics::raster::measureText(*font, "Hg", size);
   const double step = std::ceil(1.5 * (m.ascent + m.descent));
