@@ -23,7 +23,7 @@ const json& indexSchema() {
     "kicker": "text", "title": "text", "subtitle?": "text", "page_notes?": ["text"],
     "paper": "bool",
     "study_systems?": {"systems": [{"name": "text", "sources": ["text"], "tables": ["table"],
-                                    "figures": ["fig"],
+                                    "figures": ["fig"], "picture?": "fig",
                                     "cases": [{"name": "text", "page": "link", "last": "bool"}],
                                     "notes?": ["text"]}]},
     "claims?": [{"claim": "text", "evidence": "text", "verdict": "text",

@@ -194,5 +194,39 @@ TEST(PageViews, CasePageJsonKeepsThePagesContract) {
   EXPECT_NE(html.find("joint 2"), std::string::npos);
 }
 
+TEST(PageViews, AStudySystemsPictureLeadsItsSectionWithItsAltText) {
+  IndexView v;
+  v.kicker = "Study report";
+  v.title = "arm";
+  SystemSectionView with;
+  with.name = "arm (2 active joints)";
+  with.sources = {"the URDF arm.urdf"};
+  with.tables = {{"Bodies", {"Body"}, {{{"1 (base)"}, std::nullopt}}}};
+  with.cases = {{"step", "step/index.html", true}};
+  FigureView picture;
+  picture.src = "systems/step-picture.png";
+  picture.alt = "The system of step at its initial pose, its bodies labelled: base (bus)";
+  picture.width = 700;
+  picture.height = 359;
+  with.picture = picture;
+  SystemSectionView without = with;
+  without.picture.reset();
+  without.name = "other (2 active joints)";
+  v.study_systems = {with, without};
+  const nlohmann::json j = toJson(v);
+  EXPECT_TRUE(j["study_systems"]["systems"][0].contains("picture"));
+  EXPECT_FALSE(j["study_systems"]["systems"][1].contains("picture"));
+  const std::string html = Pages().renderIndex(j);
+  const std::size_t img = html.find(
+      "<img src=\"systems/step-picture.png\" alt=\"The system of step "
+      "at its initial pose, its bodies labelled: base (bus)\"");
+  ASSERT_NE(img, std::string::npos);
+  // Under the first system's heading, before its tables; once: the second has none.
+  EXPECT_LT(html.find("arm (2 active joints)"), img);
+  EXPECT_LT(img, html.find("Bodies"));
+  EXPECT_EQ(html.find("system-picture", img), std::string::npos);
+  EXPECT_NE(html.find("width=\"700\" height=\"359\""), std::string::npos);
+}
+
 }  // namespace
 }  // namespace spacearm::report
