@@ -30,6 +30,13 @@ struct BodyParameters {
   Eigen::Vector3d R = Eigen::Vector3d::Zero();  // C_i -> J_{i+1}, or -> end effector, m
   std::string name;  // the link's name (a URDF link, a TOML `name`); empty: none, numbered
   std::vector<Visual> visuals;  // empty: drawn as a stick figure
+  // Named frames merged into the body (a URDF's link frames, the body's own first), their
+  // origins from C_i. Description only, like the names.
+  struct Point {
+    std::string name;
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  };
+  std::vector<Point> points;
 };
 
 // What a joint's actuator and stops allow (a URDF <limit>, a TOML setting). The dynamics never

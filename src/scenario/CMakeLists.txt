@@ -12,7 +12,7 @@ add_custom_command(
 
 add_library(spacearm_scenario CaseName.cpp ScenarioLoader.cpp LocatedToml.cpp SystemReaders.cpp
             ControlReaders.cpp JointInputReaders.cpp SettingsReaders.cpp ScenarioWriter.cpp
-            UrdfArm.cpp UrdfVisuals.cpp UrdfXml.cpp EmbeddedScenarios.cpp ScenarioRun.cpp VerificationCases.cpp
+            UrdfArm.cpp UrdfTree.cpp UrdfVisuals.cpp UrdfXml.cpp EmbeddedScenarios.cpp ScenarioRun.cpp VerificationCases.cpp
             ${embedded})
 spacearm_layer(spacearm_scenario)
 # urdfdom_model brings its TinyXML (urdf_parser.h includes it) and console_bridge. libxml2 checks

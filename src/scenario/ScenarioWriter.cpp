@@ -63,6 +63,14 @@ void writeNames(std::ostream& o, const model::ManipulatorParameters& p, std::siz
   if (joint != b.name) o << "joint_name = " << quoted(joint) << "\n";
 }
 
+// The joint's limits, those it has.
+void writeLimits(std::ostream& o, const model::JointLimits& l) {
+  if (l.effort) o << "effort = " << num(*l.effort) << "  # N m\n";
+  if (l.lower) o << "lower = " << num(*l.lower) << "  # rad\n";
+  if (l.upper) o << "upper = " << num(*l.upper) << "  # rad\n";
+  if (l.velocity) o << "velocity = " << num(*l.velocity) << "  # rad/s\n";
+}
+
 void writeBodies(std::ostream& o, const std::string& table, const model::ManipulatorParameters& p) {
   // The robot's name is the system's ([estimate] has none: the controller's model of the robot).
   if (!p.name.empty() && table == "system")
@@ -79,6 +87,7 @@ void writeBodies(std::ostream& o, const std::string& table, const model::Manipul
     if (i > 0) o << "L = " << vec3(b.L) << "\n";
     o << "R = " << vec3(b.R) << "\n";
     if (i > 0) o << "axis = " << vec3(p.joint_axes[i - 1]) << "\n";
+    if (i > 0 && i - 1 < p.joint_limits.size()) writeLimits(o, p.joint_limits[i - 1]);
   }
 }
 

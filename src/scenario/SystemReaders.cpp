@@ -45,6 +45,52 @@ Eigen::Vector3d readAxis(const LocatedTable& b) {
   return normalizedOnce(axis);
 }
 
+// The limits of the joint into an arm link (as a URDF <limit>): each one is optional.
+model::JointLimits readJointLimits(const LocatedTable& b) {
+  model::JointLimits l;
+  auto given = [&](const char* key, const NumberRange& range) -> std::optional<double> {
+    if (!b.has(key)) return std::nullopt;
+    return b.number(key, 0, range);
+  };
+  l.effort = given("effort", positiveUpTo(kMaxTorque, "N m"));
+  l.velocity = given("velocity", positiveUpTo(kMaxRate, "rad/s"));
+  l.lower = given("lower", kAnyAngle);
+  l.upper = given("upper", kAnyAngle);
+  if (l.lower && l.upper && *l.lower > *l.upper)
+    b.fail("upper", "must not be under lower (" + shortText(*l.lower) + " rad, got " +
+                        shortText(*l.upper) + ")");
+  return l;
+}
+
+// [system.bus]: the spacecraft the URDF's root link is mounted on.
+UrdfBus readBus(const LocatedTable& t) {
+  t.allowOnly({"mass", "inertia", "com", "xyz", "rpy"});
+  if (!t.has("mass")) t.fail(t.where(), t.qualified("mass"), "the bus needs its mass (kg)");
+  if (!t.has("inertia"))
+    t.fail(t.where(), t.qualified("inertia"),
+           "the bus needs its inertia about its centre of mass (kg m^2, bus axes)");
+  const NumberRange length = closed(-kMaxLength, kMaxLength, "m");
+  UrdfBus bus;
+  bus.mass = t.number("mass", 0, positiveUpTo(kMaxMass, "kg"));
+  bus.inertia = readInertia(t, "inertia", Eigen::Matrix3d::Zero());
+  const std::string problem = model::inertiaProblem(bus.inertia);
+  if (!problem.empty()) t.fail("inertia", problem);
+  bus.com = t.vec3("com", Eigen::Vector3d::Zero(), length);
+  bus.xyz = t.vec3("xyz", Eigen::Vector3d::Zero(), length);
+  bus.rpy = t.vec3("rpy", Eigen::Vector3d::Zero(), kAnyAngle);
+  return bus;
+}
+
+// `tip`, `lock` and [X.bus], which cut a URDF tree into the chain.
+UrdfArmOptions readUrdfOptions(const LocatedTable& sys) {
+  UrdfArmOptions o;
+  o.tip = sys.string("tip", "");
+  if (sys.has("tip") && o.tip.empty()) sys.fail("tip", "must name a link of the URDF file");
+  o.lock = sys.strings("lock", 0, {});
+  if (const auto bus = sys.table("bus")) o.bus = readBus(*bus);
+  return o;
+}
+
 // Joint names call joints in [[reference]] and the like: each must be one joint's.
 void checkJointNames(const std::vector<LocatedTable>& bodies,
                      const model::ManipulatorParameters& p) {
@@ -77,7 +123,8 @@ model::ManipulatorParameters readBodies(const LocatedTable& sys) {
     if (i == 0)
       b.allowOnly({"name", "mass", "inertia", "R"});
     else
-      b.allowOnly({"name", "joint_name", "mass", "inertia", "L", "R", "axis"});
+      b.allowOnly({"name", "joint_name", "mass", "inertia", "L", "R", "axis", "effort", "lower",
+                   "upper", "velocity"});
     model::BodyParameters body;
     body.name = b.string("name", "");
     // The joint into an arm link is called by `joint_name`, else by the link's own `name`.
@@ -88,6 +135,7 @@ model::ManipulatorParameters readBodies(const LocatedTable& sys) {
     body.R = b.vec3("R", Eigen::Vector3d::Zero(), length);
     p.bodies.push_back(body);
     if (i > 0) p.joint_axes.push_back(readAxis(b));
+    if (i > 0) p.joint_limits.push_back(readJointLimits(b));
     // Inertia must be that of a rigid body; the location is the inertia key, or the body.
     const std::string problem = model::inertiaProblem(body.inertia);
     if (!problem.empty()) b.fail("inertia", problem);
@@ -95,6 +143,11 @@ model::ManipulatorParameters readBodies(const LocatedTable& sys) {
   checkJointNames(bodies, p);
   return p;
 }
+
+model::ManipulatorParameters readUrdfWith(const LocatedTable& sys,
+                                          std::optional<Scenario::SourceFile>& file,
+                                          const std::string& given, const UrdfArmLimits& limits,
+                                          const UrdfArmOptions& options);
 
 // The arm of a URDF file, its path relative to the scenario file. An embedded scenario's folder
 // is assets/scenarios/ as shipped: a relative path "../robots/NAME.urdf" is the embedded robot
@@ -112,6 +165,18 @@ model::ManipulatorParameters readUrdf(const LocatedTable& sys,
   limits.max_mass = kMaxMass;
   limits.max_inertia = kMaxInertia;
   limits.max_length = kMaxLength;
+  const UrdfArmOptions options = readUrdfOptions(sys);
+  try {
+    return readUrdfWith(sys, file, given, limits, options);
+  } catch (const UrdfOptionError& e) {
+    sys.fail(e.key(), e.what());
+  }
+}
+
+model::ManipulatorParameters readUrdfWith(const LocatedTable& sys,
+                                          std::optional<Scenario::SourceFile>& file,
+                                          const std::string& given, const UrdfArmLimits& limits,
+                                          const UrdfArmOptions& options) {
   std::filesystem::path path(given);
   if (path.is_relative() && sys.file().rfind("embedded:", 0) == 0) {
     const std::filesystem::path shipped = path.lexically_normal();
@@ -127,13 +192,13 @@ model::ManipulatorParameters readUrdf(const LocatedTable& sys,
                            ") or an absolute path (got \"" + given + "\")");
     }
     file = Scenario::SourceFile{"embedded:robots/" + robot->name + ".urdf", robot->text};
-    return parseUrdfArm(robot->text, file->source, limits);
+    return parseUrdfArm(robot->text, file->source, limits, options);
   }
   if (path.is_relative()) path = std::filesystem::path(sys.file()).parent_path() / path;
   try {
     // Read once: the text parsed is the text the report hashes.
     std::string text = readUrdfFile(path.string(), limits);
-    model::ManipulatorParameters arm = parseUrdfArm(text, path.string(), limits);
+    model::ManipulatorParameters arm = parseUrdfArm(text, path.string(), limits, options);
     file = Scenario::SourceFile{path.lexically_normal().string(), std::move(text)};
     return arm;
   } catch (const ScenarioError& e) {
@@ -147,7 +212,12 @@ model::ManipulatorParameters readUrdf(const LocatedTable& sys,
 
 model::ManipulatorParameters readSystem(const LocatedTable& sys,
                                         std::optional<Scenario::SourceFile>& urdf) {
-  sys.allowOnly({"name", "body", "urdf"});
+  sys.allowOnly({"name", "body", "urdf", "tip", "lock", "bus"});
+  for (const char* key : {"tip", "lock", "bus"})
+    if (sys.has(key) && !sys.has("urdf"))
+      sys.fail(key,
+               "cuts a URDF tree into the arm: it needs `urdf` (the bodies of "
+               "[[system.body]] are the chain already)");
   if (sys.has("urdf") && sys.has("body"))
     sys.fail("urdf", "the arm is given twice: `urdf` and [[system.body]] together (keep one)");
   if (sys.has("urdf") && sys.has("name"))
@@ -164,8 +234,8 @@ model::ManipulatorParameters readSystem(const LocatedTable& sys,
 model::ManipulatorParameters readEstimate(const LocatedTable& t,
                                           const model::ManipulatorParameters& p,
                                           std::optional<Scenario::SourceFile>& urdf) {
-  t.allowOnly({"body", "urdf", "base_mass_scale", "base_inertia_scale", "link_mass_scale",
-               "link_inertia_scale"});
+  t.allowOnly({"body", "urdf", "tip", "lock", "bus", "base_mass_scale", "base_inertia_scale",
+               "link_mass_scale", "link_inertia_scale"});
   if (t.has("urdf") && t.has("body"))
     t.fail("urdf", "the model is given twice: `urdf` and [[estimate.body]] together (keep one)");
   model::ManipulatorParameters e = t.has("urdf")   ? readUrdf(t, urdf)

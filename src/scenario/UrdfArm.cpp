@@ -20,6 +20,7 @@
 
 #include "base/InputFile.h"
 #include "model/RigidInertia.h"
+#include "scenario/UrdfTree.h"
 #include "scenario/UrdfVisuals.h"
 #include "scenario/UrdfXml.h"
 
@@ -96,7 +97,8 @@ struct Part {
 struct Body {
   const urdf::Link* link;  // the moving link, or the root
   std::vector<Part> parts;
-  std::vector<model::Visual> visuals;  // in the root frame (shifted to the body's C_i at the end)
+  std::vector<model::Visual> visuals;  // in the base frame (shifted to the body's C_i at the end)
+  std::vector<const urdf::Link*> links = {};  // every link merged in, its own first
 
   double mass() const {
     double m = 0;
@@ -125,8 +127,9 @@ struct Body {
 
 class UrdfReader {
  public:
-  UrdfReader(std::string text, std::string source, const UrdfArmLimits& limits)
-      : text_(std::move(text)), source_(std::move(source)), limits_(limits) {}
+  UrdfReader(std::string text, std::string source, const UrdfArmLimits& limits,
+             const UrdfArmOptions& options)
+      : text_(std::move(text)), source_(std::move(source)), limits_(limits), options_(options) {}
 
   ~UrdfReader() {
     // A model's links hold their children: a cycle that got past the checks would leak.
@@ -314,6 +317,7 @@ class UrdfReader {
     link_frame.translation() = frame.p;
     for (model::Visual& v : urdfVisuals(link, link_frame, source_))
       body.visuals.push_back(std::move(v));
+    body.links.push_back(&link);
     if (!link.inertial) return;
     const urdf::Inertial& in = *link.inertial;
     const std::initializer_list<const char*> at_mass = {"inertial", "mass"};
@@ -327,11 +331,7 @@ class UrdfReader {
     if (!I.allFinite() || I.cwiseAbs().maxCoeff() > limits_.max_inertia)
       failLink(link, at_inertia,
                "inertia entries must be within +-" + number(limits_.max_inertia) + " kg m^2");
-    if (m == 0) {
-      if (!(I.array() == 0).all())
-        failLink(link, at_mass, "mass must be positive (got 0) when the link has an inertia");
-      return;
-    }
+    if (m == 0) return;  // a frame (published files give some an inertia all the same)
     const std::string problem = model::inertiaProblem(I);
     if (!problem.empty()) failLink(link, at_inertia, problem);
     const Frame inertial = frame.then(in.origin);
@@ -340,14 +340,17 @@ class UrdfReader {
   }
 
   // The body is complete: it must have a mass, within the scenario's bounds.
-  void checkBody(const Body& body) const {
+  void checkBody(const Body& body, bool base) const {
     const urdf::Link& link = *body.link;
-    const bool root = body.link == model_->getRoot().get();
+    if (body.parts.empty() && base)
+      failLink(link, {"inertial", "mass"},
+               "the base has no mass (this link and those fixed to it are massless): mount it on "
+               "the spacecraft with [system.bus] (its mass, inertia and this link's xyz, rpy on "
+               "it), or give the link an <inertial> with a positive mass");
     if (body.parts.empty())
       failLink(link, {"inertial", "mass"},
-               std::string(root ? "the base" : "a link that moves") +
-                   " needs a mass: an <inertial> with a positive mass, on it or on a link fixed "
-                   "to it");
+               "a link that moves needs a mass: an <inertial> with a positive mass, on it or on a "
+               "link fixed to it");
     if (body.mass() > limits_.max_mass)
       failLink(link, {},
                "with the links fixed to it, its mass is over " + number(limits_.max_mass) +
@@ -358,76 +361,130 @@ class UrdfReader {
                    number(limits_.max_inertia) + " kg m^2");
   }
 
-  model::ManipulatorParameters walkChain() const {
-    const urdf::Link* link = model_->getRoot().get();
-    // checkJointGraph() rules cycles out; the walk holds even if one got past.
-    std::set<const urdf::Link*> visited{link};
-    Frame frame;
-    std::vector<Body> bodies{{link, {}, {}}};
-    std::vector<const urdf::Joint*> joints;  // the active ones
-    std::vector<Eigen::Vector3d> joint_at, axes;
-    addLink(bodies.back(), *link, frame);
-    bool tip_is_frame = false;  // the chain ends in a massless link on a fixed joint
-    while (!link->child_joints.empty()) {
-      if (link->child_joints.size() > 1)
-        failLink(*link, {},
-                 "has " + std::to_string(link->child_joints.size()) + " child joints (\"" +
-                     link->child_joints[0]->name + "\", \"" + link->child_joints[1]->name +
-                     (link->child_joints.size() > 2 ? "\", ...)" : "\")") +
-                     ": the arm must be a chain, each link followed by one joint");
-      const urdf::Joint& joint = *link->child_joints[0];
-      if (joint.child_link_name == joint.parent_link_name)
-        failJoint(joint, {},
-                  "its parent and its child are the same link \"" + joint.child_link_name +
-                      "\": a joint joins two links");
-      link = model_->getLink(joint.child_link_name).get();
-      if (!visited.insert(link).second)
-        failJoint(joint, {"child"},
-                  "closes a cycle: its child link \"" + joint.child_link_name +
-                      "\" is already on the chain from the base (each link has one parent)");
-      frame = frame.then(joint.parent_to_joint_origin_transform);
-      switch (joint.type) {
-        case urdf::Joint::REVOLUTE:
-        case urdf::Joint::CONTINUOUS: {
-          checkBody(bodies.back());
-          if (static_cast<int>(joints.size()) == limits_.max_arm_links)
-            failJoint(joint, {},
-                      "at most " + std::to_string(limits_.max_arm_links) +
-                          " arm links (revolute and continuous joints): this is one more");
-          const Eigen::Vector3d axis = frame.R * vec(joint.axis);
+  // The tree's mistakes, located at the element they name.
+  UrdfChain chain() const {
+    try {
+      return chooseChain(*model_, options_);
+    } catch (const UrdfTreeError& e) {
+      const TiXmlElement* at = element(e.joint ? joints_ : links_, e.name, {});
+      if (at && e.inside && at->FirstChildElement(e.inside)) at = at->FirstChildElement(e.inside);
+      fail(at, (e.joint ? "joint \"" : "link \"") + e.name + "\"", e.what());
+    }
+  }
+
+  // A moving joint's <limit>, as far as the file gives it (continuous joints: no angle limits;
+  // an effort or velocity of 0 is URDF's "not given").
+  model::JointLimits jointLimits(const urdf::Joint& joint) const {
+    model::JointLimits out;
+    const TiXmlElement* e = element(joints_, joint.name, {"limit"});
+    if (!joint.limits || !e || std::string(e->Value()) != "limit") return out;
+    const urdf::JointLimits& l = *joint.limits;
+    auto given = [&](const char* key, double v) -> std::optional<double> {
+      if (!e->Attribute(key)) return std::nullopt;
+      if (!std::isfinite(v)) failJoint(joint, {"limit"}, std::string(key) + " must be finite");
+      return v;
+    };
+    out.effort = given("effort", l.effort);
+    out.velocity = given("velocity", l.velocity);
+    for (auto* rate : {&out.effort, &out.velocity}) {
+      if (*rate && **rate < 0)
+        failJoint(joint, {"limit"},
+                  std::string(rate == &out.effort ? "effort" : "velocity") +
+                      " must not be negative (got " + number(**rate) + ")");
+      if (*rate && **rate == 0) rate->reset();
+    }
+    if (joint.type == urdf::Joint::REVOLUTE) {
+      out.lower = given("lower", l.lower);
+      out.upper = given("upper", l.upper);
+      if (out.lower && out.upper && *out.lower > *out.upper)
+        failJoint(joint, {"limit"},
+                  "lower must not be over upper (got " + number(*out.lower) + " > " +
+                      number(*out.upper) + ")");
+    }
+    return out;
+  }
+
+  // The base frame: the bus's, with the root link at its pose on it; else the root link's.
+  Frame baseFrame() const {
+    if (!options_.bus) return {};
+    const Eigen::Vector3d& rpy = options_.bus->rpy;
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                                  .toRotationMatrix();
+    return {R, options_.bus->xyz};
+  }
+
+  // Every link below the base, in its body (the one of the last chain joint above it) and its
+  // frame, walked without recursion.
+  void placeLinks(const UrdfChain& chain, std::vector<Body>& bodies,
+                  std::vector<Eigen::Vector3d>& joint_at, std::vector<Eigen::Vector3d>& axes,
+                  std::map<const urdf::Link*, Eigen::Vector3d>& origins) const {
+    std::map<const urdf::Joint*, std::size_t> active;
+    for (std::size_t k = 0; k < chain.joints.size(); ++k) active.emplace(chain.joints[k], k);
+    struct Visit {
+      const urdf::Link* link;
+      Frame frame;
+      std::size_t body;
+    };
+    std::vector<Visit> stack{{chain.base, baseFrame(), 0}};
+    std::set<const urdf::Link*> visited;  // checkJointGraph() rules cycles out; this holds anyway
+    while (!stack.empty()) {
+      const Visit v = stack.back();
+      stack.pop_back();
+      if (!visited.insert(v.link).second) continue;
+      addLink(bodies[v.body], *v.link, v.frame);
+      origins[v.link] = v.frame.p;
+      for (auto it = v.link->child_joints.rbegin(); it != v.link->child_joints.rend(); ++it) {
+        const urdf::Joint& joint = **it;
+        const Frame f = v.frame.then(joint.parent_to_joint_origin_transform);
+        std::size_t body = v.body;
+        if (const auto a = active.find(&joint); a != active.end()) {
+          body = a->second + 1;
+          const Eigen::Vector3d axis = f.R * vec(joint.axis);
           if (!(axis.norm() >= 1e-6))
             failJoint(joint, {"axis"},
                       "axis must have a norm of at least 1e-6 (got " + number(axis.norm()) + ")");
-          joints.push_back(&joint);
-          joint_at.push_back(frame.p);
-          axes.push_back(axis.normalized());
-          bodies.push_back({link, {}, {}});
-          addLink(bodies.back(), *link, frame);
-          tip_is_frame = false;
-          break;
+          joint_at[a->second] = f.p;
+          axes[a->second] = axis.normalized();
         }
-        case urdf::Joint::FIXED: {
-          const std::size_t parts = bodies.back().parts.size();
-          addLink(bodies.back(), *link, frame);
-          tip_is_frame = bodies.back().parts.size() == parts;
-          break;
-        }
-        default: {
-          const char* type = joint.type == urdf::Joint::PRISMATIC  ? "prismatic"
-                             : joint.type == urdf::Joint::FLOATING ? "floating"
-                             : joint.type == urdf::Joint::PLANAR   ? "planar"
-                                                                   : "unknown";
-          failJoint(joint, {},
-                    std::string("type \"") + type +
-                        "\" is not supported: only revolute, continuous and fixed joints");
-        }
+        stack.push_back({model_->getLink(joint.child_link_name).get(), f, body});
       }
     }
-    checkBody(bodies.back());
-    if (joints.empty())
-      failLink(*model_->getRoot(), {},
+  }
+
+  // The end effector: the tip's frame origin; without a tip, the massless leaf that ends a chain
+  // of fixed links after the last joint, else the last link's centre of mass.
+  Eigen::Vector3d endEffector(const UrdfChain& chain, const Body& last,
+                              const std::map<const urdf::Link*, Eigen::Vector3d>& origins) const {
+    if (chain.tip) return origins.at(chain.tip);
+    const urdf::Link* l = last.link;
+    while (l->child_joints.size() == 1)
+      l = model_->getLink(l->child_joints[0]->child_link_name).get();
+    if (l != last.link && l->child_joints.empty() && massless(*l)) return origins.at(l);
+    return last.com();
+  }
+
+  model::ManipulatorParameters walkChain() const {
+    const UrdfChain chain = this->chain();
+    const std::size_t n = chain.joints.size();
+    if (n > static_cast<std::size_t>(limits_.max_arm_links))
+      failJoint(*chain.joints[static_cast<std::size_t>(limits_.max_arm_links)], {},
+                "at most " + std::to_string(limits_.max_arm_links) +
+                    " arm links (revolute and continuous joints): this is one more");
+    if (n == 0)
+      failLink(*chain.base, {},
                "the base is followed by no revolute or continuous joint: the arm needs one or "
                "more");
+    std::vector<Body> bodies{{chain.base, {}, {}}};
+    for (const urdf::Joint* j : chain.joints)
+      bodies.push_back({model_->getLink(j->child_link_name).get(), {}, {}});
+    if (options_.bus)
+      bodies[0].parts.push_back({options_.bus->mass, options_.bus->com, options_.bus->inertia});
+    std::vector<Eigen::Vector3d> joint_at(n), axes(n);
+    std::map<const urdf::Link*, Eigen::Vector3d> origins;
+    placeLinks(chain, bodies, joint_at, axes, origins);
+    for (const Body& b : bodies) checkBody(b, &b == &bodies[0]);
 
     model::ManipulatorParameters p;
     std::vector<Eigen::Vector3d> com;
@@ -436,14 +493,13 @@ class UrdfReader {
       body.mass = b.mass();
       body.inertia = b.inertia();
       body.name = b.link->name;  // the link that starts the body (links fixed to it merge in)
-      body.visuals = b.visuals;  // body frames are parallel to the root's at zero angles
+      body.visuals = b.visuals;  // body frames are parallel to the base's at zero angles
       for (model::Visual& v : body.visuals) v.pose.pretranslate(-b.com());
+      for (const urdf::Link* l : b.links) body.points.push_back({l->name, origins.at(l) - b.com()});
       p.bodies.push_back(body);
       com.push_back(b.com());
     }
-    const std::size_t n = joints.size();
-    // The end effector: the tip frame, or the last link's centre of mass (R = 0).
-    const Eigen::Vector3d end_effector = tip_is_frame ? frame.p : com[n];
+    const Eigen::Vector3d end_effector = endEffector(chain, bodies[n], origins);
     for (std::size_t i = 0; i <= n; ++i) {
       if (i > 0) p.bodies[i].L = com[i] - joint_at[i - 1];
       p.bodies[i].R = (i < n ? joint_at[i] : end_effector) - com[i];
@@ -455,7 +511,10 @@ class UrdfReader {
                      " m (in x, y or z) from its joint or the next");
     }
     p.joint_axes = axes;
-    for (const urdf::Joint* j : joints) p.joint_names.push_back(j->name);
+    for (const urdf::Joint* j : chain.joints) {
+      p.joint_names.push_back(j->name);
+      p.joint_limits.push_back(jointLimits(*j));
+    }
     p.name = model_->getName();
     for (const std::string& problem : model::validate(p)) fail(nullptr, "", problem);
     return p;
@@ -464,6 +523,7 @@ class UrdfReader {
   std::string text_;
   std::string source_;
   UrdfArmLimits limits_;
+  UrdfArmOptions options_;
   TiXmlDocument xml_;
   const TiXmlElement* robot_ = nullptr;
   std::map<std::string, const TiXmlElement*> links_, joints_;
@@ -474,8 +534,9 @@ class UrdfReader {
 
 model::ManipulatorParameters parseUrdfArm(std::string_view urdf_text,
                                           const std::string& source_name,
-                                          const UrdfArmLimits& limits) {
-  return UrdfReader(std::string(urdf_text), source_name, limits).read();
+                                          const UrdfArmLimits& limits,
+                                          const UrdfArmOptions& options) {
+  return UrdfReader(std::string(urdf_text), source_name, limits, options).read();
 }
 
 std::string readUrdfFile(const std::string& path, const UrdfArmLimits& limits) {
@@ -489,8 +550,9 @@ std::string readUrdfFile(const std::string& path, const UrdfArmLimits& limits) {
   }
 }
 
-model::ManipulatorParameters loadUrdfArm(const std::string& path, const UrdfArmLimits& limits) {
-  return parseUrdfArm(readUrdfFile(path, limits), path, limits);
+model::ManipulatorParameters loadUrdfArm(const std::string& path, const UrdfArmLimits& limits,
+                                         const UrdfArmOptions& options) {
+  return parseUrdfArm(readUrdfFile(path, limits), path, limits, options);
 }
 
 }  // namespace spacearm::scenario
