@@ -208,16 +208,20 @@ model::ManipulatorParameters readUrdfWith(const LocatedTable& sys,
   }
 }
 
+// `tip`, `lock` and `bus` cut a URDF tree: bodies are a chain already.
+void needsUrdf(const LocatedTable& t) {
+  for (const char* key : {"tip", "lock", "bus"})
+    if (t.has(key) && !t.has("urdf"))
+      t.fail(key, "cuts a URDF tree into the arm: it needs `urdf` (the bodies of [[" +
+                      t.qualified("body") + "]] are the chain already)");
+}
+
 }  // namespace
 
 model::ManipulatorParameters readSystem(const LocatedTable& sys,
                                         std::optional<Scenario::SourceFile>& urdf) {
   sys.allowOnly({"name", "body", "urdf", "tip", "lock", "bus"});
-  for (const char* key : {"tip", "lock", "bus"})
-    if (sys.has(key) && !sys.has("urdf"))
-      sys.fail(key,
-               "cuts a URDF tree into the arm: it needs `urdf` (the bodies of "
-               "[[system.body]] are the chain already)");
+  needsUrdf(sys);
   if (sys.has("urdf") && sys.has("body"))
     sys.fail("urdf", "the arm is given twice: `urdf` and [[system.body]] together (keep one)");
   if (sys.has("urdf") && sys.has("name"))
@@ -236,6 +240,7 @@ model::ManipulatorParameters readEstimate(const LocatedTable& t,
                                           std::optional<Scenario::SourceFile>& urdf) {
   t.allowOnly({"body", "urdf", "tip", "lock", "bus", "base_mass_scale", "base_inertia_scale",
                "link_mass_scale", "link_inertia_scale"});
+  needsUrdf(t);
   if (t.has("urdf") && t.has("body"))
     t.fail("urdf", "the model is given twice: `urdf` and [[estimate.body]] together (keep one)");
   model::ManipulatorParameters e = t.has("urdf")   ? readUrdf(t, urdf)

@@ -6,6 +6,7 @@
 
 #include "scenario/ScenarioLoader.h"
 #include "scenario/ScenarioRun.h"
+#include "scenario/ScenarioWriter.h"
 #include "scenario/UrdfArm.h"
 
 namespace spacearm::scenario {
@@ -198,6 +199,23 @@ TEST(UrdfPublished, LongContinuousArmWithAGazeboToolLink) {
     expectNear(at_tool.joint_axes[i], i % 2 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ(),
                1e-12, "axis");
   }
+}
+
+// `spacearm show` writes the merged arm as bodies with each joint's limits: it reads back the same
+// (the limits of a continuous joint without its angle limits).
+TEST(UrdfPublished, TheWrittenSystemKeepsTheLimits) {
+  for (const char* file : {"ur5-published.toml", "iiwa-published.toml"}) {
+    const Scenario sc = loadScenarioFile(kDir + file);
+    const std::string text = resolvedScenarioToml(sc);
+    EXPECT_NE(text.find("effort = "), std::string::npos) << file;
+    const Scenario back = parseScenario(text, kDir + "written.toml");
+    expectSameArm(back.system, sc.system, 0.0);
+  }
+  const Scenario sc = parseScenario("[system]\nurdf = \"long-continuous.urdf\"\ntip = \"tool\"\n",
+                                    kDir + "long.toml");
+  const std::string text = resolvedScenarioToml(sc);
+  EXPECT_EQ(text.find("lower = "), std::string::npos);
+  expectSameArm(parseScenario(text, kDir + "written.toml").system, sc.system, 0.0);
 }
 
 // A tip or a lock naming nothing is the scenario's mistake, at its key.
