@@ -30,6 +30,12 @@ nlohmann::json metricsJson(const std::string& case_name, const std::string& cont
           {"settling_time_s", orNull(jm.settling_time_s)},
           {"steady_state_error_tail", orNull(jm.steady_state_error_tail)},
           {"peak_torque", jm.peak_torque}};
+      if (m->has_limits)
+        for (const auto& [key, value] : {std::pair{"saturated_share", jm.saturated_share},
+                                         {"lower_excess", jm.lower_excess},
+                                         {"upper_excess", jm.upper_excess},
+                                         {"velocity_excess", jm.velocity_excess}})
+          joints[model::jointLabel(k)][key] = orNull(value);
       if (k < joint_names.size() && !joint_names[k].empty())
         joints[model::jointLabel(k)]["name"] = joint_names[k];
     }

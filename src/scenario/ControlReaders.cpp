@@ -8,6 +8,7 @@
 
 #include "base/JoinedText.h"
 #include "control/ControllerKind.h"
+#include "scenario/LimitReaders.h"
 #include "scenario/ScenarioLimits.h"
 
 namespace spacearm::scenario {
@@ -169,7 +170,8 @@ void readControllers(const LocatedTable& top, Scenario& sc) {
 
 void readControl(const LocatedTable& t, Scenario& sc) {
   t.allowOnly({"mode", "rate", "k1", "k2", "delta", "robust_term", "gain_ranges", "fuzzy", "smpid",
-               "pid", "ctc", "literal"});
+               "pid", "ctc", "literal", "torque_limit", "saturate"});
+  readTorqueLimits(t, sc);
   auto& c = sc.control;
   readSampling(t, sc);
   readSlidingMode(t, c.sliding_mode);

@@ -59,6 +59,11 @@ struct Scenario {
   std::vector<ReferenceOrigin> reference_origins;  // per active joint (empty: all Given)
   std::vector<std::vector<sim::TorqueStep>> disturbances;  // per active joint, on the plant
   control::ControllerSettings control;                     // the kind is set per run
+  // [control] torque_limit per active joint, N m (shorter, or an entry empty: the model's
+  // effort, if any), and whether the controller's torque is clipped to the limit in force
+  // ([control] saturate; off: the limit is only checked).
+  std::vector<std::optional<double>> torque_limits;
+  bool saturate = true;
   std::optional<double> sample_rate;  // Hz: sampled with a zero-order hold; none: continuous
   // The controller's own model, mapped through Eq. (11); none: the plant's parameters.
   std::optional<model::ManipulatorParameters> estimate;

@@ -1,6 +1,7 @@
 // From a scenario to finished runs.
 #include "scenario/ScenarioRun.h"
 
+#include <limits>
 #include <memory>
 
 #include "sim/ClosedLoopTrace.h"
@@ -16,7 +17,31 @@ std::optional<double> disturbanceOnset(const Scenario& sc) {
   return onset;
 }
 
+std::vector<model::JointLimits> jointLimits(const Scenario& sc) {
+  const int n = sc.system.armLinkCount();
+  std::vector<model::JointLimits> limits(static_cast<std::size_t>(n));
+  bool any = false;
+  for (int k = 0; k < n; ++k) {
+    const std::size_t kk = static_cast<std::size_t>(k);
+    if (kk < sc.system.joint_limits.size()) limits[kk] = sc.system.joint_limits[kk];
+    if (kk < sc.torque_limits.size() && sc.torque_limits[kk])
+      limits[kk].effort = sc.torque_limits[kk];
+    any = any || limits[kk].any();
+  }
+  if (!any) limits.clear();
+  return limits;
+}
+
 namespace {
+
+// Per joint, the torque the drive clips to (infinity: none); empty when saturation is off.
+std::vector<double> clipLimits(const Scenario& sc, const std::vector<model::JointLimits>& limits) {
+  std::vector<double> clip;
+  if (!sc.saturate) return clip;
+  for (const auto& l : limits)
+    clip.push_back(l.effort ? *l.effort : std::numeric_limits<double>::infinity());
+  return clip;
+}
 
 sim::RunResult failedRun(const std::exception& e) {
   sim::RunResult r;
@@ -44,8 +69,10 @@ ControllerRun controllerRun(const Scenario& sc, control::ControllerKind controll
   const model::DemParameters estimate = model::mapToDem(sc.estimate ? *sc.estimate : sc.system);
   std::optional<sim::SamplingSettings> sampling;
   if (sc.sample_rate) sampling = sim::SamplingSettings{*sc.sample_rate, sc.run.duration};
+  const std::vector<model::JointLimits> limits = jointLimits(sc);
   auto drive = std::make_shared<sim::ControlledDrive>(
-      control::makeController(settings, estimate, sc.references), sc.disturbances, sampling);
+      control::makeController(settings, estimate, sc.references), sc.disturbances, sampling,
+      clipLimits(sc, limits));
   const plant::Plant plant(sc.plant, sc.system, drive);
   const sim::ClosedLoopTrace columns(plant, *drive);
   run.result = sim::simulate(plant, sc.initial, sc.run, &columns, /*full_rate=*/true);
@@ -53,10 +80,11 @@ ControllerRun controllerRun(const Scenario& sc, control::ControllerKind controll
   cx.references = sc.references;
   cx.disturbance_onset = disturbanceOnset(sc);
   cx.delta = sc.control.sliding_mode.delta;
+  cx.limits = limits;
   if (!run.result.full_rate.columns().empty() && run.result.full_rate.rowCount() > 1)
     run.metrics = sim::computeRunMetrics(run.result.full_rate, cx);
-  run.verdict =
-      sim::judgeRun(run.result.ok, run.result.failure, run.result.full_rate, run.metrics, cx);
+  run.verdict = sim::judgeRun(run.result.ok, run.result.failure, run.result.full_rate, run.metrics,
+                              cx, limits);
   return run;
 }
 

@@ -26,6 +26,10 @@ ControllerRun runController(const Scenario& sc, control::ControllerKind controll
 // The open-loop run of a scenario (prescribed torques): what the verification cases are.
 sim::RunResult runScenario(const Scenario& sc);
 
+// The limits in force per active joint (empty when no joint has one): the model's, with the
+// effort replaced by [control] torque_limit where that is given.
+std::vector<model::JointLimits> jointLimits(const Scenario& sc);
+
 // The disturbance onset (the earliest disturbance start), if any.
 std::optional<double> disturbanceOnset(const Scenario& sc);
 

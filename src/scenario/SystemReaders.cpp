@@ -2,12 +2,14 @@
 // controller's model of it, and the state it starts in.
 #include "scenario/SystemReaders.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 #include "base/JoinedText.h"
 #include "model/RigidInertia.h"
 #include "scenario/EmbeddedScenarios.h"
+#include "scenario/LimitReaders.h"
 #include "scenario/ScenarioLimits.h"
 #include "scenario/UrdfArm.h"
 
@@ -77,7 +79,8 @@ model::ManipulatorParameters readBodies(const LocatedTable& sys) {
     if (i == 0)
       b.allowOnly({"name", "mass", "inertia", "R"});
     else
-      b.allowOnly({"name", "joint_name", "mass", "inertia", "L", "R", "axis"});
+      b.allowOnly({"name", "joint_name", "mass", "inertia", "L", "R", "axis", "effort", "lower",
+                   "upper", "velocity"});
     model::BodyParameters body;
     body.name = b.string("name", "");
     // The joint into an arm link is called by `joint_name`, else by the link's own `name`.
@@ -88,11 +91,15 @@ model::ManipulatorParameters readBodies(const LocatedTable& sys) {
     body.R = b.vec3("R", Eigen::Vector3d::Zero(), length);
     p.bodies.push_back(body);
     if (i > 0) p.joint_axes.push_back(readAxis(b));
+    if (i > 0) p.joint_limits.push_back(readJointLimits(b));
     // Inertia must be that of a rigid body; the location is the inertia key, or the body.
     const std::string problem = model::inertiaProblem(body.inertia);
     if (!problem.empty()) b.fail("inertia", problem);
   }
   checkJointNames(bodies, p);
+  const bool limited = std::any_of(p.joint_limits.begin(), p.joint_limits.end(),
+                                   [](const model::JointLimits& l) { return l.any(); });
+  if (!limited) p.joint_limits.clear();  // none given: as a system without limits
   return p;
 }
 

@@ -6,7 +6,7 @@
 
 namespace spacearm::sim {
 
-std::vector<std::string> closedLoopColumns(int n) {
+std::vector<std::string> closedLoopColumns(int n, bool saturated) {
   std::vector<std::string> c;
   for (const char* prefix : {"qd", "e", "de", "S"})
     for (int k = 0; k < n; ++k) c.push_back(prefix + model::jointLabel(k));
@@ -15,18 +15,20 @@ std::vector<std::string> closedLoopColumns(int n) {
     for (const char* prefix : {"Kp", "Kd", "Ki"}) c.push_back(prefix + model::jointLabel(k));
   for (const char* prefix : {"u", "dist"})
     for (int k = 0; k < n; ++k) c.push_back(prefix + model::jointLabel(k));
+  if (saturated)
+    for (int k = 0; k < n; ++k) c.push_back("uc" + model::jointLabel(k));
   return c;
 }
 
-std::vector<std::string> closedLoopTraceColumns(int n) {
+std::vector<std::string> closedLoopTraceColumns(int n, bool saturated) {
   std::vector<std::string> c = traceColumns(n);
-  const std::vector<std::string> closed = closedLoopColumns(n);
+  const std::vector<std::string> closed = closedLoopColumns(n, saturated);
   c.insert(c.end(), closed.begin(), closed.end());
   return c;
 }
 
 std::vector<std::string> ClosedLoopTrace::columns() const {
-  return closedLoopColumns(plant_.activeJointCount());
+  return closedLoopColumns(plant_.activeJointCount(), drive_.saturates());
 }
 
 void ClosedLoopTrace::append(const SimTK::State& s, std::vector<double>& row) const {
@@ -46,8 +48,9 @@ void ClosedLoopTrace::append(const SimTK::State& s, std::vector<double>& row) co
   row.push_back(control::inertiaLyapunovRate(o.S, r.dS, o.KD, r.dKD, o.Mstar, o.dMstar));
   for (int k = 0; k < n; ++k)
     for (double g : {o.KP(k), o.KD(k), o.KI(k)}) row.push_back(g);
-  row.insert(row.end(), o.tau.data(), o.tau.data() + n);
+  row.insert(row.end(), ev.applied.data(), ev.applied.data() + n);
   row.insert(row.end(), ev.disturbance.data(), ev.disturbance.data() + n);
+  if (drive_.saturates()) row.insert(row.end(), o.tau.data(), o.tau.data() + n);
 }
 
 }  // namespace spacearm::sim

@@ -12,11 +12,12 @@ namespace spacearm::sim {
 
 // The columns ClosedLoopTrace adds after traceColumns(n), for n active joints (numbered from 2):
 // qd, e, de, S per joint; V, dV, VM, dVM; Kp, Kd, Ki per joint; u per joint (the controller's
-// torque); dist per joint (the disturbance; the plant's tau = u + dist).
-std::vector<std::string> closedLoopColumns(int active_joints);
+// torque, as the actuators give it); dist per joint (the disturbance; the plant's tau = u + dist);
+// with torque limits, uc per joint last (the torque the law commands, before it is clipped to u).
+std::vector<std::string> closedLoopColumns(int active_joints, bool saturated = false);
 
 // Every column of a closed-loop run's trace, in order: traceColumns(n), then closedLoopColumns(n).
-std::vector<std::string> closedLoopTraceColumns(int active_joints);
+std::vector<std::string> closedLoopTraceColumns(int active_joints, bool saturated = false);
 
 // qd, e, de, S per joint; V = 1/2 S^T S and V_M = 1/2 s^T M* s (s = K_D^-1 S) with their rates;
 // K_P, K_D, K_I per joint; the controller's torque u and the disturbance torque. The rates use

@@ -21,13 +21,19 @@ void sortUnique(std::vector<double>& v) {
 
 ControlledDrive::ControlledDrive(std::unique_ptr<control::Controller> controller,
                                  std::vector<std::vector<TorqueStep>> disturbances,
-                                 std::optional<SamplingSettings> sampling)
+                                 std::optional<SamplingSettings> sampling,
+                                 std::vector<double> torque_limits)
     : controller_(std::move(controller)),
       disturbances_(std::move(disturbances)),
-      sampling_(sampling) {
+      sampling_(sampling),
+      torque_limits_(std::move(torque_limits)) {
   if (!controller_) throw std::invalid_argument("ControlledDrive: a controller is required");
   if (static_cast<int>(disturbances_.size()) > controller_->jointCount())
     throw std::invalid_argument("ControlledDrive: more disturbance lists than active joints");
+  if (static_cast<int>(torque_limits_.size()) > controller_->jointCount())
+    throw std::invalid_argument("ControlledDrive: more torque limits than active joints");
+  for (double limit : torque_limits_)
+    if (!(limit > 0)) throw std::invalid_argument("ControlledDrive: a torque limit must be > 0");
   for (const auto& r : controller_->references())
     for (const auto& edge : r.edges()) reference_edges_.push_back(edge.time);
   sortUnique(reference_edges_);
@@ -47,6 +53,18 @@ ControlledDrive::ControlledDrive(std::unique_ptr<control::Controller> controller
   for (const auto& joint : disturbances_)
     for (const auto& step : joint) disturbance_starts_.push_back(step.start);
   sortUnique(disturbance_starts_);
+}
+
+Eigen::VectorXd saturated(const Eigen::VectorXd& u, const std::vector<double>& limits) {
+  Eigen::VectorXd out = u;
+  for (int k = 0; k < out.size() && k < static_cast<int>(limits.size()); ++k)
+    out(k) = std::clamp(out(k), -limits[k], limits[k]);
+  return out;
+}
+
+bool ControlledDrive::saturates() const {
+  return std::any_of(torque_limits_.begin(), torque_limits_.end(),
+                     [](double l) { return std::isfinite(l); });
 }
 
 std::optional<std::string> sampledOutputWarning(double output_interval, double rate) {
@@ -136,6 +154,8 @@ void ControlledDrive::evaluate(const plant::DriveInput& in, Eigen::VectorXd& tau
   evaluateController(in);
   // In place, as last_.tau + disturbance(n, epoch) sums, without a temporary at every stage.
   tau = last_.tau;
+  for (int k = 0; k < tau.size() && k < static_cast<int>(torque_limits_.size()); ++k)
+    tau(k) = std::clamp(tau(k), -torque_limits_[k], torque_limits_[k]);
   for (int k = 0; k < tau.size(); ++k) {
     double d = 0;  // added even when 0: the sum turns a -0 torque into +0, as before
     if (k < static_cast<int>(disturbances_.size()))
@@ -150,8 +170,9 @@ DriveEvaluation ControlledDrive::evaluateAt(const plant::DriveInput& in) const {
   evaluateController(in);
   DriveEvaluation r;
   r.control = last_;
+  r.applied = saturated(last_.tau, torque_limits_);
   r.disturbance = disturbance(static_cast<int>(in.q.size()), in.epoch);
-  r.tau = r.control.tau + r.disturbance;
+  r.tau = r.applied + r.disturbance;
   return r;
 }
 

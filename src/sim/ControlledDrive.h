@@ -25,16 +25,28 @@ struct SamplingSettings {
 // that alternates every sample looks constant at every second one); nullopt otherwise.
 std::optional<std::string> sampledOutputWarning(double output_interval, double rate);
 
-// What the drive applies at one input: the controller's output (diagnostics included), the
-// disturbance torque, and their sum, the torque on the plant.
+// What the drive applies at one input: the controller's output (diagnostics included; its tau is
+// the commanded torque), the controller torque the actuators give (the commanded one clipped to
+// the torque limits), the disturbance torque, and the torque on the plant, applied + disturbance.
 struct DriveEvaluation {
   control::ControlOutput control;
+  Eigen::VectorXd applied;
   Eigen::VectorXd disturbance;
   Eigen::VectorXd tau;
 };
 
+// The commanded torque u clipped to [-limit_k, limit_k] per joint (limits shorter than u, or an
+// infinite limit: that joint is not clipped).
+Eigen::VectorXd saturated(const Eigen::VectorXd& u, const std::vector<double>& limits);
+
 // Drives the plant's active joints with a controller. The disturbances are added to the plant
 // torque; the controller never sees them. z is the controller's integral state.
+//
+// Torque limits (actuator saturation): the plant gets the controller's torque clipped to
+// +-torque_limits[k] on joint k; the controller's own output and its integral state are left as
+// the law computes them (no anti-windup: the paper's laws have none). In sampled mode the held
+// output is clipped, so the applied torque is held too. The disturbance is not clipped: it is
+// not the actuators'.
 //
 // Continuous mode: the controller is evaluated at every integrator stage. Its reference must
 // not jump inside a step, and the simulation stops exactly at each breakpoint, but the last stage
@@ -53,10 +65,12 @@ class ControlledDrive : public plant::JointDrive {
  public:
   // disturbances[k]: the steps on active joint k (may be shorter than the joint count). Throws
   // std::invalid_argument for a null controller, more disturbance lists than joints, a
-  // non-positive rate or a negative horizon.
+  // non-positive rate or a negative horizon, more torque limits than joints or a limit that is
+  // not positive (infinity: none).
   ControlledDrive(std::unique_ptr<control::Controller> controller,
                   std::vector<std::vector<TorqueStep>> disturbances = {},
-                  std::optional<SamplingSettings> sampling = std::nullopt);
+                  std::optional<SamplingSettings> sampling = std::nullopt,
+                  std::vector<double> torque_limits = {});
 
   int auxiliaryStateSize() const override;
   // Continuous: every reference edge and disturbance start. Sampled: every sample instant and
@@ -74,6 +88,9 @@ class ControlledDrive : public plant::JointDrive {
   const control::ControlOutput& lastOutput() const { return last_; }
   const control::Controller& controller() const { return *controller_; }
   bool sampled() const { return sampling_.has_value(); }
+  // Whether some joint's torque is clipped (a finite limit).
+  bool saturates() const;
+  const std::vector<double>& torqueLimits() const { return torque_limits_; }
 
   // The disturbance torque on each of n joints at an epoch (steps on when start <= epoch).
   Eigen::VectorXd disturbance(int n, double epoch) const;
@@ -89,6 +106,7 @@ class ControlledDrive : public plant::JointDrive {
   mutable std::unique_ptr<control::Controller> controller_;  // evaluate() is const
   std::vector<std::vector<TorqueStep>> disturbances_;
   std::optional<SamplingSettings> sampling_;
+  std::vector<double> torque_limits_;
   std::vector<double> reference_edges_;     // sorted, unique
   std::vector<double> disturbance_starts_;  // sorted, unique
   long last_sample_ = -1;                   // sampled mode: the index of the last sample instant

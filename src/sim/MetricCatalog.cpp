@@ -41,6 +41,21 @@ const std::vector<MetricEntry>& metricCatalog() {
   return catalog;
 }
 
+const std::vector<MetricEntry>& limitMetricCatalog() {
+  static const std::vector<MetricEntry> catalog = {
+      {"saturated_share", "share of time saturated", "",
+       "share of the run with the commanded |u_c,j| past the effort limit (the torque clipped)",
+       true},
+      {"lower_excess", "largest excess below the lower limit", "rad",
+       "max (lower_j - q_j), 0 when q_j stays at or above it", true},
+      {"upper_excess", "largest excess above the upper limit", "rad",
+       "max (q_j - upper_j), 0 when q_j stays at or below it", true},
+      {"velocity_excess", "largest excess of the velocity limit", "rad/s",
+       "max (|dq_j| - velocity_j), 0 when |dq_j| stays within it", true},
+  };
+  return catalog;
+}
+
 const MetricEntry* findMetric(const std::string& key) {
   for (const MetricEntry& e : metricCatalog())
     if (key == e.key) return &e;
@@ -55,6 +70,10 @@ std::optional<double> jointMetricValue(const JointMetrics& j, const std::string&
   if (key == "settling_time_s") return j.settling_time_s;
   if (key == "steady_state_error_tail") return j.steady_state_error_tail;
   if (key == "peak_torque") return j.peak_torque;
+  if (key == "saturated_share") return j.saturated_share;
+  if (key == "lower_excess") return j.lower_excess;
+  if (key == "upper_excess") return j.upper_excess;
+  if (key == "velocity_excess") return j.velocity_excess;
   throw std::logic_error("no joint metric " + key);
 }
 

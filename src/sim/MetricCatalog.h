@@ -21,6 +21,11 @@ struct MetricEntry {
 // Every metric metrics.json holds, in its order: the per-joint ones, then the per-run ones.
 const std::vector<MetricEntry>& metricCatalog();
 
+// The per-joint metrics against a joint's limits, which metrics.json and the pages hold only for
+// a run with limits (RunMetrics::has_limits): saturated_share, lower_excess, upper_excess,
+// velocity_excess. Not in metricCatalog(), so that runs without limits keep their columns.
+const std::vector<MetricEntry>& limitMetricCatalog();
+
 // The entry of `key` (nullptr when there is none).
 const MetricEntry* findMetric(const std::string& key);
 

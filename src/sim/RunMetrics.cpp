@@ -33,6 +33,27 @@ std::vector<double> baseRotation(const Trace& tr) {
 
 }  // namespace
 
+void limitMetrics(const Trace& tr, int k, const model::JointLimits& l, JointMetrics& jm) {
+  const std::string j = model::jointLabel(k);
+  const Series &t = tr.column("t"), &q = tr.column("q" + j), &dq = tr.column("dq" + j);
+  const Series& uc = tr.indexOf("uc" + j) >= 0 ? tr.column("uc" + j) : tr.column("u" + j);
+  const double duration = t.empty() ? 0 : t.back() - t.front();
+  if (l.effort) {
+    const double time =
+        durationWherePositive(t, [&](std::size_t i) { return std::abs(uc[i]) - *l.effort; });
+    jm.saturated_share = duration > 0 ? time / duration : 0.0;
+  }
+  auto excess = [&](const Series& x, auto past) {
+    double worst = 0;
+    for (double v : x) worst = std::max(worst, past(v));
+    return worst;
+  };
+  if (l.lower) jm.lower_excess = excess(q, [&](double v) { return *l.lower - v; });
+  if (l.upper) jm.upper_excess = excess(q, [&](double v) { return v - *l.upper; });
+  if (l.velocity)
+    jm.velocity_excess = excess(dq, [&](double v) { return std::abs(v) - *l.velocity; });
+}
+
 RunMetrics computeRunMetrics(const Trace& tr, const MetricsContext& cx) {
   RunMetrics m;
   const Series& t = tr.column("t");
@@ -68,6 +89,10 @@ RunMetrics computeRunMetrics(const Trace& tr, const MetricsContext& cx) {
     }
     jm.steady_state_error_tail = tailError(t, e, last_change, 0.1);
     jm.peak_torque = peakAbs(u[k]);
+    if (k < static_cast<int>(cx.limits.size()) && cx.limits[k].any()) {
+      limitMetrics(tr, k, cx.limits[k], jm);
+      m.has_limits = true;
+    }
     m.joints.push_back(jm);
 
     m.chattering += totalVariation(t, u[k], jumps);

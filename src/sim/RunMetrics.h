@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "control/Reference.h"
+#include "model/ManipulatorParameters.h"
 #include "sim/Trace.h"
 
 namespace spacearm::sim {
@@ -15,7 +16,12 @@ struct JointMetrics {
   std::optional<double> settling_time_s;  // 2 %, worst edge; nullopt: never settled or no edge
   // max |e| over the last 10 % of the time since the last reference change (of any joint)
   std::optional<double> steady_state_error_tail;
-  double peak_torque = 0;  // max |controller torque|
+  double peak_torque = 0;  // max |controller torque| (as applied: clipped to a torque limit)
+  // Against the joint's limits (nullopt: the joint has no such limit). The share of the run's
+  // time with the commanded torque past the effort limit, |uc_j| > effort; the largest excess
+  // of the angle below lower, above upper, and of |dq_j| above velocity (0: within).
+  std::optional<double> saturated_share;
+  std::optional<double> lower_excess, upper_excess, velocity_excess;
 };
 
 struct RunMetrics {
@@ -31,6 +37,7 @@ struct RunMetrics {
   std::optional<double> dV_rising_share;
   std::optional<double> dVM_rising_share;              // ... with dV_M/dt > rise_threshold_VM
   double rise_threshold_V = 0, rise_threshold_VM = 0;  // what "rises" meant (1/s times V's unit)
+  bool has_limits = false;  // some joint has a limit: the joints' limit metrics are shown
 };
 
 struct MetricsContext {
@@ -40,9 +47,14 @@ struct MetricsContext {
   // A Lyapunov function rises where its rate exceeds this share of its largest value over the
   // run, per second: far above the rounding of a constant V (docs/metrics.md).
   double rise_per_second = 1e-6;
+  // Per joint, the limits in force (the effort the one the torque is clipped to); empty: none.
+  std::vector<model::JointLimits> limits;
 };
 
 // `trace` must hold the closed-loop columns (see ClosedLoopTrace).
 RunMetrics computeRunMetrics(const Trace& trace, const MetricsContext& context);
+
+// The limit metrics of joint k (see JointMetrics) from the trace's uc (else u), q and dq columns.
+void limitMetrics(const Trace& trace, int k, const model::JointLimits& limits, JointMetrics& jm);
 
 }  // namespace spacearm::sim

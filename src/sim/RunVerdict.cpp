@@ -94,29 +94,39 @@ bool endsInBand(const Trace& tr, int k, const control::Reference& ref, double ed
   return std::abs(q.back() - last->to) < 0.02 * std::abs(last->size());
 }
 
-// The limit flags: nullopt when no joint has the limit.
+// The limit flags: nullopt when no joint has the limit. The torque one reads the commanded
+// torque (uc when the run clips it, else u): a clipped run is saturated where the law asked more.
 void flagLimits(const Trace& tr, const std::vector<JointLimits>& limits, RunVerdict& v) {
   for (std::size_t k = 0; k < limits.size() && !tr.columns().empty(); ++k) {
-    const std::string j = model::jointLabel(static_cast<int>(k));
+    const int kk = static_cast<int>(k);
+    const std::string j = model::jointLabel(kk);
     const JointLimits& l = limits[k];
+    JointMetrics jm;
+    limitMetrics(tr, kk, l, jm);
     if (l.effort) {
-      const double peak = [&] {
-        double m = 0;
-        for (double u : tr.column("u" + j)) m = std::max(m, std::abs(u));
-        return m;
-      }();
-      v.torque_saturated = v.torque_saturated.value_or(false) || peak > *l.effort;
-      if (peak > *l.effort)
-        v.reasons.push_back(jointName(static_cast<int>(k)) + ": torque " + number(peak) +
-                            " N m past its effort limit " + number(*l.effort) + " N m");
+      const Series& uc = tr.indexOf("uc" + j) >= 0 ? tr.column("uc" + j) : tr.column("u" + j);
+      double peak = 0;
+      for (double u : uc) peak = std::max(peak, std::abs(u));
+      const bool past = peak > *l.effort;
+      v.torque_saturated = v.torque_saturated.value_or(false) || past;
+      if (past)
+        v.reasons.push_back(jointName(kk) + ": the controller asks up to " + number(peak) +
+                            " N m, past its effort limit " + number(*l.effort) + " N m, " +
+                            number(100 * jm.saturated_share.value_or(0)) + " % of the time");
     }
-    if (l.lower || l.upper) {
-      bool out = false;
-      for (double q : tr.column("q" + j))
-        out = out || (l.lower && q < *l.lower) || (l.upper && q > *l.upper);
-      v.limit_exceeded = v.limit_exceeded.value_or(false) || out;
-      if (out) v.reasons.push_back(jointName(static_cast<int>(k)) + ": angle past its limits");
-    }
+    if (!(l.lower || l.upper || l.velocity)) continue;
+    std::vector<std::string> past;
+    if (jm.lower_excess.value_or(0) > 0)
+      past.push_back("angle " + number(*jm.lower_excess) + " rad below its lower limit " +
+                     number(*l.lower) + " rad");
+    if (jm.upper_excess.value_or(0) > 0)
+      past.push_back("angle " + number(*jm.upper_excess) + " rad above its upper limit " +
+                     number(*l.upper) + " rad");
+    if (jm.velocity_excess.value_or(0) > 0)
+      past.push_back("rate " + number(*jm.velocity_excess) + " rad/s above its velocity limit " +
+                     number(*l.velocity) + " rad/s");
+    v.limit_exceeded = v.limit_exceeded.value_or(false) || !past.empty();
+    for (const auto& p : past) v.reasons.push_back(jointName(kk) + ": " + p);
   }
 }
 
@@ -228,7 +238,7 @@ std::string verdictSummary(const RunVerdict& v) {
   std::string s = verdictText(v.verdict);
   if (v.settling_time_s) s += " at " + number(*v.settling_time_s) + " s";
   if (v.torque_saturated.value_or(false)) s += ", saturated";
-  if (v.limit_exceeded.value_or(false)) s += ", past a limit";
+  if (v.limit_exceeded.value_or(false)) s += ", limits exceeded";
   return s;
 }
 

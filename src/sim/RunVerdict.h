@@ -45,8 +45,9 @@ struct RunVerdict {
   // Settled: the worst joint's settling time (from its edge, s).
   std::optional<double> settling_time_s;
   std::vector<std::string> reasons;  // one plain sentence each, why the verdict is what it is
-  // Whether the controller's torque passed a joint's effort limit, a joint angle its limits;
-  // nullopt when no joint has such a limit.
+  // Whether the controller's commanded torque passed a joint's effort limit (it is clipped
+  // there unless saturation is off), a joint angle or rate its limits; nullopt when no joint has
+  // such a limit.
   std::optional<bool> torque_saturated;
   std::optional<bool> limit_exceeded;
 };

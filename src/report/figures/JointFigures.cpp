@@ -107,7 +107,10 @@ const std::vector<JointFigureSpec>& jointFigureSpecs() {
        "Fig. 11: joint torque",
        // A closed-loop run: the controller's u, and the disturbance d beside it (the joint gets
        // u + d); an open-loop one: the prescribed torque, which is what the joint gets.
-       {{"u", "controller torque u", T::Joint, po::blue, Dash::Solid, 1.5, false,
+       // With a torque limit, the commanded torque u_c behind the u the actuator gives.
+       {{"uc", "commanded torque u_c", T::Joint, po::sky_blue, Dash::Dashed, 1.2, false,
+         /*only_if_present=*/true},
+        {"u", "controller torque u", T::Joint, po::blue, Dash::Solid, 1.5, false,
          /*only_if_present=*/true},
         {"tau", "torque \u03C4", T::Joint, po::blue, Dash::Solid, 1.5, false, false,
          /*unless=*/"u"},
@@ -202,6 +205,29 @@ void addJointLine(Panel& p, const JointLine& l, int joint, const sim::Trace& tra
   p.lines.push_back({name, std::move(tw), std::move(xw), l.color, l.dash, l.width});
 }
 
+// The limits of joint `joint` drawn across the run: the effort +-limit on the torque figure, the
+// angle limits on the angle figure, as lines in the legend (a line, unlike an HLine, keeps its
+// value inside the axis range).
+void addLimitLines(Panel& p, RunFigure which, int joint, const RunInfo& info,
+                   const std::vector<double>& t) {
+  const std::size_t k = static_cast<std::size_t>(joint - 2);
+  if (k >= info.limits.size() || t.empty()) return;
+  const model::JointLimits& l = info.limits[k];
+  auto line = [&](const std::string& name, double y) {
+    p.lines.push_back({name, {t.front(), t.back()}, {y, y}, po::vermillion, Dash::Dotted, 1.4});
+  };
+  if (which == RunFigure::Torque && l.effort) {
+    line("effort limit \u00B1" + number(*l.effort) + " N m", *l.effort);
+    line("", -*l.effort);
+  }
+  if (which == RunFigure::Trajectory && (l.lower || l.upper)) {
+    const std::string name = "angle limits " + (l.lower ? number(*l.lower) : std::string("-")) +
+                             " to " + (l.upper ? number(*l.upper) : std::string("-")) + " rad";
+    if (l.lower) line(name, *l.lower);
+    if (l.upper) line(l.lower ? "" : name, *l.upper);
+  }
+}
+
 Figure drawJointFigure(const JointFigureSpec& spec, const sim::Trace& trace, const RunInfo& info) {
   const bool windowed = spec.extra == JointExtra::FromOnset;
   if (windowed && (!info.disturbance_onset || !std::isfinite(*info.disturbance_onset)))
@@ -222,6 +248,7 @@ Figure drawJointFigure(const JointFigureSpec& spec, const sim::Trace& trace, con
     const int j = joints[i];
     if (layer) p.bands.push_back({-info.delta, info.delta, boundaryLayerName()});
     for (const JointLine& l : spec.lines) addJointLine(p, l, j, trace, info, t_from);
+    if (!windowed) addLimitLines(p, spec.which, j, info, t);
     if (spec.zero_line) p.hlines.push_back({0.0});
     p.y.label = graphics::plot::axisLabel(
         spec.y.quantity, spec.y.symbol.empty() ? "" : spec.y.symbol + sub(j), spec.y.unit);

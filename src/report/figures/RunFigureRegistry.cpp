@@ -116,6 +116,7 @@ RunInfo runInfoOf(const scenario::Scenario& sc, const std::string& controller) {
   info.delta = sc.control.sliding_mode.delta;
   info.disturbance_onset = scenario::disturbanceOnset(sc);
   info.joint_names = sc.system.joint_names;
+  info.limits = scenario::jointLimits(sc);
   for (const auto& r : sc.references)
     for (const auto& e : r.edges()) info.reference_edges.push_back(e.time);
   std::sort(info.reference_edges.begin(), info.reference_edges.end());

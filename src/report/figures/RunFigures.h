@@ -8,6 +8,7 @@
 
 #include "graphics/plot/Figure.h"
 #include "graphics/plot/Fonts.h"
+#include "model/ManipulatorParameters.h"
 #include "sim/Trace.h"
 
 namespace spacearm::report {
@@ -26,6 +27,9 @@ struct RunInfo {
   std::vector<double> reference_edges;      // s, the instants the reference jumps
   // joint_names[k]: the name of joint k + 2 ("" or past the end: none), for panel titles.
   std::vector<std::string> joint_names;
+  // limits[k]: the limits in force on joint k + 2 (empty or past the end: none), drawn as lines
+  // on the torque and angle figures.
+  std::vector<model::JointLimits> limits;
 };
 
 // The figures of one run, in report order.

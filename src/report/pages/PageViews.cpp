@@ -98,6 +98,13 @@ MetricTableView metricTableView(const scenario::ControllerRun& run,
       v.per_run.push_back({e.name, e.definition, pageUnit(e.unit), metricCell(value)});
     }
   }
+  if (m && m->has_limits)
+    for (const sim::MetricEntry& e : sim::limitMetricCatalog()) {
+      MetricRowView row{e.name, e.definition, pageUnit(e.unit), abbreviationOf(e), {}};
+      for (std::size_t k = 0; k < joints; ++k)
+        row.values.push_back(metricCell(sim::jointMetricValue(m->joints[k], e.key)));
+      v.per_joint.push_back(std::move(row));
+    }
   // Shown under its own name, as metrics.json's one key the catalogue does not know.
   if (!run.result.ok) v.per_run.push_back({"failure", "", "", run.result.failure});
   if (joints > kJointColumnsUpTo)

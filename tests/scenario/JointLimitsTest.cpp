@@ -1,0 +1,213 @@
+// Joint limits through a scenario: the torque clipped to the effort (exactly what the plant gets),
+// the share of time saturated, the angle and rate excesses and the verdict's flags, each against
+// the run's own full-rate record; and the located mistakes of the limit keys.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "scenario/ScenarioError.h"
+#include "scenario/ScenarioLoader.h"
+#include "scenario/ScenarioRun.h"
+
+namespace spacearm::scenario {
+namespace {
+
+// One arm link on the Table 4 base, stepped from 0 to 1 rad by ctc (omega = 2 rad/s asks
+// I omega^2 ~ 1 N m at the start), `extra` added to [control] and `body` to the link.
+std::string oneJoint(const std::string& control, const std::string& body) {
+  return R"(
+duration = 6.0
+output_interval = 0.01
+controllers = ["ctc"]
+[[system.body]]
+mass = 4.0
+inertia = 0.4
+R = [0.5, 0, 0]
+[[system.body]]
+mass = 1.0
+inertia = 0.1
+L = [0.5, 0, 0]
+R = [0.5, 0, 0]
+)" + body +
+         R"(
+[[reference]]
+joint = 2
+kind = "step"
+value = 1.0
+[control]
+)" + control;
+}
+
+ControllerRun ctcRun(const std::string& toml) {
+  return runController(parseScenario(toml, "limits.toml"), control::ControllerKind::Ctc);
+}
+
+double peakAbs(const std::vector<double>& x) {
+  double m = 0;
+  for (double v : x) m = std::max(m, std::abs(v));
+  return m;
+}
+
+TEST(JointLimits, TheTorqueIsClippedToTheEffortAndThePlantGetsTheClippedOne) {
+  const double effort = 0.05;
+  const ControllerRun r = ctcRun(oneJoint("", "effort = 0.05\n"));
+  ASSERT_TRUE(r.result.ok) << r.result.failure;
+  const sim::Trace& tr = r.result.full_rate;
+  const auto &t = tr.column("t"), &u = tr.column("u2"), &uc = tr.column("uc2"),
+             &tau = tr.column("tau2"), &dist = tr.column("dist2");
+  EXPECT_GT(peakAbs(uc), 10 * effort);  // the law asks far more than the actuator gives
+  EXPECT_EQ(peakAbs(u), effort);
+  double saturated = 0;  // the time with |uc| > effort, by the left rectangle rule
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    EXPECT_EQ(u[i], std::clamp(uc[i], -effort, effort)) << "t = " << t[i];
+    EXPECT_EQ(tau[i], u[i] + dist[i]) << "t = " << t[i];  // the plant's torque is the clipped one
+    if (i + 1 < t.size() && std::abs(uc[i]) > effort) saturated += t[i + 1] - t[i];
+  }
+  const double share = saturated / (t.back() - t.front());
+  ASSERT_TRUE(r.metrics && r.metrics->joints[0].saturated_share);
+  EXPECT_GT(share, 0.2);
+  EXPECT_NEAR(*r.metrics->joints[0].saturated_share, share, 2e-3);
+  EXPECT_EQ(r.metrics->joints[0].peak_torque, effort);  // the torque metrics read the applied u
+  EXPECT_EQ(r.verdict.torque_saturated, std::optional<bool>(true));
+  EXPECT_FALSE(r.verdict.limit_exceeded.has_value());  // no angle or rate limit
+  // The torques are internal: from rest, the angular momentum stays zero under clipped torques.
+  for (const char* c : {"L_x", "L_y", "L_z"}) EXPECT_LT(peakAbs(tr.column(c)), 1e-9) << c;
+}
+
+TEST(JointLimits, SampledControlHoldsTheClippedTorque) {
+  const double effort = 0.05;
+  const ControllerRun r = ctcRun(oneJoint("mode = \"sampled\"\nrate = 50.0\n", "effort = 0.05\n"));
+  ASSERT_TRUE(r.result.ok) << r.result.failure;
+  const sim::Trace& tr = r.result.full_rate;
+  const auto &t = tr.column("t"), &u = tr.column("u2"), &uc = tr.column("uc2");
+  for (std::size_t i = 0; i < t.size(); ++i)
+    EXPECT_EQ(u[i], std::clamp(uc[i], -effort, effort)) << "t = " << t[i];
+  // Inside a sample period (0.02 s) the applied torque does not change.
+  for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+    const double a = std::floor(t[i] * 50 + 1e-9), b = std::floor(t[i + 1] * 50 - 1e-9);
+    if (a == b) {
+      EXPECT_EQ(u[i], u[i + 1]) << "t = " << t[i];
+    }
+  }
+  EXPECT_EQ(r.verdict.torque_saturated, std::optional<bool>(true));
+}
+
+TEST(JointLimits, SaturateOffOnlyChecksTheLimit) {
+  const ControllerRun r = ctcRun(oneJoint("saturate = false\ntorque_limit = 0.05\n", ""));
+  ASSERT_TRUE(r.result.ok) << r.result.failure;
+  const sim::Trace& tr = r.result.full_rate;
+  EXPECT_LT(tr.indexOf("uc2"), 0);  // nothing clipped: u is the commanded torque
+  EXPECT_GT(peakAbs(tr.column("u2")), 0.5);
+  EXPECT_EQ(r.verdict.torque_saturated, std::optional<bool>(true));
+  ASSERT_TRUE(r.metrics->joints[0].saturated_share);
+  EXPECT_GT(*r.metrics->joints[0].saturated_share, 0.0);
+}
+
+TEST(JointLimits, WithoutLimitsNothingChanges) {
+  const ControllerRun r = ctcRun(oneJoint("", ""));
+  ASSERT_TRUE(r.result.ok);
+  EXPECT_LT(r.result.full_rate.indexOf("uc2"), 0);
+  EXPECT_FALSE(r.metrics->has_limits);
+  EXPECT_FALSE(r.metrics->joints[0].saturated_share.has_value());
+  EXPECT_FALSE(r.verdict.torque_saturated.has_value());
+  EXPECT_FALSE(r.verdict.limit_exceeded.has_value());
+}
+
+TEST(JointLimits, AngleAndRateExcessesAreTheTracesLargest) {
+  // The step from 0 to 1 rad starts 0.5 rad below `lower`, passes `upper` and the rate limit.
+  const ControllerRun r = ctcRun(oneJoint("", "lower = 0.5\nupper = 0.8\nvelocity = 0.2\n"));
+  ASSERT_TRUE(r.result.ok);
+  const sim::Trace& tr = r.result.full_rate;
+  const auto &q = tr.column("q2"), &dq = tr.column("dq2");
+  const sim::JointMetrics& jm = r.metrics->joints[0];
+  ASSERT_TRUE(jm.lower_excess && jm.upper_excess && jm.velocity_excess);
+  EXPECT_EQ(*jm.lower_excess, 0.5 - *std::min_element(q.begin(), q.end()));
+  EXPECT_DOUBLE_EQ(*jm.lower_excess, 0.5);  // it starts at 0
+  EXPECT_EQ(*jm.upper_excess, *std::max_element(q.begin(), q.end()) - 0.8);
+  EXPECT_GT(*jm.upper_excess, 0.15);  // ctc settles at 1 rad
+  EXPECT_EQ(*jm.velocity_excess, peakAbs(dq) - 0.2);
+  EXPECT_FALSE(jm.saturated_share.has_value());  // no effort limit
+  EXPECT_EQ(r.verdict.limit_exceeded, std::optional<bool>(true));
+  EXPECT_FALSE(r.verdict.torque_saturated.has_value());
+  EXPECT_NE(sim::verdictSummary(r.verdict).find("limits exceeded"), std::string::npos);
+  // Checked, not enforced: the joint goes past its upper limit to its reference.
+  EXPECT_NEAR(q.back(), 1.0, 0.02);
+}
+
+TEST(JointLimits, WithinItsLimitsAJointIsNotFlagged) {
+  const ControllerRun r = ctcRun(oneJoint("torque_limit = 100.0\n", "lower = -1\nupper = 2\n"));
+  ASSERT_TRUE(r.result.ok);
+  EXPECT_EQ(r.verdict.torque_saturated, std::optional<bool>(false));
+  EXPECT_EQ(r.verdict.limit_exceeded, std::optional<bool>(false));
+  EXPECT_EQ(*r.metrics->joints[0].saturated_share, 0.0);
+  EXPECT_EQ(*r.metrics->joints[0].upper_excess, 0.0);
+  // A limit the torque never reaches leaves the run as it is without one.
+  const ControllerRun plain = ctcRun(oneJoint("", ""));
+  EXPECT_EQ(r.result.full_rate.column("q2"), plain.result.full_rate.column("q2"));
+}
+
+const char* kTwoJoints = R"(
+controllers = ["pid"]
+[[system.body]]
+[[system.body]]
+joint_name = "shoulder"
+R = [0.5, 0, 0]
+effort = 7.0
+[[system.body]]
+joint_name = "elbow"
+R = [0.5, 0, 0]
+[control]
+)";
+
+TEST(JointLimits, TorqueLimitIsOneNumberAListOrATableByJointAndOverridesTheEffort) {
+  auto limits = [](const std::string& control) {
+    return jointLimits(parseScenario(std::string(kTwoJoints) + control, "two.toml"));
+  };
+  std::vector<model::JointLimits> l = limits("");
+  ASSERT_EQ(l.size(), 2u);
+  EXPECT_EQ(l[0].effort, std::optional<double>(7.0));
+  EXPECT_FALSE(l[1].effort.has_value());
+  l = limits("torque_limit = 3.0\n");
+  EXPECT_EQ(l[0].effort, std::optional<double>(3.0));
+  EXPECT_EQ(l[1].effort, std::optional<double>(3.0));
+  l = limits("torque_limit = [1.0, 2.0]\n");
+  EXPECT_EQ(l[1].effort, std::optional<double>(2.0));
+  l = limits("torque_limit = { elbow = 4.0 }\n");
+  EXPECT_EQ(l[0].effort, std::optional<double>(7.0));
+  EXPECT_EQ(l[1].effort, std::optional<double>(4.0));
+  l = limits("torque_limit = { 2 = 5.0 }\n");
+  EXPECT_EQ(l[0].effort, std::optional<double>(5.0));
+  EXPECT_FALSE(l[1].effort.has_value());
+  EXPECT_TRUE(parseScenario(std::string(kTwoJoints) + "saturate = true\n", "s.toml").saturate);
+}
+
+void expectError(const std::string& toml, const std::string& what) {
+  try {
+    parseScenario(toml, "bad.toml");
+    ADD_FAILURE() << "no error for " << toml;
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+  }
+}
+
+TEST(JointLimits, MistakesAreLocated) {
+  const std::string two = kTwoJoints;
+  expectError(two + "torque_limit = -1.0\n", "bad.toml:12:16: control.torque_limit: must be in (0");
+  expectError(two + "torque_limit = [1.0]\n", "control.torque_limit: must have 2 entries");
+  expectError(two + "torque_limit = { wrist = 1.0 }\n",
+              "control.torque_limit.wrist: is not a joint: give an active joint's number, 2 to 3, "
+              "or a name: shoulder (2), elbow (3)");
+  expectError(two + "torque_limit = { 4 = 1.0 }\n", "control.torque_limit.4: is not a joint");
+  expectError(two + "torque_limit = { 3 = 1.0, elbow = 2.0 }\n",
+              "control.torque_limit.elbow: gives joint 3's limit a second time");
+  expectError("[[system.body]]\n[[system.body]]\nlower = 1.0\nupper = 0.5\n",
+              "system.body[1].upper: must be at least `lower` (1 rad)");
+  expectError("[[system.body]]\n[[system.body]]\nvelocity = 0\n",
+              "system.body[1].velocity: must be in (0");
+  expectError("[[system.body]]\neffort = 1.0\n[[system.body]]\n", "system.body[0]");
+}
+
+}  // namespace
+}  // namespace spacearm::scenario
