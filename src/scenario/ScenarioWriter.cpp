@@ -63,6 +63,14 @@ void writeNames(std::ostream& o, const model::ManipulatorParameters& p, std::siz
   if (joint != b.name) o << "joint_name = " << quoted(joint) << "\n";
 }
 
+// A joint's limits, the keys it has (none: nothing).
+void writeLimits(std::ostream& o, const model::JointLimits& l) {
+  if (l.effort) o << "effort = " << num(*l.effort) << "  # N m\n";
+  if (l.lower) o << "lower = " << num(*l.lower) << "  # rad\n";
+  if (l.upper) o << "upper = " << num(*l.upper) << "  # rad\n";
+  if (l.velocity) o << "velocity = " << num(*l.velocity) << "  # rad/s\n";
+}
+
 void writeBodies(std::ostream& o, const std::string& table, const model::ManipulatorParameters& p) {
   // The robot's name is the system's ([estimate] has none: the controller's model of the robot).
   if (!p.name.empty() && table == "system")
@@ -79,6 +87,7 @@ void writeBodies(std::ostream& o, const std::string& table, const model::Manipul
     if (i > 0) o << "L = " << vec3(b.L) << "\n";
     o << "R = " << vec3(b.R) << "\n";
     if (i > 0) o << "axis = " << vec3(p.joint_axes[i - 1]) << "\n";
+    if (i > 0 && i - 1 < p.joint_limits.size()) writeLimits(o, p.joint_limits[i - 1]);
   }
 }
 
@@ -159,6 +168,16 @@ bool lists(const Scenario& sc, control::ControllerKind controller) {
          sc.controllers.end();
 }
 
+// [control] torque_limit by joint number and saturate, when given (a case without stays as it was).
+void writeTorqueLimits(std::ostream& o, const Scenario& sc) {
+  std::vector<std::string> given;
+  for (std::size_t k = 0; k < sc.torque_limits.size(); ++k)
+    if (sc.torque_limits[k])
+      given.push_back(model::jointLabel(static_cast<int>(k)) + " = " + num(*sc.torque_limits[k]));
+  if (!given.empty()) o << "torque_limit = { " << base::joined(given, ", ") << " }  # N m\n";
+  if (!sc.saturate) o << "saturate = false\n";
+}
+
 // The [control] table: every constant of the laws the scenario lists (a sub-table no listed law
 // reads would only draw a warning).
 void writeControl(std::ostream& o, const Scenario& sc) {
@@ -172,6 +191,7 @@ void writeControl(std::ostream& o, const Scenario& sc) {
     << "\ndelta = " << num(c.sliding_mode.delta) << "\nrobust_term = "
     << (c.sliding_mode.robust_term == control::RobustTerm::Saturation ? "\"sat\"" : "\"sgn\"")
     << "\n";
+  writeTorqueLimits(o, sc);
   const auto reads = [&](control::ControlTable t) { return control::anyReads(sc.controllers, t); };
   const bool fuzzy = reads(control::ControlTable::Fuzzy);
   if (reads(control::ControlTable::GainRanges)) {

@@ -10,6 +10,7 @@
 #include "scenario/ScenarioError.h"
 #include "scenario/ScenarioLoader.h"
 #include "scenario/ScenarioRun.h"
+#include "scenario/ScenarioWriter.h"
 
 namespace spacearm::scenario {
 namespace {
@@ -181,6 +182,20 @@ TEST(JointLimits, TorqueLimitIsOneNumberAListOrATableByJointAndOverridesTheEffor
   EXPECT_EQ(l[0].effort, std::optional<double>(5.0));
   EXPECT_FALSE(l[1].effort.has_value());
   EXPECT_TRUE(parseScenario(std::string(kTwoJoints) + "saturate = true\n", "s.toml").saturate);
+}
+
+// The resolved file (a case folder's scenario.toml, `show`) says the limits, and reads back.
+TEST(JointLimits, TheResolvedFileReadsBackWithTheLimits) {
+  const Scenario sc = parseScenario(
+      std::string(kTwoJoints) + "saturate = false\ntorque_limit = { elbow = 4.0 }\n", "two.toml");
+  const std::string text = resolvedScenarioToml(sc);
+  EXPECT_NE(text.find("torque_limit = { 3 = 4 }"), std::string::npos) << text;
+  const Scenario back = parseScenario(text, "back.toml");
+  EXPECT_FALSE(back.saturate);
+  EXPECT_EQ(resolvedScenarioToml(back), text);
+  const std::vector<model::JointLimits> l = jointLimits(back);
+  EXPECT_EQ(l[0].effort, std::optional<double>(7.0));
+  EXPECT_EQ(l[1].effort, std::optional<double>(4.0));
 }
 
 void expectError(const std::string& toml, const std::string& what) {
