@@ -50,7 +50,7 @@ std::string verdictTally(const std::vector<sim::RunVerdict>& verdicts) {
   if (const auto n = flagged(&sim::RunVerdict::torque_saturated))
     line += "; " + std::to_string(n) + " saturated";
   if (const auto n = flagged(&sim::RunVerdict::limit_exceeded))
-    line += "; " + std::to_string(n) + " past a joint limit";
+    line += "; " + std::to_string(n) + " with limits exceeded";
   return line;
 }
 
