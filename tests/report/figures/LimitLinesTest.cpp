@@ -83,7 +83,7 @@ TEST(LimitLines, TheTorqueFigureDrawsTheCommandedTorqueAndTheEffortLimit) {
 TEST(LimitLines, TheAngleFigureDrawsTheAngleLimits) {
   const graphics::plot::Figure f = runFigure(RunFigure::Trajectory, clippedTrace(), limitedInfo());
   const graphics::plot::Panel& p = f.panels[0];
-  ASSERT_NE(lineNamed(p, "angle limits -0.4 to 0.5 rad"), nullptr);
+  ASSERT_NE(lineNamed(p, "angle limits \u22120.4 to 0.5 rad"), nullptr);
   EXPECT_EQ(flatLinesAt(p, -0.4), 1);
   EXPECT_EQ(flatLinesAt(p, 0.5), 1);
 }
