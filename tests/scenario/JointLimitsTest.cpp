@@ -189,7 +189,7 @@ TEST(JointLimits, TheResolvedFileReadsBackWithTheLimits) {
   const Scenario sc = parseScenario(
       std::string(kTwoJoints) + "saturate = false\ntorque_limit = { elbow = 4.0 }\n", "two.toml");
   const std::string text = resolvedScenarioToml(sc);
-  EXPECT_NE(text.find("torque_limit = { 3 = 4 }"), std::string::npos) << text;
+  EXPECT_NE(text.find("torque_limit = { 3 = 4.0 }"), std::string::npos) << text;
   const Scenario back = parseScenario(text, "back.toml");
   EXPECT_FALSE(back.saturate);
   EXPECT_EQ(resolvedScenarioToml(back), text);
