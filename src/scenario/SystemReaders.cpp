@@ -2,12 +2,14 @@
 // controller's model of it, and the state it starts in.
 #include "scenario/SystemReaders.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 #include "base/JoinedText.h"
 #include "model/RigidInertia.h"
 #include "scenario/EmbeddedScenarios.h"
+#include "scenario/LimitReaders.h"
 #include "scenario/ScenarioLimits.h"
 #include "scenario/UrdfArm.h"
 
@@ -43,23 +45,6 @@ Eigen::Vector3d readAxis(const LocatedTable& b) {
   if (!(axis.norm() >= 1e-6))
     b.fail("axis", "must have a norm of at least 1e-6 (got " + shortText(axis.norm()) + ")");
   return normalizedOnce(axis);
-}
-
-// The limits of the joint into an arm link (as a URDF <limit>): each one is optional.
-model::JointLimits readJointLimits(const LocatedTable& b) {
-  model::JointLimits l;
-  auto given = [&](const char* key, const NumberRange& range) -> std::optional<double> {
-    if (!b.has(key)) return std::nullopt;
-    return b.number(key, 0, range);
-  };
-  l.effort = given("effort", positiveUpTo(kMaxTorque, "N m"));
-  l.velocity = given("velocity", positiveUpTo(kMaxRate, "rad/s"));
-  l.lower = given("lower", kAnyAngle);
-  l.upper = given("upper", kAnyAngle);
-  if (l.lower && l.upper && *l.lower > *l.upper)
-    b.fail("upper", "must not be under lower (" + shortText(*l.lower) + " rad, got " +
-                        shortText(*l.upper) + ")");
-  return l;
 }
 
 // [system.bus]: the spacecraft the URDF's root link is mounted on.
@@ -141,6 +126,9 @@ model::ManipulatorParameters readBodies(const LocatedTable& sys) {
     if (!problem.empty()) b.fail("inertia", problem);
   }
   checkJointNames(bodies, p);
+  const bool limited = std::any_of(p.joint_limits.begin(), p.joint_limits.end(),
+                                   [](const model::JointLimits& l) { return l.any(); });
+  if (!limited) p.joint_limits.clear();  // none given: as a system without limits
   return p;
 }
 
