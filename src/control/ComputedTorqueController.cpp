@@ -4,7 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 #include <utility>
+
+#include "control/Gains.h"
 
 namespace spacearm::control {
 
@@ -12,17 +15,27 @@ ComputedTorqueController::ComputedTorqueController(const model::DemParameters& e
                                                    std::vector<Reference> references,
                                                    const ComputedTorqueParameters& parameters)
     : ModelBasedController(estimate, std::move(references)),
-      parameters_(parameters),
+      omega_(jointCount()),
       command_(Eigen::VectorXd::Zero(jointCount())) {
-  if (!(parameters_.omega > 0) || !std::isfinite(parameters_.omega))
-    throw std::invalid_argument("ctc: omega must be positive and finite");
+  const int n = jointCount();
+  if (!fitsJoints(parameters.joint_omega, n))
+    throw std::invalid_argument("ctc: per-joint omega needs one entry per active joint (" +
+                                std::to_string(n) + ")");
+  for (int i = 0; i < n; ++i) {
+    omega_(i) = ofJoint(parameters.joint_omega, parameters.omega, i);
+    if (!(omega_(i) > 0) || !std::isfinite(omega_(i)))
+      throw std::invalid_argument("ctc: omega must be positive and finite");
+  }
 }
 
 void ComputedTorqueController::evaluate(const ControlInput& in, ControlOutput& out) {
   beginEvaluation(in, out);
-  const double w = parameters_.omega;
+  const Eigen::ArrayXd w = omega_.array();
+  const Eigen::ArrayXd w2 = w * w;
   const auto& zi = in.z;  // z' = int e
-  command_ = out.ddqd + 3 * w * out.de + 3 * w * w * out.e + w * w * w * zi;
+  command_ =
+      (out.ddqd.array() + 3 * w * out.de.array() + 3 * w * w * out.e.array() + w2 * w * zi.array())
+          .matrix();
   evaluateEstimate(in, out);
   out.tau.noalias() = out.Mstar * command_;
   out.tau.noalias() += Cstar() * in.dq;
@@ -33,11 +46,11 @@ void ComputedTorqueController::evaluate(const ControlInput& in, ControlOutput& o
   out.KDN.setConstant(nan);
   out.alpha.setConstant(nan);
   out.KD.setConstant(1.0);
-  out.KP.setConstant(2 * w);
-  out.KI.setConstant(w * w);
-  out.S = out.de + 2 * w * out.e + w * w * zi;
-  out.dqr = out.dqd + 2 * w * out.e + w * w * zi;
-  out.ddqr = out.ddqd + 2 * w * out.de + w * w * out.e;
+  out.KP = (2 * w).matrix();
+  out.KI = w2.matrix();
+  out.S = (out.de.array() + 2 * w * out.e.array() + w2 * zi.array()).matrix();
+  out.dqr = (out.dqd.array() + 2 * w * out.e.array() + w2 * zi.array()).matrix();
+  out.ddqr = (out.ddqd.array() + 2 * w * out.de.array() + w2 * out.e.array()).matrix();
 }
 
 }  // namespace spacearm::control

@@ -9,9 +9,11 @@
 namespace spacearm::control {
 
 struct ComputedTorqueParameters {
-  double omega = 4.5;  // w, rad/s: the triple pole of the error dynamics
+  double omega = 4.5;               // w, rad/s: the triple pole of the error dynamics
+  std::vector<double> joint_omega;  // per active joint (empty: `omega` for each)
 };
 
+// Per joint i with its own w_i (w below):
 // tau = M* (ddq_d + 3w de + 3w^2 e + w^3 z') + C* dq, dz' = e (z' = int e), so that on an exact
 // model e''' + 3w e'' + 3w^2 e' + w^3 e = 0. Diagnostics: S = de + 2w e + w^2 z', which obeys
 // dS/dt = -w S on an exact model (reported gains K_D = 1, K_P = 2w, K_I = w^2).
@@ -25,7 +27,7 @@ class ComputedTorqueController : public ModelBasedController {
   void evaluate(const ControlInput& in, ControlOutput& out) override;
 
  private:
-  ComputedTorqueParameters parameters_;
+  Eigen::VectorXd omega_;    // w per active joint
   Eigen::VectorXd command_;  // the commanded acceleration
 };
 

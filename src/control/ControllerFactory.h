@@ -24,7 +24,7 @@ struct ControllerSettings {
   LiteralReadingParameters literal;    // the printed lambdas and sign: fsmpid-literal
   FuzzySchedulerParameters fuzzy;      // fsmpid, fsmpid-literal
   // smpid: the centre of the ranges, K'_p = K'_d = 0.5, alpha = 2 (K_P = 8, K_D = 4, K_I = 8).
-  FixedGainParameters smpid{NormalizedGains{0.5, 0.5, 2.0}, GainRanges{}};
+  FixedGainParameters smpid{NormalizedGains{0.5, 0.5, 2.0}, GainRanges{}, {}, {}, {}};
   PidParameters pid;             // K_P = 10, K_D = 4, K_I = 25/3
   ComputedTorqueParameters ctc;  // w = 4.5 rad/s
 };

@@ -68,6 +68,13 @@ double membership(const FuzzyInputParameters& input, InputTerm term, double x) {
   return std::exp(-d * d / (2 * input.sigma * input.sigma));
 }
 
+FuzzySchedulerParameters FuzzySchedulerParameters::ofJoint(int i) const {
+  FuzzySchedulerParameters p = *this;
+  p.ranges = control::ofJoint(joint_ranges, ranges, i);
+  p.joint_ranges.clear();
+  return p;
+}
+
 FuzzyGainScheduler::FuzzyGainScheduler(const FuzzySchedulerParameters& parameters)
     : parameters_(parameters) {
   checkInput(parameters_.error, "error");

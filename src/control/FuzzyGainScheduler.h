@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "control/Gains.h"
 
@@ -49,6 +50,10 @@ struct FuzzySchedulerParameters {
   RuleTable<GainTerm> KDN_rules = table2KDN();
   RuleTable<AlphaTerm> alpha_rules = table3Alpha();
   GainRanges ranges;
+  std::vector<GainRanges> joint_ranges;  // per active joint (empty: `ranges` for each)
+
+  // The parameters of joint i's scheduler: `ranges` replaced by the joint's own.
+  FuzzySchedulerParameters ofJoint(int i) const;
 };
 
 // What the scheduler gives for one joint at one instant.

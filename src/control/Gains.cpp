@@ -11,4 +11,11 @@ JointGains toJointGains(const GainRanges& ranges, const NormalizedGains& normali
   return g;
 }
 
+JointGains FixedGainParameters::gains(int i) const {
+  JointGains g = toJointGains(rangesOf(i), normalizedOf(i));
+  if (joint_scale.empty()) return g;
+  const double s = joint_scale[i];
+  return {s * g.KP, s * g.KD, s * g.KI};
+}
+
 }  // namespace spacearm::control

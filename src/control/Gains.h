@@ -1,7 +1,22 @@
 // PID-like gains of one active joint: normalized gains, their ranges, and Eq. (38).
 #pragma once
 
+#include <vector>
+
 namespace spacearm::control {
+
+// Joint i's value of a setting given for every joint (`all`) or per active joint (`joints`, one
+// entry per joint; empty: `all` for each).
+template <class T>
+const T& ofJoint(const std::vector<T>& joints, const T& all, int i) {
+  return joints.empty() ? all : joints[i];
+}
+
+// Whether a per-joint list fits n joints (empty: one value for all).
+template <class T>
+bool fitsJoints(const std::vector<T>& joints, int n) {
+  return joints.empty() || static_cast<int>(joints.size()) == n;
+}
 
 // The gains of the sliding variable S = K_D de + K_P e + z (dz = K_I e) of one joint.
 struct JointGains {
@@ -30,10 +45,25 @@ struct GainRanges {
 JointGains toJointGains(const GainRanges& ranges, const NormalizedGains& normalized);
 
 // Fixed gains given in the paper's normalized terms (the smpid and pid baselines).
+// `normalized` and `ranges` hold for every joint unless `joint_normalized` or `joint_ranges`
+// give one entry per active joint. `joint_scale` multiplies joint i's K_P, K_D and K_I (so K_I
+// stays K_P^2 / (alpha K_D)): how the torque-domain gains of one arm are carried to a heavier
+// joint (docs/tuning.md, "Gains on another arm").
 struct FixedGainParameters {
   NormalizedGains normalized;  // default: the centre of the ranges, alpha = 2 (smpid)
   GainRanges ranges;
+  std::vector<NormalizedGains> joint_normalized;  // per active joint (empty: `normalized`)
+  std::vector<GainRanges> joint_ranges;           // per active joint (empty: `ranges`)
+  std::vector<double> joint_scale;                // per active joint (empty: 1 for each)
 
+  const NormalizedGains& normalizedOf(int i) const {
+    return ofJoint(joint_normalized, normalized, i);
+  }
+  const GainRanges& rangesOf(int i) const { return ofJoint(joint_ranges, ranges, i); }
+  // Joint i's gains.
+  double scaleOf(int i) const { return joint_scale.empty() ? 1.0 : joint_scale[i]; }
+  JointGains gains(int i) const;
+  // The gains every joint has when none is given per joint.
   JointGains gains() const { return toJointGains(ranges, normalized); }
 };
 

@@ -1,4 +1,4 @@
-// The model-free PID baseline: tau = K_D de + K_P e + z, dz = K_I e, fixed gains.
+// The model-free PID baseline: tau = K_D de + K_P e + z, dz = K_I e, fixed gains (per joint).
 #pragma once
 
 #include <string>
@@ -12,7 +12,7 @@ namespace spacearm::control {
 // Default gains: K'_p = 0.75, K'_d = 0.5, alpha = 3 in the default ranges (K_P = 10, K_D = 4,
 // K_I = 25/3). The estimate is used for the M* diagnostics only, never for the torque.
 struct PidParameters {
-  FixedGainParameters gains{NormalizedGains{0.75, 0.5, 3.0}, GainRanges{}};
+  FixedGainParameters gains{NormalizedGains{0.75, 0.5, 3.0}, GainRanges{}, {}, {}, {}};
 };
 
 class PidController : public ModelBasedController {
@@ -25,8 +25,8 @@ class PidController : public ModelBasedController {
   void evaluate(const ControlInput& in, ControlOutput& out) override;
 
  private:
-  PidParameters parameters_;
-  JointGains gains_;
+  // Per active joint: the normalized gains and K_P, K_D, K_I.
+  Eigen::VectorXd KPN_, KDN_, alpha_, KP_, KD_, KI_;
 };
 
 }  // namespace spacearm::control

@@ -18,15 +18,35 @@ SlidingModePidController::SlidingModePidController(std::string name,
       name_(std::move(name)),
       sliding_mode_(sliding_mode),
       literal_(literal) {
-  if (!(sliding_mode_.delta > 0))
-    throw std::invalid_argument(name_ + ": the boundary layer delta must be positive");
+  const int n = jointCount();
+  const auto& sm = sliding_mode_;
+  if (!fitsJoints(sm.joint_k1, n) || !fitsJoints(sm.joint_k2, n) || !fitsJoints(sm.joint_delta, n))
+    throw std::invalid_argument(name_ +
+                                ": per-joint k1, k2, delta need one entry per active joint");
+  k1_.resize(n), k2_.resize(n), delta_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    k1_(i) = ofJoint(sm.joint_k1, sm.k1, i);
+    k2_(i) = ofJoint(sm.joint_k2, sm.k2, i);
+    delta_(i) = ofJoint(sm.joint_delta, sm.delta, i);
+    if (!(delta_(i) > 0))
+      throw std::invalid_argument(name_ + ": the boundary layer delta must be positive");
+  }
   if (const auto* fixed = std::get_if<FixedGainParameters>(&gains)) {
-    fixed_gains_ = fixed->gains();
-    fixed_normalized_ = fixed->normalized;
-    if (!(fixed_gains_->KD > 0) || !std::isfinite(fixed_gains_->KI))
-      throw std::invalid_argument(name_ + ": fixed gains need K_D > 0 and a finite K_I");
+    if (!fitsJoints(fixed->joint_normalized, n) || !fitsJoints(fixed->joint_ranges, n) ||
+        !fitsJoints(fixed->joint_scale, n))
+      throw std::invalid_argument(name_ + ": per-joint gains need one entry per active joint");
+    for (int i = 0; i < n; ++i) {
+      fixed_gains_.push_back(fixed->gains(i));
+      fixed_normalized_.push_back(fixed->normalizedOf(i));
+      if (!(fixed_gains_[i].KD > 0) || !std::isfinite(fixed_gains_[i].KI))
+        throw std::invalid_argument(name_ + ": fixed gains need K_D > 0 and a finite K_I");
+    }
   } else {
-    schedulers_.assign(jointCount(), FuzzyGainScheduler(std::get<FuzzySchedulerParameters>(gains)));
+    const auto& fuzzy = std::get<FuzzySchedulerParameters>(gains);
+    if (!fitsJoints(fuzzy.joint_ranges, n))
+      throw std::invalid_argument(name_ +
+                                  ": per-joint gain ranges need one entry per active joint");
+    for (int i = 0; i < n; ++i) schedulers_.emplace_back(fuzzy.ofJoint(i));
   }
 }
 
@@ -34,13 +54,13 @@ void SlidingModePidController::evaluate(const ControlInput& in, ControlOutput& o
   beginEvaluation(in, out);
   const int n = jointCount();
   for (int i = 0; i < n; ++i) {
-    if (fixed_gains_) {
-      out.KPN(i) = fixed_normalized_->KPN;
-      out.KDN(i) = fixed_normalized_->KDN;
-      out.alpha(i) = fixed_normalized_->alpha;
-      out.KP(i) = fixed_gains_->KP;
-      out.KD(i) = fixed_gains_->KD;
-      out.KI(i) = fixed_gains_->KI;
+    if (!fixed_gains_.empty()) {
+      out.KPN(i) = fixed_normalized_[i].KPN;
+      out.KDN(i) = fixed_normalized_[i].KDN;
+      out.alpha(i) = fixed_normalized_[i].alpha;
+      out.KP(i) = fixed_gains_[i].KP;
+      out.KD(i) = fixed_gains_[i].KD;
+      out.KI(i) = fixed_gains_[i].KI;
     } else {
       const ScheduledGains g = schedulers_[i].evaluate(out.e(i), out.de(i));
       out.KPN(i) = g.KPN;
@@ -76,8 +96,8 @@ void SlidingModePidController::evaluate(const ControlInput& in, ControlOutput& o
   evaluateEstimate(in, out);
   out.tau.noalias() = out.Mstar * out.ddqr;
   out.tau.noalias() += Cstar() * out.dqr;
-  const double k1 = sliding_mode_.k1, k2 = sliding_mode_.k2, delta = sliding_mode_.delta;
   for (int i = 0; i < n; ++i) {
+    const double k1 = k1_(i), k2 = k2_(i), delta = delta_(i);
     const double s = out.S(i);
     const double f = sliding_mode_.robust_term == RobustTerm::Saturation
                          ? std::clamp(s / delta, -1.0, 1.0)

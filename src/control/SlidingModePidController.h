@@ -20,6 +20,9 @@ struct SlidingModeParameters {
   double k2 = 0.1;      // paper, Section 5
   double delta = 0.05;  // boundary layer (reading: not given)
   RobustTerm robust_term = RobustTerm::Saturation;
+  // Per active joint (empty: the value above for each): k1 S + k2 f(S) is a torque, so a heavier
+  // joint needs larger k1, k2 for the same effect.
+  std::vector<double> joint_k1, joint_k2, joint_delta;
 };
 
 // The printed reading (fsmpid-literal): dq_r = lambda1 dq_d + lambda2 e + lambda3 int e,
@@ -52,12 +55,12 @@ class SlidingModePidController : public ModelBasedController {
   int integralStateSize() const override { return literal_ ? 2 * jointCount() : jointCount(); }
   void evaluate(const ControlInput& in, ControlOutput& out) override;
 
-
  private:
   std::string name_;
   SlidingModeParameters sliding_mode_;
-  std::optional<JointGains> fixed_gains_;
-  std::optional<NormalizedGains> fixed_normalized_;
+  std::vector<JointGains> fixed_gains_;  // one per joint, empty with fuzzy gains
+  std::vector<NormalizedGains> fixed_normalized_;
+  Eigen::VectorXd k1_, k2_, delta_;             // per joint
   std::vector<FuzzyGainScheduler> schedulers_;  // one per joint, empty with fixed gains
   std::optional<LiteralReadingParameters> literal_;
 };

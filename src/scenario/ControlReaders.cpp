@@ -8,6 +8,8 @@
 
 #include "base/JoinedText.h"
 #include "control/ControllerKind.h"
+#include "scenario/GainScale.h"
+#include "scenario/JointValues.h"
 #include "scenario/ScenarioLimits.h"
 
 namespace spacearm::scenario {
@@ -51,15 +53,30 @@ void readFuzzyInput(const LocatedTable& t, control::FuzzyInputParameters& p) {
   p.universe_max = u[1];
 }
 
-void readRanges(const LocatedTable& t, control::GainRanges& r) {
+// Joint j's value: its own when given per joint, else the one for all.
+double valueOf(const std::vector<double>& joints, double all, std::size_t j) {
+  return joints.empty() ? all : joints[j];
+}
+
+// Each of the four bounds a number for all or per joint (JointValues.h).
+void readRanges(const LocatedTable& t, const model::ManipulatorParameters& p,
+                control::GainRanges& r, std::vector<control::GainRanges>& joints) {
   t.allowOnly({"KP_min", "KP_max", "KD_min", "KD_max"});
   // K_D is inverted by the laws (dq_r = dq_d + K_D^-1 (...)): its range stays away from 0.
-  r.KP_min = t.number("KP_min", r.KP_min, kGain);
-  r.KP_max = t.number("KP_max", r.KP_max, positiveUpTo(kMaxGain));
-  r.KD_min = t.number("KD_min", r.KD_min, closed(1e-6, kMaxGain));
-  r.KD_max = t.number("KD_max", r.KD_max, closed(1e-6, kMaxGain));
-  if (r.KP_max < r.KP_min) t.fail("KP_max", "must not be below KP_min");
-  if (r.KD_max < r.KD_min) t.fail("KD_max", "must not be below KD_min");
+  const auto kp_min = readJointValues(t, "KP_min", p, r.KP_min, kGain);
+  const auto kp_max = readJointValues(t, "KP_max", p, r.KP_max, positiveUpTo(kMaxGain));
+  const auto kd_min = readJointValues(t, "KD_min", p, r.KD_min, closed(1e-6, kMaxGain));
+  const auto kd_max = readJointValues(t, "KD_max", p, r.KD_max, closed(1e-6, kMaxGain));
+  joints.clear();
+  const bool per_joint = !kp_min.empty() || !kp_max.empty() || !kd_min.empty() || !kd_max.empty();
+  for (std::size_t j = 0; per_joint && j < static_cast<std::size_t>(p.armLinkCount()); ++j)
+    joints.push_back({valueOf(kp_min, r.KP_min, j), valueOf(kp_max, r.KP_max, j),
+                      valueOf(kd_min, r.KD_min, j), valueOf(kd_max, r.KD_max, j)});
+  const std::vector<control::GainRanges> each = per_joint ? joints : std::vector{r};
+  for (const control::GainRanges& g : each) {
+    if (g.KP_max < g.KP_min) t.fail("KP_max", "must not be below KP_min");
+    if (g.KD_max < g.KD_min) t.fail("KD_max", "must not be below KD_min");
+  }
 }
 
 // Normalised gains K'_p, K'_d and the fuzzy output levels live in [0, 1] (Section 4): K_P and K_D
@@ -67,11 +84,23 @@ void readRanges(const LocatedTable& t, control::GainRanges& r) {
 const NumberRange kNormalised = closed(0, 1);
 const NumberRange kAlpha = closed(1e-3, 1e3);
 
-void readFixedGains(const LocatedTable& t, control::FixedGainParameters& g) {
-  t.allowOnly({"KPN", "KDN", "alpha"});
-  g.normalized.KPN = t.number("KPN", g.normalized.KPN, kNormalised);
-  g.normalized.KDN = t.number("KDN", g.normalized.KDN, kNormalised);
-  g.normalized.alpha = t.number("alpha", g.normalized.alpha, kAlpha);
+// K'_p, K'_d, alpha and a torque scale, each a number for all or per joint.
+void readFixedGains(const LocatedTable& t, const model::ManipulatorParameters& p,
+                    control::FixedGainParameters& g) {
+  t.allowOnly({"KPN", "KDN", "alpha", "scale"});
+  control::NormalizedGains& all = g.normalized;
+  const auto kpn = readJointValues(t, "KPN", p, all.KPN, kNormalised);
+  const auto kdn = readJointValues(t, "KDN", p, all.KDN, kNormalised);
+  const auto alpha = readJointValues(t, "alpha", p, all.alpha, kAlpha);
+  g.joint_normalized.clear();
+  if (!kpn.empty() || !kdn.empty() || !alpha.empty())
+    for (std::size_t j = 0; j < static_cast<std::size_t>(p.armLinkCount()); ++j)
+      g.joint_normalized.push_back(
+          {valueOf(kpn, all.KPN, j), valueOf(kdn, all.KDN, j), valueOf(alpha, all.alpha, j)});
+  double scale = 1.0;
+  g.joint_scale = readJointValues(t, "scale", p, scale, positiveUpTo(kMaxGain));
+  if (g.joint_scale.empty() && scale != 1.0)
+    g.joint_scale.assign(static_cast<std::size_t>(p.armLinkCount()), scale);
 }
 
 // mode and rate: continuous control, or sampled at `rate` within the bound on samples.
@@ -89,10 +118,11 @@ void readSampling(const LocatedTable& t, Scenario& sc) {
   }
 }
 
-void readSlidingMode(const LocatedTable& t, control::SlidingModeParameters& s) {
-  s.k1 = t.number("k1", s.k1, kGain);
-  s.k2 = t.number("k2", s.k2, kGain);
-  s.delta = t.number("delta", s.delta, closed(1e-9, 1e3));
+void readSlidingMode(const LocatedTable& t, const model::ManipulatorParameters& p,
+                     control::SlidingModeParameters& s) {
+  s.joint_k1 = readJointValues(t, "k1", p, s.k1, kGain);
+  s.joint_k2 = readJointValues(t, "k2", p, s.k2, kGain);
+  s.joint_delta = readJointValues(t, "delta", p, s.delta, closed(1e-9, 1e3));
   const std::string robust = t.string("robust_term", "sat");
   if (robust == "sat")
     s.robust_term = control::RobustTerm::Saturation;
@@ -127,6 +157,19 @@ void readLiteral(const LocatedTable& l, control::LiteralReadingParameters& p) {
   p.lambda3 = l.number("lambda3", p.lambda3, lambda);
   p.robust_sign = l.number("robust_sign", p.robust_sign, closed(-1, 1));
   if (p.robust_sign != 1 && p.robust_sign != -1) l.fail("robust_sign", "must be 1 or -1");
+}
+
+// gain_scale: "none" (the gains as given) or "inertia" (GainScale.h), at the initial pose.
+void readGainScale(const LocatedTable& t, Scenario& sc) {
+  const std::string scale = t.string("gain_scale", "none");
+  if (scale == "none") return;
+  if (scale != "inertia")
+    t.fail("gain_scale", "must be \"none\" or \"inertia\" (got \"" + scale + "\")");
+  const int n = sc.system.armLinkCount();
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
+  for (int k = 0; k < n && k < sc.initial.q.size(); ++k) q[k] = sc.initial.q[k];
+  sc.gain_scale = inertiaGainScale(sc.system, q);
+  applyGainScale(*sc.gain_scale, sc.control);
 }
 
 // A warning for each sub-table of [control] that no controller of the scenario reads.
@@ -168,23 +211,27 @@ void readControllers(const LocatedTable& top, Scenario& sc) {
 }
 
 void readControl(const LocatedTable& t, Scenario& sc) {
-  t.allowOnly({"mode", "rate", "k1", "k2", "delta", "robust_term", "gain_ranges", "fuzzy", "smpid",
-               "pid", "ctc", "literal"});
+  t.allowOnly({"mode", "rate", "k1", "k2", "delta", "robust_term", "gain_scale", "gain_ranges",
+               "fuzzy", "smpid", "pid", "ctc", "literal"});
   auto& c = sc.control;
+  const model::ManipulatorParameters& arm = sc.system;
   readSampling(t, sc);
-  readSlidingMode(t, c.sliding_mode);
+  readSlidingMode(t, arm, c.sliding_mode);
   if (auto r = t.table("gain_ranges")) {
-    readRanges(*r, c.fuzzy.ranges);
+    readRanges(*r, arm, c.fuzzy.ranges, c.fuzzy.joint_ranges);
     c.smpid.ranges = c.pid.gains.ranges = c.fuzzy.ranges;
+    c.smpid.joint_ranges = c.pid.gains.joint_ranges = c.fuzzy.joint_ranges;
   }
   if (auto f = t.table("fuzzy")) readFuzzy(*f, c.fuzzy);
-  if (auto g = t.table("smpid")) readFixedGains(*g, c.smpid);
-  if (auto g = t.table("pid")) readFixedGains(*g, c.pid.gains);
+  if (auto g = t.table("smpid")) readFixedGains(*g, arm, c.smpid);
+  if (auto g = t.table("pid")) readFixedGains(*g, arm, c.pid.gains);
   if (auto g = t.table("ctc")) {
     g->allowOnly({"omega"});
-    c.ctc.omega = g->number("omega", c.ctc.omega, positiveUpTo(kMaxFrequency, "rad/s"));
+    c.ctc.joint_omega =
+        readJointValues(*g, "omega", arm, c.ctc.omega, positiveUpTo(kMaxFrequency, "rad/s"));
   }
   if (auto l = t.table("literal")) readLiteral(*l, c.literal);
+  readGainScale(t, sc);
   warnUnreadTables(t, sc);
 }
 

@@ -10,6 +10,7 @@
 
 #include "model/ManipulatorParameters.h"
 #include "plant/PlantKind.h"
+#include "scenario/GainScale.h"
 #include "scenario/SweepSettings.h"
 #include "sim/Run.h"
 #include "sim/TorqueProfile.h"
@@ -60,6 +61,8 @@ struct Scenario {
   std::vector<std::vector<sim::TorqueStep>> disturbances;  // per active joint, on the plant
   control::ControllerSettings control;                     // the kind is set per run
   std::optional<double> sample_rate;  // Hz: sampled with a zero-order hold; none: continuous
+  // What `[control] gain_scale = "inertia"` chose (already applied to `control`); none: unscaled.
+  std::optional<GainScale> gain_scale;
   // The controller's own model, mapped through Eq. (11); none: the plant's parameters.
   std::optional<model::ManipulatorParameters> estimate;
   std::optional<SourceFile> estimate_urdf;  // the file the estimate was read from, if any

@@ -148,10 +148,35 @@ void writeFuzzyInput(std::ostream& o, const std::string& name,
     << "\nuniverse = " << list(std::vector<double>{p.universe_min, p.universe_max}) << "\n";
 }
 
+// A number for every joint, or the array of one per active joint.
+std::string perJoint(const std::vector<double>& joints, double all) {
+  return joints.empty() ? num(all) : list(joints);
+}
+
+// One field of per-joint structs (their `field` joint by joint), or the one for all.
+template <class T, class Field>
+std::string perJoint(const std::vector<T>& joints, const T& all, Field field) {
+  std::vector<double> values;
+  for (const T& j : joints) values.push_back(j.*field);
+  return perJoint(values, all.*field);
+}
+
 void writeFixedGains(std::ostream& o, const std::string& name,
                      const control::FixedGainParameters& g) {
-  o << "\n[control." << name << "]\nKPN = " << num(g.normalized.KPN)
-    << "\nKDN = " << num(g.normalized.KDN) << "\nalpha = " << num(g.normalized.alpha) << "\n";
+  using N = control::NormalizedGains;
+  const auto& joints = g.joint_normalized;
+  o << "\n[control." << name << "]\nKPN = " << perJoint(joints, g.normalized, &N::KPN)
+    << "\nKDN = " << perJoint(joints, g.normalized, &N::KDN)
+    << "\nalpha = " << perJoint(joints, g.normalized, &N::alpha) << "\n";
+  if (!g.joint_scale.empty()) o << "scale = " << list(g.joint_scale) << "\n";
+}
+
+// What gain_scale = "inertia" chose: a comment, since its factors are written out as numbers.
+void writeGainScale(std::ostream& o, const GainScale& s) {
+  o << "# gain_scale = \"inertia\" chose these (applied to pid's scale and to k1, k2 above):\n"
+    << "# M*_jj at the initial pose = " << list(s.inertia) << "  # kg m^2\n"
+    << "# paper's arm (Table 4, q = 0) max M*_jj = " << num(s.paper_inertia) << "  # kg m^2\n"
+    << "# scale s_j = M*_jj / that = " << list(s.factor) << "\n";
 }
 
 bool lists(const Scenario& sc, control::ControllerKind controller) {
@@ -168,16 +193,21 @@ void writeControl(std::ostream& o, const Scenario& sc) {
     o << "mode = \"sampled\"\nrate = " << num(*sc.sample_rate) << "  # Hz\n";
   else
     o << "mode = \"continuous\"\n";
-  o << "k1 = " << num(c.sliding_mode.k1) << "\nk2 = " << num(c.sliding_mode.k2)
-    << "\ndelta = " << num(c.sliding_mode.delta) << "\nrobust_term = "
+  const control::SlidingModeParameters& sm = c.sliding_mode;
+  o << "k1 = " << perJoint(sm.joint_k1, sm.k1) << "\nk2 = " << perJoint(sm.joint_k2, sm.k2)
+    << "\ndelta = " << perJoint(sm.joint_delta, sm.delta) << "\nrobust_term = "
     << (c.sliding_mode.robust_term == control::RobustTerm::Saturation ? "\"sat\"" : "\"sgn\"")
     << "\n";
+  if (sc.gain_scale) writeGainScale(o, *sc.gain_scale);
   const auto reads = [&](control::ControlTable t) { return control::anyReads(sc.controllers, t); };
   const bool fuzzy = reads(control::ControlTable::Fuzzy);
   if (reads(control::ControlTable::GainRanges)) {
+    using R = control::GainRanges;
     const control::GainRanges& r = c.fuzzy.ranges;
-    o << "\n[control.gain_ranges]\nKP_min = " << num(r.KP_min) << "\nKP_max = " << num(r.KP_max)
-      << "\nKD_min = " << num(r.KD_min) << "\nKD_max = " << num(r.KD_max) << "\n";
+    const auto& j = c.fuzzy.joint_ranges;
+    o << "\n[control.gain_ranges]\nKP_min = " << perJoint(j, r, &R::KP_min)
+      << "\nKP_max = " << perJoint(j, r, &R::KP_max) << "\nKD_min = " << perJoint(j, r, &R::KD_min)
+      << "\nKD_max = " << perJoint(j, r, &R::KD_max) << "\n";
   }
   if (fuzzy) {
     const control::FuzzySchedulerParameters& f = c.fuzzy;
@@ -192,7 +222,7 @@ void writeControl(std::ostream& o, const Scenario& sc) {
   if (reads(control::ControlTable::Smpid)) writeFixedGains(o, "smpid", c.smpid);
   if (reads(control::ControlTable::Pid)) writeFixedGains(o, "pid", c.pid.gains);
   if (reads(control::ControlTable::Ctc))
-    o << "\n[control.ctc]\nomega = " << num(c.ctc.omega) << "  # rad/s\n";
+    o << "\n[control.ctc]\nomega = " << perJoint(c.ctc.joint_omega, c.ctc.omega) << "  # rad/s\n";
   if (reads(control::ControlTable::Literal))
     o << "\n[control.literal]\nlambda1 = " << num(c.literal.lambda1)
       << "\nlambda2 = " << num(c.literal.lambda2) << "\nlambda3 = " << num(c.literal.lambda3)

@@ -85,7 +85,11 @@ const control::FixedGainParameters& lawGains(const scenario::Scenario& sc,
 
 void setGains(scenario::Scenario& sc, control::ControllerKind controller,
               const std::vector<double>& x) {
-  control::NormalizedGains& g = lawGains(sc, controller).normalized;
+  // One K'_p, K'_d, alpha for every joint: per-joint ones the scenario gave are replaced (its
+  // per-joint ranges and scale stay, so each joint keeps its own K_P, K_D span).
+  control::FixedGainParameters& law = lawGains(sc, controller);
+  law.joint_normalized.clear();
+  control::NormalizedGains& g = law.normalized;
   g.KPN = x.at(0);
   g.KDN = x.at(1);
   g.alpha = x.at(2);

@@ -74,10 +74,11 @@ control::ControllerKind tunableController(const std::string& name);
 control::FixedGainParameters& lawGains(scenario::Scenario& sc, control::ControllerKind controller);
 const control::FixedGainParameters& lawGains(const scenario::Scenario& sc,
                                              control::ControllerKind controller);
-// Sets K'_p, K'_d and alpha (x in kGainNames' order).
+// Sets K'_p, K'_d and alpha of every joint (x in kGainNames' order), replacing per-joint ones.
 void setGains(scenario::Scenario& sc, control::ControllerKind controller,
               const std::vector<double>& x);
-// The gains of `controller` in `sc`, in kGainNames' order.
+// The gains of `controller` in `sc` for every joint (the number for all, not per-joint
+// overrides), in kGainNames' order.
 std::vector<double> gainsOf(const scenario::Scenario& sc, control::ControllerKind controller);
 
 // Checks everything before the first run: throws std::invalid_argument naming the option

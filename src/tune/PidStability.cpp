@@ -2,6 +2,7 @@
 #include "tune/PidStability.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "model/DemParameters.h"
@@ -27,12 +28,21 @@ PidStability pidStability(const scenario::Scenario& sc) {
   for (int k = 0; k < n && k < sc.initial.q.size(); ++k) q[k] = sc.initial.q[k];
   model::ReducedDynamics r(dem);
   computeReducedDynamics(dem, q, Eigen::VectorXd::Zero(n), r);
+  // The joint furthest from the condition: the largest J K_I / (K_D K_P), each with its own gains
+  // (with the same gains for all, the heaviest joint).
   PidStability s;
-  for (int k = 0; k < n; ++k)
-    if (r.M(k, k) > s.inertia) s.inertia = r.M(k, k), s.joint = k;
-  const control::JointGains g = sc.control.pid.gains.gains();
+  const control::FixedGainParameters& gains = sc.control.pid.gains;
+  double worst = -1;
+  for (int k = 0; k < n; ++k) {
+    const control::JointGains g = gains.gains(k);
+    const double KDKP = g.KD * g.KP;
+    const double ratio = KDKP > 0 ? r.M(k, k) * g.KI / KDKP : HUGE_VAL;
+    if (ratio > worst || (ratio == worst && r.M(k, k) > s.inertia))
+      worst = ratio, s.inertia = r.M(k, k), s.joint = k;
+  }
+  const control::JointGains g = gains.gains(s.joint);
   s.KP = g.KP, s.KD = g.KD, s.KI = g.KI;
-  s.alpha = sc.control.pid.gains.normalized.alpha;
+  s.alpha = gains.normalizedOf(s.joint).alpha;
   s.alpha_needed = s.inertia * s.KP / (s.KD * s.KD);
   s.scale_needed = s.inertia * s.KI / (s.KD * s.KP);
   return s;

@@ -10,10 +10,11 @@
 namespace spacearm::tune {
 
 // J s^3 + K_D s^2 + K_P s + K_I (the closed loop of one joint, the others held) is stable if and
-// only if K_D K_P > J K_I. J is the largest diagonal entry of the plant's reduced inertia M* at
-// the initial pose: the heaviest joint as it starts.
+// only if K_D K_P > J K_I. J is a diagonal entry of the plant's reduced inertia M* at the initial
+// pose: of the joint furthest from the condition with its own gains (the heaviest joint when every
+// joint has the same gains).
 struct PidStability {
-  double inertia = 0;  // J = max_j M*_jj (kg m^2)
+  double inertia = 0;  // J = M*_jj of that joint (kg m^2)
   int joint = 0;       // which joint (index, 0 = joint 2)
   double KP = 0, KD = 0, KI = 0, alpha = 0;
   // The condition holds for alpha > alpha_needed = J K_P / K_D^2 (K_P, K_D kept), or with every

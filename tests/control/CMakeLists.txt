@@ -8,5 +8,6 @@ spacearm_add_test(control_test
     LyapunovTest.cpp
     ControllerFactoryTest.cpp
     ControllerKindTest.cpp
+    PerJointGainsTest.cpp
   LIBS spacearm_control PkgConfig::fuzzylite)
 
