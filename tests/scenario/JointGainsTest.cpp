@@ -137,9 +137,13 @@ TEST(JointGains, InertiaScaleIsTheRatioOfEachJointsInertiaToThePapersArm) {
   const std::string toml = resolvedScenarioToml(sc);
   EXPECT_NE(toml.find("# gain_scale = \"inertia\""), std::string::npos) << toml;
   EXPECT_EQ(toml.find("\ngain_scale"), std::string::npos) << toml;
-  EXPECT_EQ(resolvedScenarioToml(parseScenario(toml, kFile)), toml);
-  EXPECT_NE(errorOf("[control]\ngain_scale = \"mass\"\n").find("\"none\" or \"inertia\""),
-            std::string::npos);
+  std::string without_comment = toml;
+  const std::size_t from = toml.find("# gain_scale"), to = toml.find("\n\n", from);
+  without_comment.erase(from, to + 1 - from);
+  EXPECT_EQ(resolvedScenarioToml(parseScenario(toml, kFile)), without_comment);
+  const std::string m = errorOf("controllers = [\"pid\"]\n[control]\ngain_scale = \"mass\"\n");
+  EXPECT_NE(m.find(kFile + ":3:14:"), std::string::npos) << m;
+  EXPECT_NE(m.find("\"none\" or \"inertia\""), std::string::npos) << m;
 }
 
 // The 7-joint 17 m arm on its 6 t bus: pid with its default gains diverges there (tests/arms);
