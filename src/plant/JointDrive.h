@@ -5,6 +5,8 @@
 #include <limits>
 #include <vector>
 
+#include "plant/ExternalWrench.h"
+
 namespace spacearm::plant {
 
 // Evaluated at every integrator stage. Piecewise-defined inputs (steps, pulses) must not switch
@@ -39,6 +41,13 @@ class JointDrive {
 
   // tau: torque on each active joint; dz: dz/dt (size auxiliaryStateSize()).
   virtual void evaluate(const DriveInput& in, Eigen::VectorXd& tau, Eigen::VectorXd& dz) const = 0;
+
+  // Whether the drive also applies external wrenches (fixed for its life: a plant that cannot
+  // take them refuses the drive at construction).
+  virtual bool appliesExternalWrenches() const { return false; }
+  // The external wrenches at this input, appended to `out` (which the caller clears).
+  virtual void externalWrenches(const DriveInput& /*in*/,
+                                std::vector<ExternalWrench>& /*out*/) const {}
 };
 
 }  // namespace spacearm::plant

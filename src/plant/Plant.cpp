@@ -51,12 +51,13 @@ class Plant::DriveForce : public Force::Custom::Implementation {
         plant_.forces_.allocateDiscreteVariable(s, Stage::Dynamics, new Value<double>(0.0));
   }
 
-  void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&,
+  void calcForce(const State& s, Vector_<SpatialVec>& body_forces, Vector_<Vec3>&,
                  Vector& mobility_forces) const override {
     plant_.fillDriveInput(s, in_);
     plant_.drive_->evaluate(in_, tau_, dz_);
     for (int k = 0; k < plant_.activeJointCount(); ++k)
       mobility_forces[plant_.joint_u_[k]] += tau_(k);  // what applyOneMobilityForce does
+    if (plant_.drive_->appliesExternalWrenches()) applyWrenches(s, body_forces);
     if (dz_.size() > 0) {
       Vector& zdot = plant_.forces_.updZDot(s);
       for (int i = 0; i < dz_.size(); ++i) zdot[z_start_ + i] = dz_(i);
@@ -64,6 +65,21 @@ class Plant::DriveForce : public Force::Custom::Implementation {
   }
 
   Real calcPotentialEnergy(const State&) const override { return 0; }
+
+  // The force at the end-effector point of the last link or through the base's centre of mass
+  // (the base frame's origin), the torque on the same body; both given in G.
+  void applyWrenches(const State& s, Vector_<SpatialVec>& body_forces) const {
+    wrenches_.clear();
+    plant_.drive_->externalWrenches(in_, wrenches_);
+    for (const ExternalWrench& w : wrenches_) {
+      const bool at_tip = w.body == WrenchBody::EndEffector;
+      const MobilizedBody& body = at_tip ? plant_.joints_.back() : plant_.base_;
+      const Vec3 station = at_tip ? plant_.p_last_E_ : Vec3(0);
+      body.applyForceToBodyPoint(s, station, Vec3(w.force.x(), w.force.y(), w.force.z()),
+                                 body_forces);
+      body.applyBodyTorque(s, Vec3(w.torque.x(), w.torque.y(), w.torque.z()), body_forces);
+    }
+  }
 
   void fillZ(const State& s, Eigen::VectorXd& z) const {
     const int nz = plant_.drive_->auxiliaryStateSize();
@@ -85,12 +101,19 @@ class Plant::DriveForce : public Force::Custom::Implementation {
   // Scratch: calcForce is const and runs at every stage; kept, so that no stage allocates.
   mutable DriveInput in_;
   mutable Eigen::VectorXd tau_, dz_;
+  mutable std::vector<ExternalWrench> wrenches_;
 };
 
 Plant::Plant(PlantKind kind, const model::ManipulatorParameters& params,
              std::shared_ptr<const JointDrive> drive)
     : kind_(kind), matter_(system_), forces_(system_), drive_(std::move(drive)) {
   if (!drive_) throw std::invalid_argument("Plant: a drive is required");
+  // The DEM's pivot is fixed at the system's centre of mass, which an external force moves: the
+  // equivalence holds for joint torques only.
+  if (kind == PlantKind::Dem && drive_->appliesExternalWrenches())
+    throw std::invalid_argument(
+        "Plant: the DEM takes no external wrench (its pivot is the system's centre of mass, which "
+        "an external force would move)");
   // Free-floating in space: no gravity, no contact. Simbody adds no gravity unless asked.
   // Only our decorations describe the bodies (no default frames drawn by Simbody).
   matter_.setShowDefaultGeometry(false);

@@ -7,7 +7,7 @@ add_library(spacearm_report
   figures/RunFigureCaptions.cpp
   figures/FigureParts.cpp
   figures/JointFigures.cpp
-  figures/ScalarFigures.cpp
+  figures/ScalarFigures.cpp figures/WrenchFigure.cpp
   figures/PathFigures.cpp
   figures/ComparisonFigures.cpp
   figures/FigureFiles.cpp

@@ -1,5 +1,4 @@
-// The inputs per active joint: prescribed torques ([[torque]]), references ([[reference]]) and
-// disturbances ([[disturbance]]).
+// The inputs per active joint: prescribed torques ([[torque]]) and references ([[reference]]).
 #include "scenario/JointInputReaders.h"
 
 #include <cmath>
@@ -74,6 +73,30 @@ control::Reference readReference(const LocatedTable& t, double q0) {
   t.fail("kind", "must be step, pulse, sinusoid or piecewise (got \"" + kind + "\")");
 }
 
+// One entry per active joint from an array of tables with a `joint` key ([[torque]],
+// [[reference]]): each joint at most once, read by `read(table, k)`; the others `fallback(k)`.
+template <class Entry, class ReadEntry, class Fallback>
+std::vector<Entry> readPerJoint(const LocatedTable& top, const std::string& key,
+                                const model::ManipulatorParameters& p, Fallback fallback,
+                                ReadEntry read) {
+  const int n = p.armLinkCount();
+  std::vector<std::optional<Entry>> given(n);
+  for (const LocatedTable& t : top.tables(key)) {
+    const int k = readJoint(t, p);
+    if (given[k]) t.fail("joint", model::jointTitle(p, k) + " is given twice");
+    given[k] = read(t, k);
+  }
+  std::vector<Entry> out;
+  for (int k = 0; k < n; ++k) out.push_back(given[k] ? *given[k] : fallback(k));
+  return out;
+}
+
+double startAngle(const Eigen::VectorXd& q0, int k) {
+  return k < q0.size() ? q0[k] : 0.0;
+}
+
+}  // namespace
+
 // Which active joint a [[reference]], [[torque]] or [[disturbance]] is for (index from 0): its
 // number (`joint = 3`) or its name (`joint = "shoulder_lift_joint"`).
 int readJoint(const LocatedTable& t, const model::ManipulatorParameters& p) {
@@ -100,30 +123,6 @@ int readJoint(const LocatedTable& t, const model::ManipulatorParameters& p) {
                         (names.empty() ? std::string() : ", or a name: " + names));
   return static_cast<int>(j) - 2;
 }
-
-// One entry per active joint from an array of tables with a `joint` key ([[torque]],
-// [[reference]]): each joint at most once, read by `read(table, k)`; the others `fallback(k)`.
-template <class Entry, class ReadEntry, class Fallback>
-std::vector<Entry> readPerJoint(const LocatedTable& top, const std::string& key,
-                                const model::ManipulatorParameters& p, Fallback fallback,
-                                ReadEntry read) {
-  const int n = p.armLinkCount();
-  std::vector<std::optional<Entry>> given(n);
-  for (const LocatedTable& t : top.tables(key)) {
-    const int k = readJoint(t, p);
-    if (given[k]) t.fail("joint", model::jointTitle(p, k) + " is given twice");
-    given[k] = read(t, k);
-  }
-  std::vector<Entry> out;
-  for (int k = 0; k < n; ++k) out.push_back(given[k] ? *given[k] : fallback(k));
-  return out;
-}
-
-double startAngle(const Eigen::VectorXd& q0, int k) {
-  return k < q0.size() ? q0[k] : 0.0;
-}
-
-}  // namespace
 
 std::vector<sim::TorqueProfile> readTorques(const LocatedTable& top,
                                             const model::ManipulatorParameters& p) {
@@ -152,18 +151,6 @@ std::vector<control::Reference> readReferences(const LocatedTable& top,
         return control::Reference(control::StepReference{q, 0.0, q});
       },
       [&](const LocatedTable& t, int k) { return readReference(t, startAngle(q0, k)); });
-}
-
-// [[disturbance]]: any number of steps per joint.
-std::vector<std::vector<sim::TorqueStep>> readDisturbances(const LocatedTable& top,
-                                                           const model::ManipulatorParameters& p) {
-  std::vector<std::vector<sim::TorqueStep>> out(p.armLinkCount());
-  for (const LocatedTable& t : top.tables("disturbance")) {
-    t.allowOnly({"joint", "start", "value"});
-    const int k = readJoint(t, p);
-    out[k].push_back({t.number("value", 0, kAnyTorque), t.number("start", 0, kTime)});
-  }
-  return out;
 }
 
 }  // namespace spacearm::scenario

@@ -26,8 +26,8 @@ std::vector<control::Reference> readReferences(const LocatedTable& top,
                                                const Eigen::VectorXd& q0,
                                                std::vector<ReferenceOrigin>& origins);
 
-// [[disturbance]]: any number of torque steps per joint.
-std::vector<std::vector<sim::TorqueStep>> readDisturbances(const LocatedTable& top,
-                                                           const model::ManipulatorParameters& p);
+// Which active joint a per-joint table is for (index from 0): its `joint`, a number (2 for the
+// first arm joint) or a name.
+int readJoint(const LocatedTable& t, const model::ManipulatorParameters& p);
 
 }  // namespace spacearm::scenario

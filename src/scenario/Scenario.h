@@ -11,6 +11,7 @@
 #include "model/ManipulatorParameters.h"
 #include "plant/PlantKind.h"
 #include "scenario/SweepSettings.h"
+#include "sim/Disturbance.h"
 #include "sim/Run.h"
 #include "sim/TorqueProfile.h"
 
@@ -57,9 +58,9 @@ struct Scenario {
   std::vector<control::ControllerKind> controllers = {control::ControllerKind::OpenLoop};
   std::vector<control::Reference> references;      // per active joint (default: hold [initial] q)
   std::vector<ReferenceOrigin> reference_origins;  // per active joint (empty: all Given)
-  std::vector<std::vector<sim::TorqueStep>> disturbances;  // per active joint, on the plant
-  control::ControllerSettings control;                     // the kind is set per run
-  std::optional<double> sample_rate;  // Hz: sampled with a zero-order hold; none: continuous
+  sim::Disturbances disturbances;       // on the plant: torques per active joint, external wrenches
+  control::ControllerSettings control;  // the kind is set per run
+  std::optional<double> sample_rate;    // Hz: sampled with a zero-order hold; none: continuous
   // The controller's own model, mapped through Eq. (11); none: the plant's parameters.
   std::optional<model::ManipulatorParameters> estimate;
   std::optional<SourceFile> estimate_urdf;  // the file the estimate was read from, if any

@@ -4,6 +4,7 @@
 
 #include "scenario/CaseName.h"
 #include "scenario/ControlReaders.h"
+#include "scenario/DisturbanceReaders.h"
 #include "scenario/JointInputReaders.h"
 #include "scenario/LocatedToml.h"
 #include "scenario/SettingsReaders.h"
@@ -22,9 +23,8 @@ namespace {
 // Keys that only one kind of run reads are errors in a scenario without that kind of run:
 // prescribed torques need the open-loop run, references and the rest need a controller.
 void checkModeKeys(const LocatedTable& top, const Scenario& sc) {
-  const bool open_loop =
-      std::find(sc.controllers.begin(), sc.controllers.end(),
-                control::ControllerKind::OpenLoop) != sc.controllers.end();
+  const bool open_loop = std::find(sc.controllers.begin(), sc.controllers.end(),
+                                   control::ControllerKind::OpenLoop) != sc.controllers.end();
   const bool closed_loop = sc.controllers.size() > (open_loop ? 1u : 0u);
   if (!open_loop && top.has("torque"))
     top.fail("torque",
@@ -74,7 +74,7 @@ Scenario readScenario(const toml::table& root, const std::string& file) {
   checkModeKeys(top, sc);
   sc.torques = readTorques(top, sc.system);
   sc.references = readReferences(top, sc.system, sc.initial.q, sc.reference_origins);
-  sc.disturbances = readDisturbances(top, sc.system);
+  sc.disturbances = readDisturbances(top, sc.system, sc.plant);
   if (auto c = top.table("control")) readControl(*c, sc);
   if (auto e = top.table("estimate")) sc.estimate = readEstimate(*e, sc.system, sc.estimate_urdf);
   if (auto r = top.table("report")) readReportSettings(*r, sc);

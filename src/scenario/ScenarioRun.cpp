@@ -10,9 +10,12 @@ namespace spacearm::scenario {
 
 std::optional<double> disturbanceOnset(const Scenario& sc) {
   std::optional<double> onset;
-  for (const auto& joint : sc.disturbances)
+  const auto add = [&onset](double start) { onset = std::min(onset.value_or(start), start); };
+  for (const auto& joint : sc.disturbances.joints)
     for (const auto& d : joint)
-      if (d.value != 0) onset = std::min(onset.value_or(d.start), d.start);
+      if (d.value != 0) add(d.law.start);
+  for (const auto& w : sc.disturbances.wrenches)
+    if (!w.wrench.force.isZero(0) || !w.wrench.torque.isZero(0)) add(w.law.start);
   return onset;
 }
 

@@ -49,6 +49,22 @@ template <class Container>
 std::string list(const Container& values) {
   return "[" + base::joined(values, ", ", [](const auto& v) { return num(v); }) + "]";
 }
+// A disturbance's kind (a sinusoid only: step is the default), start, end (when it ends) and a
+// sinusoid's frequency and phase.
+std::string timeLawLines(const sim::DisturbanceTimeLaw& law, bool before) {
+  const bool sinusoid = law.kind == sim::DisturbanceTimeLaw::Kind::Sinusoid;
+  std::ostringstream o;
+  if (before) {
+    if (sinusoid) o << "kind = \"sinusoid\"\n";
+    o << "start = " << num(law.start) << "\n";
+    if (std::isfinite(law.end)) o << "end = " << num(law.end) << "\n";
+  } else if (sinusoid) {
+    o << "angular_frequency = " << num(law.angular_frequency) << "\nphase = " << num(law.phase)
+      << "\n";
+  }
+  return o.str();
+}
+
 std::string vec3(const Eigen::Vector3d& v) {
   return list(std::vector<double>{v.x(), v.y(), v.z()});
 }
@@ -86,6 +102,24 @@ void writeBodies(std::ostream& o, const std::string& table, const model::Manipul
 std::string jointLine(const model::ManipulatorParameters& p, int k) {
   const std::string name = model::jointName(p, k);
   return "joint = " + model::jointLabel(k) + (name.empty() ? "" : "  # " + name) + "\n";
+}
+
+void writeDisturbances(std::ostream& o, const Scenario& sc) {
+  const auto& joints = sc.disturbances.joints;
+  for (int k = 0; k < static_cast<int>(joints.size()); ++k)
+    for (const sim::JointDisturbance& d : joints[k]) {
+      const bool sinusoid = d.law.kind == sim::DisturbanceTimeLaw::Kind::Sinusoid;
+      o << "\n[[disturbance]]\n"
+        << jointLine(sc.system, k) << timeLawLines(d.law, true)
+        << (sinusoid ? "amplitude = " : "value = ") << num(d.value) << "\n"
+        << timeLawLines(d.law, false);
+    }
+  for (const sim::WrenchDisturbance& w : sc.disturbances.wrenches)
+    o << "\n[[disturbance]]\non = \""
+      << (w.wrench.body == plant::WrenchBody::Base ? "base" : "end-effector") << "\"\n"
+      << timeLawLines(w.law, true) << "force = " << vec3(w.wrench.force)
+      << "  # N, inertial frame\ntorque = " << vec3(w.wrench.torque) << "  # N m\n"
+      << timeLawLines(w.law, false);
 }
 
 // Where the reference's start came from, said only by `show` (a case folder's file stays plain).
@@ -285,10 +319,7 @@ std::string resolvedScenarioToml(const Scenario& sc, bool say_origins) {
                                          : ReferenceOrigin::Given;
       writeReference(o, jointLine(p, k), originNote(origin, sc.references[k]), sc.references[k]);
     }
-    for (int k = 0; k < static_cast<int>(sc.disturbances.size()); ++k)
-      for (const sim::TorqueStep& d : sc.disturbances[k])
-        o << "\n[[disturbance]]\n"
-          << jointLine(p, k) << "start = " << num(d.start) << "\nvalue = " << num(d.value) << "\n";
+    writeDisturbances(o, sc);
     writeControl(o, sc);
     if (sc.estimate) writeBodies(o, "estimate", *sc.estimate);
   }

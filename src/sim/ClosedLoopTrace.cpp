@@ -25,8 +25,34 @@ std::vector<std::string> closedLoopTraceColumns(int n) {
   return c;
 }
 
+namespace {
+
+bool hasWrenchOn(const Disturbances& d, plant::WrenchBody body) {
+  for (const auto& w : d.wrenches)
+    if (w.wrench.body == body) return true;
+  return false;
+}
+
+constexpr plant::WrenchBody kWrenchBodies[] = {plant::WrenchBody::EndEffector,
+                                               plant::WrenchBody::Base};
+
+}  // namespace
+
+std::vector<std::string> wrenchColumns(const Disturbances& d) {
+  std::vector<std::string> c;
+  for (const plant::WrenchBody body : kWrenchBodies) {
+    if (!hasWrenchOn(d, body)) continue;
+    const std::string at = body == plant::WrenchBody::Base ? "_base" : "_ee";
+    for (const char* v : {"F", "T"})
+      for (const char* axis : {"_x", "_y", "_z"}) c.push_back(v + at + axis);
+  }
+  return c;
+}
+
 std::vector<std::string> ClosedLoopTrace::columns() const {
-  return closedLoopColumns(plant_.activeJointCount());
+  std::vector<std::string> c = closedLoopColumns(plant_.activeJointCount());
+  for (const std::string& w : wrenchColumns(drive_.disturbances())) c.push_back(w);
+  return c;
 }
 
 void ClosedLoopTrace::append(const SimTK::State& s, std::vector<double>& row) const {
@@ -48,6 +74,17 @@ void ClosedLoopTrace::append(const SimTK::State& s, std::vector<double>& row) co
     for (double g : {o.KP(k), o.KD(k), o.KI(k)}) row.push_back(g);
   row.insert(row.end(), o.tau.data(), o.tau.data() + n);
   row.insert(row.end(), ev.disturbance.data(), ev.disturbance.data() + n);
+  for (const plant::WrenchBody body : kWrenchBodies) {
+    if (!hasWrenchOn(drive_.disturbances(), body)) continue;
+    Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+    for (const plant::ExternalWrench& w : ev.wrenches)
+      if (w.body == body) {
+        force += w.force;
+        torque += w.torque;
+      }
+    row.insert(row.end(), force.data(), force.data() + 3);
+    row.insert(row.end(), torque.data(), torque.data() + 3);
+  }
 }
 
 }  // namespace spacearm::sim

@@ -18,10 +18,16 @@ std::vector<std::string> closedLoopColumns(int active_joints);
 // Every column of a closed-loop run's trace, in order: traceColumns(n), then closedLoopColumns(n).
 std::vector<std::string> closedLoopTraceColumns(int active_joints);
 
+// The columns of the external wrenches on each body that has one, after those above: F_ee_x,
+// F_ee_y, F_ee_z, T_ee_x, T_ee_y, T_ee_z (the end effector's force, N, and torque, N m, in G),
+// then F_base_* and T_base_* likewise.
+std::vector<std::string> wrenchColumns(const Disturbances& d);
+
 // qd, e, de, S per joint; V = 1/2 S^T S and V_M = 1/2 s^T M* s (s = K_D^-1 S) with their rates;
 // K_P, K_D, K_I per joint; the controller's torque u and the disturbance torque. The rates use
 // the plant's accelerations and the scheduled gains' rates: dS = K_D dde + K_P de + K_I e +
-// dK_D/dt de + dK_P/dt e, the time derivative of S along the run.
+// dK_D/dt de + dK_P/dt e, the time derivative of S along the run. Then wrenchColumns, the sum of
+// the external wrenches on each body.
 class ClosedLoopTrace : public TraceExtension {
  public:
   ClosedLoopTrace(const plant::Plant& plant, const ControlledDrive& drive)

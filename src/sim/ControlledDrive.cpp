@@ -20,14 +20,21 @@ void sortUnique(std::vector<double>& v) {
 }  // namespace
 
 ControlledDrive::ControlledDrive(std::unique_ptr<control::Controller> controller,
-                                 std::vector<std::vector<TorqueStep>> disturbances,
+                                 Disturbances disturbances,
                                  std::optional<SamplingSettings> sampling)
     : controller_(std::move(controller)),
       disturbances_(std::move(disturbances)),
       sampling_(sampling) {
   if (!controller_) throw std::invalid_argument("ControlledDrive: a controller is required");
-  if (static_cast<int>(disturbances_.size()) > controller_->jointCount())
+  if (static_cast<int>(disturbances_.joints.size()) > controller_->jointCount())
     throw std::invalid_argument("ControlledDrive: more disturbance lists than active joints");
+  const auto check = [](const DisturbanceTimeLaw& law) {
+    if (!(law.end > law.start))
+      throw std::invalid_argument("ControlledDrive: a disturbance must end after it starts");
+  };
+  for (const auto& joint : disturbances_.joints)
+    for (const auto& d : joint) check(d.law);
+  for (const auto& w : disturbances_.wrenches) check(w.law);
   for (const auto& r : controller_->references())
     for (const auto& edge : r.edges()) reference_edges_.push_back(edge.time);
   sortUnique(reference_edges_);
@@ -44,9 +51,7 @@ ControlledDrive::ControlledDrive(std::unique_ptr<control::Controller> controller
     while (last_sample_ > 0 && sampleTime(last_sample_) >= sampling_->horizon) --last_sample_;
     while (sampleTime(last_sample_ + 1) < sampling_->horizon) ++last_sample_;
   }
-  for (const auto& joint : disturbances_)
-    for (const auto& step : joint) disturbance_starts_.push_back(step.start);
-  sortUnique(disturbance_starts_);
+  disturbance_switches_ = disturbances_.switchTimes();
 }
 
 std::optional<std::string> sampledOutputWarning(double output_interval, double rate) {
@@ -69,23 +74,15 @@ double ControlledDrive::nextBreakpoint(double t) const {
     const auto it = std::upper_bound(v.begin(), v.end(), t);
     return it == v.end() ? std::numeric_limits<double>::infinity() : *it;
   };
-  double next = after(disturbance_starts_);
+  double next = after(disturbance_switches_);
   if (!sampling_) return std::min(next, after(reference_edges_));
   const long k = sampleIndex(t) + 1;
   if (k <= last_sample_) next = std::min(next, sampleTime(k));
   return next;
 }
 
-Eigen::VectorXd ControlledDrive::disturbance(int n, double epoch) const {
-  Eigen::VectorXd d = Eigen::VectorXd::Zero(n);
-  for (int k = 0; k < n && k < static_cast<int>(disturbances_.size()); ++k)
-    for (const auto& step : disturbances_[k])
-      if (step.start <= epoch) d(k) += step.value;
-  return d;
-}
-
 double ControlledDrive::controlTime(const plant::DriveInput& in) const {
-  // Disturbance starts do not move the reference, so only the reference edges matter here.
+  // Disturbance switches do not move the reference, so only the reference edges matter here.
   const auto next = std::upper_bound(reference_edges_.begin(), reference_edges_.end(), in.epoch);
   if (next != reference_edges_.end() && in.t >= *next)
     return std::nextafter(*next, -std::numeric_limits<double>::infinity());
@@ -138,9 +135,8 @@ void ControlledDrive::evaluate(const plant::DriveInput& in, Eigen::VectorXd& tau
   tau = last_.tau;
   for (int k = 0; k < tau.size(); ++k) {
     double d = 0;  // added even when 0: the sum turns a -0 torque into +0, as before
-    if (k < static_cast<int>(disturbances_.size()))
-      for (const auto& step : disturbances_[k])
-        if (step.start <= in.epoch) d += step.value;
+    if (k < static_cast<int>(disturbances_.joints.size()))
+      for (const auto& j : disturbances_.joints[k]) d += j.value * j.law.factor(in.t, in.epoch);
     tau(k) += d;
   }
   dz = last_.dz;  // sampled mode: K_I e held too, i.e. z integrates by forward Euler
@@ -150,9 +146,15 @@ DriveEvaluation ControlledDrive::evaluateAt(const plant::DriveInput& in) const {
   evaluateController(in);
   DriveEvaluation r;
   r.control = last_;
-  r.disturbance = disturbance(static_cast<int>(in.q.size()), in.epoch);
+  r.disturbance = disturbance(static_cast<int>(in.q.size()), in.t, in.epoch);
   r.tau = r.control.tau + r.disturbance;
+  disturbances_.appendWrenches(in.t, in.epoch, r.wrenches);
   return r;
+}
+
+void ControlledDrive::externalWrenches(const plant::DriveInput& in,
+                                       std::vector<plant::ExternalWrench>& out) const {
+  disturbances_.appendWrenches(in.t, in.epoch, out);
 }
 
 }  // namespace spacearm::sim

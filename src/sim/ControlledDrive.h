@@ -1,4 +1,4 @@
-// The closed-loop drive: a controller on the active joints, plus step torque disturbances.
+// The closed-loop drive: a controller on the active joints, plus the disturbances.
 #pragma once
 
 #include <memory>
@@ -8,7 +8,7 @@
 
 #include "control/Controller.h"
 #include "plant/JointDrive.h"
-#include "sim/TorqueProfile.h"
+#include "sim/Disturbance.h"
 
 namespace spacearm::sim {
 
@@ -26,15 +26,17 @@ struct SamplingSettings {
 std::optional<std::string> sampledOutputWarning(double output_interval, double rate);
 
 // What the drive applies at one input: the controller's output (diagnostics included), the
-// disturbance torque, and their sum, the torque on the plant.
+// disturbance torque, and their sum, the torque on the plant; the external wrenches on.
 struct DriveEvaluation {
   control::ControlOutput control;
   Eigen::VectorXd disturbance;
   Eigen::VectorXd tau;
+  std::vector<plant::ExternalWrench> wrenches;
 };
 
-// Drives the plant's active joints with a controller. The disturbances are added to the plant
-// torque; the controller never sees them. z is the controller's integral state.
+// Drives the plant's active joints with a controller. The joint disturbances are added to the
+// plant torque and the external wrenches applied to the bodies; the controller never sees them. z
+// is the controller's integral state.
 //
 // Continuous mode: the controller is evaluated at every integrator stage. Its reference must
 // not jump inside a step, and the simulation stops exactly at each breakpoint, but the last stage
@@ -51,19 +53,21 @@ struct DriveEvaluation {
 // The cache makes one drive serve one run at a time (a run's start, t == epoch == 0, resets it).
 class ControlledDrive : public plant::JointDrive {
  public:
-  // disturbances[k]: the steps on active joint k (may be shorter than the joint count). Throws
-  // std::invalid_argument for a null controller, more disturbance lists than joints, a
-  // non-positive rate or a negative horizon.
-  ControlledDrive(std::unique_ptr<control::Controller> controller,
-                  std::vector<std::vector<TorqueStep>> disturbances = {},
+  // disturbances.joints[k]: those on active joint k (may be shorter than the joint count).
+  // Throws std::invalid_argument for a null controller, more disturbance lists than joints, a
+  // disturbance that ends before it starts, a non-positive rate or a negative horizon.
+  ControlledDrive(std::unique_ptr<control::Controller> controller, Disturbances disturbances = {},
                   std::optional<SamplingSettings> sampling = std::nullopt);
 
   int auxiliaryStateSize() const override;
-  // Continuous: every reference edge and disturbance start. Sampled: every sample instant and
-  // disturbance start.
+  // Continuous: every reference edge and disturbance start and end. Sampled: every sample
+  // instant and disturbance start and end.
   double nextBreakpoint(double t) const override;
   void evaluate(const plant::DriveInput& in, Eigen::VectorXd& tau,
                 Eigen::VectorXd& dz) const override;
+  bool appliesExternalWrenches() const override { return !disturbances_.wrenches.empty(); }
+  void externalWrenches(const plant::DriveInput& in,
+                        std::vector<plant::ExternalWrench>& out) const override;
 
   // The full evaluation at one input, as evaluate() would do it (and with the same effect on the
   // sampled-mode hold). Sampled mode throws std::logic_error for an input after a sample that
@@ -75,8 +79,11 @@ class ControlledDrive : public plant::JointDrive {
   const control::Controller& controller() const { return *controller_; }
   bool sampled() const { return sampling_.has_value(); }
 
-  // The disturbance torque on each of n joints at an epoch (steps on when start <= epoch).
-  Eigen::VectorXd disturbance(int n, double epoch) const;
+  // The disturbance torque on each of n joints at (t, epoch) (steps on when start <= epoch < end).
+  Eigen::VectorXd disturbance(int n, double t, double epoch) const {
+    return disturbances_.jointTorques(n, t, epoch);
+  }
+  const Disturbances& disturbances() const { return disturbances_; }
 
  private:
   // The time the continuous-mode controller is evaluated at (see the class comment).
@@ -87,11 +94,11 @@ class ControlledDrive : public plant::JointDrive {
   void evaluateController(const plant::DriveInput& in) const;
 
   mutable std::unique_ptr<control::Controller> controller_;  // evaluate() is const
-  std::vector<std::vector<TorqueStep>> disturbances_;
+  Disturbances disturbances_;
   std::optional<SamplingSettings> sampling_;
-  std::vector<double> reference_edges_;     // sorted, unique
-  std::vector<double> disturbance_starts_;  // sorted, unique
-  long last_sample_ = -1;                   // sampled mode: the index of the last sample instant
+  std::vector<double> reference_edges_;       // sorted, unique
+  std::vector<double> disturbance_switches_;  // starts and ends, sorted, unique
+  long last_sample_ = -1;                     // sampled mode: the index of the last sample instant
 
   mutable control::ControlInput input_;  // scratch
   mutable control::ControlOutput last_;

@@ -14,9 +14,8 @@ double judgedDuration(const scenario::Scenario& sc, double tail) {
   for (const auto& r : sc.references)
     for (const auto& e : r.edges())
       if (e.time < sc.run.duration) last = std::max(last, e.time);
-  for (const auto& joint : sc.disturbances)
-    for (const auto& d : joint)
-      if (d.start < sc.run.duration) last = std::max(last, d.start);
+  for (const double t : sc.disturbances.switchTimes())
+    if (t < sc.run.duration) last = std::max(last, t);
   return std::min(sc.run.duration, last + tail);
 }
 

@@ -27,9 +27,9 @@ TEST(ClosedLoopScenario, PaperCasesAreEmbeddedAsTheReadingsSayThem) {
   EXPECT_EQ(step.references[0].at(0).qd, 1.0);
   EXPECT_EQ(step.references[1].at(0).qd, 0.5);
   const Scenario dist = embeddedScenario("paper-disturbance");
-  ASSERT_EQ(dist.disturbances[0].size(), 1u);
-  EXPECT_EQ(dist.disturbances[0][0].start, 20.0);
-  EXPECT_EQ(dist.disturbances[1][0].value, 1.0);
+  ASSERT_EQ(dist.disturbances.joints[0].size(), 1u);
+  EXPECT_EQ(dist.disturbances.joints[0][0].law.start, 20.0);
+  EXPECT_EQ(dist.disturbances.joints[1][0].value, 1.0);
 }
 
 // Base mass and inertia +20 %, link masses and inertias -20 %, on the controller's side only.

@@ -113,8 +113,8 @@ joint = "shoulder"
   EXPECT_EQ(sc.system.name, "two-link");
   EXPECT_EQ(sc.system.joint_names, (std::vector<std::string>{"shoulder", "fore"}));
   EXPECT_EQ(sc.system.bodies[1].name, "upper");
-  ASSERT_EQ(sc.disturbances[1].size(), 1u);
-  EXPECT_EQ(sc.disturbances[1][0].value, 1.0);
+  ASSERT_EQ(sc.disturbances.joints[1].size(), 1u);
+  EXPECT_EQ(sc.disturbances.joints[1][0].value, 1.0);
 }
 
 // show's output (with its comments on where the starts came from) reads back to the same case.

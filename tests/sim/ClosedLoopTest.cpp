@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -61,7 +62,7 @@ struct ClosedLoopRun {
 struct Case {
   std::string kind = "fsmpid";
   plant::PlantKind plant = plant::PlantKind::FreeFloating;
-  std::vector<std::vector<TorqueStep>> disturbances;
+  Disturbances disturbances;
   std::optional<SamplingSettings> sampling;
   double accuracy = IntegratorSettings{}.accuracy;
 };
@@ -108,20 +109,35 @@ DriveEvaluation outputAt(const ClosedLoopRun& r, double t) {
 
 // --- The drive on its own ---
 
-TEST(ControlledDrive, BreakpointsAreTheSortedUnionOfEdgesAndDisturbanceStarts) {
+TEST(ControlledDrive, BreakpointsAreTheSortedUnionOfEdgesAndDisturbanceSwitches) {
   control::ControllerSettings settings;
   std::vector<control::Reference> refs{control::PulseReference{5.0, 25.0, 0.5},
                                        control::StepReference{1.0, 5.0, 0.0}};
+  const auto from = [](double start, double end = std::numeric_limits<double>::infinity()) {
+    DisturbanceTimeLaw law;
+    law.start = start;
+    law.end = end;
+    return law;
+  };
+  Disturbances ds;
+  ds.joints = {{{1.0, from(20.0)}}, {{1.0, from(5.0)}, {2.0, from(30.0, 40.0)}}};
   ControlledDrive drive(
-      control::makeController(settings, model::mapToDem(model::table4()), std::move(refs)),
-      {{TorqueStep{1.0, 20.0}}, {TorqueStep{1.0, 5.0}, TorqueStep{2.0, 30.0}}});
-  EXPECT_EQ(drive.breakpointsBefore(100), (std::vector<double>{5.0, 20.0, 25.0, 30.0}));
+      control::makeController(settings, model::mapToDem(model::table4()), std::move(refs)), ds);
+  EXPECT_EQ(drive.breakpointsBefore(100), (std::vector<double>{5.0, 20.0, 25.0, 30.0, 40.0}));
   EXPECT_EQ(drive.auxiliaryStateSize(), drive.controller().integralStateSize());
-  const Eigen::VectorXd d = drive.disturbance(2, 25.0);
+  const Eigen::VectorXd d = drive.disturbance(2, 25.0, 25.0);
   EXPECT_EQ(d(0), 1.0);
   EXPECT_EQ(d(1), 1.0);
-  EXPECT_EQ(drive.disturbance(2, 30.0)(1), 3.0);
-  EXPECT_EQ(drive.disturbance(2, 19.9)(0), 0.0);
+  EXPECT_EQ(drive.disturbance(2, 30.0, 30.0)(1), 3.0);
+  EXPECT_EQ(drive.disturbance(2, 40.0, 40.0)(1), 1.0);  // the second step is off at its end
+  EXPECT_EQ(drive.disturbance(2, 19.9, 19.9)(0), 0.0);
+  EXPECT_FALSE(drive.appliesExternalWrenches());
+  ds.joints[0][0].law.end = 20.0;  // ends as it starts
+  EXPECT_THROW(
+      ControlledDrive(control::makeController(settings, model::mapToDem(model::table4()),
+                                              {control::StepReference{}, control::StepReference{}}),
+                      ds),
+      std::invalid_argument);
 }
 
 plant::DriveInput restInput(double t, double epoch, int nz) {
@@ -157,7 +173,10 @@ TEST(ControlledDrive, SampledModeHoldsTheOutputOfTheSampleInstant) {
   settings.kind = control::ControllerKind::Pid;  // tau = K_D de + K_P e + z: easy to predict
   ControlledDrive drive(
       control::makeController(settings, model::mapToDem(model::table4()), stepReferences()),
-      {{TorqueStep{1.0, 0.0025}}}, SamplingSettings{1000.0, 0.01});
+      Disturbances{
+          {{JointDisturbance{1.0, DisturbanceTimeLaw{DisturbanceTimeLaw::Kind::Step, 0.0025}}}},
+          {}},
+      SamplingSettings{1000.0, 0.01});
   // 1, ..., 9 ms and the disturbance start (0 is the start itself, not a breakpoint after it)
   EXPECT_EQ(drive.breakpointsBefore(1.0), (std::vector<double>{0.001, 0.002, 0.0025, 0.003, 0.004,
                                                                0.005, 0.006, 0.007, 0.008, 0.009}));
@@ -222,7 +241,9 @@ TEST(ClosedLoop, StepCaseHasNoSteadyStateErrorAndOvershoots) {
 // k1 S + k2 sat(S / delta) = -d, S = -(d - k2) / k1 = -0.9, and the integral removes the error.
 TEST(ClosedLoop, DisturbanceLeavesSAtMinusPointNineAndTheErrorReturnsToZero) {
   Case c;
-  c.disturbances = {{TorqueStep{1.0, 20.0}}, {TorqueStep{1.0, 20.0}}};
+  DisturbanceTimeLaw from20;
+  from20.start = 20.0;
+  c.disturbances.joints = {{JointDisturbance{1.0, from20}}, {JointDisturbance{1.0, from20}}};
   const ClosedLoopRun r = runClosedLoop(c);
   ASSERT_TRUE(r.run.ok) << r.run.failure;
   const DriveEvaluation end = outputAt(r, kDuration);

@@ -27,9 +27,13 @@ std::vector<study::AuditedRun> auditedRuns(const std::vector<ReportCase>& cases)
     base.step_references = std::all_of(sc.references.begin(), sc.references.end(), [](auto& r) {
       return std::holds_alternative<control::StepReference>(r.shape());
     });
-    for (const auto& joint : sc.disturbances) {
+    for (const auto& joint : sc.disturbances.joints) {
       double d = 0;
-      for (const auto& step : joint) d += step.value;
+      // What still acts at the end: the steps not switched off before it (a sinusoid's mean is 0).
+      for (const auto& step : joint)
+        if (step.law.kind == sim::DisturbanceTimeLaw::Kind::Step &&
+            !(step.law.end <= sc.run.duration))
+          d += step.value;
       base.disturbance.push_back(d);
     }
     base.k1 = sc.control.sliding_mode.k1;

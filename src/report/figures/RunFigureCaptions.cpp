@@ -81,6 +81,12 @@ std::string phasePortraitCaption(const RunInfo& info) {
          " over the fuzzy rule grid (term centres -1 + k/3).";
 }
 
+std::string externalWrenchCaption(const RunInfo& info) {
+  return "External wrenches in " + runPhrase(info) +
+         ": force and torque on each body that has one, in the inertial frame (unseen by the "
+         "controller; the centre of mass moves as F / M).";
+}
+
 std::string drawnFigureCaption(RunFigure which, const sim::Trace& trace, const RunInfo& info) {
   if (which == RunFigure::BaseAttitude && baseTilts(trace)) {
     return "Base attitude over time in " + runPhrase(info) +

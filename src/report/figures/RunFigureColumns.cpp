@@ -1,4 +1,5 @@
 // The trace checks of the run figures: which joints a trace has and which columns a figure lacks.
+#include <algorithm>
 #include <stdexcept>
 
 #include "report/figures/FigureParts.h"
@@ -46,6 +47,10 @@ std::vector<std::string> missingColumns(RunFigure which, const sim::Trace& trace
   if (joints.empty() && !row.needs.joint_stems.empty()) out.push_back("q2");
   for (const auto& c : requiredColumns(row, joints))
     if (trace.indexOf(c) < 0) out.push_back(c);
+  const auto& any = row.needs.any_of;
+  if (!any.empty() && std::none_of(any.begin(), any.end(),
+                                   [&](const std::string& c) { return trace.indexOf(c) >= 0; }))
+    out.push_back(any.front());
   return out;
 }
 

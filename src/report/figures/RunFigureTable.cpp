@@ -7,6 +7,7 @@
 #include "report/figures/PathFigures.h"
 #include "report/figures/RunFigureCaptions.h"
 #include "report/figures/ScalarFigures.h"
+#include "report/figures/WrenchFigure.h"
 
 namespace spacearm::report {
 
@@ -36,6 +37,8 @@ const std::vector<RunFigureRow>& runFigureTable() {
        NeededColumns{{"ee_x", "ee_y"}, {}}, endEffectorPathCaption, endEffectorPathFigure},
       {R::PhasePortrait, "phase-portrait", "the phase portrait", L::Reference,
        NeededColumns{{}, {"e", "de"}}, phasePortraitCaption, phasePortraitFigure},
+      {R::ExternalWrench, "external-wrench", "the external wrench figure", L::Any,
+       NeededColumns{{"t"}, {}, {"F_ee_x", "F_base_x"}}, externalWrenchCaption, wrenchFigure},
   };
   return table;
 }

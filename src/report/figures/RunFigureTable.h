@@ -24,6 +24,8 @@ enum class LawNeed {
 // by joint.
 struct NeededColumns {
   std::vector<std::string> columns, joint_stems;
+  // Non-empty: at least one of these too (the first is named missing when none is there).
+  std::vector<std::string> any_of = {};
 };
 
 // One figure of a closed-loop run.

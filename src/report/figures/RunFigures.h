@@ -47,6 +47,7 @@ enum class RunFigure {
   BaseAttitude,     // beyond the paper: the base's yaw
   EndEffectorPath,  // beyond the paper: in the x-y plane, equal aspect
   PhasePortrait,    // beyond the paper: e_k against de_k over the fuzzy rule grid
+  ExternalWrench,   // beyond the paper: the external force and torque on each body that has one
 };
 // In report order: the rows of runFigureTable (RunFigureTable.h), which says for each figure its
 // stem, caption, drawing and the columns and laws it needs.

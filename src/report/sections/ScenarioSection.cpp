@@ -195,14 +195,50 @@ TableView referencesTable(const scenario::Scenario& sc) {
   return table("References", {"Joint", "Kind", "Desired angle"}, std::move(rows));
 }
 
+// A step on from its start to the end of the run: the only kind the paper's cases have.
+bool plainStep(const sim::DisturbanceTimeLaw& law) {
+  return law.kind == sim::DisturbanceTimeLaw::Kind::Step && !std::isfinite(law.end);
+}
+
+// "step", or "sin(w (t - t0) + phase)" with its numbers.
+std::string lawText(const sim::DisturbanceTimeLaw& law) {
+  if (law.kind == sim::DisturbanceTimeLaw::Kind::Step) return "step";
+  return "sin(" + num(law.angular_frequency) + " (t \u2212 " + num(law.start) + ") + " +
+         num(law.phase) + ")";
+}
+
+std::string vectorText(const Eigen::Vector3d& v) {
+  return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]";
+}
+
 TableView disturbancesTable(const scenario::Scenario& sc) {
+  const sim::Disturbances& ds = sc.disturbances;
   Rows rows;
-  for (std::size_t k = 0; k < sc.disturbances.size(); ++k)
-    for (const auto& d : sc.disturbances[k])
-      rows.push_back(
-          row({model::jointCell(sc.system, static_cast<int>(k)), num(d.start), num(d.value)}));
-  return table("Disturbances (torque steps on the plant)", {"Joint", "From (s)", "Torque (N m)"},
-               std::move(rows));
+  bool plain = ds.wrenches.empty();
+  for (const auto& joint : ds.joints)
+    for (const auto& d : joint) plain = plain && plainStep(d.law);
+  if (plain) {
+    for (std::size_t k = 0; k < ds.joints.size(); ++k)
+      for (const auto& d : ds.joints[k])
+        rows.push_back(row(
+            {model::jointCell(sc.system, static_cast<int>(k)), num(d.law.start), num(d.value)}));
+    return table("Disturbances (torque steps on the plant)", {"Joint", "From (s)", "Torque (N m)"},
+                 std::move(rows));
+  }
+  const auto until = [](const sim::DisturbanceTimeLaw& law) {
+    return std::isfinite(law.end) ? num(law.end) : std::string("the end");
+  };
+  for (std::size_t k = 0; k < ds.joints.size(); ++k)
+    for (const auto& d : ds.joints[k])
+      rows.push_back(row({"joint " + model::jointCell(sc.system, static_cast<int>(k)),
+                          lawText(d.law), num(d.law.start), until(d.law), num(d.value) + " N m"}));
+  for (const auto& w : ds.wrenches)
+    rows.push_back(row({w.wrench.body == plant::WrenchBody::Base ? "base" : "end effector",
+                        lawText(w.law), num(w.law.start), until(w.law),
+                        "force " + vectorText(w.wrench.force) + " N, torque " +
+                            vectorText(w.wrench.torque) + " N m (inertial frame)"}));
+  return table("Disturbances on the plant (t in s)",
+               {"On", "Law", "From (s)", "Until (s)", "Value"}, std::move(rows));
 }
 
 TableView torquesTable(const scenario::Scenario& sc) {
@@ -264,10 +300,8 @@ ScenarioSectionView scenarioSection(const scenario::Scenario& sc, const std::str
   if (sc.controllers.size() > (open_loop ? 1u : 0u)) {
     tables.push_back(controlTable(sc));
     tables.push_back(referencesTable(sc));
-    // Only a case with a disturbance step gets the table (the list holds one entry per joint).
-    if (std::any_of(sc.disturbances.begin(), sc.disturbances.end(),
-                    [](const auto& steps) { return !steps.empty(); }))
-      tables.push_back(disturbancesTable(sc));
+    // Only a case with a disturbance gets the table (the list holds one entry per joint).
+    if (!sc.disturbances.empty()) tables.push_back(disturbancesTable(sc));
     tables.push_back(sc.estimate
                          ? bodiesTable("The controller's estimate of the bodies", *sc.estimate)
                          : table("The controller's estimate of the bodies", {"Estimate"},

@@ -30,8 +30,8 @@ std::vector<ReportCase> paperCases(bool reference) {
       sc.run.integrator.method = sim::IntegratorMethod::RungeKuttaMerson;
       sc.run.integrator.accuracy = 1e-12;
     }
-    for (auto& joint : sc.disturbances)
-      for (auto& step : joint) step.start = 10.0;
+    for (auto& joint : sc.disturbances.joints)
+      for (auto& step : joint) step.law.start = 10.0;
     for (const char* c : {"fsmpid", "smpid", "fsmpid-literal"})
       rc.runs.push_back(scenario::runController(sc, control::controllerKindNamed(c).value()));
     cases.push_back(std::move(rc));
