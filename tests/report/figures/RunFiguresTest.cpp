@@ -483,6 +483,10 @@ TEST_F(RunFiguresTest, FiguresHaveTheExpectedPanelsSeriesAndLabels) {
 
   // Every figure: a title naming it, a unit on every y label and on the x label(s).
   for (RunFigure which : allRunFigures()) {
+    if (which == RunFigure::ExternalWrench) {  // the run has none: ExternalWrenchFigure below
+      EXPECT_FALSE(hasFigure(which, run.trace, run.info));
+      continue;
+    }
     const graphics::plot::Figure fig = runFigure(which, run.trace, run.info);
     SCOPED_TRACE(figureStem(which));
     EXPECT_FALSE(fig.title.empty());
