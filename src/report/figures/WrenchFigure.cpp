@@ -32,6 +32,12 @@ graphics::plot::Figure wrenchFigure(RunFigure which, const sim::Trace& trace, co
     if (trace.indexOf(std::string("F") + body.suffix + "_x") < 0) continue;
     for (const char* v : {"F", "T"}) {
       const bool force = v[0] == 'F';
+      // A body pushed without a torque (or twisted without a force) gets no panel of zeros.
+      bool acts = false;
+      for (int a = 0; a < 3; ++a)
+        for (double x : trace.column(std::string(v) + body.suffix + "_" + axes[a]))
+          acts = acts || x != 0;
+      if (!acts) continue;
       Panel p;
       p.title = std::string(force ? "force" : "torque") + " on the " + body.name +
                 (force && body.suffix == std::string("_ee") ? ", at the end-effector point"
@@ -48,8 +54,15 @@ graphics::plot::Figure wrenchFigure(RunFigure which, const sim::Trace& trace, co
       f.panels.push_back(std::move(p));
     }
   }
-  if (f.panels.empty())
+  if (f.panels.empty() && trace.indexOf("F_ee_x") < 0 && trace.indexOf("F_base_x") < 0)
     throw std::invalid_argument("the external wrench figure: the trace has no column 'F_ee_x'");
+  if (f.panels.empty()) {  // every wrench zero: one panel says so
+    Panel p;
+    p.title = "every external wrench is zero";
+    p.lines.push_back({"", t, std::vector<double>(t.size(), 0.0), po::blue});
+    p.y.label = graphics::plot::axisLabel("force", "F", "N");
+    f.panels.push_back(std::move(p));
+  }
   finishTimeFigure(f);
   return f;
 }
