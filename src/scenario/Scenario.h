@@ -12,6 +12,7 @@
 #include "plant/PlantKind.h"
 #include "scenario/GainScale.h"
 #include "scenario/SweepSettings.h"
+#include "sim/Disturbance.h"
 #include "sim/Run.h"
 #include "sim/TorqueProfile.h"
 
@@ -58,8 +59,8 @@ struct Scenario {
   std::vector<control::ControllerKind> controllers = {control::ControllerKind::OpenLoop};
   std::vector<control::Reference> references;      // per active joint (default: hold [initial] q)
   std::vector<ReferenceOrigin> reference_origins;  // per active joint (empty: all Given)
-  std::vector<std::vector<sim::TorqueStep>> disturbances;  // per active joint, on the plant
-  control::ControllerSettings control;                     // the kind is set per run
+  sim::Disturbances disturbances;       // on the plant: torques per active joint, external wrenches
+  control::ControllerSettings control;  // the kind is set per run
   // [control] torque_limit per active joint, N m (shorter, or an entry empty: the model's
   // effort, if any), and whether the controller's torque is clipped to the limit in force
   // ([control] saturate; off: the limit is only checked).

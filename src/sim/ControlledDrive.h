@@ -1,4 +1,4 @@
-// The closed-loop drive: a controller on the active joints, plus step torque disturbances.
+// The closed-loop drive: a controller on the active joints, plus the disturbances.
 #pragma once
 
 #include <memory>
@@ -8,7 +8,7 @@
 
 #include "control/Controller.h"
 #include "plant/JointDrive.h"
-#include "sim/TorqueProfile.h"
+#include "sim/Disturbance.h"
 
 namespace spacearm::sim {
 
@@ -27,20 +27,23 @@ std::optional<std::string> sampledOutputWarning(double output_interval, double r
 
 // What the drive applies at one input: the controller's output (diagnostics included; its tau is
 // the commanded torque), the controller torque the actuators give (the commanded one clipped to
-// the torque limits), the disturbance torque, and the torque on the plant, applied + disturbance.
+// the torque limits), the disturbance torque, and the torque on the plant, applied + disturbance;
+// the external wrenches on the bodies.
 struct DriveEvaluation {
   control::ControlOutput control;
   Eigen::VectorXd applied;
   Eigen::VectorXd disturbance;
   Eigen::VectorXd tau;
+  std::vector<plant::ExternalWrench> wrenches;
 };
 
 // The commanded torque u clipped to [-limit_k, limit_k] per joint (limits shorter than u, or an
 // infinite limit: that joint is not clipped).
 Eigen::VectorXd saturated(const Eigen::VectorXd& u, const std::vector<double>& limits);
 
-// Drives the plant's active joints with a controller. The disturbances are added to the plant
-// torque; the controller never sees them. z is the controller's integral state.
+// Drives the plant's active joints with a controller. The joint disturbances are added to the
+// plant torque and the external wrenches applied to the bodies; the controller never sees them. z
+// is the controller's integral state.
 //
 // Torque limits (actuator saturation): the plant gets the controller's torque clipped to
 // +-torque_limits[k] on joint k; the controller's own output and its integral state are left as
@@ -63,21 +66,23 @@ Eigen::VectorXd saturated(const Eigen::VectorXd& u, const std::vector<double>& l
 // The cache makes one drive serve one run at a time (a run's start, t == epoch == 0, resets it).
 class ControlledDrive : public plant::JointDrive {
  public:
-  // disturbances[k]: the steps on active joint k (may be shorter than the joint count). Throws
-  // std::invalid_argument for a null controller, more disturbance lists than joints, a
-  // non-positive rate or a negative horizon, more torque limits than joints or a limit that is
-  // not positive (infinity: none).
-  ControlledDrive(std::unique_ptr<control::Controller> controller,
-                  std::vector<std::vector<TorqueStep>> disturbances = {},
+  // disturbances.joints[k]: those on active joint k (may be shorter than the joint count).
+  // Throws std::invalid_argument for a null controller, more disturbance lists than joints, a
+  // disturbance that ends before it starts, a non-positive rate or a negative horizon, more
+  // torque limits than joints or a limit that is not positive (infinity: none).
+  ControlledDrive(std::unique_ptr<control::Controller> controller, Disturbances disturbances = {},
                   std::optional<SamplingSettings> sampling = std::nullopt,
                   std::vector<double> torque_limits = {});
 
   int auxiliaryStateSize() const override;
-  // Continuous: every reference edge and disturbance start. Sampled: every sample instant and
-  // disturbance start.
+  // Continuous: every reference edge and disturbance start and end. Sampled: every sample
+  // instant and disturbance start and end.
   double nextBreakpoint(double t) const override;
   void evaluate(const plant::DriveInput& in, Eigen::VectorXd& tau,
                 Eigen::VectorXd& dz) const override;
+  bool appliesExternalWrenches() const override { return !disturbances_.wrenches.empty(); }
+  void externalWrenches(const plant::DriveInput& in,
+                        std::vector<plant::ExternalWrench>& out) const override;
 
   // The full evaluation at one input, as evaluate() would do it (and with the same effect on the
   // sampled-mode hold). Sampled mode throws std::logic_error for an input after a sample that
@@ -92,8 +97,11 @@ class ControlledDrive : public plant::JointDrive {
   bool saturates() const;
   const std::vector<double>& torqueLimits() const { return torque_limits_; }
 
-  // The disturbance torque on each of n joints at an epoch (steps on when start <= epoch).
-  Eigen::VectorXd disturbance(int n, double epoch) const;
+  // The disturbance torque on each of n joints at (t, epoch) (steps on when start <= epoch < end).
+  Eigen::VectorXd disturbance(int n, double t, double epoch) const {
+    return disturbances_.jointTorques(n, t, epoch);
+  }
+  const Disturbances& disturbances() const { return disturbances_; }
 
  private:
   // The time the continuous-mode controller is evaluated at (see the class comment).
@@ -104,12 +112,12 @@ class ControlledDrive : public plant::JointDrive {
   void evaluateController(const plant::DriveInput& in) const;
 
   mutable std::unique_ptr<control::Controller> controller_;  // evaluate() is const
-  std::vector<std::vector<TorqueStep>> disturbances_;
+  Disturbances disturbances_;
   std::optional<SamplingSettings> sampling_;
   std::vector<double> torque_limits_;
-  std::vector<double> reference_edges_;     // sorted, unique
-  std::vector<double> disturbance_starts_;  // sorted, unique
-  long last_sample_ = -1;                   // sampled mode: the index of the last sample instant
+  std::vector<double> reference_edges_;       // sorted, unique
+  std::vector<double> disturbance_switches_;  // starts and ends, sorted, unique
+  long last_sample_ = -1;                     // sampled mode: the index of the last sample instant
 
   mutable control::ControlInput input_;  // scratch
   mutable control::ControlOutput last_;
