@@ -23,8 +23,9 @@
   - the end effector: the massless tool frame 0.2 m past joint 6.
   At zero angles the arm stands on the bus's top face and points along +x. The wrist's frames
   are turned (rpy) so that their z is the roll axis, as URDF arms usually are: spacearm composes
-  the rotations into the bus's orientation. Joint limits are given (URDF requires them for
-  revolute joints) and ignored by spacearm.
+  the rotations into the bus's orientation. The joint limits are a slow space arm's (0.1-0.2
+  rad/s, 40-150 N m): spacearm clips the controller's torque to the efforts and reports the
+  angles and rates past their limits; the step case asks more of them than they give.
 -->
 <robot name="servicing-arm">
   <link name="bus">

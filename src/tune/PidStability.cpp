@@ -58,7 +58,9 @@ std::optional<std::string> pidStabilityWarning(const scenario::Scenario& sc) {
          " kg m^2, and J s^3 + K_D s^2 + K_P s + K_I is stable only if K_D K_P > J K_I (" +
          number(s.KD * s.KP) + " < " + number(s.inertia * s.KI) + "); alpha above " +
          number(s.alpha_needed) + " (now " + number(s.alpha) +
-         "), or every gain scaled by more than " + number(s.scale_needed) + ", would meet it";
+         "), or every gain scaled by more than " + number(s.scale_needed) +
+         ", would meet it ([control] gain_scale = \"inertia\" scales the gains by each joint's M*, "
+         "docs/tuning.md)";
 }
 
 }  // namespace spacearm::tune
