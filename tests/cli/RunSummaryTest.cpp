@@ -2,6 +2,8 @@
 // the report's summary.json of the same case.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -126,9 +128,16 @@ TEST_F(RunSummary, AFailedRunSaysSoAndExitsWithOne) {
 }
 
 // The 7-joint arm under pid with its default gains is unstable (K_D K_P = 40 < J K_I): its run
-// completes, so the default exit status is 0; --fail-on diverging makes it 1, after writing.
+// completes, so the default exit status is 0; --fail-on diverging makes it 1, after writing. Its
+// URDF's efforts are only checked here (saturate = false), so that fsmpid and ctc settle.
 TEST_F(RunSummary, FailOnSetsTheExitStatusFromTheVerdicts) {
-  const std::string arm = std::string(SPACEARM_SOURCE_DIR) + "/tests/arms/ssrms-step.toml";
+  const std::string arms = std::string(SPACEARM_SOURCE_DIR) + "/tests/arms/";
+  std::string text = readFile(arms + "ssrms-step.toml");
+  const std::string urdf = "urdf = \"ssrms-like.urdf\"";
+  ASSERT_NE(text.find(urdf), std::string::npos);
+  text.replace(text.find(urdf), urdf.size(), "urdf = \"" + arms + "ssrms-like.urdf\"");
+  const std::string arm = (dir_ / "ssrms-step.toml").string();
+  std::ofstream(arm) << text << "\n[control]\nsaturate = false\n";
   const Result plain = spacearm("run " + arm + " --out " + (dir_ / "a").string());
   ASSERT_EQ(plain.status, 0) << plain.out;
   EXPECT_NE(plain.out.find("ssrms-step / pid: diverging"), std::string::npos) << plain.out;
@@ -152,11 +161,13 @@ TEST_F(RunSummary, FailOnSetsTheExitStatusFromTheVerdicts) {
       << strict.out;
   EXPECT_TRUE(fs::exists(dir_ / "b" / "summary.json"));  // everything written first
   EXPECT_TRUE(fs::exists(dir_ / "b" / "ctc" / "metrics.json"));
-  // Conditions no run meets: 0.
-  EXPECT_EQ(spacearm("run " + arm + " --out " + (dir_ / "c").string() +
-                     " --fail-on not-settled,saturated,limit -q")
+  // A condition no run meets: 0; the efforts the URDF gives are passed (checked, not clipped): 1.
+  EXPECT_EQ(spacearm("run " + arm + " --out " + (dir_ / "c").string() + " --fail-on not-settled -q")
                 .status,
             0);
+  EXPECT_EQ(
+      spacearm("run " + arm + " --out " + (dir_ / "s").string() + " --fail-on saturated -q").status,
+      1);
   // Not a condition: bad input, nothing run.
   const Result bad = spacearm("run " + arm + " --out " + (dir_ / "d").string() + " --fail-on late");
   EXPECT_EQ(bad.status, 2) << bad.out;

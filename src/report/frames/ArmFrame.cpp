@@ -72,7 +72,7 @@ graphics::render::FrameStatus ArmFrames::Impl::widestStatus() const {
   widest.time = -std::max(std::abs(t.front()), std::abs(t.back()));
   for (int k = 0; k < n; ++k) {
     widest.jointLabels.push_back(model::jointLabel(k));
-    widest.jointNames.push_back(jointNames[k]);
+    if (k < static_cast<int>(jointNames.size())) widest.jointNames.push_back(jointNames[k]);
     double qMax = 0, tauMax = 0;
     for (std::size_t r = 0; r < t.size(); ++r) {
       qMax = std::max(qMax, std::abs(q[r](k)));

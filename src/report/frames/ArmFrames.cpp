@@ -15,6 +15,9 @@ namespace spacearm::report {
 
 namespace {
 
+// The most joints whose frame captions name them (a 7-joint arm's names fill three lines).
+constexpr int kNamedCaptionJoints = 7;
+
 // One group of k = 2 .. n+1 columns "<prefix><k>": all present (their indices), none (empty), or
 // some (an error naming the first missing one).
 std::vector<int> jointColumns(const sim::Trace& trace, const std::string& prefix, int n,
@@ -167,7 +170,10 @@ ArmFrames::ArmFrames(const model::ManipulatorParameters& params, const sim::Trac
   m.renderers = renderers;
   checkOptions(m.opt);
   m.n = armJoints(params);
-  for (int k = 0; k < m.n; ++k) m.jointNames.push_back(model::jointName(params, k));
+  // Names fit the caption's lines up to kNamedCaptionJoints joints; beyond, the numbers keep
+  // the caption a few lines high (the case page's tables give the names).
+  if (m.n <= kNamedCaptionJoints)
+    for (int k = 0; k < m.n; ++k) m.jointNames.push_back(model::jointName(params, k));
   m.readRows(trace, m.findColumns(trace));
   m.chooseView(params);
   m.makeSystems(params);

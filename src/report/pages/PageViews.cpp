@@ -72,7 +72,11 @@ std::string abbreviationOf(const sim::MetricEntry& e) {
                                                                {"overshoot_pct", "overshoot"},
                                                                {"settling_time_s", "settling"},
                                                                {"steady_state_error_tail", "SSE"},
-                                                               {"peak_torque", "peak |\u03c4|"}};
+                                                               {"peak_torque", "peak |\u03c4|"},
+                                                               {"saturated_share", "saturated"},
+                                                               {"lower_excess", "below"},
+                                                               {"upper_excess", "above"},
+                                                               {"velocity_excess", "rate over"}};
   for (const auto& [key, abbreviation] : kShort)
     if (std::string(key) == e.key) return abbreviation;
   return e.name;
@@ -98,20 +102,24 @@ MetricTableView metricTableView(const scenario::ControllerRun& run,
       v.per_run.push_back({e.name, e.definition, pageUnit(e.unit), metricCell(value)});
     }
   }
+  const bool rows_by_joint = joints > kJointColumnsUpTo;
   if (m && m->has_limits)
     for (const sim::MetricEntry& e : sim::limitMetricCatalog()) {
       MetricRowView row{e.name, e.definition, pageUnit(e.unit), abbreviationOf(e), {}};
       for (std::size_t k = 0; k < joints; ++k)
         row.values.push_back(metricCell(sim::jointMetricValue(m->joints[k], e.key)));
-      v.per_joint.push_back(std::move(row));
+      (rows_by_joint ? v.limits : v.per_joint).push_back(std::move(row));
     }
   // Shown under its own name, as metrics.json's one key the catalogue does not know.
   if (!run.result.ok) v.per_run.push_back({"failure", "", "", run.result.failure});
-  if (joints > kJointColumnsUpTo)
+  if (rows_by_joint)
     for (std::size_t k = 0; k < joints; ++k) {
-      JointMetricRowView row{model::jointTitle(system, static_cast<int>(k)), {}};
+      const std::string joint = model::jointTitle(system, static_cast<int>(k));
+      JointMetricRowView row{joint, {}}, limit_row{joint, {}};
       for (const MetricRowView& metric : v.per_joint) row.values.push_back(metric.values[k]);
+      for (const MetricRowView& metric : v.limits) limit_row.values.push_back(metric.values[k]);
       v.by_joint.push_back(std::move(row));
+      if (!v.limits.empty()) v.limits_by_joint.push_back(std::move(limit_row));
     }
   return v;
 }
@@ -173,13 +181,24 @@ std::vector<std::string> pageNotes(const ReportParts& parts) {
 }
 
 nlohmann::json toJson(const MetricTableView& v) {
-  nlohmann::json per_joint = nlohmann::json::array(), per_run = nlohmann::json::array();
-  for (const MetricRowView& r : v.per_joint)
-    per_joint.push_back({{"name", r.name},
-                         {"definition", r.definition},
-                         {"unit", r.unit},
-                         {"abbreviation", r.abbreviation},
-                         {"values", r.values}});
+  nlohmann::json per_run = nlohmann::json::array();
+  const auto rows = [](const std::vector<MetricRowView>& in) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const MetricRowView& r : in)
+      out.push_back({{"name", r.name},
+                     {"definition", r.definition},
+                     {"unit", r.unit},
+                     {"abbreviation", r.abbreviation},
+                     {"values", r.values}});
+    return out;
+  };
+  const auto jointRows = [](const std::vector<JointMetricRowView>& in) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const JointMetricRowView& r : in)
+      out.push_back({{"joint", r.joint}, {"values", r.values}});
+    return out;
+  };
+  const nlohmann::json per_joint = rows(v.per_joint);
   for (const RunMetricRowView& r : v.per_run)
     per_run.push_back(
         {{"name", r.name}, {"definition", r.definition}, {"unit", r.unit}, {"value", r.value}});
@@ -187,11 +206,11 @@ nlohmann::json toJson(const MetricTableView& v) {
                       {"per_joint", per_joint},
                       {"per_run", per_run},
                       {"rows_by_joint", !v.by_joint.empty()}};
-  if (!v.by_joint.empty()) {
-    nlohmann::json rows = nlohmann::json::array();
-    for (const JointMetricRowView& r : v.by_joint)
-      rows.push_back({{"joint", r.joint}, {"values", r.values}});
-    j["by_joint"] = rows;
+  if (!v.by_joint.empty()) j["by_joint"] = jointRows(v.by_joint);
+  if (!v.limits_by_joint.empty()) {
+    j["rows_limits"] = true;
+    j["limits"] = rows(v.limits);
+    j["limits_by_joint"] = jointRows(v.limits_by_joint);
   }
   return j;
 }

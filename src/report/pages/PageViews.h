@@ -47,6 +47,10 @@ struct MetricTableView {
   std::vector<MetricRowView> per_joint;
   std::vector<RunMetricRowView> per_run;
   std::vector<JointMetricRowView> by_joint;
+  // With joints as rows and joint limits: the limit metrics in a table of their own beside it
+  // (one more table keeps each within the page), `limits` naming them as `per_joint` does.
+  std::vector<MetricRowView> limits;
+  std::vector<JointMetricRowView> limits_by_joint;
 };
 
 // One run on its case's page.

@@ -73,7 +73,11 @@ const json& caseSchema() {
                           "per_run": [{"name": "text", "definition": "text", "unit": "text",
                                        "value": "text"}],
                           "rows_by_joint?": "bool",
-                          "by_joint?": [{"joint": "text", "values": ["text"]}]},
+                          "by_joint?": [{"joint": "text", "values": ["text"]}],
+                          "rows_limits?": "bool",
+                          "limits?": [{"name": "text", "definition": "text", "unit": "text",
+                                       "abbreviation?": "text", "values": ["text"]}],
+                          "limits_by_joint?": [{"joint": "text", "values": ["text"]}]},
               "metrics_note?": "text", "verdict": "text", "verdict_class": "text",
               "verdict_reasons?": {"reasons": ["text"]}, "gain_note?": "text"}]
   })");
