@@ -143,6 +143,8 @@ IndexRunView indexRunView(const scenario::ControllerRun& run, std::size_t joints
   v.controller = control::nameOf(run.controller);
   v.ok = run.result.ok;
   v.peak_torque = fixed(worstJoint(run.metrics, "peak_torque"), 2);
+  v.verdict = sim::verdictSummary(run.verdict);
+  v.verdict_class = "run-" + sim::verdictKey(run.verdict.verdict);
   if (joints > kJointColumnsUpTo) {
     v.iae = {worstJointCell(
         run.metrics, "iae", [](double x) { return fixed(x, 4); }, system)};
@@ -157,8 +159,6 @@ IndexRunView indexRunView(const scenario::ControllerRun& run, std::size_t joints
     v.overshoot.push_back(fixed(jointValue(run.metrics, k, "overshoot_pct"), 1));
     v.sse.push_back(sci(jointValue(run.metrics, k, "steady_state_error_tail")));
   }
-  v.verdict = sim::verdictSummary(run.verdict);
-  v.verdict_class = "run-" + sim::verdictKey(run.verdict.verdict);
   return v;
 }
 

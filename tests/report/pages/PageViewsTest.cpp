@@ -148,6 +148,10 @@ TEST(PageViews, BeyondThreeJointsTheIndexRowHasOneWorstCellAndTheMetricsARowPerJ
   EXPECT_EQ(row.iae, (std::vector<std::string>{"0.9000, joint 4"}));
   EXPECT_EQ(row.overshoot, (std::vector<std::string>{"—"}));
   EXPECT_EQ(row.peak_torque, "9.00");
+  // The run's verdict is on the row as for three joints or fewer.
+  EXPECT_EQ(row.verdict, sim::verdictSummary(run.verdict));
+  EXPECT_EQ(row.verdict_class, "run-" + sim::verdictKey(run.verdict.verdict));
+  EXPECT_FALSE(row.verdict.empty());
   const MetricTableView t = metricTableView(run, model::ManipulatorParameters{});
   ASSERT_EQ(t.by_joint.size(), 4u);
   EXPECT_EQ(t.by_joint[2].joint, "joint 4");
