@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <type_traits>
 #include <variant>
 
 #include "base/JoinedText.h"
+#include "base/SignificantDigits.h"
 #include "model/DemParameters.h"
 #include "model/JointNames.h"
 #include "model/JointNumbering.h"
@@ -107,6 +109,51 @@ TableView runTable(const scenario::Scenario& sc) {
   return s.as("Run");
 }
 
+// "[4, 12], [4, 12], ...": each joint's gain range, joint 2 first.
+std::string rangeList(const std::vector<control::GainRanges>& r, bool kp) {
+  return base::joined(r, ", ", [kp](const control::GainRanges& g) {
+    return "[" + num(kp ? g.KP_min : g.KD_min) + ", " + num(kp ? g.KP_max : g.KD_max) + "]";
+  });
+}
+
+// "3135, 3.994e+04, ...": per-joint values to 4 significant digits (gain_scale's are products).
+std::string shortList(const std::vector<double>& v) {
+  return base::joined(v, ", ", [](double x) { return base::significantDigits(x, 4); });
+}
+
+// The per-joint values a law was given (or gain_scale chose), beside the scalar rows they replace.
+void addPerJointControl(const control::ControllerSettings& c, Settings& s, bool sliding_mode,
+                        const std::function<bool(control::ControlTable)>& reads) {
+  const std::string each = " per joint (joint 2 first)";
+  if (sliding_mode) {
+    if (!c.sliding_mode.joint_k1.empty()) s.add("k1" + each, shortList(c.sliding_mode.joint_k1));
+    if (!c.sliding_mode.joint_k2.empty())
+      s.add("k2" + each, shortList(c.sliding_mode.joint_k2), "N m");
+    if (!c.sliding_mode.joint_delta.empty())
+      s.add("delta" + each, shortList(c.sliding_mode.joint_delta), "rad/s");
+  }
+  if (reads(control::ControlTable::GainRanges) && !c.fuzzy.joint_ranges.empty()) {
+    s.add("K_P range" + each, rangeList(c.fuzzy.joint_ranges, true), "1/s");
+    s.add("K_D range" + each, rangeList(c.fuzzy.joint_ranges, false));
+  }
+  const auto fixed = [&](const std::string& law, const control::FixedGainParameters& g) {
+    if (!g.joint_normalized.empty())
+      s.add(law + ": K'_p, K'_d, alpha" + each,
+            base::joined(g.joint_normalized, "; ", [](const control::NormalizedGains& n) {
+              return num(n.KPN) + ", " + num(n.KDN) + ", " + num(n.alpha);
+            }));
+    if (!g.joint_ranges.empty()) {
+      s.add(law + ": K_P range" + each, rangeList(g.joint_ranges, true));
+      s.add(law + ": K_D range" + each, rangeList(g.joint_ranges, false));
+    }
+    if (!g.joint_scale.empty()) s.add(law + ": gain scale" + each, shortList(g.joint_scale));
+  };
+  if (reads(control::ControlTable::Smpid)) fixed("smpid", c.smpid);
+  if (reads(control::ControlTable::Pid)) fixed("pid", c.pid.gains);
+  if (reads(control::ControlTable::Ctc) && !c.ctc.joint_omega.empty())
+    s.add("ctc: omega" + each, shortList(c.ctc.joint_omega), "rad/s");
+}
+
 TableView controlTable(const scenario::Scenario& sc) {
   const control::ControllerSettings& c = sc.control;
   Settings s;
@@ -155,6 +202,7 @@ TableView controlTable(const scenario::Scenario& sc) {
     s.add("fsmpid-literal: lambda1, lambda2, lambda3, robust sign",
           num(c.literal.lambda1) + ", " + num(c.literal.lambda2) + ", " + num(c.literal.lambda3) +
               ", " + num(c.literal.robust_sign));
+  addPerJointControl(c, s, sliding_mode, reads);
   return s.as("Control constants");
 }
 

@@ -4,9 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
 #include <string>
 
 #include "model/ManipulatorParameters.h"
+#include "scenario/EmbeddedScenarios.h"
+#include "scenario/ScenarioLoader.h"
 
 namespace spacearm::report {
 namespace {
@@ -50,6 +54,39 @@ TEST(DemTable, TheDemOfThePapersSystemByHand) {
   EXPECT_EQ(cell(t, 1, 1), "(0.75, 0, 0)");
   EXPECT_EQ(cell(t, 1, 2), "(0.3333333333, 0, 0)");
   EXPECT_EQ(cell(t, 1, 3), "1.8");
+}
+
+// Gains given per joint show per joint in the control constants, beside the scalar rows; a case
+// with one value for all (the paper's) has no per-joint row.
+TEST(ScenarioSection, PerJointGainsShowPerJoint) {
+  const scenario::Scenario sc = scenario::parseScenario(R"(
+controllers = ["smpid", "ctc"]
+[[reference]]
+joint = 2
+value = 0.5
+[control]
+k1 = [2.0, 0.5]
+[control.ctc]
+omega = [4.5, 3.25]
+[control.smpid]
+KPN = [0.25, 0.75]
+)",
+                                                        "per-joint.toml");
+  const ScenarioSectionView v = scenarioSection(sc, "scenario.toml");
+  const auto control = std::find_if(v.tables.begin(), v.tables.end(), [](const TableView& t) {
+    return t.title == "Control constants";
+  });
+  ASSERT_NE(control, v.tables.end());
+  std::map<std::string, std::string> values;
+  for (const auto& r : control->rows) values[r.cells.at(0)] = r.cells.at(1);
+  EXPECT_EQ(values["k1 per joint (joint 2 first)"], "2, 0.5");
+  EXPECT_EQ(values["ctc: omega per joint (joint 2 first)"], "4.5, 3.25");
+  EXPECT_EQ(values["smpid: K'_p, K'_d, alpha per joint (joint 2 first)"],
+            "0.25, 0.5, 2; 0.75, 0.5, 2");
+  const scenario::Scenario paper = scenario::embeddedScenario("paper-step");
+  for (const auto& t : scenarioSection(paper, "scenario.toml").tables)
+    for (const auto& r : t.rows)
+      EXPECT_EQ(r.cells.at(0).find("per joint"), std::string::npos) << r.cells.at(0);
 }
 
 }  // namespace
