@@ -71,7 +71,17 @@ UrdfArmOptions readUrdfOptions(const LocatedTable& sys) {
   UrdfArmOptions o;
   o.tip = sys.string("tip", "");
   if (sys.has("tip") && o.tip.empty()) sys.fail("tip", "must name a link of the URDF file");
-  o.lock = sys.strings("lock", 0, {});
+  // A list of joints held at their zero, or a table of joints and the values they are held at.
+  if (const toml::node* lock = sys.node("lock"); lock && lock->is_table()) {
+    const LocatedTable held = *sys.table("lock");
+    for (const auto& [key, value] : *lock->as_table()) {
+      const std::string name(key.str());
+      o.lock.push_back(name);
+      o.lock_at[name] = held.number(name, 0, closed(-kMaxAngle, kMaxAngle, "rad or m"));
+    }
+  } else {
+    o.lock = sys.strings("lock", 0, {});
+  }
   if (const auto bus = sys.table("bus")) o.bus = readBus(*bus);
   return o;
 }

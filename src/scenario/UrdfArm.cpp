@@ -83,6 +83,14 @@ struct Frame {
   Frame then(const urdf::Pose& pose) const {
     return {R * rotation(pose.rotation), p + R * vec(pose.position)};
   }
+  // The child's frame of `joint` at `value` from this, its origin frame: a turn about the axis
+  // (revolute, continuous) or a slide along it (prismatic); a fixed joint does not move.
+  Frame moved(const urdf::Joint& joint, double value) const {
+    const Eigen::Vector3d axis = vec(joint.axis);
+    if (joint.type == urdf::Joint::FIXED || !(axis.norm() > 0)) return *this;
+    if (joint.type == urdf::Joint::PRISMATIC) return {R, p + R * axis.normalized() * value};
+    return {R * Eigen::AngleAxisd(value, axis.normalized()).toRotationMatrix(), p};
+  }
 };
 
 // The mass of one link: its centre of mass and inertia about it, in the root's orientation.
@@ -436,7 +444,9 @@ class UrdfReader {
       origins[v.link] = v.frame.p;
       for (auto it = v.link->child_joints.rbegin(); it != v.link->child_joints.rend(); ++it) {
         const urdf::Joint& joint = **it;
-        const Frame f = v.frame.then(joint.parent_to_joint_origin_transform);
+        Frame f = v.frame.then(joint.parent_to_joint_origin_transform);
+        if (const auto held = options_.lock_at.find(joint.name); held != options_.lock_at.end())
+          f = f.moved(joint, held->second);
         std::size_t body = v.body;
         if (const auto a = active.find(&joint); a != active.end()) {
           body = a->second + 1;

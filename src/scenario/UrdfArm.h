@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -44,7 +45,9 @@ struct UrdfBus {
 // How a published URDF tree is cut into the simulated chain ([system] tip, lock, bus).
 struct UrdfArmOptions {
   std::string tip;                // the link that ends the chain; empty: the chain's own end
-  std::vector<std::string> lock;  // joints held at their zero (merged as fixed)
+  std::vector<std::string> lock;  // joints held rigid (merged as fixed) ...
+  // ... at these angles (rad; a prismatic joint's offset, m); a locked joint not here: its zero.
+  std::map<std::string, double> lock_at;
   std::optional<UrdfBus> bus;
 };
 

@@ -173,6 +173,31 @@ TEST(UrdfPublished, PandaNeedsItsFingersLockedOrATipBeforeThem) {
   expectNear(ee_hand, Eigen::Vector3d(0, 0, 0.107) - com_from_link7, 1e-12, "hand - C7");
 }
 
+// A lock may hold a joint at a value: one finger open by 0.04 m moves link 7's centre of mass by
+// m_finger 0.04 / m_7 along the finger's axis (the hand's y, square to its z, the TCP's way).
+TEST(UrdfPublished, ALockHoldsAJointAtTheValueGiven) {
+  UrdfArmOptions shut, open;
+  shut.tip = open.tip = "panda_hand_tcp";
+  shut.lock = open.lock = {"panda_finger_joint1", "panda_finger_joint2"};
+  open.lock_at["panda_finger_joint1"] = 0.04;
+  const model::ManipulatorParameters a = loadUrdfArm(kDir + "panda-published.urdf", {}, shut);
+  const model::ManipulatorParameters b = loadUrdfArm(kDir + "panda-published.urdf", {}, open);
+  const double m7 = 0.54 + kPandaHand;
+  // R: from the centre of mass to the end effector, which stays where it is.
+  const Eigen::Vector3d shift = a.bodies[7].R - b.bodies[7].R;
+  EXPECT_NEAR(shift.norm(), 0.015 * 0.04 / m7, 1e-12);
+  EXPECT_NEAR(shift.z(), 0.0, 1e-12);
+  EXPECT_NE(a.bodies[7].inertia, b.bodies[7].inertia);
+  EXPECT_NEAR(b.totalMass(), a.totalMass(), 1e-12);
+  // The same through the scenario's table form.
+  const Scenario sc = parseScenario(
+      "[system]\nurdf = \"" + kDir +
+          "panda-published.urdf\"\ntip = \"panda_hand_tcp\"\nlock = { panda_finger_joint1 = "
+          "0.04, panda_finger_joint2 = 0.0 }\n",
+      "lock.toml");
+  expectNear(sc.system.bodies[7].R, b.bodies[7].R, 1e-15, "table form");
+}
+
 TEST(UrdfPublished, LongContinuousArmWithAGazeboToolLink) {
   const std::string file = kDir + "long-continuous.urdf";
   const model::ManipulatorParameters no_tip = loadUrdfArm(file);
