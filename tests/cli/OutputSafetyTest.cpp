@@ -200,6 +200,26 @@ TEST(OutputSafety, StaleStagingOfKilledRunsIsRemovedWhenItsStampProvesIt) {
   EXPECT_TRUE(fs::exists(d / ".o.spacearm-staging-notapid"));
 }
 
+// A run killed between its staging folder's mkdir and its stamp leaves it empty or with a partial
+// stamp alone: removed once its process is gone; a folder with anything else in it stays.
+TEST(OutputSafety, AStagingFolderKilledBeforeItsStampIsRemoved) {
+  const fs::path d = freshDir("unstamped");
+  std::ofstream(d / "good.toml") << "duration = 0.1\n";
+  const std::string run = "run " + (d / "good.toml").string() + " --out " + (d / "o").string();
+  ASSERT_EQ(spacearm(run).status, 0);
+  const fs::path empty = d / ".o.spacearm-staging-4194991";
+  const fs::path partial = d / ".o.spacearm-staging-4194992";
+  const fs::path kept = d / ".o.spacearm-staging-4194993";
+  for (const fs::path& p : {empty, partial, kept}) fs::create_directories(p);
+  std::ofstream(partial / ".spacearm-staging") << "spacearm sta";
+  std::ofstream(kept / ".spacearm-staging") << "spacearm sta";
+  std::ofstream(kept / "notes.txt") << "mine";
+  ASSERT_EQ(spacearm(run).status, 0);
+  EXPECT_FALSE(fs::exists(empty));
+  EXPECT_FALSE(fs::exists(partial));
+  EXPECT_TRUE(fs::exists(kept / "notes.txt"));
+}
+
 // The reproducers through the program: a forged marker listing folders outside --out,
 // and a comparison written over its own baseline.
 TEST(OutputSafety, AForgedMarkerAndAnInputAsTheOutputAreRefused) {
