@@ -164,22 +164,6 @@ void removeOldOutput(const fs::path& old, const fs::path& target, HashMemo* memo
          std::strerror(errno));
 }
 
-// A run killed between its staging folder's mkdir and its stamp's last byte leaves the folder
-// empty, or holding a partial stamp alone: nothing anyone else wrote (no folder, no other file).
-bool unfinishedStaging(const fs::path& p) {
-  std::error_code ec;
-  std::vector<fs::path> in;
-  for (fs::directory_iterator it(p, ec), end; !ec && it != end; it.increment(ec))
-    in.push_back(it->path());
-  if (ec) return false;
-  if (in.empty()) return true;
-  if (in.size() != 1 || in[0].filename() != kStamp) return false;
-  const fs::file_status st = fs::symlink_status(in[0], ec);
-  if (ec || !fs::is_regular_file(st)) return false;
-  const std::uintmax_t size = fs::file_size(in[0], ec);
-  return !ec && size < 4096;
-}
-
 // Staging folders named `prefix<pid>` in `dir` whose process is gone: removed when stamped as
 // ours or left unfinished by a kill, cleaned as an earlier output when they hold a manifest, else
 // left (they are the user's).

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "base/InputFile.h"
 
@@ -74,6 +75,22 @@ bool provenStaleStaging(const std::filesystem::path& dir, long pid) {
     return false;
   in >> start;
   return !ownerAlive(pid, start);
+}
+
+// A run killed between its staging folder's mkdir and its stamp's last byte leaves the folder
+// empty, or holding a partial stamp alone: nothing anyone else wrote (no folder, no other file).
+bool unfinishedStaging(const std::filesystem::path& p) {
+  std::error_code ec;
+  std::vector<std::filesystem::path> in;
+  for (std::filesystem::directory_iterator it(p, ec), end; !ec && it != end; it.increment(ec))
+    in.push_back(it->path());
+  if (ec) return false;
+  if (in.empty()) return true;
+  if (in.size() != 1 || in[0].filename() != kStamp) return false;
+  const std::filesystem::file_status st = std::filesystem::symlink_status(in[0], ec);
+  if (ec || !std::filesystem::is_regular_file(st)) return false;
+  const std::uintmax_t size = std::filesystem::file_size(in[0], ec);
+  return !ec && size < 4096;
 }
 
 }  // namespace spacearm::cli

@@ -19,6 +19,10 @@ bool headedBy(const std::string& text, const std::string& header);
 // `start` (else the pid is reused).
 bool ownerAlive(long pid, const std::optional<std::string>& start = std::nullopt);
 
+// A staging folder a kill left before its stamp was whole: empty, or holding a partial stamp
+// (under 4096 bytes, a regular file) alone; nothing anyone else wrote.
+bool unfinishedStaging(const std::filesystem::path& p);
+
 // The stamp of this process (`pid`), with its start time.
 std::string stampText(long pid);
 
