@@ -140,7 +140,9 @@ void removeOldOutput(const fs::path& old, const fs::path& target, HashMemo* memo
     const std::string n = p.filename().string();
     const fs::path now = target / n;
     std::error_code e2;
-    if (n == kOutputMarker || n == kStamp) {
+    if (n == kOutputMarker) {
+      continue;
+    } else if (n == kStamp) {
       fs::remove(p, e2);
     } else if (m && m->lists(n) && entryIsAsWritten(old, n, *m, nullptr, memo)) {
       fs::remove_all(p, e2);
@@ -154,6 +156,9 @@ void removeOldOutput(const fs::path& old, const fs::path& target, HashMemo* memo
     }
     if (e2) kept.push_back(n + " (" + e2.message() + ")");
   }
+  // The manifest goes last: a run killed before this leaves a folder that is still provably
+  // an earlier output, and the next run finishes the removal.
+  ::unlink((old / kOutputMarker).c_str());
   if (!kept.empty()) {
     warn("kept the earlier output's " + someOf(kept) + " at " + old.string() +
          ": not provably spacearm's, and its name is taken in " + target.string());

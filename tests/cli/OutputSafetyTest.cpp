@@ -324,7 +324,7 @@ TEST(OutputSafety, AKillAtAnyMomentLeavesTheOldReportOrTheNew) {
   EXPECT_GT(saw_old, 0);
   timed(d / "b.toml");
   EXPECT_TRUE(treeOf(d / "r") == report_b);
-  EXPECT_TRUE(stagingLeftIn(d).empty());
+  EXPECT_EQ(stagingLeftIn(d), std::vector<std::string>{});
   std::cout << "kills that left the old report: " << saw_old << ", the new: " << saw_new << "\n";
 }
 
