@@ -1,5 +1,6 @@
-// `spacearm tune`: the best fixed gains of smpid or pid within the scenario's gain ranges, by
-// the gain tuner on runs of the scenario; printed, and written as a scenario that `run` reads.
+// `spacearm tune`: the best fixed gains of a law (smpid's and pid's normalised gains, ctc's w,
+// the scales of fsmpid's gain ranges), by the gain tuner on runs of the scenario; printed, and
+// written as a scenario that `run` reads.
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -24,7 +25,6 @@
 
 namespace spacearm::cli {
 
-using tune::kGainNames;
 using tune::limitedValue;
 using tune::limitExcess;
 using tune::MetricLimit;
@@ -45,6 +45,9 @@ struct TuneOptions {
   int evaluations = kDefaultEvaluations;
   std::uint64_t seed = 1;
   std::string alpha_range;  // "MIN,MAX"; empty: the fuzzy scheduler's alpha levels
+  std::string omega_range;  // ctc's; empty: the scenario's w / 10 to x 10
+  std::string scale_range;  // fsmpid's; empty: 0.1 to 10
+  bool per_joint = false;
   std::string out;
   double max_wall = kDefaultMaxWall;
   double polish_share = 0.25;
@@ -63,11 +66,13 @@ std::string horizonOptions(const TuneOptions& o) {
                                 : std::string());
 }
 
-// --alpha-range MIN,MAX: within the loader's range for alpha, MIN <= MAX.
-std::pair<double, double> parseAlphaRange(const std::string& text) {
+// --alpha-range MIN,MAX (and the other ranges): within [lowest, highest], MIN <= MAX.
+std::pair<double, double> parseRange(const std::string& option, const std::string& text,
+                                     double lowest, double highest) {
   const auto fail = [&](const std::string& why) {
-    throw std::invalid_argument("--alpha-range '" + text + "': " + why +
-                                " (expected MIN,MAX with 1e-3 <= MIN <= MAX <= 1e3)");
+    throw std::invalid_argument(option + " '" + text + "': " + why + " (expected MIN,MAX with " +
+                                sim::formatNumber(lowest) +
+                                " <= MIN <= MAX <= " + sim::formatNumber(highest) + ")");
   };
   const std::size_t comma = text.find(',');
   if (comma == std::string::npos) fail("no comma");
@@ -83,7 +88,7 @@ std::pair<double, double> parseAlphaRange(const std::string& text) {
     if (parts[k].empty() || used != parts[k].size() || !std::isfinite(v[k]))
       fail("'" + parts[k] + "' is not a number");
   }
-  if (!(v[0] >= 1e-3 && v[1] <= 1e3 && v[0] <= v[1])) fail("out of range or MIN > MAX");
+  if (!(v[0] >= lowest && v[1] <= highest && v[0] <= v[1])) fail("out of range or MIN > MAX");
   return {v[0], v[1]};
 }
 
@@ -109,11 +114,11 @@ std::string jointList(const std::vector<bool>& counted, const model::Manipulator
 
 // "KPN = 0.5, KDN = 0.5, alpha = 2: iae = 1.2 rad s, peak_torque = 8 N m" (every number in
 // its shortest form that reads back exactly).
-std::string pointLine(const std::vector<double>& x, const std::optional<sim::RunMetrics>& m,
-                      const TuneCriteria& c) {
+std::string pointLine(const std::vector<tune::TuneVariable>& v, const std::vector<double>& x,
+                      const std::optional<sim::RunMetrics>& m, const TuneCriteria& c) {
   std::vector<std::string> gains;
-  for (int k = 0; k < 3; ++k)
-    gains.push_back(std::string(kGainNames[k]) + " = " + sim::formatNumber(x[k]));
+  for (std::size_t k = 0; k < v.size(); ++k)
+    gains.push_back(v[k].name + " = " + sim::formatNumber(x[k]));
   const std::string point = base::joined(gains, ", ");
   if (!m) return point + ": the run failed";
   const std::optional<double> f = objectiveValue(*m, c.objective, c.objective_joints);
@@ -136,7 +141,23 @@ tune::FixedGainTuning tuningOf(const TuneOptions& o) {
   tune::FixedGainTuning t;
   t.objective = o.objective;
   for (const auto& l : o.limits) t.limits.push_back(tune::parseLimit(l));
-  if (!o.alpha_range.empty()) t.alpha_range = parseAlphaRange(o.alpha_range);
+  t.controller = tune::tunableController(o.controller);
+  using control::ControllerKind;
+  const auto only = [&](const std::string& option, const std::string& given,
+                        std::initializer_list<ControllerKind> kinds) {
+    if (given.empty() || std::find(kinds.begin(), kinds.end(), t.controller) != kinds.end()) return;
+    throw std::invalid_argument(option + ": " + o.controller + " has no such variable (it is " +
+                                base::joined(std::vector<ControllerKind>(kinds), " and ",
+                                             [](ControllerKind k) { return control::nameOf(k); }) +
+                                "'s)");
+  };
+  only("--alpha-range", o.alpha_range, {ControllerKind::Smpid, ControllerKind::Pid});
+  only("--omega-range", o.omega_range, {ControllerKind::Ctc});
+  only("--scale-range", o.scale_range, {ControllerKind::Fsmpid});
+  if (!o.alpha_range.empty()) t.alpha_range = parseRange("--alpha-range", o.alpha_range, 1e-3, 1e3);
+  if (!o.omega_range.empty()) t.omega_range = parseRange("--omega-range", o.omega_range, 1e-3, 1e4);
+  if (!o.scale_range.empty()) t.scale_range = parseRange("--scale-range", o.scale_range, 1e-3, 1e3);
+  t.per_joint = o.per_joint;
   t.evaluations = o.evaluations;
   t.polish_share = o.polish_share;
   t.seed = o.seed;
@@ -153,7 +174,6 @@ tune::FixedGainTuning tuningOf(const TuneOptions& o) {
     t.method = m;
   }
   t.max_wall = o.max_wall;
-  t.controller = tune::tunableController(o.controller);
   tune::checkTunableMetric(o.objective, "--objective");
   return t;
 }
@@ -195,13 +215,13 @@ std::string outcomeText(const TuneOptions& o, const std::string& label,
          << " s at accuracy " << sim::formatNumber(out.judged.run.integrator.accuracy) << " ("
          << sim::toString(out.judged.run.integrator.method) << "), rows every "
          << sim::formatNumber(out.judged.run.output_interval) << " s";
-  text << "\n  centre: " << pointLine(centre, out.centre_metrics, c)
+  text << "\n  centre: " << pointLine(out.variables, centre, out.centre_metrics, c)
        << verdictPart(out.centre_verdict) << "\n";
   if (own != centre)
-    text << "  scenario's: " << pointLine(own, out.own_metrics, c) << verdictPart(out.own_verdict)
-         << "\n";
-  text << "  tuned:  " << pointLine(r.x, out.tuned_metrics, c) << verdictPart(out.tuned_verdict)
-       << "\n";
+    text << "  scenario's: " << pointLine(out.variables, own, out.own_metrics, c)
+         << verdictPart(out.own_verdict) << "\n";
+  text << "  tuned:  " << pointLine(out.variables, r.x, out.tuned_metrics, c)
+       << verdictPart(out.tuned_verdict) << "\n";
   text << "  evaluations: " << r.evaluations << " (" << r.global_evaluations << " global, "
        << r.polish_evaluations << " polish), " << r.failed_evaluations
        << " failed or undefined; seed " << o.seed << "\n";
@@ -217,8 +237,11 @@ std::string tunedDescription(const TuneOptions& o, const scenario::Scenario& sc,
   for (const auto& l : limits) limits_text += " --limit" + word(l.text());
   return "The gains of spacearm tune" + word(sc.name) + " --controller" + word(o.controller) +
          " --objective" + word(o.objective) + limits_text +
-         (o.alpha_range.empty() ? "" : " --alpha-range" + word(o.alpha_range)) + horizonOptions(o) +
-         " --evaluations " + std::to_string(o.evaluations) +
+         (o.alpha_range.empty() ? "" : " --alpha-range" + word(o.alpha_range)) +
+         (o.omega_range.empty() ? "" : " --omega-range" + word(o.omega_range)) +
+         (o.scale_range.empty() ? "" : " --scale-range" + word(o.scale_range)) +
+         (o.per_joint ? " --per-joint" : "") + horizonOptions(o) + " --evaluations " +
+         std::to_string(o.evaluations) +
          (o.polish_share != 0.25 ? " --polish-share " + sim::formatNumber(o.polish_share) : "") +
          " --seed " + std::to_string(o.seed) +
          (sc.description.empty() ? "" : ". " + sc.description);
@@ -269,12 +292,15 @@ int tuneGains(const TuneOptions& o) {
 Action addTuneCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "tune",
-      "Tune smpid's or pid's fixed gains (K'_p, K'_d, alpha) within the scenario's gain ranges: "
-      "NLopt's ISRES, then COBYLA from its best point, seeded; write the tuned scenario");
+      "Tune a law's constants (smpid's and pid's K'_p, K'_d, alpha; ctc's w; the scales of "
+      "fsmpid's gain ranges), for all joints or each: NLopt's ISRES, then COBYLA from its best "
+      "point, seeded; write the tuned scenario");
   auto o = std::make_shared<TuneOptions>();
   cmd->add_option("scenario", o->scenario, "A scenario file, or an embedded case by name")
       ->required();
-  cmd->add_option("--controller", o->controller, "smpid (default) or pid");
+  cmd->add_option("--controller", o->controller, "smpid (default), pid, ctc or fsmpid");
+  cmd->add_flag("--per-joint", o->per_joint,
+                "One value of each variable per joint (default: one for every joint)");
   cmd->add_option("--objective", o->objective,
                   "The metric to minimise (default iae; per-joint metrics summed over the joints)");
   cmd->add_option("--limit", o->limits,
@@ -291,6 +317,10 @@ Action addTuneCommand(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "The global search's seed (default 1)");
   cmd->add_option("--alpha-range", o->alpha_range,
                   "MIN,MAX of alpha (default: the fuzzy scheduler's alpha levels, 1 to 3)");
+  cmd->add_option("--omega-range", o->omega_range,
+                  "MIN,MAX of ctc's w, rad/s (default: the scenario's w / 10 to x 10)");
+  cmd->add_option("--scale-range", o->scale_range,
+                  "MIN,MAX of the factors on fsmpid's K_P and K_D ranges (default 0.1,10)");
   cmd->add_option("--out", o->out,
                   "The tuned scenario (default tuned-<case>-<controller>.toml here)");
   cmd->add_option("--duration", o->duration,

@@ -1,7 +1,8 @@
-// The tuning of a scenario's fixed gains: the box from its gain ranges, each point a run.
+// The tuning of a scenario's fixed gains: the box from the law's variables, each point a run.
 #include "tune/FixedGainTuning.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "scenario/ScenarioRun.h"
@@ -10,33 +11,27 @@ namespace spacearm::tune {
 
 namespace {
 
-// The box: K'_p and K'_d over [0, 1], held at the scenario's value when their gain range is a
-// single value (they then change nothing); alpha over the fuzzy scheduler's alpha levels, or
-// the range asked for.
-void gainBox(const scenario::Scenario& sc, const FixedGainTuning& t, std::vector<double>& lower,
-             std::vector<double>& upper) {
-  const control::FixedGainParameters& g = lawGains(sc, t.controller);
-  lower = {0, 0, 0};
-  upper = {1, 1, 0};
-  if (g.ranges.KP_min == g.ranges.KP_max) lower[0] = upper[0] = g.normalized.KPN;
-  if (g.ranges.KD_min == g.ranges.KD_max) lower[1] = upper[1] = g.normalized.KDN;
-  if (t.alpha_range) {
-    lower[2] = t.alpha_range->first;
-    upper[2] = t.alpha_range->second;
-  } else {
-    const auto& levels = sc.control.fuzzy.alpha_levels;
-    lower[2] = *std::min_element(levels.begin(), levels.end());
-    upper[2] = *std::max_element(levels.begin(), levels.end());
-  }
+// Search coordinates: a logarithmic variable's logarithm, the others as they are.
+std::vector<double> toSearch(const std::vector<TuneVariable>& v, std::vector<double> x) {
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (v[i].logarithmic) x[i] = std::log(x[i]);
+  return x;
+}
+
+std::vector<double> toValues(const std::vector<TuneVariable>& v, std::vector<double> x) {
+  for (std::size_t i = 0; i < v.size(); ++i)
+    // Clamped: exp(log(10)) is 10 and a rounding over, which would leave the box.
+    if (v[i].logarithmic) x[i] = std::clamp(std::exp(x[i]), v[i].lower, v[i].upper);
+  return x;
 }
 
 // One point's run and what the tuner needs of it; `metrics` and `verdict` receive the run's.
-Evaluation evaluateGains(scenario::Scenario sc, control::ControllerKind controller,
+Evaluation evaluateGains(scenario::Scenario sc, const TuneSpaceSettings& space,
                          const std::vector<double>& x, const TuneCriteria& c,
                          std::optional<sim::RunMetrics>* metrics = nullptr,
                          std::optional<sim::RunVerdict>* verdict = nullptr) {
-  setGains(sc, controller, x);
-  const scenario::ControllerRun run = scenario::runController(sc, controller);
+  applyPoint(sc, space, x);
+  const scenario::ControllerRun run = scenario::runController(sc, space.controller);
   if (metrics) *metrics = run.metrics;
   if (verdict) *verdict = run.verdict;
   Evaluation e;
@@ -55,23 +50,22 @@ Evaluation evaluateGains(scenario::Scenario sc, control::ControllerKind controll
 
 }  // namespace
 
-// "tune takes smpid or pid": the kinds whose traits say their gains can be tuned.
-std::string tunableList() {
-  std::vector<control::ControllerKind> kinds;
-  for (control::ControllerKind k : control::allControllerKinds())
-    if (control::traitsOf(k).tunable_gains) kinds.push_back(k);
-  std::string out;
-  for (std::size_t i = 0; i < kinds.size(); ++i)
-    out += (i == 0 ? "" : i + 1 == kinds.size() ? " or " : ", ") + control::nameOf(kinds[i]);
-  return out;
-}
-
 control::ControllerKind tunableController(const std::string& name) {
   const std::optional<control::ControllerKind> kind = control::controllerKindNamed(name);
-  if (!kind || !control::traitsOf(*kind).tunable_gains)
+  if (!kind || !isTunable(*kind))
     throw std::invalid_argument("--controller: '" + name +
-                                "' has no fixed gains to tune (tune takes " + tunableList() + ")");
+                                "' has nothing tune searches (tune takes " + tunableList() + ")");
   return *kind;
+}
+
+TuneSpaceSettings spaceOf(const FixedGainTuning& t) {
+  TuneSpaceSettings s;
+  s.controller = t.controller;
+  s.per_joint = t.per_joint;
+  s.alpha_range = t.alpha_range;
+  s.omega_range = t.omega_range;
+  s.scale_range = t.scale_range;
+  return s;
 }
 
 control::FixedGainParameters& lawGains(scenario::Scenario& sc, control::ControllerKind controller) {
@@ -81,23 +75,6 @@ control::FixedGainParameters& lawGains(scenario::Scenario& sc, control::Controll
 const control::FixedGainParameters& lawGains(const scenario::Scenario& sc,
                                              control::ControllerKind controller) {
   return controller == control::ControllerKind::Pid ? sc.control.pid.gains : sc.control.smpid;
-}
-
-void setGains(scenario::Scenario& sc, control::ControllerKind controller,
-              const std::vector<double>& x) {
-  // One K'_p, K'_d, alpha for every joint: per-joint ones the scenario gave are replaced (its
-  // per-joint ranges and scale stay, so each joint keeps its own K_P, K_D span).
-  control::FixedGainParameters& law = lawGains(sc, controller);
-  law.joint_normalized.clear();
-  control::NormalizedGains& g = law.normalized;
-  g.KPN = x.at(0);
-  g.KDN = x.at(1);
-  g.alpha = x.at(2);
-}
-
-std::vector<double> gainsOf(const scenario::Scenario& sc, control::ControllerKind controller) {
-  const control::NormalizedGains& g = lawGains(sc, controller).normalized;
-  return {g.KPN, g.KDN, g.alpha};
 }
 
 TuneCriteria checkedCriteria(const scenario::Scenario& sc, const FixedGainTuning& t) {
@@ -135,11 +112,16 @@ FixedGainOutcome tuneFixedGains(const scenario::Scenario& sc, const FixedGainTun
                                 " s: more than a million rows over the judged " +
                                 sim::formatNumber(judged.run.duration) + " s");
 
+  const TuneSpaceSettings space = spaceOf(t);
+  const std::vector<TuneVariable>& v = out.variables = tuneVariables(sc, space);
   TuneProblem p;
-  gainBox(sc, t, p.lower, p.upper);
+  for (const TuneVariable& var : v) {
+    p.lower.push_back(var.logarithmic ? std::log(var.lower) : var.lower);
+    p.upper.push_back(var.logarithmic ? std::log(var.upper) : var.upper);
+  }
   // From the scenario's own gains: the tuned ones are never worse by the tuner's order.
-  out.own = gainsOf(sc, t.controller);
-  p.start = out.own;
+  out.own = ownPoint(sc, space);
+  p.start = toSearch(v, out.own);
   p.constraint_count = t.limits.size();
   p.evaluations = t.evaluations;
   p.polish_share = t.polish_share;
@@ -147,28 +129,31 @@ FixedGainOutcome tuneFixedGains(const scenario::Scenario& sc, const FixedGainTun
   int made = 0;
   p.evaluate = [&](const std::vector<double>& x) {
     if (progress) progress(++made);
-    return evaluateGains(judged, t.controller, x, out.criteria);
+    return evaluateGains(judged, space, toValues(v, x), out.criteria);
   };
   out.search = tune(p);
+  out.search.x = toValues(v, out.search.x);
 
-  // The centre of the box, for comparison (outside the budget).
-  out.centre.resize(3);
-  for (int k = 0; k < 3; ++k) out.centre[k] = (p.lower[k] + p.upper[k]) / 2;
+  // The centre of the box (the geometric mean for a logarithmic variable), for comparison
+  // (outside the budget).
+  out.centre.resize(v.size());
+  for (std::size_t k = 0; k < v.size(); ++k)
+    out.centre[k] =
+        v[k].logarithmic ? std::sqrt(v[k].lower * v[k].upper) : (v[k].lower + v[k].upper) / 2;
   if (t.rerun_points) {
-    evaluateGains(judged, t.controller, out.centre, out.criteria, &out.centre_metrics,
+    evaluateGains(judged, space, out.centre, out.criteria, &out.centre_metrics,
                   &out.centre_verdict);
-    evaluateGains(judged, t.controller, out.search.x, out.criteria, &out.tuned_metrics,
+    evaluateGains(judged, space, out.search.x, out.criteria, &out.tuned_metrics,
                   &out.tuned_verdict);
     // The scenario's own gains too, when they are not the centre (pid's defaults are not).
     if (out.own != out.centre)
-      evaluateGains(judged, t.controller, out.own, out.criteria, &out.own_metrics,
-                    &out.own_verdict);
+      evaluateGains(judged, space, out.own, out.criteria, &out.own_metrics, &out.own_verdict);
   }
 
   out.tuned = sc;
   out.tuned.controllers = {t.controller};
   out.tuned.report.figures_for.reset();
-  setGains(out.tuned, t.controller, out.search.x);
+  applyPoint(out.tuned, space, out.search.x);
   return out;
 }
 

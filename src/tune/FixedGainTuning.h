@@ -1,5 +1,6 @@
-// The best fixed gains of smpid or pid for a scenario: the gain tuner on runs of the scenario,
-// within its gain ranges, judged by a tune criterion (an objective and limits on its metrics).
+// The best fixed gains of a law for a scenario (smpid's and pid's K'_p, K'_d, alpha; ctc's w;
+// the scales of fsmpid's ranges): the gain tuner on runs of the scenario, judged by a tune
+// criterion (an objective and limits on its metrics).
 #pragma once
 
 #include <cstdint>
@@ -14,15 +15,14 @@
 #include "sim/RunVerdict.h"
 #include "tune/GainTuner.h"
 #include "tune/TuneCriteria.h"
+#include "tune/TuneSpace.h"
 
 namespace spacearm::tune {
 
-// The decision variables, in this order: K'_p, K'_d, alpha (the normalised gains of Eq. (33)).
-inline constexpr const char* kGainNames[] = {"KPN", "KDN", "alpha"};
-
 // What is tuned and how.
 struct FixedGainTuning {
-  control::ControllerKind controller = control::ControllerKind::Smpid;  // or Pid
+  control::ControllerKind controller = control::ControllerKind::Smpid;  // or Fsmpid, Pid, Ctc
+  bool per_joint = false;  // one value of each variable per joint, not one for all
   std::string objective = "iae";
   std::vector<MetricLimit> limits;
   int evaluations = 200;       // the whole budget, global search and polish
@@ -30,6 +30,8 @@ struct FixedGainTuning {
   std::uint64_t seed = 1;
   // alpha's range; none: the fuzzy scheduler's alpha levels (what the paper lets alpha be).
   std::optional<std::pair<double, double>> alpha_range;
+  // ctc's w range (none: the scenario's w / 10 to x 10); fsmpid's factor range (none: 0.1-10).
+  std::optional<std::pair<double, double>> omega_range, scale_range;
   // The runs judged: the scenario over its first `duration` seconds (0: all of it) at this
   // integrator accuracy (0: the scenario's). A shorter or coarser run ranks the gains at less
   // cost; the tuned scenario keeps the case's own duration and accuracy.
@@ -57,8 +59,9 @@ struct TuneCriteria {
 struct FixedGainOutcome {
   scenario::Scenario judged;  // the scenario the runs simulate (duration, accuracy applied)
   TuneCriteria criteria;
-  TuneResult search;
-  std::vector<double> centre, own;  // the box's centre and the scenario's own gains
+  std::vector<TuneVariable> variables;  // what a point's values are
+  TuneResult search;                    // its x in values (not logarithms)
+  std::vector<double> centre, own;      // the box's centre and the scenario's own gains
   // Their runs' metrics on `judged` (none: the run failed); own's only when it is not the centre.
   std::optional<sim::RunMetrics> centre_metrics, own_metrics, tuned_metrics;
   // Their runs' verdicts (docs/metrics.md): whether the tuned gains settle at all.
@@ -66,20 +69,17 @@ struct FixedGainOutcome {
   scenario::Scenario tuned;  // the scenario as given (own duration and accuracy), tuned gains
 };
 
-// The kind named `name` when its fixed gains can be tuned; else throws std::invalid_argument
-// naming --controller.
+// The kind named `name` when tune takes it; else throws std::invalid_argument naming
+// --controller.
 control::ControllerKind tunableController(const std::string& name);
 
-// The fixed-gain parameters `controller` runs with in `sc`.
+// The fixed-gain parameters smpid or pid runs with in `sc`.
 control::FixedGainParameters& lawGains(scenario::Scenario& sc, control::ControllerKind controller);
 const control::FixedGainParameters& lawGains(const scenario::Scenario& sc,
                                              control::ControllerKind controller);
-// Sets K'_p, K'_d and alpha of every joint (x in kGainNames' order), replacing per-joint ones.
-void setGains(scenario::Scenario& sc, control::ControllerKind controller,
-              const std::vector<double>& x);
-// The gains of `controller` in `sc` for every joint (the number for all, not per-joint
-// overrides), in kGainNames' order.
-std::vector<double> gainsOf(const scenario::Scenario& sc, control::ControllerKind controller);
+
+// What the tuning searches, from its settings.
+TuneSpaceSettings spaceOf(const FixedGainTuning& t);
 
 // Checks everything before the first run: throws std::invalid_argument naming the option
 // (--controller, --objective, --limit) for a controller without fixed gains, an open-loop

@@ -2,6 +2,7 @@
 // file run back to the printed objective, the same bytes twice, bad input refused.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -57,6 +58,91 @@ TEST(TuneCommand, FindsTheGainWorkedByHandOnTheTorqueLimit) {
     EXPECT_LE(p.peak_torque, std::stod(bound));
     EXPECT_NEAR(p.peak_torque, std::stod(bound), 1e-8);
   }
+}
+
+// ctc's torque at t = 0 is M*(q0) 3 w^2 e(0) (dq = 0, z = 0), the run's peak, so the peak grows
+// as w^2 and peak_torque <= X binds at w = w_c sqrt(X / P_c), P_c the centre's peak; IAE falls as
+// w grows. The centre of w's logarithmic range is the scenario's w (4.5 rad/s).
+TEST(TuneCommand, FindsCtcsOmegaByTheSquareLawOfItsFirstTorque) {
+  const fs::path dir = freshDir("tune", "ctc");
+  const Result r = spacearm("tune '" + kCase +
+                            "' --controller ctc --limit 'peak_torque<=3' --evaluations 40 "
+                            "--polish-share 0.5 --out '" +
+                            (dir / "t.toml").string() + "'");
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::smatch c, t;
+  ASSERT_TRUE(std::regex_search(
+      r.out, c, std::regex("centre: omega = 4.5: iae = \\S+ rad s, peak_torque = (\\S+) N m")))
+      << r.out;
+  ASSERT_TRUE(std::regex_search(
+      r.out, t,
+      std::regex("tuned:  omega = (\\S+): iae = \\S+ rad s, peak_torque = (\\S+) N m \\(holds\\)")))
+      << r.out;
+  EXPECT_NEAR(std::stod(t[1]), 4.5 * std::sqrt(3.0 / std::stod(c[1])), 1e-8) << r.out;
+  EXPECT_NEAR(std::stod(t[2]), 3.0, 1e-8);
+  EXPECT_NE(readFile(dir / "t.toml").find("[control.ctc]\nomega = " + std::string(t[1])),
+            std::string::npos);
+}
+
+// Per joint, the hand relation holds for joint 2 alone (pid's torque at t = 0 is K_P,2 e(0) on
+// joint 2 and 0 on joint 3, whose reference is its start): K'_p[2] = (2 X - K_Pmin) / (K_Pmax -
+// K_Pmin), while joint 3's K'_p goes where its own error is least.
+TEST(TuneCommand, PerJointGainsAreNamedAndTheHandRelationHoldsForTheBoundJoint) {
+  const fs::path dir = freshDir("tune", "per-joint");
+  const Result r = spacearm("tune '" + kCase +
+                            "' --controller pid --per-joint --alpha-range 3,3 --limit "
+                            "'peak_torque<=3.3' --evaluations 60 --polish-share 0.5 --out '" +
+                            (dir / "t.toml").string() + "'");
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(
+      r.out, m,
+      std::regex(
+          "tuned:  KPN\\[2\\] = (\\S+), KDN\\[2\\] = 0.5, alpha\\[2\\] = 3, KPN\\[3\\] = (\\S+), "
+          "KDN\\[3\\] = 0.5, alpha\\[3\\] = 3: ")))
+      << r.out;
+  EXPECT_NEAR(std::stod(m[1]), (6.6 - 4) / 8, 1e-9) << r.out;
+  const std::string file = readFile(dir / "t.toml");
+  std::smatch f;
+  ASSERT_TRUE(
+      std::regex_search(file, f, std::regex("\\[control.pid\\]\nKPN = \\[(\\S+), (\\S+)\\]")))
+      << file;
+  EXPECT_EQ(std::stod(f[1]), std::stod(m[1]));
+  EXPECT_EQ(std::stod(f[2]), std::stod(m[2]));
+}
+
+// fsmpid's variables are factors on its gain ranges: the file holds the ranges times the printed
+// factors (4-12 and 4-4 here), and runs back to the printed objective.
+TEST(TuneCommand, FsmpidsScalesMultiplyItsRangesAndRunBack) {
+  const fs::path dir = freshDir("tune", "fsmpid");
+  const Result r = spacearm("tune '" + kCase +
+                            "' --controller fsmpid --scale-range 0.5,2 --limit 'peak_torque<=6' "
+                            "--evaluations 30 --out '" +
+                            (dir / "t.toml").string() + "'");
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(
+      r.out, m,
+      std::regex("tuned:  KP_scale = (\\S+), KD_scale = (\\S+): iae = (\\S+) rad s, peak_torque = "
+                 "(\\S+) N m \\(holds\\)")))
+      << r.out;
+  const double sp = std::stod(m[1]), sd = std::stod(m[2]);
+  EXPECT_GE(sp, 0.5);
+  EXPECT_LE(sd, 2.0);
+  const auto value = [&](const std::string& file, const std::string& key) {
+    std::smatch v;
+    EXPECT_TRUE(std::regex_search(file, v, std::regex("\n" + key + " = (\\S+)\n"))) << key;
+    return std::stod(v[1]);
+  };
+  const std::string file = readFile(dir / "t.toml");
+  EXPECT_DOUBLE_EQ(value(file, "KP_min"), 4 * sp);
+  EXPECT_DOUBLE_EQ(value(file, "KP_max"), 12 * sp);
+  EXPECT_DOUBLE_EQ(value(file, "KD_min"), 4 * sd);
+  const Result run =
+      spacearm("run '" + (dir / "t.toml").string() + "' --out '" + (dir / "run").string() + "' -q");
+  ASSERT_EQ(run.status, 0) << run.out;
+  const auto j = nlohmann::json::parse(readFile(dir / "run/fsmpid/metrics.json"))["joints"];
+  EXPECT_EQ(0.0 + j["2"]["iae"].get<double>() + j["3"]["iae"].get<double>(), std::stod(m[3]));
 }
 
 // The 3 s hand case's pid does not bring joint 2 inside its 2 % band in 3 s at any of the
@@ -188,8 +274,9 @@ TEST(TuneCommand, IsInTheHelp) {
   EXPECT_TRUE(has(h, "\n  tune ")) << h.out;
   const Result ht = spacearm("help tune");
   EXPECT_EQ(ht.status, 0);
-  for (const char* o : {"--controller", "--objective", "--limit", "--evaluations", "--seed",
-                        "--alpha-range", "--out", "--max-wall", "--quiet"})
+  for (const char* o :
+       {"--controller", "--objective", "--limit", "--evaluations", "--seed", "--alpha-range",
+        "--omega-range", "--scale-range", "--per-joint", "--out", "--max-wall", "--quiet"})
     EXPECT_TRUE(has(ht, o)) << o << "\n" << ht.out;
 }
 
@@ -198,7 +285,14 @@ TEST(TuneCommand, RefusesBadInputNamingTheOption) {
   const fs::path dir = freshDir("tune", "bad");
   const std::string out = " --out '" + (dir / "t.toml").string() + "'";
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"--controller ctc", "--controller: 'ctc' has no fixed gains to tune"},
+      {"--controller fsmpid-literal",
+       "--controller: 'fsmpid-literal' has nothing tune searches (tune takes fsmpid, smpid, pid "
+       "or ctc)"},
+      {"--controller ctc --alpha-range 1,2",
+       "--alpha-range: ctc has no such variable (it is smpid and pid's)"},
+      {"--omega-range 1,2", "--omega-range: smpid has no such variable (it is ctc's)"},
+      {"--controller ctc --omega-range 0,2", "--omega-range '0,2': out of range or MIN > MAX"},
+      {"--controller fsmpid --scale-range 2,1", "--scale-range '2,1': out of range or MIN > MAX"},
       {"--controller nope", "--controller: 'nope'"},
       {"--objective nope", "--objective: 'nope' is not a metric"},
       {"--objective dV_rising_share",
