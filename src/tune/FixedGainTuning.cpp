@@ -20,8 +20,11 @@ std::vector<double> toSearch(const std::vector<TuneVariable>& v, std::vector<dou
 
 std::vector<double> toValues(const std::vector<TuneVariable>& v, std::vector<double> x) {
   for (std::size_t i = 0; i < v.size(); ++i)
-    // Clamped: exp(log(10)) is 10 and a rounding over, which would leave the box.
-    if (v[i].logarithmic) x[i] = std::clamp(std::exp(x[i]), v[i].lower, v[i].upper);
+    // At a bound, the bound itself: exp(log(10)) is 10 and a rounding over.
+    if (v[i].logarithmic)
+      x[i] = x[i] <= std::log(v[i].lower) + 1e-12   ? v[i].lower
+             : x[i] >= std::log(v[i].upper) - 1e-12 ? v[i].upper
+                                                    : std::exp(x[i]);
   return x;
 }
 
