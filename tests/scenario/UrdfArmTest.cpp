@@ -9,6 +9,7 @@
 #include "model/DemDynamics.h"
 #include "model/DemKinematics.h"
 #include "model/DemParameters.h"
+#include "scenario/ArmExpectations.h"
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioLoader.h"
 #include "scenario/ScenarioRun.h"
@@ -18,28 +19,9 @@ namespace {
 
 const std::string kRobots = std::string(SPACEARM_SOURCE_DIR) + "/assets/robots/";
 
-void expectNear(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double tolerance,
-                const std::string& what) {
-  ASSERT_EQ(a.rows(), b.rows()) << what;
-  ASSERT_EQ(a.cols(), b.cols()) << what;
-  for (int i = 0; i < a.rows(); ++i)
-    for (int j = 0; j < a.cols(); ++j)
-      EXPECT_NEAR(a(i, j), b(i, j), tolerance) << what << " (" << i << ", " << j << ")";
-}
-
 void expectSameParameters(const model::ManipulatorParameters& a,
                           const model::ManipulatorParameters& b, double tolerance) {
-  ASSERT_EQ(a.bodies.size(), b.bodies.size());
-  ASSERT_EQ(a.joint_axes.size(), b.joint_axes.size());
-  for (std::size_t i = 0; i < a.bodies.size(); ++i) {
-    const std::string body = "body " + std::to_string(i);
-    EXPECT_NEAR(a.bodies[i].mass, b.bodies[i].mass, tolerance) << body;
-    expectNear(a.bodies[i].inertia, b.bodies[i].inertia, tolerance, body + " inertia");
-    if (i > 0) expectNear(a.bodies[i].L, b.bodies[i].L, tolerance, body + " L");
-    expectNear(a.bodies[i].R, b.bodies[i].R, tolerance, body + " R");
-  }
-  for (std::size_t k = 0; k < a.joint_axes.size(); ++k)
-    expectNear(a.joint_axes[k], b.joint_axes[k], tolerance, "axis " + std::to_string(k));
+  expectSameBodies(a, b, tolerance);
 }
 
 // M' of the DEM (Eq. 11 of the parameters) at a pose: what the controllers' model rests on.

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "scenario/ArmExpectations.h"
 #include "scenario/ScenarioLoader.h"
 #include "scenario/ScenarioRun.h"
 #include "scenario/ScenarioWriter.h"
@@ -14,31 +15,14 @@ namespace {
 
 const std::string kDir = std::string(SPACEARM_SOURCE_DIR) + "/tests/scenario/urdf/";
 
-void expectNear(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double tolerance,
-                const std::string& what) {
-  ASSERT_EQ(a.rows(), b.rows()) << what;
-  ASSERT_EQ(a.cols(), b.cols()) << what;
-  for (int i = 0; i < a.rows(); ++i)
-    for (int j = 0; j < a.cols(); ++j)
-      EXPECT_NEAR(a(i, j), b(i, j), tolerance) << what << " (" << i << ", " << j << ")";
-}
-
 // Body for body, with names and limits.
 void expectSameArm(const model::ManipulatorParameters& a, const model::ManipulatorParameters& b,
                    double tolerance) {
-  ASSERT_EQ(a.bodies.size(), b.bodies.size());
-  ASSERT_EQ(a.joint_axes.size(), b.joint_axes.size());
+  expectSameBodies(a, b, tolerance);
   EXPECT_EQ(a.name, b.name);
   EXPECT_EQ(a.joint_names, b.joint_names);
-  for (std::size_t i = 0; i < a.bodies.size(); ++i) {
-    const std::string body = "body " + std::to_string(i) + " " + a.bodies[i].name;
-    EXPECT_EQ(a.bodies[i].name, b.bodies[i].name) << body;
-    EXPECT_NEAR(a.bodies[i].mass, b.bodies[i].mass, tolerance) << body;
-    expectNear(a.bodies[i].inertia, b.bodies[i].inertia, tolerance, body + " inertia");
-    if (i > 0) expectNear(a.bodies[i].L, b.bodies[i].L, tolerance, body + " L");
-    expectNear(a.bodies[i].R, b.bodies[i].R, tolerance, body + " R");
-    if (i > 0) expectNear(a.joint_axes[i - 1], b.joint_axes[i - 1], tolerance, body + " axis");
-  }
+  for (std::size_t i = 0; i < a.bodies.size() && i < b.bodies.size(); ++i)
+    EXPECT_EQ(a.bodies[i].name, b.bodies[i].name) << "body " << i;
   ASSERT_EQ(a.joint_limits.size(), b.joint_limits.size());
   for (std::size_t k = 0; k < a.joint_limits.size(); ++k) {
     const model::JointLimits &x = a.joint_limits[k], &y = b.joint_limits[k];
