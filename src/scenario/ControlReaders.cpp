@@ -213,7 +213,8 @@ void readControllers(const LocatedTable& top, Scenario& sc) {
 
 void readControl(const LocatedTable& t, Scenario& sc) {
   t.allowOnly({"mode", "rate", "k1", "k2", "delta", "robust_term", "gain_scale", "gain_ranges",
-               "fuzzy", "smpid", "pid", "ctc", "literal", "torque_limit", "saturate"});
+               "fuzzy", "smpid", "pid", "ctc", "literal", "torque_limit", "saturate",
+               "anti_windup"});
   readTorqueLimits(t, sc);
   auto& c = sc.control;
   const model::ManipulatorParameters& arm = sc.system;

@@ -46,6 +46,14 @@ model::JointLimits readJointLimits(const LocatedTable& b) {
 
 void readTorqueLimits(const LocatedTable& t, Scenario& sc) {
   sc.saturate = t.boolean("saturate", true);
+  const std::string windup = t.string("anti_windup", "none");
+  if (windup != "none" && windup != "clamp")
+    t.fail("anti_windup", "must be \"none\" or \"clamp\" (got \"" + windup + "\")");
+  sc.anti_windup = windup == "clamp";
+  if (sc.anti_windup && !sc.saturate)
+    t.fail("anti_windup",
+           "\"clamp\" holds an integral while its torque is clipped, and "
+           "saturate = false clips none: set saturate = true or leave it out");
   const toml::node* node = t.node("torque_limit");
   if (!node) return;
   const std::size_t n = static_cast<std::size_t>(sc.system.armLinkCount());

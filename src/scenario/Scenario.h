@@ -66,6 +66,9 @@ struct Scenario {
   // ([control] saturate; off: the limit is only checked).
   std::vector<std::optional<double>> torque_limits;
   bool saturate = true;
+  // [control] anti_windup = "clamp": a joint's integral state is held while its torque is clipped
+  // (the paper's laws have none: "none", the default).
+  bool anti_windup = false;
   std::optional<double> sample_rate;  // Hz: sampled with a zero-order hold; none: continuous
   // What `[control] gain_scale = "inertia"` chose (already applied to `control`); none: unscaled.
   std::optional<GainScale> gain_scale;

@@ -75,7 +75,7 @@ ControllerRun controllerRun(const Scenario& sc, control::ControllerKind controll
   const std::vector<model::JointLimits> limits = jointLimits(sc);
   auto drive = std::make_shared<sim::ControlledDrive>(
       control::makeController(settings, estimate, sc.references), sc.disturbances, sampling,
-      clipLimits(sc, limits));
+      clipLimits(sc, limits), sc.anti_windup);
   const plant::Plant plant(sc.plant, sc.system, drive);
   const sim::ClosedLoopTrace columns(plant, *drive);
   run.result = sim::simulate(plant, sc.initial, sc.run, &columns, /*full_rate=*/true);

@@ -235,6 +235,7 @@ void writeTorqueLimits(std::ostream& o, const Scenario& sc) {
       given.push_back(model::jointLabel(static_cast<int>(k)) + " = " + num(*sc.torque_limits[k]));
   if (!given.empty()) o << "torque_limit = { " << base::joined(given, ", ") << " }  # N m\n";
   if (!sc.saturate) o << "saturate = false\n";
+  if (sc.anti_windup) o << "anti_windup = \"clamp\"\n";
 }
 
 // The [control] table: every constant of the laws the scenario lists (a sub-table no listed law

@@ -12,6 +12,8 @@ namespace spacearm::sim {
 
 namespace {
 
+constexpr double kClampRamp = 0.05;  // of the torque limit
+
 void sortUnique(std::vector<double>& v) {
   std::sort(v.begin(), v.end());
   v.erase(std::unique(v.begin(), v.end()), v.end());
@@ -22,11 +24,12 @@ void sortUnique(std::vector<double>& v) {
 ControlledDrive::ControlledDrive(std::unique_ptr<control::Controller> controller,
                                  Disturbances disturbances,
                                  std::optional<SamplingSettings> sampling,
-                                 std::vector<double> torque_limits)
+                                 std::vector<double> torque_limits, bool clamp_integrals)
     : controller_(std::move(controller)),
       disturbances_(std::move(disturbances)),
       sampling_(sampling),
-      torque_limits_(std::move(torque_limits)) {
+      torque_limits_(std::move(torque_limits)),
+      clamp_integrals_(clamp_integrals) {
   if (!controller_) throw std::invalid_argument("ControlledDrive: a controller is required");
   if (static_cast<int>(disturbances_.joints.size()) > controller_->jointCount())
     throw std::invalid_argument("ControlledDrive: more disturbance lists than active joints");
@@ -160,6 +163,18 @@ void ControlledDrive::evaluate(const plant::DriveInput& in, Eigen::VectorXd& tau
     tau(k) += d;
   }
   dz = last_.dz;  // sampled mode: K_I e held too, i.e. z integrates by forward Euler
+  // Integral entry i belongs to joint i mod n (fsmpid-literal keeps two integrals per joint).
+  // The hold fades in over the first kClampRamp of the limit past it rather than switching at
+  // the limit: a switch there makes the loop slide along |u| = limit, and an error-controlled
+  // integrator crawls along a discontinuity.
+  const int n = static_cast<int>(last_.tau.size());
+  if (clamp_integrals_ && n > 0)
+    for (int i = 0; i < dz.size(); ++i) {
+      const int k = i % n;
+      if (k >= static_cast<int>(torque_limits_.size())) continue;
+      const double past = std::abs(last_.tau(k)) / torque_limits_[k] - 1.0;
+      if (past > 0) dz(i) *= std::max(0.0, 1.0 - past / kClampRamp);
+    }
 }
 
 DriveEvaluation ControlledDrive::evaluateAt(const plant::DriveInput& in) const {

@@ -69,10 +69,12 @@ class ControlledDrive : public plant::JointDrive {
   // disturbances.joints[k]: those on active joint k (may be shorter than the joint count).
   // Throws std::invalid_argument for a null controller, more disturbance lists than joints, a
   // disturbance that ends before it starts, a non-positive rate or a negative horizon, more
-  // torque limits than joints or a limit that is not positive (infinity: none).
+  // torque limits than joints or a limit that is not positive (infinity: none). With
+  // `clamp_integrals`, a joint's integral state stops (dz_k = 0) while its commanded torque is
+  // past its limit (anti-windup by clamping; every integral of that joint, for every law).
   ControlledDrive(std::unique_ptr<control::Controller> controller, Disturbances disturbances = {},
                   std::optional<SamplingSettings> sampling = std::nullopt,
-                  std::vector<double> torque_limits = {});
+                  std::vector<double> torque_limits = {}, bool clamp_integrals = false);
 
   int auxiliaryStateSize() const override;
   // Continuous: every reference edge and disturbance start and end. Sampled: every sample
@@ -115,6 +117,7 @@ class ControlledDrive : public plant::JointDrive {
   Disturbances disturbances_;
   std::optional<SamplingSettings> sampling_;
   std::vector<double> torque_limits_;
+  bool clamp_integrals_ = false;
   std::vector<double> reference_edges_;       // sorted, unique
   std::vector<double> disturbance_switches_;  // starts and ends, sorted, unique
   long last_sample_ = -1;                     // sampled mode: the index of the last sample instant

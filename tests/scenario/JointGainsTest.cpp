@@ -147,15 +147,20 @@ TEST(JointGains, InertiaScaleIsTheRatioOfEachJointsInertiaToThePapersArm) {
 }
 
 // The 7-joint 17 m arm on its 6 t bus: pid with its default gains diverges there (tests/arms);
-// with gain_scale = "inertia", fsmpid and pid settle with no gain tuned by hand.
-TEST(JointGains, TheSsrmsLikeStepSettlesUnderFsmpidAndPidWithTheInertiaScale) {
+// with gain_scale = "inertia" and its 1.5 kN m efforts enforced with anti_windup = "clamp",
+// every law settles with no gain tuned by hand, each clipped on the way (without the clamp,
+// fsmpid and ctc wind up and diverge: docs/metrics.md).
+TEST(JointGains, TheSsrmsLikeStepSettlesUnderEveryLawWithTheInertiaScaleAndClamping) {
   const Scenario sc = loadScenarioFile(kArms + "ssrms-step-scaled.toml");
-  for (const auto kind : {control::ControllerKind::Fsmpid, control::ControllerKind::Pid}) {
+  ASSERT_TRUE(sc.saturate && sc.anti_windup);
+  for (const auto kind : {control::ControllerKind::Fsmpid, control::ControllerKind::Pid,
+                          control::ControllerKind::Smpid, control::ControllerKind::Ctc}) {
     const ControllerRun run = runController(sc, kind);
     ASSERT_TRUE(run.result.ok) << run.result.failure;
     EXPECT_EQ(run.verdict.verdict, sim::Verdict::Settled) << control::nameOf(kind);
     ASSERT_TRUE(run.verdict.settling_time_s);
     EXPECT_LT(*run.verdict.settling_time_s, 10.0) << control::nameOf(kind);
+    EXPECT_EQ(run.verdict.torque_saturated, std::optional<bool>(true)) << control::nameOf(kind);
   }
 }
 

@@ -95,6 +95,46 @@ TEST(JointLimits, SampledControlHoldsTheClippedTorque) {
   EXPECT_EQ(r.verdict.torque_saturated, std::optional<bool>(true));
 }
 
+// z_S = S - K_D de - K_P e (the law's integral term, Eq. 14), row by row.
+std::vector<double> integralTerm(const sim::Trace& tr) {
+  const auto &S = tr.column("S2"), &e = tr.column("e2"), &de = tr.column("de2"),
+             &kp = tr.column("Kp2"), &kd = tr.column("Kd2");
+  std::vector<double> z(S.size());
+  for (std::size_t i = 0; i < S.size(); ++i) z[i] = S[i] - kd[i] * de[i] - kp[i] * e[i];
+  return z;
+}
+
+// Clamping: while the commanded torque is 5 % or more past the effort, the integral term does
+// not move (the hold fades in over those 5 %);
+// without it, it winds up over the same interval, and the overshoot after shows the difference.
+TEST(JointLimits, AntiWindupClampHoldsTheIntegralWhileSaturated) {
+  const ControllerRun free = ctcRun(oneJoint("", "effort = 0.05\n"));
+  const ControllerRun clamped = ctcRun(oneJoint("anti_windup = \"clamp\"\n", "effort = 0.05\n"));
+  ASSERT_TRUE(free.result.ok && clamped.result.ok) << clamped.result.failure;
+  double moved_free = 0, moved_clamped = 0;
+  int saturated_steps = 0;
+  for (const ControllerRun* r : {&free, &clamped}) {
+    const sim::Trace& tr = r->result.full_rate;
+    const auto& uc = tr.column("uc2");
+    const std::vector<double> z = integralTerm(tr);
+    for (std::size_t i = 0; i + 1 < z.size(); ++i)
+      if (std::abs(uc[i]) > 1.05 * 0.05 && std::abs(uc[i + 1]) > 1.05 * 0.05) {
+        (r == &free ? moved_free : moved_clamped) += std::abs(z[i + 1] - z[i]);
+        if (r == &clamped) ++saturated_steps;
+      }
+  }
+  ASSERT_GT(saturated_steps, 10);
+  EXPECT_LT(moved_clamped, 1e-9);
+  EXPECT_GT(moved_free, 1e-2);
+  EXPECT_LT(clamped.metrics->joints[0].overshoot_pct, free.metrics->joints[0].overshoot_pct);
+  const Scenario sc =
+      parseScenario(oneJoint("anti_windup = \"clamp\"\n", "effort = 0.05\n"), "clamp.toml");
+  EXPECT_TRUE(sc.anti_windup);
+  const std::string text = resolvedScenarioToml(sc);
+  EXPECT_NE(text.find("anti_windup = \"clamp\""), std::string::npos) << text;
+  EXPECT_TRUE(parseScenario(text, "back.toml").anti_windup);
+}
+
 TEST(JointLimits, SaturateOffOnlyChecksTheLimit) {
   const ControllerRun r = ctcRun(oneJoint("saturate = false\ntorque_limit = 0.05\n", ""));
   ASSERT_TRUE(r.result.ok) << r.result.failure;
@@ -222,6 +262,10 @@ TEST(JointLimits, MistakesAreLocated) {
   expectError("[[system.body]]\n[[system.body]]\nvelocity = 0\n",
               "system.body[1].velocity: must be in (0");
   expectError("[[system.body]]\neffort = 1.0\n[[system.body]]\n", "system.body[0]");
+  expectError(two + "anti_windup = \"back-calculation\"\n",
+              "control.anti_windup: must be \"none\" or \"clamp\"");
+  expectError(two + "saturate = false\nanti_windup = \"clamp\"\n",
+              "control.anti_windup: \"clamp\" holds an integral while its torque is clipped");
 }
 
 }  // namespace

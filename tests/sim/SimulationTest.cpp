@@ -115,6 +115,36 @@ class CountingController : public control::Controller {
   std::unique_ptr<control::Controller> inner_;
 };
 
+// Anti-windup by clamping: a joint whose commanded torque is past its limit gets dz = 0; the other
+// joint, within its limit, integrates as the law says; without clamping both integrate.
+TEST(ControlledDrive, ClampingHoldsTheIntegralOfASaturatedJointOnly) {
+  control::ControllerSettings settings;
+  settings.kind = control::ControllerKind::Pid;
+  const auto law = [&] {
+    return control::makeController(
+        settings, model::mapToDem(model::table4()),
+        {control::StepReference{1.0, 0.0, 0.0}, control::StepReference{0.0, 0.0, 0.0}});
+  };
+  plant::DriveInput in;
+  in.t = 0.5;
+  in.epoch = 0.5;
+  in.q = Eigen::Vector2d(0.0, 0.001);
+  in.dq = Eigen::Vector2d(0.0, 0.0);
+  in.z = Eigen::Vector2d::Zero();
+  const ControlledDrive free(law(), {}, std::nullopt, {0.01, 1e6});
+  const ControlledDrive clamped(law(), {}, std::nullopt, {0.01, 1e6}, /*clamp_integrals=*/true);
+  Eigen::VectorXd tau_free, dz_free, tau, dz;
+  free.evaluate(in, tau_free, dz_free);
+  clamped.evaluate(in, tau, dz);
+  ASSERT_GT(std::abs(clamped.lastOutput().tau(0)), 0.01);  // joint 2 asks past its 0.01 N m
+  ASSERT_LT(std::abs(clamped.lastOutput().tau(1)), 1e6);
+  EXPECT_EQ(tau, tau_free);  // the torque is clipped either way
+  EXPECT_NE(dz_free(0), 0.0);
+  EXPECT_EQ(dz(0), 0.0);
+  EXPECT_EQ(dz(1), dz_free(1));
+  EXPECT_NE(dz(1), 0.0);
+}
+
 TEST(ControlledDrive, EvaluatesTheLawOncePerInput) {
   control::ControllerSettings settings;
   settings.kind = control::ControllerKind::Fsmpid;
