@@ -6,7 +6,8 @@ add_library(spacearm_model
   DemParameters.cpp
   DemKinematics.cpp
   DemDynamics.cpp
-  ReducedDynamics.cpp)
+  ReducedDynamics.cpp
+  GeneralizedJacobian.cpp)
 spacearm_layer(spacearm_model)
 # Every layer may use base: it reaches them all through model.
 target_link_libraries(spacearm_model PUBLIC spacearm_base Eigen3::Eigen PRIVATE spacearm_warnings)

@@ -1,3 +1,4 @@
 spacearm_add_test(model_test
   SOURCES DemParametersTest.cpp ReducedDynamicsTest.cpp ManipulatorParametersTest.cpp
+    GeneralizedJacobianTest.cpp
   LIBS spacearm_model)
