@@ -1,7 +1,7 @@
 # cli/: the spacearm executable: its subcommands, their options, and the output folder's staging
 # (a library with main.cpp apart, so that the tests can drive the commands' parts directly).
 add_library(spacearm_cli OutputManifest.cpp OutputStaging.cpp StagingStamp.cpp CommonOptions.cpp DemCommand.cpp
-  RunCommand.cpp ScenarioSource.cpp FuzzyCommand.cpp ReportCommand.cpp ShowCommand.cpp
+  GjmCommand.cpp RunCommand.cpp ScenarioSource.cpp FuzzyCommand.cpp ReportCommand.cpp ShowCommand.cpp
   CompareCommand.cpp FigureCommand.cpp FrameCommand.cpp RunSource.cpp FileOutput.cpp
   ListCommand.cpp SweepCommand.cpp MergeCommand.cpp SweepOutput.cpp TuneCommand.cpp RunVerdicts.cpp)
 spacearm_layer(spacearm_cli)

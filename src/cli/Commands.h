@@ -10,6 +10,7 @@ namespace spacearm::cli {
 // status: 0 success, 1 a run that failed numerically, 2 bad input.
 using Action = std::function<int()>;
 Action addDemCommand(CLI::App& app);
+Action addGjmCommand(CLI::App& app);
 Action addRunCommand(CLI::App& app);
 Action addFuzzyCommand(CLI::App& app);
 Action addReportCommand(CLI::App& app);

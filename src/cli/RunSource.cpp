@@ -97,7 +97,9 @@ SourcedRun readCaseFolder(const fs::path& dir, const std::string& wanted) {
   return readRunFolder(dir / chosen, chosen);
 }
 
-scenario::Scenario scenarioOf(const std::string& source) {
+}  // namespace
+
+scenario::Scenario sourceScenario(const std::string& source) {
   if (fs::exists(source) || source.find('/') != std::string::npos ||
       fs::path(source).extension() == ".toml")
     return loadScenarioFiles({source}).front();
@@ -109,19 +111,32 @@ scenario::Scenario scenarioOf(const std::string& source) {
                            "' is no file, run folder or embedded case (the cases: " + names + ")");
 }
 
-}  // namespace
+namespace {
 
-SourcedRun sourceRun(const std::string& source, const std::string& controller, double max_wall) {
+std::optional<control::ControllerKind> wantedLaw(const std::string& controller) {
   const std::optional<control::ControllerKind> wanted = control::controllerKindNamed(controller);
   if (!controller.empty() && !wanted)
     throw std::runtime_error("--controller: no law '" + controller + "' (the laws: " +
                              control::joinedNames(control::allControllerKinds()) + ")");
+  return wanted;
+}
+
+}  // namespace
+
+SourcedRun sourceRun(const std::string& source, const std::string& controller, double max_wall) {
+  wantedLaw(controller);
   const fs::path path(source);
   if (fs::is_directory(path))
     return fs::exists(path / "trace.csv") ? readRunFolder(path, controller)
                                           : readCaseFolder(path, controller);
+  return runScenario(sourceScenario(source), controller, max_wall);
+}
+
+SourcedRun runScenario(scenario::Scenario scenario, const std::string& controller,
+                       double max_wall) {
+  const std::optional<control::ControllerKind> wanted = wantedLaw(controller);
   SourcedRun out;
-  out.scenario = scenarioOf(source);
+  out.scenario = std::move(scenario);
   scenario::Scenario& sc = out.scenario;
   const auto& listed = sc.controllers;
   control::ControllerKind kind = listed.front();

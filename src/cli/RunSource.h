@@ -25,4 +25,10 @@ struct SourcedRun {
 // fsmpid when listed, else its first). Throws ScenarioError / std::runtime_error naming the path.
 SourcedRun sourceRun(const std::string& source, const std::string& controller, double max_wall);
 
+// The scenario a source word that is no folder names: a scenario file, or an embedded case name.
+scenario::Scenario sourceScenario(const std::string& source);
+
+// A scenario run for `controller`, as sourceRun runs the scenario it finds.
+SourcedRun runScenario(scenario::Scenario scenario, const std::string& controller, double max_wall);
+
 }  // namespace spacearm::cli

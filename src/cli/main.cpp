@@ -17,9 +17,9 @@
 
 namespace {
 
-constexpr const char* kCommands[] = {"dem",     "run",    "fuzzy", "report", "show",
-                                     "compare", "figure", "frame", "list",   "sweep",
-                                     "merge",   "tune",   "help"};
+constexpr const char* kCommands[] = {"dem",   "gjm",     "run",    "fuzzy", "report",
+                                     "show",  "compare", "figure", "frame", "list",
+                                     "sweep", "merge",   "tune",   "help"};
 
 std::string commandList() {
   return spacearm::base::joined(kCommands, ", ");
@@ -34,12 +34,13 @@ bool isCommand(const std::string& s) {
 // Each command, added to `app` in the order of its help, with what it does ("help" is main's).
 std::vector<std::pair<std::string, spacearm::cli::Action>> addCommands(CLI::App& app) {
   namespace cli = spacearm::cli;
-  return {{"dem", cli::addDemCommand(app)},       {"run", cli::addRunCommand(app)},
-          {"fuzzy", cli::addFuzzyCommand(app)},   {"report", cli::addReportCommand(app)},
-          {"show", cli::addShowCommand(app)},     {"compare", cli::addCompareCommand(app)},
-          {"figure", cli::addFigureCommand(app)}, {"frame", cli::addFrameCommand(app)},
-          {"list", cli::addListCommand(app)},     {"sweep", cli::addSweepCommand(app)},
-          {"merge", cli::addMergeCommand(app)},   {"tune", cli::addTuneCommand(app)}};
+  return {{"dem", cli::addDemCommand(app)},         {"gjm", cli::addGjmCommand(app)},
+          {"run", cli::addRunCommand(app)},         {"fuzzy", cli::addFuzzyCommand(app)},
+          {"report", cli::addReportCommand(app)},   {"show", cli::addShowCommand(app)},
+          {"compare", cli::addCompareCommand(app)}, {"figure", cli::addFigureCommand(app)},
+          {"frame", cli::addFrameCommand(app)},     {"list", cli::addListCommand(app)},
+          {"sweep", cli::addSweepCommand(app)},     {"merge", cli::addMergeCommand(app)},
+          {"tune", cli::addTuneCommand(app)}};
 }
 
 // What CLI11 would answer with "A subcommand is required": what is wrong, named instead. The

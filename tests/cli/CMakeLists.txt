@@ -2,7 +2,7 @@
 add_library(kill_at_rename MODULE KillAtRename.cpp)
 target_link_libraries(kill_at_rename PRIVATE ${CMAKE_DL_LIBS})
 spacearm_add_test(cli_test SOURCES CliTest.cpp CommandLineTest.cpp OutputSafetyTest.cpp
-  QuietOptionTest.cpp
+  QuietOptionTest.cpp GjmCommandTest.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(cli_test spacearm kill_at_rename)
 target_compile_definitions(cli_test PRIVATE KILL_AT_RENAME_LIB="$<TARGET_FILE:kill_at_rename>")

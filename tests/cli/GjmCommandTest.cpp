@@ -1,0 +1,89 @@
+// `spacearm gjm`: J* at the initial pose against the hand values of the paper's arm, and at a
+// run's row against that row's recorded end effector and its motion.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli/Spacearm.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+using spacearm::testing::Result;
+using spacearm::testing::spacearm;
+
+nlohmann::json jsonOf(const Result& r) {
+  // --json prints the one object on stdout; the tests' spacearm() joins stderr, which is empty.
+  return nlohmann::json::parse(r.out);
+}
+
+// docs/generalized-jacobian.md: the straight arm (q = 0) turns its base at -(2.7, 0.85) dq / 4.1,
+// and its end effector moves along y alone.
+TEST(GjmCommand, TheStraightPaperArmHasTheHandValues) {
+  const Result r = spacearm("gjm --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = jsonOf(r);
+  const auto& J = j["J_star"];
+  EXPECT_NEAR(J[1][0].get<double>(), 2 * (-2.7 / 4.1) + 3.0 / 4 + 11.0 / 12, 1e-12);
+  EXPECT_NEAR(J[1][1].get<double>(), 2 * (-0.85 / 4.1) + 11.0 / 12, 1e-12);
+  EXPECT_NEAR(J[5][0].get<double>(), 1 - 2.7 / 4.1, 1e-12);
+  EXPECT_NEAR(J[0][0].get<double>(), 0.0, 1e-12);
+  EXPECT_EQ(j["from"], "initial state");
+  // Straight, the arm's v_E has rank 1: a kinematic singularity its translational rows show.
+  EXPECT_TRUE(j["translational_conditioning"]["condition_number"].is_null());
+  const auto& s = j["conditioning"]["singular_values"];
+  EXPECT_NEAR(j["conditioning"]["manipulability"].get<double>(),
+              s[0].get<double>() * s[1].get<double>(), 1e-12);
+}
+
+// A run's row: the end effector J* is taken at is the one the trace recorded there, and J* dq
+// (with the row's own momentum) is the recorded end effector's rate by central differences.
+TEST(GjmCommand, ARunsRowIsThePoseTheTraceRecorded) {
+  const fs::path d = spacearm::testing::freshDir("spacearm-gjm", "row");
+  const fs::path sc = d / "swing.toml";
+  std::ofstream(sc) << "duration = 1.0\noutput_interval = 0.001\n"
+                       "[initial]\nq = [0.4, 0.9]\nbase_attitude = [0.96, 0.0, 0.0, 0.28]\n"
+                       "[[torque]]\njoint = 2\nconstant = 0.5\n[[torque]]\njoint = 3\n"
+                       "constant = -0.3\n[integrator]\naccuracy = 1e-10\n";
+  ASSERT_EQ(spacearm("run " + sc.string() + " --out " + (d / "out").string()).status, 0);
+  const Result r = spacearm("gjm " + (d / "out").string() + " --time 0.6 --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = jsonOf(r);
+  EXPECT_EQ(j["t"].get<double>(), 0.6);
+  // The trace rows at 0.599, 0.6 and 0.601 (rows 599 to 601 after the header).
+  std::ifstream csv(d / "out" / "trace.csv");
+  std::string line;
+  std::vector<std::vector<double>> rows;
+  std::getline(csv, line);
+  for (int k = 0; std::getline(csv, line); ++k) {
+    if (k < 599 || k > 601) continue;
+    std::vector<double> row;
+    std::stringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) row.push_back(std::stod(c));
+    rows.push_back(row);
+  }
+  ASSERT_EQ(rows.size(), 3u);
+  const int ee = 12;  // t, q2, q3, dq2, dq3, tau2, tau3, base_yaw, base_q wxyz, then ee_x
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(j["end_effector"][a].get<double>(), rows[1][ee + a], 1e-9);
+    const double rate = (rows[2][ee + a] - rows[0][ee + a]) / 0.002;
+    EXPECT_NEAR(j["end_effector_velocity"][a].get<double>(), rate, 1e-5);
+  }
+  // The same pose simulated here: the same J*.
+  const Result here = spacearm("gjm " + sc.string() + " --time 0.6 --json");
+  ASSERT_EQ(here.status, 0) << here.out;
+  EXPECT_EQ(jsonOf(here)["J_star"], j["J_star"]);
+}
+
+TEST(GjmCommand, ATimeOutsideTheRunIsRefused) {
+  const Result r = spacearm("gjm --case step --time 1e4");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_TRUE(spacearm::testing::has(r, "--time 10000 is outside the run (0 to")) << r.out;
+}
+
+}  // namespace
