@@ -33,8 +33,8 @@ TEST(CommandLine, VersionAndHelp) {
   EXPECT_EQ(h.status, 0);
   // The program's help (as --help), every command with its line; not the help of `help`.
   EXPECT_EQ(h.out, spacearm("--help").out);
-  for (const char* c : {"dem", "run", "fuzzy", "report", "show", "compare", "figure", "frame",
-                        "list", "sweep", "merge", "tune", "help"})
+  for (const char* c : {"dem", "gjm", "run", "fuzzy", "report", "show", "compare", "figure",
+                        "frame", "list", "sweep", "merge", "tune", "help"})
     EXPECT_TRUE(has(h, std::string("\n  ") + c + " ")) << c << "\n" << h.out;
   const Result hr = spacearm("help report");
   EXPECT_EQ(hr.status, 0);
@@ -133,8 +133,8 @@ TEST(CommandLine, OptionValuesAreCheckedWithAShortMessage) {
 // past double's range are refused with the option named, before anything runs.
 TEST(CommandLine, EveryNumericOptionRefusesNanAndInfinity) {
   int checked = 0;
-  for (const char* c : {"dem", "run", "fuzzy", "report", "show", "compare", "figure", "frame",
-                        "list", "sweep", "merge", "tune"}) {
+  for (const char* c : {"dem", "gjm", "run", "fuzzy", "report", "show", "compare", "figure",
+                        "frame", "list", "sweep", "merge", "tune"}) {
     std::istringstream help(spacearm(std::string("help ") + c).out);
     std::string line;
     while (std::getline(help, line)) {
