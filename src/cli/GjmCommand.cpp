@@ -1,4 +1,5 @@
 // `spacearm gjm`: the generalized Jacobian J* of a run's pose, its singular values and condition.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -24,7 +25,7 @@ struct GjmOptions {
   std::string source, embedded_case, controller;
   double time = 0;
   double max_wall = kDefaultMaxWall;
-  bool json = false;
+  bool json = false, along = false;
 };
 
 // The pose J* is taken at: where it came from, and the state's joint and momentum values.
@@ -61,16 +62,20 @@ Eigen::Vector3d initialMomentum(const model::GeneralizedJacobian& g, const Pose&
 }
 
 // The recorded row nearest `time`, as `frame` picks it (no state is interpolated).
-Pose recordedPose(const SourcedRun& run, double time) {
-  const sim::Trace& tr = run.trace;
-  const std::vector<double>& t = tr.column("t");
+std::size_t rowNear(const SourcedRun& run, double time) {
+  const std::vector<double>& t = run.trace.column("t");
   if (t.empty() || !(time >= t.front() && time <= t.back()))
     throw std::runtime_error(
         "--time " + sim::formatNumber(time) + " is outside the run (" +
         (t.empty() ? "no rows"
                    : sim::formatNumber(t.front()) + " to " + sim::formatNumber(t.back()) + " s") +
         ")");
-  const std::size_t row = graphics::render::nearestSamples(t, {time}).front();
+  return graphics::render::nearestSamples(t, {time}).front();
+}
+
+Pose recordedPose(const SourcedRun& run, std::size_t row) {
+  const sim::Trace& tr = run.trace;
+  const std::vector<double>& t = tr.column("t");
   const int n = run.scenario.system.armLinkCount();
   Pose pose;
   pose.scenario = run.scenario;
@@ -178,31 +183,53 @@ int printTable(const Pose& pose, const model::GeneralizedJacobian& g) {
   return 0;
 }
 
+// `--along`: J*'s conditioning at every recorded row of the run, as CSV on stdout.
+int printAlong(const SourcedRun& run) {
+  const std::size_t rows = run.trace.rowCount();
+  const int m = std::min(6, run.scenario.system.armLinkCount());
+  std::string out = "t";
+  for (int k = 1; k <= m; ++k) out += ",sigma" + std::to_string(k);
+  out += ",condition,manipulability,condition_v,manipulability_v\n";
+  for (std::size_t row = 0; row < rows; ++row) {
+    const Pose pose = recordedPose(run, row);
+    const model::GeneralizedJacobian g = gjmAt(pose);
+    const model::JacobianConditioning c = model::conditioning(g.J_star);
+    const model::JacobianConditioning cv = model::conditioning(g.J_star.topRows(3));
+    out += sim::formatNumber(pose.t);
+    for (int k = 0; k < m; ++k) out += "," + sim::formatNumber(c.singular_values(k));
+    for (double x : {c.condition_number, c.manipulability, cv.condition_number, cv.manipulability})
+      out += "," + sim::formatNumber(x);
+    out += "\n";
+  }
+  std::cout << out;
+  return 0;
+}
+
+// The run a time past 0 (or --along) needs: read from its folder, or simulated here.
+SourcedRun theRun(const GjmOptions& o, scenario::Scenario sc) {
+  if (!o.along && o.time > sc.run.duration)  // refused before the run, not after it
+    throw std::runtime_error("--time " + sim::formatNumber(o.time) + " is outside the run (0 to " +
+                             sim::formatNumber(sc.run.duration) + " s)");
+  SourcedRun run = runScenario(std::move(sc), o.controller, o.max_wall);
+  if (!run.ok)
+    std::cerr << "spacearm: gjm: " << run.scenario.name << " / " << run.controller << " failed ("
+              << run.failure << "): its recorded rows are read\n";
+  return run;
+}
+
 int printGjm(const GjmOptions& o) {
   const bool folder = !o.source.empty() && std::filesystem::is_directory(o.source);
   Pose pose;
-  if (folder) {
-    pose = recordedPose(sourceRun(o.source, o.controller, o.max_wall), o.time);
+  if (folder || o.along || o.time != 0) {
+    const SourcedRun run = folder
+                               ? sourceRun(o.source, o.controller, o.max_wall)
+                               : theRun(o, o.source.empty() ? resolveScenario("", o.embedded_case)
+                                                            : sourceScenario(o.source));
+    if (o.along) return printAlong(run);
+    pose = recordedPose(run, rowNear(run, o.time));
   } else {
-    scenario::Scenario sc =
-        o.source.empty() ? resolveScenario("", o.embedded_case) : sourceScenario(o.source);
-    if (o.time == 0) {
-      pose = initialPose(std::move(sc));
-    } else if (o.time > sc.run.duration) {  // refused before the run, not after it
-      throw std::runtime_error("--time " + sim::formatNumber(o.time) +
-                               " is outside the run (0 to " + sim::formatNumber(sc.run.duration) +
-                               " s)");
-    } else {
-      const SourcedRun run = runScenario(std::move(sc), o.controller, o.max_wall);
-      if (!run.ok)
-        std::cerr << "spacearm: gjm: " << run.scenario.name << " / " << run.controller
-                  << " failed (" << run.failure << "): its recorded rows are read\n";
-      pose = recordedPose(run, o.time);
-    }
-  }
-  if (pose.scenario.system.armLinkCount() < 1) {
-    std::cerr << "spacearm: gjm: the system has no arm joint\n";
-    return 2;
+    pose = initialPose(o.source.empty() ? resolveScenario("", o.embedded_case)
+                                        : sourceScenario(o.source));
   }
   const model::GeneralizedJacobian g = gjmAt(pose);
   if (pose.from == "initial state") pose.L = initialMomentum(g, pose);
@@ -227,7 +254,12 @@ Action addGjmCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 1e5));
   cmd->add_option("--controller", o->controller,
                   "The run's law (default: fsmpid when the scenario lists it, else its first)");
-  cmd->add_flag("--json", o->json, "Print J*, its conditioning and the pose as JSON");
+  auto* json = cmd->add_flag("--json", o->json, "Print J*, its conditioning and the pose as JSON");
+  cmd->add_flag("--along", o->along,
+                "Print J*'s singular values, condition number and manipulability (and of its "
+                "rows of v_E alone: condition_v, manipulability_v) at every recorded row of the "
+                "run, as CSV")
+      ->excludes(json);
   addMaxWallOption(*cmd, o->max_wall);
   addQuietOption(*cmd);
   return [o] { return printGjm(*o); };

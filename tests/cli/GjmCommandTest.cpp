@@ -7,6 +7,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "cli/Spacearm.h"
 
@@ -16,6 +18,18 @@ namespace fs = std::filesystem;
 
 using spacearm::testing::Result;
 using spacearm::testing::spacearm;
+
+std::vector<std::vector<std::string>> csvLines(const std::string& text) {
+  std::vector<std::vector<std::string>> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream cs(line);
+    for (std::string c; std::getline(cs, c, ',');) cells.push_back(c);
+    lines.push_back(cells);
+  }
+  return lines;
+}
 
 nlohmann::json jsonOf(const Result& r) {
   // --json prints the one object on stdout; the tests' spacearm() joins stderr, which is empty.
@@ -78,6 +92,33 @@ TEST(GjmCommand, ARunsRowIsThePoseTheTraceRecorded) {
   const Result here = spacearm("gjm " + sc.string() + " --time 0.6 --json");
   ASSERT_EQ(here.status, 0) << here.out;
   EXPECT_EQ(jsonOf(here)["J_star"], j["J_star"]);
+  // --along: a line for every row of the trace, the one at 0.6 with the same conditioning.
+  const Result along = spacearm("gjm " + (d / "out").string() + " --along");
+  ASSERT_EQ(along.status, 0) << along.out;
+  const std::vector<std::vector<std::string>> lines = csvLines(along.out);
+  ASSERT_EQ(lines.size(), 1u + 1001u);
+  EXPECT_EQ(lines[0],
+            (std::vector<std::string>{"t", "sigma1", "sigma2", "condition", "manipulability",
+                                      "condition_v", "manipulability_v"}));
+  EXPECT_EQ(lines[601][0], "0.6");
+  const auto& s = j["conditioning"]["singular_values"];
+  EXPECT_EQ(std::stod(lines[601][1]), s[0].get<double>());
+  EXPECT_EQ(std::stod(lines[601][2]), s[1].get<double>());
+  EXPECT_EQ(std::stod(lines[601][4]), j["conditioning"]["manipulability"].get<double>());
+}
+
+// Table 4 at rest, straight: every row's manipulability is |det| of J*'s (v_y, w_z) rows by hand,
+// (43/123)(65/82) - (247/492)(14/41) = 13/123, and its v_E rows are singular.
+TEST(GjmCommand, AlongTheStraightArmAtRestTheManipulabilityIsTheHandValue) {
+  const Result r = spacearm("gjm --along");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::vector<std::vector<std::string>> lines = csvLines(r.out);
+  ASSERT_GT(lines.size(), 2u);
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    ASSERT_EQ(lines[k].size(), 7u);
+    EXPECT_NEAR(std::stod(lines[k][4]), 13.0 / 123, 1e-14) << k;
+    EXPECT_EQ(lines[k][5], "inf");
+  }
 }
 
 TEST(GjmCommand, ATimeOutsideTheRunIsRefused) {
