@@ -2,6 +2,7 @@
 // run's row against that row's recorded end effector and its motion.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -119,6 +120,40 @@ TEST(GjmCommand, AlongTheStraightArmAtRestTheManipulabilityIsTheHandValue) {
     EXPECT_NEAR(std::stod(lines[k][4]), 13.0 / 123, 1e-14) << k;
     EXPECT_EQ(lines[k][5], "inf");
   }
+}
+
+// A spatial initial state with the base turning: the angular momentum gjm finds from the base
+// rate given is the one Simbody's initial state has (the trace's first row), and so is v_E.
+TEST(GjmCommand, TheInitialMomentumIsThePlantsOwn) {
+  const fs::path d = spacearm::testing::freshDir("spacearm-gjm", "momentum");
+  const fs::path sc = d / "turning.toml";
+  std::ofstream(sc)
+      << "duration = 0.1\noutput_interval = 0.001\n[system]\nurdf = \"" << SPACEARM_SOURCE_DIR
+      << "/tests/arms/ur5-on-bus.urdf\"\n"
+      << "[initial]\nq = [0.3, -1.2, 1.0, -1.2, -1.57, 0.4]\n"
+         "dq = [0.2, -0.1, 0.3, 0.0, 0.5, -0.2]\n"
+         "base_attitude = [0.9, 0.3, -0.2, 0.2449489742783178]\n"
+         "base_angular_velocity = [0.05, -0.02, 0.1]\n[integrator]\naccuracy = 1e-10\n";
+  const Result r = spacearm("gjm " + sc.string() + " --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = jsonOf(r);
+  ASSERT_EQ(spacearm("run " + sc.string() + " --out " + (d / "out").string()).status, 0);
+  const Result first = spacearm("gjm " + (d / "out").string() + " --json");
+  ASSERT_EQ(first.status, 0) << first.out;
+  const auto f = jsonOf(first);  // row 0, read back: L and p_E as Simbody recorded them
+  EXPECT_EQ(f["from"], "open-loop run, row 0");
+  double scale = 0;
+  for (int a = 0; a < 3; ++a)
+    scale = std::max(scale, std::abs(f["angular_momentum"][a].get<double>()));
+  ASSERT_GT(scale, 1.0);  // the base's rate given carries real momentum
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(j["angular_momentum"][a].get<double>(), f["angular_momentum"][a].get<double>(),
+                1e-12 * scale);
+    EXPECT_NEAR(j["end_effector"][a].get<double>(), f["end_effector"][a].get<double>(), 1e-12);
+  }
+  for (int a = 0; a < 6; ++a)
+    EXPECT_NEAR(j["end_effector_velocity"][a].get<double>(),
+                f["end_effector_velocity"][a].get<double>(), 1e-12);
 }
 
 TEST(GjmCommand, ATimeOutsideTheRunIsRefused) {
