@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include "graphics/raster/Png.h"
+#include "graphics/raster/Text.h"
 #include "model/ManipulatorParameters.h"
 #include "report/frames/ArmFrames.h"
+#include "scenario/ScenarioLoader.h"
 #include "sim/Trace.h"
 
 using namespace spacearm;
@@ -112,5 +114,53 @@ TEST(SystemPicture, RefusesAPoseOfTheWrongSize) {
                                          Eigen::Quaterniond::Identity(), {}),
                std::invalid_argument);
 }
+
+// Whether segments ab and cd cross inside both.
+bool cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+           const Eigen::Vector2d& d) {
+  const auto side = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q,
+                       const Eigen::Vector2d& r) {
+    const double z = (q - p).x() * (r - p).y() - (q - p).y() * (r - p).x();
+    return (z > 0) - (z < 0);
+  };
+  return side(a, b, c) * side(a, b, d) < 0 && side(c, d, a) * side(c, d, b) < 0;
+}
+
+// The trial arms from their starting poses: the leader lines of one column never cross (the
+// UR5-like wrist's bodies sit close together, where the lines converge).
+class LeaderLines : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(LeaderLines, OfAColumnDoNotCross) {
+  const scenario::Scenario sc =
+      scenario::loadScenarioFile(std::string(SPACEARM_SOURCE_DIR) + "/tests/arms/" + GetParam());
+  report::SystemPictureOptions o;
+  const Eigen::VectorXd q = sc.initial.q.size() > 0
+                                ? sc.initial.q
+                                : Eigen::VectorXd::Zero(sc.system.armLinkCount()).eval();
+  const report::SystemPicture pic =
+      report::drawSystemPicture(sc.system, q, Eigen::Quaterniond::Identity(), o);
+  ASSERT_EQ(pic.labels.size(), sc.system.bodies.size());
+  const graphics::raster::Font font(graphics::raster::Hinting::Slight);
+  const graphics::raster::TextMetrics m = graphics::raster::measureText(font, "Hg", o.label_size);
+  const auto end = [&](const report::PictureLabel& l) {
+    return Eigen::Vector2d(
+        l.on_left ? l.x + l.width + 0.3 * o.label_size : l.x - 0.3 * o.label_size,
+        l.baseline - 0.5 * (m.ascent - m.descent));
+  };
+  int crossings = 0;
+  for (std::size_t i = 0; i < pic.labels.size(); ++i)
+    for (std::size_t j = i + 1; j < pic.labels.size(); ++j) {
+      const report::PictureLabel &a = pic.labels[i], &b = pic.labels[j];
+      if (a.on_left == b.on_left && cross(a.anchor, end(a), b.anchor, end(b))) {
+        ++crossings;
+        ADD_FAILURE() << a.text << " / " << b.text;
+      }
+    }
+  EXPECT_EQ(crossings, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(TrialArms, LeaderLines,
+                         ::testing::Values("ur5-step.toml", "ssrms-step.toml",
+                                           "snake-12-step.toml"));
 
 }  // namespace
