@@ -153,7 +153,7 @@ tune::FixedGainTuning tuningOf(const TuneOptions& o) {
   };
   only("--alpha-range", o.alpha_range, {ControllerKind::Smpid, ControllerKind::Pid});
   only("--omega-range", o.omega_range, {ControllerKind::Ctc});
-  only("--scale-range", o.scale_range, {ControllerKind::Fsmpid});
+  only("--scale-range", o.scale_range, {ControllerKind::Fsmpid, ControllerKind::FsmpidLiteral});
   if (!o.alpha_range.empty()) t.alpha_range = parseRange("--alpha-range", o.alpha_range, 1e-3, 1e3);
   if (!o.omega_range.empty()) t.omega_range = parseRange("--omega-range", o.omega_range, 1e-3, 1e4);
   if (!o.scale_range.empty()) t.scale_range = parseRange("--scale-range", o.scale_range, 1e-3, 1e3);
@@ -298,7 +298,8 @@ Action addTuneCommand(CLI::App& app) {
   auto o = std::make_shared<TuneOptions>();
   cmd->add_option("scenario", o->scenario, "A scenario file, or an embedded case by name")
       ->required();
-  cmd->add_option("--controller", o->controller, "smpid (default), pid, ctc or fsmpid");
+  cmd->add_option("--controller", o->controller,
+                  "smpid (default), pid, ctc, fsmpid or fsmpid-literal");
   cmd->add_flag("--per-joint", o->per_joint,
                 "One value of each variable per joint (default: one for every joint)");
   cmd->add_option("--objective", o->objective,

@@ -16,6 +16,12 @@ using control::ControllerKind;
 constexpr double kOmegaFactor = 10.0;  // ctc's w: the scenario's, divided and multiplied by this
 constexpr double kScaleMin = 0.1, kScaleMax = 10.0;
 
+// fsmpid and fsmpid-literal schedule their gains within [control.gain_ranges]: what is tuned is
+// the span.
+bool scalesRanges(ControllerKind kind) {
+  return kind == ControllerKind::Fsmpid || kind == ControllerKind::FsmpidLiteral;
+}
+
 int jointsOf(const scenario::Scenario& sc) {
   return sc.system.armLinkCount();
 }
@@ -70,8 +76,8 @@ std::vector<int> groups(const scenario::Scenario& sc, const TuneSpaceSettings& s
 }  // namespace
 
 bool isTunable(ControllerKind kind) {
-  return kind == ControllerKind::Fsmpid || kind == ControllerKind::Smpid ||
-         kind == ControllerKind::Pid || kind == ControllerKind::Ctc;
+  return scalesRanges(kind) || kind == ControllerKind::Smpid || kind == ControllerKind::Pid ||
+         kind == ControllerKind::Ctc;
 }
 
 std::string tunableList() {
@@ -100,7 +106,8 @@ std::vector<TuneVariable> tuneVariables(const scenario::Scenario& sc, const Tune
         v.push_back(omega);
         break;
       }
-      case ControllerKind::Fsmpid: {
+      case ControllerKind::Fsmpid:
+      case ControllerKind::FsmpidLiteral: {
         const auto [lo, hi] = s.scale_range.value_or(std::make_pair(kScaleMin, kScaleMax));
         v.push_back({"KP_scale" + suffix, lo, hi, true});
         v.push_back({"KD_scale" + suffix, lo, hi, true});
@@ -119,7 +126,7 @@ std::vector<double> ownPoint(const scenario::Scenario& sc, const TuneSpaceSettin
   for (int k : groups(sc, s)) {
     if (s.controller == ControllerKind::Ctc) {
       x.push_back(ownOmega(sc, k));
-    } else if (s.controller == ControllerKind::Fsmpid) {
+    } else if (scalesRanges(s.controller)) {
       x.insert(x.end(), {1.0, 1.0});
     } else {
       const control::FixedGainParameters& g = fixedGains(sc, s.controller);
@@ -132,9 +139,9 @@ std::vector<double> ownPoint(const scenario::Scenario& sc, const TuneSpaceSettin
 
 void applyPoint(scenario::Scenario& sc, const TuneSpaceSettings& s, const std::vector<double>& x) {
   const int n = jointsOf(sc);
-  const std::size_t width = s.controller == ControllerKind::Ctc      ? 1
-                            : s.controller == ControllerKind::Fsmpid ? 2
-                                                                     : 3;
+  const std::size_t width = s.controller == ControllerKind::Ctc ? 1
+                            : scalesRanges(s.controller)        ? 2
+                                                                : 3;
   if (x.size() != width * (s.per_joint ? n : 1))
     throw std::invalid_argument("tune: a point of " + std::to_string(x.size()) + " values");
   const auto at = [&](int k, std::size_t i) { return x[(s.per_joint ? k : 0) * width + i]; };
@@ -144,7 +151,7 @@ void applyPoint(scenario::Scenario& sc, const TuneSpaceSettings& s, const std::v
     c.ctc.joint_omega.clear();
     if (s.per_joint)
       for (int k = 0; k < n; ++k) c.ctc.joint_omega.push_back(at(k, 0));
-  } else if (s.controller == ControllerKind::Fsmpid) {
+  } else if (scalesRanges(s.controller)) {
     // Each joint's own ranges (the shared ones when none is given) times the joint's factors.
     std::vector<control::GainRanges> ranges;
     for (int k = 0; k < n; ++k) {

@@ -32,10 +32,10 @@ struct TuneSpaceSettings {
   std::optional<std::pair<double, double>> scale_range;
 };
 
-// The laws tune takes: fsmpid (the scales of its gain ranges), smpid and pid (K'_p, K'_d,
-// alpha) and ctc (w).
+// The laws tune takes: fsmpid and fsmpid-literal (the scales of their gain ranges), smpid and
+// pid (K'_p, K'_d, alpha) and ctc (w).
 bool isTunable(control::ControllerKind kind);
-// "fsmpid, smpid, pid or ctc".
+// "fsmpid, smpid, pid, ctc or fsmpid-literal".
 std::string tunableList();
 
 // The variables, in the order of a point: for smpid and pid K'_p, K'_d, alpha (each joint's three

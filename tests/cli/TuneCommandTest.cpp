@@ -285,9 +285,9 @@ TEST(TuneCommand, RefusesBadInputNamingTheOption) {
   const fs::path dir = freshDir("tune", "bad");
   const std::string out = " --out '" + (dir / "t.toml").string() + "'";
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"--controller fsmpid-literal",
-       "--controller: 'fsmpid-literal' has nothing tune searches (tune takes fsmpid, smpid, pid "
-       "or ctc)"},
+      {"--controller open-loop",
+       "--controller: 'open-loop' has nothing tune searches (tune takes fsmpid, smpid, pid, ctc "
+       "or fsmpid-literal)"},
       {"--controller ctc --alpha-range 1,2",
        "--alpha-range: ctc has no such variable (it is smpid and pid's)"},
       {"--omega-range 1,2", "--omega-range: smpid has no such variable (it is ctc's)"},

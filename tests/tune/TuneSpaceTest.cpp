@@ -132,11 +132,11 @@ TEST(TuneSpace, TheOwnPointWrittenBackChangesNoGain) {
     }
 }
 
-TEST(TuneSpace, TheLawsWithoutConstantsToSearchAreRefused) {
+TEST(TuneSpace, OpenLoopHasNothingToSearch) {
   TuneSpaceSettings s;
-  s.controller = ControllerKind::FsmpidLiteral;
+  s.controller = ControllerKind::OpenLoop;
   EXPECT_THROW(tuneVariables(twoJoints(), s), std::invalid_argument);
-  EXPECT_EQ(tunableList(), "fsmpid, smpid, pid or ctc");
+  EXPECT_EQ(tunableList(), "fsmpid, smpid, pid, ctc or fsmpid-literal");
 }
 
 }  // namespace
