@@ -3,6 +3,7 @@ add_library(spacearm_control
   Gains.cpp
   FuzzyGainScheduler.cpp
   Reference.cpp
+  SmoothReferences.cpp
   Controller.cpp
   SlidingModePidController.cpp
   PidController.cpp

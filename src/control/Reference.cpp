@@ -1,6 +1,7 @@
-// Sampling the reference shapes and listing their jumps.
+// Sampling the reference shapes and listing their jumps and motions.
 #include "control/Reference.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -34,6 +35,18 @@ Reference::Reference(PiecewiseConstantReference holds) : shape_(std::move(holds)
   }
 }
 
+Reference::Reference(QuinticReference quintic) : shape_(quintic) {
+  if (!(quintic.end > quintic.start))
+    throw std::invalid_argument("quintic reference: end must be after start");
+}
+Reference::Reference(TrapezoidReference trapezoid) : shape_(trapezoid) {
+  if (!(trapezoid.max_rate > 0) || !(trapezoid.max_acceleration > 0))
+    throw std::invalid_argument("trapezoid reference: max_rate and max_acceleration must be > 0");
+}
+Reference::Reference(SplineReference spline) : spline_(ClampedCubicSpline(spline)) {
+  shape_ = std::move(spline);
+}
+
 ReferenceSample Reference::at(double t) const {
   return std::visit(
       Overloaded{
@@ -57,6 +70,9 @@ ReferenceSample Reference::at(double t) const {
             }
             return ReferenceSample{v, 0, 0};
           },
+          [t](const QuinticReference& q) { return quinticAt(q, t); },
+          [t](const TrapezoidReference& r) { return trapezoidAt(r, t); },
+          [this, t](const SplineReference&) { return spline_->at(t); },
       },
       shape_);
 }
@@ -84,8 +100,53 @@ std::vector<ReferenceEdge> Reference::edges() const {
                      v = p.holds[k].value;
                    }
                  },
+                 [](const auto&) {},  // the rest-to-rest kinds are continuous
              },
              shape_);
+  return out;
+}
+
+std::vector<ReferenceEdge> Reference::motions() const {
+  std::vector<ReferenceEdge> out = edges();
+  std::visit(Overloaded{
+                 [&out](const QuinticReference& q) {
+                   if (q.value != q.initial)
+                     out.push_back({q.start, q.initial, q.value, q.end - q.start});
+                 },
+                 [&out](const TrapezoidReference& r) {
+                   const double duration = trapezoidTiming(r).duration();
+                   if (duration > 0) out.push_back({r.start, r.initial, r.value, duration});
+                 },
+                 [&out](const SplineReference& s) {
+                   const auto& p = s.points;
+                   bool moves = false;
+                   for (const auto& point : p) moves = moves || point.value != p.front().value;
+                   if (moves)
+                     out.push_back({p.front().time, p.front().value, p.back().value,
+                                    p.back().time - p.front().time});
+                 },
+                 [](const auto&) {},  // the jumps are already in
+             },
+             shape_);
+  return out;
+}
+
+std::vector<double> Reference::breakpoints() const {
+  std::vector<double> out;
+  for (const auto& edge : edges()) out.push_back(edge.time);
+  if (const auto* r = std::get_if<TrapezoidReference>(&shape_)) {
+    const TrapezoidTiming p = trapezoidTiming(*r);
+    if (p.duration() > 0)
+      for (double t :
+           {r->start, r->start + p.ramp, r->start + p.ramp + p.cruise, r->start + p.duration()})
+        out.push_back(t);
+  }
+  if (const auto* s = std::get_if<SplineReference>(&shape_)) {
+    out.push_back(s->points.front().time);
+    out.push_back(s->points.back().time);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
 }
 

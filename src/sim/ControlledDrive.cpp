@@ -42,7 +42,7 @@ ControlledDrive::ControlledDrive(std::unique_ptr<control::Controller> controller
     for (const auto& d : joint) check(d.law);
   for (const auto& w : disturbances_.wrenches) check(w.law);
   for (const auto& r : controller_->references())
-    for (const auto& edge : r.edges()) reference_edges_.push_back(edge.time);
+    for (const double t : r.breakpoints()) reference_edges_.push_back(t);
   sortUnique(reference_edges_);
   if (sampling_) {
     if (!(sampling_->rate > 0) || !std::isfinite(sampling_->rate))

@@ -115,7 +115,7 @@ class ControlledDrive : public plant::JointDrive {
   Disturbances disturbances_;
   std::optional<SamplingSettings> sampling_;
   std::vector<double> torque_limits_;
-  std::vector<double> reference_edges_;       // sorted, unique
+  std::vector<double> reference_edges_;       // Reference::breakpoints(): sorted, unique
   std::vector<double> disturbance_switches_;  // starts and ends, sorted, unique
   long last_sample_ = -1;                     // sampled mode: the index of the last sample instant
 

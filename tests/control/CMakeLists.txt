@@ -4,6 +4,7 @@ spacearm_add_test(control_test
     FuzzyGainSchedulerTest.cpp
     FuzzyliteComparisonTest.cpp
     ReferenceTest.cpp
+    SmoothReferencesTest.cpp
     LawsTest.cpp
     LyapunovTest.cpp
     ControllerFactoryTest.cpp

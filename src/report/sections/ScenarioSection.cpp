@@ -232,7 +232,24 @@ TableView referencesTable(const scenario::Scenario& sc) {
             rows.push_back(row({joint, "sinusoid",
                                 num(r.offset) + " + " + num(r.amplitude) + " sin(" + num(r.omega) +
                                     " t + " + num(r.phase) + ") rad"}));
-          else {
+          else if constexpr (std::is_same_v<T, control::QuinticReference>)
+            rows.push_back(
+                row({joint, "quintic",
+                     "from " + num(r.initial) + " rad to " + num(r.value) + " rad, at rest, over " +
+                         num(r.start) + " s to " + num(r.end) + " s"}));
+          else if constexpr (std::is_same_v<T, control::TrapezoidReference>)
+            rows.push_back(
+                row({joint, "trapezoid",
+                     "from " + num(r.initial) + " rad to " + num(r.value) + " rad from " +
+                         num(r.start) + " s, rate up to " + num(r.max_rate) +
+                         " rad/s, acceleration up to " + num(r.max_acceleration) + " rad/s^2"}));
+          else if constexpr (std::is_same_v<T, control::SplineReference>) {
+            std::vector<std::string> points;
+            for (const auto& p : r.points)
+              points.push_back(num(p.value) + " rad at " + num(p.time) + " s");
+            rows.push_back(
+                row({joint, "spline (at rest at both ends)", base::joined(points, ", ")}));
+          } else {
             std::vector<std::string> holds = {num(r.initial) + " rad"};
             for (const auto& h : r.holds)
               holds.push_back(num(h.value) + " rad from " + num(h.time) + " s");
