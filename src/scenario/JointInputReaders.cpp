@@ -28,6 +28,63 @@ sim::TorqueProfile readTorque(const LocatedTable& t) {
   return p;
 }
 
+// A number the table must give (no default), in `range`.
+double required(const LocatedTable& t, const std::string& key, const NumberRange& range,
+                const std::string& what) {
+  if (!t.has(key)) t.fail(t.where(), t.qualified(key), "needs `" + key + "`: " + what);
+  return t.number(key, 0, range);
+}
+
+control::SplineReference readSpline(const LocatedTable& t) {
+  if (!t.has("points"))
+    t.fail(t.where(), t.qualified("points"),
+           "needs `points = [[t, q], ...]`: times (s) increasing, angles (rad)");
+  control::SplineReference r;
+  const auto rows = t.numberRows("points", {kTime, kAnyAngle});
+  if (rows.size() < 2)
+    t.fail("points", "needs at least two points (got " + std::to_string(rows.size()) + ")");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (i > 0 && !(rows[i][0] > rows[i - 1][0]))
+      t.fail(t.node("points")->as_array()->get(i)->source(),
+             t.qualified("points") + "[" + std::to_string(i) + "]",
+             "its time must be after the previous point's (" + shortText(rows[i - 1][0]) + " s)");
+    r.points.push_back({rows[i][0], rows[i][1]});
+  }
+  return r;
+}
+
+// The rest-to-rest kinds (quintic, trapezoid, spline); nullopt for another kind. A quintic's and
+// a trapezoid's `initial` default to q0, as a step's does.
+std::optional<control::Reference> readRestToRest(const LocatedTable& t, const std::string& kind,
+                                                 double q0) {
+  if (kind == "quintic") {
+    t.allowOnly({"joint", "kind", "initial", "value", "start", "end"});
+    control::QuinticReference r;
+    r.initial = t.number("initial", q0, kAnyAngle);
+    r.value = required(t, "value", kAnyAngle, "the angle to reach (rad)");
+    r.start = t.number("start", 0, kTime);
+    r.end = required(t, "end", kTime, "when the angle is reached (s)");
+    if (!(r.end > r.start)) t.fail("end", "must be after start (" + shortText(r.start) + " s)");
+    return control::Reference(r);
+  }
+  if (kind == "trapezoid") {
+    t.allowOnly({"joint", "kind", "initial", "value", "start", "max_rate", "max_acceleration"});
+    control::TrapezoidReference r;
+    r.initial = t.number("initial", q0, kAnyAngle);
+    r.value = required(t, "value", kAnyAngle, "the angle to reach (rad)");
+    r.start = t.number("start", 0, kTime);
+    r.max_rate = required(t, "max_rate", positiveUpTo(kMaxRate, "rad/s"), "the rate limit");
+    r.max_acceleration = required(t, "max_acceleration", positiveUpTo(kMaxAcceleration, "rad/s^2"),
+                                  "the acceleration limit");
+    return control::Reference(r);
+  }
+  if (kind == "spline") {
+    t.allowOnly({"joint", "kind", "points"});
+    return control::Reference(readSpline(t));
+  }
+  return std::nullopt;
+}
+
 // One [[reference]] of a joint that starts at `q0`: a step's and a piecewise reference's
 // `initial` and a sinusoid's `offset` default to q0, so an unsaid start is where the joint is.
 control::Reference readReference(const LocatedTable& t, double q0) {
@@ -70,7 +127,9 @@ control::Reference readReference(const LocatedTable& t, double q0) {
     }
     return r;
   }
-  t.fail("kind", "must be step, pulse, sinusoid or piecewise (got \"" + kind + "\")");
+  if (auto smooth = readRestToRest(t, kind, q0)) return *smooth;
+  t.fail("kind", "must be step, pulse, sinusoid, piecewise, quintic, trapezoid or spline (got \"" +
+                     kind + "\")");
 }
 
 // One entry per active joint from an array of tables with a `joint` key ([[torque]],
@@ -139,9 +198,10 @@ std::vector<control::Reference> readReferences(const LocatedTable& top,
   for (const LocatedTable& t : top.tables("reference")) {
     const int k = readJoint(t, p);
     const std::string kind = t.string("kind", "step");
-    const bool start_given = kind == "sinusoid" ? t.has("offset")
-                             : kind == "pulse"  ? true
-                                                : t.has("initial");
+    // A pulse starts at 0 and a spline at its first point: neither from the joint's angle.
+    const bool start_given = kind == "sinusoid"                    ? t.has("offset")
+                             : kind == "pulse" || kind == "spline" ? true
+                                                                   : t.has("initial");
     origins[k] = start_given ? ReferenceOrigin::Given : ReferenceOrigin::StartFromInitial;
   }
   return readPerJoint<control::Reference>(

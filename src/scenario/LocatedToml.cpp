@@ -158,6 +158,33 @@ std::vector<double> LocatedTable::numbers(const std::string& key,
   return out;
 }
 
+std::vector<std::vector<double>> LocatedTable::numberRows(
+    const std::string& key, std::initializer_list<NumberRange> columns) const {
+  const toml::node* n = t_.get(key);
+  if (!n) return {};
+  const toml::array* a = n->as_array();
+  if (!a) fail(key, "must be an array of rows of " + std::to_string(columns.size()) + " numbers");
+  std::vector<std::vector<double>> out;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const std::string path = indexed(qualified(key), i);
+    const toml::array* row = a->get(i)->as_array();
+    if (!row || row->size() != columns.size())
+      fail(a->get(i)->source(), path,
+           "must be a row of " + std::to_string(columns.size()) + " numbers");
+    std::vector<double> values;
+    for (const NumberRange& range : columns) {
+      const std::size_t c = values.size();
+      const double x = asNumber(*row->get(c), indexed(path, c));
+      if (!range.contains(x))
+        fail(row->get(c)->source(), indexed(path, c),
+             "must be in " + range.text() + " (got " + exactText(x) + ")");
+      values.push_back(x);
+    }
+    out.push_back(std::move(values));
+  }
+  return out;
+}
+
 Eigen::Vector3d LocatedTable::vec3(const std::string& key, const Eigen::Vector3d& fallback,
                                    const NumberRange& range) const {
   const auto v = numbers(key, {3}, {fallback.x(), fallback.y(), fallback.z()}, range);

@@ -73,6 +73,9 @@ class LocatedTable {
   // A list of numbers of one of the allowed lengths.
   std::vector<double> numbers(const std::string& key, std::initializer_list<std::size_t> sizes,
                               std::vector<double> fallback, const NumberRange& range) const;
+  // An array of rows, each of one number per column in that column's range (none: no rows).
+  std::vector<std::vector<double>> numberRows(const std::string& key,
+                                              std::initializer_list<NumberRange> columns) const;
   Eigen::Vector3d vec3(const std::string& key, const Eigen::Vector3d& fallback,
                        const NumberRange& range) const;
   std::optional<LocatedTable> table(const std::string& key) const;

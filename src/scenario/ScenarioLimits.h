@@ -8,18 +8,19 @@
 
 namespace spacearm::scenario {
 
-inline constexpr double kMaxTime = 1e5;       // s: any time or duration
-inline constexpr double kMaxRows = 1e6;       // output rows of a run (duration / output_interval)
-inline constexpr double kMaxSamples = 1e7;    // control samples of a sampled run (duration * rate)
-inline constexpr double kMaxTorque = 1e6;     // N m: prescribed torques and disturbances
-inline constexpr double kMaxForce = 1e6;      // N: external forces
-inline constexpr double kMaxAngle = 1e3;      // rad: joint angles and reference values
-inline constexpr double kMaxRate = 1e3;       // rad/s: joint and base rates
-inline constexpr double kMaxFrequency = 1e4;  // rad/s: sinusoids
-inline constexpr double kMaxMass = 1e9;       // kg
-inline constexpr double kMaxInertia = 1e12;   // kg m^2
-inline constexpr double kMaxLength = 1e3;     // m
-inline constexpr double kMaxGain = 1e6;       // gains and gain ranges
+inline constexpr double kMaxTime = 1e5;     // s: any time or duration
+inline constexpr double kMaxRows = 1e6;     // output rows of a run (duration / output_interval)
+inline constexpr double kMaxSamples = 1e7;  // control samples of a sampled run (duration * rate)
+inline constexpr double kMaxTorque = 1e6;   // N m: prescribed torques and disturbances
+inline constexpr double kMaxForce = 1e6;    // N: external forces
+inline constexpr double kMaxAngle = 1e3;    // rad: joint angles and reference values
+inline constexpr double kMaxRate = 1e3;     // rad/s: joint and base rates
+inline constexpr double kMaxAcceleration = 1e6;  // rad/s^2: reference accelerations
+inline constexpr double kMaxFrequency = 1e4;     // rad/s: sinusoids
+inline constexpr double kMaxMass = 1e9;          // kg
+inline constexpr double kMaxInertia = 1e12;      // kg m^2
+inline constexpr double kMaxLength = 1e3;        // m
+inline constexpr double kMaxGain = 1e6;          // gains and gain ranges
 inline constexpr int kMaxArmLinks = 32;
 inline constexpr NumberRange kTime = closed(0, kMaxTime, "s");
 inline constexpr NumberRange kAnyTorque = closed(-kMaxTorque, kMaxTorque, "N m");

@@ -163,6 +163,21 @@ void writeReference(std::ostream& o, const std::string& joint, const std::string
           o << "kind = \"sinusoid\"\namplitude = " << num(shape.amplitude)
             << "\nangular_frequency = " << num(shape.omega) << "\nphase = " << num(shape.phase)
             << "\noffset = " << num(shape.offset) << "\n";
+        } else if constexpr (std::is_same_v<T, control::QuinticReference>) {
+          o << "kind = \"quintic\"\ninitial = " << num(shape.initial)
+            << "\nvalue = " << num(shape.value) << "\nstart = " << num(shape.start)
+            << "\nend = " << num(shape.end) << "\n";
+        } else if constexpr (std::is_same_v<T, control::TrapezoidReference>) {
+          o << "kind = \"trapezoid\"\ninitial = " << num(shape.initial)
+            << "\nvalue = " << num(shape.value) << "\nstart = " << num(shape.start)
+            << "\nmax_rate = " << num(shape.max_rate)
+            << "\nmax_acceleration = " << num(shape.max_acceleration) << "\n";
+        } else if constexpr (std::is_same_v<T, control::SplineReference>) {
+          o << "kind = \"spline\"\npoints = [";
+          o << base::joined(shape.points, ", ", [](const auto& p) {
+            return "[" + num(p.time) + ", " + num(p.value) + "]";
+          });
+          o << "]  # [t (s), q (rad)]\n";
         } else {
           o << "kind = \"piecewise\"\ninitial = " << num(shape.initial) << "\nholds = [";
           o << base::joined(shape.holds, ", ", [](const auto& h) {

@@ -157,14 +157,26 @@ TEST(ScenarioWriter, AUsersCaseWithEverySectionReadsBackAndRunsTheSame) {
   const Scenario sc = parseScenario(kEverything, "everything.toml");
   const std::string text = resolvedScenarioToml(sc);
   // The values given, and defaults the file left out, written out.
-  for (const char* line :
-       {"plant = \"dem\"", "method = \"rk-feldberg\"", "accuracy = 1e-09", "rate = 200.0",
-        "robust_term = \"sgn\"", "KP_max = 10.0", "clamp_to_universe = false",
-        "KPN_rules = [\"BBBBBBB\"", "sigma = 0.25", "sigma = 0.3", "omega = 3.0", "lambda2 = 0.8",
-        "lambda1 = 1e-06", "kind = \"piecewise\"", "[[estimate.body]]",
-        "constraint_tolerance = 1e-12", "figures_for = [\"pid\", \"ctc\"]", "view = [30.0, 20.0]",
-        "title = \"A \\\"quoted\\\" title\"",
-        "description = \"a \\\"quoted\\\" description\""})
+  for (const char* line : {"plant = \"dem\"",
+                           "method = \"rk-feldberg\"",
+                           "accuracy = 1e-09",
+                           "rate = 200.0",
+                           "robust_term = \"sgn\"",
+                           "KP_max = 10.0",
+                           "clamp_to_universe = false",
+                           "KPN_rules = [\"BBBBBBB\"",
+                           "sigma = 0.25",
+                           "sigma = 0.3",
+                           "omega = 3.0",
+                           "lambda2 = 0.8",
+                           "lambda1 = 1e-06",
+                           "kind = \"piecewise\"",
+                           "[[estimate.body]]",
+                           "constraint_tolerance = 1e-12",
+                           "figures_for = [\"pid\", \"ctc\"]",
+                           "view = [30.0, 20.0]",
+                           "title = \"A \\\"quoted\\\" title\"",
+                           "description = \"a \\\"quoted\\\" description\""})
     EXPECT_NE(text.find(line), std::string::npos) << line << "\n" << text;
   // The estimate is written resolved: its link masses are the plant's times 0.9.
   EXPECT_NE(text.find("mass = 1.8\n"), std::string::npos);
@@ -191,6 +203,52 @@ sinusoids = [{ amplitude = 0.5, angular_frequency = 1.3, phase = 0.25 }]
   EXPECT_EQ(text.find("[control]"), std::string::npos);
   EXPECT_EQ(text.find("[[reference]]"), std::string::npos);
   expectSameTraces(sc, 0.5, 0);
+}
+
+TEST(ScenarioWriter, TheRestToRestReferencesReadBackToTheSameRun) {
+  // A quintic whose initial is the joint's start angle, a spline; then a trapezoid.
+  const Scenario sc = parseScenario(R"(
+controllers = ["ctc", "fsmpid"]
+[initial]
+q = [0.1, -0.2]
+[[reference]]
+joint = 2
+kind = "quintic"
+value = 0.6
+start = 0.2
+end = 0.9
+[[reference]]
+joint = 3
+kind = "spline"
+points = [[0.1, -0.2], [0.4, 0.3], [0.7, 0.1], [1.0, 0.25]]
+)",
+                                    "smooth.toml");
+  const std::string text = resolvedScenarioToml(sc);
+  for (const char* line : {"kind = \"quintic\"\ninitial = 0.1\nvalue = 0.6\nstart = 0.2\nend = 0.9",
+                           "points = [[0.1, -0.2], [0.4, 0.3], [0.7, 0.1], [1.0, 0.25]]"})
+    EXPECT_NE(text.find(line), std::string::npos) << line << "\n" << text;
+  EXPECT_EQ(resolvedScenarioToml(reread(sc)), text);
+  expectSameTraces(sc, 1.2, 0);
+
+  const Scenario trapezoid = parseScenario(R"(
+controllers = ["pid"]
+[[reference]]
+joint = 3
+kind = "trapezoid"
+initial = 0.05
+value = -0.4
+start = 0.1
+max_rate = 0.75
+max_acceleration = 3.5
+)",
+                                           "trapezoid.toml");
+  const std::string t = resolvedScenarioToml(trapezoid);
+  EXPECT_NE(t.find("kind = \"trapezoid\"\ninitial = 0.05\nvalue = -0.4\nstart = 0.1\n"
+                   "max_rate = 0.75\nmax_acceleration = 3.5\n"),
+            std::string::npos)
+      << t;
+  EXPECT_EQ(resolvedScenarioToml(reread(trapezoid)), t);
+  expectSameTraces(trapezoid, 1.0, 0);
 }
 
 }  // namespace
