@@ -30,6 +30,10 @@ nlohmann::json metricsJson(const std::string& case_name, const std::string& cont
           {"settling_time_s", orNull(jm.settling_time_s)},
           {"steady_state_error_tail", orNull(jm.steady_state_error_tail)},
           {"peak_torque", jm.peak_torque}};
+      if (m->has_motions)
+        for (const auto& [key, value] : {std::pair{"tracking_error_max", jm.tracking_error_max},
+                                         {"tracking_error_rms", jm.tracking_error_rms}})
+          joints[model::jointLabel(k)][key] = orNull(value);
       if (m->has_limits)
         for (const auto& [key, value] : {std::pair{"saturated_share", jm.saturated_share},
                                          {"lower_excess", jm.lower_excess},

@@ -56,6 +56,16 @@ const std::vector<MetricEntry>& limitMetricCatalog() {
   return catalog;
 }
 
+const std::vector<MetricEntry>& trackingMetricCatalog() {
+  static const std::vector<MetricEntry> catalog = {
+      {"tracking_error_max", "largest tracking error", "rad",
+       "max |e_j| while the reference moves (a quintic, trapezoid or spline)", true},
+      {"tracking_error_rms", "RMS tracking error", "rad",
+       "root mean square of e_j while the reference moves", true},
+  };
+  return catalog;
+}
+
 const MetricEntry* findMetric(const std::string& key) {
   for (const MetricEntry& e : metricCatalog())
     if (key == e.key) return &e;
@@ -70,6 +80,8 @@ std::optional<double> jointMetricValue(const JointMetrics& j, const std::string&
   if (key == "settling_time_s") return j.settling_time_s;
   if (key == "steady_state_error_tail") return j.steady_state_error_tail;
   if (key == "peak_torque") return j.peak_torque;
+  if (key == "tracking_error_max") return j.tracking_error_max;
+  if (key == "tracking_error_rms") return j.tracking_error_rms;
   if (key == "saturated_share") return j.saturated_share;
   if (key == "lower_excess") return j.lower_excess;
   if (key == "upper_excess") return j.upper_excess;

@@ -26,6 +26,10 @@ const std::vector<MetricEntry>& metricCatalog();
 // velocity_excess. Not in metricCatalog(), so that runs without limits keep their columns.
 const std::vector<MetricEntry>& limitMetricCatalog();
 
+// The per-joint metrics along a moving reference, which metrics.json and the pages hold only for
+// a run with one (RunMetrics::has_motions): tracking_error_max, tracking_error_rms.
+const std::vector<MetricEntry>& trackingMetricCatalog();
+
 // The entry of `key` (nullptr when there is none).
 const MetricEntry* findMetric(const std::string& key);
 

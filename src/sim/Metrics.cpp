@@ -1,4 +1,4 @@
-// Trapezoid integrals, edge responses, variation and recovery on sampled series.
+// Trapezoid integrals, edge responses, tracking, variation and recovery on sampled series.
 #include "sim/Metrics.h"
 
 #include <algorithm>
@@ -72,8 +72,12 @@ std::optional<EdgeResponse> edgeResponse(const Series& t, const Series& q,
   const double direction = size > 0 ? 1.0 : -1.0;
   const double magnitude = std::abs(size);
   EdgeResponse r;
+  // From the edge's end on: while a motion moves, its own path may pass `to` (a spline through a
+  // higher point); how far q lags or leads it then is the tracking error's matter.
+  const auto rest =
+      static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), edge.end()) - t.begin());
   double excursion = 0;
-  for (std::size_t i = first; i < last; ++i)
+  for (std::size_t i = std::max(first, rest); i < last; ++i)
     excursion = std::max(excursion, direction * (q[i] - edge.to));
   r.overshoot_percent = 100.0 * excursion / magnitude;
 
@@ -83,8 +87,26 @@ std::optional<EdgeResponse> edgeResponse(const Series& t, const Series& q,
   if (k == last)
     r.settling_time = 0.0;
   else if (k + 1 < last)
-    r.settling_time =
-        t[k] + bandCrossing(dev(k), dev(k + 1), tolerance) * (t[k + 1] - t[k]) - edge.time;
+    // Counted from the end of a motion (a jump's end is its time); 0 if within the band by then.
+    r.settling_time = std::max(
+        0.0, t[k] + bandCrossing(dev(k), dev(k + 1), tolerance) * (t[k + 1] - t[k]) - edge.end());
+  return r;
+}
+
+std::optional<TrackingError> trackingError(const Series& t, const Series& e, double from,
+                                           double to) {
+  checkSizes(t, e, "the error");
+  const auto first =
+      static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), from) - t.begin());
+  const auto last = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), to) - t.begin());
+  if (last < first + 2 || !(t[last - 1] > t[first])) return std::nullopt;
+  TrackingError r;
+  double squares = 0;
+  for (std::size_t i = first; i < last; ++i) {
+    r.max_abs = std::max(r.max_abs, std::abs(e[i]));
+    if (i + 1 < last) squares += 0.5 * (t[i + 1] - t[i]) * (e[i] * e[i] + e[i + 1] * e[i + 1]);
+  }
+  r.rms = std::sqrt(squares / (t[last - 1] - t[first]));
   return r;
 }
 

@@ -19,19 +19,31 @@ double integralAbsoluteError(const Series& t, const Series& e);      // IAE = in
 double integralSquaredError(const Series& t, const Series& e);       // ISE = int e^2 dt
 double integralTimeAbsoluteError(const Series& t, const Series& e);  // ITAE = int t |e| dt
 
-// The response of a joint angle q to one reference edge, over the samples edge.time <= t <
-// window_end.
+// The response of a joint angle q to one reference edge (a jump, or a motion of duration > 0),
+// over the samples edge.time <= t < window_end.
 struct EdgeResponse {
-  // Largest excursion beyond the new value, in the edge's direction, in % of |edge size| (>= 0).
+  // Largest excursion beyond the new value, in the edge's direction, in % of |edge size| (>= 0),
+  // from the edge's end on (a motion's path may itself pass its end value while it moves).
   double overshoot_percent = 0.0;
-  // Time from the edge until |q - edge.to| <= band |edge size| for good within the window (the
-  // crossing interpolated linearly between samples); nullopt if the window ends outside the band.
+  // Time from the edge's end (a jump's time, a motion's last instant) until |q - edge.to| <=
+  // band |edge size| for good within the window (the crossing interpolated linearly between
+  // samples; 0 if q is within the band for good by the end); nullopt if the window ends outside
+  // the band.
   std::optional<double> settling_time;
 };
 // nullopt for an edge of size 0 or without samples in the window.
 std::optional<EdgeResponse> edgeResponse(const Series& t, const Series& q,
                                          const control::ReferenceEdge& edge, double window_end,
                                          double band = 0.02);
+
+// Tracking along a motion: max |e| and the RMS of e, sqrt(int e^2 dt / (t_b - t_a)) (trapezoid),
+// over the samples t_a .. t_b within [from, to]; nullopt with fewer than two distinct instants.
+struct TrackingError {
+  double max_abs = 0.0;
+  double rms = 0.0;
+};
+std::optional<TrackingError> trackingError(const Series& t, const Series& e, double from,
+                                           double to);
 
 // The worst over several edges (in time order): each edge's window ends at the next edge, the
 // last one at end_time (inclusive). overshoot_edge / settling_edge index the edges that gave the

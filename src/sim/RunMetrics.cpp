@@ -54,6 +54,24 @@ void limitMetrics(const Trace& tr, int k, const model::JointLimits& l, JointMetr
     jm.velocity_excess = excess(dq, [&](double v) { return std::abs(v) - *l.velocity; });
 }
 
+namespace {
+
+// The tracking metrics of joint k over its reference's motions (the worst one): has_motions
+// set when it has one.
+void trackMotions(const Series& t, const Series& e, const control::Reference& ref, JointMetrics& jm,
+                  bool& has_motions) {
+  for (const auto& motion : ref.motions()) {
+    if (!(motion.duration > 0)) continue;
+    has_motions = true;
+    const auto r = trackingError(t, e, motion.time, motion.end());
+    if (!r) continue;
+    jm.tracking_error_max = std::max(jm.tracking_error_max.value_or(0), r->max_abs);
+    jm.tracking_error_rms = std::max(jm.tracking_error_rms.value_or(0), r->rms);
+  }
+}
+
+}  // namespace
+
 RunMetrics computeRunMetrics(const Trace& tr, const MetricsContext& cx) {
   RunMetrics m;
   const Series& t = tr.column("t");
@@ -61,13 +79,17 @@ RunMetrics computeRunMetrics(const Trace& tr, const MetricsContext& cx) {
   const double end = t.empty() ? 0 : t.back();
   const double edge_end = cx.disturbance_onset ? *cx.disturbance_onset : end;
 
-  std::vector<double> jumps;  // every reference jump: a torque jump there is not chattering
+  // Every reference jump, and every step of a reference's acceleration (a trapezoid's phase
+  // changes, a spline's ends): a torque jump there is not chattering.
+  std::vector<double> jumps;
   for (const auto& ref : cx.references)
-    for (const auto& edge : ref.edges()) jumps.push_back(edge.time);
-  // The last reference change at or before the end (the joints are coupled: any joint's).
+    for (const double t : ref.breakpoints()) jumps.push_back(t);
+  // The last reference change at or before the end (the joints are coupled: any joint's): a
+  // jump's time, a motion's end (or the run's end while it moves).
   double last_change = t.empty() ? 0 : t.front();
-  for (double te : jumps)
-    if (te <= end) last_change = std::max(last_change, te);
+  for (const auto& ref : cx.references)
+    for (const auto& motion : ref.motions())
+      if (motion.time <= end) last_change = std::max(last_change, std::min(motion.end(), end));
   std::vector<Series> u(n);
   std::vector<const Series*> S(n);
   for (int k = 0; k < n; ++k) {
@@ -81,12 +103,13 @@ RunMetrics computeRunMetrics(const Trace& tr, const MetricsContext& cx) {
     jm.ise = integralSquaredError(t, e);
     jm.itae = integralTimeAbsoluteError(t, e);
     std::vector<control::ReferenceEdge> edges;
-    for (const auto& edge : cx.references[k].edges())
+    for (const auto& edge : cx.references[k].motions())
       if (edge.time < edge_end) edges.push_back(edge);
     if (auto w = worstEdgeResponse(t, q, edges, edge_end)) {
       jm.overshoot_pct = w->worst.overshoot_percent;
       jm.settling_time_s = w->worst.settling_time;
     }
+    trackMotions(t, e, cx.references[k], jm, m.has_motions);
     jm.steady_state_error_tail = tailError(t, e, last_change, 0.1);
     jm.peak_torque = peakAbs(u[k]);
     if (k < static_cast<int>(cx.limits.size()) && cx.limits[k].any()) {

@@ -12,10 +12,16 @@ namespace spacearm::sim {
 
 struct JointMetrics {
   double iae = 0, ise = 0, itae = 0;
-  std::optional<double> overshoot_pct;    // worst reference edge (before any disturbance)
-  std::optional<double> settling_time_s;  // 2 %, worst edge; nullopt: never settled or no edge
-  // max |e| over the last 10 % of the time since the last reference change (of any joint)
+  // Worst reference edge or motion (before any disturbance): the excursion beyond its end value.
+  std::optional<double> overshoot_pct;
+  // 2 %, worst edge or motion, from its end; nullopt: never settled or none
+  std::optional<double> settling_time_s;
+  // max |e| over the last 10 % of the time since the last reference change (of any joint; a
+  // motion's change ends with it)
   std::optional<double> steady_state_error_tail;
+  // Along the reference's motion (a rest-to-rest kind): max |e| and RMS e while it moves;
+  // nullopt without one (shown only for a run with one: RunMetrics::has_motions).
+  std::optional<double> tracking_error_max, tracking_error_rms;
   double peak_torque = 0;  // max |controller torque| (as applied: clipped to a torque limit)
   // Against the joint's limits (nullopt: the joint has no such limit). The share of the run's
   // time with the commanded torque past the effort limit, |uc_j| > effort; the largest excess
@@ -37,7 +43,8 @@ struct RunMetrics {
   std::optional<double> dV_rising_share;
   std::optional<double> dVM_rising_share;              // ... with dV_M/dt > rise_threshold_VM
   double rise_threshold_V = 0, rise_threshold_VM = 0;  // what "rises" meant (1/s times V's unit)
-  bool has_limits = false;  // some joint has a limit: the joints' limit metrics are shown
+  bool has_limits = false;   // some joint has a limit: the joints' limit metrics are shown
+  bool has_motions = false;  // some joint's reference moves (quintic, trapezoid, spline)
 };
 
 struct MetricsContext {

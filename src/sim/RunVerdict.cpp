@@ -45,12 +45,13 @@ std::string divergence(const Trace& tr, int k, const DivergenceBounds& b) {
 }
 
 // The time of the last input change at or before the end: a reference edge of any joint (they
-// are coupled) or the disturbance onset; the start without one.
+// are coupled; a motion's end, or the run's end while it moves) or the disturbance onset; the
+// start without one.
 double lastInputChange(const Series& t, const MetricsContext& cx) {
   double last = t.front();
   for (const auto& ref : cx.references)
-    for (const auto& edge : ref.edges())
-      if (edge.time <= t.back()) last = std::max(last, edge.time);
+    for (const auto& edge : ref.motions())
+      if (edge.time <= t.back()) last = std::max(last, std::min(edge.end(), t.back()));
   if (cx.disturbance_onset && *cx.disturbance_onset <= t.back())
     last = std::max(last, *cx.disturbance_onset);
   return last;
@@ -82,11 +83,12 @@ std::string growth(const Trace& tr, int k, double since, const DivergenceBounds&
   return "";
 }
 
-// Whether joint k ends inside the band of its last edge before `edge_end` (true without one).
+// Whether joint k ends inside the band of its last edge or motion before `edge_end` (true
+// without one).
 bool endsInBand(const Trace& tr, int k, const control::Reference& ref, double edge_end) {
-  // edges() returns its edges by value: keep the last one, not a pointer into the temporary.
+  // motions() returns its edges by value: keep the last one, not a pointer into the temporary.
   std::optional<control::ReferenceEdge> last;
-  for (const auto& edge : ref.edges())
+  for (const auto& edge : ref.motions())
     if (edge.time < edge_end && edge.size() != 0) last = edge;
   const Series& q = tr.column("q" + model::jointLabel(k));
   if (!last || q.empty()) return true;
@@ -109,21 +111,23 @@ void flagLimits(const Trace& tr, const std::vector<JointLimits>& limits, RunVerd
       const bool past = peak > *l.effort;
       v.torque_saturated = v.torque_saturated.value_or(false) || past;
       if (past)
-        v.reasons.push_back(jointName(kk) + ": the controller asks up to " + base::significantDigits(peak) +
-                            " N m, past its effort limit " + base::significantDigits(*l.effort) + " N m, " +
-                            base::significantDigits(100 * jm.saturated_share.value_or(0)) + " % of the time");
+        v.reasons.push_back(
+            jointName(kk) + ": the controller asks up to " + base::significantDigits(peak) +
+            " N m, past its effort limit " + base::significantDigits(*l.effort) + " N m, " +
+            base::significantDigits(100 * jm.saturated_share.value_or(0)) + " % of the time");
     }
     if (!(l.lower || l.upper || l.velocity)) continue;
     std::vector<std::string> past;
     if (jm.lower_excess.value_or(0) > 0)
-      past.push_back("angle " + base::significantDigits(*jm.lower_excess) + " rad below its lower limit " +
-                     base::significantDigits(*l.lower) + " rad");
+      past.push_back("angle " + base::significantDigits(*jm.lower_excess) +
+                     " rad below its lower limit " + base::significantDigits(*l.lower) + " rad");
     if (jm.upper_excess.value_or(0) > 0)
-      past.push_back("angle " + base::significantDigits(*jm.upper_excess) + " rad above its upper limit " +
-                     base::significantDigits(*l.upper) + " rad");
+      past.push_back("angle " + base::significantDigits(*jm.upper_excess) +
+                     " rad above its upper limit " + base::significantDigits(*l.upper) + " rad");
     if (jm.velocity_excess.value_or(0) > 0)
-      past.push_back("rate " + base::significantDigits(*jm.velocity_excess) + " rad/s above its velocity limit " +
-                     base::significantDigits(*l.velocity) + " rad/s");
+      past.push_back("rate " + base::significantDigits(*jm.velocity_excess) +
+                     " rad/s above its velocity limit " + base::significantDigits(*l.velocity) +
+                     " rad/s");
     v.limit_exceeded = v.limit_exceeded.value_or(false) || !past.empty();
     for (const auto& p : past) v.reasons.push_back(jointName(kk) + ": " + p);
   }

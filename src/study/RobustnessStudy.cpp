@@ -12,8 +12,8 @@ namespace spacearm::study {
 double judgedDuration(const scenario::Scenario& sc, double tail) {
   double last = 0;
   for (const auto& r : sc.references)
-    for (const auto& e : r.edges())
-      if (e.time < sc.run.duration) last = std::max(last, e.time);
+    for (const auto& e : r.motions())
+      if (e.time < sc.run.duration) last = std::max(last, e.end());
   for (const double t : sc.disturbances.switchTimes())
     if (t < sc.run.duration) last = std::max(last, t);
   return std::min(sc.run.duration, last + tail);
@@ -24,7 +24,7 @@ bool tunedCase(const scenario::Scenario& sc) {
     return std::find(sc.controllers.begin(), sc.controllers.end(), c) != sc.controllers.end();
   };
   bool edge = false;
-  for (const auto& r : sc.references) edge = edge || !r.edges().empty();
+  for (const auto& r : sc.references) edge = edge || !r.motions().empty();
   return has(control::ControllerKind::Fsmpid) && has(control::ControllerKind::Smpid) &&
          !sc.estimate && edge;
 }

@@ -53,13 +53,13 @@ struct RobustnessEvidence {
   std::vector<CaseTuning> tunings;  // in report order
 };
 
-// The seconds a case's tuning judges: `tail` after its last reference edge or disturbance
-// start, within its duration.
+// The seconds a case's tuning judges: `tail` after its last reference edge (a motion's end) or
+// disturbance start, within its duration.
 double judgedDuration(const scenario::Scenario& sc, double tail);
 
 // Whether a case is tuned: closed loop with both fsmpid and smpid, the controller's model exact
-// (an estimate is the sweep's matter) and a reference edge (the limit and the comparison need a
-// response to judge).
+// (an estimate is the sweep's matter) and a reference edge or motion (the limit and the comparison
+// need a response to judge).
 bool tunedCase(const scenario::Scenario& sc);
 
 // The tuning of `sc`: smpid's K'_p, K'_d and alpha minimising IAE (summed over the joints) with

@@ -92,15 +92,16 @@ std::vector<bool> countedJoints(const scenario::Scenario& sc, const std::string&
   for (int k = 0; k < n; ++k) {
     bool edge = false;
     if (static_cast<std::size_t>(k) < sc.references.size())
-      for (const auto& e : sc.references[static_cast<std::size_t>(k)].edges())
+      for (const auto& e : sc.references[static_cast<std::size_t>(k)].motions())
         edge = edge || e.time < edge_end;
     counted[static_cast<std::size_t>(k)] = edge;
     any = any || edge;
   }
   if (!any)
-    throw std::invalid_argument(option + ": " + key + " needs a reference edge (a step, pulse or " +
-                                "piecewise reference) before any disturbance, and " + sc.source +
-                                " has none");
+    throw std::invalid_argument(option + ": " + key +
+                                " needs a reference edge or motion (a step, " +
+                                "pulse, piecewise, quintic, trapezoid or spline reference) " +
+                                "before any disturbance, and " + sc.source + " has none");
   return counted;
 }
 

@@ -241,5 +241,44 @@ TEST(Metrics, DurationOfACurvedMarginConvergesAsTheSquareOfTheStep) {
   }
 }
 
+TEST(Metrics, AMotionSettlesFromItsEndAndOvershootsBeyondItsEndValue) {
+  // A motion 0 -> 1 over [1, 3]: q ramps to 1.05 at 3 s, stays until 4 s, then decays to 1 with
+  // time constant 0.5. Outside the 2 % band until 4 + 0.5 ln(0.05 / 0.02): settling counts from
+  // the motion's end (3 s), overshoot is the 5 % past its end value.
+  const double h = 1.0 / 1024, tau = 0.5;
+  const Series t = grid(0, h, 10 * 1024);
+  const Series q = sample(t, [&](double s) {
+    if (s < 1) return 0.0;
+    if (s < 3) return 1.05 * (s - 1) / 2;
+    if (s < 4) return 1.05;
+    return 1 + 0.05 * std::exp(-(s - 4) / tau);
+  });
+  const control::ReferenceEdge motion{1.0, 0.0, 1.0, 2.0};
+  const auto r = edgeResponse(t, q, motion, 11);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_NEAR(r->overshoot_percent, 5.0, 1e-12);
+  ASSERT_TRUE(r->settling_time.has_value());
+  EXPECT_NEAR(*r->settling_time, 1 + tau * std::log(2.5), 1e-6);
+  // A path that itself passes `to` while it moves is no overshoot: only from the end on counts.
+  const Series past = sample(t, [](double s) { return s < 3 ? 1.5 * std::sin(s) : 1.01; });
+  EXPECT_NEAR(edgeResponse(t, past, motion, 11)->overshoot_percent, 1.0, 1e-12);
+  // Within the band by its end for good: 0, not a negative time.
+  const Series exact = sample(t, [](double s) { return std::clamp((s - 1) / 2, 0.0, 1.0); });
+  EXPECT_EQ(edgeResponse(t, exact, motion, 11)->settling_time, 0.0);
+}
+
+TEST(Metrics, TrackingErrorIsTheLargestAndTheRmsErrorOverTheMotion) {
+  // e = t - 2 on [2, 5] (and 10 elsewhere, left out): max |e| = 3; RMS = sqrt(int_0^3 s^2 ds / 3)
+  // = sqrt(3), the trapezoid rule adding h^2/12 (2 s)|_0^3 / 3 = h^2 / 6 to the mean square.
+  const double h = 1.0 / 256;
+  const Series t = grid(0, h, 8 * 256);
+  const Series e = sample(t, [](double s) { return s < 2 || s > 5 ? 10.0 : s - 2; });
+  const auto r = trackingError(t, e, 2.0, 5.0);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_EQ(r->max_abs, 3.0);
+  EXPECT_NEAR(r->rms, std::sqrt(3 + h * h / 6), 1e-12);
+  EXPECT_FALSE(trackingError(t, e, 9.0, 12.0).has_value());  // no samples
+}
+
 }  // namespace
 }  // namespace spacearm::sim

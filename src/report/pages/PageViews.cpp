@@ -66,17 +66,20 @@ namespace {
 // The per-joint metrics' column headers when a table has a row per joint: as the field writes
 // them, so that eight columns fit the page at 800 px (the definitions follow the table).
 std::string abbreviationOf(const sim::MetricEntry& e) {
-  static const std::pair<const char*, const char*> kShort[] = {{"iae", "IAE"},
-                                                               {"ise", "ISE"},
-                                                               {"itae", "ITAE"},
-                                                               {"overshoot_pct", "overshoot"},
-                                                               {"settling_time_s", "settling"},
-                                                               {"steady_state_error_tail", "SSE"},
-                                                               {"peak_torque", "peak |\u03c4|"},
-                                                               {"saturated_share", "saturated"},
-                                                               {"lower_excess", "below"},
-                                                               {"upper_excess", "above"},
-                                                               {"velocity_excess", "rate over"}};
+  static const std::pair<const char*, const char*> kShort[] = {
+      {"iae", "IAE"},
+      {"ise", "ISE"},
+      {"itae", "ITAE"},
+      {"overshoot_pct", "overshoot"},
+      {"settling_time_s", "settling"},
+      {"steady_state_error_tail", "SSE"},
+      {"peak_torque", "peak |\u03c4|"},
+      {"tracking_error_max", "max |e| moving"},
+      {"tracking_error_rms", "RMS e moving"},
+      {"saturated_share", "saturated"},
+      {"lower_excess", "below"},
+      {"upper_excess", "above"},
+      {"velocity_excess", "rate over"}};
   for (const auto& [key, abbreviation] : kShort)
     if (std::string(key) == e.key) return abbreviation;
   return e.name;
@@ -102,6 +105,13 @@ MetricTableView metricTableView(const scenario::ControllerRun& run,
       v.per_run.push_back({e.name, e.definition, pageUnit(e.unit), metricCell(value)});
     }
   }
+  if (m && m->has_motions)
+    for (const sim::MetricEntry& e : sim::trackingMetricCatalog()) {
+      MetricRowView row{e.name, e.definition, pageUnit(e.unit), abbreviationOf(e), {}};
+      for (std::size_t k = 0; k < joints; ++k)
+        row.values.push_back(metricCell(sim::jointMetricValue(m->joints[k], e.key)));
+      v.per_joint.push_back(std::move(row));
+    }
   const bool rows_by_joint = joints > kJointColumnsUpTo;
   if (m && m->has_limits)
     for (const sim::MetricEntry& e : sim::limitMetricCatalog()) {
