@@ -136,7 +136,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "controllers[1]: unknown controller \"lqr\""},
         BadInput{"controllers = []\n", 1, 15, "controllers: must name at least one"},
         BadInput{"[[reference]]\njoint = 2\nkind = \"ramp\"\n", 3, 8,
-                 "reference[0].kind: must be step, pulse, sinusoid or piecewise"},
+                 "reference[0].kind: must be step, pulse, sinusoid, piecewise, quintic, trapezoid "
+                 "or spline"},
         BadInput{"[[reference]]\njoint = 2\nkind = \"pulse\"\nstart = 5\nend = 4\n", 5, 7,
                  "reference[0].end: must be after start"},
         BadInput{"[[reference]]\njoint = 2\nvalue = 1\nwidth = 3\n", 4, 1,
