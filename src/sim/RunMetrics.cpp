@@ -70,6 +70,25 @@ void trackMotions(const Series& t, const Series& e, const control::Reference& re
   }
 }
 
+// Every reference jump, and every step of a reference's acceleration (a trapezoid's phase
+// changes, a spline's ends): a torque jump there is not chattering.
+std::vector<double> referenceBreakpoints(const MetricsContext& cx) {
+  std::vector<double> out;
+  for (const auto& ref : cx.references)
+    for (const double time : ref.breakpoints()) out.push_back(time);
+  return out;
+}
+
+// The last reference change at or before `end` (the joints are coupled: any joint's): a jump's
+// time, a motion's end (or `end` while it moves); `start` without one.
+double lastReferenceChange(const MetricsContext& cx, double start, double end) {
+  double last = start;
+  for (const auto& ref : cx.references)
+    for (const auto& motion : ref.motions())
+      if (motion.time <= end) last = std::max(last, std::min(motion.end(), end));
+  return last;
+}
+
 }  // namespace
 
 RunMetrics computeRunMetrics(const Trace& tr, const MetricsContext& cx) {
@@ -79,17 +98,8 @@ RunMetrics computeRunMetrics(const Trace& tr, const MetricsContext& cx) {
   const double end = t.empty() ? 0 : t.back();
   const double edge_end = cx.disturbance_onset ? *cx.disturbance_onset : end;
 
-  // Every reference jump, and every step of a reference's acceleration (a trapezoid's phase
-  // changes, a spline's ends): a torque jump there is not chattering.
-  std::vector<double> jumps;
-  for (const auto& ref : cx.references)
-    for (const double t : ref.breakpoints()) jumps.push_back(t);
-  // The last reference change at or before the end (the joints are coupled: any joint's): a
-  // jump's time, a motion's end (or the run's end while it moves).
-  double last_change = t.empty() ? 0 : t.front();
-  for (const auto& ref : cx.references)
-    for (const auto& motion : ref.motions())
-      if (motion.time <= end) last_change = std::max(last_change, std::min(motion.end(), end));
+  const std::vector<double> jumps = referenceBreakpoints(cx);
+  const double last_change = lastReferenceChange(cx, t.empty() ? 0 : t.front(), end);
   std::vector<Series> u(n);
   std::vector<const Series*> S(n);
   for (int k = 0; k < n; ++k) {
