@@ -37,6 +37,15 @@ enum class ReferenceOrigin {
   Held,              // no [[reference]]: the joint holds its [initial] q
 };
 
+// Where the runs' integrator settings came from, for `spacearm show`'s comment.
+enum class IntegratorOrigin {
+  Given,               // the file's [integrator] gives the method or the accuracy
+  OpenLoopDefault,     // neither given, an open-loop run listed: RK-Merson at 1e-12
+  ClosedLoopDefault,   // neither given, continuous closed loops only: CPodes at 1e-10
+  SampledDefault,      // neither given, sampled closed loops only: RK-Merson at 1e-12
+  SampledInsteadOfBdf  // the file's cpodes under sampled control: RK-Merson at its accuracy
+};
+
 struct Scenario {
   std::string name;  // the file's `name`, else its stem (a valid case name: CaseName.h)
   int name_line = 0, name_column = 0;  // where `name` is set (0: taken from the file name)
@@ -53,6 +62,7 @@ struct Scenario {
   plant::PlantKind plant = plant::PlantKind::FreeFloating;
   plant::InitialConditions initial;
   sim::RunSettings run;
+  IntegratorOrigin integrator_origin = IntegratorOrigin::Given;
   std::vector<sim::TorqueProfile> torques;  // prescribed torque per active joint (open loop)
 
   // Closed loop: every controller listed runs the same case (open-loop runs `torques`).

@@ -76,6 +76,7 @@ Scenario readScenario(const toml::table& root, const std::string& file) {
   sc.references = readReferences(top, sc.system, sc.initial.q, sc.reference_origins);
   sc.disturbances = readDisturbances(top, sc.system, sc.plant);
   if (auto c = top.table("control")) readControl(*c, sc);
+  chooseIntegrator(top, sc);
   if (auto e = top.table("estimate")) sc.estimate = readEstimate(*e, sc.system, sc.estimate_urdf);
   if (auto r = top.table("report")) readReportSettings(*r, sc);
   if (auto s = top.table("sweep")) sc.sweep = readSweepSettings(*s);

@@ -319,6 +319,29 @@ void writeSweepSettings(std::ostream& o, const std::optional<SweepSettings>& s) 
     << "]\ndistribution = " << quoted(s->distribution) << "\n";
 }
 
+// Why the runs' integrator is what it is, when the file did not give it (docs/integrator.md).
+std::string integratorNote(IntegratorOrigin origin) {
+  switch (origin) {
+    case IntegratorOrigin::Given:
+      break;
+    case IntegratorOrigin::OpenLoopDefault:
+      return "chosen (the file gives no method or accuracy): an open-loop run is listed, and "
+             "open-loop runs keep rk-merson at 1e-12, the verification accuracy; closed loops "
+             "listed beside it run at it too";
+    case IntegratorOrigin::ClosedLoopDefault:
+      return "chosen (the file gives no method or accuracy): continuous closed loops are stiff "
+             "once they settle, cpodes at 1e-10 keeps every metric within ~1e-4 of rk-merson at "
+             "1e-12 at a few per cent of its cost (docs/integrator.md)";
+    case IntegratorOrigin::SampledDefault:
+      return "chosen (the file gives no method or accuracy): under sampled control each sample "
+             "interval is the plant under held torques, not stiff; rk-merson at 1e-12";
+    case IntegratorOrigin::SampledInsteadOfBdf:
+      return "the file's cpodes would restart at every control sample: sampled runs use "
+             "rk-merson at the file's accuracy (docs/integrator.md)";
+  }
+  return "";
+}
+
 }  // namespace
 
 std::string resolvedScenarioToml(const Scenario& sc, bool say_origins) {
@@ -334,8 +357,10 @@ std::string resolvedScenarioToml(const Scenario& sc, bool say_origins) {
   }) << "]\n";
 
   const sim::IntegratorSettings& is = sc.run.integrator;
-  o << "\n[integrator]\nmethod = " << quoted(sim::toString(is.method))
-    << "\naccuracy = " << num(is.accuracy)
+  o << "\n[integrator]\n";
+  if (say_origins && sc.integrator_origin != IntegratorOrigin::Given)
+    o << "# " << integratorNote(sc.integrator_origin) << "\n";
+  o << "method = " << quoted(sim::toString(is.method)) << "\naccuracy = " << num(is.accuracy)
     << "\nconstraint_tolerance = " << num(is.constraint_tolerance)
     << "\nmax_step = " << num(is.max_step) << "  # s; 0: no limit"
     << "\nmax_steps = " << is.max_steps

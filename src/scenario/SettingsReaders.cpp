@@ -43,6 +43,53 @@ void readRun(const LocatedTable& top, sim::RunSettings& run) {
       integ->boolean("interpolate_output", run.integrator.interpolate_output);
 }
 
+namespace {
+
+// Whether every listed controller is a closed loop (no open-loop run among them).
+bool closedLoopsOnly(const Scenario& sc) {
+  return !sc.controllers.empty() &&
+         std::none_of(sc.controllers.begin(), sc.controllers.end(),
+                      [](control::ControllerKind k) { return control::traitsOf(k).open_loop; });
+}
+
+}  // namespace
+
+// Without method and accuracy, the settings are chosen for the runs: CPodes at 1e-10 with
+// interpolated rows for continuous closed loops (stiff once they settle: RK-Merson's steps are
+// then bound by its stability), RK-Merson at 1e-12 otherwise (open-loop verification runs; held
+// torques, under which each sample interval is the plant alone, not stiff). A BDF restarts at
+// every sample of a zero-order hold, so a file's cpodes runs sampled control as RK-Merson.
+void chooseIntegrator(const LocatedTable& top, Scenario& sc) {
+  const auto integ = top.table("integrator");
+  sim::IntegratorSettings& is = sc.run.integrator;
+  if (integ && (integ->has("method") || integ->has("accuracy"))) {
+    sc.integrator_origin = IntegratorOrigin::Given;
+    if (!sc.sample_rate || is.method != sim::IntegratorMethod::CPodes) return;
+    is.method = sim::IntegratorMethod::RungeKuttaMerson;
+    sc.integrator_origin = IntegratorOrigin::SampledInsteadOfBdf;
+    const Location& at = integ->node("method")->source();
+    sc.warnings.push_back(sc.source + ":" + std::to_string(at.begin.line) + ":" +
+                          std::to_string(at.begin.column) + ": " + integ->qualified("method") +
+                          ": \"cpodes\" would restart at every control sample (" +
+                          shortText(sc.run.duration * *sc.sample_rate) +
+                          " of them): the sampled runs use rk-merson at accuracy " +
+                          shortText(is.accuracy) + " instead");
+    return;
+  }
+  if (!closedLoopsOnly(sc)) {
+    sc.integrator_origin = IntegratorOrigin::OpenLoopDefault;
+    return;
+  }
+  if (sc.sample_rate) {
+    sc.integrator_origin = IntegratorOrigin::SampledDefault;
+    return;
+  }
+  sc.integrator_origin = IntegratorOrigin::ClosedLoopDefault;
+  is.method = sim::IntegratorMethod::CPodes;
+  is.accuracy = kClosedLoopAccuracy;
+  if (!(integ && integ->has("interpolate_output"))) is.interpolate_output = true;
+}
+
 // [report]: the report's title, which runs get the per-run figures, and the frames' camera.
 void readReportSettings(const LocatedTable& t, Scenario& sc) {
   t.allowOnly({"title", "figures_for", "view"});

@@ -10,6 +10,13 @@ namespace spacearm::scenario {
 // duration, output_interval and [integrator], at the top of the file.
 void readRun(const LocatedTable& top, sim::RunSettings& run);
 
+// The CPodes accuracy a closed loop gets when its file gives neither method nor accuracy.
+constexpr double kClosedLoopAccuracy = 1e-10;
+
+// The integrator the runs get when [integrator] gives neither method nor accuracy, and cpodes
+// replaced under sampled control (with a warning); after the controllers and [control] are read.
+void chooseIntegrator(const LocatedTable& top, Scenario& sc);
+
 // [report], after the controllers are read (figures_for names some of them).
 void readReportSettings(const LocatedTable& t, Scenario& sc);
 

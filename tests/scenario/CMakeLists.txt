@@ -1,5 +1,5 @@
 spacearm_add_test(scenario_test SOURCES ScenarioLoaderTest.cpp ClosedLoopScenarioTest.cpp
   BadScenarioCorpusTest.cpp ScenarioWriterTest.cpp UrdfArmTest.cpp UrdfPublishedTest.cpp UrdfVisualsTest.cpp UrdfHostileTest.cpp
   ServicingArmTest.cpp JointNamesTest.cpp JointLimitsTest.cpp JointGainsTest.cpp
-  VerificationCasesTest.cpp
+  VerificationCasesTest.cpp IntegratorDefaultsTest.cpp
   LIBS spacearm_scenario)
