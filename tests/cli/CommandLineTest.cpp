@@ -203,8 +203,11 @@ TEST(CommandLine, FailedCasesAreReportedWhileTheOthersComplete) {
   std::ofstream(d / "stiff.toml") << "duration = 0.5\ncontrollers = [\"pid\"]\n"
                                      "[integrator]\nmax_steps = 20\n"
                                      "[[reference]]\njoint = 2\nvalue = 0.2\n";
+  // RK-Merson at 1e-12, its steps bound by stability once fsmpid settles: far over 5 s of wall
+  // (CPodes, the closed loops' default, runs these 50000 s inside it).
   std::ofstream(d / "long.toml") << "duration = 50000\noutput_interval = 0.1\n"
                                     "controllers = [\"fsmpid\"]\n"
+                                    "[integrator]\nmethod = \"rk-merson\"\n"
                                     "[[reference]]\njoint = 2\nvalue = 0.2\n";
   const Result r =
       spacearm("report " + (d / "good.toml").string() + " " + (d / "stiff.toml").string() + " " +
