@@ -80,7 +80,7 @@ void ur5CtcSampledOnCpodes(benchmark::State& state) {
 }
 BENCHMARK(ur5CtcSampledOnCpodes)->Arg(100)->Arg(1000)->Iterations(1)->Unit(benchmark::kMillisecond);
 
-// The sampled default of a file without [integrator]: RK-Merson at 1e-12.
+// The sampled default of a file without [integrator]: RK-Merson at 1e-10.
 void ur5CtcSampledDefault(benchmark::State& state) {
   const scenario::Scenario sc =
       ur5Step(withoutIntegrator(ur5StepText()) + sampledAt(static_cast<double>(state.range(0))));

@@ -334,7 +334,9 @@ std::string integratorNote(IntegratorOrigin origin) {
              "1e-12 at a few per cent of its cost (docs/integrator.md)";
     case IntegratorOrigin::SampledDefault:
       return "chosen (the file gives no method or accuracy): under sampled control each sample "
-             "interval is the plant under held torques, not stiff; rk-merson at 1e-12";
+             "interval is the plant under held torques, not stiff; rk-merson at 1e-10 keeps every "
+             "metric "
+             "within ~1e-5 of 1e-12 (docs/integrator.md)";
     case IntegratorOrigin::SampledInsteadOfBdf:
       return "the file's cpodes would restart at every control sample: sampled runs use "
              "rk-merson at the file's accuracy (docs/integrator.md)";

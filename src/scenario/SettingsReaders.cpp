@@ -56,9 +56,10 @@ bool closedLoopsOnly(const Scenario& sc) {
 
 // Without method and accuracy, the settings are chosen for the runs: CPodes at 1e-10 with
 // interpolated rows for continuous closed loops (stiff once they settle: RK-Merson's steps are
-// then bound by its stability), RK-Merson at 1e-12 otherwise (open-loop verification runs; held
-// torques, under which each sample interval is the plant alone, not stiff). A BDF restarts at
-// every sample of a zero-order hold, so a file's cpodes runs sampled control as RK-Merson.
+// then bound by its stability), RK-Merson at 1e-12 for open-loop verification runs, and at 1e-10
+// under held torques (each sample interval is then the plant alone, not stiff, and the steps are
+// bound by the samples). A BDF restarts at every sample of a zero-order hold, so a file's cpodes
+// runs sampled control as RK-Merson.
 void chooseIntegrator(const LocatedTable& top, Scenario& sc) {
   const auto integ = top.table("integrator");
   sim::IntegratorSettings& is = sc.run.integrator;
@@ -82,6 +83,7 @@ void chooseIntegrator(const LocatedTable& top, Scenario& sc) {
   }
   if (sc.sample_rate) {
     sc.integrator_origin = IntegratorOrigin::SampledDefault;
+    is.accuracy = kClosedLoopAccuracy;
     return;
   }
   sc.integrator_origin = IntegratorOrigin::ClosedLoopDefault;

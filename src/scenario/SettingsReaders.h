@@ -10,7 +10,8 @@ namespace spacearm::scenario {
 // duration, output_interval and [integrator], at the top of the file.
 void readRun(const LocatedTable& top, sim::RunSettings& run);
 
-// The CPodes accuracy a closed loop gets when its file gives neither method nor accuracy.
+// The accuracy a closed loop gets when its file gives neither method nor accuracy (CPodes
+// continuous, RK-Merson sampled).
 constexpr double kClosedLoopAccuracy = 1e-10;
 
 // The integrator the runs get when [integrator] gives neither method nor accuracy, and cpodes

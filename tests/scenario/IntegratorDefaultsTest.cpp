@@ -111,7 +111,7 @@ TEST(IntegratorDefaults, SampledControlRunsOnRkMerson) {
   const Scenario chosen = parseScenario(sampled, "user.toml");
   EXPECT_EQ(chosen.integrator_origin, IntegratorOrigin::SampledDefault);
   EXPECT_EQ(chosen.run.integrator.method, sim::IntegratorMethod::RungeKuttaMerson);
-  EXPECT_EQ(chosen.run.integrator.accuracy, 1e-12);
+  EXPECT_EQ(chosen.run.integrator.accuracy, 1e-10);
   EXPECT_TRUE(chosen.warnings.empty());
   // A file's cpodes: RK-Merson at its accuracy, with a warning at the method's line and column.
   const Scenario bdf =
