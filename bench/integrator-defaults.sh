@@ -35,17 +35,20 @@ cpu() {  # the user + sys seconds of a run of a scenario into a folder
 echo "| scenario | default (\`spacearm show\`) | its CPU | rk-merson 1e-12 CPU |"
 echo "|---|---|---|---|"
 pairs=()
+made=()
+trap 'rm -rf "$WORK" "${made[@]}"' EXIT
 for f in "$@"; do
   stem="$(basename "$f" .toml)"
   dir="$(dirname "$(realpath "$f")")"
   # Beside the original, so that a relative urdf = "..." still reads.
   user="$dir/.$stem-default.$$.toml"
   ref="$dir/.$stem-rk12.$$.toml"
-  trap 'rm -rf "$WORK" "$dir"/.*."$$".toml' EXIT
+  made+=("$user" "$ref")
   variant "$f" "$user" ""
   variant "$f" "$ref" $'[integrator]\nmethod = "rk-merson"\naccuracy = 1e-12\ninterpolate_output = false\n'
+  # (awk reads to the end: show is not cut off by a closed pipe)
   chosen="$("$SPACEARM" show "$user" 2>/dev/null | awk '/^\[integrator\]/ { on = 1; next }
-    on && /^method/ { m = $3 } on && /^accuracy/ { a = $3 } on && /^$/ { exit }
+    on && /^method/ { m = $3 } on && /^accuracy/ { a = $3 } on && /^$/ { on = 0 }
     END { printf "%s %s", m, a }')"
   a="$(cpu "$user" "$WORK/$stem-default")"
   b="$(cpu "$ref" "$WORK/$stem-rk12")"
