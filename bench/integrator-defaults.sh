@@ -14,11 +14,16 @@ if [[ $# -eq 0 ]]; then
     "$REPO"/tests/arms/*.toml
 fi
 
-# The file with its [integrator] table (and the comment line above it) taken out, or replaced.
+# The file with its [integrator] table (and the comment line above it) taken out, or replaced;
+# written to the work folder, its relative urdf paths made absolute (a copy beside the original
+# could be embedded by a build in the meantime: assets/scenarios/ is).
 variant() {  # file, out, replacement table (empty: none)
   python3 - "$1" "$2" "$3" <<'EOF'
-import re, sys
+import os, re, sys
 text = open(sys.argv[1]).read()
+here = os.path.dirname(os.path.realpath(sys.argv[1]))
+text = re.sub(r'^(urdf\s*=\s*")([^"/][^"]*)"', lambda m: m.group(1) +
+              os.path.normpath(os.path.join(here, m.group(2))) + '"', text, flags=re.M)
 text = re.sub(r'(#[^\n]*\n)?\[integrator\]\n([^\[\n][^\n]*\n)*\n?', '', text)
 if sys.argv[3]:
     text = re.sub(r'(\n\[)', '\n' + sys.argv[3] + '\n' + r'\1', text, count=1)
@@ -35,25 +40,20 @@ cpu() {  # the user + sys seconds of a run of a scenario into a folder
 echo "| scenario | default (\`spacearm show\`) | its CPU | rk-merson 1e-12 CPU |"
 echo "|---|---|---|---|"
 pairs=()
-made=()
-trap 'rm -rf "$WORK" "${made[@]}"' EXIT
 for f in "$@"; do
   stem="$(basename "$f" .toml)"
-  dir="$(dirname "$(realpath "$f")")"
-  # Beside the original, so that a relative urdf = "..." still reads.
-  user="$dir/.$stem-default.$$.toml"
-  ref="$dir/.$stem-rk12.$$.toml"
-  made+=("$user" "$ref")
+  user="$WORK/$stem-default.toml"
+  ref="$WORK/$stem-rk12.toml"
   variant "$f" "$user" ""
   variant "$f" "$ref" $'[integrator]\nmethod = "rk-merson"\naccuracy = 1e-12\ninterpolate_output = false\n'
   # (awk reads to the end: show is not cut off by a closed pipe)
   chosen="$("$SPACEARM" show "$user" 2>/dev/null | awk '/^\[integrator\]/ { on = 1; next }
     on && /^method/ { m = $3 } on && /^accuracy/ { a = $3 } on && /^$/ { on = 0 }
     END { printf "%s %s", m, a }')"
-  a="$(cpu "$user" "$WORK/$stem-default")"
-  b="$(cpu "$ref" "$WORK/$stem-rk12")"
+  a="$(cpu "$user" "$WORK/out/$stem-default")"
+  b="$(cpu "$ref" "$WORK/out/$stem-rk12")"
   echo "| $stem | $chosen | $a s | $b s |"
-  pairs+=("$WORK/$stem-rk12" "$WORK/$stem-default")
+  pairs+=("$WORK/out/$stem-rk12" "$WORK/out/$stem-default")
 done
 echo
 python3 "$REPO/bench/metric-differences.py" "${pairs[@]}"

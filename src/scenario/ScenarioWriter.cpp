@@ -320,14 +320,16 @@ void writeSweepSettings(std::ostream& o, const std::optional<SweepSettings>& s) 
 }
 
 // Why the runs' integrator is what it is, when the file did not give it (docs/integrator.md).
-std::string integratorNote(IntegratorOrigin origin) {
-  switch (origin) {
+std::string integratorNote(const Scenario& sc) {
+  switch (sc.integrator_origin) {
     case IntegratorOrigin::Given:
       break;
     case IntegratorOrigin::OpenLoopDefault:
-      return "chosen (the file gives no method or accuracy): an open-loop run is listed, and "
-             "open-loop runs keep rk-merson at 1e-12, the verification accuracy; closed loops "
-             "listed beside it run at it too";
+      return std::string(
+                 "chosen (the file gives no method or accuracy): open-loop runs keep "
+                 "rk-merson at 1e-12, the verification accuracy") +
+             (sc.controllers.size() > 1 ? "; the closed loops listed beside one run at it too"
+                                        : "");
     case IntegratorOrigin::ClosedLoopDefault:
       return "chosen (the file gives no method or accuracy): continuous closed loops are stiff "
              "once they settle, cpodes at 1e-10 keeps every metric within ~1e-4 of rk-merson at "
@@ -361,7 +363,7 @@ std::string resolvedScenarioToml(const Scenario& sc, bool say_origins) {
   const sim::IntegratorSettings& is = sc.run.integrator;
   o << "\n[integrator]\n";
   if (say_origins && sc.integrator_origin != IntegratorOrigin::Given)
-    o << "# " << integratorNote(sc.integrator_origin) << "\n";
+    o << "# " << integratorNote(sc) << "\n";
   o << "method = " << quoted(sim::toString(is.method)) << "\naccuracy = " << num(is.accuracy)
     << "\nconstraint_tolerance = " << num(is.constraint_tolerance)
     << "\nmax_step = " << num(is.max_step) << "  # s; 0: no limit"

@@ -68,10 +68,11 @@ TEST(IntegratorDefaults, AnOpenLoopRunKeepsRkMersonAt1e12WithLandedRows) {
     EXPECT_EQ(sc.run.integrator.method, sim::IntegratorMethod::RungeKuttaMerson);
     EXPECT_EQ(sc.run.integrator.accuracy, 1e-12);
     EXPECT_FALSE(sc.run.integrator.interpolate_output);
-    EXPECT_NE(shown(sc).find("[integrator]\n# chosen (the file gives no method or accuracy): an "
-                             "open-loop run is listed"),
+    EXPECT_NE(shown(sc).find("[integrator]\n# chosen (the file gives no method or accuracy): "
+                             "open-loop runs keep rk-merson at 1e-12"),
               std::string::npos)
         << shown(sc);
+    EXPECT_EQ(shown(sc).find("closed loops listed beside") != std::string::npos, text != kOpenLoop);
     EXPECT_NE(shown(sc).find("method = \"rk-merson\"\naccuracy = 1e-12\n"), std::string::npos);
   }
 }
