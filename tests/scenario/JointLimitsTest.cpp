@@ -108,8 +108,11 @@ std::vector<double> integralTerm(const sim::Trace& tr) {
 // not move (the hold fades in over those 5 %);
 // without it, it winds up over the same interval, and the overshoot after shows the difference.
 TEST(JointLimits, AntiWindupClampHoldsTheIntegralWhileSaturated) {
-  const ControllerRun free = ctcRun(oneJoint("", "effort = 0.05\n"));
-  const ControllerRun clamped = ctcRun(oneJoint("anti_windup = \"clamp\"\n", "effort = 0.05\n"));
+  // At RK-Merson 1e-12 (an accuracy given keeps it), so that a held z moves by rounding only.
+  const std::string accurate = "[integrator]\naccuracy = 1e-12\n";
+  const ControllerRun free = ctcRun(oneJoint(accurate, "effort = 0.05\n"));
+  const ControllerRun clamped =
+      ctcRun(oneJoint("anti_windup = \"clamp\"\n" + accurate, "effort = 0.05\n"));
   ASSERT_TRUE(free.result.ok && clamped.result.ok) << clamped.result.failure;
   double moved_free = 0, moved_clamped = 0;
   int saturated_steps = 0;

@@ -16,6 +16,8 @@ const std::string kArms = std::string(SPACEARM_SOURCE_DIR) + "/tests/arms/";
 Scenario shoulderLift(const std::string& reference) {
   return parseScenario(
       "controllers = [\"ctc\"]\nduration = 4.0\nplant = \"free-floating\"\n"
+      // RK-Merson at 1e-12 (an accuracy given keeps it): the integration error is what is left.
+      "[integrator]\naccuracy = 1e-12\n"
       "[system]\nurdf = \"ur5-on-bus.urdf\"\n"
       "[initial]\nq = [0.0, -1.2, 1.0, -1.2, -1.57, 0.0]\n"
       "[[reference]]\njoint = 3\n" +
