@@ -8,7 +8,10 @@
 set -euo pipefail
 exe=$(realpath "$1") src=$(realpath "$2") work=$3
 # Small enough for CI: 8 runs of the 1 s test case (2 controllers), 4 array tasks.
-export SCENARIO=$src/tests/cli/sweep-case.toml RUNS=8 SHARDS=4 SEED=5 SPREAD=0.25 OUT=merged
+# bench/sweep-throughput.sh gives its own case, size and controller count through SLURM_TEST_*.
+export SCENARIO=${SLURM_TEST_SCENARIO:-$src/tests/cli/sweep-case.toml}
+export RUNS=${SLURM_TEST_RUNS:-8} SHARDS=${SLURM_TEST_SHARDS:-4} SEED=5 SPREAD=0.25 OUT=merged
+controllers=${SLURM_TEST_CONTROLLERS:-2}
 export SPACEARM=$exe
 start_time=$SECONDS
 
@@ -161,16 +164,18 @@ case $merge in '' | *[!0-9]*) cat submit.log; fail "no merge job id from the sub
 say "submitted: the array and the merge (job $merge)"
 
 # The script does not wait (sbatch without --wait): poll the merge until it has ended, for at
-# most 5 minutes.
+# most 5 minutes (and a second more per run beyond CI's few).
+submitted=$SECONDS
 state() { scontrol show job --oneliner "$1" | grep -o 'JobState=[A-Z_]*' | cut -d= -f2; }
 merge_ended() {
   case $(state "$merge") in '' | PENDING | CONFIGURING | RUNNING | COMPLETING | SUSPENDED | REQUEUED) return 1 ;; esac
 }
-if ! wait_for 300 merge_ended; then
+if ! wait_for $((300 + RUNS)) merge_ended; then
   squeue >&2 || true
   logs
-  fail "the merge (job $merge) has not ended after 5 min: $(state "$merge")"
+  fail "the merge (job $merge) has not ended after $((300 + RUNS)) s: $(state "$merge")"
 fi
+say "the array and the merge ended in $((SECONDS - submitted)) s"
 # Every job of this fresh cluster: the SHARDS array tasks and the merge, each COMPLETED, exit 0.
 scontrol show job --oneliner > jobs.txt
 n_jobs=$(grep -c '^JobId=' jobs.txt || true)
@@ -199,8 +204,8 @@ done
 # Every column but wall_s (the last), every row; the meta table but the shard.
 rows() { sqlite3 -csv "$1/sweep.sqlite" "select * from runs order by controller, run" | sed 's/,[^,]*$//'; }
 rows whole > whole.rows && rows "$OUT" > merged.rows || fail "cannot read the rows"
-[ "$(wc -l < whole.rows)" -eq $((RUNS * 2)) ] ||
-  fail "the unsharded sweep has $(wc -l < whole.rows) rows, not $((RUNS * 2))"
+[ "$(wc -l < whole.rows)" -eq $((RUNS * controllers)) ] ||
+  fail "the unsharded sweep has $(wc -l < whole.rows) rows, not $((RUNS * controllers))"
 cmp -s whole.rows merged.rows || { diff whole.rows merged.rows | head >&2; fail "rows differ"; }
 meta() { sqlite3 "$1/sweep.sqlite" "select key, value from meta where key != 'shard' order by rowid"; }
 [ "$(meta whole)" = "$(meta "$OUT")" ] || fail "meta tables differ"
@@ -214,5 +219,5 @@ for f in whole/index.html whole/*.png whole/*.svg whole/*.pdf; do
   n_files=$((n_files + 1))
 done
 [ -f "$OUT/iae.png" ] || fail "no iae.png"
-say "ok: $((RUNS * 2)) rows, the meta, runs.csv and $n_files page files as the unsharded sweep's" \
+say "ok: $((RUNS * controllers)) rows, the meta, runs.csv and $n_files page files as the unsharded sweep's" \
   "($((SECONDS - start_time)) s)"
