@@ -4,12 +4,34 @@
 # resources and the pages rendered from them.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
-# templates/, assets/style.css and assets/fonts/ built into the program.
+# templates/, assets/style.css, assets/fonts/ and assets/js/ built into the program.
 file(GLOB_RECURSE resource_files CONFIGURE_DEPENDS RELATIVE ${SPACEARM_SOURCE_DIR}
      ${SPACEARM_SOURCE_DIR}/templates/*.mustache ${SPACEARM_SOURCE_DIR}/assets/style.css
-     ${SPACEARM_SOURCE_DIR}/assets/fonts/*.ttf)
+     ${SPACEARM_SOURCE_DIR}/assets/fonts/*.ttf ${SPACEARM_SOURCE_DIR}/assets/js/*.js)
 list(SORT resource_files)
 list(TRANSFORM resource_files PREPEND ${SPACEARM_SOURCE_DIR}/ OUTPUT_VARIABLE resource_paths)
+# three.js r111 from Debian's libjs-three (its non-module build and its licence), built in too:
+# the report's replay (docs/replay.md) copies it into js/ and the program needs nothing of the
+# machine it runs on.
+set(SPACEARM_THREE_JS /usr/share/javascript/three/three.min.js CACHE FILEPATH
+    "three.js r111 (three.min.js) of Debian's libjs-three")
+set(SPACEARM_THREE_COPYRIGHT /usr/share/doc/libjs-three/copyright CACHE FILEPATH
+    "The copyright and licence file of Debian's libjs-three")
+if(NOT SPACEARM_FUZZ)
+  foreach(f SPACEARM_THREE_JS SPACEARM_THREE_COPYRIGHT)
+    if(NOT EXISTS "${${f}}")
+      message(FATAL_ERROR "spacearm: ${${f}} is missing: install Debian's libjs-three "
+                          "(apt-get install -y libjs-three; .ci/setup does it) or set ${f}")
+    endif()
+  endforeach()
+  file(STRINGS "${SPACEARM_THREE_JS}" three_revision REGEX "REVISION=\"111\"" LIMIT_COUNT 1)
+  if(NOT three_revision)
+    message(FATAL_ERROR "spacearm: ${SPACEARM_THREE_JS} is not three.js r111 (libjs-three 111)")
+  endif()
+  list(APPEND resource_files "vendor/three/three.min.js=${SPACEARM_THREE_JS}"
+       "vendor/three/copyright=${SPACEARM_THREE_COPYRIGHT}")
+  list(APPEND resource_paths ${SPACEARM_THREE_JS} ${SPACEARM_THREE_COPYRIGHT})
+endif()
 string(REPLACE ";" "," resource_list "${resource_files}")
 set(table ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedResourceTable.cpp)
 add_custom_command(
@@ -25,7 +47,7 @@ set_source_files_properties(${table} PROPERTIES OBJECT_DEPENDS "${resource_paths
 # change): a new commit compiles it alone again.
 configure_file(BuildInfo.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/BuildInfo.cpp @ONLY)
 
-add_library(spacearm_base CheckedWrite.cpp AtomicFile.cpp InputFile.cpp QuotedText.cpp Sha256.cpp
+add_library(spacearm_base CheckedWrite.cpp AtomicFile.cpp InputFile.cpp QuotedText.cpp Sha256.cpp Base64.cpp
             Provenance.cpp EmbeddedResources.cpp ${table}
             ${CMAKE_CURRENT_BINARY_DIR}/generated/BuildInfo.cpp)
 spacearm_layer(spacearm_base)

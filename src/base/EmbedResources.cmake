@@ -1,14 +1,22 @@
 # Writes OUTPUT, a C++ source that embeds each file of FILES (paths relative to ROOT, comma-separated) in the
-# program with the assembler's .incbin, and lists them by their relative path (cmake -P).
+# program with the assembler's .incbin, and lists them by their relative path (cmake -P). An entry
+# NAME=PATH embeds the file at the absolute PATH under the name NAME (a packaged library's file).
 string(REPLACE "," ";" files "${FILES}")
 list(SORT files)
 set(assembly "")
 set(table "")
 set(index 0)
-foreach(rel ${files})
+foreach(entry ${files})
   set(sym "spacearm_resource_${index}")
+  if(entry MATCHES "^([^=]+)=(.+)$")
+    set(rel "${CMAKE_MATCH_1}")
+    set(source "${CMAKE_MATCH_2}")
+  else()
+    set(rel "${entry}")
+    set(source "${ROOT}/${entry}")
+  endif()
   string(APPEND assembly
-    "    \".balign 16\\n${sym}:\\n.incbin \\\"${ROOT}/${rel}\\\"\\n${sym}_end:\\n.byte 0\\n\"\n")
+    "    \".balign 16\\n${sym}:\\n.incbin \\\"${source}\\\"\\n${sym}_end:\\n.byte 0\\n\"\n")
   string(APPEND table "    {\"${rel}\", {${sym}, static_cast<std::size_t>(${sym}_end - ${sym})}},\n")
   string(APPEND declarations "extern \"C\" const char ${sym}[], ${sym}_end[];\n")
   math(EXPR index "${index} + 1")

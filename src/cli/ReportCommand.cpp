@@ -42,6 +42,7 @@ struct ReportOptions {
   double max_wall = kDefaultMaxWall;
   std::vector<std::string> only;  // figures, frames, pages; empty: all of them
   bool no_animation = false;
+  bool no_interactive = false;
   bool no_model_section = false;
   bool paper_sections = false;  // the paper's sections in a report of other files
   // The robustness and tuning section: the default report's sweep case, or the one named here
@@ -67,6 +68,7 @@ report::ReportParts partsOf(const ReportOptions& o) {
     parts.pages = named("pages");
   }
   parts.animation = !o.no_animation;
+  parts.interactive = !o.no_interactive;
   parts.model_section = !o.no_model_section;
   return parts;
 }
@@ -204,6 +206,9 @@ Action addReportCommand(CLI::App& app) {
       ->check(CLI::IsMember({"figures", "frames", "pages"}));
   cmd->add_flag("--no-animation", o->no_animation,
                 "Write the frames without their animation (the slowest part of the frames)");
+  cmd->add_flag("--no-interactive", o->no_interactive,
+                "Write the case pages without their interactive replay and read-out plots (and "
+                "no js/ folder): the frames and figures alone");
   cmd->add_flag("--no-model-section", o->no_model_section,
                 "Leave out the model section and its three verification runs (and the DEM "
                 "equivalence claim)");

@@ -24,6 +24,9 @@ add_library(spacearm_report
   frames/ArmFrame.cpp
   frames/ArmFilmstrip.cpp
   frames/ArmAnimation.cpp
+  frames/ArmReplay.cpp
+  RunPlotData.cpp
+  ReportScripts.cpp
   frames/ArmFrameFiles.cpp
   frames/FilmstripInstants.cpp
   frames/FrameView.cpp

@@ -8,6 +8,7 @@
 #include "control/ControllerKind.h"
 #include "graphics/plot/Output.h"
 #include "report/MetricsJson.h"
+#include "report/RunPlotData.h"
 #include "report/TraceColumns.h"
 #include "report/figures/FigureSlots.h"
 #include "report/figures/RunFigureChoice.h"
@@ -17,6 +18,7 @@
 #include "report/frames/CaseFrames.h"
 #include "report/frames/FilmstripInstants.h"
 #include "report/pages/FigureContext.h"
+#include "report/pages/Pages.h"
 #include "report/sections/ScenarioSection.h"
 #include "report/sections/SectionParts.h"
 #include "scenario/ScenarioWriter.h"
@@ -214,6 +216,10 @@ CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder, const
     CaseRunView v = caseRunView(run, sc.system);
     if (run.controller == control::ControllerKind::Pid) v.gain_note = tune::pidStabilityWarning(sc);
     addRunFigures(sc, run, drawing, fonts, case_dir, progress, parts, v);
+    if (parts.interactive && parts.pages) {
+      const nlohmann::json plots = runPlotData(run.result.trace);
+      if (!plots.is_null()) v.plot_data = scriptText(plots);
+    }
     d.out.index.runs.push_back(indexRunView(run, sc.system.armLinkCount(), sc.system));
     d.page.runs.push_back(std::move(v));
   }
@@ -221,6 +227,7 @@ CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder, const
   d.out.index.verdict_class = "run-" + sim::verdictKey(caseVerdict(rc.runs));
   progress(sc.name, ReportStage::Compare);
   addCaseComparison(rc, labeled, fonts, case_dir, parts, d.page);
+  if (parts.interactive && parts.pages) d.page.script_dir = "../js/";
   fs::create_directories(case_dir);
   base::writeFileAtomic(case_dir / "scenario.toml", scenario::resolvedScenarioToml(sc));
   return d;
@@ -228,7 +235,7 @@ CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder, const
 
 std::optional<FramesSectionView> drawCaseFrames(const ReportCase& rc, const fs::path& case_dir,
                                                 graphics::render::RendererCache& renderers,
-                                                bool with_animation) {
+                                                bool with_animation, bool with_replay) {
   const scenario::ControllerRun* run = framedRun(rc.runs);
   if (!run) return std::nullopt;
   // The still frame and the filmstrip side by side; the animation overlaid (CaseFrames.h).
@@ -265,6 +272,7 @@ std::optional<FramesSectionView> drawCaseFrames(const ReportCase& rc, const fs::
                       "free-floating system" +
                           who + ".",
                       kFrameDensity);
+  if (with_replay) section.replay = scriptText(frames.replay(run->result.trace, kReplayInstants));
   return section;
 }
 

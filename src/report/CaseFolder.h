@@ -45,12 +45,16 @@ CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder,
                           const PartProgress& progress, const ReportParts& parts,
                           const ReportFraming& framing = {});
 
+// The instants of the run the interactive replay holds (evenly spaced in time, nearest rows).
+inline constexpr int kReplayInstants = 241;
+
 // Draws the frames of the case's framed run (the paper's controller's, or the first that
 // finished) into case_dir/frames/: the still frame, the filmstrip and, with_animation, the
-// animation. Returns the page's frames section; none when no run finished.
+// animation; with_replay, the replay's data (ArmFrames::replay) in the section. Returns the page's
+// frames section; none when no run finished.
 std::optional<FramesSectionView> drawCaseFrames(const ReportCase& rc,
                                                 const std::filesystem::path& case_dir,
                                                 graphics::render::RendererCache& renderers,
-                                                bool with_animation);
+                                                bool with_animation, bool with_replay = false);
 
 }  // namespace spacearm::report

@@ -44,6 +44,10 @@ struct ReportParts {
   // <case>/frames/<controller>-animation.webp (the longest part of the frames). Without: the
   // frames section shows the still frame and the filmstrip.
   bool animation = true;
+  // The case pages' interactive replay and read-out plots (three.js and the report's scripts in
+  // js/, the data in the pages: docs/replay.md). Without: the pages show the frames and figures
+  // alone, and js/ is not written.
+  bool interactive = true;
   // The model section and the other systems' checks: their open-loop verification runs
   // (ReportRun), model/, systems/, summary.json's "model" and "systems", the "Beyond the paper"
   // section and the Section 2 (DEM equivalence) claim. Without: the model section says so.

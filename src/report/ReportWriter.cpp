@@ -6,6 +6,7 @@
 #include "base/AtomicFile.h"
 #include "base/FormatVersion.h"
 #include "base/Provenance.h"
+#include "report/ReportScripts.h"
 #include "report/audit/AuditedRuns.h"
 #include "report/audit/Readings.h"
 #include "report/figures/FuzzyFigures.h"
@@ -264,7 +265,8 @@ void ReportWriter::writeCaseFrames(std::size_t c, ThreadResources& thread) {
   if (!m.in.parts.frames) return;
   const ReportCase& rc = m.in.cases.at(c);
   m.progress(rc.scenario.name, ReportStage::Render);
-  m.frames[c] = drawCaseFrames(rc, m.dir / m.folders[c], thread.renderers, m.in.parts.animation);
+  m.frames[c] = drawCaseFrames(rc, m.dir / m.folders[c], thread.renderers, m.in.parts.animation,
+                              m.in.parts.interactive && m.in.parts.pages);
 }
 
 void ReportWriter::writeCasePage(std::size_t c) {
@@ -284,6 +286,7 @@ nlohmann::json ReportWriter::finish() {
   std::vector<ScenarioSourceView> scenarios;
   for (const CaseDraft& d : m.cases) scenarios.push_back(d.out.scenario);
   const std::vector<ClaimRowView> claims = claimRows(m.in, m.summary_model);
+  if (m.in.parts.pages && m.in.parts.interactive) writeReportScripts(m.dir);
   if (m.in.parts.pages) {
     m.progress("index", ReportStage::Write);
     base::writeFileAtomic(m.dir / "index.html",

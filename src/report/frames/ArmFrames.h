@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -106,6 +107,13 @@ class ArmFrames {
   ArmFrameFiles writeAll(const std::filesystem::path& out_dir, const std::string& stem,
                          const ArmFrames* animated = nullptr,
                          const std::vector<FilmstripInstant>* instants = nullptr) const;
+
+  // The interactive replay's data (docs/replay.md): the frame's scenes at `count` instants evenly
+  // spaced in time (nearest rows; count >= 2): each view's solids (shape, colour, opacity) and
+  // lines, each solid's transform at each instant (float32, base64), the camera, light and grid,
+  // and the joint angles, torques, end-effector and C0 of `trace` (the one the frames were made
+  // from) at those rows.
+  nlohmann::json replay(const sim::Trace& trace, int count) const;
 
   // Where the camera of each view looks (the same for both views), its view size, and the
   // pixel of a world point in a view of the full frame: view 0 is the free-floating system

@@ -239,6 +239,7 @@ nlohmann::json toJson(const CaseRunView& v) {
   j["verdict_class"] = v.verdict_class;
   if (!v.verdict_reasons.empty()) j["verdict_reasons"] = {{"reasons", v.verdict_reasons}};
   if (v.gain_note) j["gain_note"] = *v.gain_note;
+  if (v.plot_data) j["plot_data"] = *v.plot_data;
   return j;
 }
 
@@ -257,6 +258,10 @@ nlohmann::json toJson(const CasePageView& v) {
   if (!v.page_notes.empty()) j["page_notes"] = v.page_notes;
   if (v.scenario) j["scenario"] = toJson(*v.scenario);
   if (v.frames) j["frames"] = toJson(*v.frames);
+  if (v.script_dir)
+    j["scripts"] = {{"three", *v.script_dir + "three.min.js"},
+                    {"replay", *v.script_dir + "replay.js"},
+                    {"plots", *v.script_dir + "plots.js"}};
   return j;
 }
 

@@ -69,6 +69,8 @@ struct CaseRunView {
   std::vector<std::string> verdict_reasons;
   // pid whose gains break the stability condition on the arm (tune/PidStability.h).
   std::optional<std::string> gain_note;
+  // The interactive plots' data (RunPlotData) as scriptText; none: no interactive plots.
+  std::optional<std::string> plot_data;
 };
 
 // A case's page.
@@ -83,6 +85,9 @@ struct CasePageView {
   std::optional<std::string> comparison_note;
   std::vector<CaseRunView> runs;
   std::vector<std::string> page_notes;
+  // The folder of the report's scripts (three.js, the replay's and the plots'), relative to the
+  // page, when it has a replay or plots: "../js/".
+  std::optional<std::string> script_dir;
 };
 
 // One run's row of the index's cases table: the tracking metrics per joint, as text (beyond

@@ -63,7 +63,8 @@ const json& caseSchema() {
     "page_notes?": ["text"],
     "case": {"name": "text", "description": "text", "source": "text"},
     "scenario?": {"toml": "link", "summary": "text", "tables": ["table"]},
-    "frames?": {"frame?": "fig", "filmstrip?": "fig", "animation?": "fig"},
+    "frames?": {"frame?": "fig", "filmstrip?": "fig", "animation?": "fig", "replay?": "script"},
+    "scripts?": {"three": "link", "replay": "link", "plots": "link"},
     "comparison_figures": ["fig"], "comparison_note?": "text",
     "runs": [{"controller": "text", "ok": "bool", "failure?": "text", "trace_csv": "link",
               "metrics_json": "link", "figures": ["fig"], "figure_notes?": ["text"],
@@ -79,7 +80,8 @@ const json& caseSchema() {
                                        "abbreviation?": "text", "values": ["text"]}],
                           "limits_by_joint?": [{"joint": "text", "values": ["text"]}]},
               "metrics_note?": "text", "verdict": "text", "verdict_class": "text",
-              "verdict_reasons?": {"reasons": ["text"]}, "gain_note?": "text"}]
+              "verdict_reasons?": {"reasons": ["text"]}, "gain_note?": "text",
+              "plot_data?": "script"}]
   })");
   return schema;
 }
@@ -156,6 +158,12 @@ json conform(const json& schema, const json& value, const std::string& path) {
         throw ContextError{path, e.what()};
       }
     }
+    if (kind == "script") {
+      // Put in a <script> element unescaped: it must not end it (nor open a comment).
+      if (!value.is_string() || value.get_ref<const std::string&>().find('<') != std::string::npos)
+        throw ContextError{path, "must be a string without '<' (a script element's data)"};
+      return value;
+    }
     if (kind == "verdict") {
       static const std::vector<std::string> verdicts{"holds", "caveat", "fails"};
       if (!value.is_string() ||
@@ -221,6 +229,19 @@ std::string relativeUrl(const std::string& path) {
       out += hex[c >> 4];
       out += hex[c & 15];
     }
+  }
+  return out;
+}
+
+std::string scriptText(const json& data) {
+  const std::string text = data.dump(-1, ' ', false, json::error_handler_t::strict);
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    if (c == '<')
+      out += "\\u003c";
+    else
+      out += c;
   }
   return out;
 }

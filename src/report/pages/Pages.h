@@ -136,6 +136,11 @@ std::string formatNumber(const nlohmann::json& number);
 // path, a leading "//" or a "scheme:" prefix.
 std::string relativeUrl(const std::string& path);
 
+// JSON data as the text of a <script type="application/json"> element: compact, every '<'
+// written \u003c (inside a string, the only place JSON has one), so that nothing in it can end
+// the element. NaN and infinities are written null (JSON has no such numbers).
+std::string scriptText(const nlohmann::json& data);
+
 class Pages {
  public:
   // The templates and style sheet embedded in the program.

@@ -140,6 +140,7 @@ json toJson(const FramesSectionView& v) {
   if (v.frame) j["frame"] = toJson(*v.frame);
   if (v.filmstrip) j["filmstrip"] = toJson(*v.filmstrip);
   if (v.animation) j["animation"] = toJson(*v.animation);
+  if (v.replay) j["replay"] = *v.replay;
   return j;
 }
 

@@ -117,6 +117,8 @@ struct ScenarioSectionView {
 // The case page's frames: the still frame, the filmstrip, the animation (each when drawn).
 struct FramesSectionView {
   std::optional<FigureView> frame, filmstrip, animation;
+  // The interactive replay's data (ArmFrames::replay) as scriptText; none: no replay.
+  std::optional<std::string> replay;
 };
 
 nlohmann::json toJson(const TableView& v);

@@ -1,0 +1,352 @@
+// The case page's interactive replay: the arm frames' own scenes drawn with three.js r111 from
+// the run's poses, with a time slider, play/pause, speed, an orbit camera and the read-out of the
+// joint angles and torques at the instant (docs/replay.md). Without WebGL it stays hidden.
+(function () {
+  "use strict";
+
+  function floats(b64) {
+    var s = atob(b64), u = new Uint8Array(s.length);
+    for (var i = 0; i < s.length; ++i) u[i] = s.charCodeAt(i);
+    return new Float32Array(u.buffer);
+  }
+
+  function hasWebGL() {
+    try {
+      var c = document.createElement("canvas");
+      return !!(window.WebGLRenderingContext && (c.getContext("webgl") || c.getContext("experimental-webgl")));
+    } catch (e) {
+      return false;
+    }
+  }
+
+  function color(c) {
+    return new THREE.Color(c[0], c[1], c[2]);
+  }
+
+  // Scene.h's unit shapes: box [-1,1]^3, cylinder of radius 1 along y in [-1,1], sphere of
+  // radius 1, cone of base radius 1 at y = 0 with its apex at y = 1.
+  var geometries = {};
+  function unitGeometry(shape) {
+    if (geometries[shape]) return geometries[shape];
+    var g = null;
+    if (shape === "box") g = new THREE.BoxBufferGeometry(2, 2, 2);
+    if (shape === "cylinder") g = new THREE.CylinderBufferGeometry(1, 1, 2, 48);
+    if (shape === "sphere") g = new THREE.SphereBufferGeometry(1, 40, 24);
+    if (shape === "cone") {
+      g = new THREE.ConeBufferGeometry(1, 1, 48);
+      g.translate(0, 0.5, 0);
+    }
+    geometries[shape] = g;
+    return g;
+  }
+
+  // The grid of Scene.h: lines every spacing on the plane normal to axis `normal` at `offset`,
+  // every major_every-th darker, the two world axes darker still, over the motion and around it.
+  function gridLines(g) {
+    if (!(g.spacing > 0)) return null;
+    var a = (g.normal + 1) % 3, b = (g.normal + 2) % 3, pos = [], col = [];
+    var span = Math.max(g.max[a] - g.min[a], g.max[b] - g.min[b]);
+    function range(k) {
+      var lo = Math.floor((g.min[k] - 2 * span) / g.spacing), hi = Math.ceil((g.max[k] + 2 * span) / g.spacing);
+      return [lo, hi];
+    }
+    var ra = range(a), rb = range(b);
+    function line(k, i, other, r) {
+      var c = i === 0 ? g.axis : (i % g.major_every === 0 ? g.major : g.minor);
+      for (var e = 0; e < 2; ++e) {
+        var p = [0, 0, 0];
+        p[g.normal] = g.offset;
+        p[k] = i * g.spacing;
+        p[other] = (e === 0 ? r[0] : r[1]) * g.spacing;
+        pos.push(p[0], p[1], p[2]);
+        col.push(c[0], c[1], c[2]);
+      }
+    }
+    for (var i = ra[0]; i <= ra[1]; ++i) line(a, i, b, rb);
+    for (var j = rb[0]; j <= rb[1]; ++j) line(b, j, a, ra);
+    var geo = new THREE.BufferGeometry();
+    geo.setAttribute("position", new THREE.Float32BufferAttribute(pos, 3));
+    geo.setAttribute("color", new THREE.Float32BufferAttribute(col, 3));
+    var lines = new THREE.LineSegments(geo, new THREE.LineBasicMaterial({ vertexColors: THREE.VertexColors }));
+    lines.renderOrder = -1;
+    return lines;
+  }
+
+  function material(c, opacity, light) {
+    var s = light.specular;
+    return new THREE.MeshPhongMaterial({
+      color: color(c), specular: new THREE.Color(s, s, s), shininess: light.shininess,
+      transparent: opacity < 1, opacity: opacity, depthWrite: opacity >= 1
+    });
+  }
+
+  // One view's three.js scene: its solids (their matrices set per instant), C0's lines, the
+  // grid, the light and the end-effector's path.
+  function buildView(d, view) {
+    var scene = new THREE.Scene();
+    scene.background = color(d.background);
+    scene.add(new THREE.AmbientLight(0xffffff, d.light.ambient));
+    var sun = new THREE.DirectionalLight(0xffffff, d.light.diffuse);
+    sun.position.set(d.light.to_light[0], d.light.to_light[1], d.light.to_light[2]);
+    scene.add(sun);
+    var grid = gridLines(d.grid);
+    if (grid) scene.add(grid);
+    var meshes = view.solids.map(function (s) {
+      var g = unitGeometry(s[0]);
+      if (!g || s[4] < 0) return null;  // a mesh of a URDF visual: not in the replay's data
+      var m = new THREE.Mesh(g, material(s[1], s[2], d.light));
+      var c = s[5];
+      m.matrixAutoUpdate = false;
+      m.leader = s[4];
+      m.relative = new THREE.Matrix4().set(c[0], c[3], c[6], c[9], c[1], c[4], c[7], c[10],
+                                           c[2], c[5], c[8], c[11], 0, 0, 0, 1);
+      if (s[2] < 1) m.renderOrder = 1 + s[3];
+      scene.add(m);
+      return m;
+    });
+    var ends = floats(view.lines);
+    if (ends.length) {
+      var lg = new THREE.BufferGeometry();
+      lg.setAttribute("position", new THREE.BufferAttribute(ends, 3));
+      var marker = new THREE.LineSegments(lg, new THREE.LineBasicMaterial({ color: color(view.line_color), depthTest: false }));
+      marker.renderOrder = 10;
+      scene.add(marker);
+    }
+    var path = null;
+    if (d.eePoints.length) {
+      var pg = new THREE.BufferGeometry();
+      pg.setAttribute("position", new THREE.BufferAttribute(d.eePoints, 3));
+      path = new THREE.Line(pg, new THREE.LineBasicMaterial({ color: 0xc0392b }));
+      scene.add(path);
+    }
+    return { scene: scene, meshes: meshes, leaders: view.leaders, poses: floats(view.poses), path: path };
+  }
+
+  // Each leader's rigid frame at instant i (position, quaternion), then each solid's transform:
+  // its leader's frame times its own constant one.
+  function setInstant(v, i) {
+    var frames = [], p = v.poses, one = new THREE.Vector3(1, 1, 1);
+    for (var k = 0; k < v.leaders; ++k) {
+      var o = (i * v.leaders + k) * 7;
+      frames.push(new THREE.Matrix4().compose(new THREE.Vector3(p[o], p[o + 1], p[o + 2]),
+        new THREE.Quaternion(p[o + 3], p[o + 4], p[o + 5], p[o + 6]), one));
+    }
+    v.meshes.forEach(function (mesh) {
+      if (!mesh) return;
+      mesh.matrix.multiplyMatrices(frames[mesh.leader], mesh.relative);
+      mesh.matrixWorldNeedsUpdate = true;
+    });
+    if (v.path) v.path.geometry.setDrawRange(0, i + 1);
+  }
+
+  function vec3(a) {
+    return new THREE.Vector3(a[0], a[1], a[2]);
+  }
+
+  // The frames' camera (graphics/render/Camera.h) as three.js's.
+  function makeCamera(c) {
+    var cam;
+    if (c.projection === "orthographic") {
+      var h = c.half_height, w = h * c.aspect;
+      cam = new THREE.OrthographicCamera(-w, w, h, -h, c.near, c.far);
+    } else {
+      cam = new THREE.PerspectiveCamera(c.fov_y_deg, c.aspect, c.near, c.far);
+    }
+    cam.position.copy(vec3(c.eye));
+    cam.up.copy(vec3(c.up));
+    cam.lookAt(vec3(c.target));
+    cam.updateProjectionMatrix();
+    return cam;
+  }
+
+  // Drag turns the camera about its target, shift-drag pans, the wheel zooms; the same camera
+  // for both views, as the frames have.
+  function orbitControl(canvas, cam, target, viewHeight, redraw) {
+    var last = null;
+    function turn(dx, dy) {
+      var offset = cam.position.clone().sub(target), up = cam.up.clone().normalize();
+      offset.applyQuaternion(new THREE.Quaternion().setFromAxisAngle(up, -dx * 0.008));
+      var right = new THREE.Vector3().crossVectors(offset, up).normalize();
+      var q = new THREE.Quaternion().setFromAxisAngle(right, dy * 0.008);
+      offset.applyQuaternion(q);
+      up.applyQuaternion(q);
+      cam.position.copy(target).add(offset);
+      cam.up.copy(up);
+      cam.lookAt(target);
+    }
+    function pan(dx, dy) {
+      var offset = cam.position.clone().sub(target), perPixel;
+      if (cam.isOrthographicCamera) perPixel = (cam.top - cam.bottom) / cam.zoom / viewHeight();
+      else perPixel = 2 * offset.length() * Math.tan(cam.fov * Math.PI / 360) / viewHeight();
+      var up = cam.up.clone().normalize(), right = new THREE.Vector3().crossVectors(offset, up).normalize();
+      var move = right.multiplyScalar(dx * perPixel).add(up.multiplyScalar(dy * perPixel));
+      cam.position.add(move);
+      target.add(move);
+      cam.lookAt(target);
+    }
+    canvas.addEventListener("pointerdown", function (e) {
+      last = { x: e.clientX, y: e.clientY };
+      canvas.setPointerCapture(e.pointerId);
+    });
+    canvas.addEventListener("pointermove", function (e) {
+      if (!last) return;
+      var dx = e.clientX - last.x, dy = e.clientY - last.y;
+      last = { x: e.clientX, y: e.clientY };
+      if (e.shiftKey) pan(dx, dy); else turn(dx, dy);
+      redraw();
+    });
+    canvas.addEventListener("pointerup", function () { last = null; });
+    canvas.addEventListener("wheel", function (e) {
+      e.preventDefault();
+      var f = Math.exp(-e.deltaY * 0.0015);
+      if (cam.isOrthographicCamera) {
+        cam.zoom *= f;
+        cam.updateProjectionMatrix();
+      } else {
+        cam.position.copy(target).add(cam.position.clone().sub(target).multiplyScalar(1 / f));
+      }
+      redraw();
+    }, { passive: false });
+  }
+
+  function fmt(v) {
+    if (!isFinite(v)) return "\u2014";
+    if (v !== 0 && Math.abs(v) < 1e-3) return v.toExponential(3);
+    return v.toPrecision(5);
+  }
+
+  // The read-out's table: a row per joint, its angle and torque at the instant.
+  function readout(table, d) {
+    var n = d.joints.length, cells = [];
+    var head = table.createTHead().insertRow();
+    ["Joint", "q (rad)", (d.torque_symbol || "\u03c4") + " (N\u00b7m)"].forEach(function (h) {
+      var th = document.createElement("th");
+      th.scope = "col";
+      th.textContent = h;
+      head.appendChild(th);
+    });
+    var body = table.createTBody();
+    for (var k = 0; k < n; ++k) {
+      var row = body.insertRow(), th = document.createElement("th");
+      th.scope = "row";
+      th.textContent = (k + 2) + (d.joints[k] ? " " + d.joints[k] : "");
+      row.appendChild(th);
+      cells.push([row.insertCell(), row.insertCell()]);
+    }
+    return function (i) {
+      for (var k = 0; k < n; ++k) {
+        cells[k][0].textContent = fmt(d.qs[i * n + k]);
+        cells[k][1].textContent = d.taus.length ? fmt(d.taus[i * n + k]) : "\u2014";
+      }
+    };
+  }
+
+  window.SpacearmReplay = {
+    floats: floats, hasWebGL: hasWebGL, buildView: buildView, setInstant: setInstant,
+    makeCamera: makeCamera, vec3: vec3, orbitControl: orbitControl, readout: readout, fmt: fmt
+  };
+})();
+
+// The page's replay: its data read, drawn at the first instant (or the instant of #t=...),
+// then driven by the slider, play/pause and speed; each instant told to the plots.
+(function () {
+  "use strict";
+  var R = window.SpacearmReplay, root = document.getElementById("replay");
+  var dataNode = document.getElementById("replay-data");
+  if (!root || !dataNode || !window.THREE || !R.hasWebGL()) return;
+  var d = JSON.parse(dataNode.textContent);
+  d.qs = R.floats(d.q);
+  d.taus = R.floats(d.torque);
+  d.eePoints = R.floats(d.ee);
+  var canvas = root.querySelector(".replay-canvas"), slider = root.querySelector(".replay-time");
+  var clock = root.querySelector(".replay-clock"), play = root.querySelector(".replay-play");
+  var speed = root.querySelector(".replay-speed"), reset = root.querySelector(".replay-reset");
+  root.hidden = false;
+  root.querySelector(".replay-titles").textContent = d.views.map(function (v) { return v.title; }).join(" \u00b7 ");
+  var renderer = new THREE.WebGLRenderer({ canvas: canvas, antialias: true, preserveDrawingBuffer: true });
+  var views = d.views.map(function (v) { return R.buildView(d, v); });
+  var camera = R.makeCamera(d.camera), target = R.vec3(d.camera.target);
+  var gap = d.frame.gap, aspect = d.camera.aspect, instant = 0, width = 0;
+  var show = R.readout(root.querySelector(".replay-readout"), d);
+
+  // The canvas `w` CSS pixels wide (the stage's width by default), its views at the frame's aspect.
+  function resize(w) {
+    width = w || canvas.parentNode.clientWidth;
+    var vw = (width - gap * (views.length - 1)) / views.length;
+    renderer.setPixelRatio(window.devicePixelRatio || 1);
+    renderer.setSize(width, Math.round(vw / aspect));
+    draw();
+  }
+  function viewWidth() { return (width - gap * (views.length - 1)) / views.length; }
+  function draw() {
+    var vw = viewWidth(), vh = Math.round(vw / aspect);
+    var size = renderer.getSize(new THREE.Vector2());
+    renderer.setScissorTest(false);
+    renderer.setViewport(0, 0, size.x, size.y);
+    renderer.setClearColor(0xd6d9de, 1);  // the frames' gap between the views
+    renderer.clear();
+    renderer.setScissorTest(true);
+    views.forEach(function (v, k) {
+      var x = Math.round(k * (vw + gap));
+      renderer.setViewport(x, 0, Math.round(vw), vh);
+      renderer.setScissor(x, 0, Math.round(vw), vh);
+      renderer.render(v.scene, camera);
+    });
+  }
+  function setInstant(i) {
+    instant = Math.max(0, Math.min(d.t.length - 1, i));
+    views.forEach(function (v) { R.setInstant(v, instant); });
+    slider.value = String(instant);
+    clock.value = "t = " + d.t[instant].toFixed(3) + " s";
+    root.setAttribute("data-instant", String(instant));
+    root.setAttribute("data-row", String(d.rows[instant]));
+    show(instant);
+    draw();
+    document.dispatchEvent(new CustomEvent("spacearm:time", { detail: { t: d.t[instant] } }));
+  }
+  function nearest(t) {
+    var best = 0;
+    for (var i = 1; i < d.t.length; ++i) if (Math.abs(d.t[i] - t) < Math.abs(d.t[best] - t)) best = i;
+    return best;
+  }
+
+  var playing = false, startWall = 0, startT = 0;
+  function tick(now) {
+    if (!playing) return;
+    var t = startT + (now - startWall) / 1000 * Number(speed.value);
+    if (t >= d.t[d.t.length - 1]) { setInstant(d.t.length - 1); toggle(); return; }
+    setInstant(nearest(t));
+    requestAnimationFrame(tick);
+  }
+  function toggle() {
+    playing = !playing;
+    play.textContent = playing ? "Pause" : "Play";
+    if (!playing) return;
+    if (instant === d.t.length - 1) setInstant(0);
+    startWall = performance.now();
+    startT = d.t[instant];
+    requestAnimationFrame(tick);
+  }
+
+  slider.max = String(d.t.length - 1);
+  slider.addEventListener("input", function () { setInstant(Number(slider.value)); });
+  play.addEventListener("click", toggle);
+  speed.addEventListener("change", function () { if (playing) { startWall = performance.now(); startT = d.t[instant]; } });
+  reset.addEventListener("click", function () {
+    var c = R.makeCamera(d.camera);
+    camera.position.copy(c.position);
+    camera.up.copy(c.up);
+    camera.zoom = 1;
+    target.copy(R.vec3(d.camera.target));
+    camera.lookAt(target);
+    camera.updateProjectionMatrix();
+    draw();
+  });
+  R.orbitControl(canvas, camera, target, function () { return viewWidth() / aspect; }, draw);
+  window.addEventListener("resize", function () { resize(); });
+  document.addEventListener("spacearm:seek", function (e) { setInstant(nearest(e.detail.t)); });
+  window.spacearmReplay = { time: function () { return d.t[instant]; }, resize: resize, setInstant: setInstant, nearest: nearest, data: d, canvas: canvas };
+  resize();
+  var m = /(?:^#|&)t=([0-9.eE+-]+)/.exec(location.hash);
+  setInstant(m ? nearest(Number(m[1])) : 0);
+})();
