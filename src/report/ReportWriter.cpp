@@ -266,7 +266,7 @@ void ReportWriter::writeCaseFrames(std::size_t c, ThreadResources& thread) {
   const ReportCase& rc = m.in.cases.at(c);
   m.progress(rc.scenario.name, ReportStage::Render);
   m.frames[c] = drawCaseFrames(rc, m.dir / m.folders[c], thread.renderers, m.in.parts.animation,
-                              m.in.parts.interactive && m.in.parts.pages);
+                               m.in.parts.interactive && m.in.parts.pages);
 }
 
 void ReportWriter::writeCasePage(std::size_t c) {

@@ -21,10 +21,8 @@ struct PlotSpec {
 // function (Fig. 13) and the base's attitude.
 const std::vector<PlotSpec>& specs() {
   static const std::vector<PlotSpec> s = {
-      {"Joint error e", "rad", {"e"}, true},
-      {"Controller torque u", "N·m", {"u"}, true},
-      {"Sliding surface S", "rad/s", {"S"}, true},
-      {"Lyapunov function V", "", {"V"}, false},
+      {"Joint error e", "rad", {"e"}, true},         {"Controller torque u", "N·m", {"u"}, true},
+      {"Sliding surface S", "rad/s", {"S"}, true},   {"Lyapunov function V", "", {"V"}, false},
       {"Base attitude", "rad", {"base_yaw"}, false},
   };
   return s;

@@ -3,7 +3,7 @@ spacearm_add_test(report_test
   SOURCES figures/RunFiguresTest.cpp figures/JointLabelsTest.cpp figures/LimitLinesTest.cpp figures/WrenchFigureTest.cpp frames/ArmFramesTest.cpp frames/FilmstripInstantsTest.cpp
           sections/ScenarioSectionTest.cpp sections/SectionPartsTest.cpp pages/PagesTest.cpp
           pages/FigureContextTest.cpp pages/SweepPageTest.cpp pages/PageViewsTest.cpp
-          audit/ClaimsConvergenceTest.cpp sections/StudySystemsTest.cpp
+          audit/ClaimsConvergenceTest.cpp sections/StudySystemsTest.cpp ReplayDataTest.cpp
   LIBS spacearm_report)
 # The arm frames' drawing and framing; an image against a reference (render's TestSupport).
 spacearm_add_test(report_frames_test
@@ -34,3 +34,18 @@ add_test(NAME report_framing_reports
 '$<TARGET_FILE:spacearm>' report '${study}/three-link.toml' --no-model-section --out '${framing_dir}/study-no-model' --jobs 2 --quiet && \
 '$<TARGET_FILE:spacearm>' report '${study}/three-link.toml' --paper-sections --no-animation --out '${framing_dir}/study-paper' --jobs 2 --quiet")
 set_tests_properties(report_framing_reports PROPERTIES FIXTURES_SETUP framing_reports TIMEOUT 900)
+
+# The case pages' replay and read-out plots in headless Chromium with software WebGL (no GPU),
+# driven by Node over the DevTools pipe (tests/report/replay/): Debian's chromium and nodejs
+# (.ci/packages/test; `make test` installs them).
+find_program(SPACEARM_NODE NAMES node nodejs)
+if(SPACEARM_NODE)
+  add_test(NAME report_replay_browser
+    COMMAND ${SPACEARM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/replay/replay-browser-test.js
+            $<TARGET_FILE:spacearm> /usr/bin/chromium ${SPACEARM_SOURCE_DIR}/assets/scenarios
+            ${CMAKE_CURRENT_BINARY_DIR}/replay-browser)
+else()
+  add_test(NAME report_replay_browser
+    COMMAND sh -c "echo 'report_replay_browser: node is missing: bash .ci/setup test installs nodejs' >&2; exit 1")
+endif()
+set_tests_properties(report_replay_browser PROPERTIES TIMEOUT 600)

@@ -14,19 +14,26 @@ using graphics::render::Scene;
 using graphics::render::Shape;
 using nlohmann::json;
 
-json vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+json vec(const Eigen::Vector3d& v) {
+  return json::array({v.x(), v.y(), v.z()});
+}
 json rgb(const graphics::render::Color& c) {
-  return json::array({static_cast<double>(c.x()), static_cast<double>(c.y()),
-                      static_cast<double>(c.z())});
+  return json::array(
+      {static_cast<double>(c.x()), static_cast<double>(c.y()), static_cast<double>(c.z())});
 }
 
 const char* shapeName(Shape s) {
   switch (s) {
-    case Shape::Box: return "box";
-    case Shape::Cylinder: return "cylinder";
-    case Shape::Sphere: return "sphere";
-    case Shape::Cone: return "cone";
-    case Shape::Mesh: return "mesh";
+    case Shape::Box:
+      return "box";
+    case Shape::Cylinder:
+      return "cylinder";
+    case Shape::Sphere:
+      return "sphere";
+    case Shape::Cone:
+      return "cone";
+    case Shape::Mesh:
+      return "mesh";
   }
   return "box";
 }
@@ -61,8 +68,8 @@ json cameraJson(const graphics::render::Camera& c, double aspect) {
 }
 
 json gridJson(const graphics::render::Grid& g, const graphics::render::Bounds& motion) {
-  return {{"normal", g.normal},         {"offset", g.offset}, {"spacing", g.spacing},
-          {"major_every", g.majorEvery}, {"minor", rgb(g.minor)}, {"major", rgb(g.major)},
+  return {{"normal", g.normal},          {"offset", g.offset},     {"spacing", g.spacing},
+          {"major_every", g.majorEvery}, {"minor", rgb(g.minor)},  {"major", rgb(g.major)},
           {"axis", rgb(g.axis)},         {"min", vec(motion.min)}, {"max", vec(motion.max)}};
 }
 
@@ -198,8 +205,11 @@ nlohmann::json ArmFrames::replay(const sim::Trace& trace, int count) const {
           {"rows", json(rows)},
           {"views", views},
           {"camera", cameraJson(m.camera, aspect)},
-          {"frame", {{"width", m.opt.width}, {"height", m.opt.height}, {"gap", m.opt.gap_px},
-                     {"band", m.viewBand}}},
+          {"frame",
+           {{"width", m.opt.width},
+            {"height", m.opt.height},
+            {"gap", m.opt.gap_px},
+            {"band", m.viewBand}}},
           {"background", rgb(s.background)},
           {"light",
            {{"to_light", vec(s.lighting.toLight)},

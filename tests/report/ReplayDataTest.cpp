@@ -1,0 +1,108 @@
+// The replay's and the read-out plots' embedded data: decoded, they give back the trace's rows
+// and the poses that the frames draw (Table 4's forward kinematics by hand).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "model/ManipulatorParameters.h"
+#include "report/RunPlotData.h"
+#include "report/frames/ArmFrames.h"
+#include "report/pages/Pages.h"
+
+using namespace spacearm;
+
+namespace {
+
+// Base64 back to float32s (the test's own decoder).
+std::vector<float> floats(const std::string& b64) {
+  auto value = [](char c) -> int {
+    if (c >= 'A' && c <= 'Z') return c - 'A';
+    if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+    if (c >= '0' && c <= '9') return c - '0' + 52;
+    return c == '+' ? 62 : 63;
+  };
+  std::vector<std::uint8_t> bytes;
+  for (std::size_t i = 0; i + 3 < b64.size(); i += 4) {
+    const std::uint32_t n = (value(b64[i]) << 18) | (value(b64[i + 1]) << 12) |
+                            ((b64[i + 2] == '=' ? 0 : value(b64[i + 2])) << 6) |
+                            (b64[i + 3] == '=' ? 0 : value(b64[i + 3]));
+    bytes.push_back(n >> 16);
+    if (b64[i + 2] != '=') bytes.push_back((n >> 8) & 255);
+    if (b64[i + 3] != '=') bytes.push_back(n & 255);
+  }
+  std::vector<float> out(bytes.size() / 4);
+  std::memcpy(out.data(), bytes.data(), out.size() * 4);
+  return out;
+}
+
+constexpr double kPi = 3.14159265358979323846;
+
+// t, q2, q3, tau2, tau3 and the base attitude (a turn `yaw` about z) of each row.
+sim::Trace poses(const std::vector<std::array<double, 4>>& rows) {
+  sim::Trace tr({"t", "q2", "q3", "tau2", "tau3", "base_qw", "base_qx", "base_qy", "base_qz"});
+  for (const auto& r : rows)
+    tr.appendRow(
+        {r[0], r[1], r[2], 10 * r[0], -r[0], std::cos(r[3] / 2), 0, 0, std::sin(r[3] / 2)});
+  return tr;
+}
+
+}  // namespace
+
+TEST(RunPlotData, KeepsEveryKthRowAndTheLastOfTheFiguresColumns) {
+  sim::Trace tr({"t", "e2", "e3", "u2", "V", "q2"});
+  for (int r = 0; r < 1000; ++r)
+    tr.appendRow({0.01 * r, std::sin(0.01 * r), 0.5 * r, -1.0 * r, 2.0 * r, 7});
+  const nlohmann::json d = report::runPlotData(tr, 100);
+  // The least step keeping at most 100 rows of 1000 with the last: ceil(999 / 99) = 11.
+  EXPECT_EQ(d["rows"], nlohmann::json({0, 11, 999}));
+  const std::vector<float> t = floats(d["t"]);
+  ASSERT_EQ(t.size(), 92u);  // rows 0, 11, ..., 990 and 999
+  EXPECT_FLOAT_EQ(t[1], 0.11f);
+  EXPECT_FLOAT_EQ(t.back(), 9.99f);
+  ASSERT_EQ(d["plots"].size(), 3u);  // error, torque, Lyapunov: no S, no base_yaw
+  EXPECT_EQ(d["plots"][0]["series"][1]["name"], "e3");
+  const std::vector<float> e3 = floats(d["plots"][0]["series"][1]["values"]);
+  EXPECT_FLOAT_EQ(e3[2], 11.0f);  // row 22
+  EXPECT_EQ(d["plots"][1]["series"].size(), 1u);
+  EXPECT_EQ(d["plots"][2]["title"], "Lyapunov function V");
+}
+
+TEST(ArmReplay, PosesPutTheJointsWhereTable4Does) {
+  // Stretched along +x, then joint 2 at 90 degrees, then the base turned 90 degrees.
+  const sim::Trace tr = poses({{0, 0, 0, 0}, {1, kPi / 2, 0, 0}, {2, 0, 0, kPi / 2}});
+  report::ArmFrameOptions o;
+  o.show_desired = false;
+  const report::ArmFrames frames(model::table4(), tr, o);
+  const nlohmann::json d = frames.replay(tr, 3);
+  EXPECT_EQ(d["t"], nlohmann::json({0, 1, 2}));
+  EXPECT_EQ(floats(d["q"]), (std::vector<float>{0, 0, static_cast<float>(kPi / 2), 0, 0, 0}));
+  EXPECT_EQ(floats(d["torque"]), (std::vector<float>{0, 0, 10, -1, 20, -2}));
+  ASSERT_EQ(d["views"].size(), 2u);  // side by side
+  // Table 4 (base 4 kg, R1 = 0.5; links 1 kg, L = R = 0.5) by hand at row 1 (q2 = 90 deg): with
+  // C1 = 0, J2 = (0.5, 0), C2 = (0.5, 0.5), J3 = (0.5, 1), C3 = (0.5, 1.5), so
+  // C0 = (4 C1 + C2 + C3) / 6 = (1/6, 1/3) and joint 3 is at J3 - C0 = (1/3, 2/3).
+  const nlohmann::json& view = d["views"][0];
+  const std::vector<float> frames_at = floats(view["poses"]);
+  const int leaders = view["leaders"];
+  bool found = false;
+  for (const nlohmann::json& s : view["solids"]) {
+    if (s[0] != "sphere" || s[4] < 0) continue;
+    const int k = s[4];
+    const float* f = &frames_at[(1 * leaders + k) * 7];
+    const Eigen::Affine3d leader =
+        Eigen::Translation3d(f[0], f[1], f[2]) * Eigen::Quaterniond(f[6], f[3], f[4], f[5]);
+    const Eigen::Vector3d centre = leader * Eigen::Vector3d(s[5][9], s[5][10], s[5][11]);
+    if ((centre.head<2>() - Eigen::Vector2d(1.0 / 3, 2.0 / 3)).norm() < 1e-6) found = true;
+  }
+  EXPECT_TRUE(found) << "no sphere of view 0 at joint 3 (1/3, 2/3) at t = 1 s";
+}
+
+TEST(ScriptText, NothingInItCanEndTheScriptElement) {
+  const std::string s = report::scriptText({{"title", "</script><!-- a"}, {"v", NAN}});
+  EXPECT_EQ(s, "{\"title\":\"\\u003c/script>\\u003c!-- a\",\"v\":null}");
+}

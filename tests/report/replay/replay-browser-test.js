@@ -1,0 +1,140 @@
+// The case pages' replay and read-out plots in a real browser (headless Chromium, software
+// WebGL): a report of the paper's step case (planar, orthographic) and the spatial arm
+// (perspective) is made by the program; each case page must load without a console error or an
+// exception, show its replay and plots, draw at the frames' camera what the OSMesa frame of the
+// same instant shows (within kMeanTolerance and kOverTolerance, and farther than that from the
+// frame of another instant), read out at a slider position the joint angles and torques of
+// trace.csv's row of that instant, and read on hover the values of trace.csv's row under the
+// pointer. Usage: node replay-browser-test.js SPACEARM CHROMIUM SCENARIO_DIR WORK_DIR
+"use strict";
+const { execFileSync } = require("child_process");
+const fs = require("fs");
+const path = require("path");
+const { Browser } = require("./cdp.js");
+const png = require("./png.js");
+
+const [spacearm, chromium, scenarios, work] = process.argv.slice(2);
+// Mean absolute RGB difference (0..255) and share of pixels off by more than kBig levels between
+// the replay's canvas and the OSMesa frame: measured 1.46 and 0.38 % (paper-step), 1.00 and 0.16 %
+// (spatial arm; docs/replay.md); the frame of another instant is 6.0 and 3.7 %, 7.0 and 4.2 % away.
+const kMeanTolerance = 3.0, kBig = 64, kOverTolerance = 0.02;
+
+let failures = 0;
+function check(ok, what) {
+  console.log((ok ? "ok     " : "FAILED ") + what);
+  if (!ok) ++failures;
+}
+
+function readTrace(file) {
+  const lines = fs.readFileSync(file, "utf8").trim().split("\n");
+  const names = lines[0].split(",");
+  return { names, rows: lines.slice(1).map((l) => l.split(",").map(Number)) };
+}
+
+function near(shown, exact) {
+  // The page shows 5 significant digits (or 4 after the point in exponent form) of a float32.
+  return Math.abs(shown - exact) <= 6e-5 * Math.abs(exact) + 1e-12;
+}
+
+async function evaluate(page, expression) {
+  const r = await page.send("Runtime.evaluate", { expression, returnByValue: true, awaitPromise: true });
+  if (r.exceptionDetails) throw new Error(expression + ": " + r.exceptionDetails.text + " " + JSON.stringify(r.exceptionDetails.exception || {}));
+  return r.result.value;
+}
+
+async function open(browser, file, errors) {
+  const page = await browser.page(1400, 1000);
+  browser.on((m) => {
+    if (m.sessionId !== page.sessionId) return;
+    if (m.method === "Runtime.exceptionThrown") errors.push("exception: " + m.params.exceptionDetails.text + " " + JSON.stringify(m.params.exceptionDetails.exception || {}));
+    if (m.method === "Runtime.consoleAPICalled" && (m.params.type === "error" || m.params.type === "warning"))
+      errors.push("console." + m.params.type + ": " + m.params.args.map((a) => a.value || a.description).join(" "));
+    if (m.method === "Log.entryAdded" && m.params.entry.level === "error") errors.push("log: " + m.params.entry.text);
+  });
+  const loaded = new Promise((resolve) => browser.on((m) => { if (m.sessionId === page.sessionId && m.method === "Page.loadEventFired") resolve(); }));
+  await page.send("Page.navigate", { url: "file://" + file });
+  await loaded;
+  return page;
+}
+
+// The replay at slider position k: the row it shows and its read-out, against trace.csv.
+async function checkSlider(page, trace, k, label) {
+  const r = await evaluate(page, `(() => { const s = document.querySelector('#replay .replay-time');
+    s.value = '${k}'; s.dispatchEvent(new Event('input'));
+    const cells = [...document.querySelectorAll('#replay .replay-readout tbody tr')].map((tr) => [...tr.cells].slice(1).map((c) => Number(c.textContent)));
+    return { row: Number(document.getElementById('replay').dataset.row), cells, symbol: spacearmReplay.data.torque_symbol,
+             cursor: window.spacearmPlots.length ? spacearmPlots[0].cursor : null, t: spacearmReplay.time() }; })()`);
+  const row = trace.rows[r.row], col = (n) => trace.names.indexOf(n);
+  let ok = r.cells.length > 0;
+  r.cells.forEach((c, j) => {
+    ok = ok && near(c[0], row[col("q" + (j + 2))]) && near(c[1], row[col(r.symbol + (j + 2))]);
+  });
+  check(ok, `${label}: slider at ${k} reads trace.csv row ${r.row} (t = ${row[0]} s): q and ${r.symbol} of ${r.cells.length} joints`);
+  check(r.cursor === r.t, `${label}: the plots' time line follows the replay (t = ${r.t} s)`);
+  return { row: r.row, t: row[0] };
+}
+
+// The canvas at the frames' size and camera against `spacearm frame` at the instant.
+async function checkPicture(page, caseDir, t, other, label) {
+  const shot = await evaluate(page, `(() => { const d = spacearmReplay.data, f = d.frame;
+    document.querySelector('#replay .replay-reset').click();
+    spacearmReplay.resize(d.views.length * f.width + (d.views.length - 1) * f.gap);
+    return { url: spacearmReplay.canvas.toDataURL('image/png'), band: f.band, height: f.height }; })()`);
+  const canvas = png.decode(Buffer.from(shot.url.split(",")[1], "base64"));
+  const frameAt = (time, name) => {
+    const out = path.join(work, name);
+    execFileSync(spacearm, ["frame", caseDir, "--time", String(time), "--controller", "fsmpid", "--out", out, "-q"]);
+    return png.decode(fs.readFileSync(out));
+  };
+  const same = frameAt(t, path.basename(caseDir) + "-same.png"), away = frameAt(other, path.basename(caseDir) + "-other.png");
+  const h = Math.min(canvas.height, shot.height - shot.band);
+  const d = png.difference(canvas, 0, 0, same, 0, shot.band, canvas.width, h, kBig);
+  const e = png.difference(canvas, 0, 0, away, 0, shot.band, canvas.width, h, kBig);
+  fs.writeFileSync(path.join(work, path.basename(caseDir) + "-replay.png"), Buffer.from(shot.url.split(",")[1], "base64"));
+  check(canvas.width === same.width && d.mean <= kMeanTolerance && d.over <= kOverTolerance,
+        `${label}: replay at t = ${t} s vs the frame: mean ${d.mean.toFixed(2)}, ${(100 * d.over).toFixed(2)} % off by > ${kBig} (${canvas.width} x ${h} px)`);
+  check(e.mean > kMeanTolerance || e.over > kOverTolerance,
+        `${label}: ... and vs the frame at t = ${other} s: mean ${e.mean.toFixed(2)}, ${(100 * e.over).toFixed(2)} % (must exceed the tolerance)`);
+}
+
+// A real pointer move over the first plot at time `at`: its read-out against trace.csv's row.
+async function checkHover(page, trace, at, label) {
+  const p = await evaluate(page, `(() => { const p = spacearmPlots[0]; p.canvas.scrollIntoView({block: 'center'});
+    const r = p.canvas.getBoundingClientRect(); return { left: r.left, top: r.top, height: r.height, x: p.x(${at}), rows: JSON.parse(document.querySelector('script.plot-data').textContent).rows }; })()`);
+  await page.send("Input.dispatchMouseEvent", { type: "mouseMoved", x: p.left + p.x, y: p.top + p.height / 2 });
+  const text = await evaluate(page, `(() => { const r = spacearmPlots[0].read; return { text: r.textContent, index: Number(r.dataset.index) }; })()`);
+  const row = Math.min(p.rows[0] + text.index * p.rows[1], p.rows[2]);
+  const values = {};
+  text.text.split(/\s{2,}/).forEach((part) => { const m = /^(\S+) = (\S+)/.exec(part); if (m) values[m[1]] = Number(m[2]); });
+  let ok = Object.keys(values).length > 1 && Math.abs(values.t - at) < 0.1;
+  Object.keys(values).forEach((name) => { ok = ok && near(values[name], trace.rows[row][trace.names.indexOf(name)]); });
+  check(ok, `${label}: hover at t = ${at} s reads trace.csv row ${row}: ${text.text}`);
+}
+
+async function main() {
+  fs.rmSync(work, { recursive: true, force: true });
+  fs.mkdirSync(work, { recursive: true });
+  const out = path.join(work, "report");
+  execFileSync(spacearm, ["report", path.join(scenarios, "paper-step.toml"), path.join(scenarios, "spatial-arm-step.toml"),
+                          "--out", out, "--no-animation", "--no-model-section", "--jobs", "2", "-q"]);
+  const browser = new Browser(chromium, 1400, 1000);
+  try {
+    for (const [name, k, other] of [["paper-step", 24, 0], ["spatial-arm-step", 40, 0]]) {
+      const errors = [];
+      const page = await open(browser, path.join(out, name, "index.html"), errors);
+      const shown = await evaluate(page, `({ replay: !document.getElementById('replay').hidden, plots: spacearmPlots.length })`);
+      check(shown.replay && shown.plots >= 5, `${name}: the replay is shown and ${shown.plots} read-out plots`);
+      const trace = readTrace(path.join(out, name, "fsmpid", "trace.csv"));
+      const at = await checkSlider(page, trace, k, name);
+      await checkPicture(page, path.join(out, name), at.t, other, name);
+      await checkHover(page, trace, 2.0, name);
+      check(errors.length === 0, `${name}: no console error or exception${errors.length ? ": " + errors.join("; ") : ""}`);
+    }
+  } finally {
+    await browser.close();
+  }
+  console.log(failures ? `${failures} check(s) failed` : "all checks passed");
+  process.exit(failures ? 1 : 0);
+}
+
+main().catch((e) => { console.error("replay-browser-test: " + e.stack); process.exit(2); });
