@@ -58,6 +58,15 @@
     this.canvas = canvas;
     this.read = read;
     this.series = spec.series.map(function (s, k) { return { name: s.name, v: floats(s.values), color: palette[k % palette.length] }; });
+    var legend = document.createElement("p");
+    legend.className = "plot-legend";
+    this.series.forEach(function (s) {
+      var key = document.createElement("span");
+      key.style.color = s.color;
+      key.textContent = "\u2014 " + s.name + " ";
+      legend.appendChild(key);
+    });
+    box.insertBefore(legend, canvas);
     this.window = [t[0], t[t.length - 1]];
     this.hover = null;
     this.cursor = null;

@@ -217,7 +217,7 @@
 
   // The read-out's table: a row per joint, its angle and torque at the instant.
   function readout(table, d) {
-    var n = d.joints.length, cells = [];
+    var n = Math.round(d.qs.length / d.t.length), cells = [];  // joint names may be absent
     var head = table.createTHead().insertRow();
     ["Joint", "q (rad)", (d.torque_symbol || "\u03c4") + " (N\u00b7m)"].forEach(function (h) {
       var th = document.createElement("th");
