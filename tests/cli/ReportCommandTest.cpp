@@ -82,7 +82,12 @@ void pagesReferenceOnlyFilesThatExist(const fs::path& root) {
     const std::string html = readFile(e.path());
     EXPECT_EQ(html.find("http://"), std::string::npos) << e.path();
     EXPECT_EQ(html.find("https://"), std::string::npos) << e.path();
-    EXPECT_EQ(html.find("<script"), std::string::npos) << e.path();
+    // No script but the report's own: JSON data, and js/'s files (which must exist, below).
+    const std::regex script(R"re(<script([^>]*)>)re");
+    const std::regex allowed(
+        R"re( type="application/json" (id="replay-data"|class="plot-data")| src="\.\./js/[a-z.]+")re");
+    for (std::sregex_iterator it(html.begin(), html.end(), script), end; it != end; ++it)
+      EXPECT_TRUE(std::regex_match((*it)[1].str(), allowed)) << e.path() << ": " << (*it)[0];
     for (std::sregex_iterator it(html.begin(), html.end(), attr), end; it != end; ++it) {
       std::string ref = (*it)[1];
       if (ref.empty() || ref[0] == '#') continue;

@@ -5,6 +5,8 @@ spacearm_add_test(report_test
           pages/FigureContextTest.cpp pages/SweepPageTest.cpp pages/PageViewsTest.cpp
           audit/ClaimsConvergenceTest.cpp sections/StudySystemsTest.cpp ReplayDataTest.cpp
   LIBS spacearm_report)
+target_compile_definitions(report_test PRIVATE SPACEARM_THREE_JS="${SPACEARM_THREE_JS}"
+                           SPACEARM_THREE_COPYRIGHT="${SPACEARM_THREE_COPYRIGHT}")
 # The arm frames' drawing and framing; an image against a reference (render's TestSupport).
 spacearm_add_test(report_frames_test
   SOURCES frames/BaseBoxTest.cpp frames/FramingTest.cpp frames/ArmDrawingTest.cpp frames/SystemPictureTest.cpp

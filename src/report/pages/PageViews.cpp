@@ -261,7 +261,8 @@ nlohmann::json toJson(const CasePageView& v) {
   if (v.script_dir)
     j["scripts"] = {{"three", *v.script_dir + "three.min.js"},
                     {"replay", *v.script_dir + "replay.js"},
-                    {"plots", *v.script_dir + "plots.js"}};
+                    {"plots", *v.script_dir + "plots.js"},
+                    {"licence", *v.script_dir + "three-LICENSE.txt"}};
   return j;
 }
 

@@ -64,7 +64,7 @@ const json& caseSchema() {
     "case": {"name": "text", "description": "text", "source": "text"},
     "scenario?": {"toml": "link", "summary": "text", "tables": ["table"]},
     "frames?": {"frame?": "fig", "filmstrip?": "fig", "animation?": "fig", "replay?": "script"},
-    "scripts?": {"three": "link", "replay": "link", "plots": "link"},
+    "scripts?": {"three": "link", "replay": "link", "plots": "link", "licence": "link"},
     "comparison_figures": ["fig"], "comparison_note?": "text",
     "runs": [{"controller": "text", "ok": "bool", "failure?": "text", "trace_csv": "link",
               "metrics_json": "link", "figures": ["fig"], "figure_notes?": ["text"],

@@ -545,8 +545,9 @@ TEST(Pages, OptionalPartsAndVerdicts) {
 namespace spacearm::report {
 namespace {
 
-// The program carries the templates, the style sheet and the fonts: the same bytes as the
-// source tree's, every one of them.
+// The program carries the templates, the style sheet, the fonts and the scripts: the same bytes
+// as the source tree's, every one of them; and three.js and its licence, those of Debian's
+// libjs-three it was built with.
 TEST(EmbeddedResources, AreTheSourceTreesFiles) {
   const fs::path root = SPACEARM_SOURCE_DIR;
   std::vector<std::string> on_disk;
@@ -554,12 +555,19 @@ TEST(EmbeddedResources, AreTheSourceTreesFiles) {
     if (e.path().extension() == ".mustache") on_disk.push_back(fs::relative(e.path(), root));
   for (const auto& e : fs::directory_iterator(root / "assets" / "fonts"))
     if (e.path().extension() == ".ttf") on_disk.push_back(fs::relative(e.path(), root));
+  for (const auto& e : fs::directory_iterator(root / "assets" / "js"))
+    if (e.path().extension() == ".js") on_disk.push_back(fs::relative(e.path(), root));
   on_disk.push_back("assets/style.css");
+  on_disk.push_back("vendor/three/copyright");
+  on_disk.push_back("vendor/three/three.min.js");
   std::sort(on_disk.begin(), on_disk.end());
   std::vector<std::string> embedded;
   for (const auto& r : base::embeddedResources()) {
     embedded.emplace_back(r.path);
-    std::ifstream in(root / std::string(r.path), std::ios::binary);
+    const fs::path file = r.path == "vendor/three/three.min.js" ? fs::path(SPACEARM_THREE_JS)
+                          : r.path == "vendor/three/copyright"  ? fs::path(SPACEARM_THREE_COPYRIGHT)
+                                                                : root / std::string(r.path);
+    std::ifstream in(file, std::ios::binary);
     std::ostringstream s;
     s << in.rdbuf();
     EXPECT_TRUE(s.str() == r.bytes) << r.path;
