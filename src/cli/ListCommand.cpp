@@ -63,6 +63,9 @@ void printMetrics(std::ostream& out) {
   for (const auto& m : sim::metricCatalog())
     rows.push_back({m.key, std::string(m.per_joint ? "[per joint] " : "[per run] ") + m.name +
                                " (" + (*m.unit ? m.unit : "1") + "): " + m.definition});
+  for (const auto& m : sim::taskMetricCatalog())
+    rows.push_back({m.key, std::string("[per task run] ") + m.name + " (" + m.unit +
+                               "): " + m.definition});
   printRows(out, rows);
 }
 

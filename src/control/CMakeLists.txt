@@ -8,6 +8,8 @@ add_library(spacearm_control
   SlidingModePidController.cpp
   PidController.cpp
   ComputedTorqueController.cpp
+  EndEffectorTask.cpp
+  GjmRmrcController.cpp
   ControllerKind.cpp
   ControllerFactory.cpp
   Lyapunov.cpp)

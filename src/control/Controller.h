@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
@@ -11,13 +12,16 @@
 
 namespace spacearm::control {
 
-// What a controller may see: the time, the measured active-joint angles and rates, and its own
-// integral state z, which the simulation integrates from the dz the controller returns.
+// What a controller may see: the time, the measured active-joint angles and rates, its own
+// integral state z, which the simulation integrates from the dz the controller returns, and the
+// measured base pose (which only the end-effector laws read: the joint laws act on q alone).
 struct ControlInput {
   double t = 0.0;
   Eigen::VectorXd q;   // size n (active joints)
   Eigen::VectorXd dq;  // size n
   Eigen::VectorXd z;   // size integralStateSize()
+  Eigen::Quaterniond base_attitude = Eigen::Quaterniond::Identity();  // of the base in G
+  Eigen::Vector3d base_position = Eigen::Vector3d::Zero();  // the base's centre of mass in G, m
 };
 
 // The torque, the integral-state rate, and diagnostics for the trace (all size n unless noted).
@@ -42,6 +46,10 @@ struct ControlOutput {
   // The controller's estimate M*(q) and dM*/dt = sum_k dM*/dq_k dq_k at the measured state
   // (pid does not use them; they are there so that V_M can be evaluated for every law).
   Eigen::MatrixXd Mstar, dMstar;
+  // An end-effector law's desired end-effector position in G (size 3), and the one its model
+  // computes from the measured base pose and q; empty for the joint laws.
+  Eigen::VectorXd ee_desired, ee_model;
+  double ee_orientation_error = 0;  // rad, the model's, when the task gives an orientation
 
   // Sizes every member (no reallocation when the sizes are unchanged).
   void resize(int n, int integral_state_size);
@@ -57,6 +65,8 @@ class Controller {
   // Throws std::invalid_argument if the input sizes are wrong.
   virtual void evaluate(const ControlInput& in, ControlOutput& out) = 0;
   virtual const std::vector<Reference>& references() const = 0;
+  // Whether the law follows an end-effector task (and fills ee_desired, ee_model).
+  virtual bool followsTask() const { return false; }
 };
 
 // Shared by the laws: references, estimate of the reduced dynamics, and the input checks.

@@ -36,6 +36,11 @@ std::unique_ptr<Controller> makeController(const ControllerSettings& settings,
     case ControllerKind::Ctc:
       return std::make_unique<ComputedTorqueController>(estimate, std::move(references),
                                                         settings.ctc);
+    case ControllerKind::GjmRmrc:
+      if (!settings.rmrc)
+        throw std::invalid_argument("gjm-rmrc needs the arm's parameters and its initial pose");
+      return std::make_unique<GjmRmrcController>(estimate, std::move(references), *settings.rmrc,
+                                                 settings.ctc);
     case ControllerKind::OpenLoop:
       break;
   }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "control/ControllerKind.h"
 #include "control/FuzzyGainScheduler.h"
 #include "control/Gains.h"
+#include "control/GjmRmrcController.h"
 #include "control/PidController.h"
 #include "control/Reference.h"
 #include "control/SlidingModePidController.h"
@@ -18,7 +20,7 @@
 namespace spacearm::control {
 
 struct ControllerSettings {
-  // One of controllerKinds(): fsmpid, smpid, pid, ctc, fsmpid-literal.
+  // One of controllerKinds(): fsmpid, smpid, pid, ctc, fsmpid-literal, gjm-rmrc.
   ControllerKind kind = ControllerKind::Fsmpid;
   SlidingModeParameters sliding_mode;  // k1, k2, delta, sat/sgn: fsmpid, smpid, fsmpid-literal
   LiteralReadingParameters literal;    // the printed lambdas and sign: fsmpid-literal
@@ -26,7 +28,9 @@ struct ControllerSettings {
   // smpid: the centre of the ranges, K'_p = K'_d = 0.5, alpha = 2 (K_P = 8, K_D = 4, K_I = 8).
   FixedGainParameters smpid{NormalizedGains{0.5, 0.5, 2.0}, GainRanges{}, {}, {}, {}};
   PidParameters pid;             // K_P = 10, K_D = 4, K_I = 25/3
-  ComputedTorqueParameters ctc;  // w = 4.5 rad/s
+  ComputedTorqueParameters ctc;  // w = 4.5 rad/s: ctc, and gjm-rmrc's joint law
+  // gjm-rmrc: the task, the arm as J* reads it and the initial pose (required for that kind).
+  std::optional<GjmRmrcSettings> rmrc;
 };
 
 // The kinds makeController knows (open-loop is prescribed torque, handled by the simulation).

@@ -56,6 +56,16 @@ const std::vector<ControllerTraits>& traitsTable() {
        /*tunable_gains=*/false,
        "fsmpid with the printed reference rate dq_r = lambda1 dq_d + lambda2 e + lambda3 int e "
        "read literally (docs/readings.md)"},
+      {"gjm-rmrc",
+       LawFamily::ResolvedMotionRate,
+       {T::Ctc},
+       /*sliding_surface=*/false,
+       /*fuzzy_scheduled=*/false,
+       /*open_loop=*/false,
+       /*tunable_gains=*/false,
+       "the [[task]]'s end-effector motion resolved into joint rates through the damped "
+       "pseudo-inverse of the generalized Jacobian J* (or in the reaction null space: mode = "
+       "\"rns\"), tracked by ctc's law (docs/tasks.md); no task: the end effector holds still"},
       {"open-loop",
        LawFamily::PrescribedTorque,
        {},
@@ -73,7 +83,8 @@ const std::vector<ControllerTraits>& traitsTable() {
 const std::vector<ControllerKind>& allControllerKinds() {
   static const std::vector<ControllerKind> kinds = {
       ControllerKind::Fsmpid, ControllerKind::Smpid,         ControllerKind::Pid,
-      ControllerKind::Ctc,    ControllerKind::FsmpidLiteral, ControllerKind::OpenLoop};
+      ControllerKind::Ctc,    ControllerKind::FsmpidLiteral, ControllerKind::GjmRmrc,
+      ControllerKind::OpenLoop};
   return kinds;
 }
 

@@ -9,10 +9,11 @@
 namespace spacearm::control {
 
 // In the order the program lists them; open-loop (prescribed torque, no controller) last.
-enum class ControllerKind { Fsmpid, Smpid, Pid, Ctc, FsmpidLiteral, OpenLoop };
+enum class ControllerKind { Fsmpid, Smpid, Pid, Ctc, FsmpidLiteral, GjmRmrc, OpenLoop };
 
 // The law a kind evaluates (the three sliding-mode kinds share one).
-enum class LawFamily { SlidingModePid, Pid, ComputedTorque, PrescribedTorque };
+// ResolvedMotionRate: an end-effector task resolved into joint rates through J* (docs/tasks.md).
+enum class LawFamily { SlidingModePid, Pid, ComputedTorque, ResolvedMotionRate, PrescribedTorque };
 
 // The [control] sub-tables of a scenario file; a kind reads some of them.
 enum class ControlTable { GainRanges, Fuzzy, Smpid, Pid, Ctc, Literal };

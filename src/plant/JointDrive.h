@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <limits>
 #include <vector>
 
@@ -17,6 +18,9 @@ struct DriveInput {
   double epoch = 0;
   Eigen::VectorXd q, dq;  // active joint angles and rates, as measured
   Eigen::VectorXd z;      // the drive's own integrated state (size auxiliaryStateSize())
+  // The base's attitude and the position of its centre of mass in G (the DEM: its pivot body's).
+  Eigen::Quaterniond base_attitude = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d base_position = Eigen::Vector3d::Zero();
 };
 
 class JointDrive {

@@ -235,6 +235,9 @@ void Plant::fillDriveInput(const State& s, DriveInput& in) const {
     in.dq(k) = u[joint_u_[k]];
   }
   drive_force_->fillZ(s, in.z);
+  const Quaternion qb = base_.getBodyRotation(s).convertRotationToQuaternion();
+  in.base_attitude = Eigen::Quaterniond(qb[0], qb[1], qb[2], qb[3]);
+  in.base_position = toEigen(base_.getBodyOriginLocation(s));
 }
 
 double Plant::epoch(const State& s) const {
@@ -269,6 +272,10 @@ PlantReadout Plant::readout(const State& s) const {
   }
   r.kinetic_energy = matter_.calcKineticEnergy(s);
   return r;
+}
+
+Eigen::Vector3d Plant::baseAngularVelocity(const State& s) const {
+  return toEigen(base_.getBodyAngularVelocity(s));
 }
 
 void Plant::normalizeBaseAttitude(State& s) const {

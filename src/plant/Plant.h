@@ -52,6 +52,8 @@ class Plant {
   Eigen::VectorXd jointTorques(const SimTK::State& s) const;
 
   PlantReadout readout(const SimTK::State& s) const;  // needs Stage::Velocity
+  // The base's (DEM: the pivot body's) angular velocity in G, rad/s; needs Stage::Velocity.
+  Eigen::Vector3d baseAngularVelocity(const SimTK::State& s) const;
 
   // Scales the base's (free-floating) or the pivot's (DEM) attitude quaternion to unit norm, the
   // only constraint of both trees (e.g. after interpolating a state).

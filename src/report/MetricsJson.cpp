@@ -3,6 +3,7 @@
 
 #include "base/Provenance.h"
 #include "model/JointNumbering.h"
+#include "sim/MetricCatalog.h"
 
 namespace spacearm::report {
 
@@ -55,6 +56,9 @@ nlohmann::json metricsJson(const std::string& case_name, const std::string& cont
       value([](const sim::RunMetrics& r) { return r.time_outside_boundary_s; });
   j["dV_rising_share"] = m ? orNull(m->dV_rising_share) : nullptr;
   j["dVM_rising_share"] = m ? orNull(m->dVM_rising_share) : nullptr;
+  if (m && m->task)
+    for (const sim::MetricEntry& e : sim::taskMetricCatalog())
+      j[e.key] = orNull(sim::runMetricValue(*m, e.key));
   return j;
 }
 

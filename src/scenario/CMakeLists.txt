@@ -11,7 +11,7 @@ add_custom_command(
   COMMENT "Embedding assets/scenarios/*.toml and assets/robots/*.urdf")
 
 add_library(spacearm_scenario CaseName.cpp ScenarioLoader.cpp LocatedToml.cpp SystemReaders.cpp
-            ControlReaders.cpp DisturbanceReaders.cpp GainScale.cpp JointValues.cpp LimitReaders.cpp JointInputReaders.cpp SettingsReaders.cpp ScenarioWriter.cpp
+            ControlReaders.cpp DisturbanceReaders.cpp GainScale.cpp JointValues.cpp LimitReaders.cpp JointInputReaders.cpp SettingsReaders.cpp TaskReaders.cpp ScenarioWriter.cpp
             UrdfArm.cpp UrdfTree.cpp UrdfVisuals.cpp UrdfXml.cpp EmbeddedScenarios.cpp ScenarioRun.cpp VerificationCases.cpp
             ${embedded})
 spacearm_layer(spacearm_scenario)

@@ -85,6 +85,8 @@ struct Scenario {
   // The controller's own model, mapped through Eq. (11); none: the plant's parameters.
   std::optional<model::ManipulatorParameters> estimate;
   std::optional<SourceFile> estimate_urdf;  // the file the estimate was read from, if any
+  // The [[task]] gjm-rmrc follows (none: it holds the end effector where it starts).
+  std::optional<control::EndEffectorTask> task;
   ReportSettings report;
   // The [sweep] table, when the file has one (`spacearm sweep` uses its defaults without).
   std::optional<SweepSettings> sweep;

@@ -9,6 +9,7 @@
 #include "scenario/LocatedToml.h"
 #include "scenario/SettingsReaders.h"
 #include "scenario/SystemReaders.h"
+#include "scenario/TaskReaders.h"
 
 #include <toml++/toml.h>
 #include <algorithm>
@@ -60,7 +61,7 @@ Scenario readScenario(const toml::table& root, const std::string& file) {
   const LocatedTable top(root, "", file);
   top.allowOnly({"name", "description", "plant", "duration", "output_interval", "integrator",
                  "system", "initial", "torque", "controllers", "reference", "disturbance",
-                 "control", "estimate", "report", "sweep"});
+                 "control", "estimate", "task", "report", "sweep"});
   Scenario sc;
   sc.source = file;
   readIdentity(top, sc);
@@ -78,6 +79,7 @@ Scenario readScenario(const toml::table& root, const std::string& file) {
   if (auto c = top.table("control")) readControl(*c, sc);
   chooseIntegrator(top, sc);
   if (auto e = top.table("estimate")) sc.estimate = readEstimate(*e, sc.system, sc.estimate_urdf);
+  sc.task = readTask(top, sc);
   if (auto r = top.table("report")) readReportSettings(*r, sc);
   if (auto s = top.table("sweep")) sc.sweep = readSweepSettings(*s);
   return sc;

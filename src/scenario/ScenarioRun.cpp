@@ -59,6 +59,21 @@ sim::RunResult openLoopRun(const Scenario& sc) {
   return sim::simulate(plant, sc.initial, sc.run);
 }
 
+// gjm-rmrc's task on the controller's own arm (its estimate, else the plant's parameters); no
+// [[task]]: the end effector held where it starts.
+control::GjmRmrcSettings taskSettings(const Scenario& sc) {
+  control::GjmRmrcSettings s;
+  s.arm = sc.estimate ? *sc.estimate : sc.system;
+  s.initial_q = sc.initial.q.size() ? sc.initial.q : Eigen::VectorXd::Zero(s.arm.armLinkCount());
+  s.initial_base_attitude = sc.initial.base_attitude;
+  if (sc.task) {
+    s.task = *sc.task;
+  } else {
+    s.task.target = control::poseAtRest(s.arm, s.initial_q, s.initial_base_attitude).p;
+  }
+  return s;
+}
+
 ControllerRun controllerRun(const Scenario& sc, control::ControllerKind controller) {
   ControllerRun run;
   run.controller = controller;
@@ -72,6 +87,7 @@ ControllerRun controllerRun(const Scenario& sc, control::ControllerKind controll
   const model::DemParameters estimate = model::mapToDem(sc.estimate ? *sc.estimate : sc.system);
   std::optional<sim::SamplingSettings> sampling;
   if (sc.sample_rate) sampling = sim::SamplingSettings{*sc.sample_rate, sc.run.duration};
+  if (controller == control::ControllerKind::GjmRmrc) settings.rmrc = taskSettings(sc);
   const std::vector<model::JointLimits> limits = jointLimits(sc);
   auto drive = std::make_shared<sim::ControlledDrive>(
       control::makeController(settings, estimate, sc.references), sc.disturbances, sampling,
@@ -84,6 +100,7 @@ ControllerRun controllerRun(const Scenario& sc, control::ControllerKind controll
   cx.disturbance_onset = disturbanceOnset(sc);
   cx.delta = sc.control.sliding_mode.delta;
   cx.limits = limits;
+  cx.task_orientation = sc.task && sc.task->orientation_rpy;
   if (!run.result.full_rate.columns().empty() && run.result.full_rate.rowCount() > 1)
     run.metrics = sim::computeRunMetrics(run.result.full_rate, cx);
   run.verdict = sim::judgeRun(run.result.ok, run.result.failure, run.result.full_rate, run.metrics,

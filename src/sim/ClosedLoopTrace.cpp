@@ -51,9 +51,20 @@ std::vector<std::string> wrenchColumns(const Disturbances& d) {
   return c;
 }
 
+std::vector<std::string> taskColumns() {
+  std::vector<std::string> c;
+  for (const char* v : {"ee_d", "ee_m"})
+    for (const char* axis : {"_x", "_y", "_z"}) c.push_back(std::string(v) + axis);
+  c.push_back("ee_rot_err");
+  for (const char* axis : {"_x", "_y", "_z"}) c.push_back(std::string("w_base") + axis);
+  return c;
+}
+
 std::vector<std::string> ClosedLoopTrace::columns() const {
   std::vector<std::string> c = closedLoopColumns(plant_.activeJointCount(), drive_.saturates());
   for (const std::string& w : wrenchColumns(drive_.disturbances())) c.push_back(w);
+  if (drive_.controller().followsTask())
+    for (const std::string& t : taskColumns()) c.push_back(t);
   return c;
 }
 
@@ -88,6 +99,12 @@ void ClosedLoopTrace::append(const SimTK::State& s, std::vector<double>& row) co
     row.insert(row.end(), force.data(), force.data() + 3);
     row.insert(row.end(), torque.data(), torque.data() + 3);
   }
+  if (!drive_.controller().followsTask()) return;
+  for (const Eigen::VectorXd* v : {&o.ee_desired, &o.ee_model})
+    row.insert(row.end(), v->data(), v->data() + 3);
+  row.push_back(o.ee_orientation_error);
+  const Eigen::Vector3d w = plant_.baseAngularVelocity(s);
+  row.insert(row.end(), w.data(), w.data() + 3);
 }
 
 }  // namespace spacearm::sim

@@ -24,6 +24,13 @@ std::vector<std::string> closedLoopTraceColumns(int active_joints, bool saturate
 // then F_base_* and T_base_* likewise.
 std::vector<std::string> wrenchColumns(const Disturbances& d);
 
+// The columns of a law that follows an end-effector task, last: ee_d_x, ee_d_y, ee_d_z (the
+// desired end-effector position, m, in G), ee_m_x, ee_m_y, ee_m_z (where the controller's model
+// puts it from the measured base pose and q; the plant's own is ee_x, ee_y, ee_z), ee_rot_err
+// (the model's orientation error, rad; 0 for a position task), w_base_x, w_base_y, w_base_z (the
+// base's angular velocity, rad/s, in G).
+std::vector<std::string> taskColumns();
+
 // qd, e, de, S per joint; V = 1/2 S^T S and V_M = 1/2 s^T M* s (s = K_D^-1 S) with their rates;
 // K_P, K_D, K_I per joint; the controller's torque u and the disturbance torque. The rates use
 // the plant's accelerations and the scheduled gains' rates: dS = K_D dde + K_P de + K_I e +

@@ -139,8 +139,11 @@ void ControlledDrive::evaluateController(const plant::DriveInput& in) const {
   // The same input again (a recorded state after the integrator's own evaluation there, or
   // torques, diagnostics and forces asked for at one state): the laws are functions of their input.
   if (evaluated_ && input_.t == evaluated_t_ && input_.q == in.q && input_.dq == in.dq &&
-      input_.z == in.z)
+      input_.z == in.z && input_.base_attitude.coeffs() == in.base_attitude.coeffs() &&
+      input_.base_position == in.base_position)
     return;
+  input_.base_attitude = in.base_attitude;
+  input_.base_position = in.base_position;
   input_.q = in.q;
   input_.dq = in.dq;
   input_.z = in.z;

@@ -66,6 +66,25 @@ const std::vector<MetricEntry>& trackingMetricCatalog() {
   return catalog;
 }
 
+const std::vector<MetricEntry>& taskMetricCatalog() {
+  static const std::vector<MetricEntry> catalog = {
+      {"ee_error_final", "final end-effector error", "m",
+       "|p_E - p_E,d| at the end: the plant's end effector against the task's position", false},
+      {"ee_error_max", "largest end-effector error", "m", "max |p_E - p_E,d| over the run", false},
+      {"ee_error_rms", "RMS end-effector error", "m",
+       "root mean square of |p_E - p_E,d| over the run", false},
+      {"ee_rotation_error_final", "final end-effector orientation error", "rad",
+       "the angle from the end effector's orientation to the task's at the end (null: no "
+       "orientation given)",
+       false},
+      {"ee_rotation_error_max", "largest end-effector orientation error", "rad",
+       "max of that angle over the run (null: no orientation given)", false},
+      {"base_rate_max", "largest base angular rate", "rad/s", "max |w_0|, the base's angular speed",
+       false},
+  };
+  return catalog;
+}
+
 const MetricEntry* findMetric(const std::string& key) {
   for (const MetricEntry& e : metricCatalog())
     if (key == e.key) return &e;
@@ -99,6 +118,16 @@ std::optional<double> runMetricValue(const RunMetrics& m, const std::string& key
   if (key == "time_outside_boundary_s") return m.time_outside_boundary_s;
   if (key == "dV_rising_share") return m.dV_rising_share;
   if (key == "dVM_rising_share") return m.dVM_rising_share;
+  if (key.rfind("ee_", 0) == 0 || key == "base_rate_max") {
+    if (!m.task) return std::nullopt;
+    const TaskMetrics& t = *m.task;
+    if (key == "ee_error_final") return t.ee_error_final;
+    if (key == "ee_error_max") return t.ee_error_max;
+    if (key == "ee_error_rms") return t.ee_error_rms;
+    if (key == "ee_rotation_error_final") return t.ee_rotation_error_final;
+    if (key == "ee_rotation_error_max") return t.ee_rotation_error_max;
+    if (key == "base_rate_max") return t.base_rate_max;
+  }
   throw std::logic_error("no run metric " + key);
 }
 

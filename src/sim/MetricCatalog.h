@@ -30,6 +30,11 @@ const std::vector<MetricEntry>& limitMetricCatalog();
 // a run with one (RunMetrics::has_motions): tracking_error_max, tracking_error_rms.
 const std::vector<MetricEntry>& trackingMetricCatalog();
 
+// The per-run metrics of a run that follows an end-effector task, which metrics.json and the
+// pages hold only for such a run (RunMetrics::task): ee_error_final, ee_error_max, ee_error_rms,
+// ee_rotation_error_final, ee_rotation_error_max (null for a position task), base_rate_max.
+const std::vector<MetricEntry>& taskMetricCatalog();
+
 // The entry of `key` (nullptr when there is none).
 const MetricEntry* findMetric(const std::string& key);
 

@@ -6,6 +6,7 @@
 
 #include "control/Reference.h"
 #include "model/ManipulatorParameters.h"
+#include "sim/TaskMetrics.h"
 #include "sim/Trace.h"
 
 namespace spacearm::sim {
@@ -45,6 +46,8 @@ struct RunMetrics {
   double rise_threshold_V = 0, rise_threshold_VM = 0;  // what "rises" meant (1/s times V's unit)
   bool has_limits = false;   // some joint has a limit: the joints' limit metrics are shown
   bool has_motions = false;  // some joint's reference moves (quintic, trapezoid, spline)
+  // A run that follows an end-effector task (its trace has the task columns): those metrics.
+  std::optional<TaskMetrics> task;
 };
 
 struct MetricsContext {
@@ -56,6 +59,7 @@ struct MetricsContext {
   double rise_per_second = 1e-6;
   // Per joint, the limits in force (the effort the one the torque is clipped to); empty: none.
   std::vector<model::JointLimits> limits;
+  bool task_orientation = false;  // the end-effector task gives an orientation
 };
 
 // `trace` must hold the closed-loop columns (see ClosedLoopTrace).

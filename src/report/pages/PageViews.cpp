@@ -112,6 +112,10 @@ MetricTableView metricTableView(const scenario::ControllerRun& run,
         row.values.push_back(metricCell(sim::jointMetricValue(m->joints[k], e.key)));
       v.per_joint.push_back(std::move(row));
     }
+  if (m && m->task)
+    for (const sim::MetricEntry& e : sim::taskMetricCatalog())
+      v.per_run.push_back(
+          {e.name, e.definition, pageUnit(e.unit), metricCell(sim::runMetricValue(*m, e.key))});
   const bool rows_by_joint = joints > kJointColumnsUpTo;
   if (m && m->has_limits)
     for (const sim::MetricEntry& e : sim::limitMetricCatalog()) {

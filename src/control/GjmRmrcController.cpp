@@ -1,0 +1,152 @@
+// gjm-rmrc: the task's joint rates through J*'s damped pseudo-inverse, tracked by computed torque.
+#include "control/GjmRmrcController.h"
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+#include "control/Gains.h"
+
+namespace spacearm::control {
+
+EndEffectorPose poseAtRest(const model::ManipulatorParameters& arm, const Eigen::VectorXd& q,
+                           const Eigen::Quaterniond& base_attitude) {
+  model::GeneralizedJacobian g(arm);
+  const Eigen::Matrix3d R = base_attitude.normalized().toRotationMatrix();
+  computeGeneralizedJacobian(arm, R, Eigen::Vector3d::Zero(), q, g);
+  // C0 moves with the base's position one for one: shift it to the origin.
+  computeGeneralizedJacobian(arm, R, -g.p_GC, q, g);
+  return EndEffectorPose{g.p_E, g.R_Gi.back()};
+}
+
+Eigen::MatrixXd dampedPseudoInverse(const Eigen::MatrixXd& J, double lambda_max, double eps) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::VectorXd& sigma = svd.singularValues();
+  double lambda2 = 0;
+  const double smallest = sigma.size() ? sigma(sigma.size() - 1) : 0;
+  if (smallest < eps) lambda2 = lambda_max * lambda_max * (1 - (smallest / eps) * (smallest / eps));
+  Eigen::VectorXd inv(sigma.size());
+  for (int i = 0; i < sigma.size(); ++i) {
+    const double d = sigma(i) * sigma(i) + lambda2;
+    inv(i) = d > 0 ? sigma(i) / d : 0.0;
+  }
+  return svd.matrixV() * inv.asDiagonal() * svd.matrixU().transpose();
+}
+
+TaskRates::TaskRates(const GjmRmrcSettings& settings)
+    : task_(settings.task), arm_(settings.arm), g_(settings.arm) {
+  const int n = arm_.armLinkCount();
+  if (n < 1) throw std::invalid_argument("gjm-rmrc: the arm has no joints");
+  if (settings.initial_q.size() != n)
+    throw std::invalid_argument("gjm-rmrc: one initial joint angle per joint is needed");
+  if (!(task_.duration > 0) || !(task_.gain >= 0) || !(task_.damping >= 0))
+    throw std::invalid_argument("gjm-rmrc: the task needs duration > 0, gain >= 0, damping >= 0");
+  if (task_.mode == TaskMode::Rns && n < task_.dimension() + 3)
+    throw std::invalid_argument("gjm-rmrc: rns needs at least " +
+                                std::to_string(task_.dimension() + 3) + " joints for a " +
+                                std::to_string(task_.dimension()) + "-D task");
+  start_ = poseAtRest(arm_, settings.initial_q, settings.initial_base_attitude);
+}
+
+Eigen::VectorXd TaskRates::rates(double t, const Eigen::VectorXd& q, const Eigen::Matrix3d& R_G0,
+                                 const Eigen::Vector3d& p_G0, Eigen::Vector3d& x_d,
+                                 Eigen::Vector3d& x) {
+  computeGeneralizedJacobian(arm_, R_G0, p_G0, q, g_);
+  const TaskSample d = sampleTask(task_, start_.p, start_.R, t);
+  const int m = task_.dimension();
+  x_d = d.x;
+  x = g_.p_E;
+  Eigen::VectorXd command(m);
+  command.head<3>() = d.v + task_.gain * (d.x - g_.p_E);
+  orientation_error_ = 0;
+  if (m == 6) {
+    const Eigen::Vector3d e_o = orientationError(d.R, g_.R_Gi.back());
+    orientation_error_ = e_o.norm();
+    command.tail<3>() = d.w + task_.gain * e_o;
+  }
+  Eigen::MatrixXd J = g_.J_star.topRows(m);
+  if (task_.mode == TaskMode::Rmrc)
+    return dampedPseudoInverse(J, task_.damping, task_.damping_threshold) * command;
+  // A has full row rank for a base whose inertia is not zero: the projector onto its null space.
+  const Eigen::MatrixXd A = g_.H_b_inv_H_bm.bottomRows(3);
+  const int n = static_cast<int>(q.size());
+  const Eigen::MatrixXd P = Eigen::MatrixXd::Identity(n, n) -
+                            A.transpose() * (A * A.transpose()).partialPivLu().solve(A);
+  // (J P)^+'s range lies in P's already; P once more removes the rounding of the solve.
+  return P * (dampedPseudoInverse(J * P, task_.damping, task_.damping_threshold) * command);
+}
+
+GjmRmrcController::GjmRmrcController(const model::DemParameters& estimate,
+                                     std::vector<Reference> references,
+                                     const GjmRmrcSettings& settings,
+                                     const ComputedTorqueParameters& joint_law)
+    : ModelBasedController(estimate, std::move(references)),
+      rates_(settings),
+      q0_(settings.initial_q),
+      omega_(jointCount()) {
+  const int n = jointCount();
+  if (settings.arm.armLinkCount() != n)
+    throw std::invalid_argument("gjm-rmrc: the arm and the estimate differ in their joints");
+  for (int i = 0; i < n; ++i) {
+    omega_(i) = ofJoint(joint_law.joint_omega, joint_law.omega, i);
+    if (!(omega_(i) > 0) || !std::isfinite(omega_(i)))
+      throw std::invalid_argument("gjm-rmrc: omega must be positive and finite");
+  }
+}
+
+void GjmRmrcController::evaluate(const ControlInput& in, ControlOutput& out) {
+  const int n = jointCount();
+  if (in.q.size() != n || in.dq.size() != n || in.z.size() != 2 * n)
+    throw std::invalid_argument("controller gjm-rmrc: input sizes do not fit");
+  out.resize(n, 2 * n);
+  const Eigen::Matrix3d R = in.base_attitude.normalized().toRotationMatrix();
+  Eigen::Vector3d x_d, x, scratch_d, scratch;
+  out.dqd = rates_.rates(in.t, in.q, R, in.base_position, x_d, x);
+  out.ee_orientation_error = rates_.orientationErrorAngle();
+  // The base's velocity at zero momentum carries the pose along dq for the central difference.
+  const Eigen::Matrix<double, 6, 1> xb = model::baseVelocity(rates_.jacobian(), in.dq);
+  const double h = 1e-6;  // s
+  const auto advanced = [&](double sign) {
+    const Eigen::Vector3d w = sign * h * xb.tail<3>();
+    const double angle = w.norm();
+    const Eigen::Matrix3d turn =
+        angle > 0 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix()
+                  : Eigen::Matrix3d::Identity();
+    return rates_.rates(in.t + sign * h, in.q + sign * h * in.dq, turn * R,
+                        in.base_position + sign * h * xb.head<3>(), scratch_d, scratch);
+  };
+  const Eigen::VectorXd ahead = advanced(1), behind = advanced(-1);
+  out.ddqd = (ahead - behind) / (2 * h);
+  out.ee_desired = x_d;
+  out.ee_model = x;
+
+  const auto zi = in.z.head(n);
+  out.qd = q0_ + in.z.tail(n);
+  out.e = out.qd - in.q;
+  out.de = out.dqd - in.dq;
+  const Eigen::ArrayXd w = omega_.array();
+  const Eigen::ArrayXd w2 = w * w;
+  const Eigen::VectorXd command = (out.ddqd.array() + 3 * w * out.de.array() +
+                                   3 * w2 * out.e.array() + w2 * w * zi.array())
+                                      .matrix();
+  evaluateEstimate(in, out);
+  out.tau.noalias() = out.Mstar * command;
+  out.tau.noalias() += Cstar() * in.dq;
+  out.dz << out.e, out.dqd;
+
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  out.KPN.setConstant(nan);
+  out.KDN.setConstant(nan);
+  out.alpha.setConstant(nan);
+  out.KD.setConstant(1.0);
+  out.KP = (2 * w).matrix();
+  out.KI = w2.matrix();
+  out.S = (out.de.array() + 2 * w * out.e.array() + w2 * zi.array()).matrix();
+  out.dqr = (out.dqd.array() + 2 * w * out.e.array() + w2 * zi.array()).matrix();
+  out.ddqr = (out.ddqd.array() + 2 * w * out.de.array() + w2 * out.e.array()).matrix();
+}
+
+}  // namespace spacearm::control

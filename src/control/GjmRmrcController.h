@@ -1,0 +1,85 @@
+// Resolved motion rate control through the generalized Jacobian, over a computed-torque joint law.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "control/ComputedTorqueController.h"
+#include "control/Controller.h"
+#include "control/EndEffectorTask.h"
+#include "model/GeneralizedJacobian.h"
+#include "model/ManipulatorParameters.h"
+
+namespace spacearm::control {
+
+// What gjm-rmrc is built from besides the DEM estimate: the task, the arm as the GJM reads it
+// (the controller's own parameters), and the initial joint angles and base attitude (the task's
+// path starts at the end effector's initial position, with C0 at the origin as the plant's).
+struct GjmRmrcSettings {
+  EndEffectorTask task;
+  model::ManipulatorParameters arm;
+  Eigen::VectorXd initial_q;
+  Eigen::Quaterniond initial_base_attitude = Eigen::Quaterniond::Identity();
+};
+
+// The end effector's position and orientation at joint angles q and base attitude, with the
+// system's centre of mass at the origin of G.
+struct EndEffectorPose {
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+};
+EndEffectorPose poseAtRest(const model::ManipulatorParameters& arm, const Eigen::VectorXd& q,
+                           const Eigen::Quaterniond& base_attitude);
+
+// The damped least-squares pseudo-inverse J^T (J J^T + lambda^2 E)^-1 with the damping only near
+// a singularity: lambda^2 = lambda_max^2 (1 - (sigma_min / eps)^2) when sigma_min < eps, else 0
+// (Nakamura and Hanafusa 1986; Wampler 1986).
+Eigen::MatrixXd dampedPseudoInverse(const Eigen::MatrixXd& J, double lambda_max, double eps);
+
+// The desired joint rates of the task at (t, q, base pose), with zero momentum:
+//   rmrc: dq_d = J*^+ (v_d + K_x e_x)
+//   rns:  dq_d = (J* P)^+ (v_d + K_x e_x),  P = E - A^+ A,  A = the angular rows of H_b^-1 H_bm
+// (w_0 = -A dq: P's range is the reaction null space, where the base does not turn), with J* of
+// the task's rows (3 for a position, 6 with an orientation) and e_x = [x_d - x; e_o].
+class TaskRates {
+ public:
+  TaskRates(const GjmRmrcSettings& settings);
+  // Fills g at the pose and returns dq_d; x_d and x are the desired and the model's EE position.
+  Eigen::VectorXd rates(double t, const Eigen::VectorXd& q, const Eigen::Matrix3d& R_G0,
+                        const Eigen::Vector3d& p_G0, Eigen::Vector3d& x_d, Eigen::Vector3d& x);
+  // |e_o| of the latest rates() (0 for a position task), rad.
+  double orientationErrorAngle() const { return orientation_error_; }
+  const model::GeneralizedJacobian& jacobian() const { return g_; }
+  const EndEffectorPose& start() const { return start_; }
+
+ private:
+  EndEffectorTask task_;
+  model::ManipulatorParameters arm_;
+  EndEffectorPose start_;
+  model::GeneralizedJacobian g_;
+  double orientation_error_ = 0;
+};
+
+// gjm-rmrc: the task's dq_d from TaskRates, q_d = q(0) + int dq_d in the integral state, ddq_d
+// by a central difference of dq_d along the measured motion (the state advanced by +-h with the
+// base's velocity from zero momentum), then ctc's law on (q_d, dq_d, ddq_d):
+//   tau = M* (ddq_d + 3w de + 3w^2 e + w^3 z') + C* dq,  dz' = e,  e = q_d - q.
+// z = [z' (n); q_d - q(0) (n)].
+class GjmRmrcController : public ModelBasedController {
+ public:
+  GjmRmrcController(const model::DemParameters& estimate, std::vector<Reference> references,
+                    const GjmRmrcSettings& settings, const ComputedTorqueParameters& joint_law);
+
+  std::string name() const override { return "gjm-rmrc"; }
+  int integralStateSize() const override { return 2 * jointCount(); }
+  void evaluate(const ControlInput& in, ControlOutput& out) override;
+  bool followsTask() const override { return true; }
+
+ private:
+  TaskRates rates_;
+  Eigen::VectorXd q0_;
+  Eigen::VectorXd omega_;
+};
+
+}  // namespace spacearm::control
