@@ -64,8 +64,8 @@ void printMetrics(std::ostream& out) {
     rows.push_back({m.key, std::string(m.per_joint ? "[per joint] " : "[per run] ") + m.name +
                                " (" + (*m.unit ? m.unit : "1") + "): " + m.definition});
   for (const auto& m : sim::taskMetricCatalog())
-    rows.push_back({m.key, std::string("[per task run] ") + m.name + " (" + m.unit +
-                               "): " + m.definition});
+    rows.push_back(
+        {m.key, std::string("[per task run] ") + m.name + " (" + m.unit + "): " + m.definition});
   printRows(out, rows);
 }
 

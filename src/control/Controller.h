@@ -17,9 +17,9 @@ namespace spacearm::control {
 // measured base pose (which only the end-effector laws read: the joint laws act on q alone).
 struct ControlInput {
   double t = 0.0;
-  Eigen::VectorXd q;   // size n (active joints)
-  Eigen::VectorXd dq;  // size n
-  Eigen::VectorXd z;   // size integralStateSize()
+  Eigen::VectorXd q;                                                  // size n (active joints)
+  Eigen::VectorXd dq;                                                 // size n
+  Eigen::VectorXd z;                                                  // size integralStateSize()
   Eigen::Quaterniond base_attitude = Eigen::Quaterniond::Identity();  // of the base in G
   Eigen::Vector3d base_position = Eigen::Vector3d::Zero();  // the base's centre of mass in G, m
 };

@@ -82,8 +82,8 @@ const std::vector<ControllerTraits>& traitsTable() {
 
 const std::vector<ControllerKind>& allControllerKinds() {
   static const std::vector<ControllerKind> kinds = {
-      ControllerKind::Fsmpid, ControllerKind::Smpid,         ControllerKind::Pid,
-      ControllerKind::Ctc,    ControllerKind::FsmpidLiteral, ControllerKind::GjmRmrc,
+      ControllerKind::Fsmpid,  ControllerKind::Smpid,         ControllerKind::Pid,
+      ControllerKind::Ctc,     ControllerKind::FsmpidLiteral, ControllerKind::GjmRmrc,
       ControllerKind::OpenLoop};
   return kinds;
 }

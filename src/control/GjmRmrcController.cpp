@@ -73,8 +73,8 @@ Eigen::VectorXd TaskRates::rates(double t, const Eigen::VectorXd& q, const Eigen
   // A has full row rank for a base whose inertia is not zero: the projector onto its null space.
   const Eigen::MatrixXd A = g_.H_b_inv_H_bm.bottomRows(3);
   const int n = static_cast<int>(q.size());
-  const Eigen::MatrixXd P = Eigen::MatrixXd::Identity(n, n) -
-                            A.transpose() * (A * A.transpose()).partialPivLu().solve(A);
+  const Eigen::MatrixXd P =
+      Eigen::MatrixXd::Identity(n, n) - A.transpose() * (A * A.transpose()).partialPivLu().solve(A);
   // (J P)^+'s range lies in P's already; P once more removes the rounding of the solve.
   return P * (dampedPseudoInverse(J * P, task_.damping, task_.damping_threshold) * command);
 }
@@ -112,9 +112,8 @@ void GjmRmrcController::evaluate(const ControlInput& in, ControlOutput& out) {
   const auto advanced = [&](double sign) {
     const Eigen::Vector3d w = sign * h * xb.tail<3>();
     const double angle = w.norm();
-    const Eigen::Matrix3d turn =
-        angle > 0 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix()
-                  : Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d turn = angle > 0 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix()
+                                           : Eigen::Matrix3d::Identity();
     return rates_.rates(in.t + sign * h, in.q + sign * h * in.dq, turn * R,
                         in.base_position + sign * h * xb.head<3>(), scratch_d, scratch);
   };
@@ -129,9 +128,9 @@ void GjmRmrcController::evaluate(const ControlInput& in, ControlOutput& out) {
   out.de = out.dqd - in.dq;
   const Eigen::ArrayXd w = omega_.array();
   const Eigen::ArrayXd w2 = w * w;
-  const Eigen::VectorXd command = (out.ddqd.array() + 3 * w * out.de.array() +
-                                   3 * w2 * out.e.array() + w2 * w * zi.array())
-                                      .matrix();
+  const Eigen::VectorXd command =
+      (out.ddqd.array() + 3 * w * out.de.array() + 3 * w2 * out.e.array() + w2 * w * zi.array())
+          .matrix();
   evaluateEstimate(in, out);
   out.tau.noalias() = out.Mstar * command;
   out.tau.noalias() += Cstar() * in.dq;

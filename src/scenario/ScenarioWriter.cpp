@@ -362,6 +362,21 @@ std::string integratorNote(const Scenario& sc) {
   return "";
 }
 
+void writeTask(std::ostream& o, const control::EndEffectorTask& t) {
+  o << "\n[[task]]\nstart = " << num(t.start) << "  # s\nduration = " << num(t.duration)
+    << "  # s\n";
+  if (t.path == control::TaskPath::Linear) {
+    o << "path = \"linear\"\ntarget = " << vec3(t.target) << "  # m, in G\n";
+  } else {
+    o << "path = \"circular\"\ncenter = " << vec3(t.center)
+      << "  # m, in G\naxis = " << vec3(t.axis) << "\nangle = " << num(t.angle) << "  # rad\n";
+  }
+  if (t.orientation_rpy)
+    o << "orientation = " << vec3(*t.orientation_rpy) << "  # roll, pitch, yaw\n";
+  o << "mode = " << (t.mode == control::TaskMode::Rns ? "\"rns\"" : "\"rmrc\"")
+    << "\ngain = " << num(t.gain) << "  # 1/s\ndamping = " << num(t.damping) << "\n";
+}
+
 }  // namespace
 
 std::string resolvedScenarioToml(const Scenario& sc, bool say_origins) {
@@ -417,6 +432,7 @@ std::string resolvedScenarioToml(const Scenario& sc, bool say_origins) {
     writeDisturbances(o, sc);
     writeControl(o, sc);
     if (sc.estimate) writeBodies(o, "estimate", *sc.estimate);
+    if (sc.task) writeTask(o, *sc.task);
   }
   writeReportSettings(o, sc.report);
   writeSweepSettings(o, sc.sweep);

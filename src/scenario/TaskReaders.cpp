@@ -30,7 +30,8 @@ void readPath(const LocatedTable& t, control::EndEffectorTask& task) {
   if (path == "linear") {
     for (const char* key : {"center", "axis", "angle"})
       if (t.has(key)) t.fail(key, "only a circular path has it (path = \"circular\")");
-    if (!t.has("target")) t.fail(t.where(), t.qualified("target"), "needs `target = [x, y, z]` (m, in G)");
+    if (!t.has("target"))
+      t.fail(t.where(), t.qualified("target"), "needs `target = [x, y, z]` (m, in G)");
     task.target = t.vec3("target", Eigen::Vector3d::Zero(), kCoordinate);
     return;
   }
@@ -60,10 +61,12 @@ void readLaw(const LocatedTable& t, control::EndEffectorTask& task, int n) {
   if (mode == "rns") {
     task.mode = control::TaskMode::Rns;
     if (n < task.dimension() + 3)
-      t.fail("mode", "rns keeps the joint rates where the base does not turn (3 conditions), so "
-                     "a " + std::to_string(task.dimension()) + "-D task needs at least " +
-                         std::to_string(task.dimension() + 3) + " joints; the arm has " +
-                         std::to_string(n) + " (use mode = \"rmrc\")");
+      t.fail("mode",
+             "rns keeps the joint rates where the base does not turn (3 conditions), so "
+             "a " +
+                 std::to_string(task.dimension()) + "-D task needs at least " +
+                 std::to_string(task.dimension() + 3) + " joints; the arm has " +
+                 std::to_string(n) + " (use mode = \"rmrc\")");
   } else if (mode != "rmrc") {
     t.fail("mode", "must be \"rmrc\" or \"rns\" (got \"" + mode + "\")");
   }
@@ -88,8 +91,8 @@ void checkReach(const LocatedTable& t, const Scenario& sc, const control::EndEff
     const double d = (x - shoulder).norm();
     if (d > reach)
       t.fail(task.path == control::TaskPath::Linear ? "target" : "angle",
-             "the point (" + shortText(x.x()) + ", " + shortText(x.y()) + ", " +
-                 shortText(x.z()) + ") m is " + shortText(d) +
+             "the point (" + shortText(x.x()) + ", " + shortText(x.y()) + ", " + shortText(x.z()) +
+                 ") m is " + shortText(d) +
                  " m from the shoulder (joint 2 at the initial pose), beyond the arm's reach of " +
                  shortText(reach) + " m (the sum of its link lengths)");
   }
@@ -103,8 +106,8 @@ void checkSpeed(const LocatedTable& t, Scenario& sc, const control::EndEffectorT
   const Eigen::Vector3d p0 = control::poseAtRest(sc.system, q0, sc.initial.base_attitude).p;
   const double peak = control::peakTaskSpeed(task, p0);
   if (peak > *bound)
-    sc.warnings.push_back(located(sc, t, "duration") + "the path's peak speed " +
-                          shortText(peak) + " m/s is above the " + shortText(*bound) +
+    sc.warnings.push_back(located(sc, t, "duration") + "the path's peak speed " + shortText(peak) +
+                          " m/s is above the " + shortText(*bound) +
                           " m/s the joints' velocity limits allow at most: the end effector "
                           "will lag (a longer duration lowers the speed)");
 }
@@ -135,7 +138,8 @@ std::optional<control::EndEffectorTask> readTask(const LocatedTable& top, Scenar
   const std::vector<LocatedTable> tasks = top.tables("task");
   if (tasks.empty()) return std::nullopt;
   const LocatedTable& t = tasks.front();
-  if (tasks.size() > 1) tasks[1].fail(tasks[1].where(), tasks[1].path(), "only one [[task]] is read");
+  if (tasks.size() > 1)
+    tasks[1].fail(tasks[1].where(), tasks[1].path(), "only one [[task]] is read");
   t.allowOnly({"start", "duration", "path", "target", "center", "axis", "angle", "orientation",
                "mode", "gain", "damping"});
   const int n = sc.system.armLinkCount();

@@ -1,4 +1,5 @@
-// The [[task]] of a scenario: the end effector's target, path and time law, checked against the arm.
+// The [[task]] of a scenario: the end effector's target, path and time law, checked against the
+// arm.
 #pragma once
 
 #include <optional>

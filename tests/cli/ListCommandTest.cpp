@@ -83,7 +83,8 @@ TEST(ListCommand, FiguresAreTheRegistrys) {
 
 TEST(ListCommand, MetricsAreTheCataloguesWithUnits) {
   const auto rows = rowsOf("metrics");
-  const auto& catalog = spacearm::sim::metricCatalog();
+  auto catalog = spacearm::sim::metricCatalog();
+  for (const auto& e : spacearm::sim::taskMetricCatalog()) catalog.push_back(e);
   ASSERT_EQ(rows.size(), catalog.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     EXPECT_EQ(rows[i].first, catalog[i].key);

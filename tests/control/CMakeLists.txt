@@ -6,6 +6,7 @@ spacearm_add_test(control_test
     ReferenceTest.cpp
     SmoothReferencesTest.cpp
     LawsTest.cpp
+    GjmRmrcControllerTest.cpp
     LyapunovTest.cpp
     ControllerFactoryTest.cpp
     ControllerKindTest.cpp

@@ -32,6 +32,8 @@ ControlOutput evaluateAt(Controller& c, double t) {
 
 TEST(ControllerFactory, BuildsEveryKindWithItsName) {
   for (const auto& kind : controllerKinds()) {
+    // gjm-rmrc follows an end-effector task, not the joint references (GjmRmrcControllerTest).
+    if (kind == ControllerKind::GjmRmrc) continue;
     ControllerSettings s;
     s.kind = kind;
     auto c = makeController(s, nominal(), steps());
@@ -46,6 +48,19 @@ TEST(ControllerFactory, BuildsEveryKindWithItsName) {
     EXPECT_EQ(out.qd, Eigen::Vector2d(1.0, 0.5)) << nameOf(kind);
     EXPECT_LT((out.e - Eigen::Vector2d(0.9, 0.3)).norm(), 1e-15) << nameOf(kind);
   }
+}
+
+TEST(ControllerFactory, GjmRmrcNeedsItsArmAndPose) {
+  ControllerSettings s;
+  s.kind = ControllerKind::GjmRmrc;
+  EXPECT_THROW(makeController(s, nominal(), steps()), std::invalid_argument);
+  s.rmrc = GjmRmrcSettings{};
+  s.rmrc->arm = model::table4();
+  s.rmrc->initial_q = Eigen::Vector2d(0.1, 0.2);
+  const auto c = makeController(s, nominal(), steps());
+  EXPECT_EQ(c->name(), "gjm-rmrc");
+  EXPECT_EQ(c->integralStateSize(), 4);  // ctc's int e, then q_d - q(0)
+  EXPECT_TRUE(c->followsTask());
 }
 
 TEST(ControllerFactory, BaselineDefaultGains) {

@@ -49,6 +49,13 @@ bool differ(const ControlOutput& a, const ControlOutput& b) {
 ControllerSettings settingsOf(ControllerKind kind) {
   ControllerSettings s;
   s.kind = kind;
+  if (kind == ControllerKind::GjmRmrc) {
+    // A target off the arm's start, so that the law moves it (the planar arm's J* is 3 x 2).
+    s.rmrc = GjmRmrcSettings{};
+    s.rmrc->arm = model::table4();
+    s.rmrc->initial_q = Eigen::Vector2d(0.1, 0.2);
+    s.rmrc->task.target = Eigen::Vector3d(1.0, 1.0, 0.0);
+  }
   return s;
 }
 
@@ -84,9 +91,9 @@ TEST(ControllerKind, EveryNameRoundTripsAndIsItsOwn) {
     EXPECT_EQ(controllerKindNamed(nameOf(k)), k) << nameOf(k);
     EXPECT_TRUE(names.insert(nameOf(k)).second) << nameOf(k) << " twice";
   }
-  EXPECT_EQ(names.size(), 6u);
+  EXPECT_EQ(names.size(), 7u);
   EXPECT_EQ(joinedNames(allControllerKinds()),
-            "fsmpid, smpid, pid, ctc, fsmpid-literal, open-loop");
+            "fsmpid, smpid, pid, ctc, fsmpid-literal, gjm-rmrc, open-loop");
 }
 
 TEST(ControllerKind, UnknownNamesAreRefused) {

@@ -2,5 +2,5 @@ spacearm_add_test(scenario_test SOURCES ScenarioLoaderTest.cpp ClosedLoopScenari
   BadScenarioCorpusTest.cpp ScenarioWriterTest.cpp UrdfArmTest.cpp UrdfPublishedTest.cpp UrdfVisualsTest.cpp UrdfHostileTest.cpp
   ServicingArmTest.cpp JointNamesTest.cpp JointLimitsTest.cpp JointGainsTest.cpp
   VerificationCasesTest.cpp GeneralizedJacobianSimbodyTest.cpp JointInputReadersTest.cpp
-  RestToRestTrackingTest.cpp IntegratorDefaultsTest.cpp
+  RestToRestTrackingTest.cpp IntegratorDefaultsTest.cpp EndEffectorTaskTest.cpp
   LIBS spacearm_scenario)

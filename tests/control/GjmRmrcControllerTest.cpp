@@ -1,0 +1,142 @@
+// The task's time law and paths, the damped pseudo-inverse, and the joint rates of rmrc and rns
+// checked against the GJM's own velocity relations.
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <cmath>
+
+#include "control/EndEffectorTask.h"
+#include "control/GjmRmrcController.h"
+#include "model/GeneralizedJacobian.h"
+
+namespace spacearm::control {
+namespace {
+
+TEST(EndEffectorTask, QuinticTimeLawRunsFromRestToRest) {
+  const double start = 1.0, T = 4.0;
+  EXPECT_EQ(quinticTimeLaw(start, T, 0.5).s, 0.0);
+  EXPECT_EQ(quinticTimeLaw(start, T, 9.0).s, 1.0);
+  EXPECT_NEAR(quinticTimeLaw(start, T, start + T / 2).s, 0.5, 1e-15);
+  EXPECT_NEAR(quinticTimeLaw(start, T, start + T / 2).ds, 15.0 / 8.0 / T, 1e-15);
+  EXPECT_EQ(quinticTimeLaw(start, T, start).ds, 0.0);
+  EXPECT_EQ(quinticTimeLaw(start, T, start + T).ds, 0.0);
+  for (double t : {1.3, 2.2, 4.1}) {
+    const double h = 1e-6;
+    const double fd =
+        (quinticTimeLaw(start, T, t + h).s - quinticTimeLaw(start, T, t - h).s) / (2 * h);
+    EXPECT_NEAR(quinticTimeLaw(start, T, t).ds, fd, 1e-8) << t;
+  }
+}
+
+TEST(EndEffectorTask, CircularPathTurnsAboutItsAxis) {
+  EndEffectorTask task;
+  task.path = TaskPath::Circular;
+  task.center = Eigen::Vector3d(0, 0, 1);
+  task.axis = Eigen::Vector3d::UnitZ();
+  task.angle = M_PI / 2;
+  task.duration = 2.0;
+  const Eigen::Vector3d p0(1, 0, 1);
+  EXPECT_LT((taskEndPoint(task, p0) - Eigen::Vector3d(0, 1, 1)).norm(), 1e-15);
+  for (double t : {0.3, 1.0, 1.7}) {
+    const TaskSample s = sampleTask(task, p0, Eigen::Matrix3d::Identity(), t);
+    EXPECT_NEAR((s.x - task.center).norm(), 1.0, 1e-15);
+    const double h = 1e-6;
+    const Eigen::Vector3d fd = (sampleTask(task, p0, Eigen::Matrix3d::Identity(), t + h).x -
+                                sampleTask(task, p0, Eigen::Matrix3d::Identity(), t - h).x) /
+                               (2 * h);
+    EXPECT_LT((s.v - fd).norm(), 1e-8) << t;
+  }
+  // The quintic's peak speed: 15/8 of the arc's length over the duration.
+  EXPECT_NEAR(peakTaskSpeed(task, p0), 15.0 / 8.0 * (M_PI / 2) / 2.0, 1e-15);
+}
+
+TEST(EndEffectorTask, OrientationGoesAlongTheGeodesic) {
+  EndEffectorTask task;
+  task.orientation_rpy = Eigen::Vector3d(0, 0, 0.8);  // a yaw of 0.8 rad
+  task.duration = 1.0;
+  const TaskSample mid =
+      sampleTask(task, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity(), 0.5);
+  EXPECT_NEAR(orientationError(mid.R, Eigen::Matrix3d::Identity()).z(), 0.4, 1e-15);
+  EXPECT_NEAR(mid.w.z(), 0.8 * 15.0 / 8.0, 1e-14);
+}
+
+TEST(DampedPseudoInverse, IsTheMoorePenroseOneAwayFromSingularities) {
+  Eigen::MatrixXd J(2, 3);
+  J << 1, 0.5, 0, 0, 1, 2;
+  const Eigen::MatrixXd plain = J.transpose() * (J * J.transpose()).inverse();
+  EXPECT_LT((dampedPseudoInverse(J, 0.1, 0.05) - plain).norm(), 1e-14);
+  // Rank one: the damped inverse stays bounded by 1 / (2 lambda) where the plain one blows up.
+  Eigen::MatrixXd S(2, 2);
+  S << 1, 1, 1, 1 + 1e-12;
+  EXPECT_LE(dampedPseudoInverse(S, 0.1, 0.05).norm(), 1 / (2 * 0.1) + 1e-9);
+}
+
+// A 6-joint spatial arm on a light base: redundant for a 3-D position task with 3 to spare.
+model::ManipulatorParameters sixJointArm() {
+  model::ManipulatorParameters p;
+  model::BodyParameters base;
+  base.mass = 50;
+  base.inertia = Eigen::Vector3d(8, 9, 10).asDiagonal();
+  base.R = Eigen::Vector3d(0, 0, 0.5);
+  p.bodies.push_back(base);
+  const Eigen::Vector3d axes[] = {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY(),
+                                  Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX(),
+                                  Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+  for (const auto& axis : axes) {
+    model::BodyParameters b;
+    b.mass = 4;
+    b.inertia = Eigen::Vector3d(0.1, 0.12, 0.05).asDiagonal();
+    b.L = Eigen::Vector3d(0.05, 0, 0.2);
+    b.R = Eigen::Vector3d(0, 0.03, 0.2);
+    p.bodies.push_back(b);
+    p.joint_axes.push_back(axis);
+  }
+  return p;
+}
+
+GjmRmrcSettings reachSettings(TaskMode mode) {
+  GjmRmrcSettings s;
+  s.arm = sixJointArm();
+  s.initial_q = (Eigen::VectorXd(6) << 0.1, 0.4, -0.7, 0.2, 0.5, -0.3).finished();
+  s.task.mode = mode;
+  s.task.duration = 2.0;
+  s.task.target = poseAtRest(s.arm, s.initial_q, Eigen::Quaterniond::Identity()).p +
+                  Eigen::Vector3d(0.1, -0.2, 0.05);
+  return s;
+}
+
+// Mid-motion, off the path: J* dq_d is the commanded velocity v_d + K_x e_x (the GJM's own
+// relation, at zero momentum), and under rns the base's angular velocity from H_b^-1 H_bm dq_d is
+// zero where under rmrc it is not.
+TEST(TaskRates, RmrcAndRnsGiveTheCommandedVelocity) {
+  const Eigen::VectorXd q = (Eigen::VectorXd(6) << 0.15, 0.35, -0.6, 0.25, 0.45, -0.2).finished();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Vector3d p0(0.01, -0.02, 0.03);
+  for (TaskMode mode : {TaskMode::Rmrc, TaskMode::Rns}) {
+    const GjmRmrcSettings s = reachSettings(mode);
+    TaskRates rates(s);
+    Eigen::Vector3d x_d, x;
+    const Eigen::VectorXd dq = rates.rates(0.8, q, R, p0, x_d, x);
+    const model::GeneralizedJacobian& g = rates.jacobian();
+    const TaskSample d = sampleTask(s.task, rates.start().p, rates.start().R, 0.8);
+    EXPECT_LT((x - g.p_E).norm(), 1e-15);
+    const Eigen::Vector3d command = d.v + s.task.gain * (d.x - x);
+    EXPECT_LT((g.J_star.topRows(3) * dq - command).norm(), 1e-10 * command.norm());
+    const double w0 = model::baseVelocity(g, dq).tail<3>().norm();
+    if (mode == TaskMode::Rns) {
+      EXPECT_LT(w0, 1e-12 * dq.norm());
+    } else {
+      EXPECT_GT(w0, 1e-3 * dq.norm());
+    }
+  }
+}
+
+TEST(TaskRates, RnsNeedsThreeJointsToSpare) {
+  GjmRmrcSettings s = reachSettings(TaskMode::Rns);
+  s.task.orientation_rpy = Eigen::Vector3d::Zero();  // 6-D: 9 joints needed
+  EXPECT_THROW(TaskRates{s}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace spacearm::control
