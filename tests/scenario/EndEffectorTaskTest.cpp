@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "control/GjmRmrcController.h"
 #include "scenario/ScenarioLoader.h"
 #include "scenario/ScenarioRun.h"
 
@@ -58,6 +59,27 @@ TEST(EndEffectorTask, Ur5ReachesItsTargetWithinAMicrometre) {
   EXPECT_GT(run.metrics->base_rotation_max, 1e-2);
 }
 
+// A 6-D task on the UR5-like arm: the position and an orientation (roll, pitch, yaw) together.
+// Measured: 1.9e-6 m and 1.7e-6 rad at the end (the damping acts on the way: 4.5 mm at most).
+TEST(EndEffectorTask, Ur5ReachesAnOrientationToo) {
+  Scenario sc = loadScenarioFile(kArms + "ur5-reach.toml");
+  ASSERT_TRUE(sc.task);
+  sc.task->orientation_rpy = Eigen::Vector3d(0.3, 1.2, -0.2);
+  ControllerRun run = runController(sc, control::ControllerKind::GjmRmrc);
+  ASSERT_TRUE(run.result.ok) << run.result.failure;
+  const sim::Trace& tr = run.result.full_rate;
+  const double position =
+      std::hypot(tr.column("ee_x").back() - 0.45, tr.column("ee_y").back() - 0.30,
+                 tr.column("ee_z").back() - 0.75);
+  EXPECT_LT(position, 1e-5);
+  EXPECT_LT(tr.column("ee_rot_err").back(), 1e-5);
+  // The turn asked for, from the end effector's start orientation, is over a radian.
+  const Eigen::Matrix3d R0 =
+      control::poseAtRest(sc.system, sc.initial.q, sc.initial.base_attitude).R;
+  EXPECT_GT(control::orientationError(control::rotationOfRpy(*sc.task->orientation_rpy), R0).norm(),
+            1.0);
+}
+
 // The 7-joint 17 m arm, 0.6 m in 8 s from its bent pose, then 4 s at rest.
 TEST(EndEffectorTask, SsrmsLikeArmReachesItsTargetWithinAMicrometre) {
   const Scenario sc = parseScenario(R"(
@@ -83,7 +105,8 @@ duration = 8.0
 }
 
 // rns: the base's angular velocity is zero along the motion up to the integration's accuracy,
-// while a joint turns by more than 1 rad. Measured: |w_0| <= 7e-11 rad/s, joint 7 1.005 rad.
+// while a joint turns by more than 1 rad. Measured: |w_0| <= 6e-11 rad/s, joint 6 turns by 1.005
+// rad.
 TEST(EndEffectorTask, RnsLeavesTheBaseStillWhileTheArmMoves) {
   const ControllerRun run = reach(loadScenarioFile(kArms + "ssrms-reach-rns.toml"));
   ASSERT_TRUE(run.metrics && run.metrics->task);
