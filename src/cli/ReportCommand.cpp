@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -49,6 +51,10 @@ struct ReportOptions {
   std::string robustness;
   bool no_robustness = false;
   FailOn fail_on;
+  // The run cache: its folder (default: the user's cache folder), off, and its bound in MiB.
+  std::string cache;
+  bool no_cache = false;
+  double cache_mib = static_cast<double>(report::kDefaultCacheBytes >> 20);
 };
 
 // The sweep of the default report's robustness section (an embedded case).
@@ -139,6 +145,29 @@ void printOutcome(const ReportOptions& o, const report::ReportRunOutcome& outcom
               << wall_seconds << " s\n";
 }
 
+// The run cache the options ask for; none with --no-cache, with SPACEARM_NO_CACHE set (not
+// empty) and no --cache (the tests' setting: they never write into the user's cache), or when
+// there is no cache folder.
+std::unique_ptr<report::RunCache> runCacheOf(const ReportOptions& o) {
+  const char* off = std::getenv("SPACEARM_NO_CACHE");
+  if (o.no_cache || (o.cache.empty() && off && *off)) return nullptr;
+  const std::optional<std::filesystem::path> dir =
+      o.cache.empty() ? report::defaultCacheDir() : std::filesystem::path(o.cache);
+  if (!dir) return nullptr;
+  return std::make_unique<report::RunCache>(
+      *dir, static_cast<std::uint64_t>(o.cache_mib * 1024 * 1024), report::programIdentity());
+}
+
+// How many runs the cache gave, and a warning when it could not be written.
+void printCacheUse(const report::RunCache* cache) {
+  if (!cache) return;
+  if (const std::string problem = cache->writeProblem(); !problem.empty())
+    std::cerr << "spacearm: warning: the run cache could not be written (" << problem
+              << "); the report does not depend on it\n";
+  info() << "spacearm: run cache " << cache->dir().string() << ": " << cache->hits() << " of "
+         << cache->hits() + cache->misses() << " runs read from it\n";
+}
+
 int makeReport(const ReportOptions& o) {
   // Load everything and check the output folder first: bad input stops the command before
   // anything is run or written.
@@ -175,12 +204,15 @@ int makeReport(const ReportOptions& o) {
   settings.parts = partsOf(o);
   settings.framing = framingOf(o, cases);
   settings.robustness = robustness;
+  const std::unique_ptr<report::RunCache> cache = runCacheOf(o);
+  settings.cache = cache.get();
   const report::ReportRunOutcome outcome =
       report::runReport(std::move(cases), staging.dir(), settings);
   stages.enter(report::ReportStage::Write);
   staging.commit();
   stages.stop();
   progress.done();
+  printCacheUse(cache.get());
   printOutcome(o, outcome, stages,
                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   return reportFailOn(o.fail_on, outcome.verdicts) ? 1 : 0;
@@ -218,6 +250,17 @@ Action addReportCommand(CLI::App& app) {
                       std::string(kRobustnessCase) + ")");
   cmd->add_flag("--no-robustness", o->no_robustness,
                 "Leave out the robustness and tuning section (its sweep and tunings)");
+  auto* cache = cmd->add_option(
+      "--cache", o->cache,
+      "The run cache's folder: each run's result kept under a hash of what determines "
+      "it, so that a report whose runs are kept only draws (default: "
+      "$XDG_CACHE_HOME/spacearm, else ~/.cache/spacearm; docs/run-cache.md)");
+  cmd->add_flag("--no-cache", o->no_cache, "Run every simulation; read and write no run cache")
+      ->excludes(cache);
+  cmd->add_option("--cache-size", o->cache_mib,
+                  "The run cache's bound in MiB: after the report, its oldest entries are dropped "
+                  "until the rest fit (default 512)")
+      ->check(CLI::PositiveNumber);
   addFailOnOption(*cmd, o->fail_on);
   cmd->add_flag("--timings", o->timings, "Print the wall time of each stage (also with --quiet)");
   addQuietOption(*cmd);

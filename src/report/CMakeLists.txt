@@ -28,6 +28,8 @@ add_library(spacearm_report
   frames/FilmstripInstants.cpp
   frames/FrameView.cpp
   frames/CaseFrames.cpp
+  cache/RunRecord.cpp
+  cache/RunCache.cpp
   pages/Pages.cpp
   pages/FigureContext.cpp
   pages/SweepPage.cpp

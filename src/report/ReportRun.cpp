@@ -96,12 +96,14 @@ std::vector<Id> addRobustnessJobs(const study::RobustnessSettings& settings,
 // The pool of jobs: every simulation and every part of the report; results land in fixed slots,
 // so the order of completion does not change the report.
 struct Jobs {
-  Jobs(const Progress& p, const std::function<void(ReportStage)>& e) : progress(p), enter(e) {}
+  Jobs(const Progress& p, const std::function<void(ReportStage)>& e, RunCache* c)
+      : progress(p), enter(e), cache(c) {}
   Graph graph;
   std::atomic<int> finished{0};
   int total = 0;  // the simulations, counted once they are all made (the progress lines read it)
   const Progress& progress;
   const std::function<void(ReportStage)>& enter;
+  RunCache* cache;
 
   Id simulation(int rank, std::function<void()> run, const std::vector<Id>& after) {
     ++total;
@@ -143,17 +145,35 @@ std::vector<Verification> verificationChecks(ReportInput& input) {
   return checks;
 }
 
+// What the cache knows a verification run by: an open-loop run's record alone.
+constexpr const char* kVerificationRun = "open-loop verification";
+
+// A verification run's record: the cache's when it has it, else run (and kept).
+sim::Trace verificationTrace(const scenario::Scenario& sc, RunCache* cache) {
+  const std::string key = cache ? cache->keyOf(sc, kVerificationRun) : "";
+  if (cache)
+    if (std::optional<scenario::ControllerRun> kept = cache->load(key))
+      return std::move(kept->result.trace);
+  scenario::ControllerRun run;
+  run.result = scenario::runScenario(sc);
+  run.result.full_rate = sim::Trace();
+  if (cache) cache->store(key, run);
+  return std::move(run.result.trace);
+}
+
 // The verification runs, each system's section after its three.
 void addVerificationJobs(std::vector<Verification>& checks, ReportWriter& writer, Jobs& jobs) {
   for (std::size_t k = 0; k < checks.size(); ++k) {
     ModelEvidence& e = *checks[k].evidence;
     const scenario::VerificationCases& c = checks[k].cases;
+    RunCache* cache = jobs.cache;
     const std::vector<Id> runs = {
         jobs.simulation(
-            kSimulate, [&e, &c] { e.free_floating = scenario::runScenario(c.free_floating).trace; },
-            {}),
-        jobs.simulation(kSimulate, [&e, &c] { e.dem = scenario::runScenario(c.dem).trace; }, {}),
-        jobs.simulation(kSimulate, [&e, &c] { e.coast = scenario::runScenario(c.coast).trace; },
+            kSimulate,
+            [&e, &c, cache] { e.free_floating = verificationTrace(c.free_floating, cache); }, {}),
+        jobs.simulation(kSimulate, [&e, &c, cache] { e.dem = verificationTrace(c.dem, cache); },
+                        {}),
+        jobs.simulation(kSimulate, [&e, &c, cache] { e.coast = verificationTrace(c.coast, cache); },
                         {})};
     if (k == 0)
       jobs.graph.add(
@@ -170,6 +190,13 @@ Id addControllerRun(ReportCase& c, std::size_t i, Jobs& jobs) {
       kSimulate,
       [&c, &jobs, i] {
         scenario::Scenario sc = c.scenario;
+        const std::string what = control::nameOf(sc.controllers[i]);
+        const std::string key = jobs.cache ? jobs.cache->keyOf(sc, what) : "";
+        if (jobs.cache)
+          if (std::optional<scenario::ControllerRun> kept = jobs.cache->load(key)) {
+            c.runs[i] = std::move(*kept);
+            return;
+          }
         const std::string label = sc.name + " / " + control::nameOf(sc.controllers[i]);
         // Inside a long run too: where it is.
         sc.run.progress = [&jobs, label, T = sc.run.duration](double t) {
@@ -182,6 +209,7 @@ Id addControllerRun(ReportCase& c, std::size_t i, Jobs& jobs) {
         // The metrics are made from the full-rate record; the figures draw from it only when
         // fullRateDrawingReason says so.
         if (!fullRateDrawingReason(sc)) c.runs[i].result.full_rate = sim::Trace();
+        if (jobs.cache) jobs.cache->store(key, c.runs[i]);
       },
       {});
 }
@@ -266,7 +294,7 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
   });
   std::vector<Verification> checks = verificationChecks(input);
 
-  Jobs jobs(progress, enter);
+  Jobs jobs(progress, enter, settings.cache);
   jobs.graph.add(kWrite, [&](Thread& thread) { writer.writeFuzzySection(thread); });
   // The verification runs first: they are the longest (accuracy 1e-12 or 1e-11).
   addVerificationJobs(checks, writer, jobs);
@@ -289,6 +317,7 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
   }
   runPool(jobs.graph, settings.jobs, progress, enter);
   if (settings.clock) settings.clock->stop();
+  if (settings.cache) settings.cache->trim();
   ReportRunOutcome outcome = outcomeOf(input.cases);
   writer.finish();
   return outcome;

@@ -11,6 +11,7 @@
 
 #include "report/ReportWriter.h"
 #include "report/StageClock.h"
+#include "report/cache/RunCache.h"
 #include "sim/RunVerdict.h"
 #include "study/RobustnessStudy.h"
 
@@ -24,6 +25,9 @@ struct ReportRunSettings {
   ReportFraming framing;        // the paper's reproduction, or a study of the cases given
   // The robustness and tuning study (its runs are jobs of the same pool); none: no such section.
   std::optional<study::RobustnessSettings> robustness;
+  // When given: the cases' and the verification runs read from it when kept there, else run and
+  // kept (docs/run-cache.md); the study's runs are always run.
+  RunCache* cache = nullptr;
 };
 
 struct ReportRunOutcome {

@@ -119,3 +119,9 @@ add_dependencies(report_robustness_test spacearm)
 
 # The output staging driven directly (forged markers, concurrency, a full tmpfs when root).
 spacearm_add_test(output_staging_test SOURCES OutputStagingTest.cpp LIBS spacearm_cli)
+
+# The report's run cache through the executable: warm and damaged caches against none.
+spacearm_add_test(report_cache_command_test SOURCES ReportCacheTest.cpp)
+add_dependencies(report_cache_command_test spacearm)
+
+spacearm_plain_tests_environment()

@@ -1,0 +1,21 @@
+// A run as bytes and back, exactly: what the run cache keeps of a controller run (its traces, the
+// doubles by their bits, its metrics and verdict).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "scenario/ScenarioRun.h"
+
+namespace spacearm::report {
+
+// The run as bytes: little-endian integers, each double's 64 bits, strings by their length.
+std::string encodeRun(const scenario::ControllerRun& run);
+
+// The run back from encodeRun's bytes; none when the bytes are not such a run (short, long, a
+// count past what is left, an unknown controller or verdict). Every count is checked against the
+// bytes left before anything is allocated for it.
+std::optional<scenario::ControllerRun> decodeRun(std::string_view bytes);
+
+}  // namespace spacearm::report
