@@ -32,12 +32,28 @@ constexpr int kSweepRun = 2;
 using AddSimulation =
     std::function<Id(int rank, std::function<void()> run, const std::vector<Id>& after)>;
 
+// What the cache knows a sweep's row by beyond its scenario: the controller, the run, the sweep's
+// settings and the row's columns.
+std::string sweepRowName(const study::RobustnessEvidence& out, const std::string& controller,
+                         long k) {
+  std::string name = "sweep row of " + controller + ", run " + std::to_string(k) + " of " +
+                     std::to_string(out.sweep.runs) + ", spread " +
+                     sim::formatNumber(out.sweep.spread) + ", seed " +
+                     std::to_string(out.sweep.seed) + ", " + out.sweep.distribution + " over";
+  for (const std::string& p : out.sweep.parameters) name += " " + p;
+  name += ", columns";
+  for (const auto* columns : {&out.data.columns.draws, &out.data.columns.metrics})
+    for (const std::string& c : *columns) name += " " + c;
+  return name;
+}
+
 // The study's runs as jobs: each tuning after the fsmpid run of its case (its peak torque is the
 // tuning's limit), then the sweep's runs. Returns every job's id.
 std::vector<Id> addRobustnessJobs(const study::RobustnessSettings& settings,
                                   const std::vector<ReportCase>& cases,
                                   const std::vector<std::optional<Id>>& fsmpid_run,
-                                  study::RobustnessEvidence& out, const AddSimulation& add) {
+                                  study::RobustnessEvidence& out, const AddSimulation& add,
+                                  RunCache* cache) {
   out.sweep_case = settings.sweep_case;
   out.sweep = settings.sweep_case.sweep.value_or(scenario::SweepSettings{});
   out.data = study::sweepFrame(out.sweep_case, out.sweep);
@@ -81,12 +97,20 @@ std::vector<Id> addRobustnessJobs(const study::RobustnessSettings& settings,
     for (long k = 0; k < out.sweep.runs; ++k)
       ids.push_back(add(
           kSweepRun,
-          [&out, &settings, controller = controllers[ctl],
+          [&out, &settings, cache, controller = controllers[ctl],
            slot = ctl * static_cast<std::size_t>(out.sweep.runs) + static_cast<std::size_t>(k), k] {
+            const std::string key =
+                cache ? cache->keyOf(out.sweep_case, sweepRowName(out, controller, k)) : "";
+            if (cache)
+              if (std::optional<sweep::RunRow> kept = cache->loadRow(key)) {
+                out.data.rows[slot] = std::move(*kept);
+                return;
+              }
             sweep::RunRow row =
                 sweep::runSweepRun(out.sweep_case, out.sweep, out.data.columns, controller, k,
                                    settings.sweep_case.run.max_wall_seconds);
             row.wall_s = 0;  // not reproducible: the report's files are the same on every run
+            if (cache) cache->storeRow(key, row);
             out.data.rows[slot] = std::move(row);
           },
           {}));
@@ -308,8 +332,9 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
   jobs.graph.add(
       kWrite, [&](Thread& thread) { writer.writeComparison(thread); }, case_runs.all);
   if (settings.robustness) {
-    std::vector<Id> study = addRobustnessJobs(*settings.robustness, input.cases, case_runs.fsmpid,
-                                              input.robustness.emplace(), jobs.adder());
+    std::vector<Id> study =
+        addRobustnessJobs(*settings.robustness, input.cases, case_runs.fsmpid,
+                          input.robustness.emplace(), jobs.adder(), settings.cache);
     // The section compares with the cases' own runs (their metrics).
     study.insert(study.end(), case_runs.all.begin(), case_runs.all.end());
     jobs.graph.add(

@@ -72,14 +72,13 @@ std::string runKeyText(const scenario::Scenario& sc, std::string_view what,
   return text + "scenario\n" + scenario::resolvedScenarioToml(sc);
 }
 
-std::string runEntry(const std::string& key, const scenario::ControllerRun& run) {
-  const std::string payload = encodeRun(run);
+std::string cacheEntry(const std::string& key, std::string_view payload) {
   return std::string(kRunCacheHeader) + "\nkey " + key + "\npayload " +
-         std::to_string(payload.size()) + " " + base::sha256Hex(payload) + "\n" + payload;
+         std::to_string(payload.size()) + " " + base::sha256Hex(payload) + "\n" +
+         std::string(payload);
 }
 
-std::optional<scenario::ControllerRun> runFromEntry(std::string_view entry,
-                                                    const std::string& key) {
+std::optional<std::string_view> entryPayload(std::string_view entry, const std::string& key) {
   const std::string head = std::string(kRunCacheHeader) + "\nkey " + key + "\npayload ";
   if (entry.substr(0, head.size()) != head) return std::nullopt;
   std::string_view rest = entry.substr(head.size());
@@ -95,8 +94,19 @@ std::optional<scenario::ControllerRun> runFromEntry(std::string_view entry,
   const std::string_view sha = rest.substr(0, 64);
   const std::string_view payload = rest.substr(65);
   if (payload.size() != length || base::sha256Hex(payload) != sha) return std::nullopt;
+  return payload;
+}
+
+std::string runEntry(const std::string& key, const scenario::ControllerRun& run) {
+  return cacheEntry(key, encodeRun(run));
+}
+
+std::optional<scenario::ControllerRun> runFromEntry(std::string_view entry,
+                                                    const std::string& key) {
+  const std::optional<std::string_view> payload = entryPayload(entry, key);
+  if (!payload) return std::nullopt;
   try {
-    return decodeRun(payload);
+    return decodeRun(*payload);
   } catch (const std::exception&) {
     return std::nullopt;  // e.g. a trace of repeated column names: not ours
   }
@@ -113,26 +123,41 @@ fs::path RunCache::entryPath(const std::string& key) const {
   return dir_ / (key + kEntryExtension);
 }
 
-std::optional<scenario::ControllerRun> RunCache::load(const std::string& key) {
-  std::optional<scenario::ControllerRun> run;
+std::optional<std::string> RunCache::read(const std::string& key) const {
   try {
-    // No entry is larger than the bound (store keeps none): a larger file is not ours.
-    run = runFromEntry(base::readInputFile(entryPath(key), max_bytes_), key);
+    // No entry is larger than the bound (none larger is written): a larger file is not ours.
+    return base::readInputFile(entryPath(key), max_bytes_);
   } catch (const std::exception&) {
-  }
-  if (!run) {
-    ++misses_;
     return std::nullopt;
+  }
+}
+
+template <class T>
+std::optional<T> RunCache::counted(std::optional<T> value, const std::string& key) {
+  if (!value) {
+    ++misses_;
+    return value;
   }
   std::error_code ec;
   fs::last_write_time(entryPath(key), fs::file_time_type::clock::now(), ec);
   ++hits_;
-  return run;
+  return value;
 }
 
-void RunCache::store(const std::string& key, const scenario::ControllerRun& run) {
-  if (!run.result.ok) return;
-  const std::string entry = runEntry(key, run);
+std::optional<scenario::ControllerRun> RunCache::load(const std::string& key) {
+  const std::optional<std::string> entry = read(key);
+  return counted(entry ? runFromEntry(*entry, key) : std::nullopt, key);
+}
+
+std::optional<sweep::RunRow> RunCache::loadRow(const std::string& key) {
+  const std::optional<std::string> entry = read(key);
+  std::optional<std::string_view> payload;
+  if (entry) payload = entryPayload(*entry, key);
+  return counted(payload ? decodeSweepRow(*payload) : std::nullopt, key);
+}
+
+void RunCache::write(const std::string& key, std::string_view payload) {
+  const std::string entry = cacheEntry(key, payload);
   if (entry.size() > max_bytes_) return;
   try {
     fs::create_directories(dir_);
@@ -141,6 +166,14 @@ void RunCache::store(const std::string& key, const scenario::ControllerRun& run)
     const std::lock_guard<std::mutex> lock(problem_mutex_);
     if (write_problem_.empty()) write_problem_ = e.what();
   }
+}
+
+void RunCache::store(const std::string& key, const scenario::ControllerRun& run) {
+  if (run.result.ok) write(key, encodeRun(run));
+}
+
+void RunCache::storeRow(const std::string& key, const sweep::RunRow& row) {
+  if (row.ok) write(key, encodeSweepRow(row));
 }
 
 std::string RunCache::writeProblem() const {

@@ -12,6 +12,7 @@
 
 #include "scenario/Scenario.h"
 #include "scenario/ScenarioRun.h"
+#include "sweep/SweepRun.h"
 
 namespace spacearm::report {
 
@@ -53,6 +54,10 @@ class RunCache {
   // only said once: the report does not depend on it.
   void store(const std::string& key, const scenario::ControllerRun& run);
 
+  // The same for a sweep's row (kept only when the run did not fail).
+  std::optional<sweep::RunRow> loadRow(const std::string& key);
+  void storeRow(const std::string& key, const sweep::RunRow& row);
+
   // Drops the oldest entries (by modification time) until the rest fit in the bound.
   void trim();
 
@@ -64,6 +69,11 @@ class RunCache {
 
  private:
   std::filesystem::path entryPath(const std::string& key) const;
+  // The entry's file read whole (bounded by the cache's bound), or none.
+  std::optional<std::string> read(const std::string& key) const;
+  void write(const std::string& key, std::string_view payload);
+  template <class T>
+  std::optional<T> counted(std::optional<T> value, const std::string& key);
 
   std::filesystem::path dir_;
   std::uint64_t max_bytes_;

@@ -215,6 +215,38 @@ std::string encodeRun(const scenario::ControllerRun& run) {
   return std::move(w.bytes());
 }
 
+std::string encodeSweepRow(const sweep::RunRow& row) {
+  Writer w;
+  w.u64(static_cast<std::uint64_t>(static_cast<std::int64_t>(row.run)));
+  w.text(row.controller);
+  w.u64(row.seed);
+  w.u64(row.draws.size());
+  for (double x : row.draws) w.f64(x);
+  w.u64(row.metrics.size());
+  for (const auto& m : row.metrics) w.optF64(m);
+  w.u8(row.ok ? 1 : 0);
+  w.text(row.reason);
+  w.u64(static_cast<std::uint64_t>(static_cast<std::int64_t>(row.steps)));
+  return std::move(w.bytes());
+}
+
+std::optional<sweep::RunRow> decodeSweepRow(std::string_view bytes) {
+  Reader r(bytes);
+  sweep::RunRow row;
+  row.run = static_cast<long>(static_cast<std::int64_t>(r.u64()));
+  row.controller = r.text();
+  row.seed = r.u64();
+  row.draws.resize(r.count(8));
+  for (double& x : row.draws) x = r.f64();
+  row.metrics.resize(r.count(1));
+  for (auto& m : row.metrics) m = r.optF64();
+  row.ok = r.flag();
+  row.reason = r.text();
+  row.steps = static_cast<long>(static_cast<std::int64_t>(r.u64()));
+  if (!r.atEnd()) return std::nullopt;
+  return row;
+}
+
 std::optional<scenario::ControllerRun> decodeRun(std::string_view bytes) {
   Reader r(bytes);
   scenario::ControllerRun run;

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "scenario/ScenarioRun.h"
+#include "sweep/SweepRun.h"
 
 namespace spacearm::report {
 
@@ -17,5 +18,10 @@ std::string encodeRun(const scenario::ControllerRun& run);
 // count past what is left, an unknown controller or verdict). Every count is checked against the
 // bytes left before anything is allocated for it.
 std::optional<scenario::ControllerRun> decodeRun(std::string_view bytes);
+
+// A sweep's row (run, controller, seed, draws, metrics, outcome, steps; its wall time is not
+// kept: the report zeroes it) as bytes, and back.
+std::string encodeSweepRow(const sweep::RunRow& row);
+std::optional<sweep::RunRow> decodeSweepRow(std::string_view bytes);
 
 }  // namespace spacearm::report
