@@ -151,5 +151,35 @@ TEST(RunRecord, BytesThatAreNotARunAreRefused) {
   EXPECT_FALSE(decodeRun(huge));
 }
 
+TEST(RunRecord, ASweepRowComesBackBitForBit) {
+  sweep::RunRow row;
+  row.run = 17;
+  row.controller = "smpid";
+  row.seed = 0xfedcba9876543210u;
+  row.draws = {0.8, 1.2000000000000002, -0.0};
+  row.metrics = {std::nullopt, 1.0 / 3, std::numeric_limits<double>::quiet_NaN(), std::nullopt};
+  row.ok = true;
+  row.steps = 4242;
+  const auto back = decodeSweepRow(encodeSweepRow(row));
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->run, row.run);
+  EXPECT_EQ(back->controller, row.controller);
+  EXPECT_EQ(back->seed, row.seed);
+  ASSERT_EQ(back->draws.size(), row.draws.size());
+  for (std::size_t i = 0; i < row.draws.size(); ++i) {
+    EXPECT_TRUE(sameBits(back->draws[i], row.draws[i])) << i;
+  }
+  ASSERT_EQ(back->metrics.size(), row.metrics.size());
+  for (std::size_t i = 0; i < row.metrics.size(); ++i) {
+    expectSameOptional(back->metrics[i], row.metrics[i]);
+  }
+  EXPECT_EQ(back->ok, row.ok);
+  EXPECT_EQ(back->reason, row.reason);
+  EXPECT_EQ(back->steps, row.steps);
+  const std::string bytes = encodeSweepRow(row);
+  EXPECT_FALSE(decodeSweepRow(bytes.substr(0, bytes.size() - 1)));
+  EXPECT_FALSE(decodeSweepRow(bytes + '\0'));
+}
+
 }  // namespace
 }  // namespace spacearm::report
