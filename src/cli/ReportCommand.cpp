@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -259,8 +259,8 @@ Action addReportCommand(CLI::App& app) {
       ->excludes(cache);
   cmd->add_option("--cache-size", o->cache_mib,
                   "The run cache's bound in MiB: after the report, its oldest entries are dropped "
-                  "until the rest fit (default 512)")
-      ->check(CLI::PositiveNumber);
+                  "until the rest fit (default 512, at most 1048576: 1 TiB)")
+      ->check(CLI::Range(1.0, 1048576.0));
   addFailOnOption(*cmd, o->fail_on);
   cmd->add_flag("--timings", o->timings, "Print the wall time of each stage (also with --quiet)");
   addQuietOption(*cmd);
