@@ -165,7 +165,8 @@ void printCacheUse(const report::RunCache* cache) {
     std::cerr << "spacearm: warning: the run cache could not be written (" << problem
               << "); the report does not depend on it\n";
   info() << "spacearm: run cache " << cache->dir().string() << ": " << cache->hits() << " of "
-         << cache->hits() + cache->misses() << " runs read from it\n";
+         << cache->hits() + cache->misses() << " runs read from it, " << cache->partHits() << " of "
+         << cache->partHits() + cache->partMisses() << " drawn parts\n";
 }
 
 int makeReport(const ReportOptions& o) {

@@ -30,6 +30,7 @@ add_library(spacearm_report
   frames/CaseFrames.cpp
   cache/RunRecord.cpp
   cache/RunCache.cpp
+  cache/DrawnFiles.cpp
   pages/Pages.cpp
   pages/FigureContext.cpp
   pages/SweepPage.cpp

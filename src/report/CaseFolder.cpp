@@ -2,13 +2,16 @@
 #include "report/CaseFolder.h"
 
 #include <algorithm>
+#include <functional>
 
 #include "base/AtomicFile.h"
+#include "base/InputFile.h"
 #include "base/Sha256.h"
 #include "control/ControllerKind.h"
 #include "graphics/plot/Output.h"
 #include "report/MetricsJson.h"
 #include "report/TraceColumns.h"
+#include "report/cache/RunCache.h"
 #include "report/figures/FigureSlots.h"
 #include "report/figures/RunFigureChoice.h"
 #include "report/figures/RunFigureRegistry.h"
@@ -226,9 +229,52 @@ CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder, const
   return d;
 }
 
+namespace {
+
+// No frame file the cache keeps is larger (an animation of a long run is a few MiB).
+constexpr std::size_t kMaxFrameFile = std::size_t{1} << 30;
+
+// The key of a case's frames: the part, its option, and every run of the case (which of them is
+// framed follows from their results); none without a cache or when a run failed (a failure may
+// be the wall-time limit's, which no key holds).
+std::optional<std::string> framesKey(const ReportCase& rc, bool with_animation,
+                                     const RunCache* cache) {
+  if (!cache) return std::nullopt;
+  std::vector<std::string> runs;
+  for (std::size_t i = 0; i < rc.runs.size(); ++i) {
+    if (!rc.runs[i].result.ok) return std::nullopt;
+    runs.push_back(cache->keyOf(rc.scenario, control::nameOf(rc.scenario.controllers[i])));
+  }
+  return cache->partKey(with_animation ? "case frames with animation" : "case frames", runs);
+}
+
+// The frame files from the cache (written as drawn), else drawn by `draw` and kept.
+ArmFrameFiles cachedFrameFiles(const ReportCase& rc, const fs::path& dir, bool with_animation,
+                               RunCache* cache, const std::function<ArmFrameFiles()>& draw) {
+  const std::optional<std::string> key = framesKey(rc, with_animation, cache);
+  const std::size_t count = with_animation ? 3 : 2;
+  if (key)
+    if (std::optional<std::vector<DrawnFile>> kept = cache->loadFiles(*key);
+        kept && kept->size() == count) {
+      fs::create_directories(dir);
+      for (const DrawnFile& f : *kept) base::writeFileAtomic(dir / f.name, f.bytes);
+      return {(*kept)[0].name, (*kept)[1].name, with_animation ? (*kept)[2].name : ""};
+    }
+  const ArmFrameFiles files = draw();
+  if (key) {
+    std::vector<DrawnFile> drawn;
+    for (const std::string* name : {&files.frame, &files.filmstrip, &files.animation})
+      if (!name->empty()) drawn.push_back({*name, base::readInputFile(dir / *name, kMaxFrameFile)});
+    cache->storeFiles(*key, drawn);
+  }
+  return files;
+}
+
+}  // namespace
+
 std::optional<FramesSectionView> drawCaseFrames(const ReportCase& rc, const fs::path& case_dir,
                                                 graphics::render::RendererCache& renderers,
-                                                bool with_animation) {
+                                                bool with_animation, RunCache* cache) {
   const scenario::ControllerRun* run = framedRun(rc.runs);
   if (!run) return std::nullopt;
   // The still frame and the filmstrip side by side; the animation overlaid (CaseFrames.h).
@@ -237,13 +283,15 @@ std::optional<FramesSectionView> drawCaseFrames(const ReportCase& rc, const fs::
   const std::vector<FilmstripInstant> instants = filmstripInstants(
       run->result.trace, edgeTimes(rc.scenario), scenario::disturbanceOnset(rc.scenario),
       run->verdict.verdict == sim::Verdict::Settled);
-  std::optional<ArmFrames> overlay;
-  if (with_animation)
-    overlay.emplace(rc.scenario.system, run->result.trace, caseAnimationOptions(rc.scenario),
-                    &renderers);
   const std::string controller = control::nameOf(run->controller);
-  const ArmFrameFiles files =
-      frames.writeAll(case_dir / "frames", controller, overlay ? &*overlay : nullptr, &instants);
+  const ArmFrameFiles files = cachedFrameFiles(rc, case_dir / "frames", with_animation, cache, [&] {
+    std::optional<ArmFrames> overlay;
+    if (with_animation)
+      overlay.emplace(rc.scenario.system, run->result.trace, caseAnimationOptions(rc.scenario),
+                      &renderers);
+    return frames.writeAll(case_dir / "frames", controller, overlay ? &*overlay : nullptr,
+                           &instants);
+  });
   const std::string who = " (" + controller + ")";
   const std::string ghost = frames.hasDesired() ? ", the desired pose as a faint ghost" : "";
   FramesSectionView section;

@@ -45,12 +45,16 @@ CaseDraft writeCaseFolder(const ReportCase& rc, const std::string& folder,
                           const PartProgress& progress, const ReportParts& parts,
                           const ReportFraming& framing = {});
 
+class RunCache;
+
 // Draws the frames of the case's framed run (the paper's controller's, or the first that
 // finished) into case_dir/frames/: the still frame, the filmstrip and, with_animation, the
-// animation. Returns the page's frames section; none when no run finished.
+// animation. With a cache, when every run of the case finished, the files are the cache's when
+// it has them under the key of the part and of the case's runs (else drawn and kept). Returns
+// the page's frames section; none when no run finished.
 std::optional<FramesSectionView> drawCaseFrames(const ReportCase& rc,
                                                 const std::filesystem::path& case_dir,
                                                 graphics::render::RendererCache& renderers,
-                                                bool with_animation);
+                                                bool with_animation, RunCache* cache = nullptr);
 
 }  // namespace spacearm::report

@@ -68,6 +68,8 @@ struct SystemEvidence {
   ModelEvidence evidence;
 };
 
+class RunCache;
+
 struct ReportInput {
   std::vector<ReportCase> cases;
   ModelEvidence model;                  // the paper's system (unused without parts.model_section)
@@ -76,6 +78,8 @@ struct ReportInput {
   std::optional<study::RobustnessEvidence> robustness;
   ReportParts parts;
   ReportFraming framing;
+  // Where the drawn parts are kept and read back (docs/run-cache.md); none: every part is drawn.
+  RunCache* cache = nullptr;
 };
 
 }  // namespace spacearm::report

@@ -310,6 +310,7 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
   ReportInput input;
   input.parts = settings.parts;
   input.framing = settings.framing;
+  input.cache = settings.cache;
   input.systems = otherSystems(cases);
   input.cases = std::move(cases);
   ReportWriter writer(input, dir, [&](const std::string& what, ReportStage stage) {

@@ -264,7 +264,8 @@ void ReportWriter::writeCaseFrames(std::size_t c, ThreadResources& thread) {
   if (!m.in.parts.frames) return;
   const ReportCase& rc = m.in.cases.at(c);
   m.progress(rc.scenario.name, ReportStage::Render);
-  m.frames[c] = drawCaseFrames(rc, m.dir / m.folders[c], thread.renderers, m.in.parts.animation);
+  m.frames[c] =
+      drawCaseFrames(rc, m.dir / m.folders[c], thread.renderers, m.in.parts.animation, m.in.cache);
 }
 
 void ReportWriter::writeCasePage(std::size_t c) {

@@ -23,6 +23,11 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kEntryExtension = ".run";
+constexpr const char* kDrawnExtension = ".drawn";
+
+bool entryExtension(const fs::path& ext) {
+  return ext == kEntryExtension || ext == kDrawnExtension;
+}
 
 bool isHex(std::string_view s) {
   return std::all_of(s.begin(), s.end(),
@@ -46,7 +51,8 @@ const std::string& executableHash() {
 bool leftTemporary(const fs::directory_entry& e) {
   const std::string name = e.path().filename().string();
   if (name.size() < 2 || name[0] != '.' ||
-      name.find(std::string(kEntryExtension) + ".tmp-") == std::string::npos)
+      (name.find(std::string(kEntryExtension) + ".tmp-") == std::string::npos &&
+       name.find(std::string(kDrawnExtension) + ".tmp-") == std::string::npos))
     return false;
   std::error_code ec;
   const fs::file_time_type time = e.last_write_time(ec);
@@ -119,28 +125,36 @@ std::string RunCache::keyOf(const scenario::Scenario& sc, std::string_view what)
   return base::sha256Hex(runKeyText(sc, what, program_));
 }
 
-fs::path RunCache::entryPath(const std::string& key) const {
-  return dir_ / (key + kEntryExtension);
+std::string RunCache::partKey(std::string_view part,
+                              const std::vector<std::string>& run_keys) const {
+  std::string text = std::string(kRunCacheHeader) + " drawn part\nprogram " + program_ + "\npart " +
+                     std::string(part) + "\n";
+  for (const std::string& k : run_keys) text += "run " + k + "\n";
+  return base::sha256Hex(text);
 }
 
-std::optional<std::string> RunCache::read(const std::string& key) const {
+fs::path RunCache::entryPath(const std::string& key, bool drawn) const {
+  return dir_ / (key + (drawn ? kDrawnExtension : kEntryExtension));
+}
+
+std::optional<std::string> RunCache::read(const std::string& key, bool drawn) const {
   try {
     // No entry is larger than the bound (none larger is written): a larger file is not ours.
-    return base::readInputFile(entryPath(key), max_bytes_);
+    return base::readInputFile(entryPath(key, drawn), max_bytes_);
   } catch (const std::exception&) {
     return std::nullopt;
   }
 }
 
 template <class T>
-std::optional<T> RunCache::counted(std::optional<T> value, const std::string& key) {
+std::optional<T> RunCache::counted(std::optional<T> value, const std::string& key, bool drawn) {
   if (!value) {
-    ++misses_;
+    ++(drawn ? part_misses_ : misses_);
     return value;
   }
   std::error_code ec;
-  fs::last_write_time(entryPath(key), fs::file_time_type::clock::now(), ec);
-  ++hits_;
+  fs::last_write_time(entryPath(key, drawn), fs::file_time_type::clock::now(), ec);
+  ++(drawn ? part_hits_ : hits_);
   return value;
 }
 
@@ -156,12 +170,23 @@ std::optional<sweep::RunRow> RunCache::loadRow(const std::string& key) {
   return counted(payload ? decodeSweepRow(*payload) : std::nullopt, key);
 }
 
-void RunCache::write(const std::string& key, std::string_view payload) {
+std::optional<std::vector<DrawnFile>> RunCache::loadFiles(const std::string& key) {
+  const std::optional<std::string> entry = read(key, true);
+  std::optional<std::string_view> payload;
+  if (entry) payload = entryPayload(*entry, key);
+  return counted(payload ? decodeDrawnFiles(*payload) : std::nullopt, key, true);
+}
+
+void RunCache::storeFiles(const std::string& key, const std::vector<DrawnFile>& files) {
+  write(key, encodeDrawnFiles(files), true);
+}
+
+void RunCache::write(const std::string& key, std::string_view payload, bool drawn) {
   const std::string entry = cacheEntry(key, payload);
   if (entry.size() > max_bytes_) return;
   try {
     fs::create_directories(dir_);
-    base::writeFileAtomic(entryPath(key), entry);
+    base::writeFileAtomic(entryPath(key, drawn), entry);
   } catch (const std::exception& e) {
     const std::lock_guard<std::mutex> lock(problem_mutex_);
     if (write_problem_.empty()) write_problem_ = e.what();
@@ -196,7 +221,7 @@ void RunCache::trim() {
       fs::remove(it->path(), e);
       continue;
     }
-    if (it->path().extension() != kEntryExtension || !it->is_regular_file(e) || e) continue;
+    if (!entryExtension(it->path().extension()) || !it->is_regular_file(e) || e) continue;
     Entry entry{it->path(), it->last_write_time(e), it->file_size(e)};
     if (e) continue;
     total += entry.size;

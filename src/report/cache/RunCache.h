@@ -9,7 +9,9 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "report/cache/DrawnFiles.h"
 #include "scenario/Scenario.h"
 #include "scenario/ScenarioRun.h"
 #include "sweep/SweepRun.h"
@@ -58,27 +60,38 @@ class RunCache {
   std::optional<sweep::RunRow> loadRow(const std::string& key);
   void storeRow(const std::string& key, const sweep::RunRow& row);
 
+  // The key of a drawn part: the program, the part and its options (`part`, e.g. "case frames
+  // with animation"), and the keys of every run it is drawn from, in order.
+  std::string partKey(std::string_view part, const std::vector<std::string>& run_keys) const;
+  // The files of a drawn part kept under `key` (an entry of its own kind, ".drawn", checked as a
+  // run's), counted apart from the runs.
+  std::optional<std::vector<DrawnFile>> loadFiles(const std::string& key);
+  void storeFiles(const std::string& key, const std::vector<DrawnFile>& files);
+
   // Drops the oldest entries (by modification time) until the rest fit in the bound.
   void trim();
 
   const std::filesystem::path& dir() const { return dir_; }
   int hits() const { return hits_; }
   int misses() const { return misses_; }
+  int partHits() const { return part_hits_; }
+  int partMisses() const { return part_misses_; }
   // Why the cache could not be written, the first time it could not ("": it could).
   std::string writeProblem() const;
 
  private:
-  std::filesystem::path entryPath(const std::string& key) const;
+  // An entry's file: a run's (or a sweep row's) ".run", a drawn part's ".drawn".
+  std::filesystem::path entryPath(const std::string& key, bool drawn = false) const;
   // The entry's file read whole (bounded by the cache's bound), or none.
-  std::optional<std::string> read(const std::string& key) const;
-  void write(const std::string& key, std::string_view payload);
+  std::optional<std::string> read(const std::string& key, bool drawn = false) const;
+  void write(const std::string& key, std::string_view payload, bool drawn = false);
   template <class T>
-  std::optional<T> counted(std::optional<T> value, const std::string& key);
+  std::optional<T> counted(std::optional<T> value, const std::string& key, bool drawn = false);
 
   std::filesystem::path dir_;
   std::uint64_t max_bytes_;
   std::string program_;
-  std::atomic<int> hits_{0}, misses_{0};
+  std::atomic<int> hits_{0}, misses_{0}, part_hits_{0}, part_misses_{0};
   mutable std::mutex problem_mutex_;
   std::string write_problem_;
 };
