@@ -166,7 +166,7 @@ void printCacheUse(const report::RunCache* cache) {
               << "); the report does not depend on it\n";
   info() << "spacearm: run cache " << cache->dir().string() << ": " << cache->hits() << " of "
          << cache->hits() + cache->misses() << " runs read from it, " << cache->partHits() << " of "
-         << cache->partHits() + cache->partMisses() << " drawn parts\n";
+         << cache->partHits() + cache->partMisses() << " drawings\n";
 }
 
 int makeReport(const ReportOptions& o) {

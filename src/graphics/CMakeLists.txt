@@ -29,6 +29,7 @@ add_library(spacearm_graphics
   plot/Layout.cpp
   plot/Draw.cpp
   plot/Output.cpp
+  plot/FigureStore.cpp
   render/GlApi.cpp
   render/OffscreenContext.cpp
   render/Scene.cpp

@@ -31,6 +31,7 @@ add_library(spacearm_report
   cache/RunRecord.cpp
   cache/RunCache.cpp
   cache/DrawnFiles.cpp
+  cache/PartFigures.cpp
   pages/Pages.cpp
   pages/FigureContext.cpp
   pages/SweepPage.cpp

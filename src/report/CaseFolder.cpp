@@ -11,6 +11,7 @@
 #include "graphics/plot/Output.h"
 #include "report/MetricsJson.h"
 #include "report/TraceColumns.h"
+#include "report/cache/PartFigures.h"
 #include "report/cache/RunCache.h"
 #include "report/figures/FigureSlots.h"
 #include "report/figures/RunFigureChoice.h"
@@ -235,17 +236,13 @@ namespace {
 constexpr std::size_t kMaxFrameFile = std::size_t{1} << 30;
 
 // The key of a case's frames: the part, its option, and every run of the case (which of them is
-// framed follows from their results); none without a cache or when a run failed (a failure may
-// be the wall-time limit's, which no key holds).
+// framed follows from their results); none without a cache or when a run failed.
 std::optional<std::string> framesKey(const ReportCase& rc, bool with_animation,
                                      const RunCache* cache) {
   if (!cache) return std::nullopt;
-  std::vector<std::string> runs;
-  for (std::size_t i = 0; i < rc.runs.size(); ++i) {
-    if (!rc.runs[i].result.ok) return std::nullopt;
-    runs.push_back(cache->keyOf(rc.scenario, control::nameOf(rc.scenario.controllers[i])));
-  }
-  return cache->partKey(with_animation ? "case frames with animation" : "case frames", runs);
+  const std::optional<std::vector<std::string>> runs = caseRunKeys(rc, *cache);
+  if (!runs) return std::nullopt;
+  return cache->partKey(with_animation ? "case frames with animation" : "case frames", *runs);
 }
 
 // The frame files from the cache (written as drawn), else drawn by `draw` and kept.

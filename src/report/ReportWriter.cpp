@@ -8,6 +8,7 @@
 #include "base/Provenance.h"
 #include "report/audit/AuditedRuns.h"
 #include "report/audit/Readings.h"
+#include "report/cache/PartFigures.h"
 #include "report/figures/FuzzyFigures.h"
 #include "report/pages/Pages.h"
 #include "report/sections/ComparisonSection.h"
@@ -116,6 +117,23 @@ struct ReportWriter::Impl {
   nlohmann::json summary_robustness;                // null without the study
   ComparisonView comparison;                        // writeComparison's
 
+  // The cache's figures of a part (its name) drawn from `inputs`, with the report's options.
+  PartFigureScope figuresOf(const std::string& part,
+                            const std::optional<std::vector<std::string>>& inputs) const {
+    return PartFigureScope(in.cache, dir, part + ", " + partOptions(in.parts, in.framing), inputs);
+  }
+  // The keys of every case's runs; none when a run failed.
+  std::optional<std::vector<std::string>> allRunKeys() const {
+    if (!in.cache) return std::nullopt;
+    std::vector<std::string> keys;
+    for (const ReportCase& rc : in.cases) {
+      const std::optional<std::vector<std::string>> k = caseRunKeys(rc, *in.cache);
+      if (!k) return std::nullopt;
+      keys.insert(keys.end(), k->begin(), k->end());
+    }
+    return keys;
+  }
+
   Impl(ReportInput& input, fs::path d, PartProgress p)
       : in(input),
         dir(std::move(d)),
@@ -206,6 +224,11 @@ void ReportWriter::writeModelSection(ThreadResources& thread) {
   Impl& m = *impl_;
   if (!m.in.parts.model_section) return;
   m.progress("model", ReportStage::Plot);
+  const ModelEvidence& e = m.in.model;
+  const PartFigureScope figures = m.figuresOf(
+      "model section",
+      std::vector<std::string>{e.equivalence_case, traceKey(e.free_floating), traceKey(e.dem),
+                               e.conservation_case, traceKey(e.coast)});
   EvidenceSummary summary;
   m.model = modelSection(m.in.model, thread.fonts, m.dir, m.in.parts.figures, summary);
   m.summary_model = summary;
@@ -217,8 +240,11 @@ void ReportWriter::writeFuzzySection(ThreadResources& thread) {
   if (!m.in.framing.paper_sections) return;
   m.progress("fuzzy", ReportStage::Plot);
   static const scenario::Scenario kDefaults;  // no case: the default fuzzy constants
-  m.fuzzy = fuzzySection(m.in.cases.empty() ? kDefaults : m.in.cases.front().scenario, thread.fonts,
-                         m.dir, m.in.parts.figures);
+  const scenario::Scenario& sc = m.in.cases.empty() ? kDefaults : m.in.cases.front().scenario;
+  std::optional<std::vector<std::string>> inputs;  // the scenario's (its fuzzy constants)
+  if (m.in.cache) inputs = {m.in.cache->keyOf(sc, "fuzzy constants")};
+  const PartFigureScope figures = m.figuresOf("fuzzy section", inputs);
+  m.fuzzy = fuzzySection(sc, thread.fonts, m.dir, m.in.parts.figures);
 }
 
 void ReportWriter::writeSystemSection(std::size_t system, ThreadResources& thread) {
@@ -250,11 +276,15 @@ void ReportWriter::writeRobustnessSection(ThreadResources& thread) {
 void ReportWriter::writeComparison(ThreadResources& thread) {
   Impl& m = *impl_;
   m.progress("comparison", ReportStage::Plot);
+  const PartFigureScope figures = m.figuresOf("comparison section", m.allRunKeys());
   m.comparison = comparisonSection(m.in.cases, thread.fonts, m.dir, m.in.parts.figures);
 }
 
 void ReportWriter::writeCaseData(std::size_t c, ThreadResources& thread) {
   Impl& m = *impl_;
+  std::optional<std::vector<std::string>> inputs;
+  if (m.in.cache) inputs = caseRunKeys(m.in.cases.at(c), *m.in.cache);
+  const PartFigureScope figures = m.figuresOf("case data", inputs);
   m.cases.at(c) = writeCaseFolder(m.in.cases[c], m.folders[c], m.dir, thread.fonts, m.progress,
                                   m.in.parts, m.in.framing);
 }

@@ -9,11 +9,13 @@
 #include <cstring>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
 #include "base/AtomicFile.h"
 #include "graphics/plot/Draw.h"
+#include "graphics/plot/FigureStore.h"
 #include "graphics/plot/Layout.h"
 #include "graphics/raster/CairoImage.h"
 #include "graphics/raster/SurfacePng.h"
@@ -186,10 +188,17 @@ SavedFigure saveFigure(const Figure& fig, const Fonts& fonts, const std::filesys
   out.svg += ".svg";
   out.pdf = stem;
   out.pdf += ".pdf";
-  const FigureLayout layout = layoutFigure(fig, fonts);
-  base::writeFileAtomic(out.png, pngOf(fig, layout, fonts, png_scale));
-  base::writeFileAtomic(out.svg, svgOf(fig, layout, fonts));
-  base::writeFileAtomic(out.pdf, pdfOf(fig, layout, fonts));
+  FigureStore* store = currentFigureStore();
+  std::optional<FigureFiles> files = store ? store->load(stem, png_scale) : std::nullopt;
+  if (!files) {
+    const FigureLayout layout = layoutFigure(fig, fonts);
+    files = FigureFiles{pngOf(fig, layout, fonts, png_scale), svgOf(fig, layout, fonts),
+                        pdfOf(fig, layout, fonts)};
+    if (store) store->store(stem, png_scale, *files);
+  }
+  base::writeFileAtomic(out.png, files->png);
+  base::writeFileAtomic(out.svg, files->svg);
+  base::writeFileAtomic(out.pdf, files->pdf);
   return out;
 }
 
