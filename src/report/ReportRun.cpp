@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -12,6 +13,7 @@
 #include "report/sections/ModelSection.h"
 #include "scenario/VerificationCases.h"
 #include "sweep/SweepRun.h"
+#include "tune/FixedGainTuning.h"
 
 namespace spacearm::report {
 
@@ -47,6 +49,51 @@ std::string sweepRowName(const study::RobustnessEvidence& out, const std::string
   return name;
 }
 
+// A double by its bits, for a key.
+std::string bitsOf(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%a", x);
+  return text;
+}
+
+// What the cache knows a case's tuning by beyond its scenario: everything asked of it (the
+// limit's bound, fsmpid's peak torque, by its bits).
+std::string tuningName(const tune::FixedGainTuning& t) {
+  std::string name = "tuning of " + control::nameOf(t.controller) +
+                     (t.per_joint ? " per joint" : "") + ", objective " + t.objective + ", limits";
+  for (const tune::MetricLimit& l : t.limits)
+    name += " " + l.key + (l.at_most ? "<=" : ">=") + bitsOf(l.bound);
+  name += ", evaluations " + std::to_string(t.evaluations) + ", polish " + bitsOf(t.polish_share) +
+          ", seed " + std::to_string(t.seed);
+  for (const auto* range : {&t.alpha_range, &t.omega_range, &t.scale_range})
+    name += *range ? ", range " + bitsOf((*range)->first) + " " + bitsOf((*range)->second)
+                   : std::string(", no range");
+  name += ", duration " + bitsOf(t.duration) + ", accuracy " + bitsOf(t.accuracy) + ", method " +
+          (t.method ? std::to_string(static_cast<int>(*t.method)) : std::string("none")) +
+          ", output interval " + bitsOf(t.output_interval) + ", max wall " + bitsOf(t.max_wall) +
+          (t.rerun_points ? ", rerun" : ", no rerun");
+  return name;
+}
+
+// A case's tuning: the cache's when it has it (the asked tuning and the tuned scenario made
+// again, as runCaseTuning makes them), else tuned (and kept when it did not fail).
+study::CaseTuning cachedTuning(const scenario::Scenario& sc,
+                               const study::RobustnessSettings& settings, double peak,
+                               RunCache* cache) {
+  if (!cache) return study::runCaseTuning(sc, settings, peak);
+  const tune::FixedGainTuning asked = study::caseTuning(sc, settings, peak);
+  const std::string key = cache->keyOf(sc, tuningName(asked));
+  study::CaseTuning kept;
+  if (cache->loadTuning(key, kept)) {
+    kept.tuning = asked;
+    if (kept.search) kept.tuned = tune::tunedScenario(sc, asked, kept.search->x);
+    return kept;
+  }
+  study::CaseTuning r = study::runCaseTuning(sc, settings, peak);
+  cache->storeTuning(key, r);
+  return r;
+}
+
 // The study's runs as jobs: each tuning after the fsmpid run of its case (its peak torque is the
 // tuning's limit), then the sweep's runs. Returns every job's id.
 std::vector<Id> addRobustnessJobs(const study::RobustnessSettings& settings,
@@ -75,7 +122,7 @@ std::vector<Id> addRobustnessJobs(const study::RobustnessSettings& settings,
     if (fsmpid_run[ci]) after.push_back(*fsmpid_run[ci]);
     ids.push_back(add(
         kSimulate,
-        [&, ci, fsmpid, slot = t++] {
+        [&, ci, fsmpid, cache, slot = t++] {
           const ReportCase& c = cases[ci];
           study::CaseTuning& r = out.tunings[slot];
           const bool has_fsmpid = fsmpid < static_cast<int>(c.runs.size());
@@ -86,7 +133,7 @@ std::vector<Id> addRobustnessJobs(const study::RobustnessSettings& settings,
           } else {
             double peak = 0;
             for (const auto& j : f->metrics->joints) peak = std::max(peak, j.peak_torque);
-            r = study::runCaseTuning(c.scenario, settings, peak);
+            r = cachedTuning(c.scenario, settings, peak, cache);
           }
         },
         after));

@@ -153,11 +153,17 @@ FixedGainOutcome tuneFixedGains(const scenario::Scenario& sc, const FixedGainTun
       evaluateGains(judged, space, out.own, out.criteria, &out.own_metrics, &out.own_verdict);
   }
 
-  out.tuned = sc;
-  out.tuned.controllers = {t.controller};
-  out.tuned.report.figures_for.reset();
-  applyPoint(out.tuned, space, out.search.x);
+  out.tuned = tunedScenario(sc, t, out.search.x);
   return out;
+}
+
+scenario::Scenario tunedScenario(const scenario::Scenario& sc, const FixedGainTuning& t,
+                                 const std::vector<double>& x) {
+  scenario::Scenario tuned = sc;
+  tuned.controllers = {t.controller};
+  tuned.report.figures_for.reset();
+  applyPoint(tuned, spaceOf(t), x);
+  return tuned;
 }
 
 }  // namespace spacearm::tune

@@ -91,4 +91,9 @@ TuneCriteria checkedCriteria(const scenario::Scenario& sc, const FixedGainTuning
 FixedGainOutcome tuneFixedGains(const scenario::Scenario& sc, const FixedGainTuning& t,
                                 const std::function<void(int)>& progress = {});
 
+// The scenario as given with the law's constants at point `x` (in values, every variable): the
+// outcome's `tuned` for the search's x.
+scenario::Scenario tunedScenario(const scenario::Scenario& sc, const FixedGainTuning& t,
+                                 const std::vector<double>& x);
+
 }  // namespace spacearm::tune

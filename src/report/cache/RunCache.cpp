@@ -170,6 +170,18 @@ std::optional<sweep::RunRow> RunCache::loadRow(const std::string& key) {
   return counted(payload ? decodeSweepRow(*payload) : std::nullopt, key);
 }
 
+bool RunCache::loadTuning(const std::string& key, study::CaseTuning& t) {
+  const std::optional<std::string> entry = read(key);
+  std::optional<std::string_view> payload;
+  if (entry) payload = entryPayload(*entry, key);
+  const bool ok = payload && decodeTuning(*payload, t);
+  return counted(ok ? std::optional<bool>(true) : std::nullopt, key).has_value();
+}
+
+void RunCache::storeTuning(const std::string& key, const study::CaseTuning& t) {
+  if (t.failure.empty()) write(key, encodeTuning(t));
+}
+
 std::optional<std::vector<DrawnFile>> RunCache::loadFiles(const std::string& key) {
   const std::optional<std::string> entry = read(key, true);
   std::optional<std::string_view> payload;

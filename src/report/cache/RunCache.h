@@ -14,6 +14,7 @@
 #include "report/cache/DrawnFiles.h"
 #include "scenario/Scenario.h"
 #include "scenario/ScenarioRun.h"
+#include "study/RobustnessStudy.h"
 #include "sweep/SweepRun.h"
 
 namespace spacearm::report {
@@ -59,6 +60,11 @@ class RunCache {
   // The same for a sweep's row (kept only when the run did not fail).
   std::optional<sweep::RunRow> loadRow(const std::string& key);
   void storeRow(const std::string& key, const sweep::RunRow& row);
+
+  // The same for a case's tuning: fills `t`'s kept fields (RunRecord.h's encodeTuning); false
+  // when there is no good entry. Kept only when it did not fail. Counted as runs.
+  bool loadTuning(const std::string& key, study::CaseTuning& t);
+  void storeTuning(const std::string& key, const study::CaseTuning& t);
 
   // The key of a drawn part: the program, the part and its options (`part`, e.g. "case frames
   // with animation"), and the keys of every run it is drawn from, in order.

@@ -266,4 +266,81 @@ std::optional<scenario::ControllerRun> decodeRun(std::string_view bytes) {
   return run;
 }
 
+namespace {
+
+void putDoubles(Writer& w, const std::vector<double>& v) {
+  w.u64(v.size());
+  for (double x : v) w.f64(x);
+}
+
+std::vector<double> getDoubles(Reader& r) {
+  std::vector<double> v(r.count(8));
+  for (double& x : v) x = r.f64();
+  return v;
+}
+
+void putSearch(Writer& w, const tune::TuneResult& s) {
+  w.u8(s.feasible ? 1 : 0);
+  putDoubles(w, s.x);
+  w.u8(s.best.ok ? 1 : 0);
+  w.f64(s.best.objective);
+  putDoubles(w, s.best.constraints);
+  for (int n : {s.evaluations, s.global_evaluations, s.polish_evaluations, s.failed_evaluations})
+    w.u64(static_cast<std::uint64_t>(static_cast<std::int64_t>(n)));
+  w.text(s.global_algorithm);
+  w.text(s.polish_algorithm);
+}
+
+tune::TuneResult getSearch(Reader& r) {
+  tune::TuneResult s;
+  s.feasible = r.flag();
+  s.x = getDoubles(r);
+  s.best.ok = r.flag();
+  s.best.objective = r.f64();
+  s.best.constraints = getDoubles(r);
+  for (int* n :
+       {&s.evaluations, &s.global_evaluations, &s.polish_evaluations, &s.failed_evaluations}) {
+    const auto v = static_cast<std::int64_t>(r.u64());
+    if (v < 0 || v > INT32_MAX) r.fail();
+    *n = static_cast<int>(v);
+  }
+  s.global_algorithm = r.text();
+  s.polish_algorithm = r.text();
+  return s;
+}
+
+}  // namespace
+
+std::string encodeTuning(const study::CaseTuning& t) {
+  Writer w;
+  w.text(t.case_name);
+  w.f64(t.judged_duration);
+  w.u8(t.search ? 1 : 0);
+  if (t.search) putSearch(w, *t.search);
+  putDoubles(w, t.centre);
+  w.u8(t.tuned_metrics ? 1 : 0);
+  if (t.tuned_metrics) putMetrics(w, *t.tuned_metrics);
+  w.text(t.failure);
+  return std::move(w.bytes());
+}
+
+bool decodeTuning(std::string_view bytes, study::CaseTuning& t) {
+  Reader r(bytes);
+  study::CaseTuning read;
+  read.case_name = r.text();
+  read.judged_duration = r.f64();
+  if (r.flag()) read.search = getSearch(r);
+  read.centre = getDoubles(r);
+  if (r.flag()) read.tuned_metrics = getMetrics(r);
+  read.failure = r.text();
+  if (!r.atEnd()) return false;
+  t.case_name = std::move(read.case_name);
+  t.judged_duration = read.judged_duration;
+  t.search = std::move(read.search);
+  t.centre = std::move(read.centre);
+  t.tuned_metrics = std::move(read.tuned_metrics);
+  t.failure = std::move(read.failure);
+  return true;
+}
+
 }  // namespace spacearm::report

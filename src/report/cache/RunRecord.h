@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "scenario/ScenarioRun.h"
+#include "study/RobustnessStudy.h"
 #include "sweep/SweepRun.h"
 
 namespace spacearm::report {
@@ -23,5 +24,12 @@ std::optional<scenario::ControllerRun> decodeRun(std::string_view bytes);
 // kept: the report zeroes it) as bytes, and back.
 std::string encodeSweepRow(const sweep::RunRow& row);
 std::optional<sweep::RunRow> decodeSweepRow(std::string_view bytes);
+
+// What the cache keeps of a case's tuning: its name, judged duration, search (point, evaluation,
+// counts), the box's centre, the tuned gains' metrics and the failure. The asked tuning and the
+// tuned scenario are not kept: they are made again from the case (ReportRun).
+std::string encodeTuning(const study::CaseTuning& t);
+// Those fields back into `t`; false when the bytes are not such a record.
+bool decodeTuning(std::string_view bytes, study::CaseTuning& t);
 
 }  // namespace spacearm::report
