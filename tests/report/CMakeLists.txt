@@ -35,8 +35,9 @@ add_test(NAME report_framing_reports
 '$<TARGET_FILE:spacearm>' report '${study}/three-link.toml' --paper-sections --no-animation --out '${framing_dir}/study-paper' --jobs 2 --quiet")
 set_tests_properties(report_framing_reports PROPERTIES FIXTURES_SETUP framing_reports TIMEOUT 900)
 
-# The run cache: its records, keys, entries' checks and bound.
+# The run cache: its records (runs, tunings, drawn files), keys, entries' checks and bound.
 spacearm_add_test(report_cache_test SOURCES cache/RunRecordTest.cpp cache/RunCacheTest.cpp
+  cache/DrawnRecordTest.cpp
   LIBS spacearm_report)
 
 spacearm_plain_tests_environment()
