@@ -27,4 +27,4 @@ measure cold
 measure warm
 measure warm-no-robustness --no-robustness
 diff -r "$WORK/cold" "$WORK/warm" >/dev/null || fail "the warm report differs from the cold one"
-echo "cache: $(du -sh "$WORK/cache" | cut -f1) in $(find "$WORK/cache" -name '*.run' | wc -l) entries"
+echo "cache: $(du -sh "$WORK/cache" | cut -f1) in $(find "$WORK/cache" -name '*.run' | wc -l) run and $(find "$WORK/cache" -name '*.drawn' | wc -l) drawing entries"
