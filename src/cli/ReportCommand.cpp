@@ -253,10 +253,12 @@ Action addReportCommand(CLI::App& app) {
                 "Leave out the robustness and tuning section (its sweep and tunings)");
   auto* cache = cmd->add_option(
       "--cache", o->cache,
-      "The run cache's folder: each run's result kept under a hash of what determines "
-      "it, so that a report whose runs are kept only draws (default: "
+      "The run cache's folder: each run's result and each drawing kept under a hash of "
+      "what determines it, so that the same build remakes a report writing only its pages "
+      "and data (default: "
       "$XDG_CACHE_HOME/spacearm, else ~/.cache/spacearm; docs/run-cache.md)");
-  cmd->add_flag("--no-cache", o->no_cache, "Run every simulation; read and write no run cache")
+  cmd->add_flag("--no-cache", o->no_cache,
+                "Run every simulation and draw every figure; read and write no run cache")
       ->excludes(cache);
   cmd->add_option("--cache-size", o->cache_mib,
                   "The run cache's bound in MiB: after the report, its oldest entries are dropped "
