@@ -52,9 +52,8 @@ PartFigureScope::PartFigureScope(RunCache* cache, const fs::path& report_dir,
 
 std::string partOptions(const ReportParts& parts, const ReportFraming& framing) {
   const auto flag = [](bool b) { return b ? std::string(" 1") : std::string(" 0"); };
-  return "parts" + flag(parts.figures) + flag(parts.frames) + flag(parts.pages) +
-         flag(parts.animation) + flag(parts.model_section) + " framing" +
-         flag(framing.reproduction) + flag(framing.paper_sections);
+  return "figures" + flag(parts.figures) + " framing" + flag(framing.reproduction) +
+         flag(framing.paper_sections);
 }
 
 std::optional<std::vector<std::string>> caseRunKeys(const ReportCase& rc, const RunCache& cache) {

@@ -45,7 +45,10 @@ class PartFigureScope {
   graphics::plot::FigureStoreScope scope_;
 };
 
-// What every drawn part depends on of the report's options: the parts and the framing.
+// What a part's figures may depend on of the report's options: whether figures are drawn, and
+// the framing. The other parts' flags (frames, animation, pages, the model section) decide which
+// parts are written, never what a figure shows, so a report made again with --no-animation
+// reads the same figures.
 std::string partOptions(const ReportParts& parts, const ReportFraming& framing);
 
 // The keys of a case's runs (as ReportRun kept them); none when a run failed (a failure may be
