@@ -31,6 +31,10 @@ add_library(spacearm_report
   frames/FilmstripInstants.cpp
   frames/FrameView.cpp
   frames/CaseFrames.cpp
+  cache/RunRecord.cpp
+  cache/RunCache.cpp
+  cache/DrawnFiles.cpp
+  cache/PartFigures.cpp
   pages/Pages.cpp
   pages/FigureContext.cpp
   pages/SweepPage.cpp

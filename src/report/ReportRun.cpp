@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -12,6 +13,7 @@
 #include "report/sections/ModelSection.h"
 #include "scenario/VerificationCases.h"
 #include "sweep/SweepRun.h"
+#include "tune/FixedGainTuning.h"
 
 namespace spacearm::report {
 
@@ -32,12 +34,73 @@ constexpr int kSweepRun = 2;
 using AddSimulation =
     std::function<Id(int rank, std::function<void()> run, const std::vector<Id>& after)>;
 
+// What the cache knows a sweep's row by beyond its scenario: the controller, the run, the sweep's
+// settings and the row's columns.
+std::string sweepRowName(const study::RobustnessEvidence& out, const std::string& controller,
+                         long k) {
+  std::string name = "sweep row of " + controller + ", run " + std::to_string(k) + " of " +
+                     std::to_string(out.sweep.runs) + ", spread " +
+                     sim::formatNumber(out.sweep.spread) + ", seed " +
+                     std::to_string(out.sweep.seed) + ", " + out.sweep.distribution + " over";
+  for (const std::string& p : out.sweep.parameters) name += " " + p;
+  name += ", columns";
+  for (const auto* columns : {&out.data.columns.draws, &out.data.columns.metrics})
+    for (const std::string& c : *columns) name += " " + c;
+  return name;
+}
+
+// A double by its bits, for a key.
+std::string bitsOf(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%a", x);
+  return text;
+}
+
+// What the cache knows a case's tuning by beyond its scenario: everything asked of it (the
+// limit's bound, fsmpid's peak torque, by its bits).
+std::string tuningName(const tune::FixedGainTuning& t) {
+  std::string name = "tuning of " + control::nameOf(t.controller) +
+                     (t.per_joint ? " per joint" : "") + ", objective " + t.objective + ", limits";
+  for (const tune::MetricLimit& l : t.limits)
+    name += " " + l.key + (l.at_most ? "<=" : ">=") + bitsOf(l.bound);
+  name += ", evaluations " + std::to_string(t.evaluations) + ", polish " + bitsOf(t.polish_share) +
+          ", seed " + std::to_string(t.seed);
+  for (const auto* range : {&t.alpha_range, &t.omega_range, &t.scale_range})
+    name += *range ? ", range " + bitsOf((*range)->first) + " " + bitsOf((*range)->second)
+                   : std::string(", no range");
+  name += ", duration " + bitsOf(t.duration) + ", accuracy " + bitsOf(t.accuracy) + ", method " +
+          (t.method ? std::to_string(static_cast<int>(*t.method)) : std::string("none")) +
+          ", output interval " + bitsOf(t.output_interval) + ", max wall " + bitsOf(t.max_wall) +
+          (t.rerun_points ? ", rerun" : ", no rerun");
+  return name;
+}
+
+// A case's tuning: the cache's when it has it (the asked tuning and the tuned scenario made
+// again, as runCaseTuning makes them), else tuned (and kept when it did not fail).
+study::CaseTuning cachedTuning(const scenario::Scenario& sc,
+                               const study::RobustnessSettings& settings, double peak,
+                               RunCache* cache) {
+  if (!cache) return study::runCaseTuning(sc, settings, peak);
+  const tune::FixedGainTuning asked = study::caseTuning(sc, settings, peak);
+  const std::string key = cache->keyOf(sc, tuningName(asked));
+  study::CaseTuning kept;
+  if (cache->loadTuning(key, kept)) {
+    kept.tuning = asked;
+    if (kept.search) kept.tuned = tune::tunedScenario(sc, asked, kept.search->x);
+    return kept;
+  }
+  study::CaseTuning r = study::runCaseTuning(sc, settings, peak);
+  cache->storeTuning(key, r);
+  return r;
+}
+
 // The study's runs as jobs: each tuning after the fsmpid run of its case (its peak torque is the
 // tuning's limit), then the sweep's runs. Returns every job's id.
 std::vector<Id> addRobustnessJobs(const study::RobustnessSettings& settings,
                                   const std::vector<ReportCase>& cases,
                                   const std::vector<std::optional<Id>>& fsmpid_run,
-                                  study::RobustnessEvidence& out, const AddSimulation& add) {
+                                  study::RobustnessEvidence& out, const AddSimulation& add,
+                                  RunCache* cache) {
   out.sweep_case = settings.sweep_case;
   out.sweep = settings.sweep_case.sweep.value_or(scenario::SweepSettings{});
   out.data = study::sweepFrame(out.sweep_case, out.sweep);
@@ -59,7 +122,7 @@ std::vector<Id> addRobustnessJobs(const study::RobustnessSettings& settings,
     if (fsmpid_run[ci]) after.push_back(*fsmpid_run[ci]);
     ids.push_back(add(
         kSimulate,
-        [&, ci, fsmpid, slot = t++] {
+        [&, ci, fsmpid, cache, slot = t++] {
           const ReportCase& c = cases[ci];
           study::CaseTuning& r = out.tunings[slot];
           const bool has_fsmpid = fsmpid < static_cast<int>(c.runs.size());
@@ -70,7 +133,7 @@ std::vector<Id> addRobustnessJobs(const study::RobustnessSettings& settings,
           } else {
             double peak = 0;
             for (const auto& j : f->metrics->joints) peak = std::max(peak, j.peak_torque);
-            r = study::runCaseTuning(c.scenario, settings, peak);
+            r = cachedTuning(c.scenario, settings, peak, cache);
           }
         },
         after));
@@ -81,12 +144,20 @@ std::vector<Id> addRobustnessJobs(const study::RobustnessSettings& settings,
     for (long k = 0; k < out.sweep.runs; ++k)
       ids.push_back(add(
           kSweepRun,
-          [&out, &settings, controller = controllers[ctl],
+          [&out, &settings, cache, controller = controllers[ctl],
            slot = ctl * static_cast<std::size_t>(out.sweep.runs) + static_cast<std::size_t>(k), k] {
+            const std::string key =
+                cache ? cache->keyOf(out.sweep_case, sweepRowName(out, controller, k)) : "";
+            if (cache)
+              if (std::optional<sweep::RunRow> kept = cache->loadRow(key)) {
+                out.data.rows[slot] = std::move(*kept);
+                return;
+              }
             sweep::RunRow row =
                 sweep::runSweepRun(out.sweep_case, out.sweep, out.data.columns, controller, k,
                                    settings.sweep_case.run.max_wall_seconds);
             row.wall_s = 0;  // not reproducible: the report's files are the same on every run
+            if (cache) cache->storeRow(key, row);
             out.data.rows[slot] = std::move(row);
           },
           {}));
@@ -96,12 +167,14 @@ std::vector<Id> addRobustnessJobs(const study::RobustnessSettings& settings,
 // The pool of jobs: every simulation and every part of the report; results land in fixed slots,
 // so the order of completion does not change the report.
 struct Jobs {
-  Jobs(const Progress& p, const std::function<void(ReportStage)>& e) : progress(p), enter(e) {}
+  Jobs(const Progress& p, const std::function<void(ReportStage)>& e, RunCache* c)
+      : progress(p), enter(e), cache(c) {}
   Graph graph;
   std::atomic<int> finished{0};
   int total = 0;  // the simulations, counted once they are all made (the progress lines read it)
   const Progress& progress;
   const std::function<void(ReportStage)>& enter;
+  RunCache* cache;
 
   Id simulation(int rank, std::function<void()> run, const std::vector<Id>& after) {
     ++total;
@@ -143,17 +216,35 @@ std::vector<Verification> verificationChecks(ReportInput& input) {
   return checks;
 }
 
+// What the cache knows a verification run by: an open-loop run's record alone.
+constexpr const char* kVerificationRun = "open-loop verification";
+
+// A verification run's record: the cache's when it has it, else run (and kept).
+sim::Trace verificationTrace(const scenario::Scenario& sc, RunCache* cache) {
+  const std::string key = cache ? cache->keyOf(sc, kVerificationRun) : "";
+  if (cache)
+    if (std::optional<scenario::ControllerRun> kept = cache->load(key))
+      return std::move(kept->result.trace);
+  scenario::ControllerRun run;
+  run.result = scenario::runScenario(sc);
+  run.result.full_rate = sim::Trace();
+  if (cache) cache->store(key, run);
+  return std::move(run.result.trace);
+}
+
 // The verification runs, each system's section after its three.
 void addVerificationJobs(std::vector<Verification>& checks, ReportWriter& writer, Jobs& jobs) {
   for (std::size_t k = 0; k < checks.size(); ++k) {
     ModelEvidence& e = *checks[k].evidence;
     const scenario::VerificationCases& c = checks[k].cases;
+    RunCache* cache = jobs.cache;
     const std::vector<Id> runs = {
         jobs.simulation(
-            kSimulate, [&e, &c] { e.free_floating = scenario::runScenario(c.free_floating).trace; },
-            {}),
-        jobs.simulation(kSimulate, [&e, &c] { e.dem = scenario::runScenario(c.dem).trace; }, {}),
-        jobs.simulation(kSimulate, [&e, &c] { e.coast = scenario::runScenario(c.coast).trace; },
+            kSimulate,
+            [&e, &c, cache] { e.free_floating = verificationTrace(c.free_floating, cache); }, {}),
+        jobs.simulation(kSimulate, [&e, &c, cache] { e.dem = verificationTrace(c.dem, cache); },
+                        {}),
+        jobs.simulation(kSimulate, [&e, &c, cache] { e.coast = verificationTrace(c.coast, cache); },
                         {})};
     if (k == 0)
       jobs.graph.add(
@@ -170,6 +261,13 @@ Id addControllerRun(ReportCase& c, std::size_t i, Jobs& jobs) {
       kSimulate,
       [&c, &jobs, i] {
         scenario::Scenario sc = c.scenario;
+        const std::string what = control::nameOf(sc.controllers[i]);
+        const std::string key = jobs.cache ? jobs.cache->keyOf(sc, what) : "";
+        if (jobs.cache)
+          if (std::optional<scenario::ControllerRun> kept = jobs.cache->load(key)) {
+            c.runs[i] = std::move(*kept);
+            return;
+          }
         const std::string label = sc.name + " / " + control::nameOf(sc.controllers[i]);
         // Inside a long run too: where it is.
         sc.run.progress = [&jobs, label, T = sc.run.duration](double t) {
@@ -182,6 +280,7 @@ Id addControllerRun(ReportCase& c, std::size_t i, Jobs& jobs) {
         // The metrics are made from the full-rate record; the figures draw from it only when
         // fullRateDrawingReason says so.
         if (!fullRateDrawingReason(sc)) c.runs[i].result.full_rate = sim::Trace();
+        if (jobs.cache) jobs.cache->store(key, c.runs[i]);
       },
       {});
 }
@@ -258,6 +357,7 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
   ReportInput input;
   input.parts = settings.parts;
   input.framing = settings.framing;
+  input.cache = settings.cache;
   input.systems = otherSystems(cases);
   input.cases = std::move(cases);
   ReportWriter writer(input, dir, [&](const std::string& what, ReportStage stage) {
@@ -266,7 +366,7 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
   });
   std::vector<Verification> checks = verificationChecks(input);
 
-  Jobs jobs(progress, enter);
+  Jobs jobs(progress, enter, settings.cache);
   jobs.graph.add(kWrite, [&](Thread& thread) { writer.writeFuzzySection(thread); });
   // The verification runs first: they are the longest (accuracy 1e-12 or 1e-11).
   addVerificationJobs(checks, writer, jobs);
@@ -280,8 +380,9 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
   jobs.graph.add(
       kWrite, [&](Thread& thread) { writer.writeComparison(thread); }, case_runs.all);
   if (settings.robustness) {
-    std::vector<Id> study = addRobustnessJobs(*settings.robustness, input.cases, case_runs.fsmpid,
-                                              input.robustness.emplace(), jobs.adder());
+    std::vector<Id> study =
+        addRobustnessJobs(*settings.robustness, input.cases, case_runs.fsmpid,
+                          input.robustness.emplace(), jobs.adder(), settings.cache);
     // The section compares with the cases' own runs (their metrics).
     study.insert(study.end(), case_runs.all.begin(), case_runs.all.end());
     jobs.graph.add(
@@ -289,6 +390,7 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
   }
   runPool(jobs.graph, settings.jobs, progress, enter);
   if (settings.clock) settings.clock->stop();
+  if (settings.cache) settings.cache->trim();
   ReportRunOutcome outcome = outcomeOf(input.cases);
   writer.finish();
   return outcome;

@@ -51,3 +51,10 @@ else()
     COMMAND sh -c "echo 'report_replay_browser: node is missing: bash .ci/setup test installs nodejs' >&2; exit 1")
 endif()
 set_tests_properties(report_replay_browser PROPERTIES TIMEOUT 600)
+
+# The run cache: its records (runs, tunings, drawn files), keys, entries' checks and bound.
+spacearm_add_test(report_cache_test SOURCES cache/RunRecordTest.cpp cache/RunCacheTest.cpp
+  cache/DrawnRecordTest.cpp
+  LIBS spacearm_report)
+
+spacearm_plain_tests_environment()
