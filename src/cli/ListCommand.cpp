@@ -63,6 +63,12 @@ void printMetrics(std::ostream& out) {
   for (const auto& m : sim::metricCatalog())
     rows.push_back({m.key, std::string(m.per_joint ? "[per joint] " : "[per run] ") + m.name +
                                " (" + (*m.unit ? m.unit : "1") + "): " + m.definition});
+  for (const auto& m : sim::trackingMetricCatalog())
+    rows.push_back({m.key, std::string("[per joint, moving reference] ") + m.name + " (" + m.unit +
+                               "): " + m.definition});
+  for (const auto& m : sim::limitMetricCatalog())
+    rows.push_back({m.key, std::string("[per joint, with limits] ") + m.name + " (" +
+                               (*m.unit ? m.unit : "1") + "): " + m.definition});
   for (const auto& m : sim::taskMetricCatalog())
     rows.push_back(
         {m.key, std::string("[per task run] ") + m.name + " (" + m.unit + "): " + m.definition});

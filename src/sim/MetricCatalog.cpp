@@ -86,8 +86,10 @@ const std::vector<MetricEntry>& taskMetricCatalog() {
 }
 
 const MetricEntry* findMetric(const std::string& key) {
-  for (const MetricEntry& e : metricCatalog())
-    if (key == e.key) return &e;
+  for (const auto* catalog :
+       {&metricCatalog(), &trackingMetricCatalog(), &limitMetricCatalog(), &taskMetricCatalog()})
+    for (const MetricEntry& e : *catalog)
+      if (key == e.key) return &e;
   return nullptr;
 }
 

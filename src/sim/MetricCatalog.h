@@ -35,7 +35,7 @@ const std::vector<MetricEntry>& trackingMetricCatalog();
 // ee_rotation_error_final, ee_rotation_error_max (null for a position task), base_rate_max.
 const std::vector<MetricEntry>& taskMetricCatalog();
 
-// The entry of `key` (nullptr when there is none).
+// The entry of `key` in any of the catalogues above (nullptr when there is none).
 const MetricEntry* findMetric(const std::string& key);
 
 // The value of a per-joint / per-run metric by its catalogue key. Throws std::logic_error for a

@@ -26,14 +26,18 @@ std::string keyList() {
 }  // namespace
 
 const std::vector<std::string>& tunableMetrics() {
-  // The catalogue's keys but the signed final base rotation and the Lyapunov diagnostics.
+  // The joint-space catalogues' keys but the signed final base rotation and the Lyapunov
+  // diagnostics. The tracking and limit metrics are null in runs without a moving reference or
+  // limits; the task metrics are gjm-rmrc's, a law tune has no constants of.
   static const std::vector<std::string> keys = [] {
     std::vector<std::string> out;
-    for (const auto& e : sim::metricCatalog()) {
-      const std::string key = e.key;
-      if (key != "base_rotation_final" && key != "dV_rising_share" && key != "dVM_rising_share")
-        out.push_back(key);
-    }
+    for (const auto* catalog :
+         {&sim::metricCatalog(), &sim::trackingMetricCatalog(), &sim::limitMetricCatalog()})
+      for (const auto& e : *catalog) {
+        const std::string key = e.key;
+        if (key != "base_rotation_final" && key != "dV_rising_share" && key != "dVM_rising_share")
+          out.push_back(key);
+      }
     return out;
   }();
   return keys;
@@ -86,6 +90,42 @@ std::vector<bool> countedJoints(const scenario::Scenario& sc, const std::string&
   if ((key == "disturbance_peak" || key == "recovery_time_s") && !onset)
     throw std::invalid_argument(option + ": " + key + " needs a disturbance, and " + sc.source +
                                 " has none");
+  if (key == "saturated_share" || key == "lower_excess" || key == "upper_excess" ||
+      key == "velocity_excess") {
+    // The joints that have the limit the metric measures against.
+    const std::vector<model::JointLimits> limits = scenario::jointLimits(sc);
+    bool any = false;
+    for (int k = 0; k < n; ++k) {
+      const std::size_t j = static_cast<std::size_t>(k);
+      const model::JointLimits l = j < limits.size() ? limits[j] : model::JointLimits{};
+      counted[j] = key == "saturated_share" ? l.effort.has_value()
+                   : key == "lower_excess"  ? l.lower.has_value()
+                   : key == "upper_excess"  ? l.upper.has_value()
+                                            : l.velocity.has_value();
+      any = any || counted[j];
+    }
+    if (!any)
+      throw std::invalid_argument(option + ": " + key + " needs a joint with that limit, and " +
+                                  sc.source + " has none");
+    return counted;
+  }
+  if (key == "tracking_error_max" || key == "tracking_error_rms") {
+    // The joints whose reference moves (a motion of some duration: quintic, trapezoid, spline).
+    bool any = false;
+    for (int k = 0; k < n; ++k) {
+      bool moves = false;
+      if (static_cast<std::size_t>(k) < sc.references.size())
+        for (const auto& m : sc.references[static_cast<std::size_t>(k)].motions())
+          moves = moves || m.duration > 0;
+      counted[static_cast<std::size_t>(k)] = moves;
+      any = any || moves;
+    }
+    if (!any)
+      throw std::invalid_argument(option + ": " + key +
+                                  " needs a moving reference (a quintic, trapezoid or spline), " +
+                                  "and " + sc.source + " has none");
+    return counted;
+  }
   if (key != "overshoot_pct" && key != "settling_time_s") return counted;
   const double edge_end = onset ? *onset : sc.run.duration;
   bool any = false;

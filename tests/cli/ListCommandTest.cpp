@@ -84,7 +84,10 @@ TEST(ListCommand, FiguresAreTheRegistrys) {
 TEST(ListCommand, MetricsAreTheCataloguesWithUnits) {
   const auto rows = rowsOf("metrics");
   auto catalog = spacearm::sim::metricCatalog();
-  for (const auto& e : spacearm::sim::taskMetricCatalog()) catalog.push_back(e);
+  for (const auto* more :
+       {&spacearm::sim::trackingMetricCatalog(), &spacearm::sim::limitMetricCatalog(),
+        &spacearm::sim::taskMetricCatalog()})
+    for (const auto& e : *more) catalog.push_back(e);
   ASSERT_EQ(rows.size(), catalog.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     EXPECT_EQ(rows[i].first, catalog[i].key);
