@@ -27,8 +27,8 @@ scenario::Scenario threeJoints() {
 
 TEST(TuneCriteria, TakesTheTrackingAndLimitMetricsButNotTheTasks) {
   const auto& keys = tunableMetrics();
-  for (const char* key : {"iae", "tracking_error_max", "tracking_error_rms", "saturated_share",
-                          "velocity_excess"})
+  for (const char* key :
+       {"iae", "tracking_error_max", "tracking_error_rms", "saturated_share", "velocity_excess"})
     EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << key;
   for (const char* key : {"ee_error_final", "base_rotation_final", "dV_rising_share"})
     EXPECT_EQ(std::find(keys.begin(), keys.end(), key), keys.end()) << key;
