@@ -1,4 +1,5 @@
-// The build's version, commit and type, as CMake found them when it configured the build.
+// The build's version, commit and type, as CMake found them when it configured the build, and
+// the build's identity.
 #pragma once
 
 namespace spacearm::base {
@@ -6,5 +7,9 @@ namespace spacearm::base {
 extern const char* const kBuildVersion;
 extern const char* const kBuildCommit;  // "unknown" outside a git checkout
 extern const char* const kBuildType;
+// The SHA-256 over the program's sources, the non-page resources, the compiled-in headers of its
+// libraries, the compiler and its flags (cmake/BuildIdentity.cmake): not the pages' templates,
+// style sheet or scripts. The run cache's program identity (docs/run-cache.md).
+extern const char* const kBuildIdentity;
 
 }  // namespace spacearm::base

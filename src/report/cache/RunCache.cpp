@@ -10,6 +10,7 @@
 #include "base/AtomicFile.h"
 #include "base/BuildInfo.h"
 #include "base/InputFile.h"
+#include "base/LoadedLibraries.h"
 #include "base/Provenance.h"
 #include "base/Sha256.h"
 #include "report/cache/RunRecord.h"
@@ -34,18 +35,6 @@ bool isHex(std::string_view s) {
                      [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
 }
 
-// The executable's own SHA-256 (read once): any rebuild is another program.
-const std::string& executableHash() {
-  static const std::string hash = [] {
-    try {
-      return base::sha256OfFile("/proc/self/exe", std::uint64_t{1} << 31);
-    } catch (const std::exception& e) {
-      return std::string("unreadable: ") + e.what();
-    }
-  }();
-  return hash;
-}
-
 // A temporary of an entry's atomic write (".KEY.run.tmp-PID-N") an hour old: its writer was
 // killed before the rename.
 bool leftTemporary(const fs::directory_entry& e) {
@@ -63,7 +52,9 @@ bool leftTemporary(const fs::directory_entry& e) {
 }  // namespace
 
 std::string programIdentity() {
-  return base::versionLine() + " build " + base::kBuildType + " executable " + executableHash();
+  static const std::string libraries = base::sha256Hex(base::loadedLibrariesText());
+  return std::string("spacearm ") + base::kBuildVersion + " build " + base::kBuildType +
+         " identity " + base::kBuildIdentity + " libraries " + libraries;
 }
 
 std::string runKeyText(const scenario::Scenario& sc, std::string_view what,

@@ -25,8 +25,11 @@ inline constexpr std::uint64_t kDefaultCacheBytes = std::uint64_t{512} << 20;
 // The first line of every entry: the kind of file and its format's version.
 inline constexpr const char* kRunCacheHeader = "spacearm run cache 1";
 
-// What a run's result depends on beyond its scenario: the program (version, commit, build type,
-// and the SHA-256 of the executable running, so that any other build misses).
+// What a run's result depends on beyond its scenario: the program (version, build type, the
+// build's identity: its sources, non-page resources, compiled-in headers, compiler and flags;
+// and the SHA-256 of the loaded shared libraries' build-ids), so that any build that can run or
+// draw otherwise misses, while one whose templates, style sheet or page scripts alone changed
+// reads the entries.
 std::string programIdentity();
 
 // What made a run, as text: the program, what kind of run (`what`: the controller's name, or the
