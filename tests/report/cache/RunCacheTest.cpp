@@ -8,7 +8,9 @@
 #include <chrono>
 #include <fstream>
 
+#include "base/BuildInfo.h"
 #include "base/InputFile.h"
+#include "base/LoadedLibraries.h"
 #include "base/Sha256.h"
 #include "report/cache/RunRecord.h"
 #include "scenario/EmbeddedScenarios.h"
@@ -54,6 +56,20 @@ TEST(RunCacheKey, ChangesWithEverythingThatMakesTheRun) {
   EXPECT_NE(cache.keyOf(wall, "pid"), key);
   const RunCache other(cache.dir(), kDefaultCacheBytes, "spacearm 1.1 (commit a)");
   EXPECT_NE(other.keyOf(base, "pid"), key);
+}
+
+// The program's identity: the build's (no executable hash) and the digest of the libraries this
+// process has loaded, Simbody's among them (this test runs it), each by its build-id.
+TEST(RunCacheKey, TheProgramIsTheBuildAndItsLoadedLibraries) {
+  const std::string libraries = base::loadedLibrariesText();
+  EXPECT_NE(libraries.find("libSimTKsimbody.so"), std::string::npos) << libraries;
+  EXPECT_NE(libraries.find("libSimTKcommon.so"), std::string::npos) << libraries;
+  EXPECT_NE(libraries.find(" build-id "), std::string::npos) << libraries;
+  const std::string identity = base::kBuildIdentity;
+  ASSERT_EQ(identity.size(), 64u);
+  EXPECT_EQ(programIdentity(), std::string("spacearm ") + base::kBuildVersion + " build " +
+                                   base::kBuildType + " identity " + identity + " libraries " +
+                                   base::sha256Hex(libraries));
 }
 
 TEST(RunCacheKey, ChangesWithTheUrdfText) {
