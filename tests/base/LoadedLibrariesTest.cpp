@@ -1,5 +1,4 @@
-// The loaded libraries: the libraries base uses present, its build-id the one readelf reads from the
-// library's file.
+// The loaded libraries: those base uses are listed, each by the build-id readelf reads.
 #include "base/LoadedLibraries.h"
 
 #include <gtest/gtest.h>
