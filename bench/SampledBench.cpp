@@ -2,13 +2,15 @@
 // a user writes it, without [integrator]; and continuous against sampled control (ctc, which
 // settles either way) with the integrator the file sets, as the loader resolves it, beside CPodes
 // forced on the sampled runs (what they ran on before: a restart at every sample). Integrator
-// steps per run in the counters.
+// steps per run in the counters; one ctc evaluation on the arm, what a hold pays per sample.
 #include <benchmark/benchmark.h>
 
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "control/ControllerFactory.h"
+#include "model/DemParameters.h"
 #include "scenario/ScenarioLoader.h"
 #include "scenario/ScenarioRun.h"
 
@@ -87,5 +89,26 @@ void ur5CtcSampledDefault(benchmark::State& state) {
   runCase(state, sc, {control::ControllerKind::Ctc});
 }
 BENCHMARK(ur5CtcSampledDefault)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+// One ctc evaluation on the UR5-like arm: what a zero-order hold pays once per sample, whatever
+// the integrator does in between (6000 of them for 6 s at 1 kHz).
+void ur5CtcEvaluation(benchmark::State& state) {
+  const scenario::Scenario sc = ur5Step(ur5StepText());
+  control::ControllerSettings settings = sc.control;
+  settings.kind = control::ControllerKind::Ctc;
+  auto controller = control::makeController(settings, model::mapToDem(sc.system), sc.references);
+  control::ControlInput in;
+  in.t = 1.0;
+  in.q = Eigen::VectorXd::LinSpaced(6, -1.2, 1.0);
+  in.dq = Eigen::VectorXd::Constant(6, 0.1);
+  in.z = Eigen::VectorXd::Zero(controller->integralStateSize());
+  control::ControlOutput out;
+  for (auto _ : state) {
+    controller->evaluate(in, out);
+    benchmark::DoNotOptimize(out.tau(0));
+    in.q(0) += 1e-9;
+  }
+}
+BENCHMARK(ur5CtcEvaluation)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
