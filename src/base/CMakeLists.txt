@@ -17,6 +17,7 @@ set(SPACEARM_THREE_JS /usr/share/javascript/three/three.min.js CACHE FILEPATH
     "three.js r111 (three.min.js) of Debian's libjs-three")
 set(SPACEARM_THREE_COPYRIGHT /usr/share/doc/libjs-three/copyright CACHE FILEPATH
     "The copyright and licence file of Debian's libjs-three")
+set(SPACEARM_THREE_VERSION "r111")
 if(NOT SPACEARM_FUZZ)
   foreach(f SPACEARM_THREE_JS SPACEARM_THREE_COPYRIGHT)
     if(NOT EXISTS "${${f}}")
@@ -27,6 +28,16 @@ if(NOT SPACEARM_FUZZ)
   file(STRINGS "${SPACEARM_THREE_JS}" three_revision REGEX "REVISION=\"111\"" LIMIT_COUNT 1)
   if(NOT three_revision)
     message(FATAL_ERROR "spacearm: ${SPACEARM_THREE_JS} is not three.js r111 (libjs-three 111)")
+  endif()
+  # The package's version for the report's provenance (a three.min.js not from dpkg: its revision).
+  execute_process(COMMAND dpkg-query -S "${SPACEARM_THREE_JS}" OUTPUT_VARIABLE three_owner
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE three_owned)
+  if(three_owned EQUAL 0 AND three_owner MATCHES "^libjs-three:")
+    execute_process(COMMAND dpkg-query -W "-f=\${Version}" libjs-three
+                    OUTPUT_VARIABLE three_deb OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    if(three_deb)
+      set(SPACEARM_THREE_VERSION "r111 (Debian libjs-three ${three_deb})")
+    endif()
   endif()
   list(APPEND resource_files "vendor/three/three.min.js=${SPACEARM_THREE_JS}"
        "vendor/three/copyright=${SPACEARM_THREE_COPYRIGHT}")

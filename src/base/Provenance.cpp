@@ -19,6 +19,11 @@ std::string versionLine() {
   return std::string("spacearm ") + kBuildVersion + " (commit " + kBuildCommit + ")";
 }
 
+nlohmann::json threeJsDependency() {
+  // Debian's copyright file for libjs-three ("Files: *", "License: Expat"), copied beside it.
+  return {{"name", "three.js"}, {"version", kThreeJsVersion}, {"licence", "MIT (Expat)"}};
+}
+
 nlohmann::json provenance() {
   const int webp = WebPGetEncoderVersion();
   auto dep = [](const std::string& name, const std::string& version) {

@@ -97,6 +97,18 @@ std::vector<ReadingView> readingViews() {
   return readings;
 }
 
+// What made the report: the program and its libraries, and three.js when the report writes the
+// replay's scripts (js/three.min.js), which it then holds.
+nlohmann::json reportProgram(const ReportParts& parts) {
+  nlohmann::json program = base::provenance();
+  if (parts.pages && parts.interactive) {
+    nlohmann::json three = base::threeJsDependency();
+    three["licence_file"] = "js/three-LICENSE.txt";  // ReportScripts copies it there
+    program["dependencies"].push_back(std::move(three));
+  }
+  return program;
+}
+
 }  // namespace
 
 struct ReportWriter::Impl {
@@ -161,7 +173,7 @@ struct ReportWriter::Impl {
       else
         v.model_note = kNoModelSection;
     }
-    v.provenance = provenanceView(base::provenance());
+    v.provenance = provenanceView(reportProgram(in.parts));
     v.provenance.scenarios = scenarios;
     v.robustness = robustness;
     for (const CaseDraft& d : cases) v.cases.push_back(d.out.index);
@@ -202,7 +214,7 @@ struct ReportWriter::Impl {
     for (const SystemSummary& sy : summary_systems) systems_json.push_back(toJson(sy));
     nlohmann::json s;
     s["format_version"] = base::kFormatVersion;
-    s["program"] = base::provenance();
+    s["program"] = reportProgram(in.parts);
     s["scenarios"] = sources;
     s["claims"] = toJson(claims);
     // Null without the model section (its runs were not made).

@@ -3,6 +3,7 @@
 // written is the full report's byte for byte.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -145,6 +146,46 @@ TEST_F(ReportParts, FiguresAloneAreTheFullReportsWithoutPages) {
                         "comparison/bars-effort.png"})
     EXPECT_TRUE(readFile(out / f) == readFile(fullReport() / f)) << f;
   EXPECT_TRUE(fs::exists(out / "summary.json"));
+}
+
+// three.js is listed among what made the report, its version and licence, when the report holds
+// it (js/three.min.js) and only then.
+TEST_F(ReportParts, ThreeJsIsInTheProvenanceWhenTheReportHoldsIt) {
+  auto threeJs = [](const fs::path& root) {
+    const auto s = nlohmann::json::parse(readFile(root / "summary.json"));
+    nlohmann::json found;
+    for (const auto& d : s["program"]["dependencies"])
+      if (d["name"] == "three.js") found = d;
+    return found;
+  };
+  const fs::path full = fullReport();
+  const nlohmann::json three = threeJs(full);
+  ASSERT_FALSE(three.is_null());
+  // The version dpkg gives for the package the built-in file came from.
+  std::string dpkg;
+  FILE* p = popen("dpkg-query -W -f='${Version}' libjs-three", "r");
+  ASSERT_NE(p, nullptr);
+  for (int c; (c = std::fgetc(p)) != EOF;) dpkg += static_cast<char>(c);
+  ASSERT_EQ(pclose(p), 0);
+  ASSERT_FALSE(dpkg.empty());
+  EXPECT_EQ(three["version"], "r111 (Debian libjs-three " + dpkg + ")");
+  EXPECT_NE(readFile(full / "js/three.min.js").find("REVISION=\"111\""), std::string::npos);
+  EXPECT_EQ(three["licence"], "MIT (Expat)");
+  EXPECT_EQ(three["licence_file"], "js/three-LICENSE.txt");
+  const std::string licence = readFile(full / "js/three-LICENSE.txt");
+  EXPECT_NE(licence.find("Files: *\nCopyright: \u00a9 2010-2017 three.js authors\nLicense: Expat"),
+            std::string::npos);
+  const std::string index = readFile(full / "index.html");
+  const std::string row = "<tr><td>three.js</td><td><code>" + three["version"].get<std::string>() +
+                          "</code>, MIT (Expat) licence (<a href=\"js/three-LICENSE.txt\">";
+  EXPECT_NE(index.find(row), std::string::npos);
+
+  const fs::path out = report("still", "--only pages --no-model-section --no-interactive");
+  EXPECT_FALSE(fs::exists(out / "js"));
+  EXPECT_TRUE(threeJs(out).is_null());
+  const std::string still = readFile(out / "index.html");
+  EXPECT_NE(still.find("<tr><td>Eigen</td>"), std::string::npos);
+  EXPECT_EQ(still.find("three.js"), std::string::npos);
 }
 
 TEST_F(ReportParts, AnUnknownPartIsBadInput) {

@@ -49,7 +49,8 @@ const json& indexSchema() {
     "frames?": {"filmstrip": "fig"},
     "readings?": [{"where": "text", "reading": "text", "reason": "text"}],
     "provenance": {"version": "text", "commit": "text", "build": "text",
-                   "dependencies": [{"name": "text", "version": "text"}],
+                   "dependencies": [{"name": "text", "version": "text", "licence?": "text",
+                                     "licence_file?": "link"}],
                    "scenarios": [{"name": "text", "source": "text", "sha256": "text",
                                   "urdf?": {"source": "text", "sha256": "text"},
                                   "estimate_urdf?": {"source": "text", "sha256": "text"}}]}

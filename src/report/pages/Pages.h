@@ -62,7 +62,8 @@
 //    "frames"?: {"filmstrip": fig},
 //    "readings"?: [{"where": text, "reading": text, "reason": text}],
 //    "provenance": {"version": text, "commit": text, "build": text,
-//                   "dependencies": [{"name": text, "version": text}],
+//                   "dependencies": [{"name": text, "version": text, "licence"?: text,
+//                                     "licence_file"?: link}],
 //                   "scenarios": [{"name": text, "source": text, "sha256": text,
 //                                  "urdf"?, "estimate_urdf"?: {"source": text,
 //                                                              "sha256": text}}]}}

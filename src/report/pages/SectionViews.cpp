@@ -12,7 +12,10 @@ json toJson(const SourceFileView& v) {
 }
 
 json toJson(const DependencyView& v) {
-  return {{"name", v.name}, {"version", v.version}};
+  json j = {{"name", v.name}, {"version", v.version}};
+  if (v.licence) j["licence"] = *v.licence;
+  if (v.licence_file) j["licence_file"] = *v.licence_file;
+  return j;
 }
 
 template <class View>
@@ -29,8 +32,12 @@ ProvenanceView provenanceView(const json& program) {
   v.version = program.at("version").get<std::string>();
   v.commit = program.at("commit").get<std::string>();
   v.build = program.at("build").get<std::string>();
-  for (const json& d : program.at("dependencies"))
-    v.dependencies.push_back({d.at("name").get<std::string>(), d.at("version").get<std::string>()});
+  for (const json& d : program.at("dependencies")) {
+    DependencyView dep{d.at("name").get<std::string>(), d.at("version").get<std::string>(), {}, {}};
+    if (d.contains("licence")) dep.licence = d.at("licence").get<std::string>();
+    if (d.contains("licence_file")) dep.licence_file = d.at("licence_file").get<std::string>();
+    v.dependencies.push_back(std::move(dep));
+  }
   return v;
 }
 

@@ -98,6 +98,8 @@ struct ScenarioSourceView {
 };
 struct DependencyView {
   std::string name, version;
+  // Given for a library whose code the report holds (three.js): its licence and the file of it.
+  std::optional<std::string> licence, licence_file;
 };
 // The program, its libraries and the scenarios the report was made from.
 struct ProvenanceView {
