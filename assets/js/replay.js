@@ -72,11 +72,23 @@
     return lines;
   }
 
-  function material(c, opacity, light) {
+  function material(c, opacity, light, twoSided) {
     var s = light.specular;
     return new THREE.MeshPhongMaterial({
       color: color(c), specular: new THREE.Color(s, s, s), shininess: light.shininess,
-      transparent: opacity < 1, opacity: opacity, depthWrite: opacity >= 1
+      transparent: opacity < 1, opacity: opacity, depthWrite: opacity >= 1,
+      side: twoSided ? THREE.DoubleSide : THREE.FrontSide
+    });
+  }
+
+  // The URDF visuals' meshes (ArmReplay's table), each one geometry however many solids draw it.
+  function meshGeometries(d) {
+    return (d.meshes || []).map(function (m) {
+      var g = new THREE.BufferGeometry();
+      g.setAttribute("position", new THREE.BufferAttribute(floats(m.positions), 3));
+      g.setAttribute("normal", new THREE.BufferAttribute(floats(m.normals), 3));
+      if (m.indices) g.setIndex(new THREE.BufferAttribute(new Uint32Array(floats(m.indices)), 1));
+      return g;
     });
   }
 
@@ -91,10 +103,11 @@
     scene.add(sun);
     var grid = gridLines(d.grid);
     if (grid) scene.add(grid);
+    if (!d.meshGeometries) d.meshGeometries = meshGeometries(d);
     var meshes = view.solids.map(function (s) {
-      var g = unitGeometry(s[0]);
-      if (!g || s[4] < 0) return null;  // a mesh of a URDF visual: not in the replay's data
-      var m = new THREE.Mesh(g, material(s[1], s[2], d.light));
+      var extra = s[6] || {}, g = s[0] === "mesh" ? d.meshGeometries[extra.mesh] : unitGeometry(s[0]);
+      if (!g) return null;  // a mesh over the replay's cap (the page says so)
+      var m = new THREE.Mesh(g, material(s[1], s[2], d.light, extra.two_sided));
       var c = s[5];
       m.matrixAutoUpdate = false;
       m.leader = s[4];
@@ -262,7 +275,8 @@
   var clock = root.querySelector(".replay-clock"), play = root.querySelector(".replay-play");
   var speed = root.querySelector(".replay-speed"), reset = root.querySelector(".replay-reset");
   root.hidden = false;
-  root.querySelector(".replay-titles").textContent = d.views.map(function (v) { return v.title; }).join(" \u00b7 ");
+  root.querySelector(".replay-titles").textContent = d.views.map(function (v) { return v.title; }).join(" \u00b7 ") +
+    (d.mesh_note ? " \u2014 " + d.mesh_note : "");
   var renderer = new THREE.WebGLRenderer({ canvas: canvas, antialias: true, preserveDrawingBuffer: true });
   var views = d.views.map(function (v) { return R.buildView(d, v); });
   var camera = R.makeCamera(d.camera), target = R.vec3(d.camera.target);

@@ -1,11 +1,14 @@
 // The replay's and the read-out plots' embedded data: decoded, they give back the trace's rows
 // and the poses that the frames draw (Table 4's forward kinematics by hand).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -100,6 +103,63 @@ TEST(ArmReplay, PosesPutTheJointsWhereTable4Does) {
     if ((centre.head<2>() - Eigen::Vector2d(1.0 / 3, 2.0 / 3)).norm() < 1e-6) found = true;
   }
   EXPECT_TRUE(found) << "no sphere of view 0 at joint 3 (1/3, 2/3) at t = 1 s";
+}
+
+// An OBJ file of `n` x `n` squares in the z = 0 plane from (0, 0) to (1, 1), two triangles each.
+std::string squaresObj(const std::filesystem::path& path, int n) {
+  std::ofstream f(path);
+  for (int r = 0; r <= n; ++r)
+    for (int c = 0; c <= n; ++c) f << "v " << double(c) / n << " " << double(r) / n << " 0\n";
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c) {
+      const int a = r * (n + 1) + c + 1, b = a + 1, d = a + n + 1, e = d + 1;
+      f << "f " << a << " " << b << " " << e << "\nf " << a << " " << e << " " << d << "\n";
+    }
+  return path.string();
+}
+
+TEST(ArmReplay, HoldsEachMeshOnceAndLeavesOutThoseOverTheCap) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("spacearm-replay-mesh-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  model::ManipulatorParameters p = model::table4();
+  model::Visual small;
+  small.shape = model::Visual::Shape::Mesh;
+  small.mesh_file = squaresObj(dir / "small.obj", 1);  // 2 triangles
+  small.size = Eigen::Vector3d(2, 2, 2);
+  p.bodies[1].visuals = {small};
+  p.bodies[2].visuals = {small};  // the same file on another link: held once
+  model::Visual big = small;
+  // 71 x 71 squares: 10 082 triangles, over the cap once the 2 are in.
+  big.mesh_file = squaresObj(dir / "big.obj", 71);
+  p.bodies[0].visuals = {big};
+  const sim::Trace tr = poses({{0, 0, 0, 0}, {1, kPi / 2, 0, 0}});
+  report::ArmFrameOptions o;
+  o.show_desired = false;
+  const nlohmann::json d = report::ArmFrames(p, tr, o).replay(tr, 2);
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(d["meshes"].size(), 1u);
+  const std::vector<float> at = floats(d["meshes"][0]["positions"]);
+  ASSERT_EQ(at.size(), 2u * 3 * 3);  // 2 flat triangles, their corners each
+  EXPECT_FALSE(d["meshes"][0].contains("indices"));
+  for (float v : at) EXPECT_TRUE(v == 0 || v == 1) << v;
+  const std::vector<float> normals = floats(d["meshes"][0]["normals"]);
+  for (std::size_t k = 0; k < normals.size(); k += 3) EXPECT_EQ(std::abs(normals[k + 2]), 1.0f);
+  // The big mesh is named in the note and drawn by no solid; the small one by both links.
+  EXPECT_EQ(d["mesh_note"],
+            "The replay leaves out 1 mesh of 10082 triangles (it holds at most 10000 in all, to "
+            "keep the page small); the frames draw them.");
+  int drawn = 0, left_out = 0;
+  for (const nlohmann::json& s : d["views"][0]["solids"]) {
+    if (s[0] != "mesh") continue;
+    (s[6]["mesh"] == 0 ? drawn : left_out) += 1;
+    EXPECT_TRUE(s[6]["two_sided"].get<bool>());
+    if (s[6]["mesh"] != 0) continue;
+    // The mesh's scale 2 in the solid's own transform from its leader.
+    EXPECT_NEAR(Eigen::Vector3d(s[5][0], s[5][1], s[5][2]).norm(), 2, 1e-6);
+  }
+  EXPECT_EQ(drawn, 2);
+  EXPECT_EQ(left_out, 1);
 }
 
 TEST(ScriptText, NothingInItCanEndTheScriptElement) {

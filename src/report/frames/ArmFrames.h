@@ -22,6 +22,11 @@ class RendererCache;
 
 namespace spacearm::report {
 
+// The most triangles of URDF visual meshes a replay holds (all meshes, each counted once): about
+// 96 characters a triangle (flat: 3 positions and normals), so at most about 1 MB in the page. A
+// mesh that would pass it is left out of the replay, which says so; the frames still draw it.
+inline constexpr std::size_t kReplayMeshTriangles = 10000;
+
 struct ArmFrameOptions {
   int width = 640, height = 400;  // of one view: a side-by-side frame is two views and a gap wide
   int samples = 4;                // MSAA samples per pixel
@@ -112,7 +117,8 @@ class ArmFrames {
   // spaced in time (nearest rows; count >= 2): each view's solids (shape, colour, opacity) and
   // lines, each solid's transform at each instant (float32, base64), the camera, light and grid,
   // and the joint angles, torques, end-effector and C0 of `trace` (the one the frames were made
-  // from) at those rows.
+  // from) at those rows; the URDF visuals' meshes once each (positions, normals, indices), and
+  // a note of those left out over kReplayMeshTriangles.
   nlohmann::json replay(const sim::Trace& trace, int count) const;
 
   // Where the camera of each view looks (the same for both views), its view size, and the

@@ -1,6 +1,8 @@
 // The replay's data: the frames' own scenes (solids, lines, grid, light, camera) and their poses
 // at instants of the run, as the case page's interactive view draws them (docs/replay.md).
 #include <cmath>
+#include <cstdint>
+#include <map>
 #include <stdexcept>
 
 #include "base/Base64.h"
@@ -38,11 +40,63 @@ const char* shapeName(Shape s) {
   return "box";
 }
 
-// What a view shows that does not move: each solid's shape and colour, the lines (C0's marker).
-json viewJson(const Scene& s) {
+// The URDF visuals' meshes the replay holds, each once however many solids draw it (the same
+// file on several links, on both views), up to kReplayMeshTriangles in all.
+struct MeshTable {
+  json meshes = json::array();
+  std::map<std::string, int> index;  // a mesh's encoded data -> its place in meshes
+  std::size_t triangles = 0, left_out = 0, left_out_triangles = 0;
+
+  // The place of the mesh in meshes, or -1 when it would pass the cap (then counted as left out).
+  int add(const graphics::render::TriangleMesh& m) {
+    std::vector<float> p, n, i;
+    for (const Eigen::Vector3f& v : m.positions) p.insert(p.end(), {v.x(), v.y(), v.z()});
+    for (const Eigen::Vector3f& v : m.normals) n.insert(n.end(), {v.x(), v.y(), v.z()});
+    // float32 holds an index exactly below 2^24, which the cap keeps it under. None when they
+    // are 0, 1, 2, ... (a mesh of flat triangles, as readMeshFile makes them).
+    bool in_order = true;
+    for (std::size_t k = 0; k < m.indices.size(); ++k) {
+      i.push_back(static_cast<float>(m.indices[k]));
+      in_order = in_order && m.indices[k] == k;
+    }
+    json one = {{"positions", base::base64Floats(p)}, {"normals", base::base64Floats(n)}};
+    if (!in_order) one["indices"] = base::base64Floats(i);
+    std::string key = one.dump();
+    const auto found = index.find(key);
+    if (found != index.end()) return found->second;
+    const std::size_t count = m.indices.size() / 3;
+    if (triangles + count > kReplayMeshTriangles) {
+      ++left_out;
+      left_out_triangles += count;
+      index.emplace(std::move(key), -1);
+      return -1;
+    }
+    triangles += count;
+    meshes.push_back(std::move(one));
+    index.emplace(std::move(key), static_cast<int>(meshes.size()) - 1);
+    return static_cast<int>(meshes.size()) - 1;
+  }
+
+  // What the page says of the meshes it leaves out ("" when none).
+  std::string note() const {
+    if (left_out == 0) return "";
+    return "The replay leaves out " + std::to_string(left_out) + " mesh" +
+           (left_out == 1 ? "" : "es") + " of " + std::to_string(left_out_triangles) +
+           " triangles (it holds at most " + std::to_string(kReplayMeshTriangles) +
+           " in all, to keep the page small); the frames draw them.";
+  }
+};
+
+// What a view shows that does not move: each solid's shape and colour (a mesh's place in the
+// table and whether both its faces are lit), the lines (C0's marker).
+json viewJson(const Scene& s, MeshTable& table) {
   json solids = json::array();
-  for (const graphics::render::Solid& d : s.solids)
+  for (const graphics::render::Solid& d : s.solids) {
     solids.push_back({shapeName(d.shape), rgb(d.color), d.opacity, d.ghostGroup});
+    if (d.shape == Shape::Mesh)
+      solids.back().push_back(
+          {{"mesh", d.mesh ? table.add(*d.mesh) : -1}, {"two_sided", d.twoSided}});
+  }
   std::vector<float> ends;
   json lines = json::array();
   for (const graphics::render::Segment& g : s.segments) {
@@ -114,15 +168,14 @@ bool movesWith(const Poses& at, std::size_t i, std::size_t j, Eigen::Affine3d& r
 
 // The solids grouped by the body they move with: each solid names its leader and its constant
 // transform from the leader's rigid frame; each leader's frame at each instant is its position
-// and unit quaternion (x, y, z, w), 7 float32s. Mesh solids are left out (leader -1).
+// and unit quaternion (x, y, z, w), 7 float32s.
 void packPoses(const Poses& at, nlohmann::json& solids, nlohmann::json& view) {
   std::vector<std::size_t> leaders;
   const std::size_t count = at.front().size();
   for (std::size_t j = 0; j < count; ++j) {
-    if (solids[j][0] == "mesh") {
-      solids[j].push_back(-1);
-      continue;
-    }
+    // A mesh's entry [shape, rgb, opacity, ghost, {mesh}] becomes [..., ghost, leader, m, {mesh}].
+    json extra = solids[j].size() > 4 ? solids[j][4] : json();
+    if (!extra.is_null()) solids[j].erase(4);
     Eigen::Affine3d rel;
     std::size_t k = 0;
     while (k < leaders.size() && !movesWith(at, leaders[k], j, rel)) ++k;
@@ -135,6 +188,7 @@ void packPoses(const Poses& at, nlohmann::json& solids, nlohmann::json& view) {
       for (int r = 0; r < 3; ++r) m.push_back(std::round(rel.matrix()(r, c) * 1e8) / 1e8);
     solids[j].push_back(k);
     solids[j].push_back(m);
+    if (!extra.is_null()) solids[j].push_back(std::move(extra));
   }
   std::vector<float> frames;
   for (const auto& instant : at) {
@@ -182,8 +236,9 @@ nlohmann::json ArmFrames::replay(const sim::Trace& trace, int count) const {
     }
   }
   json views = json::array();
+  MeshTable table;
   for (std::size_t v = 0; v < first.size(); ++v) {
-    json view = viewJson(first[v]);
+    json view = viewJson(first[v], table);
     view["title"] = m.opt.titles ? m.titles()[v] : "";
     packPoses(poses[v], view["solids"], view);
     views.push_back(std::move(view));
@@ -201,29 +256,32 @@ nlohmann::json ArmFrames::replay(const sim::Trace& trace, int count) const {
   }
   const Scene& s = first.front();
   const double aspect = static_cast<double>(m.opt.width) / (m.opt.height - m.viewBand);
-  return {{"t", t},
-          {"rows", json(rows)},
-          {"views", views},
-          {"camera", cameraJson(m.camera, aspect)},
-          {"frame",
-           {{"width", m.opt.width},
-            {"height", m.opt.height},
-            {"gap", m.opt.gap_px},
-            {"band", m.viewBand}}},
-          {"background", rgb(s.background)},
-          {"light",
-           {{"to_light", vec(s.lighting.toLight)},
-            {"ambient", s.lighting.ambient},
-            {"diffuse", s.lighting.diffuse},
-            {"specular", s.lighting.specular},
-            {"shininess", s.lighting.shininess}}},
-          {"grid", gridJson(s.grid, m.motion)},
-          {"joints", m.jointNames},
-          {"q", base::base64Floats(rowsOf(m.q, rows))},
-          {"torque", base::base64Floats(rowsOf(m.tau, rows))},
-          {"torque_symbol", m.torqueSymbol},
-          {"ee", base::base64Floats(ee)},
-          {"com", base::base64Floats(com)}};
+  json d = {{"t", t},
+            {"rows", json(rows)},
+            {"views", views},
+            {"camera", cameraJson(m.camera, aspect)},
+            {"frame",
+             {{"width", m.opt.width},
+              {"height", m.opt.height},
+              {"gap", m.opt.gap_px},
+              {"band", m.viewBand}}},
+            {"background", rgb(s.background)},
+            {"light",
+             {{"to_light", vec(s.lighting.toLight)},
+              {"ambient", s.lighting.ambient},
+              {"diffuse", s.lighting.diffuse},
+              {"specular", s.lighting.specular},
+              {"shininess", s.lighting.shininess}}},
+            {"grid", gridJson(s.grid, m.motion)},
+            {"joints", m.jointNames},
+            {"q", base::base64Floats(rowsOf(m.q, rows))},
+            {"torque", base::base64Floats(rowsOf(m.tau, rows))},
+            {"torque_symbol", m.torqueSymbol},
+            {"ee", base::base64Floats(ee)},
+            {"com", base::base64Floats(com)}};
+  if (!table.meshes.empty()) d["meshes"] = table.meshes;
+  if (table.left_out) d["mesh_note"] = table.note();
+  return d;
 }
 
 }  // namespace spacearm::report

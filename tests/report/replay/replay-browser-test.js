@@ -1,6 +1,6 @@
 // The case pages' replay and read-out plots in a real browser (headless Chromium, software
-// WebGL): a report of the paper's step case (planar, orthographic) and the spatial arm
-// (perspective) is made by the program; each case page must load without a console error or an
+// WebGL): a report of the paper's step case (planar, orthographic), the spatial arm
+// (perspective) and a UR5-like arm drawn with an OBJ mesh (meshed-arm/) is made by the program; each case page must load without a console error or an
 // exception, show its replay and plots, draw at the frames' camera what the OSMesa frame of the
 // same instant shows (within kMeanTolerance and kOverTolerance, and farther than that from the
 // frame of another instant), read out at a slider position the joint angles and torques of
@@ -32,8 +32,10 @@ function readTrace(file) {
 }
 
 function near(shown, exact) {
-  // The page shows 5 significant digits (or 4 after the point in exponent form) of a float32.
-  return Math.abs(shown - exact) <= 6e-5 * Math.abs(exact) + 1e-12;
+  // The page shows 5 significant digits of a float32, or 4 in exponent form (below 1e-3, as the
+  // meshed arm's small errors and torques are): half a unit of the last one, and a little more.
+  const rel = exact !== 0 && Math.abs(exact) < 1e-3 ? 5.1e-4 : 6e-5;
+  return Math.abs(shown - exact) <= rel * Math.abs(exact) + 1e-12;
 }
 
 async function evaluate(page, expression) {
@@ -115,11 +117,13 @@ async function main() {
   fs.rmSync(work, { recursive: true, force: true });
   fs.mkdirSync(work, { recursive: true });
   const out = path.join(work, "report");
+  const meshed = path.join(__dirname, "meshed-arm", "ur5-meshed-step.toml");
   execFileSync(spacearm, ["report", path.join(scenarios, "paper-step.toml"), path.join(scenarios, "spatial-arm-step.toml"),
-                          "--out", out, "--no-animation", "--no-model-section", "--jobs", "2", "-q"]);
+                          meshed, "--out", out, "--no-animation", "--no-model-section", "--jobs", "2", "-q"]);
   const browser = new Browser(chromium, 1400, 1000);
   try {
-    for (const [name, k, other] of [["paper-step", 24, 0], ["spatial-arm-step", 40, 0]]) {
+    for (const [name, k, other, hover] of [["paper-step", 24, 0, 2.0], ["spatial-arm-step", 40, 0, 2.0],
+                                           ["ur5-meshed-step", 240, 0, 1.0]]) {
       const errors = [];
       const page = await open(browser, path.join(out, name, "index.html"), errors);
       const shown = await evaluate(page, `({ replay: !document.getElementById('replay').hidden, plots: spacearmPlots.length })`);
@@ -127,7 +131,14 @@ async function main() {
       const trace = readTrace(path.join(out, name, "fsmpid", "trace.csv"));
       const at = await checkSlider(page, trace, k, name);
       await checkPicture(page, path.join(out, name), at.t, other, name);
-      await checkHover(page, trace, 2.0, name);
+      if (name === "ur5-meshed-step") {
+        // One OBJ file on two links, drawn for the arm and its desired pose's ghost: held once, four solids.
+        const m = await evaluate(page, `(() => { const d = spacearmReplay.data; return { meshes: (d.meshes || []).length,
+          solids: d.views.reduce((n, v) => n + v.solids.filter((s) => s[0] === 'mesh' && s[6].mesh === 0).length, 0),
+          bytes: document.getElementById('replay-data').textContent.length }; })()`);
+        check(m.meshes === 1 && m.solids === 4, `${name}: the replay holds ${m.meshes} mesh, drawn by ${m.solids} solids (replay data ${m.bytes} bytes)`);
+      }
+      await checkHover(page, trace, hover, name);
       check(errors.length === 0, `${name}: no console error or exception${errors.length ? ": " + errors.join("; ") : ""}`);
     }
   } finally {
