@@ -11,5 +11,7 @@ extern const char* const kBuildType;
 // libraries, the compiler and its flags (cmake/BuildIdentity.cmake): not the pages' templates,
 // style sheet or scripts. The run cache's program identity (docs/run-cache.md).
 extern const char* const kBuildIdentity;
+// The built-in three.js: "r111 (Debian libjs-three VERSION)", or "r111" when not dpkg's file.
+extern const char* const kThreeJsVersion;
 
 }  // namespace spacearm::base
