@@ -79,12 +79,12 @@ report::ReportParts partsOf(const ReportOptions& o) {
   return parts;
 }
 
-// The default report: the paper's cases and their model-uncertainty variants, then a case
-// beyond the paper (a 6-joint spatial arm).
-const char* kDefaultCases[] = {"paper-pulse",          "paper-step",
-                               "paper-disturbance",    "paper-pulse-uncertain",
-                               "paper-step-uncertain", "paper-disturbance-uncertain",
-                               "spatial-arm-step"};
+// The default report: the paper's cases and their model-uncertainty variants, then the cases
+// beyond the paper (a 6-joint spatial arm's step; a 7-joint arm's reach, plain and reactionless).
+const char* kDefaultCases[] = {
+    "paper-pulse",           "paper-step",           "paper-disturbance",
+    "paper-pulse-uncertain", "paper-step-uncertain", "paper-disturbance-uncertain",
+    "spatial-arm-step",      "arm7-reach",           "arm7-reach-rns"};
 
 // The default report reproduces the paper; a report of files is a study of them, with the
 // paper's sections when one of its cases simulates the paper's system (or when asked).

@@ -50,6 +50,7 @@ struct ControlOutput {
   // computes from the measured base pose and q; empty for the joint laws.
   Eigen::VectorXd ee_desired, ee_model;
   double ee_orientation_error = 0;  // rad, the model's, when the task gives an orientation
+  double task_sigma_min = 0;        // the smallest singular value of the task's inverted Jacobian
 
   // Sizes every member (no reallocation when the sizes are unchanged).
   void resize(int n, int integral_state_size);

@@ -22,11 +22,13 @@ EndEffectorPose poseAtRest(const model::ManipulatorParameters& arm, const Eigen:
   return EndEffectorPose{g.p_E, g.R_Gi.back()};
 }
 
-Eigen::MatrixXd dampedPseudoInverse(const Eigen::MatrixXd& J, double lambda_max, double eps) {
+Eigen::MatrixXd dampedPseudoInverse(const Eigen::MatrixXd& J, double lambda_max, double eps,
+                                    double* sigma_min) {
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Eigen::VectorXd& sigma = svd.singularValues();
   double lambda2 = 0;
   const double smallest = sigma.size() ? sigma(sigma.size() - 1) : 0;
+  if (sigma_min) *sigma_min = smallest;
   if (smallest < eps) lambda2 = lambda_max * lambda_max * (1 - (smallest / eps) * (smallest / eps));
   Eigen::VectorXd inv(sigma.size());
   for (int i = 0; i < sigma.size(); ++i) {
@@ -69,14 +71,15 @@ Eigen::VectorXd TaskRates::rates(double t, const Eigen::VectorXd& q, const Eigen
   }
   Eigen::MatrixXd J = g_.J_star.topRows(m);
   if (task_.mode == TaskMode::Rmrc)
-    return dampedPseudoInverse(J, task_.damping, task_.damping_threshold) * command;
+    return dampedPseudoInverse(J, task_.damping, task_.damping_threshold, &sigma_min_) * command;
   // A has full row rank for a base whose inertia is not zero: the projector onto its null space.
   const Eigen::MatrixXd A = g_.H_b_inv_H_bm.bottomRows(3);
   const int n = static_cast<int>(q.size());
   const Eigen::MatrixXd P =
       Eigen::MatrixXd::Identity(n, n) - A.transpose() * (A * A.transpose()).partialPivLu().solve(A);
   // (J P)^+'s range lies in P's already; P once more removes the rounding of the solve.
-  return P * (dampedPseudoInverse(J * P, task_.damping, task_.damping_threshold) * command);
+  return P * (dampedPseudoInverse(J * P, task_.damping, task_.damping_threshold, &sigma_min_) *
+              command);
 }
 
 GjmRmrcController::GjmRmrcController(const model::DemParameters& estimate,
@@ -106,6 +109,7 @@ void GjmRmrcController::evaluate(const ControlInput& in, ControlOutput& out) {
   Eigen::Vector3d x_d, x, scratch_d, scratch;
   out.dqd = rates_.rates(in.t, in.q, R, in.base_position, x_d, x);
   out.ee_orientation_error = rates_.orientationErrorAngle();
+  out.task_sigma_min = rates_.sigmaMin();
   // The base's velocity at zero momentum carries the pose along dq for the central difference.
   const Eigen::Matrix<double, 6, 1> xb = model::baseVelocity(rates_.jacobian(), in.dq);
   const double h = 1e-6;  // s

@@ -34,8 +34,9 @@ EndEffectorPose poseAtRest(const model::ManipulatorParameters& arm, const Eigen:
 
 // The damped least-squares pseudo-inverse J^T (J J^T + lambda^2 E)^-1 with the damping only near
 // a singularity: lambda^2 = lambda_max^2 (1 - (sigma_min / eps)^2) when sigma_min < eps, else 0
-// (Nakamura and Hanafusa 1986; Wampler 1986).
-Eigen::MatrixXd dampedPseudoInverse(const Eigen::MatrixXd& J, double lambda_max, double eps);
+// (Nakamura and Hanafusa 1986; Wampler 1986). `sigma_min`, when given, receives sigma_min.
+Eigen::MatrixXd dampedPseudoInverse(const Eigen::MatrixXd& J, double lambda_max, double eps,
+                                    double* sigma_min = nullptr);
 
 // The desired joint rates of the task at (t, q, base pose), with zero momentum:
 //   rmrc: dq_d = J*^+ (v_d + K_x e_x)
@@ -50,6 +51,9 @@ class TaskRates {
                         const Eigen::Vector3d& p_G0, Eigen::Vector3d& x_d, Eigen::Vector3d& x);
   // |e_o| of the latest rates() (0 for a position task), rad.
   double orientationErrorAngle() const { return orientation_error_; }
+  // The smallest singular value of the matrix the latest rates() inverted (J*, or J* P for rns):
+  // below the task's damping threshold the damping acts and the end effector leaves its path.
+  double sigmaMin() const { return sigma_min_; }
   const model::GeneralizedJacobian& jacobian() const { return g_; }
   const EndEffectorPose& start() const { return start_; }
 
@@ -59,6 +63,7 @@ class TaskRates {
   EndEffectorPose start_;
   model::GeneralizedJacobian g_;
   double orientation_error_ = 0;
+  double sigma_min_ = 0;
 };
 
 // gjm-rmrc: the task's dq_d from TaskRates, q_d = q(0) + int dq_d in the integral state, ddq_d

@@ -66,11 +66,17 @@ nlohmann::json verdictJson(const sim::RunVerdict& v) {
   auto flag = [](const std::optional<bool>& b) {
     return b ? nlohmann::json(*b) : nlohmann::json(nullptr);
   };
-  return {{"verdict", sim::verdictKey(v.verdict)},
-          {"settling_time_s", orNull(v.settling_time_s)},
-          {"reasons", v.reasons},
-          {"torque_saturated", flag(v.torque_saturated)},
-          {"limit_exceeded", flag(v.limit_exceeded)}};
+  nlohmann::json j = {{"verdict", sim::verdictKey(v.verdict)},
+                      {"settling_time_s", orNull(v.settling_time_s)},
+                      {"reasons", v.reasons},
+                      {"torque_saturated", flag(v.torque_saturated)},
+                      {"limit_exceeded", flag(v.limit_exceeded)}};
+  // Only a singular task run has these keys: every other run's file stays as it was.
+  if (v.singular_time_s) {
+    j["singular_time_s"] = *v.singular_time_s;
+    j["singular_sigma_min"] = orNull(v.singular_sigma_min);
+  }
+  return j;
 }
 
 nlohmann::json metricsFile(nlohmann::json metrics) {

@@ -101,6 +101,7 @@ ControllerRun controllerRun(const Scenario& sc, control::ControllerKind controll
   cx.delta = sc.control.sliding_mode.delta;
   cx.limits = limits;
   cx.task_orientation = sc.task && sc.task->orientation_rpy;
+  if (sc.task) cx.task_damping_threshold = sc.task->damping_threshold;
   if (!run.result.full_rate.columns().empty() && run.result.full_rate.rowCount() > 1)
     run.metrics = sim::computeRunMetrics(run.result.full_rate, cx);
   run.verdict = sim::judgeRun(run.result.ok, run.result.failure, run.result.full_rate, run.metrics,

@@ -57,6 +57,7 @@ std::vector<std::string> taskColumns() {
     for (const char* axis : {"_x", "_y", "_z"}) c.push_back(std::string(v) + axis);
   c.push_back("ee_rot_err");
   for (const char* axis : {"_x", "_y", "_z"}) c.push_back(std::string("w_base") + axis);
+  c.push_back("gjm_sigma_min");
   return c;
 }
 
@@ -105,6 +106,7 @@ void ClosedLoopTrace::append(const SimTK::State& s, std::vector<double>& row) co
   row.push_back(o.ee_orientation_error);
   const Eigen::Vector3d w = plant_.baseAngularVelocity(s);
   row.insert(row.end(), w.data(), w.data() + 3);
+  row.push_back(o.task_sigma_min);
 }
 
 }  // namespace spacearm::sim

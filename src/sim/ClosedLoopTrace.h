@@ -28,7 +28,8 @@ std::vector<std::string> wrenchColumns(const Disturbances& d);
 // desired end-effector position, m, in G), ee_m_x, ee_m_y, ee_m_z (where the controller's model
 // puts it from the measured base pose and q; the plant's own is ee_x, ee_y, ee_z), ee_rot_err
 // (the model's orientation error, rad; 0 for a position task), w_base_x, w_base_y, w_base_z (the
-// base's angular velocity, rad/s, in G).
+// base's angular velocity, rad/s, in G), gjm_sigma_min (the smallest singular value of the
+// Jacobian the law inverts: J*'s task rows, or J* P in the reaction null space).
 std::vector<std::string> taskColumns();
 
 // qd, e, de, S per joint; V = 1/2 S^T S and V_M = 1/2 s^T M* s (s = K_D^-1 S) with their rates;

@@ -81,6 +81,10 @@ const std::vector<MetricEntry>& taskMetricCatalog() {
        "max of that angle over the run (null: no orientation given)", false},
       {"base_rate_max", "largest base angular rate", "rad/s", "max |w_0|, the base's angular speed",
        false},
+      {"gjm_sigma_min", "smallest singular value of the task Jacobian", "",
+       "min over the run of the smallest singular value of the matrix gjm-rmrc inverts (J*'s task "
+       "rows, or J* P for rns); below the damping threshold (0.05) the run is singular",
+       false},
   };
   return catalog;
 }
@@ -120,7 +124,7 @@ std::optional<double> runMetricValue(const RunMetrics& m, const std::string& key
   if (key == "time_outside_boundary_s") return m.time_outside_boundary_s;
   if (key == "dV_rising_share") return m.dV_rising_share;
   if (key == "dVM_rising_share") return m.dVM_rising_share;
-  if (key.rfind("ee_", 0) == 0 || key == "base_rate_max") {
+  if (key.rfind("ee_", 0) == 0 || key == "base_rate_max" || key == "gjm_sigma_min") {
     if (!m.task) return std::nullopt;
     const TaskMetrics& t = *m.task;
     if (key == "ee_error_final") return t.ee_error_final;
@@ -129,6 +133,7 @@ std::optional<double> runMetricValue(const RunMetrics& m, const std::string& key
     if (key == "ee_rotation_error_final") return t.ee_rotation_error_final;
     if (key == "ee_rotation_error_max") return t.ee_rotation_error_max;
     if (key == "base_rate_max") return t.base_rate_max;
+    if (key == "gjm_sigma_min") return t.sigma_min;
   }
   throw std::logic_error("no run metric " + key);
 }

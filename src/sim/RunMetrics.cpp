@@ -150,7 +150,7 @@ RunMetrics computeRunMetrics(const Trace& tr, const MetricsContext& cx) {
   for (double r : rot) m.base_rotation_max = std::max(m.base_rotation_max, std::abs(r));
   m.base_rotation_final = rot.empty() ? 0 : rot.back();
 
-  m.task = computeTaskMetrics(tr, cx.task_orientation);
+  m.task = computeTaskMetrics(tr, cx.task_orientation, cx.task_damping_threshold);
 
   const Series &dV = tr.column("dV"), &dVM = tr.column("dVM");
   // Margins, linear between samples: how far max_j |S_j| is above delta, a rate above its

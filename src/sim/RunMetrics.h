@@ -59,7 +59,8 @@ struct MetricsContext {
   double rise_per_second = 1e-6;
   // Per joint, the limits in force (the effort the one the torque is clipped to); empty: none.
   std::vector<model::JointLimits> limits;
-  bool task_orientation = false;  // the end-effector task gives an orientation
+  bool task_orientation = false;         // the end-effector task gives an orientation
+  double task_damping_threshold = 0.05;  // its epsilon (EndEffectorTask::damping_threshold)
 };
 
 // `trace` must hold the closed-loop columns (see ClosedLoopTrace).

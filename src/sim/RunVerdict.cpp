@@ -203,6 +203,16 @@ RunVerdict judgeRun(bool ok, const std::string& failure, const Trace& tr,
     v.reasons.push_back("the run recorded fewer than two rows: nothing to judge");
   }
   if (has_rows) flagLimits(tr, limits, v);
+  if (metrics && metrics->task && metrics->task->singular_time_s) {
+    v.singular_time_s = metrics->task->singular_time_s;
+    v.singular_sigma_min = metrics->task->sigma_min;
+    v.reasons.push_back(
+        "the task's Jacobian is singular from t = " + base::significantDigits(*v.singular_time_s) +
+        " s: its smallest singular value falls to " +
+        base::significantDigits(*v.singular_sigma_min) + ", below the damping threshold " +
+        base::significantDigits(cx.task_damping_threshold) +
+        ", and the damped inverse leaves the end effector's path");
+  }
   return v;
 }
 
@@ -242,6 +252,9 @@ std::string verdictSummary(const RunVerdict& v) {
   if (v.settling_time_s) s += " at " + base::significantDigits(*v.settling_time_s) + " s";
   if (v.torque_saturated.value_or(false)) s += ", saturated";
   if (v.limit_exceeded.value_or(false)) s += ", limits exceeded";
+  if (v.singular_time_s)
+    s += ", singular at t = " + base::significantDigits(*v.singular_time_s) +
+         " s (sigma_min = " + base::significantDigits(v.singular_sigma_min.value_or(0)) + ")";
   return s;
 }
 

@@ -50,6 +50,10 @@ struct RunVerdict {
   // such a limit.
   std::optional<bool> torque_saturated;
   std::optional<bool> limit_exceeded;
+  // An end-effector task's run whose inverted Jacobian (J*, or J* P in the reaction null space)
+  // fell below the damping threshold: the first time, s, and the smallest singular value over the
+  // run. The damped inverse leaves the path there (docs/tasks.md).
+  std::optional<double> singular_time_s, singular_sigma_min;
 };
 
 // The closed-loop verdict of a run. `full_rate` is its full-rate closed-loop record (may be
@@ -68,7 +72,8 @@ std::string verdictText(Verdict v);
 // CSS class suffix and the --fail-on value.
 std::string verdictKey(Verdict v);
 
-// "settled at 4.21 s", "not settled", ...: the verdict with its time.
+// "settled at 4.21 s", "not settled", ...: the verdict with its time; a task run that met a
+// singularity adds "singular at t = 1.2 s (sigma_min = 0.012)".
 std::string verdictSummary(const RunVerdict& v);
 
 }  // namespace spacearm::sim

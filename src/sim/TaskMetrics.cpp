@@ -9,7 +9,8 @@
 
 namespace spacearm::sim {
 
-std::optional<TaskMetrics> computeTaskMetrics(const Trace& tr, bool orientation) {
+std::optional<TaskMetrics> computeTaskMetrics(const Trace& tr, bool orientation,
+                                              double damping_threshold) {
   if (tr.indexOf("ee_d_x") < 0 || tr.rowCount() == 0) return std::nullopt;
   const Series& t = tr.column("t");
   const Series* ee[3] = {&tr.column("ee_x"), &tr.column("ee_y"), &tr.column("ee_z")};
@@ -36,6 +37,10 @@ std::optional<TaskMetrics> computeTaskMetrics(const Trace& tr, bool orientation)
     m.ee_rotation_error_final = r.back();
     m.ee_rotation_error_max = peakAbs(r);
   }
+  const Series& sigma = tr.column("gjm_sigma_min");
+  m.sigma_min = *std::min_element(sigma.begin(), sigma.end());
+  for (std::size_t i = 0; i < t.size() && !m.singular_time_s; ++i)
+    if (sigma[i] < damping_threshold) m.singular_time_s = t[i];
   return m;
 }
 

@@ -420,6 +420,51 @@ std::optional<Claim> literalClaim(const Runs& runs) {
                sse < kZeroError ? Verdict::HoldsWithCaveat : Verdict::DoesNotHold};
 }
 
+// Reactionless motion: below this base angular rate (rad/s) the base is held, at the
+// integration's accuracy (5e-11 rad/s on the trial arm's rns reach).
+constexpr double kReactionless = 1e-6;
+// The end effector reached its target: closer than this at the end (m).
+constexpr double kReached = 1e-6;
+// A motion worth the name: some joint travels farther than this (rad).
+constexpr double kJointMotion = 0.5;
+
+std::string taskRunText(const AuditedRun& r) {
+  const sim::TaskMetrics& t = *r.metrics.task;
+  return r.case_name + " (" + (*r.task_mode == control::TaskMode::Rns ? "rns" : "rmrc") +
+         "): base rate at most " + num(t.base_rate_max) + " rad/s, base rotation at most " +
+         num(r.metrics.base_rotation_max) + " rad, joint " +
+         model::jointLabel(r.joint_travel_joint) + " travels " + num(r.joint_travel_max) +
+         " rad, end-effector error at the end " + num(t.ee_error_final) + " m";
+}
+
+// Beyond the paper (Nenchev et al. 1999): joint rates in the reaction null space move the end
+// effector to its target without turning the base; plain rmrc's runs, when there are any, show
+// the rotation it avoids.
+std::optional<Claim> reactionlessClaim(const Runs& runs) {
+  std::vector<const AuditedRun*> rns, rmrc;
+  for (const auto& r : runs)
+    if (r.task_mode && r.metrics.task)
+      (*r.task_mode == control::TaskMode::Rns ? rns : rmrc).push_back(&r);
+  if (rns.empty()) return std::nullopt;
+  bool holds = true;
+  std::vector<std::string> parts;
+  for (const AuditedRun* r : rns) {
+    holds = holds && r->metrics.task->base_rate_max < kReactionless &&
+            r->metrics.task->ee_error_final < kReached && r->joint_travel_max > kJointMotion;
+    parts.push_back(taskRunText(*r));
+  }
+  for (const AuditedRun* r : rmrc) parts.push_back(taskRunText(*r));
+  Claim c;
+  c.claim =
+      "Beyond the paper: joint rates in the reaction null space (Nenchev et al. 1999) move the "
+      "end effector to its target with the base's angular velocity at zero.";
+  c.evidence = base::joined(parts, "; ") + ". Holds when every rns run keeps the base rate below " +
+               num(kReactionless) + " rad/s, ends within " + num(kReached) +
+               " m of its target and turns a joint by more than " + num(kJointMotion) + " rad.";
+  c.verdict = holds ? Verdict::Holds : Verdict::DoesNotHold;
+  return c;
+}
+
 // The runs the claims are judged on: the paper's system's, when there are any.
 Runs judgedRuns(const Runs& all_runs) {
   const bool paper = std::any_of(all_runs.begin(), all_runs.end(),
@@ -478,6 +523,7 @@ std::vector<Claim> auditClaims(const std::vector<AuditedRun>& all_runs,
   else
     add(stepTuningClaim(runs, zero_error.overshoot));
   add(literalClaim(runs));
+  add(reactionlessClaim(all_runs));
   return claims;
 }
 

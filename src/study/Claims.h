@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "control/ControllerKind.h"
+#include "control/EndEffectorTask.h"
 #include "sim/RunMetrics.h"
 #include "study/GainComparison.h"
 
@@ -30,6 +31,11 @@ struct AuditedRun {
   std::vector<double> disturbance;   // the final disturbance torque per joint (empty: none)
   double k1 = 0, k2 = 0, delta = 0;  // the sliding-mode constants of the run
   std::vector<double> final_S;       // the sliding surface at the end of the run, per joint
+  // An end-effector task's runs (gjm-rmrc with a [[task]]): its mode, and the largest travel of
+  // a joint, |q(T) - q(0)| (rad), with that joint's index (from 0).
+  std::optional<control::TaskMode> task_mode;
+  double joint_travel_max = 0;
+  std::size_t joint_travel_joint = 0;
   sim::RunMetrics metrics;
 
   bool disturbed() const;
@@ -67,7 +73,9 @@ struct Claim {
 // controller, leaves some out rather than judging them on nothing. Failed runs are not passed.
 // The claims are the paper's on its system: when some runs simulate the Table 4 system, only
 // those are judged (the other systems are beyond the paper and have cases of their own length).
-// With the study's evidence the uncertainty and the fuzzy-tuning claims rest on it too.
+// With the study's evidence the uncertainty and the fuzzy-tuning claims rest on it too. Beyond
+// the paper, the reaction null space's claim (no base rotation) is judged on the task runs of any
+// system, when a run in mode rns is among them.
 std::vector<Claim> auditClaims(const std::vector<AuditedRun>& runs,
                                const ModelClaimsEvidence& model,
                                const std::optional<RobustnessClaimsEvidence>& robustness = {});

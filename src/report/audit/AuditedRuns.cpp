@@ -49,6 +49,18 @@ std::vector<study::AuditedRun> auditedRuns(const std::vector<ReportCase>& cases)
         const std::string S = "S" + model::jointLabel(j);
         if (t.indexOf(S) >= 0 && t.rowCount() > 0) r.final_S.push_back(t.column(S).back());
       }
+      if (run.controller == control::ControllerKind::GjmRmrc && sc.task) {
+        r.task_mode = sc.task->mode;
+        for (std::size_t j = 0; j < r.metrics.joints.size(); ++j) {
+          const std::string q = "q" + model::jointLabel(j);
+          if (t.indexOf(q) < 0 || t.rowCount() == 0) continue;
+          const double travel = std::abs(t.column(q).back() - t.column(q).front());
+          if (travel > r.joint_travel_max) {
+            r.joint_travel_max = travel;
+            r.joint_travel_joint = j;
+          }
+        }
+      }
       out.push_back(std::move(r));
     }
   }

@@ -165,6 +165,8 @@ void putMetrics(Writer& w, const sim::RunMetrics& m) {
   const sim::TaskMetrics& t = *m.task;
   for (double x : {t.ee_error_final, t.ee_error_max, t.ee_error_rms, t.base_rate_max}) w.f64(x);
   for (const auto* o : {&t.ee_rotation_error_final, &t.ee_rotation_error_max}) w.optF64(*o);
+  w.f64(t.sigma_min);
+  w.optF64(t.singular_time_s);
 }
 
 sim::RunMetrics getMetrics(Reader& r) {
@@ -184,6 +186,8 @@ sim::RunMetrics getMetrics(Reader& r) {
   for (double* x : {&t.ee_error_final, &t.ee_error_max, &t.ee_error_rms, &t.base_rate_max})
     *x = r.f64();
   for (auto* o : {&t.ee_rotation_error_final, &t.ee_rotation_error_max}) *o = r.optF64();
+  t.sigma_min = r.f64();
+  t.singular_time_s = r.optF64();
   return m;
 }
 
@@ -194,6 +198,8 @@ void putVerdict(Writer& w, const sim::RunVerdict& v) {
   for (const auto& s : v.reasons) w.text(s);
   w.optBool(v.torque_saturated);
   w.optBool(v.limit_exceeded);
+  w.optF64(v.singular_time_s);
+  w.optF64(v.singular_sigma_min);
 }
 
 sim::RunVerdict getVerdict(Reader& r) {
@@ -206,6 +212,8 @@ sim::RunVerdict getVerdict(Reader& r) {
   for (auto& s : v.reasons) s = r.text();
   v.torque_saturated = r.optBool();
   v.limit_exceeded = r.optBool();
+  v.singular_time_s = r.optF64();
+  v.singular_sigma_min = r.optF64();
   return v;
 }
 
