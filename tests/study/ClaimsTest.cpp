@@ -126,5 +126,50 @@ TEST(Claims, OnlyClaimsWithEvidenceAreAudited) {
   EXPECT_EQ(claims[1].claim.rfind("Section 4", 0), 0u);
 }
 
+AuditedRun taskRun(const std::string& name, control::TaskMode mode, double base_rate,
+                   double ee_error, double travel) {
+  AuditedRun r;
+  r.case_name = name;
+  r.controller = control::ControllerKind::GjmRmrc;
+  r.paper_system = false;
+  r.task_mode = mode;
+  r.joint_travel_max = travel;
+  r.joint_travel_joint = 4;
+  r.metrics.base_rotation_max = base_rate;
+  sim::TaskMetrics t;
+  t.base_rate_max = base_rate;
+  t.ee_error_final = ee_error;
+  r.metrics.task = t;
+  return r;
+}
+
+// Beyond the paper: the reactionless claim appears only with an rns run, after the paper's, and
+// holds only when every rns run keeps the base rate below 1e-6 rad/s, ends within 1e-6 m and
+// turns a joint by more than 0.5 rad; a run of the paper's system does not hide it.
+TEST(Claims, ReactionlessMotionJudgedOnTheRnsRuns) {
+  using control::TaskMode;
+  EXPECT_EQ(auditClaims(paperRuns(1e-12), kModel).size(), 6u);
+  std::vector<AuditedRun> runs = paperRuns(1e-12);
+  runs.push_back(taskRun("reach", TaskMode::Rmrc, 0.06, 2e-11, 0.29));
+  EXPECT_EQ(auditClaims(runs, kModel).size(), 6u);
+  runs.push_back(taskRun("reach-rns", TaskMode::Rns, 1e-12, 3e-12, 1.06));
+  const auto claims = auditClaims(runs, kModel);
+  ASSERT_EQ(claims.size(), 7u);
+  const Claim& c = claims.back();
+  EXPECT_EQ(c.claim.rfind("Beyond the paper", 0), 0u);
+  EXPECT_EQ(c.verdict, Verdict::Holds);
+  EXPECT_NE(c.evidence.find("reach-rns (rns): base rate at most 1e-12 rad/s"), std::string::npos)
+      << c.evidence;
+  EXPECT_NE(c.evidence.find("joint 6 travels 1.06 rad"), std::string::npos) << c.evidence;
+  EXPECT_NE(c.evidence.find("reach (rmrc): base rate at most 0.06 rad/s"), std::string::npos);
+  for (const AuditedRun& bad : {taskRun("r", TaskMode::Rns, 2e-6, 3e-12, 1.06),
+                                taskRun("r", TaskMode::Rns, 1e-12, 2e-6, 1.06),
+                                taskRun("r", TaskMode::Rns, 1e-12, 3e-12, 0.4)}) {
+    std::vector<AuditedRun> with = runs;
+    with.push_back(bad);
+    EXPECT_EQ(auditClaims(with, kModel).back().verdict, Verdict::DoesNotHold) << bad.case_name;
+  }
+}
+
 }  // namespace
 }  // namespace spacearm::study

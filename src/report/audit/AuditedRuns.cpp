@@ -54,7 +54,12 @@ std::vector<study::AuditedRun> auditedRuns(const std::vector<ReportCase>& cases)
         for (std::size_t j = 0; j < r.metrics.joints.size(); ++j) {
           const std::string q = "q" + model::jointLabel(j);
           if (t.indexOf(q) < 0 || t.rowCount() == 0) continue;
-          const double travel = std::abs(t.column(q).back() - t.column(q).front());
+          // The audit may see the last row alone (the report keeps no more once a case is
+          // written): the travel is from the scenario's initial angle.
+          const double q0 = j < static_cast<std::size_t>(sc.initial.q.size())
+                                ? sc.initial.q(static_cast<Eigen::Index>(j))
+                                : 0.0;
+          const double travel = std::abs(t.column(q).back() - q0);
           if (travel > r.joint_travel_max) {
             r.joint_travel_max = travel;
             r.joint_travel_joint = j;
