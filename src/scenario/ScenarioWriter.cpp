@@ -132,10 +132,19 @@ void writeDisturbances(std::ostream& o, const Scenario& sc) {
 }
 
 // Where the reference's start came from, said only by `show` (a case folder's file stays plain).
-std::string originNote(ReferenceOrigin origin, const control::Reference& r) {
+// gjm-rmrc follows no reference: a held joint moves as the task resolves it (docs/tasks.md).
+std::string originNote(ReferenceOrigin origin, const control::Reference& r, bool task_law,
+                       bool joint_laws) {
   const bool sinusoid = std::holds_alternative<control::SinusoidReference>(r.shape());
   switch (origin) {
     case ReferenceOrigin::Held:
+      if (task_law && !joint_laws)
+        return "# No [[reference]] names this joint, and gjm-rmrc follows none: the joint moves "
+               "as J*'s inverse resolves the [[task]] (from its [initial] q).\n";
+      if (task_law)
+        return "# No [[reference]] names this joint: under the joint laws it holds its angle at "
+               "the start ([initial] q); under gjm-rmrc it moves as J*'s inverse resolves the "
+               "[[task]].\n";
       return "# No [[reference]] names this joint: it holds its angle at the start ([initial] "
              "q).\n";
     case ReferenceOrigin::StartFromInitial:
@@ -422,12 +431,15 @@ std::string resolvedScenarioToml(const Scenario& sc, bool say_origins) {
     for (int k = 0; k < static_cast<int>(sc.torques.size()); ++k)
       writeTorque(o, jointLine(p, k), sc.torques[k]);
   if (closed_loop) {
+    const bool task_law = lists(sc, control::ControllerKind::GjmRmrc);
+    const bool joint_laws = sc.controllers.size() > (open_loop ? 1u : 0u) + (task_law ? 1u : 0u);
     for (int k = 0; k < static_cast<int>(sc.references.size()); ++k) {
       const auto at = static_cast<std::size_t>(k);
       const ReferenceOrigin origin = say_origins && at < sc.reference_origins.size()
                                          ? sc.reference_origins[at]
                                          : ReferenceOrigin::Given;
-      writeReference(o, jointLine(p, k), originNote(origin, sc.references[k]), sc.references[k]);
+      writeReference(o, jointLine(p, k), originNote(origin, sc.references[k], task_law, joint_laws),
+                     sc.references[k]);
     }
     writeDisturbances(o, sc);
     writeControl(o, sc);

@@ -6,7 +6,9 @@
 #include <string>
 
 #include "scenario/EmbeddedScenarios.h"
+#include "scenario/ScenarioLoader.h"
 #include "scenario/ScenarioRun.h"
+#include "scenario/ScenarioWriter.h"
 #include "sim/RunVerdict.h"
 
 namespace spacearm::scenario {
@@ -77,6 +79,19 @@ TEST(ReactionlessReach, AReachThroughJStarPsSingularityIsJudgedSingular) {
   EXPECT_DOUBLE_EQ(*run.verdict.singular_sigma_min, run.metrics->task->sigma_min);
   EXPECT_GT(run.metrics->task->ee_error_final, 1e-3);
   EXPECT_NE(sim::verdictSummary(run.verdict).find("singular at t = "), std::string::npos);
+}
+
+// show on a gjm-rmrc case: its joints have no [[reference]], and the comment says they move as the
+// task resolves them rather than that they hold their angle; the text reads back the same.
+TEST(ReactionlessReach, ShowSaysTheJointsFollowTheTask) {
+  const Scenario sc = embeddedScenario("arm7-reach");
+  const std::string shown = resolvedScenarioToml(sc, /*say_origins=*/true);
+  EXPECT_EQ(shown.find("holds its angle"), std::string::npos) << shown;
+  EXPECT_NE(shown.find("gjm-rmrc follows none: the joint moves as J*'s inverse resolves the "
+                       "[[task]]"),
+            std::string::npos)
+      << shown;
+  EXPECT_EQ(resolvedScenarioToml(parseScenario(shown, "shown.toml")), resolvedScenarioToml(sc));
 }
 
 }  // namespace
