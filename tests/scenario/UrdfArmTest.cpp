@@ -303,8 +303,8 @@ TEST(UrdfArmScenario, ThePathIsRelativeToTheScenarioFile) {
   } catch (const ScenarioError& e) {
     EXPECT_EQ(std::string(e.what()),
               "embedded:t:2:8: system.urdf: an embedded scenario names a shipped robot "
-              "(../robots/servicing-arm.urdf, ../robots/table4.urdf) or an absolute path (got "
-              "\"table4.urdf\")");
+              "(../robots/servicing-arm-7.urdf, ../robots/servicing-arm.urdf, "
+              "../robots/table4.urdf) or an absolute path (got \"table4.urdf\")");
   }
   // As shipped, assets/scenarios/ sits beside assets/robots/: the embedded robot.
   const Scenario shipped =
