@@ -32,6 +32,18 @@ void addPath(Panel& p, const std::vector<double>& x, const std::vector<double>& 
       {"end", {x.back()}, {y.back()}, po::vermillion, graphics::plot::MarkerShape::Square, 6});
 }
 
+// A task run's desired path (ee_d_*, dashed, under the actual one) and its target, the desired
+// position at the end: where the end effector was asked to go.
+void addDesiredPath(Panel& p, const sim::Trace& trace, const char* u, const char* v) {
+  const std::string du = std::string("ee_d_") + u, dv = std::string("ee_d_") + v;
+  if (trace.indexOf(du) < 0 || trace.indexOf(dv) < 0) return;
+  const auto &x = trace.column(du), &y = trace.column(dv);
+  p.lines.insert(p.lines.begin(), {"desired", x, y, po::orange, graphics::plot::Dash::Dashed, 2.5});
+  if (x.empty()) return;
+  p.points.push_back(
+      {"target", {x.back()}, {y.back()}, po::black, graphics::plot::MarkerShape::Cross, 12});
+}
+
 bool leavesPlane(const sim::Trace& trace, const char* column) {
   if (trace.indexOf(column) < 0) return false;
   const auto& z = trace.column(column);
@@ -60,6 +72,7 @@ Figure pathFigure3d(const sim::Trace& trace, const RunInfo& info) {
     Panel p;
     p.title = view.title;
     addPath(p, *view.u, *view.v);
+    addDesiredPath(p, trace, view.uName, view.vName);
     p.x.label = graphics::plot::axisLabel("", view.uName, "m");
     p.y.label = graphics::plot::axisLabel("", view.vName, "m");
     p.equal_aspect = true;
@@ -85,6 +98,7 @@ Figure endEffectorPathFigure(RunFigure which, const sim::Trace& trace, const Run
   f.width = kHalfSlot;
   Panel p;
   addPath(p, trace.column("ee_x"), trace.column("ee_y"));
+  addDesiredPath(p, trace, "x", "y");
   p.x.label = graphics::plot::axisLabel("", "x", "m");
   p.y.label = graphics::plot::axisLabel("", "y", "m");
   p.equal_aspect = true;

@@ -93,10 +93,15 @@ std::string drawnFigureCaption(RunFigure which, const sim::Trace& trace, const R
            ": its rotation angle 2 acos|q_w| and its z-y-x (yaw, then pitch, then roll) angles "
            "from the quaternion; the base tilts out of the x-y plane.";
   }
+  const std::string task =
+      trace.indexOf("ee_d_x") >= 0 ? " Dashed: the task's desired path, its target crossed." : "";
   if (which == RunFigure::EndEffectorPath && eeLeavesPlane(trace)) {
     return "End-effector path in " + runPhrase(info) +
-           " projected on the x-y, x-z and y-z planes, equal scales: it leaves the x-y plane.";
+           " projected on the x-y, x-z and y-z planes, equal scales: it leaves the x-y plane." +
+           task;
   }
+  if (which == RunFigure::EndEffectorPath && !task.empty())
+    return figureCaption(which, info) + task;
   return figureCaption(which, info);
 }
 
