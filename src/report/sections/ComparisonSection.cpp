@@ -20,7 +20,9 @@ namespace {
 // Beyond kJointColumnsUpTo joints the table gives each run's worst joint, and the bars are one
 // figure per metric, a panel per case, its joints the categories.
 
-// The runs compared, their cases and controllers in the order they first come.
+// The runs compared, their cases and controllers in the order they first come. The joint laws
+// alone: gjm-rmrc follows an end-effector task, not the references, and its case page and the
+// claims audit give its task metrics.
 struct Compared {
   std::vector<std::string> cases;
   std::vector<control::ControllerKind> controllers;
@@ -39,7 +41,9 @@ Compared comparedRuns(const std::vector<ReportCase>& cases) {
   Compared out;
   for (const ReportCase& rc : cases)
     for (const scenario::ControllerRun& run : rc.runs) {
-      if (run.controller == control::ControllerKind::OpenLoop) continue;
+      if (run.controller == control::ControllerKind::OpenLoop ||
+          run.controller == control::ControllerKind::GjmRmrc)
+        continue;
       const std::string& c = rc.scenario.name;
       if (std::find(out.cases.begin(), out.cases.end(), c) == out.cases.end())
         out.cases.push_back(c);
