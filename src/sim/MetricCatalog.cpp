@@ -81,7 +81,7 @@ const std::vector<MetricEntry>& taskMetricCatalog() {
        "max of that angle over the run (null: no orientation given)", false},
       {"base_rate_max", "largest base angular rate", "rad/s", "max |w_0|, the base's angular speed",
        false},
-      {"gjm_sigma_min", "smallest singular value of the task Jacobian", "",
+      {"gjm_sigma_min", "smallest singular value of the task Jacobian", "1",
        "min over the run of the smallest singular value of the matrix gjm-rmrc inverts (J*'s task "
        "rows, or J* P for rns); below the damping threshold (0.05) the run is singular",
        false},
