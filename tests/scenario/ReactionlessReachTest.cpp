@@ -59,9 +59,9 @@ TEST(ReactionlessReach, RmrcTurnsTheBus) {
 }
 
 // The same rns reach from the shoulder pitched 0.2 rad less: J* P loses rank on the way
-// (sigma_min falls to 1.5e-4 near t = 1.2 s), the damped inverse leaves the path and the verdict
-// says where. The trace's gjm_sigma_min is the threshold test's input: its first row below 0.05
-// is the verdict's time.
+// (measured: below 0.05 from t = 1.65 s, down to 1.65e-4; 0.076 m off at the end), the damped
+// inverse leaves the path and the verdict says where. The trace's gjm_sigma_min is the threshold
+// test's input: its first row below 0.05 is the verdict's time.
 TEST(ReactionlessReach, AReachThroughJStarPsSingularityIsJudgedSingular) {
   Scenario sc = embeddedScenario("arm7-reach-rns");
   sc.initial.q(1) = -0.4;
