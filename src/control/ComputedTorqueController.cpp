@@ -28,19 +28,21 @@ ComputedTorqueController::ComputedTorqueController(const model::DemParameters& e
   }
 }
 
-void ComputedTorqueController::evaluate(const ControlInput& in, ControlOutput& out) {
-  beginEvaluation(in, out);
-  const Eigen::ArrayXd w = omega_.array();
+void computedTorqueCommand(const Eigen::VectorXd& omega,
+                           const Eigen::Ref<const Eigen::VectorXd>& zi, const ControlOutput& out,
+                           Eigen::VectorXd& command) {
+  const Eigen::ArrayXd w = omega.array();
   const Eigen::ArrayXd w2 = w * w;
-  const auto& zi = in.z;  // z' = int e
-  command_ =
+  command =
       (out.ddqd.array() + 3 * w * out.de.array() + 3 * w * w * out.e.array() + w2 * w * zi.array())
           .matrix();
-  evaluateEstimate(in, out);
-  out.tau.noalias() = out.Mstar * command_;
-  out.tau.noalias() += Cstar() * in.dq;
-  out.dz = out.e;
+}
 
+void writeComputedTorqueDiagnostics(const Eigen::VectorXd& omega,
+                                    const Eigen::Ref<const Eigen::VectorXd>& zi,
+                                    ControlOutput& out) {
+  const Eigen::ArrayXd w = omega.array();
+  const Eigen::ArrayXd w2 = w * w;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   out.KPN.setConstant(nan);
   out.KDN.setConstant(nan);
@@ -51,6 +53,17 @@ void ComputedTorqueController::evaluate(const ControlInput& in, ControlOutput& o
   out.S = (out.de.array() + 2 * w * out.e.array() + w2 * zi.array()).matrix();
   out.dqr = (out.dqd.array() + 2 * w * out.e.array() + w2 * zi.array()).matrix();
   out.ddqr = (out.ddqd.array() + 2 * w * out.de.array() + w2 * out.e.array()).matrix();
+}
+
+void ComputedTorqueController::evaluate(const ControlInput& in, ControlOutput& out) {
+  beginEvaluation(in, out);
+  const auto& zi = in.z;  // z' = int e
+  computedTorqueCommand(omega_, zi, out, command_);
+  evaluateEstimate(in, out);
+  out.tau.noalias() = out.Mstar * command_;
+  out.tau.noalias() += Cstar() * in.dq;
+  out.dz = out.e;
+  writeComputedTorqueDiagnostics(omega_, zi, out);
 }
 
 }  // namespace spacearm::control

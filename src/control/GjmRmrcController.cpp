@@ -4,7 +4,6 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -89,7 +88,8 @@ GjmRmrcController::GjmRmrcController(const model::DemParameters& estimate,
     : ModelBasedController(estimate, std::move(references)),
       rates_(settings),
       q0_(settings.initial_q),
-      omega_(jointCount()) {
+      omega_(jointCount()),
+      command_(Eigen::VectorXd::Zero(jointCount())) {
   const int n = jointCount();
   if (settings.arm.armLinkCount() != n)
     throw std::invalid_argument("gjm-rmrc: the arm and the estimate differ in their joints");
@@ -130,26 +130,12 @@ void GjmRmrcController::evaluate(const ControlInput& in, ControlOutput& out) {
   out.qd = q0_ + in.z.tail(n);
   out.e = out.qd - in.q;
   out.de = out.dqd - in.dq;
-  const Eigen::ArrayXd w = omega_.array();
-  const Eigen::ArrayXd w2 = w * w;
-  const Eigen::VectorXd command =
-      (out.ddqd.array() + 3 * w * out.de.array() + 3 * w2 * out.e.array() + w2 * w * zi.array())
-          .matrix();
+  computedTorqueCommand(omega_, zi, out, command_);
   evaluateEstimate(in, out);
-  out.tau.noalias() = out.Mstar * command;
+  out.tau.noalias() = out.Mstar * command_;
   out.tau.noalias() += Cstar() * in.dq;
   out.dz << out.e, out.dqd;
-
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  out.KPN.setConstant(nan);
-  out.KDN.setConstant(nan);
-  out.alpha.setConstant(nan);
-  out.KD.setConstant(1.0);
-  out.KP = (2 * w).matrix();
-  out.KI = w2.matrix();
-  out.S = (out.de.array() + 2 * w * out.e.array() + w2 * zi.array()).matrix();
-  out.dqr = (out.dqd.array() + 2 * w * out.e.array() + w2 * zi.array()).matrix();
-  out.ddqr = (out.ddqd.array() + 2 * w * out.de.array() + w2 * out.e.array()).matrix();
+  writeComputedTorqueDiagnostics(omega_, zi, out);
 }
 
 }  // namespace spacearm::control

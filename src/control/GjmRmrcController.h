@@ -85,6 +85,7 @@ class GjmRmrcController : public ModelBasedController {
   TaskRates rates_;
   Eigen::VectorXd q0_;
   Eigen::VectorXd omega_;
+  Eigen::VectorXd command_;  // computed torque's commanded acceleration
 };
 
 }  // namespace spacearm::control
