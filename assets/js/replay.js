@@ -1,6 +1,7 @@
 // The case page's interactive replay: the arm frames' own scenes drawn with three.js r111 from
 // the run's poses, with a time slider, play/pause, speed, an orbit camera and the read-out of the
-// joint angles and torques at the instant (docs/replay.md). Without WebGL it stays hidden.
+// joint angles and torques at the instant; and the index's system views, one-instant replays of
+// the systems' pictures (docs/replay.md). Without WebGL they stay hidden.
 (function () {
   "use strict";
 
@@ -363,4 +364,72 @@
   resize();
   var m = /(?:^#|&)t=([0-9.eE+-]+)/.exec(location.hash);
   setInstant(m ? nearest(Number(m[1])) : 0);
+})();
+
+// The index's system views: each study system's picture as a one-instant replay (its scenes and
+// the picture's camera), turned and zoomed as the replay is. One WebGL renderer draws them all,
+// each into its own canvas, so that a study of many systems takes one WebGL context.
+(function () {
+  "use strict";
+  var R = window.SpacearmReplay, figures = document.querySelectorAll(".system-view");
+  if (!figures.length || !window.THREE || !R.hasWebGL()) return;
+  var renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  var shown = [];
+
+  function systemView(figure) {
+    var d = JSON.parse(figure.querySelector(".system-view-data").textContent);
+    d.eePoints = R.floats(d.ee);  // a pose has no path: none drawn
+    var canvas = figure.querySelector("canvas"), context = canvas.getContext("2d");
+    var views = d.views.map(function (v) { var b = R.buildView(d, v); R.setInstant(b, 0); return b; });
+    var camera = R.makeCamera(d.camera), target = R.vec3(d.camera.target);
+    var gap = d.frame.gap, aspect = d.camera.aspect, width = 0;
+    function viewWidth() { return (width - gap * (views.length - 1)) / views.length; }
+    function draw() {
+      var vw = viewWidth(), vh = Math.round(vw / aspect);
+      renderer.setPixelRatio(window.devicePixelRatio || 1);
+      renderer.setSize(width, vh, false);
+      var size = renderer.getDrawingBufferSize(new THREE.Vector2()), k = size.x / width;
+      renderer.setScissorTest(false);
+      renderer.setViewport(0, 0, width, vh);
+      renderer.setClearColor(0xd6d9de, 1);  // the frames' gap between the views
+      renderer.clear();
+      renderer.setScissorTest(true);
+      views.forEach(function (v, i) {
+        var x = Math.round(i * (vw + gap));
+        renderer.setViewport(x, 0, Math.round(vw), vh);
+        renderer.setScissor(x, 0, Math.round(vw), vh);
+        renderer.render(v.scene, camera);
+      });
+      canvas.width = size.x;
+      canvas.height = Math.round(vh * k);
+      context.drawImage(renderer.domElement, 0, 0);
+    }
+    // The canvas `w` CSS pixels wide (by default the picture's view, or the column's width).
+    function resize(w) {
+      var whole = d.frame.width * views.length + gap * (views.length - 1);
+      width = Math.round(w || Math.min(whole, figure.parentNode.clientWidth - 18));
+      canvas.style.width = width + "px";
+      canvas.style.height = Math.round(viewWidth() / aspect) + "px";
+      draw();
+    }
+    function reset() {
+      var c = R.makeCamera(d.camera);
+      camera.position.copy(c.position);
+      camera.up.copy(c.up);
+      camera.zoom = 1;
+      target.copy(R.vec3(d.camera.target));
+      camera.lookAt(target);
+      camera.updateProjectionMatrix();
+      draw();
+    }
+    figure.querySelector(".system-view-reset").addEventListener("click", reset);
+    R.orbitControl(canvas, camera, target, function () { return viewWidth() / aspect; }, draw);
+    figure.hidden = false;
+    resize();
+    return { figure: figure, data: d, canvas: canvas, resize: resize, reset: reset };
+  }
+
+  Array.prototype.forEach.call(figures, function (f) { shown.push(systemView(f)); });
+  window.addEventListener("resize", function () { shown.forEach(function (s) { s.resize(); }); });
+  window.spacearmSystemViews = shown;
 })();

@@ -123,12 +123,12 @@ struct ReportWriter::Impl {
   ModelSectionView model;
   std::optional<EvidenceSummary> summary_model;  // none: the model section was not written
   FuzzySectionView fuzzy;
-  std::vector<SystemSectionView> systems;           // in the order of in.systems
-  std::vector<SystemSummary> summary_systems;       // likewise
-  std::vector<std::optional<FigureView>> pictures;  // likewise (writeSystemPicture's)
-  std::optional<RobustnessSectionView> robustness;  // none without the study
-  nlohmann::json summary_robustness;                // null without the study
-  ComparisonView comparison;                        // writeComparison's
+  std::vector<SystemSectionView> systems;             // in the order of in.systems
+  std::vector<SystemSummary> summary_systems;         // likewise
+  std::vector<std::optional<StudyPicture>> pictures;  // likewise (writeSystemPicture's)
+  std::optional<RobustnessSectionView> robustness;    // none without the study
+  nlohmann::json summary_robustness;                  // null without the study
+  ComparisonView comparison;                          // writeComparison's
 
   // The cache's figures of a part (its name) drawn from `inputs`, with the report's options.
   PartFigureScope figuresOf(const std::string& part,
@@ -199,7 +199,10 @@ struct ReportWriter::Impl {
     for (std::size_t i = 0; i < in.systems.size(); ++i) {
       v.study_systems.push_back(studySystemSection(in.systems[i], in.cases,
                                                    in.parts.model_section ? &systems[i] : nullptr));
-      v.study_systems.back().picture = pictures[i];
+      if (!pictures[i]) continue;
+      v.study_systems.back().picture = pictures[i]->still;
+      v.study_systems.back().view = pictures[i]->view;
+      if (pictures[i]->view) v.script_dir = "js/";  // writeReportScripts writes it
     }
   }
 
@@ -275,7 +278,8 @@ void ReportWriter::writeSystemPicture(std::size_t system, ThreadResources& threa
   if (m.in.framing.reproduction || !m.in.parts.frames) return;
   const SystemEvidence& s = m.in.systems.at(system);
   m.progress(s.cases.front(), ReportStage::Render);
-  m.pictures[system] = studySystemPicture(s, m.in.cases, m.dir, thread.renderers);
+  m.pictures[system] = studySystemPicture(s, m.in.cases, m.dir, thread.renderers,
+                                          m.in.parts.interactive && m.in.parts.pages);
 }
 
 void ReportWriter::writeRobustnessSection(ThreadResources& thread) {

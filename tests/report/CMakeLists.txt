@@ -26,6 +26,7 @@ add_dependencies(report_browser_test spacearm)
 set(framing_dir ${CMAKE_CURRENT_BINARY_DIR}/framing-reports)
 set(study ${CMAKE_CURRENT_SOURCE_DIR}/study)
 spacearm_add_test(report_framing_test SOURCES ReportFramingTest.cpp
+  LIBS nlohmann_json::nlohmann_json
   PROPERTIES FIXTURES_REQUIRED framing_reports)
 target_compile_definitions(report_framing_test PRIVATE SPACEARM_FRAMING_DIR="${framing_dir}")
 add_dependencies(report_framing_test spacearm)
@@ -34,7 +35,8 @@ add_test(NAME report_framing_reports
 '$<TARGET_FILE:spacearm>' report --out '${framing_dir}/paper' --jobs 2 --quiet && \
 '$<TARGET_FILE:spacearm>' report '${study}/three-link.toml' '${study}/three-link-one.toml' --out '${framing_dir}/study' --jobs 2 --quiet && \
 '$<TARGET_FILE:spacearm>' report '${study}/three-link.toml' --no-model-section --out '${framing_dir}/study-no-model' --jobs 2 --quiet && \
-'$<TARGET_FILE:spacearm>' report '${study}/three-link.toml' --paper-sections --no-animation --out '${framing_dir}/study-paper' --jobs 2 --quiet")
+'$<TARGET_FILE:spacearm>' report '${study}/three-link.toml' --paper-sections --no-animation --out '${framing_dir}/study-paper' --jobs 2 --quiet && \
+'$<TARGET_FILE:spacearm>' report '${study}/three-link.toml' --no-model-section --no-animation --no-interactive --out '${framing_dir}/study-still' --jobs 2 --quiet")
 set_tests_properties(report_framing_reports PROPERTIES FIXTURES_SETUP framing_reports TIMEOUT 900)
 
 # The case pages' replay and read-out plots in headless Chromium with software WebGL (no GPU),

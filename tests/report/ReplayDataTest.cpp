@@ -1,5 +1,6 @@
 // The replay's and the read-out plots' embedded data: decoded, they give back the trace's rows
-// and the poses that the frames draw (Table 4's forward kinematics by hand).
+// and the poses that the frames draw (Table 4's forward kinematics by hand), a system picture's
+// view included.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -9,12 +10,15 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "graphics/raster/Png.h"
 #include "model/ManipulatorParameters.h"
 #include "report/RunPlotData.h"
 #include "report/frames/ArmFrames.h"
+#include "report/frames/SystemPicture.h"
 #include "report/pages/Pages.h"
 
 using namespace spacearm;
@@ -54,6 +58,22 @@ sim::Trace poses(const std::vector<std::array<double, 4>>& rows) {
   return tr;
 }
 
+// Whether a sphere of the replay's view is centred at (x, y) at an instant.
+bool sphereAt(const nlohmann::json& view, int instant, const Eigen::Vector2d& at) {
+  const std::vector<float> frames_at = floats(view["poses"]);
+  const int leaders = view["leaders"];
+  for (const nlohmann::json& s : view["solids"]) {
+    if (s[0] != "sphere" || s[4] < 0) continue;
+    const int k = s[4];
+    const float* f = &frames_at[(instant * leaders + k) * 7];
+    const Eigen::Affine3d leader =
+        Eigen::Translation3d(f[0], f[1], f[2]) * Eigen::Quaterniond(f[6], f[3], f[4], f[5]);
+    const Eigen::Vector3d centre = leader * Eigen::Vector3d(s[5][9], s[5][10], s[5][11]);
+    if ((centre.head<2>() - at).norm() < 1e-6) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 TEST(RunPlotData, KeepsEveryKthRowAndTheLastOfTheFiguresColumns) {
@@ -89,20 +109,37 @@ TEST(ArmReplay, PosesPutTheJointsWhereTable4Does) {
   // Table 4 (base 4 kg, R1 = 0.5; links 1 kg, L = R = 0.5) by hand at row 1 (q2 = 90 deg): with
   // C1 = 0, J2 = (0.5, 0), C2 = (0.5, 0.5), J3 = (0.5, 1), C3 = (0.5, 1.5), so
   // C0 = (4 C1 + C2 + C3) / 6 = (1/6, 1/3) and joint 3 is at J3 - C0 = (1/3, 2/3).
-  const nlohmann::json& view = d["views"][0];
-  const std::vector<float> frames_at = floats(view["poses"]);
-  const int leaders = view["leaders"];
-  bool found = false;
-  for (const nlohmann::json& s : view["solids"]) {
-    if (s[0] != "sphere" || s[4] < 0) continue;
-    const int k = s[4];
-    const float* f = &frames_at[(1 * leaders + k) * 7];
-    const Eigen::Affine3d leader =
-        Eigen::Translation3d(f[0], f[1], f[2]) * Eigen::Quaterniond(f[6], f[3], f[4], f[5]);
-    const Eigen::Vector3d centre = leader * Eigen::Vector3d(s[5][9], s[5][10], s[5][11]);
-    if ((centre.head<2>() - Eigen::Vector2d(1.0 / 3, 2.0 / 3)).norm() < 1e-6) found = true;
-  }
-  EXPECT_TRUE(found) << "no sphere of view 0 at joint 3 (1/3, 2/3) at t = 1 s";
+  EXPECT_TRUE(sphereAt(d["views"][0], 1, {1.0 / 3, 2.0 / 3}))
+      << "no sphere of view 0 at joint 3 (1/3, 2/3) at t = 1 s";
+  EXPECT_THROW(frames.replay(tr, 0), std::invalid_argument);
+}
+
+// A system picture's view: the same scene as a one-instant replay (the free-floating system
+// alone, as the picture draws it), at the picture's view size, the picture itself unchanged.
+TEST(ArmReplay, ASystemPicturesViewIsItsPoseAtOneInstant) {
+  Eigen::VectorXd q(2);
+  q << kPi / 2, 0;
+  report::SystemPictureOptions o;
+  o.width = 400;
+  o.height = 250;
+  const report::SystemPicture still =
+      report::drawSystemPicture(model::table4(), q, Eigen::Quaterniond::Identity(), o);
+  EXPECT_TRUE(still.view.is_null());
+  o.with_view = true;
+  const report::SystemPicture pic =
+      report::drawSystemPicture(model::table4(), q, Eigen::Quaterniond::Identity(), o);
+  EXPECT_EQ(graphics::raster::encodePng(pic.image), graphics::raster::encodePng(still.image));
+  const nlohmann::json& d = pic.view;
+  EXPECT_EQ(d["t"], nlohmann::json({0}));
+  EXPECT_EQ(d["rows"], nlohmann::json({0}));
+  EXPECT_EQ(floats(d["q"]), (std::vector<float>{static_cast<float>(kPi / 2), 0}));
+  ASSERT_EQ(d["views"].size(), 1u);  // no DEM beside it
+  EXPECT_EQ(d["frame"]["width"], pic.view_width);
+  EXPECT_EQ(d["frame"]["height"], pic.view_height);
+  EXPECT_DOUBLE_EQ(d["camera"]["aspect"].get<double>(), 400.0 / 250.0);
+  // Joint 3 where Table 4 puts it at q2 = 90 degrees (the test above): (1/3, 2/3) from C0.
+  EXPECT_TRUE(sphereAt(d["views"][0], 0, {1.0 / 3, 2.0 / 3}));
+  EXPECT_FALSE(sphereAt(d["views"][0], 0, {2.0 / 3, 1.0 / 3}));
 }
 
 // An OBJ file of `n` x `n` squares in the z = 0 plane from (0, 0) to (1, 1), two triangles each.

@@ -1,11 +1,13 @@
 // The index's framing, end to end: the paper's report keeps its sections; a study of a user's
 // arm opens with its systems, takes its title from the cases and leaves the paper's sections
-// out; every section option leaves the contents list matching the sections; every link of every
-// page resolves.
+// out, its system pictured (with a 3-D view unless --no-interactive); every section option leaves
+// the contents list matching the sections; every link of every page resolves.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -99,9 +101,51 @@ TEST(ReportFraming, PaperSectionsOnRequest) {
   EXPECT_EQ(i.contents, expected);
 }
 
+// A study's system picture has its 3-D view (the picture's one-instant replay, at its view's
+// size) and the index loads js/'s three.js and replay script; --no-interactive: the picture
+// alone, no script, no js/.
+TEST(ReportFraming, AStudysSystemPictureHasItsViewButNotWithoutInteractive) {
+  const Index i = index("study");
+  const std::string open = "<script type=\"application/json\" class=\"system-view-data\">";
+  const std::size_t at = i.html.find(open);
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_EQ(i.html.find(open, at + 1), std::string::npos);  // one system, one view
+  const std::size_t begin = at + open.size();
+  const nlohmann::json d =
+      nlohmann::json::parse(i.html.substr(begin, i.html.find("</script>", begin) - begin));
+  EXPECT_EQ(d["t"], nlohmann::json({0}));
+  EXPECT_EQ(d["views"].size(), 1u);
+  EXPECT_EQ(d["joints"].size(), 3u);
+  const std::vector<std::string> still = matches(
+      i.html, R"re(<img src="(systems/study-three-link-picture.png)" alt="[^"]*" width="\d+")re");
+  ASSERT_EQ(still.size(), 1u);
+  const std::string png = readFile(kDir / "study" / still[0]);
+  ASSERT_GT(png.size(), 24u);
+  auto be32 = [&](std::size_t k) {
+    return (std::uint32_t(std::uint8_t(png[k])) << 24) |
+           (std::uint32_t(std::uint8_t(png[k + 1])) << 16) |
+           (std::uint32_t(std::uint8_t(png[k + 2])) << 8) | std::uint32_t(std::uint8_t(png[k + 3]));
+  };
+  // The view within the picture, as tall as it, its columns beside it.
+  const int x = d["still_view_x"], w = d["frame"]["width"], h = d["frame"]["height"];
+  EXPECT_GE(x, 0);
+  EXPECT_LE(x + w, static_cast<int>(be32(16)));
+  EXPECT_GT(static_cast<int>(be32(16)), w);
+  EXPECT_EQ(h, static_cast<int>(be32(20)));
+  EXPECT_NE(i.html.find("<script src=\"js/three.min.js\"></script>\n<script src=\"js/replay.js\">"),
+            std::string::npos);
+  EXPECT_TRUE(fs::exists(kDir / "study/js/replay.js"));
+
+  const Index s = index("study-still");
+  EXPECT_NE(s.html.find("systems/study-three-link-picture.png"), std::string::npos);
+  EXPECT_EQ(s.html.find("system-view"), std::string::npos);
+  EXPECT_EQ(s.html.find("<script"), std::string::npos);
+  EXPECT_FALSE(fs::exists(kDir / "study-still/js"));
+}
+
 // Every href and src of every page names a file of the report (percent-encoding undone).
 TEST(ReportFraming, EveryLinkOfEveryPageResolves) {
-  for (const char* report : {"paper", "study", "study-no-model", "study-paper"}) {
+  for (const char* report : {"paper", "study", "study-no-model", "study-paper", "study-still"}) {
     int refs = 0;
     for (const auto& e : fs::recursive_directory_iterator(kDir / report)) {
       if (e.path().extension() != ".html") continue;

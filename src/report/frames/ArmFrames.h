@@ -114,7 +114,8 @@ class ArmFrames {
                          const std::vector<FilmstripInstant>* instants = nullptr) const;
 
   // The interactive replay's data (docs/replay.md): the frame's scenes at `count` instants evenly
-  // spaced in time (nearest rows; count >= 2): each view's solids (shape, colour, opacity) and
+  // spaced in time (nearest rows; count >= 1, one: the first row, as a system picture's view
+  // holds it): each view's solids (shape, colour, opacity) and
   // lines, each solid's transform at each instant (float32, base64), the camera, light and grid,
   // and the joint angles, torques, end-effector and C0 of `trace` (the one the frames were made
   // from) at those rows; the URDF visuals' meshes once each (positions, normals, indices), and

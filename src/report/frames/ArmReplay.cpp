@@ -216,7 +216,7 @@ std::vector<float> rowsOf(const std::vector<Eigen::VectorXd>& v,
 }  // namespace
 
 nlohmann::json ArmFrames::replay(const sim::Trace& trace, int count) const {
-  if (count < 2) throw std::invalid_argument("ArmFrames::replay: count must be at least 2");
+  if (count < 1) throw std::invalid_argument("ArmFrames::replay: count must be at least 1");
   if (trace.rowCount() != impl_->t.size())
     throw std::invalid_argument("ArmFrames::replay: not the trace the frames were made from");
   const Impl& m = *impl_;

@@ -104,7 +104,8 @@ SystemPicture drawSystemPicture(const model::ManipulatorParameters& params,
     throw std::invalid_argument("drawSystemPicture: " + std::to_string(q.size()) +
                                 " joint angles for " + std::to_string(params.armLinkCount()) +
                                 " joints");
-  const ArmFrames frames(params, poseTrace(q, attitude), pictureFrameOptions(options), renderers);
+  const sim::Trace pose = poseTrace(q, attitude);
+  const ArmFrames frames(params, pose, pictureFrameOptions(options), renderers);
   const Image view = frames.frame(0);
   const auto font =
       options.font_path.empty()
@@ -116,6 +117,7 @@ SystemPicture drawSystemPicture(const model::ManipulatorParameters& params,
   SystemPicture out;
   out.view_width = view.width();
   out.view_height = view.height();
+  if (options.with_view) out.view = frames.replay(pose, 1);
   // Each body's label and which column it goes to.
   std::vector<PictureLabel> left, right;
   double left_width = 0, right_width = 0;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@ struct SystemPictureOptions {
   double label_size = 12;         // px
   FrameView view;                 // "auto": top-down for a planar arm, else axonometric
   std::string font_path;          // empty: the bundled DejaVu Sans
+  bool with_view = false;         // also the interactive view's data (SystemPicture::view)
 };
 
 // Where a label went: its text, the body point it names (pixel of the picture) and the left
@@ -38,6 +40,9 @@ struct SystemPicture {
   std::vector<PictureLabel> labels;  // one a body, the base first
   int view_x = 0;                    // the rendered view's left edge in the image (its top is 0)
   int view_width = 0, view_height = 0;
+  // With options.with_view: the view's scenes at the pose as a one-instant replay
+  // (ArmFrames::replay, docs/replay.md), the picture's camera its camera; else null.
+  nlohmann::json view;
 };
 
 // The free-floating system alone (its visuals when it has them) at joint angles q and base

@@ -328,6 +328,10 @@ nlohmann::json toJson(const IndexView& v) {
   if (!v.beyond.empty()) j["beyond"] = {{"systems", beyond}};
   if (v.robustness) j["robustness"] = toJson(*v.robustness);
   if (!v.page_notes.empty()) j["page_notes"] = v.page_notes;
+  if (v.script_dir)
+    j["scripts"] = {{"three", *v.script_dir + "three.min.js"},
+                    {"replay", *v.script_dir + "replay.js"},
+                    {"licence", *v.script_dir + "three-LICENSE.txt"}};
   return j;
 }
 

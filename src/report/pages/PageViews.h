@@ -142,6 +142,9 @@ struct IndexView {
   std::optional<RobustnessSectionView> robustness;
   std::vector<IndexCaseView> cases;
   ComparisonView comparison;
+  // The folder of the report's scripts (three.js and the replay's), relative to the page, when a
+  // system's picture has its 3-D view: "js/".
+  std::optional<std::string> script_dir;
 };
 
 // The metrics' keys of the active joints, joint 2 first ("2", "3", ..., numbered as the paper).

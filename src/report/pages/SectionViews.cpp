@@ -90,6 +90,7 @@ json toJson(const SystemSectionView& v) {
   if (!v.notes.empty()) j["notes"] = v.notes;
   if (!v.sources.empty()) j["sources"] = v.sources;
   if (v.picture) j["picture"] = toJson(*v.picture);
+  if (v.view) j["view"] = *v.view;
   return j;
 }
 

@@ -53,6 +53,8 @@ struct SystemSectionView {
   std::vector<TableView> tables;
   std::vector<FigureView> figures;
   std::optional<FigureView> picture;  // a study's system at its initial pose, with its names
+  // The picture's interactive 3-D view: its data as scriptText (docs/replay.md); none: no view.
+  std::optional<std::string> view;
   std::vector<SystemCaseView> cases;
   std::vector<std::string> notes;  // none: no "notes" key
 };

@@ -6,13 +6,14 @@
 #include "graphics/raster/Png.h"
 #include "report/figures/FigureSlots.h"
 #include "report/frames/SystemPicture.h"
+#include "report/pages/Pages.h"
 #include "report/sections/StudySystems.h"
 
 namespace spacearm::report {
 
-FigureView studySystemPicture(const SystemEvidence& s, const std::vector<ReportCase>& cases,
-                              const std::filesystem::path& dir,
-                              graphics::render::RendererCache& renderers) {
+StudyPicture studySystemPicture(const SystemEvidence& s, const std::vector<ReportCase>& cases,
+                                const std::filesystem::path& dir,
+                                graphics::render::RendererCache& renderers, bool with_view) {
   const ReportCase* first = nullptr;
   for (const ReportCase& c : cases)
     if (c.scenario.name == s.cases.front()) first = &c;
@@ -26,12 +27,17 @@ FigureView studySystemPicture(const SystemEvidence& s, const std::vector<ReportC
   o.width = static_cast<int>(kFullSlot) * 5 / 8;
   o.height = o.width * 5 / 8;
   o.view = {sc.report.view, sc.report.view_azimuth_deg, sc.report.view_elevation_deg};
-  const SystemPicture picture =
-      drawSystemPicture(s.system, q, sc.initial.base_attitude, o, &renderers);
+  o.with_view = with_view;
+  SystemPicture picture = drawSystemPicture(s.system, q, sc.initial.base_attitude, o, &renderers);
   const std::string name = "systems/" + s.cases.front() + "-picture.png";
   std::filesystem::create_directories(dir / "systems");
   base::writeFileAtomic(dir / name, graphics::raster::encodePng(picture.image));
-  FigureView f;
+  StudyPicture out;
+  if (with_view) {
+    picture.view["still_view_x"] = picture.view_x;
+    out.view = scriptText(picture.view);
+  }
+  FigureView& f = out.still;
   f.src = name;
   f.alt = "The system of " + s.cases.front() + " at its initial pose, its bodies labelled: " +
           base::joined(picture.labels, ", ", [](const PictureLabel& l) { return l.text; });
@@ -39,7 +45,7 @@ FigureView studySystemPicture(const SystemEvidence& s, const std::vector<ReportC
               " view): each body's name, with a line to its centre of mass.";
   f.width = picture.image.width();
   f.height = picture.image.height();
-  return f;
+  return out;
 }
 
 }  // namespace spacearm::report

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,10 +36,18 @@ TableView massPropertiesTable(const model::ManipulatorParameters& p);
 SystemSectionView studySystemSection(const SystemEvidence& s, const std::vector<ReportCase>& cases,
                                      const SystemSectionView* checked);
 
+// A study system's picture, and the data of its interactive 3-D view.
+struct StudyPicture {
+  FigureView still;
+  std::optional<std::string> view;  // none: no view
+};
+
 // The system at the initial pose of its first case (frames/SystemPicture.h), written as
-// <dir>/systems/<first case>-picture.png and shown 1:1.
-FigureView studySystemPicture(const SystemEvidence& s, const std::vector<ReportCase>& cases,
-                              const std::filesystem::path& dir,
-                              graphics::render::RendererCache& renderers);
+// <dir>/systems/<first case>-picture.png and shown 1:1; with_view: also its view's data, the
+// picture's one-instant replay (SystemPicture::view) with where its view lies in the still
+// (`still_view_x`, px from the left), as scriptText (docs/replay.md).
+StudyPicture studySystemPicture(const SystemEvidence& s, const std::vector<ReportCase>& cases,
+                                const std::filesystem::path& dir,
+                                graphics::render::RendererCache& renderers, bool with_view);
 
 }  // namespace spacearm::report

@@ -230,6 +230,48 @@ TEST(PageViews, AStudySystemsPictureLeadsItsSectionWithItsAltText) {
   EXPECT_LT(img, html.find("Bodies"));
   EXPECT_EQ(html.find("system-picture", img), std::string::npos);
   EXPECT_NE(html.find("width=\"700\" height=\"359\""), std::string::npos);
+  // No view: the page has no scripts and says so.
+  EXPECT_EQ(html.find("system-view"), std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_NE(html.find("Self-contained page: no scripts, no remote resources."), std::string::npos);
+}
+
+// A picture's 3-D view: after the picture, hidden until its script shows it, its data in the
+// page; the page loads three.js and the replay's script from js/ once, whatever the systems.
+TEST(PageViews, AStudySystemsViewFollowsItsPictureWithItsData) {
+  IndexView v;
+  v.kicker = "Study report";
+  v.title = "arm";
+  SystemSectionView s;
+  s.name = "arm (2 active joints)";
+  s.sources = {"the URDF arm.urdf"};
+  s.cases = {{"step", "step/index.html", true}};
+  FigureView picture;
+  picture.src = "systems/step-picture.png";
+  picture.alt = "The system of step at its initial pose";
+  s.picture = picture;
+  s.view = scriptText({{"t", {0}}, {"note", "</script>"}});
+  v.study_systems = {s, s};
+  v.script_dir = "js/";
+  const std::string html = Pages().renderIndex(toJson(v));
+  const std::size_t img = html.find("<img src=\"systems/step-picture.png\"");
+  const std::size_t view = html.find("<figure class=\"system-view\" hidden>", img);
+  ASSERT_NE(view, std::string::npos);
+  EXPECT_LT(view, html.find("arm (2 active joints)", img));  // before the second system
+  EXPECT_NE(html.find("<script type=\"application/json\" class=\"system-view-data\">"
+                      "{\"note\":\"\\u003c/script>\",\"t\":[0]}</script>",
+                      view),
+            std::string::npos);
+  const std::size_t three = html.find("<script src=\"js/three.min.js\"></script>");
+  ASSERT_NE(three, std::string::npos);
+  EXPECT_EQ(html.find("three.min.js", three + 20), std::string::npos);  // once
+  EXPECT_LT(three, html.find("<script src=\"js/replay.js\"></script>"));
+  EXPECT_EQ(html.find("plots.js"), std::string::npos);
+  EXPECT_EQ(html.find("no scripts"), std::string::npos);
+  // A view that is not script text is refused by the page's contract.
+  nlohmann::json j = toJson(v);
+  j["study_systems"]["systems"][0]["view"] = "{\"a\":\"</script>\"}";
+  EXPECT_THROW(Pages().renderIndex(j), PageError);
 }
 
 }  // namespace

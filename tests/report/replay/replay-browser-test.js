@@ -5,7 +5,8 @@
 // same instant shows (within kMeanTolerance and kOverTolerance, and farther than that from the
 // frame of another instant), read out at a slider position the joint angles and torques of
 // trace.csv's row of that instant, and read on hover the values of trace.csv's row under the
-// pointer. Usage: node replay-browser-test.js SPACEARM CHROMIUM SCENARIO_DIR WORK_DIR
+// pointer; and the index's system views, each drawn at its picture's camera as the picture
+// shows it, turned by a drag. Usage: node replay-browser-test.js SPACEARM CHROMIUM SCENARIO_DIR WORK_DIR
 "use strict";
 const { execFileSync } = require("child_process");
 const fs = require("fs");
@@ -113,6 +114,55 @@ async function checkHover(page, trace, at, label) {
   check(ok, `${label}: hover at t = ${at} s reads trace.csv row ${row}: ${text.text}`);
 }
 
+// A system view's canvas at `w` CSS px, as a decoded PNG.
+async function viewShot(page, k, w) {
+  const url = await evaluate(page, `(() => { const s = spacearmSystemViews[${k}]; if (${w}) s.resize(${w}); return s.canvas.toDataURL('image/png'); })()`);
+  return { png: png.decode(Buffer.from(url.split(",")[1], "base64")), bytes: Buffer.from(url.split(",")[1], "base64") };
+}
+
+// The index's system views: shown, each drawn at its picture's size and camera as the picture's
+// view (within the replay's tolerances, the labels' leader lines over it included), non-blank,
+// and farther than that once a real drag has turned it.
+async function checkSystemViews(browser, out, systems) {
+  const errors = [];
+  const page = await open(browser, path.join(out, "index.html"), errors);
+  const views = await evaluate(page, `(() => { const f = [...document.querySelectorAll('figure.system-view')];
+    return { figures: f.length, shown: f.filter((x) => !x.hidden).length, views: (window.spacearmSystemViews || []).map((s) => ({
+      still: s.figure.parentNode.querySelector('img').getAttribute('src'), x: s.data.still_view_x, width: s.data.frame.width,
+      height: s.data.frame.height, background: s.data.background, meshes: (s.data.meshes || []).length,
+      bytes: s.figure.querySelector('.system-view-data').textContent.length })) }; })()`);
+  check(views.figures === systems && views.shown === systems && views.views.length === systems,
+        `index: ${views.shown} of ${views.figures} system views shown (${systems} systems)`);
+  for (let k = 0; k < views.views.length; ++k) {
+    const v = views.views[k], label = `index: system view of ${v.still}`;
+    await evaluate(page, `spacearmSystemViews[${k}].reset()`);
+    const shot = await viewShot(page, k, v.width), canvas = shot.png;
+    fs.writeFileSync(path.join(work, `system-view-${k}.png`), shot.bytes);
+    const still = png.decode(fs.readFileSync(path.join(out, v.still)));
+    const h = Math.min(canvas.height, still.height);
+    const d = png.difference(canvas, 0, 0, still, v.x, 0, canvas.width, h, kBig);
+    check(canvas.width === v.width && canvas.height === v.height && d.mean <= kMeanTolerance && d.over <= kOverTolerance,
+          `${label} vs the picture's view: mean ${d.mean.toFixed(2)}, ${(100 * d.over).toFixed(2)} % off by > ${kBig} (${canvas.width} x ${h} px; data ${v.bytes} bytes, ${v.meshes} mesh(es))`);
+    const bg = v.background.map((c) => Math.round(255 * c));
+    let drawn = 0;
+    for (let i = 0; i < canvas.width * canvas.height; ++i)
+      if (Math.max(...[0, 1, 2].map((c) => Math.abs(canvas.rgba[4 * i + c] - bg[c]))) > kBig) ++drawn;
+    check(drawn > 0.02 * canvas.width * canvas.height, `${label}: ${(100 * drawn / (canvas.width * canvas.height)).toFixed(1)} % of the canvas off the background by > ${kBig}`);
+    // A real drag (pointer events from the mouse) turns the camera: the picture's view no more.
+    const r = await evaluate(page, `(() => { const c = spacearmSystemViews[${k}].canvas; c.scrollIntoView({block: 'center'});
+      const b = c.getBoundingClientRect(); return { x: b.left + b.width / 2, y: b.top + b.height / 2 }; })()`);
+    const mouse = (type, x, buttons) => page.send("Input.dispatchMouseEvent", { type, x, y: r.y, button: "left", buttons, clickCount: 1 });
+    await mouse("mousePressed", r.x, 1);
+    for (let step = 1; step <= 6; ++step) await mouse("mouseMoved", r.x + 25 * step, 1);
+    await mouse("mouseReleased", r.x + 150, 0);
+    const turned = (await viewShot(page, k, 0)).png;
+    const e = png.difference(turned, 0, 0, still, v.x, 0, canvas.width, h, kBig);
+    check(e.mean > kMeanTolerance || e.over > kOverTolerance,
+          `${label}: turned by a 150 px drag: mean ${e.mean.toFixed(2)}, ${(100 * e.over).toFixed(2)} % (must exceed the tolerance)`);
+  }
+  check(errors.length === 0, `index: no console error or exception${errors.length ? ": " + errors.join("; ") : ""}`);
+}
+
 async function main() {
   fs.rmSync(work, { recursive: true, force: true });
   fs.mkdirSync(work, { recursive: true });
@@ -141,6 +191,7 @@ async function main() {
       await checkHover(page, trace, hover, name);
       check(errors.length === 0, `${name}: no console error or exception${errors.length ? ": " + errors.join("; ") : ""}`);
     }
+    await checkSystemViews(browser, out, 2);  // the spatial arm and the meshed UR5: the paper's own system has no picture
   } finally {
     await browser.close();
   }
