@@ -9,6 +9,7 @@ add_library(spacearm_report
   figures/JointFigures.cpp
   figures/ScalarFigures.cpp figures/WrenchFigure.cpp
   figures/PathFigures.cpp
+  figures/TaskFigures.cpp
   figures/ComparisonFigures.cpp
   figures/FigureFiles.cpp
   figures/RunFigureChoice.cpp

@@ -109,7 +109,13 @@ TEST_F(RunSummary, SummaryJsonIsTheReportsWhereItApplies) {
   }
   const auto rs = nlohmann::json::parse(readFile(report / "summary.json"));
   EXPECT_EQ(rs["format_version"], s["format_version"]);
-  EXPECT_EQ(rs["program"], s["program"]);
+  // The report also lists the three.js it copies into js/ for its pages; a run writes no page.
+  nlohmann::json report_program = rs["program"];
+  auto& deps = report_program["dependencies"];
+  ASSERT_FALSE(deps.empty());
+  EXPECT_EQ(deps.back()["name"], "three.js");
+  deps.erase(deps.size() - 1);
+  EXPECT_EQ(report_program, s["program"]);
   EXPECT_EQ(rs["scenarios"], s["scenarios"]);
   EXPECT_EQ(rs["runs"], s["runs"]);
   // And the resolved scenario beside the runs, as the report's case folder has it.

@@ -87,6 +87,13 @@ std::string externalWrenchCaption(const RunInfo& info) {
          "controller; the centre of mass moves as F / M).";
 }
 
+std::string endEffectorErrorCaption(const RunInfo& info) {
+  return "End-effector error in " + runPhrase(info) +
+         ": the distance |x_d - x| from the task's desired point (and the orientation error "
+         "when the task sets one), and the base's angular rate |w_b|, the reaction that "
+         "reaction null-space motion keeps at zero.";
+}
+
 std::string drawnFigureCaption(RunFigure which, const sim::Trace& trace, const RunInfo& info) {
   if (which == RunFigure::BaseAttitude && baseTilts(trace)) {
     return "Base attitude over time in " + runPhrase(info) +

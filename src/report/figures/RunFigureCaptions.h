@@ -19,7 +19,8 @@ std::string disturbanceCaption(const RunInfo& info);     // Fig. 15
 std::string baseAttitudeCaption(const RunInfo& info);
 std::string endEffectorPathCaption(const RunInfo& info);
 std::string phasePortraitCaption(const RunInfo& info);
-std::string externalWrenchCaption(const RunInfo& info);  // beyond the paper
+std::string externalWrenchCaption(const RunInfo& info);    // beyond the paper
+std::string endEffectorErrorCaption(const RunInfo& info);  // a task run
 
 // The caption of the figure as drawn for this trace: the 3-D variants (a tilting base, an end
 // effector leaving the x-y plane) say what they show; else figureCaption.

@@ -7,6 +7,7 @@
 #include "report/figures/PathFigures.h"
 #include "report/figures/RunFigureCaptions.h"
 #include "report/figures/ScalarFigures.h"
+#include "report/figures/TaskFigures.h"
 #include "report/figures/WrenchFigure.h"
 
 namespace spacearm::report {
@@ -39,6 +40,11 @@ const std::vector<RunFigureRow>& runFigureTable() {
        NeededColumns{{}, {"e", "de"}}, phasePortraitCaption, phasePortraitFigure},
       {R::ExternalWrench, "external-wrench", "the external wrench figure", L::Any,
        NeededColumns{{"t"}, {}, {"F_ee_x", "F_base_x"}}, externalWrenchCaption, wrenchFigure},
+      {R::EndEffectorError, "end-effector-error", "the end-effector error figure", L::Any,
+       NeededColumns{{"t", "ee_x", "ee_y", "ee_z", "ee_d_x", "ee_d_y", "ee_d_z", "w_base_x",
+                      "w_base_y", "w_base_z"},
+                     {}},
+       endEffectorErrorCaption, endEffectorErrorFigure},
   };
   return table;
 }

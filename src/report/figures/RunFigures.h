@@ -47,11 +47,12 @@ enum class RunFigure {
   // panel title), each with the spans where it is > 0 shaded (positiveIntervals, gaps under
   // 1/2000 of the run merged: below half a point on the page).
   LyapunovRate,
-  Disturbance,      // Fig. 15: e_k from onset - 2 s to the end, the onset marked
-  BaseAttitude,     // beyond the paper: the base's yaw
-  EndEffectorPath,  // beyond the paper: in the x-y plane, equal aspect
-  PhasePortrait,    // beyond the paper: e_k against de_k over the fuzzy rule grid
-  ExternalWrench,   // beyond the paper: the external force and torque on each body that has one
+  Disturbance,       // Fig. 15: e_k from onset - 2 s to the end, the onset marked
+  BaseAttitude,      // beyond the paper: the base's yaw
+  EndEffectorPath,   // beyond the paper: in the x-y plane, equal aspect
+  PhasePortrait,     // beyond the paper: e_k against de_k over the fuzzy rule grid
+  ExternalWrench,    // beyond the paper: the external force and torque on each body that has one
+  EndEffectorError,  // beyond the paper: a task run's end-effector error and base rate
 };
 // In report order: the rows of runFigureTable (RunFigureTable.h), which says for each figure its
 // stem, caption, drawing and the columns and laws it needs.

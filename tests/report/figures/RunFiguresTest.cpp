@@ -483,7 +483,8 @@ TEST_F(RunFiguresTest, FiguresHaveTheExpectedPanelsSeriesAndLabels) {
 
   // Every figure: a title naming it, a unit on every y label and on the x label(s).
   for (RunFigure which : allRunFigures()) {
-    if (which == RunFigure::ExternalWrench) {  // the run has none: ExternalWrenchFigure below
+    // The run has neither: ExternalWrenchFigure below, and EndEffectorError in TaskFiguresTest.
+    if (which == RunFigure::ExternalWrench || which == RunFigure::EndEffectorError) {
       EXPECT_FALSE(hasFigure(which, run.trace, run.info));
       continue;
     }
