@@ -19,18 +19,22 @@ namespace spacearm::base {
 // done, the one of the lowest rank, then the earliest added. `State` is a thread's own (fonts,
 // OpenGL contexts: what threads cannot share), made when the thread starts and destroyed when
 // no job is left. A job that throws stops nothing but the jobs that wait for it (they are not
-// run); once all are done, the exception of the earliest added job that threw is rethrown.
+// run); once all are done, the exception of the earliest added job that threw is rethrown. Jobs
+// of one exclusive group (> 0) never run at the same time: they share a resource that the
+// threads hand on (one OpenGL context, whose memory two would double).
 template <class State>
 class JobGraph {
  public:
   using Id = std::size_t;
   using Job = std::function<void(State&)>;
 
-  // A job runs after every job of `after` (earlier ids) is done.
-  Id add(int rank, Job job, const std::vector<Id>& after = {}) {
+  // A job runs after every job of `after` (earlier ids) is done, and never beside another job
+  // of its `exclusive` group (0: none).
+  Id add(int rank, Job job, const std::vector<Id>& after = {}, int exclusive = 0) {
     const Id id = nodes_.size();
     Node n;
     n.rank = rank;
+    n.exclusive = exclusive;
     n.job = std::move(job);
     for (Id d : after) {
       if (d >= id)
@@ -56,10 +60,15 @@ class JobGraph {
         Id i;
         {
           std::unique_lock<std::mutex> lock(mutex_);
-          changed_.wait(lock, [&] { return left_ == 0 || !ready_.empty(); });
-          if (ready_.empty()) return;  // and left_ == 0: every job is done or skipped
-          i = ready_.begin()->second;
-          ready_.erase(ready_.begin());
+          auto next = ready_.end();
+          changed_.wait(lock, [&] {
+            next = firstRunnable();
+            return left_ == 0 || next != ready_.end();
+          });
+          if (next == ready_.end()) return;  // and left_ == 0: every job is done or skipped
+          i = next->second;
+          ready_.erase(next);
+          if (nodes_[i].exclusive > 0) busy_.insert(nodes_[i].exclusive);
         }
         std::exception_ptr error;
         try {
@@ -83,16 +92,25 @@ class JobGraph {
  private:
   struct Node {
     int rank = 0;
+    int exclusive = 0;
     Job job;
     std::vector<Id> dependents;
     std::size_t waiting_for = 0;
     std::exception_ptr error;
   };
 
+  // The ready job of the lowest rank (then the earliest) whose exclusive group is free.
+  typename std::set<std::pair<int, Id>>::iterator firstRunnable() {
+    auto it = ready_.begin();
+    while (it != ready_.end() && busy_.count(nodes_[it->second].exclusive)) ++it;
+    return it;
+  }
+
   // Marks job i done; its dependents become ready, or, when it failed, are skipped (with theirs).
   void finish(Id i, std::exception_ptr error) {
     std::lock_guard<std::mutex> lock(mutex_);
     nodes_[i].error = error;
+    busy_.erase(nodes_[i].exclusive);
     --left_;
     std::vector<Id> skipped;
     for (Id d : nodes_[i].dependents) {
@@ -117,6 +135,7 @@ class JobGraph {
   static constexpr std::size_t kSkipped = static_cast<std::size_t>(-1);
   std::vector<Node> nodes_;
   std::set<std::pair<int, Id>> ready_;
+  std::set<int> busy_;  // the exclusive groups of the jobs running
   std::size_t left_ = 0;
   std::mutex mutex_;
   std::condition_variable changed_;

@@ -28,6 +28,20 @@ using Id = Graph::Id;
 // sweep's small runs last, to even out the end.
 constexpr int kWrite = 0;
 constexpr int kSimulate = 1;
+// The exclusive group of the parts that render: they take the pool's one set of OSMesa
+// contexts in turn, and hand it on unbound.
+constexpr int kRenders = 1;
+
+// A job that renders: one at a time, its thread leaves no context current when it is done.
+Graph::Job rendering(std::function<void(Thread&)> part) {
+  return [part = std::move(part)](Thread& thread) {
+    struct Release {
+      Thread& t;
+      ~Release() { t.renderers->release(); }
+    } release{thread};
+    part(thread);
+  };
+}
 constexpr int kSweepRun = 2;
 
 // Adds a simulation job of a rank after some others; returns its id.
@@ -309,7 +323,8 @@ CaseRunIds addCaseJobs(ReportInput& input, ReportWriter& writer, Jobs& jobs) {
     const Id data = jobs.graph.add(
         kWrite, [&, ci](Thread& thread) { writer.writeCaseData(ci, thread); }, runs);
     const Id frames = jobs.graph.add(
-        kWrite, [&, ci](Thread& thread) { writer.writeCaseFrames(ci, thread); }, runs);
+        kWrite, rendering([&, ci](Thread& thread) { writer.writeCaseFrames(ci, thread); }), runs,
+        kRenders);
     jobs.graph.add(kWrite, [&, ci](Thread&) { writer.writeCasePage(ci); }, {data, frames});
   }
   return ids;
@@ -322,8 +337,10 @@ void runPool(Graph& graph, int threads, const Progress& progress,
     std::function<void()> idle;
     ~Resources() { idle(); }
   };
+  graphics::render::RendererCache renderers;  // outlives the threads' resources
   graph.run(threads, [&] {
     auto r = std::make_unique<Resources>();
+    r->renderers = &renderers;
     r->idle = [&] {
       enter(ReportStage::Idle);
       progress("", stageName(ReportStage::Idle));
@@ -373,7 +390,9 @@ ReportRunOutcome runReport(std::vector<ReportCase> cases, const std::filesystem:
   // A study's systems at their initial poses: no run to wait for.
   if (!input.framing.reproduction && input.parts.frames)
     for (std::size_t k = 0; k < input.systems.size(); ++k)
-      jobs.graph.add(kWrite, [&, k](Thread& thread) { writer.writeSystemPicture(k, thread); });
+      jobs.graph.add(kWrite,
+                     rendering([&, k](Thread& thread) { writer.writeSystemPicture(k, thread); }),
+                     {}, kRenders);
   const CaseRunIds case_runs = addCaseJobs(input, writer, jobs);
   // The comparison's bars read only the metrics: drawn once every case's runs are done, beside
   // the last cases' pages rather than after them.

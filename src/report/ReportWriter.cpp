@@ -278,7 +278,7 @@ void ReportWriter::writeSystemPicture(std::size_t system, ThreadResources& threa
   if (m.in.framing.reproduction || !m.in.parts.frames) return;
   const SystemEvidence& s = m.in.systems.at(system);
   m.progress(s.cases.front(), ReportStage::Render);
-  m.pictures[system] = studySystemPicture(s, m.in.cases, m.dir, thread.renderers,
+  m.pictures[system] = studySystemPicture(s, m.in.cases, m.dir, *thread.renderers,
                                           m.in.parts.interactive && m.in.parts.pages);
 }
 
@@ -311,7 +311,7 @@ void ReportWriter::writeCaseFrames(std::size_t c, ThreadResources& thread) {
   if (!m.in.parts.frames) return;
   const ReportCase& rc = m.in.cases.at(c);
   m.progress(rc.scenario.name, ReportStage::Render);
-  m.frames[c] = drawCaseFrames(rc, m.dir / m.folders[c], thread.renderers, m.in.parts.animation,
+  m.frames[c] = drawCaseFrames(rc, m.dir / m.folders[c], *thread.renderers, m.in.parts.animation,
                                m.in.parts.interactive && m.in.parts.pages, m.in.cache);
 }
 

@@ -30,11 +30,12 @@ using Progress = std::function<void(const std::string&, const std::string&)>;
 // which the parts come changes no byte; finish() then writes the index and summary.json.
 class ReportWriter {
  public:
-  // What a thread draws with: FreeType faces and OSMesa contexts are not shared between threads;
-  // the contexts are reused from case to case.
+  // What a thread draws with: its own FreeType faces, and the pool's one set of OSMesa contexts,
+  // which the parts that render take in turn (each context holds tens of MB, and compiles its
+  // shaders once), reused from case to case.
   struct ThreadResources {
     const graphics::plot::Fonts fonts;
-    graphics::render::RendererCache renderers;
+    graphics::render::RendererCache* renderers = nullptr;
   };
 
   // Checks the case names (throws std::invalid_argument before anything is written). `input`

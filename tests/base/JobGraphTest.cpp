@@ -1,14 +1,16 @@
-// The report's job pool: ranks, dependencies, per-thread state, failures.
+// The report's job pool: ranks, dependencies, exclusive groups, per-thread state, failures.
 #include "base/JobGraph.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace spacearm::base {
@@ -64,6 +66,36 @@ TEST(JobGraph, ManyThreadsRespectEveryDependency) {
   for (const auto& d : done) EXPECT_EQ(d, 1);
   EXPECT_LE(states, 4);
   EXPECT_GE(states, 1);
+}
+
+// An exclusive group: its jobs never overlap (counted while each sleeps, so that another thread
+// would have the time to start one), while the jobs outside it go on beside them; every job runs.
+TEST(JobGraph, JobsOfAnExclusiveGroupNeverOverlap) {
+  JobGraph<Worker> g;
+  std::atomic<int> inside{0}, most{0}, free_ran{0}, beside{0};
+  for (int i = 0; i < 12; ++i)
+    g.add(
+        0,
+        [&](Worker&) {
+          const int now = ++inside;
+          int seen = most.load();
+          while (now > seen && !most.compare_exchange_weak(seen, now)) {
+          }
+          std::this_thread::sleep_for(std::chrono::milliseconds(5));
+          --inside;
+        },
+        {}, 1);
+  for (int i = 0; i < 24; ++i)
+    g.add(1, [&](Worker&) {
+      if (inside > 0) ++beside;
+      ++free_ran;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    });
+  g.run(3, [] { return std::make_unique<Worker>(); });
+  EXPECT_EQ(most, 1);
+  EXPECT_EQ(free_ran, 24);
+  // The group holds one thread at a time: the others take the free jobs meanwhile.
+  EXPECT_GT(beside, 0);
 }
 
 // A failing job: what waits for it (and what waits for that) is not run, the rest is; the

@@ -233,6 +233,10 @@ void OffscreenContext::makeCurrent() {
   }
 }
 
+void OffscreenContext::releaseCurrent() {
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+}
+
 void OffscreenContext::resize(int width, int height) {
   if (width == width_ && height == height_) return;
   if (width <= 0 || height <= 0) {

@@ -53,6 +53,8 @@ class OffscreenContext {
 
   // Makes the context current on this thread and binds the draw framebuffer.
   void bindForDrawing();
+  // Leaves no OSMesa context current on this thread.
+  static void releaseCurrent();
 
   // Resolves the frame of the draw framebuffer and reads it back, top row first.
   raster::Image resolveAndRead();

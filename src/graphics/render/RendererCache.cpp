@@ -2,6 +2,8 @@
 // frame asked for.
 #include "graphics/render/RendererCache.h"
 
+#include "graphics/render/OffscreenContext.h"
+
 namespace spacearm::graphics::render {
 
 Renderer& RendererCache::get(int width, int height, int samples, int supersample) {
@@ -12,6 +14,10 @@ Renderer& RendererCache::get(int width, int height, int samples, int supersample
     r->resize(width, height);
   }
   return *r;
+}
+
+void RendererCache::release() {
+  if (!renderers_.empty()) OffscreenContext::releaseCurrent();
 }
 
 }  // namespace spacearm::graphics::render

@@ -11,14 +11,17 @@
 
 namespace spacearm::graphics::render {
 
-// Not thread-safe: a cache and its renderers belong to one thread (OSMesa binds a context to the
-// thread that draws with it).
+// Not thread-safe: one thread at a time uses a cache and its renderers (each draw makes its
+// context current on the thread that draws); release() unbinds it before another thread takes
+// the cache over.
 class RendererCache {
  public:
   // The renderer of this sample count and supersampling (made on first use), its frame made
   // width x height: valid at that size until the next get() of the same two.
   Renderer& get(int width, int height, int samples, int supersample = 1);
   std::size_t size() const { return renderers_.size(); }
+  // Leaves no context of the cache current on the calling thread.
+  void release();
 
  private:
   std::map<std::pair<int, int>, std::unique_ptr<Renderer>> renderers_;
