@@ -22,8 +22,9 @@ std::vector<double> norms(const sim::Trace& trace, const char* const a[3], const
   std::vector<double> out(trace.rowCount(), 0.0);
   for (int k = 0; k < 3; ++k) {
     const auto& x = trace.column(a[k]);
+    const std::vector<double>* y = b ? &trace.column(b[k]) : nullptr;
     for (std::size_t i = 0; i < out.size(); ++i) {
-      const double d = b ? x[i] - trace.column(b[k])[i] : x[i];
+      const double d = y ? x[i] - (*y)[i] : x[i];
       out[i] += d * d;
     }
   }
