@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "control/ControllerFactory.h"
+#include "ControllerEvaluation.h"
 #include "scenario/EmbeddedScenarios.h"
 #include "scenario/ScenarioRun.h"
 #include "sim/ControlledDrive.h"
@@ -130,21 +130,9 @@ void openLoopPlant(benchmark::State& state) {
 BENCHMARK(openLoopPlant)->Unit(benchmark::kMillisecond);
 
 void controllerEvaluation(benchmark::State& state) {
-  const scenario::Scenario sc = scenario::embeddedScenario("paper-step");
-  control::ControllerSettings settings = sc.control;
-  settings.kind = control::ControllerKind::Fsmpid;
-  auto controller = control::makeController(settings, model::mapToDem(sc.system), sc.references);
-  control::ControlInput in;
-  in.t = 1.0;
-  in.q = Eigen::Vector2d(0.3, 0.1);
-  in.dq = Eigen::Vector2d(0.2, -0.1);
-  in.z = Eigen::VectorXd::Zero(controller->integralStateSize());
-  control::ControlOutput out;
-  for (auto _ : state) {
-    controller->evaluate(in, out);
-    benchmark::DoNotOptimize(out.tau(0));
-    in.q(0) += 1e-9;
-  }
+  bench::timeControllerEvaluation(state, scenario::embeddedScenario("paper-step"),
+                                  control::ControllerKind::Fsmpid, 1.0, Eigen::Vector2d(0.3, 0.1),
+                                  Eigen::Vector2d(0.2, -0.1));
 }
 BENCHMARK(controllerEvaluation);
 

@@ -9,8 +9,7 @@
 #include <sstream>
 #include <string>
 
-#include "control/ControllerFactory.h"
-#include "model/DemParameters.h"
+#include "ControllerEvaluation.h"
 #include "scenario/ScenarioLoader.h"
 #include "scenario/ScenarioRun.h"
 
@@ -93,21 +92,9 @@ BENCHMARK(ur5CtcSampledDefault)->Arg(100)->Arg(1000)->Unit(benchmark::kMilliseco
 // One ctc evaluation on the UR5-like arm: what a zero-order hold pays once per sample, whatever
 // the integrator does in between (6000 of them for 6 s at 1 kHz).
 void ur5CtcEvaluation(benchmark::State& state) {
-  const scenario::Scenario sc = ur5Step(ur5StepText());
-  control::ControllerSettings settings = sc.control;
-  settings.kind = control::ControllerKind::Ctc;
-  auto controller = control::makeController(settings, model::mapToDem(sc.system), sc.references);
-  control::ControlInput in;
-  in.t = 1.0;
-  in.q = Eigen::VectorXd::LinSpaced(6, -1.2, 1.0);
-  in.dq = Eigen::VectorXd::Constant(6, 0.1);
-  in.z = Eigen::VectorXd::Zero(controller->integralStateSize());
-  control::ControlOutput out;
-  for (auto _ : state) {
-    controller->evaluate(in, out);
-    benchmark::DoNotOptimize(out.tau(0));
-    in.q(0) += 1e-9;
-  }
+  bench::timeControllerEvaluation(state, ur5Step(ur5StepText()), control::ControllerKind::Ctc, 1.0,
+                                  Eigen::VectorXd::LinSpaced(6, -1.2, 1.0),
+                                  Eigen::VectorXd::Constant(6, 0.1));
 }
 BENCHMARK(ur5CtcEvaluation)->Unit(benchmark::kMicrosecond);
 
