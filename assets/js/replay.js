@@ -94,7 +94,7 @@
   }
 
   // One view's three.js scene: its solids (their matrices set per instant), C0's lines, the
-  // grid, the light and the end-effector's path.
+  // grid, the light, a task's desired path and target, and the end-effector's path.
   function buildView(d, view) {
     var scene = new THREE.Scene();
     scene.background = color(d.background);
@@ -125,6 +125,14 @@
       var marker = new THREE.LineSegments(lg, new THREE.LineBasicMaterial({ color: color(view.line_color), depthTest: false }));
       marker.renderOrder = 10;
       scene.add(marker);
+    }
+    if (d.task) {
+      // The task's desired path (dashed) and target (an X), the frames' segments, depth-tested.
+      [d.task.path, d.task.cross].forEach(function (b64) {
+        var tg = new THREE.BufferGeometry();
+        tg.setAttribute("position", new THREE.BufferAttribute(floats(b64), 3));
+        scene.add(new THREE.LineSegments(tg, new THREE.LineBasicMaterial({ color: color(d.task.color) })));
+      });
     }
     var path = null;
     if (d.eePoints.length) {

@@ -19,6 +19,7 @@ add_library(spacearm_report
   figures/FuzzyFigures.cpp
   frames/ArmFrames.cpp
   frames/ArmScene.cpp
+  frames/ArmTask.cpp
   frames/SystemPicture.cpp
   frames/ArmDrawing.cpp
   frames/BaseBox.cpp

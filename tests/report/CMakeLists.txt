@@ -1,6 +1,6 @@
 # The report's assembly, its folders mirrored: figures/, frames/, pages/, sections/, audit/.
 spacearm_add_test(report_test
-  SOURCES figures/RunFiguresTest.cpp figures/JointLabelsTest.cpp figures/LimitLinesTest.cpp figures/WrenchFigureTest.cpp figures/TaskFiguresTest.cpp frames/ArmFramesTest.cpp frames/FilmstripInstantsTest.cpp
+  SOURCES figures/RunFiguresTest.cpp figures/JointLabelsTest.cpp figures/LimitLinesTest.cpp figures/WrenchFigureTest.cpp figures/TaskFiguresTest.cpp frames/ArmFramesTest.cpp frames/ArmTaskTest.cpp frames/FilmstripInstantsTest.cpp
           sections/ScenarioSectionTest.cpp sections/SectionPartsTest.cpp pages/PagesTest.cpp
           pages/FigureContextTest.cpp pages/SweepPageTest.cpp pages/PageViewsTest.cpp
           audit/ClaimsConvergenceTest.cpp sections/StudySystemsTest.cpp ReplayDataTest.cpp

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -112,6 +113,81 @@ TEST(ArmReplay, PosesPutTheJointsWhereTable4Does) {
   EXPECT_TRUE(sphereAt(d["views"][0], 1, {1.0 / 3, 2.0 / 3}))
       << "no sphere of view 0 at joint 3 (1/3, 2/3) at t = 1 s";
   EXPECT_THROW(frames.replay(tr, 0), std::invalid_argument);
+}
+
+// The poses of `poses` with a task's desired end-effector point: from (-0.5, 1.2, 0) at t = 0 along
+// +x, 0.55 m a second, to the target (0.6, 1.2, 0) at t = 2 s.
+sim::Trace withTask(const sim::Trace& plain) {
+  std::vector<std::string> cols = plain.columns();
+  for (const char* c : {"ee_d_x", "ee_d_y", "ee_d_z"}) cols.push_back(c);
+  sim::Trace tr(cols);
+  for (std::size_t r = 0; r < plain.rowCount(); ++r) {
+    std::vector<double> row;
+    for (const std::string& c : plain.columns()) row.push_back(plain.column(c)[r]);
+    const double t = plain.column("t")[r];
+    row.insert(row.end(), {-0.5 + 0.55 * t, 1.2, 0});
+    tr.appendRow(row);
+  }
+  return tr;
+}
+
+// Distance from p to the polyline through the points.
+double toPolyline(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& line) {
+  double best = (p - line.front()).norm();
+  for (std::size_t k = 1; k < line.size(); ++k) {
+    const Eigen::Vector3d a = line[k - 1], ab = line[k] - a;
+    const double s = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (p - (a + s * ab)).norm());
+  }
+  return best;
+}
+
+TEST(ArmReplay, ATaskRunCarriesItsTargetAndDesiredPathAsTheTraceHasThem) {
+  const sim::Trace plain = poses({{0, 0, 0, 0}, {1, kPi / 2, 0, 0}, {2, 0, 0, kPi / 2}});
+  const sim::Trace tr = withTask(plain);
+  const report::ArmFrames frames(model::table4(), tr);
+  const nlohmann::json d = frames.replay(tr, 3);
+  ASSERT_TRUE(d.contains("task"));
+  const nlohmann::json& task = d["task"];
+  // The target: the desired point of the last row, as trace.csv has it.
+  EXPECT_EQ(task["target"], nlohmann::json({tr.column("ee_d_x").back(), tr.column("ee_d_y").back(),
+                                            tr.column("ee_d_z").back()}));
+  EXPECT_NEAR(task["target"][0].get<double>(), 0.6, 1e-12);
+  const std::vector<float> desired = floats(task["desired"]);
+  ASSERT_EQ(desired.size(), 9u);
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t row = d["rows"][i];
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(desired[3 * i + k],
+                static_cast<float>(tr.column(std::string("ee_d_") + "xyz"[k])[row]));
+  }
+  // The dashes lie on the desired path, 1.1 m of it: at least 5 of them, none longer than the
+  // path; the X's two strokes cross at the target.
+  const std::vector<Eigen::Vector3d> line = {{-0.5, 1.2, 0}, {0.05, 1.2, 0}, {0.6, 1.2, 0}};
+  const std::vector<float> path = floats(task["path"]), cross = floats(task["cross"]);
+  ASSERT_EQ(path.size() % 6, 0u);
+  EXPECT_GE(path.size() / 6, 5u);
+  double drawn = 0;
+  for (std::size_t i = 0; i + 5 < path.size(); i += 6) {
+    const Eigen::Vector3d a(path[i], path[i + 1], path[i + 2]),
+        b(path[i + 3], path[i + 4], path[i + 5]);
+    EXPECT_LT(toPolyline(a, line), 1e-6);
+    EXPECT_LT(toPolyline(b, line), 1e-6);
+    drawn += (b - a).norm();
+  }
+  EXPECT_GT(drawn, 0.4 * 1.1);  // dashes 9 px on, 6 px off: 60 % of the path
+  EXPECT_LT(drawn, 0.8 * 1.1);
+  ASSERT_EQ(cross.size(), 12u);
+  for (int s = 0; s < 2; ++s)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR((cross[6 * s + k] + cross[6 * s + 3 + k]) / 2, task["target"][k].get<double>(),
+                  1e-6);
+  // The C0 marker's lines are the view's own, the task's apart.
+  const std::vector<float> c0 =
+      floats(report::ArmFrames(model::table4(), plain).replay(plain, 3)["views"][0]["lines"]);
+  EXPECT_EQ(floats(d["views"][0]["lines"]), c0);
+  // A run without a task has none.
+  EXPECT_FALSE(report::ArmFrames(model::table4(), plain).replay(plain, 3).contains("task"));
 }
 
 // A system picture's view: the same scene as a one-instant replay (the free-floating system

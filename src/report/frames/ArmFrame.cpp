@@ -53,6 +53,8 @@ std::vector<std::string> ArmFrames::Impl::legend() const {
     lines.push_back(sideBySide() ? "⊕ C₀ (system centre of mass) / DEM pivot" : "⊕ C₀ = DEM pivot");
   }
   std::string second = desired() ? "faint: desired pose" : "";
+  if (task())
+    second += std::string(second.empty() ? "" : "    ") + "dashed: desired path, × target";
   if (gridStep > 0) {
     second += std::string(second.empty() ? "" : "    ") + "grid " +
               graphics::render::formatFixed(gridStep, gridStep < 0.1 ? 2 : 1) + " m";

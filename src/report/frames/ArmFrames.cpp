@@ -178,8 +178,10 @@ ArmFrames::ArmFrames(const model::ManipulatorParameters& params, const sim::Trac
   m.chooseView(params);
   m.makeSystems(params);
   m.jointsPerLine = m.captionJointsPerLine();
+  m.readTask(trace);
   // One framing for the whole run: every row of both systems (and their desired poses).
   m.frameTheRun();
+  m.dashTheTask();
   m.legendLine = m.legendNeedsALine();
 }
 

@@ -25,7 +25,8 @@ namespace spacearm::report {
 inline constexpr graphics::raster::Rgba8 kFrameGap{214, 217, 222, 255};  // between the views
 inline constexpr graphics::raster::Rgba8 kFrameTitle{52, 54, 60, 255};
 inline constexpr graphics::raster::Rgba8 kFrameLegend{98, 101, 110, 255};
-inline constexpr double kTitleSize = 15;      // a view's title, px
+inline const graphics::render::Color kTaskMark(0.08f, 0.08f, 0.09f);  // desired path, target
+inline constexpr double kTitleSize = 15;                              // a view's title, px
 inline constexpr double kTileTitleSize = 11;  // a filmstrip tile's view's title, px
 
 // The trace's columns ArmFrames reads (indices); tau and qd empty when absent (or not asked).
@@ -65,6 +66,10 @@ struct ArmFrames::Impl {
 
   // Overlay: the DEM ghost's shift towards the camera above the free-floating system.
   Eigen::Vector3d lift = Eigen::Vector3d::Zero();
+  // A task run's desired end-effector path (ee_d_*, its finite rows) and its marks: the path's
+  // dashes and the target's X (ArmTask.cpp), drawn in both views. Empty without a task.
+  std::vector<Eigen::Vector3d> desiredPath;
+  std::vector<graphics::render::Segment> taskPath, taskCross;
   int jointsPerLine = 0;  // of the caption (captionJointsPerLine)
   // The bands at the top of a view (a filmstrip tile's view) kept for its title, above what the
   // camera frames: a title is never drawn over the arm. 0 without titles.
@@ -76,7 +81,14 @@ struct ArmFrames::Impl {
   void readRows(const sim::Trace& trace, const TraceColumns& columns);
   void chooseView(const model::ManipulatorParameters& params);
   void makeSystems(const model::ManipulatorParameters& params);
+  void readTask(const sim::Trace& trace);  // desiredPath and taskCross (after chooseView)
   void frameTheRun();
+  void dashTheTask();  // taskPath, in the frame's pixels (after frameTheRun)
+  // The task's marks as undashed segments: what the framing keeps in view.
+  graphics::render::Scene taskOutline() const;
+  bool task() const { return !desiredPath.empty(); }
+  // The replay's "task" (ArmReplay.cpp): the marks, the target, ee_d_* at the rows.
+  nlohmann::json taskJson(const sim::Trace& trace, const std::vector<std::size_t>& rows) const;
 
   bool desired() const { return !qd.empty(); }
   bool sideBySide() const { return opt.side_by_side; }

@@ -215,13 +215,38 @@ std::vector<float> rowsOf(const std::vector<Eigen::VectorXd>& v,
 
 }  // namespace
 
+// A task run's marks as the frames draw them (the path's dashes, the target's X: segment ends),
+// their colour, the target and the desired path at the replay's rows.
+nlohmann::json ArmFrames::Impl::taskJson(const sim::Trace& trace,
+                                         const std::vector<std::size_t>& rows) const {
+  auto ends = [](const std::vector<graphics::render::Segment>& segments) {
+    std::vector<float> v;
+    for (const graphics::render::Segment& g : segments)
+      for (const Eigen::Vector3d& p : {g.a, g.b})
+        for (int k = 0; k < 3; ++k) v.push_back(static_cast<float>(p[k]));
+    return base::base64Floats(v);
+  };
+  std::vector<float> desired;
+  for (std::size_t r : rows)
+    for (const char* c : {"ee_d_x", "ee_d_y", "ee_d_z"})
+      desired.push_back(static_cast<float>(trace.column(c)[r]));
+  return {{"target", vec(desiredPath.back())},
+          {"desired", base::base64Floats(desired)},
+          {"path", ends(taskPath)},
+          {"cross", ends(taskCross)},
+          {"color", rgb(kTaskMark)}};
+}
+
 nlohmann::json ArmFrames::replay(const sim::Trace& trace, int count) const {
   if (count < 1) throw std::invalid_argument("ArmFrames::replay: count must be at least 1");
   if (trace.rowCount() != impl_->t.size())
     throw std::invalid_argument("ArmFrames::replay: not the trace the frames were made from");
   const Impl& m = *impl_;
   const std::vector<std::size_t> rows = m.rowsAt(count);
-  const std::vector<Scene> first = m.scenes(rows.front(), true, &m.camera);
+  std::vector<Scene> first = m.scenes(rows.front(), true, &m.camera);
+  // The task's marks are the scenes' last segments: the replay holds them once, apart.
+  for (Scene& s : first)
+    s.segments.resize(s.segments.size() - m.taskPath.size() - m.taskCross.size());
   std::vector<Poses> poses(first.size());
   json t = json::array();
   for (std::size_t r : rows) {
@@ -279,6 +304,7 @@ nlohmann::json ArmFrames::replay(const sim::Trace& trace, int count) const {
             {"torque_symbol", m.torqueSymbol},
             {"ee", base::base64Floats(ee)},
             {"com", base::base64Floats(com)}};
+  if (m.task()) d["task"] = m.taskJson(trace, rows);
   if (!table.meshes.empty()) d["meshes"] = table.meshes;
   if (table.left_out) d["mesh_note"] = table.note();
   return d;

@@ -117,6 +117,8 @@ std::vector<Scene> ArmFrames::Impl::scenes(std::size_t row, bool decorated,
   if (decorated) {
     for (Scene& s : out) {
       if (opt.show_com) addComMarker(s, gridAxis, markerOffset, ffDrawing->sizes().marker);
+      s.segments.insert(s.segments.end(), taskPath.begin(), taskPath.end());
+      s.segments.insert(s.segments.end(), taskCross.begin(), taskCross.end());
       s.grid.normal = gridAxis;
       s.grid.offset = gridOffset;
       s.grid.spacing = gridStep;
@@ -186,6 +188,10 @@ void ArmFrames::Impl::frameTheRun() {
   if (opt.show_com) {
     motion.extend(graphics::render::boundsOf(marker));
     in_view.extend(graphics::render::boundsOf(marker, basis));
+  }
+  if (task()) {
+    motion.extend(graphics::render::boundsOf(taskOutline()));
+    in_view.extend(graphics::render::boundsOf(taskOutline(), basis));
   }
   camera = graphics::render::frameViewBounds(
       in_view, static_cast<double>(opt.width) / (opt.height - viewBand), framing);

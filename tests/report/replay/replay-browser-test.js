@@ -78,7 +78,7 @@ async function checkSlider(page, trace, k, label) {
 }
 
 // The canvas at the frames' size and camera against `spacearm frame` at the instant.
-async function checkPicture(page, caseDir, t, other, label) {
+async function checkPicture(page, caseDir, t, other, label, controller) {
   const shot = await evaluate(page, `(() => { const d = spacearmReplay.data, f = d.frame;
     document.querySelector('#replay .replay-reset').click();
     spacearmReplay.resize(d.views.length * f.width + (d.views.length - 1) * f.gap);
@@ -86,7 +86,7 @@ async function checkPicture(page, caseDir, t, other, label) {
   const canvas = png.decode(Buffer.from(shot.url.split(",")[1], "base64"));
   const frameAt = (time, name) => {
     const out = path.join(work, name);
-    execFileSync(spacearm, ["frame", caseDir, "--time", String(time), "--controller", "fsmpid", "--out", out, "-q"]);
+    execFileSync(spacearm, ["frame", caseDir, "--time", String(time), "--controller", controller, "--out", out, "-q"]);
     return png.decode(fs.readFileSync(out));
   };
   const same = frameAt(t, path.basename(caseDir) + "-same.png"), away = frameAt(other, path.basename(caseDir) + "-other.png");
@@ -98,6 +98,24 @@ async function checkPicture(page, caseDir, t, other, label) {
         `${label}: replay at t = ${t} s vs the frame: mean ${d.mean.toFixed(2)}, ${(100 * d.over).toFixed(2)} % off by > ${kBig} (${canvas.width} x ${h} px)`);
   check(e.mean > kMeanTolerance || e.over > kOverTolerance,
         `${label}: ... and vs the frame at t = ${other} s: mean ${e.mean.toFixed(2)}, ${(100 * e.over).toFixed(2)} % (must exceed the tolerance)`);
+}
+
+// A task run's replay data: its target and desired path (at the replay's rows) as trace.csv has
+// them, and the marks drawn of them (the frames' dashes and X) present.
+async function checkTask(page, trace, label) {
+  const t = await evaluate(page, `(() => { const d = spacearmReplay.data; return d.task ? { target: d.task.target,
+    desired: Array.from(SpacearmReplay.floats(d.task.desired)), rows: d.rows, path: SpacearmReplay.floats(d.task.path).length,
+    cross: SpacearmReplay.floats(d.task.cross).length } : null; })()`);
+  if (!t) return check(false, `${label}: the replay holds the task`);
+  const col = (n) => trace.names.indexOf(n), last = trace.rows[trace.rows.length - 1];
+  let ok = t.desired.length === 3 * t.rows.length;
+  t.rows.forEach((r, i) => ["ee_d_x", "ee_d_y", "ee_d_z"].forEach((c, k) => {
+    ok = ok && Math.abs(t.desired[3 * i + k] - trace.rows[r][col(c)]) <= 1e-6 * (1 + Math.abs(trace.rows[r][col(c)]));
+  }));
+  const target = ["ee_d_x", "ee_d_y", "ee_d_z"].map((c) => last[col(c)]);
+  ok = ok && t.target.every((v, k) => Math.abs(v - target[k]) <= 1e-9 * (1 + Math.abs(target[k])));
+  check(ok && t.path >= 6 && t.cross === 12, `${label}: the replay's task: target (${t.target.map((v) => v.toFixed(4)).join(", ")}) and ` +
+        `the desired path at ${t.rows.length} instants as trace.csv has them; ${t.path / 6} dashes, an X of 2 strokes`);
 }
 
 // A real pointer move over the first plot at time `at`: its read-out against trace.csv's row.
@@ -169,18 +187,19 @@ async function main() {
   const out = path.join(work, "report");
   const meshed = path.join(__dirname, "meshed-arm", "ur5-meshed-step.toml");
   execFileSync(spacearm, ["report", path.join(scenarios, "paper-step.toml"), path.join(scenarios, "spatial-arm-step.toml"),
-                          meshed, "--out", out, "--no-animation", "--no-model-section", "--jobs", "2", "-q"]);
+                          meshed, path.join(scenarios, "arm7-reach.toml"), "--out", out, "--no-animation", "--no-model-section", "--jobs", "2", "-q"]);
   const browser = new Browser(chromium, 1400, 1000);
   try {
-    for (const [name, k, other, hover] of [["paper-step", 24, 0, 2.0], ["spatial-arm-step", 40, 0, 2.0],
-                                           ["ur5-meshed-step", 240, 0, 1.0]]) {
+    for (const [name, k, other, hover, controller] of [["paper-step", 24, 0, 2.0, "fsmpid"], ["spatial-arm-step", 40, 0, 2.0, "fsmpid"],
+                                                       ["ur5-meshed-step", 240, 0, 1.0, "fsmpid"], ["arm7-reach", 120, 0, 1.0, "gjm-rmrc"]]) {
       const errors = [];
       const page = await open(browser, path.join(out, name, "index.html"), errors);
       const shown = await evaluate(page, `({ replay: !document.getElementById('replay').hidden, plots: spacearmPlots.length })`);
       check(shown.replay && shown.plots >= 5, `${name}: the replay is shown and ${shown.plots} read-out plots`);
-      const trace = readTrace(path.join(out, name, "fsmpid", "trace.csv"));
+      const trace = readTrace(path.join(out, name, controller, "trace.csv"));
       const at = await checkSlider(page, trace, k, name);
-      await checkPicture(page, path.join(out, name), at.t, other, name);
+      await checkPicture(page, path.join(out, name), at.t, other, name, controller);
+      if (name === "arm7-reach") await checkTask(page, trace, name);
       if (name === "ur5-meshed-step") {
         // One OBJ file on two links, drawn for the arm and its desired pose's ghost: held once, four solids.
         const m = await evaluate(page, `(() => { const d = spacearmReplay.data; return { meshes: (d.meshes || []).length,
@@ -191,7 +210,7 @@ async function main() {
       await checkHover(page, trace, hover, name);
       check(errors.length === 0, `${name}: no console error or exception${errors.length ? ": " + errors.join("; ") : ""}`);
     }
-    await checkSystemViews(browser, out, 2);  // the spatial arm and the meshed UR5: the paper's own system has no picture
+    await checkSystemViews(browser, out, 3);  // the spatial arm, the meshed UR5 and the 7-joint arm: the paper's own system has no picture
   } finally {
     await browser.close();
   }
