@@ -231,6 +231,23 @@
     }, { passive: false });
   }
 
+  // The views side by side in the renderer's canvas, each vw x vh CSS px, `gap` apart on the
+  // frames' gap colour, all through one camera (the page's replay and the index's system views).
+  function drawViews(renderer, views, camera, vw, vh, gap) {
+    var size = renderer.getSize(new THREE.Vector2());
+    renderer.setScissorTest(false);
+    renderer.setViewport(0, 0, size.x, size.y);
+    renderer.setClearColor(0xd6d9de, 1);  // the frames' gap between the views
+    renderer.clear();
+    renderer.setScissorTest(true);
+    views.forEach(function (v, k) {
+      var x = Math.round(k * (vw + gap));
+      renderer.setViewport(x, 0, Math.round(vw), vh);
+      renderer.setScissor(x, 0, Math.round(vw), vh);
+      renderer.render(v.scene, camera);
+    });
+  }
+
   function fmt(v) {
     if (!isFinite(v)) return "\u2014";
     if (v !== 0 && Math.abs(v) < 1e-3) return v.toExponential(3);
@@ -265,7 +282,8 @@
 
   window.SpacearmReplay = {
     floats: floats, hasWebGL: hasWebGL, buildView: buildView, setInstant: setInstant,
-    makeCamera: makeCamera, vec3: vec3, orbitControl: orbitControl, readout: readout, fmt: fmt
+    makeCamera: makeCamera, vec3: vec3, orbitControl: orbitControl, readout: readout, fmt: fmt,
+    drawViews: drawViews
   };
 })();
 
@@ -302,19 +320,8 @@
   }
   function viewWidth() { return (width - gap * (views.length - 1)) / views.length; }
   function draw() {
-    var vw = viewWidth(), vh = Math.round(vw / aspect);
-    var size = renderer.getSize(new THREE.Vector2());
-    renderer.setScissorTest(false);
-    renderer.setViewport(0, 0, size.x, size.y);
-    renderer.setClearColor(0xd6d9de, 1);  // the frames' gap between the views
-    renderer.clear();
-    renderer.setScissorTest(true);
-    views.forEach(function (v, k) {
-      var x = Math.round(k * (vw + gap));
-      renderer.setViewport(x, 0, Math.round(vw), vh);
-      renderer.setScissor(x, 0, Math.round(vw), vh);
-      renderer.render(v.scene, camera);
-    });
+    var vw = viewWidth();
+    R.drawViews(renderer, views, camera, vw, Math.round(vw / aspect), gap);
   }
   function setInstant(i) {
     instant = Math.max(0, Math.min(d.t.length - 1, i));
@@ -397,17 +404,7 @@
       renderer.setPixelRatio(window.devicePixelRatio || 1);
       renderer.setSize(width, vh, false);
       var size = renderer.getDrawingBufferSize(new THREE.Vector2()), k = size.x / width;
-      renderer.setScissorTest(false);
-      renderer.setViewport(0, 0, width, vh);
-      renderer.setClearColor(0xd6d9de, 1);  // the frames' gap between the views
-      renderer.clear();
-      renderer.setScissorTest(true);
-      views.forEach(function (v, i) {
-        var x = Math.round(i * (vw + gap));
-        renderer.setViewport(x, 0, Math.round(vw), vh);
-        renderer.setScissor(x, 0, Math.round(vw), vh);
-        renderer.render(v.scene, camera);
-      });
+      R.drawViews(renderer, views, camera, vw, vh, gap);
       canvas.width = size.x;
       canvas.height = Math.round(vh * k);
       context.drawImage(renderer.domElement, 0, 0);
