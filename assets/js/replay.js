@@ -248,6 +248,81 @@
     });
   }
 
+  // Baselines for labels wanted at `want` (ascending), at least `step` apart, within [lo, hi]
+  // where they fit (SystemPicture.cpp's spreadOut).
+  function spreadOut(want, step, lo, hi) {
+    var y = want.slice();
+    for (var i = 0; i < y.length; ++i) y[i] = Math.max(y[i], i ? y[i - 1] + step : lo);
+    for (var j = y.length - 1; j >= 0; --j) y[j] = Math.min(y[j], j + 1 < y.length ? y[j + 1] - step : hi);
+    for (var k = 0; k < y.length; ++k) y[k] = Math.max(y[k], k ? y[k - 1] + step : lo);
+    return y;
+  }
+
+  // The bodies' names over a system view, as HTML (sharp at any zoom), as the picture names them:
+  // a dot on each body's centre of mass, projected with the view's camera at every draw so that
+  // it follows a turn or a zoom; the bodies left of the view's middle named in a column left of
+  // their leftmost dot, the others right of their rightmost, each column in the order of the
+  // dots' heights, a line and a bit apart, with a leader line from the name to its dot.
+  function bodyLabels(canvas, labels) {
+    var stage = document.createElement("div"), layer = document.createElement("div");
+    var svg = document.createElementNS("http://www.w3.org/2000/svg", "svg");
+    stage.className = "system-view-stage";
+    stage.style.cssText = "position: relative; width: max-content; max-width: 100%;";
+    canvas.parentNode.insertBefore(stage, canvas);
+    stage.appendChild(canvas);
+    layer.className = "system-view-labels";
+    layer.style.cssText = "position: absolute; left: 0; top: 0; right: 0; bottom: 0; overflow: hidden; pointer-events: none;";
+    svg.style.cssText = "position: absolute; left: 0; top: 0; width: 100%; height: 100%;";
+    layer.appendChild(svg);
+    stage.appendChild(layer);
+    var items = labels.map(function (l) {
+      var dot = document.createElement("span"), text = document.createElement("span");
+      var line = document.createElementNS("http://www.w3.org/2000/svg", "line");
+      line.setAttribute("stroke", "#6b6e76");
+      line.setAttribute("stroke-width", "1");
+      svg.appendChild(line);
+      dot.className = "system-view-dot";
+      dot.style.cssText = "position: absolute; width: 5px; height: 5px; margin: -2.5px 0 0 -2.5px; border-radius: 50%; background: #34363c;";
+      text.className = "system-view-label";
+      text.textContent = l[0];
+      text.style.cssText = "position: absolute; font-size: 11px; line-height: 14px; padding: 0 3px; white-space: nowrap; color: #34363c; background: rgba(251, 251, 250, 0.8); border-radius: 2px;";
+      layer.appendChild(dot);
+      layer.appendChild(text);
+      return { dot: dot, text: text, line: line, at: vec3(l[1]), x: 0, y: 0 };
+    });
+    return function place(camera, w, h) {
+      var sides = [[], []];
+      items.forEach(function (it) {
+        var p = it.at.clone().project(camera);
+        it.x = (p.x + 1) / 2 * w;
+        it.y = (1 - p.y) / 2 * h;
+        var shown = p.z > -1 && p.z < 1 && it.x >= 0 && it.x <= w && it.y >= 0 && it.y <= h;
+        it.dot.hidden = it.text.hidden = !shown;
+        it.line.style.display = shown ? "" : "none";
+        it.dot.style.left = it.x + "px";
+        it.dot.style.top = it.y + "px";
+        if (shown) sides[it.x < w / 2 ? 0 : 1].push(it);
+      });
+      sides.forEach(function (side, right) {
+        if (!side.length) return;
+        side.sort(function (a, b) { return a.y - b.y; });
+        var edge = right ? Math.max.apply(null, side.map(function (it) { return it.x; })) + 14
+                         : Math.min.apply(null, side.map(function (it) { return it.x; })) - 14;
+        var y = spreadOut(side.map(function (it) { return it.y; }), 16, 8, h - 8);
+        side.forEach(function (it, i) {
+          it.text.style.top = (y[i] - 7) + "px";
+          it.text.style.left = right ? edge + "px" : "";
+          it.text.style.right = right ? "" : (w - edge) + "px";
+          it.line.setAttribute("x1", it.x);
+          it.line.setAttribute("y1", it.y);
+          it.line.setAttribute("x2", edge);
+          it.line.setAttribute("y2", y[i]);
+        });
+      });
+      return items;
+    };
+  }
+
   function fmt(v) {
     if (!isFinite(v)) return "\u2014";
     if (v !== 0 && Math.abs(v) < 1e-3) return v.toExponential(3);
@@ -283,7 +358,7 @@
   window.SpacearmReplay = {
     floats: floats, hasWebGL: hasWebGL, buildView: buildView, setInstant: setInstant,
     makeCamera: makeCamera, vec3: vec3, orbitControl: orbitControl, readout: readout, fmt: fmt,
-    drawViews: drawViews
+    drawViews: drawViews, bodyLabels: bodyLabels
   };
 })();
 
@@ -397,6 +472,7 @@
     var canvas = figure.querySelector("canvas"), context = canvas.getContext("2d");
     var views = d.views.map(function (v) { var b = R.buildView(d, v); R.setInstant(b, 0); return b; });
     var camera = R.makeCamera(d.camera), target = R.vec3(d.camera.target);
+    var place = R.bodyLabels(canvas, d.labels || []), labels = [];
     var gap = d.frame.gap, aspect = d.camera.aspect, width = 0;
     function viewWidth() { return (width - gap * (views.length - 1)) / views.length; }
     function draw() {
@@ -408,6 +484,7 @@
       canvas.width = size.x;
       canvas.height = Math.round(vh * k);
       context.drawImage(renderer.domElement, 0, 0);
+      labels = place(camera, vw, vh);
     }
     // The canvas `w` CSS pixels wide (by default the picture's view, or the column's width).
     function resize(w) {
@@ -431,7 +508,8 @@
     R.orbitControl(canvas, camera, target, function () { return viewWidth() / aspect; }, draw);
     figure.hidden = false;
     resize();
-    return { figure: figure, data: d, canvas: canvas, resize: resize, reset: reset };
+    return { figure: figure, data: d, canvas: canvas, resize: resize, reset: reset, camera: camera,
+             labels: function () { return labels; } };
   }
 
   Array.prototype.forEach.call(figures, function (f) { shown.push(systemView(f)); });

@@ -216,6 +216,15 @@ TEST(ArmReplay, ASystemPicturesViewIsItsPoseAtOneInstant) {
   // Joint 3 where Table 4 puts it at q2 = 90 degrees (the test above): (1/3, 2/3) from C0.
   EXPECT_TRUE(sphereAt(d["views"][0], 0, {1.0 / 3, 2.0 / 3}));
   EXPECT_FALSE(sphereAt(d["views"][0], 0, {2.0 / 3, 1.0 / 3}));
+  // The view's labels are the picture's, each at its body's centre of mass: link 3's (body 2) at
+  // C3 - C0 = (0.5, 1.5) - (1/6, 1/3) = (1/3, 7/6) by the same hand kinematics.
+  ASSERT_EQ(d["labels"].size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(d["labels"][i][0], pic.labels[i].text);
+  EXPECT_EQ(d["labels"][2][0], "link 3");
+  const nlohmann::json& at = d["labels"][2][1];
+  EXPECT_NEAR(at[0].get<double>(), 1.0 / 3, 1e-9);
+  EXPECT_NEAR(at[1].get<double>(), 7.0 / 6, 1e-9);
+  EXPECT_NEAR(at[2].get<double>(), 0, 1e-9);
 }
 
 // An OBJ file of `n` x `n` squares in the z = 0 plane from (0, 0) to (1, 1), two triangles each.

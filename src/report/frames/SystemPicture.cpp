@@ -94,6 +94,18 @@ void drawLabels(Image& img, const std::vector<PictureLabel>& labels,
   cairo_surface_destroy(surface);
 }
 
+// The view names the bodies too: each label's text and its body's centre of mass (world), which
+// the view projects with its own camera as it turns (docs/replay.md).
+nlohmann::json viewLabels(const std::vector<PictureLabel>& labels,
+                          const std::vector<Eigen::Vector3d>& origins) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const PictureLabel& l : labels) {
+    const Eigen::Vector3d& at = origins[static_cast<std::size_t>(l.body)];
+    out.push_back({l.text, {at.x(), at.y(), at.z()}});
+  }
+  return out;
+}
+
 }  // namespace
 
 SystemPicture drawSystemPicture(const model::ManipulatorParameters& params,
@@ -169,6 +181,7 @@ SystemPicture drawSystemPicture(const model::ManipulatorParameters& params,
   std::sort(out.labels.begin(), out.labels.end(),
             [](const PictureLabel& a, const PictureLabel& b) { return a.body < b.body; });
   drawLabels(out.image, out.labels, *font, size);
+  if (options.with_view) out.view["labels"] = viewLabels(out.labels, origins);
   return out;
 }
 

@@ -138,6 +138,31 @@ async function viewShot(page, k, w) {
   return { png: png.decode(Buffer.from(url.split(",")[1], "base64")), bytes: Buffer.from(url.split(",")[1], "base64") };
 }
 
+// A system view's labels: each dot's centre on the page (relative to the canvas) and where the
+// view's camera, its matrices applied by hand, puts its body's centre of mass; and the texts.
+async function labelsAt(page, k) {
+  return evaluate(page, `(() => { const s = spacearmSystemViews[${k}], c = s.canvas.getBoundingClientRect(), m = s.camera;
+    m.updateMatrixWorld();
+    return s.labels().map((l, i) => { const r = l.dot.getBoundingClientRect(), a = s.data.labels[i][1];
+      const v = new THREE.Vector4(a[0], a[1], a[2], 1).applyMatrix4(m.matrixWorldInverse).applyMatrix4(m.projectionMatrix);
+      return { text: l.text.textContent, shown: !l.dot.hidden, x: r.left + r.width / 2 - c.left, y: r.top + r.height / 2 - c.top,
+               px: (v.x / v.w + 1) / 2 * c.width, py: (1 - v.y / v.w) / 2 * c.height }; }); })()`);
+}
+
+// The labels name the picture's bodies (its alt text lists them), and after the camera has
+// turned each shown dot is within 1.5 px of its body's projected centre of mass, and they moved.
+async function checkLabels(page, k, label, before) {
+  const after = await labelsAt(page, k);
+  const alt = await evaluate(page, `spacearmSystemViews[${k}].figure.parentNode.querySelector('img').getAttribute('alt')`);
+  const named = after.length > 1 && after.every((l) => alt.includes(l.text));
+  const shown = after.filter((l) => l.shown);
+  const worst = Math.max(...shown.map((l) => Math.hypot(l.x - l.px, l.y - l.py)));
+  const moved = Math.max(...after.map((l, i) => Math.hypot(l.x - before[i].x, l.y - before[i].y)));
+  check(named && shown.length > 1 && worst <= 1.5 && moved > 5,
+        `${label}: ${after.length} labels named as the picture's (${after.map((l) => l.text).join(", ")}); turned, ${shown.length} shown, ` +
+        `each dot within ${worst.toFixed(2)} px of its projected centre of mass (at most 1.5); they moved up to ${moved.toFixed(0)} px`);
+}
+
 // The index's system views: shown, each drawn at its picture's size and camera as the picture's
 // view (within the replay's tolerances, the labels' leader lines over it included), non-blank,
 // and farther than that once a real drag has turned it.
@@ -166,6 +191,7 @@ async function checkSystemViews(browser, out, systems) {
     for (let i = 0; i < canvas.width * canvas.height; ++i)
       if (Math.max(...[0, 1, 2].map((c) => Math.abs(canvas.rgba[4 * i + c] - bg[c]))) > kBig) ++drawn;
     check(drawn > 0.02 * canvas.width * canvas.height, `${label}: ${(100 * drawn / (canvas.width * canvas.height)).toFixed(1)} % of the canvas off the background by > ${kBig}`);
+    const before = await labelsAt(page, k);
     // A real drag (pointer events from the mouse) turns the camera: the picture's view no more.
     const r = await evaluate(page, `(() => { const c = spacearmSystemViews[${k}].canvas; c.scrollIntoView({block: 'center'});
       const b = c.getBoundingClientRect(); return { x: b.left + b.width / 2, y: b.top + b.height / 2 }; })()`);
@@ -174,6 +200,7 @@ async function checkSystemViews(browser, out, systems) {
     for (let step = 1; step <= 6; ++step) await mouse("mouseMoved", r.x + 25 * step, 1);
     await mouse("mouseReleased", r.x + 150, 0);
     const turned = (await viewShot(page, k, 0)).png;
+    await checkLabels(page, k, label, before);
     const e = png.difference(turned, 0, 0, still, v.x, 0, canvas.width, h, kBig);
     check(e.mean > kMeanTolerance || e.over > kOverTolerance,
           `${label}: turned by a 150 px drag: mean ${e.mean.toFixed(2)}, ${(100 * e.over).toFixed(2)} % (must exceed the tolerance)`);
