@@ -42,23 +42,34 @@
   }
 
   // The grid of Scene.h: lines every spacing on the plane normal to axis `normal` at `offset`,
-  // every major_every-th darker, the two world axes darker still, over the motion and around it.
-  function gridLines(g) {
+  // every major_every-th darker, the two world axes darker still, over what the frames' camera
+  // sees of the plane (GridLayout.cpp: the box of where the view's corner rays meet it, or of
+  // their far ends for rays that miss it), as the frames draw it.
+  function gridLines(g, c) {
     if (!(g.spacing > 0)) return null;
     var a = (g.normal + 1) % 3, b = (g.normal + 2) % 3, pos = [], col = [];
-    var span = Math.max(g.max[a] - g.min[a], g.max[b] - g.min[b]);
-    function range(k) {
-      var lo = Math.floor((g.min[k] - 2 * span) / g.spacing), hi = Math.ceil((g.max[k] + 2 * span) / g.spacing);
-      return [lo, hi];
+    var cam = makeCamera(c), lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+    cam.updateMatrixWorld();
+    var inv = new THREE.Matrix4().getInverse(new THREE.Matrix4().multiplyMatrices(cam.projectionMatrix, cam.matrixWorldInverse));
+    for (var corner = 0; corner < 4; ++corner) {
+      var x = corner & 1 ? 1 : -1, y = corner & 2 ? 1 : -1;
+      var pn = new THREE.Vector3(x, y, -1).applyMatrix4(inv), pf = new THREE.Vector3(x, y, 1).applyMatrix4(inv);
+      var n = [pn.x, pn.y, pn.z], f = [pf.x, pf.y, pf.z], dn = f[g.normal] - n[g.normal];
+      var t = Math.abs(dn) > 1e-12 ? (g.offset - n[g.normal]) / dn : -1;
+      var p = t >= 0 && t <= 1 ? [0, 1, 2].map(function (k) { return n[k] + t * (f[k] - n[k]); }) : f;
+      for (var k = 0; k < 3; ++k) { lo[k] = Math.min(lo[k], p[k]); hi[k] = Math.max(hi[k], p[k]); }
     }
+    var span = Math.max(hi[a] - lo[a], hi[b] - lo[b]), step = g.spacing;
+    while (span / step > 400) step *= 2;
+    function range(k) { return [Math.floor(lo[k] / step), Math.ceil(hi[k] / step)]; }
     var ra = range(a), rb = range(b);
     function line(k, i, other, r) {
       var c = i === 0 ? g.axis : (i % g.major_every === 0 ? g.major : g.minor);
       for (var e = 0; e < 2; ++e) {
         var p = [0, 0, 0];
         p[g.normal] = g.offset;
-        p[k] = i * g.spacing;
-        p[other] = (e === 0 ? r[0] : r[1]) * g.spacing;
+        p[k] = i * step;
+        p[other] = (e === 0 ? r[0] : r[1]) * step;
         pos.push(p[0], p[1], p[2]);
         col.push(c[0], c[1], c[2]);
       }
@@ -102,7 +113,7 @@
     var sun = new THREE.DirectionalLight(0xffffff, d.light.diffuse);
     sun.position.set(d.light.to_light[0], d.light.to_light[1], d.light.to_light[2]);
     scene.add(sun);
-    var grid = gridLines(d.grid);
+    var grid = gridLines(d.grid, d.camera);
     if (grid) scene.add(grid);
     if (!d.meshGeometries) d.meshGeometries = meshGeometries(d);
     var meshes = view.solids.map(function (s) {
