@@ -42,23 +42,34 @@
   }
 
   // The grid of Scene.h: lines every spacing on the plane normal to axis `normal` at `offset`,
-  // every major_every-th darker, the two world axes darker still, over the motion and around it.
-  function gridLines(g) {
+  // every major_every-th darker, the two world axes darker still, over what the frames' camera
+  // sees of the plane (GridLayout.cpp: the box of where the view's corner rays meet it, or of
+  // their far ends for rays that miss it), as the frames draw it.
+  function gridLines(g, c) {
     if (!(g.spacing > 0)) return null;
     var a = (g.normal + 1) % 3, b = (g.normal + 2) % 3, pos = [], col = [];
-    var span = Math.max(g.max[a] - g.min[a], g.max[b] - g.min[b]);
-    function range(k) {
-      var lo = Math.floor((g.min[k] - 2 * span) / g.spacing), hi = Math.ceil((g.max[k] + 2 * span) / g.spacing);
-      return [lo, hi];
+    var cam = makeCamera(c), lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+    cam.updateMatrixWorld();
+    var inv = new THREE.Matrix4().getInverse(new THREE.Matrix4().multiplyMatrices(cam.projectionMatrix, cam.matrixWorldInverse));
+    for (var corner = 0; corner < 4; ++corner) {
+      var x = corner & 1 ? 1 : -1, y = corner & 2 ? 1 : -1;
+      var pn = new THREE.Vector3(x, y, -1).applyMatrix4(inv), pf = new THREE.Vector3(x, y, 1).applyMatrix4(inv);
+      var n = [pn.x, pn.y, pn.z], f = [pf.x, pf.y, pf.z], dn = f[g.normal] - n[g.normal];
+      var t = Math.abs(dn) > 1e-12 ? (g.offset - n[g.normal]) / dn : -1;
+      var p = t >= 0 && t <= 1 ? [0, 1, 2].map(function (k) { return n[k] + t * (f[k] - n[k]); }) : f;
+      for (var k = 0; k < 3; ++k) { lo[k] = Math.min(lo[k], p[k]); hi[k] = Math.max(hi[k], p[k]); }
     }
+    var span = Math.max(hi[a] - lo[a], hi[b] - lo[b]), step = g.spacing;
+    while (span / step > 400) step *= 2;
+    function range(k) { return [Math.floor(lo[k] / step), Math.ceil(hi[k] / step)]; }
     var ra = range(a), rb = range(b);
     function line(k, i, other, r) {
       var c = i === 0 ? g.axis : (i % g.major_every === 0 ? g.major : g.minor);
       for (var e = 0; e < 2; ++e) {
         var p = [0, 0, 0];
         p[g.normal] = g.offset;
-        p[k] = i * g.spacing;
-        p[other] = (e === 0 ? r[0] : r[1]) * g.spacing;
+        p[k] = i * step;
+        p[other] = (e === 0 ? r[0] : r[1]) * step;
         pos.push(p[0], p[1], p[2]);
         col.push(c[0], c[1], c[2]);
       }
@@ -94,7 +105,7 @@
   }
 
   // One view's three.js scene: its solids (their matrices set per instant), C0's lines, the
-  // grid, the light and the end-effector's path.
+  // grid, the light, a task's desired path and target, and the end-effector's path.
   function buildView(d, view) {
     var scene = new THREE.Scene();
     scene.background = color(d.background);
@@ -102,7 +113,7 @@
     var sun = new THREE.DirectionalLight(0xffffff, d.light.diffuse);
     sun.position.set(d.light.to_light[0], d.light.to_light[1], d.light.to_light[2]);
     scene.add(sun);
-    var grid = gridLines(d.grid);
+    var grid = gridLines(d.grid, d.camera);
     if (grid) scene.add(grid);
     if (!d.meshGeometries) d.meshGeometries = meshGeometries(d);
     var meshes = view.solids.map(function (s) {
@@ -125,6 +136,14 @@
       var marker = new THREE.LineSegments(lg, new THREE.LineBasicMaterial({ color: color(view.line_color), depthTest: false }));
       marker.renderOrder = 10;
       scene.add(marker);
+    }
+    if (d.task) {
+      // The task's desired path (dashed) and target (an X), the frames' segments, depth-tested.
+      [d.task.path, d.task.cross].forEach(function (b64) {
+        var tg = new THREE.BufferGeometry();
+        tg.setAttribute("position", new THREE.BufferAttribute(floats(b64), 3));
+        scene.add(new THREE.LineSegments(tg, new THREE.LineBasicMaterial({ color: color(d.task.color) })));
+      });
     }
     var path = null;
     if (d.eePoints.length) {
@@ -223,6 +242,98 @@
     }, { passive: false });
   }
 
+  // The views side by side in the renderer's canvas, each vw x vh CSS px, `gap` apart on the
+  // frames' gap colour, all through one camera (the page's replay and the index's system views).
+  function drawViews(renderer, views, camera, vw, vh, gap) {
+    var size = renderer.getSize(new THREE.Vector2());
+    renderer.setScissorTest(false);
+    renderer.setViewport(0, 0, size.x, size.y);
+    renderer.setClearColor(0xd6d9de, 1);  // the frames' gap between the views
+    renderer.clear();
+    renderer.setScissorTest(true);
+    views.forEach(function (v, k) {
+      var x = Math.round(k * (vw + gap));
+      renderer.setViewport(x, 0, Math.round(vw), vh);
+      renderer.setScissor(x, 0, Math.round(vw), vh);
+      renderer.render(v.scene, camera);
+    });
+  }
+
+  // Baselines for labels wanted at `want` (ascending), at least `step` apart, within [lo, hi]
+  // where they fit (SystemPicture.cpp's spreadOut).
+  function spreadOut(want, step, lo, hi) {
+    var y = want.slice();
+    for (var i = 0; i < y.length; ++i) y[i] = Math.max(y[i], i ? y[i - 1] + step : lo);
+    for (var j = y.length - 1; j >= 0; --j) y[j] = Math.min(y[j], j + 1 < y.length ? y[j + 1] - step : hi);
+    for (var k = 0; k < y.length; ++k) y[k] = Math.max(y[k], k ? y[k - 1] + step : lo);
+    return y;
+  }
+
+  // The bodies' names over a system view, as HTML (sharp at any zoom), as the picture names them:
+  // a dot on each body's centre of mass, projected with the view's camera at every draw so that
+  // it follows a turn or a zoom; the bodies left of the view's middle named in a column left of
+  // their leftmost dot, the others right of their rightmost, each column in the order of the
+  // dots' heights, a line and a bit apart, with a leader line from the name to its dot.
+  function bodyLabels(canvas, labels) {
+    var stage = document.createElement("div"), layer = document.createElement("div");
+    var svg = document.createElementNS("http://www.w3.org/2000/svg", "svg");
+    stage.className = "system-view-stage";
+    stage.style.cssText = "position: relative; width: max-content; max-width: 100%;";
+    canvas.parentNode.insertBefore(stage, canvas);
+    stage.appendChild(canvas);
+    layer.className = "system-view-labels";
+    layer.style.cssText = "position: absolute; left: 0; top: 0; right: 0; bottom: 0; overflow: hidden; pointer-events: none;";
+    svg.style.cssText = "position: absolute; left: 0; top: 0; width: 100%; height: 100%;";
+    layer.appendChild(svg);
+    stage.appendChild(layer);
+    var items = labels.map(function (l) {
+      var dot = document.createElement("span"), text = document.createElement("span");
+      var line = document.createElementNS("http://www.w3.org/2000/svg", "line");
+      line.setAttribute("stroke", "#6b6e76");
+      line.setAttribute("stroke-width", "1");
+      svg.appendChild(line);
+      dot.className = "system-view-dot";
+      dot.style.cssText = "position: absolute; width: 5px; height: 5px; margin: -2.5px 0 0 -2.5px; border-radius: 50%; background: #34363c;";
+      text.className = "system-view-label";
+      text.textContent = l[0];
+      text.style.cssText = "position: absolute; font-size: 11px; line-height: 14px; padding: 0 3px; white-space: nowrap; color: #34363c; background: rgba(251, 251, 250, 0.8); border-radius: 2px;";
+      layer.appendChild(dot);
+      layer.appendChild(text);
+      return { dot: dot, text: text, line: line, at: vec3(l[1]), x: 0, y: 0 };
+    });
+    return function place(camera, w, h) {
+      var sides = [[], []];
+      items.forEach(function (it) {
+        var p = it.at.clone().project(camera);
+        it.x = (p.x + 1) / 2 * w;
+        it.y = (1 - p.y) / 2 * h;
+        var shown = p.z > -1 && p.z < 1 && it.x >= 0 && it.x <= w && it.y >= 0 && it.y <= h;
+        it.dot.hidden = it.text.hidden = !shown;
+        it.line.style.display = shown ? "" : "none";
+        it.dot.style.left = it.x + "px";
+        it.dot.style.top = it.y + "px";
+        if (shown) sides[it.x < w / 2 ? 0 : 1].push(it);
+      });
+      sides.forEach(function (side, right) {
+        if (!side.length) return;
+        side.sort(function (a, b) { return a.y - b.y; });
+        var edge = right ? Math.max.apply(null, side.map(function (it) { return it.x; })) + 14
+                         : Math.min.apply(null, side.map(function (it) { return it.x; })) - 14;
+        var y = spreadOut(side.map(function (it) { return it.y; }), 16, 8, h - 8);
+        side.forEach(function (it, i) {
+          it.text.style.top = (y[i] - 7) + "px";
+          it.text.style.left = right ? edge + "px" : "";
+          it.text.style.right = right ? "" : (w - edge) + "px";
+          it.line.setAttribute("x1", it.x);
+          it.line.setAttribute("y1", it.y);
+          it.line.setAttribute("x2", edge);
+          it.line.setAttribute("y2", y[i]);
+        });
+      });
+      return items;
+    };
+  }
+
   function fmt(v) {
     if (!isFinite(v)) return "\u2014";
     if (v !== 0 && Math.abs(v) < 1e-3) return v.toExponential(3);
@@ -257,7 +368,8 @@
 
   window.SpacearmReplay = {
     floats: floats, hasWebGL: hasWebGL, buildView: buildView, setInstant: setInstant,
-    makeCamera: makeCamera, vec3: vec3, orbitControl: orbitControl, readout: readout, fmt: fmt
+    makeCamera: makeCamera, vec3: vec3, orbitControl: orbitControl, readout: readout, fmt: fmt,
+    drawViews: drawViews, bodyLabels: bodyLabels
   };
 })();
 
@@ -294,19 +406,8 @@
   }
   function viewWidth() { return (width - gap * (views.length - 1)) / views.length; }
   function draw() {
-    var vw = viewWidth(), vh = Math.round(vw / aspect);
-    var size = renderer.getSize(new THREE.Vector2());
-    renderer.setScissorTest(false);
-    renderer.setViewport(0, 0, size.x, size.y);
-    renderer.setClearColor(0xd6d9de, 1);  // the frames' gap between the views
-    renderer.clear();
-    renderer.setScissorTest(true);
-    views.forEach(function (v, k) {
-      var x = Math.round(k * (vw + gap));
-      renderer.setViewport(x, 0, Math.round(vw), vh);
-      renderer.setScissor(x, 0, Math.round(vw), vh);
-      renderer.render(v.scene, camera);
-    });
+    var vw = viewWidth();
+    R.drawViews(renderer, views, camera, vw, Math.round(vw / aspect), gap);
   }
   function setInstant(i) {
     instant = Math.max(0, Math.min(d.t.length - 1, i));
@@ -382,6 +483,7 @@
     var canvas = figure.querySelector("canvas"), context = canvas.getContext("2d");
     var views = d.views.map(function (v) { var b = R.buildView(d, v); R.setInstant(b, 0); return b; });
     var camera = R.makeCamera(d.camera), target = R.vec3(d.camera.target);
+    var place = R.bodyLabels(canvas, d.labels || []), labels = [];
     var gap = d.frame.gap, aspect = d.camera.aspect, width = 0;
     function viewWidth() { return (width - gap * (views.length - 1)) / views.length; }
     function draw() {
@@ -389,20 +491,11 @@
       renderer.setPixelRatio(window.devicePixelRatio || 1);
       renderer.setSize(width, vh, false);
       var size = renderer.getDrawingBufferSize(new THREE.Vector2()), k = size.x / width;
-      renderer.setScissorTest(false);
-      renderer.setViewport(0, 0, width, vh);
-      renderer.setClearColor(0xd6d9de, 1);  // the frames' gap between the views
-      renderer.clear();
-      renderer.setScissorTest(true);
-      views.forEach(function (v, i) {
-        var x = Math.round(i * (vw + gap));
-        renderer.setViewport(x, 0, Math.round(vw), vh);
-        renderer.setScissor(x, 0, Math.round(vw), vh);
-        renderer.render(v.scene, camera);
-      });
+      R.drawViews(renderer, views, camera, vw, vh, gap);
       canvas.width = size.x;
       canvas.height = Math.round(vh * k);
       context.drawImage(renderer.domElement, 0, 0);
+      labels = place(camera, vw, vh);
     }
     // The canvas `w` CSS pixels wide (by default the picture's view, or the column's width).
     function resize(w) {
@@ -426,7 +519,8 @@
     R.orbitControl(canvas, camera, target, function () { return viewWidth() / aspect; }, draw);
     figure.hidden = false;
     resize();
-    return { figure: figure, data: d, canvas: canvas, resize: resize, reset: reset };
+    return { figure: figure, data: d, canvas: canvas, resize: resize, reset: reset, camera: camera,
+             labels: function () { return labels; } };
   }
 
   Array.prototype.forEach.call(figures, function (f) { shown.push(systemView(f)); });
