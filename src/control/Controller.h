@@ -12,6 +12,12 @@
 
 namespace spacearm::control {
 
+// The desired joint motion an outer law hands the joint law under it, in place of that law's
+// references (gjm-rmrc's resolved q_d, dq_d, ddq_d; each size n).
+struct DesiredJointMotion {
+  Eigen::VectorXd qd, dqd, ddqd;
+};
+
 // What a controller may see: the time, the measured active-joint angles and rates, its own
 // integral state z, which the simulation integrates from the dz the controller returns, and the
 // measured base pose (which only the end-effector laws read: the joint laws act on q alone).
@@ -22,6 +28,8 @@ struct ControlInput {
   Eigen::VectorXd z;                                                  // size integralStateSize()
   Eigen::Quaterniond base_attitude = Eigen::Quaterniond::Identity();  // of the base in G
   Eigen::Vector3d base_position = Eigen::Vector3d::Zero();  // the base's centre of mass in G, m
+  // Set by an outer law: the joint law tracks it instead of sampling its references.
+  const DesiredJointMotion* desired = nullptr;
 };
 
 // The torque, the integral-state rate, and diagnostics for the trace (all size n unless noted).
@@ -81,7 +89,8 @@ class ModelBasedController : public Controller {
   // Throws std::invalid_argument unless there is one reference per active joint.
   ModelBasedController(const model::DemParameters& estimate, std::vector<Reference> references);
 
-  // Checks the sizes, resizes out, and fills qd, dqd, ddqd, e, de.
+  // Checks the sizes, resizes out, and fills qd, dqd, ddqd (from in.desired when it is set, else
+  // the references at in.t), e, de.
   void beginEvaluation(const ControlInput& in, ControlOutput& out) const;
   // Evaluates M*, C* of the estimate at (q, dq) into dynamics_, and fills out.Mstar, out.dMstar.
   void evaluateEstimate(const ControlInput& in, ControlOutput& out);

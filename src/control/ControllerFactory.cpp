@@ -36,11 +36,20 @@ std::unique_ptr<Controller> makeController(const ControllerSettings& settings,
     case ControllerKind::Ctc:
       return std::make_unique<ComputedTorqueController>(estimate, std::move(references),
                                                         settings.ctc);
-    case ControllerKind::GjmRmrc:
+    case ControllerKind::GjmRmrc: {
       if (!settings.rmrc)
         throw std::invalid_argument("gjm-rmrc needs the arm's parameters and its initial pose");
+      if (!isJointLaw(settings.rmrc_joint_law))
+        throw std::invalid_argument("gjm-rmrc: joint law " + nameOf(settings.rmrc_joint_law) +
+                                    " is not a joint law (known: " + joinedNames(jointLawKinds()) +
+                                    ")");
+      ControllerSettings joint = settings;
+      joint.kind = settings.rmrc_joint_law;
+      joint.rmrc.reset();
+      std::unique_ptr<Controller> law = makeController(joint, estimate, references);
       return std::make_unique<GjmRmrcController>(estimate, std::move(references), *settings.rmrc,
-                                                 settings.ctc);
+                                                 std::move(law));
+    }
     case ControllerKind::OpenLoop:
       break;
   }

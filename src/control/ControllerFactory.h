@@ -28,7 +28,10 @@ struct ControllerSettings {
   // smpid: the centre of the ranges, K'_p = K'_d = 0.5, alpha = 2 (K_P = 8, K_D = 4, K_I = 8).
   FixedGainParameters smpid{NormalizedGains{0.5, 0.5, 2.0}, GainRanges{}, {}, {}, {}};
   PidParameters pid;             // K_P = 10, K_D = 4, K_I = 25/3
-  ComputedTorqueParameters ctc;  // w = 4.5 rad/s: ctc, and gjm-rmrc's joint law
+  ComputedTorqueParameters ctc;  // w = 4.5 rad/s: ctc (and gjm-rmrc's joint law when it is ctc)
+  // gjm-rmrc: the joint law that tracks the task's resolved (q_d, dq_d, ddq_d), with its own
+  // parameters above; one of jointLawKinds().
+  ControllerKind rmrc_joint_law = ControllerKind::Ctc;
   // gjm-rmrc: the task, the arm as J* reads it and the initial pose (required for that kind).
   std::optional<GjmRmrcSettings> rmrc;
 };

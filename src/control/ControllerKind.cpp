@@ -58,14 +58,15 @@ const std::vector<ControllerTraits>& traitsTable() {
        "read literally (docs/readings.md)"},
       {"gjm-rmrc",
        LawFamily::ResolvedMotionRate,
-       {T::Ctc},
+       {T::GjmRmrc},
        /*sliding_surface=*/false,
        /*fuzzy_scheduled=*/false,
        /*open_loop=*/false,
        /*tunable_gains=*/false,
        "the [[task]]'s end-effector motion resolved into joint rates through the damped "
        "pseudo-inverse of the generalized Jacobian J* (or in the reaction null space: mode = "
-       "\"rns\"), tracked by ctc's law (docs/tasks.md); no task: the end effector holds still"},
+       "\"rns\"), tracked by a joint law, ctc's unless [control.gjm-rmrc] joint_law names another "
+       "(docs/tasks.md); no task: the end effector holds still"},
       {"open-loop",
        LawFamily::PrescribedTorque,
        {},
@@ -109,8 +110,8 @@ std::string joinedNames(const std::vector<ControllerKind>& kinds) {
 }
 
 const std::vector<ControlTable>& allControlTables() {
-  static const std::vector<ControlTable> tables = {T::GainRanges, T::Fuzzy, T::Smpid,
-                                                   T::Pid,        T::Ctc,   T::Literal};
+  static const std::vector<ControlTable> tables = {T::GainRanges, T::Fuzzy,   T::Smpid,  T::Pid,
+                                                   T::Ctc,        T::Literal, T::GjmRmrc};
   return tables;
 }
 
@@ -128,6 +129,8 @@ const char* keyOf(ControlTable table) {
       return "ctc";
     case T::Literal:
       return "literal";
+    case T::GjmRmrc:
+      return "gjm-rmrc";
   }
   return "";
 }
@@ -144,6 +147,28 @@ bool anyReads(const std::vector<ControllerKind>& kinds, ControlTable table) {
     const auto& reads = traitsOf(k).reads;
     return std::find(reads.begin(), reads.end(), table) != reads.end();
   });
+}
+
+bool isJointLaw(ControllerKind kind) {
+  const LawFamily family = traitsOf(kind).family;
+  return family != LawFamily::ResolvedMotionRate && family != LawFamily::PrescribedTorque;
+}
+
+std::vector<ControllerKind> jointLawKinds() {
+  std::vector<ControllerKind> out;
+  for (ControllerKind k : allControllerKinds())
+    if (isJointLaw(k)) out.push_back(k);
+  return out;
+}
+
+std::vector<ControllerKind> lawsEvaluated(const std::vector<ControllerKind>& kinds,
+                                          ControllerKind rmrc_joint_law) {
+  std::vector<ControllerKind> out;
+  for (ControllerKind k : kinds) {
+    out.push_back(k);
+    if (k == ControllerKind::GjmRmrc) out.push_back(rmrc_joint_law);
+  }
+  return out;
 }
 
 }  // namespace spacearm::control

@@ -16,7 +16,7 @@ enum class ControllerKind { Fsmpid, Smpid, Pid, Ctc, FsmpidLiteral, GjmRmrc, Ope
 enum class LawFamily { SlidingModePid, Pid, ComputedTorque, ResolvedMotionRate, PrescribedTorque };
 
 // The [control] sub-tables of a scenario file; a kind reads some of them.
-enum class ControlTable { GainRanges, Fuzzy, Smpid, Pid, Ctc, Literal };
+enum class ControlTable { GainRanges, Fuzzy, Smpid, Pid, Ctc, Literal, GjmRmrc };
 
 struct ControllerTraits {
   const char* name;  // as written in scenario files and output folders
@@ -44,5 +44,15 @@ const char* keyOf(ControlTable table);
 std::vector<ControllerKind> readersOf(ControlTable table);
 // Whether one of `kinds` reads `table` (a scenario file writes only the tables its laws read).
 bool anyReads(const std::vector<ControllerKind>& kinds, ControlTable table);
+
+// Whether `kind` can run under gjm-rmrc as its joint law: a law on the joints alone (not
+// gjm-rmrc itself, not open loop).
+bool isJointLaw(ControllerKind kind);
+// The joint laws, for messages.
+std::vector<ControllerKind> jointLawKinds();
+// The laws `kinds` evaluate: `kinds`, with gjm-rmrc's joint law after it when it is listed (the
+// tables a scenario's runs read are those these read).
+std::vector<ControllerKind> lawsEvaluated(const std::vector<ControllerKind>& kinds,
+                                          ControllerKind rmrc_joint_law);
 
 }  // namespace spacearm::control

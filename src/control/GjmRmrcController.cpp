@@ -1,4 +1,4 @@
-// gjm-rmrc: the task's joint rates through J*'s damped pseudo-inverse, tracked by computed torque.
+// gjm-rmrc: the task's joint rates through J*'s damped pseudo-inverse, tracked by a joint law.
 #include "control/GjmRmrcController.h"
 
 #include <Eigen/LU>
@@ -6,8 +6,6 @@
 #include <cmath>
 #include <stdexcept>
 #include <utility>
-
-#include "control/Gains.h"
 
 namespace spacearm::control {
 
@@ -84,32 +82,29 @@ Eigen::VectorXd TaskRates::rates(double t, const Eigen::VectorXd& q, const Eigen
 GjmRmrcController::GjmRmrcController(const model::DemParameters& estimate,
                                      std::vector<Reference> references,
                                      const GjmRmrcSettings& settings,
-                                     const ComputedTorqueParameters& joint_law)
+                                     std::unique_ptr<Controller> joint_law)
     : ModelBasedController(estimate, std::move(references)),
       rates_(settings),
       q0_(settings.initial_q),
-      omega_(jointCount()),
-      command_(Eigen::VectorXd::Zero(jointCount())) {
+      joint_law_(std::move(joint_law)),
+      law_size_(joint_law_ ? joint_law_->integralStateSize() : 0) {
   const int n = jointCount();
   if (settings.arm.armLinkCount() != n)
     throw std::invalid_argument("gjm-rmrc: the arm and the estimate differ in their joints");
-  for (int i = 0; i < n; ++i) {
-    omega_(i) = ofJoint(joint_law.joint_omega, joint_law.omega, i);
-    if (!(omega_(i) > 0) || !std::isfinite(omega_(i)))
-      throw std::invalid_argument("gjm-rmrc: omega must be positive and finite");
-  }
+  if (!joint_law_ || joint_law_->jointCount() != n || joint_law_->followsTask())
+    throw std::invalid_argument("gjm-rmrc: the joint law must be a joint law of the arm's joints");
+  law_input_.desired = &desired_;
 }
 
 void GjmRmrcController::evaluate(const ControlInput& in, ControlOutput& out) {
   const int n = jointCount();
-  if (in.q.size() != n || in.dq.size() != n || in.z.size() != 2 * n)
+  if (in.q.size() != n || in.dq.size() != n || in.z.size() != law_size_ + n)
     throw std::invalid_argument("controller gjm-rmrc: input sizes do not fit");
-  out.resize(n, 2 * n);
   const Eigen::Matrix3d R = in.base_attitude.normalized().toRotationMatrix();
   Eigen::Vector3d x_d, x, scratch_d, scratch;
-  out.dqd = rates_.rates(in.t, in.q, R, in.base_position, x_d, x);
-  out.ee_orientation_error = rates_.orientationErrorAngle();
-  out.task_sigma_min = rates_.sigmaMin();
+  desired_.dqd = rates_.rates(in.t, in.q, R, in.base_position, x_d, x);
+  const double orientation_error = rates_.orientationErrorAngle();
+  const double sigma_min = rates_.sigmaMin();
   // The base's velocity at zero momentum carries the pose along dq for the central difference.
   const Eigen::Matrix<double, 6, 1> xb = model::baseVelocity(rates_.jacobian(), in.dq);
   const double h = 1e-6;  // s
@@ -122,20 +117,22 @@ void GjmRmrcController::evaluate(const ControlInput& in, ControlOutput& out) {
                         in.base_position + sign * h * xb.head<3>(), scratch_d, scratch);
   };
   const Eigen::VectorXd ahead = advanced(1), behind = advanced(-1);
-  out.ddqd = (ahead - behind) / (2 * h);
+  desired_.ddqd = (ahead - behind) / (2 * h);
+  desired_.qd = q0_ + in.z.tail(n);
+
+  law_input_.t = in.t;
+  law_input_.q = in.q;
+  law_input_.dq = in.dq;
+  law_input_.z = in.z.head(law_size_);
+  law_input_.base_attitude = in.base_attitude;
+  law_input_.base_position = in.base_position;
+  joint_law_->evaluate(law_input_, out);
+  out.dz.conservativeResize(law_size_ + n);
+  out.dz.tail(n) = desired_.dqd;
   out.ee_desired = x_d;
   out.ee_model = x;
-
-  const auto zi = in.z.head(n);
-  out.qd = q0_ + in.z.tail(n);
-  out.e = out.qd - in.q;
-  out.de = out.dqd - in.dq;
-  computedTorqueCommand(omega_, zi, out, command_);
-  evaluateEstimate(in, out);
-  out.tau.noalias() = out.Mstar * command_;
-  out.tau.noalias() += Cstar() * in.dq;
-  out.dz << out.e, out.dqd;
-  writeComputedTorqueDiagnostics(omega_, zi, out);
+  out.ee_orientation_error = orientation_error;
+  out.task_sigma_min = sigma_min;
 }
 
 }  // namespace spacearm::control

@@ -1,11 +1,11 @@
-// Resolved motion rate control through the generalized Jacobian, over a computed-torque joint law.
+// Resolved motion rate control through the generalized Jacobian, over a joint law (ctc by default).
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "control/ComputedTorqueController.h"
 #include "control/Controller.h"
 #include "control/EndEffectorTask.h"
 #include "model/GeneralizedJacobian.h"
@@ -68,24 +68,30 @@ class TaskRates {
 
 // gjm-rmrc: the task's dq_d from TaskRates, q_d = q(0) + int dq_d in the integral state, ddq_d
 // by a central difference of dq_d along the measured motion (the state advanced by +-h with the
-// base's velocity from zero momentum), then ctc's law on (q_d, dq_d, ddq_d):
-//   tau = M* (ddq_d + 3w de + 3w^2 e + w^3 z') + C* dq,  dz' = e,  e = q_d - q.
-// z = [z' (n); q_d - q(0) (n)].
+// base's velocity from zero momentum), then a joint law on (q_d, dq_d, ddq_d) handed to it as its
+// desired motion: ctc by default,
+//   tau = M* (ddq_d + 3w de + 3w^2 e + w^3 z') + C* dq,  dz' = e,  e = q_d - q,
+// or fsmpid, smpid, pid, fsmpid-literal with their own gains and diagnostics (docs/tasks.md).
+// z = [the joint law's z; q_d - q(0) (n)].
 class GjmRmrcController : public ModelBasedController {
  public:
+  // Throws std::invalid_argument unless `joint_law` acts on the estimate's joints.
   GjmRmrcController(const model::DemParameters& estimate, std::vector<Reference> references,
-                    const GjmRmrcSettings& settings, const ComputedTorqueParameters& joint_law);
+                    const GjmRmrcSettings& settings, std::unique_ptr<Controller> joint_law);
 
   std::string name() const override { return "gjm-rmrc"; }
-  int integralStateSize() const override { return 2 * jointCount(); }
+  int integralStateSize() const override { return law_size_ + jointCount(); }
   void evaluate(const ControlInput& in, ControlOutput& out) override;
   bool followsTask() const override { return true; }
+  const Controller& jointLaw() const { return *joint_law_; }
 
  private:
   TaskRates rates_;
   Eigen::VectorXd q0_;
-  Eigen::VectorXd omega_;
-  Eigen::VectorXd command_;  // computed torque's commanded acceleration
+  std::unique_ptr<Controller> joint_law_;
+  int law_size_;
+  DesiredJointMotion desired_;  // what the joint law tracks
+  ControlInput law_input_;      // the measured state, the joint law's z and desired_
 };
 
 }  // namespace spacearm::control

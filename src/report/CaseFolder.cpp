@@ -134,16 +134,20 @@ void addRunFigures(const scenario::Scenario& sc, const scenario::ControllerRun& 
   } else if (getsFigures(sc, run.controller)) {
     progress(sc.name + " / " + name, ReportStage::Plot);
     const RunInfo info = runInfoOf(sc, name);
+    // gjm-rmrc over a joint law other than ctc has that law's S and gains to show.
+    const bool own_joint_law = run.controller == control::ControllerKind::GjmRmrc &&
+                               sc.control.rmrc_joint_law != control::ControllerKind::Ctc;
+    const std::string law = own_joint_law ? control::nameOf(sc.control.rmrc_joint_law) : "";
     if (open_loop) writeOpenLoopFigures(sc, run.result.trace, fonts, case_dir, v.figures);
     const sim::Trace& drawn = drawing.of(run);
-    for (RunFigure which : applicableRunFigures(name, drawn, info)) {
+    for (RunFigure which : applicableRunFigures(name, drawn, info, law)) {
       graphics::plot::saveFigure(runFigure(which, drawn, info), fonts,
                                  case_dir / name / figureStem(which), kFigureDensity);
       const std::string caption = figureCaption(which, info);
       v.figures.push_back(
           plotFigure(case_dir, name + "/" + figureStem(which) + ".png", caption, caption));
     }
-    for (const std::string& note : leftOutNotes(name)) v.figure_notes.push_back(note);
+    for (const std::string& note : leftOutNotes(name, law)) v.figure_notes.push_back(note);
     if (drawing.sampled_warning && !open_loop)
       v.figure_notes.push_back("Sampled control: " + *drawing.sampled_warning + ".");
   } else {

@@ -173,19 +173,36 @@ void readGainScale(const LocatedTable& t, Scenario& sc) {
   applyGainScale(*sc.gain_scale, sc.control);
 }
 
-// A warning for each sub-table of [control] that no controller of the scenario reads.
+// [control.gjm-rmrc] joint_law: the joint law under gjm-rmrc (ctc unless given).
+void readRmrcJointLaw(const LocatedTable& g, control::ControllerSettings& c) {
+  g.allowOnly({"joint_law"});
+  if (!g.has("joint_law")) return;
+  const std::string name = g.string("joint_law", control::nameOf(c.rmrc_joint_law));
+  const std::optional<control::ControllerKind> kind = control::controllerKindNamed(name);
+  if (!kind || !control::isJointLaw(*kind))
+    g.fail("joint_law", "unknown joint law \"" + name +
+                            "\" (known: " + control::joinedNames(control::jointLawKinds()) + ")");
+  c.rmrc_joint_law = *kind;
+}
+
+// A warning for each sub-table of [control] that no law of the scenario reads.
 void warnUnreadTables(const LocatedTable& t, Scenario& sc) {
-  // A table none of the listed controllers reads is a warning (it does no harm, but the user
-  // likely meant another controller).
+  // A table none of the listed controllers (nor gjm-rmrc's joint law) reads is a warning (it
+  // does no harm, but the user likely meant another controller).
+  const std::vector<control::ControllerKind> laws =
+      control::lawsEvaluated(sc.controllers, sc.control.rmrc_joint_law);
   for (const control::ControlTable table : control::allControlTables()) {
     const std::string key = control::keyOf(table);
     if (!t.has(key)) continue;
-    if (!control::anyReads(sc.controllers, table)) {
+    if (!control::anyReads(laws, table)) {
       const Location& at = t.node(key)->source();
-      sc.warnings.push_back(
-          sc.source + ":" + std::to_string(at.begin.line) + ":" + std::to_string(at.begin.column) +
-          ": " + t.qualified(key) + ": has no effect: only " +
-          control::joinedNames(control::readersOf(table)) + " read it, and none is listed");
+      const bool joint_law_table = table != control::ControlTable::GjmRmrc;
+      sc.warnings.push_back(sc.source + ":" + std::to_string(at.begin.line) + ":" +
+                            std::to_string(at.begin.column) + ": " + t.qualified(key) +
+                            ": has no effect: only " +
+                            control::joinedNames(control::readersOf(table)) +
+                            (joint_law_table ? " (also as gjm-rmrc's joint_law)" : "") +
+                            " read it, and none is listed");
     }
   }
 }
@@ -213,7 +230,7 @@ void readControllers(const LocatedTable& top, Scenario& sc) {
 
 void readControl(const LocatedTable& t, Scenario& sc) {
   t.allowOnly({"mode", "rate", "k1", "k2", "delta", "robust_term", "gain_scale", "gain_ranges",
-               "fuzzy", "smpid", "pid", "ctc", "literal", "torque_limit", "saturate",
+               "fuzzy", "smpid", "pid", "ctc", "literal", "gjm-rmrc", "torque_limit", "saturate",
                "anti_windup"});
   readTorqueLimits(t, sc);
   auto& c = sc.control;
@@ -234,6 +251,7 @@ void readControl(const LocatedTable& t, Scenario& sc) {
         readJointValues(*g, "omega", arm, c.ctc.omega, positiveUpTo(kMaxFrequency, "rad/s"));
   }
   if (auto l = t.table("literal")) readLiteral(*l, c.literal);
+  if (auto g = t.table("gjm-rmrc")) readRmrcJointLaw(*g, c);
   readGainScale(t, sc);
   warnUnreadTables(t, sc);
 }

@@ -278,8 +278,13 @@ void writeControl(std::ostream& o, const Scenario& sc) {
     << "\n";
   writeTorqueLimits(o, sc);
   if (sc.gain_scale) writeGainScale(o, *sc.gain_scale);
-  const auto reads = [&](control::ControlTable t) { return control::anyReads(sc.controllers, t); };
+  const std::vector<control::ControllerKind> laws =
+      control::lawsEvaluated(sc.controllers, c.rmrc_joint_law);
+  const auto reads = [&](control::ControlTable t) { return control::anyReads(laws, t); };
   const bool fuzzy = reads(control::ControlTable::Fuzzy);
+  // The default joint law, ctc, is left unsaid so that the files of ctc runs keep their bytes.
+  if (reads(control::ControlTable::GjmRmrc) && c.rmrc_joint_law != control::ControllerKind::Ctc)
+    o << "\n[control.gjm-rmrc]\njoint_law = \"" << control::nameOf(c.rmrc_joint_law) << "\"\n";
   if (reads(control::ControlTable::GainRanges)) {
     using R = control::GainRanges;
     const control::GainRanges& r = c.fuzzy.ranges;

@@ -82,6 +82,10 @@ void changeTable(ControlTable table, ControllerSettings& s) {
     case ControlTable::Literal:
       s.literal.lambda2 = 3.0;
       return;
+    case ControlTable::GjmRmrc:
+      s.rmrc_joint_law = s.rmrc_joint_law == ControllerKind::Smpid ? ControllerKind::Pid
+                                                                    : ControllerKind::Smpid;
+      return;
   }
 }
 
@@ -150,15 +154,21 @@ TEST(ControllerKind, OnlyThePidFamilyIsModelFree) {
   }
 }
 
-// A kind reads a [control] sub-table exactly when what the table sets changes its law.
+// A kind reads a [control] sub-table exactly when what the table sets changes its law; gjm-rmrc
+// reads its own and those of the joint law under it, whichever that is.
 TEST(ControllerKind, ReadsTheTablesThatChangeItsLaw) {
   for (ControllerKind k : controllerKinds())
-    for (ControlTable table : allControlTables()) {
-      ControllerSettings s = settingsOf(k);
-      const ControlOutput base = outputOf(s);
-      changeTable(table, s);
-      EXPECT_EQ(differ(base, outputOf(s)), anyReads({k}, table))
-          << nameOf(k) << " and [control." << keyOf(table) << "]";
+    for (ControllerKind joint_law : jointLawKinds()) {
+      if (k != ControllerKind::GjmRmrc && joint_law != ControllerKind::Ctc) continue;
+      for (ControlTable table : allControlTables()) {
+        ControllerSettings s = settingsOf(k);
+        s.rmrc_joint_law = joint_law;
+        const ControlOutput base = outputOf(s);
+        changeTable(table, s);
+        EXPECT_EQ(differ(base, outputOf(s)), anyReads(lawsEvaluated({k}, joint_law), table))
+            << nameOf(k) << " over " << nameOf(joint_law) << " and [control." << keyOf(table)
+            << "]";
+      }
     }
 }
 

@@ -6,6 +6,7 @@
 #include <Eigen/LU>
 #include <cmath>
 
+#include "control/ControllerFactory.h"
 #include "control/EndEffectorTask.h"
 #include "control/GjmRmrcController.h"
 #include "model/GeneralizedJacobian.h"
@@ -136,6 +137,47 @@ TEST(TaskRates, RnsNeedsThreeJointsToSpare) {
   GjmRmrcSettings s = reachSettings(TaskMode::Rns);
   s.task.orientation_rpy = Eigen::Vector3d::Zero();  // 6-D: 9 joints needed
   EXPECT_THROW(TaskRates{s}, std::invalid_argument);
+}
+
+// Over fsmpid the joint law tracks the resolved motion, not its references (steps to 1 rad here):
+// q_d = q(0) + the last n entries of z, e = q_d - q, fsmpid's own dz = K_I e ahead of dq_d, and
+// its scheduled gains are the fuzzy map's at (e, de).
+TEST(GjmRmrcController, HandsTheResolvedMotionToItsJointLaw) {
+  const GjmRmrcSettings s = reachSettings(TaskMode::Rmrc);
+  ControllerSettings settings;
+  settings.kind = ControllerKind::GjmRmrc;
+  settings.rmrc = s;
+  const model::DemParameters estimate = model::mapToDem(s.arm);
+  const std::vector<Reference> steps(6, StepReference{1.0, 0.0, 0.0});
+  for (ControllerKind law : {ControllerKind::Fsmpid, ControllerKind::FsmpidLiteral,
+                             ControllerKind::Pid, ControllerKind::Ctc}) {
+    settings.rmrc_joint_law = law;
+    const std::unique_ptr<Controller> c = makeController(settings, estimate, steps);
+    const int law_size = law == ControllerKind::FsmpidLiteral ? 12 : 6;
+    ASSERT_EQ(c->integralStateSize(), law_size + 6) << nameOf(law);
+    ControlInput in;
+    in.t = 0.9;
+    in.q = s.initial_q + Eigen::VectorXd::Constant(6, 0.01);
+    in.dq = Eigen::VectorXd::Constant(6, -0.02);
+    in.z = Eigen::VectorXd::LinSpaced(law_size + 6, -0.01, 0.02);
+    ControlOutput out;
+    c->evaluate(in, out);
+    const Eigen::VectorXd qd = s.initial_q + in.z.tail(6);
+    EXPECT_LT((out.qd - qd).norm(), 1e-15) << nameOf(law);
+    EXPECT_LT((out.e - (qd - in.q)).norm(), 1e-15) << nameOf(law);
+    EXPECT_LT((out.dz.tail(6) - out.dqd).norm(), 1e-15) << nameOf(law);
+    ASSERT_EQ(out.dz.size(), law_size + 6);
+    if (law == ControllerKind::Fsmpid) {
+      const FuzzyGainScheduler fuzzy;
+      for (int i = 0; i < 6; ++i) {
+        const ScheduledGains g = fuzzy.evaluate(out.e(i), out.de(i));
+        EXPECT_DOUBLE_EQ(out.KP(i), g.KP);
+        EXPECT_DOUBLE_EQ(out.dz(i), g.KI * out.e(i));
+      }
+    }
+  }
+  settings.rmrc_joint_law = ControllerKind::GjmRmrc;
+  EXPECT_THROW(makeController(settings, estimate, steps), std::invalid_argument);
 }
 
 }  // namespace

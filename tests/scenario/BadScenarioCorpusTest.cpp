@@ -115,9 +115,9 @@ TEST(ScenarioFile, TablesNoListedControllerReadsAreWarnings) {
   const Scenario sc =
       parseScenario("controllers = [\"pid\"]\n[control.ctc]\nomega = 3.0\n", "w.toml");
   ASSERT_EQ(sc.warnings.size(), 1u);
-  EXPECT_EQ(
-      sc.warnings[0],
-      "w.toml:2:1: control.ctc: has no effect: only ctc, gjm-rmrc read it, and none is listed");
+  EXPECT_EQ(sc.warnings[0],
+            "w.toml:2:1: control.ctc: has no effect: only ctc (also as gjm-rmrc's joint_law) read "
+            "it, and none is listed");
   EXPECT_TRUE(parseScenario("controllers = [\"ctc\"]\n[control.ctc]\nomega = 3.0\n", "w.toml")
                   .warnings.empty());
 }

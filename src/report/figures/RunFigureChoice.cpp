@@ -26,19 +26,21 @@ std::string listed(const std::vector<RunFigure>& figures) {
 
 }  // namespace
 
-std::optional<std::string> figureLeftOutBecause(RunFigure which, const std::string& controller) {
-  const control::ControllerTraits* traits = traitsNamed(controller);
+std::optional<std::string> figureLeftOutBecause(RunFigure which, const std::string& controller,
+                                                const std::string& law) {
+  const std::string& judged = law.empty() ? controller : law;
+  const control::ControllerTraits* traits = traitsNamed(judged);
   const bool open_loop = traits && traits->open_loop;
   switch (runFigureRow(which).law) {
     case LawNeed::GainSchedule:
       if (open_loop) return "an open-loop run has no controller";
       if (!traits || !traits->fuzzy_scheduled)
-        return controller + " keeps its gains constant: there is no schedule to show";
+        return judged + " keeps its gains constant: there is no schedule to show";
       return std::nullopt;
     case LawNeed::SlidingSurface:
       if (open_loop) return "an open-loop run has no controller";
       if (!traits || !traits->sliding_surface)
-        return controller +
+        return judged +
                " is not a sliding-mode law: its S, V and V_M are not quantities it acts on";
       return std::nullopt;
     case LawNeed::Reference:
@@ -51,19 +53,19 @@ std::optional<std::string> figureLeftOutBecause(RunFigure which, const std::stri
 }
 
 std::vector<RunFigure> applicableRunFigures(const std::string& controller, const sim::Trace& trace,
-                                            const RunInfo& info) {
+                                            const RunInfo& info, const std::string& law) {
   std::vector<RunFigure> out;
   for (RunFigure which : allRunFigures())
-    if (!figureLeftOutBecause(which, controller) && hasFigure(which, trace, info))
+    if (!figureLeftOutBecause(which, controller, law) && hasFigure(which, trace, info))
       out.push_back(which);
   return out;
 }
 
-std::vector<std::string> leftOutNotes(const std::string& controller) {
+std::vector<std::string> leftOutNotes(const std::string& controller, const std::string& law) {
   // Figures of the same reason go into one sentence, in the order the reasons first appear.
   std::vector<std::pair<std::string, std::vector<RunFigure>>> groups;
   for (RunFigure which : allRunFigures()) {
-    const auto why = figureLeftOutBecause(which, controller);
+    const auto why = figureLeftOutBecause(which, controller, law);
     if (!why) continue;
     auto it = groups.begin();
     while (it != groups.end() && it->first != *why) ++it;

@@ -15,15 +15,18 @@ namespace spacearm::report {
 // control/Controller.h), so the columns alone do not tell: the sliding surface and the Lyapunov
 // functions belong to the sliding-mode laws, the gains figure to the laws that schedule them.
 // An open-loop run has no reference: no error, surface, Lyapunov function or gains.
-std::optional<std::string> figureLeftOutBecause(RunFigure which, const std::string& controller);
+// `law` names the law whose traits decide when it is not the controller itself (gjm-rmrc's joint
+// law other than its default ctc: gjm-rmrc over fsmpid acts on fsmpid's S and gains).
+std::optional<std::string> figureLeftOutBecause(RunFigure which, const std::string& controller,
+                                                const std::string& law = "");
 
 // The figures of allRunFigures() a run gets: those that apply (figureLeftOutBecause) and that
 // its trace can draw (hasFigure).
 std::vector<RunFigure> applicableRunFigures(const std::string& controller, const sim::Trace& trace,
-                                            const RunInfo& info);
+                                            const RunInfo& info, const std::string& law = "");
 
 // One sentence per reason of the figures left out of a run, in figure order, e.g. "No Fig. 12
 // (sliding surface), Fig. 13 or Fig. 14 for pid: ...". Empty when none is left out for its law.
-std::vector<std::string> leftOutNotes(const std::string& controller);
+std::vector<std::string> leftOutNotes(const std::string& controller, const std::string& law = "");
 
 }  // namespace spacearm::report

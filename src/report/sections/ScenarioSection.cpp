@@ -157,11 +157,16 @@ void addPerJointControl(const control::ControllerSettings& c, Settings& s, bool 
 TableView controlTable(const scenario::Scenario& sc) {
   const control::ControllerSettings& c = sc.control;
   Settings s;
-  const auto reads = [&](control::ControlTable t) { return control::anyReads(sc.controllers, t); };
+  const std::vector<control::ControllerKind> laws =
+      control::lawsEvaluated(sc.controllers, c.rmrc_joint_law);
+  const auto reads = [&](control::ControlTable t) { return control::anyReads(laws, t); };
   const bool fuzzy = reads(control::ControlTable::Fuzzy);
-  const bool sliding_mode =
-      std::any_of(sc.controllers.begin(), sc.controllers.end(),
-                  [](control::ControllerKind k) { return control::traitsOf(k).sliding_surface; });
+  const bool sliding_mode = std::any_of(laws.begin(), laws.end(), [](control::ControllerKind k) {
+    return control::traitsOf(k).sliding_surface;
+  });
+  // ctc, the default, is left unsaid so that the pages of ctc runs keep their bytes.
+  if (reads(control::ControlTable::GjmRmrc) && c.rmrc_joint_law != control::ControllerKind::Ctc)
+    s.add("gjm-rmrc: joint law", control::nameOf(c.rmrc_joint_law));
   if (sliding_mode) {
     s.add("k1 (sliding mode)", num(c.sliding_mode.k1));
     s.add("k2 (sliding mode)", num(c.sliding_mode.k2), "N m");
