@@ -135,9 +135,7 @@ void addRunFigures(const scenario::Scenario& sc, const scenario::ControllerRun& 
     progress(sc.name + " / " + name, ReportStage::Plot);
     const RunInfo info = runInfoOf(sc, name);
     // gjm-rmrc over a joint law other than ctc has that law's S and gains to show.
-    const bool own_joint_law = run.controller == control::ControllerKind::GjmRmrc &&
-                               sc.control.rmrc_joint_law != control::ControllerKind::Ctc;
-    const std::string law = own_joint_law ? control::nameOf(sc.control.rmrc_joint_law) : "";
+    const std::string law = figureLaw(sc.control, name);
     if (open_loop) writeOpenLoopFigures(sc, run.result.trace, fonts, case_dir, v.figures);
     const sim::Trace& drawn = drawing.of(run);
     for (RunFigure which : applicableRunFigures(name, drawn, info, law)) {

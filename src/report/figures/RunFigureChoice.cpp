@@ -52,6 +52,12 @@ std::optional<std::string> figureLeftOutBecause(RunFigure which, const std::stri
   return std::nullopt;
 }
 
+std::string figureLaw(const control::ControllerSettings& c, const std::string& controller) {
+  const bool own_joint_law = controller == control::nameOf(control::ControllerKind::GjmRmrc) &&
+                             c.rmrc_joint_law != control::ControllerKind::Ctc;
+  return own_joint_law ? control::nameOf(c.rmrc_joint_law) : "";
+}
+
 std::vector<RunFigure> applicableRunFigures(const std::string& controller, const sim::Trace& trace,
                                             const RunInfo& info, const std::string& law) {
   std::vector<RunFigure> out;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "control/ControllerFactory.h"
 #include "report/figures/RunFigures.h"
 
 namespace spacearm::report {
@@ -19,6 +20,10 @@ namespace spacearm::report {
 // law other than its default ctc: gjm-rmrc over fsmpid acts on fsmpid's S and gains).
 std::optional<std::string> figureLeftOutBecause(RunFigure which, const std::string& controller,
                                                 const std::string& law = "");
+
+// The `law` of a run of `controller` with settings `c`: gjm-rmrc's joint law when it is not the
+// default ctc, else "" (the controller's own traits decide).
+std::string figureLaw(const control::ControllerSettings& c, const std::string& controller);
 
 // The figures of allRunFigures() a run gets: those that apply (figureLeftOutBecause) and that
 // its trace can draw (hasFigure).

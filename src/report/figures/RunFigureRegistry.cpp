@@ -83,7 +83,7 @@ std::optional<RunFigure> checkedFigure(const std::string& name, const scenario::
     return std::nullopt;
   }
   const RunFigure which = *closedLoopFigure(name);
-  if (const auto why = figureLeftOutBecause(which, controller))
+  if (const auto why = figureLeftOutBecause(which, controller, figureLaw(sc.control, controller)))
     throw std::invalid_argument("figure '" + name + "' is left out for " + controller + ": " +
                                 *why);
   return which;
