@@ -189,7 +189,7 @@ TEST(CommandLine, KeysWithoutEffectAreWarnedAbout) {
   const Result r = spacearm("run " + (d / "w.toml").string() + " --out " + (d / "o").string());
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_TRUE(has(r, "warning: " + (d / "w.toml").string() +
-                         ":3:1: control.ctc: has no effect: only ctc, gjm-rmrc read it"))
+                         ":3:1: control.ctc: has no effect: only ctc (also as gjm-rmrc's joint_law) read it"))
       << r.out;
 }
 
