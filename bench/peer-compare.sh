@@ -31,17 +31,17 @@ cpu="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
 echo "machine: $(nproc) cores, $cpu, load $(cut -d' ' -f1-3 /proc/loadavg)"
 
 # The default report: the paper's six cases x 5 controllers, the model section, the spatial arm.
-t="$(timed "$SPACEARM" report --out "$WORK/default" --quiet)"
+t="$(timed "$SPACEARM" report --out "$WORK/default" --quiet --no-cache)"
 report_line "default report" "$t"
 
 # The six paper cases alone (exact and uncertain, every controller, the model section).
-t="$(timed "$SPACEARM" report --out "$WORK/paper6" --quiet \
+t="$(timed "$SPACEARM" report --out "$WORK/paper6" --quiet --no-cache \
   "$REPO"/assets/scenarios/paper-{pulse,step,disturbance}{,-uncertain}.toml)"
 report_line "the six paper cases" "$t"
 
 # The peer's job: fsmpid on the pulse, step and disturbance cases, figures, frames, filmstrips,
 # a page; no model section (the peer has none).
-t="$(timed "$SPACEARM" report --out "$WORK/paper3" --quiet --no-model-section \
+t="$(timed "$SPACEARM" report --out "$WORK/paper3" --quiet --no-cache --no-model-section \
   "$REPO"/bench/paper-fsmpid/paper-{pulse,step,disturbance}.toml)"
 report_line "paper-only (3 cases, fsmpid), spacearm" "$t"
 s_wall="${t%% *}"

@@ -100,7 +100,7 @@ done
 for jobs in 1 2; do
   for count in 1 6 24; do
     row "report, paper cases x 5 controllers, --jobs $jobs, cases" "$count" \
-      $(best "$SPACEARM" report "${files[@]:0:$count}" --out "$WORK/report" --force --quiet \
+      $(best "$SPACEARM" report "${files[@]:0:$count}" --out "$WORK/report" --force --quiet --no-cache \
         --jobs "$jobs")
   done
 done
