@@ -24,7 +24,7 @@ struct RobustnessSettings {
   std::uint64_t tune_seed = 1;
   // The runs of a tuning are judged at this accuracy, up to `tune_tail` seconds after the case's
   // last reference edge or disturbance start (the responses to all of them, not the long rest).
-  double tune_accuracy = 1e-8;
+  double tune_accuracy = 1e-7;
   sim::IntegratorMethod tune_method = sim::IntegratorMethod::CPodes;
   double tune_output_interval = 0.2;  // s, the judged runs' trace rows
   double tune_tail = 10;

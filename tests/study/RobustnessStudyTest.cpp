@@ -39,7 +39,7 @@ TEST(RobustnessStudy, TheTuningMinimisesIaeUnderFsmpidsPeakTorque) {
   EXPECT_EQ(t.evaluations, 24);
   EXPECT_EQ(t.seed, 7u);
   EXPECT_EQ(t.duration, 35.0);
-  EXPECT_EQ(t.accuracy, 1e-8);
+  EXPECT_EQ(t.accuracy, 1e-7);
 }
 
 TEST(RobustnessStudy, TheSweepFrameIsThatOfTheSweepCommand) {
