@@ -84,7 +84,7 @@ bool isDigit(char c) {
 
 // The outputs of a figure laid out once (saveFigure lays it out once for all three).
 std::string pngOf(const Figure& fig, const FigureLayout& layout, const Fonts& fonts, double scale) {
-  return raster::encodeSurfacePng(drawImageSurface(fig, layout, fonts, scale).get());
+  return raster::encodeSurfacePngConsuming(drawImageSurface(fig, layout, fonts, scale).get());
 }
 
 std::string svgOf(const Figure& fig, const FigureLayout& layout, const Fonts& fonts) {

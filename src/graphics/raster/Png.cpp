@@ -32,7 +32,7 @@ std::string encodePng(const Image& image) {
   if (image.empty()) throw std::runtime_error("encodePng: the image is empty");
   cairo_surface_t* s = toCairoSurface(image);
   try {
-    std::string png = encodeSurfacePng(s);
+    std::string png = encodeSurfacePngConsuming(s);
     cairo_surface_destroy(s);
     return png;
   } catch (...) {

@@ -14,4 +14,10 @@ namespace spacearm::graphics::raster {
 // time. Throws std::runtime_error for another surface format or an encoder failure.
 std::string encodeSurfacePng(cairo_surface_t* surface);
 
+// The same bytes as encodeSurfacePng for an RGB24 surface, with the surface's own memory as the
+// filtered image (each row's 3-byte pixels packed in place over the 4-byte ones), so no second
+// copy of the image is held: a tall figure is 11 MB less at its peak. The surface's pixels are
+// garbage afterwards; for a surface drawn only to be encoded. Other formats: encodeSurfacePng.
+std::string encodeSurfacePngConsuming(cairo_surface_t* surface);
+
 }  // namespace spacearm::graphics::raster

@@ -12,13 +12,13 @@ namespace spacearm::graphics::raster {
 namespace {
 
 // A surface with a gradient, flat areas and (ARGB32) every alpha level.
-cairo_surface_t* testSurface(cairo_format_t format) {
-  cairo_surface_t* s = cairo_image_surface_create(format, 37, 23);  // odd sizes: row strides
+cairo_surface_t* testSurface(cairo_format_t format, int w = 37, int h = 23) {
+  cairo_surface_t* s = cairo_image_surface_create(format, w, h);  // odd sizes: row strides
   cairo_surface_flush(s);
   unsigned char* data = cairo_image_surface_get_data(s);
   const int stride = cairo_image_surface_get_stride(s);
-  for (int y = 0; y < 23; ++y)
-    for (int x = 0; x < 37; ++x) {
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
       const std::uint32_t a = format == CAIRO_FORMAT_ARGB32 ? (x * 7 + y * 11) % 256 : 255;
       auto c = [&](std::uint32_t v) { return v * a / 255; };  // premultiplied
       const std::uint32_t r = c((x * 7) % 256), g = c((y * 11) % 256), b = c(x < 18 ? 40 : 200);
@@ -79,9 +79,25 @@ TEST(SurfacePng, CairoReadsBackTheSamePixels) {
   }
 }
 
+// Packing the rows in the surface's own memory must read every pixel before it is overwritten,
+// at the narrowest widths too (the first row's filter byte lands on its first pixel).
+TEST(SurfacePng, ConsumingTheSurfaceGivesTheSameBytes) {
+  for (cairo_format_t format : {CAIRO_FORMAT_RGB24, CAIRO_FORMAT_ARGB32})
+    for (int w : {1, 2, 3, 5, 37, 64})
+      for (int h : {1, 2, 23}) {
+        cairo_surface_t* kept = testSurface(format, w, h);
+        cairo_surface_t* consumed = testSurface(format, w, h);
+        EXPECT_EQ(encodeSurfacePngConsuming(consumed), encodeSurfacePng(kept))
+            << "format " << format << ", " << w << " x " << h;
+        cairo_surface_destroy(kept);
+        cairo_surface_destroy(consumed);
+      }
+}
+
 TEST(SurfacePng, RefusesOtherFormats) {
   cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_A8, 8, 8);
   EXPECT_THROW(encodeSurfacePng(s), std::runtime_error);
+  EXPECT_THROW(encodeSurfacePngConsuming(s), std::runtime_error);
   cairo_surface_destroy(s);
 }
 
