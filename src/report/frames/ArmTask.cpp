@@ -10,6 +10,7 @@ namespace {
 
 // On and off lengths of the path's dashes, frame pixels at the target's depth.
 constexpr double kDashOnPx = 9, kDashOffPx = 6;
+constexpr double kEdge = 1e-9;  // of the period: a phase this close to a dash's end is at it
 
 }  // namespace
 
@@ -67,7 +68,11 @@ void ArmFrames::Impl::dashTheTask() {
     const double len = (b - a).norm();
     double done = 0;
     while (len > 0 && done < len) {
-      const double phase = std::fmod(at + done, period);
+      double phase = std::fmod(at + done, period);
+      // A phase a rounding short of a dash's end is at it: the step to the end would be too
+      // small to move at + done, and the loop would never end.
+      if (phase < on && on - phase < kEdge * period) phase = on;
+      if (phase >= on && period - phase < kEdge * period) phase = 0;
       const double step = std::min(len - done, phase < on ? on - phase : period - phase);
       if (phase < on) {
         graphics::render::Segment s;

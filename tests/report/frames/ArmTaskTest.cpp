@@ -10,6 +10,7 @@
 #include "graphics/raster/Image.h"
 #include "model/ManipulatorParameters.h"
 #include "report/frames/ArmFrames.h"
+#include "report/frames/CaseFrames.h"
 
 using namespace spacearm;
 using graphics::raster::Image;
@@ -21,14 +22,17 @@ constexpr double kPi = 3.14159265358979323846;
 
 // Table 4 stretched along +x, then joint 2 at 90 deg, then the base turned 90 deg; with a task,
 // the desired point goes from (-0.5, 1.2, 0) along +x at 0.55 m/s to the target (0.6, 1.2, 0).
-sim::Trace trace(bool task) {
+// With `desired`, a desired pose (qd) equal to the pose.
+sim::Trace trace(bool task, bool desired = false) {
   std::vector<std::string> cols = {"t", "q2", "q3", "base_qw", "base_qx", "base_qy", "base_qz"};
   if (task) cols.insert(cols.end(), {"ee_d_x", "ee_d_y", "ee_d_z"});
+  if (desired) cols.insert(cols.end(), {"qd2", "qd3"});
   sim::Trace tr(cols);
   const double rows[3][3] = {{0, 0, 0}, {1, kPi / 2, 0}, {2, 0, kPi / 2}};  // t, q2, yaw
   for (const auto& r : rows) {
     std::vector<double> v = {r[0], r[1], 0, std::cos(r[2] / 2), 0, 0, std::sin(r[2] / 2)};
     if (task) v.insert(v.end(), {-0.5 + 0.55 * r[0], 1.2, 0});
+    if (desired) v.insert(v.end(), {r[1], 0});
     tr.appendRow(v);
   }
   return tr;
@@ -124,4 +128,12 @@ TEST(ArmFramesTask, TheDesiredPathIsDashed) {
   }
   EXPECT_GE(changes, 2 * static_cast<int>(len / 15) - 2) << len;
   EXPECT_NEAR(static_cast<double>(on) / len, 0.6, 0.15);
+}
+
+// At the animation's size, the phase along this path comes within a rounding of a dash's end:
+// the dashes still end there (the step once shrank to nothing, adding dashes until memory ran out).
+TEST(ArmFramesTask, DashesEndOnARoundingOfADashsEnd) {
+  const report::ArmFrames f(model::table4(), trace(true, true),
+                            report::caseAnimationOptions(scenario::Scenario()));
+  EXPECT_EQ(f.frame(0).width(), f.options().width);
 }
