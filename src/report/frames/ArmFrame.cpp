@@ -19,6 +19,8 @@ using graphics::render::Scene;
 namespace {
 
 constexpr double kLegendSize = 12;
+constexpr double kLegendLineSpacing = 1.5;  // baseline to baseline, in its size, as the caption
+constexpr const char* kLegendGap = "    ";  // between the legend's items on a line
 
 }  // namespace
 
@@ -46,21 +48,41 @@ std::vector<std::string> ArmFrames::Impl::titles() const {
   return {"Free-floating system, DEM as green ghost"};
 }
 
-// The C0 marker, then the desired ghost and the grid step.
+// The C0 marker, then the desired ghost, the task's marks and the grid step.
+std::vector<std::string> ArmFrames::Impl::legendItems() const {
+  std::vector<std::string> items;
+  if (opt.show_com)
+    items.push_back(sideBySide() ? "⊕ C₀ (system centre of mass) / DEM pivot" : "⊕ C₀ = DEM pivot");
+  if (desired()) items.push_back("faint: desired pose");
+  if (task()) items.push_back("dashed: desired path, × target");
+  if (gridStep > 0)
+    items.push_back("grid " + graphics::render::formatFixed(gridStep, gridStep < 0.1 ? 2 : 1) +
+                    " m");
+  return items;
+}
+
+// The C0 marker on a line, the rest on the next.
 std::vector<std::string> ArmFrames::Impl::legend() const {
-  std::vector<std::string> lines;
-  if (opt.show_com) {
-    lines.push_back(sideBySide() ? "⊕ C₀ (system centre of mass) / DEM pivot" : "⊕ C₀ = DEM pivot");
+  std::vector<std::string> items = legendItems(), lines;
+  if (opt.show_com && !items.empty()) {
+    lines.push_back(items.front());
+    items.erase(items.begin());
   }
-  std::string second = desired() ? "faint: desired pose" : "";
-  if (task())
-    second += std::string(second.empty() ? "" : "    ") + "dashed: desired path, × target";
-  if (gridStep > 0) {
-    second += std::string(second.empty() ? "" : "    ") + "grid " +
-              graphics::render::formatFixed(gridStep, gridStep < 0.1 ? 2 : 1) + " m";
-  }
-  if (!second.empty()) lines.push_back(second);
+  if (!items.empty()) lines.push_back(base::joined(items, kLegendGap));
   return lines;
+}
+
+std::vector<std::string> ArmFrames::Impl::legendRows() const {
+  const double room = frameWidth() - 2 * graphics::render::CaptionStyle().paddingX;
+  std::vector<std::string> rows;
+  for (const std::string& item : legendItems()) {
+    const std::string longer = rows.empty() ? item : rows.back() + kLegendGap + item;
+    if (!rows.empty() && graphics::raster::measureText(*font, longer, kLegendSize).width <= room)
+      rows.back() = longer;
+    else
+      rows.push_back(item);
+  }
+  return rows;
 }
 
 double ArmFrames::Impl::captionWidth(const std::vector<std::string>& lines) const {
@@ -96,7 +118,7 @@ bool ArmFrames::Impl::legendNeedsALine() const {
   if (!opt.caption) return !lg.empty();
   const std::vector<std::string> lines =
       graphics::render::statusLines(widestStatus(), jointsPerLine);
-  if (lines.size() < lg.size()) lg = {base::joined(lg, "    ")};
+  if (lines.size() < lg.size()) lg = {base::joined(lg, kLegendGap)};
   double legendWidth = 0;
   for (const auto& l : lg)
     legendWidth = std::max(legendWidth, graphics::raster::measureText(*font, l, kLegendSize).width);
@@ -143,7 +165,8 @@ Image ArmFrames::Impl::withCaption(const Image& img, std::size_t row,
   if (!tau.empty()) st.torques.assign(tau[row].data(), tau[row].data() + n);
   st.torqueSymbol = torqueSymbol;
   std::vector<std::string> lines = graphics::render::statusLines(st, jointsPerLine);
-  if (legendLine) lines.push_back("");  // the legend's own line, at the band's foot
+  // The legend's own lines, at the band's foot.
+  if (legendLine) lines.insert(lines.end(), ownLegend.size(), "");
   // addCaption's band, drawn under a one-row stand-in so that Cairo converts only the band
   // (drawing on the whole frame costs ~4 ms); the same pixels as addCaption(img, ...).
   const Image band =
@@ -153,7 +176,7 @@ Image ArmFrames::Impl::withCaption(const Image& img, std::size_t row,
   graphics::raster::blit(out, graphics::raster::crop(band, 0, 1, band.width(), band.height() - 1),
                          0, img.height());
   // The legend right-aligned in the band, on the caption's baselines, when it fits there.
-  if (lines.size() < lg.size()) lg = {base::joined(lg, "    ")};
+  if (lines.size() < lg.size()) lg = {base::joined(lg, kLegendGap)};
   double legendWidth = 0;
   for (const auto& l : lg)
     legendWidth = std::max(legendWidth, graphics::raster::measureText(*font, l, kLegendSize).width);
@@ -162,13 +185,17 @@ Image ArmFrames::Impl::withCaption(const Image& img, std::size_t row,
       graphics::raster::measureText(*font, "Hg", cs.fontSizePx);
   const double top = img.height() + 1 + cs.paddingY;
   if (legendLine && !lg.empty()) {
-    graphics::raster::TextItem it;
-    it.text = base::joined(lg, "    ");
-    it.style = {font.get(), kLegendSize, graphics::raster::UnitRgba::of(kFrameLegend)};
-    it.x = cs.paddingX;
-    it.baselineY =
-        std::round(top + cm.ascent + (lines.size() - 1) * cs.fontSizePx * cs.lineSpacing);
-    drawInBand(out, {it}, graphics::raster::measureText(*font, "Hg", kLegendSize));
+    std::vector<graphics::raster::TextItem> items;
+    for (std::size_t r = 0; r < ownLegend.size(); ++r) {
+      graphics::raster::TextItem it;
+      it.text = ownLegend[r];
+      it.style = {font.get(), kLegendSize, graphics::raster::UnitRgba::of(kFrameLegend)};
+      it.x = cs.paddingX;
+      const std::size_t line = lines.size() - ownLegend.size() + r;
+      it.baselineY = std::round(top + cm.ascent + line * cs.fontSizePx * cs.lineSpacing);
+      items.push_back(it);
+    }
+    drawInBand(out, items, graphics::raster::measureText(*font, "Hg", kLegendSize));
     lg.clear();
     return out;
   }
@@ -199,18 +226,25 @@ Image ArmFrames::Impl::render(std::size_t row) const {
   const Image img = drawViews(row, vps);
   std::vector<std::string> lg = opt.titles ? legend() : std::vector<std::string>{};
   Image out = opt.caption ? withCaption(img, row, lg) : img;
-  if (!lg.empty()) {  // no caption: a band of its own under the views
+  if (!lg.empty()) {  // no caption (or no room in it): a band of its own under the views
     const graphics::raster::TextMetrics m = graphics::raster::measureText(*font, "Hg", kLegendSize);
     const int pad = static_cast<int>(std::round(0.5 * kLegendSize));
-    const int height = static_cast<int>(std::ceil(m.ascent + m.descent)) + 2 * pad;
+    const int step = static_cast<int>(std::round(kLegendSize * kLegendLineSpacing));
+    const int rows = static_cast<int>(ownLegend.size());
+    const int height =
+        static_cast<int>(std::ceil(m.ascent + m.descent)) + 2 * pad + (rows - 1) * step;
     Image band(out.width(), out.height() + height, Rgba8{255, 255, 255, 255});
     graphics::raster::blit(band, out, 0, 0);
-    graphics::raster::TextItem it;
-    it.text = base::joined(lg, "    ");
-    it.style = {font.get(), kLegendSize, graphics::raster::UnitRgba::of(kFrameLegend)};
-    it.x = graphics::render::CaptionStyle().paddingX;
-    it.baselineY = std::round(out.height() + pad + m.ascent);
-    drawInBand(band, {it}, m);
+    std::vector<graphics::raster::TextItem> items;
+    for (int r = 0; r < rows; ++r) {
+      graphics::raster::TextItem it;
+      it.text = ownLegend[r];
+      it.style = {font.get(), kLegendSize, graphics::raster::UnitRgba::of(kFrameLegend)};
+      it.x = graphics::render::CaptionStyle().paddingX;
+      it.baselineY = std::round(out.height() + pad + m.ascent + r * step);
+      items.push_back(it);
+    }
+    drawInBand(band, items, m);
     return band;
   }
   return out;

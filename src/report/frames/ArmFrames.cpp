@@ -183,6 +183,7 @@ ArmFrames::ArmFrames(const model::ManipulatorParameters& params, const sim::Trac
   m.frameTheRun();
   m.dashTheTask();
   m.legendLine = m.legendNeedsALine();
+  if (m.opt.titles) m.ownLegend = m.legendRows();
 }
 
 ArmFrames::~ArmFrames() = default;

@@ -37,7 +37,7 @@ struct ArmFrameOptions {
                              // faint ghost; skipped when the trace has no qd columns
   bool show_com = true;      // C0 (free-floating) / the pivot (DEM): a circled cross
   bool caption = true;       // time, joint angles, torques under the frame
-  bool titles = true;        // a title in each view and a one-line legend
+  bool titles = true;        // a title in each view and a legend
   bool show_dem = true;      // false (overlay only): the free-floating system alone, no DEM ghost
   float desired_opacity = 0.24f;
   float dem_ghost_opacity = 0.45f;  // overlay mode only

@@ -74,7 +74,8 @@ struct ArmFrames::Impl {
   // The bands at the top of a view (a filmstrip tile's view) kept for its title, above what the
   // camera frames: a title is never drawn over the arm. 0 without titles.
   int viewBand = 0, tileBand = 0;
-  bool legendLine = false;  // legendNeedsALine
+  bool legendLine = false;             // legendNeedsALine
+  std::vector<std::string> ownLegend;  // legendRows: the legend on lines of its own
 
   // The construction's steps, in this order (ArmFrames.cpp, ArmScene.cpp).
   TraceColumns findColumns(const sim::Trace& trace) const;
@@ -110,7 +111,11 @@ struct ArmFrames::Impl {
   // The part of each view under its title band: what the camera frames and draws.
   std::vector<graphics::render::Viewport> contentViewports() const;
   std::vector<std::string> titles() const;
-  std::vector<std::string> legend() const;  // what the marks mean
+  std::vector<std::string> legendItems() const;  // what the marks mean, one item each
+  std::vector<std::string> legend() const;       // the items on the two lines beside a caption
+  // The items on lines of their own under the views, as many on a line as fit the frame's width
+  // inside the caption's padding (the animation's one view is too narrow for them all).
+  std::vector<std::string> legendRows() const;
   // The width addCaption's columns take, from the left edge.
   double captionWidth(const std::vector<std::string>& lines) const;
   graphics::raster::Image drawViews(std::size_t row,
@@ -123,7 +128,7 @@ struct ArmFrames::Impl {
   // the run, so that every frame has the same lines (and so the same size).
   int captionJointsPerLine() const;
   graphics::render::FrameStatus widestStatus() const;  // each joint's widest values of the run
-  // The legend does not fit beside the run's widest caption: it takes a line of its own under it
+  // The legend does not fit beside the run's widest caption: it takes lines of its own under it
   // (for the whole run, so that every frame has one size), never the view's corner over the arm.
   bool legendNeedsALine() const;
   graphics::raster::Image render(std::size_t row) const;

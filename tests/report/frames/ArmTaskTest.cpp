@@ -137,3 +137,30 @@ TEST(ArmFramesTask, DashesEndOnARoundingOfADashsEnd) {
                             report::caseAnimationOptions(scenario::Scenario()));
   EXPECT_EQ(f.frame(0).width(), f.options().width);
 }
+
+// The legend, the task's item included ("dashed: desired path, × target"), whole at each size
+// the report draws frames: the still frame's two views, the animation's one (too narrow for the
+// legend on one line), and each without a caption. Text cut at the frame's edge would leave ink
+// in its right padding; the legend's lines keep it blank.
+TEST(ArmFramesTask, TheLegendFitsTheFrame) {
+  const scenario::Scenario sc;
+  for (report::ArmFrameOptions o : {report::caseFrameOptions(sc), report::caseAnimationOptions(sc)})
+    for (bool caption : {true, false}) {
+      o.caption = caption;
+      const report::ArmFrames f(model::table4(), trace(true, true), o);
+      const Image im = f.frame(0);
+      const int width = o.side_by_side ? 2 * o.width + o.gap_px : o.width;
+      ASSERT_EQ(im.width(), width);
+      ASSERT_GT(im.height(), o.height);
+      int ink = 0, margin = 0;  // under the views: anywhere, and in the 8 px at the right edge
+      for (int y = o.height; y < im.height(); ++y)
+        for (int x = 0; x < width; ++x) {
+          const Rgba8 c = im.at(x, y);
+          const bool inked = std::min({c.r, c.g, c.b}) < 200;
+          ink += inked;
+          margin += inked && x >= width - 8;
+        }
+      EXPECT_GT(ink, 500) << width << " px, caption " << caption;
+      EXPECT_EQ(margin, 0) << width << " px, caption " << caption;
+    }
+}
