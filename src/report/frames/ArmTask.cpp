@@ -12,6 +12,16 @@ namespace {
 constexpr double kDashOnPx = 9, kDashOffPx = 6;
 constexpr double kEdge = 1e-9;  // of the period: a phase this close to a dash's end is at it
 
+// A stroke of the marks, a to b: near-black, 2 px wide.
+graphics::render::Segment taskSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  graphics::render::Segment s;
+  s.color = kTaskMark;
+  s.widthPx = 2.0f;
+  s.a = a;
+  s.b = b;
+  return s;
+}
+
 }  // namespace
 
 void ArmFrames::Impl::readTask(const sim::Trace& trace) {
@@ -30,23 +40,15 @@ void ArmFrames::Impl::readTask(const sim::Trace& trace) {
   const double reach = 1.6 * ffDrawing->sizes().marker;
   const Eigen::Vector3d c = desiredPath.back(), d1 = reach * (r + u).normalized(),
                         d2 = reach * (r - u).normalized();
-  graphics::render::Segment s;
-  s.color = kTaskMark;
-  s.widthPx = 2.0f;
-  s.a = c - d1;
-  s.b = c + d1;
-  taskCross.push_back(s);
-  s.a = c - d2;
-  s.b = c + d2;
-  taskCross.push_back(s);
+  taskCross = {taskSegment(c - d1, c + d1), taskSegment(c - d2, c + d2)};
 }
 
 graphics::render::Scene ArmFrames::Impl::taskOutline() const {
   graphics::render::Scene s;
   s.segments = taskCross;
   for (std::size_t k = 1; k < desiredPath.size(); ++k)
-    s.addSegment(desiredPath[k - 1], desiredPath[k], kTaskMark, 2.0f);
-  if (desiredPath.size() == 1) s.addSegment(desiredPath[0], desiredPath[0], kTaskMark, 2.0f);
+    s.segments.push_back(taskSegment(desiredPath[k - 1], desiredPath[k]));
+  if (desiredPath.size() == 1) s.segments.push_back(taskSegment(desiredPath[0], desiredPath[0]));
   return s;
 }
 
@@ -74,14 +76,9 @@ void ArmFrames::Impl::dashTheTask() {
       if (phase < on && on - phase < kEdge * period) phase = on;
       if (phase >= on && period - phase < kEdge * period) phase = 0;
       const double step = std::min(len - done, phase < on ? on - phase : period - phase);
-      if (phase < on) {
-        graphics::render::Segment s;
-        s.color = kTaskMark;
-        s.widthPx = 2.0f;
-        s.a = a + (b - a) * (done / len);
-        s.b = a + (b - a) * ((done + step) / len);
-        taskPath.push_back(s);
-      }
+      if (phase < on)
+        taskPath.push_back(
+            taskSegment(a + (b - a) * (done / len), a + (b - a) * ((done + step) / len)));
       done += step;
     }
     at = std::fmod(at + len, period);
