@@ -20,7 +20,7 @@ Image ArmFrames::Impl::tile(std::size_t row) const {
   const int w = opt.tile_width, h = opt.tile_height;
   graphics::render::Renderer& tileRenderer =
       renderers->get(w, sideBySide() ? 2 * h + kTileGapPx : h, opt.samples, opt.supersample);
-  const std::vector<Scene> sc = scenes(row, true, &tileCamera);
+  const std::vector<Scene> sc = scenes(row, Decor::All, &tileCamera);
   std::vector<graphics::render::Viewport> vps{graphics::render::Viewport{0, 0, w, h}};
   if (sideBySide()) vps.push_back(graphics::render::Viewport{0, h + kTileGapPx, w, h});
   std::vector<graphics::render::View> views;

@@ -129,7 +129,7 @@ bool ArmFrames::Impl::legendNeedsALine() const {
 
 Image ArmFrames::Impl::drawViews(std::size_t row,
                                  const std::vector<graphics::render::Viewport>& vps) const {
-  const std::vector<Scene> sc = scenes(row, true, &camera);
+  const std::vector<Scene> sc = scenes(row, Decor::All, &camera);
   const std::vector<graphics::render::Viewport> content = contentViewports();
   std::vector<graphics::render::View> views;
   for (std::size_t i = 0; i < sc.size(); ++i)

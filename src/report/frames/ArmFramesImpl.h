@@ -99,9 +99,13 @@ struct ArmFrames::Impl {
   // desired pose when there is one.
   graphics::render::Scene systemScene(const plant::Plant& p, const ArmDrawing& drawing,
                                       SimTK::State& s, std::size_t row) const;
+  // What scenes() adds to the systems: nothing (what the framing measures); C0's marker, the
+  // task's marks, the grid and the light (the frames); or all but the task's marks (the replay,
+  // which holds them once, apart).
+  enum class Decor { None, All, NoTaskMarks };
   // What view 0 and (side by side) view 1 show for a row. `view`: the camera the scenes are
   // drawn with (an overlay's ghost is lifted towards it).
-  std::vector<graphics::render::Scene> scenes(std::size_t row, bool decorated = true,
+  std::vector<graphics::render::Scene> scenes(std::size_t row, Decor decor = Decor::All,
                                               const graphics::render::Camera* view = nullptr) const;
 
   // One frame (ArmFrame.cpp): the views with their titles, then the caption band under them and

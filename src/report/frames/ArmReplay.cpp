@@ -243,15 +243,13 @@ nlohmann::json ArmFrames::replay(const sim::Trace& trace, int count) const {
     throw std::invalid_argument("ArmFrames::replay: not the trace the frames were made from");
   const Impl& m = *impl_;
   const std::vector<std::size_t> rows = m.rowsAt(count);
-  std::vector<Scene> first = m.scenes(rows.front(), true, &m.camera);
-  // The task's marks are the scenes' last segments: the replay holds them once, apart.
-  for (Scene& s : first)
-    s.segments.resize(s.segments.size() - m.taskPath.size() - m.taskCross.size());
+  // The task's marks left out of the scenes: the replay holds them once, apart ("task").
+  const std::vector<Scene> first = m.scenes(rows.front(), Impl::Decor::NoTaskMarks, &m.camera);
   std::vector<Poses> poses(first.size());
   json t = json::array();
   for (std::size_t r : rows) {
     t.push_back(m.t[r]);
-    const std::vector<Scene> sc = m.scenes(r, true, &m.camera);
+    const std::vector<Scene> sc = m.scenes(r, Impl::Decor::NoTaskMarks, &m.camera);
     for (std::size_t v = 0; v < sc.size(); ++v) {
       if (sc[v].solids.size() != first[v].solids.size())
         throw std::logic_error("ArmFrames::replay: a pose draws another number of solids");

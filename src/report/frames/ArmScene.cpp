@@ -80,7 +80,7 @@ graphics::render::Scene ArmFrames::Impl::systemScene(const plant::Plant& p,
   return scene;
 }
 
-std::vector<Scene> ArmFrames::Impl::scenes(std::size_t row, bool decorated,
+std::vector<Scene> ArmFrames::Impl::scenes(std::size_t row, Decor decor,
                                            const graphics::render::Camera* view) const {
   std::vector<Scene> out;
   Scene a = systemScene(*ff, *ffDrawing, ffState, row);
@@ -114,11 +114,13 @@ std::vector<Scene> ArmFrames::Impl::scenes(std::size_t row, bool decorated,
     }
     out.push_back(graphics::render::overlay(a, ghost, g));
   }
-  if (decorated) {
+  if (decor != Decor::None) {
     for (Scene& s : out) {
       if (opt.show_com) addComMarker(s, gridAxis, markerOffset, ffDrawing->sizes().marker);
-      s.segments.insert(s.segments.end(), taskPath.begin(), taskPath.end());
-      s.segments.insert(s.segments.end(), taskCross.begin(), taskCross.end());
+      if (decor == Decor::All) {
+        s.segments.insert(s.segments.end(), taskPath.begin(), taskPath.end());
+        s.segments.insert(s.segments.end(), taskCross.begin(), taskCross.end());
+      }
       s.grid.normal = gridAxis;
       s.grid.offset = gridOffset;
       s.grid.spacing = gridStep;
@@ -167,7 +169,7 @@ void ArmFrames::Impl::frameTheRun() {
       if (d < kSkip) continue;
     }
     last = r;
-    for (const Scene& s : scenes(r, false)) {
+    for (const Scene& s : scenes(r, Decor::None)) {
       solids.extend(graphics::render::boundsOf(s));
       in_view.extend(graphics::render::boundsOf(s, basis));
     }
@@ -200,7 +202,7 @@ void ArmFrames::Impl::frameTheRun() {
   tileCamera = graphics::render::frameViewBounds(
       in_view, static_cast<double>(opt.tile_width) / (opt.tile_height - tileBand), tileFraming);
   // The grid step of the frame's view, kept for the tiles too.
-  Scene probe = scenes(0, false).front();
+  Scene probe = scenes(0, Decor::None).front();
   probe.grid.normal = n;
   probe.grid.offset = gridOffset;
   gridStep = graphics::render::gridSpacing(probe, camera, opt.width, opt.height - viewBand);
