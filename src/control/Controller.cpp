@@ -32,18 +32,20 @@ void ModelBasedController::beginEvaluation(const ControlInput& in, ControlOutput
         "controller " + name() + ": input sizes q " + std::to_string(in.q.size()) + ", dq " +
         std::to_string(in.dq.size()) + ", z " + std::to_string(in.z.size()) + " do not fit");
   out.resize(n, integralStateSize());
+  // The outer law's desired motion when it gives one, else the joints' own references.
   if (const DesiredJointMotion* d = in.desired) {
     if (d->qd.size() != n || d->dqd.size() != n || d->ddqd.size() != n)
       throw std::invalid_argument("controller " + name() + ": the desired motion does not fit");
     out.qd = d->qd;
     out.dqd = d->dqd;
     out.ddqd = d->ddqd;
-  }
-  for (int i = 0; i < n && !in.desired; ++i) {
-    const ReferenceSample r = references_[i].at(in.t);
-    out.qd(i) = r.qd;
-    out.dqd(i) = r.dqd;
-    out.ddqd(i) = r.ddqd;
+  } else {
+    for (int i = 0; i < n; ++i) {
+      const ReferenceSample r = references_[i].at(in.t);
+      out.qd(i) = r.qd;
+      out.dqd(i) = r.dqd;
+      out.ddqd(i) = r.ddqd;
+    }
   }
   out.e = out.qd - in.q;
   out.de = out.dqd - in.dq;
