@@ -121,10 +121,10 @@ json cameraJson(const graphics::render::Camera& c, double aspect) {
           {"aspect", aspect}};
 }
 
-json gridJson(const graphics::render::Grid& g, const graphics::render::Bounds& motion) {
-  return {{"normal", g.normal},          {"offset", g.offset},     {"spacing", g.spacing},
-          {"major_every", g.majorEvery}, {"minor", rgb(g.minor)},  {"major", rgb(g.major)},
-          {"axis", rgb(g.axis)},         {"min", vec(motion.min)}, {"max", vec(motion.max)}};
+json gridJson(const graphics::render::Grid& g) {
+  return {{"normal", g.normal},          {"offset", g.offset},    {"spacing", g.spacing},
+          {"major_every", g.majorEvery}, {"minor", rgb(g.minor)}, {"major", rgb(g.major)},
+          {"axis", rgb(g.axis)}};
 }
 
 // A trace column's values at the rows, or an empty array when the trace has no such column.
@@ -295,7 +295,7 @@ nlohmann::json ArmFrames::replay(const sim::Trace& trace, int count) const {
               {"diffuse", s.lighting.diffuse},
               {"specular", s.lighting.specular},
               {"shininess", s.lighting.shininess}}},
-            {"grid", gridJson(s.grid, m.motion)},
+            {"grid", gridJson(s.grid)},
             {"joints", m.jointNames},
             {"q", base::base64Floats(rowsOf(m.q, rows))},
             {"torque", base::base64Floats(rowsOf(m.tau, rows))},
