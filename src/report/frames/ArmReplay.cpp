@@ -121,10 +121,10 @@ json cameraJson(const graphics::render::Camera& c, double aspect) {
           {"aspect", aspect}};
 }
 
-json gridJson(const graphics::render::Grid& g, const graphics::render::Bounds& motion) {
-  return {{"normal", g.normal},          {"offset", g.offset},     {"spacing", g.spacing},
-          {"major_every", g.majorEvery}, {"minor", rgb(g.minor)},  {"major", rgb(g.major)},
-          {"axis", rgb(g.axis)},         {"min", vec(motion.min)}, {"max", vec(motion.max)}};
+json gridJson(const graphics::render::Grid& g) {
+  return {{"normal", g.normal},          {"offset", g.offset},    {"spacing", g.spacing},
+          {"major_every", g.majorEvery}, {"minor", rgb(g.minor)}, {"major", rgb(g.major)},
+          {"axis", rgb(g.axis)}};
 }
 
 // A trace column's values at the rows, or an empty array when the trace has no such column.
@@ -243,15 +243,13 @@ nlohmann::json ArmFrames::replay(const sim::Trace& trace, int count) const {
     throw std::invalid_argument("ArmFrames::replay: not the trace the frames were made from");
   const Impl& m = *impl_;
   const std::vector<std::size_t> rows = m.rowsAt(count);
-  std::vector<Scene> first = m.scenes(rows.front(), true, &m.camera);
-  // The task's marks are the scenes' last segments: the replay holds them once, apart.
-  for (Scene& s : first)
-    s.segments.resize(s.segments.size() - m.taskPath.size() - m.taskCross.size());
+  // The task's marks left out of the scenes: the replay holds them once, apart ("task").
+  const std::vector<Scene> first = m.scenes(rows.front(), Impl::Decor::NoTaskMarks, &m.camera);
   std::vector<Poses> poses(first.size());
   json t = json::array();
   for (std::size_t r : rows) {
     t.push_back(m.t[r]);
-    const std::vector<Scene> sc = m.scenes(r, true, &m.camera);
+    const std::vector<Scene> sc = m.scenes(r, Impl::Decor::NoTaskMarks, &m.camera);
     for (std::size_t v = 0; v < sc.size(); ++v) {
       if (sc[v].solids.size() != first[v].solids.size())
         throw std::logic_error("ArmFrames::replay: a pose draws another number of solids");
@@ -297,7 +295,7 @@ nlohmann::json ArmFrames::replay(const sim::Trace& trace, int count) const {
               {"diffuse", s.lighting.diffuse},
               {"specular", s.lighting.specular},
               {"shininess", s.lighting.shininess}}},
-            {"grid", gridJson(s.grid, m.motion)},
+            {"grid", gridJson(s.grid)},
             {"joints", m.jointNames},
             {"q", base::base64Floats(rowsOf(m.q, rows))},
             {"torque", base::base64Floats(rowsOf(m.tau, rows))},

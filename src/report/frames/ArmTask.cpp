@@ -10,6 +10,17 @@ namespace {
 
 // On and off lengths of the path's dashes, frame pixels at the target's depth.
 constexpr double kDashOnPx = 9, kDashOffPx = 6;
+constexpr double kEdge = 1e-9;  // of the period: a phase this close to a dash's end is at it
+
+// A stroke of the marks, a to b: near-black, 2 px wide.
+graphics::render::Segment taskSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  graphics::render::Segment s;
+  s.color = kTaskMark;
+  s.widthPx = 2.0f;
+  s.a = a;
+  s.b = b;
+  return s;
+}
 
 }  // namespace
 
@@ -29,23 +40,15 @@ void ArmFrames::Impl::readTask(const sim::Trace& trace) {
   const double reach = 1.6 * ffDrawing->sizes().marker;
   const Eigen::Vector3d c = desiredPath.back(), d1 = reach * (r + u).normalized(),
                         d2 = reach * (r - u).normalized();
-  graphics::render::Segment s;
-  s.color = kTaskMark;
-  s.widthPx = 2.0f;
-  s.a = c - d1;
-  s.b = c + d1;
-  taskCross.push_back(s);
-  s.a = c - d2;
-  s.b = c + d2;
-  taskCross.push_back(s);
+  taskCross = {taskSegment(c - d1, c + d1), taskSegment(c - d2, c + d2)};
 }
 
 graphics::render::Scene ArmFrames::Impl::taskOutline() const {
   graphics::render::Scene s;
   s.segments = taskCross;
   for (std::size_t k = 1; k < desiredPath.size(); ++k)
-    s.addSegment(desiredPath[k - 1], desiredPath[k], kTaskMark, 2.0f);
-  if (desiredPath.size() == 1) s.addSegment(desiredPath[0], desiredPath[0], kTaskMark, 2.0f);
+    s.segments.push_back(taskSegment(desiredPath[k - 1], desiredPath[k]));
+  if (desiredPath.size() == 1) s.segments.push_back(taskSegment(desiredPath[0], desiredPath[0]));
   return s;
 }
 
@@ -67,16 +70,15 @@ void ArmFrames::Impl::dashTheTask() {
     const double len = (b - a).norm();
     double done = 0;
     while (len > 0 && done < len) {
-      const double phase = std::fmod(at + done, period);
+      double phase = std::fmod(at + done, period);
+      // A phase a rounding short of a dash's end is at it: the step to the end would be too
+      // small to move at + done, and the loop would never end.
+      if (phase < on && on - phase < kEdge * period) phase = on;
+      if (phase >= on && period - phase < kEdge * period) phase = 0;
       const double step = std::min(len - done, phase < on ? on - phase : period - phase);
-      if (phase < on) {
-        graphics::render::Segment s;
-        s.color = kTaskMark;
-        s.widthPx = 2.0f;
-        s.a = a + (b - a) * (done / len);
-        s.b = a + (b - a) * ((done + step) / len);
-        taskPath.push_back(s);
-      }
+      if (phase < on)
+        taskPath.push_back(
+            taskSegment(a + (b - a) * (done / len), a + (b - a) * ((done + step) / len)));
       done += step;
     }
     at = std::fmod(at + len, period);
