@@ -109,7 +109,8 @@ struct ArmFrames::Impl {
                                               const graphics::render::Camera* view = nullptr) const;
 
   // One frame (ArmFrame.cpp): the views with their titles, then the caption band under them and
-  // the legend in it (or, where it does not fit, in the first view's bottom-left corner).
+  // the legend in it (or, where it does not fit beside the caption, on lines of its own under
+  // it: legendRows).
   graphics::render::Renderer& frameRenderer() const;
   std::vector<graphics::render::Viewport> frameViewports() const;
   // The part of each view under its title band: what the camera frames and draws.
