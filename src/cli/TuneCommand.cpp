@@ -167,10 +167,8 @@ tune::FixedGainTuning tuningOf(const TuneOptions& o) {
   if (!o.method.empty()) {
     sim::IntegratorMethod m;
     if (!sim::parseIntegratorMethod(o.method, m))
-      throw std::invalid_argument(
-          "--method: must be one of rk-merson, rk-feldberg, rk3, cpodes, "
-          "verlet (got '" +
-          o.method + "')");
+      throw std::invalid_argument("--method: must be one of " + sim::integratorMethodNames() +
+                                  " (got '" + o.method + "')");
     t.method = m;
   }
   t.max_wall = o.max_wall;
@@ -333,8 +331,8 @@ Action addTuneCommand(CLI::App& app) {
                   "tuned scenario keeps its own")
       ->check(CLI::Range(1e-14, 1e-2));
   cmd->add_option("--method", o->method,
-                  "Judge each point with this integrator: rk-merson, rk-feldberg, rk3, cpodes, "
-                  "verlet (default: the scenario's); the tuned scenario keeps its own");
+                  "Judge each point with this integrator: " + sim::integratorMethodNames() +
+                      " (default: the scenario's); the tuned scenario keeps its own");
   cmd->add_option("--output-interval", o->output_interval,
                   "Judge each point with trace rows this many seconds apart (default: the "
                   "scenario's; the metrics come from every integrator step and these rows); the "

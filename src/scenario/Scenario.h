@@ -40,7 +40,7 @@ enum class ReferenceOrigin {
 // Where the runs' integrator settings came from, for `spacearm show`'s comment.
 enum class IntegratorOrigin {
   Given,               // the file's [integrator] gives the method or the accuracy
-  OpenLoopDefault,     // neither given, an open-loop run listed: RK-Merson at 1e-12
+  OpenLoopDefault,     // neither given, an open-loop run listed: DOP853 at 1e-12
   ClosedLoopDefault,   // neither given, continuous closed loops only: CPodes at 1e-10
   SampledDefault,      // neither given, sampled closed loops only: RK-Merson at 1e-10
   SampledInsteadOfBdf  // the file's cpodes under sampled control: RK-Merson at its accuracy

@@ -26,8 +26,8 @@ void readRun(const LocatedTable& top, sim::RunSettings& run) {
                     "interpolate_output"});
   const std::string method = integ->string("method", sim::toString(run.integrator.method));
   if (!sim::parseIntegratorMethod(method, run.integrator.method))
-    integ->fail("method", "must be one of rk-merson, rk-feldberg, rk3, cpodes, verlet (got \"" +
-                              method + "\")");
+    integ->fail("method",
+                "must be one of " + sim::integratorMethodNames() + " (got \"" + method + "\")");
   // Tighter than 1e-14 is below what double precision can deliver; looser than 1e-2 is no
   // solution at all (and Simbody asserts on accuracies near 1).
   const NumberRange accuracy = {1e-14, 1e-2, true, false};
@@ -56,7 +56,8 @@ bool closedLoopsOnly(const Scenario& sc) {
 
 // Without method and accuracy, the settings are chosen for the runs: CPodes at 1e-10 with
 // interpolated rows for continuous closed loops (stiff once they settle: RK-Merson's steps are
-// then bound by its stability), RK-Merson at 1e-12 for open-loop verification runs, and at 1e-10
+// then bound by its stability), DOP853 at 1e-12 for open-loop verification runs (smooth, not
+// stiff: an 8th-order method's steps are long), RK-Merson at 1e-10
 // under held torques (each sample interval is then the plant alone, not stiff, and the steps are
 // bound by the samples). A BDF restarts at every sample of a zero-order hold, so a file's cpodes
 // runs sampled control as RK-Merson.
@@ -79,6 +80,7 @@ void chooseIntegrator(const LocatedTable& top, Scenario& sc) {
   }
   if (!closedLoopsOnly(sc)) {
     sc.integrator_origin = IntegratorOrigin::OpenLoopDefault;
+    is.method = sim::IntegratorMethod::Dop853;
     return;
   }
   if (sc.sample_rate) {

@@ -33,6 +33,7 @@ Scenario base(const model::ManipulatorParameters& system, const std::string& nam
   s.controllers = {control::ControllerKind::OpenLoop};
   s.run.duration = duration;
   s.run.output_interval = 0.01;
+  s.run.integrator.method = sim::IntegratorMethod::Dop853;
   s.run.integrator.accuracy = kVerificationAccuracy;
   const int n = system.armLinkCount();
   s.initial.q = startPose(n);

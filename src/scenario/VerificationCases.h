@@ -16,9 +16,10 @@ struct VerificationCases {
   std::string equivalence_name, conservation_name;  // the pair's and the coast's, for titles
 };
 
-// The integrator accuracy of the cases made for a system. The paper's embedded ones run at 1e-12
-// for 20 s; these run 3 s at 1e-11, which measures the equivalence to about 1e-11 rad on the
-// 6-joint servicing arm (the bound checked is 1e-8) at a small part of the cost.
+// The integrator accuracy of the cases made for a system (under DOP853, as the embedded open-loop
+// cases): the paper's embedded ones run at 1e-12 for 20 s; these run 3 s at 1e-11, which
+// measures the equivalence to about 1e-11 rad on the 6-joint servicing arm (the bound checked is
+// 1e-8) at a small part of the cost.
 inline constexpr double kVerificationAccuracy = 1e-11;
 
 // The paper's system gets the embedded open-loop-sinusoid-* and open-loop-coast-free-floating

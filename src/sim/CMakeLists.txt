@@ -1,5 +1,5 @@
 # sim/: a run of a plant under a drive, its trace and its metrics.
-add_library(spacearm_sim TorqueProfile.cpp Trace.cpp Run.cpp Simulation.cpp Metrics.cpp
+add_library(spacearm_sim TorqueProfile.cpp Trace.cpp Run.cpp Stepper.cpp Dop853Stepper.cpp Simulation.cpp Metrics.cpp
   ControlledDrive.cpp Disturbance.cpp
   ClosedLoopTrace.cpp RunMetrics.cpp TaskMetrics.cpp RunVerdict.cpp MetricCatalog.cpp)
 spacearm_layer(spacearm_sim)

@@ -15,14 +15,29 @@ std::string toString(IntegratorMethod m) {
       return "cpodes";
     case IntegratorMethod::Verlet:
       return "verlet";
+    case IntegratorMethod::Dop853:
+      return "dop853";
   }
   return "?";
 }
 
+namespace {
+
+constexpr IntegratorMethod kMethods[] = {
+    IntegratorMethod::RungeKuttaMerson, IntegratorMethod::RungeKuttaFeldberg,
+    IntegratorMethod::RungeKutta3,      IntegratorMethod::CPodes,
+    IntegratorMethod::Verlet,           IntegratorMethod::Dop853};
+
+}  // namespace
+
+std::string integratorMethodNames() {
+  std::string names;
+  for (IntegratorMethod m : kMethods) names += (names.empty() ? "" : ", ") + toString(m);
+  return names;
+}
+
 bool parseIntegratorMethod(const std::string& name, IntegratorMethod& out) {
-  for (IntegratorMethod m :
-       {IntegratorMethod::RungeKuttaMerson, IntegratorMethod::RungeKuttaFeldberg,
-        IntegratorMethod::RungeKutta3, IntegratorMethod::CPodes, IntegratorMethod::Verlet})
+  for (IntegratorMethod m : kMethods)
     if (toString(m) == name) {
       out = m;
       return true;

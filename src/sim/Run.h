@@ -9,12 +9,21 @@
 
 namespace spacearm::sim {
 
-enum class IntegratorMethod { RungeKuttaMerson, RungeKuttaFeldberg, RungeKutta3, CPodes, Verlet };
+// Simbody's integrators, and Dop853: spacearm's own explicit 8th-order Runge-Kutta (Dormand and
+// Prince), for tight accuracies on motions that are not stiff.
+enum class IntegratorMethod {
+  RungeKuttaMerson,
+  RungeKuttaFeldberg,
+  RungeKutta3,
+  CPodes,
+  Verlet,
+  Dop853
+};
 
 struct IntegratorSettings {
-  // RK-Merson (4th order, error-controlled) at 1e-12: the free-floating and DEM plants then agree
-  // to better than 1e-9 rad over 20 s in every verification case, inside the 1e-8 equivalence
-  // bound; 1e-10 leaves ~1e-7 rad in a fast-spinning case (docs/integrator.md).
+  // What a file that gives a method or an accuracy, and not the other, keeps. Files that give
+  // neither get settings chosen for their runs (DOP853 at 1e-12 for open-loop runs, CPodes for
+  // closed loops; docs/integrator.md).
   IntegratorMethod method = IntegratorMethod::RungeKuttaMerson;
   double accuracy = 1e-12;
   double constraint_tolerance = 1e-12;  // the Free and Ball mobilizers' quaternion norm
@@ -47,6 +56,8 @@ struct RunResult {
 };
 
 std::string toString(IntegratorMethod m);
+// "rk-merson, rk-feldberg, ...": every method's name, for messages.
+std::string integratorMethodNames();
 bool parseIntegratorMethod(const std::string& name, IntegratorMethod& out);
 
 }  // namespace spacearm::sim

@@ -7,28 +7,13 @@
 #include <memory>
 
 #include "model/JointNumbering.h"
+#include "sim/Stepper.h"
 
 namespace spacearm::sim {
 
 using namespace SimTK;
 
 namespace {
-
-std::unique_ptr<Integrator> makeIntegrator(IntegratorMethod m, const MultibodySystem& system) {
-  switch (m) {
-    case IntegratorMethod::RungeKuttaMerson:
-      return std::make_unique<RungeKuttaMersonIntegrator>(system);
-    case IntegratorMethod::RungeKuttaFeldberg:
-      return std::make_unique<RungeKuttaFeldbergIntegrator>(system);
-    case IntegratorMethod::RungeKutta3:
-      return std::make_unique<RungeKutta3Integrator>(system);
-    case IntegratorMethod::CPodes:
-      return std::make_unique<CPodesIntegrator>(system, CPodes::BDF, CPodes::Newton);
-    case IntegratorMethod::Verlet:
-      return std::make_unique<VerletIntegrator>(system);
-  }
-  return nullptr;
-}
 
 // Yaw of the base about G's z axis, from its attitude quaternion.
 double yawOf(const ::Eigen::Quaterniond& q) {
@@ -145,26 +130,6 @@ void checkSettings(const RunSettings& settings) {
     throw std::invalid_argument("duration, output interval and max_step must be positive");
 }
 
-// The integrator of the settings, started from s0. With `every_step`, each internal step comes
-// back to the caller (for full-rate records and for interpolated output rows).
-std::unique_ptr<Integrator> startIntegrator(const MultibodySystem& system,
-                                            const IntegratorSettings& is, bool every_step,
-                                            const State& s0) {
-  std::unique_ptr<Integrator> integ = makeIntegrator(is.method, system);
-  integ->setAccuracy(is.accuracy);
-  integ->setConstraintTolerance(is.constraint_tolerance);
-  if (is.max_step > 0) integ->setMaximumStepSize(is.max_step);
-  // Every stop is landed on exactly; interpolated output rows are made here, between steps,
-  // from y and dy/dt at both ends (Simbody's own interpolation copies a whole State per row).
-  integ->setAllowInterpolation(false);
-  // Control comes back every 1000 steps at most, so that the work limits are checked.
-  integ->setInternalStepLimit(1000);
-  integ->setReturnEveryInternalStep(every_step);
-  integ->initialize(s0);
-  system.realize(integ->getState(), Stage::Velocity);
-  return integ;
-}
-
 // Work limits, checked after each step: a run that would go on without end fails instead. Also
 // reports progress now and then.
 class WorkLimits {
@@ -172,8 +137,8 @@ class WorkLimits {
   explicit WorkLimits(const RunSettings& settings)
       : settings_(settings), started_(Clock::now()), last_progress_(started_) {}
 
-  void check(const Integrator& integ, double t) {
-    if (integ.getNumStepsTaken() > settings_.integrator.max_steps)
+  void check(const Stepper& stepper, double t) {
+    if (stepper.steps() > settings_.integrator.max_steps)
       throw std::runtime_error("stopped at t = " + formatNumber(t) + " s after " +
                                std::to_string(settings_.integrator.max_steps) +
                                " integrator steps (max_steps; the solution may be stiff or "
@@ -202,40 +167,38 @@ class WorkLimits {
 // interpolated), the drive's breakpoints, and the full-rate record.
 class IntegrationLoop {
  public:
-  IntegrationLoop(const plant::Plant& plant, const RunSettings& settings, Integrator& integ,
+  IntegrationLoop(const plant::Plant& plant, const RunSettings& settings, Stepper& stepper,
                   Recorder& recorder, Recorder* dense)
       : plant_(plant),
         system_(plant.system()),
         settings_(settings),
-        integ_(integ),
+        stepper_(stepper),
         recorder_(recorder),
         dense_(dense),
         interpolating_(settings.integrator.interpolate_output),
         T_(settings.duration),
         next_break_(plant.drive().nextBreakpoint(0)),
         limits_(settings),
-        between_(integ.getState()) {}
+        between_(stepper.state()) {}
 
   void run() {
-    recorder_.record(integ_.getState());
-    if (dense_) dense_->record(integ_.getState());
+    recorder_.record(stepper_.state());
+    if (dense_) dense_->record(stepper_.state());
     for (;;) {
       // No step goes past the next breakpoint or the end.
       const double limit = std::min(next_break_, T_);
-      if (interpolating_) before_.take(system_, integ_.getAdvancedState());
-      const auto status =
-          integ_.stepTo(interpolating_ ? limit : std::min(outputTime(), limit), limit);
-      if (status == Integrator::StartOfContinuousInterval) continue;
-      const State& advanced = integ_.getAdvancedState();
+      if (interpolating_) before_.take(system_, stepper_.state());
+      if (!stepper_.stepTo(interpolating_ ? limit : std::min(outputTime(), limit), limit)) continue;
+      const State& advanced = stepper_.state();
       const double t = advanced.getTime();
       if (t > limit) throw std::logic_error("the integrator went past t = " + formatNumber(limit));
-      limits_.check(integ_, t);
+      limits_.check(stepper_, t);
       recordOutputInstantsInside(advanced, t);
       system_.realize(advanced, Stage::Velocity);
       if (dense_ && t > dense_->trace.column("t").back()) record(*dense_, advanced);
       const bool switched = t == limit && next_break_ < T_ && switchDriveInputs(t);
       if (outputTime() == t) {
-        record(recorder_, integ_.getState(), dense_ && switched ? dense_ : nullptr);
+        record(recorder_, stepper_.state(), dense_ && switched ? dense_ : nullptr);
         if (t >= T_) break;
         ++k_;
       }
@@ -268,18 +231,18 @@ class IntegrationLoop {
   // new inputs. Full-rate records hold both sides of the jump (two rows at one t), so that peaks
   // see it and integrals over the next step start from it.
   bool switchDriveInputs(double t) {
-    plant_.setEpoch(integ_.updAdvancedState(), t);
-    integ_.reinitialize(Stage::Dynamics, false);
+    plant_.setEpoch(stepper_.updState(), t);
+    stepper_.restart();
     next_break_ = plant_.drive().nextBreakpoint(t);
-    system_.realize(integ_.getState(), Stage::Velocity);
-    if (dense_ && outputTime() != t) record(*dense_, integ_.getState());
+    system_.realize(stepper_.state(), Stage::Velocity);
+    if (dense_ && outputTime() != t) record(*dense_, stepper_.state());
     return true;
   }
 
   const plant::Plant& plant_;
   const MultibodySystem& system_;
   const RunSettings& settings_;
-  Integrator& integ_;
+  Stepper& stepper_;
   Recorder& recorder_;
   Recorder* dense_;  // the full-rate record, or null
   const bool interpolating_;
@@ -298,19 +261,19 @@ RunResult simulate(const plant::Plant& plant, const plant::InitialConditions& ic
   RunResult result;
   Recorder recorder(plant, extension);
   Recorder dense(plant, extension);
-  std::unique_ptr<Integrator> integ;
+  std::unique_ptr<Stepper> stepper;
   try {
     checkSettings(settings);
     // Inside the try: Simbody throws for what it cannot build or start from.
-    integ = startIntegrator(plant.system(), settings.integrator,
-                            full_rate || settings.integrator.interpolate_output,
-                            plant.makeInitialState(ic));
-    IntegrationLoop(plant, settings, *integ, recorder, full_rate ? &dense : nullptr).run();
+    stepper = makeStepper(
+        plant.system(), settings.integrator, full_rate || settings.integrator.interpolate_output,
+        [&plant](State& s) { plant.normalizeBaseAttitude(s); }, plant.makeInitialState(ic));
+    IntegrationLoop(plant, settings, *stepper, recorder, full_rate ? &dense : nullptr).run();
   } catch (const std::exception& e) {
     result.ok = false;
     result.failure = e.what();
   }
-  result.steps = integ ? integ->getNumStepsTaken() : 0;
+  result.steps = stepper ? static_cast<int>(stepper->steps()) : 0;
   result.trace = std::move(recorder.trace);
   result.trace.shrinkToFit();
   if (full_rate) {

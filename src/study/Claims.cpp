@@ -114,7 +114,7 @@ std::optional<Claim> equivalenceClaim(const ModelClaimsEvidence& model) {
       "torques and initial conditions give the same joint trajectories.",
       "Open loop, 20 s: largest joint-angle difference " + num(dq) + " rad, end effector " +
           num(model.equivalence_max_dee.value_or(NAN)) +
-          " m (Simbody, both plants integrated separately).",
+          " m (Simbody's dynamics under DOP853, both plants integrated separately).",
       verdictOf(dq < kEquivalent, false)};
 }
 

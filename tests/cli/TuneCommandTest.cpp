@@ -306,7 +306,7 @@ TEST(TuneCommand, RefusesBadInputNamingTheOption) {
       {"--evaluations 1", "--evaluations"},
       {"--objective recovery_time_s", "--objective: recovery_time_s needs a disturbance"},
       {"--method euler",
-       "--method: must be one of rk-merson, rk-feldberg, rk3, cpodes, verlet "
+       "--method: must be one of rk-merson, rk-feldberg, rk3, cpodes, verlet, dop853 "
        "(got 'euler')"},
       {"--polish-share 0.99", "--polish-share"},
       {"--duration 0", "--duration"},

@@ -57,7 +57,7 @@ TEST(IntegratorDefaults, AClosedLoopWithoutIntegratorGetsCpodesAt1e10Interpolate
   EXPECT_EQ(shown(back).find("# chosen"), std::string::npos);
 }
 
-TEST(IntegratorDefaults, AnOpenLoopRunKeepsRkMersonAt1e12WithLandedRows) {
+TEST(IntegratorDefaults, AnOpenLoopRunGetsDop853At1e12WithLandedRows) {
   for (const std::string& text :
        {kOpenLoop, kClosedLoop + "[[torque]]\njoint = 2\nconstant = 0.1\n"}) {
     std::string file = text;
@@ -65,15 +65,15 @@ TEST(IntegratorDefaults, AnOpenLoopRunKeepsRkMersonAt1e12WithLandedRows) {
       file.replace(file.find("[\"fsmpid\""), 1, "[\"open-loop\", ");
     const Scenario sc = parseScenario(file, "user.toml");
     EXPECT_EQ(sc.integrator_origin, IntegratorOrigin::OpenLoopDefault) << file;
-    EXPECT_EQ(sc.run.integrator.method, sim::IntegratorMethod::RungeKuttaMerson);
+    EXPECT_EQ(sc.run.integrator.method, sim::IntegratorMethod::Dop853);
     EXPECT_EQ(sc.run.integrator.accuracy, 1e-12);
     EXPECT_FALSE(sc.run.integrator.interpolate_output);
     EXPECT_NE(shown(sc).find("[integrator]\n# chosen (the file gives no method or accuracy): "
-                             "open-loop runs keep rk-merson at 1e-12"),
+                             "open-loop runs are smooth, dop853 at 1e-12"),
               std::string::npos)
         << shown(sc);
     EXPECT_EQ(shown(sc).find("closed loops listed beside") != std::string::npos, text != kOpenLoop);
-    EXPECT_NE(shown(sc).find("method = \"rk-merson\"\naccuracy = 1e-12\n"), std::string::npos);
+    EXPECT_NE(shown(sc).find("method = \"dop853\"\naccuracy = 1e-12\n"), std::string::npos);
   }
 }
 
@@ -102,7 +102,7 @@ TEST(IntegratorDefaults, ThePaperFilesGiveTheirOwn) {
   for (const char* name : {"open-loop-sinusoid-free-floating", "open-loop-tumble-dem"}) {
     const Scenario sc = embeddedScenario(name);
     EXPECT_EQ(sc.integrator_origin, IntegratorOrigin::OpenLoopDefault) << name;
-    EXPECT_EQ(sc.run.integrator.method, sim::IntegratorMethod::RungeKuttaMerson) << name;
+    EXPECT_EQ(sc.run.integrator.method, sim::IntegratorMethod::Dop853) << name;
     EXPECT_EQ(sc.run.integrator.accuracy, 1e-12) << name;
   }
 }

@@ -1,0 +1,165 @@
+// DOP853 over a Simbody system: stages evaluated in a scratch state, steps accepted into the
+// stepper's own state and projected there.
+#include "sim/Dop853Stepper.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "sim/Dop853Tableau.h"
+
+namespace spacearm::sim {
+
+using namespace SimTK;
+
+namespace {
+
+constexpr double kSafety = 0.9, kMinFactor = 0.2, kMaxFactor = 10;
+constexpr int kStepsPerCall = 1000;
+
+std::string timeText(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", t);
+  return buf;
+}
+
+}  // namespace
+
+Dop853Stepper::Dop853Stepper(const System& system, const IntegratorSettings& settings,
+                             bool every_step, Projection project, const State& s0)
+    : system_(system),
+      accuracy_(settings.accuracy),
+      max_step_(settings.max_step),
+      every_step_(every_step),
+      project_(std::move(project)),
+      state_(s0),
+      scratch_(s0) {
+  const int n = s0.getNY();
+  for (auto* v : {&y_, &ynew_, &stage_y_}) v->assign(n, 0.0);
+  for (auto& k : k_) k.assign(n, 0.0);
+  project_(state_);
+  restart();
+}
+
+void Dop853Stepper::takeDerivativeOfState() {
+  system_.realize(state_, Stage::Acceleration);
+  const Vector& y = state_.getY();
+  const Vector& dydt = state_.getYDot();
+  for (int i = 0; i < state_.getNY(); ++i) {
+    y_[i] = y[i];
+    k_[0][i] = dydt[i];
+  }
+}
+
+void Dop853Stepper::restart() {
+  scratch_ = state_;  // the discrete inputs (the drive's epoch) as the state has them now
+  takeDerivativeOfState();
+  rejected_ = false;
+}
+
+void Dop853Stepper::derivative(double t, const std::vector<double>& y, std::vector<double>& dydt) {
+  scratch_.setTime(t);
+  Vector& sy = scratch_.updY();
+  for (int i = 0; i < scratch_.getNY(); ++i) sy[i] = y[i];
+  system_.realize(scratch_, Stage::Acceleration);
+  const Vector& d = scratch_.getYDot();
+  for (int i = 0; i < scratch_.getNY(); ++i) dydt[i] = d[i];
+}
+
+// Hairer's starting step: from the sizes of y, dy/dt and an estimate of d2y/dt2, the step whose
+// leading error term would be the tolerance, at most 100 times the first guess.
+double Dop853Stepper::initialStep(double target) {
+  const int n = static_cast<int>(y_.size());
+  auto norm = [&](const std::vector<double>& v) {
+    double s = 0;
+    for (int i = 0; i < n; ++i) {
+      const double x = v[i] / (accuracy_ * std::max(1.0, std::abs(y_[i])));
+      s += x * x;
+    }
+    return std::sqrt(s / n);
+  };
+  const double d0 = norm(y_), d1 = norm(k_[0]);
+  double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
+  h0 = std::min(h0, target - state_.getTime());
+  for (int i = 0; i < n; ++i) stage_y_[i] = y_[i] + h0 * k_[0][i];
+  derivative(state_.getTime() + h0, stage_y_, k_[1]);
+  for (int i = 0; i < n; ++i) ynew_[i] = (k_[1][i] - k_[0][i]) / h0;
+  const double d2 = norm(ynew_);
+  const double h1 = std::max(d1, d2) <= 1e-15 ? std::max(1e-6, h0 * 1e-3)
+                                              : std::pow(0.01 / std::max(d1, d2), 1.0 / 8);
+  return std::min(100 * h0, h1);
+}
+
+double Dop853Stepper::errorOfStep(double h) const {
+  const int n = static_cast<int>(y_.size());
+  double e5 = 0, e3 = 0;
+  for (int i = 0; i < n; ++i) {
+    double err5 = 0, err3 = 0;
+    for (int j = 0; j < kStages; ++j) {
+      err5 += dop853::e5[j] * k_[j][i];
+      err3 += (dop853::b[j] - dop853::bhh[j]) * k_[j][i];
+    }
+    const double scale = accuracy_ * std::max({1.0, std::abs(y_[i]), std::abs(ynew_[i])});
+    e5 += (err5 / scale) * (err5 / scale);
+    e3 += (err3 / scale) * (err3 / scale);
+  }
+  if (e5 == 0 && e3 == 0) return 0;
+  return std::abs(h) * e5 / std::sqrt((e5 + 0.01 * e3) * n);
+}
+
+bool Dop853Stepper::attempt(double h, bool lands, double target) {
+  const int n = static_cast<int>(y_.size());
+  const double t = state_.getTime();
+  for (int s = 1; s < kStages; ++s) {
+    for (int i = 0; i < n; ++i) {
+      double sum = 0;
+      for (int j = 0; j < s; ++j) sum += dop853::a[s][j] * k_[j][i];
+      stage_y_[i] = y_[i] + h * sum;
+    }
+    derivative(t + dop853::c[s] * h, stage_y_, k_[s]);
+  }
+  for (int i = 0; i < n; ++i) {
+    double sum = 0;
+    for (int j = 0; j < kStages; ++j) sum += dop853::b[j] * k_[j][i];
+    ynew_[i] = y_[i] + h * sum;
+  }
+  const double err = errorOfStep(h);
+  if (!std::isfinite(err) || err > 1) {
+    const double f = std::isfinite(err) ? kSafety * std::pow(err, -1.0 / 8) : kMinFactor;
+    h_ = h * std::max(kMinFactor, f);
+    rejected_ = true;
+    return false;
+  }
+  double f = err == 0 ? kMaxFactor : std::min(kMaxFactor, kSafety * std::pow(err, -1.0 / 8));
+  if (rejected_) f = std::min(1.0, f);
+  // A step cut short to land keeps the size proposed before it.
+  h_ = lands ? std::max(h_, h * f) : h * f;
+  rejected_ = false;
+  state_.setTime(lands ? target : t + h);
+  Vector& y = state_.updY();
+  for (int i = 0; i < n; ++i) y[i] = ynew_[i];
+  project_(state_);
+  takeDerivativeOfState();
+  return true;
+}
+
+bool Dop853Stepper::stepTo(double report, double limit) {
+  const double target = std::min(report, limit);
+  if (h_ == 0) h_ = initialStep(target);
+  for (int taken = 0; state_.getTime() < target;) {
+    const double t = state_.getTime(), left = target - t;
+    double h = max_step_ > 0 ? std::min(h_, max_step_) : h_;
+    const bool lands = t + 1.01 * h >= target;
+    if (lands) h = left;
+    if (!(h > 1e-14 * std::max(1.0, std::abs(t))))
+      throw std::runtime_error("dop853: the step size fell below 1e-14 s at t = " + timeText(t) +
+                               " s (the solution may be stiff or diverging)");
+    if (!attempt(h, lands, target)) continue;
+    ++steps_;
+    if (every_step_ || ++taken >= kStepsPerCall) break;
+  }
+  return true;
+}
+
+}  // namespace spacearm::sim
