@@ -77,12 +77,30 @@ std::vector<std::string> ArmFrames::Impl::legendRows() const {
   std::vector<std::string> rows;
   for (const std::string& item : legendItems()) {
     const std::string longer = rows.empty() ? item : rows.back() + kLegendGap + item;
-    if (!rows.empty() && graphics::raster::measureText(*font, longer, kLegendSize).width <= room)
+    if (!rows.empty() && legendWidth({longer}) <= room)
       rows.back() = longer;
     else
       rows.push_back(item);
   }
   return rows;
+}
+
+double ArmFrames::Impl::legendWidth(const std::vector<std::string>& lines) const {
+  double width = 0;
+  for (const auto& l : lines)
+    width = std::max(width, graphics::raster::measureText(*font, l, kLegendSize).width);
+  return width;
+}
+
+std::vector<std::string> ArmFrames::Impl::legendBeside(std::vector<std::string> lg,
+                                                       const std::vector<std::string>& captionLines,
+                                                       int width) const {
+  if (captionLines.size() < lg.size()) lg = {base::joined(lg, kLegendGap)};
+  const graphics::render::CaptionStyle cs;
+  if (lg.empty() ||
+      captionWidth(captionLines) + 2 * cs.columnGapPx + legendWidth(lg) + cs.paddingX > width)
+    return {};
+  return lg;
 }
 
 double ArmFrames::Impl::captionWidth(const std::vector<std::string>& lines) const {
@@ -114,17 +132,11 @@ int ArmFrames::Impl::captionJointsPerLine() const {
 
 bool ArmFrames::Impl::legendNeedsALine() const {
   if (!opt.titles) return false;
-  std::vector<std::string> lg = legend();
-  if (!opt.caption) return !lg.empty();
+  const std::vector<std::string> lg = legend();
+  if (!opt.caption || lg.empty()) return !lg.empty();
   const std::vector<std::string> lines =
       graphics::render::statusLines(widestStatus(), jointsPerLine);
-  if (lines.size() < lg.size()) lg = {base::joined(lg, kLegendGap)};
-  double legendWidth = 0;
-  for (const auto& l : lg)
-    legendWidth = std::max(legendWidth, graphics::raster::measureText(*font, l, kLegendSize).width);
-  const graphics::render::CaptionStyle cs;
-  return !lg.empty() &&
-         captionWidth(lines) + 2 * cs.columnGapPx + legendWidth + cs.paddingX > frameWidth();
+  return legendBeside(lg, lines, frameWidth()).empty();
 }
 
 Image ArmFrames::Impl::drawViews(std::size_t row,
@@ -175,46 +187,46 @@ Image ArmFrames::Impl::withCaption(const Image& img, std::size_t row,
   graphics::raster::blit(out, img, 0, 0);
   graphics::raster::blit(out, graphics::raster::crop(band, 0, 1, band.width(), band.height() - 1),
                          0, img.height());
-  // The legend right-aligned in the band, on the caption's baselines, when it fits there.
-  if (lines.size() < lg.size()) lg = {base::joined(lg, kLegendGap)};
-  double legendWidth = 0;
-  for (const auto& l : lg)
-    legendWidth = std::max(legendWidth, graphics::raster::measureText(*font, l, kLegendSize).width);
   const graphics::render::CaptionStyle cs;
   const graphics::raster::TextMetrics cm =
       graphics::raster::measureText(*font, "Hg", cs.fontSizePx);
   const double top = img.height() + 1 + cs.paddingY;
-  if (legendLine && !lg.empty()) {
-    std::vector<graphics::raster::TextItem> items;
-    for (std::size_t r = 0; r < ownLegend.size(); ++r) {
-      graphics::raster::TextItem it;
-      it.text = ownLegend[r];
-      it.style = {font.get(), kLegendSize, graphics::raster::UnitRgba::of(kFrameLegend)};
-      it.x = cs.paddingX;
-      const std::size_t line = lines.size() - ownLegend.size() + r;
-      it.baselineY = std::round(top + cm.ascent + line * cs.fontSizePx * cs.lineSpacing);
-      items.push_back(it);
-    }
-    drawInBand(out, items, graphics::raster::measureText(*font, "Hg", kLegendSize));
+  const double step = cs.fontSizePx * cs.lineSpacing;
+  if (legendLine) {  // on the band's last lines, kept for it
+    if (!lg.empty()) drawOwnLegend(out, top + cm.ascent, lines.size() - ownLegend.size(), step);
     lg.clear();
     return out;
   }
-  if (lg.empty() ||
-      captionWidth(lines) + 2 * cs.columnGapPx + legendWidth + cs.paddingX > out.width())
-    return out;
+  // The legend right-aligned in the band, on the caption's baselines, when it fits there.
+  const std::vector<std::string> beside = legendBeside(lg, lines, out.width());
+  if (beside.empty()) return out;
   std::vector<graphics::raster::TextItem> items;
-  for (std::size_t r = 0; r < lg.size(); ++r) {
+  for (std::size_t r = 0; r < beside.size(); ++r) {
     graphics::raster::TextItem it;
-    it.text = lg[r];
+    it.text = beside[r];
     it.style = {font.get(), kLegendSize, graphics::raster::UnitRgba::of(kFrameLegend)};
     it.align = graphics::raster::HAlign::Right;
     it.x = out.width() - cs.paddingX;
-    it.baselineY = std::round(top + cm.ascent + r * cs.fontSizePx * cs.lineSpacing);
+    it.baselineY = std::round(top + cm.ascent + r * step);
     items.push_back(it);
   }
   drawInBand(out, items, graphics::raster::measureText(*font, "Hg", kLegendSize));
   lg.clear();
   return out;
+}
+
+void ArmFrames::Impl::drawOwnLegend(Image& img, double lineZero, std::size_t first,
+                                    double step) const {
+  std::vector<graphics::raster::TextItem> items;
+  for (std::size_t r = 0; r < ownLegend.size(); ++r) {
+    graphics::raster::TextItem it;
+    it.text = ownLegend[r];
+    it.style = {font.get(), kLegendSize, graphics::raster::UnitRgba::of(kFrameLegend)};
+    it.x = graphics::render::CaptionStyle().paddingX;
+    it.baselineY = std::round(lineZero + (first + r) * step);
+    items.push_back(it);
+  }
+  drawInBand(img, items, graphics::raster::measureText(*font, "Hg", kLegendSize));
 }
 
 Image ArmFrames::Impl::render(std::size_t row) const {
@@ -235,16 +247,7 @@ Image ArmFrames::Impl::render(std::size_t row) const {
         static_cast<int>(std::ceil(m.ascent + m.descent)) + 2 * pad + (rows - 1) * step;
     Image band(out.width(), out.height() + height, Rgba8{255, 255, 255, 255});
     graphics::raster::blit(band, out, 0, 0);
-    std::vector<graphics::raster::TextItem> items;
-    for (int r = 0; r < rows; ++r) {
-      graphics::raster::TextItem it;
-      it.text = ownLegend[r];
-      it.style = {font.get(), kLegendSize, graphics::raster::UnitRgba::of(kFrameLegend)};
-      it.x = graphics::render::CaptionStyle().paddingX;
-      it.baselineY = std::round(out.height() + pad + m.ascent + r * step);
-      items.push_back(it);
-    }
-    drawInBand(band, items, m);
+    drawOwnLegend(band, out.height() + pad + m.ascent, 0, step);
     return band;
   }
   return out;

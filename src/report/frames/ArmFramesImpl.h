@@ -121,6 +121,13 @@ struct ArmFrames::Impl {
   // The items on lines of their own under the views, as many on a line as fit the frame's width
   // inside the caption's padding (the animation's one view is too narrow for them all).
   std::vector<std::string> legendRows() const;
+  double legendWidth(const std::vector<std::string>& lines) const;  // of the widest, px
+  // The legend's lines `lg` as they go beside a caption of these lines in a band this wide:
+  // joined on one line when the caption has fewer lines; none when they do not fit right of its
+  // columns (legendNeedsALine for the run's widest caption, withCaption for a row's).
+  std::vector<std::string> legendBeside(std::vector<std::string> lg,
+                                        const std::vector<std::string>& captionLines,
+                                        int width) const;
   // The width addCaption's columns take, from the left edge.
   double captionWidth(const std::vector<std::string>& lines) const;
   graphics::raster::Image drawViews(std::size_t row,
@@ -137,6 +144,10 @@ struct ArmFrames::Impl {
   // (for the whole run, so that every frame has one size), never the view's corner over the arm.
   bool legendNeedsALine() const;
   graphics::raster::Image render(std::size_t row) const;
+  // ownLegend at the caption's left padding, line r's baseline at lineZero + (first + r) * step:
+  // on the caption band's last lines (withCaption) or on a band of its own (render).
+  void drawOwnLegend(graphics::raster::Image& img, double lineZero, std::size_t first,
+                     double step) const;
   // Text on the band of the image its line occupies: Cairo then wraps (and converts) only that
   // band, not the whole frame (about 4 ms a call for a side-by-side frame).
   void drawInBand(graphics::raster::Image& img, std::vector<graphics::raster::TextItem> items,
