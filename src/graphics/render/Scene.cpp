@@ -93,15 +93,20 @@ void Scene::addArrow(const Eigen::Vector3d& from, const Eigen::Vector3d& to, dou
   addCone(pose, std::max(2.5 * shaftRadius, 0.3 * tip), tip, color, opacity);
 }
 
-Segment& Scene::addSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Color& color,
-                           float widthPx, float opacity) {
+Segment makeSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Color& color,
+                    float widthPx, float opacity) {
   Segment s;
   s.a = a;
   s.b = b;
   s.color = color;
   s.widthPx = widthPx;
   s.opacity = opacity;
-  segments.push_back(s);
+  return s;
+}
+
+Segment& Scene::addSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Color& color,
+                           float widthPx, float opacity) {
+  segments.push_back(makeSegment(a, b, color, widthPx, opacity));
   return segments.back();
 }
 

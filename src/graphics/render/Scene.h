@@ -44,6 +44,10 @@ struct Segment {
   float widthPx = 2.0f;
 };
 
+// A segment from a to b (what Scene::addSegment adds), for a caller that keeps its own.
+Segment makeSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Color& color,
+                    float widthPx = 2.0f, float opacity = 1.0f);
+
 // A square grid on a plane normal to a world axis (the floor z = const by default), with every
 // majorEvery-th line darker and the two world axes in the plane through the origin darker still.
 // It covers what the camera sees of the plane.

@@ -2,6 +2,7 @@
 // (the desired point at the end) crossed, as the end-effector-path figure marks them.
 #include <cmath>
 
+#include "graphics/render/Scene.h"
 #include "report/frames/ArmFramesImpl.h"
 
 namespace spacearm::report {
@@ -14,12 +15,7 @@ constexpr double kEdge = 1e-9;  // of the period: a phase this close to a dash's
 
 // A stroke of the marks, a to b: near-black, 2 px wide.
 graphics::render::Segment taskSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  graphics::render::Segment s;
-  s.color = kTaskMark;
-  s.widthPx = 2.0f;
-  s.a = a;
-  s.b = b;
-  return s;
+  return graphics::render::makeSegment(a, b, kTaskMark, 2.0f);
 }
 
 }  // namespace
