@@ -46,9 +46,8 @@ std::unique_ptr<Controller> makeController(const ControllerSettings& settings,
       ControllerSettings joint = settings;
       joint.kind = settings.rmrc_joint_law;
       joint.rmrc.reset();
-      std::unique_ptr<Controller> law = makeController(joint, estimate, references);
-      return std::make_unique<GjmRmrcController>(estimate, std::move(references), *settings.rmrc,
-                                                 std::move(law));
+      return std::make_unique<GjmRmrcController>(
+          *settings.rmrc, makeController(joint, estimate, std::move(references)));
     }
     case ControllerKind::OpenLoop:
       break;

@@ -79,20 +79,17 @@ Eigen::VectorXd TaskRates::rates(double t, const Eigen::VectorXd& q, const Eigen
               command);
 }
 
-GjmRmrcController::GjmRmrcController(const model::DemParameters& estimate,
-                                     std::vector<Reference> references,
-                                     const GjmRmrcSettings& settings,
+GjmRmrcController::GjmRmrcController(const GjmRmrcSettings& settings,
                                      std::unique_ptr<Controller> joint_law)
-    : ModelBasedController(estimate, std::move(references)),
-      rates_(settings),
+    : rates_(settings),
       q0_(settings.initial_q),
       joint_law_(std::move(joint_law)),
       law_size_(joint_law_ ? joint_law_->integralStateSize() : 0) {
-  const int n = jointCount();
-  if (settings.arm.armLinkCount() != n)
-    throw std::invalid_argument("gjm-rmrc: the arm and the estimate differ in their joints");
-  if (!joint_law_ || joint_law_->jointCount() != n || joint_law_->followsTask())
+  if (!joint_law_ || joint_law_->followsTask())
     throw std::invalid_argument("gjm-rmrc: the joint law must be a joint law of the arm's joints");
+  if (settings.arm.armLinkCount() != joint_law_->jointCount())
+    throw std::invalid_argument(
+        "gjm-rmrc: the arm and the joint law's estimate differ in their joints");
   law_input_.desired = &desired_;
 }
 

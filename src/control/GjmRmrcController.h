@@ -13,9 +13,10 @@
 
 namespace spacearm::control {
 
-// What gjm-rmrc is built from besides the DEM estimate: the task, the arm as the GJM reads it
-// (the controller's own parameters), and the initial joint angles and base attitude (the task's
-// path starts at the end effector's initial position, with C0 at the origin as the plant's).
+// What gjm-rmrc is built from besides its joint law (which holds the DEM estimate and the
+// references): the task, the arm as the GJM reads it (the controller's own parameters), and the
+// initial joint angles and base attitude (the task's path starts at the end effector's initial
+// position, with C0 at the origin as the plant's).
 struct GjmRmrcSettings {
   EndEffectorTask task;
   model::ManipulatorParameters arm;
@@ -72,15 +73,17 @@ class TaskRates {
 // desired motion: ctc by default,
 //   tau = M* (ddq_d + 3w de + 3w^2 e + w^3 z') + C* dq,  dz' = e,  e = q_d - q,
 // or fsmpid, smpid, pid, fsmpid-literal with their own gains and diagnostics (docs/tasks.md).
-// z = [the joint law's z; q_d - q(0) (n)].
-class GjmRmrcController : public ModelBasedController {
+// z = [the joint law's z; q_d - q(0) (n)]. Its joints and references are the joint law's (whose
+// references' breakpoints the simulation steps to); M*, C* are the joint law's to evaluate.
+class GjmRmrcController : public Controller {
  public:
-  // Throws std::invalid_argument unless `joint_law` acts on the estimate's joints.
-  GjmRmrcController(const model::DemParameters& estimate, std::vector<Reference> references,
-                    const GjmRmrcSettings& settings, std::unique_ptr<Controller> joint_law);
+  // Throws std::invalid_argument unless `joint_law` is a joint law of the arm's joints.
+  GjmRmrcController(const GjmRmrcSettings& settings, std::unique_ptr<Controller> joint_law);
 
   std::string name() const override { return "gjm-rmrc"; }
+  int jointCount() const override { return joint_law_->jointCount(); }
   int integralStateSize() const override { return law_size_ + jointCount(); }
+  const std::vector<Reference>& references() const override { return joint_law_->references(); }
   void evaluate(const ControlInput& in, ControlOutput& out) override;
   bool followsTask() const override { return true; }
   const Controller& jointLaw() const { return *joint_law_; }
