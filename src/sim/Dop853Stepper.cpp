@@ -36,26 +36,27 @@ Dop853Stepper::Dop853Stepper(const System& system, const IntegratorSettings& set
       state_(s0),
       scratch_(s0) {
   const int n = s0.getNY();
-  for (auto* v : {&y_, &ynew_, &stage_y_}) v->assign(n, 0.0);
+  for (auto* v : {&y_, &ynew_, &stage_y_, &y_old_}) v->assign(n, 0.0);
   for (auto& k : k_) k.assign(n, 0.0);
+  for (auto& d : dense_) d.assign(n, 0.0);
   project_(state_);
   restart();
 }
 
-void Dop853Stepper::takeDerivativeOfState() {
+void Dop853Stepper::takeDerivativeOfState(std::vector<double>& dydt) {
   system_.realize(state_, Stage::Acceleration);
   const Vector& y = state_.getY();
-  const Vector& dydt = state_.getYDot();
+  const Vector& d = state_.getYDot();
   for (int i = 0; i < state_.getNY(); ++i) {
     y_[i] = y[i];
-    k_[0][i] = dydt[i];
+    dydt[i] = d[i];
   }
 }
 
 void Dop853Stepper::restart() {
   scratch_ = state_;  // the discrete inputs (the drive's epoch) as the state has them now
-  takeDerivativeOfState();
-  rejected_ = false;
+  takeDerivativeOfState(k_[0]);
+  rejected_ = stepped_ = dense_ready_ = false;
 }
 
 void Dop853Stepper::derivative(double t, const std::vector<double>& y, std::vector<double>& dydt) {
@@ -136,18 +137,71 @@ bool Dop853Stepper::attempt(double h, bool lands, double target) {
   // A step cut short to land keeps the size proposed before it.
   h_ = lands ? std::max(h_, h * f) : h * f;
   rejected_ = false;
+  y_old_.swap(y_);
+  t_old_ = t;
   state_.setTime(lands ? target : t + h);
+  h_old_ = state_.getTime() - t;
   Vector& y = state_.updY();
   for (int i = 0; i < n; ++i) y[i] = ynew_[i];
   project_(state_);
-  takeDerivativeOfState();
+  takeDerivativeOfState(k_[12]);
+  stepped_ = true;
+  dense_ready_ = false;
   return true;
+}
+
+// The interpolant is sum_i F_i x^a (1 - x)^b over nested products, x = (t - t_old) / h, from y
+// and dy/dt at both ends (F_0 to F_2) and the stages (F_3 to F_6).
+void Dop853Stepper::makeDenseOutput() {
+  const int n = static_cast<int>(y_.size());
+  const double h = h_old_;
+  for (int e = 0; e < 3; ++e) {
+    const int s = 13 + e;
+    for (int i = 0; i < n; ++i) {
+      double sum = 0;
+      for (int j = 0; j < s; ++j) sum += dop853::a_extra[e][j] * k_[j][i];
+      stage_y_[i] = y_old_[i] + h * sum;
+    }
+    derivative(t_old_ + dop853::c_extra[e] * h, stage_y_, k_[s]);
+  }
+  for (int i = 0; i < n; ++i) {
+    const double dy = y_[i] - y_old_[i];
+    dense_[0][i] = dy;
+    dense_[1][i] = h * k_[0][i] - dy;
+    dense_[2][i] = 2 * dy - h * (k_[12][i] + k_[0][i]);
+    for (int r = 0; r < 4; ++r) {
+      double sum = 0;
+      for (int j = 0; j < 16; ++j) sum += dop853::d[r][j] * k_[j][i];
+      dense_[3 + r][i] = h * sum;
+    }
+  }
+  dense_ready_ = true;
+}
+
+void Dop853Stepper::interpolate(double t, State& out) {
+  if (!stepped_) throw std::logic_error("dop853: no step to interpolate in");
+  if (!dense_ready_) makeDenseOutput();
+  const double x = (t - t_old_) / h_old_;
+  out.setTime(t);
+  Vector& y = out.updY();
+  for (int i = 0; i < static_cast<int>(y_.size()); ++i) {
+    double v = 0;
+    for (int r = 6; r >= 0; --r) {
+      v += dense_[r][i];
+      v *= (r % 2 == 0) ? x : 1 - x;
+    }
+    y[i] = y_old_[i] + v;
+  }
+  project_(out);
+  system_.realize(out, Stage::Velocity);
 }
 
 bool Dop853Stepper::stepTo(double report, double limit) {
   const double target = std::min(report, limit);
   if (h_ == 0) h_ = initialStep(target);
   for (int taken = 0; state_.getTime() < target;) {
+    if (stepped_) k_[0].swap(k_[12]);  // the last step's end starts the next
+    stepped_ = dense_ready_ = false;
     const double t = state_.getTime(), left = target - t;
     double h = max_step_ > 0 ? std::min(h_, max_step_) : h_;
     const bool lands = t + 1.01 * h >= target;

@@ -24,6 +24,10 @@ class Dop853Stepper final : public Stepper {
   SimTK::State& updState() override { return state_; }
   void restart() override;
   long steps() const override { return steps_; }
+  bool interpolates() const override { return true; }
+  // Hairer's 7th-order continuous extension of the last step (three more evaluations, made once
+  // per step at its first use).
+  void interpolate(double t, SimTK::State& out) override;
 
  private:
   static constexpr int kStages = 12;
@@ -34,7 +38,8 @@ class Dop853Stepper final : public Stepper {
   // dy/dt at (t, y), evaluated in the scratch state.
   void derivative(double t, const std::vector<double>& y, std::vector<double>& dydt);
   double initialStep(double target);
-  void takeDerivativeOfState();
+  void takeDerivativeOfState(std::vector<double>& dydt);
+  void makeDenseOutput();
 
   const SimTK::System& system_;
   const double accuracy_, max_step_;
@@ -42,7 +47,14 @@ class Dop853Stepper final : public Stepper {
   const Projection project_;
   SimTK::State state_, scratch_;
   std::vector<double> y_, ynew_, stage_y_;
-  std::array<std::vector<double>, kStages + 1> k_;  // k_[0]: dy/dt at the current state
+  // k_[0]: dy/dt at the step's start; 1-11 its stages; 12: dy/dt at its end (the next step's
+  // k_[0] once it starts); 13-15 the dense output's.
+  std::array<std::vector<double>, 16> k_;
+  std::array<std::vector<double>, 7> dense_;  // the interpolant's coefficients, last step
+  std::vector<double> y_old_;
+  double t_old_ = 0, h_old_ = 0;
+  bool stepped_ = false;  // k_[12] holds the end of a step taken (not yet moved to k_[0])
+  bool dense_ready_ = false;
   double h_ = 0;  // the next step's size, 0 until the first step is chosen
   bool rejected_ = false;
   long steps_ = 0;

@@ -187,7 +187,7 @@ class IntegrationLoop {
     for (;;) {
       // No step goes past the next breakpoint or the end.
       const double limit = std::min(next_break_, T_);
-      if (interpolating_) before_.take(system_, stepper_.state());
+      if (interpolating_ && !stepper_.interpolates()) before_.take(system_, stepper_.state());
       if (!stepper_.stepTo(interpolating_ ? limit : std::min(outputTime(), limit), limit)) continue;
       const State& advanced = stepper_.state();
       const double t = advanced.getTime();
@@ -222,7 +222,10 @@ class IntegrationLoop {
         throw std::runtime_error("integrator stepped past the output instant t = " +
                                  formatNumber(outputTime()));
       plant_.setEpoch(between_, plant_.epoch(advanced));
-      interpolate(plant_, before_, advanced, outputTime(), between_);
+      if (stepper_.interpolates())
+        stepper_.interpolate(outputTime(), between_);
+      else
+        interpolate(plant_, before_, advanced, outputTime(), between_);
       record(recorder_, between_, dense_);
     }
   }

@@ -25,6 +25,12 @@ class Stepper {
   // Starts afresh from the current state (after an input jump: no history across it).
   virtual void restart() = 0;
   virtual long steps() const = 0;
+  // Whether interpolate() gives states inside the last step (the stepper's own interpolant, of
+  // its order); the caller interpolates otherwise.
+  virtual bool interpolates() const { return false; }
+  // The state at t inside the last step, into `out` (its time and y; the rest is the caller's),
+  // projected and realized to Velocity. Valid until the next stepTo or restart.
+  virtual void interpolate(double /*t*/, SimTK::State& /*out*/) {}
 };
 
 // Puts a state's configuration back on its constraints (the base's unit quaternion).

@@ -1,5 +1,5 @@
 // DOP853 on systems with closed-form motions (a harmonic oscillator, a body spinning about a
-// principal axis), its error control, and the verification runs it now makes.
+// principal axis), its error control and interpolant, and the verification runs it now makes.
 #include "sim/Dop853Stepper.h"
 
 #include <gtest/gtest.h>
@@ -87,6 +87,33 @@ TEST(Dop853Stepper, SpinsABodyAboutAPrincipalAxis) {
   }
 }
 
+// Inside each step its 7th-order interpolant, against the closed form at 0.01 s rows.
+TEST(Dop853Stepper, InterpolatesInsideItsSteps) {
+  Oscillator o;
+  State s = o.system.getDefaultState();
+  o.block.setOneQ(s, 0, 0.3);
+  Dop853Stepper stepper(
+      o.system, tolerance(1e-12), true, [](State&) {}, s);
+  State between = s;
+  double worst = 0, t = 0;
+  int rows = 0;
+  for (int k = 1; k <= 1000; ++k) {
+    const double row = 0.01 * k;
+    while (t < row) {
+      stepper.stepTo(10, 10);
+      t = stepper.state().getTime();
+    }
+    if (t == row) continue;
+    stepper.interpolate(row, between);
+    EXPECT_EQ(between.getTime(), row);
+    worst = std::max(worst, std::abs(o.block.getOneQ(between, 0) - 0.3 * std::cos(5 * row)));
+    ++rows;
+  }
+  EXPECT_GT(rows, 900);  // most rows fall inside steps: the steps are longer than 0.01 s
+  EXPECT_LT(stepper.steps(), 500);
+  EXPECT_LT(worst, 1e-10);
+}
+
 TEST(Dop853Stepper, ReturnsAfterEveryStepWhenAskedTo) {
   Oscillator o;
   State s = o.system.getDefaultState();
@@ -103,29 +130,38 @@ TEST(Dop853Stepper, ReturnsAfterEveryStepWhenAskedTo) {
   EXPECT_GT(stepper.steps(), 4);
 }
 
-// The embedded verification pair under DOP853 at 1e-12 against itself at a quarter of the step
-// (a converged solution), beside RK-Merson at the same accuracy: DOP853 is the closer.
+// The embedded verification run as the report makes it (DOP853 at 1e-12 landing on every 0.01 s
+// row) against itself at a quarter of the step (a converged solution), beside RK-Merson at the
+// same accuracy, as the run was made before: DOP853 is the closer, in fewer steps. Its own
+// interpolant's rows instead, at the same accuracy, take 5 times fewer steps but err 30 times
+// more: the step the error control allows is longer than the rows.
 TEST(Dop853Stepper, TheVerificationRunIsCloserToConvergedThanRkMerson) {
-  auto run = [](IntegratorMethod m, double max_step) {
+  auto run = [](IntegratorMethod m, double max_step, bool interpolate) {
     scenario::Scenario sc = scenario::embeddedScenario("open-loop-sinusoid-free-floating");
-    sc.run.duration = 8;
+    EXPECT_EQ(sc.run.integrator.method, IntegratorMethod::Dop853);
+    EXPECT_FALSE(sc.run.integrator.interpolate_output);
     sc.run.integrator.method = m;
     sc.run.integrator.max_step = max_step;
+    sc.run.integrator.interpolate_output = interpolate;
     const RunResult r = scenario::runScenario(sc);
     EXPECT_TRUE(r.ok) << r.failure;
     return r;
   };
-  const RunResult converged = run(IntegratorMethod::Dop853, 0.0025);
-  const RunResult dop853 = run(IntegratorMethod::Dop853, 0);
-  const RunResult merson = run(IntegratorMethod::RungeKuttaMerson, 0);
-  double e_dop = 0, e_merson = 0;
-  for (const char* c : {"q2", "q3", "base_qz", "ee_x", "ee_y"}) {
-    e_dop = std::max(e_dop, testing::maxAbsDifference(dop853.trace, converged.trace, c));
-    e_merson = std::max(e_merson, testing::maxAbsDifference(merson.trace, converged.trace, c));
-  }
-  EXPECT_LT(e_dop, 1e-9);
-  EXPECT_LT(e_dop, e_merson / 10);
+  const RunResult converged = run(IntegratorMethod::Dop853, 0.0025, false);
+  const RunResult dop853 = run(IntegratorMethod::Dop853, 0, false);
+  const RunResult interpolated = run(IntegratorMethod::Dop853, 0, true);
+  const RunResult merson = run(IntegratorMethod::RungeKuttaMerson, 0, false);
+  auto error = [&converged](const RunResult& r) {
+    double e = 0;
+    for (const char* c : {"q2", "q3", "base_qz", "ee_x", "ee_y"})
+      e = std::max(e, testing::maxAbsDifference(r.trace, converged.trace, c));
+    return e;
+  };
+  EXPECT_LT(error(dop853), 1e-9);
+  EXPECT_LT(error(dop853), error(merson) / 10);
   EXPECT_LT(dop853.steps, merson.steps / 4);
+  EXPECT_LT(interpolated.steps, dop853.steps / 4);
+  EXPECT_GT(error(interpolated), 10 * error(dop853));
 }
 
 }  // namespace
