@@ -357,8 +357,9 @@ std::string integratorNote(const Scenario& sc) {
     case IntegratorOrigin::OpenLoopDefault:
       return std::string(
                  "chosen (the file gives no method or accuracy): open-loop runs are smooth, "
-                 "dop853 at 1e-12 (the verification accuracy) takes long steps and keeps them "
-                 "within ~1e-9 rad of a converged solution (docs/integrator.md)") +
+                 "dop853 at 1e-12 (8th order; the verification accuracy) keeps their rows within "
+                 "~1e-9 rad of a converged solution at a third of rk-merson's cost "
+                 "(docs/integrator.md)") +
              (sc.controllers.size() > 1 ? "; the closed loops listed beside one run at it too"
                                         : "");
     case IntegratorOrigin::ClosedLoopDefault:
