@@ -22,11 +22,13 @@ void report(benchmark::State& state, long steps, double seconds) {
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-// The open-loop benchmark's settings (default accuracy 1e-12, 0.01 s output, 10 s), which the
-// closed-loop benchmarks use too, so that the comparison is at the same accuracy.
+// The open-loop benchmark's settings (accuracy 1e-12, 0.01 s output, 10 s) on RK-Merson, which
+// the closed-loop benchmarks use too, so that the comparison is at the same accuracy and the same
+// integrator (the open-loop runs' own default is DOP853, PlantBench).
 sim::RunSettings openLoopSettings() {
   sim::RunSettings run = scenario::embeddedScenario("open-loop-sinusoid-free-floating").run;
   run.duration = 10;
+  run.integrator.method = sim::IntegratorMethod::RungeKuttaMerson;
   return run;
 }
 
@@ -122,7 +124,7 @@ BENCHMARK(openLoopReplay)->Unit(benchmark::kMillisecond);
 // The open-loop plant at the same accuracy (sinusoidal torques, same output interval).
 void openLoopPlant(benchmark::State& state) {
   scenario::Scenario sc = scenario::embeddedScenario("open-loop-sinusoid-free-floating");
-  sc.run.duration = 10;
+  sc.run = openLoopSettings();
   long steps = 0;
   for (auto _ : state) steps += scenario::runScenario(sc).steps;
   report(state, steps, sc.run.duration);
