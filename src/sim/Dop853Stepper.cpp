@@ -8,6 +8,7 @@
 #include <string>
 
 #include "sim/Dop853Tableau.h"
+#include "sim/Trace.h"
 
 namespace spacearm::sim {
 
@@ -17,12 +18,6 @@ namespace {
 
 constexpr double kSafety = 0.9, kMinFactor = 0.2, kMaxFactor = 10;
 constexpr int kStepsPerCall = 1000;
-
-std::string timeText(double t) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", t);
-  return buf;
-}
 
 }  // namespace
 
@@ -109,15 +104,20 @@ double Dop853Stepper::errorOfStep(double h) const {
   return std::abs(h) * e5 / std::sqrt((e5 + 0.01 * e3) * n);
 }
 
+void Dop853Stepper::stageInput(const std::vector<double>& y0, double h, const double* a,
+                               int stages) {
+  for (std::size_t i = 0; i < y0.size(); ++i) {
+    double sum = 0;
+    for (int j = 0; j < stages; ++j) sum += a[j] * k_[j][i];
+    stage_y_[i] = y0[i] + h * sum;
+  }
+}
+
 bool Dop853Stepper::attempt(double h, bool lands, double target) {
   const int n = static_cast<int>(y_.size());
   const double t = state_.getTime();
   for (int s = 1; s < kStages; ++s) {
-    for (int i = 0; i < n; ++i) {
-      double sum = 0;
-      for (int j = 0; j < s; ++j) sum += dop853::a[s][j] * k_[j][i];
-      stage_y_[i] = y_[i] + h * sum;
-    }
+    stageInput(y_, h, dop853::a[s], s);
     derivative(t + dop853::c[s] * h, stage_y_, k_[s]);
   }
   for (int i = 0; i < n; ++i) {
@@ -157,11 +157,7 @@ void Dop853Stepper::makeDenseOutput() {
   const double h = h_old_;
   for (int e = 0; e < 3; ++e) {
     const int s = 13 + e;
-    for (int i = 0; i < n; ++i) {
-      double sum = 0;
-      for (int j = 0; j < s; ++j) sum += dop853::a_extra[e][j] * k_[j][i];
-      stage_y_[i] = y_old_[i] + h * sum;
-    }
+    stageInput(y_old_, h, dop853::a_extra[e], s);
     derivative(t_old_ + dop853::c_extra[e] * h, stage_y_, k_[s]);
   }
   for (int i = 0; i < n; ++i) {
@@ -207,8 +203,8 @@ bool Dop853Stepper::stepTo(double report, double limit) {
     const bool lands = t + 1.01 * h >= target;
     if (lands) h = left;
     if (!(h > 1e-14 * std::max(1.0, std::abs(t))))
-      throw std::runtime_error("dop853: the step size fell below 1e-14 s at t = " + timeText(t) +
-                               " s (the solution may be stiff or diverging)");
+      throw std::runtime_error("dop853: the step size fell below 1e-14 s at t = " +
+                               formatNumber(t) + " s (the solution may be stiff or diverging)");
     if (!attempt(h, lands, target)) continue;
     ++steps_;
     if (every_step_ || ++taken >= kStepsPerCall) break;

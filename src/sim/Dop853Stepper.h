@@ -35,6 +35,8 @@ class Dop853Stepper final : public Stepper {
   bool attempt(double h, bool lands, double target);
   // The error of the step just computed into ynew_, in units of the tolerance.
   double errorOfStep(double h) const;
+  // stage_y_ = y0 + h sum_j a[j] k_[j] over the first `stages` slopes: a stage's input.
+  void stageInput(const std::vector<double>& y0, double h, const double* a, int stages);
   // dy/dt at (t, y), evaluated in the scratch state.
   void derivative(double t, const std::vector<double>& y, std::vector<double>& dydt);
   double initialStep(double target);

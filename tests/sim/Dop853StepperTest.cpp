@@ -25,6 +25,12 @@ struct Oscillator {
     Force::MobilityLinearSpring(forces, block, MobilizerUIndex(0), 50, 0);
     system.realizeTopology();
   }
+  // At rest at x0 = 0.3 m.
+  State released() const {
+    State s = system.getDefaultState();
+    block.setOneQ(s, 0, 0.3);
+    return s;
+  }
 };
 
 IntegratorSettings tolerance(double accuracy) {
@@ -37,8 +43,7 @@ IntegratorSettings tolerance(double accuracy) {
 // The largest |x - 0.3 cos 5t| over 40 s at one-second reports, and the steps taken.
 std::pair<double, long> oscillatorError(double accuracy) {
   Oscillator o;
-  State s = o.system.getDefaultState();
-  o.block.setOneQ(s, 0, 0.3);
+  const State s = o.released();
   Dop853Stepper stepper(
       o.system, tolerance(accuracy), false, [](State&) {}, s);
   double worst = 0;
@@ -90,8 +95,7 @@ TEST(Dop853Stepper, SpinsABodyAboutAPrincipalAxis) {
 // Inside each step its 7th-order interpolant, against the closed form at 0.01 s rows.
 TEST(Dop853Stepper, InterpolatesInsideItsSteps) {
   Oscillator o;
-  State s = o.system.getDefaultState();
-  o.block.setOneQ(s, 0, 0.3);
+  const State s = o.released();
   Dop853Stepper stepper(
       o.system, tolerance(1e-12), true, [](State&) {}, s);
   State between = s;
@@ -116,8 +120,7 @@ TEST(Dop853Stepper, InterpolatesInsideItsSteps) {
 
 TEST(Dop853Stepper, ReturnsAfterEveryStepWhenAskedTo) {
   Oscillator o;
-  State s = o.system.getDefaultState();
-  o.block.setOneQ(s, 0, 0.3);
+  const State s = o.released();
   Dop853Stepper stepper(
       o.system, tolerance(1e-10), true, [](State&) {}, s);
   double t = 0;

@@ -1,6 +1,7 @@
 // Exact decimal writing, minus signs, sub/superscripts, unit labels and UTF-8 repair.
 #include "graphics/plot/TextFormat.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -134,6 +135,21 @@ std::string axisLabel(std::string_view name, std::string_view symbol, std::strin
     out += ')';
   }
   return out;
+}
+
+SiPrefix siPrefixFor(double largest, int fallback_exp10) {
+  // Index i stands for 10^(-3 i); the factors are exact decimal powers, not products of 1000.
+  static constexpr std::string_view kPrefixes[] = {"", "m", "\u00B5", "n", "p", "f", "a"};
+  static constexpr double kFactors[] = {1, 1e3, 1e6, 1e9, 1e12, 1e15, 1e18};
+  constexpr int kLast = 6;
+  int i = std::clamp(-fallback_exp10 / 3, 0, kLast);
+  const double m = std::abs(largest);
+  if (m > 0 && std::isfinite(m)) {
+    i = 0;
+    // The value as it would be written (m * factor), not a logarithm: 1e-6 is 1 µ, not 1000 n.
+    while (i < kLast && m * kFactors[i] < 1) ++i;
+  }
+  return {kFactors[i], kPrefixes[i]};
 }
 
 }  // namespace spacearm::graphics::plot

@@ -31,4 +31,14 @@ std::string subscript(int n);
 // out, axisLabel("gain", "K_P", "") = "gain K_P". A unit of "1" or "" means dimensionless.
 std::string axisLabel(std::string_view name, std::string_view symbol, std::string_view unit);
 
+// The SI prefix that writes values whose largest magnitude is `largest` (in the unprefixed unit)
+// with 1 to 999 before the point: a factor to multiply them by and the prefix, from atto (a,
+// 10^-18) to the unit itself (factor 1, ""). siPrefixFor(7.4e-15) = {1e15, "f"}; below 10^-18,
+// atto; 0 or not finite: `fallback_exp10` (a multiple of 3 in [-18, 0]).
+struct SiPrefix {
+  double factor = 1;
+  std::string_view prefix;
+};
+SiPrefix siPrefixFor(double largest, int fallback_exp10 = 0);
+
 }  // namespace spacearm::graphics::plot

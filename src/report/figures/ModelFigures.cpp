@@ -19,6 +19,21 @@ int jointCount(const sim::Trace& t) {
   return n;
 }
 
+// The panel's lines, given in the unprefixed unit, rewritten in the SI prefix their largest
+// magnitude reads best in (so that a drift of 7e-15 m reads 7 fm, not 0.007 pm); its y label is
+// `quantity` with that prefixed unit. `fallback_exp10`: the prefix of lines that are all zero.
+void inPrefixedUnit(graphics::plot::Panel& p, const std::string& quantity, const std::string& unit,
+                    int fallback_exp10) {
+  double largest = 0;
+  for (const auto& line : p.lines)
+    for (const double v : line.y)
+      if (std::isfinite(v)) largest = std::max(largest, std::abs(v));
+  const graphics::plot::SiPrefix si = graphics::plot::siPrefixFor(largest, fallback_exp10);
+  for (auto& line : p.lines)
+    for (double& v : line.y) v *= si.factor;
+  p.y.label = quantity + " (" + std::string(si.prefix) + unit + ")";
+}
+
 graphics::plot::Panel timePanel(const std::string& title, const std::string& y_label) {
   graphics::plot::Panel p;
   p.title = title;
@@ -39,24 +54,24 @@ graphics::plot::Figure equivalenceFigure(const sim::Trace& ff, const sim::Trace&
   fig.width = kHalfSlot;
   fig.title = "DEM equivalence: free-floating system vs its DEM, same torques — " + case_name;
   fig.share_x = true;
-  graphics::plot::Panel q =
-      timePanel("joint angle difference (the tests' bound: 10 nrad)", "|Δq| (nrad)");
+  graphics::plot::Panel q = timePanel("joint angle difference (the tests' bound: 10 nrad)", "");
   for (int k = 0; k < jointCount(ff); ++k) {
     const std::string c = "q" + model::jointLabel(k);
     std::vector<double> d(t.size());
-    for (std::size_t i = 0; i < t.size(); ++i)
-      d[i] = std::abs(ff.column(c)[i] - dem.column(c)[i]) * 1e9;
+    for (std::size_t i = 0; i < t.size(); ++i) d[i] = std::abs(ff.column(c)[i] - dem.column(c)[i]);
     q.lines.push_back({"|Δq" + graphics::plot::subscript(model::jointNumber(k)) + "|", t, d});
   }
-  graphics::plot::Panel e = timePanel("end-effector distance", "|Δp_E| (nm)");
+  inPrefixedUnit(q, "|Δq|", "rad", -9);
+  graphics::plot::Panel e = timePanel("end-effector distance", "");
   std::vector<double> d(t.size());
   for (std::size_t i = 0; i < t.size(); ++i) {
     double s = 0;
     for (const char* c : {"ee_x", "ee_y", "ee_z"})
       s += std::pow(ff.column(c)[i] - dem.column(c)[i], 2);
-    d[i] = std::sqrt(s) * 1e9;
+    d[i] = std::sqrt(s);
   }
   e.lines.push_back({"|Δp_E|", t, d});
+  inPrefixedUnit(e, "|Δp_E|", "m", -9);
   fig.panels = {q, e};
   return fig;
 }
@@ -68,23 +83,26 @@ graphics::plot::Figure conservationFigure(const sim::Trace& ff, const std::strin
   fig.width = kHalfSlot;
   fig.title = "Conservation on the free-floating plant — " + case_name;
   fig.share_x = true;
-  graphics::plot::Panel c0 = timePanel("centre of mass C0", "|p_C0| (pm)");
+  graphics::plot::Panel c0 = timePanel("centre of mass C0", "");
   std::vector<double> drift(t.size()), dL(t.size()), dT(t.size());
   for (std::size_t i = 0; i < t.size(); ++i) {
     double s = 0, l = 0;
     for (const char* c : {"com_x", "com_y", "com_z"}) s += std::pow(ff.column(c)[i], 2);
     for (const char* c : {"L_x", "L_y", "L_z"}) l += std::pow(ff.column(c)[i] - ff.column(c)[0], 2);
-    drift[i] = std::sqrt(s) * 1e12;
-    dL[i] = std::sqrt(l) * 1e12;
-    dT[i] = (ff.column("ke")[i] - ff.column("ke")[0]) * 1e12;
+    drift[i] = std::sqrt(s);
+    dL[i] = std::sqrt(l);
+    dT[i] = ff.column("ke")[i] - ff.column("ke")[0];
   }
   c0.lines.push_back({"|p_C0|", t, drift});
-  graphics::plot::Panel L = timePanel("angular momentum about C0", "|L − L(0)| (pN m s)");
+  inPrefixedUnit(c0, "|p_C0|", "m", -12);
+  graphics::plot::Panel L = timePanel("angular momentum about C0", "");
   L.lines.push_back({"|L − L(0)|", t, dL});
+  inPrefixedUnit(L, "|L − L(0)|", "N m s", -12);
   fig.panels = {c0, L};
   if (torque_free) {
-    graphics::plot::Panel T = timePanel("kinetic energy (no torque)", "T − T(0) (pJ)");
+    graphics::plot::Panel T = timePanel("kinetic energy (no torque)", "");
     T.lines.push_back({"T − T(0)", t, dT});
+    inPrefixedUnit(T, "T − T(0)", "J", -12);
     fig.panels.push_back(T);
   }
   return fig;

@@ -1,6 +1,8 @@
 // Number and label text: exact decimals, U+2212, sub/superscripts, units.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "graphics/plot/TextFormat.h"
 
 namespace spacearm::graphics::plot {
@@ -48,6 +50,29 @@ TEST(TextFormat, AxisLabels) {
   EXPECT_EQ(axisLabel("gain", "K_P", ""), "gain K_P");
   EXPECT_EQ(axisLabel("", "q", "rad"), "q (rad)");
   EXPECT_EQ(axisLabel("ratio", "", "1"), "ratio");
+}
+
+TEST(TextFormat, SiPrefixes) {
+  // The prefix that leaves 1 to 999 before the point, at the decades' edges.
+  const auto check = [](double largest, double factor, std::string_view prefix) {
+    const SiPrefix si = siPrefixFor(largest, -9);
+    EXPECT_EQ(si.factor, factor) << largest;
+    EXPECT_EQ(si.prefix, prefix) << largest;
+    EXPECT_GE(std::abs(largest) * si.factor, 1.0) << largest;
+    EXPECT_LT(std::abs(largest) * si.factor, 1000.0) << largest;
+  };
+  check(7.4e-15, 1e15, "f");
+  check(1e-12, 1e12, "p");
+  check(9.99e-13, 1e15, "f");
+  check(1e-6, 1e6, "\u00B5");
+  check(0.5, 1e3, "m");
+  check(3, 1, "");
+  check(-2e-10, 1e12, "p");  // a magnitude
+  // Below atto it stays atto; above the unit it stays the unit; nothing to scale: the fallback.
+  EXPECT_EQ(siPrefixFor(1e-21, -9).prefix, "a");
+  EXPECT_EQ(siPrefixFor(5e4, -9).factor, 1);
+  EXPECT_EQ(siPrefixFor(0, -9).prefix, "n");
+  EXPECT_EQ(siPrefixFor(std::nan(""), -12).prefix, "p");
 }
 
 }  // namespace
