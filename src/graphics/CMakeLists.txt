@@ -30,6 +30,7 @@ add_library(spacearm_graphics
   plot/Draw.cpp
   plot/Output.cpp
   plot/FigureStore.cpp
+  render/OsMesa.cpp
   render/GlApi.cpp
   render/OffscreenContext.cpp
   render/Scene.cpp
@@ -51,5 +52,8 @@ add_library(spacearm_graphics
 spacearm_layer(spacearm_graphics)
 target_link_libraries(spacearm_graphics
   PUBLIC spacearm_base Eigen3::Eigen SimTKsimbody SimTKmath SimTKcommon PkgConfig::Cairo
-  PRIVATE PkgConfig::OSMesa PkgConfig::Deflate PkgConfig::WebP PkgConfig::Assimp
+  PRIVATE PkgConfig::Deflate PkgConfig::WebP PkgConfig::Assimp ${CMAKE_DL_LIBS}
           spacearm_warnings)
+# OSMesa's headers only: the library is opened when the first frame is drawn (render/OsMesa.h).
+target_include_directories(spacearm_graphics
+  PRIVATE $<TARGET_PROPERTY:PkgConfig::OSMesa,INTERFACE_INCLUDE_DIRECTORIES>)

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "graphics/render/GlApi.h"
+#include "graphics/render/OsMesa.h"
 #include "graphics/render/RenderError.h"
 
 namespace spacearm::graphics::render {
@@ -77,7 +78,7 @@ OSMesaContext createCoreContext() {
                          OSMESA_CONTEXT_MINOR_VERSION,
                          3,
                          0};
-  OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+  OSMesaContext ctx = detail::osMesa().CreateContextAttribs(attribs, nullptr);
   if (ctx == nullptr) {
     throw RenderError(
         "OSMesa: OSMesaCreateContextAttribs could not create a GL 3.3 core profile context "
@@ -93,6 +94,10 @@ std::string requestText(int width, int height, int samples) {
 }
 
 }  // namespace
+
+void openRenderLibraries() {
+  detail::osMesa();
+}
 
 void rasterizeOnCallingThreads() {
   setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);  // read by llvmpipe when its screen is made
@@ -123,18 +128,17 @@ OffscreenContext::OffscreenContext(int width, int height, int samples)
 
 void OffscreenContext::loadGl() {
   makeCurrent();
-  gl_ = std::make_unique<detail::GlApi>();
-  gl_->load();
-  const auto* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-  const auto* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  gl_ = &detail::gl();
+  const auto* v = reinterpret_cast<const char*>(gl_->GetString(GL_VERSION));
+  const auto* r = reinterpret_cast<const char*>(gl_->GetString(GL_RENDERER));
   version_ = v ? v : "";
   renderer_ = r ? r : "";
 }
 
 void OffscreenContext::checkDriverLimits(const std::string& what, int width, int height) {
   GLint maxSize = 0, maxSamples = 0;
-  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
-  glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+  gl_->GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+  gl_->GetIntegerv(GL_MAX_SAMPLES, &maxSamples);
   if (width > maxSize || height > maxSize) {
     throw RenderError(what + "each side must be at most GL_MAX_RENDERBUFFER_SIZE = " +
                       std::to_string(maxSize) + " pixels on " + renderer_);
@@ -143,7 +147,7 @@ void OffscreenContext::checkDriverLimits(const std::string& what, int width, int
     throw RenderError(what + "GL_MAX_SAMPLES is " + std::to_string(maxSamples) + " on " +
                       renderer_);
   }
-  while (glGetError() != GL_NO_ERROR) {
+  while (gl_->GetError() != GL_NO_ERROR) {
   }
 }
 
@@ -171,7 +175,7 @@ void OffscreenContext::allocateRenderbuffer(unsigned rb, unsigned format, bool m
 }
 
 void OffscreenContext::checkFramebuffer(const std::string& what, const char* which) const {
-  const GLenum err = glGetError();
+  const GLenum err = gl_->GetError();
   if (err != GL_NO_ERROR) {
     throw RenderError(what + "allocating the " + std::string(which) + " failed with " +
                       detail::glErrorName(err));
@@ -193,7 +197,7 @@ void OffscreenContext::makeDrawFramebuffer(const std::string& what) {
     // The driver may grant more samples than asked for.
     GLint granted = 0;
     gl_->BindRenderbuffer(GL_RENDERBUFFER, drawColor_);
-    glGetIntegerv(GL_SAMPLES, &granted);
+    gl_->GetIntegerv(GL_SAMPLES, &granted);
     if (granted > 0) samples_ = granted;
   }
 }
@@ -202,8 +206,8 @@ void OffscreenContext::makeDepthCopyFramebuffer(const std::string& what) {
   gl_->GenFramebuffers(1, &depthFbo_);
   gl_->BindFramebuffer(GL_FRAMEBUFFER, depthFbo_);
   depthSave_ = attachRenderbuffer(GL_DEPTH_STENCIL_ATTACHMENT, GL_DEPTH24_STENCIL8, true);
-  glDrawBuffer(GL_NONE);
-  glReadBuffer(GL_NONE);
+  gl_->DrawBuffer(GL_NONE);
+  gl_->ReadBuffer(GL_NONE);
   checkFramebuffer(what, "depth copy framebuffer");
 }
 
@@ -221,20 +225,20 @@ OffscreenContext::~OffscreenContext() {
 void OffscreenContext::destroy() {
   if (context_ != nullptr) {
     // Destroying the context frees its framebuffers, renderbuffers, buffers and programs.
-    OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
+    detail::osMesa().DestroyContext(static_cast<OSMesaContext>(context_));
     context_ = nullptr;
   }
 }
 
 void OffscreenContext::makeCurrent() {
-  if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), dummy_.data(), GL_UNSIGNED_BYTE, 1,
-                         1)) {
+  if (!detail::osMesa().MakeCurrent(static_cast<OSMesaContext>(context_), dummy_.data(),
+                                    GL_UNSIGNED_BYTE, 1, 1)) {
     throw RenderError("OSMesa: OSMesaMakeCurrent failed for the offscreen context");
   }
 }
 
 void OffscreenContext::releaseCurrent() {
-  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  detail::osMesa().MakeCurrent(nullptr, nullptr, 0, 0, 0);
 }
 
 void OffscreenContext::resize(int width, int height) {
@@ -273,7 +277,7 @@ void OffscreenContext::resize(int width, int height) {
 void OffscreenContext::bindForDrawing() {
   makeCurrent();
   gl_->BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
-  glViewport(0, 0, width_, height_);
+  gl_->Viewport(0, 0, width_, height_);
 }
 
 void OffscreenContext::saveDepth() {
@@ -313,12 +317,12 @@ const std::uint8_t* OffscreenContext::readRows(int first, int count) {
                       std::to_string(first + count) + " are outside the frame");
   const detail::GlApi& gl = *gl_;
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_ != 0 ? resolveFbo_ : drawFbo_);
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl_->ReadBuffer(GL_COLOR_ATTACHMENT0);
+  gl_->PixelStorei(GL_PACK_ALIGNMENT, 1);
   // Kept between reads and not cleared: glReadPixels writes every byte.
   readBuffer_.resize(static_cast<std::size_t>(width_) * count * 4);
-  glReadPixels(0, first, width_, count, GL_RGBA, GL_UNSIGNED_BYTE, readBuffer_.data());
-  const GLenum err = glGetError();
+  gl_->ReadPixels(0, first, width_, count, GL_RGBA, GL_UNSIGNED_BYTE, readBuffer_.data());
+  const GLenum err = gl_->GetError();
   gl.BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
   if (err != GL_NO_ERROR) {
     throw RenderError(std::string("OSMesa offscreen context: resolve and read-back failed with ") +

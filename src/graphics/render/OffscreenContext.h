@@ -20,6 +20,11 @@ struct GlApi;
 // context and while no other thread runs (it sets the environment); a value the user set is kept.
 void rasterizeOnCallingThreads();
 
+// Opens libOSMesa and the LLVM it loads, as the first context does (render/OsMesa.h): for a
+// caller that lists the process's libraries before it draws (the run cache's program identity).
+// Throws RenderError when the library cannot be opened.
+void openRenderLibraries();
+
 // Owns an OSMesa context (no display, no GPU: llvmpipe) and framebuffer objects: a draw target
 // with `samples` samples per pixel (colour RGBA8, depth 24 + stencil 8), a copy of its depth
 // (made by the first saveDepth), and, with more than one sample, a single-sample target it is
@@ -93,7 +98,7 @@ class OffscreenContext {
   void* context_ = nullptr;               // OSMesaContext
   std::vector<std::uint8_t> dummy_;       // OSMesa's own (unused) colour buffer
   std::vector<std::uint8_t> readBuffer_;  // the last rows read, bottom row first
-  std::unique_ptr<detail::GlApi> gl_;
+  const detail::GlApi* gl_ = nullptr;     // the process's (detail::gl())
   unsigned drawFbo_ = 0, drawColor_ = 0, drawDepth_ = 0;
   unsigned resolveFbo_ = 0, resolveColor_ = 0;
   unsigned depthFbo_ = 0, depthSave_ = 0;

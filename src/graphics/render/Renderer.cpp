@@ -75,7 +75,7 @@ struct Renderer::Impl {
     gl.VertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(LineVertex),
                            reinterpret_cast<const void*>(offsetof(LineVertex, color)));
     gl.BindVertexArray(0);
-    const GLenum err = glGetError();
+    const GLenum err = gl.GetError();
     if (err != GL_NO_ERROR) {
       throw RenderError(std::string("OSMesa renderer: setting up shaders and meshes failed with ") +
                         detail::glErrorName(err));
@@ -188,16 +188,16 @@ struct Renderer::Impl {
     gl.UniformMatrix4fv(uModel, 1, GL_FALSE, model.data());
     gl.UniformMatrix3fv(uNormalMat, 1, GL_FALSE, normalMat.data());
     gl.Uniform4f(uColor, s.color.x(), s.color.y(), s.color.z(), s.opacity);
-    glFrontFace(det < 0 ? GL_CW : GL_CCW);
+    gl.FrontFace(det < 0 ? GL_CW : GL_CCW);
     if (s.twoSided || s.wireframe) {
-      glDisable(GL_CULL_FACE);
+      gl.Disable(GL_CULL_FACE);
     } else {
-      glEnable(GL_CULL_FACE);
+      gl.Enable(GL_CULL_FACE);
     }
-    glPolygonMode(GL_FRONT_AND_BACK, s.wireframe ? GL_LINE : GL_FILL);
+    gl.PolygonMode(GL_FRONT_AND_BACK, s.wireframe ? GL_LINE : GL_FILL);
     gl.BindVertexArray(g->vao);
-    glDrawElements(GL_TRIANGLES, g->count, GL_UNSIGNED_INT, nullptr);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    gl.DrawElements(GL_TRIANGLES, g->count, GL_UNSIGNED_INT, nullptr);
+    gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   }
 
   // Screen-space quads (two triangles) for segments of a given pixel width, square caps.
@@ -241,8 +241,8 @@ struct Renderer::Impl {
     gl.BindBuffer(GL_ARRAY_BUFFER, lineVbo);
     gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(verts.size() * sizeof(LineVertex)),
                   verts.data(), GL_STREAM_DRAW);
-    glDisable(GL_CULL_FACE);
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(verts.size()));
+    gl.Disable(GL_CULL_FACE);
+    gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(verts.size()));
   }
 
   std::vector<LineVertex> gridLines(const Scene& scene, const ViewState& vs) {
@@ -298,17 +298,17 @@ struct Renderer::Impl {
     const Scene& scene = *view.scene;
     const Viewport& r = view.viewport;
     const int H = ctx.height();
-    glViewport(r.x, H - r.y - r.height, r.width, r.height);
-    glScissor(r.x, H - r.y - r.height, r.width, r.height);
-    glEnable(GL_SCISSOR_TEST);
+    gl.Viewport(r.x, H - r.y - r.height, r.width, r.height);
+    gl.Scissor(r.x, H - r.y - r.height, r.width, r.height);
+    gl.Enable(GL_SCISSOR_TEST);
     if (!cleared) {
-      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-      glDepthMask(GL_TRUE);
-      glStencilMask(0xFF);
-      glClearColor(scene.background.x(), scene.background.y(), scene.background.z(), 1.0f);
-      glClearDepth(1.0);
-      glClearStencil(0);
-      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+      gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      gl.DepthMask(GL_TRUE);
+      gl.StencilMask(0xFF);
+      gl.ClearColor(scene.background.x(), scene.background.y(), scene.background.z(), 1.0f);
+      gl.ClearDepth(1.0);
+      gl.ClearStencil(0);
+      gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     }
 
     ViewState vs;
@@ -324,10 +324,10 @@ struct Renderer::Impl {
   // 1. Opaque solids and segments; the translucent segments are returned for step 4.
   std::vector<LineVertex> drawOpaque(const Scene& scene, const Camera& camera, const ViewState& vs,
                                      FrameMeshes& frameMeshes) {
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDisable(GL_BLEND);
-    glCullFace(GL_BACK);
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.Disable(GL_BLEND);
+    gl.CullFace(GL_BACK);
     setSolidUniforms(scene, camera, vs);
     for (const Solid& s : scene.solids) {
       if (s.opacity >= 1.0f) drawSolid(s, vs, frameMeshes);
@@ -343,8 +343,8 @@ struct Renderer::Impl {
 
   // 2. The floor grid: depth-tested against the solids, writing no depth.
   void drawGrid(const Scene& scene, const ViewState& vs) {
-    glDepthMask(GL_FALSE);
-    glDepthFunc(GL_LEQUAL);
+    gl.DepthMask(GL_FALSE);
+    gl.DepthFunc(GL_LEQUAL);
     drawLines(gridLines(scene, vs));
   }
 
@@ -392,21 +392,21 @@ struct Renderer::Impl {
   void drawGhostGroup(const Scene& scene, int group, int ref, const Camera& camera,
                       const ViewState& vs, FrameMeshes& frameMeshes) {
     setSolidUniforms(scene, camera, vs);
-    glDisable(GL_BLEND);
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    glDepthMask(GL_TRUE);
-    glDepthFunc(GL_LESS);
+    gl.Disable(GL_BLEND);
+    gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    gl.DepthMask(GL_TRUE);
+    gl.DepthFunc(GL_LESS);
     drawGroupSolids(scene, group, vs, frameMeshes);
-    glStencilMask(0xFF);
-    glEnable(GL_STENCIL_TEST);
-    glStencilFunc(GL_GREATER, ref, 0xFF);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-    glEnable(GL_BLEND);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glDepthMask(GL_FALSE);
-    glDepthFunc(GL_LEQUAL);
+    gl.StencilMask(0xFF);
+    gl.Enable(GL_STENCIL_TEST);
+    gl.StencilFunc(GL_GREATER, ref, 0xFF);
+    gl.StencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    gl.Enable(GL_BLEND);
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gl.DepthMask(GL_FALSE);
+    gl.DepthFunc(GL_LEQUAL);
     drawGroupSolids(scene, group, vs, frameMeshes);
-    glDisable(GL_STENCIL_TEST);
+    gl.Disable(GL_STENCIL_TEST);
   }
 
   // 3. Ghosts, group by group. A depth-only pass then a colour pass with LEQUAL makes each
@@ -420,41 +420,41 @@ struct Renderer::Impl {
     const std::vector<bool> restore = depthRestores(scene, groups, vs);
     const bool save = std::find(restore.begin(), restore.end(), true) != restore.end();
     if (save) ctx.saveDepth();
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(1.0f, 8.0f);
+    gl.Enable(GL_POLYGON_OFFSET_FILL);
+    gl.PolygonOffset(1.0f, 8.0f);
     gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     int ref = 0;  // the view's clear left the stencil at 0
     for (std::size_t k = 0; k < groups.size(); ++k) {
       if (restore[k]) {
-        glDepthMask(GL_TRUE);
+        gl.DepthMask(GL_TRUE);
         ctx.restoreDepth();
       }
       if (++ref > 255) {  // the stencil's 8 bits are used up: start again from 0
-        glStencilMask(0xFF);
-        glClearStencil(0);
-        glClear(GL_STENCIL_BUFFER_BIT);
+        gl.StencilMask(0xFF);
+        gl.ClearStencil(0);
+        gl.Clear(GL_STENCIL_BUFFER_BIT);
         ref = 1;
       }
       drawGhostGroup(scene, groups[k], ref, camera, vs, frameMeshes);
     }
-    glDisable(GL_POLYGON_OFFSET_FILL);
+    gl.Disable(GL_POLYGON_OFFSET_FILL);
   }
 
   // 4. Translucent segments, blended, writing no depth.
   void drawTranslucentLines(const std::vector<LineVertex>& ghostLines) {
     if (ghostLines.empty()) return;
-    glEnable(GL_BLEND);
+    gl.Enable(GL_BLEND);
     gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    glDepthMask(GL_FALSE);
-    glDepthFunc(GL_LEQUAL);
+    gl.DepthMask(GL_FALSE);
+    gl.DepthFunc(GL_LEQUAL);
     drawLines(ghostLines);
   }
 
   // The state every view starts from, and this view's meshes freed.
   void endView(FrameMeshes& frameMeshes) {
-    glDisable(GL_BLEND);
-    glDepthMask(GL_TRUE);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gl.Disable(GL_BLEND);
+    gl.DepthMask(GL_TRUE);
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     gl.BindVertexArray(0);
     for (auto& kv : frameMeshes) release(kv.second);
   }
@@ -491,7 +491,7 @@ struct Renderer::Impl {
       v.viewport = {v.viewport.x * scale, v.viewport.y * scale, v.viewport.width * scale,
                     v.viewport.height * scale};
     ctx.bindForDrawing();
-    while (glGetError() != GL_NO_ERROR) {
+    while (gl.GetError() != GL_NO_ERROR) {
     }
     // The pixels outside every view, in the first scene's background. When the first view fills
     // the frame, the whole buffers are cleared for it: llvmpipe clears them tile by tile as it
@@ -502,22 +502,22 @@ struct Renderer::Impl {
         first.x == 0 && first.y == 0 && first.width == ctx.width() && first.height == ctx.height();
     const bool part = ctx.width() < ctx.bufferWidth() || ctx.height() < ctx.bufferHeight();
     if (part && !fills) {
-      glScissor(0, 0, ctx.width(), ctx.height());
-      glEnable(GL_SCISSOR_TEST);
+      gl.Scissor(0, 0, ctx.width(), ctx.height());
+      gl.Enable(GL_SCISSOR_TEST);
     } else {
-      glDisable(GL_SCISSOR_TEST);
+      gl.Disable(GL_SCISSOR_TEST);
     }
     const Color& bg = views.front().scene->background;
-    glClearColor(bg.x(), bg.y(), bg.z(), 1.0f);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glDepthMask(GL_TRUE);
-    glStencilMask(0xFF);
-    glClearDepth(1.0);
-    glClearStencil(0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    gl.ClearColor(bg.x(), bg.y(), bg.z(), 1.0f);
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gl.DepthMask(GL_TRUE);
+    gl.StencilMask(0xFF);
+    gl.ClearDepth(1.0);
+    gl.ClearStencil(0);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     for (std::size_t i = 0; i < views.size(); ++i) drawView(views[i], i == 0 && fills);
-    glDisable(GL_SCISSOR_TEST);
-    const GLenum err = glGetError();
+    gl.Disable(GL_SCISSOR_TEST);
+    const GLenum err = gl.GetError();
     if (err != GL_NO_ERROR) {
       throw RenderError(std::string("OSMesa renderer: drawing failed with ") +
                         detail::glErrorName(err));

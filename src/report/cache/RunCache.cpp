@@ -13,6 +13,8 @@
 #include "base/LoadedLibraries.h"
 #include "base/Provenance.h"
 #include "base/Sha256.h"
+#include "graphics/render/OffscreenContext.h"
+#include "graphics/render/RenderError.h"
 #include "report/cache/RunRecord.h"
 #include "scenario/ScenarioWriter.h"
 #include "sim/Trace.h"
@@ -52,7 +54,16 @@ bool leftTemporary(const fs::directory_entry& e) {
 }  // namespace
 
 std::string programIdentity() {
-  static const std::string libraries = base::sha256Hex(base::loadedLibrariesText());
+  static const std::string libraries = [] {
+    // The frames' bytes are llvmpipe's: OSMesa, which the program opens at its first frame, is
+    // opened before the list is made. A machine without it keys its runs without it (and fails
+    // at its first frame).
+    try {
+      graphics::render::openRenderLibraries();
+    } catch (const graphics::render::RenderError&) {
+    }
+    return base::sha256Hex(base::loadedLibrariesText());
+  }();
   return std::string("spacearm ") + base::kBuildVersion + " build " + base::kBuildType +
          " identity " + base::kBuildIdentity + " libraries " + libraries;
 }

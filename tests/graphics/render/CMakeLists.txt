@@ -6,6 +6,6 @@ target_link_libraries(spacearm_render_gallery PRIVATE spacearm_graphics GTest::g
 target_compile_definitions(spacearm_render_gallery PRIVATE SPACEARM_SOURCE_DIR="${SPACEARM_SOURCE_DIR}")
 
 spacearm_add_test(render_test
-  SOURCES ContextTest.cpp MeshTest.cpp CameraTest.cpp RenderTest.cpp OutputTest.cpp
+  SOURCES ContextTest.cpp OsMesaTest.cpp MeshTest.cpp CameraTest.cpp RenderTest.cpp OutputTest.cpp
           SimbodySceneTest.cpp MeshFileTest.cpp TestArm.cpp TestSupport.cpp
   LIBS spacearm_graphics PkgConfig::WebP)

@@ -59,17 +59,21 @@ TEST(RunCacheKey, ChangesWithEverythingThatMakesTheRun) {
 }
 
 // The program's identity: the build's (no executable hash) and the digest of the libraries this
-// process has loaded, Simbody's among them (this test runs it), each by its build-id.
+// process has loaded, Simbody's among them (this test runs it), each by its build-id; OSMesa's
+// and LLVM's too, which the program opens only to draw (the identity opens them first).
 TEST(RunCacheKey, TheProgramIsTheBuildAndItsLoadedLibraries) {
+  const std::string identity_text = programIdentity();
   const std::string libraries = base::loadedLibrariesText();
+  EXPECT_NE(libraries.find("libOSMesa.so"), std::string::npos) << libraries;
+  EXPECT_NE(libraries.find("libLLVM"), std::string::npos) << libraries;
   EXPECT_NE(libraries.find("libSimTKsimbody.so"), std::string::npos) << libraries;
   EXPECT_NE(libraries.find("libSimTKcommon.so"), std::string::npos) << libraries;
   EXPECT_NE(libraries.find(" build-id "), std::string::npos) << libraries;
   const std::string identity = base::kBuildIdentity;
   ASSERT_EQ(identity.size(), 64u);
-  EXPECT_EQ(programIdentity(), std::string("spacearm ") + base::kBuildVersion + " build " +
-                                   base::kBuildType + " identity " + identity + " libraries " +
-                                   base::sha256Hex(libraries));
+  EXPECT_EQ(identity_text, std::string("spacearm ") + base::kBuildVersion + " build " +
+                               base::kBuildType + " identity " + identity + " libraries " +
+                               base::sha256Hex(libraries));
 }
 
 TEST(RunCacheKey, ChangesWithTheUrdfText) {
