@@ -48,6 +48,16 @@ std::string bodyName(std::size_t i) {
 }
 }  // namespace
 
+bool movesInAPlane(const ManipulatorParameters& p) {
+  for (const Eigen::Vector3d& axis : p.joint_axes)
+    if (axis.x() != 0 || axis.y() != 0 || axis.z() == 0) return false;
+  for (const BodyParameters& b : p.bodies)
+    if (b.L.z() != 0 || b.R.z() != 0 || b.inertia(0, 2) != 0 || b.inertia(2, 0) != 0 ||
+        b.inertia(1, 2) != 0 || b.inertia(2, 1) != 0)
+      return false;
+  return true;
+}
+
 bool sameSystem(const ManipulatorParameters& a, const ManipulatorParameters& b) {
   if (a.bodies.size() != b.bodies.size() || a.joint_axes != b.joint_axes) return false;
   for (std::size_t i = 0; i < a.bodies.size(); ++i) {

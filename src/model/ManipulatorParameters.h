@@ -81,6 +81,11 @@ Eigen::Matrix3d isotropicInertia(double I);
 // The same bodies and axes, number for number (two cases simulate the same system).
 bool sameSystem(const ManipulatorParameters& a, const ManipulatorParameters& b);
 
+// Whether the arm moves in G's xy-plane when its inputs do: every joint axis along +-z, and
+// every body's centre of mass, joints and end effector (R, L) and principal axes in that plane
+// (no products of inertia with z), exactly. The paper's arm is; a 3-D arm is not.
+bool movesInAPlane(const ManipulatorParameters& p);
+
 // Problems that make the parameters impossible, each naming the field (empty when valid).
 std::vector<std::string> validate(const ManipulatorParameters& p);
 

@@ -15,6 +15,10 @@ std::string toString(PlantKind kind) {
   return kind == PlantKind::FreeFloating ? "free-floating" : "dem";
 }
 
+std::string toString(BaseMotion motion) {
+  return motion == BaseMotion::Planar ? "planar" : "spatial";
+}
+
 namespace {
 Vec3 toVec3(const Eigen::Vector3d& v) {
   return Vec3(v.x(), v.y(), v.z());
@@ -105,9 +109,13 @@ class Plant::DriveForce : public Force::Custom::Implementation {
 };
 
 Plant::Plant(PlantKind kind, const model::ManipulatorParameters& params,
-             std::shared_ptr<const JointDrive> drive)
-    : kind_(kind), matter_(system_), forces_(system_), drive_(std::move(drive)) {
+             std::shared_ptr<const JointDrive> drive, BaseMotion motion)
+    : kind_(kind), motion_(motion), matter_(system_), forces_(system_), drive_(std::move(drive)) {
   if (!drive_) throw std::invalid_argument("Plant: a drive is required");
+  if (motion == BaseMotion::Planar && !model::movesInAPlane(params))
+    throw std::invalid_argument(
+        "Plant: a planar base needs an arm that moves in the xy-plane (joint axes along z, "
+        "bodies and inertias in the plane)");
   // The DEM's pivot is fixed at the system's centre of mass, which an external force moves: the
   // equivalence holds for joint torques only.
   if (kind == PlantKind::Dem && drive_->appliesExternalWrenches())
@@ -134,7 +142,7 @@ Plant::Plant(PlantKind kind, const model::ManipulatorParameters& params,
 void Plant::buildFreeFloating(const model::ManipulatorParameters& p) {
   const auto& b0 = p.bodies[0];
   Body::Rigid base_body(MassProperties(b0.mass, Vec3(0), toInertia(b0.inertia)));
-  MobilizedBody::Free base(matter_.Ground(), Transform(), base_body, Transform());
+  MobilizedBody base = mobilizeBase(base_body, Transform());
   decorate(base, Vec3(0), toVec3(b0.R), 0, p.bodies.size() == 1);
   base_ = base;
   MobilizedBody parent = base;
@@ -151,11 +159,22 @@ void Plant::buildFreeFloating(const model::ManipulatorParameters& p) {
   p_last_E_ = toVec3(p.bodies.back().R);
 }
 
+MobilizedBody Plant::mobilizeBase(const Body::Rigid& body, const Transform& X_BM) {
+  const bool dem = kind_ == PlantKind::Dem;
+  if (motion_ == BaseMotion::Planar) {
+    // Planar: x, y along F's axes and a turn about its z; Pin: the turn alone.
+    if (dem) return MobilizedBody::Pin(matter_.Ground(), Transform(), body, X_BM);
+    return MobilizedBody::Planar(matter_.Ground(), Transform(), body, X_BM);
+  }
+  if (dem) return MobilizedBody::Ball(matter_.Ground(), Transform(), body, X_BM);
+  return MobilizedBody::Free(matter_.Ground(), Transform(), body, X_BM);
+}
+
 void Plant::buildDem(const model::DemParameters& dem) {
   // Each body frame sits at the link's centre of mass C'_i, parallel to the free-floating body's.
   const auto& l0 = dem.links[0];
   Body::Rigid pivot_body(MassProperties(l0.mass, Vec3(0), toInertia(l0.inertia)));
-  MobilizedBody::Ball pivot(matter_.Ground(), Transform(), pivot_body, Transform(-toVec3(l0.lc)));
+  MobilizedBody pivot = mobilizeBase(pivot_body, Transform(-toVec3(l0.lc)));
   decorate(pivot, -toVec3(l0.lc), toVec3(l0.W - l0.lc), 0, dem.links.size() == 1);
   base_ = pivot;
   MobilizedBody parent = pivot;
@@ -202,6 +221,10 @@ SimTK::State Plant::makeInitialState(const InitialConditions& ic) const {
   auto value = [](const Eigen::VectorXd& v, int k) { return v.size() == 0 ? 0.0 : v(k); };
   if ((ic.q.size() != 0 && ic.q.size() != n) || (ic.dq.size() != 0 && ic.dq.size() != n))
     throw std::invalid_argument("initial joint angles and rates need one value per active joint");
+  if (motion_ == BaseMotion::Planar &&
+      (ic.base_angular_velocity.x() != 0 || ic.base_angular_velocity.y() != 0))
+    throw std::invalid_argument(
+        "Plant: a planar base turns about z only; the initial angular velocity has x or y parts");
   State s = system_.getDefaultState();
   setPose(s, ic.q.size() == 0 ? Eigen::VectorXd::Zero(n) : ic.q, ic.base_attitude);
   base_.setUToFitAngularVelocity(s, toVec3(ic.base_angular_velocity));
@@ -279,7 +302,8 @@ Eigen::Vector3d Plant::baseAngularVelocity(const State& s) const {
 }
 
 void Plant::normalizeBaseAttitude(State& s) const {
-  const int i0 = base_.getFirstQIndex(s);  // Free and Ball: the quaternion comes first
+  if (motion_ == BaseMotion::Planar) return;  // an angle, not a quaternion
+  const int i0 = base_.getFirstQIndex(s);     // Free and Ball: the quaternion comes first
   Vector& q = s.updQ();
   const double n = std::sqrt(q[i0] * q[i0] + q[i0 + 1] * q[i0 + 1] + q[i0 + 2] * q[i0 + 2] +
                              q[i0 + 3] * q[i0 + 3]);
@@ -291,6 +315,7 @@ void Plant::setPose(State& s, const Eigen::VectorXd& q,
   const int n = activeJointCount();
   if (q.size() != n) throw std::invalid_argument("setPose: one joint angle per active joint");
   // In place: a State copy costs more than posing.
+  checkPlanarAttitude(base_attitude, "setPose");
   s.updU() = 0;
   const Eigen::Quaterniond qa = base_attitude.normalized();
   base_.setQToFitRotation(s, Rotation(Quaternion(qa.w(), qa.x(), qa.y(), qa.z())));
@@ -303,6 +328,13 @@ void Plant::setPose(State& s, const Eigen::VectorXd& q,
     base_.setQToFitTranslation(s, base_.getBodyOriginLocation(s) - p_GC0);
   }
   system_.realize(s, Stage::Velocity);
+}
+
+void Plant::checkPlanarAttitude(const Eigen::Quaterniond& attitude, const char* what) const {
+  if (motion_ == BaseMotion::Planar && (attitude.x() != 0 || attitude.y() != 0))
+    throw std::invalid_argument(std::string("Plant::") + what +
+                                ": a planar base is turned about z only; the attitude has x or "
+                                "y parts");
 }
 
 }  // namespace spacearm::plant

@@ -28,18 +28,21 @@ struct PlantReadout {
 class Plant {
  public:
   // The drive is fixed at construction: its integrated state is part of the system's topology.
+  // A planar base needs an arm that moves in a plane (throws std::invalid_argument otherwise).
   Plant(PlantKind kind, const model::ManipulatorParameters& params,
-        std::shared_ptr<const JointDrive> drive);
+        std::shared_ptr<const JointDrive> drive, BaseMotion motion = BaseMotion::Spatial);
   Plant(const Plant&) = delete;
   Plant& operator=(const Plant&) = delete;
 
   PlantKind kind() const { return kind_; }
+  BaseMotion baseMotion() const { return motion_; }
   int activeJointCount() const { return static_cast<int>(joints_.size()); }
   const SimTK::MultibodySystem& system() const { return system_; }
   const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
   const JointDrive& drive() const { return *drive_; }
 
-  // A state realized to Velocity with C0 at the origin and zero linear momentum.
+  // A state realized to Velocity with C0 at the origin and zero linear momentum. A planar base
+  // starts turned and turning about z only (throws std::invalid_argument otherwise).
   SimTK::State makeInitialState(const InitialConditions& ic) const;
 
   // Inputs to the drive at this state (t, q, dq, z, epoch).
@@ -56,7 +59,7 @@ class Plant {
   Eigen::Vector3d baseAngularVelocity(const SimTK::State& s) const;
 
   // Scales the base's (free-floating) or the pivot's (DEM) attitude quaternion to unit norm, the
-  // only constraint of both trees (e.g. after interpolating a state).
+  // only constraint of both trees (e.g. after interpolating a state); a planar base has none.
   void normalizeBaseAttitude(SimTK::State& s) const;
 
   // Poses the system from joint angles and base attitude alone (for drawing a recorded row): at
@@ -69,16 +72,20 @@ class Plant {
   class DriveForce;
 
   void buildFreeFloating(const model::ManipulatorParameters& p);
+  // The base (DEM: the pivot body) on Ground, as motion_ says.
+  SimTK::MobilizedBody mobilizeBase(const SimTK::Body::Rigid& body, const SimTK::Transform& X_BM);
+  void checkPlanarAttitude(const Eigen::Quaterniond& attitude, const char* what) const;
   void buildDem(const model::DemParameters& dem);
   void decorate(SimTK::MobilizedBody& body, const SimTK::Vec3& p_B_inboard,
                 const SimTK::Vec3& p_B_outboard, int index, bool last);
 
   PlantKind kind_;
+  BaseMotion motion_;
   SimTK::MultibodySystem system_;
   SimTK::SimbodyMatterSubsystem matter_;
   SimTK::GeneralForceSubsystem forces_;
   std::shared_ptr<const JointDrive> drive_;
-  SimTK::MobilizedBody base_;  // Free (free-floating) or Ball (DEM)
+  SimTK::MobilizedBody base_;  // Free or Planar (free-floating), Ball or Pin (DEM)
   std::vector<SimTK::MobilizedBody::Pin> joints_;
   // Each joint's angle and rate in the state's q and u, fixed once the model is: read and
   // written directly at every stage, instead of looked up through the mobilizer each time.

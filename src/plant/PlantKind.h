@@ -10,6 +10,14 @@ namespace spacearm::plant {
 enum class PlantKind { FreeFloating, Dem };
 std::string toString(PlantKind kind);
 
+// How the base (the DEM: its pivot body) may move. Spatial: six degrees of freedom (Simbody's
+// Free; the DEM's pivot a Ball). Planar: in G's xy-plane, turning about z (Planar; the pivot a
+// Pin about z): the same motion for an arm that moves in a plane (model::movesInAPlane) with
+// inputs in it, in a smaller state (13 numbers instead of 19 for the paper's arm) and with no
+// quaternion to keep on the unit sphere.
+enum class BaseMotion { Spatial, Planar };
+std::string toString(BaseMotion motion);
+
 // The free choices of an initial state. The base's position and linear velocity are not among
 // them: they are set so that C0 is at the origin and the total linear momentum is zero.
 struct InitialConditions {

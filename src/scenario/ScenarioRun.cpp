@@ -35,6 +35,17 @@ std::vector<model::JointLimits> jointLimits(const Scenario& sc) {
   return limits;
 }
 
+plant::BaseMotion baseMotionFor(const Scenario& sc) {
+  const plant::InitialConditions& ic = sc.initial;
+  bool planar = model::movesInAPlane(sc.system) && ic.base_attitude.x() == 0 &&
+                ic.base_attitude.y() == 0 && ic.base_angular_velocity.x() == 0 &&
+                ic.base_angular_velocity.y() == 0;
+  for (const auto& w : sc.disturbances.wrenches)
+    planar =
+        planar && w.wrench.force.z() == 0 && w.wrench.torque.x() == 0 && w.wrench.torque.y() == 0;
+  return planar ? plant::BaseMotion::Planar : plant::BaseMotion::Spatial;
+}
+
 namespace {
 
 // Per joint, the torque the drive clips to (infinity: none); empty when saturation is off.
@@ -55,7 +66,7 @@ sim::RunResult failedRun(const std::exception& e) {
 
 sim::RunResult openLoopRun(const Scenario& sc) {
   auto drive = std::make_shared<sim::OpenLoopDrive>(sc.torques);
-  const plant::Plant plant(sc.plant, sc.system, drive);
+  const plant::Plant plant(sc.plant, sc.system, drive, baseMotionFor(sc));
   return sim::simulate(plant, sc.initial, sc.run);
 }
 
@@ -92,7 +103,7 @@ ControllerRun controllerRun(const Scenario& sc, control::ControllerKind controll
   auto drive = std::make_shared<sim::ControlledDrive>(
       control::makeController(settings, estimate, sc.references), sc.disturbances, sampling,
       clipLimits(sc, limits), sc.anti_windup);
-  const plant::Plant plant(sc.plant, sc.system, drive);
+  const plant::Plant plant(sc.plant, sc.system, drive, baseMotionFor(sc));
   const sim::ClosedLoopTrace columns(plant, *drive);
   run.result = sim::simulate(plant, sc.initial, sc.run, &columns, /*full_rate=*/true);
   sim::MetricsContext cx;

@@ -33,4 +33,11 @@ std::vector<model::JointLimits> jointLimits(const Scenario& sc);
 // The disturbance onset (the earliest disturbance start), if any.
 std::optional<double> disturbanceOnset(const Scenario& sc);
 
+// How a run of the scenario mobilizes the base: planar when the arm moves in a plane
+// (model::movesInAPlane) and nothing takes it out of it (the initial base attitude and angular
+// velocity about z only, every external wrench's force in the plane and its torque about z);
+// spatial otherwise. The same motion either way (tests/scenario/BaseMotionTest.cpp), the planar
+// one in fewer numbers.
+plant::BaseMotion baseMotionFor(const Scenario& sc);
+
 }  // namespace spacearm::scenario

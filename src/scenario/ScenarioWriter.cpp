@@ -12,6 +12,7 @@
 #include "base/JoinedText.h"
 #include "model/JointNames.h"
 #include "model/JointNumbering.h"
+#include "scenario/ScenarioRun.h"
 
 namespace spacearm::scenario {
 
@@ -401,6 +402,11 @@ std::string resolvedScenarioToml(const Scenario& sc, bool say_origins) {
   o << "name = " << quoted(sc.name) << "\n";
   if (!sc.description.empty()) o << "description = " << quoted(sc.description) << "\n";
   o << "plant = " << (sc.plant == plant::PlantKind::Dem ? "\"dem\"" : "\"free-floating\"") << "\n";
+  if (say_origins)
+    o << (baseMotionFor(sc) == plant::BaseMotion::Planar
+              ? "# The base moves in the xy-plane: the arm and its inputs stay there (3 base "
+                "coordinates, not 7).\n"
+              : "# The base moves freely in space (6 degrees of freedom).\n");
   o << "duration = " << num(sc.run.duration) << "  # s\n";
   o << "output_interval = " << num(sc.run.output_interval) << "  # s\n";
   o << "controllers = [" << base::joined(sc.controllers, ", ", [&](control::ControllerKind c) {

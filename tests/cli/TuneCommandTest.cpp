@@ -170,8 +170,13 @@ TEST(TuneCommand, BoundsTheWeakestJointFromBelow) {
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_TRUE(has(r, "limits peak_torque>=1.2 (the worst of joints 2, 3)")) << r.out;
   EXPECT_TRUE(has(r, "centre: KPN = 0.5, KDN = 0.5, alpha = 3: effort = ")) << r.out;
-  EXPECT_TRUE(has(r, ", peak_torque = 1.07138932190477")) << r.out;  // joint 3's, violated
+  // Joint 3's reaction torque, violated: 1.0714 to where the steps and rows sample its peak
+  // (1.071389 on the free base's steps, 1.071455 on the planar base's).
   std::smatch m;
+  ASSERT_TRUE(
+      std::regex_search(r.out, m, std::regex("centre: .*peak_torque = (\\S+) N m \\(violated\\)")))
+      << r.out;
+  EXPECT_NEAR(std::stod(m[1]), 1.0714, 1e-4) << r.out;
   ASSERT_TRUE(
       std::regex_search(r.out, m, std::regex("tuned:  .*peak_torque = (\\S+) N m \\(holds\\)")))
       << r.out;

@@ -12,6 +12,30 @@ bool mentions(const std::vector<std::string>& problems, const std::string& text)
   return false;
 }
 
+// In the plane: every axis along +-z, every vector and principal axis in the xy-plane, exactly.
+TEST(ManipulatorParameters, MovesInAPlaneOnlyWhenAxesVectorsAndInertiasAreInIt) {
+  EXPECT_TRUE(movesInAPlane(table4()));
+  EXPECT_TRUE(movesInAPlane(planarChain(5)));
+  ManipulatorParameters down = table4();
+  down.joint_axes[1] = -Eigen::Vector3d::UnitZ();  // turning the other way is still in the plane
+  EXPECT_TRUE(movesInAPlane(down));
+  ManipulatorParameters tilted = table4();
+  tilted.joint_axes[0] = Eigen::Vector3d(0, 1e-9, 1).normalized();
+  EXPECT_FALSE(movesInAPlane(tilted));
+  ManipulatorParameters lifted = table4();
+  lifted.bodies[2].R.z() = 0.01;  // the end effector above the plane
+  EXPECT_FALSE(movesInAPlane(lifted));
+  ManipulatorParameters offset = table4();
+  offset.bodies[1].L.z() = -0.02;
+  EXPECT_FALSE(movesInAPlane(offset));
+  ManipulatorParameters skew = table4();
+  skew.bodies[0].inertia(1, 2) = skew.bodies[0].inertia(2, 1) = 0.01;  // a principal axis off z
+  EXPECT_FALSE(movesInAPlane(skew));
+  ManipulatorParameters in_plane = table4();
+  in_plane.bodies[1].inertia(0, 1) = in_plane.bodies[1].inertia(1, 0) = 0.01;  // about z: fine
+  EXPECT_TRUE(movesInAPlane(in_plane));
+}
+
 TEST(ManipulatorParameters, Table4IsValid) {
   EXPECT_TRUE(validate(table4()).empty());
 }

@@ -1,3 +1,3 @@
 spacearm_add_test(plant_test
-  SOURCES PlantTest.cpp MassMatrixTest.cpp
+  SOURCES PlantTest.cpp PlanarBaseTest.cpp MassMatrixTest.cpp
   LIBS spacearm_plant)

@@ -3,5 +3,5 @@ spacearm_add_test(scenario_test SOURCES ScenarioLoaderTest.cpp ClosedLoopScenari
   ServicingArmTest.cpp JointNamesTest.cpp JointLimitsTest.cpp JointGainsTest.cpp
   VerificationCasesTest.cpp GeneralizedJacobianSimbodyTest.cpp JointInputReadersTest.cpp
   RestToRestTrackingTest.cpp IntegratorDefaultsTest.cpp EndEffectorTaskTest.cpp
-  ReactionlessReachTest.cpp RmrcJointLawTest.cpp
+  ReactionlessReachTest.cpp RmrcJointLawTest.cpp BaseMotionTest.cpp
   LIBS spacearm_scenario)
