@@ -15,8 +15,12 @@ std::string toString(PlantKind kind) {
   return kind == PlantKind::FreeFloating ? "free-floating" : "dem";
 }
 
-std::string toString(BaseMotion motion) {
-  return motion == BaseMotion::Planar ? "planar" : "spatial";
+bool aboutZ(const Eigen::Quaterniond& attitude) {
+  return attitude.x() == 0 && attitude.y() == 0;
+}
+
+bool aboutZ(const Eigen::Vector3d& angular_velocity) {
+  return angular_velocity.x() == 0 && angular_velocity.y() == 0;
 }
 
 namespace {
@@ -221,8 +225,7 @@ SimTK::State Plant::makeInitialState(const InitialConditions& ic) const {
   auto value = [](const Eigen::VectorXd& v, int k) { return v.size() == 0 ? 0.0 : v(k); };
   if ((ic.q.size() != 0 && ic.q.size() != n) || (ic.dq.size() != 0 && ic.dq.size() != n))
     throw std::invalid_argument("initial joint angles and rates need one value per active joint");
-  if (motion_ == BaseMotion::Planar &&
-      (ic.base_angular_velocity.x() != 0 || ic.base_angular_velocity.y() != 0))
+  if (motion_ == BaseMotion::Planar && !aboutZ(ic.base_angular_velocity))
     throw std::invalid_argument(
         "Plant: a planar base turns about z only; the initial angular velocity has x or y parts");
   State s = system_.getDefaultState();
@@ -331,7 +334,7 @@ void Plant::setPose(State& s, const Eigen::VectorXd& q,
 }
 
 void Plant::checkPlanarAttitude(const Eigen::Quaterniond& attitude, const char* what) const {
-  if (motion_ == BaseMotion::Planar && (attitude.x() != 0 || attitude.y() != 0))
+  if (motion_ == BaseMotion::Planar && !aboutZ(attitude))
     throw std::invalid_argument(std::string("Plant::") + what +
                                 ": a planar base is turned about z only; the attitude has x or "
                                 "y parts");

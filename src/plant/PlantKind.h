@@ -16,7 +16,11 @@ std::string toString(PlantKind kind);
 // inputs in it, in a smaller state (13 numbers instead of 19 for the paper's arm) and with no
 // quaternion to keep on the unit sphere.
 enum class BaseMotion { Spatial, Planar };
-std::string toString(BaseMotion motion);
+
+// Whether an attitude is a turn about G's z axis, and an angular velocity along it, exactly:
+// what a planar base can take.
+bool aboutZ(const Eigen::Quaterniond& attitude);
+bool aboutZ(const Eigen::Vector3d& angular_velocity);
 
 // The free choices of an initial state. The base's position and linear velocity are not among
 // them: they are set so that C0 is at the origin and the total linear momentum is zero.

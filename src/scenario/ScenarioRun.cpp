@@ -37,9 +37,8 @@ std::vector<model::JointLimits> jointLimits(const Scenario& sc) {
 
 plant::BaseMotion baseMotionFor(const Scenario& sc) {
   const plant::InitialConditions& ic = sc.initial;
-  bool planar = model::movesInAPlane(sc.system) && ic.base_attitude.x() == 0 &&
-                ic.base_attitude.y() == 0 && ic.base_angular_velocity.x() == 0 &&
-                ic.base_angular_velocity.y() == 0;
+  bool planar = model::movesInAPlane(sc.system) && plant::aboutZ(ic.base_attitude) &&
+                plant::aboutZ(ic.base_angular_velocity);
   for (const auto& w : sc.disturbances.wrenches)
     planar =
         planar && w.wrench.force.z() == 0 && w.wrench.torque.x() == 0 && w.wrench.torque.y() == 0;
