@@ -1,6 +1,7 @@
 // Frame output: PNG and WebP bytes (deterministic, decodable), captions, filmstrips, comparison.
 #include <gtest/gtest.h>
 #include <webp/decode.h>
+#include <webp/demux.h>
 #include <webp/mux.h>
 
 #include <algorithm>
@@ -144,6 +145,84 @@ TEST(Output, StreamedFramesGiveTheSameAnimation) {
   AnimatedWebpEncoder enc(80, 60, lossy);
   for (const graphics::raster::Image& f : frames) enc.add(f);
   EXPECT_EQ(enc.finish(), encodeAnimatedWebp(frames, lossy));
+}
+
+namespace {
+
+// The animation as libwebp's own player shows it: each frame's canvas (the frames are the
+// rectangles that changed, laid over the canvas before) and when it starts.
+struct PlayedFrame {
+  graphics::raster::Image canvas;
+  int timestampMs = 0;  // when the frame ends
+};
+std::vector<PlayedFrame> played(const std::vector<std::uint8_t>& bytes) {
+  WebPData data{bytes.data(), bytes.size()};
+  WebPAnimDecoderOptions o;
+  WebPAnimDecoderOptionsInit(&o);
+  o.color_mode = MODE_RGBA;
+  WebPAnimDecoder* dec = WebPAnimDecoderNew(&data, &o);
+  std::vector<PlayedFrame> out;
+  if (!dec) return out;
+  WebPAnimInfo info;
+  WebPAnimDecoderGetInfo(dec, &info);
+  const int w = static_cast<int>(info.canvas_width), h = static_cast<int>(info.canvas_height);
+  while (WebPAnimDecoderHasMoreFrames(dec)) {
+    std::uint8_t* rgba = nullptr;
+    PlayedFrame f;
+    if (!WebPAnimDecoderGetNext(dec, &rgba, &f.timestampMs)) break;
+    f.canvas = graphics::raster::Image(w, h);
+    std::copy(rgba, rgba + w * h * 4, f.canvas.bytes().begin());
+    out.push_back(std::move(f));
+  }
+  WebPAnimDecoderDelete(dec);
+  return out;
+}
+
+double meanAbsDifference(const graphics::raster::Image& a, const graphics::raster::Image& b) {
+  double sum = 0;
+  for (std::size_t i = 0; i < a.bytes().size(); ++i)
+    sum += std::abs(int{a.bytes()[i]} - int{b.bytes()[i]});
+  return sum / static_cast<double>(a.bytes().size());
+}
+
+// The canvas a player shows at t (ms).
+const graphics::raster::Image& shownAt(const std::vector<PlayedFrame>& frames, int t) {
+  for (const PlayedFrame& f : frames)
+    if (t < f.timestampMs) return f.canvas;
+  return frames.back().canvas;
+}
+
+}  // namespace
+
+// Frames where only part of the picture moves, one of them twice: played back by libwebp's own
+// decoder, every frame shows for its time, lossless frames with the input's pixels exactly,
+// lossy ones near them.
+TEST(Output, AnimationPlaysBackItsFrames) {
+  const Camera cam = sampleCamera(96, 64);
+  Renderer r(96, 64);
+  std::vector<graphics::raster::Image> frames;
+  for (double angle : {0.0, 0.1, 0.1, 0.25, 0.7}) frames.push_back(r.render(sample(angle), cam));
+  // A mark in the last frame's corner, at odd coordinates up to the last row and column.
+  graphics::raster::fillRect(frames.back(), 93, 61, 3, 3, graphics::raster::Rgba8{200, 0, 0, 255});
+  for (int keyframeEvery : {0, 1, 2})
+    for (bool lossless : {true, false}) {
+      AnimationOptions o;
+      o.frameDurationMs = 100;
+      o.lossless = lossless;
+      o.quality = 85;
+      o.keyframeEvery = keyframeEvery;
+      const std::vector<PlayedFrame> p = played(encodeAnimatedWebp(frames, o));
+      ASSERT_FALSE(p.empty());
+      EXPECT_EQ(p.back().timestampMs, 500);
+      for (std::size_t k = 0; k < frames.size(); ++k) {
+        const graphics::raster::Image& shown = shownAt(p, 100 * static_cast<int>(k) + 50);
+        if (lossless)
+          EXPECT_EQ(shown, frames[k]) << "frame " << k << ", key frames " << keyframeEvery;
+        else
+          EXPECT_LT(meanAbsDifference(shown, frames[k]), 2.0)
+              << "frame " << k << ", key frames " << keyframeEvery;
+      }
+    }
 }
 
 TEST(Output, StatusLinesFormatTimeAnglesAndTorques) {
