@@ -166,7 +166,7 @@ TriangleMesh makeTorus(double torusRadius, double tubeRadius, int rings, int sid
 }
 
 int meshSegments(int level) {
-  static const int segments[kMeshLevels] = {24, 40, 64, 96};
+  static const int segments[kMeshLevels] = {12, 16, 24, 40, 64, 96};
   return segments[std::clamp(level, 0, kMeshLevels - 1)];
 }
 

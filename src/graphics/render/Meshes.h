@@ -11,8 +11,10 @@ TriangleMesh makeUnitSphere(int stacks, int slices);
 TriangleMesh makeUnitCone(int segments);  // base radius 1 at y = 0, apex at y = 1, with base
 TriangleMesh makeTorus(double torusRadius, double tubeRadius, int rings, int sides);  // axis z
 
-// Levels of detail of the curved unit shapes: 24, 40, 64 and 96 segments around.
-constexpr int kMeshLevels = 4;
+// Levels of detail of the curved unit shapes: 12, 16, 24, 40, 64 and 96 segments around. The
+// coarse two are for the links and joints of a report's frames (a few device pixels across),
+// where every finer triangle is one more for llvmpipe to set up and no pixel changes.
+constexpr int kMeshLevels = 6;
 int meshSegments(int level);
 // The coarsest level whose silhouette stays within a quarter pixel of the true circle for a
 // radius of radiusPx pixels.

@@ -77,7 +77,7 @@ TEST(Meshes, UnitShapesAreWatertightAtEveryLevel) {
 
 TEST(Meshes, LevelOfDetailKeepsTheSilhouetteWithinAQuarterPixel) {
   EXPECT_EQ(meshLevelForRadius(5), 0);
-  for (double r : {5.0, 30.0, 100.0, 250.0}) {
+  for (double r : {5.0, 10.0, 20.0, 30.0, 100.0, 250.0}) {
     const int level = meshLevelForRadius(r);
     EXPECT_LE(r * (1 - std::cos(3.14159265358979 / meshSegments(level))), 0.25) << r;
     if (level > 0) {
