@@ -142,9 +142,12 @@ void printOutcome(const ReportOptions& o, const report::ReportRunOutcome& outcom
   info() << "spacearm: report written to "
          << (pages ? (std::filesystem::path(o.out) / "index.html").string() : o.out) << " ("
          << verdictTally(verdicts) << ")\n";
-  if (o.timings)
-    std::cerr << "spacearm: timings (thread-seconds): " << stages.summary() << "; wall "
-              << wall_seconds << " s\n";
+  if (o.timings) {
+    char wall[32];
+    std::snprintf(wall, sizeof wall, "%.2f", wall_seconds);  // as the stages are written
+    std::cerr << "spacearm: timings (thread-seconds): " << stages.summary() << "; wall " << wall
+              << " s\n";
+  }
 }
 
 // The run cache the options ask for; none with --no-cache, with SPACEARM_NO_CACHE set (not
