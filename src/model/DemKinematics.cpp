@@ -14,44 +14,63 @@ DemKinematics::DemKinematics(const DemParameters& dem) {
     J->assign(nb, Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, nu));
 }
 
-void computeKinematics(const DemParameters& dem, const Eigen::Matrix3d& R_G1,
-                       const Eigen::Ref<const Eigen::VectorXd>& q,
-                       const Eigen::Ref<const Eigen::VectorXd>& u, DemKinematics& k) {
+void computePose(const DemParameters& dem, const Eigen::Matrix3d& R_G1,
+                 const Eigen::Ref<const Eigen::VectorXd>& q, DemKinematics& k) {
   const std::size_t nb = dem.links.size();
-  const Eigen::Vector3d w_base = u.head<3>();
 
-  // Positions and velocities, outward from the pivot.
+  // Positions, outward from the pivot.
   for (std::size_t i = 0; i < nb; ++i) {
     if (i == 0) {
       k.R_Gi[0] = R_G1;
       k.p_Ji[0].setZero();
-      k.v_Ji[0].setZero();
-      k.w_Gi[0] = w_base;
     } else {
       const Eigen::Vector3d& axis = dem.joint_axes[i - 1];
       k.z_Ji[i] = k.R_Gi[i - 1] * axis;
       k.R_Gi[i] = k.R_Gi[i - 1] * Eigen::AngleAxisd(q(i - 1), axis).toRotationMatrix();
-      const Eigen::Vector3d W_prev = k.R_Gi[i - 1] * dem.links[i - 1].W;
-      k.p_Ji[i] = k.p_Ji[i - 1] + W_prev;
-      k.v_Ji[i] = k.v_Ji[i - 1] + k.w_Gi[i - 1].cross(W_prev);
-      k.w_Gi[i] = k.w_Gi[i - 1] + k.z_Ji[i] * u(3 + i - 1);
+      k.p_Ji[i] = k.p_Ji[i - 1] + k.R_Gi[i - 1] * dem.links[i - 1].W;
     }
-    const Eigen::Vector3d lc = k.R_Gi[i] * dem.links[i].lc;
-    k.p_Ci[i] = k.p_Ji[i] + lc;
-    k.v_Ci[i] = k.v_Ji[i] + k.w_Gi[i].cross(lc);
+    k.p_Ci[i] = k.p_Ji[i] + k.R_Gi[i] * dem.links[i].lc;
   }
   k.p_E = k.p_Ji[nb - 1] + k.R_Gi[nb - 1] * dem.links[nb - 1].W;
 
   // Jacobians: the base's three rates turn everything about the pivot; joint j turns the links
   // outboard of it about z_Jj through p_Jj.
   for (std::size_t i = 0; i < nb; ++i) {
-    auto &Jv = k.Jv[i], &Jw = k.Jw[i], &dJv = k.dJv[i], &dJw = k.dJw[i];
+    auto &Jv = k.Jv[i], &Jw = k.Jw[i];
     Jv.setZero();
     Jw.setZero();
-    dJv.setZero();
-    dJw.setZero();
     Jw.leftCols<3>().setIdentity();
     Jv.leftCols<3>() = -cross(k.p_Ci[i]);
+    for (std::size_t j = 1; j <= i; ++j) {
+      const int c = 3 + static_cast<int>(j) - 1;
+      const Eigen::Vector3d& z = k.z_Ji[j];
+      Jw.col(c) = z;
+      Jv.col(c) = z.cross(k.p_Ci[i] - k.p_Ji[j]);
+    }
+  }
+}
+
+void computeRates(const DemParameters& dem, const Eigen::Ref<const Eigen::VectorXd>& u,
+                  DemKinematics& k) {
+  const std::size_t nb = dem.links.size();
+
+  // Velocities, outward from the pivot.
+  for (std::size_t i = 0; i < nb; ++i) {
+    if (i == 0) {
+      k.v_Ji[0].setZero();
+      k.w_Gi[0] = u.head<3>();
+    } else {
+      k.v_Ji[i] = k.v_Ji[i - 1] + k.w_Gi[i - 1].cross(k.R_Gi[i - 1] * dem.links[i - 1].W);
+      k.w_Gi[i] = k.w_Gi[i - 1] + k.z_Ji[i] * u(3 + i - 1);
+    }
+    k.v_Ci[i] = k.v_Ji[i] + k.w_Gi[i].cross(k.R_Gi[i] * dem.links[i].lc);
+  }
+
+  // The Jacobians' time derivatives along u.
+  for (std::size_t i = 0; i < nb; ++i) {
+    auto &dJv = k.dJv[i], &dJw = k.dJw[i];
+    dJv.setZero();
+    dJw.setZero();
     dJv.leftCols<3>() = -cross(k.v_Ci[i]);
     for (std::size_t j = 1; j <= i; ++j) {
       const int c = 3 + static_cast<int>(j) - 1;
@@ -59,12 +78,17 @@ void computeKinematics(const DemParameters& dem, const Eigen::Matrix3d& R_G1,
       const Eigen::Vector3d dz = k.w_Gi[j - 1].cross(z);  // z is fixed in link j-1
       const Eigen::Vector3d r = k.p_Ci[i] - k.p_Ji[j];
       const Eigen::Vector3d dr = k.v_Ci[i] - k.v_Ji[j];
-      Jw.col(c) = z;
       dJw.col(c) = dz;
-      Jv.col(c) = z.cross(r);
       dJv.col(c) = dz.cross(r) + z.cross(dr);
     }
   }
+}
+
+void computeKinematics(const DemParameters& dem, const Eigen::Matrix3d& R_G1,
+                       const Eigen::Ref<const Eigen::VectorXd>& q,
+                       const Eigen::Ref<const Eigen::VectorXd>& u, DemKinematics& k) {
+  computePose(dem, R_G1, q, k);
+  computeRates(dem, u, k);
 }
 
 }  // namespace spacearm::model

@@ -30,10 +30,18 @@ struct DemKinematics {
   std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> Jv, Jw, dJv, dJw;
 };
 
-// Fills every field of k for the pose (R_G1, q) and speeds u (size 3 + n).
+// Fills every field of k for the pose (R_G1, q) and speeds u (size 3 + n): computePose, then
+// computeRates.
 void computeKinematics(const DemParameters& dem, const Eigen::Matrix3d& R_G1,
                        const Eigen::Ref<const Eigen::VectorXd>& q,
                        const Eigen::Ref<const Eigen::VectorXd>& u, DemKinematics& k);
+// The fields that depend on the pose alone: R_Gi, z_Ji, p_Ji, p_Ci, p_E, Jv, Jw.
+void computePose(const DemParameters& dem, const Eigen::Matrix3d& R_G1,
+                 const Eigen::Ref<const Eigen::VectorXd>& q, DemKinematics& k);
+// The rest (w_Gi, v_Ji, v_Ci, dJv, dJw) for speeds u at the pose k already holds, so that
+// several speeds at one pose (M*'s joint-angle derivatives) share its pose.
+void computeRates(const DemParameters& dem, const Eigen::Ref<const Eigen::VectorXd>& u,
+                  DemKinematics& k);
 
 // [a]x, the cross-product matrix.
 inline Eigen::Matrix3d cross(const Eigen::Vector3d& a) {

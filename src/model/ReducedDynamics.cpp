@@ -20,7 +20,7 @@ void computeReducedDynamics(const DemParameters& dem, const Eigen::Ref<const Eig
   const Eigen::Matrix3d R_identity = Eigen::Matrix3d::Identity();
   r.u.setZero(3 + n);
 
-  computeKinematics(dem, R_identity, q, r.u, r.kinematics);
+  computeKinematics(dem, R_identity, q, r.u, r.kinematics);  // r.u = 0: the pose's M'
   massMatrix(dem, r.kinematics, r.Mp);
   const auto Mbb = r.Mp.topLeftCorner<3, 3>();
   const auto Mba = r.Mp.topRightCorner(3, n);
@@ -34,7 +34,7 @@ void computeReducedDynamics(const DemParameters& dem, const Eigen::Ref<const Eig
   for (int k = 0; k < n; ++k) {
     r.u.setZero();
     r.u(3 + k) = 1;
-    computeKinematics(dem, R_identity, q, r.u, r.kinematics);
+    computeRates(dem, r.u, r.kinematics);
     massMatrixRate(dem, r.kinematics, r.dMp);
     const auto dMbb = r.dMp.topLeftCorner<3, 3>();
     const auto dMba = r.dMp.topRightCorner(3, n);
