@@ -45,8 +45,10 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo cairo-ft freetype2)
 pkg_check_modules(Deflate REQUIRED IMPORTED_TARGET libdeflate)
-# libwebpdemux (the same Debian package): the tests decode animations with libwebp's own player.
-pkg_check_modules(WebP REQUIRED IMPORTED_TARGET libwebp libwebpmux libwebpdemux)
+pkg_check_modules(WebP REQUIRED IMPORTED_TARGET libwebp libwebpmux)
+# libwebpdemux (the same Debian package): the render tests play animations back with libwebp's
+# own player. Linked into them alone.
+pkg_check_modules(WebPDemux REQUIRED IMPORTED_TARGET libwebpdemux)
 # Collada (DAE) meshes of URDF visuals.
 pkg_check_modules(Assimp REQUIRED IMPORTED_TARGET assimp)
 # kainjow's mustache is one header with no CMake or pkg-config file of its own.

@@ -8,4 +8,4 @@ target_compile_definitions(spacearm_render_gallery PRIVATE SPACEARM_SOURCE_DIR="
 spacearm_add_test(render_test
   SOURCES ContextTest.cpp OsMesaTest.cpp MeshTest.cpp CameraTest.cpp RenderTest.cpp OutputTest.cpp
           SimbodySceneTest.cpp MeshFileTest.cpp TestArm.cpp TestSupport.cpp
-  LIBS spacearm_graphics PkgConfig::WebP)
+  LIBS spacearm_graphics PkgConfig::WebP PkgConfig::WebPDemux)
