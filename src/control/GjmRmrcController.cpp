@@ -52,14 +52,15 @@ TaskRates::TaskRates(const GjmRmrcSettings& settings)
 
 Eigen::VectorXd TaskRates::rates(double t, const Eigen::VectorXd& q, const Eigen::Matrix3d& R_G0,
                                  const Eigen::Vector3d& p_G0, Eigen::Vector3d& x_d,
-                                 Eigen::Vector3d& x) {
+                                 Eigen::Vector3d& x, const Eigen::Vector3d* position_error) {
   computeGeneralizedJacobian(arm_, R_G0, p_G0, q, g_);
   const TaskSample d = sampleTask(task_, start_.p, start_.R, t);
   const int m = task_.dimension();
   x_d = d.x;
   x = g_.p_E;
   Eigen::VectorXd command(m);
-  command.head<3>() = d.v + task_.gain * (d.x - g_.p_E);
+  v_d_ = d.v;
+  command.head<3>() = d.v + task_.gain * (position_error ? *position_error : d.x - g_.p_E);
   orientation_error_ = 0;
   if (m == 6) {
     const Eigen::Vector3d e_o = orientationError(d.R, g_.R_Gi.back());
@@ -104,14 +105,22 @@ void GjmRmrcController::evaluate(const ControlInput& in, ControlOutput& out) {
   const double sigma_min = rates_.sigmaMin();
   // The base's velocity at zero momentum carries the pose along dq for the central difference.
   const Eigen::Matrix<double, 6, 1> xb = model::baseVelocity(rates_.jacobian(), in.dq);
-  const double h = 1e-6;  // s
+  // About cbrt(eps) s: a central difference's truncation (h^2) and rounding (eps / h) balance
+  // there for motions over seconds (docs/tasks.md).
+  const double h = 1e-5;  // s
+  // x_d - x on either side from its rate at the state, v_d - J* dq: an x of many metres from the
+  // origin and its x_d differ in their last bits, which the difference over 2h would magnify.
+  const Eigen::Vector3d e_p = x_d - x;
+  const Eigen::Vector3d de_p =
+      rates_.desiredVelocity() - rates_.jacobian().J_star.topRows<3>() * in.dq;
   const auto advanced = [&](double sign) {
     const Eigen::Vector3d w = sign * h * xb.tail<3>();
     const double angle = w.norm();
     const Eigen::Matrix3d turn = angle > 0 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix()
                                            : Eigen::Matrix3d::Identity();
+    const Eigen::Vector3d e = e_p + sign * h * de_p;
     return rates_.rates(in.t + sign * h, in.q + sign * h * in.dq, turn * R,
-                        in.base_position + sign * h * xb.head<3>(), scratch_d, scratch);
+                        in.base_position + sign * h * xb.head<3>(), scratch_d, scratch, &e);
   };
   const Eigen::VectorXd ahead = advanced(1), behind = advanced(-1);
   desired_.ddqd = (ahead - behind) / (2 * h);

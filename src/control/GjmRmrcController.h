@@ -48,8 +48,12 @@ class TaskRates {
  public:
   TaskRates(const GjmRmrcSettings& settings);
   // Fills g at the pose and returns dq_d; x_d and x are the desired and the model's EE position.
+  // `position_error`, when given, stands for x_d - x in the command (see GjmRmrcController).
   Eigen::VectorXd rates(double t, const Eigen::VectorXd& q, const Eigen::Matrix3d& R_G0,
-                        const Eigen::Vector3d& p_G0, Eigen::Vector3d& x_d, Eigen::Vector3d& x);
+                        const Eigen::Vector3d& p_G0, Eigen::Vector3d& x_d, Eigen::Vector3d& x,
+                        const Eigen::Vector3d* position_error = nullptr);
+  // The desired EE velocity of the latest rates(), m/s in G.
+  const Eigen::Vector3d& desiredVelocity() const { return v_d_; }
   // |e_o| of the latest rates() (0 for a position task), rad.
   double orientationErrorAngle() const { return orientation_error_; }
   // The smallest singular value of the matrix the latest rates() inverted (J*, or J* P for rns):
@@ -65,6 +69,7 @@ class TaskRates {
   model::GeneralizedJacobian g_;
   double orientation_error_ = 0;
   double sigma_min_ = 0;
+  Eigen::Vector3d v_d_ = Eigen::Vector3d::Zero();
 };
 
 // gjm-rmrc: the task's dq_d from TaskRates, q_d = q(0) + int dq_d in the integral state, ddq_d

@@ -139,6 +139,68 @@ TEST(TaskRates, RnsNeedsThreeJointsToSpare) {
   EXPECT_THROW(TaskRates{s}, std::invalid_argument);
 }
 
+// dq_d of TaskRates at the state carried along the motion by s seconds: q + s dq, the base moved
+// and turned by s times its zero-momentum velocity (as the controller's difference does).
+Eigen::VectorXd ratesAlong(TaskRates& rates, const ControlInput& in, double s) {
+  Eigen::Vector3d x_d, x;
+  const Eigen::Matrix3d R = in.base_attitude.toRotationMatrix();
+  rates.rates(in.t, in.q, R, in.base_position, x_d, x);
+  const Eigen::Matrix<double, 6, 1> xb = model::baseVelocity(rates.jacobian(), in.dq);
+  const Eigen::Vector3d w = s * xb.tail<3>();
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
+  return rates.rates(in.t + s, in.q + s * in.dq, turn * R, in.base_position + s * xb.head<3>(), x_d,
+                     x);
+}
+
+// ddq_d, the joint law's feedforward, against Richardson's extrapolation of central differences
+// of dq_d at 1 and 0.5 ms (error O(h^4)), mid-motion and off the path, on the test arm made 15
+// times as long: its end effector some 15 m from G's origin, where x_d - x loses its last bits
+// (1e-15 m). Measured: 2.3e-11 (rmrc) and 7.4e-11 (rns) of |ddq_d|; a difference of the whole
+// command over +-1e-6 s, which stalled CPodes on such an arm, was 1.0e-9 off.
+TEST(GjmRmrcController, FeedforwardIsTheDerivativeOfTheResolvedRates) {
+  for (TaskMode mode : {TaskMode::Rmrc, TaskMode::Rns}) {
+    GjmRmrcSettings s = reachSettings(mode);
+    for (model::BodyParameters& b : s.arm.bodies) {
+      b.L *= 15;
+      b.R *= 15;
+      b.inertia *= 225;
+    }
+    const Eigen::Quaterniond attitude(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()));
+    s.initial_base_attitude = attitude;
+    const EndEffectorPose start = poseAtRest(s.arm, s.initial_q, attitude);
+    s.task.target = start.p + Eigen::Vector3d(1.5, -3, 0.75);
+    ASSERT_GT(start.p.norm(), 10);
+
+    ControlInput in;
+    in.t = 0.8;
+    in.q = s.initial_q + (Eigen::VectorXd(6) << 0.02, -0.01, 0.03, 0.0, -0.02, 0.01).finished();
+    in.dq = (Eigen::VectorXd(6) << 0.05, -0.1, 0.08, 0.02, -0.04, 0.06).finished();
+    in.z = Eigen::VectorXd::Zero(12);
+    in.base_attitude = attitude;
+    model::GeneralizedJacobian g(s.arm);
+    computeGeneralizedJacobian(s.arm, attitude.toRotationMatrix(), Eigen::Vector3d::Zero(), in.q,
+                               g);
+    in.base_position = -g.p_GC;  // C0 at G's origin, as the task's start assumes
+    ControllerSettings settings;
+    settings.kind = ControllerKind::GjmRmrc;
+    settings.rmrc = s;
+    const std::unique_ptr<Controller> c = makeController(
+        settings, model::mapToDem(s.arm), std::vector<Reference>(6, StepReference{0.0, 0.0, 0.0}));
+    ControlOutput out;
+    c->evaluate(in, out);
+
+    TaskRates rates(s);
+    const auto central = [&](double h) {
+      return ((ratesAlong(rates, in, h) - ratesAlong(rates, in, -h)) / (2 * h)).eval();
+    };
+    const Eigen::VectorXd d1 = central(1e-3), d2 = central(5e-4);
+    const Eigen::VectorXd reference = (4 * d2 - d1) / 3;
+    ASSERT_GT(reference.norm(), 1e-3);
+    EXPECT_LT((out.ddqd - reference).norm(), 3e-10 * reference.norm())
+        << (mode == TaskMode::Rns ? "rns: " : "rmrc: ") << (out.ddqd - reference).transpose();
+  }
+}
+
 // Over fsmpid the joint law tracks the resolved motion, not its references (steps to 1 rad here):
 // q_d = q(0) + the last n entries of z, e = q_d - q, fsmpid's own dz = K_I e ahead of dq_d, and
 // its scheduled gains are the fuzzy map's at (e, de).

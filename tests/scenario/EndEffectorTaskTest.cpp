@@ -116,6 +116,18 @@ TEST(EndEffectorTask, RnsLeavesTheBaseStillWhileTheArmMoves) {
   EXPECT_LT(run.metrics->task->ee_error_final, 1e-6);
 }
 
+// The 17 m arm's reach and 20 s hold under CPodes at 1e-10 (the default for closed loops): its
+// joint law's feedforward carries no rounding noise that the implicit integrator cannot converge
+// on. Measured: 424 steps (59,000 when ddq_d differenced the whole command over +-1e-6 s, 2,500
+// steps a second through the hold), the end effector 5.2e-9 m from its target.
+TEST(EndEffectorTask, TheLongArmHoldsItsTargetInFewSteps) {
+  const ControllerRun run = reach(loadScenarioFile(kArms + "ssrms-reach.toml"));
+  ASSERT_TRUE(run.metrics && run.metrics->task);
+  EXPECT_GT(run.result.steps, 0);
+  EXPECT_LT(run.result.steps, 1500);
+  EXPECT_LT(run.metrics->task->ee_error_final, 1e-7);
+}
+
 std::string errorOf(const std::string& task, const std::string& urdf = "ur5-on-bus.urdf",
                     const std::string& controllers = "[\"gjm-rmrc\"]") {
   const std::string text = "controllers = " + controllers + "\n[system]\nurdf = \"" + urdf +
