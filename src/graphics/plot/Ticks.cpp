@@ -12,6 +12,8 @@
 namespace spacearm::graphics::plot {
 namespace {
 
+// R's labeling takes eps as an absolute 2.2e-14; here it is relative (to the step, to the data's
+// magnitude), so that the search stays scale-free at rounding-level data (errors of 1e-14 rad).
 constexpr double kEps = std::numeric_limits<double>::epsilon() * 100.0;
 
 // 10^e exactly for |e| <= 22 (every such power is a double), else the nearest.
@@ -59,7 +61,8 @@ int decimalDigits(std::int64_t v) {
 namespace extended {
 
 double simplicity(std::size_t qi, std::size_t nq, int j, double lmin, double lmax, double lstep) {
-  const double v = ((floorMod(lmin, lstep) < kEps || lstep - floorMod(lmin, lstep) < kEps) &&
+  const double eps = kEps * lstep;
+  const double v = ((floorMod(lmin, lstep) < eps || lstep - floorMod(lmin, lstep) < eps) &&
                     lmin <= 0 && lmax >= 0)
                        ? 1.0
                        : 0.0;
@@ -105,7 +108,7 @@ TickSet extendedTicks(double dmin, double dmax, int m, const TickOptions& option
   if (dmin > dmax) std::swap(dmin, dmax);
 
   TickSet out;
-  if (dmax - dmin < kEps) {
+  if (!(dmax - dmin > kEps * std::max(std::abs(dmin), std::abs(dmax)))) {
     out.exact = false;
     for (int i = 0; i < m; ++i)
       out.values.push_back(m == 1 ? dmin : dmin + (dmax - dmin) * i / (m - 1));

@@ -97,6 +97,22 @@ TEST(ExtendedTicks, SmallValuesGetACommonPowerOfTen) {
   EXPECT_EQ(labelTicks(u).labels, (S{"0.000", "0.001", "0.002", "0.003"}));
 }
 
+// Rounding-level data (a joint error of 1e-14 rad on an exact model) is labelled as its range
+// scaled up would be: the same mantissas, 14 decades down. A range of 2e-14 was once taken for
+// a single value (an absolute epsilon) and got three unrounded labels.
+TEST(ExtendedTicks, RoundingLevelRangesAreScaleFree) {
+  const TickSet big = extendedTicks(-1.04, 0.956, 5);
+  const TickSet tiny = extendedTicks(-1.04e-14, 9.56e-15, 5);
+  ASSERT_TRUE(big.exact && tiny.exact);
+  EXPECT_EQ(tiny.mantissas, big.mantissas);
+  EXPECT_EQ(tiny.exp10, big.exp10 - 14);
+  EXPECT_EQ(labelTicks(tiny).labels, labelTicks(big).labels);
+  // A true single value, and a span at the last bits of its magnitude, stay degenerate.
+  EXPECT_FALSE(extendedTicks(3.0, 3.0, 5).exact);
+  EXPECT_FALSE(extendedTicks(0.0, 0.0, 5).exact);
+  EXPECT_FALSE(extendedTicks(1e6, 1e6 * (1 + 1e-15), 5).exact);
+}
+
 TEST(ExtendedTicks, LargeValuesGetACommonPowerOfTen) {
   const TickSet t = extendedTicks(0.0, 2.0e5, 5);
   expectValues(t, {0.0, 5.0e4, 1.0e5, 1.5e5, 2.0e5});
@@ -149,8 +165,9 @@ Brute bruteForce(double dmin, double dmax, int m) {
           const double s1 = std::ceil(dmin / step) * j;
           for (double start = s0; start <= s1; start += 1) {
             const double lmin = start * (step / j), lmax = lmin + step * (k - 1);
-            const bool zero = (fmodFloor(lmin, step) < eps || step - fmodFloor(lmin, step) < eps) &&
-                              lmin <= 0 && lmax >= 0;
+            const bool zero =
+                (fmodFloor(lmin, step) < eps * step || step - fmodFloor(lmin, step) < eps * step) &&
+                lmin <= 0 && lmax >= 0;
             const double simp = 1 - qi / 5.0 - j + (zero ? 1 : 0);
             const double cov = 1 - 0.5 * (std::pow(dmax - lmax, 2) + std::pow(dmin - lmin, 2)) /
                                        std::pow(0.1 * range, 2);
