@@ -182,7 +182,8 @@ struct Work {                                     // per panel, between the pass
   double legend_w = 0.0, legend_h = 0.0;
   bool force_outside = false;
   int marker_rows = 0;
-  double below = 0.0;  // decorations under the plot area
+  double below = 0.0;       // decorations under the plot area
+  double title_room = 0.0;  // the width the panel title wraps to; 0: the figure's, less its pads
 };
 
 // The steps of layoutFigure. Pass 1 goes down the panels: slot, what lies below the plot,
@@ -323,8 +324,8 @@ class Layouter {
     pl.title_lines.clear();
     if (!p.title.empty()) {
       bool fits = true;
-      pl.title_lines = wrapWords(p.title, fonts_.at(style::panelTitle()),
-                                 fig_.width - 2 * style::kPad, text_, fits);
+      const double room = wk.title_room > 0 ? wk.title_room : fig_.width - 2 * style::kPad;
+      pl.title_lines = wrapWords(p.title, fonts_.at(style::panelTitle()), room, text_, fits);
       above += static_cast<double>(pl.title_lines.size()) *
                    text_.height(fonts_.at(style::panelTitle())) +
                style::kPanelTitleGap;
@@ -432,7 +433,7 @@ class Layouter {
     const Work& wk = work_[i];
     pl.plot.x = left_;
     pl.plot.w = plot_w;
-    titleBox(i);
+    const bool rewrapped = titleClearOfScale(i);
     pl.x_axis = p.bars ? categoryAxis(wk.x_lo, wk.x_hi, pl.category_labels)
                        : axisTicks(wk.x_lo, wk.x_hi, plot_w, false, text_, tickLabel(), wk.x_scale);
     pl.x = {wk.x_lo, wk.x_hi, pl.plot.x, pl.plot.right(), wk.x_scale};
@@ -440,7 +441,7 @@ class Layouter {
     const bool linear =
         wk.x_scale.kind == Scale::Linear && wk.y_scale.kind == Scale::Linear;  // equal units
     bool changed = p.equal_aspect && linear && equalAspect(i);
-    changed = markerLabels(i) || changed;
+    changed = markerLabels(i) || rewrapped || changed;
     if (p.heatmap) {
       pl.colorbar =
           Rect{pl.plot.right() + style::kColorbarGap, pl.plot.y, style::kColorbarWidth, pl.plot.h};
@@ -460,6 +461,25 @@ class Layouter {
     const double x = std::max(style::kPad, std::min(pl.plot.x, fig_.width - style::kPad - w));
     const double n = static_cast<double>(pl.title_lines.size());
     pl.title_box = {x, pl.title_bottom - n * h, w, n * h};
+  }
+
+  // The y axis's "×10ⁿ" sits on the title's line, left of the plot: a title shifted left over it
+  // (too wide to start at the plot's edge) is wrapped again to the room right of that edge, and
+  // the panel placed again. True if it was.
+  bool titleClearOfScale(std::size_t i) {
+    PanelLayout& pl = out_.panels[i];
+    Work& wk = work_[i];
+    titleBox(i);
+    if (pl.title_lines.empty() || pl.y_axis.labels.scale_exp == 0 || wk.marker_rows > 0 ||
+        pl.title_box.x >= pl.plot.x)
+      return false;
+    const double room = fig_.width - style::kPad - pl.plot.x;
+    if (wk.title_room > 0 && wk.title_room <= room) return false;
+    wk.title_room = room;
+    const double need = placeVertically(i);
+    if (need > left_) left_ = std::ceil(need);
+    titleBox(i);
+    return true;
   }
 
   // One data unit the same length across and up: widen the tighter axis about its middle

@@ -9,6 +9,8 @@
 #include "graphics/plot/Layout.h"
 #include "graphics/plot/Output.h"
 #include "graphics/plot/Style.h"
+#include "graphics/plot/TextFormat.h"
+#include "graphics/plot/Ticks.h"
 #include "graphics/raster/Png.h"
 #include "graphics/raster/Text.h"
 
@@ -146,6 +148,47 @@ TEST(SampleFigures, LongTextsStayOnThePage) {
     EXPECT_EQ(img.at(0, y), (Rgba8{255, 255, 255, 255}));
     EXPECT_EQ(img.at(img.width() - 1, y), (Rgba8{255, 255, 255, 255}));
   }
+}
+
+// The y axis's "×10ⁿ" stands left of the plot on the panel title's line: a title too wide to
+// start at the plot's edge wraps there rather than running over it (the default report's
+// end-effector error, 3e-11 m, under its long panel title).
+TEST(SampleFigures, APanelTitleKeepsClearOfTheScaleFactor) {
+  Fonts fonts;
+  Figure f;
+  f.width = 440;
+  Panel p;
+  p.title = "distance of the end effector from the task's desired point";
+  p.y.label = axisLabel("position error", "|x_d - x|", "m");
+  std::vector<double> t(71), e(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    t[i] = 0.05 * static_cast<double>(i);
+    e[i] = 3e-11 * std::sin(t[i]) * std::sin(t[i]);
+  }
+  p.lines.push_back({"", t, e, std::nullopt, Dash::Solid, 1.6});
+  p.height = 200;
+  f.panels.push_back(p);
+  // A second panel whose labels (0.00 ... 0.06) set the figure's left margin, as in the report.
+  Panel rate;
+  rate.title = "the base's angular rate";
+  rate.y.label = axisLabel("base rate", "|w_b|", "rad/s");
+  std::vector<double> omega(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) omega[i] = 0.0585 * std::sin(t[i] / 3.5 * 3.14159);
+  rate.lines.push_back({"", t, omega, std::nullopt, Dash::Solid, 1.6});
+  rate.height = 200;
+  f.panels.push_back(rate);
+  const FigureLayout l = layoutFigure(f, fonts);
+  const PanelLayout& pl = l.panels[0];
+  ASSERT_EQ(pl.y_axis.labels.scale_exp, -11);
+  const raster::Measurer m;
+  const raster::TextStyle ts = fonts.at(style::tickLabel());
+  const std::string suffix = scaleSuffix(pl.y_axis.labels.scale_exp);
+  const double w = m.text().width(suffix, ts), h = m.text().height(ts);
+  const Rect scale{pl.plot.x - 2.0 - w, pl.plot.y - 3.0 - h, w, h};
+  EXPECT_FALSE(scale.intersects(pl.title_box));
+  EXPECT_GE(pl.title_box.x, pl.plot.x);
+  EXPECT_LE(pl.title_box.right(), l.width - style::kPad + 1e-9);
+  EXPECT_EQ(pl.title_lines.size(), 2u);
 }
 
 TEST(SampleFigures, ThereAreSevenKinds) {
