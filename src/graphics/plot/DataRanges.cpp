@@ -16,6 +16,10 @@ std::pair<double, double> resolveRange(DataRange r, const Axis& axis, const Axis
   double lo = r.empty() ? 0.0 : r.lo;
   double hi = r.empty() ? 1.0 : r.hi;
   if (r.empty() && scale.kind == Scale::SymLog) lo = -1.0;  // [-c, c]
+  if (axis.include_zero && linear && !r.empty()) {
+    lo = std::min(lo, 0.0);
+    hi = std::max(hi, 0.0);
+  }
   if (axis.min) lo = scale.forward(*axis.min);
   if (axis.max) hi = scale.forward(*axis.max);
   if (axis.min && axis.max) checkFigure(hi > lo, "axis max must be above axis min");

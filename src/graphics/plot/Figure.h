@@ -77,6 +77,7 @@ struct Axis {
   std::string label;          // e.g. axisLabel("time", "t", "s")
   std::optional<double> min;  // default: data range with a 4 % margin
   std::optional<double> max;
+  bool include_zero = false;  // linear, automatic range: stretched to take 0 in, margin kept
   bool grid = true;
   Scale scale = Scale::Linear;
   std::optional<double> linear_width = std::nullopt;  // SymLog's c (> 0)

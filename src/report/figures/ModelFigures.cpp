@@ -34,6 +34,12 @@ void inPrefixedUnit(graphics::plot::Panel& p, const std::string& quantity, const
   p.y.label = quantity + " (" + std::string(si.prefix) + unit + ")";
 }
 
+// A norm's axis takes 0 in: read from a floor of its own it would suggest an offset (ticks of
+// 10, 40, 70 for a drift between 8 and 157 am).
+void fromZero(graphics::plot::Panel& p) {
+  p.y.include_zero = true;
+}
+
 graphics::plot::Panel timePanel(const std::string& title, const std::string& y_label) {
   graphics::plot::Panel p;
   p.title = title;
@@ -62,6 +68,7 @@ graphics::plot::Figure equivalenceFigure(const sim::Trace& ff, const sim::Trace&
     q.lines.push_back({"|Δq" + graphics::plot::subscript(model::jointNumber(k)) + "|", t, d});
   }
   inPrefixedUnit(q, "|Δq|", "rad", -9);
+  fromZero(q);
   graphics::plot::Panel e = timePanel("end-effector distance", "");
   std::vector<double> d(t.size());
   for (std::size_t i = 0; i < t.size(); ++i) {
@@ -72,6 +79,7 @@ graphics::plot::Figure equivalenceFigure(const sim::Trace& ff, const sim::Trace&
   }
   e.lines.push_back({"|Δp_E|", t, d});
   inPrefixedUnit(e, "|Δp_E|", "m", -9);
+  fromZero(e);
   fig.panels = {q, e};
   return fig;
 }
@@ -95,9 +103,11 @@ graphics::plot::Figure conservationFigure(const sim::Trace& ff, const std::strin
   }
   c0.lines.push_back({"|p_C0|", t, drift});
   inPrefixedUnit(c0, "|p_C0|", "m", -12);
+  fromZero(c0);
   graphics::plot::Panel L = timePanel("angular momentum about C0", "");
   L.lines.push_back({"|L − L(0)|", t, dL});
   inPrefixedUnit(L, "|L − L(0)|", "N m s", -12);
+  fromZero(L);
   fig.panels = {c0, L};
   if (torque_free) {
     graphics::plot::Panel T = timePanel("kinetic energy (no torque)", "");

@@ -133,6 +133,25 @@ TEST_F(Geometry, AutomaticRangeHasAMarginAndTicksInside) {
   }
 }
 
+// include_zero stretches an automatic range to 0 before the 4 % margin: data on [8, 157] span
+// [-6.28, 163.28], the margin below 0 kept; a range that holds 0 already is left as it is.
+TEST_F(Geometry, IncludeZeroStretchesTheRangeBeforeItsMargin) {
+  Figure f = diagonal();
+  Panel& p = f.panels[0];
+  p.y.min.reset(), p.y.max.reset();
+  p.lines[0].y = {8.0, 157.0};
+  p.points.clear();
+  p.y.include_zero = true;
+  const FigureLayout l = layoutFigure(f, fonts);
+  EXPECT_NEAR(l.panels[0].y_axis.min, -0.04 * 157.0, 1e-9);
+  EXPECT_NEAR(l.panels[0].y_axis.max, 157.0 + 0.04 * 157.0, 1e-9);
+  EXPECT_EQ(l.panels[0].y_axis.ticks.values.front(), 0.0);
+  p.lines[0].y = {-3.0, 7.0};
+  const FigureLayout m = layoutFigure(f, fonts);
+  EXPECT_NEAR(m.panels[0].y_axis.min, -3.0 - 0.4, 1e-9);
+  EXPECT_NEAR(m.panels[0].y_axis.max, 7.0 + 0.4, 1e-9);
+}
+
 TEST_F(Geometry, MalformedFiguresAreRejected) {
   Figure f = diagonal();
   f.panels[0].lines[0].y.push_back(2.0);
